@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.25)
+project(zeroset VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the renderer and the benchmarks are meaningless at -O0.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS ON)   # __float128 for reference roots
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ZEROSET_NATIVE "Compile with -march=native" OFF)
+option(ZEROSET_BUILD_TESTS "Build the test binary" ON)
+option(ZEROSET_BUILD_BENCH "Build the benchmark binary" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(ZEROSET_NATIVE)
+    add_compile_options(-march=native)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+
+# Each folder adds its own explicit source list with target_sources().
+add_library(zeroset_core STATIC)
+# Image I/O is the only user of OpenImageIO; it lives in its own library (sources in core/render)
+# so that the rest of the core builds without OIIO's heavy headers.
+add_library(zeroset_image STATIC)
+target_link_libraries(zeroset_image PUBLIC zeroset_core PRIVATE OpenImageIO::OpenImageIO)
+target_include_directories(zeroset_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(zeroset_core PUBLIC Threads::Threads quadmath)
+add_subdirectory(core)
+
+add_library(zeroset_importers STATIC)
+target_link_libraries(zeroset_importers PUBLIC zeroset_core PRIVATE yaml-cpp)
+add_subdirectory(importers)
+
+add_library(zeroset_exporters STATIC)
+target_link_libraries(zeroset_exporters PUBLIC zeroset_core)
+add_subdirectory(exporters)
+
+
+add_executable(zeroset)
+target_link_libraries(zeroset PRIVATE zeroset_importers zeroset_exporters zeroset_image CLI11::CLI11)
+add_subdirectory(cli)
+
+if(ZEROSET_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    add_executable(zeroset_tests)
+    target_link_libraries(zeroset_tests PRIVATE zeroset_importers zeroset_exporters zeroset_image
+                          PkgConfig::MPFR GTest::gtest GTest::gtest_main)
+    target_compile_definitions(zeroset_tests PRIVATE
+        ZEROSET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+        ZEROSET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    add_subdirectory(tests)
+    include(GoogleTest)
+    gtest_discover_tests(zeroset_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "ZEROSET_EXE=$<TARGET_FILE:zeroset>")
+    add_dependencies(zeroset_tests zeroset)
+endif()
+
+if(ZEROSET_BUILD_BENCH)
+    find_package(benchmark QUIET)
+    if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/bench/CMakeLists.txt)
+        add_subdirectory(tests/bench)
+    endif()
+endif()

@@ -1,0 +1,1 @@
+target_sources(zeroset PRIVATE main.cpp)

@@ -1,0 +1,25 @@
+// Per-thread render statistics. Hot code increments the calling thread's counters (no atomics); the
+// renderer merges every worker's counters when its tiles are done.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace zs {
+
+inline constexpr int kMaxSolvers = 16;
+
+struct Stats {
+    uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
+    uint64_t hits = 0;
+    uint64_t nanMisses = 0;  // a shape produced a NaN t or normal: counted, treated as a miss
+    std::array<uint64_t, kMaxSolvers> solverCalls{};
+    std::array<uint64_t, kMaxSolvers> solverIterations{};
+
+    void Merge(const Stats &o);
+};
+
+// This thread's counters.
+Stats &ThreadStats();
+
+}  // namespace zs

@@ -1,0 +1,1 @@
+target_sources(zeroset_image PRIVATE image_io.cpp)

@@ -1,0 +1,174 @@
+// The scene model: plain, validated data with source locations. Importers produce it, the renderer
+// builds shapes from it (core/scene/build.h), exporters write it. One struct per object kind, held in
+// ObjectDesc::shape, a std::variant: an exporter that forgets a kind fails to compile.
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/math/transform.h"
+#include "core/math/vecmath.h"
+#include "core/poly/poly3.h"
+#include "core/shapes/material.h"
+
+namespace zs {
+
+// A place in an input file; line and column are 1-based (0 = unknown).
+struct FileLoc {
+    std::string file;
+    int line = 0, column = 0;
+    std::string ToString() const;  // "file:line:col"
+};
+
+// Any error in a scene: prints "file:line:col: error: message".
+class SceneError : public std::runtime_error {
+  public:
+    SceneError(FileLoc loc, const std::string &message);
+    const FileLoc &Loc() const { return loc_; }
+    const std::string &Message() const { return message_; }
+
+  private:
+    FileLoc loc_;
+    std::string message_;
+};
+
+// ---- camera, lights, settings --------------------------------------------------------------------
+
+// POV-Ray's camera. Applied in this order, as POV-Ray applies a camera written in this order:
+// direction/right/up, then angle (rescales direction), then look_at (turns the frame, keeping sky up).
+struct CameraDesc {
+    enum class Type { Perspective, Orthographic };
+    Type type = Type::Perspective;
+    Point3 location{0, 0, 0};
+    Vec3 direction{0, 0, 1};
+    std::optional<Vec3> right;  // default <width/height, 0, 0>: square pixels (POV-Ray: 1.33)
+    Vec3 up{0, 1, 0};
+    Vec3 sky{0, 1, 0};
+    std::optional<double> angle;     // horizontal field of view, degrees
+    std::optional<Point3> lookAt;
+    FileLoc loc;
+};
+
+struct LightDesc {
+    Point3 position{0, 0, 0};
+    RGB color{1, 1, 1};
+    FileLoc loc;
+};
+
+struct RenderSettings {
+    int width = 320, height = 240;
+    int antialias = 1;        // samples per pixel side (1 = one ray through each pixel centre)
+    int maxDepth = 5;         // reflection depth (POV-Ray's max_trace_level)
+    std::string solver = "auto";
+};
+
+// ---- transforms ------------------------------------------------------------------------------------
+
+struct TransformOp {
+    enum class Kind { Translate, Rotate, Scale, Matrix };
+    Kind kind = Kind::Translate;
+    Vec3 v{0, 0, 0};              // translate / rotate (degrees) / scale
+    std::array<double, 12> m{};   // Matrix: POV-Ray's `matrix <...>` order
+    FileLoc loc;
+};
+
+// A list of transforms applied in the order written (POV-Ray's rule).
+struct TransformDesc {
+    std::vector<TransformOp> ops;
+    Transform Compose() const;  // renderFromObject
+    bool Empty() const { return ops.empty(); }
+};
+
+// ---- object kinds ----------------------------------------------------------------------------------
+
+struct SphereDesc {
+    Point3 center{0, 0, 0};
+    double radius = 1;
+};
+
+// normal · p = distance; inside is normal · p < distance (POV-Ray's plane).
+struct PlaneDesc {
+    Vec3 normal{0, 1, 0};
+    double distance = 0;
+};
+
+struct BoxDesc {
+    Point3 corner1{-1, -1, -1}, corner2{1, 1, 1};
+};
+
+// A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0, POV-Ray's order; inside < 0.
+// `form` names where the coefficients came from ("quadric", "matrix", "cylinder", "cone", ...)
+// so exports can say so; the coefficients alone define the surface.
+struct QuadricDesc {
+    std::array<double, 10> coef{};
+    std::string form = "quadric";
+};
+
+// Around the y axis. Spindle tori (minor > major) have an outer sheet and an inner "lemon".
+struct TorusDesc {
+    enum class Sheets { Outer, Inner, Both };
+    double major = 1, minor = 0.25;
+    Sheets sheets = Sheets::Outer;  // only matters for spindle tori
+};
+
+// Σ c x^i y^j z^k = 0, inside < 0 (POV-Ray's poly/polynomial). Terms are merged (no duplicate
+// exponents) and none exceeds `degree`.
+struct PolyDesc {
+    int degree = 0;
+    std::vector<Monomial> terms;
+    std::string expression;  // the source text, when given as an expression (for comments)
+};
+
+struct ObjectDesc;
+
+struct CsgDesc {
+    enum class Op { Union, Intersection, Difference, Merge };
+    Op op = Op::Union;
+    std::vector<ObjectDesc> children;  // difference: the first minus all the others
+};
+
+using ShapeDesc =
+    std::variant<SphereDesc, PlaneDesc, BoxDesc, QuadricDesc, TorusDesc, PolyDesc, CsgDesc>;
+
+struct ObjectDesc {
+    ShapeDesc shape;
+    std::string name;                   // optional, for messages and comments
+    std::string materialName;           // empty: inline, inherited or default
+    std::optional<Material> material;   // resolved: the object's own (named or inline), if any
+    TransformDesc transform;
+    // Both restrict the object to the inside of another object. bounded_by also gives the solver
+    // its interval; natively the two mean the same (POV-Ray's bounded_by alone may let parts of an
+    // infinite surface show through; the exporter writes both to be exact).
+    std::shared_ptr<const ObjectDesc> boundedBy, clippedBy;
+    bool inverse = false;               // POV-Ray's `inverse`: swap inside and outside
+    std::string solver;                 // empty: the run's solver
+    FileLoc loc;
+};
+
+// ---- the scene ---------------------------------------------------------------------------------------
+
+struct SceneDesc {
+    int version = 1;
+    std::string path;  // the file it came from ("<builtin>" for the showcase)
+    CameraDesc camera;
+    std::vector<LightDesc> lights;
+    RGB background{0, 0, 0};
+    RGB ambientLight{1, 1, 1};  // POV-Ray's global_settings { ambient_light }
+    std::map<std::string, Material> materials;
+    std::vector<ObjectDesc> objects;
+    RenderSettings settings;
+};
+
+// Checks what the types cannot: positive radii, degrees within kMaxPolyDegree, invertible
+// transforms, a camera that can look, known solver names. Throws SceneError at the offending place.
+void Validate(const SceneDesc &scene);
+
+inline constexpr int kMaxPolyDegree = 16;
+
+}  // namespace zs

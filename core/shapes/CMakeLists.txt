@@ -1,0 +1,3 @@
+target_sources(zeroset_core PRIVATE
+    shape.cpp
+)

@@ -1,0 +1,88 @@
+#include "core/shapes/shape.h"
+
+#include <algorithm>
+
+#include "core/math/stats.h"
+
+namespace zs {
+
+void HitList::Add(const ShapeHit &h) {
+    if (n_ < kCapacity) {
+        h_[n_++] = h;
+        return;
+    }
+    // Full: replace the farthest if the new one is nearer.
+    auto far = std::max_element(h_.begin(), h_.end(),
+                                [](const ShapeHit &a, const ShapeHit &b) { return a.t < b.t; });
+    if (h.t < far->t) *far = h;
+}
+
+void HitList::Sort() {
+    std::sort(h_.begin(), h_.begin() + n_,
+              [](const ShapeHit &a, const ShapeHit &b) { return a.t < b.t; });
+}
+
+bool Shape::Occluded(const Ray &r, double tMin, double tMax) const {
+    return Intersect(r, tMin, tMax).has_value();
+}
+
+Bounds3 ObjectShape::Bounds() const { return renderFromObject_.ApplyBounds(ObjBounds()); }
+
+std::optional<ShapeHit> ObjectShape::Intersect(const Ray &r, double tMin, double tMax) const {
+    Ray ro = renderFromObject_.Inverse().ApplyRay(r);
+    std::optional<double> t = ObjIntersect(ro, tMin, tMax);
+    if (!t) return std::nullopt;
+    if (std::isnan(*t)) {
+        ++ThreadStats().nanMisses;
+        return std::nullopt;
+    }
+    return ShapeHit{*t, this};
+}
+
+bool ObjectShape::Occluded(const Ray &r, double tMin, double tMax) const {
+    return Intersect(r, tMin, tMax).has_value();
+}
+
+void ObjectShape::AllIntersections(const Ray &r, double tMin, double tMax, HitList &out) const {
+    Ray ro = renderFromObject_.Inverse().ApplyRay(r);
+    double ts[HitList::kCapacity];
+    int n = ObjAllIntersections(ro, tMin, tMax, ts, HitList::kCapacity);
+    for (int i = 0; i < n; ++i) {
+        if (std::isnan(ts[i])) {
+            ++ThreadStats().nanMisses;
+            continue;
+        }
+        out.Add({ts[i], this});
+    }
+}
+
+bool ObjectShape::Inside(const Point3 &p) const {
+    return ObjInside(renderFromObject_.Inverse().ApplyPoint(p));
+}
+
+SurfaceInteraction ObjectShape::Surface(const Ray &r, double t) const {
+    Ray ro = renderFromObject_.Inverse().ApplyRay(r);
+    Point3 pObj = ro(t);
+    Normal3 n = renderFromObject_.ApplyNormal(ObjGradient(pObj));
+    double len = Length(n);
+    if (!(len > 0) || !std::isfinite(len)) {
+        // Singular point (a node, a cusp): face the ray so shading stays defined.
+        n = -Normalize(r.d);
+    } else {
+        n = n / len;
+    }
+    // Map the object-space error bound to render space through the largest stretch of the transform.
+    const Matrix4 &m = renderFromObject_.GetMatrix();
+    double stretch = 0;
+    for (int i = 0; i < 3; ++i)
+        stretch = std::max(stretch, std::abs(m.m[i][0]) + std::abs(m.m[i][1]) + std::abs(m.m[i][2]));
+    Point3 p = r(t);
+    double err = ObjError(pObj) * stretch + Gamma(8) * MaxComponent(Abs(p));
+    return {p, n, err, material_};
+}
+
+double ObjectShape::ObjError(const Point3 &p) const {
+    return 1e-9 * std::max(1.0, MaxComponent(Abs(p)));
+}
+
+}  // namespace zs

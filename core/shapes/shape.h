@@ -1,0 +1,112 @@
+// The shape interface. A Shape answers ray queries in render space; most shapes are leaves derived
+// from ObjectShape, which works in object space and owns the renderFromObject transform.
+//
+// Conventions for every shape:
+//  - t is measured along the ray as given (its direction need not be unit length).
+//  - Inside() is the implicit function's sign convention: F(p) < 0 (or the CSG combination) is inside.
+//  - Intersect() returns only t and the leaf that was hit; the normal and the error bound are
+//    computed afterwards by leaf->Surface(), for the one hit that is kept.
+//  - Nothing throws; a NaN is reported as a miss and counted in ThreadStats().nanMisses.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "core/math/transform.h"
+#include "core/math/vecmath.h"
+#include "core/shapes/material.h"
+
+namespace zs {
+
+class RootSolver;
+class Shape;
+
+struct ShapeHit {
+    double t;
+    const Shape *leaf;  // the primitive whose surface was hit
+};
+
+struct SurfaceInteraction {
+    Point3 p;          // render space
+    Normal3 n;         // unit outward normal (direction of the gradient of F), not face-forwarded
+    double pError;     // bound on the distance from p to the true surface, render space
+    const Material *material;
+};
+
+// Fixed-capacity list of crossings; no allocation per ray. Past capacity the farthest are dropped.
+class HitList {
+  public:
+    static constexpr int kCapacity = 64;
+    void Add(const ShapeHit &h);
+    void Clear() { n_ = 0; }
+    void Sort();  // ascending t
+    int Size() const { return n_; }
+    const ShapeHit &operator[](int i) const { return h_[i]; }
+    const ShapeHit *begin() const { return h_.data(); }
+    const ShapeHit *end() const { return h_.data() + n_; }
+
+  private:
+    std::array<ShapeHit, kCapacity> h_;
+    int n_ = 0;
+};
+
+class Shape {
+  public:
+    virtual ~Shape() = default;
+
+    // Render-space bounds; may be infinite (plane, cylinder, unbounded polynomial).
+    virtual Bounds3 Bounds() const = 0;
+    // Nearest crossing in (tMin, tMax).
+    virtual std::optional<ShapeHit> Intersect(const Ray &r, double tMin, double tMax) const = 0;
+    // Any crossing in (tMin, tMax) (shadow rays). Default: Intersect().
+    virtual bool Occluded(const Ray &r, double tMin, double tMax) const;
+    // Every crossing in (tMin, tMax), appended to out (not necessarily sorted). CSG uses it.
+    virtual void AllIntersections(const Ray &r, double tMin, double tMax, HitList &out) const = 0;
+    // Is the render-space point p inside (F < 0)?
+    virtual bool Inside(const Point3 &p) const = 0;
+    // Surface data at r(t), for a hit this leaf reported.
+    virtual SurfaceInteraction Surface(const Ray &r, double t) const = 0;
+};
+
+// A primitive defined in its own object space. Subclasses implement the Obj* methods; this class
+// transforms rays and results and attaches the material.
+class ObjectShape : public Shape {
+  public:
+    ObjectShape(const Transform &renderFromObject, const Material *material,
+                const RootSolver *solver)
+        : renderFromObject_(renderFromObject), material_(material), solver_(solver) {}
+
+    Bounds3 Bounds() const override;
+    std::optional<ShapeHit> Intersect(const Ray &r, double tMin, double tMax) const override;
+    bool Occluded(const Ray &r, double tMin, double tMax) const override;
+    void AllIntersections(const Ray &r, double tMin, double tMax, HitList &out) const override;
+    bool Inside(const Point3 &p) const override;
+    SurfaceInteraction Surface(const Ray &r, double t) const override;
+
+    const Transform &RenderFromObject() const { return renderFromObject_; }
+    const Material *GetMaterial() const { return material_; }
+    const RootSolver *Solver() const { return solver_; }
+
+  protected:
+    // Object space. The ray is the render-space ray mapped by objectFromRender, not renormalised,
+    // so t means the same in both spaces.
+    virtual Bounds3 ObjBounds() const = 0;
+    virtual std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const = 0;
+    // Appends every crossing's t; returns how many were added.
+    virtual int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
+                                    int maxCount) const = 0;
+    virtual bool ObjInside(const Point3 &p) const = 0;
+    // Gradient of F at p (need not be unit length; zero where F is singular).
+    virtual Normal3 ObjGradient(const Point3 &p) const = 0;
+    // Bound on the object-space distance from the computed p to the surface. Default: a few ulps of
+    // the coordinates' magnitude, scaled by the ray's length.
+    virtual double ObjError(const Point3 &p) const;
+
+  private:
+    Transform renderFromObject_;
+    const Material *material_;
+    const RootSolver *solver_;
+};
+
+}  // namespace zs

@@ -1,0 +1,1 @@
+target_sources(zeroset_importers PRIVATE native_importer.cpp)

@@ -1,0 +1,17 @@
+// The native scene format (YAML; JSON loads too). Format reference: docs/scene-format.md.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "core/scene/scene.h"
+
+namespace zs {
+
+// Reads and validates a scene file. Throws SceneError (with file:line:col) on any problem,
+// including a missing or unreadable file.
+SceneDesc LoadNativeScene(const std::string &path);
+// The same from text; `name` is used as the file name in locations.
+SceneDesc ParseNativeScene(std::string_view text, const std::string &name);
+
+}  // namespace zs

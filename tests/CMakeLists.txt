@@ -1,0 +1,10 @@
+# One gtest binary; each folder adds its own files.
+add_subdirectory(math)
+add_subdirectory(poly)
+add_subdirectory(solvers)
+add_subdirectory(shapes)
+add_subdirectory(scene)
+add_subdirectory(render)
+add_subdirectory(importers)
+add_subdirectory(exporters)
+add_subdirectory(images)
