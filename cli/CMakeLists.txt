@@ -1,1 +1,9 @@
-target_sources(zeroset PRIVATE main.cpp)
+# The built-in showcase is scenes/showcase.yaml itself, embedded at build time, so the two never drift.
+file(READ ${PROJECT_SOURCE_DIR}/scenes/showcase.yaml ZEROSET_SHOWCASE_YAML)
+configure_file(showcase.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/showcase.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/showcase.yaml)
+target_include_directories(zeroset PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_sources(zeroset PRIVATE
+    main.cpp
+    render_command.cpp
+)

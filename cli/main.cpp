@@ -1,1 +1,26 @@
-int main() { return 0; }
+// zeroset: render implicit surfaces exactly; export to and compare with POV-Ray.
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.h"
+
+int main(int argc, char **argv) {
+    CLI::App app{"zeroset: an exact ray tracer for implicit surfaces, interoperating with POV-Ray 3.7"};
+    app.require_subcommand(1);
+    std::function<int()> run;
+    zs::cli::AddRenderCommand(app, run);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError &e) {
+        return app.exit(e);
+    }
+    try {
+        return run();
+    } catch (const zs::SceneError &e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "zeroset: error: %s\n", e.what());
+        return 1;
+    }
+}

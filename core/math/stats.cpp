@@ -14,6 +14,20 @@ void Stats::Merge(const Stats &o) {
     }
 }
 
+Stats Stats::operator-(const Stats &o) const {
+    Stats d = *this;
+    d.cameraRays -= o.cameraRays;
+    d.shadowRays -= o.shadowRays;
+    d.reflectionRays -= o.reflectionRays;
+    d.hits -= o.hits;
+    d.nanMisses -= o.nanMisses;
+    for (int i = 0; i < kMaxSolvers; ++i) {
+        d.solverCalls[i] -= o.solverCalls[i];
+        d.solverIterations[i] -= o.solverIterations[i];
+    }
+    return d;
+}
+
 Stats &ThreadStats() {
     thread_local Stats stats;
     return stats;

@@ -17,6 +17,7 @@ struct Stats {
     std::array<uint64_t, kMaxSolvers> solverIterations{};
 
     void Merge(const Stats &o);
+    Stats operator-(const Stats &o) const;  // counts since an earlier snapshot o
 };
 
 // This thread's counters.

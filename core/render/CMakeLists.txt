@@ -1,1 +1,7 @@
+target_sources(zeroset_core PRIVATE
+    aggregate.cpp
+    aov.cpp
+    camera.cpp
+    render.cpp
+)
 target_sources(zeroset_image PRIVATE image_io.cpp)

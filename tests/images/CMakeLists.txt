@@ -1,1 +1,2 @@
-# target_sources(zeroset_tests PRIVATE ...) for this folder
+target_sources(zeroset_tests PRIVATE scene_images_test.cpp)
+target_link_libraries(zeroset_tests PRIVATE OpenImageIO::OpenImageIO)

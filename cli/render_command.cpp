@@ -1,0 +1,155 @@
+// zeroset render [SCENE] [-o OUT] [--width W --height H --aa N --threads N --solver NAME
+//                 --aov depth,normal,mask --max-depth N --quiet]
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "core/render/aov.h"
+#include "core/render/render.h"
+#include "core/solvers/root_solver.h"
+#include "importers/native/native_importer.h"
+#include "showcase.h"
+
+namespace zs::cli {
+
+SceneDesc LoadSceneOrShowcase(const std::string &path) {
+    if (path.empty()) return ParseNativeScene(kShowcaseYaml, "<builtin showcase>");
+    return LoadNativeScene(path);
+}
+
+namespace {
+
+struct RenderArgs {
+    std::string scene, output = "zeroset.png", solver, aovs;
+    int width = 0, height = 0, aa = 0, threads = 0, maxDepth = 0;
+    double depthMax = 0;
+    bool quiet = false;
+};
+
+// "out.png" + "depth" -> "out.depth.png"
+std::string AovPath(const std::string &out, const std::string &aov) {
+    std::filesystem::path p(out);
+    return (p.parent_path() / (p.stem().string() + "." + aov + p.extension().string())).string();
+}
+
+void PrintStats(const RenderResult &r, const std::string &solver) {
+    const Stats &s = r.stats;
+    std::fprintf(stderr, "zeroset: %dx%d in %.3f s on %d thread%s\n", r.beauty.width,
+                 r.beauty.height, r.seconds, r.threads, r.threads == 1 ? "" : "s");
+    std::fprintf(stderr, "  rays: %llu camera, %llu shadow, %llu reflection; %llu hits\n",
+                 (unsigned long long)s.cameraRays, (unsigned long long)s.shadowRays,
+                 (unsigned long long)s.reflectionRays, (unsigned long long)s.hits);
+    std::vector<std::string_view> names = RootSolverNames();
+    for (size_t i = 0; i < names.size() && i < size_t(kMaxSolvers); ++i) {
+        if (s.solverCalls[i] == 0) continue;
+        std::fprintf(stderr, "  solver %-18.*s %llu calls, %llu iterations\n", int(names[i].size()),
+                     names[i].data(), (unsigned long long)s.solverCalls[i],
+                     (unsigned long long)s.solverIterations[i]);
+    }
+    std::fprintf(stderr, "  NaN misses: %llu; default solver: %s\n",
+                 (unsigned long long)s.nanMisses, solver.c_str());
+}
+
+int RunRender(const RenderArgs &a) {
+    SceneDesc scene = LoadSceneOrShowcase(a.scene);
+    RenderSettings &set = scene.settings;
+    if (a.width > 0) set.width = a.width;
+    if (a.height > 0) set.height = a.height;
+    if (a.aa > 0) set.antialias = a.aa;
+    if (a.maxDepth > 0) set.maxDepth = a.maxDepth;
+    if (!a.solver.empty()) {
+        if (!FindRootSolver(a.solver)) {
+            std::ostringstream names;
+            for (auto n : RootSolverNames()) names << " " << n;
+            std::fprintf(stderr, "zeroset: error: unknown solver '%s' (expected one of:%s)\n",
+                         a.solver.c_str(), names.str().c_str());
+            return 1;
+        }
+        set.solver = a.solver;
+    }
+    bool wantDepth = false, wantNormal = false, wantMask = false;
+    std::stringstream aovList(a.aovs);
+    for (std::string item; std::getline(aovList, item, ',');) {
+        if (item == "depth") wantDepth = true;
+        else if (item == "normal") wantNormal = true;
+        else if (item == "mask") wantMask = true;
+        else if (!item.empty()) {
+            std::fprintf(stderr,
+                         "zeroset: error: unknown output '%s' (expected depth, normal or mask)\n",
+                         item.c_str());
+            return 1;
+        }
+    }
+
+    RenderScene rs(scene, set.solver, set.width, set.height);
+    RenderOptions opt;
+    opt.width = set.width;
+    opt.height = set.height;
+    opt.antialias = set.antialias;
+    opt.maxDepth = set.maxDepth;
+    opt.threads = a.threads;
+    opt.progress = !a.quiet;
+    opt.geometry = wantDepth || wantNormal || wantMask;
+    RenderResult result = rs.Render(opt);
+
+    std::string ext = std::filesystem::path(a.output).extension().string();
+    bool exr = ext == ".exr" || ext == ".EXR";
+    ImageWriteOptions beautyOpts;  // sRGB 8-bit PNG/TIFF, linear EXR
+    if (std::string err = WriteImage(a.output, result.beauty, beautyOpts); !err.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+        return 1;
+    }
+    // Geometry outputs: raw values in EXR, the POV-Ray-comparable encoding in 16-bit linear files.
+    ImageWriteOptions geomOpts;
+    geomOpts.srgb = false;
+    geomOpts.bits = 16;
+    double depthMax = a.depthMax > 0 ? a.depthMax : 100;
+    auto write = [&](const std::string &aov, const Image &img) {
+        std::string path = AovPath(a.output, aov);
+        std::string err = WriteImage(path, img, geomOpts);
+        if (!err.empty()) std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+        return err.empty();
+    };
+    bool ok = true;
+    if (wantDepth)
+        ok &= write("depth", exr ? result.depth : EncodeDepthImage(result.depth, result.mask, depthMax));
+    if (wantNormal)
+        ok &= write("normal", exr ? result.normal : EncodeNormalImage(result.normal, result.mask));
+    if (wantMask) ok &= write("mask", result.mask);
+    if (!a.quiet) PrintStats(result, set.solver);
+    return ok ? 0 : 1;
+}
+
+}  // namespace
+
+void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App *cmd = app.add_subcommand("render", "Render a scene (the built-in showcase without one)");
+    cmd->add_option("scene", args->scene, "Scene file (.yaml or .json)");
+    cmd->add_option("-o,--output", args->output,
+                    "Output image: .png (8-bit sRGB), .tif, .exr (linear half float)")
+        ->capture_default_str();
+    cmd->add_option("--width", args->width, "Image width (default: the scene's, else 320)");
+    cmd->add_option("--height", args->height, "Image height (default: the scene's, else 240)");
+    cmd->add_option("--aa", args->aa, "Supersampling: N x N samples per pixel")
+        ->check(CLI::Range(1, 16));
+    cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")
+        ->check(CLI::Range(0, 1024));
+    cmd->add_option("--solver", args->solver,
+                    "Root solver for objects that name none (auto, closed-form, laguerre, sturm, "
+                    "newton-bisection)");
+    cmd->add_option("--max-depth", args->maxDepth, "Reflection depth limit (max_trace_level)")
+        ->check(CLI::Range(1, 64));
+    cmd->add_option("--aov", args->aovs,
+                    "Geometry outputs, comma-separated: depth,normal,mask (written beside OUT as "
+                    "OUT.depth.png, ...)");
+    cmd->add_option("--depth-max", args->depthMax,
+                    "Distance that maps to white in a depth PNG (default 100)");
+    cmd->add_flag("-q,--quiet", args->quiet, "No progress bar and no statistics");
+    cmd->callback([&run, args]() { run = [args]() { return RunRender(*args); }; });
+}
+
+}  // namespace zs::cli

@@ -1,0 +1,222 @@
+#include "core/render/render.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+namespace zs {
+
+namespace {
+
+constexpr int kTileSize = 16;
+// POV-Ray skips lights at grazing incidence: cos < EPSILON (1e-10) contributes nothing.
+constexpr double kPovEpsilon = 1e-10;
+constexpr double kAdcBailout = 1.0 / 255;
+
+// Where secondary rays start: the hit moved off the surface, to the side `towards` points to, by
+// its error bound (pbrt's OffsetRayOrigin idea, with the shape's own bound).
+Point3 OffsetOrigin(const SurfaceInteraction &si, const Vec3 &towards) {
+    Normal3 n = FaceForward(si.n, towards);
+    return si.p + n * (2 * si.pError);
+}
+
+class ProgressBar {
+  public:
+    ProgressBar(bool enabled, int total) : enabled_(enabled && isatty(2)), total_(total) {}
+    void Update(int done) {
+        if (!enabled_) return;
+        int percent = total_ ? done * 100 / total_ : 100;
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (percent == last_) return;
+        last_ = percent;
+        int bars = percent / 2;
+        std::fprintf(stderr, "\rrendering [%-50.*s] %3d%%", bars,
+                     "##################################################", percent);
+        if (done == total_) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+    }
+
+  private:
+    bool enabled_;
+    int total_, last_ = -1;
+    std::mutex mutex_;
+};
+
+}  // namespace
+
+RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, int width,
+                         int height)
+    : objects_(BuildObjects(scene, runSolver)),
+      camera_(scene.camera, width, height),
+      lights_(scene.lights),
+      background_(scene.background),
+      ambientLight_(scene.ambientLight) {
+    std::vector<const Shape *> shapes;
+    for (const auto &s : objects_.shapes) shapes.push_back(s.get());
+    aggregate_ = Aggregate(std::move(shapes));
+}
+
+std::optional<SurfaceInteraction> RenderScene::FirstHit(const Ray &r) const {
+    return Trace(r, ThreadStats());
+}
+
+RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth, double weight,
+                       TraceContext &ctx) const {
+    Stats &stats = ctx.stats;
+    static const Material kDefault;
+    const Material &m = si.material ? *si.material : kDefault;
+    Vec3 eye = Normalize(r.d);
+    Normal3 n = FaceForward(si.n, -eye);  // POV-Ray shades with the normal facing the viewer
+    RGB c = m.color * ambientLight_ * m.ambient;
+
+    for (const LightDesc &light : lights_) {
+        Vec3 toLight = light.position - si.p;
+        double dist = Length(toLight);
+        if (!(dist > 0)) continue;
+        Vec3 l = toLight / dist;
+        double cosL = Dot(n, l);
+        if (cosL < kPovEpsilon) continue;
+        if (m.diffuse == 0 && m.phong == 0 && m.specular == 0) continue;
+        ++stats.shadowRays;
+        Point3 o = OffsetOrigin(si, l);
+        if (aggregate_.Occluded({o, light.position - o}, 0, 1)) continue;
+
+        double intensity =
+            m.diffuse * (m.brilliance != 1 ? std::pow(cosL, m.brilliance) : cosL);
+        RGB lit = m.color * light.color * intensity;
+        if (m.phong > 0) {
+            Vec3 reflected = eye - n * (2 * Dot(eye, n));
+            double cosR = Dot(reflected, l);
+            if (cosR > 0 && (m.phongSize < 60 || cosR > 0.0008))
+                lit += light.color * (m.phong * std::pow(cosR, m.phongSize));
+        }
+        if (m.specular > 0) {
+            Vec3 halfway = (l - eye) * 0.5;
+            double len = Length(halfway);
+            if (len > 0) {
+                double cosH = Dot(halfway, n) / len;
+                // POV-Ray stores 1 / roughness as the exponent.
+                double exponent = m.roughness != 0 ? 1 / m.roughness : 0;
+                if (cosH > 0) lit += light.color * (m.specular * std::pow(cosH, exponent));
+            }
+        }
+        c += lit;
+    }
+
+    // POV-Ray traces a reflected ray while fewer than max_trace_level rays are on the path and its
+    // weight stays above adc_bailout (1/255); otherwise the reflection is black.
+    double reflectedWeight = weight * m.reflection;
+    if (m.reflection > 0 && depth < ctx.maxDepth && reflectedWeight >= kAdcBailout) {
+        Vec3 d = eye - n * (2 * Dot(eye, n));
+        ++stats.reflectionRays;
+        c += Li({OffsetOrigin(si, d), d}, depth + 1, reflectedWeight, ctx) * m.reflection;
+    }
+    return c;
+}
+
+std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats) const {
+    std::optional<ShapeHit> hit = aggregate_.Intersect(r, 0, kInf);
+    if (!hit) return std::nullopt;
+    SurfaceInteraction si = hit->leaf->Surface(r, hit->t);
+    if (!IsFinite(si.p) || !IsFinite(si.n)) {
+        ++stats.nanMisses;
+        return std::nullopt;
+    }
+    ++stats.hits;
+    return si;
+}
+
+// depth: how many rays are on the path, this one included (a camera ray has depth 1).
+RGB RenderScene::Li(const Ray &r, int depth, double weight, TraceContext &ctx) const {
+    std::optional<SurfaceInteraction> si = Trace(r, ctx.stats);
+    return si ? Shade(r, *si, depth, weight, ctx) : background_;
+}
+
+RenderResult RenderScene::Render(const RenderOptions &opt) const {
+    auto start = std::chrono::steady_clock::now();
+    RenderResult result;
+    const int w = opt.width, h = opt.height;
+    result.beauty = Image(w, h, 3);
+    if (opt.geometry) {
+        result.depth = Image(w, h, 1);
+        result.normal = Image(w, h, 3);
+        result.mask = Image(w, h, 1);
+    }
+    const int tilesX = (w + kTileSize - 1) / kTileSize, tilesY = (h + kTileSize - 1) / kTileSize;
+    const int tileCount = tilesX * tilesY;
+    int threads = opt.threads > 0 ? opt.threads : int(std::thread::hardware_concurrency());
+    threads = std::max(1, std::min(threads, tileCount));
+    result.threads = threads;
+    const int n = std::max(1, opt.antialias);
+
+    std::atomic<int> nextTile{0}, doneTiles{0};
+    std::mutex statsMutex;
+    ProgressBar progress(opt.progress, tileCount);
+
+    auto worker = [&]() {
+        Stats &stats = ThreadStats();
+        Stats before = stats;  // this thread may have rendered before; report only this render
+        TraceContext ctx{stats, std::max(1, opt.maxDepth)};
+        for (int tile; (tile = nextTile.fetch_add(1)) < tileCount;) {
+            int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+            for (int y = y0; y < std::min(y0 + kTileSize, h); ++y)
+                for (int x = x0; x < std::min(x0 + kTileSize, w); ++x) {
+                    RGB sum;
+                    double depthSum = 0, covered = 0;
+                    Vec3 normalSum;
+                    for (int sy = 0; sy < n; ++sy)
+                        for (int sx = 0; sx < n; ++sx) {
+                            Ray ray = camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n);
+                            ++stats.cameraRays;
+                            std::optional<SurfaceInteraction> si = Trace(ray, stats);
+                            if (!si) {
+                                sum += background_;
+                                continue;
+                            }
+                            sum += Shade(ray, *si, 1, 1.0, ctx);
+                            if (opt.geometry) {
+                                covered += 1;
+                                depthSum += Distance(si->p, camera_.Location());
+                                normalSum += FaceForward(si->n, -ray.d);
+                            }
+                        }
+                    double inv = 1.0 / (n * n);
+                    float *px = result.beauty.At(x, y);
+                    px[0] = float(sum.r * inv);
+                    px[1] = float(sum.g * inv);
+                    px[2] = float(sum.b * inv);
+                    if (opt.geometry) {
+                        result.mask.At(x, y)[0] = float(covered * inv);
+                        if (covered > 0) {
+                            result.depth.At(x, y)[0] = float(depthSum / covered);
+                            Vec3 nn = LengthSquared(normalSum) > 0 ? Normalize(normalSum) : Vec3{};
+                            float *np = result.normal.At(x, y);
+                            np[0] = float(nn.x);
+                            np[1] = float(nn.y);
+                            np[2] = float(nn.z);
+                        }
+                    }
+                }
+            progress.Update(doneTiles.fetch_add(1) + 1);
+        }
+        std::lock_guard<std::mutex> lock(statsMutex);
+        result.stats.Merge(stats - before);
+    };
+
+    if (threads == 1) {
+        worker();
+    } else {
+        std::vector<std::thread> pool;
+        for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+        for (auto &t : pool) t.join();
+    }
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace zs

@@ -1,0 +1,105 @@
+// The zeroset executable end to end: exit codes, messages, and no partial output on failure.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+    int status = -1;
+    std::string output;  // stdout and stderr
+};
+
+RunResult Run(const std::string &args) {
+    const char *exe = std::getenv("ZEROSET_EXE");
+    std::string cmd = std::string(exe ? exe : ZEROSET_BINARY_DIR "/zeroset") + " " + args + " 2>&1";
+    RunResult r;
+    FILE *p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+    int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+}
+
+fs::path TempDir(const std::string &name) {
+    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/cli" / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+void WriteFile(const fs::path &p, const std::string &text) { std::ofstream(p) << text; }
+
+TEST(Cli, HelpExitsZero) {
+    RunResult r = Run("--help");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("render"), std::string::npos) << r.output;
+    r = Run("render --help");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("--solver"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RendersASceneToPng) {
+    fs::path d = TempDir("renders");
+    WriteFile(d / "s.yaml",
+              "zeroset: 1\ncamera: {location: [0, 0, -4], look_at: [0, 0, 0]}\n"
+              "lights: [{position: [5, 5, -5]}]\nobjects:\n  - sphere: {radius: 1}\n");
+    RunResult r = Run("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
+                      " --width 32 --height 24 --aov depth,normal,mask -q");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(d / "out.png"));
+    EXPECT_TRUE(fs::exists(d / "out.depth.png"));
+    EXPECT_TRUE(fs::exists(d / "out.normal.png"));
+    EXPECT_TRUE(fs::exists(d / "out.mask.png"));
+}
+
+TEST(Cli, BadSceneExitsOneWithLocationAndNoImage) {
+    fs::path d = TempDir("bad");
+    WriteFile(d / "bad.yaml",
+              "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n  - sphere: {radius: -2}\n");
+    RunResult r = Run("render " + (d / "bad.yaml").string() + " -o " + (d / "out.png").string());
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("bad.yaml:4:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("error:"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out.png"));
+}
+
+TEST(Cli, MissingSceneFileExitsOne) {
+    fs::path d = TempDir("missing");
+    RunResult r = Run("render " + (d / "nope.yaml").string() + " -o " + (d / "out.png").string());
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("nope.yaml"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out.png"));
+}
+
+TEST(Cli, UnwritableOutputExitsOneWithoutLeftovers) {
+    fs::path d = TempDir("unwritable");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    RunResult r = Run("render " + (d / "s.yaml").string() + " -o " +
+                      (d / "no-such-dir" / "out.png").string() + " --width 8 --height 8 -q");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_FALSE(fs::exists(d / "no-such-dir"));
+}
+
+TEST(Cli, UnknownSolverIsRefused) {
+    fs::path d = TempDir("solver");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    RunResult r = Run("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
+                      " --solver bogus -q");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("bogus"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out.png"));
+}
+
+}  // namespace
