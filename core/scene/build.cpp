@@ -1,0 +1,103 @@
+#include "core/scene/build.h"
+
+#include <type_traits>
+
+#include "core/shapes/box.h"
+#include "core/shapes/csg.h"
+#include "core/shapes/plane.h"
+#include "core/shapes/poly_surface.h"
+#include "core/shapes/quadric.h"
+#include "core/shapes/sphere.h"
+#include "core/shapes/torus.h"
+#include "core/solvers/root_solver.h"
+
+namespace zs {
+
+namespace {
+
+const RootSolver *ResolveSolver(std::string_view name) {
+    if (name.empty()) name = "auto";
+    const RootSolver *s = FindRootSolver(name);
+    return s ? s : &GetRootSolver("auto");
+}
+
+Csg::Op ToOp(CsgDesc::Op op) {
+    switch (op) {
+    case CsgDesc::Op::Union: return Csg::Op::Union;
+    case CsgDesc::Op::Intersection: return Csg::Op::Intersection;
+    case CsgDesc::Op::Difference: return Csg::Op::Difference;
+    case CsgDesc::Op::Merge: return Csg::Op::Merge;
+    }
+    return Csg::Op::Union;
+}
+
+}  // namespace
+
+std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &renderFromParent,
+                                   const Material *parentMaterial, std::string_view parentSolver,
+                                   BuiltObjects &storage) {
+    Transform renderFromObject =
+        obj.transform.Empty() ? renderFromParent : renderFromParent * obj.transform.Compose();
+    const Material *material = parentMaterial;
+    if (obj.material) {
+        storage.materials.push_back(*obj.material);
+        material = &storage.materials.back();
+    }
+    if (!material) {
+        storage.materials.push_back(Material{});
+        material = &storage.materials.back();
+    }
+    std::string_view solverName = obj.solver.empty() ? parentSolver : std::string_view(obj.solver);
+    const RootSolver *solver = ResolveSolver(solverName);
+
+    // A box bounded_by around a polynomial also becomes the polynomial's own search box.
+    Bounds3 polyBox = Bounds3::Infinite();
+    if (obj.boundedBy && obj.boundedBy->transform.Empty())
+        if (const auto *b = std::get_if<BoxDesc>(&obj.boundedBy->shape))
+            polyBox = Bounds3(b->corner1, b->corner2);
+
+    std::unique_ptr<Shape> shape = std::visit(
+        [&](const auto &d) -> std::unique_ptr<Shape> {
+            using T = std::decay_t<decltype(d)>;
+            const Transform &t = renderFromObject;
+            if constexpr (std::is_same_v<T, SphereDesc>) {
+                return std::make_unique<Sphere>(t, material, solver, d.center, d.radius);
+            } else if constexpr (std::is_same_v<T, PlaneDesc>) {
+                return std::make_unique<Plane>(t, material, solver, d.normal, d.distance);
+            } else if constexpr (std::is_same_v<T, BoxDesc>) {
+                return std::make_unique<Box>(t, material, solver, d.corner1, d.corner2);
+            } else if constexpr (std::is_same_v<T, QuadricDesc>) {
+                return std::make_unique<Quadric>(t, material, solver, d.coef);
+            } else if constexpr (std::is_same_v<T, TorusDesc>) {
+                return std::make_unique<Torus>(t, material, solver, d.major, d.minor, d.sheets);
+            } else if constexpr (std::is_same_v<T, PolyDesc>) {
+                return std::make_unique<PolySurface>(t, material, solver, Poly3(d.terms), polyBox);
+            } else {
+                std::vector<std::unique_ptr<Shape>> children;
+                for (const ObjectDesc &c : d.children)
+                    children.push_back(BuildObject(c, t, material, solverName, storage));
+                return std::make_unique<Csg>(ToOp(d.op), std::move(children));
+            }
+        },
+        obj.shape);
+
+    if (obj.clippedBy)
+        shape = std::make_unique<Clipped>(
+            std::move(shape),
+            BuildObject(*obj.clippedBy, renderFromObject, material, solverName, storage));
+    if (obj.boundedBy)
+        shape = std::make_unique<Bounded>(
+            std::move(shape),
+            BuildObject(*obj.boundedBy, renderFromObject, material, solverName, storage));
+    if (obj.inverse) shape = std::make_unique<Inverted>(std::move(shape));
+    return shape;
+}
+
+BuiltObjects BuildObjects(const SceneDesc &scene, std::string_view runSolver) {
+    BuiltObjects built;
+    for (const ObjectDesc &obj : scene.objects)
+        built.shapes.push_back(BuildObject(obj, Transform(), nullptr, runSolver, built));
+    return built;
+}
+
+}  // namespace zs

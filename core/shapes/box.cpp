@@ -1,0 +1,79 @@
+#include "core/shapes/box.h"
+
+#include <cmath>
+
+namespace zs {
+
+// Slab test (Kay & Kajiya 1986), without pbrt's conservative widening: CSG needs the crossings
+// themselves, not a culling interval.
+bool Box::Crossings(const Ray &r, double *t0, double *t1) const {
+    double lo = -kInf, hi = kInf;
+    for (int i = 0; i < 3; ++i) {
+        if (r.d[i] == 0) {
+            if (r.o[i] < box_.pMin[i] || r.o[i] > box_.pMax[i]) return false;
+            continue;
+        }
+        double inv = 1 / r.d[i];
+        double tNear = (box_.pMin[i] - r.o[i]) * inv;
+        double tFar = (box_.pMax[i] - r.o[i]) * inv;
+        if (tNear > tFar) std::swap(tNear, tFar);
+        lo = std::max(lo, tNear);
+        hi = std::min(hi, tFar);
+    }
+    if (!(lo <= hi)) return false;
+    *t0 = lo;
+    *t1 = hi;
+    return true;
+}
+
+std::optional<double> Box::ObjIntersect(const Ray &r, double tMin, double tMax) const {
+    double t0, t1;
+    if (!Crossings(r, &t0, &t1)) return std::nullopt;
+    if (t0 > tMin && t0 < tMax) return t0;
+    if (t1 > tMin && t1 < tMax) return t1;
+    return std::nullopt;
+}
+
+int Box::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
+                             int maxCount) const {
+    double t[2];
+    if (!Crossings(r, &t[0], &t[1])) return 0;
+    int n = 0;
+    for (double ti : t)
+        if (ti > tMin && ti < tMax && n < maxCount) ts[n++] = ti;
+    return n;
+}
+
+bool Box::ObjInside(const Point3 &p) const {
+    return p.x > box_.pMin.x && p.x < box_.pMax.x && p.y > box_.pMin.y && p.y < box_.pMax.y &&
+           p.z > box_.pMin.z && p.z < box_.pMax.z;
+}
+
+void Box::NearestFace(const Point3 &p, int *axis, int *side, double *dist) const {
+    *dist = kInf;
+    for (int i = 0; i < 3; ++i) {
+        double dMin = std::abs(p[i] - box_.pMin[i]), dMax = std::abs(p[i] - box_.pMax[i]);
+        if (dMin < *dist) *dist = dMin, *axis = i, *side = -1;
+        if (dMax < *dist) *dist = dMax, *axis = i, *side = 1;
+    }
+}
+
+Normal3 Box::ObjGradient(const Point3 &p) const {
+    int axis = 0, side = 1;
+    double dist;
+    NearestFace(p, &axis, &side, &dist);
+    Normal3 n;
+    n[axis] = side;
+    return n;
+}
+
+double Box::ObjError(const Point3 &p) const {
+    int axis = 0, side = 1;
+    double dist;
+    NearestFace(p, &axis, &side, &dist);
+    double ulps = Gamma(6) * (MaxComponent(Abs(p)) + MaxComponent(Abs(box_.pMin)) +
+                              MaxComponent(Abs(box_.pMax)));
+    return 2 * dist + ulps;
+}
+
+}  // namespace zs

@@ -1,0 +1,43 @@
+// Ray conditioning and solver plumbing shared by the implicit shapes (DESIGN.md §3): the ray
+// polynomial is built from an origin moved next to the object, and the solver gets the tight
+// segment of the ray inside the object's bounds, never [0, 1e7].
+#pragma once
+
+#include <optional>
+
+#include "core/math/vecmath.h"
+#include "core/poly/polynomial.h"
+
+namespace zs {
+
+class RootSolver;
+
+// The part of a ray a shape must search, and the parameter offset of the conditioned origin:
+// t = shift + s, with the polynomial built at r(shift) and solved for s in [lo - shift, hi - shift].
+struct RaySegment {
+    double lo = 0, hi = 0;
+    double shift = 0;
+};
+
+// How far an unbounded shape searches along a ray, in object-space units: surfaces beyond it are
+// not seen (POV-Ray's own limit is 1e7; unbounded surfaces should be bounded by the scene).
+inline constexpr double kUnboundedReach = 1e6;
+
+// Clips (tMin, tMax) to `bounds` (may be infinite) and picks the conditioned origin: the entry
+// point when the segment is finite at its start, else the point nearest to `center`.
+// Returns false if the ray misses the bounds.
+bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, double tMin,
+                  double tMax, RaySegment *seg);
+
+// Roots of p(s) (s = t - seg.shift) with tMin < t < tMax inside the segment, written as t, ascending.
+int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment &seg, double tMin,
+                 double *ts, int maxCount);
+// The smallest root t > tMin in the segment.
+std::optional<double> SolveSegmentFirst(const RootSolver &solver, const Polynomial &p,
+                                        const RaySegment &seg, double tMin);
+
+// Distance bound from a residual: |F| (plus its rounding error) over |∇F|, doubled for safety and
+// capped where the gradient vanishes (nodes), plus a few ulps of the coordinates.
+double ResidualError(double absF, double evalErr, double gradLength, const Point3 &p);
+
+}  // namespace zs

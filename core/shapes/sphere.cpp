@@ -1,0 +1,64 @@
+#include "core/shapes/sphere.h"
+
+#include <cmath>
+
+namespace zs {
+
+Bounds3 Sphere::ObjBounds() const {
+    Vec3 e(radius_, radius_, radius_);
+    return Bounds3(center_ - e, center_ + e);
+}
+
+// pbrt-v4's robust quadratic (Pharr et al., "Physically Based Rendering", 4th ed., §6.8.1), from the
+// ray point nearest the centre so that |o'| ~ radius whatever the camera distance.
+bool Sphere::Crossings(const Ray &r, double *t0, double *t1) const {
+    double a = Dot(r.d, r.d);
+    if (!(a > 0)) return false;
+    Vec3 oc = r.o - center_;
+    double shift = -Dot(oc, r.d) / a;
+    Vec3 v = oc + r.d * shift;
+    double len = Length(v);
+    double disc = 4 * a * (radius_ - len) * (radius_ + len);
+    if (disc < 0 || std::isnan(disc)) return false;
+    double b = 2 * Dot(v, r.d);
+    double c = (len - radius_) * (len + radius_);
+    double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    double s0 = q / a;
+    double s1 = q != 0 ? c / q : -s0;
+    if (s0 > s1) std::swap(s0, s1);
+    *t0 = shift + s0;
+    *t1 = shift + s1;
+    return true;
+}
+
+std::optional<double> Sphere::ObjIntersect(const Ray &r, double tMin, double tMax) const {
+    double t0, t1;
+    if (!Crossings(r, &t0, &t1)) return std::nullopt;
+    if (t0 > tMin && t0 < tMax) return t0;
+    if (t1 > tMin && t1 < tMax) return t1;
+    return std::nullopt;
+}
+
+int Sphere::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
+                                int maxCount) const {
+    double t[2];
+    if (!Crossings(r, &t[0], &t[1])) return 0;
+    int n = 0;
+    for (double ti : t)
+        if (ti > tMin && ti < tMax && n < maxCount) ts[n++] = ti;
+    return n;
+}
+
+bool Sphere::ObjInside(const Point3 &p) const {
+    return LengthSquared(p - center_) < radius_ * radius_;
+}
+
+Normal3 Sphere::ObjGradient(const Point3 &p) const { return (p - center_) * 2.0; }
+
+double Sphere::ObjError(const Point3 &p) const {
+    double d = Length(p - center_);
+    double ulps = Gamma(6) * (MaxComponent(Abs(p)) + MaxComponent(Abs(center_)) + radius_);
+    return 2 * std::abs(d - radius_) + ulps;
+}
+
+}  // namespace zs
