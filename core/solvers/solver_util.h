@@ -1,0 +1,271 @@
+// Internal helpers shared by the root solvers: input preparation, Horner evaluation with error bound,
+// safeguarded Newton, and confirmation of candidate roots on the original polynomial.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+
+#include "core/math/stats.h"
+#include "core/math/vecmath.h"
+#include "core/poly/polynomial.h"
+#include "core/solvers/root_solver.h"
+
+namespace zs::solver {
+
+// A polynomial ready to solve: finite, scaled by a power of two (exact) so that max |c_i| is ~1, and
+// with negligible leading coefficients dropped. n < 0 means "no roots" (NaN/inf or identically zero).
+struct Prepared {
+    double c[kMaxDegree + 1];
+    int n = -1;
+};
+
+// A leading coefficient is negligible when its term stays below the rounding noise of the other
+// terms everywhere on the interval (T = max |t|): |c_n| T^n <= eps * sum_{i<n} |c_i| T^i.
+inline bool Prepare(std::span<const double> coef, double tMin, double tMax, Prepared &out) {
+    out.n = -1;
+    int n = int(coef.size()) - 1;
+    if (n < 0 || n > kMaxDegree || !(tMin <= tMax)) return false;
+    double maxAbs = 0;
+    for (int i = 0; i <= n; ++i) {
+        if (!std::isfinite(coef[i])) return false;
+        maxAbs = std::max(maxAbs, std::abs(coef[i]));
+    }
+    if (maxAbs == 0) return false;
+    int e;
+    std::frexp(maxAbs, &e);
+    for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], -e);
+    double T = std::max(std::abs(tMin), std::abs(tMax));
+    if (!std::isfinite(T)) T = 1;
+    T = std::max(T, 1e-300);
+    while (n > 0) {
+        // Horner on |c_i| at T for the lower terms.
+        double low = 0;
+        for (int i = n - 1; i >= 0; --i) low = low * T + std::abs(out.c[i]);
+        double lead = std::abs(out.c[n]) * std::pow(T, n - 1) * T;
+        if (out.c[n] != 0 && !(lead <= kMachineEpsilon * low)) break;
+        --n;
+    }
+    out.n = n;
+    if (n == 0) return false;  // a non-zero constant has no roots
+    return true;
+}
+
+// Cauchy's bound: every root has |t| < 1 + max |c_i / c_n|. Clips [tMin, tMax] to it so that infinite
+// intervals work; returns false if nothing is left.
+inline bool ClipToRootBound(const Prepared &P, double &tMin, double &tMax) {
+    double m = 0;
+    for (int i = 0; i < P.n; ++i) m = std::max(m, std::abs(P.c[i]));
+    double B = 1 + m / std::abs(P.c[P.n]);
+    if (!std::isfinite(B)) B = std::numeric_limits<double>::max();
+    tMin = std::max(tMin, -B);
+    tMax = std::min(tMax, B);
+    return tMin <= tMax;
+}
+
+inline double Eval(const double *c, int n, double t) {
+    double p = c[n];
+    for (int i = n - 1; i >= 0; --i) p = std::fma(p, t, c[i]);
+    return p;
+}
+
+inline void EvalD(const double *c, int n, double t, double *p, double *dp) {
+    double v = c[n], d = 0;
+    for (int i = n - 1; i >= 0; --i) {
+        d = std::fma(d, t, v);
+        v = std::fma(v, t, c[i]);
+    }
+    *p = v;
+    *dp = d;
+}
+
+// Value and Higham's running error bound (Accuracy and Stability, 5.1) in one pass.
+inline double EvalBound(const double *c, int n, double t, double *bound) {
+    double at = std::abs(t);
+    double p = c[n], mu = std::abs(p) * 0.5;
+    for (int i = n - 1; i >= 0; --i) {
+        p = std::fma(p, t, c[i]);
+        mu = std::fma(mu, at, std::abs(p));
+    }
+    *bound = kMachineEpsilon * std::max(2 * mu - std::abs(p), 0.0);
+    return p;
+}
+
+// Sign used for isolation: values inside the evaluation noise count as zero.
+inline int NoisySign(const double *c, int n, double t, double *value = nullptr) {
+    double b;
+    double p = EvalBound(c, n, t, &b);
+    if (value) *value = p;
+    if (std::abs(p) <= b) return 0;
+    return p > 0 ? 1 : -1;
+}
+
+// Root of c in [a, b] where sign(p(a)) = sa != 0 and p(b) has the opposite sign: Newton's method,
+// falling back to bisection whenever the step leaves the bracket (cf. pbrt-v4 NewtonBisection).
+inline double NewtonBisect(const double *c, int n, double a, double b, double pa, double pb,
+                           uint64_t &iters) {
+    // Regula falsi start: good when the interval is small, never outside it.
+    double x = a - pa * (b - a) / (pb - pa);
+    if (!(x > a && x < b)) x = 0.5 * (a + b);
+    bool aNeg = pa < 0;
+    for (int it = 0; it < 100; ++it) {
+        ++iters;
+        double p, dp;
+        EvalD(c, n, x, &p, &dp);
+        if (p == 0) return x;
+        if ((p < 0) == aNeg) a = x; else b = x;
+        double xn = x - p / dp;
+        if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
+        double step = std::abs(xn - x);
+        x = xn;
+        if (step <= 2 * kMachineEpsilon * std::abs(x) || b - a <= 2 * kMachineEpsilon * std::abs(x) ||
+            step == 0)
+            break;
+    }
+    return x;
+}
+
+// Newton's method from x, keeping a step only while |p| does not grow (a guard against the jumps that
+// happen near extrema). Returns the polished point.
+inline double Polish(const double *c, int n, double x, int maxIter, uint64_t &iters) {
+    double p, dp;
+    EvalD(c, n, x, &p, &dp);
+    for (int it = 0; it < maxIter && p != 0 && dp != 0; ++it) {
+        ++iters;
+        double xn = x - p / dp;
+        double pn, dpn;
+        EvalD(c, n, xn, &pn, &dpn);
+        if (!(std::abs(pn) < std::abs(p))) break;
+        bool done = std::abs(xn - x) <= 2 * kMachineEpsilon * std::abs(xn);
+        x = xn;
+        p = pn;
+        dp = dpn;
+        if (done) break;
+    }
+    return x;
+}
+
+// A nearby zero of p' by Newton on p' (p'' from one extra Horner pass), a few steps, capped.
+inline double ExtremumRefine(const double *c, int n, double x, uint64_t &iters) {
+    if (n < 2) return x;
+    for (int it = 0; it < 8; ++it) {
+        ++iters;
+        // p', p'' by a double-derivative Horner pass.
+        double v = c[n], d = 0, dd = 0;
+        for (int i = n - 1; i >= 0; --i) {
+            dd = std::fma(dd, x, d);
+            d = std::fma(d, x, v);
+            v = std::fma(v, x, c[i]);
+        }
+        dd *= 2;
+        if (dd == 0 || !std::isfinite(d / dd)) break;
+        double xn = x - d / dd;
+        bool done = std::abs(xn - x) <= 2 * kMachineEpsilon * std::abs(xn);
+        x = xn;
+        if (done) break;
+    }
+    return x;
+}
+
+// Confirms candidate real roots on the (prepared) original polynomial and writes the distinct ones in
+// [tMin, tMax] in ascending order. A candidate survives if, after polishing, |p| is within (a small
+// multiple of) the evaluation error bound, or p changes sign on a small bracket around it (refined
+// there by NewtonBisect). Two survivors are merged unless p leaves the noise band between them.
+// `cand` is modified (sorted). Returns the number written.
+inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMin, double tMax,
+                        std::span<double> roots, uint64_t &iters) {
+    int kept = 0;
+    double tmp[kMaxDegree + 2];
+    for (int i = 0; i < nc; ++i) {
+        double x = cand[i];
+        if (!std::isfinite(x)) continue;
+        x = Polish(c, n, x, 8, iters);
+        double bound;
+        double p = EvalBound(c, n, x, &bound);
+        bool ok = std::abs(p) <= 2 * bound;
+        if (!ok) {
+            // Bracket proportional to the local conditioning: Newton's step, at least a few ulps.
+            double dp;
+            EvalD(c, n, x, &p, &dp);
+            double h = std::max(std::abs(p / dp) * 2, 8 * kMachineEpsilon * std::max(std::abs(x), 1e-300));
+            if (!std::isfinite(h)) continue;
+            double pa = Eval(c, n, x - h), pb = Eval(c, n, x + h);
+            if ((pa < 0) != (pb < 0) && pa != 0 && pb != 0) {
+                x = NewtonBisect(c, n, x - h, x + h, pa, pb, iters);
+                ok = true;
+            }
+        }
+        if (!ok) {
+            // Near a double root (tangent ray) the candidate sits near an extremum of p: move to
+            // the extremum (Newton on p') and accept it only if p is within the noise there.
+            double xe = ExtremumRefine(c, n, cand[i], iters);
+            p = EvalBound(c, n, xe, &bound);
+            if (std::abs(p) <= 2 * bound) {
+                x = xe;
+                ok = true;
+            }
+        }
+        if (!ok) continue;
+        // Roots polished just outside the interval by rounding belong to its ends.
+        double tol = 4 * kMachineEpsilon * std::max(std::abs(x), 1.0);
+        if (x < tMin) {
+            if (x < tMin - tol) continue;
+            x = tMin;
+        }
+        if (x > tMax) {
+            if (x > tMax + tol) continue;
+            x = tMax;
+        }
+        tmp[kept++] = x;
+    }
+    std::sort(tmp, tmp + kept);
+    int out = 0;
+    for (int i = 0; i < kept; ++i) {
+        if (out > 0) {
+            double prev = roots[out - 1], x = tmp[i];
+            if (x == prev) continue;
+            double pm = Eval(c, n, prev), px = Eval(c, n, x);
+            // Distinct if a sign change separates them, or p leaves the noise band in between.
+            bool distinct = (pm < 0) != (px < 0) && pm != 0 && px != 0;
+            if (!distinct) {
+                double bound;
+                double pmid = EvalBound(c, n, 0.5 * (prev + x), &bound);
+                distinct = std::abs(pmid) > 2 * bound;
+            }
+            if (!distinct) {
+                // Same (multiple) root: keep the midpoint, the better estimate of a double root.
+                roots[out - 1] = 0.5 * (prev + x);
+                continue;
+            }
+        }
+        if (out >= int(roots.size())) break;
+        roots[out++] = tmp[i];
+    }
+    return out;
+}
+
+inline void CountCall(const RootSolver &s, uint64_t iters) {
+    Stats &st = ThreadStats();
+    if (s.Id() >= 0 && s.Id() < kMaxSolvers) {
+        ++st.solverCalls[s.Id()];
+        st.solverIterations[s.Id()] += iters;
+    }
+}
+
+// Internal entry points on prepared polynomials (coefficients scaled, degree trimmed, n >= 1).
+// `firstOnly` stops after the smallest root. Return the number of roots written.
+int NewtonBisectionSolve(const double *c, int n, double tMin, double tMax, double *roots,
+                         int maxRoots, bool firstOnly, uint64_t &iters);
+int ClosedFormSolve(const double *c, int n, double tMin, double tMax, std::span<double> roots,
+                    uint64_t &iters);
+
+// Solver instances (function-local statics), referenced by the registry so the linker keeps them.
+const RootSolver &ClosedFormSolverInstance();
+const RootSolver &LaguerreSolverInstance();
+const RootSolver &SturmSolverInstance();
+const RootSolver &NewtonBisectionSolverInstance();
+const RootSolver &AutoSolverInstance();
+
+}  // namespace zs::solver

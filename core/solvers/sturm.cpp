@@ -1,0 +1,189 @@
+// "sturm": Sturm sequence + bisection, the method POV-Ray 3.7 uses for `sturm` and every degree >= 5
+// (there on [0, 1e7]; here on [tMin, tMax]). Sturm's theorem counts distinct real roots in an interval;
+// bisection isolates each, then Illinois regula falsi refines it. An isolated interval with no sign
+// change holds a multiple root: it is located as the sign change of p' and kept only if |p| is within
+// the evaluation noise there. A baseline, not the fastest.
+#include <algorithm>
+#include <cmath>
+
+#include "core/solvers/solver_util.h"
+
+namespace zs::solver {
+namespace {
+
+struct Sequence {
+    double s[kMaxDegree + 1][kMaxDegree + 1];
+    int deg[kMaxDegree + 1];
+    int count = 0;
+
+    void Build(const double *c, int n) {
+        for (int i = 0; i <= n; ++i) s[0][i] = c[i];
+        deg[0] = n;
+        for (int i = 0; i < n; ++i) s[1][i] = c[i + 1] * (i + 1);
+        deg[1] = n - 1;
+        count = 2;
+        while (deg[count - 1] > 0) {
+            const double *u = s[count - 2], *v = s[count - 1];
+            int du = deg[count - 2], dv = deg[count - 1];
+            double r[kMaxDegree + 1];
+            for (int i = 0; i <= du; ++i) r[i] = u[i];
+            // Long division u / v; keep the remainder.
+            for (int k = du - dv; k >= 0; --k) {
+                double q = r[dv + k] / v[dv];
+                r[dv + k] = 0;
+                for (int j = dv + k - 1; j >= k; --j) r[j] -= q * v[j - k];
+            }
+            double scale = 0, remMax = 0;
+            for (int i = 0; i <= du; ++i) scale = std::max(scale, std::abs(u[i]));
+            int dr = dv - 1;
+            for (int i = 0; i <= dr; ++i) remMax = std::max(remMax, std::abs(r[i]));
+            // A remainder in the rounding noise: the previous member is the gcd (multiple roots).
+            if (remMax <= 1e-13 * scale) break;
+            while (dr > 0 && std::abs(r[dr]) <= 1e-15 * remMax) --dr;
+            // Normalise (positive scale keeps signs) to stop the members from under/overflowing.
+            double inv = 1 / remMax;
+            for (int i = 0; i <= dr; ++i) s[count][i] = -r[i] * inv;
+            deg[count] = dr;
+            ++count;
+        }
+    }
+
+    int Variations(double x) const {
+        int v = 0;
+        double prev = 0;
+        for (int k = 0; k < count; ++k) {
+            double p = Eval(s[k], deg[k], x);
+            if (p == 0) continue;
+            if (prev != 0 && (p < 0) != (prev < 0)) ++v;
+            prev = p;
+        }
+        return v;
+    }
+};
+
+// Illinois regula falsi on [a, b] with p(a) p(b) < 0.
+double RegulaFalsi(const double *c, int n, double a, double b, double fa, double fb,
+                   uint64_t &iters) {
+    int side = 0;
+    double x = a;
+    for (int it = 0; it < 200; ++it) {
+        ++iters;
+        x = (a * fb - b * fa) / (fb - fa);
+        if (!(x > a && x < b)) x = 0.5 * (a + b);
+        if (b - a <= 2 * kMachineEpsilon * std::max(std::abs(a), std::abs(b))) break;
+        double fx = Eval(c, n, x);
+        if (fx == 0) break;
+        if ((fx < 0) == (fb < 0)) {
+            b = x;
+            fb = fx;
+            if (side == -1) fa *= 0.5;
+            side = -1;
+        } else {
+            a = x;
+            fa = fx;
+            if (side == 1) fb *= 0.5;
+            side = 1;
+        }
+    }
+    return x;
+}
+
+class SturmSolver final : public RootSolver {
+  public:
+    std::string_view Name() const override { return "sturm"; }
+
+    int Roots(std::span<const double> coef, double tMin, double tMax,
+              std::span<double> roots) const override {
+        return Run(coef, tMin, tMax, roots, false);
+    }
+    std::optional<double> FirstRoot(std::span<const double> coef, double tMin,
+                                    double tMax) const override {
+        double r;
+        if (Run(coef, tMin, tMax, {&r, 1}, true) == 0) return std::nullopt;
+        return r;
+    }
+
+  private:
+    int Run(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
+            bool firstOnly) const {
+        uint64_t iters = 0;
+        Prepared P;
+        int k = 0;
+        if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax))
+            k = Solve(P, tMin, tMax, roots, firstOnly, iters);
+        CountCall(*this, iters);
+        return k;
+    }
+
+    static int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
+                     bool firstOnly, uint64_t &iters) {
+        const double *c = P.c;
+        int n = P.n;
+        Sequence seq;
+        seq.Build(c, n);
+        // Roots exactly at the ends are counted by neither end: handle them separately.
+        double cand[kMaxDegree + 2];
+        int nc = 0;
+        if (NoisySign(c, n, tMin) == 0) cand[nc++] = tMin;
+        struct Item {
+            double a, b;
+            int va, vb, depth;
+        };
+        Item stack[4 * kMaxDegree + 8];
+        int top = 0;
+        stack[top++] = {tMin, tMax, seq.Variations(tMin), seq.Variations(tMax), 0};
+        if (firstOnly && nc > 0) top = 0;
+        while (top > 0 && nc < kMaxDegree + 1) {
+            Item it = stack[--top];
+            ++iters;
+            int count = it.va - it.vb;
+            if (count <= 0) continue;
+            double pa = Eval(c, n, it.a), pb = Eval(c, n, it.b);
+            if (count == 1 && pa != 0 && pb != 0 && (pa < 0) != (pb < 0)) {
+                cand[nc++] = RegulaFalsi(c, n, it.a, it.b, pa, pb, iters);
+                if (firstOnly) break;
+                continue;
+            }
+            double m = 0.5 * (it.a + it.b);
+            bool tiny = it.b - it.a <= 4 * kMachineEpsilon * std::max(std::abs(m), 1e-300);
+            if (count == 1 || tiny || it.depth > 80 || top + 2 > int(std::size(stack))) {
+                // A multiple root (or roots closer than bisection can split): the extremum.
+                double x = MultipleRoot(c, n, it.a, it.b, iters);
+                if (NoisySign(c, n, x) == 0) {
+                    cand[nc++] = x;
+                    if (firstOnly) break;
+                }
+                continue;
+            }
+            int vm = seq.Variations(m);
+            // Right first so the left half is processed first (ascending, early stop).
+            stack[top++] = {m, it.b, vm, it.vb, it.depth + 1};
+            stack[top++] = {it.a, m, it.va, vm, it.depth + 1};
+        }
+        if (!firstOnly || nc == 0)
+            if (NoisySign(c, n, tMax) == 0 && nc < kMaxDegree + 2) cand[nc++] = tMax;
+        // Polish on p and merge duplicates (an end that is also isolated inside, a split double root).
+        int k = ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters);
+        if (firstOnly && k > 1) k = 1;
+        return k;
+    }
+
+    // Zero of p' on [a, b] by bisection on its sign (p' changes sign at a double root), else the
+    // point of smallest |p| among the ends.
+    static double MultipleRoot(const double *c, int n, double a, double b, uint64_t &iters) {
+        double d[kMaxDegree];
+        for (int i = 0; i < n; ++i) d[i] = c[i + 1] * (i + 1);
+        double da = Eval(d, n - 1, a), db = Eval(d, n - 1, b);
+        if ((da < 0) == (db < 0)) return std::abs(Eval(c, n, a)) < std::abs(Eval(c, n, b)) ? a : b;
+        return RegulaFalsi(d, n - 1, a, b, da, db, iters);
+    }
+};
+
+}  // namespace
+
+const RootSolver &SturmSolverInstance() {
+    static const SturmSolver solver;
+    return solver;
+}
+
+}  // namespace zs::solver
