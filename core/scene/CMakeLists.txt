@@ -1,1 +1,1 @@
-# target_sources(...) for this folder
+target_sources(zeroset_core PRIVATE scene.cpp)

@@ -170,5 +170,9 @@ struct SceneDesc {
 void Validate(const SceneDesc &scene);
 
 inline constexpr int kMaxPolyDegree = 16;
+// Limits of RenderSettings; beyond them a value is more likely a typo than a wish.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr int kMaxAntialias = 16;
+inline constexpr int kMaxTraceDepth = 256;  // POV-Ray's max_trace_level limit
 
 }  // namespace zs

@@ -1,2 +1,768 @@
 #include "importers/native/native_importer.h"
-// Placeholder: implemented on the scene branch.
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <tuple>
+#include <sstream>
+
+#include "core/solvers/root_solver.h"
+
+namespace zs {
+namespace {
+
+using Keys = std::initializer_list<const char *>;
+
+const Keys kShapeKeys = {"sphere",     "plane",       "box",        "quadric",      "cylinder",
+                         "cone",       "paraboloid",  "hyperboloid", "hyperboloid2", "torus",
+                         "poly",       "union",       "intersection", "difference", "merge"};
+const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
+                          "clipped_by", "inverse",  "solver"};
+
+std::string Join(Keys keys) {
+    std::string s;
+    for (const char *k : keys) {
+        if (!s.empty()) s += ", ";
+        s += k;
+    }
+    return s;
+}
+
+bool Contains(Keys keys, const std::string &k) {
+    return std::any_of(keys.begin(), keys.end(), [&](const char *x) { return k == x; });
+}
+
+std::string Num(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+}
+
+// Reads one YAML document into a SceneDesc, checking every key and value where it is written.
+// Mitsuba's and pbrt's rule: a key that is not read is an error, so a typo never passes silently.
+class Reader {
+  public:
+    Reader(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+
+    SceneDesc Read() {
+        YAML::Node root;
+        try {
+            root = YAML::Load(std::string(text_));
+        } catch (const YAML::ParserException &e) {
+            throw SceneError(Loc(e.mark), e.msg);
+        }
+        if (!root.IsDefined() || root.IsNull())
+            throw SceneError({file_, 0, 0},
+                             "the scene is empty (expected 'zeroset: 1' and a list of 'objects')");
+        if (!root.IsMap()) Fail(root, "expected a map at the top level, got " + Describe(root));
+
+        SceneDesc scene;
+        scene.path = file_;
+        // The version first: a newer file's unknown keys are better explained by its version.
+        const YAML::Node version = root["zeroset"];
+        if (!version.IsDefined())
+            Fail(root, "missing 'zeroset: 1' (the format version) at the top level");
+        scene.version = Integer(version);
+        if (scene.version != 1)
+            Fail(version, "unsupported format version " + std::to_string(scene.version) +
+                              " (expected 1)");
+        CheckKeys(root, "the scene",
+                  {"zeroset", "camera", "lights", "background", "ambient_light", "settings",
+                   "materials", "objects"});
+
+        if (const YAML::Node n = root["camera"]; n.IsDefined()) scene.camera = ReadCamera(n);
+        if (const YAML::Node n = root["lights"]; n.IsDefined()) {
+            ExpectList(n, "'lights'");
+            for (const YAML::Node &l : n) scene.lights.push_back(ReadLight(l));
+        }
+        if (const YAML::Node n = root["background"]; n.IsDefined()) scene.background = Color(n);
+        if (const YAML::Node n = root["ambient_light"]; n.IsDefined())
+            scene.ambientLight = Color(n);
+        if (const YAML::Node n = root["settings"]; n.IsDefined()) scene.settings = ReadSettings(n);
+        // Materials before objects, whatever their order in the file.
+        if (const YAML::Node n = root["materials"]; n.IsDefined()) {
+            ExpectMap(n, "'materials'");
+            for (const auto &kv : n) {
+                std::string name = KeyName(kv.first);
+                scene.materials[name] = ReadMaterial(kv.second);
+            }
+        }
+        materials_ = &scene.materials;
+
+        const YAML::Node objects = root["objects"];
+        if (!objects.IsDefined()) Fail(root, "expected at least one object under 'objects'");
+        if (objects.IsNull() || (objects.IsSequence() && objects.size() == 0))
+            Fail(objects, "expected at least one object under 'objects'");
+        ExpectList(objects, "'objects'");
+        for (const YAML::Node &o : objects) scene.objects.push_back(ReadObject(o));
+
+        Validate(scene);
+        return scene;
+    }
+
+  private:
+    // ---- locations and messages ------------------------------------------------------------------
+
+    FileLoc Loc(const YAML::Mark &m) const {
+        if (m.line < 0) return {file_, 0, 0};
+        return {file_, m.line + 1, m.column + 1};
+    }
+    FileLoc Loc(const YAML::Node &n) const { return Loc(n.Mark()); }
+
+    [[noreturn]] void Fail(const YAML::Node &n, const std::string &message) const {
+        throw SceneError(Loc(n), message);
+    }
+
+    static std::string Describe(const YAML::Node &n) {
+        if (!n.IsDefined() || n.IsNull()) return "nothing";
+        if (n.IsMap()) return "a map";
+        if (n.IsSequence()) return "a list of " + std::to_string(n.size());
+        return "'" + n.Scalar() + "'";
+    }
+
+    // Keys must be plain names, each once, and among `allowed`.
+    void CheckKeys(const YAML::Node &map, const std::string &where, Keys allowed) const {
+        std::set<std::string> seen;
+        for (const auto &kv : map) {
+            std::string k = KeyName(kv.first);
+            if (!Contains(allowed, k))
+                Fail(kv.first, "unknown key '" + k + "' in " + where + " (expected: " +
+                                   Join(allowed) + ")");
+            if (!seen.insert(k).second) Fail(kv.first, "duplicate key '" + k + "' in " + where);
+        }
+    }
+
+    std::string KeyName(const YAML::Node &key) const {
+        if (!key.IsScalar()) Fail(key, "expected a key name, got " + Describe(key));
+        return key.Scalar();
+    }
+
+    void ExpectMap(const YAML::Node &n, const std::string &what) const {
+        if (!n.IsMap()) Fail(n, "expected a map for " + what + ", got " + Describe(n));
+    }
+    void ExpectList(const YAML::Node &n, const std::string &what) const {
+        if (!n.IsSequence()) Fail(n, "expected a list for " + what + ", got " + Describe(n));
+    }
+
+    // ---- scalars -----------------------------------------------------------------------------------
+
+    // A quoted scalar ("1") is a string, never a number: yaml-cpp tags it "!".
+    static bool IsPlain(const YAML::Node &n) { return n.IsScalar() && n.Tag() != "!"; }
+
+    double Number(const YAML::Node &n) const {
+        if (IsPlain(n)) {
+            const std::string &s = n.Scalar();
+            // strtod also takes hex, inf and nan; a scene wants plain decimals.
+            bool decimal = !s.empty() && s.find_first_not_of("0123456789+-.eE") == std::string::npos;
+            char *end = nullptr;
+            errno = 0;
+            double v = decimal ? std::strtod(s.c_str(), &end) : 0;
+            if (decimal && end == s.c_str() + s.size()) {
+                if (!std::isfinite(v) || errno == ERANGE)
+                    Fail(n, "number '" + s + "' is out of range");
+                return v;
+            }
+        }
+        Fail(n, "expected a number, got " + Describe(n));
+    }
+
+    int Integer(const YAML::Node &n) const {
+        double v = Number(n);
+        if (v != std::floor(v) || std::abs(v) > 1e9)
+            Fail(n, "expected an integer, got " + Describe(n));
+        return static_cast<int>(v);
+    }
+
+    bool Bool(const YAML::Node &n) const {
+        if (IsPlain(n)) {
+            const std::string &s = n.Scalar();
+            if (s == "true") return true;
+            if (s == "false") return false;
+        }
+        Fail(n, "expected true or false, got " + Describe(n));
+    }
+
+    std::string String(const YAML::Node &n) const {
+        if (!n.IsScalar()) Fail(n, "expected a string, got " + Describe(n));
+        return n.Scalar();
+    }
+
+    std::vector<double> Numbers(const YAML::Node &n, size_t count) const {
+        if (!n.IsSequence())
+            Fail(n, "expected a list of " + std::to_string(count) + " numbers, got " + Describe(n));
+        if (n.size() != count)
+            Fail(n, "expected " + std::to_string(count) + " numbers, got " +
+                        std::to_string(n.size()));
+        std::vector<double> v;
+        for (const YAML::Node &x : n) v.push_back(Number(x));
+        return v;
+    }
+
+    Vec3 Vector(const YAML::Node &n) const {
+        std::vector<double> v = Numbers(n, 3);
+        return {v[0], v[1], v[2]};
+    }
+
+    // A single number is a grey, as POV-Ray's `rgb 1`.
+    RGB Color(const YAML::Node &n) const {
+        if (n.IsScalar()) {
+            double g = Number(n);
+            return {g, g, g};
+        }
+        std::vector<double> v = Numbers(n, 3);
+        return {v[0], v[1], v[2]};
+    }
+
+    double Positive(const YAML::Node &n, const std::string &what) const {
+        double v = Number(n);
+        if (!(v > 0)) Fail(n, what + " must be > 0, got " + Num(v));
+        return v;
+    }
+
+    int IntIn(const YAML::Node &n, const std::string &what, int lo, int hi) const {
+        int v = Integer(n);
+        if (v < lo || v > hi)
+            Fail(n, what + " must be in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                        ", got " + std::to_string(v));
+        return v;
+    }
+
+    // ---- camera, lights, settings, materials -----------------------------------------------------
+
+    CameraDesc ReadCamera(const YAML::Node &n) const {
+        ExpectMap(n, "'camera'");
+        CheckKeys(n, "'camera'",
+                  {"type", "location", "look_at", "direction", "right", "up", "sky", "angle"});
+        CameraDesc c;
+        c.loc = Loc(n);
+        if (const YAML::Node t = n["type"]; t.IsDefined()) {
+            std::string s = String(t);
+            if (s == "perspective") c.type = CameraDesc::Type::Perspective;
+            else if (s == "orthographic") c.type = CameraDesc::Type::Orthographic;
+            else Fail(t, "unknown camera type '" + s + "' (expected: perspective, orthographic)");
+        }
+        if (const YAML::Node v = n["location"]; v.IsDefined()) c.location = Vector(v);
+        if (const YAML::Node v = n["direction"]; v.IsDefined()) {
+            c.direction = Vector(v);
+            if (!(Length(c.direction) > 0)) Fail(v, "camera direction must not be zero");
+        }
+        if (const YAML::Node v = n["right"]; v.IsDefined()) {
+            c.right = Vector(v);
+            if (!(Length(*c.right) > 0)) Fail(v, "camera right must not be zero");
+        }
+        if (const YAML::Node v = n["up"]; v.IsDefined()) {
+            c.up = Vector(v);
+            if (!(Length(c.up) > 0)) Fail(v, "camera up must not be zero");
+            if (Length(Cross(c.up, c.direction)) <= 1e-12 * Length(c.up) * Length(c.direction))
+                Fail(v, "camera up is parallel to direction");
+        }
+        if (const YAML::Node v = n["sky"]; v.IsDefined()) {
+            c.sky = Vector(v);
+            if (!(Length(c.sky) > 0)) Fail(v, "camera sky must not be zero");
+        }
+        if (const YAML::Node v = n["angle"]; v.IsDefined()) {
+            c.angle = Number(v);
+            if (!(*c.angle > 0 && *c.angle < 180))
+                Fail(v, "camera angle must be in (0, 180) degrees, got " + Num(*c.angle));
+        }
+        if (const YAML::Node v = n["look_at"]; v.IsDefined()) {
+            c.lookAt = Vector(v);
+            if (*c.lookAt == c.location) Fail(v, "camera look_at equals location");
+        }
+        return c;
+    }
+
+    LightDesc ReadLight(const YAML::Node &n) const {
+        ExpectMap(n, "a light");
+        CheckKeys(n, "a light", {"position", "color"});
+        LightDesc l;
+        l.loc = Loc(n);
+        if (const YAML::Node v = n["position"]; v.IsDefined()) l.position = Vector(v);
+        if (const YAML::Node v = n["color"]; v.IsDefined()) l.color = Color(v);
+        return l;
+    }
+
+    RenderSettings ReadSettings(const YAML::Node &n) const {
+        ExpectMap(n, "'settings'");
+        CheckKeys(n, "'settings'", {"width", "height", "antialias", "max_depth", "solver"});
+        RenderSettings s;
+        if (const YAML::Node v = n["width"]; v.IsDefined())
+            s.width = IntIn(v, "width", 1, kMaxImageSide);
+        if (const YAML::Node v = n["height"]; v.IsDefined())
+            s.height = IntIn(v, "height", 1, kMaxImageSide);
+        if (const YAML::Node v = n["antialias"]; v.IsDefined())
+            s.antialias = IntIn(v, "antialias", 1, kMaxAntialias);
+        if (const YAML::Node v = n["max_depth"]; v.IsDefined())
+            s.maxDepth = IntIn(v, "max_depth", 1, kMaxTraceDepth);
+        if (const YAML::Node v = n["solver"]; v.IsDefined()) s.solver = Solver(v);
+        return s;
+    }
+
+    std::string Solver(const YAML::Node &n) const {
+        std::string s = String(n);
+        if (!FindRootSolver(s)) {
+            std::string known;
+            for (std::string_view name : RootSolverNames())
+                known += (known.empty() ? "" : ", ") + std::string(name);
+            Fail(n, "unknown solver '" + s + "' (expected one of: " + known + ")");
+        }
+        return s;
+    }
+
+    Material ReadMaterial(const YAML::Node &n) const {
+        ExpectMap(n, "a material");
+        CheckKeys(n, "a material",
+                  {"color", "ambient", "diffuse", "brilliance", "phong", "phong_size", "specular",
+                   "roughness", "reflection"});
+        Material m;
+        if (const YAML::Node v = n["color"]; v.IsDefined()) m.color = Color(v);
+        auto get = [&](const char *key, double *out) {
+            if (const YAML::Node v = n[key]; v.IsDefined()) *out = Number(v);
+        };
+        get("ambient", &m.ambient);
+        get("diffuse", &m.diffuse);
+        get("phong", &m.phong);
+        get("specular", &m.specular);
+        get("reflection", &m.reflection);
+        if (const YAML::Node v = n["brilliance"]; v.IsDefined()) {
+            m.brilliance = Number(v);
+            if (m.brilliance < 0) Fail(v, "brilliance must be >= 0, got " + Num(m.brilliance));
+        }
+        if (const YAML::Node v = n["phong_size"]; v.IsDefined()) {
+            m.phongSize = Number(v);
+            if (m.phongSize < 0) Fail(v, "phong_size must be >= 0, got " + Num(m.phongSize));
+        }
+        if (const YAML::Node v = n["roughness"]; v.IsDefined()) m.roughness = Positive(v, "roughness");
+        return m;
+    }
+
+    // ---- objects -------------------------------------------------------------------------------------
+
+    ObjectDesc ReadObject(const YAML::Node &n) const {
+        ExpectMap(n, "an object");
+        ObjectDesc o;
+        o.loc = Loc(n);
+        YAML::Node shapeKey, shapeValue;
+        std::set<std::string> seen;
+        for (const auto &kv : n) {
+            std::string k = KeyName(kv.first);
+            if (Contains(kShapeKeys, k)) {
+                if (shapeKey.IsDefined())
+                    Fail(kv.first, "an object has exactly one shape, got '" + shapeKey.Scalar() +
+                                       "' and '" + k + "'");
+                shapeKey = kv.first;
+                shapeValue = kv.second;
+            } else if (!Contains(kObjectKeys, k)) {
+                Fail(kv.first, "unknown key '" + k + "' in an object (expected a shape: " +
+                                   Join(kShapeKeys) + "; or: " + Join(kObjectKeys) + ")");
+            }
+            if (!seen.insert(k).second) Fail(kv.first, "duplicate key '" + k + "' in an object");
+        }
+        if (!shapeKey.IsDefined())
+            Fail(n, "an object needs a shape (one of: " + Join(kShapeKeys) + ")");
+        o.shape = ReadShape(shapeKey.Scalar(), shapeValue);
+
+        if (const YAML::Node v = n["name"]; v.IsDefined()) o.name = String(v);
+        if (const YAML::Node v = n["material"]; v.IsDefined()) {
+            if (v.IsMap()) {
+                o.material = ReadMaterial(v);
+            } else {
+                o.materialName = String(v);
+                auto it = materials_->find(o.materialName);
+                if (it == materials_->end()) {
+                    std::string known;
+                    for (const auto &[name, m] : *materials_)
+                        known += (known.empty() ? "" : ", ") + name;
+                    Fail(v, "unknown material '" + o.materialName + "' (defined: " +
+                                (known.empty() ? "none" : known) + ")");
+                }
+                o.material = it->second;
+            }
+        }
+        if (const YAML::Node v = n["transform"]; v.IsDefined()) o.transform = ReadTransform(v);
+        if (const YAML::Node v = n["bounded_by"]; v.IsDefined())
+            o.boundedBy = std::make_shared<const ObjectDesc>(ReadObject(v));
+        if (const YAML::Node v = n["clipped_by"]; v.IsDefined())
+            o.clippedBy = std::make_shared<const ObjectDesc>(ReadObject(v));
+        if (const YAML::Node v = n["inverse"]; v.IsDefined()) o.inverse = Bool(v);
+        if (const YAML::Node v = n["solver"]; v.IsDefined()) o.solver = Solver(v);
+        return o;
+    }
+
+    ShapeDesc ReadShape(const std::string &kind, const YAML::Node &n) const {
+        const std::string what = "'" + kind + "'";
+        if (kind == "union" || kind == "intersection" || kind == "difference" || kind == "merge") {
+            CsgDesc c;
+            c.op = kind == "union"          ? CsgDesc::Op::Union
+                   : kind == "intersection" ? CsgDesc::Op::Intersection
+                   : kind == "difference"   ? CsgDesc::Op::Difference
+                                            : CsgDesc::Op::Merge;
+            ExpectList(n, what);
+            if (n.size() == 0) Fail(n, what + " needs at least one object");
+            for (const YAML::Node &child : n) c.children.push_back(ReadObject(child));
+            return c;
+        }
+        if (kind == "box" && n.IsSequence()) {
+            // Shorthand: box: [corner1, corner2].
+            if (n.size() != 2) Fail(n, "expected 2 corners for 'box', got " + std::to_string(n.size()));
+            BoxDesc b{Vector(n[0]), Vector(n[1])};
+            CheckBox(b, n);
+            return b;
+        }
+        ExpectMap(n, what);
+        if (kind == "sphere") {
+            CheckKeys(n, what, {"center", "radius"});
+            SphereDesc s;
+            if (const YAML::Node v = n["center"]; v.IsDefined()) s.center = Vector(v);
+            if (const YAML::Node v = n["radius"]; v.IsDefined()) s.radius = Positive(v, "radius");
+            return s;
+        }
+        if (kind == "plane") {
+            CheckKeys(n, what, {"normal", "distance"});
+            PlaneDesc p;
+            if (const YAML::Node v = n["normal"]; v.IsDefined()) {
+                p.normal = Vector(v);
+                if (!(Length(p.normal) > 0)) Fail(v, "plane normal must not be zero");
+            }
+            if (const YAML::Node v = n["distance"]; v.IsDefined()) p.distance = Number(v);
+            return p;
+        }
+        if (kind == "box") {
+            CheckKeys(n, what, {"corner1", "corner2"});
+            BoxDesc b;
+            if (const YAML::Node v = n["corner1"]; v.IsDefined()) b.corner1 = Vector(v);
+            if (const YAML::Node v = n["corner2"]; v.IsDefined()) b.corner2 = Vector(v);
+            CheckBox(b, n);
+            return b;
+        }
+        if (kind == "torus") {
+            CheckKeys(n, what, {"major", "minor", "sheets"});
+            TorusDesc t;
+            if (const YAML::Node v = n["major"]; v.IsDefined()) t.major = Positive(v, "major");
+            if (const YAML::Node v = n["minor"]; v.IsDefined()) t.minor = Positive(v, "minor");
+            if (const YAML::Node v = n["sheets"]; v.IsDefined()) {
+                std::string s = String(v);
+                if (s == "outer") t.sheets = TorusDesc::Sheets::Outer;
+                else if (s == "inner") t.sheets = TorusDesc::Sheets::Inner;
+                else if (s == "both") t.sheets = TorusDesc::Sheets::Both;
+                else Fail(v, "unknown torus sheets '" + s + "' (expected: outer, inner, both)");
+                if (t.sheets == TorusDesc::Sheets::Inner && !(t.minor > t.major))
+                    Fail(v, "torus sheets 'inner' needs a spindle torus (minor > major)");
+            }
+            return t;
+        }
+        if (kind == "poly") return ReadPoly(n);
+        return ReadQuadric(kind, n);
+    }
+
+    void CheckBox(const BoxDesc &b, const YAML::Node &n) const {
+        if (b.corner1.x == b.corner2.x || b.corner1.y == b.corner2.y || b.corner1.z == b.corner2.z)
+            Fail(n, "box is flat: corner1 and corner2 share a coordinate");
+    }
+
+    // Coefficients A..J in POV-Ray's order (QuadricDesc).
+    QuadricDesc ReadQuadric(const std::string &kind, const YAML::Node &n) const {
+        const std::string what = "'" + kind + "'";
+        QuadricDesc q;
+        q.form = kind;
+        auto &c = q.coef;
+        auto param = [&](const char *key, double def) {
+            const YAML::Node v = n[key];
+            return v.IsDefined() ? Positive(v, key) : def;
+        };
+        if (kind == "quadric") {
+            CheckKeys(n, what, {"coefficients", "matrix"});
+            const YAML::Node co = n["coefficients"], ma = n["matrix"];
+            if (co.IsDefined() == ma.IsDefined())
+                Fail(n, "'quadric' needs exactly one of 'coefficients' (10 numbers A..J) or "
+                        "'matrix' (4x4)");
+            if (co.IsDefined()) {
+                std::vector<double> v = Numbers(co, 10);
+                std::copy(v.begin(), v.end(), c.begin());
+            } else {
+                q.form = "matrix";
+                c = QuadricFromMatrix(ma);
+            }
+        } else if (kind == "cylinder") {
+            // x² + z² - r²: the infinite cylinder around y.
+            CheckKeys(n, what, {"radius"});
+            double r = param("radius", 1);
+            c = {1, 0, 1, 0, 0, 0, 0, 0, 0, -r * r};
+        } else if (kind == "cone") {
+            // x² + z² - (s y)²: the double cone around y, radius s·|y|.
+            CheckKeys(n, what, {"slope"});
+            double s = param("slope", 1);
+            c = {1, -s * s, 1, 0, 0, 0, 0, 0, 0, 0};
+        } else if (kind == "paraboloid") {
+            // x² + z² - a y: opens towards +y.
+            CheckKeys(n, what, {"a"});
+            double a = param("a", 1);
+            c = {1, 0, 1, 0, 0, 0, 0, -a, 0, 0};
+        } else {
+            // hyperboloid:  x² + z² - (a/b)² y² - a²  (one sheet, waist radius a at y = 0);
+            // hyperboloid2: x² + z² - (a/b)² y² + a²  (two sheets, vertices at y = ±b).
+            // Both approach the cone of radius (a/b)|y|.
+            CheckKeys(n, what, {"a", "b"});
+            double a = param("a", 1), b = param("b", 1);
+            double j = kind == "hyperboloid" ? -a * a : a * a;
+            c = {1, -(a / b) * (a / b), 1, 0, 0, 0, 0, 0, 0, j};
+        }
+        return q;
+    }
+
+    // REFERENCE.md §1: the symmetric M on (x,y,z,1) has diagonal A, B, C, J and off-diagonals
+    // D/2 (xy), E/2 (xz), F/2 (yz), G/2, H/2, I/2 (with the 1).
+    std::array<double, 10> QuadricFromMatrix(const YAML::Node &n) const {
+        if (!n.IsSequence() || n.size() != 4)
+            Fail(n, "expected a 4x4 matrix (4 rows of 4 numbers), got " + Describe(n));
+        double m[4][4];
+        for (int r = 0; r < 4; ++r) {
+            std::vector<double> row = Numbers(n[r], 4);
+            for (int col = 0; col < 4; ++col) m[r][col] = row[col];
+        }
+        for (int r = 0; r < 4; ++r)
+            for (int col = r + 1; col < 4; ++col)
+                if (m[r][col] != m[col][r])
+                    Fail(n[r][col], "quadric matrix must be symmetric: [" + std::to_string(r) +
+                                        "][" + std::to_string(col) + "] = " + Num(m[r][col]) +
+                                        " but [" + std::to_string(col) + "][" +
+                                        std::to_string(r) + "] = " + Num(m[col][r]));
+        return {m[0][0],     m[1][1],     m[2][2],     2 * m[0][1], 2 * m[0][2],
+                2 * m[1][2], 2 * m[0][3], 2 * m[1][3], 2 * m[2][3], m[3][3]};
+    }
+
+    // ---- polynomials ----------------------------------------------------------------------------------
+
+    // "x4y2z" -> (4, 2, 1); "1" -> (0, 0, 0); '^' may separate a variable from its power.
+    static bool ParseMonomialKey(const std::string &s, int *pw) {
+        pw[0] = pw[1] = pw[2] = 0;
+        if (s == "1") return true;
+        if (s.empty()) return false;
+        bool used[3] = {false, false, false};
+        size_t i = 0;
+        while (i < s.size()) {
+            int var = s[i] == 'x' ? 0 : s[i] == 'y' ? 1 : s[i] == 'z' ? 2 : -1;
+            if (var < 0 || used[var]) return false;
+            used[var] = true;
+            ++i;
+            if (i < s.size() && s[i] == '^') {
+                ++i;
+                if (i >= s.size() || !std::isdigit(static_cast<unsigned char>(s[i]))) return false;
+            }
+            int p = 0;
+            bool digits = false;
+            while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
+                p = p * 10 + (s[i] - '0');
+                if (p > 1000) return false;
+                digits = true;
+                ++i;
+            }
+            pw[var] = digits ? p : 1;
+            if (pw[var] == 0) return false;
+        }
+        return true;
+    }
+
+    PolyDesc ReadPoly(const YAML::Node &n) const {
+        CheckKeys(n, "'poly'", {"degree", "terms", "expression"});
+        PolyDesc p;
+        const YAML::Node deg = n["degree"], terms = n["terms"], expr = n["expression"];
+        if (terms.IsDefined() == expr.IsDefined())
+            Fail(n, "'poly' needs exactly one of 'terms' (a map like {x4: 1, \"1\": -2}) or "
+                    "'expression' (a string like \"x^4 - 2\")");
+        std::optional<int> declared;
+        if (deg.IsDefined()) declared = IntIn(deg, "poly degree", 1, kMaxPolyDegree);
+
+        int maxDegree = 0;
+        if (terms.IsDefined()) {
+            ExpectMap(terms, "'terms'");
+            std::map<std::array<int, 3>, std::string> seen;
+            for (const auto &kv : terms) {
+                std::string key = KeyName(kv.first);
+                int pw[3];
+                if (!ParseMonomialKey(key, pw))
+                    Fail(kv.first, "bad monomial '" + key +
+                                       "' (expected x, y and z each with an optional power, "
+                                       "like x4, x2y2z or xyz, or \"1\" for the constant)");
+                auto [it, fresh] = seen.emplace(std::array<int, 3>{pw[0], pw[1], pw[2]}, key);
+                if (!fresh)
+                    Fail(kv.first, "monomial '" + key + "' repeats '" + it->second + "'");
+                int d = pw[0] + pw[1] + pw[2];
+                if (d > kMaxPolyDegree)
+                    Fail(kv.first, "term '" + key + "' has degree " + std::to_string(d) +
+                                       ", above the maximum " + std::to_string(kMaxPolyDegree));
+                if (declared && d > *declared)
+                    Fail(kv.first, "term '" + key + "' has degree " + std::to_string(d) +
+                                       ", above the poly's degree " + std::to_string(*declared));
+                double c = Number(kv.second);
+                if (c == 0) continue;
+                p.terms.push_back({pw[0], pw[1], pw[2], c});
+                maxDegree = std::max(maxDegree, d);
+            }
+            if (p.terms.empty()) Fail(terms, "poly has no non-zero term");
+            // POV-Ray's order: lexicographic descending in (i, j, k).
+            std::sort(p.terms.begin(), p.terms.end(), [](const Monomial &a, const Monomial &b) {
+                return std::tie(a.i, a.j, a.k) > std::tie(b.i, b.j, b.k);
+            });
+        } else {
+            p.expression = String(expr);
+            auto parsed = ParsePolyExpression(p.expression);
+            if (const auto *err = std::get_if<PolyParseError>(&parsed))
+                throw SceneError(ScalarOffsetLoc(expr, err->offset), err->message);
+            const Poly3 &poly = std::get<Poly3>(parsed);
+            p.terms = poly.Terms();
+            maxDegree = poly.Degree();
+            if (p.terms.empty()) Fail(expr, "poly expression is zero");
+            if (declared && maxDegree > *declared)
+                Fail(expr, "expression has degree " + std::to_string(maxDegree) +
+                               ", above the poly's degree " + std::to_string(*declared));
+            if (maxDegree > kMaxPolyDegree)
+                Fail(expr, "expression has degree " + std::to_string(maxDegree) +
+                               ", above the maximum " + std::to_string(kMaxPolyDegree));
+        }
+        if (declared) {
+            p.degree = *declared;
+        } else {
+            if (maxDegree < 1) Fail(n, "poly is a constant (it needs a term in x, y or z)");
+            p.degree = maxDegree;
+        }
+        return p;
+    }
+
+    // Maps a byte offset inside a scalar's value to its place in the file. Exact for single-line
+    // plain and quoted scalars (without escapes) and for literal blocks ('|'); otherwise the
+    // scalar's own location.
+    FileLoc ScalarOffsetLoc(const YAML::Node &n, size_t offset) const {
+        const YAML::Mark m = n.Mark();
+        const std::string &value = n.Scalar();
+        FileLoc loc = Loc(n);
+        if (m.pos < 0 || static_cast<size_t>(m.pos) >= text_.size() || offset > value.size())
+            return loc;
+        std::string_view src = text_.substr(m.pos);
+        bool oneLine = value.find('\n') == std::string::npos;
+        if (oneLine && src.substr(0, value.size()) == value) {
+            loc.column += static_cast<int>(offset);
+            return loc;
+        }
+        if (oneLine && (src[0] == '"' || src[0] == '\'') && src.substr(1, value.size()) == value &&
+            src.size() > value.size() + 1 && src[value.size() + 1] == src[0]) {
+            loc.column += 1 + static_cast<int>(offset);
+            return loc;
+        }
+        if (src[0] == '|') {
+            // The k-th line of the value is the k-th line after the header, less the indentation.
+            size_t lineStart = offset == 0 ? 0 : value.rfind('\n', offset - 1);
+            lineStart = lineStart == std::string::npos || offset == 0 ? 0 : lineStart + 1;
+            int k = static_cast<int>(std::count(value.begin(), value.begin() + lineStart, '\n'));
+            size_t col = offset - lineStart;
+            size_t eol = src.find('\n');
+            if (eol == std::string_view::npos) return loc;
+            std::string_view rest = src.substr(eol + 1);
+            size_t indent = rest.find_first_not_of(' ');
+            for (int i = 0; i < k; ++i) {
+                size_t e = rest.find('\n');
+                if (e == std::string_view::npos) return loc;
+                rest = rest.substr(e + 1);
+            }
+            std::string_view valueLine =
+                std::string_view(value).substr(lineStart, value.find('\n', lineStart) - lineStart);
+            if (indent == std::string_view::npos || rest.size() < indent ||
+                rest.substr(indent, valueLine.size()) != valueLine)
+                return loc;
+            return {file_, m.line + 2 + k, static_cast<int>(indent + col) + 1};
+        }
+        return loc;
+    }
+
+    // ---- transforms -------------------------------------------------------------------------------------
+
+    TransformDesc ReadTransform(const YAML::Node &n) const {
+        ExpectList(n, "'transform' (items like {translate: [x, y, z]}, in the order they apply)");
+        TransformDesc t;
+        for (const YAML::Node &item : n) {
+            if (!item.IsMap() || item.size() != 1)
+                Fail(item, "expected one transform per item ({translate: [x, y, z]}, {rotate: "
+                           "[x, y, z]}, {scale: s or [x, y, z]} or {matrix: [12 numbers]}), got " +
+                               Describe(item));
+            const auto kv = *item.begin();
+            std::string k = KeyName(kv.first);
+            const YAML::Node v = kv.second;
+            TransformOp op;
+            op.loc = Loc(item);
+            if (k == "translate") {
+                op.kind = TransformOp::Kind::Translate;
+                op.v = Vector(v);
+            } else if (k == "rotate") {
+                op.kind = TransformOp::Kind::Rotate;
+                op.v = Vector(v);
+            } else if (k == "scale") {
+                op.kind = TransformOp::Kind::Scale;
+                if (v.IsScalar()) {
+                    double s = Number(v);
+                    op.v = {s, s, s};
+                } else {
+                    op.v = Vector(v);
+                }
+                if (op.v.x == 0 || op.v.y == 0 || op.v.z == 0)
+                    Fail(v, "singular transform: scale has a zero component");
+            } else if (k == "matrix") {
+                op.kind = TransformOp::Kind::Matrix;
+                std::vector<double> m = Numbers(v, 12);
+                std::copy(m.begin(), m.end(), op.m.begin());
+                Vec3 a{m[0], m[1], m[2]}, b{m[3], m[4], m[5]}, c{m[6], m[7], m[8]};
+                double det = Dot(a, Cross(b, c));
+                if (!(std::abs(det) > 1e-12 * Length(a) * Length(b) * Length(c)))
+                    Fail(v, "singular transform: matrix has determinant " + Num(det));
+            } else {
+                Fail(kv.first, "unknown transform '" + k +
+                                   "' (expected: translate, rotate, scale, matrix)");
+            }
+            t.ops.push_back(op);
+        }
+        return t;
+    }
+
+    std::string_view text_;
+    std::string file_;
+    const std::map<std::string, Material> *materials_ = nullptr;
+};
+
+}  // namespace
+
+SceneDesc ParseNativeScene(std::string_view text, const std::string &name) {
+    try {
+        return Reader(text, name).Read();
+    } catch (const YAML::Exception &e) {
+        // Anything yaml-cpp throws beyond parsing still gets a place.
+        FileLoc loc{name, e.mark.line < 0 ? 0 : e.mark.line + 1,
+                    e.mark.line < 0 ? 0 : e.mark.column + 1};
+        throw SceneError(loc, e.msg);
+    }
+}
+
+SceneDesc LoadNativeScene(const std::string &path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw SceneError({path, 0, 0}, "cannot read the scene: it is a directory");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        int err = errno;
+        throw SceneError({path, 0, 0}, std::string("cannot open the scene: ") +
+                                           (err ? std::strerror(err) : "unknown reason"));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw SceneError({path, 0, 0}, "cannot read the scene");
+    return ParseNativeScene(text.str(), path);
+}
+
+}  // namespace zs

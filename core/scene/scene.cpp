@@ -1,0 +1,236 @@
+#include "core/scene/scene.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/solvers/root_solver.h"
+
+namespace zs {
+
+std::string FileLoc::ToString() const {
+    // Unknown parts are left out rather than printed as 0, so a whole-file error reads "file".
+    std::string s = file.empty() ? std::string("<unknown>") : file;
+    if (line > 0) {
+        s += ":" + std::to_string(line);
+        if (column > 0) s += ":" + std::to_string(column);
+    }
+    return s;
+}
+
+SceneError::SceneError(FileLoc loc, const std::string &message)
+    : std::runtime_error(loc.ToString() + ": error: " + message),
+      loc_(std::move(loc)),
+      message_(message) {}
+
+Transform TransformDesc::Compose() const {
+    // The first op written acts first, so each later op multiplies on the left.
+    Transform renderFromObject;
+    for (const TransformOp &op : ops) {
+        Transform t;
+        switch (op.kind) {
+        case TransformOp::Kind::Translate: t = Transform::Translate(op.v); break;
+        case TransformOp::Kind::Rotate: t = Transform::RotateXYZ(op.v); break;
+        case TransformOp::Kind::Scale: t = Transform::Scale(op.v); break;
+        case TransformOp::Kind::Matrix: t = Transform::FromPovMatrix(op.m.data()); break;
+        }
+        renderFromObject = t * renderFromObject;
+    }
+    return renderFromObject;
+}
+
+namespace {
+
+[[noreturn]] void Fail(const FileLoc &loc, const std::string &message) {
+    throw SceneError(loc, message);
+}
+
+std::string Num(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+bool Finite(const RGB &c) { return Finite(c.r) && Finite(c.g) && Finite(c.b); }
+
+// Parallel or zero: the cross product is negligible against the lengths.
+bool Parallel(const Vec3 &a, const Vec3 &b) {
+    double la = Length(a), lb = Length(b);
+    if (!(la > 0) || !(lb > 0)) return true;
+    return Length(Cross(a, b)) <= 1e-12 * la * lb;
+}
+
+std::string SolverList() {
+    std::string s;
+    for (std::string_view n : RootSolverNames()) {
+        if (!s.empty()) s += ", ";
+        s += n;
+    }
+    return s;
+}
+
+void CheckSolver(const std::string &name, const FileLoc &loc) {
+    if (!FindRootSolver(name))
+        Fail(loc, "unknown solver '" + name + "' (expected one of: " + SolverList() + ")");
+}
+
+void CheckMaterial(const Material &m, const FileLoc &loc) {
+    if (!Finite(m.color)) Fail(loc, "material color is not finite");
+    for (double v : {m.ambient, m.diffuse, m.brilliance, m.phong, m.phongSize, m.specular,
+                     m.roughness, m.reflection})
+        if (!Finite(v)) Fail(loc, "material value is not finite");
+    if (!(m.roughness > 0)) Fail(loc, "roughness must be > 0, got " + Num(m.roughness));
+    if (m.phongSize < 0) Fail(loc, "phong_size must be >= 0, got " + Num(m.phongSize));
+    if (m.brilliance < 0) Fail(loc, "brilliance must be >= 0, got " + Num(m.brilliance));
+}
+
+void CheckTransform(const TransformDesc &t, const FileLoc &objLoc) {
+    for (const TransformOp &op : t.ops) {
+        const FileLoc &loc = op.loc.line > 0 ? op.loc : objLoc;
+        if (!IsFinite(op.v)) Fail(loc, "transform has a non-finite value");
+        switch (op.kind) {
+        case TransformOp::Kind::Scale:
+            if (op.v.x == 0 || op.v.y == 0 || op.v.z == 0)
+                Fail(loc, "singular transform: scale <" + Num(op.v.x) + ", " + Num(op.v.y) + ", " +
+                              Num(op.v.z) + "> has a zero component");
+            break;
+        case TransformOp::Kind::Matrix: {
+            for (double v : op.m)
+                if (!Finite(v)) Fail(loc, "transform has a non-finite value");
+            // Rows of POV-Ray's matrix are the images of x, y and z.
+            Vec3 a{op.m[0], op.m[1], op.m[2]}, b{op.m[3], op.m[4], op.m[5]},
+                c{op.m[6], op.m[7], op.m[8]};
+            double det = Dot(a, Cross(b, c));
+            double scale = Length(a) * Length(b) * Length(c);
+            if (!(std::abs(det) > 1e-12 * scale))
+                Fail(loc, "singular transform: matrix has determinant " + Num(det));
+            break;
+        }
+        default: break;
+        }
+    }
+    Matrix4 inv;
+    Matrix4 m = t.Compose().GetMatrix();
+    if (!Inverse(m, &inv))
+        Fail(t.ops.empty() ? objLoc : t.ops.front().loc, "singular transform (not invertible)");
+}
+
+void CheckObject(const ObjectDesc &o, const FileLoc &parentLoc);
+
+void CheckShape(const ObjectDesc &o, const FileLoc &loc) {
+    std::visit(
+        [&](const auto &s) {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, SphereDesc>) {
+                if (!IsFinite(s.center)) Fail(loc, "sphere center is not finite");
+                if (!(s.radius > 0) || !Finite(s.radius))
+                    Fail(loc, "sphere radius must be > 0, got " + Num(s.radius));
+            } else if constexpr (std::is_same_v<T, PlaneDesc>) {
+                if (!IsFinite(s.normal) || !Finite(s.distance))
+                    Fail(loc, "plane has a non-finite value");
+                if (!(Length(s.normal) > 0)) Fail(loc, "plane normal must not be zero");
+            } else if constexpr (std::is_same_v<T, BoxDesc>) {
+                if (!IsFinite(s.corner1) || !IsFinite(s.corner2))
+                    Fail(loc, "box corner is not finite");
+                if (s.corner1.x == s.corner2.x || s.corner1.y == s.corner2.y ||
+                    s.corner1.z == s.corner2.z)
+                    Fail(loc, "box is flat: corner1 and corner2 share a coordinate");
+            } else if constexpr (std::is_same_v<T, QuadricDesc>) {
+                bool any = false;
+                for (double c : s.coef) {
+                    if (!Finite(c)) Fail(loc, "quadric coefficient is not finite");
+                    any = any || c != 0;
+                }
+                if (!any) Fail(loc, "quadric has all coefficients zero");
+            } else if constexpr (std::is_same_v<T, TorusDesc>) {
+                if (!(s.major > 0) || !Finite(s.major))
+                    Fail(loc, "torus major radius must be > 0, got " + Num(s.major));
+                if (!(s.minor > 0) || !Finite(s.minor))
+                    Fail(loc, "torus minor radius must be > 0, got " + Num(s.minor));
+                if (s.sheets == TorusDesc::Sheets::Inner && !(s.minor > s.major))
+                    Fail(loc, "torus sheets 'inner' needs a spindle torus (minor > major)");
+            } else if constexpr (std::is_same_v<T, PolyDesc>) {
+                if (s.degree < 1 || s.degree > kMaxPolyDegree)
+                    Fail(loc, "poly degree must be in 1.." + std::to_string(kMaxPolyDegree) +
+                                  ", got " + std::to_string(s.degree));
+                bool any = false;
+                for (const Monomial &m : s.terms) {
+                    if (!Finite(m.c)) Fail(loc, "poly coefficient is not finite");
+                    if (m.i < 0 || m.j < 0 || m.k < 0) Fail(loc, "poly term has a negative power");
+                    if (m.i + m.j + m.k > s.degree)
+                        Fail(loc, "poly term of degree " + std::to_string(m.i + m.j + m.k) +
+                                      " exceeds the degree " + std::to_string(s.degree));
+                    any = any || m.c != 0;
+                }
+                if (!any) Fail(loc, "poly has no non-zero term");
+            } else if constexpr (std::is_same_v<T, CsgDesc>) {
+                if (s.children.empty()) Fail(loc, "CSG needs at least one child object");
+                for (const ObjectDesc &c : s.children) CheckObject(c, loc);
+            }
+        },
+        o.shape);
+}
+
+void CheckObject(const ObjectDesc &o, const FileLoc &parentLoc) {
+    const FileLoc &loc = o.loc.line > 0 ? o.loc : parentLoc;
+    CheckShape(o, loc);
+    CheckTransform(o.transform, loc);
+    if (o.material) CheckMaterial(*o.material, loc);
+    if (!o.solver.empty()) CheckSolver(o.solver, loc);
+    if (o.boundedBy) CheckObject(*o.boundedBy, loc);
+    if (o.clippedBy) CheckObject(*o.clippedBy, loc);
+}
+
+void CheckCamera(const CameraDesc &c, const FileLoc &loc) {
+    if (!IsFinite(c.location) || !IsFinite(c.direction) || !IsFinite(c.up) || !IsFinite(c.sky))
+        Fail(loc, "camera has a non-finite value");
+    if (!(Length(c.direction) > 0)) Fail(loc, "camera direction must not be zero");
+    if (!(Length(c.up) > 0)) Fail(loc, "camera up must not be zero");
+    if (c.right && (!IsFinite(*c.right) || !(Length(*c.right) > 0)))
+        Fail(loc, "camera right must not be zero");
+    if (Parallel(c.direction, c.up)) Fail(loc, "camera up is parallel to direction");
+    if (c.right && Parallel(c.direction, *c.right))
+        Fail(loc, "camera right is parallel to direction");
+    if (c.angle && !(*c.angle > 0 && *c.angle < 180))
+        Fail(loc, "camera angle must be in (0, 180) degrees, got " + Num(*c.angle));
+    if (c.lookAt) {
+        if (!IsFinite(*c.lookAt)) Fail(loc, "camera look_at is not finite");
+        Vec3 view = *c.lookAt - c.location;
+        if (!(Length(view) > 0)) Fail(loc, "camera look_at equals location");
+        if (Parallel(view, c.sky))
+            Fail(loc, "camera sky is parallel to the view direction (look_at - location)");
+    }
+}
+
+}  // namespace
+
+void Validate(const SceneDesc &scene) {
+    FileLoc fileLoc{scene.path, 0, 0};
+    if (scene.version != 1)
+        Fail(fileLoc, "unsupported format version " + std::to_string(scene.version) +
+                          " (expected 1)");
+    CheckCamera(scene.camera, scene.camera.loc.line > 0 ? scene.camera.loc : fileLoc);
+    for (const LightDesc &l : scene.lights) {
+        const FileLoc &loc = l.loc.line > 0 ? l.loc : fileLoc;
+        if (!IsFinite(l.position) || !Finite(l.color)) Fail(loc, "light has a non-finite value");
+    }
+    if (!Finite(scene.background)) Fail(fileLoc, "background is not finite");
+    if (!Finite(scene.ambientLight)) Fail(fileLoc, "ambient_light is not finite");
+    for (const auto &[name, m] : scene.materials) CheckMaterial(m, fileLoc);
+
+    const RenderSettings &s = scene.settings;
+    if (s.width < 1 || s.width > kMaxImageSide)
+        Fail(fileLoc, "width must be in 1.." + std::to_string(kMaxImageSide));
+    if (s.height < 1 || s.height > kMaxImageSide)
+        Fail(fileLoc, "height must be in 1.." + std::to_string(kMaxImageSide));
+    if (s.antialias < 1 || s.antialias > kMaxAntialias)
+        Fail(fileLoc, "antialias must be in 1.." + std::to_string(kMaxAntialias));
+    if (s.maxDepth < 1 || s.maxDepth > kMaxTraceDepth)
+        Fail(fileLoc, "max_depth must be in 1.." + std::to_string(kMaxTraceDepth));
+    CheckSolver(s.solver, fileLoc);
+
+    if (scene.objects.empty()) Fail(fileLoc, "expected at least one object under 'objects'");
+    for (const ObjectDesc &o : scene.objects) CheckObject(o, fileLoc);
+}
+
+}  // namespace zs
