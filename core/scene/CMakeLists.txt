@@ -1,1 +1,2 @@
+target_sources(zeroset_core PRIVATE scene.cpp)
 target_sources(zeroset_core PRIVATE build.cpp)
