@@ -11,7 +11,14 @@ bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, dou
                   double tMax, RaySegment *seg) {
     double lo = tMin, hi = tMax;
     if (bounds.IsEmpty()) return false;
-    if (bounds.IsFinite() && !bounds.IntersectP(r, &lo, &hi)) return false;
+    if (bounds.IsFinite()) {
+        if (!bounds.IntersectP(r, &lo, &hi)) return false;
+        // A surface touching its bounds (a torus, an ellipsoid) has a root exactly at the entry;
+        // widen the segment a little so it is not lost at the solver's endpoint.
+        double margin = 1e-9 * (hi - lo) + 4 * Gamma(3) * std::max(std::abs(lo), std::abs(hi));
+        lo = std::max(tMin, lo - margin);
+        hi = std::min(tMax, hi + margin);
+    }
     if (!(lo <= hi)) return false;
     double dd = Dot(r.d, r.d);
     if (!(dd > 0) || !std::isfinite(dd)) return false;

@@ -1,1 +1,2 @@
 target_sources(zeroset_tests PRIVATE primitives_test.cpp)
+target_sources(zeroset_tests PRIVATE torus_test.cpp)
