@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <sstream>
@@ -77,7 +78,7 @@ class Reader {
                               " (expected 1)");
         CheckKeys(root, "the scene",
                   {"zeroset", "camera", "lights", "background", "ambient_light", "settings",
-                   "materials", "objects"});
+                   "materials", "objects"});  // also notes empty values
 
         if (const YAML::Node n = root["camera"]; n.IsDefined()) scene.camera = ReadCamera(n);
         if (const YAML::Node n = root["lights"]; n.IsDefined()) {
@@ -92,6 +93,7 @@ class Reader {
         if (const YAML::Node n = root["materials"]; n.IsDefined()) {
             ExpectMap(n, "'materials'");
             for (const auto &kv : n) {
+                NoteEmpty(kv.first, kv.second);
                 std::string name = KeyName(kv.first);
                 scene.materials[name] = ReadMaterial(kv.second);
             }
@@ -118,8 +120,16 @@ class Reader {
     }
     FileLoc Loc(const YAML::Node &n) const { return Loc(n.Mark()); }
 
+    // An empty value's own mark is wherever the next token starts; its key is the better place.
     [[noreturn]] void Fail(const YAML::Node &n, const std::string &message) const {
+        if (n.IsNull())
+            for (const auto &[key, value] : emptyValues_)
+                if (value.is(n)) throw SceneError(Loc(key), message);
         throw SceneError(Loc(n), message);
+    }
+
+    void NoteEmpty(const YAML::Node &key, const YAML::Node &value) const {
+        if (value.IsNull()) emptyValues_.emplace_back(key, value);
     }
 
     static std::string Describe(const YAML::Node &n) {
@@ -133,6 +143,7 @@ class Reader {
     void CheckKeys(const YAML::Node &map, const std::string &where, Keys allowed) const {
         std::set<std::string> seen;
         for (const auto &kv : map) {
+            NoteEmpty(kv.first, kv.second);
             std::string k = KeyName(kv.first);
             if (!Contains(allowed, k))
                 Fail(kv.first, "unknown key '" + k + "' in " + where + " (expected: " +
@@ -351,25 +362,25 @@ class Reader {
         ExpectMap(n, "an object");
         ObjectDesc o;
         o.loc = Loc(n);
-        YAML::Node shapeKey, shapeValue;
+        // A default YAML::Node is defined (null), so the shape's place is kept in an optional.
+        std::optional<std::pair<YAML::Node, YAML::Node>> shape;
         std::set<std::string> seen;
         for (const auto &kv : n) {
+            NoteEmpty(kv.first, kv.second);
             std::string k = KeyName(kv.first);
             if (Contains(kShapeKeys, k)) {
-                if (shapeKey.IsDefined())
-                    Fail(kv.first, "an object has exactly one shape, got '" + shapeKey.Scalar() +
-                                       "' and '" + k + "'");
-                shapeKey = kv.first;
-                shapeValue = kv.second;
+                if (shape)
+                    Fail(kv.first, "an object has exactly one shape, got '" +
+                                       shape->first.Scalar() + "' and '" + k + "'");
+                shape.emplace(kv.first, kv.second);
             } else if (!Contains(kObjectKeys, k)) {
                 Fail(kv.first, "unknown key '" + k + "' in an object (expected a shape: " +
                                    Join(kShapeKeys) + "; or: " + Join(kObjectKeys) + ")");
             }
             if (!seen.insert(k).second) Fail(kv.first, "duplicate key '" + k + "' in an object");
         }
-        if (!shapeKey.IsDefined())
-            Fail(n, "an object needs a shape (one of: " + Join(kShapeKeys) + ")");
-        o.shape = ReadShape(shapeKey.Scalar(), shapeValue);
+        if (!shape) Fail(n, "an object needs a shape (one of: " + Join(kShapeKeys) + ")");
+        o.shape = ReadShape(shape->first.Scalar(), shape->second);
 
         if (const YAML::Node v = n["name"]; v.IsDefined()) o.name = String(v);
         if (const YAML::Node v = n["material"]; v.IsDefined()) {
@@ -587,6 +598,7 @@ class Reader {
             ExpectMap(terms, "'terms'");
             std::map<std::array<int, 3>, std::string> seen;
             for (const auto &kv : terms) {
+                NoteEmpty(kv.first, kv.second);
                 std::string key = KeyName(kv.first);
                 int pw[3];
                 if (!ParseMonomialKey(key, pw))
@@ -734,6 +746,7 @@ class Reader {
     std::string_view text_;
     std::string file_;
     const std::map<std::string, Material> *materials_ = nullptr;
+    mutable std::vector<std::pair<YAML::Node, YAML::Node>> emptyValues_;  // (key, value)
 };
 
 }  // namespace

@@ -1,0 +1,638 @@
+#include "importers/native/native_importer.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "core/solvers/root_solver.h"
+
+namespace zs {
+namespace {
+
+// 1-based line and column of the first occurrence of `needle` in `text`, found independently of
+// yaml-cpp so that the tests pin the reported place exactly.
+std::pair<int, int> Where(const std::string &text, const std::string &needle) {
+    size_t pos = text.find(needle);
+    EXPECT_NE(pos, std::string::npos) << "test bug: '" << needle << "' not in the text";
+    int line = 1;
+    size_t lineStart = 0;
+    for (size_t i = 0; i < pos; ++i)
+        if (text[i] == '\n') {
+            ++line;
+            lineStart = i + 1;
+        }
+    return {line, static_cast<int>(pos - lineStart) + 1};
+}
+
+struct Err {
+    bool thrown = false;
+    FileLoc loc;
+    std::string message, what;
+};
+
+Err ParseError(const std::string &text) {
+    Err e;
+    try {
+        ParseNativeScene(text, "t.yaml");
+    } catch (const SceneError &x) {
+        e = {true, x.Loc(), x.Message(), x.what()};
+    }
+    return e;
+}
+
+// Expects an error at the first occurrence of `at` whose message contains `part`.
+void ExpectErrorAt(const std::string &text, const std::string &at, const std::string &part) {
+    SCOPED_TRACE(text);
+    Err e = ParseError(text);
+    ASSERT_TRUE(e.thrown) << "no error";
+    auto [line, col] = Where(text, at);
+    EXPECT_EQ(e.loc.file, "t.yaml");
+    EXPECT_EQ(e.loc.line, line) << e.what;
+    EXPECT_EQ(e.loc.column, col) << e.what;
+    EXPECT_NE(e.message.find(part), std::string::npos) << e.what;
+    EXPECT_EQ(e.what, "t.yaml:" + std::to_string(line) + ":" + std::to_string(col) +
+                          ": error: " + e.message);
+}
+
+// A scene around one object line, for the many one-object error tests.
+std::string WithObject(const std::string &object) {
+    return "zeroset: 1\nobjects:\n  - " + object + "\n";
+}
+
+const ObjectDesc &Only(const SceneDesc &s) {
+    EXPECT_EQ(s.objects.size(), 1u);
+    return s.objects.at(0);
+}
+
+SceneDesc Parse(const std::string &text) { return ParseNativeScene(text, "t.yaml"); }
+
+// F(p) for a quadric in POV-Ray's coefficient order.
+double EvalQuadric(const std::array<double, 10> &c, const Point3 &p) {
+    return c[0] * p.x * p.x + c[1] * p.y * p.y + c[2] * p.z * p.z + c[3] * p.x * p.y +
+           c[4] * p.x * p.z + c[5] * p.y * p.z + c[6] * p.x + c[7] * p.y + c[8] * p.z + c[9];
+}
+
+// ---- round trip ----------------------------------------------------------------------------------
+
+const char *kFullScene = R"(zeroset: 1
+camera:
+  type: orthographic
+  location: [0, 2, -6]
+  look_at: [0, 0.5, 0]
+  direction: [0, 0, 2]
+  right: [1.5, 0, 0]
+  up: [0, 1.25, 0]
+  sky: [0, 1, 0.1]
+  angle: 50
+lights:
+  - {position: [10, 20, -20], color: [1, 0.9, 0.8]}
+  - position: [-5, 5, -5]
+background: [0.1, 0.2, 0.3]
+ambient_light: 0.5
+settings: {width: 640, height: 480, antialias: 3, max_depth: 7, solver: sturm}
+materials:
+  gold: {color: [0.9, 0.6, 0.1], ambient: 0.2, diffuse: 0.7, brilliance: 2, phong: 0.8,
+         phong_size: 60, specular: 0.3, roughness: 0.01, reflection: 0.25}
+objects:
+  - sphere: {center: [1, 2, 3], radius: 0.5}
+    name: ball
+    material: gold
+    transform: [{translate: [1, 0, 0]}, {rotate: [0, 90, 0]}, {scale: 2}, {scale: [1, 2, 3]},
+                {matrix: [1, 0, 0, 0, 1, 0, 0, 0, 1, 4, 5, 6]}]
+    inverse: true
+    solver: laguerre
+  - plane: {normal: [0, 0, 1], distance: -2}
+    material: {color: 0.5, phong: 1}
+  - box: {corner1: [0, 0, 0], corner2: [1, 2, 3]}
+  - box: [[-1, -1, -1], [2, 2, 2]]
+  - quadric: {coefficients: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}
+  - torus: {major: 1, minor: 1.5, sheets: both}
+    bounded_by: {sphere: {radius: 3}}
+    clipped_by: {box: [[-3, -3, -3], [3, 0, 3]], transform: [{translate: [0, 1, 0]}]}
+  - poly: {degree: 4, terms: {"x4": 1, x2y2: 2, z: -1.5, "1": 3}}
+  - difference:
+      - sphere: {}
+      - union:
+          - cylinder: {radius: 0.2}
+          - cone: {slope: 0.5}
+  - intersection: [{paraboloid: {a: 2}}, {hyperboloid: {a: 1, b: 2}}]
+  - merge: [{hyperboloid2: {a: 1, b: 2}}, {torus: {}}]
+)";
+
+TEST(NativeImporter, RoundTripsEveryKey) {
+    SceneDesc s = Parse(kFullScene);
+    EXPECT_EQ(s.version, 1);
+    EXPECT_EQ(s.path, "t.yaml");
+
+    const CameraDesc &c = s.camera;
+    EXPECT_EQ(c.type, CameraDesc::Type::Orthographic);
+    EXPECT_EQ(c.location, (Point3{0, 2, -6}));
+    ASSERT_TRUE(c.lookAt);
+    EXPECT_EQ(*c.lookAt, (Point3{0, 0.5, 0}));
+    EXPECT_EQ(c.direction, (Vec3{0, 0, 2}));
+    ASSERT_TRUE(c.right);
+    EXPECT_EQ(*c.right, (Vec3{1.5, 0, 0}));
+    EXPECT_EQ(c.up, (Vec3{0, 1.25, 0}));
+    EXPECT_EQ(c.sky, (Vec3{0, 1, 0.1}));
+    ASSERT_TRUE(c.angle);
+    EXPECT_EQ(*c.angle, 50);
+    EXPECT_EQ(c.loc.line, 3);
+
+    ASSERT_EQ(s.lights.size(), 2u);
+    EXPECT_EQ(s.lights[0].position, (Point3{10, 20, -20}));
+    EXPECT_EQ(s.lights[0].color, (RGB{1, 0.9, 0.8}));
+    EXPECT_EQ(s.lights[1].position, (Point3{-5, 5, -5}));
+    EXPECT_EQ(s.lights[1].color, (RGB{1, 1, 1}));
+    EXPECT_EQ(s.lights[1].loc.line, 13);
+    EXPECT_EQ(s.background, (RGB{0.1, 0.2, 0.3}));
+    EXPECT_EQ(s.ambientLight, (RGB{0.5, 0.5, 0.5}));
+
+    EXPECT_EQ(s.settings.width, 640);
+    EXPECT_EQ(s.settings.height, 480);
+    EXPECT_EQ(s.settings.antialias, 3);
+    EXPECT_EQ(s.settings.maxDepth, 7);
+    EXPECT_EQ(s.settings.solver, "sturm");
+
+    ASSERT_EQ(s.materials.count("gold"), 1u);
+    const Material &gold = s.materials.at("gold");
+    EXPECT_EQ(gold.color, (RGB{0.9, 0.6, 0.1}));
+    EXPECT_EQ(gold.ambient, 0.2);
+    EXPECT_EQ(gold.diffuse, 0.7);
+    EXPECT_EQ(gold.brilliance, 2);
+    EXPECT_EQ(gold.phong, 0.8);
+    EXPECT_EQ(gold.phongSize, 60);
+    EXPECT_EQ(gold.specular, 0.3);
+    EXPECT_EQ(gold.roughness, 0.01);
+    EXPECT_EQ(gold.reflection, 0.25);
+
+    ASSERT_EQ(s.objects.size(), 10u);
+    const ObjectDesc &ball = s.objects[0];
+    const auto &sphere = std::get<SphereDesc>(ball.shape);
+    EXPECT_EQ(sphere.center, (Point3{1, 2, 3}));
+    EXPECT_EQ(sphere.radius, 0.5);
+    EXPECT_EQ(ball.name, "ball");
+    EXPECT_EQ(ball.materialName, "gold");
+    ASSERT_TRUE(ball.material);
+    EXPECT_EQ(*ball.material, gold);
+    EXPECT_TRUE(ball.inverse);
+    EXPECT_EQ(ball.solver, "laguerre");
+    EXPECT_EQ(ball.loc.line, Where(kFullScene, "sphere: {center").first);
+    EXPECT_EQ(ball.loc.column, 5);
+    const auto &ops = ball.transform.ops;
+    ASSERT_EQ(ops.size(), 5u);
+    EXPECT_EQ(ops[0].kind, TransformOp::Kind::Translate);
+    EXPECT_EQ(ops[0].v, (Vec3{1, 0, 0}));
+    EXPECT_EQ(ops[1].kind, TransformOp::Kind::Rotate);
+    EXPECT_EQ(ops[1].v, (Vec3{0, 90, 0}));
+    EXPECT_EQ(ops[2].kind, TransformOp::Kind::Scale);
+    EXPECT_EQ(ops[2].v, (Vec3{2, 2, 2}));
+    EXPECT_EQ(ops[3].v, (Vec3{1, 2, 3}));
+    EXPECT_EQ(ops[4].kind, TransformOp::Kind::Matrix);
+    EXPECT_EQ(ops[4].m, (std::array<double, 12>{1, 0, 0, 0, 1, 0, 0, 0, 1, 4, 5, 6}));
+    EXPECT_EQ(ops[4].loc.line, Where(kFullScene, "{matrix").first);
+    EXPECT_EQ(ops[4].loc.column, Where(kFullScene, "{matrix").second);
+    EXPECT_FALSE(s.objects[1].inverse);
+
+    const auto &plane = std::get<PlaneDesc>(s.objects[1].shape);
+    EXPECT_EQ(plane.normal, (Vec3{0, 0, 1}));
+    EXPECT_EQ(plane.distance, -2);
+    ASSERT_TRUE(s.objects[1].material);
+    EXPECT_TRUE(s.objects[1].materialName.empty());
+    EXPECT_EQ(s.objects[1].material->color, (RGB{0.5, 0.5, 0.5}));
+    EXPECT_EQ(s.objects[1].material->phong, 1);
+    EXPECT_EQ(s.objects[1].material->diffuse, Material{}.diffuse);
+
+    const auto &box = std::get<BoxDesc>(s.objects[2].shape);
+    EXPECT_EQ(box.corner1, (Point3{0, 0, 0}));
+    EXPECT_EQ(box.corner2, (Point3{1, 2, 3}));
+    const auto &box2 = std::get<BoxDesc>(s.objects[3].shape);
+    EXPECT_EQ(box2.corner1, (Point3{-1, -1, -1}));
+    EXPECT_EQ(box2.corner2, (Point3{2, 2, 2}));
+
+    const auto &q = std::get<QuadricDesc>(s.objects[4].shape);
+    EXPECT_EQ(q.form, "quadric");
+    EXPECT_EQ(q.coef, (std::array<double, 10>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
+
+    const ObjectDesc &tor = s.objects[5];
+    const auto &torus = std::get<TorusDesc>(tor.shape);
+    EXPECT_EQ(torus.major, 1);
+    EXPECT_EQ(torus.minor, 1.5);
+    EXPECT_EQ(torus.sheets, TorusDesc::Sheets::Both);
+    ASSERT_TRUE(tor.boundedBy);
+    EXPECT_EQ(std::get<SphereDesc>(tor.boundedBy->shape).radius, 3);
+    ASSERT_TRUE(tor.clippedBy);
+    EXPECT_EQ(std::get<BoxDesc>(tor.clippedBy->shape).corner2, (Point3{3, 0, 3}));
+    EXPECT_EQ(tor.clippedBy->transform.ops.size(), 1u);
+
+    const auto &poly = std::get<PolyDesc>(s.objects[6].shape);
+    EXPECT_EQ(poly.degree, 4);
+    // Sorted in POV-Ray's order, descending (i, j, k).
+    std::vector<Monomial> want = {{4, 0, 0, 1}, {2, 2, 0, 2}, {0, 0, 1, -1.5}, {0, 0, 0, 3}};
+    EXPECT_EQ(poly.terms, want);
+    EXPECT_TRUE(poly.expression.empty());
+
+    const auto &diff = std::get<CsgDesc>(s.objects[7].shape);
+    EXPECT_EQ(diff.op, CsgDesc::Op::Difference);
+    ASSERT_EQ(diff.children.size(), 2u);
+    EXPECT_EQ(std::get<SphereDesc>(diff.children[0].shape).radius, 1);
+    const auto &uni = std::get<CsgDesc>(diff.children[1].shape);
+    EXPECT_EQ(uni.op, CsgDesc::Op::Union);
+    ASSERT_EQ(uni.children.size(), 2u);
+    EXPECT_EQ(std::get<QuadricDesc>(uni.children[0].shape).form, "cylinder");
+    EXPECT_EQ(std::get<QuadricDesc>(uni.children[1].shape).form, "cone");
+    EXPECT_EQ(uni.children[1].loc.line, Where(kFullScene, "cone").first);
+    EXPECT_EQ(uni.children[1].loc.column, Where(kFullScene, "cone").second);
+
+    const auto &inter = std::get<CsgDesc>(s.objects[8].shape);
+    EXPECT_EQ(inter.op, CsgDesc::Op::Intersection);
+    EXPECT_EQ(std::get<QuadricDesc>(inter.children[0].shape).form, "paraboloid");
+    EXPECT_EQ(std::get<QuadricDesc>(inter.children[1].shape).form, "hyperboloid");
+    const auto &mer = std::get<CsgDesc>(s.objects[9].shape);
+    EXPECT_EQ(mer.op, CsgDesc::Op::Merge);
+    EXPECT_EQ(std::get<QuadricDesc>(mer.children[0].shape).form, "hyperboloid2");
+    const auto &defTorus = std::get<TorusDesc>(mer.children[1].shape);
+    EXPECT_EQ(defTorus.major, 1);
+    EXPECT_EQ(defTorus.minor, 0.25);
+    EXPECT_EQ(defTorus.sheets, TorusDesc::Sheets::Outer);
+}
+
+TEST(NativeImporter, DefaultsWhenOmitted) {
+    SceneDesc s = Parse("zeroset: 1\nobjects: [{sphere: {}}]\n");
+    CameraDesc c;
+    EXPECT_EQ(s.camera.type, c.type);
+    EXPECT_EQ(s.camera.location, c.location);
+    EXPECT_EQ(s.camera.direction, c.direction);
+    EXPECT_FALSE(s.camera.right);
+    EXPECT_FALSE(s.camera.lookAt);
+    EXPECT_FALSE(s.camera.angle);
+    EXPECT_TRUE(s.lights.empty());
+    EXPECT_EQ(s.background, (RGB{0, 0, 0}));
+    EXPECT_EQ(s.ambientLight, (RGB{1, 1, 1}));
+    EXPECT_EQ(s.settings.width, 320);
+    EXPECT_EQ(s.settings.solver, "auto");
+    const ObjectDesc &o = Only(s);
+    EXPECT_FALSE(o.material);
+    EXPECT_TRUE(o.transform.Empty());
+    EXPECT_FALSE(o.boundedBy);
+    EXPECT_TRUE(o.solver.empty());
+}
+
+TEST(NativeImporter, JsonLoads) {
+    const std::string json = R"({
+  "zeroset": 1,
+  "camera": {"location": [0, 2, -6], "look_at": [0, 0, 0], "angle": 45},
+  "lights": [{"position": [10, 20, -20], "color": [1, 1, 1]}],
+  "materials": {"gold": {"color": [0.9, 0.6, 0.1], "phong": 0.8}},
+  "objects": [
+    {"torus": {"major": 1.0, "minor": 0.3}, "material": "gold",
+     "transform": [{"rotate": [30, 0, 0]}, {"translate": [0, 0.5, 0]}], "inverse": false},
+    {"poly": {"degree": 4, "terms": {"x4": 1, "x2y2": 2, "z": -1.5}},
+     "bounded_by": {"box": [[-2, -2, -2], [2, 2, 2]]}, "solver": "laguerre"}
+  ]
+})";
+    SceneDesc s = Parse(json);
+    EXPECT_EQ(*s.camera.angle, 45);
+    EXPECT_EQ(s.lights.size(), 1u);
+    ASSERT_EQ(s.objects.size(), 2u);
+    EXPECT_EQ(std::get<TorusDesc>(s.objects[0].shape).minor, 0.3);
+    EXPECT_EQ(s.objects[0].materialName, "gold");
+    EXPECT_EQ(s.objects[0].material->phong, 0.8);
+    EXPECT_EQ(s.objects[0].transform.ops.size(), 2u);
+    EXPECT_EQ(std::get<PolyDesc>(s.objects[1].shape).terms.size(), 3u);
+    EXPECT_EQ(s.objects[1].solver, "laguerre");
+    EXPECT_EQ(s.objects[1].loc.line, 9);
+
+    // A JSON error still has its place.
+    ExpectErrorAt(R"({"zeroset": 1, "objects": [{"sphere": {"radius": "big"}}]})", "\"big\"",
+                  "expected a number, got 'big'");
+}
+
+// ---- quadrics -----------------------------------------------------------------------------------
+
+TEST(NativeImporter, QuadricMatrixMapsToCoefficients) {
+    SceneDesc s = Parse(WithObject(
+        "quadric: {matrix: [[1, 2, 3, 4], [2, 5, 6, 7], [3, 6, 8, 9], [4, 7, 9, 10]]}"));
+    const auto &q = std::get<QuadricDesc>(Only(s).shape);
+    EXPECT_EQ(q.form, "matrix");
+    // Diagonal A, B, C, J; off-diagonals are half of D, E, F, G, H, I.
+    EXPECT_EQ(q.coef, (std::array<double, 10>{1, 5, 8, 4, 6, 12, 8, 14, 18, 10}));
+
+    // Property: X^T M X equals the quadric at random points.
+    const unsigned seed = 77;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-3, 3);
+    double m[4][4];
+    for (int i = 0; i < 4; ++i)
+        for (int j = i; j < 4; ++j) m[i][j] = m[j][i] = std::round(u(rng) * 4) / 4;
+    std::string text = "quadric: {matrix: [";
+    for (int i = 0; i < 4; ++i) {
+        text += i ? ", [" : "[";
+        for (int j = 0; j < 4; ++j) text += (j ? ", " : "") + std::to_string(m[i][j]);
+        text += "]";
+    }
+    text += "]}";
+    SceneDesc s2 = Parse(WithObject(text));
+    const auto &q2 = std::get<QuadricDesc>(Only(s2).shape);
+    for (int trial = 0; trial < 20; ++trial) {
+        double x[4] = {u(rng), u(rng), u(rng), 1};
+        double xmx = 0;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) xmx += x[i] * m[i][j] * x[j];
+        EXPECT_NEAR(EvalQuadric(q2.coef, {x[0], x[1], x[2]}), xmx, 1e-9)
+            << "seed " << seed << " trial " << trial;
+    }
+}
+
+TEST(NativeImporter, NamedQuadricsHaveTheDocumentedSurfaces) {
+    auto coef = [](const std::string &obj) {
+        return std::get<QuadricDesc>(Only(Parse(WithObject(obj))).shape).coef;
+    };
+    auto cyl = coef("cylinder: {radius: 2}");
+    EXPECT_EQ(EvalQuadric(cyl, {2, 5, 0}), 0);
+    EXPECT_EQ(EvalQuadric(cyl, {0, -7, 2}), 0);
+    EXPECT_LT(EvalQuadric(cyl, {1, 100, 0}), 0);
+    auto cone = coef("cone: {slope: 0.5}");
+    EXPECT_EQ(EvalQuadric(cone, {1, 2, 0}), 0);
+    EXPECT_EQ(EvalQuadric(cone, {0, -4, 2}), 0);
+    EXPECT_LT(EvalQuadric(cone, {0.5, 2, 0}), 0);
+    auto par = coef("paraboloid: {a: 2}");
+    EXPECT_EQ(EvalQuadric(par, {2, 2, 0}), 0);
+    EXPECT_LT(EvalQuadric(par, {0, 1, 0}), 0);
+    auto hyp = coef("hyperboloid: {a: 1, b: 2}");
+    EXPECT_EQ(EvalQuadric(hyp, {1, 0, 0}), 0);  // waist radius a
+    EXPECT_NEAR(EvalQuadric(hyp, {std::sqrt(2.0), 2, 0}), 0, 1e-15);
+    EXPECT_LT(EvalQuadric(hyp, {0, 0, 0}), 0);
+    auto hyp2 = coef("hyperboloid2: {a: 1, b: 2}");
+    EXPECT_EQ(EvalQuadric(hyp2, {0, 2, 0}), 0);  // vertices at y = ±b
+    EXPECT_EQ(EvalQuadric(hyp2, {0, -2, 0}), 0);
+    EXPECT_LT(EvalQuadric(hyp2, {0, 3, 0}), 0);
+    EXPECT_GT(EvalQuadric(hyp2, {0, 0, 0}), 0);
+}
+
+TEST(NativeImporter, QuadricErrors) {
+    std::string t = WithObject("quadric: {matrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 5], "
+                               "[0, 0, 0, -1]]}");
+    ExpectErrorAt(t, "5]", "symmetric");
+    t = WithObject("quadric: {coefficients: [1, 2, 3]}");
+    ExpectErrorAt(t, "[1, 2, 3]", "expected 10 numbers, got 3");
+    t = WithObject("quadric: {}");
+    ExpectErrorAt(t, "{}", "exactly one of 'coefficients'");
+    t = WithObject("quadric: {coefficients: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}");
+    ExpectErrorAt(t, "quadric", "all coefficients zero");
+    ExpectErrorAt(WithObject("cylinder: {radius: 0}"), "0}", "radius must be > 0, got 0");
+    ExpectErrorAt(WithObject("cone: {slop: 1}"), "slop", "unknown key 'slop' in 'cone' (expected: slope)");
+}
+
+// ---- polynomials ----------------------------------------------------------------------------------
+
+TEST(NativeImporter, PolyTermsAndDefaults) {
+    SceneDesc s = Parse(WithObject("poly: {terms: {yx2: 2, z^3: 1, xyz: -1, y: 0}}"));
+    const auto &p = std::get<PolyDesc>(Only(s).shape);
+    EXPECT_EQ(p.degree, 3);  // the highest term's, when not given
+    std::vector<Monomial> want = {{2, 1, 0, 2}, {1, 1, 1, -1}, {0, 0, 3, 1}};
+    EXPECT_EQ(p.terms, want);  // zero coefficients dropped
+}
+
+TEST(NativeImporter, PolyErrors) {
+    ExpectErrorAt(WithObject("poly: {degree: 2, terms: {x2: 1, x2y: 1}}"), "x2y",
+                  "term 'x2y' has degree 3, above the poly's degree 2");
+    ExpectErrorAt(WithObject("poly: {degree: 0, terms: {x: 1}}"), "0,", "degree must be in 1..16");
+    ExpectErrorAt(WithObject("poly: {degree: 17, terms: {x: 1}}"), "17", "degree must be in 1..16");
+    ExpectErrorAt(WithObject("poly: {terms: {x2q: 1}}"), "x2q", "bad monomial 'x2q'");
+    ExpectErrorAt(WithObject("poly: {terms: {xx: 1}}"), "xx", "bad monomial 'xx'");
+    ExpectErrorAt(WithObject("poly: {terms: {x2y: 1, yx2: 2}}"), "yx2", "repeats 'x2y'");
+    ExpectErrorAt(WithObject("poly: {terms: {x: 0}}"), "{x", "no non-zero term");
+    ExpectErrorAt(WithObject("poly: {terms: {\"1\": 3}}"), "{terms", "constant");
+    ExpectErrorAt(WithObject("poly: {terms: {x: 1}, expression: \"x\"}"), "{terms",
+                  "exactly one of 'terms'");
+    ExpectErrorAt(WithObject("poly: {terms: {x: one}}"), "one", "expected a number, got 'one'");
+}
+
+// ---- errors, one kind at a time ---------------------------------------------------------------------
+
+TEST(NativeImporterErrors, UnknownKeys) {
+    std::string t = "zeroset: 1\ncamra: {}\nobjects: [{sphere: {}}]\n";
+    ExpectErrorAt(t, "camra", "unknown key 'camra' in the scene (expected: zeroset, camera, lights,");
+    ExpectErrorAt(WithObject("sphere: {center: [0, 0, 0], radiuss: 1}"), "radiuss",
+                  "unknown key 'radiuss' in 'sphere' (expected: center, radius)");
+    ExpectErrorAt(WithObject("sphere: {}\n    materiel: gold"), "materiel",
+                  "unknown key 'materiel' in an object");
+    ExpectErrorAt("zeroset: 1\ncamera: {location: [0, 0, -5], fov: 40}\nobjects: [{sphere: {}}]\n",
+                  "fov", "in 'camera' (expected: type, location, look_at, direction, right, up, "
+                         "sky, angle)");
+    ExpectErrorAt("zeroset: 1\nsettings: {widht: 10}\nobjects: [{sphere: {}}]\n", "widht",
+                  "unknown key 'widht' in 'settings'");
+    ExpectErrorAt("zeroset: 1\nmaterials: {m: {colour: 1}}\nobjects: [{sphere: {}}]\n", "colour",
+                  "unknown key 'colour' in a material");
+    ExpectErrorAt("zeroset: 1\nlights: [{pos: [0, 0, 0]}]\nobjects: [{sphere: {}}]\n", "pos",
+                  "unknown key 'pos' in a light (expected: position, color)");
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{move: [1, 2, 3]}]"), "move",
+                  "unknown transform 'move'");
+    ExpectErrorAt(WithObject("sphere: {radius: 1, radius: 2}"), "radius: 2",
+                  "duplicate key 'radius'");
+}
+
+TEST(NativeImporterErrors, WrongTypes) {
+    ExpectErrorAt(WithObject("sphere: {radius: abc}"), "abc", "expected a number, got 'abc'");
+    ExpectErrorAt(WithObject("sphere: {radius: \"2\"}"), "\"2\"", "expected a number, got '2'");
+    ExpectErrorAt(WithObject("sphere: {radius: [1]}"), "[1]", "expected a number, got a list of 1");
+    ExpectErrorAt(WithObject("sphere: {radius: }"), "radius", "expected a number, got nothing");
+    ExpectErrorAt(WithObject("sphere:\n      radius:\n      center: [0, 0, 0]"), "radius",
+                  "expected a number, got nothing");
+    ExpectErrorAt(WithObject("sphere: {radius: 0x10}"), "0x10", "expected a number");
+    ExpectErrorAt(WithObject("sphere: {radius: .inf}"), ".inf", "expected a number");
+    ExpectErrorAt(WithObject("sphere: {radius: 1e999}"), "1e999", "out of range");
+    ExpectErrorAt(WithObject("sphere: [1, 2]"), "[1, 2]", "expected a map for 'sphere', got a list");
+    ExpectErrorAt(WithObject("sphere: {}\n    inverse: maybe"), "maybe",
+                  "expected true or false, got 'maybe'");
+    ExpectErrorAt(WithObject("sphere: {}\n    name: {a: 1}"), "{a: 1}", "expected a string, got a map");
+    ExpectErrorAt("zeroset: 1\nsettings: {width: 12.5}\nobjects: [{sphere: {}}]\n", "12.5",
+                  "expected an integer, got '12.5'");
+    ExpectErrorAt("zeroset: 1\nobjects: {sphere: {}}\n", "{sphere", "expected a list for 'objects'");
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: {translate: [1, 0, 0]}"), "{translate",
+                  "expected a list for 'transform'");
+    ExpectErrorAt("- just\n- a list\n", "- just", "expected a map at the top level");
+    ExpectErrorAt("zeroset: 1\ncamera: {type: fisheye}\nobjects: [{sphere: {}}]\n", "fisheye",
+                  "unknown camera type 'fisheye'");
+    ExpectErrorAt(WithObject("torus: {sheets: middle}"), "middle", "unknown torus sheets 'middle'");
+}
+
+TEST(NativeImporterErrors, WrongVectorLengths) {
+    ExpectErrorAt(WithObject("sphere: {center: [1, 2]}"), "[1, 2]", "expected 3 numbers, got 2");
+    ExpectErrorAt(WithObject("sphere: {center: 5}"), "5}", "expected a list of 3 numbers, got '5'");
+    ExpectErrorAt("zeroset: 1\nbackground: [1, 1, 1, 1]\nobjects: [{sphere: {}}]\n", "[1, 1, 1, 1]",
+                  "expected 3 numbers, got 4");
+    ExpectErrorAt(WithObject("box: [[0, 0, 0]]"), "[[0", "expected 2 corners");
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{matrix: [1, 0, 0]}]"), "[1, 0, 0]",
+                  "expected 12 numbers, got 3");
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{rotate: [1, 0, 0, 0]}]"), "[1, 0, 0, 0]",
+                  "expected 3 numbers, got 4");
+}
+
+TEST(NativeImporterErrors, OutOfRangeValues) {
+    ExpectErrorAt(WithObject("sphere: {radius: 0}"), "0}", "radius must be > 0, got 0");
+    ExpectErrorAt(WithObject("sphere: {radius: -1.5}"), "-1.5", "radius must be > 0, got -1.5");
+    ExpectErrorAt(WithObject("torus: {major: 1, minor: 0}"), "0}", "minor must be > 0, got 0");
+    ExpectErrorAt(WithObject("torus: {major: -1}"), "-1", "major must be > 0");
+    ExpectErrorAt(WithObject("torus: {major: 1, minor: 0.5, sheets: inner}"), "inner",
+                  "needs a spindle torus");
+    ExpectErrorAt(WithObject("plane: {normal: [0, 0, 0]}"), "[0, 0, 0]", "normal must not be zero");
+    ExpectErrorAt(WithObject("box: {corner1: [0, 0, 0], corner2: [1, 0, 1]}"), "{corner1", "flat");
+    ExpectErrorAt("zeroset: 1\nsettings: {width: 0}\nobjects: [{sphere: {}}]\n", "0}",
+                  "width must be in 1..16384, got 0");
+    ExpectErrorAt("zeroset: 1\nsettings: {height: 1000000}\nobjects: [{sphere: {}}]\n", "1000000",
+                  "height must be in 1..16384, got 1000000");
+    ExpectErrorAt("zeroset: 1\nsettings: {antialias: 0}\nobjects: [{sphere: {}}]\n", "0}",
+                  "antialias must be in 1..");
+    ExpectErrorAt("zeroset: 1\nsettings: {max_depth: 0}\nobjects: [{sphere: {}}]\n", "0}",
+                  "max_depth must be in 1..256");
+    ExpectErrorAt("zeroset: 1\nmaterials: {m: {roughness: 0}}\nobjects: [{sphere: {}}]\n", "0}",
+                  "roughness must be > 0");
+    ExpectErrorAt("zeroset: 1\nmaterials: {m: {phong_size: -1}}\nobjects: [{sphere: {}}]\n", "-1",
+                  "phong_size must be >= 0");
+    ExpectErrorAt(WithObject("union: []"), "[]", "needs at least one object");
+}
+
+TEST(NativeImporterErrors, Camera) {
+    auto cam = [](const std::string &c) {
+        return "zeroset: 1\ncamera: {" + c + "}\nobjects: [{sphere: {}}]\n";
+    };
+    ExpectErrorAt(cam("location: [0, 1, 2], look_at: [0, 1, 2]"), "[0, 1, 2]}",
+                  "look_at equals location");
+    ExpectErrorAt(cam("direction: [0, 0, 0]"), "[0, 0, 0]", "direction must not be zero");
+    ExpectErrorAt(cam("up: [0, 0, 3]"), "[0, 0, 3]", "up is parallel to direction");
+    ExpectErrorAt(cam("angle: 180"), "180", "angle must be in (0, 180)");
+    // Caught by Validate, at the camera.
+    ExpectErrorAt(cam("location: [0, 0, 0], look_at: [0, 5, 0]"), "{location",
+                  "sky is parallel to the view direction");
+}
+
+TEST(NativeImporterErrors, UnknownMaterial) {
+    std::string t = "zeroset: 1\nmaterials: {gold: {}, red: {color: [1, 0, 0]}}\nobjects:\n"
+                    "  - sphere: {}\n    material: silver\n";
+    ExpectErrorAt(t, "silver", "unknown material 'silver' (defined: gold, red)");
+    ExpectErrorAt(WithObject("sphere: {}\n    material: gold"), "gold",
+                  "unknown material 'gold' (defined: none)");
+    // Inside a CSG child too.
+    ExpectErrorAt(WithObject("union: [{sphere: {}, material: tin}]"), "tin", "unknown material 'tin'");
+}
+
+TEST(NativeImporterErrors, UnknownSolver) {
+    ExpectErrorAt(WithObject("sphere: {}\n    solver: fastest"), "fastest",
+                  "unknown solver 'fastest' (expected one of: ");
+    Err e = ParseError(WithObject("sphere: {}\n    solver: fastest"));
+    for (std::string_view n : RootSolverNames())
+        EXPECT_NE(e.message.find(std::string(n)), std::string::npos) << n;
+    ExpectErrorAt("zeroset: 1\nsettings: {solver: Sturm}\nobjects: [{sphere: {}}]\n", "Sturm",
+                  "unknown solver 'Sturm'");
+}
+
+TEST(NativeImporterErrors, SingularTransform) {
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{translate: [1, 2, 3]}, {scale: 0}]"),
+                  "0}", "singular transform: scale has a zero component");
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{scale: [1, 0, 2]}]"), "[1, 0, 2]",
+                  "singular transform");
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{matrix: [1, 0, 0, 2, 0, 0, 0, 0, 1, "
+                             "0, 0, 0]}]"),
+                  "[1, 0, 0, 2", "singular transform: matrix has determinant 0");
+    // Each op invertible, the product not: 1e-200 twice underflows.
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{scale: 1e-200}, {scale: 1e-200}]"),
+                  "{scale", "singular transform");
+    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{translate: [1, 0, 0], rotate: [0, 0, 0]}]"),
+                  "{translate", "expected one transform per item");
+}
+
+TEST(NativeImporterErrors, ShapeCount) {
+    ExpectErrorAt(WithObject("sphere: {}\n    box: {}"), "box", "exactly one shape, got 'sphere' and 'box'");
+    ExpectErrorAt(WithObject("name: lonely"), "name", "an object needs a shape (one of: sphere,");
+    ExpectErrorAt(WithObject("sphere: {}\n    bounded_by: {name: b}"), "{name: b}", "needs a shape");
+}
+
+TEST(NativeImporterErrors, VersionEmptyAndNoObjects) {
+    ExpectErrorAt("objects: [{sphere: {}}]\n", "objects", "missing 'zeroset: 1'");
+    ExpectErrorAt("zeroset: 2\nobjects: [{sphere: {}}]\n", "2", "unsupported format version 2");
+    ExpectErrorAt("zeroset: one\nobjects: [{sphere: {}}]\n", "one", "expected a number");
+    ExpectErrorAt("zeroset: 1\n", "zeroset", "expected at least one object under 'objects'");
+    ExpectErrorAt("zeroset: 1\nobjects: []\n", "[]", "expected at least one object under 'objects'");
+    // An empty value is reported at its key.
+    ExpectErrorAt("zeroset: 1\nobjects:\ncamera: {}\n", "objects",
+                  "expected at least one object under 'objects'");
+    for (const char *empty : {"", "\n\n", "# nothing but a comment\n", "---\n"}) {
+        Err e = ParseError(empty);
+        ASSERT_TRUE(e.thrown) << "'" << empty << "'";
+        EXPECT_EQ(e.loc.line, 0);
+        EXPECT_EQ(e.loc.column, 0);
+        EXPECT_EQ(e.what, "t.yaml: error: " + e.message);
+        EXPECT_NE(e.message.find("empty"), std::string::npos) << e.what;
+    }
+}
+
+TEST(NativeImporterErrors, YamlSyntaxUsesYamlCppMark) {
+    // An unclosed flow sequence: yaml-cpp reports the end of the stream.
+    Err e = ParseError("zeroset: 1\nobjects: [{sphere: {}}\n");
+    ASSERT_TRUE(e.thrown);
+    EXPECT_EQ(e.loc.file, "t.yaml");
+    EXPECT_GE(e.loc.line, 2) << e.what;
+    EXPECT_GE(e.loc.column, 1) << e.what;
+    EXPECT_NE(e.message.find("end of sequence"), std::string::npos) << e.what;
+
+    // A tab-free but badly indented map: the place is the offending token.
+    std::string t = "zeroset: 1\nobjects:\n  - sphere: {}\n   bad: 1\n";
+    e = ParseError(t);
+    ASSERT_TRUE(e.thrown);
+    EXPECT_EQ(e.loc.line, 4) << e.what;
+}
+
+TEST(NativeImporterErrors, MissingAndUnreadableFile) {
+    const std::string missing = "/nonexistent-dir/scene.yaml";
+    try {
+        LoadNativeScene(missing);
+        FAIL() << "no error";
+    } catch (const SceneError &e) {
+        EXPECT_EQ(e.Loc().file, missing);
+        EXPECT_EQ(e.Loc().line, 0);
+        EXPECT_EQ(std::string(e.what()), missing + ": error: " + e.Message());
+        EXPECT_NE(e.Message().find("cannot open"), std::string::npos) << e.what();
+    }
+    const std::string dir = std::filesystem::temp_directory_path().string();
+    try {
+        LoadNativeScene(dir);
+        FAIL() << "no error";
+    } catch (const SceneError &e) {
+        EXPECT_EQ(e.Loc().file, dir);
+        EXPECT_NE(e.Message().find("directory"), std::string::npos) << e.what();
+    }
+}
+
+TEST(NativeImporter, LoadsFromFileWithItsPath) {
+    auto path = std::filesystem::temp_directory_path() /
+                ("zeroset_scene_test_" + std::to_string(getpid()) + ".yaml");
+    {
+        std::ofstream out(path);
+        out << "zeroset: 1\nobjects:\n  - sphere: {radius: 2}\n  - sphere: {radius: -2}\n";
+    }
+    try {
+        LoadNativeScene(path.string());
+        ADD_FAILURE() << "no error";
+    } catch (const SceneError &e) {
+        EXPECT_EQ(e.Loc().file, path.string());
+        EXPECT_EQ(e.Loc().line, 4);
+        EXPECT_EQ(e.Loc().column, 22);
+    }
+    {
+        std::ofstream out(path);
+        out << "zeroset: 1\nobjects:\n  - sphere: {radius: 2}\n";
+    }
+    SceneDesc s = LoadNativeScene(path.string());
+    EXPECT_EQ(s.path, path.string());
+    EXPECT_EQ(std::get<SphereDesc>(Only(s).shape).radius, 2);
+    EXPECT_EQ(s.objects[0].loc.file, path.string());
+    std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace zs
