@@ -46,16 +46,19 @@ target_link_libraries(zeroset_exporters PUBLIC zeroset_core)
 add_subdirectory(exporters)
 
 
+add_library(zeroset_cli STATIC)
+target_link_libraries(zeroset_cli PUBLIC zeroset_importers zeroset_exporters zeroset_image
+                      CLI11::CLI11)
 add_executable(zeroset)
-target_link_libraries(zeroset PRIVATE zeroset_importers zeroset_exporters zeroset_image CLI11::CLI11)
+target_link_libraries(zeroset PRIVATE zeroset_cli)
 add_subdirectory(cli)
 
 if(ZEROSET_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)
     add_executable(zeroset_tests)
-    target_link_libraries(zeroset_tests PRIVATE zeroset_importers zeroset_exporters zeroset_image
-                          PkgConfig::MPFR GTest::gtest GTest::gtest_main)
+    target_link_libraries(zeroset_tests PRIVATE zeroset_cli zeroset_importers zeroset_exporters
+                          zeroset_image PkgConfig::MPFR GTest::gtest GTest::gtest_main)
     target_compile_definitions(zeroset_tests PRIVATE
         ZEROSET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         ZEROSET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -2,8 +2,12 @@
 file(READ ${PROJECT_SOURCE_DIR}/scenes/showcase.yaml ZEROSET_SHOWCASE_YAML)
 configure_file(showcase.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/showcase.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/showcase.yaml)
-target_include_directories(zeroset PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_sources(zeroset PRIVATE
-    main.cpp
+
+# The commands live in a library so the tests can call them (compare) without a process.
+target_include_directories(zeroset_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_sources(zeroset_cli PRIVATE
+    compare.cpp
+    export_compare_commands.cpp
     render_command.cpp
 )
+target_sources(zeroset PRIVATE main.cpp)

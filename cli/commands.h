@@ -12,6 +12,8 @@ namespace zs::cli {
 
 // Registers a subcommand; `run` is set to the function main() calls when it was chosen.
 void AddRenderCommand(CLI::App &app, std::function<int()> &run);
+void AddExportCommand(CLI::App &app, std::function<int()> &run);
+void AddCompareCommand(CLI::App &app, std::function<int()> &run);
 
 // Loads SCENE, or the built-in showcase when the path is empty.
 SceneDesc LoadSceneOrShowcase(const std::string &path);

@@ -9,6 +9,8 @@ int main(int argc, char **argv) {
     app.require_subcommand(1);
     std::function<int()> run;
     zs::cli::AddRenderCommand(app, run);
+    zs::cli::AddExportCommand(app, run);
+    zs::cli::AddCompareCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {

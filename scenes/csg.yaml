@@ -14,7 +14,7 @@ objects:
     merge:
       - torus: { major: 1, minor: 0.3 }
       - cylinder: { radius: 0.25 }
-        clipped_by: { box: { corner1: [-2, -0.25, -2], corner2: [2, 0.25, 2] } }
+        clipped_by: { box: { corner1: [-2, -1.5, -2], corner2: [2, 1.5, 2] } }
         transform: [ { rotate: [0, 0, 90] } ]
     material: red
     transform: [ { rotate: [-40, 0, 0] }, { translate: [-3, 0.3, 0] } ]

@@ -42,6 +42,6 @@ objects:
     hyperboloid2: { a: 0.5, b: 0.5 }
     bounded_by: { box: { corner1: [-1.2, -1.4, -1.2], corner2: [1.2, 1.4, 1.2] } }
     material: a
-    transform: [ { scale: 0.8 }, { translate: [0, 2.4, 4] } ]
+    transform: [ { scale: 0.7 }, { translate: [0, 0.6, 4.5] } ]
   - plane: { normal: [0, 1, 0], distance: -1.5 }
     material: { color: [0.6, 0.6, 0.6] }

@@ -2,7 +2,7 @@
 # Rendered by `zeroset render` when no scene is given (the binary embeds this file).
 zeroset: 1
 settings: { width: 640, height: 360, antialias: 2 }
-camera: { location: [0, 3.2, -9], look_at: [0, 0.6, 0], angle: 50 }
+camera: { location: [0, 3.4, -10.5], look_at: [0, 0.5, 0], angle: 50 }
 background: [0.05, 0.07, 0.12]
 lights:
   - { position: [-8, 12, -10], color: [0.9, 0.9, 0.9] }

@@ -18,7 +18,7 @@ struct RunResult {
     std::string output;  // stdout and stderr
 };
 
-RunResult Run(const std::string &args) {
+RunResult RunZeroset(const std::string &args) {
     const char *exe = std::getenv("ZEROSET_EXE");
     std::string cmd = std::string(exe ? exe : ZEROSET_BINARY_DIR "/zeroset") + " " + args + " 2>&1";
     RunResult r;
@@ -42,10 +42,10 @@ fs::path TempDir(const std::string &name) {
 void WriteFile(const fs::path &p, const std::string &text) { std::ofstream(p) << text; }
 
 TEST(Cli, HelpExitsZero) {
-    RunResult r = Run("--help");
+    RunResult r = RunZeroset("--help");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("render"), std::string::npos) << r.output;
-    r = Run("render --help");
+    r = RunZeroset("render --help");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("--solver"), std::string::npos) << r.output;
 }
@@ -55,7 +55,7 @@ TEST(Cli, RendersASceneToPng) {
     WriteFile(d / "s.yaml",
               "zeroset: 1\ncamera: {location: [0, 0, -4], look_at: [0, 0, 0]}\n"
               "lights: [{position: [5, 5, -5]}]\nobjects:\n  - sphere: {radius: 1}\n");
-    RunResult r = Run("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
+    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
                       " --width 32 --height 24 --aov depth,normal,mask -q");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "out.png"));
@@ -68,7 +68,7 @@ TEST(Cli, BadSceneExitsOneWithLocationAndNoImage) {
     fs::path d = TempDir("bad");
     WriteFile(d / "bad.yaml",
               "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n  - sphere: {radius: -2}\n");
-    RunResult r = Run("render " + (d / "bad.yaml").string() + " -o " + (d / "out.png").string());
+    RunResult r = RunZeroset("render " + (d / "bad.yaml").string() + " -o " + (d / "out.png").string());
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("bad.yaml:4:"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("error:"), std::string::npos) << r.output;
@@ -77,7 +77,7 @@ TEST(Cli, BadSceneExitsOneWithLocationAndNoImage) {
 
 TEST(Cli, MissingSceneFileExitsOne) {
     fs::path d = TempDir("missing");
-    RunResult r = Run("render " + (d / "nope.yaml").string() + " -o " + (d / "out.png").string());
+    RunResult r = RunZeroset("render " + (d / "nope.yaml").string() + " -o " + (d / "out.png").string());
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("nope.yaml"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.png"));
@@ -86,7 +86,7 @@ TEST(Cli, MissingSceneFileExitsOne) {
 TEST(Cli, UnwritableOutputExitsOneWithoutLeftovers) {
     fs::path d = TempDir("unwritable");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
-    RunResult r = Run("render " + (d / "s.yaml").string() + " -o " +
+    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
                       (d / "no-such-dir" / "out.png").string() + " --width 8 --height 8 -q");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_FALSE(fs::exists(d / "no-such-dir"));
@@ -95,7 +95,7 @@ TEST(Cli, UnwritableOutputExitsOneWithoutLeftovers) {
 TEST(Cli, UnknownSolverIsRefused) {
     fs::path d = TempDir("solver");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
-    RunResult r = Run("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
+    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
                       " --solver bogus -q");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("bogus"), std::string::npos) << r.output;

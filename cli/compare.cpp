@@ -1,0 +1,452 @@
+#include "cli/compare.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/render/aov.h"
+#include "core/render/render.h"
+#include "core/solvers/root_solver.h"
+#include "exporters/pov/pov_exporter.h"
+#include "exporters/pov/pov_runner.h"
+
+namespace zs::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double CpuSeconds() {
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+float SrgbEncode(float v) {
+    v = std::clamp(v, 0.f, 1.f);
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
+}
+
+Image SrgbEncoded(const Image &img) {
+    Image out = img;
+    for (float &v : out.pixels) v = SrgbEncode(v);
+    return out;
+}
+
+// The same scene with every object forced onto one solver (for the reference re-trace).
+ObjectDesc WithSolver(const ObjectDesc &o, const std::string &solver) {
+    ObjectDesc c = o;
+    c.solver = solver;
+    if (auto *csg = std::get_if<CsgDesc>(&c.shape))
+        for (ObjectDesc &child : csg->children) child = WithSolver(child, solver);
+    if (c.boundedBy) c.boundedBy = std::make_shared<ObjectDesc>(WithSolver(*c.boundedBy, solver));
+    if (c.clippedBy) c.clippedBy = std::make_shared<ObjectDesc>(WithSolver(*c.clippedBy, solver));
+    return c;
+}
+
+SceneDesc WithSolver(const SceneDesc &s, const std::string &solver) {
+    SceneDesc c = s;
+    for (ObjectDesc &o : c.objects) o = WithSolver(o, solver);
+    return c;
+}
+
+std::string ReferenceSolverName() {
+    for (const char *name : {"reference", "sturm"})
+        if (FindRootSolver(name)) return name;
+    return "auto";
+}
+
+// The reference re-trace of one pixel: its centre ray, and four rays a thousandth of a pixel away,
+// which tell whether the pixel sits on a silhouette within tolerance.
+struct Verdict {
+    bool hit = false;
+    bool onSilhouette = false;
+    double depth = 0;
+    Vec3 normal;
+};
+
+Verdict Retrace(const RenderScene &ref, int x, int y) {
+    const Camera &cam = ref.GetCamera();
+    Verdict v;
+    Ray r = cam.GenerateRay(x + 0.5, y + 0.5);
+    if (auto si = ref.FirstHit(r)) {
+        v.hit = true;
+        v.depth = Distance(si->p, cam.Location());
+        v.normal = FaceForward(si->n, -r.d);
+    }
+    const double e = 1e-3;
+    const double offsets[4][2] = {{e, 0}, {-e, 0}, {0, e}, {0, -e}};
+    for (const auto &o : offsets) {
+        auto si = ref.FirstHit(cam.GenerateRay(x + 0.5 + o[0], y + 0.5 + o[1]));
+        if (si.has_value() != v.hit) v.onSilhouette = true;
+        // A jump in depth within a thousandth of a pixel is an occluding edge.
+        if (si && v.hit &&
+            std::abs(Distance(si->p, cam.Location()) - v.depth) > 1e-3 * v.depth)
+            v.onSilhouette = true;
+    }
+    return v;
+}
+
+double AngleDegrees(const Vec3 &a, const Vec3 &b) {
+    double la = Length(a), lb = Length(b);
+    if (!(la > 0) || !(lb > 0)) return 180;
+    double c = std::clamp(Dot(a, b) / (la * lb), -1.0, 1.0);
+    // atan2 of |a x b| and a.b is accurate for small angles, unlike acos.
+    return Degrees(std::atan2(Length(Cross(a, b)) / (la * lb), c));
+}
+
+Vec3 DecodeNormal(const float *p) {
+    return {DecodeNormalChannel(p[0]), DecodeNormalChannel(p[1]), DecodeNormalChannel(p[2])};
+}
+
+// Grey or colour image in [0, 1] for the report.
+void WriteReportImage(const fs::path &path, const Image &img, bool srgb) {
+    ImageWriteOptions o;
+    o.srgb = srgb;
+    WriteImage(path.string(), img, o);
+}
+
+std::string Fmt(const char *fmt, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+}
+
+std::string HtmlEscape(const std::string &s) {
+    std::string o;
+    for (char c : s) {
+        if (c == '<') o += "&lt;";
+        else if (c == '>') o += "&gt;";
+        else if (c == '&') o += "&amp;";
+        else o += c;
+    }
+    return o;
+}
+
+void WriteHtmlReport(const fs::path &dir, const std::string &title, const CompareOutcome &out,
+                     const CompareOptions &opt) {
+    std::ofstream h(dir / "report.html");
+    h << "<!doctype html><html><head><meta charset='utf-8'><title>zeroset compare: "
+      << HtmlEscape(title) << "</title><style>"
+      << "body{font-family:sans-serif;margin:2em;background:#fafafa;color:#222}"
+      << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:4px 8px;"
+      << "text-align:right}th{background:#eee}.pass{color:#070;font-weight:bold}"
+      << ".fail{color:#b00;font-weight:bold}figure{display:inline-block;margin:0 1em 1em 0}"
+      << "img{image-rendering:pixelated;width:" << std::max(opt.width, 320)
+      << "px;border:1px solid #999}figcaption{font-size:90%}</style></head><body>";
+    h << "<h1>zeroset vs POV-Ray 3.7: " << HtmlEscape(title) << "</h1>";
+    h << "<p>" << opt.width << "&times;" << opt.height
+      << ", one ray per pixel centre in both renderers, " << out.threads << " thread(s).</p>";
+    h << "<h2>Summary</h2><table><tr><th>image</th><th>result</th><th>pixels compared</th>"
+      << "<th>over threshold</th><th>worst</th><th>POV-Ray wrong</th><th>zeroset wrong</th>"
+      << "<th>within tolerance</th><th>OIIO mean</th><th>rms</th><th>PSNR</th><th>max</th>"
+      << "<th>max at</th><th>nwarn</th><th>nfail</th><th>what</th></tr>";
+    for (const ImageCheck &c : out.checks) {
+        h << "<tr><td>" << c.name << "</td><td class='" << (c.pass ? "pass'>pass" : "fail'>FAIL")
+          << "</td><td>" << c.pixelsCompared << "</td><td>" << c.pixelsOver << "</td><td>"
+          << Fmt("%.3g", c.worst) << "</td><td>" << c.arbitration.povrayWrong << "</td><td>"
+          << c.arbitration.zerosetWrong << "</td><td>" << c.arbitration.withinTolerance
+          << "</td><td>" << Fmt("%.3g", c.stats.meanError) << "</td><td>"
+          << Fmt("%.3g", c.stats.rmsError) << "</td><td>" << Fmt("%.1f", c.stats.psnr)
+          << "</td><td>" << Fmt("%.3g", c.stats.maxError) << "</td><td>(" << c.stats.maxX << ", "
+          << c.stats.maxY << ")</td><td>" << c.stats.nWarn << "</td><td>" << c.stats.nFail
+          << "</td><td style='text-align:left'>" << HtmlEscape(c.detail) << "</td></tr>";
+    }
+    h << "</table>";
+    h << "<h2>Time</h2><table><tr><th></th><th>trace (wall) s</th><th>CPU s</th></tr>"
+      << "<tr><td>zeroset</td><td>" << Fmt("%.3f", out.nativeSeconds) << "</td><td>"
+      << Fmt("%.3f", out.nativeCpuSeconds) << "</td></tr><tr><td>POV-Ray</td><td>"
+      << Fmt("%.3f", out.povTraceSeconds) << "</td><td>" << Fmt("%.3f", out.povCpuSeconds)
+      << "</td></tr><tr><td>POV-Ray / zeroset</td><td>"
+      << Fmt("%.2f", out.nativeSeconds > 0 ? out.povTraceSeconds / out.nativeSeconds : 0)
+      << "</td><td>"
+      << Fmt("%.2f", out.nativeCpuSeconds > 0 ? out.povCpuSeconds / out.nativeCpuSeconds : 0)
+      << "</td></tr></table>";
+    auto fig = [&](const char *file, const char *caption) {
+        h << "<figure><img src='" << file << "'><figcaption>" << caption << "</figcaption></figure>";
+    };
+    for (const char *name : {"beauty", "mask", "depth", "normal"}) {
+        h << "<h2>" << name << "</h2>";
+        std::string z = std::string("zeroset.") + name + ".png",
+                    p = std::string("povray.") + name + ".png",
+                    d = std::string("diff.") + name + ".png";
+        fig(z.c_str(), "zeroset");
+        fig(p.c_str(), "POV-Ray");
+        fig(d.c_str(), "difference (black: none; white: at or over the threshold)");
+    }
+    if (!out.povWarnings.empty()) {
+        h << "<h2>POV-Ray warnings</h2><ul>";
+        for (const auto &w : out.povWarnings) h << "<li>" << HtmlEscape(w) << "</li>";
+        h << "</ul>";
+    }
+    h << "<p>Arbitration: each disputed pixel is re-traced by zeroset with the reference solver ("
+      << HtmlEscape(ReferenceSolverName())
+      << "); a pixel whose coverage or depth changes within a thousandth of a pixel is on a "
+         "silhouette and counts as within tolerance.</p></body></html>\n";
+}
+
+}  // namespace
+
+CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &opt) {
+    CompareOutcome out;
+    const int w = opt.width, h = opt.height;
+    const CompareThresholds &th = opt.thresholds;
+
+    // Where the files go.
+    fs::path dir;
+    bool temporary = opt.reportDir.empty();
+    if (temporary) {
+        char pattern[] = "/tmp/zeroset-compare-XXXXXX";
+        if (!mkdtemp(pattern)) {
+            out.message = "cannot create a temporary folder";
+            return out;
+        }
+        dir = pattern;
+    } else {
+        dir = opt.reportDir;
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) {
+            out.message = "cannot create the report folder '" + dir.string() + "': " + ec.message();
+            return out;
+        }
+    }
+    struct Cleanup {
+        fs::path d;
+        bool on;
+        ~Cleanup() {
+            std::error_code ec;
+            if (on) fs::remove_all(d, ec);
+        }
+    } cleanup{dir, temporary};
+
+    // Native render, with geometry.
+    const std::string solver = opt.solver.empty() ? scene.settings.solver : opt.solver;
+    RenderScene native(scene, solver, w, h);
+    RenderOptions ro;
+    ro.width = w;
+    ro.height = h;
+    ro.antialias = 1;
+    ro.maxDepth = scene.settings.maxDepth;
+    ro.threads = opt.threads;
+    ro.geometry = true;
+    double cpu0 = CpuSeconds();
+    RenderResult nat = native.Render(ro);
+    out.nativeCpuSeconds = CpuSeconds() - cpu0;
+    out.nativeSeconds = nat.seconds;
+    out.threads = nat.threads;
+
+    // One depth scale for both: the farthest covered pixel, with a margin.
+    double farthest = 0;
+    for (size_t i = 0; i < nat.mask.pixels.size(); ++i)
+        if (nat.mask.pixels[i] > 0) farthest = std::max(farthest, double(nat.depth.pixels[i]));
+    const double depthMax = std::max(1.0, farthest * 1.25);
+
+    // POV-Ray renders of the exported scene, one per mode.
+    struct Mode {
+        const char *name;
+        PovExportOptions::Mode mode;
+        Image image;
+    };
+    Mode modes[4] = {{"beauty", PovExportOptions::Mode::Beauty, {}},
+                     {"mask", PovExportOptions::Mode::Mask, {}},
+                     {"depth", PovExportOptions::Mode::Depth, {}},
+                     {"normal", PovExportOptions::Mode::Normal, {}}};
+    out.povTraceSeconds = out.povCpuSeconds = 0;
+    for (Mode &m : modes) {
+        PovExportOptions eo;
+        eo.mode = m.mode;
+        eo.width = w;
+        eo.height = h;
+        eo.depthMax = depthMax;
+        std::string pov;
+        try {
+            pov = ExportPov(scene, eo);
+        } catch (const SceneError &e) {
+            out.message = std::string("the scene cannot be exported to POV-Ray: ") + e.what();
+            return out;
+        }
+        fs::path povFile = dir / (std::string("scene.") + m.name + ".pov");
+        std::ofstream(povFile) << pov;
+        fs::path png = dir / (std::string("povray.") + m.name + ".raw.png");
+        PovRunOptions po;
+        po.linear16 = true;
+        po.threads = nat.threads;
+        po.executable = opt.povray;
+        PovRunResult r = RunPovray(povFile.string(), png.string(), w, h, po);
+        if (!r.Ok()) {
+            out.message = "POV-Ray could not render the " + std::string(m.name) +
+                          " image: " + r.message;
+            return out;
+        }
+        for (const auto &warning : r.warnings) out.povWarnings.push_back(warning);
+        if (m.mode == PovExportOptions::Mode::Beauty) {
+            out.povTraceSeconds = r.traceSeconds;
+            out.povCpuSeconds = r.traceCpuSeconds;
+            out.povWallSeconds = r.wallSeconds;
+        }
+        std::string err;
+        if (!ReadImage(png.string(), &m.image, &err)) {
+            out.message = "cannot read POV-Ray's image: " + err;
+            return out;
+        }
+    }
+    const Image povBeauty = TakeChannels(modes[0].image, 3);
+    const Image povMask = TakeChannels(modes[1].image, 1);
+    const Image povDepth = TakeChannels(modes[2].image, 1);
+    const Image povNormal = TakeChannels(modes[3].image, 3);
+
+    // The reference scene, for arbitration.
+    const std::string refSolver = ReferenceSolverName();
+    RenderScene reference(WithSolver(scene, refSolver), refSolver, w, h);
+    const int pixels = w * h;
+
+    // Coverage.
+    ImageCheck mask{"mask", {}, pixels, 0, 0, {}, false, ""};
+    Image natMask = nat.mask;
+    Image povMaskBinary(w, h, 1);
+    std::vector<char> bothCover(pixels, 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            int i = y * w + x;
+            bool n = nat.mask.pixels[i] > 0.5f, p = povMask.pixels[i] > 0.5f;
+            povMaskBinary.pixels[i] = p ? 1.f : 0.f;
+            bothCover[i] = n && p;
+            if (n == p) continue;
+            ++mask.pixelsOver;
+            Verdict v = Retrace(reference, x, y);
+            if (v.onSilhouette) ++mask.arbitration.withinTolerance;
+            else if (v.hit == n) ++mask.arbitration.povrayWrong;
+            else ++mask.arbitration.zerosetWrong;
+        }
+    mask.stats = CompareImages(natMask, povMaskBinary, 0.5f, 0.5f);
+    mask.worst = double(mask.pixelsOver) / pixels;
+    mask.pass = mask.worst <= th.maskFraction && mask.arbitration.zerosetWrong == 0;
+    mask.detail = "coverage differs on at most " + Fmt("%g", th.maskFraction * 100) +
+                  "% of pixels, none where the reference sides with POV-Ray";
+
+    // Depth and normal on pixels both cover.
+    ImageCheck depth{"depth", {}, 0, 0, 0, {}, false, ""};
+    ImageCheck normal{"normal", {}, 0, 0, 0, {}, false, ""};
+    Image natDepthEnc = EncodeDepthImage(nat.depth, nat.mask, depthMax);
+    Image natNormalEnc = EncodeNormalImage(nat.normal, nat.mask);
+    Image povDepthMasked(w, h, 1), povNormalMasked(w, h, 3);
+    for (int i = 0; i < pixels; ++i) {
+        if (nat.mask.pixels[i] > 0.5f || povMaskBinary.pixels[i] > 0) {
+            povDepthMasked.pixels[i] = povMaskBinary.pixels[i] > 0 ? povDepth.pixels[i] : 0;
+            for (int c = 0; c < 3; ++c)
+                povNormalMasked.pixels[i * 3 + c] =
+                    povMaskBinary.pixels[i] > 0 ? povNormal.pixels[i * 3 + c] : 0;
+        }
+        if (!bothCover[i]) continue;
+        int x = i % w, y = i / w;
+        ++depth.pixelsCompared;
+        ++normal.pixelsCompared;
+        double dn = nat.depth.pixels[i], dp = povDepth.pixels[i] * depthMax;
+        double rel = std::abs(dn - dp) / std::max(dn, 1e-12);
+        depth.worst = std::max(depth.worst, rel);
+        Vec3 nn{nat.normal.pixels[i * 3], nat.normal.pixels[i * 3 + 1], nat.normal.pixels[i * 3 + 2]};
+        Vec3 np = DecodeNormal(&povNormal.pixels[i * 3]);
+        double angle = AngleDegrees(nn, np);
+        normal.worst = std::max(normal.worst, angle);
+        bool depthOver = rel > th.depthRelative, normalOver = angle > th.normalDegrees;
+        if (!depthOver && !normalOver) continue;
+        Verdict v = Retrace(reference, x, y);
+        if (depthOver) {
+            ++depth.pixelsOver;
+            double en = std::abs(dn - v.depth) / v.depth, ep = std::abs(dp - v.depth) / v.depth;
+            if (v.onSilhouette || !v.hit) ++depth.arbitration.withinTolerance;
+            else if (en <= th.depthRelative && ep > th.depthRelative) ++depth.arbitration.povrayWrong;
+            else if (en > th.depthRelative) ++depth.arbitration.zerosetWrong;
+            else ++depth.arbitration.withinTolerance;
+        }
+        if (normalOver) {
+            ++normal.pixelsOver;
+            double an = AngleDegrees(nn, v.normal), ap = AngleDegrees(np, v.normal);
+            if (v.onSilhouette || !v.hit) ++normal.arbitration.withinTolerance;
+            else if (an <= th.normalDegrees && ap > th.normalDegrees) ++normal.arbitration.povrayWrong;
+            else if (an > th.normalDegrees) ++normal.arbitration.zerosetWrong;
+            else ++normal.arbitration.withinTolerance;
+        }
+    }
+    depth.stats = CompareImages(natDepthEnc, povDepthMasked, 1e-3f, 5e-4f);
+    normal.stats = CompareImages(natNormalEnc, povNormalMasked, 1e-3f, 5e-4f);
+    depth.pass = depth.arbitration.zerosetWrong == 0 &&
+                 depth.pixelsOver == depth.arbitration.povrayWrong + depth.arbitration.withinTolerance;
+    depth.detail = "relative depth difference at most " + Fmt("%g", th.depthRelative) +
+                   " where both cover, except where the reference shows POV-Ray wrong or a silhouette";
+    normal.pass = normal.arbitration.zerosetWrong == 0;
+    normal.detail = "normals within " + Fmt("%g", th.normalDegrees) +
+                    " degrees where both cover, except where the reference shows POV-Ray wrong or a silhouette";
+
+    // Beauty, compared as a person sees it: both sRGB-encoded.
+    ImageCheck beauty{"beauty", {}, pixels, 0, 0, {}, false, ""};
+    Image natB = SrgbEncoded(nat.beauty), povB = SrgbEncoded(povBeauty);
+    beauty.stats = CompareImages(natB, povB, float(th.beautyPixel), float(th.beautyPixel) / 2);
+    beauty.pixelsOver = int(beauty.stats.nFail);
+    beauty.worst = beauty.stats.maxError;
+    beauty.pass = !beauty.stats.error && beauty.stats.meanError <= th.beautyMean &&
+                  double(beauty.stats.nFail) / pixels <= th.beautyFraction;
+    beauty.detail = "sRGB mean error at most " + Fmt("%g", th.beautyMean) + ", at most " +
+                    Fmt("%g", th.beautyFraction * 100) + "% of pixels over " +
+                    Fmt("%g", th.beautyPixel);
+
+    out.checks = {beauty, mask, depth, normal};
+    bool pass = true;
+    for (const ImageCheck &c : out.checks) pass &= c.pass;
+    out.exitCode = pass ? 0 : 1;
+
+    if (!temporary) {
+        WriteReportImage(dir / "zeroset.beauty.png", nat.beauty, true);
+        WriteReportImage(dir / "povray.beauty.png", povBeauty, true);
+        WriteReportImage(dir / "diff.beauty.png", DifferenceHeatMap(natB, povB, float(th.beautyPixel)), false);
+        WriteReportImage(dir / "zeroset.mask.png", natMask, false);
+        WriteReportImage(dir / "povray.mask.png", povMaskBinary, false);
+        WriteReportImage(dir / "diff.mask.png", DifferenceHeatMap(natMask, povMaskBinary, 1), false);
+        WriteReportImage(dir / "zeroset.depth.png", natDepthEnc, false);
+        WriteReportImage(dir / "povray.depth.png", povDepthMasked, false);
+        WriteReportImage(dir / "diff.depth.png",
+                         DifferenceHeatMap(natDepthEnc, povDepthMasked, float(th.depthRelative)), false);
+        WriteReportImage(dir / "zeroset.normal.png", natNormalEnc, false);
+        WriteReportImage(dir / "povray.normal.png", povNormalMasked, false);
+        WriteReportImage(dir / "diff.normal.png",
+                         DifferenceHeatMap(natNormalEnc, povNormalMasked,
+                                           float(Radians(th.normalDegrees) / kPi)), false);
+        WriteHtmlReport(dir, scene.path, out, opt);
+        out.reportPath = (dir / "report.html").string();
+    }
+    return out;
+}
+
+std::string FormatSummary(const std::string &sceneName, const CompareOutcome &out) {
+    std::ostringstream s;
+    s << "compare " << sceneName << ": " << (out.exitCode == 0 ? "PASS" : "FAIL") << "\n";
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-7s %-5s %9s %9s %10s %8s %8s %8s\n", "image", "", "compared",
+                  "over", "worst", "pov-bad", "zs-bad", "in-tol");
+    s << line;
+    for (const ImageCheck &c : out.checks) {
+        std::snprintf(line, sizeof line, "  %-7s %-5s %9d %9d %10.3g %8d %8d %8d\n", c.name.c_str(),
+                      c.pass ? "ok" : "FAIL", c.pixelsCompared, c.pixelsOver, c.worst,
+                      c.arbitration.povrayWrong, c.arbitration.zerosetWrong,
+                      c.arbitration.withinTolerance);
+        s << line;
+    }
+    std::snprintf(line, sizeof line,
+                  "  time: zeroset %.3f s (CPU %.3f s), POV-Ray trace %.3f s (CPU %.3f s), "
+                  "POV-Ray/zeroset %.2fx wall, %.2fx CPU, %d thread(s)\n",
+                  out.nativeSeconds, out.nativeCpuSeconds, out.povTraceSeconds, out.povCpuSeconds,
+                  out.nativeSeconds > 0 ? out.povTraceSeconds / out.nativeSeconds : 0,
+                  out.nativeCpuSeconds > 0 ? out.povCpuSeconds / out.nativeCpuSeconds : 0,
+                  out.threads);
+    s << line;
+    if (!out.reportPath.empty()) s << "  report: " << out.reportPath << "\n";
+    return s.str();
+}
+
+}  // namespace zs::cli

@@ -1,0 +1,65 @@
+// zeroset compare: the same scene rendered natively and by POV-Ray 3.7, compared image by image
+// (beauty, coverage mask, depth, normal) with OpenImageIO, and every disagreement on coverage,
+// depth or normal arbitrated by re-tracing the pixel with the high-precision reference solver.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/render/image_compare.h"
+#include "core/render/image_io.h"
+#include "core/scene/scene.h"
+
+namespace zs::cli {
+
+struct CompareThresholds {
+    double maskFraction = 0.0005;   // at most 0.05% of pixels may differ in coverage...
+    double depthRelative = 1e-3;    // ...depth may differ by this much, relative, where both cover
+    double normalDegrees = 0.1;     // ...and normals by this angle
+    double beautyMean = 0.004;      // beauty (sRGB-encoded): mean error
+    double beautyPixel = 0.02;      //   a pixel fails above this difference...
+    double beautyFraction = 0.005;  //   ...and at most this fraction may fail
+};
+
+struct CompareOptions {
+    int width = 160, height = 120;
+    int threads = 0;                // both renderers; 0: all cores
+    std::string solver;             // native solver for objects naming none (default: the scene's)
+    std::string reportDir;          // empty: a temporary folder, removed afterwards
+    std::string povray = "povray";
+    CompareThresholds thresholds;
+};
+
+// Who was right where the two renderers disagree, by the reference re-trace.
+struct Arbitration {
+    int povrayWrong = 0, zerosetWrong = 0, withinTolerance = 0;
+    int Total() const { return povrayWrong + zerosetWrong + withinTolerance; }
+};
+
+struct ImageCheck {
+    std::string name;     // "beauty", "mask", "depth", "normal"
+    CompareStats stats;   // OIIO's numbers on the stored images
+    int pixelsCompared = 0, pixelsOver = 0;  // pixels considered / over the threshold
+    double worst = 0;     // largest difference in the check's own unit (relative depth, degrees, ...)
+    Arbitration arbitration;
+    bool pass = false;
+    std::string detail;   // one line: what was checked against what
+};
+
+struct CompareOutcome {
+    int exitCode = 2;     // 0 within thresholds, 1 not, 2 a renderer could not run
+    std::string message;  // why it could not run
+    std::vector<ImageCheck> checks;
+    double nativeSeconds = 0, nativeCpuSeconds = 0;
+    double povTraceSeconds = -1, povCpuSeconds = -1, povWallSeconds = 0;
+    int threads = 1;
+    std::vector<std::string> povWarnings;
+    std::string reportPath;  // the HTML report, if written
+};
+
+CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &options);
+
+// The summary table printed by the command.
+std::string FormatSummary(const std::string &sceneName, const CompareOutcome &outcome);
+
+}  // namespace zs::cli

@@ -1,0 +1,128 @@
+// zeroset export SCENE -o OUT.pov [--mode beauty|mask|depth|normal] [--approximate]
+// zeroset compare SCENE [--width W --height H --report DIR --threads N --solver S ...]
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli/commands.h"
+#include "cli/compare.h"
+#include "exporters/pov/pov_exporter.h"
+
+namespace zs::cli {
+
+namespace {
+
+struct ExportArgs {
+    std::string scene, output, mode = "beauty";
+    int width = 0, height = 0;
+    double depthMax = 100;
+    bool approximate = false;
+};
+
+int RunExport(const ExportArgs &a) {
+    SceneDesc scene = LoadSceneOrShowcase(a.scene);
+    PovExportOptions o;
+    if (a.mode == "beauty") o.mode = PovExportOptions::Mode::Beauty;
+    else if (a.mode == "mask") o.mode = PovExportOptions::Mode::Mask;
+    else if (a.mode == "depth") o.mode = PovExportOptions::Mode::Depth;
+    else if (a.mode == "normal") o.mode = PovExportOptions::Mode::Normal;
+    o.width = a.width > 0 ? a.width : scene.settings.width;
+    o.height = a.height > 0 ? a.height : scene.settings.height;
+    o.depthMax = a.depthMax;
+    o.approximate = a.approximate;
+    std::string text = ExportPov(scene, o);  // throws SceneError: nothing is written
+    if (a.output.empty() || a.output == "-") {
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        return 0;
+    }
+    // Write beside the target and rename, so a failure leaves no partial file.
+    std::filesystem::path target(a.output);
+    std::filesystem::path tmp = target.parent_path() / (".zeroset-tmp-" + target.filename().string());
+    {
+        std::ofstream f(tmp);
+        f << text;
+        if (!f) {
+            std::error_code ec;
+            std::filesystem::remove(tmp, ec);
+            std::fprintf(stderr, "zeroset: error: cannot write '%s'\n", a.output.c_str());
+            return 1;
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        std::fprintf(stderr, "zeroset: error: cannot write '%s'\n", a.output.c_str());
+        return 1;
+    }
+    return 0;
+}
+
+struct CompareArgs {
+    std::string scene;
+    CompareOptions options;
+};
+
+int RunCompare(const CompareArgs &a) {
+    SceneDesc scene = LoadSceneOrShowcase(a.scene);
+    CompareOutcome out = CompareWithPovray(scene, a.options);
+    if (out.exitCode == 2) {
+        std::fprintf(stderr, "zeroset: error: %s\n", out.message.c_str());
+        return 2;
+    }
+    std::fputs(FormatSummary(a.scene.empty() ? "<builtin showcase>" : a.scene, out).c_str(), stdout);
+    return out.exitCode;
+}
+
+}  // namespace
+
+void AddExportCommand(CLI::App &app, std::function<int()> &run) {
+    auto args = std::make_shared<ExportArgs>();
+    CLI::App *cmd = app.add_subcommand("export", "Write the equivalent POV-Ray 3.7 scene");
+    cmd->add_option("scene", args->scene, "Scene file (.yaml or .json); default: the showcase");
+    cmd->add_option("-o,--output", args->output, "Output .pov file (default: standard output)");
+    cmd->add_option("--mode", args->mode,
+                    "beauty, or a geometry encoding for comparisons: mask, depth, normal")
+        ->check(CLI::IsMember({"beauty", "mask", "depth", "normal"}))
+        ->capture_default_str();
+    cmd->add_option("--width", args->width, "Image width the camera's aspect ratio is set for");
+    cmd->add_option("--height", args->height, "Image height the camera's aspect ratio is set for");
+    cmd->add_option("--depth-max", args->depthMax, "Depth mode: the distance encoded as white")
+        ->capture_default_str();
+    cmd->add_flag("--approximate", args->approximate,
+                  "Export objects POV-Ray cannot express exactly, with a warning comment each");
+    cmd->callback([&run, args]() { run = [args]() { return RunExport(*args); }; });
+}
+
+void AddCompareCommand(CLI::App &app, std::function<int()> &run) {
+    auto args = std::make_shared<CompareArgs>();
+    CompareOptions &o = args->options;
+    CompareThresholds &t = o.thresholds;
+    CLI::App *cmd = app.add_subcommand(
+        "compare",
+        "Render natively and with POV-Ray, compare beauty, mask, depth and normal images.\n"
+        "Exit status: 0 within thresholds, 1 not, 2 a renderer could not run");
+    cmd->add_option("scene", args->scene, "Scene file (.yaml or .json); default: the showcase");
+    cmd->add_option("--width", o.width, "Image width")->capture_default_str();
+    cmd->add_option("--height", o.height, "Image height")->capture_default_str();
+    cmd->add_option("--report", o.reportDir,
+                    "Folder for the HTML report and its images (default: none, only the summary)");
+    cmd->add_option("--threads", o.threads, "Threads for both renderers (0: all cores)");
+    cmd->add_option("--solver", o.solver, "Native solver for objects that name none");
+    cmd->add_option("--povray", o.povray, "The POV-Ray executable")->capture_default_str();
+    cmd->add_option("--mask-fraction", t.maskFraction, "Largest fraction of pixels whose coverage may differ")
+        ->capture_default_str();
+    cmd->add_option("--depth-tolerance", t.depthRelative, "Largest relative depth difference")
+        ->capture_default_str();
+    cmd->add_option("--normal-tolerance", t.normalDegrees, "Largest normal difference, degrees")
+        ->capture_default_str();
+    cmd->add_option("--beauty-mean", t.beautyMean, "Largest mean error of the sRGB beauty image")
+        ->capture_default_str();
+    cmd->add_option("--beauty-pixel", t.beautyPixel, "A beauty pixel fails above this difference")
+        ->capture_default_str();
+    cmd->add_option("--beauty-fraction", t.beautyFraction, "Largest fraction of failing beauty pixels")
+        ->capture_default_str();
+    cmd->callback([&run, args]() { run = [args]() { return RunCompare(*args); }; });
+}
+
+}  // namespace zs::cli

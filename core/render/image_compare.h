@@ -1,0 +1,29 @@
+// Image comparison through OpenImageIO's ImageBufAlgo::compare, plus the heat map the compare report
+// shows. Kept beside image_io so the rest of the core never includes OIIO.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "core/render/image_io.h"
+
+namespace zs {
+
+// OIIO's CompareResults, copied out.
+struct CompareStats {
+    double meanError = 0, rmsError = 0, psnr = 0, maxError = 0;
+    int maxX = 0, maxY = 0, maxC = 0;
+    size_t nWarn = 0, nFail = 0;
+    bool error = false;  // the images could not be compared (sizes or channel counts differ)
+};
+
+CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, float warnThreshold);
+
+// |a - b| per pixel, the largest channel difference mapped through a black-red-yellow-white ramp
+// that saturates at `saturate`.
+Image DifferenceHeatMap(const Image &a, const Image &b, float saturate);
+
+// The first `channels` channels of img (e.g. drop POV-Ray's alpha, or take one of a grey image).
+Image TakeChannels(const Image &img, int channels);
+
+}  // namespace zs
