@@ -1,0 +1,325 @@
+// Property tests run over every registered root solver. Polynomials are built from known roots; each
+// simple root's error is compared with its conditioning limit on the double coefficients
+// (solver_test_util.h), times kErrorFactor.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "core/math/stats.h"
+#include "core/solvers/root_solver.h"
+#include "tests/solvers/solver_test_util.h"
+
+namespace zs {
+namespace {
+
+using test::Factors;
+
+// Allowed error of a simple root, in conditioning limits: Horner's rule in the solver plus a last
+// Newton step leave a few units; 8 leaves room without hiding a real loss of accuracy.
+constexpr double kErrorFactor = 8;
+// Double roots are ill-posed (error ~ sqrt(eps * scale)); allowed absolute error for roots in [0, 1]:
+// about 30 sqrt(eps).
+constexpr double kDoubleRootTol = 5e-7;
+
+class SolverTest : public ::testing::TestWithParam<std::string_view> {
+  protected:
+    const RootSolver &Solver() const { return *FindRootSolver(GetParam()); }
+
+    std::vector<double> Solve(const std::vector<double> &c, double tMin, double tMax) const {
+        std::vector<double> roots(c.size() + 1);
+        int n = Solver().Roots(c, tMin, tMax, roots);
+        roots.resize(std::max(n, 0));
+        return roots;
+    }
+};
+
+std::string Describe(const std::vector<double> &v) {
+    std::ostringstream s;
+    s.precision(17);
+    for (double x : v) s << x << " ";
+    return s.str();
+}
+
+// Checks the simple roots `expected` (exact roots of the factors) against the solver's answer on the
+// double coefficients: same count, each within kErrorFactor conditioning limits, FirstRoot = first.
+void CheckSimpleRoots(const SolverTest &t, const RootSolver &solver, const std::vector<double> &c,
+                      std::vector<double> expected, double tMin, double tMax,
+                      const std::string &where) {
+    std::sort(expected.begin(), expected.end());
+    std::vector<double> ref, lim;
+    for (double r : expected) {
+        double rr = test::ReferenceRoot(c, r);
+        if (rr < tMin || rr > tMax) continue;
+        ref.push_back(rr);
+        lim.push_back(test::ConditionLimit(c, rr));
+    }
+    std::vector<double> roots(c.size() + 1);
+    int n = solver.Roots(c, tMin, tMax, roots);
+    roots.resize(std::max(n, 0));
+    (void)t;
+    ASSERT_EQ(roots.size(), ref.size()) << where << "\n expected " << Describe(ref) << "\n got "
+                                        << Describe(roots) << "\n coef " << Describe(c);
+    for (size_t i = 0; i < ref.size(); ++i) {
+        EXPECT_LE(std::abs(roots[i] - ref[i]), kErrorFactor * lim[i])
+            << where << " root " << i << " ref " << ref[i] << " got " << roots[i]
+            << " limit " << lim[i] << " ratio " << std::abs(roots[i] - ref[i]) / lim[i];
+    }
+    std::optional<double> first = solver.FirstRoot(c, tMin, tMax);
+    if (ref.empty()) {
+        EXPECT_FALSE(first.has_value()) << where;
+    } else {
+        ASSERT_TRUE(first.has_value()) << where;
+        EXPECT_LE(std::abs(*first - ref[0]), kErrorFactor * lim[0]) << where << " first root";
+    }
+}
+
+// Distinct random roots in [lo, hi] at least `gap` apart.
+std::vector<double> RandomRoots(std::mt19937_64 &rng, int n, double lo, double hi, double gap) {
+    std::uniform_real_distribution<double> u(lo, hi);
+    std::vector<double> r;
+    for (int tries = 0; int(r.size()) < n && tries < 10000; ++tries) {
+        double x = u(rng);
+        bool ok = true;
+        for (double y : r) ok = ok && std::abs(x - y) >= gap;
+        if (ok) r.push_back(x);
+    }
+    return r;
+}
+
+TEST_P(SolverTest, RandomSimpleRootsDegrees1To16) {
+    for (int degree = 1; degree <= 16; ++degree) {
+        for (int trial = 0; trial < 40; ++trial) {
+            uint64_t seed = 1000 * degree + trial;
+            std::mt19937_64 rng(seed);
+            std::uniform_real_distribution<double> u(0, 1);
+            Factors f;
+            // Some complex pairs (well off the axis), the rest real roots spread so that the problem
+            // stays well posed in double precision.
+            int pairs = std::uniform_int_distribution<int>(0, degree / 2)(rng);
+            for (int i = 0; i < pairs; ++i) f.complex.push_back({u(rng) * 2, 0.2 + u(rng)});
+            int nReal = degree - 2 * pairs;
+            double span = degree <= 6 ? 1.0 : degree / 4.0;
+            f.real = RandomRoots(rng, nReal, 0, span, span / (4.0 * std::max(nReal, 1)));
+            if (int(f.real.size()) != nReal) continue;
+            auto c = test::BuildPolynomial(f);
+            CheckSimpleRoots(*this, Solver(), c, f.real, -0.05, span + 0.05,
+                             "degree " + std::to_string(degree) + " seed " + std::to_string(seed));
+            if (HasFatalFailure()) return;
+        }
+    }
+}
+
+TEST_P(SolverTest, ClusteredRoots) {
+    for (int degree = 2; degree <= 10; ++degree) {
+        for (int trial = 0; trial < 20; ++trial) {
+            uint64_t seed = 7000 + 100 * degree + trial;
+            std::mt19937_64 rng(seed);
+            Factors f;
+            f.real = {0.5 - 1e-3, 0.5 + 1e-3};
+            auto others = RandomRoots(rng, degree - 2, 0, 1, 0.05);
+            for (double r : others)
+                if (std::abs(r - 0.5) > 0.05) f.real.push_back(r);
+            auto c = test::BuildPolynomial(f);
+            CheckSimpleRoots(*this, Solver(), c, f.real, 0, 1,
+                             "clustered degree " + std::to_string(f.real.size()) + " seed " +
+                                 std::to_string(seed));
+            if (HasFatalFailure()) return;
+        }
+    }
+}
+
+TEST_P(SolverTest, ScaledCoefficients) {
+    for (double scale : {1e-8, 1e8, -1e8, -1e-8}) {
+        for (int degree = 2; degree <= 8; ++degree) {
+            uint64_t seed = 9000 + degree;
+            std::mt19937_64 rng(seed);
+            Factors f;
+            f.real = RandomRoots(rng, degree, 0, 1, 0.05);
+            f.scale = scale;
+            auto c = test::BuildPolynomial(f);
+            CheckSimpleRoots(*this, Solver(), c, f.real, -0.01, 1.01,
+                             "scale " + std::to_string(scale) + " seed " + std::to_string(seed));
+            if (HasFatalFailure()) return;
+        }
+    }
+}
+
+TEST_P(SolverTest, RootsAtIntervalEnds) {
+    for (int degree = 1; degree <= 8; ++degree) {
+        uint64_t seed = 11000 + degree;
+        std::mt19937_64 rng(seed);
+        Factors f;
+        f.real = RandomRoots(rng, degree, 0, 1, 0.05);
+        auto c = test::BuildPolynomial(f);
+        // The interval ends are the reference roots of the double coefficients themselves.
+        std::vector<double> ref;
+        for (double r : f.real) ref.push_back(test::ReferenceRoot(c, r));
+        std::sort(ref.begin(), ref.end());
+        double tMin = ref.front(), tMax = ref.back();
+        auto roots = Solve(c, tMin, tMax);
+        ASSERT_EQ(roots.size(), ref.size()) << "seed " << seed << " got " << Describe(roots)
+                                            << " expected " << Describe(ref);
+        for (size_t i = 0; i < ref.size(); ++i)
+            EXPECT_LE(std::abs(roots[i] - ref[i]), kErrorFactor * test::ConditionLimit(c, ref[i]))
+                << "seed " << seed << " root " << i;
+    }
+}
+
+TEST_P(SolverTest, DoubleRoots) {
+    for (int degree = 2; degree <= 8; ++degree) {
+        for (int trial = 0; trial < 20; ++trial) {
+            uint64_t seed = 13000 + 100 * degree + trial;
+            std::mt19937_64 rng(seed);
+            std::uniform_real_distribution<double> u(0.1, 0.9);
+            double d = u(rng);
+            Factors f;
+            f.real = {d, d};
+            std::vector<double> simple;
+            for (double r : RandomRoots(rng, degree - 2, 0, 1, 0.1))
+                if (std::abs(r - d) > 0.1) simple.push_back(r);
+            f.real.insert(f.real.end(), simple.begin(), simple.end());
+            auto c = test::BuildPolynomial(f);
+            auto roots = Solve(c, 0, 1);
+            std::string where = "double root " + std::to_string(d) + " degree " +
+                                std::to_string(f.real.size()) + " seed " + std::to_string(seed) +
+                                " got " + Describe(roots);
+            // Exactly one reported root near the double root, every simple root found.
+            int near = 0;
+            for (double r : roots) near += std::abs(r - d) <= kDoubleRootTol;
+            EXPECT_EQ(near, 1) << where;
+            EXPECT_EQ(roots.size(), simple.size() + 1) << where;
+            for (double s : simple) {
+                double rr = test::ReferenceRoot(c, s);
+                bool found = false;
+                for (double r : roots)
+                    found = found || std::abs(r - rr) <= kErrorFactor * test::ConditionLimit(c, rr);
+                EXPECT_TRUE(found) << where << " missing " << rr;
+            }
+        }
+    }
+}
+
+TEST_P(SolverTest, ExactDoubleRootTangentRay) {
+    // (t - 0.5)^2 (t - 0.25) and (t - 0.5)^2 have exact double coefficients: p(0.5) = 0 exactly.
+    auto c1 = test::BuildPolynomial({{0.5, 0.5, 0.25}, {}, 1});
+    auto r1 = Solve(c1, 0, 1);
+    ASSERT_EQ(r1.size(), 2u) << Describe(r1);
+    EXPECT_NEAR(r1[0], 0.25, 1e-15);
+    EXPECT_NEAR(r1[1], 0.5, kDoubleRootTol);
+    auto c2 = test::BuildPolynomial({{0.5, 0.5}, {}, 1});
+    auto r2 = Solve(c2, 0, 1);
+    ASSERT_EQ(r2.size(), 1u) << Describe(r2);
+    EXPECT_NEAR(r2[0], 0.5, kDoubleRootTol);
+    // A clear miss: (t - 0.5)^2 + 1e-6 has no real root and must not invent one.
+    std::vector<double> c3 = {0.25 + 1e-6, -1, 1};
+    EXPECT_EQ(Solve(c3, 0, 1).size(), 0u);
+}
+
+TEST_P(SolverTest, NonFiniteAndDegenerateInput) {
+    double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(Solve({nan, 1, 1}, -10, 10).size(), 0u);
+    EXPECT_EQ(Solve({-1, nan}, -10, 10).size(), 0u);
+    EXPECT_EQ(Solve({-1, 0, inf}, -10, 10).size(), 0u);
+    EXPECT_EQ(Solve({-0.25, 0, 1}, nan, 10).size(), 0u);
+    EXPECT_FALSE(Solver().FirstRoot(std::vector<double>{nan, 1}, 0, 1).has_value());
+    EXPECT_EQ(Solve({0, 0, 0}, -1, 1).size(), 0u);   // identically zero
+    EXPECT_EQ(Solve({2}, -1, 1).size(), 0u);         // non-zero constant
+    // An empty interval.
+    EXPECT_EQ(Solve({-0.5, 1}, 1, 0).size(), 0u);
+}
+
+TEST_P(SolverTest, NegligibleLeadingCoefficientsLowerTheDegree) {
+    // (t - 0.5)(t - 2) plus a leading term far below the others' rounding noise on [0, 10]: a ray
+    // parallel to a cylinder's axis.
+    for (double lead : {0.0, 1e-22, -1e-20}) {
+        std::vector<double> c = {1, -2.5, 1, lead, lead};
+        auto r = Solve(c, 0, 10);
+        ASSERT_EQ(r.size(), 2u) << "lead " << lead << " got " << Describe(r);
+        EXPECT_NEAR(r[0], 0.5, 1e-14);
+        EXPECT_NEAR(r[1], 2, 1e-14);
+    }
+    // A linear polynomial stored as a quartic.
+    auto r = Solve({-0.75, 1, 0, 0, 0}, 0, 1);
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_DOUBLE_EQ(r[0], 0.75);
+}
+
+TEST_P(SolverTest, HighDegreesUpTo32) {
+    for (int degree : {17, 20, 24, 32}) {
+        // (t - 0.5)(t - 1.5) (t^2 + 1)^k (t - 3)^(0 or 1): well-conditioned real roots, far complex ones.
+        Factors f;
+        f.real = {0.5, 1.5};
+        if (degree % 2) f.real.push_back(3);
+        for (int i = 0; i < (degree - int(f.real.size())) / 2; ++i) f.complex.push_back({0, 1});
+        auto c = test::BuildPolynomial(f);
+        ASSERT_EQ(int(c.size()) - 1, degree);
+        CheckSimpleRoots(*this, Solver(), c, f.real, 0, 4, "degree " + std::to_string(degree));
+    }
+}
+
+TEST_P(SolverTest, FirstRootMatchesSmallestRoot) {
+    for (int trial = 0; trial < 200; ++trial) {
+        uint64_t seed = 17000 + trial;
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(-1, 1);
+        int degree = 1 + trial % 10;
+        std::vector<double> c(degree + 1);
+        for (double &x : c) x = u(rng);
+        auto roots = Solve(c, -1, 1);
+        auto first = Solver().FirstRoot(c, -1, 1);
+        ASSERT_EQ(first.has_value(), !roots.empty()) << "seed " << seed;
+        if (first) {
+            EXPECT_NEAR(*first, roots[0], 1e-12 * std::max(1.0, std::abs(roots[0])))
+                << "seed " << seed;
+        }
+        // Every reported root is a root: p changes sign nearby or is within its noise there.
+        for (double r : roots) {
+            double h = 1e-9;
+            test::Quad pa = test::EvalQ(c, r - h), pb = test::EvalQ(c, r + h), pr = test::EvalQ(c, r);
+            bool ok = (pa < 0) != (pb < 0) || std::abs(double(pr)) < 1e-12;
+            EXPECT_TRUE(ok) << "seed " << seed << " invented root " << r;
+        }
+        // Ascending and distinct.
+        for (size_t i = 1; i < roots.size(); ++i) EXPECT_LT(roots[i - 1], roots[i]) << "seed " << seed;
+    }
+}
+
+TEST_P(SolverTest, CountsCallsInStats) {
+    const RootSolver &s = Solver();
+    uint64_t before = ThreadStats().solverCalls[s.Id()];
+    std::vector<double> c = {-0.25, 0, 1, 0.1, 0.3};
+    double roots[4];
+    s.Roots(c, -1, 1, roots);
+    s.FirstRoot(c, -1, 1);
+    EXPECT_EQ(ThreadStats().solverCalls[s.Id()], before + 2);
+}
+
+std::string ParamName(const ::testing::TestParamInfo<std::string_view> &info) {
+    std::string s(info.param);
+    std::replace(s.begin(), s.end(), '-', '_');
+    return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSolvers, SolverTest, ::testing::ValuesIn(RootSolverNames()), ParamName);
+
+TEST(SolverRegistry, NamesIdsAndLookup) {
+    auto names = RootSolverNames();
+    ASSERT_GE(names.size(), 5u);
+    EXPECT_EQ(names[0], "auto");
+    for (const char *n : {"auto", "closed-form", "laguerre", "sturm", "newton-bisection"})
+        EXPECT_NE(FindRootSolver(n), nullptr) << n;
+    for (size_t i = 0; i < names.size(); ++i) {
+        EXPECT_EQ(FindRootSolver(names[i])->Id(), int(i));
+        EXPECT_EQ(FindRootSolver(names[i])->Name(), names[i]);
+    }
+    EXPECT_LE(int(names.size()), kMaxSolvers);
+    EXPECT_EQ(FindRootSolver("no-such-solver"), nullptr);
+    EXPECT_EQ(&GetRootSolver("sturm"), FindRootSolver("sturm"));
+}
+
+}  // namespace
+}  // namespace zs
