@@ -210,12 +210,13 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
         if (!ok) continue;
         // Roots polished just outside the interval by rounding belong to its ends.
         double tol = 4 * kMachineEpsilon * std::max(std::abs(x), 1.0);
+        // ... or anywhere outside, if p is within its noise at the end itself.
         if (x < tMin) {
-            if (x < tMin - tol) continue;
+            if (x < tMin - tol && NoisySign(c, n, tMin) != 0) continue;
             x = tMin;
         }
         if (x > tMax) {
-            if (x > tMax + tol) continue;
+            if (x > tMax + tol && NoisySign(c, n, tMax) != 0) continue;
             x = tMax;
         }
         tmp[kept++] = x;
@@ -226,14 +227,12 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
         if (out > 0) {
             double prev = roots[out - 1], x = tmp[i];
             if (x == prev) continue;
-            double pm = Eval(c, n, prev), px = Eval(c, n, x);
-            // Distinct if a sign change separates them, or p leaves the noise band in between.
-            bool distinct = (pm < 0) != (px < 0) && pm != 0 && px != 0;
-            if (!distinct) {
-                double bound;
-                double pmid = EvalBound(c, n, 0.5 * (prev + x), &bound);
-                distinct = std::abs(pmid) > 2 * bound;
-            }
+            // Distinct only if p leaves the noise band between them (at the midpoint, near the
+            // extremum that separates two close roots): a double root split by rounding into two
+            // close real roots is reported once, as derivative isolation would.
+            double bound;
+            double pmid = EvalBound(c, n, 0.5 * (prev + x), &bound);
+            bool distinct = std::abs(pmid) > 2 * bound;
             if (!distinct) {
                 // Same (multiple) root: keep the midpoint, the better estimate of a double root.
                 roots[out - 1] = 0.5 * (prev + x);

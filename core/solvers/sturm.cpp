@@ -37,8 +37,10 @@ struct Sequence {
             for (int i = 0; i <= du; ++i) scale = std::max(scale, std::abs(u[i]));
             int dr = dv - 1;
             for (int i = 0; i <= dr; ++i) remMax = std::max(remMax, std::abs(r[i]));
-            // A remainder in the rounding noise: the previous member is the gcd (multiple roots).
-            if (remMax <= 1e-13 * scale) break;
+            // A remainder this small makes the previous member a (near-)gcd: a near-double root
+            // counts once and is then found as an extremum within the noise (1e-10 relative, as
+            // POV-Ray's polysolv).
+            if (remMax <= 1e-10 * scale) break;
             while (dr > 0 && std::abs(r[dr]) <= 1e-15 * remMax) --dr;
             // Normalise (positive scale keeps signs) to stop the members from under/overflowing.
             double inv = 1 / remMax;
@@ -168,14 +170,23 @@ class SturmSolver final : public RootSolver {
         return k;
     }
 
-    // Zero of p' on [a, b] by bisection on its sign (p' changes sign at a double root), else the
-    // point of smallest |p| among the ends.
+    // The critical point of p on [a, b] with the smallest |p| (p' vanishes at a multiple root; the
+    // interval may hold other critical points too), else the end with the smaller |p|.
     static double MultipleRoot(const double *c, int n, double a, double b, uint64_t &iters) {
         double d[kMaxDegree];
         for (int i = 0; i < n; ++i) d[i] = c[i + 1] * (i + 1);
-        double da = Eval(d, n - 1, a), db = Eval(d, n - 1, b);
-        if ((da < 0) == (db < 0)) return std::abs(Eval(c, n, a)) < std::abs(Eval(c, n, b)) ? a : b;
-        return RegulaFalsi(d, n - 1, a, b, da, db, iters);
+        double crit[kMaxDegree];
+        int nc = NewtonBisectionSolve(d, n - 1, a, b, crit, kMaxDegree, false, iters);
+        double best = std::abs(Eval(c, n, a)) < std::abs(Eval(c, n, b)) ? a : b;
+        double bestP = std::abs(Eval(c, n, best));
+        for (int i = 0; i < nc; ++i) {
+            double p = std::abs(Eval(c, n, crit[i]));
+            if (p < bestP) {
+                bestP = p;
+                best = crit[i];
+            }
+        }
+        return best;
     }
 };
 
