@@ -71,4 +71,56 @@ inline double ConditionLimit(const std::vector<double> &c, double r) {
     return std::max(eps * s / std::abs(double(d)), eps * ar);
 }
 
+// Real roots of the double polynomial c on [a, b] computed in __float128, independently of the
+// solvers: derivative isolation with pure bisection (slow, exact enough to be a reference). Only roots
+// with a sign change of the __float128 value count (a double root of the rounded polynomial is almost
+// never exactly double).
+inline std::vector<Quad> ReferenceRootsQ(std::vector<Quad> c, Quad a, Quad b) {
+    while (c.size() > 1 && c.back() == 0) c.pop_back();
+    int n = int(c.size()) - 1;
+    std::vector<Quad> out;
+    if (n < 1) return out;
+    auto eval = [&](Quad t) {
+        Quad p = c[n];
+        for (int i = n - 1; i >= 0; --i) p = p * t + c[i];
+        return p;
+    };
+    std::vector<Quad> pts{a};
+    if (n >= 2) {
+        std::vector<Quad> d(n);
+        for (int i = 0; i < n; ++i) d[i] = c[i + 1] * (i + 1);
+        for (Quad x : ReferenceRootsQ(d, a, b)) pts.push_back(x);
+    }
+    pts.push_back(b);
+    for (size_t i = 0; i + 1 < pts.size(); ++i) {
+        Quad lo = pts[i], hi = pts[i + 1];
+        Quad plo = eval(lo), phi = eval(hi);
+        if (plo == 0) {
+            if (out.empty() || out.back() != lo) out.push_back(lo);
+            continue;
+        }
+        if (phi == 0 || (plo < 0) == (phi < 0)) continue;
+        for (int it = 0; it < 240; ++it) {
+            Quad m = (lo + hi) / 2;
+            if (m == lo || m == hi) break;
+            Quad pm = eval(m);
+            if (pm == 0) {
+                lo = hi = m;
+                break;
+            }
+            if ((pm < 0) == (plo < 0)) lo = m; else hi = m;
+        }
+        out.push_back((lo + hi) / 2);
+    }
+    if (eval(b) == 0 && (out.empty() || out.back() != b)) out.push_back(b);
+    return out;
+}
+
+inline std::vector<double> ReferenceRoots(const std::vector<double> &c, double a, double b) {
+    std::vector<Quad> q(c.begin(), c.end());
+    std::vector<double> out;
+    for (Quad x : ReferenceRootsQ(q, a, b)) out.push_back(double(x));
+    return out;
+}
+
 }  // namespace zs::test

@@ -1,0 +1,3 @@
+# Root solver benchmarks (Google Benchmark); `zeroset_bench --accuracy` also prints accuracy tables.
+add_executable(zeroset_bench solver_bench.cpp)
+target_link_libraries(zeroset_bench PRIVATE benchmark::benchmark zeroset_core)
