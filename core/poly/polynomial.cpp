@@ -6,6 +6,19 @@
 #include "core/math/vecmath.h"
 
 namespace zs {
+namespace {
+
+// a * b + c. std::fma is a libm call unless the target has FMA (-march=native), several times slower
+// than Horner's multiply-add; without FMA the plain form rounds twice, as EvalErrorBound assumes.
+inline double MulAdd(double a, double b, double c) {
+#ifdef __FMA__
+    return std::fma(a, b, c);
+#else
+    return a * b + c;
+#endif
+}
+
+}  // namespace
 
 Polynomial::Polynomial(std::span<const double> c) {
     assert(!c.empty() && c.size() <= size_t(kMaxDegree + 1));
@@ -35,15 +48,15 @@ void Polynomial::SetDegree(int n) {
 
 double Polynomial::operator()(double t) const {
     double p = c_[degree_];
-    for (int i = degree_ - 1; i >= 0; --i) p = std::fma(p, t, c_[i]);
+    for (int i = degree_ - 1; i >= 0; --i) p = MulAdd(p, t, c_[i]);
     return p;
 }
 
 void Polynomial::EvalWithDerivative(double t, double *p, double *dp) const {
     double v = c_[degree_], d = 0;
     for (int i = degree_ - 1; i >= 0; --i) {
-        d = std::fma(d, t, v);
-        v = std::fma(v, t, c_[i]);
+        d = MulAdd(d, t, v);
+        v = MulAdd(v, t, c_[i]);
     }
     *p = v;
     *dp = d;
@@ -53,8 +66,8 @@ double Polynomial::EvalErrorBound(double t) const {
     double at = std::abs(t);
     double p = c_[degree_], mu = std::abs(p) * 0.5;
     for (int i = degree_ - 1; i >= 0; --i) {
-        p = std::fma(p, t, c_[i]);
-        mu = std::fma(mu, at, std::abs(p));
+        p = MulAdd(p, t, c_[i]);
+        mu = MulAdd(mu, at, std::abs(p));
     }
     return kMachineEpsilon * (2 * mu - std::abs(p));
 }
@@ -80,7 +93,7 @@ Polynomial Polynomial::Deflate(double r) const {
     double carry = c_[degree_];
     for (int i = degree_ - 1; i >= 0; --i) {
         q.c_[i] = carry;
-        carry = std::fma(carry, r, c_[i]);
+        carry = MulAdd(carry, r, c_[i]);
     }
     return q;
 }
@@ -111,7 +124,7 @@ Polynomial Polynomial::operator*(double s) const {
 void Polynomial::MulLinear(double a, double b) {
     assert(degree_ < kMaxDegree);
     c_[degree_ + 1] = 0;
-    for (int i = degree_ + 1; i >= 1; --i) c_[i] = std::fma(c_[i - 1], b, c_[i] * a);
+    for (int i = degree_ + 1; i >= 1; --i) c_[i] = MulAdd(c_[i - 1], b, c_[i] * a);
     c_[0] *= a;
     ++degree_;
 }

@@ -15,6 +15,16 @@
 
 namespace zs::solver {
 
+// a * b + c. std::fma is a libm call unless the target has FMA (-march=native): 4x slower Horner.
+// Without FMA the plain expression rounds twice, which Higham's bound below assumes anyway.
+inline double MulAdd(double a, double b, double c) {
+#ifdef __FMA__
+    return std::fma(a, b, c);
+#else
+    return a * b + c;
+#endif
+}
+
 // A polynomial ready to solve: finite, scaled by a power of two (exact) so that max |c_i| is ~1, and
 // with negligible leading coefficients dropped. n < 0 means "no roots" (NaN/inf or identically zero).
 struct Prepared {
@@ -67,15 +77,15 @@ inline bool ClipToRootBound(const Prepared &P, double &tMin, double &tMax) {
 
 inline double Eval(const double *c, int n, double t) {
     double p = c[n];
-    for (int i = n - 1; i >= 0; --i) p = std::fma(p, t, c[i]);
+    for (int i = n - 1; i >= 0; --i) p = MulAdd(p, t, c[i]);
     return p;
 }
 
 inline void EvalD(const double *c, int n, double t, double *p, double *dp) {
     double v = c[n], d = 0;
     for (int i = n - 1; i >= 0; --i) {
-        d = std::fma(d, t, v);
-        v = std::fma(v, t, c[i]);
+        d = MulAdd(d, t, v);
+        v = MulAdd(v, t, c[i]);
     }
     *p = v;
     *dp = d;
@@ -86,8 +96,8 @@ inline double EvalBound(const double *c, int n, double t, double *bound) {
     double at = std::abs(t);
     double p = c[n], mu = std::abs(p) * 0.5;
     for (int i = n - 1; i >= 0; --i) {
-        p = std::fma(p, t, c[i]);
-        mu = std::fma(mu, at, std::abs(p));
+        p = MulAdd(p, t, c[i]);
+        mu = MulAdd(mu, at, std::abs(p));
     }
     *bound = kMachineEpsilon * std::max(2 * mu - std::abs(p), 0.0);
     return p;
@@ -102,39 +112,50 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
     return p > 0 ? 1 : -1;
 }
 
-// Root of c in [a, b] where sign(p(a)) = sa != 0 and p(b) has the opposite sign: Newton's method,
-// falling back to bisection whenever the step leaves the bracket (cf. pbrt-v4 NewtonBisection).
+// Root of c in [a, b] where p(a) = pa and p(b) = pb have opposite signs: Newton's method, falling back
+// to bisection whenever the step leaves the bracket (cf. pbrt-v4 NewtonBisection, Yuksel 2022). Newton
+// converges quadratically, so once a step is below 1e-9 of the interval one more step reaches the
+// rounding noise: stopping there avoids wandering in the noise, where steps never shrink to an ulp.
 inline double NewtonBisect(const double *c, int n, double a, double b, double pa, double pb,
                            uint64_t &iters) {
     // Regula falsi start: good when the interval is small, never outside it.
     double x = a - pa * (b - a) / (pb - pa);
     if (!(x > a && x < b)) x = 0.5 * (a + b);
+    const double tol = 1e-9 * std::max(b - a, std::abs(x) * 1e-3);
     bool aNeg = pa < 0;
-    for (int it = 0; it < 100; ++it) {
+    bool last = false;
+    for (int it = 0; it < 64; ++it) {
         ++iters;
         double p, dp;
         EvalD(c, n, x, &p, &dp);
         if (p == 0) return x;
         if ((p < 0) == aNeg) a = x; else b = x;
         double xn = x - p / dp;
-        if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
+        bool newton = xn > a && xn < b;
+        if (!newton) {
+            if (last) return x;  // the final step left the bracket: x is within the noise
+            xn = 0.5 * (a + b);
+        }
         double step = std::abs(xn - x);
         x = xn;
-        if (step <= 2 * kMachineEpsilon * std::abs(x) || b - a <= 2 * kMachineEpsilon * std::abs(x) ||
-            step == 0)
-            break;
+        if (last || step == 0) return x;
+        if (newton && step <= tol) last = true;
+        else if (b - a <= 2 * kMachineEpsilon * std::abs(x)) return x;
     }
     return x;
 }
 
 // Newton's method from x, keeping a step only while |p| does not grow (a guard against the jumps that
 // happen near extrema). Returns the polished point.
-inline double Polish(const double *c, int n, double x, int maxIter, uint64_t &iters) {
+// Steps longer than maxStep are refused too: near a double root Newton jumps to a neighbouring root.
+inline double Polish(const double *c, int n, double x, int maxIter, double maxStep,
+                     uint64_t &iters) {
     double p, dp;
     EvalD(c, n, x, &p, &dp);
     for (int it = 0; it < maxIter && p != 0 && dp != 0; ++it) {
         ++iters;
         double xn = x - p / dp;
+        if (!(std::abs(xn - x) <= maxStep)) break;
         double pn, dpn;
         EvalD(c, n, xn, &pn, &dpn);
         if (!(std::abs(pn) < std::abs(p))) break;
@@ -155,9 +176,9 @@ inline double ExtremumRefine(const double *c, int n, double x, uint64_t &iters) 
         // p', p'' by a double-derivative Horner pass.
         double v = c[n], d = 0, dd = 0;
         for (int i = n - 1; i >= 0; --i) {
-            dd = std::fma(dd, x, d);
-            d = std::fma(d, x, v);
-            v = std::fma(v, x, c[i]);
+            dd = MulAdd(dd, x, d);
+            d = MulAdd(d, x, v);
+            v = MulAdd(v, x, c[i]);
         }
         dd *= 2;
         if (dd == 0 || !std::isfinite(d / dd)) break;
@@ -178,13 +199,22 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
                         std::span<double> roots, uint64_t &iters) {
     int kept = 0;
     double tmp[kMaxDegree + 2];
+    const double maxStep = 1e-2 * (tMax - tMin) + 1e-6 * std::max(std::abs(tMin), std::abs(tMax));
     for (int i = 0; i < nc; ++i) {
         double x = cand[i];
         if (!std::isfinite(x)) continue;
-        x = Polish(c, n, x, 8, iters);
         double bound;
         double p = EvalBound(c, n, x, &bound);
+        // Already within the noise: one guarded step (a simple root gains its last bits; a double
+        // root's step is refused as too long or not improving).
         bool ok = std::abs(p) <= 2 * bound;
+        if (ok) {
+            x = Polish(c, n, x, 1, maxStep, iters);
+        } else {
+            x = Polish(c, n, x, 8, maxStep, iters);
+            p = EvalBound(c, n, x, &bound);
+            ok = std::abs(p) <= 2 * bound;
+        }
         if (!ok) {
             // Bracket proportional to the local conditioning: Newton's step, at least a few ulps.
             double dp;

@@ -123,18 +123,20 @@ class SturmSolver final : public RootSolver {
         int n = P.n;
         Sequence seq;
         seq.Build(c, n);
-        // Roots exactly at the ends are counted by neither end: handle them separately.
+        // Sturm counts on (a, b], and a root at an end makes the count there depend on rounding:
+        // isolate on a slightly wider interval; ConfirmRoots keeps only what belongs to [tMin, tMax].
+        double margin = 1e-6 * (tMax - tMin) +
+                        8 * kMachineEpsilon * std::max(std::abs(tMin), std::abs(tMax));
+        double lo = tMin - margin, hi = tMax + margin;
         double cand[kMaxDegree + 2];
         int nc = 0;
-        if (NoisySign(c, n, tMin) == 0) cand[nc++] = tMin;
         struct Item {
             double a, b;
             int va, vb, depth;
         };
         Item stack[4 * kMaxDegree + 8];
         int top = 0;
-        stack[top++] = {tMin, tMax, seq.Variations(tMin), seq.Variations(tMax), 0};
-        if (firstOnly && nc > 0) top = 0;
+        stack[top++] = {lo, hi, seq.Variations(lo), seq.Variations(hi), 0};
         while (top > 0 && nc < kMaxDegree + 1) {
             Item it = stack[--top];
             ++iters;
@@ -143,7 +145,9 @@ class SturmSolver final : public RootSolver {
             double pa = Eval(c, n, it.a), pb = Eval(c, n, it.b);
             if (count == 1 && pa != 0 && pb != 0 && (pa < 0) != (pb < 0)) {
                 cand[nc++] = RegulaFalsi(c, n, it.a, it.b, pa, pb, iters);
-                if (firstOnly) break;
+                // The first candidate may lie in the margin: stop at the first confirmed one.
+                if (firstOnly && ConfirmRoots(c, n, cand + nc - 1, 1, tMin, tMax, roots, iters))
+                    return 1;
                 continue;
             }
             double m = 0.5 * (it.a + it.b);
@@ -153,21 +157,21 @@ class SturmSolver final : public RootSolver {
                 double x = MultipleRoot(c, n, it.a, it.b, iters);
                 if (NoisySign(c, n, x) == 0) {
                     cand[nc++] = x;
-                    if (firstOnly) break;
+                    if (firstOnly && ConfirmRoots(c, n, cand + nc - 1, 1, tMin, tMax, roots, iters))
+                        return 1;
                 }
                 continue;
             }
+            // Sturm's count is undefined at a multiple root itself: do not split there.
+            if (Eval(c, n, m) == 0) m = it.a + 0.53125 * (it.b - it.a);
             int vm = seq.Variations(m);
             // Right first so the left half is processed first (ascending, early stop).
             stack[top++] = {m, it.b, vm, it.vb, it.depth + 1};
             stack[top++] = {it.a, m, it.va, vm, it.depth + 1};
         }
-        if (!firstOnly || nc == 0)
-            if (NoisySign(c, n, tMax) == 0 && nc < kMaxDegree + 2) cand[nc++] = tMax;
         // Polish on p and merge duplicates (an end that is also isolated inside, a split double root).
-        int k = ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters);
-        if (firstOnly && k > 1) k = 1;
-        return k;
+        if (firstOnly) return 0;
+        return ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters);
     }
 
     // The critical point of p on [a, b] with the smallest |p| (p' vanishes at a multiple root; the
