@@ -1,2 +1,3 @@
 target_sources(zeroset_tests PRIVATE primitives_test.cpp)
 target_sources(zeroset_tests PRIVATE torus_test.cpp)
+target_sources(zeroset_tests PRIVATE poly_surface_test.cpp)
