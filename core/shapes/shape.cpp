@@ -77,7 +77,10 @@ SurfaceInteraction ObjectShape::Surface(const Ray &r, double t) const {
     for (int i = 0; i < 3; ++i)
         stretch = std::max(stretch, std::abs(m.m[i][0]) + std::abs(m.m[i][1]) + std::abs(m.m[i][2]));
     Point3 p = r(t);
-    double err = ObjError(pObj) * stretch + Gamma(8) * MaxComponent(Abs(p));
+    // p = o + t d carries the rounding of the origin's coordinates, which dominates for a far
+    // camera (|o| = 1000 against |p| = 1): include it, as pbrt's ray-point error does.
+    double err = ObjError(pObj) * stretch + Gamma(8) * MaxComponent(Abs(p)) +
+                 Gamma(4) * (MaxComponent(Abs(r.o)) + std::abs(t) * MaxComponent(Abs(r.d)));
     return {p, n, err, material_};
 }
 

@@ -145,8 +145,12 @@ TEST(PolySurface, KummerInsideSphereBound) {
     EXPECT_EQ(st.rehits, 0) << "seed " << seed;
     EXPECT_LE(st.badNormal, st.hits / 100) << "seed " << seed;  // the 16 nodes
     EXPECT_LE(st.badSurface, st.hits / 200) << "seed " << seed;
+    test::HitCheckStats farSt = test::ShootRandom(k, f, target, 1000, 1500, seed + 1, 1e-6, 1e-3);
+    EXPECT_EQ(farSt.rehits, 0) << "seed " << seed + 1;
     int mism;
-    EXPECT_LT(test::FarNearMaxError(k, target, 8, 1500, seed, &mism), 1e-6) << "seed " << seed;
+    double err = test::FarNearMaxError(k, target, 8, 1500, seed, &mism);
+    std::printf("[ kummer ] far/near max distance %.3g, mismatches %d\n", err, mism);
+    EXPECT_LT(err, 1e-9) << "seed " << seed;
     EXPECT_LE(mism, 5) << "seed " << seed;
     // bounded_by cuts the solid open, so parity holds only for the closed intersection: the same
     // unbounded quartic (infinite bounds) under CSG.
@@ -238,7 +242,9 @@ TEST(PolySurface, BarthSexticInSphere) {
     EXPECT_EQ(st.rehits, 0) << "seed " << seed;
     EXPECT_LE(st.badNormal, st.hits / 50) << "seed " << seed;  // 65 nodes
     int mism;
-    EXPECT_LT(test::FarNearMaxError(barth, target, 8, 1000, seed, &mism), 1e-6) << "seed " << seed;
+    double err = test::FarNearMaxError(barth, target, 8, 1000, seed, &mism);
+    std::printf("[ barth ] far/near max distance %.3g, mismatches %d\n", err, mism);
+    EXPECT_LT(err, 1e-9) << "seed " << seed;
     EXPECT_LE(mism, 5) << "seed " << seed;
 }
 
@@ -269,8 +275,12 @@ TEST(PolySurface, ChmutovOctic) {
     test::HitCheckStats st = test::ShootRandom(ch, f, target, 8, 1000, seed, 1e-8, 1e-4);
     EXPECT_EQ(st.rehits, 0) << "seed " << seed;
     EXPECT_LE(st.badNormal, st.hits / 100) << "seed " << seed;
+    test::HitCheckStats farSt = test::ShootRandom(ch, f, target, 1000, 1000, seed + 1, 1e-6, 1e-3);
+    EXPECT_EQ(farSt.rehits, 0) << "seed " << seed + 1;
     int mism;
-    EXPECT_LT(test::FarNearMaxError(ch, target, 8, 1000, seed, &mism), 1e-6) << "seed " << seed;
+    double err = test::FarNearMaxError(ch, target, 8, 1000, seed, &mism);
+    std::printf("[ chmutov8 ] far/near max distance %.3g, mismatches %d\n", err, mism);
+    EXPECT_LT(err, 1e-9) << "seed " << seed;
     EXPECT_LE(mism, 5) << "seed " << seed;
     int tested;
     EXPECT_LE(test::InsideParityMismatches(ch, target, 1000, seed, &tested), 5);

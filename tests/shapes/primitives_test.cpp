@@ -57,6 +57,7 @@ TEST(Sphere, RandomRaysAndFarCamera) {
     };
     Bounds3 b = s.Bounds();
     ExpectClean(test::ShootRandom(s, f, b, 6, 2000, seed, 1e-9, 1e-6), 1000, seed);
+    ExpectClean(test::ShootRandom(s, f, b, 1000, 2000, seed + 1, 1e-9, 1e-6), 1000, seed + 1);
     int mism;
     double err = test::FarNearMaxError(s, b, 6, 2000, seed, &mism);
     EXPECT_LT(err, 1e-9) << "seed " << seed;

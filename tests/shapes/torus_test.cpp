@@ -110,9 +110,15 @@ TEST_P(TorusProperties, RandomRaysFarCameraAndInside) {
     EXPECT_LE(st.badSurface, st.hits / 1000) << c.name << " seed " << seed;
     EXPECT_LE(st.badNormal, st.hits / 200) << c.name << " seed " << seed;
     EXPECT_EQ(st.rehits, 0) << c.name << " seed " << seed;
+    // Restarted rays from hits seen by a far camera.
+    test::HitCheckStats farSt = test::ShootRandom(tor, f, b, 1000, 2000, seed + 1, 1e-6, 1e-3);
+    EXPECT_EQ(farSt.rehits, 0) << c.name << " seed " << seed + 1;
+    EXPECT_GE(farSt.hits, 200) << c.name;
     int mism;
     double err = test::FarNearMaxError(tor, b, 8, 3000, seed, &mism);
-    EXPECT_LT(err, 1e-6) << c.name << " seed " << seed;
+    std::printf("[ torus %s ] far/near max distance %.3g, hit/miss mismatches %d\n", c.name, err,
+                mism);
+    EXPECT_LT(err, 1e-9) << c.name << " seed " << seed;
     EXPECT_LE(mism, 3) << c.name << " seed " << seed;
     int tested;
     int bad = test::InsideParityMismatches(tor, b, 3000, seed, &tested);
