@@ -95,8 +95,10 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
 
 BuiltObjects BuildObjects(const SceneDesc &scene, std::string_view runSolver) {
     BuiltObjects built;
+    built.materials.push_back(Material{});  // shared by every object without a material
+    const Material *defaultMaterial = &built.materials.back();
     for (const ObjectDesc &obj : scene.objects)
-        built.shapes.push_back(BuildObject(obj, Transform(), nullptr, runSolver, built));
+        built.shapes.push_back(BuildObject(obj, Transform(), defaultMaterial, runSolver, built));
     return built;
 }
 

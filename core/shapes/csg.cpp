@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/shapes/ray_condition.h"
+
 namespace zs {
 
 Csg::Csg(Op op, std::vector<std::unique_ptr<Shape>> children)
@@ -43,6 +45,10 @@ bool Csg::KeepCrossing(int i, const Point3 &p) const {
 }
 
 int Csg::Gather(const Ray &r, double tMin, double tMax, HitList &all, int *owner) const {
+    // Every kept crossing of an intersection or difference lies in bounds_: children with infinite
+    // bounds (planes, polynomials) then search only that segment.
+    if ((op_ == Op::Intersection || op_ == Op::Difference) && !ClipToBounds(r, bounds_, &tMin, &tMax))
+        return 0;
     // Tag each crossing with its child: collect per child, then sort (index, t) pairs together.
     int n = 0;
     for (int i = 0; i < int(children_.size()); ++i) {
@@ -132,6 +138,7 @@ Clipped::Clipped(std::unique_ptr<Shape> child, std::unique_ptr<Shape> clip)
 Bounds3 Clipped::Bounds() const { return zs::Intersect(child_->Bounds(), clip_->Bounds()); }
 
 std::optional<ShapeHit> Clipped::Intersect(const Ray &r, double tMin, double tMax) const {
+    if (!ClipToBounds(r, Bounds(), &tMin, &tMax)) return std::nullopt;
     HitList all;
     child_->AllIntersections(r, tMin, tMax, all);
     all.Sort();
@@ -141,6 +148,7 @@ std::optional<ShapeHit> Clipped::Intersect(const Ray &r, double tMin, double tMa
 }
 
 void Clipped::AllIntersections(const Ray &r, double tMin, double tMax, HitList &out) const {
+    if (!ClipToBounds(r, Bounds(), &tMin, &tMax)) return;
     HitList all;
     child_->AllIntersections(r, tMin, tMax, all);
     for (const ShapeHit &h : all)

@@ -7,18 +7,24 @@
 
 namespace zs {
 
+bool ClipToBounds(const Ray &r, const Bounds3 &bounds, double *tMin, double *tMax) {
+    if (bounds.IsEmpty()) return false;
+    if (!bounds.IsFinite()) return *tMin < *tMax;
+    double lo = *tMin, hi = *tMax;
+    if (!bounds.IntersectP(r, &lo, &hi)) return false;
+    double margin = 1e-9 * (hi - lo) + 4 * Gamma(3) * std::max(std::abs(lo), std::abs(hi));
+    *tMin = std::max(*tMin, lo - margin);
+    *tMax = std::min(*tMax, hi + margin);
+    return *tMin < *tMax;
+}
+
 bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, double tMin,
                   double tMax, RaySegment *seg) {
     double lo = tMin, hi = tMax;
     if (bounds.IsEmpty()) return false;
-    if (bounds.IsFinite()) {
-        if (!bounds.IntersectP(r, &lo, &hi)) return false;
-        // A surface touching its bounds (a torus, an ellipsoid) has a root exactly at the entry;
-        // widen the segment a little so it is not lost at the solver's endpoint.
-        double margin = 1e-9 * (hi - lo) + 4 * Gamma(3) * std::max(std::abs(lo), std::abs(hi));
-        lo = std::max(tMin, lo - margin);
-        hi = std::min(tMax, hi + margin);
-    }
+    // A surface touching its bounds (a torus, an ellipsoid) has a root exactly at the entry; the
+    // widening keeps it away from the solver's endpoint.
+    if (bounds.IsFinite() && !ClipToBounds(r, bounds, &lo, &hi)) return false;
     if (!(lo <= hi)) return false;
     double dd = Dot(r.d, r.d);
     if (!(dd > 0) || !std::isfinite(dd)) return false;

@@ -29,6 +29,11 @@ inline constexpr double kUnboundedReach = 1e6;
 bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, double tMin,
                   double tMax, RaySegment *seg);
 
+// Narrows (tMin, tMax) to the ray's part in `bounds`, widened slightly so that crossings lying exactly
+// on the bounds (a box face, a torus's rim) stay strictly inside. Infinite bounds leave the
+// interval as it is. Returns false if the ray misses.
+bool ClipToBounds(const Ray &r, const Bounds3 &bounds, double *tMin, double *tMax);
+
 // Roots of p(s) (s = t - seg.shift) with tMin < t < tMax inside the segment, written as t, ascending.
 int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment &seg, double tMin,
                  double *ts, int maxCount);

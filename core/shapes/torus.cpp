@@ -66,9 +66,10 @@ Normal3 Torus::ObjGradient(const Point3 &p) const {
 
 // The quartic in s along r(shift + s), from |p|² = a s² + b s + c:
 // F = (a s² + b s + k)² + 4R²((oy + s dy)² − r²), k = c − R² − r².
-int Torus::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const {
-    RaySegment seg;
-    if (!ConditionRay(r, ObjBounds(), {0, 0, 0}, tMin, tMax, &seg)) return 0;
+bool Torus::Quartic(const Ray &r, double tMin, double tMax, RaySegment *segOut,
+                    Polynomial *out) const {
+    RaySegment &seg = *segOut;
+    if (!ConditionRay(r, ObjBounds(), {0, 0, 0}, tMin, tMax, &seg)) return false;
     Point3 o = r(seg.shift);
     const Vec3 &d = r.d;
     double R2 = major_ * major_, r2 = minor_ * minor_;
@@ -80,6 +81,14 @@ int Torus::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCoun
     p[2] = b * b + 2 * a * k + 4 * R2 * d.y * d.y;
     p[1] = 2 * b * k + 8 * R2 * o.y * d.y;
     p[0] = k * k + 4 * R2 * (o.y * o.y - r2);
+    *out = p;
+    return true;
+}
+
+int Torus::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const {
+    RaySegment seg;
+    Polynomial p;
+    if (!Quartic(r, tMin, tMax, &seg, &p)) return 0;
     double all[kMaxDegree + 1];
     int n = SolveSegment(*Solver(), p, seg, tMin, all, kMaxDegree + 1);
     int m = 0;
@@ -89,6 +98,13 @@ int Torus::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCoun
 }
 
 std::optional<double> Torus::ObjIntersect(const Ray &r, double tMin, double tMax) const {
+    if (sheets_ == Sheets::Both) {
+        // Every root counts: let the solver stop at the first.
+        RaySegment seg;
+        Polynomial p;
+        if (!Quartic(r, tMin, tMax, &seg, &p)) return std::nullopt;
+        return SolveSegmentFirst(*Solver(), p, seg, tMin);
+    }
     double ts[4];
     if (Roots(r, tMin, tMax, ts, 4) == 0) return std::nullopt;
     return ts[0];

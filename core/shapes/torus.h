@@ -12,6 +12,7 @@
 
 #include "core/poly/polynomial.h"
 #include "core/scene/scene.h"
+#include "core/shapes/ray_condition.h"
 #include "core/shapes/shape.h"
 
 namespace zs {
@@ -40,6 +41,8 @@ class Torus : public ObjectShape {
     double FFull(const Point3 &p) const;
     // Does a root at p belong to a sheet that is drawn?
     bool Keep(const Point3 &p) const;
+    // The ray's quartic in s = t - seg->shift; false if the ray misses the bounds.
+    bool Quartic(const Ray &r, double tMin, double tMax, RaySegment *seg, Polynomial *p) const;
     int Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const;
     double major_, minor_;
     Sheets sheets_;

@@ -286,5 +286,44 @@ TEST(PolySurface, ChmutovOctic) {
     EXPECT_LE(test::InsideParityMismatches(ch, target, 1000, seed, &tested), 5);
 }
 
+TEST(PolySurface, Degree16) {
+    // (x² + y² + z²)⁸ − 1: the unit sphere as a degree-16 polynomial, inside a sphere bound.
+    Poly3 p = MustParse("(x^2 + y^2 + z^2)^8 - 1");
+    ASSERT_EQ(p.Degree(), 16);
+    Ray r{{-5, 0.3, 0}, {1, 0, 0}};
+    double x0 = std::sqrt(1 - 0.09);
+    int solversOk = 0;
+    for (std::string_view name : RootSolverNames()) {
+        Bounded s(std::make_unique<PolySurface>(Transform(), &kMat, &GetRootSolver(name), p),
+                  std::make_unique<Sphere>(Transform(), &kMat, nullptr, Point3{0, 0, 0}, 1.5));
+        HitList hl;
+        s.AllIntersections(r, 0, kInf, hl);
+        hl.Sort();
+        bool ok = hl.Size() == 2 && std::abs(hl[0].t - (5 - x0)) < 1e-9 &&
+                  std::abs(hl[1].t - (5 + x0)) < 1e-9;
+        std::printf("[ degree 16 ] solver %s: %d roots%s\n", std::string(name).c_str(), hl.Size(),
+                    ok ? ", correct" : ", WRONG");
+        solversOk += ok;
+        if (name == "auto") {
+            EXPECT_TRUE(ok);
+        }
+    }
+    EXPECT_GE(solversOk, 1);
+    const unsigned seed = 3006;
+    Bounded s(std::make_unique<PolySurface>(Transform(), &kMat, &GetRootSolver("auto"), p),
+              std::make_unique<Sphere>(Transform(), &kMat, nullptr, Point3{0, 0, 0}, 1.5));
+    Implicit f = [&](const Point3 &q) { return p.Eval(q); };
+    Bounds3 target({-1, -1, -1}, {1, 1, 1});
+    test::HitCheckStats st = test::ShootRandom(s, f, target, 8, 1000, seed, 1e-9, 1e-6);
+    EXPECT_GE(st.hits, 500) << "seed " << seed;
+    EXPECT_EQ(st.badSurface, 0) << "seed " << seed;
+    EXPECT_EQ(st.badNormal, 0) << "seed " << seed;
+    EXPECT_EQ(st.rehits, 0) << "seed " << seed;
+    int mism;
+    double err = test::FarNearMaxError(s, target, 8, 1000, seed, &mism);
+    std::printf("[ degree 16 ] far/near max distance %.3g, mismatches %d\n", err, mism);
+    EXPECT_LT(err, 1e-9) << "seed " << seed;
+}
+
 }  // namespace
 }  // namespace zs
