@@ -412,6 +412,35 @@ TEST(NativeImporter, PolyErrors) {
     ExpectErrorAt(WithObject("poly: {terms: {x: one}}"), "one", "expected a number, got 'one'");
 }
 
+TEST(NativeImporter, PolyExpression) {
+    SceneDesc s = Parse(WithObject("poly: {expression: x^4 + 2*x^2*y^2 - 1.5*z + 3}"));
+    const auto &p = std::get<PolyDesc>(Only(s).shape);
+    EXPECT_EQ(p.degree, 4);  // the expression's, when not given
+    EXPECT_EQ(p.expression, "x^4 + 2*x^2*y^2 - 1.5*z + 3");
+    // The same polynomial as the terms form, in the same order.
+    SceneDesc t = Parse(WithObject("poly: {degree: 4, terms: {x4: 1, x2y2: 2, z: -1.5, \"1\": 3}}"));
+    EXPECT_EQ(p.terms, std::get<PolyDesc>(Only(t).shape).terms);
+
+    SceneDesc d = Parse(WithObject("poly: {degree: 6, expression: \"x^2 + y^2 - 1\"}"));
+    EXPECT_EQ(std::get<PolyDesc>(Only(d).shape).degree, 6);
+}
+
+// The parser's byte offset becomes a line and column inside the YAML scalar.
+TEST(NativeImporter, PolyExpressionErrorPlaces) {
+    ExpectErrorAt(WithObject("poly: {expression: x^4 + 2*q}"), "q}", "got 'q'");
+    ExpectErrorAt(WithObject("poly: {expression: \"x^4 + 2*q\"}"), "q\"", "got 'q'");
+    ExpectErrorAt(WithObject("poly: {expression: 'x^4 + 2*q'}"), "q'", "got 'q'");
+    ExpectErrorAt(WithObject("poly:\n      expression: |\n        x^4 + y^4\n          + 2*q\n"),
+                  "q\n", "got 'q'");
+    ExpectErrorAt(WithObject("poly:\n      expression: >\n        x^4 + y^4\n          + 2*q\n"),
+                  ">", "got 'q'");  // folded: the scalar's own place
+    ExpectErrorAt(WithObject("poly: {degree: 2, expression: x^4}"), "x^4",
+                  "expression has degree 4, above the poly's degree 2");
+    ExpectErrorAt(WithObject("poly: {expression: x^17}"), "x^17", "above the maximum 16");
+    ExpectErrorAt(WithObject("poly: {expression: x - x}"), "x - x", "zero");
+    ExpectErrorAt(WithObject("poly: {expression: [x]}"), "[x]", "expected a string, got a list");
+}
+
 // ---- errors, one kind at a time ---------------------------------------------------------------------
 
 TEST(NativeImporterErrors, UnknownKeys) {
@@ -575,16 +604,12 @@ TEST(NativeImporterErrors, YamlSyntaxUsesYamlCppMark) {
     // An unclosed flow sequence: yaml-cpp reports the end of the stream.
     Err e = ParseError("zeroset: 1\nobjects: [{sphere: {}}\n");
     ASSERT_TRUE(e.thrown);
-    EXPECT_EQ(e.loc.file, "t.yaml");
-    EXPECT_GE(e.loc.line, 2) << e.what;
-    EXPECT_GE(e.loc.column, 1) << e.what;
-    EXPECT_NE(e.message.find("end of sequence"), std::string::npos) << e.what;
-
-    // A tab-free but badly indented map: the place is the offending token.
-    std::string t = "zeroset: 1\nobjects:\n  - sphere: {}\n   bad: 1\n";
-    e = ParseError(t);
-    ASSERT_TRUE(e.thrown);
-    EXPECT_EQ(e.loc.line, 4) << e.what;
+    EXPECT_EQ(e.what, "t.yaml:3:1: error: end of sequence flow not found");
+    // A badly indented key: the place is the offending token.
+    ExpectErrorAt("zeroset: 1\nobjects:\n  - sphere: {}\n   bad: 1\n", "bad",
+                  "end of sequence not found");
+    ExpectErrorAt("zeroset: 1\nobjects:\n  - sphere: {radius: 1]\n", "]", "illegal flow end");
+    ExpectErrorAt("zeroset: 1\n\tobjects: []\n", "\t", "illegal tab");
 }
 
 TEST(NativeImporterErrors, MissingAndUnreadableFile) {
