@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "core/solvers/root_solver.h"
 
@@ -657,6 +658,44 @@ TEST(NativeImporter, LoadsFromFileWithItsPath) {
     EXPECT_EQ(std::get<SphereDesc>(Only(s).shape).radius, 2);
     EXPECT_EQ(s.objects[0].loc.file, path.string());
     std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace zs
+
+namespace zs {
+namespace {
+
+// Every ```yaml example in docs/scene-format.md loads: whole scenes as they are, object snippets
+// as the objects of a scene that defines the material they use.
+TEST(NativeImporter, DocumentationExamplesLoad) {
+    std::ifstream in(std::string(ZEROSET_SOURCE_DIR) + "/docs/scene-format.md");
+    ASSERT_TRUE(in) << "docs/scene-format.md not found";
+    std::stringstream doc;
+    doc << in.rdbuf();
+    const std::string text = doc.str();
+    int examples = 0;
+    for (size_t pos = text.find("```yaml\n"); pos != std::string::npos;
+         pos = text.find("```yaml\n", pos)) {
+        pos += 8;
+        size_t end = text.find("```", pos);
+        ASSERT_NE(end, std::string::npos);
+        std::string block = text.substr(pos, end - pos);
+        pos = end + 3;
+        std::string scene = block;
+        if (block.rfind("zeroset:", 0) != 0) {
+            scene = "zeroset: 1\nmaterials: {gold: {color: [0.9, 0.6, 0.1]}}\nobjects:\n";
+            std::istringstream lines(block);
+            for (std::string line; std::getline(lines, line);) scene += "  " + line + "\n";
+        }
+        ++examples;
+        try {
+            ParseNativeScene(scene, "example");
+        } catch (const SceneError &e) {
+            ADD_FAILURE() << e.what() << "\n" << scene;
+        }
+    }
+    EXPECT_GE(examples, 9);
 }
 
 }  // namespace
