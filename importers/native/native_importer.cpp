@@ -55,12 +55,16 @@ class Reader {
     Reader(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
 
     SceneDesc Read() {
-        YAML::Node root;
+        std::vector<YAML::Node> docs;
         try {
-            root = YAML::Load(std::string(text_));
+            docs = YAML::LoadAll(std::string(text_));
         } catch (const YAML::ParserException &e) {
             throw SceneError(Loc(e.mark), e.msg);
         }
+        if (docs.size() > 1)
+            Fail(docs[1], "a scene file holds one YAML document; found " +
+                              std::to_string(docs.size()));
+        YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
         if (!root.IsDefined() || root.IsNull())
             throw SceneError({file_, 0, 0},
                              "the scene is empty (expected 'zeroset: 1' and a list of 'objects')");
@@ -95,6 +99,8 @@ class Reader {
             for (const auto &kv : n) {
                 NoteEmpty(kv.first, kv.second);
                 std::string name = KeyName(kv.first);
+                if (scene.materials.count(name))
+                    Fail(kv.first, "material '" + name + "' is defined twice");
                 scene.materials[name] = ReadMaterial(kv.second);
             }
         }
@@ -166,31 +172,39 @@ class Reader {
 
     // ---- scalars -----------------------------------------------------------------------------------
 
-    // A quoted scalar ("1") is a string, never a number: yaml-cpp tags it "!".
-    static bool IsPlain(const YAML::Node &n) { return n.IsScalar() && n.Tag() != "!"; }
+    // A quoted scalar ("1") is a string, never a number: yaml-cpp tags it "!", an untagged plain
+    // scalar "?". Explicit !!int and !!float tags are numbers too.
+    static bool IsPlain(const YAML::Node &n) {
+        if (!n.IsScalar()) return false;
+        const std::string &t = n.Tag();
+        return t == "?" || t == "tag:yaml.org,2002:int" || t == "tag:yaml.org,2002:float" ||
+               t == "tag:yaml.org,2002:bool";
+    }
+
+    // A plain decimal; strtod alone would also take hex, inf and nan, which a scene never means.
+    std::optional<double> Decimal(const YAML::Node &n) const {
+        if (!IsPlain(n)) return std::nullopt;
+        const std::string &s = n.Scalar();
+        if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos)
+            return std::nullopt;
+        char *end = nullptr;
+        errno = 0;
+        double v = std::strtod(s.c_str(), &end);
+        if (end != s.c_str() + s.size()) return std::nullopt;
+        if (!std::isfinite(v) || errno == ERANGE) Fail(n, "number '" + s + "' is out of range");
+        return v;
+    }
 
     double Number(const YAML::Node &n) const {
-        if (IsPlain(n)) {
-            const std::string &s = n.Scalar();
-            // strtod also takes hex, inf and nan; a scene wants plain decimals.
-            bool decimal = !s.empty() && s.find_first_not_of("0123456789+-.eE") == std::string::npos;
-            char *end = nullptr;
-            errno = 0;
-            double v = decimal ? std::strtod(s.c_str(), &end) : 0;
-            if (decimal && end == s.c_str() + s.size()) {
-                if (!std::isfinite(v) || errno == ERANGE)
-                    Fail(n, "number '" + s + "' is out of range");
-                return v;
-            }
-        }
+        if (auto v = Decimal(n)) return *v;
         Fail(n, "expected a number, got " + Describe(n));
     }
 
     int Integer(const YAML::Node &n) const {
-        double v = Number(n);
-        if (v != std::floor(v) || std::abs(v) > 1e9)
-            Fail(n, "expected an integer, got " + Describe(n));
-        return static_cast<int>(v);
+        auto v = Decimal(n);
+        if (!v || *v != std::floor(*v)) Fail(n, "expected an integer, got " + Describe(n));
+        if (std::abs(*v) > 1e9) Fail(n, "integer " + n.Scalar() + " is out of range");
+        return static_cast<int>(*v);
     }
 
     bool Bool(const YAML::Node &n) const {

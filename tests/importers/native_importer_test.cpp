@@ -464,6 +464,8 @@ TEST(NativeImporterErrors, UnknownKeys) {
                   "unknown transform 'move'");
     ExpectErrorAt(WithObject("sphere: {radius: 1, radius: 2}"), "radius: 2",
                   "duplicate key 'radius'");
+    ExpectErrorAt("zeroset: 1\nmaterials: {m: {}, m: {}}\nobjects: [{sphere: {}}]\n", "m: {}}",
+                  "material 'm' is defined twice");
 }
 
 TEST(NativeImporterErrors, WrongTypes) {
@@ -474,6 +476,9 @@ TEST(NativeImporterErrors, WrongTypes) {
     ExpectErrorAt(WithObject("sphere:\n      radius:\n      center: [0, 0, 0]"), "radius",
                   "expected a number, got nothing");
     ExpectErrorAt(WithObject("sphere: {radius: 0x10}"), "0x10", "expected a number");
+    ExpectErrorAt(WithObject("sphere: {radius: !!str 5}"), "!!str", "expected a number, got '5'");
+    EXPECT_EQ(std::get<SphereDesc>(Only(Parse(WithObject("sphere: {radius: !!float 5}"))).shape)
+                  .radius, 5);
     ExpectErrorAt(WithObject("sphere: {radius: .inf}"), ".inf", "expected a number");
     ExpectErrorAt(WithObject("sphere: {radius: 1e999}"), "1e999", "out of range");
     ExpectErrorAt(WithObject("sphere: [1, 2]"), "[1, 2]", "expected a map for 'sphere', got a list");
@@ -585,7 +590,12 @@ TEST(NativeImporterErrors, ShapeCount) {
 TEST(NativeImporterErrors, VersionEmptyAndNoObjects) {
     ExpectErrorAt("objects: [{sphere: {}}]\n", "objects", "missing 'zeroset: 1'");
     ExpectErrorAt("zeroset: 2\nobjects: [{sphere: {}}]\n", "2", "unsupported format version 2");
-    ExpectErrorAt("zeroset: one\nobjects: [{sphere: {}}]\n", "one", "expected a number");
+    ExpectErrorAt("zeroset: one\nobjects: [{sphere: {}}]\n", "one", "expected an integer, got 'one'");
+    // A second document would be silently ignored by a plain Load.
+    std::string two = "zeroset: 1\nobjects: [{sphere: {}}]\n---\nzeroset: 2\n";
+    Err e2 = ParseError(two);
+    ASSERT_TRUE(e2.thrown);
+    EXPECT_EQ(e2.what, "t.yaml:4:1: error: a scene file holds one YAML document; found 2");
     ExpectErrorAt("zeroset: 1\n", "zeroset", "expected at least one object under 'objects'");
     ExpectErrorAt("zeroset: 1\nobjects: []\n", "[]", "expected at least one object under 'objects'");
     // An empty value is reported at its key.
