@@ -28,10 +28,18 @@ Transform TransformDesc::Compose() const {
     for (const TransformOp &op : ops) {
         Transform t;
         switch (op.kind) {
-        case TransformOp::Kind::Translate: t = Transform::Translate(op.v); break;
-        case TransformOp::Kind::Rotate: t = Transform::RotateXYZ(op.v); break;
-        case TransformOp::Kind::Scale: t = Transform::Scale(op.v); break;
-        case TransformOp::Kind::Matrix: t = Transform::FromPovMatrix(op.m.data()); break;
+            case TransformOp::Kind::Translate:
+                t = Transform::Translate(op.v);
+                break;
+            case TransformOp::Kind::Rotate:
+                t = Transform::RotateXYZ(op.v);
+                break;
+            case TransformOp::Kind::Scale:
+                t = Transform::Scale(op.v);
+                break;
+            case TransformOp::Kind::Matrix:
+                t = Transform::FromPovMatrix(op.m.data());
+                break;
         }
         renderFromObject = t * renderFromObject;
     }
@@ -89,24 +97,25 @@ void CheckTransform(const TransformDesc &t, const FileLoc &objLoc) {
         const FileLoc &loc = op.loc.line > 0 ? op.loc : objLoc;
         if (!IsFinite(op.v)) Fail(loc, "transform has a non-finite value");
         switch (op.kind) {
-        case TransformOp::Kind::Scale:
-            if (op.v.x == 0 || op.v.y == 0 || op.v.z == 0)
-                Fail(loc, "singular transform: scale <" + Num(op.v.x) + ", " + Num(op.v.y) + ", " +
-                              Num(op.v.z) + "> has a zero component");
-            break;
-        case TransformOp::Kind::Matrix: {
-            for (double v : op.m)
-                if (!Finite(v)) Fail(loc, "transform has a non-finite value");
-            // Rows of POV-Ray's matrix are the images of x, y and z.
-            Vec3 a{op.m[0], op.m[1], op.m[2]}, b{op.m[3], op.m[4], op.m[5]},
-                c{op.m[6], op.m[7], op.m[8]};
-            double det = Dot(a, Cross(b, c));
-            double scale = Length(a) * Length(b) * Length(c);
-            if (!(std::abs(det) > 1e-12 * scale))
-                Fail(loc, "singular transform: matrix has determinant " + Num(det));
-            break;
-        }
-        default: break;
+            case TransformOp::Kind::Scale:
+                if (op.v.x == 0 || op.v.y == 0 || op.v.z == 0)
+                    Fail(loc, "singular transform: scale <" + Num(op.v.x) + ", " + Num(op.v.y) +
+                                  ", " + Num(op.v.z) + "> has a zero component");
+                break;
+            case TransformOp::Kind::Matrix: {
+                for (double v : op.m)
+                    if (!Finite(v)) Fail(loc, "transform has a non-finite value");
+                // Rows of POV-Ray's matrix are the images of x, y and z.
+                Vec3 a{op.m[0], op.m[1], op.m[2]}, b{op.m[3], op.m[4], op.m[5]},
+                    c{op.m[6], op.m[7], op.m[8]};
+                double det = Dot(a, Cross(b, c));
+                double scale = Length(a) * Length(b) * Length(c);
+                if (!(std::abs(det) > 1e-12 * scale))
+                    Fail(loc, "singular transform: matrix has determinant " + Num(det));
+                break;
+            }
+            default:
+                break;
         }
     }
     Matrix4 inv;
@@ -207,8 +216,8 @@ void CheckCamera(const CameraDesc &c, const FileLoc &loc) {
 void Validate(const SceneDesc &scene) {
     FileLoc fileLoc{scene.path, 0, 0};
     if (scene.version != 1)
-        Fail(fileLoc, "unsupported format version " + std::to_string(scene.version) +
-                          " (expected 1)");
+        Fail(fileLoc,
+             "unsupported format version " + std::to_string(scene.version) + " (expected 1)");
     CheckCamera(scene.camera, scene.camera.loc.line > 0 ? scene.camera.loc : fileLoc);
     for (const LightDesc &l : scene.lights) {
         const FileLoc &loc = l.loc.line > 0 ? l.loc : fileLoc;

@@ -13,8 +13,8 @@
 #include <initializer_list>
 #include <optional>
 #include <set>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 
 #include "core/solvers/root_solver.h"
 
@@ -23,9 +23,9 @@ namespace {
 
 using Keys = std::initializer_list<const char *>;
 
-const Keys kShapeKeys = {"sphere",     "plane",       "box",        "quadric",      "cylinder",
-                         "cone",       "paraboloid",  "hyperboloid", "hyperboloid2", "torus",
-                         "poly",       "union",       "intersection", "difference", "merge"};
+const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",      "cylinder",
+                         "cone",   "paraboloid", "hyperboloid",  "hyperboloid2", "torus",
+                         "poly",   "union",      "intersection", "difference",   "merge"};
 const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
                           "clipped_by", "inverse",  "solver"};
 
@@ -62,8 +62,8 @@ class Reader {
             throw SceneError(Loc(e.mark), e.msg);
         }
         if (docs.size() > 1)
-            Fail(docs[1], "a scene file holds one YAML document; found " +
-                              std::to_string(docs.size()));
+            Fail(docs[1],
+                 "a scene file holds one YAML document; found " + std::to_string(docs.size()));
         YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
         if (!root.IsDefined() || root.IsNull())
             throw SceneError({file_, 0, 0},
@@ -78,8 +78,8 @@ class Reader {
             Fail(root, "missing 'zeroset: 1' (the format version) at the top level");
         scene.version = Integer(version);
         if (scene.version != 1)
-            Fail(version, "unsupported format version " + std::to_string(scene.version) +
-                              " (expected 1)");
+            Fail(version,
+                 "unsupported format version " + std::to_string(scene.version) + " (expected 1)");
         CheckKeys(root, "the scene",
                   {"zeroset", "camera", "lights", "background", "ambient_light", "settings",
                    "materials", "objects"});  // also notes empty values
@@ -118,7 +118,8 @@ class Reader {
     }
 
   private:
-    // ---- locations and messages ------------------------------------------------------------------
+    // ---- locations and messages
+    // ------------------------------------------------------------------
 
     FileLoc Loc(const YAML::Mark &m) const {
         if (m.line < 0) return {file_, 0, 0};
@@ -152,8 +153,8 @@ class Reader {
             NoteEmpty(kv.first, kv.second);
             std::string k = KeyName(kv.first);
             if (!Contains(allowed, k))
-                Fail(kv.first, "unknown key '" + k + "' in " + where + " (expected: " +
-                                   Join(allowed) + ")");
+                Fail(kv.first,
+                     "unknown key '" + k + "' in " + where + " (expected: " + Join(allowed) + ")");
             if (!seen.insert(k).second) Fail(kv.first, "duplicate key '" + k + "' in " + where);
         }
     }
@@ -170,7 +171,8 @@ class Reader {
         if (!n.IsSequence()) Fail(n, "expected a list for " + what + ", got " + Describe(n));
     }
 
-    // ---- scalars -----------------------------------------------------------------------------------
+    // ---- scalars
+    // -----------------------------------------------------------------------------------
 
     // A quoted scalar ("1") is a string, never a number: yaml-cpp tags it "!", an untagged plain
     // scalar "?". Explicit !!int and !!float tags are numbers too.
@@ -225,8 +227,8 @@ class Reader {
         if (!n.IsSequence())
             Fail(n, "expected a list of " + std::to_string(count) + " numbers, got " + Describe(n));
         if (n.size() != count)
-            Fail(n, "expected " + std::to_string(count) + " numbers, got " +
-                        std::to_string(n.size()));
+            Fail(n,
+                 "expected " + std::to_string(count) + " numbers, got " + std::to_string(n.size()));
         std::vector<double> v;
         for (const YAML::Node &x : n) v.push_back(Number(x));
         return v;
@@ -261,7 +263,8 @@ class Reader {
         return v;
     }
 
-    // ---- camera, lights, settings, materials -----------------------------------------------------
+    // ---- camera, lights, settings, materials
+    // -----------------------------------------------------
 
     CameraDesc ReadCamera(const YAML::Node &n) const {
         ExpectMap(n, "'camera'");
@@ -271,9 +274,12 @@ class Reader {
         c.loc = Loc(n);
         if (const YAML::Node t = n["type"]; t.IsDefined()) {
             std::string s = String(t);
-            if (s == "perspective") c.type = CameraDesc::Type::Perspective;
-            else if (s == "orthographic") c.type = CameraDesc::Type::Orthographic;
-            else Fail(t, "unknown camera type '" + s + "' (expected: perspective, orthographic)");
+            if (s == "perspective")
+                c.type = CameraDesc::Type::Perspective;
+            else if (s == "orthographic")
+                c.type = CameraDesc::Type::Orthographic;
+            else
+                Fail(t, "unknown camera type '" + s + "' (expected: perspective, orthographic)");
         }
         if (const YAML::Node v = n["location"]; v.IsDefined()) c.location = Vector(v);
         if (const YAML::Node v = n["direction"]; v.IsDefined()) {
@@ -366,11 +372,13 @@ class Reader {
             m.phongSize = Number(v);
             if (m.phongSize < 0) Fail(v, "phong_size must be >= 0, got " + Num(m.phongSize));
         }
-        if (const YAML::Node v = n["roughness"]; v.IsDefined()) m.roughness = Positive(v, "roughness");
+        if (const YAML::Node v = n["roughness"]; v.IsDefined())
+            m.roughness = Positive(v, "roughness");
         return m;
     }
 
-    // ---- objects -------------------------------------------------------------------------------------
+    // ---- objects
+    // -------------------------------------------------------------------------------------
 
     ObjectDesc ReadObject(const YAML::Node &n) const {
         ExpectMap(n, "an object");
@@ -407,8 +415,8 @@ class Reader {
                     std::string known;
                     for (const auto &[name, m] : *materials_)
                         known += (known.empty() ? "" : ", ") + name;
-                    Fail(v, "unknown material '" + o.materialName + "' (defined: " +
-                                (known.empty() ? "none" : known) + ")");
+                    Fail(v, "unknown material '" + o.materialName +
+                                "' (defined: " + (known.empty() ? "none" : known) + ")");
                 }
                 o.material = it->second;
             }
@@ -438,7 +446,8 @@ class Reader {
         }
         if (kind == "box" && n.IsSequence()) {
             // Shorthand: box: [corner1, corner2].
-            if (n.size() != 2) Fail(n, "expected 2 corners for 'box', got " + std::to_string(n.size()));
+            if (n.size() != 2)
+                Fail(n, "expected 2 corners for 'box', got " + std::to_string(n.size()));
             BoxDesc b{Vector(n[0]), Vector(n[1])};
             CheckBox(b, n);
             return b;
@@ -476,10 +485,14 @@ class Reader {
             if (const YAML::Node v = n["minor"]; v.IsDefined()) t.minor = Positive(v, "minor");
             if (const YAML::Node v = n["sheets"]; v.IsDefined()) {
                 std::string s = String(v);
-                if (s == "outer") t.sheets = TorusDesc::Sheets::Outer;
-                else if (s == "inner") t.sheets = TorusDesc::Sheets::Inner;
-                else if (s == "both") t.sheets = TorusDesc::Sheets::Both;
-                else Fail(v, "unknown torus sheets '" + s + "' (expected: outer, inner, both)");
+                if (s == "outer")
+                    t.sheets = TorusDesc::Sheets::Outer;
+                else if (s == "inner")
+                    t.sheets = TorusDesc::Sheets::Inner;
+                else if (s == "both")
+                    t.sheets = TorusDesc::Sheets::Both;
+                else
+                    Fail(v, "unknown torus sheets '" + s + "' (expected: outer, inner, both)");
                 if (t.sheets == TorusDesc::Sheets::Inner && !(t.minor > t.major))
                     Fail(v, "torus sheets 'inner' needs a spindle torus (minor > major)");
             }
@@ -508,8 +521,9 @@ class Reader {
             CheckKeys(n, what, {"coefficients", "matrix"});
             const YAML::Node co = n["coefficients"], ma = n["matrix"];
             if (co.IsDefined() == ma.IsDefined())
-                Fail(n, "'quadric' needs exactly one of 'coefficients' (10 numbers A..J) or "
-                        "'matrix' (4x4)");
+                Fail(n,
+                     "'quadric' needs exactly one of 'coefficients' (10 numbers A..J) or "
+                     "'matrix' (4x4)");
             if (co.IsDefined()) {
                 std::vector<double> v = Numbers(co, 10);
                 std::copy(v.begin(), v.end(), c.begin());
@@ -559,13 +573,14 @@ class Reader {
                 if (m[r][col] != m[col][r])
                     Fail(n[r][col], "quadric matrix must be symmetric: [" + std::to_string(r) +
                                         "][" + std::to_string(col) + "] = " + Num(m[r][col]) +
-                                        " but [" + std::to_string(col) + "][" +
-                                        std::to_string(r) + "] = " + Num(m[col][r]));
+                                        " but [" + std::to_string(col) + "][" + std::to_string(r) +
+                                        "] = " + Num(m[col][r]));
         return {m[0][0],     m[1][1],     m[2][2],     2 * m[0][1], 2 * m[0][2],
                 2 * m[1][2], 2 * m[0][3], 2 * m[1][3], 2 * m[2][3], m[3][3]};
     }
 
-    // ---- polynomials ----------------------------------------------------------------------------------
+    // ---- polynomials
+    // ----------------------------------------------------------------------------------
 
     // "x4y2z" -> (4, 2, 1); "1" -> (0, 0, 0); '^' may separate a variable from its power.
     static bool ParseMonomialKey(const std::string &s, int *pw) {
@@ -602,8 +617,9 @@ class Reader {
         PolyDesc p;
         const YAML::Node deg = n["degree"], terms = n["terms"], expr = n["expression"];
         if (terms.IsDefined() == expr.IsDefined())
-            Fail(n, "'poly' needs exactly one of 'terms' (a map like {x4: 1, \"1\": -2}) or "
-                    "'expression' (a string like \"x^4 - 2\")");
+            Fail(n,
+                 "'poly' needs exactly one of 'terms' (a map like {x4: 1, \"1\": -2}) or "
+                 "'expression' (a string like \"x^4 - 2\")");
         std::optional<int> declared;
         if (deg.IsDefined()) declared = IntIn(deg, "poly degree", 1, kMaxPolyDegree);
 
@@ -620,8 +636,7 @@ class Reader {
                                        "' (expected x, y and z each with an optional power, "
                                        "like x4, x2y2z or xyz, or \"1\" for the constant)");
                 auto [it, fresh] = seen.emplace(std::array<int, 3>{pw[0], pw[1], pw[2]}, key);
-                if (!fresh)
-                    Fail(kv.first, "monomial '" + key + "' repeats '" + it->second + "'");
+                if (!fresh) Fail(kv.first, "monomial '" + key + "' repeats '" + it->second + "'");
                 int d = pw[0] + pw[1] + pw[2];
                 if (d > kMaxPolyDegree)
                     Fail(kv.first, "term '" + key + "' has degree " + std::to_string(d) +
@@ -709,16 +724,18 @@ class Reader {
         return loc;
     }
 
-    // ---- transforms -------------------------------------------------------------------------------------
+    // ---- transforms
+    // -------------------------------------------------------------------------------------
 
     TransformDesc ReadTransform(const YAML::Node &n) const {
         ExpectList(n, "'transform' (items like {translate: [x, y, z]}, in the order they apply)");
         TransformDesc t;
         for (const YAML::Node &item : n) {
             if (!item.IsMap() || item.size() != 1)
-                Fail(item, "expected one transform per item ({translate: [x, y, z]}, {rotate: "
-                           "[x, y, z]}, {scale: s or [x, y, z]} or {matrix: [12 numbers]}), got " +
-                               Describe(item));
+                Fail(item,
+                     "expected one transform per item ({translate: [x, y, z]}, {rotate: "
+                     "[x, y, z]}, {scale: s or [x, y, z]} or {matrix: [12 numbers]}), got " +
+                         Describe(item));
             const auto kv = *item.begin();
             std::string k = KeyName(kv.first);
             const YAML::Node v = kv.second;
@@ -749,8 +766,8 @@ class Reader {
                 if (!(std::abs(det) > 1e-12 * Length(a) * Length(b) * Length(c)))
                     Fail(v, "singular transform: matrix has determinant " + Num(det));
             } else {
-                Fail(kv.first, "unknown transform '" + k +
-                                   "' (expected: translate, rotate, scale, matrix)");
+                Fail(kv.first,
+                     "unknown transform '" + k + "' (expected: translate, rotate, scale, matrix)");
             }
             t.ops.push_back(op);
         }

@@ -77,7 +77,8 @@ double EvalQuadric(const std::array<double, 10> &c, const Point3 &p) {
            c[4] * p.x * p.z + c[5] * p.y * p.z + c[6] * p.x + c[7] * p.y + c[8] * p.z + c[9];
 }
 
-// ---- round trip ----------------------------------------------------------------------------------
+// ---- round trip
+// ----------------------------------------------------------------------------------
 
 const char *kFullScene = R"(zeroset: 1
 camera:
@@ -315,8 +316,8 @@ TEST(NativeImporter, JsonLoads) {
 // ---- quadrics -----------------------------------------------------------------------------------
 
 TEST(NativeImporter, QuadricMatrixMapsToCoefficients) {
-    SceneDesc s = Parse(WithObject(
-        "quadric: {matrix: [[1, 2, 3, 4], [2, 5, 6, 7], [3, 6, 8, 9], [4, 7, 9, 10]]}"));
+    SceneDesc s = Parse(
+        WithObject("quadric: {matrix: [[1, 2, 3, 4], [2, 5, 6, 7], [3, 6, 8, 9], [4, 7, 9, 10]]}"));
     const auto &q = std::get<QuadricDesc>(Only(s).shape);
     EXPECT_EQ(q.form, "matrix");
     // Diagonal A, B, C, J; off-diagonals are half of D, E, F, G, H, I.
@@ -375,8 +376,9 @@ TEST(NativeImporter, NamedQuadricsHaveTheDocumentedSurfaces) {
 }
 
 TEST(NativeImporter, QuadricErrors) {
-    std::string t = WithObject("quadric: {matrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 5], "
-                               "[0, 0, 0, -1]]}");
+    std::string t = WithObject(
+        "quadric: {matrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 5], "
+        "[0, 0, 0, -1]]}");
     ExpectErrorAt(t, "5]", "symmetric");
     t = WithObject("quadric: {coefficients: [1, 2, 3]}");
     ExpectErrorAt(t, "[1, 2, 3]", "expected 10 numbers, got 3");
@@ -385,10 +387,12 @@ TEST(NativeImporter, QuadricErrors) {
     t = WithObject("quadric: {coefficients: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}");
     ExpectErrorAt(t, "quadric", "all coefficients zero");
     ExpectErrorAt(WithObject("cylinder: {radius: 0}"), "0}", "radius must be > 0, got 0");
-    ExpectErrorAt(WithObject("cone: {slop: 1}"), "slop", "unknown key 'slop' in 'cone' (expected: slope)");
+    ExpectErrorAt(WithObject("cone: {slop: 1}"), "slop",
+                  "unknown key 'slop' in 'cone' (expected: slope)");
 }
 
-// ---- polynomials ----------------------------------------------------------------------------------
+// ---- polynomials
+// ----------------------------------------------------------------------------------
 
 TEST(NativeImporter, PolyTermsAndDefaults) {
     SceneDesc s = Parse(WithObject("poly: {terms: {yx2: 2, z^3: 1, xyz: -1, y: 0}}"));
@@ -419,7 +423,8 @@ TEST(NativeImporter, PolyExpression) {
     EXPECT_EQ(p.degree, 4);  // the expression's, when not given
     EXPECT_EQ(p.expression, "x^4 + 2*x^2*y^2 - 1.5*z + 3");
     // The same polynomial as the terms form, in the same order.
-    SceneDesc t = Parse(WithObject("poly: {degree: 4, terms: {x4: 1, x2y2: 2, z: -1.5, \"1\": 3}}"));
+    SceneDesc t =
+        Parse(WithObject("poly: {degree: 4, terms: {x4: 1, x2y2: 2, z: -1.5, \"1\": 3}}"));
     EXPECT_EQ(p.terms, std::get<PolyDesc>(Only(t).shape).terms);
 
     SceneDesc d = Parse(WithObject("poly: {degree: 6, expression: \"x^2 + y^2 - 1\"}"));
@@ -442,18 +447,21 @@ TEST(NativeImporter, PolyExpressionErrorPlaces) {
     ExpectErrorAt(WithObject("poly: {expression: [x]}"), "[x]", "expected a string, got a list");
 }
 
-// ---- errors, one kind at a time ---------------------------------------------------------------------
+// ---- errors, one kind at a time
+// ---------------------------------------------------------------------
 
 TEST(NativeImporterErrors, UnknownKeys) {
     std::string t = "zeroset: 1\ncamra: {}\nobjects: [{sphere: {}}]\n";
-    ExpectErrorAt(t, "camra", "unknown key 'camra' in the scene (expected: zeroset, camera, lights,");
+    ExpectErrorAt(t, "camra",
+                  "unknown key 'camra' in the scene (expected: zeroset, camera, lights,");
     ExpectErrorAt(WithObject("sphere: {center: [0, 0, 0], radiuss: 1}"), "radiuss",
                   "unknown key 'radiuss' in 'sphere' (expected: center, radius)");
     ExpectErrorAt(WithObject("sphere: {}\n    materiel: gold"), "materiel",
                   "unknown key 'materiel' in an object");
     ExpectErrorAt("zeroset: 1\ncamera: {location: [0, 0, -5], fov: 40}\nobjects: [{sphere: {}}]\n",
-                  "fov", "in 'camera' (expected: type, location, look_at, direction, right, up, "
-                         "sky, angle)");
+                  "fov",
+                  "in 'camera' (expected: type, location, look_at, direction, right, up, "
+                  "sky, angle)");
     ExpectErrorAt("zeroset: 1\nsettings: {widht: 10}\nobjects: [{sphere: {}}]\n", "widht",
                   "unknown key 'widht' in 'settings'");
     ExpectErrorAt("zeroset: 1\nmaterials: {m: {colour: 1}}\nobjects: [{sphere: {}}]\n", "colour",
@@ -477,17 +485,21 @@ TEST(NativeImporterErrors, WrongTypes) {
                   "expected a number, got nothing");
     ExpectErrorAt(WithObject("sphere: {radius: 0x10}"), "0x10", "expected a number");
     ExpectErrorAt(WithObject("sphere: {radius: !!str 5}"), "!!str", "expected a number, got '5'");
-    EXPECT_EQ(std::get<SphereDesc>(Only(Parse(WithObject("sphere: {radius: !!float 5}"))).shape)
-                  .radius, 5);
+    EXPECT_EQ(
+        std::get<SphereDesc>(Only(Parse(WithObject("sphere: {radius: !!float 5}"))).shape).radius,
+        5);
     ExpectErrorAt(WithObject("sphere: {radius: .inf}"), ".inf", "expected a number");
     ExpectErrorAt(WithObject("sphere: {radius: 1e999}"), "1e999", "out of range");
-    ExpectErrorAt(WithObject("sphere: [1, 2]"), "[1, 2]", "expected a map for 'sphere', got a list");
+    ExpectErrorAt(WithObject("sphere: [1, 2]"), "[1, 2]",
+                  "expected a map for 'sphere', got a list");
     ExpectErrorAt(WithObject("sphere: {}\n    inverse: maybe"), "maybe",
                   "expected true or false, got 'maybe'");
-    ExpectErrorAt(WithObject("sphere: {}\n    name: {a: 1}"), "{a: 1}", "expected a string, got a map");
+    ExpectErrorAt(WithObject("sphere: {}\n    name: {a: 1}"), "{a: 1}",
+                  "expected a string, got a map");
     ExpectErrorAt("zeroset: 1\nsettings: {width: 12.5}\nobjects: [{sphere: {}}]\n", "12.5",
                   "expected an integer, got '12.5'");
-    ExpectErrorAt("zeroset: 1\nobjects: {sphere: {}}\n", "{sphere", "expected a list for 'objects'");
+    ExpectErrorAt("zeroset: 1\nobjects: {sphere: {}}\n", "{sphere",
+                  "expected a list for 'objects'");
     ExpectErrorAt(WithObject("sphere: {}\n    transform: {translate: [1, 0, 0]}"), "{translate",
                   "expected a list for 'transform'");
     ExpectErrorAt("- just\n- a list\n", "- just", "expected a map at the top level");
@@ -547,13 +559,15 @@ TEST(NativeImporterErrors, Camera) {
 }
 
 TEST(NativeImporterErrors, UnknownMaterial) {
-    std::string t = "zeroset: 1\nmaterials: {gold: {}, red: {color: [1, 0, 0]}}\nobjects:\n"
-                    "  - sphere: {}\n    material: silver\n";
+    std::string t =
+        "zeroset: 1\nmaterials: {gold: {}, red: {color: [1, 0, 0]}}\nobjects:\n"
+        "  - sphere: {}\n    material: silver\n";
     ExpectErrorAt(t, "silver", "unknown material 'silver' (defined: gold, red)");
     ExpectErrorAt(WithObject("sphere: {}\n    material: gold"), "gold",
                   "unknown material 'gold' (defined: none)");
     // Inside a CSG child too.
-    ExpectErrorAt(WithObject("union: [{sphere: {}, material: tin}]"), "tin", "unknown material 'tin'");
+    ExpectErrorAt(WithObject("union: [{sphere: {}, material: tin}]"), "tin",
+                  "unknown material 'tin'");
 }
 
 TEST(NativeImporterErrors, UnknownSolver) {
@@ -577,27 +591,32 @@ TEST(NativeImporterErrors, SingularTransform) {
     // Each op invertible, the product not: 1e-200 twice underflows.
     ExpectErrorAt(WithObject("sphere: {}\n    transform: [{scale: 1e-200}, {scale: 1e-200}]"),
                   "{scale", "singular transform");
-    ExpectErrorAt(WithObject("sphere: {}\n    transform: [{translate: [1, 0, 0], rotate: [0, 0, 0]}]"),
-                  "{translate", "expected one transform per item");
+    ExpectErrorAt(
+        WithObject("sphere: {}\n    transform: [{translate: [1, 0, 0], rotate: [0, 0, 0]}]"),
+        "{translate", "expected one transform per item");
 }
 
 TEST(NativeImporterErrors, ShapeCount) {
-    ExpectErrorAt(WithObject("sphere: {}\n    box: {}"), "box", "exactly one shape, got 'sphere' and 'box'");
+    ExpectErrorAt(WithObject("sphere: {}\n    box: {}"), "box",
+                  "exactly one shape, got 'sphere' and 'box'");
     ExpectErrorAt(WithObject("name: lonely"), "name", "an object needs a shape (one of: sphere,");
-    ExpectErrorAt(WithObject("sphere: {}\n    bounded_by: {name: b}"), "{name: b}", "needs a shape");
+    ExpectErrorAt(WithObject("sphere: {}\n    bounded_by: {name: b}"), "{name: b}",
+                  "needs a shape");
 }
 
 TEST(NativeImporterErrors, VersionEmptyAndNoObjects) {
     ExpectErrorAt("objects: [{sphere: {}}]\n", "objects", "missing 'zeroset: 1'");
     ExpectErrorAt("zeroset: 2\nobjects: [{sphere: {}}]\n", "2", "unsupported format version 2");
-    ExpectErrorAt("zeroset: one\nobjects: [{sphere: {}}]\n", "one", "expected an integer, got 'one'");
+    ExpectErrorAt("zeroset: one\nobjects: [{sphere: {}}]\n", "one",
+                  "expected an integer, got 'one'");
     // A second document would be silently ignored by a plain Load.
     std::string two = "zeroset: 1\nobjects: [{sphere: {}}]\n---\nzeroset: 2\n";
     Err e2 = ParseError(two);
     ASSERT_TRUE(e2.thrown);
     EXPECT_EQ(e2.what, "t.yaml:4:1: error: a scene file holds one YAML document; found 2");
     ExpectErrorAt("zeroset: 1\n", "zeroset", "expected at least one object under 'objects'");
-    ExpectErrorAt("zeroset: 1\nobjects: []\n", "[]", "expected at least one object under 'objects'");
+    ExpectErrorAt("zeroset: 1\nobjects: []\n", "[]",
+                  "expected at least one object under 'objects'");
     // An empty value is reported at its key.
     ExpectErrorAt("zeroset: 1\nobjects:\ncamera: {}\n", "objects",
                   "expected at least one object under 'objects'");

@@ -37,8 +37,10 @@ TEST(SceneError, WhatHasLocationAndMessage) {
 // <1,0,0> and then turns it to <0,1,0>; the other order leaves it at <1,0,0>.
 TEST(SceneTransformCompose, OrderWrittenIsOrderApplied) {
     TransformDesc tr, rt;
-    tr.ops = {Op(TransformOp::Kind::Translate, {1, 0, 0}), Op(TransformOp::Kind::Rotate, {0, 0, 90})};
-    rt.ops = {Op(TransformOp::Kind::Rotate, {0, 0, 90}), Op(TransformOp::Kind::Translate, {1, 0, 0})};
+    tr.ops = {Op(TransformOp::Kind::Translate, {1, 0, 0}),
+              Op(TransformOp::Kind::Rotate, {0, 0, 90})};
+    rt.ops = {Op(TransformOp::Kind::Rotate, {0, 0, 90}),
+              Op(TransformOp::Kind::Translate, {1, 0, 0})};
     ExpectNear(tr.Compose().ApplyPoint({0, 0, 0}), {0, 1, 0});
     ExpectNear(rt.Compose().ApplyPoint({0, 0, 0}), {1, 0, 0});
     EXPECT_FALSE(tr.Compose() == rt.Compose());
@@ -79,7 +81,8 @@ TEST(SceneTransformCompose, MatricesMatchPovRayRowVectors) {
 TEST(SceneTransformCompose, RotateIsXThenYThenZ) {
     TransformDesc one, three;
     one.ops = {Op(TransformOp::Kind::Rotate, {90, 90, 0})};
-    three.ops = {Op(TransformOp::Kind::Rotate, {90, 0, 0}), Op(TransformOp::Kind::Rotate, {0, 90, 0})};
+    three.ops = {Op(TransformOp::Kind::Rotate, {90, 0, 0}),
+                 Op(TransformOp::Kind::Rotate, {0, 90, 0})};
     ExpectNear(one.Compose().ApplyPoint({0, 1, 0}), {1, 0, 0});
     ExpectNear(three.Compose().ApplyPoint({0, 1, 0}), {1, 0, 0});
 }
