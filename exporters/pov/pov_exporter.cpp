@@ -1,2 +1,502 @@
+// Writes a SceneDesc as POV-Ray 3.7 SDL. Semantics checked against POV-Ray 3.7.0.9's parser
+// (backend/parser/parse.cpp: Parse_Camera, Parse_Object_Mods, Post_Process, Link_To_Frame) and
+// its shapes (backend/shape/*.cpp); see pov_exporter.h for the mapping.
 #include "exporters/pov/pov_exporter.h"
-// Placeholder: implemented on the exporter branch.
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <type_traits>
+
+namespace zs {
+
+namespace {
+
+// Shortest text that reads back as the same double (POV-Ray parses numbers with strtod).
+std::string Num(double v) {
+    if (v == 0) return "0";  // also turns -0 into 0
+    char buf[64];
+    auto res = std::to_chars(buf, buf + sizeof(buf), v);
+    return std::string(buf, res.ptr);
+}
+
+std::string VecText(const Vec3 &v) { return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">"; }
+std::string RgbText(const RGB &c) {
+    return "rgb <" + Num(c.r) + ", " + Num(c.g) + ", " + Num(c.b) + ">";
+}
+
+bool Finite(const Vec3 &v) { return IsFinite(v); }
+
+std::string LocText(const FileLoc &loc) {
+    if (loc.file.empty() && loc.line == 0) return "unknown location";
+    std::string s = loc.file.empty() ? "<input>" : loc.file;
+    if (loc.line > 0) s += ":" + std::to_string(loc.line);
+    return s;
+}
+
+// Quotes a name for a comment; a comment ends at the line end, so keep it on one line.
+std::string CommentSafe(const std::string &s) {
+    std::string out;
+    for (char c : s) out += (c == '\n' || c == '\r') ? ' ' : c;
+    return out;
+}
+
+const char *KindName(const ShapeDesc &shape) {
+    return std::visit(
+        [](const auto &s) -> const char * {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, SphereDesc>) return "sphere";
+            else if constexpr (std::is_same_v<T, PlaneDesc>) return "plane";
+            else if constexpr (std::is_same_v<T, BoxDesc>) return "box";
+            else if constexpr (std::is_same_v<T, QuadricDesc>) return "quadric";
+            else if constexpr (std::is_same_v<T, TorusDesc>) return "torus";
+            else if constexpr (std::is_same_v<T, PolyDesc>) return "poly";
+            else {
+                switch (s.op) {
+                    case CsgDesc::Op::Union: return "union";
+                    case CsgDesc::Op::Intersection: return "intersection";
+                    case CsgDesc::Op::Difference: return "difference";
+                    case CsgDesc::Op::Merge: return "merge";
+                }
+                return "csg";
+            }
+        },
+        shape);
+}
+
+// An upper bound on how much an op can stretch lengths (for isosurface accuracy).
+double Stretch(const TransformOp &op) {
+    switch (op.kind) {
+        case TransformOp::Kind::Translate:
+        case TransformOp::Kind::Rotate: return 1;
+        case TransformOp::Kind::Scale: return MaxComponent(Abs(op.v));
+        case TransformOp::Kind::Matrix: {
+            double f = 0;  // Frobenius norm of the linear part bounds the spectral norm
+            for (int i = 0; i < 9; ++i) f += op.m[i] * op.m[i];
+            return std::sqrt(f);
+        }
+    }
+    return 1;
+}
+
+// How the object being written is used.
+struct Context {
+    int indent = 0;
+    bool exposed = false;  // its interior or hidden sheets can show (CSG, clipping, clip object)
+    bool textured = true;  // write materials (Beauty, and not inside a clip/bound object)
+    double scale = 1;      // bound on renderFromObject's stretch, for isosurface accuracy
+};
+
+class PovWriter {
+  public:
+    PovWriter(const SceneDesc &scene, const PovExportOptions &options)
+        : scene_(scene), opt_(options) {}
+
+    std::string Write() {
+        Header();
+        Camera(scene_.camera);
+        Lights();
+        for (const ObjectDesc &obj : scene_.objects) {
+            Context ctx;
+            ctx.exposed = obj.boundedBy || obj.clippedBy;
+            ctx.textured = opt_.mode == PovExportOptions::Mode::Beauty;
+            out_ << "\n";
+            Object(obj, ctx, /*topLevel=*/true);
+        }
+        return out_.str();
+    }
+
+  private:
+    void Line(int indent, const std::string &text) {
+        out_ << std::string(size_t(indent) * 4, ' ') << text << "\n";
+    }
+
+    // Throws unless approximations are allowed; then the caller writes a warning comment.
+    void Inexact(const FileLoc &loc, const std::string &why, int indent) {
+        if (!opt_.approximate) throw SceneError(loc, "cannot export to POV-Ray 3.7 exactly: " + why);
+        Line(indent, "// warning: " + why);
+    }
+
+    void CheckFinite(double v, const FileLoc &loc, const char *what) {
+        if (!std::isfinite(v)) throw SceneError(loc, std::string("non-finite ") + what);
+    }
+    void CheckFinite(const Vec3 &v, const FileLoc &loc, const char *what) {
+        if (!Finite(v)) throw SceneError(loc, std::string("non-finite ") + what);
+    }
+
+    static std::string FinishText(const Material &m) {
+        return "finish { ambient " + Num(m.ambient) + " diffuse " + Num(m.diffuse) + " brilliance " +
+               Num(m.brilliance) + " phong " + Num(m.phong) + " phong_size " + Num(m.phongSize) +
+               " specular " + Num(m.specular) + " roughness " + Num(m.roughness) + " reflection " +
+               Num(m.reflection) + " }";
+    }
+    static std::string TextureText(const Material &m) {
+        return "texture { pigment { " + RgbText(m.color) + " } " + FinishText(m) + " }";
+    }
+
+    void Header() {
+        using Mode = PovExportOptions::Mode;
+        static const char *kModeNames[] = {"beauty", "depth", "normal", "mask"};
+        out_ << "// Exported by zeroset from " << CommentSafe(scene_.path.empty() ? "<memory>" : scene_.path)
+             << " (" << kModeNames[int(opt_.mode)] << " image)\n";
+        out_ << "#version 3.7;\n\n";
+        const RGB amb = scene_.ambientLight;
+        out_ << "global_settings {\n";
+        Line(1, "assumed_gamma 1.0");
+        Line(1, "ambient_light " + RgbText(amb));
+        Line(1, "max_trace_level " + std::to_string(std::max(1, scene_.settings.maxDepth)));
+        // POV-Ray stops tracing rays whose weight falls below 1/255; the native renderer does not.
+        Line(1, "adc_bailout 0");
+        out_ << "}\n\n";
+
+        // Objects without a texture get the default one after all their transforms
+        // (Post_Process), so in geometry modes the encoding pigments are in world space.
+        const char *geomFinish =
+            "finish { ambient 0 diffuse 0 specular 0 phong 0 reflection 0 emission 1 }";
+        switch (opt_.mode) {
+            case Mode::Beauty:
+                out_ << "background { " << RgbText(scene_.background) << " }\n";
+                out_ << "// The native default material.\n";
+                out_ << "#default { " << TextureText(Material{}) << " }\n";
+                break;
+            case Mode::Mask:
+                out_ << "// Mask: 1 where an object covers the pixel centre, 0 elsewhere.\n";
+                out_ << "background { rgb 0 }\n";
+                out_ << "#default { texture { pigment { rgb 1 } " << geomFinish << " } }\n";
+                break;
+            case Mode::Depth: {
+                const Point3 c = scene_.camera.location;
+                out_ << "// Depth: grey = min(distance to the camera location / " << Num(opt_.depthMax)
+                     << ", 1); background 1.\n";
+                out_ << "background { rgb 1 }\n";
+                out_ << "#default {\n";
+                Line(1, "texture {");
+                Line(2, "pigment {");
+                Line(3, "function { min(sqrt((x - " + Num(c.x) + ")*(x - " + Num(c.x) + ") + (y - " +
+                            Num(c.y) + ")*(y - " + Num(c.y) + ") + (z - " + Num(c.z) + ")*(z - " +
+                            Num(c.z) + ")) / " + Num(opt_.depthMax) + ", 1) }");
+                Line(3, "color_map { [0 rgb 0] [1 rgb 1] }");
+                Line(2, "}");
+                Line(2, geomFinish);
+                Line(1, "}");
+                out_ << "}\n";
+                break;
+            }
+            case Mode::Normal:
+                out_ << "// Normal: channel v encodes n = sin((2v - 1) pi / 2), the normal facing the ray;\n"
+                     << "// background 0. `average` divides by the total weight, hence rgb 3.\n";
+                out_ << "background { rgb 0 }\n";
+                out_ << "#default {\n";
+                Line(1, "texture {");
+                Line(2, "pigment {");
+                Line(3, "average");
+                Line(3, "pigment_map {");
+                Line(4, "[1 slope { x } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]");
+                Line(4, "[1 slope { y } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]");
+                Line(4, "[1 slope { z } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]");
+                Line(3, "}");
+                Line(2, "}");
+                Line(2, geomFinish);
+                Line(1, "}");
+                out_ << "}\n";
+                break;
+        }
+        if (opt_.mode == Mode::Depth && !(opt_.depthMax > 0 && std::isfinite(opt_.depthMax)))
+            throw SceneError(scene_.camera.loc, "depthMax must be positive and finite");
+    }
+
+    void Camera(const CameraDesc &cam) {
+        const FileLoc &loc = cam.loc;
+        CheckFinite(cam.location, loc, "camera location");
+        CheckFinite(cam.direction, loc, "camera direction");
+        CheckFinite(cam.up, loc, "camera up");
+        CheckFinite(cam.sky, loc, "camera sky");
+        if (cam.right) CheckFinite(*cam.right, loc, "camera right");
+        if (cam.lookAt) CheckFinite(*cam.lookAt, loc, "camera look_at");
+        if (cam.angle) {
+            CheckFinite(*cam.angle, loc, "camera angle");
+            // Parse_Camera rejects these outright.
+            if (*cam.angle < 0 || *cam.angle >= 180)
+                throw SceneError(loc, "camera angle must be in [0, 180) for POV-Ray (got " +
+                                          Num(*cam.angle) + ")");
+        }
+        if (opt_.width <= 0 || opt_.height <= 0)
+            throw SceneError(loc, "export image size must be positive");
+        out_ << "\ncamera {\n";
+        if (cam.type == CameraDesc::Type::Orthographic) Line(1, "orthographic");
+        else Line(1, "perspective");
+        // POV-Ray 3.5+ applies these in a fixed order whatever the order written; this one
+        // matches it: vectors, then angle (rescales direction), then look_at (turns the frame).
+        Line(1, "location " + VecText(cam.location));
+        Line(1, "direction " + VecText(cam.direction));
+        if (cam.right) Line(1, "right " + VecText(*cam.right));
+        else Line(1, "right x*" + std::to_string(opt_.width) + "/" + std::to_string(opt_.height) +
+                         "  // square pixels");
+        Line(1, "up " + VecText(cam.up));
+        Line(1, "sky " + VecText(cam.sky));
+        if (cam.angle) Line(1, "angle " + Num(*cam.angle));
+        if (cam.lookAt) {
+            const Vec3 d = *cam.lookAt - cam.location;
+            if (LengthSquared(d) < 1e-10)
+                throw SceneError(loc, "camera location and look_at must differ (POV-Ray errors)");
+            // POV-Ray warns and keeps the given right when sky is parallel to the view.
+            if (LengthSquared(Cross(cam.sky, Normalize(d))) < 1e-20)
+                Inexact(loc, "camera sky is parallel to the viewing direction", 1);
+            Line(1, "look_at " + VecText(*cam.lookAt));
+        }
+        out_ << "}\n";
+    }
+
+    void Lights() {
+        if (opt_.mode != PovExportOptions::Mode::Beauty) {
+            if (!scene_.lights.empty())
+                out_ << "\n// " << scene_.lights.size()
+                     << " light(s) omitted: geometry images are emitted, not lit.\n";
+            return;
+        }
+        for (const LightDesc &l : scene_.lights) {
+            CheckFinite(l.position, l.loc, "light position");
+            out_ << "// light from " << CommentSafe(LocText(l.loc)) << "\n";
+            out_ << "light_source { " << VecText(l.position) << " " << RgbText(l.color) << " }\n";
+        }
+    }
+
+    void Transforms(const TransformDesc &t, int indent) {
+        for (const TransformOp &op : t.ops) {
+            switch (op.kind) {
+                case TransformOp::Kind::Translate:
+                    CheckFinite(op.v, op.loc, "translate");
+                    Line(indent, "translate " + VecText(op.v));
+                    break;
+                case TransformOp::Kind::Rotate:
+                    CheckFinite(op.v, op.loc, "rotate");
+                    Line(indent, "rotate " + VecText(op.v));
+                    break;
+                case TransformOp::Kind::Scale:
+                    CheckFinite(op.v, op.loc, "scale");
+                    // POV-Ray silently replaces a zero scale component by 1.
+                    if (op.v.x == 0 || op.v.y == 0 || op.v.z == 0)
+                        throw SceneError(op.loc, "scale by zero");
+                    Line(indent, "scale " + VecText(op.v));
+                    break;
+                case TransformOp::Kind::Matrix: {
+                    std::string s = "matrix <";
+                    for (int i = 0; i < 12; ++i) {
+                        CheckFinite(op.m[i], op.loc, "matrix entry");
+                        s += Num(op.m[i]);
+                        if (i < 11) s += (i % 3 == 2) ? ",  " : ", ";
+                    }
+                    Line(indent, s + ">");
+                    break;
+                }
+            }
+        }
+    }
+
+    void Object(const ObjectDesc &obj, const Context &ctxIn, bool topLevel) {
+        Context ctx = ctxIn;
+        for (const TransformOp &op : obj.transform.ops) ctx.scale *= Stretch(op);
+        const int in = ctx.indent;
+        std::string comment = std::string("// ") + KindName(obj.shape);
+        if (!obj.name.empty()) comment += " \"" + CommentSafe(obj.name) + "\"";
+        comment += " from " + CommentSafe(LocText(obj.loc));
+        if (const auto *q = std::get_if<QuadricDesc>(&obj.shape); q && q->form != "quadric")
+            comment += " (written as " + CommentSafe(q->form) + ")";
+        if (const auto *p = std::get_if<PolyDesc>(&obj.shape); p && !p->expression.empty())
+            comment += ": " + CommentSafe(p->expression);
+        Line(in, comment);
+
+        bool keepsBound = false;  // POV-Ray keeps (does not remove) a manual bound on this kind
+        std::visit(
+            [&](const auto &s) {
+                using T = std::decay_t<decltype(s)>;
+                if constexpr (std::is_same_v<T, PolyDesc>) keepsBound = true;
+                if constexpr (std::is_same_v<T, CsgDesc>) keepsBound = s.op != CsgDesc::Op::Difference;
+                Shape(s, obj, ctx);
+            },
+            obj.shape);
+
+        const int body = in + 1;
+        if (obj.inverse) Line(body, "inverse");
+
+        // Restrictions are in the object's own space: written before its transforms.
+        if (obj.boundedBy || obj.clippedBy) {
+            Context sub;
+            sub.indent = body + 1;
+            sub.exposed = true;
+            sub.textured = false;
+            sub.scale = ctx.scale;
+            Line(body, "clipped_by {");
+            if (obj.boundedBy) Object(*obj.boundedBy, sub, false);
+            if (obj.clippedBy) Object(*obj.clippedBy, sub, false);
+            Line(body, "}");
+            // bounded_by alone may let parts of infinite surfaces show; linked to the clip it
+            // is exact. At top level POV-Ray drops (with a warning) manual bounds of kinds it
+            // bounds well itself, so there the clip alone is written: same image.
+            if (obj.boundedBy && (keepsBound || !topLevel)) Line(body, "bounded_by { clipped_by }");
+        }
+        Transforms(obj.transform, body);
+        if (ctx.textured && obj.material) Line(body, TextureText(*obj.material));
+        Line(in, "}");
+    }
+
+    void Shape(const SphereDesc &s, const ObjectDesc &obj, const Context &ctx) {
+        CheckFinite(s.center, obj.loc, "sphere centre");
+        if (!(s.radius > 0)) throw SceneError(obj.loc, "sphere radius must be positive");
+        Line(ctx.indent, "sphere {");
+        Line(ctx.indent + 1, VecText(s.center) + ", " + Num(s.radius));
+    }
+
+    void Shape(const PlaneDesc &p, const ObjectDesc &obj, const Context &ctx) {
+        CheckFinite(p.normal, obj.loc, "plane normal");
+        CheckFinite(p.distance, obj.loc, "plane distance");
+        double len = Length(p.normal);
+        if (!(len > 1e-5)) throw SceneError(obj.loc, "degenerate plane normal");
+        Line(ctx.indent, "plane {");
+        // POV-Ray normalises the normal but keeps the distance; normal·p = distance means
+        // n̂·p = distance/|n|.
+        if (len == 1) Line(ctx.indent + 1, VecText(p.normal) + ", " + Num(p.distance));
+        else Line(ctx.indent + 1, VecText(p.normal / len) + ", " + Num(p.distance / len));
+    }
+
+    void Shape(const BoxDesc &b, const ObjectDesc &obj, const Context &ctx) {
+        CheckFinite(b.corner1, obj.loc, "box corner");
+        CheckFinite(b.corner2, obj.loc, "box corner");
+        Line(ctx.indent, "box {");
+        Line(ctx.indent + 1, VecText(b.corner1) + ", " + VecText(b.corner2));
+    }
+
+    void Shape(const QuadricDesc &q, const ObjectDesc &obj, const Context &ctx) {
+        for (double c : q.coef) CheckFinite(c, obj.loc, "quadric coefficient");
+        const auto &c = q.coef;
+        Line(ctx.indent, "quadric {");
+        Line(ctx.indent + 1, VecText({c[0], c[1], c[2]}) + ",  // x², y², z²");
+        Line(ctx.indent + 1, VecText({c[3], c[4], c[5]}) + ",  // xy, xz, yz");
+        Line(ctx.indent + 1, VecText({c[6], c[7], c[8]}) + ",  // x, y, z");
+        Line(ctx.indent + 1, Num(c[9]));
+    }
+
+    void Shape(const TorusDesc &t, const ObjectDesc &obj, const Context &ctx) {
+        CheckFinite(t.major, obj.loc, "torus radius");
+        CheckFinite(t.minor, obj.loc, "torus radius");
+        if (!(t.major > 0 && t.minor > 0))
+            throw SceneError(obj.loc, "torus radii must be positive");
+        const double R = t.major, r = t.minor;
+        const int in = ctx.indent;
+        const bool spindle = r > R;
+        // POV-Ray 3.7.0's torus draws both sheets of a spindle torus, but its normal on the
+        // inner sheet is wrong and its inside test knows only the outer sheet. Where neither
+        // can show (a plain visible object seen from outside), it is exact.
+        if (!spindle || (t.sheets == TorusDesc::Sheets::Both && !ctx.exposed)) {
+            Line(in, "torus {");
+            Line(in + 1, Num(R) + ", " + Num(r) + (spindle ? "  // spindle: both sheets" : ""));
+            return;
+        }
+        // An isosurface of a 1-Lipschitz function: the distance to the nearest (outer sheet) or
+        // farthest (inner sheet) point of the core circle, minus r. A max of distances is
+        // 1-Lipschitz too, so max_gradient 1 is a true bound everywhere, in object units
+        // (POV-Ray measures the gradient along the object-space ray).
+        const std::string R_ = Num(R), r_ = Num(r);
+        const std::string rho = "sqrt(x*x + z*z)";
+        const std::string dNear = "sqrt((" + rho + " - " + R_ + ")*(" + rho + " - " + R_ + ") + y*y)";
+        const std::string dFar = "sqrt((" + rho + " + " + R_ + ")*(" + rho + " + " + R_ + ") + y*y)";
+        std::string fn, which;
+        Vec3 half;
+        const double margin = 1.01;  // keep the container off the surface (no tangent caps)
+        switch (t.sheets) {
+            case TorusDesc::Sheets::Outer:
+                fn = dNear + " - " + r_;
+                which = "outer sheet";
+                half = Vec3(R + r, r, R + r) * margin;
+                break;
+            case TorusDesc::Sheets::Inner:
+                fn = dFar + " - " + r_;
+                which = "inner sheet (lemon)";
+                half = Vec3(r - R, std::sqrt(r * r - R * R), r - R) * margin;
+                break;
+            case TorusDesc::Sheets::Both:
+                fn = "max(" + dNear + " - " + r_ + ", " + r_ + " - " + dFar + ")";
+                which = "both sheets, inside between them";
+                half = Vec3(R + r, r, R + r) * margin;
+                break;
+        }
+        // Hits are found to `accuracy` world units (POV-Ray bisects in world t).
+        const double accuracy = 1e-6 * (R + r) * ctx.scale;
+        Line(in, "// spindle torus " + R_ + ", " + r_ + ", " + which +
+                     ": no 3.7.0 primitive, isosurface of a distance function");
+        Line(in, "isosurface {");
+        Line(in + 1, "function { " + fn + " }");
+        Line(in + 1, "contained_by { box { " + VecText(-half) + ", " + VecText(half) + " } }");
+        Line(in + 1, "accuracy " + Num(accuracy));
+        Line(in + 1, "max_gradient 1.01  // the function is 1-Lipschitz; 1% for rounding");
+        if (ctx.exposed || t.sheets == TorusDesc::Sheets::Both) Line(in + 1, "all_intersections");
+    }
+
+    void Shape(const PolyDesc &p, const ObjectDesc &obj, const Context &ctx) {
+        if (p.degree > 35) throw SceneError(obj.loc, "POV-Ray polys have degree at most 35");
+        const int n = std::max(2, p.degree);  // poly needs order >= 2; zero tops are exact
+        std::vector<double> coef(size_t(PovPolyCoefficientCount(n)), 0.0);
+        for (const Monomial &m : p.terms) {
+            CheckFinite(m.c, obj.loc, "poly coefficient");
+            if (m.i < 0 || m.j < 0 || m.k < 0 || m.i + m.j + m.k > n)
+                throw SceneError(obj.loc, "poly term exceeds the degree");
+            coef[size_t(PovPolyIndex(n, m.i, m.j, m.k))] += m.c;
+        }
+        const int in = ctx.indent;
+        std::string open;
+        if (n == 3) open = "cubic {";
+        else if (n == 4) open = "quartic {";
+        else open = "poly {";
+        Line(in, open);
+        if (n != 3 && n != 4) Line(in + 1, std::to_string(n) + ",");
+        // One line per power of x, each term named, so the order is checkable by eye.
+        Line(in + 1, "<");
+        int idx = 0;
+        for (int i = n; i >= 0; --i) {
+            std::string row;
+            for (int j = n - i; j >= 0; --j)
+                for (int k = n - i - j; k >= 0; --k, ++idx) {
+                    row += Num(coef[size_t(idx)]);
+                    if (idx + 1 < int(coef.size())) row += ", ";
+                }
+            Line(in + 2, row + " // x^" + std::to_string(i));
+        }
+        Line(in + 1, ">");
+        // Sturm sequences are more robust than POV-Ray's closed-form cubic/quartic solver;
+        // degree 5 and up always use them.
+        if (n == 3 || n == 4) Line(in + 1, "sturm");
+    }
+
+    void Shape(const CsgDesc &c, const ObjectDesc &obj, const Context &ctx) {
+        if (c.children.empty()) throw SceneError(obj.loc, "CSG without children");
+        Line(ctx.indent, std::string(KindName(obj.shape)) + " {");
+        // Exact, but POV-Ray warns "Should have at least 2 objects in csg".
+        if (c.children.size() < 2) Line(ctx.indent + 1, "// note: a single child (POV-Ray warns)");
+        Context sub = ctx;
+        sub.indent = ctx.indent + 1;
+        sub.exposed = true;
+        for (const ObjectDesc &child : c.children) Object(child, sub, false);
+    }
+
+    const SceneDesc &scene_;
+    const PovExportOptions &opt_;
+    std::ostringstream out_;
+};
+
+}  // namespace
+
+int PovPolyCoefficientCount(int degree) { return (degree + 1) * (degree + 2) * (degree + 3) / 6; }
+
+// Descending lexicographic order over (i, j, k) with i + j + k <= N: the terms with a larger
+// power of x come first (a tetrahedral number of them), then those with the same i and a
+// larger j (a triangular number), then the larger k.
+int PovPolyIndex(int degree, int i, int j, int k) {
+    const int a = degree - i, b = degree - i - j, c = degree - i - j - k;
+    return a * (a + 1) * (a + 2) / 6 + b * (b + 1) / 2 + c;
+}
+
+std::string ExportPov(const SceneDesc &scene, const PovExportOptions &options) {
+    return PovWriter(scene, options).Write();
+}
+
+}  // namespace zs

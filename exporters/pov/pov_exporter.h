@@ -19,6 +19,16 @@ struct PovExportOptions {
 
 // Throws SceneError at the object's location for anything POV-Ray 3.7 cannot express exactly
 // (unless options.approximate).
+// Geometry modes (no lights, every texture replaced by an emitted colour, in world space):
+//   Mask:   1 where an object is hit, background 0.
+//   Depth:  grey min(|hit - camera.location| / depthMax, 1), background 1.
+//   Normal: channel v encodes n_i = sin((2v - 1) pi / 2), n facing the ray; background 0.
+// bounded_by and clipped_by objects are in the object's own space (its transform moves them).
 std::string ExportPov(const SceneDesc &scene, const PovExportOptions &options);
+
+// POV-Ray's coefficient order for poly/cubic/quartic: descending lexicographic in (i, j, k)
+// over i + j + k <= degree. Index of x^i y^j z^k, and the number of coefficients.
+int PovPolyIndex(int degree, int i, int j, int k);
+int PovPolyCoefficientCount(int degree);
 
 }  // namespace zs

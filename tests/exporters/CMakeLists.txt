@@ -1,1 +1,1 @@
-# target_sources(zeroset_tests PRIVATE ...) for this folder
+target_sources(zeroset_tests PRIVATE pov_exporter_test.cpp pov_render_test.cpp)

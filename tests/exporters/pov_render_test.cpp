@@ -1,0 +1,633 @@
+// Renders exports with the real povray and checks the pixels against analytic answers: the
+// camera model (as read from POV-Ray 3.7's Parse_Camera and TracePixel::CreateCameraRay), the
+// geometry encodings, and that every object kind parses and renders without warnings.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+
+#include "core/render/image_io.h"
+#include "exporters/pov/pov_exporter.h"
+#include "exporters/pov/pov_runner.h"
+
+namespace zs {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool HavePovray() {
+    static const bool have = [] {
+        const char *path = std::getenv("PATH");
+        if (!path) return false;
+        std::string p = path;
+        size_t start = 0;
+        while (start <= p.size()) {
+            size_t end = p.find(':', start);
+            if (end == std::string::npos) end = p.size();
+            fs::path cand = fs::path(p.substr(start, end - start)) / "povray";
+            if (access(cand.c_str(), X_OK) == 0) return true;
+            start = end + 1;
+        }
+        return false;
+    }();
+    return have;
+}
+
+#define REQUIRE_POVRAY() \
+    if (!HavePovray()) GTEST_SKIP() << "povray not on PATH (apt-get install povray)"
+
+fs::path WorkDir() {
+    // /tmp: POV-Ray's default I/O restrictions allow reading and writing there.
+    static const fs::path dir = [] {
+        fs::path d = fs::temp_directory_path() / ("zs_pov_test_" + std::to_string(getpid()));
+        fs::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+struct Rendered {
+    PovRunResult run;
+    Image image;
+};
+
+Rendered Render(const SceneDesc &scene, PovExportOptions opt, int w, int h, const std::string &name) {
+    opt.width = w;
+    opt.height = h;
+    Rendered r;
+    const fs::path pov = WorkDir() / (name + ".pov");
+    const fs::path png = WorkDir() / (name + ".png");
+    {
+        std::ofstream f(pov);
+        f << ExportPov(scene, opt);
+    }
+    PovRunOptions ro;
+    ro.linear16 = opt.mode != PovExportOptions::Mode::Beauty;
+    ro.threads = 2;
+    r.run = RunPovray(pov.string(), png.string(), w, h, ro);
+    if (r.run.Ok()) {
+        std::string err;
+        EXPECT_TRUE(ReadImage(png.string(), &r.image, &err)) << err;
+    }
+    return r;
+}
+
+std::string Warnings(const PovRunResult &r) {
+    std::string s;
+    for (const std::string &w : r.warnings) s += w + "\n";
+    return s;
+}
+
+// ---- POV-Ray's camera, re-derived from its source for checking ---------------------------------
+
+struct PovCamera {
+    bool ortho = false;
+    Point3 location;
+    Vec3 d, r, u;
+};
+
+PovCamera SetupPovCamera(const CameraDesc &c, int w, int h) {
+    PovCamera pc;
+    pc.ortho = c.type == CameraDesc::Type::Orthographic;
+    pc.location = c.location;
+    Vec3 D = c.direction, R = c.right ? *c.right : Vec3(double(w) / h, 0, 0), U = c.up;
+    if (c.angle && *c.angle > 0)  // |direction| = 0.5 |right| / tan(angle / 2)
+        D = Normalize(D) * (Length(R) / std::tan(Radians(*c.angle) / 2) / 2);
+    if (c.lookAt) {
+        const double dl = Length(D), ul = Length(U), rl = Length(R);
+        const double handedness = Dot(Cross(U, D), R);  // from the vectors as given
+        const Vec3 dn = Normalize(*c.lookAt - c.location);
+        const Vec3 rn = Normalize(Cross(c.sky, dn));
+        U = Cross(dn, rn) * ul;
+        D = dn * dl;
+        R = rn * (handedness > 0 ? rl : -rl);
+    }
+    // Orthographic with an angle (right and up are always written by the exporter): the view
+    // is resized to the perspective one's width at the look_at distance (<0,0,1> by default).
+    if (pc.ortho && c.angle) {
+        const double k1 = Length(c.lookAt.value_or(Point3{0, 0, 1}) - c.location), k2 = Length(D);
+        if (k1 > 1e-10 && k2 > 1e-10) {
+            R = R * (k1 / k2);
+            U = U * (k1 / k2);
+        }
+    }
+    pc.d = D;
+    pc.r = R;
+    pc.u = U;
+    return pc;
+}
+
+// The ray through the centre of pixel (x, y), row 0 at the top.
+Ray PixelRay(const PovCamera &c, int x, int y, int w, int h) {
+    const double u = (x + 0.5) / w - 0.5, v = 0.5 - (y + 0.5) / h;
+    if (c.ortho) return {c.location + c.r * u + c.u * v, Normalize(c.d)};
+    return {c.location, Normalize(c.d + c.r * u + c.u * v)};
+}
+
+// Nearest t > 0 on a unit-speed ray; `margin` > 0 reports rays within margin of grazing.
+std::optional<double> HitSphere(const Ray &ray, const Point3 &c, double rad, bool *grazing) {
+    const Vec3 oc = ray.o - c;
+    const double b = Dot(oc, ray.d), cc = Dot(oc, oc) - rad * rad;
+    const double disc = b * b - cc;
+    if (grazing) *grazing = std::abs(disc) < 1e-3 * rad * rad;
+    if (disc < 0) return std::nullopt;
+    const double t = -b - std::sqrt(disc);
+    if (t > 0) return t;
+    return std::nullopt;
+}
+
+ObjectDesc Obj(ShapeDesc shape, std::string name = "") {
+    ObjectDesc o;
+    o.shape = std::move(shape);
+    o.name = std::move(name);
+    o.loc = {"render_test", 1, 1};
+    return o;
+}
+
+SceneDesc SphereScene(const Point3 &c, double r) {
+    SceneDesc s;
+    s.camera.location = {0, 0, -5};
+    s.camera.lookAt = Point3{0, 0, 0};
+    s.lights.push_back({{5, 5, -5}, {1, 1, 1}, {}});
+    s.objects.push_back(Obj(SphereDesc{c, r}, "ball"));
+    return s;
+}
+
+// Compares a mask render with the analytic sphere seen through POV-Ray's camera model.
+void ExpectMaskMatchesSphere(const SceneDesc &scene, const Point3 &c, double r, int w, int h,
+                             const std::string &name, int allowedMismatches = 0) {
+    PovExportOptions opt;
+    opt.mode = PovExportOptions::Mode::Mask;
+    Rendered out = Render(scene, opt, w, h, name);
+    ASSERT_TRUE(out.run.Ok()) << out.run.message << "\n" << out.run.output;
+    EXPECT_TRUE(out.run.warnings.empty()) << Warnings(out.run);
+    const PovCamera cam = SetupPovCamera(scene.camera, w, h);
+    int mismatches = 0, covered = 0, grazingSkipped = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            bool grazing = false;
+            const bool hit = HitSphere(PixelRay(cam, x, y, w, h), c, r, &grazing).has_value();
+            const bool pov = out.image.At(x, y)[0] > 0.5f;
+            covered += pov;
+            if (hit != pov) {
+                if (grazing) ++grazingSkipped;
+                else ++mismatches;
+            }
+        }
+    EXPECT_LE(mismatches, allowedMismatches)
+        << name << ": " << covered << " covered, " << grazingSkipped << " grazing";
+    EXPECT_GT(covered, 0) << name;
+}
+
+// ---- tests ---------------------------------------------------------------------------------
+
+TEST(PovRender, MaskSphereCoversTheAnalyticDisc) {
+    REQUIRE_POVRAY();
+    SceneDesc s = SphereScene({0, 0, 0}, 1);
+    PovExportOptions opt;
+    opt.mode = PovExportOptions::Mode::Mask;
+    const int w = 64, h = 64;
+    Rendered out = Render(s, opt, w, h, "mask_disc");
+    ASSERT_TRUE(out.run.Ok()) << out.run.message << "\n" << out.run.output;
+    EXPECT_TRUE(out.run.warnings.empty()) << Warnings(out.run);
+    int covered = 0, bad = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float v = out.image.At(x, y)[0];
+            covered += v > 0.5f;
+            bad += !(v == 0.0f || v == 1.0f);  // a mask is exactly 0 or 1
+        }
+    EXPECT_EQ(bad, 0);
+    // From distance 5 the silhouette is a cone of half-angle asin(1/5); on the image plane at
+    // |direction| = 1 it is a disc of radius tan(asin(0.2)); the image plane spans 1 x 1.
+    const double radiusPx = std::tan(std::asin(0.2)) * w;
+    const double area = kPi * radiusPx * radiusPx;  // 536.1 pixels
+    const double perimeter = 2 * kPi * radiusPx;
+    EXPECT_NEAR(covered, area, 0.1 * perimeter) << "disc radius " << radiusPx << " px";
+    EXPECT_GT(out.run.traceSeconds, -1);
+}
+
+TEST(PovRender, CameraPerspectiveAngleLookAtSky) {
+    REQUIRE_POVRAY();
+    SceneDesc s = SphereScene({0.4, 0.3, 0.2}, 0.8);
+    s.camera.location = {3, 2, -4};
+    s.camera.lookAt = Point3{0.2, 0.1, 0};
+    s.camera.sky = {0.3, 1, 0.1};
+    s.camera.angle = 50;
+    s.camera.up = {0, 2, 0};  // only its length survives look_at
+    ExpectMaskMatchesSphere(s, {0.4, 0.3, 0.2}, 0.8, 48, 32, "cam_persp");
+}
+
+TEST(PovRender, CameraWithoutLookAtMirroredRightAndLongDirection) {
+    REQUIRE_POVRAY();
+    SceneDesc s = SphereScene({1, 0.5, 0}, 0.5);
+    s.camera.lookAt.reset();
+    s.camera.direction = {0, 0, 1.5};
+    s.camera.right = Vec3{-1.5, 0, 0};  // right-handed style: the image is mirrored
+    s.camera.sky = {1, 0, 0};           // ignored without look_at
+    ExpectMaskMatchesSphere(s, {1, 0.5, 0}, 0.5, 48, 32, "cam_mirror");
+}
+
+TEST(PovRender, CameraOrthographicWithAngle) {
+    REQUIRE_POVRAY();
+    SceneDesc s = SphereScene({0.5, 0, 0}, 1);
+    s.camera.type = CameraDesc::Type::Orthographic;
+    s.camera.location = {0, 1, -6};
+    s.camera.lookAt = Point3{0, 0, 0};
+    s.camera.angle = 40;
+    ExpectMaskMatchesSphere(s, {0.5, 0, 0}, 1, 40, 40, "cam_ortho_angle");
+}
+
+TEST(PovRender, CameraOrthographicPlain) {
+    REQUIRE_POVRAY();
+    SceneDesc s = SphereScene({0.5, 0, 0}, 1);
+    s.camera.type = CameraDesc::Type::Orthographic;
+    s.camera.right = Vec3{4, 0, 0};
+    s.camera.up = {0, 3, 0};
+    ExpectMaskMatchesSphere(s, {0.5, 0, 0}, 1, 40, 30, "cam_ortho");
+}
+
+TEST(PovRender, DepthEncodesDistanceToCamera) {
+    REQUIRE_POVRAY();
+    // A translated sphere: the encoding must be in world space, after the transform.
+    SceneDesc s = SphereScene({0, 0, 0}, 1);
+    s.objects[0].transform.ops = {TransformOp{TransformOp::Kind::Translate, {0.3, -0.2, 0.5}, {}, {}}};
+    const Point3 c{0.3, -0.2, 0.5};
+    PovExportOptions opt;
+    opt.mode = PovExportOptions::Mode::Depth;
+    opt.depthMax = 10;
+    const int w = 48, h = 48;
+    Rendered out = Render(s, opt, w, h, "depth");
+    ASSERT_TRUE(out.run.Ok()) << out.run.message << "\n" << out.run.output;
+    EXPECT_TRUE(out.run.warnings.empty()) << Warnings(out.run);
+    const PovCamera cam = SetupPovCamera(s.camera, w, h);
+    double maxErr = 0;
+    int n = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            bool grazing;
+            auto t = HitSphere(PixelRay(cam, x, y, w, h), c, 1, &grazing);
+            const float *p = out.image.At(x, y);
+            if (grazing) continue;
+            const double want = t ? std::min(*t / opt.depthMax, 1.0) : 1.0;  // miss: 1
+            for (int ch = 0; ch < 3; ++ch) maxErr = std::max(maxErr, std::abs(p[ch] - want));
+            n += t.has_value();
+        }
+    EXPECT_GT(n, 100);
+    EXPECT_LT(maxErr, 2e-4) << "16-bit quantisation is 7.6e-6";
+}
+
+TEST(PovRender, NormalEncodesSlopeFacingTheRay) {
+    REQUIRE_POVRAY();
+    SceneDesc s = SphereScene({0, 0, 0}, 1);
+    s.objects[0].transform.ops = {TransformOp{TransformOp::Kind::Translate, {-0.3, 0.2, 0}, {}, {}}};
+    const Point3 c{-0.3, 0.2, 0};
+    PovExportOptions opt;
+    opt.mode = PovExportOptions::Mode::Normal;
+    const int w = 48, h = 48;
+    Rendered out = Render(s, opt, w, h, "normal");
+    ASSERT_TRUE(out.run.Ok()) << out.run.message << "\n" << out.run.output;
+    EXPECT_TRUE(out.run.warnings.empty()) << Warnings(out.run);
+    const PovCamera cam = SetupPovCamera(s.camera, w, h);
+    double maxErr = 0, maxAngle = 0;
+    int n = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            bool grazing;
+            const Ray ray = PixelRay(cam, x, y, w, h);
+            auto t = HitSphere(ray, c, 1, &grazing);
+            const float *p = out.image.At(x, y);
+            if (grazing) continue;
+            if (!t) {
+                for (int ch = 0; ch < 3; ++ch) EXPECT_EQ(p[ch], 0.0f);
+                continue;
+            }
+            const Vec3 nrm = FaceForward(Normalize(ray(*t) - c), -ray.d);
+            Vec3 decoded;
+            for (int ch = 0; ch < 3; ++ch) {
+                const double want = std::asin(nrm[ch]) / kPi + 0.5;
+                maxErr = std::max(maxErr, std::abs(p[ch] - want));
+                decoded[ch] = std::sin((2 * p[ch] - 1) * kPi / 2);
+            }
+            maxAngle = std::max(maxAngle, Degrees(std::acos(std::min(1.0, Dot(Normalize(decoded), nrm)))));
+            ++n;
+        }
+    EXPECT_GT(n, 100);
+    EXPECT_LT(maxErr, 1e-4);
+    EXPECT_LT(maxAngle, 0.05);
+}
+
+// (x-a)^2 + (y-b)^2 + (z-c)^2 raised to `power`, minus 1: a unit sphere as a poly of degree 2*power.
+PolyDesc SpherePoly(const Point3 &c, int power) {
+    using Key = std::tuple<int, int, int>;
+    std::map<Key, double> base = {{{2, 0, 0}, 1}, {{1, 0, 0}, -2 * c.x}, {{0, 2, 0}, 1},
+                                  {{0, 1, 0}, -2 * c.y}, {{0, 0, 2}, 1}, {{0, 0, 1}, -2 * c.z},
+                                  {{0, 0, 0}, LengthSquared(c)}};
+    std::map<Key, double> acc = {{{0, 0, 0}, 1}};
+    for (int n = 0; n < power; ++n) {
+        std::map<Key, double> next;
+        for (auto &[ka, va] : acc)
+            for (auto &[kb, vb] : base)
+                next[{std::get<0>(ka) + std::get<0>(kb), std::get<1>(ka) + std::get<1>(kb),
+                      std::get<2>(ka) + std::get<2>(kb)}] += va * vb;
+        acc = next;
+    }
+    acc[{0, 0, 0}] -= 1;
+    PolyDesc p;
+    p.degree = 2 * power;
+    for (auto &[k, v] : acc)
+        if (v != 0) p.terms.push_back({std::get<0>(k), std::get<1>(k), std::get<2>(k), v});
+    return p;
+}
+
+TEST(PovRender, PolyCoefficientOrderDrawsTheRightSurface) {
+    REQUIRE_POVRAY();
+    // An off-centre sphere has every kind of term (x³, x²y, xyz, ...): a misplaced coefficient
+    // draws another surface.
+    const Point3 c{0.3, 0.2, 0.1};
+    for (int power : {1, 2, 3}) {
+        SceneDesc s = SphereScene(c, 1);
+        ObjectDesc o = Obj(SpherePoly(c, power), "poly sphere");
+        o.boundedBy = std::make_shared<ObjectDesc>(Obj(BoxDesc{{-2, -2, -2}, {2, 2, 2}}));
+        s.objects = {o};
+        ExpectMaskMatchesSphere(s, c, 1, 40, 40, "poly" + std::to_string(2 * power));
+    }
+}
+
+TEST(PovRender, QuadricMappingDrawsTheRightSurface) {
+    REQUIRE_POVRAY();
+    // Ellipsoid turned into a sphere by scale: x²/4 + y² + z² with a shift, written with the
+    // xy/xz/yz slots used through a rotation-free shear... keep it checkable: a sphere of radius
+    // 1 at c expanded, plus a matrix op that is the identity.
+    const Point3 c{-0.2, 0.25, 0.3};
+    QuadricDesc q;
+    q.coef = {1, 1, 1, 0, 0, 0, -2 * c.x, -2 * c.y, -2 * c.z, LengthSquared(c) - 1};
+    SceneDesc s = SphereScene(c, 1);
+    ObjectDesc o = Obj(q, "quadric sphere");
+    o.clippedBy = std::make_shared<ObjectDesc>(Obj(BoxDesc{{-3, -3, -3}, {3, 3, 3}}));
+    s.objects = {o};
+    ExpectMaskMatchesSphere(s, c, 1, 40, 40, "quadric");
+
+    // Mixed terms: the sphere x'² + y'² + z'² = 1 in coordinates rotated 45° about z, i.e.
+    // x' = (x + y)/√2, y' = (y - x)/√2: x² + y² + z² is invariant, so use a stretched one:
+    // 4x'² + y'² + z² = 1 -> 2.5x² + 2.5y² + z² + 3xy = 1. Its silhouette from -z is the ellipse;
+    // compare against the same ellipsoid made by scale + rotate of a sphere.
+    QuadricDesc e;
+    e.coef = {2.5, 2.5, 1, 3, 0, 0, 0, 0, 0, -1};
+    SceneDesc s2 = SphereScene({0, 0, 0}, 1);
+    s2.objects = {Obj(e, "rotated ellipsoid")};
+    s2.objects[0].clippedBy = std::make_shared<ObjectDesc>(Obj(BoxDesc{{-3, -3, -3}, {3, 3, 3}}));
+    SceneDesc s3 = SphereScene({0, 0, 0}, 1);
+    s3.objects[0].transform.ops = {TransformOp{TransformOp::Kind::Scale, {0.5, 1, 1}, {}, {}},
+                                   TransformOp{TransformOp::Kind::Rotate, {0, 0, 45}, {}, {}}};
+    PovExportOptions opt;
+    opt.mode = PovExportOptions::Mode::Mask;
+    Rendered a = Render(s2, opt, 40, 40, "quadric_mixed");
+    Rendered b = Render(s3, opt, 40, 40, "quadric_mixed_ref");
+    ASSERT_TRUE(a.run.Ok() && b.run.Ok()) << a.run.output << b.run.output;
+    int diff = 0, covered = 0;
+    for (size_t i = 0; i < a.image.pixels.size(); ++i) {
+        diff += (a.image.pixels[i] > 0.5f) != (b.image.pixels[i] > 0.5f);
+        covered += a.image.pixels[i] > 0.5f;
+    }
+    EXPECT_GT(covered, 30);
+    EXPECT_LE(diff, 3) << "xy coefficient misplaced?";
+}
+
+TEST(PovRender, SpindleIsosurfacesMatchTheTorusPrimitive) {
+    REQUIRE_POVRAY();
+    // Seen from outside, a spindle torus shows only its outer sheet: POV-Ray's torus (both
+    // sheets) and the Outer isosurface must give the same mask and depth.
+    SceneDesc s;
+    s.camera.location = {0, 3, -5};
+    s.camera.lookAt = Point3{0, 0, 0};
+    ObjectDesc prim = Obj(TorusDesc{0.6, 1, TorusDesc::Sheets::Both});
+    ObjectDesc iso = Obj(TorusDesc{0.6, 1, TorusDesc::Sheets::Outer});
+    const TransformOp rot{TransformOp::Kind::Rotate, {20, 0, 10}, {}, {}};
+    const TransformOp sc{TransformOp::Kind::Scale, {1.2, 0.9, 1}, {}, {}};
+    prim.transform.ops = iso.transform.ops = {sc, rot};
+    PovExportOptions opt;
+    opt.mode = PovExportOptions::Mode::Depth;
+    opt.depthMax = 10;
+    s.objects = {prim};
+    Rendered a = Render(s, opt, 40, 30, "spindle_prim");
+    s.objects = {iso};
+    Rendered b = Render(s, opt, 40, 30, "spindle_iso");
+    ASSERT_TRUE(a.run.Ok() && b.run.Ok()) << a.run.output << b.run.output;
+    EXPECT_TRUE(b.run.warnings.empty()) << Warnings(b.run);
+    int covered = 0, maskDiff = 0;
+    double maxDepthErr = 0;
+    for (size_t i = 0; i < a.image.pixels.size(); i += 3) {
+        const bool ha = a.image.pixels[i] < 1, hb = b.image.pixels[i] < 1;
+        covered += ha;
+        if (ha != hb) ++maskDiff;
+        else if (ha) maxDepthErr = std::max(maxDepthErr, double(std::abs(a.image.pixels[i] - b.image.pixels[i])));
+    }
+    EXPECT_GT(covered, 100);
+    EXPECT_LE(maskDiff, 2);
+    EXPECT_LT(maxDepthErr * opt.depthMax, 1e-3) << "world units";
+
+    // The lemon alone is smaller, and inside the outer sheet's silhouette.
+    s.objects = {Obj(TorusDesc{0.6, 1, TorusDesc::Sheets::Inner})};
+    s.objects[0].transform.ops = {sc, rot};
+    Rendered c = Render(s, opt, 40, 30, "spindle_inner");
+    ASSERT_TRUE(c.run.Ok()) << c.run.output;
+    EXPECT_TRUE(c.run.warnings.empty()) << Warnings(c.run);
+    int lemon = 0, outside = 0;
+    for (size_t i = 0; i < c.image.pixels.size(); i += 3) {
+        const bool hc = c.image.pixels[i] < 1;
+        lemon += hc;
+        outside += hc && !(a.image.pixels[i] < 1);
+    }
+    EXPECT_GT(lemon, 10);
+    EXPECT_LT(lemon, covered);
+    EXPECT_EQ(outside, 0);
+}
+
+// One object of every kind, each restricted or combined the way scenes use them.
+std::vector<ObjectDesc> EveryKind() {
+    std::vector<ObjectDesc> v;
+    auto at = [](ObjectDesc o, Vec3 p) {
+        o.transform.ops.push_back(TransformOp{TransformOp::Kind::Translate, p, {}, {}});
+        return o;
+    };
+    auto box = [](double h) {
+        return std::make_shared<ObjectDesc>(Obj(BoxDesc{{-h, -h, -h}, {h, h, h}}));
+    };
+    Material gold;
+    gold.color = {0.9, 0.6, 0.1};
+    gold.phong = 0.8;
+    gold.phongSize = 60;
+    gold.reflection = 0.1;
+    v.push_back(at(Obj(SphereDesc{{0, 0, 0}, 0.5}, "sphere"), {-2, 1, 0}));
+    v.back().material = gold;
+    v.push_back(Obj(PlaneDesc{{0, 2, 0}, -3}, "floor"));
+    v.push_back(at(Obj(BoxDesc{{-0.4, -0.4, -0.4}, {0.4, 0.4, 0.4}}, "box"), {-1, 1, 0}));
+    QuadricDesc cyl;
+    cyl.coef = {1, 0, 1, 0, 0, 0, 0, 0, 0, -0.09};
+    cyl.form = "cylinder";
+    ObjectDesc q = Obj(cyl, "cylinder");
+    q.clippedBy = box(0.5);
+    v.push_back(at(q, {0, 1, 0}));
+    ObjectDesc qb = Obj(cyl, "bounded cylinder");
+    qb.boundedBy = box(0.4);
+    v.push_back(at(qb, {0, -1, 0}));
+    v.push_back(at(Obj(TorusDesc{0.4, 0.1, TorusDesc::Sheets::Outer}, "ring"), {1, 1, 0}));
+    v.push_back(at(Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Both}, "spindle both"), {2, 1, 0}));
+    v.push_back(at(Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Outer}, "spindle outer"), {-2, 0, 0}));
+    v.push_back(at(Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Inner}, "spindle inner"), {-1, 0, 0}));
+    for (int deg : {2, 3, 4, 5, 6}) {
+        PolyDesc p = SpherePoly({0, 0, 0}, 1);
+        p.degree = deg;  // unused top terms are zero: still a sphere
+        if (deg > 2) p.terms.push_back({deg, 0, 0, 0.01});
+        ObjectDesc o = Obj(p, "poly " + std::to_string(deg));
+        o.transform.ops = {TransformOp{TransformOp::Kind::Scale, {0.3, 0.3, 0.3}, {}, {}}};
+        o.boundedBy = box(1.2);
+        v.push_back(at(o, {-2.0 + deg * 0.7, -1, 0}));
+    }
+    CsgDesc u{CsgDesc::Op::Union,
+              {Obj(SphereDesc{{0, 0, 0}, 0.3}), Obj(BoxDesc{{0, 0, 0}, {0.3, 0.3, 0.3}})}};
+    for (auto op : {CsgDesc::Op::Union, CsgDesc::Op::Intersection, CsgDesc::Op::Difference,
+                    CsgDesc::Op::Merge}) {
+        CsgDesc c = u;
+        c.op = op;
+        ObjectDesc o = Obj(c, "csg");
+        o.material = gold;
+        v.push_back(at(o, {-2.0 + int(op) * 1.0, 0, 1}));
+    }
+    CsgDesc withSpindle{CsgDesc::Op::Intersection,
+                        {Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Both}),
+                         Obj(BoxDesc{{-1, -1, -1}, {1, 0, 1}})}};
+    v.push_back(at(Obj(withSpindle, "cut spindle"), {2, 0, 1}));
+    ObjectDesc inv = Obj(SphereDesc{{0, 0, 0}, 8}, "inverted sky sphere");
+    inv.inverse = true;
+    inv.clippedBy = std::make_shared<ObjectDesc>(Obj(PlaneDesc{{0, 0, -1}, -4}));
+    v.push_back(inv);
+    ObjectDesc mat = Obj(SphereDesc{}, "matrix");
+    mat.transform.ops = {TransformOp{TransformOp::Kind::Matrix, {},
+                                     {0.2, 0, 0, 0.05, 0.2, 0, 0, 0, 0.2, 2, -1, 1}, {}},
+                         TransformOp{TransformOp::Kind::Rotate, {0, 30, 0}, {}, {}}};
+    v.push_back(mat);
+    return v;
+}
+
+TEST(PovRender, EveryKindRendersWithoutWarningsInEveryMode) {
+    REQUIRE_POVRAY();
+    SceneDesc s;
+    s.camera.location = {0, 1, -8};
+    s.camera.lookAt = Point3{0, 0, 0};
+    s.camera.angle = 50;
+    s.lights.push_back({{5, 10, -10}, {1, 1, 1}, {}});
+    s.background = {0.1, 0.1, 0.2};
+    s.objects = EveryKind();
+    using Mode = PovExportOptions::Mode;
+    for (Mode mode : {Mode::Beauty, Mode::Mask, Mode::Depth, Mode::Normal}) {
+        PovExportOptions opt;
+        opt.mode = mode;
+        Rendered out = Render(s, opt, 32, 24, "every_kind_" + std::to_string(int(mode)));
+        EXPECT_TRUE(out.run.Ok()) << out.run.message << "\n" << out.run.output;
+        EXPECT_EQ(out.run.exitCode, 0);
+        EXPECT_TRUE(out.run.warnings.empty()) << Warnings(out.run);
+    }
+    // Each alone too, so that a warning names its object.
+    for (const ObjectDesc &o : EveryKind()) {
+        SceneDesc one = s;
+        one.objects = {o};
+        Rendered out = Render(one, {}, 16, 12, "one_kind");
+        EXPECT_TRUE(out.run.Ok()) << o.name << ": " << out.run.message;
+        EXPECT_TRUE(out.run.warnings.empty()) << o.name << ": " << Warnings(out.run);
+    }
+}
+
+TEST(PovRunner, MissingExecutableIsReportedWithAnInstallHint) {
+    const fs::path pov = WorkDir() / "missing.pov";
+    std::ofstream(pov) << "#version 3.7;\n";
+    PovRunOptions ro;
+    ro.executable = "povray-definitely-not-installed-zs";
+    PovRunResult r = RunPovray(pov.string(), (WorkDir() / "missing.png").string(), 8, 8, ro);
+    EXPECT_EQ(r.status, PovRunResult::Status::NotFound);
+    EXPECT_NE(r.message.find("apt-get install povray"), std::string::npos) << r.message;
+}
+
+TEST(PovRunner, ParseErrorIsAFailureAndLeavesNoImage) {
+    REQUIRE_POVRAY();
+    const fs::path pov = WorkDir() / "broken.pov";
+    const fs::path png = WorkDir() / "broken.png";
+    std::ofstream(pov) << "#version 3.7;\nsphere { <0, 0, 0> 1 nonsense_keyword }\n";
+    PovRunResult r = RunPovray(pov.string(), png.string(), 8, 8, {});
+    EXPECT_EQ(r.status, PovRunResult::Status::Failed);
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_FALSE(r.message.empty());
+    EXPECT_FALSE(fs::exists(png));
+}
+
+TEST(PovRunner, ArgumentsAreNotInterpretedByAShell) {
+    REQUIRE_POVRAY();
+    // A file name with shell metacharacters renders like any other.
+    SceneDesc s = SphereScene({0, 0, 0}, 1);
+    const fs::path pov = WorkDir() / "we ird;$(touch zs_injected)'.pov";
+    const fs::path png = WorkDir() / "we ird;out.png";
+    std::ofstream(pov) << ExportPov(s, {});
+    PovRunResult r = RunPovray(pov.string(), png.string(), 8, 8, {});
+    EXPECT_TRUE(r.Ok()) << r.message << r.output;
+    EXPECT_TRUE(fs::exists(png));
+    EXPECT_FALSE(fs::exists(WorkDir() / "zs_injected"));
+}
+
+TEST(PovRunner, AntialiasOptionsAreDeterministic) {
+    REQUIRE_POVRAY();
+    SceneDesc s = SphereScene({0, 0, 0}, 1);
+    const fs::path pov = WorkDir() / "aa.pov";
+    PovExportOptions mask;
+    mask.mode = PovExportOptions::Mode::Mask;
+    std::ofstream(pov) << ExportPov(s, mask);
+    PovRunOptions ro;
+    ro.antialias = 3;
+    ro.linear16 = true;
+    PovRunResult a = RunPovray(pov.string(), (WorkDir() / "aa1.png").string(), 24, 24, ro);
+    ro.threads = 1;
+    PovRunResult b = RunPovray(pov.string(), (WorkDir() / "aa2.png").string(), 24, 24, ro);
+    ASSERT_TRUE(a.Ok() && b.Ok()) << a.message << b.message;
+    Image ia, ib;
+    std::string err;
+    ASSERT_TRUE(ReadImage((WorkDir() / "aa1.png").string(), &ia, &err)) << err;
+    ASSERT_TRUE(ReadImage((WorkDir() / "aa2.png").string(), &ib, &err)) << err;
+    EXPECT_EQ(ia.pixels, ib.pixels);
+    int partial = 0;  // a mask has values strictly between 0 and 1 only where antialiased
+    for (float v : ia.pixels) partial += v > 0.0f && v < 1.0f;
+    EXPECT_GT(partial, 0);
+    EXPECT_EQ(b.traceThreads, 1);
+    EXPECT_GE(b.traceCpuSeconds, 0);
+}
+
+TEST(PovRunner, ParsesStatisticsAndMultiLineWarnings) {
+    const std::string text =
+        "File 'a.pov' line 4: Parse Warning: Unnecessary bounding object removed.\n"
+        "  Warning Stream to console.......On\n"
+        "Warning: The maximum gradient found was 2.000, but max_gradient of the\n"
+        "isosurface was set to 1.100. The isosurface may contain holes!\n"
+        "Adjust max_gradient to get a proper rendering of the isosurface.\n"
+        "\n"
+        "  Parse Time:       0 hours  0 minutes  0 seconds (0.250 seconds)\n"
+        "              using 1 thread(s) with 0.240 CPU-seconds total\n"
+        "  Trace Time:       0 hours  0 minutes  2 seconds (2.125 seconds)\n"
+        "              using 2 thread(s) with 4.000 CPU-seconds total\n";
+    PovRunResult r;
+    ParsePovrayOutput(text, &r);
+    ASSERT_EQ(r.warnings.size(), 2u);
+    EXPECT_NE(r.warnings[1].find("may contain holes"), std::string::npos) << r.warnings[1];
+    EXPECT_DOUBLE_EQ(r.parseSeconds, 0.25);
+    EXPECT_DOUBLE_EQ(r.traceSeconds, 2.125);
+    EXPECT_DOUBLE_EQ(r.traceCpuSeconds, 4.0);
+    EXPECT_EQ(r.traceThreads, 2);
+}
+
+}  // namespace
+}  // namespace zs
