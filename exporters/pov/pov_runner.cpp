@@ -8,6 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -62,6 +64,16 @@ double SecondsIn(const std::string &line) {
     if (std::regex_search(line, m, kSeconds)) return std::stod(m[1]);
     return -1;
 }
+
+bool SafeName(const std::string &name) {
+    for (char c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' ||
+              c == '+'))
+            return false;
+    return !name.empty() && name[0] != '-' && name[0] != '+';
+}
+
+std::atomic<int> counter{0};
 
 }  // namespace
 
@@ -125,11 +137,31 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
     }
     const fs::path out = fs::absolute(outPng, ec);
     const fs::path dir = pov.parent_path();
+    const std::string tag = ".zs" + std::to_string(getpid()) + "_" + std::to_string(++counter);
     // A temporary name beside the scene: povray may only write there (or /tmp).
-    const fs::path tmp = dir / ("." + pov.stem().string() + ".zs" + std::to_string(getpid()) + ".png");
+    const fs::path tmp = dir / (tag + ".png");
+    // POV-Ray's own option parser splits on spaces and treats ';' as a comment, so a scene
+    // whose name has such characters is copied to a plain name beside it (#include paths
+    // relative to it still work).
+    fs::path input = pov;
+    if (!SafeName(pov.filename().string())) {
+        input = dir / (tag + ".pov");
+        fs::copy_file(pov, input, fs::copy_options::overwrite_existing, ec);
+        if (ec) {
+            result.message = "cannot copy the scene to a plain name: " + ec.message();
+            return result;
+        }
+    }
+    struct Cleanup {
+        fs::path copy;
+        ~Cleanup() {
+            std::error_code e;
+            if (!copy.empty()) fs::remove(copy, e);
+        }
+    } cleanup{input == pov ? fs::path() : input};
 
     std::vector<std::string> &args = result.args;
-    args = {options.executable, "-D", "-V" /* replaced below */, "+I" + pov.filename().string(),
+    args = {options.executable, "-D", "-V" /* replaced below */, "+I" + input.filename().string(),
             "+O" + tmp.filename().string(), "+W" + std::to_string(width),
             "+H" + std::to_string(height), "-P", "-X"};
     args[2] = options.verbose ? "+V" : "-V";

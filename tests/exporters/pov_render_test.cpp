@@ -352,12 +352,61 @@ TEST(PovRender, PolyCoefficientOrderDrawsTheRightSurface) {
     // An off-centre sphere has every kind of term (x³, x²y, xyz, ...): a misplaced coefficient
     // draws another surface.
     const Point3 c{0.3, 0.2, 0.1};
-    for (int power : {1, 2, 3}) {
+    for (int power : {1, 2}) {
         SceneDesc s = SphereScene(c, 1);
         ObjectDesc o = Obj(SpherePoly(c, power), "poly sphere");
         o.boundedBy = std::make_shared<ObjectDesc>(Obj(BoxDesc{{-2, -2, -2}, {2, 2, 2}}));
         s.objects = {o};
         ExpectMaskMatchesSphere(s, c, 1, 40, 40, "poly" + std::to_string(2 * power));
+    }
+}
+
+TEST(PovRender, PolyOrderMatchesPovRaysOwnXyzIndexing) {
+    REQUIRE_POVRAY();
+    // For degree >= 5 POV-Ray's Sturm solver itself misses pixels of the cubed sphere, so
+    // compare with POV-Ray's `polynomial { N, xyz(i,j,k): c }`, which indexes the coefficients
+    // itself (Poly::Set_Coeff): the images must be identical.
+    const Point3 c{0.3, 0.2, 0.1};
+    for (int power : {2, 3}) {
+        PolyDesc p = SpherePoly(c, power);
+        p.terms.push_back({1, 2, 2 * power - 3, 0.05});  // an odd term, for good measure
+        SceneDesc s = SphereScene(c, 1);
+        ObjectDesc o = Obj(p, "poly sphere");
+        o.clippedBy = std::make_shared<ObjectDesc>(Obj(BoxDesc{{-2, -2, -2}, {2, 2, 2}}));
+        s.objects = {o};
+        PovExportOptions opt;
+        opt.mode = PovExportOptions::Mode::Depth;
+        opt.width = opt.height = 40;
+        const char *head = p.degree == 4 ? "quartic {" : "poly {";
+        std::string xyz = "polynomial { " + std::to_string(p.degree);
+        for (const Monomial &m : p.terms)
+            xyz += ", xyz(" + std::to_string(m.i) + ", " + std::to_string(m.j) + ", " +
+                   std::to_string(m.k) + "): " + std::to_string(m.c);
+        // std::to_string rounds to 6 decimals: use the same values in both files.
+        PolyDesc rounded = p;
+        for (Monomial &m : rounded.terms) m.c = std::stod(std::to_string(m.c));
+        o.shape = rounded;
+        s.objects = {o};
+        const std::string mine = ExportPov(s, opt);
+        const size_t a2 = mine.find(head), b2 = mine.find('>', mine.find('<', a2));
+        ASSERT_NE(a2, std::string::npos);
+        std::string theirs = mine.substr(0, a2) + xyz + mine.substr(b2 + 1);
+        const fs::path f1 = WorkDir() / "xyz_mine.pov", f2 = WorkDir() / "xyz_theirs.pov";
+        std::ofstream(f1) << mine;
+        std::ofstream(f2) << theirs;
+        PovRunOptions ro;
+        ro.linear16 = true;
+        PovRunResult r1 = RunPovray(f1.string(), (WorkDir() / "xyz_mine.png").string(), 40, 40, ro);
+        PovRunResult r2 = RunPovray(f2.string(), (WorkDir() / "xyz_theirs.png").string(), 40, 40, ro);
+        ASSERT_TRUE(r1.Ok() && r2.Ok()) << r1.output << r2.output;
+        Image i1, i2;
+        std::string err;
+        ASSERT_TRUE(ReadImage((WorkDir() / "xyz_mine.png").string(), &i1, &err));
+        ASSERT_TRUE(ReadImage((WorkDir() / "xyz_theirs.png").string(), &i2, &err));
+        int covered = 0;
+        for (float v : i1.pixels) covered += v < 1;
+        EXPECT_GT(covered, 100);
+        EXPECT_EQ(i1.pixels, i2.pixels) << "degree " << p.degree << "\n" << mine << "\n" << theirs;
     }
 }
 
