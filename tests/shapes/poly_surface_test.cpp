@@ -286,6 +286,31 @@ TEST(PolySurface, ChmutovOctic) {
     EXPECT_LE(test::InsideParityMismatches(ch, target, 1000, seed, &tested), 5);
 }
 
+// Every registered solver behind the Kummer quartic and the Barth sextic, against the brute-force scan.
+TEST(PolySurface, EverySolverKummerBarth) {
+    const unsigned seed = 3007;
+    const Poly3 polys[] = {Kummer(1.3), Barth()};
+    const double radii[] = {2.5, 1.8};
+    for (int k = 0; k < 2; ++k) {
+        const Poly3 &p = polys[k];
+        const double kR = radii[k];
+        Implicit f = [&](const Point3 &q) { return p.Eval(q); };
+        auto inBall = [&](const Point3 &q) { return LengthSquared(q) < kR * kR; };
+        Bounds3 target({-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5});
+        for (std::string_view name : RootSolverNames()) {
+            Bounded s(std::make_unique<PolySurface>(Transform(), &kMat, &GetRootSolver(name), p),
+                      std::make_unique<Sphere>(Transform(), &kMat, nullptr, Point3{0, 0, 0}, kR));
+            BruteStats bs = CompareWithBrute(s, f, inBall, target, 8, 400, seed, 1e-7);
+            test::HitCheckStats st = test::ShootRandom(s, f, target, 8, 400, seed, 1e-8, 1e-4);
+            std::printf("[ %s solver %s ] agree %d disagree %d of %d rays, rehits %d\n",
+                        k == 0 ? "kummer" : "barth", std::string(name).c_str(), bs.agree,
+                        bs.disagree, bs.rays, st.rehits);
+            EXPECT_LE(bs.disagree, bs.rays / 50) << name << " seed " << seed;
+            EXPECT_EQ(st.rehits, 0) << name << " seed " << seed;
+        }
+    }
+}
+
 TEST(PolySurface, Degree16) {
     // (x² + y² + z²)⁸ − 1: the unit sphere as a degree-16 polynomial, inside a sphere bound.
     Poly3 p = MustParse("(x^2 + y^2 + z^2)^8 - 1");

@@ -136,3 +136,37 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace zs
+
+namespace zs {
+namespace {
+
+// Every registered solver behind the same torus: the shape's conditioning must make each of them
+// agree with the near-camera answer and leave no re-hits.
+TEST(Torus, EverySolverOnRingAndSpindle) {
+    const unsigned seed = 2200;
+    for (std::string_view name : RootSolverNames()) {
+        for (auto [R, r, sh] : {std::tuple{1.0, 0.3, Sheets::Outer}, std::tuple{0.5, 1.0, Sheets::Both}}) {
+            Transform t = Transform::RotateXYZ({25, 10, 40});
+            Torus tor(t, &kMat, &GetRootSolver(name), R, r, sh);
+            Implicit f = SheetF(R, r, sh, t);
+            Bounds3 b = tor.Bounds();
+            test::HitCheckStats st = test::ShootRandom(tor, f, b, 8, 2000, seed, 1e-8, 1e-5);
+            int mism;
+            double err = test::FarNearMaxError(tor, b, 8, 2000, seed, &mism);
+            int tested;
+            int bad = test::InsideParityMismatches(tor, b, 2000, seed, &tested);
+            std::printf("[ torus R=%g r=%g solver %s ] hits %d off-surface %d normals %d rehits %d "
+                        "far/near %.3g (mismatch %d) parity bad %d/%d\n",
+                        R, r, std::string(name).c_str(), st.hits, st.badSurface, st.badNormal,
+                        st.rehits, err, mism, bad, tested);
+            EXPECT_EQ(st.rehits, 0) << name << " seed " << seed;
+            EXPECT_LE(st.badSurface, st.hits / 500) << name << " seed " << seed;
+            EXPECT_LT(err, 1e-8) << name << " seed " << seed;
+            EXPECT_LE(mism, 4) << name << " seed " << seed;
+            EXPECT_LE(bad, 4) << name << " seed " << seed;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace zs
