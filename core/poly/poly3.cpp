@@ -45,7 +45,8 @@ Poly3::Poly3(std::vector<Monomial> terms) {
 
 double Poly3::Eval(const Point3 &p) const {
     double s = 0;
-    for (const Monomial &m : terms_) s += m.c * IntPow(p.x, m.i) * IntPow(p.y, m.j) * IntPow(p.z, m.k);
+    for (const Monomial &m : terms_)
+        s += m.c * IntPow(p.x, m.i) * IntPow(p.y, m.j) * IntPow(p.z, m.k);
     return s;
 }
 
@@ -123,7 +124,8 @@ Poly3 Poly3::operator*(const Poly3 &b) const {
     std::vector<Monomial> t;
     t.reserve(terms_.size() * b.terms_.size());
     for (const Monomial &x : terms_)
-        for (const Monomial &y : b.terms_) t.push_back({x.i + y.i, x.j + y.j, x.k + y.k, x.c * y.c});
+        for (const Monomial &y : b.terms_)
+            t.push_back({x.i + y.i, x.j + y.j, x.k + y.k, x.c * y.c});
     return Poly3(std::move(t));
 }
 
@@ -139,7 +141,8 @@ Poly3 Poly3::Pow(int n) const {
     return result;
 }
 
-// ---- parser ----------------------------------------------------------------------------------------
+// ---- parser
+// ----------------------------------------------------------------------------------------
 
 namespace {
 
@@ -181,8 +184,8 @@ class PolyParser {
         char ch = s_[pos_];
         if (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.') {
             size_t e = pos_;
-            while (e < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[e])) ||
-                                     s_[e] == '.'))
+            while (e < s_.size() &&
+                   (std::isalnum(static_cast<unsigned char>(s_[e])) || s_[e] == '.'))
                 ++e;
             return "number '" + std::string(s_.substr(pos_, e - pos_)) + "'";
         }
@@ -282,9 +285,11 @@ class PolyParser {
         size_t e = pos_;
         while (e < s_.size() && std::isdigit(static_cast<unsigned char>(s_[e]))) ++e;
         bool fractional = e < s_.size() && (s_[e] == '.' || s_[e] == 'e' || s_[e] == 'E');
-        if (e == pos_ || fractional) Fail("expected a non-negative integer exponent, got " + Describe());
-        if (e - pos_ > 4) Fail("expected an exponent of at most " + std::to_string(kMaxParseDegree) +
-                               ", got " + Describe());
+        if (e == pos_ || fractional)
+            Fail("expected a non-negative integer exponent, got " + Describe());
+        if (e - pos_ > 4)
+            Fail("expected an exponent of at most " + std::to_string(kMaxParseDegree) + ", got " +
+                 Describe());
         int n = std::atoi(std::string(s_.substr(pos_, e - pos_)).c_str());
         if (n > kMaxParseDegree)
             Fail("expected an exponent of at most " + std::to_string(kMaxParseDegree) + ", got " +
@@ -294,7 +299,8 @@ class PolyParser {
                  ", got degree " + std::to_string(base.Degree() * n));
         }
         pos_ = e;
-        if (Peek() == '^') Fail("expected an operator other than a second '^' (write (a^b)^c), got '^'");
+        if (Peek() == '^')
+            Fail("expected an operator other than a second '^' (write (a^b)^c), got '^'");
         (void)at;
         return base.Pow(n);
     }

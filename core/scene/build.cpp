@@ -23,10 +23,14 @@ const RootSolver *ResolveSolver(std::string_view name) {
 
 Csg::Op ToOp(CsgDesc::Op op) {
     switch (op) {
-    case CsgDesc::Op::Union: return Csg::Op::Union;
-    case CsgDesc::Op::Intersection: return Csg::Op::Intersection;
-    case CsgDesc::Op::Difference: return Csg::Op::Difference;
-    case CsgDesc::Op::Merge: return Csg::Op::Merge;
+        case CsgDesc::Op::Union:
+            return Csg::Op::Union;
+        case CsgDesc::Op::Intersection:
+            return Csg::Op::Intersection;
+        case CsgDesc::Op::Difference:
+            return Csg::Op::Difference;
+        case CsgDesc::Op::Merge:
+            return Csg::Op::Merge;
     }
     return Csg::Op::Union;
 }

@@ -16,7 +16,7 @@ namespace zs {
 
 struct BuiltObjects {
     std::vector<std::unique_ptr<Shape>> shapes;  // one per SceneDesc::objects entry, same order
-    std::deque<Material> materials;               // stable addresses: shapes point into it
+    std::deque<Material> materials;              // stable addresses: shapes point into it
 };
 
 // renderFromChild = renderFromParent * parentFromChild for CSG children; bounded_by and clipped_by

@@ -10,36 +10,39 @@ Csg::Csg(Op op, std::vector<std::unique_ptr<Shape>> children)
     : op_(op), children_(std::move(children)) {
     if (children_.empty()) return;
     switch (op_) {
-    case Op::Union:
-    case Op::Merge:
-        for (const auto &c : children_) bounds_ = Union(bounds_, c->Bounds());
-        break;
-    case Op::Intersection:
-        bounds_ = Bounds3::Infinite();
-        for (const auto &c : children_) bounds_ = zs::Intersect(bounds_, c->Bounds());
-        break;
-    case Op::Difference: bounds_ = children_[0]->Bounds(); break;
+        case Op::Union:
+        case Op::Merge:
+            for (const auto &c : children_) bounds_ = Union(bounds_, c->Bounds());
+            break;
+        case Op::Intersection:
+            bounds_ = Bounds3::Infinite();
+            for (const auto &c : children_) bounds_ = zs::Intersect(bounds_, c->Bounds());
+            break;
+        case Op::Difference:
+            bounds_ = children_[0]->Bounds();
+            break;
     }
 }
 
 bool Csg::KeepCrossing(int i, const Point3 &p) const {
     int n = int(children_.size());
     switch (op_) {
-    case Op::Union: return true;
-    case Op::Merge:
-        for (int j = 0; j < n; ++j)
-            if (j != i && children_[j]->Inside(p)) return false;
-        return true;
-    case Op::Intersection:
-        for (int j = 0; j < n; ++j)
-            if (j != i && !children_[j]->Inside(p)) return false;
-        return true;
-    case Op::Difference:
-        // An intersection of the first child with the complements of the others.
-        if (i != 0 && !children_[0]->Inside(p)) return false;
-        for (int j = 1; j < n; ++j)
-            if (j != i && children_[j]->Inside(p)) return false;
-        return true;
+        case Op::Union:
+            return true;
+        case Op::Merge:
+            for (int j = 0; j < n; ++j)
+                if (j != i && children_[j]->Inside(p)) return false;
+            return true;
+        case Op::Intersection:
+            for (int j = 0; j < n; ++j)
+                if (j != i && !children_[j]->Inside(p)) return false;
+            return true;
+        case Op::Difference:
+            // An intersection of the first child with the complements of the others.
+            if (i != 0 && !children_[0]->Inside(p)) return false;
+            for (int j = 1; j < n; ++j)
+                if (j != i && children_[j]->Inside(p)) return false;
+            return true;
     }
     return false;
 }
@@ -47,7 +50,8 @@ bool Csg::KeepCrossing(int i, const Point3 &p) const {
 int Csg::Gather(const Ray &r, double tMin, double tMax, HitList &all, int *owner) const {
     // Every kept crossing of an intersection or difference lies in bounds_: children with infinite
     // bounds (planes, polynomials) then search only that segment.
-    if ((op_ == Op::Intersection || op_ == Op::Difference) && !ClipToBounds(r, bounds_, &tMin, &tMax))
+    if ((op_ == Op::Intersection || op_ == Op::Difference) &&
+        !ClipToBounds(r, bounds_, &tMin, &tMax))
         return 0;
     // Tag each crossing with its child: collect per child, then sort (index, t) pairs together.
     int n = 0;
@@ -105,20 +109,20 @@ void Csg::AllIntersections(const Ray &r, double tMin, double tMax, HitList &out)
 
 bool Csg::Inside(const Point3 &p) const {
     switch (op_) {
-    case Op::Union:
-    case Op::Merge:
-        for (const auto &c : children_)
-            if (c->Inside(p)) return true;
-        return false;
-    case Op::Intersection:
-        for (const auto &c : children_)
-            if (!c->Inside(p)) return false;
-        return !children_.empty();
-    case Op::Difference:
-        if (children_.empty() || !children_[0]->Inside(p)) return false;
-        for (size_t j = 1; j < children_.size(); ++j)
-            if (children_[j]->Inside(p)) return false;
-        return true;
+        case Op::Union:
+        case Op::Merge:
+            for (const auto &c : children_)
+                if (c->Inside(p)) return true;
+            return false;
+        case Op::Intersection:
+            for (const auto &c : children_)
+                if (!c->Inside(p)) return false;
+            return !children_.empty();
+        case Op::Difference:
+            if (children_.empty() || !children_[0]->Inside(p)) return false;
+            for (size_t j = 1; j < children_.size(); ++j)
+                if (children_[j]->Inside(p)) return false;
+            return true;
     }
     return false;
 }
@@ -130,7 +134,8 @@ SurfaceInteraction Csg::Surface(const Ray &r, double t) const {
     return children_.front()->Surface(r, t);
 }
 
-// ---- clipped_by / bounded_by ---------------------------------------------------------------------
+// ---- clipped_by / bounded_by
+// ---------------------------------------------------------------------
 
 Clipped::Clipped(std::unique_ptr<Shape> child, std::unique_ptr<Shape> clip)
     : child_(std::move(child)), clip_(std::move(clip)) {}
@@ -176,7 +181,8 @@ int Bounded::InsideIntervals(const Ray &r, double tMin, double tMax, double *lo,
     for (int i = 0; i + 1 < m; ++i) {
         double a = ends[i], b = ends[i + 1];
         if (!(b > a)) continue;
-        double mid = std::isfinite(b) ? 0.5 * (a + b) : (std::isfinite(a) ? a + 1 + std::abs(a) : 0);
+        double mid =
+            std::isfinite(b) ? 0.5 * (a + b) : (std::isfinite(a) ? a + 1 + std::abs(a) : 0);
         if (!clip_->Inside(r(mid))) continue;
         if (n > 0 && hi[n - 1] == a) {
             hi[n - 1] = b;  // merge across a tangent crossing

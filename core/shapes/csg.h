@@ -8,8 +8,8 @@
 //   Bounded(child, by)  as Clipped, and the child is searched only on the ray's inside intervals of
 //                       `by`, so its solver gets the tight segment.
 // POV-Ray's approach: collect every child's crossings (AllIntersections), keep those whose point
-// passes the others' Inside() tests as the operation requires. Hits report the leaf primitive, whose
-// Surface() gives its own outward normal (renderers face-forward it).
+// passes the others' Inside() tests as the operation requires. Hits report the leaf primitive,
+// whose Surface() gives its own outward normal (renderers face-forward it).
 #pragma once
 
 #include <memory>

@@ -1,10 +1,11 @@
-// Polynomial surface. POV-Ray: `poly { N, <...> }`, `cubic`, `quartic`, `polynomial { N, xyz(i,j,k): c }`.
+// Polynomial surface. POV-Ray: `poly { N, <...> }`, `cubic`, `quartic`, `polynomial { N,
+// xyz(i,j,k): c }`.
 //   poly    Poly3  the polynomial Σ c x^i y^j z^k, total degree 1..16 (kMaxPolyDegree)
 //   bounds  Bounds3  default infinite: object-space box known to contain the part to draw (the
 //           builder passes a bounded_by box here when there is one); infinite bounds search the ray
 //           up to kUnboundedReach around the point nearest the origin
-// Inside is F < 0. The ray polynomial comes from Poly3::AlongRay at the conditioned origin and goes to
-// the object's root solver.
+// Inside is F < 0. The ray polynomial comes from Poly3::AlongRay at the conditioned origin and goes
+// to the object's root solver.
 #pragma once
 
 #include "core/poly/poly3.h"

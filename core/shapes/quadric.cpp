@@ -92,7 +92,8 @@ int Quadric::Crossings(const Ray &r, double tMin, double tMax, double t[2]) cons
     int m = 0;
     for (int i = 0; i < n; ++i) {
         double ti = seg.shift + s[i];
-        if (std::isfinite(ti) && ti > tMin && ti < tMax && ti >= seg.lo && ti <= seg.hi) t[m++] = ti;
+        if (std::isfinite(ti) && ti > tMin && ti < tMax && ti >= seg.lo && ti <= seg.hi)
+            t[m++] = ti;
     }
     return m;
 }

@@ -28,7 +28,8 @@ bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, dou
     if (!(lo <= hi)) return false;
     double dd = Dot(r.d, r.d);
     if (!(dd > 0) || !std::isfinite(dd)) return false;
-    // The point of the ray nearest to the centre (Mitsuba's trick), used when no finite entry exists.
+    // The point of the ray nearest to the centre (Mitsuba's trick), used when no finite entry
+    // exists.
     double tc = -Dot(r.o - center, r.d) / dd;
     double reach = (kUnboundedReach + Length(r.o - center)) / std::sqrt(dd);
     if (!std::isfinite(lo)) lo = std::max(lo, tc - reach);

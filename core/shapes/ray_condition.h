@@ -13,7 +13,8 @@ namespace zs {
 class RootSolver;
 
 // The part of a ray a shape must search, and the parameter offset of the conditioned origin:
-// t = shift + s, with the polynomial built at r(shift) and solved for s in [lo - shift, hi - shift].
+// t = shift + s, with the polynomial built at r(shift) and solved for s in [lo - shift, hi -
+// shift].
 struct RaySegment {
     double lo = 0, hi = 0;
     double shift = 0;
@@ -29,12 +30,13 @@ inline constexpr double kUnboundedReach = 1e6;
 bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, double tMin,
                   double tMax, RaySegment *seg);
 
-// Narrows (tMin, tMax) to the ray's part in `bounds`, widened slightly so that crossings lying exactly
-// on the bounds (a box face, a torus's rim) stay strictly inside. Infinite bounds leave the
+// Narrows (tMin, tMax) to the ray's part in `bounds`, widened slightly so that crossings lying
+// exactly on the bounds (a box face, a torus's rim) stay strictly inside. Infinite bounds leave the
 // interval as it is. Returns false if the ray misses.
 bool ClipToBounds(const Ray &r, const Bounds3 &bounds, double *tMin, double *tMax);
 
-// Roots of p(s) (s = t - seg.shift) with tMin < t < tMax inside the segment, written as t, ascending.
+// Roots of p(s) (s = t - seg.shift) with tMin < t < tMax inside the segment, written as t,
+// ascending.
 int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment &seg, double tMin,
                  double *ts, int maxCount);
 // The smallest root t > tMin in the segment.

@@ -9,8 +9,8 @@ Bounds3 Sphere::ObjBounds() const {
     return Bounds3(center_ - e, center_ + e);
 }
 
-// pbrt-v4's robust quadratic (Pharr et al., "Physically Based Rendering", 4th ed., §6.8.1), from the
-// ray point nearest the centre so that |o'| ~ radius whatever the camera distance.
+// pbrt-v4's robust quadratic (Pharr et al., "Physically Based Rendering", 4th ed., §6.8.1), from
+// the ray point nearest the centre so that |o'| ~ radius whatever the camera distance.
 bool Sphere::Crossings(const Ray &r, double *t0, double *t1) const {
     double a = Dot(r.d, r.d);
     if (!(a > 0)) return false;

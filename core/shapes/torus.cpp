@@ -9,7 +9,9 @@ namespace zs {
 
 Torus::Torus(const Transform &renderFromObject, const Material *material, const RootSolver *solver,
              double major, double minor, Sheets sheets)
-    : ObjectShape(renderFromObject, material, solver), major_(major), minor_(minor),
+    : ObjectShape(renderFromObject, material, solver),
+      major_(major),
+      minor_(minor),
       sheets_(minor > major ? sheets : Sheets::Both) {}
 
 Bounds3 Torus::ObjBounds() const {
@@ -48,16 +50,19 @@ bool Torus::Keep(const Point3 &p) const {
 
 bool Torus::ObjInside(const Point3 &p) const {
     switch (sheets_) {
-    case Sheets::Outer: return FOuter(p) < 0;
-    case Sheets::Inner: return FInner(p) < 0;
-    case Sheets::Both: break;
+        case Sheets::Outer:
+            return FOuter(p) < 0;
+        case Sheets::Inner:
+            return FInner(p) < 0;
+        case Sheets::Both:
+            break;
     }
     return FFull(p) < 0;
 }
 
 Normal3 Torus::ObjGradient(const Point3 &p) const {
-    // ∇F = 4(|p|² − R² − r²) p + 8R² y ŷ. On the lemon ∇F = f_out ∇f_in with f_out < 0, so it points
-    // into the lemon: right for Both (the lemon is a hole there), reversed for Inner.
+    // ∇F = 4(|p|² − R² − r²) p + 8R² y ŷ. On the lemon ∇F = f_out ∇f_in with f_out < 0, so it
+    // points into the lemon: right for Both (the lemon is a hole there), reversed for Inner.
     double k = Dot(p, p) - major_ * major_ - minor_ * minor_;
     Normal3 g = p * (4 * k);
     g.y += 8 * major_ * major_ * p.y;

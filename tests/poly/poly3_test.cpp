@@ -25,7 +25,12 @@ PolyParseError ParseErr(std::string_view s) {
 }
 
 TEST(Poly3, MergesSortsAndDropsZeros) {
-    Poly3 p({{0, 0, 0, 1}, {1, 0, 0, 2}, {0, 1, 1, 3}, {1, 0, 0, -2}, {0, 2, 0, 4}, {4, 0, 0, 1},
+    Poly3 p({{0, 0, 0, 1},
+             {1, 0, 0, 2},
+             {0, 1, 1, 3},
+             {1, 0, 0, -2},
+             {0, 2, 0, 4},
+             {4, 0, 0, 1},
              {0, 1, 1, 1}});
     std::vector<Monomial> expect = {{4, 0, 0, 1}, {0, 2, 0, 4}, {0, 1, 1, 4}, {0, 0, 0, 1}};
     EXPECT_EQ(p.Terms(), expect);

@@ -1,7 +1,8 @@
+#include "core/shapes/csg.h"
+
 #include <gtest/gtest.h>
 
 #include "core/shapes/box.h"
-#include "core/shapes/csg.h"
 #include "core/shapes/plane.h"
 #include "core/shapes/sphere.h"
 #include "core/shapes/torus.h"
@@ -69,8 +70,8 @@ TEST(Csg, InvertedSwapsInside) {
     EXPECT_FALSE(inv.Bounds().IsFinite());
     // box ∩ inverse(ball) = box minus ball.
     std::vector<std::unique_ptr<Shape>> k;
-    k.push_back(std::make_unique<Box>(Transform(), &kMat, nullptr, Point3{-2, -2, -2},
-                                      Point3{2, 2, 2}));
+    k.push_back(
+        std::make_unique<Box>(Transform(), &kMat, nullptr, Point3{-2, -2, -2}, Point3{2, 2, 2}));
     k.push_back(std::make_unique<Inverted>(Ball({0, 0, 0}, 1)));
     Csg holed(Csg::Op::Intersection, std::move(k));
     ExpectTs(AllTs(holed, {{-5, 0, 0}, {1, 0, 0}}), {3, 4, 6, 7}, "box minus ball");
@@ -118,9 +119,10 @@ class Recorder : public Shape {
 };
 
 TEST(Csg, BoundedPassesTightIntervals) {
-    // A ring torus bounded by the union of two balls: the ray crosses two separate inside intervals.
-    auto rec = std::make_unique<Recorder>(std::make_unique<Torus>(
-        Transform(), &kMat, &GetRootSolver("auto"), 2, 0.5));
+    // A ring torus bounded by the union of two balls: the ray crosses two separate inside
+    // intervals.
+    auto rec = std::make_unique<Recorder>(
+        std::make_unique<Torus>(Transform(), &kMat, &GetRootSolver("auto"), 2, 0.5));
     Recorder *recp = rec.get();
     std::vector<std::unique_ptr<Shape>> balls;
     balls.push_back(Ball({-2, 0, 0}, 1));
@@ -158,8 +160,8 @@ TEST(Csg, RandomTreeInsideParityAndRehits) {
                                       Point3{-0.3, -1.5, -0.3}, Point3{0.3, 1.5, 0.3}));
     std::vector<std::unique_ptr<Shape>> d;
     d.push_back(std::make_unique<Csg>(Csg::Op::Merge, std::move(u)));
-    d.push_back(std::make_unique<Torus>(Transform::RotateX(90), &kMat, &GetRootSolver("auto"), 1.2,
-                                        0.3));
+    d.push_back(
+        std::make_unique<Torus>(Transform::RotateX(90), &kMat, &GetRootSolver("auto"), 1.2, 0.3));
     std::vector<std::unique_ptr<Shape>> in;
     in.push_back(std::make_unique<Csg>(Csg::Op::Difference, std::move(d)));
     in.push_back(std::make_unique<Plane>(Transform(), &kMat, nullptr, Vec3{0, 1, 0}, 0.6));
@@ -181,8 +183,8 @@ TEST(Csg, RandomTreeInsideParityAndRehits) {
         auto h = tree.Intersect(r, 0, kInf);
         if (!h) continue;
         SurfaceInteraction si = h->leaf->Surface(r, h->t);
-        test::CheckHit(tree, r, *h, [si](const Point3 &q) { return Dot(q - si.p, si.n); }, 1,
-                       1, st);
+        test::CheckHit(
+            tree, r, *h, [si](const Point3 &q) { return Dot(q - si.p, si.n); }, 1, 1, st);
     }
     EXPECT_GE(st.hits, 500) << "seed " << seed;
     EXPECT_EQ(st.rehits, 0) << "seed " << seed;

@@ -1,9 +1,10 @@
+#include "core/shapes/poly_surface.h"
+
 #include <gtest/gtest.h>
 
 #include "core/poly/poly3.h"
 #include "core/shapes/box.h"
 #include "core/shapes/csg.h"
-#include "core/shapes/poly_surface.h"
 #include "core/shapes/sphere.h"
 #include "core/solvers/root_solver.h"
 #include "tests/shapes/shape_test_util.h"
@@ -56,11 +57,13 @@ Poly3 Chebyshev(int d, const Poly3 &v) {
 }
 
 Poly3 Chmutov(int d) {
-    return Chebyshev(d, MustParse("x")) + Chebyshev(d, MustParse("y")) + Chebyshev(d, MustParse("z"));
+    return Chebyshev(d, MustParse("x")) + Chebyshev(d, MustParse("y")) +
+           Chebyshev(d, MustParse("z"));
 }
 
-// Reference first root of f along r in [t0, t1] among points where keep(p): a dense sign scan refined
-// by bisection. Returns false if none, or if the scan is ambiguous (two crossings in one step).
+// Reference first root of f along r in [t0, t1] among points where keep(p): a dense sign scan
+// refined by bisection. Returns false if none, or if the scan is ambiguous (two crossings in one
+// step).
 bool BruteFirstRoot(const Implicit &f, const std::function<bool(const Point3 &)> &keep,
                     const Ray &r, double t0, double t1, int steps, double *root) {
     double prevT = t0, prevF = f(r(t0));
@@ -73,8 +76,10 @@ bool BruteFirstRoot(const Implicit &f, const std::function<bool(const Point3 &)>
                 double mid = 0.5 * (lo + hi);
                 if (mid <= lo || mid >= hi) break;
                 double fm = f(r(mid));
-                if ((fm < 0) == (flo < 0)) lo = mid, flo = fm;
-                else hi = mid;
+                if ((fm < 0) == (flo < 0))
+                    lo = mid, flo = fm;
+                else
+                    hi = mid;
             }
             double c = 0.5 * (lo + hi);
             if (keep(r(c))) {
@@ -109,7 +114,8 @@ BruteStats CompareWithBrute(const Shape &s, const Implicit &f,
             ++st.agree;
             st.worst = std::max(st.worst, std::abs(h->t - ref));
         } else if (hasRef || h) {
-            // A grazing ray can have a crossing pair inside one scan step: only count real conflicts.
+            // A grazing ray can have a crossing pair inside one scan step: only count real
+            // conflicts.
             if (h && !hasRef && std::abs(f(r(h->t))) < 1e-6) continue;
             ++st.disagree;
         }
@@ -124,8 +130,8 @@ TEST(PolySurface, KummerInsideSphereBound) {
     const double kR = 2.5;
     auto poly = std::make_unique<PolySurface>(Transform(), &kMat, &GetRootSolver("auto"), p);
     const PolySurface *leaf = poly.get();
-    Bounded k(std::move(poly), std::make_unique<Sphere>(Transform(), &kMat, nullptr,
-                                                        Point3{0, 0, 0}, kR));
+    Bounded k(std::move(poly),
+              std::make_unique<Sphere>(Transform(), &kMat, nullptr, Point3{0, 0, 0}, kR));
     Implicit f = [&](const Point3 &q) { return p.Eval(q); };
     auto inBall = [&](const Point3 &q) { return LengthSquared(q) < kR * kR; };
     // Along the x axis: (u - a)² - b(1 - 2u) = 0 with u = x².
@@ -182,8 +188,8 @@ TEST(PolySurface, MonkeySaddleInBox) {
     std::vector<std::unique_ptr<Shape>> kids;
     kids.push_back(std::make_unique<PolySurface>(Transform(), &kMat, &GetRootSolver("auto"), p));
     const Shape *polyLeaf = kids.back().get();
-    kids.push_back(std::make_unique<Box>(Transform(), &kMat, nullptr, Point3{-1, -1, -1},
-                                         Point3{1, 1, 1}));
+    kids.push_back(
+        std::make_unique<Box>(Transform(), &kMat, nullptr, Point3{-1, -1, -1}, Point3{1, 1, 1}));
     const Shape *boxLeaf = kids.back().get();
     Csg saddle(Csg::Op::Intersection, std::move(kids));
     EXPECT_TRUE(saddle.Bounds().IsFinite());
@@ -228,9 +234,9 @@ TEST(PolySurface, BarthSexticInSphere) {
     Poly3 p = Barth();
     EXPECT_EQ(p.Degree(), 6);
     const double kR = 1.8;
-    Bounded barth(std::make_unique<PolySurface>(Transform::RotateY(20), &kMat,
-                                                &GetRootSolver("auto"), p),
-                  std::make_unique<Sphere>(Transform(), &kMat, nullptr, Point3{0, 0, 0}, kR));
+    Bounded barth(
+        std::make_unique<PolySurface>(Transform::RotateY(20), &kMat, &GetRootSolver("auto"), p),
+        std::make_unique<Sphere>(Transform(), &kMat, nullptr, Point3{0, 0, 0}, kR));
     Transform t = Transform::RotateY(20);
     Implicit f = [&](const Point3 &q) { return p.Eval(t.Inverse().ApplyPoint(q)); };
     auto inBall = [&](const Point3 &q) { return LengthSquared(q) < kR * kR; };
@@ -268,8 +274,8 @@ TEST(PolySurface, ChmutovOctic) {
     Transform t = Transform::Scale({1, 1, 1.5});
     Implicit f = [&](const Point3 &q) { return p.Eval(t.Inverse().ApplyPoint(q)); };
     Bounds3 target = ch.Bounds();
-    BruteStats bs = CompareWithBrute(ch, f, [](const Point3 &) { return true; }, target, 8, 1000,
-                                     seed, 1e-7);
+    BruteStats bs = CompareWithBrute(
+        ch, f, [](const Point3 &) { return true; }, target, 8, 1000, seed, 1e-7);
     EXPECT_GE(bs.agree, 300) << "seed " << seed;
     EXPECT_LE(bs.disagree, bs.rays / 100) << "seed " << seed;
     test::HitCheckStats st = test::ShootRandom(ch, f, target, 8, 1000, seed, 1e-8, 1e-4);
@@ -286,7 +292,8 @@ TEST(PolySurface, ChmutovOctic) {
     EXPECT_LE(test::InsideParityMismatches(ch, target, 1000, seed, &tested), 5);
 }
 
-// Every registered solver behind the Kummer quartic and the Barth sextic, against the brute-force scan.
+// Every registered solver behind the Kummer quartic and the Barth sextic, against the brute-force
+// scan.
 TEST(PolySurface, EverySolverKummerBarth) {
     const unsigned seed = 3007;
     const Poly3 polys[] = {Kummer(1.3), Barth()};

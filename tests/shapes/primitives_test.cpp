@@ -122,8 +122,9 @@ TEST(Box, RandomRaysAndFarCamera) {
             Implicit f = [&](const Point3 &p) { return Dot(p - si.p, si.n); };
             test::CheckHit(bx, r, *h, f, 1e-12, 1e-12, st);
             Point3 q = t.Inverse().ApplyPoint(si.p);
-            double faceDist = std::min({std::abs(std::abs(q.x - 0.0) - 1), std::abs(std::abs(q.y) - 0.5),
-                                        std::abs(std::abs(q.z) - 0.7)});
+            double faceDist =
+                std::min({std::abs(std::abs(q.x - 0.0) - 1), std::abs(std::abs(q.y) - 0.5),
+                          std::abs(std::abs(q.z) - 0.7)});
             EXPECT_LT(faceDist, 1e-12) << "seed " << seed;
         }
     }
@@ -160,7 +161,8 @@ TEST(Quadric, CylinderAlongAxisAndInfiniteBounds) {
     std::array<double, 10> c{1, 0, 1, 0, 0, 0, 0, 0, 0, -1};
     Quadric cyl(Transform(), &kMat, Auto(), c);
     EXPECT_FALSE(cyl.Bounds().IsFinite());
-    EXPECT_FALSE(cyl.Intersect({{0.5, -10, 0}, {0, 1, 0}}, 0, kInf).has_value());  // inside, parallel
+    EXPECT_FALSE(
+        cyl.Intersect({{0.5, -10, 0}, {0, 1, 0}}, 0, kInf).has_value());  // inside, parallel
     EXPECT_FALSE(cyl.Intersect({{2, -10, 0}, {0, 1, 0}}, 0, kInf).has_value());
     // Nearly parallel: one crossing, at the far reach, through the side.
     Ray r{{0.5, -10, 0}, Normalize(Vec3{1e-3, 1, 0})};

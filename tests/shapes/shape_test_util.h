@@ -1,6 +1,6 @@
-// Property checks shared by the shape tests: hits lie on the surface, normals match a finite-difference
-// gradient, restarted rays do not re-hit at t≈0, far and near cameras agree, and Inside() agrees with
-// the parity of crossings along a ray.
+// Property checks shared by the shape tests: hits lie on the surface, normals match a
+// finite-difference gradient, restarted rays do not re-hit at t≈0, far and near cameras agree, and
+// Inside() agrees with the parity of crossings along a ray.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -46,8 +46,8 @@ struct HitCheckStats {
 };
 
 // Checks one hit: |F|/|∇F| (a distance estimate) below surfTol, the normal within normalTol
-// (1 - cos) of the normalised FD gradient of F, and rays restarted from the hit (offset by pError along
-// the normal face-forwarded to the new direction) do not re-hit within minDist.
+// (1 - cos) of the normalised FD gradient of F, and rays restarted from the hit (offset by pError
+// along the normal face-forwarded to the new direction) do not re-hit within minDist.
 inline void CheckHit(const Shape &s, const Ray &r, const ShapeHit &h, const Implicit &f,
                      double surfTol, double normalTol, HitCheckStats &st, double minDist = 1e-7) {
     ++st.hits;
@@ -70,8 +70,8 @@ inline void CheckHit(const Shape &s, const Ray &r, const ShapeHit &h, const Impl
     }
 }
 
-// Shoots `n` seeded rays from a sphere of radius camDist around the target box's centre at points in
-// the box; checks every first hit with CheckHit. Returns the stats.
+// Shoots `n` seeded rays from a sphere of radius camDist around the target box's centre at points
+// in the box; checks every first hit with CheckHit. Returns the stats.
 inline HitCheckStats ShootRandom(const Shape &s, const Implicit &f, const Bounds3 &target,
                                  double camDist, int n, unsigned seed, double surfTol,
                                  double normalTol) {
@@ -113,8 +113,9 @@ inline double FarNearMaxError(const Shape &s, const Bounds3 &target, double near
     return worst;
 }
 
-// Inside(p) must agree with the parity of the crossings on a segment from far away to p. Samples where a
-// crossing is within `gap` of p or of another crossing (tangency) are skipped. Returns mismatches.
+// Inside(p) must agree with the parity of the crossings on a segment from far away to p. Samples
+// where a crossing is within `gap` of p or of another crossing (tangency) are skipped. Returns
+// mismatches.
 inline int InsideParityMismatches(const Shape &s, const Bounds3 &sample, int n, unsigned seed,
                                   int *tested, double gap = 1e-6) {
     std::mt19937 rng(seed);

@@ -1,6 +1,7 @@
+#include "core/shapes/torus.h"
+
 #include <gtest/gtest.h>
 
-#include "core/shapes/torus.h"
 #include "core/solvers/root_solver.h"
 #include "tests/shapes/shape_test_util.h"
 
@@ -79,8 +80,8 @@ TEST(Torus, SpindleSheets) {
     EXPECT_FALSE(both.Inside({0, 0, 0}));
     EXPECT_TRUE(both.Inside({1, 0, 0}));
     EXPECT_FALSE(inner.Inside({1, 0, 0}));
-    // Normals at the lemon's crossing x = -0.5: Inner points out of the lemon (-x); Both points into
-    // the lemon (+x), which is the outside of the apple-minus-lemon solid.
+    // Normals at the lemon's crossing x = -0.5: Inner points out of the lemon (-x); Both points
+    // into the lemon (+x), which is the outside of the apple-minus-lemon solid.
     EXPECT_NEAR(inner.Surface(r, 4.5).n.x, -1, 1e-9);
     EXPECT_NEAR(both.Surface(r, 4.5).n.x, 1, 1e-9);
     EXPECT_NEAR(outer.Surface(r, 3.5).n.x, -1, 1e-9);
@@ -126,13 +127,13 @@ TEST_P(TorusProperties, RandomRaysFarCameraAndInside) {
     EXPECT_LE(bad, 3) << c.name << " seed " << seed;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Shapes, TorusProperties,
-    ::testing::Values(TorusCase{"ring", 1, 0.3, Sheets::Outer}, TorusCase{"horn", 1, 1, Sheets::Outer},
-                      TorusCase{"spindle_outer", 0.5, 1, Sheets::Outer},
-                      TorusCase{"spindle_inner", 0.5, 1, Sheets::Inner},
-                      TorusCase{"spindle_both", 0.5, 1, Sheets::Both}),
-    [](const auto &info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Shapes, TorusProperties,
+                         ::testing::Values(TorusCase{"ring", 1, 0.3, Sheets::Outer},
+                                           TorusCase{"horn", 1, 1, Sheets::Outer},
+                                           TorusCase{"spindle_outer", 0.5, 1, Sheets::Outer},
+                                           TorusCase{"spindle_inner", 0.5, 1, Sheets::Inner},
+                                           TorusCase{"spindle_both", 0.5, 1, Sheets::Both}),
+                         [](const auto &info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace zs
@@ -145,7 +146,8 @@ namespace {
 TEST(Torus, EverySolverOnRingAndSpindle) {
     const unsigned seed = 2200;
     for (std::string_view name : RootSolverNames()) {
-        for (auto [R, r, sh] : {std::tuple{1.0, 0.3, Sheets::Outer}, std::tuple{0.5, 1.0, Sheets::Both}}) {
+        for (auto [R, r, sh] :
+             {std::tuple{1.0, 0.3, Sheets::Outer}, std::tuple{0.5, 1.0, Sheets::Both}}) {
             Transform t = Transform::RotateXYZ({25, 10, 40});
             Torus tor(t, &kMat, &GetRootSolver(name), R, r, sh);
             Implicit f = SheetF(R, r, sh, t);
@@ -155,10 +157,11 @@ TEST(Torus, EverySolverOnRingAndSpindle) {
             double err = test::FarNearMaxError(tor, b, 8, 2000, seed, &mism);
             int tested;
             int bad = test::InsideParityMismatches(tor, b, 2000, seed, &tested);
-            std::printf("[ torus R=%g r=%g solver %s ] hits %d off-surface %d normals %d rehits %d "
-                        "far/near %.3g (mismatch %d) parity bad %d/%d\n",
-                        R, r, std::string(name).c_str(), st.hits, st.badSurface, st.badNormal,
-                        st.rehits, err, mism, bad, tested);
+            std::printf(
+                "[ torus R=%g r=%g solver %s ] hits %d off-surface %d normals %d rehits %d "
+                "far/near %.3g (mismatch %d) parity bad %d/%d\n",
+                R, r, std::string(name).c_str(), st.hits, st.badSurface, st.badNormal, st.rehits,
+                err, mism, bad, tested);
             EXPECT_EQ(st.rehits, 0) << name << " seed " << seed;
             EXPECT_LE(st.badSurface, st.hits / 500) << name << " seed " << seed;
             EXPECT_LT(err, 1e-8) << name << " seed " << seed;
