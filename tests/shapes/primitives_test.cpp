@@ -191,5 +191,33 @@ TEST(Quadric, CylinderAlongAxisAndInfiniteBounds) {
     EXPECT_LE(mism, 2);
 }
 
+// Restarted rays from hits seen 1000 units away: the origin's rounding must be in pError.
+TEST(Primitives, FarCameraRehits) {
+    const unsigned seed = 106;
+    std::array<double, 10> cyl{1, 0, 1, 0, 0, 0, 0, 0, 0, -1};
+    Transform t = Transform::RotateXYZ({30, 20, 10});
+    Box bx(t, &kMat, Auto(), {-1, -0.5, -0.7}, {1, 0.5, 0.7});
+    Plane pl(t, &kMat, Auto(), {0, 1, 0}, 0.2);
+    Quadric qc(t, &kMat, Auto(), cyl);
+    const Shape *shapes[] = {&bx, &pl, &qc};
+    const char *names[] = {"box", "plane", "cylinder"};
+    Bounds3 target({-1, -1, -1}, {1, 1, 1});
+    for (int k = 0; k < 3; ++k) {
+        std::mt19937 rng(seed);
+        test::HitCheckStats st;
+        for (int i = 0; i < 2000; ++i) {
+            Point3 o = test::RandomUnit(rng) * 1000.0;
+            Ray r{o, Normalize(test::RandomIn(rng, target) - o)};
+            auto h = shapes[k]->Intersect(r, 0, kInf);
+            if (!h) continue;
+            SurfaceInteraction si = h->leaf->Surface(r, h->t);
+            test::CheckHit(*shapes[k], r, *h, [si](const Point3 &q) { return Dot(q - si.p, si.n); },
+                           1, 1, st);
+        }
+        EXPECT_GE(st.hits, 500) << names[k];
+        EXPECT_EQ(st.rehits, 0) << names[k] << " seed " << seed;
+    }
+}
+
 }  // namespace
 }  // namespace zs
