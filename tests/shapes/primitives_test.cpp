@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/shapes/box.h"
+#include "core/shapes/csg.h"
 #include "core/shapes/plane.h"
 #include "core/shapes/quadric.h"
 #include "core/shapes/sphere.h"
@@ -191,6 +192,33 @@ TEST(Quadric, CylinderAlongAxisAndInfiniteBounds) {
     EXPECT_LE(mism, 2);
 }
 
+TEST(Quadric, ConeAndHyperboloidUnderIntersection) {
+    const unsigned seed = 107;
+    // Double cone x² + y² − z² (apex at the origin: zero gradient there) and a one-sheet
+    // hyperboloid x² + y² − z² − 0.25, each cut by a box.
+    const std::array<double, 10> forms[] = {{1, 1, -1, 0, 0, 0, 0, 0, 0, 0},
+                                            {1, 1, -1, 0, 0, 0, 0, 0, 0, -0.25}};
+    for (const auto &c : forms) {
+        Transform t = Transform::RotateXYZ({15, 25, 0});
+        std::vector<std::unique_ptr<Shape>> kids;
+        kids.push_back(std::make_unique<Quadric>(t, &kMat, Auto(), c));
+        kids.push_back(
+            std::make_unique<Box>(Transform(), &kMat, Auto(), Point3{-1, -1, -1}, Point3{1, 1, 1}));
+        Csg cut(Csg::Op::Intersection, std::move(kids));
+        EXPECT_TRUE(cut.Bounds().IsFinite());
+        Bounds3 target({-1.2, -1.2, -1.2}, {1.2, 1.2, 1.2});
+        int tested;
+        EXPECT_EQ(test::InsideParityMismatches(cut, target, 2000, seed, &tested), 0)
+            << "J " << c[9] << " seed " << seed;
+        EXPECT_GT(tested, 1900);
+    }
+    // Along the cone's axis the ray meets only the apex (a double root, a = 0 and b = 0 there).
+    Quadric cone(Transform(), &kMat, Auto(), forms[0]);
+    auto h = cone.Intersect({{0.5, 0, -5}, {0, 0, 1}}, 0, kInf);
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(h->t, 4.5, 1e-12);  // |z| = |x| = 0.5
+}
+
 // Restarted rays from hits seen 1000 units away: the origin's rounding must be in pError.
 TEST(Primitives, FarCameraRehits) {
     const unsigned seed = 106;
@@ -211,8 +239,8 @@ TEST(Primitives, FarCameraRehits) {
             auto h = shapes[k]->Intersect(r, 0, kInf);
             if (!h) continue;
             SurfaceInteraction si = h->leaf->Surface(r, h->t);
-            test::CheckHit(*shapes[k], r, *h, [si](const Point3 &q) { return Dot(q - si.p, si.n); },
-                           1, 1, st);
+            test::CheckHit(
+                *shapes[k], r, *h, [si](const Point3 &q) { return Dot(q - si.p, si.n); }, 1, 1, st);
         }
         EXPECT_GE(st.hits, 500) << names[k];
         EXPECT_EQ(st.rehits, 0) << names[k] << " seed " << seed;

@@ -53,6 +53,26 @@ TEST(Torus, RingAnalyticHits) {
     }
 }
 
+TEST(Torus, TangentRayInventsNothing) {
+    // y = r grazes the top of the tube at x = ±R: a double root. Each solver may report the touch,
+    // but nothing elsewhere, and no NaN.
+    for (std::string_view name : RootSolverNames()) {
+        Torus t(Transform(), &kMat, &GetRootSolver(name), 2, 0.5);
+        HitList hl;
+        t.AllIntersections({{-5, 0.5, 0}, {1, 0, 0}}, 0, kInf, hl);
+        for (const ShapeHit &h : hl) {
+            bool nearTouch = std::abs(h.t - 3) < 1e-3 || std::abs(h.t - 7) < 1e-3;
+            EXPECT_TRUE(nearTouch) << name << " invented t = " << h.t;
+        }
+        // Just above: a clean miss.
+        EXPECT_FALSE(t.Intersect({{-5, 0.5 + 1e-6, 0}, {1, 0, 0}}, 0, kInf).has_value()) << name;
+        // Just below: four crossings close in pairs.
+        HitList below;
+        t.AllIntersections({{-5, 0.5 - 1e-6, 0}, {1, 0, 0}}, 0, kInf, below);
+        EXPECT_EQ(below.Size(), 4) << name;
+    }
+}
+
 TEST(Torus, HornAnalyticHits) {
     // R = r = 1: the tube touches itself at the centre.
     Torus t(Transform(), &kMat, &GetRootSolver("auto"), 1, 1);
