@@ -31,7 +31,8 @@ int Quadratic(const double *c, double a, double b, double *roots) {
     return k;
 }
 
-template <int N>
+// Top: the caller's polynomial (full accuracy); otherwise a derivative whose roots only split.
+template <int N, bool Top = true>
 int Solve(const double *c, double a, double b, double *roots, bool firstOnly, uint64_t &iters) {
     if constexpr (N == 1) {
         double x = -c[0] / c[1];
@@ -53,7 +54,7 @@ int Solve(const double *c, double a, double b, double *roots, bool firstOnly, ui
         for (int i = 0; i < N; ++i) d[i] = c[i + 1] * (i + 1);
         // A derivative whose leading coefficient vanished (cannot happen for c[N] != 0) is fine.
         double crit[N + 1];
-        int nc = Solve<N - 1>(d, a, b, crit + 1, false, iters);
+        int nc = Solve<N - 1, false>(d, a, b, crit + 1, false, iters);
         crit[0] = a;
         crit[nc + 1] = b;
         int np = nc + 2;
@@ -73,7 +74,7 @@ int Solve(const double *c, double a, double b, double *roots, bool firstOnly, ui
                 if (k == 0 || roots[k - 1] != x) roots[k++] = x;
                 if (firstOnly) return k;
             } else if (sPrev != 0 && s != sPrev) {
-                roots[k++] = NewtonBisect(c, N, crit[i - 1], x, pPrev, p, iters);
+                roots[k++] = NewtonBisect(c, N, crit[i - 1], x, pPrev, p, iters, Top);
                 if (firstOnly) return k;
             }
             sPrev = s;

@@ -46,16 +46,23 @@ inline bool Prepare(std::span<const double> coef, double tMin, double tMax, Prep
     if (maxAbs == 0) return false;
     int e;
     std::frexp(maxAbs, &e);
-    for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], -e);
+    // 2^-e, exact; its product with a coefficient is exact too (barring underflow).
+    double scale = std::ldexp(1.0, -e);
+    for (int i = 0; i <= n; ++i) out.c[i] = coef[i] * scale;
     double T = std::max(std::abs(tMin), std::abs(tMax));
     if (!std::isfinite(T)) T = 1;
     T = std::max(T, 1e-300);
     while (n > 0) {
-        // Horner on |c_i| at T for the lower terms.
-        double low = 0;
-        for (int i = n - 1; i >= 0; --i) low = low * T + std::abs(out.c[i]);
-        double lead = std::abs(out.c[n]) * std::pow(T, n - 1) * T;
-        if (out.c[n] != 0 && !(lead <= kMachineEpsilon * low)) break;
+        if (out.c[n] != 0) {
+            // Cheap exit: a leading coefficient within 2^-40 of the largest one always counts.
+            if (std::abs(out.c[n]) > 0x1p-41 && T <= 1) break;
+            // |c_n| T^n against eps * sum_{i<n} |c_i| T^i, both by Horner on |c_i|.
+            double low = 0;
+            for (int i = n - 1; i >= 0; --i) low = low * T + std::abs(out.c[i]);
+            double lead = std::abs(out.c[n]);
+            for (int i = 0; i < n; ++i) lead *= T;
+            if (!(lead <= kMachineEpsilon * low)) break;
+        }
         --n;
     }
     out.n = n;
@@ -116,8 +123,9 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
 // to bisection whenever the step leaves the bracket (cf. pbrt-v4 NewtonBisection, Yuksel 2022). Newton
 // converges quadratically, so once a step is below 1e-9 of the interval one more step reaches the
 // rounding noise: stopping there avoids wandering in the noise, where steps never shrink to an ulp.
+// finalStep = false skips that last step (split points for derivative isolation need no more).
 inline double NewtonBisect(const double *c, int n, double a, double b, double pa, double pb,
-                           uint64_t &iters) {
+                           uint64_t &iters, bool finalStep = true) {
     // Regula falsi start: good when the interval is small, never outside it.
     double x = a - pa * (b - a) / (pb - pa);
     if (!(x > a && x < b)) x = 0.5 * (a + b);
@@ -126,11 +134,23 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
     bool last = false;
     for (int it = 0; it < 64; ++it) {
         ++iters;
-        double p, dp;
-        EvalD(c, n, x, &p, &dp);
+        // p, p', p''/2 in one Horner pass; Halley's step (cubic convergence) where it is defined.
+        double p = c[n], dp = 0, dd = 0;
+        for (int i = n - 1; i >= 0; --i) {
+            dd = MulAdd(dd, x, dp);
+            dp = MulAdd(dp, x, p);
+            p = MulAdd(p, x, c[i]);
+        }
         if (p == 0) return x;
-        if ((p < 0) == aNeg) a = x; else b = x;
-        double xn = x - p / dp;
+        if ((p < 0) == aNeg) {
+            a = x;
+            pa = p;
+        } else {
+            b = x;
+            pb = p;
+        }
+        double den = dp * dp - p * dd;
+        double xn = den != 0 ? x - p * dp / den : x - p / dp;
         bool newton = xn > a && xn < b;
         if (!newton) {
             if (last) return x;  // the final step left the bracket: x is within the noise
@@ -139,7 +159,11 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
         double step = std::abs(xn - x);
         x = xn;
         if (last || step == 0) return x;
-        if (newton && step <= tol) last = true;
+        // Near a flat end Halley's step is short while far from the root: Newton's must be too.
+        if (newton && step <= tol && std::abs(p) <= tol * std::abs(dp)) {
+            if (!finalStep) return x;
+            last = true;
+        }
         else if (b - a <= 2 * kMachineEpsilon * std::abs(x)) return x;
     }
     return x;
