@@ -116,6 +116,8 @@ struct TorusCase {
     Sheets sheets;
 };
 
+void PrintTo(const TorusCase &c, std::ostream *os) { *os << c.name; }
+
 class TorusProperties : public ::testing::TestWithParam<TorusCase> {};
 
 TEST_P(TorusProperties, RandomRaysFarCameraAndInside) {
