@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/shapes/box.h"
+#include "core/shapes/csg.h"
 #include "core/shapes/plane.h"
 #include "core/shapes/quadric.h"
 #include "core/shapes/sphere.h"
@@ -122,8 +123,9 @@ TEST(Box, RandomRaysAndFarCamera) {
             Implicit f = [&](const Point3 &p) { return Dot(p - si.p, si.n); };
             test::CheckHit(bx, r, *h, f, 1e-12, 1e-12, st);
             Point3 q = t.Inverse().ApplyPoint(si.p);
-            double faceDist = std::min({std::abs(std::abs(q.x - 0.0) - 1), std::abs(std::abs(q.y) - 0.5),
-                                        std::abs(std::abs(q.z) - 0.7)});
+            double faceDist =
+                std::min({std::abs(std::abs(q.x - 0.0) - 1), std::abs(std::abs(q.y) - 0.5),
+                          std::abs(std::abs(q.z) - 0.7)});
             EXPECT_LT(faceDist, 1e-12) << "seed " << seed;
         }
     }
@@ -160,7 +162,8 @@ TEST(Quadric, CylinderAlongAxisAndInfiniteBounds) {
     std::array<double, 10> c{1, 0, 1, 0, 0, 0, 0, 0, 0, -1};
     Quadric cyl(Transform(), &kMat, Auto(), c);
     EXPECT_FALSE(cyl.Bounds().IsFinite());
-    EXPECT_FALSE(cyl.Intersect({{0.5, -10, 0}, {0, 1, 0}}, 0, kInf).has_value());  // inside, parallel
+    EXPECT_FALSE(
+        cyl.Intersect({{0.5, -10, 0}, {0, 1, 0}}, 0, kInf).has_value());  // inside, parallel
     EXPECT_FALSE(cyl.Intersect({{2, -10, 0}, {0, 1, 0}}, 0, kInf).has_value());
     // Nearly parallel: one crossing, at the far reach, through the side.
     Ray r{{0.5, -10, 0}, Normalize(Vec3{1e-3, 1, 0})};
@@ -187,6 +190,61 @@ TEST(Quadric, CylinderAlongAxisAndInfiniteBounds) {
     int mism;
     EXPECT_LT(test::FarNearMaxError(tc, b, 6, 2000, seed, &mism), 1e-8) << "seed " << seed;
     EXPECT_LE(mism, 2);
+}
+
+TEST(Quadric, ConeAndHyperboloidUnderIntersection) {
+    const unsigned seed = 107;
+    // Double cone x² + y² − z² (apex at the origin: zero gradient there) and a one-sheet
+    // hyperboloid x² + y² − z² − 0.25, each cut by a box.
+    const std::array<double, 10> forms[] = {{1, 1, -1, 0, 0, 0, 0, 0, 0, 0},
+                                            {1, 1, -1, 0, 0, 0, 0, 0, 0, -0.25}};
+    for (const auto &c : forms) {
+        Transform t = Transform::RotateXYZ({15, 25, 0});
+        std::vector<std::unique_ptr<Shape>> kids;
+        kids.push_back(std::make_unique<Quadric>(t, &kMat, Auto(), c));
+        kids.push_back(
+            std::make_unique<Box>(Transform(), &kMat, Auto(), Point3{-1, -1, -1}, Point3{1, 1, 1}));
+        Csg cut(Csg::Op::Intersection, std::move(kids));
+        EXPECT_TRUE(cut.Bounds().IsFinite());
+        Bounds3 target({-1.2, -1.2, -1.2}, {1.2, 1.2, 1.2});
+        int tested;
+        EXPECT_EQ(test::InsideParityMismatches(cut, target, 2000, seed, &tested), 0)
+            << "J " << c[9] << " seed " << seed;
+        EXPECT_GT(tested, 1900);
+    }
+    // Along the cone's axis the ray meets only the apex (a double root, a = 0 and b = 0 there).
+    Quadric cone(Transform(), &kMat, Auto(), forms[0]);
+    auto h = cone.Intersect({{0.5, 0, -5}, {0, 0, 1}}, 0, kInf);
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(h->t, 4.5, 1e-12);  // |z| = |x| = 0.5
+}
+
+// Restarted rays from hits seen 1000 units away: the origin's rounding must be in pError.
+TEST(Primitives, FarCameraRehits) {
+    const unsigned seed = 106;
+    std::array<double, 10> cyl{1, 0, 1, 0, 0, 0, 0, 0, 0, -1};
+    Transform t = Transform::RotateXYZ({30, 20, 10});
+    Box bx(t, &kMat, Auto(), {-1, -0.5, -0.7}, {1, 0.5, 0.7});
+    Plane pl(t, &kMat, Auto(), {0, 1, 0}, 0.2);
+    Quadric qc(t, &kMat, Auto(), cyl);
+    const Shape *shapes[] = {&bx, &pl, &qc};
+    const char *names[] = {"box", "plane", "cylinder"};
+    Bounds3 target({-1, -1, -1}, {1, 1, 1});
+    for (int k = 0; k < 3; ++k) {
+        std::mt19937 rng(seed);
+        test::HitCheckStats st;
+        for (int i = 0; i < 2000; ++i) {
+            Point3 o = test::RandomUnit(rng) * 1000.0;
+            Ray r{o, Normalize(test::RandomIn(rng, target) - o)};
+            auto h = shapes[k]->Intersect(r, 0, kInf);
+            if (!h) continue;
+            SurfaceInteraction si = h->leaf->Surface(r, h->t);
+            test::CheckHit(
+                *shapes[k], r, *h, [si](const Point3 &q) { return Dot(q - si.p, si.n); }, 1, 1, st);
+        }
+        EXPECT_GE(st.hits, 500) << names[k];
+        EXPECT_EQ(st.rehits, 0) << names[k] << " seed " << seed;
+    }
 }
 
 }  // namespace

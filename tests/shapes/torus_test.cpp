@@ -1,6 +1,7 @@
+#include "core/shapes/torus.h"
+
 #include <gtest/gtest.h>
 
-#include "core/shapes/torus.h"
 #include "core/solvers/root_solver.h"
 #include "tests/shapes/shape_test_util.h"
 
@@ -52,6 +53,26 @@ TEST(Torus, RingAnalyticHits) {
     }
 }
 
+TEST(Torus, TangentRayInventsNothing) {
+    // y = r grazes the top of the tube at x = ±R: a double root. Each solver may report the touch,
+    // but nothing elsewhere, and no NaN.
+    for (std::string_view name : RootSolverNames()) {
+        Torus t(Transform(), &kMat, &GetRootSolver(name), 2, 0.5);
+        HitList hl;
+        t.AllIntersections({{-5, 0.5, 0}, {1, 0, 0}}, 0, kInf, hl);
+        for (const ShapeHit &h : hl) {
+            bool nearTouch = std::abs(h.t - 3) < 1e-3 || std::abs(h.t - 7) < 1e-3;
+            EXPECT_TRUE(nearTouch) << name << " invented t = " << h.t;
+        }
+        // Just above: a clean miss.
+        EXPECT_FALSE(t.Intersect({{-5, 0.5 + 1e-6, 0}, {1, 0, 0}}, 0, kInf).has_value()) << name;
+        // Just below: four crossings close in pairs.
+        HitList below;
+        t.AllIntersections({{-5, 0.5 - 1e-6, 0}, {1, 0, 0}}, 0, kInf, below);
+        EXPECT_EQ(below.Size(), 4) << name;
+    }
+}
+
 TEST(Torus, HornAnalyticHits) {
     // R = r = 1: the tube touches itself at the centre.
     Torus t(Transform(), &kMat, &GetRootSolver("auto"), 1, 1);
@@ -79,8 +100,8 @@ TEST(Torus, SpindleSheets) {
     EXPECT_FALSE(both.Inside({0, 0, 0}));
     EXPECT_TRUE(both.Inside({1, 0, 0}));
     EXPECT_FALSE(inner.Inside({1, 0, 0}));
-    // Normals at the lemon's crossing x = -0.5: Inner points out of the lemon (-x); Both points into
-    // the lemon (+x), which is the outside of the apple-minus-lemon solid.
+    // Normals at the lemon's crossing x = -0.5: Inner points out of the lemon (-x); Both points
+    // into the lemon (+x), which is the outside of the apple-minus-lemon solid.
     EXPECT_NEAR(inner.Surface(r, 4.5).n.x, -1, 1e-9);
     EXPECT_NEAR(both.Surface(r, 4.5).n.x, 1, 1e-9);
     EXPECT_NEAR(outer.Surface(r, 3.5).n.x, -1, 1e-9);
@@ -94,6 +115,8 @@ struct TorusCase {
     double R, r;
     Sheets sheets;
 };
+
+void PrintTo(const TorusCase &c, std::ostream *os) { *os << c.name; }
 
 class TorusProperties : public ::testing::TestWithParam<TorusCase> {};
 
@@ -126,13 +149,49 @@ TEST_P(TorusProperties, RandomRaysFarCameraAndInside) {
     EXPECT_LE(bad, 3) << c.name << " seed " << seed;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Shapes, TorusProperties,
-    ::testing::Values(TorusCase{"ring", 1, 0.3, Sheets::Outer}, TorusCase{"horn", 1, 1, Sheets::Outer},
-                      TorusCase{"spindle_outer", 0.5, 1, Sheets::Outer},
-                      TorusCase{"spindle_inner", 0.5, 1, Sheets::Inner},
-                      TorusCase{"spindle_both", 0.5, 1, Sheets::Both}),
-    [](const auto &info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Shapes, TorusProperties,
+                         ::testing::Values(TorusCase{"ring", 1, 0.3, Sheets::Outer},
+                                           TorusCase{"horn", 1, 1, Sheets::Outer},
+                                           TorusCase{"spindle_outer", 0.5, 1, Sheets::Outer},
+                                           TorusCase{"spindle_inner", 0.5, 1, Sheets::Inner},
+                                           TorusCase{"spindle_both", 0.5, 1, Sheets::Both}),
+                         [](const auto &info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace zs
+
+namespace zs {
+namespace {
+
+// Every registered solver behind the same torus: the shape's conditioning must make each of them
+// agree with the near-camera answer and leave no re-hits.
+TEST(Torus, EverySolverOnRingAndSpindle) {
+    const unsigned seed = 2200;
+    for (std::string_view name : RootSolverNames()) {
+        for (auto [R, r, sh] :
+             {std::tuple{1.0, 0.3, Sheets::Outer}, std::tuple{0.5, 1.0, Sheets::Both}}) {
+            Transform t = Transform::RotateXYZ({25, 10, 40});
+            Torus tor(t, &kMat, &GetRootSolver(name), R, r, sh);
+            Implicit f = SheetF(R, r, sh, t);
+            Bounds3 b = tor.Bounds();
+            test::HitCheckStats st = test::ShootRandom(tor, f, b, 8, 2000, seed, 1e-8, 1e-5);
+            int mism;
+            double err = test::FarNearMaxError(tor, b, 8, 2000, seed, &mism);
+            int tested;
+            int bad = test::InsideParityMismatches(tor, b, 2000, seed, &tested);
+            std::printf(
+                "[ torus R=%g r=%g solver %s ] hits %d off-surface %d normals %d rehits %d "
+                "far/near %.3g (mismatch %d) parity bad %d/%d\n",
+                R, r, std::string(name).c_str(), st.hits, st.badSurface, st.badNormal, st.rehits,
+                err, mism, bad, tested);
+            EXPECT_EQ(st.rehits, 0) << name << " seed " << seed;
+            EXPECT_LE(st.badSurface, st.hits / 500) << name << " seed " << seed;
+            EXPECT_LT(err, 1e-8) << name << " seed " << seed;
+            EXPECT_LE(mism, 4) << name << " seed " << seed;
+            EXPECT_LE(bad, 4) << name << " seed " << seed;
+        }
+    }
+}
 
 }  // namespace
 }  // namespace zs
