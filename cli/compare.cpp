@@ -354,15 +354,17 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
         Vec3 np = DecodeNormal(&povNormal.pixels[i * 3]);
         double angle = AngleDegrees(nn, np);
         normal.worst = std::max(normal.worst, angle);
-        bool depthOver = rel > th.depthRelative, normalOver = angle > th.normalDegrees;
+        // POV-Ray's depth is quantised to 16 bits of depthMax: a step of that size is noise.
+        double depthTolerance = std::max(th.depthRelative * dn, depthMax / 65535);
+        bool depthOver = std::abs(dn - dp) > depthTolerance, normalOver = angle > th.normalDegrees;
         if (!depthOver && !normalOver) continue;
         Verdict v = Retrace(reference, x, y);
         if (depthOver) {
             ++depth.pixelsOver;
-            double en = std::abs(dn - v.depth) / v.depth, ep = std::abs(dp - v.depth) / v.depth;
+            double en = std::abs(dn - v.depth), ep = std::abs(dp - v.depth);
             if (v.onSilhouette || !v.hit) ++depth.arbitration.withinTolerance;
-            else if (en <= th.depthRelative && ep > th.depthRelative) ++depth.arbitration.povrayWrong;
-            else if (en > th.depthRelative) ++depth.arbitration.zerosetWrong;
+            else if (en <= depthTolerance && ep > depthTolerance) ++depth.arbitration.povrayWrong;
+            else if (en > depthTolerance) ++depth.arbitration.zerosetWrong;
             else ++depth.arbitration.withinTolerance;
         }
         if (normalOver) {
@@ -378,8 +380,9 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     normal.stats = CompareImages(natNormalEnc, povNormalMasked, 1e-3f, 5e-4f);
     depth.pass = depth.arbitration.zerosetWrong == 0 &&
                  depth.pixelsOver == depth.arbitration.povrayWrong + depth.arbitration.withinTolerance;
-    depth.detail = "relative depth difference at most " + Fmt("%g", th.depthRelative) +
-                   " where both cover, except where the reference shows POV-Ray wrong or a silhouette";
+    depth.detail = "depth difference at most " + Fmt("%g", th.depthRelative) +
+                   " relative (or one 16-bit step of " + Fmt("%.4g", depthMax) +
+                   ") where both cover, except where the reference shows POV-Ray wrong or a silhouette";
     normal.pass = normal.arbitration.zerosetWrong == 0;
     normal.detail = "normals within " + Fmt("%g", th.normalDegrees) +
                     " degrees where both cover, except where the reference shows POV-Ray wrong or a silhouette";
@@ -390,6 +393,24 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     beauty.stats = CompareImages(natB, povB, float(th.beautyPixel), float(th.beautyPixel) / 2);
     beauty.pixelsOver = int(beauty.stats.nFail);
     beauty.worst = beauty.stats.maxError;
+    // Arbitrate the failing pixels: shade them again with the reference solver (this settles
+    // shadow rays, which the geometry images do not see).
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float *a = natB.At(x, y), *b = povB.At(x, y);
+            float d = std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+            if (d <= th.beautyPixel) continue;
+            RGB ref = reference.RenderPixel(x, y, ro);
+            float r[3] = {SrgbEncode(float(ref.r)), SrgbEncode(float(ref.g)), SrgbEncode(float(ref.b))};
+            float en = 0, ep = 0;
+            for (int c = 0; c < 3; ++c) {
+                en = std::max(en, std::abs(a[c] - r[c]));
+                ep = std::max(ep, std::abs(b[c] - r[c]));
+            }
+            if (en <= th.beautyPixel && ep > th.beautyPixel) ++beauty.arbitration.povrayWrong;
+            else if (en > th.beautyPixel && ep <= th.beautyPixel) ++beauty.arbitration.zerosetWrong;
+            else ++beauty.arbitration.withinTolerance;
+        }
     beauty.pass = !beauty.stats.error && beauty.stats.meanError <= th.beautyMean &&
                   double(beauty.stats.nFail) / pixels <= th.beautyFraction;
     beauty.detail = "sRGB mean error at most " + Fmt("%g", th.beautyMean) + ", at most " +

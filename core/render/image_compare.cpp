@@ -37,7 +37,7 @@ CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, 
     s.maxC = r.maxc;
     s.nWarn = r.nwarn;
     s.nFail = r.nfail;
-    s.error = r.error;
+    // r.error is also raised by failing pixels; only a size mismatch (checked above) is an error.
     return s;
 }
 

@@ -136,6 +136,19 @@ RGB RenderScene::Li(const Ray &r, int depth, double weight, TraceContext &ctx) c
     return si ? Shade(r, *si, depth, weight, ctx) : background_;
 }
 
+RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
+    TraceContext ctx{ThreadStats(), std::max(1, opt.maxDepth)};
+    const int n = std::max(1, opt.antialias);
+    RGB sum;
+    for (int sy = 0; sy < n; ++sy)
+        for (int sx = 0; sx < n; ++sx) {
+            Ray ray = camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n);
+            std::optional<SurfaceInteraction> si = Trace(ray, ctx.stats);
+            sum += si ? Shade(ray, *si, 1, 1.0, ctx) : background_;
+        }
+    return sum * (1.0 / (n * n));
+}
+
 RenderResult RenderScene::Render(const RenderOptions &opt) const {
     auto start = std::chrono::steady_clock::now();
     RenderResult result;

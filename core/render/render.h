@@ -43,6 +43,9 @@ class RenderScene {
 
     RenderResult Render(const RenderOptions &options) const;
 
+    // The beauty value of one pixel, exactly as Render() computes it (for arbitration).
+    RGB RenderPixel(int x, int y, const RenderOptions &options) const;
+
     // One camera ray's first hit (for tests and arbitration); nullopt for a miss.
     std::optional<SurfaceInteraction> FirstHit(const Ray &r) const;
     const Camera &GetCamera() const { return camera_; }

@@ -60,7 +60,9 @@ TEST_P(SceneImages, MatchesReference) {
                 "nwarn %zu nfail %zu error %d\n",
                 name.c_str(), cr.meanerror, cr.rms_error, cr.PSNR, cr.maxerror, cr.maxx, cr.maxy,
                 cr.maxc, size_t(cr.nwarn), size_t(cr.nfail), int(cr.error));
-    ASSERT_FALSE(cr.error) << "images could not be compared (size or channels differ?)";
+    ASSERT_EQ(actual.spec().width, expected.spec().width);
+    ASSERT_EQ(actual.spec().height, expected.spec().height);
+    ASSERT_EQ(actual.spec().nchannels, expected.spec().nchannels);
     if (failFraction > kMaxFailFraction) {
         OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(actual, expected);
         diff = OIIO::ImageBufAlgo::mul(diff, 8.0f);
