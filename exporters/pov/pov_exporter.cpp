@@ -336,7 +336,10 @@ class PovWriter {
             if (obj.boundedBy && (keepsBound || !topLevel)) Line(body, "bounded_by { clipped_by }");
         }
         Transforms(obj.transform, body);
-        if (ctx.textured && obj.material) Line(body, TextureText(*obj.material));
+        if (ctx.textured && obj.material) {
+            if (!obj.materialName.empty()) Line(body, "// material " + CommentSafe(obj.materialName));
+            Line(body, TextureText(*obj.material));
+        }
         Line(in, "}");
     }
 
@@ -449,17 +452,24 @@ class PovWriter {
         else open = "poly {";
         Line(in, open);
         if (n != 3 && n != 4) Line(in + 1, std::to_string(n) + ",");
-        // One line per power of x, each term named, so the order is checkable by eye.
+        // One line per power of x (per power of x and y above degree 4), each named, so the
+        // order can be checked by eye.
         Line(in + 1, "<");
         int idx = 0;
+        const int total = PovPolyCoefficientCount(n);
         for (int i = n; i >= 0; --i) {
             std::string row;
-            for (int j = n - i; j >= 0; --j)
+            for (int j = n - i; j >= 0; --j) {
                 for (int k = n - i - j; k >= 0; --k, ++idx) {
                     row += Num(coef[size_t(idx)]);
-                    if (idx + 1 < int(coef.size())) row += ", ";
+                    if (idx + 1 < total) row += ", ";
                 }
-            Line(in + 2, row + " // x^" + std::to_string(i));
+                if (n > 4) {
+                    Line(in + 2, row + " // x^" + std::to_string(i) + " y^" + std::to_string(j));
+                    row.clear();
+                }
+            }
+            if (n <= 4) Line(in + 2, row + " // x^" + std::to_string(i));
         }
         Line(in + 1, ">");
         // Sturm sequences are more robust than POV-Ray's closed-form cubic/quartic solver;

@@ -324,6 +324,32 @@ TEST(PovRender, NormalEncodesSlopeFacingTheRay) {
     EXPECT_LT(maxAngle, 0.05);
 }
 
+TEST(PovRender, NormalFacesTheRayFromInside) {
+    REQUIRE_POVRAY();
+    // From inside a sphere the outward normal points away from the camera; the encoding gives
+    // the normal flipped toward the ray, as the native AOV must.
+    SceneDesc s = SphereScene({0, 0, 0}, 3);
+    s.camera.location = {0.5, 0, -1};
+    s.camera.lookAt = Point3{0.5, 0, 0};
+    PovExportOptions opt;
+    opt.mode = PovExportOptions::Mode::Normal;
+    const int w = 24, h = 24;
+    Rendered out = Render(s, opt, w, h, "normal_inside");
+    ASSERT_TRUE(out.run.Ok()) << out.run.message << "\n" << out.run.output;
+    const PovCamera cam = SetupPovCamera(s.camera, w, h);
+    double maxErr = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const Ray ray = PixelRay(cam, x, y, w, h);
+            const Vec3 oc = ray.o;
+            const double b = Dot(oc, ray.d), t = -b + std::sqrt(b * b - Dot(oc, oc) + 9);
+            const Vec3 nrm = FaceForward(Normalize(ray(t)), -ray.d);
+            for (int ch = 0; ch < 3; ++ch)
+                maxErr = std::max(maxErr, std::abs(out.image.At(x, y)[ch] - (std::asin(nrm[ch]) / kPi + 0.5)));
+        }
+    EXPECT_LT(maxErr, 1e-4);
+}
+
 // (x-a)^2 + (y-b)^2 + (z-c)^2 raised to `power`, minus 1: a unit sphere as a poly of degree 2*power.
 PolyDesc SpherePoly(const Point3 &c, int power) {
     using Key = std::tuple<int, int, int>;
