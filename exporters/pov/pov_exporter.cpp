@@ -20,7 +20,9 @@ std::string Num(double v) {
     return std::string(buf, res.ptr);
 }
 
-std::string VecText(const Vec3 &v) { return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">"; }
+std::string VecText(const Vec3 &v) {
+    return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">";
+}
 std::string RgbText(const RGB &c) {
     return "rgb <" + Num(c.r) + ", " + Num(c.g) + ", " + Num(c.b) + ">";
 }
@@ -45,18 +47,28 @@ const char *KindName(const ShapeDesc &shape) {
     return std::visit(
         [](const auto &s) -> const char * {
             using T = std::decay_t<decltype(s)>;
-            if constexpr (std::is_same_v<T, SphereDesc>) return "sphere";
-            else if constexpr (std::is_same_v<T, PlaneDesc>) return "plane";
-            else if constexpr (std::is_same_v<T, BoxDesc>) return "box";
-            else if constexpr (std::is_same_v<T, QuadricDesc>) return "quadric";
-            else if constexpr (std::is_same_v<T, TorusDesc>) return "torus";
-            else if constexpr (std::is_same_v<T, PolyDesc>) return "poly";
+            if constexpr (std::is_same_v<T, SphereDesc>)
+                return "sphere";
+            else if constexpr (std::is_same_v<T, PlaneDesc>)
+                return "plane";
+            else if constexpr (std::is_same_v<T, BoxDesc>)
+                return "box";
+            else if constexpr (std::is_same_v<T, QuadricDesc>)
+                return "quadric";
+            else if constexpr (std::is_same_v<T, TorusDesc>)
+                return "torus";
+            else if constexpr (std::is_same_v<T, PolyDesc>)
+                return "poly";
             else {
                 switch (s.op) {
-                    case CsgDesc::Op::Union: return "union";
-                    case CsgDesc::Op::Intersection: return "intersection";
-                    case CsgDesc::Op::Difference: return "difference";
-                    case CsgDesc::Op::Merge: return "merge";
+                    case CsgDesc::Op::Union:
+                        return "union";
+                    case CsgDesc::Op::Intersection:
+                        return "intersection";
+                    case CsgDesc::Op::Difference:
+                        return "difference";
+                    case CsgDesc::Op::Merge:
+                        return "merge";
                 }
                 return "csg";
             }
@@ -68,8 +80,10 @@ const char *KindName(const ShapeDesc &shape) {
 double Stretch(const TransformOp &op) {
     switch (op.kind) {
         case TransformOp::Kind::Translate:
-        case TransformOp::Kind::Rotate: return 1;
-        case TransformOp::Kind::Scale: return MaxComponent(Abs(op.v));
+        case TransformOp::Kind::Rotate:
+            return 1;
+        case TransformOp::Kind::Scale:
+            return MaxComponent(Abs(op.v));
         case TransformOp::Kind::Matrix: {
             double f = 0;  // Frobenius norm of the linear part bounds the spectral norm
             for (int i = 0; i < 9; ++i) f += op.m[i] * op.m[i];
@@ -113,7 +127,8 @@ class PovWriter {
 
     // Throws unless approximations are allowed; then the caller writes a warning comment.
     void Inexact(const FileLoc &loc, const std::string &why, int indent) {
-        if (!opt_.approximate) throw SceneError(loc, "cannot export to POV-Ray 3.7 exactly: " + why);
+        if (!opt_.approximate)
+            throw SceneError(loc, "cannot export to POV-Ray 3.7 exactly: " + why);
         Line(indent, "// warning: " + why);
     }
 
@@ -125,10 +140,10 @@ class PovWriter {
     }
 
     static std::string FinishText(const Material &m) {
-        return "finish { ambient " + Num(m.ambient) + " diffuse " + Num(m.diffuse) + " brilliance " +
-               Num(m.brilliance) + " phong " + Num(m.phong) + " phong_size " + Num(m.phongSize) +
-               " specular " + Num(m.specular) + " roughness " + Num(m.roughness) + " reflection " +
-               Num(m.reflection) + " }";
+        return "finish { ambient " + Num(m.ambient) + " diffuse " + Num(m.diffuse) +
+               " brilliance " + Num(m.brilliance) + " phong " + Num(m.phong) + " phong_size " +
+               Num(m.phongSize) + " specular " + Num(m.specular) + " roughness " +
+               Num(m.roughness) + " reflection " + Num(m.reflection) + " }";
     }
     static std::string TextureText(const Material &m) {
         return "texture { pigment { " + RgbText(m.color) + " } " + FinishText(m) + " }";
@@ -137,8 +152,9 @@ class PovWriter {
     void Header() {
         using Mode = PovExportOptions::Mode;
         static const char *kModeNames[] = {"beauty", "depth", "normal", "mask"};
-        out_ << "// Exported by zeroset from " << CommentSafe(scene_.path.empty() ? "<memory>" : scene_.path)
-             << " (" << kModeNames[int(opt_.mode)] << " image)\n";
+        out_ << "// Exported by zeroset from "
+             << CommentSafe(scene_.path.empty() ? "<memory>" : scene_.path) << " ("
+             << kModeNames[int(opt_.mode)] << " image)\n";
         out_ << "#version 3.7;\n\n";
         const RGB amb = scene_.ambientLight;
         out_ << "global_settings {\n";
@@ -166,15 +182,15 @@ class PovWriter {
                 break;
             case Mode::Depth: {
                 const Point3 c = scene_.camera.location;
-                out_ << "// Depth: grey = min(distance to the camera location / " << Num(opt_.depthMax)
-                     << ", 1); background 1.\n";
+                out_ << "// Depth: grey = min(distance to the camera location / "
+                     << Num(opt_.depthMax) << ", 1); background 1.\n";
                 out_ << "background { rgb 1 }\n";
                 out_ << "#default {\n";
                 Line(1, "texture {");
                 Line(2, "pigment {");
-                Line(3, "function { min(sqrt((x - " + Num(c.x) + ")*(x - " + Num(c.x) + ") + (y - " +
-                            Num(c.y) + ")*(y - " + Num(c.y) + ") + (z - " + Num(c.z) + ")*(z - " +
-                            Num(c.z) + ")) / " + Num(opt_.depthMax) + ", 1) }");
+                Line(3, "function { min(sqrt((x - " + Num(c.x) + ")*(x - " + Num(c.x) +
+                            ") + (y - " + Num(c.y) + ")*(y - " + Num(c.y) + ") + (z - " + Num(c.z) +
+                            ")*(z - " + Num(c.z) + ")) / " + Num(opt_.depthMax) + ", 1) }");
                 Line(3, "color_map { [0 rgb 0] [1 rgb 1] }");
                 Line(2, "}");
                 Line(2, geomFinish);
@@ -183,7 +199,8 @@ class PovWriter {
                 break;
             }
             case Mode::Normal:
-                out_ << "// Normal: channel v encodes n = sin((2v - 1) pi / 2), the normal facing the ray;\n"
+                out_ << "// Normal: channel v encodes n = sin((2v - 1) pi / 2), the normal facing "
+                        "the ray;\n"
                      << "// background 0. `average` divides by the total weight, hence rgb 3.\n";
                 out_ << "background { rgb 0 }\n";
                 out_ << "#default {\n";
@@ -223,15 +240,19 @@ class PovWriter {
         if (opt_.width <= 0 || opt_.height <= 0)
             throw SceneError(loc, "export image size must be positive");
         out_ << "\ncamera {\n";
-        if (cam.type == CameraDesc::Type::Orthographic) Line(1, "orthographic");
-        else Line(1, "perspective");
+        if (cam.type == CameraDesc::Type::Orthographic)
+            Line(1, "orthographic");
+        else
+            Line(1, "perspective");
         // POV-Ray 3.5+ applies these in a fixed order whatever the order written; this one
         // matches it: vectors, then angle (rescales direction), then look_at (turns the frame).
         Line(1, "location " + VecText(cam.location));
         Line(1, "direction " + VecText(cam.direction));
-        if (cam.right) Line(1, "right " + VecText(*cam.right));
-        else Line(1, "right x*" + std::to_string(opt_.width) + "/" + std::to_string(opt_.height) +
-                         "  // square pixels");
+        if (cam.right)
+            Line(1, "right " + VecText(*cam.right));
+        else
+            Line(1, "right x*" + std::to_string(opt_.width) + "/" + std::to_string(opt_.height) +
+                        "  // square pixels");
         Line(1, "up " + VecText(cam.up));
         Line(1, "sky " + VecText(cam.sky));
         if (cam.angle) Line(1, "angle " + Num(*cam.angle));
@@ -311,7 +332,8 @@ class PovWriter {
             [&](const auto &s) {
                 using T = std::decay_t<decltype(s)>;
                 if constexpr (std::is_same_v<T, PolyDesc>) keepsBound = true;
-                if constexpr (std::is_same_v<T, CsgDesc>) keepsBound = s.op != CsgDesc::Op::Difference;
+                if constexpr (std::is_same_v<T, CsgDesc>)
+                    keepsBound = s.op != CsgDesc::Op::Difference;
                 Shape(s, obj, ctx);
             },
             obj.shape);
@@ -337,7 +359,8 @@ class PovWriter {
         }
         Transforms(obj.transform, body);
         if (ctx.textured && obj.material) {
-            if (!obj.materialName.empty()) Line(body, "// material " + CommentSafe(obj.materialName));
+            if (!obj.materialName.empty())
+                Line(body, "// material " + CommentSafe(obj.materialName));
             Line(body, TextureText(*obj.material));
         }
         Line(in, "}");
@@ -358,8 +381,10 @@ class PovWriter {
         Line(ctx.indent, "plane {");
         // POV-Ray normalises the normal but keeps the distance; normal·p = distance means
         // n̂·p = distance/|n|.
-        if (len == 1) Line(ctx.indent + 1, VecText(p.normal) + ", " + Num(p.distance));
-        else Line(ctx.indent + 1, VecText(p.normal / len) + ", " + Num(p.distance / len));
+        if (len == 1)
+            Line(ctx.indent + 1, VecText(p.normal) + ", " + Num(p.distance));
+        else
+            Line(ctx.indent + 1, VecText(p.normal / len) + ", " + Num(p.distance / len));
     }
 
     void Shape(const BoxDesc &b, const ObjectDesc &obj, const Context &ctx) {
@@ -401,8 +426,10 @@ class PovWriter {
         // (POV-Ray measures the gradient along the object-space ray).
         const std::string R_ = Num(R), r_ = Num(r);
         const std::string rho = "sqrt(x*x + z*z)";
-        const std::string dNear = "sqrt((" + rho + " - " + R_ + ")*(" + rho + " - " + R_ + ") + y*y)";
-        const std::string dFar = "sqrt((" + rho + " + " + R_ + ")*(" + rho + " + " + R_ + ") + y*y)";
+        const std::string dNear =
+            "sqrt((" + rho + " - " + R_ + ")*(" + rho + " - " + R_ + ") + y*y)";
+        const std::string dFar =
+            "sqrt((" + rho + " + " + R_ + ")*(" + rho + " + " + R_ + ") + y*y)";
         std::string fn, which;
         Vec3 half;
         const double margin = 1.01;  // keep the container off the surface (no tangent caps)
@@ -447,9 +474,12 @@ class PovWriter {
         }
         const int in = ctx.indent;
         std::string open;
-        if (n == 3) open = "cubic {";
-        else if (n == 4) open = "quartic {";
-        else open = "poly {";
+        if (n == 3)
+            open = "cubic {";
+        else if (n == 4)
+            open = "quartic {";
+        else
+            open = "poly {";
         Line(in, open);
         if (n != 3 && n != 4) Line(in + 1, std::to_string(n) + ",");
         // One line per power of x (per power of x and y above degree 4), each named, so the

@@ -161,9 +161,15 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
     } cleanup{input == pov ? fs::path() : input};
 
     std::vector<std::string> &args = result.args;
-    args = {options.executable, "-D", "-V" /* replaced below */, "+I" + input.filename().string(),
-            "+O" + tmp.filename().string(), "+W" + std::to_string(width),
-            "+H" + std::to_string(height), "-P", "-X"};
+    args = {options.executable,
+            "-D",
+            "-V" /* replaced below */,
+            "+I" + input.filename().string(),
+            "+O" + tmp.filename().string(),
+            "+W" + std::to_string(width),
+            "+H" + std::to_string(height),
+            "-P",
+            "-X"};
     args[2] = options.verbose ? "+V" : "-V";
     if (options.antialias > 1) {
         for (const char *a : {"+A0.0", "+AM1", "-J"}) args.push_back(a);
@@ -199,8 +205,8 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
 
     const auto t0 = std::chrono::steady_clock::now();
     pid_t pid = -1;
-    const int rc = posix_spawnp(&pid, options.executable.c_str(), &actions, nullptr, argv.data(),
-                                environ);
+    const int rc =
+        posix_spawnp(&pid, options.executable.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     close(outPipe[1]);
     close(errPipe[1]);
@@ -248,8 +254,10 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
             ec.clear();
             fs::copy_file(tmp, out, fs::copy_options::overwrite_existing, ec);
         }
-        if (ec) result.message = "cannot move the image to " + out.string() + ": " + ec.message();
-        else result.status = PovRunResult::Status::Ok;
+        if (ec)
+            result.message = "cannot move the image to " + out.string() + ": " + ec.message();
+        else
+            result.status = PovRunResult::Status::Ok;
     }
     fs::remove(tmp, ec);
     return result;

@@ -15,10 +15,10 @@ struct PovRunOptions {
     // Geometry images: 16-bit PNG with linear values (+FN16 File_Gamma=1.0). Otherwise 8-bit
     // PNG, sRGB-encoded (POV-Ray's default for PNG).
     bool linear16 = false;
-    double displayGamma = 1.0;   // Display_Gamma (only matters for POV-Ray's own previews)
-    int threads = 0;             // +WT<n>; 0 leaves POV-Ray's default (one per core)
-    bool verbose = false;        // +V instead of -V
-    std::string executable = "povray";  // a name looked up on PATH, or a path
+    double displayGamma = 1.0;           // Display_Gamma (only matters for POV-Ray's own previews)
+    int threads = 0;                     // +WT<n>; 0 leaves POV-Ray's default (one per core)
+    bool verbose = false;                // +V instead of -V
+    std::string executable = "povray";   // a name looked up on PATH, or a path
     std::vector<std::string> extraArgs;  // appended as given (each one argument)
 };
 
@@ -29,17 +29,18 @@ struct PovRunResult {
         Failed,    // povray ran and failed (parse error, bad option, crash): see output
     };
     Status status = Status::Failed;
-    int exitCode = -1;        // povray's exit code; -1 if it did not exit normally
-    std::string message;      // one line for people: why it failed, or what to install
-    std::string output;       // everything povray printed (stdout then stderr)
-    std::vector<std::string> warnings;  // each "... Warning: ..." message, continuation lines joined
-    std::vector<std::string> args;      // the command line run, for reports
+    int exitCode = -1;    // povray's exit code; -1 if it did not exit normally
+    std::string message;  // one line for people: why it failed, or what to install
+    std::string output;   // everything povray printed (stdout then stderr)
+    std::vector<std::string>
+        warnings;                   // each "... Warning: ..." message, continuation lines joined
+    std::vector<std::string> args;  // the command line run, for reports
     // POV-Ray's statistics; negative when not printed.
     double parseSeconds = -1;
     double traceSeconds = -1;     // wall time of the trace phase
     double traceCpuSeconds = -1;  // CPU seconds of the trace phase, all threads
     int traceThreads = 0;
-    double wallSeconds = 0;       // the whole process, measured here
+    double wallSeconds = 0;  // the whole process, measured here
 
     bool Ok() const { return status == Status::Ok; }
 };

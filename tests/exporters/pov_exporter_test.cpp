@@ -1,12 +1,12 @@
 // Text-level tests of the POV-Ray exporter: what is written, in which order.
+#include "exporters/pov/pov_exporter.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "exporters/pov/pov_exporter.h"
 
 namespace zs {
 namespace {
@@ -55,12 +55,12 @@ std::vector<double> NumbersInVector(const std::string &text, size_t from) {
 
 TEST(PovExporterPoly, IndexMatchesPovRayOrderForQuartic) {
     // REFERENCE.md §1 (checked against Poly::Set_Coeff): x⁴, x³y, x³z, x³, x²y², ...
-    const int order[35][3] = {
-        {4, 0, 0}, {3, 1, 0}, {3, 0, 1}, {3, 0, 0}, {2, 2, 0}, {2, 1, 1}, {2, 1, 0}, {2, 0, 2},
-        {2, 0, 1}, {2, 0, 0}, {1, 3, 0}, {1, 2, 1}, {1, 2, 0}, {1, 1, 2}, {1, 1, 1}, {1, 1, 0},
-        {1, 0, 3}, {1, 0, 2}, {1, 0, 1}, {1, 0, 0}, {0, 4, 0}, {0, 3, 1}, {0, 3, 0}, {0, 2, 2},
-        {0, 2, 1}, {0, 2, 0}, {0, 1, 3}, {0, 1, 2}, {0, 1, 1}, {0, 1, 0}, {0, 0, 4}, {0, 0, 3},
-        {0, 0, 2}, {0, 0, 1}, {0, 0, 0}};
+    const int order[35][3] = {{4, 0, 0}, {3, 1, 0}, {3, 0, 1}, {3, 0, 0}, {2, 2, 0}, {2, 1, 1},
+                              {2, 1, 0}, {2, 0, 2}, {2, 0, 1}, {2, 0, 0}, {1, 3, 0}, {1, 2, 1},
+                              {1, 2, 0}, {1, 1, 2}, {1, 1, 1}, {1, 1, 0}, {1, 0, 3}, {1, 0, 2},
+                              {1, 0, 1}, {1, 0, 0}, {0, 4, 0}, {0, 3, 1}, {0, 3, 0}, {0, 2, 2},
+                              {0, 2, 1}, {0, 2, 0}, {0, 1, 3}, {0, 1, 2}, {0, 1, 1}, {0, 1, 0},
+                              {0, 0, 4}, {0, 0, 3}, {0, 0, 2}, {0, 0, 1}, {0, 0, 0}};
     EXPECT_EQ(PovPolyCoefficientCount(4), 35);
     for (int n = 0; n < 35; ++n)
         EXPECT_EQ(PovPolyIndex(4, order[n][0], order[n][1], order[n][2]), n) << "entry " << n;
@@ -179,9 +179,10 @@ TEST(PovExporterCamera, BlockOrderAndDefaultRight) {
     opt.width = 320;
     opt.height = 240;
     const std::string text = ExportPov(s, opt);
-    const char *keys[] = {"camera {", "perspective", "location <0, 0, -5>", "direction <0, 0, 1>",
-                          "right x*320/240", "up <0, 1, 0>", "sky <0.5, 1, 0>", "angle 45",
-                          "look_at <0, 0, 0>"};
+    const char *keys[] = {
+        "camera {",         "perspective",  "location <0, 0, -5>", "direction <0, 0, 1>",
+        "right x*320/240",  "up <0, 1, 0>", "sky <0.5, 1, 0>",     "angle 45",
+        "look_at <0, 0, 0>"};
     size_t prev = 0;
     for (const char *k : keys) {
         size_t at = text.find(k, prev);

@@ -2,7 +2,6 @@
 // camera model (as read from POV-Ray 3.7's Parse_Camera and TracePixel::CreateCameraRay), the
 // geometry encodings, and that every object kind parses and renders without warnings.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -44,13 +43,18 @@ bool HavePovray() {
     if (!HavePovray()) GTEST_SKIP() << "povray not on PATH (apt-get install povray)"
 
 fs::path WorkDir() {
-    // /tmp: POV-Ray's default I/O restrictions allow reading and writing there.
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / ("zs_pov_test_" + std::to_string(getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
+    // /tmp: POV-Ray's default I/O restrictions allow reading and writing there. Removed at exit
+    // unless ZS_KEEP_POV_FILES is set (to look at the scenes and images).
+    struct Dir {
+        fs::path path = fs::temp_directory_path() / ("zs_pov_test_" + std::to_string(getpid()));
+        Dir() { fs::create_directories(path); }
+        ~Dir() {
+            std::error_code ec;
+            if (!std::getenv("ZS_KEEP_POV_FILES")) fs::remove_all(path, ec);
+        }
+    };
+    static const Dir dir;
+    return dir.path;
 }
 
 struct Rendered {
@@ -58,7 +62,8 @@ struct Rendered {
     Image image;
 };
 
-Rendered Render(const SceneDesc &scene, PovExportOptions opt, int w, int h, const std::string &name) {
+Rendered Render(const SceneDesc &scene, PovExportOptions opt, int w, int h,
+                const std::string &name) {
     opt.width = w;
     opt.height = h;
     Rendered r;
@@ -177,8 +182,10 @@ void ExpectMaskMatchesSphere(const SceneDesc &scene, const Point3 &c, double r, 
             const bool pov = out.image.At(x, y)[0] > 0.5f;
             covered += pov;
             if (hit != pov) {
-                if (grazing) ++grazingSkipped;
-                else ++mismatches;
+                if (grazing)
+                    ++grazingSkipped;
+                else
+                    ++mismatches;
             }
         }
     EXPECT_LE(mismatches, allowedMismatches)
@@ -258,7 +265,8 @@ TEST(PovRender, DepthEncodesDistanceToCamera) {
     REQUIRE_POVRAY();
     // A translated sphere: the encoding must be in world space, after the transform.
     SceneDesc s = SphereScene({0, 0, 0}, 1);
-    s.objects[0].transform.ops = {TransformOp{TransformOp::Kind::Translate, {0.3, -0.2, 0.5}, {}, {}}};
+    s.objects[0].transform.ops = {
+        TransformOp{TransformOp::Kind::Translate, {0.3, -0.2, 0.5}, {}, {}}};
     const Point3 c{0.3, -0.2, 0.5};
     PovExportOptions opt;
     opt.mode = PovExportOptions::Mode::Depth;
@@ -287,7 +295,8 @@ TEST(PovRender, DepthEncodesDistanceToCamera) {
 TEST(PovRender, NormalEncodesSlopeFacingTheRay) {
     REQUIRE_POVRAY();
     SceneDesc s = SphereScene({0, 0, 0}, 1);
-    s.objects[0].transform.ops = {TransformOp{TransformOp::Kind::Translate, {-0.3, 0.2, 0}, {}, {}}};
+    s.objects[0].transform.ops = {
+        TransformOp{TransformOp::Kind::Translate, {-0.3, 0.2, 0}, {}, {}}};
     const Point3 c{-0.3, 0.2, 0};
     PovExportOptions opt;
     opt.mode = PovExportOptions::Mode::Normal;
@@ -316,7 +325,8 @@ TEST(PovRender, NormalEncodesSlopeFacingTheRay) {
                 maxErr = std::max(maxErr, std::abs(p[ch] - want));
                 decoded[ch] = std::sin((2 * p[ch] - 1) * kPi / 2);
             }
-            maxAngle = std::max(maxAngle, Degrees(std::acos(std::min(1.0, Dot(Normalize(decoded), nrm)))));
+            maxAngle =
+                std::max(maxAngle, Degrees(std::acos(std::min(1.0, Dot(Normalize(decoded), nrm)))));
             ++n;
         }
     EXPECT_GT(n, 100);
@@ -345,16 +355,22 @@ TEST(PovRender, NormalFacesTheRayFromInside) {
             const double b = Dot(oc, ray.d), t = -b + std::sqrt(b * b - Dot(oc, oc) + 9);
             const Vec3 nrm = FaceForward(Normalize(ray(t)), -ray.d);
             for (int ch = 0; ch < 3; ++ch)
-                maxErr = std::max(maxErr, std::abs(out.image.At(x, y)[ch] - (std::asin(nrm[ch]) / kPi + 0.5)));
+                maxErr = std::max(
+                    maxErr, std::abs(out.image.At(x, y)[ch] - (std::asin(nrm[ch]) / kPi + 0.5)));
         }
     EXPECT_LT(maxErr, 1e-4);
 }
 
-// (x-a)^2 + (y-b)^2 + (z-c)^2 raised to `power`, minus 1: a unit sphere as a poly of degree 2*power.
+// (x-a)^2 + (y-b)^2 + (z-c)^2 raised to `power`, minus 1: a unit sphere as a poly of degree
+// 2*power.
 PolyDesc SpherePoly(const Point3 &c, int power) {
     using Key = std::tuple<int, int, int>;
-    std::map<Key, double> base = {{{2, 0, 0}, 1}, {{1, 0, 0}, -2 * c.x}, {{0, 2, 0}, 1},
-                                  {{0, 1, 0}, -2 * c.y}, {{0, 0, 2}, 1}, {{0, 0, 1}, -2 * c.z},
+    std::map<Key, double> base = {{{2, 0, 0}, 1},
+                                  {{1, 0, 0}, -2 * c.x},
+                                  {{0, 2, 0}, 1},
+                                  {{0, 1, 0}, -2 * c.y},
+                                  {{0, 0, 2}, 1},
+                                  {{0, 0, 1}, -2 * c.z},
                                   {{0, 0, 0}, LengthSquared(c)}};
     std::map<Key, double> acc = {{{0, 0, 0}, 1}};
     for (int n = 0; n < power; ++n) {
@@ -423,7 +439,8 @@ TEST(PovRender, PolyOrderMatchesPovRaysOwnXyzIndexing) {
         PovRunOptions ro;
         ro.linear16 = true;
         PovRunResult r1 = RunPovray(f1.string(), (WorkDir() / "xyz_mine.png").string(), 40, 40, ro);
-        PovRunResult r2 = RunPovray(f2.string(), (WorkDir() / "xyz_theirs.png").string(), 40, 40, ro);
+        PovRunResult r2 =
+            RunPovray(f2.string(), (WorkDir() / "xyz_theirs.png").string(), 40, 40, ro);
         ASSERT_TRUE(r1.Ok() && r2.Ok()) << r1.output << r2.output;
         Image i1, i2;
         std::string err;
@@ -438,9 +455,7 @@ TEST(PovRender, PolyOrderMatchesPovRaysOwnXyzIndexing) {
 
 TEST(PovRender, QuadricMappingDrawsTheRightSurface) {
     REQUIRE_POVRAY();
-    // Ellipsoid turned into a sphere by scale: x²/4 + y² + z² with a shift, written with the
-    // xy/xz/yz slots used through a rotation-free shear... keep it checkable: a sphere of radius
-    // 1 at c expanded, plus a matrix op that is the identity.
+    // The square and linear slots: an off-centre unit sphere, expanded.
     const Point3 c{-0.2, 0.25, 0.3};
     QuadricDesc q;
     q.coef = {1, 1, 1, 0, 0, 0, -2 * c.x, -2 * c.y, -2 * c.z, LengthSquared(c) - 1};
@@ -450,10 +465,9 @@ TEST(PovRender, QuadricMappingDrawsTheRightSurface) {
     s.objects = {o};
     ExpectMaskMatchesSphere(s, c, 1, 40, 40, "quadric");
 
-    // Mixed terms: the sphere x'² + y'² + z'² = 1 in coordinates rotated 45° about z, i.e.
-    // x' = (x + y)/√2, y' = (y - x)/√2: x² + y² + z² is invariant, so use a stretched one:
-    // 4x'² + y'² + z² = 1 -> 2.5x² + 2.5y² + z² + 3xy = 1. Its silhouette from -z is the ellipse;
-    // compare against the same ellipsoid made by scale + rotate of a sphere.
+    // The mixed slots: 4x'^2 + y'^2 + z^2 = 1 with x' = (x + y)/sqrt2, y' = (y - x)/sqrt2 is
+    // 2.5x^2 + 2.5y^2 + z^2 + 3xy = 1, the unit sphere scaled by <0.5, 1, 1> and rotated 45°
+    // about z. A misplaced xy term turns or breaks the ellipse.
     QuadricDesc e;
     e.coef = {2.5, 2.5, 1, 3, 0, 0, 0, 0, 0, -1};
     SceneDesc s2 = SphereScene({0, 0, 0}, 1);
@@ -502,8 +516,11 @@ TEST(PovRender, SpindleIsosurfacesMatchTheTorusPrimitive) {
     for (size_t i = 0; i < a.image.pixels.size(); i += 3) {
         const bool ha = a.image.pixels[i] < 1, hb = b.image.pixels[i] < 1;
         covered += ha;
-        if (ha != hb) ++maskDiff;
-        else if (ha) maxDepthErr = std::max(maxDepthErr, double(std::abs(a.image.pixels[i] - b.image.pixels[i])));
+        if (ha != hb)
+            ++maskDiff;
+        else if (ha)
+            maxDepthErr =
+                std::max(maxDepthErr, double(std::abs(a.image.pixels[i] - b.image.pixels[i])));
     }
     EXPECT_GT(covered, 100);
     EXPECT_LE(maskDiff, 2);
@@ -556,8 +573,10 @@ std::vector<ObjectDesc> EveryKind() {
     v.push_back(at(qb, {0, -1, 0}));
     v.push_back(at(Obj(TorusDesc{0.4, 0.1, TorusDesc::Sheets::Outer}, "ring"), {1, 1, 0}));
     v.push_back(at(Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Both}, "spindle both"), {2, 1, 0}));
-    v.push_back(at(Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Outer}, "spindle outer"), {-2, 0, 0}));
-    v.push_back(at(Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Inner}, "spindle inner"), {-1, 0, 0}));
+    v.push_back(
+        at(Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Outer}, "spindle outer"), {-2, 0, 0}));
+    v.push_back(
+        at(Obj(TorusDesc{0.2, 0.35, TorusDesc::Sheets::Inner}, "spindle inner"), {-1, 0, 0}));
     for (int deg : {2, 3, 4, 5, 6}) {
         PolyDesc p = SpherePoly({0, 0, 0}, 1);
         p.degree = deg;  // unused top terms are zero: still a sphere
@@ -586,9 +605,10 @@ std::vector<ObjectDesc> EveryKind() {
     inv.clippedBy = std::make_shared<ObjectDesc>(Obj(PlaneDesc{{0, 0, -1}, -4}));
     v.push_back(inv);
     ObjectDesc mat = Obj(SphereDesc{}, "matrix");
-    mat.transform.ops = {TransformOp{TransformOp::Kind::Matrix, {},
-                                     {0.2, 0, 0, 0.05, 0.2, 0, 0, 0, 0.2, 2, -1, 1}, {}},
-                         TransformOp{TransformOp::Kind::Rotate, {0, 30, 0}, {}, {}}};
+    mat.transform.ops = {
+        TransformOp{
+            TransformOp::Kind::Matrix, {}, {0.2, 0, 0, 0.05, 0.2, 0, 0, 0, 0.2, 2, -1, 1}, {}},
+        TransformOp{TransformOp::Kind::Rotate, {0, 30, 0}, {}, {}}};
     v.push_back(mat);
     return v;
 }
