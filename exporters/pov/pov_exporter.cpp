@@ -93,6 +93,29 @@ double Stretch(const TransformOp &op) {
     return 1;
 }
 
+double Det3(const std::array<double, 12> &m) {
+    return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
+           m[2] * (m[3] * m[7] - m[4] * m[6]);
+}
+
+bool Invertible(const TransformDesc &t) {
+    for (const TransformOp &op : t.ops) {
+        if (op.kind == TransformOp::Kind::Scale && (op.v.x == 0 || op.v.y == 0 || op.v.z == 0))
+            return false;
+        if (op.kind == TransformOp::Kind::Matrix && !(std::abs(Det3(op.m)) > 0)) return false;
+    }
+    return true;
+}
+
+// A camera inside the outer sheet of a top-level spindle torus sees its inner sheet.
+bool CameraInsideTorus(const ObjectDesc &obj, const Point3 &camera) {
+    const auto *t = std::get_if<TorusDesc>(&obj.shape);
+    if (!t || !Invertible(obj.transform)) return false;
+    const Point3 p = obj.transform.Compose().Inverse().ApplyPoint(camera);
+    const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    return Sqr(rho - t->major) + p.y * p.y <= Sqr(t->minor) * (1 + 1e-9);
+}
+
 // How the object being written is used.
 struct Context {
     int indent = 0;
@@ -112,7 +135,8 @@ class PovWriter {
         Lights();
         for (const ObjectDesc &obj : scene_.objects) {
             Context ctx;
-            ctx.exposed = obj.boundedBy || obj.clippedBy;
+            ctx.exposed =
+                obj.boundedBy || obj.clippedBy || CameraInsideTorus(obj, scene_.camera.location);
             ctx.textured = opt_.mode == PovExportOptions::Mode::Beauty;
             out_ << "\n";
             Object(obj, ctx, /*topLevel=*/true);
@@ -256,6 +280,16 @@ class PovWriter {
         Line(1, "up " + VecText(cam.up));
         Line(1, "sky " + VecText(cam.sky));
         if (cam.angle) Line(1, "angle " + Num(*cam.angle));
+        if (!cam.lookAt) {
+            // look_at would make them perpendicular; without it POV-Ray only warns.
+            const Vec3 r = cam.right.value_or(Vec3(double(opt_.width) / opt_.height, 0, 0));
+            const double eps = 1e-10;  // POV-Ray's EPSILON in Parse_Camera
+            if (std::abs(Dot(r, cam.up)) > eps || std::abs(Dot(r, cam.direction)) > eps ||
+                std::abs(Dot(cam.up, cam.direction)) > eps)
+                Line(1,
+                     "// note: direction, right and up are not perpendicular (POV-Ray warns; "
+                     "the image is still the same)");
+        }
         if (cam.lookAt) {
             const Vec3 d = *cam.lookAt - cam.location;
             if (LengthSquared(d) < 1e-10)
@@ -301,6 +335,7 @@ class PovWriter {
                     Line(indent, "scale " + VecText(op.v));
                     break;
                 case TransformOp::Kind::Matrix: {
+                    if (!(std::abs(Det3(op.m)) > 0)) throw SceneError(op.loc, "singular matrix");
                     std::string s = "matrix <";
                     for (int i = 0; i < 12; ++i) {
                         CheckFinite(op.m[i], op.loc, "matrix entry");

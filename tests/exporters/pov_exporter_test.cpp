@@ -291,6 +291,12 @@ TEST(PovExporterTorus, SpindleVariants) {
         EXPECT_NE(text.find("max_gradient"), std::string::npos);
         EXPECT_NE(text.find("contained_by"), std::string::npos);
     }
+    // Both sheets seen from inside the outer sheet: the lemon shows, so not POV-Ray's torus.
+    ObjectDesc moved = Obj(both);
+    moved.transform.ops = {TransformOp{TransformOp::Kind::Translate, {1, 0, -5}, {}, {}}};
+    s.objects = {moved};  // the camera at <0, 0, -5> is inside the apple, near its rim
+    text = ExportPov(s, {});
+    EXPECT_NE(text.find("isosurface {"), std::string::npos) << text;
     // Both sheets inside a CSG: the inside test matters, so not POV-Ray's torus.
     CsgDesc csg{CsgDesc::Op::Intersection, {Obj(both), Obj(BoxDesc{{-2, 0, -2}, {2, 2, 2}})}};
     s.objects = {Obj(csg)};

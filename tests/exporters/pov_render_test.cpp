@@ -167,12 +167,18 @@ SceneDesc SphereScene(const Point3 &c, double r) {
 
 // Compares a mask render with the analytic sphere seen through POV-Ray's camera model.
 void ExpectMaskMatchesSphere(const SceneDesc &scene, const Point3 &c, double r, int w, int h,
-                             const std::string &name, int allowedMismatches = 0) {
+                             const std::string &name, int allowedMismatches = 0,
+                             const char *expectedWarning = nullptr) {
     PovExportOptions opt;
     opt.mode = PovExportOptions::Mode::Mask;
     Rendered out = Render(scene, opt, w, h, name);
     ASSERT_TRUE(out.run.Ok()) << out.run.message << "\n" << out.run.output;
-    EXPECT_TRUE(out.run.warnings.empty()) << Warnings(out.run);
+    if (expectedWarning) {
+        ASSERT_EQ(out.run.warnings.size(), 1u) << Warnings(out.run);
+        EXPECT_NE(out.run.warnings[0].find(expectedWarning), std::string::npos);
+    } else {
+        EXPECT_TRUE(out.run.warnings.empty()) << Warnings(out.run);
+    }
     const PovCamera cam = SetupPovCamera(scene.camera, w, h);
     int mismatches = 0, covered = 0, grazingSkipped = 0;
     for (int y = 0; y < h; ++y)
@@ -240,6 +246,33 @@ TEST(PovRender, CameraWithoutLookAtMirroredRightAndLongDirection) {
     s.camera.right = Vec3{-1.5, 0, 0};  // right-handed style: the image is mirrored
     s.camera.sky = {1, 0, 0};           // ignored without look_at
     ExpectMaskMatchesSphere(s, {1, 0.5, 0}, 0.5, 48, 32, "cam_mirror");
+}
+
+TEST(PovRender, CameraAngleRescalesATiltedDirectionWithoutLookAt) {
+    REQUIRE_POVRAY();
+    // angle normalises direction and sets its length to 0.5 |right| / tan(angle / 2), keeping
+    // its orientation; up and right stay as given (here not even perpendicular to it).
+    SceneDesc s = SphereScene({0.8, 0.4, 0}, 0.7);
+    s.camera.lookAt.reset();
+    s.camera.location = {0, 0, -5};
+    s.camera.direction = {0.15, 0.05, 3};
+    s.camera.right = Vec3{1.2, 0, 0.1};
+    s.camera.up = {0, 0.9, 0};
+    s.camera.angle = 70;
+    ExpectMaskMatchesSphere(s, {0.8, 0.4, 0}, 0.7, 36, 30, "cam_angle_tilted", 0,
+                            "Camera vectors are not");
+}
+
+TEST(PovRender, CameraLookAtKeepsLengthsOfDirectionRightUp) {
+    REQUIRE_POVRAY();
+    SceneDesc s = SphereScene({-0.5, 0.2, 0.3}, 0.6);
+    s.camera.location = {-2, 3, -3};
+    s.camera.lookAt = Point3{0, 0, 0};
+    s.camera.direction = {0, 0, 1.7};  // its length (zoom) survives look_at
+    s.camera.right = Vec3{1.4, 0, 0};
+    s.camera.up = {0, 1.1, 0};
+    s.camera.sky = {0, 1, 0.4};
+    ExpectMaskMatchesSphere(s, {-0.5, 0.2, 0.3}, 0.6, 36, 30, "cam_lookat_lengths");
 }
 
 TEST(PovRender, CameraOrthographicWithAngle) {
