@@ -366,9 +366,8 @@ class PovWriter {
         std::visit(
             [&](const auto &s) {
                 using T = std::decay_t<decltype(s)>;
-                if constexpr (std::is_same_v<T, PolyDesc>) keepsBound = true;
-                if constexpr (std::is_same_v<T, CsgDesc>)
-                    keepsBound = s.op != CsgDesc::Op::Difference;
+                // Link_To_Frame spares polys and CSG (a difference is a CSGIntersection).
+                keepsBound = std::is_same_v<T, PolyDesc> || std::is_same_v<T, CsgDesc>;
                 Shape(s, obj, ctx);
             },
             obj.shape);

@@ -627,6 +627,7 @@ std::vector<ObjectDesc> EveryKind() {
         c.op = op;
         ObjectDesc o = Obj(c, "csg");
         o.material = gold;
+        o.boundedBy = box(0.35);
         v.push_back(at(o, {-2.0 + int(op) * 1.0, 0, 1}));
     }
     CsgDesc withSpindle{CsgDesc::Op::Intersection,
