@@ -15,7 +15,6 @@ namespace {
 constexpr int kTileSize = 16;
 // POV-Ray skips lights at grazing incidence: cos < EPSILON (1e-10) contributes nothing.
 constexpr double kPovEpsilon = 1e-10;
-constexpr double kAdcBailout = 1.0 / 255;
 
 // Where secondary rays start: the hit moved off the surface, to the side `towards` points to, by
 // its error bound (pbrt's OffsetRayOrigin idea, with the shape's own bound).
@@ -64,7 +63,7 @@ std::optional<SurfaceInteraction> RenderScene::FirstHit(const Ray &r) const {
     return Trace(r, ThreadStats());
 }
 
-RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth, double weight,
+RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth,
                        TraceContext &ctx) const {
     Stats &stats = ctx.stats;
     static const Material kDefault;
@@ -107,13 +106,12 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth, do
         c += lit;
     }
 
-    // POV-Ray traces a reflected ray while fewer than max_trace_level rays are on the path and its
-    // weight stays above adc_bailout (1/255); otherwise the reflection is black.
-    double reflectedWeight = weight * m.reflection;
-    if (m.reflection > 0 && depth < ctx.maxDepth && reflectedWeight >= kAdcBailout) {
+    // POV-Ray traces a reflected ray while fewer than max_trace_level rays are on the path;
+    // otherwise the reflection is black. (Its adc_bailout pruning is switched off in exports.)
+    if (m.reflection > 0 && depth < ctx.maxDepth) {
         Vec3 d = eye - n * (2 * Dot(eye, n));
         ++stats.reflectionRays;
-        c += Li({OffsetOrigin(si, d), d}, depth + 1, reflectedWeight, ctx) * m.reflection;
+        c += Li({OffsetOrigin(si, d), d}, depth + 1, ctx) * m.reflection;
     }
     return c;
 }
@@ -131,9 +129,9 @@ std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats)
 }
 
 // depth: how many rays are on the path, this one included (a camera ray has depth 1).
-RGB RenderScene::Li(const Ray &r, int depth, double weight, TraceContext &ctx) const {
+RGB RenderScene::Li(const Ray &r, int depth, TraceContext &ctx) const {
     std::optional<SurfaceInteraction> si = Trace(r, ctx.stats);
-    return si ? Shade(r, *si, depth, weight, ctx) : background_;
+    return si ? Shade(r, *si, depth, ctx) : background_;
 }
 
 RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
@@ -144,7 +142,7 @@ RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
         for (int sx = 0; sx < n; ++sx) {
             Ray ray = camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n);
             std::optional<SurfaceInteraction> si = Trace(ray, ctx.stats);
-            sum += si ? Shade(ray, *si, 1, 1.0, ctx) : background_;
+            sum += si ? Shade(ray, *si, 1, ctx) : background_;
         }
     return sum * (1.0 / (n * n));
 }
@@ -190,7 +188,7 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                                 sum += background_;
                                 continue;
                             }
-                            sum += Shade(ray, *si, 1, 1.0, ctx);
+                            sum += Shade(ray, *si, 1, ctx);
                             if (opt.geometry) {
                                 covered += 1;
                                 depthSum += Distance(si->p, camera_.Location());

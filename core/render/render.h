@@ -56,8 +56,8 @@ class RenderScene {
         int maxDepth;
     };
     std::optional<SurfaceInteraction> Trace(const Ray &r, Stats &stats) const;
-    RGB Li(const Ray &r, int depth, double weight, TraceContext &ctx) const;
-    RGB Shade(const Ray &r, const SurfaceInteraction &si, int depth, double weight,
+    RGB Li(const Ray &r, int depth, TraceContext &ctx) const;
+    RGB Shade(const Ray &r, const SurfaceInteraction &si, int depth,
               TraceContext &ctx) const;
 
     BuiltObjects objects_;

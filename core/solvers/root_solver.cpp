@@ -31,6 +31,7 @@ class SolverRegistry {
         Add(solver::LaguerreSolverInstance());
         Add(solver::SturmSolverInstance());
         Add(solver::NewtonBisectionSolverInstance());
+        Add(solver::ReferenceSolverInstance());
     }
     void Add(const RootSolver &s) {
         assert(count_ < solvers_.size());

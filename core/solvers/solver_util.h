@@ -318,6 +318,7 @@ int ClosedFormSolve(const double *c, int n, double tMin, double tMax, std::span<
 const RootSolver &ClosedFormSolverInstance();
 const RootSolver &LaguerreSolverInstance();
 const RootSolver &SturmSolverInstance();
+const RootSolver &ReferenceSolverInstance();  // __float128, for arbitration and accuracy tables
 const RootSolver &NewtonBisectionSolverInstance();
 const RootSolver &AutoSolverInstance();
 

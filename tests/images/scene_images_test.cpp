@@ -11,6 +11,7 @@
 
 #include "core/render/render.h"
 #include "importers/native/native_importer.h"
+#include "tests/scene_list.h"
 
 namespace zs {
 namespace {
@@ -23,7 +24,7 @@ constexpr int kWidth = 96, kHeight = 72;
 constexpr float kFailThreshold = 0.02f, kWarnThreshold = 0.01f;
 constexpr double kMaxFailFraction = 0.003;
 
-class SceneImages : public testing::TestWithParam<const char *> {};
+class SceneImages : public testing::TestWithParam<std::string> {};
 
 TEST_P(SceneImages, MatchesReference) {
     const std::string name = GetParam();
@@ -74,10 +75,8 @@ TEST_P(SceneImages, MatchesReference) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllScenes, SceneImages,
-                         testing::Values("showcase", "sphere_plane", "quadrics", "tori", "kummer",
-                                         "monkey_saddle", "barth_sextic", "chmutov", "csg"),
-                         [](const auto &info) { return std::string(info.param); });
+INSTANTIATE_TEST_SUITE_P(AllScenes, SceneImages, testing::ValuesIn(testing_util::SceneNames()),
+                         [](const auto &info) { return info.param; });
 
 }  // namespace
 }  // namespace zs

@@ -1,0 +1,42 @@
+// Cross-rendering: every scene rendered by zeroset and by POV-Ray 3.7 at 160x120 must agree within
+// the documented thresholds (cli/compare.h), with every disagreement arbitrated in zeroset's favour
+// or on a silhouette. Skipped when povray is not installed.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "cli/compare.h"
+#include "importers/native/native_importer.h"
+#include "tests/scene_list.h"
+
+namespace zs {
+namespace {
+
+bool HavePovray() { return std::system("command -v povray > /dev/null 2>&1") == 0; }
+
+class CrossRender : public testing::TestWithParam<std::string> {};
+
+TEST_P(CrossRender, AgreesWithPovray) {
+    if (!HavePovray()) GTEST_SKIP() << "povray is not installed (apt-get install povray)";
+    const std::string name = GetParam();
+    SceneDesc scene = LoadNativeScene(ZEROSET_SOURCE_DIR "/scenes/" + name + ".yaml");
+    cli::CompareOptions opt;
+    opt.width = 160;
+    opt.height = 120;
+    opt.reportDir = std::string(ZEROSET_BINARY_DIR) + "/test-output/compare/" + name;
+    cli::CompareOutcome out = cli::CompareWithPovray(scene, opt);
+    std::printf("%s", cli::FormatSummary(name, out).c_str());
+    ASSERT_NE(out.exitCode, 2) << out.message;
+    for (const cli::ImageCheck &c : out.checks)
+        EXPECT_TRUE(c.pass) << name << " " << c.name << ": " << c.detail << " (over: " << c.pixelsOver
+                            << ", worst " << c.worst << ", zeroset wrong "
+                            << c.arbitration.zerosetWrong << ")";
+    for (const std::string &w : out.povWarnings) ADD_FAILURE() << "POV-Ray warning: " << w;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CrossRender, testing::ValuesIn(testing_util::SceneNames()),
+                         [](const auto &info) { return info.param; });
+
+}  // namespace
+}  // namespace zs
