@@ -24,7 +24,7 @@ namespace {
 
 struct RenderArgs {
     std::string scene, output = "zeroset.png", solver, aovs;
-    int width = 0, height = 0, aa = 0, threads = 0, maxDepth = 0;
+    int width = 0, height = 0, aa = 0, threads = 0, maxDepth = 0, bits = 8;
     double depthMax = 0;
     bool quiet = false;
 };
@@ -97,7 +97,8 @@ int RunRender(const RenderArgs &a) {
 
     std::string ext = std::filesystem::path(a.output).extension().string();
     bool exr = ext == ".exr" || ext == ".EXR";
-    ImageWriteOptions beautyOpts;  // sRGB 8-bit PNG/TIFF, linear EXR
+    ImageWriteOptions beautyOpts;  // sRGB PNG/TIFF, linear EXR
+    beautyOpts.bits = a.bits;
     if (std::string err = WriteImage(a.output, result.beauty, beautyOpts); !err.empty()) {
         std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
         return 1;
@@ -148,6 +149,9 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
                     "OUT.depth.png, ...)");
     cmd->add_option("--depth-max", args->depthMax,
                     "Distance that maps to white in a depth PNG (default 100)");
+    cmd->add_option("--bits", args->bits, "Bits per channel of PNG/TIFF output (8 or 16)")
+        ->check(CLI::IsMember({8, 16}))
+        ->capture_default_str();
     cmd->add_flag("-q,--quiet", args->quiet, "No progress bar and no statistics");
     cmd->callback([&run, args]() { run = [args]() { return RunRender(*args); }; });
 }
