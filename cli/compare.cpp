@@ -241,11 +241,18 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     out.nativeSeconds = nat.seconds;
     out.threads = nat.threads;
 
-    // One depth scale for both: the farthest covered pixel, with a margin.
-    double farthest = 0;
+    // One depth scale for both. POV-Ray's depth is 16 bits of [0, depthMax], so a far horizon would
+    // make the steps coarse for everything near: the scale is 1.25 x the 90th percentile of the
+    // covered depths, and pixels beyond it (POV-Ray saturates them) are left out of the depth check.
+    std::vector<float> depths;
     for (size_t i = 0; i < nat.mask.pixels.size(); ++i)
-        if (nat.mask.pixels[i] > 0) farthest = std::max(farthest, double(nat.depth.pixels[i]));
-    const double depthMax = std::max(1.0, farthest * 1.25);
+        if (nat.mask.pixels[i] > 0) depths.push_back(nat.depth.pixels[i]);
+    double depthMax = 1;
+    if (!depths.empty()) {
+        auto p90 = depths.begin() + (depths.size() * 9) / 10;
+        std::nth_element(depths.begin(), p90, depths.end());
+        depthMax = std::max(1.0, 1.25 * *p90);
+    }
 
     // POV-Ray renders of the exported scene, one per mode.
     struct Mode {
@@ -336,6 +343,7 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     Image natDepthEnc = EncodeDepthImage(nat.depth, nat.mask, depthMax);
     Image natNormalEnc = EncodeNormalImage(nat.normal, nat.mask);
     Image povDepthMasked(w, h, 1), povNormalMasked(w, h, 3);
+    int depthOutOfRange = 0;
     for (int i = 0; i < pixels; ++i) {
         if (nat.mask.pixels[i] > 0.5f || povMaskBinary.pixels[i] > 0) {
             povDepthMasked.pixels[i] = povMaskBinary.pixels[i] > 0 ? povDepth.pixels[i] : 0;
@@ -345,18 +353,21 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
         }
         if (!bothCover[i]) continue;
         int x = i % w, y = i / w;
-        ++depth.pixelsCompared;
+        const bool depthInRange = nat.depth.pixels[i] < depthMax && povDepth.pixels[i] < 1.f;
+        if (!depthInRange) ++depthOutOfRange;
+        if (depthInRange) ++depth.pixelsCompared;
         ++normal.pixelsCompared;
         double dn = nat.depth.pixels[i], dp = povDepth.pixels[i] * depthMax;
         double rel = std::abs(dn - dp) / std::max(dn, 1e-12);
-        depth.worst = std::max(depth.worst, rel);
+        if (depthInRange) depth.worst = std::max(depth.worst, rel);
         Vec3 nn{nat.normal.pixels[i * 3], nat.normal.pixels[i * 3 + 1], nat.normal.pixels[i * 3 + 2]};
         Vec3 np = DecodeNormal(&povNormal.pixels[i * 3]);
         double angle = AngleDegrees(nn, np);
         normal.worst = std::max(normal.worst, angle);
         // POV-Ray's depth is quantised to 16 bits of depthMax: a step of that size is noise.
         double depthTolerance = std::max(th.depthRelative * dn, depthMax / 65535);
-        bool depthOver = std::abs(dn - dp) > depthTolerance, normalOver = angle > th.normalDegrees;
+        bool depthOver = depthInRange && std::abs(dn - dp) > depthTolerance;
+        bool normalOver = angle > th.normalDegrees;
         if (!depthOver && !normalOver) continue;
         Verdict v = Retrace(reference, x, y);
         if (depthOver) {
@@ -382,7 +393,9 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
                  depth.pixelsOver == depth.arbitration.povrayWrong + depth.arbitration.withinTolerance;
     depth.detail = "depth difference at most " + Fmt("%g", th.depthRelative) +
                    " relative (or one 16-bit step of " + Fmt("%.4g", depthMax) +
-                   ") where both cover, except where the reference shows POV-Ray wrong or a silhouette";
+                   ") where both cover, except where the reference shows POV-Ray wrong or a silhouette; " +
+                   std::to_string(depthOutOfRange) + " pixels beyond " + Fmt("%.4g", depthMax) +
+                   " not compared";
     normal.pass = normal.arbitration.zerosetWrong == 0;
     normal.detail = "normals within " + Fmt("%g", th.normalDegrees) +
                     " degrees where both cover, except where the reference shows POV-Ray wrong or a silhouette";

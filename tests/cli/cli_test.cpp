@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 
@@ -100,6 +101,30 @@ TEST(Cli, UnknownSolverIsRefused) {
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("bogus"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.png"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, ExportWritesAPovFile) {
+    fs::path d = TempDir("export");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - torus: {major: 1, minor: 0.25}\n");
+    RunResult r = RunZeroset("export " + (d / "s.yaml").string() + " -o " + (d / "s.pov").string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::ifstream f(d / "s.pov");
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("#version 3.7;"), std::string::npos);
+    EXPECT_NE(text.find("torus"), std::string::npos);
+}
+
+TEST(Cli, CompareWithoutPovrayExitsTwoWithInstallHint) {
+    fs::path d = TempDir("nopovray");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    RunResult r = RunZeroset("compare " + (d / "s.yaml").string() +
+                             " --width 16 --height 12 --povray /nonexistent/povray");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("apt-get install povray"), std::string::npos) << r.output;
 }
 
 }  // namespace
