@@ -1,8 +1,9 @@
 // "sturm": Sturm sequence + bisection, the method POV-Ray 3.7 uses for `sturm` and every degree >= 5
 // (there on [0, 1e7]; here on [tMin, tMax]). Sturm's theorem counts distinct real roots in an interval;
 // bisection isolates each, then Illinois regula falsi refines it. An isolated interval with no sign
-// change holds a multiple root: it is located as the sign change of p' and kept only if |p| is within
-// the evaluation noise there. A baseline, not the fastest.
+// change holds a multiple root: it is located at a critical point and kept only if |p| is within the
+// evaluation noise there. Touches (critical points within the noise) are added as candidates too, so
+// the contract on tangent rays holds. A baseline, not the fastest.
 #include <algorithm>
 #include <cmath>
 
@@ -37,10 +38,12 @@ struct Sequence {
             for (int i = 0; i <= du; ++i) scale = std::max(scale, std::abs(u[i]));
             int dr = dv - 1;
             for (int i = 0; i <= dr; ++i) remMax = std::max(remMax, std::abs(r[i]));
-            // A remainder this small makes the previous member a (near-)gcd: a near-double root
-            // counts once and is then found as an extremum within the noise (1e-10 relative, as
-            // POV-Ray's polysolv).
-            if (remMax <= 1e-10 * scale) break;
+            // A remainder in the rounding noise makes the previous member the gcd (a multiple
+            // root). POV-Ray's looser 1e-10 cut sequences short on far torus rays and lost roots,
+            // 1e-14 let noise continue the chain and lost simple roots next to double ones; 1e-11
+            // to 1e-13 passed every test. Tangent rays whose double root rounding made complex are
+            // found as touches instead.
+            if (remMax <= 1e-12 * scale) break;
             while (dr > 0 && std::abs(r[dr]) <= 1e-15 * remMax) --dr;
             // Normalise (positive scale keeps signs) to stop the members from under/overflowing.
             double inv = 1 / remMax;
@@ -128,8 +131,18 @@ class SturmSolver final : public RootSolver {
         double margin = 1e-6 * (tMax - tMin) +
                         8 * kMachineEpsilon * std::max(std::abs(tMin), std::abs(tMax));
         double lo = tMin - margin, hi = tMax + margin;
-        double cand[kMaxDegree + 2];
+        double cand[2 * kMaxDegree + 2];
         int nc = 0;
+        // Touches: critical points where p is within its noise. Sturm counts the real roots of the
+        // rounded polynomial, to which a tangent ray's double root is often a complex pair.
+        double d[kMaxDegree];
+        for (int i = 0; i < n; ++i) d[i] = c[i + 1] * (i + 1);
+        double crit[kMaxDegree];
+        int ncrit = n >= 2 ? NewtonBisectionSolve(d, n - 1, lo, hi, crit, kMaxDegree, false, iters)
+                           : 0;
+        for (int i = 0; i < ncrit; ++i)
+            if (NoisySign(c, n, crit[i]) == 0) cand[nc++] = crit[i];
+        const int nTouch = nc;
         struct Item {
             double a, b;
             int va, vb, depth;
@@ -137,7 +150,7 @@ class SturmSolver final : public RootSolver {
         Item stack[4 * kMaxDegree + 8];
         int top = 0;
         stack[top++] = {lo, hi, seq.Variations(lo), seq.Variations(hi), 0};
-        while (top > 0 && nc < kMaxDegree + 1) {
+        while (top > 0 && nc < 2 * kMaxDegree + 1) {
             Item it = stack[--top];
             ++iters;
             int count = it.va - it.vb;
@@ -146,7 +159,7 @@ class SturmSolver final : public RootSolver {
             if (count == 1 && pa != 0 && pb != 0 && (pa < 0) != (pb < 0)) {
                 cand[nc++] = RegulaFalsi(c, n, it.a, it.b, pa, pb, iters);
                 // The first candidate may lie in the margin: stop at the first confirmed one.
-                if (firstOnly && ConfirmRoots(c, n, cand + nc - 1, 1, tMin, tMax, roots, iters))
+                if (firstOnly && FirstConfirmed(c, n, cand, nTouch, nc, tMin, tMax, roots, iters))
                     return 1;
                 continue;
             }
@@ -157,7 +170,8 @@ class SturmSolver final : public RootSolver {
                 double x = MultipleRoot(c, n, it.a, it.b, iters);
                 if (NoisySign(c, n, x) == 0) {
                     cand[nc++] = x;
-                    if (firstOnly && ConfirmRoots(c, n, cand + nc - 1, 1, tMin, tMax, roots, iters))
+                    if (firstOnly &&
+                        FirstConfirmed(c, n, cand, nTouch, nc, tMin, tMax, roots, iters))
                         return 1;
                 }
                 continue;
@@ -170,8 +184,24 @@ class SturmSolver final : public RootSolver {
             stack[top++] = {it.a, m, it.va, vm, it.depth + 1};
         }
         // Polish on p and merge duplicates (an end that is also isolated inside, a split double root).
-        if (firstOnly) return 0;
+        if (firstOnly) return ConfirmRoots(c, n, cand, nTouch, tMin, tMax, roots, iters) > 0;
         return ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters);
+    }
+
+    // First root from the touches cand[0, nTouch) and the newest isolated root cand[nc - 1], if that
+    // one is confirmed. Touches are few, so this is cheap.
+    static bool FirstConfirmed(const double *c, int n, double *cand, int nTouch, int nc, double tMin,
+                               double tMax, std::span<double> roots, uint64_t &iters) {
+        double one;
+        if (ConfirmRoots(c, n, cand + nc - 1, 1, tMin, tMax, {&one, 1}, iters) == 0) return false;
+        double all[kMaxDegree + 1];
+        std::copy(cand, cand + nTouch, all);
+        all[nTouch] = one;
+        double best[kMaxDegree + 1];
+        int k = ConfirmRoots(c, n, all, nTouch + 1, tMin, tMax, {best, size_t(nTouch + 1)}, iters);
+        if (k == 0) return false;
+        roots[0] = best[0];
+        return true;
     }
 
     // The critical point of p on [a, b] with the smallest |p| (p' vanishes at a multiple root; the

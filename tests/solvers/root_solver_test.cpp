@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/math/stats.h"
+#include "core/poly/polynomial.h"
 #include "core/solvers/root_solver.h"
 #include "tests/solvers/solver_test_util.h"
 
@@ -296,6 +297,85 @@ TEST_P(SolverTest, CountsCallsInStats) {
     s.Roots(c, -1, 1, roots);
     s.FirstRoot(c, -1, 1);
     EXPECT_EQ(ThreadStats().solverCalls[s.Id()], before + 2);
+}
+
+// Torus (R = 1, r = 0.25) ray quartic, origin moved along the ray to the bounding sphere's entry
+// (what the torus shape does); interval = the bounding-sphere chord.
+struct RayQuartic {
+    std::vector<double> coef;
+    double tMax;
+};
+RayQuartic TorusRay(const double o[3], const double target[3]) {
+    constexpr double R = 1, r = 0.25, K = R * R + r * r, Rb = R + r;
+    double d[3] = {target[0] - o[0], target[1] - o[1], target[2] - o[2]};
+    double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (double &x : d) x /= l;
+    double b = o[0] * d[0] + o[1] * d[1] + o[2] * d[2];
+    double c = o[0] * o[0] + o[1] * o[1] + o[2] * o[2] - Rb * Rb;
+    double disc = b * b - c;
+    if (disc <= 0) return {{}, 0};
+    double half = std::sqrt(disc), t0 = -b - half;
+    double p[3] = {o[0] + t0 * d[0], o[1] + t0 * d[1], o[2] + t0 * d[2]};
+    double B = 2 * (p[0] * d[0] + p[1] * d[1] + p[2] * d[2]);
+    double C = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - K;
+    return {{C * C + 4 * R * R * (p[1] * p[1] - r * r), 2 * B * C + 8 * R * R * p[1] * d[1],
+             B * B + 2 * C + 4 * R * R * d[1] * d[1], 2 * B, 1},
+            2 * half};
+}
+
+// Rays aimed within 1e-9..1e-5 of the torus silhouette (outer equator, top and bottom circles,
+// inner equator) from cameras at distance 5 and 100: no root farther than 1e-6 from every other root
+// of the reference may be lost, and every reported root must be a reference root or a touch
+// (|p| within a few Horner error bounds there).
+TEST_P(SolverTest, GrazingTorusRaysNeitherLoseNorInvent) {
+    int lost = 0, invented = 0, rays = 0;
+    for (double dist : {5.0, 100.0}) {
+        for (int trial = 0; trial < 1500; ++trial) {
+            uint64_t seed = 21000 + trial + (dist > 50 ? 100000 : 0);
+            std::mt19937_64 rng(seed);
+            std::uniform_real_distribution<double> u(-1, 1), ang(0, 2 * M_PI);
+            double az = ang(rng), el = 0.6 * u(rng);
+            double o[3] = {dist * std::cos(el) * std::cos(az), dist * std::sin(el),
+                           dist * std::cos(el) * std::sin(az)};
+            double th = ang(rng), eps = std::pow(10.0, -9 + 4 * (u(rng) + 1) / 2) * u(rng);
+            int kind = trial % 4;
+            double rad = kind == 0 ? 1.25 : kind == 3 ? 0.75 : 1.0;
+            double y = kind == 1 ? 0.25 : kind == 2 ? -0.25 : 0.0;
+            // Silhouette points: nudge the target off the surface perpendicular to the view.
+            double target[3] = {(rad + eps) * std::cos(th), y + eps, (rad + eps) * std::sin(th)};
+            RayQuartic q = TorusRay(o, target);
+            if (q.coef.empty()) continue;
+            ++rays;
+            auto ref = test::ReferenceRoots(q.coef, 0, q.tMax);
+            auto got = Solve(q.coef, 0, q.tMax);
+            std::string where = "seed " + std::to_string(seed) + " ref " + Describe(ref) +
+                                " got " + Describe(got);
+            for (size_t i = 0; i < ref.size(); ++i) {
+                bool isolated = (i == 0 || ref[i] - ref[i - 1] > 1e-6) &&
+                                (i + 1 == ref.size() || ref[i + 1] - ref[i] > 1e-6);
+                if (!isolated) continue;
+                bool found = false;
+                for (double g : got) found = found || std::abs(g - ref[i]) <= 1e-9;
+                if (!found) {
+                    ++lost;
+                    ADD_FAILURE() << "lost " << ref[i] << " " << where;
+                }
+            }
+            Polynomial P(std::span<const double>(q.coef));
+            // A root within rounding outside an end may be reported at that end.
+            auto wide = test::ReferenceRoots(q.coef, -1e-12, q.tMax + 1e-12);
+            for (double g : got) {
+                bool match = false;
+                for (double r : wide) match = match || std::abs(g - r) <= 1e-6;
+                if (!match && std::abs(P(g)) > 4 * P.EvalErrorBound(g)) {
+                    ++invented;
+                    ADD_FAILURE() << "invented " << g << " " << where;
+                }
+            }
+            if (lost + invented > 5) return;
+        }
+    }
+    EXPECT_GT(rays, 2000);
 }
 
 std::string ParamName(const ::testing::TestParamInfo<std::string_view> &info) {
