@@ -103,6 +103,7 @@ const std::vector<NamedCases> &AllCases() {
     static const std::vector<NamedCases> all = {
         {"torus_d5", TorusCases(5, 1)},
         {"torus_d100", TorusCases(100, 2)},
+        {"cubic_3roots_01", FromRoots(3, 9)},
         {"quartic_4roots_01", FromRoots(4, 3)},
         {"deg6_roots", FromRoots(6, 4)},
         {"deg10_roots", FromRoots(10, 5)},
