@@ -1,7 +1,7 @@
 // "laguerre": Laguerre's method in complex arithmetic (Press et al., Numerical Recipes, 9.5, "laguer"
 // and "zroots"; REFERENCE.md section 3): forward deflation from the smallest root (start at 0),
-// fractional steps every few iterations to break limit cycles, an iteration cap, and every root
-// polished on the undeflated polynomial. Real vs complex is not decided by a threshold on the
+// fractional steps every few iterations to break limit cycles, an iteration cap, and every root near
+// the real axis polished on the undeflated polynomial (complex Laguerre, then real Newton). Real vs complex is not decided by a threshold on the
 // imaginary part alone: every root near the real axis is a candidate that must be confirmed on the
 // original polynomial (sign change, or |p| within the Horner error bound at an extremum), which is what
 // keeps near-double roots at silhouettes from being lost or invented.
@@ -16,28 +16,41 @@ namespace {
 
 using Complex = std::complex<double>;
 
+// Plain complex products: std::complex's operator* calls __muldc3 (C99 Annex G NaN recovery) unless
+// -fcx-limited-range, several times slower in this inner loop. Inputs here are finite.
+inline Complex Mul(Complex a, Complex b) {
+    return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+inline Complex Div(Complex a, Complex b) {
+    double d = std::norm(b);
+    return {(a.real() * b.real() + a.imag() * b.imag()) / d,
+            (a.imag() * b.real() - a.real() * b.imag()) / d};
+}
+// |z| within a factor sqrt(2), without hypot: enough for stopping tests.
+inline double Abs1(Complex z) { return std::abs(z.real()) + std::abs(z.imag()); }
+
 // Laguerre iteration from x on a (degree m, complex coefficients). Returns the number of iterations.
 int Laguer(const Complex *a, int m, Complex &x) {
     constexpr int kMr = 8, kMt = 10, kMaxIt = kMt * kMr;
     static constexpr double kFrac[kMr + 1] = {0.0, 0.5, 0.25, 0.75, 0.13, 0.38, 0.62, 0.88, 1.0};
     for (int iter = 1; iter <= kMaxIt; ++iter) {
         Complex b = a[m], d = 0, f = 0;
-        double err = std::abs(b), abx = std::abs(x);
+        double err = Abs1(b), abx = Abs1(x);
         for (int j = m - 1; j >= 0; --j) {
-            f = x * f + d;
-            d = x * d + b;
-            b = x * b + a[j];
-            err = std::abs(b) + abx * err;
+            f = Mul(x, f) + d;
+            d = Mul(x, d) + b;
+            b = Mul(x, b) + a[j];
+            err = Abs1(b) + abx * err;
         }
         // Converged once |p| is within the rounding noise of Horner's rule.
-        if (std::abs(b) <= 2 * kMachineEpsilon * err) return iter;
-        Complex g = d / b, g2 = g * g, h = g2 - 2.0 * f / b;
+        if (Abs1(b) <= 2 * kMachineEpsilon * err) return iter;
+        Complex g = Div(d, b), g2 = Mul(g, g), h = g2 - 2.0 * Div(f, b);
         Complex sq = std::sqrt(double(m - 1) * (double(m) * h - g2));
         Complex gp = g + sq, gm = g - sq;
-        double abp = std::abs(gp), abm = std::abs(gm);
+        double abp = std::norm(gp), abm = std::norm(gm);
         if (abp < abm) gp = gm;
-        Complex dx = std::max(abp, abm) > 0 ? double(m) / gp
-                                             : std::polar(1 + abx, double(iter));
+        Complex dx = std::max(abp, abm) > 0 ? Div(Complex(double(m)), gp)
+                                             : std::polar(1 + std::abs(x), double(iter));
         Complex x1 = x - dx;
         if (x == x1 || !std::isfinite(x1.real()) || !std::isfinite(x1.imag())) return iter;
         if (iter % kMt != 0) x = x1;
@@ -67,7 +80,7 @@ class LaguerreSolver final : public RootSolver {
                 for (int jj = j - 1; jj >= 0; --jj) {
                     Complex c = ad[jj];
                     ad[jj] = b;
-                    b = x * b + c;
+                    b = Mul(x, b) + c;
                 }
                 z[j - 1] = x;
             }
@@ -77,6 +90,8 @@ class LaguerreSolver final : public RootSolver {
             double slack = 1e-6 * std::max(std::abs(tMin), std::abs(tMax));
             for (int j = 0; j < n; ++j) {
                 Complex x = z[j];
+                // Roots far from the real axis cannot become real candidates: skip their polish.
+                if (std::abs(x.imag()) > 1e-2 * std::abs(x)) continue;
                 iters += Laguer(a, n, x);
                 // Generous on purpose: ConfirmRoots decides what is real.
                 if (std::abs(x.imag()) > 1e-4 * std::abs(x) + 1e-300) continue;
