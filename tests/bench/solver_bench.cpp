@@ -142,8 +142,10 @@ void BenchFirst(benchmark::State &state, const RootSolver *solver, const std::ve
 
 // Accuracy against the __float128 reference on the first `count` polynomials of every case.
 void PrintAccuracy(int count) {
-    std::printf("%-18s %-17s %8s %8s %8s %12s %12s\n", "case", "solver", "roots", "missing",
-                "extra", "max_err/lim", "med_err/lim");
+    // m_close: missing reference roots closer to a neighbour than 100 conditioning limits (pairs
+    // that double precision cannot tell from a double root, which the contract reports once).
+    std::printf("%-18s %-17s %8s %8s %8s %8s %12s %12s\n", "case", "solver", "roots", "missing",
+                "m_close", "extra", "max_err/lim", "med_err/lim");
     for (const NamedCases &nc : AllCases()) {
         std::vector<std::vector<double>> refs;
         for (int i = 0; i < count; ++i)
@@ -151,7 +153,7 @@ void PrintAccuracy(int count) {
                                                 nc.cases[i].tMax));
         for (std::string_view name : RootSolverNames()) {
             const RootSolver *s = FindRootSolver(name);
-            int total = 0, missing = 0, extra = 0;
+            int total = 0, missing = 0, missingClose = 0, extra = 0;
             std::vector<double> ratios;
             for (int i = 0; i < count; ++i) {
                 const Case &c = nc.cases[i];
@@ -159,8 +161,15 @@ void PrintAccuracy(int count) {
                 int n = s->Roots(c.coef, c.tMin, c.tMax, roots);
                 std::vector<bool> used(n, false);
                 total += int(refs[i].size());
-                for (double ref : refs[i]) {
+                for (size_t j = 0; j < refs[i].size(); ++j) {
+                    double ref = refs[i][j];
                     double lim = test::ConditionLimit(c.coef, ref);
+                    auto near = [&](size_t k) {
+                        double other = refs[i][k];
+                        return std::abs(other - ref) <
+                               100 * (lim + test::ConditionLimit(c.coef, other));
+                    };
+                    bool close = (j > 0 && near(j - 1)) || (j + 1 < refs[i].size() && near(j + 1));
                     // Matched if within 1000 conditioning limits (an unmatched root counts as
                     // missing; the error statistics cover the matched ones).
                     int best = -1;
@@ -172,7 +181,7 @@ void PrintAccuracy(int count) {
                         used[best] = true;
                         ratios.push_back(std::abs(roots[best] - ref) / lim);
                     } else {
-                        ++missing;
+                        ++(close ? missingClose : missing);
                     }
                 }
                 for (int k = 0; k < n; ++k) extra += !used[k];
@@ -180,8 +189,8 @@ void PrintAccuracy(int count) {
             std::sort(ratios.begin(), ratios.end());
             double mx = ratios.empty() ? 0 : ratios.back();
             double med = ratios.empty() ? 0 : ratios[ratios.size() / 2];
-            std::printf("%-18s %-17s %8d %8d %8d %12.3g %12.3g\n", nc.name.c_str(),
-                        std::string(name).c_str(), total, missing, extra, mx, med);
+            std::printf("%-18s %-17s %8d %8d %8d %8d %12.3g %12.3g\n", nc.name.c_str(),
+                        std::string(name).c_str(), total, missing, missingClose, extra, mx, med);
         }
     }
     std::fflush(stdout);
