@@ -1,13 +1,16 @@
 // "auto": the default solver; dispatches on the (trimmed) degree to the fastest solver that is accurate
-// there, measured with tests/bench/solver_bench.cpp (2-core machine, loaded; ns per solve):
-//   Roots:     degree <= 4 closed-form (cubic 183 vs newton-bisection 321; torus quartic 309 vs 337;
-//              quartic with 4 roots in [0,1] 279 vs 733), above newton-bisection (degree 5/6/10 random
-//              coefficients 448/697/2493 vs laguerre 3887/4951/14732, sturm 707/872/3149).
+// there, measured with tests/bench/solver_bench.cpp (2-core machine shared with other jobs; ns per
+// solve, 1024 polynomials per case):
+//   Roots:     degree <= 4 closed-form (cubic, 3 roots in [0,1]: 178 vs newton-bisection 309; torus
+//              quartic: 310-326 vs 334-337; quartic, 4 roots in [0,1]: 271 vs 856), above
+//              newton-bisection (degree 5/6/10 random coefficients: 455/649/2391 vs laguerre
+//              1547/2003/4564, sturm 614/953/2930).
 //   FirstRoot: degree <= 2 closed-form; above newton-bisection, which stops at the first interval
-//              with a root (cubic 150 vs 182, torus quartic 245 vs 311; the 4-roots quartic favours
-//              closed-form, 282 vs 424, but ray quartics rarely have 4 roots in the segment).
-// All of these are within ~2 conditioning limits on every bench case (--accuracy). Laguerre is faster
-// only when all of a degree-10 polynomial's roots are real and in the interval (5210 vs 8344).
+//              with a root (cubic 145 vs 179, torus quartic 245 vs 309-349; the 4-roots quartic favours
+//              closed-form, 275 vs 459, but ray quartics rarely have 4 roots in the segment).
+// Every one of these is within 2 conditioning limits on every bench case (--accuracy). Laguerre is
+// faster only when all roots are real and inside the interval (degree 6: 1637 vs 2286; degree 10:
+// 3264 vs 8156), which ray polynomials rarely are.
 #include <algorithm>
 
 #include "core/solvers/solver_util.h"

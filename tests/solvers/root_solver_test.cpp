@@ -231,6 +231,21 @@ TEST_P(SolverTest, NonFiniteAndDegenerateInput) {
     EXPECT_EQ(Solve({2}, -1, 1).size(), 0u);         // non-zero constant
     // An empty interval.
     EXPECT_EQ(Solve({-0.5, 1}, 1, 0).size(), 0u);
+    // More coefficients than kMaxDegree + 1: refused, not overrun.
+    EXPECT_EQ(Solve(std::vector<double>(40, 1.0), -1, 1).size(), 0u);
+}
+
+TEST_P(SolverTest, InfiniteIntervalsAreClippedToTheRootBound) {
+    double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> c = {1, -2.5, 1};  // (t - 0.5)(t - 2)
+    auto r = Solve(c, 0, inf);
+    ASSERT_EQ(r.size(), 2u) << Describe(r);
+    EXPECT_NEAR(r[0], 0.5, 1e-15);
+    EXPECT_NEAR(r[1], 2, 1e-15);
+    auto q = Solve({-6, 11, -6, 1}, -inf, inf);  // (t - 1)(t - 2)(t - 3)
+    ASSERT_EQ(q.size(), 3u) << Describe(q);
+    EXPECT_NEAR(q[0], 1, 1e-14);
+    EXPECT_NEAR(q[2], 3, 1e-14);
 }
 
 TEST_P(SolverTest, NegligibleLeadingCoefficientsLowerTheDegree) {
