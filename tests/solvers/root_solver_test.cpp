@@ -235,6 +235,19 @@ TEST_P(SolverTest, NonFiniteAndDegenerateInput) {
     EXPECT_EQ(Solve(std::vector<double>(40, 1.0), -1, 1).size(), 0u);
 }
 
+TEST_P(SolverTest, WideIntervalLikePovRay) {
+    // POV-Ray's fixed bracket [0, 1e7]: slower, but it must stay accurate.
+    for (int degree = 2; degree <= 8; ++degree) {
+        uint64_t seed = 19000 + degree;
+        std::mt19937_64 rng(seed);
+        Factors f;
+        f.real = RandomRoots(rng, degree, 0.1, 5, 0.3);
+        f.complex.push_back({1, 0.5});
+        auto c = test::BuildPolynomial(f);
+        CheckSimpleRoots(*this, Solver(), c, f.real, 0, 1e7, "seed " + std::to_string(seed));
+    }
+}
+
 TEST_P(SolverTest, InfiniteIntervalsAreClippedToTheRootBound) {
     double inf = std::numeric_limits<double>::infinity();
     std::vector<double> c = {1, -2.5, 1};  // (t - 0.5)(t - 2)
