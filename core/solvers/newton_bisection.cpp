@@ -15,11 +15,14 @@ namespace {
 // Ascending distinct roots of the quadratic c0 + c1 t + c2 t^2 (c2 != 0) in [a, b]. Stable form
 // (q = -(b + sign(b) sqrt(disc)) / 2, t1 = q / c2, t2 = c0 / q); a vertex inside the noise band is a
 // double root.
-int Quadratic(const double *c, double a, double b, double *roots) {
+// touches = false (a derivative, whose roots only split intervals): no double root at the vertex.
+int Quadratic(const double *c, double a, double b, double *roots, bool touches) {
     double disc = DifferenceOfProducts(c[1], c[1], 4 * c[2], c[0]);
     double vertex = -c[1] / (2 * c[2]);
     int k = 0;
-    if (disc <= 0 || NoisySign(c, 2, vertex) == 0) {
+    if (!touches) {
+        if (disc <= 0) return 0;
+    } else if (disc <= 0 || NoisySign(c, 2, vertex) == 0) {
         if (vertex >= a && vertex <= b && NoisySign(c, 2, vertex) == 0) roots[k++] = vertex;
         return k;
     }
@@ -48,7 +51,7 @@ int Solve(const double *c, double a, double b, double *roots, bool firstOnly, ui
     } else if constexpr (N == 2) {
         (void)firstOnly;
         (void)iters;
-        return Quadratic(c, a, b, roots);
+        return Quadratic(c, a, b, roots, Top);
     } else {
         double d[N];
         for (int i = 0; i < N; ++i) d[i] = c[i + 1] * (i + 1);
@@ -59,8 +62,15 @@ int Solve(const double *c, double a, double b, double *roots, bool firstOnly, ui
         crit[nc + 1] = b;
         int np = nc + 2;
         int k = 0;
+        // Touches matter only on the caller's polynomial: a derivative that touches zero without
+        // changing sign leaves p monotone, so plain signs suffice there (and are cheaper).
+        auto sign = [&](double x, double *v) {
+            if constexpr (Top) return NoisySign(c, N, x, v);
+            *v = Eval(c, N, x);
+            return *v > 0 ? 1 : *v < 0 ? -1 : 0;
+        };
         double pPrev;
-        int sPrev = NoisySign(c, N, crit[0], &pPrev);
+        int sPrev = sign(crit[0], &pPrev);
         if (sPrev == 0) {
             roots[k++] = crit[0];
             if (firstOnly) return k;
@@ -69,7 +79,7 @@ int Solve(const double *c, double a, double b, double *roots, bool firstOnly, ui
             double x = crit[i];
             if (x == crit[i - 1]) continue;
             double p;
-            int s = NoisySign(c, N, x, &p);
+            int s = sign(x, &p);
             if (s == 0) {
                 if (k == 0 || roots[k - 1] != x) roots[k++] = x;
                 if (firstOnly) return k;
