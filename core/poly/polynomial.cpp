@@ -8,8 +8,9 @@
 namespace zs {
 namespace {
 
-// a * b + c. std::fma is a libm call unless the target has FMA (-march=native), several times slower
-// than Horner's multiply-add; without FMA the plain form rounds twice, as EvalErrorBound assumes.
+// a * b + c. std::fma is a libm call unless the target has FMA (-march=native), several times
+// slower than Horner's multiply-add; without FMA the plain form rounds twice, as EvalErrorBound
+// assumes.
 inline double MulAdd(double a, double b, double c) {
 #ifdef __FMA__
     return std::fma(a, b, c);

@@ -1,16 +1,16 @@
-// "auto": the default solver; dispatches on the (trimmed) degree to the fastest solver that is accurate
-// there, measured with tests/bench/solver_bench.cpp (2-core machine shared with other jobs; ns per
-// solve, 1024 polynomials per case):
-//   Roots:     degree <= 4 closed-form (cubic, 3 roots in [0,1]: 178 vs newton-bisection 309; torus
-//              quartic: 310-326 vs 334-337; quartic, 4 roots in [0,1]: 271 vs 856), above
-//              newton-bisection (degree 5/6/10 random coefficients: 455/649/2391 vs laguerre
-//              1547/2003/4564, sturm 614/953/2930).
-//   FirstRoot: degree <= 2 closed-form; above newton-bisection, which stops at the first interval
-//              with a root (cubic 145 vs 179, torus quartic 245 vs 309-349; the 4-roots quartic favours
-//              closed-form, 275 vs 459, but ray quartics rarely have 4 roots in the segment).
-// Every one of these is within 2 conditioning limits on every bench case (--accuracy). Laguerre is
-// faster only when all roots are real and inside the interval (degree 6: 1637 vs 2286; degree 10:
-// 3264 vs 8156), which ray polynomials rarely are.
+// "auto": the default solver; dispatches on the (trimmed) degree to the fastest solver that is
+// accurate there, measured with tests/bench/solver_bench.cpp (2-core machine shared with other
+// jobs; ns per solve, 1024 polynomials per case):
+//   Roots:     degree <= 4 closed-form (cubic, 3 roots in [0,1]: 178 vs newton-bisection 321;
+//              torus quartic: 318-321 vs 334-335; quartic, 4 roots in [0,1]: 278 vs 886); above,
+//              newton-bisection (degree 5/6/10 random coefficients: 383/621/2297 vs laguerre
+//              1501/1959/4442, sturm 670/940/2861).
+//   FirstRoot: degree <= 2 closed-form; above, newton-bisection, which stops at the first interval
+//              with a root (cubic 143 vs 183, torus quartic 240 vs 321; the 4-roots quartic
+//              favours closed-form, 279 vs 384, but ray quartics rarely have 4 roots in a segment).
+// All are within 2 conditioning limits on every bench case (--accuracy). Laguerre is faster only
+// when all roots are real and inside the interval (degree 6: 1612 vs 1942; degree 10: 3283 vs
+// 8309), which ray polynomials rarely are.
 #include <algorithm>
 
 #include "core/solvers/solver_util.h"
@@ -60,7 +60,8 @@ class AutoSolver final : public RootSolver {
     }
 
   private:
-    // Measured policy (see the file comment): closed form up to these degrees, newton-bisection above.
+    // Measured policy (see the file comment): closed form up to these degrees, newton-bisection
+    // above.
     static constexpr int kClosedFormMaxDegree = 4;
     static constexpr int kClosedFormMaxDegreeFirst = 2;
 };

@@ -1,10 +1,10 @@
-// "closed-form": degrees 1-4 by formula, written for accuracy. Quadratic in the stable form (pbrt-v4,
-// util/math.h); cubic by the depressed form, Cardano for one real root (cancellation-free choice of
-// the cube root) and Viete's trigonometric form for three; quartic by Ferrari's method on the
-// depressed quartic with the largest root of the resolvent cubic. Every candidate is polished by
-// Newton on the ORIGINAL polynomial and confirmed there (solver_util.h, ConfirmRoots); real parts of
-// complex pairs are candidates too, so a tangent ray's double root is kept when p touches zero there.
-// Degree > 4 delegates to newton-bisection.
+// "closed-form": degrees 1-4 by formula, written for accuracy. Quadratic in the stable form
+// (pbrt-v4, util/math.h); cubic by the depressed form, Cardano for one real root (cancellation-free
+// choice of the cube root) and Viete's trigonometric form for three; quartic by Ferrari's method on
+// the depressed quartic with the largest root of the resolvent cubic. Every candidate is polished
+// by Newton on the ORIGINAL polynomial and confirmed there (solver_util.h, ConfirmRoots); real
+// parts of complex pairs are candidates too, so a tangent ray's double root is kept when p touches
+// zero there. Degree > 4 delegates to newton-bisection.
 #include <algorithm>
 #include <cmath>
 
@@ -13,7 +13,8 @@
 namespace zs::solver {
 namespace {
 
-// Candidates of c0 + c1 x + c2 x^2 (c2 != 0): both real roots, or the real part of the complex pair.
+// Candidates of c0 + c1 x + c2 x^2 (c2 != 0): both real roots, or the real part of the complex
+// pair.
 int QuadraticCandidates(double c0, double c1, double c2, double *out) {
     double disc = DifferenceOfProducts(c1, c1, 4 * c2, c0);
     if (disc < 0) {
@@ -84,7 +85,8 @@ int QuarticCandidates(double A, double B, double C, double D, double *out) {
     double q = C - 2 * B * a4 + 8 * a42 * a4;
     double r = D - C * a4 + B * a42 - 3 * a42 * a42;
     int k = 0;
-    // Resolvent: (y^2 + p/2 + m)^2 = 2m (y - q/(4m))^2 needs 8m^3 + 8p m^2 + (2p^2 - 8r) m - q^2 = 0.
+    // Resolvent: (y^2 + p/2 + m)^2 = 2m (y - q/(4m))^2 needs
+    // 8m^3 + 8p m^2 + (2p^2 - 8r) m - q^2 = 0.
     double m = CubicLargest(p, p * p / 4 - r, -q * q / 8);
     if (!(m > 0) || std::abs(q) <= 1e-14 * (std::abs(p) * std::abs(p) + std::abs(r) + 1e-300)) {
         // Biquadratic (q ~ 0): z = y^2 solves z^2 + p z + r.
@@ -132,24 +134,24 @@ int ClosedFormSolve(const double *c, int n, double tMin, double tMax, std::span<
     double cand[8];
     int nc = 0;
     switch (n) {
-    case 1:
-        cand[nc++] = -c[0] / c[1];
-        break;
-    case 2:
-        nc = QuadraticCandidates(c[0], c[1], c[2], cand);
-        break;
-    case 3:
-        nc = CubicCandidates(c[2] / c[3], c[1] / c[3], c[0] / c[3], cand);
-        break;
-    case 4:
-        nc = QuarticCandidates(c[3] / c[4], c[2] / c[4], c[1] / c[4], c[0] / c[4], cand);
-        break;
-    default: {
-        double tmp[kMaxDegree + 1];
-        int k = NewtonBisectionSolve(c, n, tMin, tMax, tmp, int(roots.size()), false, iters);
-        std::copy(tmp, tmp + k, roots.begin());
-        return k;
-    }
+        case 1:
+            cand[nc++] = -c[0] / c[1];
+            break;
+        case 2:
+            nc = QuadraticCandidates(c[0], c[1], c[2], cand);
+            break;
+        case 3:
+            nc = CubicCandidates(c[2] / c[3], c[1] / c[3], c[0] / c[3], cand);
+            break;
+        case 4:
+            nc = QuarticCandidates(c[3] / c[4], c[2] / c[4], c[1] / c[4], c[0] / c[4], cand);
+            break;
+        default: {
+            double tmp[kMaxDegree + 1];
+            int k = NewtonBisectionSolve(c, n, tMin, tMax, tmp, int(roots.size()), false, iters);
+            std::copy(tmp, tmp + k, roots.begin());
+            return k;
+        }
     }
     return ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters);
 }

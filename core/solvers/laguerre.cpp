@@ -1,10 +1,11 @@
-// "laguerre": Laguerre's method in complex arithmetic (Press et al., Numerical Recipes, 9.5, "laguer"
-// and "zroots"; REFERENCE.md section 3): forward deflation from the smallest root (start at 0),
-// fractional steps every few iterations to break limit cycles, an iteration cap, and every root near
-// the real axis polished on the undeflated polynomial (complex Laguerre, then real Newton). Real vs complex is not decided by a threshold on the
-// imaginary part alone: every root near the real axis is a candidate that must be confirmed on the
-// original polynomial (sign change, or |p| within the Horner error bound at an extremum), which is what
-// keeps near-double roots at silhouettes from being lost or invented.
+// "laguerre": Laguerre's method in complex arithmetic (Press et al., Numerical Recipes, 9.5,
+// "laguer" and "zroots"; REFERENCE.md section 3): forward deflation from the smallest root (start
+// at 0), fractional steps every few iterations to break limit cycles, an iteration cap, and every
+// root near the real axis polished on the undeflated polynomial (complex Laguerre, then real
+// Newton). Real vs complex is not decided by a threshold on the imaginary part alone: every root
+// near the real axis is a candidate that must be confirmed on the original polynomial (sign change,
+// or |p| within the Horner error bound at an extremum), which is what keeps near-double roots at
+// silhouettes from being lost or invented.
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -29,7 +30,8 @@ inline Complex Div(Complex a, Complex b) {
 // |z| within a factor sqrt(2), without hypot: enough for stopping tests.
 inline double Abs1(Complex z) { return std::abs(z.real()) + std::abs(z.imag()); }
 
-// Laguerre iteration from x on a (degree m, complex coefficients). Returns the number of iterations.
+// Laguerre iteration from x on a (degree m, complex coefficients). Returns the number of
+// iterations.
 int Laguer(const Complex *a, int m, Complex &x) {
     constexpr int kMr = 8, kMt = 10, kMaxIt = kMt * kMr;
     static constexpr double kFrac[kMr + 1] = {0.0, 0.5, 0.25, 0.75, 0.13, 0.38, 0.62, 0.88, 1.0};
@@ -50,11 +52,13 @@ int Laguer(const Complex *a, int m, Complex &x) {
         double abp = std::norm(gp), abm = std::norm(gm);
         if (abp < abm) gp = gm;
         Complex dx = std::max(abp, abm) > 0 ? Div(Complex(double(m)), gp)
-                                             : std::polar(1 + std::abs(x), double(iter));
+                                            : std::polar(1 + std::abs(x), double(iter));
         Complex x1 = x - dx;
         if (x == x1 || !std::isfinite(x1.real()) || !std::isfinite(x1.imag())) return iter;
-        if (iter % kMt != 0) x = x1;
-        else x -= kFrac[iter / kMt] * dx;
+        if (iter % kMt != 0)
+            x = x1;
+        else
+            x -= kFrac[iter / kMt] * dx;
     }
     return kMaxIt;
 }

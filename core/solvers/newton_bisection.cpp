@@ -1,8 +1,8 @@
-// "newton-bisection": derivative isolation after Yuksel, "High-Performance Polynomial Root Finding for
-// Graphics", HPG 2022. The roots of p' (found recursively) split [tMin, tMax] into intervals where p is
-// monotone; an interval whose ends have opposite signs holds exactly one root, found by Newton's method
-// safeguarded by bisection. A split point where p is within its evaluation noise is a double root
-// (a tangent ray). Specialised on the degree by templates; nothing allocates.
+// "newton-bisection": derivative isolation after Yuksel, "High-Performance Polynomial Root Finding
+// for Graphics", HPG 2022. The roots of p' (found recursively) split [tMin, tMax] into intervals
+// where p is monotone; an interval whose ends have opposite signs holds exactly one root, found by
+// Newton's method safeguarded by bisection. A split point where p is within its evaluation noise is
+// a double root (a tangent ray). Specialised on the degree by templates; nothing allocates.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -13,9 +13,9 @@ namespace zs::solver {
 namespace {
 
 // Ascending distinct roots of the quadratic c0 + c1 t + c2 t^2 (c2 != 0) in [a, b]. Stable form
-// (q = -(b + sign(b) sqrt(disc)) / 2, t1 = q / c2, t2 = c0 / q); a vertex inside the noise band is a
-// double root.
-// touches = false (a derivative, whose roots only split intervals): no double root at the vertex.
+// (q = -(b + sign(b) sqrt(disc)) / 2, t1 = q / c2, t2 = c0 / q); a vertex inside the noise band is
+// a double root. touches = false (a derivative, whose roots only split intervals): no double root
+// at the vertex.
 int Quadratic(const double *c, double a, double b, double *roots, bool touches) {
     double disc = DifferenceOfProducts(c[1], c[1], 4 * c[2], c[0]);
     double vertex = -c[1] / (2 * c[2]);

@@ -1,5 +1,5 @@
-// Internal helpers shared by the root solvers: input preparation, Horner evaluation with error bound,
-// safeguarded Newton, and confirmation of candidate roots on the original polynomial.
+// Internal helpers shared by the root solvers: input preparation, Horner evaluation with error
+// bound, safeguarded Newton, and confirmation of candidate roots on the original polynomial.
 #pragma once
 
 #include <algorithm>
@@ -25,8 +25,9 @@ inline double MulAdd(double a, double b, double c) {
 #endif
 }
 
-// A polynomial ready to solve: finite, scaled by a power of two (exact) so that max |c_i| is ~1, and
-// with negligible leading coefficients dropped. n < 0 means "no roots" (NaN/inf or identically zero).
+// A polynomial ready to solve: finite, scaled by a power of two (exact) so that max |c_i| is ~1,
+// and with negligible leading coefficients dropped. n < 0 means "no roots" (NaN/inf or identically
+// zero).
 struct Prepared {
     double c[kMaxDegree + 1];
     int n = -1;
@@ -70,8 +71,8 @@ inline bool Prepare(std::span<const double> coef, double tMin, double tMax, Prep
     return true;
 }
 
-// Cauchy's bound: every root has |t| < 1 + max |c_i / c_n|. Clips [tMin, tMax] to it so that infinite
-// intervals work; returns false if nothing is left.
+// Cauchy's bound: every root has |t| < 1 + max |c_i / c_n|. Clips [tMin, tMax] to it so that
+// infinite intervals work; returns false if nothing is left.
 inline bool ClipToRootBound(const Prepared &P, double &tMin, double &tMax) {
     double m = 0;
     for (int i = 0; i < P.n; ++i) m = std::max(m, std::abs(P.c[i]));
@@ -119,11 +120,12 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
     return p > 0 ? 1 : -1;
 }
 
-// Root of c in [a, b] where p(a) = pa and p(b) = pb have opposite signs: Newton's method, falling back
-// to bisection whenever the step leaves the bracket (cf. pbrt-v4 NewtonBisection, Yuksel 2022). Newton
-// converges quadratically, so once a step is below 1e-9 of the interval one more step reaches the
-// rounding noise: stopping there avoids wandering in the noise, where steps never shrink to an ulp.
-// finalStep = false skips that last step (split points for derivative isolation need no more).
+// Root of c in [a, b] where p(a) = pa and p(b) = pb have opposite signs: Newton's method, falling
+// back to bisection whenever the step leaves the bracket (cf. pbrt-v4 NewtonBisection, Yuksel
+// 2022). Newton converges quadratically, so once a step is below 1e-9 of the interval one more step
+// reaches the rounding noise: stopping there avoids wandering in the noise, where steps never
+// shrink to an ulp. finalStep = false skips that last step (split points for derivative isolation
+// need no more).
 inline double NewtonBisect(const double *c, int n, double a, double b, double pa, double pb,
                            uint64_t &iters, bool finalStep = true) {
     // Regula falsi start: good when the interval is small, never outside it.
@@ -163,15 +165,15 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
         if (newton && step <= tol && std::abs(p) <= tol * std::abs(dp)) {
             if (!finalStep) return x;
             last = true;
-        }
-        else if (b - a <= 2 * kMachineEpsilon * std::abs(x)) return x;
+        } else if (b - a <= 2 * kMachineEpsilon * std::abs(x))
+            return x;
     }
     return x;
 }
 
-// Newton's method from x, keeping a step only while |p| does not grow (a guard against the jumps that
-// happen near extrema). Returns the polished point.
-// Steps longer than maxStep are refused too: near a double root Newton jumps to a neighbouring root.
+// Newton's method from x, keeping a step only while |p| does not grow (a guard against the jumps
+// that happen near extrema). Returns the polished point. Steps longer than maxStep are refused too:
+// near a double root Newton jumps to a neighbouring root.
 inline double Polish(const double *c, int n, double x, int maxIter, double maxStep,
                      uint64_t &iters) {
     double p, dp;
@@ -214,11 +216,11 @@ inline double ExtremumRefine(const double *c, int n, double x, uint64_t &iters) 
     return x;
 }
 
-// Confirms candidate real roots on the (prepared) original polynomial and writes the distinct ones in
-// [tMin, tMax] in ascending order. A candidate survives if, after polishing, |p| is within (a small
-// multiple of) the evaluation error bound, or p changes sign on a small bracket around it (refined
-// there by NewtonBisect). Two survivors are merged unless p leaves the noise band between them.
-// `cand` is modified (sorted). Returns the number written.
+// Confirms candidate real roots on the (prepared) original polynomial and writes the distinct ones
+// in [tMin, tMax] in ascending order. A candidate survives if, after polishing, |p| is within (a
+// small multiple of) the evaluation error bound, or p changes sign on a small bracket around it
+// (refined there by NewtonBisect). Two survivors are merged unless p leaves the noise band between
+// them. `cand` is modified (sorted). Returns the number written.
 inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMin, double tMax,
                         std::span<double> roots, uint64_t &iters) {
     int kept = 0;
@@ -243,7 +245,8 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
             // Bracket proportional to the local conditioning: Newton's step, at least a few ulps.
             double dp;
             EvalD(c, n, x, &p, &dp);
-            double h = std::max(std::abs(p / dp) * 2, 8 * kMachineEpsilon * std::max(std::abs(x), 1e-300));
+            double h =
+                std::max(std::abs(p / dp) * 2, 8 * kMachineEpsilon * std::max(std::abs(x), 1e-300));
             if (!std::isfinite(h)) continue;
             double pa = Eval(c, n, x - h), pb = Eval(c, n, x + h);
             if ((pa < 0) != (pb < 0) && pa != 0 && pb != 0) {

@@ -1,9 +1,9 @@
-// "sturm": Sturm sequence + bisection, the method POV-Ray 3.7 uses for `sturm` and every degree >= 5
-// (there on [0, 1e7]; here on [tMin, tMax]). Sturm's theorem counts distinct real roots in an interval;
-// bisection isolates each, then Illinois regula falsi refines it. An isolated interval with no sign
-// change holds a multiple root: it is located at a critical point and kept only if |p| is within the
-// evaluation noise there. Touches (critical points within the noise) are added as candidates too, so
-// the contract on tangent rays holds. A baseline, not the fastest.
+// "sturm": Sturm sequence + bisection, the method POV-Ray 3.7 uses for `sturm` and every degree >=
+// 5 (there on [0, 1e7]; here on [tMin, tMax]). Sturm's theorem counts distinct real roots in an
+// interval; bisection isolates each, then Illinois regula falsi refines it. An isolated interval
+// with no sign change holds a multiple root: it is located at a critical point and kept only if |p|
+// is within the evaluation noise there. Touches (critical points within the noise) are added as
+// candidates too, so the contract on tangent rays holds. A baseline, not the fastest.
 #include <algorithm>
 #include <cmath>
 
@@ -127,9 +127,10 @@ class SturmSolver final : public RootSolver {
         Sequence seq;
         seq.Build(c, n);
         // Sturm counts on (a, b], and a root at an end makes the count there depend on rounding:
-        // isolate on a slightly wider interval; ConfirmRoots keeps only what belongs to [tMin, tMax].
-        double margin = 1e-6 * (tMax - tMin) +
-                        8 * kMachineEpsilon * std::max(std::abs(tMin), std::abs(tMax));
+        // isolate on a slightly wider interval; ConfirmRoots keeps only what belongs to [tMin,
+        // tMax].
+        double margin =
+            1e-6 * (tMax - tMin) + 8 * kMachineEpsilon * std::max(std::abs(tMin), std::abs(tMax));
         double lo = tMin - margin, hi = tMax + margin;
         double cand[2 * kMaxDegree + 2];
         int nc = 0;
@@ -138,8 +139,8 @@ class SturmSolver final : public RootSolver {
         double d[kMaxDegree];
         for (int i = 0; i < n; ++i) d[i] = c[i + 1] * (i + 1);
         double crit[kMaxDegree];
-        int ncrit = n >= 2 ? NewtonBisectionSolve(d, n - 1, lo, hi, crit, kMaxDegree, false, iters)
-                           : 0;
+        int ncrit =
+            n >= 2 ? NewtonBisectionSolve(d, n - 1, lo, hi, crit, kMaxDegree, false, iters) : 0;
         for (int i = 0; i < ncrit; ++i)
             if (NoisySign(c, n, crit[i]) == 0) cand[nc++] = crit[i];
         const int nTouch = nc;
@@ -183,15 +184,16 @@ class SturmSolver final : public RootSolver {
             stack[top++] = {m, it.b, vm, it.vb, it.depth + 1};
             stack[top++] = {it.a, m, it.va, vm, it.depth + 1};
         }
-        // Polish on p and merge duplicates (an end that is also isolated inside, a split double root).
+        // Polish on p and merge duplicates (an end that is also isolated inside, a split double
+        // root).
         if (firstOnly) return ConfirmRoots(c, n, cand, nTouch, tMin, tMax, roots, iters) > 0;
         return ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters);
     }
 
-    // First root from the touches cand[0, nTouch) and the newest isolated root cand[nc - 1], if that
-    // one is confirmed. Touches are few, so this is cheap.
-    static bool FirstConfirmed(const double *c, int n, double *cand, int nTouch, int nc, double tMin,
-                               double tMax, std::span<double> roots, uint64_t &iters) {
+    // First root from the touches cand[0, nTouch) and the newest isolated root cand[nc - 1], if
+    // that one is confirmed. Touches are few, so this is cheap.
+    static bool FirstConfirmed(const double *c, int n, double *cand, int nTouch, int nc,
+                               double tMin, double tMax, std::span<double> roots, uint64_t &iters) {
         double one;
         if (ConfirmRoots(c, n, cand + nc - 1, 1, tMin, tMax, {&one, 1}, iters) == 0) return false;
         double all[kMaxDegree + 1];

@@ -1,6 +1,7 @@
 // Root solver benchmarks: every registered solver on the same recorded polynomials (ns per solve =
-// the "per_solve" counter). `zeroset_bench --accuracy` first prints, per case and solver, root-count
-// mismatches and the error against a __float128 reference in units of the conditioning limit.
+// the "per_solve" counter). `zeroset_bench --accuracy` first prints, per case and solver,
+// root-count mismatches and the error against a __float128 reference in units of the conditioning
+// limit.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -58,11 +59,8 @@ std::vector<Case> TorusCases(double dist, uint64_t seed) {
         double B = 2 * Dot(p, d), C = Dot(p, p) - K;
         // (s^2 + B s + C)^2 + 4 R^2 ((py + s dy)^2 - r^2)
         Case cs;
-        cs.coef = {C * C + 4 * R * R * (p.y * p.y - r * r),
-                   2 * B * C + 8 * R * R * p.y * d.y,
-                   B * B + 2 * C + 4 * R * R * d.y * d.y,
-                   2 * B,
-                   1};
+        cs.coef = {C * C + 4 * R * R * (p.y * p.y - r * r), 2 * B * C + 8 * R * R * p.y * d.y,
+                   B * B + 2 * C + 4 * R * R * d.y * d.y, 2 * B, 1};
         cs.tMin = 0;
         cs.tMax = 2 * half;
         cases.push_back(cs);
@@ -123,9 +121,9 @@ void BenchRoots(benchmark::State &state, const RootSolver *solver, const std::ve
             benchmark::DoNotOptimize(roots[0]);
         }
     }
-    state.counters["per_solve"] = benchmark::Counter(
-        double(cases->size()), benchmark::Counter::kIsIterationInvariantRate |
-                                   benchmark::Counter::kInvert);
+    state.counters["per_solve"] =
+        benchmark::Counter(double(cases->size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
 }
 
 void BenchFirst(benchmark::State &state, const RootSolver *solver, const std::vector<Case> *cases) {
@@ -135,9 +133,9 @@ void BenchFirst(benchmark::State &state, const RootSolver *solver, const std::ve
             benchmark::DoNotOptimize(r);
         }
     }
-    state.counters["per_solve"] = benchmark::Counter(
-        double(cases->size()), benchmark::Counter::kIsIterationInvariantRate |
-                                   benchmark::Counter::kInvert);
+    state.counters["per_solve"] =
+        benchmark::Counter(double(cases->size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
 }
 
 // Accuracy against the __float128 reference on the first `count` polynomials of every case.
@@ -149,8 +147,8 @@ void PrintAccuracy(int count) {
     for (const NamedCases &nc : AllCases()) {
         std::vector<std::vector<double>> refs;
         for (int i = 0; i < count; ++i)
-            refs.push_back(test::ReferenceRoots(nc.cases[i].coef, nc.cases[i].tMin,
-                                                nc.cases[i].tMax));
+            refs.push_back(
+                test::ReferenceRoots(nc.cases[i].coef, nc.cases[i].tMin, nc.cases[i].tMax));
         for (std::string_view name : RootSolverNames()) {
             const RootSolver *s = FindRootSolver(name);
             int total = 0, missing = 0, missingClose = 0, extra = 0;
@@ -174,8 +172,8 @@ void PrintAccuracy(int count) {
                     // missing; the error statistics cover the matched ones).
                     int best = -1;
                     for (int k = 0; k < n; ++k)
-                        if (!used[k] && (best < 0 || std::abs(roots[k] - ref) <
-                                                         std::abs(roots[best] - ref)))
+                        if (!used[k] &&
+                            (best < 0 || std::abs(roots[k] - ref) < std::abs(roots[best] - ref)))
                             best = k;
                     if (best >= 0 && std::abs(roots[best] - ref) <= std::max(1000 * lim, 1e-12)) {
                         used[best] = true;
@@ -204,15 +202,17 @@ int main(int argc, char **argv) {
     std::vector<char *> args;
     bool accuracy = false;
     for (int i = 0; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--accuracy") == 0) accuracy = true;
-        else args.push_back(argv[i]);
+        if (std::strcmp(argv[i], "--accuracy") == 0)
+            accuracy = true;
+        else
+            args.push_back(argv[i]);
     }
     if (accuracy) PrintAccuracy(kPolys);
     for (const NamedCases &nc : AllCases()) {
         for (std::string_view name : RootSolverNames()) {
             const RootSolver *s = FindRootSolver(name);
-            benchmark::RegisterBenchmark((nc.name + "/all/" + std::string(name)).c_str(), BenchRoots,
-                                         s, &nc.cases);
+            benchmark::RegisterBenchmark((nc.name + "/all/" + std::string(name)).c_str(),
+                                         BenchRoots, s, &nc.cases);
             benchmark::RegisterBenchmark((nc.name + "/first/" + std::string(name)).c_str(),
                                          BenchFirst, s, &nc.cases);
         }

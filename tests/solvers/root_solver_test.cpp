@@ -1,6 +1,8 @@
-// Property tests run over every registered root solver. Polynomials are built from known roots; each
-// simple root's error is compared with its conditioning limit on the double coefficients
+// Property tests run over every registered root solver. Polynomials are built from known roots;
+// each simple root's error is compared with its conditioning limit on the double coefficients
 // (solver_test_util.h), times kErrorFactor.
+#include "core/solvers/root_solver.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 
 #include "core/math/stats.h"
 #include "core/poly/polynomial.h"
-#include "core/solvers/root_solver.h"
 #include "tests/solvers/solver_test_util.h"
 
 namespace zs {
@@ -22,8 +23,8 @@ using test::Factors;
 // Allowed error of a simple root, in conditioning limits: Horner's rule in the solver plus a last
 // Newton step leave a few units; 8 leaves room without hiding a real loss of accuracy.
 constexpr double kErrorFactor = 8;
-// Double roots are ill-posed (error ~ sqrt(eps * scale)); allowed absolute error for roots in [0, 1]:
-// about 30 sqrt(eps).
+// Double roots are ill-posed (error ~ sqrt(eps * scale)); allowed absolute error for roots in [0,
+// 1]: about 30 sqrt(eps).
 constexpr double kDoubleRootTol = 5e-7;
 
 class SolverTest : public ::testing::TestWithParam<std::string_view> {
@@ -45,8 +46,9 @@ std::string Describe(const std::vector<double> &v) {
     return s.str();
 }
 
-// Checks the simple roots `expected` (exact roots of the factors) against the solver's answer on the
-// double coefficients: same count, each within kErrorFactor conditioning limits, FirstRoot = first.
+// Checks the simple roots `expected` (exact roots of the factors) against the solver's answer on
+// the double coefficients: same count, each within kErrorFactor conditioning limits, FirstRoot =
+// first.
 void CheckSimpleRoots(const SolverTest &t, const RootSolver &solver, const std::vector<double> &c,
                       std::vector<double> expected, double tMin, double tMax,
                       const std::string &where) {
@@ -66,8 +68,8 @@ void CheckSimpleRoots(const SolverTest &t, const RootSolver &solver, const std::
                                         << Describe(roots) << "\n coef " << Describe(c);
     for (size_t i = 0; i < ref.size(); ++i) {
         EXPECT_LE(std::abs(roots[i] - ref[i]), kErrorFactor * lim[i])
-            << where << " root " << i << " ref " << ref[i] << " got " << roots[i]
-            << " limit " << lim[i] << " ratio " << std::abs(roots[i] - ref[i]) / lim[i];
+            << where << " root " << i << " ref " << ref[i] << " got " << roots[i] << " limit "
+            << lim[i] << " ratio " << std::abs(roots[i] - ref[i]) / lim[i];
     }
     std::optional<double> first = solver.FirstRoot(c, tMin, tMax);
     if (ref.empty()) {
@@ -98,8 +100,8 @@ TEST_P(SolverTest, RandomSimpleRootsDegrees1To16) {
             std::mt19937_64 rng(seed);
             std::uniform_real_distribution<double> u(0, 1);
             Factors f;
-            // Some complex pairs (well off the axis), the rest real roots spread so that the problem
-            // stays well posed in double precision.
+            // Some complex pairs (well off the axis), the rest real roots spread so that the
+            // problem stays well posed in double precision.
             int pairs = std::uniform_int_distribution<int>(0, degree / 2)(rng);
             for (int i = 0; i < pairs; ++i) f.complex.push_back({u(rng) * 2, 0.2 + u(rng)});
             int nReal = degree - 2 * pairs;
@@ -162,8 +164,8 @@ TEST_P(SolverTest, RootsAtIntervalEnds) {
         std::sort(ref.begin(), ref.end());
         double tMin = ref.front(), tMax = ref.back();
         auto roots = Solve(c, tMin, tMax);
-        ASSERT_EQ(roots.size(), ref.size()) << "seed " << seed << " got " << Describe(roots)
-                                            << " expected " << Describe(ref);
+        ASSERT_EQ(roots.size(), ref.size())
+            << "seed " << seed << " got " << Describe(roots) << " expected " << Describe(ref);
         for (size_t i = 0; i < ref.size(); ++i)
             EXPECT_LE(std::abs(roots[i] - ref[i]), kErrorFactor * test::ConditionLimit(c, ref[i]))
                 << "seed " << seed << " root " << i;
@@ -221,14 +223,15 @@ TEST_P(SolverTest, ExactDoubleRootTangentRay) {
 }
 
 TEST_P(SolverTest, NonFiniteAndDegenerateInput) {
-    double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    double nan = std::numeric_limits<double>::quiet_NaN(),
+           inf = std::numeric_limits<double>::infinity();
     EXPECT_EQ(Solve({nan, 1, 1}, -10, 10).size(), 0u);
     EXPECT_EQ(Solve({-1, nan}, -10, 10).size(), 0u);
     EXPECT_EQ(Solve({-1, 0, inf}, -10, 10).size(), 0u);
     EXPECT_EQ(Solve({-0.25, 0, 1}, nan, 10).size(), 0u);
     EXPECT_FALSE(Solver().FirstRoot(std::vector<double>{nan, 1}, 0, 1).has_value());
-    EXPECT_EQ(Solve({0, 0, 0}, -1, 1).size(), 0u);   // identically zero
-    EXPECT_EQ(Solve({2}, -1, 1).size(), 0u);         // non-zero constant
+    EXPECT_EQ(Solve({0, 0, 0}, -1, 1).size(), 0u);  // identically zero
+    EXPECT_EQ(Solve({2}, -1, 1).size(), 0u);        // non-zero constant
     // An empty interval.
     EXPECT_EQ(Solve({-0.5, 1}, 1, 0).size(), 0u);
     // More coefficients than kMaxDegree + 1: refused, not overrun.
@@ -279,7 +282,8 @@ TEST_P(SolverTest, NegligibleLeadingCoefficientsLowerTheDegree) {
 
 TEST_P(SolverTest, HighDegreesUpTo32) {
     for (int degree : {17, 20, 24, 32}) {
-        // (t - 0.5)(t - 1.5) (t^2 + 1)^k (t - 3)^(0 or 1): well-conditioned real roots, far complex ones.
+        // (t - 0.5)(t - 1.5) (t^2 + 1)^k (t - 3)^(0 or 1): well-conditioned real roots, far complex
+        // ones.
         Factors f;
         f.real = {0.5, 1.5};
         if (degree % 2) f.real.push_back(3);
@@ -308,12 +312,14 @@ TEST_P(SolverTest, FirstRootMatchesSmallestRoot) {
         // Every reported root is a root: p changes sign nearby or is within its noise there.
         for (double r : roots) {
             double h = 1e-9;
-            test::Quad pa = test::EvalQ(c, r - h), pb = test::EvalQ(c, r + h), pr = test::EvalQ(c, r);
+            test::Quad pa = test::EvalQ(c, r - h), pb = test::EvalQ(c, r + h),
+                       pr = test::EvalQ(c, r);
             bool ok = (pa < 0) != (pb < 0) || std::abs(double(pr)) < 1e-12;
             EXPECT_TRUE(ok) << "seed " << seed << " invented root " << r;
         }
         // Ascending and distinct.
-        for (size_t i = 1; i < roots.size(); ++i) EXPECT_LT(roots[i - 1], roots[i]) << "seed " << seed;
+        for (size_t i = 1; i < roots.size(); ++i)
+            EXPECT_LT(roots[i - 1], roots[i]) << "seed " << seed;
     }
 }
 
@@ -352,8 +358,8 @@ RayQuartic TorusRay(const double o[3], const double target[3]) {
 }
 
 // Rays aimed within 1e-9..1e-5 of the torus silhouette (outer equator, top and bottom circles,
-// inner equator) from cameras at distance 5 and 100: no root farther than 1e-6 from every other root
-// of the reference may be lost, and every reported root must be a reference root or a touch
+// inner equator) from cameras at distance 5 and 100: no root farther than 1e-6 from every other
+// root of the reference may be lost, and every reported root must be a reference root or a touch
 // (|p| within a few Horner error bounds there).
 TEST_P(SolverTest, GrazingTorusRaysNeitherLoseNorInvent) {
     int lost = 0, invented = 0, rays = 0;
@@ -376,8 +382,8 @@ TEST_P(SolverTest, GrazingTorusRaysNeitherLoseNorInvent) {
             ++rays;
             auto ref = test::ReferenceRoots(q.coef, 0, q.tMax);
             auto got = Solve(q.coef, 0, q.tMax);
-            std::string where = "seed " + std::to_string(seed) + " ref " + Describe(ref) +
-                                " got " + Describe(got);
+            std::string where =
+                "seed " + std::to_string(seed) + " ref " + Describe(ref) + " got " + Describe(got);
             for (size_t i = 0; i < ref.size(); ++i) {
                 bool isolated = (i == 0 || ref[i] - ref[i - 1] > 1e-6) &&
                                 (i + 1 == ref.size() || ref[i + 1] - ref[i] > 1e-6);

@@ -14,8 +14,8 @@ using Quad = __float128;
 
 // Coefficients (increasing degree) of scale * prod (t - r_i) * prod (t^2 - 2 a t + a^2 + b^2).
 struct Factors {
-    std::vector<double> real;                          // real roots r_i
-    std::vector<std::pair<double, double>> complex;    // pairs a +- i b
+    std::vector<double> real;                        // real roots r_i
+    std::vector<std::pair<double, double>> complex;  // pairs a +- i b
     double scale = 1;
 };
 
@@ -56,8 +56,8 @@ inline double ReferenceRoot(const std::vector<double> &c, double x) {
     return double(t);
 }
 
-// Conditioning limit of a simple root r of the double coefficients: eps * sum |c_i| |r|^i / |p'(r)|,
-// with eps the unit roundoff 2^-53. No solver working on doubles can promise better.
+// Conditioning limit of a simple root r of the double coefficients: eps * sum |c_i| |r|^i /
+// |p'(r)|, with eps the unit roundoff 2^-53. No solver working on doubles can promise better.
 inline double ConditionLimit(const std::vector<double> &c, double r) {
     double s = 0, ar = std::abs(r), pw = 1;
     for (double ci : c) {
@@ -72,9 +72,9 @@ inline double ConditionLimit(const std::vector<double> &c, double r) {
 }
 
 // Real roots of the double polynomial c on [a, b] computed in __float128, independently of the
-// solvers: derivative isolation with pure bisection (slow, exact enough to be a reference). Only roots
-// with a sign change of the __float128 value count (a double root of the rounded polynomial is almost
-// never exactly double).
+// solvers: derivative isolation with pure bisection (slow, exact enough to be a reference). Only
+// roots with a sign change of the __float128 value count (a double root of the rounded polynomial
+// is almost never exactly double).
 inline std::vector<Quad> ReferenceRootsQ(std::vector<Quad> c, Quad a, Quad b) {
     while (c.size() > 1 && c.back() == 0) c.pop_back();
     int n = int(c.size()) - 1;
@@ -108,7 +108,10 @@ inline std::vector<Quad> ReferenceRootsQ(std::vector<Quad> c, Quad a, Quad b) {
                 lo = hi = m;
                 break;
             }
-            if ((pm < 0) == (plo < 0)) lo = m; else hi = m;
+            if ((pm < 0) == (plo < 0))
+                lo = m;
+            else
+                hi = m;
         }
         out.push_back((lo + hi) / 2);
     }
