@@ -238,6 +238,63 @@ TEST_P(SolverTest, NonFiniteAndDegenerateInput) {
     EXPECT_EQ(Solve(std::vector<double>(40, 1.0), -1, 1).size(), 0u);
 }
 
+// Cubics and quartics whose roots cluster within 1e-4..1e-1 (some with a complex pair 1e-3 off the
+// axis): every well-posed root (farther from its neighbours than 100 conditioning limits) found
+// within 8 limits, nothing reported where |p| is beyond 8 eps sum |c_i||t|^i. Sturm, POV-Ray's
+// baseline, may lose a root in a tight cluster (its floating-point remainder chain loses the
+// count): it is allowed 0.1% misses, measured 12 in 53,930 on a larger run.
+TEST_P(SolverTest, ClusteredCubicsAndQuartics) {
+    int total = 0, missed = 0, invented = 0;
+    for (int i = 0; i < 3000; ++i) {
+        uint64_t seed = 31000 + i;
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(0, 1);
+        Factors f;
+        double base = u(rng);
+        int degree = 3 + i % 2;
+        for (int k = 0; k < degree; ++k)
+            f.real.push_back(base + (u(rng) - 0.5) * std::pow(10.0, -1 - 3 * u(rng)));
+        if (i % 3 == 0) {
+            f.real.resize(2);
+            f.complex.push_back({u(rng), 1e-3 * u(rng)});
+        }
+        auto c = test::BuildPolynomial(f);
+        auto ref = test::ReferenceRoots(c, -1, 2);
+        auto got = Solve(c, -1, 2);
+        for (size_t j = 0; j < ref.size(); ++j) {
+            double lim = test::ConditionLimit(c, ref[j]);
+            auto near = [&](size_t k) {
+                return std::abs(ref[k] - ref[j]) < 100 * (lim + test::ConditionLimit(c, ref[k]));
+            };
+            if ((j > 0 && near(j - 1)) || (j + 1 < ref.size() && near(j + 1))) continue;
+            ++total;
+            double best = 1e300;
+            for (double g : got) best = std::min(best, std::abs(g - ref[j]));
+            if (best > 8 * lim) {
+                ++missed;
+                if (GetParam() != "sturm")
+                    ADD_FAILURE() << "seed " << seed << " root " << ref[j] << " limit " << lim
+                                  << " got " << Describe(got);
+            }
+        }
+        for (double g : got) {
+            double pv = std::abs(double(test::EvalQ(c, g))), noise = 0, pw = 1;
+            for (double ci : c) {
+                noise += std::abs(ci) * pw;
+                pw *= std::abs(g);
+            }
+            if (pv > 8 * std::numeric_limits<double>::epsilon() * noise) {
+                ++invented;
+                ADD_FAILURE() << "seed " << seed << " invented " << g;
+            }
+        }
+        if (HasFailure() && (missed > 10 || invented > 10)) break;
+    }
+    EXPECT_GT(total, 7000);
+    EXPECT_LE(missed, GetParam() == "sturm" ? total / 1000 : 0) << "of " << total;
+    EXPECT_EQ(invented, 0);
+}
+
 TEST_P(SolverTest, WideIntervalLikePovRay) {
     // POV-Ray's fixed bracket [0, 1e7]: slower, but it must stay accurate.
     for (int degree = 2; degree <= 8; ++degree) {
