@@ -26,14 +26,6 @@ bool Box::Crossings(const Ray &r, double *t0, double *t1) const {
     return true;
 }
 
-std::optional<double> Box::ObjIntersect(const Ray &r, double tMin, double tMax) const {
-    double t0, t1;
-    if (!Crossings(r, &t0, &t1)) return std::nullopt;
-    if (t0 > tMin && t0 < tMax) return t0;
-    if (t1 > tMin && t1 < tMax) return t1;
-    return std::nullopt;
-}
-
 int Box::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                              int maxCount) const {
     double t[2];

@@ -84,6 +84,13 @@ SurfaceInteraction ObjectShape::Surface(const Ray &r, double t) const {
     return {p, n, err, material_};
 }
 
+std::optional<double> ObjectShape::ObjIntersect(const Ray &r, double tMin, double tMax) const {
+    double ts[HitList::kCapacity];
+    int n = ObjAllIntersections(r, tMin, tMax, ts, HitList::kCapacity);
+    if (n == 0) return std::nullopt;
+    return *std::min_element(ts, ts + n);
+}
+
 double ObjectShape::ObjError(const Point3 &p) const {
     return 1e-9 * std::max(1.0, MaxComponent(Abs(p)));
 }

@@ -92,7 +92,9 @@ class ObjectShape : public Shape {
     // Object space. The ray is the render-space ray mapped by objectFromRender, not renormalised,
     // so t means the same in both spaces.
     virtual Bounds3 ObjBounds() const = 0;
-    virtual std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const = 0;
+    // Nearest crossing. Default: the smallest of ObjAllIntersections(), which is the whole job for
+    // shapes with at most a couple of crossings (sphere, box).
+    virtual std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const;
     // Appends every crossing's t; returns how many were added.
     virtual int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                                     int maxCount) const = 0;
