@@ -1,1 +1,1 @@
-# target_sources(zeroset_tests PRIVATE ...) for this folder
+target_sources(zeroset_tests PRIVATE camera_test.cpp render_test.cpp)

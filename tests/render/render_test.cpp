@@ -1,0 +1,115 @@
+// The renderer: deterministic for any thread count, pixel-exact single-pixel path, shading formulas.
+#include "core/render/render.h"
+
+#include <gtest/gtest.h>
+
+#include "core/render/aov.h"
+#include "importers/native/native_importer.h"
+
+namespace zs {
+namespace {
+
+const char *kScene = R"(zeroset: 1
+camera: { location: [0, 1, -5], look_at: [0, 0, 0], angle: 40 }
+lights: [ { position: [-4, 6, -5] } ]
+objects:
+  - torus: { major: 1, minor: 0.3 }
+    material: { color: [0.8, 0.5, 0.2], phong: 0.5, specular: 0.3, reflection: 0.2 }
+    transform: [ { rotate: [-50, 0, 0] } ]
+  - plane: { normal: [0, 1, 0], distance: -1 }
+    material: { color: [0.5, 0.5, 0.5], reflection: 0.3 }
+)";
+
+RenderResult RenderWith(int threads, int aa) {
+    SceneDesc scene = ParseNativeScene(kScene, "render_test.yaml");
+    RenderScene rs(scene, "auto", 64, 48);
+    RenderOptions o;
+    o.width = 64;
+    o.height = 48;
+    o.antialias = aa;
+    o.threads = threads;
+    o.geometry = true;
+    return rs.Render(o);
+}
+
+TEST(Render, IdenticalForAnyThreadCount) {
+    RenderResult one = RenderWith(1, 2), two = RenderWith(2, 2), five = RenderWith(5, 2);
+    EXPECT_EQ(one.beauty.pixels, two.beauty.pixels);
+    EXPECT_EQ(one.beauty.pixels, five.beauty.pixels);
+    EXPECT_EQ(one.depth.pixels, two.depth.pixels);
+    EXPECT_EQ(one.normal.pixels, two.normal.pixels);
+    EXPECT_EQ(one.stats.cameraRays, two.stats.cameraRays);
+    EXPECT_EQ(one.stats.cameraRays, 64u * 48 * 4);
+}
+
+TEST(Render, RenderPixelMatchesRender) {
+    SceneDesc scene = ParseNativeScene(kScene, "render_test.yaml");
+    RenderScene rs(scene, "auto", 64, 48);
+    RenderOptions o;
+    o.width = 64;
+    o.height = 48;
+    RenderResult full = rs.Render(o);
+    for (int y = 0; y < 48; y += 7)
+        for (int x = 0; x < 64; x += 5) {
+            RGB c = rs.RenderPixel(x, y, o);
+            const float *p = full.beauty.At(x, y);
+            EXPECT_EQ(float(c.r), p[0]) << x << "," << y;
+            EXPECT_EQ(float(c.g), p[1]) << x << "," << y;
+            EXPECT_EQ(float(c.b), p[2]) << x << "," << y;
+        }
+}
+
+// A sphere lit head-on: ambient + diffuse * cos, against the formula, at the image centre.
+TEST(Render, DiffuseAndAmbientMatchPovRayFormula) {
+    SceneDesc scene = ParseNativeScene(R"(zeroset: 1
+camera: { location: [0, 0, -5], look_at: [0, 0, 0] }
+lights: [ { position: [0, 0, -100], color: [0.5, 1, 1] } ]
+ambient_light: [1, 1, 0.5]
+objects:
+  - sphere: { radius: 1 }
+    material: { color: [1, 0.5, 0.25], ambient: 0.2, diffuse: 0.7, brilliance: 2 }
+)", "diffuse.yaml");
+    RenderScene rs(scene, "auto", 33, 33);
+    RenderOptions o;
+    o.width = o.height = 33;
+    RGB c = rs.RenderPixel(16, 16, o);
+    // At the centre n = l = -z exactly: cos = 1, so brilliance does not matter.
+    EXPECT_NEAR(c.r, 1.0 * (0.2 * 1 + 0.7 * 0.5), 1e-12);
+    EXPECT_NEAR(c.g, 0.5 * (0.2 * 1 + 0.7 * 1), 1e-12);
+    EXPECT_NEAR(c.b, 0.25 * (0.2 * 0.5 + 0.7 * 1), 1e-12);
+}
+
+TEST(Render, GeometryOutputs) {
+    RenderResult r = RenderWith(2, 1);
+    int covered = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+            if (r.mask.At(x, y)[0] == 0) continue;
+            ++covered;
+            EXPECT_GT(r.depth.At(x, y)[0], 0);
+            const float *n = r.normal.At(x, y);
+            EXPECT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1, 1e-5);
+        }
+    EXPECT_GT(covered, 0);
+}
+
+TEST(Aov, NormalEncodingRoundTrips) {
+    for (double n = -1; n <= 1; n += 0.125)
+        EXPECT_NEAR(DecodeNormalChannel(EncodeNormalChannel(n)), n, 1e-6);
+    EXPECT_FLOAT_EQ(EncodeDepth(5, 10), 0.5f);
+    EXPECT_FLOAT_EQ(EncodeDepth(50, 10), 1.f);
+}
+
+TEST(Render, EmptySceneRendersBackground) {
+    SceneDesc scene;
+    scene.background = {0.25, 0.5, 0.75};
+    RenderScene rs(scene, "auto", 8, 8);
+    RenderOptions o;
+    o.width = o.height = 8;
+    RenderResult r = rs.Render(o);
+    for (int i = 0; i < 64; ++i) EXPECT_FLOAT_EQ(r.beauty.pixels[i * 3 + 1], 0.5f);
+    EXPECT_EQ(r.stats.hits, 0u);
+}
+
+}  // namespace
+}  // namespace zs
