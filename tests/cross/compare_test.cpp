@@ -15,6 +15,20 @@ namespace {
 
 bool HavePovray() { return std::system("command -v povray > /dev/null 2>&1") == 0; }
 
+// POV-Ray's isosurface reports the largest gradient it met. Above the exported max_gradient it
+// warns that the surface "may contain holes": a real failure of the exporter's bound. Below it,
+// it only suggests a smaller value for speed: the exported bound is safe, which is the point.
+bool IsConservativeGradientNote(const std::string &w) {
+    const std::string found = "maximum gradient found was ", set = "max_gradient of";
+    size_t f = w.find(found), s = w.find(set);
+    if (f == std::string::npos || s == std::string::npos) return false;
+    double foundValue = std::atof(w.c_str() + f + found.size());
+    size_t to = w.find("set to", s);
+    if (to == std::string::npos) return false;
+    double setValue = std::atof(w.c_str() + to + 6);
+    return foundValue <= setValue;
+}
+
 class CrossRender : public testing::TestWithParam<std::string> {};
 
 TEST_P(CrossRender, AgreesWithPovray) {
@@ -32,7 +46,8 @@ TEST_P(CrossRender, AgreesWithPovray) {
         EXPECT_TRUE(c.pass) << name << " " << c.name << ": " << c.detail << " (over: " << c.pixelsOver
                             << ", worst " << c.worst << ", zeroset wrong "
                             << c.arbitration.zerosetWrong << ")";
-    for (const std::string &w : out.povWarnings) ADD_FAILURE() << "POV-Ray warning: " << w;
+    for (const std::string &w : out.povWarnings)
+        if (!IsConservativeGradientNote(w)) ADD_FAILURE() << "POV-Ray warning: " << w;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CrossRender, testing::ValuesIn(testing_util::SceneNames()),
