@@ -272,12 +272,25 @@ class PovWriter {
         // matches it: vectors, then angle (rescales direction), then look_at (turns the frame).
         Line(1, "location " + VecText(cam.location));
         Line(1, "direction " + VecText(cam.direction));
+        // An orthographic camera given neither right nor up (nor an angle) has both scaled by
+        // |look_at - location| / |direction| to match the perspective view; since this export
+        // always writes right and up, which turns that rule off in POV-Ray, write them scaled.
+        double orthoScale = 1;
+        if (cam.type == CameraDesc::Type::Orthographic && !cam.angle && !cam.right &&
+            cam.up == Vec3(0, 1, 0)) {
+            const double k1 = Distance(cam.lookAt.value_or(Point3(0, 0, 1)), cam.location);
+            const double k2 = Length(cam.direction);
+            if (k1 > 1e-10 && k2 > 1e-10) orthoScale = k1 / k2;
+        }
         if (cam.right)
             Line(1, "right " + VecText(*cam.right));
+        else if (orthoScale != 1)
+            Line(1, "right x*" + Num(orthoScale) + "*" + std::to_string(opt_.width) + "/" +
+                        std::to_string(opt_.height) + "  // square pixels, orthographic scale");
         else
             Line(1, "right x*" + std::to_string(opt_.width) + "/" + std::to_string(opt_.height) +
                         "  // square pixels");
-        Line(1, "up " + VecText(cam.up));
+        Line(1, "up " + VecText(cam.up * orthoScale));
         Line(1, "sky " + VecText(cam.sky));
         if (cam.angle) Line(1, "angle " + Num(*cam.angle));
         if (!cam.lookAt) {
