@@ -1,5 +1,6 @@
 add_subdirectory(math)
 add_subdirectory(poly)
+add_subdirectory(expr)
 add_subdirectory(solvers)
 add_subdirectory(shapes)
 add_subdirectory(scene)

@@ -2,6 +2,7 @@
 
 #include <type_traits>
 
+#include "core/scene/superquadric_build.h"
 #include "core/shapes/box.h"
 #include "core/shapes/csg.h"
 #include "core/shapes/plane.h"
@@ -76,6 +77,12 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
                 return std::make_unique<Torus>(t, material, solver, d.major, d.minor, d.sheets);
             } else if constexpr (std::is_same_v<T, PolyDesc>) {
                 return std::make_unique<PolySurface>(t, material, solver, Poly3(d.terms), polyBox);
+            } else if constexpr (std::is_same_v<T, SuperellipsoidDesc>) {
+                return BuildSuperellipsoid(d, t, material, solver);
+            } else if constexpr (std::is_same_v<T, RatioquadricDesc>) {
+                return BuildRatioquadric(d, t, material, solver);
+            } else if constexpr (std::is_same_v<T, IsosurfaceDesc>) {
+                return BuildIsosurface(d, t, material, solver);
             } else {
                 std::vector<std::unique_ptr<Shape>> children;
                 for (const ObjectDesc &c : d.children)

@@ -8,4 +8,7 @@ target_sources(zeroset_core PRIVATE
     torus.cpp
     poly_surface.cpp
     csg.cpp
+    isosurface.cpp
+    ratioquadric.cpp
+    superquadric.cpp
 )

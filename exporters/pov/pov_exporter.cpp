@@ -2,6 +2,7 @@
 // (backend/parser/parse.cpp: Parse_Camera, Parse_Object_Mods, Post_Process, Link_To_Frame) and
 // its shapes (backend/shape/*.cpp); see pov_exporter.h for the mapping.
 #include "exporters/pov/pov_exporter.h"
+#include "exporters/pov/superquadric_export.h"
 
 #include <charconv>
 #include <cmath>
@@ -51,6 +52,9 @@ const char *KindName(const ShapeDesc &shape) {
             else if constexpr (std::is_same_v<T, QuadricDesc>) return "quadric";
             else if constexpr (std::is_same_v<T, TorusDesc>) return "torus";
             else if constexpr (std::is_same_v<T, PolyDesc>) return "poly";
+            else if constexpr (std::is_same_v<T, SuperellipsoidDesc>) return "superellipsoid";
+            else if constexpr (std::is_same_v<T, RatioquadricDesc>) return "ratioquadric";
+            else if constexpr (std::is_same_v<T, IsosurfaceDesc>) return "isosurface";
             else {
                 switch (s.op) {
                     case CsgDesc::Op::Union: return "union";
@@ -465,6 +469,20 @@ class PovWriter {
         // Sturm sequences are more robust than POV-Ray's closed-form cubic/quartic solver;
         // degree 5 and up always use them.
         if (n == 3 || n == 4) Line(in + 1, "sturm");
+    }
+
+    // The superquadric family: exporters/pov/superquadric_export.cpp.
+    void Shape(const SuperellipsoidDesc &d, const ObjectDesc &obj, const Context &ctx) {
+        Lines(PovSuperellipsoid(d, obj.loc, {ctx.scale, ctx.exposed}), ctx.indent);
+    }
+    void Shape(const RatioquadricDesc &d, const ObjectDesc &obj, const Context &ctx) {
+        Lines(PovRatioquadric(d, obj.loc, {ctx.scale, ctx.exposed}), ctx.indent);
+    }
+    void Shape(const IsosurfaceDesc &d, const ObjectDesc &obj, const Context &ctx) {
+        Lines(PovIsosurface(d, obj.loc, {ctx.scale, ctx.exposed}), ctx.indent);
+    }
+    void Lines(const PovLines &lines, int indent) {
+        for (const auto &[in, text] : lines) Line(indent + in, text);
     }
 
     void Shape(const CsgDesc &c, const ObjectDesc &obj, const Context &ctx) {

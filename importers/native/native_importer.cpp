@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "core/solvers/root_solver.h"
+#include "importers/native/superquadric_import.h"
 
 namespace zs {
 namespace {
@@ -25,7 +26,8 @@ using Keys = std::initializer_list<const char *>;
 
 const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",      "cylinder",
                          "cone",   "paraboloid", "hyperboloid",  "hyperboloid2", "torus",
-                         "poly",   "union",      "intersection", "difference",   "merge"};
+                         "poly",   "union",      "intersection", "difference",   "merge",
+                         "superellipsoid", "supertorus", "ratioquadric", "isosurface", "batman"};
 const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
                           "clipped_by", "inverse",  "solver"};
 
@@ -499,7 +501,19 @@ class Reader {
             return t;
         }
         if (kind == "poly") return ReadPoly(n);
+        if (IsSuperquadricKind(kind)) return ReadSuperquadricShape(kind, n, SuperquadricHooks());
         return ReadQuadric(kind, n);
+    }
+
+    SuperquadricReaderHooks SuperquadricHooks() const {
+        SuperquadricReaderHooks h;
+        h.number = [this](const YAML::Node &v) { return Number(v); };
+        h.vector = [this](const YAML::Node &v) { return Vector(v); };
+        h.string = [this](const YAML::Node &v) { return String(v); };
+        h.checkKeys = [this](const YAML::Node &m, const std::string &w, Keys k) { CheckKeys(m, w, k); };
+        h.loc = [this](const YAML::Node &v) { return Loc(v); };
+        h.offsetLoc = [this](const YAML::Node &v, size_t o) { return ScalarOffsetLoc(v, o); };
+        return h;
     }
 
     void CheckBox(const BoxDesc &b, const YAML::Node &n) const {

@@ -1,0 +1,1 @@
+target_sources(zeroset_core PRIVATE expr.cpp)

@@ -1,0 +1,399 @@
+#include "core/expr/expr.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace zs {
+
+namespace {
+
+using Op = ExprNode::Op;
+
+struct FunctionInfo {
+    const char *name;
+    Op op;
+    int minArgs, maxArgs;  // maxArgs < 0: any number >= minArgs
+};
+
+const FunctionInfo kFunctions[] = {
+    {"pow", Op::Pow, 2, 2},   {"sqrt", Op::Sqrt, 1, 1}, {"abs", Op::Abs, 1, 1},
+    {"exp", Op::Exp, 1, 1},   {"log", Op::Log, 1, 1},   {"sin", Op::Sin, 1, 1},
+    {"cos", Op::Cos, 1, 1},   {"min", Op::Min, 2, -1},  {"max", Op::Max, 2, -1},
+    {"select", Op::Select, 3, 3},
+};
+
+struct Failure {
+    ExprError e;
+};
+
+class Parser {
+  public:
+    Parser(std::string_view text, const std::map<std::string, double> &constants)
+        : s_(text), constants_(constants) {}
+
+    int ParseAll(std::vector<ExprNode> *nodes) {
+        nodes_ = nodes;
+        Skip();
+        if (pos_ >= s_.size()) Fail(pos_, "the expression is empty");
+        int root = Expr();
+        Skip();
+        if (pos_ < s_.size()) Fail(pos_, "expected an operator or the end, got " + TokenText());
+        return root;
+    }
+
+  private:
+    [[noreturn]] void Fail(size_t at, const std::string &m) { throw Failure{{at, m}}; }
+
+    void Skip() {
+        while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+    }
+    bool Eat(char c) {
+        Skip();
+        if (pos_ < s_.size() && s_[pos_] == c) {
+            ++pos_;
+            return true;
+        }
+        return false;
+    }
+    std::string TokenText() {
+        if (pos_ >= s_.size()) return "the end of the expression";
+        char c = s_[pos_];
+        if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+            size_t e = pos_;
+            while (e < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[e])) || s_[e] == '_'))
+                ++e;
+            return "'" + std::string(s_.substr(pos_, e - pos_)) + "'";
+        }
+        return "'" + std::string(1, c) + "'";
+    }
+    int Add(ExprNode n) {
+        if (nodes_->size() > 100000) Fail(n.offset, "expression too long");
+        nodes_->push_back(n);
+        return int(nodes_->size()) - 1;
+    }
+    int Binary(Op op, int a, int b, size_t at) {
+        ExprNode n;
+        n.op = op;
+        n.a = a;
+        n.b = b;
+        n.offset = at;
+        return Add(n);
+    }
+
+    int Expr() {
+        Skip();
+        size_t at = pos_;
+        int l = Term();
+        for (;;) {
+            Skip();
+            if (Eat('+')) l = Binary(Op::Add, l, Term(), at);
+            else if (Eat('-')) l = Binary(Op::Sub, l, Term(), at);
+            else return l;
+        }
+    }
+    int Term() {
+        Skip();
+        size_t at = pos_;
+        int l = Unary();
+        for (;;) {
+            Skip();
+            if (Eat('*')) l = Binary(Op::Mul, l, Unary(), at);
+            else if (Eat('/')) l = Binary(Op::Div, l, Unary(), at);
+            else return l;
+        }
+    }
+    int Unary() {
+        Skip();
+        size_t at = pos_;
+        if (++depth_ > 200) Fail(at, "expression nested too deeply");
+        int r;
+        if (Eat('-')) r = Binary(Op::Neg, Unary(), -1, at);
+        else if (Eat('+')) r = Unary();
+        else r = Power();
+        --depth_;
+        return r;
+    }
+    int Power() {
+        Skip();
+        size_t at = pos_;
+        int base = Primary();
+        Skip();
+        if (Eat('^')) return Binary(Op::Pow, base, Unary(), at);
+        return base;
+    }
+    int Primary() {
+        Skip();
+        size_t at = pos_;
+        if (pos_ >= s_.size()) Fail(at, "expected a number, a name or '(', got the end of the expression");
+        char c = s_[pos_];
+        if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+            std::string rest(s_.substr(pos_));
+            char *end = nullptr;
+            double v = std::strtod(rest.c_str(), &end);
+            if (end == rest.c_str()) Fail(at, "bad number");
+            pos_ += size_t(end - rest.c_str());
+            ExprNode n;
+            n.value = v;
+            n.offset = at;
+            return Add(n);
+        }
+        if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+            size_t e = pos_;
+            while (e < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[e])) || s_[e] == '_'))
+                ++e;
+            std::string name(s_.substr(pos_, e - pos_));
+            pos_ = e;
+            Skip();
+            if (pos_ < s_.size() && s_[pos_] == '(') {
+                ++pos_;
+                return Call(name, at);
+            }
+            ExprNode n;
+            n.offset = at;
+            if (name == "x") n.op = Op::X;
+            else if (name == "y") n.op = Op::Y;
+            else if (name == "z") n.op = Op::Z;
+            else if (name == "pi") n.value = 3.14159265358979323846;
+            else if (auto it = constants_.find(name); it != constants_.end()) n.value = it->second;
+            else {
+                for (const FunctionInfo &f : kFunctions)
+                    if (name == f.name) Fail(at, "function '" + name + "' needs arguments in ()");
+                Fail(at, "unknown name '" + name + "' (expected x, y, z, pi or a constant)");
+            }
+            return Add(n);
+        }
+        if (Eat('(')) {
+            int r = Expr();
+            if (!Eat(')')) Fail(pos_, "expected ')', got " + TokenText());
+            return r;
+        }
+        Fail(at, "expected a number, a name or '(', got " + TokenText());
+    }
+    int Call(const std::string &name, size_t at) {
+        const FunctionInfo *fn = nullptr;
+        for (const FunctionInfo &f : kFunctions)
+            if (name == f.name) fn = &f;
+        if (!fn) {
+            std::string known;
+            for (const FunctionInfo &f : kFunctions) known += std::string(known.empty() ? "" : ", ") + f.name;
+            Fail(at, "unknown function '" + name + "' (known: " + known + ")");
+        }
+        std::vector<int> args;
+        Skip();
+        if (!Eat(')')) {
+            for (;;) {
+                args.push_back(Expr());
+                if (Eat(',')) continue;
+                if (Eat(')')) break;
+                Fail(pos_, "expected ',' or ')' in the arguments of '" + name + "', got " + TokenText());
+            }
+        }
+        int n = int(args.size());
+        if (n < fn->minArgs || (fn->maxArgs >= 0 && n > fn->maxArgs)) {
+            std::string want = fn->maxArgs < 0 ? "at least " + std::to_string(fn->minArgs)
+                                                : std::to_string(fn->minArgs);
+            Fail(at, "'" + name + "' takes " + want + " argument" + (fn->minArgs == 1 ? "" : "s") +
+                         ", got " + std::to_string(n));
+        }
+        if (fn->op == Op::Min || fn->op == Op::Max) {
+            int l = args[0];
+            for (int i = 1; i < n; ++i) l = Binary(fn->op, l, args[size_t(i)], at);
+            return l;
+        }
+        ExprNode node;
+        node.op = fn->op;
+        node.offset = at;
+        node.a = args[0];
+        if (n > 1) node.b = args[1];
+        if (n > 2) node.c = args[2];
+        return Add(node);
+    }
+
+    std::string_view s_;
+    const std::map<std::string, double> &constants_;
+    std::vector<ExprNode> *nodes_ = nullptr;
+    size_t pos_ = 0;
+    int depth_ = 0;
+};
+
+bool IsConst(const std::vector<ExprNode> &n, int i) { return n[size_t(i)].op == Op::Const; }
+
+}  // namespace
+
+std::string ExprNumber(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+std::variant<ExprProgram, ExprError> ParseExpression(std::string_view text,
+                                                     const std::map<std::string, double> &constants) {
+    ExprProgram p;
+    p.text_ = std::string(text);
+    try {
+        Parser parser(text, constants);
+        p.root_ = parser.ParseAll(&p.nodes_);
+        p.Compile();
+    } catch (const Failure &f) {
+        return f.e;
+    }
+    return p;
+}
+
+void ExprProgram::Compile() {
+    code_.clear();
+    int depth = 0, maxDepth = 0;
+    auto push = [&](Instr in, int delta) {
+        code_.push_back(in);
+        depth += delta;
+        maxDepth = std::max(maxDepth, depth);
+    };
+    // Post-order emission; the stack effect of each op is its push minus its pops.
+    auto emit = [&](auto &&self, int i) -> void {
+        const ExprNode &n = nodes_[size_t(i)];
+        switch (n.op) {
+            case Op::Const: push({Op::Const, 0, n.value}, 1); return;
+            case Op::X: case Op::Y: case Op::Z: push({n.op, 0, 0}, 1); return;
+            case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Min: case Op::Max:
+                self(self, n.a);
+                self(self, n.b);
+                push({n.op, 0, 0}, -1);
+                return;
+            case Op::Pow:
+                self(self, n.a);
+                if (IsConst(nodes_, n.b)) {
+                    double e = nodes_[size_t(n.b)].value;
+                    bool integer = e == std::floor(e) && std::abs(e) <= 64;
+                    push({Op::Pow, integer ? 2 : 1, e}, 0);
+                } else {
+                    self(self, n.b);
+                    push({Op::Pow, 0, 0}, -1);
+                }
+                return;
+            case Op::Select:
+                self(self, n.a);
+                self(self, n.b);
+                self(self, n.c);
+                push({Op::Select, 0, 0}, -2);
+                return;
+            default:
+                self(self, n.a);
+                push({n.op, 0, 0}, 0);
+                return;
+        }
+    };
+    emit(emit, root_);
+    if (maxDepth > kMaxStack)
+        throw Failure{{0, "expression needs " + std::to_string(maxDepth) +
+                              " stack slots, above the limit " + std::to_string(kMaxStack)}};
+}
+
+Vec3 ExprProgram::Gradient(const Point3 &p) const {
+    using D = Dual<double>;
+    D x{p.x, 0}, y{p.y, 0}, z{p.z, 0};
+    Vec3 g;
+    x.d = 1;
+    g.x = Eval<D>(x, y, z).d;
+    x.d = 0;
+    y.d = 1;
+    g.y = Eval<D>(x, y, z).d;
+    y.d = 0;
+    z.d = 1;
+    g.z = Eval<D>(x, y, z).d;
+    return g;
+}
+
+double ExprProgram::GradientBound(const Interval &x, const Interval &y, const Interval &z) const {
+    using D = Dual<Interval>;
+    D dx{x, 0.0}, dy{y, 0.0}, dz{z, 0.0};
+    double s = 0;
+    for (int k = 0; k < 3; ++k) {
+        dx.d = k == 0 ? 1.0 : 0.0;
+        dy.d = k == 1 ? 1.0 : 0.0;
+        dz.d = k == 2 ? 1.0 : 0.0;
+        D r = Eval<D>(dx, dy, dz);
+        if (r.v.IsEmpty()) continue;  // undefined on the whole box: no surface there
+        if (r.d.IsEmpty()) return kInf;
+        double m = r.d.Mag();
+        s += m * m;
+    }
+    return std::sqrt(s);
+}
+
+std::string ExprProgram::ToPov() const {
+    auto print = [&](auto &&self, int i) -> std::string {
+        const ExprNode &n = nodes_[size_t(i)];
+        auto A = [&] { return self(self, n.a); };
+        auto B = [&] { return self(self, n.b); };
+        switch (n.op) {
+            case Op::Const: return n.value < 0 ? "(" + ExprNumber(n.value) + ")" : ExprNumber(n.value);
+            case Op::X: return "x";
+            case Op::Y: return "y";
+            case Op::Z: return "z";
+            case Op::Add: return "(" + A() + " + " + B() + ")";
+            case Op::Sub: return "(" + A() + " - " + B() + ")";
+            case Op::Mul: return "(" + A() + "*" + B() + ")";
+            case Op::Div: return "(" + A() + "/" + B() + ")";
+            case Op::Neg: return "(-" + A() + ")";
+            case Op::Pow: return "pow(" + A() + ", " + B() + ")";
+            case Op::Sqrt: return "sqrt(" + A() + ")";
+            case Op::Abs: return "abs(" + A() + ")";
+            case Op::Exp: return "exp(" + A() + ")";
+            case Op::Log: return "ln(" + A() + ")";
+            case Op::Sin: return "sin(" + A() + ")";
+            case Op::Cos: return "cos(" + A() + ")";
+            case Op::Min: return "min(" + A() + ", " + B() + ")";
+            case Op::Max: return "max(" + A() + ", " + B() + ")";
+            case Op::Select:
+                return "select(" + A() + ", " + B() + ", " + self(self, n.c) + ")";
+        }
+        return "0";
+    };
+    return print(print, root_);
+}
+
+std::optional<Poly3> ExprProgram::ToPoly() const {
+    auto conv = [&](auto &&self, int i) -> std::optional<Poly3> {
+        const ExprNode &n = nodes_[size_t(i)];
+        auto constant = [](double c) { return Poly3({Monomial{0, 0, 0, c}}); };
+        switch (n.op) {
+            case Op::Const: return constant(n.value);
+            case Op::X: return Poly3({Monomial{1, 0, 0, 1}});
+            case Op::Y: return Poly3({Monomial{0, 1, 0, 1}});
+            case Op::Z: return Poly3({Monomial{0, 0, 1, 1}});
+            case Op::Add: case Op::Sub: case Op::Mul: {
+                auto a = self(self, n.a), b = self(self, n.b);
+                if (!a || !b) return std::nullopt;
+                if (n.op == Op::Add) return *a + *b;
+                if (n.op == Op::Sub) return *a - *b;
+                if (a->Degree() + b->Degree() > 16) return std::nullopt;
+                return *a * *b;
+            }
+            case Op::Neg: {
+                auto a = self(self, n.a);
+                if (!a) return std::nullopt;
+                return constant(0) - *a;
+            }
+            case Op::Div: {
+                if (!IsConst(nodes_, n.b) || nodes_[size_t(n.b)].value == 0) return std::nullopt;
+                auto a = self(self, n.a);
+                if (!a) return std::nullopt;
+                return *a * constant(1 / nodes_[size_t(n.b)].value);
+            }
+            case Op::Pow: {
+                if (!IsConst(nodes_, n.b)) return std::nullopt;
+                double e = nodes_[size_t(n.b)].value;
+                if (e != std::floor(e) || e < 0 || e > 16) return std::nullopt;
+                auto a = self(self, n.a);
+                if (!a || a->Degree() * int(e) > 16) return std::nullopt;
+                return a->Pow(int(e));
+            }
+            default: return std::nullopt;
+        }
+    };
+    return conv(conv, root_);
+}
+
+}  // namespace zs

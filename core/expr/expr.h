@@ -1,0 +1,143 @@
+// A small expression language for isosurfaces: F(x, y, z) written as text, like POV-Ray's
+// function { } bodies. Grammar (precedence climbing, right-associative ^):
+//   expr    := term (('+' | '-') term)*
+//   term    := unary (('*' | '/') unary)*
+//   unary   := ('-' | '+') unary | power
+//   power   := primary ('^' unary)?
+//   primary := number | name | name '(' expr (',' expr)* ')' | '(' expr ')'
+// Names: x, y, z, pi and caller-given constants. Functions: pow(a,b), sqrt, abs, exp, log, sin,
+// cos, min(a,b,...), max(a,b,...), select(a,b,c) = a < 0 ? b : c (POV-Ray's).
+// The parsed program evaluates on doubles, intervals (an enclosure of F over a box) and duals
+// (a directional derivative), all from one templated stack machine that allocates nothing.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "core/expr/dual.h"
+#include "core/math/interval.h"
+#include "core/poly/poly3.h"
+
+namespace zs {
+
+struct ExprNode {
+    enum class Op {
+        Const, X, Y, Z, Add, Sub, Mul, Div, Neg, Pow, Sqrt, Abs, Exp, Log, Sin, Cos, Min, Max,
+        Select
+    };
+    Op op = Op::Const;
+    double value = 0;  // Const
+    int a = -1, b = -1, c = -1;
+    size_t offset = 0;  // where it starts in the text
+};
+
+// A syntax or semantic error: `offset` is the 0-based byte offset in the text.
+struct ExprError {
+    size_t offset = 0;
+    std::string message;
+};
+
+class ExprProgram {
+  public:
+    static constexpr int kMaxStack = 48;
+
+    const std::vector<ExprNode> &Nodes() const { return nodes_; }
+    int Root() const { return root_; }
+    const std::string &Text() const { return text_; }
+
+    // F at a point, over a box (x, y, z intervals), or with a directional derivative.
+    template <class T>
+    T Eval(const T &x, const T &y, const T &z) const;
+
+    double operator()(const Point3 &p) const { return Eval<double>(p.x, p.y, p.z); }
+    Vec3 Gradient(const Point3 &p) const;
+    // An enclosure of |∇F| over the box (may be +inf where the gradient is unbounded).
+    double GradientBound(const Interval &x, const Interval &y, const Interval &z) const;
+
+    // The expression written in POV-Ray's function syntax (pow for ^, no user constants).
+    std::string ToPov() const;
+    // The polynomial it is, if it is one (+, -, *, / by a constant, integer powers >= 0).
+    std::optional<Poly3> ToPoly() const;
+
+  private:
+    friend std::variant<ExprProgram, ExprError> ParseExpression(
+        std::string_view, const std::map<std::string, double> &);
+    struct Instr {
+        ExprNode::Op op;
+        int n = 0;        // PowInt exponent; or 1 when the power's exponent is a real constant
+        double value = 0;
+    };
+    void Compile();
+    std::vector<ExprNode> nodes_;
+    int root_ = -1;
+    std::vector<Instr> code_;
+    std::string text_;
+};
+
+std::variant<ExprProgram, ExprError> ParseExpression(
+    std::string_view text, const std::map<std::string, double> &constants = {});
+
+// Exact decimal text of a double for generated expressions.
+std::string ExprNumber(double v);
+
+// ---- the evaluator ---------------------------------------------------------------------------
+
+namespace expr_detail {
+template <class T>
+struct Ops {
+    static T C(double v) { return T(v); }
+};
+template <class T>
+struct Ops<Dual<T>> {
+    static Dual<T> C(double v) { return {T(v), T(0.0)}; }
+};
+}  // namespace expr_detail
+
+template <class T>
+T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
+    using namespace num;
+    T st[kMaxStack];
+    int sp = 0;
+    for (const Instr &in : code_) {
+        switch (in.op) {
+            case ExprNode::Op::Const: st[sp++] = expr_detail::Ops<T>::C(in.value); break;
+            case ExprNode::Op::X: st[sp++] = x; break;
+            case ExprNode::Op::Y: st[sp++] = y; break;
+            case ExprNode::Op::Z: st[sp++] = z; break;
+            case ExprNode::Op::Add: --sp; st[sp - 1] = st[sp - 1] + st[sp]; break;
+            case ExprNode::Op::Sub: --sp; st[sp - 1] = st[sp - 1] - st[sp]; break;
+            case ExprNode::Op::Mul: --sp; st[sp - 1] = st[sp - 1] * st[sp]; break;
+            case ExprNode::Op::Div: --sp; st[sp - 1] = st[sp - 1] / st[sp]; break;
+            case ExprNode::Op::Neg: st[sp - 1] = -st[sp - 1]; break;
+            case ExprNode::Op::Pow:
+                if (in.n == 0) {  // a variable exponent: exp(b log a)
+                    --sp;
+                    st[sp - 1] = Exp(st[sp] * Log(st[sp - 1]));
+                } else if (in.n == 1) {
+                    st[sp - 1] = PowReal(st[sp - 1], in.value);
+                } else {
+                    st[sp - 1] = PowInt(st[sp - 1], int(in.value));
+                }
+                break;
+            case ExprNode::Op::Sqrt: st[sp - 1] = Sqrt(st[sp - 1]); break;
+            case ExprNode::Op::Abs: st[sp - 1] = Abs(st[sp - 1]); break;
+            case ExprNode::Op::Exp: st[sp - 1] = Exp(st[sp - 1]); break;
+            case ExprNode::Op::Log: st[sp - 1] = Log(st[sp - 1]); break;
+            case ExprNode::Op::Sin: st[sp - 1] = Sin(st[sp - 1]); break;
+            case ExprNode::Op::Cos: st[sp - 1] = Cos(st[sp - 1]); break;
+            case ExprNode::Op::Min: --sp; st[sp - 1] = Min(st[sp - 1], st[sp]); break;
+            case ExprNode::Op::Max: --sp; st[sp - 1] = Max(st[sp - 1], st[sp]); break;
+            case ExprNode::Op::Select:
+                sp -= 2;
+                st[sp - 1] = Select(st[sp - 1], st[sp], st[sp + 1]);
+                break;
+        }
+    }
+    return st[0];
+}
+
+}  // namespace zs

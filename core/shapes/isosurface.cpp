@@ -1,0 +1,154 @@
+#include "core/shapes/isosurface.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/shapes/ray_condition.h"
+
+namespace zs {
+
+IsoSurface::IsoSurface(const Transform &renderFromObject, const Material *material,
+                       const RootSolver *solver, std::shared_ptr<const ExprProgram> f,
+                       const Bounds3 &box, double threshold, std::vector<Vec3> splitNormals)
+    : ObjectShape(renderFromObject, material, solver),
+      f_(std::move(f)),
+      box_(box),
+      threshold_(threshold),
+      split_(std::move(splitNormals)) {}
+
+namespace {
+
+struct Piece {
+    double a, b;
+    double ga, gb;
+    int depth;
+};
+
+}  // namespace
+
+double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b,
+                          bool insideAtA) const {
+    // Newton from the midpoint, each step kept inside the bracket; the bracket shrinks by the sign
+    // of every evaluation, so the worst case is bisection.
+    double x = 0.5 * (a + b);
+    for (int i = 0; i < 80 && b - a > 1e-15 * (std::abs(a) + std::abs(b)) + 1e-300; ++i) {
+        using D = Dual<double>;
+        D X{o.x + x * d.x, d.x}, Y{o.y + x * d.y, d.y}, Z{o.z + x * d.z, d.z};
+        D g = f_->Eval<D>(X, Y, Z);
+        double gv = g.v - threshold_;
+        if (gv == 0) return x;
+        bool in = gv < 0;
+        if (in == insideAtA) a = x;
+        else b = x;
+        double nx = (std::isfinite(g.d) && g.d != 0) ? x - gv / g.d : 0.5 * (a + b);
+        if (!(nx > a && nx < b)) nx = 0.5 * (a + b);
+        // Newton that stalls (steps less than halving the bracket twice in a row) gives way.
+        if (i % 4 == 3) nx = 0.5 * (a + b);
+        x = nx;
+    }
+    return 0.5 * (a + b);
+}
+
+int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss,
+                       int maxCount) const {
+    auto g = [&](double s) { return (*f_)(o + d * s) - threshold_; };
+    Piece stack[kMaxDepth + 2];
+    int sp = 0;
+    stack[sp++] = {a, b, g(a), g(b), 0};
+    int n = 0;
+    const double minWidth = (b - a) * std::ldexp(1.0, -kMaxDepth);
+    while (sp > 0 && n < maxCount) {
+        Piece p = stack[--sp];
+        using DI = Dual<Interval>;
+        Interval s(p.a, p.b);
+        DI X{Interval(o.x) + s * Interval(d.x), Interval(d.x)};
+        DI Y{Interval(o.y) + s * Interval(d.y), Interval(d.y)};
+        DI Z{Interval(o.z) + s * Interval(d.z), Interval(d.z)};
+        DI e = f_->Eval<DI>(X, Y, Z);
+        Interval v = e.v - Interval(threshold_);
+        if (v.IsEmpty() || v.lo > 0 || v.hi < 0) continue;
+        bool inA = p.ga < 0, inB = p.gb < 0;
+        bool monotone = !e.d.IsEmpty() && (e.d.lo > 0 || e.d.hi < 0);
+        if (monotone || p.depth >= kMaxDepth || p.b - p.a <= minWidth) {
+            if (inA != inB) ss[n++] = Refine(o, d, p.a, p.b, inA);
+            continue;
+        }
+        double m = 0.5 * (p.a + p.b);
+        double gm = g(m);
+        // Far half first, so the near half is searched first.
+        stack[sp++] = {m, p.b, gm, p.gb, p.depth + 1};
+        stack[sp++] = {p.a, m, p.ga, gm, p.depth + 1};
+    }
+    return n;
+}
+
+int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const {
+    double lo = tMin, hi = tMax;
+    if (!box_.IsFinite() || !ClipToBounds(r, box_, &lo, &hi)) return 0;
+    // Cut points: the planes where F has kinks, so the pieces between are smooth.
+    double cuts[24];
+    int nc = 0;
+    cuts[nc++] = lo;
+    for (const Vec3 &nrm : split_) {
+        double den = Dot(nrm, r.d);
+        if (den == 0 || nc >= 15) continue;
+        double t = -Dot(nrm, r.o) / den;
+        if (t > lo && t < hi) cuts[nc++] = t;
+    }
+    std::sort(cuts + 1, cuts + nc);
+    cuts[nc++] = hi;
+    const Point3 o = r(lo);
+    int n = 0;
+    // The solid is the box ∩ {F < threshold} (POV-Ray's closed isosurface): where F is negative
+    // on the container, its faces are surface too.
+    if (lo > tMin && Value(o) < 0 && maxCount > 0) ts[n++] = lo;
+    for (int i = 0; i + 1 < nc && n < maxCount; ++i) {
+        double a = cuts[i] - lo, b = cuts[i + 1] - lo;
+        if (!(b > a)) continue;
+        double ss[HitList::kCapacity];
+        int m = Search(o, r.d, a, b, ss, std::min(maxCount - n, HitList::kCapacity));
+        for (int k = 0; k < m; ++k) {
+            double t = lo + ss[k];
+            if (t > tMin && t < tMax && (n == 0 || t > ts[n - 1])) ts[n++] = t;
+        }
+    }
+    if (hi < tMax && n < maxCount && Value(r(hi)) < 0 && (n == 0 || hi > ts[n - 1])) ts[n++] = hi;
+    return n;
+}
+
+std::optional<double> IsoSurface::ObjIntersect(const Ray &r, double tMin, double tMax) const {
+    double t;
+    if (Crossings(r, tMin, tMax, &t, 1) == 0) return std::nullopt;
+    return t;
+}
+
+int IsoSurface::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
+                                    int maxCount) const {
+    return Crossings(r, tMin, tMax, ts, maxCount);
+}
+
+bool IsoSurface::ObjInside(const Point3 &p) const { return box_.Inside(p) && Value(p) < 0; }
+
+Normal3 IsoSurface::ObjGradient(const Point3 &p) const {
+    // On a container face where F is clearly negative the face is the surface.
+    Vec3 size = box_.Diagonal();
+    double tol = 1e-7 * MaxComponent(size);
+    if (Value(p) < -1e-6 * MaxComponent(size)) {
+        for (int i = 0; i < 3; ++i) {
+            Vec3 n(0, 0, 0);
+            if (std::abs(p[i] - box_.pMin[i]) <= tol) n[i] = -1;
+            else if (std::abs(p[i] - box_.pMax[i]) <= tol) n[i] = 1;
+            if (n[i] != 0) return n;
+        }
+    }
+    return f_->Gradient(p);
+}
+
+double IsoSurface::ObjError(const Point3 &p) const {
+    // The interval value at the point bounds the rounding error of evaluating F there.
+    Interval v = f_->Eval<Interval>(Interval(p.x), Interval(p.y), Interval(p.z));
+    double err = v.IsEmpty() ? 0 : v.Width();
+    return ResidualError(std::abs(Value(p)), err, Length(ObjGradient(p)), p);
+}
+
+}  // namespace zs

@@ -1,0 +1,54 @@
+// Isosurface F(p) = threshold of an expression (core/expr/expr.h) inside a box, intersected by
+// interval arithmetic: the ray's segment in the box (cut further at caller-given planes through the
+// origin, where F has kinks) is subdivided recursively; a piece whose interval enclosure of
+// F(o + t d) excludes 0 is discarded, a piece on which the enclosure of dF/dt excludes 0 is
+// monotone and holds a root exactly when its end values differ in sign, and that root is refined
+// by Newton steps safeguarded by bisection. No Lipschitz constant is asked of the user.
+// Source: D. Mitchell, "Robust ray intersection with interval arithmetic" (Graphics Interface
+// 1990); A. Knoll et al., "Fast ray tracing of arbitrary implicit surfaces with interval and
+// affine arithmetic" (CGF 2009).
+// Guarantee: every sign change of F along the ray is found, except pairs of crossings closer than
+// 2^-kMaxDepth of the piece's length (features thinner than that, or exact tangencies).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/expr/expr.h"
+#include "core/shapes/shape.h"
+
+namespace zs {
+
+class IsoSurface : public ObjectShape {
+  public:
+    static constexpr int kMaxDepth = 34;
+
+    IsoSurface(const Transform &renderFromObject, const Material *material,
+               const RootSolver *solver, std::shared_ptr<const ExprProgram> f, const Bounds3 &box,
+               double threshold, std::vector<Vec3> splitNormals = {});
+
+    // Object-space crossings of the ray with tMin < t < tMax, ascending; stops after maxCount.
+    int Crossings(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const;
+    double Value(const Point3 &p) const { return (*f_)(p) - threshold_; }
+
+  protected:
+    Bounds3 ObjBounds() const override { return box_; }
+    std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const override;
+    int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
+                            int maxCount) const override;
+    bool ObjInside(const Point3 &p) const override;
+    Normal3 ObjGradient(const Point3 &p) const override;
+    double ObjError(const Point3 &p) const override;
+
+  private:
+    // Crossings in [a, b] along o + s d (s relative to the shifted origin).
+    int Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss, int maxCount) const;
+    double Refine(const Point3 &o, const Vec3 &d, double a, double b, bool insideAtA) const;
+
+    std::shared_ptr<const ExprProgram> f_;
+    Bounds3 box_;
+    double threshold_;
+    std::vector<Vec3> split_;
+};
+
+}  // namespace zs

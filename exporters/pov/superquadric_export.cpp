@@ -1,0 +1,123 @@
+#include "exporters/pov/superquadric_export.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "core/shapes/superquadric.h"
+
+namespace zs {
+
+namespace {
+
+std::string Num(double v) {
+    if (v == 0) return "0";
+    char buf[64];
+    auto res = std::to_chars(buf, buf + sizeof(buf), v);
+    return std::string(buf, res.ptr);
+}
+std::string VecText(const Vec3 &v) {
+    return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">";
+}
+
+// The largest finite enclosure over the cell's parts; the volume of parts whose enclosure stays
+// unbounded after `refine` splits goes to *unbounded.
+double CellBound(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi, int refine, double vol,
+                 double *unbounded) {
+    double g = f.GradientBound({lo.x, hi.x}, {lo.y, hi.y}, {lo.z, hi.z});
+    if (std::isfinite(g)) return g;
+    if (refine == 0) {
+        *unbounded += vol;
+        return 0;
+    }
+    Vec3 m = (lo + hi) * 0.5;
+    double best = 0;
+    for (int i = 0; i < 8; ++i) {
+        Vec3 a((i & 1) ? m.x : lo.x, (i & 2) ? m.y : lo.y, (i & 4) ? m.z : lo.z);
+        Vec3 b((i & 1) ? hi.x : m.x, (i & 2) ? hi.y : m.y, (i & 4) ? hi.z : m.z);
+        best = std::max(best, CellBound(f, a, b, refine - 1, vol / 8, unbounded));
+    }
+    return best;
+}
+
+PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 &lo,
+                  const Vec3 &hi, double threshold, const FileLoc &loc, const PovShapeContext &ctx,
+                  const std::string &note) {
+    (void)loc;
+    PovLines out;
+    double unbounded = 0, finite = 0;
+    double g = GradientBoundOverBox(f, lo, hi, 24, 3, &unbounded, &finite);
+    std::string gradNote;
+    if (!std::isfinite(g)) {
+        // The gradient is unbounded somewhere (a vertical tangent, a power below 1): no finite
+        // max_gradient is safe there; the bound holds on the rest, and the comment says so.
+        g = finite;
+        gradNote = "  // NOT safe in " + Num(unbounded * 100) +
+                   "% of the box, where |grad F| is unbounded";
+    } else {
+        gradNote = "  // interval bound of |grad F| over the container (safe)";
+    }
+    g = std::max(g * 1.01, 1e-3);
+    out.push_back({0, "isosurface {" + (note.empty() ? "" : "  // " + note)});
+    out.push_back({1, "function { " + function + " }"});
+    out.push_back({1, "contained_by { box { " + VecText(lo) + ", " + VecText(hi) + " } }"});
+    if (threshold != 0) out.push_back({1, "threshold " + Num(threshold)});
+    double size = std::max(hi.x - lo.x, std::max(hi.y - lo.y, hi.z - lo.z));
+    out.push_back({1, "accuracy " + Num(1e-6 * size * ctx.scale)});
+    out.push_back({1, "max_gradient " + Num(g) + gradNote});
+    if (ctx.exposed) out.push_back({1, "all_intersections"});
+    return out;
+}
+
+}  // namespace
+
+double GradientBoundOverBox(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi, int cells,
+                            int refine, double *unboundedVolume, double *finitePart) {
+    double unbounded = 0, best = 0;
+    Vec3 size = hi - lo;
+    const int n = cells;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < n; ++k) {
+                Vec3 a = lo + Vec3(size.x * i / n, size.y * j / n, size.z * k / n);
+                Vec3 b = lo + Vec3(size.x * (i + 1) / n, size.y * (j + 1) / n,
+                                   size.z * (k + 1) / n);
+                best = std::max(best, CellBound(f, a, b, refine, 1.0 / (n * n * n), &unbounded));
+            }
+    if (unboundedVolume) *unboundedVolume = unbounded;
+    if (finitePart) *finitePart = best;
+    return unbounded > 0 ? kInf : best;
+}
+
+PovLines PovSuperellipsoid(const SuperellipsoidDesc &d, const FileLoc &, const PovShapeContext &) {
+    PovLines out;
+    out.push_back({0, "superellipsoid {"});
+    out.push_back({1, "<" + Num(d.e) + ", " + Num(d.n) + ">"});
+    if (!(d.radii == Vec3(1, 1, 1))) out.push_back({1, "scale " + VecText(d.radii)});
+    return out;
+}
+
+PovLines PovRatioquadric(const RatioquadricDesc &d, const FileLoc &loc,
+                         const PovShapeContext &ctx) {
+    auto parsed = ParseExpression(RatioquadricExpression(d));
+    const ExprProgram &f = std::get<ExprProgram>(parsed);
+    Bounds3 b = RatioquadricBox(d);
+    Vec3 margin = b.Diagonal() * 0.005;
+    return IsoLines(f.ToPov(), f, b.pMin - margin, b.pMax + margin, 0, loc, ctx,
+                    d.kind == RatioquadricDesc::Kind::Ellipsoid ? "ratio-ellipsoid"
+                                                                : "ratio-toroid");
+}
+
+PovLines PovIsosurface(const IsosurfaceDesc &d, const FileLoc &loc, const PovShapeContext &ctx) {
+    std::shared_ptr<const ExprProgram> f = d.program;
+    if (!f) {
+        auto parsed = ParseExpression(d.expression, d.constants);
+        if (const auto *e = std::get_if<ExprError>(&parsed))
+            throw SceneError(loc, "isosurface expression: " + e->message);
+        f = std::make_shared<const ExprProgram>(std::get<ExprProgram>(std::move(parsed)));
+    }
+    std::string note = d.form;
+    for (const auto &[k, v] : d.params) note += " " + k + "=" + Num(v);
+    return IsoLines(f->ToPov(), *f, d.boxMin, d.boxMax, d.threshold, loc, ctx, note);
+}
+
+}  // namespace zs

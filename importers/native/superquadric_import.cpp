@@ -1,0 +1,159 @@
+#include "importers/native/superquadric_import.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/expr/expr.h"
+#include "core/shapes/superquadric.h"
+
+namespace zs {
+
+namespace {
+
+std::string Num(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+}
+
+struct Reader {
+    const SuperquadricReaderHooks &h;
+
+    [[noreturn]] void Fail(const YAML::Node &n, const std::string &m) const {
+        throw SceneError(h.loc(n), m);
+    }
+    double Positive(const YAML::Node &n, const char *what) const {
+        double v = h.number(n);
+        if (!(v > 0) || !std::isfinite(v)) Fail(n, std::string(what) + " must be > 0, got " + Num(v));
+        return v;
+    }
+    // Exponents: POV-Ray accepts any positive value; below 1e-3 the powers overflow doubles.
+    double Exponent(const YAML::Node &n, const char *what) const {
+        double v = h.number(n);
+        if (!(v >= 1e-3 && v <= 100))
+            Fail(n, std::string(what) + " must be in [0.001, 100], got " + Num(v));
+        return v;
+    }
+    Vec3 Radii(const YAML::Node &n) const {
+        Vec3 v = h.vector(n);
+        if (!(v.x > 0 && v.y > 0 && v.z > 0) || !std::isfinite(v.x + v.y + v.z))
+            Fail(n, "radii must be positive");
+        return v;
+    }
+
+    SuperellipsoidDesc Superellipsoid(const YAML::Node &n) const {
+        h.checkKeys(n, "'superellipsoid'", {"e", "n", "radii"});
+        SuperellipsoidDesc d;
+        if (const YAML::Node v = n["e"]; v.IsDefined()) d.e = Exponent(v, "e");
+        if (const YAML::Node v = n["n"]; v.IsDefined()) d.n = Exponent(v, "n");
+        if (const YAML::Node v = n["radii"]; v.IsDefined()) d.radii = Radii(v);
+        return d;
+    }
+
+    IsosurfaceDesc Supertorus(const YAML::Node &n) const {
+        h.checkKeys(n, "'supertorus'", {"major", "minor", "e", "n"});
+        double R = 1, r = 0.25, e = 1, en = 1;
+        if (const YAML::Node v = n["major"]; v.IsDefined()) R = Positive(v, "major");
+        if (const YAML::Node v = n["minor"]; v.IsDefined()) r = Positive(v, "minor");
+        if (const YAML::Node v = n["e"]; v.IsDefined()) e = Exponent(v, "e");
+        if (const YAML::Node v = n["n"]; v.IsDefined()) en = Exponent(v, "n");
+        if (!(r < R)) Fail(n, "supertorus needs minor < major (a ring), got " + Num(r) + " >= " + Num(R));
+        IsosurfaceDesc d = SupertorusIsosurface(R, r, e, en);
+        Compile(d, n);
+        return d;
+    }
+
+    RatioquadricDesc Ratioquadric(const YAML::Node &n) const {
+        h.checkKeys(n, "'ratioquadric'", {"shape", "e", "n", "radii", "major", "minor"});
+        RatioquadricDesc d;
+        if (const YAML::Node v = n["shape"]; v.IsDefined()) {
+            std::string s = h.string(v);
+            if (s == "ellipsoid") d.kind = RatioquadricDesc::Kind::Ellipsoid;
+            else if (s == "toroid") d.kind = RatioquadricDesc::Kind::Toroid;
+            else Fail(v, "unknown ratioquadric shape '" + s + "' (expected: ellipsoid, toroid)");
+        }
+        bool toroid = d.kind == RatioquadricDesc::Kind::Toroid;
+        if (const YAML::Node v = n["e"]; v.IsDefined()) d.e = Exponent(v, "e");
+        if (const YAML::Node v = n["n"]; v.IsDefined()) d.n = Exponent(v, "n");
+        if (const YAML::Node v = n["radii"]; v.IsDefined()) {
+            if (toroid) Fail(v, "'radii' is for shape: ellipsoid (a toroid has major and minor)");
+            d.radii = Radii(v);
+        }
+        for (const char *k : {"major", "minor"})
+            if (const YAML::Node v = n[k]; v.IsDefined()) {
+                if (!toroid) Fail(v, std::string("'") + k + "' is for shape: toroid");
+                (std::string(k) == "major" ? d.major : d.minor) = Positive(v, k);
+            }
+        if (toroid && !(d.minor < d.major))
+            Fail(n, "ratioquadric toroid needs minor < major, got " + Num(d.minor) + " >= " +
+                        Num(d.major));
+        return d;
+    }
+
+    IsosurfaceDesc Isosurface(const YAML::Node &n) const {
+        h.checkKeys(n, "'isosurface'", {"function", "constants", "contained_by", "threshold"});
+        IsosurfaceDesc d;
+        const YAML::Node fn = n["function"];
+        if (!fn.IsDefined()) Fail(n, "'isosurface' needs a 'function' (an expression in x, y, z)");
+        if (const YAML::Node c = n["constants"]; c.IsDefined()) {
+            if (!c.IsMap()) Fail(c, "'constants' must be a map of names to numbers");
+            for (const auto &kv : c) {
+                std::string name = h.string(kv.first);
+                if (name == "x" || name == "y" || name == "z" || name == "pi")
+                    Fail(kv.first, "constant '" + name + "' would hide a built-in name");
+                d.constants[name] = h.number(kv.second);
+            }
+        }
+        if (const YAML::Node b = n["contained_by"]; b.IsDefined()) {
+            if (!b.IsSequence() || b.size() != 2)
+                Fail(b, "'contained_by' is a box: [corner1, corner2]");
+            Vec3 c1 = h.vector(b[0]), c2 = h.vector(b[1]);
+            d.boxMin = Min(c1, c2);
+            d.boxMax = Max(c1, c2);
+            if (!(d.boxMin.x < d.boxMax.x && d.boxMin.y < d.boxMax.y && d.boxMin.z < d.boxMax.z))
+                Fail(b, "'contained_by' box is flat");
+        }
+        if (const YAML::Node v = n["threshold"]; v.IsDefined()) d.threshold = h.number(v);
+        d.expression = h.string(fn);
+        auto parsed = ParseExpression(d.expression, d.constants);
+        if (const auto *err = std::get_if<ExprError>(&parsed))
+            throw SceneError(h.offsetLoc(fn, err->offset), err->message);
+        d.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(std::move(parsed)));
+        return d;
+    }
+
+    IsosurfaceDesc Batman(const YAML::Node &n) const {
+        h.checkKeys(n, "'batman'", {"depth"});
+        double depth = 1;
+        if (const YAML::Node v = n["depth"]; v.IsDefined()) depth = Positive(v, "depth");
+        IsosurfaceDesc d = BatmanIsosurface(depth / 2);
+        Compile(d, n);
+        return d;
+    }
+
+    void Compile(IsosurfaceDesc &d, const YAML::Node &n) const {
+        auto parsed = ParseExpression(d.expression, d.constants);
+        if (const auto *err = std::get_if<ExprError>(&parsed))
+            Fail(n, "internal: generated expression does not parse: " + err->message);
+        d.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(std::move(parsed)));
+    }
+};
+
+}  // namespace
+
+bool IsSuperquadricKind(const std::string &kind) {
+    return kind == "superellipsoid" || kind == "supertorus" || kind == "ratioquadric" ||
+           kind == "isosurface" || kind == "batman";
+}
+
+ShapeDesc ReadSuperquadricShape(const std::string &kind, const YAML::Node &n,
+                                const SuperquadricReaderHooks &h) {
+    Reader r{h};
+    if (kind == "superellipsoid") return r.Superellipsoid(n);
+    if (kind == "supertorus") return r.Supertorus(n);
+    if (kind == "ratioquadric") return r.Ratioquadric(n);
+    if (kind == "batman") return r.Batman(n);
+    return r.Isosurface(n);
+}
+
+}  // namespace zs
