@@ -38,14 +38,23 @@ Bounds3 SuperellipsoidBox(const SuperellipsoidDesc &d) {
 IsosurfaceDesc SupertorusIsosurface(double major, double minor, double e, double n) {
     IsosurfaceDesc s;
     std::string rp = N(2 / e), cp = N(2 / n);
-    s.expression = "pow(pow(abs(pow(pow(abs(x), " + rp + ") + pow(abs(z), " + rp + "), 1/" + rp +
-                   ") - " + N(major) + "), " + cp + ") + pow(abs(y), " + cp + "), 1/" + cp +
-                   ") - " + N(minor);
+    // The clamps change F only far from the surface (within (R − r)/2 of the axis, within r/2 of
+    // the core circle), where it keeps its sign; they keep the chain rule's 0·∞ (the p-norms'
+    // kinks) out of the interval gradient bound.
+    std::string ringFloor = N(std::pow((major - minor) / 2, 2 / e));
+    std::string tubeFloor = N(std::pow(minor / 2, 2 / n));
+    s.expression = "pow(max(pow(abs(pow(max(pow(abs(x), " + rp + ") + pow(abs(z), " + rp + "), " +
+                   ringFloor + "), 1/" + rp + ") - " + N(major) + "), " + cp + ") + pow(abs(y), " +
+                   cp + "), " + tubeFloor + "), 1/" + cp + ") - " + N(minor);
     double w = (major + minor) * (1 + 1e-9), h = minor * (1 + 1e-9);
     s.boxMin = {-w, -h, -w};
     s.boxMax = {w, h, w};
     s.form = "supertorus";
+    // F is a composition of 2D p-norms: a p-norm is Lipschitz with constant max(1, 2^(1/p − 1/2))
+    // for p >= 1 (Hölder), so F's constant is the product (exponents <= 2); unbounded beyond.
+    auto lp = [](double p) { return std::max(1.0, std::pow(2.0, 1 / p - 0.5)); };
     s.params = {{"major", major}, {"minor", minor}, {"e", e}, {"n", n}};
+    if (e <= 2 && n <= 2) s.params["lipschitz"] = lp(2 / e) * lp(2 / n);
     return s;
 }
 
@@ -75,6 +84,27 @@ IsosurfaceDesc BatmanIsosurface(double halfDepth) {
     return s;
 }
 
+std::string BatmanBoundedGradientExpression(double halfDepth) {
+    // Each piece y − (c ± k√h(a)) is replaced by a function of the same sign with no square root:
+    // y < c − k√h  ⟺  k²h − Y|Y| > 0 with Y = c − y (and likewise below), so |∇F| is bounded and
+    // the zero set is unchanged.
+    const double r10 = std::sqrt(10.0);
+    const double c = (3 * std::sqrt(33.0) - 7) / 112;
+    std::string a = "abs(x)";
+    std::string h7 = "(1 - " + a + "*" + a + "/49)";
+    std::string wingY = "(" + N(1.5 + 6 * r10 / 7) + " - 0.5*" + a + " - y)";
+    std::string wing = N(Sqr(3 * r10 / 7)) + "*(4 - (" + a + " - 1)^2) - " + wingY + "*abs(" +
+                       wingY + ")";
+    std::string upper = "select(" + a + " - 0.5, y - 2.25, select(" + a + " - 0.75, y - 3*" + a +
+                        " - 0.75, select(" + a + " - 1, y - 9 + 8*" + a + ", select(" + a +
+                        " - 3, -(" + wing + "), y*abs(y) - 9*" + h7 + "))))";
+    std::string bumpY = "(y - " + a + "/2 + " + N(c) + "*" + a + "^2 + 3)";
+    std::string bump = "1 - (abs(" + a + " - 2) - 1)^2 - " + bumpY + "*abs(" + bumpY + ")";
+    std::string lower = "select(" + a + " - 4, " + bump + ", -y*abs(y) - 9*" + h7 + ")";
+    return "max(max(" + upper + ", " + lower + "), max(" + a + " - 7, abs(z) - " + N(halfDepth) +
+           "))";
+}
+
 double RatioP(double exponent) { return 1 / (std::exp2(exponent) - 1); }
 
 std::string RatioquadricExpression(const RatioquadricDesc &d) {
@@ -84,16 +114,24 @@ std::string RatioquadricExpression(const RatioquadricDesc &d) {
             return std::string(v) + "*" + v + "/" + N(a * a);
         };
         std::string s = G(pe, u("x", d.radii.x)) + " + " + G(pe, u("y", d.radii.y));
-        std::string f = G(pn / pe, s) + " + " + G(pn, u("z", d.radii.z)) + " - 1";
+        // Past s = 1 only the guard counts; clamping halfway to g_q's pole (q > 1) keeps the pole,
+        // and its unbounded gradient, out of the box.
+        double q = pn / pe;
+        std::string sc = q > 1 ? "min(" + s + ", " + N(0.5 * (1 + q / (q - 1))) + ")" : s;
+        std::string f = G(q, sc) + " + " + G(pn, u("z", d.radii.z)) + " - 1";
         // Beyond s = 1 the outer pseudo-power may pass its pole; the surface lies at s <= 1.
         return "max(" + f + ", " + s + " - 1)";
     }
     double R = d.major, r = d.minor, K = R + r;
     auto u = [&](const char *v) { return std::string(v) + "*" + v + "/" + N(K * K); };
-    std::string rho = N(K) + "*sqrt(" + G(pe, u("x")) + " + " + G(pe, u("z")) + ")";
+    // Clamped within (R − r)/2 of the axis, where F stays positive: the sqrt's unbounded
+    // derivative there would spoil the gradient bound, and the zero set is the same.
+    std::string rho = N(K) + "*sqrt(max(" + G(pe, u("x")) + " + " + G(pe, u("z")) + ", " +
+                      N(Sqr((R - r) / (2 * K))) + "))";
     std::string w = "(" + rho + " - " + N(R) + ")^2/" + N(r * r);
     std::string v = "y*y/" + N(r * r);
-    return "max(" + G(pn, w) + " + " + G(pn, v) + " - 1, " + w + " - 1)";
+    std::string wc = pn > 1 ? "min(" + w + ", " + N(0.5 * (1 + pn / (pn - 1))) + ")" : w;
+    return "max(" + G(pn, wc) + " + " + G(pn, v) + " - 1, " + w + " - 1)";
 }
 
 Bounds3 RatioquadricBox(const RatioquadricDesc &d) {

@@ -26,6 +26,9 @@ std::vector<Vec3> SupertorusKinkPlanes();
 
 // The Batman region function, extruded to |z| <= halfDepth; x in [-7, 7], y in [-3, 3].
 IsosurfaceDesc BatmanIsosurface(double halfDepth);
+// The same region with every square-root piece replaced by a sign-equivalent polynomial piece, so
+// that |∇F| is bounded (for POV-Ray's max_gradient); same zero set.
+std::string BatmanBoundedGradientExpression(double halfDepth);
 
 // The pseudo-power parameter matched to a superquadric exponent.
 double RatioP(double exponent);

@@ -40,14 +40,16 @@ double CellBound(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi, int refin
 }
 
 PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 &lo,
-                  const Vec3 &hi, double threshold, const FileLoc &loc, const PovShapeContext &ctx,
-                  const std::string &note) {
-    (void)loc;
+                  const Vec3 &hi, double threshold, const PovShapeContext &ctx,
+                  const std::string &note, double lipschitz = kInf) {
     PovLines out;
     double unbounded = 0, finite = 0;
     double g = GradientBoundOverBox(f, lo, hi, 24, 3, &unbounded, &finite);
     std::string gradNote;
-    if (!std::isfinite(g)) {
+    if (lipschitz < g) {
+        g = lipschitz;
+        gradNote = "  // the function's Lipschitz constant, derived (safe)";
+    } else if (!std::isfinite(g)) {
         // The gradient is unbounded somewhere (a vertical tangent, a power below 1): no finite
         // max_gradient is safe there; the bound holds on the rest, and the comment says so.
         g = finite;
@@ -102,7 +104,8 @@ PovLines PovRatioquadric(const RatioquadricDesc &d, const FileLoc &loc,
     const ExprProgram &f = std::get<ExprProgram>(parsed);
     Bounds3 b = RatioquadricBox(d);
     Vec3 margin = b.Diagonal() * 0.005;
-    return IsoLines(f.ToPov(), f, b.pMin - margin, b.pMax + margin, 0, loc, ctx,
+    (void)loc;
+    return IsoLines(f.ToPov(), f, b.pMin - margin, b.pMax + margin, 0, ctx,
                     d.kind == RatioquadricDesc::Kind::Ellipsoid ? "ratio-ellipsoid"
                                                                 : "ratio-toroid");
 }
@@ -115,9 +118,17 @@ PovLines PovIsosurface(const IsosurfaceDesc &d, const FileLoc &loc, const PovSha
             throw SceneError(loc, "isosurface expression: " + e->message);
         f = std::make_shared<const ExprProgram>(std::get<ExprProgram>(std::move(parsed)));
     }
+    if (d.form == "batman" && d.params.count("depth") && d.threshold == 0) {
+        auto parsed = ParseExpression(BatmanBoundedGradientExpression(d.params.at("depth")));
+        const ExprProgram &g = std::get<ExprProgram>(parsed);
+        return IsoLines(g.ToPov(), g, d.boxMin, d.boxMax, 0, ctx,
+                        "batman: the region with sign-equivalent pieces of bounded gradient");
+    }
     std::string note = d.form;
     for (const auto &[k, v] : d.params) note += " " + k + "=" + Num(v);
-    return IsoLines(f->ToPov(), *f, d.boxMin, d.boxMax, d.threshold, loc, ctx, note);
+    auto lip = d.params.find("lipschitz");
+    return IsoLines(f->ToPov(), *f, d.boxMin, d.boxMax, d.threshold, ctx, note,
+                    lip == d.params.end() ? kInf : lip->second);
 }
 
 }  // namespace zs
