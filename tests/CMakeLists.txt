@@ -1,6 +1,7 @@
 # One gtest binary; each folder adds its own files.
 add_subdirectory(math)
 add_subdirectory(poly)
+add_subdirectory(expr)
 add_subdirectory(solvers)
 add_subdirectory(shapes)
 add_subdirectory(scene)

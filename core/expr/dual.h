@@ -41,6 +41,20 @@ inline double Min(double a, double b) { return std::fmin(a, b); }
 inline double Max(double a, double b) { return std::fmax(a, b); }
 inline double Sign(double a) { return a > 0 ? 1.0 : a < 0 ? -1.0 : 0.0; }
 
+// Extended precision, for checking hits.
+inline int Negative(long double a) { return a < 0 ? 1 : 0; }
+inline long double Join(long double a, long double) { return a; }
+inline long double Abs(long double a) { return std::fabs(a); }
+inline long double Sqrt(long double a) { return std::sqrt(a); }
+inline long double Exp(long double a) { return std::exp(a); }
+inline long double Log(long double a) { return std::log(a); }
+inline long double Sin(long double a) { return std::sin(a); }
+inline long double Cos(long double a) { return std::cos(a); }
+inline long double PowInt(long double a, int n) { return std::pow(a, n); }
+inline long double PowReal(long double a, double c) { return std::pow(a, (long double)c); }
+inline long double Min(long double a, long double b) { return std::fmin(a, b); }
+inline long double Max(long double a, long double b) { return std::fmax(a, b); }
+
 // Interval versions: core/math/interval.h (found by argument-dependent lookup).
 inline Interval Sign(const Interval &a) {
     if (a.IsEmpty()) return a;

@@ -1,0 +1,196 @@
+#include "core/expr/expr.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace zs {
+namespace {
+
+ExprProgram P(const std::string &s, const std::map<std::string, double> &c = {}) {
+    auto r = ParseExpression(s, c);
+    if (auto *e = std::get_if<ExprError>(&r)) ADD_FAILURE() << s << ": " << e->message;
+    return std::get<ExprProgram>(std::move(r));
+}
+
+ExprError E(const std::string &s) {
+    auto r = ParseExpression(s);
+    EXPECT_TRUE(std::holds_alternative<ExprError>(r)) << s;
+    if (auto *e = std::get_if<ExprError>(&r)) return *e;
+    return {};
+}
+
+TEST(ExprTest, EvaluatesLikeTheFormula) {
+    ExprProgram f = P("2*x^3 - pow(abs(y), 0.5) + select(z, sin(x), cos(y)) + min(x, y, z) + "
+                      "max(x, 2) / exp(y) - sqrt(x*x + 1) + k",
+                      {{"k", 0.25}});
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int i = 0; i < 200; ++i) {
+        double x = u(rng), y = u(rng), z = u(rng);
+        double want = 2 * x * x * x - std::sqrt(std::abs(y)) + (z < 0 ? std::sin(x) : std::cos(y)) +
+                      std::min({x, y, z}) + std::max(x, 2.0) / std::exp(y) -
+                      std::sqrt(x * x + 1) + 0.25;
+        EXPECT_NEAR(f({x, y, z}), want, 1e-12 * (1 + std::abs(want))) << "seed 7, trial " << i;
+    }
+}
+
+TEST(ExprTest, PrecedenceAndAssociativity) {
+    EXPECT_DOUBLE_EQ(P("-x^2")({3, 0, 0}), -9);
+    EXPECT_DOUBLE_EQ(P("2^3^2")({0, 0, 0}), 512);
+    EXPECT_DOUBLE_EQ(P("1 - 2 - 3")({0, 0, 0}), -4);
+    EXPECT_DOUBLE_EQ(P("8 / 2 / 2")({0, 0, 0}), 2);
+    EXPECT_DOUBLE_EQ(P("1 + 2*3")({0, 0, 0}), 7);
+}
+
+TEST(ExprTest, ErrorsHaveOffsets) {
+    ExprError e = E("x + foo(y)");
+    EXPECT_EQ(e.offset, 4u);
+    EXPECT_NE(e.message.find("unknown function 'foo'"), std::string::npos) << e.message;
+    e = E("pow(x)");
+    EXPECT_EQ(e.offset, 0u);
+    EXPECT_NE(e.message.find("takes 2 arguments, got 1"), std::string::npos) << e.message;
+    e = E("select(x, y)");
+    EXPECT_NE(e.message.find("takes 3"), std::string::npos) << e.message;
+    e = E("x + # y");
+    EXPECT_EQ(e.offset, 4u);
+    EXPECT_NE(e.message.find("'#'"), std::string::npos) << e.message;
+    e = E("x + w");
+    EXPECT_EQ(e.offset, 4u);
+    EXPECT_NE(e.message.find("unknown name 'w'"), std::string::npos) << e.message;
+    e = E("(x + y");
+    EXPECT_EQ(e.offset, 6u);
+    e = E("x y");
+    EXPECT_EQ(e.offset, 2u);
+    e = E("");
+    EXPECT_EQ(e.offset, 0u);
+}
+
+TEST(ExprTest, DetectsPolynomials) {
+    auto p = P("(x^2 + y^2 + z^2 - 1)^2 - 3*x*y/2").ToPoly();
+    ASSERT_TRUE(p.has_value());
+    EXPECT_EQ(p->Degree(), 4);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-2, 2);
+    ExprProgram f = P("(x^2 + y^2 + z^2 - 1)^2 - 3*x*y/2");
+    for (int i = 0; i < 50; ++i) {
+        Point3 q(u(rng), u(rng), u(rng));
+        EXPECT_NEAR(p->Eval(q), f(q), 1e-12 * (1 + std::abs(f(q))));
+    }
+    EXPECT_FALSE(P("x^2 + sin(y)").ToPoly().has_value());
+    EXPECT_FALSE(P("x^0.5").ToPoly().has_value());
+    EXPECT_FALSE(P("1/x").ToPoly().has_value());
+    EXPECT_FALSE(P("abs(x)").ToPoly().has_value());
+}
+
+// Random expression trees over every operation; the interval result must enclose sampled values
+// and the interval derivative the dual derivative.
+std::string RandomExpr(std::mt19937 &rng, int depth) {
+    std::uniform_int_distribution<int> pick(0, depth <= 0 ? 3 : 16);
+    auto sub = [&] { return RandomExpr(rng, depth - 1); };
+    switch (pick(rng)) {
+        case 0: return "x";
+        case 1: return "y";
+        case 2: return "z";
+        case 3: return std::to_string(std::uniform_real_distribution<double>(-2, 2)(rng));
+        case 4: return "(" + sub() + " + " + sub() + ")";
+        case 5: return "(" + sub() + " - " + sub() + ")";
+        case 6: return "(" + sub() + " * " + sub() + ")";
+        case 7: return "(" + sub() + " / (1 + abs(" + sub() + ")))";
+        case 8: return "pow(abs(" + sub() + "), 0.7)";
+        case 9: return "(" + sub() + ")^3";
+        case 10: return "sqrt(abs(" + sub() + "))";
+        case 11: return "sin(" + sub() + ")";
+        case 12: return "cos(" + sub() + ")";
+        case 13: return "exp(-abs(" + sub() + "))";
+        case 14: return "min(" + sub() + ", " + sub() + ")";
+        case 15: return "max(" + sub() + ", " + sub() + ")";
+        default: return "select(" + sub() + ", " + sub() + ", " + sub() + ")";
+    }
+}
+
+TEST(ExprTest, IntervalsEncloseSamples) {
+    const unsigned seed = 12345;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-2, 2), w(0, 1);
+    int checked = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        std::string text = RandomExpr(rng, 4);
+        ExprProgram f = P(text);
+        double x0 = u(rng), y0 = u(rng), z0 = u(rng);
+        double hx = w(rng), hy = w(rng), hz = w(rng);
+        Interval X(x0, x0 + hx), Y(y0, y0 + hy), Z(z0, z0 + hz);
+        Interval v = f.Eval<Interval>(X, Y, Z);
+        // Along a segment: x = x0 + s hx etc, s in [0, 1], derivative with respect to s.
+        using DI = Dual<Interval>;
+        Interval S(0, 1);
+        DI dv = f.Eval<DI>({Interval(x0) + S * Interval(hx), Interval(hx)},
+                           {Interval(y0) + S * Interval(hy), Interval(hy)},
+                           {Interval(z0) + S * Interval(hz), Interval(hz)});
+        for (int k = 0; k < 20; ++k) {
+            double a = w(rng), b = w(rng), c = w(rng);
+            double val = f({x0 + a * hx, y0 + b * hy, z0 + c * hz});
+            if (!std::isfinite(val)) continue;
+            ++checked;
+            EXPECT_TRUE(v.Contains(val)) << "seed " << seed << " trial " << trial << ": " << text
+                                         << " = " << val << " not in [" << v.lo << ", " << v.hi
+                                         << "]";
+            double s = w(rng);
+            using D = Dual<double>;
+            D d = f.Eval<D>({x0 + s * hx, hx}, {y0 + s * hy, hy}, {z0 + s * hz, hz});
+            if (std::isfinite(d.d) && std::isfinite(d.v)) {
+                EXPECT_TRUE(dv.v.Contains(d.v)) << "seed " << seed << " trial " << trial;
+                EXPECT_TRUE(dv.d.IsEmpty() || dv.d.Contains(d.d) || !std::isfinite(dv.d.Mag()) ||
+                            std::abs(d.d) < 1e-300)
+                    << "seed " << seed << " trial " << trial << ": " << text << " d = " << d.d
+                    << " not in [" << dv.d.lo << ", " << dv.d.hi << "]";
+            }
+        }
+    }
+    EXPECT_GT(checked, 3000);
+}
+
+TEST(ExprTest, GradientMatchesFiniteDifferences) {
+    ExprProgram f = P("pow(x*x + 2*y*y, 0.75) + sin(3*z)*x - exp(-y*y)");
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 50; ++i) {
+        Point3 p(u(rng), u(rng), u(rng));
+        Vec3 g = f.Gradient(p);
+        for (int a = 0; a < 3; ++a) {
+            Point3 hi = p, lo = p;
+            hi[a] += 1e-6;
+            lo[a] -= 1e-6;
+            EXPECT_NEAR(g[a], (f(hi) - f(lo)) / 2e-6, 1e-5) << "seed 5, trial " << i;
+        }
+    }
+}
+
+TEST(ExprTest, PrintsPovSyntax) {
+    ExprProgram f = P("x^2 + select(y, -1, 2) - c", {{"c", 3}});
+    std::string pov = f.ToPov();
+    EXPECT_EQ(pov.find('^'), std::string::npos) << pov;
+    EXPECT_NE(pov.find("pow(x, 2)"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("select(y, "), std::string::npos) << pov;
+    // The printed text parses back to the same function.
+    ExprProgram g = P(pov);
+    for (double y : {-1.0, 0.5})
+        EXPECT_DOUBLE_EQ(f({0.7, y, 0}), g({0.7, y, 0}));
+}
+
+TEST(IntervalTest, TrigEnclosesExtremes) {
+    Interval c = Cos(Interval(-0.1, 0.1));
+    EXPECT_GE(c.hi, 1.0);
+    Interval s = Sin(Interval(1.0, 2.0));
+    EXPECT_GE(s.hi, 1.0);
+    EXPECT_LE(s.lo, std::sin(1.0));
+    Interval s2 = Sin(Interval(4.0, 5.0));
+    EXPECT_LE(s2.lo, -1.0);
+    EXPECT_TRUE(Sqrt(Interval(-2, -1)).IsEmpty());
+    EXPECT_EQ(Sqrt(Interval(-1, 4)).lo, 0);
+    EXPECT_TRUE(Inverse(Interval(-1, 1)).Contains(1e300));
+}
+
+}  // namespace
+}  // namespace zs
