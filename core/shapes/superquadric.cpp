@@ -86,8 +86,8 @@ IsosurfaceDesc BatmanIsosurface(double halfDepth) {
 
 std::string BatmanBoundedGradientExpression(double halfDepth) {
     // Each piece y − (c ± k√h(a)) is replaced by a function of the same sign with no square root:
-    // y < c − k√h  ⟺  k²h − Y|Y| > 0 with Y = c − y (and likewise below), so |∇F| is bounded and
-    // the zero set is unchanged.
+    // y − (c − k√h) = k√h − Y has the sign of k²h − Y|Y| with Y = c − y (likewise below), so |∇F|
+    // is bounded and the zero set is unchanged.
     const double r10 = std::sqrt(10.0);
     const double c = (3 * std::sqrt(33.0) - 7) / 112;
     std::string a = "abs(x)";
@@ -97,7 +97,7 @@ std::string BatmanBoundedGradientExpression(double halfDepth) {
                        wingY + ")";
     std::string upper = "select(" + a + " - 0.5, y - 2.25, select(" + a + " - 0.75, y - 3*" + a +
                         " - 0.75, select(" + a + " - 1, y - 9 + 8*" + a + ", select(" + a +
-                        " - 3, -(" + wing + "), y*abs(y) - 9*" + h7 + "))))";
+                        " - 3, " + wing + ", y*abs(y) - 9*" + h7 + "))))";
     std::string bumpY = "(y - " + a + "/2 + " + N(c) + "*" + a + "^2 + 3)";
     std::string bump = "1 - (abs(" + a + " - 2) - 1)^2 - " + bumpY + "*abs(" + bumpY + ")";
     std::string lower = "select(" + a + " - 4, " + bump + ", -y*abs(y) - 9*" + h7 + ")";
