@@ -1,0 +1,399 @@
+// Superellipsoid, supertorus, ratioquadrics, general isosurfaces and the Batman solid: functions
+// against their formulas, hits checked in extended precision, thin features, near-tangent rays,
+// exponent extremes, and coverage against a dense reference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/expr/expr.h"
+#include "core/scene/superquadric_build.h"
+#include "core/shapes/isosurface.h"
+#include "core/shapes/ratioquadric.h"
+#include "core/shapes/superquadric.h"
+#include "core/solvers/root_solver.h"
+#include "exporters/pov/superquadric_export.h"
+#include "tests/shapes/shape_test_util.h"
+
+namespace zs {
+namespace {
+
+std::shared_ptr<const ExprProgram> Prog(const std::string &s) {
+    auto r = ParseExpression(s);
+    EXPECT_TRUE(std::holds_alternative<ExprProgram>(r)) << s;
+    return std::make_shared<const ExprProgram>(std::get<ExprProgram>(std::move(r)));
+}
+
+const Material kMat{};
+const RootSolver *Solver(const char *n = "auto") { return &GetRootSolver(n); }
+
+// POV-Ray's superellipsoid formula, written out independently, in long double.
+long double SuperF(long double x, long double y, long double z, double e, double n) {
+    long double xy = std::pow(std::pow(std::fabs(x), 2.0L / e) + std::pow(std::fabs(y), 2.0L / e),
+                              (long double)e / n);
+    return std::pow(xy + std::pow(std::fabs(z), 2.0L / n), (long double)n / 2) - 1;
+}
+
+TEST(SuperellipsoidTest, ExpressionMatchesFormula) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.2, 1.2);
+    for (double e : {0.1, 0.5, 1.0, 2.0, 3.0})
+        for (double n : {0.1, 1.0, 2.5}) {
+            ExprProgram f = *Prog(SuperellipsoidExpression({e, n, {1, 1, 1}}));
+            for (int i = 0; i < 30; ++i) {
+                Point3 p(u(rng), u(rng), u(rng));
+                double want = double(SuperF(p.x, p.y, p.z, e, n));
+                EXPECT_NEAR(f(p), want, 1e-9 * (1 + std::abs(want))) << e << " " << n;
+            }
+        }
+}
+
+// Every hit brackets a sign change of the exact function in long double within a tiny step, and
+// rays through the centre (always inside) always hit.
+TEST(SuperellipsoidTest, HitsAreSignChangesInExtendedPrecision) {
+    const unsigned seed = 2024;
+    std::mt19937 rng(seed);
+    for (double e : {0.02, 0.1, 0.5, 1.0, 2.0, 3.0, 4.0})
+        for (double n : {0.02, 0.1, 1.0, 2.5, 4.0}) {
+            SuperellipsoidDesc d{e, n, {1, 1, 1}};
+            auto s = BuildSuperellipsoid(d, Transform(), &kMat, Solver());
+            int misses = 0, bad = 0;
+            for (int i = 0; i < 200; ++i) {
+                Point3 o = test::RandomUnit(rng) * 4.0;
+                // Aim at a random point well inside (|p|_inf < 0.3 is inside for any exponent).
+                Point3 target = test::RandomIn(rng, Bounds3({-0.3, -0.3, -0.3}, {0.3, 0.3, 0.3}));
+                Vec3 dir = target - o;
+                if (std::isnan(SuperF(target.x, target.y, target.z, e, n)) ||
+                    !(SuperF(target.x, target.y, target.z, e, n) < 0))
+                    continue;
+                Ray r(o, dir);
+                auto h = s->Intersect(r, 0, kInf);
+                if (!h) {
+                    ++misses;
+                    continue;
+                }
+                long double dt = 1e-9L * h->t + 1e-12L;
+                auto at = [&](long double t) {
+                    return SuperF(o.x + t * dir.x, o.y + t * dir.y, o.z + t * dir.z, e, n);
+                };
+                if (!(at(h->t - dt) >= 0 && at(h->t + dt) <= 0)) ++bad;
+            }
+            EXPECT_EQ(misses, 0) << "e " << e << " n " << n << " seed " << seed;
+            EXPECT_EQ(bad, 0) << "e " << e << " n " << n << " seed " << seed;
+        }
+}
+
+// Near-tangent rays: an axis-aligned ray at distance 1 - delta from the centre of a box-like
+// superellipsoid crosses it; at 1 + delta it misses.
+TEST(SuperellipsoidTest, GrazingRaysOfCubeLikeShape) {
+    SuperellipsoidDesc d{0.05, 0.05, {1, 1, 1}};
+    auto s = BuildSuperellipsoid(d, Transform(), &kMat, Solver());
+    for (double delta : {1e-2, 1e-3}) {
+        for (double c : {0.0, 0.5}) {
+            Ray in({-3, 1 - delta, c}, {1, 0, 0});
+            EXPECT_TRUE(s->Intersect(in, 0, kInf).has_value()) << delta << " " << c;
+            Ray out({-3, 1 + delta, c}, {1, 0, 0});
+            EXPECT_FALSE(s->Intersect(out, 0, kInf).has_value()) << delta << " " << c;
+        }
+    }
+}
+
+// A star-like superellipsoid (e, n = 4) has thin spikes along the axes: rays just off an axis must
+// hit the spike, whose radius at distance 0.9 from the centre is tiny.
+TEST(SuperellipsoidTest, ThinSpikesOfStarLikeShape) {
+    SuperellipsoidDesc d{4, 4, {1, 1, 1}};
+    auto s = BuildSuperellipsoid(d, Transform(), &kMat, Solver());
+    // On the spike along x at x = 0.9: y^(1/2)... solve F(0.9, y, 0) = 0 for the spike's radius.
+    double lo = 0, hi = 0.5;
+    for (int i = 0; i < 200; ++i) {
+        double m = 0.5 * (lo + hi);
+        (SuperF(0.9, m, 0, 4, 4) < 0 ? lo : hi) = m;
+    }
+    double radius = lo;
+    ASSERT_GT(radius, 0);
+    ASSERT_LT(radius, 1e-2);
+    Ray in({0.9, radius * 0.5, -3}, {0, 0, 1});
+    EXPECT_TRUE(s->Intersect(in, 0, kInf).has_value()) << "spike radius " << radius;
+    Ray out({0.9, radius * 1.5, -3}, {0, 0, 1});
+    EXPECT_FALSE(s->Intersect(out, 0, kInf).has_value());
+}
+
+TEST(SupertorusTest, ExpressionMatchesShapesInc) {
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    for (double e : {0.2, 1.0, 2.0})
+        for (double n : {0.3, 1.0, 2.0}) {
+            IsosurfaceDesc d = SupertorusIsosurface(1, 0.4, e, n);
+            ExprProgram f = *Prog(d.expression);
+            double rp = 2 / e, cp = 2 / n;
+            for (int i = 0; i < 50; ++i) {
+                Point3 p(u(rng), u(rng) * 0.3, u(rng));
+                // shapes.inc's Supertorus function.
+                double rho = std::pow(std::pow(std::abs(p.x), rp) + std::pow(std::abs(p.z), rp), 1 / rp);
+                double want = std::pow(std::pow(std::abs(rho - 1), cp) + std::pow(std::abs(p.y), cp), 1 / cp) - 0.4;
+                // The clamps act only where F keeps its sign, far from the surface.
+                if (std::abs(want) < 0.15) EXPECT_NEAR(f(p), want, 1e-9) << e << " " << n;
+                else EXPECT_EQ(f(p) < 0, want < 0) << e << " " << n;
+            }
+        }
+}
+
+// A Lipschitz constant must bound difference quotients of F (sampled).
+TEST(SupertorusTest, LipschitzConstantHolds) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1.4, 1.4);
+    for (double e : {0.3, 1.0, 2.0})
+        for (double n : {0.5, 1.0, 2.0}) {
+            IsosurfaceDesc d = SupertorusIsosurface(1, 0.4, e, n);
+            ExprProgram f = *Prog(d.expression);
+            double L = d.params.at("lipschitz");
+            for (int i = 0; i < 2000; ++i) {
+                Point3 p(u(rng), u(rng) * 0.3, u(rng));
+                Point3 q = p + test::RandomUnit(rng) * 1e-3;
+                EXPECT_LE(std::abs(f(p) - f(q)), L * Length(p - q) * (1 + 1e-9))
+                    << "seed 17, e " << e << " n " << n;
+            }
+        }
+}
+
+// The pseudo-power matches the superquadric exponent at the diagonal point.
+TEST(RatioquadricTest, MatchedDiagonalPoint) {
+    for (double e : {0.2, 0.5, 1.0, 2.0, 3.0}) {
+        double p = RatioP(e);
+        double x2 = std::pow(2.0, -e);  // |x|^(2/e) = 1/2 at x = y on the superellipse
+        EXPECT_NEAR(2 * x2 / (p + (1 - p) * x2), 1.0, 1e-12) << e;
+    }
+}
+
+long double RatioFExact(const RatioquadricDesc &d, long double x, long double y, long double z) {
+    auto g = [](long double p, long double u) { return u / (p + (1 - p) * u); };
+    long double pe = 1 / (std::exp2((long double)d.e) - 1), pn = 1 / (std::exp2((long double)d.n) - 1);
+    if (d.kind == RatioquadricDesc::Kind::Ellipsoid) {
+        long double s = g(pe, x * x / (d.radii.x * d.radii.x)) + g(pe, y * y / (d.radii.y * d.radii.y));
+        return std::max(g(pn / pe, s) + g(pn, z * z / (d.radii.z * d.radii.z)) - 1, s - 1);
+    }
+    long double K = d.major + d.minor;
+    long double rho = K * std::sqrt(g(pe, x * x / (K * K)) + g(pe, z * z / (K * K)));
+    long double w = (rho - d.major) * (rho - d.major) / (d.minor * d.minor);
+    return std::max(g(pn, w) + g(pn, y * y / (d.minor * d.minor)) - 1, w - 1);
+}
+
+TEST(RatioquadricTest, PolynomialDegreesAndSigns) {
+    std::mt19937 rng(19);
+    for (auto kind : {RatioquadricDesc::Kind::Ellipsoid, RatioquadricDesc::Kind::Toroid}) {
+        RatioquadricDesc d;
+        d.kind = kind;
+        d.e = 0.6;
+        d.n = 1.4;
+        d.radii = {1, 0.8, 1.2};
+        d.major = 1;
+        d.minor = 0.35;
+        Ratioquadric s(Transform(), &kMat, Solver(), d);
+        Bounds3 box = RatioquadricBox(d);
+        for (int i = 0; i < 100; ++i) {
+            Point3 o = test::RandomIn(rng, box);
+            Vec3 dir = test::RandomUnit(rng);
+            Polynomial p = s.RayPolynomial(o, dir).Trimmed();
+            EXPECT_EQ(p.Degree(), kind == RatioquadricDesc::Kind::Ellipsoid ? 6 : 12);
+            // Where the pseudo-powers are in their domain the polynomial has F's sign.
+            for (double t : {0.0, 0.05, 0.1}) {
+                Point3 q = o + dir * t;
+                if (!box.Inside(q)) continue;
+                double f = s.F(q);
+                if (std::abs(f) < 1e-6 || f > 0.5) continue;
+                EXPECT_EQ(p(t) < 0, f < 0) << "seed 19, trial " << i;
+            }
+        }
+    }
+}
+
+TEST(RatioquadricTest, HitsAreSignChangesAndMatchTheIsosurface) {
+    const unsigned seed = 23;
+    std::mt19937 rng(seed);
+    for (const char *solver : {"laguerre", "sturm", "auto"})
+        for (auto kind : {RatioquadricDesc::Kind::Ellipsoid, RatioquadricDesc::Kind::Toroid})
+            for (double e : {0.3, 1.0, 2.5}) {
+                RatioquadricDesc d;
+                d.kind = kind;
+                d.e = e;
+                d.n = kind == RatioquadricDesc::Kind::Toroid ? 0.7 : 1.5;
+                Ratioquadric s(Transform(), &kMat, Solver(solver), d);
+                IsoSurface iso(Transform(), &kMat, Solver(), Prog(RatioquadricExpression(d)),
+                               RatioquadricBox(d), 0);
+                int hits = 0;
+                for (int i = 0; i < 100; ++i) {
+                    Point3 o = test::RandomUnit(rng) * 4.0;
+                    Point3 target = test::RandomIn(rng, Bounds3({-0.6, -0.3, -0.6}, {0.6, 0.3, 0.6}));
+                    Ray r(o, target - o);
+                    auto a = s.Intersect(r, 0, kInf);
+                    auto b = iso.Intersect(r, 0, kInf);
+                    ASSERT_EQ(a.has_value(), b.has_value())
+                        << solver << " e " << e << " seed " << seed << " trial " << i;
+                    if (!a) continue;
+                    ++hits;
+                    EXPECT_NEAR(a->t, b->t, 1e-7 * a->t) << solver << " e " << e << " trial " << i;
+                    long double dt = 1e-8L * a->t;
+                    auto at = [&](long double t) {
+                        return RatioFExact(d, o.x + t * r.d.x, o.y + t * r.d.y, o.z + t * r.d.z);
+                    };
+                    EXPECT_TRUE(at(a->t - dt) > 0 && at(a->t + dt) < 0)
+                        << solver << " e " << e << " seed " << seed << " trial " << i;
+                }
+                EXPECT_GT(hits, 10);
+            }
+}
+
+TEST(IsosurfaceTest, ThinSlabIsFound) {
+    for (double w : {1e-3, 1e-5, 1e-7}) {
+        IsoSurface s(Transform(), &kMat, Solver(), Prog("abs(x - 0.123) - " + ExprNumber(w)),
+                     Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
+        std::mt19937 rng(29);
+        int found = 0;
+        for (int i = 0; i < 50; ++i) {
+            Vec3 dir = test::RandomUnit(rng);
+            if (std::abs(dir.x) < 0.3) continue;
+            Point3 o = Point3(0.123, 0, 0) - dir * 3.0;
+            auto h = s.Intersect(Ray(o, dir), 0, kInf);
+            ASSERT_TRUE(h.has_value()) << "width " << w << " trial " << i;
+            EXPECT_NEAR(o.x + h->t * dir.x, 0.123 - w * (dir.x > 0 ? 1 : -1), 1e-9);
+            ++found;
+        }
+        EXPECT_GT(found, 10);
+    }
+}
+
+TEST(IsosurfaceTest, NearTangentRaysOfNonPolynomialSphere) {
+    IsoSurface s(Transform(), &kMat, Solver(), Prog("sqrt(x*x + y*y + z*z) - 0.5"),
+                 Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
+    for (double delta : {1e-4, 1e-6, 1e-8}) {
+        EXPECT_TRUE(s.Intersect(Ray({-2, 0.5 - delta, 0}, {1, 0, 0}), 0, kInf).has_value()) << delta;
+        EXPECT_FALSE(s.Intersect(Ray({-2, 0.5 + delta, 0}, {1, 0, 0}), 0, kInf).has_value()) << delta;
+    }
+}
+
+TEST(IsosurfaceTest, ClosedContainerShowsItsFaces) {
+    // F < 0 on the whole box face z = -1: the face is the surface, with its normal.
+    IsoSurface iso(Transform(), &kMat, Solver(), Prog("sin(x) + y*y - 4"), Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
+    Ray r({0.2, 0.1, -3}, {0, 0, 1});
+    auto h = iso.Intersect(r, 0, kInf);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 2, 1e-6);
+    EXPECT_NEAR(iso.Surface(r, h->t).n.z, -1, 1e-9);
+}
+
+TEST(IsosurfaceTest, PolynomialExpressionTakesThePolynomialPath) {
+    IsosurfaceDesc d;
+    d.expression = "x^4 + y^4 + z^4 - 0.5";
+    d.program = Prog(d.expression);
+    auto s = BuildIsosurface(d, Transform(), &kMat, Solver());
+    EXPECT_EQ(dynamic_cast<IsoSurface *>(s.get()), nullptr);  // a Csg of PolySurface and Box
+    d.expression = "x^4 + y^4 + sin(z) - 0.5";
+    d.program = Prog(d.expression);
+    auto t = BuildIsosurface(d, Transform(), &kMat, Solver());
+    EXPECT_NE(dynamic_cast<IsoSurface *>(t.get()), nullptr);
+    // Both paths see the same quartic.
+    d.expression = "x^4 + y^4 + z^4 - 0.5";
+    IsoSurface iso(Transform(), &kMat, Solver(), Prog(d.expression), Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
+    std::mt19937 rng(31);
+    for (int i = 0; i < 100; ++i) {
+        Point3 o = test::RandomUnit(rng) * 3.0;
+        Ray r(o, test::RandomIn(rng, Bounds3({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5})) - o);
+        auto a = s->Intersect(r, 0, kInf);
+        auto b = iso.Intersect(r, 0, kInf);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "seed 31 trial " << i;
+        if (a) {
+            EXPECT_NEAR(a->t, b->t, 1e-8 * a->t);
+        }
+    }
+}
+
+// A steep, thin-walled function POV-Ray could not render with its default max_gradient 1.1: the
+// computed bound is far above it, and natively every ray that a dense reference finds a crossing
+// on is hit (no holes), at the reference's crossing.
+TEST(IsosurfaceTest, SteepSurfaceHasNoHolesAgainstDenseReference) {
+    const std::string text =
+        "10*(sin(6*x)*cos(6*y) + sin(6*y)*cos(6*z) + sin(6*z)*cos(6*x)) + 14.5";
+    auto f = Prog(text);
+    Bounds3 box({-1, -1, -1}, {1, 1, 1});
+    double bound = GradientBoundOverBox(*f, box.pMin, box.pMax, 16, 2);
+    EXPECT_GT(bound, 1.1);
+    EXPECT_TRUE(std::isfinite(bound));
+    IsoSurface s(Transform(), &kMat, Solver(), f, box, 0);
+    const int n = 50, samples = 8000;
+    int refHits = 0, holes = 0, wrongDepth = 0, extra = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            Point3 o(-0.95 + 1.9 * (i + 0.5) / n, -0.95 + 1.9 * (j + 0.5) / n, -3);
+            Ray r(o, {0.1, 0.05, 1});
+            double lo = 0, hi = kInf;
+            if (!box.IntersectP(r, &lo, &hi)) continue;
+            // Dense reference: the first sign change among fine samples.
+            double tRef = -1, prev = (*f)(r(lo));
+            bool startInside = prev < 0;
+            for (int k = 1; k <= samples && !startInside; ++k) {
+                double t = lo + (hi - lo) * k / samples;
+                double v = (*f)(r(t));
+                if ((v < 0) != (prev < 0)) {
+                    tRef = t;
+                    break;
+                }
+                prev = v;
+            }
+            auto h = s.Intersect(r, 0, kInf);
+            if (startInside) continue;
+            if (tRef > 0) {
+                ++refHits;
+                if (!h) ++holes;
+                else if (h->t > tRef + 1e-9) ++wrongDepth;  // native may find thinner features first
+            } else if (h) {
+                // A crossing the samples skipped: it must be a real sign change.
+                double dt = 1e-9;
+                if (!((*f)(r(h->t - dt)) >= 0 && (*f)(r(h->t + dt)) <= 0)) ++extra;
+            }
+        }
+    EXPECT_GT(refHits, n * n / 10);
+    EXPECT_EQ(holes, 0);
+    EXPECT_EQ(wrongDepth, 0);
+    EXPECT_EQ(extra, 0);
+}
+
+// The Batman region, written independently from REFERENCE.md §6.
+double BatmanRegion(double x, double y) {
+    double a = std::abs(x), c = (3 * std::sqrt(33.0) - 7) / 112, r10 = std::sqrt(10.0);
+    double U = a < 0.5    ? 2.25
+               : a < 0.75 ? 3 * a + 0.75
+               : a < 1    ? 9 - 8 * a
+               : a < 3    ? 1.5 - 0.5 * a + 6 * r10 / 7 - (3 * r10 / 7) * std::sqrt(4 - Sqr(a - 1))
+                          : 3 * std::sqrt(std::max(0.0, 1 - a * a / 49));
+    double L = a < 4 ? a / 2 - c * a * a - 3 + std::sqrt(std::max(0.0, 1 - Sqr(std::abs(a - 2) - 1)))
+                     : -3 * std::sqrt(std::max(0.0, 1 - a * a / 49));
+    return std::max({y - U, L - y, a - 7});
+}
+
+TEST(BatmanTest, NoHolesAtVerticalTangents) {
+    IsosurfaceDesc d = BatmanIsosurface(0.5);
+    auto s = BuildIsosurface(d, Transform(), &kMat, Solver());
+    ExprProgram bounded = *Prog(BatmanBoundedGradientExpression(0.5));
+    int checked = 0, wrong = 0, signDiff = 0;
+    // Rays along z through a fine grid around each vertical tangent |x| = 0, 2, 3, 4, 7.
+    for (double xt : {0.0, 2.0, 3.0, 4.0, 7.0, -3.0, -7.0})
+        for (int i = -40; i <= 40; ++i)
+            for (int j = -60; j <= 60; ++j) {
+                double x = xt + i * 2.5e-3 + 1.3e-5, y = j * 0.05 + 7e-6;
+                if (std::abs(x) > 7.2) continue;
+                double g = BatmanRegion(x, y);
+                if (std::abs(g) < 1e-9) continue;
+                ++checked;
+                bool hit = s->Intersect(Ray({x, y, -3}, {0, 0, 1}), 0, kInf).has_value();
+                if (hit != (g < 0)) ++wrong;
+                if ((bounded({x, y, 0}) < 0) != (g < 0)) ++signDiff;
+            }
+    EXPECT_GT(checked, 40000);
+    EXPECT_EQ(wrong, 0);
+    EXPECT_EQ(signDiff, 0);  // the export's bounded-gradient form has the same region
+    double bound = GradientBoundOverBox(bounded, d.boxMin, d.boxMax, 16, 2);
+    EXPECT_TRUE(std::isfinite(bound));
+}
+
+}  // namespace
+}  // namespace zs
