@@ -1,1 +1,2 @@
 target_sources(zeroset_tests PRIVATE native_importer_test.cpp)
+target_sources(zeroset_tests PRIVATE superquadric_import_test.cpp)

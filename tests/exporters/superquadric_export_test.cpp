@@ -1,0 +1,68 @@
+#include "exporters/pov/superquadric_export.h"
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "exporters/pov/pov_exporter.h"
+#include "importers/native/native_importer.h"
+
+namespace zs {
+namespace {
+
+std::string Export(const std::string &objects) {
+    SceneDesc s = ParseNativeScene("zeroset: 1\nobjects:\n" + objects, "t.yaml");
+    return ExportPov(s, PovExportOptions{});
+}
+
+double MaxGradient(const std::string &pov) {
+    size_t at = pov.find("max_gradient ");
+    EXPECT_NE(at, std::string::npos) << pov;
+    return std::stod(pov.substr(at + 13));
+}
+
+TEST(SuperquadricExportTest, SuperellipsoidIsExact) {
+    std::string pov = Export("  - superellipsoid: { e: 0.25, n: 3, radii: [1, 2, 0.5] }\n");
+    EXPECT_NE(pov.find("superellipsoid {"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("<0.25, 3>"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("scale <1, 2, 0.5>"), std::string::npos) << pov;
+    EXPECT_EQ(pov.find("isosurface"), std::string::npos);
+}
+
+TEST(SuperquadricExportTest, SteepIsosurfaceGetsItsGradientBound) {
+    std::string pov = Export("  - isosurface: { function: \"20*(x^2 + y^2 + z^2 - 0.64)\" }\n");
+    EXPECT_NE(pov.find("isosurface {"), std::string::npos);
+    EXPECT_EQ(pov.find('^'), std::string::npos) << pov;  // POV-Ray has no ^
+    double g = MaxGradient(pov);
+    // |∇F| = 40|p| reaches 40·√3 at the container's corners: the bound must cover it.
+    EXPECT_GE(g, 40 * std::sqrt(3.0));
+    EXPECT_LT(g, 2 * 40 * std::sqrt(3.0));
+}
+
+TEST(SuperquadricExportTest, BoundsCoverSampledGradients) {
+    const unsigned seed = 41;
+    std::mt19937 rng(seed);
+    for (const char *text : {"sin(3*x)*cos(2*y) + z^3", "exp(-x*x) * max(y, z*z) - abs(x)",
+                             "select(x, y*y, sin(y + z))"}) {
+        ExprProgram f = std::get<ExprProgram>(ParseExpression(text));
+        double g = GradientBoundOverBox(f, {-1, -1, -1}, {1, 1, 1}, 8, 2);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (int i = 0; i < 2000; ++i) {
+            Point3 p(u(rng), u(rng), u(rng));
+            EXPECT_LE(Length(f.Gradient(p)), g) << text << " seed " << seed;
+        }
+    }
+}
+
+TEST(SuperquadricExportTest, SupertorusAndBatmanAreSafeIsosurfaces) {
+    std::string pov = Export("  - supertorus: { major: 1, minor: 0.3, e: 0.5, n: 1.5 }\n");
+    EXPECT_NE(pov.find("(safe)"), std::string::npos) << pov;
+    EXPECT_NEAR(MaxGradient(pov), 1.01 * std::pow(2.0, 1 / (2 / 1.5) - 0.5), 1e-9);
+    pov = Export("  - batman: { depth: 1 }\n");
+    EXPECT_NE(pov.find("(safe)"), std::string::npos) << pov;
+    EXPECT_EQ(pov.find("sqrt"), std::string::npos);  // the bounded-gradient form
+    pov = Export("  - ratioquadric: { shape: toroid, e: 0.5, n: 0.7 }\n");
+    EXPECT_NE(pov.find("(safe)"), std::string::npos) << pov;
+}
+
+}  // namespace
+}  // namespace zs
