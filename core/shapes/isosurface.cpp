@@ -41,9 +41,12 @@ double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b,
         if (in == insideAtA) a = x;
         else b = x;
         double nx = (std::isfinite(g.d) && g.d != 0) ? x - gv / g.d : 0.5 * (a + b);
-        if (!(nx > a && nx < b)) nx = 0.5 * (a + b);
-        // Newton that stalls (steps less than halving the bracket twice in a row) gives way.
-        if (i % 4 == 3) nx = 0.5 * (a + b);
+        bool newton = nx > a && nx < b;
+        if (!newton) nx = 0.5 * (a + b);
+        // A Newton step below rounding level has converged: its bracket side is the root's.
+        if (newton && std::abs(nx - x) <= 1e-15 * std::abs(x) + 1e-300) return nx;
+        // Newton that stalls (the bracket not halving) gives way to bisection now and then.
+        if (i % 6 == 5) nx = 0.5 * (a + b);
         x = nx;
     }
     return 0.5 * (a + b);
