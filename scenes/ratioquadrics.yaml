@@ -4,7 +4,7 @@
 # ratioquadrics are polynomial (degree 6 and 12) and use Laguerre's method.
 zeroset: 1
 settings: { width: 480, height: 320 }
-camera: { location: [0, 1.5, -14], look_at: [0, 0, 0], angle: 44 }
+camera: { location: [0, 1.5, -16], look_at: [0, 0, 0], angle: 48 }
 lights: [ { position: [-10, 14, -14] }, { position: [10, 4, -10], color: [0.35, 0.35, 0.4] } ]
 background: [0.08, 0.08, 0.1]
 materials:
