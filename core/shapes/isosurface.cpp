@@ -58,10 +58,16 @@ int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, doubl
     Piece stack[kMaxDepth + 2];
     int sp = 0;
     stack[sp++] = {a, b, g(a), g(b), 0};
-    int n = 0;
+    int n = 0, pieces = 0;
     const double minWidth = (b - a) * std::ldexp(1.0, -kMaxDepth);
     while (sp > 0 && n < maxCount) {
         Piece p = stack[--sp];
+        // A function that is zero on a whole interval (a plateau at the threshold) never lets
+        // the enclosure exclude 0: past the budget, pieces are only tested for a sign change.
+        if (++pieces > kMaxPieces) {
+            if ((p.ga < 0) != (p.gb < 0)) ss[n++] = Refine(o, d, p.a, p.b, p.ga < 0);
+            continue;
+        }
         using DI = Dual<Interval>;
         Interval s(p.a, p.b);
         DI X{Interval(o.x) + s * Interval(d.x), Interval(d.x)};
@@ -144,7 +150,17 @@ Normal3 IsoSurface::ObjGradient(const Point3 &p) const {
             if (n[i] != 0) return n;
         }
     }
-    return f_->Gradient(p);
+    Vec3 g = f_->Gradient(p);
+    if (IsFinite(g) && !(g == Vec3(0, 0, 0))) return g;
+    // At a kink or a singular point of the derivative (0·∞): central differences instead.
+    double h = 1e-7 * std::max(1.0, MaxComponent(size));
+    for (int i = 0; i < 3; ++i) {
+        Point3 hi = p, lo = p;
+        hi[i] += h;
+        lo[i] -= h;
+        g[i] = (Value(hi) - Value(lo)) / (2 * h);
+    }
+    return IsFinite(g) ? g : Vec3(0, 0, 0);
 }
 
 double IsoSurface::ObjError(const Point3 &p) const {

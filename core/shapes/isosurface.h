@@ -8,7 +8,8 @@
 // 1990); A. Knoll et al., "Fast ray tracing of arbitrary implicit surfaces with interval and
 // affine arithmetic" (CGF 2009).
 // Guarantee: every sign change of F along the ray is found, except pairs of crossings closer than
-// 2^-kMaxDepth of the piece's length (features thinner than that, or exact tangencies).
+// 2^-kMaxDepth of the piece's length (features thinner than that, or exact tangencies), and
+// within kMaxPieces per segment (a plateau at the threshold exhausts it; never met in the scenes).
 #pragma once
 
 #include <memory>
@@ -22,6 +23,9 @@ namespace zs {
 class IsoSurface : public ObjectShape {
   public:
     static constexpr int kMaxDepth = 34;
+    // Pieces examined per smooth segment before only sign changes are looked for (bounds the
+    // time on plateaus where F equals the threshold).
+    static constexpr int kMaxPieces = 20000;
 
     IsoSurface(const Transform &renderFromObject, const Material *material,
                const RootSolver *solver, std::shared_ptr<const ExprProgram> f, const Bounds3 &box,

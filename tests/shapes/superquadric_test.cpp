@@ -397,3 +397,23 @@ TEST(BatmanTest, NoHolesAtVerticalTangents) {
 
 }  // namespace
 }  // namespace zs
+
+namespace zs {
+namespace {
+
+// F = 0 on a whole slab (a plateau at the threshold) must not hang the subdivision, and the
+// sign change beyond the plateau is still found.
+TEST(IsosurfaceTest, PlateauAtThresholdTerminates) {
+    IsoSurface s(Transform(), &kMat, Solver(), Prog("max(x - 0.5, 0) * max(-0.2 - x, 0) - max(-0.6 - x, 0)"),
+                 Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
+    // Along +x from -1: F < 0 for x < -0.6 (inside), 0 on [-0.6, -0.2]... a plateau, then 0 again.
+    auto h = s.Intersect(Ray({-3, 0, 0}, {1, 0, 0}), 0, kInf);
+    ASSERT_TRUE(h.has_value());  // the container face at x = -1 (F < 0 there)
+    EXPECT_NEAR(h->t, 2, 1e-6);
+    auto h2 = s.Intersect(Ray({-3, 0, 0}, {1, 0, 0}), 2.001, kInf);
+    ASSERT_TRUE(h2.has_value());  // leaving the inside at x = -0.6
+    EXPECT_NEAR(h2->t, 2.4, 1e-6);
+}
+
+}  // namespace
+}  // namespace zs
