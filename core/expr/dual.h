@@ -71,20 +71,30 @@ T Select(const T &cond, const T &a, const T &b) {
 
 // ---- duals
 template <class T>
-Dual<T> operator+(const Dual<T> &a, const Dual<T> &b) { return {a.v + b.v, a.d + b.d}; }
+Dual<T> operator+(const Dual<T> &a, const Dual<T> &b) {
+    return {a.v + b.v, a.d + b.d};
+}
 template <class T>
-Dual<T> operator-(const Dual<T> &a, const Dual<T> &b) { return {a.v - b.v, a.d - b.d}; }
+Dual<T> operator-(const Dual<T> &a, const Dual<T> &b) {
+    return {a.v - b.v, a.d - b.d};
+}
 template <class T>
-Dual<T> operator-(const Dual<T> &a) { return {-a.v, -a.d}; }
+Dual<T> operator-(const Dual<T> &a) {
+    return {-a.v, -a.d};
+}
 template <class T>
-Dual<T> operator*(const Dual<T> &a, const Dual<T> &b) { return {a.v * b.v, a.v * b.d + a.d * b.v}; }
+Dual<T> operator*(const Dual<T> &a, const Dual<T> &b) {
+    return {a.v * b.v, a.v * b.d + a.d * b.v};
+}
 template <class T>
 Dual<T> operator/(const Dual<T> &a, const Dual<T> &b) {
     T q = a.v / b.v;
     return {q, (a.d - q * b.d) / b.v};
 }
 template <class T>
-Dual<T> Abs(const Dual<T> &a) { return {Abs(a.v), Sign(a.v) * a.d}; }
+Dual<T> Abs(const Dual<T> &a) {
+    return {Abs(a.v), Sign(a.v) * a.d};
+}
 template <class T>
 Dual<T> Sqrt(const Dual<T> &a) {
     T s = Sqrt(a.v);
@@ -96,11 +106,17 @@ Dual<T> Exp(const Dual<T> &a) {
     return {e, e * a.d};
 }
 template <class T>
-Dual<T> Log(const Dual<T> &a) { return {Log(a.v), a.d / a.v}; }
+Dual<T> Log(const Dual<T> &a) {
+    return {Log(a.v), a.d / a.v};
+}
 template <class T>
-Dual<T> Sin(const Dual<T> &a) { return {Sin(a.v), Cos(a.v) * a.d}; }
+Dual<T> Sin(const Dual<T> &a) {
+    return {Sin(a.v), Cos(a.v) * a.d};
+}
 template <class T>
-Dual<T> Cos(const Dual<T> &a) { return {Cos(a.v), -(Sin(a.v) * a.d)}; }
+Dual<T> Cos(const Dual<T> &a) {
+    return {Cos(a.v), -(Sin(a.v) * a.d)};
+}
 template <class T>
 Dual<T> PowInt(const Dual<T> &a, int n) {
     if (n == 0) return {T(1.0), T(0.0)};

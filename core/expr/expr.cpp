@@ -18,9 +18,9 @@ struct FunctionInfo {
 };
 
 const FunctionInfo kFunctions[] = {
-    {"pow", Op::Pow, 2, 2},   {"sqrt", Op::Sqrt, 1, 1}, {"abs", Op::Abs, 1, 1},
-    {"exp", Op::Exp, 1, 1},   {"log", Op::Log, 1, 1},   {"sin", Op::Sin, 1, 1},
-    {"cos", Op::Cos, 1, 1},   {"min", Op::Min, 2, -1},  {"max", Op::Max, 2, -1},
+    {"pow", Op::Pow, 2, 2},       {"sqrt", Op::Sqrt, 1, 1}, {"abs", Op::Abs, 1, 1},
+    {"exp", Op::Exp, 1, 1},       {"log", Op::Log, 1, 1},   {"sin", Op::Sin, 1, 1},
+    {"cos", Op::Cos, 1, 1},       {"min", Op::Min, 2, -1},  {"max", Op::Max, 2, -1},
     {"select", Op::Select, 3, 3},
 };
 
@@ -62,7 +62,8 @@ class Parser {
         char c = s_[pos_];
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
             size_t e = pos_;
-            while (e < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[e])) || s_[e] == '_'))
+            while (e < s_.size() &&
+                   (std::isalnum(static_cast<unsigned char>(s_[e])) || s_[e] == '_'))
                 ++e;
             return "'" + std::string(s_.substr(pos_, e - pos_)) + "'";
         }
@@ -88,9 +89,12 @@ class Parser {
         int l = Term();
         for (;;) {
             Skip();
-            if (Eat('+')) l = Binary(Op::Add, l, Term(), at);
-            else if (Eat('-')) l = Binary(Op::Sub, l, Term(), at);
-            else return l;
+            if (Eat('+'))
+                l = Binary(Op::Add, l, Term(), at);
+            else if (Eat('-'))
+                l = Binary(Op::Sub, l, Term(), at);
+            else
+                return l;
         }
     }
     int Term() {
@@ -99,9 +103,12 @@ class Parser {
         int l = Unary();
         for (;;) {
             Skip();
-            if (Eat('*')) l = Binary(Op::Mul, l, Unary(), at);
-            else if (Eat('/')) l = Binary(Op::Div, l, Unary(), at);
-            else return l;
+            if (Eat('*'))
+                l = Binary(Op::Mul, l, Unary(), at);
+            else if (Eat('/'))
+                l = Binary(Op::Div, l, Unary(), at);
+            else
+                return l;
         }
     }
     int Unary() {
@@ -109,9 +116,12 @@ class Parser {
         size_t at = pos_;
         if (++depth_ > 200) Fail(at, "expression nested too deeply");
         int r;
-        if (Eat('-')) r = Binary(Op::Neg, Unary(), -1, at);
-        else if (Eat('+')) r = Unary();
-        else r = Power();
+        if (Eat('-'))
+            r = Binary(Op::Neg, Unary(), -1, at);
+        else if (Eat('+'))
+            r = Unary();
+        else
+            r = Power();
         --depth_;
         return r;
     }
@@ -126,7 +136,8 @@ class Parser {
     int Primary() {
         Skip();
         size_t at = pos_;
-        if (pos_ >= s_.size()) Fail(at, "expected a number, a name or '(', got the end of the expression");
+        if (pos_ >= s_.size())
+            Fail(at, "expected a number, a name or '(', got the end of the expression");
         char c = s_[pos_];
         if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
             std::string rest(s_.substr(pos_));
@@ -141,7 +152,8 @@ class Parser {
         }
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
             size_t e = pos_;
-            while (e < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[e])) || s_[e] == '_'))
+            while (e < s_.size() &&
+                   (std::isalnum(static_cast<unsigned char>(s_[e])) || s_[e] == '_'))
                 ++e;
             std::string name(s_.substr(pos_, e - pos_));
             pos_ = e;
@@ -152,11 +164,16 @@ class Parser {
             }
             ExprNode n;
             n.offset = at;
-            if (name == "x") n.op = Op::X;
-            else if (name == "y") n.op = Op::Y;
-            else if (name == "z") n.op = Op::Z;
-            else if (name == "pi") n.value = 3.14159265358979323846;
-            else if (auto it = constants_.find(name); it != constants_.end()) n.value = it->second;
+            if (name == "x")
+                n.op = Op::X;
+            else if (name == "y")
+                n.op = Op::Y;
+            else if (name == "z")
+                n.op = Op::Z;
+            else if (name == "pi")
+                n.value = 3.14159265358979323846;
+            else if (auto it = constants_.find(name); it != constants_.end())
+                n.value = it->second;
             else {
                 for (const FunctionInfo &f : kFunctions)
                     if (name == f.name) Fail(at, "function '" + name + "' needs arguments in ()");
@@ -177,7 +194,8 @@ class Parser {
             if (name == f.name) fn = &f;
         if (!fn) {
             std::string known;
-            for (const FunctionInfo &f : kFunctions) known += std::string(known.empty() ? "" : ", ") + f.name;
+            for (const FunctionInfo &f : kFunctions)
+                known += std::string(known.empty() ? "" : ", ") + f.name;
             Fail(at, "unknown function '" + name + "' (known: " + known + ")");
         }
         std::vector<int> args;
@@ -187,13 +205,14 @@ class Parser {
                 args.push_back(Expr());
                 if (Eat(',')) continue;
                 if (Eat(')')) break;
-                Fail(pos_, "expected ',' or ')' in the arguments of '" + name + "', got " + TokenText());
+                Fail(pos_,
+                     "expected ',' or ')' in the arguments of '" + name + "', got " + TokenText());
             }
         }
         int n = int(args.size());
         if (n < fn->minArgs || (fn->maxArgs >= 0 && n > fn->maxArgs)) {
             std::string want = fn->maxArgs < 0 ? "at least " + std::to_string(fn->minArgs)
-                                                : std::to_string(fn->minArgs);
+                                               : std::to_string(fn->minArgs);
             Fail(at, "'" + name + "' takes " + want + " argument" + (fn->minArgs == 1 ? "" : "s") +
                          ", got " + std::to_string(n));
         }
@@ -228,8 +247,8 @@ std::string ExprNumber(double v) {
     return buf;
 }
 
-std::variant<ExprProgram, ExprError> ParseExpression(std::string_view text,
-                                                     const std::map<std::string, double> &constants) {
+std::variant<ExprProgram, ExprError> ParseExpression(
+    std::string_view text, const std::map<std::string, double> &constants) {
     ExprProgram p;
     p.text_ = std::string(text);
     try {
@@ -254,9 +273,20 @@ void ExprProgram::Compile() {
     auto emit = [&](auto &&self, int i) -> void {
         const ExprNode &n = nodes_[size_t(i)];
         switch (n.op) {
-            case Op::Const: push({Op::Const, 0, n.value}, 1); return;
-            case Op::X: case Op::Y: case Op::Z: push({n.op, 0, 0}, 1); return;
-            case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Min: case Op::Max:
+            case Op::Const:
+                push({Op::Const, 0, n.value}, 1);
+                return;
+            case Op::X:
+            case Op::Y:
+            case Op::Z:
+                push({n.op, 0, 0}, 1);
+                return;
+            case Op::Add:
+            case Op::Sub:
+            case Op::Mul:
+            case Op::Div:
+            case Op::Min:
+            case Op::Max:
                 self(self, n.a);
                 self(self, n.b);
                 push({n.op, 0, 0}, -1);
@@ -328,24 +358,42 @@ std::string ExprProgram::ToPov() const {
         auto A = [&] { return self(self, n.a); };
         auto B = [&] { return self(self, n.b); };
         switch (n.op) {
-            case Op::Const: return n.value < 0 ? "(" + ExprNumber(n.value) + ")" : ExprNumber(n.value);
-            case Op::X: return "x";
-            case Op::Y: return "y";
-            case Op::Z: return "z";
-            case Op::Add: return "(" + A() + " + " + B() + ")";
-            case Op::Sub: return "(" + A() + " - " + B() + ")";
-            case Op::Mul: return "(" + A() + "*" + B() + ")";
-            case Op::Div: return "(" + A() + "/" + B() + ")";
-            case Op::Neg: return "(-" + A() + ")";
-            case Op::Pow: return "pow(" + A() + ", " + B() + ")";
-            case Op::Sqrt: return "sqrt(" + A() + ")";
-            case Op::Abs: return "abs(" + A() + ")";
-            case Op::Exp: return "exp(" + A() + ")";
-            case Op::Log: return "ln(" + A() + ")";
-            case Op::Sin: return "sin(" + A() + ")";
-            case Op::Cos: return "cos(" + A() + ")";
-            case Op::Min: return "min(" + A() + ", " + B() + ")";
-            case Op::Max: return "max(" + A() + ", " + B() + ")";
+            case Op::Const:
+                return n.value < 0 ? "(" + ExprNumber(n.value) + ")" : ExprNumber(n.value);
+            case Op::X:
+                return "x";
+            case Op::Y:
+                return "y";
+            case Op::Z:
+                return "z";
+            case Op::Add:
+                return "(" + A() + " + " + B() + ")";
+            case Op::Sub:
+                return "(" + A() + " - " + B() + ")";
+            case Op::Mul:
+                return "(" + A() + "*" + B() + ")";
+            case Op::Div:
+                return "(" + A() + "/" + B() + ")";
+            case Op::Neg:
+                return "(-" + A() + ")";
+            case Op::Pow:
+                return "pow(" + A() + ", " + B() + ")";
+            case Op::Sqrt:
+                return "sqrt(" + A() + ")";
+            case Op::Abs:
+                return "abs(" + A() + ")";
+            case Op::Exp:
+                return "exp(" + A() + ")";
+            case Op::Log:
+                return "ln(" + A() + ")";
+            case Op::Sin:
+                return "sin(" + A() + ")";
+            case Op::Cos:
+                return "cos(" + A() + ")";
+            case Op::Min:
+                return "min(" + A() + ", " + B() + ")";
+            case Op::Max:
+                return "max(" + A() + ", " + B() + ")";
             case Op::Select:
                 return "select(" + A() + ", " + B() + ", " + self(self, n.c) + ")";
         }
@@ -359,11 +407,17 @@ std::optional<Poly3> ExprProgram::ToPoly() const {
         const ExprNode &n = nodes_[size_t(i)];
         auto constant = [](double c) { return Poly3({Monomial{0, 0, 0, c}}); };
         switch (n.op) {
-            case Op::Const: return constant(n.value);
-            case Op::X: return Poly3({Monomial{1, 0, 0, 1}});
-            case Op::Y: return Poly3({Monomial{0, 1, 0, 1}});
-            case Op::Z: return Poly3({Monomial{0, 0, 1, 1}});
-            case Op::Add: case Op::Sub: case Op::Mul: {
+            case Op::Const:
+                return constant(n.value);
+            case Op::X:
+                return Poly3({Monomial{1, 0, 0, 1}});
+            case Op::Y:
+                return Poly3({Monomial{0, 1, 0, 1}});
+            case Op::Z:
+                return Poly3({Monomial{0, 0, 1, 1}});
+            case Op::Add:
+            case Op::Sub:
+            case Op::Mul: {
                 auto a = self(self, n.a), b = self(self, n.b);
                 if (!a || !b) return std::nullopt;
                 if (n.op == Op::Add) return *a + *b;
@@ -390,7 +444,8 @@ std::optional<Poly3> ExprProgram::ToPoly() const {
                 if (!a || a->Degree() * int(e) > 16) return std::nullopt;
                 return a->Pow(int(e));
             }
-            default: return std::nullopt;
+            default:
+                return std::nullopt;
         }
     };
     return conv(conv, root_);

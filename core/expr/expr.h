@@ -26,7 +26,24 @@ namespace zs {
 
 struct ExprNode {
     enum class Op {
-        Const, X, Y, Z, Add, Sub, Mul, Div, Neg, Pow, Sqrt, Abs, Exp, Log, Sin, Cos, Min, Max,
+        Const,
+        X,
+        Y,
+        Z,
+        Add,
+        Sub,
+        Mul,
+        Div,
+        Neg,
+        Pow,
+        Sqrt,
+        Abs,
+        Exp,
+        Log,
+        Sin,
+        Cos,
+        Min,
+        Max,
         Select
     };
     Op op = Op::Const;
@@ -68,7 +85,7 @@ class ExprProgram {
         std::string_view, const std::map<std::string, double> &);
     struct Instr {
         ExprNode::Op op;
-        int n = 0;        // PowInt exponent; or 1 when the power's exponent is a real constant
+        int n = 0;  // PowInt exponent; or 1 when the power's exponent is a real constant
         double value = 0;
     };
     void Compile();
@@ -104,15 +121,37 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
     int sp = 0;
     for (const Instr &in : code_) {
         switch (in.op) {
-            case ExprNode::Op::Const: st[sp++] = expr_detail::Ops<T>::C(in.value); break;
-            case ExprNode::Op::X: st[sp++] = x; break;
-            case ExprNode::Op::Y: st[sp++] = y; break;
-            case ExprNode::Op::Z: st[sp++] = z; break;
-            case ExprNode::Op::Add: --sp; st[sp - 1] = st[sp - 1] + st[sp]; break;
-            case ExprNode::Op::Sub: --sp; st[sp - 1] = st[sp - 1] - st[sp]; break;
-            case ExprNode::Op::Mul: --sp; st[sp - 1] = st[sp - 1] * st[sp]; break;
-            case ExprNode::Op::Div: --sp; st[sp - 1] = st[sp - 1] / st[sp]; break;
-            case ExprNode::Op::Neg: st[sp - 1] = -st[sp - 1]; break;
+            case ExprNode::Op::Const:
+                st[sp++] = expr_detail::Ops<T>::C(in.value);
+                break;
+            case ExprNode::Op::X:
+                st[sp++] = x;
+                break;
+            case ExprNode::Op::Y:
+                st[sp++] = y;
+                break;
+            case ExprNode::Op::Z:
+                st[sp++] = z;
+                break;
+            case ExprNode::Op::Add:
+                --sp;
+                st[sp - 1] = st[sp - 1] + st[sp];
+                break;
+            case ExprNode::Op::Sub:
+                --sp;
+                st[sp - 1] = st[sp - 1] - st[sp];
+                break;
+            case ExprNode::Op::Mul:
+                --sp;
+                st[sp - 1] = st[sp - 1] * st[sp];
+                break;
+            case ExprNode::Op::Div:
+                --sp;
+                st[sp - 1] = st[sp - 1] / st[sp];
+                break;
+            case ExprNode::Op::Neg:
+                st[sp - 1] = -st[sp - 1];
+                break;
             case ExprNode::Op::Pow:
                 if (in.n == 0) {  // a variable exponent: exp(b log a)
                     --sp;
@@ -123,14 +162,32 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
                     st[sp - 1] = PowInt(st[sp - 1], int(in.value));
                 }
                 break;
-            case ExprNode::Op::Sqrt: st[sp - 1] = Sqrt(st[sp - 1]); break;
-            case ExprNode::Op::Abs: st[sp - 1] = Abs(st[sp - 1]); break;
-            case ExprNode::Op::Exp: st[sp - 1] = Exp(st[sp - 1]); break;
-            case ExprNode::Op::Log: st[sp - 1] = Log(st[sp - 1]); break;
-            case ExprNode::Op::Sin: st[sp - 1] = Sin(st[sp - 1]); break;
-            case ExprNode::Op::Cos: st[sp - 1] = Cos(st[sp - 1]); break;
-            case ExprNode::Op::Min: --sp; st[sp - 1] = Min(st[sp - 1], st[sp]); break;
-            case ExprNode::Op::Max: --sp; st[sp - 1] = Max(st[sp - 1], st[sp]); break;
+            case ExprNode::Op::Sqrt:
+                st[sp - 1] = Sqrt(st[sp - 1]);
+                break;
+            case ExprNode::Op::Abs:
+                st[sp - 1] = Abs(st[sp - 1]);
+                break;
+            case ExprNode::Op::Exp:
+                st[sp - 1] = Exp(st[sp - 1]);
+                break;
+            case ExprNode::Op::Log:
+                st[sp - 1] = Log(st[sp - 1]);
+                break;
+            case ExprNode::Op::Sin:
+                st[sp - 1] = Sin(st[sp - 1]);
+                break;
+            case ExprNode::Op::Cos:
+                st[sp - 1] = Cos(st[sp - 1]);
+                break;
+            case ExprNode::Op::Min:
+                --sp;
+                st[sp - 1] = Min(st[sp - 1], st[sp]);
+                break;
+            case ExprNode::Op::Max:
+                --sp;
+                st[sp - 1] = Max(st[sp - 1], st[sp]);
+                break;
             case ExprNode::Op::Select:
                 sp -= 2;
                 st[sp - 1] = Select(st[sp - 1], st[sp], st[sp + 1]);

@@ -37,7 +37,9 @@ namespace interval_detail {
 inline double Down(double v) {
     return v - (std::abs(v) * 2.3e-16 + std::numeric_limits<double>::min());
 }
-inline double Up(double v) { return v + (std::abs(v) * 2.3e-16 + std::numeric_limits<double>::min()); }
+inline double Up(double v) {
+    return v + (std::abs(v) * 2.3e-16 + std::numeric_limits<double>::min());
+}
 inline Interval Out(double lo, double hi) {
     if (std::isnan(lo) || std::isnan(hi)) return Interval::Entire();
     return {Down(lo), Up(hi)};
@@ -122,9 +124,9 @@ inline Interval Exp(const Interval &a) {
 inline Interval Log(const Interval &a) {
     if (a.IsEmpty() || a.hi <= 0) return Interval::Empty();
     double lo = std::max(a.lo, 0.0);
-    return {lo == 0 ? -std::numeric_limits<double>::infinity()
-                    : interval_detail::Down(std::log(lo)),
-            interval_detail::Up(std::log(a.hi))};
+    return {
+        lo == 0 ? -std::numeric_limits<double>::infinity() : interval_detail::Down(std::log(lo)),
+        interval_detail::Up(std::log(a.hi))};
 }
 inline Interval Min(const Interval &a, const Interval &b) {
     if (a.IsEmpty()) return b;
@@ -147,8 +149,10 @@ inline Interval Cos(const Interval &a) {
     // Multiples k·π in [lo, hi]: even k are maxima, odd k minima.
     double k0 = std::ceil(a.lo / kPiD - 1e-15), k1 = std::floor(a.hi / kPiD + 1e-15);
     for (double k = k0; k <= k1; k += 1) {
-        if (std::fmod(std::abs(k), 2.0) == 0) hi = 1;
-        else lo = -1;
+        if (std::fmod(std::abs(k), 2.0) == 0)
+            hi = 1;
+        else
+            lo = -1;
     }
     return {std::max(-1.0, lo - 1e-15), std::min(1.0, hi + 1e-15)};
 }

@@ -1,5 +1,5 @@
-// Scene-model kinds of the superquadric family (issue 6), held in ShapeDesc (scene.h). Each is plain
-// data; the functions they stand for are in core/shapes/superquadric_fn.h.
+// Scene-model kinds of the superquadric family (issue 6), held in ShapeDesc (scene.h). Each is
+// plain data; the functions they stand for are in core/shapes/superquadric_fn.h.
 #pragma once
 
 #include <map>
@@ -22,8 +22,9 @@ struct SuperellipsoidDesc {
 
 // Blanc & Schlick's ratioquadrics on the pseudo-power g_p(u) = u / (p + (1 − p)u), with p matched
 // to the superquadric exponent ε by p = 1 / (2^ε − 1), which puts the point x = y of the curve
-// g_p(x²) + g_p(y²) = 1 where |x|^(2/ε) + |y|^(2/ε) = 1 has it (docs/superquadrics.md). Ellipsoid: radii, exponents e (x–y) and n (z), polar axis z.
-// Toroid: ring (major, exponent e) in the x–z plane, tube (minor, exponent n) like Supertorus.
+// g_p(x²) + g_p(y²) = 1 where |x|^(2/ε) + |y|^(2/ε) = 1 has it (docs/superquadrics.md). Ellipsoid:
+// radii, exponents e (x–y) and n (z), polar axis z. Toroid: ring (major, exponent e) in the x–z
+// plane, tube (minor, exponent n) like Supertorus.
 struct RatioquadricDesc {
     enum class Kind { Ellipsoid, Toroid };
     Kind kind = Kind::Ellipsoid;
@@ -36,9 +37,9 @@ struct RatioquadricDesc {
 // Families without their own primitive (the supertoroid, the Batman solid) are written as one,
 // with `form` naming them for exports and messages.
 struct IsosurfaceDesc {
-    std::string expression;                     // the source text
-    std::map<std::string, double> constants;    // names usable in the expression
-    std::shared_ptr<const ExprProgram> program; // parsed (never null after import)
+    std::string expression;                      // the source text
+    std::map<std::string, double> constants;     // names usable in the expression
+    std::shared_ptr<const ExprProgram> program;  // parsed (never null after import)
     Vec3 boxMin{-1, -1, -1}, boxMax{1, 1, 1};
     double threshold = 0;
     std::string form = "isosurface";  // "isosurface", "supertorus", "batman"

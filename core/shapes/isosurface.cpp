@@ -38,8 +38,10 @@ double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b,
         double gv = g.v - threshold_;
         if (gv == 0) return x;
         bool in = gv < 0;
-        if (in == insideAtA) a = x;
-        else b = x;
+        if (in == insideAtA)
+            a = x;
+        else
+            b = x;
         double nx = (std::isfinite(g.d) && g.d != 0) ? x - gv / g.d : 0.5 * (a + b);
         bool newton = nx > a && nx < b;
         if (!newton) nx = 0.5 * (a + b);
@@ -145,8 +147,10 @@ Normal3 IsoSurface::ObjGradient(const Point3 &p) const {
     if (Value(p) < -1e-6 * MaxComponent(size)) {
         for (int i = 0; i < 3; ++i) {
             Vec3 n(0, 0, 0);
-            if (std::abs(p[i] - box_.pMin[i]) <= tol) n[i] = -1;
-            else if (std::abs(p[i] - box_.pMax[i]) <= tol) n[i] = 1;
+            if (std::abs(p[i] - box_.pMin[i]) <= tol)
+                n[i] = -1;
+            else if (std::abs(p[i] - box_.pMax[i]) <= tol)
+                n[i] = 1;
             if (n[i] != 0) return n;
         }
     }

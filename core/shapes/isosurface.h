@@ -33,7 +33,7 @@ class IsoSurface : public ObjectShape {
 
     // Object-space crossings of the ray with tMin < t < tMax, ascending; stops after maxCount.
     int Crossings(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const;
-    double Value(const Point3 &p) const { return (*f_)(p) - threshold_; }
+    double Value(const Point3 &p) const { return (*f_)(p)-threshold_; }
 
   protected:
     Bounds3 ObjBounds() const override { return box_; }

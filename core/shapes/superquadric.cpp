@@ -26,7 +26,7 @@ std::vector<Vec3> SuperellipsoidKinkPlanes(const SuperellipsoidDesc &d) {
     double a = 1 / d.radii.x, b = 1 / d.radii.y, c = 1 / d.radii.z;
     // x = 0, y = 0, z = 0 (the abs kinks) and the diagonals x/a = ±y/b, ±z/c, y/b = ±z/c, where the
     // largest term changes (for small exponents F is close to a max of |x|, |y|, |z|).
-    return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1},  {a, -b, 0}, {a, b, 0},
+    return {{1, 0, 0},  {0, 1, 0}, {0, 0, 1},  {a, -b, 0}, {a, b, 0},
             {a, 0, -c}, {a, 0, c}, {0, b, -c}, {0, b, c}};
 }
 
@@ -70,11 +70,10 @@ IsosurfaceDesc BatmanIsosurface(double halfDepth) {
     std::string ellipse = "3*sqrt(max(0, 1 - " + a + "*" + a + "/49))";
     std::string upper = "select(" + a + " - 0.5, 2.25, select(" + a + " - 0.75, 3*" + a +
                         " + 0.75, select(" + a + " - 1, 9 - 8*" + a + ", select(" + a +
-                        " - 3, 1.5 - 0.5*" + a + " + " + N(6 * r10 / 7) + " - " +
-                        N(3 * r10 / 7) + "*sqrt(max(0, 4 - (" + a + " - 1)^2)), " + ellipse +
-                        "))))";
-    std::string lower = "select(" + a + " - 4, " + a + "/2 - " + N(c) + "*" + a + "^2 - 3 + sqrt(max(0, 1 - (abs(" +
-                        a + " - 2) - 1)^2)), -" + ellipse + ")";
+                        " - 3, 1.5 - 0.5*" + a + " + " + N(6 * r10 / 7) + " - " + N(3 * r10 / 7) +
+                        "*sqrt(max(0, 4 - (" + a + " - 1)^2)), " + ellipse + "))))";
+    std::string lower = "select(" + a + " - 4, " + a + "/2 - " + N(c) + "*" + a +
+                        "^2 - 3 + sqrt(max(0, 1 - (abs(" + a + " - 2) - 1)^2)), -" + ellipse + ")";
     s.expression = "max(max(y - " + upper + ", " + lower + " - y), max(" + a + " - 7, abs(z) - " +
                    N(halfDepth) + "))";
     s.boxMin = {-7.01, -3.01, -halfDepth * 1.01};
@@ -93,8 +92,8 @@ std::string BatmanBoundedGradientExpression(double halfDepth) {
     std::string a = "abs(x)";
     std::string h7 = "(1 - " + a + "*" + a + "/49)";
     std::string wingY = "(" + N(1.5 + 6 * r10 / 7) + " - 0.5*" + a + " - y)";
-    std::string wing = N(Sqr(3 * r10 / 7)) + "*(4 - (" + a + " - 1)^2) - " + wingY + "*abs(" +
-                       wingY + ")";
+    std::string wing =
+        N(Sqr(3 * r10 / 7)) + "*(4 - (" + a + " - 1)^2) - " + wingY + "*abs(" + wingY + ")";
     std::string upper = "select(" + a + " - 0.5, y - 2.25, select(" + a + " - 0.75, y - 3*" + a +
                         " - 0.75, select(" + a + " - 1, y - 9 + 8*" + a + ", select(" + a +
                         " - 3, " + wing + ", y*abs(y) - 9*" + h7 + "))))";
@@ -110,9 +109,7 @@ double RatioP(double exponent) { return 1 / (std::exp2(exponent) - 1); }
 std::string RatioquadricExpression(const RatioquadricDesc &d) {
     double pe = RatioP(d.e), pn = RatioP(d.n);
     if (d.kind == RatioquadricDesc::Kind::Ellipsoid) {
-        auto u = [](const char *v, double a) {
-            return std::string(v) + "*" + v + "/" + N(a * a);
-        };
+        auto u = [](const char *v, double a) { return std::string(v) + "*" + v + "/" + N(a * a); };
         std::string s = G(pe, u("x", d.radii.x)) + " + " + G(pe, u("y", d.radii.y));
         // Past s = 1 only the guard counts; clamping halfway to g_q's pole (q > 1) keeps the pole,
         // and its unbounded gradient, out of the box.

@@ -39,9 +39,9 @@ double CellBound(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi, int refin
     return best;
 }
 
-PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 &lo,
-                  const Vec3 &hi, double threshold, const PovShapeContext &ctx,
-                  const std::string &note, double lipschitz = kInf) {
+PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 &lo, const Vec3 &hi,
+                  double threshold, const PovShapeContext &ctx, const std::string &note,
+                  double lipschitz = kInf) {
     PovLines out;
     double unbounded = 0, finite = 0;
     double g = GradientBoundOverBox(f, lo, hi, 24, 3, &unbounded, &finite);
@@ -81,8 +81,8 @@ double GradientBoundOverBox(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi
         for (int j = 0; j < n; ++j)
             for (int k = 0; k < n; ++k) {
                 Vec3 a = lo + Vec3(size.x * i / n, size.y * j / n, size.z * k / n);
-                Vec3 b = lo + Vec3(size.x * (i + 1) / n, size.y * (j + 1) / n,
-                                   size.z * (k + 1) / n);
+                Vec3 b =
+                    lo + Vec3(size.x * (i + 1) / n, size.y * (j + 1) / n, size.z * (k + 1) / n);
                 best = std::max(best, CellBound(f, a, b, refine, 1.0 / (n * n * n), &unbounded));
             }
     if (unboundedVolume) *unboundedVolume = unbounded;
@@ -105,9 +105,9 @@ PovLines PovRatioquadric(const RatioquadricDesc &d, const FileLoc &loc,
     Bounds3 b = RatioquadricBox(d);
     Vec3 margin = b.Diagonal() * 0.005;
     (void)loc;
-    return IsoLines(f.ToPov(), f, b.pMin - margin, b.pMax + margin, 0, ctx,
-                    d.kind == RatioquadricDesc::Kind::Ellipsoid ? "ratio-ellipsoid"
-                                                                : "ratio-toroid");
+    return IsoLines(
+        f.ToPov(), f, b.pMin - margin, b.pMax + margin, 0, ctx,
+        d.kind == RatioquadricDesc::Kind::Ellipsoid ? "ratio-ellipsoid" : "ratio-toroid");
 }
 
 PovLines PovIsosurface(const IsosurfaceDesc &d, const FileLoc &loc, const PovShapeContext &ctx) {

@@ -24,7 +24,8 @@ struct Reader {
     }
     double Positive(const YAML::Node &n, const char *what) const {
         double v = h.number(n);
-        if (!(v > 0) || !std::isfinite(v)) Fail(n, std::string(what) + " must be > 0, got " + Num(v));
+        if (!(v > 0) || !std::isfinite(v))
+            Fail(n, std::string(what) + " must be > 0, got " + Num(v));
         return v;
     }
     // Exponents: POV-Ray accepts any positive value; below 1e-3 the powers overflow doubles.
@@ -57,7 +58,8 @@ struct Reader {
         if (const YAML::Node v = n["minor"]; v.IsDefined()) r = Positive(v, "minor");
         if (const YAML::Node v = n["e"]; v.IsDefined()) e = Exponent(v, "e");
         if (const YAML::Node v = n["n"]; v.IsDefined()) en = Exponent(v, "n");
-        if (!(r < R)) Fail(n, "supertorus needs minor < major (a ring), got " + Num(r) + " >= " + Num(R));
+        if (!(r < R))
+            Fail(n, "supertorus needs minor < major (a ring), got " + Num(r) + " >= " + Num(R));
         IsosurfaceDesc d = SupertorusIsosurface(R, r, e, en);
         Compile(d, n);
         return d;
@@ -68,9 +70,12 @@ struct Reader {
         RatioquadricDesc d;
         if (const YAML::Node v = n["shape"]; v.IsDefined()) {
             std::string s = h.string(v);
-            if (s == "ellipsoid") d.kind = RatioquadricDesc::Kind::Ellipsoid;
-            else if (s == "toroid") d.kind = RatioquadricDesc::Kind::Toroid;
-            else Fail(v, "unknown ratioquadric shape '" + s + "' (expected: ellipsoid, toroid)");
+            if (s == "ellipsoid")
+                d.kind = RatioquadricDesc::Kind::Ellipsoid;
+            else if (s == "toroid")
+                d.kind = RatioquadricDesc::Kind::Toroid;
+            else
+                Fail(v, "unknown ratioquadric shape '" + s + "' (expected: ellipsoid, toroid)");
         }
         bool toroid = d.kind == RatioquadricDesc::Kind::Toroid;
         if (const YAML::Node v = n["e"]; v.IsDefined()) d.e = Exponent(v, "e");
@@ -85,8 +90,8 @@ struct Reader {
                 (std::string(k) == "major" ? d.major : d.minor) = Positive(v, k);
             }
         if (toroid && !(d.minor < d.major))
-            Fail(n, "ratioquadric toroid needs minor < major, got " + Num(d.minor) + " >= " +
-                        Num(d.major));
+            Fail(n, "ratioquadric toroid needs minor < major, got " + Num(d.minor) +
+                        " >= " + Num(d.major));
         return d;
     }
 

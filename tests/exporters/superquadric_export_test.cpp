@@ -1,7 +1,8 @@
 #include "exporters/pov/superquadric_export.h"
-#include <random>
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "exporters/pov/pov_exporter.h"
 #include "importers/native/native_importer.h"

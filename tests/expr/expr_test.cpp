@@ -22,16 +22,17 @@ ExprError E(const std::string &s) {
 }
 
 TEST(ExprTest, EvaluatesLikeTheFormula) {
-    ExprProgram f = P("2*x^3 - pow(abs(y), 0.5) + select(z, sin(x), cos(y)) + min(x, y, z) + "
-                      "max(x, 2) / exp(y) - sqrt(x*x + 1) + k",
-                      {{"k", 0.25}});
+    ExprProgram f =
+        P("2*x^3 - pow(abs(y), 0.5) + select(z, sin(x), cos(y)) + min(x, y, z) + "
+          "max(x, 2) / exp(y) - sqrt(x*x + 1) + k",
+          {{"k", 0.25}});
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-2, 2);
     for (int i = 0; i < 200; ++i) {
         double x = u(rng), y = u(rng), z = u(rng);
         double want = 2 * x * x * x - std::sqrt(std::abs(y)) + (z < 0 ? std::sin(x) : std::cos(y)) +
-                      std::min({x, y, z}) + std::max(x, 2.0) / std::exp(y) -
-                      std::sqrt(x * x + 1) + 0.25;
+                      std::min({x, y, z}) + std::max(x, 2.0) / std::exp(y) - std::sqrt(x * x + 1) +
+                      0.25;
         EXPECT_NEAR(f({x, y, z}), want, 1e-12 * (1 + std::abs(want))) << "seed 7, trial " << i;
     }
 }
@@ -90,23 +91,40 @@ std::string RandomExpr(std::mt19937 &rng, int depth) {
     std::uniform_int_distribution<int> pick(0, depth <= 0 ? 3 : 16);
     auto sub = [&] { return RandomExpr(rng, depth - 1); };
     switch (pick(rng)) {
-        case 0: return "x";
-        case 1: return "y";
-        case 2: return "z";
-        case 3: return std::to_string(std::uniform_real_distribution<double>(-2, 2)(rng));
-        case 4: return "(" + sub() + " + " + sub() + ")";
-        case 5: return "(" + sub() + " - " + sub() + ")";
-        case 6: return "(" + sub() + " * " + sub() + ")";
-        case 7: return "(" + sub() + " / (1 + abs(" + sub() + ")))";
-        case 8: return "pow(abs(" + sub() + "), 0.7)";
-        case 9: return "(" + sub() + ")^3";
-        case 10: return "sqrt(abs(" + sub() + "))";
-        case 11: return "sin(" + sub() + ")";
-        case 12: return "cos(" + sub() + ")";
-        case 13: return "exp(-abs(" + sub() + "))";
-        case 14: return "min(" + sub() + ", " + sub() + ")";
-        case 15: return "max(" + sub() + ", " + sub() + ")";
-        default: return "select(" + sub() + ", " + sub() + ", " + sub() + ")";
+        case 0:
+            return "x";
+        case 1:
+            return "y";
+        case 2:
+            return "z";
+        case 3:
+            return std::to_string(std::uniform_real_distribution<double>(-2, 2)(rng));
+        case 4:
+            return "(" + sub() + " + " + sub() + ")";
+        case 5:
+            return "(" + sub() + " - " + sub() + ")";
+        case 6:
+            return "(" + sub() + " * " + sub() + ")";
+        case 7:
+            return "(" + sub() + " / (1 + abs(" + sub() + ")))";
+        case 8:
+            return "pow(abs(" + sub() + "), 0.7)";
+        case 9:
+            return "(" + sub() + ")^3";
+        case 10:
+            return "sqrt(abs(" + sub() + "))";
+        case 11:
+            return "sin(" + sub() + ")";
+        case 12:
+            return "cos(" + sub() + ")";
+        case 13:
+            return "exp(-abs(" + sub() + "))";
+        case 14:
+            return "min(" + sub() + ", " + sub() + ")";
+        case 15:
+            return "max(" + sub() + ", " + sub() + ")";
+        default:
+            return "select(" + sub() + ", " + sub() + ", " + sub() + ")";
     }
 }
 
@@ -133,9 +151,9 @@ TEST(ExprTest, IntervalsEncloseSamples) {
             double val = f({x0 + a * hx, y0 + b * hy, z0 + c * hz});
             if (!std::isfinite(val)) continue;
             ++checked;
-            EXPECT_TRUE(v.Contains(val)) << "seed " << seed << " trial " << trial << ": " << text
-                                         << " = " << val << " not in [" << v.lo << ", " << v.hi
-                                         << "]";
+            EXPECT_TRUE(v.Contains(val))
+                << "seed " << seed << " trial " << trial << ": " << text << " = " << val
+                << " not in [" << v.lo << ", " << v.hi << "]";
             double s = w(rng);
             using D = Dual<double>;
             D d = f.Eval<D>({x0 + s * hx, hx}, {y0 + s * hy, hy}, {z0 + s * hz, hz});
@@ -175,8 +193,7 @@ TEST(ExprTest, PrintsPovSyntax) {
     EXPECT_NE(pov.find("select(y, "), std::string::npos) << pov;
     // The printed text parses back to the same function.
     ExprProgram g = P(pov);
-    for (double y : {-1.0, 0.5})
-        EXPECT_DOUBLE_EQ(f({0.7, y, 0}), g({0.7, y, 0}));
+    for (double y : {-1.0, 0.5}) EXPECT_DOUBLE_EQ(f({0.7, y, 0}), g({0.7, y, 0}));
 }
 
 TEST(IntervalTest, TrigEnclosesExtremes) {

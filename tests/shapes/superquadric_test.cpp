@@ -1,6 +1,8 @@
 // Superellipsoid, supertorus, ratioquadrics, general isosurfaces and the Batman solid: functions
 // against their formulas, hits checked in extended precision, thin features, near-tangent rays,
 // exponent extremes, and coverage against a dense reference.
+#include "core/shapes/superquadric.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include "core/scene/superquadric_build.h"
 #include "core/shapes/isosurface.h"
 #include "core/shapes/ratioquadric.h"
-#include "core/shapes/superquadric.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/superquadric_export.h"
 #include "tests/shapes/shape_test_util.h"
@@ -129,11 +130,17 @@ TEST(SupertorusTest, ExpressionMatchesShapesInc) {
             for (int i = 0; i < 50; ++i) {
                 Point3 p(u(rng), u(rng) * 0.3, u(rng));
                 // shapes.inc's Supertorus function.
-                double rho = std::pow(std::pow(std::abs(p.x), rp) + std::pow(std::abs(p.z), rp), 1 / rp);
-                double want = std::pow(std::pow(std::abs(rho - 1), cp) + std::pow(std::abs(p.y), cp), 1 / cp) - 0.4;
+                double rho =
+                    std::pow(std::pow(std::abs(p.x), rp) + std::pow(std::abs(p.z), rp), 1 / rp);
+                double want =
+                    std::pow(std::pow(std::abs(rho - 1), cp) + std::pow(std::abs(p.y), cp),
+                             1 / cp) -
+                    0.4;
                 // The clamps act only where F keeps its sign, far from the surface.
-                if (std::abs(want) < 0.15) EXPECT_NEAR(f(p), want, 1e-9) << e << " " << n;
-                else EXPECT_EQ(f(p) < 0, want < 0) << e << " " << n;
+                if (std::abs(want) < 0.15)
+                    EXPECT_NEAR(f(p), want, 1e-9) << e << " " << n;
+                else
+                    EXPECT_EQ(f(p) < 0, want < 0) << e << " " << n;
             }
         }
 }
@@ -167,9 +174,11 @@ TEST(RatioquadricTest, MatchedDiagonalPoint) {
 
 long double RatioFExact(const RatioquadricDesc &d, long double x, long double y, long double z) {
     auto g = [](long double p, long double u) { return u / (p + (1 - p) * u); };
-    long double pe = 1 / (std::exp2((long double)d.e) - 1), pn = 1 / (std::exp2((long double)d.n) - 1);
+    long double pe = 1 / (std::exp2((long double)d.e) - 1),
+                pn = 1 / (std::exp2((long double)d.n) - 1);
     if (d.kind == RatioquadricDesc::Kind::Ellipsoid) {
-        long double s = g(pe, x * x / (d.radii.x * d.radii.x)) + g(pe, y * y / (d.radii.y * d.radii.y));
+        long double s =
+            g(pe, x * x / (d.radii.x * d.radii.x)) + g(pe, y * y / (d.radii.y * d.radii.y));
         return std::max(g(pn / pe, s) + g(pn, z * z / (d.radii.z * d.radii.z)) - 1, s - 1);
     }
     long double K = d.major + d.minor;
@@ -223,7 +232,8 @@ TEST(RatioquadricTest, HitsAreSignChangesAndMatchTheIsosurface) {
                 int hits = 0;
                 for (int i = 0; i < 100; ++i) {
                     Point3 o = test::RandomUnit(rng) * 4.0;
-                    Point3 target = test::RandomIn(rng, Bounds3({-0.6, -0.3, -0.6}, {0.6, 0.3, 0.6}));
+                    Point3 target =
+                        test::RandomIn(rng, Bounds3({-0.6, -0.3, -0.6}, {0.6, 0.3, 0.6}));
                     Ray r(o, target - o);
                     auto a = s.Intersect(r, 0, kInf);
                     auto b = iso.Intersect(r, 0, kInf);
@@ -266,14 +276,17 @@ TEST(IsosurfaceTest, NearTangentRaysOfNonPolynomialSphere) {
     IsoSurface s(Transform(), &kMat, Solver(), Prog("sqrt(x*x + y*y + z*z) - 0.5"),
                  Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
     for (double delta : {1e-4, 1e-6, 1e-8}) {
-        EXPECT_TRUE(s.Intersect(Ray({-2, 0.5 - delta, 0}, {1, 0, 0}), 0, kInf).has_value()) << delta;
-        EXPECT_FALSE(s.Intersect(Ray({-2, 0.5 + delta, 0}, {1, 0, 0}), 0, kInf).has_value()) << delta;
+        EXPECT_TRUE(s.Intersect(Ray({-2, 0.5 - delta, 0}, {1, 0, 0}), 0, kInf).has_value())
+            << delta;
+        EXPECT_FALSE(s.Intersect(Ray({-2, 0.5 + delta, 0}, {1, 0, 0}), 0, kInf).has_value())
+            << delta;
     }
 }
 
 TEST(IsosurfaceTest, ClosedContainerShowsItsFaces) {
     // F < 0 on the whole box face z = -1: the face is the surface, with its normal.
-    IsoSurface iso(Transform(), &kMat, Solver(), Prog("sin(x) + y*y - 4"), Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
+    IsoSurface iso(Transform(), &kMat, Solver(), Prog("sin(x) + y*y - 4"),
+                   Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
     Ray r({0.2, 0.1, -3}, {0, 0, 1});
     auto h = iso.Intersect(r, 0, kInf);
     ASSERT_TRUE(h.has_value());
@@ -293,7 +306,8 @@ TEST(IsosurfaceTest, PolynomialExpressionTakesThePolynomialPath) {
     EXPECT_NE(dynamic_cast<IsoSurface *>(t.get()), nullptr);
     // Both paths see the same quartic.
     d.expression = "x^4 + y^4 + z^4 - 0.5";
-    IsoSurface iso(Transform(), &kMat, Solver(), Prog(d.expression), Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
+    IsoSurface iso(Transform(), &kMat, Solver(), Prog(d.expression),
+                   Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
     std::mt19937 rng(31);
     for (int i = 0; i < 100; ++i) {
         Point3 o = test::RandomUnit(rng) * 3.0;
@@ -343,8 +357,10 @@ TEST(IsosurfaceTest, SteepSurfaceHasNoHolesAgainstDenseReference) {
             if (startInside) continue;
             if (tRef > 0) {
                 ++refHits;
-                if (!h) ++holes;
-                else if (h->t > tRef + 1e-9) ++wrongDepth;  // native may find thinner features first
+                if (!h)
+                    ++holes;
+                else if (h->t > tRef + 1e-9)
+                    ++wrongDepth;  // native may find thinner features first
             } else if (h) {
                 // A crossing the samples skipped: it must be a real sign change.
                 double dt = 1e-9;
@@ -365,8 +381,9 @@ double BatmanRegion(double x, double y) {
                : a < 1    ? 9 - 8 * a
                : a < 3    ? 1.5 - 0.5 * a + 6 * r10 / 7 - (3 * r10 / 7) * std::sqrt(4 - Sqr(a - 1))
                           : 3 * std::sqrt(std::max(0.0, 1 - a * a / 49));
-    double L = a < 4 ? a / 2 - c * a * a - 3 + std::sqrt(std::max(0.0, 1 - Sqr(std::abs(a - 2) - 1)))
-                     : -3 * std::sqrt(std::max(0.0, 1 - a * a / 49));
+    double L = a < 4
+                   ? a / 2 - c * a * a - 3 + std::sqrt(std::max(0.0, 1 - Sqr(std::abs(a - 2) - 1)))
+                   : -3 * std::sqrt(std::max(0.0, 1 - a * a / 49));
     return std::max({y - U, L - y, a - 7});
 }
 
@@ -404,7 +421,8 @@ namespace {
 // F = 0 on a whole slab (a plateau at the threshold) must not hang the subdivision, and the
 // sign change beyond the plateau is still found.
 TEST(IsosurfaceTest, PlateauAtThresholdTerminates) {
-    IsoSurface s(Transform(), &kMat, Solver(), Prog("max(x - 0.5, 0) * max(-0.2 - x, 0) - max(-0.6 - x, 0)"),
+    IsoSurface s(Transform(), &kMat, Solver(),
+                 Prog("max(x - 0.5, 0) * max(-0.2 - x, 0) - max(-0.6 - x, 0)"),
                  Bounds3({-1, -1, -1}, {1, 1, 1}), 0);
     // Along +x from -1: F < 0 for x < -0.6 (inside), 0 on [-0.6, -0.2]... a plateau, then 0 again.
     auto h = s.Intersect(Ray({-3, 0, 0}, {1, 0, 0}), 0, kInf);
