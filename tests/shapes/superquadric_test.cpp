@@ -435,3 +435,69 @@ TEST(IsosurfaceTest, PlateauAtThresholdTerminates) {
 
 }  // namespace
 }  // namespace zs
+
+namespace zs {
+namespace {
+
+// Star-like supertori (exponents above 2, unbounded gradient) and stretched superellipsoids: every
+// hit is a sign change of the formula in long double.
+TEST(SupertorusTest, StarLikeHitsAreSignChanges) {
+    const unsigned seed = 37;
+    std::mt19937 rng(seed);
+    for (double e : {0.1, 3.0})
+        for (double n : {0.1, 3.0}) {
+            IsosurfaceDesc d = SupertorusIsosurface(1, 0.4, e, n);
+            auto s = BuildIsosurface(d, Transform(), &kMat, Solver());
+            long double rp = 2 / e, cp = 2 / n;
+            auto F = [&](long double x, long double y, long double z) {
+                long double rho =
+                    std::pow(std::pow(std::fabs(x), rp) + std::pow(std::fabs(z), rp), 1 / rp);
+                return std::pow(std::pow(std::fabs(rho - 1), cp) + std::pow(std::fabs(y), cp),
+                                1 / cp) -
+                       0.4L;
+            };
+            int hits = 0;
+            for (int i = 0; i < 300; ++i) {
+                Point3 o = test::RandomUnit(rng) * 4.0;
+                double ang = std::uniform_real_distribution<double>(0, 2 * kPi)(rng);
+                // On the core curve |x|^(2/e) + |z|^(2/e) = 1.
+                Point3 target(std::copysign(std::pow(std::abs(std::cos(ang)), e), std::cos(ang)),
+                              0.02,
+                              std::copysign(std::pow(std::abs(std::sin(ang)), e), std::sin(ang)));
+                Ray r(o, target - o);
+                auto h = s->Intersect(r, 0, kInf);
+                ASSERT_TRUE(h.has_value()) << "e " << e << " n " << n << " seed " << seed;
+                ++hits;
+                long double dt = 1e-9L * h->t;
+                auto at = [&](long double t) {
+                    return F(o.x + t * r.d.x, o.y + t * r.d.y, o.z + t * r.d.z);
+                };
+                EXPECT_TRUE(at(h->t - dt) >= 0 && at(h->t + dt) <= 0)
+                    << "e " << e << " n " << n << " seed " << seed << " trial " << i;
+            }
+            EXPECT_EQ(hits, 300);
+        }
+}
+
+TEST(SuperellipsoidTest, PerAxisRadii) {
+    const unsigned seed = 43;
+    std::mt19937 rng(seed);
+    SuperellipsoidDesc d{0.3, 2.5, {2, 0.5, 1.5}};
+    auto s = BuildSuperellipsoid(d, Transform(), &kMat, Solver());
+    for (int i = 0; i < 300; ++i) {
+        Point3 o = test::RandomUnit(rng) * 6.0;
+        Point3 target = test::RandomIn(rng, Bounds3({-0.2, -0.05, -0.1}, {0.2, 0.05, 0.1}));
+        Ray r(o, target - o);
+        auto h = s->Intersect(r, 0, kInf);
+        ASSERT_TRUE(h.has_value()) << "seed " << seed << " trial " << i;
+        long double dt = 1e-9L * h->t;
+        auto at = [&](long double t) {
+            return SuperF((o.x + t * r.d.x) / 2, (o.y + t * r.d.y) / 0.5, (o.z + t * r.d.z) / 1.5,
+                          d.e, d.n);
+        };
+        EXPECT_TRUE(at(h->t - dt) >= 0 && at(h->t + dt) <= 0) << "seed " << seed << " trial " << i;
+    }
+}
+
+}  // namespace
+}  // namespace zs
