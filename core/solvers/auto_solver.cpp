@@ -1,5 +1,16 @@
-// "auto": the default solver; dispatches on the (trimmed) degree to the fastest solver that is accurate
-// there, as measured by tests/bench/solver_bench.cpp (numbers in the solvers branch report).
+// "auto": the default solver; dispatches on the (trimmed) degree to the fastest solver that is
+// accurate there, measured with tests/bench/solver_bench.cpp (2-core machine shared with other
+// jobs; ns per solve, 1024 polynomials per case):
+//   Roots:     degree <= 4 closed-form (cubic, 3 roots in [0,1]: 178 vs newton-bisection 321;
+//              torus quartic: 318-321 vs 334-335; quartic, 4 roots in [0,1]: 278 vs 886); above,
+//              newton-bisection (degree 5/6/10 random coefficients: 383/621/2297 vs laguerre
+//              1501/1959/4442, sturm 670/940/2861).
+//   FirstRoot: degree <= 2 closed-form; above, newton-bisection, which stops at the first interval
+//              with a root (cubic 143 vs 183, torus quartic 240 vs 321; the 4-roots quartic
+//              favours closed-form, 279 vs 384, but ray quartics rarely have 4 roots in a segment).
+// All are within 2 conditioning limits on every bench case (--accuracy). Laguerre is faster only
+// when all roots are real and inside the interval (degree 6: 1612 vs 1942; degree 10: 3283 vs
+// 8309), which ray polynomials rarely are.
 #include <algorithm>
 
 #include "core/solvers/solver_util.h"
@@ -38,7 +49,7 @@ class AutoSolver final : public RootSolver {
         if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax)) {
             double tmp[kMaxDegree + 1];
             int k;
-            if (P.n <= kClosedFormMaxDegree)
+            if (P.n <= kClosedFormMaxDegreeFirst)
                 k = ClosedFormSolve(P.c, P.n, tMin, tMax, {tmp, size_t(P.n)}, iters);
             else
                 k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, 1, true, iters);
@@ -49,8 +60,10 @@ class AutoSolver final : public RootSolver {
     }
 
   private:
-    // Measured policy (see the file comment): closed form up to this degree, newton-bisection above.
-    static constexpr int kClosedFormMaxDegree = 2;
+    // Measured policy (see the file comment): closed form up to these degrees, newton-bisection
+    // above.
+    static constexpr int kClosedFormMaxDegree = 4;
+    static constexpr int kClosedFormMaxDegreeFirst = 2;
 };
 
 }  // namespace

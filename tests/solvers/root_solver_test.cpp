@@ -1,6 +1,8 @@
-// Property tests run over every registered root solver. Polynomials are built from known roots; each
-// simple root's error is compared with its conditioning limit on the double coefficients
+// Property tests run over every registered root solver. Polynomials are built from known roots;
+// each simple root's error is compared with its conditioning limit on the double coefficients
 // (solver_test_util.h), times kErrorFactor.
+#include "core/solvers/root_solver.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,7 @@
 #include <string>
 
 #include "core/math/stats.h"
-#include "core/solvers/root_solver.h"
+#include "core/poly/polynomial.h"
 #include "tests/solvers/solver_test_util.h"
 
 namespace zs {
@@ -21,8 +23,8 @@ using test::Factors;
 // Allowed error of a simple root, in conditioning limits: Horner's rule in the solver plus a last
 // Newton step leave a few units; 8 leaves room without hiding a real loss of accuracy.
 constexpr double kErrorFactor = 8;
-// Double roots are ill-posed (error ~ sqrt(eps * scale)); allowed absolute error for roots in [0, 1]:
-// about 30 sqrt(eps).
+// Double roots are ill-posed (error ~ sqrt(eps * scale)); allowed absolute error for roots in [0,
+// 1]: about 30 sqrt(eps).
 constexpr double kDoubleRootTol = 5e-7;
 
 class SolverTest : public ::testing::TestWithParam<std::string_view> {
@@ -44,8 +46,9 @@ std::string Describe(const std::vector<double> &v) {
     return s.str();
 }
 
-// Checks the simple roots `expected` (exact roots of the factors) against the solver's answer on the
-// double coefficients: same count, each within kErrorFactor conditioning limits, FirstRoot = first.
+// Checks the simple roots `expected` (exact roots of the factors) against the solver's answer on
+// the double coefficients: same count, each within kErrorFactor conditioning limits, FirstRoot =
+// first.
 void CheckSimpleRoots(const SolverTest &t, const RootSolver &solver, const std::vector<double> &c,
                       std::vector<double> expected, double tMin, double tMax,
                       const std::string &where) {
@@ -65,8 +68,8 @@ void CheckSimpleRoots(const SolverTest &t, const RootSolver &solver, const std::
                                         << Describe(roots) << "\n coef " << Describe(c);
     for (size_t i = 0; i < ref.size(); ++i) {
         EXPECT_LE(std::abs(roots[i] - ref[i]), kErrorFactor * lim[i])
-            << where << " root " << i << " ref " << ref[i] << " got " << roots[i]
-            << " limit " << lim[i] << " ratio " << std::abs(roots[i] - ref[i]) / lim[i];
+            << where << " root " << i << " ref " << ref[i] << " got " << roots[i] << " limit "
+            << lim[i] << " ratio " << std::abs(roots[i] - ref[i]) / lim[i];
     }
     std::optional<double> first = solver.FirstRoot(c, tMin, tMax);
     if (ref.empty()) {
@@ -97,8 +100,8 @@ TEST_P(SolverTest, RandomSimpleRootsDegrees1To16) {
             std::mt19937_64 rng(seed);
             std::uniform_real_distribution<double> u(0, 1);
             Factors f;
-            // Some complex pairs (well off the axis), the rest real roots spread so that the problem
-            // stays well posed in double precision.
+            // Some complex pairs (well off the axis), the rest real roots spread so that the
+            // problem stays well posed in double precision.
             int pairs = std::uniform_int_distribution<int>(0, degree / 2)(rng);
             for (int i = 0; i < pairs; ++i) f.complex.push_back({u(rng) * 2, 0.2 + u(rng)});
             int nReal = degree - 2 * pairs;
@@ -161,8 +164,8 @@ TEST_P(SolverTest, RootsAtIntervalEnds) {
         std::sort(ref.begin(), ref.end());
         double tMin = ref.front(), tMax = ref.back();
         auto roots = Solve(c, tMin, tMax);
-        ASSERT_EQ(roots.size(), ref.size()) << "seed " << seed << " got " << Describe(roots)
-                                            << " expected " << Describe(ref);
+        ASSERT_EQ(roots.size(), ref.size())
+            << "seed " << seed << " got " << Describe(roots) << " expected " << Describe(ref);
         for (size_t i = 0; i < ref.size(); ++i)
             EXPECT_LE(std::abs(roots[i] - ref[i]), kErrorFactor * test::ConditionLimit(c, ref[i]))
                 << "seed " << seed << " root " << i;
@@ -220,16 +223,102 @@ TEST_P(SolverTest, ExactDoubleRootTangentRay) {
 }
 
 TEST_P(SolverTest, NonFiniteAndDegenerateInput) {
-    double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    double nan = std::numeric_limits<double>::quiet_NaN(),
+           inf = std::numeric_limits<double>::infinity();
     EXPECT_EQ(Solve({nan, 1, 1}, -10, 10).size(), 0u);
     EXPECT_EQ(Solve({-1, nan}, -10, 10).size(), 0u);
     EXPECT_EQ(Solve({-1, 0, inf}, -10, 10).size(), 0u);
     EXPECT_EQ(Solve({-0.25, 0, 1}, nan, 10).size(), 0u);
     EXPECT_FALSE(Solver().FirstRoot(std::vector<double>{nan, 1}, 0, 1).has_value());
-    EXPECT_EQ(Solve({0, 0, 0}, -1, 1).size(), 0u);   // identically zero
-    EXPECT_EQ(Solve({2}, -1, 1).size(), 0u);         // non-zero constant
+    EXPECT_EQ(Solve({0, 0, 0}, -1, 1).size(), 0u);  // identically zero
+    EXPECT_EQ(Solve({2}, -1, 1).size(), 0u);        // non-zero constant
     // An empty interval.
     EXPECT_EQ(Solve({-0.5, 1}, 1, 0).size(), 0u);
+    // More coefficients than kMaxDegree + 1: refused, not overrun.
+    EXPECT_EQ(Solve(std::vector<double>(40, 1.0), -1, 1).size(), 0u);
+}
+
+// Cubics and quartics whose roots cluster within 1e-4..1e-1 (some with a complex pair 1e-3 off the
+// axis): every well-posed root (farther from its neighbours than 100 conditioning limits) found
+// within 8 limits, nothing reported where |p| is beyond 8 eps sum |c_i||t|^i. Sturm, POV-Ray's
+// baseline, may lose a root in a tight cluster (its floating-point remainder chain loses the
+// count): it is allowed 0.1% misses, measured 12 in 53,930 on a larger run.
+TEST_P(SolverTest, ClusteredCubicsAndQuartics) {
+    int total = 0, missed = 0, invented = 0;
+    for (int i = 0; i < 3000; ++i) {
+        uint64_t seed = 31000 + i;
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(0, 1);
+        Factors f;
+        double base = u(rng);
+        int degree = 3 + i % 2;
+        for (int k = 0; k < degree; ++k)
+            f.real.push_back(base + (u(rng) - 0.5) * std::pow(10.0, -1 - 3 * u(rng)));
+        if (i % 3 == 0) {
+            f.real.resize(2);
+            f.complex.push_back({u(rng), 1e-3 * u(rng)});
+        }
+        auto c = test::BuildPolynomial(f);
+        auto ref = test::ReferenceRoots(c, -1, 2);
+        auto got = Solve(c, -1, 2);
+        for (size_t j = 0; j < ref.size(); ++j) {
+            double lim = test::ConditionLimit(c, ref[j]);
+            auto near = [&](size_t k) {
+                return std::abs(ref[k] - ref[j]) < 100 * (lim + test::ConditionLimit(c, ref[k]));
+            };
+            if ((j > 0 && near(j - 1)) || (j + 1 < ref.size() && near(j + 1))) continue;
+            ++total;
+            double best = 1e300;
+            for (double g : got) best = std::min(best, std::abs(g - ref[j]));
+            if (best > 8 * lim) {
+                ++missed;
+                if (GetParam() != "sturm")
+                    ADD_FAILURE() << "seed " << seed << " root " << ref[j] << " limit " << lim
+                                  << " got " << Describe(got);
+            }
+        }
+        for (double g : got) {
+            double pv = std::abs(double(test::EvalQ(c, g))), noise = 0, pw = 1;
+            for (double ci : c) {
+                noise += std::abs(ci) * pw;
+                pw *= std::abs(g);
+            }
+            if (pv > 8 * std::numeric_limits<double>::epsilon() * noise) {
+                ++invented;
+                ADD_FAILURE() << "seed " << seed << " invented " << g;
+            }
+        }
+        if (HasFailure() && (missed > 10 || invented > 10)) break;
+    }
+    EXPECT_GT(total, 7000);
+    EXPECT_LE(missed, GetParam() == "sturm" ? total / 1000 : 0) << "of " << total;
+    EXPECT_EQ(invented, 0);
+}
+
+TEST_P(SolverTest, WideIntervalLikePovRay) {
+    // POV-Ray's fixed bracket [0, 1e7]: slower, but it must stay accurate.
+    for (int degree = 2; degree <= 8; ++degree) {
+        uint64_t seed = 19000 + degree;
+        std::mt19937_64 rng(seed);
+        Factors f;
+        f.real = RandomRoots(rng, degree, 0.1, 5, 0.3);
+        f.complex.push_back({1, 0.5});
+        auto c = test::BuildPolynomial(f);
+        CheckSimpleRoots(*this, Solver(), c, f.real, 0, 1e7, "seed " + std::to_string(seed));
+    }
+}
+
+TEST_P(SolverTest, InfiniteIntervalsAreClippedToTheRootBound) {
+    double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> c = {1, -2.5, 1};  // (t - 0.5)(t - 2)
+    auto r = Solve(c, 0, inf);
+    ASSERT_EQ(r.size(), 2u) << Describe(r);
+    EXPECT_NEAR(r[0], 0.5, 1e-15);
+    EXPECT_NEAR(r[1], 2, 1e-15);
+    auto q = Solve({-6, 11, -6, 1}, -inf, inf);  // (t - 1)(t - 2)(t - 3)
+    ASSERT_EQ(q.size(), 3u) << Describe(q);
+    EXPECT_NEAR(q[0], 1, 1e-14);
+    EXPECT_NEAR(q[2], 3, 1e-14);
 }
 
 TEST_P(SolverTest, NegligibleLeadingCoefficientsLowerTheDegree) {
@@ -250,7 +339,8 @@ TEST_P(SolverTest, NegligibleLeadingCoefficientsLowerTheDegree) {
 
 TEST_P(SolverTest, HighDegreesUpTo32) {
     for (int degree : {17, 20, 24, 32}) {
-        // (t - 0.5)(t - 1.5) (t^2 + 1)^k (t - 3)^(0 or 1): well-conditioned real roots, far complex ones.
+        // (t - 0.5)(t - 1.5) (t^2 + 1)^k (t - 3)^(0 or 1): well-conditioned real roots, far complex
+        // ones.
         Factors f;
         f.real = {0.5, 1.5};
         if (degree % 2) f.real.push_back(3);
@@ -279,12 +369,14 @@ TEST_P(SolverTest, FirstRootMatchesSmallestRoot) {
         // Every reported root is a root: p changes sign nearby or is within its noise there.
         for (double r : roots) {
             double h = 1e-9;
-            test::Quad pa = test::EvalQ(c, r - h), pb = test::EvalQ(c, r + h), pr = test::EvalQ(c, r);
+            test::Quad pa = test::EvalQ(c, r - h), pb = test::EvalQ(c, r + h),
+                       pr = test::EvalQ(c, r);
             bool ok = (pa < 0) != (pb < 0) || std::abs(double(pr)) < 1e-12;
             EXPECT_TRUE(ok) << "seed " << seed << " invented root " << r;
         }
         // Ascending and distinct.
-        for (size_t i = 1; i < roots.size(); ++i) EXPECT_LT(roots[i - 1], roots[i]) << "seed " << seed;
+        for (size_t i = 1; i < roots.size(); ++i)
+            EXPECT_LT(roots[i - 1], roots[i]) << "seed " << seed;
     }
 }
 
@@ -296,6 +388,85 @@ TEST_P(SolverTest, CountsCallsInStats) {
     s.Roots(c, -1, 1, roots);
     s.FirstRoot(c, -1, 1);
     EXPECT_EQ(ThreadStats().solverCalls[s.Id()], before + 2);
+}
+
+// Torus (R = 1, r = 0.25) ray quartic, origin moved along the ray to the bounding sphere's entry
+// (what the torus shape does); interval = the bounding-sphere chord.
+struct RayQuartic {
+    std::vector<double> coef;
+    double tMax;
+};
+RayQuartic TorusRay(const double o[3], const double target[3]) {
+    constexpr double R = 1, r = 0.25, K = R * R + r * r, Rb = R + r;
+    double d[3] = {target[0] - o[0], target[1] - o[1], target[2] - o[2]};
+    double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (double &x : d) x /= l;
+    double b = o[0] * d[0] + o[1] * d[1] + o[2] * d[2];
+    double c = o[0] * o[0] + o[1] * o[1] + o[2] * o[2] - Rb * Rb;
+    double disc = b * b - c;
+    if (disc <= 0) return {{}, 0};
+    double half = std::sqrt(disc), t0 = -b - half;
+    double p[3] = {o[0] + t0 * d[0], o[1] + t0 * d[1], o[2] + t0 * d[2]};
+    double B = 2 * (p[0] * d[0] + p[1] * d[1] + p[2] * d[2]);
+    double C = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - K;
+    return {{C * C + 4 * R * R * (p[1] * p[1] - r * r), 2 * B * C + 8 * R * R * p[1] * d[1],
+             B * B + 2 * C + 4 * R * R * d[1] * d[1], 2 * B, 1},
+            2 * half};
+}
+
+// Rays aimed within 1e-9..1e-5 of the torus silhouette (outer equator, top and bottom circles,
+// inner equator) from cameras at distance 5 and 100: no root farther than 1e-6 from every other
+// root of the reference may be lost, and every reported root must be a reference root or a touch
+// (|p| within a few Horner error bounds there).
+TEST_P(SolverTest, GrazingTorusRaysNeitherLoseNorInvent) {
+    int lost = 0, invented = 0, rays = 0;
+    for (double dist : {5.0, 100.0}) {
+        for (int trial = 0; trial < 1500; ++trial) {
+            uint64_t seed = 21000 + trial + (dist > 50 ? 100000 : 0);
+            std::mt19937_64 rng(seed);
+            std::uniform_real_distribution<double> u(-1, 1), ang(0, 2 * M_PI);
+            double az = ang(rng), el = 0.6 * u(rng);
+            double o[3] = {dist * std::cos(el) * std::cos(az), dist * std::sin(el),
+                           dist * std::cos(el) * std::sin(az)};
+            double th = ang(rng), eps = std::pow(10.0, -9 + 4 * (u(rng) + 1) / 2) * u(rng);
+            int kind = trial % 4;
+            double rad = kind == 0 ? 1.25 : kind == 3 ? 0.75 : 1.0;
+            double y = kind == 1 ? 0.25 : kind == 2 ? -0.25 : 0.0;
+            // Silhouette points: nudge the target off the surface perpendicular to the view.
+            double target[3] = {(rad + eps) * std::cos(th), y + eps, (rad + eps) * std::sin(th)};
+            RayQuartic q = TorusRay(o, target);
+            if (q.coef.empty()) continue;
+            ++rays;
+            auto ref = test::ReferenceRoots(q.coef, 0, q.tMax);
+            auto got = Solve(q.coef, 0, q.tMax);
+            std::string where =
+                "seed " + std::to_string(seed) + " ref " + Describe(ref) + " got " + Describe(got);
+            for (size_t i = 0; i < ref.size(); ++i) {
+                bool isolated = (i == 0 || ref[i] - ref[i - 1] > 1e-6) &&
+                                (i + 1 == ref.size() || ref[i + 1] - ref[i] > 1e-6);
+                if (!isolated) continue;
+                bool found = false;
+                for (double g : got) found = found || std::abs(g - ref[i]) <= 1e-9;
+                if (!found) {
+                    ++lost;
+                    ADD_FAILURE() << "lost " << ref[i] << " " << where;
+                }
+            }
+            Polynomial P(std::span<const double>(q.coef));
+            // A root within rounding outside an end may be reported at that end.
+            auto wide = test::ReferenceRoots(q.coef, -1e-12, q.tMax + 1e-12);
+            for (double g : got) {
+                bool match = false;
+                for (double r : wide) match = match || std::abs(g - r) <= 1e-6;
+                if (!match && std::abs(P(g)) > 4 * P.EvalErrorBound(g)) {
+                    ++invented;
+                    ADD_FAILURE() << "invented " << g << " " << where;
+                }
+            }
+            if (lost + invented > 5) return;
+        }
+    }
+    EXPECT_GT(rays, 2000);
 }
 
 std::string ParamName(const ::testing::TestParamInfo<std::string_view> &info) {
