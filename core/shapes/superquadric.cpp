@@ -84,24 +84,33 @@ IsosurfaceDesc BatmanIsosurface(double halfDepth) {
 }
 
 std::string BatmanBoundedGradientExpression(double halfDepth) {
-    // Each piece y − (c ± k√h(a)) is replaced by a function of the same sign with no square root:
-    // y − (c − k√h) = k√h − Y has the sign of k²h − Y|Y| with Y = c − y (likewise below), so |∇F|
-    // is bounded and the zero set is unchanged.
+    // Each piece y − (c − k√h(a)) = k√h − Y (Y = c − y) is replaced by k²h − Y|Y|, which has its
+    // sign and no square root, so |∇F| is bounded. The pieces are joined without select (whose
+    // jumps between differently scaled pieces POV-Ray would see as a huge gradient): the region is
+    // the union over pieces of {a in the piece's interval, piece < 0}, i.e. the min over pieces of
+    // max(piece, distance outside the interval). The intervals overlap by kOverlap so that the
+    // joins have no crack; the overlap adds slivers at most kOverlap wide.
+    const double kOverlap = 1e-6;
     const double r10 = std::sqrt(10.0);
     const double c = (3 * std::sqrt(33.0) - 7) / 112;
-    std::string a = "abs(x)";
+    const std::string a = "abs(x)";
+    auto in = [&](double lo, double hi, const std::string &piece) {
+        std::string out = "(" + a + " - " + N(hi + kOverlap) + ")";
+        if (lo > 0) out = "max(" + N(lo - kOverlap) + " - " + a + ", " + out + ")";
+        return "max(" + piece + ", " + out + ")";
+    };
     std::string h7 = "(1 - " + a + "*" + a + "/49)";
     std::string wingY = "(" + N(1.5 + 6 * r10 / 7) + " - 0.5*" + a + " - y)";
-    std::string wing =
-        N(Sqr(3 * r10 / 7)) + "*(4 - (" + a + " - 1)^2) - " + wingY + "*abs(" + wingY + ")";
-    std::string upper = "select(" + a + " - 0.5, y - 2.25, select(" + a + " - 0.75, y - 3*" + a +
-                        " - 0.75, select(" + a + " - 1, y - 9 + 8*" + a + ", select(" + a +
-                        " - 3, " + wing + ", y*abs(y) - 9*" + h7 + "))))";
+    std::string wing = N(Sqr(3 * r10 / 7)) + "*(4 - (" + a + " - 1)^2) - " + wingY + "*abs(" +
+                       wingY + ")";
+    std::string upper = "min(min(" + in(0, 0.5, "y - 2.25") + ", " +
+                        in(0.5, 0.75, "y - 3*" + a + " - 0.75") + "), min(min(" +
+                        in(0.75, 1, "y - 9 + 8*" + a) + ", " + in(1, 3, wing) + "), " +
+                        in(3, 7, "y*abs(y) - 9*" + h7) + "))";
     std::string bumpY = "(y - " + a + "/2 + " + N(c) + "*" + a + "^2 + 3)";
     std::string bump = "1 - (abs(" + a + " - 2) - 1)^2 - " + bumpY + "*abs(" + bumpY + ")";
-    std::string lower = "select(" + a + " - 4, " + bump + ", -y*abs(y) - 9*" + h7 + ")";
-    return "max(max(" + upper + ", " + lower + "), max(" + a + " - 7, abs(z) - " + N(halfDepth) +
-           "))";
+    std::string lower = "min(" + in(0, 4, bump) + ", " + in(4, 7, "-y*abs(y) - 9*" + h7) + ")";
+    return "max(max(" + upper + ", " + lower + "), abs(z) - " + N(halfDepth) + ")";
 }
 
 double RatioP(double exponent) { return 1 / (std::exp2(exponent) - 1); }
