@@ -101,8 +101,8 @@ std::string BatmanBoundedGradientExpression(double halfDepth) {
     };
     std::string h7 = "(1 - " + a + "*" + a + "/49)";
     std::string wingY = "(" + N(1.5 + 6 * r10 / 7) + " - 0.5*" + a + " - y)";
-    std::string wing = N(Sqr(3 * r10 / 7)) + "*(4 - (" + a + " - 1)^2) - " + wingY + "*abs(" +
-                       wingY + ")";
+    std::string wing =
+        N(Sqr(3 * r10 / 7)) + "*(4 - (" + a + " - 1)^2) - " + wingY + "*abs(" + wingY + ")";
     std::string upper = "min(min(" + in(0, 0.5, "y - 2.25") + ", " +
                         in(0.5, 0.75, "y - 3*" + a + " - 0.75") + "), min(min(" +
                         in(0.75, 1, "y - 9 + 8*" + a) + ", " + in(1, 3, wing) + "), " +
