@@ -1,2 +1,3 @@
 target_sources(zeroset_core PRIVATE scene.cpp)
 target_sources(zeroset_core PRIVATE build.cpp)
+target_sources(zeroset_core PRIVATE blob_desc.cpp animate.cpp)

@@ -2,6 +2,7 @@
 
 #include <type_traits>
 
+#include "core/shapes/blob.h"
 #include "core/shapes/box.h"
 #include "core/shapes/csg.h"
 #include "core/shapes/plane.h"
@@ -76,6 +77,10 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
                 return std::make_unique<Torus>(t, material, solver, d.major, d.minor, d.sheets);
             } else if constexpr (std::is_same_v<T, PolyDesc>) {
                 return std::make_unique<PolySurface>(t, material, solver, Poly3(d.terms), polyBox);
+            } else if constexpr (std::is_same_v<T, BlobDesc>) {
+                return std::make_unique<Blob>(t, material, solver, BlobAtTime(d, 0));
+            } else if constexpr (std::is_same_v<T, BlobTreeDesc>) {
+                return std::make_unique<BlobTree>(t, material, solver, d);
             } else {
                 std::vector<std::unique_ptr<Shape>> children;
                 for (const ObjectDesc &c : d.children)

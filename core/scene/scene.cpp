@@ -175,6 +175,10 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc) {
             } else if constexpr (std::is_same_v<T, CsgDesc>) {
                 if (s.children.empty()) Fail(loc, "CSG needs at least one child object");
                 for (const ObjectDesc &c : s.children) CheckObject(c, loc);
+            } else if constexpr (std::is_same_v<T, BlobDesc>) {
+                ValidateBlob(s, loc);
+            } else if constexpr (std::is_same_v<T, BlobTreeDesc>) {
+                ValidateBlobTree(s, loc);
             }
         },
         o.shape);

@@ -15,6 +15,7 @@
 #include "core/math/transform.h"
 #include "core/math/vecmath.h"
 #include "core/poly/poly3.h"
+#include "core/scene/blob_desc.h"
 #include "core/shapes/material.h"
 
 namespace zs {
@@ -134,7 +135,8 @@ struct CsgDesc {
 };
 
 using ShapeDesc =
-    std::variant<SphereDesc, PlaneDesc, BoxDesc, QuadricDesc, TorusDesc, PolyDesc, CsgDesc>;
+    std::variant<SphereDesc, PlaneDesc, BoxDesc, QuadricDesc, TorusDesc, PolyDesc, CsgDesc,
+                 BlobDesc, BlobTreeDesc>;
 
 struct ObjectDesc {
     ShapeDesc shape;

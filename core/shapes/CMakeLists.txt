@@ -8,4 +8,5 @@ target_sources(zeroset_core PRIVATE
     torus.cpp
     poly_surface.cpp
     csg.cpp
+    blob.cpp
 )

@@ -1,1 +1,1 @@
-target_sources(zeroset_exporters PRIVATE pov_exporter.cpp pov_runner.cpp)
+target_sources(zeroset_exporters PRIVATE pov_exporter.cpp pov_runner.cpp blob_export.cpp)

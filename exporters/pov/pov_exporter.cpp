@@ -3,6 +3,8 @@
 // its shapes (backend/shape/*.cpp); see pov_exporter.h for the mapping.
 #include "exporters/pov/pov_exporter.h"
 
+#include "exporters/pov/blob_export.h"
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -51,6 +53,8 @@ const char *KindName(const ShapeDesc &shape) {
             else if constexpr (std::is_same_v<T, QuadricDesc>) return "quadric";
             else if constexpr (std::is_same_v<T, TorusDesc>) return "torus";
             else if constexpr (std::is_same_v<T, PolyDesc>) return "poly";
+            else if constexpr (std::is_same_v<T, BlobDesc>) return "blob";
+            else if constexpr (std::is_same_v<T, BlobTreeDesc>) return "blob_tree";
             else {
                 switch (s.op) {
                     case CsgDesc::Op::Union: return "union";
@@ -467,6 +471,13 @@ class PovWriter {
         if (n == 3 || n == 4) Line(in + 1, "sturm");
     }
 
+    void Shape(const BlobDesc &b, const ObjectDesc &obj, const Context &ctx) {
+        out_ << ExportBlobPov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++);
+    }
+    void Shape(const BlobTreeDesc &b, const ObjectDesc &obj, const Context &ctx) {
+        out_ << ExportBlobTreePov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++);
+    }
+
     void Shape(const CsgDesc &c, const ObjectDesc &obj, const Context &ctx) {
         if (c.children.empty()) throw SceneError(obj.loc, "CSG without children");
         Line(ctx.indent, std::string(KindName(obj.shape)) + " {");
@@ -481,6 +492,7 @@ class PovWriter {
     const SceneDesc &scene_;
     const PovExportOptions &opt_;
     std::ostringstream out_;
+    int blobIds_ = 0;  // unique names for blob declarations
 };
 
 }  // namespace

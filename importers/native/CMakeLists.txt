@@ -1,1 +1,1 @@
-target_sources(zeroset_importers PRIVATE native_importer.cpp)
+target_sources(zeroset_importers PRIVATE native_importer.cpp blob_import.cpp)

@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "core/solvers/root_solver.h"
+#include "importers/native/blob_import.h"
 
 namespace zs {
 namespace {
@@ -25,7 +26,8 @@ using Keys = std::initializer_list<const char *>;
 
 const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",      "cylinder",
                          "cone",   "paraboloid", "hyperboloid",  "hyperboloid2", "torus",
-                         "poly",   "union",      "intersection", "difference",   "merge"};
+                         "poly",   "union",      "intersection", "difference",   "merge",
+                         "blob",   "blob_tree"};
 const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
                           "clipped_by", "inverse",  "solver"};
 
@@ -444,6 +446,8 @@ class Reader {
             for (const YAML::Node &child : n) c.children.push_back(ReadObject(child));
             return c;
         }
+        if (kind == "blob") return ReadBlobShape(n, file_);
+        if (kind == "blob_tree") return ReadBlobTreeShape(n, file_);
         if (kind == "box" && n.IsSequence()) {
             // Shorthand: box: [corner1, corner2].
             if (n.size() != 2)

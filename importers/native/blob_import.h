@@ -1,0 +1,16 @@
+// Reads the `blob` and `blob_tree` shapes of the native format (docs/scene-format.md,
+// "Metaballs"). Errors are SceneErrors at file:line:col.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "core/scene/scene.h"
+
+namespace zs {
+
+BlobDesc ReadBlobShape(const YAML::Node &n, const std::string &file);
+BlobTreeDesc ReadBlobTreeShape(const YAML::Node &n, const std::string &file);
+
+}  // namespace zs
