@@ -369,6 +369,20 @@ int LipschitzSearch(G &&g, B &&bound, double lo, double hi, double *ts, int maxC
             }
             continue;
         }
+        // Segment tracing's step (Galin et al. 2020): no root lies within |g|/L of either end,
+        // so shrink the interval before splitting it.
+        if (!change) {
+            double L = bound(it.a, it.b);
+            if (L > 0) {
+                double a2 = it.a + std::abs(it.ga) / L * 0.999, b2 = it.b - std::abs(it.gb) / L * 0.999;
+                if (a2 > it.a && a2 < b2) it.a = a2, it.ga = g(a2);
+                if (b2 < it.b && b2 > it.a) it.b = b2, it.gb = g(b2);
+                if ((it.ga < 0) != (it.gb < 0) || it.b - it.a <= eps) {
+                    stack[sp++] = it;
+                    continue;
+                }
+            }
+        }
         double m = 0.5 * (it.a + it.b);
         double gm = g(m);
         stack[sp++] = {m, it.b, gm, it.gb};
@@ -392,6 +406,30 @@ Scratch &ThreadScratch() {
     return s;
 }
 
+}  // namespace
+
+double PieceSlope(const Kernel &k, const BlobPiece &pc, const Ray &r, double a, double b) {
+    // Along the piece r(t) = |w0 + t·wd| (w = A(p − c)), so |dr/dt| <= |wd|; its minimum on
+    // [a, b] ∩ piece is at the clamped vertex of the quadratic.
+    a = std::max(a, pc.t0);
+    b = std::min(b, pc.t1);
+    if (!(b >= a)) return 0;
+    Vec3 w = r.o - pc.f.c;
+    double wd = 0, dd = 0;
+    for (int j = 0; j < pc.f.nRows; ++j) {
+        double w0 = Dot(pc.f.rows[j], w), d0 = Dot(pc.f.rows[j], r.d);
+        wd += w0 * d0, dd += d0 * d0;
+    }
+    if (!(dd > 0)) return 0;
+    double tv = std::clamp(-wd / dd, a, b);
+    Point3 p = r(tv);
+    double rMin = std::sqrt(pc.f.R2(p));
+    // A little below the computed minimum, for rounding.
+    return k.SlopeBeyond(rMin * (1 - 1e-9)) * std::sqrt(dd);
+}
+
+namespace {
+
 double ErrBudget(const BlobDesc &d) {
     return 1e-4 * std::abs(d.threshold) / double(std::max<size_t>(1, d.components.size()));
 }
@@ -411,15 +449,23 @@ Blob::Blob(const Transform &renderFromObject, const Material *material, const Ro
         boxes.push_back(prims_.back().SupportBounds());
     }
     bvh_.Build(boxes);
+    // The surface lies where some positive component is active: negative ones do not grow it.
+    // For the infinite kernels, beyond the radius where each positive component adds at most
+    // T/(2·Σs⁺) the sum stays below T: the surface lies within those radii.
+    double pos = 0;
+    for (const BlobComponentDesc &c : desc.components) pos += std::max(0.0, c.strength);
+    for (size_t i = 0; i < prims_.size(); ++i) {
+        Kernel k = prims_[i].K();
+        if (!(k.s > 0)) continue;
+        if (desc.kernel == BlobKernel::Gaussian)
+            k.support = std::min(k.support, k.R * std::sqrt(std::max(1e-12, std::log(2 * pos / threshold_))));
+        if (desc.kernel == BlobKernel::InverseSquare)
+            k.support = std::min(k.support, std::sqrt(2 * pos / threshold_));
+        surfBounds_ = Union(surfBounds_, BlobPrimitive(desc.components[i], k).SupportBounds());
+    }
 }
 
-Bounds3 Blob::ObjBounds() const {
-    // The surface lies where some positive component is active: negative ones do not grow it.
-    Bounds3 b;
-    for (const BlobPrimitive &p : prims_)
-        if (p.K().s > 0) b = Union(b, p.SupportBounds());
-    return b;
-}
+Bounds3 Blob::ObjBounds() const { return surfBounds_; }
 
 double Blob::Field(const Point3 &p) const {
     double sum = 0, mx = 0, mn = kInf;
@@ -591,9 +637,7 @@ int Blob::LipschitzRoots(const Ray &r, const std::vector<BlobPiece> &pieces, dou
         double sum = 0, mx = 0;
         for (const BlobPiece &pc : pieces) {
             if (!(pc.t0 < b && pc.t1 > a)) continue;
-            double ad = 0;
-            for (int j = 0; j < pc.f.nRows; ++j) ad += Kernel::Sq(Dot(pc.f.rows[j], r.d));
-            double l = prims_[size_t(pc.prim)].K().MaxSlope() * std::sqrt(ad);
+            double l = PieceSlope(prims_[size_t(pc.prim)].K(), pc, r, a, b);
             sum += l;
             mx = std::max(mx, l);
         }
@@ -692,7 +736,7 @@ double BlobTree::Eval(int node, const Point3 &p, Vec3 *grad) const {
 
 double BlobTree::Field(const Point3 &p) const { return Eval(0, p, nullptr); }
 
-double BlobTree::Bound(int node, const std::vector<BlobPiece> &pieces, const Vec3 &d, double a,
+double BlobTree::Bound(int node, const std::vector<BlobPiece> &pieces, const Ray &r, double a,
                        double b) const {
     const Node &n = nodes_[size_t(node)];
     using Op = BlobTreeNodeDesc::Op;
@@ -700,15 +744,13 @@ double BlobTree::Bound(int node, const std::vector<BlobPiece> &pieces, const Vec
         double l = 0;
         for (const BlobPiece &pc : pieces) {
             if (pc.prim != n.prim || !(pc.t0 < b && pc.t1 > a)) continue;
-            double ad = 0;
-            for (int j = 0; j < pc.f.nRows; ++j) ad += Kernel::Sq(Dot(pc.f.rows[j], d));
-            l += prims_[size_t(n.prim)].K().MaxSlope() * std::sqrt(ad);
+            l += PieceSlope(prims_[size_t(n.prim)].K(), pc, r, a, b);
         }
         return l;
     }
     double acc = 0;
     for (int c : n.children) {
-        double l = Bound(c, pieces, d, a, b);
+        double l = Bound(c, pieces, r, a, b);
         acc = n.op == Op::Blend ? acc + l : std::max(acc, l);
     }
     return acc;
@@ -724,7 +766,7 @@ int BlobTree::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxC
     for (size_t i = 0; i < prims_.size(); ++i) AppendPieces(prims_[i], int(i), r, t0, t1, pieces);
     if (pieces.empty()) return 0;
     auto g = [&](double t) { return Field(r(t)) - threshold_; };
-    auto bound = [&](double a, double b) { return Bound(0, pieces, r.d, a, b); };
+    auto bound = [&](double a, double b) { return Bound(0, pieces, r, a, b); };
     int n = LipschitzSearch(g, bound, t0, t1, ts, maxCount);
     int m = 0;
     for (int i = 0; i < n; ++i)

@@ -147,6 +147,7 @@ class Blob : public ObjectShape {
                        double tMax, double *ts, int maxCount) const;
     std::vector<BlobPrimitive> prims_;
     BlobBvh bvh_;
+    Bounds3 surfBounds_;  // where the surface can be
     BlobBlend blend_;
     double threshold_;
     bool exact_;
@@ -155,6 +156,9 @@ class Blob : public ObjectShape {
 // Appends the pieces of one primitive's support along r within [t0, t1].
 void AppendPieces(const BlobPrimitive &p, int index, const Ray &r, double t0, double t1,
                   std::vector<BlobPiece> &out);
+
+// Bound on |d/dt k(r²(t))| for one piece on [a, b] (local: uses the piece's least r there).
+double PieceSlope(const Kernel &k, const BlobPiece &pc, const Ray &r, double a, double b);
 
 // Bernstein coefficients of p (power basis, coef[i] · u^i) on u ∈ [0, len] share one strict sign:
 // then p has no root there (the convex-hull property).
@@ -190,8 +194,8 @@ class BlobTree : public ObjectShape {
     int Add(const BlobTreeNodeDesc &d);
     // The node's field at p, and its gradient if grad (the active branch's, at max/min nodes).
     double Eval(int node, const Point3 &p, Vec3 *grad) const;
-    // Slope bound of the node along the ray (direction d) on [a, b]; pieces give |A d|.
-    double Bound(int node, const std::vector<BlobPiece> &pieces, const Vec3 &d, double a,
+    // Slope bound of the node along the ray on [a, b] (PieceSlope at the leaves).
+    double Bound(int node, const std::vector<BlobPiece> &pieces, const Ray &r, double a,
                  double b) const;
     int Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const;
     std::vector<BlobPrimitive> prims_;

@@ -22,6 +22,9 @@ struct Kernel {
     // component above the threshold is inside whatever the others add, so the surface is
     // unchanged, and the slope becomes bounded.
     double cap = 0;
+    // |dk/dr| increases up to rPeak and decreases beyond it (every kernel here is unimodal in
+    // slope), so on r >= rMin > rPeak the slope is bounded by its value at rMin.
+    double rPeak = 0;
 
     // Value at r² (0 outside the support).
     double Value(double r2) const {
@@ -109,6 +112,13 @@ struct Kernel {
         return INFINITY;
     }
 
+    // Bound on |dk/dr| over r >= rMin (local Lipschitz bounds for segment tracing).
+    double SlopeBeyond(double rMin) const {
+        if (!(rMin > rPeak)) return MaxSlope();
+        if (!(rMin < support)) return 0;
+        return std::abs(DerivR2(rMin * rMin)) * 2 * rMin * 1.0001;
+    }
+
     // Radius of an isolated component's surface at threshold T (0 if none).
     double IsolatedRadius(double T) const {
         double q = T / s;
@@ -152,6 +162,14 @@ inline Kernel MakeKernel(BlobKernel kind, double R, double s, double threshold,
     k.s = s;
     k.support = R;
     double a = std::abs(s);
+    switch (kind) {
+        case BlobKernel::Pov: k.rPeak = R / std::sqrt(3.0); break;
+        case BlobKernel::Blender: k.rPeak = R / std::sqrt(5.0); break;
+        case BlobKernel::Wyvill: k.rPeak = R * 0.50350; break;  // 120ρ⁴ − 204ρ² + 44 = 0
+        case BlobKernel::Nishimura: k.rPeak = R / 3; break;
+        case BlobKernel::Gaussian: k.rPeak = R / std::sqrt(2.0); break;
+        case BlobKernel::InverseSquare: k.rPeak = std::sqrt(a / std::abs(threshold)); break;
+    }
     if (kind == BlobKernel::Gaussian) {
         // s·exp(−r²/R²) = errBudget  ⇒  r = R √ln(|s|/errBudget).
         double ratio = a / errBudget;
