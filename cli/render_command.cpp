@@ -1,5 +1,5 @@
 // zeroset render [SCENE] [-o OUT] [--width W --height H --aa N --threads N --solver NAME
-//                 --aov depth,normal,mask --max-depth N --quiet]
+//                 --aov depth,normal,mask --max-depth N --quiet --frames A..B --fps F]
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "core/render/aov.h"
 #include "core/render/render.h"
+#include "core/scene/animate.h"
 #include "core/solvers/root_solver.h"
 #include "importers/native/native_importer.h"
 #include "showcase.h"
@@ -27,6 +28,8 @@ struct RenderArgs {
     int width = 0, height = 0, aa = 0, threads = 0, maxDepth = 0;
     double depthMax = 0;
     bool quiet = false;
+    std::string frames;  // "A..B": render frames A to B at time frame / fps
+    double fps = 24;
 };
 
 // "out.png" + "depth" -> "out.depth.png"
@@ -53,8 +56,37 @@ void PrintStats(const RenderResult &r, const std::string &solver) {
                  (unsigned long long)s.nanMisses, solver.c_str());
 }
 
+// "out.png", 7 -> "out.0007.png"
+std::string FramePath(const std::string &out, int frame) {
+    std::filesystem::path p(out);
+    char num[16];
+    std::snprintf(num, sizeof(num), ".%04d", frame);
+    return (p.parent_path() / (p.stem().string() + num + p.extension().string())).string();
+}
+
+int RunRenderOne(const RenderArgs &a, SceneDesc scene);
+
 int RunRender(const RenderArgs &a) {
     SceneDesc scene = LoadSceneOrShowcase(a.scene);
+    if (a.frames.empty()) return RunRenderOne(a, SceneAtTime(scene, 0));
+    int first = 0, last = 0;
+    char tail = 0;
+    if (std::sscanf(a.frames.c_str(), "%d..%d%c", &first, &last, &tail) != 2 || first < 0 ||
+        last < first) {
+        std::fprintf(stderr, "zeroset: error: --frames expects A..B with 0 <= A <= B, got '%s'\n",
+                     a.frames.c_str());
+        return 1;
+    }
+    for (int f = first; f <= last; ++f) {
+        RenderArgs one = a;
+        one.output = FramePath(a.output, f);
+        // Frame f shows time f / fps, POV-Ray's clock with +KFI<A> +KFF<B> +KI<A/fps> +KF<B/fps>.
+        if (int rc = RunRenderOne(one, SceneAtTime(scene, f / a.fps)); rc != 0) return rc;
+    }
+    return 0;
+}
+
+int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     RenderSettings &set = scene.settings;
     if (a.width > 0) set.width = a.width;
     if (a.height > 0) set.height = a.height;
@@ -149,6 +181,12 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
     cmd->add_option("--depth-max", args->depthMax,
                     "Distance that maps to white in a depth PNG (default 100)");
     cmd->add_flag("-q,--quiet", args->quiet, "No progress bar and no statistics");
+    cmd->add_option("--frames", args->frames,
+                    "Render frames A..B of an animated scene as OUT.0000.png, ... (frame f at "
+                    "time f / fps seconds)");
+    cmd->add_option("--fps", args->fps, "Frames per second for --frames")
+        ->capture_default_str()
+        ->check(CLI::Range(1e-3, 1e6));
     cmd->callback([&run, args]() { run = [args]() { return RunRender(*args); }; });
 }
 
