@@ -463,6 +463,7 @@ Blob::Blob(const Transform &renderFromObject, const Material *material, const Ro
             k.support = std::min(k.support, std::sqrt(2 * pos / threshold_));
         surfBounds_ = Union(surfBounds_, BlobPrimitive(desc.components[i], k).SupportBounds());
     }
+    for (const BlobPrimitive &p : prims_) maxSupport_ = std::max(maxSupport_, MaxComponent(p.SupportBounds().Diagonal()));
 }
 
 Bounds3 Blob::ObjBounds() const { return surfBounds_; }
@@ -517,11 +518,25 @@ int Blob::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount
     if (!ClipToBounds(r, ObjBounds(), &t0, &t1)) return 0;
     if (!(Dot(r.d, r.d) > 0)) return 0;
     Scratch &s = ThreadScratch();
-    s.pieces.clear();
-    Pieces(r, t0, t1, s.pieces);
-    if (s.pieces.empty()) return 0;
-    int n = exact_ ? ExactRoots(r, s.pieces, tMin, t1, ts, maxCount)
-                   : LipschitzRoots(r, s.pieces, tMin, t1, ts, maxCount);
+    // Windows along the ray, a few supports long: a ray through a large blob gathers only the
+    // components near its first hit instead of all it passes.
+    double window = 4 * maxSupport_ / Length(r.d);
+    int n = 0;
+    for (double a = t0, b; a < t1 && n < maxCount; a = b) {
+        b = a + window < t1 ? a + window : t1;
+        s.pieces.clear();
+        Pieces(r, a, b, s.pieces);
+        if (s.pieces.empty()) continue;
+        double lo = std::max(a, tMin);
+        double tmp[HitList::kCapacity];
+        int cap = std::min(maxCount - n, HitList::kCapacity);
+        int k = exact_ ? ExactRoots(r, s.pieces, lo, b, tmp, cap)
+                       : LipschitzRoots(r, s.pieces, lo, b, tmp, cap);
+        // A root on a window's edge may be found on both sides.
+        for (int i = 0; i < k; ++i)
+            if (n == 0 || tmp[i] > ts[n - 1] + 1e-12 * std::max(1.0, std::abs(tmp[i])))
+                ts[n++] = tmp[i];
+    }
     int m = 0;
     for (int i = 0; i < n; ++i)
         if (ts[i] > tMin && ts[i] < tMax) ts[m++] = ts[i];

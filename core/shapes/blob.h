@@ -21,7 +21,7 @@
 //    missed.
 //  - gaussian and inverse_square have infinite support: each component is cut off where its
 //    value is 1e-4·T/N (N components) and shifted to stay continuous, so the rendered field is
-//    within 1e-4·T of the true one everywhere. Inverse-square values are capped at ±T (exact
+//    within 1e-4·T of the true one everywhere. Inverse-square values are capped at ±2T (exact
 //    for positive components: a point above T from one component is inside regardless).
 // A BVH over the supports limits each ray to the components it touches.
 #pragma once
@@ -147,7 +147,8 @@ class Blob : public ObjectShape {
                        double tMax, double *ts, int maxCount) const;
     std::vector<BlobPrimitive> prims_;
     BlobBvh bvh_;
-    Bounds3 surfBounds_;  // where the surface can be
+    Bounds3 surfBounds_;     // where the surface can be
+    double maxSupport_ = 0;  // largest support box side
     BlobBlend blend_;
     double threshold_;
     bool exact_;

@@ -18,9 +18,10 @@ struct Kernel {
     // Infinite-support kernels are used as k(r) − k(support) inside the support (continuous, and
     // within |k(support)| of the true kernel everywhere). Zero for the compact kernels.
     double shift = 0;
-    // Inverse square only: the value is capped at `cap` (= the threshold for s > 0): a positive
-    // component above the threshold is inside whatever the others add, so the surface is
-    // unchanged, and the slope becomes bounded.
+    // Inverse square only: the value is capped at `cap` (= 2·threshold): a positive component
+    // above the threshold is inside whatever the others add, so the surface is unchanged, and
+    // the slope becomes bounded. (Negative components are capped at −cap too: exact only where
+    // the positive ones add less than cap − T there.)
     double cap = 0;
     // |dk/dr| increases up to rPeak and decreases beyond it (every kernel here is unimodal in
     // slope), so on r >= rMin > rPeak the slope is bounded by its value at rMin.
@@ -168,7 +169,7 @@ inline Kernel MakeKernel(BlobKernel kind, double R, double s, double threshold,
         case BlobKernel::Wyvill: k.rPeak = R * 0.50350; break;  // 120ρ⁴ − 204ρ² + 44 = 0
         case BlobKernel::Nishimura: k.rPeak = R / 3; break;
         case BlobKernel::Gaussian: k.rPeak = R / std::sqrt(2.0); break;
-        case BlobKernel::InverseSquare: k.rPeak = std::sqrt(a / std::abs(threshold)); break;
+        case BlobKernel::InverseSquare: k.rPeak = std::sqrt(a / (2 * std::abs(threshold))); break;
     }
     if (kind == BlobKernel::Gaussian) {
         // s·exp(−r²/R²) = errBudget  ⇒  r = R √ln(|s|/errBudget).
@@ -178,7 +179,7 @@ inline Kernel MakeKernel(BlobKernel kind, double R, double s, double threshold,
         if (k.support > 0) k.shift = s * std::exp(-Kernel::Sq(k.support / R));
     } else if (kind == BlobKernel::InverseSquare) {
         k.R = 1;
-        k.cap = std::abs(threshold);
+        k.cap = 2 * std::abs(threshold);
         k.support = std::sqrt(a / errBudget);
         k.shift = s / (k.support * k.support);
     }

@@ -197,8 +197,8 @@ class BlobWriter {
                        s + " * pow(1 - sqrt(" + X + "), 2), 0))";
             case BlobKernel::Gaussian: return s + " * exp(-" + X + ")";
             case BlobKernel::InverseSquare:
-                // Capped at the threshold (as natively): min(s/r², T) for s > 0.
-                return s + " / max(" + r2 + ", abs(" + s + ") / " + threshold + ")";
+                // Capped at twice the threshold (as natively): min(s/r², 2T) for s > 0.
+                return s + " / max(" + r2 + ", abs(" + s + ") / (2 * " + threshold + "))";
         }
         return "0";
     }
