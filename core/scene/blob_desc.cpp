@@ -56,12 +56,18 @@ void CheckThreshold(double t, BlobKernel k, const FileLoc &loc) {
 
 const char *BlobKernelName(BlobKernel k) {
     switch (k) {
-        case BlobKernel::Pov: return "pov";
-        case BlobKernel::Blender: return "blender";
-        case BlobKernel::Wyvill: return "wyvill";
-        case BlobKernel::Nishimura: return "nishimura";
-        case BlobKernel::Gaussian: return "gaussian";
-        case BlobKernel::InverseSquare: return "inverse_square";
+        case BlobKernel::Pov:
+            return "pov";
+        case BlobKernel::Blender:
+            return "blender";
+        case BlobKernel::Wyvill:
+            return "wyvill";
+        case BlobKernel::Nishimura:
+            return "nishimura";
+        case BlobKernel::Gaussian:
+            return "gaussian";
+        case BlobKernel::InverseSquare:
+            return "inverse_square";
     }
     return "?";
 }
@@ -99,12 +105,23 @@ BlobDesc BlobAtTime(const BlobDesc &blob, double time) {
         if (tr.component < 0 || size_t(tr.component) >= b.components.size()) continue;
         BlobComponentDesc &c = b.components[size_t(tr.component)];
         switch (tr.param) {
-            case P::Position: c.a = v; break;
-            case P::PositionB: c.b = v; break;
-            case P::PositionC: c.c = v; break;
-            case P::Radius: c.radius = v.x; break;
-            case P::Strength: c.strength = v.x; break;
-            case P::Threshold: break;
+            case P::Position:
+                c.a = v;
+                break;
+            case P::PositionB:
+                c.b = v;
+                break;
+            case P::PositionC:
+                c.c = v;
+                break;
+            case P::Radius:
+                c.radius = v.x;
+                break;
+            case P::Strength:
+                c.strength = v.x;
+                break;
+            case P::Threshold:
+                break;
         }
     }
     b.tracks.clear();
@@ -113,7 +130,8 @@ BlobDesc BlobAtTime(const BlobDesc &blob, double time) {
 
 void ValidateBlob(const BlobDesc &blob, const FileLoc &objLoc) {
     CheckThreshold(blob.threshold, blob.kernel, objLoc);
-    if (blob.components.empty()) throw SceneError(objLoc, "blob has an empty skeleton (no components)");
+    if (blob.components.empty())
+        throw SceneError(objLoc, "blob has an empty skeleton (no components)");
     for (const BlobComponentDesc &c : blob.components) CheckComponent(c, blob.kernel, objLoc);
     for (const BlobTrackDesc &tr : blob.tracks) {
         FileLoc loc = At(objLoc, tr.line, tr.column);
@@ -124,8 +142,9 @@ void ValidateBlob(const BlobDesc &blob, const FileLoc &objLoc) {
                 throw SceneError(loc, "animation key times must increase");
         if (tr.param != BlobTrackDesc::Param::Threshold &&
             (tr.component < 0 || size_t(tr.component) >= blob.components.size()))
-            throw SceneError(loc, "animation track names component " + std::to_string(tr.component) +
-                                      ", but the blob has " + std::to_string(blob.components.size()));
+            throw SceneError(loc, "animation track names component " +
+                                      std::to_string(tr.component) + ", but the blob has " +
+                                      std::to_string(blob.components.size()));
         for (const Vec3 &v : tr.values) {
             if (!Finite(v)) throw SceneError(loc, "animation value is not finite");
             switch (tr.param) {
@@ -138,7 +157,8 @@ void ValidateBlob(const BlobDesc &blob, const FileLoc &objLoc) {
                 case BlobTrackDesc::Param::Strength:
                     if (v.x == 0) throw SceneError(loc, "animated strength must be non-zero");
                     break;
-                default: break;
+                default:
+                    break;
             }
         }
     }

@@ -16,7 +16,8 @@ using Type = BlobComponentDesc::Type;
 
 // Two unit vectors perpendicular to unit u.
 void Perpendiculars(const Vec3 &u, Vec3 *v1, Vec3 *v2) {
-    Vec3 t = std::abs(u.x) < 0.6 ? Vec3(1, 0, 0) : (std::abs(u.y) < 0.6 ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
+    Vec3 t =
+        std::abs(u.x) < 0.6 ? Vec3(1, 0, 0) : (std::abs(u.y) < 0.6 ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
     *v1 = Normalize(Cross(u, t));
     *v2 = Cross(u, *v1);
 }
@@ -70,7 +71,9 @@ BlobPrimitive::BlobPrimitive(const BlobComponentDesc &d, const Kernel &k)
         planeD_[nPlanes_++] = dd;
     };
     switch (type_) {
-        case Type::Point: bounds_ = ball(a_); break;
+        case Type::Point:
+            bounds_ = ball(a_);
+            break;
         case Type::Segment:
             bounds_ = Union(ball(a_), ball(b_));
             plane(b_ - a_, Dot(b_ - a_, a_));
@@ -106,7 +109,8 @@ BlobPrimitive::BlobPrimitive(const BlobComponentDesc &d, const Kernel &k)
             Bounds3 b;
             for (int i = 0; i < 8; ++i) {
                 Point3 p = a_;
-                for (int j = 0; j < 3; ++j) p += frame_[j] * (((i >> j) & 1 ? 1 : -1) * (size_[j] + S));
+                for (int j = 0; j < 3; ++j)
+                    p += frame_[j] * (((i >> j) & 1 ? 1 : -1) * (size_[j] + S));
                 b = Union(b, p);
             }
             bounds_ = b;
@@ -121,8 +125,10 @@ BlobPrimitive::BlobPrimitive(const BlobComponentDesc &d, const Kernel &k)
 
 BlobFeature BlobPrimitive::FeatureAt(const Point3 &p) const {
     switch (type_) {
-        case Type::Point: return PointFeature(a_);
-        case Type::Segment: return SegmentFeature(a_, b_, p, nullptr);
+        case Type::Point:
+            return PointFeature(a_);
+        case Type::Segment:
+            return SegmentFeature(a_, b_, p, nullptr);
         case Type::Triangle: {
             const Point3 v[3] = {a_, b_, c_};
             bool face = true;
@@ -226,7 +232,8 @@ void AppendPieces(const BlobPrimitive &p, int index, const Ray &r, double t0, do
     }
 }
 
-// ---- BVH -----------------------------------------------------------------------------------------
+// ---- BVH
+// -----------------------------------------------------------------------------------------
 
 void BlobBvh::Build(const std::vector<Bounds3> &boxes) {
     nodes_.clear();
@@ -257,7 +264,8 @@ int BlobBvh::BuildRec(const std::vector<Bounds3> &boxes, int first, int count) {
     int mid = first + count / 2;
     std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + first + count,
                      [&](int x, int y) {
-                         return boxes[size_t(x)].Centroid()[axis] < boxes[size_t(y)].Centroid()[axis];
+                         return boxes[size_t(x)].Centroid()[axis] <
+                                boxes[size_t(y)].Centroid()[axis];
                      });
     int l = BuildRec(boxes, first, mid - first);
     int r = BuildRec(boxes, mid, first + count - mid);
@@ -303,18 +311,25 @@ void BlobBvh::Query(const Point3 &p, F &&visit) const {
     }
 }
 
-// ---- Bernstein and Lipschitz helpers --------------------------------------------------------------
+// ---- Bernstein and Lipschitz helpers
+// --------------------------------------------------------------
 
 bool BernsteinSameSign(const double *coef, int degree, double len) {
     // Scale to x ∈ [0, 1] (u = len·x), then b_k = Σ_{i≤k} C(k,i)/C(n,i) a_i.
     double a[kMaxDegree + 1];
     double s = 1;
     for (int i = 0; i <= degree; ++i, s *= len) a[i] = coef[i] * s;
-    double binom[kMaxDegree + 1][kMaxDegree + 1] = {};
-    for (int n = 0; n <= degree; ++n) {
-        binom[n][0] = 1;
-        for (int k = 1; k <= n; ++k) binom[n][k] = binom[n - 1][k - 1] + (k <= n - 1 ? binom[n - 1][k] : 0);
-    }
+    struct Binomials {
+        double c[kMaxDegree + 1][kMaxDegree + 1] = {};
+        Binomials() {
+            for (int n = 0; n <= kMaxDegree; ++n) {
+                c[n][0] = 1;
+                for (int k = 1; k <= n; ++k) c[n][k] = c[n - 1][k - 1] + (k < n ? c[n - 1][k] : 0);
+            }
+        }
+    };
+    static const Binomials kBinom;
+    const auto &binom = kBinom.c;
     int sign = 0;
     double scale = 0;
     for (int i = 0; i <= degree; ++i) scale = std::max(scale, std::abs(a[i]));
@@ -325,8 +340,10 @@ bool BernsteinSameSign(const double *coef, int degree, double len) {
         for (int i = 0; i <= k; ++i) b += binom[k][i] / binom[degree][i] * a[i];
         if (std::abs(b) <= tol) return false;
         int sg = b > 0 ? 1 : -1;
-        if (sign == 0) sign = sg;
-        else if (sg != sign) return false;
+        if (sign == 0)
+            sign = sg;
+        else if (sg != sign)
+            return false;
     }
     return true;
 }
@@ -340,8 +357,10 @@ double Bisect(G &g, double a, double b, double ga) {
         double m = 0.5 * (a + b);
         if (!(m > a && m < b)) break;
         double gm = g(m);
-        if ((gm < 0) == (ga < 0)) a = m, ga = gm;
-        else b = m;
+        if ((gm < 0) == (ga < 0))
+            a = m, ga = gm;
+        else
+            b = m;
     }
     return 0.5 * (a + b);
 }
@@ -374,7 +393,8 @@ int LipschitzSearch(G &&g, B &&bound, double lo, double hi, double *ts, int maxC
         if (!change) {
             double L = bound(it.a, it.b);
             if (L > 0) {
-                double a2 = it.a + std::abs(it.ga) / L * 0.999, b2 = it.b - std::abs(it.gb) / L * 0.999;
+                double a2 = it.a + std::abs(it.ga) / L * 0.999,
+                       b2 = it.b - std::abs(it.gb) / L * 0.999;
                 if (a2 > it.a && a2 < b2) it.a = a2, it.ga = g(a2);
                 if (b2 < it.b && b2 > it.a) it.b = b2, it.gb = g(b2);
                 if ((it.ga < 0) != (it.gb < 0) || it.b - it.a <= eps) {
@@ -391,7 +411,8 @@ int LipschitzSearch(G &&g, B &&bound, double lo, double hi, double *ts, int maxC
     return n;
 }
 
-// ---- Blob ------------------------------------------------------------------------------------------
+// ---- Blob
+// ------------------------------------------------------------------------------------------
 
 namespace {
 
@@ -400,6 +421,7 @@ struct Scratch {
     std::vector<BlobPiece> pieces;
     std::vector<double> events;
     std::vector<int> active;
+    std::vector<int> order;
 };
 Scratch &ThreadScratch() {
     thread_local Scratch s;
@@ -445,7 +467,8 @@ Blob::Blob(const Transform &renderFromObject, const Material *material, const Ro
     double budget = ErrBudget(desc);
     std::vector<Bounds3> boxes;
     for (const BlobComponentDesc &c : desc.components) {
-        prims_.emplace_back(c, MakeKernel(desc.kernel, c.radius, c.strength, desc.threshold, budget));
+        prims_.emplace_back(c,
+                            MakeKernel(desc.kernel, c.radius, c.strength, desc.threshold, budget));
         boxes.push_back(prims_.back().SupportBounds());
     }
     bvh_.Build(boxes);
@@ -458,12 +481,14 @@ Blob::Blob(const Transform &renderFromObject, const Material *material, const Ro
         Kernel k = prims_[i].K();
         if (!(k.s > 0)) continue;
         if (desc.kernel == BlobKernel::Gaussian)
-            k.support = std::min(k.support, k.R * std::sqrt(std::max(1e-12, std::log(2 * pos / threshold_))));
+            k.support = std::min(k.support,
+                                 k.R * std::sqrt(std::max(1e-12, std::log(2 * pos / threshold_))));
         if (desc.kernel == BlobKernel::InverseSquare)
             k.support = std::min(k.support, std::sqrt(2 * pos / threshold_));
         surfBounds_ = Union(surfBounds_, BlobPrimitive(desc.components[i], k).SupportBounds());
     }
-    for (const BlobPrimitive &p : prims_) maxSupport_ = std::max(maxSupport_, MaxComponent(p.SupportBounds().Diagonal()));
+    for (const BlobPrimitive &p : prims_)
+        maxSupport_ = std::max(maxSupport_, MaxComponent(p.SupportBounds().Diagonal()));
 }
 
 Bounds3 Blob::ObjBounds() const { return surfBounds_; }
@@ -476,12 +501,16 @@ double Blob::Field(const Point3 &p) const {
         sum += v;
         mx = std::max(mx, v);
         mn = std::min(mn, v);
-        if (prims_[size_t(i)].FeatureAt(p).R2(p) < Kernel::Sq(prims_[size_t(i)].K().support)) ++count;
+        if (prims_[size_t(i)].FeatureAt(p).R2(p) < Kernel::Sq(prims_[size_t(i)].K().support))
+            ++count;
     });
     switch (blend_) {
-        case BlobBlend::Sum: return sum;
-        case BlobBlend::Max: return mx;
-        case BlobBlend::Min: return count == int(prims_.size()) ? mn : std::min(mn, 0.0);
+        case BlobBlend::Sum:
+            return sum;
+        case BlobBlend::Max:
+            return mx;
+        case BlobBlend::Min:
+            return count == int(prims_.size()) ? mn : std::min(mn, 0.0);
     }
     return sum;
 }
@@ -555,12 +584,14 @@ int Blob::ExactRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double 
     std::sort(ev.begin(), ev.end());
     ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
     // Pieces by entry, swept with an active list.
-    std::vector<int> &order = s.active;
+    std::vector<int> &order = s.order;
     order.resize(pieces.size());
     for (size_t i = 0; i < pieces.size(); ++i) order[i] = int(i);
     std::sort(order.begin(), order.end(),
               [&](int a, int b) { return pieces[size_t(a)].t0 < pieces[size_t(b)].t0; });
-    int act[HitList::kCapacity * 4];
+    std::vector<int> &actv = s.active;
+    actv.resize(pieces.size());
+    int *act = actv.data();
     int nAct = 0;
     size_t next = 0;
     int n = 0;
@@ -574,8 +605,7 @@ int Blob::ExactRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double 
             if (pieces[size_t(act[i])].t1 > ta) act[k++] = act[i];
         nAct = k;
         while (next < order.size() && pieces[size_t(order[next])].t0 <= ta) {
-            if (pieces[size_t(order[next])].t1 > ta && nAct < int(sizeof(act) / sizeof(act[0])))
-                act[nAct++] = order[next];
+            if (pieces[size_t(order[next])].t1 > ta) act[nAct++] = order[next];
             ++next;
         }
         if (nAct == 0) continue;
@@ -642,9 +672,12 @@ int Blob::LipschitzRoots(const Ray &r, const std::vector<BlobPiece> &pieces, dou
             ++count;
         }
         switch (blend_) {
-            case BlobBlend::Sum: return sum - threshold_;
-            case BlobBlend::Max: return mx - threshold_;
-            case BlobBlend::Min: return (count == total ? mn : std::min(mn, 0.0)) - threshold_;
+            case BlobBlend::Sum:
+                return sum - threshold_;
+            case BlobBlend::Max:
+                return mx - threshold_;
+            case BlobBlend::Min:
+                return (count == total ? mn : std::min(mn, 0.0)) - threshold_;
         }
         return sum - threshold_;
     };
@@ -677,7 +710,8 @@ int Blob::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts
     return Roots(r, tMin, tMax, ts, maxCount);
 }
 
-// ---- BlobTree ---------------------------------------------------------------------------------------
+// ---- BlobTree
+// ---------------------------------------------------------------------------------------
 
 BlobTree::BlobTree(const Transform &renderFromObject, const Material *material,
                    const RootSolver *solver, const BlobTreeDesc &desc)
@@ -730,7 +764,9 @@ double BlobTree::Eval(int node, const Point3 &p, Vec3 *grad) const {
     for (size_t i = 0; i < n.children.size(); ++i) {
         double v = Eval(n.children[i], p, grad ? &gc : nullptr);
         switch (n.op) {
-            case Op::Blend: acc += v, g += gc; break;
+            case Op::Blend:
+                acc += v, g += gc;
+                break;
             case Op::Union:
                 if (v > acc) acc = v, g = gc;
                 break;
@@ -742,7 +778,8 @@ double BlobTree::Eval(int node, const Point3 &p, Vec3 *grad) const {
                 if (w < acc) acc = w, g = i == 0 ? gc : -gc;
                 break;
             }
-            case Op::Leaf: break;
+            case Op::Leaf:
+                break;
         }
     }
     if (grad) *grad = g;

@@ -143,8 +143,8 @@ class Blob : public ObjectShape {
     int Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const;
     int ExactRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double tMin, double tMax,
                    double *ts, int maxCount) const;
-    int LipschitzRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double tMin,
-                       double tMax, double *ts, int maxCount) const;
+    int LipschitzRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double tMin, double tMax,
+                       double *ts, int maxCount) const;
     std::vector<BlobPrimitive> prims_;
     BlobBvh bvh_;
     Bounds3 surfBounds_;     // where the surface can be
@@ -174,8 +174,8 @@ int LipschitzSearch(G &&g, B &&bound, double lo, double hi, double *ts, int maxC
 // subtract. Intersection by the Lipschitz tracer; no BVH (trees are small).
 class BlobTree : public ObjectShape {
   public:
-    BlobTree(const Transform &renderFromObject, const Material *material,
-             const RootSolver *solver, const BlobTreeDesc &desc);
+    BlobTree(const Transform &renderFromObject, const Material *material, const RootSolver *solver,
+             const BlobTreeDesc &desc);
     double Field(const Point3 &pObj) const;
 
   protected:

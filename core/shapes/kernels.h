@@ -32,14 +32,18 @@ struct Kernel {
         if (!(r2 < support * support)) return 0;
         double x = r2 / (R * R);
         switch (kind) {
-            case BlobKernel::Pov: return s * Sq(1 - x);
-            case BlobKernel::Blender: return s * Sq(1 - x) * (1 - x);
-            case BlobKernel::Wyvill: return s * (1 + x * (-22.0 / 9 + x * (17.0 / 9 - x * 4.0 / 9)));
+            case BlobKernel::Pov:
+                return s * Sq(1 - x);
+            case BlobKernel::Blender:
+                return s * Sq(1 - x) * (1 - x);
+            case BlobKernel::Wyvill:
+                return s * (1 + x * (-22.0 / 9 + x * (17.0 / 9 - x * 4.0 / 9)));
             case BlobKernel::Nishimura: {
                 if (x <= 1.0 / 9) return s * (1 - 3 * x);
                 return 1.5 * s * Sq(1 - std::sqrt(x));
             }
-            case BlobKernel::Gaussian: return s * std::exp(-x) - shift;
+            case BlobKernel::Gaussian:
+                return s * std::exp(-x) - shift;
             case BlobKernel::InverseSquare: {
                 double v = r2 > 0 ? s / r2 : (s > 0 ? cap : -cap);
                 if (cap > 0) v = std::clamp(v, -cap, cap);
@@ -54,8 +58,10 @@ struct Kernel {
         if (!(r2 < support * support)) return 0;
         double iR2 = 1 / (R * R), x = r2 * iR2;
         switch (kind) {
-            case BlobKernel::Pov: return -2 * s * (1 - x) * iR2;
-            case BlobKernel::Blender: return -3 * s * Sq(1 - x) * iR2;
+            case BlobKernel::Pov:
+                return -2 * s * (1 - x) * iR2;
+            case BlobKernel::Blender:
+                return -3 * s * Sq(1 - x) * iR2;
             case BlobKernel::Wyvill:
                 return s * iR2 * (-22.0 / 9 + x * (34.0 / 9 - x * 12.0 / 9));
             case BlobKernel::Nishimura: {
@@ -64,7 +70,8 @@ struct Kernel {
                 double q = std::sqrt(x);
                 return q > 0 ? -1.5 * s * (1 - q) / q * iR2 : 0;
             }
-            case BlobKernel::Gaussian: return -s * std::exp(-x) * iR2;
+            case BlobKernel::Gaussian:
+                return -s * std::exp(-x) * iR2;
             case BlobKernel::InverseSquare: {
                 if (!(r2 > 0)) return 0;
                 double v = s / r2;
@@ -90,7 +97,8 @@ struct Kernel {
                 c[0] = s, c[1] = -22.0 / 9 * s * i, c[2] = 17.0 / 9 * s * i2,
                 c[3] = -4.0 / 9 * s * i3;
                 return 3;
-            default: return -1;
+            default:
+                return -1;
         }
     }
 
@@ -98,11 +106,16 @@ struct Kernel {
     double MaxSlope() const {
         double a = std::abs(s);
         switch (kind) {
-            case BlobKernel::Pov: return 1.5397 * a / R;
-            case BlobKernel::Blender: return 1.7174 * a / R;
-            case BlobKernel::Wyvill: return 1.5835 * a / R;
-            case BlobKernel::Nishimura: return 2.0001 * a / R;
-            case BlobKernel::Gaussian: return 2 * a * std::sqrt(1 / (2 * std::exp(1.0))) / R * 1.0001;
+            case BlobKernel::Pov:
+                return 1.5397 * a / R;
+            case BlobKernel::Blender:
+                return 1.7174 * a / R;
+            case BlobKernel::Wyvill:
+                return 1.5835 * a / R;
+            case BlobKernel::Nishimura:
+                return 2.0001 * a / R;
+            case BlobKernel::Gaussian:
+                return 2 * a * std::sqrt(1 / (2 * std::exp(1.0))) / R * 1.0001;
             case BlobKernel::InverseSquare: {
                 // |d(s/r²)/dr| = 2|s|/r³, largest where the cap starts: r = √(|s|/cap).
                 if (!(cap > 0)) return INFINITY;
@@ -125,8 +138,10 @@ struct Kernel {
         double q = T / s;
         if (!(q > 0)) return 0;
         switch (kind) {
-            case BlobKernel::Pov: return q < 1 ? R * std::sqrt(1 - std::sqrt(q)) : 0;
-            case BlobKernel::Blender: return q < 1 ? R * std::sqrt(1 - std::cbrt(q)) : 0;
+            case BlobKernel::Pov:
+                return q < 1 ? R * std::sqrt(1 - std::sqrt(q)) : 0;
+            case BlobKernel::Blender:
+                return q < 1 ? R * std::sqrt(1 - std::cbrt(q)) : 0;
             case BlobKernel::Nishimura:
                 if (q >= 1) return 0;
                 if (q >= 2.0 / 3) return R * std::sqrt((1 - q) / 3);
@@ -143,8 +158,10 @@ struct Kernel {
                 }
                 return 0.5 * (lo + hi);
             }
-            case BlobKernel::Gaussian: return q < 1 ? R * std::sqrt(-std::log(q)) : 0;
-            case BlobKernel::InverseSquare: return std::sqrt(s / T);
+            case BlobKernel::Gaussian:
+                return q < 1 ? R * std::sqrt(-std::log(q)) : 0;
+            case BlobKernel::InverseSquare:
+                return std::sqrt(s / T);
         }
         return 0;
     }
@@ -155,8 +172,7 @@ struct Kernel {
 // Builds the kernel of one component. For the infinite-support kernels the cut-off radius is
 // chosen so that |k(support)| <= errBudget: the field then differs from the true one by at most
 // errBudget per component at any point (a uniform bound; see blob.h).
-inline Kernel MakeKernel(BlobKernel kind, double R, double s, double threshold,
-                         double errBudget) {
+inline Kernel MakeKernel(BlobKernel kind, double R, double s, double threshold, double errBudget) {
     Kernel k;
     k.kind = kind;
     k.R = R;
@@ -164,12 +180,24 @@ inline Kernel MakeKernel(BlobKernel kind, double R, double s, double threshold,
     k.support = R;
     double a = std::abs(s);
     switch (kind) {
-        case BlobKernel::Pov: k.rPeak = R / std::sqrt(3.0); break;
-        case BlobKernel::Blender: k.rPeak = R / std::sqrt(5.0); break;
-        case BlobKernel::Wyvill: k.rPeak = R * 0.50350; break;  // 120ρ⁴ − 204ρ² + 44 = 0
-        case BlobKernel::Nishimura: k.rPeak = R / 3; break;
-        case BlobKernel::Gaussian: k.rPeak = R / std::sqrt(2.0); break;
-        case BlobKernel::InverseSquare: k.rPeak = std::sqrt(a / (2 * std::abs(threshold))); break;
+        case BlobKernel::Pov:
+            k.rPeak = R / std::sqrt(3.0);
+            break;
+        case BlobKernel::Blender:
+            k.rPeak = R / std::sqrt(5.0);
+            break;
+        case BlobKernel::Wyvill:
+            k.rPeak = R * 0.50350;
+            break;  // 120ρ⁴ − 204ρ² + 44 = 0
+        case BlobKernel::Nishimura:
+            k.rPeak = R / 3;
+            break;
+        case BlobKernel::Gaussian:
+            k.rPeak = R / std::sqrt(2.0);
+            break;
+        case BlobKernel::InverseSquare:
+            k.rPeak = std::sqrt(a / (2 * std::abs(threshold)));
+            break;
     }
     if (kind == BlobKernel::Gaussian) {
         // s·exp(−r²/R²) = errBudget  ⇒  r = R √ln(|s|/errBudget).

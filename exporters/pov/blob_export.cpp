@@ -66,7 +66,8 @@ class BlobWriter {
                         (tr.interp == BlobTrackDesc::Interp::Smooth ? "smoothstep" : "linear") +
                         " between keys, held outside them");
             Line(0, "#declare " + name + " = " + val(n - 1) + ";");
-            Line(0, "#if (clock < " + Num(tr.times[0]) + ") #declare " + name + " = " + val(0) + "; #end");
+            Line(0, "#if (clock < " + Num(tr.times[0]) + ") #declare " + name + " = " + val(0) +
+                        "; #end");
             for (size_t k = 0; k + 1 < n; ++k) {
                 std::string t0 = Num(tr.times[k]), t1 = Num(tr.times[k + 1]);
                 Line(0, "#if (clock >= " + t0 + " & clock < " + t1 + ")");
@@ -79,7 +80,8 @@ class BlobWriter {
             }
             if (vec) {
                 for (int k = 0; k < 3; ++k)
-                    Line(0, "#declare " + name + "_" + "xyz"[k] + " = " + name + "." + "xyz"[k] + ";");
+                    Line(0,
+                         "#declare " + name + "_" + "xyz"[k] + " = " + name + "." + "xyz"[k] + ";");
             }
             if (tr.param == Param::Threshold) {
                 *threshold = name;
@@ -98,7 +100,9 @@ class BlobWriter {
         return t;
     }
 
-    static std::string Vec(const std::string *v) { return "<" + v[0] + ", " + v[1] + ", " + v[2] + ">"; }
+    static std::string Vec(const std::string *v) {
+        return "<" + v[0] + ", " + v[1] + ", " + v[2] + ">";
+    }
 
     // (p − q) · n for text q and numeric n.
     static std::string DotDiff(const std::string *q, const Vec3 &n) {
@@ -122,12 +126,14 @@ class BlobWriter {
             l2 += std::string(k ? " + " : "") + d[k] + "*" + d[k];
         }
         std::string u = Name("U");
-        Line(0, "#declare " + u + " = function(x, y, z) { min(1, max(0, (" + dot + ") / (" + l2 + "))) }");
+        Line(0, "#declare " + u + " = function(x, y, z) { min(1, max(0, (" + dot + ") / (" + l2 +
+                    "))) }");
         std::string r = Name("R");
         std::string e;
         for (int k = 0; k < 3; ++k) {
             if (k) e += " + ";
-            e += "pow(" + std::string(1, "xyz"[k]) + " - " + p[k] + " - " + u + "(x, y, z)*" + d[k] + ", 2)";
+            e += "pow(" + std::string(1, "xyz"[k]) + " - " + p[k] + " - " + u + "(x, y, z)*" +
+                 d[k] + ", 2)";
         }
         Line(0, "#declare " + r + " = function(x, y, z) { " + e + " }");
         return r + "(x, y, z)";
@@ -160,7 +166,8 @@ class BlobWriter {
                          (clamp ? Sq("max(abs(" + v + ") - " + Num(c.size[j]) + ", 0)") : Sq(v));
                 }
                 break;
-            case Type::Segment: return SegmentR2(t.a, t.b);
+            case Type::Segment:
+                return SegmentR2(t.a, t.b);
             case Type::Triangle: {
                 Vec3 n = Normalize(Cross(c.b - c.a, c.c - c.a));
                 const Point3 v[3] = {c.a, c.b, c.c};
@@ -169,7 +176,8 @@ class BlobWriter {
                 for (int i = 0; i < 3; ++i) {
                     int j = (i + 1) % 3;
                     Vec3 m = Cross(v[j] - v[i], n);
-                    side = side.empty() ? DotDiff(vt[i], m) : "max(" + side + ", " + DotDiff(vt[i], m) + ")";
+                    side = side.empty() ? DotDiff(vt[i], m)
+                                        : "max(" + side + ", " + DotDiff(vt[i], m) + ")";
                     std::string s = SegmentR2(vt[i], vt[j]);
                     edges = edges.empty() ? s : "min(" + edges + ", " + s + ")";
                 }
@@ -187,15 +195,18 @@ class BlobWriter {
         const std::string &s = t.strength;
         std::string X = "(" + r2 + ") / (" + t.radius + " * " + t.radius + ")";
         switch (k) {
-            case BlobKernel::Pov: return s + " * pow(max(0, 1 - " + X + "), 2)";
-            case BlobKernel::Blender: return s + " * pow(max(0, 1 - " + X + "), 3)";
+            case BlobKernel::Pov:
+                return s + " * pow(max(0, 1 - " + X + "), 2)";
+            case BlobKernel::Blender:
+                return s + " * pow(max(0, 1 - " + X + "), 3)";
             case BlobKernel::Wyvill:
-                return "select(" + X + " - 1, " + s + " * (1 + " + X + " * (-22/9 + " + X + " * (17/9 - " +
-                       X + " * 4/9))), 0)";
+                return "select(" + X + " - 1, " + s + " * (1 + " + X + " * (-22/9 + " + X +
+                       " * (17/9 - " + X + " * 4/9))), 0)";
             case BlobKernel::Nishimura:
-                return "select(" + X + " - 1/9, " + s + " * (1 - 3 * " + X + "), select(" + X + " - 1, 1.5 * " +
-                       s + " * pow(1 - sqrt(" + X + "), 2), 0))";
-            case BlobKernel::Gaussian: return s + " * exp(-" + X + ")";
+                return "select(" + X + " - 1/9, " + s + " * (1 - 3 * " + X + "), select(" + X +
+                       " - 1, 1.5 * " + s + " * pow(1 - sqrt(" + X + "), 2), 0))";
+            case BlobKernel::Gaussian:
+                return s + " * exp(-" + X + ")";
             case BlobKernel::InverseSquare:
                 // Capped at twice the threshold (as natively): min(s/r², 2T) for s > 0.
                 return s + " / max(" + r2 + ", abs(" + s + ") / (2 * " + threshold + "))";
@@ -203,7 +214,9 @@ class BlobWriter {
         return "0";
     }
 
-    std::string Name(const char *what) { return "ZsBlob" + std::to_string(id_) + "_" + what + std::to_string(counter_++); }
+    std::string Name(const char *what) {
+        return "ZsBlob" + std::to_string(id_) + "_" + what + std::to_string(counter_++);
+    }
 
   private:
     int indent_, id_, counter_ = 0;
@@ -283,7 +296,8 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
     std::vector<CompText> t = w.Params(blob, &threshold);
     bool blobForm = blob.kernel == BlobKernel::Pov && blob.blend == BlobBlend::Sum;
     for (const BlobComponentDesc &c : blob.components)
-        blobForm = blobForm && (c.type == Type::Point || c.type == Type::Segment || c.type == Type::Ellipsoid);
+        blobForm = blobForm &&
+                   (c.type == Type::Point || c.type == Type::Segment || c.type == Type::Ellipsoid);
     if (blobForm) {
         // POV-Ray's own field: s(1 − r²/R²)² summed; components transform their own field.
         w.Line(0, "blob {");
@@ -295,11 +309,13 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
             if (c.type == Type::Point) {
                 w.Line(1, "sphere { " + BlobWriter::Vec(ct.a) + ", " + rs + " }");
             } else if (c.type == Type::Segment) {
-                w.Line(1, "cylinder { " + BlobWriter::Vec(ct.a) + ", " + BlobWriter::Vec(ct.b) + ", " + rs + " }");
+                w.Line(1, "cylinder { " + BlobWriter::Vec(ct.a) + ", " + BlobWriter::Vec(ct.b) +
+                              ", " + rs + " }");
             } else {
-                w.Line(1, "sphere { <0, 0, 0>, " + rs + " scale <" + Num(c.size.x) + ", " + Num(c.size.y) + ", " +
-                              Num(c.size.z) + "> rotate <" + Num(c.rotate.x) + ", " + Num(c.rotate.y) + ", " +
-                              Num(c.rotate.z) + "> translate " + BlobWriter::Vec(ct.a) + " }");
+                w.Line(1, "sphere { <0, 0, 0>, " + rs + " scale <" + Num(c.size.x) + ", " +
+                              Num(c.size.y) + ", " + Num(c.size.z) + "> rotate <" +
+                              Num(c.rotate.x) + ", " + Num(c.rotate.y) + ", " + Num(c.rotate.z) +
+                              "> translate " + BlobWriter::Vec(ct.a) + " }");
             }
         }
         // Sturm sequences: POV-Ray's closed-form quartic speckles at grazing angles.
@@ -311,27 +327,33 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
             for (const BlobTrackDesc &tr : blob.tracks)
                 if (tr.component >= 0 && &blob.components[size_t(tr.component)] == &c &&
                     tr.param != Param::Strength && tr.param != Param::Radius)
-                    throw SceneError(loc, "cannot export an animated triangle skeleton as an isosurface");
+                    throw SceneError(
+                        loc, "cannot export an animated triangle skeleton as an isosurface");
     std::vector<std::string> terms;
     for (size_t i = 0; i < blob.components.size(); ++i)
-        terms.push_back(BlobWriter::KernelText(blob.kernel, w.R2(blob.components[i], t[i]), t[i], threshold));
+        terms.push_back(
+            BlobWriter::KernelText(blob.kernel, w.R2(blob.components[i], t[i]), t[i], threshold));
     std::string f;
     for (const std::string &term : terms) {
-        if (f.empty()) f = term;
-        else if (blob.blend == BlobBlend::Sum) f += " + " + term;
-        else f = std::string(blob.blend == BlobBlend::Max ? "max(" : "min(") + f + ", " + term + ")";
+        if (f.empty())
+            f = term;
+        else if (blob.blend == BlobBlend::Sum)
+            f += " + " + term;
+        else
+            f = std::string(blob.blend == BlobBlend::Max ? "max(" : "min(") + f + ", " + term + ")";
     }
     Bounds3 box = Container(blob);
     Vec3 m = box.Diagonal() * 0.01;
     double G = BlobMaxGradient(blob) * 1.01;
     double accuracy = 1e-6 * MaxComponent(box.Diagonal()) * scale;
-    w.Line(0, "// " + std::string(BlobKernelName(blob.kernel)) + " kernel: isosurface of threshold − field; "
-              "max_gradient = the kernels' maximum slopes summed (a true Lipschitz bound)");
+    w.Line(0, "// " + std::string(BlobKernelName(blob.kernel)) +
+                  " kernel: isosurface of threshold − field; "
+                  "max_gradient = the kernels' maximum slopes summed (a true Lipschitz bound)");
     w.Line(0, "isosurface {");
     w.Line(1, "function { " + threshold + " - (" + f + ") }");
-    w.Line(1, "contained_by { box { <" + Num(box.pMin.x - m.x) + ", " + Num(box.pMin.y - m.y) + ", " +
-                  Num(box.pMin.z - m.z) + ">, <" + Num(box.pMax.x + m.x) + ", " + Num(box.pMax.y + m.y) + ", " +
-                  Num(box.pMax.z + m.z) + "> } }");
+    w.Line(1, "contained_by { box { <" + Num(box.pMin.x - m.x) + ", " + Num(box.pMin.y - m.y) +
+                  ", " + Num(box.pMin.z - m.z) + ">, <" + Num(box.pMax.x + m.x) + ", " +
+                  Num(box.pMax.y + m.y) + ", " + Num(box.pMax.z + m.z) + "> } }");
     w.Line(1, "threshold 0");
     w.Line(1, "accuracy " + Num(accuracy));
     w.Line(1, "max_gradient " + Num(G));
@@ -339,8 +361,8 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
     return w.Text();
 }
 
-std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int indent, double scale,
-                              bool exposed, int id) {
+std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int indent,
+                              double scale, bool exposed, int id) {
     BlobWriter w(indent, id);
     std::string T = Num(tree.threshold);
     Bounds3 box;
@@ -369,14 +391,21 @@ std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int 
         for (size_t i = 0; i < n.children.size(); ++i) {
             auto [cf, cg] = node(n.children[i]);
             switch (n.op) {
-                case Op::Blend: f = f.empty() ? cf : f + " + " + cf, g += cg; break;
-                case Op::Union: f = f.empty() ? cf : "max(" + f + ", " + cf + ")", g = std::max(g, cg); break;
-                case Op::Intersect: f = f.empty() ? cf : "min(" + f + ", " + cf + ")", g = std::max(g, cg); break;
+                case Op::Blend:
+                    f = f.empty() ? cf : f + " + " + cf, g += cg;
+                    break;
+                case Op::Union:
+                    f = f.empty() ? cf : "max(" + f + ", " + cf + ")", g = std::max(g, cg);
+                    break;
+                case Op::Intersect:
+                    f = f.empty() ? cf : "min(" + f + ", " + cf + ")", g = std::max(g, cg);
+                    break;
                 case Op::Subtract:
                     f = i == 0 ? cf : "min(" + f + ", 2 * " + T + " - (" + cf + "))";
                     g = std::max(g, cg);
                     break;
-                case Op::Leaf: break;
+                case Op::Leaf:
+                    break;
             }
         }
         return {"(" + f + ")", g};
@@ -388,9 +417,9 @@ std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int 
                   " kernel; max_gradient: sums at blend nodes, maxima elsewhere");
     w.Line(0, "isosurface {");
     w.Line(1, "function { " + T + " - " + f + " }");
-    w.Line(1, "contained_by { box { <" + Num(box.pMin.x - m.x) + ", " + Num(box.pMin.y - m.y) + ", " +
-                  Num(box.pMin.z - m.z) + ">, <" + Num(box.pMax.x + m.x) + ", " + Num(box.pMax.y + m.y) + ", " +
-                  Num(box.pMax.z + m.z) + "> } }");
+    w.Line(1, "contained_by { box { <" + Num(box.pMin.x - m.x) + ", " + Num(box.pMin.y - m.y) +
+                  ", " + Num(box.pMin.z - m.z) + ">, <" + Num(box.pMax.x + m.x) + ", " +
+                  Num(box.pMax.y + m.y) + ", " + Num(box.pMax.z + m.z) + "> } }");
     w.Line(1, "threshold 0");
     w.Line(1, "accuracy " + Num(1e-6 * MaxComponent(box.Diagonal()) * scale));
     w.Line(1, "max_gradient " + Num(g * 1.01));

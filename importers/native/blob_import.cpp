@@ -25,12 +25,17 @@ class BlobReader {
         b.threshold = DefaultThreshold(b.kernel);
         if (const YAML::Node v = n["blend"]; v.IsDefined()) {
             std::string s = Str(v);
-            if (s == "sum") b.blend = BlobBlend::Sum;
-            else if (s == "max") b.blend = BlobBlend::Max;
-            else if (s == "min") b.blend = BlobBlend::Min;
-            else Fail(v, "unknown blend '" + s + "' (expected: sum, max, min)");
+            if (s == "sum")
+                b.blend = BlobBlend::Sum;
+            else if (s == "max")
+                b.blend = BlobBlend::Max;
+            else if (s == "min")
+                b.blend = BlobBlend::Min;
+            else
+                Fail(v, "unknown blend '" + s + "' (expected: sum, max, min)");
         }
-        if (const YAML::Node v = n["threshold"]; v.IsDefined()) b.threshold = Positive(v, "threshold");
+        if (const YAML::Node v = n["threshold"]; v.IsDefined())
+            b.threshold = Positive(v, "threshold");
         if (const YAML::Node v = n["components"]; v.IsDefined()) {
             if (!v.IsSequence()) Fail(v, "expected a list for 'components'");
             for (const YAML::Node &c : v) b.components.push_back(Component(c, b.kernel));
@@ -51,7 +56,8 @@ class BlobReader {
         BlobTreeDesc t;
         if (const YAML::Node v = n["kernel"]; v.IsDefined()) t.kernel = KernelOf(v);
         t.threshold = DefaultThreshold(t.kernel);
-        if (const YAML::Node v = n["threshold"]; v.IsDefined()) t.threshold = Positive(v, "threshold");
+        if (const YAML::Node v = n["threshold"]; v.IsDefined())
+            t.threshold = Positive(v, "threshold");
         const YAML::Node root = n["root"];
         if (!root.IsDefined()) Fail(n, "'blob_tree' needs a 'root' node");
         t.root = Node(root, t.kernel);
@@ -72,7 +78,8 @@ class BlobReader {
         if (!n.IsMap()) Fail(n, "expected a map for " + what);
     }
 
-    void Keys(const YAML::Node &n, const std::string &where, std::initializer_list<const char *> ok) const {
+    void Keys(const YAML::Node &n, const std::string &where,
+              std::initializer_list<const char *> ok) const {
         std::set<std::string> seen;
         for (const auto &kv : n) {
             if (!kv.first.IsScalar()) Fail(kv.first, "expected a key name");
@@ -83,7 +90,8 @@ class BlobReader {
                 known = known || k == o;
                 list += (list.empty() ? "" : ", ") + std::string(o);
             }
-            if (!known) Fail(kv.first, "unknown key '" + k + "' in " + where + " (expected: " + list + ")");
+            if (!known)
+                Fail(kv.first, "unknown key '" + k + "' in " + where + " (expected: " + list + ")");
             if (!seen.insert(k).second) Fail(kv.first, "duplicate key '" + k + "' in " + where);
         }
     }
@@ -125,16 +133,17 @@ class BlobReader {
 
     BlobKernel KernelOf(const YAML::Node &v) const {
         std::string s = Str(v);
-        for (BlobKernel k : {BlobKernel::Pov, BlobKernel::Blender, BlobKernel::Wyvill, BlobKernel::Nishimura,
-                             BlobKernel::Gaussian, BlobKernel::InverseSquare})
+        for (BlobKernel k :
+             {BlobKernel::Pov, BlobKernel::Blender, BlobKernel::Wyvill, BlobKernel::Nishimura,
+              BlobKernel::Gaussian, BlobKernel::InverseSquare})
             if (s == BlobKernelName(k)) return k;
         Fail(v, "unknown kernel '" + s +
                     "' (expected: pov, blender, wyvill, nishimura, gaussian, inverse_square)");
     }
 
     static bool IsElementKey(const std::string &k) {
-        return k == "point" || k == "segment" || k == "triangle" || k == "ellipsoid" || k == "plane" ||
-               k == "cube";
+        return k == "point" || k == "segment" || k == "triangle" || k == "ellipsoid" ||
+               k == "plane" || k == "cube";
     }
 
     // { point: [x,y,z] | segment: [a, b] | triangle: [a, b, c] | ellipsoid: c | plane: c | cube: c,
@@ -142,8 +151,8 @@ class BlobReader {
     BlobComponentDesc Component(const YAML::Node &n, BlobKernel kernel) const {
         Map(n, "a blob component");
         Keys(n, "a blob component",
-             {"point", "segment", "triangle", "ellipsoid", "plane", "cube", "radius", "strength", "size",
-              "rotate"});
+             {"point", "segment", "triangle", "ellipsoid", "plane", "cube", "radius", "strength",
+              "size", "rotate"});
         BlobComponentDesc c;
         c.line = n.Mark().line + 1;
         c.column = n.Mark().column + 1;
@@ -153,16 +162,21 @@ class BlobReader {
             if (!IsElementKey(k)) continue;
             if (++kinds > 1) Fail(kv.first, "a blob component has exactly one element kind");
             const YAML::Node v = kv.second;
-            if (k == "point") c.type = Type::Point, c.a = Vector(v);
-            else if (k == "ellipsoid") c.type = Type::Ellipsoid, c.a = Vector(v);
-            else if (k == "plane") c.type = Type::Plane, c.a = Vector(v);
-            else if (k == "cube") c.type = Type::Cube, c.a = Vector(v);
+            if (k == "point")
+                c.type = Type::Point, c.a = Vector(v);
+            else if (k == "ellipsoid")
+                c.type = Type::Ellipsoid, c.a = Vector(v);
+            else if (k == "plane")
+                c.type = Type::Plane, c.a = Vector(v);
+            else if (k == "cube")
+                c.type = Type::Cube, c.a = Vector(v);
             else if (k == "segment") {
                 if (!v.IsSequence() || v.size() != 2) Fail(v, "a segment needs 2 points [a, b]");
                 c.type = Type::Segment, c.a = Vector(v[0]), c.b = Vector(v[1]);
                 if (c.a == c.b) Fail(v, "blob segment has equal ends (use a point)");
             } else {
-                if (!v.IsSequence() || v.size() != 3) Fail(v, "a triangle needs 3 points [a, b, c]");
+                if (!v.IsSequence() || v.size() != 3)
+                    Fail(v, "a triangle needs 3 points [a, b, c]");
                 c.type = Type::Triangle, c.a = Vector(v[0]), c.b = Vector(v[1]), c.c = Vector(v[2]);
                 Vec3 nn = Cross(c.b - c.a, c.c - c.a);
                 if (!(Length(nn) > 1e-12 * (LengthSquared(c.b - c.a) + LengthSquared(c.c - c.a))))
@@ -170,7 +184,8 @@ class BlobReader {
             }
         }
         if (kinds == 0)
-            Fail(n, "a blob component needs one of: point, segment, triangle, ellipsoid, plane, cube");
+            Fail(n,
+                 "a blob component needs one of: point, segment, triangle, ellipsoid, plane, cube");
         if (const YAML::Node v = n["radius"]; v.IsDefined()) c.radius = Positive(v, "radius");
         (void)kernel;
         if (const YAML::Node v = n["strength"]; v.IsDefined()) {
@@ -243,7 +258,8 @@ class BlobReader {
             b->components.push_back(c);
         }
         std::ostringstream os;
-        os << count << " generated components (seed " << (n["seed"].IsDefined() ? n["seed"].Scalar() : "1") << ")";
+        os << count << " generated components (seed "
+           << (n["seed"].IsDefined() ? n["seed"].Scalar() : "1") << ")";
         b->generated = os.str();
     }
 
@@ -259,33 +275,46 @@ class BlobReader {
         if (!pv.IsDefined()) Fail(n, "an animation track needs 'param'");
         std::string p = Str(pv);
         using P = BlobTrackDesc::Param;
-        if (p == "position") t.param = P::Position;
-        else if (p == "b") t.param = P::PositionB;
-        else if (p == "c") t.param = P::PositionC;
-        else if (p == "radius") t.param = P::Radius;
-        else if (p == "strength") t.param = P::Strength;
-        else if (p == "threshold") t.param = P::Threshold;
-        else Fail(pv, "unknown param '" + p + "' (expected: position, b, c, radius, strength, threshold)");
+        if (p == "position")
+            t.param = P::Position;
+        else if (p == "b")
+            t.param = P::PositionB;
+        else if (p == "c")
+            t.param = P::PositionC;
+        else if (p == "radius")
+            t.param = P::Radius;
+        else if (p == "strength")
+            t.param = P::Strength;
+        else if (p == "threshold")
+            t.param = P::Threshold;
+        else
+            Fail(pv, "unknown param '" + p +
+                         "' (expected: position, b, c, radius, strength, threshold)");
         bool vector = t.param == P::Position || t.param == P::PositionB || t.param == P::PositionC;
         if (t.param != P::Threshold) {
             const YAML::Node cv = n["component"];
             if (!cv.IsDefined()) Fail(n, "an animation track of '" + p + "' needs 'component'");
             t.component = Integer(cv);
             if (t.component < 0 || size_t(t.component) >= b.components.size())
-                Fail(cv, "component " + std::to_string(t.component) + " does not exist (the blob has " +
+                Fail(cv, "component " + std::to_string(t.component) +
+                             " does not exist (the blob has " +
                              std::to_string(b.components.size()) + ")");
         } else if (n["component"].IsDefined()) {
             Fail(n["component"], "the threshold belongs to the blob, not to a component");
         }
         if (const YAML::Node v = n["interpolation"]; v.IsDefined()) {
             std::string s = Str(v);
-            if (s == "linear") t.interp = BlobTrackDesc::Interp::Linear;
-            else if (s == "smooth") t.interp = BlobTrackDesc::Interp::Smooth;
-            else Fail(v, "unknown interpolation '" + s + "' (expected: linear, smooth)");
+            if (s == "linear")
+                t.interp = BlobTrackDesc::Interp::Linear;
+            else if (s == "smooth")
+                t.interp = BlobTrackDesc::Interp::Smooth;
+            else
+                Fail(v, "unknown interpolation '" + s + "' (expected: linear, smooth)");
         }
         const YAML::Node keys = n["keys"];
         if (!keys.IsDefined() || !keys.IsSequence() || keys.size() == 0)
-            Fail(keys.IsDefined() ? keys : n, "an animation track needs 'keys': [[time, value], ...]");
+            Fail(keys.IsDefined() ? keys : n,
+                 "an animation track needs 'keys': [[time, value], ...]");
         for (const YAML::Node &k : keys) {
             if (!k.IsSequence() || k.size() != 2) Fail(k, "a key is [time, value]");
             double time = Number(k[0]);
@@ -313,11 +342,11 @@ class BlobReader {
         if (n.size() == 1) {
             const auto kv = *n.begin();
             std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
-            Op op = k == "blend" ? Op::Blend
-                    : k == "union" ? Op::Union
+            Op op = k == "blend"       ? Op::Blend
+                    : k == "union"     ? Op::Union
                     : k == "intersect" ? Op::Intersect
-                    : k == "subtract" ? Op::Subtract
-                                      : Op::Leaf;
+                    : k == "subtract"  ? Op::Subtract
+                                       : Op::Leaf;
             if (op != Op::Leaf) {
                 d.op = op;
                 if (!kv.second.IsSequence() || kv.second.size() == 0)
@@ -327,10 +356,12 @@ class BlobReader {
             }
         }
         bool element = false;
-        for (const auto &kv : n) element = element || (kv.first.IsScalar() && IsElementKey(kv.first.Scalar()));
+        for (const auto &kv : n)
+            element = element || (kv.first.IsScalar() && IsElementKey(kv.first.Scalar()));
         if (!element)
-            Fail(n, "a blob tree node is {blend|union|intersect|subtract: [nodes]} or a component "
-                    "(point, segment, triangle, ellipsoid, plane, cube)");
+            Fail(n,
+                 "a blob tree node is {blend|union|intersect|subtract: [nodes]} or a component "
+                 "(point, segment, triangle, ellipsoid, plane, cube)");
         d.op = Op::Leaf;
         d.leaf = Component(n, kernel);
         return d;
@@ -341,7 +372,9 @@ class BlobReader {
 
 }  // namespace
 
-BlobDesc ReadBlobShape(const YAML::Node &n, const std::string &file) { return BlobReader(file).Blob(n); }
+BlobDesc ReadBlobShape(const YAML::Node &n, const std::string &file) {
+    return BlobReader(file).Blob(n);
+}
 
 BlobTreeDesc ReadBlobTreeShape(const YAML::Node &n, const std::string &file) {
     return BlobReader(file).Tree(n);

@@ -1,8 +1,9 @@
 // Metaballs: kernels' isolated radii, field and gradient against finite differences, piece and
 // event bookkeeping along rays, the Bernstein rejection, exact against certified intersection,
 // scene input errors, animation, export bounds, and POV-Ray compare on the metaball scenes.
-#include <gtest/gtest.h>
+#include "core/shapes/blob.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,7 +12,6 @@
 
 #include "cli/compare.h"
 #include "core/scene/animate.h"
-#include "core/shapes/blob.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/blob_export.h"
 #include "exporters/pov/pov_exporter.h"
@@ -22,8 +22,9 @@ namespace {
 
 using Type = BlobComponentDesc::Type;
 
-const BlobKernel kAllKernels[] = {BlobKernel::Pov,       BlobKernel::Blender,  BlobKernel::Wyvill,
-                                  BlobKernel::Nishimura, BlobKernel::Gaussian, BlobKernel::InverseSquare};
+const BlobKernel kAllKernels[] = {BlobKernel::Pov,      BlobKernel::Blender,
+                                  BlobKernel::Wyvill,   BlobKernel::Nishimura,
+                                  BlobKernel::Gaussian, BlobKernel::InverseSquare};
 
 Material gMaterial;
 
@@ -122,8 +123,8 @@ TEST(BlobField, GradientMatchesFiniteDifferencesForEveryKernelAndElement) {
             double scale = std::max(1.0, Length(fd));
             if (Length(fd - fd2) > 1e-5 * scale) continue;
             ++checked;
-            EXPECT_LT(Length(g - fd), 1e-5 * scale)
-                << BlobKernelName(k) << " at " << p.x << "," << p.y << "," << p.z << " seed " << seed;
+            EXPECT_LT(Length(g - fd), 1e-5 * scale) << BlobKernelName(k) << " at " << p.x << ","
+                                                    << p.y << "," << p.z << " seed " << seed;
         }
         EXPECT_GT(checked, 300) << BlobKernelName(k);
     }
@@ -228,7 +229,8 @@ TEST(BlobRay, ExactAndCertifiedIntersectionsAgree) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1, 1);
     std::vector<BlobComponentDesc> comps;
-    for (int i = 0; i < 6; ++i) comps.push_back(Point({4.0 * i - 10, u(rng), u(rng)}, 1.5, 1 + 0.5 * u(rng)));
+    for (int i = 0; i < 6; ++i)
+        comps.push_back(Point({4.0 * i - 10, u(rng), u(rng)}, 1.5, 1 + 0.5 * u(rng)));
     for (BlobKernel k : {BlobKernel::Pov, BlobKernel::Blender, BlobKernel::Wyvill}) {
         Blob exact = MakeBlob(k, 0.4, comps, BlobBlend::Sum);
         Blob cert = MakeBlob(k, 0.4, comps, BlobBlend::Max);
@@ -250,7 +252,8 @@ TEST(BlobRay, HitsLieOnTheSurfaceWithOutwardNormals) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1, 1);
     std::vector<BlobComponentDesc> comps;
-    for (int i = 0; i < 40; ++i) comps.push_back(Point({u(rng) * 3, u(rng) * 3, u(rng) * 3}, 1.2, 1));
+    for (int i = 0; i < 40; ++i)
+        comps.push_back(Point({u(rng) * 3, u(rng) * 3, u(rng) * 3}, 1.2, 1));
     comps.push_back(Point({0, 0, 0}, 1.5, -1.5));
     for (BlobKernel k : kAllKernels) {
         Blob b = MakeBlob(k, 0.6, comps);
@@ -302,9 +305,7 @@ TEST(BlobBernstein, NeverRejectsASegmentWithARoot) {
 
 // ---- scene input
 
-std::string Scene(const std::string &objects) {
-    return "zeroset: 1\nobjects:\n" + objects;
-}
+std::string Scene(const std::string &objects) { return "zeroset: 1\nobjects:\n" + objects; }
 
 void ExpectError(const std::string &objects, int line, int column, const std::string &what) {
     try {
@@ -318,16 +319,23 @@ void ExpectError(const std::string &objects, int line, int column, const std::st
 }
 
 TEST(BlobScene, BadInputIsRefusedWithItsLocation) {
-    ExpectError("  - blob: { components: [ { point: [0, 0, 0], radius: 0 } ] }\n", 3, 55, "radius must be > 0");
-    ExpectError("  - blob: { threshold: -1, components: [ { point: [0, 0, 0] } ] }\n", 3, 24, "threshold must be > 0");
+    ExpectError("  - blob: { components: [ { point: [0, 0, 0], radius: 0 } ] }\n", 3, 55,
+                "radius must be > 0");
+    ExpectError("  - blob: { threshold: -1, components: [ { point: [0, 0, 0] } ] }\n", 3, 24,
+                "threshold must be > 0");
     ExpectError("  - blob: { components: [] }\n", 3, 11, "empty skeleton");
-    ExpectError("  - blob: { components: [ { point: [0, 0, 0], strength: 0 } ] }\n", 3, 57, "non-zero");
-    ExpectError("  - blob: { kernel: cubic, components: [ { point: [0, 0, 0] } ] }\n", 3, 21, "unknown kernel");
-    ExpectError("  - blob: { components: [ { triangle: [[0,0,0], [1,1,1], [2,2,2]] } ] }\n", 3, 39, "degenerate");
-    ExpectError("  - blob: { components: [ { point: [0, 0, 0], colour: 1 } ] }\n", 3, 47, "unknown key 'colour'");
-    ExpectError("  - blob:\n      components: [ { point: [0, 0, 0] } ]\n"
-                "      animate: [ { component: 3, param: radius, keys: [[0, 1]] } ]\n",
-                5, 31, "does not exist");
+    ExpectError("  - blob: { components: [ { point: [0, 0, 0], strength: 0 } ] }\n", 3, 57,
+                "non-zero");
+    ExpectError("  - blob: { kernel: cubic, components: [ { point: [0, 0, 0] } ] }\n", 3, 21,
+                "unknown kernel");
+    ExpectError("  - blob: { components: [ { triangle: [[0,0,0], [1,1,1], [2,2,2]] } ] }\n", 3, 39,
+                "degenerate");
+    ExpectError("  - blob: { components: [ { point: [0, 0, 0], colour: 1 } ] }\n", 3, 47,
+                "unknown key 'colour'");
+    ExpectError(
+        "  - blob:\n      components: [ { point: [0, 0, 0] } ]\n"
+        "      animate: [ { component: 3, param: radius, keys: [[0, 1]] } ]\n",
+        5, 31, "does not exist");
     ExpectError("  - blob_tree: { root: { blend: [] } }\n", 3, 33, "needs a list");
 }
 
@@ -343,7 +351,8 @@ TEST(BlobScene, ParsesEveryElementAndGenerates) {
               "        - { ellipsoid: [0, 0, 0], size: [1, 2, 3], rotate: [0, 90, 0] }\n"
               "        - { plane: [0, 0, 0], size: [1, 2] }\n"
               "        - { cube: [0, 0, 0], size: [1, 2, 3] }\n"
-              "      generate: { count: 50, seed: 9, box: [[0, 0, 0], [1, 1, 1]], radius: [0.1, 0.2] }\n"),
+              "      generate: { count: 50, seed: 9, box: [[0, 0, 0], [1, 1, 1]], radius: [0.1, "
+              "0.2] }\n"),
         "t.yaml");
     const auto &b = std::get<BlobDesc>(s.objects[0].shape);
     EXPECT_EQ(b.kernel, BlobKernel::Blender);
@@ -358,9 +367,9 @@ TEST(BlobScene, ParsesEveryElementAndGenerates) {
         EXPECT_LE(b.components[i].radius, 0.2);
     }
     // Deterministic: the same seed, the same points.
-    SceneDesc again = ParseNativeScene(
-        Scene("  - blob: { generate: { count: 50, seed: 9, box: [[0, 0, 0], [1, 1, 1]], radius: [0.1, 0.2] } }\n"),
-        "u.yaml");
+    SceneDesc again = ParseNativeScene(Scene("  - blob: { generate: { count: 50, seed: 9, box: "
+                                             "[[0, 0, 0], [1, 1, 1]], radius: [0.1, 0.2] } }\n"),
+                                       "u.yaml");
     EXPECT_EQ(std::get<BlobDesc>(again.objects[0].shape).components[7].a, b.components[13].a);
 }
 
@@ -380,11 +389,12 @@ TEST(BlobAnimation, TracksInterpolateLinearlyAndSmoothly) {
 
 TEST(BlobAnimation, SceneAtTimeMovesComponentsAndThreshold) {
     SceneDesc s = ParseNativeScene(
-        Scene("  - blob:\n"
-              "      components: [ { point: [0, 0, 0] } ]\n"
-              "      animate:\n"
-              "        - { component: 0, param: position, keys: [[0, [0, 0, 0]], [2, [4, 0, 0]]] }\n"
-              "        - { param: threshold, keys: [[0, 1], [2, 0.5]] }\n"),
+        Scene(
+            "  - blob:\n"
+            "      components: [ { point: [0, 0, 0] } ]\n"
+            "      animate:\n"
+            "        - { component: 0, param: position, keys: [[0, [0, 0, 0]], [2, [4, 0, 0]]] }\n"
+            "        - { param: threshold, keys: [[0, 1], [2, 0.5]] }\n"),
         "t.yaml");
     EXPECT_TRUE(SceneIsAnimated(s));
     SceneDesc at = SceneAtTime(s, 1);
