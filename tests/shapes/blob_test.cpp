@@ -471,7 +471,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BlobCompare,
                          ::testing::Values("metaballs_blend.yaml", "metaballs_kernels.yaml",
                                            "metaballs_carve.yaml", "metaballs_skeletons.yaml",
                                            "metaballs_molecule.yaml", "metaballs_blobtree.yaml",
-                                           "metaballs_animation.yaml"),
+                                           "metaballs_animation.yaml", "metaballs_blends.yaml"),
                          [](const auto &info) {
                              std::string s = info.param;
                              s = s.substr(10, s.size() - 15);
