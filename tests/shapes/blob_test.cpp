@@ -274,6 +274,60 @@ TEST(BlobRay, HitsLieOnTheSurfaceWithOutwardNormals) {
     }
 }
 
+TEST(BlobRay, ExactFirstHitMatchesDenseSamplingOnEverySkeleton) {
+    // Random blobs of every element kind with the polynomial kernels (the exact path), against
+    // the first sign change of the field sampled every 1e-3 along the ray.
+    const unsigned seed = 41;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (BlobKernel k : {BlobKernel::Pov, BlobKernel::Blender, BlobKernel::Wyvill}) {
+        std::vector<BlobComponentDesc> comps;
+        for (int i = 0; i < 12; ++i) {
+            BlobComponentDesc c = Point({u(rng) * 2, u(rng) * 2, u(rng) * 2}, 0.8 + 0.4 * u(rng),
+                                        i == 11 ? -1.5 : 1 + 0.3 * u(rng));
+            c.type = Type(i % 6);
+            c.b = c.a + Vec3(u(rng), u(rng), u(rng));
+            c.c = c.a + Vec3(u(rng), u(rng), u(rng));
+            c.size = {0.3 + 0.2 * u(rng), 0.3 + 0.2 * u(rng), 0.3 + 0.2 * u(rng)};
+            c.rotate = {40 * u(rng), 40 * u(rng), 40 * u(rng)};
+            comps.push_back(c);
+        }
+        Blob b = MakeBlob(k, 0.5, comps);
+        ASSERT_TRUE(b.Exact());
+        int compared = 0;
+        for (int i = 0; i < 150; ++i) {
+            Vec3 d = Normalize(Vec3(u(rng), u(rng), u(rng)));
+            Ray r{-d * 6 + Vec3(u(rng), u(rng), u(rng)), d};
+            auto h = b.Intersect(r, 0, 12);
+            // Dense reference: the first sample where the field crosses T, bracketed.
+            double prev = b.Field(r(0)) - 0.5, ref = -1;
+            for (int j = 1; j <= 12000 && ref < 0; ++j) {
+                double g = b.Field(r(j * 1e-3)) - 0.5;
+                if ((g > 0) != (prev > 0)) ref = j * 1e-3;
+                prev = g;
+            }
+            if (ref < 0) {
+                // No sampled crossing: a hit may only be a touch between samples.
+                if (h) {
+                    EXPECT_LT(std::abs(b.Field(r(h->t)) - 0.5), 1e-6);
+                }
+                continue;
+            }
+            ++compared;
+            ASSERT_TRUE(h) << BlobKernelName(k) << " ray " << i << " seed " << seed << " ref "
+                           << ref;
+            // The exact hit is at or before the sampled crossing (a thin sliver between samples
+            // can come first), never after it.
+            EXPECT_LE(h->t, ref + 1e-9) << BlobKernelName(k) << " ray " << i << " seed " << seed;
+            if (h->t < ref - 1e-3 - 1e-9) {
+                EXPECT_LT(std::abs(b.Field(r(h->t)) - 0.5), 1e-6)
+                    << BlobKernelName(k) << " ray " << i;
+            }
+        }
+        EXPECT_GT(compared, 30) << BlobKernelName(k);
+    }
+}
+
 // ---- Bernstein rejection
 
 TEST(BlobBernstein, NeverRejectsASegmentWithARoot) {
