@@ -22,7 +22,9 @@ std::string Num(double v) {
     return std::string(buf, res.ptr);
 }
 
-std::string VecText(const Vec3 &v) { return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">"; }
+std::string VecText(const Vec3 &v) {
+    return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">";
+}
 std::string RgbText(const RGB &c) {
     return "rgb <" + Num(c.r) + ", " + Num(c.g) + ", " + Num(c.b) + ">";
 }
@@ -47,20 +49,32 @@ const char *KindName(const ShapeDesc &shape) {
     return std::visit(
         [](const auto &s) -> const char * {
             using T = std::decay_t<decltype(s)>;
-            if constexpr (std::is_same_v<T, SphereDesc>) return "sphere";
-            else if constexpr (std::is_same_v<T, PlaneDesc>) return "plane";
-            else if constexpr (std::is_same_v<T, BoxDesc>) return "box";
-            else if constexpr (std::is_same_v<T, QuadricDesc>) return "quadric";
-            else if constexpr (std::is_same_v<T, TorusDesc>) return "torus";
-            else if constexpr (std::is_same_v<T, PolyDesc>) return "poly";
-            else if constexpr (std::is_same_v<T, BlobDesc>) return "blob";
-            else if constexpr (std::is_same_v<T, BlobTreeDesc>) return "blob_tree";
+            if constexpr (std::is_same_v<T, SphereDesc>)
+                return "sphere";
+            else if constexpr (std::is_same_v<T, PlaneDesc>)
+                return "plane";
+            else if constexpr (std::is_same_v<T, BoxDesc>)
+                return "box";
+            else if constexpr (std::is_same_v<T, QuadricDesc>)
+                return "quadric";
+            else if constexpr (std::is_same_v<T, TorusDesc>)
+                return "torus";
+            else if constexpr (std::is_same_v<T, PolyDesc>)
+                return "poly";
+            else if constexpr (std::is_same_v<T, BlobDesc>)
+                return "blob";
+            else if constexpr (std::is_same_v<T, BlobTreeDesc>)
+                return "blob_tree";
             else {
                 switch (s.op) {
-                    case CsgDesc::Op::Union: return "union";
-                    case CsgDesc::Op::Intersection: return "intersection";
-                    case CsgDesc::Op::Difference: return "difference";
-                    case CsgDesc::Op::Merge: return "merge";
+                    case CsgDesc::Op::Union:
+                        return "union";
+                    case CsgDesc::Op::Intersection:
+                        return "intersection";
+                    case CsgDesc::Op::Difference:
+                        return "difference";
+                    case CsgDesc::Op::Merge:
+                        return "merge";
                 }
                 return "csg";
             }
@@ -72,8 +86,10 @@ const char *KindName(const ShapeDesc &shape) {
 double Stretch(const TransformOp &op) {
     switch (op.kind) {
         case TransformOp::Kind::Translate:
-        case TransformOp::Kind::Rotate: return 1;
-        case TransformOp::Kind::Scale: return MaxComponent(Abs(op.v));
+        case TransformOp::Kind::Rotate:
+            return 1;
+        case TransformOp::Kind::Scale:
+            return MaxComponent(Abs(op.v));
         case TransformOp::Kind::Matrix: {
             double f = 0;  // Frobenius norm of the linear part bounds the spectral norm
             for (int i = 0; i < 9; ++i) f += op.m[i] * op.m[i];
@@ -81,6 +97,29 @@ double Stretch(const TransformOp &op) {
         }
     }
     return 1;
+}
+
+double Det3(const std::array<double, 12> &m) {
+    return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
+           m[2] * (m[3] * m[7] - m[4] * m[6]);
+}
+
+bool Invertible(const TransformDesc &t) {
+    for (const TransformOp &op : t.ops) {
+        if (op.kind == TransformOp::Kind::Scale && (op.v.x == 0 || op.v.y == 0 || op.v.z == 0))
+            return false;
+        if (op.kind == TransformOp::Kind::Matrix && !(std::abs(Det3(op.m)) > 0)) return false;
+    }
+    return true;
+}
+
+// A camera inside the outer sheet of a top-level spindle torus sees its inner sheet.
+bool CameraInsideTorus(const ObjectDesc &obj, const Point3 &camera) {
+    const auto *t = std::get_if<TorusDesc>(&obj.shape);
+    if (!t || !Invertible(obj.transform)) return false;
+    const Point3 p = obj.transform.Compose().Inverse().ApplyPoint(camera);
+    const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    return Sqr(rho - t->major) + p.y * p.y <= Sqr(t->minor) * (1 + 1e-9);
 }
 
 // How the object being written is used.
@@ -102,7 +141,8 @@ class PovWriter {
         Lights();
         for (const ObjectDesc &obj : scene_.objects) {
             Context ctx;
-            ctx.exposed = obj.boundedBy || obj.clippedBy;
+            ctx.exposed =
+                obj.boundedBy || obj.clippedBy || CameraInsideTorus(obj, scene_.camera.location);
             ctx.textured = opt_.mode == PovExportOptions::Mode::Beauty;
             out_ << "\n";
             Object(obj, ctx, /*topLevel=*/true);
@@ -117,7 +157,8 @@ class PovWriter {
 
     // Throws unless approximations are allowed; then the caller writes a warning comment.
     void Inexact(const FileLoc &loc, const std::string &why, int indent) {
-        if (!opt_.approximate) throw SceneError(loc, "cannot export to POV-Ray 3.7 exactly: " + why);
+        if (!opt_.approximate)
+            throw SceneError(loc, "cannot export to POV-Ray 3.7 exactly: " + why);
         Line(indent, "// warning: " + why);
     }
 
@@ -129,10 +170,10 @@ class PovWriter {
     }
 
     static std::string FinishText(const Material &m) {
-        return "finish { ambient " + Num(m.ambient) + " diffuse " + Num(m.diffuse) + " brilliance " +
-               Num(m.brilliance) + " phong " + Num(m.phong) + " phong_size " + Num(m.phongSize) +
-               " specular " + Num(m.specular) + " roughness " + Num(m.roughness) + " reflection " +
-               Num(m.reflection) + " }";
+        return "finish { ambient " + Num(m.ambient) + " diffuse " + Num(m.diffuse) +
+               " brilliance " + Num(m.brilliance) + " phong " + Num(m.phong) + " phong_size " +
+               Num(m.phongSize) + " specular " + Num(m.specular) + " roughness " +
+               Num(m.roughness) + " reflection " + Num(m.reflection) + " }";
     }
     static std::string TextureText(const Material &m) {
         return "texture { pigment { " + RgbText(m.color) + " } " + FinishText(m) + " }";
@@ -141,8 +182,9 @@ class PovWriter {
     void Header() {
         using Mode = PovExportOptions::Mode;
         static const char *kModeNames[] = {"beauty", "depth", "normal", "mask"};
-        out_ << "// Exported by zeroset from " << CommentSafe(scene_.path.empty() ? "<memory>" : scene_.path)
-             << " (" << kModeNames[int(opt_.mode)] << " image)\n";
+        out_ << "// Exported by zeroset from "
+             << CommentSafe(scene_.path.empty() ? "<memory>" : scene_.path) << " ("
+             << kModeNames[int(opt_.mode)] << " image)\n";
         out_ << "#version 3.7;\n\n";
         const RGB amb = scene_.ambientLight;
         out_ << "global_settings {\n";
@@ -170,15 +212,15 @@ class PovWriter {
                 break;
             case Mode::Depth: {
                 const Point3 c = scene_.camera.location;
-                out_ << "// Depth: grey = min(distance to the camera location / " << Num(opt_.depthMax)
-                     << ", 1); background 1.\n";
+                out_ << "// Depth: grey = min(distance to the camera location / "
+                     << Num(opt_.depthMax) << ", 1); background 1.\n";
                 out_ << "background { rgb 1 }\n";
                 out_ << "#default {\n";
                 Line(1, "texture {");
                 Line(2, "pigment {");
-                Line(3, "function { min(sqrt((x - " + Num(c.x) + ")*(x - " + Num(c.x) + ") + (y - " +
-                            Num(c.y) + ")*(y - " + Num(c.y) + ") + (z - " + Num(c.z) + ")*(z - " +
-                            Num(c.z) + ")) / " + Num(opt_.depthMax) + ", 1) }");
+                Line(3, "function { min(sqrt((x - " + Num(c.x) + ")*(x - " + Num(c.x) +
+                            ") + (y - " + Num(c.y) + ")*(y - " + Num(c.y) + ") + (z - " + Num(c.z) +
+                            ")*(z - " + Num(c.z) + ")) / " + Num(opt_.depthMax) + ", 1) }");
                 Line(3, "color_map { [0 rgb 0] [1 rgb 1] }");
                 Line(2, "}");
                 Line(2, geomFinish);
@@ -187,7 +229,8 @@ class PovWriter {
                 break;
             }
             case Mode::Normal:
-                out_ << "// Normal: channel v encodes n = sin((2v - 1) pi / 2), the normal facing the ray;\n"
+                out_ << "// Normal: channel v encodes n = sin((2v - 1) pi / 2), the normal facing "
+                        "the ray;\n"
                      << "// background 0. `average` divides by the total weight, hence rgb 3.\n";
                 out_ << "background { rgb 0 }\n";
                 out_ << "#default {\n";
@@ -227,18 +270,32 @@ class PovWriter {
         if (opt_.width <= 0 || opt_.height <= 0)
             throw SceneError(loc, "export image size must be positive");
         out_ << "\ncamera {\n";
-        if (cam.type == CameraDesc::Type::Orthographic) Line(1, "orthographic");
-        else Line(1, "perspective");
+        if (cam.type == CameraDesc::Type::Orthographic)
+            Line(1, "orthographic");
+        else
+            Line(1, "perspective");
         // POV-Ray 3.5+ applies these in a fixed order whatever the order written; this one
         // matches it: vectors, then angle (rescales direction), then look_at (turns the frame).
         Line(1, "location " + VecText(cam.location));
         Line(1, "direction " + VecText(cam.direction));
-        if (cam.right) Line(1, "right " + VecText(*cam.right));
-        else Line(1, "right x*" + std::to_string(opt_.width) + "/" + std::to_string(opt_.height) +
-                         "  // square pixels");
+        if (cam.right)
+            Line(1, "right " + VecText(*cam.right));
+        else
+            Line(1, "right x*" + std::to_string(opt_.width) + "/" + std::to_string(opt_.height) +
+                        "  // square pixels");
         Line(1, "up " + VecText(cam.up));
         Line(1, "sky " + VecText(cam.sky));
         if (cam.angle) Line(1, "angle " + Num(*cam.angle));
+        if (!cam.lookAt) {
+            // look_at would make them perpendicular; without it POV-Ray only warns.
+            const Vec3 r = cam.right.value_or(Vec3(double(opt_.width) / opt_.height, 0, 0));
+            const double eps = 1e-10;  // POV-Ray's EPSILON in Parse_Camera
+            if (std::abs(Dot(r, cam.up)) > eps || std::abs(Dot(r, cam.direction)) > eps ||
+                std::abs(Dot(cam.up, cam.direction)) > eps)
+                Line(1,
+                     "// note: direction, right and up are not perpendicular (POV-Ray warns; "
+                     "the image is still the same)");
+        }
         if (cam.lookAt) {
             const Vec3 d = *cam.lookAt - cam.location;
             if (LengthSquared(d) < 1e-10)
@@ -284,6 +341,7 @@ class PovWriter {
                     Line(indent, "scale " + VecText(op.v));
                     break;
                 case TransformOp::Kind::Matrix: {
+                    if (!(std::abs(Det3(op.m)) > 0)) throw SceneError(op.loc, "singular matrix");
                     std::string s = "matrix <";
                     for (int i = 0; i < 12; ++i) {
                         CheckFinite(op.m[i], op.loc, "matrix entry");
@@ -314,8 +372,8 @@ class PovWriter {
         std::visit(
             [&](const auto &s) {
                 using T = std::decay_t<decltype(s)>;
-                if constexpr (std::is_same_v<T, PolyDesc>) keepsBound = true;
-                if constexpr (std::is_same_v<T, CsgDesc>) keepsBound = s.op != CsgDesc::Op::Difference;
+                // Link_To_Frame spares polys and CSG (a difference is a CSGIntersection).
+                keepsBound = std::is_same_v<T, PolyDesc> || std::is_same_v<T, CsgDesc>;
                 Shape(s, obj, ctx);
             },
             obj.shape);
@@ -340,7 +398,11 @@ class PovWriter {
             if (obj.boundedBy && (keepsBound || !topLevel)) Line(body, "bounded_by { clipped_by }");
         }
         Transforms(obj.transform, body);
-        if (ctx.textured && obj.material) Line(body, TextureText(*obj.material));
+        if (ctx.textured && obj.material) {
+            if (!obj.materialName.empty())
+                Line(body, "// material " + CommentSafe(obj.materialName));
+            Line(body, TextureText(*obj.material));
+        }
         Line(in, "}");
     }
 
@@ -359,8 +421,10 @@ class PovWriter {
         Line(ctx.indent, "plane {");
         // POV-Ray normalises the normal but keeps the distance; normal·p = distance means
         // n̂·p = distance/|n|.
-        if (len == 1) Line(ctx.indent + 1, VecText(p.normal) + ", " + Num(p.distance));
-        else Line(ctx.indent + 1, VecText(p.normal / len) + ", " + Num(p.distance / len));
+        if (len == 1)
+            Line(ctx.indent + 1, VecText(p.normal) + ", " + Num(p.distance));
+        else
+            Line(ctx.indent + 1, VecText(p.normal / len) + ", " + Num(p.distance / len));
     }
 
     void Shape(const BoxDesc &b, const ObjectDesc &obj, const Context &ctx) {
@@ -402,8 +466,10 @@ class PovWriter {
         // (POV-Ray measures the gradient along the object-space ray).
         const std::string R_ = Num(R), r_ = Num(r);
         const std::string rho = "sqrt(x*x + z*z)";
-        const std::string dNear = "sqrt((" + rho + " - " + R_ + ")*(" + rho + " - " + R_ + ") + y*y)";
-        const std::string dFar = "sqrt((" + rho + " + " + R_ + ")*(" + rho + " + " + R_ + ") + y*y)";
+        const std::string dNear =
+            "sqrt((" + rho + " - " + R_ + ")*(" + rho + " - " + R_ + ") + y*y)";
+        const std::string dFar =
+            "sqrt((" + rho + " + " + R_ + ")*(" + rho + " + " + R_ + ") + y*y)";
         std::string fn, which;
         Vec3 half;
         const double margin = 1.01;  // keep the container off the surface (no tangent caps)
@@ -448,22 +514,32 @@ class PovWriter {
         }
         const int in = ctx.indent;
         std::string open;
-        if (n == 3) open = "cubic {";
-        else if (n == 4) open = "quartic {";
-        else open = "poly {";
+        if (n == 3)
+            open = "cubic {";
+        else if (n == 4)
+            open = "quartic {";
+        else
+            open = "poly {";
         Line(in, open);
         if (n != 3 && n != 4) Line(in + 1, std::to_string(n) + ",");
-        // One line per power of x, each term named, so the order is checkable by eye.
+        // One line per power of x (per power of x and y above degree 4), each named, so the
+        // order can be checked by eye.
         Line(in + 1, "<");
         int idx = 0;
+        const int total = PovPolyCoefficientCount(n);
         for (int i = n; i >= 0; --i) {
             std::string row;
-            for (int j = n - i; j >= 0; --j)
+            for (int j = n - i; j >= 0; --j) {
                 for (int k = n - i - j; k >= 0; --k, ++idx) {
                     row += Num(coef[size_t(idx)]);
-                    if (idx + 1 < int(coef.size())) row += ", ";
+                    if (idx + 1 < total) row += ", ";
                 }
-            Line(in + 2, row + " // x^" + std::to_string(i));
+                if (n > 4) {
+                    Line(in + 2, row + " // x^" + std::to_string(i) + " y^" + std::to_string(j));
+                    row.clear();
+                }
+            }
+            if (n <= 4) Line(in + 2, row + " // x^" + std::to_string(i));
         }
         Line(in + 1, ">");
         // Sturm sequences are more robust than POV-Ray's closed-form cubic/quartic solver;
