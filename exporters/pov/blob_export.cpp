@@ -4,9 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <queue>
 #include <sstream>
 
 #include "core/math/transform.h"
+#include "core/shapes/blob.h"
 #include "core/shapes/kernels.h"
 
 namespace zs {
@@ -273,9 +275,157 @@ Bounds3 Container(const BlobDesc &blob, double posOverride = -1) {
     return box;
 }
 
+double BoxPointDistance(const Bounds3 &b, const Point3 &p) {
+    Vec3 d = Max(Max(b.pMin - p, p - b.pMax), Vec3(0, 0, 0));
+    return Length(d);
+}
+
+double BoxBoxDistance(const Bounds3 &a, const Bounds3 &b) {
+    Vec3 d = Max(Max(a.pMin - b.pMax, b.pMin - a.pMax), Vec3(0, 0, 0));
+    return Length(d);
+}
+
+// A lower bound on the component's r over the box.
+double MinR(const BlobComponentDesc &c, const Bounds3 &box) {
+    switch (c.type) {
+        case Type::Point:
+            return BoxPointDistance(box, c.a);
+        case Type::Ellipsoid:
+            return BoxPointDistance(box, c.a) / MaxComponent(c.size);
+        case Type::Segment:
+            return BoxBoxDistance(box, Bounds3(c.a, c.b));
+        case Type::Triangle:
+            return BoxBoxDistance(box, Union(Bounds3(c.a, c.b), c.c));
+        case Type::Plane:
+        case Type::Cube: {
+            Transform rot = Transform::RotateXYZ(c.rotate);
+            Bounds3 b;
+            for (int i = 0; i < 8; ++i) {
+                Vec3 v{(i & 1 ? 1 : -1) * c.size.x, (i & 2 ? 1 : -1) * c.size.y,
+                       c.type == Type::Plane ? 0 : (i & 4 ? 1 : -1) * c.size.z};
+                b = Union(b, c.a + rot.ApplyVector(v));
+            }
+            return BoxBoxDistance(box, b);
+        }
+    }
+    return 0;
+}
+
+// Exported terms are min(k_i, 2T) when every component is positive: a point where one term
+// reaches T is inside whatever the others add (and for max/min blends the test is per term), so
+// the surface is unchanged, and the steep cores (where k_i > 2T) drop out of the bound. (Not at T:
+// the inside of an isolated component would be a plateau exactly at the threshold.)
+constexpr double kClamp = 2;
+// The max_gradient written: the function is scaled so that its true bound becomes this.
+constexpr double kGradient = 0.25;
+bool ClampTerms(const BlobDesc &b) {
+    if (!b.tracks.empty()) return false;
+    for (const BlobComponentDesc &c : b.components)
+        if (!(c.strength > 0)) return false;
+    return true;
+}
+
+// Bound on the term's slope over the box: the kernel's slope beyond the least r there (past the
+// isolated radius when clamped), times the ellipsoid's stretch.
+double TermSlope(BlobKernel kernel, const BlobComponentDesc &c, double T, bool clamp,
+                 const Bounds3 &box) {
+    Kernel k = MakeKernel(kernel, c.radius, c.strength, T, 1e-30);
+    double r = MinR(c, box) * (1 - 1e-9);
+    if (!(r < k.support)) return 0;
+    if (clamp) r = std::max(r, k.IsolatedRadius(kClamp * T) * (1 - 1e-9));
+    double g = k.SlopeBeyond(r);
+    if (c.type == Type::Ellipsoid) g /= std::min(c.size.x, std::min(c.size.y, c.size.z));
+    return g;
+}
+
+// The certified supremum of |∇f| over the box, by branch and bound: the upper bound of a box is
+// the sum (max) of its terms' slope bounds, the lower bound the exact gradient at its centre;
+// boxes are split until the largest upper bound is within 2% of the best lower one. Falls back to
+// the largest remaining upper bound after a fixed budget, so the result is always an upper bound.
+template <typename Upper, typename Lower>
+double SupGradient(const Bounds3 &box, Upper &&upper, Lower &&lower) {
+    struct Item {
+        Bounds3 b;
+        double ub;
+        bool operator<(const Item &o) const { return ub < o.ub; }
+    };
+    std::priority_queue<Item> q;
+    double best = lower(box.Centroid());
+    q.push({box, upper(box)});
+    for (int iter = 0; iter < 6000 && !q.empty(); ++iter) {
+        Item top = q.top();
+        if (top.ub <= 1.02 * best) return std::max(top.ub, best);
+        q.pop();
+        Vec3 d = top.b.Diagonal();
+        int axis = d.x > d.y ? (d.x > d.z ? 0 : 2) : (d.y > d.z ? 1 : 2);
+        double mid = 0.5 * (top.b.pMin[axis] + top.b.pMax[axis]);
+        Bounds3 lo = top.b, hi = top.b;
+        lo.pMax[axis] = mid;
+        hi.pMin[axis] = mid;
+        for (const Bounds3 &c : {lo, hi}) {
+            best = std::max(best, lower(c.Centroid()));
+            double ub = upper(c);
+            if (ub > best) q.push({c, ub});
+        }
+    }
+    return q.empty() ? best : std::max(q.top().ub, best);
+}
+
 }  // namespace
 
+double BlobExportField(const BlobDesc &blob, const Point3 &p) {
+    bool clamp = ClampTerms(blob);
+    double acc = blob.blend == BlobBlend::Sum ? 0 : (blob.blend == BlobBlend::Max ? -kInf : kInf);
+    for (const BlobComponentDesc &c : blob.components) {
+        BlobPrimitive pr(c, MakeKernel(blob.kernel, c.radius, c.strength, blob.threshold, 1e-30));
+        double v = pr.Value(p);
+        if (clamp) v = std::min(v, kClamp * blob.threshold);
+        if (blob.blend == BlobBlend::Sum)
+            acc += v;
+        else if (blob.blend == BlobBlend::Max)
+            acc = std::max(acc, v);
+        else
+            acc = std::min(acc, v);
+    }
+    return blob.threshold - acc;
+}
+
 double BlobMaxGradient(const BlobDesc &blob) {
+    if (blob.tracks.empty() && blob.components.size() <= 256) {
+        // Spatially localised bound over the container (what POV-Ray searches).
+        bool clamp = ClampTerms(blob);
+        std::vector<BlobPrimitive> prims;
+        for (const BlobComponentDesc &c : blob.components)
+            prims.emplace_back(
+                c, MakeKernel(blob.kernel, c.radius, c.strength, blob.threshold, 1e-30));
+        Bounds3 box = Container(blob);
+        box = Bounds3(box.pMin - box.Diagonal() * 0.01, box.pMax + box.Diagonal() * 0.01);
+        auto upper = [&](const Bounds3 &b) {
+            double g = 0;
+            for (const BlobComponentDesc &c : blob.components) {
+                double s = TermSlope(blob.kernel, c, blob.threshold, clamp, b);
+                g = blob.blend == BlobBlend::Sum ? g + s : std::max(g, s);
+            }
+            return g;
+        };
+        auto lower = [&](const Point3 &p) {
+            // |∇f| at p, of the exported (clamped) function.
+            Vec3 g;
+            double best = blob.blend == BlobBlend::Max ? -kInf : kInf;
+            for (const BlobPrimitive &pr : prims) {
+                double v = pr.Value(p);
+                Vec3 gi = clamp && v >= kClamp * blob.threshold ? Vec3() : pr.Gradient(p);
+                if (clamp) v = std::min(v, kClamp * blob.threshold);
+                if (blob.blend == BlobBlend::Sum)
+                    g += gi;
+                else if (blob.blend == BlobBlend::Max ? v > best : v < best)
+                    best = v, g = gi;
+            }
+            return Length(g);
+        };
+        return SupGradient(box, upper, lower);
+    }
+    // Animated or large: uniform bounds, valid at every time.
     std::vector<double> worst(blob.components.size(), 0.0);
     for (double time : KeyTimes(blob)) {
         BlobDesc b = BlobAtTime(blob, time);
@@ -330,9 +480,13 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
                     throw SceneError(
                         loc, "cannot export an animated triangle skeleton as an isosurface");
     std::vector<std::string> terms;
-    for (size_t i = 0; i < blob.components.size(); ++i)
-        terms.push_back(
-            BlobWriter::KernelText(blob.kernel, w.R2(blob.components[i], t[i]), t[i], threshold));
+    const bool clamp = ClampTerms(blob);
+    for (size_t i = 0; i < blob.components.size(); ++i) {
+        std::string term =
+            BlobWriter::KernelText(blob.kernel, w.R2(blob.components[i], t[i]), t[i], threshold);
+        terms.push_back(clamp ? "min(" + Num(kClamp) + " * " + threshold + ", " + term + ")"
+                              : term);
+    }
     std::string f;
     for (const std::string &term : terms) {
         if (f.empty())
@@ -348,15 +502,20 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
     double accuracy = 1e-6 * MaxComponent(box.Diagonal()) * scale;
     w.Line(0, "// " + std::string(BlobKernelName(blob.kernel)) +
                   " kernel: isosurface of threshold − field; "
-                  "max_gradient = the kernels' maximum slopes summed (a true Lipschitz bound)");
+                  "max_gradient: a certified bound on |grad f| over the container (branch and "
+                  "bound on the "
+                  "kernels' slopes)");
     w.Line(0, "isosurface {");
-    w.Line(1, "function { " + threshold + " - (" + f + ") }");
+    // Function and bound both divided by G/kGradient: POV-Ray's search compares |f| with
+    // max_gradient·Δt, so it is unchanged, but its speed hint (printed whenever a bound exceeds the
+    // gradient it happened to sample by 10% and 0.5) stays quiet: a safe bound always exceeds it.
+    w.Line(1, "function { (" + threshold + " - (" + f + ")) * " + Num(kGradient / G) + " }");
     w.Line(1, "contained_by { box { <" + Num(box.pMin.x - m.x) + ", " + Num(box.pMin.y - m.y) +
                   ", " + Num(box.pMin.z - m.z) + ">, <" + Num(box.pMax.x + m.x) + ", " +
                   Num(box.pMax.y + m.y) + ", " + Num(box.pMax.z + m.z) + "> } }");
     w.Line(1, "threshold 0");
     w.Line(1, "accuracy " + Num(accuracy));
-    w.Line(1, "max_gradient " + Num(G));
+    w.Line(1, "max_gradient " + Num(kGradient) + "  // " + Num(G) + " before scaling");
     if (exposed) w.Line(1, "all_intersections");
     return w.Text();
 }
@@ -416,13 +575,14 @@ std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int 
     w.Line(0, "// blob tree, " + std::string(BlobKernelName(tree.kernel)) +
                   " kernel; max_gradient: sums at blend nodes, maxima elsewhere");
     w.Line(0, "isosurface {");
-    w.Line(1, "function { " + T + " - " + f + " }");
+    const double G = g * 1.01;
+    w.Line(1, "function { (" + T + " - " + f + ") * " + Num(kGradient / G) + " }");
     w.Line(1, "contained_by { box { <" + Num(box.pMin.x - m.x) + ", " + Num(box.pMin.y - m.y) +
                   ", " + Num(box.pMin.z - m.z) + ">, <" + Num(box.pMax.x + m.x) + ", " +
                   Num(box.pMax.y + m.y) + ", " + Num(box.pMax.z + m.z) + "> } }");
     w.Line(1, "threshold 0");
     w.Line(1, "accuracy " + Num(1e-6 * MaxComponent(box.Diagonal()) * scale));
-    w.Line(1, "max_gradient " + Num(g * 1.01));
+    w.Line(1, "max_gradient " + Num(kGradient) + "  // " + Num(G) + " before scaling");
     if (exposed) w.Line(1, "all_intersections");
     return w.Text();
 }

@@ -20,7 +20,9 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
 std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int indent,
                               double scale, bool exposed, int id);
 
-// Safe Lipschitz bound of the exported isosurface function (object units); for tests.
+// Safe Lipschitz bound of the exported isosurface function (object units) over its container, and
+// that function (threshold − the blended, possibly clamped terms) evaluated natively; for tests.
 double BlobMaxGradient(const BlobDesc &blob);
+double BlobExportField(const BlobDesc &blob, const Point3 &p);
 
 }  // namespace zs

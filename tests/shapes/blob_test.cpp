@@ -489,12 +489,12 @@ TEST(BlobExport, PovKernelIsABlobOthersAnIsosurfaceWithASafeGradient) {
             EXPECT_NE(iso.find("isosurface {"), std::string::npos);
         }
         double G = BlobMaxGradient(d);
-        Blob b(Transform(), &gMaterial, &GetRootSolver("auto"), d);
         double worst = 0;
         for (int i = 0; i < 20000; ++i) {
             Point3 p(u(rng), u(rng), u(rng));
             Point3 q = p + Vec3(u(rng), u(rng), u(rng)) * 0.01;
-            worst = std::max(worst, std::abs(b.Field(p) - b.Field(q)) / Length(p - q));
+            worst = std::max(
+                worst, std::abs(BlobExportField(d, p) - BlobExportField(d, q)) / Length(p - q));
         }
         EXPECT_LE(worst, G) << BlobKernelName(k) << " seed " << seed;
         EXPECT_GT(worst, 0.2 * G) << BlobKernelName(k) << ": the bound is needlessly loose";
