@@ -327,16 +327,22 @@ bool ClampTerms(const BlobDesc &b) {
 
 // Bound on the term's slope over the box: the kernel's slope beyond the least r there (past the
 // isolated radius when clamped), times the ellipsoid's stretch.
-double TermSlope(BlobKernel kernel, const BlobComponentDesc &c, double T, bool clamp,
-                 const Bounds3 &box) {
-    Kernel k = MakeKernel(kernel, c.radius, c.strength, T, 1e-30);
-    double r = MinR(c, box) * (1 - 1e-9);
-    if (!(r < k.support)) return 0;
-    if (clamp) r = std::max(r, k.IsolatedRadius(kClamp * T) * (1 - 1e-9));
-    double g = k.SlopeBeyond(r);
-    if (c.type == Type::Ellipsoid) g /= std::min(c.size.x, std::min(c.size.y, c.size.z));
-    return g;
-}
+struct SlopeTerm {
+    const BlobComponentDesc *c;
+    Kernel k;
+    double rClamp = 0, stretch = 1;
+    SlopeTerm(BlobKernel kernel, const BlobComponentDesc &comp, double T, bool clamp)
+        : c(&comp), k(MakeKernel(kernel, comp.radius, comp.strength, T, 1e-30)) {
+        if (clamp) rClamp = k.IsolatedRadius(kClamp * T) * (1 - 1e-9);
+        if (comp.type == Type::Ellipsoid)
+            stretch = 1 / std::min(comp.size.x, std::min(comp.size.y, comp.size.z));
+    }
+    double Over(const Bounds3 &box) const {
+        double r = MinR(*c, box) * (1 - 1e-9);
+        if (!(r < k.support)) return 0;
+        return k.SlopeBeyond(std::max(r, rClamp)) * stretch;
+    }
+};
 
 // The certified supremum of |∇f| over the box, by branch and bound: the upper bound of a box is
 // the sum (max) of its terms' slope bounds, the lower bound the exact gradient at its centre;
@@ -400,10 +406,13 @@ double BlobMaxGradient(const BlobDesc &blob) {
                 c, MakeKernel(blob.kernel, c.radius, c.strength, blob.threshold, 1e-30));
         Bounds3 box = Container(blob);
         box = Bounds3(box.pMin - box.Diagonal() * 0.01, box.pMax + box.Diagonal() * 0.01);
+        std::vector<SlopeTerm> terms;
+        for (const BlobComponentDesc &c : blob.components)
+            terms.emplace_back(blob.kernel, c, blob.threshold, clamp);
         auto upper = [&](const Bounds3 &b) {
             double g = 0;
-            for (const BlobComponentDesc &c : blob.components) {
-                double s = TermSlope(blob.kernel, c, blob.threshold, clamp, b);
+            for (const SlopeTerm &t : terms) {
+                double s = t.Over(b);
                 g = blob.blend == BlobBlend::Sum ? g + s : std::max(g, s);
             }
             return g;
