@@ -501,6 +501,38 @@ TEST(BlobExport, PovKernelIsABlobOthersAnIsosurfaceWithASafeGradient) {
     }
 }
 
+TEST(BlobExport, ClampedTermsKeepTheSurfaceAndTheBoundHolds) {
+    // All-positive blobs export min(k, 2T) terms: same inside/outside as the native field, and the
+    // branch-and-bound gradient bound holds for the exported function.
+    const unsigned seed = 37;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-2, 2);
+    BlobDesc d;
+    d.threshold = 0.5;
+    for (int i = 0; i < 5; ++i)
+        d.components.push_back(Point({u(rng), u(rng) * 0.5, u(rng) * 0.5}, 1.4, 1.5));
+    BlobComponentDesc cu = Point({0, 0.5, 0}, 0.9, 1.2);
+    cu.type = Type::Cube, cu.size = {0.4, 0.3, 0.5}, cu.rotate = {10, 20, 30};
+    d.components.push_back(cu);
+    for (BlobKernel k : kAllKernels) {
+        d.kernel = k;
+        Blob b(Transform(), &gMaterial, &GetRootSolver("auto"), d);
+        double G = BlobMaxGradient(d), worst = 0;
+        for (int i = 0; i < 20000; ++i) {
+            Point3 p(u(rng) * 1.5, u(rng), u(rng));
+            double fe = BlobExportField(d, p);
+            // Same side of the surface, away from it (the cut-off of infinite kernels is 1e-4·T).
+            if (std::abs(b.Field(p) - d.threshold) > 1e-3) {
+                EXPECT_EQ(fe < 0, b.Inside(p)) << BlobKernelName(k) << " seed " << seed;
+            }
+            Point3 q = p + Vec3(u(rng), u(rng), u(rng)) * 0.005;
+            worst = std::max(worst, std::abs(fe - BlobExportField(d, q)) / Length(p - q));
+        }
+        EXPECT_LE(worst, G) << BlobKernelName(k) << " seed " << seed;
+        EXPECT_GT(worst, 0.3 * G) << BlobKernelName(k) << ": the bound is needlessly loose";
+    }
+}
+
 // ---- against POV-Ray
 
 bool HavePovray() { return std::system("command -v povray > /dev/null 2>&1") == 0; }
