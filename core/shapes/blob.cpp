@@ -628,14 +628,18 @@ int Blob::ExactRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double 
                 q2 += wd * wd;
             }
             int kd = kern.PolyInR2(c);
-            Polynomial q = Polynomial::Constant(q0);
-            q.SetDegree(2);
-            q[1] = q1;
-            q[2] = q2;
-            Polynomial qp = Polynomial::Constant(1);
+            // Σ c_j q(u)^j with q = q0 + q1 u + q2 u², powers built in place (degree <= 6).
+            const double q[3] = {q0, q1, q2};
+            double qp[7] = {1, 0, 0, 0, 0, 0, 0};
+            int qd = 0;
             for (int j = 0; j <= kd; ++j) {
-                for (int i2 = 0; i2 <= qp.Degree(); ++i2) f[i2] += c[j] * qp[i2];
-                if (j < kd) qp = qp * q;
+                for (int i2 = 0; i2 <= qd; ++i2) f[i2] += c[j] * qp[i2];
+                if (j == kd) break;
+                double next[7] = {0, 0, 0, 0, 0, 0, 0};
+                for (int i2 = 0; i2 <= qd; ++i2)
+                    for (int m = 0; m < 3; ++m) next[i2 + m] += qp[i2] * q[m];
+                qd += 2;
+                for (int i2 = 0; i2 <= qd; ++i2) qp[i2] = next[i2];
             }
             degree = std::max(degree, 2 * kd);
         }
