@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "core/scene/superquadric_build.h"
+#include "core/shapes/blob.h"
 #include "core/shapes/box.h"
 #include "core/shapes/csg.h"
 #include "core/shapes/plane.h"
@@ -83,6 +84,10 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
                 return BuildRatioquadric(d, t, material, solver);
             } else if constexpr (std::is_same_v<T, IsosurfaceDesc>) {
                 return BuildIsosurface(d, t, material, solver);
+            } else if constexpr (std::is_same_v<T, BlobDesc>) {
+                return std::make_unique<Blob>(t, material, solver, BlobAtTime(d, 0));
+            } else if constexpr (std::is_same_v<T, BlobTreeDesc>) {
+                return std::make_unique<BlobTree>(t, material, solver, d);
             } else {
                 std::vector<std::unique_ptr<Shape>> children;
                 for (const ObjectDesc &c : d.children)

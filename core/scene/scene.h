@@ -16,6 +16,7 @@
 #include "core/math/vecmath.h"
 #include "core/poly/poly3.h"
 #include "core/scene/superquadric_desc.h"
+#include "core/scene/blob_desc.h"
 #include "core/shapes/material.h"
 
 namespace zs {
@@ -136,7 +137,7 @@ struct CsgDesc {
 
 using ShapeDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, QuadricDesc, TorusDesc, PolyDesc, CsgDesc,
-                 SuperellipsoidDesc, RatioquadricDesc, IsosurfaceDesc>;
+                 SuperellipsoidDesc, RatioquadricDesc, IsosurfaceDesc, BlobDesc, BlobTreeDesc>;
 
 struct ObjectDesc {
     ShapeDesc shape;

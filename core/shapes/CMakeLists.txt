@@ -11,4 +11,5 @@ target_sources(zeroset_core PRIVATE
     isosurface.cpp
     ratioquadric.cpp
     superquadric.cpp
+    blob.cpp
 )

@@ -1,1 +1,2 @@
-target_sources(zeroset_exporters PRIVATE pov_exporter.cpp pov_runner.cpp superquadric_export.cpp)
+target_sources(zeroset_exporters PRIVATE pov_exporter.cpp pov_runner.cpp superquadric_export.cpp
+               blob_export.cpp)

@@ -4,6 +4,8 @@
 #include "exporters/pov/pov_exporter.h"
 #include "exporters/pov/superquadric_export.h"
 
+#include "exporters/pov/blob_export.h"
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -66,6 +68,10 @@ const char *KindName(const ShapeDesc &shape) {
                 return "ratioquadric";
             else if constexpr (std::is_same_v<T, IsosurfaceDesc>)
                 return "isosurface";
+            else if constexpr (std::is_same_v<T, BlobDesc>)
+                return "blob";
+            else if constexpr (std::is_same_v<T, BlobTreeDesc>)
+                return "blob_tree";
             else {
                 switch (s.op) {
                     case CsgDesc::Op::Union:
@@ -574,6 +580,12 @@ class PovWriter {
     void Lines(const PovLines &lines, int indent) {
         for (const auto &[in, text] : lines) Line(indent + in, text);
     }
+    void Shape(const BlobDesc &b, const ObjectDesc &obj, const Context &ctx) {
+        out_ << ExportBlobPov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++);
+    }
+    void Shape(const BlobTreeDesc &b, const ObjectDesc &obj, const Context &ctx) {
+        out_ << ExportBlobTreePov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++);
+    }
 
     void Shape(const CsgDesc &c, const ObjectDesc &obj, const Context &ctx) {
         if (c.children.empty()) throw SceneError(obj.loc, "CSG without children");
@@ -589,6 +601,7 @@ class PovWriter {
     const SceneDesc &scene_;
     const PovExportOptions &opt_;
     std::ostringstream out_;
+    int blobIds_ = 0;  // unique names for blob declarations
 };
 
 }  // namespace
