@@ -6,8 +6,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 # The commands live in a library so the tests can call them (compare) without a process.
 target_include_directories(zeroset_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_sources(zeroset_cli PRIVATE
+    bench_command.cpp
+    bench_render.cpp
+    bench_solvers.cpp
     compare.cpp
     export_compare_commands.cpp
     render_command.cpp
 )
 target_sources(zeroset PRIVATE main.cpp)
+target_compile_definitions(zeroset_cli PRIVATE ZEROSET_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

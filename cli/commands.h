@@ -14,6 +14,7 @@ namespace zs::cli {
 void AddRenderCommand(CLI::App &app, std::function<int()> &run);
 void AddExportCommand(CLI::App &app, std::function<int()> &run);
 void AddCompareCommand(CLI::App &app, std::function<int()> &run);
+void AddBenchCommand(CLI::App &app, std::function<int()> &run);
 
 // Loads SCENE, or the built-in showcase when the path is empty.
 SceneDesc LoadSceneOrShowcase(const std::string &path);

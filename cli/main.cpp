@@ -11,6 +11,7 @@ int main(int argc, char **argv) {
     zs::cli::AddRenderCommand(app, run);
     zs::cli::AddExportCommand(app, run);
     zs::cli::AddCompareCommand(app, run);
+    zs::cli::AddBenchCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {

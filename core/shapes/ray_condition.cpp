@@ -7,6 +7,16 @@
 
 namespace zs {
 
+namespace {
+thread_local SolveRecorder *tlRecorder = nullptr;
+}  // namespace
+
+SolveRecorder *SetThreadSolveRecorder(SolveRecorder *recorder) {
+    SolveRecorder *old = tlRecorder;
+    tlRecorder = recorder;
+    return old;
+}
+
 bool ClipToBounds(const Ray &r, const Bounds3 &bounds, double *tMin, double *tMax) {
     if (bounds.IsEmpty()) return false;
     if (!bounds.IsFinite()) return *tMin < *tMax;
@@ -47,6 +57,8 @@ bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, dou
 int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment &seg, double tMin,
                  double *ts, int maxCount) {
     double roots[kMaxDegree + 1];
+    if (tlRecorder) [[unlikely]]
+        tlRecorder->Record(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift);
     int n = solver.Roots(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift,
                          std::span<double>(roots, kMaxDegree + 1));
     int m = 0;
@@ -59,6 +71,8 @@ int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment
 
 std::optional<double> SolveSegmentFirst(const RootSolver &solver, const Polynomial &p,
                                         const RaySegment &seg, double tMin) {
+    if (tlRecorder) [[unlikely]]
+        tlRecorder->Record(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift);
     std::optional<double> s = solver.FirstRoot(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift);
     if (!s) return std::nullopt;
     double t = *s + seg.shift;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 
 #include "core/math/vecmath.h"
 #include "core/poly/polynomial.h"
@@ -42,6 +43,17 @@ int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment
 // The smallest root t > tMin in the segment.
 std::optional<double> SolveSegmentFirst(const RootSolver &solver, const Polynomial &p,
                                         const RaySegment &seg, double tMin);
+
+// Benchmarks record the polynomials the shapes hand to their solver (`zeroset bench solvers`): when
+// this thread's recorder is set, SolveSegment and SolveSegmentFirst pass it each polynomial and its
+// interval before solving. Off (nullptr, the default) it costs one thread-local load per solve.
+class SolveRecorder {
+  public:
+    virtual ~SolveRecorder() = default;
+    virtual void Record(std::span<const double> coef, double tMin, double tMax) = 0;
+};
+// Sets this thread's recorder (nullptr: none); returns the previous one.
+SolveRecorder *SetThreadSolveRecorder(SolveRecorder *recorder);
 
 // Distance bound from a residual: |F| (plus its rounding error) over |∇F|, doubled for safety and
 // capped where the gradient vanishes (nodes), plus a few ulps of the coordinates.

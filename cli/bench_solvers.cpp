@@ -1,0 +1,572 @@
+// `zeroset bench solvers`: polynomial sets (generated with fixed seeds, or recorded from shapes),
+// timing of every solver on them, and scoring against the "reference" solver.
+#include <algorithm>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "cli/bench.h"
+#include "core/math/transform.h"
+#include "core/render/render.h"
+#include "core/shapes/ray_condition.h"
+#include "core/shapes/torus.h"
+#include "core/solvers/root_solver.h"
+#include "importers/native/native_importer.h"
+
+namespace zs::bench {
+
+namespace {
+
+using Quad = __float128;
+
+// ---- Generated sets ----
+
+// scale * prod (t - r_i), expanded in __float128 and rounded once to double.
+std::vector<double> FromRoots(const std::vector<double> &roots) {
+    std::vector<Quad> c{Quad(1)};
+    for (double r : roots) {
+        std::vector<Quad> n(c.size() + 1, 0);
+        for (size_t i = 0; i < c.size(); ++i) {
+            n[i] -= c[i] * Quad(r);
+            n[i + 1] += c[i];
+        }
+        c = n;
+    }
+    return std::vector<double>(c.begin(), c.end());
+}
+
+PolySet RootsSet(int degree, int count, uint64_t seed) {
+    PolySet s{"roots01_d" + std::to_string(degree),
+              "degree " + std::to_string(degree) + ", all roots uniform in [0, 1], on [0, 1]",
+              {}};
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int i = 0; i < count; ++i) {
+        std::vector<double> r(degree);
+        for (double &x : r) x = u(rng);
+        s.cases.push_back({FromRoots(r), 0, 1});
+    }
+    return s;
+}
+
+// All roots within a cluster of width 10^-U(1,3) around a centre in [0.1, 0.9].
+PolySet ClusterSet(int degree, int count, uint64_t seed) {
+    PolySet s{"cluster_d" + std::to_string(degree),
+              "degree " + std::to_string(degree) +
+                  ", all roots in a cluster of width 1e-3..1e-1 inside [0, 1], on [0, 1]",
+              {}};
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int i = 0; i < count; ++i) {
+        double centre = 0.1 + 0.8 * u(rng), width = std::pow(10.0, -1 - 2 * u(rng));
+        std::vector<double> r(degree);
+        for (double &x : r) x = centre + width * (u(rng) - 0.5);
+        s.cases.push_back({FromRoots(r), 0, 1});
+    }
+    return s;
+}
+
+PolySet RandomSet(int degree, int count, uint64_t seed) {
+    PolySet s{"random_d" + std::to_string(degree),
+              "degree " + std::to_string(degree) + ", coefficients uniform in [-1, 1], on [-1, 1]",
+              {}};
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < count; ++i) {
+        std::vector<double> c(degree + 1);
+        for (double &x : c) x = u(rng);
+        s.cases.push_back({c, -1, 1});
+    }
+    return s;
+}
+
+// ---- Recorded sets ----
+
+class Recorder : public SolveRecorder {
+  public:
+    void Record(std::span<const double> coef, double tMin, double tMax) override {
+        cases.push_back({std::vector<double>(coef.begin(), coef.end()), tMin, tMax});
+    }
+    std::vector<PolyCase> cases;
+};
+
+// Keeps `count` cases spread evenly over the recording (deterministic).
+std::vector<PolyCase> Thin(std::vector<PolyCase> all, int count) {
+    if (int(all.size()) <= count) return all;
+    std::vector<PolyCase> out;
+    out.reserve(count);
+    for (int i = 0; i < count; ++i) out.push_back(all[size_t(double(i) * all.size() / count)]);
+    return out;
+}
+
+constexpr double kTorusR = 1, kTorusr = 0.25;
+
+// Camera rays from a distance `dist` to random points of a ring torus's bounding box, as the torus
+// shape conditions and solves them.
+PolySet TorusCameraSet(const std::string &name, double dist, int count, uint64_t seed) {
+    PolySet s{name,
+              "ring torus R = 1, r = 0.25: rays from a camera " + std::to_string(int(dist)) +
+                  " units away to random points of its box, as the shape solves them",
+              {}};
+    Torus torus(Transform(), nullptr, &GetRootSolver("auto"), kTorusR, kTorusr);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Recorder rec;
+    SolveRecorder *old = SetThreadSolveRecorder(&rec);
+    while (int(rec.cases.size()) < count) {
+        Vec3 dir(u(rng), 0.5 * u(rng), u(rng));
+        if (Length(dir) < 1e-3) continue;
+        Point3 o = Point3(0, 0, 0) + Normalize(dir) * dist;
+        Point3 target(u(rng) * (kTorusR + kTorusr), u(rng) * kTorusr, u(rng) * (kTorusR + kTorusr));
+        Ray r{o, Normalize(target - o)};
+        (void)torus.Intersect(r, 0, std::numeric_limits<double>::infinity());
+    }
+    SetThreadSolveRecorder(old);
+    s.cases = Thin(std::move(rec.cases), count);
+    return s;
+}
+
+// Rays tangent to the torus at a random surface point, moved off it along the normal by
+// ±10^U(-9,-3): half just miss (or cross twice very close), the silhouette cases.
+PolySet TorusGrazingSet(const std::string &name, double dist, int count, uint64_t seed) {
+    PolySet s{name,
+              "ring torus: rays tangent to the surface offset by ±1e-9..1e-3 along the normal, "
+              "camera " + std::to_string(int(dist)) + " units away",
+              {}};
+    Torus torus(Transform(), nullptr, &GetRootSolver("auto"), kTorusR, kTorusr);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::normal_distribution<double> g(0, 1);
+    Recorder rec;
+    SolveRecorder *old = SetThreadSolveRecorder(&rec);
+    while (int(rec.cases.size()) < count) {
+        double a = 2 * M_PI * u(rng), b = 2 * M_PI * u(rng);
+        Vec3 n(std::cos(b) * std::cos(a), std::sin(b), std::cos(b) * std::sin(a));
+        Point3 p(0, 0, 0);
+        p = p + Vec3(std::cos(a), 0, std::sin(a)) * kTorusR + n * kTorusr;
+        Vec3 w(g(rng), g(rng), g(rng));
+        Vec3 d = w - n * Dot(w, n);
+        if (Length(d) < 1e-3) continue;
+        d = Normalize(d);
+        double offset = std::pow(10.0, -9 + 6 * u(rng)) * (u(rng) < 0.5 ? -1 : 1);
+        Point3 target = p + n * offset;
+        Ray r{target - d * dist, d};
+        (void)torus.Intersect(r, 0, std::numeric_limits<double>::infinity());
+    }
+    SetThreadSolveRecorder(old);
+    s.cases = Thin(std::move(rec.cases), count);
+    return s;
+}
+
+// Every polynomial a one-thread render of the scene solves (camera and shadow rays).
+bool SceneSet(const std::string &path, const std::string &name, int size, int count,
+              PolySet *s) {
+    if (!std::filesystem::exists(path)) return false;
+    SceneDesc scene = LoadNativeScene(path);
+    RenderScene rs(scene, "auto", size, size);
+    RenderOptions ro;
+    ro.width = ro.height = size;
+    ro.threads = 1;  // the recorder is per thread: render on this one
+    ro.maxDepth = scene.settings.maxDepth;
+    Recorder rec;
+    SolveRecorder *old = SetThreadSolveRecorder(&rec);
+    (void)rs.Render(ro);
+    SetThreadSolveRecorder(old);
+    s->name = name;
+    s->description = "every polynomial solved while rendering " +
+                     std::filesystem::path(path).filename().string() + " at " +
+                     std::to_string(size) + "x" + std::to_string(size) + " (camera and shadow rays)";
+    s->cases = Thin(std::move(rec.cases), count);
+    return !s->cases.empty();
+}
+
+// ---- Scoring ----
+
+// eps * sum |c_i| |r|^i / |p'(r)|, p' in __float128; at least half an ulp of r.
+double ConditionLimit(const std::vector<double> &c, double r) {
+    Quad d = 0, p = c.back();
+    double s = 0, ar = std::abs(r), pw = 1;
+    for (int i = int(c.size()) - 2; i >= 0; --i) {
+        d = d * Quad(r) + p;
+        p = p * Quad(r) + c[i];
+    }
+    for (double ci : c) {
+        s += std::abs(ci) * pw;
+        pw *= ar;
+    }
+    const double eps = std::numeric_limits<double>::epsilon() / 2;
+    double ad = std::abs(double(d));
+    double lim = ad > 0 ? eps * s / ad : std::numeric_limits<double>::infinity();
+    return std::max(lim, eps * ar);
+}
+
+double Median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    size_t m = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + m, v.end());
+    return v[m];
+}
+double Max(const std::vector<double> &v) {
+    return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+}
+
+struct Reference {
+    std::vector<std::vector<double>> roots, limits;
+};
+
+// The reference costs up to milliseconds per polynomial (degree 10): two threads share the set.
+Reference ComputeReference(const PolySet &set) {
+    const RootSolver &ref = GetRootSolver("reference");
+    Reference out;
+    out.roots.resize(set.cases.size());
+    out.limits.resize(set.cases.size());
+    auto work = [&](size_t begin, size_t step) {
+        double buf[kMaxDegree + 1];
+        for (size_t k = begin; k < set.cases.size(); k += step) {
+            const PolyCase &c = set.cases[k];
+            int n = ref.Roots(c.coef, c.tMin, c.tMax, buf);
+            out.roots[k].assign(buf, buf + n);
+            for (int i = 0; i < n; ++i) out.limits[k].push_back(ConditionLimit(c.coef, buf[i]));
+        }
+    };
+    std::thread helper(work, 1, 2);
+    work(0, 2);
+    helper.join();
+    return out;
+}
+
+// This thread's CPU time: the machine is shared, and time spent descheduled is not the solver's.
+double ThreadSeconds() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// ns per solve over the whole set, repeated until `budget` CPU seconds have passed (at least once).
+template <class F>
+double TimeSet(const PolySet &set, double budget, F &&solve) {
+    volatile double sink = 0;
+    double acc = 0;
+    // Warm-up (caches, branch predictors).
+    for (const PolyCase &c : set.cases) acc += solve(c);
+    long reps = 0;
+    const double t0 = ThreadSeconds();
+    double elapsed = 0;
+    do {
+        for (const PolyCase &c : set.cases) acc += solve(c);
+        ++reps;
+        elapsed = ThreadSeconds() - t0;
+    } while (elapsed < budget);
+    sink = acc;
+    (void)sink;
+    return elapsed * 1e9 / (double(reps) * double(set.cases.size()));
+}
+
+SolverRow Score(const PolySet &set, const Reference &ref, const RootSolver &solver) {
+    SolverRow row;
+    row.set = set.name;
+    row.solver = std::string(solver.Name());
+    row.polys = int(set.cases.size());
+    std::vector<double> err, rel, lim;
+    std::vector<double> firstRel, firstLim;
+    double buf[kMaxDegree + 1];
+    for (size_t k = 0; k < set.cases.size(); ++k) {
+        const PolyCase &c = set.cases[k];
+        const std::vector<double> &r = ref.roots[k];
+        row.refRoots += int(r.size());
+        int n = solver.Roots(c.coef, c.tMin, c.tMax, buf);
+        if (n != int(r.size())) {
+            ++row.countMismatch;
+            if (n < int(r.size())) row.lost += int(r.size()) - n;
+            else row.extra += n - int(r.size());
+        } else {
+            for (int i = 0; i < n; ++i) {
+                double e = std::abs(buf[i] - r[i]);
+                err.push_back(e);
+                rel.push_back(e / std::max(1.0, std::abs(r[i])));
+                lim.push_back(e / ref.limits[k][i]);
+            }
+        }
+        std::optional<double> f = solver.FirstRoot(c.coef, c.tMin, c.tMax);
+        if (bool(f) != !r.empty()) {
+            ++row.firstMismatch;
+        } else if (f) {
+            double e = std::abs(*f - r[0]);
+            firstRel.push_back(e / std::max(1.0, std::abs(r[0])));
+            firstLim.push_back(e / ref.limits[k][0]);
+        }
+    }
+    row.maxErr = Max(err);
+    row.medErr = Median(err);
+    row.maxRel = Max(rel);
+    row.medRel = Median(rel);
+    row.maxLim = Max(lim);
+    row.medLim = Median(lim);
+    row.firstMaxRel = Max(firstRel);
+    row.firstMaxLim = Max(firstLim);
+    return row;
+}
+
+std::string Num(const char *fmt, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, fmt, v);
+    return b;
+}
+
+}  // namespace
+
+bool ReadPolyFile(const std::string &path, PolySet *set, std::string *error) {
+    std::ifstream in(path);
+    if (!in) {
+        *error = path + ": cannot open";
+        return false;
+    }
+    set->name = "input:" + std::filesystem::path(path).filename().string();
+    set->description = "polynomials from " + path;
+    set->cases.clear();
+    std::string line;
+    for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+        size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        std::istringstream ss(line);
+        std::vector<double> v;
+        std::string tok;
+        while (ss >> tok) {
+            char *end = nullptr;
+            double x = std::strtod(tok.c_str(), &end);
+            if (end == tok.c_str() || *end != '\0') {
+                *error = path + ":" + std::to_string(lineNo) + ": not a number: '" + tok + "'";
+                return false;
+            }
+            v.push_back(x);
+        }
+        if (v.size() < 4) {
+            *error = path + ":" + std::to_string(lineNo) +
+                     ": expected tMin tMax c0 c1 ... cn with n >= 1 (got " +
+                     std::to_string(v.size()) + " numbers)";
+            return false;
+        }
+        if (v.size() - 2 > size_t(kMaxDegree + 1)) {
+            *error = path + ":" + std::to_string(lineNo) + ": degree above " +
+                     std::to_string(kMaxDegree);
+            return false;
+        }
+        if (!(v[0] <= v[1])) {
+            *error = path + ":" + std::to_string(lineNo) + ": tMin > tMax";
+            return false;
+        }
+        set->cases.push_back({std::vector<double>(v.begin() + 2, v.end()), v[0], v[1]});
+    }
+    if (set->cases.empty()) {
+        *error = path + ": no polynomials";
+        return false;
+    }
+    return true;
+}
+
+std::vector<PolySet> MakeSolverSets(const SolverBenchOptions &o) {
+    const int n = o.quick ? 200 : 2000;
+    std::vector<PolySet> sets;
+    // The reference needs milliseconds per polynomial above degree 6: half the count there.
+    for (int d = 3; d <= 10; ++d) sets.push_back(RootsSet(d, d <= 6 ? n : n / 2, 100 + d));
+    for (int d : {4, 6, 10}) sets.push_back(ClusterSet(d, n, 200 + d));
+    for (int d : {5, 6, 10}) sets.push_back(RandomSet(d, n, 300 + d));
+    sets.push_back(TorusCameraSet("torus_near", 5, n, 401));
+    sets.push_back(TorusCameraSet("torus_far", 1000, n, 402));
+    sets.push_back(TorusGrazingSet("torus_grazing", 5, n, 403));
+    sets.push_back(TorusGrazingSet("torus_grazing_far", 1000, n, 404));
+    struct SceneSpec {
+        const char *file, *name;
+    };
+    for (SceneSpec sc : {SceneSpec{"kummer.yaml", "scene_kummer"},
+                         SceneSpec{"barth_sextic.yaml", "scene_barth"},
+                         SceneSpec{"chmutov.yaml", "scene_chmutov"}}) {
+        PolySet s;
+        std::string path = (std::filesystem::path(o.scenesDir) / sc.file).string();
+        if (SceneSet(path, sc.name, o.quick ? 40 : 120, n, &s)) sets.push_back(std::move(s));
+        else std::fprintf(stderr, "zeroset bench: %s not found, set %s skipped\n", path.c_str(),
+                          sc.name);
+    }
+    if (!o.input.empty()) {
+        PolySet s;
+        std::string err;
+        if (!ReadPolyFile(o.input, &s, &err)) throw std::runtime_error(err);
+        sets.push_back(std::move(s));
+    }
+    return sets;
+}
+
+std::vector<SolverRow> RunSolverBench(const std::vector<PolySet> &sets,
+                                      const SolverBenchOptions &o) {
+    const double budget = o.quick ? 0.004 : 0.05;
+    std::vector<const RootSolver *> solvers;
+    for (std::string_view name : RootSolverNames())
+        if (name != "reference") solvers.push_back(FindRootSolver(name));
+    std::vector<SolverRow> rows;
+    for (const PolySet &set : sets) {
+        const double t0 = ThreadSeconds();
+        Reference ref = ComputeReference(set);
+        const double t1 = ThreadSeconds();
+        for (const RootSolver *s : solvers) {
+            SolverRow row = Score(set, ref, *s);
+            double buf[kMaxDegree + 1];
+            row.nsAll = TimeSet(set, budget, [&](const PolyCase &c) {
+                int k = s->Roots(c.coef, c.tMin, c.tMax, buf);
+                return k > 0 ? buf[0] : 0.0;
+            });
+            row.nsFirst = TimeSet(set, budget, [&](const PolyCase &c) {
+                std::optional<double> f = s->FirstRoot(c.coef, c.tMin, c.tMax);
+                return f ? *f : 0.0;
+            });
+            rows.push_back(row);
+        }
+        std::fprintf(stderr, "zeroset bench: %-18s %5zu polynomials, reference %.2f s, solvers %.2f s\n",
+                     set.name.c_str(), set.cases.size(), t1 - t0, ThreadSeconds() - t1);
+    }
+    return rows;
+}
+
+std::string SolverTableMarkdown(const std::vector<SolverRow> &rows,
+                                const std::vector<PolySet> &sets) {
+    std::ostringstream o;
+    o << "| set | solver | polys | roots | ns all | ns first | count≠ | lost | extra | first≠ | "
+         "max err | med err | max rel | max err/lim | med err/lim | first max rel | first "
+         "max/lim |\n";
+    o << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const SolverRow &r : rows) {
+        o << "| " << r.set << " | " << r.solver << " | " << r.polys << " | " << r.refRoots << " | "
+          << Num("%.0f", r.nsAll) << " | " << Num("%.0f", r.nsFirst) << " | " << r.countMismatch
+          << " | " << r.lost << " | " << r.extra << " | " << r.firstMismatch << " | "
+          << Num("%.2g", r.maxErr) << " | " << Num("%.2g", r.medErr) << " | "
+          << Num("%.2g", r.maxRel) << " | " << Num("%.3g", r.maxLim) << " | "
+          << Num("%.3g", r.medLim) << " | " << Num("%.2g", r.firstMaxRel) << " | "
+          << Num("%.3g", r.firstMaxLim) << " |\n";
+    }
+    o << "\nSets:\n\n";
+    for (const PolySet &s : sets)
+        o << "- `" << s.name << "` (" << s.cases.size() << "): " << s.description << "\n";
+    return o.str();
+}
+
+std::string SolverCsv(const std::vector<SolverRow> &rows) {
+    std::ostringstream o;
+    o << "set,solver,polys,ref_roots,ns_all,ns_first,count_mismatch,lost,extra,first_mismatch,"
+         "max_err,med_err,max_rel,med_rel,max_err_over_limit,med_err_over_limit,first_max_rel,"
+         "first_max_over_limit\n";
+    for (const SolverRow &r : rows)
+        o << r.set << "," << r.solver << "," << r.polys << "," << r.refRoots << ","
+          << Num("%.1f", r.nsAll) << "," << Num("%.1f", r.nsFirst) << "," << r.countMismatch
+          << "," << r.lost << "," << r.extra << "," << r.firstMismatch << ","
+          << Num("%.3e", r.maxErr) << "," << Num("%.3e", r.medErr) << "," << Num("%.3e", r.maxRel)
+          << "," << Num("%.3e", r.medRel) << "," << Num("%.3e", r.maxLim) << ","
+          << Num("%.3e", r.medLim) << "," << Num("%.3e", r.firstMaxRel) << ","
+          << Num("%.3e", r.firstMaxLim) << "\n";
+    return o.str();
+}
+
+std::string SolverSvg(const std::vector<SolverRow> &rows) {
+    PlotPanel rel{"max relative error of all roots", "ns per solve (all roots)",
+                  "max |x - r| / max(1, |r|)", 1e-17, {}};
+    PlotPanel lim{"max error / conditioning limit", "ns per solve (all roots)",
+                  "max error / (eps Σ|c_i||r|^i / |p'(r)|)", 1e-3, {}};
+    for (const SolverRow &r : rows) {
+        auto add = [&](PlotPanel &p, double y) {
+            auto it = std::find_if(p.series.begin(), p.series.end(),
+                                   [&](const PlotSeries &s) { return s.name == r.solver; });
+            if (it == p.series.end()) {
+                p.series.push_back({r.solver, {}});
+                it = p.series.end() - 1;
+            }
+            it->points.push_back({r.nsAll, y, r.set});
+        };
+        add(rel, r.maxRel);
+        add(lim, r.maxLim);
+    }
+    return LogLogSvg({rel, lim});
+}
+
+// ---- The plot ----
+
+std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
+    const double pw = 560, ph = 420, ml = 80, mr = 20, mt = 40, mb = 60;
+    const double W = pw * panels.size(), H = ph + 30;
+    static const char *kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                                     "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+    std::ostringstream o;
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+      << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" "
+         "fill=\"white\"/>\n";
+    std::vector<std::string> names;
+    for (size_t pi = 0; pi < panels.size(); ++pi) {
+        const PlotPanel &p = panels[pi];
+        double x0 = pi * pw + ml, x1 = (pi + 1) * pw - mr, y0 = mt, y1 = ph - mb;
+        double lxMin = 1e300, lxMax = -1e300, lyMin = 1e300, lyMax = -1e300;
+        for (const PlotSeries &s : p.series)
+            for (const PlotPoint &q : s.points) {
+                if (!(q.x > 0)) continue;
+                double y = std::max(q.y, p.yFloor);
+                lxMin = std::min(lxMin, std::log10(q.x));
+                lxMax = std::max(lxMax, std::log10(q.x));
+                lyMin = std::min(lyMin, std::log10(y));
+                lyMax = std::max(lyMax, std::log10(y));
+            }
+        if (lxMin > lxMax) lxMin = 0, lxMax = 1, lyMin = 0, lyMax = 1;
+        lxMin = std::floor(lxMin), lxMax = std::max(std::ceil(lxMax), lxMin + 1);
+        lyMin = std::floor(lyMin), lyMax = std::max(std::ceil(lyMax), lyMin + 1);
+        auto X = [&](double v) { return x0 + (std::log10(v) - lxMin) / (lxMax - lxMin) * (x1 - x0); };
+        auto Y = [&](double v) {
+            return y1 - (std::log10(std::max(v, p.yFloor)) - lyMin) / (lyMax - lyMin) * (y1 - y0);
+        };
+        o << "<text x=\"" << (x0 + x1) / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">"
+          << p.title << "</text>\n";
+        o << "<rect x=\"" << x0 << "\" y=\"" << y0 << "\" width=\"" << x1 - x0 << "\" height=\""
+          << y1 - y0 << "\" fill=\"none\" stroke=\"black\"/>\n";
+        for (int e = int(lxMin); e <= int(lxMax); ++e) {
+            double x = X(std::pow(10.0, e));
+            o << "<line x1=\"" << x << "\" y1=\"" << y0 << "\" x2=\"" << x << "\" y2=\"" << y1
+              << "\" stroke=\"#ddd\"/><text x=\"" << x << "\" y=\"" << y1 + 15
+              << "\" text-anchor=\"middle\">1e" << e << "</text>\n";
+        }
+        int step = std::max(1, int((lyMax - lyMin) / 10));
+        for (int e = int(lyMin); e <= int(lyMax); e += step) {
+            double y = Y(std::pow(10.0, e));
+            o << "<line x1=\"" << x0 << "\" y1=\"" << y << "\" x2=\"" << x1 << "\" y2=\"" << y
+              << "\" stroke=\"#ddd\"/><text x=\"" << x0 - 5 << "\" y=\"" << y + 4
+              << "\" text-anchor=\"end\">1e" << e << "</text>\n";
+        }
+        o << "<text x=\"" << (x0 + x1) / 2 << "\" y=\"" << y1 + 35 << "\" text-anchor=\"middle\">"
+          << p.xLabel << "</text>\n";
+        o << "<text transform=\"translate(" << x0 - 55 << "," << (y0 + y1) / 2
+          << ") rotate(-90)\" text-anchor=\"middle\">" << p.yLabel << "</text>\n";
+        for (const PlotSeries &s : p.series) {
+            auto it = std::find(names.begin(), names.end(), s.name);
+            if (it == names.end()) names.push_back(s.name), it = names.end() - 1;
+            const char *colour = kColours[(it - names.begin()) % 10];
+            for (const PlotPoint &q : s.points) {
+                if (!(q.x > 0)) continue;
+                o << "<circle cx=\"" << X(q.x) << "\" cy=\"" << Y(q.y) << "\" r=\"3.5\" fill=\""
+                  << colour << "\" fill-opacity=\"0.8\"><title>" << s.name << " " << q.label
+                  << ": " << q.x << ", " << q.y << "</title></circle>\n";
+                o << "<text x=\"" << X(q.x) + 5 << "\" y=\"" << Y(q.y) - 3
+                  << "\" font-size=\"7\" fill=\"" << colour << "\">" << q.label << "</text>\n";
+            }
+        }
+    }
+    // Legend along the bottom.
+    double lx = ml;
+    for (size_t i = 0; i < names.size(); ++i) {
+        o << "<circle cx=\"" << lx << "\" cy=\"" << H - 12 << "\" r=\"5\" fill=\"" << kColours[i % 10]
+          << "\"/><text x=\"" << lx + 9 << "\" y=\"" << H - 8 << "\">" << names[i] << "</text>\n";
+        lx += 20 + 8 * names[i].size();
+    }
+    o << "</svg>\n";
+    return o.str();
+}
+
+}  // namespace zs::bench
