@@ -44,7 +44,8 @@ struct SolverRow {
     int firstMismatch = 0;          // FirstRoot() found a root where the reference has none, or v.v.
     // Over the roots paired with reference roots (polynomials with matching counts): absolute
     // error, relative error |x - r| / max(1, |r|), and error over the conditioning limit
-    // eps * sum |c_i| |r|^i / |p'(r)| of the double coefficients.
+    // eps * sum |c_i| |r|^i / |p'(r)| of the double coefficients (at least eps |r| and
+    // eps max(|tMin|, |tMax|) / 1024).
     double maxErr = 0, medErr = 0, maxRel = 0, medRel = 0, maxLim = 0, medLim = 0;
     double firstMaxRel = 0, firstMaxLim = 0;  // FirstRoot() against the reference's first root
 };

@@ -85,12 +85,15 @@ void BenchScene(const std::string &path, const RenderBenchOptions &o,
     ro.threads = o.threads;
     ro.maxDepth = scene.settings.maxDepth;
 
-    auto timed = [&](const std::string &solver, Image *img) {
+    auto timed = [&](const std::string &solver, Image *img, bool once) {
         RenderScene rs(WithSolver(scene, solver), solver, w, h);
         double best = 1e300;
         int threads = 1;
-        for (int i = 0; i < std::max(1, o.repeat); ++i) {
-            RenderResult r = rs.Render(ro);
+        RenderOptions opts = ro;
+        // The reference is not what is timed: it renders once, on every core.
+        if (once) opts.threads = 0;
+        for (int i = 0; i < (once ? 1 : std::max(1, o.repeat)); ++i) {
+            RenderResult r = rs.Render(opts);
             best = std::min(best, r.seconds);
             threads = r.threads;
             if (i == 0) *img = std::move(r.beauty);
@@ -107,13 +110,13 @@ void BenchScene(const std::string &path, const RenderBenchOptions &o,
     };
     std::fprintf(stderr, "zeroset bench: %s %dx%d, reference render...\n", name.c_str(), w, h);
     Image ref;
-    RenderRow refRow = timed("reference", &ref);
-    refRow.note = "the reference";
+    RenderRow refRow = timed("reference", &ref, true);
+    refRow.note = "the reference (all cores)";
     rows.push_back(refRow);
     for (std::string_view s : RootSolverNames()) {
         if (s == "reference") continue;
         Image img;
-        RenderRow row = timed(std::string(s), &img);
+        RenderRow row = timed(std::string(s), &img, false);
         ScoreImage(img, ref, &row);
         rows.push_back(row);
     }
@@ -123,7 +126,7 @@ void BenchScene(const std::string &path, const RenderBenchOptions &o,
     pov.renderer = "povray";
     pov.width = w;
     pov.height = h;
-    pov.threads = refRow.threads;
+    pov.threads = o.threads;
     pov.antialias = o.antialias;
     PovExportOptions eo;
     eo.width = w;
@@ -144,7 +147,7 @@ void BenchScene(const std::string &path, const RenderBenchOptions &o,
     PovRunOptions po;
     po.antialias = o.antialias;
     po.linear16 = true;  // linear values, comparable with the linear reference
-    po.threads = refRow.threads;
+    po.threads = o.threads;
     po.executable = o.povrayExe;
     double best = 1e300;
     PovRunResult r;

@@ -188,8 +188,9 @@ bool SceneSet(const std::string &path, const std::string &name, int size, int co
 
 // ---- Scoring ----
 
-// eps * sum |c_i| |r|^i / |p'(r)|, p' in __float128; at least half an ulp of r.
-double ConditionLimit(const std::vector<double> &c, double r) {
+// eps * sum |c_i| |r|^i / |p'(r)|, p' in __float128; at least half an ulp of r, and at least
+// eps / 1024 of the interval's magnitude T (a root at exactly 0 would otherwise have limit 0).
+double ConditionLimit(const std::vector<double> &c, double r, double T) {
     Quad d = 0, p = c.back();
     double s = 0, ar = std::abs(r), pw = 1;
     for (int i = int(c.size()) - 2; i >= 0; --i) {
@@ -203,7 +204,7 @@ double ConditionLimit(const std::vector<double> &c, double r) {
     const double eps = std::numeric_limits<double>::epsilon() / 2;
     double ad = std::abs(double(d));
     double lim = ad > 0 ? eps * s / ad : std::numeric_limits<double>::infinity();
-    return std::max(lim, eps * ar);
+    return std::max({lim, eps * ar, eps * T / 1024});
 }
 
 double Median(std::vector<double> v) {
@@ -232,7 +233,9 @@ Reference ComputeReference(const PolySet &set) {
             const PolyCase &c = set.cases[k];
             int n = ref.Roots(c.coef, c.tMin, c.tMax, buf);
             out.roots[k].assign(buf, buf + n);
-            for (int i = 0; i < n; ++i) out.limits[k].push_back(ConditionLimit(c.coef, buf[i]));
+            const double T = std::max(std::abs(c.tMin), std::abs(c.tMax));
+            for (int i = 0; i < n; ++i)
+                out.limits[k].push_back(ConditionLimit(c.coef, buf[i], T));
         }
     };
     std::thread helper(work, 1, 2);
