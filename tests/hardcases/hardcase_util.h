@@ -15,6 +15,28 @@
 
 namespace zs::test {
 
+// Hard cases a solver is known to fail, with what goes wrong: reported as skipped with the reason
+// (docs/bench.md lists them), so that the failure stays visible without breaking the build. Remove
+// an entry when the solver is fixed: the test then runs again.
+struct KnownFailure {
+    const char *test, *solver, *why;
+};
+inline const KnownFailure kKnownFailures[] = {
+    {"", "", ""},  // (placeholder: the list is filled from measurements)
+};
+inline const char *KnownFailureReason(std::string_view test, std::string_view solver) {
+    test = test.substr(0, test.find('/'));  // "Name/solver" of a parameterised test
+    for (const KnownFailure &k : kKnownFailures)
+        if (test == k.test && solver == k.solver) return k.why;
+    return nullptr;
+}
+#define ZS_SKIP_KNOWN_FAILURE()                                                                  \
+    do {                                                                                         \
+        const char *why = ::zs::test::KnownFailureReason(                                        \
+            ::testing::UnitTest::GetInstance()->current_test_info()->name(), GetParam());        \
+        if (why) GTEST_SKIP() << "known failure of " << GetParam() << ": " << why;             \
+    } while (0)
+
 inline std::vector<std::string> AllSolverNames() {
     std::vector<std::string> out;
     for (std::string_view n : RootSolverNames()) out.emplace_back(n);
