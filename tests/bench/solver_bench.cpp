@@ -1,6 +1,7 @@
 // Root solver benchmarks: every registered solver on the same recorded polynomials (ns per solve =
-// the "per_solve" counter). `zeroset_bench --accuracy` first prints, per case and solver, root-count
-// mismatches and the error against a __float128 reference in units of the conditioning limit.
+// the "per_solve" counter). `zeroset_bench --accuracy` first prints, per case and solver,
+// root-count mismatches and the error against a __float128 reference in units of the conditioning
+// limit.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -58,11 +59,8 @@ std::vector<Case> TorusCases(double dist, uint64_t seed) {
         double B = 2 * Dot(p, d), C = Dot(p, p) - K;
         // (s^2 + B s + C)^2 + 4 R^2 ((py + s dy)^2 - r^2)
         Case cs;
-        cs.coef = {C * C + 4 * R * R * (p.y * p.y - r * r),
-                   2 * B * C + 8 * R * R * p.y * d.y,
-                   B * B + 2 * C + 4 * R * R * d.y * d.y,
-                   2 * B,
-                   1};
+        cs.coef = {C * C + 4 * R * R * (p.y * p.y - r * r), 2 * B * C + 8 * R * R * p.y * d.y,
+                   B * B + 2 * C + 4 * R * R * d.y * d.y, 2 * B, 1};
         cs.tMin = 0;
         cs.tMax = 2 * half;
         cases.push_back(cs);
@@ -103,6 +101,7 @@ const std::vector<NamedCases> &AllCases() {
     static const std::vector<NamedCases> all = {
         {"torus_d5", TorusCases(5, 1)},
         {"torus_d100", TorusCases(100, 2)},
+        {"cubic_3roots_01", FromRoots(3, 9)},
         {"quartic_4roots_01", FromRoots(4, 3)},
         {"deg6_roots", FromRoots(6, 4)},
         {"deg10_roots", FromRoots(10, 5)},
@@ -122,9 +121,9 @@ void BenchRoots(benchmark::State &state, const RootSolver *solver, const std::ve
             benchmark::DoNotOptimize(roots[0]);
         }
     }
-    state.counters["per_solve"] = benchmark::Counter(
-        double(cases->size()), benchmark::Counter::kIsIterationInvariantRate |
-                                   benchmark::Counter::kInvert);
+    state.counters["per_solve"] =
+        benchmark::Counter(double(cases->size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
 }
 
 void BenchFirst(benchmark::State &state, const RootSolver *solver, const std::vector<Case> *cases) {
@@ -134,23 +133,25 @@ void BenchFirst(benchmark::State &state, const RootSolver *solver, const std::ve
             benchmark::DoNotOptimize(r);
         }
     }
-    state.counters["per_solve"] = benchmark::Counter(
-        double(cases->size()), benchmark::Counter::kIsIterationInvariantRate |
-                                   benchmark::Counter::kInvert);
+    state.counters["per_solve"] =
+        benchmark::Counter(double(cases->size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
 }
 
 // Accuracy against the __float128 reference on the first `count` polynomials of every case.
 void PrintAccuracy(int count) {
-    std::printf("%-18s %-17s %8s %8s %8s %12s %12s\n", "case", "solver", "roots", "missing",
-                "extra", "max_err/lim", "med_err/lim");
+    // m_close: missing reference roots closer to a neighbour than 100 conditioning limits (pairs
+    // that double precision cannot tell from a double root, which the contract reports once).
+    std::printf("%-18s %-17s %8s %8s %8s %8s %12s %12s\n", "case", "solver", "roots", "missing",
+                "m_close", "extra", "max_err/lim", "med_err/lim");
     for (const NamedCases &nc : AllCases()) {
         std::vector<std::vector<double>> refs;
         for (int i = 0; i < count; ++i)
-            refs.push_back(test::ReferenceRoots(nc.cases[i].coef, nc.cases[i].tMin,
-                                                nc.cases[i].tMax));
+            refs.push_back(
+                test::ReferenceRoots(nc.cases[i].coef, nc.cases[i].tMin, nc.cases[i].tMax));
         for (std::string_view name : RootSolverNames()) {
             const RootSolver *s = FindRootSolver(name);
-            int total = 0, missing = 0, extra = 0;
+            int total = 0, missing = 0, missingClose = 0, extra = 0;
             std::vector<double> ratios;
             for (int i = 0; i < count; ++i) {
                 const Case &c = nc.cases[i];
@@ -158,20 +159,27 @@ void PrintAccuracy(int count) {
                 int n = s->Roots(c.coef, c.tMin, c.tMax, roots);
                 std::vector<bool> used(n, false);
                 total += int(refs[i].size());
-                for (double ref : refs[i]) {
+                for (size_t j = 0; j < refs[i].size(); ++j) {
+                    double ref = refs[i][j];
                     double lim = test::ConditionLimit(c.coef, ref);
+                    auto near = [&](size_t k) {
+                        double other = refs[i][k];
+                        return std::abs(other - ref) <
+                               100 * (lim + test::ConditionLimit(c.coef, other));
+                    };
+                    bool close = (j > 0 && near(j - 1)) || (j + 1 < refs[i].size() && near(j + 1));
                     // Matched if within 1000 conditioning limits (an unmatched root counts as
                     // missing; the error statistics cover the matched ones).
                     int best = -1;
                     for (int k = 0; k < n; ++k)
-                        if (!used[k] && (best < 0 || std::abs(roots[k] - ref) <
-                                                         std::abs(roots[best] - ref)))
+                        if (!used[k] &&
+                            (best < 0 || std::abs(roots[k] - ref) < std::abs(roots[best] - ref)))
                             best = k;
                     if (best >= 0 && std::abs(roots[best] - ref) <= std::max(1000 * lim, 1e-12)) {
                         used[best] = true;
                         ratios.push_back(std::abs(roots[best] - ref) / lim);
                     } else {
-                        ++missing;
+                        ++(close ? missingClose : missing);
                     }
                 }
                 for (int k = 0; k < n; ++k) extra += !used[k];
@@ -179,8 +187,8 @@ void PrintAccuracy(int count) {
             std::sort(ratios.begin(), ratios.end());
             double mx = ratios.empty() ? 0 : ratios.back();
             double med = ratios.empty() ? 0 : ratios[ratios.size() / 2];
-            std::printf("%-18s %-17s %8d %8d %8d %12.3g %12.3g\n", nc.name.c_str(),
-                        std::string(name).c_str(), total, missing, extra, mx, med);
+            std::printf("%-18s %-17s %8d %8d %8d %8d %12.3g %12.3g\n", nc.name.c_str(),
+                        std::string(name).c_str(), total, missing, missingClose, extra, mx, med);
         }
     }
     std::fflush(stdout);
@@ -194,15 +202,17 @@ int main(int argc, char **argv) {
     std::vector<char *> args;
     bool accuracy = false;
     for (int i = 0; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--accuracy") == 0) accuracy = true;
-        else args.push_back(argv[i]);
+        if (std::strcmp(argv[i], "--accuracy") == 0)
+            accuracy = true;
+        else
+            args.push_back(argv[i]);
     }
     if (accuracy) PrintAccuracy(kPolys);
     for (const NamedCases &nc : AllCases()) {
         for (std::string_view name : RootSolverNames()) {
             const RootSolver *s = FindRootSolver(name);
-            benchmark::RegisterBenchmark((nc.name + "/all/" + std::string(name)).c_str(), BenchRoots,
-                                         s, &nc.cases);
+            benchmark::RegisterBenchmark((nc.name + "/all/" + std::string(name)).c_str(),
+                                         BenchRoots, s, &nc.cases);
             benchmark::RegisterBenchmark((nc.name + "/first/" + std::string(name)).c_str(),
                                          BenchFirst, s, &nc.cases);
         }
