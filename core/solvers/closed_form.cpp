@@ -4,7 +4,8 @@
 // the depressed quartic with the largest root of the resolvent cubic. Every candidate is polished
 // by Newton on the ORIGINAL polynomial and confirmed there (solver_util.h, ConfirmRoots); real
 // parts of complex pairs are candidates too, so a tangent ray's double root is kept when p touches
-// zero there. Degree > 4 delegates to newton-bisection.
+// zero there. Degree > 4 delegates to newton-bisection, and so does a cubic or quartic whose leading
+// term is negligible on the interval (below 1e-6 of the others: a root far outside it).
 #include <algorithm>
 #include <cmath>
 
@@ -133,6 +134,14 @@ int ClosedFormSolve(const double *c, int n, double tMin, double tMax, std::span<
                     uint64_t &iters) {
     double cand[8];
     int nc = 0;
+    // A leading term far below the others on the interval means a root far outside it; dividing by
+    // that coefficient (the formulas are monic) would drown the roots inside: isolate them instead.
+    if (n >= 3) {
+        double T = std::max(std::abs(tMin), std::abs(tMax)), low = 0, lead = std::abs(c[n]);
+        for (int i = n - 1; i >= 0; --i) low = low * T + std::abs(c[i]);
+        for (int i = 0; i < n; ++i) lead *= T;
+        if (!(lead > 1e-6 * low)) n = -n;  // marks the fallback below
+    }
     switch (n) {
         case 1:
             cand[nc++] = -c[0] / c[1];
@@ -147,6 +156,7 @@ int ClosedFormSolve(const double *c, int n, double tMin, double tMax, std::span<
             nc = QuarticCandidates(c[3] / c[4], c[2] / c[4], c[1] / c[4], c[0] / c[4], cand);
             break;
         default: {
+            n = std::abs(n);
             double tmp[kMaxDegree + 1];
             int k = NewtonBisectionSolve(c, n, tMin, tMax, tmp, int(roots.size()), false, iters);
             std::copy(tmp, tmp + k, roots.begin());

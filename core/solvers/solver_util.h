@@ -131,10 +131,15 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
     // Regula falsi start: good when the interval is small, never outside it.
     double x = a - pa * (b - a) / (pb - pa);
     if (!(x > a && x < b)) x = 0.5 * (a + b);
-    const double tol = 1e-9 * std::max(b - a, std::abs(x) * 1e-3);
+    // The scale is the current iterate's (|x|), not the bracket's: a root near 0 in a wide bracket
+    // (a ray's entry, coefficients spanning many decades) has its quadratic regime far below 1e-9
+    // of the bracket, and stopping there left errors of 1e-3 (tests/hardcases).
+    const double floorTol = 1e-18 * (b - a);
     bool aNeg = pa < 0;
     bool last = false;
-    for (int it = 0; it < 64; ++it) {
+    // Bisection halves a bracket per step: a wide bracket around a root near 0 (1e4 down to 1e-4,
+    // then to its ulps) needs more than 64 of them when Newton's steps keep leaving it.
+    for (int it = 0; it < 200; ++it) {
         ++iters;
         // p, p', p''/2 in one Horner pass; Halley's step (cubic convergence) where it is defined.
         double p = c[n], dp = 0, dd = 0;
@@ -159,6 +164,7 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
             xn = 0.5 * (a + b);
         }
         double step = std::abs(xn - x);
+        const double tol = std::max(1e-9 * std::abs(xn), floorTol);
         x = xn;
         if (last || step == 0) return x;
         // Near a flat end Halley's step is short while far from the root: Newton's must be too.
