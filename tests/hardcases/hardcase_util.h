@@ -22,7 +22,22 @@ struct KnownFailure {
     const char *test, *solver, *why;
 };
 inline const KnownFailure kKnownFailures[] = {
-    {"", "", ""},  // (placeholder: the list is filled from measurements)
+    {"ExactDoubleRoot", "sturm",
+     "(t-0.5)^2 (t-0.25)(t-0.875) with exact coefficients: the double root at 0.5 is not reported "
+     "(2 roots of 3)"},
+    {"NegligibleLeadingCoefficient", "sturm",
+     "a cubic plus 1e-12 t^4 on [0, 1]: 1 root reported of 3"},
+    {"CoefficientsSpanning1e12", "sturm",
+     "coefficients +-10^U(-12,12): roots lost (e.g. seed 4004 trial 6: 2.9e-5 and 4.82)"},
+    {"SpindleTorusCusps", "sturm",
+     "a ray parallel to the axis 1e-6 from the cusp misses the outer sheet (a hole)"},
+    {"HornTorusSingularPoint", "sturm",
+     "rays through the singular point: the first hit is the touch at the point (t = 5), not the "
+     "crossing before it"},
+    {"HighDegrees", "laguerre",
+     "degree 16, seed 4003 trial 33: the real root 0.927 is lost (real/complex classification)"},
+    {"CoefficientsSpanning1e12", "laguerre",
+     "coefficients +-10^U(-12,12): real roots lost, e.g. seed 4004 trial 9: +-2.098"},
 };
 inline const char *KnownFailureReason(std::string_view test, std::string_view solver) {
     test = test.substr(0, test.find('/'));  // "Name/solver" of a parameterised test
