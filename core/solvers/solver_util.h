@@ -134,7 +134,8 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
     // The scale is the current iterate's (|x|), not the bracket's: a root near 0 in a wide bracket
     // (a ray's entry, coefficients spanning many decades) has its quadratic regime far below 1e-9
     // of the bracket, and stopping there left errors of 1e-3 (tests/hardcases).
-    const double floorTol = 1e-18 * (b - a);
+    // Split points (finalStep = false) need no more than the bracket's scale.
+    const double floorTol = finalStep ? 1e-18 * (b - a) : 1e-9 * std::max(b - a, std::abs(x) * 1e-3);
     bool aNeg = pa < 0;
     bool last = false;
     // Bisection halves a bracket per step: a wide bracket around a root near 0 (1e4 down to 1e-4,
@@ -164,7 +165,7 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
             xn = 0.5 * (a + b);
         }
         double step = std::abs(xn - x);
-        const double tol = std::max(1e-9 * std::abs(xn), floorTol);
+        const double tol = finalStep ? std::max(1e-9 * std::abs(xn), floorTol) : floorTol;
         x = xn;
         if (last || step == 0) return x;
         // Near a flat end Halley's step is short while far from the root: Newton's must be too.
