@@ -27,9 +27,10 @@ struct PolySet {
 bool ReadPolyFile(const std::string &path, PolySet *set, std::string *error);
 
 struct SolverBenchOptions {
-    bool quick = false;        // small sets and short timings (a few seconds): the smoke test
-    std::string input;         // optional --input file, benched as one more set
-    std::string scenesDir;     // where barth_sextic.yaml etc. live; sets from missing scenes are skipped
+    bool quick = false;  // small sets and short timings (a few seconds): the smoke test
+    std::string input;   // optional --input file, benched as one more set
+    std::string
+        scenesDir;  // where barth_sextic.yaml etc. live; sets from missing scenes are skipped
 };
 
 // The generated and recorded sets, with fixed seeds.
@@ -41,7 +42,7 @@ struct SolverRow {
     double nsAll = 0, nsFirst = 0;  // ns per solve: Roots(), FirstRoot()
     int countMismatch = 0;          // polynomials whose root count differs from the reference
     int lost = 0, extra = 0;        // reference roots not found / roots the reference lacks
-    int firstMismatch = 0;          // FirstRoot() found a root where the reference has none, or v.v.
+    int firstMismatch = 0;  // FirstRoot() found a root where the reference has none, or v.v.
     // Over the roots paired with reference roots (polynomials with matching counts): absolute
     // error, relative error |x - r| / max(1, |r|), and error over the conditioning limit
     // eps * sum |c_i| |r|^i / |p'(r)| of the double coefficients (at least eps |r| and
@@ -80,18 +81,18 @@ struct RenderBenchOptions {
     int width = 0, height = 0;  // 0: the scene's own size
     int antialias = 1;
     int threads = 1;
-    int repeat = 2;             // each timing is the best of `repeat` frames
-    bool povray = true;         // also time POV-Ray when it is installed
+    int repeat = 2;      // each timing is the best of `repeat` frames
+    bool povray = true;  // also time POV-Ray when it is installed
     std::string povrayExe = "povray";
-    std::string outDir;         // also holds the exported .pov and the images
+    std::string outDir;  // also holds the exported .pov and the images
 };
 
 struct RenderRow {
     std::string scene, renderer;  // renderer: a solver name, or "povray"
     int width = 0, height = 0, threads = 1, antialias = 1;
-    double seconds = -1;          // trace time per frame (POV-Ray: its own trace statistics)
+    double seconds = -1;                // trace time per frame (POV-Ray: its own trace statistics)
     double rmsError = 0, maxError = 0;  // linear RGB, clamped to [0, 1], against the reference
-    double badPixels = 0;         // fraction of pixels off by more than 1/255 in some channel
+    double badPixels = 0;               // fraction of pixels off by more than 1/255 in some channel
     std::string note;
 };
 

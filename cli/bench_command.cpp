@@ -76,9 +76,10 @@ void AddBenchCommand(CLI::App &app, std::function<int()> &run) {
     s->options.scenesDir = ZEROSET_SCENES_DIR;
 #endif
     CLI::App *sc = bench->add_subcommand(
-        "solvers", "Every solver on generated and recorded polynomial sets: ns per solve, root "
-                   "count mismatches, error against the reference (also over the conditioning "
-                   "limit)");
+        "solvers",
+        "Every solver on generated and recorded polynomial sets: ns per solve, root "
+        "count mismatches, error against the reference (also over the conditioning "
+        "limit)");
     sc->add_option("--input", s->options.input,
                    "Extra polynomials, one per line: tMin tMax c0 c1 ... cn (c_i multiplies t^i; "
                    "'#' starts a comment line)");
@@ -92,8 +93,9 @@ void AddBenchCommand(CLI::App &app, std::function<int()> &run) {
 
     auto r = std::make_shared<RenderArgs>();
     CLI::App *rc = bench->add_subcommand(
-        "render", "Time per frame against image error for every solver (against a reference "
-                  "render), beside POV-Ray on the exported scene");
+        "render",
+        "Time per frame against image error for every solver (against a reference "
+        "render), beside POV-Ray on the exported scene");
     rc->add_option("scene", r->options.scenes, "Scene files (.yaml or .json)")->required();
     rc->add_option("--width", r->options.width, "Image width (default: the scene's)");
     rc->add_option("--height", r->options.height, "Image height (default: the scene's)");

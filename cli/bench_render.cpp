@@ -164,8 +164,10 @@ void BenchScene(const std::string &path, const RenderBenchOptions &o,
     pov.seconds = best;
     Image img;
     std::string err;
-    if (!ReadImage(png.string(), &img, &err)) pov.note = err;
-    else ScoreImage(img, ref, &pov);
+    if (!ReadImage(png.string(), &img, &err))
+        pov.note = err;
+    else
+        ScoreImage(img, ref, &pov);
     if (!r.warnings.empty()) pov.note = std::to_string(r.warnings.size()) + " warning(s)";
     rows.push_back(pov);
 }
@@ -186,7 +188,8 @@ std::string RenderTableMarkdown(const std::vector<RenderRow> &rows) {
         o << "| " << r.scene << " | " << r.renderer << " | " << r.width << "x" << r.height << " | "
           << r.antialias << " | " << r.threads << " | "
           << (r.seconds >= 0 ? Num("%.4f", r.seconds) : "–") << " | ";
-        if (r.renderer == "reference" || r.seconds < 0) o << "– | – | – | ";
+        if (r.renderer == "reference" || r.seconds < 0)
+            o << "– | – | – | ";
         else
             o << Num("%.2e", r.rmsError) << " | " << Num("%.3g", r.maxError) << " | "
               << Num("%.3g%%", 100 * r.badPixels) << " | ";
@@ -220,17 +223,20 @@ std::string RenderCsv(const std::vector<RenderRow> &rows) {
         std::string note = r.note;
         std::replace(note.begin(), note.end(), ',', ';');
         std::replace(note.begin(), note.end(), '\n', ' ');
-        o << r.scene << "," << r.renderer << "," << r.width << "," << r.height << ","
-          << r.antialias << "," << r.threads << "," << Num("%.5f", r.seconds) << ","
-          << Num("%.4e", r.rmsError) << "," << Num("%.4e", r.maxError) << ","
-          << Num("%.4e", r.badPixels) << "," << note << "\n";
+        o << r.scene << "," << r.renderer << "," << r.width << "," << r.height << "," << r.antialias
+          << "," << r.threads << "," << Num("%.5f", r.seconds) << "," << Num("%.4e", r.rmsError)
+          << "," << Num("%.4e", r.maxError) << "," << Num("%.4e", r.badPixels) << "," << note
+          << "\n";
     }
     return o.str();
 }
 
 std::string RenderSvg(const std::vector<RenderRow> &rows) {
-    PlotPanel p{"time per frame against image error", "seconds per frame",
-                "RMS error against the reference render", 1e-6, {}};
+    PlotPanel p{"time per frame against image error",
+                "seconds per frame",
+                "RMS error against the reference render",
+                1e-6,
+                {}};
     for (const RenderRow &r : rows) {
         if (r.renderer == "reference" || r.seconds <= 0 || r.rmsError < 0) continue;
         auto it = std::find_if(p.series.begin(), p.series.end(),

@@ -1,9 +1,9 @@
 // `zeroset bench solvers`: polynomial sets (generated with fixed seeds, or recorded from shapes),
 // timing of every solver on them, and scoring against the "reference" solver.
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -137,7 +137,8 @@ PolySet TorusCameraSet(const std::string &name, double dist, int count, uint64_t
 PolySet TorusGrazingSet(const std::string &name, double dist, int count, uint64_t seed) {
     PolySet s{name,
               "ring torus: rays tangent to the surface offset by ±1e-9..1e-3 along the normal, "
-              "camera " + std::to_string(int(dist)) + " units away",
+              "camera " +
+                  std::to_string(int(dist)) + " units away",
               {}};
     Torus torus(Transform(), nullptr, &GetRootSolver("auto"), kTorusR, kTorusr);
     std::mt19937_64 rng(seed);
@@ -165,8 +166,7 @@ PolySet TorusGrazingSet(const std::string &name, double dist, int count, uint64_
 }
 
 // Every polynomial a one-thread render of the scene solves (camera and shadow rays).
-bool SceneSet(const std::string &path, const std::string &name, int size, int count,
-              PolySet *s) {
+bool SceneSet(const std::string &path, const std::string &name, int size, int count, PolySet *s) {
     if (!std::filesystem::exists(path)) return false;
     SceneDesc scene = LoadNativeScene(path);
     RenderScene rs(scene, "auto", size, size);
@@ -181,7 +181,8 @@ bool SceneSet(const std::string &path, const std::string &name, int size, int co
     s->name = name;
     s->description = "every polynomial solved while rendering " +
                      std::filesystem::path(path).filename().string() + " at " +
-                     std::to_string(size) + "x" + std::to_string(size) + " (camera and shadow rays)";
+                     std::to_string(size) + "x" + std::to_string(size) +
+                     " (camera and shadow rays)";
     s->cases = Thin(std::move(rec.cases), count);
     return !s->cases.empty();
 }
@@ -234,8 +235,7 @@ Reference ComputeReference(const PolySet &set) {
             int n = ref.Roots(c.coef, c.tMin, c.tMax, buf);
             out.roots[k].assign(buf, buf + n);
             const double T = std::max(std::abs(c.tMin), std::abs(c.tMax));
-            for (int i = 0; i < n; ++i)
-                out.limits[k].push_back(ConditionLimit(c.coef, buf[i], T));
+            for (int i = 0; i < n; ++i) out.limits[k].push_back(ConditionLimit(c.coef, buf[i], T));
         }
     };
     std::thread helper(work, 1, 2);
@@ -286,8 +286,10 @@ SolverRow Score(const PolySet &set, const Reference &ref, const RootSolver &solv
         int n = solver.Roots(c.coef, c.tMin, c.tMax, buf);
         if (n != int(r.size())) {
             ++row.countMismatch;
-            if (n < int(r.size())) row.lost += int(r.size()) - n;
-            else row.extra += n - int(r.size());
+            if (n < int(r.size()))
+                row.lost += int(r.size()) - n;
+            else
+                row.extra += n - int(r.size());
         } else {
             for (int i = 0; i < n; ++i) {
                 double e = std::abs(buf[i] - r[i]);
@@ -387,14 +389,16 @@ std::vector<PolySet> MakeSolverSets(const SolverBenchOptions &o) {
     struct SceneSpec {
         const char *file, *name;
     };
-    for (SceneSpec sc : {SceneSpec{"kummer.yaml", "scene_kummer"},
-                         SceneSpec{"barth_sextic.yaml", "scene_barth"},
-                         SceneSpec{"chmutov.yaml", "scene_chmutov"}}) {
+    for (SceneSpec sc :
+         {SceneSpec{"kummer.yaml", "scene_kummer"}, SceneSpec{"barth_sextic.yaml", "scene_barth"},
+          SceneSpec{"chmutov.yaml", "scene_chmutov"}}) {
         PolySet s;
         std::string path = (std::filesystem::path(o.scenesDir) / sc.file).string();
-        if (SceneSet(path, sc.name, o.quick ? 40 : 120, n, &s)) sets.push_back(std::move(s));
-        else std::fprintf(stderr, "zeroset bench: %s not found, set %s skipped\n", path.c_str(),
-                          sc.name);
+        if (SceneSet(path, sc.name, o.quick ? 40 : 120, n, &s))
+            sets.push_back(std::move(s));
+        else
+            std::fprintf(stderr, "zeroset bench: %s not found, set %s skipped\n", path.c_str(),
+                         sc.name);
     }
     if (!o.input.empty()) {
         PolySet s;
@@ -429,7 +433,8 @@ std::vector<SolverRow> RunSolverBench(const std::vector<PolySet> &sets,
             });
             rows.push_back(row);
         }
-        std::fprintf(stderr, "zeroset bench: %-18s %5zu polynomials, reference %.2f s, solvers %.2f s\n",
+        std::fprintf(stderr,
+                     "zeroset bench: %-18s %5zu polynomials, reference %.2f s, solvers %.2f s\n",
                      set.name.c_str(), set.cases.size(), t1 - t0, ThreadSeconds() - t1);
     }
     return rows;
@@ -464,20 +469,25 @@ std::string SolverCsv(const std::vector<SolverRow> &rows) {
          "first_max_over_limit\n";
     for (const SolverRow &r : rows)
         o << r.set << "," << r.solver << "," << r.polys << "," << r.refRoots << ","
-          << Num("%.1f", r.nsAll) << "," << Num("%.1f", r.nsFirst) << "," << r.countMismatch
-          << "," << r.lost << "," << r.extra << "," << r.firstMismatch << ","
-          << Num("%.3e", r.maxErr) << "," << Num("%.3e", r.medErr) << "," << Num("%.3e", r.maxRel)
-          << "," << Num("%.3e", r.medRel) << "," << Num("%.3e", r.maxLim) << ","
-          << Num("%.3e", r.medLim) << "," << Num("%.3e", r.firstMaxRel) << ","
-          << Num("%.3e", r.firstMaxLim) << "\n";
+          << Num("%.1f", r.nsAll) << "," << Num("%.1f", r.nsFirst) << "," << r.countMismatch << ","
+          << r.lost << "," << r.extra << "," << r.firstMismatch << "," << Num("%.3e", r.maxErr)
+          << "," << Num("%.3e", r.medErr) << "," << Num("%.3e", r.maxRel) << ","
+          << Num("%.3e", r.medRel) << "," << Num("%.3e", r.maxLim) << "," << Num("%.3e", r.medLim)
+          << "," << Num("%.3e", r.firstMaxRel) << "," << Num("%.3e", r.firstMaxLim) << "\n";
     return o.str();
 }
 
 std::string SolverSvg(const std::vector<SolverRow> &rows) {
-    PlotPanel rel{"max relative error of all roots", "ns per solve (all roots)",
-                  "max |x - r| / max(1, |r|)", 1e-17, {}};
-    PlotPanel lim{"max error / conditioning limit", "ns per solve (all roots)",
-                  "max error / (eps Σ|c_i||r|^i / |p'(r)|)", 1e-3, {}};
+    PlotPanel rel{"max relative error of all roots",
+                  "ns per solve (all roots)",
+                  "max |x - r| / max(1, |r|)",
+                  1e-17,
+                  {}};
+    PlotPanel lim{"max error / conditioning limit",
+                  "ns per solve (all roots)",
+                  "max error / (eps Σ|c_i||r|^i / |p'(r)|)",
+                  1e-3,
+                  {}};
     for (const SolverRow &r : rows) {
         auto add = [&](PlotPanel &p, double y) {
             auto it = std::find_if(p.series.begin(), p.series.end(),
@@ -522,7 +532,9 @@ std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
         if (lxMin > lxMax) lxMin = 0, lxMax = 1, lyMin = 0, lyMax = 1;
         lxMin = std::floor(lxMin), lxMax = std::max(std::ceil(lxMax), lxMin + 1);
         lyMin = std::floor(lyMin), lyMax = std::max(std::ceil(lyMax), lyMin + 1);
-        auto X = [&](double v) { return x0 + (std::log10(v) - lxMin) / (lxMax - lxMin) * (x1 - x0); };
+        auto X = [&](double v) {
+            return x0 + (std::log10(v) - lxMin) / (lxMax - lxMin) * (x1 - x0);
+        };
         auto Y = [&](double v) {
             return y1 - (std::log10(std::max(v, p.yFloor)) - lyMin) / (lyMax - lyMin) * (y1 - y0);
         };
@@ -547,6 +559,9 @@ std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
           << p.xLabel << "</text>\n";
         o << "<text transform=\"translate(" << x0 - 55 << "," << (y0 + y1) / 2
           << ") rotate(-90)\" text-anchor=\"middle\">" << p.yLabel << "</text>\n";
+        o << "<text x=\"" << x1 - 4 << "\" y=\"" << y1 - 4
+          << "\" text-anchor=\"end\" font-size=\"9\" fill=\"#666\">values below " << p.yFloor
+          << " (zero) are drawn on the lower edge</text>\n";
         for (const PlotSeries &s : p.series) {
             auto it = std::find(names.begin(), names.end(), s.name);
             if (it == names.end()) names.push_back(s.name), it = names.end() - 1;
@@ -554,8 +569,8 @@ std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
             for (const PlotPoint &q : s.points) {
                 if (!(q.x > 0)) continue;
                 o << "<circle cx=\"" << X(q.x) << "\" cy=\"" << Y(q.y) << "\" r=\"3.5\" fill=\""
-                  << colour << "\" fill-opacity=\"0.8\"><title>" << s.name << " " << q.label
-                  << ": " << q.x << ", " << q.y << "</title></circle>\n";
+                  << colour << "\" fill-opacity=\"0.8\"><title>" << s.name << " " << q.label << ": "
+                  << q.x << ", " << q.y << "</title></circle>\n";
                 o << "<text x=\"" << X(q.x) + 5 << "\" y=\"" << Y(q.y) - 3
                   << "\" font-size=\"7\" fill=\"" << colour << "\">" << q.label << "</text>\n";
             }
@@ -564,8 +579,9 @@ std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
     // Legend along the bottom.
     double lx = ml;
     for (size_t i = 0; i < names.size(); ++i) {
-        o << "<circle cx=\"" << lx << "\" cy=\"" << H - 12 << "\" r=\"5\" fill=\"" << kColours[i % 10]
-          << "\"/><text x=\"" << lx + 9 << "\" y=\"" << H - 8 << "\">" << names[i] << "</text>\n";
+        o << "<circle cx=\"" << lx << "\" cy=\"" << H - 12 << "\" r=\"5\" fill=\""
+          << kColours[i % 10] << "\"/><text x=\"" << lx + 9 << "\" y=\"" << H - 8 << "\">"
+          << names[i] << "</text>\n";
         lx += 20 + 8 * names[i].size();
     }
     o << "</svg>\n";

@@ -19,8 +19,8 @@ std::string WriteTemp(const std::string &name, const std::string &text) {
 TEST(BenchInput, ReadsTheDocumentedExample) {
     bench::PolySet set;
     std::string err;
-    ASSERT_TRUE(bench::ReadPolyFile(ZEROSET_SOURCE_DIR "/tests/hardcases/bench_input.txt", &set,
-                                    &err))
+    ASSERT_TRUE(
+        bench::ReadPolyFile(ZEROSET_SOURCE_DIR "/tests/hardcases/bench_input.txt", &set, &err))
         << err;
     ASSERT_EQ(set.cases.size(), 3u);
     EXPECT_EQ(set.cases[0].tMin, 0);

@@ -45,11 +45,11 @@ inline const char *KnownFailureReason(std::string_view test, std::string_view so
         if (test == k.test && solver == k.solver) return k.why;
     return nullptr;
 }
-#define ZS_SKIP_KNOWN_FAILURE()                                                                  \
-    do {                                                                                         \
-        const char *why = ::zs::test::KnownFailureReason(                                        \
-            ::testing::UnitTest::GetInstance()->current_test_info()->name(), GetParam());        \
-        if (why) GTEST_SKIP() << "known failure of " << GetParam() << ": " << why;             \
+#define ZS_SKIP_KNOWN_FAILURE()                                                           \
+    do {                                                                                  \
+        const char *why = ::zs::test::KnownFailureReason(                                 \
+            ::testing::UnitTest::GetInstance()->current_test_info()->name(), GetParam()); \
+        if (why) GTEST_SKIP() << "known failure of " << GetParam() << ": " << why;        \
     } while (0)
 
 inline std::vector<std::string> AllSolverNames() {
@@ -88,8 +88,8 @@ inline std::string Num17(double x) {
 
 struct SoundReport {
     int reference = 0, reported = 0;
-    int lost = 0;      // reference roots with no reported root within the tolerance
-    int invented = 0;  // reported roots whose backward error is above the bound
+    int lost = 0;           // reference roots with no reported root within the tolerance
+    int invented = 0;       // reported roots whose backward error is above the bound
     double worstRatio = 0;  // largest |x - r| / limit(r) over the matched roots
     std::string detail;
 };
@@ -102,9 +102,8 @@ struct SoundReport {
 //  (b) every reported root x that matches none has a backward error |p(x)| (in __float128) of at
 //      most `backward` x the coefficient noise eps * sum |c_i||x|^i: it is a touching (double) root
 //      within the rounding of the coefficients, not an invented one.
-inline SoundReport CheckSound(const RootSolver &s, const std::vector<double> &c, double a,
-                              double b, double factor, double backward = 64,
-                              double floorRelative = 0) {
+inline SoundReport CheckSound(const RootSolver &s, const std::vector<double> &c, double a, double b,
+                              double factor, double backward = 64, double floorRelative = 0) {
     const double floor = floorRelative * std::max(std::abs(a), std::abs(b));
     SoundReport rep;
     std::vector<double> ref = ReferenceRoots(c, a, b);
@@ -125,7 +124,8 @@ inline SoundReport CheckSound(const RootSolver &s, const std::vector<double> &c,
             rep.worstRatio = std::max(rep.worstRatio, std::abs(buf[best] - r) / lim);
         } else {
             ++rep.lost;
-            rep.detail += " lost " + Num17(r) + (best >= 0 ? " (nearest " + Num17(buf[best]) + ")" : "");
+            rep.detail +=
+                " lost " + Num17(r) + (best >= 0 ? " (nearest " + Num17(buf[best]) + ")" : "");
         }
     }
     for (int k = 0; k < n; ++k) {

@@ -116,9 +116,8 @@ TEST_P(PolyHardCase, ClusteredRoots) {
                 for (int k = 0; k < degree; ++k) f.real.push_back(centre + width * (u(rng) - 0.5));
                 std::vector<double> c = test::BuildPolynomial(f);
                 ExpectSound(c, 0, 1, 16,
-                            "seed " + std::to_string(seed) + " degree " +
-                                std::to_string(degree) + " width " + std::to_string(width) +
-                                " trial " + std::to_string(t));
+                            "seed " + std::to_string(seed) + " degree " + std::to_string(degree) +
+                                " width " + std::to_string(width) + " trial " + std::to_string(t));
             }
 }
 
@@ -162,8 +161,8 @@ TEST_P(PolyHardCase, CoefficientsSpanning1e12) {
     for (int t = 0; t < 200; ++t) {
         std::vector<double> c(7);
         for (double &x : c) x = (u(rng) < 0.5 ? -1 : 1) * std::pow(10.0, -12 + 24 * u(rng));
-        ExpectSound(c, -1e4, 1e4, 16, "seed " + std::to_string(seed) + " trial " +
-                                          std::to_string(t), 1e-13);
+        ExpectSound(c, -1e4, 1e4, 16,
+                    "seed " + std::to_string(seed) + " trial " + std::to_string(t), 1e-13);
     }
 }
 

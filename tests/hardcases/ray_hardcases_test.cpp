@@ -34,8 +34,8 @@ double TorusDistance(const Point3 &p, double R, double r) {
     return std::abs(std::hypot(rho - R, p.y) - r);
 }
 
-// A ray along x at height z = R + r - delta (y = 0) touches the outer equator when delta = 0. Outside
-// (delta < 0) it must miss, inside (delta > 0) hit at x = -sqrt((R + r)^2 - z^2), to 1e-9.
+// A ray along x at height z = R + r - delta (y = 0) touches the outer equator when delta = 0.
+// Outside (delta < 0) it must miss, inside (delta > 0) hit at x = -sqrt((R + r)^2 - z^2), to 1e-9.
 TEST_P(RayHardCase, TorusTangentRays) {
     ZS_SKIP_KNOWN_FAILURE();
     const double R = 1, r = 0.25;
@@ -113,12 +113,13 @@ TEST_P(RayHardCase, EllipsoidFarCameras) {
             // Exact roots of A t^2 + B t + C in long double.
             using LD = long double;
             LD ox = ray.o.x, oy = ray.o.y, oz = ray.o.z, dx = d.x, dy = d.y, dz = d.z;
-            LD A = dx * dx / 4 + dy * dy + 4 * dz * dz, B = 2 * (ox * dx / 4 + oy * dy + 4 * oz * dz),
+            LD A = dx * dx / 4 + dy * dy + 4 * dz * dz,
+               B = 2 * (ox * dx / 4 + oy * dy + 4 * oz * dz),
                C = ox * ox / 4 + oy * oy + 4 * oz * oz - 1, disc = B * B - 4 * A * C;
             SCOPED_TRACE("seed " + std::to_string(seed) + " distance " + std::to_string(dist) +
                          " trial " + std::to_string(t));
-            for (const Shape *s : {static_cast<const Shape *>(&poly),
-                                   static_cast<const Shape *>(&quadric)}) {
+            for (const Shape *s :
+                 {static_cast<const Shape *>(&poly), static_cast<const Shape *>(&quadric)}) {
                 std::optional<ShapeHit> h = s->Intersect(ray, 0, kInf);
                 if (disc < 0) {
                     // Misses by a margin unless within rounding of tangency.
@@ -144,7 +145,8 @@ TEST_P(RayHardCase, CylinderParallelRays) {
     Poly3 cyl({{2, 0, 0, 1}, {0, 0, 2, 1}, {0, 0, 0, -1}});
     PolySurface poly(Transform(), &kMat, S(), cyl);
     Quadric quadric(Transform(), &kMat, S(), {1, 0, 1, 0, 0, 0, 0, 0, 0, -1});
-    for (const Shape *s : {static_cast<const Shape *>(&poly), static_cast<const Shape *>(&quadric)}) {
+    for (const Shape *s :
+         {static_cast<const Shape *>(&poly), static_cast<const Shape *>(&quadric)}) {
         for (double eps : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5}) {
             Ray ray{{0.5, -10, 0}, {eps, 1, 0}};
             std::optional<ShapeHit> h = s->Intersect(ray, 0, kInf);
@@ -165,7 +167,8 @@ TEST_P(RayHardCase, ParaboloidAxisRays) {
     Poly3 par({{2, 0, 0, 1}, {0, 0, 2, 1}, {0, 1, 0, -1}});
     PolySurface poly(Transform(), &kMat, S(), par);
     Quadric quadric(Transform(), &kMat, S(), {1, 0, 1, 0, 0, 0, 0, -1, 0, 0});
-    for (const Shape *s : {static_cast<const Shape *>(&poly), static_cast<const Shape *>(&quadric)}) {
+    for (const Shape *s :
+         {static_cast<const Shape *>(&poly), static_cast<const Shape *>(&quadric)}) {
         for (double eps : {0.0, 1e-12, 1e-9, 1e-6, 1e-3}) {
             Ray ray{{0.3, -5, 0.2}, {eps, 1, 0}};
             long double a = (long double)eps * eps, b = 0.6L * eps - 1, c = 5.13L;
@@ -244,9 +247,8 @@ TEST_P(RayHardCase, HornTorusSingularPoint) {
 TEST_P(RayHardCase, KummerNodes) {
     ZS_SKIP_KNOWN_FAILURE();
     const double mu2 = 1.69, lambda = (3 * mu2 - 1) / (3 - mu2), s2 = std::sqrt(2.0);
-    auto parsed = ParsePolyExpression(
-        "(x^2 + y^2 + z^2 - 1.69)^2 - " + std::to_string(lambda) +
-        "*((z - 1)^2 - 2*x^2)*((z + 1)^2 - 2*y^2)");
+    auto parsed = ParsePolyExpression("(x^2 + y^2 + z^2 - 1.69)^2 - " + std::to_string(lambda) +
+                                      "*((z - 1)^2 - 2*x^2)*((z + 1)^2 - 2*y^2)");
     ASSERT_TRUE(std::holds_alternative<Poly3>(parsed));
     // std::to_string keeps 6 decimals: use the exact lambda through the terms instead.
     Poly3 sphere = std::get<Poly3>(ParsePolyExpression("(x^2 + y^2 + z^2 - 1.69)^2"));
@@ -274,8 +276,8 @@ TEST_P(RayHardCase, KummerNodes) {
                     std::optional<ShapeHit> h = surf.Intersect(ray, 0, kInf);
                     // Along the ray F ~ Q(d) s^2 at the node: a double root, which rounding may
                     // keep or drop. Before the node the hit is the reference's (to 1e-9); at the
-                    // node a touch (to 1e-5, sqrt(eps) x the scale) with a finite normal; else the reference's first
-                    // hit past it.
+                    // node a touch (to 1e-5, sqrt(eps) x the scale) with a finite normal; else the
+                    // reference's first hit past it.
                     std::optional<ShapeHit> before = ref.Intersect(ray, 0, 5 - 1e-5);
                     if (before) {
                         ASSERT_TRUE(h);
@@ -287,7 +289,8 @@ TEST_P(RayHardCase, KummerNodes) {
                         continue;
                     }
                     std::optional<ShapeHit> past = ref.Intersect(ray, 5 + 1e-5, kInf);
-                    ASSERT_EQ(bool(h), bool(past)) << (h ? h->t : -1) << " " << (past ? past->t : -1);
+                    ASSERT_EQ(bool(h), bool(past))
+                        << (h ? h->t : -1) << " " << (past ? past->t : -1);
                     if (h) {
                         EXPECT_NEAR(h->t, past->t, 1e-9 * past->t);
                     }
