@@ -131,8 +131,10 @@ Transform Transform::FromPovMatrix(const double v[12]) {
     return Transform(m);
 }
 
-Point3 Transform::ApplyPoint(const Point3 &p) const {
-    const auto &a = m_.m;
+namespace {
+
+Point3 MulPoint(const Matrix4 &mat, const Point3 &p) {
+    const auto &a = mat.m;
     double x = a[0][0] * p.x + a[0][1] * p.y + a[0][2] * p.z + a[0][3];
     double y = a[1][0] * p.x + a[1][1] * p.y + a[1][2] * p.z + a[1][3];
     double z = a[2][0] * p.x + a[2][1] * p.y + a[2][2] * p.z + a[2][3];
@@ -141,12 +143,19 @@ Point3 Transform::ApplyPoint(const Point3 &p) const {
     return Point3{x, y, z} / w;
 }
 
-Vec3 Transform::ApplyVector(const Vec3 &v) const {
-    const auto &a = m_.m;
+Vec3 MulVector(const Matrix4 &mat, const Vec3 &v) {
+    const auto &a = mat.m;
     return {a[0][0] * v.x + a[0][1] * v.y + a[0][2] * v.z,
             a[1][0] * v.x + a[1][1] * v.y + a[1][2] * v.z,
             a[2][0] * v.x + a[2][1] * v.y + a[2][2] * v.z};
 }
+
+}  // namespace
+
+Point3 Transform::ApplyPoint(const Point3 &p) const { return MulPoint(m_, p); }
+Vec3 Transform::ApplyVector(const Vec3 &v) const { return MulVector(m_, v); }
+Point3 Transform::ApplyInversePoint(const Point3 &p) const { return MulPoint(mInv_, p); }
+Vec3 Transform::ApplyInverseVector(const Vec3 &v) const { return MulVector(mInv_, v); }
 
 Normal3 Transform::ApplyNormal(const Normal3 &n) const {
     const auto &a = mInv_.m;

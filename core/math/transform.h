@@ -46,6 +46,12 @@ class Transform {
     // Normals transform by the inverse transpose; the result is not normalised.
     Normal3 ApplyNormal(const Normal3 &n) const;
     Ray ApplyRay(const Ray &r) const { return {ApplyPoint(r.o), ApplyVector(r.d)}; }
+    // The inverse map, without building the inverse Transform (per-ray hot path).
+    Point3 ApplyInversePoint(const Point3 &p) const;
+    Vec3 ApplyInverseVector(const Vec3 &v) const;
+    Ray ApplyInverseRay(const Ray &r) const {
+        return {ApplyInversePoint(r.o), ApplyInverseVector(r.d)};
+    }
     Bounds3 ApplyBounds(const Bounds3 &b) const;
 
     // (a * b) applies b first, then a.

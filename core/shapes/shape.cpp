@@ -29,7 +29,7 @@ bool Shape::Occluded(const Ray &r, double tMin, double tMax) const {
 Bounds3 ObjectShape::Bounds() const { return renderFromObject_.ApplyBounds(ObjBounds()); }
 
 std::optional<ShapeHit> ObjectShape::Intersect(const Ray &r, double tMin, double tMax) const {
-    Ray ro = renderFromObject_.Inverse().ApplyRay(r);
+    Ray ro = renderFromObject_.ApplyInverseRay(r);
     std::optional<double> t = ObjIntersect(ro, tMin, tMax);
     if (!t) return std::nullopt;
     if (std::isnan(*t)) {
@@ -44,7 +44,7 @@ bool ObjectShape::Occluded(const Ray &r, double tMin, double tMax) const {
 }
 
 void ObjectShape::AllIntersections(const Ray &r, double tMin, double tMax, HitList &out) const {
-    Ray ro = renderFromObject_.Inverse().ApplyRay(r);
+    Ray ro = renderFromObject_.ApplyInverseRay(r);
     double ts[HitList::kCapacity];
     int n = ObjAllIntersections(ro, tMin, tMax, ts, HitList::kCapacity);
     for (int i = 0; i < n; ++i) {
@@ -57,11 +57,11 @@ void ObjectShape::AllIntersections(const Ray &r, double tMin, double tMax, HitLi
 }
 
 bool ObjectShape::Inside(const Point3 &p) const {
-    return ObjInside(renderFromObject_.Inverse().ApplyPoint(p));
+    return ObjInside(renderFromObject_.ApplyInversePoint(p));
 }
 
 SurfaceInteraction ObjectShape::Surface(const Ray &r, double t) const {
-    Ray ro = renderFromObject_.Inverse().ApplyRay(r);
+    Ray ro = renderFromObject_.ApplyInverseRay(r);
     Point3 pObj = ro(t);
     Normal3 n = renderFromObject_.ApplyNormal(ObjGradient(pObj));
     double len = Length(n);
