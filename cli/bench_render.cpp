@@ -22,24 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-ObjectDesc WithSolver(const ObjectDesc &o, const std::string &solver) {
-    ObjectDesc c = o;
-    c.solver = solver;
-    if (auto *csg = std::get_if<CsgDesc>(&c.shape))
-        for (ObjectDesc &child : csg->children) child = WithSolver(child, solver);
-    if (c.boundedBy) c.boundedBy = std::make_shared<ObjectDesc>(WithSolver(*c.boundedBy, solver));
-    if (c.clippedBy) c.clippedBy = std::make_shared<ObjectDesc>(WithSolver(*c.clippedBy, solver));
-    return c;
-}
-
-// Every object solved by `solver`, whatever the scene file says.
-SceneDesc WithSolver(const SceneDesc &s, const std::string &solver) {
-    SceneDesc c = s;
-    for (ObjectDesc &o : c.objects) o = WithSolver(o, solver);
-    c.settings.solver = solver;
-    return c;
-}
-
 void ScoreImage(const Image &img, const Image &ref, RenderRow *row) {
     if (img.width != ref.width || img.height != ref.height || img.channels < 3) {
         row->note = "image size differs from the reference";

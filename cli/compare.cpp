@@ -38,23 +38,6 @@ Image SrgbEncoded(const Image &img) {
     return out;
 }
 
-// The same scene with every object forced onto one solver (for the reference re-trace).
-ObjectDesc WithSolver(const ObjectDesc &o, const std::string &solver) {
-    ObjectDesc c = o;
-    c.solver = solver;
-    if (auto *csg = std::get_if<CsgDesc>(&c.shape))
-        for (ObjectDesc &child : csg->children) child = WithSolver(child, solver);
-    if (c.boundedBy) c.boundedBy = std::make_shared<ObjectDesc>(WithSolver(*c.boundedBy, solver));
-    if (c.clippedBy) c.clippedBy = std::make_shared<ObjectDesc>(WithSolver(*c.clippedBy, solver));
-    return c;
-}
-
-SceneDesc WithSolver(const SceneDesc &s, const std::string &solver) {
-    SceneDesc c = s;
-    for (ObjectDesc &o : c.objects) o = WithSolver(o, solver);
-    return c;
-}
-
 std::string ReferenceSolverName() {
     for (const char *name : {"reference", "sturm"})
         if (FindRootSolver(name)) return name;

@@ -246,4 +246,27 @@ void Validate(const SceneDesc &scene) {
     for (const ObjectDesc &o : scene.objects) CheckObject(o, fileLoc);
 }
 
+namespace {
+
+ObjectDesc ObjectWithSolver(const ObjectDesc &o, const std::string &solver) {
+    ObjectDesc c = o;
+    c.solver = solver;
+    if (auto *csg = std::get_if<CsgDesc>(&c.shape))
+        for (ObjectDesc &child : csg->children) child = ObjectWithSolver(child, solver);
+    if (c.boundedBy)
+        c.boundedBy = std::make_shared<ObjectDesc>(ObjectWithSolver(*c.boundedBy, solver));
+    if (c.clippedBy)
+        c.clippedBy = std::make_shared<ObjectDesc>(ObjectWithSolver(*c.clippedBy, solver));
+    return c;
+}
+
+}  // namespace
+
+SceneDesc WithSolver(const SceneDesc &scene, const std::string &solver) {
+    SceneDesc c = scene;
+    for (ObjectDesc &o : c.objects) o = ObjectWithSolver(o, solver);
+    c.settings.solver = solver;
+    return c;
+}
+
 }  // namespace zs

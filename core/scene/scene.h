@@ -172,6 +172,10 @@ struct SceneDesc {
 // transforms, a camera that can look, known solver names. Throws SceneError at the offending place.
 void Validate(const SceneDesc &scene);
 
+// The same scene with every object (CSG children, bounds and clips included) solved by `solver`,
+// whatever the file says: the reference re-traces of compare and bench use it.
+SceneDesc WithSolver(const SceneDesc &scene, const std::string &solver);
+
 inline constexpr int kMaxPolyDegree = 16;
 // Limits of RenderSettings; beyond them a value is more likely a typo than a wish.
 inline constexpr int kMaxImageSide = 16384;

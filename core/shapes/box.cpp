@@ -30,10 +30,7 @@ int Box::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                              int maxCount) const {
     double t[2];
     if (!Crossings(r, &t[0], &t[1])) return 0;
-    int n = 0;
-    for (double ti : t)
-        if (ti > tMin && ti < tMax && n < maxCount) ts[n++] = ti;
-    return n;
+    return KeepInRange(t, 2, tMin, tMax, ts, maxCount);
 }
 
 bool Box::ObjInside(const Point3 &p) const {

@@ -91,6 +91,14 @@ std::optional<double> ObjectShape::ObjIntersect(const Ray &r, double tMin, doubl
     return *std::min_element(ts, ts + n);
 }
 
+int ObjectShape::KeepInRange(const double *t, int n, double tMin, double tMax, double *ts,
+                             int maxCount) {
+    int k = 0;
+    for (int i = 0; i < n; ++i)
+        if (t[i] > tMin && t[i] < tMax && k < maxCount) ts[k++] = t[i];
+    return k;
+}
+
 double ObjectShape::ObjError(const Point3 &p) const {
     return 1e-9 * std::max(1.0, MaxComponent(Abs(p)));
 }

@@ -104,6 +104,10 @@ class ObjectShape : public Shape {
     // Bound on the object-space distance from the computed p to the surface. Default: a few ulps of
     // the coordinates' magnitude, scaled by the ray's length.
     virtual double ObjError(const Point3 &p) const;
+    // Copies the crossings t[0..n) that lie in (tMin, tMax) to ts (at most maxCount); returns how
+    // many: the tail of ObjAllIntersections for shapes that compute all their crossings at once.
+    static int KeepInRange(const double *t, int n, double tMin, double tMax, double *ts,
+                           int maxCount);
 
   private:
     Transform renderFromObject_;
