@@ -102,35 +102,17 @@ int Dispatch(std::integer_sequence<int, Ns...>, const double *c, int n, double a
     return r;
 }
 
-class NewtonBisectionSolver final : public RootSolver {
+class NewtonBisectionSolver final : public PreparedSolver {
   public:
     std::string_view Name() const override { return "newton-bisection"; }
 
-    int Roots(std::span<const double> coef, double tMin, double tMax,
-              std::span<double> roots) const override {
-        return Run(coef, tMin, tMax, roots, false);
-    }
-
-    std::optional<double> FirstRoot(std::span<const double> coef, double tMin,
-                                    double tMax) const override {
-        double r;
-        if (Run(coef, tMin, tMax, {&r, 1}, true) == 0) return std::nullopt;
-        return r;
-    }
-
   private:
-    int Run(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
-            bool firstOnly) const {
-        uint64_t iters = 0;
-        Prepared P;
-        int k = 0;
-        if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax)) {
-            double tmp[kMaxDegree + 1];
-            k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, int(roots.size()), firstOnly,
+    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
+              bool firstOnly, uint64_t &iters) const override {
+        double tmp[kMaxDegree + 1];
+        int k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, int(roots.size()), firstOnly,
                                      iters);
-            std::copy(tmp, tmp + k, roots.begin());
-        }
-        CountCall(*this, iters);
+        std::copy(tmp, tmp + k, roots.begin());
         return k;
     }
 };

@@ -317,6 +317,40 @@ inline void CountCall(const RootSolver &s, uint64_t iters) {
     }
 }
 
+// A solver whose work is one Solve() on the prepared polynomial: Roots() and FirstRoot() are its two
+// modes, and the preparation, the root-bound clipping and the statistics are done here once.
+class PreparedSolver : public RootSolver {
+  public:
+    int Roots(std::span<const double> coef, double tMin, double tMax,
+              std::span<double> roots) const final {
+        return Run(coef, tMin, tMax, roots, false);
+    }
+    std::optional<double> FirstRoot(std::span<const double> coef, double tMin,
+                                    double tMax) const final {
+        double r;
+        if (Run(coef, tMin, tMax, {&r, 1}, true) == 0) return std::nullopt;
+        return r;
+    }
+
+  protected:
+    // Distinct real roots of P in [tMin, tMax], ascending, at most roots.size() (the smallest only
+    // when firstOnly); adds its iterations to iters.
+    virtual int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
+                      bool firstOnly, uint64_t &iters) const = 0;
+
+  private:
+    int Run(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
+            bool firstOnly) const {
+        uint64_t iters = 0;
+        Prepared P;
+        int k = 0;
+        if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax))
+            k = Solve(P, tMin, tMax, roots, firstOnly, iters);
+        CountCall(*this, iters);
+        return k;
+    }
+};
+
 // Internal entry points on prepared polynomials (coefficients scaled, degree trimmed, n >= 1).
 // `firstOnly` stops after the smallest root. Return the number of roots written.
 int NewtonBisectionSolve(const double *c, int n, double tMin, double tMax, double *roots,

@@ -93,35 +93,13 @@ double RegulaFalsi(const double *c, int n, double a, double b, double fa, double
     return x;
 }
 
-class SturmSolver final : public RootSolver {
+class SturmSolver final : public PreparedSolver {
   public:
     std::string_view Name() const override { return "sturm"; }
 
-    int Roots(std::span<const double> coef, double tMin, double tMax,
-              std::span<double> roots) const override {
-        return Run(coef, tMin, tMax, roots, false);
-    }
-    std::optional<double> FirstRoot(std::span<const double> coef, double tMin,
-                                    double tMax) const override {
-        double r;
-        if (Run(coef, tMin, tMax, {&r, 1}, true) == 0) return std::nullopt;
-        return r;
-    }
-
   private:
-    int Run(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
-            bool firstOnly) const {
-        uint64_t iters = 0;
-        Prepared P;
-        int k = 0;
-        if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax))
-            k = Solve(P, tMin, tMax, roots, firstOnly, iters);
-        CountCall(*this, iters);
-        return k;
-    }
-
-    static int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
-                     bool firstOnly, uint64_t &iters) {
+    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
+              bool firstOnly, uint64_t &iters) const override {
         const double *c = P.c;
         int n = P.n;
         Sequence seq;
