@@ -1,1 +1,1 @@
-target_sources(zeroset_tests PRIVATE native_importer_test.cpp)
+target_sources(zeroset_tests PRIVATE native_importer_test.cpp native_build_test.cpp)
