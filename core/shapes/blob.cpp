@@ -703,12 +703,6 @@ int Blob::LipschitzRoots(const Ray &r, const std::vector<BlobPiece> &pieces, dou
     return LipschitzSearch(field, bound, lo, hi, ts, maxCount);
 }
 
-std::optional<double> Blob::ObjIntersect(const Ray &r, double tMin, double tMax) const {
-    double t;
-    if (Roots(r, tMin, tMax, &t, 1) == 0) return std::nullopt;
-    return t;
-}
-
 int Blob::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                               int maxCount) const {
     return Roots(r, tMin, tMax, ts, maxCount);
@@ -828,12 +822,6 @@ int BlobTree::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxC
     for (int i = 0; i < n; ++i)
         if (ts[i] > tMin && ts[i] < tMax) ts[m++] = ts[i];
     return m;
-}
-
-std::optional<double> BlobTree::ObjIntersect(const Ray &r, double tMin, double tMax) const {
-    double t;
-    if (Roots(r, tMin, tMax, &t, 1) == 0) return std::nullopt;
-    return t;
 }
 
 int BlobTree::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,

@@ -132,7 +132,6 @@ class Blob : public ObjectShape {
 
   protected:
     Bounds3 ObjBounds() const override;
-    std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const override;
     int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                             int maxCount) const override;
     bool ObjInside(const Point3 &p) const override;
@@ -180,7 +179,6 @@ class BlobTree : public ObjectShape {
 
   protected:
     Bounds3 ObjBounds() const override;
-    std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const override;
     int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                             int maxCount) const override;
     bool ObjInside(const Point3 &p) const override;

@@ -127,12 +127,6 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
     return n;
 }
 
-std::optional<double> IsoSurface::ObjIntersect(const Ray &r, double tMin, double tMax) const {
-    double t;
-    if (Crossings(r, tMin, tMax, &t, 1) == 0) return std::nullopt;
-    return t;
-}
-
 int IsoSurface::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                                     int maxCount) const {
     return Crossings(r, tMin, tMax, ts, maxCount);

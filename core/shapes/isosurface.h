@@ -37,7 +37,6 @@ class IsoSurface : public ObjectShape {
 
   protected:
     Bounds3 ObjBounds() const override { return box_; }
-    std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const override;
     int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                             int maxCount) const override;
     bool ObjInside(const Point3 &p) const override;

@@ -85,10 +85,9 @@ SurfaceInteraction ObjectShape::Surface(const Ray &r, double t) const {
 }
 
 std::optional<double> ObjectShape::ObjIntersect(const Ray &r, double tMin, double tMax) const {
-    double ts[HitList::kCapacity];
-    int n = ObjAllIntersections(r, tMin, tMax, ts, HitList::kCapacity);
-    if (n == 0) return std::nullopt;
-    return *std::min_element(ts, ts + n);
+    double t;
+    if (ObjAllIntersections(r, tMin, tMax, &t, 1) == 0) return std::nullopt;
+    return t;
 }
 
 int ObjectShape::KeepInRange(const double *t, int n, double tMin, double tMax, double *ts,

@@ -92,10 +92,12 @@ class ObjectShape : public Shape {
     // Object space. The ray is the render-space ray mapped by objectFromRender, not renormalised,
     // so t means the same in both spaces.
     virtual Bounds3 ObjBounds() const = 0;
-    // Nearest crossing. Default: the smallest of ObjAllIntersections(), which is the whole job for
-    // shapes with at most a couple of crossings (sphere, box).
+    // Nearest crossing. Default: ObjAllIntersections() with room for one, which is the whole job
+    // for shapes that find their crossings in order and stop when full (sphere, box, blob,
+    // isosurface); shapes with a cheaper nearest-only path override it.
     virtual std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const;
-    // Appends every crossing's t; returns how many were added.
+    // Writes the crossings' t in ascending order, at most maxCount (the nearest ones); returns how
+    // many were written.
     virtual int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                                     int maxCount) const = 0;
     virtual bool ObjInside(const Point3 &p) const = 0;
