@@ -1,0 +1,41 @@
+// POV-Ray `function { }` bodies, translated into the native expression language (core/expr) so
+// that isosurfaces stay symbolic: the renderer evaluates them on intervals and duals, never as
+// a table. User functions are inlined with their arguments; the internal functions of
+// functions.inc (`function { internal(N) }`) expand into their formulas.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "importers/pov/sdl_lexer.h"
+
+namespace zs::pov {
+
+// A function as POV-Ray declares it: `function { body }` (parameters x, y, z) or
+// `function(a, b, ...) { body }`. The parser has already replaced identifiers that name declared
+// floats (and `Vec.x`-style components of declared vectors) by Number tokens; what is left are
+// parameter names, x/y/z/pi, built-in and declared function names, numbers and operators.
+struct FunctionDef {
+    std::string name;                 // for messages ("" for an inline function)
+    std::vector<std::string> params;  // {"x", "y", "z"} unless declared otherwise
+    std::vector<Token> body;          // the tokens between the braces
+};
+
+struct FunctionError {
+    Token where;  // the offending token (its file/line/column)
+    std::string message;
+};
+
+// Finds a declared function by name (user or functions.inc); nullptr if there is none.
+using FunctionLookup = std::function<const FunctionDef *(std::string_view name)>;
+
+// The body as native expression text over x, y, z (core/expr/expr.h grammar), or the first
+// error: an unknown name, a wrong argument count, a construct the native language cannot express
+// (pattern and pigment functions, noise), or inlining deeper than a limit (recursion).
+std::variant<std::string, FunctionError> TranslateFunction(const FunctionDef &fn,
+                                                           const FunctionLookup &lookup);
+
+}  // namespace zs::pov
