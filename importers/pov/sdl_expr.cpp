@@ -1,0 +1,882 @@
+// POV-Ray expressions evaluated at parse time: floats, vectors and colours (one 5-component
+// type with POV-Ray's promotion of floats), strings, arrays, and the built-in functions scenes
+// use. Precedence, lowest first: ?: | & (relational) (+ -) (* /) (unary - + !) (.member).
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "core/expr/expr.h"
+#include "importers/pov/sdl_parser.h"
+
+namespace zs::pov {
+
+std::string FormatNumber(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof(buf), "%.15g", v);
+    return buf;
+}
+
+bool IsReservedWord(std::string_view w) {
+    static const char *kWords[] = {"x", "y", "z", "t", "u", "v", "pi", "clock", "image_width",
+                                   "image_height", "true", "false", "yes", "no", "on", "off",
+                                   "rgb", "rgbf", "rgbt", "rgbft", "color", "colour", "sphere",
+                                   "box", "plane", "union", "object", "texture", "pigment",
+                                   "finish", "camera", "light_source", "function", "array"};
+    for (const char *k : kWords)
+        if (w == k) return true;
+    return false;
+}
+
+namespace {
+
+constexpr double kPi = 3.1415926535897932384626;
+
+double SrgbToLinear(double c) {
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+Vec3 RotateXYZ(Vec3 p, Vec3 deg) {
+    double a = deg.x * kPi / 180, b = deg.y * kPi / 180, c = deg.z * kPi / 180;
+    // x, then y, then z (POV-Ray's order); left-handed rotations as POV-Ray computes them.
+    p = {p.x, p.y * std::cos(a) - p.z * std::sin(a), p.y * std::sin(a) + p.z * std::cos(a)};
+    p = {p.x * std::cos(b) + p.z * std::sin(b), p.y, -p.x * std::sin(b) + p.z * std::cos(b)};
+    p = {p.x * std::cos(c) - p.y * std::sin(c), p.x * std::sin(c) + p.y * std::cos(c), p.z};
+    return p;
+}
+
+}  // namespace
+
+// The expression parser proper; a friend of Parser for its token stream.
+class ExprParser {
+  public:
+    explicit ExprParser(Parser &p) : p_(p) {}
+
+    Value Ternary() {
+        Value c = Or();
+        if (!p_.AcceptPunct("?")) return c;
+        Token at = Last();
+        Value a = Ternary();
+        p_.ExpectPunct(":", "in a ? : expression");
+        Value b = Ternary();
+        return Truth(Float(c, at)) ? a : b;
+    }
+
+  private:
+    Token Last() { return p_.Peek(); }
+    static bool Truth(double v) { return std::fabs(v) > 1e-10; }
+
+    Num AsNum(const Value &v, const Token &at) {
+        if (v.Kind() != VKind::Num) p_.Fail(at, std::string("expected a number, got ") + v.KindName());
+        return std::get<Num>(v.d);
+    }
+    double Float(const Value &v, const Token &at) { return AsNum(v, at).c[0]; }
+
+    Value Or() {
+        Value a = And();
+        while (true) {
+            Token t = p_.Peek();
+            if (!t.IsPunct("|")) return a;
+            p_.Next();
+            Value b = And();
+            a = Value{Num::Float(Truth(Float(a, t)) || Truth(Float(b, t)) ? 1 : 0)};
+        }
+    }
+    Value And() {
+        Value a = Rel();
+        while (true) {
+            Token t = p_.Peek();
+            if (!t.IsPunct("&")) return a;
+            p_.Next();
+            Value b = Rel();
+            a = Value{Num::Float(Truth(Float(a, t)) && Truth(Float(b, t)) ? 1 : 0)};
+        }
+    }
+    Value Rel() {
+        Value a = Add();
+        while (true) {
+            Token t = p_.Peek();
+            bool gt = t.IsPunct(">") || t.IsPunct(">=");
+            if (!(t.IsPunct("<") || t.IsPunct("<=") || t.IsPunct("=") || t.IsPunct("!=") ||
+                  (gt && vectorDepth_ == 0)))
+                return a;
+            p_.Next();
+            Value b = Add();
+            double x = Float(a, t), y = Float(b, t);
+            bool r = t.text == "<" ? x < y : t.text == "<=" ? x <= y : t.text == "=" ? x == y
+                     : t.text == "!=" ? x != y : t.text == ">" ? x > y : x >= y;
+            a = Value{Num::Float(r ? 1 : 0)};
+        }
+    }
+    static Num Combine(const Num &a, const Num &b, char op) {
+        Num r;
+        r.n = std::max(a.n, b.n);
+        r.color = a.color || b.color;
+        if (r.color) r.n = 5;
+        for (int i = 0; i < 5; ++i) {
+            double x = a.n == 1 ? a.c[0] : a.c[i], y = b.n == 1 ? b.c[0] : b.c[i];
+            r.c[i] = op == '+' ? x + y : op == '-' ? x - y : op == '*' ? x * y : x / y;
+        }
+        return r;
+    }
+    Value Add() {
+        Value a = Mul();
+        while (true) {
+            Token t = p_.Peek();
+            if (!t.IsPunct("+") && !t.IsPunct("-")) return a;
+            p_.Next();
+            Value b = Mul();
+            a = Value{Combine(AsNum(a, t), AsNum(b, t), t.text[0])};
+        }
+    }
+    Value Mul() {
+        Value a = Unary();
+        while (true) {
+            Token t = p_.Peek();
+            if (!t.IsPunct("*") && !t.IsPunct("/")) return a;
+            p_.Next();
+            Value b = Unary();
+            a = Value{Combine(AsNum(a, t), AsNum(b, t), t.text[0])};
+        }
+    }
+    Value Unary() {
+        Token t = p_.Peek();
+        if (t.IsPunct("-") || t.IsPunct("+") || t.IsPunct("!")) {
+            p_.Next();
+            Value v = Unary();
+            Num n = AsNum(v, t);
+            if (t.text == "-")
+                for (double &c : n.c) c = -c;
+            if (t.text == "!") n = Num::Float(Truth(n.c[0]) ? 0 : 1);
+            return Value{n};
+        }
+        return Postfix();
+    }
+    Value Postfix() {
+        Value v = Primary();
+        while (true) {
+            Token t = p_.Peek();
+            if (!t.IsPunct(".")) return v;
+            p_.Next();
+            Token m = p_.ExpectIdentifier("a component name after '.'");
+            Num n = AsNum(v, m);
+            static const std::pair<const char *, int> kMembers[] = {
+                {"x", 0}, {"y", 1}, {"z", 2}, {"t", 3}, {"u", 0}, {"v", 1}, {"red", 0},
+                {"green", 1}, {"blue", 2}, {"filter", 3}, {"transmit", 4}};
+            int idx = -1;
+            for (auto &[name, i] : kMembers)
+                if (m.text == name) idx = i;
+            if (m.text == "gray" || m.text == "grey") {
+                v = Value{Num::Float(0.297 * n.At(0) + 0.589 * n.At(1) + 0.114 * n.At(2))};
+                continue;
+            }
+            if (idx < 0) p_.Fail(m, "unknown component ." + m.text);
+            v = Value{Num::Float(n.At(idx))};
+        }
+    }
+
+    // ---- primaries ----
+    Value Primary() {
+        Token t = p_.Next();
+        switch (t.kind) {
+            case TokKind::Number:
+                return Value{Num::Float(t.number)};
+            case TokKind::String:
+                return Value{t.text};
+            case TokKind::Punct:
+                if (t.IsPunct("(")) {
+                    int saved = vectorDepth_;
+                    vectorDepth_ = 0;
+                    Value v = Ternary();
+                    vectorDepth_ = saved;
+                    p_.ExpectPunct(")", "closing '('");
+                    return v;
+                }
+                if (t.IsPunct("<")) return VectorLiteral(t);
+                p_.Fail(t, "expected an expression, got '" + t.text + "'");
+            case TokKind::Identifier:
+                return Word(t);
+            default:
+                p_.Fail(t, t.kind == TokKind::End ? "expected an expression, got the end of the file"
+                                                  : "expected an expression, got '" + t.text + "'");
+        }
+    }
+
+    Value VectorLiteral(const Token &open) {
+        Num n;
+        n.n = 0;
+        ++vectorDepth_;
+        while (true) {
+            Token at = p_.Peek();
+            Value v = Ternary();
+            if (n.n >= 5) p_.Fail(at, "a vector has at most 5 components");
+            n.c[n.n++] = Float(v, at);
+            if (p_.AcceptPunct(",")) continue;
+            Token close = p_.Next();
+            if (close.IsPunct(">")) break;
+            p_.Fail(close, "expected ',' or '>' in the vector opened at line " +
+                               std::to_string(open.line) + ", got '" + close.text + "'");
+        }
+        --vectorDepth_;
+        if (n.n < 2) p_.Fail(open, "a vector needs at least 2 components");
+        return Value{n};
+    }
+
+    std::vector<Value> Args(const Token &fn, size_t minCount, size_t maxCount) {
+        p_.ExpectPunct("(", "after " + fn.text);
+        std::vector<Value> args;
+        int saved = vectorDepth_;
+        vectorDepth_ = 0;
+        if (!p_.AcceptPunct(")")) {
+            while (true) {
+                Token at = p_.Peek();
+                args.push_back(p_.ParseRValue(at));
+                if (p_.AcceptPunct(")")) break;
+                p_.ExpectPunct(",", "between the arguments of " + fn.text);
+            }
+        }
+        vectorDepth_ = saved;
+        if (args.size() < minCount || args.size() > maxCount) {
+            std::string want = minCount == maxCount ? std::to_string(minCount)
+                                                    : std::to_string(minCount) + " to " +
+                                                          std::to_string(maxCount);
+            p_.Fail(fn, fn.text + " expects " + want + " argument(s), got " +
+                            std::to_string(args.size()));
+        }
+        return args;
+    }
+    std::string Str(const Value &v, const Token &at) {
+        if (v.Kind() != VKind::String) p_.Fail(at, std::string("expected a string, got ") + v.KindName());
+        return std::get<std::string>(v.d);
+    }
+
+    static std::string FormatStr(double f, int len, int prec) {
+        // POV-Ray's str(F, L, P): at least |L| characters (zero-padded when L < 0), P digits
+        // after the point, or as many as needed (up to 6) when P < 0.
+        char buf[512];
+        int width = std::min(std::abs(len), 200);
+        if (prec < 0) {
+            std::snprintf(buf, sizeof(buf), len < 0 ? "%0*g" : "%*g", width, f);
+        } else {
+            std::snprintf(buf, sizeof(buf), len < 0 ? "%0*.*f" : "%*.*f", width, std::min(prec, 60), f);
+        }
+        return buf;
+    }
+
+    Value Word(const Token &t) {
+        const std::string &w = t.text;
+        auto num = [](double v) { return Value{Num::Float(v)}; };
+        auto vec = [](double a, double b, double c) { return Value{Num::Vec(a, b, c)}; };
+        // constants
+        if (w == "x") return vec(1, 0, 0);
+        if (w == "y") return vec(0, 1, 0);
+        if (w == "z") return vec(0, 0, 1);
+        if (w == "t") {
+            Num n;
+            n.n = 4;
+            n.c[3] = 1;
+            return Value{n};
+        }
+        if (w == "u" || w == "v") {
+            Num n;
+            n.n = 2;
+            n.c[w == "u" ? 0 : 1] = 1;
+            return Value{n};
+        }
+        if (w == "pi") return num(kPi);
+        if (w == "tau") return num(2 * kPi);
+        if (w == "true" || w == "yes" || w == "on") return num(1);
+        if (w == "false" || w == "no" || w == "off") return num(0);
+        if (w == "clock") return num(p_.opt_.clock);
+        if (w == "clock_delta") return num(1);
+        if (w == "clock_on") return num(0);
+        if (w == "initial_clock") return num(0);
+        if (w == "final_clock") return num(1);
+        if (w == "initial_frame" || w == "final_frame" || w == "frame_number") return num(0);
+        if (w == "image_width") return num(p_.opt_.width);
+        if (w == "image_height") return num(p_.opt_.height);
+        if (w == "version") return num(3.7);
+        // colours
+        if (w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "srgb" ||
+            w == "srgbf" || w == "srgbt" || w == "srgbft" || w == "color" || w == "colour") {
+            p_.Unget(t);
+            return Value{p_.ParseColor()};
+        }
+        // user identifiers
+        if (Value *v = p_.Lookup(w)) {
+            if (v->Kind() == VKind::Array) return ArrayElement(t, *v);
+            if (v->Kind() == VKind::Function) return CallFunction(t, *v);
+            return *v;
+        }
+        return Builtin(t);
+    }
+
+    Value ArrayElement(const Token &t, const Value &arr) {
+        if (!p_.AcceptPunct("[")) return arr;  // the array itself (an argument)
+        const Array &a = *std::get<std::shared_ptr<Array>>(arr.d);
+        size_t flat = 0;
+        size_t k = 0;
+        while (true) {
+            Token at = p_.Peek();
+            double i = Float(Ternary(), at);
+            p_.ExpectPunct("]", "closing the array index");
+            if (k >= a.dims.size()) p_.Fail(at, t.text + " has only " + std::to_string(a.dims.size()) + " dimension(s)");
+            int ii = int(std::floor(i + 1e-9));
+            if (ii < 0 || ii >= a.dims[k])
+                p_.Fail(at, "array index " + FormatNumber(i) + " out of range [0, " +
+                                std::to_string(a.dims[k] - 1) + "] for " + t.text);
+            flat = flat * a.dims[k] + ii;
+            ++k;
+            if (!p_.AcceptPunct("[")) break;
+        }
+        if (k != a.dims.size()) {
+            // A sub-array: POV-Ray has no such value.
+            p_.Fail(t, t.text + " needs " + std::to_string(a.dims.size()) + " indices");
+        }
+        if (!a.items[flat]) p_.Fail(t, "array element " + t.text + " is not initialised");
+        return *a.items[flat];
+    }
+
+    // A declared function called in a parse-time expression: inlined by the translator with the
+    // argument values, then evaluated.
+    Value CallFunction(const Token &t, const Value &) {
+        std::vector<Value> args = Args(t, 0, 64);
+        FunctionDef call;
+        call.name = "(call)";
+        call.params = {"x", "y", "z"};
+        Token tok = t;
+        call.body.push_back(tok);
+        tok.kind = TokKind::Punct;
+        tok.text = "(";
+        call.body.push_back(tok);
+        for (size_t i = 0; i < args.size(); ++i) {
+            if (i) {
+                tok.kind = TokKind::Punct;
+                tok.text = ",";
+                call.body.push_back(tok);
+            }
+            Token n = t;
+            n.kind = TokKind::Number;
+            n.number = Float(args[i], t);
+            n.text = FormatNumber(n.number);
+            call.body.push_back(n);
+        }
+        tok.kind = TokKind::Punct;
+        tok.text = ")";
+        call.body.push_back(tok);
+        auto lookup = [this](std::string_view name) -> const FunctionDef * {
+            Value *v = p_.Lookup(std::string(name));
+            if (!v || v->Kind() != VKind::Function) return nullptr;
+            return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
+        };
+        auto text = TranslateFunction(call, lookup);
+        if (auto *err = std::get_if<FunctionError>(&text)) p_.Fail(err->where.file >= 0 ? err->where : t, err->message);
+        auto prog = ParseExpression(std::get<std::string>(text));
+        if (auto *err = std::get_if<ExprError>(&prog)) p_.Fail(t, "function call: " + err->message);
+        return Value{Num::Float(std::get<ExprProgram>(prog)(Point3{0, 0, 0}))};
+    }
+
+    Value Builtin(const Token &t) {
+        const std::string &w = t.text;
+        auto num = [](double v) { return Value{Num::Float(v)}; };
+        using F1 = double (*)(double);
+        static const std::pair<const char *, F1> kUnary[] = {
+            {"abs", std::fabs},   {"acos", std::acos},   {"acosh", std::acosh}, {"asin", std::asin},
+            {"asinh", std::asinh}, {"atan", std::atan},  {"atanh", std::atanh}, {"ceil", std::ceil},
+            {"cos", std::cos},    {"cosh", std::cosh},   {"exp", std::exp},     {"floor", std::floor},
+            {"ln", std::log},     {"log", std::log10},   {"sin", std::sin},     {"sinh", std::sinh},
+            {"sqrt", std::sqrt},  {"tan", std::tan},     {"tanh", std::tanh}};
+        for (auto &[name, f] : kUnary) {
+            if (w == name) {
+                auto a = Args(t, 1, 1);
+                return num(f(Float(a[0], t)));
+            }
+        }
+        if (w == "int") return num(std::trunc(Float(Args(t, 1, 1)[0], t)));
+        if (w == "radians") return num(Float(Args(t, 1, 1)[0], t) * kPi / 180);
+        if (w == "degrees") return num(Float(Args(t, 1, 1)[0], t) * 180 / kPi);
+        if (w == "atan2" || w == "pow" || w == "mod" || w == "div") {
+            auto a = Args(t, 2, 2);
+            double x = Float(a[0], t), y = Float(a[1], t);
+            if (w == "atan2") return num(std::atan2(x, y));
+            if (w == "pow") return num(std::pow(x, y));
+            if (w == "mod") return num(std::fmod(x, y));
+            return num(std::trunc(x / y));
+        }
+        if (w == "min" || w == "max") {
+            auto a = Args(t, 1, 1000);
+            double r = Float(a[0], t);
+            for (auto &v : a) r = w == "min" ? std::min(r, Float(v, t)) : std::max(r, Float(v, t));
+            return num(r);
+        }
+        if (w == "select") {
+            auto a = Args(t, 3, 4);
+            double c = Float(a[0], t);
+            if (a.size() == 3) return c < 0 ? a[1] : a[2];
+            return c < 0 ? a[1] : c == 0 ? a[2] : a[3];
+        }
+        if (w == "bitwise_and" || w == "bitwise_or" || w == "bitwise_xor") {
+            auto a = Args(t, 2, 1000);
+            long long r = (long long)Float(a[0], t);
+            for (size_t i = 1; i < a.size(); ++i) {
+                long long b = (long long)Float(a[i], t);
+                r = w == "bitwise_and" ? (r & b) : w == "bitwise_or" ? (r | b) : (r ^ b);
+            }
+            return num(double(r));
+        }
+        if (w == "vlength") return num(Length(AsNum(Args(t, 1, 1)[0], t).V3()));
+        if (w == "vnormalize") {
+            Vec3 v = AsNum(Args(t, 1, 1)[0], t).V3();
+            double l = Length(v);
+            if (l == 0) p_.Fail(t, "vnormalize of a zero vector");
+            return Value{Num::Vec(v.x / l, v.y / l, v.z / l)};
+        }
+        if (w == "vdot" || w == "vcross") {
+            auto a = Args(t, 2, 2);
+            Vec3 p = AsNum(a[0], t).V3(), q = AsNum(a[1], t).V3();
+            if (w == "vdot") return num(Dot(p, q));
+            Vec3 c = Cross(p, q);
+            return Value{Num::Vec(c.x, c.y, c.z)};
+        }
+        if (w == "vrotate") {
+            auto a = Args(t, 2, 2);
+            Vec3 r = RotateXYZ(AsNum(a[0], t).V3(), AsNum(a[1], t).V3());
+            return Value{Num::Vec(r.x, r.y, r.z)};
+        }
+        if (w == "vaxis_rotate") {
+            auto a = Args(t, 3, 3);
+            Vec3 p = AsNum(a[0], t).V3(), ax = AsNum(a[1], t).V3();
+            double ang = Float(a[2], t) * kPi / 180;
+            double l = Length(ax);
+            if (l == 0) p_.Fail(t, "vaxis_rotate about a zero axis");
+            ax = ax / l;
+            // Rodrigues' formula with POV-Ray's (left-handed) sense of rotation.
+            Vec3 r = p * std::cos(ang) + Cross(ax, p) * std::sin(ang) +
+                     ax * (Dot(ax, p) * (1 - std::cos(ang)));
+            return Value{Num::Vec(r.x, r.y, r.z)};
+        }
+        if (w == "defined") {
+            p_.ExpectPunct("(", "after defined");
+            Token name = p_.ExpectIdentifier("an identifier");
+            p_.ExpectPunct(")", "closing defined(");
+            return num(p_.Lookup(name.text) ? 1 : 0);
+        }
+        if (w == "dimensions" || w == "dimension_size") {
+            p_.ExpectPunct("(", "after " + w);
+            Token name = p_.ExpectIdentifier("an array");
+            Value *v = p_.Lookup(name.text);
+            if (!v || v->Kind() != VKind::Array) p_.Fail(name, name.text + " is not an array");
+            const Array &a = *std::get<std::shared_ptr<Array>>(v->d);
+            if (w == "dimensions") {
+                p_.ExpectPunct(")", "closing dimensions(");
+                return num(double(a.dims.size()));
+            }
+            p_.ExpectPunct(",", "in dimension_size");
+            int k = int(p_.ParseFloat("a dimension"));
+            p_.ExpectPunct(")", "closing dimension_size(");
+            if (k < 1 || k > int(a.dims.size())) p_.Fail(name, "dimension " + std::to_string(k) + " out of range");
+            return num(a.dims[k - 1]);
+        }
+        // strings
+        if (w == "str") {
+            auto a = Args(t, 3, 3);
+            return Value{FormatStr(Float(a[0], t), int(Float(a[1], t)), int(Float(a[2], t)))};
+        }
+        if (w == "vstr") {
+            auto a = Args(t, 5, 5);
+            int n = std::clamp(int(Float(a[0], t)), 1, 5);
+            Num v = AsNum(a[1], t);
+            std::string sep = Str(a[2], t), s;
+            for (int i = 0; i < n; ++i) {
+                if (i) s += sep;
+                s += FormatStr(v.At(i), int(Float(a[3], t)), int(Float(a[4], t)));
+            }
+            return Value{s};
+        }
+        if (w == "concat") {
+            auto a = Args(t, 1, 1000);
+            std::string s;
+            for (auto &v : a) s += Str(v, t);
+            return Value{s};
+        }
+        if (w == "chr") return Value{std::string(1, char(int(Float(Args(t, 1, 1)[0], t))))};
+        if (w == "strlen") return num(double(Str(Args(t, 1, 1)[0], t).size()));
+        if (w == "strupr" || w == "strlwr") {
+            std::string s = Str(Args(t, 1, 1)[0], t);
+            for (char &c : s) c = char(w == "strupr" ? std::toupper((unsigned char)c) : std::tolower((unsigned char)c));
+            return Value{s};
+        }
+        if (w == "substr") {
+            auto a = Args(t, 3, 3);
+            std::string s = Str(a[0], t);
+            int pos = int(Float(a[1], t)), len = int(Float(a[2], t));
+            if (pos < 1 || len < 0 || size_t(pos - 1 + len) > s.size())
+                p_.Fail(t, "substr: position " + std::to_string(pos) + " and length " + std::to_string(len) +
+                               " are outside the string (length " + std::to_string(s.size()) + ")");
+            return Value{s.substr(pos - 1, len)};
+        }
+        if (w == "strcmp") {
+            auto a = Args(t, 2, 2);
+            return num(double(Str(a[0], t).compare(Str(a[1], t))));
+        }
+        if (w == "val") return num(std::atof(Str(Args(t, 1, 1)[0], t).c_str()));
+        if (w == "asc") {
+            std::string s = Str(Args(t, 1, 1)[0], t);
+            return num(s.empty() ? 0 : (unsigned char)s[0]);
+        }
+        if (w == "file_exists") {
+            std::string s = Str(Args(t, 1, 1)[0], t);
+            std::error_code ec;
+            std::filesystem::path base = std::filesystem::path(p_.scene_.path).parent_path();
+            return num(std::filesystem::exists(base / s, ec) ? 1 : 0);
+        }
+        if (w == "seed") return num(Float(Args(t, 1, 1)[0], t));
+        if (w == "rand" || w == "vturbulence" || w == "trace" || w == "inside" ||
+            w == "min_extent" || w == "max_extent" || w == "eval_pigment")
+            p_.Fail(t, w + "() is not supported by zeroset's SDL importer yet");
+        p_.Fail(t, "unknown identifier '" + w + "'");
+    }
+
+    Parser &p_;
+    int vectorDepth_ = 0;  // inside < >, '>' closes the vector instead of comparing
+};
+
+// ---- Parser entry points ----------------------------------------------------------------------
+
+Value Parser::ParseExpr() { return ExprParser(*this).Ternary(); }
+
+Num Parser::ParseNum(std::string_view what) {
+    Token at = Peek();
+    Value v = ParseExpr();
+    if (v.Kind() != VKind::Num)
+        Fail(at, "expected " + std::string(what) + ", got " + v.KindName());
+    return std::get<Num>(v.d);
+}
+
+double Parser::ParseFloat(std::string_view what) { return ParseNum(what).c[0]; }
+
+Vec3 Parser::ParseVector(std::string_view what) { return ParseNum(what).V3(); }
+
+std::string Parser::ParseString(std::string_view what) {
+    // A string primary only: no look-ahead for operators, so `#include "x.inc"` does not run
+    // the directive that follows it before the include.
+    Token t = Next();
+    if (t.kind == TokKind::String) return t.text;
+    if (t.kind == TokKind::Identifier) {
+        Value *v = Lookup(t.text);
+        if (v && v->Kind() == VKind::String) return std::get<std::string>(v->d);
+        if (!v) {
+            Unget(t);
+            ExprParser e(*this);
+            Value r = e.Ternary();
+            if (r.Kind() == VKind::String) return std::get<std::string>(r.d);
+            Fail(t, "expected " + std::string(what) + ", got " + r.KindName());
+        }
+        Fail(t, "expected " + std::string(what) + ", got " + v->KindName());
+    }
+    Fail(t, "expected " + std::string(what) + ", got '" + t.text + "'");
+}
+
+bool Parser::ParseBool() {
+    // `flag`, `flag on`, `flag false`, `flag 0`: an expression follows only if it starts like one.
+    Token t = Peek();
+    if (t.kind == TokKind::Number || t.IsPunct("(") || t.IsPunct("!") || t.IsWord("on") ||
+        t.IsWord("off") || t.IsWord("true") || t.IsWord("false") || t.IsWord("yes") ||
+        t.IsWord("no"))
+        return std::fabs(ParseFloat("a boolean")) > 1e-10;
+    if (t.kind == TokKind::Identifier) {
+        Value *v = Lookup(t.text);
+        if (v && v->Kind() == VKind::Num) return std::fabs(ParseFloat("a boolean")) > 1e-10;
+    }
+    return true;
+}
+
+Num Parser::ParseColor() {
+    Token t = Next();
+    Num c;
+    c.n = 5;
+    c.color = true;
+    auto fromExpr = [&](int comps, bool srgb, bool hasF, bool hasT) {
+        Num v = ParseNum("a colour");
+        Num r;
+        r.n = 5;
+        r.color = true;
+        if (v.n == 1) {
+            for (int i = 0; i < comps; ++i) r.c[i] = v.c[0];
+        } else {
+            for (int i = 0; i < comps && i < 5; ++i) r.c[i] = v.At(i);
+        }
+        if (!hasF && hasT) {  // rgbt: the 4th number is transmit
+            r.c[4] = r.c[3];
+            r.c[3] = 0;
+        } else if (!hasF && !hasT && !v.color) {
+            r.c[3] = r.c[4] = 0;
+        }
+        if (v.color && comps == 3) {
+            r.c[3] = v.c[3];
+            r.c[4] = v.c[4];
+        }
+        if (srgb)
+            for (int i = 0; i < 3; ++i) r.c[i] = SrgbToLinear(r.c[i]);
+        return r;
+    };
+    bool keyword = t.IsWord("color") || t.IsWord("colour");
+    if (keyword) t = Next();
+    if (t.IsWord("rgb")) c = fromExpr(3, false, false, false);
+    else if (t.IsWord("rgbf")) c = fromExpr(4, false, true, false);
+    else if (t.IsWord("rgbt")) c = fromExpr(4, false, false, true);
+    else if (t.IsWord("rgbft")) c = fromExpr(5, false, true, true);
+    else if (t.IsWord("srgb")) c = fromExpr(3, true, false, false);
+    else if (t.IsWord("srgbf")) c = fromExpr(4, true, true, false);
+    else if (t.IsWord("srgbt")) c = fromExpr(4, true, false, true);
+    else if (t.IsWord("srgbft")) c = fromExpr(5, true, true, true);
+    else if (t.IsWord("red") || t.IsWord("green") || t.IsWord("blue") || t.IsWord("filter") ||
+             t.IsWord("transmit") || t.IsWord("gray") || t.IsWord("grey")) {
+        Unget(t);  // the component keywords below
+    } else {
+        Unget(t);
+        Num v = ParseNum("a colour");
+        if (v.color) {
+            c = v;
+        } else {
+            for (int i = 0; i < 5; ++i) c.c[i] = v.n == 1 ? (i < 3 ? v.c[0] : 0) : v.At(i);
+        }
+    }
+    // Old-style component keywords may follow: color red 1 green 0.5 filter 0.2 ...
+    while (true) {
+        Token k = Peek();
+        int idx = k.IsWord("red") ? 0 : k.IsWord("green") ? 1 : k.IsWord("blue") ? 2
+                  : k.IsWord("filter") ? 3 : k.IsWord("transmit") ? 4 : -1;
+        if (k.IsWord("gray") || k.IsWord("grey")) {
+            Next();
+            double g = ParseFloat("a grey level");
+            c.c[0] = c.c[1] = c.c[2] = g;
+            continue;
+        }
+        if (idx < 0 || !keyword) break;
+        Next();
+        c.c[idx] = ParseFloat("a colour component");
+    }
+    c.color = true;
+    c.n = 5;
+    return c;
+}
+
+std::shared_ptr<FunctionDef> Parser::ParseFunctionBody(std::vector<std::string> params, Token at) {
+    auto fn = std::make_shared<FunctionDef>();
+    fn->params = params.empty() ? std::vector<std::string>{"x", "y", "z"} : std::move(params);
+    ExpectPunct("{", "opening the function body");
+    int depth = 0;
+    while (true) {
+        Token t = Next();
+        if (t.kind == TokKind::End) Fail(at, "the function body is not closed by '}'");
+        if (t.IsPunct("{")) ++depth;
+        if (t.IsPunct("}")) {
+            if (depth == 0) break;
+            --depth;
+        }
+        if (t.kind == TokKind::Identifier &&
+            std::find(fn->params.begin(), fn->params.end(), t.text) == fn->params.end()) {
+            // Declared floats and vector components are values when the function is declared.
+            Value *v = Lookup(t.text);
+            if (v && v->Kind() == VKind::Array && Peek().IsPunct("[")) {
+                Unget(t);
+                Num n = ParseNum("an array element");
+                t.kind = TokKind::Number;
+                t.number = n.c[0];
+                t.text = FormatNumber(n.c[0]);
+            } else if (v && v->Kind() == VKind::Num) {
+                Num n = std::get<Num>(v->d);
+                double value = n.c[0];
+                if (n.n > 1 || n.color) {
+                    if (!Peek().IsPunct(".")) Fail(t, t.text + " is a vector; a function needs a float (use ." "x/.y/.z)");
+                    Next();
+                    Token m = ExpectIdentifier("a component name");
+                    static const std::pair<const char *, int> kMembers[] = {
+                        {"x", 0}, {"y", 1}, {"z", 2}, {"t", 3}, {"u", 0}, {"v", 1}, {"red", 0},
+                        {"green", 1}, {"blue", 2}, {"filter", 3}, {"transmit", 4}};
+                    int idx = -1;
+                    for (auto &[name, i] : kMembers)
+                        if (m.text == name) idx = i;
+                    if (idx < 0) Fail(m, "unknown component ." + m.text);
+                    value = n.At(idx);
+                }
+                t.kind = TokKind::Number;
+                t.number = value;
+                t.text = FormatNumber(value);
+            } else if (t.text == "clock" || t.text == "image_width" || t.text == "image_height") {
+                double value = t.text == "clock" ? opt_.clock : t.text == "image_width" ? opt_.width : opt_.height;
+                t.kind = TokKind::Number;
+                t.number = value;
+                t.text = FormatNumber(value);
+            }
+        }
+        fn->body.push_back(std::move(t));
+    }
+    return fn;
+}
+
+Value Parser::ParseArrayDecl(const Token &kw) {
+    auto a = std::make_shared<Array>();
+    while (AcceptPunct("[")) {
+        double n = ParseFloat("an array size");
+        ExpectPunct("]", "closing the array size");
+        if (n < 1 || n > 1e7) Fail(kw, "array size " + FormatNumber(n) + " out of range [1, 1e7]");
+        a->dims.push_back(int(n));
+    }
+    if (a->dims.empty()) Fail(kw, "expected '[' and a size after array");
+    size_t total = 1;
+    for (int d : a->dims) {
+        total *= size_t(d);
+        if (total > 10'000'000) Fail(kw, "array larger than 10 million elements");
+    }
+    a->items.resize(total);
+    if (Peek().IsPunct("{")) {
+        // Nested initialisers, one brace level per dimension.
+        size_t flat = 0;
+        std::function<void(size_t)> level = [&](size_t k) {
+            ExpectPunct("{", "opening an array initialiser");
+            for (int i = 0; i < a->dims[k]; ++i) {
+                if (k + 1 < a->dims.size()) {
+                    level(k + 1);
+                } else {
+                    Token at = Peek();
+                    a->items[flat++] = ParseRValue(at);
+                }
+                if (i + 1 < a->dims[k]) ExpectPunct(",", "between array elements");
+            }
+            AcceptPunct(",");
+            ExpectPunct("}", "closing the array initialiser (too many elements?)");
+        };
+        level(0);
+    }
+    Value v;
+    v.d = a;
+    return v;
+}
+
+Value Parser::ParseRValue(const Token &start) {
+    Token t = Peek();
+    (void)start;
+    if (t.kind == TokKind::Identifier) {
+        const std::string &w = t.text;
+        if (IsObjectStart(t)) {
+            Next();
+            Value v;
+            v.d = ParseObject(t);
+            return v;
+        }
+        if (w == "texture" || w == "pigment" || w == "finish" || w == "material") {
+            Next();
+            Value v;
+            v.part = w == "pigment" ? Value::TexPart::Pigment
+                     : w == "finish" ? Value::TexPart::Finish
+                                     : Value::TexPart::Texture;
+            v.d = ParseTextureBlock(t, std::nullopt);
+            return v;
+        }
+        if (w == "camera") {
+            Next();
+            Value v;
+            v.d = ParseCamera(t);
+            return v;
+        }
+        if (w == "transform") {
+            Next();
+            Value v;
+            v.d = ParseTransformBlock(t);
+            return v;
+        }
+        if (w == "array") {
+            Next();
+            return ParseArrayDecl(t);
+        }
+        if (w == "function") {
+            Next();
+            std::vector<std::string> params;
+            if (AcceptPunct("(")) {
+                while (true) {
+                    Token p = ExpectIdentifier("a parameter name");
+                    params.push_back(p.text);
+                    if (AcceptPunct(")")) break;
+                    ExpectPunct(",", "between parameters");
+                }
+            }
+            Value v;
+            v.d = ParseFunctionBody(params, t);
+            return v;
+        }
+        if (w == "color_map" || w == "colour_map" || w == "normal" || w == "interior" ||
+            w == "media" || w == "fog" || w == "rainbow" || w == "sky_sphere" ||
+            w == "density" || w == "pigment_map" || w == "normal_map" || w == "slope_map" ||
+            w == "texture_map" || w == "density_map" || w == "interior_texture" ||
+            w == "spline" || w == "photons" || w == "radiosity") {
+            Next();
+            ExpectPunct("{", "after " + w);
+            Value v;
+            if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
+                // [value colour] entries; pigment maps contribute their pigments' colours.
+                ColorMap map;
+                while (!AcceptPunct("}")) {
+                    Token e = Next();
+                    if (!e.IsPunct("[")) {
+                        if (e.kind == TokKind::Identifier) {
+                            Value *id = Lookup(e.text);
+                            if (id && id->Kind() == VKind::ColorMap) {
+                                map = std::get<ColorMap>(id->d);
+                                continue;
+                            }
+                        }
+                        Fail(e, "expected '[' in " + w);
+                    }
+                    double at = ParseFloat("a map value");
+                    AcceptPunct(",");
+                    Num c;
+                    if (w == "pigment_map") {
+                        Token pk = Peek();
+                        Texture tex = ParseTextureBlock(pk, std::nullopt);
+                        c = Num::Vec(tex.m.color.r, tex.m.color.g, tex.m.color.b);
+                        c.n = 5;
+                        c.color = true;
+                        c.c[3] = tex.filter;
+                        c.c[4] = tex.transmit;
+                    } else {
+                        c = ParseColor();
+                    }
+                    // Old maps give two colours per entry: [a, b colour c colour d].
+                    if (AcceptPunct(",") || Peek().kind == TokKind::Number) {
+                        ParseFloat("a map value");
+                        map.entries.push_back({at, c});
+                        c = ParseColor();
+                    }
+                    ExpectPunct("]", "closing the map entry");
+                    map.entries.push_back({at, c});
+                }
+                v.d = map;
+                return v;
+            }
+            int depth = 0;
+            while (true) {
+                Token b = Next();
+                if (b.kind == TokKind::End) Fail(t, w + " block not closed");
+                if (b.IsPunct("{")) ++depth;
+                if (b.IsPunct("}") && depth-- == 0) break;
+            }
+            v.d = Opaque{w};
+            return v;
+        }
+        if (Value *id = Lookup(w)) {
+            VKind k = id->Kind();
+            if (k != VKind::Num && k != VKind::String && k != VKind::Array &&
+                k != VKind::Function) {
+                Next();
+                return *id;
+            }
+            // Arrays and their elements (of any kind) go through the expression parser, so
+            // that A[i] * 2 works and an element holding an object comes back as one.
+        }
+    }
+    return ParseExpr();
+}
+
+}  // namespace zs::pov

@@ -1,0 +1,213 @@
+// Internals of the SDL importer, shared by sdl_stream.cpp (token stream and directives),
+// sdl_expr.cpp (expressions) and sdl_scene.cpp (objects, textures, camera, lights).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "importers/pov/pov_importer.h"
+#include "importers/pov/sdl_function.h"
+#include "importers/pov/sdl_lexer.h"
+
+namespace zs::pov {
+
+// ---- values ----------------------------------------------------------------------------------
+
+// Floats, vectors (2 to 5 components) and colours share POV-Ray's 5-component representation:
+// a float used where a vector is expected is promoted to every component.
+struct Num {
+    int n = 1;  // 1 = float, 2..5 = vector
+    bool color = false;  // r g b filter transmit
+    double c[5] = {0, 0, 0, 0, 0};
+    static Num Float(double v) {
+        Num r;
+        r.c[0] = v;
+        return r;
+    }
+    static Num Vec(double x, double y, double z) {
+        Num r;
+        r.n = 3;
+        r.c[0] = x, r.c[1] = y, r.c[2] = z;
+        return r;
+    }
+    double At(int i) const { return n == 1 ? c[0] : (i < n ? c[i] : 0.0); }
+    Vec3 V3() const { return {At(0), At(1), At(2)}; }
+};
+
+// Appearance: what the native Material holds, plus what the importer had to approximate.
+struct Texture {
+    Material m;
+    double filter = 0, transmit = 0;
+    std::vector<std::string> approximations;  // "pattern pigment 'granite' (average colour)"
+};
+
+struct ObjectVal;
+struct Array;
+struct Value;
+
+struct CameraVal {
+    CameraDesc desc;
+    std::vector<TransformOp> transforms;
+};
+
+struct MacroDef {
+    std::string name;
+    std::vector<std::string> params;
+    int file = -1;             // the token vector it lives in
+    size_t begin = 0, end = 0;  // body tokens [begin, end), end at its #end
+    Token where;
+};
+
+// A colour map: entries (value, colour); a pigment map's entries hold pigments' colours.
+struct ColorMap {
+    std::vector<std::pair<double, Num>> entries;
+};
+
+struct Opaque {  // a block the importer reads but does not model (normal, interior, media, ...)
+    std::string kind;
+};
+
+using ValueData =
+    std::variant<std::monostate, Num, std::string, std::shared_ptr<Array>,
+                 std::shared_ptr<ObjectVal>, Texture, CameraVal, std::shared_ptr<FunctionDef>,
+                 std::vector<TransformOp>, ColorMap, Opaque, std::shared_ptr<MacroDef>>;
+
+enum class VKind { None, Num, String, Array, Object, Texture, Camera, Function, Transform,
+                   ColorMap, Opaque, Macro };
+
+struct Value {
+    ValueData d;
+    // Texture values also say which part they came from, so `pigment { P }` can take a
+    // pigment identifier and `finish { F }` a finish identifier.
+    enum class TexPart { Texture, Pigment, Finish };
+    TexPart part = TexPart::Texture;
+    VKind Kind() const { return VKind(d.index()); }
+    const char *KindName() const;
+};
+
+struct Array {
+    std::vector<int> dims;
+    std::vector<std::optional<Value>> items;  // row-major
+};
+
+// An object under construction: the desc plus what POV-Ray keeps beside it.
+struct ObjectVal {
+    ObjectDesc desc;
+    std::optional<Texture> texture;  // the object's own texture, if any
+    bool isLight = false;
+    LightDesc light;
+    std::vector<LightDesc> lights;  // light sources inside a CSG
+    bool hadTextureBlock = false;   // a second texture { } layers on top
+};
+
+// ---- the parser ------------------------------------------------------------------------------
+
+class Parser {
+  public:
+    Parser(const PovImportOptions &opt, PovImportResult &result);
+    void ParseFile(const std::string &path);
+    void ParseText(std::string_view text, const std::string &name);
+
+    // ---- token stream (sdl_stream.cpp) ----
+    Token Next();        // the next token after directives and macro calls
+    Token Peek();
+    void Unget(Token t);
+    bool AcceptPunct(std::string_view p);
+    bool AcceptWord(std::string_view w);
+    void ExpectPunct(std::string_view p, std::string_view what);
+    Token ExpectIdentifier(std::string_view what);
+    [[noreturn]] void Fail(const Token &at, const std::string &message) const;
+    void Warn(const Token &at, const std::string &message);
+    FileLoc Loc(const Token &t) const;
+
+    // ---- symbols ----
+    Value *Lookup(const std::string &name);
+    void Declare(const std::string &name, Value v, bool local, const Token &at);
+
+    // ---- expressions (sdl_expr.cpp) ----
+    Value ParseExpr();                 // float / vector / colour / string
+    Num ParseNum(std::string_view what);
+    double ParseFloat(std::string_view what = "a float");
+    Vec3 ParseVector(std::string_view what = "a vector");
+    Num ParseColor();                  // after `color`, `rgb`..., or an expression
+    std::string ParseString(std::string_view what = "a string");
+    bool ParseBool();                  // optional boolean after a flag keyword
+    Value ParseRValue(const Token &start);  // what #declare and macro arguments accept
+    std::shared_ptr<FunctionDef> ParseFunctionBody(std::vector<std::string> params, Token at);
+
+    // ---- scene (sdl_scene.cpp) ----
+    bool IsObjectStart(const Token &t);
+    std::shared_ptr<ObjectVal> ParseObject(const Token &start);
+    Texture ParseTextureBlock(const Token &kw, std::optional<Texture> base);
+    Texture DefaultTexture() const { return defaultTexture_; }
+    void ParseTopLevel(const Token &t);
+    CameraVal ParseCamera(const Token &kw);
+    std::vector<TransformOp> ParseTransformBlock(const Token &kw);
+    bool ParseTransformModifier(const Token &t, std::vector<TransformOp> &ops);
+    void AddObject(const ObjectVal &o, const Token &at);
+    void Finish();
+
+    const PovImportOptions &opt_;
+    PovImportResult &result_;
+    SceneDesc &scene_;
+
+  private:
+    friend class ExprParser;
+    struct Cond {
+        enum class Kind { If, Else, While, For, Switch, Case } kind;
+        size_t condPos = 0;  // While: where the condition starts; For: the body start
+        std::string forVar;
+        double forEnd = 0, forStep = 1;
+        long long iterations = 0;
+        double switchValue = 0;
+        bool matched = false;
+        Token where;
+    };
+    struct Frame {
+        int file = -1;
+        size_t pos = 0, end = 0;
+        bool isMacro = false, isInclude = false, ownsScope = false;
+        Token caller;             // the #include or the macro call that opened it
+        std::string macroName;
+        std::vector<Cond> conds;
+    };
+    struct File {
+        std::string path;
+        std::vector<Token> tokens;
+    };
+
+    const Token &RawNext();  // without directives or macros
+    bool HandleDirective(const Token &t);
+    void SkipToBranchEnd(const Token &from, bool stopAtElse, std::string *found);
+    void IncludeFile(const Token &at, const std::string &name);
+    void CallMacro(const Token &nameTok, const MacroDef &m);
+    void EndDirective(const Token &t);
+    std::string ResolveInclude(const Token &at, const std::string &name);
+    void PopFrame();
+    void ParseDeclare(const Token &t, bool local);
+    void ParseDefault(const Token &t);
+    Value ParseArrayDecl(const Token &kw);
+    std::string Chain() const;
+    int AddFile(const std::string &path, std::string_view text, const Token *from);
+
+    std::vector<File> files_;
+    std::vector<Frame> frames_;
+    std::vector<Token> pushback_;
+    std::vector<std::map<std::string, Value>> scopes_;
+    long long tokensRead_ = 0;
+    int macroDepth_ = 0;
+    Texture defaultTexture_;
+    std::vector<std::string> libraryPaths_;
+    bool sawCamera_ = false;
+    friend struct SceneBuilder;
+};
+
+// Helpers shared across the parser's files.
+std::string FormatNumber(double v);
+bool IsReservedWord(std::string_view w);
+
+}  // namespace zs::pov

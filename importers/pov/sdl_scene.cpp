@@ -1,0 +1,1388 @@
+// The scene builder: object blocks, textures, the camera, lights and global settings turned into
+// the scene model. Geometry is exact or an error; appearance the native model cannot express is
+// approximated with one note per place (the pigment's average colour stands in).
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/expr/expr.h"
+#include "core/render/camera.h"
+#include "importers/pov/sdl_parser.h"
+
+namespace zs::pov {
+
+namespace {
+
+const std::set<std::string> kObjects = {
+    "sphere", "box", "plane", "cylinder", "cone", "torus", "quadric", "cubic", "quartic",
+    "poly", "polynomial", "blob", "superellipsoid", "isosurface", "union", "merge",
+    "intersection", "difference", "object", "light_source"};
+const std::set<std::string> kUnsupportedObjects = {
+    "mesh", "mesh2", "text", "lathe", "sor", "prism", "height_field", "julia_fractal",
+    "parametric", "sphere_sweep", "bicubic_patch", "disc", "triangle", "smooth_triangle",
+    "polygon", "ovus", "lemon", "fractal"};
+const std::set<std::string> kPatterns = {
+    "agate", "aoi", "average", "boxed", "brick", "bozo", "bumps", "cells", "checker",
+    "crackle", "cubic", "cylindrical", "density_file", "dents", "facets", "function",
+    "gradient", "granite", "hexagon", "image_map", "image_pattern", "julia", "leopard",
+    "magnet", "mandel", "marble", "object", "onion", "pavement", "pigment_pattern", "planar",
+    "quilted", "radial", "ripples", "slope", "spherical", "spiral1", "spiral2", "spotted",
+    "square", "tiling", "triangular", "waves", "wood", "wrinkles", "uv_mapping", "projection"};
+
+TransformOp MakeOp(TransformOp::Kind k, Vec3 v) {
+    TransformOp op;
+    op.kind = k;
+    op.v = v;
+    return op;
+}
+
+TransformOp MatrixOp(const Transform &t) {
+    TransformOp op;
+    op.kind = TransformOp::Kind::Matrix;
+    const Matrix4 &m = t.GetMatrix();
+    for (int col = 0; col < 3; ++col)
+        for (int row = 0; row < 3; ++row) op.m[col * 3 + row] = m.m[row][col];
+    op.m[9] = m.m[0][3];
+    op.m[10] = m.m[1][3];
+    op.m[11] = m.m[2][3];
+    return op;
+}
+
+// The ops that undo `ops`: POV-Ray's `transform { ... inverse }` and the space a later
+// clipped_by/bounded_by object is written in.
+std::vector<TransformOp> InverseOps(const std::vector<TransformOp> &ops) {
+    std::vector<TransformOp> inv;
+    for (size_t i = ops.size(); i-- > 0;) {
+        const TransformOp &op = ops[i];
+        switch (op.kind) {
+            case TransformOp::Kind::Translate:
+                inv.push_back(MakeOp(op.kind, -op.v));
+                break;
+            case TransformOp::Kind::Scale:
+                inv.push_back(MakeOp(op.kind, {1 / op.v.x, 1 / op.v.y, 1 / op.v.z}));
+                break;
+            case TransformOp::Kind::Rotate:
+                // rotate <a,b,c> is x, then y, then z: undo z, then y, then x.
+                inv.push_back(MakeOp(op.kind, {0, 0, -op.v.z}));
+                inv.push_back(MakeOp(op.kind, {0, -op.v.y, 0}));
+                inv.push_back(MakeOp(op.kind, {-op.v.x, 0, 0}));
+                break;
+            case TransformOp::Kind::Matrix:
+                inv.push_back(MatrixOp(Transform::FromPovMatrix(op.m.data()).Inverse()));
+                break;
+        }
+    }
+    return inv;
+}
+
+// Average of a piecewise-linear colour map over [0, 1] (constant beyond its ends).
+Num MapAverage(const ColorMap &map) {
+    Num avg;
+    avg.n = 5;
+    avg.color = true;
+    if (map.entries.empty()) {
+        for (int i = 0; i < 3; ++i) avg.c[i] = 0.5;
+        return avg;
+    }
+    auto e = map.entries;
+    std::stable_sort(e.begin(), e.end(), [](auto &a, auto &b) { return a.first < b.first; });
+    double prev = 0;
+    Num last = e.front().second;
+    for (size_t i = 0; i <= e.size(); ++i) {
+        double at = i < e.size() ? std::clamp(e[i].first, 0.0, 1.0) : 1.0;
+        const Num &c = i < e.size() ? e[i].second : e.back().second;
+        double w = at - prev;
+        for (int k = 0; k < 5; ++k) avg.c[k] += w * 0.5 * (last.c[k] + c.c[k]);
+        prev = at;
+        last = c;
+    }
+    return avg;
+}
+
+}  // namespace
+
+// Object, texture and scene parsing, as members of Parser.
+
+bool Parser::IsObjectStart(const Token &t) {
+    return t.kind == TokKind::Identifier &&
+           (kObjects.count(t.text) || kUnsupportedObjects.count(t.text));
+}
+
+// ---- textures ----------------------------------------------------------------------------------
+
+namespace {
+void SetColor(Texture &tex, const Num &c) {
+    tex.m.color = {c.c[0], c.c[1], c.c[2]};
+    tex.filter = c.c[3];
+    tex.transmit = c.c[4];
+}
+}  // namespace
+
+struct SceneBuilder {
+    Parser &p;
+
+    void Note(Texture &tex, const Token &at, const std::string &what) {
+        tex.approximations.push_back(p.Loc(at).ToString() + ": " + what);
+    }
+
+    // pigment { ... } contents up to `close` ("}" or "]"), which is consumed.
+    void PigmentContents(Texture &tex, const Token &kw, const char *close) {
+        Token t = p.Peek();
+        if (t.kind == TokKind::Identifier) {
+            Value *v = p.Lookup(t.text);
+            if (v && v->Kind() == VKind::Texture) {
+                p.Next();
+                const Texture &src = std::get<Texture>(v->d);
+                tex.m.color = src.m.color;
+                tex.filter = src.filter;
+                tex.transmit = src.transmit;
+                for (auto &a : src.approximations) tex.approximations.push_back(a);
+            } else if (kPatterns.count(t.text)) {
+                Pattern(tex, close);
+                return;
+            } else if (v && v->Kind() == VKind::ColorMap) {
+                Pattern(tex, close);
+                return;
+            }
+        }
+        if (!p.Peek().IsPunct(close) && !IsPigmentModifier(p.Peek())) {
+            Token c = p.Peek();
+            if (!(c.kind == TokKind::Identifier && kPatterns.count(c.text))) SetColor(tex, p.ParseColor());
+        }
+        // Modifiers of a solid pigment (transforms, quick_color, ...) do not change it.
+        int depth = 0;
+        while (true) {
+            Token m = p.Next();
+            if (m.kind == TokKind::End) p.Fail(kw, "pigment not closed");
+            if (depth == 0 && m.IsPunct(close)) return;
+            if (m.IsPunct("{")) ++depth;
+            if (m.IsPunct("}")) --depth;
+            if (depth == 0 && m.kind == TokKind::Identifier && kPatterns.count(m.text)) {
+                p.Unget(m);
+                Pattern(tex, close);
+                return;
+            }
+        }
+    }
+    bool IsPigmentModifier(const Token &t) {
+        static const std::set<std::string> k = {"translate", "rotate", "scale", "matrix",
+                                                "transform", "quick_color", "quick_colour",
+                                                "turbulence", "warp"};
+        return t.kind == TokKind::Identifier && k.count(t.text);
+    }
+
+    // A pattern pigment: every colour it names, averaged (colour maps by their integral).
+    void Pattern(Texture &tex, const char *close) {
+        Token kw = p.Next();
+        std::vector<Num> colors;
+        std::vector<Num> maps;
+        int depth = 0;
+        while (true) {
+            Token t = p.Next();
+            if (t.kind == TokKind::End) p.Fail(kw, "pigment not closed");
+            if (depth == 0 && t.IsPunct(close)) break;
+            if (t.IsPunct("{")) {
+                ++depth;
+                continue;
+            }
+            if (t.IsPunct("}")) {
+                --depth;
+                continue;
+            }
+            if (t.kind != TokKind::Identifier) continue;
+            const std::string &w = t.text;
+            if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 || w.rfind("srgb", 0) == 0) {
+                p.Unget(t);
+                colors.push_back(p.ParseColor());
+            } else if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
+                p.Unget(t);
+                Token at = p.Peek();
+                Value v = p.ParseRValue(at);
+                if (v.Kind() == VKind::ColorMap) maps.push_back(MapAverage(std::get<ColorMap>(v.d)));
+            } else if (w == "pigment") {
+                Texture sub = p.DefaultTexture();
+                p.ExpectPunct("{", "after pigment");
+                PigmentContents(sub, t, "}");
+                Num c;
+                c.n = 5;
+                c.color = true;
+                c.c[0] = sub.m.color.r, c.c[1] = sub.m.color.g, c.c[2] = sub.m.color.b;
+                c.c[3] = sub.filter, c.c[4] = sub.transmit;
+                colors.push_back(c);
+            } else if (Value *v = p.Lookup(w)) {
+                if (v->Kind() == VKind::ColorMap) maps.push_back(MapAverage(std::get<ColorMap>(v->d)));
+                else if (v->Kind() == VKind::Num && std::get<Num>(v->d).color) colors.push_back(std::get<Num>(v->d));
+                else if (v->Kind() == VKind::Texture) {
+                    const Texture &s = std::get<Texture>(v->d);
+                    Num c;
+                    c.n = 5;
+                    c.color = true;
+                    c.c[0] = s.m.color.r, c.c[1] = s.m.color.g, c.c[2] = s.m.color.b;
+                    colors.push_back(c);
+                }
+            }
+        }
+        Num avg;
+        avg.n = 5;
+        std::vector<Num> &src = maps.empty() ? colors : maps;
+        if (src.empty()) {
+            for (int i = 0; i < 3; ++i) avg.c[i] = 0.5;  // POV-Ray's default map is grey
+        } else {
+            for (const Num &c : src)
+                for (int i = 0; i < 5; ++i) avg.c[i] += c.c[i] / double(src.size());
+        }
+        SetColor(tex, avg);
+        Note(tex, kw, "pattern pigment '" + kw.text + "' drawn in its average colour");
+    }
+
+    void FinishContents(Texture &tex, const Token &kw) {
+        Material &m = tex.m;
+        Token first = p.Peek();
+        if (first.kind == TokKind::Identifier) {
+            Value *v = p.Lookup(first.text);
+            if (v && v->Kind() == VKind::Texture) {
+                p.Next();
+                const Texture &src = std::get<Texture>(v->d);
+                RGB keep = m.color;
+                m = src.m;
+                m.color = keep;
+            }
+        }
+        while (true) {
+            Token t = p.Next();
+            if (t.IsPunct("}")) return;
+            if (t.kind == TokKind::End) p.Fail(kw, "finish not closed");
+            const std::string &w = t.text;
+            auto value = [&]() {
+                p.AcceptWord("albedo");
+                Num n = p.ParseNum("a finish value");
+                if (n.n > 1 || n.color) {
+                    if (n.c[0] != n.c[1] || n.c[1] != n.c[2])
+                        Note(tex, t, w + " as a colour (its mean is used)");
+                    return (n.c[0] + n.c[1] + n.c[2]) / 3;
+                }
+                return n.c[0];
+            };
+            if (w == "ambient") m.ambient = value();
+            else if (w == "diffuse") {
+                m.diffuse = value();
+                if (p.AcceptPunct(",")) {
+                    double back = p.ParseFloat("the backside diffuse");
+                    if (back != 0) Note(tex, t, "backside diffuse");
+                }
+            } else if (w == "brilliance") m.brilliance = value();
+            else if (w == "phong") m.phong = value();
+            else if (w == "phong_size") m.phongSize = value();
+            else if (w == "specular") m.specular = value();
+            else if (w == "roughness") m.roughness = value();
+            else if (w == "reflection") {
+                if (p.AcceptPunct("{")) {
+                    Num n = p.ParseNum("a reflection value");
+                    double r = (n.c[0] + n.At(1) + n.At(2)) / (n.n > 1 || n.color ? 3 : 1);
+                    if (n.n == 1) r = n.c[0];
+                    m.reflection = r;
+                    bool extra = false;
+                    int depth = 0;
+                    while (true) {
+                        Token x = p.Next();
+                        if (x.kind == TokKind::End) p.Fail(t, "reflection not closed");
+                        if (x.IsPunct("{")) ++depth;
+                        if (x.IsPunct("}") && depth-- == 0) break;
+                        extra = true;
+                    }
+                    if (extra) Note(tex, t, "reflection { } options (variable reflection, fresnel, metallic)");
+                } else {
+                    m.reflection = value();
+                }
+            } else if (w == "emission") {
+                if (value() != 0) Note(tex, t, "emission");
+            } else if (w == "metallic" || w == "crand" || w == "conserve_energy" ||
+                       w == "fresnel") {
+                if (w != "conserve_energy") Note(tex, t, w);
+                Token n = p.Peek();
+                if (n.kind == TokKind::Number) p.ParseFloat();
+            } else if (w == "irid" || w == "subsurface") {
+                Note(tex, t, w);
+                p.ExpectPunct("{", "after " + w);
+                int depth = 0;
+                while (true) {
+                    Token x = p.Next();
+                    if (x.kind == TokKind::End) p.Fail(t, w + " not closed");
+                    if (x.IsPunct("{")) ++depth;
+                    if (x.IsPunct("}") && depth-- == 0) break;
+                }
+            } else {
+                p.Fail(t, "unexpected '" + w + "' in finish (expected ambient, diffuse, "
+                          "brilliance, phong, phong_size, specular, roughness, reflection, ...)");
+            }
+        }
+    }
+
+    void SkipBlock(const Token &kw) {
+        p.ExpectPunct("{", "after " + kw.text);
+        int depth = 0;
+        while (true) {
+            Token x = p.Next();
+            if (x.kind == TokKind::End) p.Fail(kw, kw.text + " block not closed");
+            if (x.IsPunct("{")) ++depth;
+            if (x.IsPunct("}") && depth-- == 0) return;
+        }
+    }
+
+    void TextureContents(Texture &tex, const Token &kw) {
+        Token first = p.Peek();
+        if (first.kind == TokKind::Identifier) {
+            Value *v = p.Lookup(first.text);
+            if (v && v->Kind() == VKind::Texture) {
+                p.Next();
+                tex = std::get<Texture>(v->d);
+            } else if (kPatterns.count(first.text) || first.text == "material_map") {
+                // texture { checker texture {A} texture {B} } and texture maps: the first
+                // texture stands in.
+                Note(tex, first, "patterned texture '" + first.text + "' (its first texture is used)");
+                bool got = false;
+                int depth = 0;
+                while (true) {
+                    Token x = p.Next();
+                    if (x.kind == TokKind::End) p.Fail(kw, "texture not closed");
+                    if (x.IsWord("texture") && !got) {
+                        tex = ParseBlock(x, tex);
+                        got = true;
+                        continue;
+                    }
+                    if (x.IsPunct("{")) ++depth;
+                    if (x.IsPunct("}") && depth-- == 0) return;
+                }
+            }
+        }
+        while (true) {
+            Token t = p.Next();
+            if (t.IsPunct("}")) return;
+            if (t.kind == TokKind::End) p.Fail(kw, "texture not closed");
+            if (t.IsWord("pigment")) {
+                p.ExpectPunct("{", "after pigment");
+                PigmentContents(tex, t, "}");
+            } else if (t.IsWord("finish")) {
+                p.ExpectPunct("{", "after finish");
+                FinishContents(tex, t);
+            } else if (t.IsWord("normal")) {
+                Note(tex, t, "normal { } (bump pattern)");
+                SkipBlock(t);
+            } else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
+                // A texture's transform moves its pattern only.
+            } else {
+                p.Fail(t, "unexpected '" + t.text + "' in texture (expected pigment, finish, "
+                          "normal or a transform)");
+            }
+        }
+    }
+
+    Texture ParseBlock(const Token &kw, std::optional<Texture> base) {
+        Texture tex = base ? *base : p.DefaultTexture();
+        p.ExpectPunct("{", "after " + kw.text);
+        if (kw.IsWord("pigment")) {
+            PigmentContents(tex, kw, "}");
+        } else if (kw.IsWord("finish")) {
+            FinishContents(tex, kw);
+        } else if (kw.IsWord("texture")) {
+            TextureContents(tex, kw);
+        } else if (kw.IsWord("material")) {
+            Token first = p.Peek();
+            if (first.kind == TokKind::Identifier) {
+                Value *v = p.Lookup(first.text);
+                if (v && v->Kind() == VKind::Texture) {
+                    p.Next();
+                    tex = std::get<Texture>(v->d);
+                }
+            }
+            while (true) {
+                Token t = p.Next();
+                if (t.IsPunct("}")) break;
+                if (t.kind == TokKind::End) p.Fail(kw, "material not closed");
+                if (t.IsWord("texture")) tex = ParseBlock(t, tex);
+                else if (t.IsWord("interior")) SkipBlock(t);
+                else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
+                } else p.Fail(t, "unexpected '" + t.text + "' in material");
+            }
+        }
+        return tex;
+    }
+};
+
+Texture Parser::ParseTextureBlock(const Token &kw, std::optional<Texture> base) {
+    return SceneBuilder{*this}.ParseBlock(kw, std::move(base));
+}
+
+void Parser::ParseDefault(const Token &t) {
+    ExpectPunct("{", "after #default");
+    while (true) {
+        Token k = Next();
+        if (k.IsPunct("}")) break;
+        if (k.IsWord("texture") || k.IsWord("pigment") || k.IsWord("finish")) {
+            defaultTexture_ = ParseTextureBlock(k, defaultTexture_);
+        } else if (k.IsWord("normal")) {
+            SceneBuilder{*this}.SkipBlock(k);
+        } else {
+            Fail(k, "unexpected '" + k.text + "' in #default (expected texture, pigment, finish)");
+        }
+    }
+    (void)t;
+}
+
+// ---- transforms --------------------------------------------------------------------------------
+
+bool Parser::ParseTransformModifier(const Token &t, std::vector<TransformOp> &ops) {
+    if (t.kind != TokKind::Identifier) return false;
+    const std::string &w = t.text;
+    if (w == "translate" || w == "rotate" || w == "scale") {
+        TransformOp op;
+        op.loc = Loc(t);
+        op.kind = w == "translate" ? TransformOp::Kind::Translate
+                  : w == "rotate"  ? TransformOp::Kind::Rotate
+                                   : TransformOp::Kind::Scale;
+        Num n = ParseNum("a vector");
+        op.v = n.V3();
+        if (n.n == 1) op.v = {n.c[0], n.c[0], n.c[0]};
+        if (op.kind == TransformOp::Kind::Scale) {
+            for (int i = 0; i < 3; ++i) {
+                if (op.v[i] == 0) {
+                    Warn(t, "scale by 0 replaced by 1 (as POV-Ray does)");
+                    op.v[i] = 1;
+                }
+            }
+        }
+        ops.push_back(op);
+        return true;
+    }
+    if (w == "matrix") {
+        ExpectPunct("<", "after matrix");
+        TransformOp op;
+        op.loc = Loc(t);
+        op.kind = TransformOp::Kind::Matrix;
+        for (int i = 0; i < 12; ++i) {
+            if (i) ExpectPunct(",", "between the 12 matrix values");
+            op.m[i] = ParseFloat("a matrix value");
+        }
+        ExpectPunct(">", "closing the matrix");
+        ops.push_back(op);
+        return true;
+    }
+    if (w == "transform") {
+        Token n = Peek();
+        std::vector<TransformOp> block;
+        if (n.IsPunct("{")) {
+            block = ParseTransformBlock(t);
+        } else {
+            Next();
+            Value *v = Lookup(n.text);
+            if (!v || v->Kind() != VKind::Transform) Fail(n, "expected a transform identifier or '{' after transform");
+            block = std::get<std::vector<TransformOp>>(v->d);
+        }
+        ops.insert(ops.end(), block.begin(), block.end());
+        return true;
+    }
+    return false;
+}
+
+std::vector<TransformOp> Parser::ParseTransformBlock(const Token &kw) {
+    ExpectPunct("{", "after transform");
+    std::vector<TransformOp> ops;
+    bool inverse = false;
+    while (true) {
+        Token t = Next();
+        if (t.IsPunct("}")) break;
+        if (t.kind == TokKind::End) Fail(kw, "transform not closed");
+        if (t.IsWord("inverse")) {
+            inverse = true;
+            continue;
+        }
+        if (t.kind == TokKind::Identifier) {
+            Value *v = Lookup(t.text);
+            if (v && v->Kind() == VKind::Transform) {
+                auto &o = std::get<std::vector<TransformOp>>(v->d);
+                ops.insert(ops.end(), o.begin(), o.end());
+                continue;
+            }
+        }
+        if (!ParseTransformModifier(t, ops))
+            Fail(t, "unexpected '" + t.text + "' in transform (expected translate, rotate, scale, "
+                    "matrix, transform or inverse)");
+    }
+    return inverse ? InverseOps(ops) : ops;
+}
+
+// ---- camera and lights -------------------------------------------------------------------------
+
+CameraVal Parser::ParseCamera(const Token &kw) {
+    ExpectPunct("{", "after camera");
+    CameraVal cam;
+    cam.desc.right = Vec3{1.33, 0, 0};  // POV-Ray's default, not the native square-pixel one
+    cam.desc.loc = Loc(kw);
+    Token first = Peek();
+    if (first.kind == TokKind::Identifier) {
+        Value *v = Lookup(first.text);
+        if (v && v->Kind() == VKind::Camera) {
+            Next();
+            cam = std::get<CameraVal>(v->d);
+        }
+    }
+    while (true) {
+        Token t = Next();
+        if (t.IsPunct("}")) break;
+        if (t.kind == TokKind::End) Fail(kw, "camera not closed");
+        const std::string &w = t.text;
+        CameraDesc &c = cam.desc;
+        if (w == "perspective") c.type = CameraDesc::Type::Perspective;
+        else if (w == "orthographic") c.type = CameraDesc::Type::Orthographic;
+        else if (w == "location") c.location = ParseVector();
+        else if (w == "look_at") c.lookAt = ParseVector();
+        else if (w == "direction") c.direction = ParseVector();
+        else if (w == "right") c.right = ParseVector();
+        else if (w == "up") c.up = ParseVector();
+        else if (w == "sky") c.sky = ParseVector();
+        else if (w == "angle") {
+            AcceptWord("horizontal");
+            if (AcceptWord("vertical")) Fail(t, "angle vertical is POV-Ray 3.8; 3.7 has only the horizontal angle");
+            c.angle = ParseFloat("an angle");
+        } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
+                   w == "panoramic" || w == "cylinder" || w == "spherical" || w == "mesh_camera") {
+            Fail(t, "the " + w + " camera is not modelled (zeroset has perspective and orthographic)");
+        } else if (w == "focal_point" || w == "aperture" || w == "blur_samples" ||
+                   w == "confidence" || w == "variance") {
+            Warn(t, "focal blur (" + w + ") is not modelled; the image is in focus");
+            if (w == "focal_point") ParseVector();
+            else ParseFloat();
+            if (w == "blur_samples" && AcceptPunct(",")) ParseFloat();
+        } else if (w == "normal") {
+            Warn(t, "camera normal { } (ray perturbation) is not modelled");
+            SceneBuilder{*this}.SkipBlock(t);
+        } else if (!ParseTransformModifier(t, cam.transforms)) {
+            Fail(t, "unexpected '" + w + "' in camera (expected location, look_at, angle, right, "
+                    "up, direction, sky, perspective, orthographic or a transform)");
+        }
+    }
+    return cam;
+}
+
+namespace {
+// Cameras with transforms: POV-Ray transforms the finished frame, so build it and move it.
+CameraDesc ResolveCamera(const CameraVal &cam, int width, int height) {
+    if (cam.transforms.empty()) return cam.desc;
+    TransformDesc td;
+    td.ops = cam.transforms;
+    Transform t = td.Compose();
+    Camera built(cam.desc, width, height);
+    CameraDesc out;
+    out.type = cam.desc.type;
+    out.loc = cam.desc.loc;
+    out.location = t.ApplyPoint(built.Location());
+    out.direction = t.ApplyVector(built.Direction());
+    out.right = t.ApplyVector(built.Right());
+    out.up = t.ApplyVector(built.Up());
+    return out;
+}
+}  // namespace
+
+// ---- objects -----------------------------------------------------------------------------------
+
+namespace {
+
+// The y axis from 0 to 1 mapped onto base -> cap: x and z unit vectors perpendicular to it.
+TransformOp AxisFrame(const Vec3 &base, const Vec3 &cap) {
+    Vec3 axis = cap - base;
+    Vec3 a = Normalize(axis);
+    Vec3 helper = std::fabs(a.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0};
+    Vec3 u = Normalize(Cross(helper, a));
+    Vec3 w = Cross(u, a);
+    TransformOp op;
+    op.kind = TransformOp::Kind::Matrix;
+    double v[12] = {u.x, u.y, u.z, axis.x, axis.y, axis.z, w.x, w.y, w.z, base.x, base.y, base.z};
+    std::copy(v, v + 12, op.m.begin());
+    return op;
+}
+
+ObjectDesc PlaneObj(Vec3 n, double d) {
+    ObjectDesc o;
+    o.shape = PlaneDesc{n, d};
+    return o;
+}
+
+// A POV-Ray cylinder or cone: the quadric around y between y = 0 and y = 1 (capped by two
+// planes unless open), in the frame of base -> cap.
+ObjectDesc CappedQuadric(const std::array<double, 10> &coef, const std::string &form, bool open,
+                         const TransformOp &frame) {
+    ObjectDesc q;
+    QuadricDesc qd;
+    qd.coef = coef;
+    qd.form = form;
+    q.shape = qd;
+    CsgDesc slab;
+    slab.op = CsgDesc::Op::Intersection;
+    slab.children.push_back(PlaneObj({0, 1, 0}, 1));   // y < 1
+    slab.children.push_back(PlaneObj({0, -1, 0}, 0));  // y > 0
+    ObjectDesc out;
+    if (open) {
+        ObjectDesc clip;
+        clip.shape = slab;
+        q.clippedBy = std::make_shared<ObjectDesc>(clip);
+        out = q;
+    } else {
+        CsgDesc inter;
+        inter.op = CsgDesc::Op::Intersection;
+        inter.children.push_back(q);
+        for (auto &c : slab.children) inter.children.push_back(c);
+        out.shape = inter;
+    }
+    out.transform.ops.push_back(frame);
+    return out;
+}
+
+}  // namespace
+
+std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
+    const std::string &kind = start.text;
+    if (kUnsupportedObjects.count(kind)) {
+        if (!opt_.skipUnsupported)
+            Fail(start, kind + " is not modelled by zeroset (implicit surfaces, quadrics and CSG "
+                              "only); --skip-unsupported leaves it out and renders the rest");
+        Warn(start, kind + " is not modelled by zeroset: left out (--skip-unsupported)");
+        result_.skipped.push_back(Loc(start).ToString() + ": " + kind);
+        SceneBuilder{*this}.SkipBlock(start);
+        return nullptr;
+    }
+    ExpectPunct("{", "after " + kind);
+    auto o = std::make_shared<ObjectVal>();
+    ObjectDesc &d = o->desc;
+    d.loc = Loc(start);
+    SceneBuilder sb{*this};
+    bool open = false;
+    double r1 = 0, r2 = 0;   // cylinder and cone
+    Vec3 base, cap;
+    std::shared_ptr<FunctionDef> isoFn;  // isosurface
+    Token isoFnTok = start;
+    std::vector<size_t> childOps;  // CSG: transforms given before each child
+
+    // Shape-specific keywords allowed among the modifiers.
+    std::function<bool(const Token &)> extra = [](const Token &) { return false; };
+    std::vector<std::shared_ptr<ObjectVal>> children;
+
+    if (kind == "object") {
+        Token id = Next();
+        std::shared_ptr<ObjectVal> src;
+        if (id.kind == TokKind::Identifier && IsObjectStart(id)) {
+            src = ParseObject(id);
+            if (!src) {
+                // An unsupported object, skipped: skip this wrapper too.
+                int depth = 0;
+                while (true) {
+                    Token x = Next();
+                    if (x.kind == TokKind::End) Fail(start, "object not closed");
+                    if (x.IsPunct("{")) ++depth;
+                    if (x.IsPunct("}") && depth-- == 0) return nullptr;
+                }
+            }
+        } else {
+            Unget(id);
+            Token at = Peek();
+            Value v = ParseExpr();
+            if (v.Kind() != VKind::Object)
+                Fail(at, std::string("expected an object identifier in object { }, got ") + v.KindName());
+            src = std::get<std::shared_ptr<ObjectVal>>(v.d);
+            if (!src) return nullptr;
+        }
+        *o = *src;
+        if (!o->isLight) o->desc.loc = Loc(start);
+    } else if (kind == "light_source") {
+        o->isLight = true;
+        o->light.position = ParseVector("the light's position");
+        o->light.loc = Loc(start);
+        AcceptPunct(",");
+        Num c = ParseColor();
+        o->light.color = {c.c[0], c.c[1], c.c[2]};
+        extra = [this, o](const Token &t) {
+            const std::string &w = t.text;
+            if (w == "spotlight" || w == "cylinder" || w == "parallel" || w == "area_light") {
+                Warn(t, w + " light drawn as a point light at its position (zeroset has point lights)");
+                if (w == "area_light") {
+                    ParseVector(); ExpectPunct(",", "in area_light");
+                    ParseVector(); ExpectPunct(",", "in area_light");
+                    ParseFloat(); ExpectPunct(",", "in area_light");
+                    ParseFloat();
+                }
+                return true;
+            }
+            if (w == "point_at" || w == "radius" || w == "falloff" || w == "tightness" ||
+                w == "fade_distance" || w == "fade_power" || w == "adaptive" || w == "jitter" ||
+                w == "circular" || w == "orient" || w == "area_illumination" ||
+                w == "media_interaction" || w == "media_attenuation" || w == "shadowless" ||
+                w == "projected_through" || w == "looks_like") {
+                if (w == "fade_distance" || w == "fade_power")
+                    Warn(t, w + " (light attenuation) is not modelled");
+                if (w == "shadowless") Warn(t, "shadowless light: zeroset's lights cast shadows");
+                if (w == "point_at") ParseVector();
+                else if (w == "looks_like" || w == "projected_through") SceneBuilder{*this}.SkipBlock(t);
+                else if (w != "jitter" && w != "circular" && w != "orient" && w != "shadowless")
+                    ParseBool();
+                return true;
+            }
+            return false;
+        };
+    } else if (kind == "sphere") {
+        SphereDesc s;
+        s.center = Point3(ParseVector("the centre"));
+        ExpectPunct(",", "after the sphere's centre");
+        s.radius = ParseFloat("the radius");
+        d.shape = s;
+    } else if (kind == "box") {
+        BoxDesc b;
+        Vec3 a = ParseVector("a corner");
+        ExpectPunct(",", "between the box's corners");
+        Vec3 c = ParseVector("a corner");
+        b.corner1 = Point3(Min(a, c));
+        b.corner2 = Point3(Max(a, c));
+        d.shape = b;
+    } else if (kind == "plane") {
+        PlaneDesc pl;
+        pl.normal = ParseVector("the normal");
+        ExpectPunct(",", "after the plane's normal");
+        pl.distance = ParseFloat("the distance");
+        if (Length(pl.normal) < 1e-10) Fail(start, "plane with a zero normal");
+        d.shape = pl;
+    } else if (kind == "cylinder" || kind == "cone") {
+        base = ParseVector("the base point");
+        ExpectPunct(",", "after the base point");
+        if (kind == "cone") {
+            r1 = ParseFloat("the base radius");
+            ExpectPunct(",", "after the base radius");
+        }
+        cap = ParseVector("the cap point");
+        ExpectPunct(",", "after the cap point");
+        r2 = ParseFloat("the radius");
+        if (kind == "cylinder") r1 = r2;
+        if (Length(cap - base) < 1e-10) Fail(start, kind + " with base and cap at the same point");
+        // Parsed to the end first: `open` may come among the modifiers.
+        extra = [&open](const Token &t) {
+            if (t.IsWord("open")) {
+                open = true;
+                return true;
+            }
+            return false;
+        };
+    } else if (kind == "torus") {
+        TorusDesc td;
+        td.major = ParseFloat("the major radius");
+        ExpectPunct(",", "after the major radius");
+        td.minor = ParseFloat("the minor radius");
+        td.sheets = TorusDesc::Sheets::Both;  // POV-Ray 3.7.0 draws both sheets of a spindle
+        d.shape = td;
+        extra = [this](const Token &t) {
+            if (t.IsWord("sturm")) {
+                ParseBool();
+                return true;
+            }
+            return false;
+        };
+    } else if (kind == "quadric") {
+        QuadricDesc q;
+        Vec3 a = ParseVector("<A, B, C>");
+        ExpectPunct(",", "in quadric");
+        Vec3 b = ParseVector("<D, E, F>");
+        ExpectPunct(",", "in quadric");
+        Vec3 c = ParseVector("<G, H, I>");
+        ExpectPunct(",", "in quadric");
+        double j = ParseFloat("J");
+        q.coef = {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, j};
+        d.shape = q;
+    } else if (kind == "cubic" || kind == "quartic" || kind == "poly") {
+        int order = kind == "cubic" ? 3 : kind == "quartic" ? 4 : 0;
+        if (order == 0) {
+            Token at = Peek();
+            order = int(ParseFloat("the order"));
+            if (order < 2 || order > 35) Fail(at, "poly order must be 2 to 35, got " + std::to_string(order));
+            ExpectPunct(",", "after the poly's order");
+        }
+        if (order > kMaxPolyDegree)
+            Fail(start, "poly of order " + std::to_string(order) + ": zeroset solves degrees up to " +
+                            std::to_string(kMaxPolyDegree));
+        // Coefficients in POV-Ray's order: descending lexicographic (i, j, k), i+j+k <= order.
+        std::vector<std::array<int, 3>> exps;
+        for (int i = order; i >= 0; --i)
+            for (int j = order - i; j >= 0; --j)
+                for (int k = order - i - j; k >= 0; --k) exps.push_back({i, j, k});
+        ExpectPunct("<", "opening the coefficient list");
+        PolyDesc pd;
+        pd.degree = order;
+        for (size_t n = 0; n < exps.size(); ++n) {
+            if (n) ExpectPunct(",", "between coefficients (" + std::to_string(exps.size()) + " expected)");
+            Token at = Peek();
+            double c = ParseFloat("a coefficient");
+            if (c != 0) pd.terms.push_back({exps[n][0], exps[n][1], exps[n][2], c});
+        }
+        ExpectPunct(">", "closing the coefficient list (" + std::to_string(exps.size()) + " coefficients)");
+        d.shape = pd;
+        extra = [this](const Token &t) {
+            if (t.IsWord("sturm")) {
+                ParseBool();
+                return true;
+            }
+            return false;
+        };
+    } else if (kind == "polynomial") {
+        Token at = Peek();
+        int order = int(ParseFloat("the order"));
+        if (order < 1 || order > kMaxPolyDegree)
+            Fail(at, "polynomial order " + std::to_string(order) + " outside 1 to " + std::to_string(kMaxPolyDegree));
+        PolyDesc pd;
+        pd.degree = order;
+        std::map<std::array<int, 3>, double> terms;
+        while (AcceptPunct(",")) {
+            Token x = ExpectIdentifier("xyz(i, j, k)");
+            if (x.text != "xyz") Fail(x, "expected xyz(i, j, k): c, got '" + x.text + "'");
+            ExpectPunct("(", "after xyz");
+            int i = int(ParseFloat()); ExpectPunct(",", "in xyz()");
+            int j = int(ParseFloat()); ExpectPunct(",", "in xyz()");
+            int k = int(ParseFloat());
+            ExpectPunct(")", "closing xyz(");
+            ExpectPunct(":", "after xyz(i, j, k)");
+            double c = ParseFloat("a coefficient");
+            if (i < 0 || j < 0 || k < 0 || i + j + k > order)
+                Fail(x, "xyz(" + std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) +
+                            ") exceeds the order " + std::to_string(order));
+            terms[{i, j, k}] = c;  // POV-Ray: a repeated term replaces the earlier one
+        }
+        for (auto &[e, c] : terms)
+            if (c != 0) pd.terms.push_back({e[0], e[1], e[2], c});
+        d.shape = pd;
+        extra = [this](const Token &t) {
+            if (t.IsWord("sturm")) {
+                ParseBool();
+                return true;
+            }
+            return false;
+        };
+    } else if (kind == "superellipsoid") {
+        SuperellipsoidDesc s;
+        Num en = ParseNum("<e, n>");
+        s.e = en.At(0);
+        s.n = en.At(1);
+        if (s.e <= 0 || s.n <= 0) Fail(start, "superellipsoid exponents must be positive");
+        d.shape = s;
+    } else if (kind == "blob") {
+        BlobDesc b;
+        b.kernel = BlobKernel::Pov;
+        b.threshold = 1;
+        d.shape = b;
+        extra = [this, &d](const Token &t) {
+            BlobDesc &bd = std::get<BlobDesc>(d.shape);
+            const std::string &w = t.text;
+            if (w == "threshold") {
+                bd.threshold = ParseFloat("the threshold");
+                return true;
+            }
+            if (w == "sturm" || w == "hierarchy") {
+                ParseBool();
+                return true;
+            }
+            if (w == "sphere" || w == "cylinder" || w == "component") {
+                BlobComponentDesc c;
+                c.line = t.line;
+                c.column = t.column;
+                bool block = w != "component";
+                if (block) ExpectPunct("{", "after " + w);
+                if (w == "component") {
+                    c.strength = ParseFloat("the strength");
+                    ExpectPunct(",", "in component");
+                    c.radius = ParseFloat("the radius");
+                    ExpectPunct(",", "in component");
+                    c.a = Point3(ParseVector("the centre"));
+                } else {
+                    c.type = w == "sphere" ? BlobComponentDesc::Type::Point
+                                           : BlobComponentDesc::Type::Segment;
+                    c.a = Point3(ParseVector("the centre"));
+                    ExpectPunct(",", "in the blob component");
+                    if (w == "cylinder") {
+                        c.b = Point3(ParseVector("the end point"));
+                        ExpectPunct(",", "in the blob component");
+                    }
+                    c.radius = ParseFloat("the radius");
+                    AcceptPunct(",");
+                    AcceptWord("strength");
+                    c.strength = ParseFloat("the strength");
+                }
+                std::vector<TransformOp> ops;
+                if (block) {
+                    while (true) {
+                        Token m = Next();
+                        if (m.IsPunct("}")) break;
+                        if (m.kind == TokKind::End) Fail(t, w + " not closed");
+                        if (ParseTransformModifier(m, ops)) continue;
+                        if (m.IsWord("texture") || m.IsWord("pigment") || m.IsWord("finish") ||
+                            m.IsWord("normal")) {
+                            Texture ignored = ParseTextureBlock(m, std::nullopt);
+                            Warn(m, "a texture per blob component is not modelled; the blob's own texture is used");
+                            continue;
+                        }
+                        Fail(m, "unexpected '" + m.text + "' in a blob component");
+                    }
+                }
+                if (!ops.empty()) {
+                    // Component transforms: similarities move the component; a non-uniform
+                    // scale (before any rotation) makes an ellipsoid component.
+                    TransformDesc td;
+                    td.ops = ops;
+                    Transform tr = td.Compose();
+                    bool similarity = true, scaleFirst = true, seenOther = false;
+                    Vec3 size{1, 1, 1};
+                    for (const TransformOp &op : ops) {
+                        if (op.kind == TransformOp::Kind::Matrix) similarity = scaleFirst = false;
+                        if (op.kind == TransformOp::Kind::Scale) {
+                            bool uniform = op.v.x == op.v.y && op.v.y == op.v.z;
+                            if (!uniform) {
+                                similarity = false;
+                                if (seenOther) scaleFirst = false;
+                            }
+                            size = {size.x * op.v.x, size.y * op.v.y, size.z * op.v.z};
+                        } else {
+                            seenOther = true;
+                        }
+                    }
+                    if (similarity) {
+                        double s = std::fabs(size.x);
+                        c.a = tr.ApplyPoint(c.a);
+                        c.b = tr.ApplyPoint(c.b);
+                        c.radius *= s;
+                    } else if (scaleFirst && c.type == BlobComponentDesc::Type::Point) {
+                        Fail(t, "a non-uniformly scaled blob component (ellipsoid) is not supported yet");
+                    } else {
+                        Fail(t, "this blob component's transform (a shear) is not supported");
+                    }
+                }
+                bd.components.push_back(c);
+                return true;
+            }
+            return false;
+        };
+    } else if (kind == "isosurface") {
+        d.shape = IsosurfaceDesc{};
+        extra = [&](const Token &t) {
+            IsosurfaceDesc &iso = std::get<IsosurfaceDesc>(d.shape);
+            std::shared_ptr<FunctionDef> &fn = isoFn;
+            const std::string &w = t.text;
+            if (w == "function") {
+                isoFnTok = t;
+                Token n = Peek();
+                if (n.kind == TokKind::Identifier) {
+                    Next();
+                    Value *v = Lookup(n.text);
+                    if (!v || v->Kind() != VKind::Function) Fail(n, "expected a function after function");
+                    fn = std::get<std::shared_ptr<FunctionDef>>(v->d);
+                } else {
+                    fn = ParseFunctionBody({}, t);
+                }
+                return true;
+            }
+            if (w == "contained_by") {
+                ExpectPunct("{", "after contained_by");
+                Token s = Next();
+                if (s.IsWord("box")) {
+                    ExpectPunct("{", "after box");
+                    Vec3 a = ParseVector(), b;
+                    ExpectPunct(",", "between the box's corners");
+                    b = ParseVector();
+                    ExpectPunct("}", "closing the box");
+                    iso.boxMin = Min(a, b);
+                    iso.boxMax = Max(a, b);
+                } else if (s.IsWord("sphere")) {
+                    ExpectPunct("{", "after sphere");
+                    Vec3 c = ParseVector();
+                    ExpectPunct(",", "after the centre");
+                    double r = ParseFloat();
+                    ExpectPunct("}", "closing the sphere");
+                    Fail(s, "contained_by { sphere } is not supported yet (centre " +
+                                FormatNumber(c.x) + ", radius " + FormatNumber(r) + ")");
+                } else {
+                    Fail(s, "contained_by takes a box or a sphere, got '" + s.text + "'");
+                }
+                ExpectPunct("}", "closing contained_by");
+                return true;
+            }
+            if (w == "threshold") {
+                iso.threshold = ParseFloat();
+                return true;
+            }
+            if (w == "accuracy" || w == "max_gradient" || w == "max_trace") {
+                ParseFloat();  // zeroset's interval tracer needs neither
+                return true;
+            }
+            if (w == "all_intersections") return true;
+            if (w == "evaluate") {
+                ParseFloat(); ExpectPunct(",", "in evaluate");
+                ParseFloat(); ExpectPunct(",", "in evaluate");
+                ParseFloat();
+                return true;
+            }
+            if (w == "open") {
+                open = true;
+                return true;
+            }
+            return false;
+        };
+    } else {  // union, merge, intersection, difference
+        CsgDesc csg;
+        csg.op = kind == "union" ? CsgDesc::Op::Union
+                 : kind == "merge" ? CsgDesc::Op::Merge
+                 : kind == "intersection" ? CsgDesc::Op::Intersection
+                                          : CsgDesc::Op::Difference;
+        d.shape = csg;
+        extra = [&](const Token &t) {
+            if (t.IsWord("split_union") || t.IsWord("cutaway_textures")) {
+                if (t.IsWord("split_union")) ParseBool();
+                return true;
+            }
+            if (!IsObjectStart(t)) return false;
+            size_t before = d.transform.ops.size();
+            auto child = ParseObject(t);
+            if (child) {
+                children.push_back(child);
+                childOps.push_back(before);
+            }
+            return true;
+        };
+    }
+    (void)sb;
+
+    // ---- modifiers ----
+    std::vector<TransformOp> &ops = d.transform.ops;
+    while (true) {
+        Token t = Next();
+        if (t.IsPunct("}")) break;
+        if (t.kind == TokKind::End) Fail(start, kind + " not closed by '}'");
+        if (extra(t)) continue;
+        size_t before = ops.size();
+        if (ParseTransformModifier(t, ops)) {
+            if (o->isLight || !o->lights.empty()) {
+                TransformDesc td;
+                td.ops.assign(ops.begin() + before, ops.end());
+                Transform tr = td.Compose();
+                if (o->isLight) o->light.position = tr.ApplyPoint(o->light.position);
+                for (LightDesc &l : o->lights) l.position = tr.ApplyPoint(l.position);
+                if (o->isLight) ops.resize(before);
+            }
+            continue;
+        }
+        const std::string &w = t.text;
+        if (w == "texture" || w == "pigment" || w == "finish" || w == "material") {
+            std::optional<Texture> base = o->texture;
+            if (w == "texture" || w == "material") base.reset();
+            if (w == "texture" && o->texture && o->hadTextureBlock)
+                sb.Note(*o->texture, t, "layered textures (the top layer is used)");
+            o->texture = ParseTextureBlock(t, base);
+            if (w == "texture") o->hadTextureBlock = true;
+        } else if (w == "normal") {
+            Texture tex = o->texture ? *o->texture : DefaultTexture();
+            sb.Note(tex, t, "normal { } (bump pattern)");
+            sb.SkipBlock(t);
+            o->texture = tex;
+        } else if (w == "interior" || w == "photons" || w == "radiosity" ||
+                   w == "interior_texture") {
+            if (w == "interior_texture") {
+                Texture tex = o->texture ? *o->texture : DefaultTexture();
+                sb.Note(tex, t, "interior_texture");
+                o->texture = tex;
+            }
+            sb.SkipBlock(t);
+        } else if (w == "inverse") {
+            d.inverse = !d.inverse;
+        } else if (w == "hollow" || w == "no_shadow" || w == "no_image" || w == "no_reflection" ||
+                   w == "double_illuminate" || w == "no_radiosity") {
+            bool on = ParseBool();
+            if (on && (w == "no_shadow" || w == "no_image" || w == "no_reflection")) {
+                Texture tex = o->texture ? *o->texture : DefaultTexture();
+                sb.Note(tex, t, w + " (the object is drawn and casts shadows natively)");
+                o->texture = tex;
+            }
+        } else if (w == "bounded_by" || w == "clipped_by") {
+            ExpectPunct("{", "after " + w);
+            std::vector<ObjectDesc> parts;
+            bool useBounds = false;
+            while (true) {
+                Token c = Next();
+                if (c.IsPunct("}")) break;
+                if (c.kind == TokKind::End) Fail(t, w + " not closed");
+                if (w == "clipped_by" && c.IsWord("bounded_by")) {
+                    useBounds = true;
+                    continue;
+                }
+                if (w == "bounded_by" && c.IsWord("clipped_by")) {
+                    useBounds = true;
+                    continue;
+                }
+                if (!IsObjectStart(c)) Fail(c, "expected an object in " + w + ", got '" + c.text + "'");
+                auto child = ParseObject(c);
+                if (!child) continue;
+                ObjectDesc cd = child->desc;
+                cd.material.reset();
+                parts.push_back(cd);
+            }
+            std::shared_ptr<const ObjectDesc> obj;
+            if (useBounds) {
+                obj = w == "clipped_by" ? d.boundedBy : d.clippedBy;
+                if (!obj) Fail(t, w + " { " + (w == "clipped_by" ? "bounded_by" : "clipped_by") + " } before any " +
+                                      (w == "clipped_by" ? "bounded_by" : "clipped_by"));
+            } else {
+                if (parts.empty()) Fail(t, w + " needs an object");
+                ObjectDesc bound;
+                if (parts.size() == 1) {
+                    bound = parts[0];
+                } else {
+                    CsgDesc inter;
+                    inter.op = CsgDesc::Op::Intersection;
+                    inter.children = parts;
+                    bound.shape = inter;
+                    bound.loc = Loc(t);
+                }
+                // Written in the space the object has reached so far; natively it is in the
+                // object's own space, so undo the transforms given before it.
+                std::vector<TransformOp> undo = InverseOps(ops);
+                bound.transform.ops.insert(bound.transform.ops.end(), undo.begin(), undo.end());
+                obj = std::make_shared<ObjectDesc>(bound);
+            }
+            if (w == "bounded_by") d.boundedBy = obj;
+            else d.clippedBy = obj;
+        } else if (w == "sturm" || w == "open") {
+            Fail(t, "'" + w + "' does not apply to " + kind);
+        } else {
+            Fail(t, "unexpected '" + w + "' in " + kind + " (expected an object modifier or '}')");
+        }
+    }
+
+    // ---- finish the shape ----
+    if (kind == "cylinder" || kind == "cone") {
+        std::array<double, 10> coef{};
+        std::string form;
+        if (r1 == r2) {
+            coef = {1, 0, 1, 0, 0, 0, 0, 0, 0, -r1 * r1};  // x² + z² - r²
+            form = "cylinder";
+        } else {
+            double k = r2 - r1;  // x² + z² - (r1 + k y)²
+            coef = {1, -k * k, 1, 0, 0, 0, 0, -2 * r1 * k, 0, -r1 * r1};
+            form = "cone";
+        }
+        TransformOp frame = AxisFrame(base, cap);
+        ObjectDesc shape = CappedQuadric(coef, form, open, frame);
+        // The object's own transforms apply after the frame; bounds and clips were written in
+        // the space before the frame, so they undo it.
+        shape.transform.ops.insert(shape.transform.ops.end(), ops.begin(), ops.end());
+        std::vector<TransformOp> undoFrame = InverseOps({frame});
+        auto rebase = [&](const std::shared_ptr<const ObjectDesc> &b) {
+            ObjectDesc c = *b;
+            c.transform.ops.insert(c.transform.ops.end(), undoFrame.begin(), undoFrame.end());
+            return c;
+        };
+        if (d.clippedBy) {
+            if (shape.clippedBy) {  // an open one's own slab and the user's clip
+                CsgDesc both;
+                both.op = CsgDesc::Op::Intersection;
+                both.children.push_back(*shape.clippedBy);
+                both.children.push_back(rebase(d.clippedBy));
+                ObjectDesc cb;
+                cb.shape = both;
+                shape.clippedBy = std::make_shared<ObjectDesc>(cb);
+            } else {
+                shape.clippedBy = std::make_shared<ObjectDesc>(rebase(d.clippedBy));
+            }
+        }
+        if (d.boundedBy) shape.boundedBy = std::make_shared<ObjectDesc>(rebase(d.boundedBy));
+        shape.inverse = d.inverse;
+        shape.loc = d.loc;
+        d = shape;
+    } else if (kind == "isosurface") {
+        IsosurfaceDesc &iso = std::get<IsosurfaceDesc>(d.shape);
+        if (!isoFn) Fail(start, "isosurface without a function { }");
+        auto lookup = [this](std::string_view name) -> const FunctionDef * {
+            Value *v = Lookup(std::string(name));
+            if (!v || v->Kind() != VKind::Function) return nullptr;
+            return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
+        };
+        auto text = TranslateFunction(*isoFn, lookup);
+        if (auto *err = std::get_if<FunctionError>(&text))
+            Fail(err->where.file >= 0 ? err->where : isoFnTok, err->message);
+        iso.expression = std::get<std::string>(text);
+        auto prog = ParseExpression(iso.expression);
+        if (auto *err = std::get_if<ExprError>(&prog))
+            Fail(isoFnTok, "the function's translation does not parse (" + err->message + "): " +
+                               iso.expression);
+        iso.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(prog));
+        if (open) Warn(start, "isosurface 'open' is not supported yet: the container's faces are drawn");
+    } else if (std::holds_alternative<CsgDesc>(d.shape) && kind != "object") {
+        CsgDesc &csg = std::get<CsgDesc>(d.shape);
+        for (size_t ci = 0; ci < children.size(); ++ci) {
+            auto &c = children[ci];
+            if (c->isLight) {
+                LightDesc l = c->light;
+                TransformDesc td;
+                td.ops = ops;
+                l.position = td.Compose().ApplyPoint(l.position);
+                o->lights.push_back(l);
+                continue;
+            }
+            for (LightDesc l : c->lights) {
+                TransformDesc td;
+                td.ops = ops;
+                l.position = td.Compose().ApplyPoint(l.position);
+                o->lights.push_back(l);
+            }
+            ObjectDesc cd = c->desc;
+            // POV-Ray transforms a CSG's children as its transforms are read, so a child written
+            // after some of them undoes those (natively the CSG's transform applies to all).
+            if (childOps[ci] > 0) {
+                std::vector<TransformOp> undo =
+                    InverseOps({ops.begin(), ops.begin() + long(childOps[ci])});
+                cd.transform.ops.insert(cd.transform.ops.end(), undo.begin(), undo.end());
+            }
+            if (c->texture) cd.material = c->texture->m;
+            if (c->texture)
+                for (auto &a : c->texture->approximations) result_.approximations.push_back(a);
+            csg.children.push_back(std::move(cd));
+        }
+        if (csg.children.empty() && o->lights.empty())
+            Warn(start, kind + " with no objects");
+    }
+    return o;
+}
+
+// ---- the top level -----------------------------------------------------------------------------
+
+void Parser::ParseTopLevel(const Token &t) {
+    if (t.kind != TokKind::Identifier)
+        Fail(t, "expected an object, camera, light_source or directive, got '" + t.text + "'");
+    const std::string &w = t.text;
+    if (IsObjectStart(t)) {
+        auto o = ParseObject(t);
+        if (!o) return;
+        AddObject(*o, t);
+        return;
+    }
+    if (w == "camera") {
+        CameraVal cam = ParseCamera(t);
+        scene_.camera = ResolveCamera(cam, opt_.width, opt_.height);
+        sawCamera_ = true;
+        return;
+    }
+    if (w == "background") {
+        ExpectPunct("{", "after background");
+        Num c = ParseColor();
+        scene_.background = {c.c[0], c.c[1], c.c[2]};
+        ExpectPunct("}", "closing background");
+        return;
+    }
+    if (w == "global_settings") {
+        ExpectPunct("{", "after global_settings");
+        while (true) {
+            Token k = Next();
+            if (k.IsPunct("}")) break;
+            if (k.kind == TokKind::End) Fail(t, "global_settings not closed");
+            const std::string &g = k.text;
+            if (g == "ambient_light") {
+                Num c = ParseColor();
+                scene_.ambientLight = {c.c[0], c.c[1], c.c[2]};
+            } else if (g == "max_trace_level") {
+                scene_.settings.maxDepth = std::clamp(int(ParseFloat()), 1, kMaxTraceDepth);
+            } else if (g == "assumed_gamma") {
+                double gamma = ParseFloat();
+                if (std::fabs(gamma - 1) > 1e-9)
+                    Warn(k, "assumed_gamma " + FormatNumber(gamma) +
+                                ": zeroset works in linear colour (assumed_gamma 1); colours may look different");
+            } else if (g == "adc_bailout" || g == "number_of_waves" || g == "noise_generator" ||
+                       g == "max_intersections" || g == "irid_wavelength" || g == "hf_gray_16" ||
+                       g == "charset" || g == "mm_per_unit" || g == "subsurface") {
+                if (g == "charset") ExpectIdentifier("a charset");
+                else if (g == "irid_wavelength") ParseColor();
+                else if (g == "subsurface") SceneBuilder{*this}.SkipBlock(k);
+                else ParseBool();
+            } else if (g == "radiosity" || g == "photons") {
+                Warn(k, g + " is not modelled (zeroset renders POV-Ray's classic lighting)");
+                Token n = Peek();
+                if (n.IsPunct("{")) SceneBuilder{*this}.SkipBlock(k);
+                else ParseBool();
+            } else {
+                Fail(k, "unexpected '" + g + "' in global_settings");
+            }
+        }
+        return;
+    }
+    if (w == "sky_sphere" || w == "fog" || w == "atmosphere" || w == "rainbow" || w == "media") {
+        Warn(t, w + " is not modelled; the beauty image lacks it");
+        result_.approximations.push_back(Loc(t).ToString() + ": " + w);
+        SceneBuilder{*this}.SkipBlock(t);
+        return;
+    }
+    Fail(t, "unexpected '" + w + "' at the top level (expected an object, camera, light_source, "
+            "background, global_settings or a directive)");
+}
+
+}  // namespace zs::pov
+
+namespace zs::pov {
+
+void Parser::AddObject(const ObjectVal &o, const Token &at) {
+    for (const LightDesc &l : o.lights) scene_.lights.push_back(l);
+    if (o.isLight) {
+        scene_.lights.push_back(o.light);
+        return;
+    }
+    ObjectDesc d = o.desc;
+    Texture tex = o.texture ? *o.texture : defaultTexture_;
+    d.material = tex.m;
+    for (const std::string &a : tex.approximations) result_.approximations.push_back(a);
+    if (tex.filter > 0 || tex.transmit > 0)
+        result_.approximations.push_back(Loc(at).ToString() +
+                                         ": filter/transmit (transparency) drawn opaque");
+    // POV-Ray removes a manual bound at the top level except on polys and CSG ("Unnecessary
+    // bounding object removed"); natively a bound also restricts, so drop it the same way.
+    bool keepsBound = std::holds_alternative<PolyDesc>(d.shape) ||
+                      std::holds_alternative<CsgDesc>(d.shape) ||
+                      std::holds_alternative<QuadricDesc>(d.shape);
+    if (d.boundedBy && !keepsBound) {
+        Warn(at, "unnecessary bounding object removed (as POV-Ray removes it)");
+        d.boundedBy.reset();
+    }
+    scene_.objects.push_back(std::move(d));
+}
+
+void Parser::Finish() {
+    scene_.settings.width = opt_.width;
+    scene_.settings.height = opt_.height;
+    if (!sawCamera_) {
+        scene_.camera = CameraDesc{};
+        scene_.camera.right = Vec3{1.33, 0, 0};
+    }
+    // One note per place, in order.
+    std::vector<std::string> uniq;
+    std::set<std::string> seen;
+    for (const std::string &a : result_.approximations)
+        if (seen.insert(a).second) uniq.push_back(a);
+    result_.approximations = std::move(uniq);
+    Validate(scene_);
+}
+
+}  // namespace zs::pov
+
+namespace zs {
+
+PovImportResult ParsePovScene(std::string_view text, const std::string &name,
+                              const PovImportOptions &opt) {
+    PovImportResult result;
+    pov::Parser parser(opt, result);
+    parser.ParseText(text, name);
+    return result;
+}
+
+PovImportResult LoadPovScene(const std::string &path, const PovImportOptions &opt) {
+    PovImportResult result;
+    pov::Parser parser(opt, result);
+    parser.ParseFile(path);
+    return result;
+}
+
+}  // namespace zs

@@ -1,0 +1,761 @@
+// The directive interpreter: a stack of frames (files, include files, macro bodies) over token
+// vectors. #while and #for jump back by index; macro bodies are re-read with their parameters
+// bound in a new scope; #if branches not taken are skipped by directive nesting without being
+// evaluated. POV-Ray's scoping is dynamic: a macro sees its callers' locals.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "importers/pov/sdl_parser.h"
+
+namespace zs::pov {
+
+namespace fs = std::filesystem;
+
+const char *Value::KindName() const {
+    switch (Kind()) {
+        case VKind::None: return "nothing";
+        case VKind::Num: {
+            const Num &n = std::get<Num>(d);
+            return n.color ? "a colour" : n.n == 1 ? "a float" : "a vector";
+        }
+        case VKind::String: return "a string";
+        case VKind::Array: return "an array";
+        case VKind::Object: return "an object";
+        case VKind::Texture:
+            return part == TexPart::Pigment  ? "a pigment"
+                   : part == TexPart::Finish ? "a finish"
+                                             : "a texture";
+        case VKind::Camera: return "a camera";
+        case VKind::Function: return "a function";
+        case VKind::Transform: return "a transform";
+        case VKind::ColorMap: return "a colour map";
+        case VKind::Opaque: return "a block";
+        case VKind::Macro: return "a macro";
+    }
+    return "a value";
+}
+
+Parser::Parser(const PovImportOptions &opt, PovImportResult &result)
+    : opt_(opt), result_(result), scene_(result.scene) {
+    scopes_.emplace_back();  // the global scope
+    defaultTexture_.m.color = {0, 0, 0};  // POV-Ray's default pigment is black
+    libraryPaths_ = PovLibraryPaths();
+}
+
+// ---- files -------------------------------------------------------------------------------------
+
+int Parser::AddFile(const std::string &path, std::string_view text, const Token *from) {
+    File f;
+    f.path = path;
+    int index = int(files_.size());
+    LexError err;
+    if (!Tokenize(text, index, f.tokens, err)) {
+        files_.push_back(std::move(f));
+        Token at;
+        at.file = index;
+        at.line = err.line;
+        at.column = err.column;
+        (void)from;
+        Fail(at, err.message);
+    }
+    files_.push_back(std::move(f));
+    return index;
+}
+
+void Parser::ParseText(std::string_view text, const std::string &name) {
+    int index = AddFile(name, text, nullptr);
+    Frame fr;
+    fr.file = index;
+    fr.end = files_[index].tokens.size() - 1;  // stop before End
+    frames_.push_back(std::move(fr));
+    scene_.path = name;
+    while (true) {
+        Token t = Next();
+        if (t.kind == TokKind::End) break;
+        ParseTopLevel(t);
+    }
+    Finish();
+}
+
+namespace {
+bool ReadWholeFile(const std::string &path, std::string &out) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return false;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    out = ss.str();
+    return true;
+}
+}  // namespace
+
+void Parser::ParseFile(const std::string &path) {
+    std::string text;
+    if (!ReadWholeFile(path, text)) {
+        throw SceneError(FileLoc{path, 0, 0}, "cannot read the scene file");
+    }
+    ParseText(text, path);
+}
+
+std::vector<std::string> PovLibraryPaths() {
+    std::vector<std::string> paths;
+    std::vector<std::string> inis;
+    if (const char *home = std::getenv("HOME")) inis.push_back(std::string(home) + "/.povray/3.7/povray.ini");
+    inis.push_back("/etc/povray/3.7/povray.ini");
+    for (const std::string &ini : inis) {
+        std::string text;
+        if (!ReadWholeFile(ini, text)) continue;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);) {
+            size_t semi = line.find(';');
+            if (semi != std::string::npos) line.resize(semi);
+            size_t eq = line.find('=');
+            if (eq == std::string::npos) continue;
+            std::string key = line.substr(0, eq), val = line.substr(eq + 1);
+            auto trim = [](std::string s) {
+                size_t a = s.find_first_not_of(" \t\r\""), b = s.find_last_not_of(" \t\r\"");
+                return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+            };
+            key = trim(key);
+            val = trim(val);
+            for (char &c : key) c = char(std::tolower((unsigned char)c));
+            if (key == "library_path" && !val.empty()) paths.push_back(val);
+        }
+        break;  // POV-Ray reads the first ini it finds
+    }
+    if (paths.empty()) paths.push_back("/usr/share/povray-3.7/include");
+    return paths;
+}
+
+std::string Parser::ResolveInclude(const Token &at, const std::string &name) {
+    // POV-Ray: the scene's folder (and the current include's), then the library paths.
+    std::vector<std::string> dirs;
+    fs::path scenePath(files_.front().path);
+    dirs.push_back(scenePath.parent_path().string());
+    if (at.file >= 0) {
+        std::string here = fs::path(files_[at.file].path).parent_path().string();
+        if (here != dirs.front()) dirs.push_back(here);
+    }
+    for (const std::string &d : opt_.includePaths) dirs.push_back(d);
+    for (const std::string &d : libraryPaths_) dirs.push_back(d);
+    fs::path n(name);
+    std::error_code ec;
+    if (n.is_absolute()) {
+        // Absolute names must still lie inside the search path (POV-Ray's read restrictions).
+        for (const std::string &d : dirs) {
+            fs::path rel = fs::relative(fs::weakly_canonical(n, ec), fs::weakly_canonical(d.empty() ? "." : d, ec), ec);
+            if (!ec && !rel.empty() && rel.native()[0] != '.' && fs::is_regular_file(n, ec))
+                return n.string();
+        }
+        Fail(at, "cannot include '" + name + "': absolute paths outside the include search path are refused");
+    }
+    for (const std::string &d : dirs) {
+        fs::path p = (d.empty() ? fs::path(".") : fs::path(d)) / n;
+        if (fs::is_regular_file(p, ec)) return p.string();
+    }
+    std::string searched;
+    for (const std::string &d : dirs) searched += (searched.empty() ? "" : ", ") + (d.empty() ? "." : d);
+    Fail(at, "cannot find include file '" + name + "' (searched " + searched + ")");
+}
+
+void Parser::IncludeFile(const Token &at, const std::string &name) {
+    int depth = 0;
+    for (const Frame &f : frames_) depth += f.isInclude;
+    if (depth >= opt_.maxIncludeDepth)
+        Fail(at, "#include nested deeper than " + std::to_string(opt_.maxIncludeDepth) +
+                     " files (an include cycle?)");
+    std::string path = ResolveInclude(at, name);
+    std::string text;
+    if (!ReadWholeFile(path, text)) Fail(at, "cannot read include file '" + path + "'");
+    // Each include is tokenized once and re-used (shapes.inc is included by many files).
+    int index = -1;
+    for (size_t i = 0; i < files_.size(); ++i)
+        if (files_[i].path == path) index = int(i);
+    if (index < 0) index = AddFile(path, text, &at);
+    Frame fr;
+    fr.file = index;
+    fr.end = files_[index].tokens.size() - 1;
+    fr.isInclude = true;
+    fr.ownsScope = true;
+    fr.caller = at;
+    frames_.push_back(std::move(fr));
+    scopes_.emplace_back();  // #local in an include file is local to it
+}
+
+void Parser::PopFrame() {
+    Frame &f = frames_.back();
+    if (!f.conds.empty()) {
+        const Cond &c = f.conds.back();
+        Fail(c.where, "#" + c.where.text + " is not closed by #end before the end of " +
+                          (f.isMacro ? "macro " + f.macroName : std::string("the file")));
+    }
+    if (f.ownsScope) scopes_.pop_back();
+    if (f.isMacro) --macroDepth_;
+    frames_.pop_back();
+}
+
+// ---- messages ----------------------------------------------------------------------------------
+
+FileLoc Parser::Loc(const Token &t) const {
+    FileLoc loc;
+    if (t.file >= 0 && t.file < int(files_.size())) loc.file = files_[t.file].path;
+    loc.line = t.line;
+    loc.column = t.column;
+    return loc;
+}
+
+std::string Parser::Chain() const {
+    std::string s;
+    for (size_t i = frames_.size(); i-- > 1;) {
+        const Frame &f = frames_[i];
+        std::string where = Loc(f.caller).ToString();
+        if (f.isMacro) s += "\n  in macro " + f.macroName + " called at " + where;
+        else if (f.isInclude) s += "\n  included from " + where;
+    }
+    return s;
+}
+
+void Parser::Fail(const Token &at, const std::string &message) const {
+    throw SceneError(Loc(at), message + Chain());
+}
+
+void Parser::Warn(const Token &at, const std::string &message) {
+    result_.warnings.push_back(Loc(at).ToString() + ": warning: " + message);
+}
+
+// ---- the token stream --------------------------------------------------------------------------
+
+const Token &Parser::RawNext() {
+    Frame &f = frames_.back();
+    if (f.pos >= f.end) {
+        const Token &last = files_[f.file].tokens[f.end];
+        Fail(last, f.isMacro ? "unexpected end of macro " + f.macroName
+                             : std::string("unexpected end of file inside a directive"));
+    }
+    return files_[f.file].tokens[f.pos++];
+}
+
+Token Parser::Next() {
+    while (true) {
+        if (!pushback_.empty()) {
+            Token t = std::move(pushback_.back());
+            pushback_.pop_back();
+            return t;
+        }
+        Frame &f = frames_.back();
+        if (f.pos >= f.end) {
+            if (frames_.size() == 1) {
+                if (!f.conds.empty()) PopFrame();  // reports the unclosed directive
+                return files_[f.file].tokens[f.end];
+            }
+            PopFrame();
+            continue;
+        }
+        const Token &t = files_[f.file].tokens[f.pos++];
+        if (++tokensRead_ > opt_.maxTokens)
+            Fail(t, "more than " + std::to_string(opt_.maxTokens) +
+                        " tokens read (a runaway loop or recursion?)");
+        if (t.kind == TokKind::Directive) {
+            Token d = t;
+            HandleDirective(d);
+            continue;
+        }
+        if (t.kind == TokKind::Identifier) {
+            Value *v = Lookup(t.text);
+            if (v && v->Kind() == VKind::Macro) {
+                Token name = t;
+                std::shared_ptr<MacroDef> m = std::get<std::shared_ptr<MacroDef>>(v->d);
+                CallMacro(name, *m);
+                continue;
+            }
+        }
+        return t;
+    }
+}
+
+Token Parser::Peek() {
+    Token t = Next();
+    pushback_.push_back(t);
+    return t;
+}
+
+void Parser::Unget(Token t) { pushback_.push_back(std::move(t)); }
+
+bool Parser::AcceptPunct(std::string_view p) {
+    Token t = Next();
+    if (t.IsPunct(p)) return true;
+    Unget(std::move(t));
+    return false;
+}
+
+bool Parser::AcceptWord(std::string_view w) {
+    Token t = Next();
+    if (t.IsWord(w)) return true;
+    Unget(std::move(t));
+    return false;
+}
+
+namespace {
+std::string Describe(const Token &t) {
+    switch (t.kind) {
+        case TokKind::End: return "the end of the file";
+        case TokKind::String: return "string \"" + t.text + "\"";
+        case TokKind::Directive: return "#" + t.text;
+        default: return "'" + t.text + "'";
+    }
+}
+}  // namespace
+
+void Parser::ExpectPunct(std::string_view p, std::string_view what) {
+    Token t = Next();
+    if (!t.IsPunct(p))
+        Fail(t, "expected '" + std::string(p) + "' " + std::string(what) + ", got " + Describe(t));
+}
+
+Token Parser::ExpectIdentifier(std::string_view what) {
+    Token t = Next();
+    if (t.kind != TokKind::Identifier)
+        Fail(t, "expected " + std::string(what) + ", got " + Describe(t));
+    return t;
+}
+
+// ---- symbols -----------------------------------------------------------------------------------
+
+Value *Parser::Lookup(const std::string &name) {
+    for (size_t i = scopes_.size(); i-- > 0;) {
+        auto it = scopes_[i].find(name);
+        if (it != scopes_[i].end()) return &it->second;
+    }
+    return nullptr;
+}
+
+void Parser::Declare(const std::string &name, Value v, bool local, const Token &at) {
+    if (IsReservedWord(name)) Fail(at, "'" + name + "' is a reserved word and cannot be declared");
+    if (local) {
+        scopes_.back()[name] = std::move(v);
+        return;
+    }
+    // #declare changes the innermost existing identifier, else creates a global one.
+    for (size_t i = scopes_.size(); i-- > 0;) {
+        auto it = scopes_[i].find(name);
+        if (it != scopes_[i].end()) {
+            it->second = std::move(v);
+            return;
+        }
+    }
+    scopes_.front()[name] = std::move(v);
+}
+
+// ---- directives --------------------------------------------------------------------------------
+
+namespace {
+bool OpensBlock(const std::string &d) {
+    return d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" ||
+           d == "switch" || d == "macro";
+}
+}  // namespace
+
+// Skips raw tokens to the #end closing the current block (or, with stopAtElse, to an #else or
+// #elseif of this block, or a #case/#range/#else of a #switch). Returns the directive found.
+void Parser::SkipToBranchEnd(const Token &from, bool stopAtElse, std::string *found) {
+    int depth = 0;
+    Frame &f = frames_.back();
+    while (true) {
+        if (f.pos >= f.end)
+            Fail(from, "#" + from.text + " is not closed by #end before the end of " +
+                           (f.isMacro ? "macro " + f.macroName : std::string("the file")));
+        const Token &t = files_[f.file].tokens[f.pos++];
+        if (t.kind != TokKind::Directive) continue;
+        if (OpensBlock(t.text)) {
+            ++depth;
+        } else if (t.text == "end") {
+            if (depth == 0) {
+                *found = "end";
+                return;
+            }
+            --depth;
+        } else if (depth == 0 && stopAtElse &&
+                   (t.text == "else" || t.text == "elseif" || t.text == "case" ||
+                    t.text == "range")) {
+            *found = t.text;
+            return;
+        }
+    }
+}
+
+namespace {
+bool Truth(double v) { return std::fabs(v) > 1e-10; }  // POV-Ray's "true" test on floats
+}  // namespace
+
+bool Parser::HandleDirective(const Token &t) {
+    Frame &f = frames_.back();
+    const std::string &d = t.text;
+    auto condition = [&]() {
+        ExpectPunct("(", "after #" + d);
+        double v = ParseFloat("a condition");
+        ExpectPunct(")", "closing the condition of #" + d);
+        return v;
+    };
+    if (d == "include") {
+        std::string name = ParseString("the include file's name");
+        IncludeFile(t, name);
+    } else if (d == "declare" || d == "local") {
+        ParseDeclare(t, d == "local");
+    } else if (d == "undef") {
+        Token name = RawNext();
+        if (name.kind != TokKind::Identifier) Fail(name, "expected an identifier after #undef");
+        for (size_t i = scopes_.size(); i-- > 0;)
+            if (scopes_[i].erase(name.text)) break;
+    } else if (d == "if") {
+        double v = condition();
+        Cond c{Cond::Kind::If};
+        c.where = t;
+        while (!Truth(v)) {
+            std::string found;
+            SkipToBranchEnd(t, true, &found);
+            if (found == "end") return true;
+            if (found == "else") {
+                c.kind = Cond::Kind::Else;
+                break;
+            }
+            if (found == "elseif") {
+                v = condition();
+                continue;
+            }
+            Fail(t, "#" + found + " inside #if");
+        }
+        frames_.back().conds.push_back(c);
+    } else if (d == "ifdef" || d == "ifndef") {
+        ExpectPunct("(", "after #" + d);
+        Token name = RawNext();  // not expanded: the name of a macro is tested, not called
+        if (name.kind != TokKind::Identifier) Fail(name, "expected an identifier in #" + d);
+        bool defined = Lookup(name.text) != nullptr;
+        if (defined && AcceptPunct("[")) {  // an array element
+            Value *v = Lookup(name.text);
+            std::vector<int> idx;
+            do {
+                idx.push_back(int(ParseFloat("an array index")));
+                ExpectPunct("]", "closing the index");
+            } while (AcceptPunct("["));
+            defined = false;
+            if (v->Kind() == VKind::Array) {
+                const Array &a = *std::get<std::shared_ptr<Array>>(v->d);
+                if (idx.size() == a.dims.size()) {
+                    size_t flat = 0;
+                    bool ok = true;
+                    for (size_t i = 0; i < idx.size(); ++i) {
+                        ok = ok && idx[i] >= 0 && idx[i] < a.dims[i];
+                        flat = flat * a.dims[i] + idx[i];
+                    }
+                    defined = ok && a.items[flat].has_value();
+                }
+            }
+        }
+        ExpectPunct(")", "closing #" + d);
+        bool take = d == "ifdef" ? defined : !defined;
+        Cond c{Cond::Kind::If};
+        c.where = t;
+        if (!take) {
+            std::string found;
+            SkipToBranchEnd(t, true, &found);
+            while (found == "elseif") {
+                if (Truth(condition())) break;
+                SkipToBranchEnd(t, true, &found);
+            }
+            if (found == "end") return true;
+            if (found == "else") c.kind = Cond::Kind::Else;
+        }
+        frames_.back().conds.push_back(c);
+    } else if (d == "else" || d == "elseif") {
+        if (f.conds.empty()) Fail(t, "#" + d + " without #if");
+        Cond &c = f.conds.back();
+        if (c.kind == Cond::Kind::If) {
+            // The taken branch ends here: skip the rest of the #if.
+            std::string found;
+            while (true) {
+                SkipToBranchEnd(t, false, &found);
+                if (found == "end") break;
+            }
+            frames_.back().conds.pop_back();
+        } else if (c.kind == Cond::Kind::Switch && d == "else") {
+            // Falling through from a matched #case into #else.
+        } else {
+            Fail(t, "#" + d + " here is not part of an #if");
+        }
+    } else if (d == "while") {
+        Cond c{Cond::Kind::While};
+        c.where = t;
+        c.condPos = f.pos;
+        if (Truth(condition())) {
+            frames_.back().conds.push_back(c);
+        } else {
+            std::string found;
+            SkipToBranchEnd(t, false, &found);
+        }
+    } else if (d == "for") {
+        ExpectPunct("(", "after #for");
+        Token var = Next();
+        if (var.kind != TokKind::Identifier) Fail(var, "expected the loop variable of #for");
+        ExpectPunct(",", "after the loop variable");
+        double start = ParseFloat("the start value");
+        ExpectPunct(",", "after the start value");
+        double end = ParseFloat("the end value");
+        double step = 1;
+        if (AcceptPunct(",")) step = ParseFloat("the step");
+        ExpectPunct(")", "closing #for");
+        if (step == 0) Fail(t, "#for with a step of 0 never ends");
+        Cond c{Cond::Kind::For};
+        c.where = t;
+        c.forVar = var.text;
+        c.forEnd = end;
+        c.forStep = step;
+        c.condPos = frames_.back().pos;
+        Declare(var.text, Value{Num::Float(start)}, Lookup(var.text) == nullptr, var);
+        if (step > 0 ? start <= end : start >= end) {
+            frames_.back().conds.push_back(c);
+        } else {
+            std::string found;
+            SkipToBranchEnd(t, false, &found);
+        }
+    } else if (d == "switch") {
+        double v = condition();
+        Cond c{Cond::Kind::Switch};
+        c.where = t;
+        c.switchValue = v;
+        frames_.back().conds.push_back(c);
+        // Find the first clause that matches.
+        while (true) {
+            std::string found;
+            SkipToBranchEnd(t, true, &found);
+            if (found == "end") {
+                frames_.back().conds.pop_back();
+                break;
+            }
+            if (found == "else") {
+                frames_.back().conds.back().matched = true;
+                break;
+            }
+            bool match = false;
+            if (found == "case") {
+                match = condition() == v;
+            } else if (found == "range") {
+                ExpectPunct("(", "after #range");
+                double lo = ParseFloat("the low end");
+                ExpectPunct(",", "between the ends of #range");
+                double hi = ParseFloat("the high end");
+                ExpectPunct(")", "closing #range");
+                match = v >= lo && v <= hi;
+            } else {
+                Fail(t, "#elseif inside #switch");
+            }
+            if (match) {
+                frames_.back().conds.back().matched = true;
+                break;
+            }
+        }
+    } else if (d == "case" || d == "range") {
+        // Reached while reading a matched clause: POV-Ray falls through.
+        if (f.conds.empty() || f.conds.back().kind != Cond::Kind::Switch)
+            Fail(t, "#" + d + " outside #switch");
+        if (d == "case") {
+            condition();
+        } else {
+            ExpectPunct("(", "after #range");
+            ParseFloat("the low end");
+            ExpectPunct(",", "between the ends of #range");
+            ParseFloat("the high end");
+            ExpectPunct(")", "closing #range");
+        }
+    } else if (d == "break") {
+        // Leaves the innermost #switch, #while or #for.
+        int k = int(f.conds.size()) - 1;
+        while (k >= 0 && f.conds[k].kind != Cond::Kind::Switch &&
+               f.conds[k].kind != Cond::Kind::While && f.conds[k].kind != Cond::Kind::For)
+            --k;
+        if (k < 0) Fail(t, "#break outside #switch, #while or #for");
+        int above = int(f.conds.size()) - 1 - k;
+        for (int i = 0; i <= above; ++i) {
+            std::string found;
+            SkipToBranchEnd(t, false, &found);
+        }
+        frames_.back().conds.resize(k);
+    } else if (d == "end") {
+        EndDirective(t);
+    } else if (d == "macro") {
+        Token name = RawNext();
+        if (name.kind != TokKind::Identifier) Fail(name, "expected the macro's name");
+        auto m = std::make_shared<MacroDef>();
+        m->name = name.text;
+        m->where = name;
+        if (!RawNext().IsPunct("(")) Fail(name, "expected '(' after the macro's name");
+        while (true) {
+            Token p = RawNext();
+            if (p.IsPunct(")")) break;
+            if (p.kind != TokKind::Identifier) Fail(p, "expected a parameter name");
+            m->params.push_back(p.text);
+            Token sep = RawNext();
+            if (sep.IsPunct(")")) break;
+            if (!sep.IsPunct(",")) Fail(sep, "expected ',' or ')' in the parameter list");
+        }
+        m->file = frames_.back().file;
+        m->begin = frames_.back().pos;
+        std::string found;
+        SkipToBranchEnd(t, false, &found);
+        m->end = frames_.back().pos - 1;  // the #end itself is not part of the body
+        // Macros are global, as POV-Ray keeps them.
+        Value v;
+        v.d = m;
+        scopes_.front()[m->name] = std::move(v);
+    } else if (d == "version") {
+        ParseFloat("a version number");
+        AcceptPunct(";");
+    } else if (d == "debug" || d == "warning" || d == "render" || d == "statistics") {
+        std::string s = ParseString("a message");
+        if (d == "warning") Warn(t, s);
+        if (opt_.debugOut) opt_.debugOut(s);
+        else std::fputs(s.c_str(), stderr);
+    } else if (d == "error") {
+        std::string s = ParseString("a message");
+        Fail(t, "#error: " + s);
+    } else if (d == "default") {
+        ParseDefault(t);
+    } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write" || d == "append") {
+        Fail(t, "#" + d + ": file input and output are refused (POV-Ray's I/O restrictions; "
+                          "zeroset reads only the scene and its includes)");
+    } else {
+        Fail(t, "unknown directive #" + d);
+    }
+    return true;
+}
+
+void Parser::EndDirective(const Token &t) {
+    Frame &f = frames_.back();
+    if (f.conds.empty()) Fail(t, "#end without #if, #while, #for, #switch or #macro");
+    Cond &c = f.conds.back();
+    switch (c.kind) {
+        case Cond::Kind::If:
+        case Cond::Kind::Else:
+        case Cond::Kind::Switch:
+        case Cond::Kind::Case:
+            f.conds.pop_back();
+            break;
+        case Cond::Kind::While: {
+            if (++c.iterations > opt_.maxLoopIterations)
+                Fail(c.where, "#while ran more than " + std::to_string(opt_.maxLoopIterations) +
+                                  " times (a runaway loop?)");
+            Cond keep = c;
+            f.conds.pop_back();
+            f.pos = keep.condPos;
+            ExpectPunct("(", "after #while");
+            double v = ParseFloat("a condition");
+            ExpectPunct(")", "closing the condition of #while");
+            if (Truth(v)) {
+                frames_.back().conds.push_back(keep);
+            } else {
+                std::string found;
+                SkipToBranchEnd(keep.where, false, &found);
+            }
+            break;
+        }
+        case Cond::Kind::For: {
+            if (++c.iterations > opt_.maxLoopIterations)
+                Fail(c.where, "#for ran more than " + std::to_string(opt_.maxLoopIterations) +
+                                  " times (a runaway loop?)");
+            Value *v = Lookup(c.forVar);
+            if (!v || v->Kind() != VKind::Num) Fail(c.where, "the #for variable " + c.forVar + " was changed to a non-float");
+            double next = std::get<Num>(v->d).c[0] + c.forStep;
+            std::get<Num>(v->d).c[0] = next;
+            if (c.forStep > 0 ? next <= c.forEnd : next >= c.forEnd) f.pos = c.condPos;
+            else f.conds.pop_back();
+            break;
+        }
+    }
+}
+
+void Parser::CallMacro(const Token &nameTok, const MacroDef &m) {
+    if (macroDepth_ >= opt_.maxMacroDepth)
+        Fail(nameTok, "macro calls nested deeper than " + std::to_string(opt_.maxMacroDepth) +
+                          " (runaway recursion in " + m.name + "?)");
+    ExpectPunct("(", "after the macro name " + m.name);
+    std::map<std::string, Value> args;
+    size_t count = 0;
+    if (!AcceptPunct(")")) {
+        while (true) {
+            Token start = Peek();
+            Value v = ParseRValue(start);
+            if (count < m.params.size()) args[m.params[count]] = std::move(v);
+            ++count;
+            if (AcceptPunct(")")) break;
+            ExpectPunct(",", "between the arguments of " + m.name);
+        }
+    }
+    if (count != m.params.size())
+        Fail(nameTok, "macro " + m.name + " expects " + std::to_string(m.params.size()) +
+                          " argument" + (m.params.size() == 1 ? "" : "s") + ", got " +
+                          std::to_string(count) + " (declared at " + Loc(m.where).ToString() + ")");
+    Frame fr;
+    fr.file = m.file;
+    fr.pos = m.begin;
+    fr.end = m.end;
+    fr.isMacro = true;
+    fr.ownsScope = true;
+    fr.caller = nameTok;
+    fr.macroName = m.name;
+    // Tokens read ahead of the call belong after the macro's expansion.
+    if (!pushback_.empty()) Fail(nameTok, "internal: tokens read ahead of a macro call");
+    frames_.push_back(std::move(fr));
+    scopes_.push_back(std::move(args));
+    ++macroDepth_;
+}
+
+void Parser::ParseDeclare(const Token &t, bool local) {
+    Token name = RawNext();
+    if (name.kind != TokKind::Identifier)
+        Fail(name, "expected an identifier after #" + t.text + ", got '" + name.text + "'");
+    std::vector<int> index;
+    Token eq = RawNext();
+    while (eq.IsPunct("[")) {
+        index.push_back(int(std::floor(ParseFloat("an array index"))));
+        ExpectPunct("]", "closing the array index");
+        eq = Next();
+    }
+    if (!eq.IsPunct("=")) Fail(eq, "expected '=' after #" + t.text + " " + name.text);
+    Token start = Peek();
+    Value v = ParseRValue(start);
+    if (v.Kind() == VKind::Num || v.Kind() == VKind::String) {
+        AcceptPunct(";");
+    } else {
+        // A block value needs no ';'. Look without running directives, so that a following
+        // #declare is not executed before this one.
+        Frame &f = frames_.back();
+        if (pushback_.empty() && f.pos < f.end && files_[f.file].tokens[f.pos].IsPunct(";"))
+            ++f.pos;
+        else if (!pushback_.empty() && pushback_.back().IsPunct(";"))
+            pushback_.pop_back();
+    }
+    if (index.empty()) {
+        Declare(name.text, std::move(v), local, name);
+        return;
+    }
+    Value *arr = Lookup(name.text);
+    if (!arr || arr->Kind() != VKind::Array) Fail(name, name.text + " is not an array");
+    Array &a = *std::get<std::shared_ptr<Array>>(arr->d);
+    if (index.size() != a.dims.size())
+        Fail(name, name.text + " has " + std::to_string(a.dims.size()) + " dimension(s), got " +
+                       std::to_string(index.size()) + " index(es)");
+    size_t flat = 0;
+    for (size_t i = 0; i < index.size(); ++i) {
+        if (index[i] < 0 || index[i] >= a.dims[i])
+            Fail(name, "array index " + std::to_string(index[i]) + " out of range [0, " +
+                           std::to_string(a.dims[i] - 1) + "] for " + name.text);
+        flat = flat * a.dims[i] + index[i];
+    }
+    a.items[flat] = std::move(v);
+}
+
+}  // namespace zs::pov
