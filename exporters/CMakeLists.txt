@@ -1,1 +1,2 @@
 add_subdirectory(pov)
+add_subdirectory(native)

@@ -1,0 +1,1 @@
+target_sources(zeroset_exporters PRIVATE native_exporter.cpp)

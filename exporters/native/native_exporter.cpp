@@ -1,0 +1,738 @@
+// Writes a SceneDesc as the native YAML format (docs/scene-format.md). The text is built as a small
+// YAML tree first, so that each map or list is printed in flow style (`[0, 1, 2]`) when it fits on
+// its line and in block style otherwise. Every value is written the way the importer
+// (importers/native) reads it back exactly; where a named form (a cylinder, a supertorus) would not
+// reproduce the stored numbers bit for bit, the general form is written and a comment says so.
+#include "exporters/native/native_exporter.h"
+
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "core/poly/poly3.h"
+#include "core/shapes/superquadric.h"
+
+namespace zs {
+namespace {
+
+constexpr size_t kLineWidth = 100;
+
+// ---- a YAML tree, printed flow or block by width ------------------------------------------------
+
+struct Entry;
+
+struct Node {
+    enum class Kind { Scalar, Seq, Map };
+    Kind kind = Kind::Scalar;
+    std::string scalar;          // Scalar: the text as printed (quoted already where needed)
+    std::vector<Entry> entries;  // Seq: the keys are empty
+    bool block = false;          // always block style (the scene's sections, objects)
+    bool spaced = false;         // a blank line between entries, in block style
+
+    Node &Add(std::string key, Node value, std::vector<std::string> comments = {});
+    Node &Push(Node value, std::vector<std::string> comments = {});
+};
+
+struct Entry {
+    std::string key;
+    Node value;
+    std::vector<std::string> comments;  // whole lines before the entry, without the '#'
+};
+
+Node &Node::Add(std::string key, Node value, std::vector<std::string> comments) {
+    entries.push_back({std::move(key), std::move(value), std::move(comments)});
+    return *this;
+}
+
+Node &Node::Push(Node value, std::vector<std::string> comments) {
+    return Add("", std::move(value), std::move(comments));
+}
+
+Node Scalar(std::string text) {
+    Node n;
+    n.scalar = std::move(text);
+    return n;
+}
+
+Node MapNode(bool block = false) {
+    Node n;
+    n.kind = Node::Kind::Map;
+    n.block = block;
+    return n;
+}
+
+Node SeqNode(bool block = false) {
+    Node n;
+    n.kind = Node::Kind::Seq;
+    n.block = block;
+    return n;
+}
+
+// The flow text of `n`, or nullopt when it must be a block (comments inside, forced block style) or
+// is already too long for any line.
+std::optional<std::string> Flow(const Node &n) {
+    if (n.kind == Node::Kind::Scalar) return n.scalar;
+    if (n.block) return std::nullopt;
+    const bool map = n.kind == Node::Kind::Map;
+    std::string s = map ? "{" : "[";
+    for (size_t i = 0; i < n.entries.size(); ++i) {
+        const Entry &e = n.entries[i];
+        if (!e.comments.empty()) return std::nullopt;
+        std::optional<std::string> v = Flow(e.value);
+        if (!v) return std::nullopt;
+        if (i > 0) s += ", ";
+        if (map) s += e.key + ": ";
+        s += *v;
+        if (s.size() > kLineWidth) return std::nullopt;
+    }
+    return s + (map ? "}" : "]");
+}
+
+class Printer {
+  public:
+    std::string Print(const Node &root) {
+        Block(root, 0, "");
+        return std::move(out_);
+    }
+
+  private:
+    static std::string Spaces(size_t n) { return std::string(n, ' '); }
+
+    // The entries of a map or list at `indent`; `lead`, when given, replaces the indentation of
+    // the first line (a map that starts on its list item's "- " line).
+    void Block(const Node &n, size_t indent, const std::string &lead) {
+        for (size_t i = 0; i < n.entries.size(); ++i) {
+            const Entry &e = n.entries[i];
+            if (n.spaced && i > 0) out_ += "\n";
+            for (const std::string &c : e.comments) out_ += Spaces(indent) + "#" + c + "\n";
+            const std::string start = i == 0 && !lead.empty() ? lead : Spaces(indent);
+            if (n.kind == Node::Kind::Map)
+                Value(start + e.key + ":", e.value, indent + 2, false);
+            else
+                Value(start + "-", e.value, indent + 2, true);
+        }
+    }
+
+    // `value` after `prefix` ("key:" or "-"): on the same line when it is a scalar or fits in
+    // flow style, else as a block at `indent`.
+    void Value(const std::string &prefix, const Node &value, size_t indent, bool item) {
+        if (value.kind != Node::Kind::Scalar && value.entries.empty()) {
+            out_ += prefix + (value.kind == Node::Kind::Seq ? " []\n" : " {}\n");
+            return;
+        }
+        if (value.kind == Node::Kind::Scalar) {
+            out_ += prefix + " " + value.scalar + "\n";
+            return;
+        }
+        if (std::optional<std::string> f = Flow(value);
+            f && prefix.size() + 1 + f->size() <= kLineWidth) {
+            out_ += prefix + " " + *f + "\n";
+            return;
+        }
+        if (item && value.kind == Node::Kind::Map) {
+            Block(value, indent, prefix + " ");
+            return;
+        }
+        out_ += prefix + "\n";
+        Block(value, indent, "");
+    }
+
+    std::string out_;
+};
+
+// ---- scalars ------------------------------------------------------------------------------------
+
+// Comments are single lines.
+std::string OneLine(std::string s) {
+    for (char &ch : s)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+    return s;
+}
+
+// Words YAML reads as-is: identifiers, but not those it would take for null or a boolean.
+bool IsPlainWord(const std::string &s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    for (char ch : s)
+        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+            return false;
+    std::string lower;
+    for (char ch : s) lower += char(std::tolower(static_cast<unsigned char>(ch)));
+    for (const char *w : {"null", "true", "false", "yes", "no", "on", "off", "y", "n"})
+        if (lower == w) return false;
+    return true;
+}
+
+// A YAML double-quoted string: safe for any text (expressions hold '*', ':', '#', quotes).
+std::string Quote(const std::string &s) {
+    std::string out = "\"";
+    for (unsigned char ch : s) {
+        switch (ch) {
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            default:
+                if (ch < 0x20 || ch == 0x7f) {
+                    char buf[8];
+                    std::snprintf(buf, sizeof buf, "\\x%02X", ch);
+                    out += buf;
+                } else {
+                    out += char(ch);
+                }
+        }
+    }
+    return out + "\"";
+}
+
+std::string Text(const std::string &s) { return IsPlainWord(s) ? s : Quote(s); }
+
+Node Str(const std::string &s) { return Scalar(Text(s)); }
+Node Int(int v) { return Scalar(std::to_string(v)); }
+
+// ---- the scene ----------------------------------------------------------------------------------
+
+// The importer's formulas for the named quadrics (native_importer.cpp, ReadQuadric), so that a
+// named form is written only when it gives back the very same coefficients.
+using Coef = std::array<double, 10>;
+Coef CylinderCoef(double r) { return {1, 0, 1, 0, 0, 0, 0, 0, 0, -r * r}; }
+Coef ConeCoef(double s) { return {1, -s * s, 1, 0, 0, 0, 0, 0, 0, 0}; }
+Coef ParaboloidCoef(double a) { return {1, 0, 1, 0, 0, 0, 0, -a, 0, 0}; }
+Coef HyperboloidCoef(double a, double b, bool twoSheets) {
+    double j = twoSheets ? a * a : -a * a;
+    return {1, -(a / b) * (a / b), 1, 0, 0, 0, 0, 0, 0, j};
+}
+
+// x and its two neighbours: a square root may land one ulp beside the value that was squared.
+std::array<double, 3> Near(double x) {
+    return {x, std::nextafter(x, std::numeric_limits<double>::infinity()),
+            std::nextafter(x, -std::numeric_limits<double>::infinity())};
+}
+
+struct ShapeOut {
+    std::string key;
+    Node value;
+    std::vector<std::string> comments;
+};
+
+class Writer {
+  public:
+    Writer(const SceneDesc &scene, const NativeWriteOptions &opt) : scene_(scene), opt_(opt) {}
+
+    Node Scene() {
+        Node root = MapNode(true);
+        root.spaced = true;
+        std::vector<std::string> header;
+        if (!scene_.path.empty()) header = Note("written by zeroset from " + OneLine(scene_.path));
+        root.Add("zeroset", Int(1), header);  // the only version there is (Validate checks it)
+        root.Add("camera", Camera(scene_.camera));
+        Node lights = SeqNode(true);
+        for (const LightDesc &l : scene_.lights) {
+            Node n = MapNode();
+            n.Add("position", Vec(l.position)).Add("color", Rgb(l.color));
+            lights.Push(std::move(n));
+        }
+        root.Add("lights", std::move(lights));
+        root.Add("background", Rgb(scene_.background));
+        root.Add("ambient_light", Rgb(scene_.ambientLight));
+        if (Node s = Settings(scene_.settings); !s.entries.empty()) root.Add("settings", s);
+        if (!scene_.materials.empty()) {
+            Node materials = MapNode(true);
+            for (const auto &[name, m] : scene_.materials)
+                materials.Add(Text(name), MaterialMap(m));
+            root.Add("materials", std::move(materials));
+        }
+        Node objects = SeqNode(true);
+        objects.spaced = true;
+        for (const ObjectDesc &o : scene_.objects) objects.Push(Object(o), Origin(o));
+        root.Add("objects", std::move(objects));
+        return root;
+    }
+
+  private:
+    std::vector<std::string> Note(const std::string &s) const {
+        if (!opt_.comments) return {};
+        return {" " + s};
+    }
+
+    // `# from scenes/foo.pov:12:3 (name)`: what makes an imported object traceable.
+    std::vector<std::string> Origin(const ObjectDesc &o) const {
+        if (o.loc.file.empty()) return {};
+        std::string s = "from " + o.loc.ToString();
+        if (!o.name.empty()) s += " (" + OneLine(o.name) + ")";
+        return Note(s);
+    }
+
+    // The shortest of %.15g, %.16g, %.17g that reads back as the same double; %.17g always does.
+    Node Num(double v) const {
+        if (!std::isfinite(v))
+            throw SceneError(where_, "cannot write a non-finite number in a native scene");
+        char buf[40];
+        for (int precision = 15; precision <= 17; ++precision) {
+            std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+            if (std::strtod(buf, nullptr) == v) break;
+        }
+        return Scalar(buf);
+    }
+
+    Node Vec(const Vec3 &v) const {
+        Node n = SeqNode();
+        n.Push(Num(v.x)).Push(Num(v.y)).Push(Num(v.z));
+        return n;
+    }
+
+    Node Rgb(const RGB &c) const {
+        Node n = SeqNode();
+        n.Push(Num(c.r)).Push(Num(c.g)).Push(Num(c.b));
+        return n;
+    }
+
+    // Only what a scene states: keys at their defaults are left out.
+    Node Camera(const CameraDesc &c) const {
+        const CameraDesc def;
+        Node n = MapNode(true);
+        if (c.type == CameraDesc::Type::Orthographic) n.Add("type", Scalar("orthographic"));
+        n.Add("location", Vec(c.location));
+        if (!(c.direction == def.direction)) n.Add("direction", Vec(c.direction));
+        if (c.right) n.Add("right", Vec(*c.right));
+        if (!(c.up == def.up)) n.Add("up", Vec(c.up));
+        if (!(c.sky == def.sky)) n.Add("sky", Vec(c.sky));
+        if (c.angle) n.Add("angle", Num(*c.angle));
+        if (c.lookAt) n.Add("look_at", Vec(*c.lookAt));
+        return n;
+    }
+
+    Node Settings(const RenderSettings &s) const {
+        const RenderSettings def;
+        Node n = MapNode();
+        if (s.width != def.width) n.Add("width", Int(s.width));
+        if (s.height != def.height) n.Add("height", Int(s.height));
+        if (s.antialias != def.antialias) n.Add("antialias", Int(s.antialias));
+        if (s.maxDepth != def.maxDepth) n.Add("max_depth", Int(s.maxDepth));
+        if (s.solver != def.solver) n.Add("solver", Str(s.solver));
+        return n;
+    }
+
+    Node MaterialMap(const Material &m) const {
+        const Material def;
+        Node n = MapNode();
+        n.Add("color", Rgb(m.color));
+        auto add = [&](const char *key, double v, double d) {
+            if (v != d || std::signbit(v) != std::signbit(d)) n.Add(key, Num(v));
+        };
+        add("ambient", m.ambient, def.ambient);
+        add("diffuse", m.diffuse, def.diffuse);
+        add("brilliance", m.brilliance, def.brilliance);
+        add("phong", m.phong, def.phong);
+        add("phong_size", m.phongSize, def.phongSize);
+        add("specular", m.specular, def.specular);
+        add("roughness", m.roughness, def.roughness);
+        add("reflection", m.reflection, def.reflection);
+        return n;
+    }
+
+    // ---- objects
+
+    // Objects in lists are blocks, one key a line; a bound or clip may fit on its key's line.
+    Node Object(const ObjectDesc &o, bool block = true) {
+        const FileLoc outer = where_;
+        where_ = o.loc;
+        Node n = MapNode(block);
+        if (!o.name.empty()) n.Add("name", Str(o.name));
+        ShapeOut shape = std::visit([&](const auto &d) { return ShapeOf(d); }, o.shape);
+        n.Add(shape.key, std::move(shape.value), std::move(shape.comments));
+        if (!o.materialName.empty()) {
+            auto it = scene_.materials.find(o.materialName);
+            if (it != scene_.materials.end() && (!o.material || *o.material == it->second))
+                n.Add("material", Str(o.materialName));
+            else if (o.material)
+                n.Add("material", MaterialMap(*o.material),
+                      Note("material '" + OneLine(o.materialName) +
+                           "' written inline: the scene's material of that name differs"));
+        } else if (o.material) {
+            n.Add("material", MaterialMap(*o.material));
+        }
+        if (!o.transform.Empty()) n.Add("transform", Transform(o.transform));
+        if (o.boundedBy) n.Add("bounded_by", Object(*o.boundedBy, false), Origin(*o.boundedBy));
+        if (o.clippedBy) n.Add("clipped_by", Object(*o.clippedBy, false), Origin(*o.clippedBy));
+        if (o.inverse) n.Add("inverse", Scalar("true"));
+        if (!o.solver.empty()) n.Add("solver", Str(o.solver));
+        where_ = outer;
+        return n;
+    }
+
+    Node Transform(const TransformDesc &t) const {
+        Node n = SeqNode();
+        for (const TransformOp &op : t.ops) {
+            Node item = MapNode();
+            switch (op.kind) {
+                case TransformOp::Kind::Translate:
+                    item.Add("translate", Vec(op.v));
+                    break;
+                case TransformOp::Kind::Rotate:
+                    item.Add("rotate", Vec(op.v));
+                    break;
+                case TransformOp::Kind::Scale:
+                    item.Add("scale",
+                             op.v.x == op.v.y && op.v.y == op.v.z ? Num(op.v.x) : Vec(op.v));
+                    break;
+                case TransformOp::Kind::Matrix: {
+                    Node m = SeqNode();
+                    for (double x : op.m) m.Push(Num(x));
+                    item.Add("matrix", std::move(m));
+                    break;
+                }
+            }
+            n.Push(std::move(item));
+        }
+        return n;
+    }
+
+    // ---- shapes: one overload per ShapeDesc alternative, so a new kind fails to compile here
+
+    ShapeOut ShapeOf(const SphereDesc &s) const {
+        Node n = MapNode();
+        n.Add("center", Vec(s.center)).Add("radius", Num(s.radius));
+        return {"sphere", std::move(n), {}};
+    }
+
+    ShapeOut ShapeOf(const PlaneDesc &p) const {
+        Node n = MapNode();
+        n.Add("normal", Vec(p.normal)).Add("distance", Num(p.distance));
+        return {"plane", std::move(n), {}};
+    }
+
+    ShapeOut ShapeOf(const BoxDesc &b) const {
+        Node n = MapNode();
+        n.Add("corner1", Vec(b.corner1)).Add("corner2", Vec(b.corner2));
+        return {"box", std::move(n), {}};
+    }
+
+    ShapeOut ShapeOf(const QuadricDesc &q) const {
+        if (std::optional<ShapeOut> named = NamedQuadric(q)) return *std::move(named);
+        Node co = SeqNode();
+        for (double c : q.coef) co.Push(Num(c));
+        Node n = MapNode();
+        n.Add("coefficients", std::move(co));
+        std::vector<std::string> notes;
+        if (q.form != "quadric")
+            notes = Note("a " + OneLine(q.form) + ", written as its coefficients A..J");
+        return {"quadric", std::move(n), std::move(notes)};
+    }
+
+    // The quadric's own form (cylinder, cone, ..., a 4x4 matrix) when that reads back to exactly
+    // its coefficients.
+    std::optional<ShapeOut> NamedQuadric(const QuadricDesc &q) const {
+        const Coef &c = q.coef;
+        // Of the parameters that give back c, the one with the shortest decimals.
+        std::optional<std::vector<double>> best;
+        size_t bestLength = 0;
+        auto consider = [&](std::vector<double> params, const Coef &made) {
+            for (double p : params)
+                if (!(p > 0) || !std::isfinite(p)) return;
+            if (made != c) return;
+            size_t length = 0;
+            for (double p : params) length += Num(p).scalar.size();
+            if (!best || length < bestLength) best = std::move(params), bestLength = length;
+        };
+        std::vector<const char *> keys;
+        if (q.form == "cylinder" && c[9] < 0) {
+            keys = {"radius"};
+            for (double r : Near(std::sqrt(-c[9]))) consider({r}, CylinderCoef(r));
+        } else if (q.form == "cone" && c[1] < 0) {
+            keys = {"slope"};
+            for (double s : Near(std::sqrt(-c[1]))) consider({s}, ConeCoef(s));
+        } else if (q.form == "paraboloid") {
+            keys = {"a"};
+            consider({-c[7]}, ParaboloidCoef(-c[7]));
+        } else if ((q.form == "hyperboloid" || q.form == "hyperboloid2") && c[1] < 0) {
+            keys = {"a", "b"};
+            const bool two = q.form == "hyperboloid2";
+            for (double a : Near(std::sqrt(two ? c[9] : -c[9])))
+                for (double ratio : Near(std::sqrt(-c[1])))
+                    for (double b : Near(a / ratio)) consider({a, b}, HyperboloidCoef(a, b, two));
+        }
+        if (best) {
+            Node n = MapNode();
+            for (size_t i = 0; i < keys.size(); ++i) n.Add(keys[i], Num((*best)[i]));
+            return ShapeOut{q.form, std::move(n), {}};
+        }
+        if (q.form == "matrix") {
+            // REFERENCE.md §1: diagonal A, B, C, J; off-diagonals half of D..I.
+            const double m[4][4] = {{c[0], c[3] / 2, c[4] / 2, c[6] / 2},
+                                    {c[3] / 2, c[1], c[5] / 2, c[7] / 2},
+                                    {c[4] / 2, c[5] / 2, c[2], c[8] / 2},
+                                    {c[6] / 2, c[7] / 2, c[8] / 2, c[9]}};
+            const Coef back = {m[0][0],     m[1][1],     m[2][2],     2 * m[0][1], 2 * m[0][2],
+                               2 * m[1][2], 2 * m[0][3], 2 * m[1][3], 2 * m[2][3], m[3][3]};
+            if (back != c) return std::nullopt;
+            Node rows = SeqNode();
+            for (const auto &row : m) {
+                Node r = SeqNode();
+                for (double x : row) r.Push(Num(x));
+                rows.Push(std::move(r));
+            }
+            Node n = MapNode();
+            n.Add("matrix", std::move(rows));
+            return ShapeOut{"quadric", std::move(n), {}};
+        }
+        return std::nullopt;
+    }
+
+    ShapeOut ShapeOf(const TorusDesc &t) const {
+        Node n = MapNode();
+        n.Add("major", Num(t.major)).Add("minor", Num(t.minor));
+        if (t.sheets == TorusDesc::Sheets::Inner) n.Add("sheets", Scalar("inner"));
+        if (t.sheets == TorusDesc::Sheets::Both) n.Add("sheets", Scalar("both"));
+        return {"torus", std::move(n), {}};
+    }
+
+    // "x4y2z" as the importer spells exponents; "1" for the constant.
+    static std::string MonomialKey(const Monomial &m) {
+        std::string s;
+        auto var = [&](char v, int p) {
+            if (p == 0) return;
+            s += v;
+            if (p > 1) s += std::to_string(p);
+        };
+        var('x', m.i);
+        var('y', m.j);
+        var('z', m.k);
+        return s.empty() ? "\"1\"" : s;
+    }
+
+    ShapeOut ShapeOf(const PolyDesc &p) const {
+        int maxDegree = 0;
+        for (const Monomial &m : p.terms) maxDegree = std::max(maxDegree, m.i + m.j + m.k);
+        Node n = MapNode();
+        n.Add("degree", Int(p.degree > 0 ? p.degree : maxDegree));
+        std::vector<std::string> notes;
+        // The expression is the source text; it is written only if it still gives these terms.
+        bool expressionGives = false;
+        if (!p.expression.empty()) {
+            auto parsed = ParsePolyExpression(p.expression);
+            if (const Poly3 *poly = std::get_if<Poly3>(&parsed))
+                expressionGives = poly->Terms() == p.terms;
+        }
+        if (expressionGives) {
+            n.Add("expression", Str(p.expression));
+        } else {
+            if (!p.expression.empty())
+                notes =
+                    Note("written as terms; the source expression was: " + OneLine(p.expression));
+            Node terms = MapNode();
+            for (const Monomial &m : p.terms)
+                if (m.c != 0) terms.Add(MonomialKey(m), Num(m.c));
+            n.Add("terms", std::move(terms));
+        }
+        return {"poly", std::move(n), std::move(notes)};
+    }
+
+    ShapeOut ShapeOf(const CsgDesc &c) {
+        Node children = SeqNode(true);
+        for (const ObjectDesc &child : c.children) children.Push(Object(child), Origin(child));
+        const char *key = c.op == CsgDesc::Op::Union          ? "union"
+                          : c.op == CsgDesc::Op::Intersection ? "intersection"
+                          : c.op == CsgDesc::Op::Difference   ? "difference"
+                                                              : "merge";
+        return {key, std::move(children), {}};
+    }
+
+    ShapeOut ShapeOf(const SuperellipsoidDesc &d) const {
+        Node n = MapNode();
+        n.Add("e", Num(d.e)).Add("n", Num(d.n)).Add("radii", Vec(d.radii));
+        return {"superellipsoid", std::move(n), {}};
+    }
+
+    ShapeOut ShapeOf(const RatioquadricDesc &d) const {
+        Node n = MapNode();
+        const bool toroid = d.kind == RatioquadricDesc::Kind::Toroid;
+        n.Add("shape", Scalar(toroid ? "toroid" : "ellipsoid"));
+        n.Add("e", Num(d.e)).Add("n", Num(d.n));
+        if (toroid)
+            n.Add("major", Num(d.major)).Add("minor", Num(d.minor));
+        else
+            n.Add("radii", Vec(d.radii));
+        return {"ratioquadric", std::move(n), {}};
+    }
+
+    // The parts of an isosurface its reader sets; the compiled program follows from them.
+    static bool SameIsosurface(const IsosurfaceDesc &a, const IsosurfaceDesc &b) {
+        return a.expression == b.expression && a.constants == b.constants && a.boxMin == b.boxMin &&
+               a.boxMax == b.boxMax && a.threshold == b.threshold && a.form == b.form &&
+               a.params == b.params;
+    }
+
+    ShapeOut ShapeOf(const IsosurfaceDesc &d) const {
+        // The supertorus and the Batman solid are stored as the isosurfaces their native kinds
+        // generate; written as those kinds when they generate exactly this one again.
+        auto param = [&](const char *k) -> std::optional<double> {
+            auto it = d.params.find(k);
+            if (it == d.params.end()) return std::nullopt;
+            return it->second;
+        };
+        if (d.form == "supertorus") {
+            auto R = param("major"), r = param("minor"), e = param("e"), n = param("n");
+            if (R && r && e && n && SameIsosurface(SupertorusIsosurface(*R, *r, *e, *n), d)) {
+                Node m = MapNode();
+                m.Add("major", Num(*R)).Add("minor", Num(*r)).Add("e", Num(*e)).Add("n", Num(*n));
+                return {"supertorus", std::move(m), {}};
+            }
+        } else if (d.form == "batman") {
+            // The stored parameter is the half depth; the native key is the whole depth.
+            if (auto h = param("depth");
+                h && (2 * *h) / 2 == *h && SameIsosurface(BatmanIsosurface(*h), d)) {
+                Node m = MapNode();
+                m.Add("depth", Num(2 * *h));
+                return {"batman", std::move(m), {}};
+            }
+        }
+        Node n = MapNode();
+        n.Add("function", Str(d.expression));
+        if (!d.constants.empty()) {
+            Node c = MapNode();
+            for (const auto &[name, v] : d.constants) c.Add(Text(name), Num(v));
+            n.Add("constants", std::move(c));
+        }
+        Node box = SeqNode();
+        box.Push(Vec(d.boxMin)).Push(Vec(d.boxMax));
+        n.Add("contained_by", std::move(box));
+        if (d.threshold != 0) n.Add("threshold", Num(d.threshold));
+        std::vector<std::string> notes;
+        if (d.form != "isosurface")
+            notes = Note("a " + OneLine(d.form) + ", written as a general isosurface");
+        return {"isosurface", std::move(n), std::move(notes)};
+    }
+
+    Node Component(const BlobComponentDesc &c) const {
+        using Type = BlobComponentDesc::Type;
+        Node n = MapNode();
+        switch (c.type) {
+            case Type::Point:
+                n.Add("point", Vec(c.a));
+                break;
+            case Type::Segment: {
+                Node s = SeqNode();
+                s.Push(Vec(c.a)).Push(Vec(c.b));
+                n.Add("segment", std::move(s));
+                break;
+            }
+            case Type::Triangle: {
+                Node s = SeqNode();
+                s.Push(Vec(c.a)).Push(Vec(c.b)).Push(Vec(c.c));
+                n.Add("triangle", std::move(s));
+                break;
+            }
+            case Type::Ellipsoid:
+                n.Add("ellipsoid", Vec(c.a));
+                break;
+            case Type::Plane:
+                n.Add("plane", Vec(c.a));
+                break;
+            case Type::Cube:
+                n.Add("cube", Vec(c.a));
+                break;
+        }
+        n.Add("radius", Num(c.radius)).Add("strength", Num(c.strength));
+        // The importer refuses size and rotate on the other types (they have neither).
+        if (c.type == Type::Ellipsoid || c.type == Type::Plane || c.type == Type::Cube) {
+            if (!(c.size == Vec3{1, 1, 1})) n.Add("size", Vec(c.size));
+            if (!(c.rotate == Vec3{0, 0, 0})) n.Add("rotate", Vec(c.rotate));
+        }
+        return n;
+    }
+
+    Node Track(const BlobTrackDesc &t) const {
+        using P = BlobTrackDesc::Param;
+        Node n = MapNode();
+        if (t.param != P::Threshold) n.Add("component", Int(t.component));
+        const char *param = t.param == P::Position    ? "position"
+                            : t.param == P::PositionB ? "b"
+                            : t.param == P::PositionC ? "c"
+                            : t.param == P::Radius    ? "radius"
+                            : t.param == P::Strength  ? "strength"
+                                                      : "threshold";
+        n.Add("param", Scalar(param));
+        if (t.interp == BlobTrackDesc::Interp::Smooth) n.Add("interpolation", Scalar("smooth"));
+        const bool vector =
+            t.param == P::Position || t.param == P::PositionB || t.param == P::PositionC;
+        Node keys = SeqNode();
+        for (size_t i = 0; i < t.times.size() && i < t.values.size(); ++i) {
+            Node key = SeqNode();
+            key.Push(Num(t.times[i])).Push(vector ? Vec(t.values[i]) : Num(t.values[i].x));
+            keys.Push(std::move(key));
+        }
+        n.Add("keys", std::move(keys));
+        return n;
+    }
+
+    ShapeOut ShapeOf(const BlobDesc &b) const {
+        Node n = MapNode();
+        n.Add("kernel", Scalar(BlobKernelName(b.kernel)));
+        if (b.blend == BlobBlend::Max) n.Add("blend", Scalar("max"));
+        if (b.blend == BlobBlend::Min) n.Add("blend", Scalar("min"));
+        n.Add("threshold", Num(b.threshold));
+        Node components = SeqNode(true);
+        for (const BlobComponentDesc &c : b.components) components.Push(Component(c));
+        // Generated components are written one by one: the generator's box and radii are not kept.
+        n.Add("components", std::move(components),
+              b.generated.empty() ? std::vector<std::string>{} : Note(OneLine(b.generated)));
+        if (!b.tracks.empty()) {
+            Node animate = SeqNode(true);
+            for (const BlobTrackDesc &t : b.tracks) animate.Push(Track(t));
+            n.Add("animate", std::move(animate));
+        }
+        return {"blob", std::move(n), {}};
+    }
+
+    Node TreeNode(const BlobTreeNodeDesc &d) const {
+        using Op = BlobTreeNodeDesc::Op;
+        if (d.op == Op::Leaf) return Component(d.leaf);
+        Node children = SeqNode();
+        for (const BlobTreeNodeDesc &c : d.children) children.Push(TreeNode(c));
+        Node n = MapNode();
+        n.Add(d.op == Op::Blend       ? "blend"
+              : d.op == Op::Union     ? "union"
+              : d.op == Op::Intersect ? "intersect"
+                                      : "subtract",
+              std::move(children));
+        return n;
+    }
+
+    ShapeOut ShapeOf(const BlobTreeDesc &t) const {
+        Node n = MapNode();
+        n.Add("kernel", Scalar(BlobKernelName(t.kernel)));
+        n.Add("threshold", Num(t.threshold));
+        n.Add("root", TreeNode(t.root));
+        return {"blob_tree", std::move(n), {}};
+    }
+
+    const SceneDesc &scene_;
+    const NativeWriteOptions &opt_;
+    FileLoc where_;  // the object being written, for errors
+};
+
+}  // namespace
+
+std::string WriteNativeScene(const SceneDesc &scene, const NativeWriteOptions &opt) {
+    return Printer().Print(Writer(scene, opt).Scene());
+}
+
+}  // namespace zs

@@ -1,0 +1,439 @@
+// The native exporter (exporters/native): every scene under scenes/ written, read back and written
+// again gives the same text and renders to the same pixels; hand-built scenes cover the kinds and
+// fields those scenes do not (matrix transforms, inverse, clipped_by, merge, quadric forms, poly
+// expressions, blob tracks, odd strings and numbers).
+#include "exporters/native/native_exporter.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/render/render.h"
+#include "core/scene/animate.h"
+#include "core/shapes/superquadric.h"
+#include "importers/native/native_importer.h"
+#include "tests/scene_list.h"
+
+namespace zs {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 48, kHeight = 36;
+
+// The text without comment lines: with comments on, a re-read scene's locations point into the
+// written text, so only its comments may differ from the first writing.
+std::string WithoutComments(const std::string &text) {
+    std::istringstream in(text);
+    std::string line, out;
+    while (std::getline(in, line)) {
+        size_t first = line.find_first_not_of(' ');
+        if (first != std::string::npos && line[first] == '#') continue;
+        out += line + "\n";
+    }
+    return out;
+}
+
+Image RenderSmall(const SceneDesc &scene) {
+    RenderScene rs(scene, scene.settings.solver, kWidth, kHeight);
+    RenderOptions opt;
+    opt.width = kWidth;
+    opt.height = kHeight;
+    opt.maxDepth = scene.settings.maxDepth;
+    opt.threads = 2;
+    return rs.Render(opt).beauty;
+}
+
+// Bit for bit: the exporter must not move a single pixel.
+void ExpectSameImage(const Image &a, const Image &b, const std::string &what) {
+    ASSERT_EQ(a.width, b.width) << what;
+    ASSERT_EQ(a.height, b.height) << what;
+    ASSERT_EQ(a.pixels.size(), b.pixels.size()) << what;
+    size_t differ = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+        if (std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(float)) != 0) ++differ;
+    EXPECT_EQ(differ, 0u) << what << ": " << differ << " channel values differ";
+}
+
+// Writes, reads back and writes again; returns the re-read scene.
+SceneDesc RoundTrip(const SceneDesc &scene, std::string *firstText = nullptr) {
+    NativeWriteOptions plain;
+    plain.comments = false;
+    const std::string text = WriteNativeScene(scene);
+    const std::string plainText = WriteNativeScene(scene, plain);
+    EXPECT_EQ(WithoutComments(text), plainText) << "comments must be whole lines";
+    SceneDesc back;
+    try {
+        back = ParseNativeScene(text, "written.yaml");
+    } catch (const SceneError &e) {
+        ADD_FAILURE() << "the written scene does not read back: " << e.what() << "\n" << text;
+        return scene;
+    }
+    EXPECT_EQ(WriteNativeScene(back, plain), plainText) << text;
+    EXPECT_EQ(WithoutComments(WriteNativeScene(back)), WithoutComments(text));
+    if (firstText) *firstText = text;
+    return back;
+}
+
+// ---- every scene --------------------------------------------------------------------------------
+
+class NativeExportScenes : public testing::TestWithParam<std::string> {};
+
+TEST_P(NativeExportScenes, RoundTripsTextAndPixels) {
+    const std::string name = GetParam();
+    const fs::path path = fs::path(ZEROSET_SOURCE_DIR) / "scenes" / (name + ".yaml");
+    const SceneDesc scene = LoadNativeScene(path.string());
+    std::string text;
+    const SceneDesc back = RoundTrip(scene, &text);
+    if (HasFailure()) return;
+
+    const fs::path outDir = fs::path(ZEROSET_BINARY_DIR) / "test-output/native-export";
+    fs::create_directories(outDir);
+    std::ofstream(outDir / (name + ".yaml")) << text;
+
+    const Image image = RenderSmall(scene);
+    // Two blank images would agree trivially.
+    EXPECT_TRUE(std::any_of(image.pixels.begin(), image.pixels.end(),
+                            [&](float v) { return v != image.pixels[0]; }))
+        << name << " renders a uniform image";
+    ExpectSameImage(image, RenderSmall(back), name);
+    if (SceneIsAnimated(scene))
+        for (double t : {0.5, 1.0, 2.5})
+            ExpectSameImage(RenderSmall(SceneAtTime(scene, t)), RenderSmall(SceneAtTime(back, t)),
+                            name + " at time " + std::to_string(t));
+}
+
+INSTANTIATE_TEST_SUITE_P(NativeExport, NativeExportScenes,
+                         testing::ValuesIn(testing_util::SceneNames()),
+                         [](const auto &info) { return info.param; });
+
+// ---- hand-built scenes --------------------------------------------------------------------------
+
+SceneDesc OneObject(ObjectDesc o) {
+    SceneDesc s;
+    s.camera.location = {0, 0, -5};
+    s.objects.push_back(std::move(o));
+    return s;
+}
+
+ObjectDesc Sphere(double r = 1, Point3 c = {0, 0, 0}) {
+    ObjectDesc o;
+    o.shape = SphereDesc{c, r};
+    return o;
+}
+
+TEST(NativeExport, LocationCommentBeforeEachObject) {
+    ObjectDesc o = Sphere();
+    o.name = "ball";
+    o.loc = {"scenes/foo.pov", 12, 3};
+    ObjectDesc child = Sphere(0.5);
+    child.loc = {"scenes/foo.pov", 14, 5};
+    ObjectDesc u;
+    u.shape = CsgDesc{CsgDesc::Op::Union, {child, Sphere(0.25, {1, 0, 0})}};
+    u.loc = {"scenes/foo.pov", 13, 1};
+    SceneDesc s = OneObject(o);
+    s.objects.push_back(u);
+    s.path = "scenes/foo.pov";
+    const std::string text = WriteNativeScene(s);
+    EXPECT_NE(text.find("# written by zeroset from scenes/foo.pov\nzeroset: 1\n"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("  # from scenes/foo.pov:12:3 (ball)\n  - name: ball\n"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("  # from scenes/foo.pov:13:1\n  - union:\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("      # from scenes/foo.pov:14:5\n      - sphere:"), std::string::npos)
+        << text;
+    NativeWriteOptions plain;
+    plain.comments = false;
+    EXPECT_EQ(WriteNativeScene(s, plain).find('#'), std::string::npos);
+    RoundTrip(s);
+}
+
+TEST(NativeExport, MatrixInverseClippedMerge) {
+    ObjectDesc a = Sphere(1, {-0.5, 0, 0});
+    TransformOp m;
+    m.kind = TransformOp::Kind::Matrix;
+    m.m = {1, 0.25, 0, 0, 1, 0, 0.1, 0, 2, 0.3, -0.2, 1e-3};
+    TransformOp sc;
+    sc.kind = TransformOp::Kind::Scale;
+    sc.v = {1, 2, 3};
+    TransformOp un;
+    un.kind = TransformOp::Kind::Scale;
+    un.v = {0.5, 0.5, 0.5};
+    a.transform.ops = {m, sc, un};
+    ObjectDesc b = Sphere(1, {0.5, 0, 0});
+    b.inverse = true;
+    b.clippedBy = std::make_shared<const ObjectDesc>(Sphere(3));
+    b.solver = "sturm";
+    ObjectDesc merge;
+    merge.shape = CsgDesc{CsgDesc::Op::Merge, {a, b}};
+    merge.boundedBy = std::make_shared<const ObjectDesc>([] {
+        ObjectDesc box;
+        box.shape = BoxDesc{{-4, -4, -4}, {4, 4, 4}};
+        return box;
+    }());
+    SceneDesc back = RoundTrip(OneObject(merge));
+    const auto &csg = std::get<CsgDesc>(back.objects[0].shape);
+    EXPECT_EQ(csg.op, CsgDesc::Op::Merge);
+    ASSERT_EQ(csg.children.size(), 2u);
+    ASSERT_EQ(csg.children[0].transform.ops.size(), 3u);
+    EXPECT_EQ(csg.children[0].transform.ops[0].kind, TransformOp::Kind::Matrix);
+    EXPECT_EQ(csg.children[0].transform.ops[0].m, m.m);
+    EXPECT_EQ(csg.children[0].transform.ops[1].v, sc.v);
+    EXPECT_EQ(csg.children[0].transform.ops[2].v, un.v);
+    EXPECT_TRUE(csg.children[1].inverse);
+    ASSERT_TRUE(csg.children[1].clippedBy);
+    EXPECT_EQ(std::get<SphereDesc>(csg.children[1].clippedBy->shape).radius, 3);
+    EXPECT_EQ(csg.children[1].solver, "sturm");
+    ASSERT_TRUE(back.objects[0].boundedBy);
+    EXPECT_TRUE(std::holds_alternative<BoxDesc>(back.objects[0].boundedBy->shape));
+}
+
+TEST(NativeExport, QuadricForms) {
+    auto quadric = [](std::array<double, 10> c, std::string form) {
+        ObjectDesc o;
+        o.shape = QuadricDesc{c, std::move(form)};
+        o.boundedBy = std::make_shared<const ObjectDesc>(Sphere(2));
+        return o;
+    };
+    const double r = 0.1;  // r*r is not 0.01: the square root must find r again
+    SceneDesc s = OneObject(quadric({1, 2, 4, 0.5, 0, 0, 0, 0, 0, -1}, "quadric"));
+    s.objects.push_back(quadric({1, 0, 1, 0, 0, 0, 0, 0, 0, -r * r}, "cylinder"));
+    s.objects.push_back(quadric({1, -0.36, 1, 0, 0, 0, 0, 0, 0, 0}, "cone"));
+    s.objects.push_back(quadric({1, 0, 1, 0, 0, 0, 0, -1.5, 0, 0}, "paraboloid"));
+    const double a = 0.3, b = 0.7;
+    s.objects.push_back(
+        quadric({1, -(a / b) * (a / b), 1, 0, 0, 0, 0, 0, 0, a * a}, "hyperboloid2"));
+    s.objects.push_back(quadric({1, 2, 3, 0.2, 0.4, 0.6, 0.8, 1, 1.2, -1}, "matrix"));
+    s.objects.push_back(quadric({2, 0, 1, 0, 0, 0, 0, 0, 0, -1}, "cylinder"));  // not a cylinder
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    EXPECT_NE(text.find("cylinder: {radius: 0.1}"), std::string::npos) << text;
+    EXPECT_NE(text.find("hyperboloid2: {a: 0.3, b: 0.7}"), std::string::npos) << text;
+    EXPECT_NE(text.find("matrix: [[1, 0.1, 0.2, 0.4], "), std::string::npos) << text;
+    EXPECT_NE(text.find("# a cylinder, written as its coefficients A..J"), std::string::npos)
+        << text;
+    ASSERT_EQ(back.objects.size(), s.objects.size());
+    for (size_t i = 0; i < s.objects.size(); ++i)
+        EXPECT_EQ(std::get<QuadricDesc>(back.objects[i].shape).coef,
+                  std::get<QuadricDesc>(s.objects[i].shape).coef)
+            << i;
+    EXPECT_EQ(std::get<QuadricDesc>(back.objects[1].shape).form, "cylinder");
+    EXPECT_EQ(std::get<QuadricDesc>(back.objects[5].shape).form, "matrix");
+    EXPECT_EQ(std::get<QuadricDesc>(back.objects[6].shape).form, "quadric");
+}
+
+TEST(NativeExport, PolyExpressionOrTerms) {
+    const std::string expr = "x^4 + 2*x^2*y^2 - 1.5*z + y*z/3 - 1";
+    auto parsed = ParsePolyExpression(expr);
+    ASSERT_TRUE(std::holds_alternative<Poly3>(parsed));
+    PolyDesc withExpr{4, std::get<Poly3>(parsed).Terms(), expr};
+    PolyDesc terms{6, {{2, 2, 2, 1}, {1, 0, 0, -0.1}, {0, 0, 0, -2}}, ""};
+    PolyDesc stale{4, {{4, 0, 0, 1}, {0, 0, 0, -1}}, "x^4 + 7"};  // the text no longer matches
+    SceneDesc s;
+    for (const PolyDesc &p : {withExpr, terms, stale}) {
+        ObjectDesc o;
+        o.shape = p;
+        o.boundedBy = std::make_shared<const ObjectDesc>(Sphere(2));
+        s.objects.push_back(o);
+    }
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    EXPECT_NE(text.find("poly: {degree: 4, expression: \"x^4 + 2*x^2*y^2 - 1.5*z + y*z/3 - 1\"}"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("poly: {degree: 6, terms: {x2y2z2: 1, x: -0.1, \"1\": -2}}"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("# written as terms; the source expression was: x^4 + 7"),
+              std::string::npos)
+        << text;
+    for (size_t i = 0; i < 3; ++i) {
+        const auto &p = std::get<PolyDesc>(back.objects[i].shape);
+        const auto &q = std::get<PolyDesc>(s.objects[i].shape);
+        EXPECT_EQ(p.terms, q.terms) << i;
+        EXPECT_EQ(p.degree, q.degree) << i;
+    }
+    EXPECT_EQ(std::get<PolyDesc>(back.objects[0].shape).expression, expr);
+}
+
+TEST(NativeExport, BlobEveryComponentTracksAndTree) {
+    using Type = BlobComponentDesc::Type;
+    BlobDesc blob;
+    blob.kernel = BlobKernel::Wyvill;
+    blob.blend = BlobBlend::Max;
+    blob.threshold = 0.45;
+    auto comp = [](Type t, Point3 a, Point3 b = {}, Point3 c = {}) {
+        BlobComponentDesc d;
+        d.type = t;
+        d.a = a;
+        d.b = b;
+        d.c = c;
+        d.radius = 1.3;
+        d.strength = -0.7;
+        return d;
+    };
+    blob.components = {comp(Type::Point, {0, 0, 0}),
+                       comp(Type::Segment, {0, 0, 0}, {1, 0, 0}),
+                       comp(Type::Triangle, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}),
+                       comp(Type::Ellipsoid, {0, 1, 0}),
+                       comp(Type::Plane, {1, 1, 0}),
+                       comp(Type::Cube, {0, 0, 1})};
+    blob.components[3].size = {1, 0.5, 0.25};
+    blob.components[3].rotate = {10, 20, 30};
+    blob.components[4].size = {0.3, 0.4, 0};
+    blob.components[5].size = {0.2, 0.2, 0.2};
+    BlobTrackDesc pos{BlobTrackDesc::Param::PositionB,
+                      BlobTrackDesc::Interp::Smooth,
+                      1,
+                      {0, 1, 2.5},
+                      {{1, 0, 0}, {1, 1, 0}, {2, 0, 0.5}}};
+    BlobTrackDesc thr{BlobTrackDesc::Param::Threshold,
+                      BlobTrackDesc::Interp::Linear,
+                      -1,
+                      {0, 2},
+                      {{0.45, 0, 0}, {0.6, 0, 0}}};
+    blob.tracks = {pos, thr};
+    blob.generated = "6 generated components (seed 3)";
+
+    BlobTreeDesc tree;
+    tree.kernel = BlobKernel::Gaussian;
+    tree.threshold = 0.3;
+    tree.root.op = BlobTreeNodeDesc::Op::Subtract;
+    BlobTreeNodeDesc leafA, leafB, blend;
+    leafA.leaf = comp(Type::Point, {0, 0, 0});
+    leafA.leaf.strength = 1;
+    leafB.leaf = comp(Type::Segment, {0, 0, 0}, {0, 2, 0});
+    leafB.leaf.strength = 1;
+    blend.op = BlobTreeNodeDesc::Op::Blend;
+    blend.children = {leafA, leafB};
+    tree.root.children = {blend, leafA};
+
+    ObjectDesc o1, o2;
+    o1.shape = blob;
+    o2.shape = tree;
+    SceneDesc s = OneObject(o1);
+    s.objects.push_back(o2);
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    EXPECT_NE(text.find("# 6 generated components (seed 3)"), std::string::npos) << text;
+    const auto &b = std::get<BlobDesc>(back.objects[0].shape);
+    EXPECT_EQ(b.kernel, blob.kernel);
+    EXPECT_EQ(b.blend, blob.blend);
+    EXPECT_EQ(b.threshold, blob.threshold);
+    ASSERT_EQ(b.components.size(), blob.components.size());
+    for (size_t i = 0; i < b.components.size(); ++i) {
+        EXPECT_EQ(b.components[i].type, blob.components[i].type) << i;
+        EXPECT_EQ(b.components[i].a, blob.components[i].a) << i;
+        EXPECT_EQ(b.components[i].size, blob.components[i].size) << i;
+        EXPECT_EQ(b.components[i].rotate, blob.components[i].rotate) << i;
+        EXPECT_EQ(b.components[i].strength, blob.components[i].strength) << i;
+    }
+    ASSERT_EQ(b.tracks.size(), 2u);
+    EXPECT_EQ(b.tracks[0].param, pos.param);
+    EXPECT_EQ(b.tracks[0].interp, pos.interp);
+    EXPECT_EQ(b.tracks[0].component, 1);
+    EXPECT_EQ(b.tracks[0].times, pos.times);
+    EXPECT_EQ(b.tracks[0].values, pos.values);
+    EXPECT_EQ(b.tracks[1].param, thr.param);
+    EXPECT_EQ(b.tracks[1].times, thr.times);
+    const auto &t = std::get<BlobTreeDesc>(back.objects[1].shape);
+    EXPECT_EQ(t.kernel, tree.kernel);
+    EXPECT_EQ(t.root.op, BlobTreeNodeDesc::Op::Subtract);
+    ASSERT_EQ(t.root.children.size(), 2u);
+    EXPECT_EQ(t.root.children[0].op, BlobTreeNodeDesc::Op::Blend);
+    EXPECT_EQ(t.root.children[0].children[1].leaf.b, leafB.leaf.b);
+}
+
+TEST(NativeExport, SuperquadricForms) {
+    SceneDesc s;
+    auto add = [&](ShapeDesc shape) {
+        ObjectDesc o;
+        o.shape = std::move(shape);
+        s.objects.push_back(std::move(o));
+    };
+    add(SupertorusIsosurface(1.5, 0.4, 0.7, 2.2));
+    add(BatmanIsosurface(0.35));
+    IsosurfaceDesc changed = SupertorusIsosurface(1.5, 0.4, 0.7, 2.2);
+    changed.threshold = 0.01;  // no longer what `supertorus` generates
+    add(changed);
+    add(RatioquadricDesc{RatioquadricDesc::Kind::Toroid, 0.5, 1.5, {1, 1, 1}, 1.2, 0.3});
+    add(RatioquadricDesc{RatioquadricDesc::Kind::Ellipsoid, 0.5, 1.5, {1, 2, 0.5}, 1, 0.25});
+    add(SuperellipsoidDesc{0.25, 3, {1, 0.5, 2}});
+    add(TorusDesc{0.5, 0.75, TorusDesc::Sheets::Inner});
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    EXPECT_NE(text.find("supertorus: {major: 1.5, minor: 0.4, e: 0.7, n: 2.2}"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("batman: {depth: 0.7}"), std::string::npos) << text;
+    EXPECT_NE(text.find("# a supertorus, written as a general isosurface"), std::string::npos)
+        << text;
+    EXPECT_EQ(std::get<IsosurfaceDesc>(back.objects[0].shape).form, "supertorus");
+    EXPECT_EQ(std::get<IsosurfaceDesc>(back.objects[1].shape).params,
+              std::get<IsosurfaceDesc>(s.objects[1].shape).params);
+    EXPECT_EQ(std::get<IsosurfaceDesc>(back.objects[2].shape).threshold, 0.01);
+    EXPECT_EQ(std::get<TorusDesc>(back.objects[6].shape).sheets, TorusDesc::Sheets::Inner);
+}
+
+TEST(NativeExport, StringsAndNumbers) {
+    SceneDesc s;
+    Material m;
+    m.color = {0.1, 1.0 / 3, 2.0 / 3};
+    m.phong = 1e-300;
+    m.reflection = -0.0;
+    s.materials["true"] = m;      // a word YAML would read as a boolean
+    s.materials["a: b # c"] = m;  // a key that needs quotes
+    ObjectDesc o = Sphere(std::nextafter(1.0, 2.0), {1e22, -0.0, 1e-300});
+    o.name = "say \"hi\"\n\tback\\slash: #1";
+    o.materialName = "true";
+    o.material = m;
+    ObjectDesc p;
+    IsosurfaceDesc iso;
+    iso.expression = "sqrt(x*x + y*y + z*z) - r";
+    iso.constants = {{"r", 0.7}};
+    p.shape = iso;
+    p.materialName = "a: b # c";
+    p.material = m;
+    s.objects = {o, p};
+    s.settings.width = 33;
+    s.settings.solver = "newton-bisection";
+    s.camera.angle = 1.0 / 7;
+    s.camera.lookAt = Point3{0, 0, 1};
+    s.lights.push_back({{1e-5, 123456789.125, -7}, {0.25, 0.5, 1}, {}});
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    const ObjectDesc &bo = back.objects[0];
+    EXPECT_EQ(bo.name, o.name);
+    EXPECT_EQ(bo.materialName, "true");
+    ASSERT_TRUE(bo.material);
+    EXPECT_EQ(*bo.material, m);
+    EXPECT_TRUE(std::signbit(bo.material->reflection));
+    const auto &sp = std::get<SphereDesc>(bo.shape);
+    EXPECT_EQ(sp.radius, std::nextafter(1.0, 2.0));
+    EXPECT_EQ(sp.center, (Point3{1e22, -0.0, 1e-300}));
+    EXPECT_TRUE(std::signbit(sp.center.y));
+    EXPECT_EQ(back.settings.width, 33);
+    EXPECT_EQ(back.settings.solver, "newton-bisection");
+    EXPECT_EQ(*back.camera.angle, 1.0 / 7);
+    EXPECT_EQ(back.lights[0].position, s.lights[0].position);
+    EXPECT_NE(text.find("color: [0.1, 0.3333333333333333, 0.6666666666666666]"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("settings: {width: 33, solver: newton-bisection}\n"), std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("height:"), std::string::npos) << "defaults are left out\n" << text;
+}
+
+TEST(NativeExport, NonFiniteNumberIsAnError) {
+    ObjectDesc o = Sphere(std::numeric_limits<double>::infinity());
+    o.loc = {"x.pov", 3, 4};
+    EXPECT_THROW(WriteNativeScene(OneObject(o)), SceneError);
+}
+
+}  // namespace
+}  // namespace zs
