@@ -357,18 +357,27 @@ class Writer {
         Node n = MapNode(block);
         if (!o.name.empty()) n.Add("name", Str(o.name));
         ShapeOut shape = std::visit([&](const auto &d) { return ShapeOf(d); }, o.shape);
-        n.Add(shape.key, std::move(shape.value), std::move(shape.comments));
+        std::optional<Node> material;
+        std::vector<std::string> materialNotes;
         if (!o.materialName.empty()) {
             auto it = scene_.materials.find(o.materialName);
-            if (it != scene_.materials.end() && (!o.material || *o.material == it->second))
-                n.Add("material", Str(o.materialName));
-            else if (o.material)
-                n.Add("material", MaterialMap(*o.material),
-                      Note("material '" + OneLine(o.materialName) +
-                           "' written inline: the scene's material of that name differs"));
+            const std::string name = OneLine(o.materialName);
+            if (it != scene_.materials.end() && (!o.material || *o.material == it->second)) {
+                material = Str(o.materialName);
+            } else if (o.material) {
+                material = MaterialMap(*o.material);
+                materialNotes = Note("material '" + name +
+                                     "' written inline: the scene's material of that name differs");
+            } else {
+                for (std::string &c :
+                     Note("material '" + name + "' left out: the scene defines none of that name"))
+                    shape.comments.push_back(std::move(c));
+            }
         } else if (o.material) {
-            n.Add("material", MaterialMap(*o.material));
+            material = MaterialMap(*o.material);
         }
+        n.Add(shape.key, std::move(shape.value), std::move(shape.comments));
+        if (material) n.Add("material", *std::move(material), std::move(materialNotes));
         if (!o.transform.Empty()) n.Add("transform", Transform(o.transform));
         if (o.boundedBy) n.Add("bounded_by", Object(*o.boundedBy, false), Origin(*o.boundedBy));
         if (o.clippedBy) n.Add("clipped_by", Object(*o.clippedBy, false), Origin(*o.clippedBy));
@@ -653,7 +662,14 @@ class Writer {
         n.Add("radius", Num(c.radius)).Add("strength", Num(c.strength));
         // The importer refuses size and rotate on the other types (they have neither).
         if (c.type == Type::Ellipsoid || c.type == Type::Plane || c.type == Type::Cube) {
-            if (!(c.size == Vec3{1, 1, 1})) n.Add("size", Vec(c.size));
+            if (c.type == Type::Plane && c.size.z == 0 && !std::signbit(c.size.z)) {
+                // A plane's size is two numbers (docs/scene-format.md); the importer sets z = 0.
+                Node s = SeqNode();
+                s.Push(Num(c.size.x)).Push(Num(c.size.y));
+                n.Add("size", std::move(s));
+            } else if (!(c.size == Vec3{1, 1, 1})) {
+                n.Add("size", Vec(c.size));
+            }
             if (!(c.rotate == Vec3{0, 0, 0})) n.Add("rotate", Vec(c.rotate));
         }
         return n;

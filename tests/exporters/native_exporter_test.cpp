@@ -323,6 +323,9 @@ TEST(NativeExport, BlobEveryComponentTracksAndTree) {
     std::string text;
     SceneDesc back = RoundTrip(s, &text);
     EXPECT_NE(text.find("# 6 generated components (seed 3)"), std::string::npos) << text;
+    EXPECT_NE(text.find("{plane: [1, 1, 0], radius: 1.3, strength: -0.7, size: [0.3, 0.4]}"),
+              std::string::npos)
+        << text;
     const auto &b = std::get<BlobDesc>(back.objects[0].shape);
     EXPECT_EQ(b.kernel, blob.kernel);
     EXPECT_EQ(b.blend, blob.blend);
@@ -400,7 +403,9 @@ TEST(NativeExport, StringsAndNumbers) {
     p.shape = iso;
     p.materialName = "a: b # c";
     p.material = m;
-    s.objects = {o, p};
+    ObjectDesc ghost = Sphere();
+    ghost.materialName = "ghost";  // names a material the scene does not define
+    s.objects = {o, p, ghost};
     s.settings.width = 33;
     s.settings.solver = "newton-bisection";
     s.camera.angle = 1.0 / 7;
@@ -427,6 +432,9 @@ TEST(NativeExport, StringsAndNumbers) {
     EXPECT_NE(text.find("settings: {width: 33, solver: newton-bisection}\n"), std::string::npos)
         << text;
     EXPECT_EQ(text.find("height:"), std::string::npos) << "defaults are left out\n" << text;
+    EXPECT_NE(text.find("# material 'ghost' left out: the scene defines none of that name"),
+              std::string::npos)
+        << text;
 }
 
 TEST(NativeExport, NonFiniteNumberIsAnError) {
