@@ -11,6 +11,7 @@ target_sources(zeroset_cli PRIVATE
     bench_solvers.cpp
     compare.cpp
     export_compare_commands.cpp
+    import_command.cpp
     render_command.cpp
 )
 target_sources(zeroset PRIVATE main.cpp)

@@ -5,8 +5,10 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/scene/scene.h"
+#include "importers/pov/pov_importer.h"
 
 namespace zs::cli {
 
@@ -15,8 +17,28 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run);
 void AddExportCommand(CLI::App &app, std::function<int()> &run);
 void AddCompareCommand(CLI::App &app, std::function<int()> &run);
 void AddBenchCommand(CLI::App &app, std::function<int()> &run);
+void AddImportCommand(CLI::App &app, std::function<int()> &run);
 
-// Loads SCENE, or the built-in showcase when the path is empty.
+// The scene a command reads, and the options that matter for a POV-Ray scene.
+struct SceneInput {
+    std::string path;  // empty: the built-in showcase
+    std::vector<std::string> includePaths;  // -L: searched for #include after the scene's folder
+    bool skipUnsupported = false;           // .pov: leave out objects zeroset does not model
+    double clock = 0;                       // .pov: POV-Ray's clock (+K)
+};
+// Adds `scene` (positional) and the .pov options (-L/--include-path, --skip-unsupported, --clock).
+void AddSceneInputOptions(CLI::App *cmd, SceneInput &in);
+
+// Loads the scene (or the showcase). A .pov file is parsed for width x height (its image_width
+// and image_height) at `clock`; its warnings and approximations are printed to stderr unless
+// `quiet`, and returned in `report` when given.
+SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, double clock,
+                              bool quiet = false, PovImportResult *report = nullptr);
+// Writes text to `output` ("" or "-": standard output) through a temporary file renamed when
+// complete; refuses to overwrite `input` or a folder. Returns the exit status.
+int WriteTextOutput(const std::string &output, const std::string &text, const std::string &input);
+
+// The same for a native file or the showcase only (width and height unused).
 SceneDesc LoadSceneOrShowcase(const std::string &path);
 
 }  // namespace zs::cli

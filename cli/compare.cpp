@@ -153,14 +153,30 @@ void WriteHtmlReport(const fs::path &dir, const std::string &title, const Compar
     auto fig = [&](const char *file, const char *caption) {
         h << "<figure><img src='" << file << "'><figcaption>" << caption << "</figcaption></figure>";
     };
-    for (const char *name : {"beauty", "mask", "depth", "normal"}) {
+    std::vector<std::string> names = {"beauty", "mask", "depth", "normal"};
+    if (!opt.originalPov.empty()) names.push_back("roundtrip");
+    for (const std::string &nm : names) {
+        const char *name = nm.c_str();
         h << "<h2>" << name << "</h2>";
+        if (nm == "roundtrip") {
+            h << "<p>POV-Ray's render of zeroset's re-export (left) and of the original .pov "
+                 "(right).</p>";
+        } else if (nm == "beauty" && !opt.originalPov.empty()) {
+            h << "<p>POV-Ray's image is its render of the original .pov file.</p>";
+        }
         std::string z = std::string("zeroset.") + name + ".png",
                     p = std::string("povray.") + name + ".png",
                     d = std::string("diff.") + name + ".png";
-        fig(z.c_str(), "zeroset");
-        fig(p.c_str(), "POV-Ray");
+        bool rt = nm == "roundtrip";
+        fig(z.c_str(), rt ? "POV-Ray, zeroset's re-export" : "zeroset");
+        fig(p.c_str(), rt ? "POV-Ray, the original" : "POV-Ray");
         fig(d.c_str(), "difference (black: none; white: at or over the threshold)");
+    }
+    if (!out.approximations.empty()) {
+        h << "<h2>Appearance the import approximated</h2><p>Geometry is exact; the beauty image "
+             "lacks these, so it is shown but not counted.</p><ul>";
+        for (const auto &a : out.approximations) h << "<li>" << HtmlEscape(a) << "</li>";
+        h << "</ul>";
     }
     if (!out.povWarnings.empty()) {
         h << "<h2>POV-Ray warnings</h2><ul>";
@@ -286,6 +302,36 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
             return out;
         }
     }
+    // The original .pov, rendered by POV-Ray as its author would: the beauty reference.
+    Image povOriginal;
+    if (!opt.originalPov.empty()) {
+        PovRunOptions po;
+        po.linear16 = true;
+        po.threads = nat.threads;
+        po.executable = opt.povray;
+        po.workDir = dir.string();
+        po.includePaths = opt.includePaths;
+        if (opt.clock != 0) po.extraArgs.push_back("+K" + Fmt("%.17g", opt.clock));
+        fs::path png = dir / "povray.original.raw.png";
+        PovRunResult r = RunPovray(opt.originalPov, png.string(), w, h, po);
+        if (!r.Ok()) {
+            out.message = "POV-Ray could not render the original scene: " + r.message;
+            return out;
+        }
+        for (const auto &warning : r.warnings) out.povWarnings.push_back("original: " + warning);
+        out.povTraceSeconds = r.traceSeconds;
+        out.povCpuSeconds = r.traceCpuSeconds;
+        out.povWallSeconds = r.wallSeconds;
+        std::string err;
+        Image img;
+        if (!ReadImage(png.string(), &img, &err)) {
+            out.message = "cannot read POV-Ray's image of the original: " + err;
+            return out;
+        }
+        povOriginal = TakeChannels(img, 3);
+    }
+    out.approximations = opt.approximations;
+    const bool fromOriginal = !opt.originalPov.empty();
     const Image povBeauty = TakeChannels(modes[0].image, 3);
     const Image povMask = TakeChannels(modes[1].image, 1);
     const Image povDepth = TakeChannels(modes[2].image, 1);
@@ -383,44 +429,76 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     normal.detail = "normals within " + Fmt("%g", th.normalDegrees) +
                     " degrees where both cover, except where the reference shows POV-Ray wrong or a silhouette";
 
-    // Beauty, compared as a person sees it: both sRGB-encoded.
-    ImageCheck beauty{"beauty", {}, pixels, 0, 0, {}, false, ""};
-    Image natB = SrgbEncoded(nat.beauty), povB = SrgbEncoded(povBeauty);
-    beauty.stats = CompareImages(natB, povB, float(th.beautyPixel), float(th.beautyPixel) / 2);
-    beauty.pixelsOver = int(beauty.stats.nFail);
-    beauty.worst = beauty.stats.maxError;
-    // Arbitrate the failing pixels: shade them again with the reference solver (this settles
-    // shadow rays, which the geometry images do not see).
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const float *a = natB.At(x, y), *b = povB.At(x, y);
-            float d = std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
-            if (d <= th.beautyPixel) continue;
-            RGB ref = reference.RenderPixel(x, y, ro);
-            float r[3] = {SrgbEncode(float(ref.r)), SrgbEncode(float(ref.g)), SrgbEncode(float(ref.b))};
-            float en = 0, ep = 0;
-            for (int c = 0; c < 3; ++c) {
-                en = std::max(en, std::abs(a[c] - r[c]));
-                ep = std::max(ep, std::abs(b[c] - r[c]));
+    // Beauty, compared as a person sees it: both sRGB-encoded. From a .pov, the reference is
+    // POV-Ray's render of the original file.
+    const Image &povBeautyRef = fromOriginal ? povOriginal : povBeauty;
+    Image natB = SrgbEncoded(nat.beauty), povB = SrgbEncoded(povBeautyRef);
+    auto beautyCheck = [&](const char *name, const Image &a, const Image &b, bool arbitrate) {
+        ImageCheck c{name, {}, pixels, 0, 0, {}, false, ""};
+        c.stats = CompareImages(a, b, float(th.beautyPixel), float(th.beautyPixel) / 2);
+        c.pixelsOver = int(c.stats.nFail);
+        c.worst = c.stats.maxError;
+        // Arbitrate the failing pixels: shade them again with the reference solver (this
+        // settles shadow rays, which the geometry images do not see).
+        for (int y = 0; y < h && arbitrate; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float *pa = a.At(x, y), *pb = b.At(x, y);
+                float d = std::max({std::abs(pa[0] - pb[0]), std::abs(pa[1] - pb[1]),
+                                    std::abs(pa[2] - pb[2])});
+                if (d <= th.beautyPixel) continue;
+                RGB ref = reference.RenderPixel(x, y, ro);
+                float r[3] = {SrgbEncode(float(ref.r)), SrgbEncode(float(ref.g)),
+                              SrgbEncode(float(ref.b))};
+                float en = 0, ep = 0;
+                for (int k = 0; k < 3; ++k) {
+                    en = std::max(en, std::abs(pa[k] - r[k]));
+                    ep = std::max(ep, std::abs(pb[k] - r[k]));
+                }
+                if (en <= th.beautyPixel && ep > th.beautyPixel) ++c.arbitration.povrayWrong;
+                else if (en > th.beautyPixel && ep <= th.beautyPixel) ++c.arbitration.zerosetWrong;
+                else ++c.arbitration.withinTolerance;
             }
-            if (en <= th.beautyPixel && ep > th.beautyPixel) ++beauty.arbitration.povrayWrong;
-            else if (en > th.beautyPixel && ep <= th.beautyPixel) ++beauty.arbitration.zerosetWrong;
-            else ++beauty.arbitration.withinTolerance;
+        c.pass = !c.stats.error && c.stats.meanError <= th.beautyMean &&
+                 double(c.stats.nFail) / pixels <= th.beautyFraction;
+        c.detail = "sRGB mean error at most " + Fmt("%g", th.beautyMean) + ", at most " +
+                   Fmt("%g", th.beautyFraction * 100) + "% of pixels over " +
+                   Fmt("%g", th.beautyPixel);
+        if (!opt.approximations.empty()) {
+            c.detail = "not counted: the import approximated the appearance at " +
+                       std::to_string(opt.approximations.size()) +
+                       " place(s), listed below; the geometry images decide (" +
+                       (c.pass ? "would pass: " : "would fail: ") + c.detail + ")";
+            c.pass = true;
         }
-    beauty.pass = !beauty.stats.error && beauty.stats.meanError <= th.beautyMean &&
-                  double(beauty.stats.nFail) / pixels <= th.beautyFraction;
-    beauty.detail = "sRGB mean error at most " + Fmt("%g", th.beautyMean) + ", at most " +
-                    Fmt("%g", th.beautyFraction * 100) + "% of pixels over " +
-                    Fmt("%g", th.beautyPixel);
+        return c;
+    };
+    // Re-shading with the reference settles solver disputes, not a material the import could
+    // not model, so approximated scenes are not arbitrated.
+    ImageCheck beauty = beautyCheck("beauty", natB, povB, opt.approximations.empty());
+    if (fromOriginal) beauty.detail = "against POV-Ray's render of the original .pov; " + beauty.detail;
+    Image povExportB = SrgbEncoded(povBeauty);
+    ImageCheck roundTrip;
+    if (fromOriginal) {
+        roundTrip = beautyCheck("roundtrip", povB, povExportB, false);
+        roundTrip.detail = "POV-Ray's render of the original against its render of zeroset's "
+                           "re-export; " + roundTrip.detail;
+    }
 
     out.checks = {beauty, mask, depth, normal};
+    if (fromOriginal) out.checks.push_back(roundTrip);
     bool pass = true;
     for (const ImageCheck &c : out.checks) pass &= c.pass;
     out.exitCode = pass ? 0 : 1;
 
     if (!temporary) {
         WriteReportImage(dir / "zeroset.beauty.png", nat.beauty, true);
-        WriteReportImage(dir / "povray.beauty.png", povBeauty, true);
+        WriteReportImage(dir / "povray.beauty.png", povBeautyRef, true);
+        if (fromOriginal) {
+            WriteReportImage(dir / "zeroset.roundtrip.png", povBeauty, true);
+            WriteReportImage(dir / "povray.roundtrip.png", povOriginal, true);
+            WriteReportImage(dir / "diff.roundtrip.png",
+                             DifferenceHeatMap(povB, povExportB, float(th.beautyPixel)), false);
+        }
         WriteReportImage(dir / "diff.beauty.png", DifferenceHeatMap(natB, povB, float(th.beautyPixel)), false);
         WriteReportImage(dir / "zeroset.mask.png", natMask, false);
         WriteReportImage(dir / "povray.mask.png", povMaskBinary, false);

@@ -28,6 +28,15 @@ struct CompareOptions {
     std::string reportDir;          // empty: a temporary folder, removed afterwards
     std::string povray = "povray";
     CompareThresholds thresholds;
+    // A scene imported from POV-Ray SDL: POV-Ray also renders the ORIGINAL file, whose image is
+    // the beauty reference, and that image is compared with POV-Ray's render of the re-export
+    // (the import/export round trip, checked without zeroset's renderer).
+    std::string originalPov;
+    std::vector<std::string> includePaths;  // the original's -L folders
+    double clock = 0;
+    // Appearance the import approximated ("file:line:col: what"). When there is any, the beauty
+    // and round-trip checks are reported but not counted: the geometry checks decide.
+    std::vector<std::string> approximations;
 };
 
 // Who was right where the two renderers disagree, by the reference re-trace.
@@ -55,6 +64,7 @@ struct CompareOutcome {
     int threads = 1;
     std::vector<std::string> povWarnings;
     std::string reportPath;  // the HTML report, if written
+    std::vector<std::string> approximations;  // as given in the options
 };
 
 CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &options);

@@ -7,20 +7,58 @@
 #include "cli/commands.h"
 #include "cli/compare.h"
 #include "exporters/pov/pov_exporter.h"
+#include "importers/scene_file.h"
 
 namespace zs::cli {
+
+int WriteTextOutput(const std::string &output, const std::string &text, const std::string &input) {
+    if (output.empty() || output == "-") {
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        return 0;
+    }
+    std::error_code ec;
+    std::filesystem::path target(output);
+    if (!input.empty() && std::filesystem::equivalent(target, input, ec)) {
+        std::fprintf(stderr, "zeroset: error: refusing to overwrite the input scene '%s'\n",
+                     output.c_str());
+        return 1;
+    }
+    if (std::filesystem::is_directory(target, ec)) {
+        std::fprintf(stderr, "zeroset: error: '%s' is a folder, not a file\n", output.c_str());
+        return 1;
+    }
+    // Write beside the target and rename, so a failure leaves no partial file.
+    std::filesystem::path tmp = target.parent_path() / (".zeroset-tmp-" + target.filename().string());
+    {
+        std::ofstream f(tmp);
+        f << text;
+        if (!f) {
+            std::filesystem::remove(tmp, ec);
+            std::fprintf(stderr, "zeroset: error: cannot write '%s'\n", output.c_str());
+            return 1;
+        }
+    }
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        std::fprintf(stderr, "zeroset: error: cannot write '%s'\n", output.c_str());
+        return 1;
+    }
+    return 0;
+}
 
 namespace {
 
 struct ExportArgs {
-    std::string scene, output, mode = "beauty";
+    SceneInput in;
+    std::string output, mode = "beauty";
     int width = 0, height = 0;
     double depthMax = 100;
     bool approximate = false;
 };
 
 int RunExport(const ExportArgs &a) {
-    SceneDesc scene = LoadSceneOrShowcase(a.scene);
+    SceneDesc scene = LoadSceneOrShowcase(a.in, a.width, a.height, a.in.clock);
     PovExportOptions o;
     if (a.mode == "beauty") o.mode = PovExportOptions::Mode::Beauty;
     else if (a.mode == "mask") o.mode = PovExportOptions::Mode::Mask;
@@ -31,46 +69,34 @@ int RunExport(const ExportArgs &a) {
     o.depthMax = a.depthMax;
     o.approximate = a.approximate;
     std::string text = ExportPov(scene, o);  // throws SceneError: nothing is written
-    if (a.output.empty() || a.output == "-") {
-        std::fwrite(text.data(), 1, text.size(), stdout);
-        return 0;
-    }
-    // Write beside the target and rename, so a failure leaves no partial file.
-    std::filesystem::path target(a.output);
-    std::filesystem::path tmp = target.parent_path() / (".zeroset-tmp-" + target.filename().string());
-    {
-        std::ofstream f(tmp);
-        f << text;
-        if (!f) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            std::fprintf(stderr, "zeroset: error: cannot write '%s'\n", a.output.c_str());
-            return 1;
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, target, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        std::fprintf(stderr, "zeroset: error: cannot write '%s'\n", a.output.c_str());
-        return 1;
-    }
-    return 0;
+    return WriteTextOutput(a.output, text, a.in.path);
 }
 
 struct CompareArgs {
-    std::string scene;
+    SceneInput in;
     CompareOptions options;
 };
 
 int RunCompare(const CompareArgs &a) {
-    SceneDesc scene = LoadSceneOrShowcase(a.scene);
-    CompareOutcome out = CompareWithPovray(scene, a.options);
+    PovImportResult report;
+    SceneDesc scene = LoadSceneOrShowcase(a.in, a.options.width, a.options.height, a.in.clock,
+                                          false, &report);
+    CompareOptions o = a.options;
+    if (IsPovScene(a.in.path)) {
+        o.originalPov = a.in.path;
+        o.includePaths = a.in.includePaths;
+        o.clock = a.in.clock;
+        o.approximations = report.approximations;
+        for (const std::string &s : report.skipped)
+            o.approximations.push_back(s + " left out (--skip-unsupported)");
+    }
+    CompareOutcome out = CompareWithPovray(scene, o);
     if (out.exitCode == 2) {
         std::fprintf(stderr, "zeroset: error: %s\n", out.message.c_str());
         return 2;
     }
-    std::fputs(FormatSummary(a.scene.empty() ? "<builtin showcase>" : a.scene, out).c_str(), stdout);
+    std::fputs(FormatSummary(a.in.path.empty() ? "<builtin showcase>" : a.in.path, out).c_str(),
+               stdout);
     return out.exitCode;
 }
 
@@ -79,7 +105,7 @@ int RunCompare(const CompareArgs &a) {
 void AddExportCommand(CLI::App &app, std::function<int()> &run) {
     auto args = std::make_shared<ExportArgs>();
     CLI::App *cmd = app.add_subcommand("export", "Write the equivalent POV-Ray 3.7 scene");
-    cmd->add_option("scene", args->scene, "Scene file (.yaml or .json); default: the showcase");
+    AddSceneInputOptions(cmd, args->in);
     cmd->add_option("-o,--output", args->output, "Output .pov file (default: standard output)");
     cmd->add_option("--mode", args->mode,
                     "beauty, or a geometry encoding for comparisons: mask, depth, normal")
@@ -102,7 +128,7 @@ void AddCompareCommand(CLI::App &app, std::function<int()> &run) {
         "compare",
         "Render natively and with POV-Ray, compare beauty, mask, depth and normal images.\n"
         "Exit status: 0 within thresholds, 1 not, 2 a renderer could not run");
-    cmd->add_option("scene", args->scene, "Scene file (.yaml or .json); default: the showcase");
+    AddSceneInputOptions(cmd, args->in);
     cmd->add_option("--width", o.width, "Image width")->capture_default_str();
     cmd->add_option("--height", o.height, "Image height")->capture_default_str();
     cmd->add_option("--report", o.reportDir,

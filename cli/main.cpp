@@ -12,6 +12,7 @@ int main(int argc, char **argv) {
     zs::cli::AddExportCommand(app, run);
     zs::cli::AddCompareCommand(app, run);
     zs::cli::AddBenchCommand(app, run);
+    zs::cli::AddImportCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {

@@ -12,19 +12,55 @@
 #include "core/scene/animate.h"
 #include "core/solvers/root_solver.h"
 #include "importers/native/native_importer.h"
+#include "importers/scene_file.h"
 #include "showcase.h"
 
 namespace zs::cli {
 
 SceneDesc LoadSceneOrShowcase(const std::string &path) {
     if (path.empty()) return ParseNativeScene(kShowcaseYaml, "<builtin showcase>");
-    return LoadNativeScene(path);
+    return LoadSceneFile(path).scene;
+}
+
+void AddSceneInputOptions(CLI::App *cmd, SceneInput &in) {
+    cmd->add_option("scene", in.path,
+                    "Scene file: .yaml or .json (native), or .pov (POV-Ray 3.7); default: the "
+                    "built-in showcase");
+    cmd->add_option("-L,--include-path", in.includePaths,
+                    ".pov: a folder searched for #include files after the scene's own (POV-Ray's "
+                    "+L); may be repeated");
+    cmd->add_flag("--skip-unsupported", in.skipUnsupported,
+                  ".pov: leave out objects zeroset does not model (mesh, text, lathe, ...) with a "
+                  "warning each, instead of failing");
+    cmd->add_option("--clock", in.clock, ".pov: the value of clock (POV-Ray's +K)")
+        ->capture_default_str();
+}
+
+SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, double clock,
+                              bool quiet, PovImportResult *report) {
+    if (in.path.empty()) return ParseNativeScene(kShowcaseYaml, "<builtin showcase>");
+    PovImportOptions po;
+    po.width = width > 0 ? width : po.width;
+    po.height = height > 0 ? height : po.height;
+    po.clock = clock;
+    po.includePaths = in.includePaths;
+    po.skipUnsupported = in.skipUnsupported;
+    LoadedScene loaded = LoadSceneFile(in.path, po);
+    if (loaded.pov && !quiet) {
+        for (const std::string &w : loaded.report.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+        for (const std::string &a : loaded.report.approximations)
+            std::fprintf(stderr, "%s: warning: appearance approximated: %s\n",
+                         a.substr(0, a.find(": ")).c_str(), a.substr(a.find(": ") + 2).c_str());
+    }
+    if (report) *report = std::move(loaded.report);
+    return std::move(loaded.scene);
 }
 
 namespace {
 
 struct RenderArgs {
-    std::string scene, output = "zeroset.png", solver, aovs;
+    SceneInput in;
+    std::string output = "zeroset.png", solver, aovs;
     int width = 0, height = 0, aa = 0, threads = 0, maxDepth = 0, bits = 8;
     double depthMax = 0;
     bool quiet = false;
@@ -67,8 +103,15 @@ std::string FramePath(const std::string &out, int frame) {
 int RunRenderOne(const RenderArgs &a, SceneDesc scene);
 
 int RunRender(const RenderArgs &a) {
-    SceneDesc scene = LoadSceneOrShowcase(a.scene);
-    if (a.frames.empty()) return RunRenderOne(a, SceneAtTime(scene, 0));
+    // A .pov scene is parsed at the output size (image_width, image_height) and, per frame,
+    // at its clock, as POV-Ray parses it again for every frame.
+    const bool pov = IsPovScene(a.in.path);
+    auto load = [&](double clock) {
+        return LoadSceneOrShowcase(a.in, a.width > 0 ? a.width : 320,
+                                   a.height > 0 ? a.height : 240, clock, a.quiet);
+    };
+    if (a.frames.empty()) return RunRenderOne(a, pov ? load(a.in.clock) : SceneAtTime(load(0), 0));
+    SceneDesc scene = pov ? SceneDesc{} : load(0);
     int first = 0, last = 0;
     char tail = 0;
     if (std::sscanf(a.frames.c_str(), "%d..%d%c", &first, &last, &tail) != 2 || first < 0 ||
@@ -81,7 +124,9 @@ int RunRender(const RenderArgs &a) {
         RenderArgs one = a;
         one.output = FramePath(a.output, f);
         // Frame f shows time f / fps, POV-Ray's clock with +KFI<A> +KFF<B> +KI<A/fps> +KF<B/fps>.
-        if (int rc = RunRenderOne(one, SceneAtTime(scene, f / a.fps)); rc != 0) return rc;
+        double time = f / a.fps;
+        if (int rc = RunRenderOne(one, pov ? load(time) : SceneAtTime(scene, time)); rc != 0)
+            return rc;
     }
     return 0;
 }
@@ -161,7 +206,7 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
 void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App *cmd = app.add_subcommand("render", "Render a scene (the built-in showcase without one)");
-    cmd->add_option("scene", args->scene, "Scene file (.yaml or .json)");
+    AddSceneInputOptions(cmd, args->in);
     cmd->add_option("-o,--output", args->output,
                     "Output image: .png (8-bit sRGB), .tif, .exr (linear half float)")
         ->capture_default_str();

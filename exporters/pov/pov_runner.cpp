@@ -136,7 +136,7 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
         return result;
     }
     const fs::path out = fs::absolute(outPng, ec);
-    const fs::path dir = pov.parent_path();
+    const fs::path dir = options.workDir.empty() ? pov.parent_path() : fs::absolute(options.workDir, ec);
     const std::string tag = ".zs" + std::to_string(getpid()) + "_" + std::to_string(++counter);
     // A temporary name beside the scene: povray may only write there (or /tmp).
     const fs::path tmp = dir / (tag + ".png");
@@ -144,7 +144,26 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
     // whose name has such characters is copied to a plain name beside it (#include paths
     // relative to it still work).
     fs::path input = pov;
-    if (!SafeName(pov.filename().string())) {
+    std::string inputArg = pov.filename().string();
+    std::vector<std::string> libraries;
+    if (!options.workDir.empty()) {
+        // Run elsewhere: the scene by its full path, its folder searched for includes.
+        libraries.push_back(pov.parent_path().string());
+        for (const std::string &l : options.includePaths) libraries.push_back(fs::absolute(l, ec).string());
+        bool safe = true;
+        for (const auto &part : pov) safe = safe && (part == "/" || SafeName(part.string()));
+        inputArg = pov.string();
+        if (!safe) {
+            input = dir / (tag + ".pov");
+            inputArg = input.filename().string();
+            fs::copy_file(pov, input, fs::copy_options::overwrite_existing, ec);
+            if (ec) {
+                result.message = "cannot copy the scene to a plain name: " + ec.message();
+                return result;
+            }
+        }
+    } else if (!SafeName(pov.filename().string())) {
+        inputArg = tag + ".pov";
         input = dir / (tag + ".pov");
         fs::copy_file(pov, input, fs::copy_options::overwrite_existing, ec);
         if (ec) {
@@ -164,7 +183,7 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
     args = {options.executable,
             "-D",
             "-V" /* replaced below */,
-            "+I" + input.filename().string(),
+            "+I" + inputArg,
             "+O" + tmp.filename().string(),
             "+W" + std::to_string(width),
             "+H" + std::to_string(height),
@@ -185,6 +204,8 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
     }
     args.push_back("Display_Gamma=" + Fmt(options.displayGamma));
     if (options.threads > 0) args.push_back("+WT" + std::to_string(options.threads));
+    // Library_Path="..." (quoted) keeps folders with spaces in one path.
+    for (const std::string &l : libraries) args.push_back("Library_Path=\"" + l + "\"");
     for (const std::string &a : options.extraArgs) args.push_back(a);
 
     std::vector<char *> argv;

@@ -20,6 +20,11 @@ struct PovRunOptions {
     bool verbose = false;                // +V instead of -V
     std::string executable = "povray";   // a name looked up on PATH, or a path
     std::vector<std::string> extraArgs;  // appended as given (each one argument)
+    // Where povray runs and writes its temporary image. Empty: the scene's own folder (an
+    // exported scene). Set it for a user's original .pov, whose folder may not be writable: the
+    // scene's folder and `includePaths` are then given to POV-Ray as library paths.
+    std::string workDir;
+    std::vector<std::string> includePaths;
 };
 
 struct PovRunResult {

@@ -50,7 +50,7 @@ Vec3 RotateXYZ(Vec3 p, Vec3 deg) {
 // The expression parser proper; a friend of Parser for its token stream.
 class ExprParser {
   public:
-    explicit ExprParser(Parser &p) : p_(p) {}
+    explicit ExprParser(Parser &p, int vectorDepth = 0) : p_(p), vectorDepth_(vectorDepth) {}
 
     Value Ternary() {
         Value c = Or();
@@ -252,12 +252,11 @@ class ExprParser {
 
     static std::string FormatStr(double f, int len, int prec) {
         // POV-Ray's str(F, L, P): at least |L| characters (zero-padded when L < 0), P digits
-        // after the point, or as many as needed (up to 6) when P < 0.
+        // after the point (6 when P < 0).
         char buf[512];
         int width = std::min(std::abs(len), 200);
-        if (prec < 0) {
-            std::snprintf(buf, sizeof(buf), len < 0 ? "%0*g" : "%*g", width, f);
-        } else {
+        if (prec < 0) prec = 6;  // measured: str(1.23456, 0, -1) is "1.234560"
+        {
             std::snprintf(buf, sizeof(buf), len < 0 ? "%0*.*f" : "%*.*f", width, std::min(prec, 60), f);
         }
         return buf;
@@ -555,6 +554,13 @@ Num Parser::ParseNum(std::string_view what) {
 
 double Parser::ParseFloat(std::string_view what) { return ParseNum(what).c[0]; }
 
+double Parser::ParseListFloat(std::string_view what) {
+    Token at = Peek();
+    Value v = ExprParser(*this, 1).Ternary();
+    if (v.Kind() != VKind::Num) Fail(at, "expected " + std::string(what) + ", got " + v.KindName());
+    return std::get<Num>(v.d).c[0];
+}
+
 Vec3 Parser::ParseVector(std::string_view what) { return ParseNum(what).V3(); }
 
 std::string Parser::ParseString(std::string_view what) {
@@ -772,7 +778,19 @@ Value Parser::ParseRValue(const Token &start) {
             v.part = w == "pigment" ? Value::TexPart::Pigment
                      : w == "finish" ? Value::TexPart::Finish
                                      : Value::TexPart::Texture;
-            v.d = ParseTextureBlock(t, std::nullopt);
+            Texture tex = ParseTextureBlock(t, std::nullopt);
+            // `texture {..} texture {..}`: layers, the last on top.
+            while (w == "texture") {
+                const Token *n = RawPeek();
+                if (!n || !n->IsWord("texture")) break;
+                Token layer = Next();
+                std::vector<std::string> notes = tex.approximations;
+                tex = ParseTextureBlock(layer, std::nullopt);
+                notes.insert(notes.end(), tex.approximations.begin(), tex.approximations.end());
+                notes.push_back(Loc(layer).ToString() + ": layered textures (the top layer is used)");
+                tex.approximations = notes;
+            }
+            v.d = tex;
             return v;
         }
         if (w == "camera") {

@@ -115,6 +115,9 @@ class Parser {
     // ---- token stream (sdl_stream.cpp) ----
     Token Next();        // the next token after directives and macro calls
     Token Peek();
+    // The next token as written, without running a directive or a macro (nullptr at the end
+    // of a file or macro body): look-ahead that must not execute what follows.
+    const Token *RawPeek() const;
     void Unget(Token t);
     bool AcceptPunct(std::string_view p);
     bool AcceptWord(std::string_view w);
@@ -132,6 +135,8 @@ class Parser {
     Value ParseExpr();                 // float / vector / colour / string
     Num ParseNum(std::string_view what);
     double ParseFloat(std::string_view what = "a float");
+    // A float inside < >, where '>' closes the list instead of comparing (poly, matrix).
+    double ParseListFloat(std::string_view what);
     Vec3 ParseVector(std::string_view what = "a vector");
     Num ParseColor();                  // after `color`, `rgb`..., or an expression
     std::string ParseString(std::string_view what = "a string");
@@ -149,6 +154,8 @@ class Parser {
     std::vector<TransformOp> ParseTransformBlock(const Token &kw);
     bool ParseTransformModifier(const Token &t, std::vector<TransformOp> &ops);
     void AddObject(const ObjectVal &o, const Token &at);
+    // Records what a texture approximates (and transparency, which is drawn opaque).
+    void NoteTexture(const Texture &tex, const FileLoc &where);
     void Finish();
 
     const PovImportOptions &opt_;

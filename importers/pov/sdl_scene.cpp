@@ -461,7 +461,7 @@ bool Parser::ParseTransformModifier(const Token &t, std::vector<TransformOp> &op
         op.kind = TransformOp::Kind::Matrix;
         for (int i = 0; i < 12; ++i) {
             if (i) ExpectPunct(",", "between the 12 matrix values");
-            op.m[i] = ParseFloat("a matrix value");
+            op.m[i] = ParseListFloat("a matrix value");
         }
         ExpectPunct(">", "closing the matrix");
         ops.push_back(op);
@@ -815,7 +815,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         for (size_t n = 0; n < exps.size(); ++n) {
             if (n) ExpectPunct(",", "between coefficients (" + std::to_string(exps.size()) + " expected)");
             Token at = Peek();
-            double c = ParseFloat("a coefficient");
+            double c = ParseListFloat("a coefficient");
             if (c != 0) pd.terms.push_back({exps[n][0], exps[n][1], exps[n][2], c});
         }
         ExpectPunct(">", "closing the coefficient list (" + std::to_string(exps.size()) + " coefficients)");
@@ -1240,9 +1240,10 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                     InverseOps({ops.begin(), ops.begin() + long(childOps[ci])});
                 cd.transform.ops.insert(cd.transform.ops.end(), undo.begin(), undo.end());
             }
-            if (c->texture) cd.material = c->texture->m;
-            if (c->texture)
-                for (auto &a : c->texture->approximations) result_.approximations.push_back(a);
+            if (c->texture) {
+                cd.material = c->texture->m;
+                NoteTexture(*c->texture, cd.loc);
+            }
             csg.children.push_back(std::move(cd));
         }
         if (csg.children.empty() && o->lights.empty())
@@ -1325,6 +1326,13 @@ void Parser::ParseTopLevel(const Token &t) {
 
 namespace zs::pov {
 
+void Parser::NoteTexture(const Texture &tex, const FileLoc &where) {
+    for (const std::string &a : tex.approximations) result_.approximations.push_back(a);
+    if (tex.filter > 0 || tex.transmit > 0)
+        result_.approximations.push_back(where.ToString() +
+                                         ": filter/transmit (transparency) drawn opaque");
+}
+
 void Parser::AddObject(const ObjectVal &o, const Token &at) {
     for (const LightDesc &l : o.lights) scene_.lights.push_back(l);
     if (o.isLight) {
@@ -1334,10 +1342,7 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
     ObjectDesc d = o.desc;
     Texture tex = o.texture ? *o.texture : defaultTexture_;
     d.material = tex.m;
-    for (const std::string &a : tex.approximations) result_.approximations.push_back(a);
-    if (tex.filter > 0 || tex.transmit > 0)
-        result_.approximations.push_back(Loc(at).ToString() +
-                                         ": filter/transmit (transparency) drawn opaque");
+    NoteTexture(tex, d.loc);
     // POV-Ray removes a manual bound at the top level except on polys and CSG ("Unnecessary
     // bounding object removed"); natively a bound also restricts, so drop it the same way.
     bool keepsBound = std::holds_alternative<PolyDesc>(d.shape) ||

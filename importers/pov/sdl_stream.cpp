@@ -102,7 +102,11 @@ void Parser::ParseFile(const std::string &path) {
     ParseText(text, path);
 }
 
+}  // namespace zs::pov
+
+namespace zs {
 std::vector<std::string> PovLibraryPaths() {
+    using pov::ReadWholeFile;
     std::vector<std::string> paths;
     std::vector<std::string> inis;
     if (const char *home = std::getenv("HOME")) inis.push_back(std::string(home) + "/.povray/3.7/povray.ini");
@@ -131,6 +135,9 @@ std::vector<std::string> PovLibraryPaths() {
     if (paths.empty()) paths.push_back("/usr/share/povray-3.7/include");
     return paths;
 }
+}  // namespace zs
+
+namespace zs::pov {
 
 std::string Parser::ResolveInclude(const Token &at, const std::string &name) {
     // POV-Ray: the scene's folder (and the current include's), then the library paths.
@@ -285,6 +292,13 @@ Token Parser::Peek() {
 }
 
 void Parser::Unget(Token t) { pushback_.push_back(std::move(t)); }
+
+const Token *Parser::RawPeek() const {
+    if (!pushback_.empty()) return &pushback_.back();
+    const Frame &f = frames_.back();
+    if (f.pos >= f.end) return nullptr;
+    return &files_[f.file].tokens[f.pos];
+}
 
 bool Parser::AcceptPunct(std::string_view p) {
     Token t = Next();
@@ -732,11 +746,7 @@ void Parser::ParseDeclare(const Token &t, bool local) {
     } else {
         // A block value needs no ';'. Look without running directives, so that a following
         // #declare is not executed before this one.
-        Frame &f = frames_.back();
-        if (pushback_.empty() && f.pos < f.end && files_[f.file].tokens[f.pos].IsPunct(";"))
-            ++f.pos;
-        else if (!pushback_.empty() && pushback_.back().IsPunct(";"))
-            pushback_.pop_back();
+        if (const Token *n = RawPeek(); n && n->IsPunct(";")) Next();
     }
     if (index.empty()) {
         Declare(name.text, std::move(v), local, name);

@@ -1,0 +1,53 @@
+// zeroset import SCENE.pov [-o OUT.yaml] [--width W --height H --clock C -L DIR --skip-unsupported]
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "exporters/native/native_exporter.h"
+#include "importers/scene_file.h"
+
+namespace zs::cli {
+
+namespace {
+
+struct ImportArgs {
+    SceneInput in;
+    std::string output;
+    int width = 320, height = 240;
+    bool quiet = false;
+};
+
+int RunImport(const ImportArgs &a) {
+    if (!IsPovScene(a.in.path)) {
+        std::fprintf(stderr, "zeroset: error: import reads POV-Ray scenes (.pov), got '%s'\n",
+                     a.in.path.c_str());
+        return 1;
+    }
+    PovImportResult report;
+    SceneDesc scene = LoadSceneOrShowcase(a.in, a.width, a.height, a.in.clock, a.quiet, &report);
+    std::string text = WriteNativeScene(scene);
+    int rc = WriteTextOutput(a.output, text, a.in.path);
+    if (rc == 0 && !a.quiet && !a.output.empty() && a.output != "-")
+        std::fprintf(stderr, "zeroset: wrote %s: %zu objects, %zu lights, %zu warnings, %zu "
+                             "appearance approximations\n",
+                     a.output.c_str(), scene.objects.size(), scene.lights.size(),
+                     report.warnings.size(), report.approximations.size());
+    return rc;
+}
+
+}  // namespace
+
+void AddImportCommand(CLI::App &app, std::function<int()> &run) {
+    auto args = std::make_shared<ImportArgs>();
+    CLI::App *cmd = app.add_subcommand(
+        "import", "Read a POV-Ray 3.7 scene (.pov) and write the equivalent native scene (YAML)");
+    AddSceneInputOptions(cmd, args->in);
+    cmd->add_option("-o,--output", args->output, "Output .yaml file (default: standard output)");
+    cmd->add_option("--width", args->width, "image_width while parsing (POV-Ray's +W)")
+        ->capture_default_str();
+    cmd->add_option("--height", args->height, "image_height while parsing (POV-Ray's +H)")
+        ->capture_default_str();
+    cmd->add_flag("-q,--quiet", args->quiet, "No warnings or summary");
+    cmd->callback([&run, args]() { run = [args]() { return RunImport(*args); }; });
+}
+
+}  // namespace zs::cli
