@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "core/math/interval.h"
@@ -55,6 +56,43 @@ inline long double PowReal(long double a, double c) { return std::pow(a, (long d
 inline long double Min(long double a, long double b) { return std::fmin(a, b); }
 inline long double Max(long double a, long double b) { return std::fmax(a, b); }
 
+inline double Tan(double a) { return std::tan(a); }
+inline double Asin(double a) { return std::asin(a); }
+inline double Acos(double a) { return std::acos(a); }
+inline double Atan(double a) { return std::atan(a); }
+inline double Atan2(double y, double x) { return std::atan2(y, x); }
+inline bool Atan2Cut(double, double) { return false; }
+inline double Sinh(double a) { return std::sinh(a); }
+inline double Cosh(double a) { return std::cosh(a); }
+inline double Tanh(double a) { return std::tanh(a); }
+inline double Asinh(double a) { return std::asinh(a); }
+inline double Acosh(double a) { return std::acosh(a); }
+inline double Atanh(double a) { return std::atanh(a); }
+inline double Log10(double a) { return std::log10(a); }
+inline double Floor(double a) { return std::floor(a); }
+inline double Ceil(double a) { return std::ceil(a); }
+inline double Trunc(double a) { return std::trunc(a); }
+inline double Mod(double a, double b) { return std::fmod(a, b); }  // a − b·int(a/b), POV-Ray's mod
+inline double Less(double a, double b) { return a < b ? 1.0 : 0.0; }
+inline double LessEqual(double a, double b) { return a <= b ? 1.0 : 0.0; }
+inline double Equal(double a, double b) { return a == b ? 1.0 : 0.0; }
+// Truth of a value (nonzero): 1 or 0 (an interval may also answer -1, unknown).
+inline int Truth(double a) { return a != 0 ? 1 : 0; }
+inline double FromTruth(int t, double) { return t == 1 ? 1.0 : 0.0; }
+inline Interval FromTruth(int t, const Interval &) { return TruthValue(t); }
+// The slope of a piecewise-constant function whose value over the box is v: zero where v is one
+// value, unbounded where it may jump (a jump is a Dirac in the derivative: the interval tracer
+// must not take the piece for monotone).
+inline bool IsPoint(double) { return true; }
+inline bool IsPoint(const Interval &a) { return a.lo == a.hi && std::isfinite(a.lo); }
+inline double Whole(double) { return std::numeric_limits<double>::quiet_NaN(); }
+inline Interval Whole(const Interval &) { return Interval::Entire(); }
+inline double StepSlope(double) { return 0; }
+inline Interval StepSlope(const Interval &v) {
+    if (v.IsEmpty()) return v;
+    return IsPoint(v) ? Interval(0.0) : Interval::Entire();
+}
+
 // Interval versions: core/math/interval.h (found by argument-dependent lookup).
 inline Interval Sign(const Interval &a) {
     if (a.IsEmpty()) return a;
@@ -67,6 +105,27 @@ template <class T>
 T Select(const T &cond, const T &a, const T &b) {
     int n = Negative(cond);
     return n == 1 ? a : n == 0 ? b : Join(a, b);
+}
+// c ? a : b, true meaning nonzero.
+template <class T>
+T Cond(const T &c, const T &a, const T &b) {
+    int t = Truth(c);
+    return t == 1 ? a : t == 0 ? b : Join(a, b);
+}
+template <class T>
+T And(const T &a, const T &b) {
+    int ta = Truth(a), tb = Truth(b);
+    return FromTruth(ta == 0 || tb == 0 ? 0 : ta == 1 && tb == 1 ? 1 : -1, a);
+}
+template <class T>
+T Or(const T &a, const T &b) {
+    int ta = Truth(a), tb = Truth(b);
+    return FromTruth(ta == 1 || tb == 1 ? 1 : ta == 0 && tb == 0 ? 0 : -1, a);
+}
+template <class T>
+T Not(const T &a) {
+    int t = Truth(a);
+    return FromTruth(t == 1 ? 0 : t == 0 ? 1 : -1, a);
 }
 
 // ---- duals
@@ -141,12 +200,126 @@ Dual<T> Max(const Dual<T> &a, const Dual<T> &b) {
     if (n == 0) return a;
     return {Max(a.v, b.v), Join(a.d, b.d)};
 }
+// Where the condition may change sign on the box the branches may differ there: a possible jump,
+// so the derivative is unbounded (joining the branches' derivatives would let the tracer take a
+// piece with a jump for monotone and miss both crossings next to it).
 template <class T>
 Dual<T> Select(const Dual<T> &cond, const Dual<T> &a, const Dual<T> &b) {
     int n = Negative(cond.v);
     if (n == 1) return a;
     if (n == 0) return b;
-    return {Join(a.v, b.v), Join(a.d, b.d)};
+    return {Join(a.v, b.v), Whole(a.d)};
+}
+template <class T>
+Dual<T> Cond(const Dual<T> &c, const Dual<T> &a, const Dual<T> &b) {
+    int t = Truth(c.v);
+    if (t == 1) return a;
+    if (t == 0) return b;
+    return {Join(a.v, b.v), Whole(a.d)};
+}
+template <class T>
+Dual<T> Tan(const Dual<T> &a) {
+    T t = Tan(a.v);
+    return {t, (T(1.0) + PowInt(t, 2)) * a.d};
+}
+template <class T>
+Dual<T> Asin(const Dual<T> &a) {
+    return {Asin(a.v), a.d / Sqrt(T(1.0) - PowInt(a.v, 2))};
+}
+template <class T>
+Dual<T> Acos(const Dual<T> &a) {
+    return {Acos(a.v), -(a.d / Sqrt(T(1.0) - PowInt(a.v, 2)))};
+}
+template <class T>
+Dual<T> Atan(const Dual<T> &a) {
+    return {Atan(a.v), a.d / (T(1.0) + PowInt(a.v, 2))};
+}
+template <class T>
+Dual<T> Atan2(const Dual<T> &y, const Dual<T> &x) {
+    T v = Atan2(y.v, x.v);
+    if (Atan2Cut(y.v, x.v)) return {v, Whole(v)};  // the jump across the negative x-axis
+    return {v, (x.v * y.d - y.v * x.d) / (PowInt(x.v, 2) + PowInt(y.v, 2))};
+}
+template <class T>
+Dual<T> Sinh(const Dual<T> &a) {
+    return {Sinh(a.v), Cosh(a.v) * a.d};
+}
+template <class T>
+Dual<T> Cosh(const Dual<T> &a) {
+    return {Cosh(a.v), Sinh(a.v) * a.d};
+}
+template <class T>
+Dual<T> Tanh(const Dual<T> &a) {
+    T t = Tanh(a.v);
+    return {t, (T(1.0) - PowInt(t, 2)) * a.d};
+}
+template <class T>
+Dual<T> Asinh(const Dual<T> &a) {
+    return {Asinh(a.v), a.d / Sqrt(PowInt(a.v, 2) + T(1.0))};
+}
+template <class T>
+Dual<T> Acosh(const Dual<T> &a) {
+    return {Acosh(a.v), a.d / Sqrt(PowInt(a.v, 2) - T(1.0))};
+}
+template <class T>
+Dual<T> Atanh(const Dual<T> &a) {
+    return {Atanh(a.v), a.d / (T(1.0) - PowInt(a.v, 2))};
+}
+template <class T>
+Dual<T> Log10(const Dual<T> &a) {
+    return {Log10(a.v), a.d / (a.v * T(2.302585092994046))};
+}
+template <class T>
+Dual<T> Floor(const Dual<T> &a) {
+    T v = Floor(a.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> Ceil(const Dual<T> &a) {
+    T v = Ceil(a.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> Trunc(const Dual<T> &a) {
+    T v = Trunc(a.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> Mod(const Dual<T> &a, const Dual<T> &b) {
+    T q = Trunc(a.v / b.v);
+    T v = Mod(a.v, b.v);
+    if (!IsPoint(q)) return {v, Whole(v)};
+    return {v, a.d - q * b.d};
+}
+template <class T>
+Dual<T> Less(const Dual<T> &a, const Dual<T> &b) {
+    T v = Less(a.v, b.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> LessEqual(const Dual<T> &a, const Dual<T> &b) {
+    T v = LessEqual(a.v, b.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> Equal(const Dual<T> &a, const Dual<T> &b) {
+    T v = Equal(a.v, b.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> And(const Dual<T> &a, const Dual<T> &b) {
+    T v = And(a.v, b.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> Or(const Dual<T> &a, const Dual<T> &b) {
+    T v = Or(a.v, b.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> Not(const Dual<T> &a) {
+    T v = Not(a.v);
+    return {v, StepSlope(v)};
 }
 
 }  // namespace num

@@ -21,7 +21,12 @@ const FunctionInfo kFunctions[] = {
     {"pow", Op::Pow, 2, 2},       {"sqrt", Op::Sqrt, 1, 1}, {"abs", Op::Abs, 1, 1},
     {"exp", Op::Exp, 1, 1},       {"log", Op::Log, 1, 1},   {"sin", Op::Sin, 1, 1},
     {"cos", Op::Cos, 1, 1},       {"min", Op::Min, 2, -1},  {"max", Op::Max, 2, -1},
-    {"select", Op::Select, 3, 3},
+    {"select", Op::Select, 3, 3}, {"ln", Op::Log, 1, 1},    {"log10", Op::Log10, 1, 1},
+    {"tan", Op::Tan, 1, 1},       {"asin", Op::Asin, 1, 1}, {"acos", Op::Acos, 1, 1},
+    {"atan", Op::Atan, 1, 1},     {"atan2", Op::Atan2, 2, 2}, {"sinh", Op::Sinh, 1, 1},
+    {"cosh", Op::Cosh, 1, 1},     {"tanh", Op::Tanh, 1, 1}, {"asinh", Op::Asinh, 1, 1},
+    {"acosh", Op::Acosh, 1, 1},   {"atanh", Op::Atanh, 1, 1}, {"floor", Op::Floor, 1, 1},
+    {"ceil", Op::Ceil, 1, 1},     {"int", Op::Trunc, 1, 1}, {"mod", Op::Mod, 2, 2},
 };
 
 struct Failure {
@@ -83,7 +88,76 @@ class Parser {
         return Add(n);
     }
 
+    // True and consumed when the text at pos_ is exactly `op` (not the start of a longer one).
+    bool EatOp(std::string_view op, std::string_view notFollowedBy = "") {
+        Skip();
+        if (s_.substr(pos_, op.size()) != op) return false;
+        size_t e = pos_ + op.size();
+        if (e < s_.size() && notFollowedBy.find(s_[e]) != std::string_view::npos) return false;
+        pos_ = e;
+        return true;
+    }
+    int Ternary(Op op, int a, int b, int c, size_t at) {
+        ExprNode n;
+        n.op = op;
+        n.a = a;
+        n.b = b;
+        n.c = c;
+        n.offset = at;
+        return Add(n);
+    }
     int Expr() {
+        Skip();
+        size_t at = pos_;
+        if (++depth_ > 200) Fail(at, "expression nested too deeply");
+        int c = Or();
+        if (EatOp("?")) {
+            int a = Expr();
+            if (!EatOp(":")) Fail(pos_, "expected ':' of '?:', got " + TokenText());
+            int b = Expr();
+            c = Ternary(Op::Cond, c, a, b, at);
+        }
+        --depth_;
+        return c;
+    }
+    int Or() {
+        Skip();
+        size_t at = pos_;
+        int l = And();
+        while (EatOp("||") || EatOp("|")) l = Binary(Op::Or, l, And(), at);
+        return l;
+    }
+    int And() {
+        Skip();
+        size_t at = pos_;
+        int l = Cmp();
+        while (EatOp("&&") || EatOp("&")) l = Binary(Op::And, l, Cmp(), at);
+        return l;
+    }
+    int Cmp() {
+        Skip();
+        size_t at = pos_;
+        int l = Sum();
+        for (;;) {
+            if (EatOp("<="))
+                l = Binary(Op::Le, l, Sum(), at);
+            else if (EatOp(">="))
+                l = Binary(Op::Ge, l, Sum(), at);
+            else if (EatOp("!="))
+                l = Binary(Op::Ne, l, Sum(), at);
+            else if (EatOp("=="))
+                l = Binary(Op::Eq, l, Sum(), at);
+            else if (EatOp("<"))
+                l = Binary(Op::Lt, l, Sum(), at);
+            else if (EatOp(">"))
+                l = Binary(Op::Gt, l, Sum(), at);
+            else if (EatOp("="))
+                l = Binary(Op::Eq, l, Sum(), at);
+            else
+                return l;
+        }
+    }
+    int Sum() {
         Skip();
         size_t at = pos_;
         int l = Term();
@@ -118,6 +192,8 @@ class Parser {
         int r;
         if (Eat('-'))
             r = Binary(Op::Neg, Unary(), -1, at);
+        else if (EatOp("!", "="))
+            r = Binary(Op::Not, Unary(), -1, at);
         else if (Eat('+'))
             r = Unary();
         else
@@ -287,6 +363,16 @@ void ExprProgram::Compile() {
             case Op::Div:
             case Op::Min:
             case Op::Max:
+            case Op::Atan2:
+            case Op::Mod:
+            case Op::Lt:
+            case Op::Le:
+            case Op::Gt:
+            case Op::Ge:
+            case Op::Eq:
+            case Op::Ne:
+            case Op::And:
+            case Op::Or:
                 self(self, n.a);
                 self(self, n.b);
                 push({n.op, 0, 0}, -1);
@@ -303,10 +389,11 @@ void ExprProgram::Compile() {
                 }
                 return;
             case Op::Select:
+            case Op::Cond:
                 self(self, n.a);
                 self(self, n.b);
                 self(self, n.c);
-                push({Op::Select, 0, 0}, -2);
+                push({n.op, 0, 0}, -2);
                 return;
             default:
                 self(self, n.a);
@@ -396,6 +483,60 @@ std::string ExprProgram::ToPov() const {
                 return "max(" + A() + ", " + B() + ")";
             case Op::Select:
                 return "select(" + A() + ", " + B() + ", " + self(self, n.c) + ")";
+            // POV-Ray's function language has no ?: and no ! (3.7 rejects both): c ? a : b is
+            // select(-abs(c), a, b), !a is (a = 0).
+            case Op::Cond:
+                return "select(-abs(" + A() + "), " + B() + ", " + self(self, n.c) + ")";
+            case Op::Not:
+                return "(" + A() + " = 0)";
+            case Op::Tan:
+                return "tan(" + A() + ")";
+            case Op::Asin:
+                return "asin(" + A() + ")";
+            case Op::Acos:
+                return "acos(" + A() + ")";
+            case Op::Atan:
+                return "atan(" + A() + ")";
+            case Op::Sinh:
+                return "sinh(" + A() + ")";
+            case Op::Cosh:
+                return "cosh(" + A() + ")";
+            case Op::Tanh:
+                return "tanh(" + A() + ")";
+            case Op::Asinh:
+                return "asinh(" + A() + ")";
+            case Op::Acosh:
+                return "acosh(" + A() + ")";
+            case Op::Atanh:
+                return "atanh(" + A() + ")";
+            case Op::Log10:
+                return "log(" + A() + ")";
+            case Op::Floor:
+                return "floor(" + A() + ")";
+            case Op::Ceil:
+                return "ceil(" + A() + ")";
+            case Op::Trunc:
+                return "int(" + A() + ")";
+            case Op::Atan2:
+                return "atan2(" + A() + ", " + B() + ")";
+            case Op::Mod:
+                return "mod(" + A() + ", " + B() + ")";
+            case Op::Lt:
+                return "(" + A() + " < " + B() + ")";
+            case Op::Le:
+                return "(" + A() + " <= " + B() + ")";
+            case Op::Gt:
+                return "(" + A() + " > " + B() + ")";
+            case Op::Ge:
+                return "(" + A() + " >= " + B() + ")";
+            case Op::Eq:
+                return "(" + A() + " = " + B() + ")";
+            case Op::Ne:
+                return "(" + A() + " != " + B() + ")";
+            case Op::And:
+                return "(" + A() + " & " + B() + ")";
+            case Op::Or:
+                return "(" + A() + " | " + B() + ")";
         }
         return "0";
     };

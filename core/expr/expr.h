@@ -1,12 +1,20 @@
 // A small expression language for isosurfaces: F(x, y, z) written as text, like POV-Ray's
-// function { } bodies. Grammar (precedence climbing, right-associative ^):
-//   expr    := term (('+' | '-') term)*
+// function { } bodies. Grammar (precedence climbing, right-associative ^; the levels below + are
+// POV-Ray's):
+//   expr    := or ('?' expr ':' expr)?
+//   or      := and (('|' | '||') and)*
+//   and     := cmp (('&' | '&&') cmp)*
+//   cmp     := sum (('<' | '<=' | '>' | '>=' | '=' | '==' | '!=') sum)*
+//   sum     := term (('+' | '-') term)*
 //   term    := unary (('*' | '/') unary)*
-//   unary   := ('-' | '+') unary | power
+//   unary   := ('-' | '+' | '!') unary | power
 //   power   := primary ('^' unary)?
 //   primary := number | name | name '(' expr (',' expr)* ')' | '(' expr ')'
-// Names: x, y, z, pi and caller-given constants. Functions: pow(a,b), sqrt, abs, exp, log, sin,
-// cos, min(a,b,...), max(a,b,...), select(a,b,c) = a < 0 ? b : c (POV-Ray's).
+// Names: x, y, z, pi and caller-given constants. Functions: pow(a,b), sqrt, abs, exp, log
+// (natural; ln is the same), log10, sin, cos, tan, asin, acos, atan, atan2(y,x), sinh, cosh, tanh,
+// asinh, acosh, atanh, floor, ceil, int (truncation), mod(a,b) = a − b·int(a/b) (C's fmod, sign
+// of a), min(a,b,...), max(a,b,...), select(a,b,c) = a < 0 ? b : c (POV-Ray's). Comparisons and
+// the logical operators give 1 or 0; a value is true when nonzero.
 // The parsed program evaluates on doubles, intervals (an enclosure of F over a box) and duals
 // (a directional derivative), all from one templated stack machine that allocates nothing.
 #pragma once
@@ -44,7 +52,33 @@ struct ExprNode {
         Cos,
         Min,
         Max,
-        Select
+        Select,
+        Tan,
+        Asin,
+        Acos,
+        Atan,
+        Atan2,
+        Sinh,
+        Cosh,
+        Tanh,
+        Asinh,
+        Acosh,
+        Atanh,
+        Log10,
+        Floor,
+        Ceil,
+        Trunc,
+        Mod,
+        Lt,
+        Le,
+        Gt,
+        Ge,
+        Eq,
+        Ne,
+        And,
+        Or,
+        Not,
+        Cond  // a ? b : c
     };
     Op op = Op::Const;
     double value = 0;  // Const
@@ -191,6 +225,95 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
             case ExprNode::Op::Select:
                 sp -= 2;
                 st[sp - 1] = Select(st[sp - 1], st[sp], st[sp + 1]);
+                break;
+            case ExprNode::Op::Cond:
+                sp -= 2;
+                st[sp - 1] = Cond(st[sp - 1], st[sp], st[sp + 1]);
+                break;
+            case ExprNode::Op::Tan:
+                st[sp - 1] = Tan(st[sp - 1]);
+                break;
+            case ExprNode::Op::Asin:
+                st[sp - 1] = Asin(st[sp - 1]);
+                break;
+            case ExprNode::Op::Acos:
+                st[sp - 1] = Acos(st[sp - 1]);
+                break;
+            case ExprNode::Op::Atan:
+                st[sp - 1] = Atan(st[sp - 1]);
+                break;
+            case ExprNode::Op::Sinh:
+                st[sp - 1] = Sinh(st[sp - 1]);
+                break;
+            case ExprNode::Op::Cosh:
+                st[sp - 1] = Cosh(st[sp - 1]);
+                break;
+            case ExprNode::Op::Tanh:
+                st[sp - 1] = Tanh(st[sp - 1]);
+                break;
+            case ExprNode::Op::Asinh:
+                st[sp - 1] = Asinh(st[sp - 1]);
+                break;
+            case ExprNode::Op::Acosh:
+                st[sp - 1] = Acosh(st[sp - 1]);
+                break;
+            case ExprNode::Op::Atanh:
+                st[sp - 1] = Atanh(st[sp - 1]);
+                break;
+            case ExprNode::Op::Log10:
+                st[sp - 1] = Log10(st[sp - 1]);
+                break;
+            case ExprNode::Op::Floor:
+                st[sp - 1] = Floor(st[sp - 1]);
+                break;
+            case ExprNode::Op::Ceil:
+                st[sp - 1] = Ceil(st[sp - 1]);
+                break;
+            case ExprNode::Op::Trunc:
+                st[sp - 1] = Trunc(st[sp - 1]);
+                break;
+            case ExprNode::Op::Not:
+                st[sp - 1] = Not(st[sp - 1]);
+                break;
+            case ExprNode::Op::Atan2:
+                --sp;
+                st[sp - 1] = Atan2(st[sp - 1], st[sp]);
+                break;
+            case ExprNode::Op::Mod:
+                --sp;
+                st[sp - 1] = Mod(st[sp - 1], st[sp]);
+                break;
+            case ExprNode::Op::Lt:
+                --sp;
+                st[sp - 1] = Less(st[sp - 1], st[sp]);
+                break;
+            case ExprNode::Op::Le:
+                --sp;
+                st[sp - 1] = LessEqual(st[sp - 1], st[sp]);
+                break;
+            case ExprNode::Op::Gt:
+                --sp;
+                st[sp - 1] = Less(st[sp], st[sp - 1]);
+                break;
+            case ExprNode::Op::Ge:
+                --sp;
+                st[sp - 1] = LessEqual(st[sp], st[sp - 1]);
+                break;
+            case ExprNode::Op::Eq:
+                --sp;
+                st[sp - 1] = Equal(st[sp - 1], st[sp]);
+                break;
+            case ExprNode::Op::Ne:
+                --sp;
+                st[sp - 1] = Not(Equal(st[sp - 1], st[sp]));
+                break;
+            case ExprNode::Op::And:
+                --sp;
+                st[sp - 1] = And(st[sp - 1], st[sp]);
+                break;
+            case ExprNode::Op::Or:
+                --sp;
+                st[sp - 1] = Or(st[sp - 1], st[sp]);
                 break;
         }
     }

@@ -161,4 +161,163 @@ inline Interval Sin(const Interval &a) {
     return Cos(a - Interval(1.5707963267948966));
 }
 
+// ---- inverse trigonometric, hyperbolic, rounding and comparison functions
+namespace interval_detail {
+constexpr double kPiI = 3.141592653589793;
+constexpr double kHalfPi = 1.5707963267948966;
+// Monotone non-decreasing f on [lo, hi], widened outward by more than f's rounding error (libm's
+// transcendental functions are within a few ulps: 4 steps of 2.3e-16 relative).
+template <class F>
+Interval Increasing(F f, double lo, double hi) {
+    double a = f(lo), b = f(hi);
+    return {a - (std::abs(a) * 1e-15 + std::numeric_limits<double>::min()),
+            b + (std::abs(b) * 1e-15 + std::numeric_limits<double>::min())};
+}
+inline Interval Clip(const Interval &a, double lo, double hi) {
+    return {std::max(a.lo, lo), std::min(a.hi, hi)};
+}
+}  // namespace interval_detail
+
+// tan: monotone between its poles; the whole line when a pole (π/2 + kπ) may lie inside.
+inline Interval Tan(const Interval &a) {
+    using namespace interval_detail;
+    if (a.IsEmpty()) return a;
+    if (!std::isfinite(a.lo) || !std::isfinite(a.hi)) return Interval::Entire();
+    double kl = std::floor((a.lo - kHalfPi) / kPiI - 1e-12);
+    double kh = std::floor((a.hi - kHalfPi) / kPiI + 1e-12);
+    if (kl != kh) return Interval::Entire();
+    return Increasing([](double v) { return std::tan(v); }, a.lo, a.hi);
+}
+// asin, acos, atanh, acosh: the part of the box outside the domain is undefined (as for sqrt).
+inline Interval Asin(const Interval &a) {
+    if (a.IsEmpty() || a.hi < -1 || a.lo > 1) return Interval::Empty();
+    Interval c = interval_detail::Clip(a, -1, 1);
+    Interval r =
+        interval_detail::Increasing([](double v) { return std::asin(v); }, c.lo, c.hi);
+    return interval_detail::Clip(r, -interval_detail::kHalfPi - 1e-15,
+                                 interval_detail::kHalfPi + 1e-15);
+}
+inline Interval Acos(const Interval &a) {
+    if (a.IsEmpty() || a.hi < -1 || a.lo > 1) return Interval::Empty();
+    Interval c = interval_detail::Clip(a, -1, 1);
+    Interval r = -interval_detail::Increasing([](double v) { return -std::acos(v); }, c.lo, c.hi);
+    return interval_detail::Clip(r, 0, interval_detail::kPiI + 1e-15);
+}
+inline Interval Atan(const Interval &a) {
+    if (a.IsEmpty()) return a;
+    Interval r =
+        interval_detail::Increasing([](double v) { return std::atan(v); }, a.lo, a.hi);
+    return interval_detail::Clip(r, -interval_detail::kHalfPi - 1e-15,
+                                 interval_detail::kHalfPi + 1e-15);
+}
+// True when atan2 is discontinuous or undefined somewhere on the box: the box touches the origin
+// or crosses the branch cut (the negative x-axis).
+inline bool Atan2Cut(const Interval &y, const Interval &x) {
+    return x.lo <= 0 && y.lo <= 0 && y.hi >= 0;
+}
+// atan2(y, x) over a box: away from the origin and the cut, the box's angular range is spanned
+// by its corners.
+inline Interval Atan2(const Interval &y, const Interval &x) {
+    if (y.IsEmpty() || x.IsEmpty()) return Interval::Empty();
+    constexpr double kP = interval_detail::kPiI + 1e-15;
+    if (Atan2Cut(y, x)) return {-kP, kP};
+    double c[4] = {std::atan2(y.lo, x.lo), std::atan2(y.lo, x.hi), std::atan2(y.hi, x.lo),
+                   std::atan2(y.hi, x.hi)};
+    double lo = *std::min_element(c, c + 4), hi = *std::max_element(c, c + 4);
+    return {std::max(-kP, lo - (std::abs(lo) * 1e-15 + 1e-300)),
+            std::min(kP, hi + (std::abs(hi) * 1e-15 + 1e-300))};
+}
+inline Interval Log10(const Interval &a) {
+    if (a.IsEmpty() || a.hi <= 0) return Interval::Empty();
+    if (a.lo <= 0)
+        return {-std::numeric_limits<double>::infinity(),
+                interval_detail::Increasing([](double v) { return std::log10(v); }, a.hi, a.hi).hi};
+    return interval_detail::Increasing([](double v) { return std::log10(v); }, a.lo, a.hi);
+}
+inline Interval Sinh(const Interval &a) {
+    if (a.IsEmpty()) return a;
+    return interval_detail::Increasing([](double v) { return std::sinh(v); }, a.lo, a.hi);
+}
+inline Interval Cosh(const Interval &a) {
+    if (a.IsEmpty()) return a;
+    Interval m = Abs(a);
+    Interval r = interval_detail::Increasing([](double v) { return std::cosh(v); }, m.lo, m.hi);
+    return {std::max(1.0, r.lo), r.hi};
+}
+inline Interval Tanh(const Interval &a) {
+    if (a.IsEmpty()) return a;
+    Interval r =
+        interval_detail::Increasing([](double v) { return std::tanh(v); }, a.lo, a.hi);
+    return interval_detail::Clip(r, -1, 1);
+}
+inline Interval Asinh(const Interval &a) {
+    if (a.IsEmpty()) return a;
+    return interval_detail::Increasing([](double v) { return std::asinh(v); }, a.lo, a.hi);
+}
+inline Interval Acosh(const Interval &a) {
+    if (a.IsEmpty() || a.hi < 1) return Interval::Empty();
+    Interval r = interval_detail::Increasing([](double v) { return std::acosh(v); },
+                                             std::max(a.lo, 1.0), a.hi);
+    return {std::max(0.0, r.lo), r.hi};
+}
+inline Interval Atanh(const Interval &a) {
+    if (a.IsEmpty() || a.hi <= -1 || a.lo >= 1) return Interval::Empty();
+    constexpr double kInfD = std::numeric_limits<double>::infinity();
+    double lo = a.lo <= -1 ? -kInfD : std::atanh(a.lo);
+    double hi = a.hi >= 1 ? kInfD : std::atanh(a.hi);
+    return {lo - (std::abs(lo) * 1e-15 + 1e-300), hi + (std::abs(hi) * 1e-15 + 1e-300)};
+}
+// floor, ceil and truncation are exact on doubles and non-decreasing: the enclosure holds every
+// integer the box reaches, so a jump inside shows as a wide result.
+inline Interval Floor(const Interval &a) {
+    if (a.IsEmpty()) return a;
+    return {std::floor(a.lo), std::floor(a.hi)};
+}
+inline Interval Ceil(const Interval &a) {
+    if (a.IsEmpty()) return a;
+    return {std::ceil(a.lo), std::ceil(a.hi)};
+}
+inline Interval Trunc(const Interval &a) {
+    if (a.IsEmpty()) return a;
+    return {std::trunc(a.lo), std::trunc(a.hi)};
+}
+// POV-Ray's mod(a, b) = a − b·int(a/b) (C's fmod): where int(a/b) is one integer on the box it is
+// that linear function; elsewhere the result has a's sign and |r| ≤ min(|a|, |b|).
+inline Interval Mod(const Interval &a, const Interval &b) {
+    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    Interval q = Trunc(a / b);
+    if (q.lo == q.hi && std::isfinite(q.lo)) return a - b * Interval(q.lo);
+    double m = b.Mag();
+    return {a.lo < 0 ? std::max(a.lo, -m) : 0.0, a.hi > 0 ? std::min(a.hi, m) : 0.0};
+}
+// Comparisons give 1 (surely true), 0 (surely false) or [0, 1] (either, somewhere on the box).
+inline Interval Less(const Interval &a, const Interval &b) {
+    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    if (a.hi < b.lo) return {1, 1};
+    if (a.lo >= b.hi) return {0, 0};
+    return {0, 1};
+}
+inline Interval LessEqual(const Interval &a, const Interval &b) {
+    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    if (a.hi <= b.lo) return {1, 1};
+    if (a.lo > b.hi) return {0, 0};
+    return {0, 1};
+}
+inline Interval Equal(const Interval &a, const Interval &b) {
+    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    if (a.lo == a.hi && b.lo == b.hi && a.lo == b.lo) return {1, 1};
+    if (a.hi < b.lo || b.hi < a.lo) return {0, 0};
+    return {0, 1};
+}
+// Truth of a value (nonzero): 1 surely, 0 surely not, -1 unknown.
+inline int Truth(const Interval &a) {
+    if (a.IsEmpty()) return -1;
+    if (a.lo > 0 || a.hi < 0) return 1;
+    if (a.lo == 0 && a.hi == 0) return 0;
+    return -1;
+}
+inline Interval TruthValue(int t) {
+    return t == 1 ? Interval(1, 1) : t == 0 ? Interval(0, 0) : Interval(0, 1);
+}
+
 }  // namespace zs

@@ -209,5 +209,242 @@ TEST(IntervalTest, TrigEnclosesExtremes) {
     EXPECT_TRUE(Inverse(Interval(-1, 1)).Contains(1e300));
 }
 
+// ---- the functions POV-Ray's function language has (issue: the SDL importer)
+
+TEST(ExprTest, NewFunctionsEvaluate) {
+    struct Case {
+        const char *text;
+        double (*f)(double, double, double);
+    };
+    const Case cases[] = {
+        {"tan(x)", [](double x, double, double) { return std::tan(x); }},
+        {"asin(x/2)", [](double x, double, double) { return std::asin(x / 2); }},
+        {"acos(y/2)", [](double, double y, double) { return std::acos(y / 2); }},
+        {"atan(3*x)", [](double x, double, double) { return std::atan(3 * x); }},
+        {"atan2(y, x)", [](double x, double y, double) { return std::atan2(y, x); }},
+        {"sinh(x) + cosh(y) - tanh(z)",
+         [](double x, double y, double z) { return std::sinh(x) + std::cosh(y) - std::tanh(z); }},
+        {"asinh(x) + acosh(2 + y*y) + atanh(z/2)",
+         [](double x, double y, double z) {
+             return std::asinh(x) + std::acosh(2 + y * y) + std::atanh(z / 2);
+         }},
+        {"log10(1 + x*x) + ln(2 + y)",
+         [](double x, double y, double) { return std::log10(1 + x * x) + std::log(2 + y); }},
+        {"floor(3*x) + 10*ceil(3*y) + 100*int(3*z)",
+         [](double x, double y, double z) {
+             return std::floor(3 * x) + 10 * std::ceil(3 * y) + 100 * std::trunc(3 * z);
+         }},
+        {"mod(3*x, y)", [](double x, double y, double) { return 3 * x - y * std::trunc(3 * x / y); }},
+        {"(x < y) + 2*(x <= y) + 4*(x > z) + 8*(x >= z) + 16*(x = x) + 32*(x != y)",
+         [](double x, double y, double z) {
+             return double(x < y) + 2 * (x <= y) + 4 * (x > z) + 8 * (x >= z) + 16 + 32 * (x != y);
+         }},
+        {"(x < 0 & y < 0) + 2*(x < 0 | y < 0) + 4*!(z < 0) + 8*(x && 0) + 16*(x || 0)",
+         [](double x, double y, double z) {
+             return double(x < 0 && y < 0) + 2 * (x < 0 || y < 0) + 4 * !(z < 0) + 16 * (x != 0);
+         }},
+        {"x < y ? z : -z", [](double x, double y, double z) { return x < y ? z : -z; }},
+    };
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.9, 1.9);
+    for (const Case &c : cases) {
+        ExprProgram f = P(c.text);
+        for (int i = 0; i < 100; ++i) {
+            double x = u(rng), y = u(rng), z = u(rng);
+            double want = c.f(x, y, z), got = f({x, y, z});
+            EXPECT_NEAR(got, want, 1e-12 * (1 + std::abs(want)))
+                << "seed 11: " << c.text << " at " << x << ", " << y << ", " << z;
+        }
+    }
+}
+
+TEST(ExprTest, PovPrecedenceOfComparisonsAndLogic) {
+    // POV-Ray: | below &, & below the comparisons, comparisons below + and -.
+    EXPECT_EQ(P("1 < 2 + 3")({0, 0, 0}), 1);
+    EXPECT_EQ(P("0 & 1 | 1")({0, 0, 0}), 1);
+    EXPECT_EQ(P("1 | 1 & 0")({0, 0, 0}), 1);
+    EXPECT_EQ(P("2 = 1 + 1")({0, 0, 0}), 1);
+    EXPECT_EQ(P("1 < 2 < 3")({0, 0, 0}), 1);  // (1 < 2) < 3
+    EXPECT_EQ(P("3 > 2 > 1")({0, 0, 0}), 0);  // (3 > 2) > 1
+    EXPECT_EQ(P("!0 + 1")({0, 0, 0}), 2);
+    EXPECT_EQ(P("1 ? 2 : 0 ? 3 : 4")({0, 0, 0}), 2);
+    EXPECT_EQ(P("0 ? 2 : 0 ? 3 : 4")({0, 0, 0}), 4);
+    EXPECT_EQ(P("mod(-7, 3)")({0, 0, 0}), -1);
+    EXPECT_EQ(P("int(-2.5) + floor(-2.5)*10")({0, 0, 0}), -32);
+    ExprError e = E("x ? y");
+    EXPECT_NE(e.message.find("expected ':'"), std::string::npos) << e.message;
+    EXPECT_FALSE(P("x < 1").ToPoly().has_value());
+    EXPECT_FALSE(P("floor(x)").ToPoly().has_value());
+}
+
+// Arguments are kept inside the domains (no NaN anywhere), where the enclosures are promised.
+std::string RandomPovExpr(std::mt19937 &rng, int depth) {
+    std::uniform_int_distribution<int> pick(0, depth <= 0 ? 3 : 27);
+    auto sub = [&] { return RandomPovExpr(rng, depth - 1); };
+    switch (pick(rng)) {
+        case 0:
+            return "x";
+        case 1:
+            return "y";
+        case 2:
+            return "z";
+        case 3:
+            return std::to_string(std::uniform_real_distribution<double>(-2, 2)(rng));
+        case 4:
+            return "(" + sub() + " + " + sub() + ")";
+        case 5:
+            return "(" + sub() + " * " + sub() + ")";
+        case 6:
+            return "tan(" + sub() + ")";
+        case 7:
+            return "asin(tanh(" + sub() + "))";
+        case 8:
+            return "acos(0.99*tanh(" + sub() + "))";
+        case 9:
+            return "atan(" + sub() + ")";
+        case 10:
+            return "atan2(" + sub() + ", " + sub() + ")";
+        case 11:
+            return "sinh(" + sub() + ")";
+        case 12:
+            return "cosh(" + sub() + ")";
+        case 13:
+            return "tanh(" + sub() + ")";
+        case 14:
+            return "asinh(" + sub() + ")";
+        case 15:
+            return "acosh(1 + abs(" + sub() + "))";
+        case 16:
+            return "atanh(0.9*tanh(" + sub() + "))";
+        case 17:
+            return "floor(" + sub() + ")";
+        case 18:
+            return "ceil(" + sub() + ")";
+        case 19:
+            return "int(" + sub() + ")";
+        case 20:
+            return "mod(" + sub() + ", 0.1 + abs(" + sub() + "))";
+        case 21:
+            return "(" + sub() + " < " + sub() + ")";
+        case 22:
+            return "(" + sub() + " >= " + sub() + ")";
+        case 23:
+            return "(" + sub() + " = " + sub() + ")";
+        case 24:
+            return "(" + sub() + " & " + sub() + " | !" + sub() + ")";
+        case 25:
+            return "(" + sub() + " ? " + sub() + " : " + sub() + ")";
+        case 26:
+            return "log10(0.01 + abs(" + sub() + "))";
+        default:
+            return "(" + sub() + " != " + sub() + ")";
+    }
+}
+
+TEST(ExprTest, NewOpsIntervalsEncloseSamples) {
+    const unsigned seed = 2024;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-2, 2), w(0, 1);
+    int checked = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        std::string text = RandomPovExpr(rng, 3);
+        ExprProgram f = P(text);
+        double x0 = u(rng), y0 = u(rng), z0 = u(rng);
+        // Half the boxes are points or very thin, where the comparisons are decided.
+        double scale = trial % 2 ? 1 : 1e-6;
+        double hx = w(rng) * scale, hy = w(rng) * scale, hz = w(rng) * scale;
+        Interval X(x0, x0 + hx), Y(y0, y0 + hy), Z(z0, z0 + hz);
+        Interval v = f.Eval<Interval>(X, Y, Z);
+        using DI = Dual<Interval>;
+        Interval S(0, 1);
+        DI dv = f.Eval<DI>({Interval(x0) + S * Interval(hx), Interval(hx)},
+                           {Interval(y0) + S * Interval(hy), Interval(hy)},
+                           {Interval(z0) + S * Interval(hz), Interval(hz)});
+        for (int k = 0; k < 20; ++k) {
+            double a = w(rng), b = w(rng), c = w(rng);
+            double val = f({x0 + a * hx, y0 + b * hy, z0 + c * hz});
+            if (!std::isfinite(val)) continue;
+            ++checked;
+            EXPECT_TRUE(v.Contains(val))
+                << "seed " << seed << " trial " << trial << ": " << text << " = " << val
+                << " not in [" << v.lo << ", " << v.hi << "]";
+            double s = w(rng);
+            using D = Dual<double>;
+            D d = f.Eval<D>({x0 + s * hx, hx}, {y0 + s * hy, hy}, {z0 + s * hz, hz});
+            if (std::isfinite(d.d) && std::isfinite(d.v)) {
+                EXPECT_TRUE(dv.v.Contains(d.v)) << "seed " << seed << " trial " << trial << ": "
+                                                << text;
+                EXPECT_TRUE(dv.d.IsEmpty() || dv.d.Contains(d.d) || !std::isfinite(dv.d.Mag()) ||
+                            std::abs(d.d) < 1e-300)
+                    << "seed " << seed << " trial " << trial << ": " << text << " d = " << d.d
+                    << " not in [" << dv.d.lo << ", " << dv.d.hi << "]";
+            }
+        }
+    }
+    EXPECT_GT(checked, 4000);
+}
+
+TEST(ExprTest, NewFunctionsDerivativesMatchFiniteDifferences) {
+    ExprProgram f = P(
+        "tan(0.5*x) + asin(0.4*y) + acos(0.3*z) + atan(x*y) + atan2(y + 3, x) + sinh(x) * cosh(y) "
+        "+ tanh(z) + asinh(x*z) + acosh(2 + y*y) + atanh(0.4*x) + log10(2 + z) + mod(x + 4, 1.5) "
+        "+ floor(y + 5) + (x < 2)");
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 100; ++i) {
+        Point3 p(u(rng), u(rng), u(rng));
+        Vec3 g = f.Gradient(p);
+        for (int a = 0; a < 3; ++a) {
+            Point3 hi = p, lo = p;
+            hi[a] += 1e-6;
+            lo[a] -= 1e-6;
+            double fd = (f(hi) - f(lo)) / 2e-6;
+            if (std::abs(fd) > 1e4) continue;  // a jump of floor or mod between the samples
+            EXPECT_NEAR(g[a], fd, 1e-5) << "seed 6, trial " << i << ", axis " << a;
+        }
+    }
+}
+
+TEST(ExprTest, JumpsHaveUnboundedIntervalDerivatives) {
+    // Over a box where a piecewise-constant part may jump, the derivative enclosure must not
+    // exclude 0, or the tracer would take the piece for monotone.
+    using DI = Dual<Interval>;
+    auto slope = [](const char *text, double lo, double hi) {
+        ExprProgram f = P(text);
+        DI x{Interval(lo, hi), Interval(1.0)};
+        return f.Eval<DI>(x, DI{Interval(0.0), Interval(0.0)}, DI{Interval(0.0), Interval(0.0)}).d;
+    };
+    for (const char *t : {"2*x - floor(2*x)", "x + ceil(2*x)", "x - int(x)", "mod(x, 0.3)",
+                          "x - (x > 0.75)", "select(x - 0.75, x, x - 1)", "x > 0.75 ? x - 1 : x",
+                          "atan2(x - 1, -1)"}) {
+        Interval d = slope(t, 0.5, 1.0);
+        EXPECT_TRUE(d.Contains(0) || d.IsEmpty()) << t << ": [" << d.lo << ", " << d.hi << "]";
+        // Where nothing jumps the derivative is the smooth part's.
+        Interval d2 = slope(t, 0.76, 0.79);
+        if (std::string(t) != "atan2(x - 1, -1)")
+            EXPECT_FALSE(d2.Contains(0)) << t << ": [" << d2.lo << ", " << d2.hi << "]";
+    }
+    EXPECT_TRUE(Tan(Interval(1.5, 1.6)).Contains(1e300));
+    EXPECT_FALSE(Tan(Interval(-1.5, 1.5)).Contains(100));
+    EXPECT_TRUE(Asin(Interval(2, 3)).IsEmpty());
+    EXPECT_TRUE(Atan2(Interval(-1, 1), Interval(-2, -1)).Contains(3.14159));
+    EXPECT_TRUE(Atan2(Interval(-1, 1), Interval(-2, -1)).Contains(-3.14159));
+    Interval m = Mod(Interval(-5, 5), Interval(2, 3));
+    EXPECT_GE(m.lo, -3);
+    EXPECT_LE(m.hi, 3);
+}
+
+TEST(ExprTest, PrintsNewOpsInPovSyntax) {
+    ExprProgram f = P("tan(x) + atan2(y, x) + int(z) + mod(x, 2) + (x < y) + (x != z) + "
+                      "(x & y | z) + !x + (x ? y : z) + log10(2 + y) + log(3 + x)");
+    std::string pov = f.ToPov();
+    for (const char *want : {"tan(x)", "atan2(y, x)", "int(z)", "mod(x, 2)", "(x < y)", "(x != z)",
+                             "&", "|", "(x = 0)", "select(-abs(x), y, z)", "log((2 + y))",
+                             "ln((3 + x))"})
+        EXPECT_NE(pov.find(want), std::string::npos) << want << " in " << pov;
+    EXPECT_EQ(pov.find('?'), std::string::npos) << pov;
+    EXPECT_EQ(pov.find('!', 0), pov.find("!=")) << pov;
+}
+
 }  // namespace
 }  // namespace zs
