@@ -18,15 +18,15 @@ struct FunctionInfo {
 };
 
 const FunctionInfo kFunctions[] = {
-    {"pow", Op::Pow, 2, 2},       {"sqrt", Op::Sqrt, 1, 1}, {"abs", Op::Abs, 1, 1},
-    {"exp", Op::Exp, 1, 1},       {"log", Op::Log, 1, 1},   {"sin", Op::Sin, 1, 1},
-    {"cos", Op::Cos, 1, 1},       {"min", Op::Min, 2, -1},  {"max", Op::Max, 2, -1},
-    {"select", Op::Select, 3, 3}, {"ln", Op::Log, 1, 1},    {"log10", Op::Log10, 1, 1},
-    {"tan", Op::Tan, 1, 1},       {"asin", Op::Asin, 1, 1}, {"acos", Op::Acos, 1, 1},
+    {"pow", Op::Pow, 2, 2},       {"sqrt", Op::Sqrt, 1, 1},   {"abs", Op::Abs, 1, 1},
+    {"exp", Op::Exp, 1, 1},       {"log", Op::Log, 1, 1},     {"sin", Op::Sin, 1, 1},
+    {"cos", Op::Cos, 1, 1},       {"min", Op::Min, 2, -1},    {"max", Op::Max, 2, -1},
+    {"select", Op::Select, 3, 3}, {"ln", Op::Log, 1, 1},      {"log10", Op::Log10, 1, 1},
+    {"tan", Op::Tan, 1, 1},       {"asin", Op::Asin, 1, 1},   {"acos", Op::Acos, 1, 1},
     {"atan", Op::Atan, 1, 1},     {"atan2", Op::Atan2, 2, 2}, {"sinh", Op::Sinh, 1, 1},
-    {"cosh", Op::Cosh, 1, 1},     {"tanh", Op::Tanh, 1, 1}, {"asinh", Op::Asinh, 1, 1},
+    {"cosh", Op::Cosh, 1, 1},     {"tanh", Op::Tanh, 1, 1},   {"asinh", Op::Asinh, 1, 1},
     {"acosh", Op::Acosh, 1, 1},   {"atanh", Op::Atanh, 1, 1}, {"floor", Op::Floor, 1, 1},
-    {"ceil", Op::Ceil, 1, 1},     {"int", Op::Trunc, 1, 1}, {"mod", Op::Mod, 2, 2},
+    {"ceil", Op::Ceil, 1, 1},     {"int", Op::Trunc, 1, 1},   {"mod", Op::Mod, 2, 2},
 };
 
 struct Failure {

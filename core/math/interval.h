@@ -192,8 +192,7 @@ inline Interval Tan(const Interval &a) {
 inline Interval Asin(const Interval &a) {
     if (a.IsEmpty() || a.hi < -1 || a.lo > 1) return Interval::Empty();
     Interval c = interval_detail::Clip(a, -1, 1);
-    Interval r =
-        interval_detail::Increasing([](double v) { return std::asin(v); }, c.lo, c.hi);
+    Interval r = interval_detail::Increasing([](double v) { return std::asin(v); }, c.lo, c.hi);
     return interval_detail::Clip(r, -interval_detail::kHalfPi - 1e-15,
                                  interval_detail::kHalfPi + 1e-15);
 }
@@ -205,8 +204,7 @@ inline Interval Acos(const Interval &a) {
 }
 inline Interval Atan(const Interval &a) {
     if (a.IsEmpty()) return a;
-    Interval r =
-        interval_detail::Increasing([](double v) { return std::atan(v); }, a.lo, a.hi);
+    Interval r = interval_detail::Increasing([](double v) { return std::atan(v); }, a.lo, a.hi);
     return interval_detail::Clip(r, -interval_detail::kHalfPi - 1e-15,
                                  interval_detail::kHalfPi + 1e-15);
 }
@@ -246,8 +244,7 @@ inline Interval Cosh(const Interval &a) {
 }
 inline Interval Tanh(const Interval &a) {
     if (a.IsEmpty()) return a;
-    Interval r =
-        interval_detail::Increasing([](double v) { return std::tanh(v); }, a.lo, a.hi);
+    Interval r = interval_detail::Increasing([](double v) { return std::tanh(v); }, a.lo, a.hi);
     return interval_detail::Clip(r, -1, 1);
 }
 inline Interval Asinh(const Interval &a) {

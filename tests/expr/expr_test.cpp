@@ -234,7 +234,8 @@ TEST(ExprTest, NewFunctionsEvaluate) {
          [](double x, double y, double z) {
              return std::floor(3 * x) + 10 * std::ceil(3 * y) + 100 * std::trunc(3 * z);
          }},
-        {"mod(3*x, y)", [](double x, double y, double) { return 3 * x - y * std::trunc(3 * x / y); }},
+        {"mod(3*x, y)",
+         [](double x, double y, double) { return 3 * x - y * std::trunc(3 * x / y); }},
         {"(x < y) + 2*(x <= y) + 4*(x > z) + 8*(x >= z) + 16*(x = x) + 32*(x != y)",
          [](double x, double y, double z) {
              return double(x < y) + 2 * (x <= y) + 4 * (x > z) + 8 * (x >= z) + 16 + 32 * (x != y);
@@ -372,8 +373,8 @@ TEST(ExprTest, NewOpsIntervalsEncloseSamples) {
             using D = Dual<double>;
             D d = f.Eval<D>({x0 + s * hx, hx}, {y0 + s * hy, hy}, {z0 + s * hz, hz});
             if (std::isfinite(d.d) && std::isfinite(d.v)) {
-                EXPECT_TRUE(dv.v.Contains(d.v)) << "seed " << seed << " trial " << trial << ": "
-                                                << text;
+                EXPECT_TRUE(dv.v.Contains(d.v))
+                    << "seed " << seed << " trial " << trial << ": " << text;
                 EXPECT_TRUE(dv.d.IsEmpty() || dv.d.Contains(d.d) || !std::isfinite(dv.d.Mag()) ||
                             std::abs(d.d) < 1e-300)
                     << "seed " << seed << " trial " << trial << ": " << text << " d = " << d.d
@@ -414,9 +415,9 @@ TEST(ExprTest, JumpsHaveUnboundedIntervalDerivatives) {
         DI x{Interval(lo, hi), Interval(1.0)};
         return f.Eval<DI>(x, DI{Interval(0.0), Interval(0.0)}, DI{Interval(0.0), Interval(0.0)}).d;
     };
-    for (const char *t : {"2*x - floor(2*x)", "x + ceil(2*x)", "x - int(x)", "mod(x, 0.3)",
-                          "x - (x > 0.75)", "select(x - 0.75, x, x - 1)", "x > 0.75 ? x - 1 : x",
-                          "atan2(x - 1, -1)"}) {
+    for (const char *t :
+         {"2*x - floor(2*x)", "x + ceil(2*x)", "x - int(x)", "mod(x, 0.3)", "x - (x > 0.75)",
+          "select(x - 0.75, x, x - 1)", "x > 0.75 ? x - 1 : x", "atan2(x - 1, -1)"}) {
         Interval d = slope(t, 0.5, 1.0);
         EXPECT_TRUE(d.Contains(0) || d.IsEmpty()) << t << ": [" << d.lo << ", " << d.hi << "]";
         // Where nothing jumps the derivative is the smooth part's.
@@ -435,12 +436,13 @@ TEST(ExprTest, JumpsHaveUnboundedIntervalDerivatives) {
 }
 
 TEST(ExprTest, PrintsNewOpsInPovSyntax) {
-    ExprProgram f = P("tan(x) + atan2(y, x) + int(z) + mod(x, 2) + (x < y) + (x != z) + "
-                      "(x & y | z) + !x + (x ? y : z) + log10(2 + y) + log(3 + x)");
+    ExprProgram f =
+        P("tan(x) + atan2(y, x) + int(z) + mod(x, 2) + (x < y) + (x != z) + "
+          "(x & y | z) + !x + (x ? y : z) + log10(2 + y) + log(3 + x)");
     std::string pov = f.ToPov();
-    for (const char *want : {"tan(x)", "atan2(y, x)", "int(z)", "mod(x, 2)", "(x < y)", "(x != z)",
-                             "&", "|", "(x = 0)", "select(-abs(x), y, z)", "log((2 + y))",
-                             "ln((3 + x))"})
+    for (const char *want :
+         {"tan(x)", "atan2(y, x)", "int(z)", "mod(x, 2)", "(x < y)", "(x != z)", "&", "|",
+          "(x = 0)", "select(-abs(x), y, z)", "log((2 + y))", "ln((3 + x))"})
         EXPECT_NE(pov.find(want), std::string::npos) << want << " in " << pov;
     EXPECT_EQ(pov.find('?'), std::string::npos) << pov;
     EXPECT_EQ(pov.find('!', 0), pov.find("!=")) << pov;

@@ -1,0 +1,1 @@
+target_sources(zeroset_importers PRIVATE sdl_function.cpp)
