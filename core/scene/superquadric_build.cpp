@@ -41,7 +41,9 @@ std::unique_ptr<Shape> BuildIsosurface(const IsosurfaceDesc &d, const Transform 
                                        const Material *m, const RootSolver *solver) {
     std::shared_ptr<const ExprProgram> f = d.program ? d.program : Parse(d.expression, d.constants);
     Bounds3 box(d.boxMin, d.boxMax);
-    if (std::optional<Poly3> poly = f->ToPoly(); poly && poly->Degree() >= 1) {
+    IsoContainer container{box, d.sphereContainer, Point3(d.sphereCenter), d.sphereRadius, d.open};
+    std::optional<Poly3> poly = d.sphereContainer ? std::nullopt : f->ToPoly();
+    if (poly && poly->Degree() >= 1) {
         std::vector<Monomial> terms = poly->Terms();
         bool hasConstant = false;
         for (Monomial &mo : terms)
@@ -50,6 +52,8 @@ std::unique_ptr<Shape> BuildIsosurface(const IsosurfaceDesc &d, const Transform 
                 hasConstant = true;
             }
         if (!hasConstant && d.threshold != 0) terms.push_back({0, 0, 0, -d.threshold});
+        // Open: the polynomial clipped to the box; closed: its solid intersected with the box.
+        if (d.open) return std::make_unique<PolySurface>(t, m, solver, Poly3(terms), box);
         std::vector<std::unique_ptr<Shape>> parts;
         parts.push_back(std::make_unique<PolySurface>(t, m, solver, Poly3(terms), box));
         parts.push_back(std::make_unique<Box>(t, m, solver, d.boxMin, d.boxMax));
@@ -58,7 +62,7 @@ std::unique_ptr<Shape> BuildIsosurface(const IsosurfaceDesc &d, const Transform 
     std::vector<Vec3> planes;
     if (d.form == "supertorus") planes = SupertorusKinkPlanes();
     if (d.form == "batman") planes = {{1, 0, 0}, {0, 0, 1}};
-    return std::make_unique<IsoSurface>(t, m, solver, f, box, d.threshold, planes);
+    return std::make_unique<IsoSurface>(t, m, solver, f, container, d.threshold, planes);
 }
 
 }  // namespace zs

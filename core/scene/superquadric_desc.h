@@ -41,6 +41,12 @@ struct IsosurfaceDesc {
     std::map<std::string, double> constants;     // names usable in the expression
     std::shared_ptr<const ExprProgram> program;  // parsed (never null after import)
     Vec3 boxMin{-1, -1, -1}, boxMax{1, 1, 1};
+    // contained_by { sphere { center, radius } } instead of the box (POV-Ray's other container).
+    bool sphereContainer = false;
+    Vec3 sphereCenter{0, 0, 0};
+    double sphereRadius = 1;
+    // POV-Ray's `open`: the container's surface is not drawn where F < threshold on it.
+    bool open = false;
     double threshold = 0;
     std::string form = "isosurface";  // "isosurface", "supertorus", "batman"
     // form-specific parameters, for exports that have a better primitive

@@ -10,11 +10,49 @@ namespace zs {
 IsoSurface::IsoSurface(const Transform &renderFromObject, const Material *material,
                        const RootSolver *solver, std::shared_ptr<const ExprProgram> f,
                        const Bounds3 &box, double threshold, std::vector<Vec3> splitNormals)
+    : IsoSurface(renderFromObject, material, solver, std::move(f), IsoContainer{box}, threshold,
+                 std::move(splitNormals)) {}
+
+IsoSurface::IsoSurface(const Transform &renderFromObject, const Material *material,
+                       const RootSolver *solver, std::shared_ptr<const ExprProgram> f,
+                       const IsoContainer &container, double threshold,
+                       std::vector<Vec3> splitNormals)
     : ObjectShape(renderFromObject, material, solver),
       f_(std::move(f)),
-      box_(box),
+      box_(container.box),
+      container_(container),
       threshold_(threshold),
-      split_(std::move(splitNormals)) {}
+      split_(std::move(splitNormals)) {
+    if (container_.sphere) {
+        Vec3 rv(container_.radius, container_.radius, container_.radius);
+        box_ = Bounds3(container_.center - rv, container_.center + rv);
+        container_.box = box_;
+    }
+}
+
+bool IsoSurface::ClipToContainer(const Ray &r, double *lo, double *hi) const {
+    if (!box_.IsFinite() || !ClipToBounds(r, box_, lo, hi)) return false;
+    if (!container_.sphere) return true;
+    // |o + t d − c|² = R², solved without cancellation (pbrt-v4's quadratic).
+    Vec3 oc = r.o - container_.center;
+    double a = Dot(r.d, r.d), b = 2 * Dot(r.d, oc);
+    double c = Dot(oc, oc) - container_.radius * container_.radius;
+    double disc = b * b - 4 * a * c;
+    if (!(disc > 0) || a == 0) return false;
+    double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    double t0 = q / a, t1 = q != 0 ? c / q : t0;
+    if (t0 > t1) std::swap(t0, t1);
+    *lo = std::max(*lo, t0);
+    *hi = std::min(*hi, t1);
+    return *lo < *hi;
+}
+
+bool IsoSurface::InContainer(const Point3 &p) const {
+    if (!box_.Inside(p)) return false;
+    if (!container_.sphere) return true;
+    Vec3 v = p - container_.center;
+    return Dot(v, v) <= container_.radius * container_.radius;
+}
 
 namespace {
 
@@ -95,7 +133,7 @@ int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, doubl
 
 int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const {
     double lo = tMin, hi = tMax;
-    if (!box_.IsFinite() || !ClipToBounds(r, box_, &lo, &hi)) return 0;
+    if (!ClipToContainer(r, &lo, &hi)) return 0;
     // Cut points: the planes where F has kinks, so the pieces between are smooth.
     double cuts[24];
     int nc = 0;
@@ -111,8 +149,9 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
     const Point3 o = r(lo);
     int n = 0;
     // The solid is the box ∩ {F < threshold} (POV-Ray's closed isosurface): where F is negative
-    // on the container, its faces are surface too.
-    if (lo > tMin && Value(o) < 0 && maxCount > 0) ts[n++] = lo;
+    // on the container, its faces are surface too (not when open).
+    const bool closed = !container_.open;
+    if (closed && lo > tMin && Value(o) < 0 && maxCount > 0) ts[n++] = lo;
     for (int i = 0; i + 1 < nc && n < maxCount; ++i) {
         double a = cuts[i] - lo, b = cuts[i + 1] - lo;
         if (!(b > a)) continue;
@@ -123,7 +162,8 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
             if (t > tMin && t < tMax && (n == 0 || t > ts[n - 1])) ts[n++] = t;
         }
     }
-    if (hi < tMax && n < maxCount && Value(r(hi)) < 0 && (n == 0 || hi > ts[n - 1])) ts[n++] = hi;
+    if (closed && hi < tMax && n < maxCount && Value(r(hi)) < 0 && (n == 0 || hi > ts[n - 1]))
+        ts[n++] = hi;
     return n;
 }
 
@@ -132,13 +172,16 @@ int IsoSurface::ObjAllIntersections(const Ray &r, double tMin, double tMax, doub
     return Crossings(r, tMin, tMax, ts, maxCount);
 }
 
-bool IsoSurface::ObjInside(const Point3 &p) const { return box_.Inside(p) && Value(p) < 0; }
+bool IsoSurface::ObjInside(const Point3 &p) const { return InContainer(p) && Value(p) < 0; }
 
 Normal3 IsoSurface::ObjGradient(const Point3 &p) const {
     // On a container face where F is clearly negative the face is the surface.
     Vec3 size = box_.Diagonal();
     double tol = 1e-7 * MaxComponent(size);
-    if (Value(p) < -1e-6 * MaxComponent(size)) {
+    if (!container_.open && container_.sphere && Value(p) < -1e-6 * MaxComponent(size)) {
+        Vec3 v = p - container_.center;
+        if (std::abs(Length(v) - container_.radius) <= tol) return v;
+    } else if (!container_.open && Value(p) < -1e-6 * MaxComponent(size)) {
         for (int i = 0; i < 3; ++i) {
             Vec3 n(0, 0, 0);
             if (std::abs(p[i] - box_.pMin[i]) <= tol)

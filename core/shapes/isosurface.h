@@ -20,6 +20,17 @@
 
 namespace zs {
 
+// Where an isosurface is searched: a box, or a sphere (box is then the sphere's bounding box).
+// Closed (POV-Ray's default), the container's surface is drawn where F < threshold on it; `open`
+// (POV-Ray's keyword) draws only F = threshold.
+struct IsoContainer {
+    Bounds3 box;
+    bool sphere = false;
+    Point3 center{0, 0, 0};
+    double radius = 0;
+    bool open = false;
+};
+
 class IsoSurface : public ObjectShape {
   public:
     static constexpr int kMaxDepth = 34;
@@ -30,6 +41,10 @@ class IsoSurface : public ObjectShape {
     IsoSurface(const Transform &renderFromObject, const Material *material,
                const RootSolver *solver, std::shared_ptr<const ExprProgram> f, const Bounds3 &box,
                double threshold, std::vector<Vec3> splitNormals = {});
+    IsoSurface(const Transform &renderFromObject, const Material *material,
+               const RootSolver *solver, std::shared_ptr<const ExprProgram> f,
+               const IsoContainer &container, double threshold,
+               std::vector<Vec3> splitNormals = {});
 
     // Object-space crossings of the ray with tMin < t < tMax, ascending; stops after maxCount.
     int Crossings(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const;
@@ -46,10 +61,14 @@ class IsoSurface : public ObjectShape {
   private:
     // Crossings in [a, b] along o + s d (s relative to the shifted origin).
     int Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss, int maxCount) const;
+    // Cuts [*lo, *hi] to the ray's segment inside the container; false if nothing is left.
+    bool ClipToContainer(const Ray &r, double *lo, double *hi) const;
+    bool InContainer(const Point3 &p) const;
     double Refine(const Point3 &o, const Vec3 &d, double a, double b, bool insideAtA) const;
 
     std::shared_ptr<const ExprProgram> f_;
     Bounds3 box_;
+    IsoContainer container_;
     double threshold_;
     std::vector<Vec3> split_;
 };

@@ -41,7 +41,7 @@ double CellBound(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi, int refin
 
 PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 &lo, const Vec3 &hi,
                   double threshold, const PovShapeContext &ctx, const std::string &note,
-                  double lipschitz = kInf) {
+                  double lipschitz = kInf, const IsosurfaceDesc *iso = nullptr) {
     PovLines out;
     double unbounded = 0, finite = 0;
     double g = GradientBoundOverBox(f, lo, hi, 24, 3, &unbounded, &finite);
@@ -61,7 +61,14 @@ PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 
     g = std::max(g * 1.01, 1e-3);
     out.push_back({0, "isosurface {" + (note.empty() ? "" : "  // " + note)});
     out.push_back({1, "function { " + function + " }"});
-    out.push_back({1, "contained_by { box { " + VecText(lo) + ", " + VecText(hi) + " } }"});
+    // A sphere container: the gradient bound above is over its bounding box [lo, hi], which holds
+    // the sphere, so it is safe for the sphere too.
+    if (iso && iso->sphereContainer)
+        out.push_back({1, "contained_by { sphere { " + VecText(iso->sphereCenter) + ", " +
+                              Num(iso->sphereRadius) + " } }"});
+    else
+        out.push_back({1, "contained_by { box { " + VecText(lo) + ", " + VecText(hi) + " } }"});
+    if (iso && iso->open) out.push_back({1, "open"});
     if (threshold != 0) out.push_back({1, "threshold " + Num(threshold)});
     double size = std::max(hi.x - lo.x, std::max(hi.y - lo.y, hi.z - lo.z));
     out.push_back({1, "accuracy " + Num(1e-6 * size * ctx.scale)});
@@ -127,8 +134,14 @@ PovLines PovIsosurface(const IsosurfaceDesc &d, const FileLoc &loc, const PovSha
     std::string note = d.form;
     for (const auto &[k, v] : d.params) note += " " + k + "=" + Num(v);
     auto lip = d.params.find("lipschitz");
-    return IsoLines(f->ToPov(), *f, d.boxMin, d.boxMax, d.threshold, ctx, note,
-                    lip == d.params.end() ? kInf : lip->second);
+    Vec3 lo = d.boxMin, hi = d.boxMax;
+    if (d.sphereContainer) {
+        Vec3 rv(d.sphereRadius, d.sphereRadius, d.sphereRadius);
+        lo = d.sphereCenter - rv;
+        hi = d.sphereCenter + rv;
+    }
+    return IsoLines(f->ToPov(), *f, lo, hi, d.threshold, ctx, note,
+                    lip == d.params.end() ? kInf : lip->second, &d);
 }
 
 }  // namespace zs

@@ -96,7 +96,8 @@ struct Reader {
     }
 
     IsosurfaceDesc Isosurface(const YAML::Node &n) const {
-        h.checkKeys(n, "'isosurface'", {"function", "constants", "contained_by", "threshold"});
+        h.checkKeys(n, "'isosurface'",
+                    {"function", "constants", "contained_by", "threshold", "open"});
         IsosurfaceDesc d;
         const YAML::Node fn = n["function"];
         if (!fn.IsDefined()) Fail(n, "'isosurface' needs a 'function' (an expression in x, y, z)");
@@ -110,15 +111,42 @@ struct Reader {
             }
         }
         if (const YAML::Node b = n["contained_by"]; b.IsDefined()) {
-            if (!b.IsSequence() || b.size() != 2)
-                Fail(b, "'contained_by' is a box: [corner1, corner2]");
-            Vec3 c1 = h.vector(b[0]), c2 = h.vector(b[1]);
+            // [c1, c2] (a box), { box: [c1, c2] } or { sphere: { center: c, radius: r } }.
+            if (b.IsMap()) {
+                h.checkKeys(b, "'contained_by'", {"box", "sphere"});
+                if (b.size() != 1) Fail(b, "'contained_by' is one box or one sphere");
+                if (const YAML::Node sp = b["sphere"]; sp.IsDefined()) {
+                    if (!sp.IsMap()) Fail(sp, "'sphere' is { center: [x, y, z], radius: r }");
+                    h.checkKeys(sp, "'sphere'", {"center", "radius"});
+                    d.sphereContainer = true;
+                    if (const YAML::Node c = sp["center"]; c.IsDefined())
+                        d.sphereCenter = h.vector(c);
+                    const YAML::Node r = sp["radius"];
+                    if (!r.IsDefined()) Fail(sp, "'sphere' needs a 'radius'");
+                    d.sphereRadius = h.number(r);
+                    if (!(d.sphereRadius > 0)) Fail(r, "'radius' must be > 0");
+                    Vec3 rv(d.sphereRadius, d.sphereRadius, d.sphereRadius);
+                    d.boxMin = d.sphereCenter - rv;
+                    d.boxMax = d.sphereCenter + rv;
+                }
+            }
+        }
+        if (const YAML::Node b = n["contained_by"]; b.IsDefined() && !d.sphereContainer) {
+            const YAML::Node box = b.IsMap() ? b["box"] : b;
+            if (!box.IsSequence() || box.size() != 2)
+                Fail(box, "'contained_by' is a box: [corner1, corner2]");
+            Vec3 c1 = h.vector(box[0]), c2 = h.vector(box[1]);
             d.boxMin = Min(c1, c2);
             d.boxMax = Max(c1, c2);
             if (!(d.boxMin.x < d.boxMax.x && d.boxMin.y < d.boxMax.y && d.boxMin.z < d.boxMax.z))
                 Fail(b, "'contained_by' box is flat");
         }
         if (const YAML::Node v = n["threshold"]; v.IsDefined()) d.threshold = h.number(v);
+        if (const YAML::Node v = n["open"]; v.IsDefined()) {
+            std::string s = v.IsScalar() ? v.Scalar() : "";
+            if (s != "true" && s != "false") Fail(v, "'open' is true or false");
+            d.open = s == "true";
+        }
         d.expression = h.string(fn);
         auto parsed = ParseExpression(d.expression, d.constants);
         if (const auto *err = std::get_if<ExprError>(&parsed))

@@ -65,5 +65,21 @@ TEST(SuperquadricExportTest, SupertorusAndBatmanAreSafeIsosurfaces) {
     EXPECT_NE(pov.find("(safe)"), std::string::npos) << pov;
 }
 
+TEST(SuperquadricExportTest, OpenAndSphereContainer) {
+    std::string pov = Export(
+        "  - isosurface:\n"
+        "      function: \"10*(x*x + y*y + z*z) - 1\"\n"
+        "      open: true\n"
+        "      contained_by: { sphere: { center: [0, 0.5, 0], radius: 2 } }\n");
+    EXPECT_NE(pov.find("contained_by { sphere { <0, 0.5, 0>, 2 } }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("\n    open\n"), std::string::npos) << pov;
+    // |∇F| = 20|p| reaches 20·|<2, 2.5, 2>| at the corner of the sphere's box, 20·2.5 on the
+    // sphere: the bound covers the sphere.
+    EXPECT_GE(MaxGradient(pov), 20 * 2.5);
+    std::string closed = Export("  - isosurface: { function: \"y\" }\n");
+    EXPECT_EQ(closed.find("open"), std::string::npos) << closed;
+    EXPECT_NE(closed.find("contained_by { box {"), std::string::npos) << closed;
+}
+
 }  // namespace
 }  // namespace zs

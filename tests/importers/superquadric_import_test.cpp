@@ -86,5 +86,33 @@ TEST(SuperquadricImportTest, BadValuesAreReportedWhereWritten) {
     EXPECT_NE(e.Message().find("hide a built-in"), std::string::npos);
 }
 
+TEST(SuperquadricImportTest, IsosurfaceOpenAndSphereContainer) {
+    SceneDesc s = ParseNativeScene(
+        std::string(kHead) +
+            "  - isosurface:\n"
+            "      function: \"y\"\n"
+            "      open: true\n"
+            "      contained_by: { sphere: { center: [1, 2, 3], radius: 0.5 } }\n"
+            "  - isosurface: { function: \"y\", contained_by: { box: [[0, 0, 0], [1, 2, 3]] } }\n",
+        "t.yaml");
+    ASSERT_EQ(s.objects.size(), 2u);
+    const auto &a = std::get<IsosurfaceDesc>(s.objects[0].shape);
+    EXPECT_TRUE(a.open);
+    EXPECT_TRUE(a.sphereContainer);
+    EXPECT_EQ(a.sphereCenter, Vec3(1, 2, 3));
+    EXPECT_EQ(a.sphereRadius, 0.5);
+    EXPECT_EQ(a.boxMin, Vec3(0.5, 1.5, 2.5));
+    const auto &b = std::get<IsosurfaceDesc>(s.objects[1].shape);
+    EXPECT_FALSE(b.open);
+    EXPECT_FALSE(b.sphereContainer);
+    EXPECT_EQ(b.boxMax, Vec3(1, 2, 3));
+    EXPECT_NE(Error("  - isosurface: { function: y, open: maybe }\n").what(), std::string());
+    std::string m =
+        Error("  - isosurface: { function: y, contained_by: { sphere: { radius: -1 } } }\n").what();
+    EXPECT_NE(m.find("radius"), std::string::npos) << m;
+    m = Error("  - isosurface: { function: y, contained_by: { cone: 1 } }\n").what();
+    EXPECT_NE(m.find("cone"), std::string::npos) << m;
+}
+
 }  // namespace
 }  // namespace zs

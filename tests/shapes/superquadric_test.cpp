@@ -499,5 +499,77 @@ TEST(SuperellipsoidTest, PerAxisRadii) {
     }
 }
 
+TEST(IsosurfaceTest, SphereContainerHitsWhereExpected) {
+    // F = x (a plane) inside the sphere of radius 1 around <0.2, 0, 0>: closed, the solid is the
+    // half ball x < 0, whose curved side is container surface; open, only the disk x = 0.
+    for (bool open : {false, true}) {
+        IsoContainer c;
+        c.sphere = true;
+        c.center = {0.2, 0, 0};
+        c.radius = 1;
+        c.open = open;
+        IsoSurface iso(Transform(), &kMat, Solver(), Prog("x"), c, 0);
+        // Along -x from the right: enters the sphere at x = 1.2 (F > 0 there), hits the plane.
+        auto h = iso.Intersect(Ray({3, 0.1, 0.2}, {-1, 0, 0}), 0, kInf);
+        ASSERT_TRUE(h.has_value()) << open;
+        EXPECT_NEAR(h->t, 3, 1e-9) << open;
+        EXPECT_NEAR(iso.Surface(Ray({3, 0.1, 0.2}, {-1, 0, 0}), h->t).n.x, 1, 1e-9);
+        // Along +x from the left: the sphere's surface at x = 0.2 - sqrt(1 - 0.05) when closed.
+        Ray r({-3, 0.1, 0.2}, {1, 0, 0});
+        h = iso.Intersect(r, 0, kInf);
+        ASSERT_TRUE(h.has_value()) << open;
+        double xs = 0.2 - std::sqrt(1 - 0.05);
+        EXPECT_NEAR(h->t, open ? 3 : 3 + xs, 1e-9) << open;
+        Normal3 n = iso.Surface(r, h->t).n;
+        if (!open) {
+            Vec3 want = Normalize(Vec3(xs - 0.2, 0.1, 0.2));
+            EXPECT_NEAR(Dot(Normalize(Vec3(n)), want), 1, 1e-9);
+        }
+        // Outside the sphere nothing: the plane at y = 1.5 lies outside it.
+        EXPECT_FALSE(iso.Intersect(Ray({-3, 1.5, 0}, {1, 0, 0}), 0, kInf).has_value());
+        EXPECT_EQ(iso.Inside({-0.5, 0, 0}), true);
+        EXPECT_EQ(iso.Inside({-0.9, 0.9, 0}), false);  // x < 0 but outside the sphere
+    }
+}
+
+TEST(IsosurfaceTest, OpenHidesTheContainerFaces) {
+    // F = y in the box [-1, 1]³: closed, a ray from below hits the bottom face y = -1; open, it
+    // goes on to the plane y = 0. Both the general and the polynomial paths.
+    for (const char *fn : {"y", "y + 0*sin(x)"}) {
+        for (bool open : {false, true}) {
+            IsosurfaceDesc d;
+            d.expression = fn;
+            d.program = Prog(fn);
+            d.open = open;
+            auto shape = BuildIsosurface(d, Transform(), &kMat, Solver());
+            Ray up({0.3, -3, 0.2}, {0, 1, 0});
+            auto h = shape->Intersect(up, 0, kInf);
+            ASSERT_TRUE(h.has_value()) << fn << " open " << open;
+            EXPECT_NEAR(h->t, open ? 3 : 2, 1e-6) << fn << " open " << open;
+            // From the side below the plane: the face x = -1 when closed, nothing when open.
+            auto side = shape->Intersect(Ray({-3, -0.5, 0}, {1, 0, 0}), 0, kInf);
+            EXPECT_EQ(side.has_value(), !open) << fn << " open " << open;
+            if (side) EXPECT_NEAR(side->t, 2, 1e-6);
+        }
+    }
+}
+
+TEST(IsosurfaceTest, JumpInsideAMonotonePieceIsNotSkipped) {
+    // select(x - 0.5, x, x - 1) - 0.25 rises through 0 at x = 0.25, jumps down at 0.5 and stays
+    // below 0: both crossings have the same end signs over [0, 1], and the derivative is 1 on
+    // both sides of the jump, so only an unbounded derivative at the jump keeps them.
+    for (const char *fn : {"select(x - 0.5, x, x - 1) - 0.25", "(x < 0.5 ? x : x - 1) - 0.25",
+                           "x - (x >= 0.5) - 0.25", "x - floor(x + 0.5) - 0.25"}) {
+        IsoContainer open{Bounds3({0, -1, -1}, {1, 1, 1})};
+        open.open = true;  // no container face at x = 0, where F < 0
+        IsoSurface iso(Transform(), &kMat, Solver(), Prog(fn), open, 0);
+        double ts[8];
+        int n = iso.Crossings(Ray({-1, 0, 0}, {1, 0, 0}), 0, kInf, ts, 8);
+        ASSERT_GE(n, 2) << fn;
+        EXPECT_NEAR(ts[0], 1.25, 1e-9) << fn;
+        EXPECT_NEAR(ts[1], 1.5, 1e-9) << fn;
+    }
+}
+
 }  // namespace
 }  // namespace zs
