@@ -201,8 +201,10 @@ void CheckCamera(const CameraDesc &c, const FileLoc &loc) {
     if (!(Length(c.up) > 0)) Fail(loc, "camera up must not be zero");
     if (c.right && (!IsFinite(*c.right) || !(Length(*c.right) > 0)))
         Fail(loc, "camera right must not be zero");
-    if (Parallel(c.direction, c.up)) Fail(loc, "camera up is parallel to direction");
-    if (c.right && Parallel(c.direction, *c.right))
+    // look_at rebuilds up and right from sky (POV-Ray's Parse_Camera), so only a camera
+    // without it needs them apart from the direction.
+    if (!c.lookAt && Parallel(c.direction, c.up)) Fail(loc, "camera up is parallel to direction");
+    if (!c.lookAt && c.right && Parallel(c.direction, *c.right))
         Fail(loc, "camera right is parallel to direction");
     if (c.angle && !(*c.angle > 0 && *c.angle < 180))
         Fail(loc, "camera angle must be in (0, 180) degrees, got " + Num(*c.angle));

@@ -586,7 +586,9 @@ class Writer {
     static bool SameIsosurface(const IsosurfaceDesc &a, const IsosurfaceDesc &b) {
         return a.expression == b.expression && a.constants == b.constants && a.boxMin == b.boxMin &&
                a.boxMax == b.boxMax && a.threshold == b.threshold && a.form == b.form &&
-               a.params == b.params;
+               a.params == b.params && a.sphereContainer == b.sphereContainer &&
+               a.sphereCenter == b.sphereCenter && a.sphereRadius == b.sphereRadius &&
+               a.open == b.open;
     }
 
     ShapeOut ShapeOf(const IsosurfaceDesc &d) const {
@@ -620,10 +622,19 @@ class Writer {
             for (const auto &[name, v] : d.constants) c.Add(Text(name), Num(v));
             n.Add("constants", std::move(c));
         }
-        Node box = SeqNode();
-        box.Push(Vec(d.boxMin)).Push(Vec(d.boxMax));
-        n.Add("contained_by", std::move(box));
+        if (d.sphereContainer) {
+            Node sp = MapNode();
+            sp.Add("center", Vec(d.sphereCenter)).Add("radius", Num(d.sphereRadius));
+            Node c = MapNode();
+            c.Add("sphere", std::move(sp));
+            n.Add("contained_by", std::move(c));
+        } else {
+            Node box = SeqNode();
+            box.Push(Vec(d.boxMin)).Push(Vec(d.boxMax));
+            n.Add("contained_by", std::move(box));
+        }
         if (d.threshold != 0) n.Add("threshold", Num(d.threshold));
+        if (d.open) n.Add("open", Scalar("true"));
         std::vector<std::string> notes;
         if (d.form != "isosurface")
             notes = Note("a " + OneLine(d.form) + ", written as a general isosurface");

@@ -50,7 +50,14 @@ Vec3 RotateXYZ(Vec3 p, Vec3 deg) {
 // The expression parser proper; a friend of Parser for its token stream.
 class ExprParser {
   public:
-    explicit ExprParser(Parser &p, int vectorDepth = 0) : p_(p), vectorDepth_(vectorDepth) {}
+    explicit ExprParser(Parser &p) : p_(p) {}
+
+    // What POV-Ray's Parse_Float and Parse_Vector read (Parse_Rel_Factor): sums of products,
+    // no comparison, logic or ?: outside parentheses. So `box { <a> <b> }` is two vectors.
+    Value Additive() { return Add(); }
+    // One primary and nothing after it: strings (POV-Ray has no string operators), read
+    // without looking past their end.
+    Value PrimaryOnly() { return Primary(); }
 
     Value Ternary() {
         Value c = Or();
@@ -96,9 +103,8 @@ class ExprParser {
         Value a = Add();
         while (true) {
             Token t = p_.Peek();
-            bool gt = t.IsPunct(">") || t.IsPunct(">=");
             if (!(t.IsPunct("<") || t.IsPunct("<=") || t.IsPunct("=") || t.IsPunct("!=") ||
-                  (gt && vectorDepth_ == 0)))
+                  t.IsPunct(">") || t.IsPunct(">=")))
                 return a;
             p_.Next();
             Value b = Add();
@@ -185,10 +191,7 @@ class ExprParser {
                 return Value{t.text};
             case TokKind::Punct:
                 if (t.IsPunct("(")) {
-                    int saved = vectorDepth_;
-                    vectorDepth_ = 0;
                     Value v = Ternary();
-                    vectorDepth_ = saved;
                     p_.ExpectPunct(")", "closing '('");
                     return v;
                 }
@@ -202,31 +205,28 @@ class ExprParser {
         }
     }
 
+    // < a, b [, c [, d [, e]]] >: components as POV-Ray reads floats, commas optional.
     Value VectorLiteral(const Token &open) {
         Num n;
         n.n = 0;
-        ++vectorDepth_;
         while (true) {
             Token at = p_.Peek();
-            Value v = Ternary();
+            if (at.IsPunct(">") && n.n >= 2) {
+                p_.Next();
+                break;
+            }
+            Value v = Add();
             if (n.n >= 5) p_.Fail(at, "a vector has at most 5 components");
             n.c[n.n++] = Float(v, at);
-            if (p_.AcceptPunct(",")) continue;
-            Token close = p_.Next();
-            if (close.IsPunct(">")) break;
-            p_.Fail(close, "expected ',' or '>' in the vector opened at line " +
-                               std::to_string(open.line) + ", got '" + close.text + "'");
+            p_.AcceptPunct(",");
+            if (at.kind == TokKind::End) p_.Fail(open, "vector not closed by '>'");
         }
-        --vectorDepth_;
-        if (n.n < 2) p_.Fail(open, "a vector needs at least 2 components");
         return Value{n};
     }
 
     std::vector<Value> Args(const Token &fn, size_t minCount, size_t maxCount) {
         p_.ExpectPunct("(", "after " + fn.text);
         std::vector<Value> args;
-        int saved = vectorDepth_;
-        vectorDepth_ = 0;
         if (!p_.AcceptPunct(")")) {
             while (true) {
                 Token at = p_.Peek();
@@ -235,7 +235,6 @@ class ExprParser {
                 p_.ExpectPunct(",", "between the arguments of " + fn.text);
             }
         }
-        vectorDepth_ = saved;
         if (args.size() < minCount || args.size() > maxCount) {
             std::string want = minCount == maxCount ? std::to_string(minCount)
                                                     : std::to_string(minCount) + " to " +
@@ -529,24 +528,39 @@ class ExprParser {
             std::filesystem::path base = std::filesystem::path(p_.scene_.path).parent_path();
             return num(std::filesystem::exists(base / s, ec) ? 1 : 0);
         }
-        if (w == "seed") return num(Float(Args(t, 1, 1)[0], t));
-        if (w == "rand" || w == "vturbulence" || w == "trace" || w == "inside" ||
+        if (w == "seed") {
+            // A new stream whose state is the seed; POV-Ray returns its number.
+            p_.randStreams_.push_back(uint32_t(int(Float(Args(t, 1, 1)[0], t))));
+            return num(double(p_.randStreams_.size() - 1));
+        }
+        if (w == "rand") {
+            // POV-Ray 3.7's generator (support/randomsequences.cpp): a 32-bit linear
+            // congruence, state * 1812433253 + 12345, scaled by 1 / (2^32 - 1).
+            int i = int(Float(Args(t, 1, 1)[0], t));
+            if (i < 0 || i >= int(p_.randStreams_.size()))
+                p_.Fail(t, "rand(" + std::to_string(i) + "): no such random stream (make one with seed())");
+            uint32_t &state = p_.randStreams_[i];
+            state = state * 1812433253u + 12345u;
+            return num(double(state) / double(0xFFFFFFFFu));
+        }
+        if (w == "vturbulence" || w == "trace" || w == "inside" ||
             w == "min_extent" || w == "max_extent" || w == "eval_pigment")
             p_.Fail(t, w + "() is not supported by zeroset's SDL importer yet");
         p_.Fail(t, "unknown identifier '" + w + "'");
     }
 
     Parser &p_;
-    int vectorDepth_ = 0;  // inside < >, '>' closes the vector instead of comparing
 };
 
 // ---- Parser entry points ----------------------------------------------------------------------
 
-Value Parser::ParseExpr() { return ExprParser(*this).Ternary(); }
+// Everywhere outside parentheses POV-Ray reads the additive level (Parse_Rel_Factor):
+// #declare values, macro arguments, array initialisers, object parameters.
+Value Parser::ParseExpr() { return ExprParser(*this).Additive(); }
 
 Num Parser::ParseNum(std::string_view what) {
     Token at = Peek();
-    Value v = ParseExpr();
+    Value v = ExprParser(*this).Additive();
     if (v.Kind() != VKind::Num)
         Fail(at, "expected " + std::string(what) + ", got " + v.KindName());
     return std::get<Num>(v.d);
@@ -554,33 +568,35 @@ Num Parser::ParseNum(std::string_view what) {
 
 double Parser::ParseFloat(std::string_view what) { return ParseNum(what).c[0]; }
 
-double Parser::ParseListFloat(std::string_view what) {
+double Parser::ParseCondition(std::string_view what) {
     Token at = Peek();
-    Value v = ExprParser(*this, 1).Ternary();
+    Value v = ExprParser(*this).Ternary();
     if (v.Kind() != VKind::Num) Fail(at, "expected " + std::string(what) + ", got " + v.KindName());
     return std::get<Num>(v.d).c[0];
 }
+
+double Parser::ParseListFloat(std::string_view what) { return ParseFloat(what); }
 
 Vec3 Parser::ParseVector(std::string_view what) { return ParseNum(what).V3(); }
 
 std::string Parser::ParseString(std::string_view what) {
     // A string primary only: no look-ahead for operators, so `#include "x.inc"` does not run
     // the directive that follows it before the include.
-    Token t = Next();
-    if (t.kind == TokKind::String) return t.text;
-    if (t.kind == TokKind::Identifier) {
-        Value *v = Lookup(t.text);
-        if (v && v->Kind() == VKind::String) return std::get<std::string>(v->d);
-        if (!v) {
-            Unget(t);
-            ExprParser e(*this);
-            Value r = e.Ternary();
-            if (r.Kind() == VKind::String) return std::get<std::string>(r.d);
-            Fail(t, "expected " + std::string(what) + ", got " + r.KindName());
-        }
-        Fail(t, "expected " + std::string(what) + ", got " + v->KindName());
-    }
-    Fail(t, "expected " + std::string(what) + ", got '" + t.text + "'");
+    Token at = Peek();
+    Value v = ExprParser(*this).PrimaryOnly();
+    if (v.Kind() != VKind::String)
+        Fail(at, "expected " + std::string(what) + ", got " + v.KindName());
+    return std::get<std::string>(v.d);
+}
+
+bool IsStringStart(Parser &p, const Token &t) {
+    if (t.kind == TokKind::String) return true;
+    if (t.kind != TokKind::Identifier) return false;
+    static const char *kFns[] = {"concat", "str", "chr", "substr", "strupr", "strlwr", "vstr"};
+    for (const char *f : kFns)
+        if (t.text == f) return true;
+    Value *v = p.Lookup(t.text);
+    return v && v->Kind() == VKind::String;
 }
 
 bool Parser::ParseBool() {
@@ -724,7 +740,14 @@ std::shared_ptr<FunctionDef> Parser::ParseFunctionBody(std::vector<std::string> 
 
 Value Parser::ParseArrayDecl(const Token &kw) {
     auto a = std::make_shared<Array>();
-    while (AcceptPunct("[")) {
+    // Look ahead without running directives: `#declare A = array[3]` is often followed by
+    // `#declare A[0] = ...`, which must not run before A exists.
+    auto rawNextIs = [&](std::string_view p) {
+        const Token *n = RawPeek();
+        return n && n->IsPunct(p);
+    };
+    while (rawNextIs("[")) {
+        Next();
         double n = ParseFloat("an array size");
         ExpectPunct("]", "closing the array size");
         if (n < 1 || n > 1e7) Fail(kw, "array size " + FormatNumber(n) + " out of range [1, 1e7]");
@@ -737,7 +760,7 @@ Value Parser::ParseArrayDecl(const Token &kw) {
         if (total > 10'000'000) Fail(kw, "array larger than 10 million elements");
     }
     a->items.resize(total);
-    if (Peek().IsPunct("{")) {
+    if (rawNextIs("{")) {
         // Nested initialisers, one brace level per dimension.
         size_t flat = 0;
         std::function<void(size_t)> level = [&](size_t k) {
@@ -749,7 +772,7 @@ Value Parser::ParseArrayDecl(const Token &kw) {
                     Token at = Peek();
                     a->items[flat++] = ParseRValue(at);
                 }
-                if (i + 1 < a->dims[k]) ExpectPunct(",", "between array elements");
+                if (i + 1 < a->dims[k]) AcceptPunct(",");  // optional, as in POV-Ray
             }
             AcceptPunct(",");
             ExpectPunct("}", "closing the array initialiser (too many elements?)");
@@ -764,6 +787,7 @@ Value Parser::ParseArrayDecl(const Token &kw) {
 Value Parser::ParseRValue(const Token &start) {
     Token t = Peek();
     (void)start;
+    if (IsStringStart(*this, t)) return Value{ParseString("a string")};
     if (t.kind == TokKind::Identifier) {
         const std::string &w = t.text;
         if (IsObjectStart(t)) {
@@ -847,26 +871,30 @@ Value Parser::ParseRValue(const Token &start) {
                         }
                         Fail(e, "expected '[' in " + w);
                     }
-                    double at = ParseFloat("a map value");
+                    double at = ParseListFloat("a map value");
                     AcceptPunct(",");
-                    Num c;
                     if (w == "pigment_map") {
-                        Token pk = Peek();
-                        Texture tex = ParseTextureBlock(pk, std::nullopt);
-                        c = Num::Vec(tex.m.color.r, tex.m.color.g, tex.m.color.b);
+                        Texture tex = ParsePigmentBody(e, "]");
+                        Num c = Num::Vec(tex.m.color.r, tex.m.color.g, tex.m.color.b);
                         c.n = 5;
                         c.color = true;
                         c.c[3] = tex.filter;
                         c.c[4] = tex.transmit;
-                    } else {
-                        c = ParseColor();
-                    }
-                    // Old maps give two colours per entry: [a, b colour c colour d].
-                    if (AcceptPunct(",") || Peek().kind == TokKind::Number) {
-                        ParseFloat("a map value");
                         map.entries.push_back({at, c});
-                        c = ParseColor();
+                        continue;
                     }
+                    // Old maps give two values and two colours: [a, b color c color d].
+                    if (Peek().kind == TokKind::Number) {
+                        double at2 = ParseListFloat("a map value");
+                        Num c1 = ParseColor();
+                        AcceptPunct(",");
+                        Num c2 = ParseColor();
+                        ExpectPunct("]", "closing the map entry");
+                        map.entries.push_back({at, c1});
+                        map.entries.push_back({at2, c2});
+                        continue;
+                    }
+                    Num c = ParseColor();
                     ExpectPunct("]", "closing the map entry");
                     map.entries.push_back({at, c});
                 }
@@ -890,8 +918,14 @@ Value Parser::ParseRValue(const Token &start) {
                 Next();
                 return *id;
             }
-            // Arrays and their elements (of any kind) go through the expression parser, so
-            // that A[i] * 2 works and an element holding an object comes back as one.
+            if (k == VKind::Array) {
+                // The array itself, read without looking further (POV-Ray copies it).
+                Next();
+                if (const Token *n = RawPeek(); !n || !n->IsPunct("[")) return *id;
+                Unget(t);
+            }
+            // Array elements (of any kind) go through the expression parser, so that A[i] * 2
+            // works and an element holding an object comes back as one.
         }
     }
     return ParseExpr();

@@ -2,6 +2,7 @@
 // sdl_expr.cpp (expressions) and sdl_scene.cpp (objects, textures, camera, lights).
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -135,6 +136,9 @@ class Parser {
     Value ParseExpr();                 // float / vector / colour / string
     Num ParseNum(std::string_view what);
     double ParseFloat(std::string_view what = "a float");
+    // A float from a whole expression, comparisons, logic and ?: included (what POV-Ray reads
+    // inside parentheses): directive conditions.
+    double ParseCondition(std::string_view what);
     // A float inside < >, where '>' closes the list instead of comparing (poly, matrix).
     double ParseListFloat(std::string_view what);
     Vec3 ParseVector(std::string_view what = "a vector");
@@ -148,6 +152,8 @@ class Parser {
     bool IsObjectStart(const Token &t);
     std::shared_ptr<ObjectVal> ParseObject(const Token &start);
     Texture ParseTextureBlock(const Token &kw, std::optional<Texture> base);
+    // A pigment's contents without braces, up to `close` (consumed): pigment_map entries.
+    Texture ParsePigmentBody(const Token &at, const char *close);
     Texture DefaultTexture() const { return defaultTexture_; }
     void ParseTopLevel(const Token &t);
     CameraVal ParseCamera(const Token &kw);
@@ -165,7 +171,9 @@ class Parser {
   private:
     friend class ExprParser;
     struct Cond {
-        enum class Kind { If, Else, While, For, Switch, Case } kind;
+        enum class Kind { If, Else, While, For, Switch, Case };
+        explicit Cond(Kind k) : kind(k) {}
+        Kind kind;
         size_t condPos = 0;  // While: where the condition starts; For: the body start
         std::string forVar;
         double forEnd = 0, forStep = 1;
@@ -210,6 +218,7 @@ class Parser {
     Texture defaultTexture_;
     std::vector<std::string> libraryPaths_;
     bool sawCamera_ = false;
+    std::vector<uint32_t> randStreams_;  // seed() streams, read by rand()
     friend struct SceneBuilder;
 };
 

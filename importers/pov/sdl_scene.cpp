@@ -125,11 +125,17 @@ struct SceneBuilder {
         tex.approximations.push_back(p.Loc(at).ToString() + ": " + what);
     }
 
-    // pigment { ... } contents up to `close` ("}" or "]"), which is consumed.
+    // pigment { ... } contents up to `close` ("}" or "]"), which is consumed: an optional
+    // pigment identifier, a colour or a pattern, then modifiers.
     void PigmentContents(Texture &tex, const Token &kw, const char *close) {
         Token t = p.Peek();
+        bool copied = false;
         if (t.kind == TokKind::Identifier) {
             Value *v = p.Lookup(t.text);
+            if (kPatterns.count(t.text) || (v && v->Kind() == VKind::ColorMap)) {
+                Pattern(tex, close);
+                return;
+            }
             if (v && v->Kind() == VKind::Texture) {
                 p.Next();
                 const Texture &src = std::get<Texture>(v->d);
@@ -137,19 +143,13 @@ struct SceneBuilder {
                 tex.filter = src.filter;
                 tex.transmit = src.transmit;
                 for (auto &a : src.approximations) tex.approximations.push_back(a);
-            } else if (kPatterns.count(t.text)) {
-                Pattern(tex, close);
-                return;
-            } else if (v && v->Kind() == VKind::ColorMap) {
-                Pattern(tex, close);
-                return;
+                copied = true;
             }
         }
-        if (!p.Peek().IsPunct(close) && !IsPigmentModifier(p.Peek())) {
-            Token c = p.Peek();
-            if (!(c.kind == TokKind::Identifier && kPatterns.count(c.text))) SetColor(tex, p.ParseColor());
-        }
-        // Modifiers of a solid pigment (transforms, quick_color, ...) do not change it.
+        if (!copied && !p.Peek().IsPunct(close) && !IsPigmentModifier(p.Peek()))
+            SetColor(tex, p.ParseColor());
+        // Modifiers (transforms, turbulence, quick_color ...) leave a solid colour as it is;
+        // a colour map given to a patterned pigment identifier replaces its colours.
         int depth = 0;
         while (true) {
             Token m = p.Next();
@@ -157,10 +157,20 @@ struct SceneBuilder {
             if (depth == 0 && m.IsPunct(close)) return;
             if (m.IsPunct("{")) ++depth;
             if (m.IsPunct("}")) --depth;
-            if (depth == 0 && m.kind == TokKind::Identifier && kPatterns.count(m.text)) {
+            if (depth != 0 || m.kind != TokKind::Identifier) continue;
+            if (kPatterns.count(m.text)) {
                 p.Unget(m);
                 Pattern(tex, close);
                 return;
+            }
+            if (m.IsWord("color_map") || m.IsWord("colour_map") || m.IsWord("pigment_map")) {
+                p.Unget(m);
+                Token at = p.Peek();
+                Value v = p.ParseRValue(at);
+                if (v.Kind() == VKind::ColorMap) {
+                    SetColor(tex, MapAverage(std::get<ColorMap>(v.d)));
+                    Note(tex, m, "pattern pigment drawn in the average colour of its map");
+                }
             }
         }
     }
@@ -299,8 +309,7 @@ struct SceneBuilder {
             } else if (w == "metallic" || w == "crand" || w == "conserve_energy" ||
                        w == "fresnel") {
                 if (w != "conserve_energy") Note(tex, t, w);
-                Token n = p.Peek();
-                if (n.kind == TokKind::Number) p.ParseFloat();
+                p.ParseBool();  // an optional amount
             } else if (w == "irid" || w == "subsurface") {
                 Note(tex, t, w);
                 p.ExpectPunct("{", "after " + w);
@@ -409,6 +418,12 @@ struct SceneBuilder {
     }
 };
 
+Texture Parser::ParsePigmentBody(const Token &at, const char *close) {
+    Texture tex = defaultTexture_;
+    SceneBuilder{*this}.PigmentContents(tex, at, close);
+    return tex;
+}
+
 Texture Parser::ParseTextureBlock(const Token &kw, std::optional<Texture> base) {
     return SceneBuilder{*this}.ParseBlock(kw, std::move(base));
 }
@@ -460,7 +475,7 @@ bool Parser::ParseTransformModifier(const Token &t, std::vector<TransformOp> &op
         op.loc = Loc(t);
         op.kind = TransformOp::Kind::Matrix;
         for (int i = 0; i < 12; ++i) {
-            if (i) ExpectPunct(",", "between the 12 matrix values");
+            if (i) AcceptPunct(",");
             op.m[i] = ParseListFloat("a matrix value");
         }
         ExpectPunct(">", "closing the matrix");
@@ -667,6 +682,13 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     std::vector<std::shared_ptr<ObjectVal>> children;
 
     if (kind == "object") {
+        extra = [this](const Token &t) {
+            if (t.IsWord("sturm")) {  // passed on to the polynomial inside
+                ParseBool();
+                return true;
+            }
+            return false;
+        };
         Token id = Next();
         std::shared_ptr<ObjectVal> src;
         if (id.kind == TokKind::Identifier && IsObjectStart(id)) {
@@ -704,9 +726,9 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             if (w == "spotlight" || w == "cylinder" || w == "parallel" || w == "area_light") {
                 Warn(t, w + " light drawn as a point light at its position (zeroset has point lights)");
                 if (w == "area_light") {
-                    ParseVector(); ExpectPunct(",", "in area_light");
-                    ParseVector(); ExpectPunct(",", "in area_light");
-                    ParseFloat(); ExpectPunct(",", "in area_light");
+                    ParseVector(); AcceptPunct(",");
+                    ParseVector(); AcceptPunct(",");
+                    ParseFloat(); AcceptPunct(",");
                     ParseFloat();
                 }
                 return true;
@@ -730,13 +752,13 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     } else if (kind == "sphere") {
         SphereDesc s;
         s.center = Point3(ParseVector("the centre"));
-        ExpectPunct(",", "after the sphere's centre");
+        AcceptPunct(",");
         s.radius = ParseFloat("the radius");
         d.shape = s;
     } else if (kind == "box") {
         BoxDesc b;
         Vec3 a = ParseVector("a corner");
-        ExpectPunct(",", "between the box's corners");
+        AcceptPunct(",");
         Vec3 c = ParseVector("a corner");
         b.corner1 = Point3(Min(a, c));
         b.corner2 = Point3(Max(a, c));
@@ -744,19 +766,19 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     } else if (kind == "plane") {
         PlaneDesc pl;
         pl.normal = ParseVector("the normal");
-        ExpectPunct(",", "after the plane's normal");
+        AcceptPunct(",");
         pl.distance = ParseFloat("the distance");
         if (Length(pl.normal) < 1e-10) Fail(start, "plane with a zero normal");
         d.shape = pl;
     } else if (kind == "cylinder" || kind == "cone") {
         base = ParseVector("the base point");
-        ExpectPunct(",", "after the base point");
+        AcceptPunct(",");
         if (kind == "cone") {
             r1 = ParseFloat("the base radius");
-            ExpectPunct(",", "after the base radius");
+            AcceptPunct(",");
         }
         cap = ParseVector("the cap point");
-        ExpectPunct(",", "after the cap point");
+        AcceptPunct(",");
         r2 = ParseFloat("the radius");
         if (kind == "cylinder") r1 = r2;
         if (Length(cap - base) < 1e-10) Fail(start, kind + " with base and cap at the same point");
@@ -771,7 +793,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     } else if (kind == "torus") {
         TorusDesc td;
         td.major = ParseFloat("the major radius");
-        ExpectPunct(",", "after the major radius");
+        AcceptPunct(",");
         td.minor = ParseFloat("the minor radius");
         td.sheets = TorusDesc::Sheets::Both;  // POV-Ray 3.7.0 draws both sheets of a spindle
         d.shape = td;
@@ -785,11 +807,11 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     } else if (kind == "quadric") {
         QuadricDesc q;
         Vec3 a = ParseVector("<A, B, C>");
-        ExpectPunct(",", "in quadric");
+        AcceptPunct(",");
         Vec3 b = ParseVector("<D, E, F>");
-        ExpectPunct(",", "in quadric");
+        AcceptPunct(",");
         Vec3 c = ParseVector("<G, H, I>");
-        ExpectPunct(",", "in quadric");
+        AcceptPunct(",");
         double j = ParseFloat("J");
         q.coef = {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, j};
         d.shape = q;
@@ -799,7 +821,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             Token at = Peek();
             order = int(ParseFloat("the order"));
             if (order < 2 || order > 35) Fail(at, "poly order must be 2 to 35, got " + std::to_string(order));
-            ExpectPunct(",", "after the poly's order");
+            AcceptPunct(",");
         }
         if (order > kMaxPolyDegree)
             Fail(start, "poly of order " + std::to_string(order) + ": zeroset solves degrees up to " +
@@ -813,7 +835,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         PolyDesc pd;
         pd.degree = order;
         for (size_t n = 0; n < exps.size(); ++n) {
-            if (n) ExpectPunct(",", "between coefficients (" + std::to_string(exps.size()) + " expected)");
+            if (n) AcceptPunct(",");  // POV-Ray's commas are optional
             Token at = Peek();
             double c = ParseListFloat("a coefficient");
             if (c != 0) pd.terms.push_back({exps[n][0], exps[n][1], exps[n][2], c});
@@ -839,8 +861,8 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             Token x = ExpectIdentifier("xyz(i, j, k)");
             if (x.text != "xyz") Fail(x, "expected xyz(i, j, k): c, got '" + x.text + "'");
             ExpectPunct("(", "after xyz");
-            int i = int(ParseFloat()); ExpectPunct(",", "in xyz()");
-            int j = int(ParseFloat()); ExpectPunct(",", "in xyz()");
+            int i = int(ParseFloat()); AcceptPunct(",");
+            int j = int(ParseFloat()); AcceptPunct(",");
             int k = int(ParseFloat());
             ExpectPunct(")", "closing xyz(");
             ExpectPunct(":", "after xyz(i, j, k)");
@@ -891,18 +913,18 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 if (block) ExpectPunct("{", "after " + w);
                 if (w == "component") {
                     c.strength = ParseFloat("the strength");
-                    ExpectPunct(",", "in component");
+                    AcceptPunct(",");
                     c.radius = ParseFloat("the radius");
-                    ExpectPunct(",", "in component");
+                    AcceptPunct(",");
                     c.a = Point3(ParseVector("the centre"));
                 } else {
                     c.type = w == "sphere" ? BlobComponentDesc::Type::Point
                                            : BlobComponentDesc::Type::Segment;
                     c.a = Point3(ParseVector("the centre"));
-                    ExpectPunct(",", "in the blob component");
+                    AcceptPunct(",");
                     if (w == "cylinder") {
                         c.b = Point3(ParseVector("the end point"));
-                        ExpectPunct(",", "in the blob component");
+                        AcceptPunct(",");
                     }
                     c.radius = ParseFloat("the radius");
                     AcceptPunct(",");
@@ -987,7 +1009,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 if (s.IsWord("box")) {
                     ExpectPunct("{", "after box");
                     Vec3 a = ParseVector(), b;
-                    ExpectPunct(",", "between the box's corners");
+                    AcceptPunct(",");
                     b = ParseVector();
                     ExpectPunct("}", "closing the box");
                     iso.boxMin = Min(a, b);
@@ -995,11 +1017,15 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 } else if (s.IsWord("sphere")) {
                     ExpectPunct("{", "after sphere");
                     Vec3 c = ParseVector();
-                    ExpectPunct(",", "after the centre");
+                    AcceptPunct(",");
                     double r = ParseFloat();
                     ExpectPunct("}", "closing the sphere");
-                    Fail(s, "contained_by { sphere } is not supported yet (centre " +
-                                FormatNumber(c.x) + ", radius " + FormatNumber(r) + ")");
+                    iso.boxMin = c - Vec3{r, r, r};
+                    iso.boxMax = c + Vec3{r, r, r};
+                    iso.sphereContainer = true;
+                    iso.sphereCenter = c;
+                    iso.sphereRadius = r;
+                    if (!(r > 0)) Fail(s, "contained_by sphere with radius " + FormatNumber(r));
                 } else {
                     Fail(s, "contained_by takes a box or a sphere, got '" + s.text + "'");
                 }
@@ -1016,8 +1042,8 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             }
             if (w == "all_intersections") return true;
             if (w == "evaluate") {
-                ParseFloat(); ExpectPunct(",", "in evaluate");
-                ParseFloat(); ExpectPunct(",", "in evaluate");
+                ParseFloat(); AcceptPunct(",");
+                ParseFloat(); AcceptPunct(",");
                 ParseFloat();
                 return true;
             }
@@ -1213,7 +1239,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             Fail(isoFnTok, "the function's translation does not parse (" + err->message + "): " +
                                iso.expression);
         iso.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(prog));
-        if (open) Warn(start, "isosurface 'open' is not supported yet: the container's faces are drawn");
+        iso.open = open;
     } else if (std::holds_alternative<CsgDesc>(d.shape) && kind != "object") {
         CsgDesc &csg = std::get<CsgDesc>(d.shape);
         for (size_t ci = 0; ci < children.size(); ++ci) {

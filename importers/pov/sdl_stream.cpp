@@ -411,7 +411,7 @@ bool Parser::HandleDirective(const Token &t) {
     const std::string &d = t.text;
     auto condition = [&]() {
         ExpectPunct("(", "after #" + d);
-        double v = ParseFloat("a condition");
+        double v = ParseCondition("a condition");
         ExpectPunct(")", "closing the condition of #" + d);
         return v;
     };
@@ -427,7 +427,7 @@ bool Parser::HandleDirective(const Token &t) {
             if (scopes_[i].erase(name.text)) break;
     } else if (d == "if") {
         double v = condition();
-        Cond c{Cond::Kind::If};
+        Cond c(Cond::Kind::If);
         c.where = t;
         while (!Truth(v)) {
             std::string found;
@@ -453,7 +453,7 @@ bool Parser::HandleDirective(const Token &t) {
             Value *v = Lookup(name.text);
             std::vector<int> idx;
             do {
-                idx.push_back(int(ParseFloat("an array index")));
+                idx.push_back(int(ParseCondition("an array index")));
                 ExpectPunct("]", "closing the index");
             } while (AcceptPunct("["));
             defined = false;
@@ -472,7 +472,7 @@ bool Parser::HandleDirective(const Token &t) {
         }
         ExpectPunct(")", "closing #" + d);
         bool take = d == "ifdef" ? defined : !defined;
-        Cond c{Cond::Kind::If};
+        Cond c(Cond::Kind::If);
         c.where = t;
         if (!take) {
             std::string found;
@@ -502,7 +502,7 @@ bool Parser::HandleDirective(const Token &t) {
             Fail(t, "#" + d + " here is not part of an #if");
         }
     } else if (d == "while") {
-        Cond c{Cond::Kind::While};
+        Cond c(Cond::Kind::While);
         c.where = t;
         c.condPos = f.pos;
         if (Truth(condition())) {
@@ -516,14 +516,14 @@ bool Parser::HandleDirective(const Token &t) {
         Token var = Next();
         if (var.kind != TokKind::Identifier) Fail(var, "expected the loop variable of #for");
         ExpectPunct(",", "after the loop variable");
-        double start = ParseFloat("the start value");
+        double start = ParseCondition("the start value");
         ExpectPunct(",", "after the start value");
-        double end = ParseFloat("the end value");
+        double end = ParseCondition("the end value");
         double step = 1;
-        if (AcceptPunct(",")) step = ParseFloat("the step");
+        if (AcceptPunct(",")) step = ParseCondition("the step");
         ExpectPunct(")", "closing #for");
         if (step == 0) Fail(t, "#for with a step of 0 never ends");
-        Cond c{Cond::Kind::For};
+        Cond c(Cond::Kind::For);
         c.where = t;
         c.forVar = var.text;
         c.forEnd = end;
@@ -538,7 +538,7 @@ bool Parser::HandleDirective(const Token &t) {
         }
     } else if (d == "switch") {
         double v = condition();
-        Cond c{Cond::Kind::Switch};
+        Cond c(Cond::Kind::Switch);
         c.where = t;
         c.switchValue = v;
         frames_.back().conds.push_back(c);
@@ -559,9 +559,9 @@ bool Parser::HandleDirective(const Token &t) {
                 match = condition() == v;
             } else if (found == "range") {
                 ExpectPunct("(", "after #range");
-                double lo = ParseFloat("the low end");
+                double lo = ParseCondition("the low end");
                 ExpectPunct(",", "between the ends of #range");
-                double hi = ParseFloat("the high end");
+                double hi = ParseCondition("the high end");
                 ExpectPunct(")", "closing #range");
                 match = v >= lo && v <= hi;
             } else {
@@ -580,9 +580,9 @@ bool Parser::HandleDirective(const Token &t) {
             condition();
         } else {
             ExpectPunct("(", "after #range");
-            ParseFloat("the low end");
+            ParseCondition("the low end");
             ExpectPunct(",", "between the ends of #range");
-            ParseFloat("the high end");
+            ParseCondition("the high end");
             ExpectPunct(")", "closing #range");
         }
     } else if (d == "break") {
@@ -597,7 +597,7 @@ bool Parser::HandleDirective(const Token &t) {
             std::string found;
             SkipToBranchEnd(t, false, &found);
         }
-        frames_.back().conds.resize(k);
+        frames_.back().conds.erase(frames_.back().conds.begin() + k, frames_.back().conds.end());
     } else if (d == "end") {
         EndDirective(t);
     } else if (d == "macro") {
@@ -666,7 +666,7 @@ void Parser::EndDirective(const Token &t) {
             f.conds.pop_back();
             f.pos = keep.condPos;
             ExpectPunct("(", "after #while");
-            double v = ParseFloat("a condition");
+            double v = ParseCondition("a condition");
             ExpectPunct(")", "closing the condition of #while");
             if (Truth(v)) {
                 frames_.back().conds.push_back(keep);
@@ -731,23 +731,27 @@ void Parser::ParseDeclare(const Token &t, bool local) {
     Token name = RawNext();
     if (name.kind != TokKind::Identifier)
         Fail(name, "expected an identifier after #" + t.text + ", got '" + name.text + "'");
+    if (name.text == "deprecated") {
+        // #declare deprecated [once] "message" Name = ...: POV-Ray warns when Name is used.
+        Token n = RawNext();
+        if (n.IsWord("once")) n = RawNext();
+        if (n.kind != TokKind::String) Fail(n, "expected the deprecation message");
+        name = RawNext();
+        if (name.kind != TokKind::Identifier) Fail(name, "expected an identifier after the message");
+    }
     std::vector<int> index;
     Token eq = RawNext();
     while (eq.IsPunct("[")) {
-        index.push_back(int(std::floor(ParseFloat("an array index"))));
+        index.push_back(int(std::floor(ParseCondition("an array index"))));
         ExpectPunct("]", "closing the array index");
         eq = Next();
     }
     if (!eq.IsPunct("=")) Fail(eq, "expected '=' after #" + t.text + " " + name.text);
     Token start = Peek();
     Value v = ParseRValue(start);
-    if (v.Kind() == VKind::Num || v.Kind() == VKind::String) {
-        AcceptPunct(";");
-    } else {
-        // A block value needs no ';'. Look without running directives, so that a following
-        // #declare is not executed before this one.
-        if (const Token *n = RawPeek(); n && n->IsPunct(";")) Next();
-    }
+    // The optional ';': looked for without running directives, so that a following #declare is
+    // not executed before this one (POV-Ray's Ok_To_Declare = false around it).
+    if (const Token *n = RawPeek(); n && n->IsPunct(";")) Next();
     if (index.empty()) {
         Declare(name.text, std::move(v), local, name);
         return;
