@@ -16,7 +16,7 @@ packages=(
     libyaml-cpp-dev libcli11-dev
     libgtest-dev libbenchmark-dev
     libmpfr-dev libgmp-dev
-    povray povray-includes
+    povray povray-includes povray-examples
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -25,6 +25,7 @@ struct SceneInput {
     std::vector<std::string> includePaths;  // -L: searched for #include after the scene's folder
     bool skipUnsupported = false;           // .pov: leave out objects zeroset does not model
     double clock = 0;                       // .pov: POV-Ray's clock (+K)
+    int frame = 0;                          // .pov: frame_number
 };
 // Adds `scene` (positional) and the .pov options (-L/--include-path, --skip-unsupported, --clock).
 void AddSceneInputOptions(CLI::App *cmd, SceneInput &in);
@@ -32,8 +33,14 @@ void AddSceneInputOptions(CLI::App *cmd, SceneInput &in);
 // Loads the scene (or the showcase). A .pov file is parsed for width x height (its image_width
 // and image_height) at `clock`; its warnings and approximations are printed to stderr unless
 // `quiet`, and returned in `report` when given.
+// `frames` (first, last, fps) sets initial/final frame and clock for an animation.
+struct FrameRange {
+    int first = 0, last = 0;
+    double fps = 24;
+};
 SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, double clock,
-                              bool quiet = false, PovImportResult *report = nullptr);
+                              bool quiet = false, PovImportResult *report = nullptr,
+                              int frame = 0, const FrameRange *frames = nullptr);
 // Writes text to `output` ("" or "-": standard output) through a temporary file renamed when
 // complete; refuses to overwrite `input` or a folder. Returns the exit status.
 int WriteTextOutput(const std::string &output, const std::string &text, const std::string &input);

@@ -439,13 +439,21 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
         c.pixelsOver = int(c.stats.nFail);
         c.worst = c.stats.maxError;
         // Arbitrate the failing pixels: shade them again with the reference solver (this
-        // settles shadow rays, which the geometry images do not see).
-        for (int y = 0; y < h && arbitrate; ++y)
+        // settles shadow rays, which the geometry images do not see). `a` is the image under
+        // test, `b` POV-Ray's. Pixels where the reference shows POV-Ray wrong are left out of
+        // the pass test, as in the depth and normal checks.
+        double errorSum = 0;  // mean channel error over the pixels not shown POV-Ray's fault
+        for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 const float *pa = a.At(x, y), *pb = b.At(x, y);
                 float d = std::max({std::abs(pa[0] - pb[0]), std::abs(pa[1] - pb[1]),
                                     std::abs(pa[2] - pb[2])});
-                if (d <= th.beautyPixel) continue;
+                double meanHere = (std::abs(pa[0] - pb[0]) + std::abs(pa[1] - pb[1]) +
+                                   std::abs(pa[2] - pb[2])) / 3;
+                if (d <= th.beautyPixel || !arbitrate) {
+                    errorSum += meanHere;
+                    continue;
+                }
                 RGB ref = reference.RenderPixel(x, y, ro);
                 float r[3] = {SrgbEncode(float(ref.r)), SrgbEncode(float(ref.g)),
                               SrgbEncode(float(ref.b))};
@@ -454,15 +462,22 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
                     en = std::max(en, std::abs(pa[k] - r[k]));
                     ep = std::max(ep, std::abs(pb[k] - r[k]));
                 }
-                if (en <= th.beautyPixel && ep > th.beautyPixel) ++c.arbitration.povrayWrong;
-                else if (en > th.beautyPixel && ep <= th.beautyPixel) ++c.arbitration.zerosetWrong;
+                if (en <= th.beautyPixel && ep > th.beautyPixel) {
+                    ++c.arbitration.povrayWrong;
+                    continue;
+                }
+                errorSum += meanHere;
+                if (en > th.beautyPixel && ep <= th.beautyPixel) ++c.arbitration.zerosetWrong;
                 else ++c.arbitration.withinTolerance;
             }
-        c.pass = !c.stats.error && c.stats.meanError <= th.beautyMean &&
-                 double(c.stats.nFail) / pixels <= th.beautyFraction;
+        const int counted = pixels - c.arbitration.povrayWrong;
+        const double mean = counted > 0 ? errorSum / counted : 0;
+        c.pass = !c.stats.error && mean <= th.beautyMean &&
+                 double(c.stats.nFail - c.arbitration.povrayWrong) / pixels <= th.beautyFraction;
         c.detail = "sRGB mean error at most " + Fmt("%g", th.beautyMean) + ", at most " +
                    Fmt("%g", th.beautyFraction * 100) + "% of pixels over " +
-                   Fmt("%g", th.beautyPixel);
+                   Fmt("%g", th.beautyPixel) +
+                   ", leaving out pixels where the reference shows POV-Ray wrong";
         if (!opt.approximations.empty()) {
             c.detail = "not counted: the import approximated the appearance at " +
                        std::to_string(opt.approximations.size()) +
@@ -479,7 +494,9 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     Image povExportB = SrgbEncoded(povBeauty);
     ImageCheck roundTrip;
     if (fromOriginal) {
-        roundTrip = beautyCheck("roundtrip", povB, povExportB, false);
+        // The re-export under test, the original as POV-Ray's answer: "POV-Ray wrong" here means
+        // POV-Ray's render of the original is the one the reference contradicts.
+        roundTrip = beautyCheck("roundtrip", povExportB, povB, opt.approximations.empty());
         roundTrip.detail = "POV-Ray's render of the original against its render of zeroset's "
                            "re-export; " + roundTrip.detail;
     }

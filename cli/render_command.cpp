@@ -34,15 +34,25 @@ void AddSceneInputOptions(CLI::App *cmd, SceneInput &in) {
                   "warning each, instead of failing");
     cmd->add_option("--clock", in.clock, ".pov: the value of clock (POV-Ray's +K)")
         ->capture_default_str();
+    cmd->add_option("--frame", in.frame, ".pov: the value of frame_number")
+        ->capture_default_str();
 }
 
 SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, double clock,
-                              bool quiet, PovImportResult *report) {
+                              bool quiet, PovImportResult *report, int frame,
+                              const FrameRange *frames) {
     if (in.path.empty()) return ParseNativeScene(kShowcaseYaml, "<builtin showcase>");
     PovImportOptions po;
     po.width = width > 0 ? width : po.width;
     po.height = height > 0 ? height : po.height;
     po.clock = clock;
+    po.frameNumber = frames ? frame : in.frame;
+    if (frames) {
+        po.initialFrame = frames->first;
+        po.finalFrame = frames->last;
+        po.initialClock = frames->first / frames->fps;
+        po.finalClock = frames->last / frames->fps;
+    }
     po.includePaths = in.includePaths;
     po.skipUnsupported = in.skipUnsupported;
     LoadedScene loaded = LoadSceneFile(in.path, po);
@@ -106,12 +116,15 @@ int RunRender(const RenderArgs &a) {
     // A .pov scene is parsed at the output size (image_width, image_height) and, per frame,
     // at its clock, as POV-Ray parses it again for every frame.
     const bool pov = IsPovScene(a.in.path);
-    auto load = [&](double clock) {
+    auto load = [&](double clock, int frame, const FrameRange *frames) {
         return LoadSceneOrShowcase(a.in, a.width > 0 ? a.width : 320,
-                                   a.height > 0 ? a.height : 240, clock, a.quiet);
+                                   a.height > 0 ? a.height : 240, clock, a.quiet, nullptr, frame,
+                                   frames);
     };
-    if (a.frames.empty()) return RunRenderOne(a, pov ? load(a.in.clock) : SceneAtTime(load(0), 0));
-    SceneDesc scene = pov ? SceneDesc{} : load(0);
+    if (a.frames.empty())
+        return RunRenderOne(a, pov ? load(a.in.clock, 0, nullptr)
+                                   : SceneAtTime(load(0, 0, nullptr), 0));
+    SceneDesc scene = pov ? SceneDesc{} : load(0, 0, nullptr);
     int first = 0, last = 0;
     char tail = 0;
     if (std::sscanf(a.frames.c_str(), "%d..%d%c", &first, &last, &tail) != 2 || first < 0 ||
@@ -125,7 +138,9 @@ int RunRender(const RenderArgs &a) {
         one.output = FramePath(a.output, f);
         // Frame f shows time f / fps, POV-Ray's clock with +KFI<A> +KFF<B> +KI<A/fps> +KF<B/fps>.
         double time = f / a.fps;
-        if (int rc = RunRenderOne(one, pov ? load(time) : SceneAtTime(scene, time)); rc != 0)
+        FrameRange range{first, last, a.fps};
+        if (int rc = RunRenderOne(one, pov ? load(time, f, &range) : SceneAtTime(scene, time));
+            rc != 0)
             return rc;
     }
     return 0;

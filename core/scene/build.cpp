@@ -58,7 +58,8 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
 
     // A box bounded_by around a polynomial also becomes the polynomial's own search box.
     Bounds3 polyBox = Bounds3::Infinite();
-    if (obj.boundedBy && obj.boundedBy->transform.Empty())
+    if (obj.boundedBy && obj.boundMode == ObjectDesc::BoundMode::Clip &&
+        obj.boundedBy->transform.Empty())
         if (const auto *b = std::get_if<BoxDesc>(&obj.boundedBy->shape))
             polyBox = Bounds3(b->corner1, b->corner2);
 
@@ -101,7 +102,11 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         shape = std::make_unique<Clipped>(
             std::move(shape),
             BuildObject(*obj.clippedBy, renderFromObject, material, solverName, storage));
-    if (obj.boundedBy)
+    if (obj.boundedBy && obj.boundMode == ObjectDesc::BoundMode::Ray)
+        shape = std::make_unique<RayBounded>(
+            std::move(shape),
+            BuildObject(*obj.boundedBy, renderFromObject, material, solverName, storage));
+    else if (obj.boundedBy)
         shape = std::make_unique<Bounded>(
             std::move(shape),
             BuildObject(*obj.boundedBy, renderFromObject, material, solverName, storage));

@@ -149,6 +149,13 @@ struct ObjectDesc {
     // its interval; natively the two mean the same (POV-Ray's bounded_by alone may let parts of an
     // infinite surface show through; the exporter writes both to be exact).
     std::shared_ptr<const ObjectDesc> boundedBy, clippedBy;
+    // How bounded_by acts. Clip (native): as above. Ray: POV-Ray's own rule (objects.cpp,
+    // Ray_In_Bound): the bound only decides which rays test the object (those that hit it or
+    // start inside it), and the object is not clipped, so an infinite surface shows beyond the
+    // bound along those rays. The SDL importer keeps POV-Ray's rule; the exporter writes it back
+    // as bounded_by alone.
+    enum class BoundMode { Clip, Ray };
+    BoundMode boundMode = BoundMode::Clip;
     bool inverse = false;               // POV-Ray's `inverse`: swap inside and outside
     std::string solver;                 // empty: the run's solver
     FileLoc loc;

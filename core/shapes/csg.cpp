@@ -213,4 +213,23 @@ void Bounded::AllIntersections(const Ray &r, double tMin, double tMax, HitList &
     for (int i = 0; i < n; ++i) child_->AllIntersections(r, lo[i], hi[i], out);
 }
 
+Bounds3 RayBounded::Bounds() const {
+    // POV-Ray gives a bounded object its bound's box; a hit outside it is still reported for
+    // rays that reach the box, as POV-Ray reports it.
+    return bound_->Bounds();
+}
+
+bool RayBounded::RayPasses(const Ray &r, double tMin) const {
+    return bound_->Inside(r.o) || bound_->Intersect(r, tMin, kInf).has_value();
+}
+
+std::optional<ShapeHit> RayBounded::Intersect(const Ray &r, double tMin, double tMax) const {
+    if (!RayPasses(r, tMin)) return std::nullopt;
+    return child_->Intersect(r, tMin, tMax);
+}
+
+void RayBounded::AllIntersections(const Ray &r, double tMin, double tMax, HitList &out) const {
+    if (RayPasses(r, tMin)) child_->AllIntersections(r, tMin, tMax, out);
+}
+
 }  // namespace zs

@@ -93,4 +93,24 @@ class Bounded : public Clipped {
                         int maxCount) const;
 };
 
+// POV-Ray's bounded_by (ObjectDesc::BoundMode::Ray): a ray tests the child only if it hits the
+// bound somewhere along (tMin, ∞) or starts inside it; the child is not clipped, and its inside
+// test ignores the bound (POV-Ray's Inside_Object looks at clips only).
+class RayBounded : public Shape {
+  public:
+    RayBounded(std::unique_ptr<Shape> child, std::unique_ptr<Shape> bound)
+        : child_(std::move(child)), bound_(std::move(bound)) {}
+    Bounds3 Bounds() const override;
+    std::optional<ShapeHit> Intersect(const Ray &r, double tMin, double tMax) const override;
+    void AllIntersections(const Ray &r, double tMin, double tMax, HitList &out) const override;
+    bool Inside(const Point3 &p) const override { return child_->Inside(p); }
+    SurfaceInteraction Surface(const Ray &r, double t) const override {
+        return child_->Surface(r, t);
+    }
+
+  private:
+    bool RayPasses(const Ray &r, double tMin) const;
+    std::unique_ptr<Shape> child_, bound_;
+};
+
 }  // namespace zs

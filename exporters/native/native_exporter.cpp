@@ -381,6 +381,8 @@ class Writer {
         if (!o.transform.Empty()) n.Add("transform", Transform(o.transform));
         if (o.boundedBy) n.Add("bounded_by", Object(*o.boundedBy, false), Origin(*o.boundedBy));
         if (o.clippedBy) n.Add("clipped_by", Object(*o.clippedBy, false), Origin(*o.clippedBy));
+        if (o.boundedBy && o.boundMode == ObjectDesc::BoundMode::Ray)
+            n.Add("bound_mode", Scalar("ray"));
         if (o.inverse) n.Add("inverse", Scalar("true"));
         if (!o.solver.empty()) n.Add("solver", Str(o.solver));
         where_ = outer;

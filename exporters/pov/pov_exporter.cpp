@@ -402,20 +402,33 @@ class PovWriter {
         if (obj.inverse) Line(body, "inverse");
 
         // Restrictions are in the object's own space: written before its transforms.
-        if (obj.boundedBy || obj.clippedBy) {
+        const bool rayBound = obj.boundedBy && obj.boundMode == ObjectDesc::BoundMode::Ray;
+        if (rayBound) {
+            // POV-Ray's own rule, written as it is.
+            Context sub;
+            sub.indent = body + 1;
+            sub.exposed = true;
+            sub.textured = false;
+            sub.scale = ctx.scale;
+            Line(body, "bounded_by {");
+            Object(*obj.boundedBy, sub, false);
+            Line(body, "}");
+        }
+        if ((obj.boundedBy && !rayBound) || obj.clippedBy) {
             Context sub;
             sub.indent = body + 1;
             sub.exposed = true;
             sub.textured = false;
             sub.scale = ctx.scale;
             Line(body, "clipped_by {");
-            if (obj.boundedBy) Object(*obj.boundedBy, sub, false);
+            if (obj.boundedBy && !rayBound) Object(*obj.boundedBy, sub, false);
             if (obj.clippedBy) Object(*obj.clippedBy, sub, false);
             Line(body, "}");
             // bounded_by alone may let parts of infinite surfaces show; linked to the clip it
             // is exact. At top level POV-Ray drops (with a warning) manual bounds of kinds it
             // bounds well itself, so there the clip alone is written: same image.
-            if (obj.boundedBy && (keepsBound || !topLevel)) Line(body, "bounded_by { clipped_by }");
+            if (obj.boundedBy && !rayBound && (keepsBound || !topLevel))
+                Line(body, "bounded_by { clipped_by }");
         }
         Transforms(obj.transform, body);
         if (ctx.textured && obj.material) {

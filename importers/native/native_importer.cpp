@@ -31,7 +31,7 @@ const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",     
                          "superellipsoid", "supertorus", "ratioquadric", "isosurface", "batman",
                          "blob", "blob_tree"};
 const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
-                          "clipped_by", "inverse",  "solver"};
+                          "clipped_by", "inverse",  "solver",    "bound_mode"};
 
 std::string Join(Keys keys) {
     std::string s;
@@ -430,6 +430,14 @@ class Reader {
             o.boundedBy = std::make_shared<const ObjectDesc>(ReadObject(v));
         if (const YAML::Node v = n["clipped_by"]; v.IsDefined())
             o.clippedBy = std::make_shared<const ObjectDesc>(ReadObject(v));
+        if (const YAML::Node v = n["bound_mode"]; v.IsDefined()) {
+            std::string m = v.IsScalar() ? v.Scalar() : "";
+            if (m != "clip" && m != "ray")
+                Fail(v, "'bound_mode' is clip (bounded_by restricts the object, the default) or "
+                        "ray (POV-Ray's rule: the bound only selects the rays that test it)");
+            if (!o.boundedBy) Fail(v, "'bound_mode' needs a 'bounded_by'");
+            o.boundMode = m == "ray" ? ObjectDesc::BoundMode::Ray : ObjectDesc::BoundMode::Clip;
+        }
         if (const YAML::Node v = n["inverse"]; v.IsDefined()) o.inverse = Bool(v);
         if (const YAML::Node v = n["solver"]; v.IsDefined()) o.solver = Solver(v);
         return o;

@@ -17,6 +17,10 @@ namespace zs {
 struct PovImportOptions {
     int width = 320, height = 240;  // image_width, image_height (POV-Ray's +W, +H)
     double clock = 0;               // POV-Ray's clock (+K)
+    // An animation's frames (POV-Ray's +KFI/+KFF and +KI/+KF): frame_number, initial_frame,
+    // final_frame, initial_clock, final_clock; clock_on is final_frame > initial_frame.
+    int frameNumber = 0, initialFrame = 0, finalFrame = 0;
+    double initialClock = 0, finalClock = 0;
     // -L/--include-path folders, searched after the scene's own folder and before POV-Ray's
     // library paths (read from povray.ini, as POV-Ray reads them).
     std::vector<std::string> includePaths;

@@ -286,11 +286,16 @@ class ExprParser {
         if (w == "true" || w == "yes" || w == "on") return num(1);
         if (w == "false" || w == "no" || w == "off") return num(0);
         if (w == "clock") return num(p_.opt_.clock);
-        if (w == "clock_delta") return num(1);
-        if (w == "clock_on") return num(0);
-        if (w == "initial_clock") return num(0);
-        if (w == "final_clock") return num(1);
-        if (w == "initial_frame" || w == "final_frame" || w == "frame_number") return num(0);
+        const PovImportOptions &o = p_.opt_;
+        const bool animated = o.finalFrame > o.initialFrame;
+        if (w == "clock_delta")
+            return num(animated ? (o.finalClock - o.initialClock) / (o.finalFrame - o.initialFrame) : 0);
+        if (w == "clock_on") return num(animated ? 1 : 0);
+        if (w == "initial_clock") return num(o.initialClock);
+        if (w == "final_clock") return num(o.finalClock);
+        if (w == "initial_frame") return num(o.initialFrame);
+        if (w == "final_frame") return num(o.finalFrame);
+        if (w == "frame_number") return num(o.frameNumber);
         if (w == "image_width") return num(p_.opt_.width);
         if (w == "image_height") return num(p_.opt_.height);
         if (w == "version") return num(3.7);

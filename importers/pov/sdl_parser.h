@@ -103,6 +103,7 @@ struct ObjectVal {
     LightDesc light;
     std::vector<LightDesc> lights;  // light sources inside a CSG
     bool hadTextureBlock = false;   // a second texture { } layers on top
+    std::string povKind;            // the SDL keyword it was written with (sphere, cylinder, ...)
 };
 
 // ---- the parser ------------------------------------------------------------------------------

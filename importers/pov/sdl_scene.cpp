@@ -14,12 +14,12 @@ namespace zs::pov {
 namespace {
 
 const std::set<std::string> kObjects = {
-    "sphere", "box", "plane", "cylinder", "cone", "torus", "quadric", "cubic", "quartic",
+    "sphere", "box", "plane", "cylinder", "cone", "disc", "torus", "quadric", "cubic", "quartic",
     "poly", "polynomial", "blob", "superellipsoid", "isosurface", "union", "merge",
     "intersection", "difference", "object", "light_source"};
 const std::set<std::string> kUnsupportedObjects = {
     "mesh", "mesh2", "text", "lathe", "sor", "prism", "height_field", "julia_fractal",
-    "parametric", "sphere_sweep", "bicubic_patch", "disc", "triangle", "smooth_triangle",
+    "parametric", "sphere_sweep", "bicubic_patch", "triangle", "smooth_triangle",
     "polygon", "ovus", "lemon", "fractal"};
 const std::set<std::string> kPatterns = {
     "agate", "aoi", "average", "boxed", "brick", "bozo", "bumps", "cells", "checker",
@@ -345,7 +345,8 @@ struct SceneBuilder {
             if (v && v->Kind() == VKind::Texture) {
                 p.Next();
                 tex = std::get<Texture>(v->d);
-            } else if (kPatterns.count(first.text) || first.text == "material_map") {
+            } else if (kPatterns.count(first.text) || first.text == "material_map" ||
+                       first.text == "tiles") {
                 // texture { checker texture {A} texture {B} } and texture maps: the first
                 // texture stands in.
                 Note(tex, first, "patterned texture '" + first.text + "' (its first texture is used)");
@@ -565,6 +566,7 @@ CameraVal Parser::ParseCamera(const Token &kw) {
         } else if (w == "focal_point" || w == "aperture" || w == "blur_samples" ||
                    w == "confidence" || w == "variance") {
             Warn(t, "focal blur (" + w + ") is not modelled; the image is in focus");
+            result_.approximations.push_back(Loc(t).ToString() + ": focal blur");
             if (w == "focal_point") ParseVector();
             else ParseFloat();
             if (w == "blur_samples" && AcceptPunct(",")) ParseFloat();
@@ -671,11 +673,13 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     d.loc = Loc(start);
     SceneBuilder sb{*this};
     bool open = false;
+    std::string kindForBounds = kind;
     double r1 = 0, r2 = 0;   // cylinder and cone
     Vec3 base, cap;
     std::shared_ptr<FunctionDef> isoFn;  // isosurface
     Token isoFnTok = start;
     std::vector<size_t> childOps;  // CSG: transforms given before each child
+    std::shared_ptr<ObjectDesc> discClip;  // disc: its radius (and hole) as a clip
 
     // Shape-specific keywords allowed among the modifiers.
     std::function<bool(const Token &)> extra = [](const Token &) { return false; };
@@ -714,6 +718,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         }
         *o = *src;
         if (!o->isLight) o->desc.loc = Loc(start);
+        kindForBounds = src->povKind;
     } else if (kind == "light_source") {
         o->isLight = true;
         o->light.position = ParseVector("the light's position");
@@ -725,6 +730,8 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             const std::string &w = t.text;
             if (w == "spotlight" || w == "cylinder" || w == "parallel" || w == "area_light") {
                 Warn(t, w + " light drawn as a point light at its position (zeroset has point lights)");
+                result_.approximations.push_back(Loc(t).ToString() + ": " + w +
+                                                 " light drawn as a point light");
                 if (w == "area_light") {
                     ParseVector(); AcceptPunct(",");
                     ParseVector(); AcceptPunct(",");
@@ -738,9 +745,12 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 w == "circular" || w == "orient" || w == "area_illumination" ||
                 w == "media_interaction" || w == "media_attenuation" || w == "shadowless" ||
                 w == "projected_through" || w == "looks_like") {
-                if (w == "fade_distance" || w == "fade_power")
-                    Warn(t, w + " (light attenuation) is not modelled");
-                if (w == "shadowless") Warn(t, "shadowless light: zeroset's lights cast shadows");
+                if (w == "fade_distance" || w == "fade_power" || w == "shadowless" ||
+                    w == "looks_like" || w == "projected_through") {
+                    Warn(t, w + " is not modelled (zeroset's lights are point lights with hard "
+                                "shadows and no attenuation)");
+                    result_.approximations.push_back(Loc(t).ToString() + ": light " + w);
+                }
                 if (w == "point_at") ParseVector();
                 else if (w == "looks_like" || w == "projected_through") SceneBuilder{*this}.SkipBlock(t);
                 else if (w != "jitter" && w != "circular" && w != "orient" && w != "shadowless")
@@ -790,6 +800,41 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             }
             return false;
         };
+    } else if (kind == "disc") {
+        // disc { centre, normal, radius [, hole radius] }: the plane through the centre,
+        // clipped by the cylinder of the radius around the normal (and outside the hole's).
+        Vec3 c = ParseVector("the centre");
+        AcceptPunct(",");
+        Vec3 n = ParseVector("the normal");
+        AcceptPunct(",");
+        double r = ParseFloat("the radius");
+        double hole = 0;
+        if (AcceptPunct(",")) hole = ParseFloat("the hole radius");
+        if (Length(n) < 1e-10) Fail(start, "disc with a zero normal");
+        if (!(r > 0)) Fail(start, "disc radius must be positive");
+        n = Normalize(n);
+        d.shape = PlaneDesc{n, Dot(n, c)};
+        TransformOp frame = AxisFrame(c, c + n);
+        auto cylinder = [&](double radius, bool inverse) {
+            ObjectDesc q;
+            QuadricDesc qd;
+            qd.coef = {1, 0, 1, 0, 0, 0, 0, 0, 0, -radius * radius};
+            qd.form = "cylinder";
+            q.shape = qd;
+            q.inverse = inverse;
+            q.transform.ops.push_back(frame);
+            return q;
+        };
+        ObjectDesc clip = cylinder(r, false);
+        if (hole > 0) {
+            CsgDesc ring;
+            ring.op = CsgDesc::Op::Intersection;
+            ring.children = {clip, cylinder(hole, true)};
+            clip = ObjectDesc{};
+            clip.shape = ring;
+        }
+        clip.loc = d.loc;
+        discClip = std::make_shared<ObjectDesc>(clip);
     } else if (kind == "torus") {
         TorusDesc td;
         td.major = ParseFloat("the major radius");
@@ -1173,8 +1218,12 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 bound.transform.ops.insert(bound.transform.ops.end(), undo.begin(), undo.end());
                 obj = std::make_shared<ObjectDesc>(bound);
             }
-            if (w == "bounded_by") d.boundedBy = obj;
-            else d.clippedBy = obj;
+            if (w == "bounded_by") {
+                d.boundedBy = obj;
+                d.boundMode = ObjectDesc::BoundMode::Ray;  // POV-Ray's rule, not a clip
+            } else {
+                d.clippedBy = obj;
+            }
         } else if (w == "sturm" || w == "open") {
             Fail(t, "'" + w + "' does not apply to " + kind);
         } else {
@@ -1183,6 +1232,19 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     }
 
     // ---- finish the shape ----
+    if (kind == "disc") {
+        // The disc's own clip sits in its object space, beside any clip the scene gives.
+        if (d.clippedBy) {
+            CsgDesc both;
+            both.op = CsgDesc::Op::Intersection;
+            both.children = {*discClip, *d.clippedBy};
+            ObjectDesc cb;
+            cb.shape = both;
+            d.clippedBy = std::make_shared<ObjectDesc>(cb);
+        } else {
+            d.clippedBy = discClip;
+        }
+    }
     if (kind == "cylinder" || kind == "cone") {
         std::array<double, 10> coef{};
         std::string form;
@@ -1218,7 +1280,10 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 shape.clippedBy = std::make_shared<ObjectDesc>(rebase(d.clippedBy));
             }
         }
-        if (d.boundedBy) shape.boundedBy = std::make_shared<ObjectDesc>(rebase(d.boundedBy));
+        if (d.boundedBy) {
+            shape.boundedBy = std::make_shared<ObjectDesc>(rebase(d.boundedBy));
+            shape.boundMode = d.boundMode;
+        }
         shape.inverse = d.inverse;
         shape.loc = d.loc;
         d = shape;
@@ -1275,6 +1340,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         if (csg.children.empty() && o->lights.empty())
             Warn(start, kind + " with no objects");
     }
+    o->povKind = kindForBounds;
     return o;
 }
 
@@ -1369,11 +1435,12 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
     Texture tex = o.texture ? *o.texture : defaultTexture_;
     d.material = tex.m;
     NoteTexture(tex, d.loc);
-    // POV-Ray removes a manual bound at the top level except on polys and CSG ("Unnecessary
-    // bounding object removed"); natively a bound also restricts, so drop it the same way.
-    bool keepsBound = std::holds_alternative<PolyDesc>(d.shape) ||
-                      std::holds_alternative<CsgDesc>(d.shape) ||
-                      std::holds_alternative<QuadricDesc>(d.shape);
+    // POV-Ray removes a manual bound at the top level except on polys, quadrics and CSG
+    // ("Unnecessary bounding object removed", parse.cpp Link_To_Frame): do the same.
+    static const std::set<std::string> kKeeps = {"union", "merge", "intersection", "difference",
+                                                 "poly", "cubic", "quartic", "polynomial",
+                                                 "quadric"};
+    bool keepsBound = kKeeps.count(o.povKind) > 0;
     if (d.boundedBy && !keepsBound) {
         Warn(at, "unnecessary bounding object removed (as POV-Ray removes it)");
         d.boundedBy.reset();

@@ -1,0 +1,1 @@
+target_sources(zeroset_tests PRIVATE pov_corpus_test.cpp)

@@ -1,0 +1,177 @@
+// The POV-Ray sample corpus (Debian's povray-examples): every scene with an implicit or quadric
+// object, imported from the original file and cross-rendered against POV-Ray's render of that
+// same file (`zeroset compare scene.pov`). tests/corpus/expected.txt says, per scene, whether it
+// passes or which error it stops at today (the SDL still missing); a change either way fails
+// here until the list is updated, so the README's corpus table stays true.
+// With ZEROSET_CORPUS_OUT=DIR each scene also writes DIR/<scene>.tsv, one row of that table
+// (tests/corpus/corpus_table.sh DIR assembles it), at ZEROSET_CORPUS_SIZE (default 160x120).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "cli/compare.h"
+#include "importers/pov/pov_importer.h"
+
+namespace zs {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char *kExamples = "/usr/share/doc/povray/examples";
+
+struct Expected {
+    std::string path, status, note;  // status: pass | error
+};
+
+void PrintTo(const Expected &e, std::ostream *os) { *os << e.path; }
+
+std::vector<Expected> ReadExpected() {
+    std::vector<Expected> out;
+    std::ifstream in(ZEROSET_SOURCE_DIR "/tests/corpus/expected.txt");
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream ls(line);
+        Expected e;
+        std::getline(ls, e.path, '\t');
+        std::getline(ls, e.status, '\t');
+        std::getline(ls, e.note);
+        out.push_back(e);
+    }
+    return out;
+}
+
+std::string TestName(const std::string &path) {
+    std::string n;
+    for (char c : path) n += std::isalnum((unsigned char)c) ? c : '_';
+    return n;
+}
+
+bool HavePovray() { return std::system("command -v povray > /dev/null 2>&1") == 0; }
+
+// The corpus rule: a scene that writes an implicit or quadric object itself (comments removed),
+// every scene of objects/quartic, and every scene that includes shapesq.inc's quartics.
+std::set<std::string> CorpusByRule() {
+    std::set<std::string> out;
+    std::error_code ec;
+    if (!fs::is_directory(kExamples, ec)) return out;
+    const std::regex object(
+        R"(\b(isosurface|blob|quartic|quadric|poly|cubic|torus|superellipsoid|polynomial)\s*\{)");
+    const std::regex comments(R"(//[^\n]*|/\*[\s\S]*?\*/)");
+    for (const auto &e : fs::recursive_directory_iterator(kExamples, ec)) {
+        if (e.path().extension() != ".pov") continue;
+        std::ifstream f(e.path());
+        std::stringstream ss;
+        ss << f.rdbuf();
+        std::string text = std::regex_replace(ss.str(), comments, " ");
+        std::string rel = fs::relative(e.path(), kExamples).string();
+        if (std::regex_search(text, object) || rel.rfind("objects/quartic/", 0) == 0 ||
+            text.find("shapesq.inc") != std::string::npos)
+            out.insert(rel);
+    }
+    return out;
+}
+
+TEST(PovCorpus, ExpectedListMatchesTheRule) {
+    std::set<std::string> rule = CorpusByRule();
+    if (rule.empty()) GTEST_SKIP() << "povray-examples is not installed (apt-get install povray-examples)";
+    std::set<std::string> listed;
+    for (const Expected &e : ReadExpected()) listed.insert(e.path);
+    for (const std::string &p : rule)
+        EXPECT_TRUE(listed.count(p)) << p << " qualifies for the corpus but is not in expected.txt";
+    for (const std::string &p : listed)
+        EXPECT_TRUE(rule.count(p)) << p << " is in expected.txt but does not qualify (or is gone)";
+}
+
+class PovCorpus : public testing::TestWithParam<Expected> {};
+
+TEST_P(PovCorpus, ImportsAndCompares) {
+    const Expected &e = GetParam();
+    const std::string path = std::string(kExamples) + "/" + e.path;
+    if (!fs::exists(path)) GTEST_SKIP() << "povray-examples is not installed";
+    int width = 160, height = 120;
+    if (const char *size = std::getenv("ZEROSET_CORPUS_SIZE")) std::sscanf(size, "%dx%d", &width, &height);
+    PovImportOptions po;
+    po.width = width;
+    po.height = height;
+    po.debugOut = [](const std::string &) {};
+
+    // One table row: scene, imported, rendered, compare, pov-wrong, ratio, reason.
+    std::string imported = "no", rendered = "no", result = "-", reason, povWrong = "-", ratio = "-";
+    PovImportResult imp;
+    std::string error;
+    try {
+        imp = LoadPovScene(path, po);
+        imported = "yes";
+    } catch (const SceneError &err) {
+        error = err.what();
+    }
+    if (imported == "yes" && HavePovray()) {
+        cli::CompareOptions opt;
+        opt.width = width;
+        opt.height = height;
+        opt.originalPov = path;
+        opt.approximations = imp.approximations;
+        opt.reportDir = std::string(ZEROSET_BINARY_DIR) + "/test-output/corpus/" + TestName(e.path);
+        cli::CompareOutcome out = cli::CompareWithPovray(imp.scene, opt);
+        std::printf("%s", cli::FormatSummary(e.path, out).c_str());
+        if (out.exitCode == 2) {
+            reason = out.message;
+        } else {
+            rendered = "yes";
+            result = out.exitCode == 0 ? "pass" : "FAIL";
+            int wrong = 0;
+            std::string failed;
+            for (const cli::ImageCheck &c : out.checks) {
+                wrong += c.arbitration.povrayWrong;
+                if (!c.pass) failed += (failed.empty() ? "" : ", ") + c.name;
+            }
+            povWrong = std::to_string(wrong);
+            if (out.nativeSeconds > 0 && out.povTraceSeconds >= 0) {
+                char buf[32];
+                std::snprintf(buf, sizeof buf, "%.2f", out.povTraceSeconds / out.nativeSeconds);
+                ratio = buf;
+            }
+            if (!failed.empty()) reason = "fails: " + failed;
+            else if (!imp.approximations.empty())
+                reason = "beauty not counted: " + std::to_string(imp.approximations.size()) +
+                         " appearance approximation(s)";
+        }
+        if (e.status == "pass") {
+            EXPECT_EQ(out.exitCode, 0) << e.path << ": " << out.message;
+            for (const cli::ImageCheck &c : out.checks)
+                EXPECT_TRUE(c.pass) << e.path << " " << c.name << ": " << c.detail;
+        }
+    } else if (imported == "yes") {
+        reason = "povray is not installed";
+    } else {
+        // The first line of the message, without the scene's folder.
+        reason = error.substr(0, error.find('\n'));
+        size_t at = reason.find(kExamples);
+        if (at != std::string::npos) reason.erase(at, std::string(kExamples).size() + 1);
+    }
+    if (e.status == "pass") {
+        EXPECT_EQ(imported, "yes") << e.path << ": " << error;
+    } else {
+        EXPECT_EQ(imported, "no") << e.path << " now imports: update tests/corpus/expected.txt";
+        EXPECT_NE(error.find(e.note), std::string::npos)
+            << e.path << ": expected an error containing \"" << e.note << "\", got: " << error;
+    }
+    if (const char *dir = std::getenv("ZEROSET_CORPUS_OUT")) {
+        fs::create_directories(dir);
+        std::ofstream row(fs::path(dir) / (TestName(e.path) + ".tsv"));
+        row << e.path << '\t' << imported << '\t' << rendered << '\t' << result << '\t' << povWrong
+            << '\t' << ratio << '\t' << reason << '\n';
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PovCorpus, testing::ValuesIn(ReadExpected()),
+                         [](const auto &info) { return TestName(info.param.path); });
+
+}  // namespace
+}  // namespace zs
