@@ -26,10 +26,11 @@ struct PovImportOptions {
     std::vector<std::string> includePaths;
     bool skipUnsupported = false;  // objects zeroset does not model: a warning each, not an error
     // Bounds on work, so that no input runs unbounded.
-    long long maxTokens = 200'000'000;   // tokens read, loops and macros included
-    int maxLoopIterations = 10'000'000;  // per #while / #for
+    long long maxTokens = 50'000'000;   // tokens read, loops and macros included (~5 s)
+    int maxLoopIterations = 1'000'000;  // per #while / #for
     int maxMacroDepth = 200;
     int maxIncludeDepth = 64;
+    int maxNesting = 1000;  // parentheses, vectors, objects and blocks inside one another
     // #debug and #warning text (default: written to stderr).
     std::function<void(const std::string &)> debugOut;
 };

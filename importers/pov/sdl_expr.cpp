@@ -147,6 +147,7 @@ class ExprParser {
     }
     Value Unary() {
         Token t = p_.Peek();
+        Parser::Nest guard(p_, t);  // `- - - - x` recurses too
         if (t.IsPunct("-") || t.IsPunct("+") || t.IsPunct("!")) {
             p_.Next();
             Value v = Unary();
@@ -184,6 +185,7 @@ class ExprParser {
     // ---- primaries ----
     Value Primary() {
         Token t = p_.Next();
+        Parser::Nest guard(p_, t);
         switch (t.kind) {
             case TokKind::Number:
                 return Value{Num::Float(t.number)};

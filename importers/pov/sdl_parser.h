@@ -126,6 +126,17 @@ class Parser {
     void ExpectPunct(std::string_view p, std::string_view what);
     Token ExpectIdentifier(std::string_view what);
     [[noreturn]] void Fail(const Token &at, const std::string &message) const;
+    // Guards recursion (nested parentheses, objects, blocks): a depth limit, not a stack overflow.
+    struct Nest {
+        Parser &p;
+        Nest(Parser &parser, const Token &at) : p(parser) {
+            if (++p.nesting_ > p.opt_.maxNesting)
+                p.Fail(at, "nested deeper than " + std::to_string(p.opt_.maxNesting) +
+                               " levels (parentheses, vectors, objects or blocks)");
+        }
+        ~Nest() { --p.nesting_; }
+    };
+    int nesting_ = 0;
     void Warn(const Token &at, const std::string &message);
     FileLoc Loc(const Token &t) const;
 

@@ -426,6 +426,7 @@ Texture Parser::ParsePigmentBody(const Token &at, const char *close) {
 }
 
 Texture Parser::ParseTextureBlock(const Token &kw, std::optional<Texture> base) {
+    Nest guard(*this, kw);
     return SceneBuilder{*this}.ParseBlock(kw, std::move(base));
 }
 
@@ -657,6 +658,7 @@ ObjectDesc CappedQuadric(const std::array<double, 10> &coef, const std::string &
 }  // namespace
 
 std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
+    Nest guard(*this, start);
     const std::string &kind = start.text;
     if (kUnsupportedObjects.count(kind)) {
         if (!opt_.skipUnsupported)

@@ -218,7 +218,12 @@ FileLoc Parser::Loc(const Token &t) const {
 
 std::string Parser::Chain() const {
     std::string s;
+    // Deep recursion: the innermost and outermost calls, the middle counted.
+    const size_t n = frames_.size() - 1, keep = 6;
     for (size_t i = frames_.size(); i-- > 1;) {
+        size_t fromTop = frames_.size() - 1 - i;
+        if (n > 2 * keep && fromTop == keep) s += "\n  ... " + std::to_string(n - 2 * keep) + " more";
+        if (n > 2 * keep && fromTop >= keep && fromTop < n - keep) continue;
         const Frame &f = frames_[i];
         std::string where = Loc(f.caller).ToString();
         if (f.isMacro) s += "\n  in macro " + f.macroName + " called at " + where;
