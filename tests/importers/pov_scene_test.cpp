@@ -1,0 +1,632 @@
+// importers/pov: object blocks, CSG, transforms, bounds and clips, camera, lights, settings and
+// textures as they land in the scene model. Geometry is checked by building the scene into shapes
+// (core/scene/build.h) and asking Inside() or shooting rays. Colour values from POV-Ray's include
+// files and colour keywords were measured with POV-Ray 3.7.0.10 (#debug vstr(5, C, ...)).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "core/render/camera.h"
+#include "core/scene/build.h"
+#include "tests/importers/pov_test_util.h"
+
+namespace zs {
+namespace {
+
+using povtest::ErrorOf;
+using povtest::Import;
+using povtest::ShapeAs;
+
+#define EXPECT_HAS(haystack, needle)                                 \
+    EXPECT_NE(std::string(haystack).find(needle), std::string::npos) \
+        << "expected to find: " << (needle) << "\nin: " << (haystack)
+
+std::string Joined(const std::vector<std::string> &v) {
+    std::string s;
+    for (const std::string &x : v) s += x + "\n";
+    return s;
+}
+
+// The scene built into shapes.
+struct Built {
+    PovImportResult r;
+    BuiltObjects b;
+    explicit Built(const std::string &text, PovImportOptions opt = {})
+        : r(Import(text, opt)), b(BuildObjects(r.scene, "")) {}
+    const Shape &operator[](size_t i) const { return *b.shapes.at(i); }
+};
+
+// The nearest hit of a ray, or -1.
+double Hit(const Shape &s, Point3 o, Vec3 d) {
+    auto h = s.Intersect(Ray{o, d}, 1e-9, 1e30);
+    return h ? h->t : -1;
+}
+
+// ---- primitives ------------------------------------------------------------------------------
+
+TEST(PovImport, SphereBoxPlane) {
+    PovImportResult r = Import(R"(
+sphere { <1, 2, 3>, 0.5 }
+box { <1, -2, 3>, <-1, 2, -3> }
+plane { <0, 0, 2>, 1.5 }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 3u);
+    const auto &s = ShapeAs<SphereDesc>(r.scene.objects[0]);
+    EXPECT_EQ(s.center.x, 1);
+    EXPECT_EQ(s.center.y, 2);
+    EXPECT_EQ(s.center.z, 3);
+    EXPECT_EQ(s.radius, 0.5);
+    EXPECT_EQ(r.scene.objects[0].loc.ToString(), "test.pov:2:1");
+    const auto &b = ShapeAs<BoxDesc>(r.scene.objects[1]);  // corners in any order
+    EXPECT_EQ(b.corner1.x, -1);
+    EXPECT_EQ(b.corner1.y, -2);
+    EXPECT_EQ(b.corner1.z, -3);
+    EXPECT_EQ(b.corner2.x, 1);
+    EXPECT_EQ(b.corner2.y, 2);
+    EXPECT_EQ(b.corner2.z, 3);
+    const auto &p = ShapeAs<PlaneDesc>(r.scene.objects[2]);
+    EXPECT_EQ(p.normal.z, 2);
+    EXPECT_EQ(p.distance, 1.5);
+}
+
+TEST(PovImport, CylinderCappedAndOpen) {
+    Built s(R"(
+cylinder { <0, 0, 0>, <0, 2, 0>, 0.5 }
+cylinder { <0, 0, 0>, <0, 2, 0>, 0.5 open }
+)");
+    ASSERT_EQ(s.b.shapes.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+        SCOPED_TRACE(i == 0 ? "capped" : "open");
+        EXPECT_TRUE(s[i].Inside({0, 1, 0}));
+        EXPECT_TRUE(s[i].Inside({0.45, 1.9, 0}));
+        EXPECT_FALSE(s[i].Inside({0.55, 1, 0}));
+        EXPECT_FALSE(s[i].Inside({0, 2.1, 0}));
+        EXPECT_FALSE(s[i].Inside({0, -0.1, 0}));
+        EXPECT_NEAR(Hit(s[i], {-5, 1, 0}, {1, 0, 0}), 4.5, 1e-9);  // the side
+    }
+    EXPECT_NEAR(Hit(s[0], {0, 5, 0}, {0, -1, 0}), 3, 1e-9);         // the cap at y = 2
+    EXPECT_NEAR(Hit(s[0], {0, -5, 0}, {0, 1, 0}), 5, 1e-9);         // the base at y = 0
+    EXPECT_EQ(Hit(s[1], {0, 5, 0}, {0, -1, 0}), -1);                // open: through both ends
+    EXPECT_NEAR(Hit(s[1], {0, 2.5, 0}, {0.25, -1, 0}), 2, 1e-9);    // the inside of the tube
+    EXPECT_NEAR(Hit(s[0], {0, 2.5, 0}, {0.25, -1, 0}), 0.5, 1e-9);  // capped: the cap first
+}
+
+TEST(PovImport, ConeCappedAndOpen) {
+    // Radius 1 at y = 0 to 0.5 at y = 2: 0.75 at y = 1; the double cone's apex (y = 4) is cut off.
+    Built s(R"(
+cone { <0, 0, 0>, 1, <0, 2, 0>, 0.5 }
+cone { <0, 0, 0>, 1, <0, 2, 0>, 0.5 open }
+)");
+    ASSERT_EQ(s.b.shapes.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+        SCOPED_TRACE(i == 0 ? "capped" : "open");
+        EXPECT_TRUE(s[i].Inside({0.7, 1, 0}));
+        EXPECT_FALSE(s[i].Inside({0.8, 1, 0}));
+        EXPECT_FALSE(s[i].Inside({0, 3, 0}));
+        EXPECT_FALSE(s[i].Inside({0, 5, 0}));  // the other nappe
+        EXPECT_NEAR(Hit(s[i], {-5, 1, 0}, {1, 0, 0}), 4.25, 1e-9);
+    }
+    EXPECT_NEAR(Hit(s[0], {0, 5, 0}, {0, -1, 0}), 3, 1e-9);
+    EXPECT_NEAR(Hit(s[0], {0, -5, 0}, {0, 1, 0}), 5, 1e-9);
+    EXPECT_EQ(Hit(s[1], {0, 3, 0}, {0, -1, 0}), -1);
+}
+
+TEST(PovImport, CylinderAlongAnyAxis) {
+    Built s("cylinder { <1, 1, 1>, <4, 5, 1>, 0.5 }\n");  // length 5 along (0.6, 0.8, 0)
+    EXPECT_TRUE(s[0].Inside({2.5, 3, 1}));
+    EXPECT_TRUE(s[0].Inside({2.5, 3, 1.45}));
+    EXPECT_FALSE(s[0].Inside({2.5, 3, 1.55}));
+    EXPECT_FALSE(s[0].Inside({4.6, 5.8, 1}));
+    EXPECT_FALSE(s[0].Inside({0.4, 0.2, 1}));
+}
+
+TEST(PovImport, TorusQuadric) {
+    PovImportResult r = Import(R"(
+torus { 2, 0.5 sturm }
+quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, -10 }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 2u);
+    const auto &t = ShapeAs<TorusDesc>(r.scene.objects[0]);
+    EXPECT_EQ(t.major, 2);
+    EXPECT_EQ(t.minor, 0.5);
+    const auto &q = ShapeAs<QuadricDesc>(r.scene.objects[1]);
+    for (int i = 0; i < 9; ++i) EXPECT_EQ(q.coef[i], i + 1) << "coefficient " << i;
+    EXPECT_EQ(q.coef[9], -10);
+}
+
+std::map<std::array<int, 3>, double> Terms(const PolyDesc &p) {
+    std::map<std::array<int, 3>, double> m;
+    for (const Monomial &t : p.terms) m[{t.i, t.j, t.k}] = t.c;
+    return m;
+}
+
+TEST(PovImport, PolyCoefficientOrder) {
+    // POV-Ray's order: descending lexicographic (i, j, k); the quartic's 1st is x^4, the 35th
+    // the constant. poly 2: x², xy, xz, x, y², yz, y, z², z, 1.
+    std::string quartic = "quartic { <1";
+    for (int i = 0; i < 33; ++i) quartic += ", 0";
+    quartic += ", -1> sturm }\n";
+    PovImportResult r = Import(quartic + "poly { 2, <1,2,3,4,5,6,7,8,9,10> }\n" +
+                               "cubic { <1, 0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,0,0, 2> }\n");
+    ASSERT_EQ(r.scene.objects.size(), 3u);
+    const auto &q = ShapeAs<PolyDesc>(r.scene.objects[0]);
+    EXPECT_EQ(q.degree, 4);
+    auto qt = Terms(q);
+    EXPECT_EQ(qt.size(), 2u);
+    EXPECT_EQ((qt[{4, 0, 0}]), 1);
+    EXPECT_EQ((qt[{0, 0, 0}]), -1);
+    auto p2 = Terms(ShapeAs<PolyDesc>(r.scene.objects[1]));
+    const std::array<int, 3> order2[] = {{2, 0, 0}, {1, 1, 0}, {1, 0, 1}, {1, 0, 0}, {0, 2, 0},
+                                         {0, 1, 1}, {0, 1, 0}, {0, 0, 2}, {0, 0, 1}, {0, 0, 0}};
+    for (int n = 0; n < 10; ++n)
+        EXPECT_EQ(p2[order2[n]], n + 1) << "coefficient " << n + 1 << " is x^" << order2[n][0]
+                                        << " y^" << order2[n][1] << " z^" << order2[n][2];
+    const auto &c = ShapeAs<PolyDesc>(r.scene.objects[2]);
+    EXPECT_EQ(c.degree, 3);
+    auto ct = Terms(c);
+    EXPECT_EQ((ct[{3, 0, 0}]), 1);  // 20 coefficients: the 20th is the constant
+    EXPECT_EQ((ct[{0, 0, 0}]), 2);
+    EXPECT_EQ(ct.size(), 2u);
+}
+
+TEST(PovImport, PolyErrors) {
+    std::string big = "poly { 17, <1";
+    for (int i = 0; i < 1139; ++i) big += ",0";  // (17+1)(17+2)(17+3)/6 coefficients
+    big += "> }\n";
+    const std::string e = ErrorOf(big);
+    EXPECT_HAS(e, "test.pov:1:1: error:");
+    EXPECT_HAS(e, "17");
+    const std::string few = ErrorOf("quartic { <1, 2, 3> }\n");
+    EXPECT_HAS(few, "test.pov:1:19: error:");  // the '>' where a 4th coefficient should be
+    std::string many = "quartic { <1";
+    for (int i = 0; i < 35; ++i) many += ", 0";
+    const std::string e36 = ErrorOf(many + "> }\n");
+    EXPECT_HAS(e36, "test.pov:1:");
+    EXPECT_HAS(e36, "35 coefficients");
+}
+
+TEST(PovImport, Polynomial) {
+    PovImportResult r =
+        Import("polynomial { 4, xyz(4,0,0): 1, xyz(0,2,1): -2.5, xyz(0,0,0): -1 sturm }\n");
+    const auto &p = ShapeAs<PolyDesc>(r.scene.objects.at(0));
+    EXPECT_EQ(p.degree, 4);
+    auto t = Terms(p);
+    EXPECT_EQ(t.size(), 3u);
+    EXPECT_EQ((t[{4, 0, 0}]), 1);
+    EXPECT_EQ((t[{0, 2, 1}]), -2.5);
+    EXPECT_EQ((t[{0, 0, 0}]), -1);
+    EXPECT_HAS(ErrorOf("polynomial { 2, xyz(3,0,0): 1 }\n"), "exceeds the order 2");
+}
+
+TEST(PovImport, Blob) {
+    PovImportResult r = Import(R"(
+blob {
+  threshold 0.6
+  sphere { <0, 0, 0>, 1, 2 }
+  sphere { <1, 0, 0>, 1.5, strength -1 }
+  cylinder { <0, 0, 0>, <0, 1, 0>, 0.5, 3 }
+  sphere { 0, 1, 1 translate <0, 0, 4> }
+  sphere { 0, 1, 1 scale 2 }
+}
+blob { sphere { 0, 1, 1 } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 2u);
+    const auto &b = ShapeAs<BlobDesc>(r.scene.objects[0]);
+    EXPECT_EQ(b.kernel, BlobKernel::Pov);
+    EXPECT_EQ(b.threshold, 0.6);
+    ASSERT_EQ(b.components.size(), 5u);
+    EXPECT_EQ(b.components[0].type, BlobComponentDesc::Type::Point);
+    EXPECT_EQ(b.components[0].radius, 1);
+    EXPECT_EQ(b.components[0].strength, 2);
+    EXPECT_EQ(b.components[1].a.x, 1);
+    EXPECT_EQ(b.components[1].radius, 1.5);
+    EXPECT_EQ(b.components[1].strength, -1);
+    EXPECT_EQ(b.components[2].type, BlobComponentDesc::Type::Segment);
+    EXPECT_EQ(b.components[2].b.y, 1);
+    EXPECT_EQ(b.components[2].radius, 0.5);
+    EXPECT_EQ(b.components[2].strength, 3);
+    EXPECT_EQ(b.components[3].a.z, 4);     // the component's translate moves its centre
+    EXPECT_EQ(b.components[4].radius, 2);  // a uniform scale scales its radius
+    EXPECT_EQ(b.components[4].strength, 1);
+    EXPECT_EQ(ShapeAs<BlobDesc>(r.scene.objects[1]).threshold, 1);  // POV-Ray's default
+}
+
+TEST(PovImport, Superellipsoid) {
+    PovImportResult r = Import("superellipsoid { <0.5, 0.25> }\n");
+    const auto &s = ShapeAs<SuperellipsoidDesc>(r.scene.objects.at(0));
+    EXPECT_EQ(s.e, 0.5);
+    EXPECT_EQ(s.n, 0.25);
+    EXPECT_HAS(ErrorOf("superellipsoid { <0, 1> }\n"), "test.pov:1:1: error:");
+}
+
+TEST(PovImport, IsosurfaceBoxAndSphereContainers) {
+    Built s(R"(
+#declare R = 1.5;
+isosurface { function { x*x + y*y + z*z - R*R } contained_by { box { -2, <2, 2, 3> } }
+             threshold 0.25 open }
+isosurface { function { sqrt(x*x + y*y + z*z) - 1 } contained_by { sphere { <0, 0, 0>, 2 } } }
+)");
+    ASSERT_EQ(s.r.scene.objects.size(), 2u);
+    const auto &a = ShapeAs<IsosurfaceDesc>(s.r.scene.objects[0]);
+    EXPECT_FALSE(a.sphereContainer);
+    EXPECT_EQ(a.boxMin.x, -2);
+    EXPECT_EQ(a.boxMax.z, 3);
+    EXPECT_EQ(a.threshold, 0.25);
+    EXPECT_TRUE(a.open);
+    EXPECT_TRUE(a.program != nullptr);
+    EXPECT_HAS(a.expression, "x");
+    const auto &b = ShapeAs<IsosurfaceDesc>(s.r.scene.objects[1]);
+    EXPECT_TRUE(b.sphereContainer);
+    EXPECT_EQ(b.sphereRadius, 2);
+    EXPECT_FALSE(b.open);
+    EXPECT_EQ(b.threshold, 0);
+    // x² + y² + z² - 2.25 < 0.25: radius sqrt(2.5) = 1.58.
+    EXPECT_TRUE(s[0].Inside({1.55, 0, 0}));
+    EXPECT_FALSE(s[0].Inside({1.6, 0, 0}));
+    EXPECT_NEAR(Hit(s[0], {-5, 0, 0}, {1, 0, 0}), 5 - std::sqrt(2.5), 1e-6);
+    EXPECT_NEAR(Hit(s[1], {0, -5, 0}, {0, 1, 0}), 4, 1e-6);
+    EXPECT_HAS(ErrorOf("isosurface { contained_by { box { -1, 1 } } }\n"), "without a function");
+}
+
+// ---- CSG, object copies, inverse ------------------------------------------------------------
+
+TEST(PovImport, CsgKinds) {
+    PovImportResult r = Import(R"(
+union { sphere { 0, 1 } box { -1, 1 } }
+merge { sphere { 0, 1 } sphere { x, 1 } sphere { y, 1 } }
+intersection { sphere { 0, 1 } plane { y, 0 } }
+difference { box { -1, 1 } sphere { 0, 1.2 } cylinder { -2*x, 2*x, 0.2 } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 4u);
+    const CsgDesc::Op ops[] = {CsgDesc::Op::Union, CsgDesc::Op::Merge, CsgDesc::Op::Intersection,
+                               CsgDesc::Op::Difference};
+    const size_t counts[] = {2, 3, 2, 3};
+    for (int i = 0; i < 4; ++i) {
+        const auto &c = ShapeAs<CsgDesc>(r.scene.objects[i]);
+        EXPECT_EQ(c.op, ops[i]) << i;
+        EXPECT_EQ(c.children.size(), counts[i]) << i;
+    }
+    BuiltObjects b = BuildObjects(r.scene, "");
+    EXPECT_TRUE(b.shapes[2]->Inside({0, -0.5, 0}));
+    EXPECT_FALSE(b.shapes[2]->Inside({0, 0.5, 0}));
+    EXPECT_TRUE(b.shapes[3]->Inside({0.95, 0.95, 0.95}));
+    EXPECT_FALSE(b.shapes[3]->Inside({0, 0, 0}));
+}
+
+TEST(PovImport, ObjectCopiesAndModifies) {
+    PovImportResult r = Import(R"(
+#declare Ball = sphere { 0, 1 pigment { rgb <1, 0, 0> } }
+object { Ball translate <3, 0, 0> }
+object { Ball pigment { rgb <0, 1, 0> } inverse }
+object { Ball }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 3u);
+    EXPECT_EQ(r.scene.objects[0].transform.ops.size(), 1u);
+    EXPECT_EQ(r.scene.objects[0].transform.ops[0].v.x, 3);
+    EXPECT_TRUE(r.scene.objects[1].inverse);
+    ASSERT_TRUE(r.scene.objects[1].material);
+    EXPECT_EQ(r.scene.objects[1].material->color, (RGB{0, 1, 0}));
+    // The declared object is not changed by its copies.
+    EXPECT_TRUE(r.scene.objects[2].transform.ops.empty());
+    EXPECT_FALSE(r.scene.objects[2].inverse);
+    ASSERT_TRUE(r.scene.objects[2].material);
+    EXPECT_EQ(r.scene.objects[2].material->color, (RGB{1, 0, 0}));
+    EXPECT_EQ(r.scene.objects[2].loc.ToString(), "test.pov:5:1");
+    EXPECT_HAS(ErrorOf("#declare N = 3;\nobject { N }\n"), "test.pov:2:10: error:");
+}
+
+TEST(PovImport, InverseBuilds) {
+    Built s("sphere { 0, 1 inverse }\n");
+    EXPECT_FALSE(s[0].Inside({0, 0, 0}));
+    EXPECT_TRUE(s[0].Inside({2, 0, 0}));
+}
+
+// ---- bounds, clips, transforms ---------------------------------------------------------------
+
+TEST(PovImport, ClippedAndBoundedBy) {
+    Built s(R"(
+sphere { 0, 1 clipped_by { plane { x, 0 } } }
+quadric { <1, 1, 1>, 0, 0, -1 bounded_by { box { -1, <1, 1, 0> } } clipped_by { bounded_by } }
+)");
+    ASSERT_EQ(s.b.shapes.size(), 2u);
+    EXPECT_TRUE(s[0].Inside({-0.5, 0, 0}));
+    EXPECT_FALSE(s[0].Inside({0.5, 0, 0}));
+    ASSERT_TRUE(s.r.scene.objects[1].boundedBy && s.r.scene.objects[1].clippedBy);
+    EXPECT_EQ(s.r.scene.objects[1].boundedBy, s.r.scene.objects[1].clippedBy);
+    EXPECT_TRUE(s[1].Inside({0, 0, -0.5}));
+    EXPECT_FALSE(s[1].Inside({0, 0, 0.5}));
+    EXPECT_HAS(ErrorOf("sphere { 0, 1 clipped_by { bounded_by } }\n"), "test.pov:1:15: error:");
+}
+
+TEST(PovImport, TransformAfterClipMovesItBeforeDoesNot) {
+    Built s(R"(
+sphere { 0, 1 clipped_by { plane { x, 0 } } translate x*10 }
+sphere { 0, 1 translate x*10 clipped_by { plane { x, 10 } } }
+sphere { 0, 1 translate x*10 clipped_by { plane { x, 0 } } }
+)");
+    EXPECT_TRUE(s[0].Inside({9.5, 0, 0}));
+    EXPECT_FALSE(s[0].Inside({10.5, 0, 0}));
+    EXPECT_TRUE(s[1].Inside({9.5, 0, 0}));  // the clip written in world space at x = 10
+    EXPECT_FALSE(s[1].Inside({10.5, 0, 0}));
+    EXPECT_FALSE(s[2].Inside({9.5, 0, 0}));  // all of it is beyond x = 0
+    EXPECT_FALSE(s[2].Inside({10.5, 0, 0}));
+}
+
+TEST(PovImport, CsgTransformBetweenChildrenAppliesToThoseBefore) {
+    Built s("union { sphere { 0, 1 } translate x*10 sphere { 0, 1 } rotate y*90 }\n");
+    // The first: moved to x = 10, then turned to z = -10; the second only turned (stays at 0).
+    EXPECT_TRUE(s[0].Inside({0, 0, -10}));
+    EXPECT_FALSE(s[0].Inside({10, 0, 0}));
+    EXPECT_TRUE(s[0].Inside({0, 0, 0}));
+    EXPECT_FALSE(s[0].Inside({0, 0, 10}));
+}
+
+TEST(PovImport, Transforms) {
+    Built s(R"(
+#declare T = transform { scale 2 translate <1, 0, 0> }
+sphere { 0, 1 translate <0, 5, 0> }
+sphere { 0, 1 rotate <0, 0, 90> translate x }
+sphere { 0, 0.5 translate x rotate <0, 0, 90> }
+sphere { 0, 1 scale <2, 1, 1> }
+sphere { 0, 1 matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  0, 0, 7> }
+sphere { 0, 1 transform { T } }
+sphere { 0, 1 transform T }
+sphere { x, 1 transform { T inverse } }
+sphere { 0, 1 transform { translate 3*z scale 2 } }
+)");
+    ASSERT_EQ(s.b.shapes.size(), 9u);
+    EXPECT_TRUE(s[0].Inside({0, 5.9, 0}));
+    EXPECT_FALSE(s[0].Inside({0, 0, 0}));
+    EXPECT_TRUE(s[1].Inside({1.9, 0, 0}));
+    EXPECT_TRUE(s[2].Inside({0, 1.4, 0}));  // POV-Ray's order: translate, then rotate
+    EXPECT_FALSE(s[2].Inside({1, 0, 0}));
+    EXPECT_TRUE(s[3].Inside({1.9, 0, 0}));
+    EXPECT_FALSE(s[3].Inside({0, 1.1, 0}));
+    EXPECT_TRUE(s[4].Inside({0, 0, 7.9}));
+    EXPECT_FALSE(s[4].Inside({0, 0, 0}));
+    for (int i : {5, 6}) {  // scale 2 then translate x: centre <1,0,0>, radius 2
+        EXPECT_TRUE(s[i].Inside({2.9, 0, 0})) << i;
+        EXPECT_FALSE(s[i].Inside({-1.1, 0, 0})) << i;
+    }
+    // The inverse of T: x -> (x - 1) / 2, so the sphere at <1,0,0> goes to 0, radius 0.5.
+    EXPECT_TRUE(s[7].Inside({0.45, 0, 0}));
+    EXPECT_FALSE(s[7].Inside({0.55, 0, 0}));
+    EXPECT_TRUE(s[8].Inside({0, 0, 7.9}));  // radius 2 around <0, 0, 6>
+    EXPECT_FALSE(s[8].Inside({0, 0, 3.9}));
+}
+
+// ---- camera, lights, settings ----------------------------------------------------------------
+
+TEST(PovImport, CameraFields) {
+    PovImportOptions opt;
+    opt.width = 400;
+    opt.height = 200;
+    PovImportResult r = Import(R"(
+camera { location <1, 2, -5> look_at <0, 1, 0> angle 50 right x*image_width/image_height }
+sphere { 0, 1 }
+)",
+                               opt);
+    const CameraDesc &c = r.scene.camera;
+    EXPECT_EQ(c.type, CameraDesc::Type::Perspective);
+    EXPECT_EQ(c.location.x, 1);
+    EXPECT_EQ(c.location.z, -5);
+    ASSERT_TRUE(c.lookAt);
+    EXPECT_EQ(c.lookAt->y, 1);
+    ASSERT_TRUE(c.angle);
+    EXPECT_EQ(*c.angle, 50);
+    ASSERT_TRUE(c.right);
+    EXPECT_EQ(c.right->x, 2);
+    EXPECT_EQ(r.scene.settings.width, 400);
+    EXPECT_EQ(r.scene.settings.height, 200);
+}
+
+TEST(PovImport, CameraDefaultsOrthographicAndTransforms) {
+    PovImportResult none = Import("sphere { 0, 1 }\n");
+    ASSERT_TRUE(none.scene.camera.right);
+    EXPECT_DOUBLE_EQ(none.scene.camera.right->x, 1.33);  // POV-Ray's default right
+    PovImportResult plain = Import("camera { location -5*z }\nsphere { 0, 1 }\n");
+    ASSERT_TRUE(plain.scene.camera.right);
+    EXPECT_DOUBLE_EQ(plain.scene.camera.right->x, 1.33);
+    PovImportResult ortho = Import("camera { orthographic location -5*z }\nsphere { 0, 1 }\n");
+    EXPECT_EQ(ortho.scene.camera.type, CameraDesc::Type::Orthographic);
+    PovImportResult moved = Import(
+        "#declare C = camera { location <0, 0, -5> look_at 0 }\n"
+        "camera { C translate <2, 0, 0> }\nsphere { 0, 1 }\n");
+    Camera cam(moved.scene.camera, 320, 240);
+    EXPECT_NEAR(cam.Location().x, 2, 1e-12);
+    EXPECT_NEAR(cam.Location().z, -5, 1e-12);
+    Ray centre = cam.GenerateRay(160, 120);
+    EXPECT_NEAR(centre.d.x, 0, 1e-9);  // still looking along +z
+    EXPECT_NEAR(centre.d.z, 1, 1e-9);
+    PovImportResult turned =
+        Import("camera { location <0, 0, -5> look_at 0 rotate y*90 }\nsphere { 0, 1 }\n");
+    Camera ct(turned.scene.camera, 320, 240);
+    EXPECT_NEAR(ct.Location().x, -5, 1e-9);  // rotate y*90 takes -z to -x
+    EXPECT_NEAR(ct.GenerateRay(160, 120).d.x, 1, 1e-9);
+}
+
+TEST(PovImport, LightsBackgroundGlobalSettings) {
+    PovImportResult r = Import(R"(
+light_source { <1, 2, 3> color rgb <1, 0.5, 0.25> }
+light_source { <0, 10, 0>, 1 spotlight point_at 0 radius 10 falloff 20 }
+light_source { <0, 5, 0> rgb 1 area_light x, z, 3, 3 adaptive 1 jitter }
+union { sphere { 0, 1 } light_source { <0, 1, 0> rgb 1 } translate x*4 }
+background { color rgb <0.1, 0.2, 0.3> }
+global_settings { ambient_light rgb <0.5, 0.5, 1> max_trace_level 12 assumed_gamma 2.2 }
+)");
+    ASSERT_EQ(r.scene.lights.size(), 4u);
+    EXPECT_EQ(r.scene.lights[0].position.z, 3);
+    EXPECT_EQ(r.scene.lights[0].color, (RGB{1, 0.5, 0.25}));
+    EXPECT_EQ(r.scene.lights[1].position.y, 10);
+    EXPECT_EQ(r.scene.lights[2].position.y, 5);
+    // A light in a CSG moves with it.
+    bool moved = false;
+    for (const LightDesc &l : r.scene.lights) moved |= l.position.x == 4 && l.position.y == 1;
+    EXPECT_TRUE(moved);
+    EXPECT_EQ(r.scene.objects.size(), 1u);
+    EXPECT_EQ(r.scene.background, (RGB{0.1, 0.2, 0.3}));
+    EXPECT_EQ(r.scene.ambientLight, (RGB{0.5, 0.5, 1}));
+    EXPECT_EQ(r.scene.settings.maxDepth, 12);
+    const std::string w = Joined(r.warnings);
+    EXPECT_HAS(w, "test.pov:3:30: warning: spotlight");
+    EXPECT_HAS(w, "test.pov:4:32: warning: area_light");
+    EXPECT_HAS(w, "test.pov:7:");
+    EXPECT_HAS(w, "assumed_gamma");
+    PovImportResult g1 = Import("global_settings { assumed_gamma 1 }\nsphere { 0, 1 }\n");
+    EXPECT_TRUE(g1.warnings.empty()) << Joined(g1.warnings);
+}
+
+// ---- colours and textures --------------------------------------------------------------------
+
+RGB ColorOf(const std::string &pigment) {
+    PovImportResult r =
+        Import("#include \"colors.inc\"\nsphere { 0, 1 pigment { " + pigment + " } }\n");
+    if (!r.scene.objects.at(0).material) return {-1, -1, -1};
+    return r.scene.objects[0].material->color;
+}
+
+void ExpectColor(const RGB &c, double r, double g, double b, const std::string &what) {
+    EXPECT_NEAR(c.r, r, 1e-6) << what;
+    EXPECT_NEAR(c.g, g, 1e-6) << what;
+    EXPECT_NEAR(c.b, b, 1e-6) << what;
+}
+
+TEST(PovImport, Colours) {
+    // Values printed by POV-Ray 3.7.0.10 (vstr(5, C, ",", 0, 6)).
+    ExpectColor(ColorOf("rgb <0.1, 0.2, 0.3>"), 0.1, 0.2, 0.3, "rgb");
+    ExpectColor(ColorOf("rgb 0.5"), 0.5, 0.5, 0.5, "rgb 0.5");
+    ExpectColor(ColorOf("srgb <0.5, 0.2, 1>"), 0.214041, 0.033105, 1, "srgb");
+    ExpectColor(ColorOf("color red 1 green 0.5"), 1, 0.5, 0, "color red green");
+    ExpectColor(ColorOf("White*0.35"), 0.35, 0.35, 0.35, "White*0.35");
+    ExpectColor(ColorOf("Gray35"), 0.35, 0.35, 0.35, "Gray35");
+    ExpectColor(ColorOf("color Aquamarine"), 0.439216, 0.858824, 0.576471, "Aquamarine");
+    ExpectColor(ColorOf("Red + Blue*0.5"), 1, 0, 0.5, "Red + Blue*0.5");
+}
+
+TEST(PovImport, FilterTransmitAreNoted) {
+    for (const char *p : {"rgbf <0.1, 0.2, 0.3, 0.4>", "rgbt <0.1, 0.2, 0.3, 0.4>",
+                          "rgbft <0.1, 0.2, 0.3, 0.4, 0.5>", "color rgb <1, 0, 0> filter 0.5"}) {
+        PovImportResult r = Import(std::string("sphere { 0, 1 pigment { ") + p + " } }\n");
+        ASSERT_TRUE(r.scene.objects.at(0).material) << p;
+        EXPECT_NEAR(r.scene.objects[0].material->color.r, p[3] == 'f' || p[3] == 't' ? 0.1 : 1,
+                    1e-12)
+            << p;
+        EXPECT_HAS(Joined(r.approximations), "test.pov:1:1: filter/transmit");
+    }
+    EXPECT_TRUE(Import("sphere { 0, 1 pigment { rgb 1 } }\n").approximations.empty());
+}
+
+TEST(PovImport, FinishFieldsAndDefaultTexture) {
+    PovImportResult r = Import(R"(
+sphere { 0, 1 }
+sphere { 0, 1 pigment { rgb <0.2, 0.4, 0.6> }
+  finish { ambient 0.2 diffuse 0.8 brilliance 3 phong 0.5 phong_size 60 specular 0.3
+           roughness 0.02 reflection 0.25 } }
+sphere { 0, 1 finish { reflection { 0.4 } } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 3u);
+    ASSERT_TRUE(r.scene.objects[0].material);
+    const Material &d = *r.scene.objects[0].material;
+    EXPECT_EQ(d.color, (RGB{0, 0, 0}));  // POV-Ray's default pigment is black
+    EXPECT_EQ(d.ambient, 0.1);
+    EXPECT_EQ(d.diffuse, 0.6);
+    const Material &m = *r.scene.objects[1].material;
+    EXPECT_EQ(m.color, (RGB{0.2, 0.4, 0.6}));
+    EXPECT_EQ(m.ambient, 0.2);
+    EXPECT_EQ(m.diffuse, 0.8);
+    EXPECT_EQ(m.brilliance, 3);
+    EXPECT_EQ(m.phong, 0.5);
+    EXPECT_EQ(m.phongSize, 60);
+    EXPECT_EQ(m.specular, 0.3);
+    EXPECT_EQ(m.roughness, 0.02);
+    EXPECT_EQ(m.reflection, 0.25);
+    EXPECT_EQ(r.scene.objects[2].material->reflection, 0.4);
+    EXPECT_EQ(r.scene.objects[2].material->color, (RGB{0, 0, 0}));
+}
+
+TEST(PovImport, TexturesIncIdentifiers) {
+    PovImportResult r = Import(
+        "#include \"textures.inc\"\nsphere { 0, 1 texture { Polished_Chrome } }\n"
+        "#declare F = finish { phong 0.7 }\n#declare P = pigment { rgb <0, 0, 1> }\n"
+        "sphere { 0, 1 pigment { P } finish { F } }\n");
+    ASSERT_EQ(r.scene.objects.size(), 2u);
+    const Material &m = *r.scene.objects[0].material;
+    // textures.inc: pigment rgb 0.2, ambient 0.1 diffuse 0.7 brilliance 6 reflection 0.6
+    // phong 0.8 phong_size 120.
+    EXPECT_EQ(m.color, (RGB{0.2, 0.2, 0.2}));
+    EXPECT_EQ(m.diffuse, 0.7);
+    EXPECT_EQ(m.brilliance, 6);
+    EXPECT_EQ(m.reflection, 0.6);
+    EXPECT_EQ(m.phong, 0.8);
+    EXPECT_EQ(m.phongSize, 120);
+    EXPECT_EQ(r.scene.objects[1].material->color, (RGB{0, 0, 1}));
+    EXPECT_EQ(r.scene.objects[1].material->phong, 0.7);
+}
+
+TEST(PovImport, PatternPigmentsAndNormalsAreApproximated) {
+    PovImportResult r = Import(R"(
+sphere { 0, 1 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> } }
+sphere { 0, 1
+  pigment { granite color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }
+sphere { 0, 1 pigment { rgb 1 } normal { bumps 0.5 scale 0.1 } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 3u);
+    ExpectColor(r.scene.objects[0].material->color, 0.5, 0, 0.5, "checker's average");
+    ExpectColor(r.scene.objects[1].material->color, 0.5, 0.25, 0, "granite map's average");
+    ExpectColor(r.scene.objects[2].material->color, 1, 1, 1, "plain colour under a normal");
+    const std::string a = Joined(r.approximations);
+    EXPECT_HAS(a, "test.pov:2:25: pattern pigment 'checker'");
+    EXPECT_HAS(a, "test.pov:4:13: pattern pigment 'granite'");
+    EXPECT_HAS(a, "test.pov:5:33: normal");
+    EXPECT_EQ(r.approximations.size(), 3u) << a;
+}
+
+// ---- unsupported objects and errors ----------------------------------------------------------
+
+TEST(PovImport, UnsupportedObjects) {
+    const std::string text = R"(
+sphere { 0, 1 }
+  mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2> } }
+box { -1, 1 }
+)";
+    const std::string e = ErrorOf(text);
+    EXPECT_HAS(e, "test.pov:3:3: error: mesh2");
+    PovImportOptions opt;
+    opt.skipUnsupported = true;
+    PovImportResult r = Import(text, opt);
+    ASSERT_EQ(r.scene.objects.size(), 2u);
+    EXPECT_TRUE(std::holds_alternative<BoxDesc>(r.scene.objects[1].shape));
+    ASSERT_EQ(r.skipped.size(), 1u);
+    EXPECT_EQ(r.skipped[0], "test.pov:3:3: mesh2");
+    EXPECT_HAS(Joined(r.warnings), "test.pov:3:3: warning: mesh2");
+}
+
+TEST(PovImport, Errors) {
+    EXPECT_HAS(ErrorOf("sphere { 0, 1\n\n"), "test.pov:1:");
+    const std::string unknown = ErrorOf("sphere { 0, 1 }\n#declare A = 2 + Nope;\n");
+    EXPECT_HAS(unknown, "test.pov:2:18: error:");
+    EXPECT_HAS(unknown, "Nope");
+    EXPECT_HAS(ErrorOf("sphere { 0, 1 }\nbogus_word\n"), "test.pov:2:1: error:");
+    EXPECT_HAS(ErrorOf("sphere { 0 1 frobnicate }\n"), "test.pov:1:");
+}
+
+TEST(PovImport, ErrorInMacroInIncludeShowsTheChain) {
+    povtest::TempDir dir("chain");
+    dir.Write("m.inc", "#macro Bad(A)\n  sphere { 0, A + Undefined_Id }\n#end\n");
+    const std::string main = dir.Write("main.pov", "#include \"m.inc\"\n\n  Bad(1)\n");
+    try {
+        LoadPovScene(main);
+        FAIL() << "expected an error";
+    } catch (const SceneError &e) {
+        const std::string w = e.what();
+        EXPECT_HAS(w, (dir.path / "m.inc").string() + ":2:");
+        EXPECT_HAS(w, "Undefined_Id");
+        EXPECT_HAS(w, "\n  in macro Bad called at " + main + ":3:3");
+    }
+}
+
+}  // namespace
+}  // namespace zs
