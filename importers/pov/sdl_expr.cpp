@@ -390,7 +390,8 @@ class ExprParser {
                 return num(f(Float(a[0], t)));
             }
         }
-        if (w == "int") return num(std::trunc(Float(Args(t, 1, 1)[0], t)));
+        // POV-Ray converts to an integer and back: int(-0.5) is 0, not -0 (+ 0.0 drops the sign).
+        if (w == "int") return num(std::trunc(Float(Args(t, 1, 1)[0], t)) + 0.0);
         if (w == "radians") return num(Float(Args(t, 1, 1)[0], t) * kPi / 180);
         if (w == "degrees") return num(Float(Args(t, 1, 1)[0], t) * 180 / kPi);
         if (w == "atan2" || w == "pow" || w == "mod" || w == "div") {
@@ -399,7 +400,7 @@ class ExprParser {
             if (w == "atan2") return num(std::atan2(x, y));
             if (w == "pow") return num(std::pow(x, y));
             if (w == "mod") return num(std::fmod(x, y));
-            return num(std::trunc(x / y));
+            return num(std::trunc(x / y) + 0.0);
         }
         if (w == "min" || w == "max") {
             auto a = Args(t, 1, 1000);

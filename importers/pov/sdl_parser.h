@@ -189,6 +189,10 @@ class Parser {
         Token caller;             // the #include or the macro call that opened it
         std::string macroName;
         std::vector<Cond> conds;
+        // A macro's parameters given a bare identifier: POV-Ray passes those by reference, so
+        // assigning the parameter assigns the caller's identifier (parameter -> scope, name).
+        size_t scope = 0;
+        std::map<std::string, std::pair<size_t, std::string>> byRef;
     };
     struct File {
         std::string path;
@@ -203,6 +207,7 @@ class Parser {
     void EndDirective(const Token &t);
     std::string ResolveInclude(const Token &at, const std::string &name);
     void PopFrame();
+    void WriteThrough(size_t scope, std::string name, const Value &v);
     void ParseDeclare(const Token &t, bool local);
     void ParseDefault(const Token &t);
     Value ParseArrayDecl(const Token &kw);

@@ -351,18 +351,38 @@ Value *Parser::Lookup(const std::string &name) {
 void Parser::Declare(const std::string &name, Value v, bool local, const Token &at) {
     if (IsReservedWord(name)) Fail(at, "'" + name + "' is a reserved word and cannot be declared");
     if (local) {
-        scopes_.back()[name] = std::move(v);
+        scopes_.back()[name] = v;
+        WriteThrough(scopes_.size() - 1, name, v);
         return;
     }
     // #declare changes the innermost existing identifier, else creates a global one.
     for (size_t i = scopes_.size(); i-- > 0;) {
         auto it = scopes_[i].find(name);
         if (it != scopes_[i].end()) {
-            it->second = std::move(v);
+            it->second = v;
+            WriteThrough(i, name, v);
             return;
         }
     }
     scopes_.front()[name] = std::move(v);
+}
+
+// An assignment to a by-reference macro parameter also assigns what the caller passed (and, if
+// that is a parameter passed by reference in turn, its caller's identifier).
+void Parser::WriteThrough(size_t scope, std::string name, const Value &v) {
+    for (size_t hops = 0; hops < frames_.size(); ++hops) {
+        const Frame *owner = nullptr;
+        for (const Frame &f : frames_)
+            if (f.isMacro && f.scope == scope) owner = &f;
+        if (!owner) return;
+        auto ref = owner->byRef.find(name);
+        if (ref == owner->byRef.end()) return;
+        auto target = scopes_[ref->second.first].find(ref->second.second);
+        if (target == scopes_[ref->second.first].end()) return;
+        target->second = v;
+        scope = ref->second.first;
+        name = ref->second.second;
+    }
 }
 
 // ---- directives --------------------------------------------------------------------------------
@@ -697,10 +717,23 @@ void Parser::CallMacro(const Token &nameTok, const MacroDef &m) {
                           " (runaway recursion in " + m.name + "?)");
     ExpectPunct("(", "after the macro name " + m.name);
     std::map<std::string, Value> args;
+    std::map<std::string, std::pair<size_t, std::string>> byRef;
     size_t count = 0;
     if (!AcceptPunct(")")) {
         while (true) {
             Token start = Peek();
+            // A lone identifier (followed by ',' or ')') is passed by reference.
+            if (start.kind == TokKind::Identifier && count < m.params.size() &&
+                pushback_.size() == 1) {
+                const Frame &f = frames_.back();
+                const Token *after = f.pos < f.end ? &files_[f.file].tokens[f.pos] : nullptr;
+                if (after && (after->IsPunct(",") || after->IsPunct(")")))
+                    for (size_t i = scopes_.size(); i-- > 0;)
+                        if (scopes_[i].count(start.text)) {
+                            byRef[m.params[count]] = {i, start.text};
+                            break;
+                        }
+            }
             Value v = ParseRValue(start);
             if (count < m.params.size()) args[m.params[count]] = std::move(v);
             ++count;
@@ -720,6 +753,8 @@ void Parser::CallMacro(const Token &nameTok, const MacroDef &m) {
     fr.ownsScope = true;
     fr.caller = nameTok;
     fr.macroName = m.name;
+    fr.scope = scopes_.size();
+    fr.byRef = std::move(byRef);
     // Tokens read ahead of the call belong after the macro's expansion.
     if (!pushback_.empty()) Fail(nameTok, "internal: tokens read ahead of a macro call");
     frames_.push_back(std::move(fr));

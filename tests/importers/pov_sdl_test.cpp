@@ -164,6 +164,29 @@ Say("n=", 2.5)
     EXPECT_EQ(povtest::ShapeAs<SphereDesc>(r.scene.objects[1]).radius, 2);
 }
 
+TEST(PovSdl, MacroIdentifierArgumentsAreReferences) {
+    // POV-Ray 3.7.0.10 prints "S1 5", "S2 6", "S1expr 1", "S3 P=2", "S3 2", "S1paren 1",
+    // "2 1": a lone identifier argument is passed by reference (#declare and #local of the
+    // parameter both assign the caller's identifier); an expression, even (M), is a value.
+    const std::string out = Debug(R"(
+#macro S1(P) #declare P = 5; #end
+#macro S2(P) #local P = 6; #end
+#macro S3(P) #declare P = P + 1; #debug concat("S3 P=", str(P,0,0), "\n") #end
+#declare M = 1; S1(M) #debug concat("S1 ", str(M,0,0), "\n")
+#declare M = 1; S2(M) #debug concat("S2 ", str(M,0,0), "\n")
+#declare M = 1; S1(M+0) #debug concat("S1expr ", str(M,0,0), "\n")
+#declare M = 1; S3(M) #debug concat("S3 ", str(M,0,0), "\n")
+#declare M = 1; S1((M)) #debug concat("S1paren ", str(M,0,0), "\n")
+#macro Swap(P, Q) #local T = P; #declare P = Q; #declare Q = T; #end
+#declare M = 1; #declare N = 2;
+Swap(M, N)
+#debug concat(str(M,0,0), " ", str(N,0,0), "\n")
+#macro Outer(A) S1(A) #end
+#declare K = 0; Outer(K) #debug concat("nested ", str(K,0,0), "\n")
+)");
+    EXPECT_EQ(out, "S1 5\nS2 6\nS1expr 1\nS3 P=2\nS3 2\nS1paren 1\n2 1\nnested 5\n");
+}
+
 TEST(PovSdl, MacroArgumentCountError) {
     const std::string e = ErrorOf("#macro Two(A, B) A+B #end\n\n#declare Q = Two(1);\n");
     EXPECT_HAS(e, "test.pov:3:");
@@ -392,6 +415,11 @@ TEST(PovSdl, ExpressionsMatchPovray) {
          "str(log(100),0,6),\" \",str(ln(10),0,6))",
          "1.414214 3 2.718282 2.000000 2.302585"},
         {"concat(str(div(7,2),0,1),\" \",str(div(-7,2),0,1))", "3.0 -3.0"},
+        // Signed zeros: int and div go through an integer (no sign), the others keep it.
+        {"concat(str(ceil(-0.5),0,0),\" \",str(-0,0,0),\" \",str(0*-1,0,0),\" "
+         "\",str(div(-1,2),0,0),"
+         "\" \",str(int(-0.5),0,0),\" \",str(mod(-4,2),0,0),\" \",str(-0.0001,0,2))",
+         "-0 -0 -0 0 0 -0 -0.00"},
     };
     PovImportOptions opt;
     opt.width = 8;
