@@ -109,8 +109,12 @@ class ExprParser {
             p_.Next();
             Value b = Add();
             double x = Float(a, t), y = Float(b, t);
-            bool r = t.text == "<" ? x < y : t.text == "<=" ? x <= y : t.text == "=" ? x == y
-                     : t.text == "!=" ? x != y : t.text == ">" ? x > y : x >= y;
+            // POV-Ray's tolerance (EPSILON 1e-10) for =, !=, <= and >=; < and > are exact.
+            constexpr double eps = 1e-10;
+            bool r = t.text == "<" ? x < y : t.text == "<=" ? x <= y + eps
+                     : t.text == "=" ? std::fabs(x - y) < eps
+                     : t.text == "!=" ? std::fabs(x - y) > eps : t.text == ">" ? x > y
+                                                                : x >= y - eps;
             a = Value{Num::Float(r ? 1 : 0)};
         }
     }

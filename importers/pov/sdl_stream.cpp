@@ -14,6 +14,8 @@
 namespace zs::pov {
 
 namespace fs = std::filesystem;
+// POV-Ray's EPSILON: #for ends and #case values compare with this tolerance.
+constexpr double kPovEpsilon = 1e-10;
 
 const char *Value::KindName() const {
     switch (Kind()) {
@@ -550,7 +552,7 @@ bool Parser::HandleDirective(const Token &t) {
         c.forStep = step;
         c.condPos = frames_.back().pos;
         Declare(var.text, Value{Num::Float(start)}, Lookup(var.text) == nullptr, var);
-        if (step > 0 ? start <= end : start >= end) {
+        if (step > 0 ? start <= end + kPovEpsilon : start >= end - kPovEpsilon) {
             frames_.back().conds.push_back(c);
         } else {
             std::string found;
@@ -576,7 +578,7 @@ bool Parser::HandleDirective(const Token &t) {
             }
             bool match = false;
             if (found == "case") {
-                match = condition() == v;
+                match = std::fabs(condition() - v) < kPovEpsilon;
             } else if (found == "range") {
                 ExpectPunct("(", "after #range");
                 double lo = ParseCondition("the low end");
@@ -704,7 +706,8 @@ void Parser::EndDirective(const Token &t) {
             if (!v || v->Kind() != VKind::Num) Fail(c.where, "the #for variable " + c.forVar + " was changed to a non-float");
             double next = std::get<Num>(v->d).c[0] + c.forStep;
             std::get<Num>(v->d).c[0] = next;
-            if (c.forStep > 0 ? next <= c.forEnd : next >= c.forEnd) f.pos = c.condPos;
+            if (c.forStep > 0 ? next <= c.forEnd + kPovEpsilon : next >= c.forEnd - kPovEpsilon)
+                f.pos = c.condPos;
             else f.conds.pop_back();
             break;
         }

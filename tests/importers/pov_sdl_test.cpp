@@ -123,6 +123,29 @@ TEST(PovSdl, WhileAndFor) {
     EXPECT_EQ(out, "55\n10741\n0.00 0.25 0.50 0.75 1.00 \n");
 }
 
+TEST(PovSdl, ComparisonsLoopsAndCasesUsePovraysEpsilon) {
+    // POV-Ray 3.7.0.10 prints these lines: =, !=, <= and >= compare with a tolerance of 1e-10,
+    // < and > exactly; #for runs while the variable is within 1e-10 of its end (so
+    // #for (I, 0, 0.3, 0.1) runs 4 times), #case matches within 1e-10, #range is exact.
+    const std::string out = Debug(R"(
+#macro B(C) #if (C) #debug "1" #else #debug "0" #end #end
+#macro T(E) #if (1 = 1 + E) #debug "1" #else #debug "0" #end #end
+#macro F(E) #declare N=0; #for (I, 0, 1, 1 + E) #declare N=N+1; #end #debug str(N,0,0) #end
+T(1e-11) T(1e-10) T(0.9e-10) T(1e-9) T(-1e-11) #debug "\n"
+B((1 + 1e-11 <= 1)) B((1 + 1e-9 <= 1)) B((1 != 1 + 1e-11)) B((1 != 1 + 1e-9)) #debug "\n"
+B((1 < 1 + 1e-11)) B((1 - 1e-11 >= 1)) B((1 - 1e-9 >= 1)) B((1 > 1 - 1e-11)) #debug "\n"
+B((1 != 1 + 1.5e-10)) B((1 = 1 + 1.5e-10)) #debug "\n"
+F(1e-11) F(0.9e-10) F(1e-10) F(1e-9) #debug "\n"
+#declare N=0; #for (I, 1 + 1e-11, 1) #declare N=N+1; #end #debug str(N,0,0)
+#declare N=0; #for (I, 1, 0, -1 - 1e-11) #declare N=N+1; #end #debug str(N,0,0)
+#declare N=0; #for (I, 0, 0.3, 0.1) #declare N=N+1; #end #debug concat(str(N,0,0), "\n")
+#if (0.1 + 0.2 = 0.3) #debug "eq\n" #else #debug "neq\n" #end
+#switch (1 + 1e-11) #case (1) #debug "case-eq" #break #else #debug "case-ne" #end
+#switch (1 + 1e-11) #range (0, 1) #debug " range-in" #break #else #debug " range-out" #end
+)");
+    EXPECT_EQ(out, "10101\n1001\n1101\n10\n2221\n124\neq\ncase-eq range-out");
+}
+
 TEST(PovSdl, SwitchCaseRangeBreakFallThrough) {
     // POV-Ray 3.7.0.10: "two-or-three", "four", "range", "else9".
     const std::string out = Debug(R"(
