@@ -210,6 +210,14 @@ Swap(M, N)
     EXPECT_EQ(out, "S1 5\nS2 6\nS1expr 1\nS3 P=2\nS3 2\nS1paren 1\n2 1\nnested 5\n");
 }
 
+// Known gap (not fixed): POV-Ray 3.7.0.10 passes an array element argument by reference too
+// (it prints "5"); the importer passes it by value and prints "1".
+TEST(PovSdl, DISABLED_MacroArrayElementArgumentsAreReferences) {
+    EXPECT_EQ(Debug("#macro S1(P) #declare P = 5; #end\n#declare Ar = array[2] {1, 2};\n"
+                    "S1(Ar[0])\n#debug str(Ar[0],0,0)\n"),
+              "5");
+}
+
 TEST(PovSdl, MacroArgumentCountError) {
     const std::string e = ErrorOf("#macro Two(A, B) A+B #end\n\n#declare Q = Two(1);\n");
     EXPECT_HAS(e, "test.pov:3:");
