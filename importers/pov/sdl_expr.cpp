@@ -109,8 +109,12 @@ class ExprParser {
             p_.Next();
             Value b = Add();
             double x = Float(a, t), y = Float(b, t);
-            bool r = t.text == "<" ? x < y : t.text == "<=" ? x <= y : t.text == "=" ? x == y
-                     : t.text == "!=" ? x != y : t.text == ">" ? x > y : x >= y;
+            // POV-Ray's tolerance (EPSILON 1e-10) for =, !=, <= and >=; < and > are exact.
+            constexpr double eps = 1e-10;
+            bool r = t.text == "<" ? x < y : t.text == "<=" ? x <= y + eps
+                     : t.text == "=" ? std::fabs(x - y) < eps
+                     : t.text == "!=" ? std::fabs(x - y) > eps : t.text == ">" ? x > y
+                                                                : x >= y - eps;
             a = Value{Num::Float(r ? 1 : 0)};
         }
     }
@@ -397,7 +401,8 @@ class ExprParser {
                 return num(f(Float(a[0], t)));
             }
         }
-        if (w == "int") return num(std::trunc(Float(Args(t, 1, 1)[0], t)));
+        // POV-Ray converts to an integer and back: int(-0.5) is 0, not -0 (+ 0.0 drops the sign).
+        if (w == "int") return num(std::trunc(Float(Args(t, 1, 1)[0], t)) + 0.0);
         if (w == "radians") return num(Float(Args(t, 1, 1)[0], t) * kPi / 180);
         if (w == "degrees") return num(Float(Args(t, 1, 1)[0], t) * 180 / kPi);
         if (w == "atan2" || w == "pow" || w == "mod" || w == "div") {
@@ -406,7 +411,7 @@ class ExprParser {
             if (w == "atan2") return num(std::atan2(x, y));
             if (w == "pow") return num(std::pow(x, y));
             if (w == "mod") return num(std::fmod(x, y));
-            return num(std::trunc(x / y));
+            return num(std::trunc(x / y) + 0.0);
         }
         if (w == "min" || w == "max") {
             auto a = Args(t, 1, 1000);
