@@ -1463,6 +1463,14 @@ void Parser::Finish() {
     for (const std::string &a : result_.approximations)
         if (seen.insert(a).second) uniq.push_back(a);
     result_.approximations = std::move(uniq);
+    if (scene_.objects.empty()) {
+        Token at;
+        at.file = 0;
+        Fail(at, "the scene has no object zeroset can render" +
+                     std::string(result_.skipped.empty() ? "" : " (the unsupported ones were left out)") +
+                     "; POV-Ray would draw only the background (an animation's frame_number or "
+                     "clock may select the objects: --frame, --clock)");
+    }
     Validate(scene_);
 }
 
