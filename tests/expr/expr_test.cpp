@@ -422,8 +422,9 @@ TEST(ExprTest, JumpsHaveUnboundedIntervalDerivatives) {
         EXPECT_TRUE(d.Contains(0) || d.IsEmpty()) << t << ": [" << d.lo << ", " << d.hi << "]";
         // Where nothing jumps the derivative is the smooth part's.
         Interval d2 = slope(t, 0.76, 0.79);
-        if (std::string(t) != "atan2(x - 1, -1)")
+        if (std::string(t) != "atan2(x - 1, -1)") {
             EXPECT_FALSE(d2.Contains(0)) << t << ": [" << d2.lo << ", " << d2.hi << "]";
+        }
     }
     EXPECT_TRUE(Tan(Interval(1.5, 1.6)).Contains(1e300));
     EXPECT_FALSE(Tan(Interval(-1.5, 1.5)).Contains(100));

@@ -549,7 +549,9 @@ TEST(IsosurfaceTest, OpenHidesTheContainerFaces) {
             // From the side below the plane: the face x = -1 when closed, nothing when open.
             auto side = shape->Intersect(Ray({-3, -0.5, 0}, {1, 0, 0}), 0, kInf);
             EXPECT_EQ(side.has_value(), !open) << fn << " open " << open;
-            if (side) EXPECT_NEAR(side->t, 2, 1e-6);
+            if (side) {
+                EXPECT_NEAR(side->t, 2, 1e-6);
+            }
         }
     }
 }
