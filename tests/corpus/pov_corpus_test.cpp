@@ -16,6 +16,8 @@
 #include <sstream>
 
 #include "cli/compare.h"
+#include "exporters/native/native_exporter.h"
+#include "importers/native/native_importer.h"
 #include "importers/pov/pov_importer.h"
 
 namespace zs {
@@ -111,6 +113,12 @@ TEST_P(PovCorpus, ImportsAndCompares) {
     } catch (const SceneError &err) {
         error = err.what();
     }
+    if (imported == "yes") {
+        // `zeroset import`'s output reads back to the same scene (written twice, same text).
+        std::string yaml = WriteNativeScene(imp.scene, {false});
+        EXPECT_EQ(WriteNativeScene(ParseNativeScene(yaml, e.path + ".yaml"), {false}), yaml)
+            << e.path << ": the native export of the import does not read back the same";
+    }
     if (imported == "yes" && HavePovray()) {
         cli::CompareOptions opt;
         opt.width = width;
@@ -150,10 +158,12 @@ TEST_P(PovCorpus, ImportsAndCompares) {
     } else if (imported == "yes") {
         reason = "povray is not installed";
     } else {
-        // The first line of the message, without the scene's folder.
+        // The first line of the message, without the examples' folder or the advice after it.
         reason = error.substr(0, error.find('\n'));
         size_t at = reason.find(kExamples);
         if (at != std::string::npos) reason.erase(at, std::string(kExamples).size() + 1);
+        for (const char *cut : {" (implicit surfaces", "; --skip-unsupported", " (POV-Ray's I/O"})
+            if (size_t c = reason.find(cut); c != std::string::npos) reason.resize(c);
     }
     if (e.status == "pass") {
         EXPECT_EQ(imported, "yes") << e.path << ": " << error;
