@@ -403,23 +403,18 @@ class PovWriter {
 
         // Restrictions are in the object's own space: written before its transforms.
         const bool rayBound = obj.boundedBy && obj.boundMode == ObjectDesc::BoundMode::Ray;
+        Context sub;  // restrictions: exposed, untextured, one level in
+        sub.indent = body + 1;
+        sub.exposed = true;
+        sub.textured = false;
+        sub.scale = ctx.scale;
         if (rayBound) {
             // POV-Ray's own rule, written as it is.
-            Context sub;
-            sub.indent = body + 1;
-            sub.exposed = true;
-            sub.textured = false;
-            sub.scale = ctx.scale;
             Line(body, "bounded_by {");
             Object(*obj.boundedBy, sub, false);
             Line(body, "}");
         }
         if ((obj.boundedBy && !rayBound) || obj.clippedBy) {
-            Context sub;
-            sub.indent = body + 1;
-            sub.exposed = true;
-            sub.textured = false;
-            sub.scale = ctx.scale;
             Line(body, "clipped_by {");
             if (obj.boundedBy && !rayBound) Object(*obj.boundedBy, sub, false);
             if (obj.clippedBy) Object(*obj.clippedBy, sub, false);

@@ -297,7 +297,9 @@ class Reader {
         if (const YAML::Node v = n["up"]; v.IsDefined()) {
             c.up = Vector(v);
             if (!(Length(c.up) > 0)) Fail(v, "camera up must not be zero");
-            if (Length(Cross(c.up, c.direction)) <= 1e-12 * Length(c.up) * Length(c.direction))
+            // look_at rebuilds up from sky, so only a camera without it needs them apart.
+            if (!n["look_at"].IsDefined() &&
+                Length(Cross(c.up, c.direction)) <= 1e-12 * Length(c.up) * Length(c.direction))
                 Fail(v, "camera up is parallel to direction");
         }
         if (const YAML::Node v = n["sky"]; v.IsDefined()) {

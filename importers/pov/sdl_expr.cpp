@@ -129,26 +129,20 @@ class ExprParser {
         }
         return r;
     }
-    Value Add() {
-        Value a = Mul();
+    // A left-associative level: next (op next)*, op one of the two.
+    template <class Next>
+    Value LeftAssoc(Next next, std::string_view op1, std::string_view op2) {
+        Value a = (this->*next)();
         while (true) {
             Token t = p_.Peek();
-            if (!t.IsPunct("+") && !t.IsPunct("-")) return a;
+            if (!t.IsPunct(op1) && !t.IsPunct(op2)) return a;
             p_.Next();
-            Value b = Mul();
+            Value b = (this->*next)();
             a = Value{Combine(AsNum(a, t), AsNum(b, t), t.text[0])};
         }
     }
-    Value Mul() {
-        Value a = Unary();
-        while (true) {
-            Token t = p_.Peek();
-            if (!t.IsPunct("*") && !t.IsPunct("/")) return a;
-            p_.Next();
-            Value b = Unary();
-            a = Value{Combine(AsNum(a, t), AsNum(b, t), t.text[0])};
-        }
-    }
+    Value Add() { return LeftAssoc(&ExprParser::Mul, "+", "-"); }
+    Value Mul() { return LeftAssoc(&ExprParser::Unary, "*", "/"); }
     Value Unary() {
         Token t = p_.Peek();
         Parser::Nest guard(p_, t);  // `- - - - x` recurses too

@@ -685,16 +685,17 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
 
     // Shape-specific keywords allowed among the modifiers.
     std::function<bool(const Token &)> extra = [](const Token &) { return false; };
+    // `sturm` picks POV-Ray's solver; zeroset's are exact either way, so it is read and kept
+    // out of the way.
+    const std::function<bool(const Token &)> acceptSturm = [this](const Token &t) {
+        if (!t.IsWord("sturm")) return false;
+        ParseBool();
+        return true;
+    };
     std::vector<std::shared_ptr<ObjectVal>> children;
 
     if (kind == "object") {
-        extra = [this](const Token &t) {
-            if (t.IsWord("sturm")) {  // passed on to the polynomial inside
-                ParseBool();
-                return true;
-            }
-            return false;
-        };
+        extra = acceptSturm;  // passed on to the polynomial inside
         Token id = Next();
         std::shared_ptr<ObjectVal> src;
         if (id.kind == TokKind::Identifier && IsObjectStart(id)) {
@@ -844,13 +845,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         td.minor = ParseFloat("the minor radius");
         td.sheets = TorusDesc::Sheets::Both;  // POV-Ray 3.7.0 draws both sheets of a spindle
         d.shape = td;
-        extra = [this](const Token &t) {
-            if (t.IsWord("sturm")) {
-                ParseBool();
-                return true;
-            }
-            return false;
-        };
+        extra = acceptSturm;
     } else if (kind == "quadric") {
         QuadricDesc q;
         Vec3 a = ParseVector("<A, B, C>");
@@ -889,13 +884,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         }
         ExpectPunct(">", "closing the coefficient list (" + std::to_string(exps.size()) + " coefficients)");
         d.shape = pd;
-        extra = [this](const Token &t) {
-            if (t.IsWord("sturm")) {
-                ParseBool();
-                return true;
-            }
-            return false;
-        };
+        extra = acceptSturm;
     } else if (kind == "polynomial") {
         Token at = Peek();
         int order = int(ParseFloat("the order"));
@@ -922,13 +911,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         for (auto &[e, c] : terms)
             if (c != 0) pd.terms.push_back({e[0], e[1], e[2], c});
         d.shape = pd;
-        extra = [this](const Token &t) {
-            if (t.IsWord("sturm")) {
-                ParseBool();
-                return true;
-            }
-            return false;
-        };
+        extra = acceptSturm;
     } else if (kind == "superellipsoid") {
         SuperellipsoidDesc s;
         Num en = ParseNum("<e, n>");

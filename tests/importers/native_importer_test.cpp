@@ -552,6 +552,8 @@ TEST(NativeImporterErrors, Camera) {
                   "look_at equals location");
     ExpectErrorAt(cam("direction: [0, 0, 0]"), "[0, 0, 0]", "direction must not be zero");
     ExpectErrorAt(cam("up: [0, 0, 3]"), "[0, 0, 3]", "up is parallel to direction");
+    // With look_at, up is rebuilt from sky (POV-Ray's rule): the same up is fine.
+    EXPECT_NO_THROW(ParseNativeScene(cam("up: [0, 0, 3], look_at: [0, 1, 5]"), "cam.yaml"));
     ExpectErrorAt(cam("angle: 180"), "180", "angle must be in (0, 180)");
     // Caught by Validate, at the camera.
     ExpectErrorAt(cam("location: [0, 0, 0], look_at: [0, 5, 0]"), "{location",
