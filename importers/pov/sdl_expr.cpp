@@ -229,8 +229,7 @@ class ExprParser {
         std::vector<Value> args;
         if (!p_.AcceptPunct(")")) {
             while (true) {
-                Token at = p_.Peek();
-                args.push_back(p_.ParseRValue(at));
+                args.push_back(p_.ParseRValue());
                 if (p_.AcceptPunct(")")) break;
                 p_.ExpectPunct(",", "between the arguments of " + fn.text);
             }
@@ -775,8 +774,7 @@ Value Parser::ParseArrayDecl(const Token &kw) {
                 if (k + 1 < a->dims.size()) {
                     level(k + 1);
                 } else {
-                    Token at = Peek();
-                    a->items[flat++] = ParseRValue(at);
+                    a->items[flat++] = ParseRValue();
                 }
                 if (i + 1 < a->dims[k]) AcceptPunct(",");  // optional, as in POV-Ray
             }
@@ -790,9 +788,8 @@ Value Parser::ParseArrayDecl(const Token &kw) {
     return v;
 }
 
-Value Parser::ParseRValue(const Token &start) {
+Value Parser::ParseRValue() {
     Token t = Peek();
-    (void)start;
     if (IsStringStart(*this, t)) return Value{ParseString("a string")};
     if (t.kind == TokKind::Identifier) {
         const std::string &w = t.text;

@@ -157,7 +157,7 @@ class Parser {
     Num ParseColor();                  // after `color`, `rgb`..., or an expression
     std::string ParseString(std::string_view what = "a string");
     bool ParseBool();                  // optional boolean after a flag keyword
-    Value ParseRValue(const Token &start);  // what #declare and macro arguments accept
+    Value ParseRValue();  // what #declare and macro arguments accept
     std::shared_ptr<FunctionDef> ParseFunctionBody(std::vector<std::string> params, Token at);
 
     // ---- scene (sdl_scene.cpp) ----
@@ -224,7 +224,7 @@ class Parser {
     void ParseDefault(const Token &t);
     Value ParseArrayDecl(const Token &kw);
     std::string Chain() const;
-    int AddFile(const std::string &path, std::string_view text, const Token *from);
+    int AddFile(const std::string &path, std::string_view text);
 
     std::vector<File> files_;
     std::vector<Frame> frames_;

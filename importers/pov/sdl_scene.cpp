@@ -165,8 +165,7 @@ struct SceneBuilder {
             }
             if (m.IsWord("color_map") || m.IsWord("colour_map") || m.IsWord("pigment_map")) {
                 p.Unget(m);
-                Token at = p.Peek();
-                Value v = p.ParseRValue(at);
+                Value v = p.ParseRValue();
                 if (v.Kind() == VKind::ColorMap) {
                     SetColor(tex, MapAverage(std::get<ColorMap>(v.d)));
                     Note(tex, m, "pattern pigment drawn in the average colour of its map");
@@ -206,8 +205,7 @@ struct SceneBuilder {
                 colors.push_back(p.ParseColor());
             } else if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
                 p.Unget(t);
-                Token at = p.Peek();
-                Value v = p.ParseRValue(at);
+                Value v = p.ParseRValue();
                 if (v.Kind() == VKind::ColorMap) maps.push_back(MapAverage(std::get<ColorMap>(v.d)));
             } else if (w == "pigment") {
                 Texture sub = p.DefaultTexture();
@@ -435,6 +433,7 @@ void Parser::ParseDefault(const Token &t) {
     while (true) {
         Token k = Next();
         if (k.IsPunct("}")) break;
+        if (k.kind == TokKind::End) Fail(t, "#default not closed by '}'");
         if (k.IsWord("texture") || k.IsWord("pigment") || k.IsWord("finish")) {
             defaultTexture_ = ParseTextureBlock(k, defaultTexture_);
         } else if (k.IsWord("normal")) {
@@ -443,7 +442,6 @@ void Parser::ParseDefault(const Token &t) {
             Fail(k, "unexpected '" + k.text + "' in #default (expected texture, pigment, finish)");
         }
     }
-    (void)t;
 }
 
 // ---- transforms --------------------------------------------------------------------------------
@@ -1105,7 +1103,6 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             return true;
         };
     }
-    (void)sb;
 
     // ---- modifiers ----
     std::vector<TransformOp> &ops = d.transform.ops;

@@ -50,7 +50,7 @@ Parser::Parser(const PovImportOptions &opt, PovImportResult &result)
 
 // ---- files -------------------------------------------------------------------------------------
 
-int Parser::AddFile(const std::string &path, std::string_view text, const Token *from) {
+int Parser::AddFile(const std::string &path, std::string_view text) {
     File f;
     f.path = path;
     int index = int(files_.size());
@@ -61,7 +61,6 @@ int Parser::AddFile(const std::string &path, std::string_view text, const Token 
         at.file = index;
         at.line = err.line;
         at.column = err.column;
-        (void)from;
         Fail(at, err.message);
     }
     files_.push_back(std::move(f));
@@ -69,7 +68,7 @@ int Parser::AddFile(const std::string &path, std::string_view text, const Token 
 }
 
 void Parser::ParseText(std::string_view text, const std::string &name) {
-    int index = AddFile(name, text, nullptr);
+    int index = AddFile(name, text);
     Frame fr;
     fr.file = index;
     fr.end = files_[index].tokens.size() - 1;  // stop before End
@@ -185,7 +184,7 @@ void Parser::IncludeFile(const Token &at, const std::string &name) {
     int index = -1;
     for (size_t i = 0; i < files_.size(); ++i)
         if (files_[i].path == path) index = int(i);
-    if (index < 0) index = AddFile(path, text, &at);
+    if (index < 0) index = AddFile(path, text);
     Frame fr;
     fr.file = index;
     fr.end = files_[index].tokens.size() - 1;
@@ -742,7 +741,7 @@ void Parser::CallMacro(const Token &nameTok, const MacroDef &m) {
                             break;
                         }
             }
-            Value v = ParseRValue(start);
+            Value v = ParseRValue();
             if (count < m.params.size()) args[m.params[count]] = std::move(v);
             ++count;
             if (AcceptPunct(")")) break;
@@ -790,8 +789,7 @@ void Parser::ParseDeclare(const Token &t, bool local) {
         eq = Next();
     }
     if (!eq.IsPunct("=")) Fail(eq, "expected '=' after #" + t.text + " " + name.text);
-    Token start = Peek();
-    Value v = ParseRValue(start);
+    Value v = ParseRValue();
     // The optional ';': looked for without running directives, so that a following #declare is
     // not executed before this one (POV-Ray's Ok_To_Declare = false around it).
     if (const Token *n = RawPeek(); n && n->IsPunct(";")) Next();

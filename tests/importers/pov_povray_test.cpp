@@ -1,13 +1,16 @@
 // importers/pov against a live POV-Ray 3.7 (skipped when `povray` is not on PATH):
 //  - the #debug text of small SDL programs is identical to what POV-Ray prints;
-//  - .pov -> import -> ExportPov -> render: the re-export draws the same pixels as the original.
+//  - .pov -> import -> native YAML -> read back -> ExportPov -> render: the re-export draws the
+//    same pixels as the original.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "core/render/image_io.h"
+#include "exporters/native/native_exporter.h"
 #include "exporters/pov/pov_exporter.h"
+#include "importers/native/native_importer.h"
 #include "exporters/pov/pov_runner.h"
 #include "tests/importers/pov_test_util.h"
 
@@ -167,10 +170,13 @@ int RoundTripMaxDiff(const std::string &name, const std::string &text) {
     opt.width = 64;
     opt.height = 48;
     PovImportResult imp = LoadPovScene(orig, opt);
+    // Through the native format, as `zeroset import` writes it and `zeroset export` reads it.
+    const std::string yaml = dir.Write(name + ".yaml", WriteNativeScene(imp.scene));
     PovExportOptions eo;
     eo.width = 64;
     eo.height = 48;
-    const std::string back = dir.Write(name + "_export.pov", ExportPov(imp.scene, eo));
+    const std::string back =
+        dir.Write(name + "_export.pov", ExportPov(LoadNativeScene(yaml), eo));
     RenderedImage a = RenderPov(orig, (dir.path / (name + ".png")).string(), 64, 48);
     RenderedImage b = RenderPov(back, (dir.path / (name + "_export.png")).string(), 64, 48);
     if (!a.run.Ok() || !b.run.Ok()) {
