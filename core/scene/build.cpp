@@ -6,6 +6,7 @@
 #include "core/shapes/blob.h"
 #include "core/shapes/box.h"
 #include "core/shapes/csg.h"
+#include "core/shapes/mesh.h"
 #include "core/shapes/plane.h"
 #include "core/shapes/poly_surface.h"
 #include "core/shapes/quadric.h"
@@ -89,6 +90,8 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
                 return std::make_unique<Blob>(t, material, solver, BlobAtTime(d, 0));
             } else if constexpr (std::is_same_v<T, BlobTreeDesc>) {
                 return std::make_unique<BlobTree>(t, material, solver, d);
+            } else if constexpr (std::is_same_v<T, MeshDesc>) {
+                return std::make_unique<Mesh>(t, material, d.data);
             } else {
                 std::vector<std::unique_ptr<Shape>> children;
                 for (const ObjectDesc &c : d.children)

@@ -179,6 +179,27 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc) {
                 ValidateBlob(s, loc);
             } else if constexpr (std::is_same_v<T, BlobTreeDesc>) {
                 ValidateBlobTree(s, loc);
+            } else if constexpr (std::is_same_v<T, MeshDesc>) {
+                if (!s.data || s.data->triangles.empty()) Fail(loc, "mesh has no triangles");
+                const MeshData &m = *s.data;
+                if (m.triangles.size() > kMaxMeshTriangles)
+                    Fail(loc, "mesh has " + std::to_string(m.triangles.size()) +
+                                  " triangles, more than the limit of " +
+                                  std::to_string(kMaxMeshTriangles));
+                for (const Point3 &v : m.vertices)
+                    if (!IsFinite(v)) Fail(loc, "mesh vertex is not finite");
+                if (!m.normals.empty() && m.normals.size() != m.vertices.size())
+                    Fail(loc, "mesh has " + std::to_string(m.normals.size()) +
+                                  " normals for " + std::to_string(m.vertices.size()) +
+                                  " vertices (expected none or one per vertex)");
+                for (const Normal3 &n : m.normals)
+                    if (!IsFinite(n) || !(Length(n) > 0)) Fail(loc, "mesh normal is zero or not finite");
+                const long long nv = (long long)m.vertices.size();
+                for (size_t i = 0; i < m.triangles.size(); ++i)
+                    for (int k : m.triangles[i])
+                        if (k < 0 || k >= nv)
+                            Fail(loc, "mesh triangle " + std::to_string(i) + " refers to vertex " +
+                                          std::to_string(k) + " of " + std::to_string(nv));
             }
         },
         o.shape);

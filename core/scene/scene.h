@@ -17,6 +17,7 @@
 #include "core/poly/poly3.h"
 #include "core/scene/superquadric_desc.h"
 #include "core/scene/blob_desc.h"
+#include "core/scene/mesh_desc.h"
 #include "core/shapes/material.h"
 
 namespace zs {
@@ -137,7 +138,8 @@ struct CsgDesc {
 
 using ShapeDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, QuadricDesc, TorusDesc, PolyDesc, CsgDesc,
-                 SuperellipsoidDesc, RatioquadricDesc, IsosurfaceDesc, BlobDesc, BlobTreeDesc>;
+                 SuperellipsoidDesc, RatioquadricDesc, IsosurfaceDesc, BlobDesc, BlobTreeDesc,
+                 MeshDesc>;
 
 struct ObjectDesc {
     ShapeDesc shape;
@@ -184,6 +186,7 @@ void Validate(const SceneDesc &scene);
 SceneDesc WithSolver(const SceneDesc &scene, const std::string &solver);
 
 inline constexpr int kMaxPolyDegree = 16;
+inline constexpr size_t kMaxMeshTriangles = 50'000'000;  // ~2.4 GB of mesh and BVH
 // Limits of RenderSettings; beyond them a value is more likely a typo than a wish.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr int kMaxAntialias = 16;

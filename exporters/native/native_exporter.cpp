@@ -753,6 +753,32 @@ class Writer {
         return {"blob_tree", std::move(n), {}};
     }
 
+    // A mesh read from a file is written as that file; otherwise inline arrays.
+    ShapeOut ShapeOf(const MeshDesc &m) const {
+        Node n = MapNode();
+        if (!m.file.empty()) {
+            n.Add("file", Str(m.file));
+            return {"mesh", std::move(n), {}};
+        }
+        const MeshData &d = *m.data;
+        Node vs = SeqNode();
+        for (const Point3 &v : d.vertices) vs.Push(Vec(v));
+        n.Add("vertices", std::move(vs));
+        Node ts = SeqNode();
+        for (const auto &t : d.triangles) {
+            Node tri = SeqNode();
+            for (int k : t) tri.Push(Int(k));
+            ts.Push(std::move(tri));
+        }
+        n.Add("triangles", std::move(ts));
+        if (!d.normals.empty()) {
+            Node ns = SeqNode();
+            for (const Normal3 &v : d.normals) ns.Push(Vec(v));
+            n.Add("normals", std::move(ns));
+        }
+        return {"mesh", std::move(n), {}};
+    }
+
     const SceneDesc &scene_;
     const NativeWriteOptions &opt_;
     FileLoc where_;  // the object being written, for errors

@@ -72,6 +72,8 @@ const char *KindName(const ShapeDesc &shape) {
                 return "blob";
             else if constexpr (std::is_same_v<T, BlobTreeDesc>)
                 return "blob_tree";
+            else if constexpr (std::is_same_v<T, MeshDesc>)
+                return "mesh";
             else {
                 switch (s.op) {
                     case CsgDesc::Op::Union:
@@ -593,6 +595,27 @@ class PovWriter {
     }
     void Shape(const BlobTreeDesc &b, const ObjectDesc &obj, const Context &ctx) {
         out_ << ExportBlobTreePov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++);
+    }
+    // mesh2 with the same vertices, faces and (when given) per-vertex normals. inside_vector +z
+    // is the parity direction zeroset's mesh uses for inside tests (core/shapes/mesh.h).
+    void Shape(const MeshDesc &m, const ObjectDesc &, const Context &ctx) {
+        const MeshData &d = *m.data;
+        const int in = ctx.indent;
+        Line(in, "mesh2 {" + (m.file.empty() ? std::string() : "  // " + CommentSafe(m.file)));
+        Line(in + 1, "vertex_vectors { " + std::to_string(d.vertices.size()));
+        for (const Point3 &v : d.vertices) Line(in + 2, ", " + VecText(v));
+        Line(in + 1, "}");
+        if (!d.normals.empty()) {
+            Line(in + 1, "normal_vectors { " + std::to_string(d.normals.size()));
+            for (const Normal3 &n : d.normals) Line(in + 2, ", " + VecText(n));
+            Line(in + 1, "}");
+        }
+        Line(in + 1, "face_indices { " + std::to_string(d.triangles.size()));
+        for (const auto &t : d.triangles)
+            Line(in + 2, ", <" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " +
+                             std::to_string(t[2]) + ">");
+        Line(in + 1, "}");
+        Line(in + 1, "inside_vector <0, 0, 1>");
     }
 
     void Shape(const CsgDesc &c, const ObjectDesc &obj, const Context &ctx) {

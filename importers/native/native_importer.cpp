@@ -19,6 +19,7 @@
 #include "core/solvers/root_solver.h"
 #include "importers/native/superquadric_import.h"
 #include "importers/native/blob_import.h"
+#include "importers/mesh_file.h"
 
 namespace zs {
 namespace {
@@ -29,7 +30,7 @@ const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",     
                          "cone",   "paraboloid", "hyperboloid",  "hyperboloid2", "torus",
                          "poly",   "union",      "intersection", "difference",   "merge",
                          "superellipsoid", "supertorus", "ratioquadric", "isosurface", "batman",
-                         "blob", "blob_tree"};
+                         "blob", "blob_tree", "mesh"};
 const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
                           "clipped_by", "inverse",  "solver",    "bound_mode"};
 
@@ -236,6 +237,54 @@ class Reader {
         std::vector<double> v;
         for (const YAML::Node &x : n) v.push_back(Number(x));
         return v;
+    }
+
+    // mesh: { file: path } (PLY, OBJ, STL, ... through Assimp; relative to this file's folder)
+    // or { vertices: [[x, y, z], ...], triangles: [[i, j, k], ...], normals: [[x, y, z], ...] }.
+    MeshDesc ReadMesh(const YAML::Node &n) const {
+        ExpectMap(n, "'mesh'");
+        CheckKeys(n, "'mesh'", {"file", "vertices", "triangles", "normals"});
+        if (const YAML::Node f = n["file"]; f.IsDefined()) {
+            if (n.size() != 1) Fail(n, "'mesh' takes either 'file' or the inline arrays, not both");
+            std::filesystem::path p(String(f));
+            if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+            try {
+                MeshDesc m = LoadMeshFile(p.string());
+                m.file = std::filesystem::absolute(p).lexically_normal().string();
+                return m;
+            } catch (const SceneError &e) {
+                Fail(f, e.Message());
+            }
+        }
+        auto data = std::make_shared<MeshData>();
+        const YAML::Node vs = n["vertices"], ts = n["triangles"], ns = n["normals"];
+        if (!vs.IsDefined() || !ts.IsDefined())
+            Fail(n, "'mesh' needs 'file', or 'vertices' and 'triangles'");
+        ExpectList(vs, "'vertices'");
+        ExpectList(ts, "'triangles'");
+        for (const YAML::Node &v : vs) data->vertices.push_back(Vector(v));
+        for (const YAML::Node &t : ts) {
+            std::vector<double> idx = Numbers(t, 3);
+            std::array<int, 3> tri;
+            for (int k = 0; k < 3; ++k) {
+                if (idx[k] != std::floor(idx[k]) || idx[k] < 0 ||
+                    idx[k] >= double(data->vertices.size()))
+                    Fail(t, "triangle vertex index " + Num(idx[k]) + " is not one of the " +
+                                std::to_string(data->vertices.size()) + " vertices");
+                tri[k] = int(idx[k]);
+            }
+            data->triangles.push_back(tri);
+        }
+        if (ns.IsDefined()) {
+            ExpectList(ns, "'normals'");
+            if (ns.size() != vs.size())
+                Fail(ns, "'normals' needs one normal per vertex (" + std::to_string(vs.size()) +
+                             "), got " + std::to_string(ns.size()));
+            for (const YAML::Node &v : ns) data->normals.push_back(Vector(v));
+        }
+        MeshDesc m;
+        m.data = data;
+        return m;
     }
 
     Vec3 Vector(const YAML::Node &n) const {
@@ -460,6 +509,7 @@ class Reader {
         }
         if (kind == "blob") return ReadBlobShape(n, file_);
         if (kind == "blob_tree") return ReadBlobTreeShape(n, file_);
+        if (kind == "mesh") return ReadMesh(n);
         if (kind == "box" && n.IsSequence()) {
             // Shorthand: box: [corner1, corner2].
             if (n.size() != 2)

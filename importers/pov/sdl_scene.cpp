@@ -16,11 +16,11 @@ namespace {
 const std::set<std::string> kObjects = {
     "sphere", "box", "plane", "cylinder", "cone", "disc", "torus", "quadric", "cubic", "quartic",
     "poly", "polynomial", "blob", "superellipsoid", "isosurface", "union", "merge",
-    "intersection", "difference", "object", "light_source"};
+    "intersection", "difference", "object", "light_source", "mesh", "mesh2", "triangle",
+    "smooth_triangle"};
 const std::set<std::string> kUnsupportedObjects = {
-    "mesh", "mesh2", "text", "lathe", "sor", "prism", "height_field", "julia_fractal",
-    "parametric", "sphere_sweep", "bicubic_patch", "triangle", "smooth_triangle",
-    "polygon", "ovus", "lemon", "fractal"};
+    "text", "lathe", "sor", "prism", "height_field", "julia_fractal", "parametric",
+    "sphere_sweep", "bicubic_patch", "polygon", "ovus", "lemon", "fractal"};
 const std::set<std::string> kPatterns = {
     "agate", "aoi", "average", "boxed", "brick", "bozo", "bumps", "cells", "checker",
     "crackle", "cubic", "cylindrical", "density_file", "dents", "facets", "function",
@@ -655,6 +655,62 @@ ObjectDesc CappedQuadric(const std::array<double, 10> &coef, const std::string &
 
 }  // namespace
 
+namespace {
+
+// Collects triangles into shared, de-duplicated vertices (with their normals when smooth).
+class MeshBuilder {
+  public:
+    void Add(const Vec3 (&p)[3], const Vec3 *n) {
+        // POV-Ray drops degenerate triangles (with a warning); so does the importer.
+        if (!(Length(Cross(p[1] - p[0], p[2] - p[0])) > 0)) {
+            ++degenerate_;
+            return;
+        }
+        std::array<int, 3> tri;
+        for (int k = 0; k < 3; ++k) tri[k] = Vertex(p[k], n ? n[k] : Vec3{0, 0, 0}, n != nullptr);
+        tris_.push_back(tri);
+    }
+    int Degenerate() const { return degenerate_; }
+    std::shared_ptr<MeshData> Finish() {
+        auto d = std::make_shared<MeshData>();
+        d->triangles = std::move(tris_);
+        bool smooth = false;
+        for (const Corner &c : corners_) smooth = smooth || c.smooth;
+        for (const Corner &c : corners_) d->vertices.push_back(c.p);
+        if (smooth) {
+            // Flat triangles of a mixed mesh keep their face normal at their own vertices.
+            d->normals.resize(corners_.size());
+            for (size_t i = 0; i < corners_.size(); ++i) d->normals[i] = corners_[i].n;
+            for (const auto &t : d->triangles) {
+                Vec3 face = Normalize(Cross(d->vertices[t[1]] - d->vertices[t[0]],
+                                            d->vertices[t[2]] - d->vertices[t[0]]));
+                for (int k : t)
+                    if (!corners_[k].smooth) d->normals[k] = face;
+            }
+        }
+        return d;
+    }
+
+  private:
+    struct Corner {
+        Vec3 p, n;
+        bool smooth;
+    };
+    int Vertex(const Vec3 &p, const Vec3 &n, bool smooth) {
+        // Flat corners are keyed by position and a tag, so one never takes another's normal.
+        std::array<double, 7> key = {p.x, p.y, p.z, n.x, n.y, n.z, smooth ? 1.0 : 0.0};
+        auto [it, fresh] = index_.try_emplace(key, int(corners_.size()));
+        if (fresh) corners_.push_back({p, n, smooth});
+        return it->second;
+    }
+    std::map<std::array<double, 7>, int> index_;
+    std::vector<Corner> corners_;
+    std::vector<std::array<int, 3>> tris_;
+    int degenerate_ = 0;
+};
+
+}  // namespace
+
 std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     Nest guard(*this, start);
     const std::string &kind = start.text;
@@ -680,6 +736,11 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     Token isoFnTok = start;
     std::vector<size_t> childOps;  // CSG: transforms given before each child
     std::shared_ptr<ObjectDesc> discClip;  // disc: its radius (and hole) as a clip
+    std::shared_ptr<MeshBuilder> meshBuilder;  // mesh, mesh2, triangle, smooth_triangle
+    struct Mesh2 {
+        std::vector<Vec3> vertices, normals;
+        std::vector<std::pair<Vec3, Token>> faces, normalFaces, uvFaces;
+    } mesh2;
 
     // Shape-specific keywords allowed among the modifiers.
     std::function<bool(const Token &)> extra = [](const Token &) { return false; };
@@ -800,6 +861,119 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 return true;
             }
             return false;
+        };
+    } else if (kind == "triangle" || kind == "smooth_triangle" || kind == "mesh") {
+        // A triangle is a mesh of one; mesh { triangle {..} smooth_triangle {..} ... }.
+        auto builder = std::make_shared<MeshBuilder>();
+        auto triangle = [this, builder](const Token &t) {
+            bool smooth = t.IsWord("smooth_triangle");
+            Vec3 p[3], n[3];
+            for (int k = 0; k < 3; ++k) {
+                if (k) AcceptPunct(",");
+                p[k] = ParseVector("a vertex");
+                if (smooth) {
+                    AcceptPunct(",");
+                    n[k] = ParseVector("a normal");
+                    if (!(Length(n[k]) > 0)) Fail(t, "smooth_triangle with a zero normal");
+                    n[k] = Normalize(n[k]);
+                }
+            }
+            builder->Add(p, smooth ? n : nullptr);
+        };
+        if (kind != "mesh") triangle(start);  // its vertices follow the '{'
+
+        meshBuilder = builder;
+        extra = [this, builder, triangle, kind](const Token &t) {
+            if (kind == "mesh" && (t.IsWord("triangle") || t.IsWord("smooth_triangle"))) {
+                ExpectPunct("{", "after " + t.text);
+                triangle(t);
+                while (true) {  // a texture per triangle: read, the mesh's own texture is used
+                    Token m = Next();
+                    if (m.IsPunct("}")) break;
+                    if (m.kind == TokKind::End) Fail(t, t.text + " not closed");
+                    if (m.IsWord("texture")) {
+                        ParseTextureBlock(m, std::nullopt);
+                        Warn(m, "a texture per mesh triangle is not modelled; the mesh's own is used");
+                        continue;
+                    }
+                    Fail(m, "unexpected '" + m.text + "' in " + t.text);
+                }
+                return true;
+            }
+            if (t.IsWord("inside_vector")) {
+                Vec3 v = ParseVector("the inside vector");
+                if (!(std::fabs(v.x) < 1e-12 && std::fabs(v.y) < 1e-12 && v.z > 0))
+                    Warn(t, "inside_vector other than +z: zeroset's mesh inside test counts "
+                            "crossings along +z");
+                return true;
+            }
+            if (t.IsWord("hierarchy") || t.IsWord("smooth")) {
+                ParseBool();
+                return true;
+            }
+            return false;
+        };
+    } else if (kind == "mesh2") {
+        meshBuilder = std::make_shared<MeshBuilder>();
+        extra = [this, &mesh2](const Token &t) {
+            const std::string &w = t.text;
+            auto list = [&](const char *what, auto read) {
+                ExpectPunct("{", "after " + w);
+                Token at = Peek();
+                double n = ParseFloat("the count");
+                if (n < 0 || n > double(kMaxMeshTriangles) * 3)
+                    Fail(at, w + " count " + FormatNumber(n) + " out of range");
+                for (long long i = 0; i < (long long)n; ++i) {
+                    AcceptPunct(",");
+                    read();
+                }
+                AcceptPunct(",");
+                ExpectPunct("}", "closing " + w + " (more entries than its count?)");
+                (void)what;
+            };
+            if (w == "vertex_vectors") {
+                list("vertices", [&] { mesh2.vertices.push_back(ParseVector("a vertex")); });
+            } else if (w == "normal_vectors") {
+                list("normals", [&] { mesh2.normals.push_back(ParseVector("a normal")); });
+            } else if (w == "uv_vectors") {
+                list("uv", [&] { ParseNum("a uv vector"); });
+            } else if (w == "texture_list") {
+                list("textures", [&] {
+                    Token k = Next();
+                    if (!k.IsWord("texture")) Fail(k, "expected texture { } in texture_list");
+                    ParseTextureBlock(k, std::nullopt);
+                });
+                Warn(t, "mesh2 texture_list: a texture per face is not modelled; the mesh's own is used");
+            } else if (w == "face_indices" || w == "normal_indices" || w == "uv_indices") {
+                auto &dst = w == "face_indices" ? mesh2.faces : w == "normal_indices" ? mesh2.normalFaces : mesh2.uvFaces;
+                list("faces", [&] {
+                    Token at = Peek();
+                    Vec3 f = ParseVector("<a, b, c>");
+                    dst.push_back({f, at});
+                    // Texture indices may follow a face: 1 or 3 numbers.
+                    if (w == "face_indices")
+                        for (int k = 0; k < 3; ++k) {
+                            const Token *n = RawPeek();
+                            if (n && n->IsPunct(",")) {
+                                Next();
+                                if (Peek().kind != TokKind::Number) break;
+                                ParseFloat("a texture index");
+                            } else if (n && n->kind == TokKind::Number) {
+                                ParseFloat("a texture index");
+                            } else {
+                                break;
+                            }
+                        }
+                });
+            } else if (w == "inside_vector") {
+                Vec3 v = ParseVector("the inside vector");
+                if (!(std::fabs(v.x) < 1e-12 && std::fabs(v.y) < 1e-12 && v.z > 0))
+                    Warn(t, "inside_vector other than +z: zeroset's mesh inside test counts "
+                            "crossings along +z");
+            } else {
+                return false;
+            }
+            return true;
         };
     } else if (kind == "disc") {
         // disc { centre, normal, radius [, hole radius] }: the plane through the centre,
@@ -1214,6 +1388,48 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     }
 
     // ---- finish the shape ----
+    if (kind == "mesh2") {
+        // Faces index the vertices and, through normal_indices (or the face indices when there
+        // are as many normals as vertices), the normals.
+        const bool smooth = !mesh2.normals.empty();
+        if (smooth && mesh2.normalFaces.empty() && mesh2.normals.size() != mesh2.vertices.size())
+            Fail(start, "mesh2 has " + std::to_string(mesh2.normals.size()) + " normals for " +
+                            std::to_string(mesh2.vertices.size()) +
+                            " vertices and no normal_indices");
+        if (!mesh2.normalFaces.empty() && mesh2.normalFaces.size() != mesh2.faces.size())
+            Fail(start, "mesh2 normal_indices has " + std::to_string(mesh2.normalFaces.size()) +
+                            " entries for " + std::to_string(mesh2.faces.size()) + " faces");
+        auto index = [&](double v, size_t count, const Token &at, const char *what) {
+            if (v != std::floor(v) || v < 0 || v >= double(count))
+                Fail(at, std::string(what) + " index " + FormatNumber(v) + " is not one of the " +
+                             std::to_string(count) + " entries");
+            return size_t(v);
+        };
+        for (size_t f = 0; f < mesh2.faces.size(); ++f) {
+            const auto &[fv, at] = mesh2.faces[f];
+            Vec3 p[3], n[3];
+            for (int k = 0; k < 3; ++k) {
+                p[k] = mesh2.vertices[index(fv[k], mesh2.vertices.size(), at, "vertex")];
+                if (smooth) {
+                    const Vec3 ni = mesh2.normalFaces.empty() ? fv : mesh2.normalFaces[f].first;
+                    const Token &nat = mesh2.normalFaces.empty() ? at : mesh2.normalFaces[f].second;
+                    n[k] = mesh2.normals[index(ni[k], mesh2.normals.size(), nat, "normal")];
+                    if (!(Length(n[k]) > 0)) Fail(nat, "mesh2 normal of zero length");
+                    n[k] = Normalize(n[k]);
+                }
+            }
+            meshBuilder->Add(p, smooth ? n : nullptr);
+        }
+    }
+    if (meshBuilder) {
+        if (meshBuilder->Degenerate() > 0)
+            Warn(start, std::to_string(meshBuilder->Degenerate()) +
+                            " degenerate triangle(s) left out (as POV-Ray does)");
+        MeshDesc m;
+        m.data = meshBuilder->Finish();
+        if (m.data->triangles.empty()) Fail(start, kind + " has no (non-degenerate) triangles");
+        d.shape = m;
+    }
     if (kind == "disc") {
         // The disc's own clip sits in its object space, beside any clip the scene gives.
         if (d.clippedBy) {

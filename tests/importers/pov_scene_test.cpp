@@ -589,19 +589,90 @@ sphere { 0, 1 pigment { rgb 1 } normal { bumps 0.5 scale 0.1 } }
 TEST(PovImport, UnsupportedObjects) {
     const std::string text = R"(
 sphere { 0, 1 }
-  mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2> } }
+  lathe { linear_spline 3, <0,0>, <1,1>, <0,2> }
 box { -1, 1 }
 )";
     const std::string e = ErrorOf(text);
-    EXPECT_HAS(e, "test.pov:3:3: error: mesh2");
+    EXPECT_HAS(e, "test.pov:3:3: error: lathe");
     PovImportOptions opt;
     opt.skipUnsupported = true;
     PovImportResult r = Import(text, opt);
     ASSERT_EQ(r.scene.objects.size(), 2u);
     EXPECT_TRUE(std::holds_alternative<BoxDesc>(r.scene.objects[1].shape));
     ASSERT_EQ(r.skipped.size(), 1u);
-    EXPECT_EQ(r.skipped[0], "test.pov:3:3: mesh2");
-    EXPECT_HAS(Joined(r.warnings), "test.pov:3:3: warning: mesh2");
+    EXPECT_EQ(r.skipped[0], "test.pov:3:3: lathe");
+    EXPECT_HAS(Joined(r.warnings), "test.pov:3:3: warning: lathe");
+}
+
+// ---- triangle meshes -------------------------------------------------------------------------
+
+TEST(PovImport, MeshSharesVerticesAndKeepsSmoothNormals) {
+    PovImportResult r = Import(R"(
+mesh {
+  triangle { <0,0,0>, <1,0,0>, <0,1,0> }
+  triangle { <1,0,0> <1,1,0> <0,1,0> texture { pigment { rgb 1 } } }
+  triangle { <0,0,0>, <0,0,0>, <0,1,0> }
+  inside_vector z
+}
+smooth_triangle { <0,0,1>, <0,0,-2>, <1,0,1>, <0,0,-1>, <0,1,1>, <0,1,-1> }
+triangle { <0,0,2>, <1,0,2>, <0,1,2> translate x }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 3u);
+    const MeshData &flat = *ShapeAs<MeshDesc>(r.scene.objects[0]).data;
+    EXPECT_EQ(flat.triangles.size(), 2u);  // the degenerate one is left out, as in POV-Ray
+    EXPECT_EQ(flat.vertices.size(), 4u);   // shared corners are one vertex
+    EXPECT_TRUE(flat.normals.empty());
+    const std::array<int, 3> second = flat.triangles[1];
+    EXPECT_EQ(flat.vertices[second[0]].x, 1);
+    EXPECT_EQ(flat.vertices[second[1]].y, 1);
+    EXPECT_HAS(Joined(r.warnings), "degenerate triangle");
+    EXPECT_HAS(Joined(r.warnings), "a texture per mesh triangle");
+    const MeshData &smooth = *ShapeAs<MeshDesc>(r.scene.objects[1]).data;
+    ASSERT_EQ(smooth.normals.size(), 3u);
+    EXPECT_DOUBLE_EQ(smooth.normals[0].z, -1);  // normalised
+    EXPECT_NEAR(Length(smooth.normals[2]), 1, 1e-15);
+    EXPECT_EQ(r.scene.objects[2].transform.ops.size(), 1u);
+}
+
+TEST(PovImport, Mesh2IndicesNormalsAndTextureIndices) {
+    PovImportResult r = Import(R"(
+mesh2 {
+  vertex_vectors { 4, <0,0,0>, <1,0,0>, <1,1,0>, <0,1,0> }
+  normal_vectors { 2, <0,0,-1>, <0,3,-3> }
+  texture_list { 2, texture { pigment { rgb x } } texture { pigment { rgb y } } }
+  face_indices { 2, <0,1,2>, 0, <0,2,3>, 1 }
+  normal_indices { 2, <0,0,0>, <1,1,1> }
+}
+)");
+    const MeshData &m = *ShapeAs<MeshDesc>(r.scene.objects[0]).data;
+    ASSERT_EQ(m.triangles.size(), 2u);
+    ASSERT_EQ(m.normals.size(), m.vertices.size());
+    // Corners with different normals are different vertices: the two faces share none.
+    EXPECT_EQ(m.vertices.size(), 6u);
+    for (const Normal3 &n : m.normals) {
+        EXPECT_LT(n.z, 0);
+        EXPECT_NEAR(Length(n), 1, 1e-15);
+    }
+    EXPECT_HAS(Joined(r.warnings), "texture_list");
+}
+
+TEST(PovImport, MeshErrorsAreLocated) {
+    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }
+"
+                       "  face_indices { 1, <0,1,7> } }
+"),
+               "test.pov:2:21: error: vertex index 7 is not one of the 3 entries");
+    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 2, <0,0,0>, <1,0,0>, <0,1,0> } }
+"),
+               "closing vertex_vectors");
+    EXPECT_HAS(ErrorOf("mesh { triangle { <0,0,0>, <0,0,0>, <1,1,1> } }
+"),
+               "has no (non-degenerate) triangles");
+    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }
+"
+                       "  normal_vectors { 2, y, y } face_indices { 1, <0,1,2> } }
+"),
+               "2 normals for 3 vertices and no normal_indices");
 }
 
 TEST(PovImport, Errors) {
