@@ -12,4 +12,7 @@ target_sources(zeroset_core PRIVATE
     ratioquadric.cpp
     superquadric.cpp
     blob.cpp
+    mesh.cpp
 )
+# The watertight triangle test needs unfused products (exactly negated edge functions).
+set_source_files_properties(mesh.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
