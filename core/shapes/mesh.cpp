@@ -73,10 +73,9 @@ class Builder {
             // Object median on the widest centroid axis (coincident centroids: any halving).
             axis = MaxAxis(cb.Diagonal());
             mid = begin + n / 2;
-            std::nth_element(prims_.begin() + begin, prims_.begin() + mid, prims_.begin() + end,
-                             [axis](const BuildPrim &p, const BuildPrim &q) {
-                                 return p.c[axis] < q.c[axis];
-                             });
+            std::nth_element(
+                prims_.begin() + begin, prims_.begin() + mid, prims_.begin() + end,
+                [axis](const BuildPrim &p, const BuildPrim &q) { return p.c[axis] < q.c[axis]; });
         }
         Build(begin, mid, depth + 1);
         uint32_t second = Build(mid, end, depth + 1);
@@ -130,13 +129,11 @@ class Builder {
         if (bestAxis < 0) return -1;
         double lo = cb.pMin[bestAxis];
         double scale = kBins / (cb.pMax[bestAxis] - lo);
-        auto it = std::partition(prims_.begin() + begin, prims_.begin() + end,
-                                 [&](const BuildPrim &p) {
-                                     int k = std::min(
-                                         kBins - 1,
-                                         static_cast<int>((p.c[bestAxis] - lo) * scale));
-                                     return k <= bestSplit;
-                                 });
+        auto it =
+            std::partition(prims_.begin() + begin, prims_.begin() + end, [&](const BuildPrim &p) {
+                int k = std::min(kBins - 1, static_cast<int>((p.c[bestAxis] - lo) * scale));
+                return k <= bestSplit;
+            });
         *axisOut = bestAxis;
         return static_cast<int>(it - prims_.begin());
     }
@@ -198,8 +195,8 @@ class Mesh::RayTest {
     }
 
     // Crossing in (tMin, tMax): its t, and optionally the barycentrics of a, b, c.
-    bool Hit(const Point3 &a, const Point3 &b, const Point3 &c, double tMin, double tMax,
-             double *t, double *bary = nullptr) const {
+    bool Hit(const Point3 &a, const Point3 &b, const Point3 &c, double tMin, double tMax, double *t,
+             double *bary = nullptr) const {
         Vec3 A = a - o_, B = b - o_, C = c - o_;
         double ax = A[kx_] - sx_ * A[kz_], ay = A[ky_] - sy_ * A[kz_];
         double bx = B[kx_] - sx_ * B[kz_], by = B[ky_] - sy_ * B[kz_];
@@ -421,8 +418,7 @@ SurfaceInteraction Mesh::Surface(const Ray &r, double t) const {
         n = ng / len;
         if (!n_.empty()) {
             // Smooth shading: interpolated vertex normals, on the side of the face normal.
-            Normal3 ns =
-                n_[tri.v[0]] * bary[0] + n_[tri.v[1]] * bary[1] + n_[tri.v[2]] * bary[2];
+            Normal3 ns = n_[tri.v[0]] * bary[0] + n_[tri.v[1]] * bary[1] + n_[tri.v[2]] * bary[2];
             double ls = Length(ns);
             if (ls > 0 && std::isfinite(ls)) n = Dot(ns, n) < 0 ? -ns / ls : ns / ls;
         }
