@@ -2,7 +2,7 @@
 # mesh in a CSG difference (its inside test: crossings counted along +z). Inline vertices and
 # triangles; `mesh: { file: model.ply }` reads PLY/OBJ/STL instead.
 zeroset: 1
-camera: { location: [0, 2, -7], look_at: [0, 0.6, 0], angle: 45 }
+camera: { location: [0, 2.5, -9.5], look_at: [0, 0.7, 0], angle: 45 }
 lights: [ { position: [-6, 9, -7] } ]
 background: [0.1, 0.1, 0.15]
 objects:

@@ -731,3 +731,44 @@ TEST(NativeImporter, DocumentationExamplesLoad) {
 
 }  // namespace
 }  // namespace zs
+
+namespace zs {
+namespace {
+
+TEST(NativeImporter, MeshInlineAndFromAFile) {
+    SceneDesc s = ParseNativeScene(
+        WithObject("mesh: {vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles: [[0, 1, 2]], "
+                   "normals: [[0, 0, -1], [0, 0, -1], [0, 0, -1]]}"),
+        "m.yaml");
+    const MeshDesc &m = std::get<MeshDesc>(s.objects[0].shape);
+    EXPECT_EQ(m.data->vertices.size(), 3u);
+    EXPECT_EQ(m.data->normals.size(), 3u);
+    EXPECT_TRUE(m.file.empty());
+    ExpectErrorAt(WithObject("mesh: {vertices: [[0, 0, 0], [1, 0, 0]], triangles: [[0, 1, 2]]}"),
+                  "[0, 1, 2]", "triangle vertex index 2 is not one of the 2 vertices");
+    ExpectErrorAt(WithObject("mesh: {vertices: [[0, 0, 0]], triangles: [], normals: [[0, 0, 1], "
+                             "[0, 0, 1]]}"),
+                  "[[0, 0, 1]", "one normal per vertex");
+    // A file is read relative to the scene's folder and remembered by its full path.
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("zs_mesh_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir / "models");
+    std::ofstream(dir / "models" / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                                 "f 1 2 3\nf 2 4 3\n";
+    std::ofstream(dir / "scene.yaml") << WithObject("mesh: {file: models/tri.obj}");
+    SceneDesc f = LoadNativeScene((dir / "scene.yaml").string());
+    const MeshDesc &fm = std::get<MeshDesc>(f.objects[0].shape);
+    EXPECT_EQ(fm.data->triangles.size(), 2u);
+    EXPECT_EQ(fm.file, (dir / "models" / "tri.obj").string());
+    std::ofstream(dir / "bad.yaml") << WithObject("mesh: {file: models/none.ply}");
+    try {
+        LoadNativeScene((dir / "bad.yaml").string());
+        ADD_FAILURE() << "a missing mesh file must be an error";
+    } catch (const SceneError &e) {
+        EXPECT_NE(std::string(e.what()).find("bad.yaml:3:"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace zs

@@ -657,21 +657,15 @@ mesh2 {
 }
 
 TEST(PovImport, MeshErrorsAreLocated) {
-    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }
-"
-                       "  face_indices { 1, <0,1,7> } }
-"),
+    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
+                       "  face_indices { 1, <0,1,7> } }\n"),
                "test.pov:2:21: error: vertex index 7 is not one of the 3 entries");
-    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 2, <0,0,0>, <1,0,0>, <0,1,0> } }
-"),
+    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 2, <0,0,0>, <1,0,0>, <0,1,0> } }\n"),
                "closing vertex_vectors");
-    EXPECT_HAS(ErrorOf("mesh { triangle { <0,0,0>, <0,0,0>, <1,1,1> } }
-"),
+    EXPECT_HAS(ErrorOf("mesh { triangle { <0,0,0>, <0,0,0>, <1,1,1> } }\n"),
                "has no (non-degenerate) triangles");
-    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }
-"
-                       "  normal_vectors { 2, y, y } face_indices { 1, <0,1,2> } }
-"),
+    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
+                       "  normal_vectors { 2, y, y } face_indices { 1, <0,1,2> } }\n"),
                "2 normals for 3 vertices and no normal_indices");
 }
 
