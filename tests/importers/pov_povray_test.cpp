@@ -23,14 +23,25 @@ using povtest::TempDir;
 #define REQUIRE_POVRAY() \
     if (!HavePovray()) GTEST_SKIP() << "povray not on PATH (apt-get install povray)"
 
-// The text between "BEGIN\n" and "END\n" (POV-Ray's console has other lines around it).
+// The text between "BEGIN\n" and "END\n" (POV-Ray's console has other lines around it). POV-Ray
+// prints its status banners ("==== [Parsing...] ===...") from another thread, so one can land
+// between the markers: those lines are dropped.
 std::string Between(const std::string &s) {
     size_t b = s.find("BEGIN\n");
     if (b == std::string::npos) return "<no BEGIN in>\n" + s;
     b += 6;
     size_t e = s.find("END\n", b);
     if (e == std::string::npos) return "<no END in>\n" + s;
-    return s.substr(b, e - b);
+    std::string kept;
+    size_t at = b;
+    while (at < e) {
+        size_t nl = s.find('\n', at);
+        if (nl == std::string::npos || nl >= e) nl = e - 1;
+        std::string line = s.substr(at, nl - at + 1);
+        if (line.rfind("==== [", 0) != 0) kept += line;
+        at = nl + 1;
+    }
+    return kept;
 }
 
 // Runs `text` through the importer and through povray; expects the same #debug text.
