@@ -79,25 +79,18 @@ class ExprParser {
     }
     double Float(const Value &v, const Token &at) { return AsNum(v, at).c[0]; }
 
+    // POV-Ray's logic works on floats (true: |v| > 1e-10) and gives 1 or 0.
     Value Or() {
-        Value a = And();
-        while (true) {
-            Token t = p_.Peek();
-            if (!t.IsPunct("|")) return a;
-            p_.Next();
-            Value b = And();
-            a = Value{Num::Float(Truth(Float(a, t)) || Truth(Float(b, t)) ? 1 : 0)};
-        }
+        return LeftAssoc(&ExprParser::And, "|", "|", [this](const Value &x, const Value &y,
+                                                           const Token &t) {
+            return Num::Float(Truth(Float(x, t)) || Truth(Float(y, t)) ? 1 : 0);
+        });
     }
     Value And() {
-        Value a = Rel();
-        while (true) {
-            Token t = p_.Peek();
-            if (!t.IsPunct("&")) return a;
-            p_.Next();
-            Value b = Rel();
-            a = Value{Num::Float(Truth(Float(a, t)) && Truth(Float(b, t)) ? 1 : 0)};
-        }
+        return LeftAssoc(&ExprParser::Rel, "&", "&", [this](const Value &x, const Value &y,
+                                                           const Token &t) {
+            return Num::Float(Truth(Float(x, t)) && Truth(Float(y, t)) ? 1 : 0);
+        });
     }
     Value Rel() {
         Value a = Add();
@@ -129,20 +122,29 @@ class ExprParser {
         }
         return r;
     }
-    // A left-associative level: next (op next)*, op one of the two.
-    template <class Next>
-    Value LeftAssoc(Next next, std::string_view op1, std::string_view op2) {
+    // A left-associative level: next (op next)*, op one of the two, folded by `combine`.
+    template <class Next, class Combine>
+    Value LeftAssoc(Next next, std::string_view op1, std::string_view op2, Combine combine) {
         Value a = (this->*next)();
         while (true) {
             Token t = p_.Peek();
             if (!t.IsPunct(op1) && !t.IsPunct(op2)) return a;
             p_.Next();
             Value b = (this->*next)();
-            a = Value{Combine(AsNum(a, t), AsNum(b, t), t.text[0])};
+            a = Value{combine(a, b, t)};
         }
     }
-    Value Add() { return LeftAssoc(&ExprParser::Mul, "+", "-"); }
-    Value Mul() { return LeftAssoc(&ExprParser::Unary, "*", "/"); }
+    Num Arith(const Value &x, const Value &y, const Token &t) {
+        return Combine(AsNum(x, t), AsNum(y, t), t.text[0]);
+    }
+    Value Add() {
+        return LeftAssoc(&ExprParser::Mul, "+", "-",
+                         [this](const Value &x, const Value &y, const Token &t) { return Arith(x, y, t); });
+    }
+    Value Mul() {
+        return LeftAssoc(&ExprParser::Unary, "*", "/",
+                         [this](const Value &x, const Value &y, const Token &t) { return Arith(x, y, t); });
+    }
     Value Unary() {
         Token t = p_.Peek();
         Parser::Nest guard(p_, t);  // `- - - - x` recurses too

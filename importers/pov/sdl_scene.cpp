@@ -121,6 +121,17 @@ void SetColor(Texture &tex, const Num &c) {
 struct SceneBuilder {
     Parser &p;
 
+    // `texture { T ... }`, `material { M ... }`: a leading identifier of a texture is copied.
+    bool CopyTextureIdentifier(Texture &tex) {
+        Token first = p.Peek();
+        if (first.kind != TokKind::Identifier) return false;
+        Value *v = p.Lookup(first.text);
+        if (!v || v->Kind() != VKind::Texture) return false;
+        p.Next();
+        tex = std::get<Texture>(v->d);
+        return true;
+    }
+
     void Note(Texture &tex, const Token &at, const std::string &what) {
         tex.approximations.push_back(p.Loc(at).ToString() + ": " + what);
     }
@@ -338,13 +349,9 @@ struct SceneBuilder {
 
     void TextureContents(Texture &tex, const Token &kw) {
         Token first = p.Peek();
-        if (first.kind == TokKind::Identifier) {
-            Value *v = p.Lookup(first.text);
-            if (v && v->Kind() == VKind::Texture) {
-                p.Next();
-                tex = std::get<Texture>(v->d);
-            } else if (kPatterns.count(first.text) || first.text == "material_map" ||
-                       first.text == "tiles") {
+        if (!CopyTextureIdentifier(tex) && first.kind == TokKind::Identifier) {
+            if (kPatterns.count(first.text) || first.text == "material_map" ||
+                first.text == "tiles") {
                 // texture { checker texture {A} texture {B} } and texture maps: the first
                 // texture stands in.
                 Note(tex, first, "patterned texture '" + first.text + "' (its first texture is used)");
@@ -395,14 +402,7 @@ struct SceneBuilder {
         } else if (kw.IsWord("texture")) {
             TextureContents(tex, kw);
         } else if (kw.IsWord("material")) {
-            Token first = p.Peek();
-            if (first.kind == TokKind::Identifier) {
-                Value *v = p.Lookup(first.text);
-                if (v && v->Kind() == VKind::Texture) {
-                    p.Next();
-                    tex = std::get<Texture>(v->d);
-                }
-            }
+            CopyTextureIdentifier(tex);
             while (true) {
                 Token t = p.Next();
                 if (t.IsPunct("}")) break;

@@ -7,6 +7,8 @@
 // (tests/corpus/corpus_table.sh DIR assembles it), at ZEROSET_CORPUS_SIZE (default 160x120).
 #include <gtest/gtest.h>
 
+#include "tests/povray_available.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -54,7 +56,7 @@ std::string TestName(const std::string &path) {
     return n;
 }
 
-bool HavePovray() { return std::system("command -v povray > /dev/null 2>&1") == 0; }
+using testing_util::HavePovray;
 
 // The corpus rule: a scene that writes an implicit or quadric object itself (comments removed),
 // every scene of objects/quartic, and every scene that includes shapesq.inc's quartics.

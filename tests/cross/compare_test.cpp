@@ -3,6 +3,8 @@
 // or on a silhouette. Skipped when povray is not installed.
 #include <gtest/gtest.h>
 
+#include "tests/povray_available.h"
+
 #include <cstdlib>
 #include <filesystem>
 
@@ -13,7 +15,7 @@
 namespace zs {
 namespace {
 
-bool HavePovray() { return std::system("command -v povray > /dev/null 2>&1") == 0; }
+using testing_util::HavePovray;
 
 // POV-Ray's isosurface reports the largest gradient it met. Above the exported max_gradient it
 // warns that the surface "may contain holes": a real failure of the exporter's bound. Below it,

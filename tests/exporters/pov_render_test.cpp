@@ -2,6 +2,8 @@
 // camera model (as read from POV-Ray 3.7's Parse_Camera and TracePixel::CreateCameraRay), the
 // geometry encodings, and that every object kind parses and renders without warnings.
 #include <gtest/gtest.h>
+
+#include "tests/povray_available.h"
 #include <unistd.h>
 
 #include <cmath>
@@ -21,23 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool HavePovray() {
-    static const bool have = [] {
-        const char *path = std::getenv("PATH");
-        if (!path) return false;
-        std::string p = path;
-        size_t start = 0;
-        while (start <= p.size()) {
-            size_t end = p.find(':', start);
-            if (end == std::string::npos) end = p.size();
-            fs::path cand = fs::path(p.substr(start, end - start)) / "povray";
-            if (access(cand.c_str(), X_OK) == 0) return true;
-            start = end + 1;
-        }
-        return false;
-    }();
-    return have;
-}
+using testing_util::HavePovray;
 
 #define REQUIRE_POVRAY() \
     if (!HavePovray()) GTEST_SKIP() << "povray not on PATH (apt-get install povray)"

@@ -1,6 +1,8 @@
 // Helpers shared by the POV-Ray SDL importer tests (pov_*_test.cpp).
 #pragma once
 
+#include "tests/povray_available.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -69,23 +71,7 @@ struct TempDir {
     }
 };
 
-inline bool HavePovray() {
-    static const bool have = [] {
-        const char *path = std::getenv("PATH");
-        if (!path) return false;
-        std::string p = path;
-        size_t start = 0;
-        while (start <= p.size()) {
-            size_t end = p.find(':', start);
-            if (end == std::string::npos) end = p.size();
-            fs::path cand = fs::path(p.substr(start, end - start)) / "povray";
-            if (access(cand.c_str(), X_OK) == 0) return true;
-            start = end + 1;
-        }
-        return false;
-    }();
-    return have;
-}
+using testing_util::HavePovray;
 
 template <class T>
 const T &ShapeAs(const ObjectDesc &o) {
