@@ -36,6 +36,17 @@ double SrgbToLinear(double c) {
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
+// The component a member name selects (.x .y .z .t .u .v .red .green .blue .filter .transmit),
+// or -1.
+int MemberIndex(std::string_view name) {
+    static const std::pair<const char *, int> kMembers[] = {
+        {"x", 0},   {"y", 1},     {"z", 2},    {"t", 3},      {"u", 0},       {"v", 1},
+        {"red", 0}, {"green", 1}, {"blue", 2}, {"filter", 3}, {"transmit", 4}};
+    for (auto &[member, i] : kMembers)
+        if (name == member) return i;
+    return -1;
+}
+
 Vec3 RotateXYZ(Vec3 p, Vec3 deg) {
     double a = deg.x * kPi / 180, b = deg.y * kPi / 180, c = deg.z * kPi / 180;
     // x, then y, then z (POV-Ray's order); left-handed rotations as POV-Ray computes them.
@@ -167,12 +178,7 @@ class ExprParser {
             p_.Next();
             Token m = p_.ExpectIdentifier("a component name after '.'");
             Num n = AsNum(v, m);
-            static const std::pair<const char *, int> kMembers[] = {
-                {"x", 0}, {"y", 1}, {"z", 2}, {"t", 3}, {"u", 0}, {"v", 1}, {"red", 0},
-                {"green", 1}, {"blue", 2}, {"filter", 3}, {"transmit", 4}};
-            int idx = -1;
-            for (auto &[name, i] : kMembers)
-                if (m.text == name) idx = i;
+            int idx = MemberIndex(m.text);
             if (m.text == "gray" || m.text == "grey") {
                 v = Value{Num::Float(0.297 * n.At(0) + 0.589 * n.At(1) + 0.114 * n.At(2))};
                 continue;
@@ -721,12 +727,7 @@ std::shared_ptr<FunctionDef> Parser::ParseFunctionBody(std::vector<std::string> 
                     if (!Peek().IsPunct(".")) Fail(t, t.text + " is a vector; a function needs a float (use ." "x/.y/.z)");
                     Next();
                     Token m = ExpectIdentifier("a component name");
-                    static const std::pair<const char *, int> kMembers[] = {
-                        {"x", 0}, {"y", 1}, {"z", 2}, {"t", 3}, {"u", 0}, {"v", 1}, {"red", 0},
-                        {"green", 1}, {"blue", 2}, {"filter", 3}, {"transmit", 4}};
-                    int idx = -1;
-                    for (auto &[name, i] : kMembers)
-                        if (m.text == name) idx = i;
+                    int idx = MemberIndex(m.text);
                     if (idx < 0) Fail(m, "unknown component ." + m.text);
                     value = n.At(idx);
                 }
