@@ -1494,8 +1494,15 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
         };
         auto text = TranslateFunction(*isoFn, lookup);
-        if (auto *err = std::get_if<FunctionError>(&text))
-            Fail(err->where.file >= 0 ? err->where : isoFnTok, err->message);
+        if (auto *err = std::get_if<FunctionError>(&text)) {
+            const Token &at = err->where.file >= 0 ? err->where : isoFnTok;
+            if (!opt_.skipUnsupported)
+                Fail(at, err->message + "; --skip-unsupported leaves this isosurface out");
+            // A function zeroset cannot express is unsupported geometry, like a lathe.
+            Warn(at, err->message + ": the isosurface is left out (--skip-unsupported)");
+            result_.skipped.push_back(Loc(start).ToString() + ": isosurface (" + err->message + ")");
+            return nullptr;
+        }
         iso.expression = std::get<std::string>(text);
         auto prog = ParseExpression(iso.expression);
         if (auto *err = std::get_if<ExprError>(&prog))

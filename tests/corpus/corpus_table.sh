@@ -12,11 +12,11 @@ table=$(mktemp)
 trap 'rm -f "$table"' EXIT
 cat "$rows"/*.tsv | sort | awk -F'\t' -v size="$size" '
 {
-    n++; if ($2 == "yes") imp++; if ($3 == "yes") ren++; if ($4 == "pass") ok++;
+    n++; if ($2 ~ /^yes/) imp++; if ($2 == "yes") full++; if ($3 == "yes") ren++; if ($4 == "pass") ok++;
     line[n] = sprintf("| `%s` | %s | %s | %s | %s | %s | %s |", $1, $2, $3, $4, $5, $6, $7)
 }
 END {
-    printf "%d scenes; %d imported, %d rendered, %d pass the geometry compare (at %s, 2 threads).\n\n", n, imp, ren, ok, size
+    printf "%d scenes; %d imported (%d in full, %d with --skip-unsupported leaving out what zeroset does not model), %d rendered, %d pass the geometry compare (at %s, 2 threads).\n\n", n, imp, full, imp - full, ren, ok, size
     print "| scene | imported | rendered | geometry compare | POV-Ray wrong (px) | POV-Ray ÷ zeroset trace time | notes |"
     print "|---|---|---|---|---|---|---|"
     for (i = 1; i <= n; i++) print line[i]

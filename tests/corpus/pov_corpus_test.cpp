@@ -30,7 +30,9 @@ namespace fs = std::filesystem;
 const char *kExamples = "/usr/share/doc/povray/examples";
 
 struct Expected {
-    std::string path, status, note;  // status: pass | error
+    // pass: imports and passes. error: stops at an error containing `note`. skip: stops at that
+    // error, and with --skip-unsupported imports without the objects named and passes.
+    std::string path, status, note;
 };
 
 void PrintTo(const Expected &e, std::ostream *os) { *os << e.path; }
@@ -115,13 +117,28 @@ TEST_P(PovCorpus, ImportsAndCompares) {
     } catch (const SceneError &err) {
         error = err.what();
     }
-    if (imported == "yes") {
+    if (e.status == "skip") {
+        EXPECT_EQ(imported, "no") << e.path << " now imports in full: update expected.txt";
+        EXPECT_NE(error.find(e.note), std::string::npos) << e.path << ": got: " << error;
+        po.skipUnsupported = true;
+        imp = LoadPovScene(path, po);
+        imported = "yes, without " + std::to_string(imp.skipped.size()) + " object(s)";
+        for (const std::string &s : imp.skipped) {
+            reason += (reason.empty() ? "left out: " : "; ") + s;
+            imp.approximations.push_back(s + " left out (--skip-unsupported)");
+        }
+        size_t at;
+        while ((at = reason.find(std::string(kExamples) + "/")) != std::string::npos)
+            reason.erase(at, std::string(kExamples).size() + 1);
+    }
+    const bool isImported = imported.rfind("yes", 0) == 0;
+    if (isImported) {
         // `zeroset import`'s output reads back to the same scene (written twice, same text).
         std::string yaml = WriteNativeScene(imp.scene, {false});
         EXPECT_EQ(WriteNativeScene(ParseNativeScene(yaml, e.path + ".yaml"), {false}), yaml)
             << e.path << ": the native export of the import does not read back the same";
     }
-    if (imported == "yes" && HavePovray()) {
+    if (isImported && HavePovray()) {
         cli::CompareOptions opt;
         opt.width = width;
         opt.height = height;
@@ -148,16 +165,16 @@ TEST_P(PovCorpus, ImportsAndCompares) {
                 ratio = buf;
             }
             if (!failed.empty()) reason = "fails: " + failed;
-            else if (!imp.approximations.empty())
+            else if (!imp.approximations.empty() && reason.empty())
                 reason = "beauty not counted: " + std::to_string(imp.approximations.size()) +
                          " appearance approximation(s)";
         }
-        if (e.status == "pass") {
+        if (e.status == "pass" || e.status == "skip") {
             EXPECT_EQ(out.exitCode, 0) << e.path << ": " << out.message;
             for (const cli::ImageCheck &c : out.checks)
                 EXPECT_TRUE(c.pass) << e.path << " " << c.name << ": " << c.detail;
         }
-    } else if (imported == "yes") {
+    } else if (isImported) {
         reason = "povray is not installed";
     } else {
         // The first line of the message, without the examples' folder or the advice after it.
@@ -169,7 +186,7 @@ TEST_P(PovCorpus, ImportsAndCompares) {
     }
     if (e.status == "pass") {
         EXPECT_EQ(imported, "yes") << e.path << ": " << error;
-    } else {
+    } else if (e.status == "error") {
         EXPECT_EQ(imported, "no") << e.path << " now imports: update tests/corpus/expected.txt";
         EXPECT_NE(error.find(e.note), std::string::npos)
             << e.path << ": expected an error containing \"" << e.note << "\", got: " << error;

@@ -695,3 +695,26 @@ TEST(PovImport, ErrorInMacroInIncludeShowsTheChain) {
 
 }  // namespace
 }  // namespace zs
+
+namespace zs {
+namespace {
+
+TEST(PovImport, InexpressibleIsosurfaceIsUnsupported) {
+    const std::string text = R"(#include "functions.inc"
+sphere { 0, 1 }
+isosurface { function { x*x + y*y + z*z - 1 + f_noise3d(x, y, z) } }
+)";
+    const std::string e = povtest::ErrorOf(text);
+    EXPECT_NE(e.find("test.pov:3:"), std::string::npos) << e;
+    EXPECT_NE(e.find("--skip-unsupported leaves this isosurface out"), std::string::npos) << e;
+    PovImportOptions opt;
+    opt.skipUnsupported = true;
+    PovImportResult r = povtest::Import(text, opt);
+    ASSERT_EQ(r.scene.objects.size(), 1u);
+    ASSERT_EQ(r.skipped.size(), 1u);
+    EXPECT_NE(r.skipped[0].find("test.pov:3:1: isosurface (f_noise3d"), std::string::npos)
+        << r.skipped[0];
+}
+
+}  // namespace
+}  // namespace zs
