@@ -1,0 +1,187 @@
+"""The evaluated depsgraph -> plain records for convert.scene (runs inside Blender).
+
+Only this module touches bpy objects; it copies what the conversion needs into lists and dicts,
+writes each mesh as a binary PLY next to the scene, and collects one warning per object that
+zeroset does not model.
+"""
+
+import array
+import os
+
+from . import convert
+
+# Object types Blender renders that zeroset does not model; each is left out with a warning.
+_UNSUPPORTED = {
+    "CURVE": "curve", "SURFACE": "NURBS surface", "FONT": "text", "CURVES": "hair curves",
+    "POINTCLOUD": "point cloud", "VOLUME": "volume", "GPENCIL": "grease pencil",
+}
+
+
+def matrix_list(m):
+    return [[float(m[i][j]) for j in range(4)] for i in range(4)]
+
+
+def principled(mat):
+    """The Principled BSDF feeding the material's output (else the viewport values), as plain
+    numbers; textures plugged into its inputs are not followed (their default values are used)."""
+    rec = {"base_color": tuple(mat.diffuse_color)[:3], "metallic": mat.metallic,
+           "roughness": mat.roughness}
+    if mat.use_nodes and mat.node_tree:
+        nodes = [n for n in mat.node_tree.nodes if n.type == "BSDF_PRINCIPLED"]
+        out = next((n for n in mat.node_tree.nodes
+                    if n.type == "OUTPUT_MATERIAL" and n.is_active_output), None)
+        if out and out.inputs["Surface"].is_linked:
+            linked = out.inputs["Surface"].links[0].from_node
+            if linked.type == "BSDF_PRINCIPLED":
+                nodes = [linked]
+        if nodes:
+            n = nodes[0]
+            rec = {"base_color": tuple(n.inputs["Base Color"].default_value)[:3],
+                   "metallic": n.inputs["Metallic"].default_value,
+                   "roughness": n.inputs["Roughness"].default_value}
+    return rec
+
+
+def world_color(world):
+    if world is None:
+        return (0.0, 0.0, 0.0)
+    if world.use_nodes and world.node_tree:
+        out = next((n for n in world.node_tree.nodes
+                    if n.type == "OUTPUT_WORLD" and n.is_active_output), None)
+        if out and out.inputs["Surface"].is_linked:
+            bg = out.inputs["Surface"].links[0].from_node
+            if bg.type == "BACKGROUND":
+                c = bg.inputs["Color"].default_value
+                s = bg.inputs["Strength"].default_value
+                return (c[0] * s, c[1] * s, c[2] * s)
+    return tuple(world.color)
+
+
+def write_ply(path, mesh):
+    """Binary little-endian PLY of the mesh's triangles in its object's space, with vertex normals
+    when any face is smooth-shaded (zeroset blends them across each triangle)."""
+    mesh.calc_loop_triangles()
+    nv, nt = len(mesh.vertices), len(mesh.loop_triangles)
+    co = array.array("f", bytes(4 * 3 * nv))
+    mesh.vertices.foreach_get("co", co)
+    smooth = any(p.use_smooth for p in mesh.polygons)
+    if smooth:
+        no = array.array("f", bytes(4 * 3 * nv))
+        mesh.vertices.foreach_get("normal", no)
+        data = array.array("f", bytes(4 * 6 * nv))
+        for k in range(3):
+            data[k::6] = co[k::3]
+            data[3 + k::6] = no[k::3]
+        co = data
+    tri = array.array("i", bytes(4 * 3 * nt))
+    mesh.loop_triangles.foreach_get("vertices", tri)
+    tb = tri.tobytes()
+    faces = bytearray(13 * nt)  # each face: uchar 3, then three int32
+    faces[0::13] = b"\x03" * nt
+    for k in range(12):
+        faces[1 + k::13] = tb[k::12]
+    header = ["ply", "format binary_little_endian 1.0", f"element vertex {nv}",
+              "property float x", "property float y", "property float z"]
+    if smooth:
+        header += ["property float nx", "property float ny", "property float nz"]
+    header += [f"element face {nt}", "property list uchar int vertex_indices", "end_header"]
+    with open(path, "wb") as f:
+        f.write(("\n".join(header) + "\n").encode("ascii"))
+        f.write(co.tobytes())
+        f.write(bytes(faces))
+    return nt
+
+
+def _safe(name):
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
+
+
+def gather(depsgraph, workdir, width, height):
+    """Plain data for convert.scene from the evaluated depsgraph; meshes are written to workdir."""
+    scene = depsgraph.scene
+    data = {"width": width, "height": height, "metaballs": [], "meshes": [], "lights": [],
+            "materials": {}, "warnings": []}
+    warned = set()
+
+    def warn(ob, text):
+        if ob.name not in warned:
+            warned.add(ob.name)
+            data["warnings"].append(f"{ob.type.lower()} '{ob.name}': {text}")
+
+    def material_name(ob):
+        mat = ob.active_material
+        if mat is None:
+            return None
+        if mat.name not in data["materials"]:
+            data["materials"][mat.name] = principled(mat)
+        return mat.name
+
+    mesh_files = {}
+    for inst in depsgraph.object_instances:
+        ob = inst.object
+        kind = ob.type
+        for ps in getattr(ob, "particle_systems", []):
+            if ps.settings.type == "HAIR" and ps.settings.render_type == "PATH":
+                warn(ob, "hair particles are not modelled by zeroset; left out")
+        if kind == "META":
+            if inst.is_instance:
+                warn(ob, "instanced metaballs are not supported; left out")
+                continue
+            mb = ob.data
+            data["metaballs"].append({
+                "name": ob.name, "matrix": matrix_list(ob.matrix_world),
+                "threshold": mb.threshold, "material": material_name(ob),
+                "elements": [{"type": e.type, "co": tuple(e.co), "rotation": tuple(e.rotation),
+                              "radius": e.radius, "stiffness": e.stiffness,
+                              "size_x": e.size_x, "size_y": e.size_y, "size_z": e.size_z,
+                              "use_negative": e.use_negative, "hide": e.hide}
+                             for e in mb.elements]})
+        elif kind == "MESH":
+            if ob.original.type == "META":
+                continue  # Blender's polygonisation of a metaball family: traced exactly instead
+            key = ob.name
+            if key not in mesh_files:
+                mesh = ob.to_mesh()
+                try:
+                    if len(mesh.polygons) == 0:
+                        mesh_files[key] = None
+                    else:
+                        path = os.path.join(workdir, f"mesh-{len(mesh_files)}-{_safe(ob.name)}.ply")
+                        write_ply(path, mesh)
+                        mesh_files[key] = os.path.basename(path)
+                finally:
+                    ob.to_mesh_clear()
+            if mesh_files[key]:
+                data["meshes"].append({"name": ob.name, "file": mesh_files[key],
+                                       "matrix": matrix_list(inst.matrix_world),
+                                       "material": material_name(ob)})
+        elif kind == "LIGHT":
+            lt = ob.data
+            rec = {"name": ob.name, "type": lt.type, "matrix": matrix_list(inst.matrix_world),
+                   "color": tuple(lt.color), "energy": lt.energy,
+                   "shadow_soft_size": getattr(lt, "shadow_soft_size", 0.0)}
+            if lt.type == "SUN":
+                rec["angle"] = lt.angle
+            data["lights"].append(rec)
+        elif kind in _UNSUPPORTED:
+            warn(ob, f"{_UNSUPPORTED[kind]} objects are not modelled by zeroset; left out")
+
+    cam = scene.camera
+    if cam is not None:
+        cam_eval = cam.evaluated_get(depsgraph)
+        c = cam_eval.data
+        data["camera"] = {
+            "type": c.type, "matrix": matrix_list(cam_eval.matrix_world), "lens": c.lens,
+            "sensor_width": c.sensor_width, "sensor_height": c.sensor_height,
+            "sensor_fit": c.sensor_fit, "shift_x": c.shift_x, "shift_y": c.shift_y,
+            "ortho_scale": c.ortho_scale,
+            "pixel_aspect_x": scene.render.pixel_aspect_x,
+            "pixel_aspect_y": scene.render.pixel_aspect_y}
+    data["world"] = world_color(scene.world)
+    return data
+
+
+def native_scene(depsgraph, workdir, width, height):
+    """(native scene dict, warnings) for the depsgraph; raises ValueError with a message for a
+    scene zeroset cannot render at all (no camera, nothing to draw)."""
+    return convert.scene(gather(depsgraph, workdir, width, height))
