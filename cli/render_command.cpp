@@ -1,5 +1,7 @@
 // zeroset render [SCENE] [-o OUT] [--width W --height H --aa N --threads N --solver NAME
-//                 --aov depth,normal,mask --max-depth N --quiet --frames A..B --fps F]
+//                 --aov depth,normal,mask --max-depth N --quiet --frames A..B --fps F
+//                 --transparent --crop X0,Y0,X1,Y1 --progress auto|bar|lines|none
+//                 --exr-layout plain|blender --view-layer NAME]
 #include <unistd.h>
 
 #include <cstdio>
@@ -8,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "core/render/aov.h"
+#include "core/render/blender_exr.h"
 #include "core/render/render.h"
 #include "core/scene/animate.h"
 #include "core/solvers/root_solver.h"
@@ -73,7 +76,10 @@ struct RenderArgs {
     std::string output = "zeroset.png", solver, aovs;
     int width = 0, height = 0, aa = 0, threads = 0, maxDepth = 0, bits = 8;
     double depthMax = 0;
-    bool quiet = false;
+    bool quiet = false, transparent = false;
+    std::string crop;                   // "X0,Y0,X1,Y1"
+    std::string progress = "auto";      // auto: the bar on a terminal unless --quiet
+    std::string exrLayout = "plain", viewLayer = "ViewLayer";
     std::string frames;  // "A..B": render frames A to B at time frame / fps
     double fps = 24;
 };
@@ -176,6 +182,40 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
         }
     }
 
+    std::string ext = std::filesystem::path(a.output).extension().string();
+    bool exr = ext == ".exr" || ext == ".EXR";
+    const bool blender = a.exrLayout == "blender";
+    if (blender && !exr) {
+        std::fprintf(stderr,
+                     "zeroset: error: --exr-layout blender writes an OpenEXR file; the output "
+                     "'%s' must end in .exr\n",
+                     a.output.c_str());
+        return 1;
+    }
+    if (a.transparent && (ext == ".jpg" || ext == ".jpeg" || ext == ".JPG" || ext == ".JPEG")) {
+        std::fprintf(stderr,
+                     "zeroset: error: --transparent needs an output with alpha (.png, .tif or "
+                     ".exr), got '%s'\n",
+                     a.output.c_str());
+        return 1;
+    }
+    std::optional<PixelWindow> crop;
+    if (!a.crop.empty()) {
+        PixelWindow c;
+        char tail = 0;
+        if (std::sscanf(a.crop.c_str(), "%d,%d,%d,%d%c", &c.x0, &c.y0, &c.x1, &c.y1, &tail) != 4) {
+            std::fprintf(stderr,
+                         "zeroset: error: --crop expects X0,Y0,X1,Y1 (four integers), got '%s'\n",
+                         a.crop.c_str());
+            return 1;
+        }
+        if (std::string err = ValidateCrop(c, set.width, set.height); !err.empty()) {
+            std::fprintf(stderr, "zeroset: error: --crop: %s\n", err.c_str());
+            return 1;
+        }
+        crop = c;
+    }
+
     RenderScene rs(scene, set.solver, set.width, set.height);
     RenderOptions opt;
     opt.width = set.width;
@@ -183,17 +223,27 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     opt.antialias = set.antialias;
     opt.maxDepth = set.maxDepth;
     opt.threads = a.threads;
-    opt.progress = !a.quiet;
-    opt.geometry = wantDepth || wantNormal || wantMask;
+    opt.progress = a.progress == "lines" ? ProgressStyle::Lines
+                   : a.progress == "bar" || (a.progress == "auto" && !a.quiet) ? ProgressStyle::Bar
+                                                                               : ProgressStyle::None;
+    opt.geometry = wantDepth || wantNormal || wantMask || blender;
+    opt.transparent = a.transparent;
+    opt.crop = crop;
     RenderResult result = rs.Render(opt);
 
-    std::string ext = std::filesystem::path(a.output).extension().string();
-    bool exr = ext == ".exr" || ext == ".EXR";
-    ImageWriteOptions beautyOpts;  // sRGB PNG/TIFF, linear EXR
-    beautyOpts.bits = a.bits;
-    if (std::string err = WriteImage(a.output, result.beauty, beautyOpts); !err.empty()) {
-        std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
-        return 1;
+    if (blender) {
+        if (std::string err = WriteBlenderExr(a.output, MakeBlenderPasses(result), a.viewLayer);
+            !err.empty()) {
+            std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+            return 1;
+        }
+    } else {
+        ImageWriteOptions beautyOpts;  // sRGB PNG/TIFF, linear EXR
+        beautyOpts.bits = a.bits;
+        if (std::string err = WriteImage(a.output, result.beauty, beautyOpts); !err.empty()) {
+            std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+            return 1;
+        }
     }
     // Geometry outputs: raw values in EXR, the POV-Ray-comparable encoding in 16-bit linear files.
     ImageWriteOptions geomOpts;
@@ -224,6 +274,25 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
     AddSceneInputOptions(cmd, args->in);
     cmd->add_option("-o,--output", args->output,
                     "Output image: .png (8-bit sRGB), .tif, .exr (linear half float)")
+        ->capture_default_str();
+    cmd->add_option("--exr-layout", args->exrLayout,
+                    "plain: OUT.exr holds the beauty image; blender: one multilayer EXR as "
+                    "Blender loads it (<view layer>.Combined.RGBA, .Depth.Z, .Normal.XYZ, float)")
+        ->check(CLI::IsMember({"plain", "blender"}))
+        ->capture_default_str();
+    cmd->add_option("--view-layer", args->viewLayer,
+                    "The view layer name in a --exr-layout blender file")
+        ->capture_default_str();
+    cmd->add_flag("--transparent", args->transparent,
+                  "Transparent film: the background contributes nothing and alpha is the covered "
+                  "fraction (PNG/TIFF: straight alpha; EXR: premultiplied)");
+    cmd->add_option("--crop", args->crop,
+                    "Render only the window X0,Y0,X1,Y1 of the full image (pixels, y down from the "
+                    "top, X1 and Y1 exclusive); the output has the window's size");
+    cmd->add_option("--progress", args->progress,
+                    "auto: a bar on a terminal unless --quiet; bar; lines: 'progress DONE TOTAL' "
+                    "(tiles) on stderr, one flushed line per tile, even with --quiet; none")
+        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
         ->capture_default_str();
     cmd->add_option("--width", args->width, "Image width (default: the scene's, else 320)");
     cmd->add_option("--height", args->height, "Image height (default: the scene's, else 240)");

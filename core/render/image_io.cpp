@@ -23,34 +23,21 @@ std::string Lower(std::string s) {
     return s;
 }
 
-}  // namespace
-
-std::string WriteImage(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
+// Opens a temporary file beside `path`, writes `data` (FLOAT, interleaved as `spec` says), closes
+// and renames it to `path`; on any failure the temporary file is removed.
+std::string WriteAtomically(const std::string &path, const OIIO::ImageSpec &spec,
+                            const std::vector<float> &data) {
     namespace fs = std::filesystem;
-    std::string ext = Lower(fs::path(path).extension().string());
-    bool isFloat = ext == ".exr";
-    if (!isFloat && ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".jpg" &&
-        ext != ".jpeg")
-        return "unsupported image extension '" + ext + "' (expected .png, .exr, .tif or .jpg)";
-
-    OIIO::TypeDesc type = isFloat ? OIIO::TypeDesc::HALF
-                                  : (opts.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
-    std::vector<float> data = image.pixels;
-    if (!isFloat) {
-        for (float &v : data) v = opts.srgb ? LinearToSrgb(v) : std::clamp(v, 0.f, 1.f);
-        spec.attribute("oiio:ColorSpace", opts.srgb ? "sRGB" : "linear");
-    } else {
-        spec.attribute("oiio:ColorSpace", "linear");
-    }
-
     // Same folder, so the rename is atomic; the extension is kept so OIIO picks the format.
     fs::path target(path);
-    fs::path tmp = target.parent_path() / (".zeroset-tmp-" + target.stem().string() + ext);
+    fs::path tmp = target.parent_path() /
+                   (".zeroset-tmp-" + target.stem().string() + target.extension().string());
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) return "cannot create an image writer for '" + path + "': " + OIIO::geterror();
     if (!out->open(tmp.string(), spec)) {
         std::string err = out->geterror();
+        std::error_code ec;
+        fs::remove(tmp, ec);
         return "cannot open '" + path + "' for writing: " + err;
     }
     bool ok = out->write_image(OIIO::TypeDesc::FLOAT, data.data());
@@ -68,6 +55,69 @@ std::string WriteImage(const std::string &path, const Image &image, const ImageW
         return "cannot rename the finished image to '" + path + "': " + ec.message();
     }
     return "";
+}
+
+}  // namespace
+
+std::string WriteImage(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
+    namespace fs = std::filesystem;
+    std::string ext = Lower(fs::path(path).extension().string());
+    bool isFloat = ext == ".exr";
+    bool isJpeg = ext == ".jpg" || ext == ".jpeg";
+    if (!isFloat && !isJpeg && ext != ".png" && ext != ".tif" && ext != ".tiff")
+        return "unsupported image extension '" + ext + "' (expected .png, .exr, .tif or .jpg)";
+    const bool alpha = image.channels == 4;
+    if (alpha && isJpeg)
+        return "'" + path + "': JPEG has no alpha channel (use .png, .tif or .exr)";
+
+    OIIO::TypeDesc type = isFloat ? OIIO::TypeDesc::HALF
+                                  : (opts.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
+    std::vector<float> data = image.pixels;
+    if (!isFloat) {
+        const int c = image.channels;
+        for (size_t i = 0; i < data.size(); i += c) {
+            // Straight alpha: un-premultiply in linear light, before the transfer function.
+            float a = alpha ? std::clamp(data[i + 3], 0.f, 1.f) : 1.f;
+            for (int k = 0; k < (alpha ? 3 : c); ++k) {
+                float v = a > 0 ? data[i + k] / a : 0.f;
+                data[i + k] = opts.srgb ? LinearToSrgb(v) : std::clamp(v, 0.f, 1.f);
+            }
+            if (alpha) data[i + 3] = a;
+        }
+        spec.attribute("oiio:ColorSpace", opts.srgb ? "sRGB" : "linear");
+        // The data is already straight: OIIO must not un-premultiply it again.
+        if (alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
+    } else {
+        spec.attribute("oiio:ColorSpace", "linear");
+    }
+    return WriteAtomically(path, spec, data);
+}
+
+std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChannel> &channels) {
+    namespace fs = std::filesystem;
+    if (Lower(fs::path(path).extension().string()) != ".exr")
+        return "a layered image must be written as .exr, got '" + path + "'";
+    if (channels.empty() || !channels[0].image) return "no channels to write to '" + path + "'";
+    const int w = channels[0].image->width, h = channels[0].image->height;
+    const int nc = int(channels.size());
+    OIIO::ImageSpec spec(w, h, nc, OIIO::TypeDesc::FLOAT);
+    spec.channelnames.clear();
+    spec.alpha_channel = spec.z_channel = -1;  // the names say what each channel is
+    for (const ExrChannel &c : channels) {
+        if (!c.image || c.image->width != w || c.image->height != h || c.channel < 0 ||
+            c.channel >= c.image->channels)
+            return "channel '" + c.name + "' does not match the image written to '" + path + "'";
+        spec.channelnames.push_back(c.name);
+    }
+    spec.attribute("oiio:ColorSpace", "linear");
+    std::vector<float> data(size_t(w) * h * nc);
+    for (int i = 0; i < nc; ++i) {
+        const Image &img = *channels[i].image;
+        for (size_t p = 0; p < size_t(w) * h; ++p)
+            data[p * nc + i] = img.pixels[p * img.channels + channels[i].channel];
+    }
+    return WriteAtomically(path, spec, data);
 }
 
 bool ReadImage(const std::string &path, Image *image, std::string *error, bool linearize) {

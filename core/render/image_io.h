@@ -24,7 +24,21 @@ struct ImageWriteOptions {
 
 // Writes by extension (.png, .exr, .tif/.tiff, .jpg), to a temporary name renamed when complete, so
 // a failure leaves no partial file. Returns an empty string on success, else the error.
+// A 4-channel image is premultiplied RGBA (the renderer's transparent film). EXR stores it as is,
+// premultiplied as EXR expects; PNG and TIFF get straight (unassociated) alpha, the colour divided by
+// alpha in linear light before the sRGB encoding, as PNG requires; JPEG, having no alpha, refuses it.
 std::string WriteImage(const std::string &path, const Image &image, const ImageWriteOptions &opts);
+
+// One channel of a layered EXR: its full name ("ViewLayer.Combined.R") and the image channel that
+// holds its values.
+struct ExrChannel {
+    std::string name;
+    const Image *image = nullptr;
+    int channel = 0;
+};
+// Writes one scanline OpenEXR file with 32-bit float channels named exactly as given (OpenEXR
+// groups names with dots into layers), all images the same size, atomically like WriteImage.
+std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChannel> &channels);
 // Reads any format OIIO knows as linear floats (8/16-bit PNG is read as stored, not linearised,
 // unless `linearize`). Returns false and sets *error on failure.
 bool ReadImage(const std::string &path, Image *image, std::string *error, bool linearize = false);

@@ -23,15 +23,31 @@ Point3 OffsetOrigin(const SurfaceInteraction &si, const Vec3 &towards) {
     return si.p + n * (2 * si.pError);
 }
 
-class ProgressBar {
+// Bar: redrawn when the percentage changes, only on a terminal. Lines: "progress DONE TOTAL" for
+// every finished tile, counted under the lock so the numbers a parent reads never go backwards.
+class Progress {
   public:
-    ProgressBar(bool enabled, int total) : enabled_(enabled && isatty(2)), total_(total) {}
-    void Update(int done) {
-        if (!enabled_) return;
-        int percent = total_ ? done * 100 / total_ : 100;
+    Progress(ProgressStyle style, int total)
+        : style_(style == ProgressStyle::Bar && !isatty(2) ? ProgressStyle::None : style),
+          total_(total) {
+        if (style_ == ProgressStyle::Lines) Print(0);
+    }
+    void TileDone() {
+        if (style_ == ProgressStyle::None) return;
         std::lock_guard<std::mutex> lock(mutex_);
-        if (percent == last_) return;
-        last_ = percent;
+        Print(++done_);
+    }
+
+  private:
+    void Print(int done) {
+        if (style_ == ProgressStyle::Lines) {
+            std::fprintf(stderr, "progress %d %d\n", done, total_);
+            std::fflush(stderr);
+            return;
+        }
+        int percent = total_ ? done * 100 / total_ : 100;
+        if (percent == lastPercent_) return;
+        lastPercent_ = percent;
         int bars = percent / 2;
         std::fprintf(stderr, "\rrendering [%-50.*s] %3d%%", bars,
                      "##################################################", percent);
@@ -39,13 +55,31 @@ class ProgressBar {
         std::fflush(stderr);
     }
 
-  private:
-    bool enabled_;
-    int total_, last_ = -1;
+    ProgressStyle style_;
+    int total_, done_ = 0, lastPercent_ = -1;
     std::mutex mutex_;
 };
 
 }  // namespace
+
+std::string ValidateCrop(const PixelWindow &c, int width, int height) {
+    char buf[200];
+    if (c.x0 < 0 || c.y0 < 0 || c.x1 > width || c.y1 > height) {
+        std::snprintf(buf, sizeof(buf),
+                      "crop window %d,%d,%d,%d is not inside the %dx%d image (expected 0 <= X0 < "
+                      "X1 <= %d, 0 <= Y0 < Y1 <= %d)",
+                      c.x0, c.y0, c.x1, c.y1, width, height, width, height);
+        return buf;
+    }
+    if (c.x1 <= c.x0 || c.y1 <= c.y0) {
+        std::snprintf(buf, sizeof(buf),
+                      "crop window %d,%d,%d,%d is empty (expected X0 < X1 and Y0 < Y1; X1, Y1 "
+                      "exclusive)",
+                      c.x0, c.y0, c.x1, c.y1);
+        return buf;
+    }
+    return "";
+}
 
 RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, int width,
                          int height)
@@ -150,10 +184,13 @@ RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
 RenderResult RenderScene::Render(const RenderOptions &opt) const {
     auto start = std::chrono::steady_clock::now();
     RenderResult result;
-    const int w = opt.width, h = opt.height;
-    result.beauty = Image(w, h, 3);
+    // The camera always sees the full image; a crop only picks which of its pixels are traced.
+    const PixelWindow win = opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height});
+    const int w = win.Width(), h = win.Height();
+    result.beauty = Image(w, h, opt.transparent ? 4 : 3);
     if (opt.geometry) {
         result.depth = Image(w, h, 1);
+        result.cameraDepth = Image(w, h, 1);
         result.normal = Image(w, h, 3);
         result.mask = Image(w, h, 1);
     }
@@ -163,47 +200,57 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
     threads = std::max(1, std::min(threads, tileCount));
     result.threads = threads;
     const int n = std::max(1, opt.antialias);
+    const RGB background = opt.transparent ? RGB() : background_;
+    // Planar depth: for a perspective ray from the location, and for an orthographic ray from the
+    // image plane along the forward axis, it is the hit's offset from the origin along that axis.
+    const Vec3 forward = Normalize(camera_.Direction());
 
-    std::atomic<int> nextTile{0}, doneTiles{0};
+    std::atomic<int> nextTile{0};
     std::mutex statsMutex;
-    ProgressBar progress(opt.progress, tileCount);
+    Progress progress(opt.progress, tileCount);
 
     auto worker = [&]() {
         Stats &stats = ThreadStats();
         Stats before = stats;  // this thread may have rendered before; report only this render
         TraceContext ctx{stats, std::max(1, opt.maxDepth)};
         for (int tile; (tile = nextTile.fetch_add(1)) < tileCount;) {
+            // (x, y): the pixel in the output image; (px, py): the same pixel in the full image.
             int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
             for (int y = y0; y < std::min(y0 + kTileSize, h); ++y)
                 for (int x = x0; x < std::min(x0 + kTileSize, w); ++x) {
+                    const int px = win.x0 + x, py = win.y0 + y;
                     RGB sum;
-                    double depthSum = 0, covered = 0;
+                    double depthSum = 0, cameraDepthSum = 0, covered = 0;
                     Vec3 normalSum;
                     for (int sy = 0; sy < n; ++sy)
                         for (int sx = 0; sx < n; ++sx) {
-                            Ray ray = camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n);
+                            Ray ray =
+                                camera_.GenerateRay(px + (sx + 0.5) / n, py + (sy + 0.5) / n);
                             ++stats.cameraRays;
                             std::optional<SurfaceInteraction> si = Trace(ray, stats);
                             if (!si) {
-                                sum += background_;
+                                sum += background;
                                 continue;
                             }
                             sum += Shade(ray, *si, 1, ctx);
+                            covered += 1;
                             if (opt.geometry) {
-                                covered += 1;
                                 depthSum += Distance(si->p, camera_.Location());
+                                cameraDepthSum += Dot(si->p - ray.o, forward);
                                 normalSum += FaceForward(si->n, -ray.d);
                             }
                         }
                     double inv = 1.0 / (n * n);
-                    float *px = result.beauty.At(x, y);
-                    px[0] = float(sum.r * inv);
-                    px[1] = float(sum.g * inv);
-                    px[2] = float(sum.b * inv);
+                    float *pix = result.beauty.At(x, y);
+                    pix[0] = float(sum.r * inv);
+                    pix[1] = float(sum.g * inv);
+                    pix[2] = float(sum.b * inv);
+                    if (opt.transparent) pix[3] = float(covered * inv);
                     if (opt.geometry) {
                         result.mask.At(x, y)[0] = float(covered * inv);
                         if (covered > 0) {
                             result.depth.At(x, y)[0] = float(depthSum / covered);
+                            result.cameraDepth.At(x, y)[0] = float(cameraDepthSum / covered);
                             Vec3 nn = LengthSquared(normalSum) > 0 ? Normalize(normalSum) : Vec3{};
                             float *np = result.normal.At(x, y);
                             np[0] = float(nn.x);
@@ -212,7 +259,7 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                         }
                     }
                 }
-            progress.Update(doneTiles.fetch_add(1) + 1);
+            progress.TileDone();
         }
         std::lock_guard<std::mutex> lock(statsMutex);
         result.stats.Merge(stats - before);

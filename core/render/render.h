@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,20 +17,45 @@
 
 namespace zs {
 
+// How a render reports progress on stderr.
+enum class ProgressStyle {
+    None,
+    Bar,    // a bar redrawn in place, only when stderr is a terminal
+    Lines,  // "progress DONE TOTAL" (tiles), one flushed line per finished tile, for a parent process
+};
+
+// A window of the full image in pixels: x0 <= x < x1, y0 <= y < y1, y down from the top.
+struct PixelWindow {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    int Width() const { return x1 - x0; }
+    int Height() const { return y1 - y0; }
+};
+
 struct RenderOptions {
-    int width = 320, height = 240;
+    int width = 320, height = 240;  // the full image, as the camera sees it
     int antialias = 1;        // n: an n x n grid of samples per pixel
     int maxDepth = 5;         // reflection depth limit (POV-Ray's max_trace_level)
     int threads = 0;          // 0: all cores
-    bool progress = false;    // a progress bar on stderr
-    bool geometry = false;    // also fill depth, normal and mask
+    ProgressStyle progress = ProgressStyle::None;
+    bool geometry = false;    // also fill depth, cameraDepth, normal and mask
+    // The background contributes RGB 0 and alpha 0: the beauty image is premultiplied RGBA with
+    // alpha = covered fraction (a transparent film).
+    bool transparent = false;
+    // Render only this window (inside the full image, non-empty); the result has the window's size
+    // and its pixels equal the full render's. Check it with ValidateCrop first.
+    std::optional<PixelWindow> crop;
 };
 
-// Geometry outputs. depth: distance from the camera location to the first hit (0 where nothing is
-// hit), normal: unit normal facing the camera (0 where nothing is hit), mask: covered fraction.
+// An empty string if `crop` is a non-empty window inside a width x height image, else why not.
+std::string ValidateCrop(const PixelWindow &crop, int width, int height);
+
+// Geometry outputs, averaged over the samples that hit (0 where nothing is hit):
+// depth: distance from the camera location to the hit; cameraDepth: planar depth, the distance
+// along the camera's unit forward axis from the location (perspective) or from the image plane
+// (orthographic, i.e. along the ray); normal: unit normal facing the camera; mask: covered fraction.
 struct RenderResult {
-    Image beauty;             // linear RGB
-    Image depth, normal, mask;
+    Image beauty;             // linear RGB, or premultiplied RGBA with options.transparent
+    Image depth, cameraDepth, normal, mask;
     Stats stats;
     double seconds = 0;
     int threads = 1;

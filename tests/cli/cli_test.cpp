@@ -107,6 +107,30 @@ TEST(Cli, UnknownSolverIsRefused) {
 
 namespace {
 
+// The Blender add-on's call: one multilayer EXR, and a clear refusal of a non-EXR output.
+TEST(Cli, BlenderExrLayout) {
+    fs::path d = TempDir("blender-exr");
+    WriteFile(d / "s.yaml",
+              "zeroset: 1\ncamera: {location: [0, 0, -4], look_at: [0, 0, 0]}\n"
+              "lights: [{position: [5, 5, -5]}]\nobjects:\n  - sphere: {radius: 1}\n");
+    std::string base = "render " + (d / "s.yaml").string() + " --width 16 --height 12 -q ";
+    RunResult r = RunZeroset(base + "-o " + (d / "out.exr").string() +
+                             " --exr-layout blender --view-layer VL --transparent");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(d / "out.exr"));
+    std::ifstream f(d / "out.exr", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    for (const char *name : {"VL.Combined.A", "VL.Depth.Z", "VL.Normal.X"})
+        EXPECT_NE(bytes.find(name), std::string::npos) << name;
+
+    r = RunZeroset(base + "-o " + (d / "out.png").string() + " --exr-layout blender");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find(".exr"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out.png"));
+    r = RunZeroset(base + "-o " + (d / "out2.exr").string() + " --exr-layout nuke");
+    EXPECT_NE(r.status, 0) << r.output;
+}
+
 TEST(Cli, ExportWritesAPovFile) {
     fs::path d = TempDir("export");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - torus: {major: 1, minor: 0.25}\n");
