@@ -45,10 +45,14 @@ add_library(zeroset_exporters STATIC)
 target_link_libraries(zeroset_exporters PUBLIC zeroset_core)
 add_subdirectory(exporters)
 
+# Engines above the core: compare/arbitration, plots (validate/).
+add_library(zeroset_validate STATIC)
+target_link_libraries(zeroset_validate PUBLIC zeroset_core zeroset_image)
+add_subdirectory(validate)
 
 add_library(zeroset_cli STATIC)
 target_link_libraries(zeroset_cli PUBLIC zeroset_importers zeroset_exporters zeroset_image
-                      CLI11::CLI11)
+                      zeroset_validate CLI11::CLI11)
 add_executable(zeroset)
 target_link_libraries(zeroset PRIVATE zeroset_cli)
 add_subdirectory(cli)

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "validate/svg_plot.h"
+
 namespace zs::bench {
 
 // One polynomial: coef[i] multiplies t^i; roots are wanted in [tMin, tMax].
@@ -59,21 +61,11 @@ std::string SolverTableMarkdown(const std::vector<SolverRow> &rows,
 std::string SolverCsv(const std::vector<SolverRow> &rows);
 std::string SolverSvg(const std::vector<SolverRow> &rows);
 
-// A log-log scatter plot written by hand: one colour per series, a label per point.
-struct PlotPoint {
-    double x, y;
-    std::string label;
-};
-struct PlotSeries {
-    std::string name;
-    std::vector<PlotPoint> points;
-};
-struct PlotPanel {
-    std::string title, xLabel, yLabel;
-    double yFloor = 1e-17;  // values below (zero errors) are drawn on the floor
-    std::vector<PlotSeries> series;
-};
-std::string LogLogSvg(const std::vector<PlotPanel> &panels);
+// The log-log plot (validate/svg_plot.h).
+using zs::LogLogSvg;
+using zs::PlotPanel;
+using zs::PlotPoint;
+using zs::PlotSeries;
 
 // Render bench.
 struct RenderBenchOptions {

@@ -11,9 +11,9 @@
 
 #include "core/render/aov.h"
 #include "core/render/render.h"
-#include "core/solvers/root_solver.h"
 #include "exporters/pov/pov_exporter.h"
 #include "exporters/pov/pov_runner.h"
+#include "validate/retrace.h"
 
 namespace zs::cli {
 
@@ -36,43 +36,6 @@ Image SrgbEncoded(const Image &img) {
     Image out = img;
     for (float &v : out.pixels) v = SrgbEncode(v);
     return out;
-}
-
-std::string ReferenceSolverName() {
-    for (const char *name : {"reference", "sturm"})
-        if (FindRootSolver(name)) return name;
-    return "auto";
-}
-
-// The reference re-trace of one pixel: its centre ray, and four rays a thousandth of a pixel away,
-// which tell whether the pixel sits on a silhouette within tolerance.
-struct Verdict {
-    bool hit = false;
-    bool onSilhouette = false;
-    double depth = 0;
-    Vec3 normal;
-};
-
-Verdict Retrace(const RenderScene &ref, int x, int y) {
-    const Camera &cam = ref.GetCamera();
-    Verdict v;
-    Ray r = cam.GenerateRay(x + 0.5, y + 0.5);
-    if (auto si = ref.FirstHit(r)) {
-        v.hit = true;
-        v.depth = Distance(si->p, cam.Location());
-        v.normal = FaceForward(si->n, -r.d);
-    }
-    const double e = 1e-3;
-    const double offsets[4][2] = {{e, 0}, {-e, 0}, {0, e}, {0, -e}};
-    for (const auto &o : offsets) {
-        auto si = ref.FirstHit(cam.GenerateRay(x + 0.5 + o[0], y + 0.5 + o[1]));
-        if (si.has_value() != v.hit) v.onSilhouette = true;
-        // A jump in depth within a thousandth of a pixel is an occluding edge.
-        if (si && v.hit &&
-            std::abs(Distance(si->p, cam.Location()) - v.depth) > 1e-3 * v.depth)
-            v.onSilhouette = true;
-    }
-    return v;
 }
 
 double AngleDegrees(const Vec3 &a, const Vec3 &b) {
