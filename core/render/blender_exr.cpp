@@ -1,5 +1,7 @@
 #include "core/render/blender_exr.h"
 
+#include <algorithm>
+
 #include "core/render/image_io.h"
 
 namespace zs {
@@ -44,6 +46,47 @@ std::string WriteBlenderExr(const std::string &path, const BlenderPasses &p,
                                   {pre + "Normal.X", &p.normal, 0},
                                   {pre + "Normal.Y", &p.normal, 1},
                                   {pre + "Normal.Z", &p.normal, 2}});
+}
+
+std::string ReadBlenderExr(const std::string &path, BlenderPasses *passes,
+                           const std::string &viewLayer) {
+    Image all;
+    std::vector<std::string> names;
+    std::string err;
+    if (!ReadImageChannels(path, &all, &names, &err)) return "cannot read '" + path + "': " + err;
+    std::string layer = viewLayer;
+    if (layer.empty()) {
+        const std::string alpha = ".Combined.A";
+        for (const std::string &n : names)
+            if (n.size() > alpha.size() && n.compare(n.size() - alpha.size(), alpha.size(), alpha) == 0) {
+                layer = n.substr(0, n.size() - alpha.size());
+                break;
+            }
+        if (layer.empty()) return "'" + path + "' has no <layer>.Combined.A channel";
+    }
+    auto index = [&](const std::string &pass) {
+        auto it = std::find(names.begin(), names.end(), layer + "." + pass);
+        return it == names.end() ? -1 : int(it - names.begin());
+    };
+    // Copies the named channels into one image; false if any is missing.
+    auto take = [&](std::initializer_list<const char *> channels, Image *out) {
+        std::vector<int> idx;
+        for (const char *c : channels) {
+            idx.push_back(index(c));
+            if (idx.back() < 0) return false;
+        }
+        *out = Image(all.width, all.height, int(idx.size()));
+        for (size_t p = 0; p < size_t(all.width) * all.height; ++p)
+            for (size_t k = 0; k < idx.size(); ++k)
+                out->pixels[p * idx.size() + k] = all.pixels[p * all.channels + idx[k]];
+        return true;
+    };
+    if (!take({"Combined.R", "Combined.G", "Combined.B", "Combined.A"}, &passes->combined))
+        return "'" + path + "' lacks the Combined RGBA channels of layer '" + layer + "'";
+    if (!take({"Depth.Z"}, &passes->depth))
+        return "'" + path + "' lacks the Depth.Z channel of layer '" + layer + "'";
+    if (!take({"Normal.X", "Normal.Y", "Normal.Z"}, &passes->normal)) passes->normal = Image();
+    return "";
 }
 
 }  // namespace zs

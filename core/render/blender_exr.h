@@ -33,4 +33,11 @@ BlenderPasses MakeBlenderPasses(const RenderResult &result);
 std::string WriteBlenderExr(const std::string &path, const BlenderPasses &passes,
                             const std::string &viewLayer = "ViewLayer");
 
+// Reads a multilayer EXR written by Blender (or by WriteBlenderExr): the Combined, Depth and, when
+// present, Normal passes of `viewLayer`, or of the first layer that has a Combined.A channel when
+// `viewLayer` is empty. A missing Normal pass (Workbench writes none) leaves `normal` empty (0x0);
+// a missing Combined RGBA or Depth.Z is an error. Returns an empty string or the error.
+std::string ReadBlenderExr(const std::string &path, BlenderPasses *passes,
+                           const std::string &viewLayer = "");
+
 }  // namespace zs

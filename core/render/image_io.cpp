@@ -136,4 +136,18 @@ bool ReadImage(const std::string &path, Image *image, std::string *error, bool l
     return true;
 }
 
+bool ReadImageChannels(const std::string &path, Image *image, std::vector<std::string> *names,
+                       std::string *error) {
+    OIIO::ImageBuf buf(path);
+    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+        *error = buf.geterror();
+        return false;
+    }
+    const OIIO::ImageSpec &spec = buf.spec();
+    *image = Image(spec.width, spec.height, spec.nchannels);
+    buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image->pixels.data());
+    *names = spec.channelnames;
+    return true;
+}
+
 }  // namespace zs

@@ -42,5 +42,9 @@ std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChanne
 // Reads any format OIIO knows as linear floats (8/16-bit PNG is read as stored, not linearised,
 // unless `linearize`). Returns false and sets *error on failure.
 bool ReadImage(const std::string &path, Image *image, std::string *error, bool linearize = false);
+// Reads every channel as float, as stored (no colour conversion), with the channels' names in file
+// order (e.g. a multilayer EXR's "ViewLayer.Depth.Z"). Returns false and sets *error on failure.
+bool ReadImageChannels(const std::string &path, Image *image, std::vector<std::string> *names,
+                       std::string *error);
 
 }  // namespace zs
