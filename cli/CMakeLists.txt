@@ -10,6 +10,7 @@ target_sources(zeroset_cli PRIVATE
     bench_render.cpp
     bench_solvers.cpp
     compare.cpp
+    compare_blender_command.cpp
     export_compare_commands.cpp
     import_command.cpp
     render_command.cpp
