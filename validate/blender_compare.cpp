@@ -182,31 +182,50 @@ BlenderComparison CompareWithBlender(const SceneDesc &scene, const BlenderPasses
     c.meanEdgeDistance = finite ? edgeSum / finite : 0;
     c.meanTolerance = c.disagree ? tolSum / c.disagree : 0;
 
-    // Depth where both cover.
+    // Depth where both cover. The distance from Blender's surface point to the exact surface is
+    // bounded above by the length of any segment joining them: along the camera ray (the depth
+    // difference) and along the exact normal either way, traced with zeroset's own solver (fast;
+    // the reference is kept for verdicts). Where the surfaces are locally parallel the normal
+    // segment is the distance itself; the depth difference alone grows without bound at grazing
+    // views and, projected on the normal, still overstates near silhouettes.
+    RenderScene fast(scene, scene.settings.solver, w, h);
+    const Vec3 forward = Normalize(cam.Direction());
+    std::vector<int> both;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (Covered(exact, x, y) && Covered(other, x, y)) both.push_back(y * w + x);
+    std::vector<double> surfaceDistance(both.size());
+    ParallelFor(int(both.size()), opt.threads, [&](int i) {
+        const int x = both[i] % w, y = both[i] / w;
+        const double de = exact.depth.At(x, y)[0], dob = other.depth.At(x, y)[0];
+        Ray r = cam.GenerateRay(x + 0.5, y + 0.5);
+        double bound = std::abs(de - dob) / Dot(r.d, forward);
+        Vec3 n;
+        if (exactNormals) n = FromBlenderAxes(exact.normal.At(x, y));
+        if (!(Length(n) > 0))
+            if (auto si = fast.FirstHit(r)) n = si->n;
+        if (Length(n) > 0) {
+            const Point3 pb = PointAtDepth(cam, x + 0.5, y + 0.5, dob);
+            const Vec3 u = Normalize(n);
+            for (const Vec3 &dir : {u, -u})
+                if (auto si = fast.FirstHit(Ray{pb, dir}))
+                    bound = std::min(bound, Distance(si->p, pb));
+        }
+        surfaceDistance[i] = bound;
+    });
     double depthSum = 0, surfaceSum = 0;
     std::vector<int> overTolerance;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (!Covered(exact, x, y) || !Covered(other, x, y)) continue;
-            const double de = exact.depth.At(x, y)[0], dob = other.depth.At(x, y)[0];
-            const double diff = std::abs(de - dob);
-            Ray r = cam.GenerateRay(x + 0.5, y + 0.5);
-            // Along the ray the depth difference is diff / cos(ray, forward); projected on the
-            // normal, the distance between the surfaces.
-            double cosNormal = 1;
-            if (exactNormals) {
-                Vec3 n = FromBlenderAxes(exact.normal.At(x, y));
-                if (Length(n) > 0) cosNormal = std::abs(Dot(Normalize(n), r.d));
-            }
-            const double along = diff / Dot(r.d, Normalize(cam.Direction()));
-            const double surface = along * cosNormal;
-            ++c.depthCompared;
-            depthSum += diff;
-            surfaceSum += surface;
-            if (diff > c.depthMax) c.depthMax = diff, c.depthMaxX = x, c.depthMaxY = y;
-            c.surfaceMax = std::max(c.surfaceMax, surface);
-            if (!(opt.cellSize > 0) || surface > opt.cellSize) overTolerance.push_back(y * w + x);
-        }
+    for (size_t i = 0; i < both.size(); ++i) {
+        const int x = both[i] % w, y = both[i] / w;
+        const double diff = std::abs(exact.depth.At(x, y)[0] - other.depth.At(x, y)[0]);
+        const double surface = surfaceDistance[i];
+        ++c.depthCompared;
+        depthSum += diff;
+        surfaceSum += surface;
+        if (diff > c.depthMax) c.depthMax = diff, c.depthMaxX = x, c.depthMaxY = y;
+        c.surfaceMax = std::max(c.surfaceMax, surface);
+        if (!(opt.cellSize > 0) || surface > opt.cellSize) overTolerance.push_back(both[i]);
+    }
     c.depthMean = c.depthCompared ? depthSum / c.depthCompared : 0;
     c.surfaceMean = c.depthCompared ? surfaceSum / c.depthCompared : 0;
     std::vector<Support> depthVerdicts(overTolerance.size());
@@ -321,30 +340,42 @@ std::string PolygonisationMarkdown(const std::vector<PolygonisationRow> &rows) {
 }
 
 std::string PolygonisationSvg(const std::vector<PolygonisationRow> &rows) {
-    PlotPanel surface{"Blender's surface against the exact one",
-                      "render_resolution (polygonisation cell size)",
-                      "distance between surfaces / metaball size", 1e-6, {}, true};
-    PlotPanel coverage{"silhouette: coverage disagreement",
+    PlotPanel depth{"where both cover: error / metaball size",
+                    "render_resolution (polygonisation cell size)",
+                    "error relative to the metaball's size", 1e-6, {}, true};
+    PlotPanel coverage{"silhouette: pixels covered differently",
                        "render_resolution (polygonisation cell size)",
-                       "pixels covered differently, % of the image", 1e-3, {}, true};
-    auto series = [](PlotPanel &p, const std::string &name) -> PlotSeries & {
+                       "% of the image", 1e-3, {}, true};
+    auto series = [](PlotPanel &p, const std::string &name, bool dashed) -> PlotSeries & {
         for (PlotSeries &s : p.series)
             if (s.name == name) return s;
-        p.series.push_back({name, {}});
+        p.series.push_back({name, {}, dashed});
         return p.series.back();
     };
+    std::vector<double> cells;
+    double size = 0;
     for (const PolygonisationRow &r : rows) {
         const BlenderComparison &c = r.result;
         if (!c.error.empty() || !(c.size > 0)) continue;
+        // Workbench and Cycles render the same mesh: the second renderer's curves are dashed, so
+        // both stay visible where they coincide.
+        const bool dashed = !rows.empty() && r.renderer != rows[0].renderer;
         const std::string label = Num("%g", c.cellSize);
-        series(surface, r.renderer + " mean").points.push_back(
-            {c.cellSize, c.surfaceMean / c.size, label});
-        series(surface, r.renderer + " max").points.push_back(
-            {c.cellSize, c.surfaceMax / c.size, label});
-        series(coverage, r.renderer).points.push_back(
-            {c.cellSize, 100.0 * c.disagree / (c.width * c.height), label});
+        series(depth, r.renderer + " mean depth error", dashed)
+            .points.push_back({c.cellSize, c.depthMean / c.size, label});
+        series(depth, r.renderer + " max surface distance", dashed)
+            .points.push_back({c.cellSize, c.surfaceMax / c.size, label});
+        series(coverage, r.renderer + " coverage", dashed)
+            .points.push_back({c.cellSize, 100.0 * c.disagree / (c.width * c.height), label});
+        if (std::find(cells.begin(), cells.end(), c.cellSize) == cells.end())
+            cells.push_back(c.cellSize);
+        size = c.size;
     }
-    return LogLogSvg({surface, coverage});
+    // The tolerance: one polygonisation cell.
+    PlotSeries &cell = series(depth, "one cell (render_resolution)", false);
+    std::sort(cells.begin(), cells.end());
+    for (double v : cells) cell.points.push_back({v, v / size, ""});
+    return LogLogSvg({depth, coverage});
 }
 
 }  // namespace zs

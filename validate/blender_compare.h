@@ -56,9 +56,10 @@ struct BlenderComparison {
     double meanTolerance = 0;           // pixels, over the disputes
     std::vector<CoverageDispute> disputes;
 
-    // Depth on pixels both cover: |planar depth difference| and the same projected on zeroset's
-    // normal (to first order the distance between the two surfaces, which stays bounded where the
-    // view grazes the surface and the depth difference does not).
+    // Depth on pixels both cover: |planar depth difference|, and an upper bound on the distance
+    // from Blender's surface point to the exact surface (the shortest of the segments to it along
+    // the camera ray and along the exact normal either way), which stays meaningful where the view
+    // grazes the surface and the depth difference does not.
     int depthCompared = 0;
     double depthMean = 0, depthMax = 0, surfaceMean = 0, surfaceMax = 0;
     int depthMaxX = 0, depthMaxY = 0;

@@ -9,14 +9,12 @@ namespace zs {
 
 std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
     const double pw = 560, ph = 420, ml = 80, mr = 20, mt = 40, mb = 60;
-    const double W = pw * panels.size(), H = ph + 30;
+    const double W = pw * panels.size();
     static const char *kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
                                      "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
-    std::ostringstream o;
-    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-      << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" "
-         "fill=\"white\"/>\n";
+    std::ostringstream o;  // the body; the header follows once the legend's height is known
     std::vector<std::string> names;
+    std::vector<bool> dashedNames;
     for (size_t pi = 0; pi < panels.size(); ++pi) {
         const PlotPanel &p = panels[pi];
         double x0 = pi * pw + ml, x1 = (pi + 1) * pw - mr, y0 = mt, y1 = ph - mb;
@@ -65,34 +63,47 @@ std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
           << " (zero) are drawn on the lower edge</text>\n";
         for (const PlotSeries &s : p.series) {
             auto it = std::find(names.begin(), names.end(), s.name);
-            if (it == names.end()) names.push_back(s.name), it = names.end() - 1;
+            if (it == names.end()) {
+                names.push_back(s.name);
+                dashedNames.push_back(s.dashed);
+                it = names.end() - 1;
+            }
             const char *colour = kColours[(it - names.begin()) % 10];
             if (p.connect) {
-                o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\" points=\"";
+                o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\""
+                  << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
                 for (const PlotPoint &q : s.points)
                     if (q.x > 0) o << X(q.x) << "," << Y(q.y) << " ";
                 o << "\"/>\n";
             }
             for (const PlotPoint &q : s.points) {
                 if (!(q.x > 0)) continue;
-                o << "<circle cx=\"" << X(q.x) << "\" cy=\"" << Y(q.y) << "\" r=\"3.5\" fill=\""
-                  << colour << "\" fill-opacity=\"0.8\"><title>" << s.name << " " << q.label << ": "
+                o << "<circle cx=\"" << X(q.x) << "\" cy=\"" << Y(q.y) << "\" r=\""
+                  << (s.dashed ? "5\" fill=\"none\" stroke=\"" : "3.5\" fill=\"") << colour
+                  << "\" fill-opacity=\"0.8\"><title>" << s.name << " " << q.label << ": "
                   << q.x << ", " << q.y << "</title></circle>\n";
                 o << "<text x=\"" << X(q.x) + 5 << "\" y=\"" << Y(q.y) - 3
                   << "\" font-size=\"7\" fill=\"" << colour << "\">" << q.label << "</text>\n";
             }
         }
     }
-    // Legend along the bottom.
-    double lx = ml;
+    // Legend along the bottom, wrapped into rows as wide as the plot.
+    double lx = ml, ly = ph + 18;
     for (size_t i = 0; i < names.size(); ++i) {
-        o << "<circle cx=\"" << lx << "\" cy=\"" << H - 12 << "\" r=\"5\" fill=\""
-          << kColours[i % 10] << "\"/><text x=\"" << lx + 9 << "\" y=\"" << H - 8 << "\">"
-          << names[i] << "</text>\n";
-        lx += 20 + 8 * names[i].size();
+        const double itemWidth = 20 + 6.5 * names[i].size();
+        if (lx > ml && lx + itemWidth > W) lx = ml, ly += 18;
+        o << "<circle cx=\"" << lx << "\" cy=\"" << ly - 4 << "\" r=\"5\" "
+          << (dashedNames[i] ? "fill=\"none\" stroke=\"" : "fill=\"") << kColours[i % 10]
+          << "\"/><text x=\"" << lx + 9 << "\" y=\"" << ly << "\">" << names[i] << "</text>\n";
+        lx += itemWidth;
     }
-    o << "</svg>\n";
-    return o.str();
+    const double H = ly + 12;
+    std::ostringstream svg;
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+        << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" "
+           "height=\"100%\" fill=\"white\"/>\n"
+        << o.str() << "</svg>\n";
+    return svg.str();
 }
 
 }  // namespace zs

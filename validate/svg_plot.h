@@ -15,6 +15,7 @@ struct PlotPoint {
 struct PlotSeries {
     std::string name;
     std::vector<PlotPoint> points;
+    bool dashed = false;  // dashed line, hollow markers: shows a series lying on top of another
 };
 struct PlotPanel {
     std::string title, xLabel, yLabel;

@@ -1,0 +1,1 @@
+target_sources(zeroset_tests PRIVATE blender_compare_test.cpp)
