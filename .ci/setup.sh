@@ -18,6 +18,7 @@ packages=(
     libmpfr-dev libgmp-dev
     libassimp-dev
     povray povray-includes povray-examples
+    blender libegl1 libegl-mesa0 python3
 )
 missing=()
 for p in "${packages[@]}"; do

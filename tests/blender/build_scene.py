@@ -44,7 +44,8 @@ e.rotation = (math.cos(0.3), 0.3, 0.2, math.sin(0.3))
 bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=2, radius=0.7, location=(2.6, 1.5, -0.4))
 ico = bpy.context.active_object
 ico.name = "Ico"
-ico.modifiers.new("subd", "SUBSURF").levels = 1
+subd = ico.modifiers.new("subd", "SUBSURF")
+subd.levels = subd.render_levels = 1  # exports use viewport levels, F12 the render levels
 bpy.ops.object.shade_smooth()
 mat = bpy.data.materials.new("Red")
 mat.use_nodes = True

@@ -86,10 +86,9 @@ class ZerosetRenderEngine(bpy.types.RenderEngine):
                 # zero exit status; an error report fails the render (exit 1 in batch mode).
                 self.report({"ERROR"}, f"zeroset: {e}")
                 return
-            x0, y0, w, h = 0, 0, width, height
-            if window:
-                x0, y0 = window[0], height - window[3]  # Blender counts rows from the bottom
+            w, h = width, height
+            if window:  # the result's coordinates start at the border's corner
                 w, h = window[2] - window[0], window[3] - window[1]
-            result = self.begin_result(x0, y0, w, h, layer=layer)
+            result = self.begin_result(0, 0, w, h, layer=layer)
             result.load_from_file(exr)
             self.end_result(result)

@@ -108,14 +108,26 @@ def import_native(context, path, resolution=64):
             if ball:
                 created.append(_new_metaball(collection, ball))
                 continue
-            ply = os.path.join(work, f"object-{index}.ply")
-            runner.run([exe, "mesh", path, "--object", str(index), "-o", ply,
-                        "--resolution", str(resolution)])
-            verts, faces = convert.mesh_to_blender(*convert.read_ply(ply))
+            source = obj.get("mesh", {})
+            if "vertices" in source or source.get("file", "").lower().endswith(".ply"):
+                # A triangle mesh comes back as itself, in its own coordinates.
+                if "vertices" in source:
+                    verts, faces = source["vertices"], source["triangles"]
+                else:
+                    verts, faces = convert.read_ply(source["file"])
+                matrix = convert.blender_matrix(convert.transform_matrix(obj.get("transform")))
+            else:
+                ply = os.path.join(work, f"object-{index}.ply")
+                runner.run([exe, "mesh", path, "--object", str(index), "-o", ply,
+                            "--resolution", str(resolution)])
+                verts, faces = convert.mesh_to_blender(*convert.read_ply(ply))
+                matrix = None
             mesh = bpy.data.meshes.new(name)
-            mesh.from_pydata(verts, [], faces)
+            mesh.from_pydata([tuple(v) for v in verts], [], [tuple(f) for f in faces])
             mesh.update()
             ob = bpy.data.objects.new(name, mesh)
+            if matrix:
+                ob.matrix_world = [list(r) for r in matrix]
             collection.objects.link(ob)
             created.append(ob)
             if "blob" in obj:
