@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -129,6 +130,29 @@ TEST(Cli, BlenderExrLayout) {
     EXPECT_FALSE(fs::exists(d / "out.png"));
     r = RunZeroset(base + "-o " + (d / "out2.exr").string() + " --exr-layout nuke");
     EXPECT_NE(r.status, 0) << r.output;
+}
+
+// --progress lines: "progress DONE TOTAL" from 0 to TOTAL, one per tile, never going backwards,
+// and nothing else with -q.
+TEST(Cli, ProgressLines) {
+    fs::path d = TempDir("progress");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
+                             (d / "out.png").string() +
+                             " --width 40 --height 20 --threads 3 -q --progress lines");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::istringstream lines(r.output);
+    int count = 0, last = -1;
+    for (std::string line; std::getline(lines, line); ++count) {
+        int done = -1, total = -1;
+        char tail = 0;
+        ASSERT_EQ(std::sscanf(line.c_str(), "progress %d %d%c", &done, &total, &tail), 2) << line;
+        EXPECT_EQ(total, 3 * 2);  // 16x16 tiles
+        EXPECT_EQ(done, last + 1);
+        last = done;
+    }
+    EXPECT_EQ(count, 7);
+    EXPECT_EQ(last, 6);
 }
 
 TEST(Cli, ExportWritesAPovFile) {
