@@ -155,6 +155,22 @@ TEST(Cli, ProgressLines) {
     EXPECT_EQ(last, 6);
 }
 
+TEST(Cli, CropWritesTheWindowAndRefusesBadOnes) {
+    fs::path d = TempDir("crop");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    std::string base = "render " + (d / "s.yaml").string() + " --width 40 --height 30 -q ";
+    RunResult r = RunZeroset(base + "-o " + (d / "crop.exr").string() +
+                             " --crop 4,6,20,30 --exr-layout blender");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(d / "crop.exr"));
+    for (const char *bad : {"0,0,41,30", "5,5,5,10", "1,2,3", "a,b,c,d", "1,2,3,4,5"}) {
+        r = RunZeroset(base + "-o " + (d / "bad.png").string() + " --crop " + bad);
+        EXPECT_EQ(r.status, 1) << bad << ": " << r.output;
+        EXPECT_NE(r.output.find("--crop"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(d / "bad.png")) << bad;
+    }
+}
+
 TEST(Cli, ExportWritesAPovFile) {
     fs::path d = TempDir("export");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - torus: {major: 1, minor: 0.25}\n");

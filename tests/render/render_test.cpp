@@ -111,5 +111,46 @@ TEST(Render, EmptySceneRendersBackground) {
     EXPECT_EQ(r.stats.hits, 0u);
 }
 
+// A crop renders a window of the full-size camera: every output equals the full render's pixels.
+TEST(Render, CropEqualsTheFullRendersPixels) {
+    SceneDesc scene = ParseNativeScene(kScene, "render_test.yaml");
+    RenderScene rs(scene, "auto", 64, 48);
+    RenderOptions o;
+    o.width = 64;
+    o.height = 48;
+    o.antialias = 2;
+    o.geometry = true;
+    o.transparent = true;
+    RenderResult full = rs.Render(o);
+    for (PixelWindow win : {PixelWindow{0, 0, 64, 48}, PixelWindow{5, 7, 41, 30},
+                            PixelWindow{63, 47, 64, 48}, PixelWindow{17, 0, 18, 48}}) {
+        o.crop = win;
+        RenderResult part = rs.Render(o);
+        ASSERT_EQ(part.beauty.width, win.Width());
+        ASSERT_EQ(part.beauty.height, win.Height());
+        for (const auto &[a, b] : {std::pair{&part.beauty, &full.beauty}, {&part.depth, &full.depth},
+                                   {&part.cameraDepth, &full.cameraDepth},
+                                   {&part.normal, &full.normal}, {&part.mask, &full.mask}})
+            for (int y = 0; y < win.Height(); ++y)
+                for (int x = 0; x < win.Width(); ++x)
+                    for (int c = 0; c < a->channels; ++c)
+                        ASSERT_EQ(a->At(x, y)[c], b->At(win.x0 + x, win.y0 + y)[c])
+                            << win.x0 << "," << win.y0 << "," << win.x1 << "," << win.y1
+                            << " at " << x << "," << y << " channel " << c;
+        EXPECT_EQ(part.stats.cameraRays, uint64_t(win.Width()) * win.Height() * 4);
+    }
+}
+
+TEST(Render, CropMustBeANonEmptyWindowInsideTheImage) {
+    EXPECT_EQ(ValidateCrop({0, 0, 64, 48}, 64, 48), "");
+    EXPECT_EQ(ValidateCrop({10, 20, 11, 21}, 64, 48), "");
+    EXPECT_NE(ValidateCrop({0, 0, 65, 48}, 64, 48).find("not inside the 64x48 image"),
+              std::string::npos);
+    EXPECT_NE(ValidateCrop({-1, 0, 10, 10}, 64, 48), "");
+    EXPECT_NE(ValidateCrop({0, 0, 10, 49}, 64, 48), "");
+    EXPECT_NE(ValidateCrop({10, 10, 10, 20}, 64, 48).find("empty"), std::string::npos);
+    EXPECT_NE(ValidateCrop({10, 20, 30, 5}, 64, 48).find("empty"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace zs
