@@ -171,6 +171,21 @@ TEST(Cli, CropWritesTheWindowAndRefusesBadOnes) {
     }
 }
 
+TEST(Cli, TransparentFilmNeedsAnAlphaChannel) {
+    fs::path d = TempDir("transparent");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    std::string base = "render " + (d / "s.yaml").string() + " --width 16 --height 12 -q --transparent ";
+    for (const char *ok : {"out.png", "out.tif", "out.exr"}) {
+        RunResult r = RunZeroset(base + "-o " + (d / ok).string());
+        EXPECT_EQ(r.status, 0) << ok << ": " << r.output;
+        EXPECT_TRUE(fs::exists(d / ok));
+    }
+    RunResult r = RunZeroset(base + "-o " + (d / "out.jpg").string());
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("alpha"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out.jpg"));
+}
+
 TEST(Cli, ExportWritesAPovFile) {
     fs::path d = TempDir("export");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - torus: {major: 1, minor: 0.25}\n");
