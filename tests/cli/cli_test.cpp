@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -129,6 +130,60 @@ TEST(Cli, BlenderExrLayout) {
     EXPECT_FALSE(fs::exists(d / "out.png"));
     r = RunZeroset(base + "-o " + (d / "out2.exr").string() + " --exr-layout nuke");
     EXPECT_NE(r.status, 0) << r.output;
+}
+
+// --progress lines: "progress DONE TOTAL" from 0 to TOTAL, one per tile, never going backwards,
+// and nothing else with -q.
+TEST(Cli, ProgressLines) {
+    fs::path d = TempDir("progress");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
+                             (d / "out.png").string() +
+                             " --width 40 --height 20 --threads 3 -q --progress lines");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::istringstream lines(r.output);
+    int count = 0, last = -1;
+    for (std::string line; std::getline(lines, line); ++count) {
+        int done = -1, total = -1;
+        char tail = 0;
+        ASSERT_EQ(std::sscanf(line.c_str(), "progress %d %d%c", &done, &total, &tail), 2) << line;
+        EXPECT_EQ(total, 3 * 2);  // 16x16 tiles
+        EXPECT_EQ(done, last + 1);
+        last = done;
+    }
+    EXPECT_EQ(count, 7);
+    EXPECT_EQ(last, 6);
+}
+
+TEST(Cli, CropWritesTheWindowAndRefusesBadOnes) {
+    fs::path d = TempDir("crop");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    std::string base = "render " + (d / "s.yaml").string() + " --width 40 --height 30 -q ";
+    RunResult r = RunZeroset(base + "-o " + (d / "crop.exr").string() +
+                             " --crop 4,6,20,30 --exr-layout blender");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(d / "crop.exr"));
+    for (const char *bad : {"0,0,41,30", "5,5,5,10", "1,2,3", "a,b,c,d", "1,2,3,4,5"}) {
+        r = RunZeroset(base + "-o " + (d / "bad.png").string() + " --crop " + bad);
+        EXPECT_EQ(r.status, 1) << bad << ": " << r.output;
+        EXPECT_NE(r.output.find("--crop"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(d / "bad.png")) << bad;
+    }
+}
+
+TEST(Cli, TransparentFilmNeedsAnAlphaChannel) {
+    fs::path d = TempDir("transparent");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    std::string base = "render " + (d / "s.yaml").string() + " --width 16 --height 12 -q --transparent ";
+    for (const char *ok : {"out.png", "out.tif", "out.exr"}) {
+        RunResult r = RunZeroset(base + "-o " + (d / ok).string());
+        EXPECT_EQ(r.status, 0) << ok << ": " << r.output;
+        EXPECT_TRUE(fs::exists(d / ok));
+    }
+    RunResult r = RunZeroset(base + "-o " + (d / "out.jpg").string());
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("alpha"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out.jpg"));
 }
 
 TEST(Cli, ExportWritesAPovFile) {
