@@ -216,6 +216,23 @@ bpy.ops.export_scene.zeroset(filepath={second!r})
         else:
             self.assertEqual(x, y, where)
 
+    def test_frame_range_renders_each_frame_of_an_animation(self):
+        blend = os.path.join(WORK, "animated.blend")
+        python_expr(self.blend, f"""
+ob = bpy.data.objects["Mball"]
+ob.location = (0, 0, 0); ob.keyframe_insert("location", frame=1)
+ob.location = (0, 0, 1); ob.keyframe_insert("location", frame=2)
+bpy.ops.wm.save_as_mainfile(filepath={blend!r})
+""")
+        out = os.path.join(WORK, "anim_")
+        p = blender(blend, "--addons", "zeroset_blender", "-E", "ZEROSET", "-o", out + "####",
+                    "-F", "OPEN_EXR_MULTILAYER", "-s", "1", "-e", "2", "-a")
+        frames = [out + "0001.exr", out + "0002.exr"]
+        for f in frames:
+            self.assertTrue(os.path.isfile(f), p.stdout[-2000:])
+        same, _ = idiff(*frames)
+        self.assertFalse(same, "frames 1 and 2 of a moving metaball are identical")
+
     def test_failing_zeroset_is_an_error_not_a_black_frame(self):
         fake = os.path.join(WORK, "failing-zeroset")
         with open(fake, "w") as f:

@@ -29,7 +29,11 @@ def border_window(render, width, height):
 
 
 def preferred_executable():
-    addon = bpy.context.preferences.addons.get(__package__)
+    """The executable set in the add-on's preferences, or "" (then PATH decides)."""
+    try:
+        addon = bpy.context.preferences.addons.get(__package__)
+    except AttributeError:  # no preferences in this context
+        return ""
     return addon.preferences.executable if addon else ""
 
 
