@@ -1,5 +1,7 @@
-// zeroset import SCENE.pov [-o OUT.yaml] [--width W --height H --clock C -L DIR --skip-unsupported]
+// zeroset import SCENE.pov [-o OUT.yaml|OUT.json] [--width W --height H --clock C -L DIR
+//                           --skip-unsupported]
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/commands.h"
 #include "exporters/native/native_exporter.h"
@@ -24,7 +26,10 @@ int RunImport(const ImportArgs &a) {
     }
     PovImportResult report;
     SceneDesc scene = LoadSceneOrShowcase(a.in, a.width, a.height, a.in.clock, a.quiet, &report);
-    std::string text = WriteNativeScene(scene);
+    NativeWriteOptions wo;
+    std::string ext = std::filesystem::path(a.output).extension().string();
+    wo.json = ext == ".json" || ext == ".JSON";
+    std::string text = WriteNativeScene(scene, wo);
     int rc = WriteTextOutput(a.output, text, a.in.path);
     if (rc == 0 && !a.quiet && !a.output.empty() && a.output != "-")
         std::fprintf(stderr, "zeroset: wrote %s: %zu objects, %zu lights, %zu warnings, %zu "
@@ -39,9 +44,10 @@ int RunImport(const ImportArgs &a) {
 void AddImportCommand(CLI::App &app, std::function<int()> &run) {
     auto args = std::make_shared<ImportArgs>();
     CLI::App *cmd = app.add_subcommand(
-        "import", "Read a POV-Ray 3.7 scene (.pov) and write the equivalent native scene (YAML)");
+        "import", "Read a POV-Ray 3.7 scene (.pov) and write the equivalent native scene (YAML, or JSON for "
+        "a .json output)");
     AddSceneInputOptions(cmd, args->in);
-    cmd->add_option("-o,--output", args->output, "Output .yaml file (default: standard output)");
+    cmd->add_option("-o,--output", args->output, "Output .yaml file, or .json for strict JSON (default: YAML on standard output)");
     cmd->add_option("--width", args->width, "image_width while parsing (POV-Ray's +W)")
         ->capture_default_str();
     cmd->add_option("--height", args->height, "image_height while parsing (POV-Ray's +H)")

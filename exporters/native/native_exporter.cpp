@@ -147,6 +147,118 @@ class Printer {
     std::string out_;
 };
 
+// ---- the same tree as strict JSON --------------------------------------------------------------
+
+// The scalars of the tree are of four kinds, told apart by their first character: YAML
+// double-quoted strings (from Quote), numbers (from Num and Int: a digit or '-'), the booleans
+// `true`/`false`, and plain words (IsPlainWord, or the writer's own keywords: a letter or '_').
+std::string JsonQuote(const std::string &s) {
+    std::string out = "\"";
+    for (unsigned char ch : s) {
+        if (ch == '"' || ch == '\\') {
+            out += '\\';
+            out += char(ch);
+        } else if (ch == '\n') {
+            out += "\\n";
+        } else if (ch == '\t') {
+            out += "\\t";
+        } else if (ch == '\r') {
+            out += "\\r";
+        } else if (ch < 0x20 || ch == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", ch);
+            out += buf;
+        } else {
+            out += char(ch);
+        }
+    }
+    return out + "\"";
+}
+
+// The text of a string that Quote wrote.
+std::string UnquoteYaml(const std::string &q) {
+    std::string s;
+    for (size_t i = 1; i + 1 < q.size(); ++i) {
+        if (q[i] != '\\' || i + 2 >= q.size()) {
+            s += q[i];
+            continue;
+        }
+        const char e = q[++i];
+        if (e == 'n') s += '\n';
+        else if (e == 't') s += '\t';
+        else if (e == 'r') s += '\r';
+        else if (e == 'x' && i + 2 < q.size()) {
+            s += char(std::strtol(q.substr(i + 1, 2).c_str(), nullptr, 16));
+            i += 2;
+        } else {
+            s += e;  // \" and \\ (backslash)
+        }
+    }
+    return s;
+}
+
+std::string JsonScalar(const std::string &text) {
+    if (text.empty()) return "\"\"";
+    if (text[0] == '"') return JsonQuote(UnquoteYaml(text));
+    if (text == "true" || text == "false") return text;
+    if (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-') return text;
+    return JsonQuote(text);
+}
+
+// A map or list on one line when it fits and is not a block, else one entry a line indented by
+// two; comments are left out (JSON has none).
+class JsonPrinter {
+  public:
+    std::string Print(const Node &root) {
+        Value(root, 0, 0);
+        return std::move(out_) + "\n";
+    }
+
+  private:
+    static std::optional<std::string> Flow(const Node &n) {
+        if (n.kind == Node::Kind::Scalar) return JsonScalar(n.scalar);
+        if (n.block) return std::nullopt;
+        const bool map = n.kind == Node::Kind::Map;
+        std::string s = map ? "{" : "[";
+        for (size_t i = 0; i < n.entries.size(); ++i) {
+            std::optional<std::string> v = Flow(n.entries[i].value);
+            if (!v) return std::nullopt;
+            if (i > 0) s += ", ";
+            if (map) s += JsonScalar(n.entries[i].key) + ": ";
+            s += *v;
+            if (s.size() > kLineWidth) return std::nullopt;
+        }
+        return s + (map ? "}" : "]");
+    }
+
+    // `n` at `indent`, its first line starting after `used` columns (a key, the indentation).
+    void Value(const Node &n, size_t indent, size_t used) {
+        const bool map = n.kind == Node::Kind::Map;
+        if (n.kind == Node::Kind::Scalar) {
+            out_ += JsonScalar(n.scalar);  // however long
+            return;
+        }
+        if (std::optional<std::string> f = Flow(n); f && used + f->size() + 1 <= kLineWidth) {
+            out_ += *f;
+            return;
+        }
+        if (n.entries.empty()) {
+            out_ += map ? "{}" : "[]";
+            return;
+        }
+        out_ += map ? "{\n" : "[\n";
+        for (size_t i = 0; i < n.entries.size(); ++i) {
+            const std::string key = map ? JsonScalar(n.entries[i].key) + ": " : "";
+            out_ += std::string(indent + 2, ' ') + key;
+            Value(n.entries[i].value, indent + 2, indent + 2 + key.size());
+            out_ += i + 1 < n.entries.size() ? ",\n" : "\n";
+        }
+        out_ += std::string(indent, ' ') + (map ? "}" : "]");
+    }
+
+    std::string out_;
+};
+
 // ---- scalars ------------------------------------------------------------------------------------
 
 // Comments are single lines.
@@ -787,6 +899,11 @@ class Writer {
 }  // namespace
 
 std::string WriteNativeScene(const SceneDesc &scene, const NativeWriteOptions &opt) {
+    if (opt.json) {
+        NativeWriteOptions noComments = opt;
+        noComments.comments = false;
+        return JsonPrinter().Print(Writer(scene, noComments).Scene());
+    }
     return Printer().Print(Writer(scene, opt).Scene());
 }
 

@@ -186,6 +186,24 @@ TEST(Cli, TransparentFilmNeedsAnAlphaChannel) {
     EXPECT_FALSE(fs::exists(d / "out.jpg"));
 }
 
+TEST(Cli, ImportWritesJsonForAJsonOutput) {
+    fs::path d = TempDir("import-json");
+    WriteFile(d / "s.pov",
+              "camera { location <0, 0, -5> look_at <0, 0, 0> }\n"
+              "light_source { <5, 5, -5> color rgb 1 }\n"
+              "sphere { <0, 0, 0>, 1 pigment { rgb <1, 0.5, 0.25> } }\n");
+    RunResult r = RunZeroset("import " + (d / "s.pov").string() + " -o " + (d / "s.json").string() +
+                             " -q");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream f(d / "s.json");
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.substr(0, 13), "{\n  \"zeroset\"") << text;
+    EXPECT_EQ(text.find('#'), std::string::npos) << text;
+    r = RunZeroset("render " + (d / "s.json").string() + " -o " + (d / "s.png").string() +
+                   " --width 8 --height 6 -q");
+    EXPECT_EQ(r.status, 0) << r.output;
+}
+
 TEST(Cli, ExportWritesAPovFile) {
     fs::path d = TempDir("export");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - torus: {major: 1, minor: 0.25}\n");
