@@ -53,6 +53,14 @@ add_executable(zeroset)
 target_link_libraries(zeroset PRIVATE zeroset_cli)
 add_subdirectory(cli)
 
+# `cmake --install build [--prefix P]`: the executable, the sample scenes (with whatever files they
+# use) and the documentation, in the usual places below P.
+include(GNUInstallDirs)
+install(TARGETS zeroset RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/zeroset/scenes)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(ZEROSET_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)
