@@ -1,5 +1,7 @@
-// zeroset import SCENE.pov [-o OUT.yaml|OUT.json] [--width W --height H --clock C -L DIR
-//                           --skip-unsupported]
+// zeroset import SCENE.pov|SCENE.yaml|SCENE.json [-o OUT.yaml|OUT.json] [--width W --height H
+//                           --clock C -L DIR --skip-unsupported]
+// A native scene is read and written back in the canonical form (or as JSON, which the Blender
+// add-on's import operator reads with Python's json module).
 #include <cstdio>
 #include <filesystem>
 
@@ -19,9 +21,8 @@ struct ImportArgs {
 };
 
 int RunImport(const ImportArgs &a) {
-    if (!IsPovScene(a.in.path)) {
-        std::fprintf(stderr, "zeroset: error: import reads POV-Ray scenes (.pov), got '%s'\n",
-                     a.in.path.c_str());
+    if (a.in.path.empty()) {
+        std::fprintf(stderr, "zeroset: error: import needs a scene (.pov, .yaml or .json)\n");
         return 1;
     }
     PovImportResult report;
@@ -44,8 +45,8 @@ int RunImport(const ImportArgs &a) {
 void AddImportCommand(CLI::App &app, std::function<int()> &run) {
     auto args = std::make_shared<ImportArgs>();
     CLI::App *cmd = app.add_subcommand(
-        "import", "Read a POV-Ray 3.7 scene (.pov) and write the equivalent native scene (YAML, or JSON for "
-        "a .json output)");
+        "import", "Read a POV-Ray 3.7 scene (.pov), or a native one, and write the equivalent native "
+        "scene (YAML, or JSON for a .json output)");
     AddSceneInputOptions(cmd, args->in);
     cmd->add_option("-o,--output", args->output, "Output .yaml file, or .json for strict JSON (default: YAML on standard output)");
     cmd->add_option("--width", args->width, "image_width while parsing (POV-Ray's +W)")

@@ -7,7 +7,7 @@ does; export -> import -> export round trips; a failing or missing zeroset is an
 non-zero exit and no image; unsupported objects are left out with one warning each; the POV-Ray
 export passes `zeroset compare`.
 
-Usage: python3 addon_test.py ZIP ZEROSET_EXE WORKDIR   (exit 77: Blender is not installed)
+Usage: python3 addon_test.py ZIP ZEROSET_EXE WORKDIR [AddonTest.test_...]  (exit 77: no Blender)
 """
 
 import json
@@ -296,4 +296,4 @@ if __name__ == "__main__":
     if BLENDER is None:
         print("blender is not installed: skipped")
         sys.exit(77)
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    unittest.main(argv=sys.argv[:1] + sys.argv[4:], verbosity=2)  # then optional test names

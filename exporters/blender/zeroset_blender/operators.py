@@ -7,6 +7,7 @@ import shutil
 import tempfile
 
 import bpy
+from mathutils import Matrix
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
 from . import convert, engine, gather, runner
@@ -127,7 +128,7 @@ def import_native(context, path, resolution=64):
             mesh.update()
             ob = bpy.data.objects.new(name, mesh)
             if matrix:
-                ob.matrix_world = [list(r) for r in matrix]
+                ob.matrix_world = Matrix(matrix)
             collection.objects.link(ob)
             created.append(ob)
             if "blob" in obj:
@@ -147,7 +148,7 @@ def _new_metaball(collection, ball):
         e.use_negative = el["use_negative"]
         e.size_x, e.size_y, e.size_z = el["size_x"], el["size_y"], el["size_z"]
     ob = bpy.data.objects.new(ball["name"], mb)
-    ob.matrix_world = [list(r) for r in ball["matrix"]]
+    ob.matrix_world = Matrix(ball["matrix"])  # rows; a plain list would be read as columns
     collection.objects.link(ob)
     return ob
 
