@@ -125,6 +125,24 @@ bpy.ops.render.render(write_still=True)
         same, log = idiff(window, os.path.join(WORK, "crop.exr"))
         self.assertTrue(same, log)
 
+    def test_percentage_and_transparent_film_hold(self):
+        out = os.path.join(WORK, "half.exr")
+        python_expr(self.blend, f"""
+sc = bpy.context.scene
+sc.render.engine = "ZEROSET"
+sc.render.resolution_percentage = 50
+sc.render.film_transparent = True
+sc.render.image_settings.file_format = "OPEN_EXR_MULTILAYER"
+sc.render.filepath = {out!r}
+bpy.ops.render.render(write_still=True)
+""")
+        info = subprocess.run(["oiiotool", "--info", out], capture_output=True, text=True).stdout
+        self.assertIn("80 x   60", info)
+        stats = subprocess.run(["oiiotool", out, "--ch", "ViewLayer.Combined.A", "--printstats"],
+                               capture_output=True, text=True).stdout
+        self.assertIn("Stats Min: 0.0", stats)  # no object: alpha 0
+        self.assertIn("Stats Max: 1.0", stats)
+
     def test_camera_frames_points_as_blender_projects_them(self):
         p = python_expr(self.blend, """
 import random
