@@ -7,6 +7,7 @@ import shutil
 import tempfile
 
 import bpy
+from mathutils import Matrix
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
 from . import convert, engine, gather, runner
@@ -108,14 +109,26 @@ def import_native(context, path, resolution=64):
             if ball:
                 created.append(_new_metaball(collection, ball))
                 continue
-            ply = os.path.join(work, f"object-{index}.ply")
-            runner.run([exe, "mesh", path, "--object", str(index), "-o", ply,
-                        "--resolution", str(resolution)])
-            verts, faces = convert.mesh_to_blender(*convert.read_ply(ply))
+            source = obj.get("mesh", {})
+            if "vertices" in source or source.get("file", "").lower().endswith(".ply"):
+                # A triangle mesh comes back as itself, in its own coordinates.
+                if "vertices" in source:
+                    verts, faces = source["vertices"], source["triangles"]
+                else:
+                    verts, faces = convert.read_ply(source["file"])
+                matrix = convert.blender_matrix(convert.transform_matrix(obj.get("transform")))
+            else:
+                ply = os.path.join(work, f"object-{index}.ply")
+                runner.run([exe, "mesh", path, "--object", str(index), "-o", ply,
+                            "--resolution", str(resolution)])
+                verts, faces = convert.mesh_to_blender(*convert.read_ply(ply))
+                matrix = None
             mesh = bpy.data.meshes.new(name)
-            mesh.from_pydata(verts, [], faces)
+            mesh.from_pydata([tuple(v) for v in verts], [], [tuple(f) for f in faces])
             mesh.update()
             ob = bpy.data.objects.new(name, mesh)
+            if matrix:
+                ob.matrix_world = Matrix(matrix)
             collection.objects.link(ob)
             created.append(ob)
             if "blob" in obj:
@@ -135,7 +148,7 @@ def _new_metaball(collection, ball):
         e.use_negative = el["use_negative"]
         e.size_x, e.size_y, e.size_z = el["size_x"], el["size_y"], el["size_z"]
     ob = bpy.data.objects.new(ball["name"], mb)
-    ob.matrix_world = [list(r) for r in ball["matrix"]]
+    ob.matrix_world = Matrix(ball["matrix"])  # rows; a plain list would be read as columns
     collection.objects.link(ob)
     return ob
 
