@@ -31,6 +31,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "blender"))
     ap.add_argument("--no-readme", action="store_true", help="leave README.md alone")
     a = ap.parse_args()
+    a.out = os.path.abspath(a.out)
 
     zeroset = os.path.abspath(os.path.join(a.build, "zeroset"))
     blender = shutil.which("blender")
@@ -56,18 +57,18 @@ def main():
 
     # 2. One comparison run over every image.
     os.makedirs(a.out, exist_ok=True)
-    cmd = [zeroset, "compare-blender", "--scene", os.path.join(work, "scene.json"),
-           "--exact", os.path.join(work, "zeroset.exr"),
+    # Run in the work folder, so the JSON names the images without a temporary path.
+    cmd = [zeroset, "compare-blender", "--scene", "scene.json", "--exact", "zeroset.exr",
            "--json", os.path.join(a.out, "polygonisation.json"),
            "--markdown", os.path.join(work, "table.md"),
            "--svg", os.path.join(a.out, "polygonisation.svg")]
     for row in blender_report["resolutions"]:
         res = row["render_resolution"]
         for renderer in ("cycles", "workbench"):
-            cmd += ["--other", os.path.join(work, f"{renderer}-{res:g}.exr"), "--label", renderer,
+            cmd += ["--other", f"{renderer}-{res:g}.exr", "--label", renderer,
                     "--resolution", f"{res:g}", "--vertices", str(row["vertices"])]
     t1 = time.perf_counter()
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=work)
     t_compare = time.perf_counter() - t1
     if r.returncode == 2:
         sys.exit(f"zeroset compare-blender failed:\n{r.stdout}\n{r.stderr}")
