@@ -163,5 +163,37 @@ TEST(BlenderExr, WritesBlenderChannelNames) {
     EXPECT_NE(WriteBlenderExr(path, p, ""), "");
 }
 
+TEST(BlenderExr, ReadsBackWhatItWrites) {
+    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/blender_exr";
+    fs::create_directories(d);
+    std::string path = (d / "roundtrip.exr").string();
+    SceneDesc scene = ParseNativeScene(kPerspective, "blender_exr.yaml");
+    RenderScene rs(scene, "auto", kSize, kSize);
+    BlenderPasses p = MakeBlenderPasses(RenderIt(rs, true));
+    ASSERT_EQ(WriteBlenderExr(path, p, "View Layer.001"), "");
+    for (const char *layer : {"View Layer.001", ""}) {  // named, and found by its Combined.A
+        BlenderPasses q;
+        ASSERT_EQ(ReadBlenderExr(path, &q, layer), "") << layer;
+        EXPECT_EQ(q.combined.pixels, p.combined.pixels);
+        EXPECT_EQ(q.depth.pixels, p.depth.pixels);
+        EXPECT_EQ(q.normal.pixels, p.normal.pixels);
+        EXPECT_EQ(q.normal.channels, 3);
+    }
+    BlenderPasses q;
+    EXPECT_NE(ReadBlenderExr(path, &q, "ViewLayer"), "");  // no such layer
+    // Without a Normal pass (Workbench writes none) the normal image is empty, not an error.
+    std::string noNormal = (d / "no-normal.exr").string();
+    const std::string pre = "ViewLayer.";
+    ASSERT_EQ(WriteLayeredExr(noNormal, {{pre + "Combined.R", &p.combined, 0},
+                                         {pre + "Combined.G", &p.combined, 1},
+                                         {pre + "Combined.B", &p.combined, 2},
+                                         {pre + "Combined.A", &p.combined, 3},
+                                         {pre + "Depth.Z", &p.depth, 0}}),
+              "");
+    ASSERT_EQ(ReadBlenderExr(noNormal, &q), "");
+    EXPECT_EQ(q.normal.width, 0);
+    EXPECT_EQ(q.depth.pixels, p.depth.pixels);
+}
+
 }  // namespace
 }  // namespace zs
