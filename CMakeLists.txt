@@ -43,12 +43,16 @@ add_subdirectory(importers)
 
 add_library(zeroset_exporters STATIC)
 target_link_libraries(zeroset_exporters PUBLIC zeroset_core)
+# Surface meshes of the scene's objects (CGAL); apart from zeroset_exporters so that CGAL's
+# build time and licence (GPL-3+ for Mesh_3) stay with this one library.
+add_library(zeroset_mesher STATIC)
+target_link_libraries(zeroset_mesher PUBLIC zeroset_core)
 add_subdirectory(exporters)
 
 
 add_library(zeroset_cli STATIC)
-target_link_libraries(zeroset_cli PUBLIC zeroset_importers zeroset_exporters zeroset_image
-                      CLI11::CLI11)
+target_link_libraries(zeroset_cli PUBLIC zeroset_importers zeroset_exporters zeroset_mesher
+                      zeroset_image CLI11::CLI11)
 add_executable(zeroset)
 target_link_libraries(zeroset PRIVATE zeroset_cli)
 add_subdirectory(cli)
@@ -58,7 +62,8 @@ if(ZEROSET_BUILD_TESTS)
     find_package(GTest REQUIRED)
     add_executable(zeroset_tests)
     target_link_libraries(zeroset_tests PRIVATE zeroset_cli zeroset_importers zeroset_exporters
-                          zeroset_image PkgConfig::MPFR GTest::gtest GTest::gtest_main)
+                          zeroset_mesher zeroset_image PkgConfig::MPFR GTest::gtest
+                          GTest::gtest_main)
     target_compile_definitions(zeroset_tests PRIVATE
         ZEROSET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         ZEROSET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

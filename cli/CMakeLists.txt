@@ -12,6 +12,7 @@ target_sources(zeroset_cli PRIVATE
     compare.cpp
     export_compare_commands.cpp
     import_command.cpp
+    mesh_command.cpp
     render_command.cpp
 )
 target_sources(zeroset PRIVATE main.cpp)

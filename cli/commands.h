@@ -18,6 +18,7 @@ void AddExportCommand(CLI::App &app, std::function<int()> &run);
 void AddCompareCommand(CLI::App &app, std::function<int()> &run);
 void AddBenchCommand(CLI::App &app, std::function<int()> &run);
 void AddImportCommand(CLI::App &app, std::function<int()> &run);
+void AddMeshCommand(CLI::App &app, std::function<int()> &run);
 
 // The scene a command reads, and the options that matter for a POV-Ray scene.
 struct SceneInput {

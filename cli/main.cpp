@@ -13,6 +13,7 @@ int main(int argc, char **argv) {
     zs::cli::AddCompareCommand(app, run);
     zs::cli::AddBenchCommand(app, run);
     zs::cli::AddImportCommand(app, run);
+    zs::cli::AddMeshCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {

@@ -1,2 +1,3 @@
 add_subdirectory(pov)
 add_subdirectory(native)
+add_subdirectory(mesh)
