@@ -84,7 +84,14 @@ std::string ObjectName(const ObjectDesc &obj, int index) {
 // surface from the start: with a handful of points on a torus every circumcentre lies outside
 // the tube, no facet is restricted to the surface, and refinement cannot start.
 std::vector<SeededDomain::Seed> FindSeeds(const SeededDomain &domain, const Oracle &inside,
-                                          const Bounds3 &box, int cellsLong, size_t maxSeeds) {
+                                          const Bounds3 &domainBox, int cellsLong,
+                                          size_t maxSeeds) {
+    // Half a cell beyond the domain box, so that where --box cuts the object the cut faces are
+    // seen too (a slab cut from a plane would otherwise only get seeds on the plane, all in one
+    // plane, from which no 3D triangulation starts).
+    const double h0 = MaxComponent(domainBox.Diagonal()) / cellsLong;
+    const Vec3 half = Vec3{1, 1, 1} * (0.5 * h0);
+    const Bounds3 box(domainBox.pMin - half, domainBox.pMax + half);
     Vec3 ext = box.Diagonal();
     double h = MaxComponent(ext) / cellsLong;
     std::array<int, 3> n;

@@ -128,3 +128,56 @@ TEST(Cli, CompareWithoutPovrayExitsTwoWithInstallHint) {
 }
 
 }  // namespace
+
+namespace {
+
+// zeroset mesh: what the Blender add-on runs for each object (`--object N -o tmp.ply`).
+TEST(Cli, MeshWritesAPlyOfTheChosenObject) {
+    fs::path d = TempDir("mesh");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n"
+                            "  - torus: {major: 1, minor: 0.25}\n");
+    RunResult r = RunZeroset("mesh " + (d / "s.yaml").string() + " --object 1 --resolution 16 -o " +
+                             (d / "t.ply").string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("triangles from 1 object"), std::string::npos) << r.output;
+    std::ifstream f(d / "t.ply", std::ios::binary);
+    std::string head(64, '\0');
+    f.read(head.data(), head.size());
+    EXPECT_EQ(head.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u) << head;
+}
+
+TEST(Cli, MeshErrorsExitOneAndWriteNothing) {
+    fs::path d = TempDir("mesh-errors");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - plane: {normal: [0, 1, 0], distance: 0}\n");
+    const std::string scene = (d / "s.yaml").string(), out = (d / "m.ply").string();
+    RunResult r = RunZeroset("mesh " + scene + " -o " + out);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("s.yaml:3:5: error:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("unbounded"), std::string::npos) << r.output;
+
+    r = RunZeroset("mesh " + scene + " --resolution 2 -o " + out);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("4..1024"), std::string::npos) << r.output;
+
+    r = RunZeroset("mesh " + scene + " --box 0,0,0,1,1 -o " + out);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("--box"), std::string::npos) << r.output;
+
+    r = RunZeroset("mesh " + scene + " --object 3 -o " + out);
+    EXPECT_EQ(r.status, 1) << r.output;
+
+    r = RunZeroset("mesh " + scene + " --box -1,-1,-1,1,1,1 --resolution 8 -o " + scene);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("refusing to overwrite"), std::string::npos) << r.output;
+
+    // Only the scene is left: no mesh, no temporary.
+    int files = 0;
+    for (const auto &e : fs::directory_iterator(d)) ++files, (void)e;
+    EXPECT_EQ(files, 1);
+    // The same scene clipped by --box meshes.
+    r = RunZeroset("mesh " + scene + " --box -1,-1,-1,1,1,1 --resolution 8 -q -o " + out);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+}
+
+}  // namespace

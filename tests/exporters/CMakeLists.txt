@@ -1,3 +1,4 @@
 target_sources(zeroset_tests PRIVATE pov_exporter_test.cpp pov_render_test.cpp)
 target_sources(zeroset_tests PRIVATE superquadric_export_test.cpp)
 target_sources(zeroset_tests PRIVATE native_exporter_test.cpp)
+target_sources(zeroset_tests PRIVATE implicit_mesher_test.cpp)
