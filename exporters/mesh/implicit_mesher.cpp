@@ -77,15 +77,15 @@ std::string ObjectName(const ObjectDesc &obj, int index) {
     return s;
 }
 
-// Seeds: sample the oracle on a grid of `cellsLong` cells along the box's longest side, group
-// the cells whose corners disagree into 26-connected components, and bisect a crossing edge in
-// up to kSeedsPerComponent cells of each, spread along the component. Every component the grid
-// sees then starts with points on it, and enough of them that some Delaunay facets straddle the
-// surface from the start: with a handful of points on a torus every circumcentre lies outside
-// the tube, no facet is restricted to the surface, and refinement cannot start.
+// Seeds: sample the oracle on a grid of `cellsLong` cells along the box's longest side and put a
+// point on the surface in every block of cells it crosses. Spread over the whole surface, not
+// only one part of it: refinement grows the mesh from facets that straddle the surface, and a
+// part no Delaunay edge crosses is never found — with a few points per connected component the
+// Barth sextic's inner sheets were missed next to its clipping sphere, and on a torus every
+// circumcentre lay outside the tube, so refinement could not start at all.
 std::vector<SeededDomain::Seed> FindSeeds(const SeededDomain &domain, const Oracle &inside,
                                           const Bounds3 &domainBox, int cellsLong,
-                                          size_t maxSeeds) {
+                                          int blocksLong, size_t maxSeeds) {
     // Half a cell beyond the domain box, so that where --box cuts the object the cut faces are
     // seen too (a slab cut from a plane would otherwise only get seeds on the plane, all in one
     // plane, from which no 3D triangulation starts).
@@ -111,59 +111,38 @@ std::vector<SeededDomain::Seed> FindSeeds(const SeededDomain &domain, const Orac
         for (int j = 0; j <= n[1]; ++j)
             for (int i = 0; i <= n[0]; ++i) sign[nodeIndex(i, j, k)] = inside(node(i, j, k));
 
-    auto cellIndex = [&](int i, int j, int k) { return (size_t(k) * n[1] + j) * n[0] + i; };
     auto corner = [&](int i, int j, int k, int c) {
         return sign[nodeIndex(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))];
     };
-    auto crosses = [&](int i, int j, int k) {
-        for (int c = 1; c < 8; ++c)
-            if (corner(i, j, k, c) != corner(i, j, k, 0)) return true;
-        return false;
-    };
-    const size_t cellCount = size_t(n[0]) * n[1] * n[2];
-    std::vector<char> visited(cellCount, 0);
+    // One seed per block of b³ cells that the surface crosses, at the first crossing edge of the
+    // block's first crossing cell. `blocksLong` blocks along the longest side, a few facet sizes
+    // apart: denser seeds would make the mesh finer than the resolution asks.
+    const int b = std::max(1, cellsLong / blocksLong);
+    std::array<int, 3> nb;
+    for (int a = 0; a < 3; ++a) nb[a] = (n[a] + b - 1) / b;
+    const size_t blockCount = size_t(nb[0]) * nb[1] * nb[2];
+    std::vector<char> seeded(blockCount, 0);
     std::vector<SeededDomain::Seed> seeds;
     auto intersect = domain.construct_intersection_object();
-    std::vector<std::array<int, 3>> component;
-    for (int k0 = 0; k0 < n[2]; ++k0)
-        for (int j0 = 0; j0 < n[1]; ++j0)
-            for (int i0 = 0; i0 < n[0]; ++i0) {
-                if (visited[cellIndex(i0, j0, k0)] || !crosses(i0, j0, k0)) continue;
-                // Breadth-first over crossing cells; `component` doubles as the queue.
-                component.clear();
-                component.push_back({i0, j0, k0});
-                visited[cellIndex(i0, j0, k0)] = 1;
-                for (size_t q = 0; q < component.size(); ++q) {
-                    auto [ci, cj, ck] = component[q];
-                    for (int dk = -1; dk <= 1; ++dk)
-                        for (int dj = -1; dj <= 1; ++dj)
-                            for (int di = -1; di <= 1; ++di) {
-                                int i = ci + di, j = cj + dj, k = ck + dk;
-                                if (i < 0 || j < 0 || k < 0 || i >= n[0] || j >= n[1] ||
-                                    k >= n[2] || visited[cellIndex(i, j, k)] || !crosses(i, j, k))
-                                    continue;
-                                visited[cellIndex(i, j, k)] = 1;
-                                component.push_back({i, j, k});
-                            }
-                }
-                constexpr size_t kSeedsPerComponent = 64;
-                const size_t picks = std::min(kSeedsPerComponent, component.size());
-                for (size_t p = 0; p < picks && seeds.size() < maxSeeds; ++p) {
-                    auto [i, j, k] = component[p * component.size() / picks];
-                    // The first of the cell's 12 edges whose ends disagree.
-                    for (int e = 0; e < 12; ++e) {
-                        int axis = e / 4, c0 = 0;
-                        int others[2] = {(axis + 1) % 3, (axis + 2) % 3};
-                        if (e & 1) c0 |= 1 << others[0];
-                        if (e & 2) c0 |= 1 << others[1];
-                        int c1 = c0 | (1 << axis);
-                        if (corner(i, j, k, c0) == corner(i, j, k, c1)) continue;
-                        Point3 a = node(i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1));
-                        Point3 b = node(i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
-                        auto hit = intersect(K::Segment_3(ToCgal(a), ToCgal(b)));
-                        seeds.emplace_back(std::get<0>(hit), std::get<1>(hit));
-                        break;
-                    }
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i) {
+                const size_t block = (size_t(k / b) * nb[1] + j / b) * nb[0] + i / b;
+                if (seeded[block] || seeds.size() >= maxSeeds) continue;
+                // The first of the cell's 12 edges whose ends disagree.
+                for (int e = 0; e < 12; ++e) {
+                    int axis = e / 4, c0 = 0;
+                    int others[2] = {(axis + 1) % 3, (axis + 2) % 3};
+                    if (e & 1) c0 |= 1 << others[0];
+                    if (e & 2) c0 |= 1 << others[1];
+                    int c1 = c0 | (1 << axis);
+                    if (corner(i, j, k, c0) == corner(i, j, k, c1)) continue;
+                    Point3 a = node(i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1));
+                    Point3 q = node(i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
+                    auto hit = intersect(K::Segment_3(ToCgal(a), ToCgal(q)));
+                    seeds.emplace_back(std::get<0>(hit), std::get<1>(hit));
+                    seeded[block] = 1;
+                    break;
                 }
             }
     return seeds;
@@ -235,7 +214,9 @@ ObjectMesh MeshOne(const Shape &shape, const ObjectDesc &obj, int index,
         params::relative_error_bound = relativeError, params::p_rng = &rng));
 
     const int seedCells = std::clamp(options.resolution, 8, 64);
-    domain.seeds = FindSeeds(domain, inside, box, seedCells, std::max<size_t>(vertexBudget / 2, 4));
+    const int seedBlocks = std::clamp(options.resolution / 4, 4, 16);
+    domain.seeds =
+        FindSeeds(domain, inside, box, seedCells, seedBlocks, std::max<size_t>(vertexBudget / 2, 4));
     if (domain.seeds.size() < 4) {
         // Fewer than four points cannot start a 3D Delaunay triangulation.
         std::string msg = what + ": no surface found (Inside never changes on a grid of " +

@@ -11,9 +11,10 @@
 // the surface curves (facet distance) instead of everywhere.
 //
 // What it cannot promise: sharp creases (CSG edges, the faces of --box) are sampled, not
-// followed, so a crease is cut by small facets; a surface component smaller than the seed grid
-// (resolution cells across, at most 64) may be missed; an object without volume (an open
-// mesh, a disc) has no inside and meshes to nothing.
+// followed, so a crease is cut by small facets; a surface component smaller than a cell of the
+// seed grid (resolution cells across, clamped to 8..64) may be missed; an object without volume
+// (an open mesh, a disc) has no inside and meshes to nothing. A clip (clipped_by, bounded_by,
+// --box) is capped: the mesh bounds the clipped solid, where POV-Ray draws the cut surface open.
 #pragma once
 
 #include <cstddef>
@@ -37,8 +38,9 @@ struct MesherOptions {
     int object = -1;             // index into SceneDesc::objects; -1: all, concatenated
     std::optional<Bounds3> box;  // clips every object (required for unbounded ones)
     // Cap on CGAL's vertices over the whole run (surface and the few interior ones); reaching it
-    // is an error, so the run stays bounded in time and memory (about 1 KB per vertex).
-    std::size_t maxVertices = 2'000'000;
+    // is an error, so the run stays bounded in time and memory: measured about 3 KB and 0.15 ms
+    // per vertex, so the default is some 1.5 GB and a minute or two.
+    std::size_t maxVertices = 500'000;
 };
 
 struct MeshStats {
