@@ -16,7 +16,7 @@ packages=(
     libyaml-cpp-dev libcli11-dev
     libgtest-dev libbenchmark-dev
     libmpfr-dev libgmp-dev
-    libassimp-dev
+    libassimp-dev libcgal-dev
     povray povray-includes povray-examples
 )
 missing=()
