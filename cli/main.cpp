@@ -14,6 +14,7 @@ int main(int argc, char **argv) {
     zs::cli::AddBenchCommand(app, run);
     zs::cli::AddImportCommand(app, run);
     zs::cli::AddCompareBlenderCommand(app, run);
+    zs::cli::AddMeshCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {

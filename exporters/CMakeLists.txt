@@ -1,3 +1,4 @@
 add_subdirectory(pov)
 add_subdirectory(native)
 add_subdirectory(blender)
+add_subdirectory(mesh)
