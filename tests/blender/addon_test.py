@@ -214,6 +214,31 @@ bpy.ops.export_scene.zeroset(filepath={second!r})
         self.assertEqual(len(meshes[0]), len(meshes[1]))
         self.assertClose(meshes[0][0]["transform"], meshes[1][0]["transform"])
 
+    def test_import_meshes_other_implicit_objects_with_zeroset_mesh(self):
+        scene = os.path.join(WORK, "implicit.yaml")
+        with open(scene, "w") as f:
+            f.write("""zeroset: 1
+objects:
+  - { name: Ball, sphere: { center: [1, 2, 3], radius: 0.5 } }
+  - { name: Ring, torus: { major: 1, minor: 0.25 } }
+  - name: PovBlob
+    blob: { kernel: pov, components: [{ point: [0, 0, 0], radius: 1, strength: 2 }] }
+""")
+        p = python_expr(None, f"""
+bpy.ops.wm.read_factory_settings(use_empty=True)
+bpy.ops.preferences.addon_enable(module="zeroset_blender")
+bpy.ops.import_scene.zeroset(filepath={scene!r}, resolution=24)
+obs = {{o.name: o for o in bpy.context.scene.objects}}
+assert sorted(obs) == ["Ball", "PovBlob", "Ring"], sorted(obs)
+assert all(o.type == "MESH" and len(o.data.vertices) > 50 for o in obs.values())
+# Native (1, 2, 3) is Blender (1, 3, 2); CGAL puts the vertices on the surface.
+worst = max(abs(((v.co.x - 1) ** 2 + (v.co.y - 3) ** 2 + (v.co.z - 2) ** 2) ** 0.5 - 0.5)
+            for v in obs["Ball"].data.vertices)
+print("WORST", worst)
+assert worst < 1e-6, worst
+""", "--factory-startup")
+        self.assertIn("WORST", p.stdout)
+
     def scene_json(self, yaml_path):
         out = yaml_path + ".json"
         subprocess.run([ZEROSET, "import", yaml_path, "-o", out], check=True)
