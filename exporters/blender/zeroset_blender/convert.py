@@ -698,41 +698,10 @@ def read_ply(path):
                     else:
                         vals[p[-1]] = float(tokens[pos]); pos += 1
                 _store(name, vals, verts, faces)
-    elif fmt == "binary_little_endian" and _fast_triangles(elements):
-        # The common layout (float x y z [more floats], triangles as uchar 3 + int32 x 3): read in
-        # bulk, so a million triangles take a second, not a minute.
-        (_, nv, vprops), (_, nf, _) = elements
-        stride = len(vprops)
-        flat = array.array("f")
-        flat.frombytes(body[:4 * stride * nv])
-        names = [p[-1] for p in vprops]
-        ix, iy, iz = names.index("x"), names.index("y"), names.index("z")
-        verts = list(zip(flat[ix::stride], flat[iy::stride], flat[iz::stride]))
-        fb = body[4 * stride * nv:4 * stride * nv + 13 * nf]
-        if len(fb) == 13 * nf and fb[0::13].count(3) == nf:
-            idx = bytearray(12 * nf)
-            for k in range(12):
-                idx[k::12] = fb[1 + k::13]
-            ints = array.array("i")
-            ints.frombytes(bytes(idx))
-            faces = list(zip(ints[0::3], ints[1::3], ints[2::3]))
-            return verts, faces
-        verts, faces = [], []
-        pos = 0
-        for name, count, props in elements:
-            for _ in range(count):
-                vals = {}
-                for p in props:
-                    if p[0] == "list":
-                        cnt = struct.unpack_from("<" + types[p[1]], body, pos)[0]
-                        pos += struct.calcsize(types[p[1]])
-                        vals[p[-1]] = list(struct.unpack_from(f"<{cnt}{types[p[2]]}", body, pos))
-                        pos += cnt * struct.calcsize(types[p[2]])
-                    else:
-                        vals[p[-1]] = struct.unpack_from("<" + types[p[0]], body, pos)[0]
-                        pos += struct.calcsize(types[p[0]])
-                _store(name, vals, verts, faces)
     elif fmt == "binary_little_endian":
+        fast = _read_triangles_fast(elements, body) if _fast_triangles(elements) else None
+        if fast:
+            return fast
         pos = 0
         for name, count, props in elements:
             for _ in range(count):
@@ -750,6 +719,28 @@ def read_ply(path):
     else:
         raise ValueError(f"{path}: PLY format '{fmt}' is not read here")
     return verts, faces
+
+
+def _read_triangles_fast(elements, body):
+    """The common layout (float x y z [more floats], triangles as uchar 3 + int32 x 3) read in
+    bulk, so that a million triangles take a second, not a minute; None if a face is not a
+    triangle."""
+    (_, nv, vprops), (_, nf, _) = elements
+    stride = len(vprops)
+    flat = array.array("f")
+    flat.frombytes(body[:4 * stride * nv])
+    names = [p[-1] for p in vprops]
+    ix, iy, iz = names.index("x"), names.index("y"), names.index("z")
+    fb = body[4 * stride * nv:4 * stride * nv + 13 * nf]
+    if len(fb) != 13 * nf or fb[0::13].count(3) != nf:
+        return None
+    idx = bytearray(12 * nf)
+    for k in range(12):
+        idx[k::12] = fb[1 + k::13]
+    ints = array.array("i")
+    ints.frombytes(bytes(idx))
+    return (list(zip(flat[ix::stride], flat[iy::stride], flat[iz::stride])),
+            list(zip(ints[0::3], ints[1::3], ints[2::3])))
 
 
 def _fast_triangles(elements):
