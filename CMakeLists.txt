@@ -29,10 +29,27 @@ pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
 # Each folder adds its own explicit source list with target_sources().
 add_library(zeroset_core STATIC)
-# Image I/O is the only user of OpenImageIO; it lives in its own library (sources in core/render)
-# so that the rest of the core builds without OIIO's heavy headers.
+# Image I/O. Only the image module links OpenImageIO: Debian's pulls ~260 shared libraries and
+# ~0.4 s of dynamic linking into every process that links it, so zeroset_image (what the program
+# calls) dlopens libzeroset_oiio.so on first use (core/render/image_module.h). The module sits
+# beside the executables in the build tree and in <libdir>/zeroset when installed.
+include(GNUInstallDirs)
 add_library(zeroset_image STATIC)
-target_link_libraries(zeroset_image PUBLIC zeroset_core PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(zeroset_image PUBLIC zeroset_core PRIVATE ${CMAKE_DL_LIBS})
+add_library(zeroset_oiio MODULE)
+target_include_directories(zeroset_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(zeroset_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(zeroset_oiio PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set(ZEROSET_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/zeroset)
+if(IS_ABSOLUTE ${CMAKE_INSTALL_BINDIR} OR IS_ABSOLUTE ${ZEROSET_MODULE_INSTALL_DIR})
+    file(RELATIVE_PATH module_reldir ${CMAKE_INSTALL_FULL_BINDIR}
+         ${CMAKE_INSTALL_FULL_LIBDIR}/zeroset)
+else()
+    file(RELATIVE_PATH module_reldir /p/${CMAKE_INSTALL_BINDIR} /p/${ZEROSET_MODULE_INSTALL_DIR})
+endif()
+target_compile_definitions(zeroset_image PRIVATE ZEROSET_IMAGE_MODULE_RELDIR="${module_reldir}")
 target_include_directories(zeroset_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zeroset_core PUBLIC Threads::Threads quadmath)
 add_subdirectory(core)
@@ -59,12 +76,13 @@ target_link_libraries(zeroset_cli PUBLIC zeroset_importers zeroset_exporters zer
                       zeroset_image zeroset_validate CLI11::CLI11)
 add_executable(zeroset)
 target_link_libraries(zeroset PRIVATE zeroset_cli)
+add_dependencies(zeroset zeroset_oiio)
 add_subdirectory(cli)
 
 # `cmake --install build [--prefix P]`: the executable, the sample scenes (with whatever files they
 # use) and the documentation, in the usual places below P.
-include(GNUInstallDirs)
 install(TARGETS zeroset RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS zeroset_oiio LIBRARY DESTINATION ${ZEROSET_MODULE_INSTALL_DIR})
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/zeroset/scenes)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
@@ -76,14 +94,24 @@ if(ZEROSET_BUILD_TESTS)
     target_link_libraries(zeroset_tests PRIVATE zeroset_cli zeroset_importers zeroset_exporters
                           zeroset_mesher zeroset_image PkgConfig::MPFR GTest::gtest
                           GTest::gtest_main)
-    target_compile_definitions(zeroset_tests PRIVATE
-        ZEROSET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-        ZEROSET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    # The few tests that check written files with OpenImageIO itself, independently of the image
+    # module, are a binary of their own: the other test processes never load OIIO unless they
+    # read or write an image.
+    add_executable(zeroset_image_tests)
+    target_link_libraries(zeroset_image_tests PRIVATE zeroset_cli zeroset_importers
+                          OpenImageIO::OpenImageIO GTest::gtest GTest::gtest_main)
+    foreach(t zeroset_tests zeroset_image_tests)
+        target_compile_definitions(${t} PRIVATE
+            ZEROSET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+            ZEROSET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    endforeach()
     add_subdirectory(tests)
     include(GoogleTest)
-    gtest_discover_tests(zeroset_tests DISCOVERY_TIMEOUT 60
-                         PROPERTIES ENVIRONMENT "ZEROSET_EXE=$<TARGET_FILE:zeroset>")
-    add_dependencies(zeroset_tests zeroset)
+    foreach(t zeroset_tests zeroset_image_tests)
+        gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60
+                             PROPERTIES ENVIRONMENT "ZEROSET_EXE=$<TARGET_FILE:zeroset>")
+        add_dependencies(${t} zeroset zeroset_oiio)
+    endforeach()
 endif()
 
 if(ZEROSET_BUILD_BENCH)

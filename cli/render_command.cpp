@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "core/render/aov.h"
 #include "core/render/blender_exr.h"
+#include "core/render/image_module.h"
 #include "core/render/render.h"
 #include "core/scene/animate.h"
 #include "core/solvers/root_solver.h"
@@ -216,6 +217,8 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
         crop = c;
     }
 
+    // The image module (OpenImageIO) loads while the scene is prepared and rendered.
+    PreloadImageModule();
     RenderScene rs(scene, set.solver, set.width, set.height);
     RenderOptions opt;
     opt.width = set.width;

@@ -1,23 +1,11 @@
 #include "core/render/image_compare.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include "core/render/image_module.h"
+
 namespace zs {
-
-namespace {
-
-OIIO::ImageBuf Wrap(const Image &img) {
-    OIIO::ImageSpec spec(img.width, img.height, img.channels, OIIO::TypeDesc::FLOAT);
-    OIIO::ImageBuf buf(spec);
-    buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, img.pixels.data());
-    return buf;
-}
-
-}  // namespace
 
 CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, float warnThreshold) {
     CompareStats s;
@@ -25,20 +13,7 @@ CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, 
         s.error = true;
         return s;
     }
-    OIIO::ImageBuf A = Wrap(a), B = Wrap(b);
-    OIIO::ImageBufAlgo::CompareResults r =
-        OIIO::ImageBufAlgo::compare(A, B, failThreshold, warnThreshold);
-    s.meanError = r.meanerror;
-    s.rmsError = r.rms_error;
-    s.psnr = r.PSNR;
-    s.maxError = r.maxerror;
-    s.maxX = r.maxx;
-    s.maxY = r.maxy;
-    s.maxC = r.maxc;
-    s.nWarn = r.nwarn;
-    s.nFail = r.nfail;
-    // r.error is also raised by failing pixels; only a size mismatch (checked above) is an error.
-    return s;
+    return ImageModule().compareImages(a, b, failThreshold, warnThreshold);
 }
 
 Image DifferenceHeatMap(const Image &a, const Image &b, float saturate) {

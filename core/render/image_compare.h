@@ -1,5 +1,5 @@
 // Image comparison through OpenImageIO's ImageBufAlgo::compare, plus the heat map the compare report
-// shows. Kept beside image_io so the rest of the core never includes OIIO.
+// shows. The comparison runs in the image module (image_module.h).
 #pragma once
 
 #include <cstddef>

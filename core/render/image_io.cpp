@@ -1,153 +1,125 @@
+// The program's image I/O: argument checks here, the work in the image module (image_oiio.cpp),
+// loaded with dlopen on first use. See image_module.h for why.
 #include "core/render/image_io.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
+#include <future>
+#include <mutex>
+#include <stdexcept>
+
+#include "core/render/image_module.h"
+
+#ifndef ZEROSET_IMAGE_MODULE_RELDIR
+#define ZEROSET_IMAGE_MODULE_RELDIR "../lib/zeroset"
+#endif
 
 namespace zs {
 
 namespace {
 
-float LinearToSrgb(float v) {
-    v = std::clamp(v, 0.f, 1.f);
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
-}
+namespace fs = std::filesystem;
+
+constexpr const char *kModuleName = "libzeroset_oiio.so";
 
 std::string Lower(std::string s) {
     for (char &c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
 
-// Opens a temporary file beside `path`, writes `data` (FLOAT, interleaved as `spec` says), closes
-// and renames it to `path`; on any failure the temporary file is removed.
-std::string WriteAtomically(const std::string &path, const OIIO::ImageSpec &spec,
-                            const std::vector<float> &data) {
-    namespace fs = std::filesystem;
-    // Same folder, so the rename is atomic; the extension is kept so OIIO picks the format.
-    fs::path target(path);
-    fs::path tmp = target.parent_path() /
-                   (".zeroset-tmp-" + target.stem().string() + target.extension().string());
-    auto out = OIIO::ImageOutput::create(tmp.string());
-    if (!out) return "cannot create an image writer for '" + path + "': " + OIIO::geterror();
-    if (!out->open(tmp.string(), spec)) {
-        std::string err = out->geterror();
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        return "cannot open '" + path + "' for writing: " + err;
-    }
-    bool ok = out->write_image(OIIO::TypeDesc::FLOAT, data.data());
-    std::string err = ok ? "" : out->geterror();
-    ok = out->close() && ok;
-    if (!ok) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        return "writing '" + path + "' failed: " + err;
-    }
+fs::path ModulePath() {
+    if (const char *env = std::getenv("ZEROSET_IMAGE_MODULE"); env && *env) return env;
     std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return "cannot rename the finished image to '" + path + "': " + ec.message();
-    }
-    return "";
+    fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
+    fs::path installed = (dir / ZEROSET_IMAGE_MODULE_RELDIR / kModuleName).lexically_normal();
+    fs::path beside = dir / kModuleName;
+    if (!fs::exists(installed, ec) && fs::exists(beside, ec)) return beside;
+    return installed;
 }
+
+std::string DlError() {
+    const char *e = dlerror();
+    return e ? e : "unknown error";
+}
+
+struct Loaded {
+    const ImageModuleApi *api = nullptr;
+    std::string error;
+};
+
+Loaded Load() {
+    const fs::path path = ModulePath();
+    auto fail = [&](const std::string &why) {
+        return Loaded{nullptr, "cannot load the image module " + path.string() + ": " + why};
+    };
+    // Never closed: OIIO keeps threads and caches until exit.
+    void *handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) return fail(DlError());
+    using Entry = const ImageModuleApi *(*)();
+    auto entry = reinterpret_cast<Entry>(dlsym(handle, ZEROSET_IMAGE_MODULE_ENTRY));
+    if (!entry) return fail(DlError());
+    const ImageModuleApi *api = entry();
+    if (!api || api->version != kImageModuleVersion)
+        return fail("version " + std::to_string(api ? api->version : 0) + ", expected " +
+                    std::to_string(kImageModuleVersion) + " (a module from another build?)");
+    return Loaded{api, ""};
+}
+
+// Never destroyed, so a preload still running at exit has no destructor to race with.
+const Loaded &Module() {
+    static const Loaded *loaded = new Loaded(Load());
+    return *loaded;
+}
+
+// Joined at exit, so a process never ends while the loader is still running OIIO's initialisers.
+std::future<void> preload;
+std::once_flag preloadOnce;
 
 }  // namespace
 
+const ImageModuleApi &ImageModule() {
+    const Loaded &m = Module();
+    if (!m.api) throw std::runtime_error(m.error);
+    return *m.api;
+}
+
+void PreloadImageModule() {
+    std::call_once(preloadOnce, [] { preload = std::async(std::launch::async, [] { Module(); }); });
+}
+
 std::string WriteImage(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
-    namespace fs = std::filesystem;
     std::string ext = Lower(fs::path(path).extension().string());
     bool isFloat = ext == ".exr";
     bool isJpeg = ext == ".jpg" || ext == ".jpeg";
     if (!isFloat && !isJpeg && ext != ".png" && ext != ".tif" && ext != ".tiff")
         return "unsupported image extension '" + ext + "' (expected .png, .exr, .tif or .jpg)";
-    const bool alpha = image.channels == 4;
-    if (alpha && isJpeg)
+    if (image.channels == 4 && isJpeg)
         return "'" + path + "': JPEG has no alpha channel (use .png, .tif or .exr)";
-
-    OIIO::TypeDesc type = isFloat ? OIIO::TypeDesc::HALF
-                                  : (opts.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
-    std::vector<float> data = image.pixels;
-    if (!isFloat) {
-        const int c = image.channels;
-        for (size_t i = 0; i < data.size(); i += c) {
-            // Straight alpha: un-premultiply in linear light, before the transfer function.
-            float a = alpha ? std::clamp(data[i + 3], 0.f, 1.f) : 1.f;
-            for (int k = 0; k < (alpha ? 3 : c); ++k) {
-                float v = a > 0 ? data[i + k] / a : 0.f;
-                data[i + k] = opts.srgb ? LinearToSrgb(v) : std::clamp(v, 0.f, 1.f);
-            }
-            if (alpha) data[i + 3] = a;
-        }
-        spec.attribute("oiio:ColorSpace", opts.srgb ? "sRGB" : "linear");
-        // The data is already straight: OIIO must not un-premultiply it again.
-        if (alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
-    } else {
-        spec.attribute("oiio:ColorSpace", "linear");
-    }
-    return WriteAtomically(path, spec, data);
+    return ImageModule().writeImage(path, image, opts);
 }
 
 std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChannel> &channels) {
-    namespace fs = std::filesystem;
     if (Lower(fs::path(path).extension().string()) != ".exr")
         return "a layered image must be written as .exr, got '" + path + "'";
     if (channels.empty() || !channels[0].image) return "no channels to write to '" + path + "'";
     const int w = channels[0].image->width, h = channels[0].image->height;
-    const int nc = int(channels.size());
-    OIIO::ImageSpec spec(w, h, nc, OIIO::TypeDesc::FLOAT);
-    spec.channelnames.clear();
-    spec.alpha_channel = spec.z_channel = -1;  // the names say what each channel is
-    for (const ExrChannel &c : channels) {
+    for (const ExrChannel &c : channels)
         if (!c.image || c.image->width != w || c.image->height != h || c.channel < 0 ||
             c.channel >= c.image->channels)
             return "channel '" + c.name + "' does not match the image written to '" + path + "'";
-        spec.channelnames.push_back(c.name);
-    }
-    spec.attribute("oiio:ColorSpace", "linear");
-    std::vector<float> data(size_t(w) * h * nc);
-    for (int i = 0; i < nc; ++i) {
-        const Image &img = *channels[i].image;
-        for (size_t p = 0; p < size_t(w) * h; ++p)
-            data[p * nc + i] = img.pixels[p * img.channels + channels[i].channel];
-    }
-    return WriteAtomically(path, spec, data);
+    return ImageModule().writeLayeredExr(path, channels);
 }
 
 bool ReadImage(const std::string &path, Image *image, std::string *error, bool linearize) {
-    OIIO::ImageBuf buf(path);
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-        *error = buf.geterror();
-        return false;
-    }
-    if (linearize) {
-        OIIO::ImageBuf lin;
-        if (OIIO::ImageBufAlgo::colorconvert(lin, buf, "sRGB", "linear")) buf = std::move(lin);
-    }
-    const OIIO::ImageSpec &spec = buf.spec();
-    *image = Image(spec.width, spec.height, spec.nchannels);
-    buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image->pixels.data());
-    return true;
+    return ImageModule().readImage(path, image, error, linearize);
 }
 
 bool ReadImageChannels(const std::string &path, Image *image, std::vector<std::string> *names,
                        std::string *error) {
-    OIIO::ImageBuf buf(path);
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-        *error = buf.geterror();
-        return false;
-    }
-    const OIIO::ImageSpec &spec = buf.spec();
-    *image = Image(spec.width, spec.height, spec.nchannels);
-    buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image->pixels.data());
-    *names = spec.channelnames;
-    return true;
+    return ImageModule().readImageChannels(path, image, names, error);
 }
 
 }  // namespace zs

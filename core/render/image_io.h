@@ -1,4 +1,5 @@
-// Images in memory and on disk. The only user of OpenImageIO in the core.
+// Images in memory and on disk, through OpenImageIO in the image module (image_module.h), which is
+// loaded on the first call; these functions throw std::runtime_error if it cannot be loaded.
 #pragma once
 
 #include <string>

@@ -94,6 +94,26 @@ TEST(Cli, UnwritableOutputExitsOneWithoutLeftovers) {
     EXPECT_FALSE(fs::exists(d / "no-such-dir"));
 }
 
+// Image I/O lives in a module loaded on first use (core/render/image_module.h); without it the
+// command says which file it tried and why, and writes nothing.
+TEST(Cli, MissingImageModuleIsAClearErrorAndNoImage) {
+    fs::path d = TempDir("nomodule");
+    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
+    const fs::path module = d / "libzeroset_oiio.so";
+    ::setenv("ZEROSET_IMAGE_MODULE", module.c_str(), 1);
+    RunResult r = RunZeroset("--help");  // loads no image module
+    EXPECT_EQ(r.status, 0) << r.output;
+    r = RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
+                   " --width 8 --height 8 -q");
+    ::unsetenv("ZEROSET_IMAGE_MODULE");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("zeroset: error: cannot load the image module " + module.string() + ": "),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("No such file"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out.png"));
+}
+
 TEST(Cli, UnknownSolverIsRefused) {
     fs::path d = TempDir("solver");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");

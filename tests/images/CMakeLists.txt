@@ -1,2 +1,1 @@
-target_sources(zeroset_tests PRIVATE scene_images_test.cpp)
-target_link_libraries(zeroset_tests PRIVATE OpenImageIO::OpenImageIO)
+target_sources(zeroset_image_tests PRIVATE scene_images_test.cpp)

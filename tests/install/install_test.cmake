@@ -13,7 +13,8 @@ endif()
 set(scenes ${PREFIX}/${CMAKE_INSTALL_DATADIR}/zeroset/scenes)
 set(doc ${PREFIX}/${CMAKE_INSTALL_DATADIR}/doc/zeroset)
 set(expected ${PREFIX}/${CMAKE_INSTALL_BINDIR}/zeroset ${doc}/README.md ${doc}/docs/scene-format.md
-             ${doc}/docs/render-output.md ${PREFIX}/${CMAKE_INSTALL_DATADIR}/zeroset/blender/zeroset_blender.zip)
+             ${doc}/docs/render-output.md ${PREFIX}/${CMAKE_INSTALL_DATADIR}/zeroset/blender/zeroset_blender.zip
+             ${PREFIX}/${CMAKE_INSTALL_LIBDIR}/zeroset/libzeroset_oiio.so)
 file(GLOB_RECURSE sources RELATIVE ${SOURCE_DIR}/scenes ${SOURCE_DIR}/scenes/*)
 list(LENGTH sources count)
 if(count EQUAL 0)
@@ -39,4 +40,13 @@ execute_process(COMMAND ${exe} render ${scenes}/sphere_plane.yaml -o ${PREFIX}/s
 if(NOT rc EQUAL 0 OR NOT EXISTS ${PREFIX}/sphere_plane.png)
     message(FATAL_ERROR "the installed zeroset did not render an installed scene (${rc}):\n${out}")
 endif()
-message(STATUS "installed ${count} scene files, the docs and bin/zeroset into ${PREFIX}")
+# The PNG came through the installed image module (lib/zeroset), the same bytes as the build's.
+execute_process(COMMAND ${BUILD_DIR}/zeroset render ${scenes}/sphere_plane.yaml
+                        -o ${PREFIX}/sphere_plane.build.png --width 16 --height 12 -q
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+file(SHA256 ${PREFIX}/sphere_plane.png installed_hash)
+file(SHA256 ${PREFIX}/sphere_plane.build.png build_hash)
+if(NOT rc EQUAL 0 OR NOT installed_hash STREQUAL build_hash)
+    message(FATAL_ERROR "the installed and the built zeroset wrote different PNGs (${rc}):\n${out}")
+endif()
+message(STATUS "installed ${count} scene files, the docs, bin/zeroset and its image module into ${PREFIX}")

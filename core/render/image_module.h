@@ -1,0 +1,46 @@
+// The boundary between the program and its image module (libzeroset_oiio.so, the only code that
+// links OpenImageIO). Debian's OpenImageIO pulls ~260 shared libraries and ~0.4 s of dynamic
+// linking, so the executable does not link it: image_io.cpp dlopens the module on first use and
+// calls it through this table. Both sides are built together by the same compiler, so the table
+// passes C++ types; the version guards against a module left over from another build.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/render/image_compare.h"
+#include "core/render/image_io.h"
+
+namespace zs {
+
+constexpr int kImageModuleVersion = 1;
+
+struct ImageModuleApi {
+    int version = kImageModuleVersion;
+    // WriteImage once the extension and alpha have been checked (image_io.cpp).
+    std::string (*writeImage)(const std::string &path, const Image &image,
+                              const ImageWriteOptions &opts);
+    // WriteLayeredExr once the channels have been checked.
+    std::string (*writeLayeredExr)(const std::string &path, const std::vector<ExrChannel> &channels);
+    bool (*readImage)(const std::string &path, Image *image, std::string *error, bool linearize);
+    bool (*readImageChannels)(const std::string &path, Image *image, std::vector<std::string> *names,
+                              std::string *error);
+    // CompareImages on images of equal size and channel count.
+    CompareStats (*compareImages)(const Image &a, const Image &b, float failThreshold,
+                                  float warnThreshold);
+};
+
+// The program's side (image_io.cpp). The module is looked for at $ZEROSET_IMAGE_MODULE if set,
+// else at <exe dir>/<bin-to-lib>/zeroset/libzeroset_oiio.so (the installed layout), else beside
+// the executable (the build tree). Loaded once, thread-safe; throws std::runtime_error
+// "cannot load the image module <path>: <reason>" if it cannot be loaded.
+const ImageModuleApi &ImageModule();
+// Starts loading the module on a background thread, so that a render overlaps the ~0.4 s the
+// dynamic loader spends on OpenImageIO. Errors surface at the first ImageModule() call.
+void PreloadImageModule();
+
+}  // namespace zs
+
+// The module's one exported symbol.
+#define ZEROSET_IMAGE_MODULE_ENTRY "zeroset_image_module"
+extern "C" const zs::ImageModuleApi *zeroset_image_module();
