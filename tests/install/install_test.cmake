@@ -1,6 +1,7 @@
 # cmake -DBUILD_DIR=... -DPREFIX=... -DSOURCE_DIR=... -P install_test.cmake
-# Installs the build into PREFIX and checks the layout: bin/zeroset runs, every sample scene and the
-# documentation are in share/, and an installed scene renders.
+# Installs the build into PREFIX and checks the layout: bin/zeroset runs, its image module is in
+# lib/zeroset, every sample scene and the documentation are in share/, and an installed scene renders
+# to the same PNG bytes as the build tree's binary writes.
 include(GNUInstallDirs)
 file(REMOVE_RECURSE ${PREFIX})
 
