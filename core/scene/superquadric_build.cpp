@@ -8,6 +8,7 @@
 #include "core/shapes/isosurface.h"
 #include "core/shapes/poly_surface.h"
 #include "core/shapes/ratioquadric.h"
+#include "core/shapes/superellipsoid.h"
 #include "core/shapes/superquadric.h"
 
 namespace zs {
@@ -28,8 +29,7 @@ std::shared_ptr<const ExprProgram> Parse(const std::string &text,
 
 std::unique_ptr<Shape> BuildSuperellipsoid(const SuperellipsoidDesc &d, const Transform &t,
                                            const Material *m, const RootSolver *solver) {
-    return std::make_unique<IsoSurface>(t, m, solver, Parse(SuperellipsoidExpression(d), {}),
-                                        SuperellipsoidBox(d), 0.0, SuperellipsoidKinkPlanes(d));
+    return std::make_unique<Superellipsoid>(t, m, solver, d);
 }
 
 std::unique_ptr<Shape> BuildRatioquadric(const RatioquadricDesc &d, const Transform &t,

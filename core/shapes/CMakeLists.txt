@@ -11,6 +11,7 @@ target_sources(zeroset_core PRIVATE
     isosurface.cpp
     ratioquadric.cpp
     superquadric.cpp
+    superellipsoid.cpp
     blob.cpp
     mesh.cpp
 )

@@ -12,6 +12,7 @@
 #include "core/scene/superquadric_build.h"
 #include "core/shapes/isosurface.h"
 #include "core/shapes/ratioquadric.h"
+#include "core/shapes/superellipsoid.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/superquadric_export.h"
 #include "tests/shapes/shape_test_util.h"
@@ -571,6 +572,45 @@ TEST(IsosurfaceTest, JumpInsideAMonotonePieceIsNotSkipped) {
         EXPECT_NEAR(ts[0], 1.25, 1e-9) << fn;
         EXPECT_NEAR(ts[1], 1.5, 1e-9) << fn;
     }
+}
+
+// The direct intersector (convex and concave exponents) against the interval isosurface on the
+// same function: every crossing of random rays, from outside and from inside, in order, with the
+// same count (CSG needs them all), including rays near the silhouette.
+TEST(SuperellipsoidTest, DirectIntersectorMatchesIntervalSearch) {
+    const unsigned seed = 77;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u01(0, 1);
+    for (double e : {0.05, 0.3, 1.0, 2.0, 2.5, 4.0})
+        for (double n : {0.05, 0.5, 1.0, 2.0, 3.0}) {
+            SuperellipsoidDesc d{e, n, {1.5, 0.7, 1}};
+            Superellipsoid direct(Transform(), &kMat, Solver(), d);
+            if (direct.Kind() == Superellipsoid::Curvature::kMixed) continue;
+            IsoSurface iso(Transform(), &kMat, Solver(), Prog(SuperellipsoidExpression(d)),
+                           SuperellipsoidBox(d), 0, SuperellipsoidKinkPlanes(d));
+            HitList a, b;
+            int differ = 0, rays = 0;
+            for (int i = 0; i < 400; ++i) {
+                bool fromInside = i % 4 == 0;
+                Point3 o = fromInside ? test::RandomIn(rng, Bounds3({-0.2, -0.1, -0.15},
+                                                                    {0.2, 0.1, 0.15}))
+                                      : test::RandomUnit(rng) * 5.0;
+                // Targets up to the box's corners: many rays pass near the silhouette.
+                Point3 target = test::RandomIn(rng, SuperellipsoidBox(d));
+                Ray r(o, target - o);
+                a.Clear();
+                b.Clear();
+                direct.AllIntersections(r, 0, kInf, a);
+                iso.AllIntersections(r, 0, kInf, b);
+                ++rays;
+                bool same = a.Size() == b.Size();
+                for (int k = 0; same && k < a.Size(); ++k)
+                    same = std::abs(a[k].t - b[k].t) <= 1e-9 * (1 + b[k].t);
+                // A pair of crossings closer than the isosurface's resolution may differ; count.
+                differ += !same;
+            }
+            EXPECT_LE(differ, 1) << "e " << e << " n " << n << " of " << rays << " seed " << seed;
+        }
 }
 
 }  // namespace

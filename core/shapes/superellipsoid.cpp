@@ -1,0 +1,268 @@
+#include "core/shapes/superellipsoid.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <limits>
+
+#include "core/expr/expr.h"
+#include "core/shapes/ray_condition.h"
+#include "core/shapes/superquadric.h"
+
+namespace zs {
+
+namespace {
+
+constexpr double kInfD = std::numeric_limits<double>::infinity();
+
+// v = ‖(a, b)‖_p for a, b ≥ 0 and its derivative from the rates da, db, with no overflow or
+// underflow: v = m (1 + (s/m)^p)^(1/p), m = max, s = min. From v^p = m^p + s^p,
+// v' = (m/v)^(p−1) m' + (s/v)^(p−1) s' = v / (m w) · (m' + r^(p−1) s'), w = 1 + r^p, r = s/m,
+// so the derivative costs no further powers. `dir` is the side of the one-sided derivative.
+inline void PNorm2(double a, double da, double b, double db, double p, double invP, double dir,
+                   double *v, double *dv) {
+    double m = a, dm = da, s = b, ds = db;
+    if (b > a) {
+        m = b, dm = db, s = a, ds = da;
+    }
+    if (m == 0) {
+        // The apex: the norm is homogeneous, so it grows like the norm of the rates.
+        *v = 0;
+        double ra = std::abs(da), rb = std::abs(db), big = std::max(ra, rb);
+        if (big == 0) {
+            *dv = 0;
+            return;
+        }
+        double r = std::min(ra, rb) / big;
+        *dv = dir * big * std::exp2(invP * std::log2(1 + std::exp2(p * std::log2(r))));
+        return;
+    }
+    double r = s / m;
+    double u = std::exp2(p * std::log2(r));  // r^p, 0 when r = 0
+    double w = 1 + u;
+    double val = m * std::exp2(invP * std::log2(w));
+    double term = 0;
+    if (ds != 0) {
+        double rp1 = r > 0 ? u / r : (p > 1 ? 0 : p == 1 ? 1 : kInfD);  // r^(p−1)
+        term = rp1 * ds;
+    }
+    *v = val;
+    *dv = val / (w * m) * (dm + term);
+}
+
+}  // namespace
+
+// A query's ray in normalised coordinates (x/a, y/b, z/c), its origin moved to the box entry, and
+// the octant of the current piece (0: take each coordinate's own sign).
+struct Superellipsoid::Line {
+    Point3 o;
+    Vec3 d;
+    double sig[3] = {0, 0, 0};
+};
+
+Superellipsoid::Superellipsoid(const Transform &renderFromObject, const Material *material,
+                               const RootSolver *solver, const SuperellipsoidDesc &d)
+    : ObjectShape(renderFromObject, material, solver),
+      p_(2 / d.e),
+      q_(2 / d.n),
+      invP_(d.e / 2),
+      invQ_(d.n / 2),
+      invRadii_(1 / d.radii.x, 1 / d.radii.y, 1 / d.radii.z),
+      box_(SuperellipsoidBox(d)) {
+    kind_ = (d.e <= 2 && d.n <= 2)   ? Curvature::kConvex
+            : (d.e >= 2 && d.n >= 2) ? Curvature::kConcave
+                                     : Curvature::kMixed;
+    auto parsed = ParseExpression(SuperellipsoidExpression(d));
+    general_ = std::make_unique<IsoSurface>(
+        Transform(), material, solver,
+        std::make_shared<const ExprProgram>(std::get<ExprProgram>(std::move(parsed))), box_, 0.0,
+        SuperellipsoidKinkPlanes(d));
+}
+
+void Superellipsoid::Eval(const Line &l, double s, double dir, double *v, double *dv) const {
+    double c[3], dc[3];
+    for (int i = 0; i < 3; ++i) {
+        double x = l.o[i] + s * l.d[i];
+        double sg = l.sig[i];
+        // On a coordinate plane |x| leaves 0 at the rate |dx| on either side.
+        if (sg == 0) sg = x > 0 ? 1 : x < 0 ? -1 : (l.d[i] >= 0 ? dir : -dir);
+        c[i] = std::max(0.0, sg * x);
+        dc[i] = sg * l.d[i];
+    }
+    double m, dm;
+    PNorm2(c[0], dc[0], c[1], dc[1], p_, invP_, dir, &m, &dm);
+    PNorm2(m, dm, c[2], dc[2], q_, invQ_, dir, v, dv);
+}
+
+double Superellipsoid::F(const Point3 &p) const {
+    Line l;
+    l.o = Point3(p.x * invRadii_.x, p.y * invRadii_.y, p.z * invRadii_.z);
+    l.d = Vec3(0, 0, 0);
+    double v, dv;
+    Eval(l, 0, 1, &v, &dv);
+    return v - 1;
+}
+
+Superellipsoid::March Superellipsoid::MarchFrom(const Line &l, double from, double to,
+                                                 double kappa, double tol, double *root) const {
+    // kappa·f > 0 at `from`; kappa = +1 on a convex piece, −1 on a concave one. The tangent at x
+    // bounds f beyond it: kappa·f(t) ≥ kappa·(f(x) + f'(x)(t − x)), so no root lies before the
+    // tangent's zero, and none at all if the tangent does not head for 0 or leaves the piece.
+    const double dir = to > from ? 1 : -1;
+    double x = from;
+    for (int i = 0; i < kMaxSteps; ++i) {
+        double v, dv;
+        Eval(l, x, dir, &v, &dv);
+        double f = v - 1;
+        if (kappa * f <= 0) {  // reached (rounding may put x a hair past the root)
+            *root = x;
+            return March::kRoot;
+        }
+        if (!std::isfinite(dv)) return March::kStall;  // a cusp at a concave piece's end
+        if (!(kappa * dv * dir < 0)) return March::kNone;
+        double step = -f / dv;
+        double nx = x + step;
+        if ((nx - to) * dir >= 0) return March::kNone;
+        if (std::abs(step) <= tol) {
+            *root = nx;
+            return March::kRoot;
+        }
+        x = nx;
+    }
+    return March::kStall;  // a near-tangency converging slowly: the interval search decides
+}
+
+double Superellipsoid::Bracket(const Line &l, double a, double b, bool insideAtA,
+                               double tol) const {
+    // One root in [a, b]: Newton kept inside the shrinking bracket, bisection as the safeguard.
+    double x = 0.5 * (a + b);
+    for (int i = 0; i < 100 && b - a > tol; ++i) {
+        double v, dv;
+        Eval(l, x, 1, &v, &dv);
+        double g = v - 1;
+        if (g == 0) return x;
+        if ((g < 0) == insideAtA)
+            a = x;
+        else
+            b = x;
+        double nx = (std::isfinite(dv) && dv != 0) ? x - g / dv : 0.5 * (a + b);
+        bool newton = nx > a && nx < b;
+        if (!newton || i % 6 == 5) nx = 0.5 * (a + b);
+        if (newton && std::abs(nx - x) <= tol) return nx;
+        x = nx;
+    }
+    return 0.5 * (a + b);
+}
+
+int Superellipsoid::Piece(const Line &l, double a, double b, double fa, double fb, double kappa,
+                          double tol, double *ss, int maxCount) const {
+    if (maxCount <= 0) return 0;
+    if (kappa * fa >= 0) {
+        // From the end whose sign the curvature favours, march; a second crossing exists only
+        // if the far end has that sign too, and is then marched to from there.
+        double r1;
+        March m = MarchFrom(l, a, b, kappa, tol, &r1);
+        if (m == March::kStall) return -1;
+        if (m == March::kNone) return 0;
+        ss[0] = r1;
+        if (maxCount == 1 || !(kappa * fb > 0)) return 1;
+        double r2;
+        m = MarchFrom(l, b, r1, kappa, tol, &r2);
+        if (m == March::kStall) return -1;
+        if (m == March::kRoot && r2 > r1) {
+            ss[1] = r2;
+            return 2;
+        }
+        return 1;
+    }
+    // f has the other sign at a: by convexity (concavity) at most one crossing, iff b differs.
+    if (kappa * fb > 0) {
+        ss[0] = Bracket(l, a, b, fa < 0, tol);
+        return 1;
+    }
+    return 0;
+}
+
+int Superellipsoid::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
+                                        int maxCount) const {
+    if (kind_ == Curvature::kMixed) return general_->Crossings(r, tMin, tMax, ts, maxCount);
+    double lo = tMin, hi = tMax;
+    if (!ClipToBounds(r, box_, &lo, &hi)) return 0;
+    Line l;
+    Point3 o = r(lo);
+    l.o = Point3(o.x * invRadii_.x, o.y * invRadii_.y, o.z * invRadii_.z);
+    l.d = Vec3(r.d.x * invRadii_.x, r.d.y * invRadii_.y, r.d.z * invRadii_.z);
+    const double len = hi - lo;
+    const double tol = 1e-15 * len;
+    const bool convex = kind_ == Curvature::kConvex;
+    const double kappa = convex ? 1 : -1;
+    // A convex N needs no cuts; a concave one is cut where the ray changes octant.
+    double cuts[5];
+    int nc = 0;
+    cuts[nc++] = 0;
+    if (!convex)
+        for (int i = 0; i < 3; ++i) {
+            if (l.d[i] == 0) continue;
+            double s = -l.o[i] / l.d[i];
+            if (s > 0 && s < len) cuts[nc++] = s;
+        }
+    std::sort(cuts + 1, cuts + nc);
+    cuts[nc++] = len;
+    double fv[5];
+    for (int i = 0; i < nc; ++i) {
+        double v, dv;
+        Eval(l, cuts[i], 1, &v, &dv);
+        fv[i] = v - 1;
+    }
+    int n = 0;
+    for (int i = 0; i + 1 < nc && n < maxCount; ++i) {
+        if (!(cuts[i + 1] > cuts[i])) continue;
+        if (!convex) {
+            double mid = 0.5 * (cuts[i] + cuts[i + 1]);
+            for (int k = 0; k < 3; ++k) {
+                double x = l.o[k] + mid * l.d[k];
+                l.sig[k] = x > 0 ? 1 : x < 0 ? -1 : 0;
+            }
+        }
+        double ss[2];
+        int m = Piece(l, cuts[i], cuts[i + 1], fv[i], fv[i + 1], kappa, tol, ss,
+                      std::min(2, maxCount - n));
+        if (m < 0) return general_->Crossings(r, tMin, tMax, ts, maxCount);
+        for (int k = 0; k < m; ++k) {
+            double t = lo + ss[k];
+            if (t > tMin && t < tMax && (n == 0 || t > ts[n - 1])) ts[n++] = t;
+        }
+    }
+    return n;
+}
+
+Normal3 Superellipsoid::ObjGradient(const Point3 &p) const {
+    // ∂N/∂x = ∂N/∂M · ∂M/∂X · sign(x)/a with ∂N/∂M = (M/N)^(q−1), ∂M/∂X = (X/M)^(p−1).
+    double X = std::abs(p.x * invRadii_.x), Y = std::abs(p.y * invRadii_.y),
+           Z = std::abs(p.z * invRadii_.z);
+    double M = std::pow(std::pow(X, p_) + std::pow(Y, p_), invP_);
+    double N = std::pow(std::pow(M, q_) + std::pow(Z, q_), invQ_);
+    double nm = std::pow(M / N, q_ - 1), nz = std::pow(Z / N, q_ - 1);
+    auto sgn = [](double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; };
+    Vec3 g(sgn(p.x) * nm * std::pow(X / M, p_ - 1) * invRadii_.x,
+           sgn(p.y) * nm * std::pow(Y / M, p_ - 1) * invRadii_.y, sgn(p.z) * nz * invRadii_.z);
+    if (IsFinite(g) && !(g == Vec3(0, 0, 0))) return g;
+    // At a kink or where a partial is infinite (0·∞): central differences, as the isosurface.
+    double h = 1e-7 * std::max(1.0, MaxComponent(box_.Diagonal()));
+    for (int i = 0; i < 3; ++i) {
+        Point3 a = p, b = p;
+        a[i] += h;
+        b[i] -= h;
+        g[i] = (F(a) - F(b)) / (2 * h);
+    }
+    return IsFinite(g) ? g : Vec3(0, 0, 0);
+}
+
+double Superellipsoid::ObjError(const Point3 &p) const {
+    // Eight correctly rounded-ish exp2/log2 and a few products: a few dozen ulps of N.
+    double f = F(p);
+    return ResidualError(std::abs(f), 64 * DBL_EPSILON * (1 + std::abs(f)),
+                         Length(ObjGradient(p)), p);
+}
+
+}  // namespace zs
