@@ -79,7 +79,7 @@ Superellipsoid::Superellipsoid(const Transform &renderFromObject, const Material
         SuperellipsoidKinkPlanes(d));
 }
 
-void Superellipsoid::Eval(const Line &l, double s, double dir, double *v, double *dv) const {
+void Superellipsoid::EvalParts(const Line &l, double s, double dir, Parts *out) const {
     double c[3], dc[3];
     for (int i = 0; i < 3; ++i) {
         double x = l.o[i] + s * l.d[i];
@@ -89,9 +89,17 @@ void Superellipsoid::Eval(const Line &l, double s, double dir, double *v, double
         c[i] = std::max(0.0, sg * x);
         dc[i] = sg * l.d[i];
     }
-    double m, dm;
-    PNorm2(c[0], dc[0], c[1], dc[1], p_, invP_, dir, &m, &dm);
-    PNorm2(m, dm, c[2], dc[2], q_, invQ_, dir, v, dv);
+    PNorm2(c[0], dc[0], c[1], dc[1], p_, invP_, dir, &out->m, &out->dm);
+    out->z = c[2];
+    out->dz = dc[2];
+    PNorm2(out->m, out->dm, c[2], dc[2], q_, invQ_, dir, &out->n, &out->dn);
+}
+
+void Superellipsoid::Eval(const Line &l, double s, double dir, double *v, double *dv) const {
+    Parts pt;
+    EvalParts(l, s, dir, &pt);
+    *v = pt.n;
+    *dv = pt.dn;
 }
 
 double Superellipsoid::F(const Point3 &p) const {
@@ -183,9 +191,91 @@ int Superellipsoid::Piece(const Line &l, double a, double b, double fa, double f
     return 0;
 }
 
+int Superellipsoid::MixedPiece(const Line &l, double a, double b, double len, double tol,
+                               double *ss, int maxCount) const {
+    // N = ‖(M, Z)‖_q with M convex (p ≥ 1) or concave (p ≤ 1) in the octant and Z linear; N is
+    // nondecreasing in M and Z. From the values and derivatives of M at a piece's ends:
+    //  - M's range: the ends if M' keeps its sign, else the ends on one side and the meeting
+    //    point of the end tangents on the other (a convex M lies above both tangents, a concave
+    //    one below); Z's range is its ends'; N's range follows by monotonicity;
+    //  - N' = N_M M' + N_Z Z' with N_M/N_Z = (M/Z)^(q−1): when M' keeps its sign, M, Z and M'
+    //    range between their end values (M' is monotone), which bounds N'/N_Z.
+    // A piece whose N range excludes 1 has no crossing; a piece where N' keeps its sign has one
+    // iff its ends differ in sign; others are halved (the interval isosurface's rule, with these
+    // exact enclosures in place of interval arithmetic).
+    struct Pt {
+        double s;
+        Parts v;
+    };
+    struct Node {
+        Pt a, b;
+        int depth;
+    };
+    constexpr int kMaxDepth = IsoSurface::kMaxDepth;
+    const double minWidth = len * std::ldexp(1.0, -kMaxDepth);
+    const bool convexM = p_ >= 1;
+    auto at = [&](double s) {
+        Pt pt{s, {}};
+        EvalParts(l, s, 1, &pt.v);
+        return pt;
+    };
+    auto norm = [&](double m, double z) {
+        double v, dv;
+        PNorm2(m, 0, z, 0, q_, invQ_, 1, &v, &dv);
+        return v;
+    };
+    Node stack[kMaxDepth + 2];
+    int sp = 0, n = 0;
+    stack[sp++] = {at(a), at(b), 0};
+    const double slack = 64 * DBL_EPSILON;
+    while (sp > 0 && n < maxCount) {
+        Node nd = stack[--sp];
+        const Parts &A = nd.a.v, &B = nd.b.v;
+        bool inA = A.n < 1, inB = B.n < 1;
+        bool mMono = (A.dm >= 0 && B.dm >= 0) || (A.dm <= 0 && B.dm <= 0);
+        double mLo = std::min(A.m, B.m), mHi = std::max(A.m, B.m);
+        if (!mMono) {
+            // The end tangents meet inside the piece (M' changes sign between them).
+            double den = A.dm - B.dm;
+            double tm = (B.m - A.m + A.dm * nd.a.s - B.dm * nd.b.s) / den;
+            double mt = A.m + A.dm * (tm - nd.a.s);
+            if (convexM)
+                mLo = std::isfinite(mt) ? std::clamp(mt, 0.0, mLo) : 0;
+            else
+                mHi = std::isfinite(mt) ? std::max(mt, mHi) : kInfD;
+        }
+        double zLo = std::min(A.z, B.z), zHi = std::max(A.z, B.z);
+        double nLo = norm(mLo, zLo), nHi = norm(mHi, zHi);
+        if (nLo * (1 - slack) > 1 || nHi * (1 + slack) < 1) continue;
+        bool mono = false;
+        if (mMono) {
+            double sM = (A.dm != 0 ? A.dm : B.dm), dz = A.dz;
+            if (dz == 0 || sM == 0 || (sM > 0) == (dz > 0)) {
+                mono = true;  // M and Z move the same way
+            } else {
+                double uLo = mLo / zHi, uHi = mHi / zLo;
+                double r1 = std::pow(uLo, q_ - 1), r2 = std::pow(uHi, q_ - 1);
+                double rLo = std::min(r1, r2), rHi = std::max(r1, r2);
+                double dLo = std::min(A.dm, B.dm), dHi = std::max(A.dm, B.dm);
+                double lo = sM > 0 ? rLo * dLo + dz : rHi * dLo + dz;
+                double hi = sM > 0 ? rHi * dHi + dz : rLo * dHi + dz;
+                mono = (lo > 0 || hi < 0);  // NaN (0·∞ at a plane) is not monotone
+            }
+        }
+        if (mono || nd.depth >= kMaxDepth || nd.b.s - nd.a.s <= minWidth) {
+            if (inA != inB) ss[n++] = Bracket(l, nd.a.s, nd.b.s, inA, tol);
+            continue;
+        }
+        Pt mid = at(0.5 * (nd.a.s + nd.b.s));
+        // Far half first, so the near half is searched first.
+        stack[sp++] = {mid, nd.b, nd.depth + 1};
+        stack[sp++] = {nd.a, mid, nd.depth + 1};
+    }
+    return n;
+}
+
 int Superellipsoid::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                                         int maxCount) const {
-    if (kind_ == Curvature::kMixed) return general_->Crossings(r, tMin, tMax, ts, maxCount);
     double lo = tMin, hi = tMax;
     if (!ClipToBounds(r, box_, &lo, &hi)) return 0;
     Line l;
@@ -194,7 +284,7 @@ int Superellipsoid::ObjAllIntersections(const Ray &r, double tMin, double tMax, 
     l.d = Vec3(r.d.x * invRadii_.x, r.d.y * invRadii_.y, r.d.z * invRadii_.z);
     const double len = hi - lo;
     const double tol = 1e-15 * len;
-    const bool convex = kind_ == Curvature::kConvex;
+    const bool convex = kind_ == Curvature::kConvex, mixed = kind_ == Curvature::kMixed;
     const double kappa = convex ? 1 : -1;
     // A convex N needs no cuts; a concave one is cut where the ray changes octant.
     double cuts[5];
@@ -206,10 +296,11 @@ int Superellipsoid::ObjAllIntersections(const Ray &r, double tMin, double tMax, 
             double s = -l.o[i] / l.d[i];
             if (s > 0 && s < len) cuts[nc++] = s;
         }
-    std::sort(cuts + 1, cuts + nc);
+    for (int i = 2; i < nc; ++i)  // at most three cuts: insertion sort
+        for (int k = i; k > 1 && cuts[k] < cuts[k - 1]; --k) std::swap(cuts[k], cuts[k - 1]);
     cuts[nc++] = len;
     double fv[5];
-    for (int i = 0; i < nc; ++i) {
+    for (int i = 0; i < nc && !mixed; ++i) {
         double v, dv;
         Eval(l, cuts[i], 1, &v, &dv);
         fv[i] = v - 1;
@@ -224,9 +315,11 @@ int Superellipsoid::ObjAllIntersections(const Ray &r, double tMin, double tMax, 
                 l.sig[k] = x > 0 ? 1 : x < 0 ? -1 : 0;
             }
         }
-        double ss[2];
-        int m = Piece(l, cuts[i], cuts[i + 1], fv[i], fv[i + 1], kappa, tol, ss,
-                      std::min(2, maxCount - n));
+        double ss[HitList::kCapacity];
+        int room = std::min(HitList::kCapacity, maxCount - n);
+        int m = mixed ? MixedPiece(l, cuts[i], cuts[i + 1], len, tol, ss, room)
+                      : Piece(l, cuts[i], cuts[i + 1], fv[i], fv[i + 1], kappa, tol, ss,
+                              std::min(2, room));
         if (m < 0) return general_->Crossings(r, tMin, tMax, ts, maxCount);
         for (int k = 0; k < m; ++k) {
             double t = lo + ss[k];

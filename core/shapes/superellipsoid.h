@@ -51,6 +51,12 @@ class Superellipsoid : public ObjectShape {
   private:
     struct Line;  // the normalised ray of one query
     enum class March { kRoot, kNone, kStall };
+    struct Parts {
+        double m, dm;  // M = ‖(X, Y)‖_p and dM/ds
+        double z, dz;  // Z = |z/c| and dZ/ds
+        double n, dn;  // N and dN/ds
+    };
+    void EvalParts(const Line &l, double s, double dir, Parts *out) const;
     // N and its one-sided derivative (towards increasing s if dir > 0) at o + s d.
     void Eval(const Line &l, double s, double dir, double *v, double *dv) const;
     March MarchFrom(const Line &l, double from, double to, double kappa, double tol,
@@ -59,6 +65,11 @@ class Superellipsoid : public ObjectShape {
     // Crossings on a piece [a, b] of curvature sign kappa, f(a) = fa, f(b) = fb; -1 on a stall.
     int Piece(const Line &l, double a, double b, double fa, double fb, double kappa, double tol,
               double *ss, int maxCount) const;
+
+    // Mixed exponents: crossings on one octant's piece [a, b] by subdivision with exact
+    // enclosures from the structure of N (see the .cpp).
+    int MixedPiece(const Line &l, double a, double b, double len, double tol, double *ss,
+                   int maxCount) const;
 
     double p_, q_, invP_, invQ_;
     Vec3 invRadii_;

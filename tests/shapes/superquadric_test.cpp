@@ -574,7 +574,7 @@ TEST(IsosurfaceTest, JumpInsideAMonotonePieceIsNotSkipped) {
     }
 }
 
-// The direct intersector (convex and concave exponents) against the interval isosurface on the
+// The direct intersector (convex, concave and mixed exponents) against the interval isosurface on the
 // same function: every crossing of random rays, from outside and from inside, in order, with the
 // same count (CSG needs them all), including rays near the silhouette.
 TEST(SuperellipsoidTest, DirectIntersectorMatchesIntervalSearch) {
@@ -585,7 +585,6 @@ TEST(SuperellipsoidTest, DirectIntersectorMatchesIntervalSearch) {
         for (double n : {0.05, 0.5, 1.0, 2.0, 3.0}) {
             SuperellipsoidDesc d{e, n, {1.5, 0.7, 1}};
             Superellipsoid direct(Transform(), &kMat, Solver(), d);
-            if (direct.Kind() == Superellipsoid::Curvature::kMixed) continue;
             IsoSurface iso(Transform(), &kMat, Solver(), Prog(SuperellipsoidExpression(d)),
                            SuperellipsoidBox(d), 0, SuperellipsoidKinkPlanes(d));
             HitList a, b;
