@@ -112,7 +112,8 @@ double Superellipsoid::F(const Point3 &p) const {
 }
 
 Superellipsoid::March Superellipsoid::MarchFrom(const Line &l, double from, double to,
-                                                 double kappa, double tol, double *root) const {
+                                                 double kappa, double tol, double *root,
+                                                 const double *start) const {
     // kappa·f > 0 at `from`; kappa = +1 on a convex piece, −1 on a concave one. The tangent at x
     // bounds f beyond it: kappa·f(t) ≥ kappa·(f(x) + f'(x)(t − x)), so no root lies before the
     // tangent's zero, and none at all if the tangent does not head for 0 or leaves the piece.
@@ -120,7 +121,11 @@ Superellipsoid::March Superellipsoid::MarchFrom(const Line &l, double from, doub
     double x = from;
     for (int i = 0; i < kMaxSteps; ++i) {
         double v, dv;
-        Eval(l, x, dir, &v, &dv);
+        if (i == 0 && start) {
+            v = start[0], dv = start[1];
+        } else {
+            Eval(l, x, dir, &v, &dv);
+        }
         double f = v - 1;
         if (kappa * f <= 0) {  // reached (rounding may put x a hair past the root)
             *root = x;
@@ -163,13 +168,13 @@ double Superellipsoid::Bracket(const Line &l, double a, double b, bool insideAtA
 }
 
 int Superellipsoid::Piece(const Line &l, double a, double b, double fa, double fb, double kappa,
-                          double tol, double *ss, int maxCount) const {
+                          double tol, double *ss, int maxCount, const double *start) const {
     if (maxCount <= 0) return 0;
     if (kappa * fa >= 0) {
         // From the end whose sign the curvature favours, march; a second crossing exists only
         // if the far end has that sign too, and is then marched to from there.
         double r1;
-        March m = MarchFrom(l, a, b, kappa, tol, &r1);
+        March m = MarchFrom(l, a, b, kappa, tol, &r1, start);
         if (m == March::kStall) return -1;
         if (m == March::kNone) return 0;
         ss[0] = r1;
@@ -299,11 +304,18 @@ int Superellipsoid::ObjAllIntersections(const Ray &r, double tMin, double tMax, 
     for (int i = 2; i < nc; ++i)  // at most three cuts: insertion sort
         for (int k = i; k > 1 && cuts[k] < cuts[k - 1]; --k) std::swap(cuts[k], cuts[k - 1]);
     cuts[nc++] = len;
-    double fv[5];
+    // End values (none for the mixed search, which takes its own). A convex nearest-hit query
+    // from outside never looks at the far end, and its march starts from the entry's value.
+    double fv[5], start[2];
     for (int i = 0; i < nc && !mixed; ++i) {
+        if (convex && i == 1 && maxCount == 1 && fv[0] >= 0) {
+            fv[1] = std::numeric_limits<double>::quiet_NaN();  // unused
+            break;
+        }
         double v, dv;
         Eval(l, cuts[i], 1, &v, &dv);
         fv[i] = v - 1;
+        if (i == 0) start[0] = v, start[1] = dv;
     }
     int n = 0;
     for (int i = 0; i + 1 < nc && n < maxCount; ++i) {
@@ -319,7 +331,7 @@ int Superellipsoid::ObjAllIntersections(const Ray &r, double tMin, double tMax, 
         int room = std::min(HitList::kCapacity, maxCount - n);
         int m = mixed ? MixedPiece(l, cuts[i], cuts[i + 1], len, tol, ss, room)
                       : Piece(l, cuts[i], cuts[i + 1], fv[i], fv[i + 1], kappa, tol, ss,
-                              std::min(2, room));
+                              std::min(2, room), convex ? start : nullptr);
         if (m < 0) return general_->Crossings(r, tMin, tMax, ts, maxCount);
         for (int k = 0; k < m; ++k) {
             double t = lo + ss[k];

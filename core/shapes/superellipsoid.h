@@ -59,12 +59,13 @@ class Superellipsoid : public ObjectShape {
     void EvalParts(const Line &l, double s, double dir, Parts *out) const;
     // N and its one-sided derivative (towards increasing s if dir > 0) at o + s d.
     void Eval(const Line &l, double s, double dir, double *v, double *dv) const;
-    March MarchFrom(const Line &l, double from, double to, double kappa, double tol,
-                    double *root) const;
+    // start: N and its derivative at `from`, if already known.
+    March MarchFrom(const Line &l, double from, double to, double kappa, double tol, double *root,
+                    const double *start = nullptr) const;
     double Bracket(const Line &l, double a, double b, bool insideAtA, double tol) const;
     // Crossings on a piece [a, b] of curvature sign kappa, f(a) = fa, f(b) = fb; -1 on a stall.
     int Piece(const Line &l, double a, double b, double fa, double fb, double kappa, double tol,
-              double *ss, int maxCount) const;
+              double *ss, int maxCount, const double *start) const;
 
     // Mixed exponents: crossings on one octant's piece [a, b] by subdivision with exact
     // enclosures from the structure of N (see the .cpp).
