@@ -15,6 +15,21 @@ namespace {
 
 constexpr double kInfD = std::numeric_limits<double>::infinity();
 
+// r^p and w^(1/p) for r, w ≥ 0: exact products and square roots for the common exponents p = 1,
+// 2, 4 (e or n = 2, 1, 0.5), which also spares two transcendental calls each.
+inline double PowP(double r, double p) {
+    if (p == 2) return r * r;
+    if (p == 1) return r;
+    if (p == 4) return (r * r) * (r * r);
+    return std::exp2(p * std::log2(r));  // 0 when r = 0
+}
+inline double RootP(double w, double p, double invP) {
+    if (p == 2) return std::sqrt(w);
+    if (p == 1) return w;
+    if (p == 4) return std::sqrt(std::sqrt(w));
+    return std::exp2(invP * std::log2(w));
+}
+
 // v = ‖(a, b)‖_p for a, b ≥ 0 and its derivative from the rates da, db, with no overflow or
 // underflow: v = m (1 + (s/m)^p)^(1/p), m = max, s = min. From v^p = m^p + s^p,
 // v' = (m/v)^(p−1) m' + (s/v)^(p−1) s' = v / (m w) · (m' + r^(p−1) s'), w = 1 + r^p, r = s/m,
@@ -33,14 +48,13 @@ inline void PNorm2(double a, double da, double b, double db, double p, double in
             *dv = 0;
             return;
         }
-        double r = std::min(ra, rb) / big;
-        *dv = dir * big * std::exp2(invP * std::log2(1 + std::exp2(p * std::log2(r))));
+        *dv = dir * big * RootP(1 + PowP(std::min(ra, rb) / big, p), p, invP);
         return;
     }
     double r = s / m;
-    double u = std::exp2(p * std::log2(r));  // r^p, 0 when r = 0
+    double u = PowP(r, p);
     double w = 1 + u;
-    double val = m * std::exp2(invP * std::log2(w));
+    double val = m * RootP(w, p, invP);
     double term = 0;
     if (ds != 0) {
         double rp1 = r > 0 ? u / r : (p > 1 ? 0 : p == 1 ? 1 : kInfD);  // r^(p−1)
