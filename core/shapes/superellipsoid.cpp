@@ -359,12 +359,17 @@ Normal3 Superellipsoid::ObjGradient(const Point3 &p) const {
     // ∂N/∂x = ∂N/∂M · ∂M/∂X · sign(x)/a with ∂N/∂M = (M/N)^(q−1), ∂M/∂X = (X/M)^(p−1).
     double X = std::abs(p.x * invRadii_.x), Y = std::abs(p.y * invRadii_.y),
            Z = std::abs(p.z * invRadii_.z);
-    double M = std::pow(std::pow(X, p_) + std::pow(Y, p_), invP_);
-    double N = std::pow(std::pow(M, q_) + std::pow(Z, q_), invQ_);
-    double nm = std::pow(M / N, q_ - 1), nz = std::pow(Z / N, q_ - 1);
+    double M, N, unused;
+    PNorm2(X, 0, Y, 0, p_, invP_, 1, &M, &unused);
+    PNorm2(M, 0, Z, 0, q_, invQ_, 1, &N, &unused);
+    // ratio^(e − 1), by the cheap powers where the ratio is positive (0^(e−1) may be infinite).
+    auto powM1 = [](double ratio, double e) {
+        return ratio > 0 ? PowP(ratio, e) / ratio : std::pow(ratio, e - 1);
+    };
+    double nm = powM1(M / N, q_), nz = powM1(Z / N, q_);
     auto sgn = [](double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; };
-    Vec3 g(sgn(p.x) * nm * std::pow(X / M, p_ - 1) * invRadii_.x,
-           sgn(p.y) * nm * std::pow(Y / M, p_ - 1) * invRadii_.y, sgn(p.z) * nz * invRadii_.z);
+    Vec3 g(sgn(p.x) * nm * powM1(X / M, p_) * invRadii_.x,
+           sgn(p.y) * nm * powM1(Y / M, p_) * invRadii_.y, sgn(p.z) * nz * invRadii_.z);
     if (IsFinite(g) && !(g == Vec3(0, 0, 0))) return g;
     // At a kink or where a partial is infinite (0·∞): central differences, as the isosurface.
     double h = 1e-7 * std::max(1.0, MaxComponent(box_.Diagonal()));
