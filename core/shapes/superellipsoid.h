@@ -16,8 +16,11 @@
 // or it points away). From an end of the other sign, f has a root on the piece iff the far end
 // changes sign, and then exactly one, found by a bracketed solve. So every crossing is found,
 // tangencies included, with a handful of evaluations and no subdivision. Mixed exponents (one
-// below 2, one above) have neither property and keep the interval isosurface (core/shapes/
-// isosurface.h), which also takes over the rare ray whose march does not converge.
+// below 2, one above) have neither property: their pieces are subdivided as the interval
+// isosurface does, but with exact enclosures of N and N' taken from the end values (M is convex
+// or concave per octant, Z linear, N nondecreasing in both), with the same guarantee (crossings
+// closer than 2^-34 of the piece may pair up). The interval isosurface (core/shapes/
+// isosurface.h) takes over the rare ray whose march does not converge.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,6 @@
 // The superquadric family's functions, written as expressions (core/expr/expr.h) so that the
-// native renderer (interval isosurface) and the POV-Ray exporter use the same text:
+// native renderer (interval isosurface; the superellipsoid's direct intersector,
+// core/shapes/superellipsoid.h, falls back to it) and the POV-Ray exporter use the same text:
 //  - superellipsoid: POV-Ray's F = ((|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n))^(n/2) − 1 on
 //    x/a, y/b, z/c (REFERENCE.md §1, §6), kinks on the 9 symmetry planes;
 //  - supertorus: shapes.inc's Supertorus function, ring in the x–z plane (REFERENCE.md §6);
