@@ -318,21 +318,24 @@ int Superellipsoid::ObjAllIntersections(const Ray &r, double tMin, double tMax, 
     for (int i = 2; i < nc; ++i)  // at most three cuts: insertion sort
         for (int k = i; k > 1 && cuts[k] < cuts[k - 1]; --k) std::swap(cuts[k], cuts[k - 1]);
     cuts[nc++] = len;
-    // End values (none for the mixed search, which takes its own). A convex nearest-hit query
-    // from outside never looks at the far end, and its march starts from the entry's value.
+    // End values, each taken when its piece is reached (none for the mixed search, which takes
+    // its own). A convex nearest-hit query from outside never looks at the far end, and its
+    // march starts from the entry's value.
     double fv[5], start[2];
-    for (int i = 0; i < nc && !mixed; ++i) {
-        if (convex && i == 1 && maxCount == 1 && fv[0] >= 0) {
-            fv[1] = std::numeric_limits<double>::quiet_NaN();  // unused
-            break;
-        }
+    const Line whole = l;  // no octant fixed: values with |x|, |y|, |z|
+    auto endValue = [&](int i) {
         double v, dv;
-        Eval(l, cuts[i], 1, &v, &dv);
-        fv[i] = v - 1;
+        Eval(whole, cuts[i], 1, &v, &dv);
         if (i == 0) start[0] = v, start[1] = dv;
-    }
+        return v - 1;
+    };
+    if (!mixed) fv[0] = endValue(0);
     int n = 0;
     for (int i = 0; i + 1 < nc && n < maxCount; ++i) {
+        if (!mixed) {
+            bool farUnused = convex && maxCount == 1 && fv[0] >= 0;
+            fv[i + 1] = farUnused ? std::numeric_limits<double>::quiet_NaN() : endValue(i + 1);
+        }
         if (!(cuts[i + 1] > cuts[i])) continue;
         if (!convex) {
             double mid = 0.5 * (cuts[i] + cuts[i + 1]);
