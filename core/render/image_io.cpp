@@ -1,5 +1,5 @@
-// The program's image I/O: argument checks here, the work in the image module (image_oiio.cpp),
-// loaded with dlopen on first use. See image_module.h for why.
+// The program's image I/O: argument checks here; PNG written here (image_png.cpp), everything else
+// in the image module (image_oiio.cpp), loaded with dlopen on first use. See image_module.h for why.
 #include "core/render/image_io.h"
 
 #include <dlfcn.h>
@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/render/image_module.h"
+#include "core/render/image_png.h"
 
 #ifndef ZEROSET_IMAGE_MODULE_RELDIR
 #define ZEROSET_IMAGE_MODULE_RELDIR "../lib/zeroset"
@@ -86,6 +87,10 @@ const ImageModuleApi &ImageModule() {
     return *m.api;
 }
 
+bool ImageWriteNeedsModule(const std::string &path) {
+    return Lower(fs::path(path).extension().string()) != ".png";
+}
+
 void PreloadImageModule() {
     std::call_once(preloadOnce, [] { preload = std::async(std::launch::async, [] { Module(); }); });
 }
@@ -98,6 +103,7 @@ std::string WriteImage(const std::string &path, const Image &image, const ImageW
         return "unsupported image extension '" + ext + "' (expected .png, .exr, .tif or .jpg)";
     if (image.channels == 4 && isJpeg)
         return "'" + path + "': JPEG has no alpha channel (use .png, .tif or .exr)";
+    if (ext == ".png") return WritePng(path, image, opts);
     return ImageModule().writeImage(path, image, opts);
 }
 

@@ -35,6 +35,9 @@ struct ImageModuleApi {
 // the executable (the build tree). Loaded once, thread-safe; throws std::runtime_error
 // "cannot load the image module <path>: <reason>" if it cannot be loaded.
 const ImageModuleApi &ImageModule();
+// Whether WriteImage(path, ...) goes through the module: PNG does not (image_png.h), so a render
+// to PNG never loads OpenImageIO.
+bool ImageWriteNeedsModule(const std::string &path);
 // Starts loading the module on a background thread, so that a render overlaps the ~0.4 s the
 // dynamic loader spends on OpenImageIO. Errors surface at the first ImageModule() call.
 void PreloadImageModule();

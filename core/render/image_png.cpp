@@ -1,0 +1,146 @@
+// PNG written with libpng in the program (see image_png.h for why not through the image module).
+#include "core/render/image_png.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cerrno>
+#include <csetjmp>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+namespace zs {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The same float arithmetic as the module's writer (image_oiio.cpp), so that the two write the
+// same pixel values.
+float LinearToSrgb(float v) {
+    v = std::clamp(v, 0.f, 1.f);
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
+}
+
+// libpng reports errors by calling this and never returning; the message is kept for the caller.
+struct PngErrorState {
+    std::jmp_buf jump;
+    char message[256];
+};
+
+void OnPngError(png_structp png, png_const_charp msg) {
+    auto *state = static_cast<PngErrorState *>(png_get_error_ptr(png));
+    std::snprintf(state->message, sizeof state->message, "%s", msg ? msg : "libpng error");
+    std::longjmp(state->jump, 1);
+}
+
+void OnPngWarning(png_structp, png_const_charp) {}
+
+// Encodes `rows` (height rows of width*channels samples, big-endian when 16-bit, as PNG stores
+// them) into `file`. Only trivially destructible objects live here, since libpng's errors
+// longjmp out of it. Returns false with `state->message` set on failure.
+bool EncodePng(std::FILE *file, int width, int height, int channels, int bits, bool srgb,
+               const std::uint8_t *rows, PngErrorState *state) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state, OnPngError, OnPngWarning);
+    if (!png) {
+        std::snprintf(state->message, sizeof state->message, "out of memory");
+        return false;
+    }
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(state->jump)) {
+        if (!info) std::snprintf(state->message, sizeof state->message, "out of memory");
+        png_destroy_write_struct(&png, info ? &info : nullptr);
+        return false;
+    }
+    png_init_io(png, file);
+    static constexpr int kColorType[4] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
+                                          PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
+    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), bits, kColorType[channels - 1],
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    // The encoding, so that viewers and readers (OIIO among them) know how to decode it: sRGB
+    // with its matching gAMA/cHRM for sRGB-encoded files, gamma 1.0 for linear ones.
+    if (srgb)
+        png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    else
+        png_set_gAMA(png, info, 1.0);
+    png_write_info(png, info);
+    const size_t stride = size_t(width) * channels * (bits / 8);
+    for (int y = 0; y < height; ++y) png_write_row(png, rows + size_t(y) * stride);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return true;
+}
+
+}  // namespace
+
+std::string TemporaryImagePath(const std::string &path) {
+    fs::path target(path);
+    return (target.parent_path() /
+            (".zeroset-tmp-" + target.stem().string() + target.extension().string()))
+        .string();
+}
+
+std::string WritePng(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
+    const int c = image.channels;
+    if (c < 1 || c > 4) return "writing '" + path + "' failed: PNG holds 1 to 4 channels, not " +
+                               std::to_string(c);
+    const bool alpha = c == 4;
+    const bool wide = opts.bits == 16;
+    const float scale = wide ? 65535.f : 255.f;
+    const size_t n = size_t(image.width) * image.height;
+    std::vector<std::uint8_t> bytes(n * c * (wide ? 2 : 1));
+    // Rounded to nearest like OIIO's float to integer conversion (x * scale + 0.5, truncated).
+    auto store = [&](size_t i, float v) {
+        unsigned q = unsigned(std::clamp(v, 0.f, 1.f) * scale + 0.5f);
+        if (wide) {
+            bytes[2 * i] = std::uint8_t(q >> 8);
+            bytes[2 * i + 1] = std::uint8_t(q & 0xff);
+        } else {
+            bytes[i] = std::uint8_t(q);
+        }
+    };
+    for (size_t p = 0; p < n; ++p) {
+        const float *px = &image.pixels[p * c];
+        // Straight alpha: un-premultiply in linear light, before the transfer function.
+        const float a = alpha ? std::clamp(px[3], 0.f, 1.f) : 1.f;
+        for (int k = 0; k < (alpha ? 3 : c); ++k) {
+            float v = a > 0 ? px[k] / a : 0.f;
+            store(p * c + k, opts.srgb ? LinearToSrgb(v) : std::clamp(v, 0.f, 1.f));
+        }
+        if (alpha) store(p * c + 3, a);
+    }
+
+    const std::string tmp = TemporaryImagePath(path);
+    std::FILE *file = std::fopen(tmp.c_str(), "wb");
+    if (!file) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
+    PngErrorState state{};
+    bool ok = EncodePng(file, image.width, image.height, c, wide ? 16 : 8, opts.srgb, bytes.data(),
+                        &state);
+    std::string err = ok ? "" : state.message;
+    // A full disk shows only here: the last buffered bytes are written by fflush/fclose.
+    if (ok && (std::fflush(file) != 0 || std::ferror(file))) {
+        ok = false;
+        err = std::strerror(errno);
+    }
+    if (std::fclose(file) != 0 && ok) {
+        ok = false;
+        err = std::strerror(errno);
+    }
+    std::error_code ec;
+    if (!ok) {
+        fs::remove(tmp, ec);
+        return "writing '" + path + "' failed: " + err;
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        return "cannot rename the finished image to '" + path + "': " + ec.message();
+    }
+    return "";
+}
+
+}  // namespace zs

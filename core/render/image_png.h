@@ -1,0 +1,23 @@
+// The lean output path: the formats every render writes (PNG here), encoded in the program itself
+// with libpng, which loads in about a millisecond, so that a render does not pay the ~0.45 s of
+// loading OpenImageIO (the image module, image_module.h) just to write its result. The pixel values
+// are those the module writes (same transfer function, straight alpha and rounding); the bytes are
+// libpng's own.
+#pragma once
+
+#include <string>
+
+#include "core/render/image_io.h"
+
+namespace zs {
+
+// The temporary name WriteImage writes to before renaming it to `path`: in the same folder, so the
+// rename is atomic, with the extension kept (the module's writers pick the format by it).
+std::string TemporaryImagePath(const std::string &path);
+
+// Writes an 8- or 16-bit PNG of a 1-4 channel image (grey, grey+alpha, RGB, RGBA; a 4-channel
+// image is premultiplied and stored straight), sRGB-encoded with an sRGB chunk or linear with
+// gAMA 1.0, atomically. Returns "" on success, else the error, leaving no file behind.
+std::string WritePng(const std::string &path, const Image &image, const ImageWriteOptions &opts);
+
+}  // namespace zs
