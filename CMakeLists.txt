@@ -29,6 +29,9 @@ pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 # libpng writes the PNGs of every render in the program itself (core/render/image_png.h): it loads
 # in about a millisecond, where OpenImageIO's module takes ~0.45 s.
 find_package(PNG REQUIRED)
+# Likewise OpenEXR's core C library (links only zlib) for the EXR beauty and the Blender layout
+# (core/render/image_exr.h).
+find_package(OpenEXR CONFIG REQUIRED)
 
 # Each folder adds its own explicit source list with target_sources().
 add_library(zeroset_core STATIC)
@@ -38,7 +41,8 @@ add_library(zeroset_core STATIC)
 # beside the executables in the build tree and in <libdir>/zeroset when installed.
 include(GNUInstallDirs)
 add_library(zeroset_image STATIC)
-target_link_libraries(zeroset_image PUBLIC zeroset_core PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(zeroset_image PUBLIC zeroset_core PRIVATE PNG::PNG OpenEXR::OpenEXRCore
+                      ${CMAKE_DL_LIBS})
 add_library(zeroset_oiio MODULE)
 target_include_directories(zeroset_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zeroset_oiio PRIVATE OpenImageIO::OpenImageIO)

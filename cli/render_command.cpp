@@ -219,7 +219,7 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
 
     // The image module (OpenImageIO) loads while the scene is prepared and rendered, if the output
     // needs it; the depth/normal/mask files share the beauty's extension.
-    if (blender || ImageWriteNeedsModule(a.output)) PreloadImageModule();
+    if (ImageWriteNeedsModule(a.output)) PreloadImageModule();
     RenderScene rs(scene, set.solver, set.width, set.height);
     RenderOptions opt;
     opt.width = set.width;

@@ -4,6 +4,6 @@ target_sources(zeroset_core PRIVATE
     camera.cpp
     render.cpp
 )
-target_sources(zeroset_image PRIVATE blender_exr.cpp image_io.cpp image_png.cpp
+target_sources(zeroset_image PRIVATE blender_exr.cpp image_io.cpp image_png.cpp image_exr.cpp
     image_compare.cpp)
 target_sources(zeroset_oiio PRIVATE image_oiio.cpp)

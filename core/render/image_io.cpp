@@ -1,4 +1,5 @@
-// The program's image I/O: argument checks here; PNG written here (image_png.cpp), everything else
+// The program's image I/O: argument checks here; PNG and EXR written here (image_png.cpp,
+// image_exr.cpp), everything else
 // in the image module (image_oiio.cpp), loaded with dlopen on first use. See image_module.h for why.
 #include "core/render/image_io.h"
 
@@ -11,6 +12,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "core/render/image_exr.h"
 #include "core/render/image_module.h"
 #include "core/render/image_png.h"
 
@@ -88,7 +90,8 @@ const ImageModuleApi &ImageModule() {
 }
 
 bool ImageWriteNeedsModule(const std::string &path) {
-    return Lower(fs::path(path).extension().string()) != ".png";
+    const std::string ext = Lower(fs::path(path).extension().string());
+    return ext != ".png" && ext != ".exr";
 }
 
 void PreloadImageModule() {
@@ -104,6 +107,7 @@ std::string WriteImage(const std::string &path, const Image &image, const ImageW
     if (image.channels == 4 && isJpeg)
         return "'" + path + "': JPEG has no alpha channel (use .png, .tif or .exr)";
     if (ext == ".png") return WritePng(path, image, opts);
+    if (isFloat && image.channels <= 4) return WriteExr(path, image);
     return ImageModule().writeImage(path, image, opts);
 }
 
@@ -116,7 +120,7 @@ std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChanne
         if (!c.image || c.image->width != w || c.image->height != h || c.channel < 0 ||
             c.channel >= c.image->channels)
             return "channel '" + c.name + "' does not match the image written to '" + path + "'";
-    return ImageModule().writeLayeredExr(path, channels);
+    return WriteExrChannels(path, channels);
 }
 
 bool ReadImage(const std::string &path, Image *image, std::string *error, bool linearize) {

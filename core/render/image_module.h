@@ -35,8 +35,8 @@ struct ImageModuleApi {
 // the executable (the build tree). Loaded once, thread-safe; throws std::runtime_error
 // "cannot load the image module <path>: <reason>" if it cannot be loaded.
 const ImageModuleApi &ImageModule();
-// Whether WriteImage(path, ...) goes through the module: PNG does not (image_png.h), so a render
-// to PNG never loads OpenImageIO.
+// Whether WriteImage(path, ...) goes through the module: PNG and EXR do not (image_png.h,
+// image_exr.h), so a render to them never loads OpenImageIO.
 bool ImageWriteNeedsModule(const std::string &path);
 // Starts loading the module on a background thread, so that a render overlaps the ~0.4 s the
 // dynamic loader spends on OpenImageIO. Errors surface at the first ImageModule() call.

@@ -69,7 +69,9 @@ TEST(ImagePng, ReadsBackWithThePixelsWritten) {
                     const float *in = &img.pixels[p * channels];
                     const float *out = &back.pixels[p * channels];
                     const float a = channels == 4 ? in[3] : 1.f;
-                    if (channels == 4) ASSERT_NEAR(out[3], a, tol) << "pixel " << p;
+                    if (channels == 4) {
+                        ASSERT_NEAR(out[3], a, tol) << "pixel " << p;
+                    }
                     if (a < 1) continue;
                     for (int c = 0; c < std::min(channels, 3); ++c) {
                         const float want = srgb ? Srgb(in[c]) : in[c];

@@ -1,0 +1,22 @@
+// The lean output path for OpenEXR: the beauty and the Blender multilayer file that the Blender
+// add-on asks for on every frame, written with OpenEXR's core C library (which links only zlib and
+// loads in about a millisecond) instead of OpenImageIO's module (~0.45 s, image_module.h). Same
+// channel names, pixel types and compression (ZIP) as the module's writer, so readers see the
+// same file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/render/image_io.h"
+
+namespace zs {
+
+// A beauty or AOV EXR of a 1-4 channel image (Y; R,G,B; R,G,B,A as stored, premultiplied), in half
+// float, atomically. Returns "" on success, else the error, leaving no file behind.
+std::string WriteExr(const std::string &path, const Image &image);
+
+// WriteLayeredExr's work once its arguments are checked: 32-bit float channels named as given.
+std::string WriteExrChannels(const std::string &path, const std::vector<ExrChannel> &channels);
+
+}  // namespace zs
