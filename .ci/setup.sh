@@ -13,6 +13,7 @@ case "$mode" in showcase|test|build) ;; *) echo "usage: $0 showcase|test|build" 
 packages=(
     g++ cmake ninja-build pkg-config
     libopenimageio-dev openimageio-tools libopencv-core-dev
+    libpng-dev libopenexr-dev
     libyaml-cpp-dev libcli11-dev
     libgtest-dev libbenchmark-dev
     libmpfr-dev libgmp-dev

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Whole-process start-up of zeroset: wall time (best of N runs) and max resident memory of
-# `zeroset --help` and of a small render, printed as the README's Markdown table rows.
+# `zeroset --help`, of small renders (PNG, EXR, the Blender EXR layout) and of an export, printed
+# as the README's Markdown table rows.
 #   tests/bench/startup.sh [ZEROSET_EXE] [RUNS]      (default build/zeroset, 10 runs)
 # Run it on an idle machine (here: inside flock /tmp/zeroset-build.lock).
 set -eu
@@ -36,5 +37,10 @@ row '`zeroset render scenes/sphere_plane.yaml` (160×120, PNG)' \
     "$exe" render "$src/scenes/sphere_plane.yaml" -o "$out/s.png" --width 160 --height 120 -q
 row '`zeroset render scenes/sphere_plane.yaml` (its own size, PNG)' \
     "$exe" render "$src/scenes/sphere_plane.yaml" -o "$out/s.png" -q
+row '`zeroset render scenes/sphere_plane.yaml` (160×120, EXR)' \
+    "$exe" render "$src/scenes/sphere_plane.yaml" -o "$out/s.exr" --width 160 --height 120 -q
+row '`zeroset render scenes/sphere_plane.yaml` (160×120, `--exr-layout blender`)' \
+    "$exe" render "$src/scenes/sphere_plane.yaml" -o "$out/b.exr" --width 160 --height 120 -q \
+    --exr-layout blender
 row '`zeroset export scenes/sphere_plane.yaml` (.pov, no image)' \
     "$exe" export "$src/scenes/sphere_plane.yaml" -o "$out/s.pov"

@@ -103,14 +103,20 @@ TEST(Cli, MissingImageModuleIsAClearErrorAndNoImage) {
     ::setenv("ZEROSET_IMAGE_MODULE", module.c_str(), 1);
     RunResult r = RunZeroset("--help");  // loads no image module
     EXPECT_EQ(r.status, 0) << r.output;
-    // PNG is written by the program itself (core/render/image_png.h), TIFF by the module.
+    // PNG and EXR are written by the program itself (core/render/image_png.h, image_exr.h), TIFF
+    // by the module.
     RunResult png = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
                                (d / "out.png").string() + " --width 8 --height 8 -q");
+    RunResult exr = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
+                               (d / "out.exr").string() + " --width 8 --height 8 -q" +
+                               " --exr-layout blender");
     r = RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.tif").string() +
                    " --width 8 --height 8 -q");
     ::unsetenv("ZEROSET_IMAGE_MODULE");
     EXPECT_EQ(png.status, 0) << png.output;
     EXPECT_TRUE(fs::exists(d / "out.png"));
+    EXPECT_EQ(exr.status, 0) << exr.output;
+    EXPECT_TRUE(fs::exists(d / "out.exr"));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("zeroset: error: cannot load the image module " + module.string() + ": "),
               std::string::npos)
