@@ -1,5 +1,7 @@
-// Images in memory and on disk, through OpenImageIO in the image module (image_module.h), which is
-// loaded on the first call; these functions throw std::runtime_error if it cannot be loaded.
+// Images in memory and on disk. PNG and EXR (up to 4 channels, and layered) are written by the
+// program itself (image_png.h, image_exr.h); everything else goes through OpenImageIO in the image
+// module (image_module.h), loaded on first use: those calls throw std::runtime_error if it cannot
+// be loaded.
 #pragma once
 
 #include <string>

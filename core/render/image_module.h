@@ -20,7 +20,8 @@ struct ImageModuleApi {
     // WriteImage once the extension and alpha have been checked (image_io.cpp).
     std::string (*writeImage)(const std::string &path, const Image &image,
                               const ImageWriteOptions &opts);
-    // WriteLayeredExr once the channels have been checked.
+    // WriteLayeredExr once the channels have been checked. The program writes layered EXRs itself
+    // now (image_exr.h); kept as OIIO's reference writer, which the tests compare against.
     std::string (*writeLayeredExr)(const std::string &path, const std::vector<ExrChannel> &channels);
     bool (*readImage)(const std::string &path, Image *image, std::string *error, bool linearize);
     bool (*readImageChannels)(const std::string &path, Image *image, std::vector<std::string> *names,

@@ -95,7 +95,9 @@ std::string WritePng(const std::string &path, const Image &image, const ImageWri
     std::vector<std::uint8_t> bytes(n * c * (wide ? 2 : 1));
     // Rounded to nearest like OIIO's float to integer conversion (x * scale + 0.5, truncated).
     auto store = [&](size_t i, float v) {
-        unsigned q = unsigned(std::clamp(v, 0.f, 1.f) * scale + 0.5f);
+        // Written so that a NaN (which std::clamp passes through) becomes 0, not undefined.
+        v = v > 0 ? std::min(v, 1.f) : 0.f;
+        unsigned q = unsigned(v * scale + 0.5f);
         if (wide) {
             bytes[2 * i] = std::uint8_t(q >> 8);
             bytes[2 * i + 1] = std::uint8_t(q & 0xff);
