@@ -1,5 +1,6 @@
-// The program's image I/O: argument checks here, the work in the image module (image_oiio.cpp),
-// loaded with dlopen on first use. See image_module.h for why.
+// The program's image I/O: argument checks here; PNG and EXR written here (image_png.cpp,
+// image_exr.cpp), everything else
+// in the image module (image_oiio.cpp), loaded with dlopen on first use. See image_module.h for why.
 #include "core/render/image_io.h"
 
 #include <dlfcn.h>
@@ -11,7 +12,9 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "core/render/image_exr.h"
 #include "core/render/image_module.h"
+#include "core/render/image_png.h"
 
 #ifndef ZEROSET_IMAGE_MODULE_RELDIR
 #define ZEROSET_IMAGE_MODULE_RELDIR "../lib/zeroset"
@@ -86,6 +89,11 @@ const ImageModuleApi &ImageModule() {
     return *m.api;
 }
 
+bool ImageWriteNeedsModule(const std::string &path) {
+    const std::string ext = Lower(fs::path(path).extension().string());
+    return ext != ".png" && ext != ".exr";
+}
+
 void PreloadImageModule() {
     std::call_once(preloadOnce, [] { preload = std::async(std::launch::async, [] { Module(); }); });
 }
@@ -98,6 +106,8 @@ std::string WriteImage(const std::string &path, const Image &image, const ImageW
         return "unsupported image extension '" + ext + "' (expected .png, .exr, .tif or .jpg)";
     if (image.channels == 4 && isJpeg)
         return "'" + path + "': JPEG has no alpha channel (use .png, .tif or .exr)";
+    if (ext == ".png") return WritePng(path, image, opts);
+    if (isFloat && image.channels <= 4) return WriteExr(path, image);
     return ImageModule().writeImage(path, image, opts);
 }
 
@@ -110,7 +120,7 @@ std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChanne
         if (!c.image || c.image->width != w || c.image->height != h || c.channel < 0 ||
             c.channel >= c.image->channels)
             return "channel '" + c.name + "' does not match the image written to '" + path + "'";
-    return ImageModule().writeLayeredExr(path, channels);
+    return WriteExrChannels(path, channels);
 }
 
 bool ReadImage(const std::string &path, Image *image, std::string *error, bool linearize) {

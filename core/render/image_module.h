@@ -20,7 +20,8 @@ struct ImageModuleApi {
     // WriteImage once the extension and alpha have been checked (image_io.cpp).
     std::string (*writeImage)(const std::string &path, const Image &image,
                               const ImageWriteOptions &opts);
-    // WriteLayeredExr once the channels have been checked.
+    // WriteLayeredExr once the channels have been checked. The program writes layered EXRs itself
+    // now (image_exr.h); kept as OIIO's reference writer, which the tests compare against.
     std::string (*writeLayeredExr)(const std::string &path, const std::vector<ExrChannel> &channels);
     bool (*readImage)(const std::string &path, Image *image, std::string *error, bool linearize);
     bool (*readImageChannels)(const std::string &path, Image *image, std::vector<std::string> *names,
@@ -35,6 +36,9 @@ struct ImageModuleApi {
 // the executable (the build tree). Loaded once, thread-safe; throws std::runtime_error
 // "cannot load the image module <path>: <reason>" if it cannot be loaded.
 const ImageModuleApi &ImageModule();
+// Whether WriteImage(path, ...) goes through the module: PNG and EXR do not (image_png.h,
+// image_exr.h), so a render to them never loads OpenImageIO.
+bool ImageWriteNeedsModule(const std::string &path);
 // Starts loading the module on a background thread, so that a render overlaps the ~0.4 s the
 // dynamic loader spends on OpenImageIO. Errors surface at the first ImageModule() call.
 void PreloadImageModule();
