@@ -684,40 +684,38 @@ def read_ply(path):
     types = {"char": "b", "int8": "b", "uchar": "B", "uint8": "B", "short": "h", "int16": "h",
              "ushort": "H", "uint16": "H", "int": "i", "int32": "i", "uint": "I", "uint32": "I",
              "float": "f", "float32": "f", "double": "d", "float64": "d"}
-    verts, faces = [], []
-    if fmt == "ascii":
-        tokens = body.split()
-        pos = 0
-        for name, count, props in elements:
-            for _ in range(count):
-                vals = {}
-                for p in props:
-                    if p[0] == "list":
-                        n = int(tokens[pos]); pos += 1
-                        vals[p[-1]] = [int(t) for t in tokens[pos:pos + n]]; pos += n
-                    else:
-                        vals[p[-1]] = float(tokens[pos]); pos += 1
-                _store(name, vals, verts, faces)
-    elif fmt == "binary_little_endian":
-        fast = _read_triangles_fast(elements, body) if _fast_triangles(elements) else None
+    if fmt == "binary_little_endian" and _fast_triangles(elements):
+        fast = _read_triangles_fast(elements, body)
         if fast:
             return fast
-        pos = 0
-        for name, count, props in elements:
-            for _ in range(count):
-                vals = {}
-                for p in props:
-                    if p[0] == "list":
-                        cnt = struct.unpack_from("<" + types[p[1]], body, pos)[0]
-                        pos += struct.calcsize(types[p[1]])
-                        vals[p[-1]] = list(struct.unpack_from(f"<{cnt}{types[p[2]]}", body, pos))
-                        pos += cnt * struct.calcsize(types[p[2]])
-                    else:
-                        vals[p[-1]] = struct.unpack_from("<" + types[p[0]], body, pos)[0]
-                        pos += struct.calcsize(types[p[0]])
-                _store(name, vals, verts, faces)
+    if fmt == "ascii":
+        tokens = body.split()
+        cursor = [0]
+
+        def value(kind):
+            cursor[0] += 1
+            text = tokens[cursor[0] - 1]
+            return float(text) if types[kind] in "fd" else int(text)
+    elif fmt == "binary_little_endian":
+        cursor = [0]
+
+        def value(kind):
+            v = struct.unpack_from("<" + types[kind], body, cursor[0])[0]
+            cursor[0] += struct.calcsize(types[kind])
+            return v
     else:
         raise ValueError(f"{path}: PLY format '{fmt}' is not read here")
+    verts, faces = [], []
+    for name, count, props in elements:
+        for _ in range(count):
+            vals = {}
+            for p in props:
+                if p[0] == "list":
+                    n = value(p[1])
+                    vals[p[-1]] = [value(p[2]) for _ in range(n)]
+                else:
+                    vals[p[-1]] = value(p[0])
+            _store(name, vals, verts, faces)
     return verts, faces
 
 
