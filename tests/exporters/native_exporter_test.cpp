@@ -19,6 +19,7 @@
 #include "core/shapes/superquadric.h"
 #include "importers/native/native_importer.h"
 #include "tests/scene_list.h"
+#include "tests/test_output.h"
 
 namespace zs {
 namespace {
@@ -93,8 +94,7 @@ TEST_P(NativeExportScenes, RoundTripsTextAndPixels) {
     const SceneDesc back = RoundTrip(scene, &text);
     if (HasFailure()) return;
 
-    const fs::path outDir = fs::path(ZEROSET_BINARY_DIR) / "test-output/native-export";
-    fs::create_directories(outDir);
+    const fs::path outDir = TestOutputDir("native-export");
     std::ofstream(outDir / (name + ".yaml")) << text;
 
     const Image image = RenderSmall(scene);

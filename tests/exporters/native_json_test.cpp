@@ -15,17 +15,14 @@
 #include "exporters/native/native_exporter.h"
 #include "importers/native/native_importer.h"
 #include "tests/scene_list.h"
+#include "tests/test_output.h"
 
 namespace zs {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path OutDir() {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/native-json";
-    fs::create_directories(d);
-    return d;
-}
+fs::path OutDir() { return TestOutputDir("native-json"); }
 
 // Same scene: the YAML writer, comments off, gives the same text for both.
 SceneDesc JsonRoundTrip(const SceneDesc &scene, std::string *json) {

@@ -12,6 +12,7 @@
 #include "core/render/render.h"
 #include "importers/native/native_importer.h"
 #include "tests/scene_list.h"
+#include "tests/test_output.h"
 
 namespace zs {
 namespace {
@@ -30,8 +31,7 @@ TEST_P(SceneImages, MatchesReference) {
     const std::string name = GetParam();
     const fs::path scenePath = fs::path(ZEROSET_SOURCE_DIR) / "scenes" / (name + ".yaml");
     const fs::path refPath = fs::path(ZEROSET_SOURCE_DIR) / "tests/images/reference" / (name + ".png");
-    const fs::path outDir = fs::path(ZEROSET_BINARY_DIR) / "test-output/images";
-    fs::create_directories(outDir);
+    const fs::path outDir = TestOutputDir("images");
     const fs::path outPath = outDir / (name + ".png");
 
     SceneDesc scene = LoadNativeScene(scenePath.string());

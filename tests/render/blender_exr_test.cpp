@@ -10,6 +10,7 @@
 #include <map>
 
 #include "importers/native/native_importer.h"
+#include "tests/test_output.h"
 
 namespace zs {
 namespace {
@@ -127,8 +128,7 @@ TEST(BlenderExr, OrthographicDepthIsAlongTheRay) {
 }
 
 TEST(BlenderExr, WritesBlenderChannelNames) {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/blender_exr";
-    fs::create_directories(d);
+    fs::path d = TestOutputDir("blender_exr");
     std::string path = (d / "sphere.exr").string();
     fs::remove(path);
     SceneDesc scene = ParseNativeScene(kPerspective, "blender_exr.yaml");
@@ -164,8 +164,7 @@ TEST(BlenderExr, WritesBlenderChannelNames) {
 }
 
 TEST(BlenderExr, ReadsBackWhatItWrites) {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/blender_exr";
-    fs::create_directories(d);
+    fs::path d = TestOutputDir("blender_exr");
     std::string path = (d / "roundtrip.exr").string();
     SceneDesc scene = ParseNativeScene(kPerspective, "blender_exr.yaml");
     RenderScene rs(scene, "auto", kSize, kSize);

@@ -11,17 +11,14 @@
 #include "core/render/image_io.h"
 #include "core/render/image_module.h"
 #include "core/render/image_png.h"
+#include "tests/test_output.h"
 
 namespace zs {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir() {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/image_exr";
-    fs::create_directories(d);
-    return d;
-}
+fs::path Dir() { return TestOutputDir("image_exr"); }
 
 // Values EXR must keep: negative, above 1, tiny, and a depth-like large number.
 Image Values(int channels) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include "tests/test_output.h"
 
 namespace zs {
 namespace {
@@ -38,11 +39,7 @@ Image Film() {
     return img;
 }
 
-fs::path Dir() {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/image_io";
-    fs::create_directories(d);
-    return d;
-}
+fs::path Dir() { return TestOutputDir("image_io"); }
 
 TEST(ImageIo, TransparentPngAndTiffHaveStraightAlpha) {
     for (const char *name : {"film.png", "film.tif"})

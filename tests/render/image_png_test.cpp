@@ -9,6 +9,7 @@
 
 #include "core/render/image_io.h"
 #include "core/render/image_module.h"
+#include "tests/test_output.h"
 
 namespace zs {
 namespace {
@@ -17,11 +18,7 @@ namespace fs = std::filesystem;
 
 float Srgb(float v) { return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f; }
 
-fs::path Dir() {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/image_png";
-    fs::create_directories(d);
-    return d;
-}
+fs::path Dir() { return TestOutputDir("image_png"); }
 
 // A ramp over every channel, with alpha (when present) from 0 to 1 so that straight alpha,
 // zero coverage and full coverage are all exercised; colour premultiplied as the film stores it.

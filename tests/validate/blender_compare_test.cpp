@@ -16,6 +16,7 @@
 #include "core/render/render.h"
 #include "importers/native/native_importer.h"
 #include "validate/blender_compare.h"
+#include "tests/test_output.h"
 
 namespace zs {
 namespace {
@@ -111,8 +112,8 @@ TEST(BlenderCompare, CyclesPolygonisationAgreesWithinItsError) {
     const char *exeEnv = std::getenv("ZEROSET_EXE");
     const fs::path exe = exeEnv ? fs::path(exeEnv) : fs::path(ZEROSET_BINARY_DIR) / "zeroset";
     ASSERT_TRUE(fs::exists(exe)) << exe;
-    const fs::path dir = fs::path(ZEROSET_BINARY_DIR) / "test-output/validate/blender-poly";
-    fs::remove_all(dir);
+    const fs::path dir = TestOutputDir("validate/blender-poly");
+    fs::remove_all(dir);  // no file of an earlier run may stand in for this one's
     fs::create_directories(dir);
     const std::string log = (dir / "blender.log").string();
     // The add-on's engine runs the zeroset found on PATH: this build's.
