@@ -265,13 +265,12 @@ def element_component(el, rel, owner):
     comp["radius"] = clean(radius * s)
     if kind == "BALL":
         comp["point"] = clean(centre)
+    elif kind == "CAPSULE" and size[0] <= 0:
+        comp["point"] = clean(centre)  # a capsule of no length is a ball
     elif kind == "CAPSULE":
         half = [rot[i][0] * size[0] * s for i in range(3)]
         comp["segment"] = clean([[centre[i] - half[i] for i in range(3)],
                                  [centre[i] + half[i] for i in range(3)]])
-        if size[0] <= 0:
-            comp.pop("segment")
-            comp["point"] = clean(centre)
     elif kind == "PLANE":
         comp["plane"] = clean(centre)
         comp["size"] = clean([size[0] * s, size[1] * s])
