@@ -18,6 +18,16 @@ constexpr double Gamma(int n) { return (n * kMachineEpsilon) / (1 - n * kMachine
 
 inline double Radians(double deg) { return deg * (kPi / 180.0); }
 inline double Degrees(double rad) { return rad * (180.0 / kPi); }
+// a * b + c. std::fma is a libm call unless the target has FMA (-march=native), several times
+// slower than Horner's multiply-add; without FMA the plain form rounds twice, as the Horner error
+// bounds assume.
+inline double MulAdd(double a, double b, double c) {
+#ifdef __FMA__
+    return std::fma(a, b, c);
+#else
+    return a * b + c;
+#endif
+}
 inline double Sqr(double x) { return x * x; }
 inline double SafeSqrt(double x) { return std::sqrt(std::max(0.0, x)); }
 

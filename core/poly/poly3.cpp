@@ -22,11 +22,6 @@ double IntPow(double x, int n) {
     return r;
 }
 
-// acc <- acc * (a + b t)^n
-void MulLinearPow(Polynomial &acc, double a, double b, int n) {
-    for (; n > 0; --n) acc.MulLinear(a, b);
-}
-
 }  // namespace
 
 Poly3::Poly3(std::vector<Monomial> terms) {
@@ -62,9 +57,35 @@ Vec3 Poly3::Gradient(const Point3 &p) const {
 }
 
 // Nested Horner over the sorted terms: F = Σ_i X^i Σ_j Y^j Σ_k c X-free..., with X = ox + t dx
-// etc. Every step is a MulLinear, so the cost is O(terms · degree) and nothing is allocated.
+// etc. Every step is a multiplication by a linear factor, so the cost is O(terms · degree). The
+// three accumulators are plain arrays grown as needed: a Polynomial temporary per group (zeroed
+// and copied whole, 33 doubles) cost 40% of a render of a quartic (perf, objects/quartic/torus.pov).
 Polynomial Poly3::AlongRay(const Point3 &o, const Vec3 &d) const {
-    Polynomial px;  // Horner accumulator over i
+    // Coefficients c[0..n] of a polynomial being built; n = 0 with c[0] = 0 is zero.
+    struct Acc {
+        double c[kMaxDegree + 1];
+        int n;
+        void Zero() {
+            c[0] = 0;
+            n = 0;
+        }
+        // *= (a + b t)^m, exactly as Polynomial::MulLinear does it m times.
+        void MulLinearPow(double a, double b, int m) {
+            for (; m > 0; --m) {
+                c[n + 1] = 0;
+                for (int i = n + 1; i >= 1; --i) c[i] = MulAdd(c[i - 1], b, c[i] * a);
+                c[0] *= a;
+                ++n;
+            }
+        }
+        void Add(const Acc &b) {
+            for (int i = n + 1; i <= b.n; ++i) c[i] = 0;
+            n = std::max(n, b.n);
+            for (int i = 0; i <= b.n; ++i) c[i] += b.c[i];
+        }
+    };
+    Acc px, qy, rz;
+    px.Zero();
     int prevI = -1;
     size_t n = terms_.size();
     size_t a = 0;
@@ -73,36 +94,38 @@ Polynomial Poly3::AlongRay(const Point3 &o, const Vec3 &d) const {
         // Terms with this i: [a, b).
         size_t b = a;
         while (b < n && terms_[b].i == i) ++b;
-        Polynomial qy;  // Horner over j
+        qy.Zero();  // Horner over j
         int prevJ = -1;
         size_t c = a;
         while (c < b) {
             int j = terms_[c].j;
             size_t e = c;
             while (e < b && terms_[e].j == j) ++e;
-            Polynomial rz;  // Horner over k
+            rz.Zero();  // Horner over k
             int prevK = -1;
             for (size_t q = c; q < e; ++q) {
                 int k = terms_[q].k;
-                if (prevK >= 0) MulLinearPow(rz, o.z, d.z, prevK - k);
-                rz[0] += terms_[q].c;
+                if (prevK >= 0) rz.MulLinearPow(o.z, d.z, prevK - k);
+                rz.c[0] += terms_[q].c;
                 prevK = k;
             }
-            MulLinearPow(rz, o.z, d.z, prevK);
-            if (prevJ >= 0) MulLinearPow(qy, o.y, d.y, prevJ - j);
-            qy = qy + rz;
+            rz.MulLinearPow(o.z, d.z, prevK);
+            if (prevJ >= 0) qy.MulLinearPow(o.y, d.y, prevJ - j);
+            qy.Add(rz);
             prevJ = j;
             c = e;
         }
-        MulLinearPow(qy, o.y, d.y, prevJ);
-        if (prevI >= 0) MulLinearPow(px, o.x, d.x, prevI - i);
-        px = px + qy;
+        qy.MulLinearPow(o.y, d.y, prevJ);
+        if (prevI >= 0) px.MulLinearPow(o.x, d.x, prevI - i);
+        px.Add(qy);
         prevI = i;
         a = b;
     }
-    if (prevI > 0) MulLinearPow(px, o.x, d.x, prevI);
-    if (px.Degree() < degree_) px.SetDegree(degree_);
-    return px;
+    if (prevI > 0) px.MulLinearPow(o.x, d.x, prevI);
+    Polynomial out;
+    out.SetDegree(std::max(px.n, degree_));
+    for (int i = 0; i <= px.n; ++i) out[i] = px.c[i];
+    return out;
 }
 
 Poly3 Poly3::operator+(const Poly3 &b) const {

@@ -6,20 +6,6 @@
 #include "core/math/vecmath.h"
 
 namespace zs {
-namespace {
-
-// a * b + c. std::fma is a libm call unless the target has FMA (-march=native), several times
-// slower than Horner's multiply-add; without FMA the plain form rounds twice, as EvalErrorBound
-// assumes.
-inline double MulAdd(double a, double b, double c) {
-#ifdef __FMA__
-    return std::fma(a, b, c);
-#else
-    return a * b + c;
-#endif
-}
-
-}  // namespace
 
 Polynomial::Polynomial(std::span<const double> c) {
     assert(!c.empty() && c.size() <= size_t(kMaxDegree + 1));
