@@ -1,58 +1,154 @@
 #include "core/render/aggregate.h"
 
 #include <algorithm>
-#include <numeric>
+#include <cassert>
+#include <cmath>
 
 namespace zs {
 
+namespace {
+
+// Leaves hold at most this many shapes; a shape test costs far more than a box test here (a ray
+// polynomial and a root search), so leaves stay small.
+constexpr int kMaxLeafShapes = 2;
+// Below this depth the split is the surface-area heuristic's; deeper, the median (which halves
+// the count, so the tree's depth stays below kSahDepth + log2(N) and the traversal stack bounded).
+constexpr int kSahDepth = 40;
+constexpr int kStackSize = 128;
+constexpr int kBins = 16;
+
+double SurfaceArea(const Bounds3 &b) {
+    if (b.IsEmpty()) return 0;
+    Vec3 d = b.Diagonal();
+    return 2 * (d.x * d.y + d.y * d.z + d.z * d.x);
+}
+
+// The slab test of Bounds3::IntersectP with the ray's reciprocal direction computed once: the
+// same products, so the same answers, without three divisions per box.
+struct RaySlabs {
+    Point3 o;
+    Vec3 inv;
+    explicit RaySlabs(const Ray &r) : o(r.o), inv(1 / r.d.x, 1 / r.d.y, 1 / r.d.z) {}
+    bool Hit(const Bounds3 &b, double lo, double hi) const {
+        for (int i = 0; i < 3; ++i) {
+            double tNear = (b.pMin[i] - o[i]) * inv[i];
+            double tFar = (b.pMax[i] - o[i]) * inv[i];
+            if (tNear > tFar) std::swap(tNear, tFar);
+            tFar *= 1 + 2 * Gamma(3);  // conservative, as in pbrt
+            if (!(tNear <= hi && lo <= tFar)) {  // also rejects NaN from 0 * inf
+                if (std::isnan(tNear) || std::isnan(tFar)) {
+                    // Ray parallel to the slab and exactly on its plane: inside iff within.
+                    if (o[i] < b.pMin[i] || o[i] > b.pMax[i]) return false;
+                    continue;
+                }
+                return false;
+            }
+            lo = std::max(lo, tNear);
+            hi = std::min(hi, tFar);
+        }
+        return true;
+    }
+};
+
+}  // namespace
+
 Aggregate::Aggregate(std::vector<const Shape *> shapes) {
+    std::vector<BuildItem> items;
     for (const Shape *s : shapes) {
         Bounds3 b = s->Bounds();
         if (b.IsEmpty()) continue;
-        if (!b.IsFinite()) {
+        if (!b.IsFinite())
             unbounded_.push_back(s);
-        } else {
-            shapes_.push_back(s);
-            shapeBounds_.push_back(b);
-        }
+        else
+            items.push_back({b, b.Centroid(), s});
     }
-    if (!shapes_.empty()) Build(0, int(shapes_.size()));
+    if (items.empty()) return;
+    shapes_.reserve(items.size());
+    shapeBounds_.reserve(items.size());
+    nodes_.reserve(2 * items.size());
+    Build(items, 0, int(items.size()), 0);
 }
 
-int Aggregate::Build(int first, int count) {
-    int index = int(nodes_.size());
+int Aggregate::Build(std::vector<BuildItem> &items, int first, int count, int depth) {
+    const int index = int(nodes_.size());
     nodes_.push_back({});
+    depth_ = std::max(depth_, depth);
     Bounds3 bounds, centroids;
     for (int i = first; i < first + count; ++i) {
-        bounds = Union(bounds, shapeBounds_[i]);
-        centroids = Union(centroids, shapeBounds_[i].Centroid());
+        bounds = Union(bounds, items[i].bounds);
+        centroids = Union(centroids, items[i].centroid);
     }
     nodes_[index].bounds = bounds;
-    if (count <= 2) {
-        nodes_[index].first = first;
-        nodes_[index].count = count;
-        return index;
-    }
     Vec3 extent = centroids.Diagonal();
     int axis = extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
-    int mid = first + count / 2;
-    // Sort shapes and their bounds together by centroid along the axis.
-    std::vector<int> order(count);
-    std::iota(order.begin(), order.end(), first);
-    std::nth_element(order.begin(), order.begin() + (mid - first), order.end(), [&](int a, int b) {
-        return shapeBounds_[a].Centroid()[axis] < shapeBounds_[b].Centroid()[axis];
-    });
-    std::vector<const Shape *> s(count);
-    std::vector<Bounds3> sb(count);
-    for (int i = 0; i < count; ++i) {
-        s[i] = shapes_[order[i]];
-        sb[i] = shapeBounds_[order[i]];
+    auto makeLeaf = [&] {
+        nodes_[index].first = int(shapes_.size());
+        nodes_[index].count = count;
+        for (int i = first; i < first + count; ++i) {
+            shapes_.push_back(items[i].shape);
+            shapeBounds_.push_back(items[i].bounds);
+        }
+        return index;
+    };
+    if (count <= kMaxLeafShapes) return makeLeaf();
+
+    auto begin = items.begin() + first, end = begin + count;
+    int mid = -1;
+    if (extent[axis] > 0 && depth < kSahDepth) {
+        // Binned SAH: cost of a split ∝ N_left · area_left + N_right · area_right.
+        struct Bin {
+            int n = 0;
+            Bounds3 b;
+        } bins[kBins];
+        const double lo = centroids.pMin[axis], scale = kBins / extent[axis];
+        auto binOf = [&](const BuildItem &it) {
+            return std::clamp(int((it.centroid[axis] - lo) * scale), 0, kBins - 1);
+        };
+        for (auto it = begin; it != end; ++it) {
+            Bin &bin = bins[binOf(*it)];
+            ++bin.n;
+            bin.b = Union(bin.b, it->bounds);
+        }
+        double rightArea[kBins];
+        int rightCount[kBins];
+        Bounds3 acc;
+        int n = 0;
+        for (int i = kBins - 1; i > 0; --i) {
+            acc = Union(acc, bins[i].b);
+            n += bins[i].n;
+            rightArea[i] = SurfaceArea(acc);
+            rightCount[i] = n;
+        }
+        double best = kInf;
+        int bestSplit = -1;
+        acc = Bounds3();
+        n = 0;
+        for (int i = 1; i < kBins; ++i) {  // split between bins i - 1 and i
+            acc = Union(acc, bins[i - 1].b);
+            n += bins[i - 1].n;
+            if (n == 0 || rightCount[i] == 0) continue;
+            double cost = n * SurfaceArea(acc) + rightCount[i] * rightArea[i];
+            if (cost < best) {
+                best = cost;
+                bestSplit = i;
+            }
+        }
+        if (bestSplit > 0) {
+            auto m = std::partition(begin, end,
+                                    [&](const BuildItem &it) { return binOf(it) < bestSplit; });
+            mid = int(m - items.begin());
+        }
     }
-    std::copy(s.begin(), s.end(), shapes_.begin() + first);
-    std::copy(sb.begin(), sb.end(), shapeBounds_.begin() + first);
+    if (mid <= first || mid >= first + count) {
+        // All centroids in one bin (or too deep): split at the median along the axis.
+        mid = first + count / 2;
+        std::nth_element(begin, items.begin() + mid, end, [&](const BuildItem &a, const BuildItem &b) {
+            return a.centroid[axis] < b.centroid[axis];
+        });
+    }
     nodes_[index].axis = axis;
-    Build(first, mid - first);
-    int second = Build(mid, first + count - mid);
+    Build(items, first, mid - first, depth + 1);
+    int second = Build(items, mid, first + count - mid, depth + 1);
     nodes_[index].secondChild = second;
     return index;
 }
@@ -65,28 +161,31 @@ std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double t
             tMax = h->t;
         }
     if (nodes_.empty()) return best;
-    int stack[64], top = 0;
+    const RaySlabs slabs(r);
+    const bool dirNeg[3] = {r.d.x < 0, r.d.y < 0, r.d.z < 0};
+    int stack[kStackSize], top = 0;
     stack[top++] = 0;
-    bool dirNeg[3] = {r.d.x < 0, r.d.y < 0, r.d.z < 0};
     while (top > 0) {
-        const Node &node = nodes_[stack[--top]];
-        double t0 = tMin, t1 = tMax;
-        if (!node.bounds.IntersectP(r, &t0, &t1)) continue;
+        const int index = stack[--top];
+        const Node &node = nodes_[index];
+        if (!slabs.Hit(node.bounds, tMin, tMax)) continue;
         if (node.count > 0) {
-            for (int i = node.first; i < node.first + node.count; ++i)
+            for (int i = node.first; i < node.first + node.count; ++i) {
+                if (node.count > 1 && !slabs.Hit(shapeBounds_[i], tMin, tMax)) continue;
                 if (auto h = shapes_[i]->Intersect(r, tMin, tMax)) {
                     best = h;
                     tMax = h->t;
                 }
-        } else if (top < 62) {
-            // Visit the nearer child first.
-            int firstChild = int(&node - nodes_.data()) + 1;
+            }
+        } else {
+            assert(top + 2 <= kStackSize);
+            // Visit the nearer child first (pushed last).
             if (dirNeg[node.axis]) {
-                stack[top++] = firstChild;
+                stack[top++] = index + 1;
                 stack[top++] = node.secondChild;
             } else {
                 stack[top++] = node.secondChild;
-                stack[top++] = firstChild;
+                stack[top++] = index + 1;
             }
         }
     }
@@ -97,17 +196,21 @@ bool Aggregate::Occluded(const Ray &r, double tMin, double tMax) const {
     for (const Shape *s : unbounded_)
         if (s->Occluded(r, tMin, tMax)) return true;
     if (nodes_.empty()) return false;
-    int stack[64], top = 0;
+    const RaySlabs slabs(r);
+    int stack[kStackSize], top = 0;
     stack[top++] = 0;
     while (top > 0) {
-        const Node &node = nodes_[stack[--top]];
-        double t0 = tMin, t1 = tMax;
-        if (!node.bounds.IntersectP(r, &t0, &t1)) continue;
+        const int index = stack[--top];
+        const Node &node = nodes_[index];
+        if (!slabs.Hit(node.bounds, tMin, tMax)) continue;
         if (node.count > 0) {
-            for (int i = node.first; i < node.first + node.count; ++i)
+            for (int i = node.first; i < node.first + node.count; ++i) {
+                if (node.count > 1 && !slabs.Hit(shapeBounds_[i], tMin, tMax)) continue;
                 if (shapes_[i]->Occluded(r, tMin, tMax)) return true;
-        } else if (top < 62) {
-            stack[top++] = int(&node - nodes_.data()) + 1;
+            }
+        } else {
+            assert(top + 2 <= kStackSize);
+            stack[top++] = index + 1;
             stack[top++] = node.secondChild;
         }
     }

@@ -1,6 +1,8 @@
-// A bounding volume hierarchy over a scene's top-level shapes (median split on the longest axis of
-// the centroids' bounds). Shapes with infinite bounds (planes, unbounded quadrics) are tested on
-// every ray, outside the tree.
+// A bounding volume hierarchy over a scene's top-level shapes: binned surface-area-heuristic build
+// (pbrt-v4's BVHAggregate in spirit), nodes in depth-first order (the first child follows its
+// parent), nearer child first, and the ray's reciprocal direction computed once per traversal.
+// Shapes with infinite bounds (planes, unbounded quadrics) are tested on every ray, outside the
+// tree.
 #pragma once
 
 #include <memory>
@@ -17,9 +19,12 @@ class Aggregate {
     explicit Aggregate(std::vector<const Shape *> shapes);
 
     std::optional<ShapeHit> Intersect(const Ray &r, double tMin, double tMax) const;
+    // Any hit in (tMin, tMax): stops at the first.
     bool Occluded(const Ray &r, double tMin, double tMax) const;
     Bounds3 FiniteBounds() const { return nodes_.empty() ? Bounds3() : nodes_[0].bounds; }
     size_t ShapeCount() const { return shapes_.size() + unbounded_.size(); }
+    // Deepest leaf (the root is depth 0); for tests and statistics.
+    int Depth() const { return depth_; }
 
   private:
     struct Node {
@@ -28,12 +33,18 @@ class Aggregate {
         int secondChild = -1;      // interior: the first child follows this node
         int axis = 0;
     };
-    int Build(int first, int count);
+    struct BuildItem {
+        Bounds3 bounds;
+        Point3 centroid;
+        const Shape *shape;
+    };
+    int Build(std::vector<BuildItem> &items, int first, int count, int depth);
 
-    std::vector<const Shape *> shapes_;     // finite bounds, in tree order
-    std::vector<Bounds3> shapeBounds_;
+    std::vector<const Shape *> shapes_;  // finite bounds, in tree order
+    std::vector<Bounds3> shapeBounds_;   // their render-space bounds, tested before the shape
     std::vector<const Shape *> unbounded_;
     std::vector<Node> nodes_;
+    int depth_ = 0;
 };
 
 }  // namespace zs
