@@ -94,6 +94,13 @@ struct Ray {
     Point3 operator()(double t) const { return o + d * t; }
 };
 
+// A ray's origin and reciprocal direction, for slab tests.
+struct RayReciprocal {
+    Point3 o;
+    Vec3 inv;
+    explicit RayReciprocal(const Ray &r) : o(r.o), inv(1 / r.d.x, 1 / r.d.y, 1 / r.d.z) {}
+};
+
 // Axis-aligned box; the default is empty (min > max).
 struct Bounds3 {
     Point3 pMin{kInf, kInf, kInf};
@@ -115,12 +122,14 @@ struct Bounds3 {
                p.z <= pMax.z;
     }
     // Slab test; on a hit narrows [*t0, *t1] to the part of the ray inside the box.
-    bool IntersectP(const Ray &r, double *t0, double *t1) const {
+    bool IntersectP(const Ray &r, double *t0, double *t1) const;
+    // The same test with the ray's reciprocal direction computed once (a BVH traversal tests many
+    // boxes against one ray): the same products, so the same answers, without three divisions.
+    bool IntersectP(const RayReciprocal &r, double *t0, double *t1) const {
         double lo = *t0, hi = *t1;
         for (int i = 0; i < 3; ++i) {
-            double inv = 1.0 / r.d[i];
-            double tNear = (pMin[i] - r.o[i]) * inv;
-            double tFar = (pMax[i] - r.o[i]) * inv;
+            double tNear = (pMin[i] - r.o[i]) * r.inv[i];
+            double tFar = (pMax[i] - r.o[i]) * r.inv[i];
             if (tNear > tFar) std::swap(tNear, tFar);
             tFar *= 1 + 2 * Gamma(3);  // conservative, as in pbrt
             if (!(tNear <= hi && lo <= tFar)) {  // also rejects NaN from 0 * inf
@@ -139,6 +148,10 @@ struct Bounds3 {
         return true;
     }
 };
+
+inline bool Bounds3::IntersectP(const Ray &r, double *t0, double *t1) const {
+    return IntersectP(RayReciprocal(r), t0, t1);
+}
 
 inline Bounds3 Union(const Bounds3 &b, const Point3 &p) {
     Bounds3 r;

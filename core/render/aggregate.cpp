@@ -23,32 +23,9 @@ double SurfaceArea(const Bounds3 &b) {
     return 2 * (d.x * d.y + d.y * d.z + d.z * d.x);
 }
 
-// The slab test of Bounds3::IntersectP with the ray's reciprocal direction computed once: the
-// same products, so the same answers, without three divisions per box.
-struct RaySlabs {
-    Point3 o;
-    Vec3 inv;
-    explicit RaySlabs(const Ray &r) : o(r.o), inv(1 / r.d.x, 1 / r.d.y, 1 / r.d.z) {}
-    bool Hit(const Bounds3 &b, double lo, double hi) const {
-        for (int i = 0; i < 3; ++i) {
-            double tNear = (b.pMin[i] - o[i]) * inv[i];
-            double tFar = (b.pMax[i] - o[i]) * inv[i];
-            if (tNear > tFar) std::swap(tNear, tFar);
-            tFar *= 1 + 2 * Gamma(3);  // conservative, as in pbrt
-            if (!(tNear <= hi && lo <= tFar)) {  // also rejects NaN from 0 * inf
-                if (std::isnan(tNear) || std::isnan(tFar)) {
-                    // Ray parallel to the slab and exactly on its plane: inside iff within.
-                    if (o[i] < b.pMin[i] || o[i] > b.pMax[i]) return false;
-                    continue;
-                }
-                return false;
-            }
-            lo = std::max(lo, tNear);
-            hi = std::min(hi, tFar);
-        }
-        return true;
-    }
-};
+bool HitBox(const Bounds3 &b, const RayReciprocal &rr, double lo, double hi) {
+    return b.IntersectP(rr, &lo, &hi);
+}
 
 }  // namespace
 
@@ -161,17 +138,17 @@ std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double t
             tMax = h->t;
         }
     if (nodes_.empty()) return best;
-    const RaySlabs slabs(r);
+    const RayReciprocal rr(r);
     const bool dirNeg[3] = {r.d.x < 0, r.d.y < 0, r.d.z < 0};
     int stack[kStackSize], top = 0;
     stack[top++] = 0;
     while (top > 0) {
         const int index = stack[--top];
         const Node &node = nodes_[index];
-        if (!slabs.Hit(node.bounds, tMin, tMax)) continue;
+        if (!HitBox(node.bounds, rr, tMin, tMax)) continue;
         if (node.count > 0) {
             for (int i = node.first; i < node.first + node.count; ++i) {
-                if (node.count > 1 && !slabs.Hit(shapeBounds_[i], tMin, tMax)) continue;
+                if (node.count > 1 && !HitBox(shapeBounds_[i], rr, tMin, tMax)) continue;
                 if (auto h = shapes_[i]->Intersect(r, tMin, tMax)) {
                     best = h;
                     tMax = h->t;
@@ -196,16 +173,16 @@ bool Aggregate::Occluded(const Ray &r, double tMin, double tMax) const {
     for (const Shape *s : unbounded_)
         if (s->Occluded(r, tMin, tMax)) return true;
     if (nodes_.empty()) return false;
-    const RaySlabs slabs(r);
+    const RayReciprocal rr(r);
     int stack[kStackSize], top = 0;
     stack[top++] = 0;
     while (top > 0) {
         const int index = stack[--top];
         const Node &node = nodes_[index];
-        if (!slabs.Hit(node.bounds, tMin, tMax)) continue;
+        if (!HitBox(node.bounds, rr, tMin, tMax)) continue;
         if (node.count > 0) {
             for (int i = node.first; i < node.first + node.count; ++i) {
-                if (node.count > 1 && !slabs.Hit(shapeBounds_[i], tMin, tMax)) continue;
+                if (node.count > 1 && !HitBox(shapeBounds_[i], rr, tMin, tMax)) continue;
                 if (shapes_[i]->Occluded(r, tMin, tMax)) return true;
             }
         } else {

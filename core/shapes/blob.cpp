@@ -190,9 +190,9 @@ int BlobPrimitive::Breaks(const Ray &r, double t0, double t1, double *ts) const 
     return n;
 }
 
-void AppendPieces(const BlobPrimitive &p, int index, const Ray &r, double t0, double t1,
-                  std::vector<BlobPiece> &out) {
-    if (!p.SupportBounds().IntersectP(r, &t0, &t1)) return;
+void AppendPieces(const BlobPrimitive &p, int index, const Ray &r, const RayReciprocal &rr,
+                  double t0, double t1, std::vector<BlobPiece> &out) {
+    if (!p.SupportBounds().IntersectP(rr, &t0, &t1)) return;
     double br[BlobPrimitive::kMaxBreaks + 2];
     br[0] = t0;
     int nb = p.Breaks(r, t0, t1, br + 1);
@@ -275,7 +275,7 @@ int BlobBvh::BuildRec(const std::vector<Bounds3> &boxes, int first, int count) {
 }
 
 template <typename F>
-void BlobBvh::Traverse(const Ray &r, double t0, double t1, F &&visit) const {
+void BlobBvh::Traverse(const RayReciprocal &r, double t0, double t1, F &&visit) const {
     if (nodes_.empty()) return;
     int stack[128];
     int sp = 0;
@@ -539,7 +539,9 @@ double Blob::ObjError(const Point3 &p) const {
 }
 
 void Blob::Pieces(const Ray &r, double t0, double t1, std::vector<BlobPiece> &out) const {
-    bvh_.Traverse(r, t0, t1, [&](int i) { AppendPieces(prims_[size_t(i)], i, r, t0, t1, out); });
+    const RayReciprocal rr(r);
+    bvh_.Traverse(rr, t0, t1,
+                  [&](int i) { AppendPieces(prims_[size_t(i)], i, r, rr, t0, t1, out); });
 }
 
 int Blob::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const {
@@ -813,7 +815,9 @@ int BlobTree::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxC
     if (!ClipToBounds(r, bounds_, &t0, &t1)) return 0;
     std::vector<BlobPiece> &pieces = ThreadScratch().pieces;
     pieces.clear();
-    for (size_t i = 0; i < prims_.size(); ++i) AppendPieces(prims_[i], int(i), r, t0, t1, pieces);
+    const RayReciprocal rr(r);
+    for (size_t i = 0; i < prims_.size(); ++i)
+        AppendPieces(prims_[i], int(i), r, rr, t0, t1, pieces);
     if (pieces.empty()) return 0;
     auto g = [&](double t) { return Field(r(t)) - threshold_; };
     auto bound = [&](double a, double b) { return Bound(0, pieces, r, a, b); };

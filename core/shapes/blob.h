@@ -99,7 +99,7 @@ class BlobBvh {
     void Build(const std::vector<Bounds3> &boxes);
     // Calls visit(i) for every box the ray meets in [t0, t1].
     template <typename F>
-    void Traverse(const Ray &r, double t0, double t1, F &&visit) const;
+    void Traverse(const RayReciprocal &r, double t0, double t1, F &&visit) const;
     template <typename F>
     void Query(const Point3 &p, F &&visit) const;
     const Bounds3 &RootBounds() const { return nodes_.empty() ? empty_ : nodes_[0].b; }
@@ -154,8 +154,9 @@ class Blob : public ObjectShape {
 };
 
 // Appends the pieces of one primitive's support along r within [t0, t1].
-void AppendPieces(const BlobPrimitive &p, int index, const Ray &r, double t0, double t1,
-                  std::vector<BlobPiece> &out);
+// rr: r's reciprocal direction.
+void AppendPieces(const BlobPrimitive &p, int index, const Ray &r, const RayReciprocal &rr,
+                  double t0, double t1, std::vector<BlobPiece> &out);
 
 // Bound on |d/dt k(r²(t))| for one piece on [a, b] (local: uses the piece's least r there).
 double PieceSlope(const Kernel &k, const BlobPiece &pc, const Ray &r, double a, double b);

@@ -205,7 +205,7 @@ TEST(BlobRay, PiecesPartitionEachSupportAndMatchTheField) {
             Point3 o = Point3(n(rng), n(rng), n(rng)) * 0.5 - d * 6;
             Ray r{o, d};
             std::vector<BlobPiece> pieces;
-            AppendPieces(p, 0, r, 0, 20, pieces);
+            AppendPieces(p, 0, r, RayReciprocal(r), 0, 20, pieces);
             for (size_t j = 0; j < pieces.size(); ++j) {
                 EXPECT_LT(pieces[j].t0, pieces[j].t1);
                 if (j > 0) {
