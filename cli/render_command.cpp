@@ -77,6 +77,7 @@ struct RenderArgs {
     std::string output = "zeroset.png", solver, aovs;
     int width = 0, height = 0, aa = 0, threads = 0, maxDepth = 0, bits = 8;
     double depthMax = 0;
+    double accuracy = -1;  // < 0: the scene's
     bool quiet = false, transparent = false;
     std::string crop;                   // "X0,Y0,X1,Y1"
     std::string progress = "auto";      // auto: the bar on a terminal unless --quiet
@@ -169,6 +170,7 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
         }
         set.solver = a.solver;
     }
+    if (a.accuracy >= 0) set.accuracy = a.accuracy;
     bool wantDepth = false, wantNormal = false, wantMask = false;
     std::stringstream aovList(a.aovs);
     for (std::string item; std::getline(aovList, item, ',');) {
@@ -307,6 +309,10 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
     cmd->add_option("--solver", args->solver,
                     "Root solver for objects that name none (auto, closed-form, laguerre, sturm, "
                     "newton-bisection)");
+    cmd->add_option("--accuracy", args->accuracy,
+                    "Target error of every hit distance, scene units, for objects that set none "
+                    "(0: full double precision, the default); trades accuracy for speed")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--max-depth", args->maxDepth, "Reflection depth limit (max_trace_level)")
         ->check(CLI::Range(1, 64));
     cmd->add_option("--aov", args->aovs,

@@ -1,5 +1,7 @@
 #include "core/scene/build.h"
 
+#include <algorithm>
+#include <cmath>
 #include <type_traits>
 
 #include "core/scene/superquadric_build.h"
@@ -40,9 +42,23 @@ Csg::Op ToOp(CsgDesc::Op op) {
 
 }  // namespace
 
+namespace {
+
+// Largest factor by which the linear part of m stretches a vector (its Frobenius norm, an upper
+// bound of the spectral norm): an object-space distance e maps to at most stretch * e.
+double Stretch(const Transform &t) {
+    const Matrix4 &m = t.GetMatrix();
+    double s = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) s += m.m[i][j] * m.m[i][j];
+    return std::sqrt(s);
+}
+
+}  // namespace
+
 std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &renderFromParent,
                                    const Material *parentMaterial, std::string_view parentSolver,
-                                   BuiltObjects &storage) {
+                                   BuiltObjects &storage, double parentAccuracy) {
     Transform renderFromObject =
         obj.transform.Empty() ? renderFromParent : renderFromParent * obj.transform.Compose();
     const Material *material = parentMaterial;
@@ -56,6 +72,7 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
     }
     std::string_view solverName = obj.solver.empty() ? parentSolver : std::string_view(obj.solver);
     const RootSolver *solver = ResolveSolver(solverName);
+    const double accuracy = obj.accuracy >= 0 ? obj.accuracy : parentAccuracy;
 
     // A box bounded_by around a polynomial also becomes the polynomial's own search box.
     Bounds3 polyBox = Bounds3::Infinite();
@@ -95,11 +112,14 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
             } else {
                 std::vector<std::unique_ptr<Shape>> children;
                 for (const ObjectDesc &c : d.children)
-                    children.push_back(BuildObject(c, t, material, solverName, storage));
+                    children.push_back(BuildObject(c, t, material, solverName, storage, accuracy));
                 return std::make_unique<Csg>(ToOp(d.op), std::move(children));
             }
         },
         obj.shape);
+    if (accuracy > 0)
+        if (auto *leaf = dynamic_cast<ObjectShape *>(shape.get()))
+            leaf->SetAccuracy(accuracy / std::max(Stretch(renderFromObject), 1e-300));
 
     if (obj.clippedBy)
         shape = std::make_unique<Clipped>(
@@ -122,7 +142,8 @@ BuiltObjects BuildObjects(const SceneDesc &scene, std::string_view runSolver) {
     built.materials.push_back(Material{});  // shared by every object without a material
     const Material *defaultMaterial = &built.materials.back();
     for (const ObjectDesc &obj : scene.objects)
-        built.shapes.push_back(BuildObject(obj, Transform(), defaultMaterial, runSolver, built));
+        built.shapes.push_back(BuildObject(obj, Transform(), defaultMaterial, runSolver, built,
+                                           scene.settings.accuracy));
     return built;
 }
 

@@ -69,6 +69,9 @@ struct RenderSettings {
     int antialias = 1;        // samples per pixel side (1 = one ray through each pixel centre)
     int maxDepth = 5;         // reflection depth (POV-Ray's max_trace_level)
     std::string solver = "auto";
+    // Target error of every hit distance, in scene units (like POV-Ray's isosurface `accuracy`,
+    // but for every method: solvers stop once the root is that close); 0: full double precision.
+    double accuracy = 0;
 };
 
 // ---- transforms ------------------------------------------------------------------------------------
@@ -160,6 +163,7 @@ struct ObjectDesc {
     BoundMode boundMode = BoundMode::Clip;
     bool inverse = false;               // POV-Ray's `inverse`: swap inside and outside
     std::string solver;                 // empty: the run's solver
+    double accuracy = -1;               // scene units; < 0: the CSG parent's, else the run's
     FileLoc loc;
 };
 

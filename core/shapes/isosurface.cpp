@@ -64,12 +64,14 @@ struct Piece {
 
 }  // namespace
 
-double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b,
-                          bool insideAtA) const {
+double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b, bool insideAtA,
+                          double tol) const {
     // Newton from the midpoint, each step kept inside the bracket; the bracket shrinks by the sign
-    // of every evaluation, so the worst case is bisection.
+    // of every evaluation, so the worst case is bisection. tol > 0: done once the bracket is
+    // narrower than 2 tol (its midpoint is within tol of the root).
     double x = 0.5 * (a + b);
-    for (int i = 0; i < 80 && b - a > 1e-15 * (std::abs(a) + std::abs(b)) + 1e-300; ++i) {
+    for (int i = 0; i < 80 && b - a > std::max(1e-15 * (std::abs(a) + std::abs(b)) + 1e-300, 2 * tol);
+         ++i) {
         using D = Dual<double>;
         D X{o.x + x * d.x, d.x}, Y{o.y + x * d.y, d.y}, Z{o.z + x * d.z, d.z};
         D g = f_->Eval<D>(X, Y, Z);
@@ -84,7 +86,7 @@ double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b,
         bool newton = nx > a && nx < b;
         if (!newton) nx = 0.5 * (a + b);
         // A Newton step below rounding level has converged: its bracket side is the root's.
-        if (newton && std::abs(nx - x) <= 1e-15 * std::abs(x) + 1e-300) return nx;
+        if (newton && std::abs(nx - x) <= std::max(1e-15 * std::abs(x) + 1e-300, tol)) return nx;
         // Newton that stalls (the bracket not halving) gives way to bisection now and then.
         if (i % 6 == 5) nx = 0.5 * (a + b);
         x = nx;
@@ -93,7 +95,7 @@ double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b,
 }
 
 int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss,
-                       int maxCount) const {
+                       int maxCount, double tol) const {
     auto g = [&](double s) { return (*f_)(o + d * s) - threshold_; };
     Piece stack[kMaxDepth + 2];
     int sp = 0;
@@ -105,7 +107,7 @@ int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, doubl
         // A function that is zero on a whole interval (a plateau at the threshold) never lets
         // the enclosure exclude 0: past the budget, pieces are only tested for a sign change.
         if (++pieces > kMaxPieces) {
-            if ((p.ga < 0) != (p.gb < 0)) ss[n++] = Refine(o, d, p.a, p.b, p.ga < 0);
+            if ((p.ga < 0) != (p.gb < 0)) ss[n++] = Refine(o, d, p.a, p.b, p.ga < 0, tol);
             continue;
         }
         using DI = Dual<Interval>;
@@ -118,8 +120,10 @@ int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, doubl
         if (v.IsEmpty() || v.lo > 0 || v.hi < 0) continue;
         bool inA = p.ga < 0, inB = p.gb < 0;
         bool monotone = !e.d.IsEmpty() && (e.d.lo > 0 || e.d.hi < 0);
-        if (monotone || p.depth >= kMaxDepth || p.b - p.a <= minWidth) {
-            if (inA != inB) ss[n++] = Refine(o, d, p.a, p.b, inA);
+        // A piece within the accuracy is not split further: a crossing there is refined, a
+        // touch without a sign change is given up (POV-Ray's isosurface `accuracy` does the same).
+        if (monotone || p.depth >= kMaxDepth || p.b - p.a <= std::max(minWidth, tol)) {
+            if (inA != inB) ss[n++] = Refine(o, d, p.a, p.b, inA, tol);
             continue;
         }
         double m = 0.5 * (p.a + p.b);
@@ -147,6 +151,7 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
     std::sort(cuts + 1, cuts + nc);
     cuts[nc++] = hi;
     const Point3 o = r(lo);
+    const double tol = TTolerance(r);
     int n = 0;
     // The solid is the box ∩ {F < threshold} (POV-Ray's closed isosurface): where F is negative
     // on the container, its faces are surface too (not when open).
@@ -156,7 +161,7 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
         double a = cuts[i] - lo, b = cuts[i + 1] - lo;
         if (!(b > a)) continue;
         double ss[HitList::kCapacity];
-        int m = Search(o, r.d, a, b, ss, std::min(maxCount - n, HitList::kCapacity));
+        int m = Search(o, r.d, a, b, ss, std::min(maxCount - n, HitList::kCapacity), tol);
         for (int k = 0; k < m; ++k) {
             double t = lo + ss[k];
             if (t > tMin && t < tMax && (n == 0 || t > ts[n - 1])) ts[n++] = t;

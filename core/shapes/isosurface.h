@@ -60,11 +60,14 @@ class IsoSurface : public ObjectShape {
 
   private:
     // Crossings in [a, b] along o + s d (s relative to the shifted origin).
-    int Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss, int maxCount) const;
+    // tol: the accuracy in t (0: full precision).
+    int Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss, int maxCount,
+               double tol) const;
     // Cuts [*lo, *hi] to the ray's segment inside the container; false if nothing is left.
     bool ClipToContainer(const Ray &r, double *lo, double *hi) const;
     bool InContainer(const Point3 &p) const;
-    double Refine(const Point3 &o, const Vec3 &d, double a, double b, bool insideAtA) const;
+    double Refine(const Point3 &o, const Vec3 &d, double a, double b, bool insideAtA,
+                  double tol) const;
 
     std::shared_ptr<const ExprProgram> f_;
     Bounds3 box_;

@@ -9,6 +9,7 @@
 //  - Nothing throws; a NaN is reported as a miss and counted in ThreadStats().nanMisses.
 #pragma once
 
+#include <cmath>
 #include <array>
 #include <memory>
 #include <optional>
@@ -87,6 +88,10 @@ class ObjectShape : public Shape {
     const Transform &RenderFromObject() const { return renderFromObject_; }
     const Material *GetMaterial() const { return material_; }
     const RootSolver *Solver() const { return solver_; }
+    // Target error of a hit's distance along the ray, object-space units; 0 (the default): full
+    // double precision. The scene's accuracy (render space) divided by the transform's stretch.
+    void SetAccuracy(double objectSpaceDistance) { accuracy_ = objectSpaceDistance; }
+    double Accuracy() const { return accuracy_; }
 
   protected:
     // Object space. The ray is the render-space ray mapped by objectFromRender, not renormalised,
@@ -110,11 +115,16 @@ class ObjectShape : public Shape {
     // many: the tail of ObjAllIntersections for shapes that compute all their crossings at once.
     static int KeepInRange(const double *t, int n, double tMin, double tMax, double *ts,
                            int maxCount);
+    // The accuracy as a tolerance in t along the object-space ray r (0: full precision).
+    double TTolerance(const Ray &r) const {
+        return accuracy_ > 0 ? accuracy_ / std::sqrt(Dot(r.d, r.d)) : 0;
+    }
 
   private:
     Transform renderFromObject_;
     const Material *material_;
     const RootSolver *solver_;
+    double accuracy_ = 0;
 };
 
 }  // namespace zs

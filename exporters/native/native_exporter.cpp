@@ -439,6 +439,7 @@ class Writer {
         if (s.antialias != def.antialias) n.Add("antialias", Int(s.antialias));
         if (s.maxDepth != def.maxDepth) n.Add("max_depth", Int(s.maxDepth));
         if (s.solver != def.solver) n.Add("solver", Str(s.solver));
+        if (s.accuracy != def.accuracy) n.Add("accuracy", Num(s.accuracy));
         return n;
     }
 
@@ -497,6 +498,7 @@ class Writer {
             n.Add("bound_mode", Scalar("ray"));
         if (o.inverse) n.Add("inverse", Scalar("true"));
         if (!o.solver.empty()) n.Add("solver", Str(o.solver));
+        if (o.accuracy >= 0) n.Add("accuracy", Num(o.accuracy));
         where_ = outer;
         return n;
     }

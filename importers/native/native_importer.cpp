@@ -32,7 +32,7 @@ const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",     
                          "superellipsoid", "supertorus", "ratioquadric", "isosurface", "batman",
                          "blob", "blob_tree", "mesh"};
 const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
-                          "clipped_by", "inverse",  "solver",    "bound_mode"};
+                          "clipped_by", "inverse",  "solver",    "bound_mode", "accuracy"};
 
 std::string Join(Keys keys) {
     std::string s;
@@ -302,6 +302,14 @@ class Reader {
         return {v[0], v[1], v[2]};
     }
 
+    // A target error in scene units: 0 (full precision) or a positive finite distance.
+    double Accuracy(const YAML::Node &n) const {
+        double v = Number(n);
+        if (!(v >= 0) || !std::isfinite(v))
+            Fail(n, "accuracy must be 0 (full precision) or a positive distance, got " + Num(v));
+        return v;
+    }
+
     double Positive(const YAML::Node &n, const std::string &what) const {
         double v = Number(n);
         if (!(v > 0)) Fail(n, what + " must be > 0, got " + Num(v));
@@ -379,7 +387,7 @@ class Reader {
 
     RenderSettings ReadSettings(const YAML::Node &n) const {
         ExpectMap(n, "'settings'");
-        CheckKeys(n, "'settings'", {"width", "height", "antialias", "max_depth", "solver"});
+        CheckKeys(n, "'settings'", {"width", "height", "antialias", "max_depth", "solver", "accuracy"});
         RenderSettings s;
         if (const YAML::Node v = n["width"]; v.IsDefined())
             s.width = IntIn(v, "width", 1, kMaxImageSide);
@@ -390,6 +398,7 @@ class Reader {
         if (const YAML::Node v = n["max_depth"]; v.IsDefined())
             s.maxDepth = IntIn(v, "max_depth", 1, kMaxTraceDepth);
         if (const YAML::Node v = n["solver"]; v.IsDefined()) s.solver = Solver(v);
+        if (const YAML::Node v = n["accuracy"]; v.IsDefined()) s.accuracy = Accuracy(v);
         return s;
     }
 
@@ -491,6 +500,7 @@ class Reader {
         }
         if (const YAML::Node v = n["inverse"]; v.IsDefined()) o.inverse = Bool(v);
         if (const YAML::Node v = n["solver"]; v.IsDefined()) o.solver = Solver(v);
+        if (const YAML::Node v = n["accuracy"]; v.IsDefined()) o.accuracy = Accuracy(v);
         return o;
     }
 
