@@ -16,3 +16,13 @@ add_subdirectory(hardcases)
 add_subdirectory(validate)
 add_subdirectory(blender)
 add_subdirectory(install)
+
+# tests/bench/scale.py (the scale bench, issue 11) as a smoke test: every family at N = 1 and 10,
+# two small image sizes, the CSV's rows checked; no timing is asserted.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME bench_scale_smoke
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/scale_smoke.py
+                     $<TARGET_FILE:zeroset> ${PROJECT_BINARY_DIR}/test-output/bench-scale)
+    set_tests_properties(bench_scale_smoke PROPERTIES TIMEOUT 600)
+endif()
