@@ -11,7 +11,7 @@ N = 1, 10, ..., 100000 objects of one family on a jittered grid filling the cube
 grid has k = ceil(N^(1/3)) cells a side, N of the k^3 cells are picked at random, each object sits
 at its cell's centre jittered by up to ±10% of the cell side c = 2/k, randomly rotated, scaled to a
 bounding radius of 0.4 c (so the size shrinks as N^(-1/3) and the cube stays about as full: the
-fraction of camera rays that hit something goes from ~0.4 at N = 1..10 to ~0.6 from N = 1000 on,
+fraction of camera rays that hit something goes from 0.17-0.38 at N = 1 to ~0.9 at N = 100000,
 column "hit"). One camera, one light, no reflection, one ray per pixel plus one shadow ray per hit.
 Families (an "object" is):
   sphere, box, quadric (an ellipsoid given by its 10 coefficients), torus, poly (the quartic
@@ -66,7 +66,7 @@ COLORS = {
 }
 
 HEADER = """zeroset: 1
-camera: {{ location: [1.8, 2.3, -4.6], look_at: [0, 0, 0], angle: 42 }}
+camera: {{ location: [1.2, 1.5, -3.0], look_at: [0, 0, 0], angle: 42 }}
 lights: [ {{ position: [-5, 8, -6] }} ]
 background: [0.05, 0.05, 0.07]
 materials:
@@ -379,7 +379,7 @@ def tables(rows, ns, sizes, sweep_n, base):
             return "–"
         if r["status"] != "ok":
             return r["status"]
-        return r[key]
+        return r.get(key, "–")
 
     mem = {}
     for fam in fams:
@@ -400,8 +400,15 @@ def tables(rows, ns, sizes, sweep_n, base):
             out.append(f"| {fam} | " + " | ".join(cell(byn.get((fam, n)), key) for n in ns) + f" | {ms} |")
         return out
 
+    for r in rows:  # trace time per camera ray that hit something: the coverage divided out
+        if r["status"] == "ok" and float(r["hit_fraction"]) > 0:
+            hits = float(r["hit_fraction"]) * int(r["width"]) * int(r["height"])
+            r["us_per_hit"] = f"{float(r['trace_s']) / hits * 1e6:.3g}"
     md = [f"Trace seconds per megapixel ({w}×{h}, 1 thread; zeroset's printed render time):", ""]
     md += ntable("trace_s_per_mp")
+    md += ["", "Trace microseconds per camera ray that hits (the same runs divided by their hits, "
+           "which removes the growing coverage of the image: 0.1–0.4 at N = 1, ~0.9 at 100,000):", ""]
+    md += ntable("us_per_hit")
     md += ["", f"Whole process seconds per megapixel ({w}×{h}: start-up, parse, build, trace, PNG):", ""]
     md += ntable("whole_s_per_mp")
     readme = list(md)
@@ -444,6 +451,12 @@ def main():
                     help="with --lock: release it between renders after holding it this long (s)")
     ap.add_argument("--keep", default=None, help="keep the scenes and images in this folder")
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--from-csv", action="store_true",
+                    help="render nothing: rebuild the tables and plots from OUT/scale.csv")
+    ap.add_argument("--readme", default=None,
+                    help="replace the lines between '<!-- scale:begin -->' and '<!-- scale:end -->' "
+                         "in this file by the README tables")
+    ap.add_argument("--sweeps", default="n,size", help="which sweeps to run: n, size or both")
     ap.add_argument("--merge", action="store_true",
                     help="keep the rows of other families from an existing OUT/scale.csv")
     args = ap.parse_args()
@@ -481,7 +494,58 @@ def main():
         print(f"[{time.time() - t_start:6.1f} s] {sweep} {fam:14s} N={n:<7d} {w}x{h}: {msg}", flush=True)
         return r
 
-    for fam in fams:
+    def write_out():
+        all_rows = list(rows)
+        pf = fams
+        if args.merge and os.path.exists(os.path.join(args.out, "scale.csv")):
+            with open(os.path.join(args.out, "scale.csv")) as fh:
+                old = [r for r in csv.DictReader(fh)
+                       if r["family"] not in fams or r["sweep"] not in sweeps]
+            all_rows = old + all_rows
+            pf = [fam for fam in FAMILIES if any(r["family"] == fam for r in all_rows)]
+        all_rows.sort(key=lambda r: (r["sweep"] != "n", FAMILIES.index(r["family"]), int(r["n"]),
+                                 int(r["width"])))
+        with open(os.path.join(args.out, "scale.csv"), "w", newline="") as fh:
+            wr = csv.DictWriter(fh, fieldnames=FIELDS)
+            wr.writeheader()
+            wr.writerows(all_rows)
+        readme, full, mem = tables(all_rows, ns, sizes, sweep_n, (args.width, args.height))
+        total = time.time() - t_start
+        tline = f"\nTotal run time of the script: {total:.0f} s.\n"
+        md_path = os.path.join(args.out, "scale.md")
+        if args.from_csv and os.path.exists(md_path):  # keep the rendering run's time
+            with open(md_path) as fh:
+                tline = "".join("\n" + l for l in fh if l.startswith("Total run time")) or tline
+        full += tline
+        with open(os.path.join(args.out, "scale.md"), "w") as fh:
+            fh.write(full)
+        with open(os.path.join(args.out, "readme.md"), "w") as fh:
+            fh.write(readme)
+        if not args.no_plots:
+            ok = [r for r in all_rows if r["status"] == "ok"]
+            mp = args.width * args.height / 1e6
+            for key, name, lab in [("trace_s_per_mp", "scale_trace.svg", "trace seconds per megapixel"),
+                                   ("whole_s_per_mp", "scale_whole.svg", "whole-process seconds per megapixel"),
+                                   ("rss_mb", "scale_rss.svg", "max RSS (MB)")]:
+                series = [(fam, [(int(r["n"]), float(r[key])) for r in ok
+                                 if r["family"] == fam and r["sweep"] == "n"]) for fam in pf]
+                svg_plot(os.path.join(args.out, name),
+                         f"{lab} against object count ({args.width}×{args.height}, 1 thread)",
+                         "objects N (blob, blobtree: components; mesh: tetrahedra)", lab, series)
+            series = [(fam, [(int(r["width"]) * int(r["height"]), float(r["trace_s_per_mp"])) for r in ok
+                             if r["family"] == fam and r["sweep"] == "size"]) for fam in pf]
+            svg_plot(os.path.join(args.out, "scale_size.svg"),
+                     f"trace seconds per megapixel against image size (N = {sweep_n:,}, 1 thread)",
+                     "pixels", "trace seconds per megapixel", series)
+            del mp
+
+        return readme, mem, total
+
+    sweeps = args.sweeps.split(",")
+    if args.from_csv:
+        args.merge, fams = True, []
+    too_slow = set()  # families whose N-sweep could not render sweep_n
+    for fam in (fams if "n" in sweeps else []):
         hist = []
         for n in ns:
             if hist and hist[-1]["status"] != "ok":
@@ -494,46 +558,33 @@ def main():
                     hist.append({"status": "skipped"})
                     continue
             hist.append(run(fam, n, args.width, args.height, "n"))
-    for fam in fams:
-        for w, h in sizes:
-            run(fam, sweep_n, w, h, "size")
-
-    args.lock_obj.maybe_release(force=True)
+        write_out()
+    prev = []
     if args.merge and os.path.exists(os.path.join(args.out, "scale.csv")):
         with open(os.path.join(args.out, "scale.csv")) as fh:
-            old = [r for r in csv.DictReader(fh) if r["family"] not in fams]
-        rows = old + rows
-        fams = [fam for fam in FAMILIES if any(r["family"] == fam for r in rows)]
-    rows.sort(key=lambda r: (r["sweep"] != "n", FAMILIES.index(r["family"]), int(r["n"]),
-                             int(r["width"])))
-    with open(os.path.join(args.out, "scale.csv"), "w", newline="") as fh:
-        wr = csv.DictWriter(fh, fieldnames=FIELDS)
-        wr.writeheader()
-        wr.writerows(rows)
-    readme, full, mem = tables(rows, ns, sizes, sweep_n, (args.width, args.height))
-    total = time.time() - t_start
-    full += f"\nTotal run time of the script: {total:.0f} s.\n"
-    with open(os.path.join(args.out, "scale.md"), "w") as fh:
-        fh.write(full)
-    with open(os.path.join(args.out, "readme.md"), "w") as fh:
-        fh.write(readme)
-    if not args.no_plots:
-        ok = [r for r in rows if r["status"] == "ok"]
-        mp = args.width * args.height / 1e6
-        for key, name, lab in [("trace_s_per_mp", "scale_trace.svg", "trace seconds per megapixel"),
-                               ("whole_s_per_mp", "scale_whole.svg", "whole-process seconds per megapixel"),
-                               ("rss_mb", "scale_rss.svg", "max RSS (MB)")]:
-            series = [(fam, [(int(r["n"]), float(r[key])) for r in ok
-                             if r["family"] == fam and r["sweep"] == "n"]) for fam in fams]
-            svg_plot(os.path.join(args.out, name),
-                     f"{lab} against object count ({args.width}×{args.height}, 1 thread)",
-                     "objects N (blob, blobtree: components; mesh: tetrahedra)", lab, series)
-        series = [(fam, [(int(r["width"]) * int(r["height"]), float(r["trace_s_per_mp"])) for r in ok
-                         if r["family"] == fam and r["sweep"] == "size"]) for fam in fams]
-        svg_plot(os.path.join(args.out, "scale_size.svg"),
-                 f"trace seconds per megapixel against image size (N = {sweep_n:,}, 1 thread)",
-                 "pixels", "trace seconds per megapixel", series)
-        del mp
+            prev = [r for r in csv.DictReader(fh) if r["sweep"] == "n"]
+    for r in (rows if "n" in sweeps else prev):
+        if int(r["n"]) == sweep_n and r["status"] != "ok":
+            too_slow.add(r["family"])
+    for fam in (fams if "size" in sweeps else []):
+        for w, h in sizes:
+            if fam in too_slow:
+                rows.append(row(fam, sweep_n, w, h, {"status": "skipped"}, "size"))
+                continue
+            r = run(fam, sweep_n, w, h, "size")
+            if r["status"] != "ok":
+                too_slow.add(fam)
+        write_out()
+    args.lock_obj.maybe_release(force=True)
+    readme, mem, total = write_out()
+    if args.readme:
+        with open(args.readme) as fh:
+            text = fh.read()
+        a, b = "<!-- scale:begin -->\n", "<!-- scale:end -->"
+        i, j = text.index(a) + len(a), text.index(b)
+        with open(args.readme, "w") as fh:
+            fh.write(text[:i] + readme + text[j:])
+
     if not args.keep:
         shutil.rmtree(tmp, ignore_errors=True)
     sys.stdout.write("\n" + readme)
