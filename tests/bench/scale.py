@@ -370,6 +370,7 @@ def fmt_n(n):
 
 def tables(rows, ns, sizes, sweep_n, base):
     """Returns (readme markdown, full markdown) and the memory per object per family."""
+    rows = [dict(r) for r in rows]  # the derived columns below stay out of the caller's rows
     fams = [fam for fam in FAMILIES if any(r["family"] == fam for r in rows)]
     byn = {(r["family"], int(r["n"])): r for r in rows if r["sweep"] == "n"}
     bys = {(r["family"], int(r["width"])): r for r in rows if r["sweep"] == "size"}
@@ -505,10 +506,12 @@ def main():
             pf = [fam for fam in FAMILIES if any(r["family"] == fam for r in all_rows)]
         all_rows.sort(key=lambda r: (r["sweep"] != "n", FAMILIES.index(r["family"]), int(r["n"]),
                                  int(r["width"])))
-        with open(os.path.join(args.out, "scale.csv"), "w", newline="") as fh:
-            wr = csv.DictWriter(fh, fieldnames=FIELDS)
+        csv_path = os.path.join(args.out, "scale.csv")
+        with open(csv_path + ".tmp", "w", newline="") as fh:  # renamed when complete
+            wr = csv.DictWriter(fh, fieldnames=FIELDS, extrasaction="ignore")
             wr.writeheader()
             wr.writerows(all_rows)
+        os.replace(csv_path + ".tmp", csv_path)
         readme, full, mem = tables(all_rows, ns, sizes, sweep_n, (args.width, args.height))
         total = time.time() - t_start
         tline = f"\nTotal run time of the script: {total:.0f} s.\n"
