@@ -11,6 +11,7 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 import scale  # noqa: E402
 
 exe, out = sys.argv[1], sys.argv[2]
