@@ -44,14 +44,17 @@ Csg::Op ToOp(CsgDesc::Op op) {
 
 namespace {
 
-// Largest factor by which the linear part of m stretches a vector (its Frobenius norm, an upper
-// bound of the spectral norm): an object-space distance e maps to at most stretch * e.
+// Largest factor by which the linear part of t stretches a vector, bounded above by
+// sqrt(‖A‖₁ ‖A‖∞) (max column sum times max row sum; exact for rotations times uniform scales):
+// an object-space distance e maps to at most Stretch(t) · e.
 double Stretch(const Transform &t) {
     const Matrix4 &m = t.GetMatrix();
-    double s = 0;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) s += m.m[i][j] * m.m[i][j];
-    return std::sqrt(s);
+    double row = 0, col = 0;
+    for (int i = 0; i < 3; ++i) {
+        row = std::max(row, std::abs(m.m[i][0]) + std::abs(m.m[i][1]) + std::abs(m.m[i][2]));
+        col = std::max(col, std::abs(m.m[0][i]) + std::abs(m.m[1][i]) + std::abs(m.m[2][i]));
+    }
+    return std::sqrt(row * col);
 }
 
 }  // namespace

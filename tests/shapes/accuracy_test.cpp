@@ -36,8 +36,8 @@ objects:
     ASSERT_EQ(built.shapes.size(), 4u);
     EXPECT_EQ(AsLeaf(built.shapes[0].get())->Accuracy(), 1e-3);
     EXPECT_EQ(AsLeaf(built.shapes[1].get())->Accuracy(), 0);
-    // Uniform scale 4: the Frobenius norm of its linear part is 4·√3.
-    EXPECT_NEAR(AsLeaf(built.shapes[2].get())->Accuracy(), 0.02 / (4 * std::sqrt(3.0)), 1e-15);
+    // Uniform scale 4 stretches by 4.
+    EXPECT_DOUBLE_EQ(AsLeaf(built.shapes[2].get())->Accuracy(), 0.02 / 4);
     const auto *u = dynamic_cast<const Csg *>(built.shapes[3].get());
     ASSERT_TRUE(u);
     ASSERT_EQ(u->Children().size(), 2u);
