@@ -77,6 +77,9 @@ struct RenderBenchOptions {
     bool povray = true;  // also time POV-Ray when it is installed
     std::string povrayExe = "povray";
     std::string outDir;  // also holds the exported .pov and the images
+    // Each also renders with `auto` at that accuracy (scene units; settings.accuracy), a row
+    // "auto@A": render time against image error as the accuracy is traded for speed.
+    std::vector<double> accuracies;
 };
 
 struct RenderRow {

@@ -1,6 +1,6 @@
 // zeroset bench solvers [--input FILE] [--out DIR] [--quick] [--scenes DIR]
 // zeroset bench render SCENE... [--width W --height H --aa N --threads N --repeat N --out DIR
-//                                --no-povray --povray EXE]
+//                                --no-povray --povray EXE --accuracy A,B,...]
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -107,6 +107,11 @@ void AddBenchCommand(CLI::App &app, std::function<int()> &run) {
     rc->add_option("--out", r->out, "Folder for render.md, .csv, .svg and the POV-Ray files")
         ->capture_default_str();
     rc->add_flag("--no-povray", r->noPovray, "Do not run POV-Ray");
+    rc->add_option("--accuracy", r->options.accuracies,
+                   "Also render with auto at each of these accuracies (scene units, "
+                   "comma-separated): the speed-error trade-off")
+        ->delimiter(',')
+        ->check(CLI::PositiveNumber);
     rc->add_option("--povray", r->options.povrayExe, "The POV-Ray executable")
         ->capture_default_str();
     rc->callback([&run, r]() { run = [r]() { return RunBenchRender(*r); }; });

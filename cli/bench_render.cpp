@@ -67,8 +67,10 @@ void BenchScene(const std::string &path, const RenderBenchOptions &o,
     ro.threads = o.threads;
     ro.maxDepth = scene.settings.maxDepth;
 
-    auto timed = [&](const std::string &solver, Image *img, bool once) {
-        RenderScene rs(WithSolver(scene, solver), solver, w, h);
+    auto timed = [&](const std::string &solver, Image *img, bool once, double accuracy = 0) {
+        SceneDesc s = WithSolver(scene, solver);
+        s.settings.accuracy = accuracy;
+        RenderScene rs(s, solver, w, h);
         double best = 1e300;
         int threads = 1;
         RenderOptions opts = ro;
@@ -99,6 +101,13 @@ void BenchScene(const std::string &path, const RenderBenchOptions &o,
         if (s == "reference") continue;
         Image img;
         RenderRow row = timed(std::string(s), &img, false);
+        ScoreImage(img, ref, &row);
+        rows.push_back(row);
+    }
+    for (double a : o.accuracies) {
+        Image img;
+        RenderRow row = timed("auto", &img, false, a);
+        row.renderer = "auto@" + Num("%g", a);
         ScoreImage(img, ref, &row);
         rows.push_back(row);
     }
