@@ -40,6 +40,7 @@ std::vector<PolySet> MakeSolverSets(const SolverBenchOptions &options);
 
 struct SolverRow {
     std::string set, solver;
+    double tolerance = 0;  // RootSolver's tolerance knob (0: full precision; the sweep's others)
     int polys = 0, refRoots = 0;
     double nsAll = 0, nsFirst = 0;  // ns per solve: Roots(), FirstRoot()
     int countMismatch = 0;          // polynomials whose root count differs from the reference
@@ -51,6 +52,7 @@ struct SolverRow {
     // eps max(|tMin|, |tMax|) / 1024).
     double maxErr = 0, medErr = 0, maxRel = 0, medRel = 0, maxLim = 0, medLim = 0;
     double firstMaxRel = 0, firstMaxLim = 0;  // FirstRoot() against the reference's first root
+    double firstMaxErr = 0;                   // ... absolute
 };
 
 std::vector<SolverRow> RunSolverBench(const std::vector<PolySet> &sets,

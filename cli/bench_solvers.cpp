@@ -271,19 +271,21 @@ double TimeSet(const PolySet &set, double budget, F &&solve) {
     return elapsed * 1e9 / (double(reps) * double(set.cases.size()));
 }
 
-SolverRow Score(const PolySet &set, const Reference &ref, const RootSolver &solver) {
+SolverRow Score(const PolySet &set, const Reference &ref, const RootSolver &solver,
+                double tolerance) {
     SolverRow row;
+    row.tolerance = tolerance;
     row.set = set.name;
     row.solver = std::string(solver.Name());
     row.polys = int(set.cases.size());
     std::vector<double> err, rel, lim;
-    std::vector<double> firstRel, firstLim;
+    std::vector<double> firstRel, firstLim, firstErr;
     double buf[kMaxDegree + 1];
     for (size_t k = 0; k < set.cases.size(); ++k) {
         const PolyCase &c = set.cases[k];
         const std::vector<double> &r = ref.roots[k];
         row.refRoots += int(r.size());
-        int n = solver.Roots(c.coef, c.tMin, c.tMax, buf);
+        int n = solver.Roots(c.coef, c.tMin, c.tMax, buf, tolerance);
         if (n != int(r.size())) {
             ++row.countMismatch;
             if (n < int(r.size()))
@@ -298,11 +300,12 @@ SolverRow Score(const PolySet &set, const Reference &ref, const RootSolver &solv
                 lim.push_back(e / ref.limits[k][i]);
             }
         }
-        std::optional<double> f = solver.FirstRoot(c.coef, c.tMin, c.tMax);
+        std::optional<double> f = solver.FirstRoot(c.coef, c.tMin, c.tMax, tolerance);
         if (bool(f) != !r.empty()) {
             ++row.firstMismatch;
         } else if (f) {
             double e = std::abs(*f - r[0]);
+            firstErr.push_back(e);
             firstRel.push_back(e / std::max(1.0, std::abs(r[0])));
             firstLim.push_back(e / ref.limits[k][0]);
         }
@@ -315,7 +318,16 @@ SolverRow Score(const PolySet &set, const Reference &ref, const RootSolver &solv
     row.medLim = Median(lim);
     row.firstMaxRel = Max(firstRel);
     row.firstMaxLim = Max(firstLim);
+    row.firstMaxErr = Max(firstErr);
     return row;
+}
+
+// RootSolver tolerances the bench sweeps; 0 (full precision) is the main table.
+constexpr double kToleranceSweep[] = {0, 1e-12, 1e-9, 1e-6, 1e-4, 1e-2};
+
+// Sets drawn in the sweep panel of the plot (one curve per solver and set; all are in the CSV).
+bool SweepPlotted(const std::string &set) {
+    return set == "scene_chmutov" || set == "torus_near" || set == "roots01_d10";
 }
 
 std::string Num(const char *fmt, double v) {
@@ -420,18 +432,21 @@ std::vector<SolverRow> RunSolverBench(const std::vector<PolySet> &sets,
         const double t0 = ThreadSeconds();
         Reference ref = ComputeReference(set);
         const double t1 = ThreadSeconds();
-        for (const RootSolver *s : solvers) {
-            SolverRow row = Score(set, ref, *s);
-            double buf[kMaxDegree + 1];
-            row.nsAll = TimeSet(set, budget, [&](const PolyCase &c) {
-                int k = s->Roots(c.coef, c.tMin, c.tMax, buf);
-                return k > 0 ? buf[0] : 0.0;
-            });
-            row.nsFirst = TimeSet(set, budget, [&](const PolyCase &c) {
-                std::optional<double> f = s->FirstRoot(c.coef, c.tMin, c.tMax);
-                return f ? *f : 0.0;
-            });
-            rows.push_back(row);
+        // Full precision first (the main table), then the tolerance sweep (time against error).
+        for (double tol : kToleranceSweep) {
+            for (const RootSolver *s : solvers) {
+                SolverRow row = Score(set, ref, *s, tol);
+                double buf[kMaxDegree + 1];
+                row.nsAll = TimeSet(set, budget, [&](const PolyCase &c) {
+                    int k = s->Roots(c.coef, c.tMin, c.tMax, buf, tol);
+                    return k > 0 ? buf[0] : 0.0;
+                });
+                row.nsFirst = TimeSet(set, budget, [&](const PolyCase &c) {
+                    std::optional<double> f = s->FirstRoot(c.coef, c.tMin, c.tMax, tol);
+                    return f ? *f : 0.0;
+                });
+                rows.push_back(row);
+            }
         }
         std::fprintf(stderr,
                      "zeroset bench: %-18s %5zu polynomials, reference %.2f s, solvers %.2f s\n",
@@ -448,6 +463,7 @@ std::string SolverTableMarkdown(const std::vector<SolverRow> &rows,
          "max/lim |\n";
     o << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SolverRow &r : rows) {
+        if (r.tolerance != 0) continue;
         o << "| " << r.set << " | " << r.solver << " | " << r.polys << " | " << r.refRoots << " | "
           << Num("%.0f", r.nsAll) << " | " << Num("%.0f", r.nsFirst) << " | " << r.countMismatch
           << " | " << r.lost << " | " << r.extra << " | " << r.firstMismatch << " | "
@@ -455,6 +471,17 @@ std::string SolverTableMarkdown(const std::vector<SolverRow> &rows,
           << Num("%.2g", r.maxRel) << " | " << Num("%.3g", r.maxLim) << " | "
           << Num("%.3g", r.medLim) << " | " << Num("%.2g", r.firstMaxRel) << " | "
           << Num("%.3g", r.firstMaxLim) << " |\n";
+    }
+    o << "\nTolerance sweep (RootSolver's `tolerance`, the error in t a caller accepts): ns per "
+         "solve and max absolute error against the reference, all roots and first root.\n\n";
+    o << "| set | solver | tolerance | ns all | ns first | count≠ | first≠ | max err | first max "
+         "err |\n";
+    o << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const SolverRow &r : rows) {
+        o << "| " << r.set << " | " << r.solver << " | " << Num("%.0e", r.tolerance) << " | "
+          << Num("%.0f", r.nsAll) << " | " << Num("%.0f", r.nsFirst) << " | " << r.countMismatch
+          << " | " << r.firstMismatch << " | " << Num("%.2g", r.maxErr) << " | "
+          << Num("%.2g", r.firstMaxErr) << " |\n";
     }
     o << "\nSets:\n\n";
     for (const PolySet &s : sets)
@@ -464,16 +491,18 @@ std::string SolverTableMarkdown(const std::vector<SolverRow> &rows,
 
 std::string SolverCsv(const std::vector<SolverRow> &rows) {
     std::ostringstream o;
-    o << "set,solver,polys,ref_roots,ns_all,ns_first,count_mismatch,lost,extra,first_mismatch,"
-         "max_err,med_err,max_rel,med_rel,max_err_over_limit,med_err_over_limit,first_max_rel,"
-         "first_max_over_limit\n";
+    o << "set,solver,tolerance,polys,ref_roots,ns_all,ns_first,count_mismatch,lost,extra,"
+         "first_mismatch,max_err,med_err,max_rel,med_rel,max_err_over_limit,med_err_over_limit,"
+         "first_max_rel,first_max_over_limit,first_max_err\n";
     for (const SolverRow &r : rows)
-        o << r.set << "," << r.solver << "," << r.polys << "," << r.refRoots << ","
+        o << r.set << "," << r.solver << "," << Num("%.0e", r.tolerance) << "," << r.polys << ","
+          << r.refRoots << ","
           << Num("%.1f", r.nsAll) << "," << Num("%.1f", r.nsFirst) << "," << r.countMismatch << ","
           << r.lost << "," << r.extra << "," << r.firstMismatch << "," << Num("%.3e", r.maxErr)
           << "," << Num("%.3e", r.medErr) << "," << Num("%.3e", r.maxRel) << ","
           << Num("%.3e", r.medRel) << "," << Num("%.3e", r.maxLim) << "," << Num("%.3e", r.medLim)
-          << "," << Num("%.3e", r.firstMaxRel) << "," << Num("%.3e", r.firstMaxLim) << "\n";
+          << "," << Num("%.3e", r.firstMaxRel) << "," << Num("%.3e", r.firstMaxLim) << ","
+          << Num("%.3e", r.firstMaxErr) << "\n";
     return o.str();
 }
 
@@ -488,7 +517,25 @@ std::string SolverSvg(const std::vector<SolverRow> &rows) {
                   "max error / (eps Σ|c_i||r|^i / |p'(r)|)",
                   1e-3,
                   {}};
+    PlotPanel sweep{"tolerance sweep: first root",
+                    "ns per solve (first root)",
+                    "max |x - r| (first root)",
+                    1e-17,
+                    {}};
+    sweep.connect = true;
     for (const SolverRow &r : rows) {
+        if (SweepPlotted(r.set)) {
+            std::string name = r.solver + " " + r.set;
+            auto it = std::find_if(sweep.series.begin(), sweep.series.end(),
+                                   [&](const PlotSeries &s) { return s.name == name; });
+            if (it == sweep.series.end()) {
+                sweep.series.push_back({name, {}});
+                it = sweep.series.end() - 1;
+            }
+            it->points.push_back({r.nsFirst, r.firstMaxErr,
+                                  r.tolerance == 0 ? std::string("0") : Num("%.0e", r.tolerance)});
+        }
+        if (r.tolerance != 0) continue;
         auto add = [&](PlotPanel &p, double y) {
             auto it = std::find_if(p.series.begin(), p.series.end(),
                                    [&](const PlotSeries &s) { return s.name == r.solver; });
@@ -501,7 +548,7 @@ std::string SolverSvg(const std::vector<SolverRow> &rows) {
         add(rel, r.maxRel);
         add(lim, r.maxLim);
     }
-    return LogLogSvg({rel, lim});
+    return LogLogSvg({rel, lim, sweep});
 }
 
 }  // namespace zs::bench

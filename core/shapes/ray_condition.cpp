@@ -55,12 +55,12 @@ bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, dou
 }
 
 int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment &seg, double tMin,
-                 double *ts, int maxCount) {
+                 double *ts, int maxCount, double tolerance) {
     double roots[kMaxDegree + 1];
     if (tlRecorder) [[unlikely]]
         tlRecorder->Record(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift);
     int n = solver.Roots(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift,
-                         std::span<double>(roots, kMaxDegree + 1));
+                         std::span<double>(roots, kMaxDegree + 1), tolerance);
     int m = 0;
     for (int i = 0; i < n && m < maxCount; ++i) {
         double t = roots[i] + seg.shift;
@@ -70,16 +70,17 @@ int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment
 }
 
 std::optional<double> SolveSegmentFirst(const RootSolver &solver, const Polynomial &p,
-                                        const RaySegment &seg, double tMin) {
+                                        const RaySegment &seg, double tMin, double tolerance) {
     if (tlRecorder) [[unlikely]]
         tlRecorder->Record(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift);
-    std::optional<double> s = solver.FirstRoot(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift);
+    std::optional<double> s =
+        solver.FirstRoot(p.Coefs(), seg.lo - seg.shift, seg.hi - seg.shift, tolerance);
     if (!s) return std::nullopt;
     double t = *s + seg.shift;
     if (t > tMin) return t;
     // A root exactly at tMin is excluded by the open interval: look for the next one.
     double ts[kMaxDegree + 1];
-    int n = SolveSegment(solver, p, seg, tMin, ts, kMaxDegree + 1);
+    int n = SolveSegment(solver, p, seg, tMin, ts, kMaxDegree + 1, tolerance);
     if (n == 0) return std::nullopt;
     return ts[0];
 }

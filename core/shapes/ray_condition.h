@@ -37,12 +37,13 @@ bool ConditionRay(const Ray &r, const Bounds3 &bounds, const Point3 &center, dou
 bool ClipToBounds(const Ray &r, const Bounds3 &bounds, double *tMin, double *tMax);
 
 // Roots of p(s) (s = t - seg.shift) with tMin < t < tMax inside the segment, written as t,
-// ascending.
+// ascending. `tolerance`: the error in t the shape accepts (RootSolver's knob; an object's
+// `accuracy`), 0 = full double precision.
 int SolveSegment(const RootSolver &solver, const Polynomial &p, const RaySegment &seg, double tMin,
-                 double *ts, int maxCount);
+                 double *ts, int maxCount, double tolerance = 0);
 // The smallest root t > tMin in the segment.
 std::optional<double> SolveSegmentFirst(const RootSolver &solver, const Polynomial &p,
-                                        const RaySegment &seg, double tMin);
+                                        const RaySegment &seg, double tMin, double tolerance = 0);
 
 // Benchmarks record the polynomials the shapes hand to their solver (`zeroset bench solvers`): when
 // this thread's recorder is set, SolveSegment and SolveSegmentFirst pass it each polynomial and its

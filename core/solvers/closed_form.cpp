@@ -116,13 +116,13 @@ class ClosedFormSolver final : public RootSolver {
   public:
     std::string_view Name() const override { return "closed-form"; }
 
-    int Roots(std::span<const double> coef, double tMin, double tMax,
-              std::span<double> roots) const override {
+    int Roots(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
+              double tolerance) const override {
         uint64_t iters = 0;
         Prepared P;
         int k = 0;
         if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax))
-            k = ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters);
+            k = ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters, tolerance);
         CountCall(*this, iters);
         return k;
     }
@@ -131,7 +131,7 @@ class ClosedFormSolver final : public RootSolver {
 }  // namespace
 
 int ClosedFormSolve(const double *c, int n, double tMin, double tMax, std::span<double> roots,
-                    uint64_t &iters) {
+                    uint64_t &iters, double tolerance) {
     double cand[8];
     int nc = 0;
     // A leading term far below the others on the interval means a root far outside it; dividing by
@@ -158,12 +158,13 @@ int ClosedFormSolve(const double *c, int n, double tMin, double tMax, std::span<
         default: {
             n = std::abs(n);
             double tmp[kMaxDegree + 1];
-            int k = NewtonBisectionSolve(c, n, tMin, tMax, tmp, int(roots.size()), false, iters);
+            int k = NewtonBisectionSolve(c, n, tMin, tMax, tmp, int(roots.size()), false, iters,
+                                         tolerance);
             std::copy(tmp, tmp + k, roots.begin());
             return k;
         }
     }
-    return ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters);
+    return ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters, tolerance);
 }
 
 const RootSolver &ClosedFormSolverInstance() {

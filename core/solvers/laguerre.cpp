@@ -31,8 +31,8 @@ inline Complex Div(Complex a, Complex b) {
 inline double Abs1(Complex z) { return std::abs(z.real()) + std::abs(z.imag()); }
 
 // Laguerre iteration from x on a (degree m, complex coefficients). Returns the number of
-// iterations.
-int Laguer(const Complex *a, int m, Complex &x) {
+// iterations. Stops after a step below `tolerance` (0: at the rounding noise).
+int Laguer(const Complex *a, int m, Complex &x, double tolerance = 0) {
     constexpr int kMr = 8, kMt = 10, kMaxIt = kMt * kMr;
     static constexpr double kFrac[kMr + 1] = {0.0, 0.5, 0.25, 0.75, 0.13, 0.38, 0.62, 0.88, 1.0};
     for (int iter = 1; iter <= kMaxIt; ++iter) {
@@ -55,6 +55,10 @@ int Laguer(const Complex *a, int m, Complex &x) {
                                             : std::polar(1 + std::abs(x), double(iter));
         Complex x1 = x - dx;
         if (x == x1 || !std::isfinite(x1.real()) || !std::isfinite(x1.imag())) return iter;
+        if (Abs1(dx) <= tolerance) {
+            x = x1;
+            return iter;
+        }
         if (iter % kMt != 0)
             x = x1;
         else
@@ -67,8 +71,8 @@ class LaguerreSolver final : public RootSolver {
   public:
     std::string_view Name() const override { return "laguerre"; }
 
-    int Roots(std::span<const double> coef, double tMin, double tMax,
-              std::span<double> roots) const override {
+    int Roots(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
+              double tolerance) const override {
         uint64_t iters = 0;
         Prepared P;
         int k = 0;
@@ -96,13 +100,15 @@ class LaguerreSolver final : public RootSolver {
                 Complex x = z[j];
                 // Roots far from the real axis cannot become real candidates: skip their polish.
                 if (std::abs(x.imag()) > 1e-2 * std::abs(x)) continue;
-                iters += Laguer(a, n, x);
+                // The deflation above stays exact (its errors feed the next roots); the
+                // polish on the original polynomial may stop at the tolerance.
+                iters += Laguer(a, n, x, tolerance);
                 // Generous on purpose: ConfirmRoots decides what is real.
                 if (std::abs(x.imag()) > 1e-4 * std::abs(x) + 1e-300) continue;
                 if (x.real() < tMin - slack || x.real() > tMax + slack) continue;
                 cand[nc++] = x.real();
             }
-            k = ConfirmRoots(P.c, n, cand, nc, tMin, tMax, roots, iters);
+            k = ConfirmRoots(P.c, n, cand, nc, tMin, tMax, roots, iters, tolerance);
         }
         CountCall(*this, iters);
         return k;

@@ -34,72 +34,109 @@ int Quadratic(const double *c, double a, double b, double *roots, bool touches) 
     return k;
 }
 
-// Top: the caller's polynomial (full accuracy); otherwise a derivative whose roots only split.
-template <int N, bool Top = true>
-int Solve(const double *c, double a, double b, double *roots, bool firstOnly, uint64_t &iters) {
+// Where the roots found at one level go, one at a time in ascending order: a derivative's roots to
+// the level above (split points), the caller's roots to the output. Returning true stops the whole
+// recursion. A plain function pointer and context, so that each degree is instantiated twice (top or
+// derivative) rather than once per chain of callers.
+struct Sink {
+    bool (*fn)(void *self, double x);
+    void *self;
+    bool operator()(double x) const { return fn(self, x); }
+};
+
+// What one solve shares across its recursion.
+struct Context {
+    uint64_t iters = 0;
+    double tolerance = 0;  // RootSolver's knob, for the caller's roots only
+    // |p| above this is outside Higham's a-priori error bound anywhere on the interval: its sign
+    // needs no running bound (an EvalBound pass, measured 9% of a degree-10 first root).
+    double noise = 0;
+};
+
+// Emits the roots of c (degree N) in [a, b], ascending, lazily: the roots of p' are produced one
+// by one (recursively, the same way) and each closes the next monotone piece of p, so the caller
+// can stop after the first root without isolating the rest (Yuksel 2022, section 4; the first
+// root of a degree-16 polynomial with 16 roots in [0, 1]: 3.9 us eager, 1.? us lazy).
+// Top: the caller's polynomial (full accuracy, touches count); otherwise a derivative whose roots
+// only split.
+template <int N, bool Top>
+bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
     if constexpr (N == 1) {
         double x = -c[0] / c[1];
         // Rounding may put a root at an end just outside.
         double tol = 4 * kMachineEpsilon * std::max(std::abs(x), 1.0);
         if (x < a && x >= a - tol) x = a;
         if (x > b && x <= b + tol) x = b;
-        if (x >= a && x <= b) {
-            roots[0] = x;
-            return 1;
-        }
-        return 0;
+        return x >= a && x <= b && emit(x);
     } else if constexpr (N == 2) {
-        (void)firstOnly;
-        (void)iters;
-        return Quadratic(c, a, b, roots, Top);
+        double r[2];
+        int k = Quadratic(c, a, b, r, Top);
+        for (int i = 0; i < k; ++i)
+            if (emit(r[i])) return true;
+        return false;
     } else {
+        // The monotone pieces of p, closed one at a time by the roots of p' (and finally by b).
+        struct Walk {
+            const double *c;
+            Context *ctx;
+            Sink emit;
+            double xPrev, pPrev;
+            int sPrev;
+            // Touches matter only on the caller's polynomial: a derivative that touches zero
+            // without changing sign leaves p monotone, so plain signs suffice there.
+            int Sign(double x, double *v) const {
+                *v = Eval(c, N, x);
+                if constexpr (Top) {
+                    if (!(std::abs(*v) > ctx->noise)) return NoisySign(c, N, x, v);
+                }
+                return *v > 0 ? 1 : *v < 0 ? -1 : 0;
+            }
+            bool Close(double x) {
+                if (!(x > xPrev)) return false;  // a repeated split point
+                double p;
+                int s = Sign(x, &p);
+                bool stop = false;
+                if (s == 0)
+                    stop = emit(x);
+                else if (sPrev != 0 && s != sPrev)
+                    stop = emit(NewtonBisect(c, N, xPrev, x, pPrev, p, ctx->iters, Top,
+                                             Top ? ctx->tolerance : 0.0));
+                xPrev = x;
+                pPrev = p;
+                sPrev = s;
+                return stop;
+            }
+            static bool Split(void *self, double x) { return static_cast<Walk *>(self)->Close(x); }
+        };
+        Walk w{c, &ctx, emit, a, 0, 0};
+        w.sPrev = w.Sign(a, &w.pPrev);
+        if (w.sPrev == 0 && emit(a)) return true;
         double d[N];
         for (int i = 0; i < N; ++i) d[i] = c[i + 1] * (i + 1);
-        // A derivative whose leading coefficient vanished (cannot happen for c[N] != 0) is fine.
-        double crit[N + 1];
-        int nc = Solve<N - 1, false>(d, a, b, crit + 1, false, iters);
-        crit[0] = a;
-        crit[nc + 1] = b;
-        int np = nc + 2;
-        int k = 0;
-        // Touches matter only on the caller's polynomial: a derivative that touches zero without
-        // changing sign leaves p monotone, so plain signs suffice there (and are cheaper).
-        auto sign = [&](double x, double *v) {
-            if constexpr (Top) return NoisySign(c, N, x, v);
-            *v = Eval(c, N, x);
-            return *v > 0 ? 1 : *v < 0 ? -1 : 0;
-        };
-        double pPrev;
-        int sPrev = sign(crit[0], &pPrev);
-        if (sPrev == 0) {
-            roots[k++] = crit[0];
-            if (firstOnly) return k;
-        }
-        for (int i = 1; i < np; ++i) {
-            double x = crit[i];
-            if (x == crit[i - 1]) continue;
-            double p;
-            int s = sign(x, &p);
-            if (s == 0) {
-                if (k == 0 || roots[k - 1] != x) roots[k++] = x;
-                if (firstOnly) return k;
-            } else if (sPrev != 0 && s != sPrev) {
-                roots[k++] = NewtonBisect(c, N, crit[i - 1], x, pPrev, p, iters, Top);
-                if (firstOnly) return k;
-            }
-            sPrev = s;
-            pPrev = p;
-        }
-        return k;
+        if (ForEachRoot<N - 1, false>(d, a, b, Sink{&Walk::Split, &w}, ctx)) return true;
+        return w.Close(b);
     }
 }
 
+// The caller's roots, collected: all of them (up to max), or the first.
+struct Collect {
+    double *roots;
+    int max, k = 0;
+    bool firstOnly;
+    static bool Add(void *self, double x) {
+        Collect &o = *static_cast<Collect *>(self);
+        if (o.k > 0 && o.roots[o.k - 1] == x) return false;
+        o.roots[o.k++] = x;
+        return o.firstOnly || o.k >= o.max;
+    }
+};
+
 template <int... Ns>
 int Dispatch(std::integer_sequence<int, Ns...>, const double *c, int n, double a, double b,
-             double *roots, bool firstOnly, uint64_t &iters) {
-    int r = 0;
-    ((n == Ns + 1 ? (r = Solve<Ns + 1>(c, a, b, roots, firstOnly, iters), true) : false) || ...);
-    return r;
+             Collect &out, Context &ctx) {
+    Sink sink{&Collect::Add, &out};
+    ((n == Ns + 1 ? (ForEachRoot<Ns + 1, true>(c, a, b, sink, ctx), true) : false) || ...);
+    return out.k;
 }
 
 class NewtonBisectionSolver final : public PreparedSolver {
@@ -108,10 +145,10 @@ class NewtonBisectionSolver final : public PreparedSolver {
 
   private:
     int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
-              bool firstOnly, uint64_t &iters) const override {
+              bool firstOnly, double tolerance, uint64_t &iters) const override {
         double tmp[kMaxDegree + 1];
         int k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, int(roots.size()), firstOnly,
-                                     iters);
+                                     iters, tolerance);
         std::copy(tmp, tmp + k, roots.begin());
         return k;
     }
@@ -120,11 +157,19 @@ class NewtonBisectionSolver final : public PreparedSolver {
 }  // namespace
 
 int NewtonBisectionSolve(const double *c, int n, double tMin, double tMax, double *roots,
-                         int maxRoots, bool firstOnly, uint64_t &iters) {
-    if (n < 1 || n > kMaxDegree) return 0;
-    int k = Dispatch(std::make_integer_sequence<int, kMaxDegree>{}, c, n, tMin, tMax, roots,
-                     firstOnly, iters);
-    return std::min(k, maxRoots);
+                         int maxRoots, bool firstOnly, uint64_t &iters, double tolerance) {
+    if (n < 1 || n > kMaxDegree || maxRoots < 1) return 0;
+    Context ctx;
+    ctx.tolerance = tolerance;
+    // Higham's a-priori bound gamma(2n) sum |c_i| T^i, doubled: the running bound (NoisySign) is
+    // never above it.
+    double T = std::max(std::abs(tMin), std::abs(tMax)), s = 0;
+    for (int i = n; i >= 0; --i) s = MulAdd(s, T, std::abs(c[i]));
+    ctx.noise = 2 * Gamma(2 * n) * s;
+    Collect out{roots, maxRoots, 0, firstOnly};
+    int k = Dispatch(std::make_integer_sequence<int, kMaxDegree>{}, c, n, tMin, tMax, out, ctx);
+    iters += ctx.iters;
+    return k;
 }
 
 const RootSolver &NewtonBisectionSolverInstance() {

@@ -102,8 +102,9 @@ class ReferenceSolver final : public RootSolver {
   public:
     std::string_view Name() const override { return "reference"; }
 
-    int Roots(std::span<const double> coef, double tMin, double tMax,
-              std::span<double> roots) const override {
+    // Exact by construction: the tolerance is ignored.
+    int Roots(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
+              double /*tolerance*/) const override {
         int n = int(coef.size()) - 1;
         if (n < 0 || n > kMaxDegree || !(tMin <= tMax)) return 0;
         Quad c[kMaxDegree + 1];

@@ -9,6 +9,12 @@
 //  - FirstRoot() returns the smallest such root; solvers override it to stop early.
 //  - Leading coefficients that are zero (or negligible against the others) lower the degree.
 //  - Nothing throws; NaN or infinite coefficients give no roots.
+//  - `tolerance` is the absolute error in t the caller accepts on each root (Yuksel's xError,
+//    POV-Ray's isosurface `accuracy`). 0, the default, is full double precision: each root within
+//    a few conditioning limits. With tolerance > 0 refinement stops once a root's bracket or its
+//    last Newton step is below the tolerance, so each root is within about `tolerance` (plus the
+//    conditioning limit). It never changes which roots are found: isolation and confirmation stay
+//    exact. Solvers without an iterative refinement ("reference") ignore it.
 #pragma once
 
 #include <optional>
@@ -26,9 +32,12 @@ class RootSolver {
     int Id() const { return id_; }
 
     virtual int Roots(std::span<const double> coef, double tMin, double tMax,
-                      std::span<double> roots) const = 0;
+                      std::span<double> roots, double tolerance = kFullPrecision) const = 0;
     virtual std::optional<double> FirstRoot(std::span<const double> coef, double tMin,
-                                            double tMax) const;
+                                            double tMax, double tolerance = kFullPrecision) const;
+
+    // The default tolerance: full double precision.
+    static constexpr double kFullPrecision = 0;
 
   private:
     friend class SolverRegistry;

@@ -125,9 +125,10 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
 // 2022). Newton converges quadratically, so once a step is below 1e-9 of the interval one more step
 // reaches the rounding noise: stopping there avoids wandering in the noise, where steps never
 // shrink to an ulp. finalStep = false skips that last step (split points for derivative isolation
-// need no more).
+// need no more). tolerance > 0 (RootSolver's knob) stops as soon as a step or half the bracket is
+// below it.
 inline double NewtonBisect(const double *c, int n, double a, double b, double pa, double pb,
-                           uint64_t &iters, bool finalStep = true) {
+                           uint64_t &iters, bool finalStep = true, double tolerance = 0) {
     // Regula falsi start: good when the interval is small, never outside it.
     double x = a - pa * (b - a) / (pb - pa);
     if (!(x > a && x < b)) x = 0.5 * (a + b);
@@ -168,6 +169,14 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
         const double tol = finalStep ? std::max(1e-9 * std::abs(xn), floorTol) : floorTol;
         x = xn;
         if (last || step == 0) return x;
+        if (tolerance > 0) {
+            // Fast convergence: after a step below the tolerance the error is far below it, if
+            // Newton's step is short too (Halley's is short near a flat end far from the root).
+            // Any point of a bracket below the tolerance will do, and its midpoint below twice.
+            if (newton && step <= tolerance && std::abs(p) <= tolerance * std::abs(dp)) return x;
+            if (b - a <= tolerance) return x;
+            if (b - a <= 2 * tolerance) return 0.5 * (a + b);
+        }
         // Near a flat end Halley's step is short while far from the root: Newton's must be too.
         if (newton && step <= tol && std::abs(p) <= tol * std::abs(dp)) {
             if (!finalStep) return x;
@@ -180,9 +189,9 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
 
 // Newton's method from x, keeping a step only while |p| does not grow (a guard against the jumps
 // that happen near extrema). Returns the polished point. Steps longer than maxStep are refused too:
-// near a double root Newton jumps to a neighbouring root.
+// near a double root Newton jumps to a neighbouring root. Stops after a step below `tolerance`.
 inline double Polish(const double *c, int n, double x, int maxIter, double maxStep,
-                     uint64_t &iters) {
+                     uint64_t &iters, double tolerance = 0) {
     double p, dp;
     EvalD(c, n, x, &p, &dp);
     for (int it = 0; it < maxIter && p != 0 && dp != 0; ++it) {
@@ -192,7 +201,7 @@ inline double Polish(const double *c, int n, double x, int maxIter, double maxSt
         double pn, dpn;
         EvalD(c, n, xn, &pn, &dpn);
         if (!(std::abs(pn) < std::abs(p))) break;
-        bool done = std::abs(xn - x) <= 2 * kMachineEpsilon * std::abs(xn);
+        bool done = std::abs(xn - x) <= std::max(2 * kMachineEpsilon * std::abs(xn), tolerance);
         x = xn;
         p = pn;
         dp = dpn;
@@ -227,9 +236,11 @@ inline double ExtremumRefine(const double *c, int n, double x, uint64_t &iters) 
 // in [tMin, tMax] in ascending order. A candidate survives if, after polishing, |p| is within (a
 // small multiple of) the evaluation error bound, or p changes sign on a small bracket around it
 // (refined there by NewtonBisect). Two survivors are merged unless p leaves the noise band between
-// them. `cand` is modified (sorted). Returns the number written.
+// them. `cand` is modified (sorted). Returns the number written. tolerance > 0: polishing and the
+// bracketed refinement stop at that error (a candidate not yet in the noise band is then confirmed
+// by its sign change, as before).
 inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMin, double tMax,
-                        std::span<double> roots, uint64_t &iters) {
+                        std::span<double> roots, uint64_t &iters, double tolerance = 0) {
     int kept = 0;
     double tmp[kMaxDegree + 2];
     const double maxStep = 1e-2 * (tMax - tMin) + 1e-6 * std::max(std::abs(tMin), std::abs(tMax));
@@ -242,9 +253,9 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
         // root's step is refused as too long or not improving).
         bool ok = std::abs(p) <= 2 * bound;
         if (ok) {
-            x = Polish(c, n, x, 1, maxStep, iters);
+            if (tolerance == 0) x = Polish(c, n, x, 1, maxStep, iters);
         } else {
-            x = Polish(c, n, x, 8, maxStep, iters);
+            x = Polish(c, n, x, 8, maxStep, iters, tolerance);
             p = EvalBound(c, n, x, &bound);
             ok = std::abs(p) <= 2 * bound;
         }
@@ -257,7 +268,7 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
             if (!std::isfinite(h)) continue;
             double pa = Eval(c, n, x - h), pb = Eval(c, n, x + h);
             if ((pa < 0) != (pb < 0) && pa != 0 && pb != 0) {
-                x = NewtonBisect(c, n, x - h, x + h, pa, pb, iters);
+                x = NewtonBisect(c, n, x - h, x + h, pa, pb, iters, true, tolerance);
                 ok = true;
             }
         }
@@ -286,6 +297,18 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
         tmp[kept++] = x;
     }
     std::sort(tmp, tmp + kept);
+    if (tolerance > 0) {
+        // Stopped at the tolerance, two estimates of one root can be up to 2 tolerance apart, and
+        // the merge below needs them at full precision to tell them from two close roots (rare).
+        bool refined = false;
+        for (int i = 1; i < kept; ++i) {
+            if (tmp[i] - tmp[i - 1] > 2 * tolerance) continue;
+            tmp[i - 1] = std::clamp(Polish(c, n, tmp[i - 1], 8, maxStep, iters), tMin, tMax);
+            tmp[i] = std::clamp(Polish(c, n, tmp[i], 8, maxStep, iters), tMin, tMax);
+            refined = true;
+        }
+        if (refined) std::sort(tmp, tmp + kept);
+    }
     int out = 0;
     for (int i = 0; i < kept; ++i) {
         if (out > 0) {
@@ -321,14 +344,14 @@ inline void CountCall(const RootSolver &s, uint64_t iters) {
 // modes, and the preparation, the root-bound clipping and the statistics are done here once.
 class PreparedSolver : public RootSolver {
   public:
-    int Roots(std::span<const double> coef, double tMin, double tMax,
-              std::span<double> roots) const final {
-        return Run(coef, tMin, tMax, roots, false);
+    int Roots(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
+              double tolerance) const final {
+        return Run(coef, tMin, tMax, roots, false, tolerance);
     }
-    std::optional<double> FirstRoot(std::span<const double> coef, double tMin,
-                                    double tMax) const final {
+    std::optional<double> FirstRoot(std::span<const double> coef, double tMin, double tMax,
+                                    double tolerance) const final {
         double r;
-        if (Run(coef, tMin, tMax, {&r, 1}, true) == 0) return std::nullopt;
+        if (Run(coef, tMin, tMax, {&r, 1}, true, tolerance) == 0) return std::nullopt;
         return r;
     }
 
@@ -336,27 +359,28 @@ class PreparedSolver : public RootSolver {
     // Distinct real roots of P in [tMin, tMax], ascending, at most roots.size() (the smallest only
     // when firstOnly); adds its iterations to iters.
     virtual int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
-                      bool firstOnly, uint64_t &iters) const = 0;
+                      bool firstOnly, double tolerance, uint64_t &iters) const = 0;
 
   private:
     int Run(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
-            bool firstOnly) const {
+            bool firstOnly, double tolerance) const {
         uint64_t iters = 0;
         Prepared P;
         int k = 0;
         if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax))
-            k = Solve(P, tMin, tMax, roots, firstOnly, iters);
+            k = Solve(P, tMin, tMax, roots, firstOnly, tolerance, iters);
         CountCall(*this, iters);
         return k;
     }
 };
 
 // Internal entry points on prepared polynomials (coefficients scaled, degree trimmed, n >= 1).
-// `firstOnly` stops after the smallest root. Return the number of roots written.
+// `firstOnly` stops after the smallest root; `tolerance` is RootSolver's. Return the number of
+// roots written.
 int NewtonBisectionSolve(const double *c, int n, double tMin, double tMax, double *roots,
-                         int maxRoots, bool firstOnly, uint64_t &iters);
+                         int maxRoots, bool firstOnly, uint64_t &iters, double tolerance = 0);
 int ClosedFormSolve(const double *c, int n, double tMin, double tMax, std::span<double> roots,
-                    uint64_t &iters);
+                    uint64_t &iters, double tolerance = 0);
 
 // Solver instances (function-local statics), referenced by the registry so the linker keeps them.
 const RootSolver &ClosedFormSolverInstance();

@@ -66,16 +66,19 @@ struct Sequence {
     }
 };
 
-// Illinois regula falsi on [a, b] with p(a) p(b) < 0.
+// Illinois regula falsi on [a, b] with p(a) p(b) < 0; stops once the bracket is below
+// 2 tolerance (0: an ulp).
 double RegulaFalsi(const double *c, int n, double a, double b, double fa, double fb,
-                   uint64_t &iters) {
+                   uint64_t &iters, double tolerance) {
     int side = 0;
     double x = a;
     for (int it = 0; it < 200; ++it) {
         ++iters;
         x = (a * fb - b * fa) / (fb - fa);
         if (!(x > a && x < b)) x = 0.5 * (a + b);
-        if (b - a <= 2 * kMachineEpsilon * std::max(std::abs(a), std::abs(b))) break;
+        if (b - a <= std::max(2 * kMachineEpsilon * std::max(std::abs(a), std::abs(b)),
+                              2 * tolerance))
+            break;
         double fx = Eval(c, n, x);
         if (fx == 0) break;
         if ((fx < 0) == (fb < 0)) {
@@ -99,7 +102,7 @@ class SturmSolver final : public PreparedSolver {
 
   private:
     int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
-              bool firstOnly, uint64_t &iters) const override {
+              bool firstOnly, double tolerance, uint64_t &iters) const override {
         const double *c = P.c;
         int n = P.n;
         Sequence seq;
@@ -136,9 +139,9 @@ class SturmSolver final : public PreparedSolver {
             if (count <= 0) continue;
             double pa = Eval(c, n, it.a), pb = Eval(c, n, it.b);
             if (count == 1 && pa != 0 && pb != 0 && (pa < 0) != (pb < 0)) {
-                cand[nc++] = RegulaFalsi(c, n, it.a, it.b, pa, pb, iters);
+                cand[nc++] = RegulaFalsi(c, n, it.a, it.b, pa, pb, iters, tolerance);
                 // The first candidate may lie in the margin: stop at the first confirmed one.
-                if (firstOnly && FirstConfirmed(c, n, cand, nTouch, nc, tMin, tMax, roots, iters))
+                if (firstOnly && FirstConfirmed(c, n, cand, nTouch, nc, tMin, tMax, roots, iters, tolerance))
                     return 1;
                 continue;
             }
@@ -150,7 +153,7 @@ class SturmSolver final : public PreparedSolver {
                 if (NoisySign(c, n, x) == 0) {
                     cand[nc++] = x;
                     if (firstOnly &&
-                        FirstConfirmed(c, n, cand, nTouch, nc, tMin, tMax, roots, iters))
+                        FirstConfirmed(c, n, cand, nTouch, nc, tMin, tMax, roots, iters, tolerance))
                         return 1;
                 }
                 continue;
@@ -164,21 +167,25 @@ class SturmSolver final : public PreparedSolver {
         }
         // Polish on p and merge duplicates (an end that is also isolated inside, a split double
         // root).
-        if (firstOnly) return ConfirmRoots(c, n, cand, nTouch, tMin, tMax, roots, iters) > 0;
-        return ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters);
+        if (firstOnly)
+            return ConfirmRoots(c, n, cand, nTouch, tMin, tMax, roots, iters, tolerance) > 0;
+        return ConfirmRoots(c, n, cand, nc, tMin, tMax, roots, iters, tolerance);
     }
 
     // First root from the touches cand[0, nTouch) and the newest isolated root cand[nc - 1], if
     // that one is confirmed. Touches are few, so this is cheap.
     static bool FirstConfirmed(const double *c, int n, double *cand, int nTouch, int nc,
-                               double tMin, double tMax, std::span<double> roots, uint64_t &iters) {
+                               double tMin, double tMax, std::span<double> roots, uint64_t &iters,
+                               double tolerance) {
         double one;
-        if (ConfirmRoots(c, n, cand + nc - 1, 1, tMin, tMax, {&one, 1}, iters) == 0) return false;
+        if (ConfirmRoots(c, n, cand + nc - 1, 1, tMin, tMax, {&one, 1}, iters, tolerance) == 0)
+            return false;
         double all[kMaxDegree + 1];
         std::copy(cand, cand + nTouch, all);
         all[nTouch] = one;
         double best[kMaxDegree + 1];
-        int k = ConfirmRoots(c, n, all, nTouch + 1, tMin, tMax, {best, size_t(nTouch + 1)}, iters);
+        int k = ConfirmRoots(c, n, all, nTouch + 1, tMin, tMax, {best, size_t(nTouch + 1)}, iters,
+                             tolerance);
         if (k == 0) return false;
         roots[0] = best[0];
         return true;

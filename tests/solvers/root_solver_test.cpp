@@ -116,6 +116,47 @@ TEST_P(SolverTest, RandomSimpleRootsDegrees1To16) {
     }
 }
 
+// The tolerance knob (RootSolver::Roots/FirstRoot's last argument): on well-conditioned
+// polynomials every root is within the tolerance (plus kErrorFactor conditioning limits) and the
+// root count never changes. Time is not asserted; `zeroset bench solvers` sweeps it.
+TEST_P(SolverTest, ToleranceBoundsTheError) {
+    for (double tol : {1e-12, 1e-9, 1e-6, 1e-4, 1e-2}) {
+        for (int degree = 2; degree <= 12; ++degree) {
+            for (int trial = 0; trial < 20; ++trial) {
+                uint64_t seed = 5000 + 100 * degree + trial;
+                std::mt19937_64 rng(seed);
+                std::uniform_real_distribution<double> u(0, 1);
+                Factors f;
+                int pairs = std::uniform_int_distribution<int>(0, degree / 3)(rng);
+                for (int i = 0; i < pairs; ++i) f.complex.push_back({u(rng), 0.2 + u(rng)});
+                int nReal = degree - 2 * pairs;
+                f.real = RandomRoots(rng, nReal, 0, 1, 0.5 / std::max(nReal, 1));
+                if (int(f.real.size()) != nReal) continue;
+                std::sort(f.real.begin(), f.real.end());
+                auto c = test::BuildPolynomial(f);
+                std::string where = "tolerance " + std::to_string(tol) + " degree " +
+                                    std::to_string(degree) + " seed " + std::to_string(seed);
+                std::vector<double> roots(c.size() + 1);
+                int n = Solver().Roots(c, -0.05, 1.05, roots, tol);
+                ASSERT_EQ(n, nReal) << where << "\n coef " << Describe(c);
+                for (int i = 0; i < n; ++i) {
+                    double r = test::ReferenceRoot(c, f.real[i]);
+                    EXPECT_LE(std::abs(roots[i] - r), tol + kErrorFactor * test::ConditionLimit(c, r))
+                        << where << " root " << i;
+                }
+                std::optional<double> first = Solver().FirstRoot(c, -0.05, 1.05, tol);
+                ASSERT_EQ(first.has_value(), nReal > 0) << where;
+                if (first) {
+                    double r = test::ReferenceRoot(c, f.real[0]);
+                    EXPECT_LE(std::abs(*first - r), tol + kErrorFactor * test::ConditionLimit(c, r))
+                        << where << " first root";
+                }
+                if (HasFatalFailure()) return;
+            }
+        }
+    }
+}
+
 TEST_P(SolverTest, ClusteredRoots) {
     for (int degree = 2; degree <= 10; ++degree) {
         for (int trial = 0; trial < 20; ++trial) {
