@@ -17,7 +17,10 @@ namespace {
 // a double root. touches = false (a derivative, whose roots only split intervals): no double root
 // at the vertex.
 int Quadratic(const double *c, double a, double b, double *roots, bool touches) {
-    double disc = DifferenceOfProducts(c[1], c[1], 4 * c[2], c[0]);
+    // A derivative's roots only split: the plain discriminant will do there (DifferenceOfProducts
+    // is two std::fma calls, a libm call each without -mfma).
+    double disc = touches ? DifferenceOfProducts(c[1], c[1], 4 * c[2], c[0])
+                          : c[1] * c[1] - 4 * c[2] * c[0];
     double vertex = -c[1] / (2 * c[2]);
     int k = 0;
     if (!touches) {
@@ -99,7 +102,7 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
                 if (s == 0)
                     stop = emit(x);
                 else if (sPrev != 0 && s != sPrev)
-                    stop = emit(NewtonBisect(c, N, xPrev, x, pPrev, p, ctx->iters, Top,
+                    stop = emit(NewtonBisect<N>(c, N, xPrev, x, pPrev, p, ctx->iters, Top,
                                              Top ? ctx->tolerance : 0.0));
                 xPrev = x;
                 pPrev = p;
