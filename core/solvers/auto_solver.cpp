@@ -1,16 +1,18 @@
 // "auto": the default solver; dispatches on the (trimmed) degree to the fastest solver that is
-// accurate there, measured with tests/bench/solver_bench.cpp (2-core machine shared with other
-// jobs; ns per solve, 1024 polynomials per case):
-//   Roots:     degree <= 4 closed-form (cubic, 3 roots in [0,1]: 178 vs newton-bisection 321;
-//              torus quartic: 318-321 vs 334-335; quartic, 4 roots in [0,1]: 278 vs 886); above,
-//              newton-bisection (degree 5/6/10 random coefficients: 383/621/2297 vs laguerre
-//              1501/1959/4442, sturm 670/940/2861).
-//   FirstRoot: degree <= 2 closed-form; above, newton-bisection, which stops at the first interval
-//              with a root (cubic 143 vs 183, torus quartic 240 vs 321; the 4-roots quartic
-//              favours closed-form, 279 vs 384, but ray quartics rarely have 4 roots in a segment).
-// All are within 2 conditioning limits on every bench case (--accuracy). Laguerre is faster only
-// when all roots are real and inside the interval (degree 6: 1612 vs 1942; degree 10: 3283 vs
-// 8309), which ray polynomials rarely are.
+// accurate there, measured with `zeroset bench solvers` (docs/bench/solvers.md; 2-core machine
+// shared with other jobs, ns per solve, this thread's CPU time):
+//   Roots:     degree 2 well-separated roots straight from the coefficients (FastQuadratic below,
+//              16-17 ns against 75-96 ns through the general path); degree <= 4 closed-form (cubic,
+//              3 roots in [0,1]: 250 vs newton-bisection 425; torus quartic: 377-462 vs 403-472;
+//              quartic, 4 roots in [0,1]: 383 vs 919); above, newton-bisection (degree 10 random
+//              coefficients: 3004 vs laguerre 5232).
+//   FirstRoot: degree 2 as above, else closed-form; above, newton-bisection, which produces the
+//              roots of each derivative lazily and stops at the first root (cubic 189 vs 259,
+//              torus quartic 239-277 vs 396-478, 4 roots in [0,1] 316 vs 388, degree 10 roots in
+//              [0,1] 1457 vs laguerre 3670; Chmutov rays 544 vs 938).
+// All are within 2 conditioning limits on every bench case except the ill-posed clusters. Laguerre
+// is faster for all roots when all are real and inside the interval (degree 10: 3661 vs 8782),
+// which ray polynomials rarely are. The tolerance knob (root_solver.h) goes to the solver picked.
 #include <algorithm>
 
 #include "core/solvers/solver_util.h"
@@ -38,6 +40,12 @@ int FastQuadratic(std::span<const double> coef, double a, double b, double *r) {
     if (disc <= 1e-10 * scale) return -1;
     const double q = -0.5 * (c1 + std::copysign(std::sqrt(disc), c1));
     double t0 = q / c2, t1 = c0 / q;
+    // Close roots: the discriminant's cancellation costs up to 1e5 ulps; one Newton step on p
+    // brings them back to the conditioning limit.
+    if (disc < 1e-4 * scale) {
+        t0 -= ((c2 * t0 + c1) * t0 + c0) / (2 * c2 * t0 + c1);
+        t1 -= ((c2 * t1 + c1) * t1 + c0) / (2 * c2 * t1 + c1);
+    }
     if (t0 > t1) std::swap(t0, t1);
     int k = 0;
     for (double t : {t0, t1}) {

@@ -240,11 +240,13 @@ inline double ExtremumRefine(const double *c, int n, double x, uint64_t &iters) 
 // in [tMin, tMax] in ascending order. A candidate survives if, after polishing, |p| is within (a
 // small multiple of) the evaluation error bound, or p changes sign on a small bracket around it
 // (refined there by NewtonBisect). Two survivors are merged unless p leaves the noise band between
-// them. `cand` is modified (sorted). Returns the number written. tolerance > 0: polishing and the
-// bracketed refinement stop at that error (a candidate not yet in the noise band is then confirmed
-// by its sign change, as before).
+// them. `cand` is modified (sorted). Returns the number written. Confirmation and merging need
+// full precision (polishing stopped at a tolerance let two estimates of one root stay apart and
+// lost or invented roots in the bench's sweep), so the tolerance knob acts before this: on the
+// solvers' own iterations.
 inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMin, double tMax,
                         std::span<double> roots, uint64_t &iters, double tolerance = 0) {
+    (void)tolerance;
     int kept = 0;
     double tmp[kMaxDegree + 2];
     const double maxStep = 1e-2 * (tMax - tMin) + 1e-6 * std::max(std::abs(tMin), std::abs(tMax));
@@ -257,9 +259,9 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
         // root's step is refused as too long or not improving).
         bool ok = std::abs(p) <= 2 * bound;
         if (ok) {
-            if (tolerance == 0) x = Polish(c, n, x, 1, maxStep, iters);
+            x = Polish(c, n, x, 1, maxStep, iters);
         } else {
-            x = Polish(c, n, x, 8, maxStep, iters, tolerance);
+            x = Polish(c, n, x, 8, maxStep, iters);
             p = EvalBound(c, n, x, &bound);
             ok = std::abs(p) <= 2 * bound;
         }
@@ -272,7 +274,7 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
             if (!std::isfinite(h)) continue;
             double pa = Eval(c, n, x - h), pb = Eval(c, n, x + h);
             if ((pa < 0) != (pb < 0) && pa != 0 && pb != 0) {
-                x = NewtonBisect(c, n, x - h, x + h, pa, pb, iters, true, tolerance);
+                x = NewtonBisect(c, n, x - h, x + h, pa, pb, iters);
                 ok = true;
             }
         }
@@ -301,18 +303,6 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
         tmp[kept++] = x;
     }
     std::sort(tmp, tmp + kept);
-    if (tolerance > 0) {
-        // Stopped at the tolerance, two estimates of one root can be up to 2 tolerance apart, and
-        // the merge below needs them at full precision to tell them from two close roots (rare).
-        bool refined = false;
-        for (int i = 1; i < kept; ++i) {
-            if (tmp[i] - tmp[i - 1] > 2 * tolerance) continue;
-            tmp[i - 1] = std::clamp(Polish(c, n, tmp[i - 1], 8, maxStep, iters), tMin, tMax);
-            tmp[i] = std::clamp(Polish(c, n, tmp[i], 8, maxStep, iters), tMin, tMax);
-            refined = true;
-        }
-        if (refined) std::sort(tmp, tmp + kept);
-    }
     int out = 0;
     for (int i = 0; i < kept; ++i) {
         if (out > 0) {
