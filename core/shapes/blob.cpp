@@ -651,7 +651,8 @@ int Blob::ExactRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double 
         double len = tb - ta;
         if (BernsteinSameSign(&f[0], degree, len)) continue;
         double roots[kMaxDegree + 1];
-        int nr = Solver()->Roots(f.Coefs(), 0, len, std::span<double>(roots, kMaxDegree + 1));
+        int nr = Solver()->Roots(f.Coefs(), 0, len, std::span<double>(roots, kMaxDegree + 1),
+                                 TTolerance(r));
         for (int i = 0; i < nr && n < maxCount; ++i) {
             double t = ta + roots[i];
             if (t <= tMin) continue;

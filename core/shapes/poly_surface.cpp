@@ -16,7 +16,7 @@ std::optional<double> PolySurface::ObjIntersect(const Ray &r, double tMin, doubl
     Point3 center = bounds_.IsFinite() ? bounds_.Centroid() : Point3{0, 0, 0};
     if (!ConditionRay(r, bounds_, center, tMin, tMax, &seg)) return std::nullopt;
     Polynomial p = poly_.AlongRay(r(seg.shift), r.d);
-    return SolveSegmentFirst(*Solver(), p, seg, tMin);
+    return SolveSegmentFirst(*Solver(), p, seg, tMin, TTolerance(r));
 }
 
 int PolySurface::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
@@ -25,7 +25,7 @@ int PolySurface::ObjAllIntersections(const Ray &r, double tMin, double tMax, dou
     Point3 center = bounds_.IsFinite() ? bounds_.Centroid() : Point3{0, 0, 0};
     if (!ConditionRay(r, bounds_, center, tMin, tMax, &seg)) return 0;
     Polynomial p = poly_.AlongRay(r(seg.shift), r.d);
-    return SolveSegment(*Solver(), p, seg, tMin, ts, maxCount);
+    return SolveSegment(*Solver(), p, seg, tMin, ts, maxCount, TTolerance(r));
 }
 
 double PolySurface::ObjError(const Point3 &p) const {

@@ -76,7 +76,7 @@ int Ratioquadric::Roots(const Ray &r, double tMin, double tMax, double *ts, int 
     if (!ConditionRay(r, box_, {0, 0, 0}, tMin, tMax, &seg)) return 0;
     Polynomial p = RayPolynomial(r(seg.shift), r.d);
     double all[kMaxDegree + 1];
-    int n = SolveSegment(*Solver(), p, seg, tMin, all, kMaxDegree + 1);
+    int n = SolveSegment(*Solver(), p, seg, tMin, all, kMaxDegree + 1, TTolerance(r));
     int m = 0;
     for (int i = 0; i < n && m < maxCount; ++i) {
         Point3 q = r(all[i]);

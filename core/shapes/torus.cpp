@@ -95,7 +95,7 @@ int Torus::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCoun
     Polynomial p;
     if (!Quartic(r, tMin, tMax, &seg, &p)) return 0;
     double all[kMaxDegree + 1];
-    int n = SolveSegment(*Solver(), p, seg, tMin, all, kMaxDegree + 1);
+    int n = SolveSegment(*Solver(), p, seg, tMin, all, kMaxDegree + 1, TTolerance(r));
     int m = 0;
     for (int i = 0; i < n && m < maxCount; ++i)
         if (Keep(r(all[i]))) ts[m++] = all[i];
@@ -108,7 +108,7 @@ std::optional<double> Torus::ObjIntersect(const Ray &r, double tMin, double tMax
         RaySegment seg;
         Polynomial p;
         if (!Quartic(r, tMin, tMax, &seg, &p)) return std::nullopt;
-        return SolveSegmentFirst(*Solver(), p, seg, tMin);
+        return SolveSegmentFirst(*Solver(), p, seg, tMin, TTolerance(r));
     }
     double ts[4];
     if (Roots(r, tMin, tMax, ts, 4) == 0) return std::nullopt;
