@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include "core/shapes/csg.h"
+
 namespace zs {
 
 namespace {
@@ -60,6 +62,18 @@ class Progress {
     std::mutex mutex_;
 };
 
+// A union's nearest hit is its nearest child's, and it occludes where a child does, so the scene's
+// BVH may hold the children of top-level unions instead of the union (POV-Ray splits unions into
+// its bounding tree the same way): a union of 24 tori is then 24 leaves, not one leaf that tests
+// every torus on every ray.
+void AddSplittingUnions(const Shape *s, std::vector<const Shape *> &out) {
+    if (const auto *csg = dynamic_cast<const Csg *>(s); csg && csg->GetOp() == Csg::Op::Union) {
+        for (const auto &c : csg->Children()) AddSplittingUnions(c.get(), out);
+        return;
+    }
+    out.push_back(s);
+}
+
 }  // namespace
 
 std::string ValidateCrop(const PixelWindow &c, int width, int height) {
@@ -89,7 +103,7 @@ RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, i
       background_(scene.background),
       ambientLight_(scene.ambientLight) {
     std::vector<const Shape *> shapes;
-    for (const auto &s : objects_.shapes) shapes.push_back(s.get());
+    for (const auto &s : objects_.shapes) AddSplittingUnions(s.get(), shapes);
     aggregate_ = Aggregate(std::move(shapes));
 }
 
