@@ -6,7 +6,7 @@ count; the median of --runs runs is kept. Trace time is what each program report
 alone (zeroset: "WxH in S s"; POV-Ray: "Trace Time ... (S seconds)"), so parsing and bounding are
 left out of it on both sides; process time is the wall time of the whole command.
 
-  python3 tests/bench/race.py [--zeroset build/zeroset] [--size 640x480] [--threads 1,2]
+  python3 tests/bench/race.py [--zeroset build/zeroset] [--size 640x480] [--threads 1,2] [--from-csv]
                               [--runs 3] [--out DIR] [--readme README.md] [SCENE ...]
 
 SCENE: native scenes (.yaml, exported to .pov for POV-Ray with `zeroset export`) or POV-Ray files
@@ -105,6 +105,8 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--out", type=Path, default=ROOT / "docs/bench/race")
     ap.add_argument("--readme", type=Path)
+    ap.add_argument("--from-csv", action="store_true",
+                    help="rebuild race.md (and --readme) from --out's race.csv without rendering")
     a = ap.parse_args()
     w, h = map(int, a.size.split("x"))
     threads = [int(t) for t in a.threads.split(",")]
@@ -115,8 +117,16 @@ def main():
     a.out.mkdir(parents=True, exist_ok=True)
     rows = []
     started = time.perf_counter()
+    if a.from_csv:
+        with open(a.out / "race.csv", newline="") as f:
+            rows = [[r[0], int(r[1])] + r[2:] for r in list(csv.reader(f))[1:]]
+        scenes = sorted({r[0] for r in rows})
+        threads = sorted({r[1] for r in rows})
+        old = (a.out / "race.md").read_text().split("\n", 1)[0] if (a.out / "race.md").exists() else ""
+        m = re.search(r"\(`python3 tests/bench/race.py`, (\d+) s\)", old)
+        started -= float(m.group(1)) if m else 0
     with tempfile.TemporaryDirectory(prefix="zeroset-race-") as tmp:
-        for scene, skip in scenes:
+        for scene, skip in ([] if a.from_csv else scenes):
             label = (str(scene.relative_to(POV_SCENES)) if scene.is_relative_to(POV_SCENES)
                      else str(scene.relative_to(ROOT)) if scene.is_relative_to(ROOT) else str(scene))
             work = Path(tmp) / re.sub(r"[^A-Za-z0-9_.-]", "_", label)
@@ -134,8 +144,9 @@ def main():
     header = ["scene", "threads", "zeroset trace (s)", "POV-Ray trace (s)",
               "POV-Ray ÷ zeroset trace", "zeroset process (s)", "povray process (s)",
               "povray ÷ zeroset process"]
-    with open(a.out / "race.csv", "w", newline="") as f:
-        csv.writer(f).writerows([header] + rows)
+    if not a.from_csv:
+        with open(a.out / "race.csv", "w", newline="") as f:
+            csv.writer(f).writerows([header] + rows)
 
     def summary(t, col):
         ratios = [float(r[col]) for r in rows if r[1] == t and r[col] not in ("", "-")]
