@@ -15,15 +15,8 @@
 
 namespace zs::solver {
 
-// a * b + c. std::fma is a libm call unless the target has FMA (-march=native): 4x slower Horner.
-// Without FMA the plain expression rounds twice, which Higham's bound below assumes anyway.
-inline double MulAdd(double a, double b, double c) {
-#ifdef __FMA__
-    return std::fma(a, b, c);
-#else
-    return a * b + c;
-#endif
-}
+// MulAdd (core/math/vecmath.h): a fused multiply-add where the target has FMA, else a * b + c,
+// which rounds twice as Higham's bound below assumes.
 
 // A polynomial ready to solve: finite, scaled by a power of two (exact) so that max |c_i| is ~1,
 // and with negligible leading coefficients dropped. n < 0 means "no roots" (NaN/inf or identically
