@@ -15,9 +15,30 @@ option(ZEROSET_NATIVE "Compile with -march=native" OFF)
 option(ZEROSET_BUILD_TESTS "Build the test binary" ON)
 option(ZEROSET_BUILD_BENCH "Build the benchmark binary" ON)
 
+option(ZEROSET_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ZEROSET_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ZEROSET_SANITIZE)" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ZEROSET_NATIVE)
     add_compile_options(-march=native)
+endif()
+# The sanitizer build (.ci/setup.sh test builds it in build-asan, with clang-16): -O1 with debug
+# information and with assertions on, every undefined behaviour fatal. Floating-point division by
+# zero is not in -fsanitize=undefined: the tracers divide by zero on purpose (1/d of an
+# axis-parallel ray is an infinity that the slab tests rely on).
+if(ZEROSET_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "ZEROSET_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-16")
+    endif()
+    set(ZEROSET_SANITIZE ON)
+    # Coverage feedback for libFuzzer from every library the targets call.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(ZEROSET_SANITIZE)
+    set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g")
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Threads REQUIRED)
@@ -119,6 +140,10 @@ if(ZEROSET_BUILD_TESTS)
                              PROPERTIES ENVIRONMENT "ZEROSET_EXE=$<TARGET_FILE:zeroset>")
         add_dependencies(${t} zeroset zeroset_oiio)
     endforeach()
+endif()
+
+if(ZEROSET_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()
 
 if(ZEROSET_BUILD_BENCH)

@@ -2,12 +2,14 @@
 # One-step set-up for a fresh Debian 12 machine: installs the missing apt packages, builds zeroset
 # in Release, then either renders the showcase or runs the whole test suite.
 #   bash .ci/setup.sh showcase   # -> showcase.png
-#   bash .ci/setup.sh test       # ctest, all tests
+#   bash .ci/setup.sh test       # ctest, all tests; then the same suite built with clang-16 under
+#                                # ASan + UBSan (build-asan), with every fuzz target for a minute
+#   bash .ci/setup.sh sanitize   # only the sanitizer build, its suite and the fuzz targets
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mode=${1:-showcase}
-case "$mode" in showcase|test|build) ;; *) echo "usage: $0 showcase|test|build" >&2; exit 2 ;; esac
+case "$mode" in showcase|test|build|sanitize) ;; *) echo "usage: $0 showcase|test|build|sanitize" >&2; exit 2 ;; esac
 
 # What each package is for: README.md, "Dependencies".
 packages=(
@@ -20,6 +22,7 @@ packages=(
     libassimp-dev libcgal-dev
     povray povray-includes povray-examples
     blender libegl1 libegl-mesa0 python3
+    clang-16 libclang-rt-16-dev libfuzzer-16-dev
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -31,6 +34,27 @@ if ((${#missing[@]})); then
     [ "$(id -u)" -eq 0 ] || sudo="sudo"
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The sanitizer build: clang-16, AddressSanitizer + UndefinedBehaviorSanitizer on everything,
+# assertions on, and the libFuzzer targets of tests/fuzz. Its ctest runs the whole suite (the
+# command-line tests call this build's zeroset) and every fuzz target for ZEROSET_FUZZ_SECONDS.
+sanitize() {
+    local asan=${ZEROSET_ASAN_BUILD_DIR:-build-asan}
+    echo "== building in $asan (clang-16, ASan + UBSan, fuzz targets)"
+    mkdir -p "$asan"
+    cmake -S . -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-16 \
+        -DZEROSET_FUZZ=ON -DZEROSET_BUILD_BENCH=OFF \
+        -DZEROSET_FUZZ_SECONDS="${ZEROSET_FUZZ_SECONDS:-60}" > "$asan/configure.log" 2>&1 ||
+        { cat "$asan/configure.log"; exit 1; }
+    cmake --build "$asan" -j "$(nproc)"
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 900
+}
+
+if [ "$mode" = sanitize ]; then
+    sanitize
+    exit 0
 fi
 
 build=${ZEROSET_BUILD_DIR:-build}
@@ -47,5 +71,6 @@ showcase)
     ;;
 test)
     ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 600
+    sanitize
     ;;
 esac

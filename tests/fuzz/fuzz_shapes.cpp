@@ -1,0 +1,165 @@
+// libFuzzer target: every shape family's ray intersection, through the scene model (so the build
+// path, transforms and solvers are the renderer's own).
+// Input bytes: a shape family and its parameters, a transform, then rays (origin, direction).
+// Properties per ray: a hit has a finite t inside (tMin, tMax) and a finite point and normal;
+// Intersect() is the nearest of AllIntersections() and agrees with Occluded(); where the ray
+// crosses the surface transversally and no other crossing is near, Inside() changes across the
+// hit within a distance of the reported error bound (the hit lies on the surface).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "core/scene/build.h"
+#include "importers/native/native_importer.h"
+
+using namespace zs;
+
+namespace {
+
+struct Bytes {
+    const uint8_t *p, *end;
+    int Byte() { return p < end ? *p++ : 0; }
+    // A number in [lo, hi] from two bytes.
+    double In(double lo, double hi) {
+        int v = Byte() << 8 | Byte();
+        return lo + (hi - lo) * (v / 65535.0);
+    }
+};
+
+std::string Num(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+std::string Vec(Bytes &b, double lo, double hi) {
+    double x = b.In(lo, hi), y = b.In(lo, hi), z = b.In(lo, hi);
+    return "[" + Num(x) + ", " + Num(y) + ", " + Num(z) + "]";
+}
+
+std::string ShapeYaml(Bytes &b, int family) {
+    switch (family) {
+    case 0: return "sphere: { center: " + Vec(b, -1, 1) + ", radius: " + Num(b.In(0.01, 2)) + " }";
+    case 1: return "box: [" + Vec(b, -2, -0.01) + ", " + Vec(b, 0.01, 2) + "]";
+    case 2: {
+        std::string s = "quadric: { coefficients: [";
+        for (int i = 0; i < 10; ++i) s += (i ? ", " : "") + Num(b.In(-2, 2));
+        return s + "] }\n    clipped_by: { box: [[-2, -2, -2], [2, 2, 2]] }";
+    }
+    case 3: {
+        double major = b.In(0.05, 2), minor = b.In(0.05, 2);
+        const char *sheets = minor > major && b.Byte() % 2 ? "inner" : "outer";
+        return "torus: { major: " + Num(major) + ", minor: " + Num(minor) + ", sheets: " + sheets +
+               " }";
+    }
+    case 4: {
+        static const char *kTerms[] = {"x4", "y4", "z4", "x2y2", "x2z2", "y2z2", "x2", "y2",
+                                       "z2", "xyz", "x3", "y", "1"};
+        std::string s = "poly: { degree: 4, terms: { ";
+        for (int i = 0; i < 13; ++i) s += std::string(i ? ", " : "") + kTerms[i] + ": " + Num(b.In(-2, 2));
+        return s + " } }\n    bounded_by: { sphere: { radius: 2 } }";
+    }
+    case 5:
+        return "superellipsoid: { e: " + Num(b.In(0.01, 4)) + ", n: " + Num(b.In(0.01, 4)) +
+               ", radii: " + Vec(b, 0.1, 2) + " }";
+    case 6:
+        return "supertorus: { major: 1, minor: " + Num(b.In(0.05, 0.9)) + ", e: " +
+               Num(b.In(0.05, 4)) + ", n: " + Num(b.In(0.05, 4)) + " }";
+    case 7:
+        return "ratioquadric: { shape: " + std::string(b.Byte() % 2 ? "toroid" : "ellipsoid") +
+               ", e: " + Num(b.In(0.05, 4)) + ", n: " + Num(b.In(0.05, 4)) + " }";
+    case 8: {
+        static const char *kFunctions[] = {
+            "x*x + y*y + z*z - r", "sqrt(x*x + z*z) - r + 0.3*sin(4*y)", "abs(x) + abs(y) + abs(z) - r",
+            "x*y*z - r*0.1", "max(abs(x), abs(y)) - r", "pow(x*x + y*y + z*z, 2) - r*x*y"};
+        return "isosurface: { function: \"" + std::string(kFunctions[b.Byte() % 6]) +
+               "\", constants: { r: " + Num(b.In(0.05, 1.5)) +
+               " }, contained_by: [[-1.5, -1.5, -1.5], [1.5, 1.5, 1.5]] }";
+    }
+    case 9: {
+        static const char *kKernels[] = {"pov", "blender", "wyvill", "murakami", "blinn", "nishimura"};
+        std::string s = "blob: { kernel: " + std::string(kKernels[b.Byte() % 6]) +
+                        ", threshold: " + Num(b.In(0.05, 1)) + ", components: [";
+        int n = 1 + b.Byte() % 4;
+        for (int i = 0; i < n; ++i)
+            s += std::string(i ? ", " : "") + "{ point: " + Vec(b, -1, 1) +
+                 ", radius: " + Num(b.In(0.1, 1.5)) + ", strength: " + Num(b.In(-1, 2)) + " }";
+        return s + "] }";
+    }
+    default:
+        return "difference: [ { sphere: { radius: " + Num(b.In(0.5, 1.5)) + " } }, { box: [" +
+               Vec(b, -1, 0) + ", " + Vec(b, 0.01, 1.5) + "] }, { torus: { major: 1, minor: " +
+               Num(b.In(0.05, 0.5)) + " } } ]";
+    }
+}
+
+[[noreturn]] void Fail(const std::string &yaml, const Ray &r, const std::string &what) {
+    std::fprintf(stderr, "%s\n  ray o = (%.17g, %.17g, %.17g) d = (%.17g, %.17g, %.17g)\n%s\n",
+                 what.c_str(), r.o.x, r.o.y, r.o.z, r.d.x, r.d.y, r.d.z, yaml.c_str());
+    std::abort();
+}
+
+bool Finite(const Point3 &p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    if (size > 512) return -1;
+    Bytes b{data, data + size};
+    int family = b.Byte() % 11;
+    std::string yaml = "zeroset: 1\nobjects:\n  - " + ShapeYaml(b, family) +
+                       "\n    transform: [ { scale: " + Vec(b, 0.2, 3) + " }, { rotate: " +
+                       Vec(b, -180, 180) + " }, { translate: " + Vec(b, -1, 1) + " } ]\n";
+    SceneDesc scene;
+    try {
+        scene = ParseNativeScene(yaml, "fuzz.yaml");
+    } catch (const SceneError &) {
+        return 0;  // parameters the format refuses (e.g. an invalid combination)
+    }
+    BuiltObjects built = BuildObjects(scene, "auto");
+    const Shape &shape = *built.shapes.at(0);
+    for (int k = 0; k < 4 && b.p < b.end; ++k) {
+        Ray r;
+        r.o = Point3(b.In(-6, 6), b.In(-6, 6), b.In(-6, 6));
+        r.d = Vec3(b.In(-1, 1), b.In(-1, 1), b.In(-1, 1));
+        if (Dot(r.d, r.d) < 1e-6) continue;
+        const double tMax = b.Byte() % 2 ? INFINITY : b.In(0.1, 20);
+        std::optional<ShapeHit> hit = shape.Intersect(r, 1e-9, tMax);
+        HitList all;
+        shape.AllIntersections(r, 1e-9, tMax, all);
+        all.Sort();
+        if (shape.Occluded(r, 1e-9, tMax) != hit.has_value())
+            Fail(yaml, r, "Occluded() disagrees with Intersect()");
+        if (!hit) continue;
+        const double t = hit->t;
+        if (!std::isfinite(t) || !(t > 1e-9 && t < tMax)) Fail(yaml, r, "hit t out of range: " + Num(t));
+        if (all.Size() == 0) Fail(yaml, r, "Intersect() hits, AllIntersections() has none");
+        const double scale = std::max({1.0, std::fabs(t), 10.0});
+        if (all.Size() < HitList::kCapacity && std::fabs(all[0].t - t) > 1e-7 * scale)
+            Fail(yaml, r, "Intersect() " + Num(t) + " is not the nearest of all hits " + Num(all[0].t));
+        SurfaceInteraction si = hit->leaf->Surface(r, t);
+        if (!Finite(si.p) || !std::isfinite(si.n.x) || !std::isfinite(si.pError))
+            Fail(yaml, r, "non-finite surface data");
+        // On the surface: Inside() differs on either side of the hit along the ray, if the ray
+        // crosses transversally and no other crossing is close.
+        const double len = std::sqrt(Dot(r.d, r.d));
+        const double cosine = std::fabs(Dot(Vec3(si.n), r.d)) / len;
+        double eps = (std::max(si.pError, 1e-10 * scale) * 16 / std::max(cosine, 1e-3)) / len;
+        bool isolated = cosine > 0.2 && eps < 1e-3;
+        // Smooth there: a singular point (a cone's apex, a node where the gradient vanishes)
+        // can be touched without a crossing.
+        for (double s : {-1.0, 1.0}) {
+            if (!isolated) break;
+            Normal3 m = hit->leaf->Surface(r, t + s * 8 * eps).n;
+            isolated = Dot(Vec3(m), Vec3(si.n)) > 0.9;
+        }
+        for (int i = 0; i < all.Size() && isolated; ++i)
+            if (all[i].t != t && std::fabs(all[i].t - t) < 4 * eps) isolated = false;
+        if (isolated && t - eps > 1e-9 && shape.Inside(r(t - eps)) == shape.Inside(r(t + eps)))
+            Fail(yaml, r, "no inside/outside change across the hit at t = " + Num(t) +
+                              " (+-" + Num(eps) + ")");
+    }
+    return 0;
+}

@@ -1,0 +1,174 @@
+// libFuzzer target: every registered root solver on one polynomial.
+// Input: "T tMin tMax c0 c1 ... cn" (text, the bench's format; the seeds) or bytes: degree, a mode
+// byte, then raw doubles (any bit pattern: NaN, infinities, subnormals), or mantissa/exponent pairs
+// spanning 1e-150 .. 1e150, or a product of (t - r_i) with roots from the bytes (clusters, multiple
+// roots, roots at the ends).
+// Properties (the RootSolver contract, core/solvers/root_solver.h): never more roots than room, no
+// NaN, ascending, inside [tMin, tMax]; each root confirmed on the polynomial (|p| within a double
+// evaluation bound there, or a sign change within a hair of it); an end point only where p vanishes
+// within that bound; non-finite input gives no roots; FirstRoot() is the first of Roots();
+// iterations bounded.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/math/stats.h"
+#include "core/solvers/root_solver.h"
+
+using namespace zs;
+
+namespace {
+
+using Quad = __float128;
+
+struct Input {
+    std::vector<double> c;
+    double tMin = 0, tMax = 1, tolerance = 0;
+};
+
+double Take(const uint8_t *&p, const uint8_t *end) {
+    uint64_t bits = 0;
+    for (int i = 0; i < 8; ++i) bits = bits << 8 | (p < end ? *p++ : 0);
+    double d;
+    std::memcpy(&d, &bits, 8);
+    return d;
+}
+int Byte(const uint8_t *&p, const uint8_t *end) { return p < end ? *p++ : 0; }
+
+bool Decode(const uint8_t *data, size_t size, Input &in) {
+    if (size >= 2 && data[0] == 'T' && data[1] == ' ') {
+        std::istringstream s(std::string(reinterpret_cast<const char *>(data) + 2, size - 2));
+        if (!(s >> in.tMin >> in.tMax)) return false;
+        double v;
+        while (in.c.size() < 17 && s >> v) in.c.push_back(v);
+        return !in.c.empty();
+    }
+    const uint8_t *p = data, *end = data + size;
+    int degree = Byte(p, end) % 17, mode = Byte(p, end);
+    static const double kTol[] = {0, 0, 0, 0, 1e-12, 1e-9, 1e-6, 1e-2};
+    in.tolerance = kTol[(mode >> 4) & 7];
+    switch (mode & 3) {
+    case 0:  // raw bit patterns
+        in.tMin = Take(p, end);
+        in.tMax = Take(p, end);
+        for (int i = 0; i <= degree; ++i) in.c.push_back(Take(p, end));
+        break;
+    case 1: {  // magnitudes over 300 decades, signs
+        in.tMin = -double(Byte(p, end));
+        in.tMax = std::ldexp(double(Byte(p, end) + 1), Byte(p, end) % 40 - 20);
+        for (int i = 0; i <= degree; ++i) {
+            int m = Byte(p, end) << 8 | Byte(p, end), e = Byte(p, end);
+            in.c.push_back(std::ldexp((m & 0x7fff) / 32768.0 + (m & 0x7fff ? 0 : 0), e - 128) *
+                           (m & 0x8000 ? -1 : 1));
+        }
+        break;
+    }
+    default: {  // prod (t - r_i) * lead, roots on a grid of the interval (repeats make clusters)
+        in.tMin = -1;
+        in.tMax = std::ldexp(1.0, Byte(p, end) % 24 - 4);
+        in.c = {std::ldexp(1.0, Byte(p, end) % 64 - 32)};
+        for (int i = 0; i < degree; ++i) {
+            int k = Byte(p, end) << 8 | Byte(p, end);
+            double r = in.tMin + (in.tMax - in.tMin) * (k / 65535.0);
+            if (k >> 15 && i > 0) r = in.tMin + (in.tMax - in.tMin) * ((k & 0xff) / 255.0);
+            // multiply by (t - r)
+            in.c.push_back(0);
+            for (size_t j = in.c.size() - 1; j > 0; --j) in.c[j] = in.c[j - 1] - r * in.c[j];
+            in.c[0] = -r * in.c[0];
+        }
+        break;
+    }
+    }
+    return true;
+}
+
+Quad QAbs(Quad x) { return x < 0 ? -x : x; }
+
+// p(t) in quad precision and the bound on the error of evaluating it in double (what a solver
+// can see), both from Horner.
+Quad Eval(const std::vector<double> &c, double t, Quad *doubleBound) {
+    Quad p = 0, mag = 0, at = QAbs(Quad(t));
+    for (size_t i = c.size(); i-- > 0;) {
+        p = p * t + c[i];
+        mag = mag * at + QAbs(Quad(c[i]));
+    }
+    *doubleBound = Quad(4.0 * (2 * c.size() + 2) * 0x1p-53) * mag;
+    return p;
+}
+
+[[noreturn]] void Fail(const RootSolver &s, const Input &in, const std::string &what) {
+    std::fprintf(stderr, "solver %.*s: %s\n  T %.17g %.17g", int(s.Name().size()), s.Name().data(),
+                 what.c_str(), in.tMin, in.tMax);
+    for (double v : in.c) std::fprintf(stderr, " %a", v);
+    std::fprintf(stderr, "\n  tolerance %g\n", in.tolerance);
+    std::abort();
+}
+
+// Is r a root of p: |p(r)| within the double evaluation bound, or |p| within it or a sign change
+// on a grid of [r - delta, r + delta] (a pair of close roots, or one a little outside the interval,
+// within the tolerance).
+bool Confirmed(const Input &in, double r, double delta) {
+    Quad bound, p = Eval(in.c, r, &bound);
+    if (QAbs(p) <= bound) return true;
+    constexpr int kSteps = 64;
+    Quad prev = 0;
+    for (int i = 0; i <= kSteps; ++i) {
+        double t = r - delta + 2 * delta * i / kSteps;
+        Quad q = Eval(in.c, t, &bound);
+        if (QAbs(q) <= bound || (i > 0 && ((prev < 0) != (q < 0)))) return true;
+        prev = q;
+    }
+    // Features far smaller than the grid (coefficients over hundreds of decades): ask the
+    // reference for a root within delta.
+    double near[40];
+    return FindRootSolver("reference")->Roots(in.c, r - delta, r + delta, std::span<double>(near, 40)) > 0;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    if (size > 1024) return -1;
+    Input in;
+    if (!Decode(data, size, in)) return 0;
+    bool finite = std::isfinite(in.tMin) && std::isfinite(in.tMax);
+    for (double v : in.c) finite = finite && std::isfinite(v);
+    for (std::string_view name : RootSolverNames()) {
+        const RootSolver &s = *FindRootSolver(name);
+        double roots[40];
+        const uint64_t before = ThreadStats().solverIterations[s.Id()];
+        int n = s.Roots(in.c, in.tMin, in.tMax, std::span<double>(roots, 40), in.tolerance);
+        const uint64_t iterations = ThreadStats().solverIterations[s.Id()] - before;
+        if (iterations > 1'000'000) Fail(s, in, "more than a million iterations");
+        if (n < 0 || n > 40) Fail(s, in, "root count out of range: " + std::to_string(n));
+        if (n > int(in.c.size()) - 1 && n > 0) Fail(s, in, "more roots than the degree");
+        if (!finite && n > 0) Fail(s, in, "roots of a non-finite input");
+        for (int i = 0; i < n; ++i) {
+            double r = roots[i];
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "root %d = %.17g", i, r);
+            if (std::isnan(r)) Fail(s, in, std::string(buf) + " is NaN");
+            if (r < in.tMin || r > in.tMax) Fail(s, in, std::string(buf) + " outside the interval");
+            if (i > 0 && !(r > roots[i - 1])) Fail(s, in, std::string(buf) + " not ascending");
+            const double delta =
+                std::max({1e-9 * std::max(std::fabs(r), 1.0), 4 * in.tolerance, 1e-300});
+            if (!Confirmed(in, r, delta)) Fail(s, in, std::string(buf) + " is not a root");
+            Quad bound, p = Eval(in.c, r, &bound);
+            if (in.tolerance == 0 && (r == in.tMin || r == in.tMax) && QAbs(p) > bound)
+                Fail(s, in, std::string(buf) + " is an end point where p does not vanish");
+        }
+        std::optional<double> first = s.FirstRoot(in.c, in.tMin, in.tMax, in.tolerance);
+        if (first.has_value() != (n > 0))
+            Fail(s, in, first ? "FirstRoot() finds a root that Roots() does not"
+                              : "FirstRoot() misses the first of Roots()");
+        if (first && std::fabs(*first - roots[0]) >
+                         std::max({1e-6 * std::max(std::fabs(roots[0]), 1.0), 4 * in.tolerance}))
+            Fail(s, in, "FirstRoot() is not the first of Roots()");
+    }
+    return 0;
+}
