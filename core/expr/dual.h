@@ -38,6 +38,8 @@ inline double Sin(double a) { return std::sin(a); }
 inline double Cos(double a) { return std::cos(a); }
 inline double PowInt(double a, int n) { return std::pow(a, n); }
 inline double PowReal(double a, double c) { return std::pow(a, c); }
+inline double PowVar(double a, double b) { return std::pow(a, b); }
+inline bool IsZero(double a) { return a == 0; }
 inline double Min(double a, double b) { return std::fmin(a, b); }
 inline double Max(double a, double b) { return std::fmax(a, b); }
 inline double Sign(double a) { return a > 0 ? 1.0 : a < 0 ? -1.0 : 0.0; }
@@ -53,6 +55,8 @@ inline long double Sin(long double a) { return std::sin(a); }
 inline long double Cos(long double a) { return std::cos(a); }
 inline long double PowInt(long double a, int n) { return std::pow(a, n); }
 inline long double PowReal(long double a, double c) { return std::pow(a, (long double)c); }
+inline long double PowVar(long double a, long double b) { return std::pow(a, b); }
+inline bool IsZero(long double a) { return a == 0; }
 inline long double Min(long double a, long double b) { return std::fmin(a, b); }
 inline long double Max(long double a, long double b) { return std::fmax(a, b); }
 
@@ -180,6 +184,16 @@ template <class T>
 Dual<T> PowInt(const Dual<T> &a, int n) {
     if (n == 0) return {T(1.0), T(0.0)};
     return {PowInt(a.v, n), T(double(n)) * PowInt(a.v, n - 1) * a.d};
+}
+inline bool IsZero(const Interval &a) { return a.lo == 0 && a.hi == 0; }
+// a^b with both varying (C's pow): d(a^b) = b a^(b-1) da + a^b log(a) db; the second term only
+// where b moves, so that a negative base with a fixed integer exponent keeps its derivative.
+template <class T>
+Dual<T> PowVar(const Dual<T> &a, const Dual<T> &b) {
+    T v = PowVar(a.v, b.v);
+    T d = b.v * PowVar(a.v, b.v - T(1.0)) * a.d;
+    if (!IsZero(b.d)) d = d + v * Log(a.v) * b.d;
+    return {v, d};
 }
 template <class T>
 Dual<T> PowReal(const Dual<T> &a, double c) {

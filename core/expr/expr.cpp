@@ -80,12 +80,40 @@ class Parser {
         return int(nodes_->size()) - 1;
     }
     int Binary(Op op, int a, int b, size_t at) {
+        // Arithmetic on constants folds to a constant, so that exponents such as 2^3, -2 or 1/2
+        // are known when compiling: x^(2^3) is then x^8, defined for negative x as C's and
+        // POV-Ray's pow is, in the point and the interval evaluators alike (found by fuzzing).
+        if (std::optional<double> v = Folded(op, a, b)) {
+            ExprNode c;
+            c.op = Op::Const;
+            c.value = *v;
+            c.offset = at;
+            return Add(c);
+        }
         ExprNode n;
         n.op = op;
         n.a = a;
         n.b = b;
         n.offset = at;
         return Add(n);
+    }
+
+    std::optional<double> Folded(Op op, int a, int b) const {
+        auto constant = [&](int i) { return i >= 0 && (*nodes_)[size_t(i)].op == Op::Const; };
+        if (!constant(a) || (op != Op::Neg && !constant(b))) return std::nullopt;
+        const double u = (*nodes_)[size_t(a)].value, v = op == Op::Neg ? 0 : (*nodes_)[size_t(b)].value;
+        double r;
+        switch (op) {
+        case Op::Neg: r = -u; break;
+        case Op::Add: r = u + v; break;
+        case Op::Sub: r = u - v; break;
+        case Op::Mul: r = u * v; break;
+        case Op::Div: r = u / v; break;
+        case Op::Pow: r = std::pow(u, v); break;
+        default: return std::nullopt;
+        }
+        if (!std::isfinite(r)) return std::nullopt;  // kept as written: 1/0 stays visible
+        return r;
     }
 
     // True and consumed when the text at pos_ is exactly `op` (not the start of a longer one).
@@ -381,7 +409,7 @@ void ExprProgram::Compile() {
                 self(self, n.a);
                 if (IsConst(nodes_, n.b)) {
                     double e = nodes_[size_t(n.b)].value;
-                    bool integer = e == std::floor(e) && std::abs(e) <= 64;
+                    bool integer = e == std::floor(e) && std::abs(e) <= 0x1p30;
                     push({Op::Pow, integer ? 2 : 1, e}, 0);
                 } else {
                     self(self, n.b);
@@ -440,10 +468,38 @@ double ExprProgram::GradientBound(const Interval &x, const Interval &y, const In
 }
 
 std::string ExprProgram::ToPov() const {
+    // Parentheses only where precedence or the order of evaluation needs them, so that the text
+    // nests no deeper than the expression: a long sum must not come back "nested too deeply"
+    // (found by fuzzing the export round trip).
+    auto precedence = [&](int i) {
+        switch (nodes_[size_t(i)].op) {
+            case Op::Add: case Op::Sub: return 1;
+            case Op::Mul: case Op::Div: return 2;
+            case Op::Neg: return 3;
+            default: return 4;  // atoms, calls and the parenthesised forms below
+        }
+    };
     auto print = [&](auto &&self, int i) -> std::string {
         const ExprNode &n = nodes_[size_t(i)];
         auto A = [&] { return self(self, n.a); };
         auto B = [&] { return self(self, n.b); };
+        auto operand = [&](int j, int minPrecedence) {
+            return precedence(j) >= minPrecedence ? self(self, j) : "(" + self(self, j) + ")";
+        };
+        switch (n.op) {
+            case Op::Add:
+                return operand(n.a, 1) + " + " + operand(n.b, 2);
+            case Op::Sub:
+                return operand(n.a, 1) + " - " + operand(n.b, 2);
+            case Op::Mul:
+                return operand(n.a, 2) + "*" + operand(n.b, 3);
+            case Op::Div:
+                return operand(n.a, 2) + "/" + operand(n.b, 3);
+            case Op::Neg:
+                return "-" + std::string(precedence(n.a) == 3 ? " " : "") + operand(n.a, 3);
+            default:
+                break;
+        }
         switch (n.op) {
             case Op::Const:
                 return n.value < 0 ? "(" + ExprNumber(n.value) + ")" : ExprNumber(n.value);
@@ -453,16 +509,6 @@ std::string ExprProgram::ToPov() const {
                 return "y";
             case Op::Z:
                 return "z";
-            case Op::Add:
-                return "(" + A() + " + " + B() + ")";
-            case Op::Sub:
-                return "(" + A() + " - " + B() + ")";
-            case Op::Mul:
-                return "(" + A() + "*" + B() + ")";
-            case Op::Div:
-                return "(" + A() + "/" + B() + ")";
-            case Op::Neg:
-                return "(-" + A() + ")";
             case Op::Pow:
                 return "pow(" + A() + ", " + B() + ")";
             case Op::Sqrt:

@@ -187,9 +187,9 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
                 st[sp - 1] = -st[sp - 1];
                 break;
             case ExprNode::Op::Pow:
-                if (in.n == 0) {  // a variable exponent: exp(b log a)
+                if (in.n == 0) {  // a variable exponent: C's pow (a negative base at integers)
                     --sp;
-                    st[sp - 1] = Exp(st[sp] * Log(st[sp - 1]));
+                    st[sp - 1] = PowVar(st[sp - 1], st[sp]);
                 } else if (in.n == 1) {
                     st[sp - 1] = PowReal(st[sp - 1], in.value);
                 } else {

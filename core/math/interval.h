@@ -34,10 +34,14 @@ struct Interval {
 
 namespace interval_detail {
 // One step outward: more than half an ulp of the value, plus the smallest normal for underflow.
+// An overflow (±inf) bounds from the inside by ±DBL_MAX (inf - inf would be NaN; found by
+// fuzzing: 2^6561 as an interval was [NaN, inf]).
 inline double Down(double v) {
+    if (std::isinf(v)) return v > 0 ? std::numeric_limits<double>::max() : v;
     return v - (std::abs(v) * 2.3e-16 + std::numeric_limits<double>::min());
 }
 inline double Up(double v) {
+    if (std::isinf(v)) return v < 0 ? -std::numeric_limits<double>::max() : v;
     return v + (std::abs(v) * 2.3e-16 + std::numeric_limits<double>::min());
 }
 inline Interval Out(double lo, double hi) {
@@ -122,11 +126,25 @@ inline Interval Exp(const Interval &a) {
             interval_detail::Up(std::exp(a.hi))};
 }
 inline Interval Log(const Interval &a) {
-    if (a.IsEmpty() || a.hi <= 0) return Interval::Empty();
+    // log(0) = -inf, as at a point (0^y = exp(y log 0) = 0 for y > 0).
+    if (a.IsEmpty() || a.hi < 0) return Interval::Empty();
+    if (a.hi == 0) return {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     double lo = std::max(a.lo, 0.0);
     return {
         lo == 0 ? -std::numeric_limits<double>::infinity() : interval_detail::Down(std::log(lo)),
         interval_detail::Up(std::log(a.hi))};
+}
+// a^b with b varying, as C's pow: for a >= 0 it is exp(b log a); a negative base is defined
+// only at integer exponents, so a box reaching a < 0 with an integer in b's range is enclosed
+// by the whole line. A single exponent value is an integer or a real power.
+inline Interval PowVar(const Interval &a, const Interval &b) {
+    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    if (b.lo == b.hi) {
+        if (b.lo == std::floor(b.lo) && std::abs(b.lo) <= 0x1p30) return PowInt(a, int(b.lo));
+        return PowReal(a, b.lo);
+    }
+    if (a.lo < 0 && std::floor(b.hi) >= std::ceil(b.lo)) return Interval::Entire();
+    return Exp(b * Log(a));
 }
 inline Interval Min(const Interval &a, const Interval &b) {
     if (a.IsEmpty()) return b;
@@ -170,8 +188,8 @@ constexpr double kHalfPi = 1.5707963267948966;
 template <class F>
 Interval Increasing(F f, double lo, double hi) {
     double a = f(lo), b = f(hi);
-    return {a - (std::abs(a) * 1e-15 + std::numeric_limits<double>::min()),
-            b + (std::abs(b) * 1e-15 + std::numeric_limits<double>::min())};
+    return {std::isinf(a) ? Down(a) : a - (std::abs(a) * 1e-15 + std::numeric_limits<double>::min()),
+            std::isinf(b) ? Up(b) : b + (std::abs(b) * 1e-15 + std::numeric_limits<double>::min())};
 }
 inline Interval Clip(const Interval &a, double lo, double hi) {
     return {std::max(a.lo, lo), std::min(a.hi, hi)};
@@ -288,27 +306,29 @@ inline Interval Mod(const Interval &a, const Interval &b) {
     return {a.lo < 0 ? std::max(a.lo, -m) : 0.0, a.hi > 0 ? std::min(a.hi, m) : 0.0};
 }
 // Comparisons give 1 (surely true), 0 (surely false) or [0, 1] (either, somewhere on the box).
+// An operand undefined on the whole box (empty) compares false, as NaN does at a point.
 inline Interval Less(const Interval &a, const Interval &b) {
-    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    if (a.IsEmpty() || b.IsEmpty()) return {0, 0};
     if (a.hi < b.lo) return {1, 1};
     if (a.lo >= b.hi) return {0, 0};
     return {0, 1};
 }
 inline Interval LessEqual(const Interval &a, const Interval &b) {
-    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    if (a.IsEmpty() || b.IsEmpty()) return {0, 0};
     if (a.hi <= b.lo) return {1, 1};
     if (a.lo > b.hi) return {0, 0};
     return {0, 1};
 }
 inline Interval Equal(const Interval &a, const Interval &b) {
-    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    if (a.IsEmpty() || b.IsEmpty()) return {0, 0};
     if (a.lo == a.hi && b.lo == b.hi && a.lo == b.lo) return {1, 1};
     if (a.hi < b.lo || b.hi < a.lo) return {0, 0};
     return {0, 1};
 }
-// Truth of a value (nonzero): 1 surely, 0 surely not, -1 unknown.
+// Truth of a value (nonzero): 1 surely, 0 surely not, -1 unknown. Undefined everywhere (empty)
+// is true, as NaN is at a point.
 inline int Truth(const Interval &a) {
-    if (a.IsEmpty()) return -1;
+    if (a.IsEmpty()) return 1;
     if (a.lo > 0 || a.hi < 0) return 1;
     if (a.lo == 0 && a.hi == 0) return 0;
     return -1;

@@ -443,10 +443,71 @@ TEST(ExprTest, PrintsNewOpsInPovSyntax) {
     std::string pov = f.ToPov();
     for (const char *want :
          {"tan(x)", "atan2(y, x)", "int(z)", "mod(x, 2)", "(x < y)", "(x != z)", "&", "|",
-          "(x = 0)", "select(-abs(x), y, z)", "log((2 + y))", "ln((3 + x))"})
+          "(x = 0)", "select(-abs(x), y, z)", "log(2 + y)", "ln(3 + x)"})
         EXPECT_NE(pov.find(want), std::string::npos) << want << " in " << pov;
     EXPECT_EQ(pov.find('?'), std::string::npos) << pov;
     EXPECT_EQ(pov.find('!', 0), pov.find("!=")) << pov;
+}
+
+// Findings of the fuzz target tests/fuzz/fuzz_expression.cpp (inputs in
+// tests/fuzz/regressions/fuzz_expression/), each as a regression test.
+TEST(ExprFuzzRegression, ConstantExponentsFoldSoNegativeBasesAreDefined) {
+    // x^(2^3) was exp(8 log x): NaN for x < 0 at a point, and the interval dropped x < 0.
+    ExprProgram f = P("x^2^3 - y");
+    EXPECT_DOUBLE_EQ(f({-2, 0, 0}), 256);
+    Interval v = f.Eval<Interval>(Interval(-3.86, 0.14), Interval(0.14), Interval(0));
+    EXPECT_LE(v.lo, -0.14);
+    EXPECT_GE(v.hi, std::pow(3.86, 8) - 0.14);
+    EXPECT_DOUBLE_EQ(P("x^-2")({-2, 0, 0}), 0.25);
+    EXPECT_DOUBLE_EQ(P("x^(1+1)")({-3, 0, 0}), 9);
+    // A varying exponent is C's pow too: z^!1 is z^0 = 1 (was exp(0 log z), NaN for z <= 0).
+    EXPECT_DOUBLE_EQ(P("z^!1")({0, 0, -2}), 1);
+    EXPECT_DOUBLE_EQ(P("x^y")({-2, 3, 0}), -8);
+    Interval w = P("x^y").Eval<Interval>(Interval(-2, -1), Interval(2.5, 3.5), Interval(0));
+    EXPECT_LE(w.lo, -8);  // (-2)^3 is in the box
+    EXPECT_GE(w.hi, -1);
+}
+
+TEST(ExprFuzzRegression, OverflowStaysAnInterval) {
+    // 2^6561 overflows: the enclosure was [NaN, inf] (inf - inf in the outward rounding).
+    Interval v = PowInt(Interval(2), 6561);
+    EXPECT_FALSE(std::isnan(v.lo));
+    EXPECT_EQ(v.hi, INFINITY);
+    EXPECT_GT(v.lo, 0);
+    Interval e = Exp(Interval(800, 900));
+    EXPECT_FALSE(e.IsEmpty());
+}
+
+TEST(ExprFuzzRegression, LogOfZeroIsMinusInfinityNotUndefined) {
+    // 0^y = exp(y log 0) = 0 at a point; the interval said "undefined everywhere".
+    Interval l = Log(Interval(0));
+    EXPECT_EQ(l.lo, -INFINITY);
+    EXPECT_EQ(l.hi, -INFINITY);
+    ExprProgram f = P("0^(2 + y) + x");
+    Interval v = f.Eval<Interval>(Interval(0.5, 1), Interval(0, 1), Interval(0));
+    EXPECT_LE(v.lo, 0.5);
+    EXPECT_GE(v.hi, 1);
+}
+
+TEST(ExprFuzzRegression, ComparisonsOfUndefinedAreFalseAsAtAPoint) {
+    EXPECT_EQ(P("sqrt(-1 - x*x) < 1")({0.5, 0, 0}), 0);
+    Interval v = P("sqrt(-1 - x*x) < 1").Eval<Interval>(Interval(0, 1), Interval(0), Interval(0));
+    EXPECT_EQ(v.lo, 0);
+    EXPECT_EQ(v.hi, 0);
+}
+
+TEST(ExprFuzzRegression, PovTextNestsNoDeeperThanTheExpression) {
+    // A 300-term sum printed with a parenthesis per operation came back "nested too deeply".
+    std::string text = "x";
+    for (int i = 0; i < 300; ++i) text += " + " + std::to_string(i % 7) + "*y";
+    ExprProgram f = P(text);
+    std::string pov = f.ToPov();
+    EXPECT_EQ(pov.find('('), std::string::npos) << pov.substr(0, 80);
+    EXPECT_DOUBLE_EQ(P(pov)({0.5, 0.25, 0}), f({0.5, 0.25, 0}));
+    // Order of evaluation and precedence survive: a - (b - c), a / (b * c), -(-x).
+    ExprProgram g = P("x - (y - z) + x / (y * z) - - -x");
+    ExprProgram h = P(g.ToPov());
+    EXPECT_DOUBLE_EQ(h({0.3, 0.7, 1.9}), g({0.3, 0.7, 1.9}));
 }
 
 }  // namespace
