@@ -3,13 +3,16 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "core/render/aov.h"
+#include "core/render/interrupt.h"
 #include "core/render/render.h"
 #include "exporters/pov/pov_exporter.h"
 #include "exporters/pov/pov_runner.h"
@@ -50,11 +53,57 @@ Vec3 DecodeNormal(const float *p) {
     return {DecodeNormalChannel(p[0]), DecodeNormalChannel(p[1]), DecodeNormalChannel(p[2])};
 }
 
-// Grey or colour image in [0, 1] for the report.
-void WriteReportImage(const fs::path &path, const Image &img, bool srgb) {
+// Grey or colour image in [0, 1] for the report; the first error is kept in *error, and once
+// there is one nothing more is written.
+void WriteReportImage(const fs::path &path, const Image &img, bool srgb, std::string *error) {
+    if (!error->empty()) return;
     ImageWriteOptions o;
     o.srgb = srgb;
-    WriteImage(path.string(), img, o);
+    *error = WriteImage(path.string(), img, o);
+}
+
+// Writes `text` to `path`, checking the write and the close (a full disk). Returns "" or the error.
+std::string WriteTextFile(const fs::path &path, const std::string &text) {
+    std::FILE *f = std::fopen(path.c_str(), "wb");
+    if (!f) return "cannot create '" + path.string() + "': " + std::strerror(errno);
+    bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    int why = ok ? 0 : errno;
+    if (std::fclose(f) != 0 && ok) {
+        ok = false;
+        why = errno;
+    }
+    return ok ? "" : "cannot write '" + path.string() + "': " + std::strerror(why);
+}
+
+// Moves every file of the finished report from its staging folder into `to`. On failure the
+// files already moved are removed again. Returns "" or the error.
+std::string MoveReport(const fs::path &from, const fs::path &to) {
+    std::vector<fs::path> moved;
+    std::error_code ec;
+    for (const fs::directory_entry &e : fs::directory_iterator(from, ec)) {
+        const fs::path target = to / e.path().filename();
+        fs::rename(e.path(), target, ec);
+        if (ec) break;
+        moved.push_back(target);
+    }
+    if (!ec) return "";
+    std::error_code ignored;
+    for (const fs::path &m : moved) fs::remove(m, ignored);
+    return "cannot move the report into '" + to.string() + "': " + ec.message();
+}
+
+// "" if POV-Ray's image is w x h, else what is wrong with it: every check below indexes it so.
+std::string WrongSize(const Image &img, int w, int h) {
+    if (img.width == w && img.height == h && img.channels >= 1) return "";
+    return "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", expected " +
+           std::to_string(w) + "x" + std::to_string(h);
+}
+
+// A folder of our own for temporary files, in $TMPDIR (else /tmp); empty on failure.
+fs::path MakeTemporaryFolder(const fs::path &parent, const std::string &prefix) {
+    std::string pattern = (parent / (prefix + "XXXXXX")).string();
+    if (!mkdtemp(pattern.data())) return {};
+    return pattern;
 }
 
 std::string Fmt(const char *fmt, double v) {
@@ -74,9 +123,9 @@ std::string HtmlEscape(const std::string &s) {
     return o;
 }
 
-void WriteHtmlReport(const fs::path &dir, const std::string &title, const CompareOutcome &out,
-                     const CompareOptions &opt) {
-    std::ofstream h(dir / "report.html");
+std::string HtmlReport(const std::string &title, const CompareOutcome &out,
+                       const CompareOptions &opt) {
+    std::ostringstream h;
     h << "<!doctype html><html><head><meta charset='utf-8'><title>zeroset compare: "
       << HtmlEscape(title) << "</title><style>"
       << "body{font-family:sans-serif;margin:2em;background:#fafafa;color:#222}"
@@ -150,6 +199,7 @@ void WriteHtmlReport(const fs::path &dir, const std::string &title, const Compar
       << HtmlEscape(ReferenceSolverName())
       << "); a pixel whose coverage or depth changes within a thousandth of a pixel is on a "
          "silhouette and counts as within tolerance.</p></body></html>\n";
+    return h.str();
 }
 
 }  // namespace
@@ -159,33 +209,54 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     const int w = opt.width, h = opt.height;
     const CompareThresholds &th = opt.thresholds;
 
-    // Where the files go.
-    fs::path dir;
+    // Where the files go: a folder of our own, removed at the end. With --report it is inside the
+    // report folder and its files are moved there once all are written, so a failure, a full disk
+    // or an interrupt leaves no half-written report.
+    fs::path dir, reportDir;
+    std::error_code ec;
     bool temporary = opt.reportDir.empty();
+    bool createdReportDir = false;
     if (temporary) {
-        char pattern[] = "/tmp/zeroset-compare-XXXXXX";
-        if (!mkdtemp(pattern)) {
-            out.message = "cannot create a temporary folder";
+        const char *tmpdir = std::getenv("TMPDIR");
+        const fs::path parent = tmpdir && *tmpdir ? tmpdir : "/tmp";
+        dir = MakeTemporaryFolder(parent, "zeroset-compare-");
+        if (dir.empty()) {
+            out.message = "cannot create a temporary folder in '" + parent.string() +
+                          "': " + std::strerror(errno);
             return out;
         }
-        dir = pattern;
     } else {
-        dir = opt.reportDir;
-        std::error_code ec;
-        fs::create_directories(dir, ec);
+        reportDir = opt.reportDir;
+        createdReportDir = !fs::exists(reportDir, ec);
+        fs::create_directories(reportDir, ec);
         if (ec) {
-            out.message = "cannot create the report folder '" + dir.string() + "': " + ec.message();
+            out.message =
+                "cannot create the report folder '" + reportDir.string() + "': " + ec.message();
+            return out;
+        }
+        dir = MakeTemporaryFolder(reportDir, ".zeroset-tmp-report-");
+        if (dir.empty()) {
+            out.message = "cannot write in the report folder '" + reportDir.string() +
+                          "': " + std::strerror(errno);
+            if (createdReportDir) fs::remove(reportDir, ec);
             return out;
         }
     }
     struct Cleanup {
-        fs::path d;
-        bool on;
+        fs::path d, created;  // created: the report folder, if made here and still empty
         ~Cleanup() {
             std::error_code ec;
-            if (on) fs::remove_all(d, ec);
+            fs::remove_all(d, ec);
+            if (!created.empty()) fs::remove(created, ec);  // only if empty
         }
-    } cleanup{dir, temporary};
+    } cleanup{dir, createdReportDir ? reportDir : fs::path()};
+    // A file named in a message as the user asked for it, not by the staging folder's name.
+    auto shown = [&](std::string message) {
+        if (temporary) return message;
+        for (size_t at; (at = message.find(dir.string())) != std::string::npos;)
+            message.replace(at, dir.string().size(), reportDir.string());
+        return message;
+    };
 
     // Native render, with geometry.
     const std::string solver = opt.solver.empty() ? scene.settings.solver : opt.solver;
@@ -241,7 +312,10 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
             return out;
         }
         fs::path povFile = dir / (std::string("scene.") + m.name + ".pov");
-        std::ofstream(povFile) << pov;
+        if (std::string err = WriteTextFile(povFile, pov); !err.empty()) {
+            out.message = shown(err);
+            return out;
+        }
         fs::path png = dir / (std::string("povray.") + m.name + ".raw.png");
         PovRunOptions po;
         po.linear16 = true;
@@ -262,6 +336,10 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
         std::string err;
         if (!ReadImage(png.string(), &m.image, &err)) {
             out.message = "cannot read POV-Ray's image: " + err;
+            return out;
+        }
+        if (std::string bad = WrongSize(m.image, w, h); !bad.empty()) {
+            out.message = "POV-Ray's " + std::string(m.name) + " image " + bad;
             return out;
         }
     }
@@ -291,6 +369,10 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
             out.message = "cannot read POV-Ray's image of the original: " + err;
             return out;
         }
+        if (std::string bad = WrongSize(img, w, h); !bad.empty()) {
+            out.message = "POV-Ray's image of the original " + bad;
+            return out;
+        }
         povOriginal = TakeChannels(img, 3);
     }
     out.approximations = opt.approximations;
@@ -310,7 +392,8 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     Image natMask = nat.mask;
     Image povMaskBinary(w, h, 1);
     std::vector<char> bothCover(pixels, 0);
-    for (int y = 0; y < h; ++y)
+    for (int y = 0; y < h; ++y) {
+        ThrowIfInterrupted("arbitrating the coverage");
         for (int x = 0; x < w; ++x) {
             int i = y * w + x;
             bool n = nat.mask.pixels[i] > 0.5f, p = povMask.pixels[i] > 0.5f;
@@ -323,6 +406,7 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
             else if (v.hit == n) ++mask.arbitration.povrayWrong;
             else ++mask.arbitration.zerosetWrong;
         }
+    }
     mask.stats = CompareImages(natMask, povMaskBinary, 0.5f, 0.5f);
     mask.worst = double(mask.pixelsOver) / pixels;
     mask.pass = mask.worst <= th.maskFraction && mask.arbitration.zerosetWrong == 0;
@@ -337,6 +421,7 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     Image povDepthMasked(w, h, 1), povNormalMasked(w, h, 3);
     int depthOutOfRange = 0;
     for (int i = 0; i < pixels; ++i) {
+        if (i % w == 0) ThrowIfInterrupted("arbitrating the depth and normal images");
         if (nat.mask.pixels[i] > 0.5f || povMaskBinary.pixels[i] > 0) {
             povDepthMasked.pixels[i] = povMaskBinary.pixels[i] > 0 ? povDepth.pixels[i] : 0;
             for (int c = 0; c < 3; ++c)
@@ -406,7 +491,8 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
         // test, `b` POV-Ray's. Pixels where the reference shows POV-Ray wrong are left out of
         // the pass test, as in the depth and normal checks.
         double errorSum = 0;  // mean channel error over the pixels not shown POV-Ray's fault
-        for (int y = 0; y < h; ++y)
+        for (int y = 0; y < h; ++y) {
+            ThrowIfInterrupted("arbitrating the beauty image");
             for (int x = 0; x < w; ++x) {
                 const float *pa = a.At(x, y), *pb = b.At(x, y);
                 float d = std::max({std::abs(pa[0] - pb[0]), std::abs(pa[1] - pb[1]),
@@ -433,6 +519,7 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
                 if (en > th.beautyPixel && ep <= th.beautyPixel) ++c.arbitration.zerosetWrong;
                 else ++c.arbitration.withinTolerance;
             }
+        }
         const int counted = pixels - c.arbitration.povrayWrong;
         const double mean = counted > 0 ? errorSum / counted : 0;
         c.pass = !c.stats.error && mean <= th.beautyMean &&
@@ -471,29 +558,42 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     out.exitCode = pass ? 0 : 1;
 
     if (!temporary) {
-        WriteReportImage(dir / "zeroset.beauty.png", nat.beauty, true);
-        WriteReportImage(dir / "povray.beauty.png", povBeautyRef, true);
+        std::string err;
+        WriteReportImage(dir / "zeroset.beauty.png", nat.beauty, true, &err);
+        WriteReportImage(dir / "povray.beauty.png", povBeautyRef, true, &err);
         if (fromOriginal) {
-            WriteReportImage(dir / "zeroset.roundtrip.png", povBeauty, true);
-            WriteReportImage(dir / "povray.roundtrip.png", povOriginal, true);
+            WriteReportImage(dir / "zeroset.roundtrip.png", povBeauty, true, &err);
+            WriteReportImage(dir / "povray.roundtrip.png", povOriginal, true, &err);
             WriteReportImage(dir / "diff.roundtrip.png",
-                             DifferenceHeatMap(povB, povExportB, float(th.beautyPixel)), false);
+                             DifferenceHeatMap(povB, povExportB, float(th.beautyPixel)), false,
+                             &err);
         }
-        WriteReportImage(dir / "diff.beauty.png", DifferenceHeatMap(natB, povB, float(th.beautyPixel)), false);
-        WriteReportImage(dir / "zeroset.mask.png", natMask, false);
-        WriteReportImage(dir / "povray.mask.png", povMaskBinary, false);
-        WriteReportImage(dir / "diff.mask.png", DifferenceHeatMap(natMask, povMaskBinary, 1), false);
-        WriteReportImage(dir / "zeroset.depth.png", natDepthEnc, false);
-        WriteReportImage(dir / "povray.depth.png", povDepthMasked, false);
+        WriteReportImage(dir / "diff.beauty.png",
+                         DifferenceHeatMap(natB, povB, float(th.beautyPixel)), false, &err);
+        WriteReportImage(dir / "zeroset.mask.png", natMask, false, &err);
+        WriteReportImage(dir / "povray.mask.png", povMaskBinary, false, &err);
+        WriteReportImage(dir / "diff.mask.png", DifferenceHeatMap(natMask, povMaskBinary, 1), false,
+                         &err);
+        WriteReportImage(dir / "zeroset.depth.png", natDepthEnc, false, &err);
+        WriteReportImage(dir / "povray.depth.png", povDepthMasked, false, &err);
         WriteReportImage(dir / "diff.depth.png",
-                         DifferenceHeatMap(natDepthEnc, povDepthMasked, float(th.depthRelative)), false);
-        WriteReportImage(dir / "zeroset.normal.png", natNormalEnc, false);
-        WriteReportImage(dir / "povray.normal.png", povNormalMasked, false);
+                         DifferenceHeatMap(natDepthEnc, povDepthMasked, float(th.depthRelative)),
+                         false, &err);
+        WriteReportImage(dir / "zeroset.normal.png", natNormalEnc, false, &err);
+        WriteReportImage(dir / "povray.normal.png", povNormalMasked, false, &err);
         WriteReportImage(dir / "diff.normal.png",
                          DifferenceHeatMap(natNormalEnc, povNormalMasked,
-                                           float(Radians(th.normalDegrees) / kPi)), false);
-        WriteHtmlReport(dir, scene.path, out, opt);
-        out.reportPath = (dir / "report.html").string();
+                                           float(Radians(th.normalDegrees) / kPi)), false, &err);
+        if (err.empty()) err = WriteTextFile(dir / "report.html", HtmlReport(scene.path, out, opt));
+        ThrowIfInterrupted("writing the report");
+        if (err.empty()) err = MoveReport(dir, reportDir);
+        if (!err.empty()) {
+            out.exitCode = 2;
+            out.message = "the report was not written: " + shown(err);
+            return out;
+        }
+        out.reportPath = (reportDir / "report.html").string();
+        cleanup.created.clear();
     }
     return out;
 }

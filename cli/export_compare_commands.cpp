@@ -1,11 +1,14 @@
 // zeroset export SCENE -o OUT.pov [--mode beauty|mask|depth|normal] [--approximate]
 // zeroset compare SCENE [--width W --height H --report DIR --threads N --solver S ...]
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "cli/commands.h"
 #include "cli/compare.h"
+#include "core/render/interrupt.h"
 #include "exporters/pov/pov_exporter.h"
 #include "importers/scene_file.h"
 
@@ -30,14 +33,20 @@ int WriteTextOutput(const std::string &output, const std::string &text, const st
     // Write beside the target and rename, so a failure leaves no partial file.
     std::filesystem::path tmp = target.parent_path() / (".zeroset-tmp-" + target.filename().string());
     {
+        errno = 0;
         std::ofstream f(tmp);
         f << text;
+        f.close();  // the last bytes are written here: a full disk may show only now
         if (!f) {
+            const int why = errno;
             std::filesystem::remove(tmp, ec);
-            std::fprintf(stderr, "zeroset: error: cannot write '%s'\n", output.c_str());
+            std::fprintf(stderr, "zeroset: error: cannot write '%s': %s\n", output.c_str(),
+                         why ? std::strerror(why) : "write failed");
             return 1;
         }
     }
+    if (InterruptSignal()) std::filesystem::remove(tmp, ec);
+    ThrowIfInterrupted("writing '" + output + "'");
     std::filesystem::rename(tmp, target, ec);
     if (ec) {
         std::filesystem::remove(tmp, ec);

@@ -2,6 +2,7 @@ target_sources(zeroset_core PRIVATE
     aggregate.cpp
     aov.cpp
     camera.cpp
+    interrupt.cpp
     render.cpp
 )
 target_sources(zeroset_image PRIVATE blender_exr.cpp image_io.cpp image_png.cpp image_exr.cpp

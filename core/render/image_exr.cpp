@@ -8,7 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "core/render/image_png.h"  // TemporaryImagePath
+#include "core/render/image_png.h"  // TemporaryImagePath, CommitTemporaryImage
 
 namespace zs {
 
@@ -119,12 +119,7 @@ std::string WriteAtomically(const std::string &path, int width, int height,
         return opened ? "writing '" + path + "' failed: " + err
                       : "cannot open '" + path + "' for writing: " + err;
     }
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return "cannot rename the finished image to '" + path + "': " + ec.message();
-    }
-    return "";
+    return CommitTemporaryImage(tmp, path);
 }
 
 template <typename T>

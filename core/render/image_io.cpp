@@ -15,6 +15,7 @@
 #include "core/render/image_exr.h"
 #include "core/render/image_module.h"
 #include "core/render/image_png.h"
+#include "core/render/interrupt.h"
 
 #ifndef ZEROSET_IMAGE_MODULE_RELDIR
 #define ZEROSET_IMAGE_MODULE_RELDIR "../lib/zeroset"
@@ -108,7 +109,16 @@ std::string WriteImage(const std::string &path, const Image &image, const ImageW
         return "'" + path + "': JPEG has no alpha channel (use .png, .tif or .exr)";
     if (ext == ".png") return WritePng(path, image, opts);
     if (isFloat && image.channels <= 4) return WriteExr(path, image);
-    return ImageModule().writeImage(path, image, opts);
+    // The module renames its own temporary file (it cannot see the interrupt flag): an interrupt
+    // that came while it wrote removes the finished file, as CommitTemporaryImage would have.
+    ThrowIfInterrupted("writing '" + path + "'");
+    std::string err = ImageModule().writeImage(path, image, opts);
+    if (InterruptSignal() && err.empty()) {
+        std::error_code ec;
+        fs::remove(path, ec);
+        ThrowIfInterrupted("writing '" + path + "'");
+    }
+    return err;
 }
 
 std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChannel> &channels) {

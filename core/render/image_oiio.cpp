@@ -7,8 +7,10 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 // Its own namespace, so these definitions hide the program's forwarders of the same names.
@@ -42,9 +44,13 @@ std::string WriteAtomically(const std::string &path, const OIIO::ImageSpec &spec
         fs::remove(tmp, ec);
         return "cannot open '" + path + "' for writing: " + err;
     }
+    errno = 0;
     bool ok = out->write_image(OIIO::TypeDesc::FLOAT, data.data());
     std::string err = ok ? "" : out->geterror();
     ok = out->close() && ok;
+    // OIIO's writers say "write error" at best; errno says why (a full disk, EFBIG).
+    if (const int why = errno; !ok && why != 0)
+        err = err.empty() ? std::strerror(why) : err + " (" + std::strerror(why) + ")";
     if (!ok) {
         std::error_code ec;
         fs::remove(tmp, ec);

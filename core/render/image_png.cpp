@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/render/interrupt.h"
+
 namespace zs {
 
 namespace {
@@ -34,7 +36,13 @@ struct PngErrorState {
 
 void OnPngError(png_structp png, png_const_charp msg) {
     auto *state = static_cast<PngErrorState *>(png_get_error_ptr(png));
-    std::snprintf(state->message, sizeof state->message, "%s", msg ? msg : "libpng error");
+    // libpng's own write callback says only "Write Error"; errno says why (a full disk, EFBIG).
+    const int why = errno;
+    if (why != 0)
+        std::snprintf(state->message, sizeof state->message, "%s (%s)", msg ? msg : "libpng error",
+                      std::strerror(why));
+    else
+        std::snprintf(state->message, sizeof state->message, "%s", msg ? msg : "libpng error");
     std::longjmp(state->jump, 1);
 }
 
@@ -84,6 +92,21 @@ std::string TemporaryImagePath(const std::string &path) {
         .string();
 }
 
+std::string CommitTemporaryImage(const std::string &tmp, const std::string &path) {
+    std::error_code ec;
+    if (int s = InterruptSignal()) {
+        fs::remove(tmp, ec);
+        throw Interrupted(s, "interrupted by " + SignalName(s) + " while writing '" + path + "'");
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        const std::string why = ec.message();
+        fs::remove(tmp, ec);
+        return "cannot rename the finished image to '" + path + "': " + why;
+    }
+    return "";
+}
+
 std::string WritePng(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
     const int c = image.channels;
     if (c < 1 || c > 4) return "writing '" + path + "' failed: PNG holds 1 to 4 channels, not " +
@@ -120,6 +143,7 @@ std::string WritePng(const std::string &path, const Image &image, const ImageWri
     std::FILE *file = std::fopen(tmp.c_str(), "wb");
     if (!file) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
     PngErrorState state{};
+    errno = 0;
     bool ok = EncodePng(file, image.width, image.height, c, wide ? 16 : 8, opts.srgb, bytes.data(),
                         &state);
     std::string err = ok ? "" : state.message;
@@ -137,12 +161,7 @@ std::string WritePng(const std::string &path, const Image &image, const ImageWri
         fs::remove(tmp, ec);
         return "writing '" + path + "' failed: " + err;
     }
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return "cannot rename the finished image to '" + path + "': " + ec.message();
-    }
-    return "";
+    return CommitTemporaryImage(tmp, path);
 }
 
 }  // namespace zs

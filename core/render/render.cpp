@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/render/interrupt.h"
 #include "core/shapes/csg.h"
 
 namespace zs {
@@ -227,7 +228,8 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
         Stats &stats = ThreadStats();
         Stats before = stats;  // this thread may have rendered before; report only this render
         TraceContext ctx{stats, std::max(1, opt.maxDepth)};
-        for (int tile; (tile = nextTile.fetch_add(1)) < tileCount;) {
+        // An interrupt (SIGINT, SIGTERM) stops the workers between tiles; the caller unwinds.
+        for (int tile; !InterruptSignal() && (tile = nextTile.fetch_add(1)) < tileCount;) {
             // (x, y): the pixel in the output image; (px, py): the same pixel in the full image.
             int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
             for (int y = y0; y < std::min(y0 + kTileSize, h); ++y)
@@ -286,6 +288,7 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
         for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
         for (auto &t : pool) t.join();
     }
+    ThrowIfInterrupted("rendering");
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

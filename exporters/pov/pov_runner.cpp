@@ -12,11 +12,15 @@
 #include <cctype>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <sstream>
+
+#include "core/render/interrupt.h"
 
 extern char **environ;
 
@@ -32,14 +36,21 @@ std::string Fmt(double v) {
     return buf;
 }
 
-// Reads both pipes to their ends without letting either fill up and block povray.
-void Drain(int outFd, int errFd, std::string *out, std::string *err) {
+// Reads both pipes to their ends without letting either fill up and block povray. Returns false,
+// the pipes closed, as soon as an interrupt is requested: polled every 50 ms, since the signal may
+// be delivered to another thread and never interrupt this poll.
+bool Drain(int outFd, int errFd, std::string *out, std::string *err) {
     pollfd fds[2] = {{outFd, POLLIN, 0}, {errFd, POLLIN, 0}};
     std::string *dst[2] = {out, err};
     int open = 2;
     char buf[65536];
     while (open > 0) {
-        if (poll(fds, 2, -1) < 0) {
+        if (InterruptSignal()) {
+            for (pollfd &f : fds)
+                if (f.fd >= 0) close(f.fd);
+            return false;
+        }
+        if (poll(fds, 2, 50) < 0) {
             if (errno == EINTR) continue;
             break;
         }
@@ -55,6 +66,82 @@ void Drain(int outFd, int errFd, std::string *out, std::string *err) {
             }
         }
     }
+    for (pollfd &f : fds)
+        if (f.fd >= 0) close(f.fd);
+    return true;
+}
+
+int Reap(pid_t pid) {
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return status;
+}
+
+// After an interrupt: povray gets the same signal (it stops its render threads and exits), and
+// SIGKILL if it is still running a second later; either way it is reaped.
+void StopChild(pid_t pid, int signal) {
+    kill(pid, signal);
+    for (int i = 0; i < 100; ++i) {
+        int status = 0;
+        const pid_t r = waitpid(pid, &status, WNOHANG);
+        if (r == pid || (r < 0 && errno != EINTR)) return;
+        usleep(10000);
+    }
+    kill(pid, SIGKILL);
+    Reap(pid);
+}
+
+// POV-Ray's most useful line: the parser's "Parse Error: ...", "... error", or an uncaught
+// exception's "what(): ..."; "" if there is none.
+std::string ErrorLine(const std::string &output) {
+    std::istringstream in(output);
+    for (std::string l; std::getline(in, l);) {
+        if (l.find("Error") == std::string::npos && l.find("error") == std::string::npos &&
+            l.find("what():") == std::string::npos)
+            continue;
+        const size_t start = l.find_first_not_of(" \t");
+        const size_t end = l.find_last_not_of(" \t\r");
+        return start == std::string::npos ? "" : l.substr(start, end - start + 1);
+    }
+    return "";
+}
+
+// Why `path` is not a whole PNG, or "": it must start with the PNG signature and end with the
+// IEND chunk. POV-Ray can exit 0 having written a cut-off file (a full disk).
+std::string PngProblem(const fs::path &path) {
+    static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    std::ifstream f(path, std::ios::binary);
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    char head[8] = {}, tail[12] = {};
+    if (!f || ec) return "its image cannot be read back";
+    if (size < sizeof head + sizeof tail)
+        return "its image is truncated (" + std::to_string(size) + " bytes)";
+    f.read(head, sizeof head);
+    f.seekg(-std::streamoff(sizeof tail), std::ios::end);
+    f.read(tail, sizeof tail);
+    if (!f) return "its image cannot be read back";
+    if (std::memcmp(head, kSignature, sizeof head) != 0) return "its image is not a PNG file";
+    if (std::memcmp(tail + 4, "IEND", 4) != 0)
+        return "its image is truncated (" + std::to_string(size) + " bytes, no PNG end chunk)";
+    return "";
+}
+
+// Moves the finished image to `out` whole: a rename, or across file systems a copy to a
+// temporary name beside `out` renamed when complete. Returns "" or the error.
+std::string MoveImage(const fs::path &from, const fs::path &out) {
+    std::error_code ec;
+    fs::rename(from, out, ec);
+    if (!ec) return "";
+    const fs::path part = out.parent_path() / (".zeroset-tmp-" + out.filename().string());
+    ec.clear();
+    fs::copy_file(from, part, fs::copy_options::overwrite_existing, ec);
+    if (!ec) fs::rename(part, out, ec);
+    if (!ec) return "";
+    std::error_code ignored;
+    fs::remove(part, ignored);
+    return "cannot move the image to " + out.string() + ": " + ec.message();
 }
 
 // "0 hours  0 minutes  1 seconds (1.234 seconds)" -> 1.234
@@ -171,13 +258,16 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
             return result;
         }
     }
+    // Whatever happens: the scene's copy, and the render state POV-Ray keeps beside its image
+    // for +C (left behind when it fails, as on a full disk).
     struct Cleanup {
-        fs::path copy;
+        fs::path copy, state;
         ~Cleanup() {
             std::error_code e;
             if (!copy.empty()) fs::remove(copy, e);
+            fs::remove(state, e);
         }
-    } cleanup{input == pov ? fs::path() : input};
+    } cleanup{input == pov ? fs::path() : input, dir / (tag + ".pov-state")};
 
     std::vector<std::string> &args = result.args;
     args = {options.executable,
@@ -226,8 +316,10 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
 
     const auto t0 = std::chrono::steady_clock::now();
     pid_t pid = -1;
-    const int rc =
-        posix_spawnp(&pid, options.executable.c_str(), &actions, nullptr, argv.data(), environ);
+    // povray starts in `dir`: a relative path to it ("./povray") means from here, not from there.
+    std::string exe = options.executable;
+    if (exe.find('/') != std::string::npos) exe = fs::absolute(exe, ec).string();
+    const int rc = posix_spawnp(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     close(outPipe[1]);
     close(errPipe[1]);
@@ -237,16 +329,22 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
         if (rc == ENOENT || rc == EACCES) {
             result.status = PovRunResult::Status::NotFound;
             result.message = "cannot run '" + options.executable + "' (" + std::strerror(rc) +
-                             "): POV-Ray 3.7 is needed; install it with `apt-get install povray`";
+                             "): POV-Ray 3.7 is needed; install it with `apt-get install povray` or give its path "
+                             "with --povray";
         } else {
             result.message = "cannot start '" + options.executable + "': " + std::strerror(rc);
         }
         return result;
     }
     std::string so, se;
-    Drain(outPipe[0], errPipe[0], &so, &se);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    const bool drained = Drain(outPipe[0], errPipe[0], &so, &se);
+    if (!drained) StopChild(pid, InterruptSignal());
+    const int status = drained ? Reap(pid) : 0;
+    // Interrupted (here, or povray and zeroset both by a terminal's Ctrl-C): nothing is kept.
+    if (int s = InterruptSignal()) {
+        fs::remove(tmp, ec);
+        throw Interrupted(s, "interrupted by " + SignalName(s) + " while POV-Ray rendered " +
+                                 pov.filename().string());
     }
     result.wallSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -255,30 +353,24 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
 
     if (WIFEXITED(status)) result.exitCode = WEXITSTATUS(status);
     if (!WIFEXITED(status)) {
-        result.message = "povray was killed by signal " + std::to_string(WTERMSIG(status));
+        const int sig = WTERMSIG(status);
+        // On a full disk POV-Ray 3.7 aborts: "terminate called ... what(): Cannot access data".
+        const std::string why = ErrorLine(result.output);
+        result.message = "povray was killed by signal " + std::to_string(sig) + " (" +
+                         strsignal(sig) + ") before it finished the image" +
+                         (why.empty() ? "" : ": " + why);
     } else if (result.exitCode != 0) {
-        // The parser's complaint is the most useful line: "Parse Error: ..." or "... error".
-        std::string why;
-        std::istringstream in(result.output);
-        for (std::string l; std::getline(in, l);)
-            if (l.find("Error") != std::string::npos || l.find("error") != std::string::npos) {
-                why = l;
-                break;
-            }
+        const std::string why = ErrorLine(result.output);
         result.message = "povray failed with exit code " + std::to_string(result.exitCode) +
                          (why.empty() ? "" : ": " + why);
     } else if (!fs::is_regular_file(tmp)) {
-        result.message = "povray exited 0 but wrote no image";
+        result.message = "povray exited 0 but wrote no image (is the disk full?)";
+    } else if (std::string problem = PngProblem(tmp); !problem.empty()) {
+        result.message = "povray exited 0 but " + problem + " (is the disk full?)";
+    } else if (std::string err = MoveImage(tmp, out); !err.empty()) {
+        result.message = err;
     } else {
-        fs::rename(tmp, out, ec);
-        if (ec) {  // another file system: copy, then remove
-            ec.clear();
-            fs::copy_file(tmp, out, fs::copy_options::overwrite_existing, ec);
-        }
-        if (ec)
-            result.message = "cannot move the image to " + out.string() + ": " + ec.message();
-        else
-            result.status = PovRunResult::Status::Ok;
+        result.status = PovRunResult::Status::Ok;
     }
     fs::remove(tmp, ec);
     return result;

@@ -52,8 +52,10 @@ struct PovRunResult {
 
 // Renders povFile to outPng at width x height. povray runs in povFile's directory (its default
 // I/O restrictions allow only that directory and /tmp), writes to a temporary name there and the
-// result is renamed to outPng when complete, so a failure leaves no partial image. No shell is
-// involved: arguments are passed to posix_spawn as they are.
+// result is renamed to outPng when complete, so a failure leaves no partial image; an image povray
+// leaves cut off (exit 0 on a full disk) is a failure too. No shell is involved: arguments are
+// passed to posix_spawn as they are. After SIGINT/SIGTERM (core/render/interrupt.h) povray gets the
+// same signal (SIGKILL a second later), its files are removed and Interrupted is thrown.
 PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, int width, int height,
                        const PovRunOptions &options);
 
