@@ -8,11 +8,17 @@
 
 namespace {
 
-// Only records the signal: the work polls it and unwinds, removing its temporary files.
-void OnInterrupt(int signal) { zs::RequestInterrupt(signal); }
+// Only records the signal: the work polls it and unwinds, removing its temporary files. A second
+// one stops the process at once, as without the handler (signal and raise are async-signal-safe).
+void OnInterrupt(int signal) {
+    if (zs::RequestInterrupt(signal)) return;
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+}
 
-// SIGINT and SIGTERM stop the command cleanly; a second one while it unwinds is ignored (the
-// unwinding is short). No SA_RESTART, so a blocking wait returns EINTR and can look at the flag.
+// SIGINT and SIGTERM stop the commands whose long work polls for them (render, compare, bench)
+// cleanly. No SA_RESTART, so a blocking wait returns EINTR and can look at the flag. The other
+// commands keep the default: stopped at once (their outputs are renamed into place when whole).
 void InstallInterruptHandlers() {
     struct sigaction sa {};
     sa.sa_handler = OnInterrupt;
@@ -52,7 +58,8 @@ int main(int argc, char **argv) {
     } catch (const CLI::ParseError &e) {
         return app.exit(e);
     }
-    InstallInterruptHandlers();
+    for (const char *polling : {"render", "compare", "bench"})
+        if (app.got_subcommand(polling)) InstallInterruptHandlers();
     try {
         const int rc = run();
         if (int late = LateInterrupt()) return late;

@@ -13,9 +13,9 @@ static_assert(std::atomic<int>::is_always_lock_free,
 
 }  // namespace
 
-void RequestInterrupt(int signal) noexcept {
+bool RequestInterrupt(int signal) noexcept {
     int none = 0;
-    requested.compare_exchange_strong(none, signal, std::memory_order_relaxed);
+    return requested.compare_exchange_strong(none, signal, std::memory_order_relaxed);
 }
 
 int InterruptSignal() noexcept { return requested.load(std::memory_order_relaxed); }

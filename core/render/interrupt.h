@@ -19,8 +19,9 @@ class Interrupted : public std::runtime_error {
     int signal_;
 };
 
-// Records `signal` (the first one wins). Async-signal-safe: a lock-free atomic store only.
-void RequestInterrupt(int signal) noexcept;
+// Records `signal`; true if it is the first one (which is kept). Async-signal-safe: a lock-free
+// atomic only.
+bool RequestInterrupt(int signal) noexcept;
 // The signal recorded, or 0 if none.
 int InterruptSignal() noexcept;
 // "SIGINT", "SIGTERM", else "signal N".

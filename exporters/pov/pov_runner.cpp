@@ -100,9 +100,14 @@ std::string ErrorLine(const std::string &output) {
         if (l.find("Error") == std::string::npos && l.find("error") == std::string::npos &&
             l.find("what():") == std::string::npos)
             continue;
-        const size_t start = l.find_first_not_of(" \t");
-        const size_t end = l.find_last_not_of(" \t\r");
-        return start == std::string::npos ? "" : l.substr(start, end - start + 1);
+        // Trimmed, runs of blanks made one ("what():  Cannot access data in file.").
+        std::string line;
+        for (char c : l) {
+            if (c == '\t' || c == '\r') c = ' ';
+            if (c != ' ' || (!line.empty() && line.back() != ' ')) line += c;
+        }
+        while (!line.empty() && line.back() == ' ') line.pop_back();
+        return line;
     }
     return "";
 }

@@ -404,10 +404,18 @@ void ExpectRenderFailsCleanly(const fs::path &disk, const fs::path &logDir,
 
 bool Root() { return geteuid() == 0; }
 
+// A fresh folder for a SmallDisk at <folder>/disk, after unmounting one that a killed earlier run
+// left mounted (which would make the folder impossible to remove).
+fs::path DiskTestDir(const std::string &name) {
+    const fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/cli-chaos" / name;
+    umount2((d / "disk").c_str(), MNT_DETACH);
+    return TempDir(name);
+}
+
 TEST(ChaosDisk, RenderOnAFullTmpfs) {
     if (!Root()) GTEST_SKIP() << "mounting a tmpfs needs root; RenderOverTheFileSizeLimit covers "
                                  "the same writes";
-    const fs::path d = TempDir("full-render");
+    const fs::path d = DiskTestDir("full-render");
     SmallDisk disk(d / "disk", 4096);
     ASSERT_EQ(disk.Error(), "") << "running as root, but cannot make a full disk";
     ExpectRenderFailsCleanly(d / "disk", d, 0, "No space left on device");
@@ -425,7 +433,7 @@ TEST(ChaosDisk, RenderOverTheFileSizeLimit) {
 TEST(ChaosDisk, CompareOnAFullTmpfs) {
     if (!Root()) GTEST_SKIP() << "mounting a tmpfs needs root; CompareReportOverTheFileSizeLimit "
                                  "covers zeroset's own report writes";
-    const fs::path d = TempDir("full-compare");
+    const fs::path d = DiskTestDir("full-compare");
     WriteFile(d / "s.yaml", kSphere);
     Exit made = RunZeroset({"render", (d / "s.yaml").string(), "-o", (d / "pov.png").string(),
                             "--width", "80", "--height", "60", "-q"},
