@@ -16,7 +16,14 @@ namespace zs::cli {
 
 int WriteTextOutput(const std::string &output, const std::string &text, const std::string &input) {
     if (output.empty() || output == "-") {
-        std::fwrite(text.data(), 1, text.size(), stdout);
+        errno = 0;
+        // A full disk behind `> file` shows at the write or the flush.
+        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
+            std::fflush(stdout) != 0) {
+            std::fprintf(stderr, "zeroset: error: cannot write to standard output: %s\n",
+                         errno ? std::strerror(errno) : "write failed");
+            return 1;
+        }
         return 0;
     }
     std::error_code ec;

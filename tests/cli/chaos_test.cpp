@@ -3,9 +3,8 @@
 // message, a non-zero exit status and leave no partial output. The built `zeroset` runs as a child
 // process (fork + exec, no shell), so that signals and resource limits reach it as from a shell.
 // POV-Ray is played by small shell scripts, so these tests do not need it installed.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -191,8 +190,9 @@ CompareRun Compare(const std::string &name, const std::string &povray, bool repo
     WriteFile(r.dir / "s.yaml", kSphere);
     fs::create_directories(r.dir / "tmp");
     env["TMPDIR"] = (r.dir / "tmp").string();
-    std::vector<std::string> args = {"compare", (r.dir / "s.yaml").string(), "--width", "16",
-                                     "--height", "12", "--povray", povray};
+    std::vector<std::string> args = {
+        "compare", (r.dir / "s.yaml").string(), "--width", "16", "--height", "12", "--povray",
+        povray};
     if (report) {
         args.push_back("--report");
         args.push_back((r.dir / "report").string());
@@ -226,8 +226,10 @@ TEST(ChaosPovray, MissingExecutableGivenByPath) {
 TEST(ChaosPovray, KilledMidRender) {
     const fs::path dir = TempDir("killed-bin");
     CompareRun r = Compare("killed",
-                           FakePovray(dir, "printf '\\211PNG\\r\\n\\032\\npartial' > \"$out\"\n"
-                                           "kill -9 $$").string(),
+                           FakePovray(dir,
+                                      "printf '\\211PNG\\r\\n\\032\\npartial' > \"$out\"\n"
+                                      "kill -9 $$")
+                               .string(),
                            true);
     ExpectCleanFailure(r, "povray was killed by signal 9");
 }
@@ -236,15 +238,20 @@ TEST(ChaosPovray, ExitZeroWithTruncatedPng) {
     const fs::path dir = TempDir("truncated-bin");
     // The signature and the start of an IHDR chunk, as a full disk would leave it.
     CompareRun r = Compare("truncated",
-                           FakePovray(dir, "printf '\\211PNG\\r\\n\\032\\n\\0\\0\\0\\rIHDR' > "
-                                           "\"$out\"\nexit 0").string(),
+                           FakePovray(dir,
+                                      "printf '\\211PNG\\r\\n\\032\\n\\0\\0\\0\\rIHDR' > "
+                                      "\"$out\"\nexit 0")
+                               .string(),
                            true);
     ExpectCleanFailure(r, "povray exited 0 but its image is truncated");
 }
 
 TEST(ChaosPovray, ExitZeroWithNoImage) {
     const fs::path dir = TempDir("no-image-bin");
-    CompareRun r = Compare("no-image", FakePovray(dir, "exit 0").string(), true);
+    // Given relative to here (povray runs in another folder): found all the same.
+    const fs::path povray = fs::relative(FakePovray(dir, "exit 0"));
+    ASSERT_TRUE(povray.is_relative()) << povray;
+    CompareRun r = Compare("no-image", povray.string(), true);
     ExpectCleanFailure(r, "povray exited 0 but wrote no image");
 }
 
@@ -258,7 +265,8 @@ TEST(ChaosPovray, ImageOfTheWrongSize) {
     CompareRun r = Compare("wrong-size", FakePovray(dir, "exec cp \"$ZS_PNG\" \"$out\"").string(),
                            true, {{"ZS_PNG", (dir / "small.png").string()}});
     EXPECT_EQ(r.exit.code, 2) << r.exit.log;
-    EXPECT_TRUE(Contains(r.exit.log, "POV-Ray's beauty image is 8x6, expected 16x12")) << r.exit.log;
+    EXPECT_TRUE(Contains(r.exit.log, "POV-Ray's beauty image is 8x6, expected 16x12"))
+        << r.exit.log;
     EXPECT_FALSE(fs::exists(r.dir / "report")) << Join(Contents(r.dir / "report"));
     EXPECT_TRUE(Contents(r.dir / "tmp").empty()) << Join(Contents(r.dir / "tmp"));
 }
@@ -269,14 +277,16 @@ TEST(ChaosPovray, InterruptedWhilePovrayRenders) {
     const fs::path started = dir / "started";
     // Writes part of an image, says its pid (exec keeps it), and waits to be stopped.
     const fs::path povray = FakePovray(
-        dir, "printf '\\211PNG\\r\\n\\032\\npartial' > \"$out\"\necho $$ > \"$ZS_STARTED.tmp\"\n"
-             "mv \"$ZS_STARTED.tmp\" \"$ZS_STARTED\"\nexec sleep 30");
+        dir,
+        "printf '\\211PNG\\r\\n\\032\\npartial' > \"$out\"\necho $$ > \"$ZS_STARTED.tmp\"\n"
+        "mv \"$ZS_STARTED.tmp\" \"$ZS_STARTED\"\nexec sleep 30");
     const fs::path run = TempDir("interrupt-pov");
     WriteFile(run / "s.yaml", kSphere);
     fs::create_directories(run / "tmp");
-    Zeroset z({"compare", (run / "s.yaml").string(), "--width", "16", "--height", "12",
-               "--povray", povray.string(), "--report", (run / "report").string()},
-              run / "log.txt", {{"TMPDIR", (run / "tmp").string()}, {"ZS_STARTED", started.string()}});
+    Zeroset z({"compare", (run / "s.yaml").string(), "--width", "16", "--height", "12", "--povray",
+               povray.string(), "--report", (run / "report").string()},
+              run / "log.txt",
+              {{"TMPDIR", (run / "tmp").string()}, {"ZS_STARTED", started.string()}});
     ASSERT_TRUE(z.WaitForLog([&](const std::string &) { return fs::exists(started); })) << z.Log();
     const pid_t povrayPid = std::stoi(ReadFile(started));
     ASSERT_EQ(kill(z.Pid(), SIGINT), 0);
@@ -289,13 +299,30 @@ TEST(ChaosPovray, InterruptedWhilePovrayRenders) {
     EXPECT_NE(kill(povrayPid, 0), 0) << "povray (pid " << povrayPid << ") still runs";
 }
 
+// `export` to standard output redirected to a full disk (/dev/full): an error, not a silent loss.
+TEST(ChaosDisk, ExportToAFullStandardOutput) {
+    if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
+    const fs::path d = TempDir("full-stdout");
+    WriteFile(d / "s.yaml", kSphere);
+    const std::string cmd = ZerosetExe() + " export '" + (d / "s.yaml").string() +
+                            "' > /dev/full 2> '" + (d / "log.txt").string() + "'";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << status;
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    const std::string log = ReadFile(d / "log.txt");
+    EXPECT_TRUE(Contains(log,
+                         "zeroset: error: cannot write to standard output: No space left on "
+                         "device"))
+        << log;
+}
+
 // ---- SIGINT and SIGTERM during a render ------------------------------------------------------
 
 // A render of the built-in showcase that takes seconds on one thread: interrupted after its
 // first tile, long before it could finish.
 std::vector<std::string> SlowRender(const fs::path &out) {
-    return {"render", "-o", out.string(), "--width", "1280", "--height", "960", "--threads", "1",
-            "--progress", "lines"};
+    return {"render", "-o",        out.string(), "--width",    "1280", "--height",
+            "960",    "--threads", "1",          "--progress", "lines"};
 }
 
 bool FirstTileDone(const std::string &log) { return Contains(log, "progress 1 "); }
@@ -333,7 +360,8 @@ TEST(ChaosSignal, SigintDuringFramesKeepsTheFinishedOnes) {
     // Each frame starts with "progress 0 <tiles>": the second one means frame 0 is written.
     auto secondFrameStarted = [](const std::string &log) {
         size_t first = log.find("progress 0 ");
-        return first != std::string::npos && log.find("progress 0 ", first + 1) != std::string::npos;
+        return first != std::string::npos &&
+               log.find("progress 0 ", first + 1) != std::string::npos;
     };
     ASSERT_TRUE(z.WaitForLog(secondFrameStarted)) << z.Log();
     ASSERT_EQ(kill(z.Pid(), SIGINT), 0);
@@ -383,16 +411,16 @@ class SmallDisk {
 const std::vector<std::vector<std::string>> kOutputs = {
     {"out.png"}, {"out.exr"}, {"layers.exr", "--exr-layout", "blender"}, {"out.tif"}};
 
-void ExpectRenderFailsCleanly(const fs::path &disk, const fs::path &logDir,
-                              rlim_t fileSizeLimit, const std::string &why) {
+void ExpectRenderFailsCleanly(const fs::path &disk, const fs::path &logDir, rlim_t fileSizeLimit,
+                              const std::string &why) {
     for (const std::vector<std::string> &o : kOutputs) {
-        std::vector<std::string> args = {"render", "-o", (disk / o[0]).string(), "--width", "160",
-                                         "--height", "120", "-q"};
+        std::vector<std::string> args = {
+            "render", "-o", (disk / o[0]).string(), "--width", "160", "--height", "120", "-q"};
         args.insert(args.end(), o.begin() + 1, o.end());
         Exit e = RunZeroset(args, logDir / ("log-" + o[0] + ".txt"), {}, fileSizeLimit);
         EXPECT_EQ(e.code, 1) << o[0] << ": " << e.log;
-        EXPECT_TRUE(Contains(e.log, "zeroset: error: writing '" + (disk / o[0]).string() +
-                                        "' failed"))
+        EXPECT_TRUE(
+            Contains(e.log, "zeroset: error: writing '" + (disk / o[0]).string() + "' failed"))
             << o[0] << ": " << e.log;
         EXPECT_TRUE(Contains(e.log, why)) << o[0] << ": " << e.log;
         EXPECT_FALSE(fs::exists(disk / o[0])) << o[0];
@@ -413,8 +441,9 @@ fs::path DiskTestDir(const std::string &name) {
 }
 
 TEST(ChaosDisk, RenderOnAFullTmpfs) {
-    if (!Root()) GTEST_SKIP() << "mounting a tmpfs needs root; RenderOverTheFileSizeLimit covers "
-                                 "the same writes";
+    if (!Root())
+        GTEST_SKIP() << "mounting a tmpfs needs root; RenderOverTheFileSizeLimit covers "
+                        "the same writes";
     const fs::path d = DiskTestDir("full-render");
     SmallDisk disk(d / "disk", 4096);
     ASSERT_EQ(disk.Error(), "") << "running as root, but cannot make a full disk";
@@ -431,8 +460,9 @@ TEST(ChaosDisk, RenderOverTheFileSizeLimit) {
 // Uses the real povray when it is installed (it aborts on a full disk), else a stand-in that
 // copies an image.
 TEST(ChaosDisk, CompareOnAFullTmpfs) {
-    if (!Root()) GTEST_SKIP() << "mounting a tmpfs needs root; CompareReportOverTheFileSizeLimit "
-                                 "covers zeroset's own report writes";
+    if (!Root())
+        GTEST_SKIP() << "mounting a tmpfs needs root; CompareReportOverTheFileSizeLimit "
+                        "covers zeroset's own report writes";
     const fs::path d = DiskTestDir("full-compare");
     WriteFile(d / "s.yaml", kSphere);
     Exit made = RunZeroset({"render", (d / "s.yaml").string(), "-o", (d / "pov.png").string(),
@@ -447,8 +477,9 @@ TEST(ChaosDisk, CompareOnAFullTmpfs) {
         for (bool report : {true, false}) {
             SmallDisk disk(d / "disk", 8192);
             ASSERT_EQ(disk.Error(), "") << "running as root, but cannot make a full disk";
-            std::vector<std::string> args = {"compare", (d / "s.yaml").string(), "--povray",
-                                             povray, "--width", "80", "--height", "60"};
+            std::vector<std::string> args = {
+                "compare", (d / "s.yaml").string(), "--povray", povray, "--width", "80", "--height",
+                "60"};
             if (report) args.insert(args.end(), {"--report", (d / "disk" / "report").string()});
             const std::string tmp = (report ? d / "tmp" : d / "disk").string();
             Exit e = RunZeroset(args, d / "log.txt",
@@ -480,7 +511,8 @@ TEST(ChaosDisk, CompareReportOverTheFileSizeLimit) {
                          "32", "--height", "24", "--report", (d / "report").string()},
                         d / "log.txt", {{"ZS_PNG", (d / "pov.png").string()}}, 2048);
     EXPECT_EQ(e.code, 2) << e.log;
-    EXPECT_TRUE(Contains(e.log, "zeroset: error: the report was not written: cannot write")) << e.log;
+    EXPECT_TRUE(Contains(e.log, "zeroset: error: the report was not written: cannot write"))
+        << e.log;
     EXPECT_TRUE(Contains(e.log, "report.html")) << e.log;
     EXPECT_TRUE(Contains(e.log, "File too large")) << e.log;
     EXPECT_FALSE(fs::exists(d / "report")) << Join(Contents(d / "report"));
