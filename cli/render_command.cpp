@@ -237,6 +237,17 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     opt.crop = crop;
     RenderResult result = rs.Render(opt);
 
+    // The image and its AOVs are kept together or not at all: a failed or interrupted write
+    // removes the ones already written.
+    struct Outputs {
+        std::vector<std::string> written;
+        bool keep = false;
+        ~Outputs() {
+            std::error_code ec;
+            for (const std::string &p : written)
+                if (!keep) std::filesystem::remove(p, ec);
+        }
+    } outputs;
     if (blender) {
         if (std::string err = WriteBlenderExr(a.output, MakeBlenderPasses(result), a.viewLayer);
             !err.empty()) {
@@ -251,6 +262,7 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
             return 1;
         }
     }
+    outputs.written.push_back(a.output);
     // Geometry outputs: raw values in EXR, the POV-Ray-comparable encoding in 16-bit linear files.
     ImageWriteOptions geomOpts;
     geomOpts.srgb = false;
@@ -260,6 +272,7 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
         std::string path = AovPath(a.output, aov);
         std::string err = WriteImage(path, img, geomOpts);
         if (!err.empty()) std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+        if (err.empty()) outputs.written.push_back(path);
         return err.empty();
     };
     bool ok = true;
@@ -268,6 +281,7 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     if (wantNormal)
         ok &= write("normal", exr ? result.normal : EncodeNormalImage(result.normal, result.mask));
     if (wantMask) ok &= write("mask", result.mask);
+    outputs.keep = ok;
     if (!a.quiet) PrintStats(result, set.solver);
     return ok ? 0 : 1;
 }

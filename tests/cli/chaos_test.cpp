@@ -456,6 +456,21 @@ TEST(ChaosDisk, RenderOverTheFileSizeLimit) {
     ExpectRenderFailsCleanly(d / "out", d, 4096, "File too large");
 }
 
+// An image written, then its normal AOV over the limit (16-bit RGB, the largest): the image and
+// the AOVs already written are removed again, so no half set of outputs is left.
+TEST(ChaosDisk, AFailedAovRemovesTheImageWrittenBeforeIt) {
+    const fs::path d = TempDir("fsize-aov");
+    WriteFile(d / "s.yaml", kSphere);
+    fs::create_directories(d / "out");
+    Exit e = RunZeroset({"render", (d / "s.yaml").string(), "-o", (d / "out" / "a.png").string(),
+                         "--width", "64", "--height", "48", "--aov", "depth,normal,mask", "-q"},
+                        d / "log.txt", {}, 2048);
+    EXPECT_EQ(e.code, 1) << e.log;
+    EXPECT_TRUE(Contains(e.log, "a.normal.png' failed: ")) << e.log;
+    EXPECT_TRUE(Contains(e.log, "File too large")) << e.log;
+    EXPECT_TRUE(Contents(d / "out").empty()) << Join(Contents(d / "out"));
+}
+
 // compare on a full disk, with --report there and with TMPDIR there: POV-Ray's own writes fail.
 // Uses the real povray when it is installed (it aborts on a full disk), else a stand-in that
 // copies an image.
