@@ -28,8 +28,11 @@ struct SceneInput {
     bool skipUnsupported = false;           // .pov: leave out objects zeroset does not model
     double clock = 0;                       // .pov: POV-Ray's clock (+K)
     int frame = 0;                          // .pov: frame_number
+    std::vector<std::string> limits;        // --limit NAME=VALUE, checked when parsed
+    Limits Bounds() const;                  // the defaults with every --limit applied
 };
-// Adds `scene` (positional) and the .pov options (-L/--include-path, --skip-unsupported, --clock).
+// Adds `scene` (positional), --limit and the .pov options (-L/--include-path, --skip-unsupported,
+// --clock).
 void AddSceneInputOptions(CLI::App *cmd, SceneInput &in);
 
 // Loads the scene (or the showcase). A .pov file is parsed for width x height (its image_width
@@ -46,6 +49,10 @@ SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, doubl
 // Writes text to `output` ("" or "-": standard output) through a temporary file renamed when
 // complete; refuses to overwrite `input` or a folder. Returns the exit status.
 int WriteTextOutput(const std::string &output, const std::string &text, const std::string &input);
+
+// "" if `output` may be written: it is not the input scene (any spelling, symlink or hard link)
+// and not a folder; else the message.
+std::string CheckOutputPath(const std::string &output, const std::string &input);
 
 // The same for a native file or the showcase only (width and height unused).
 SceneDesc LoadSceneOrShowcase(const std::string &path);

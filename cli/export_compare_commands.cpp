@@ -18,13 +18,8 @@ int WriteTextOutput(const std::string &output, const std::string &text, const st
     }
     std::error_code ec;
     std::filesystem::path target(output);
-    if (!input.empty() && std::filesystem::equivalent(target, input, ec)) {
-        std::fprintf(stderr, "zeroset: error: refusing to overwrite the input scene '%s'\n",
-                     output.c_str());
-        return 1;
-    }
-    if (std::filesystem::is_directory(target, ec)) {
-        std::fprintf(stderr, "zeroset: error: '%s' is a folder, not a file\n", output.c_str());
+    if (std::string err = CheckOutputPath(output, input); !err.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
         return 1;
     }
     // Write beside the target and rename, so a failure leaves no partial file.
@@ -82,6 +77,10 @@ int RunCompare(const CompareArgs &a) {
     SceneDesc scene = LoadSceneOrShowcase(a.in, a.options.width, a.options.height, a.in.clock,
                                           false, &report);
     CompareOptions o = a.options;
+    if (std::string err = CheckImageSize(o.width, o.height, scene.limits); !err.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+        return 2;
+    }
     if (IsPovScene(a.in.path)) {
         o.originalPov = a.in.path;
         o.includePaths = a.in.includePaths;

@@ -26,7 +26,34 @@ SceneDesc LoadSceneOrShowcase(const std::string &path) {
     return LoadSceneFile(path).scene;
 }
 
+Limits SceneInput::Bounds() const {
+    Limits l;
+    for (const std::string &a : limits) SetLimit(l, a);  // each was checked when parsed
+    return l;
+}
+
+std::string CheckOutputPath(const std::string &output, const std::string &input) {
+    std::error_code ec;
+    if (!input.empty() && std::filesystem::equivalent(output, input, ec))
+        return "refusing to overwrite the input scene '" + input + "' with the output '" +
+               output + "'";
+    if (std::filesystem::is_directory(output, ec))
+        return "the output '" + output + "' is a folder, not a file";
+    return "";
+}
+
 void AddSceneInputOptions(CLI::App *cmd, SceneInput &in) {
+    cmd->add_option("--limit", in.limits,
+                    "NAME=VALUE: change a bound on the work (image_side, image_pixels, objects, "
+                    "csg_depth, expr_nodes, iso_depth, iso_pieces, mesh_triangles, "
+                    "blob_components, sdl_tokens, sdl_loop, sdl_macro_depth, sdl_include_depth, "
+                    "sdl_nesting; README, Limits); may be repeated")
+        ->check(CLI::Validator(
+            [](std::string &v) {
+                Limits scratch;
+                return SetLimit(scratch, v);
+            },
+            "NAME=VALUE"));
     cmd->add_option("scene", in.path,
                     "Scene file: .yaml or .json (native), or .pov (POV-Ray 3.7); default: the "
                     "built-in showcase");
@@ -45,7 +72,7 @@ void AddSceneInputOptions(CLI::App *cmd, SceneInput &in) {
 SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, double clock,
                               bool quiet, PovImportResult *report, int frame,
                               const FrameRange *frames) {
-    if (in.path.empty()) return ParseNativeScene(kShowcaseYaml, "<builtin showcase>");
+    if (in.path.empty()) return ParseNativeScene(kShowcaseYaml, "<builtin showcase>", in.Bounds());
     PovImportOptions po;
     po.width = width > 0 ? width : po.width;
     po.height = height > 0 ? height : po.height;
@@ -59,7 +86,7 @@ SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, doubl
     }
     po.includePaths = in.includePaths;
     po.skipUnsupported = in.skipUnsupported;
-    LoadedScene loaded = LoadSceneFile(in.path, po);
+    LoadedScene loaded = LoadSceneFile(in.path, po, in.Bounds());
     if (loaded.pov && !quiet) {
         for (const std::string &w : loaded.report.warnings) std::fprintf(stderr, "%s\n", w.c_str());
         for (const std::string &a : loaded.report.approximations)
@@ -171,6 +198,10 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
         set.solver = a.solver;
     }
     if (a.accuracy >= 0) set.accuracy = a.accuracy;
+    if (std::string err = CheckImageSize(set.width, set.height, scene.limits); !err.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+        return 1;
+    }
     bool wantDepth = false, wantNormal = false, wantMask = false;
     std::stringstream aovList(a.aovs);
     for (std::string item; std::getline(aovList, item, ',');) {
@@ -219,6 +250,19 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
         crop = c;
     }
 
+    // Every file this render writes is checked before the work starts.
+    {
+        std::vector<std::string> outputs = {a.output};
+        if (wantDepth) outputs.push_back(AovPath(a.output, "depth"));
+        if (wantNormal) outputs.push_back(AovPath(a.output, "normal"));
+        if (wantMask) outputs.push_back(AovPath(a.output, "mask"));
+        for (const std::string &out : outputs)
+            if (std::string err = CheckOutputPath(out, a.in.path); !err.empty()) {
+                std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+                return 1;
+            }
+    }
+
     // The image module (OpenImageIO) loads while the scene is prepared and rendered, if the output
     // needs it; the depth/normal/mask files share the beauty's extension.
     if (ImageWriteNeedsModule(a.output)) PreloadImageModule();
@@ -236,6 +280,10 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     opt.transparent = a.transparent;
     opt.crop = crop;
     RenderResult result = rs.Render(opt);
+    // Printed even with --quiet: the image may lack what the limit cut off.
+    for (const std::string &w : result.warnings)
+        std::fprintf(stderr, "%s: %s\n", a.in.path.empty() ? "zeroset" : a.in.path.c_str(),
+                     w.c_str());
 
     if (blender) {
         if (std::string err = WriteBlenderExr(a.output, MakeBlenderPasses(result), a.viewLayer);

@@ -15,15 +15,23 @@ bool IsPovScene(const std::string &path) {
     return ext == ".pov";
 }
 
-LoadedScene LoadSceneFile(const std::string &path, const PovImportOptions &pov) {
+LoadedScene LoadSceneFile(const std::string &path, const PovImportOptions &pov,
+                          const Limits &limits) {
     LoadedScene out;
     if (IsPovScene(path)) {
         out.pov = true;
-        out.report = LoadPovScene(path, pov);
+        PovImportOptions po = pov;
+        po.limits = limits;
+        po.maxTokens = limits.sdlTokens;
+        po.maxLoopIterations = int(limits.sdlLoop);
+        po.maxMacroDepth = int(limits.sdlMacroDepth);
+        po.maxIncludeDepth = int(limits.sdlIncludeDepth);
+        po.maxNesting = int(limits.sdlNesting);
+        out.report = LoadPovScene(path, po);
         out.scene = std::move(out.report.scene);
         out.report.scene = SceneDesc{};
     } else {
-        out.scene = LoadNativeScene(path);
+        out.scene = LoadNativeScene(path, limits);
     }
     return out;
 }

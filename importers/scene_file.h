@@ -17,7 +17,9 @@ struct LoadedScene {
 };
 
 // Reads a scene. A .pov file is parsed for the image size and clock in `pov` (its
-// image_width, image_height and clock); a native file ignores them. Throws SceneError.
-LoadedScene LoadSceneFile(const std::string &path, const PovImportOptions &pov = {});
+// image_width, image_height and clock); a native file ignores them. Both are held to `limits`
+// (the .pov importer's bounds included). Throws SceneError.
+LoadedScene LoadSceneFile(const std::string &path, const PovImportOptions &pov = {},
+                          const Limits &limits = {});
 
 }  // namespace zs

@@ -1,5 +1,6 @@
 #include "core/expr/expr.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -75,8 +76,21 @@ class Parser {
         return "'" + std::string(1, c) + "'";
     }
     int Add(ExprNode n) {
-        if (nodes_->size() > 100000) Fail(n.offset, "expression too long");
+        if (nodes_->size() >= size_t(ExprProgram::kMaxNodes))
+            Fail(n.offset, "expression too long (more than " +
+                               std::to_string(ExprProgram::kMaxNodes) + " nodes)");
+        // The passes over the tree (compilation, ToPov, ToPoly) recurse, so its height is
+        // bounded; a long chain like x+x+...+x is as deep as it is long.
+        int h = 0;
+        for (int c : {n.a, n.b, n.c})
+            if (c >= 0) h = std::max(h, heights_[size_t(c)]);
+        if (++h > ExprProgram::kMaxTreeDepth)
+            Fail(n.offset, "expression tree deeper than " +
+                               std::to_string(ExprProgram::kMaxTreeDepth) +
+                               " levels (a chain of N operators is N levels deep; group it "
+                               "with parentheses)");
         nodes_->push_back(n);
+        heights_.push_back(h);
         return int(nodes_->size()) - 1;
     }
     int Binary(Op op, int a, int b, size_t at) {
@@ -309,6 +323,7 @@ class Parser {
     std::string_view s_;
     const std::map<std::string, double> &constants_;
     std::vector<ExprNode> *nodes_ = nullptr;
+    std::vector<int> heights_;  // of each node's subtree
     size_t pos_ = 0;
     int depth_ = 0;
 };

@@ -13,6 +13,9 @@ struct Stats {
     uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
     uint64_t hits = 0;
     uint64_t nanMisses = 0;  // a shape produced a NaN t or normal: counted, treated as a miss
+    // Ray-isosurface tests whose interval subdivision stopped at Limits::isoDepth or isoPieces
+    // undecided: a thin feature may be missing there.
+    uint64_t isoLimitRays = 0;
     std::array<uint64_t, kMaxSolvers> solverCalls{};
     std::array<uint64_t, kMaxSolvers> solverIterations{};
 

@@ -288,6 +288,15 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
     }
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (uint64_t n = result.stats.isoLimitRays; n > 0) {
+        const Limits &l = objects_.limits;
+        result.warnings.push_back(
+            "warning: " + std::to_string(n) + " ray" + (n == 1 ? "" : "s") +
+            " hit the isosurface subdivision limit (iso_depth = " + std::to_string(l.isoDepth) +
+            ", iso_pieces = " + std::to_string(l.isoPieces) +
+            "): a feature thinner than that may be missing there; --limit iso_depth=N or "
+            "iso_pieces=N changes it");
+    }
     return result;
 }
 

@@ -59,6 +59,8 @@ struct RenderResult {
     Stats stats;
     double seconds = 0;
     int threads = 1;
+    // "warning: ..." lines about the render (a limit that was reached), for the caller to print.
+    std::vector<std::string> warnings;
 };
 
 // A scene ready to trace: shapes, materials, lights and camera.

@@ -8,6 +8,7 @@
 #include "core/shapes/blob.h"
 #include "core/shapes/box.h"
 #include "core/shapes/csg.h"
+#include "core/shapes/isosurface.h"
 #include "core/shapes/mesh.h"
 #include "core/shapes/plane.h"
 #include "core/shapes/poly_surface.h"
@@ -17,6 +18,8 @@
 #include "core/solvers/root_solver.h"
 
 namespace zs {
+
+static_assert(kMaxIsoDepth == IsoSurface::kMaxDepthCap, "Limits::isoDepth's range");
 
 namespace {
 
@@ -105,7 +108,12 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
             } else if constexpr (std::is_same_v<T, RatioquadricDesc>) {
                 return BuildRatioquadric(d, t, material, solver);
             } else if constexpr (std::is_same_v<T, IsosurfaceDesc>) {
-                return BuildIsosurface(d, t, material, solver);
+                std::unique_ptr<Shape> iso = BuildIsosurface(d, t, material, solver);
+                if (auto *general = dynamic_cast<IsoSurface *>(iso.get()))
+                    general->SetSubdivisionLimits(int(storage.limits.isoDepth),
+                                                  int(std::min<int64_t>(storage.limits.isoPieces,
+                                                                        1 << 30)));
+                return iso;
             } else if constexpr (std::is_same_v<T, BlobDesc>) {
                 return std::make_unique<Blob>(t, material, solver, BlobAtTime(d, 0));
             } else if constexpr (std::is_same_v<T, BlobTreeDesc>) {
@@ -142,6 +150,7 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
 
 BuiltObjects BuildObjects(const SceneDesc &scene, std::string_view runSolver) {
     BuiltObjects built;
+    built.limits = scene.limits;
     built.materials.push_back(Material{});  // shared by every object without a material
     const Material *defaultMaterial = &built.materials.back();
     for (const ObjectDesc &obj : scene.objects)

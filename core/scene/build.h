@@ -17,6 +17,7 @@ namespace zs {
 struct BuiltObjects {
     std::vector<std::unique_ptr<Shape>> shapes;  // one per SceneDesc::objects entry, same order
     std::deque<Material> materials;              // stable addresses: shapes point into it
+    Limits limits;                               // isosurface subdivision bounds
 };
 
 // renderFromChild = renderFromParent * parentFromChild for CSG children; bounded_by and clipped_by

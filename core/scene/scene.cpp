@@ -1,8 +1,10 @@
 #include "core/scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "core/expr/expr.h"
 #include "core/solvers/root_solver.h"
 
 namespace zs {
@@ -124,9 +126,9 @@ void CheckTransform(const TransformDesc &t, const FileLoc &objLoc) {
         Fail(t.ops.empty() ? objLoc : t.ops.front().loc, "singular transform (not invertible)");
 }
 
-void CheckObject(const ObjectDesc &o, const FileLoc &parentLoc);
+void CheckObject(const ObjectDesc &o, const FileLoc &parentLoc, const Limits &limits);
 
-void CheckShape(const ObjectDesc &o, const FileLoc &loc) {
+void CheckShape(const ObjectDesc &o, const FileLoc &loc, const Limits &limits) {
     std::visit(
         [&](const auto &s) {
             using T = std::decay_t<decltype(s)>;
@@ -174,18 +176,27 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc) {
                 if (!any) Fail(loc, "poly has no non-zero term");
             } else if constexpr (std::is_same_v<T, CsgDesc>) {
                 if (s.children.empty()) Fail(loc, "CSG needs at least one child object");
-                for (const ObjectDesc &c : s.children) CheckObject(c, loc);
+                for (const ObjectDesc &c : s.children) CheckObject(c, loc, limits);
+            } else if constexpr (std::is_same_v<T, IsosurfaceDesc>) {
+                if (s.program && int64_t(s.program->Nodes().size()) > limits.exprNodes)
+                    Fail(loc, "the isosurface function has " +
+                                  std::to_string(s.program->Nodes().size()) + " nodes, more than the " +
+                                  LimitNote("expr_nodes", limits.exprNodes));
             } else if constexpr (std::is_same_v<T, BlobDesc>) {
+                if (int64_t(s.components.size()) > limits.blobComponents)
+                    Fail(loc, "blob has " + std::to_string(s.components.size()) +
+                                  " components, more than the " +
+                                  LimitNote("blob_components", limits.blobComponents));
                 ValidateBlob(s, loc);
             } else if constexpr (std::is_same_v<T, BlobTreeDesc>) {
                 ValidateBlobTree(s, loc);
             } else if constexpr (std::is_same_v<T, MeshDesc>) {
                 if (!s.data || s.data->triangles.empty()) Fail(loc, "mesh has no triangles");
                 const MeshData &m = *s.data;
-                if (m.triangles.size() > kMaxMeshTriangles)
+                if (int64_t(m.triangles.size()) > limits.meshTriangles)
                     Fail(loc, "mesh has " + std::to_string(m.triangles.size()) +
-                                  " triangles, more than the limit of " +
-                                  std::to_string(kMaxMeshTriangles));
+                                  " triangles, more than the " +
+                                  LimitNote("mesh_triangles", limits.meshTriangles));
                 for (const Point3 &v : m.vertices)
                     if (!IsFinite(v)) Fail(loc, "mesh vertex is not finite");
                 if (!m.normals.empty() && m.normals.size() != m.vertices.size())
@@ -205,14 +216,44 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc) {
         o.shape);
 }
 
-void CheckObject(const ObjectDesc &o, const FileLoc &parentLoc) {
+void CheckObject(const ObjectDesc &o, const FileLoc &parentLoc, const Limits &limits) {
     const FileLoc &loc = o.loc.line > 0 ? o.loc : parentLoc;
-    CheckShape(o, loc);
+    CheckShape(o, loc, limits);
     CheckTransform(o.transform, loc);
     if (o.material) CheckMaterial(*o.material, loc);
     if (!o.solver.empty()) CheckSolver(o.solver, loc);
-    if (o.boundedBy) CheckObject(*o.boundedBy, loc);
-    if (o.clippedBy) CheckObject(*o.clippedBy, loc);
+    if (o.boundedBy) CheckObject(*o.boundedBy, loc, limits);
+    if (o.clippedBy) CheckObject(*o.clippedBy, loc, limits);
+}
+
+// Counts the objects and measures the nesting with an explicit stack (every other pass over the
+// tree recurses, so this one must not); fails at the first object past a limit.
+void CheckTreeSize(const SceneDesc &scene, const FileLoc &fileLoc) {
+    const Limits &limits = scene.limits;
+    struct Item {
+        const ObjectDesc *o;
+        int64_t depth;
+        const FileLoc *loc;  // the nearest located ancestor's place
+    };
+    std::vector<Item> stack;
+    for (auto it = scene.objects.rbegin(); it != scene.objects.rend(); ++it)
+        stack.push_back({&*it, 1, &fileLoc});
+    int64_t count = 0;
+    while (!stack.empty()) {
+        Item item = stack.back();
+        stack.pop_back();
+        const FileLoc &loc = item.o->loc.line > 0 ? item.o->loc : *item.loc;
+        if (++count > limits.objects)
+            Fail(loc, "the scene has more than " + std::to_string(limits.objects) +
+                          " objects (CSG members, bounded_by and clipped_by count; " +
+                          LimitNote("objects", limits.objects) + ")");
+        if (item.depth > limits.csgDepth) Fail(loc, CsgDepthMessage(limits));
+        if (item.o->clippedBy) stack.push_back({item.o->clippedBy.get(), item.depth + 1, &loc});
+        if (item.o->boundedBy) stack.push_back({item.o->boundedBy.get(), item.depth + 1, &loc});
+        if (const auto *c = std::get_if<CsgDesc>(&item.o->shape))
+            for (auto it = c->children.rbegin(); it != c->children.rend(); ++it)
+                stack.push_back({&*it, item.depth + 1, &loc});
+    }
 }
 
 void CheckCamera(const CameraDesc &c, const FileLoc &loc) {
@@ -240,6 +281,26 @@ void CheckCamera(const CameraDesc &c, const FileLoc &loc) {
 
 }  // namespace
 
+int64_t ObjectDepth(const ObjectDesc &o) {
+    std::vector<std::pair<const ObjectDesc *, int64_t>> stack = {{&o, 1}};
+    int64_t deepest = 0;
+    while (!stack.empty()) {
+        auto [obj, depth] = stack.back();
+        stack.pop_back();
+        deepest = std::max(deepest, depth);
+        if (obj->boundedBy) stack.push_back({obj->boundedBy.get(), depth + 1});
+        if (obj->clippedBy) stack.push_back({obj->clippedBy.get(), depth + 1});
+        if (const auto *c = std::get_if<CsgDesc>(&obj->shape))
+            for (const ObjectDesc &child : c->children) stack.push_back({&child, depth + 1});
+    }
+    return deepest;
+}
+
+std::string CsgDepthMessage(const Limits &limits) {
+    return "objects nested deeper than " + std::to_string(limits.csgDepth) +
+           " levels (CSG, bounded_by, clipped_by; " + LimitNote("csg_depth", limits.csgDepth) + ")";
+}
+
 void Validate(const SceneDesc &scene) {
     FileLoc fileLoc{scene.path, 0, 0};
     if (scene.version != 1)
@@ -255,10 +316,8 @@ void Validate(const SceneDesc &scene) {
     for (const auto &[name, m] : scene.materials) CheckMaterial(m, fileLoc);
 
     const RenderSettings &s = scene.settings;
-    if (s.width < 1 || s.width > kMaxImageSide)
-        Fail(fileLoc, "width must be in 1.." + std::to_string(kMaxImageSide));
-    if (s.height < 1 || s.height > kMaxImageSide)
-        Fail(fileLoc, "height must be in 1.." + std::to_string(kMaxImageSide));
+    if (std::string err = CheckImageSize(s.width, s.height, scene.limits); !err.empty())
+        Fail(fileLoc, err);
     if (s.antialias < 1 || s.antialias > kMaxAntialias)
         Fail(fileLoc, "antialias must be in 1.." + std::to_string(kMaxAntialias));
     if (s.maxDepth < 1 || s.maxDepth > kMaxTraceDepth)
@@ -266,7 +325,8 @@ void Validate(const SceneDesc &scene) {
     CheckSolver(s.solver, fileLoc);
 
     if (scene.objects.empty()) Fail(fileLoc, "expected at least one object under 'objects'");
-    for (const ObjectDesc &o : scene.objects) CheckObject(o, fileLoc);
+    CheckTreeSize(scene, fileLoc);
+    for (const ObjectDesc &o : scene.objects) CheckObject(o, fileLoc, scene.limits);
 }
 
 namespace {

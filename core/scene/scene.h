@@ -17,6 +17,7 @@
 #include "core/poly/poly3.h"
 #include "core/scene/superquadric_desc.h"
 #include "core/scene/blob_desc.h"
+#include "core/scene/limits.h"
 #include "core/scene/mesh_desc.h"
 #include "core/shapes/material.h"
 
@@ -179,19 +180,30 @@ struct SceneDesc {
     std::map<std::string, Material> materials;
     std::vector<ObjectDesc> objects;
     RenderSettings settings;
+    // The bounds it was imported under (not part of the file): Validate() checks them, the
+    // renderer obeys the isosurface ones.
+    Limits limits;
 };
 
 // Checks what the types cannot: positive radii, degrees within kMaxPolyDegree, invertible
-// transforms, a camera that can look, known solver names. Throws SceneError at the offending place.
+// transforms, a camera that can look, known solver names, and scene.limits (image size, object
+// count, CSG depth, mesh, blob and expression sizes). Throws SceneError at the offending place.
+// Safe on any depth: the depth is measured without recursion before anything recurses.
 void Validate(const SceneDesc &scene);
+
+// How many objects deep o is (1: no children, bounded_by or clipped_by), without recursion.
+int64_t ObjectDepth(const ObjectDesc &o);
+// The message for an object nested deeper than Limits::csgDepth.
+std::string CsgDepthMessage(const Limits &limits);
 
 // The same scene with every object (CSG children, bounds and clips included) solved by `solver`,
 // whatever the file says: the reference re-traces of compare and bench use it.
 SceneDesc WithSolver(const SceneDesc &scene, const std::string &solver);
 
 inline constexpr int kMaxPolyDegree = 16;
-inline constexpr size_t kMaxMeshTriangles = 50'000'000;  // ~2.4 GB of mesh and BVH
-// Limits of RenderSettings; beyond them a value is more likely a typo than a wish.
+inline constexpr size_t kMaxMeshTriangles = 50'000'000;  // the default of Limits::meshTriangles
+// Limits of RenderSettings; beyond them a value is more likely a typo than a wish (the image
+// size is Limits::imageSide / imagePixels; this is its default).
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr int kMaxAntialias = 16;
 inline constexpr int kMaxTraceDepth = 256;  // POV-Ray's max_trace_level limit

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/stats.h"
 #include "core/shapes/ray_condition.h"
 
 namespace zs {
@@ -94,19 +95,26 @@ double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b, bo
     return 0.5 * (a + b);
 }
 
+void IsoSurface::SetSubdivisionLimits(int maxDepth, int maxPieces) {
+    maxDepth_ = std::clamp(maxDepth, 1, kMaxDepthCap);
+    maxPieces_ = std::max(maxPieces, 1);
+}
+
 int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss,
-                       int maxCount, double tol) const {
+                       int maxCount, double tol, bool *limited) const {
     auto g = [&](double s) { return (*f_)(o + d * s) - threshold_; };
-    Piece stack[kMaxDepth + 2];
+    // Depth-first: at most one pending sibling per level.
+    Piece stack[kMaxDepthCap + 2];
     int sp = 0;
     stack[sp++] = {a, b, g(a), g(b), 0};
     int n = 0, pieces = 0;
-    const double minWidth = (b - a) * std::ldexp(1.0, -kMaxDepth);
+    const double minWidth = (b - a) * std::ldexp(1.0, -maxDepth_);
     while (sp > 0 && n < maxCount) {
         Piece p = stack[--sp];
         // A function that is zero on a whole interval (a plateau at the threshold) never lets
         // the enclosure exclude 0: past the budget, pieces are only tested for a sign change.
-        if (++pieces > kMaxPieces) {
+        if (++pieces > maxPieces_) {
+            *limited = true;
             if ((p.ga < 0) != (p.gb < 0)) ss[n++] = Refine(o, d, p.a, p.b, p.ga < 0, tol);
             continue;
         }
@@ -122,7 +130,10 @@ int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, doubl
         bool monotone = !e.d.IsEmpty() && (e.d.lo > 0 || e.d.hi < 0);
         // A piece within the accuracy is not split further: a crossing there is refined, a
         // touch without a sign change is given up (POV-Ray's isosurface `accuracy` does the same).
-        if (monotone || p.depth >= kMaxDepth || p.b - p.a <= std::max(minWidth, tol)) {
+        if (monotone || p.depth >= maxDepth_ || p.b - p.a <= std::max(minWidth, tol)) {
+            // Undecided at the depth limit (not at the requested accuracy): a crossing pair
+            // closer than the piece, or a touch, may be missed here.
+            if (!monotone && p.b - p.a > tol) *limited = true;
             if (inA != inB) ss[n++] = Refine(o, d, p.a, p.b, inA, tol);
             continue;
         }
@@ -153,6 +164,7 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
     const Point3 o = r(lo);
     const double tol = TTolerance(r);
     int n = 0;
+    bool limited = false;
     // The solid is the box ∩ {F < threshold} (POV-Ray's closed isosurface): where F is negative
     // on the container, its faces are surface too (not when open).
     const bool closed = !container_.open;
@@ -161,7 +173,8 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
         double a = cuts[i] - lo, b = cuts[i + 1] - lo;
         if (!(b > a)) continue;
         double ss[HitList::kCapacity];
-        int m = Search(o, r.d, a, b, ss, std::min(maxCount - n, HitList::kCapacity), tol);
+        int m = Search(o, r.d, a, b, ss, std::min(maxCount - n, HitList::kCapacity), tol,
+                       &limited);
         for (int k = 0; k < m; ++k) {
             double t = lo + ss[k];
             if (t > tMin && t < tMax && (n == 0 || t > ts[n - 1])) ts[n++] = t;
@@ -169,6 +182,7 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
     }
     if (closed && hi < tMax && n < maxCount && Value(r(hi)) < 0 && (n == 0 || hi > ts[n - 1]))
         ts[n++] = hi;
+    if (limited) ++ThreadStats().isoLimitRays;
     return n;
 }
 

@@ -8,7 +8,7 @@
 // 1990); A. Knoll et al., "Fast ray tracing of arbitrary implicit surfaces with interval and
 // affine arithmetic" (CGF 2009).
 // Guarantee: every sign change of F along the ray is found, except pairs of crossings closer than
-// 2^-kMaxDepth of the piece's length (features thinner than that, or exact tangencies), and
+// 2^-kMaxDepth of the segment's length (features thinner than that, or exact tangencies), and
 // within kMaxPieces per segment (a plateau at the threshold exhausts it; never met in the scenes).
 #pragma once
 
@@ -36,7 +36,9 @@ class IsoSurface : public ObjectShape {
     static constexpr int kMaxDepth = 34;
     // Pieces examined per smooth segment before only sign changes are looked for (bounds the
     // time on plateaus where F equals the threshold).
-    static constexpr int kMaxPieces = 20000;
+    static constexpr int kMaxPieces = 2000;
+    // The largest subdivision depth SetSubdivisionLimits accepts (the stack is a fixed array).
+    static constexpr int kMaxDepthCap = 60;
 
     IsoSurface(const Transform &renderFromObject, const Material *material,
                const RootSolver *solver, std::shared_ptr<const ExprProgram> f, const Bounds3 &box,
@@ -45,6 +47,10 @@ class IsoSurface : public ObjectShape {
                const RootSolver *solver, std::shared_ptr<const ExprProgram> f,
                const IsoContainer &container, double threshold,
                std::vector<Vec3> splitNormals = {});
+
+    // The bounds on one ray's work (Limits::isoDepth, isoPieces); depth is clamped to
+    // 1..kMaxDepthCap. A ray that reaches either is counted in Stats::isoLimitRays.
+    void SetSubdivisionLimits(int maxDepth, int maxPieces);
 
     // Object-space crossings of the ray with tMin < t < tMax, ascending; stops after maxCount.
     int Crossings(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const;
@@ -61,8 +67,9 @@ class IsoSurface : public ObjectShape {
   private:
     // Crossings in [a, b] along o + s d (s relative to the shifted origin).
     // tol: the accuracy in t (0: full precision).
+    // *limited is set when the subdivision reached maxDepth_ or maxPieces_ undecided.
     int Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss, int maxCount,
-               double tol) const;
+               double tol, bool *limited) const;
     // Cuts [*lo, *hi] to the ray's segment inside the container; false if nothing is left.
     bool ClipToContainer(const Ray &r, double *lo, double *hi) const;
     bool InContainer(const Point3 &p) const;
@@ -74,6 +81,7 @@ class IsoSurface : public ObjectShape {
     IsoContainer container_;
     double threshold_;
     std::vector<Vec3> split_;
+    int maxDepth_ = kMaxDepth, maxPieces_ = kMaxPieces;
 };
 
 }  // namespace zs

@@ -1,5 +1,6 @@
 #include "importers/native/native_importer.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -57,12 +58,21 @@ std::string Num(double v) {
 // Mitsuba's and pbrt's rule: a key that is not read is an error, so a typo never passes silently.
 class Reader {
   public:
-    Reader(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+    Reader(std::string_view text, std::string file, const Limits &limits)
+        : text_(text), file_(std::move(file)), limits_(limits) {}
 
     SceneDesc Read() {
         std::vector<YAML::Node> docs;
         try {
             docs = YAML::LoadAll(std::string(text_));
+        } catch (const YAML::DeepRecursion &e) {
+            // yaml-cpp's own, fixed bound (it says only "bad file"): each CSG level is two
+            // YAML levels, an object map and its list of children.
+            throw SceneError(Loc(e.mark),
+                             "maps and lists nested deeper than " + std::to_string(e.depth()) +
+                                 " levels, the YAML parser's limit (about " +
+                                 std::to_string(e.depth() / 2) +
+                                 " CSG levels; a deeper scene must be written in .pov)");
         } catch (const YAML::ParserException &e) {
             throw SceneError(Loc(e.mark), e.msg);
         }
@@ -118,6 +128,7 @@ class Reader {
         ExpectList(objects, "'objects'");
         for (const YAML::Node &o : objects) scene.objects.push_back(ReadObject(o));
 
+        scene.limits = limits_;
         Validate(scene);
         return scene;
     }
@@ -390,9 +401,9 @@ class Reader {
         CheckKeys(n, "'settings'", {"width", "height", "antialias", "max_depth", "solver", "accuracy"});
         RenderSettings s;
         if (const YAML::Node v = n["width"]; v.IsDefined())
-            s.width = IntIn(v, "width", 1, kMaxImageSide);
+            s.width = IntIn(v, "width", 1, int(std::min<int64_t>(limits_.imageSide, 1 << 30)));
         if (const YAML::Node v = n["height"]; v.IsDefined())
-            s.height = IntIn(v, "height", 1, kMaxImageSide);
+            s.height = IntIn(v, "height", 1, int(std::min<int64_t>(limits_.imageSide, 1 << 30)));
         if (const YAML::Node v = n["antialias"]; v.IsDefined())
             s.antialias = IntIn(v, "antialias", 1, kMaxAntialias);
         if (const YAML::Node v = n["max_depth"]; v.IsDefined())
@@ -864,15 +875,16 @@ class Reader {
 
     std::string_view text_;
     std::string file_;
+    Limits limits_;
     const std::map<std::string, Material> *materials_ = nullptr;
     mutable std::vector<std::pair<YAML::Node, YAML::Node>> emptyValues_;  // (key, value)
 };
 
 }  // namespace
 
-SceneDesc ParseNativeScene(std::string_view text, const std::string &name) {
+SceneDesc ParseNativeScene(std::string_view text, const std::string &name, const Limits &limits) {
     try {
-        return Reader(text, name).Read();
+        return Reader(text, name, limits).Read();
     } catch (const YAML::Exception &e) {
         // Anything yaml-cpp throws beyond parsing still gets a place.
         FileLoc loc{name, e.mark.line < 0 ? 0 : e.mark.line + 1,
@@ -881,7 +893,7 @@ SceneDesc ParseNativeScene(std::string_view text, const std::string &name) {
     }
 }
 
-SceneDesc LoadNativeScene(const std::string &path) {
+SceneDesc LoadNativeScene(const std::string &path, const Limits &limits) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw SceneError({path, 0, 0}, "cannot read the scene: it is a directory");
@@ -894,7 +906,7 @@ SceneDesc LoadNativeScene(const std::string &path) {
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw SceneError({path, 0, 0}, "cannot read the scene");
-    return ParseNativeScene(text.str(), path);
+    return ParseNativeScene(text.str(), path, limits);
 }
 
 }  // namespace zs

@@ -10,8 +10,10 @@ namespace zs {
 
 // Reads and validates a scene file. Throws SceneError (with file:line:col) on any problem,
 // including a missing or unreadable file.
-SceneDesc LoadNativeScene(const std::string &path);
+// `limits` are checked by Validate() and kept in SceneDesc::limits.
+SceneDesc LoadNativeScene(const std::string &path, const Limits &limits = {});
 // The same from text; `name` is used as the file name in locations.
-SceneDesc ParseNativeScene(std::string_view text, const std::string &name);
+SceneDesc ParseNativeScene(std::string_view text, const std::string &name,
+                           const Limits &limits = {});
 
 }  // namespace zs

@@ -31,6 +31,9 @@ struct PovImportOptions {
     int maxMacroDepth = 200;
     int maxIncludeDepth = 64;
     int maxNesting = 1000;  // parentheses, vectors, objects and blocks inside one another
+    // Everything else (image size, objects, CSG depth, ...), checked by Validate() and kept in
+    // the scene; LoadSceneFile() also sets the five fields above from its sdl_* entries.
+    Limits limits;
     // #debug and #warning text (default: written to stderr).
     std::function<void(const std::string &)> debugOut;
 };

@@ -582,7 +582,7 @@ const BuiltinInfo kBuiltins[] = {
 
 class Translator {
   public:
-    explicit Translator(const FunctionLookup &lookup) : lookup_(lookup) {}
+    Translator(const FunctionLookup &lookup, size_t maxText) : lookup_(lookup), maxText_(maxText) {}
 
     // fn's body with its parameters bound to args.
     Ex Body(const FunctionDef &fn, const std::vector<Ex> &args, const Token &site, int depth) {
@@ -598,6 +598,14 @@ class Translator {
         Ex r = Expr();
         if (At().kind != TokKind::End)
             Fail(At(), "expected an operator or the end of the function, got " + Describe(At()));
+        // Inlining can double the text at every level (f2 calls f1 twice, f1 calls f0 twice):
+        // each call's translation is bounded, so the work stops within twice the bound.
+        if (r.t.size() > maxText_)
+            Fail(site, "inlining '" + (fn.name.empty() ? site.text : fn.name) + "' gives " + std::to_string(r.t.size()) +
+                           " characters of expression, more than " +
+                           std::to_string(maxText_) +
+                           " (functions that call others several times grow exponentially; "
+                           "the bound is 64 characters per node of the limit expr_nodes)");
         scope_ = saved;
         return r;
     }
@@ -824,20 +832,22 @@ class Translator {
             return *r;
         }
         CheckCount(name, args.size(), fn.params.size(), fn.params.size());
-        Translator inner(lookup_);
+        Translator inner(lookup_, maxText_);
         return inner.Body(fn, args, name, scope_->depth + 1);
     }
 
     const FunctionLookup &lookup_;
+    size_t maxText_;
     Scope *scope_ = nullptr;
 };
 
 }  // namespace
 
 std::variant<std::string, FunctionError> TranslateFunction(const FunctionDef &fn,
-                                                           const FunctionLookup &lookup) {
+                                                           const FunctionLookup &lookup,
+                                                           size_t maxText) {
     try {
-        Translator t(lookup);
+        Translator t(lookup, maxText);
         Token site = fn.body.empty() ? Token{} : fn.body.front();
         if (fn.params.size() > 3)
             Translator::Fail(site, "an isosurface function has 3 parameters (x, y, z); '" +

@@ -35,7 +35,9 @@ using FunctionLookup = std::function<const FunctionDef *(std::string_view name)>
 // The body as native expression text over x, y, z (core/expr/expr.h grammar), or the first
 // error: an unknown name, a wrong argument count, a construct the native language cannot express
 // (pattern and pigment functions, noise), or inlining deeper than a limit (recursion).
+// maxText bounds the text of each inlined call (inlining can double it at every level).
 std::variant<std::string, FunctionError> TranslateFunction(const FunctionDef &fn,
-                                                           const FunctionLookup &lookup);
+                                                           const FunctionLookup &lookup,
+                                                           size_t maxText = size_t(8) << 20);
 
 }  // namespace zs::pov

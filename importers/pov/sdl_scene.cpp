@@ -1270,6 +1270,10 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             if (!IsObjectStart(t)) return false;
             size_t before = d.transform.ops.size();
             auto child = ParseObject(t);
+            // Checked here, not only by Validate: a #while that wraps a declared object again
+            // and again nests without nesting the text.
+            if (child && ObjectDepth(child->desc) >= opt_.limits.csgDepth)
+                Fail(t, CsgDepthMessage(opt_.limits));
             if (child) {
                 children.push_back(child);
                 childOps.push_back(before);
@@ -1374,6 +1378,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 bound.transform.ops.insert(bound.transform.ops.end(), undo.begin(), undo.end());
                 obj = std::make_shared<ObjectDesc>(bound);
             }
+            if (ObjectDepth(*obj) >= opt_.limits.csgDepth) Fail(t, CsgDepthMessage(opt_.limits));
             if (w == "bounded_by") {
                 d.boundedBy = obj;
                 d.boundMode = ObjectDesc::BoundMode::Ray;  // POV-Ray's rule, not a clip
@@ -1493,7 +1498,8 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             if (!v || v->Kind() != VKind::Function) return nullptr;
             return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
         };
-        auto text = TranslateFunction(*isoFn, lookup);
+        auto text = TranslateFunction(
+            *isoFn, lookup, size_t(std::min<int64_t>(opt_.limits.exprNodes, 1'000'000)) * 64);
         if (auto *err = std::get_if<FunctionError>(&text)) {
             const Token &at = err->where.file >= 0 ? err->where : isoFnTok;
             if (!opt_.skipUnsupported)
@@ -1507,7 +1513,10 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         auto prog = ParseExpression(iso.expression);
         if (auto *err = std::get_if<ExprError>(&prog))
             Fail(isoFnTok, "the function's translation does not parse (" + err->message + "): " +
-                               iso.expression);
+                               (iso.expression.size() > 300
+                                    ? iso.expression.substr(0, 300) + " ... (" +
+                                          std::to_string(iso.expression.size()) + " characters)"
+                                    : iso.expression));
         iso.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(prog));
         iso.open = open;
     } else if (std::holds_alternative<CsgDesc>(d.shape) && kind != "object") {
@@ -1674,6 +1683,7 @@ void Parser::Finish() {
                      "; POV-Ray would draw only the background (an animation's frame_number or "
                      "clock may select the objects: --frame, --clock)");
     }
+    scene_.limits = opt_.limits;
     Validate(scene_);
 }
 

@@ -153,19 +153,34 @@ std::string Parser::ResolveInclude(const Token &at, const std::string &name) {
     for (const std::string &d : libraryPaths_) dirs.push_back(d);
     fs::path n(name);
     std::error_code ec;
+    // Only files inside a search folder are read (POV-Ray's read restrictions): an absolute
+    // name, `..` or a symbolic link must still resolve to a place inside one.
+    auto inside = [&](const fs::path &file, const std::string &d) {
+        std::error_code e;
+        fs::path f = fs::weakly_canonical(file, e);
+        if (e) return false;
+        fs::path dir = fs::weakly_canonical(d.empty() ? "." : d, e);
+        if (e) return false;
+        fs::path rel = f.lexically_relative(dir);
+        return !rel.empty() && *rel.begin() != ".." && rel != ".";
+    };
     if (n.is_absolute()) {
-        // Absolute names must still lie inside the search path (POV-Ray's read restrictions).
-        for (const std::string &d : dirs) {
-            fs::path rel = fs::relative(fs::weakly_canonical(n, ec), fs::weakly_canonical(d.empty() ? "." : d, ec), ec);
-            if (!ec && !rel.empty() && rel.native()[0] != '.' && fs::is_regular_file(n, ec))
-                return n.string();
-        }
+        for (const std::string &d : dirs)
+            if (inside(n, d) && fs::is_regular_file(n, ec)) return n.string();
         Fail(at, "cannot include '" + name + "': absolute paths outside the include search path are refused");
     }
+    bool escaped = false;
     for (const std::string &d : dirs) {
         fs::path p = (d.empty() ? fs::path(".") : fs::path(d)) / n;
-        if (fs::is_regular_file(p, ec)) return p.string();
+        if (!fs::is_regular_file(p, ec)) continue;
+        for (const std::string &root : dirs)
+            if (inside(p, root)) return p.string();
+        escaped = true;
     }
+    if (escaped)
+        Fail(at, "cannot include '" + name + "': it resolves outside the include search path ("
+                 "'..' or a symbolic link leaving the scene's folder, -L folders and POV-Ray's "
+                 "library paths is refused)");
     std::string searched;
     for (const std::string &d : dirs) searched += (searched.empty() ? "" : ", ") + (d.empty() ? "." : d);
     Fail(at, "cannot find include file '" + name + "' (searched " + searched + ")");
@@ -176,7 +191,8 @@ void Parser::IncludeFile(const Token &at, const std::string &name) {
     for (const Frame &f : frames_) depth += f.isInclude;
     if (depth >= opt_.maxIncludeDepth)
         Fail(at, "#include nested deeper than " + std::to_string(opt_.maxIncludeDepth) +
-                     " files (an include cycle?)");
+                     " files (an include cycle?; " +
+                     LimitNote("sdl_include_depth", opt_.maxIncludeDepth) + ")");
     std::string path = ResolveInclude(at, name);
     std::string text;
     if (!ReadWholeFile(path, text)) Fail(at, "cannot read include file '" + path + "'");
@@ -272,7 +288,8 @@ Token Parser::Next() {
         const Token &t = files_[f.file].tokens[f.pos++];
         if (++tokensRead_ > opt_.maxTokens)
             Fail(t, "more than " + std::to_string(opt_.maxTokens) +
-                        " tokens read (a runaway loop or recursion?)");
+                        " tokens read (a runaway loop or recursion?; " +
+                        LimitNote("sdl_tokens", opt_.maxTokens) + ")");
         if (t.kind == TokKind::Directive) {
             Token d = t;
             HandleDirective(d);
@@ -687,7 +704,8 @@ void Parser::EndDirective(const Token &t) {
         case Cond::Kind::While: {
             if (++c.iterations > opt_.maxLoopIterations)
                 Fail(c.where, "#while ran more than " + std::to_string(opt_.maxLoopIterations) +
-                                  " times (a runaway loop?)");
+                                  " times (a runaway loop?; " +
+                                  LimitNote("sdl_loop", opt_.maxLoopIterations) + ")");
             Cond keep = c;
             f.conds.pop_back();
             f.pos = keep.condPos;
@@ -705,7 +723,8 @@ void Parser::EndDirective(const Token &t) {
         case Cond::Kind::For: {
             if (++c.iterations > opt_.maxLoopIterations)
                 Fail(c.where, "#for ran more than " + std::to_string(opt_.maxLoopIterations) +
-                                  " times (a runaway loop?)");
+                                  " times (a runaway loop?; " +
+                                  LimitNote("sdl_loop", opt_.maxLoopIterations) + ")");
             Value *v = Lookup(c.forVar);
             if (!v || v->Kind() != VKind::Num) Fail(c.where, "the #for variable " + c.forVar + " was changed to a non-float");
             double next = std::get<Num>(v->d).c[0] + c.forStep;
@@ -721,7 +740,8 @@ void Parser::EndDirective(const Token &t) {
 void Parser::CallMacro(const Token &nameTok, const MacroDef &m) {
     if (macroDepth_ >= opt_.maxMacroDepth)
         Fail(nameTok, "macro calls nested deeper than " + std::to_string(opt_.maxMacroDepth) +
-                          " (runaway recursion in " + m.name + "?)");
+                          " (runaway recursion in " + m.name + "?; " +
+                          LimitNote("sdl_macro_depth", opt_.maxMacroDepth) + ")");
     ExpectPunct("(", "after the macro name " + m.name);
     std::map<std::string, Value> args;
     std::map<std::string, std::pair<size_t, std::string>> byRef;
