@@ -316,8 +316,14 @@ void Validate(const SceneDesc &scene) {
     for (const auto &[name, m] : scene.materials) CheckMaterial(m, fileLoc);
 
     const RenderSettings &s = scene.settings;
-    if (std::string err = CheckImageSize(s.width, s.height, scene.limits); !err.empty())
-        Fail(fileLoc, err);
+    // Only a sanity bound: the command line may still change the size, so Limits::imageSide
+    // and imagePixels are checked on the final size (CheckImageSize), and by the importers on
+    // a size written in the file.
+    const int kSide = 1 << 20;
+    if (s.width < 1 || s.width > kSide)
+        Fail(fileLoc, "width must be in 1.." + std::to_string(kSide));
+    if (s.height < 1 || s.height > kSide)
+        Fail(fileLoc, "height must be in 1.." + std::to_string(kSide));
     if (s.antialias < 1 || s.antialias > kMaxAntialias)
         Fail(fileLoc, "antialias must be in 1.." + std::to_string(kMaxAntialias));
     if (s.maxDepth < 1 || s.maxDepth > kMaxTraceDepth)

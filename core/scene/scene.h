@@ -186,7 +186,7 @@ struct SceneDesc {
 };
 
 // Checks what the types cannot: positive radii, degrees within kMaxPolyDegree, invertible
-// transforms, a camera that can look, known solver names, and scene.limits (image size, object
+// transforms, a camera that can look, known solver names, and scene.limits (object
 // count, CSG depth, mesh, blob and expression sizes). Throws SceneError at the offending place.
 // Safe on any depth: the depth is measured without recursion before anything recurses.
 void Validate(const SceneDesc &scene);

@@ -1,1 +1,2 @@
 target_sources(zeroset_tests PRIVATE cli_test.cpp)
+target_sources(zeroset_tests PRIVATE limits_test.cpp)
