@@ -1,7 +1,7 @@
 // zeroset render [SCENE] [-o OUT] [--width W --height H --aa N --threads N --solver NAME
 //                 --aov depth,normal,mask --max-depth N --quiet --frames A..B --fps F
 //                 --transparent --crop X0,Y0,X1,Y1 --progress auto|bar|lines|none
-//                 --exr-layout plain|blender --view-layer NAME]
+//                 --exr-layout plain|blender --view-layer NAME --limit NAME=VALUE]
 #include <unistd.h>
 
 #include <cstdio>
