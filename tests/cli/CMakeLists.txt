@@ -1,2 +1,3 @@
 target_sources(zeroset_tests PRIVATE cli_test.cpp)
 target_sources(zeroset_tests PRIVATE chaos_test.cpp)
+target_sources(zeroset_tests PRIVATE limits_test.cpp)
