@@ -22,11 +22,15 @@ constexpr double kPi = 3.14159265358979323846;
 
 // ---- expression text with constant folding --------------------------------------------------
 
-// A piece of native expression text that can be embedded anywhere (an atom, a call or a
-// parenthesised group), with its value when it is a constant.
+// A piece of native expression text with its value when it is a constant, and the precedence of
+// its outermost operator: 1 for + and -, 2 for * and /, 3 for unary minus, 4 for what can be
+// embedded anywhere (an atom, a call or a parenthesised group). Operands are parenthesised only
+// where precedence or the order of evaluation needs it, so that a long POV-Ray sum does not come
+// out nested as deep as it is long (the native parser bounds nesting; found by fuzzing).
 struct Ex {
     std::string t;
     std::optional<double> c;
+    int prec = 4;
 
     Ex() = default;
     Ex(double v) : c(v) {  // NOLINT: numbers are expressions
@@ -52,25 +56,34 @@ Ex Fold(std::string text, std::initializer_list<const Ex *> args) {
     return Ex::Text(std::move(text));
 }
 
+// a's text as an operand that needs at least precedence `min`.
+std::string Wrap(const Ex &a, int min) { return a.prec >= min ? a.t : "(" + a.t + ")"; }
+// An arithmetic result: folded if constant, else text with its operator's precedence.
+Ex Arith(std::string text, int prec, std::initializer_list<const Ex *> args) {
+    Ex e = Fold(std::move(text), args);
+    if (!e.c) e.prec = prec;
+    return e;
+}
+
 Ex operator+(const Ex &a, const Ex &b) {
     if (a.c && *a.c == 0) return b;
     if (b.c && *b.c == 0) return a;
-    return Fold("(" + a.t + " + " + b.t + ")", {&a, &b});
+    return Arith(Wrap(a, 1) + " + " + Wrap(b, 2), 1, {&a, &b});
 }
 Ex operator-(const Ex &a, const Ex &b) {
     if (b.c && *b.c == 0) return a;
-    return Fold("(" + a.t + " - " + b.t + ")", {&a, &b});
+    return Arith(Wrap(a, 1) + " - " + Wrap(b, 2), 1, {&a, &b});
 }
 Ex operator*(const Ex &a, const Ex &b) {
     if (a.c && *a.c == 1) return b;
     if (b.c && *b.c == 1) return a;
-    return Fold("(" + a.t + "*" + b.t + ")", {&a, &b});
+    return Arith(Wrap(a, 2) + "*" + Wrap(b, 3), 2, {&a, &b});
 }
 Ex operator/(const Ex &a, const Ex &b) {
     if (b.c && *b.c == 1) return a;
-    return Fold("(" + a.t + "/" + b.t + ")", {&a, &b});
+    return Arith(Wrap(a, 2) + "/" + Wrap(b, 3), 2, {&a, &b});
 }
-Ex operator-(const Ex &a) { return Fold("(-" + a.t + ")", {&a}); }
+Ex operator-(const Ex &a) { return Arith("-" + std::string(a.prec == 3 ? " " : "") + Wrap(a, 3), 3, {&a}); }
 Ex Call1(const char *f, const Ex &a) { return Fold(std::string(f) + "(" + a.t + ")", {&a}); }
 Ex Call2(const char *f, const Ex &a, const Ex &b) {
     return Fold(std::string(f) + "(" + a.t + ", " + b.t + ")", {&a, &b});
@@ -713,7 +726,7 @@ class Translator {
         if (EatPunct("+")) return Unary();
         if (EatPunct("!")) {
             Ex a = Unary();
-            return Fold("(!" + a.t + ")", {&a});
+            return Fold("(!" + Wrap(a, 4) + ")", {&a});
         }
         return Primary();
     }
