@@ -26,6 +26,8 @@ find_package(OpenImageIO CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+# GMP: exact integer arithmetic of the certified reference solver (core/solvers/certified_roots.cpp).
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 # libpng writes the PNGs of every render in the program itself (core/render/image_png.h): it loads
 # in about a millisecond, where OpenImageIO's module takes ~0.45 s.
 find_package(PNG REQUIRED)
@@ -58,7 +60,7 @@ else()
 endif()
 target_compile_definitions(zeroset_image PRIVATE ZEROSET_IMAGE_MODULE_RELDIR="${module_reldir}")
 target_include_directories(zeroset_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(zeroset_core PUBLIC Threads::Threads quadmath)
+target_link_libraries(zeroset_core PUBLIC Threads::Threads quadmath PkgConfig::GMP)
 add_subdirectory(core)
 
 add_library(zeroset_importers STATIC)

@@ -8,6 +8,7 @@ void Stats::Merge(const Stats &o) {
     reflectionRays += o.reflectionRays;
     hits += o.hits;
     nanMisses += o.nanMisses;
+    referenceGaveUp += o.referenceGaveUp;
     for (int i = 0; i < kMaxSolvers; ++i) {
         solverCalls[i] += o.solverCalls[i];
         solverIterations[i] += o.solverIterations[i];
@@ -21,6 +22,7 @@ Stats Stats::operator-(const Stats &o) const {
     d.reflectionRays -= o.reflectionRays;
     d.hits -= o.hits;
     d.nanMisses -= o.nanMisses;
+    d.referenceGaveUp -= o.referenceGaveUp;
     for (int i = 0; i < kMaxSolvers; ++i) {
         d.solverCalls[i] -= o.solverCalls[i];
         d.solverIterations[i] -= o.solverIterations[i];

@@ -15,6 +15,8 @@ struct Stats {
     uint64_t nanMisses = 0;  // a shape produced a NaN t or normal: counted, treated as a miss
     std::array<uint64_t, kMaxSolvers> solverCalls{};
     std::array<uint64_t, kMaxSolvers> solverIterations{};
+    // The certified "reference" solver hit a resource cap and reported nothing (undecided).
+    uint64_t referenceGaveUp = 0;
 
     void Merge(const Stats &o);
     Stats operator-(const Stats &o) const;  // counts since an earlier snapshot o

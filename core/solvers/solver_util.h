@@ -104,6 +104,32 @@ inline double EvalBound(const double *c, int n, double t, double *bound) {
     return p;
 }
 
+// Compensated Horner (Graillat, Langlois, Louvet 2005): p(t) as if evaluated in twice the
+// precision, from error-free transformations (TwoProd by fma, TwoSum). Its error is at most
+// u |p| + gamma(2n)^2 sum |c_i||t|^i (u = 2^-53); the sign of the result is returned when that
+// bound proves it, else 0 (with slack for the bound's own rounding, and an absolute term for
+// underflow, where the transformations stop being exact). *value: the compensated value.
+// Costs about four plain Horner passes: only for signs the plain bound left unproven.
+inline int CompensatedSign(const double *c, int n, double t, double *value = nullptr) {
+    double s = c[n], err = 0, mag = std::abs(c[n]), at = std::abs(t);
+    for (int i = n - 1; i >= 0; --i) {
+        double prod = s * t;
+        double prodErr = std::fma(s, t, -prod);
+        double sum = prod + c[i];
+        double z = sum - prod;
+        double sumErr = (prod - (sum - z)) + (c[i] - z);
+        err = err * t + (prodErr + sumErr);
+        s = sum;
+        mag = mag * at + std::abs(c[i]);
+    }
+    double r = s + err;
+    if (value) *value = r;
+    if (!std::isfinite(r) || !std::isfinite(mag)) return 0;
+    const double g = (2 * n + 2) * kMachineEpsilon;  // > gamma(2n), kMachineEpsilon = 2^-53
+    double bound = 2 * g * g * mag + 16 * (n + 1) * 0x1p-1074;
+    return r > bound ? 1 : r < -bound ? -1 : 0;
+}
+
 // Sign used for isolation: values inside the evaluation noise count as zero.
 inline int NoisySign(const double *c, int n, double t, double *value = nullptr) {
     double b;

@@ -1,0 +1,345 @@
+// The certified reference (core/solvers/certified_roots.h, solver "reference"): exact known roots,
+// ill-conditioned ray quartics, ties and interval ends, and random polynomials checked
+// independently with MPFR at 2000 bits (a floating-point Sturm count and the sign change across
+// each reported root's rounding cell). Also: no solver reports an interval end that is no root.
+#include "core/solvers/certified_roots.h"
+
+#include <gtest/gtest.h>
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/math/stats.h"
+#include "core/poly/polynomial.h"
+#include "core/solvers/root_solver.h"
+
+namespace zs {
+namespace {
+
+constexpr mpfr_prec_t kBits = 2000;
+
+// An owning mpfr_t at kBits.
+struct Mp {
+    mpfr_t v;
+    Mp() {
+        mpfr_init2(v, kBits);
+        mpfr_set_zero(v, 1);
+    }
+    explicit Mp(double x) : Mp() { mpfr_set_d(v, x, MPFR_RNDN); }
+    Mp(const Mp &o) : Mp() { mpfr_set(v, o.v, MPFR_RNDN); }
+    Mp &operator=(const Mp &o) {
+        mpfr_set(v, o.v, MPFR_RNDN);
+        return *this;
+    }
+    ~Mp() { mpfr_clear(v); }
+};
+using MpPoly = std::vector<Mp>;  // coefficient i multiplies t^i
+
+int SignAt(const MpPoly &p, const Mp &x) {
+    if (p.empty()) return 0;
+    Mp acc = p.back();
+    for (int i = int(p.size()) - 2; i >= 0; --i) {
+        mpfr_mul(acc.v, acc.v, x.v, MPFR_RNDN);
+        mpfr_add(acc.v, acc.v, p[i].v, MPFR_RNDN);
+    }
+    return mpfr_sgn(acc.v);
+}
+
+MpPoly ToMp(const std::vector<double> &c) {
+    MpPoly p;
+    for (double x : c) p.emplace_back(x);
+    while (!p.empty() && mpfr_zero_p(p.back().v)) p.pop_back();
+    return p;
+}
+
+// Floating-point Sturm sequence at 2000 bits (independent of the solver's exact integer one);
+// for square-free inputs whose conditioning is far inside 2000 bits.
+std::vector<MpPoly> MpSturm(const MpPoly &p) {
+    std::vector<MpPoly> seq{p};
+    MpPoly d;
+    for (size_t i = 1; i < p.size(); ++i) {
+        Mp t;
+        mpfr_mul_ui(t.v, p[i].v, i, MPFR_RNDN);
+        d.push_back(t);
+    }
+    seq.push_back(d);
+    while (seq.back().size() > 1) {
+        MpPoly r = seq[seq.size() - 2];
+        const MpPoly &b = seq.back();
+        Mp f, t;
+        for (int k = int(r.size()) - 1; k >= int(b.size()) - 1; --k) {
+            mpfr_div(f.v, r[k].v, b.back().v, MPFR_RNDN);
+            for (size_t j = 0; j < b.size(); ++j) {
+                mpfr_mul(t.v, f.v, b[j].v, MPFR_RNDN);
+                mpfr_sub(r[k - (b.size() - 1) + j].v, r[k - (b.size() - 1) + j].v, t.v, MPFR_RNDN);
+            }
+            mpfr_set_zero(r[k].v, 1);
+        }
+        r.resize(b.size() - 1);
+        // Relative to the dividend: cancellation to below 2^-1500 is an exact zero.
+        Mp scale;
+        for (const Mp &c : seq[seq.size() - 2])
+            if (mpfr_cmpabs(c.v, scale.v) > 0) mpfr_abs(scale.v, c.v, MPFR_RNDN);
+        mpfr_mul_2si(scale.v, scale.v, -1500, MPFR_RNDN);
+        while (!r.empty() && mpfr_cmpabs(r.back().v, scale.v) <= 0) r.pop_back();
+        if (r.empty()) break;
+        for (Mp &c : r) mpfr_neg(c.v, c.v, MPFR_RNDN);
+        seq.push_back(r);
+    }
+    return seq;
+}
+
+int Variations(const std::vector<MpPoly> &seq, const Mp &x) {
+    int v = 0, prev = 0;
+    for (const MpPoly &p : seq) {
+        int s = SignAt(p, x);
+        if (s == 0) continue;
+        if (prev != 0 && s != prev) ++v;
+        prev = s;
+    }
+    return v;
+}
+
+// The lower and upper ends of the rounding cell of the double x (midpoints to its neighbours).
+Mp CellLow(double x) {
+    Mp m(x), n(std::nextafter(x, -INFINITY));
+    mpfr_add(m.v, m.v, n.v, MPFR_RNDN);
+    mpfr_div_2ui(m.v, m.v, 1, MPFR_RNDN);
+    return m;
+}
+Mp CellHigh(double x) {
+    Mp m(x), n(std::nextafter(x, INFINITY));
+    mpfr_add(m.v, m.v, n.v, MPFR_RNDN);
+    mpfr_div_2ui(m.v, m.v, 1, MPFR_RNDN);
+    return m;
+}
+
+std::string Describe(const std::vector<double> &v) {
+    std::string s;
+    char b[40];
+    for (double x : v) {
+        std::snprintf(b, sizeof b, " %.17g", x);
+        s += b;
+    }
+    return s;
+}
+
+std::vector<double> Certified(const std::vector<double> &c, double a, double b) {
+    std::vector<double> r;
+    EXPECT_EQ(CertifiedRoots(c, a, b, r), CertifiedStatus::kOk) << Describe(c);
+    return r;
+}
+
+// Independent check of a certified answer on a square-free polynomial: the count equals the MPFR
+// Sturm count over the rounding cells of [a, b], and p changes sign across each reported root's
+// cell (a root inside it). Returns the number of roots.
+int CheckIndependently(const std::vector<double> &c, double a, double b, const std::string &where) {
+    std::vector<double> got = Certified(c, a, b);
+    MpPoly p = ToMp(c);
+    std::vector<MpPoly> seq = MpSturm(p);
+    int count = Variations(seq, CellLow(a)) - Variations(seq, CellHigh(b));
+    EXPECT_EQ(int(got.size()), count) << where << " got" << Describe(got) << "\ncoef" << Describe(c);
+    for (size_t i = 0; i < got.size(); ++i) {
+        int lo = SignAt(p, CellLow(got[i])), hi = SignAt(p, CellHigh(got[i]));
+        EXPECT_TRUE(lo * hi < 0 || SignAt(p, Mp(got[i])) == 0)
+            << where << " no sign change across the cell of " << got[i] << Describe(c);
+        if (i > 0) EXPECT_LT(got[i - 1], got[i]) << where;
+    }
+    return count;
+}
+
+// The regression case of issue 12: a torus seen from 1e4 units. The double polynomial has two
+// real roots in [9998, 10002] (90-digit arithmetic); p stays within its rounding noise between
+// them, which misled every double-precision confirmation.
+const std::vector<double> kTorus1e4 = {0x1.1c37931e5653cp+53, -0x1.d1a949b1c4343p+41,
+                                       0x1.1e1a2fd5dc70ep+29, -0x1.387fffeaa1c76p+15, 0x1p+0};
+constexpr double kTorusRoots[2] = {9998.927135331172, 10001.110489947318};
+
+TEST(CertifiedRoots, TorusSeenFrom1e4IsExact) {
+    std::vector<double> r = Certified(kTorus1e4, 9998, 10002);
+    ASSERT_EQ(r.size(), 2u) << Describe(r);
+    for (int i = 0; i < 2; ++i) {
+        // The 17 digits of the 90-digit roots, and the exact cell check.
+        EXPECT_LE(std::abs(r[i] - kTorusRoots[i]), 0x1p-39) << r[i];
+    }
+    EXPECT_EQ(CheckIndependently(kTorus1e4, 9998, 10002, "torus 1e4"), 2);
+    // The reference solver answers the same.
+    double out[8];
+    ASSERT_EQ(GetRootSolver("reference").Roots(kTorus1e4, 9998, 10002, out), 2);
+    EXPECT_EQ(out[0], r[0]);
+    EXPECT_EQ(out[1], r[1]);
+}
+
+TEST(CertifiedRoots, EverySolverOnTheTorusSeenFrom1e4) {
+    for (std::string_view name : RootSolverNames()) {
+        double out[8];
+        int n = GetRootSolver(name).Roots(kTorus1e4, 9998, 10002, out);
+        EXPECT_EQ(n, 2) << name << Describe({out, out + std::max(n, 0)});
+        for (int i = 0; i < n; ++i) {
+            EXPECT_NE(out[i], 9998.0) << name << ": an end is no root";
+            EXPECT_NE(out[i], 10002.0) << name << ": an end is no root";
+        }
+        std::optional<double> f = GetRootSolver(name).FirstRoot(kTorus1e4, 9998, 10002);
+        ASSERT_TRUE(f.has_value()) << name;
+        EXPECT_NE(*f, 9998.0) << name;
+    }
+}
+
+// Exact polynomial prod (2^k t - a_i) from integers (each coefficient must fit a double), scaled.
+std::vector<double> FromDyadicRoots(const std::vector<int64_t> &num, int k) {
+    std::vector<__int128> c{1};
+    for (int64_t a : num) {
+        std::vector<__int128> r(c.size() + 1, 0);
+        for (size_t i = 0; i < c.size(); ++i) {
+            r[i + 1] += c[i] * (__int128(1) << k);
+            r[i] -= c[i] * a;
+        }
+        c = r;
+    }
+    std::vector<double> out;
+    for (__int128 x : c) {
+        double d = double(x);
+        EXPECT_EQ(__int128(d), x) << "coefficient not exact";
+        out.push_back(d);
+    }
+    return out;
+}
+
+TEST(CertifiedRoots, ExactDyadicRootsWithMultiplicities) {
+    // Roots a / 2^k, multiplicities 1..4: each distinct root exactly, once.
+    struct Case {
+        std::vector<int64_t> num;
+        int k;
+    };
+    const Case cases[] = {
+        {{4, 4, 2, 7}, 3},                // (t - 1/2)^2 (t - 1/4)(t - 7/8)
+        {{4, 4, 4, 1}, 3},                // triple root
+        {{3, 3, 3, 3, 5}, 3},             // quadruple root
+        {{-5, -5, 1, 1, 1, 6, 6, 6, 6}, 3},  // multiplicities 2, 3, 4
+        {{1, 2, 3, 4, 5, 6, 7}, 3},       // seven simple roots
+        {{0, 0, 0, 9}, 4},                // a triple root at 0
+    };
+    for (const Case &cs : cases) {
+        std::vector<double> c = FromDyadicRoots(cs.num, cs.k);
+        std::vector<double> expected;
+        for (int64_t a : cs.num) expected.push_back(std::ldexp(double(a), -cs.k));
+        std::sort(expected.begin(), expected.end());
+        expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+        EXPECT_EQ(Certified(c, -1, 1), expected) << Describe(c);
+        // Also over an infinite interval (clipped to the root bound).
+        EXPECT_EQ(Certified(c, -INFINITY, INFINITY), expected) << Describe(c);
+    }
+}
+
+TEST(CertifiedRoots, ClustersAnUlpApart) {
+    // (t - 1)(t - (1 + 2^-51)): roots 2 ulps apart; (t - (1 - 2^-52))(t - 1) likewise below 1.
+    EXPECT_EQ(Certified({1 + 0x1p-51, -(2 + 0x1p-51), 1}, 0, 2),
+              (std::vector<double>{1, 1 + 0x1p-51}));
+    EXPECT_EQ(Certified({1 - 0x1p-52, -(2 - 0x1p-52), 1}, 0, 2),
+              (std::vector<double>{1 - 0x1p-52, 1}));
+    // A double root beside a simple one: (t - 1)^2 (t - 1.5).
+    std::vector<double> c = FromDyadicRoots({4, 4, 6}, 2);  // (t-1)^2 (t-1.5), exact
+    EXPECT_EQ(Certified(c, 0, 2), (std::vector<double>{1, 1.5}));
+    // t (t - 2^-1074): the two smallest doubles, one ulp apart.
+    EXPECT_EQ(Certified({0, -0x1p-1074, 1}, -1, 1), (std::vector<double>{0, 0x1p-1074}));
+}
+
+TEST(CertifiedRoots, RootsAtAndJustOutsideTheEnds) {
+    std::vector<double> c = FromDyadicRoots({1, 2, 3}, 2);  // roots 1/4, 1/2, 3/4
+    EXPECT_EQ(Certified(c, 0.25, 0.75), (std::vector<double>{0.25, 0.5, 0.75}));
+    EXPECT_EQ(Certified(c, std::nextafter(0.25, 1), std::nextafter(0.75, 0)),
+              (std::vector<double>{0.5}));
+    EXPECT_EQ(Certified(c, 0.5, 0.5), (std::vector<double>{0.5}));
+    // Roots at midpoints between doubles round to the even one: 2t - 2^-1074 has its root at
+    // 2^-1075, which rounds to 0; 2t - 3 2^-1074 at 1.5 2^-1074, which rounds to 2^-1073.
+    EXPECT_EQ(Certified({-0x1p-1074, 2}, 0, 1), (std::vector<double>{0}));
+    EXPECT_EQ(Certified({-0x1p-1074, 2}, 0x1p-1074, 1), (std::vector<double>{}));
+    // A root half an ulp outside an end that rounds to it counts.
+    EXPECT_EQ(Certified({-0x1p-1074, 2}, -1, 0), (std::vector<double>{0}));
+    EXPECT_EQ(Certified({-3 * 0x1p-1074, 2}, 0, 1), (std::vector<double>{0x1p-1073}));
+    EXPECT_EQ(Certified({-5 * 0x1p-1074, 2}, 0, 1), (std::vector<double>{0x1p-1073}));
+    EXPECT_EQ(Certified({-3 * 0x1p-1074, 2}, 0, 0x1p-1074), (std::vector<double>{}));
+}
+
+TEST(CertifiedRoots, ComplexPairsAndTangentsAreNoRoots) {
+    // (t - 0.5)^2 + 2^-60: a tangent ray's quadratic with a complex pair (exact coefficients).
+    EXPECT_EQ(Certified({0.25 + 0x1p-50, -1, 1}, 0, 1), (std::vector<double>{}));
+    // (t - 0.5)^2 - 2^-50: two real roots 2^-25 either side.
+    EXPECT_EQ(Certified({0.25 - 0x1p-50, -1, 1}, 0, 1),
+              (std::vector<double>{0.5 - 0x1p-25, 0.5 + 0x1p-25}));
+    // (t - 0.5)^2 exactly: one (double) root.
+    EXPECT_EQ(Certified({0.25, -1, 1}, 0, 1), (std::vector<double>{0.5}));
+}
+
+TEST(CertifiedRoots, RandomPolynomialsCheckedWithMpfr) {
+    const uint64_t seed = 12003;
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
+    int total = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        int degree = 1 + trial % 16;
+        std::vector<double> c(degree + 1);
+        if (trial % 2 == 0) {
+            // Random coefficients, magnitudes spread over 2^+-10.
+            for (double &x : c) x = u(rng) * std::ldexp(1.0, int(20 * u01(rng)) - 10);
+        } else {
+            // Many real roots: prod (t - r_i) rounded to double.
+            std::vector<__float128> q{1};
+            for (int k = 0; k < degree; ++k) {
+                __float128 r = u01(rng);
+                std::vector<__float128> n(q.size() + 1, 0);
+                for (size_t i = 0; i < q.size(); ++i) {
+                    n[i + 1] += q[i];
+                    n[i] -= q[i] * r;
+                }
+                q = n;
+            }
+            for (int i = 0; i <= degree; ++i) c[i] = double(q[i]);
+        }
+        total += CheckIndependently(c, -2, 2,
+                                    "seed " + std::to_string(seed) + " trial " + std::to_string(trial));
+    }
+    EXPECT_GT(total, 600);
+}
+
+TEST(CertifiedRoots, GivesUpPastItsCaps) {
+    std::vector<double> r{1};
+    // More coefficients than kMaxDegree + 1.
+    EXPECT_EQ(CertifiedRoots(std::vector<double>(kMaxDegree + 2, 1.0), -1, 1, r),
+              CertifiedStatus::kGaveUp);
+    EXPECT_TRUE(r.empty());
+    // Degree 32 with coefficients spread over 2^+-1000: the exact Sturm sequence outgrows its
+    // cap; the reference solver then reports nothing and counts it.
+    std::vector<double> c(kMaxDegree + 1);
+    std::mt19937_64 rng(12004);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (size_t i = 0; i < c.size(); ++i) c[i] = u(rng) * std::ldexp(1.0, i % 2 ? 1000 : -1000);
+    EXPECT_EQ(CertifiedRoots(c, -1, 1, r), CertifiedStatus::kGaveUp);
+    uint64_t before = ThreadStats().referenceGaveUp;
+    double out[kMaxDegree + 1];
+    EXPECT_EQ(GetRootSolver("reference").Roots(c, -1, 1, out), 0);
+    EXPECT_EQ(ThreadStats().referenceGaveUp, before + 1);
+}
+
+TEST(CertifiedRoots, DegenerateInput) {
+    std::vector<double> r;
+    EXPECT_EQ(CertifiedRoots(std::vector<double>{NAN, 1}, -1, 1, r), CertifiedStatus::kOk);
+    EXPECT_TRUE(r.empty());
+    EXPECT_EQ(Certified({0, 0, 0}, -1, 1), (std::vector<double>{}));
+    EXPECT_EQ(Certified({2}, -1, 1), (std::vector<double>{}));
+    EXPECT_EQ(Certified({-0.5, 1}, 1, 0), (std::vector<double>{}));
+    EXPECT_EQ(Certified({-0.5, 1, 0, 0}, 0, 1), (std::vector<double>{0.5}));  // zero leading terms
+    // A tiny leading coefficient is exact too: 1e-300 t^2 + t - 0.5 has a root near 0.5 and one
+    // near -1e300.
+    std::vector<double> t = Certified({-0.5, 1, 1e-300}, -INFINITY, INFINITY);
+    ASSERT_EQ(t.size(), 2u) << Describe(t);
+    EXPECT_EQ(t[1], 0.5);
+    EXPECT_NEAR(t[0], -1e300, 1e285);
+}
+
+}  // namespace
+}  // namespace zs
