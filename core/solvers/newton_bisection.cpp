@@ -1,8 +1,10 @@
 // "newton-bisection": derivative isolation after Yuksel, "High-Performance Polynomial Root Finding
 // for Graphics", HPG 2022. The roots of p' (found recursively) split [tMin, tMax] into intervals
 // where p is monotone; an interval whose ends have opposite signs holds exactly one root, found by
-// Newton's method safeguarded by bisection. A split point where p is within its evaluation noise is
-// a double root (a tangent ray). Specialised on the degree by templates; nothing allocates.
+// Newton's method safeguarded by bisection. Signs within the plain evaluation noise are decided by
+// compensated Horner; a split point where even that is within its bound is a double root (a
+// tangent ray), and an interval end is a root only if p crosses or touches zero there
+// (EndIsRoot). Specialised on the degree by templates; nothing allocates.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -83,14 +85,22 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
             const double *c;
             Context *ctx;
             Sink emit;
+            double end;  // b
             double xPrev, pPrev;
             int sPrev;
             // Touches matter only on the caller's polynomial: a derivative that touches zero
             // without changing sign leaves p monotone, so plain signs suffice there.
+            // On the caller's polynomial a sign inside the plain evaluation noise is evaluated
+            // again by compensated Horner (solver_util.h): only a value within that much tighter
+            // bound is a root or a touch. A torus seen from 1e4 units has p within the plain
+            // noise on its whole segment: every split point was reported as a root.
             int Sign(double x, double *v) const {
                 *v = Eval(c, N, x);
                 if constexpr (Top) {
-                    if (!(std::abs(*v) > ctx->noise)) return NoisySign(c, N, x, v);
+                    if (!(std::abs(*v) > ctx->noise)) {
+                        int s = NoisySign(c, N, x, v);
+                        return s != 0 ? s : CompensatedSign(c, N, x, v);
+                    }
                 }
                 return *v > 0 ? 1 : *v < 0 ? -1 : 0;
             }
@@ -99,11 +109,21 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
                 double p;
                 int s = Sign(x, &p);
                 bool stop = false;
-                if (s == 0)
+                if (Top && x == end) {
+                    // The interval's end is a root only if p crosses or touches zero there (a
+                    // root within its ulps, inside or just outside, is reported as the end).
+                    if (EndIsRoot(c, N, x))
+                        stop = emit(x);
+                    else if (s != 0 && sPrev != 0 && s != sPrev)
+                        stop = emit(NewtonBisect<N>(c, N, xPrev, x, pPrev, p, ctx->iters, Top,
+                                                    ctx->tolerance, ctx->noise));
+                } else if (s == 0) {
                     stop = emit(x);
-                else if (sPrev != 0 && s != sPrev)
+                } else if (sPrev != 0 && s != sPrev) {
                     stop = emit(NewtonBisect<N>(c, N, xPrev, x, pPrev, p, ctx->iters, Top,
-                                             Top ? ctx->tolerance : 0.0));
+                                                Top ? ctx->tolerance : 0.0,
+                                                Top ? ctx->noise : 0.0));
+                }
                 xPrev = x;
                 pPrev = p;
                 sPrev = s;
@@ -111,9 +131,17 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
             }
             static bool Split(void *self, double x) { return static_cast<Walk *>(self)->Close(x); }
         };
-        Walk w{c, &ctx, emit, a, 0, 0};
+        Walk w{c, &ctx, emit, b, a, 0, 0};
         w.sPrev = w.Sign(a, &w.pPrev);
-        if (w.sPrev == 0 && emit(a)) return true;
+        if constexpr (Top) {
+            // A root at the start (within its ulps) is the first piece's only root.
+            if (EndIsRoot(c, N, a)) {
+                if (emit(a)) return true;
+                w.sPrev = 0;
+            }
+        } else if (w.sPrev == 0 && emit(a)) {
+            return true;
+        }
         double d[N];
         for (int i = 0; i < N; ++i) d[i] = c[i + 1] * (i + 1);
         if (ForEachRoot<N - 1, false>(d, a, b, Sink{&Walk::Split, &w}, ctx)) return true;

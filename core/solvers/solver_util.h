@@ -139,6 +139,32 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
     return p > 0 ? 1 : -1;
 }
 
+// May the interval end x be reported as a root? Only if p vanishes there within its evaluation
+// bound, counting the end's own rounding (a root within 4 ulps of x), AND crosses or touches zero
+// there: a proven sign change of the compensated value (CompensatedSign) across x +- 4 ulps, a
+// compensated value still within its bound, or an extremum at x (p' within its own noise). An
+// end where p is merely small against its plain noise is no root: a torus seen from 1e4 units has
+// p within the noise on its whole segment, and its ends were reported. Cheap when p(x) is clearly
+// away from zero (one Horner pass); only then the compensated evaluations.
+inline bool EndIsRoot(const double *c, int n, double x) {
+    double p = c[n], S = std::abs(c[n]), ax = std::abs(x);
+    for (int i = n - 1; i >= 0; --i) {
+        p = MulAdd(p, x, c[i]);
+        S = MulAdd(S, ax, std::abs(c[i]));
+    }
+    // |p(x)| <= |p'| 4 ulps + noise <= (4n + 4n) eps S when a root is within 4 ulps.
+    if (!(std::abs(p) <= 16 * (n + 1) * kMachineEpsilon * S)) return false;
+    double h = 4 * kMachineEpsilon * std::max(ax, 0x1p-1000);
+    int lo = CompensatedSign(c, n, x - h), hi = CompensatedSign(c, n, x + h);
+    if (lo != hi || lo == 0) return true;
+    if (NoisySign(c, n, x) != 0) return false;
+    if (CompensatedSign(c, n, x) == 0) return true;
+    if (n < 1) return false;
+    double d[kMaxDegree];
+    for (int i = 0; i < n; ++i) d[i] = c[i + 1] * (i + 1);
+    return NoisySign(d, n - 1, x) == 0;  // an extremum at x: a touch
+}
+
 // Root of c in [a, b] where p(a) = pa and p(b) = pb have opposite signs: Newton's method, falling
 // back to bisection whenever the step leaves the bracket (cf. pbrt-v4 NewtonBisection, Yuksel
 // 2022). Newton converges quadratically, so once a step is below 1e-9 of the interval one more step
@@ -148,9 +174,14 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
 // below it.
 // N >= 0 fixes the degree at compile time (n is then ignored): the unrolled Horner passes are
 // about a third faster at degree 4 (torus rays, measured in the local harness).
+// noise > 0: values with |p| <= noise (an a-priori bound on p's evaluation error) are evaluated
+// again by compensated Horner, whose sign is proven: within the noise the plain sign is a coin
+// toss, and a bracket steered by it lands anywhere in it (a torus seen from 1e4 units: roots 2.2
+// apart, p within its noise all the way between them).
 template <int N = -1>
 inline double NewtonBisect(const double *c, int n, double a, double b, double pa, double pb,
-                           uint64_t &iters, bool finalStep = true, double tolerance = 0) {
+                           uint64_t &iters, bool finalStep = true, double tolerance = 0,
+                           double noise = 0) {
     if constexpr (N >= 0) n = N;
     // Regula falsi start: good when the interval is small, never outside it.
     double x = a - pa * (b - a) / (pb - pa);
@@ -173,6 +204,14 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
             dp = MulAdd(dp, x, p);
             p = MulAdd(p, x, c[i]);
         }
+        // Inside the noise p' is as uncertain as p: bisect on the compensated sign (a plain 0
+        // there is cancellation, not a root).
+        const bool noisy = std::abs(p) <= noise;
+        if (noisy) {
+            double pc;
+            if (CompensatedSign(c, n, x, &pc) == 0) return x;  // a root within twice the precision
+            p = pc;
+        }
         if (p == 0) return x;
         if ((p < 0) == aNeg) {
             a = x;
@@ -183,7 +222,7 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
         }
         double den = dp * dp - p * dd;
         double xn = den != 0 ? x - p * dp / den : x - p / dp;
-        bool newton = xn > a && xn < b;
+        bool newton = !noisy && xn > a && xn < b;
         if (!newton) {
             if (last) return x;  // the final step left the bracket: x is within the noise
             xn = 0.5 * (a + b);
@@ -319,6 +358,8 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
             if (x > tMax + tol && NoisySign(c, n, tMax) != 0) continue;
             x = tMax;
         }
+        // An end is a root only if p vanishes AND crosses or touches there (EndIsRoot).
+        if ((x == tMin || x == tMax) && !EndIsRoot(c, n, x)) continue;
         tmp[kept++] = x;
     }
     std::sort(tmp, tmp + kept);

@@ -2,6 +2,7 @@
 // each simple root's error is compared with its conditioning limit on the double coefficients
 // (solver_test_util.h), times kErrorFactor.
 #include "core/solvers/root_solver.h"
+#include "core/solvers/certified_roots.h"
 
 #include <gtest/gtest.h>
 
@@ -231,11 +232,20 @@ TEST_P(SolverTest, DoubleRoots) {
             std::string where = "double root " + std::to_string(d) + " degree " +
                                 std::to_string(f.real.size()) + " seed " + std::to_string(seed) +
                                 " got " + Describe(roots);
-            // Exactly one reported root near the double root, every simple root found.
-            int near = 0;
+            // Near the double root the rounded coefficients have two close real roots or a
+            // complex pair: the truth is the exact polynomial's (the certified reference: 2 or
+            // 0). A solver may also report one touch there, p being within its evaluation bound
+            // at d (a tangent ray); every simple root is found.
+            std::vector<double> exact;
+            ASSERT_EQ(CertifiedRoots(c, 0, 1, exact), CertifiedStatus::kOk);
+            int near = 0, exactNear = 0;
             for (double r : roots) near += std::abs(r - d) <= kDoubleRootTol;
-            EXPECT_EQ(near, 1) << where;
-            EXPECT_EQ(roots.size(), simple.size() + 1) << where;
+            for (double r : exact) exactNear += std::abs(r - d) <= kDoubleRootTol;
+            Polynomial P{std::span<const double>(c)};
+            bool touch = GetParam() != "reference" && near == 1 &&
+                         std::abs(P(d)) <= P.EvalErrorBound(d);
+            EXPECT_TRUE(near == exactNear || touch) << where << " exact near d: " << exactNear;
+            EXPECT_EQ(roots.size(), simple.size() + near) << where;
             for (double s : simple) {
                 double rr = test::ReferenceRoot(c, s);
                 bool found = false;
