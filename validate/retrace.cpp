@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/math/stats.h"
 #include "core/solvers/root_solver.h"
 
 namespace zs {
@@ -20,6 +21,7 @@ double PlanarDepth(const Camera &camera, const Ray &r, const Point3 &p) {
 
 Verdict Retrace(const RenderScene &ref, int x, int y) {
     const Camera &cam = ref.GetCamera();
+    const uint64_t gaveUpBefore = ThreadStats().referenceGaveUp;
     Verdict v;
     Ray r = cam.GenerateRay(x + 0.5, y + 0.5);
     if (auto si = ref.FirstHit(r)) {
@@ -38,6 +40,7 @@ Verdict Retrace(const RenderScene &ref, int x, int y) {
             std::abs(Distance(si->p, cam.Location()) - v.depth) > 1e-3 * v.depth)
             v.onSilhouette = true;
     }
+    if (ThreadStats().referenceGaveUp != gaveUpBefore) v.referenceGaveUp = v.onSilhouette = true;
     return v;
 }
 

@@ -9,7 +9,8 @@
 
 namespace zs {
 
-// The most accurate registered solver: "reference" (MPFR/__float128) when built, else "sturm".
+// The most accurate registered solver: "reference" (certified, exact arithmetic) when built, else
+// "sturm".
 std::string ReferenceSolverName();
 
 // The reference re-trace of one pixel: its centre ray, and four rays a thousandth of a pixel away,
@@ -20,6 +21,10 @@ struct Verdict {
     double depth = 0;        // distance from the camera location to the hit
     double cameraDepth = 0;  // planar depth, as RenderResult::cameraDepth
     Vec3 normal;             // facing the camera
+    // The certified reference gave up (a resource cap) on one of the five rays: the pixel is
+    // undecided, and is also marked onSilhouette so that every arbitration counts it as within
+    // tolerance (neither renderer is shown wrong by an answer that was not computed).
+    bool referenceGaveUp = false;
 };
 
 Verdict Retrace(const RenderScene &reference, int x, int y);

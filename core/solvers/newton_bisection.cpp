@@ -112,7 +112,7 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
                 if (Top && x == end) {
                     // The interval's end is a root only if p crosses or touches zero there (a
                     // root within its ulps, inside or just outside, is reported as the end).
-                    if (EndIsRoot(c, N, x))
+                    if (!(std::abs(p) > 8 * ctx->noise) && EndIsRoot(c, N, x))
                         stop = emit(x);
                     else if (s != 0 && sPrev != 0 && s != sPrev)
                         stop = emit(NewtonBisect<N>(c, N, xPrev, x, pPrev, p, ctx->iters, Top,
@@ -134,8 +134,9 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
         Walk w{c, &ctx, emit, b, a, 0, 0};
         w.sPrev = w.Sign(a, &w.pPrev);
         if constexpr (Top) {
-            // A root at the start (within its ulps) is the first piece's only root.
-            if (EndIsRoot(c, N, a)) {
+            // A root at the start (within its ulps) is the first piece's only root. Above 8x the
+            // a-priori noise no root is within 4 ulps (EndIsRoot's own test, for free here).
+            if (!(std::abs(w.pPrev) > 8 * ctx.noise) && EndIsRoot(c, N, a)) {
                 if (emit(a)) return true;
                 w.sPrev = 0;
             }

@@ -204,10 +204,10 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
             dp = MulAdd(dp, x, p);
             p = MulAdd(p, x, c[i]);
         }
-        // Inside the noise p' is as uncertain as p: bisect on the compensated sign (a plain 0
-        // there is cancellation, not a root).
-        const bool noisy = std::abs(p) <= noise;
-        if (noisy) {
+        // Inside the noise the compensated value replaces p, for the bracket and for Newton's
+        // step (p' is far less uncertain unless the root is multiple); a plain 0 there is
+        // cancellation, not a root.
+        if (std::abs(p) <= noise) {
             double pc;
             if (CompensatedSign(c, n, x, &pc) == 0) return x;  // a root within twice the precision
             p = pc;
@@ -222,7 +222,7 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
         }
         double den = dp * dp - p * dd;
         double xn = den != 0 ? x - p * dp / den : x - p / dp;
-        bool newton = !noisy && xn > a && xn < b;
+        bool newton = xn > a && xn < b;
         if (!newton) {
             if (last) return x;  // the final step left the bracket: x is within the noise
             xn = 0.5 * (a + b);
