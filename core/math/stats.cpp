@@ -9,6 +9,7 @@ void Stats::Merge(const Stats &o) {
     hits += o.hits;
     nanMisses += o.nanMisses;
     isoLimitRays += o.isoLimitRays;
+    referenceGaveUp += o.referenceGaveUp;
     for (int i = 0; i < kMaxSolvers; ++i) {
         solverCalls[i] += o.solverCalls[i];
         solverIterations[i] += o.solverIterations[i];
@@ -23,6 +24,7 @@ Stats Stats::operator-(const Stats &o) const {
     d.hits -= o.hits;
     d.nanMisses -= o.nanMisses;
     d.isoLimitRays -= o.isoLimitRays;
+    d.referenceGaveUp -= o.referenceGaveUp;
     for (int i = 0; i < kMaxSolvers; ++i) {
         d.solverCalls[i] -= o.solverCalls[i];
         d.solverIterations[i] -= o.solverIterations[i];

@@ -104,6 +104,32 @@ inline double EvalBound(const double *c, int n, double t, double *bound) {
     return p;
 }
 
+// Compensated Horner (Graillat, Langlois, Louvet 2005): p(t) as if evaluated in twice the
+// precision, from error-free transformations (TwoProd by fma, TwoSum). Its error is at most
+// u |p| + gamma(2n)^2 sum |c_i||t|^i (u = 2^-53); the sign of the result is returned when that
+// bound proves it, else 0 (with slack for the bound's own rounding, and an absolute term for
+// underflow, where the transformations stop being exact). *value: the compensated value.
+// Costs about four plain Horner passes: only for signs the plain bound left unproven.
+inline int CompensatedSign(const double *c, int n, double t, double *value = nullptr) {
+    double s = c[n], err = 0, mag = std::abs(c[n]), at = std::abs(t);
+    for (int i = n - 1; i >= 0; --i) {
+        double prod = s * t;
+        double prodErr = std::fma(s, t, -prod);
+        double sum = prod + c[i];
+        double z = sum - prod;
+        double sumErr = (prod - (sum - z)) + (c[i] - z);
+        err = err * t + (prodErr + sumErr);
+        s = sum;
+        mag = mag * at + std::abs(c[i]);
+    }
+    double r = s + err;
+    if (value) *value = r;
+    if (!std::isfinite(r) || !std::isfinite(mag)) return 0;
+    const double g = (2 * n + 2) * kMachineEpsilon;  // > gamma(2n), kMachineEpsilon = 2^-53
+    double bound = 2 * g * g * mag + 16 * (n + 1) * 0x1p-1074;
+    return r > bound ? 1 : r < -bound ? -1 : 0;
+}
+
 // Sign used for isolation: values inside the evaluation noise count as zero.
 inline int NoisySign(const double *c, int n, double t, double *value = nullptr) {
     double b;
@@ -111,6 +137,32 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
     if (value) *value = p;
     if (std::abs(p) <= b) return 0;
     return p > 0 ? 1 : -1;
+}
+
+// May the interval end x be reported as a root? Only if p vanishes there within its evaluation
+// bound, counting the end's own rounding (a root within 4 ulps of x), AND crosses or touches zero
+// there: a proven sign change of the compensated value (CompensatedSign) across x +- 4 ulps, a
+// compensated value still within its bound, or an extremum at x (p' within its own noise). An
+// end where p is merely small against its plain noise is no root: a torus seen from 1e4 units has
+// p within the noise on its whole segment, and its ends were reported. Cheap when p(x) is clearly
+// away from zero (one Horner pass); only then the compensated evaluations.
+inline bool EndIsRoot(const double *c, int n, double x) {
+    double p = c[n], S = std::abs(c[n]), ax = std::abs(x);
+    for (int i = n - 1; i >= 0; --i) {
+        p = MulAdd(p, x, c[i]);
+        S = MulAdd(S, ax, std::abs(c[i]));
+    }
+    // |p(x)| <= |p'| 4 ulps + noise <= (4n + 4n) eps S when a root is within 4 ulps.
+    if (!(std::abs(p) <= 16 * (n + 1) * kMachineEpsilon * S)) return false;
+    double h = 4 * kMachineEpsilon * std::max(ax, 0x1p-1000);
+    int lo = CompensatedSign(c, n, x - h), hi = CompensatedSign(c, n, x + h);
+    if (lo != hi || lo == 0) return true;
+    if (NoisySign(c, n, x) != 0) return false;
+    if (CompensatedSign(c, n, x) == 0) return true;
+    if (n < 1) return false;
+    double d[kMaxDegree];
+    for (int i = 0; i < n; ++i) d[i] = c[i + 1] * (i + 1);
+    return NoisySign(d, n - 1, x) == 0;  // an extremum at x: a touch
 }
 
 // Root of c in [a, b] where p(a) = pa and p(b) = pb have opposite signs: Newton's method, falling
@@ -122,9 +174,14 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
 // below it.
 // N >= 0 fixes the degree at compile time (n is then ignored): the unrolled Horner passes are
 // about a third faster at degree 4 (torus rays, measured in the local harness).
+// noise > 0: values with |p| <= noise (an a-priori bound on p's evaluation error) are evaluated
+// again by compensated Horner, whose sign is proven: within the noise the plain sign is a coin
+// toss, and a bracket steered by it lands anywhere in it (a torus seen from 1e4 units: roots 2.2
+// apart, p within its noise all the way between them).
 template <int N = -1>
 inline double NewtonBisect(const double *c, int n, double a, double b, double pa, double pb,
-                           uint64_t &iters, bool finalStep = true, double tolerance = 0) {
+                           uint64_t &iters, bool finalStep = true, double tolerance = 0,
+                           double noise = 0) {
     if constexpr (N >= 0) n = N;
     // Regula falsi start: good when the interval is small, never outside it.
     double x = a - pa * (b - a) / (pb - pa);
@@ -146,6 +203,14 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
             dd = MulAdd(dd, x, dp);
             dp = MulAdd(dp, x, p);
             p = MulAdd(p, x, c[i]);
+        }
+        // Inside the noise the compensated value replaces p, for the bracket and for Newton's
+        // step (p' is far less uncertain unless the root is multiple); a plain 0 there is
+        // cancellation, not a root.
+        if (std::abs(p) <= noise) {
+            double pc;
+            if (CompensatedSign(c, n, x, &pc) == 0) return x;  // a root within twice the precision
+            p = pc;
         }
         if (p == 0) return x;
         if ((p < 0) == aNeg) {
@@ -293,6 +358,8 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
             if (x > tMax + tol && NoisySign(c, n, tMax) != 0) continue;
             x = tMax;
         }
+        // An end is a root only if p vanishes AND crosses or touches there (EndIsRoot).
+        if ((x == tMin || x == tMax) && !EndIsRoot(c, n, x)) continue;
         tmp[kept++] = x;
     }
     std::sort(tmp, tmp + kept);
