@@ -1,4 +1,6 @@
 // zeroset: render implicit surfaces exactly; export to and compare with POV-Ray.
+#include <pthread.h>
+
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -40,9 +42,7 @@ int LateInterrupt() {
     return s ? ExitInterrupted(s, "interrupted by " + zs::SignalName(s)) : 0;
 }
 
-}  // namespace
-
-int main(int argc, char **argv) {
+int Main(int argc, char **argv) {
     CLI::App app{"zeroset: an exact ray tracer for implicit surfaces, interoperating with POV-Ray 3.7"};
     app.require_subcommand(1);
     std::function<int()> run;
@@ -75,4 +75,37 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "zeroset: error: %s\n", e.what());
         return 1;
     }
+}
+
+}  // namespace
+
+// The passes over a scene recurse as deep as its nesting (import, build, export, intersection),
+// bounded by the limits (csg_depth, sdl_nesting, the expression height): a few MB in an optimised
+// build and several times that with the sanitizers' red zones, close to the default 8 MB stack.
+// The command runs on a thread with a 512 MB stack (address space reserved, not memory used), so
+// that the limits decide and not the stack. Interrupts are delivered to that thread (the main one
+// blocks them), so that its blocking waits see EINTR.
+int main(int argc, char **argv) {
+    struct Call {
+        int argc;
+        char **argv;
+        int rc = 1;
+    } call{argc, argv};
+    pthread_attr_t attr;
+    pthread_attr_init(&attr);
+    pthread_attr_setstacksize(&attr, size_t(512) << 20);
+    pthread_t command;
+    auto body = [](void *p) -> void * {
+        auto *c = static_cast<Call *>(p);
+        c->rc = Main(c->argc, c->argv);
+        return nullptr;
+    };
+    if (pthread_create(&command, &attr, body, &call) != 0) return Main(argc, argv);
+    sigset_t interrupts;
+    sigemptyset(&interrupts);
+    sigaddset(&interrupts, SIGINT);
+    sigaddset(&interrupts, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &interrupts, nullptr);
+    pthread_join(command, nullptr);
+    return call.rc;
 }

@@ -98,7 +98,7 @@ class ExprProgram {
     // Hard bounds of the parser (Limits::exprNodes, checked by Validate, is the adjustable one):
     // nodes, and the height of the tree, which the recursive passes over it need on the stack.
     static constexpr int kMaxNodes = 1'000'000;
-    static constexpr int kMaxTreeDepth = 4000;
+    static constexpr int kMaxTreeDepth = 1000;
 
     const std::vector<ExprNode> &Nodes() const { return nodes_; }
     int Root() const { return root_; }

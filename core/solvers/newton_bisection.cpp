@@ -167,7 +167,7 @@ template <int... Ns>
 int Dispatch(std::integer_sequence<int, Ns...>, const double *c, int n, double a, double b,
              Collect &out, Context &ctx) {
     Sink sink{&Collect::Add, &out};
-    ((n == Ns + 1 ? (ForEachRoot<Ns + 1, true>(c, a, b, sink, ctx), true) : false) || ...);
+    (void)((n == Ns + 1 ? (ForEachRoot<Ns + 1, true>(c, a, b, sink, ctx), true) : false) || ...);
     return out.k;
 }
 

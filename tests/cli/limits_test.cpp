@@ -173,7 +173,7 @@ TEST(CliLimits, ExpressionSize) {
     for (int i = 0; i < 5000; ++i) chain += "+x";
     Write(d / "chain.yaml", std::string(kYamlHead) + "  - isosurface: {function: \"" + chain +
                                 "\", contained_by: [[-1,-1,-1],[1,1,1]]}\n");
-    ExpectRefused(Render(d, "chain.yaml"), d, "chain.yaml:5:", "expression tree deeper than 4000");
+    ExpectRefused(Render(d, "chain.yaml"), d, "chain.yaml:5:", "expression tree deeper than 1000");
 }
 
 TEST(CliLimits, SdlFunctionInliningGrowth) {

@@ -140,17 +140,17 @@ TEST(SceneLimits, IsosurfaceSubdivisionLimitIsCounted) {
 
 TEST(SceneLimits, ExpressionTreeHeightIsBounded) {
     std::string chain = "x";
-    for (int i = 0; i < 4100; ++i) chain += "+x";
+    for (int i = 0; i < 1100; ++i) chain += "+x";
     auto r = ParseExpression(chain);
     ASSERT_TRUE(std::holds_alternative<ExprError>(r));
-    EXPECT_NE(std::get<ExprError>(r).message.find("deeper than 4000"), std::string::npos);
+    EXPECT_NE(std::get<ExprError>(r).message.find("deeper than 1000"), std::string::npos);
     // Just below the bound every pass still works (compiled, printed, made a polynomial).
     chain = "x";
-    for (int i = 0; i < 3990; ++i) chain += "+x";
+    for (int i = 0; i < 990; ++i) chain += "+x";
     auto ok = ParseExpression(chain);
     ASSERT_TRUE(std::holds_alternative<ExprProgram>(ok));
     const ExprProgram &p = std::get<ExprProgram>(ok);
-    EXPECT_DOUBLE_EQ(p({1, 0, 0}), 3991);
+    EXPECT_DOUBLE_EQ(p({1, 0, 0}), 991);
     EXPECT_FALSE(p.ToPov().empty());
     EXPECT_TRUE(p.ToPoly().has_value());
 }
