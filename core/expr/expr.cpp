@@ -485,7 +485,9 @@ double ExprProgram::GradientBound(const Interval &x, const Interval &y, const In
 std::string ExprProgram::ToPov() const {
     // Parentheses only where precedence or the order of evaluation needs them, so that the text
     // nests no deeper than the expression: a long sum must not come back "nested too deeply"
-    // (found by fuzzing the export round trip).
+    // (found by fuzzing the export round trip). The text is appended to one string by a
+    // recursion with small frames (no string temporaries: under ASan those made each level
+    // kilobytes deep, and a tree at the height limit overflowed the stack).
     auto precedence = [&](int i) {
         switch (nodes_[size_t(i)].op) {
             case Op::Add: case Op::Sub: return 1;
@@ -494,114 +496,89 @@ std::string ExprProgram::ToPov() const {
             default: return 4;  // atoms, calls and the parenthesised forms below
         }
     };
-    auto print = [&](auto &&self, int i) -> std::string {
-        const ExprNode &n = nodes_[size_t(i)];
-        auto A = [&] { return self(self, n.a); };
-        auto B = [&] { return self(self, n.b); };
-        auto operand = [&](int j, int minPrecedence) {
-            return precedence(j) >= minPrecedence ? self(self, j) : "(" + self(self, j) + ")";
-        };
-        switch (n.op) {
-            case Op::Add:
-                return operand(n.a, 1) + " + " + operand(n.b, 2);
-            case Op::Sub:
-                return operand(n.a, 1) + " - " + operand(n.b, 2);
-            case Op::Mul:
-                return operand(n.a, 2) + "*" + operand(n.b, 3);
-            case Op::Div:
-                return operand(n.a, 2) + "/" + operand(n.b, 3);
-            case Op::Neg:
-                return "-" + std::string(precedence(n.a) == 3 ? " " : "") + operand(n.a, 3);
-            default:
-                break;
+    // Every other operation as a pattern: %a, %b, %c are its operands. POV-Ray's function language
+    // has no ?: and no ! (3.7 rejects both): c ? a : b is select(-abs(c), a, b), !a is (a = 0).
+    auto pattern = [](Op op) -> const char * {
+        switch (op) {
+            case Op::Pow: return "pow(%a, %b)";
+            case Op::Sqrt: return "sqrt(%a)";
+            case Op::Abs: return "abs(%a)";
+            case Op::Exp: return "exp(%a)";
+            case Op::Log: return "ln(%a)";
+            case Op::Sin: return "sin(%a)";
+            case Op::Cos: return "cos(%a)";
+            case Op::Min: return "min(%a, %b)";
+            case Op::Max: return "max(%a, %b)";
+            case Op::Select: return "select(%a, %b, %c)";
+            case Op::Cond: return "select(-abs(%a), %b, %c)";
+            case Op::Not: return "(%a = 0)";
+            case Op::Tan: return "tan(%a)";
+            case Op::Asin: return "asin(%a)";
+            case Op::Acos: return "acos(%a)";
+            case Op::Atan: return "atan(%a)";
+            case Op::Sinh: return "sinh(%a)";
+            case Op::Cosh: return "cosh(%a)";
+            case Op::Tanh: return "tanh(%a)";
+            case Op::Asinh: return "asinh(%a)";
+            case Op::Acosh: return "acosh(%a)";
+            case Op::Atanh: return "atanh(%a)";
+            case Op::Log10: return "log(%a)";
+            case Op::Floor: return "floor(%a)";
+            case Op::Ceil: return "ceil(%a)";
+            case Op::Trunc: return "int(%a)";
+            case Op::Atan2: return "atan2(%a, %b)";
+            case Op::Mod: return "mod(%a, %b)";
+            case Op::Lt: return "(%a < %b)";
+            case Op::Le: return "(%a <= %b)";
+            case Op::Gt: return "(%a > %b)";
+            case Op::Ge: return "(%a >= %b)";
+            case Op::Eq: return "(%a = %b)";
+            case Op::Ne: return "(%a != %b)";
+            case Op::And: return "(%a & %b)";
+            case Op::Or: return "(%a | %b)";
+            default: return "0";
         }
+    };
+    std::string out;
+    auto emit = [&](auto &&self, int i, int minPrecedence) -> void {
+        const ExprNode &n = nodes_[size_t(i)];
+        const bool paren = precedence(i) < minPrecedence;
+        if (paren) out += '(';
         switch (n.op) {
             case Op::Const:
-                return n.value < 0 ? "(" + ExprNumber(n.value) + ")" : ExprNumber(n.value);
-            case Op::X:
-                return "x";
-            case Op::Y:
-                return "y";
-            case Op::Z:
-                return "z";
-            case Op::Pow:
-                return "pow(" + A() + ", " + B() + ")";
-            case Op::Sqrt:
-                return "sqrt(" + A() + ")";
-            case Op::Abs:
-                return "abs(" + A() + ")";
-            case Op::Exp:
-                return "exp(" + A() + ")";
-            case Op::Log:
-                return "ln(" + A() + ")";
-            case Op::Sin:
-                return "sin(" + A() + ")";
-            case Op::Cos:
-                return "cos(" + A() + ")";
-            case Op::Min:
-                return "min(" + A() + ", " + B() + ")";
-            case Op::Max:
-                return "max(" + A() + ", " + B() + ")";
-            case Op::Select:
-                return "select(" + A() + ", " + B() + ", " + self(self, n.c) + ")";
-            // POV-Ray's function language has no ?: and no ! (3.7 rejects both): c ? a : b is
-            // select(-abs(c), a, b), !a is (a = 0).
-            case Op::Cond:
-                return "select(-abs(" + A() + "), " + B() + ", " + self(self, n.c) + ")";
-            case Op::Not:
-                return "(" + A() + " = 0)";
-            case Op::Tan:
-                return "tan(" + A() + ")";
-            case Op::Asin:
-                return "asin(" + A() + ")";
-            case Op::Acos:
-                return "acos(" + A() + ")";
-            case Op::Atan:
-                return "atan(" + A() + ")";
-            case Op::Sinh:
-                return "sinh(" + A() + ")";
-            case Op::Cosh:
-                return "cosh(" + A() + ")";
-            case Op::Tanh:
-                return "tanh(" + A() + ")";
-            case Op::Asinh:
-                return "asinh(" + A() + ")";
-            case Op::Acosh:
-                return "acosh(" + A() + ")";
-            case Op::Atanh:
-                return "atanh(" + A() + ")";
-            case Op::Log10:
-                return "log(" + A() + ")";
-            case Op::Floor:
-                return "floor(" + A() + ")";
-            case Op::Ceil:
-                return "ceil(" + A() + ")";
-            case Op::Trunc:
-                return "int(" + A() + ")";
-            case Op::Atan2:
-                return "atan2(" + A() + ", " + B() + ")";
-            case Op::Mod:
-                return "mod(" + A() + ", " + B() + ")";
-            case Op::Lt:
-                return "(" + A() + " < " + B() + ")";
-            case Op::Le:
-                return "(" + A() + " <= " + B() + ")";
-            case Op::Gt:
-                return "(" + A() + " > " + B() + ")";
-            case Op::Ge:
-                return "(" + A() + " >= " + B() + ")";
-            case Op::Eq:
-                return "(" + A() + " = " + B() + ")";
-            case Op::Ne:
-                return "(" + A() + " != " + B() + ")";
-            case Op::And:
-                return "(" + A() + " & " + B() + ")";
-            case Op::Or:
-                return "(" + A() + " | " + B() + ")";
+                if (n.value < 0) out += '(';
+                out += ExprNumber(n.value);
+                if (n.value < 0) out += ')';
+                break;
+            case Op::X: out += 'x'; break;
+            case Op::Y: out += 'y'; break;
+            case Op::Z: out += 'z'; break;
+            case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: {
+                const int p = precedence(i);
+                self(self, n.a, p);
+                out += n.op == Op::Add ? " + " : n.op == Op::Sub ? " - " : n.op == Op::Mul ? "*" : "/";
+                self(self, n.b, p + 1);
+                break;
+            }
+            case Op::Neg:
+                out += '-';
+                if (precedence(n.a) == 3) out += ' ';
+                self(self, n.a, 3);
+                break;
+            default:
+                for (const char *c = pattern(n.op); *c; ++c) {
+                    if (c[0] == '%' && (c[1] == 'a' || c[1] == 'b' || c[1] == 'c')) {
+                        self(self, c[1] == 'a' ? n.a : c[1] == 'b' ? n.b : n.c, 0);
+                        ++c;
+                    } else {
+                        out += *c;
+                    }
+                }
         }
-        return "0";
+        if (paren) out += ')';
     };
-    return print(print, root_);
+    emit(emit, root_, 0);
+    return out;
 }
 
 std::optional<Poly3> ExprProgram::ToPoly() const {

@@ -107,7 +107,17 @@ inline Interval PowInt(const Interval &a, int n) {
 }
 // Real powers: defined for a >= 0 only (the negative part of the box is undefined).
 inline Interval PowReal(const Interval &a, double c) {
-    if (a.IsEmpty() || a.hi < 0) return Interval::Empty();
+    if (a.IsEmpty()) return a;
+    // An integer exponent too large for PowInt (|c| > 2^30) is still an integer: C's pow is
+    // defined for negative bases there, even or odd (found by fuzzing: x^21111111111).
+    if (c == std::floor(c) && a.lo < 0) {
+        const bool odd = std::fmod(c, 2.0) != 0;
+        Interval m = Abs(a);
+        Interval e = PowReal(m, c);
+        if (odd) return Hull(a.hi > 0 ? PowReal(Interval(0, a.hi), c) : Interval::Empty(), -PowReal(Interval(0, -a.lo), c));
+        return e;
+    }
+    if (a.hi < 0) return Interval::Empty();
     double lo = std::max(a.lo, 0.0), hi = a.hi;
     if (c == 0) return {1, 1};
     double pl = std::pow(lo, c), ph = std::pow(hi, c);

@@ -466,6 +466,11 @@ TEST(ExprFuzzRegression, ConstantExponentsFoldSoNegativeBasesAreDefined) {
     Interval w = P("x^y").Eval<Interval>(Interval(-2, -1), Interval(2.5, 3.5), Interval(0));
     EXPECT_LE(w.lo, -8);  // (-2)^3 is in the box
     EXPECT_GE(w.hi, -1);
+    // An integer exponent past PowInt's range: (-1)^21111111111 = -1 at a point and in the box.
+    EXPECT_DOUBLE_EQ(P("x^21111111111")({-1, 0, 0}), -1);
+    Interval big = P("x^21111111111").Eval<Interval>(Interval(-1, -0.5), Interval(0), Interval(0));
+    EXPECT_LE(big.lo, -1);
+    EXPECT_GE(big.hi, -1);
 }
 
 TEST(ExprFuzzRegression, OverflowStaysAnInterval) {

@@ -1,22 +1,36 @@
 #!/usr/bin/env bash
-# Runs one fuzz target for a bounded time on its seeds, its saved corpus and its regression inputs;
-# fails (non-zero) on any finding, which libFuzzer writes to BUILD/fuzz-artifacts/.
-#   tests/fuzz/run.sh BUILD TARGET SECONDS
+# Runs one fuzz target on its seeds, its saved corpus and its regression inputs; fails (non-zero)
+# on any finding, which libFuzzer writes to BUILD/fuzz-artifacts/<target>/.
+#   tests/fuzz/run.sh BUILD TARGET SECONDS [RUNS]
+# With RUNS (what ctest does): exactly RUNS mutations from seed 1, so that a run is reproducible
+# and CI cannot fail on one machine and pass on another; SECONDS then only caps it. Without RUNS:
+# a campaign of SECONDS from a random seed.
 set -euo pipefail
-build=$1 target=$2 seconds=$3
+build=$1 target=$2 seconds=$3 runs=${4:-}
 here=$(cd "$(dirname "$0")" && pwd)
+exe=$build/tests/fuzz/$target
 seeds=$build/fuzz-seeds
 [ -d "$seeds/$target" ] || python3 "$here/seeds.py" "$seeds"
 corpus=$build/fuzz-corpus/$target
 artifacts=$build/fuzz-artifacts/$target
 mkdir -p "$corpus" "$artifacts"
-regressions=()
-[ -d "$here/regressions/$target" ] && regressions=("$here/regressions/$target")
-# Every saved regression input first, once each: a finding that came back fails at once.
-if ((${#regressions[@]})); then
-    "$build/tests/fuzz/$target" -runs=0 "${regressions[@]}" 2>&1 | tail -3
-fi
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+# Leaks count as findings here (the suite runs without LeakSanitizer: .ci/setup.sh).
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-exec "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "$seeds/$target"
+# Every saved regression input first, once each: a finding that came back fails at once.
+if [ -d "$here/regressions/$target" ]; then
+    if ! out=$("$exe" -runs=0 -artifact_prefix="$artifacts/" "$here/regressions/$target" 2>&1); then
+        echo "$out" | grep -v '^    #' | tail -20
+        echo "== a saved regression input of $target fails again"
+        exit 1
+    fi
+fi
+if [ -n "$runs" ]; then
+    # A fresh corpus each time: the outcome depends on the code only.
+    rm -rf "$corpus" && mkdir -p "$corpus"
+    budget=(-seed=1 -runs="$runs" -max_total_time="$seconds")
+else
+    budget=(-max_total_time="$seconds")
+fi
+exec "$exe" "${budget[@]}" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$artifacts/" "$corpus" "$seeds/$target"
