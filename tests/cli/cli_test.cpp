@@ -9,30 +9,16 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+
+#include "tests/cli/run_zeroset.h"
 #include <sys/wait.h>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-    int status = -1;
-    std::string output;  // stdout and stderr
-};
-
-RunResult RunZeroset(const std::string &args) {
-    const char *exe = std::getenv("ZEROSET_EXE");
-    std::string cmd = std::string(exe ? exe : ZEROSET_BINARY_DIR "/zeroset") + " " + args + " 2>&1";
-    RunResult r;
-    FILE *p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-    int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+using zs::test::RunResult;
+using zs::test::RunZeroset;
 
 fs::path TempDir(const std::string &name) {
     fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/cli" / name;

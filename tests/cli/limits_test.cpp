@@ -12,31 +12,16 @@
 #include <sstream>
 #include <string>
 
+#include "tests/cli/run_zeroset.h"
+
 #include "tests/povray_available.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-    int status = -1;
-    std::string output;  // stdout and stderr
-};
-
-// Arguments are passed through the shell: quote paths with Q().
-RunResult RunZs(const std::string &args) {
-    const char *exe = std::getenv("ZEROSET_EXE");
-    std::string cmd = std::string(exe ? exe : ZEROSET_BINARY_DIR "/zeroset") + " " + args + " 2>&1";
-    RunResult r;
-    FILE *p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-    int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+using zs::test::RunResult;
+using zs::test::RunZeroset;
 
 std::string Q(const fs::path &p) { return "'" + p.string() + "'"; }
 
@@ -70,7 +55,7 @@ std::string Repeat(const std::string &s, int n) {
 
 // Renders `scene` (in d) to d/out.png with extra options; the image is small.
 RunResult Render(const fs::path &d, const std::string &scene, const std::string &extra = "") {
-    return RunZs("render " + Q(d / scene) + " -o " + Q(d / "out.png") +
+    return RunZeroset("render " + Q(d / scene) + " -o " + Q(d / "out.png") +
                " --width 24 --height 16 -q " + extra);
 }
 
@@ -93,7 +78,7 @@ TEST(CliLimits, TenThousandNestedYamlUnionsNameTheParsersLimit) {
                             "{sphere: {radius: 1}}" + Repeat("]}", n) + "\n");
     RunResult r = Render(d, "s.yaml");
     ExpectRefused(r, d, "s.yaml:", "the YAML parser's limit");
-    r = RunZs("import " + Q(d / "s.yaml") + " -o " + Q(d / "out.json"));
+    r = RunZeroset("import " + Q(d / "s.yaml") + " -o " + Q(d / "out.json"));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(Has(r, "the YAML parser's limit")) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.json"));
@@ -104,7 +89,7 @@ TEST(CliLimits, TenThousandNestedSdlUnionsAreRefused) {
     Write(d / "s.pov", std::string(kPovHead) + Repeat("union{", 10000) + "sphere{0,1}" +
                            Repeat("}", 10000) + "\n");
     ExpectRefused(Render(d, "s.pov"), d, "s.pov:3:", "sdl_nesting");
-    RunResult r = RunZs("export " + Q(d / "s.pov") + " -o " + Q(d / "out.pov"));
+    RunResult r = RunZeroset("export " + Q(d / "s.pov") + " -o " + Q(d / "out.pov"));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.pov"));
 }
@@ -117,7 +102,7 @@ TEST(CliLimits, DeclaredObjectsWrappedInALoopHitTheCsgDepth) {
                            "  #declare A = union{object{A} sphere{x,0.1}}\n"
                            "  #declare I = I + 1;\n#end\nobject{A}\n");
     ExpectRefused(Render(d, "s.pov"), d, "s.pov:6:", "csg_depth = 1000");
-    RunResult r = RunZs("import " + Q(d / "s.pov") + " -o " + Q(d / "out.yaml"));
+    RunResult r = RunZeroset("import " + Q(d / "s.pov") + " -o " + Q(d / "out.yaml"));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.yaml"));
 }
@@ -136,15 +121,15 @@ TEST(CliLimits, CsgDepthCanBeChanged) {
 TEST(CliLimits, ImageSize) {
     fs::path d = Dir("image");
     Write(d / "s.yaml", std::string(kYamlHead) + "  - sphere: {radius: 1}\n");
-    RunResult r = RunZs("render " + Q(d / "s.yaml") + " -o " + Q(d / "out.png") +
+    RunResult r = RunZeroset("render " + Q(d / "s.yaml") + " -o " + Q(d / "out.png") +
                       " --width 20000 --height 10 -q");
     ExpectRefused(r, d, "20000x10", "image_side = 16384");
-    r = RunZs("render " + Q(d / "s.yaml") + " -o " + Q(d / "out.png") +
+    r = RunZeroset("render " + Q(d / "s.yaml") + " -o " + Q(d / "out.png") +
             " --width 10000 --height 10001 -q");
     ExpectRefused(r, d, "10000x10001", "image_pixels = 100000000");
     r = Render(d, "s.yaml", "--limit image_pixels=100");
     ExpectRefused(r, d, "24x16", "image_pixels = 100");
-    r = RunZs("compare " + Q(d / "s.yaml") + " --width 20000 --height 10");
+    r = RunZeroset("compare " + Q(d / "s.yaml") + " --width 20000 --height 10");
     EXPECT_NE(r.status, 0) << r.output;
     EXPECT_TRUE(Has(r, "image_side")) << r.output;
     // In the file too, at its place.
@@ -267,7 +252,7 @@ TEST(CliLimits, OutputNeverOverwritesTheInput) {
     fs::create_directories(d / "sub");
     for (std::string cmd : {"render", "export", "import"})
         for (fs::path out : {d / "s.yaml", d / "sub/../s.yaml", d / "./link.yaml", d / "hard.yaml"}) {
-            RunResult r = RunZs(cmd + " " + Q(d / "s.yaml") + " -o " + Q(out) +
+            RunResult r = RunZeroset(cmd + " " + Q(d / "s.yaml") + " -o " + Q(out) +
                               (cmd == "export" ? "" : " -q"));
             EXPECT_EQ(r.status, 1) << cmd << " " << out << ": " << r.output;
             EXPECT_TRUE(Has(r, "refusing to overwrite the input scene")) << r.output;
@@ -275,7 +260,7 @@ TEST(CliLimits, OutputNeverOverwritesTheInput) {
         }
     // The render's depth output beside it counts too (a native scene may have any extension).
     Write(d / "o.depth.png", scene);
-    RunResult r = RunZs("render " + Q(d / "o.depth.png") + " -o " + Q(d / "o.png") +
+    RunResult r = RunZeroset("render " + Q(d / "o.depth.png") + " -o " + Q(d / "o.png") +
                       " --aov depth --width 24 --height 16 -q");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(Has(r, "refusing to overwrite the input scene")) << r.output;
@@ -287,11 +272,11 @@ TEST(CliLimits, OutputRefusesAFolder) {
     fs::path d = Dir("folder");
     Write(d / "s.yaml", std::string(kYamlHead) + "  - sphere: {radius: 1}\n");
     fs::create_directories(d / "out.png");
-    RunResult r = RunZs("render " + Q(d / "s.yaml") + " -o " + Q(d / "out.png") + " -q");
+    RunResult r = RunZeroset("render " + Q(d / "s.yaml") + " -o " + Q(d / "out.png") + " -q");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(Has(r, "is a folder")) << r.output;
     for (std::string cmd : {"export", "import"}) {
-        r = RunZs(cmd + " " + Q(d / "s.yaml") + " -o " + Q(d));
+        r = RunZeroset(cmd + " " + Q(d / "s.yaml") + " -o " + Q(d));
         EXPECT_EQ(r.status, 1) << cmd << ": " << r.output;
         EXPECT_TRUE(Has(r, "is a folder")) << r.output;
     }
@@ -307,7 +292,7 @@ TEST(CliLimits, IncludeStaysInItsSearchPath) {
     fs::create_symlink(d / "outside.inc", d / "scene/link.inc");
     auto scene = [&](const std::string &name) {
         Write(d / "scene/s.pov", std::string(kPovHead) + "#include \"" + name + "\"\n");
-        return RunZs("render " + Q(d / "scene/s.pov") + " -o " + Q(d / "out.png") +
+        return RunZeroset("render " + Q(d / "scene/s.pov") + " -o " + Q(d / "out.png") +
                    " --width 24 --height 16 -q");
     };
     EXPECT_EQ(scene("inside.inc").status, 0);
@@ -322,7 +307,7 @@ TEST(CliLimits, IncludeStaysInItsSearchPath) {
     }
     // -L adds a folder to the search path.
     Write(d / "scene/s.pov", std::string(kPovHead) + "#include \"outside.inc\"\n");
-    RunResult r = RunZs("render " + Q(d / "scene/s.pov") + " -L " + Q(d) + " -o " +
+    RunResult r = RunZeroset("render " + Q(d / "scene/s.pov") + " -L " + Q(d) + " -o " +
                       Q(d / "out.png") + " --width 24 --height 16 -q");
     EXPECT_EQ(r.status, 0) << r.output;
 }
@@ -344,26 +329,26 @@ TEST(CliLimits, PathsWithSpacesAndNonAscii) {
     Write(d / "scène 1.yaml", std::string(kYamlHead) + "  - sphere: {radius: 1}\n");
     Write(d / "inc ö.inc", "sphere{0,1}\n");
     Write(d / "scène 2.pov", std::string(kPovHead) + "#include \"inc ö.inc\"\n");
-    RunResult r = RunZs("render " + Q(d / "scène 1.yaml") + " -o " + Q(d / "bild ü.png") +
+    RunResult r = RunZeroset("render " + Q(d / "scène 1.yaml") + " -o " + Q(d / "bild ü.png") +
                       " --width 24 --height 16 -q --aov depth");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "bild ü.png"));
     EXPECT_TRUE(fs::exists(d / "bild ü.depth.png"));
-    r = RunZs("render " + Q(d / "scène 2.pov") + " -o " + Q(d / "bild 2.png") +
+    r = RunZeroset("render " + Q(d / "scène 2.pov") + " -o " + Q(d / "bild 2.png") +
             " --width 24 --height 16 -q");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "bild 2.png"));
-    r = RunZs("export " + Q(d / "scène 2.pov") + " -o " + Q(d / "export ü.pov"));
+    r = RunZeroset("export " + Q(d / "scène 2.pov") + " -o " + Q(d / "export ü.pov"));
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "export ü.pov"));
-    r = RunZs("import " + Q(d / "scène 2.pov") + " -o " + Q(d / "import ü.yaml") + " -q");
+    r = RunZeroset("import " + Q(d / "scène 2.pov") + " -o " + Q(d / "import ü.yaml") + " -q");
     EXPECT_EQ(r.status, 0) << r.output;
-    r = RunZs("render " + Q(d / "import ü.yaml") + " -o " + Q(d / "bild 3.png") +
+    r = RunZeroset("render " + Q(d / "import ü.yaml") + " -o " + Q(d / "bild 3.png") +
             " --width 24 --height 16 -q");
     EXPECT_EQ(r.status, 0) << r.output;
     // A bad scene under such a name is located by its name.
     Write(d / "kaputt ü.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: -1}\n");
-    r = RunZs("render " + Q(d / "kaputt ü.yaml") + " -o " + Q(d / "nie.png") + " -q");
+    r = RunZeroset("render " + Q(d / "kaputt ü.yaml") + " -o " + Q(d / "nie.png") + " -q");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(Has(r, "kaputt ü.yaml:3:")) << r.output;
     EXPECT_FALSE(fs::exists(d / "nie.png"));
@@ -374,7 +359,7 @@ TEST(CliLimits, CompareReportStaysInItsFolder) {
     fs::path d = Dir("compare") / "sp ace ü";
     fs::create_directories(d);
     Write(d / "scène.yaml", std::string(kYamlHead) + "  - sphere: {radius: 1}\n");
-    RunResult r = RunZs("compare " + Q(d / "scène.yaml") + " --width 24 --height 16 --report " +
+    RunResult r = RunZeroset("compare " + Q(d / "scène.yaml") + " --width 24 --height 16 --report " +
                       Q(d / "rapport ü") + " --threads 1");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "rapport ü/report.html"));
