@@ -16,6 +16,7 @@
 #include "core/math/stats.h"
 #include "core/poly/polynomial.h"
 #include "core/solvers/root_solver.h"
+#include "tests/hardcases/hardcase_util.h"
 
 namespace zs {
 namespace {
@@ -118,19 +119,9 @@ Mp CellHigh(double x) {
     return m;
 }
 
-std::string Describe(const std::vector<double> &v) {
-    std::string s;
-    char b[40];
-    for (double x : v) {
-        std::snprintf(b, sizeof b, " %.17g", x);
-        s += b;
-    }
-    return s;
-}
-
 std::vector<double> Certified(const std::vector<double> &c, double a, double b) {
     std::vector<double> r;
-    EXPECT_EQ(CertifiedRoots(c, a, b, r), CertifiedStatus::kOk) << Describe(c);
+    EXPECT_EQ(CertifiedRoots(c, a, b, r), CertifiedStatus::kOk) << test::Coefs(c);
     return r;
 }
 
@@ -142,11 +133,11 @@ int CheckIndependently(const std::vector<double> &c, double a, double b, const s
     MpPoly p = ToMp(c);
     std::vector<MpPoly> seq = MpSturm(p);
     int count = Variations(seq, CellLow(a)) - Variations(seq, CellHigh(b));
-    EXPECT_EQ(int(got.size()), count) << where << " got" << Describe(got) << "\ncoef" << Describe(c);
+    EXPECT_EQ(int(got.size()), count) << where << " got" << test::Coefs(got) << "\ncoef" << test::Coefs(c);
     for (size_t i = 0; i < got.size(); ++i) {
         int lo = SignAt(p, CellLow(got[i])), hi = SignAt(p, CellHigh(got[i]));
         EXPECT_TRUE(lo * hi < 0 || SignAt(p, Mp(got[i])) == 0)
-            << where << " no sign change across the cell of " << got[i] << Describe(c);
+            << where << " no sign change across the cell of " << got[i] << test::Coefs(c);
         if (i > 0) EXPECT_LT(got[i - 1], got[i]) << where;
     }
     return count;
@@ -161,7 +152,7 @@ constexpr double kTorusRoots[2] = {9998.927135331172, 10001.110489947318};
 
 TEST(CertifiedRoots, TorusSeenFrom1e4IsExact) {
     std::vector<double> r = Certified(kTorus1e4, 9998, 10002);
-    ASSERT_EQ(r.size(), 2u) << Describe(r);
+    ASSERT_EQ(r.size(), 2u) << test::Coefs(r);
     for (int i = 0; i < 2; ++i) {
         // The 17 digits of the 90-digit roots, and the exact cell check.
         EXPECT_LE(std::abs(r[i] - kTorusRoots[i]), 0x1p-39) << r[i];
@@ -183,7 +174,7 @@ TEST(CertifiedRoots, EverySolverOnTheTorusSeenFrom1e4) {
     for (std::string_view name : RootSolverNames()) {
         double out[8];
         int n = GetRootSolver(name).Roots(kTorus1e4, 9998, 10002, out);
-        std::string got = std::string(name) + Describe({out, out + std::max(n, 0)});
+        std::string got = std::string(name) + test::Coefs({out, out + std::max(n, 0)});
         EXPECT_GE(n, 1) << got;
         EXPECT_LE(n, 2) << got;
         for (int i = 0; i < n; ++i) {
@@ -245,9 +236,9 @@ TEST(CertifiedRoots, ExactDyadicRootsWithMultiplicities) {
         for (int64_t a : cs.num) expected.push_back(std::ldexp(double(a), -cs.k));
         std::sort(expected.begin(), expected.end());
         expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
-        EXPECT_EQ(Certified(c, -1, 1), expected) << Describe(c);
+        EXPECT_EQ(Certified(c, -1, 1), expected) << test::Coefs(c);
         // Also over an infinite interval (clipped to the root bound).
-        EXPECT_EQ(Certified(c, -INFINITY, INFINITY), expected) << Describe(c);
+        EXPECT_EQ(Certified(c, -INFINITY, INFINITY), expected) << test::Coefs(c);
     }
 }
 
@@ -352,7 +343,7 @@ TEST(CertifiedRoots, DegenerateInput) {
     // A tiny leading coefficient is exact too: 1e-300 t^2 + t - 0.5 has a root near 0.5 and one
     // near -1e300.
     std::vector<double> t = Certified({-0.5, 1, 1e-300}, -INFINITY, INFINITY);
-    ASSERT_EQ(t.size(), 2u) << Describe(t);
+    ASSERT_EQ(t.size(), 2u) << test::Coefs(t);
     EXPECT_EQ(t[1], 0.5);
     EXPECT_NEAR(t[0], -1e300, 1e285);
 }
