@@ -1,6 +1,8 @@
 #include "importers/native/native_importer.h"
 
+#include <yaml-cpp/anchor.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -64,6 +66,7 @@ class Reader {
     SceneDesc Read() {
         std::vector<YAML::Node> docs;
         try {
+            CheckDocumentsEnd();
             docs = YAML::LoadAll(std::string(text_));
         } catch (const YAML::DeepRecursion &e) {
             // yaml-cpp's own, fixed bound (it says only "bad file"): each CSG level is two
@@ -134,6 +137,46 @@ class Reader {
     }
 
   private:
+    // yaml-cpp 0.7 (Debian 12) never returns from LoadAll, allocating all the while, when a
+    // document is only a stray flow indicator ("," or "{a: 1},"): the parser reports an empty
+    // document without consuming the token, forever (yaml-cpp issue 1040, fixed upstream in
+    // 2024 by pull request 1319, after 0.7). An event pass first: a document that starts where
+    // the previous one did is that loop, reported at the token.
+    void CheckDocumentsEnd() const {
+        struct Stuck {
+            YAML::Mark mark;
+        };
+        struct Starts final : YAML::EventHandler {
+            std::vector<YAML::Mark> marks;
+            void OnDocumentStart(const YAML::Mark &m) override {
+                if (!marks.empty() && m.pos == marks.back().pos) throw Stuck{m};
+                marks.push_back(m);
+            }
+            void OnDocumentEnd() override {}
+            void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
+            void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
+            void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                          const std::string &) override {}
+            void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                                 YAML::EmitterStyle::value) override {}
+            void OnSequenceEnd() override {}
+            void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                            YAML::EmitterStyle::value) override {}
+            void OnMapEnd() override {}
+        };
+        std::istringstream in{std::string(text_)};
+        YAML::Parser parser(in);
+        Starts starts;
+        try {
+            while (parser.HandleNextDocument(starts)) {
+            }
+        } catch (const Stuck &s) {
+            const char c = s.mark.pos >= 0 && size_t(s.mark.pos) < text_.size() ? text_[s.mark.pos] : '?';
+            throw SceneError(Loc(s.mark), std::string("unexpected '") + c +
+                                              "' (expected a key, a value or a list item)");
+        }
+    }
+
     // ---- locations and messages
     // ------------------------------------------------------------------
 

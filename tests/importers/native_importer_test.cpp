@@ -375,6 +375,16 @@ TEST(NativeImporter, NamedQuadricsHaveTheDocumentedSurfaces) {
     EXPECT_GT(EvalQuadric(hyp2, {0, 0, 0}), 0);
 }
 
+// fuzz_scene_native: yaml-cpp 0.7's LoadAll never returned (and ate all memory) on a stray flow
+// indicator at the top level; the importer reports the token instead.
+TEST(NativeImporter, StrayFlowIndicatorIsAnErrorNotAHang) {
+    ExpectErrorAt(",", ",", "unexpected ','");
+    ExpectErrorAt("zeroset: 1\nobjects: []\n,\n", ",", "end of map not found");  // yaml-cpp's own
+    ExpectErrorAt("{zeroset: 1},\n", ",", "unexpected ','");
+    // Two real documents are still refused as two.
+    ExpectErrorAt("zeroset: 1\n---\nzeroset: 2\n", "zeroset: 2", "one YAML document");
+}
+
 TEST(NativeImporter, QuadricErrors) {
     std::string t = WithObject(
         "quadric: {matrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 5], "
