@@ -22,7 +22,7 @@ packages=(
     libassimp-dev libcgal-dev
     povray povray-includes povray-examples
     blender libegl1 libegl-mesa0 python3
-    clang-16 libclang-rt-16-dev libfuzzer-16-dev
+    clang-16 libclang-rt-16-dev libfuzzer-16-dev llvm-16
 )
 missing=()
 for p in "${packages[@]}"; do
