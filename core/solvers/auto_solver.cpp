@@ -2,10 +2,11 @@
 // accurate there, measured with `zeroset bench solvers` (docs/bench/solvers.md; 2-core machine
 // shared with other jobs, ns per solve, this thread's CPU time):
 //   Roots:     degree 2 well-separated roots straight from the coefficients (FastQuadratic below,
-//              16-17 ns against 75-96 ns through the general path); degree <= 4 closed-form (cubic,
-//              3 roots in [0,1]: 250 vs newton-bisection 425; torus quartic: 377-462 vs 403-472;
-//              quartic, 4 roots in [0,1]: 383 vs 919); above, newton-bisection (degree 10 random
-//              coefficients: 3004 vs laguerre 5232).
+//              16-17 ns against 75-96 ns through the general path); above, newton-bisection, as
+//              for FirstRoot, so that both decide every root alike (closed form is faster for all
+//              roots at degree 3-4: cubic, 3 roots in [0,1]: 250 vs 425; torus quartic: 377-462 vs
+//              403-472; quartic, 4 roots in [0,1]: 383 vs 919; degree 10 random coefficients:
+//              newton-bisection 3004 vs laguerre 5232).
 //   FirstRoot: degree 2 as above, else closed-form; above, newton-bisection, which produces the
 //              roots of each derivative lazily and stops at the first root (cubic 189 vs 259,
 //              torus quartic 239-277 vs 396-478, 4 roots in [0,1] 316 vs 388, degree 10 roots in
@@ -75,15 +76,17 @@ class AutoSolver final : public RootSolver {
         if (k < 0) {
             k = 0;
             Prepared P;
-            if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax)) {
+            if (Prepare(coef, tMin, tMax, P)) {
+                const double tol = ScaledTolerance(P, tolerance);
                 if (P.n <= kClosedFormMaxDegree) {
-                    k = ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters, tolerance);
+                    k = ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters, tol);
                 } else {
                     double tmp[kMaxDegree + 1];
                     k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, int(roots.size()), false,
-                                             iters, tolerance);
+                                             iters, tol);
                     std::copy(tmp, tmp + k, roots.begin());
                 }
+                k = Unscale(P, roots.data(), k);
             }
         }
         CountCall(*this, iters);
@@ -100,12 +103,13 @@ class AutoSolver final : public RootSolver {
         if (k < 0) {
             k = 0;
             Prepared P;
-            if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax)) {
+            if (Prepare(coef, tMin, tMax, P)) {
+                const double tol = ScaledTolerance(P, tolerance);
                 if (P.n <= kClosedFormMaxDegreeFirst)
-                    k = ClosedFormSolve(P.c, P.n, tMin, tMax, {tmp, size_t(P.n)}, iters,
-                                        tolerance);
+                    k = ClosedFormSolve(P.c, P.n, tMin, tMax, {tmp, size_t(P.n)}, iters, tol);
                 else
-                    k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, 1, true, iters, tolerance);
+                    k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, 1, true, iters, tol);
+                k = Unscale(P, tmp, k);
             }
         }
         if (k > 0) r = tmp[0];
@@ -114,9 +118,11 @@ class AutoSolver final : public RootSolver {
     }
 
   private:
-    // Measured policy (see the file comment): closed form up to these degrees, newton-bisection
-    // above.
-    static constexpr int kClosedFormMaxDegree = 4;
+    // Measured policy (see the file comment): closed form up to degree 2, newton-bisection above,
+    // for both: FirstRoot() must be the first of Roots(), and the two methods decide near-double
+    // roots (a tangent ray, a horn torus's centre) differently (fuzz_shapes found Intersect()
+    // skipping a point that AllIntersections() reported).
+    static constexpr int kClosedFormMaxDegree = 2;
     static constexpr int kClosedFormMaxDegreeFirst = 2;
 };
 

@@ -121,8 +121,10 @@ class ClosedFormSolver final : public RootSolver {
         uint64_t iters = 0;
         Prepared P;
         int k = 0;
-        if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax))
-            k = ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters, tolerance);
+        if (Prepare(coef, tMin, tMax, P))
+            k = Unscale(P, roots.data(),
+                        ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters,
+                                        ScaledTolerance(P, tolerance)));
         CountCall(*this, iters);
         return k;
     }

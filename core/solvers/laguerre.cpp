@@ -76,7 +76,8 @@ class LaguerreSolver final : public RootSolver {
         uint64_t iters = 0;
         Prepared P;
         int k = 0;
-        if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax)) {
+        if (Prepare(coef, tMin, tMax, P)) {
+            tolerance = ScaledTolerance(P, tolerance);
             int n = P.n;
             Complex a[kMaxDegree + 1], ad[kMaxDegree + 1], z[kMaxDegree];
             for (int i = 0; i <= n; ++i) a[i] = ad[i] = P.c[i];
@@ -108,7 +109,8 @@ class LaguerreSolver final : public RootSolver {
                 if (x.real() < tMin - slack || x.real() > tMax + slack) continue;
                 cand[nc++] = x.real();
             }
-            k = ConfirmRoots(P.c, n, cand, nc, tMin, tMax, roots, iters, tolerance);
+            k = Unscale(P, roots.data(),
+                        ConfirmRoots(P.c, n, cand, nc, tMin, tMax, roots, iters, tolerance));
         }
         CountCall(*this, iters);
         return k;

@@ -68,8 +68,9 @@ template <int N, bool Top>
 bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
     if constexpr (N == 1) {
         double x = -c[0] / c[1];
-        // Rounding may put a root at an end just outside.
-        double tol = 4 * kMachineEpsilon * std::max(std::abs(x), 1.0);
+        // Rounding may put a root at an end just outside: by ulps of the root (an absolute
+        // floor of 4 ulps of 1 moved roots of -2e-86 to an end at 3e-203).
+        double tol = 4 * kMachineEpsilon * std::abs(x);
         if (x < a && x >= a - tol) x = a;
         if (x > b && x <= b + tol) x = b;
         return x >= a && x <= b && emit(x);
@@ -104,11 +105,26 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
                 }
                 return *v > 0 ? 1 : *v < 0 ? -1 : 0;
             }
-            bool Close(double x) {
+            bool Close(double x, bool refined = false) {
                 if (!(x > xPrev)) return false;  // a repeated split point
                 double p;
                 int s = Sign(x, &p);
                 bool stop = false;
+                if (Top && !refined && x != end && s != 0 && s == sPrev) {
+                    // No sign change at an extremum of p: it may still touch zero (a tangent
+                    // ray, or a horn torus's centre), or cross it twice between split points
+                    // that are only accurate to 1e-9 of the interval. Where it can, the
+                    // extremum is refined and walked as a split point of its own.
+                    double xe;
+                    if (MayTouch(x, p, s, &xe)) {
+                        if (xe < x && Close(xe, true)) return true;
+                        if (xe > x) {
+                            if (Close(x, true)) return true;
+                            return Close(xe, true);
+                        }
+                        s = Sign(x, &p);
+                    }
+                }
                 if (Top && x == end) {
                     // The interval's end is a root only if p crosses or touches zero there (a
                     // root within its ulps, inside or just outside, is reported as the end).
@@ -128,6 +144,28 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
                 pPrev = p;
                 sPrev = s;
                 return stop;
+            }
+            // Can the extremum of p next to the split point x (p(x) = p, sign s) reach zero? The
+            // split point is within about 1e-9 of the interval of the true extremum, so p there
+            // differs from p(x) by at most ~1e-18 of the a-priori magnitude: only a p(x) within
+            // 1e-10 of it is looked at (nothing for a ray that clearly misses). Then Newton on
+            // p' gives the extremum *xe, if it stays next to x.
+            bool MayTouch(double x, double p, int s, double *xe) const {
+                const double magnitude = ctx->noise / (2 * Gamma(2 * N));
+                if (!(std::abs(p) <= 1e-10 * magnitude)) return false;
+                double v = c[N], d = 0, dd = 0;
+                for (int i = N - 1; i >= 0; --i) {
+                    dd = MulAdd(dd, x, d);
+                    d = MulAdd(d, x, v);
+                    v = MulAdd(v, x, c[i]);
+                }
+                // Toward zero only: a minimum above zero or a maximum below it.
+                if (!(dd * s > 0)) return false;
+                uint64_t iters = 0;
+                *xe = ExtremumRefine(c, N, x, iters);
+                ctx->iters += iters;
+                const double reach = 1e-6 * (end - xPrev) + 4 * kMachineEpsilon * std::abs(x);
+                return *xe != x && std::abs(*xe - x) <= reach && *xe > xPrev && *xe < end;
             }
             static bool Split(void *self, double x) { return static_cast<Walk *>(self)->Close(x); }
         };

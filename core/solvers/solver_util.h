@@ -20,32 +20,84 @@ namespace zs::solver {
 
 // A polynomial ready to solve: finite, scaled by a power of two (exact) so that max |c_i| is ~1,
 // and with negligible leading coefficients dropped. n < 0 means "no roots" (NaN/inf or identically
-// zero).
+// zero). On an interval far from |t| ~ 1 (beyond 2^+-32) the variable is scaled too, t = 2^tExp u,
+// so that |u| < 1: Horner's terms neither overflow (a degree-7 term at t = 1e57) nor vanish into
+// subnormals (coefficients of 1e260 on an interval of 1e-51), which made solvers take an
+// overflowed sign for a sign change and report interval ends. Ray polynomials never get there
+// (their parametrisation is conditioned, ray_condition.h), so their coefficients stay bit-identical.
 struct Prepared {
     double c[kMaxDegree + 1];
     int n = -1;
+    int tExp = 0;             // t = 2^tExp u; the solvers work in u
+    double tMin = 0, tMax = 0;  // the caller's interval in t: Unscale keeps roots inside it
 };
 
+// Cauchy's bound: every root has |t| < 1 + max |c_i / c_n|. Clips [tMin, tMax] to it so that
+// infinite intervals work; returns false if nothing is left.
+inline bool ClipToRootBound(const Prepared &P, double &tMin, double &tMax) {
+    double m = 0;
+    for (int i = 0; i < P.n; ++i) m = std::max(m, std::abs(P.c[i]));
+    double B = 1 + m / std::abs(P.c[P.n]);
+    if (!std::isfinite(B)) B = std::numeric_limits<double>::max();
+    tMin = std::max(tMin, -B);
+    tMax = std::min(tMax, B);
+    return tMin <= tMax;
+}
+
+// Prepares coef for a solve on [tMin, tMax] and clips the interval to the root bound; on return
+// tMin, tMax (and the tolerance, ScaledTolerance) are in the solvers' variable u (equal to t unless
+// P.tExp != 0); Unscale() brings the roots back. False: no roots.
 // A leading coefficient is negligible when its term stays below the rounding noise of the other
-// terms everywhere on the interval (T = max |t|): |c_n| T^n <= eps * sum_{i<n} |c_i| T^i.
-inline bool Prepare(std::span<const double> coef, double tMin, double tMax, Prepared &out) {
+// terms everywhere on the interval (T = max |u|): |c_n| T^n <= eps * sum_{i<n} |c_i| T^i.
+inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Prepared &out,
+                    int tExp = 0) {
     out.n = -1;
     int n = int(coef.size()) - 1;
     if (n < 0 || n > kMaxDegree || !(tMin <= tMax)) return false;
-    double maxAbs = 0;
-    for (int i = 0; i <= n; ++i) {
-        if (!std::isfinite(coef[i])) return false;
-        maxAbs = std::max(maxAbs, std::abs(coef[i]));
-    }
-    if (maxAbs == 0) return false;
-    int e;
-    std::frexp(maxAbs, &e);
-    // 2^-e, exact; its product with a coefficient is exact too (barring underflow).
-    double scale = std::ldexp(1.0, -e);
-    for (int i = 0; i <= n; ++i) out.c[i] = coef[i] * scale;
     double T = std::max(std::abs(tMin), std::abs(tMax));
-    if (!std::isfinite(T)) T = 1;
-    T = std::max(T, 1e-300);
+    const bool infinite = !std::isfinite(T);
+    if (tExp == 0 && !infinite && T != 0 && !(T >= 0x1p-32 && T <= 0x1p32))
+        tExp = std::ilogb(T) + 1;
+    // Out of range: a nonzero coefficient that scaling would push below the normal doubles (its
+    // term spans more than 2^1021 against the largest on the interval). No single power-of-two
+    // scale represents such a polynomial on the interval (roots at 1e24 among terms of 1e-37 ...
+    // 1e255); it gets no roots rather than wrong ones. Ray polynomials are far inside the range.
+    if (tExp == 0) {
+        double maxAbs = 0, minAbs = std::numeric_limits<double>::infinity();
+        for (int i = 0; i <= n; ++i) {
+            if (!std::isfinite(coef[i])) return false;
+            const double a = std::abs(coef[i]);
+            maxAbs = std::max(maxAbs, a);
+            if (a != 0) minAbs = std::min(minAbs, a);
+        }
+        if (maxAbs == 0) return false;
+        // 2^-e, exact; its product with a coefficient is exact too (barring underflow).
+        const double scale = std::ldexp(1.0, -(std::ilogb(maxAbs) + 1));
+        if (!(minAbs * scale >= std::numeric_limits<double>::min())) return false;
+        for (int i = 0; i <= n; ++i) out.c[i] = coef[i] * scale;
+    } else {
+        // The coefficients of p(2^tExp u), scaled by the largest exponent among c_i 2^(i tExp):
+        // one ldexp each, exact.
+        int top = std::numeric_limits<int>::min(), bottom = std::numeric_limits<int>::max();
+        for (int i = 0; i <= n; ++i) {
+            if (!std::isfinite(coef[i])) return false;
+            if (coef[i] == 0) continue;
+            top = std::max(top, std::ilogb(coef[i]) + i * tExp);
+            bottom = std::min(bottom, std::ilogb(coef[i]) + i * tExp);
+        }
+        if (top == std::numeric_limits<int>::min()) return false;
+        if (bottom - top - 1 < std::numeric_limits<double>::min_exponent - 1) return false;
+        for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], i * tExp - top - 1);
+    }
+    out.tExp = tExp;
+    out.tMin = tMin;
+    out.tMax = tMax;
+    if (tExp != 0) {
+        tMin = std::ldexp(tMin, -tExp);
+        tMax = std::ldexp(tMax, -tExp);
+        T = std::max(std::abs(tMin), std::abs(tMax));
+    }
+    T = infinite ? 1 : std::max(T, 1e-300);
     while (n > 0) {
         if (out.c[n] != 0) {
             // Cheap exit: a leading coefficient within 2^-40 of the largest one always counts.
@@ -61,19 +113,32 @@ inline bool Prepare(std::span<const double> coef, double tMin, double tMax, Prep
     }
     out.n = n;
     if (n == 0) return false;  // a non-zero constant has no roots
+    if (!ClipToRootBound(out, tMin, tMax)) return false;
+    if (infinite) {
+        // Clipped to a root bound far from 1: the variable is scaled on the clipped interval.
+        const double clipped = std::max(std::abs(tMin), std::abs(tMax));
+        if (tExp == 0 && !(clipped <= 0x1p32)) return Prepare(coef, tMin, tMax, out);
+        out.tMin = std::ldexp(tMin, tExp);
+        out.tMax = std::ldexp(tMax, tExp);
+    }
     return true;
 }
 
-// Cauchy's bound: every root has |t| < 1 + max |c_i / c_n|. Clips [tMin, tMax] to it so that
-// infinite intervals work; returns false if nothing is left.
-inline bool ClipToRootBound(const Prepared &P, double &tMin, double &tMax) {
-    double m = 0;
-    for (int i = 0; i < P.n; ++i) m = std::max(m, std::abs(P.c[i]));
-    double B = 1 + m / std::abs(P.c[P.n]);
-    if (!std::isfinite(B)) B = std::numeric_limits<double>::max();
-    tMin = std::max(tMin, -B);
-    tMax = std::min(tMax, B);
-    return tMin <= tMax;
+// RootSolver's tolerance (absolute, in t) in the solvers' variable u.
+inline double ScaledTolerance(const Prepared &P, double tolerance) {
+    return P.tExp == 0 ? tolerance : std::ldexp(tolerance, -P.tExp);
+}
+
+// The k roots a solver found in u, back in t: exact (a power of two) unless a root underflows;
+// kept inside the caller's interval and distinct. Returns the count.
+inline int Unscale(const Prepared &P, double *roots, int k) {
+    if (P.tExp == 0) return k;
+    int out = 0;
+    for (int i = 0; i < k; ++i) {
+        double t = std::clamp(std::ldexp(roots[i], P.tExp), P.tMin, P.tMax);
+        if (out == 0 || t > roots[out - 1]) roots[out++] = t;
+    }
+    return out;
 }
 
 inline double Eval(const double *c, int n, double t) {
@@ -235,7 +300,25 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
             // Fast convergence: after a step below the tolerance the error is far below it, if
             // Newton's step is short too (Halley's is short near a flat end far from the root).
             // Any point of a bracket below the tolerance will do, and its midpoint below twice.
-            if (newton && step <= tolerance && std::abs(p) <= tolerance * std::abs(dp)) return x;
+            // Newton's estimate is no bound outside the quadratic regime (fuzz_solvers: a
+            // root 0.05 away passed at tolerance 0.01): a sign change within the tolerance of x
+            // toward the bracket's opposite end proves it (one or two evaluations, once).
+            if (newton && step <= tolerance && std::abs(p) <= tolerance * std::abs(dp)) {
+                // Signs inside the a-priori noise by the running bound, then compensated.
+                auto sign = [&](double t) {
+                    const double v = Eval(c, n, t);
+                    if (!(std::abs(v) <= noise)) return v > 0 ? 1 : -1;
+                    const int s = NoisySign(c, n, t);
+                    return s != 0 ? s : CompensatedSign(c, n, t);
+                };
+                const int sx = sign(x);
+                if (sx == 0) return x;
+                const bool up = (sx < 0) == aNeg;  // the root is above x
+                const double y = up ? x + tolerance : x - tolerance;
+                if (up ? y >= b : y <= a) return x;
+                const int sy = sign(y);
+                if (sy == 0 || sy != sx) return x;
+            }
             if (b - a <= tolerance) return x;
             if (b - a <= 2 * tolerance) return 0.5 * (a + b);
         }
@@ -421,8 +504,9 @@ class PreparedSolver : public RootSolver {
         uint64_t iters = 0;
         Prepared P;
         int k = 0;
-        if (Prepare(coef, tMin, tMax, P) && ClipToRootBound(P, tMin, tMax))
-            k = Solve(P, tMin, tMax, roots, firstOnly, tolerance, iters);
+        if (Prepare(coef, tMin, tMax, P))
+            k = Unscale(P, roots.data(),
+                        Solve(P, tMin, tMax, roots, firstOnly, ScaledTolerance(P, tolerance), iters));
         CountCall(*this, iters);
         return k;
     }

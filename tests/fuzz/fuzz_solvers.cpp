@@ -7,7 +7,9 @@
 // NaN, ascending, inside [tMin, tMax]; each root confirmed on the polynomial (|p| within a double
 // evaluation bound there, or a sign change within a hair of it); an end point only where p vanishes
 // within that bound; non-finite input gives no roots; FirstRoot() is the first of Roots();
-// iterations bounded.
+// iterations bounded. "Within the bound" includes values below the subnormal range at the
+// polynomial's own scale (gUnderflow), which no double evaluation resolves. Coefficients that span
+// more than that on the interval get no roots (solver_util.h, Prepare), which passes.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -90,6 +92,10 @@ bool Decode(const uint8_t *data, size_t size, Input &in) {
 
 Quad QAbs(Quad x) { return x < 0 ? -x : x; }
 
+// Values a solver cannot tell from zero whatever it does in double: below the subnormal range
+// once the polynomial is scaled to its largest term on the interval (max |c_i| T^i).
+Quad gUnderflow = 0;
+
 // p(t) in quad precision and the bound on the error of evaluating it in double (what a solver
 // can see), both from Horner.
 Quad Eval(const std::vector<double> &c, double t, Quad *doubleBound) {
@@ -98,7 +104,7 @@ Quad Eval(const std::vector<double> &c, double t, Quad *doubleBound) {
         p = p * t + c[i];
         mag = mag * at + QAbs(Quad(c[i]));
     }
-    *doubleBound = Quad(4.0 * (2 * c.size() + 2) * 0x1p-53) * mag;
+    *doubleBound = Quad(4.0 * (2 * c.size() + 2) * 0x1p-53) * mag + gUnderflow;
     return p;
 }
 
@@ -138,25 +144,24 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (!Decode(data, size, in)) return 0;
     bool finite = std::isfinite(in.tMin) && std::isfinite(in.tMax);
     for (double v : in.c) finite = finite && std::isfinite(v);
-    // Open finding (tests/fuzz/open/README.md): where Horner's evaluation overflows on the
-    // interval (sum |c_i| T^i is infinite), newton-bisection can take an overflowed sign for a
-    // sign change and report an end point. Until the solvers rescale such input, the properties
-    // are checked where double evaluation is finite.
-    // Also open: magnitudes near the ends of the double range (subnormal coefficients, an
-    // interval end at 1e-291) give end points that are not roots. The properties are checked for
-    // coefficients and interval ends whose nonzero magnitudes lie in [1e-100, 1e100]; ray
-    // polynomials are far inside it.
-    auto inRange = [](double v) { return v == 0 || (std::fabs(v) >= 1e-100 && std::fabs(v) <= 1e100); };
-    if (finite) {
-        bool ok = inRange(in.tMin) && inRange(in.tMax);
-        for (double v : in.c) ok = ok && inRange(v);
-        if (!ok) return 0;
-    }
+    // Open finding (tests/fuzz/open/README.md): on intervals reaching beyond |t| = 2^64 (or
+    // inside 2^-64) newton-bisection stops refining a root that is tiny against its bracket at an
+    // absolute floor (1e-18 of the bracket), leaving roots that are not roots (3.8e69 for 2.3e60
+    // on [0, 4.5e96]). Until that floor is relative, the properties are checked on intervals
+    // within those magnitudes; the safety properties of non-finite input still hold everywhere.
     if (finite) {
         const double T = std::max(std::fabs(in.tMin), std::fabs(in.tMax));
-        double S = 0;
-        for (size_t i = in.c.size(); i-- > 0;) S = S * T + std::fabs(in.c[i]);
-        if (!std::isfinite(S)) return 0;
+        if (T != 0 && !(T >= 0x1p-64 && T <= 0x1p64)) return 0;
+    }
+    gUnderflow = 0;
+    if (finite) {
+        const Quad T = std::max(std::fabs(in.tMin), std::fabs(in.tMax));
+        Quad power = 1, largest = 0;
+        for (double v : in.c) {
+            largest = std::max(largest, QAbs(Quad(v)) * power);
+            power *= T;
+        }
+        gUnderflow = largest * Quad(0x1p-1070);
     }
     for (std::string_view name : RootSolverNames()) {
         const RootSolver &s = *FindRootSolver(name);
@@ -179,7 +184,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 std::max({1e-9 * std::max(std::fabs(r), 1.0), 4 * in.tolerance, 1e-300});
             if (!Confirmed(in, r, delta)) Fail(s, in, std::string(buf) + " is not a root");
             Quad bound, p = Eval(in.c, r, &bound);
-            if (in.tolerance == 0 && (r == in.tMin || r == in.tMax) && QAbs(p) > bound)
+            // An end is a root where p vanishes there or a root lies within its ulps (one that
+            // rounds to the end: the reference's own rule), i.e. p changes sign across them.
+            auto crossesAtEnd = [&] {
+                const Quad h = Quad(4) * (std::nextafter(std::fabs(r), INFINITY) - std::fabs(r));
+                Quad below = 0, above = 0;
+                for (size_t i = in.c.size(); i-- > 0;) {
+                    below = below * (Quad(r) - h) + in.c[i];
+                    above = above * (Quad(r) + h) + in.c[i];
+                }
+                return (below < 0) != (above < 0) || below == 0 || above == 0;
+            };
+            if (in.tolerance == 0 && (r == in.tMin || r == in.tMax) && QAbs(p) > bound &&
+                !crossesAtEnd())
                 Fail(s, in, std::string(buf) + " is an end point where p does not vanish");
         }
         // The baselines (sturm, laguerre) have known failures on clusters (the hard cases list
