@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <span>
 
@@ -230,6 +231,19 @@ inline bool EndIsRoot(const double *c, int n, double x) {
     return NoisySign(d, n - 1, x) == 0;  // an extremum at x: a touch
 }
 
+// A point splitting [a, b] by magnitude: 0 if the bracket straddles it, the geometric mean of
+// ends that are orders of magnitude apart (an end at 0 counts as the smallest normal double),
+// else the midpoint. Bisection on it finds a root's exponent first, then its digits.
+inline double SplitBracket(double a, double b) {
+    if (a < 0 && b > 0) return 0;
+    double lo = std::abs(a), hi = std::abs(b);
+    if (lo > hi) std::swap(lo, hi);
+    lo = std::max(lo, std::numeric_limits<double>::min());
+    if (!(hi > 16 * lo)) return 0.5 * (a + b);
+    const double m = std::sqrt(lo) * std::sqrt(hi);
+    return b > 0 ? m : -m;
+}
+
 // Root of c in [a, b] where p(a) = pa and p(b) = pb have opposite signs: Newton's method, falling
 // back to bisection whenever the step leaves the bracket (cf. pbrt-v4 NewtonBisection, Yuksel
 // 2022). Newton converges quadratically, so once a step is below 1e-9 of the interval one more step
@@ -255,7 +269,11 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
     // (a ray's entry, coefficients spanning many decades) has its quadratic regime far below 1e-9
     // of the bracket, and stopping there left errors of 1e-3 (tests/hardcases).
     // Split points (finalStep = false) need no more than the bracket's scale.
-    const double floorTol = finalStep ? 1e-18 * (b - a) : 1e-9 * std::max(b - a, std::abs(x) * 1e-3);
+    // The final step's floor is the smallest normal double, not a fraction of the bracket: 1e-18
+    // of [-202, 7e-4] stopped at -1.1e-19 for a root at -8.8e-22 (fuzz_solvers). A root at exactly
+    // 0 ends on p == 0.
+    const double floorTol = finalStep ? std::numeric_limits<double>::min()
+                                      : 1e-9 * std::max(b - a, std::abs(x) * 1e-3);
     bool aNeg = pa < 0;
     bool last = false;
     // Bisection halves a bracket per step: a wide bracket around a root near 0 (1e4 down to 1e-4,
@@ -287,10 +305,15 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
         }
         double den = dp * dp - p * dd;
         double xn = den != 0 ? x - p * dp / den : x - p / dp;
-        bool newton = xn > a && xn < b;
+        // Newton's steps shrink by only 1 - 1/m toward a root where p is flat like t^m (c0 +
+        // c9 t^9: 200 steps from -147 ended at -0.006 for a root at -7e-9): after 64 steps the
+        // rest is bisection by magnitude (SplitBracket), which takes any bracket of doubles to
+        // an ulp of its root in about 64 more (a root at 6e-67 in [-1, 0.5] needs 220 halvings).
+        const bool slow = it >= 64;
+        bool newton = xn > a && xn < b && !slow;
         if (!newton) {
             if (last) return x;  // the final step left the bracket: x is within the noise
-            xn = 0.5 * (a + b);
+            xn = slow ? SplitBracket(a, b) : 0.5 * (a + b);
         }
         double step = std::abs(xn - x);
         const double tol = finalStep ? std::max(1e-9 * std::abs(xn), floorTol) : floorTol;
@@ -389,7 +412,10 @@ inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMi
                         std::span<double> roots, uint64_t &iters, double tolerance = 0) {
     (void)tolerance;
     int kept = 0;
-    double tmp[kMaxDegree + 2];
+    // Sturm passes up to 2n + 2 candidates (touches and isolated roots): fuzz_solvers found
+    // them written past a buffer of n + 2.
+    double tmp[2 * kMaxDegree + 2];
+    nc = std::min(nc, int(std::size(tmp)));
     const double maxStep = 1e-2 * (tMax - tMin) + 1e-6 * std::max(std::abs(tMin), std::abs(tMax));
     for (int i = 0; i < nc; ++i) {
         double x = cand[i];

@@ -13,8 +13,8 @@ set(ZEROSET_FUZZ_SECONDS 120 CACHE STRING "Cap in seconds per fuzz target in cte
 set(runs_fuzz_scene_native 4000)
 set(runs_fuzz_scene_pov 3000)
 set(runs_fuzz_expression 30000)
-# Longer runs from seed 1 reach the open findings (tests/fuzz/open/README.md).
-set(runs_fuzz_solvers 5000)
+# Every finding so far is fixed (tests/fuzz/regressions); a campaign may find more (open/).
+set(runs_fuzz_solvers 30000)
 set(runs_fuzz_shapes 30000)
 foreach(target fuzz_scene_native fuzz_scene_pov fuzz_expression fuzz_solvers fuzz_shapes)
     add_test(NAME ${target}

@@ -144,15 +144,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (!Decode(data, size, in)) return 0;
     bool finite = std::isfinite(in.tMin) && std::isfinite(in.tMax);
     for (double v : in.c) finite = finite && std::isfinite(v);
-    // Open finding (tests/fuzz/open/README.md): on intervals reaching beyond |t| = 2^64 (or
-    // inside 2^-64) newton-bisection stops refining a root that is tiny against its bracket at an
-    // absolute floor (1e-18 of the bracket), leaving roots that are not roots (3.8e69 for 2.3e60
-    // on [0, 4.5e96]). Until that floor is relative, the properties are checked on intervals
-    // within those magnitudes; the safety properties of non-finite input still hold everywhere.
-    if (finite) {
-        const double T = std::max(std::fabs(in.tMin), std::fabs(in.tMax));
-        if (T != 0 && !(T >= 0x1p-64 && T <= 0x1p64)) return 0;
-    }
     gUnderflow = 0;
     if (finite) {
         const Quad T = std::max(std::fabs(in.tMin), std::fabs(in.tMax));
