@@ -7,8 +7,9 @@ foreach(target fuzz_scene_native fuzz_scene_pov fuzz_expression fuzz_solvers fuz
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# ctest: a fixed number of mutations from a fixed seed per target (reproducible; about a minute
-# each under ASan on this 2-core machine), capped at ZEROSET_FUZZ_SECONDS.
+# ctest: a fixed number of mutations from a fixed seed per target (nearly reproducible, see
+# tests/fuzz/run.sh; under a minute each under ASan on this 2-core machine), capped at
+# ZEROSET_FUZZ_SECONDS.
 set(ZEROSET_FUZZ_SECONDS 120 CACHE STRING "Cap in seconds per fuzz target in ctest")
 set(runs_fuzz_scene_native 4000)
 set(runs_fuzz_scene_pov 3000)

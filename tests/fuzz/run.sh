@@ -2,9 +2,9 @@
 # Runs one fuzz target on its seeds, its saved corpus and its regression inputs; fails (non-zero)
 # on any finding, which libFuzzer writes to BUILD/fuzz-artifacts/<target>/.
 #   tests/fuzz/run.sh BUILD TARGET SECONDS [RUNS]
-# With RUNS (what ctest does): exactly RUNS mutations from seed 1, so that a run is reproducible
-# and CI cannot fail on one machine and pass on another; SECONDS then only caps it. Without RUNS:
-# a campaign of SECONDS from a random seed.
+# With RUNS (what ctest does): exactly RUNS mutations from seed 1, so that CI takes nearly the
+# path a run here takes (not exactly: two runs of one binary differ by a few coverage edges);
+# SECONDS then only caps it. Without RUNS: a campaign of SECONDS from a random seed.
 # The seeds go in by name order through -seed_inputs: libFuzzer orders a directory's files as
 # the file system lists them (ext4 and overlayfs differ), so the same seed gave different runs in
 # CI and here.
