@@ -262,6 +262,9 @@ class Parser {
             char *end = nullptr;
             double v = std::strtod(rest.c_str(), &end);
             if (end == rest.c_str()) Fail(at, "bad number");
+            if (std::isinf(v))
+                Fail(at, "number '" + rest.substr(0, size_t(end - rest.c_str())) +
+                             "' is out of the double range (at most about 1.8e308)");
             pos_ += size_t(end - rest.c_str());
             ExprNode n;
             n.value = v;
@@ -361,6 +364,10 @@ bool IsConst(const std::vector<ExprNode> &n, int i) { return n[size_t(i)].op == 
 }  // namespace
 
 std::string ExprNumber(double v) {
+    // Constant folding can overflow (10^400): the text must still read back, here and in
+    // POV-Ray, where "inf" and "nan" are unknown names (fuzz_expression).
+    if (std::isnan(v)) return "((1e308*10) - (1e308*10))";
+    if (std::isinf(v)) return v > 0 ? "(1e308*10)" : "(-1e308*10)";
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
@@ -497,7 +504,9 @@ std::string ExprProgram::ToPov() const {
         }
     };
     // Every other operation as a pattern: %a, %b, %c are its operands. POV-Ray's function language
-    // has no ?: and no ! (3.7 rejects both): c ? a : b is select(-abs(c), a, b), !a is (a = 0).
+    // has no ?: and no ! (3.7 rejects both): c ? a : b is select((c = 0) - 0.5, a, b), which
+    // takes a where c is nonzero or undefined (NaN is true, as in C; select(-abs(c), a, b) took b
+    // there: fuzz_expression), and !a is (a = 0).
     auto pattern = [](Op op) -> const char * {
         switch (op) {
             case Op::Pow: return "pow(%a, %b)";
@@ -510,7 +519,7 @@ std::string ExprProgram::ToPov() const {
             case Op::Min: return "min(%a, %b)";
             case Op::Max: return "max(%a, %b)";
             case Op::Select: return "select(%a, %b, %c)";
-            case Op::Cond: return "select(-abs(%a), %b, %c)";
+            case Op::Cond: return "select((%a = 0) - 0.5, %b, %c)";
             case Op::Not: return "(%a = 0)";
             case Op::Tan: return "tan(%a)";
             case Op::Asin: return "asin(%a)";

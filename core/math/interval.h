@@ -170,13 +170,19 @@ inline Interval Max(const Interval &a, const Interval &b) {
 inline Interval Cos(const Interval &a) {
     if (a.IsEmpty()) return a;
     constexpr double kTwoPi = 6.283185307179586;
-    if (!(a.Width() < kTwoPi) || !std::isfinite(a.lo)) return {-1, 1};
+    // Far from 0 the multiples of π below are no longer told apart by a.lo / π (and k + 1 == k
+    // there: a loop over them never ended at 5.5e17, fuzz_expression).
+    if (!(a.Width() < kTwoPi) || !(std::abs(a.lo) < 0x1p40 && std::abs(a.hi) < 0x1p40))
+        return {-1, 1};
     double cl = std::cos(a.lo), ch = std::cos(a.hi);
     double lo = std::min(cl, ch), hi = std::max(cl, ch);
     constexpr double kPiD = 3.141592653589793;
-    // Multiples k·π in [lo, hi]: even k are maxima, odd k minima.
-    double k0 = std::ceil(a.lo / kPiD - 1e-15), k1 = std::floor(a.hi / kPiD + 1e-15);
-    for (double k = k0; k <= k1; k += 1) {
+    // Multiples k·π in [lo, hi] (at most three, the width being below 2π): even k are maxima,
+    // odd k minima. The quotient x / π is off by a few ulps of k (and kPiD by 1.2e-16 of π):
+    // the slack grows with |x| so that no extremum at an end is missed.
+    const double slack = 1e-15 + 1e-15 * std::max(std::abs(a.lo), std::abs(a.hi));
+    double k0 = std::ceil(a.lo / kPiD - slack), k1 = std::floor(a.hi / kPiD + slack);
+    for (double k = k0; k <= k1 && k <= k0 + 2; k += 1) {
         if (std::fmod(std::abs(k), 2.0) == 0)
             hi = 1;
         else

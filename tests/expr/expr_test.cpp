@@ -443,7 +443,7 @@ TEST(ExprTest, PrintsNewOpsInPovSyntax) {
     std::string pov = f.ToPov();
     for (const char *want :
          {"tan(x)", "atan2(y, x)", "int(z)", "mod(x, 2)", "(x < y)", "(x != z)", "&", "|",
-          "(x = 0)", "select(-abs(x), y, z)", "log(2 + y)", "ln(3 + x)"})
+          "(x = 0)", "select((x = 0) - 0.5, y, z)", "log(2 + y)", "ln(3 + x)"})
         EXPECT_NE(pov.find(want), std::string::npos) << want << " in " << pov;
     EXPECT_EQ(pov.find('?'), std::string::npos) << pov;
     EXPECT_EQ(pov.find('!', 0), pov.find("!=")) << pov;
@@ -471,6 +471,51 @@ TEST(ExprFuzzRegression, ConstantExponentsFoldSoNegativeBasesAreDefined) {
     Interval big = P("x^21111111111").Eval<Interval>(Interval(-1, -0.5), Interval(0), Interval(0));
     EXPECT_LE(big.lo, -1);
     EXPECT_GE(big.hi, -1);
+}
+
+TEST(ExprFuzzRegression, OverflowingNumbersAreErrorsAndFoldedInfinitiesReadBack) {
+    // A literal past the double range was infinity, and ToPov wrote "inf": an unknown name in
+    // POV-Ray (fuzz_expression campaign).
+    ExprError e = E("7*y*1e1111");
+    EXPECT_EQ(e.offset, 4u);
+    EXPECT_NE(e.message.find("out of the double range"), std::string::npos) << e.message;
+    // Folding can still overflow: the text says so in a form both readers evaluate.
+    ExprProgram f = P("x + 10^400 - 10^400");
+    EXPECT_TRUE(std::isnan(f({1, 0, 0})));
+    const std::string pov = P("x + 10^400").ToPov();
+    EXPECT_EQ(pov.find("inf"), std::string::npos) << pov;
+    ExprProgram back = P(pov);
+    EXPECT_EQ(back({1, 0, 0}), INFINITY);
+    EXPECT_EQ(ExprNumber(-INFINITY), "(-1e308*10)");
+    EXPECT_TRUE(std::isnan(P(ExprNumber(NAN))({0, 0, 0})));
+}
+
+TEST(ExprFuzzRegression, CosineOfHugeArgumentsEnds) {
+    // The loop over the multiples of π in the box never ended at 5.5e17, where k + 1 == k.
+    Interval c = Cos(Interval(5.5e17, 5.5e17 + 64));
+    EXPECT_EQ(c.lo, -1);
+    EXPECT_EQ(c.hi, 1);
+    Interval s = P("sin(1111111105555 - 105555 - 555555555555555540 + x)")
+                     .Eval<Interval>(Interval(0, 1), Interval(0), Interval(0));
+    EXPECT_LE(s.lo, -1 + 1e-9);
+    // Near 1e6 the quotient x / π is off by more than the old fixed 1e-15 of k: every point value
+    // of a box that ends at a maximum is still enclosed.
+    const double k = 318310;  // an even multiple of π near 1e6
+    const double peak = k * 3.141592653589793;
+    Interval box = Cos(Interval(peak - 1, std::nextafter(peak, 0)));
+    for (double x : {peak - 1, peak - 0.5, std::nextafter(peak, 0)}) {
+        EXPECT_LE(box.lo, std::cos(x));
+        EXPECT_GE(box.hi, std::cos(x));
+    }
+}
+
+TEST(ExprFuzzRegression, ConditionThatIsUndefinedTakesTheTrueBranchInPovRayText) {
+    // c ? a : b with c NaN takes a (NaN is nonzero); the POV-Ray text took b.
+    ExprProgram f = P("sqrt(x) ? 1 : 2");
+    EXPECT_EQ(f({-1, 0, 0}), 1);
+    EXPECT_EQ(f({0, 0, 0}), 2);
+    ExprProgram back = P(f.ToPov());
+    for (double x : {-1.0, 0.0, 4.0}) EXPECT_EQ(back({x, 0, 0}), f({x, 0, 0})) << f.ToPov();
 }
 
 TEST(ExprFuzzRegression, OverflowStaysAnInterval) {
