@@ -59,10 +59,10 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
     const bool infinite = !std::isfinite(T);
     if (tExp == 0 && !infinite && T != 0 && !(T >= 0x1p-32 && T <= 0x1p32))
         tExp = std::ilogb(T) + 1;
-    // Out of range: a nonzero coefficient that scaling would push below the normal doubles (its
-    // term spans more than 2^1021 against the largest on the interval). No single power-of-two
-    // scale represents such a polynomial on the interval (roots at 1e24 among terms of 1e-37 ...
-    // 1e255); it gets no roots rather than wrong ones. Ray polynomials are far inside the range.
+    // Out of range: a nonzero coefficient that scaling would push below the normal doubles while
+    // its term matters on the interval (it spans more than 2^1021 against the largest).
+    // No single power-of-two scale represents such a polynomial there (roots at 1e24 among terms
+    // of 1e-37 ... 1e255); it gets no roots rather than wrong ones.
     if (tExp == 0) {
         double maxAbs = 0, minAbs = std::numeric_limits<double>::infinity();
         for (int i = 0; i <= n; ++i) {
@@ -74,7 +74,18 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
         if (maxAbs == 0) return false;
         // 2^-e, exact; its product with a coefficient is exact too (barring underflow).
         const double scale = std::ldexp(1.0, -(std::ilogb(maxAbs) + 1));
-        if (!(minAbs * scale >= std::numeric_limits<double>::min())) return false;
+        if (!(minAbs * scale >= std::numeric_limits<double>::min())) {
+            // A coefficient underflows: harmless where its term is negligible on the interval (a
+            // ray's tiny d.y squared), out of range where it matters (c0 at an interval [0, 0]).
+            const int eT = infinite ? 0 : T > 0 ? std::ilogb(T) : -(1 << 20);
+            int topTerm = std::numeric_limits<int>::min();
+            for (int i = 0; i <= n; ++i)
+                if (coef[i] != 0) topTerm = std::max(topTerm, std::ilogb(coef[i]) + i * eT);
+            for (int i = 0; i <= n; ++i)
+                if (coef[i] != 0 && std::abs(coef[i]) * scale < std::numeric_limits<double>::min() &&
+                    std::ilogb(coef[i]) + i * eT > topTerm - 60)
+                    return false;
+        }
         for (int i = 0; i <= n; ++i) out.c[i] = coef[i] * scale;
     } else {
         // The coefficients of p(2^tExp u), scaled by the largest exponent among c_i 2^(i tExp):
