@@ -33,8 +33,10 @@ struct Plane {
 
 // Writes the planes to `tmp` as one ZIP-compressed scanline part. Returns "" or the error, with
 // *opened false if the file could not even be created.
+using TextAttrs = std::vector<std::pair<std::string, std::string>>;
+
 std::string Encode(const std::string &tmp, int width, int height, const std::vector<Plane> &planes,
-                   bool *opened) {
+                   const TextAttrs &text, bool *opened) {
     exrMessage.clear();
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
     init.error_handler_fn = OnExrError;
@@ -62,9 +64,12 @@ std::string Encode(const std::string &tmp, int width, int height, const std::vec
                                   EXR_PERCEPTUALLY_LINEAR, 1, 1)) != EXR_ERR_SUCCESS)
             return failed(rc);
     // What OIIO's writer records, so that OIIO (compare, the tests) reads the file as linear.
-    if ((rc = exr_attr_set_string(ctx, part, "oiio:ColorSpace", "Linear")) != EXR_ERR_SUCCESS ||
-        (rc = exr_write_header(ctx)) != EXR_ERR_SUCCESS)
+    if ((rc = exr_attr_set_string(ctx, part, "oiio:ColorSpace", "Linear")) != EXR_ERR_SUCCESS)
         return failed(rc);
+    for (const auto &[key, value] : text)
+        if ((rc = exr_attr_set_string(ctx, part, key.c_str(), value.c_str())) != EXR_ERR_SUCCESS)
+            return failed(rc);
+    if ((rc = exr_write_header(ctx)) != EXR_ERR_SUCCESS) return failed(rc);
 
     exr_encode_pipeline_t encoder = EXR_ENCODE_PIPELINE_INITIALIZER;
     bool initialised = false;
@@ -108,10 +113,10 @@ std::string Encode(const std::string &tmp, int width, int height, const std::vec
 }
 
 std::string WriteAtomically(const std::string &path, int width, int height,
-                            const std::vector<Plane> &planes) {
+                            const std::vector<Plane> &planes, const TextAttrs &text = {}) {
     const std::string tmp = TemporaryImagePath(path);
     bool opened = false;
-    std::string err = Encode(tmp, width, height, planes, &opened);
+    std::string err = Encode(tmp, width, height, planes, text, &opened);
     std::error_code ec;
     if (!err.empty()) {
         fs::remove(tmp, ec);
@@ -129,7 +134,7 @@ void Store(std::vector<std::uint8_t> &bytes, size_t i, T v) {
 
 }  // namespace
 
-std::string WriteExr(const std::string &path, const Image &image) {
+std::string WriteExr(const std::string &path, const Image &image, const TextAttrs &text) {
     const int c = image.channels;
     if (c < 1 || c > 4) return "writing '" + path + "' failed: " + std::to_string(c) +
                                " channels (expected 1 to 4)";
@@ -144,7 +149,7 @@ std::string WriteExr(const std::string &path, const Image &image) {
         for (size_t p = 0; p < n; ++p)
             Store<std::uint16_t>(planes[k].bytes, p, imath_float_to_half(image.pixels[p * c + k]));
     }
-    return WriteAtomically(path, image.width, image.height, planes);
+    return WriteAtomically(path, image.width, image.height, planes, text);
 }
 
 std::string WriteExrChannels(const std::string &path, const std::vector<ExrChannel> &channels) {

@@ -13,8 +13,10 @@
 namespace zs {
 
 // A beauty or AOV EXR of a 1-4 channel image (Y; R,G,B; R,G,B,A as stored, premultiplied), in half
-// float, atomically. Returns "" on success, else the error, leaving no file behind.
-std::string WriteExr(const std::string &path, const Image &image);
+// float, atomically, with `text` as string attributes (ImageWriteOptions::text). Returns "" on
+// success, else the error, leaving no file behind.
+std::string WriteExr(const std::string &path, const Image &image,
+                     const std::vector<std::pair<std::string, std::string>> &text = {});
 
 // WriteLayeredExr's work once its arguments are checked: 32-bit float channels named as given.
 std::string WriteExrChannels(const std::string &path, const std::vector<ExrChannel> &channels);

@@ -108,7 +108,7 @@ std::string WriteImage(const std::string &path, const Image &image, const ImageW
     if (image.channels == 4 && isJpeg)
         return "'" + path + "': JPEG has no alpha channel (use .png, .tif or .exr)";
     if (ext == ".png") return WritePng(path, image, opts);
-    if (isFloat && image.channels <= 4) return WriteExr(path, image);
+    if (isFloat && image.channels <= 4) return WriteExr(path, image, opts.text);
     // The module renames its own temporary file (it cannot see the interrupt flag): an interrupt
     // that came while it wrote removes the finished file, as CommitTemporaryImage would have.
     ThrowIfInterrupted("writing '" + path + "'");
@@ -140,6 +140,22 @@ bool ReadImage(const std::string &path, Image *image, std::string *error, bool l
 bool ReadImageChannels(const std::string &path, Image *image, std::vector<std::string> *names,
                        std::string *error) {
     return ImageModule().readImageChannels(path, image, names, error);
+}
+
+bool ReadStoredImage(const std::string &path, StoredImage *image, std::string *error) {
+    return ImageModule().readStoredImage(path, image, error);
+}
+
+std::string WriteStoredImage(const std::string &path, const StoredImage &image) {
+    // As WriteImage: the module renames its own temporary file and cannot see the interrupt flag.
+    ThrowIfInterrupted("writing '" + path + "'");
+    std::string err = ImageModule().writeStoredImage(path, image);
+    if (InterruptSignal() && err.empty()) {
+        std::error_code ec;
+        fs::remove(path, ec);
+        ThrowIfInterrupted("writing '" + path + "'");
+    }
+    return err;
 }
 
 }  // namespace zs

@@ -4,7 +4,9 @@
 // be loaded.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace zs {
@@ -23,6 +25,9 @@ struct Image {
 struct ImageWriteOptions {
     bool srgb = true;   // PNG/TIFF 8-bit: encode sRGB; ignored for EXR (always linear)
     int bits = 8;       // 8 or 16 for PNG/TIFF; EXR is half float
+    // Text metadata stored with the pixels (key, value): a tEXt chunk in PNG, a string attribute in
+    // EXR; TIFF and JPEG drop it. Render writes its window here ("zeroset:window", stitch.h).
+    std::vector<std::pair<std::string, std::string>> text;
 };
 
 // Writes by extension (.png, .exr, .tif/.tiff, .jpg), to a temporary name renamed when complete, so
@@ -49,5 +54,26 @@ bool ReadImage(const std::string &path, Image *image, std::string *error, bool l
 // order (e.g. a multilayer EXR's "ViewLayer.Depth.Z"). Returns false and sets *error on failure.
 bool ReadImageChannels(const std::string &path, Image *image, std::vector<std::string> *names,
                        std::string *error);
+
+// An image exactly as its file stores it: the samples in the file's own type (8/16-bit integers,
+// half or float; integers little-endian in memory), interleaved, never converted, never
+// premultiplied. What stitch (stitch.h) moves between files so that pixels keep their bits.
+struct StoredImage {
+    int width = 0, height = 0, channels = 0;
+    std::string format;      // OIIO's name of the file format: "png", "openexr", "tiff", ...
+    std::string sampleType;  // "uint8", "uint16", "half" or "float"
+    int sampleBytes = 0;     // 1, 2, 2 or 4
+    std::vector<std::string> channelNames;
+    std::string colorSpace;  // the file's oiio:ColorSpace, written back with the samples
+    // The file's string metadata (PNG tEXt chunks, EXR string attributes) named "zeroset:...".
+    std::vector<std::pair<std::string, std::string>> text;
+    std::vector<std::uint8_t> bytes;  // width * height * channels samples, row-major
+};
+// Reads a file's samples as stored (image module). False with *error set on failure, or if its
+// channels mix sample types.
+bool ReadStoredImage(const std::string &path, StoredImage *image, std::string *error);
+// Writes samples as read by ReadStoredImage to `path` in the format its extension names, the bits
+// unchanged, atomically like WriteImage (image module). "" on success, else the error.
+std::string WriteStoredImage(const std::string &path, const StoredImage &image);
 
 }  // namespace zs

@@ -13,7 +13,7 @@
 
 namespace zs {
 
-constexpr int kImageModuleVersion = 1;
+constexpr int kImageModuleVersion = 2;
 
 struct ImageModuleApi {
     int version = kImageModuleVersion;
@@ -26,6 +26,9 @@ struct ImageModuleApi {
     bool (*readImage)(const std::string &path, Image *image, std::string *error, bool linearize);
     bool (*readImageChannels)(const std::string &path, Image *image, std::vector<std::string> *names,
                               std::string *error);
+    bool (*readStoredImage)(const std::string &path, StoredImage *image, std::string *error);
+    // WriteStoredImage once the interrupt flag has been looked at (image_io.cpp).
+    std::string (*writeStoredImage)(const std::string &path, const StoredImage &image);
     // CompareImages on images of equal size and channel count.
     CompareStats (*compareImages)(const Image &a, const Image &b, float failThreshold,
                                   float warnThreshold);

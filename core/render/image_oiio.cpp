@@ -5,6 +5,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -27,10 +28,10 @@ std::string Lower(std::string s) {
     return s;
 }
 
-// Opens a temporary file beside `path`, writes `data` (FLOAT, interleaved as `spec` says), closes
-// and renames it to `path`; on any failure the temporary file is removed.
+// Opens a temporary file beside `path`, writes `data` (samples of `type`, interleaved as `spec`
+// says), closes and renames it to `path`; on any failure the temporary file is removed.
 std::string WriteAtomically(const std::string &path, const OIIO::ImageSpec &spec,
-                            const std::vector<float> &data) {
+                            OIIO::TypeDesc type, const void *data) {
     namespace fs = std::filesystem;
     // Same folder, so the rename is atomic; the extension is kept so OIIO picks the format.
     fs::path target(path);
@@ -45,7 +46,7 @@ std::string WriteAtomically(const std::string &path, const OIIO::ImageSpec &spec
         return "cannot open '" + path + "' for writing: " + err;
     }
     errno = 0;
-    bool ok = out->write_image(OIIO::TypeDesc::FLOAT, data.data());
+    bool ok = out->write_image(type, data);
     std::string err = ok ? "" : out->geterror();
     ok = out->close() && ok;
     // OIIO's writers say "write error" at best; errno says why (a full disk, EFBIG).
@@ -91,7 +92,8 @@ std::string WriteImage(const std::string &path, const Image &image, const ImageW
     } else {
         spec.attribute("oiio:ColorSpace", "linear");
     }
-    return WriteAtomically(path, spec, data);
+    for (const auto &[key, value] : opts.text) spec.attribute(key, value);
+    return WriteAtomically(path, spec, OIIO::TypeDesc::FLOAT, data.data());
 }
 
 std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChannel> &channels) {
@@ -108,7 +110,7 @@ std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChanne
         for (size_t p = 0; p < size_t(w) * h; ++p)
             data[p * nc + i] = img.pixels[p * img.channels + channels[i].channel];
     }
-    return WriteAtomically(path, spec, data);
+    return WriteAtomically(path, spec, OIIO::TypeDesc::FLOAT, data.data());
 }
 
 bool ReadImage(const std::string &path, Image *image, std::string *error, bool linearize) {
@@ -141,6 +143,83 @@ bool ReadImageChannels(const std::string &path, Image *image, std::vector<std::s
     return true;
 }
 
+// The sample types a StoredImage holds, by name and size.
+struct SampleType {
+    const char *name;
+    OIIO::TypeDesc type;
+};
+constexpr SampleType kSampleTypes[] = {{"uint8", OIIO::TypeDesc::UINT8},
+                                       {"uint16", OIIO::TypeDesc::UINT16},
+                                       {"half", OIIO::TypeDesc::HALF},
+                                       {"float", OIIO::TypeDesc::FLOAT}};
+
+bool ReadStoredImage(const std::string &path, StoredImage *image, std::string *error) {
+    // PNG readers premultiply straight alpha by default, which would change the samples of a
+    // transparent film: ask for them as stored.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
+    if (!in) {
+        *error = OIIO::geterror();
+        if (error->empty()) *error = "cannot open '" + path + "'";
+        return false;
+    }
+    const OIIO::ImageSpec &spec = in->spec();
+    const SampleType *type = nullptr;
+    for (const SampleType &t : kSampleTypes)
+        if (spec.format == t.type) type = &t;
+    bool mixed = false;
+    for (OIIO::TypeDesc t : spec.channelformats) mixed |= t != spec.format;
+    if (!type || mixed) {
+        *error = "'" + path + "' stores " + (mixed ? "channels of different types" : spec.format.c_str()) +
+                 " samples (expected uint8, uint16, half or float in every channel)";
+        return false;
+    }
+    StoredImage img;
+    img.width = spec.width;
+    img.height = spec.height;
+    img.channels = spec.nchannels;
+    img.format = in->format_name();
+    img.sampleType = type->name;
+    img.sampleBytes = int(type->type.size());
+    img.channelNames = spec.channelnames;
+    img.colorSpace = spec.get_string_attribute("oiio:ColorSpace");
+    for (const OIIO::ParamValue &p : spec.extra_attribs)
+        if (p.type() == OIIO::TypeDesc::STRING && OIIO::Strutil::starts_with(p.name(), "zeroset:"))
+            img.text.emplace_back(p.name().string(), p.get_string());
+    img.bytes.resize(size_t(img.width) * img.height * img.channels * img.sampleBytes);
+    if (!in->read_image(0, 0, 0, img.channels, type->type, img.bytes.data())) {
+        *error = "reading '" + path + "' failed: " + in->geterror();
+        return false;
+    }
+    in->close();
+    *image = std::move(img);
+    return true;
+}
+
+std::string WriteStoredImage(const std::string &path, const StoredImage &image) {
+    const SampleType *type = nullptr;
+    for (const SampleType &t : kSampleTypes)
+        if (image.sampleType == t.name) type = &t;
+    if (!type) return "cannot write '" + path + "': unknown sample type '" + image.sampleType + "'";
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, type->type);
+    if (int(image.channelNames.size()) == image.channels) {
+        spec.channelnames = image.channelNames;
+        spec.alpha_channel = -1;
+        for (int c = 0; c < image.channels; ++c)
+            if (image.channelNames[c] == "A") spec.alpha_channel = c;
+    }
+    if (!image.colorSpace.empty()) spec.attribute("oiio:ColorSpace", image.colorSpace);
+    // ZIP, as the program's own EXR writer (image_exr.cpp). Elsewhere (PNG, TIFF) the samples are
+    // straight alpha already: the writer must not un-premultiply them again.
+    if (Lower(std::filesystem::path(path).extension().string()) == ".exr")
+        spec.attribute("compression", "zip");
+    else
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+    for (const auto &[key, value] : image.text) spec.attribute(key, value);
+    return WriteAtomically(path, spec, type->type, image.bytes.data());
+}
+
 OIIO::ImageBuf Wrap(const Image &img) {
     OIIO::ImageSpec spec(img.width, img.height, img.channels, OIIO::TypeDesc::FLOAT);
     OIIO::ImageBuf buf(spec);
@@ -167,8 +246,9 @@ CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, 
     return s;
 }
 
-const ImageModuleApi kApi{kImageModuleVersion, WriteImage, WriteLayeredExr, ReadImage,
-                          ReadImageChannels, CompareImages};
+const ImageModuleApi kApi{kImageModuleVersion, WriteImage,       WriteLayeredExr,
+                          ReadImage,           ReadImageChannels, ReadStoredImage,
+                          WriteStoredImage,    CompareImages};
 
 }  // namespace
 

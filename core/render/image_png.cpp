@@ -52,7 +52,8 @@ void OnPngWarning(png_structp, png_const_charp) {}
 // them) into `file`. Only trivially destructible objects live here, since libpng's errors
 // longjmp out of it. Returns false with `state->message` set on failure.
 bool EncodePng(std::FILE *file, int width, int height, int channels, int bits, bool srgb,
-               const std::uint8_t *rows, PngErrorState *state) {
+               const std::uint8_t *rows, const png_text *text, int textCount,
+               PngErrorState *state) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state, OnPngError, OnPngWarning);
     if (!png) {
         std::snprintf(state->message, sizeof state->message, "out of memory");
@@ -75,6 +76,8 @@ bool EncodePng(std::FILE *file, int width, int height, int channels, int bits, b
         png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     else
         png_set_gAMA(png, info, 1.0);
+    // Before the pixels, so that readers see it in the header (OIIO reads only those).
+    if (textCount > 0) png_set_text(png, info, text, textCount);
     png_write_info(png, info);
     const size_t stride = size_t(width) * channels * (bits / 8);
     for (int y = 0; y < height; ++y) png_write_row(png, rows + size_t(y) * stride);
@@ -142,10 +145,18 @@ std::string WritePng(const std::string &path, const Image &image, const ImageWri
     const std::string tmp = TemporaryImagePath(path);
     std::FILE *file = std::fopen(tmp.c_str(), "wb");
     if (!file) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
+    // libpng's text entries point into opts.text, which outlives the encoding.
+    std::vector<png_text> text(opts.text.size());
+    for (size_t i = 0; i < text.size(); ++i) {
+        text[i].compression = PNG_TEXT_COMPRESSION_NONE;
+        text[i].key = const_cast<char *>(opts.text[i].first.c_str());
+        text[i].text = const_cast<char *>(opts.text[i].second.c_str());
+        text[i].text_length = opts.text[i].second.size();
+    }
     PngErrorState state{};
     errno = 0;
     bool ok = EncodePng(file, image.width, image.height, c, wide ? 16 : 8, opts.srgb, bytes.data(),
-                        &state);
+                        text.data(), int(text.size()), &state);
     std::string err = ok ? "" : state.message;
     // A full disk shows only here: the last buffered bytes are written by fflush/fclose.
     if (ok && (std::fflush(file) != 0 || std::ferror(file))) {
