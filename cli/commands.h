@@ -14,6 +14,7 @@ namespace zs::cli {
 
 // Registers a subcommand; `run` is set to the function main() calls when it was chosen.
 void AddRenderCommand(CLI::App &app, std::function<int()> &run);
+void AddStitchCommand(CLI::App &app, std::function<int()> &run);
 void AddExportCommand(CLI::App &app, std::function<int()> &run);
 void AddCompareCommand(CLI::App &app, std::function<int()> &run);
 void AddBenchCommand(CLI::App &app, std::function<int()> &run);

@@ -47,6 +47,7 @@ int Main(int argc, char **argv) {
     app.require_subcommand(1);
     std::function<int()> run;
     zs::cli::AddRenderCommand(app, run);
+    zs::cli::AddStitchCommand(app, run);
     zs::cli::AddExportCommand(app, run);
     zs::cli::AddCompareCommand(app, run);
     zs::cli::AddBenchCommand(app, run);

@@ -1,18 +1,24 @@
 // zeroset render [SCENE] [-o OUT] [--width W --height H --aa N --threads N --solver NAME
 //                 --aov depth,normal,mask --max-depth N --quiet --frames A..B --fps F
-//                 --transparent --crop X0,Y0,X1,Y1 --progress auto|bar|lines|none
+//                 --transparent --region X0,Y0,X1,Y1 (--crop) | --tile I/N
+//                 --progress auto|bar|lines|none
 //                 --exr-layout plain|blender --view-layer NAME --limit NAME=VALUE]
+// zeroset stitch -o OUT TILE...
 #include <unistd.h>
 
+#include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <string_view>
 
 #include "cli/commands.h"
 #include "core/render/aov.h"
 #include "core/render/blender_exr.h"
 #include "core/render/image_module.h"
 #include "core/render/render.h"
+#include "core/render/stitch.h"
 #include "core/scene/animate.h"
 #include "core/solvers/root_solver.h"
 #include "importers/native/native_importer.h"
@@ -106,7 +112,8 @@ struct RenderArgs {
     double depthMax = 0;
     double accuracy = -1;  // < 0: the scene's
     bool quiet = false, transparent = false;
-    std::string crop;                   // "X0,Y0,X1,Y1"
+    std::string region, crop;           // "X0,Y0,X1,Y1"; --crop is --region's old name
+    std::string tile;                   // "I/N"
     std::string progress = "auto";      // auto: the bar on a terminal unless --quiet
     std::string exrLayout = "plain", viewLayer = "ViewLayer";
     std::string frames;  // "A..B": render frames A to B at time frame / fps
@@ -147,7 +154,19 @@ std::string FramePath(const std::string &out, int frame) {
 
 int RunRenderOne(const RenderArgs &a, SceneDesc scene);
 
-int RunRender(const RenderArgs &a) {
+int RunRender(RenderArgs a) {
+    // One window option at most, checked before the scene is loaded.
+    if (!a.region.empty() && !a.crop.empty()) {
+        std::fprintf(stderr, "zeroset: error: --crop is the old name of --region: give one of them, "
+                             "not both\n");
+        return 1;
+    }
+    if (a.region.empty()) a.region = a.crop;
+    if (!a.tile.empty() && !a.region.empty()) {
+        std::fprintf(stderr, "zeroset: error: --tile cannot be combined with --region or --crop (a "
+                             "tile is a window of its own)\n");
+        return 1;
+    }
     // A .pov scene is parsed at the output size (image_width, image_height) and, per frame,
     // at its clock, as POV-Ray parses it again for every frame.
     const bool pov = IsPovScene(a.in.path);
@@ -233,21 +252,45 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
                      a.output.c_str());
         return 1;
     }
+    // --region (or its old name --crop) and --tile pick a window of the full image; its image
+    // records where it belongs, for stitch.
     std::optional<PixelWindow> crop;
-    if (!a.crop.empty()) {
+    const char *regionFlag = a.crop.empty() ? "--region" : "--crop";
+    if (!a.region.empty()) {
         PixelWindow c;
         char tail = 0;
-        if (std::sscanf(a.crop.c_str(), "%d,%d,%d,%d%c", &c.x0, &c.y0, &c.x1, &c.y1, &tail) != 4) {
+        if (std::sscanf(a.region.c_str(), "%d,%d,%d,%d%c", &c.x0, &c.y0, &c.x1, &c.y1, &tail) != 4) {
             std::fprintf(stderr,
-                         "zeroset: error: --crop expects X0,Y0,X1,Y1 (four integers), got '%s'\n",
-                         a.crop.c_str());
+                         "zeroset: error: %s expects X0,Y0,X1,Y1 (four integers), got '%s'\n",
+                         regionFlag, a.region.c_str());
             return 1;
         }
         if (std::string err = ValidateCrop(c, set.width, set.height); !err.empty()) {
-            std::fprintf(stderr, "zeroset: error: --crop: %s\n", err.c_str());
+            std::fprintf(stderr, "zeroset: error: %s: %s\n", regionFlag, err.c_str());
             return 1;
         }
         crop = c;
+    }
+    if (!a.tile.empty()) {
+        // Two plain decimal numbers: from_chars takes no sign, space or '+' and reports overflow.
+        auto number = [](std::string_view text, int *value) {
+            const char *end = text.data() + text.size();
+            auto [ptr, ec] = std::from_chars(text.data(), end, *value);
+            return !text.empty() && std::isdigit(static_cast<unsigned char>(text[0])) &&
+                   ec == std::errc() && ptr == end;
+        };
+        const std::string_view tile = a.tile;
+        const size_t slash = tile.find('/');
+        int index = -1, count = 0;
+        if (slash == std::string_view::npos || !number(tile.substr(0, slash), &index) ||
+            !number(tile.substr(slash + 1), &count) || count < 1 || index >= count ||
+            count > set.height) {
+            std::fprintf(stderr,
+                         "zeroset: error: --tile expects I/N with 0 <= I < N <= height, got '%s'\n",
+                         a.tile.c_str());
+            return 1;
+        }
+        crop = TileWindow(index, count, set.width, set.height);
     }
 
     // Every file this render writes is checked before the work starts.
@@ -305,6 +348,7 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     } else {
         ImageWriteOptions beautyOpts;  // sRGB PNG/TIFF, linear EXR
         beautyOpts.bits = a.bits;
+        if (crop) beautyOpts.text.emplace_back(kWindowKey, FormatWindow(*crop, set.width, set.height));
         if (std::string err = WriteImage(a.output, result.beauty, beautyOpts); !err.empty()) {
             std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
             return 1;
@@ -354,9 +398,15 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
     cmd->add_flag("--transparent", args->transparent,
                   "Transparent film: the background contributes nothing and alpha is the covered "
                   "fraction (PNG/TIFF: straight alpha; EXR: premultiplied)");
-    cmd->add_option("--crop", args->crop,
+    cmd->add_option("--region", args->region,
                     "Render only the window X0,Y0,X1,Y1 of the full image (pixels, y down from the "
-                    "top, X1 and Y1 exclusive); the output has the window's size");
+                    "top, X1 and Y1 exclusive); the output has the window's size, and a .png/.exr "
+                    "records the window for stitch");
+    cmd->add_option("--crop", args->crop, "The old name of --region");
+    cmd->add_option("--tile", args->tile,
+                    "Render only tile I of N (0-based): N bands of whole rows of the full image, "
+                    "the first height % N one row taller; written like a --region, for stitch (which "
+                    "assembles the beauty images only, not the --aov outputs yet)");
     cmd->add_option("--progress", args->progress,
                     "auto: a bar on a terminal unless --quiet; bar; lines: 'progress DONE TOTAL' "
                     "(tiles) on stderr, one flushed line per tile, even with --quiet; none")
@@ -393,6 +443,34 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
         ->capture_default_str()
         ->check(CLI::Range(1e-3, 1e6));
     cmd->callback([&run, args]() { run = [args]() { return RunRender(*args); }; });
+}
+
+void AddStitchCommand(CLI::App &app, std::function<int()> &run) {
+    struct StitchArgs {
+        std::string output;
+        std::vector<std::string> tiles;
+    };
+    auto args = std::make_shared<StitchArgs>();
+    CLI::App *cmd = app.add_subcommand(
+        "stitch",
+        "Assemble the images of render --tile or --region into the full image, pixel for pixel "
+        "what a whole render writes. Only the beauty images: --aov outputs are not stitched yet");
+    cmd->add_option("-o,--output", args->output,
+                    "The full image, in the tiles' format (.png or .exr, as they are)")
+        ->required();
+    cmd->add_option("tiles", args->tiles,
+                    "The tiles, any order: .png/.exr files written by render --tile or --region, "
+                    "which must cover the full image exactly once")
+        ->required();
+    cmd->callback([&run, args]() {
+        run = [args]() {
+            if (std::string err = StitchTiles(args->tiles, args->output); !err.empty()) {
+                std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+                return 1;
+            }
+            return 0;
+        };
+    });
 }
 
 }  // namespace zs::cli
