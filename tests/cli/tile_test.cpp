@@ -166,6 +166,16 @@ TEST(Tile, TilesRecordTheirWindow) {
     EXPECT_EQ(png.height, 16);
 }
 
+TEST(Tile, HelpNamesTheOptionsAndWhatStitchLeavesOut) {
+    RunResult r = RunZeroset("render --help");
+    EXPECT_EQ(r.status, 0);
+    for (const char *flag : {"--region", "--crop", "--tile"})
+        EXPECT_NE(r.output.find(flag), std::string::npos) << flag << ": " << r.output;
+    r = RunZeroset("stitch --help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.output.find("--aov outputs are not stitched yet"), std::string::npos) << r.output;
+}
+
 TEST(Tile, BadTilesAreRefused) {
     fs::path d = TempDir("bad-tile");
     for (const char *bad : {"3/3", "0/0", "-1/3", "0/-2", "0/49", "a/b", "1/2x", "1", "1/", "/2",
@@ -205,20 +215,14 @@ TEST(Tile, WindowOptionsAreExclusive) {
     }
 }
 
-// One set of tiles for every refusal: each case names the problem and writes nothing.
+// Each refusal names the problem and writes nothing. A folder per test, since ctest runs the
+// tests of one suite in parallel processes.
 class StitchErrors : public testing::Test {
 protected:
-    static void SetUpTestSuite() {
-        dir = TempDir("stitch-errors");
+    void SetUp() override {
+        dir = TempDir(std::string("stitch-errors-") +
+                      testing::UnitTest::GetInstance()->current_test_info()->name());
         for (int i = 0; i < 3; ++i) MustRender(Tile(i), "--tile " + std::to_string(i) + "/3");
-        MustRender(dir / "band.png", "--region 0,10,64,20");
-        MustRender(dir / "whole.png", "");
-        MustRender(dir / "t16.png", "--bits 16 --tile 1/3");
-        MustRender(dir / "alpha.png", "--transparent --tile 1/3");
-        MustRender(dir / "t1.exr", "--tile 1/3");
-        RunResult r = RunZeroset("render " + kScene + " -q --width 64 --height 40 --tile 1/2 -o " +
-                                 (dir / "small.png").string());
-        ASSERT_EQ(r.status, 0) << r.output;
     }
     static fs::path Tile(int i) { return dir / ("tile" + std::to_string(i) + ".png"); }
 
@@ -252,6 +256,7 @@ TEST_F(StitchErrors, MissingPixelsOfRows) {
 }
 
 TEST_F(StitchErrors, OverlappingTiles) {
+    MustRender(dir / "band.png", "--region 0,10,64,20");
     ExpectRefused({Tile(0), Tile(1), Tile(2), dir / "band.png"},
                   "(0,0,64,16) and '" + (dir / "band.png").string() +
                       "' (0,10,64,20) overlap in 0,10,64,16");
@@ -259,6 +264,12 @@ TEST_F(StitchErrors, OverlappingTiles) {
 }
 
 TEST_F(StitchErrors, TilesOfDifferentImages) {
+    MustRender(dir / "t16.png", "--bits 16 --tile 1/3");
+    MustRender(dir / "alpha.png", "--transparent --tile 1/3");
+    MustRender(dir / "t1.exr", "--tile 1/3");
+    RunResult r = RunZeroset("render " + kScene + " -q --width 64 --height 40 --tile 1/2 -o " +
+                             (dir / "small.png").string());
+    ASSERT_EQ(r.status, 0) << r.output;
     ExpectRefused({Tile(0), dir / "small.png", Tile(2)}, "full size 64x40 against 64x48");
     ExpectRefused({Tile(0), dir / "t16.png", Tile(2)}, "samples uint16 against uint8");
     ExpectRefused({Tile(0), dir / "alpha.png", Tile(2)}, "channels 4 against 3");
@@ -266,6 +277,7 @@ TEST_F(StitchErrors, TilesOfDifferentImages) {
 }
 
 TEST_F(StitchErrors, ImagesWithoutAWindow) {
+    MustRender(dir / "whole.png", "");
     ExpectRefused({dir / "whole.png"}, "has no zeroset:window metadata");
     ExpectRefused({Tile(0), dir / "nonexistent.png"}, "cannot read the tile");
 }
