@@ -148,7 +148,13 @@ inline Interval Log(const Interval &a) {
 // only at integer exponents, so a box reaching a < 0 with an integer in b's range is enclosed
 // by the whole line. A single exponent value is an integer or a real power.
 inline Interval PowVar(const Interval &a, const Interval &b) {
-    if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+    if (a.IsEmpty() || b.IsEmpty()) {
+        // C's pow(x, 0) and pow(1, y) are 1 even for an undefined (NaN) x or y: pow(x, .4)^y
+        // is 1 at x < 0, y = 0 (fuzz_expression).
+        if (!b.IsEmpty() && b.lo <= 0 && b.hi >= 0) return {1, 1};
+        if (!a.IsEmpty() && a.lo <= 1 && a.hi >= 1) return {1, 1};
+        return Interval::Empty();
+    }
     if (b.lo == b.hi) {
         if (b.lo == std::floor(b.lo) && std::abs(b.lo) <= 0x1p30) return PowInt(a, int(b.lo));
         return PowReal(a, b.lo);

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace zs::pov {
@@ -136,8 +137,12 @@ class Lexer {
         errno = 0;
         char *end = nullptr;
         double v = std::strtod(text.c_str(), &end);
-        if (end != text.c_str() + text.size() || errno == ERANGE)
+        if (end != text.c_str() + text.size())
             return Fail(line, col, "malformed number '" + text + "'");
+        // ERANGE is also underflow: a subnormal such as 1.2e-313 is a number (zeroset export
+        // writes them); only overflow is out of range.
+        if (errno == ERANGE && std::isinf(v))
+            return Fail(line, col, "number '" + text + "' is out of the double range");
         Push(TokKind::Number, text, v, line, col);
         return true;
     }

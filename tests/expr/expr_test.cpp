@@ -518,6 +518,16 @@ TEST(ExprFuzzRegression, ConditionThatIsUndefinedTakesTheTrueBranchInPovRayText)
     for (double x : {-1.0, 0.0, 4.0}) EXPECT_EQ(back({x, 0, 0}), f({x, 0, 0})) << f.ToPov();
 }
 
+TEST(ExprFuzzRegression, PowerOfUndefinedToTheZeroIsOne) {
+    // C's pow(NaN, 0) = 1: pow(x, .4)^y at x < 0, y = 0. The interval was empty.
+    ExprProgram f = P("pow(x, .4)^y");
+    EXPECT_EQ(f({-2, 0, 0}), 1);
+    Interval v = f.Eval<Interval>(Interval(-2), Interval(-1, 1), Interval(0));
+    EXPECT_LE(v.lo, 1);
+    EXPECT_GE(v.hi, 1);
+    EXPECT_TRUE(PowVar(Interval(0.5, 2), Interval::Empty()).Contains(1));
+}
+
 TEST(ExprFuzzRegression, OverflowStaysAnInterval) {
     // 2^6561 overflows: the enclosure was [NaN, inf] (inf - inf in the outward rounding).
     Interval v = PowInt(Interval(2), 6561);

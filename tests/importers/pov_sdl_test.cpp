@@ -33,6 +33,15 @@ TEST(PovSdl, LexerCommentsStringsAndNumbers) {
     EXPECT_EQ(out, "a\tb\\c\"d\n0.500 0.0010 250.0 1.0\nafter-nested\n");
 }
 
+TEST(PovSdl, LexerReadsSubnormalsAndRefusesOverflow) {
+    // strtod reports underflow as ERANGE too: 1.2e-313 (written by zeroset export) was refused.
+    EXPECT_EQ(Debug("#debug str(1.1994333206923413e-313 * 1e300, 0, 3)\n"), "0.000");
+    EXPECT_EQ(Debug("#debug str(2e-310 * 1e300 * 1e10, 0, 1)\n"), "2.0");
+    const std::string e = ErrorOf("#declare A = 1e400;\n");
+    EXPECT_HAS(e, "test.pov:1:14: error:");
+    EXPECT_HAS(e, "out of the double range");
+}
+
 TEST(PovSdl, LexerBadCharacterHasLineAndColumn) {
     const std::string e = ErrorOf("sphere { 0, 1 }\n  #declare A = 1;\n    \x01\xff\n");
     EXPECT_HAS(e, "test.pov:3:5: error:");
