@@ -105,7 +105,7 @@ class AutoSolver final : public RootSolver {
             Prepared P;
             if (Prepare(coef, tMin, tMax, P)) {
                 const double tol = ScaledTolerance(P, tolerance);
-                if (P.n <= kClosedFormMaxDegreeFirst)
+                if (P.n <= kClosedFormMaxDegree)
                     k = ClosedFormSolve(P.c, P.n, tMin, tMax, {tmp, size_t(P.n)}, iters, tol);
                 else
                     k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, 1, true, iters, tol);
@@ -118,12 +118,11 @@ class AutoSolver final : public RootSolver {
     }
 
   private:
-    // Measured policy (see the file comment): closed form up to degree 2, newton-bisection above,
-    // for both: FirstRoot() must be the first of Roots(), and the two methods decide near-double
+    // Measured policy (see the file comment): closed form up to this degree, newton-bisection
+    // above, for Roots() and FirstRoot() alike: FirstRoot() must be the first of Roots(), and the two methods decide near-double
     // roots (a tangent ray, a horn torus's centre) differently (fuzz_shapes found Intersect()
     // skipping a point that AllIntersections() reported).
     static constexpr int kClosedFormMaxDegree = 2;
-    static constexpr int kClosedFormMaxDegreeFirst = 2;
 };
 
 }  // namespace
