@@ -13,4 +13,12 @@ inline std::filesystem::path TestOutputDir(const std::string &sub) {
     return d;
 }
 
+// TestOutputDir(sub) / name, emptied first: a test's own folder, fresh on every run.
+inline std::filesystem::path FreshTestOutputDir(const std::string &sub, const std::string &name) {
+    std::filesystem::path d = TestOutputDir(sub) / name;
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
 }  // namespace zs

@@ -22,6 +22,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "tests/test_output.h"
 
 extern char **environ;
 
@@ -34,12 +35,7 @@ std::string ZerosetExe() {
     return exe ? exe : ZEROSET_BINARY_DIR "/zeroset";
 }
 
-fs::path TempDir(const std::string &name) {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/cli-chaos" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path TempDir(const std::string &name) { return zs::FreshTestOutputDir("cli-chaos", name); }
 
 std::string ReadFile(const fs::path &p) {
     std::ifstream f(p, std::ios::binary);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tests/cli/run_zeroset.h"
+#include "tests/test_output.h"
 #include <sys/wait.h>
 
 namespace {
@@ -20,12 +21,7 @@ namespace fs = std::filesystem;
 using zs::test::RunResult;
 using zs::test::RunZeroset;
 
-fs::path TempDir(const std::string &name) {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/cli" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path TempDir(const std::string &name) { return zs::FreshTestOutputDir("cli", name); }
 
 void WriteFile(const fs::path &p, const std::string &text) { std::ofstream(p) << text; }
 

@@ -15,6 +15,7 @@
 #include "tests/cli/run_zeroset.h"
 
 #include "tests/povray_available.h"
+#include "tests/test_output.h"
 
 namespace {
 
@@ -25,12 +26,7 @@ using zs::test::RunZeroset;
 
 std::string Q(const fs::path &p) { return "'" + p.string() + "'"; }
 
-fs::path Dir(const std::string &name) {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/limits" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path Dir(const std::string &name) { return zs::FreshTestOutputDir("limits", name); }
 
 void Write(const fs::path &p, const std::string &text) { std::ofstream(p) << text; }
 std::string Read(const fs::path &p) {

@@ -9,6 +9,7 @@
 #include "core/render/image_io.h"
 #include "core/render/stitch.h"
 #include "tests/cli/run_zeroset.h"
+#include "tests/test_output.h"
 
 namespace {
 
@@ -17,12 +18,7 @@ namespace fs = std::filesystem;
 using zs::test::RunResult;
 using zs::test::RunZeroset;
 
-fs::path TempDir(const std::string &name) {
-    fs::path d = fs::path(ZEROSET_BINARY_DIR) / "test-output/tiles" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path TempDir(const std::string &name) { return zs::FreshTestOutputDir("tiles", name); }
 
 const std::string kScene = std::string(ZEROSET_SOURCE_DIR) + "/scenes/sphere_plane.yaml";
 constexpr int kWidth = 64, kHeight = 48;
