@@ -96,9 +96,11 @@ add_library(zeroset_mesher STATIC)
 target_link_libraries(zeroset_mesher PUBLIC zeroset_core)
 add_subdirectory(exporters)
 
-# Engines above the core: compare/arbitration, plots (validate/).
+# Engines above the core (validate/): compare with POV-Ray and Blender, arbitration, the benches,
+# campaigns, plots. The CLI, the tests and (through the CLI) the Blender add-on call them.
 add_library(zeroset_validate STATIC)
-target_link_libraries(zeroset_validate PUBLIC zeroset_core zeroset_image)
+target_link_libraries(zeroset_validate PUBLIC zeroset_core zeroset_image zeroset_importers
+                      zeroset_exporters)
 add_subdirectory(validate)
 
 add_library(zeroset_cli STATIC)

@@ -3,13 +3,11 @@ file(READ ${PROJECT_SOURCE_DIR}/scenes/showcase.yaml ZEROSET_SHOWCASE_YAML)
 configure_file(showcase.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/showcase.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/showcase.yaml)
 
-# The commands live in a library so the tests can call them (compare) without a process.
+# The commands live in a library so the tests can call them without a process; they parse flags
+# and call the engines (validate/, core/render).
 target_include_directories(zeroset_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_sources(zeroset_cli PRIVATE
     bench_command.cpp
-    bench_render.cpp
-    bench_solvers.cpp
-    compare.cpp
     compare_blender_command.cpp
     export_compare_commands.cpp
     import_command.cpp

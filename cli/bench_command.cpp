@@ -6,7 +6,7 @@
 #include <fstream>
 #include <memory>
 
-#include "cli/bench.h"
+#include "validate/bench.h"
 #include "cli/commands.h"
 
 namespace zs::cli {

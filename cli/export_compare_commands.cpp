@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "cli/commands.h"
-#include "cli/compare.h"
+#include "validate/compare.h"
 #include "core/render/interrupt.h"
 #include "exporters/pov/pov_exporter.h"
 #include "importers/scene_file.h"
@@ -110,7 +110,7 @@ int RunCompare(const CompareArgs &a) {
         std::fprintf(stderr, "zeroset: error: %s\n", out.message.c_str());
         return 2;
     }
-    std::fputs(FormatSummary(a.in.path.empty() ? "<builtin showcase>" : a.in.path, out).c_str(),
+    std::fputs(FormatCompareSummary(a.in.path.empty() ? "<builtin showcase>" : a.in.path, out).c_str(),
                stdout);
     return out.exitCode;
 }

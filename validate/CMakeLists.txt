@@ -1,3 +1,11 @@
-# The engines above the core (DESIGN.md §2): arbitration by reference re-trace, the Blender
-# comparison, plots. They read images, so they link the image library.
-target_sources(zeroset_validate PRIVATE blender_compare.cpp retrace.cpp svg_plot.cpp)
+# The engines above the core (DESIGN.md §2): compare with POV-Ray (compare.cpp) and Blender,
+# arbitration by reference re-trace, the solver and render benches, plots. They read images, so
+# they link the image library.
+target_sources(zeroset_validate PRIVATE
+    bench_render.cpp
+    bench_solvers.cpp
+    blender_compare.cpp
+    compare.cpp
+    retrace.cpp
+    svg_plot.cpp
+)

@@ -17,7 +17,7 @@
 #include <set>
 #include <sstream>
 
-#include "cli/compare.h"
+#include "validate/compare.h"
 #include "exporters/native/native_exporter.h"
 #include "importers/native/native_importer.h"
 #include "importers/pov/pov_importer.h"
@@ -139,14 +139,14 @@ TEST_P(PovCorpus, ImportsAndCompares) {
             << e.path << ": the native export of the import does not read back the same";
     }
     if (isImported && HavePovray()) {
-        cli::CompareOptions opt;
+        CompareOptions opt;
         opt.width = width;
         opt.height = height;
         opt.originalPov = path;
         opt.approximations = imp.approximations;
         opt.reportDir = std::string(ZEROSET_BINARY_DIR) + "/test-output/corpus/" + TestName(e.path);
-        cli::CompareOutcome out = cli::CompareWithPovray(imp.scene, opt);
-        std::printf("%s", cli::FormatSummary(e.path, out).c_str());
+        CompareOutcome out = CompareWithPovray(imp.scene, opt);
+        std::printf("%s", FormatCompareSummary(e.path, out).c_str());
         if (out.exitCode == 2) {
             reason = out.message;
         } else {
@@ -154,7 +154,7 @@ TEST_P(PovCorpus, ImportsAndCompares) {
             result = out.exitCode == 0 ? "pass" : "FAIL";
             int wrong = 0;
             std::string failed;
-            for (const cli::ImageCheck &c : out.checks) {
+            for (const ImageCheck &c : out.checks) {
                 wrong += c.arbitration.povrayWrong;
                 if (!c.pass) failed += (failed.empty() ? "" : ", ") + c.name;
             }
@@ -171,7 +171,7 @@ TEST_P(PovCorpus, ImportsAndCompares) {
         }
         if (e.status == "pass" || e.status == "skip") {
             EXPECT_EQ(out.exitCode, 0) << e.path << ": " << out.message;
-            for (const cli::ImageCheck &c : out.checks)
+            for (const ImageCheck &c : out.checks)
                 EXPECT_TRUE(c.pass) << e.path << " " << c.name << ": " << c.detail;
         }
     } else if (isImported) {

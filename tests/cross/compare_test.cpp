@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "cli/compare.h"
+#include "validate/compare.h"
 #include "importers/native/native_importer.h"
 #include "tests/scene_list.h"
 
@@ -37,14 +37,14 @@ TEST_P(CrossRender, AgreesWithPovray) {
     if (!HavePovray()) GTEST_SKIP() << "povray is not installed (apt-get install povray)";
     const std::string name = GetParam();
     SceneDesc scene = LoadNativeScene(ZEROSET_SOURCE_DIR "/scenes/" + name + ".yaml");
-    cli::CompareOptions opt;
+    CompareOptions opt;
     opt.width = 160;
     opt.height = 120;
     opt.reportDir = std::string(ZEROSET_BINARY_DIR) + "/test-output/compare/" + name;
-    cli::CompareOutcome out = cli::CompareWithPovray(scene, opt);
-    std::printf("%s", cli::FormatSummary(name, out).c_str());
+    CompareOutcome out = CompareWithPovray(scene, opt);
+    std::printf("%s", FormatCompareSummary(name, out).c_str());
     ASSERT_NE(out.exitCode, 2) << out.message;
-    for (const cli::ImageCheck &c : out.checks)
+    for (const ImageCheck &c : out.checks)
         EXPECT_TRUE(c.pass) << name << " " << c.name << ": " << c.detail << " (over: " << c.pixelsOver
                             << ", worst " << c.worst << ", zeroset wrong "
                             << c.arbitration.zerosetWrong << ")";

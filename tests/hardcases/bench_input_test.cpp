@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/bench.h"
+#include "validate/bench.h"
 
 namespace zs {
 namespace {

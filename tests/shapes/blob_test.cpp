@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <random>
 
-#include "cli/compare.h"
+#include "validate/compare.h"
 #include "core/scene/animate.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/blob_export.h"
@@ -543,12 +543,12 @@ TEST_P(BlobCompare, ScenePassesAgainstPovray) {
     if (!HavePovray()) GTEST_SKIP() << "povray not on PATH";
     std::string path = std::string(ZEROSET_SOURCE_DIR) + "/scenes/" + GetParam();
     SceneDesc scene = LoadNativeScene(path);
-    cli::CompareOptions opt;
+    CompareOptions opt;
     opt.width = 96;
     opt.height = 72;
-    cli::CompareOutcome out = cli::CompareWithPovray(scene, opt);
+    CompareOutcome out = CompareWithPovray(scene, opt);
     ASSERT_NE(out.exitCode, 2) << out.message;
-    for (const cli::ImageCheck &c : out.checks)
+    for (const ImageCheck &c : out.checks)
         EXPECT_TRUE(c.pass) << GetParam() << " " << c.name << ": " << c.detail;
     EXPECT_EQ(out.exitCode, 0) << GetParam();
 }

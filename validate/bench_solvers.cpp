@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-#include "cli/bench.h"
+#include "validate/bench.h"
 #include "core/math/transform.h"
 #include "core/render/render.h"
 #include "core/shapes/ray_condition.h"

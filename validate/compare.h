@@ -10,7 +10,7 @@
 #include "core/render/image_io.h"
 #include "core/scene/scene.h"
 
-namespace zs::cli {
+namespace zs {
 
 struct CompareThresholds {
     double maskFraction = 0.0005;   // at most 0.05% of pixels may differ in coverage...
@@ -70,6 +70,6 @@ struct CompareOutcome {
 CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &options);
 
 // The summary table printed by the command.
-std::string FormatSummary(const std::string &sceneName, const CompareOutcome &outcome);
+std::string FormatCompareSummary(const std::string &sceneName, const CompareOutcome &outcome);
 
-}  // namespace zs::cli
+}  // namespace zs

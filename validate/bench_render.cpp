@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/bench.h"
+#include "validate/bench.h"
 #include "core/render/image_io.h"
 #include "core/render/render.h"
 #include "core/solvers/root_solver.h"

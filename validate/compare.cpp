@@ -1,4 +1,4 @@
-#include "cli/compare.h"
+#include "validate/compare.h"
 
 #include <time.h>
 
@@ -18,7 +18,7 @@
 #include "exporters/pov/pov_runner.h"
 #include "validate/retrace.h"
 
-namespace zs::cli {
+namespace zs {
 
 namespace {
 
@@ -598,7 +598,7 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     return out;
 }
 
-std::string FormatSummary(const std::string &sceneName, const CompareOutcome &out) {
+std::string FormatCompareSummary(const std::string &sceneName, const CompareOutcome &out) {
     std::ostringstream s;
     s << "compare " << sceneName << ": " << (out.exitCode == 0 ? "PASS" : "FAIL") << "\n";
     char line[256];
@@ -624,4 +624,4 @@ std::string FormatSummary(const std::string &sceneName, const CompareOutcome &ou
     return s.str();
 }
 
-}  // namespace zs::cli
+}  // namespace zs
