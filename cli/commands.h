@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/render/render_job.h"  // CheckOutputPath
 #include "core/scene/scene.h"
 #include "importers/pov/pov_importer.h"
 
@@ -50,10 +51,6 @@ SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, doubl
 // Writes text to `output` ("" or "-": standard output) through a temporary file renamed when
 // complete; refuses to overwrite `input` or a folder. Returns the exit status.
 int WriteTextOutput(const std::string &output, const std::string &text, const std::string &input);
-
-// "" if `output` may be written: it is not the input scene (any spelling, symlink or hard link)
-// and not a folder; else the message.
-std::string CheckOutputPath(const std::string &output, const std::string &input);
 
 // The same for a native file or the showcase only (width and height unused).
 SceneDesc LoadSceneOrShowcase(const std::string &path);

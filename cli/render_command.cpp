@@ -18,6 +18,7 @@
 #include "core/render/blender_exr.h"
 #include "core/render/image_module.h"
 #include "core/render/render.h"
+#include "core/render/render_job.h"
 #include "core/render/stitch.h"
 #include "core/scene/animate.h"
 #include "core/solvers/root_solver.h"
@@ -36,16 +37,6 @@ Limits SceneInput::Bounds() const {
     Limits l;
     for (const std::string &a : limits) SetLimit(l, a);  // each was checked when parsed
     return l;
-}
-
-std::string CheckOutputPath(const std::string &output, const std::string &input) {
-    std::error_code ec;
-    if (!input.empty() && std::filesystem::equivalent(output, input, ec))
-        return "refusing to overwrite the input scene '" + input + "' with the output '" +
-               output + "'";
-    if (std::filesystem::is_directory(output, ec))
-        return "the output '" + output + "' is a folder, not a file";
-    return "";
 }
 
 void AddSceneInputOptions(CLI::App *cmd, SceneInput &in) {
@@ -120,12 +111,6 @@ struct RenderArgs {
     double fps = 24;
 };
 
-// "out.png" + "depth" -> "out.depth.png"
-std::string AovPath(const std::string &out, const std::string &aov) {
-    std::filesystem::path p(out);
-    return (p.parent_path() / (p.stem().string() + "." + aov + p.extension().string())).string();
-}
-
 void PrintStats(const RenderResult &r, const std::string &solver) {
     const Stats &s = r.stats;
     std::fprintf(stderr, "zeroset: %dx%d in %.3f s on %d thread%s\n", r.beauty.width,
@@ -142,14 +127,6 @@ void PrintStats(const RenderResult &r, const std::string &solver) {
     }
     std::fprintf(stderr, "  NaN misses: %llu; default solver: %s\n",
                  (unsigned long long)s.nanMisses, solver.c_str());
-}
-
-// "out.png", 7 -> "out.0007.png"
-std::string FramePath(const std::string &out, int frame) {
-    std::filesystem::path p(out);
-    char num[16];
-    std::snprintf(num, sizeof(num), ".%04d", frame);
-    return (p.parent_path() / (p.stem().string() + num + p.extension().string())).string();
 }
 
 int RunRenderOne(const RenderArgs &a, SceneDesc scene);
@@ -235,23 +212,6 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
         }
     }
 
-    std::string ext = std::filesystem::path(a.output).extension().string();
-    bool exr = ext == ".exr" || ext == ".EXR";
-    const bool blender = a.exrLayout == "blender";
-    if (blender && !exr) {
-        std::fprintf(stderr,
-                     "zeroset: error: --exr-layout blender writes an OpenEXR file; the output "
-                     "'%s' must end in .exr\n",
-                     a.output.c_str());
-        return 1;
-    }
-    if (a.transparent && (ext == ".jpg" || ext == ".jpeg" || ext == ".JPG" || ext == ".JPEG")) {
-        std::fprintf(stderr,
-                     "zeroset: error: --transparent needs an output with alpha (.png, .tif or "
-                     ".exr), got '%s'\n",
-                     a.output.c_str());
-        return 1;
-    }
     // --region (or its old name --crop) and --tile pick a window of the full image; its image
     // records where it belongs, for stitch.
     std::optional<PixelWindow> crop;
@@ -293,89 +253,39 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
         crop = TileWindow(index, count, set.width, set.height);
     }
 
-    // Every file this render writes is checked before the work starts.
-    {
-        std::vector<std::string> outputs = {a.output};
-        if (wantDepth) outputs.push_back(AovPath(a.output, "depth"));
-        if (wantNormal) outputs.push_back(AovPath(a.output, "normal"));
-        if (wantMask) outputs.push_back(AovPath(a.output, "mask"));
-        for (const std::string &out : outputs)
-            if (std::string err = CheckOutputPath(out, a.in.path); !err.empty()) {
-                std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
-                return 1;
-            }
-    }
-
-    // The image module (OpenImageIO) loads while the scene is prepared and rendered, if the output
-    // needs it; the depth/normal/mask files share the beauty's extension.
-    if (ImageWriteNeedsModule(a.output)) PreloadImageModule();
-    RenderScene rs(scene, set.solver, set.width, set.height);
-    RenderOptions opt;
-    opt.width = set.width;
-    opt.height = set.height;
-    opt.antialias = set.antialias;
-    opt.maxDepth = set.maxDepth;
-    opt.threads = a.threads;
-    opt.progress = a.progress == "lines" ? ProgressStyle::Lines
+    RenderJob job;
+    job.output = a.output;
+    job.depth = wantDepth;
+    job.normal = wantNormal;
+    job.mask = wantMask;
+    job.bits = a.bits;
+    if (a.depthMax > 0) job.depthMax = a.depthMax;
+    job.transparent = a.transparent;
+    job.blenderExr = a.exrLayout == "blender";
+    job.viewLayer = a.viewLayer;
+    job.window = crop;
+    job.threads = a.threads;
+    job.progress = a.progress == "lines" ? ProgressStyle::Lines
                    : a.progress == "bar" || (a.progress == "auto" && !a.quiet) ? ProgressStyle::Bar
                                                                                : ProgressStyle::None;
-    opt.geometry = wantDepth || wantNormal || wantMask || blender;
-    opt.transparent = a.transparent;
-    opt.crop = crop;
-    RenderResult result = rs.Render(opt);
+    job.inputPath = a.in.path;
+    // Every file this render writes is checked before the work starts.
+    if (std::string err = CheckRenderJob(job); !err.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+        return 1;
+    }
+    RenderResult result;
+    std::string err = RenderToFiles(scene, job, &result);
     // Printed even with --quiet: the image may lack what the limit cut off.
     for (const std::string &w : result.warnings)
         std::fprintf(stderr, "%s: %s\n", a.in.path.empty() ? "zeroset" : a.in.path.c_str(),
                      w.c_str());
-
-    // The image and its AOVs are kept together or not at all: a failed or interrupted write
-    // removes the ones already written.
-    struct Outputs {
-        std::vector<std::string> written;
-        bool keep = false;
-        ~Outputs() {
-            std::error_code ec;
-            for (const std::string &p : written)
-                if (!keep) std::filesystem::remove(p, ec);
-        }
-    } outputs;
-    if (blender) {
-        if (std::string err = WriteBlenderExr(a.output, MakeBlenderPasses(result), a.viewLayer);
-            !err.empty()) {
-            std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
-            return 1;
-        }
-    } else {
-        ImageWriteOptions beautyOpts;  // sRGB PNG/TIFF, linear EXR
-        beautyOpts.bits = a.bits;
-        if (crop) beautyOpts.text.emplace_back(kWindowKey, FormatWindow(*crop, set.width, set.height));
-        if (std::string err = WriteImage(a.output, result.beauty, beautyOpts); !err.empty()) {
-            std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
-            return 1;
-        }
+    if (!err.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+        return 1;
     }
-    outputs.written.push_back(a.output);
-    // Geometry outputs: raw values in EXR, the POV-Ray-comparable encoding in 16-bit linear files.
-    ImageWriteOptions geomOpts;
-    geomOpts.srgb = false;
-    geomOpts.bits = 16;
-    double depthMax = a.depthMax > 0 ? a.depthMax : 100;
-    auto write = [&](const std::string &aov, const Image &img) {
-        std::string path = AovPath(a.output, aov);
-        std::string err = WriteImage(path, img, geomOpts);
-        if (!err.empty()) std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
-        if (err.empty()) outputs.written.push_back(path);
-        return err.empty();
-    };
-    bool ok = true;
-    if (wantDepth)
-        ok &= write("depth", exr ? result.depth : EncodeDepthImage(result.depth, result.mask, depthMax));
-    if (wantNormal)
-        ok &= write("normal", exr ? result.normal : EncodeNormalImage(result.normal, result.mask));
-    if (wantMask) ok &= write("mask", result.mask);
-    outputs.keep = ok;
     if (!a.quiet) PrintStats(result, set.solver);
-    return ok ? 0 : 1;
+    return 0;
 }
 
 }  // namespace
