@@ -1,1 +1,2 @@
-target_sources(zeroset_importers PRIVATE native_importer.cpp superquadric_import.cpp blob_import.cpp)
+target_sources(zeroset_importers PRIVATE native_importer.cpp superquadric_import.cpp blob_import.cpp
+    yaml_document.cpp)

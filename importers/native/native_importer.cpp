@@ -22,6 +22,7 @@
 #include "core/solvers/root_solver.h"
 #include "importers/native/superquadric_import.h"
 #include "importers/native/blob_import.h"
+#include "importers/native/yaml_document.h"
 #include "importers/mesh_file.h"
 
 namespace zs {
@@ -64,25 +65,12 @@ class Reader {
         : text_(text), file_(std::move(file)), limits_(limits) {}
 
     SceneDesc Read() {
-        std::vector<YAML::Node> docs;
-        try {
-            CheckDocumentsEnd();
-            docs = YAML::LoadAll(std::string(text_));
-        } catch (const YAML::DeepRecursion &e) {
-            // yaml-cpp's own, fixed bound (it says only "bad file"): each CSG level is two
-            // YAML levels, an object map and its list of children.
-            throw SceneError(Loc(e.mark),
-                             "maps and lists nested deeper than " + std::to_string(e.depth()) +
-                                 " levels, the YAML parser's limit (about " +
-                                 std::to_string(e.depth() / 2) +
-                                 " CSG levels; a deeper scene must be written in .pov)");
-        } catch (const YAML::ParserException &e) {
-            throw SceneError(Loc(e.mark), e.msg);
-        }
-        if (docs.size() > 1)
-            Fail(docs[1],
-                 "a scene file holds one YAML document; found " + std::to_string(docs.size()));
-        YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
+        // yaml-cpp's depth bound: each CSG level is two YAML levels, an object map and its list
+        // of children.
+        YAML::Node root = LoadYamlDocument(text_, file_, "a scene file", [](int depth) {
+            return "about " + std::to_string(depth / 2) +
+                   " CSG levels; a deeper scene must be written in .pov";
+        });
         if (!root.IsDefined() || root.IsNull())
             throw SceneError({file_, 0, 0},
                              "the scene is empty (expected 'zeroset: 1' and a list of 'objects')");
@@ -137,46 +125,6 @@ class Reader {
     }
 
   private:
-    // yaml-cpp 0.7 (Debian 12) never returns from LoadAll, allocating all the while, when a
-    // document is only a stray flow indicator ("," or "{a: 1},"): the parser reports an empty
-    // document without consuming the token, forever (yaml-cpp issue 1040, fixed upstream in
-    // 2024 by pull request 1319, after 0.7). An event pass first: a document that starts where
-    // the previous one did is that loop, reported at the token.
-    void CheckDocumentsEnd() const {
-        struct Stuck {
-            YAML::Mark mark;
-        };
-        struct Starts final : YAML::EventHandler {
-            std::vector<YAML::Mark> marks;
-            void OnDocumentStart(const YAML::Mark &m) override {
-                if (!marks.empty() && m.pos == marks.back().pos) throw Stuck{m};
-                marks.push_back(m);
-            }
-            void OnDocumentEnd() override {}
-            void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
-            void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
-            void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t,
-                          const std::string &) override {}
-            void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
-                                 YAML::EmitterStyle::value) override {}
-            void OnSequenceEnd() override {}
-            void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
-                            YAML::EmitterStyle::value) override {}
-            void OnMapEnd() override {}
-        };
-        std::istringstream in{std::string(text_)};
-        YAML::Parser parser(in);
-        Starts starts;
-        try {
-            while (parser.HandleNextDocument(starts)) {
-            }
-        } catch (const Stuck &s) {
-            const char c = s.mark.pos >= 0 && size_t(s.mark.pos) < text_.size() ? text_[s.mark.pos] : '?';
-            throw SceneError(Loc(s.mark), std::string("unexpected '") + c +
-                                              "' (expected a key, a value or a list item)");
-        }
-    }
-
     // ---- locations and messages
     // ------------------------------------------------------------------
 
