@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "core/render/aov.h"
@@ -23,6 +24,8 @@ namespace zs {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double CpuSeconds() {
     timespec ts;
@@ -123,6 +126,52 @@ std::string HtmlEscape(const std::string &s) {
     return o;
 }
 
+// Keeps the kMaxDisputed most telling disputed pixels (ImageCheck::disputed's order).
+void KeepWorstDisputed(std::vector<DisputedPixel> &d) {
+    auto rank = [](const DisputedPixel &p) {
+        return p.verdict == "zeroset wrong" ? 0 : p.verdict == "POV-Ray wrong" ? 1 : 2;
+    };
+    auto before = [&](const DisputedPixel &a, const DisputedPixel &b) {
+        if (rank(a) != rank(b)) return rank(a) < rank(b);
+        if (a.difference != b.difference) return a.difference > b.difference;
+        return a.y != b.y ? a.y < b.y : a.x < b.x;
+    };
+    const size_t keep = std::min(d.size(), size_t(kMaxDisputed));
+    std::partial_sort(d.begin(), d.begin() + keep, d.end(), before);
+    d.resize(keep);
+}
+
+const char *VerdictName(int zerosetWrong, int povrayWrong) {
+    return zerosetWrong ? "zeroset wrong" : povrayWrong ? "POV-Ray wrong" : "within tolerance";
+}
+
+}  // namespace
+
+std::string DisputedPixelsHtml(const std::vector<ImageCheck> &checks) {
+    std::ostringstream h;
+    auto distance = [](double t) { return std::isnan(t) ? std::string("miss") : Fmt("%.9g", t); };
+    bool any = false;
+    for (const ImageCheck &c : checks) {
+        if (c.disputed.empty()) continue;
+        if (!any)
+            h << "<h2>Disputed pixels</h2><p>The worst pixels of each check where the two "
+                 "renderers disagree, with the hit distances (from the camera location) that "
+                 "decided them: each renderer's and the reference re-trace's.</p>";
+        any = true;
+        h << "<table><tr><th>check</th><th>x</th><th>y</th><th>verdict</th><th>zeroset t</th>"
+             "<th>POV-Ray t</th><th>reference t</th><th>difference</th></tr>";
+        for (const DisputedPixel &d : c.disputed)
+            h << "<tr><td>" << c.name << "</td><td>" << d.x << "</td><td>" << d.y << "</td><td>"
+              << d.verdict << "</td><td>" << distance(d.zerosetDepth) << "</td><td>"
+              << distance(d.povrayDepth) << "</td><td>" << distance(d.referenceDepth)
+              << "</td><td>" << Fmt("%.3g", d.difference) << "</td></tr>";
+        h << "</table>";
+    }
+    return h.str();
+}
+
+namespace {
+
 std::string HtmlReport(const std::string &title, const CompareOutcome &out,
                        const CompareOptions &opt) {
     std::ostringstream h;
@@ -153,6 +202,7 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
           << "</td><td style='text-align:left'>" << HtmlEscape(c.detail) << "</td></tr>";
     }
     h << "</table>";
+    h << DisputedPixelsHtml(out.checks);
     h << "<h2>Time</h2><table><tr><th></th><th>trace (wall) s</th><th>CPU s</th></tr>"
       << "<tr><td>zeroset</td><td>" << Fmt("%.3f", out.nativeSeconds) << "</td><td>"
       << Fmt("%.3f", out.nativeCpuSeconds) << "</td></tr><tr><td>POV-Ray</td><td>"
@@ -388,7 +438,7 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     const int pixels = w * h;
 
     // Coverage.
-    ImageCheck mask{"mask", {}, pixels, 0, 0, {}, false, ""};
+    ImageCheck mask{"mask", {}, pixels, 0, 0, {}, false, "", {}};
     Image natMask = nat.mask;
     Image povMaskBinary(w, h, 1);
     std::vector<char> bothCover(pixels, 0);
@@ -402,11 +452,17 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
             if (n == p) continue;
             ++mask.pixelsOver;
             Verdict v = Retrace(reference, x, y);
-            if (v.onSilhouette) ++mask.arbitration.withinTolerance;
-            else if (v.hit == n) ++mask.arbitration.povrayWrong;
+            const bool within = v.onSilhouette, povWrong = !within && v.hit == n;
+            if (within) ++mask.arbitration.withinTolerance;
+            else if (povWrong) ++mask.arbitration.povrayWrong;
             else ++mask.arbitration.zerosetWrong;
+            mask.disputed.push_back({x, y, VerdictName(!within && !povWrong, povWrong),
+                                     n ? double(nat.depth.pixels[i]) : kNaN,
+                                     p ? double(povDepth.pixels[i]) * depthMax : kNaN,
+                                     v.hit ? v.depth : kNaN, 1.0});
         }
     }
+    KeepWorstDisputed(mask.disputed);
     mask.stats = CompareImages(natMask, povMaskBinary, 0.5f, 0.5f);
     mask.worst = double(mask.pixelsOver) / pixels;
     mask.pass = mask.worst <= th.maskFraction && mask.arbitration.zerosetWrong == 0;
@@ -414,8 +470,8 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
                   "% of pixels, none where the reference sides with POV-Ray";
 
     // Depth and normal on pixels both cover.
-    ImageCheck depth{"depth", {}, 0, 0, 0, {}, false, ""};
-    ImageCheck normal{"normal", {}, 0, 0, 0, {}, false, ""};
+    ImageCheck depth{"depth", {}, 0, 0, 0, {}, false, "", {}};
+    ImageCheck normal{"normal", {}, 0, 0, 0, {}, false, "", {}};
     Image natDepthEnc = EncodeDepthImage(nat.depth, nat.mask, depthMax);
     Image natNormalEnc = EncodeNormalImage(nat.normal, nat.mask);
     Image povDepthMasked(w, h, 1), povNormalMasked(w, h, 3);
@@ -450,20 +506,28 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
         if (depthOver) {
             ++depth.pixelsOver;
             double en = std::abs(dn - v.depth), ep = std::abs(dp - v.depth);
+            int zw = 0, pw = 0;
             if (v.onSilhouette || !v.hit) ++depth.arbitration.withinTolerance;
-            else if (en <= depthTolerance && ep > depthTolerance) ++depth.arbitration.povrayWrong;
-            else if (en > depthTolerance) ++depth.arbitration.zerosetWrong;
+            else if (en <= depthTolerance && ep > depthTolerance) pw = ++depth.arbitration.povrayWrong;
+            else if (en > depthTolerance) zw = ++depth.arbitration.zerosetWrong;
             else ++depth.arbitration.withinTolerance;
+            depth.disputed.push_back(
+                {x, y, VerdictName(zw, pw), dn, dp, v.hit ? v.depth : kNaN, rel});
         }
         if (normalOver) {
             ++normal.pixelsOver;
             double an = AngleDegrees(nn, v.normal), ap = AngleDegrees(np, v.normal);
+            int zw = 0, pw = 0;
             if (v.onSilhouette || !v.hit) ++normal.arbitration.withinTolerance;
-            else if (an <= th.normalDegrees && ap > th.normalDegrees) ++normal.arbitration.povrayWrong;
-            else if (an > th.normalDegrees) ++normal.arbitration.zerosetWrong;
+            else if (an <= th.normalDegrees && ap > th.normalDegrees) pw = ++normal.arbitration.povrayWrong;
+            else if (an > th.normalDegrees) zw = ++normal.arbitration.zerosetWrong;
             else ++normal.arbitration.withinTolerance;
+            normal.disputed.push_back(
+                {x, y, VerdictName(zw, pw), dn, dp, v.hit ? v.depth : kNaN, angle});
         }
     }
+    KeepWorstDisputed(depth.disputed);
+    KeepWorstDisputed(normal.disputed);
     depth.stats = CompareImages(natDepthEnc, povDepthMasked, 1e-3f, 5e-4f);
     normal.stats = CompareImages(natNormalEnc, povNormalMasked, 1e-3f, 5e-4f);
     depth.pass = depth.arbitration.zerosetWrong == 0 &&
@@ -482,7 +546,7 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     const Image &povBeautyRef = fromOriginal ? povOriginal : povBeauty;
     Image natB = SrgbEncoded(nat.beauty), povB = SrgbEncoded(povBeautyRef);
     auto beautyCheck = [&](const char *name, const Image &a, const Image &b, bool arbitrate) {
-        ImageCheck c{name, {}, pixels, 0, 0, {}, false, ""};
+        ImageCheck c{name, {}, pixels, 0, 0, {}, false, "", {}};
         c.stats = CompareImages(a, b, float(th.beautyPixel), float(th.beautyPixel) / 2);
         c.pixelsOver = int(c.stats.nFail);
         c.worst = c.stats.maxError;

@@ -45,6 +45,15 @@ struct Arbitration {
     int Total() const { return povrayWrong + zerosetWrong + withinTolerance; }
 };
 
+// One disputed pixel with the arbitration's evidence: each renderer's hit distance (from the
+// camera location; NaN: no hit) and the reference re-trace's.
+struct DisputedPixel {
+    int x = 0, y = 0;
+    std::string verdict;  // "POV-Ray wrong", "zeroset wrong", "within tolerance"
+    double zerosetDepth = 0, povrayDepth = 0, referenceDepth = 0;
+    double difference = 0;  // in the check's unit: 1 (coverage), relative depth, degrees
+};
+
 struct ImageCheck {
     std::string name;     // "beauty", "mask", "depth", "normal"
     CompareStats stats;   // OIIO's numbers on the stored images
@@ -53,7 +62,12 @@ struct ImageCheck {
     Arbitration arbitration;
     bool pass = false;
     std::string detail;   // one line: what was checked against what
+    // The mask, depth and normal checks' worst disputed pixels (at most kMaxDisputed): those the
+    // reference shows zeroset wrong first, then POV-Ray wrong, then within tolerance; the
+    // largest difference first within each.
+    std::vector<DisputedPixel> disputed;
 };
+inline constexpr int kMaxDisputed = 12;
 
 struct CompareOutcome {
     int exitCode = 2;     // 0 within thresholds, 1 not, 2 a renderer could not run
@@ -68,6 +82,10 @@ struct CompareOutcome {
 };
 
 CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &options);
+
+// The disputed pixels of `checks` as HTML tables (a section of the compare report; also used by
+// the campaign report).
+std::string DisputedPixelsHtml(const std::vector<ImageCheck> &checks);
 
 // The summary table printed by the command.
 std::string FormatCompareSummary(const std::string &sceneName, const CompareOutcome &outcome);
