@@ -100,7 +100,7 @@ add_subdirectory(exporters)
 # campaigns, plots. The CLI, the tests and (through the CLI) the Blender add-on call them.
 add_library(zeroset_validate STATIC)
 target_link_libraries(zeroset_validate PUBLIC zeroset_core zeroset_image zeroset_importers
-                      zeroset_exporters)
+                      zeroset_exporters yaml-cpp)
 add_subdirectory(validate)
 
 add_library(zeroset_cli STATIC)

@@ -8,11 +8,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 target_include_directories(zeroset_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_sources(zeroset_cli PRIVATE
     bench_command.cpp
+    campaign_command.cpp
     compare_blender_command.cpp
     export_compare_commands.cpp
     import_command.cpp
     mesh_command.cpp
     render_command.cpp
+    slurm_options.cpp
 )
 target_sources(zeroset PRIVATE main.cpp)
 target_compile_definitions(zeroset_cli PRIVATE ZEROSET_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -10,6 +10,7 @@
 #include "core/render/render_job.h"  // CheckOutputPath
 #include "core/scene/scene.h"
 #include "importers/pov/pov_importer.h"
+#include "validate/slurm.h"
 
 namespace zs::cli {
 
@@ -22,6 +23,19 @@ void AddBenchCommand(CLI::App &app, std::function<int()> &run);
 void AddImportCommand(CLI::App &app, std::function<int()> &run);
 void AddCompareBlenderCommand(CLI::App &app, std::function<int()> &run);
 void AddMeshCommand(CLI::App &app, std::function<int()> &run);
+void AddCampaignCommand(CLI::App &app, std::function<int()> &run);
+
+// --slurm and the options that go with it (render, campaign).
+struct SlurmArgs {
+    bool slurm = false;
+    SlurmOptions options;
+    // The first Slurm option given without --slurm ("" if none): an error.
+    std::string Conflict() const;
+};
+void AddSlurmOptions(CLI::App *cmd, SlurmArgs &slurm);
+// Prints the job ids and how to watch them (or the error); returns the exit status.
+int ReportSubmission(const SlurmSubmission &sub, const SlurmOptions &options, size_t tasks,
+                     const std::string &afterWhat);
 
 // The scene a command reads, and the options that matter for a POV-Ray scene.
 struct SceneInput {

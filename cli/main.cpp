@@ -54,12 +54,13 @@ int Main(int argc, char **argv) {
     zs::cli::AddImportCommand(app, run);
     zs::cli::AddCompareBlenderCommand(app, run);
     zs::cli::AddMeshCommand(app, run);
+    zs::cli::AddCampaignCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {
         return app.exit(e);
     }
-    for (const char *polling : {"render", "compare", "bench"})
+    for (const char *polling : {"render", "compare", "bench", "campaign"})
         if (app.got_subcommand(polling)) InstallInterruptHandlers();
     try {
         const int rc = run();

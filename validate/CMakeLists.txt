@@ -5,7 +5,10 @@ target_sources(zeroset_validate PRIVATE
     bench_render.cpp
     bench_solvers.cpp
     blender_compare.cpp
+    campaign.cpp
+    campaign_report.cpp
     compare.cpp
     retrace.cpp
+    slurm.cpp
     svg_plot.cpp
 )
