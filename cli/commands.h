@@ -25,6 +25,10 @@ void AddCompareBlenderCommand(CLI::App &app, std::function<int()> &run);
 void AddMeshCommand(CLI::App &app, std::function<int()> &run);
 void AddCampaignCommand(CLI::App &app, std::function<int()> &run);
 
+// The program's arguments, as main() received them (for the commands that submit themselves).
+void SetCommandLine(int argc, char **argv);
+const std::vector<std::string> &CommandLine();
+
 // --slurm and the options that go with it (render, campaign).
 struct SlurmArgs {
     bool slurm = false;
@@ -33,6 +37,10 @@ struct SlurmArgs {
     std::string Conflict() const;
 };
 void AddSlurmOptions(CLI::App *cmd, SlurmArgs &slurm);
+// The arguments after `subcommand` without the Slurm options and without `drop` (options that
+// take a value; "--name value" and "--name=value" both).
+std::vector<std::string> ArgumentsWithout(const std::string &subcommand,
+                                          const std::vector<std::string> &drop);
 // Prints the job ids and how to watch them (or the error); returns the exit status.
 int ReportSubmission(const SlurmSubmission &sub, const SlurmOptions &options, size_t tasks,
                      const std::string &afterWhat);

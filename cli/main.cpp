@@ -55,6 +55,7 @@ int Main(int argc, char **argv) {
     zs::cli::AddCompareBlenderCommand(app, run);
     zs::cli::AddMeshCommand(app, run);
     zs::cli::AddCampaignCommand(app, run);
+    zs::cli::SetCommandLine(argc, argv);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {

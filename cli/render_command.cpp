@@ -2,7 +2,8 @@
 //                 --aov depth,normal,mask --max-depth N --quiet --frames A..B --fps F
 //                 --transparent --region X0,Y0,X1,Y1 (--crop) | --tile I/N
 //                 --progress auto|bar|lines|none
-//                 --exr-layout plain|blender --view-layer NAME --limit NAME=VALUE]
+//                 --exr-layout plain|blender --view-layer NAME --limit NAME=VALUE
+//                 --only-frame F | --slurm [--tiles N] [Slurm options]]
 // zeroset stitch -o OUT TILE...
 #include <unistd.h>
 
@@ -109,7 +110,111 @@ struct RenderArgs {
     std::string exrLayout = "plain", viewLayer = "ViewLayer";
     std::string frames;  // "A..B": render frames A to B at time frame / fps
     double fps = 24;
+    int onlyFrame = -1;  // with frames: only this one (what a Slurm array task renders)
+    int tiles = 0;       // --slurm: split the frame into this many tiles, stitched after
+    SlurmArgs slurm;
 };
+
+// "out.png", 3 -> "out.tile3.png"
+std::string TilePath(const std::string &out, const std::string &index) {
+    std::filesystem::path p(out);
+    return (p.parent_path() / (p.stem().string() + ".tile" + index + p.extension().string())).string();
+}
+
+// --slurm: the frames (or the tiles of one frame) as an sbatch array, each task this same render
+// command for one frame (--only-frame) or one tile (--tile I/N), then a step that checks every
+// frame is there (afterany) or stitches the tiles (afterok).
+int SubmitRender(const RenderArgs &a) {
+    if (!a.frames.empty() && a.tiles > 0) {
+        std::fprintf(stderr, "zeroset: error: give --frames or --tiles with --slurm, not both (tiled "
+                             "animations are not supported yet)\n");
+        return 1;
+    }
+    if (a.onlyFrame >= 0 || !a.tile.empty() || !a.region.empty() || !a.crop.empty()) {
+        std::fprintf(stderr, "zeroset: error: --slurm splits the work itself: leave out "
+                             "--only-frame, --tile, --region and --crop\n");
+        return 1;
+    }
+    if (a.tiles > 0 && (!a.aovs.empty() || a.exrLayout == "blender")) {
+        std::fprintf(stderr, "zeroset: error: --tiles: stitch assembles the beauty image only, so "
+                             "--aov and --exr-layout blender cannot be tiled yet\n");
+        return 1;
+    }
+    if (std::string err = CheckOutputPath(a.output, a.in.path); !err.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
+        return 1;
+    }
+    std::error_code ec;
+    const std::string exe = SelfExecutable();
+    const std::filesystem::path out = std::filesystem::absolute(a.output, ec);
+    SlurmJobSpec spec;
+    spec.name = out.stem().string();
+    spec.scriptDir = (out.parent_path() / (out.stem().string() + ".slurm")).string();
+    spec.workDir = std::filesystem::current_path(ec).string();
+    spec.shared = {exe, out.parent_path().string()};
+    if (!a.in.path.empty()) spec.shared.push_back(std::filesystem::absolute(a.in.path, ec).string());
+    std::string base = ShellQuote(exe) + " render";
+    auto words = [](const std::vector<std::string> &v) {
+        std::string s;
+        for (const std::string &w : v) s += " " + ShellQuote(w);
+        return s;
+    };
+    SlurmOptions o = a.slurm.options;
+    o.cpusPerTask = a.threads > 0 ? a.threads : 1;
+    size_t count = 1;
+    std::string afterWhat;
+    if (!a.frames.empty()) {
+        int first = 0, last = 0;
+        char tail = 0;
+        if (std::sscanf(a.frames.c_str(), "%d..%d%c", &first, &last, &tail) != 2 || first < 0 ||
+            last < first) {
+            std::fprintf(stderr, "zeroset: error: --frames expects A..B with 0 <= A <= B, got '%s'\n",
+                         a.frames.c_str());
+            return 1;
+        }
+        count = size_t(last - first) + 1;
+        for (int f = first; f <= last; ++f) spec.indices.push_back(f - first);
+        spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles"})) +
+                           " --only-frame \"$((" + std::to_string(first) +
+                           " + SLURM_ARRAY_TASK_ID))\"";
+        // The step after: every frame's file is there, or it says which are not.
+        std::string files;
+        for (int f = first; f <= last; ++f) files += " " + ShellQuote(FramePath(out.string(), f));
+        spec.afterName = "check";
+        spec.afterCommand = "bash -c 'missing=0; for f in \"$@\"; do [ -s \"$f\" ] || { echo "
+                            "\"zeroset: frame missing: $f\" >&2; missing=1; }; done; exit "
+                            "$missing' check" + files;
+        afterWhat = "checks every frame, after any";
+    } else if (a.tiles > 0) {
+        if (a.tiles > 100000) {
+            std::fprintf(stderr, "zeroset: error: --tiles expects 1 to 100000, got %d\n", a.tiles);
+            return 1;
+        }
+        count = size_t(a.tiles);
+        for (int i = 0; i < a.tiles; ++i) spec.indices.push_back(i);
+        const std::string n = std::to_string(a.tiles);
+        const std::string marker = "@TILE@";
+        const std::string pattern = TilePath(out.string(), marker);
+        const size_t at = pattern.find(marker);
+        spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles", "-o", "--output"})) +
+                           " --tile \"$SLURM_ARRAY_TASK_ID\"/" + n + " -o " +
+                           ShellQuote(pattern.substr(0, at)) + "\"$SLURM_ARRAY_TASK_ID\"" +
+                           ShellQuote(pattern.substr(at + marker.size()));
+        std::string tiles;
+        for (int i = 0; i < a.tiles; ++i)
+            tiles += " " + ShellQuote(TilePath(out.string(), std::to_string(i)));
+        spec.afterName = "stitch";
+        spec.afterOk = true;
+        spec.afterCommand = "bash -c '\"$@\" && rm -f \"${@:5}\"' stitch " + ShellQuote(exe) +
+                            " stitch -o " + ShellQuote(out.string()) + tiles;
+        afterWhat = "stitches the tiles, after all succeed";
+    } else {
+        spec.indices = {0};
+        spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles"}));
+    }
+    SlurmSubmission sub = SubmitToSlurm(spec, o);
+    return ReportSubmission(sub, o, count, afterWhat);
+}
 
 void PrintStats(const RenderResult &r, const std::string &solver) {
     const Stats &s = r.stats;
@@ -132,6 +237,20 @@ void PrintStats(const RenderResult &r, const std::string &solver) {
 int RunRenderOne(const RenderArgs &a, SceneDesc scene);
 
 int RunRender(RenderArgs a) {
+    if (std::string flag = a.slurm.Conflict(); !flag.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s goes with --slurm\n", flag.c_str());
+        return 1;
+    }
+    if (a.tiles > 0 && !a.slurm.slurm) {
+        std::fprintf(stderr, "zeroset: error: --tiles goes with --slurm (here, render --tile I/N "
+                             "renders one tile)\n");
+        return 1;
+    }
+    if (a.onlyFrame >= 0 && a.frames.empty()) {
+        std::fprintf(stderr, "zeroset: error: --only-frame goes with --frames A..B\n");
+        return 1;
+    }
+    if (a.slurm.slurm) return SubmitRender(a);
     // One window option at most, checked before the scene is loaded.
     if (!a.region.empty() && !a.crop.empty()) {
         std::fprintf(stderr, "zeroset: error: --crop is the old name of --region: give one of them, "
@@ -164,7 +283,13 @@ int RunRender(RenderArgs a) {
                      a.frames.c_str());
         return 1;
     }
+    if (a.onlyFrame >= 0 && (a.onlyFrame < first || a.onlyFrame > last)) {
+        std::fprintf(stderr, "zeroset: error: --only-frame %d is not in --frames %s\n", a.onlyFrame,
+                     a.frames.c_str());
+        return 1;
+    }
     for (int f = first; f <= last; ++f) {
+        if (a.onlyFrame >= 0 && f != a.onlyFrame) continue;
         RenderArgs one = a;
         one.output = FramePath(a.output, f);
         // Frame f shows time f / fps, POV-Ray's clock with +KFI<A> +KFF<B> +KI<A/fps> +KF<B/fps>.
@@ -352,6 +477,15 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
     cmd->add_option("--fps", args->fps, "Frames per second for --frames")
         ->capture_default_str()
         ->check(CLI::Range(1e-3, 1e6));
+    cmd->add_option("--only-frame", args->onlyFrame,
+                    "With --frames A..B: render only frame F, as part of the animation (what each "
+                    "array task of render --frames --slurm runs)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--tiles", args->tiles,
+                    "With --slurm: render the frame as N tiles, one array task each "
+                    "(OUT.tileI.EXT), and stitch them into OUT in a step after them all")
+        ->check(CLI::Range(1, 100000));
+    AddSlurmOptions(cmd, args->slurm);
     cmd->callback([&run, args]() { run = [args]() { return RunRender(*args); }; });
 }
 

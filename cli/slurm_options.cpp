@@ -1,9 +1,50 @@
 // The options every command that can run on Slurm shares, and how a submission is reported.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/commands.h"
 
 namespace zs::cli {
+
+namespace {
+std::vector<std::string> commandLine;
+}
+
+void SetCommandLine(int argc, char **argv) { commandLine.assign(argv, argv + argc); }
+const std::vector<std::string> &CommandLine() { return commandLine; }
+
+std::vector<std::string> ArgumentsWithout(const std::string &subcommand,
+                                          const std::vector<std::string> &dropValued) {
+    const std::vector<std::string> flags = {"--slurm", "--dry-run"};
+    std::vector<std::string> valued = {"--partition", "--time", "--max-parallel", "--sbatch-arg"};
+    valued.insert(valued.end(), dropValued.begin(), dropValued.end());
+    std::vector<std::string> out;
+    size_t i = 1;
+    while (i < commandLine.size() && commandLine[i] != subcommand) ++i;
+    for (++i; i < commandLine.size(); ++i) {
+        const std::string &w = commandLine[i];
+        if (w == "--") {  // the rest are positional
+            out.insert(out.end(), commandLine.begin() + long(i), commandLine.end());
+            break;
+        }
+        if (std::find(flags.begin(), flags.end(), w) != flags.end()) continue;
+        bool dropped = false;
+        for (const std::string &v : valued) {
+            if (w == v) {
+                ++i;  // and its value
+                dropped = true;
+            } else if (w.rfind(v + "=", 0) == 0) {
+                dropped = true;
+            } else if (v.size() == 2 && v[1] != '-' && w.size() > 2 && w.rfind(v, 0) == 0) {
+                dropped = true;  // "-oFILE"
+            }
+            if (dropped) break;
+        }
+        if (!dropped) out.push_back(w);
+    }
+    return out;
+}
 
 void AddSlurmOptions(CLI::App *cmd, SlurmArgs &s) {
     cmd->add_flag("--slurm", s.slurm,

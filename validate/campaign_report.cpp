@@ -130,8 +130,9 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
       << Html(c.name) << "</title><style>"
       << "body{font-family:sans-serif;margin:2em;background:#fafafa;color:#222}"
       << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 7px;"
-      << "text-align:right;font-size:90%}th{background:#eee;cursor:pointer;user-select:none}"
-      << "th:after{content:' \\2195';color:#999}td.l{text-align:left}"
+      << "text-align:right;font-size:90%}th{background:#eee}"
+      << "#tasks th{cursor:pointer;user-select:none}#tasks th:after{content:' \\2195';color:#999}"
+      << "td.l{text-align:left}"
       << ".pass{color:#070;font-weight:bold}.fail,.error{color:#b00;font-weight:bold}"
       << ".missing{color:#a60;font-weight:bold}img.thumb{width:72px;image-rendering:pixelated;"
       << "border:1px solid #999;display:block}.totals td{font-size:100%}"
@@ -221,7 +222,8 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
         std::vector<std::pair<int, int>> marks;
         std::ostringstream table;
         table << "<table><tr><th>mark</th><th>check</th><th>x</th><th>y</th><th>verdict</th>"
-                 "<th>zeroset t</th><th>POV-Ray t</th><th>reference t</th><th>difference</th></tr>";
+                 "<th>zeroset t</th><th>POV-Ray t</th><th>reference t</th><th>difference (depth: "
+                 "relative; normal: degrees)</th></tr>";
         for (const ImageCheck &k : r.result.checks)
             for (const DisputedPixel &d : k.disputed) {
                 marks.emplace_back(d.x, d.y);

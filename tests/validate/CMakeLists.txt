@@ -1,1 +1,1 @@
-target_sources(zeroset_tests PRIVATE blender_compare_test.cpp)
+target_sources(zeroset_tests PRIVATE blender_compare_test.cpp campaign_test.cpp)
