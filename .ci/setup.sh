@@ -23,6 +23,7 @@ packages=(
     povray povray-includes povray-examples
     blender libegl1 libegl-mesa0 python3
     clang-16 libclang-rt-16-dev libfuzzer-16-dev llvm-16
+    slurmctld slurmd slurm-client
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -33,7 +34,22 @@ if ((${#missing[@]})); then
     sudo=""
     [ "$(id -u)" -eq 0 ] || sudo="sudo"
     $sudo apt-get update -qq
+    # The Slurm (and munge) package scripts try to start their daemons; the tests start their own
+    # (tests/slurm/cluster.py). A policy-rc.d that exits 101 forbids it; it is removed afterwards,
+    # on failure too, unless it was there before.
+    policy=/usr/sbin/policy-rc.d made_policy=0
+    if [ ! -e "$policy" ]; then
+        made_policy=1
+        trap '$sudo rm -f "$policy"' EXIT
+        trap 'exit 130' INT TERM
+        printf '#!/bin/sh\nexit 101\n' | $sudo tee "$policy" > /dev/null
+        $sudo chmod 755 "$policy"
+    fi
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+    if ((made_policy)); then
+        $sudo rm -f "$policy"
+        trap - EXIT INT TERM
+    fi
 fi
 
 # The sanitizer build: clang-16, AddressSanitizer + UndefinedBehaviorSanitizer on everything,
