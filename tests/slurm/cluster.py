@@ -24,6 +24,7 @@ import os
 import pwd
 import re
 import shutil
+import signal
 import socket
 import subprocess
 import tempfile
@@ -59,6 +60,15 @@ def _port_is_free(port):
         except OSError:
             return False
     return True
+
+
+def _accepts_connections(port):
+    """True if something accepts TCP connections on 127.0.0.1:port."""
+    try:
+        with socket.create_connection(("127.0.0.1", port), timeout=0.5):
+            return True
+    except OSError:
+        return False
 
 
 def _tail(path, lines=25):
@@ -121,6 +131,7 @@ class OneNodeCluster:
         self._procs = {}           # daemon name -> Popen, while running
         self._outputs = []         # the daemons' stdout/stderr files, closed by stop()
         self._bins = {}
+        self.leftovers_killed = []  # PIDs stop() had to SIGKILL after the daemons (see there)
 
     # ---- starting and stopping ------------------------------------------------------------------
 
@@ -153,9 +164,12 @@ class OneNodeCluster:
         self.start_seconds = time.monotonic() - t0
 
     def stop(self):
-        """Stop both daemons by their PIDs: SIGTERM, then SIGKILL after stop_timeout seconds; wait
-        for them. Safe to call more than once, and when start() failed halfway."""
+        """Cancel the jobs still there, then stop both daemons by their PIDs: SIGTERM, then SIGKILL
+        after stop_timeout seconds; wait for them. Safe to call more than once, and when start()
+        failed halfway."""
         t0 = time.monotonic()
+        if self.running:
+            self._cancel_all_jobs()
         procs, self._procs = self._procs, {}
         # slurmd first: slurmctld would otherwise briefly see its node go away.
         for name in reversed(DAEMONS):
@@ -173,7 +187,47 @@ class OneNodeCluster:
             f.close()
         self._outputs = []
         if procs:
+            self.leftovers_killed = self._kill_leftovers()
             self.stop_seconds = time.monotonic() - t0
+
+    def _cancel_all_jobs(self):
+        """A job's slurmstepd (and the job under it) outlives slurmd by design, so jobs still
+        pending or running are cancelled first, and waited for (up to stop_timeout seconds)."""
+        def queued():
+            r = subprocess.run([self._bins["squeue"], "-h", "-o", "%i"], env=self.env,
+                               capture_output=True, text=True, timeout=30)
+            return r.returncode == 0 and bool(r.stdout.strip())
+        try:
+            if not queued():
+                return
+            user = pwd.getpwuid(os.geteuid()).pw_name
+            subprocess.run([self._bins["scancel"], "--quiet", "--user", user], env=self.env,
+                           capture_output=True, timeout=30)
+            deadline = time.monotonic() + self.stop_timeout
+            while queued() and time.monotonic() < deadline:
+                time.sleep(0.1)
+        except (OSError, subprocess.SubprocessError):
+            pass  # the daemons are stopped anyway; _kill_leftovers() sweeps what is left
+
+    def _kill_leftovers(self):
+        """SIGKILL every process that still has this cluster's SLURM_CONF in its environment: a
+        slurmstepd or a job that the cancel did not reach (slurmd passes its environment on to
+        slurmstepd, and the jobs get the submitter's, which has SLURM_CONF from self.env). Returns
+        their PIDs. Processes of other users are skipped when we may not read their environment."""
+        marker = ("SLURM_CONF=" + self.conf).encode()
+        killed = []
+        for entry in os.listdir("/proc"):
+            if not entry.isdigit() or int(entry) == os.getpid():
+                continue
+            try:
+                with open(f"/proc/{entry}/environ", "rb") as f:
+                    if marker not in f.read().split(b"\0"):
+                        continue
+                os.kill(int(entry), signal.SIGKILL)
+                killed.append(int(entry))
+            except OSError:
+                continue
+        return killed
 
     @property
     def running(self):
@@ -268,11 +322,16 @@ class OneNodeCluster:
                 if p.poll() is not None:
                     raise ClusterError(f"{name} exited with status {p.returncode} while starting"
                                        + self.logs())
-            r = subprocess.run([self._bins["sinfo"], "-h", "-n", self.node, "-o", "%T"],
-                               env=self.env, capture_output=True, text=True, timeout=30)
-            state = r.stdout.strip() if r.returncode == 0 else r.stderr.strip()
-            if state == "idle":
-                return
+            # Ask sinfo only once slurmctld listens: before, sinfo keeps retrying for about 10 s,
+            # which would also hide a slurmctld that died at once.
+            if _accepts_connections(self.CTLD_PORT):
+                r = subprocess.run([self._bins["sinfo"], "-h", "-n", self.node, "-o", "%T"],
+                                   env=self.env, capture_output=True, text=True, timeout=30)
+                state = r.stdout.strip() if r.returncode == 0 else r.stderr.strip()
+                if state == "idle":
+                    return
+            else:
+                state = "slurmctld not listening yet"
             if time.monotonic() > deadline:
                 raise ClusterError(f"node {self.node} not idle after {self.start_timeout:g} s "
                                    f"(sinfo: {state!r})" + self.logs())

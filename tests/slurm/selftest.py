@@ -127,6 +127,21 @@ def slurm_processes():
     return found
 
 
+def processes_with_conf(conf):
+    """PIDs of live processes (jobs, slurmstepd) with SLURM_CONF=conf in their environment."""
+    marker = ("SLURM_CONF=" + str(conf)).encode()
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit() and int(entry) != os.getpid():
+            try:
+                with open(f"/proc/{entry}/environ", "rb") as f:
+                    if marker in f.read().split(b"\0") and alive(int(entry)):
+                        found.append(int(entry))
+            except OSError:
+                continue
+    return found
+
+
 def port_free(port):
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
@@ -161,6 +176,10 @@ def main():
             test_exit_codes(c, os.path.join(jobs, "exit"))
             per1 = measure_overhead(c, os.path.join(jobs, "overhead"), 1)
             per2 = measure_overhead(c, os.path.join(jobs, "overhead"), 2)
+            # Leave a running job and a pending one behind: stop() must end them too.
+            running = c.sbatch(["--wrap", "sleep 60"], cwd=jobs)
+            c.sbatch(["--dependency=afterany:" + running, "--wrap", "sleep 60"], cwd=jobs)
+            c.wait_task_state(running, None, "RUNNING", timeout=30)
     except (ClusterError, TimeoutError) as e:
         check(False, f"{type(e).__name__}: {e}")
         per1 = per2 = None
@@ -176,6 +195,10 @@ def main():
         time.sleep(0.1)
     left = slurm_processes()
     check(not left, f"no slurmctld/slurmd/slurmstepd left running ({left})")
+    check(not c.leftovers_killed, f"stop() cancelled the jobs left, no process had to be killed "
+          f"afterwards ({c.leftovers_killed})")
+    check(not processes_with_conf(c.conf), f"no process with SLURM_CONF={c.conf} left "
+          f"({processes_with_conf(c.conf)})")
     check(port_free(OneNodeCluster.CTLD_PORT) and port_free(OneNodeCluster.SLURMD_PORT), "ports 6817 and 6818 free again")
 
     if per1 is not None:
