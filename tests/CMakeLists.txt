@@ -25,4 +25,11 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/scale_smoke.py
                      $<TARGET_FILE:zeroset> ${PROJECT_BINARY_DIR}/test-output/bench-scale)
     set_tests_properties(bench_scale_smoke PROPERTIES TIMEOUT 600)
+    # tests/slurm/cluster.py (a one-node Slurm cluster, the fixture of the Slurm tests) checked by
+    # itself: job arrays, a dependency, a cancelled task; prints the per-task scheduler overhead.
+    # Its daemons use the fixed ports 6817 and 6818: one such test at a time (RESOURCE_LOCK).
+    add_test(NAME slurm_cluster_selftest
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/selftest.py
+                     --workdir ${PROJECT_BINARY_DIR}/test-output/slurm-selftest)
+    set_tests_properties(slurm_cluster_selftest PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 300)
 endif()
