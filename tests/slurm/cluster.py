@@ -131,6 +131,7 @@ class OneNodeCluster:
         self._procs = {}           # daemon name -> Popen, while running
         self._outputs = []         # the daemons' stdout/stderr files, closed by stop()
         self._bins = {}
+        self._short_spool = None   # a SlurmdSpoolDir in /tmp, if self.dir is too deep for it
         self.leftovers_killed = []  # PIDs stop() had to SIGKILL after the daemons (see there)
 
     # ---- starting and stopping ------------------------------------------------------------------
@@ -188,6 +189,9 @@ class OneNodeCluster:
         self._outputs = []
         if procs:
             self.leftovers_killed = self._kill_leftovers()
+        if self._short_spool is not None:
+            shutil.rmtree(self._short_spool, ignore_errors=True)
+            self._short_spool = None
             self.stop_seconds = time.monotonic() - t0
 
     def _cancel_all_jobs(self):
@@ -262,8 +266,16 @@ class OneNodeCluster:
         # Jobs run as the user who submits them; the daemons run as this user (root in CI).
         user = pwd.getpwuid(os.geteuid()).pw_name
         d = self.dir
-        for sub in ("state", "spool"):
-            os.makedirs(os.path.join(d, sub))
+        os.makedirs(os.path.join(d, "state"))
+        # Each job step's slurmstepd listens on a Unix socket SlurmdSpoolDir/NODE_JOBID.STEPID,
+        # and such a path has at most 107 characters: with a deep workdir the jobs would fail to
+        # launch (and be requeued, held, for ever). Then the spool goes to a short folder in /tmp,
+        # removed by stop().
+        spool = os.path.join(d, "spool")
+        if len(spool) + len(self.node) + 24 > 107:
+            spool = self._short_spool = tempfile.mkdtemp(prefix="slurmd-spool-")
+        else:
+            os.makedirs(spool)
         lines = [
             "ClusterName=ci",
             f"SlurmctldHost={self.node}(127.0.0.1)",
@@ -275,7 +287,7 @@ class OneNodeCluster:
             "AuthType=auth/none",
             "CredType=cred/none",
             f"StateSaveLocation={d}/state",
-            f"SlurmdSpoolDir={d}/spool",
+            f"SlurmdSpoolDir={spool}",
             f"SlurmctldPidFile={d}/slurmctld.pid",
             f"SlurmdPidFile={d}/slurmd.pid",
             f"SlurmctldLogFile={d}/slurmctld.log",
@@ -317,6 +329,7 @@ class OneNodeCluster:
     def _wait_idle(self):
         deadline = time.monotonic() + self.start_timeout
         state = ""
+        listening = False  # probed until it is (each probe is an error line in slurmctld.log)
         while True:
             for name, p in self._procs.items():
                 if p.poll() is not None:
@@ -324,7 +337,8 @@ class OneNodeCluster:
                                        + self.logs())
             # Ask sinfo only once slurmctld listens: before, sinfo keeps retrying for about 10 s,
             # which would also hide a slurmctld that died at once.
-            if _accepts_connections(self.CTLD_PORT):
+            listening = listening or _accepts_connections(self.CTLD_PORT)
+            if listening:
                 r = subprocess.run([self._bins["sinfo"], "-h", "-n", self.node, "-o", "%T"],
                                    env=self.env, capture_output=True, text=True, timeout=30)
                 state = r.stdout.strip() if r.returncode == 0 else r.stderr.strip()
