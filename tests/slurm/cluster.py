@@ -189,10 +189,10 @@ class OneNodeCluster:
         self._outputs = []
         if procs:
             self.leftovers_killed = self._kill_leftovers()
+            self.stop_seconds = time.monotonic() - t0
         if self._short_spool is not None:
             shutil.rmtree(self._short_spool, ignore_errors=True)
             self._short_spool = None
-            self.stop_seconds = time.monotonic() - t0
 
     def _cancel_all_jobs(self):
         """A job's slurmstepd (and the job under it) outlives slurmd by design, so jobs still

@@ -201,7 +201,7 @@ def main():
           f"({processes_with_conf(c.conf)})")
     check(port_free(OneNodeCluster.CTLD_PORT) and port_free(OneNodeCluster.SLURMD_PORT), "ports 6817 and 6818 free again")
 
-    if per1 is not None:
+    if per1 is not None and c.start_seconds is not None and c.stop_seconds is not None:
         print(f"overhead: per task, sbatch --wait: {per1[0]:.3f} s at %1, {per2[0]:.3f} s at %2; "
               f"polled: {per1[1]:.3f} s at %1, {per2[1]:.3f} s at %2; "
               f"cluster start {c.start_seconds:.2f} s, stop {c.stop_seconds:.2f} s")
