@@ -11,7 +11,13 @@ time: a stale one would bring back the jobs of an earlier run), starts slurmctld
 foreground (-D) as child processes of this one, and waits until the node is idle. Everything the
 daemons write goes to that folder: slurmctld.log / slurmd.log (their LogFile) and slurmctld.out /
 slurmd.out (their stdout and stderr). When something goes wrong, the exception's message ends
-with the tail of those files, so a test that fails shows why.
+with the tail of those files, so a test that fails shows why. stop() (also on leaving the with
+block, however) cancels the jobs still there and ends the daemons by their PIDs.
+
+Timing on a 2-core VM: start ~0.15-1.1 s, stop ~0.1-0.25 s. slurmctld starts the next job (or the
+next wave of array tasks) about once a second, and the first job after start ~2 s after its
+submission: an array of `true` tasks takes ~1 s per task at %1, ~0.5 s at %2. `sbatch --wait`
+adds its own polling on top (it looks first after 2 s, then less often).
 
 Made for Debian 12's slurm-wlm 22.05 as installed by .ci/setup.sh: no munge (auth/none and
 cred/none), no cgroups (proctrack/linuxproc, task/none), no accounting (so no sacct: finished jobs
