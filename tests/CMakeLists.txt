@@ -32,4 +32,11 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/selftest.py
                      --workdir ${PROJECT_BINARY_DIR}/test-output/slurm-selftest)
     set_tests_properties(slurm_cluster_selftest PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 300)
+    # zeroset itself on that cluster: frames, tiles and a campaign with a cancelled task, each
+    # byte-identical to the local run (issue 13).
+    add_test(NAME slurm_zeroset_cluster
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/campaign_cluster_test.py
+                     $<TARGET_FILE:zeroset> ${PROJECT_SOURCE_DIR}/scenes
+                     ${PROJECT_BINARY_DIR}/test-output/slurm-zeroset)
+    set_tests_properties(slurm_zeroset_cluster PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 600)
 endif()

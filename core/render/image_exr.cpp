@@ -166,4 +166,22 @@ std::string WriteExrChannels(const std::string &path, const std::vector<ExrChann
     return WriteAtomically(path, w, h, planes);
 }
 
+std::string WriteStoredExr(const std::string &path, const StoredImage &image) {
+    const int c = image.channels;
+    const bool half = image.sampleType == "half";
+    if (c < 1 || (!half && image.sampleType != "float") || int(image.channelNames.size()) != c)
+        return "writing '" + path + "' failed: expected named half or float channels";
+    const size_t n = size_t(image.width) * image.height, size = half ? 2 : 4;
+    std::vector<Plane> planes(c);
+    for (int k = 0; k < c; ++k) {
+        planes[k].name = image.channelNames[k];
+        planes[k].half = half;
+        planes[k].bytes.resize(n * size);
+        for (size_t p = 0; p < n; ++p)
+            std::memcpy(planes[k].bytes.data() + p * size, image.bytes.data() + (p * c + k) * size,
+                        size);
+    }
+    return WriteAtomically(path, image.width, image.height, planes, image.text);
+}
+
 }  // namespace zs

@@ -18,6 +18,10 @@ namespace zs {
 std::string WriteExr(const std::string &path, const Image &image,
                      const std::vector<std::pair<std::string, std::string>> &text = {});
 
+// Samples as ReadStoredImage read them (half or float, interleaved), as planes of the same
+// names: what WriteExr writes for a whole render, so that a stitched image is the same file.
+std::string WriteStoredExr(const std::string &path, const StoredImage &image);
+
 // WriteLayeredExr's work once its arguments are checked: 32-bit float channels named as given.
 std::string WriteExrChannels(const std::string &path, const std::vector<ExrChannel> &channels);
 

@@ -110,6 +110,43 @@ std::string CommitTemporaryImage(const std::string &tmp, const std::string &path
     return "";
 }
 
+// Encodes samples as PNG stores them (8-bit, or 16-bit big-endian) into `path`, atomically.
+static std::string WritePngSamples(const std::string &path, int width, int height, int c, int bits,
+                            bool srgb, const std::vector<std::uint8_t> &bytes,
+                            const std::vector<std::pair<std::string, std::string>> &texts) {
+    const std::string tmp = TemporaryImagePath(path);
+    std::FILE *file = std::fopen(tmp.c_str(), "wb");
+    if (!file) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
+    // libpng's text entries point into texts, which outlives the encoding.
+    std::vector<png_text> text(texts.size());
+    for (size_t i = 0; i < text.size(); ++i) {
+        text[i].compression = PNG_TEXT_COMPRESSION_NONE;
+        text[i].key = const_cast<char *>(texts[i].first.c_str());
+        text[i].text = const_cast<char *>(texts[i].second.c_str());
+        text[i].text_length = texts[i].second.size();
+    }
+    PngErrorState state{};
+    errno = 0;
+    bool ok = EncodePng(file, width, height, c, bits, srgb, bytes.data(),
+                        text.data(), int(text.size()), &state);
+    std::string err = ok ? "" : state.message;
+    // A full disk shows only here: the last buffered bytes are written by fflush/fclose.
+    if (ok && (std::fflush(file) != 0 || std::ferror(file))) {
+        ok = false;
+        err = std::strerror(errno);
+    }
+    if (std::fclose(file) != 0 && ok) {
+        ok = false;
+        err = std::strerror(errno);
+    }
+    std::error_code ec;
+    if (!ok) {
+        fs::remove(tmp, ec);
+        return "writing '" + path + "' failed: " + err;
+    }
+    return CommitTemporaryImage(tmp, path);
+}
+
 std::string WritePng(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
     const int c = image.channels;
     if (c < 1 || c > 4) return "writing '" + path + "' failed: PNG holds 1 to 4 channels, not " +
@@ -142,37 +179,28 @@ std::string WritePng(const std::string &path, const Image &image, const ImageWri
         if (alpha) store(p * c + 3, a);
     }
 
-    const std::string tmp = TemporaryImagePath(path);
-    std::FILE *file = std::fopen(tmp.c_str(), "wb");
-    if (!file) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
-    // libpng's text entries point into opts.text, which outlives the encoding.
-    std::vector<png_text> text(opts.text.size());
-    for (size_t i = 0; i < text.size(); ++i) {
-        text[i].compression = PNG_TEXT_COMPRESSION_NONE;
-        text[i].key = const_cast<char *>(opts.text[i].first.c_str());
-        text[i].text = const_cast<char *>(opts.text[i].second.c_str());
-        text[i].text_length = opts.text[i].second.size();
-    }
-    PngErrorState state{};
-    errno = 0;
-    bool ok = EncodePng(file, image.width, image.height, c, wide ? 16 : 8, opts.srgb, bytes.data(),
-                        text.data(), int(text.size()), &state);
-    std::string err = ok ? "" : state.message;
-    // A full disk shows only here: the last buffered bytes are written by fflush/fclose.
-    if (ok && (std::fflush(file) != 0 || std::ferror(file))) {
-        ok = false;
-        err = std::strerror(errno);
-    }
-    if (std::fclose(file) != 0 && ok) {
-        ok = false;
-        err = std::strerror(errno);
-    }
-    std::error_code ec;
-    if (!ok) {
-        fs::remove(tmp, ec);
-        return "writing '" + path + "' failed: " + err;
-    }
-    return CommitTemporaryImage(tmp, path);
+    return WritePngSamples(path, image.width, image.height, c, wide ? 16 : 8, opts.srgb, bytes,
+                           opts.text);
+}
+
+}  // namespace zs
+
+namespace zs {
+
+std::string WriteStoredPng(const std::string &path, const StoredImage &image) {
+    const int c = image.channels;
+    if (c < 1 || c > 4 || (image.sampleType != "uint8" && image.sampleType != "uint16"))
+        return "writing '" + path + "' failed: PNG holds 1 to 4 channels of 8 or 16 bits";
+    std::vector<std::uint8_t> bytes = image.bytes;
+    if (image.sampleType == "uint16")  // native order as read; PNG stores big-endian
+        for (size_t i = 0; i + 1 < bytes.size(); i += 2) {
+            std::uint16_t v;
+            std::memcpy(&v, &image.bytes[i], 2);
+            bytes[i] = std::uint8_t(v >> 8);
+            bytes[i + 1] = std::uint8_t(v & 0xff);
+        }
+    return WritePngSamples(path, image.width, image.height, c, image.sampleType == "uint16" ? 16 : 8,
+                           image.colorSpace == "sRGB", bytes, image.text);
 }
 
 }  // namespace zs

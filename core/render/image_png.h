@@ -24,4 +24,9 @@ std::string CommitTemporaryImage(const std::string &tmp, const std::string &path
 // gAMA 1.0, atomically. Returns "" on success, else the error, leaving no file behind.
 std::string WritePng(const std::string &path, const Image &image, const ImageWriteOptions &opts);
 
+// Samples as ReadStoredImage read them (8 or 16 bits) through the same encoder as WritePng, so
+// that a stitched image is byte for byte the file a whole render writes. sRGB when the stored
+// colour space is "sRGB", else linear (gAMA 1.0).
+std::string WriteStoredPng(const std::string &path, const StoredImage &image);
+
 }  // namespace zs

@@ -3,6 +3,9 @@
 // the bits of a whole render, whatever the transfer function, bit depth or alpha.
 #include "core/render/stitch.h"
 
+#include "core/render/image_exr.h"
+#include "core/render/image_png.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -202,6 +205,9 @@ std::string StitchTiles(const std::vector<std::string> &paths, const std::string
                             (size_t(t.window.y0 + y) * fullW + t.window.x0) * pixelBytes,
                         t.image.bytes.data() + size_t(y) * rowBytes, rowBytes);
     }
+    // PNG and EXR through the program's own writers, which a whole render uses: the same bytes.
+    if (full.format == "png") return WriteStoredPng(out, full);
+    if (full.format == "openexr") return WriteStoredExr(out, full);
     return WriteStoredImage(out, full);
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -63,6 +65,16 @@ void ExpectSamePixels(const fs::path &a, const fs::path &b) {
     EXPECT_EQ(differing, 0u) << a << " and " << b << " decode differently";
 }
 
+// The two files are the same bytes: stitch writes PNG and EXR with the encoder a whole render
+// uses, so a stitched frame is indistinguishable from one rendered whole.
+void ExpectSameBytes(const fs::path &a, const fs::path &b) {
+    auto bytes = [](const fs::path &p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_TRUE(bytes(a) == bytes(b)) << a << " and " << b << " are not the same bytes";
+}
+
 TEST(Tile, WindowsPartitionTheImageIntoBands) {
     for (int h : {1, 2, 7, 47, 48, 100})
         for (int n = 1; n <= h; ++n) {
@@ -114,6 +126,7 @@ TEST_P(StitchFormats, TilesStitchToTheWholeRender) {
     RunResult r = RunZeroset(Stitch(stitched, tiles));
     ASSERT_EQ(r.status, 0) << r.output;
     ExpectSamePixels(whole, stitched);
+    ExpectSameBytes(whole, stitched);
 }
 
 TEST_P(StitchFormats, RegionsStitchToTheWholeRender) {
@@ -128,6 +141,7 @@ TEST_P(StitchFormats, RegionsStitchToTheWholeRender) {
     RunResult r = RunZeroset(Stitch(stitched, {left, right}));
     ASSERT_EQ(r.status, 0) << r.output;
     ExpectSamePixels(whole, stitched);
+    ExpectSameBytes(whole, stitched);
 }
 
 INSTANTIATE_TEST_SUITE_P(

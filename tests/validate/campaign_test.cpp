@@ -114,7 +114,7 @@ TEST(Campaign, MalformedFilesAreLocatedErrors) {
         {"tasks:\n  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    threads: -1\n",
          "c.yaml:4:14: error: expected a thread count"},
         {"thresholds: {mask: 1}\ntasks:\n  - kind: render\n    scenes: x\n",
-         "c.yaml:1:15: error: unknown key 'mask' in 'thresholds'"},
+         "c.yaml:1:14: error: unknown key 'mask' in 'thresholds'"},
         {"tasks:\n  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    frames: 0..200000\n",
          "c.yaml:4:13: error: expected frames A..B"},
         {"tasks:\n  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    sizes: [" +

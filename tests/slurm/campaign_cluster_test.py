@@ -1,0 +1,211 @@
+#!/usr/bin/env python3
+"""zeroset on a real (one-node) Slurm cluster, against the same work run locally.
+
+    python3 tests/slurm/campaign_cluster_test.py ZEROSET SCENES_DIR WORKDIR
+
+Starts a throw-away cluster (cluster.py), then:
+  1. an animation of 4 frames (render --frames --slurm, 2 at once): every frame byte-identical to
+     the local render --frames;
+  2. one frame in 3 tiles (render --tiles 3 --slurm, stitched after them): byte-identical to a
+     whole local render, and the tiles removed;
+  3. a campaign of 2 compares and 2 renders (campaign --slurm --max-parallel 1): while it runs,
+     the slow render is cancelled on purpose (scancel). The summary step still runs (afterany),
+     lists all 4 tasks and reports that one missing; a second campaign --slurm submits only that
+     task, and then the summary has them all. Every image is byte-identical to the local run of
+     the same campaign, and the results of the tasks that had finished are not touched.
+Stops the daemons by their PIDs at the end (also on failure). Exit 0 when every check holds.
+"""
+
+import csv
+import filecmp
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cluster import OneNodeCluster  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+def run(args, env=None, cwd=None):
+    p = subprocess.run(args, env=env, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       text=True, timeout=600)
+    if p.returncode != 0:
+        print(f"$ {' '.join(args)}\n{p.stdout}", flush=True)
+    return p
+
+
+def job_ids(output):
+    """The job ids that `zeroset ... --slurm` printed: the array's, then the step's."""
+    m = re.search(r"submitted array job (\d+)(?:.*? and job (\d+))?", output)
+    if not m:
+        raise RuntimeError("no job ids in:\n" + output)
+    return m.group(1), m.group(2)
+
+
+def wait_all(c, ids, timeout=180):
+    return {j: c.wait_job(j, timeout=timeout) for j in ids if j}
+
+
+def same_bytes(a, b):
+    return os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
+
+
+def summary_rows(folder):
+    with open(os.path.join(folder, "summary.csv"), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def main():
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    exe, scenes, work = (os.path.abspath(a) for a in sys.argv[1:])
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    local, remote = os.path.join(work, "local"), os.path.join(work, "slurm")
+    os.makedirs(local)
+    os.makedirs(remote)
+    anim = os.path.join(scenes, "metaballs_animation.yaml")
+    tori = os.path.join(scenes, "tori.yaml")
+
+    # The campaign: two compares, a slow render (the one cancelled) and a quick one.
+    campaign = os.path.join(work, "campaign.yaml")
+    with open(campaign, "w") as f:
+        f.write(f"""campaign: cluster-test
+tasks:
+  - kind: compare
+    scenes: [{tori}, {os.path.join(scenes, 'quadrics.yaml')}]
+    sizes: [64x48]
+  - kind: render
+    scenes: [{os.path.join(scenes, 'metaballs_blobtree.yaml')}]
+    sizes: [800x600]
+  - kind: render
+    scenes: [{anim}]
+    sizes: [64x48]
+    frames: 1..1
+""")
+    slow_index = 2
+
+    # ---- the same work, locally
+    t0 = time.monotonic()
+    r = run([exe, "render", anim, "--width", "64", "--height", "48", "--frames", "0..3",
+             "-o", os.path.join(local, "a.png"), "-q"])
+    check(r.returncode == 0, "local animation")
+    r = run([exe, "render", tori, "--width", "80", "--height", "60",
+             "-o", os.path.join(local, "tori.png"), "-q"])
+    check(r.returncode == 0, "local whole frame")
+    r = run([exe, "campaign", campaign, "-o", os.path.join(local, "campaign"), "-q"])
+    check(r.returncode == 0, "local campaign passes")
+    print(f"local work: {time.monotonic() - t0:.1f} s", flush=True)
+
+    with OneNodeCluster(os.path.join(work, "cluster")) as c:
+        env = c.env
+
+        # 1. The animation, two frames at once.
+        t0 = time.monotonic()
+        r = run([exe, "render", anim, "--width", "64", "--height", "48", "--frames", "0..3",
+                 "-o", os.path.join(remote, "a.png"), "-q", "--slurm", "--max-parallel", "2"],
+                env=env, cwd=work)
+        check(r.returncode == 0, "render --frames --slurm submits")
+        array, step = job_ids(r.stdout)
+        states = wait_all(c, [array, step])
+        check(all(s == ("COMPLETED", 0) for s in states[array].values()) and len(states[array]) == 4,
+              f"4 frame tasks completed: {states[array]}")
+        check(list(states[step].values())[0][0] == "COMPLETED", "the check step completed")
+        for f in range(4):
+            name = f"a.{f:04d}.png"
+            check(same_bytes(os.path.join(local, name), os.path.join(remote, name)),
+                  f"frame {f} byte-identical to the local render")
+        print(f"animation on Slurm: {time.monotonic() - t0:.1f} s", flush=True)
+
+        # 2. One frame in three tiles, stitched after them.
+        t0 = time.monotonic()
+        r = run([exe, "render", tori, "--width", "80", "--height", "60",
+                 "-o", os.path.join(remote, "tori.png"), "-q", "--slurm", "--tiles", "3"],
+                env=env, cwd=work)
+        check(r.returncode == 0, "render --tiles --slurm submits")
+        array, step = job_ids(r.stdout)
+        states = wait_all(c, [array, step])
+        check(len(states[array]) == 3 and all(s[0] == "COMPLETED" for s in states[array].values()),
+              f"3 tile tasks completed: {states[array]}")
+        check(list(states[step].values())[0][0] == "COMPLETED", "the stitch step completed")
+        check(same_bytes(os.path.join(local, "tori.png"), os.path.join(remote, "tori.png")),
+              "stitched frame byte-identical to the whole local render")
+        check(not any(n.startswith("tori.tile") for n in os.listdir(remote)),
+              "the tiles were removed after stitching")
+        print(f"tiles on Slurm: {time.monotonic() - t0:.1f} s", flush=True)
+
+        # 3. The campaign, one task at a time; the slow render cancelled while it runs.
+        out = os.path.join(remote, "campaign")
+        r = run([exe, "campaign", campaign, "-o", out, "--slurm", "--max-parallel", "1"],
+                env=env, cwd=work)
+        check(r.returncode == 0, "campaign --slurm submits")
+        array, summary = job_ids(r.stdout)
+        c.wait_task_state(array, slow_index, "RUNNING", timeout=120)
+        c.run(["scancel", f"{array}_{slow_index}"])
+        states = wait_all(c, [array, summary])
+        check(states[array].get(slow_index, ("?",))[0] == "CANCELLED",
+              f"task {slow_index} cancelled: {states[array]}")
+        others = [s for i, s in states[array].items() if i != slow_index]
+        check(len(others) == 3 and all(s == ("COMPLETED", 0) for s in others),
+              f"the other 3 tasks completed: {states[array]}")
+        check(list(states[summary].values())[0][0] == "FAILED",
+              "the summary step ran after the cancelled task and failed (a task is missing)")
+        rows = summary_rows(out)
+        check(len(rows) == 4, f"the summary lists all 4 tasks ({len(rows)})")
+        status = {int(row["index"]): row["status"] for row in rows}
+        check(status.get(slow_index) == "missing" and
+              all(s == "pass" for i, s in status.items() if i != slow_index),
+              f"the summary reports the cancelled task missing and the others passed: {status}")
+        check(all(row["node"] and row["slurm_job"].startswith(array + "_")
+                  for row in rows if row["status"] == "pass"),
+              "each result names its node and array task")
+        finished = {row["id"]: os.path.getmtime(os.path.join(out, "results", row["id"] + ".json"))
+                    for row in rows if row["status"] == "pass"}
+
+        # Submitted again: only the missing task runs.
+        r = run([exe, "campaign", campaign, "-o", out, "--slurm", "--max-parallel", "1"],
+                env=env, cwd=work)
+        check(r.returncode == 0 and "(1 task" in r.stdout,
+              "the re-submission submits only the missing task: " + r.stdout.strip())
+        array2, summary2 = job_ids(r.stdout)
+        states = wait_all(c, [array2, summary2])
+        check(list(states[array2].keys()) == [slow_index] and
+              states[array2][slow_index] == ("COMPLETED", 0),
+              f"the array of the re-submission is task {slow_index} alone: {states[array2]}")
+        check(list(states[summary2].values())[0] == ("COMPLETED", 0), "the summary step passed")
+        rows = summary_rows(out)
+        check(len(rows) == 4 and all(row["status"] == "pass" for row in rows),
+              "the summary now has every task passed")
+        check(all(os.path.getmtime(os.path.join(out, "results", i + ".json")) == m
+                  for i, m in finished.items()),
+              "the tasks that had finished were not run again")
+        for row in rows:
+            for image in ("zeroset.beauty.png", "zeroset.png"):
+                a = os.path.join(local, "campaign", "tasks", row["id"], image)
+                if os.path.exists(a):
+                    check(same_bytes(a, os.path.join(out, "tasks", row["id"], image)),
+                          f"{row['id']}/{image} byte-identical to the local campaign")
+        r = run([exe, "campaign", campaign, "-o", out, "--slurm"], env=env, cwd=work)
+        check(r.returncode == 0 and "nothing to submit" in r.stdout,
+              "a third submission has nothing to submit")
+    for pid in c.pids.values():
+        check(not os.path.exists(f"/proc/{pid}") or
+              open(f"/proc/{pid}/stat").read().split()[2] == "Z", f"daemon {pid} stopped")
+    print("FAILED: " + "; ".join(failures) if failures else "all checks passed", flush=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
