@@ -255,6 +255,31 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
     return h.str();
 }
 
+// A task without a result that ran under Slurm: its newest log and that log's last line (which
+// says "CANCELLED", "TIME LIMIT" or the error that stopped it).
+std::string MissingTaskNote(const Campaign &c, const CampaignTask &t) {
+    const fs::path logs = fs::path(c.output) / "slurm" / "logs";
+    const std::string suffix = "_" + std::to_string(t.index) + ".out";
+    fs::path newest;
+    fs::file_time_type newestTime{};
+    std::error_code ec;
+    for (const fs::directory_entry &e : fs::directory_iterator(logs, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("task-", 0) != 0 || name.size() < suffix.size() ||
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+            continue;
+        const auto when = e.last_write_time(ec);
+        if (newest.empty() || when > newestTime) newest = e.path(), newestTime = when;
+    }
+    if (newest.empty()) return "no result";
+    std::ifstream in(newest);
+    std::string line, last;
+    while (std::getline(in, line))
+        if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+    return "no result; " + fs::relative(newest, c.output).string() +
+           (last.empty() ? std::string(" is empty") : ": " + last);
+}
+
 }  // namespace
 
 CampaignSummary WriteCampaignSummary(const Campaign &c) {
@@ -263,6 +288,7 @@ CampaignSummary WriteCampaignSummary(const Campaign &c) {
     for (const CampaignTask &t : c.tasks) {
         Row r{&t, ReadTaskResult(c, t), "missing"};
         if (r.result.present) r.status = r.result.status;
+        else r.result.message = MissingTaskNote(c, t);
         for (const ImageCheck &k : r.result.checks) {
             if (k.name != "mask" && k.name != "depth" && k.name != "normal") continue;
             r.over += k.pixelsOver;

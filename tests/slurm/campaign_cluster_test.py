@@ -168,6 +168,9 @@ tasks:
         check(status.get(slow_index) == "missing" and
               all(s == "pass" for i, s in status.items() if i != slow_index),
               f"the summary reports the cancelled task missing and the others passed: {status}")
+        note = next(row["message"] for row in rows if int(row["index"]) == slow_index)
+        check("CANCELLED" in note and f"task-{array}_{slow_index}.out" in note,
+              f"the summary names the cancelled task's log and why it stopped: {note}")
         check(all(row["node"] and row["slurm_job"].startswith(array + "_")
                   for row in rows if row["status"] == "pass"),
               "each result names its node and array task")
@@ -178,7 +181,7 @@ tasks:
         r = run([exe, "campaign", campaign, "-o", out, "--slurm", "--max-parallel", "1"],
                 env=env, cwd=work)
         check(r.returncode == 0 and "(1 task" in r.stdout,
-              "the re-submission submits only the missing task: " + r.stdout.strip())
+              "the re-submission submits only the missing task: " + r.stdout.splitlines()[0])
         array2, summary2 = job_ids(r.stdout)
         states = wait_all(c, [array2, summary2])
         check(list(states[array2].keys()) == [slow_index] and
