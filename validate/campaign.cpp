@@ -4,13 +4,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -198,28 +200,6 @@ std::string ResultJson(const CampaignTask &t, const TaskResult &r) {
     return o.str();
 }
 
-// Writes `text` to `path` through a temporary file in the same folder, renamed when complete.
-std::string WriteFileAtomically(const fs::path &path, const std::string &text) {
-    const fs::path tmp = path.string() + ".tmp" + std::to_string(getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            return "cannot write '" + tmp.string() + "'";
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return "cannot write '" + path.string() + "': " + ec.message();
-    }
-    return "";
-}
-
 std::string UtcNow() {
     std::time_t now = std::time(nullptr);
     std::tm tm{};
@@ -242,21 +222,25 @@ std::string SlurmJobName() {
     return job ? job : "";
 }
 
-double NumberOr(const YAML::Node &n, double fallback) {
+// A number of a result file: null (how a non-finite value is written) reads as NaN, anything
+// unreadable as `unreadable`.
+double ReadNumber(const YAML::Node &n, double unreadable) {
     if (!n.IsDefined() || n.IsNull()) return std::numeric_limits<double>::quiet_NaN();
     try {
         return n.as<double>();
     } catch (const YAML::Exception &) {
-        return fallback;
+        return unreadable;
     }
 }
 
 // ---- running a task -------------------------------------------------------------------------
 
-SceneDesc LoadTaskScene(const CampaignTask &t, PovImportResult *report) {
+// A .pov scene is parsed at the image size (image_width, image_height): the task's, else
+// `defaultW` x `defaultH`, the size the task renders at.
+SceneDesc LoadTaskScene(const CampaignTask &t, PovImportResult *report, int defaultW, int defaultH) {
     PovImportOptions po;
-    po.width = t.width > 0 ? t.width : 320;
-    po.height = t.height > 0 ? t.height : 240;
+    po.width = t.width > 0 ? t.width : defaultW;
+    po.height = t.width > 0 ? t.height : defaultH;
     po.includePaths = t.includePaths;
     po.skipUnsupported = t.skipUnsupported;
     const double time = t.frame >= 0 ? t.frame / t.fps : 0;
@@ -282,7 +266,7 @@ void ApplyTaskSettings(const CampaignTask &t, SceneDesc &scene) {
 }
 
 void RunRenderTask(const Campaign &c, const CampaignTask &t, TaskResult &r) {
-    SceneDesc scene = LoadTaskScene(t, nullptr);
+    SceneDesc scene = LoadTaskScene(t, nullptr, 320, 240);
     ApplyTaskSettings(t, scene);
     if (std::string err = CheckImageSize(scene.settings.width, scene.settings.height, scene.limits);
         !err.empty())
@@ -307,7 +291,7 @@ void RunRenderTask(const Campaign &c, const CampaignTask &t, TaskResult &r) {
 
 void RunCompareTask(const Campaign &c, const CampaignTask &t, TaskResult &r) {
     PovImportResult report;
-    SceneDesc scene = LoadTaskScene(t, &report);
+    SceneDesc scene = LoadTaskScene(t, &report, 160, 120);
     CompareOptions o;
     o.width = t.width > 0 ? t.width : 160;
     o.height = t.width > 0 ? t.height : 120;
@@ -357,6 +341,27 @@ void RunBenchTask(const Campaign &c, const CampaignTask &t, TaskResult &r) {
 }
 
 }  // namespace
+
+std::string WriteFileAtomically(const std::string &path, const std::string &text) {
+    const fs::path tmp = path + ".tmp" + std::to_string(getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.flush();
+        if (!out) {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            return "cannot write '" + tmp.string() + "'";
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        return "cannot write '" + path + "': " + ec.message();
+    }
+    return "";
+}
 
 // ---- LoadCampaign ------------------------------------------------------------------------------
 
@@ -414,13 +419,11 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
                       "include_paths", "skip_unsupported"});
         if (!g["kind"]) rd.Fail(g, "a task group needs 'kind' (render, compare or bench)");
         const std::string kindText = rd.Scalar(g["kind"], "render, compare or bench");
-        TaskKind kind = kindText == "render"    ? TaskKind::Render
-                        : kindText == "compare" ? TaskKind::Compare
-                        : kindText == "bench"   ? TaskKind::Bench
-                                                : (rd.Fail(g["kind"], "unknown kind '" + kindText +
-                                                                          "' (expected render, "
-                                                                          "compare or bench)"),
-                                                   TaskKind::Render);
+        TaskKind kind = TaskKind::Render;
+        if (kindText == "compare") kind = TaskKind::Compare;
+        else if (kindText == "bench") kind = TaskKind::Bench;
+        else if (kindText != "render")
+            rd.Fail(g["kind"], "unknown kind '" + kindText + "' (expected render, compare or bench)");
         auto notFor = [&](const char *key, const char *why) {
             if (g[key])
                 rd.Fail(g[key], std::string("'") + key + "' does not apply to a " + kindText +
@@ -574,9 +577,9 @@ TaskResult ReadTaskResult(const Campaign &c, const CampaignTask &t) {
         r.node = n["node"].as<std::string>();
         r.slurmJob = n["slurm_job"].as<std::string>();
         r.started = n["started"].as<std::string>();
-        r.seconds = NumberOr(n["seconds"], 0);
-        r.zerosetSeconds = NumberOr(n["zeroset_seconds"], -1);
-        r.povraySeconds = NumberOr(n["povray_seconds"], -1);
+        r.seconds = ReadNumber(n["seconds"], 0);
+        r.zerosetSeconds = ReadNumber(n["zeroset_seconds"], -1);
+        r.povraySeconds = ReadNumber(n["povray_seconds"], -1);
         r.image = n["image"].as<std::string>();
         r.report = n["report"].as<std::string>();
         r.detail = n["detail"].as<std::string>();
@@ -586,16 +589,16 @@ TaskResult ReadTaskResult(const Campaign &c, const CampaignTask &t) {
             ch.pass = k["pass"].as<bool>();
             ch.pixelsCompared = k["compared"].as<int>();
             ch.pixelsOver = k["over"].as<int>();
-            ch.worst = NumberOr(k["worst"], 0);
+            ch.worst = ReadNumber(k["worst"], 0);
             ch.arbitration.povrayWrong = k["povray_wrong"].as<int>();
             ch.arbitration.zerosetWrong = k["zeroset_wrong"].as<int>();
             ch.arbitration.withinTolerance = k["within_tolerance"].as<int>();
             ch.detail = k["detail"].as<std::string>();
             for (const YAML::Node &d : k["disputed"])
                 ch.disputed.push_back({d["x"].as<int>(), d["y"].as<int>(),
-                                       d["verdict"].as<std::string>(), NumberOr(d["zeroset_t"], 0),
-                                       NumberOr(d["povray_t"], 0), NumberOr(d["reference_t"], 0),
-                                       NumberOr(d["difference"], 0)});
+                                       d["verdict"].as<std::string>(), ReadNumber(d["zeroset_t"], 0),
+                                       ReadNumber(d["povray_t"], 0), ReadNumber(d["reference_t"], 0),
+                                       ReadNumber(d["difference"], 0)});
             r.checks.push_back(std::move(ch));
         }
         r.present = true;

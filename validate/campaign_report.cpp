@@ -25,18 +25,7 @@ std::string Fmt(const char *fmt, double v) {
     return buf;
 }
 
-std::string Html(const std::string &s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '&') o += "&amp;";
-        else if (c == '\'') o += "&#39;";
-        else if (c == '"') o += "&quot;";
-        else o += c;
-    }
-    return o;
-}
+std::string Html(const std::string &s) { return HtmlEscape(s); }
 
 std::string Csv(const std::string &s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -68,23 +57,6 @@ struct Row {
 
 std::string SizeOf(const CampaignTask &t) {
     return t.width > 0 ? std::to_string(t.width) + "x" + std::to_string(t.height) : "scene's";
-}
-
-std::string WriteAtomically(const fs::path &path, const std::string &text) {
-    const fs::path tmp = path.string() + ".tmp" + std::to_string(getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) return "cannot write '" + tmp.string() + "'";
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return "cannot write '" + path.string() + "': " + ec.message();
-    }
-    return "";
 }
 
 std::string CsvText(const std::vector<Row> &rows) {
@@ -255,8 +227,8 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
     return h.str();
 }
 
-// A task without a result that ran under Slurm: its newest log and that log's last line (which
-// says "CANCELLED", "TIME LIMIT" or the error that stopped it).
+// A task without a result that ran under Slurm: its newest log and what stopped it (Slurm's
+// "CANCELLED" or "DUE TO TIME LIMIT" line, else the log's last line, the task's own error).
 std::string MissingTaskNote(const Campaign &c, const CampaignTask &t) {
     const fs::path logs = fs::path(c.output) / "slurm" / "logs";
     const std::string suffix = "_" + std::to_string(t.index) + ".out";
@@ -272,10 +244,16 @@ std::string MissingTaskNote(const Campaign &c, const CampaignTask &t) {
         if (newest.empty() || when > newestTime) newest = e.path(), newestTime = when;
     }
     if (newest.empty()) return "no result";
+    // Slurm's own verdict ("*** JOB 12 ON node CANCELLED AT ...") if it wrote one, else the last
+    // line: the task's and slurmstepd's lines come in either order.
     std::ifstream in(newest);
-    std::string line, last;
-    while (std::getline(in, line))
+    std::string line, last, verdict;
+    while (std::getline(in, line)) {
         if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+        if (line.find("*** JOB") != std::string::npos || line.find("*** STEP") != std::string::npos)
+            verdict = line;
+    }
+    if (!verdict.empty()) last = verdict;
     return "no result; " + fs::relative(newest, c.output).string() +
            (last.empty() ? std::string(" is empty") : ": " + last);
 }
@@ -307,9 +285,9 @@ CampaignSummary WriteCampaignSummary(const Campaign &c) {
     fs::create_directories(c.output, ec);
     s.csvPath = (fs::path(c.output) / "summary.csv").string();
     s.htmlPath = (fs::path(c.output) / "report.html").string();
-    if (std::string err = WriteAtomically(s.csvPath, CsvText(rows)); !err.empty())
+    if (std::string err = WriteFileAtomically(s.csvPath, CsvText(rows)); !err.empty())
         throw std::runtime_error(err);
-    if (std::string err = WriteAtomically(s.htmlPath, HtmlText(c, rows, s)); !err.empty())
+    if (std::string err = WriteFileAtomically(s.htmlPath, HtmlText(c, rows, s)); !err.empty())
         throw std::runtime_error(err);
     return s;
 }

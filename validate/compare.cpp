@@ -115,16 +115,6 @@ std::string Fmt(const char *fmt, double v) {
     return buf;
 }
 
-std::string HtmlEscape(const std::string &s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '&') o += "&amp;";
-        else o += c;
-    }
-    return o;
-}
 
 // Keeps the kMaxDisputed most telling disputed pixels (ImageCheck::disputed's order).
 void KeepWorstDisputed(std::vector<DisputedPixel> &d) {
@@ -146,6 +136,19 @@ const char *VerdictName(int zerosetWrong, int povrayWrong) {
 }
 
 }  // namespace
+
+std::string HtmlEscape(const std::string &s) {
+    std::string o;
+    for (char c : s) {
+        if (c == '<') o += "&lt;";
+        else if (c == '>') o += "&gt;";
+        else if (c == '&') o += "&amp;";
+        else if (c == '\'') o += "&#39;";
+        else if (c == '"') o += "&quot;";
+        else o += c;
+    }
+    return o;
+}
 
 std::string DisputedPixelsHtml(const std::vector<ImageCheck> &checks) {
     std::ostringstream h;

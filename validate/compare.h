@@ -83,6 +83,9 @@ struct CompareOutcome {
 
 CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &options);
 
+// Text for HTML, also inside quoted attributes.
+std::string HtmlEscape(const std::string &text);
+
 // The disputed pixels of `checks` as HTML tables (a section of the compare report; also used by
 // the campaign report).
 std::string DisputedPixelsHtml(const std::vector<ImageCheck> &checks);
