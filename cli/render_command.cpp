@@ -115,6 +115,17 @@ struct RenderArgs {
     SlurmArgs slurm;
 };
 
+// --frames A..B; false (with the message printed) if it is not that.
+bool ParseFrames(const std::string &frames, int *first, int *last) {
+    char tail = 0;
+    if (std::sscanf(frames.c_str(), "%d..%d%c", first, last, &tail) == 2 && *first >= 0 &&
+        *last >= *first)
+        return true;
+    std::fprintf(stderr, "zeroset: error: --frames expects A..B with 0 <= A <= B, got '%s'\n",
+                 frames.c_str());
+    return false;
+}
+
 // "out.png", 3 -> "out.tile3.png"
 std::string TilePath(const std::string &out, const std::string &index) {
     std::filesystem::path p(out);
@@ -165,13 +176,7 @@ int SubmitRender(const RenderArgs &a) {
     std::string afterWhat;
     if (!a.frames.empty()) {
         int first = 0, last = 0;
-        char tail = 0;
-        if (std::sscanf(a.frames.c_str(), "%d..%d%c", &first, &last, &tail) != 2 || first < 0 ||
-            last < first) {
-            std::fprintf(stderr, "zeroset: error: --frames expects A..B with 0 <= A <= B, got '%s'\n",
-                         a.frames.c_str());
-            return 1;
-        }
+        if (!ParseFrames(a.frames, &first, &last)) return 1;
         count = size_t(last - first) + 1;
         for (int f = first; f <= last; ++f) spec.indices.push_back(f - first);
         spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles"})) +
@@ -276,13 +281,7 @@ int RunRender(RenderArgs a) {
                                    : SceneAtTime(load(0, 0, nullptr), 0));
     SceneDesc scene = pov ? SceneDesc{} : load(0, 0, nullptr);
     int first = 0, last = 0;
-    char tail = 0;
-    if (std::sscanf(a.frames.c_str(), "%d..%d%c", &first, &last, &tail) != 2 || first < 0 ||
-        last < first) {
-        std::fprintf(stderr, "zeroset: error: --frames expects A..B with 0 <= A <= B, got '%s'\n",
-                     a.frames.c_str());
-        return 1;
-    }
+    if (!ParseFrames(a.frames, &first, &last)) return 1;
     if (a.onlyFrame >= 0 && (a.onlyFrame < first || a.onlyFrame > last)) {
         std::fprintf(stderr, "zeroset: error: --only-frame %d is not in --frames %s\n", a.onlyFrame,
                      a.frames.c_str());

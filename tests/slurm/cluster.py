@@ -56,7 +56,7 @@ def _find_binary(name):
     return shutil.which(name, path=path)
 
 
-def _port_is_free(port):
+def port_is_free(port):
     """True if nothing listens on (or holds) the TCP port: we can bind it ourselves. SO_REUSEADDR,
     as Slurm uses it, so a port that only has connections in TIME_WAIT left counts as free."""
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
@@ -253,7 +253,7 @@ class OneNodeCluster:
             raise ClusterError(
                 "Slurm programs not found: " + " ".join(missing) +
                 " (install slurmctld slurmd slurm-client, see .ci/setup.sh)")
-        busy = [p for p in (self.CTLD_PORT, self.SLURMD_PORT) if not _port_is_free(p)]
+        busy = [p for p in (self.CTLD_PORT, self.SLURMD_PORT) if not port_is_free(p)]
         if busy:
             raise ClusterError(
                 "TCP port(s) " + ", ".join(map(str, busy)) + " in use: another slurmctld/slurmd "

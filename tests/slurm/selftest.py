@@ -11,13 +11,12 @@ The overhead numbers are printed as lines starting with "overhead:".
 import argparse
 import os
 import signal
-import socket
 import sys
 import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cluster import ClusterError, OneNodeCluster  # noqa: E402
+from cluster import ClusterError, OneNodeCluster, port_is_free  # noqa: E402
 
 failures = []
 
@@ -142,16 +141,6 @@ def processes_with_conf(conf):
     return found
 
 
-def port_free(port):
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        try:
-            s.bind(("0.0.0.0", port))
-        except OSError:
-            return False
-    return True
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--workdir", help="folder for the cluster and the jobs' files (default: a new temporary one)")
@@ -199,7 +188,7 @@ def main():
           f"afterwards ({c.leftovers_killed})")
     check(not processes_with_conf(c.conf), f"no process with SLURM_CONF={c.conf} left "
           f"({processes_with_conf(c.conf)})")
-    check(port_free(OneNodeCluster.CTLD_PORT) and port_free(OneNodeCluster.SLURMD_PORT), "ports 6817 and 6818 free again")
+    check(port_is_free(OneNodeCluster.CTLD_PORT) and port_is_free(OneNodeCluster.SLURMD_PORT), "ports 6817 and 6818 free again")
 
     if per1 is not None and c.start_seconds is not None and c.stop_seconds is not None:
         print(f"overhead: per task, sbatch --wait: {per1[0]:.3f} s at %1, {per2[0]:.3f} s at %2; "
