@@ -194,12 +194,18 @@ tasks:
         check(all(os.path.getmtime(os.path.join(out, "results", i + ".json")) == m
                   for i, m in finished.items()),
               "the tasks that had finished were not run again")
+        # Every image of every task (zeroset's, POV-Ray's as the report shows them, the
+        # difference maps), not the HTML reports, which hold the times, nor POV-Ray's own files
+        # (*.raw.png), which hold its render date.
         for row in rows:
-            for image in ("zeroset.beauty.png", "zeroset.png"):
-                a = os.path.join(local, "campaign", "tasks", row["id"], image)
-                if os.path.exists(a):
-                    check(same_bytes(a, os.path.join(out, "tasks", row["id"], image)),
-                          f"{row['id']}/{image} byte-identical to the local campaign")
+            folder = os.path.join(local, "campaign", "tasks", row["id"])
+            images = sorted(n for n in os.listdir(folder)
+                            if n.endswith(".png") and not n.endswith(".raw.png"))
+            same = [n for n in images
+                    if same_bytes(os.path.join(folder, n), os.path.join(out, "tasks", row["id"], n))]
+            check(images and same == images,
+                  f"{row['id']}: all {len(images)} images byte-identical to the local campaign"
+                  + ("" if same == images else f" (differ: {sorted(set(images) - set(same))})"))
         r = run([exe, "campaign", campaign, "-o", out, "--slurm"], env=env, cwd=work)
         check(r.returncode == 0 and "nothing to submit" in r.stdout,
               "a third submission has nothing to submit")
