@@ -16,6 +16,7 @@ struct CampaignArgs {
     std::string file, output;
     bool list = false, summary = false, rerunFailed = false, quiet = false;
     int task = -1;
+    std::string fingerprint;  // --task from a Slurm array: the task list it was submitted with
     SlurmArgs slurm;
 };
 
@@ -36,7 +37,8 @@ int SubmitCampaign(const CampaignArgs &a, const Campaign &c) {
     spec.indices = pending;
     const std::string common = ShellQuote(exe) + " campaign " + ShellQuote(c.file) + " -o " +
                                ShellQuote(c.output);
-    spec.taskCommand = common + " --task \"$SLURM_ARRAY_TASK_ID\"";
+    spec.taskCommand = common + " --task \"$SLURM_ARRAY_TASK_ID\" --fingerprint " +
+                       CampaignFingerprint(c);
     spec.afterCommand = common + " --summary";
     spec.afterOk = false;  // the summary reports the tasks that failed or never ran
     spec.shared = {exe, c.file, c.output};
@@ -82,6 +84,13 @@ int RunCampaign(const CampaignArgs &a) {
                     s.passed, s.failed, s.errors, s.missing, s.htmlPath.c_str(), s.csvPath.c_str());
         return s.passed == s.total ? 0 : 1;
     }
+    if (!a.fingerprint.empty() && a.fingerprint != CampaignFingerprint(c)) {
+        std::fprintf(stderr,
+                     "zeroset: error: %s expands to other tasks than when it was submitted (task "
+                     "list %s, now %s): the file or its globs changed; submit it again\n",
+                     a.file.c_str(), a.fingerprint.c_str(), CampaignFingerprint(c).c_str());
+        return 1;
+    }
     if (a.task >= 0) {
         TaskResult r = RunCampaignTask(c, a.task, a.quiet);
         return r.status == "pass" ? 0 : 1;
@@ -109,6 +118,9 @@ void AddCampaignCommand(CLI::App &app, std::function<int()> &run) {
                     "Run task I only (0-based), even if it has a result: what each Slurm array "
                     "task runs")
         ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--fingerprint", args->fingerprint,
+                    "With --task: refuse to run unless the campaign still expands to the task list "
+                    "of this fingerprint (the Slurm array passes the one it was submitted with)");
     cmd->add_flag("--summary", args->summary,
                   "Only write summary.csv and report.html from the results there are: the step "
                   "after a Slurm array");

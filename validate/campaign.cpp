@@ -556,6 +556,15 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
     return c;
 }
 
+std::string CampaignFingerprint(const Campaign &c) {
+    std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a over the ids, each ended by a newline
+    for (const CampaignTask &t : c.tasks)
+        for (unsigned char ch : t.id + "\n") h = (h ^ ch) * 0x100000001b3ull;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%zu-%016llx", c.tasks.size(), (unsigned long long)h);
+    return buf;
+}
+
 std::string TaskResultPath(const Campaign &c, const CampaignTask &t) {
     return (fs::path(c.output) / "results" / (t.id + ".json")).string();
 }

@@ -53,6 +53,10 @@ struct Campaign {
     CompareThresholds thresholds;
 };
 
+// A fingerprint of the expanded task list (the ids in order): an array task checks it, so that a
+// campaign file edited after its submission is refused instead of running other tasks.
+std::string CampaignFingerprint(const Campaign &c);
+
 // Reads and expands a campaign file; `output` (if not empty) replaces the file's output folder.
 // Throws SceneError at file:line:column for anything malformed, for a glob that matches nothing
 // and for a scene that does not exist.

@@ -226,6 +226,24 @@ TEST(Campaign, CompareTaskRecordsTheChecksAndTimes) {
     EXPECT_NE(html.find(normal.disputed[0].verdict), std::string::npos);
 }
 
+TEST(Campaign, AnArrayTaskRefusesAnEditedCampaign) {
+    fs::path dir = FreshTestOutputDir("campaign", "fingerprint");
+    const std::string group = "  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    sizes: [8x6]\n";
+    fs::path f = WriteFile(dir / "c.yaml", "tasks:\n" + group);
+    const std::string before = CampaignFingerprint(LoadCampaign(f.string()));
+    EXPECT_EQ(before, CampaignFingerprint(LoadCampaign(f.string())));
+    WriteFile(f, "tasks:\n" + group + "    solvers: [sturm]\n");
+    const std::string after = CampaignFingerprint(LoadCampaign(f.string()));
+    EXPECT_NE(before, after);
+    test::RunResult r = test::RunZeroset("campaign " + f.string() + " --task 0 --fingerprint " + before);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("expands to other tasks than when it was submitted"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir / "c.out" / "results"));
+    r = test::RunZeroset("campaign " + f.string() + " --task 0 -q --fingerprint " + after);
+    EXPECT_EQ(r.status, 0) << r.output;
+}
+
 TEST(Slurm, ArraySpecCompressesRuns) {
     EXPECT_EQ(SlurmArraySpec({0, 1, 2, 3}, 0), "0-3");
     EXPECT_EQ(SlurmArraySpec({0, 2, 3, 4, 7, 9, 10}, 2), "0,2-4,7,9-10%2");
@@ -254,7 +272,7 @@ TEST(Slurm, DryRunWritesTheScriptsAndSubmitsNothing) {
     const std::string array = ReadFile(slurm / "array.sbatch");
     EXPECT_NE(array.find("#SBATCH --partition=debug"), std::string::npos) << array;
     EXPECT_NE(array.find("#SBATCH --time=5:00"), std::string::npos);
-    EXPECT_NE(array.find("--task \"$SLURM_ARRAY_TASK_ID\""), std::string::npos);
+    EXPECT_NE(array.find("--task \"$SLURM_ARRAY_TASK_ID\" --fingerprint 3-"), std::string::npos);
     EXPECT_NE(array.find("does not exist on node"), std::string::npos);
     const std::string submit = ReadFile(slurm / "submit.sh");
     EXPECT_NE(submit.find("--array=0-2%2"), std::string::npos) << submit;
