@@ -37,7 +37,7 @@ int SubmitCampaign(const CampaignArgs &a, const Campaign &c) {
     spec.indices = pending;
     const std::string common = ShellQuote(exe) + " campaign " + ShellQuote(c.file) + " -o " +
                                ShellQuote(c.output);
-    spec.taskCommand = common + " --task \"$SLURM_ARRAY_TASK_ID\" --fingerprint " +
+    spec.taskCommand = common + " --task \"$TASK\" --fingerprint " +
                        CampaignFingerprint(c);
     spec.afterCommand = common + " --summary";
     spec.afterOk = false;  // the summary reports the tasks that failed or never ran

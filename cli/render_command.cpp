@@ -181,7 +181,7 @@ int SubmitRender(const RenderArgs &a) {
         for (int f = first; f <= last; ++f) spec.indices.push_back(f - first);
         spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles"})) +
                            " --only-frame \"$((" + std::to_string(first) +
-                           " + SLURM_ARRAY_TASK_ID))\"";
+                           " + TASK))\"";
         // The step after: every frame's file is there, or it says which are not.
         std::string files;
         for (int f = first; f <= last; ++f) files += " " + ShellQuote(FramePath(out.string(), f));
@@ -202,8 +202,8 @@ int SubmitRender(const RenderArgs &a) {
         const std::string pattern = TilePath(out.string(), marker);
         const size_t at = pattern.find(marker);
         spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles", "-o", "--output"})) +
-                           " --tile \"$SLURM_ARRAY_TASK_ID\"/" + n + " -o " +
-                           ShellQuote(pattern.substr(0, at)) + "\"$SLURM_ARRAY_TASK_ID\"" +
+                           " --tile \"$TASK\"/" + n + " -o " +
+                           ShellQuote(pattern.substr(0, at)) + "\"$TASK\"" +
                            ShellQuote(pattern.substr(at + marker.size()));
         std::string tiles;
         for (int i = 0; i < a.tiles; ++i)

@@ -86,8 +86,10 @@ int ReportSubmission(const SlurmSubmission &sub, const SlurmOptions &o, size_t t
                     sub.afterScript.c_str(), sub.submitScript.c_str(), tasks, tasks == 1 ? "" : "s");
         return 0;
     }
-    std::printf("submitted array job %s (%zu task%s%s)", sub.arrayJob.c_str(), tasks,
-                tasks == 1 ? "" : "s",
+    std::string jobs;
+    for (const std::string &j : sub.arrayJobs) jobs += (jobs.empty() ? "" : " ") + j;
+    std::printf("submitted array job%s %s (%zu task%s%s)", sub.arrayJobs.size() > 1 ? "s" : "",
+                jobs.c_str(), tasks, tasks == 1 ? "" : "s",
                 o.maxParallel > 0 ? (", at most " + std::to_string(o.maxParallel) + " at once").c_str()
                                   : "");
     if (!sub.afterJob.empty()) std::printf(" and job %s (%s)", sub.afterJob.c_str(), afterWhat.c_str());

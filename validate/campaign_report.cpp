@@ -230,16 +230,24 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
 // A task without a result that ran under Slurm: its newest log and what stopped it (Slurm's
 // "CANCELLED" or "DUE TO TIME LIMIT" line, else the log's last line, the task's own error).
 std::string MissingTaskNote(const Campaign &c, const CampaignTask &t) {
+    // Logs are task-JOB_I.out, or task-JOB_BASE+I.out for the arrays past MaxArraySize.
     const fs::path logs = fs::path(c.output) / "slurm" / "logs";
-    const std::string suffix = "_" + std::to_string(t.index) + ".out";
+    auto taskOf = [](const std::string &name) {
+        const size_t us = name.rfind('_'), dot = name.rfind(".out");
+        if (name.rfind("task-", 0) != 0 || us == std::string::npos || dot != name.size() - 4)
+            return -1;
+        const std::string tail = name.substr(us + 1, dot - us - 1);
+        int base = 0, offset = 0;
+        char extra = 0;
+        if (std::sscanf(tail.c_str(), "%d+%d%c", &base, &offset, &extra) == 2) return base + offset;
+        if (std::sscanf(tail.c_str(), "%d%c", &offset, &extra) == 1) return offset;
+        return -1;
+    };
     fs::path newest;
     fs::file_time_type newestTime{};
     std::error_code ec;
     for (const fs::directory_entry &e : fs::directory_iterator(logs, ec)) {
-        const std::string name = e.path().filename().string();
-        if (name.rfind("task-", 0) != 0 || name.size() < suffix.size() ||
-            name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-            continue;
+        if (taskOf(e.path().filename().string()) != t.index) continue;
         const auto when = e.last_write_time(ec);
         if (newest.empty() || when > newestTime) newest = e.path(), newestTime = when;
     }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,20 @@ std::string JoinWords(const std::vector<std::string> &words) {
     return s;
 }
 
+// The cluster's MaxArraySize (`scontrol show config`), or Slurm's default 1001 when it cannot be
+// asked (a dry run on a machine without Slurm).
+int MaxArraySize() {
+    CommandOutput cfg = RunCommand({"scontrol", "show", "config"});
+    std::istringstream in(cfg.output);
+    for (std::string line; cfg.status == 0 && std::getline(in, line);) {
+        if (line.rfind("MaxArraySize", 0) != 0) continue;
+        const size_t eq = line.find('=');
+        const int v = eq == std::string::npos ? 0 : std::atoi(line.c_str() + eq + 1);
+        if (v > 0) return v;
+    }
+    return 1001;
+}
+
 // The job id of `sbatch --parsable` ("123" or "123;cluster").
 std::string ParsableJobId(const std::string &out) {
     std::string id = out.substr(0, out.find_first_of(";\n"));
@@ -217,8 +232,10 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &spec, const SlurmOptions &o) {
     const std::string jobName = "zeroset-" + spec.name;
     sub.arrayScript = (dir / "array.sbatch").string();
     std::string array = Header(jobName, dir / "logs" / "task-%A_%a.out", spec, o, true) +
-                        "# One array task per task; the array's indices are given to sbatch.\n"
-                        "set -u\n" + SharedCheck(spec) + "exec " + spec.taskCommand + "\n";
+                        "# One array task per task; the array's indices are given to sbatch. The\n"
+                        "# task is the index plus the array's base (arrays past MaxArraySize).\n"
+                        "set -u\nTASK=$(( ${ZEROSET_TASK_BASE:-0} + SLURM_ARRAY_TASK_ID ))\n" +
+                        SharedCheck(spec) + "exec " + spec.taskCommand + "\n";
     if (std::string err = WriteScript(sub.arrayScript, array); !err.empty()) {
         sub.error = err;
         return sub;
@@ -235,30 +252,66 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &spec, const SlurmOptions &o) {
             return sub;
         }
     }
-    // The submission itself, as a script too: what a dry run leaves for the user.
-    std::vector<std::string> arrayArgs = {"sbatch", "--parsable",
-                                          "--array=" + SlurmArraySpec(spec.indices, o.maxParallel)};
-    arrayArgs.insert(arrayArgs.end(), o.sbatchArgs.begin(), o.sbatchArgs.end());
-    arrayArgs.push_back(sub.arrayScript);
-    auto afterArgs = [&](const std::string &job) {
+    // Array indices must stay below the cluster's MaxArraySize (1001 unless its administrator set
+    // another): larger task numbers go in further arrays of offsets from a base, which each
+    // array task adds back ($TASK in the script), one array per block of MaxArraySize tasks.
+    const int maxArray = MaxArraySize();
+    struct Chunk {
+        int base;
+        std::vector<int> offsets;
+    };
+    std::vector<Chunk> chunks;
+    for (int i : spec.indices) {
+        const int base = i / maxArray * maxArray;
+        if (chunks.empty() || chunks.back().base != base) chunks.push_back({base, {}});
+        chunks.back().offsets.push_back(i - base);
+    }
+    // With a throttle, each array waits for the one before it (afterany), so that at most N tasks
+    // run at once over all of them.
+    auto arrayArgs = [&](const Chunk &ch, const std::string &previous) {
         std::vector<std::string> a = {"sbatch", "--parsable",
-                                      "--dependency=" + dependency + ":" + job};
+                                      "--array=" + SlurmArraySpec(ch.offsets, o.maxParallel)};
+        if (ch.base > 0) {
+            a.push_back("--export=ALL,ZEROSET_TASK_BASE=" + std::to_string(ch.base));
+            a.push_back("--output=" + (dir / "logs").string() + "/task-%A_" +
+                        std::to_string(ch.base) + "+%a.out");
+        }
+        if (!previous.empty()) a.push_back("--dependency=afterany:" + previous);
+        a.insert(a.end(), o.sbatchArgs.begin(), o.sbatchArgs.end());
+        a.push_back(sub.arrayScript);
+        return a;
+    };
+    auto afterArgs = [&](const std::string &jobs) {
+        std::vector<std::string> a = {"sbatch", "--parsable",
+                                      "--dependency=" + dependency + ":" + jobs};
         // afterok: a failed task can never satisfy it; without this the step would stay pending.
         if (spec.afterOk) a.push_back("--kill-on-invalid-dep=yes");
         a.insert(a.end(), o.sbatchArgs.begin(), o.sbatchArgs.end());
         a.push_back(sub.afterScript);
         return a;
     };
+    const bool chained = o.maxParallel > 0;
+
+    // The submission itself, as a script too: what a dry run leaves for the user.
     sub.submitScript = (dir / "submit.sh").string();
-    std::string submit = "#!/bin/bash\n# Submits the array, then the step after it.\nset -euo pipefail\n"
-                         "array=$(" + JoinWords(arrayArgs) + ")\n";
+    std::string submit = "#!/bin/bash\n# Submits the array" +
+                         std::string(chunks.size() > 1 ? "s" : "") +
+                         ", then the step after it.\nset -euo pipefail\n";
+    std::string jobsVar;
+    for (size_t k = 0; k < chunks.size(); ++k) {
+        std::string cmd = JoinWords(arrayArgs(chunks[k], chained && k > 0 ? "PREV" : ""));
+        if (size_t at = cmd.find("afterany:PREV"); at != std::string::npos)
+            cmd.replace(at, 13, "afterany:${array" + std::to_string(k - 1) + "%%;*}");
+        submit += "array" + std::to_string(k) + "=$(" + cmd + ")\n";
+        jobsVar += (k ? ":" : "") + std::string("${array") + std::to_string(k) + "%%;*}";
+    }
     if (!spec.afterCommand.empty()) {
-        std::string after = JoinWords(afterArgs("JOB"));
-        after.replace(after.find(":JOB"), 4, ":${array%%;*}");
-        submit += "after=$(" + after + ")\necho \"array job ${array%%;*}, " + spec.afterName +
+        std::string after = JoinWords(afterArgs("JOBS"));
+        after.replace(after.find(":JOBS"), 5, ":" + jobsVar);
+        submit += "after=$(" + after + ")\necho \"array jobs " + jobsVar + ", " + spec.afterName +
                   " job ${after%%;*}\"\n";
     } else {
-        submit += "echo \"array job ${array%%;*}\"\n";
+        submit += "echo \"array jobs " + jobsVar + "\"\n";
     }
     if (std::string err = WriteScript(sub.submitScript, submit); !err.empty()) {
         sub.error = err;
@@ -266,24 +319,36 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &spec, const SlurmOptions &o) {
     }
     if (o.dryRun) return sub;
 
-    CommandOutput a = RunCommand(arrayArgs);
-    if (a.status == 127) {
-        sub.error = "sbatch was not found on PATH: zeroset submits through Slurm's own commands, so "
-                    "run it on a Slurm submit host (or use --dry-run to write the scripts only)";
-        return sub;
+    std::string jobs;
+    for (const Chunk &ch : chunks) {
+        CommandOutput a =
+            RunCommand(arrayArgs(ch, chained && !sub.arrayJobs.empty() ? sub.arrayJobs.back() : ""));
+        if (a.status == 127) {
+            sub.error = "sbatch was not found on PATH: zeroset submits through Slurm's own "
+                        "commands, so run it on a Slurm submit host (or use --dry-run to write the "
+                        "scripts only)";
+            return sub;
+        }
+        const std::string id = a.status == 0 ? ParsableJobId(a.output) : "";
+        if (id.empty()) {
+            sub.error = (sub.arrayJobs.empty() ? std::string()
+                                               : "array jobs " + jobs + " were submitted, but ") +
+                        "sbatch refused the array (exit " + std::to_string(a.status) + "): " +
+                        a.output;
+            return sub;
+        }
+        sub.arrayJobs.push_back(id);
+        jobs += (jobs.empty() ? "" : ",") + id;
     }
-    sub.arrayJob = a.status == 0 ? ParsableJobId(a.output) : "";
-    if (sub.arrayJob.empty()) {
-        sub.error = "sbatch refused the array (exit " + std::to_string(a.status) + "): " + a.output;
-        return sub;
-    }
-    sub.watch = "squeue -j " + sub.arrayJob;
+    sub.watch = "squeue -j " + jobs;
     if (!spec.afterCommand.empty()) {
-        CommandOutput b = RunCommand(afterArgs(sub.arrayJob));
+        std::string deps;
+        for (const std::string &j : sub.arrayJobs) deps += (deps.empty() ? "" : ":") + j;
+        CommandOutput b = RunCommand(afterArgs(deps));
         sub.afterJob = b.status == 0 ? ParsableJobId(b.output) : "";
         if (sub.afterJob.empty()) {
-            sub.error = "the array is job " + sub.arrayJob + ", but sbatch refused the " +
-                        spec.afterName + " step (exit " + std::to_string(b.status) + "): " + b.output;
+            sub.error = "the array is job " + jobs + ", but sbatch refused the " + spec.afterName +
+                        " step (exit " + std::to_string(b.status) + "): " + b.output;
             return sub;
         }
         sub.watch += "," + sub.afterJob;

@@ -24,7 +24,7 @@ struct SlurmJobSpec {
     std::string scriptDir;  // the scripts and the logs (logs/) go here; absolute
     std::string workDir;    // the tasks' working folder (--chdir); absolute
     std::vector<int> indices;  // array task ids, ascending
-    // One array task: a shell command that reads $SLURM_ARRAY_TASK_ID.
+    // One array task: a shell command that reads $TASK, the task's number (one of `indices`).
     std::string taskCommand;
     // Paths every node must see at the same place (the executable, the inputs, the output
     // folder): checked before submitting where this machine can tell, and by each task on its
@@ -38,7 +38,9 @@ struct SlurmJobSpec {
 struct SlurmSubmission {
     std::string error;  // empty: written (and submitted unless a dry run)
     std::string arrayScript, afterScript, submitScript;  // submit.sh: the same sbatch commands
-    std::string arrayJob, afterJob;                      // job ids; empty in a dry run
+    // Job ids (none in a dry run): one array per block of the cluster's MaxArraySize tasks.
+    std::vector<std::string> arrayJobs;
+    std::string afterJob;
     std::string watch;  // a command that shows the jobs
 };
 

@@ -9,7 +9,9 @@ Starts a throw-away cluster (cluster.py), then:
   2. one frame in 3 tiles (render --tiles 3 --slurm, stitched after them): byte-identical to a
      whole local render, and the tiles removed;
   3. a campaign of 2 compares and 2 renders (campaign --slurm --max-parallel 1): while it runs,
-     the slow render is cancelled on purpose (scancel). The summary step still runs (afterany),
+     the slow render is cancelled on purpose (scancel).
+The cluster's MaxArraySize is 3, so the animation and the campaign need a second array each
+(task numbers 3 and up, as past 1000 on a default cluster). The summary step still runs (afterany),
      lists all 4 tasks and reports that one missing; a second campaign --slurm submits only that
      task, and then the summary has them all. Every image is byte-identical to the local run of
      the same campaign, and the results of the tasks that had finished are not touched.
@@ -27,6 +29,10 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cluster import OneNodeCluster  # noqa: E402
+
+# The cluster's MaxArraySize, below the campaign's and the animation's task counts, so that their
+# task numbers need a second array (zeroset splits at it, as on a cluster of 1001).
+MAX_ARRAY_SIZE = 3
 
 failures = []
 
@@ -47,11 +53,23 @@ def run(args, env=None, cwd=None):
 
 
 def job_ids(output):
-    """The job ids that `zeroset ... --slurm` printed: the array's, then the step's."""
-    m = re.search(r"submitted array job (\d+)(?:.*? and job (\d+))?", output)
+    """The job ids that `zeroset ... --slurm` printed: the arrays' (a list), then the step's."""
+    m = re.search(r"submitted array jobs? ([\d ]+) \(.*?\)(?: and job (\d+))?", output)
     if not m:
         raise RuntimeError("no job ids in:\n" + output)
-    return m.group(1), m.group(2)
+    return m.group(1).split(), m.group(2)
+
+
+def tasks_of(c, arrays, base=0):
+    """The states of the tasks of several arrays, by task number (base + index): the first array
+    holds tasks from `base`, each next one the next MAX_ARRAY_SIZE."""
+    states = {}
+    for j in arrays:
+        s = c.wait_job(j, timeout=180)
+        for i, state in s.items():
+            states[base + i] = state
+        base += MAX_ARRAY_SIZE
+    return states
 
 
 def wait_all(c, ids, timeout=180):
@@ -88,14 +106,15 @@ tasks:
     scenes: [{tori}, {os.path.join(scenes, 'quadrics.yaml')}]
     sizes: [64x48]
   - kind: render
-    scenes: [{os.path.join(scenes, 'metaballs_blobtree.yaml')}]
-    sizes: [800x600]
-  - kind: render
     scenes: [{anim}]
     sizes: [64x48]
     frames: 1..1
+  - kind: render
+    scenes: [{os.path.join(scenes, 'metaballs_blobtree.yaml')}]
+    sizes: [800x600]
 """)
-    slow_index = 2
+    # The slow render is task 3: past MaxArraySize, index 0 of the second array (base 3).
+    slow_index = 3
 
     # ---- the same work, locally
     t0 = time.monotonic()
@@ -109,7 +128,8 @@ tasks:
     check(r.returncode == 0, "local campaign passes")
     print(f"local work: {time.monotonic() - t0:.1f} s", flush=True)
 
-    with OneNodeCluster(os.path.join(work, "cluster")) as c:
+    with OneNodeCluster(os.path.join(work, "cluster"),
+                        extra_conf=[f"MaxArraySize={MAX_ARRAY_SIZE}"]) as c:
         env = c.env
 
         # 1. The animation, two frames at once.
@@ -118,10 +138,12 @@ tasks:
                  "-o", os.path.join(remote, "a.png"), "-q", "--slurm", "--max-parallel", "2"],
                 env=env, cwd=work)
         check(r.returncode == 0, "render --frames --slurm submits")
-        array, step = job_ids(r.stdout)
-        states = wait_all(c, [array, step])
-        check(all(s == ("COMPLETED", 0) for s in states[array].values()) and len(states[array]) == 4,
-              f"4 frame tasks completed: {states[array]}")
+        arrays, step = job_ids(r.stdout)
+        check(len(arrays) == 2, f"4 frames at MaxArraySize {MAX_ARRAY_SIZE}: two arrays {arrays}")
+        frames = tasks_of(c, arrays)
+        states = wait_all(c, [step])
+        check(frames == {f: ("COMPLETED", 0) for f in range(4)},
+              f"4 frame tasks completed: {frames}")
         check(list(states[step].values())[0][0] == "COMPLETED", "the check step completed")
         for f in range(4):
             name = f"a.{f:04d}.png"
@@ -135,10 +157,11 @@ tasks:
                  "-o", os.path.join(remote, "tori.png"), "-q", "--slurm", "--tiles", "3"],
                 env=env, cwd=work)
         check(r.returncode == 0, "render --tiles --slurm submits")
-        array, step = job_ids(r.stdout)
-        states = wait_all(c, [array, step])
-        check(len(states[array]) == 3 and all(s[0] == "COMPLETED" for s in states[array].values()),
-              f"3 tile tasks completed: {states[array]}")
+        arrays, step = job_ids(r.stdout)
+        tiles = tasks_of(c, arrays)
+        states = wait_all(c, [step])
+        check(len(arrays) == 1 and tiles == {i: ("COMPLETED", 0) for i in range(3)},
+              f"3 tile tasks in one array completed: {tiles}")
         check(list(states[step].values())[0][0] == "COMPLETED", "the stitch step completed")
         check(same_bytes(os.path.join(local, "tori.png"), os.path.join(remote, "tori.png")),
               "stitched frame byte-identical to the whole local render")
@@ -151,15 +174,25 @@ tasks:
         r = run([exe, "campaign", campaign, "-o", out, "--slurm", "--max-parallel", "1"],
                 env=env, cwd=work)
         check(r.returncode == 0, "campaign --slurm submits")
-        array, summary = job_ids(r.stdout)
-        c.wait_task_state(array, slow_index, "RUNNING", timeout=120)
-        c.run(["scancel", f"{array}_{slow_index}"])
-        states = wait_all(c, [array, summary])
-        check(states[array].get(slow_index, ("?",))[0] == "CANCELLED",
-              f"task {slow_index} cancelled: {states[array]}")
-        others = [s for i, s in states[array].items() if i != slow_index]
+        arrays, summary = job_ids(r.stdout)
+        check(len(arrays) == 2, f"4 tasks at MaxArraySize {MAX_ARRAY_SIZE}: two arrays {arrays}")
+        # The second array waits for the first (afterany: --max-parallel 1 over both).
+        c.wait_task_state(arrays[1], 0, "RUNNING", timeout=120)
+        # RUNNING comes with the allocation, before the script starts: cancelled then, a task
+        # has no log. Its folder appears once zeroset runs it.
+        slow_folder = os.path.join(out, "tasks", "render-metaballs_blobtree-800x600-default")
+        deadline = time.monotonic() + 60
+        while not os.path.isdir(slow_folder) and time.monotonic() < deadline:
+            time.sleep(0.02)
+        check(os.path.isdir(slow_folder), "the slow task started")
+        c.run(["scancel", f"{arrays[1]}_0"])
+        tasks = tasks_of(c, arrays)
+        states = wait_all(c, [summary])
+        check(tasks.get(slow_index, ("?",))[0] == "CANCELLED",
+              f"task {slow_index} cancelled: {tasks}")
+        others = [s for i, s in tasks.items() if i != slow_index]
         check(len(others) == 3 and all(s == ("COMPLETED", 0) for s in others),
-              f"the other 3 tasks completed: {states[array]}")
+              f"the other 3 tasks completed: {tasks}")
         check(list(states[summary].values())[0][0] == "FAILED",
               "the summary step ran after the cancelled task and failed (a task is missing)")
         rows = summary_rows(out)
@@ -169,9 +202,9 @@ tasks:
               all(s == "pass" for i, s in status.items() if i != slow_index),
               f"the summary reports the cancelled task missing and the others passed: {status}")
         note = next(row["message"] for row in rows if int(row["index"]) == slow_index)
-        check("CANCELLED" in note and f"task-{array}_{slow_index}.out" in note,
+        check("CANCELLED" in note and f"task-{arrays[1]}_3+0.out" in note,
               f"the summary names the cancelled task's log and why it stopped: {note}")
-        check(all(row["node"] and row["slurm_job"].startswith(array + "_")
+        check(all(row["node"] and row["slurm_job"].split("_")[0] in arrays
                   for row in rows if row["status"] == "pass"),
               "each result names its node and array task")
         finished = {row["id"]: os.path.getmtime(os.path.join(out, "results", row["id"] + ".json"))
@@ -182,11 +215,11 @@ tasks:
                 env=env, cwd=work)
         check(r.returncode == 0 and "(1 task" in r.stdout,
               "the re-submission submits only the missing task: " + r.stdout.splitlines()[0])
-        array2, summary2 = job_ids(r.stdout)
-        states = wait_all(c, [array2, summary2])
-        check(list(states[array2].keys()) == [slow_index] and
-              states[array2][slow_index] == ("COMPLETED", 0),
-              f"the array of the re-submission is task {slow_index} alone: {states[array2]}")
+        arrays2, summary2 = job_ids(r.stdout)
+        tasks = tasks_of(c, arrays2, base=3)
+        states = wait_all(c, [summary2])
+        check(tasks == {slow_index: ("COMPLETED", 0)},
+              f"the array of the re-submission is task {slow_index} alone: {tasks}")
         check(list(states[summary2].values())[0] == ("COMPLETED", 0), "the summary step passed")
         rows = summary_rows(out)
         check(len(rows) == 4 and all(row["status"] == "pass" for row in rows),

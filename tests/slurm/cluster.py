@@ -123,8 +123,9 @@ class OneNodeCluster:
     CTLD_PORT = 6817
     SLURMD_PORT = 6818
 
-    def __init__(self, workdir, start_timeout=30.0, stop_timeout=5.0):
+    def __init__(self, workdir, start_timeout=30.0, stop_timeout=5.0, extra_conf=()):
         self.workdir = os.path.abspath(workdir)
+        self.extra_conf = list(extra_conf)  # more slurm.conf lines, e.g. "MaxArraySize=3"
         self.start_timeout = start_timeout
         self.stop_timeout = stop_timeout
         self.dir = None            # the cluster's own folder, set by start()
@@ -312,7 +313,7 @@ class OneNodeCluster:
             "AccountingStorageType=accounting_storage/none",
             f"{node_line} NodeAddr=127.0.0.1 State=UNKNOWN",
             "PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP",
-        ]
+        ] + self.extra_conf
         conf = os.path.join(d, "slurm.conf")
         with open(conf, "w") as f:
             f.write("# Written by tests/slurm/cluster.py for one test run.\n")

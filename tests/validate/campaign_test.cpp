@@ -272,7 +272,7 @@ TEST(Slurm, DryRunWritesTheScriptsAndSubmitsNothing) {
     const std::string array = ReadFile(slurm / "array.sbatch");
     EXPECT_NE(array.find("#SBATCH --partition=debug"), std::string::npos) << array;
     EXPECT_NE(array.find("#SBATCH --time=5:00"), std::string::npos);
-    EXPECT_NE(array.find("--task \"$SLURM_ARRAY_TASK_ID\" --fingerprint 3-"), std::string::npos);
+    EXPECT_NE(array.find("--task \"$TASK\" --fingerprint 3-"), std::string::npos);
     EXPECT_NE(array.find("does not exist on node"), std::string::npos);
     const std::string submit = ReadFile(slurm / "submit.sh");
     EXPECT_NE(submit.find("--array=0-2%2"), std::string::npos) << submit;
@@ -298,7 +298,7 @@ TEST(Slurm, RenderDryRunSplitsFramesAndTiles) {
         " --width 16 --height 12 --frames 3..6 --slurm --dry-run -q");
     ASSERT_EQ(r.status, 0) << r.output;
     std::string array = ReadFile(dir / "a.slurm" / "array.sbatch");
-    EXPECT_NE(array.find("--only-frame \"$((3 + SLURM_ARRAY_TASK_ID))\""), std::string::npos) << array;
+    EXPECT_NE(array.find("--only-frame \"$((3 + TASK))\""), std::string::npos) << array;
     EXPECT_EQ(array.find("--slurm"), std::string::npos);
     EXPECT_EQ(array.find("--dry-run"), std::string::npos);
     EXPECT_NE(ReadFile(dir / "a.slurm" / "submit.sh").find("--array=0-3 "), std::string::npos);
@@ -308,7 +308,7 @@ TEST(Slurm, RenderDryRunSplitsFramesAndTiles) {
                          " --tiles 4 --slurm --dry-run --max-parallel=3");
     ASSERT_EQ(r.status, 0) << r.output;
     array = ReadFile(dir / "t.slurm" / "array.sbatch");
-    EXPECT_NE(array.find("--tile \"$SLURM_ARRAY_TASK_ID\"/4 -o "), std::string::npos) << array;
+    EXPECT_NE(array.find("--tile \"$TASK\"/4 -o "), std::string::npos) << array;
     EXPECT_EQ(array.find("--max-parallel"), std::string::npos);
     EXPECT_EQ(array.find("--tiles"), std::string::npos);
     const std::string submit = ReadFile(dir / "t.slurm" / "submit.sh");
