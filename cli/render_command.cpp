@@ -112,6 +112,7 @@ struct RenderArgs {
     double fps = 24;
     int onlyFrame = -1;  // with frames: only this one (what a Slurm array task renders)
     int tiles = 0;       // --slurm: split the frame into this many tiles, stitched after
+    bool missingOnly = false;  // --slurm: only the frames or tiles whose file does not exist
     SlurmArgs slurm;
 };
 
@@ -177,8 +178,14 @@ int SubmitRender(const RenderArgs &a) {
     if (!a.frames.empty()) {
         int first = 0, last = 0;
         if (!ParseFrames(a.frames, &first, &last)) return 1;
-        count = size_t(last - first) + 1;
-        for (int f = first; f <= last; ++f) spec.indices.push_back(f - first);
+        for (int f = first; f <= last; ++f)
+            if (!a.missingOnly || !std::filesystem::exists(FramePath(out.string(), f), ec))
+                spec.indices.push_back(f - first);
+        count = spec.indices.size();
+        if (count == 0) {
+            std::printf("every frame of %s already exists: nothing to submit\n", a.frames.c_str());
+            return 0;
+        }
         spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles"})) +
                            " --only-frame \"$((" + std::to_string(first) +
                            " + TASK))\"";
@@ -195,8 +202,14 @@ int SubmitRender(const RenderArgs &a) {
             std::fprintf(stderr, "zeroset: error: --tiles expects 1 to 100000, got %d\n", a.tiles);
             return 1;
         }
-        count = size_t(a.tiles);
-        for (int i = 0; i < a.tiles; ++i) spec.indices.push_back(i);
+        if (a.missingOnly && std::filesystem::exists(out, ec)) {
+            std::printf("%s already exists: nothing to submit\n", a.output.c_str());
+            return 0;
+        }
+        for (int i = 0; i < a.tiles; ++i)
+            if (!a.missingOnly || !std::filesystem::exists(TilePath(out.string(), std::to_string(i)), ec))
+                spec.indices.push_back(i);
+        count = spec.indices.size();
         const std::string n = std::to_string(a.tiles);
         const std::string marker = "@TILE@";
         const std::string pattern = TilePath(out.string(), marker);
@@ -244,6 +257,10 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene);
 int RunRender(RenderArgs a) {
     if (std::string flag = a.slurm.Conflict(); !flag.empty()) {
         std::fprintf(stderr, "zeroset: error: %s goes with --slurm\n", flag.c_str());
+        return 1;
+    }
+    if (a.missingOnly && !a.slurm.slurm) {
+        std::fprintf(stderr, "zeroset: error: --missing-only goes with --slurm\n");
         return 1;
     }
     if (a.tiles > 0 && !a.slurm.slurm) {
@@ -484,6 +501,9 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
                     "With --slurm: render the frame as N tiles, one array task each "
                     "(OUT.tileI.EXT), and stitch them into OUT in a step after them all")
         ->check(CLI::Range(1, 100000));
+    cmd->add_flag("--missing-only", args->missingOnly,
+                  "With --slurm: submit only the frames (or tiles) whose file does not exist yet, "
+                  "as a campaign resubmits only its missing tasks");
     AddSlurmOptions(cmd, args->slurm);
     cmd->callback([&run, args]() { run = [args]() { return RunRender(*args); }; });
 }

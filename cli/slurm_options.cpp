@@ -16,7 +16,7 @@ const std::vector<std::string> &CommandLine() { return commandLine; }
 
 std::vector<std::string> ArgumentsWithout(const std::string &subcommand,
                                           const std::vector<std::string> &dropValued) {
-    const std::vector<std::string> flags = {"--slurm", "--dry-run"};
+    const std::vector<std::string> flags = {"--slurm", "--dry-run", "--missing-only"};
     std::vector<std::string> valued = {"--partition", "--time", "--max-parallel", "--sbatch-arg"};
     valued.insert(valued.end(), dropValued.begin(), dropValued.end());
     std::vector<std::string> out;

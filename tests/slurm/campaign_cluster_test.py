@@ -5,7 +5,7 @@
 
 Starts a throw-away cluster (cluster.py), then:
   1. an animation of 4 frames (render --frames --slurm, 2 at once): every frame byte-identical to
-     the local render --frames;
+     the local render --frames; one frame deleted and submitted again with --missing-only;
   2. one frame in 3 tiles (render --tiles 3 --slurm, stitched after them): byte-identical to a
      whole local render, and the tiles removed;
   3. a campaign of 2 compares and 2 renders (campaign --slurm --max-parallel 1): while it runs,
@@ -149,6 +149,18 @@ tasks:
             name = f"a.{f:04d}.png"
             check(same_bytes(os.path.join(local, name), os.path.join(remote, name)),
                   f"frame {f} byte-identical to the local render")
+        # A lost frame: --missing-only submits it alone, and it comes back the same bytes.
+        os.remove(os.path.join(remote, "a.0002.png"))
+        r = run([exe, "render", anim, "--width", "64", "--height", "48", "--frames", "0..3",
+                 "-o", os.path.join(remote, "a.png"), "-q", "--slurm", "--missing-only"],
+                env=env, cwd=work)
+        arrays, step = job_ids(r.stdout)
+        frames = tasks_of(c, arrays)
+        wait_all(c, [step])
+        check(r.returncode == 0 and "(1 task" in r.stdout and frames == {2: ("COMPLETED", 0)},
+              f"--missing-only submits the lost frame alone: {frames}")
+        check(same_bytes(os.path.join(local, "a.0002.png"), os.path.join(remote, "a.0002.png")),
+              "the lost frame rendered again, byte-identical")
         print(f"animation on Slurm: {time.monotonic() - t0:.1f} s", flush=True)
 
         # 2. One frame in three tiles, stitched after them.

@@ -316,6 +316,33 @@ TEST(Slurm, RenderDryRunSplitsFramesAndTiles) {
     EXPECT_NE(submit.find("--kill-on-invalid-dep=yes"), std::string::npos);
     EXPECT_NE(ReadFile(dir / "t.slurm" / "stitch.sbatch").find("t.tile3.png"), std::string::npos);
 
+    // --missing-only: the frames whose file exists are not submitted again.
+    for (int f : {3, 5}) {
+        char name[32];
+        std::snprintf(name, sizeof name, "a.%04d.png", f);
+        WriteFile(dir / name, "x");
+    }
+    r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +
+                         (dir / "a.png").string() +
+                         " --width 16 --height 12 --frames 3..6 --slurm --dry-run -q --missing-only");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(ReadFile(dir / "a.slurm" / "submit.sh").find("--array=1,3 "), std::string::npos)
+        << ReadFile(dir / "a.slurm" / "submit.sh");
+    EXPECT_EQ(ReadFile(dir / "a.slurm" / "array.sbatch").find("--missing-only"), std::string::npos);
+    for (int f : {4, 6}) {
+        char name[32];
+        std::snprintf(name, sizeof name, "a.%04d.png", f);
+        WriteFile(dir / name, "x");
+    }
+    r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +
+                         (dir / "a.png").string() + " --frames 3..6 --slurm --dry-run --missing-only");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("nothing to submit"), std::string::npos) << r.output;
+    r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +
+                         (dir / "a.png").string() + " --frames 3..6 --missing-only");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("--missing-only goes with --slurm"), std::string::npos) << r.output;
+
     // --only-frame outside the range.
     r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +
                          (dir / "b.png").string() + " --frames 0..2 --only-frame 5 -q");
