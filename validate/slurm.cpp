@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 extern char **environ;
 
@@ -212,7 +213,13 @@ CommandOutput RunCommand(const std::vector<std::string> &args) {
     return r;
 }
 
-SlurmSubmission SubmitToSlurm(const SlurmJobSpec &spec, const SlurmOptions &o) {
+SlurmSubmission SubmitToSlurm(const SlurmJobSpec &given, const SlurmOptions &o) {
+    // Each shared path once (a campaign names its scenes once per task), in the order given.
+    SlurmJobSpec spec = given;
+    spec.shared.clear();
+    std::unordered_set<std::string> seen;
+    for (const std::string &p : given.shared)
+        if (seen.insert(p).second) spec.shared.push_back(p);
     SlurmSubmission sub;
     if (spec.indices.empty()) {
         sub.error = "nothing to submit";

@@ -274,6 +274,9 @@ TEST(Slurm, DryRunWritesTheScriptsAndSubmitsNothing) {
     EXPECT_NE(array.find("#SBATCH --time=5:00"), std::string::npos);
     EXPECT_NE(array.find("--task \"$TASK\" --fingerprint 3-"), std::string::npos);
     EXPECT_NE(array.find("does not exist on node"), std::string::npos);
+    // The scene of the three tasks is checked once.
+    const std::string scene = kScenes + "/tori.yaml";
+    EXPECT_EQ(array.find(scene), array.rfind(scene)) << array;
     const std::string submit = ReadFile(slurm / "submit.sh");
     EXPECT_NE(submit.find("--array=0-2%2"), std::string::npos) << submit;
     EXPECT_NE(submit.find("--qos=low"), std::string::npos);
