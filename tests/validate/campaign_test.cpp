@@ -226,6 +226,23 @@ TEST(Campaign, CompareTaskRecordsTheChecksAndTimes) {
     EXPECT_NE(html.find(normal.disputed[0].verdict), std::string::npos);
 }
 
+TEST(Campaign, PovRaySampleScenesAreComparedFromTheOriginal) {
+    const std::string sample = "/usr/share/doc/povray/examples/objects/wtorus.pov";
+    if (!testing_util::HavePovray() || !fs::exists(sample))
+        GTEST_SKIP() << "povray or its sample scenes are not installed";
+    fs::path dir = FreshTestOutputDir("campaign", "pov");
+    fs::path f = WriteFile(dir / "c.yaml", "tasks:\n  - kind: compare\n    scenes: ['" + sample +
+                                               "']\n    sizes: [48x36]\n");
+    Campaign c = LoadCampaign(f.string());
+    ASSERT_EQ(c.tasks.size(), 1u);
+    EXPECT_EQ(c.tasks[0].id, "compare-wtorus-48x36-default");
+    TaskResult r = RunCampaignTask(c, 0, true);
+    EXPECT_EQ(r.status, "pass") << r.message;
+    // A .pov is also rendered by POV-Ray from the original: the round-trip check is there.
+    ASSERT_EQ(r.checks.size(), 5u);
+    EXPECT_EQ(r.checks[4].name, "roundtrip");
+}
+
 TEST(Campaign, AnArrayTaskRefusesAnEditedCampaign) {
     fs::path dir = FreshTestOutputDir("campaign", "fingerprint");
     const std::string group = "  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    sizes: [8x6]\n";
