@@ -337,11 +337,14 @@ TEST(Slurm, RenderDryRunSplitsFramesAndTiles) {
     EXPECT_NE(ReadFile(dir / "t.slurm" / "stitch.sbatch").find("t.tile3.png"), std::string::npos);
 
     // --missing-only: the frames whose file exists are not submitted again.
-    for (int f : {3, 5}) {
-        char name[32];
-        std::snprintf(name, sizeof name, "a.%04d.png", f);
-        WriteFile(dir / name, "x");
-    }
+    auto haveFrames = [&](std::initializer_list<int> frames) {
+        for (int f : frames) {
+            char name[32];
+            std::snprintf(name, sizeof name, "a.%04d.png", f);
+            WriteFile(dir / name, "x");
+        }
+    };
+    haveFrames({3, 5});
     r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +
                          (dir / "a.png").string() +
                          " --width 16 --height 12 --frames 3..6 --slurm --dry-run -q --missing-only");
@@ -349,11 +352,7 @@ TEST(Slurm, RenderDryRunSplitsFramesAndTiles) {
     EXPECT_NE(ReadFile(dir / "a.slurm" / "submit.sh").find("--array=1,3 "), std::string::npos)
         << ReadFile(dir / "a.slurm" / "submit.sh");
     EXPECT_EQ(ReadFile(dir / "a.slurm" / "array.sbatch").find("--missing-only"), std::string::npos);
-    for (int f : {4, 6}) {
-        char name[32];
-        std::snprintf(name, sizeof name, "a.%04d.png", f);
-        WriteFile(dir / name, "x");
-    }
+    haveFrames({4, 6});
     r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +
                          (dir / "a.png").string() + " --frames 3..6 --slurm --dry-run --missing-only");
     EXPECT_EQ(r.status, 0) << r.output;
