@@ -2,6 +2,7 @@
 # arbitration by reference re-trace, the solver and render benches, plots. They read images, so
 # they link the image library.
 target_sources(zeroset_validate PRIVATE
+    atomic_file.cpp
     bench_render.cpp
     bench_solvers.cpp
     blender_compare.cpp

@@ -22,6 +22,7 @@
 #include "core/solvers/root_solver.h"
 #include "importers/native/yaml_document.h"
 #include "importers/scene_file.h"
+#include "validate/atomic_file.h"
 #include "validate/bench.h"
 
 namespace zs {
@@ -341,27 +342,6 @@ void RunBenchTask(const Campaign &c, const CampaignTask &t, TaskResult &r) {
 }
 
 }  // namespace
-
-std::string WriteFileAtomically(const std::string &path, const std::string &text) {
-    const fs::path tmp = path + ".tmp" + std::to_string(getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            return "cannot write '" + tmp.string() + "'";
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return "cannot write '" + path + "': " + ec.message();
-    }
-    return "";
-}
 
 // ---- LoadCampaign ------------------------------------------------------------------------------
 

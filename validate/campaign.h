@@ -99,10 +99,6 @@ struct CampaignSummary {
 // Writes summary.csv and report.html into the output folder from the result files.
 CampaignSummary WriteCampaignSummary(const Campaign &c);
 
-// Writes `text` to `path` through a temporary file in the same folder, renamed when complete, so
-// that a reader never sees part of it. "" or the error.
-std::string WriteFileAtomically(const std::string &path, const std::string &text);
-
 // Runs every pending task one after another, then writes the summary. Returns the exit status:
 // 0 every task passed, 1 some failed or errored.
 int RunCampaignLocally(const Campaign &c, bool rerunFailed, bool quiet);

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "validate/atomic_file.h"
 #include "validate/campaign.h"
 
 namespace zs {

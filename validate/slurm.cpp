@@ -12,9 +12,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <unordered_set>
+
+#include "validate/atomic_file.h"
 
 extern char **environ;
 
@@ -69,22 +70,6 @@ std::string CheckShared(const SlurmJobSpec &spec, const SlurmOptions &o) {
     return list + " is on a file system only this machine sees, but " + where +
            " must read and write it: put the executable, the inputs and the outputs on a "
            "shared file system (NFS, Lustre, ...) mounted at the same path on every node";
-}
-
-std::string WriteScript(const fs::path &path, const std::string &text) {
-    const fs::path tmp = path.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) return "cannot write '" + tmp.string() + "'";
-    }
-    std::error_code ec;
-    fs::permissions(tmp, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
-                    fs::perm_options::add, ec);
-    fs::rename(tmp, path, ec);
-    if (ec) return "cannot write '" + path.string() + "': " + ec.message();
-    return "";
 }
 
 std::string Header(const std::string &jobName, const fs::path &log, const SlurmJobSpec &spec,
@@ -243,7 +228,7 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &given, const SlurmOptions &o) 
                         "# task is the index plus the array's base (arrays past MaxArraySize).\n"
                         "set -u\nTASK=$(( ${ZEROSET_TASK_BASE:-0} + SLURM_ARRAY_TASK_ID ))\n" +
                         SharedCheck(spec) + "exec " + spec.taskCommand + "\n";
-    if (std::string err = WriteScript(sub.arrayScript, array); !err.empty()) {
+    if (std::string err = WriteFileAtomically(sub.arrayScript, array, true); !err.empty()) {
         sub.error = err;
         return sub;
     }
@@ -254,7 +239,7 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &given, const SlurmOptions &o) 
                                    dir / "logs" / (spec.afterName + "-%j.out"), spec, o, false) +
                             "# Runs after the array (" + dependency + ").\nset -u\n" +
                             SharedCheck(spec) + "exec " + spec.afterCommand + "\n";
-        if (std::string err = WriteScript(sub.afterScript, after); !err.empty()) {
+        if (std::string err = WriteFileAtomically(sub.afterScript, after, true); !err.empty()) {
             sub.error = err;
             return sub;
         }
@@ -320,7 +305,7 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &given, const SlurmOptions &o) 
     } else {
         submit += "echo \"array jobs " + jobsVar + "\"\n";
     }
-    if (std::string err = WriteScript(sub.submitScript, submit); !err.empty()) {
+    if (std::string err = WriteFileAtomically(sub.submitScript, submit, true); !err.empty()) {
         sub.error = err;
         return sub;
     }
