@@ -166,11 +166,7 @@ int SubmitRender(const RenderArgs &a) {
     spec.shared = {exe, out.parent_path().string()};
     if (!a.in.path.empty()) spec.shared.push_back(std::filesystem::absolute(a.in.path, ec).string());
     std::string base = ShellQuote(exe) + " render";
-    auto words = [](const std::vector<std::string> &v) {
-        std::string s;
-        for (const std::string &w : v) s += " " + ShellQuote(w);
-        return s;
-    };
+    auto words = [](const std::vector<std::string> &v) { return " " + ShellWords(v); };
     SlurmOptions o = a.slurm.options;
     o.cpusPerTask = a.threads > 0 ? a.threads : 1;
     size_t count = 1;

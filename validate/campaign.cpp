@@ -631,10 +631,7 @@ TaskResult RunCampaignTask(const Campaign &c, int index, bool quiet) {
         }
     } catch (const Interrupted &) {
         throw;  // no result: the task counts as missing and runs again
-    } catch (const SceneError &e) {
-        r.status = "error";
-        r.message = e.what();
-    } catch (const std::exception &e) {
+    } catch (const std::exception &e) {  // SceneError too: its what() is "file:line:col: ..."
         r.status = "error";
         r.message = e.what();
     }

@@ -103,12 +103,6 @@ std::string SharedCheck(const SlurmJobSpec &spec) {
     return s.str();
 }
 
-std::string JoinWords(const std::vector<std::string> &words) {
-    std::string s;
-    for (const std::string &w : words) s += (s.empty() ? "" : " ") + ShellQuote(w);
-    return s;
-}
-
 // The cluster's MaxArraySize (`scontrol show config`), or Slurm's default 1001 when it cannot be
 // asked (a dry run on a machine without Slurm).
 int MaxArraySize() {
@@ -139,6 +133,12 @@ std::string ShellQuote(const std::string &w) {
     std::string q = "'";
     for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
+}
+
+std::string ShellWords(const std::vector<std::string> &words) {
+    std::string s;
+    for (size_t i = 0; i < words.size(); ++i) s += (i ? " " : "") + ShellQuote(words[i]);
+    return s;
 }
 
 std::string SlurmArraySpec(const std::vector<int> &indices, int maxParallel) {
@@ -291,14 +291,14 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &given, const SlurmOptions &o) 
                          ", then the step after it.\nset -euo pipefail\n";
     std::string jobsVar;
     for (size_t k = 0; k < chunks.size(); ++k) {
-        std::string cmd = JoinWords(arrayArgs(chunks[k], chained && k > 0 ? "PREV" : ""));
+        std::string cmd = ShellWords(arrayArgs(chunks[k], chained && k > 0 ? "PREV" : ""));
         if (size_t at = cmd.find("afterany:PREV"); at != std::string::npos)
             cmd.replace(at, 13, "afterany:${array" + std::to_string(k - 1) + "%%;*}");
         submit += "array" + std::to_string(k) + "=$(" + cmd + ")\n";
         jobsVar += (k ? ":" : "") + std::string("${array") + std::to_string(k) + "%%;*}";
     }
     if (!spec.afterCommand.empty()) {
-        std::string after = JoinWords(afterArgs("JOBS"));
+        std::string after = ShellWords(afterArgs("JOBS"));
         after.replace(after.find(":JOBS"), 5, ":" + jobsVar);
         submit += "after=$(" + after + ")\necho \"array jobs " + jobsVar + ", " + spec.afterName +
                   " job ${after%%;*}\"\n";

@@ -51,6 +51,8 @@ std::string SlurmArraySpec(const std::vector<int> &indices, int maxParallel);
 
 // A word for a POSIX shell, single-quoted when it needs to be.
 std::string ShellQuote(const std::string &word);
+// Words for a POSIX shell, each quoted so, separated by spaces.
+std::string ShellWords(const std::vector<std::string> &words);
 
 // The absolute path of the running executable.
 std::string SelfExecutable();
