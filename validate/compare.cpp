@@ -131,6 +131,13 @@ void KeepWorstDisputed(std::vector<DisputedPixel> &d) {
     d.resize(keep);
 }
 
+// Adds a disputed pixel, keeping the list short: at a few times kMaxDisputed it is cut back to the
+// worst ones (the order is total, so the final cut is the same as one over every pixel).
+void AddDisputed(std::vector<DisputedPixel> &d, DisputedPixel p) {
+    d.push_back(std::move(p));
+    if (d.size() >= 8 * size_t(kMaxDisputed)) KeepWorstDisputed(d);
+}
+
 const char *VerdictName(int zerosetWrong, int povrayWrong) {
     return zerosetWrong ? "zeroset wrong" : povrayWrong ? "POV-Ray wrong" : "within tolerance";
 }
@@ -459,10 +466,10 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
             if (within) ++mask.arbitration.withinTolerance;
             else if (povWrong) ++mask.arbitration.povrayWrong;
             else ++mask.arbitration.zerosetWrong;
-            mask.disputed.push_back({x, y, VerdictName(!within && !povWrong, povWrong),
-                                     n ? double(nat.depth.pixels[i]) : kNaN,
-                                     p ? double(povDepth.pixels[i]) * depthMax : kNaN,
-                                     v.hit ? v.depth : kNaN, 1.0});
+            AddDisputed(mask.disputed, {x, y, VerdictName(!within && !povWrong, povWrong),
+                                        n ? double(nat.depth.pixels[i]) : kNaN,
+                                        p ? double(povDepth.pixels[i]) * depthMax : kNaN,
+                                        v.hit ? v.depth : kNaN, 1.0});
         }
     }
     KeepWorstDisputed(mask.disputed);
@@ -514,8 +521,8 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
             else if (en <= depthTolerance && ep > depthTolerance) pw = ++depth.arbitration.povrayWrong;
             else if (en > depthTolerance) zw = ++depth.arbitration.zerosetWrong;
             else ++depth.arbitration.withinTolerance;
-            depth.disputed.push_back(
-                {x, y, VerdictName(zw, pw), dn, dp, v.hit ? v.depth : kNaN, rel});
+            AddDisputed(depth.disputed,
+                        {x, y, VerdictName(zw, pw), dn, dp, v.hit ? v.depth : kNaN, rel});
         }
         if (normalOver) {
             ++normal.pixelsOver;
@@ -525,8 +532,8 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
             else if (an <= th.normalDegrees && ap > th.normalDegrees) pw = ++normal.arbitration.povrayWrong;
             else if (an > th.normalDegrees) zw = ++normal.arbitration.zerosetWrong;
             else ++normal.arbitration.withinTolerance;
-            normal.disputed.push_back(
-                {x, y, VerdictName(zw, pw), dn, dp, v.hit ? v.depth : kNaN, angle});
+            AddDisputed(normal.disputed,
+                        {x, y, VerdictName(zw, pw), dn, dp, v.hit ? v.depth : kNaN, angle});
         }
     }
     KeepWorstDisputed(depth.disputed);
