@@ -15,9 +15,6 @@
 #include <string_view>
 
 #include "cli/commands.h"
-#include "core/render/aov.h"
-#include "core/render/blender_exr.h"
-#include "core/render/image_module.h"
 #include "core/render/render.h"
 #include "core/render/render_job.h"
 #include "core/render/stitch.h"
