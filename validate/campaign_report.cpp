@@ -26,8 +26,6 @@ std::string Fmt(const char *fmt, double v) {
     return buf;
 }
 
-std::string Html(const std::string &s) { return HtmlEscape(s); }
-
 std::string Csv(const std::string &s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
     std::string o = "\"";
@@ -84,14 +82,14 @@ std::string MarkedImage(const std::string &src, const std::string &caption, int 
                         const std::vector<std::pair<int, int>> &marks) {
     std::ostringstream o;
     const double r = std::max(2.0, std::max(w, h) / 60.0);
-    o << "<figure><div class='marked'><img src='" << Html(src) << "' alt='" << Html(caption)
+    o << "<figure><div class='marked'><img src='" << HtmlEscape(src) << "' alt='" << HtmlEscape(caption)
       << "'><svg viewBox='0 0 " << w << " " << h << "' preserveAspectRatio='none'>";
     for (size_t i = 0; i < marks.size(); ++i) {
         const double x = marks[i].first + 0.5, y = marks[i].second + 0.5;
         o << "<circle cx='" << x << "' cy='" << y << "' r='" << r << "'/><text x='" << x + r
           << "' y='" << y - r << "' font-size='" << 2.2 * r << "'>" << i + 1 << "</text>";
     }
-    o << "</svg></div><figcaption>" << Html(caption) << "</figcaption></figure>";
+    o << "</svg></div><figcaption>" << HtmlEscape(caption) << "</figcaption></figure>";
     return o.str();
 }
 
@@ -100,7 +98,7 @@ std::string Distance(double t) { return std::isnan(t) ? "miss" : Fmt("%.9g", t);
 std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const CampaignSummary &s) {
     std::ostringstream h;
     h << "<!doctype html><html><head><meta charset='utf-8'><title>zeroset campaign: "
-      << Html(c.name) << "</title><style>"
+      << HtmlEscape(c.name) << "</title><style>"
       << "body{font-family:sans-serif;margin:2em;background:#fafafa;color:#222}"
       << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 7px;"
       << "text-align:right;font-size:90%}th{background:#eee}"
@@ -114,8 +112,8 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
       << ".marked svg{position:absolute;left:0;top:0;width:100%;height:100%}"
       << ".marked circle{fill:none;stroke:#f0f;stroke-width:2;vector-effect:non-scaling-stroke}"
       << ".marked text{fill:#f0f;font-weight:bold}</style></head><body>";
-    h << "<h1>zeroset campaign: " << Html(c.name) << "</h1><p>" << Html(c.file) << " &rarr; "
-      << Html(c.output) << "</p>";
+    h << "<h1>zeroset campaign: " << HtmlEscape(c.name) << "</h1><p>" << HtmlEscape(c.file) << " &rarr; "
+      << HtmlEscape(c.output) << "</p>";
 
     // Totals: tasks by status, time, nodes.
     double taskSeconds = 0, first = -1, last = -1;
@@ -136,7 +134,7 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
       << "</td><td class='error'>" << s.errors << "</td><td class='missing'>" << s.missing
       << "</td><td>" << Fmt("%.1f", taskSeconds) << "</td><td>"
       << (first >= 0 ? Fmt("%.0f", last - first) : "") << "</td><td class='l'>";
-    for (const auto &[node, n] : nodes) h << Html(node) << " (" << n << ") ";
+    for (const auto &[node, n] : nodes) h << HtmlEscape(node) << " (" << n << ") ";
     h << "</td></tr></table>";
 
     h << "<p>Click a column to sort. <i>disputed</i>: pixels where the renderers disagree on "
@@ -159,17 +157,17 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
         std::error_code ec;
         if (!x.image.empty() && fs::exists(fs::path(c.output) / x.image, ec)) {
             const std::string link = x.report.empty() ? x.image : x.report;
-            h << "<a href='" << Html(link) << "'><img class='thumb' loading='lazy' src='"
-              << Html(x.image) << "' alt=''></a>";
+            h << "<a href='" << HtmlEscape(link) << "'><img class='thumb' loading='lazy' src='"
+              << HtmlEscape(x.image) << "' alt=''></a>";
         }
         h << "</td><td class='l'>";
-        if (!x.report.empty()) h << "<a href='" << Html(x.report) << "'>" << Html(t.id) << "</a>";
-        else h << Html(t.id);
+        if (!x.report.empty()) h << "<a href='" << HtmlEscape(x.report) << "'>" << HtmlEscape(t.id) << "</a>";
+        else h << HtmlEscape(t.id);
         const bool compare = t.kind == TaskKind::Compare && x.present && x.status != "error";
         h << "</td><td class='l'>" << TaskKindName(t.kind) << "</td><td class='l'>"
-          << Html(t.sceneName) << "</td>" << num(t.frame, t.frame >= 0 ? std::to_string(t.frame) : "")
+          << HtmlEscape(t.sceneName) << "</td>" << num(t.frame, t.frame >= 0 ? std::to_string(t.frame) : "")
           << num(double(t.width) * t.height, SizeOf(t)) << "<td class='l'>"
-          << Html(t.solver.empty() ? "scene's" : t.solver) << "</td><td class='l " << r.status
+          << HtmlEscape(t.solver.empty() ? "scene's" : t.solver) << "</td><td class='l " << r.status
           << "'>" << r.status << "</td>"
           << num(r.over, compare ? std::to_string(r.over) : "")
           << num(r.zerosetWrong, compare ? std::to_string(r.zerosetWrong) : "")
@@ -178,9 +176,9 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
           << num(x.zerosetSeconds, Seconds(x.zerosetSeconds))
           << num(x.povraySeconds, Seconds(x.povraySeconds))
           << num(r.Ratio(), r.Ratio() > 0 ? Fmt("%.2f", r.Ratio()) : "") << "<td class='l'>"
-          << Html(x.node) << "</td><td class='l'>" << Html(x.slurmJob) << "</td>"
+          << HtmlEscape(x.node) << "</td><td class='l'>" << HtmlEscape(x.slurmJob) << "</td>"
           << num(x.present ? x.seconds : -1, x.present ? Seconds(x.seconds) : "")
-          << "<td class='l'>" << Html(x.message) << "</td></tr>";
+          << "<td class='l'>" << HtmlEscape(x.message) << "</td></tr>";
     }
     h << "</tbody></table>";
 
@@ -208,8 +206,8 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
             }
         table << "</table>";
         const std::string dir = "tasks/" + t.id + "/";
-        h << "<h3 id='" << Html(t.id) << "'>" << Html(t.id) << "</h3><p>" << Html(r.result.message)
-          << (r.result.report.empty() ? "" : " &mdash; <a href='" + Html(r.result.report) +
+        h << "<h3 id='" << HtmlEscape(t.id) << "'>" << HtmlEscape(t.id) << "</h3><p>" << HtmlEscape(r.result.message)
+          << (r.result.report.empty() ? "" : " &mdash; <a href='" + HtmlEscape(r.result.report) +
                                                  "'>the compare report</a>")
           << "</p>";
         h << MarkedImage(dir + "zeroset.beauty.png", "zeroset", w, ht, marks)
