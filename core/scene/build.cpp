@@ -4,6 +4,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "core/scene/slab_match.h"
 #include "core/scene/superquadric_build.h"
 #include "core/shapes/blob.h"
 #include "core/shapes/box.h"
@@ -13,6 +14,7 @@
 #include "core/shapes/plane.h"
 #include "core/shapes/poly_surface.h"
 #include "core/shapes/quadric.h"
+#include "core/shapes/slab_quadric.h"
 #include "core/shapes/sphere.h"
 #include "core/shapes/torus.h"
 #include "core/solvers/root_solver.h"
@@ -87,10 +89,16 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         if (const auto *b = std::get_if<BoxDesc>(&obj.boundedBy->shape))
             polyBox = Bounds3(b->corner1, b->corner2);
 
+    // POV-Ray's cylinder and cone as one leaf (core/shapes/slab_quadric.h) instead of a CSG.
+    const std::optional<SlabMatch> slab = MatchSlabQuadric(obj);
     std::unique_ptr<Shape> shape = std::visit(
         [&](const auto &d) -> std::unique_ptr<Shape> {
             using T = std::decay_t<decltype(d)>;
             const Transform &t = renderFromObject;
+            if (slab)
+                return std::make_unique<SlabQuadric>(t * slab->objectFromLeaf, material, solver,
+                                                     slab->coef, slab->ylo, slab->yhi, slab->open,
+                                                     slab->leafBounds);
             if constexpr (std::is_same_v<T, SphereDesc>) {
                 return std::make_unique<Sphere>(t, material, solver, d.center, d.radius);
             } else if constexpr (std::is_same_v<T, PlaneDesc>) {
@@ -132,7 +140,7 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         if (auto *leaf = dynamic_cast<ObjectShape *>(shape.get()))
             leaf->SetAccuracy(accuracy / std::max(Stretch(renderFromObject), 1e-300));
 
-    if (obj.clippedBy)
+    if (obj.clippedBy && !(slab && slab->open))  // an open slab quadric is its own clip
         shape = std::make_unique<Clipped>(
             std::move(shape),
             BuildObject(*obj.clippedBy, renderFromObject, material, solverName, storage));

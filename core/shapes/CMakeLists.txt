@@ -5,6 +5,7 @@ target_sources(zeroset_core PRIVATE
     plane.cpp
     box.cpp
     quadric.cpp
+    slab_quadric.cpp
     torus.cpp
     poly_surface.cpp
     csg.cpp

@@ -79,7 +79,7 @@ int Quadric::Crossings(const Ray &r, double tMin, double tMax, double t[2]) cons
     if (!ConditionRay(r, bounds_, center_, tMin, tMax, &seg)) return 0;
     Point3 o = r(seg.shift);
     double a = QuadPart(r.d);
-    double b = Dot(ObjGradient(o), r.d);
+    double b = Dot(Quadric::ObjGradient(o), r.d);  // not a subclass's piecewise normal
     double c = F(o);
     double disc = DifferenceOfProducts(b, b, 4 * a, c);
     if (disc < 0 || !std::isfinite(disc)) return 0;
@@ -119,7 +119,7 @@ double Quadric::ObjError(const Point3 &p) const {
                     std::abs(c_[4]) * ap.x * ap.z + std::abs(c_[5]) * ap.y * ap.z +
                     std::abs(c_[6]) * ap.x + std::abs(c_[7]) * ap.y + std::abs(c_[8]) * ap.z +
                     std::abs(c_[9]);
-    return ResidualError(std::abs(F(p)), Gamma(6) * absSum, Length(ObjGradient(p)), p);
+    return ResidualError(std::abs(F(p)), Gamma(6) * absSum, Length(Quadric::ObjGradient(p)), p);
 }
 
 }  // namespace zs

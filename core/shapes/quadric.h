@@ -28,9 +28,15 @@ class Quadric : public ObjectShape {
     Normal3 ObjGradient(const Point3 &p) const override;
     double ObjError(const Point3 &p) const override;
 
-  private:
-    // Real roots of F(r(t)), ascending; returns how many (0..2).
+    // Real roots of F(r(t)) in (tMin, tMax) and the object bounds, ascending; returns how many
+    // (0..2).
     int Crossings(const Ray &r, double tMin, double tMax, double t[2]) const;
+    // A subclass that cuts the surface (SlabQuadric) gives the cut piece's bounds, which also
+    // condition the ray.
+    void SetObjBounds(const Bounds3 &b) { bounds_ = b; }
+    const std::array<double, 10> &Coefficients() const { return c_; }
+
+  private:
     double QuadPart(const Vec3 &v) const;  // A x² + ... + F yz
     std::array<double, 10> c_;
     Bounds3 bounds_ = Bounds3::Infinite();

@@ -1,0 +1,44 @@
+// A quadric cut to a slab ylo < y < yhi, with the slab's two caps (POV-Ray's cylinder and cone) or
+// without them (`open`). Natively the same solid as intersection { quadric, plane, plane } (or the
+// quadric clipped_by the slab), which is what the importer writes, but as one leaf: one ray
+// transform instead of three, no CSG bookkeeping, and finite bounds, so the BVH holds it (the CSG
+// of infinite children is unbounded and tested on every ray). The build (core/scene/build.cpp)
+// makes one where it recognises that CSG and the quadric's cross-sections are ellipses centred on
+// the y axis, A x² + C z² + (B y² + H y + J) with A, C > 0, which is what bounds the piece.
+#pragma once
+
+#include <optional>
+
+#include "core/shapes/quadric.h"
+
+namespace zs {
+
+class SlabQuadric : public Quadric {
+  public:
+    // nullopt when the quadric is not of the supported form (the caller keeps the CSG).
+    static std::optional<Bounds3> PieceBounds(const std::array<double, 10> &coef, double ylo,
+                                              double yhi);
+
+    SlabQuadric(const Transform &renderFromObject, const Material *material,
+                const RootSolver *solver, const std::array<double, 10> &coef, double ylo,
+                double yhi, bool open, const Bounds3 &pieceBounds);
+
+  protected:
+    std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const override;
+    int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
+                            int maxCount) const override;
+    bool ObjInside(const Point3 &p) const override;
+    Normal3 ObjGradient(const Point3 &p) const override;
+    double ObjError(const Point3 &p) const override;
+
+  private:
+    // Crossings in (tMin, tMax), ascending: the quadric's inside the slab, then (closed) the caps'
+    // inside the quadric. At most 4.
+    int Crossings4(const Ray &r, double tMin, double tMax, double t[4]) const;
+    // Which piece a surface point lies on: -1 the bottom cap, +1 the top cap, 0 the quadric.
+    int Piece(const Point3 &p) const;
+    double ylo_, yhi_;
+    bool open_;
+};
+
+}  // namespace zs
