@@ -32,22 +32,28 @@ BlobFeature PointFeature(const Point3 &c) {
     return f;
 }
 
-// Closest feature of segment pq to x; *d2 receives the squared distance.
-BlobFeature SegmentFeature(const Point3 &p, const Point3 &q, const Point3 &x, double *d2) {
+// The feature of the line through p and q (its two perpendicular directions): the closest feature
+// of the segment pq to points beside its interior. Depends on the ends only, so each primitive
+// makes it once.
+BlobFeature LineFeature(const Point3 &p, const Point3 &q) {
+    Vec3 ab = q - p;
+    double len2 = Dot(ab, ab);
+    BlobFeature f;
+    if (!(len2 > 0)) return PointFeature(p);
+    f.nRows = 2;
+    Perpendiculars(ab / std::sqrt(len2), &f.rows[0], &f.rows[1]);
+    f.c = p;
+    return f;
+}
+
+// Closest feature of segment pq (its line's feature `line`) to x; *d2 receives the squared
+// distance.
+BlobFeature SegmentFeature(const Point3 &p, const Point3 &q, const BlobFeature &line,
+                           const Point3 &x, double *d2) {
     Vec3 ab = q - p;
     double len2 = Dot(ab, ab);
     double u = len2 > 0 ? Dot(x - p, ab) / len2 : 0;
-    BlobFeature f;
-    if (u <= 0 || len2 == 0) {
-        f = PointFeature(p);
-    } else if (u >= 1) {
-        f = PointFeature(q);
-    } else {
-        Vec3 dir = ab / std::sqrt(len2);
-        f.nRows = 2;
-        Perpendiculars(dir, &f.rows[0], &f.rows[1]);
-        f.c = p;
-    }
+    const BlobFeature &f = u <= 0 || len2 == 0 ? PointFeature(p) : u >= 1 ? PointFeature(q) : line;
     if (d2) *d2 = f.R2(x);
     return f;
 }
@@ -75,6 +81,7 @@ BlobPrimitive::BlobPrimitive(const BlobComponentDesc &d, const Kernel &k)
             bounds_ = ball(a_);
             break;
         case Type::Segment:
+            line_[0] = LineFeature(a_, b_);
             bounds_ = Union(ball(a_), ball(b_));
             plane(b_ - a_, Dot(b_ - a_, a_));
             plane(b_ - a_, Dot(b_ - a_, b_));
@@ -85,6 +92,7 @@ BlobPrimitive::BlobPrimitive(const BlobComponentDesc &d, const Kernel &k)
             const Point3 v[3] = {a_, b_, c_};
             for (int i = 0; i < 3; ++i) {
                 const Point3 &p = v[i], &q = v[(i + 1) % 3];
+                line_[i] = LineFeature(p, q);
                 Vec3 m = Cross(q - p, triN_);
                 plane(m, Dot(m, p));
                 plane(q - p, Dot(q - p, p));
@@ -128,7 +136,7 @@ BlobFeature BlobPrimitive::FeatureAt(const Point3 &p) const {
         case Type::Point:
             return PointFeature(a_);
         case Type::Segment:
-            return SegmentFeature(a_, b_, p, nullptr);
+            return SegmentFeature(a_, b_, line_[0], p, nullptr);
         case Type::Triangle: {
             const Point3 v[3] = {a_, b_, c_};
             bool face = true;
@@ -147,7 +155,7 @@ BlobFeature BlobPrimitive::FeatureAt(const Point3 &p) const {
             BlobFeature bestF;
             for (int i = 0; i < 3; ++i) {
                 double d2;
-                BlobFeature f = SegmentFeature(v[i], v[(i + 1) % 3], p, &d2);
+                BlobFeature f = SegmentFeature(v[i], v[(i + 1) % 3], line_[i], p, &d2);
                 if (d2 < best) best = d2, bestF = f;
             }
             return bestF;
@@ -651,7 +659,19 @@ int Blob::ExactRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double 
         double len = tb - ta;
         if (BernsteinSameSign(&f[0], degree, len)) continue;
         double roots[kMaxDegree + 1];
-        int nr = Solver()->Roots(f.Coefs(), 0, len, std::span<double>(roots, kMaxDegree + 1),
+        int nr = -1;
+        if (maxCount - n == 1) {
+            // Only the nearest is wanted (a first hit): the solver stops at it, unless it is one
+            // the loop below would skip (at tMin, or the previous window's last root again).
+            std::optional<double> first = Solver()->FirstRoot(f.Coefs(), 0, len, TTolerance(r));
+            const double t = first ? ta + *first : 0;
+            if (!first)
+                nr = 0;
+            else if (t > tMin && (n == 0 || t > ts[n - 1] + 1e-12 * std::max(1.0, std::abs(t))))
+                roots[0] = *first, nr = 1;
+        }
+        if (nr < 0)
+            nr = Solver()->Roots(f.Coefs(), 0, len, std::span<double>(roots, kMaxDegree + 1),
                                  TTolerance(r));
         for (int i = 0; i < nr && n < maxCount; ++i) {
             double t = ta + roots[i];

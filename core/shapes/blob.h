@@ -84,6 +84,8 @@ class BlobPrimitive {
     double planeD_[kMaxBreaks];
     int nPlanes_ = 0;
     Vec3 triN_;  // triangle normal (unit)
+    // The lines through the segment or the triangle's edges (edge i from vertex i), made once.
+    BlobFeature line_[3];
 };
 
 // A piece of one component's support along a ray: t in [t0, t1], with its feature.
