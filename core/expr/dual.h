@@ -36,7 +36,12 @@ inline double Exp(double a) { return std::exp(a); }
 inline double Log(double a) { return std::log(a); }
 inline double Sin(double a) { return std::sin(a); }
 inline double Cos(double a) { return std::cos(a); }
-inline double PowInt(double a, int n) { return std::pow(a, n); }
+// Small powers by repeated squaring (within n half-ulps), not libm's pow: an isosurface's
+// integer powers were a third of its evaluation time.
+inline double PowInt(double a, int n) {
+    if (n >= 1 && n <= interval_detail::kMulPowMax) return interval_detail::MulPow(a, n);
+    return std::pow(a, n);
+}
 inline double PowReal(double a, double c) { return std::pow(a, c); }
 inline double PowVar(double a, double b) { return std::pow(a, b); }
 inline bool IsZero(double a) { return a == 0; }
@@ -199,6 +204,34 @@ template <class T>
 Dual<T> PowReal(const Dual<T> &a, double c) {
     if (c == 0) return {T(1.0), T(0.0)};
     return {PowReal(a.v, c), T(c) * PowReal(a.v, c - 1) * a.d};
+}
+// At a point, x^c = x · x^(c-1) for x > 0: one pow call for both parts (within 1.5 ulps).
+inline Dual<double> PowReal(const Dual<double> &a, double c) {
+    if (!(a.v > 0) || !std::isfinite(a.v) || c == 0) return PowReal<double>(a, c);
+    const double q = std::pow(a.v, c - 1);
+    return {a.v * q, c * q * a.d};
+}
+// Over an interval the rule above calls pow four times: x^c and x^(c-1) at both ends of the box
+// (pow was half of the supertori scene's time). x^c = x · x^(c-1) at each end gives the value
+// from the derivative's two calls; the product adds one rounding to pow's, so it is widened one
+// step further outward. Integer exponents, negative or infinite ends and an end at 0 (0^(c-1)
+// is infinite for c < 1) take the general rule.
+inline Dual<Interval> PowReal(const Dual<Interval> &a, double c) {
+    const Interval &x = a.v;
+    const double lo = std::max(x.lo, 0.0), hi = x.hi;
+    if (x.IsEmpty() || c == std::floor(c) || !std::isfinite(c) || !(hi > 0) || !std::isfinite(hi))
+        return PowReal<Interval>(a, c);
+    using interval_detail::Down, interval_detail::Up, interval_detail::Out;
+    const double ql = std::pow(lo, c - 1), qh = std::pow(hi, c - 1);
+    // PowReal(x, c - 1), from the same two calls.
+    const Interval d = c - 1 > 0 ? Interval(lo == 0 ? 0.0 : Down(ql), Up(qh)) : Out(qh, ql);
+    Interval v;
+    if (c > 0)
+        v = {lo == 0 ? 0.0 : Down(Down(lo * ql)), Up(Up(hi * qh))};
+    else
+        v = {Down(Down(hi * qh)), lo == 0 ? std::numeric_limits<double>::infinity()
+                                          : Up(Up(lo * ql))};
+    return {v, Interval(c) * d * a.d};
 }
 template <class T>
 Dual<T> Min(const Dual<T> &a, const Dual<T> &b) {

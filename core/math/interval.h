@@ -96,14 +96,49 @@ inline Interval Sqr(const Interval &a) {
     return {m.lo == 0 ? 0.0 : interval_detail::Down(m.lo * m.lo), interval_detail::Up(m.hi * m.hi)};
 }
 // Integer powers of any sign base; n may be negative.
+namespace interval_detail {
+// Small integer powers by repeated squaring instead of libm's pow (four pow calls per power in
+// a Dual<Interval> evaluation were half of the supertori scene's time). A chain of
+// multiplications that makes v^n has a relative error below (n − 1) half-ulps, whatever the
+// chain; the result is widened by 2n steps of Down/Up's size instead of one.
+constexpr int kMulPowMax = 64;
+inline double MulPow(double v, int n) {
+    double r = 1;
+    for (double b = v;; b *= b) {
+        if (n & 1) r *= b;
+        if ((n >>= 1) == 0) return r;
+    }
+}
+inline double DownN(double v, int n) {
+    if (std::isinf(v)) return v > 0 ? std::numeric_limits<double>::max() : v;
+    return v - 2 * n * (std::abs(v) * 2.3e-16 + std::numeric_limits<double>::min());
+}
+inline double UpN(double v, int n) {
+    if (std::isinf(v)) return v < 0 ? -std::numeric_limits<double>::max() : v;
+    return v + 2 * n * (std::abs(v) * 2.3e-16 + std::numeric_limits<double>::min());
+}
+}  // namespace interval_detail
+
 inline Interval PowInt(const Interval &a, int n) {
     if (a.IsEmpty()) return a;
     if (n == 0) return {1, 1};
     if (n < 0) return Inverse(PowInt(a, -n));
+    using namespace interval_detail;
+    if (n <= kMulPowMax) {
+        if (n == 1) return a;
+        if (n % 2 == 1) {
+            const double lo = MulPow(a.lo, n), hi = MulPow(a.hi, n);
+            if (std::isnan(lo) || std::isnan(hi)) return Interval::Entire();
+            return {DownN(lo, n), UpN(hi, n)};
+        }
+        Interval m = Abs(a);
+        return {m.lo == 0 ? 0.0 : std::max(0.0, DownN(MulPow(m.lo, n), n)),
+                UpN(MulPow(m.hi, n), n)};
+    }
     auto p = [n](double v) { return std::pow(v, n); };
-    if (n % 2 == 1) return interval_detail::Out(p(a.lo), p(a.hi));
+    if (n % 2 == 1) return Out(p(a.lo), p(a.hi));
     Interval m = Abs(a);
-    return {m.lo == 0 ? 0.0 : interval_detail::Down(p(m.lo)), interval_detail::Up(p(m.hi))};
+    return {m.lo == 0 ? 0.0 : Down(p(m.lo)), Up(p(m.hi))};
 }
 // Real powers: defined for a >= 0 only (the negative part of the box is undefined).
 inline Interval PowReal(const Interval &a, double c) {

@@ -209,6 +209,44 @@ TEST(IntervalTest, TrigEnclosesExtremes) {
     EXPECT_TRUE(Inverse(Interval(-1, 1)).Contains(1e300));
 }
 
+TEST(IntervalTest, PowersByMultiplicationEncloseTheExactPower) {
+    // Integer powers up to kMulPowMax are products, real powers over a box are x · x^(c-1):
+    // both widened for their roundings. Checked at the ends in long double, which is exact to
+    // far below a double's ulp here.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-3, 3);
+    for (int i = 0; i < 4000; ++i) {
+        double a = u(rng), b = u(rng);
+        if (a > b) std::swap(a, b);
+        const int n = 1 + i % 70;
+        const Interval p = PowInt(Interval(a, b), n);
+        for (double x : {a, b, 0.5 * (a + b)}) {
+            const long double exact = std::pow((long double)x, n);
+            EXPECT_LE((long double)p.lo, exact) << x << "^" << n;
+            EXPECT_GE((long double)p.hi, exact) << x << "^" << n;
+        }
+        const double c = 0.05 + (i % 37) * 0.37;  // not integers
+        const double lo = std::abs(a), hi = lo + std::abs(b);
+        Dual<Interval> d = num::PowReal(Dual<Interval>{Interval(lo, hi), Interval(1)}, c);
+        for (double x : {lo, hi}) {
+            const long double exact = std::pow((long double)x, (long double)c);
+            const long double slope = c * std::pow((long double)x, (long double)c - 1);
+            EXPECT_LE((long double)d.v.lo, exact) << x << "^" << c;
+            EXPECT_GE((long double)d.v.hi, exact) << x << "^" << c;
+            if (std::isfinite(double(slope))) {
+                EXPECT_LE((long double)d.d.lo, slope) << x << "^" << c;
+                EXPECT_GE((long double)d.d.hi, slope) << x << "^" << c;
+            }
+        }
+    }
+    // At a point the product form agrees with pow to within two ulps.
+    for (double x : {0.3, 1.7, 12.5})
+        for (double c : {0.05, 1.5, 2.25, -0.7}) {
+            Dual<double> d = num::PowReal(Dual<double>{x, 1}, c);
+            EXPECT_NEAR(d.v, std::pow(x, c), 4.5e-16 * std::pow(x, c));
+        }
+}
+
 // ---- the functions POV-Ray's function language has (issue: the SDL importer)
 
 TEST(ExprTest, NewFunctionsEvaluate) {
