@@ -169,9 +169,14 @@ std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double t
     return best;
 }
 
-bool Aggregate::Occluded(const Ray &r, double tMin, double tMax) const {
+bool Aggregate::Occluded(const Ray &r, double tMin, double tMax, const Shape **occluder) const {
+    auto blocks = [&](const Shape *s) {
+        if (!s->Occluded(r, tMin, tMax)) return false;
+        if (occluder) *occluder = s;
+        return true;
+    };
     for (const Shape *s : unbounded_)
-        if (s->Occluded(r, tMin, tMax)) return true;
+        if (blocks(s)) return true;
     if (nodes_.empty()) return false;
     const RayReciprocal rr(r);
     int stack[kStackSize], top = 0;
@@ -183,7 +188,7 @@ bool Aggregate::Occluded(const Ray &r, double tMin, double tMax) const {
         if (node.count > 0) {
             for (int i = node.first; i < node.first + node.count; ++i) {
                 if (node.count > 1 && !HitBox(shapeBounds_[i], rr, tMin, tMax)) continue;
-                if (shapes_[i]->Occluded(r, tMin, tMax)) return true;
+                if (blocks(shapes_[i])) return true;
             }
         } else {
             assert(top + 2 <= kStackSize);

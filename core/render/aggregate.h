@@ -19,8 +19,9 @@ class Aggregate {
     explicit Aggregate(std::vector<const Shape *> shapes);
 
     std::optional<ShapeHit> Intersect(const Ray &r, double tMin, double tMax) const;
-    // Any hit in (tMin, tMax): stops at the first.
-    bool Occluded(const Ray &r, double tMin, double tMax) const;
+    // Any hit in (tMin, tMax): stops at the first. *occluder, if given, receives the shape that
+    // blocked the ray: the renderer tries it first on the next shadow ray to the same light.
+    bool Occluded(const Ray &r, double tMin, double tMax, const Shape **occluder = nullptr) const;
     Bounds3 FiniteBounds() const { return nodes_.empty() ? Bounds3() : nodes_[0].bounds; }
     size_t ShapeCount() const { return shapes_.size() + unbounded_.size(); }
     // Deepest leaf (the root is depth 0); for tests and statistics.

@@ -121,7 +121,8 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth,
     Normal3 n = FaceForward(si.n, -eye);  // POV-Ray shades with the normal facing the viewer
     RGB c = m.color * ambientLight_ * m.ambient;
 
-    for (const LightDesc &light : lights_) {
+    for (size_t li = 0; li < lights_.size(); ++li) {
+        const LightDesc &light = lights_[li];
         Vec3 toLight = light.position - si.p;
         double dist = Length(toLight);
         if (!(dist > 0)) continue;
@@ -131,7 +132,11 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth,
         if (m.diffuse == 0 && m.phong == 0 && m.specular == 0) continue;
         ++stats.shadowRays;
         Point3 o = OffsetOrigin(si, l);
-        if (aggregate_.Occluded({o, light.position - o}, 0, 1)) continue;
+        const Ray shadow{o, light.position - o};
+        const Shape **cached = ctx.LastOccluder(depth, int(li));
+        if (cached && *cached && (*cached)->Occluded(shadow, 0, 1)) continue;
+        if (cached) *cached = nullptr;  // a lit point: the next one is likely lit too
+        if (aggregate_.Occluded(shadow, 0, 1, cached)) continue;
 
         double intensity =
             m.diffuse * (m.brilliance != 1 ? std::pow(cosL, m.brilliance) : cosL);

@@ -82,6 +82,15 @@ class RenderScene {
     struct TraceContext {
         Stats &stats;
         int maxDepth;
+        // The shape that last blocked a shadow ray to each light, per ray depth (POV-Ray's
+        // shadow cache): neighbouring pixels are mostly shadowed by the same object, and testing
+        // it first skips the BVH. It changes only the order of the tests, never the answer.
+        static constexpr int kCachedLights = 16, kCachedDepths = 4;
+        const Shape *lastOccluder[kCachedDepths][kCachedLights] = {};
+        const Shape **LastOccluder(int depth, int light) {
+            return depth <= kCachedDepths && light < kCachedLights ? &lastOccluder[depth - 1][light]
+                                                                  : nullptr;
+        }
     };
     std::optional<SurfaceInteraction> Trace(const Ray &r, Stats &stats) const;
     RGB Li(const Ray &r, int depth, TraceContext &ctx) const;
