@@ -107,6 +107,7 @@ def profile_one(zs, scene, skip, w, h, work):
 
 
 def short(sym):
+    sym = sym.replace("(anonymous namespace)::", "")
     sym = re.sub(r"\(.*", "", sym)  # drop argument lists
     sym = sym.replace("zs::", "")
     sym = re.sub(r"<[^<>]*[A-Za-z_][^<>]*>", "<>", sym)  # type arguments, not degrees

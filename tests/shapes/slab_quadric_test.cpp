@@ -102,7 +102,9 @@ void ExpectSameSolid(const Shape &fused, const Shape &general, const Point3 &aim
         std::optional<ShapeHit> fa = fused.Intersect(r, 1e-9, kInf);
         std::optional<ShapeHit> fb = general.Intersect(r, 1e-9, kInf);
         ASSERT_EQ(fa.has_value(), fb.has_value()) << "ray " << i;
-        if (fa) EXPECT_NEAR(fa->t, fb->t, 1e-9 * (1 + fb->t));
+        if (fa) {
+            EXPECT_NEAR(fa->t, fb->t, 1e-9 * (1 + fb->t));
+        }
         Point3 p = test::RandomIn(rng, around);
         EXPECT_EQ(fused.Inside(p), general.Inside(p));
     }
