@@ -28,7 +28,7 @@ from collections import defaultdict
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from race import POV_INCLUDE, POV_SCENES, ROOT, corpus_scenes  # noqa: E402
+from race import POV_INCLUDE, POV_SCENES, ROOT, corpus_scenes, replace_between_markers  # noqa: E402
 
 # Kinds of work, first match wins: (name, regex on "dso|symbol").
 KINDS = [
@@ -171,13 +171,7 @@ def main():
     (a.out / "profile.md").write_text(table)
     print(table)
     if a.readme:
-        text = a.readme.read_text()
-        begin, end = "<!-- profile-table:begin -->", "<!-- profile-table:end -->"
-        if begin not in text or end not in text:
-            sys.exit(f"{a.readme}: no {begin} ... {end} markers")
-        pre, rest = text.split(begin, 1)
-        post = rest.split(end, 1)[1]
-        a.readme.write_text(pre + begin + "\n" + table + end + post)
+        replace_between_markers(a.readme, "profile-table", table)
 
 
 if __name__ == "__main__":

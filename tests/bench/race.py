@@ -92,6 +92,17 @@ def race_one(zs, scene, skip_unsupported, w, h, threads, runs, work):
     return med(zt), med(pt), med(zp), med(pp)
 
 
+def replace_between_markers(readme, name, table):
+    """Puts table between readme's <!-- NAME:begin --> and <!-- NAME:end --> lines."""
+    text = readme.read_text()
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    if begin not in text or end not in text:
+        sys.exit(f"{readme}: no {begin} ... {end} markers")
+    pre, rest = text.split(begin, 1)
+    post = rest.split(end, 1)[1]
+    readme.write_text(pre + begin + "\n" + table + end + post)
+
+
 def fmt_ratio(a, b):
     return f"{a / b:.2f}" if b > 0 else "-"
 
@@ -168,13 +179,7 @@ def main():
     (a.out / "race.md").write_text(table)
     print(table)
     if a.readme:
-        text = a.readme.read_text()
-        begin, end = "<!-- race-table:begin -->", "<!-- race-table:end -->"
-        if begin not in text or end not in text:
-            sys.exit(f"{a.readme}: no {begin} ... {end} markers")
-        pre, rest = text.split(begin, 1)
-        post = rest.split(end, 1)[1]
-        a.readme.write_text(pre + begin + "\n" + table + end + post)
+        replace_between_markers(a.readme, "race-table", table)
 
 
 if __name__ == "__main__":
