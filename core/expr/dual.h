@@ -209,12 +209,13 @@ Dual<T> PowReal(const Dual<T> &a, double c) {
 inline Dual<double> PowReal(const Dual<double> &a, double c) {
     if (!(a.v > 0) || !std::isfinite(a.v) || c == 0) return PowReal<double>(a, c);
     const double q = std::pow(a.v, c - 1);
+    if (!std::isfinite(q)) return PowReal<double>(a, c);  // a subnormal x: x^(c-1) overflows
     return {a.v * q, c * q * a.d};
 }
 // Over an interval the rule above calls pow four times: x^c and x^(c-1) at both ends of the box
 // (pow was half of the supertori scene's time). x^c = x · x^(c-1) at each end gives the value
-// from the derivative's two calls; the product adds one rounding to pow's, so it is widened one
-// step further outward. Integer exponents, negative or infinite ends and an end at 0 (0^(c-1)
+// from the derivative's two calls; the product adds one rounding to pow's, so it is widened
+// further outward. Integer exponents, negative or infinite ends and an end at 0 (0^(c-1)
 // is infinite for c < 1) take the general rule.
 inline Dual<Interval> PowReal(const Dual<Interval> &a, double c) {
     const Interval &x = a.v;
@@ -223,14 +224,19 @@ inline Dual<Interval> PowReal(const Dual<Interval> &a, double c) {
         return PowReal<Interval>(a, c);
     using interval_detail::Down, interval_detail::Up, interval_detail::Out;
     const double ql = std::pow(lo, c - 1), qh = std::pow(hi, c - 1);
+    // A tiny end's x^(c-1) may overflow where x^c does not (x = 1e-320, c = 0.001): the product
+    // would then be no bound. An end at 0 is handled below.
+    if (!std::isfinite(qh) || !(lo == 0 || std::isfinite(ql))) return PowReal<Interval>(a, c);
     // PowReal(x, c - 1), from the same two calls.
     const Interval d = c - 1 > 0 ? Interval(lo == 0 ? 0.0 : Down(ql), Up(qh)) : Out(qh, ql);
+    // pow's error and the product's: widened by four of Down/Up's steps (each about an ulp).
+    using interval_detail::DownN, interval_detail::UpN;
     Interval v;
     if (c > 0)
-        v = {lo == 0 ? 0.0 : Down(Down(lo * ql)), Up(Up(hi * qh))};
+        v = {lo == 0 ? 0.0 : DownN(lo * ql, 2), UpN(hi * qh, 2)};
     else
-        v = {Down(Down(hi * qh)), lo == 0 ? std::numeric_limits<double>::infinity()
-                                          : Up(Up(lo * ql))};
+        v = {DownN(hi * qh, 2), lo == 0 ? std::numeric_limits<double>::infinity()
+                                        : UpN(lo * ql, 2)};
     return {v, Interval(c) * d * a.d};
 }
 template <class T>

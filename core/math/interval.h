@@ -95,7 +95,6 @@ inline Interval Sqr(const Interval &a) {
     Interval m = Abs(a);
     return {m.lo == 0 ? 0.0 : interval_detail::Down(m.lo * m.lo), interval_detail::Up(m.hi * m.hi)};
 }
-// Integer powers of any sign base; n may be negative.
 namespace interval_detail {
 // Small integer powers by repeated squaring instead of libm's pow (four pow calls per power in
 // a Dual<Interval> evaluation were half of the supertori scene's time). A chain of
@@ -119,6 +118,7 @@ inline double UpN(double v, int n) {
 }
 }  // namespace interval_detail
 
+// Integer powers of any sign base; n may be negative.
 inline Interval PowInt(const Interval &a, int n) {
     if (a.IsEmpty()) return a;
     if (n == 0) return {1, 1};

@@ -239,6 +239,14 @@ TEST(IntervalTest, PowersByMultiplicationEncloseTheExactPower) {
             }
         }
     }
+    // Ends so small that x^(c-1) overflows while x^c does not: still an enclosure.
+    for (double tiny : {1e-320, 5e-324, 1e-300}) {
+        Dual<Interval> d = num::PowReal(Dual<Interval>{Interval(tiny, 2 * tiny), Interval(1)}, 0.001);
+        EXPECT_LE((long double)d.v.lo, std::pow((long double)tiny, 0.001L));
+        EXPECT_GE((long double)d.v.hi, std::pow(2 * (long double)tiny, 0.001L));
+        Dual<double> p = num::PowReal(Dual<double>{tiny, 1}, 0.001);
+        EXPECT_NEAR(p.v, std::pow(tiny, 0.001), 1e-15);
+    }
     // At a point the product form agrees with pow to within two ulps.
     for (double x : {0.3, 1.7, 12.5})
         for (double c : {0.05, 1.5, 2.25, -0.7}) {
