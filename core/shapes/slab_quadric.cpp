@@ -58,12 +58,6 @@ int SlabQuadric::Crossings4(const Ray &r, double tMin, double tMax, double t[4])
     return n;
 }
 
-std::optional<double> SlabQuadric::ObjIntersect(const Ray &r, double tMin, double tMax) const {
-    double t[4];
-    if (Crossings4(r, tMin, tMax, t) == 0) return std::nullopt;
-    return t[0];
-}
-
 int SlabQuadric::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                                      int maxCount) const {
     double t[4];

@@ -24,7 +24,10 @@ class SlabQuadric : public Quadric {
                 double yhi, bool open, const Bounds3 &pieceBounds);
 
   protected:
-    std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const override;
+    // Not Quadric's (the side alone): ObjectShape's, the nearest of ObjAllIntersections.
+    std::optional<double> ObjIntersect(const Ray &r, double tMin, double tMax) const override {
+        return ObjectShape::ObjIntersect(r, tMin, tMax);
+    }
     int ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts,
                             int maxCount) const override;
     bool ObjInside(const Point3 &p) const override;

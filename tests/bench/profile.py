@@ -111,7 +111,7 @@ def short(sym):
     sym = re.sub(r"\(.*", "", sym)  # drop argument lists
     sym = sym.replace("zs::", "")
     sym = re.sub(r"<[^<>]*[A-Za-z_][^<>]*>", "<>", sym)  # type arguments, not degrees
-    return sym.replace("zs::", "").replace("(anonymous namespace)::", "")
+    return sym
 
 
 def main():
