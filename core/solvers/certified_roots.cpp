@@ -12,9 +12,8 @@
 //    rounds to" with no separate rounding step: a cell boundary is the midpoint of two adjacent
 //    doubles, exact in __float128, and a root exactly there goes to the even neighbour.
 //  - Speed: a sign is first evaluated in double, then in __float128, each with a rigorous a-priori
-//    Horner bound (|error| <= gamma(2n) sum |c_i| |x|^i, Higham 5.1, with slack for the rounding of
-//    the bound itself and an absolute term for underflow); only a sign within the bound is
-//    evaluated exactly (integers, x = m 2^e). Once a range of cells holds one root and its left
+//    Horner bound that holds at every magnitude, underflow included (horner_bound.h, with its
+//    proof); only a sign within the bound is evaluated exactly (integers, x = m 2^e). Once a range of cells holds one root and its left
 //    end has a proven non-zero sign, only q's sign is needed (bisection), not the Sturm sequence.
 //  - Caps: the degree (kMaxDegree) and the size of the exact numbers (kMaxBits per coefficient of
 //    the Sturm sequence, kMaxExactEvals exact evaluations): past them the solve gives up.
@@ -30,6 +29,7 @@
 #include <limits>
 
 #include "core/poly/polynomial.h"
+#include "core/solvers/horner_bound.h"
 
 namespace zs {
 
@@ -196,24 +196,6 @@ int ExactSign(const ZPoly &p, const Dyadic &x) {
     return mpz_sgn(acc.get());
 }
 
-// Horner's value with a rigorous a-priori error bound (Higham, Accuracy and Stability, 5.1):
-// |error| <= gamma(2n) sum |c_i||x|^i (each step a product and a sum, fused or not); the computed
-// sum is below the true one by at most a factor (1 - gamma(2n)), and coefficients rounded when
-// converted (relErr <= 2^-112 here) add relErr times the sum. (2n + 4 + extra) u covers all that
-// and the rounding of the bound itself for n <= kMaxDegree; `tiny` covers underflow (each of the
-// 4n operations may lose half the smallest subnormal). Returns the proven sign, or 2.
-template <typename F>
-int BoundedSign(const F *c, int n, F x, F u, F tiny, int extra) {
-    F p = c[n], s = c[n] < 0 ? -c[n] : c[n], ax = x < 0 ? -x : x;
-    for (int i = n - 1; i >= 0; --i) {
-        p = p * x + c[i];
-        s = s * ax + (c[i] < 0 ? -c[i] : c[i]);
-    }
-    if (!(s - s == 0)) return 2;  // overflow (or NaN): not proven
-    F b = F(2 * n + 4 + extra) * u * s + F(4 * n + 4) * tiny;
-    return p > b ? 1 : p < -b ? -1 : 2;
-}
-
 // mpz to __float128 scaled by 2^-shift: truncated to 113 bits (relative error < 2^-112).
 Quad ToQuad(mpz_srcptr z, long shift, bool *exact, bool *underflow) {
     if (mpz_sgn(z) == 0) return 0;
@@ -323,8 +305,9 @@ class Solver {
     int Sign(size_t member, Quad x) {
         const QuadPoly &f = fast_[member];
         if (f.usable) {
-            int s = BoundedSign<Quad>(f.c.data(), int(f.c.size()) - 1, x, Quad(0x1p-113), kQuadTiny,
-                                      f.extra);
+            int s = HornerWithBound<Quad>(f.c.data(), int(f.c.size()) - 1, x, Quad(0x1p-113),
+                                          kQuadTiny, f.extra)
+                        .Sign();
             if (s != 2) return s;
         }
         if (++exactEvals_ > kMaxExactEvals) gaveUp_ = true;
@@ -335,7 +318,7 @@ class Solver {
         if (qIsInput_) {
             double d = double(x);
             if (Quad(d) == x) {
-                int s = BoundedSign<double>(dc_, n_, d, 0x1p-53, 0x1p-1074, 0);
+                int s = HornerWithBound<double>(dc_, n_, d, 0x1p-53, 0x1p-1074).Sign();
                 if (s != 2) return s;
             }
         }

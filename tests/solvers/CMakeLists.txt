@@ -1,1 +1,1 @@
-target_sources(zeroset_tests PRIVATE root_solver_test.cpp certified_roots_test.cpp)
+target_sources(zeroset_tests PRIVATE root_solver_test.cpp certified_roots_test.cpp horner_bound_test.cpp)

@@ -313,6 +313,70 @@ TEST(CertifiedRoots, RandomPolynomialsCheckedWithMpfr) {
     EXPECT_GT(total, 600);
 }
 
+// Exact roots at every magnitude: p(t) = 2^k prod (t - a_j 2^m) with small integers a_j, for
+// coefficient scales 2^k from the subnormal range to near the largest double and root scales 2^m
+// from 2^-1000 to 2^1000. Every coefficient is exact (checked), so the roots are exactly the
+// a_j 2^m, and the certified answer must be them, bit for bit.
+TEST(CertifiedRoots, ExactRootsAtEveryMagnitude) {
+    const std::vector<std::vector<int64_t>> rootSets = {
+        {1}, {-3, 5}, {1, 2, 3}, {-7, -1, 2, 9}, {3, 3, 5}, {-5, 1, 2, 4, 6, 11}};
+    int cases = 0, subnormalCases = 0;
+    for (const std::vector<int64_t> &a : rootSets) {
+        const int n = int(a.size());
+        // e_k(a): the integer coefficients of prod (t - a_j), highest first.
+        std::vector<int64_t> e{1};
+        for (int64_t r : a) {
+            std::vector<int64_t> next(e.size() + 1, 0);
+            for (size_t i = 0; i < e.size(); ++i) {
+                next[i] += e[i];
+                next[i + 1] -= e[i] * r;
+            }
+            e = next;
+        }
+        for (int m = -1000; m <= 1000; m += 125) {
+            for (int k = -1074; k <= 1020; k += 97) {
+                // c_i (of t^i) = 2^k 2^(m (n - i)) e_(n - i).
+                std::vector<double> c(n + 1);
+                bool exact = true;
+                for (int i = 0; i <= n; ++i) {
+                    const int64_t v = e[n - i];
+                    const long shift = long(k) + long(m) * (n - i);
+                    if (v == 0) continue;
+                    if (shift > 1023 - 8 || shift < -1074 - 60) {
+                        exact = false;
+                        break;
+                    }
+                    c[i] = std::ldexp(double(v), int(shift));
+                    exact = exact && std::ldexp(c[i], int(-shift)) == double(v);
+                }
+                if (!exact) continue;
+                std::vector<double> expected;
+                for (int64_t r : a) expected.push_back(std::ldexp(double(r), m));
+                std::sort(expected.begin(), expected.end());
+                expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+                ASSERT_EQ(Certified(c, -INFINITY, INFINITY), expected)
+                    << "k " << k << " m " << m << test::Coefs(c);
+                ++cases;
+                for (double ci : c) subnormalCases += ci != 0 && std::fpclassify(ci) == FP_SUBNORMAL;
+            }
+        }
+    }
+    EXPECT_GT(cases, 300);
+    EXPECT_GT(subnormalCases, 20);
+}
+
+// The fuzz finding of 2026-12-22 (tests/fuzz/regressions/fuzz_solvers/reference-subnormal-
+// coefficients): every coefficient subnormal. The reference reported -1127.0579427083333; the
+// root is -1127.0578638619252 (a sign change at 2000 bits across its rounding cell). The cause was
+// the Horner bound's underflow term (horner_bound.h).
+TEST(CertifiedRoots, SubnormalCoefficients) {
+    const std::vector<double> c = {0,      0x0.0001ep-1022, 0x0.0000001p-1022, 0x0.001p-1022,
+                                   0,      0,               0x0.00000000003p-1022};
+    const double a = -5134760262691840, b = 5.387939861461302e-304;
+    EXPECT_EQ(Certified(c, a, b), (std::vector<double>{-1127.0578638619252, 0}));
+    EXPECT_EQ(CheckIndependently(c, a, b, "subnormal coefficients"), 2);
+}
+
 TEST(CertifiedRoots, GivesUpPastItsCaps) {
     std::vector<double> r{1};
     // More coefficients than kMaxDegree + 1.
