@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/math/interval.h"
+
 #include "core/shapes/ray_condition.h"
 #include "core/shapes/superquadric.h"
 #include "core/solvers/root_solver.h"
@@ -10,8 +12,31 @@ namespace zs {
 
 namespace {
 
-double Gp(double p, double u) { return u / (p + (1 - p) * u); }
+template <typename T>
+T Gp(double p, const T &u) {
+    return u / (T(p) + T(1 - p) * u);
+}
 double DGp(double p, double u) { return p / Sqr(p + (1 - p) * u); }
+
+double SqrtOf(double v) { return std::sqrt(v); }
+Interval SqrtOf(const Interval &v) { return Sqrt(v); }
+double MaxOf(double a, double b) { return std::max(a, b); }
+Interval MaxOf(const Interval &a, const Interval &b) { return Max(a, b); }
+
+// The region function at a point (double) or with a rigorous enclosure of its rounding
+// (Interval at a point: the width bounds the evaluation error, for ObjError).
+template <typename T>
+T RegionF(const RatioquadricDesc &d, double pe, double pn, const T &x, const T &y, const T &z) {
+    if (d.kind == RatioquadricDesc::Kind::Ellipsoid) {
+        T s = Gp(pe, Sqr(x / T(d.radii.x))) + Gp(pe, Sqr(y / T(d.radii.y)));
+        T f = Gp(pn / pe, s) + Gp(pn, Sqr(z / T(d.radii.z))) - T(1);
+        return MaxOf(f, s - T(1));
+    }
+    const double R = d.major, r = d.minor, K = R + r;
+    T rho = T(K) * SqrtOf(Gp(pe, Sqr(x / T(K))) + Gp(pe, Sqr(z / T(K))));
+    T w = Sqr(rho - T(R)) / T(r * r), v = Sqr(y / T(r));
+    return MaxOf(Gp(pn, w) + Gp(pn, v) - T(1), w - T(1));
+}
 
 // (o + s d)² / a² as a quadratic in s.
 Polynomial SquareOver(double o, double d, double a2) {
@@ -35,17 +60,7 @@ Ratioquadric::Ratioquadric(const Transform &renderFromObject, const Material *ma
       pn_(RatioP(d.n)),
       box_(RatioquadricBox(d)) {}
 
-double Ratioquadric::F(const Point3 &p) const {
-    if (d_.kind == RatioquadricDesc::Kind::Ellipsoid) {
-        double s = Gp(pe_, Sqr(p.x / d_.radii.x)) + Gp(pe_, Sqr(p.y / d_.radii.y));
-        double f = Gp(pn_ / pe_, s) + Gp(pn_, Sqr(p.z / d_.radii.z)) - 1;
-        return std::max(f, s - 1);
-    }
-    double R = d_.major, r = d_.minor, K = R + r;
-    double rho = K * std::sqrt(Gp(pe_, Sqr(p.x / K)) + Gp(pe_, Sqr(p.z / K)));
-    double w = Sqr(rho - R) / (r * r), v = Sqr(p.y / r);
-    return std::max(Gp(pn_, w) + Gp(pn_, v) - 1, w - 1);
-}
+double Ratioquadric::F(const Point3 &p) const { return RegionF<double>(d_, pe_, pn_, p.x, p.y, p.z); }
 
 Polynomial Ratioquadric::RayPolynomial(const Point3 &o, const Vec3 &d) const {
     const Polynomial one = Polynomial::Constant(1);
@@ -71,14 +86,45 @@ Polynomial Ratioquadric::RayPolynomial(const Point3 &o, const Vec3 &d) const {
     return a * a - wn * wd * sd * sd * (4 * R * R * r * r);
 }
 
+// The root the polynomial gives is as accurate as its coefficients, which are built from products
+// of pseudo-power ratios: for exponents near 4 the pseudo-powers' denominators nearly cancel, and
+// a relative error of 1e-16 in the coefficients moved a root by 1.7e-7 (fuzz_shapes,
+// tests/fuzz/regressions/fuzz_shapes/ratioquadric-toroid-exponent-4), where F itself, evaluated
+// directly, locates the surface to a few ulps. So each root is polished on F by Newton steps
+// along the ray, kept only while |F| decreases and within a small step of the polynomial's root
+// (half the distance to a neighbouring root at most), which leaves tangent and paired roots alone.
+double Ratioquadric::Polish(const Ray &r, double t, double maxStep) const {
+    double f = F(r(t));
+    for (int i = 0; i < 4 && f != 0; ++i) {
+        const double slope = Dot(Vec3(ObjGradient(r(t))), r.d);
+        if (!(std::abs(slope) > 0) || !std::isfinite(slope)) break;
+        const double next = t - f / slope;
+        const double fn = F(r(next));
+        if (!(std::abs(next - t) <= maxStep) || !(std::abs(fn) < std::abs(f))) break;
+        maxStep -= std::abs(next - t);
+        t = next;
+        f = fn;
+    }
+    return t;
+}
+
 int Ratioquadric::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const {
     RaySegment seg;
     if (!ConditionRay(r, box_, {0, 0, 0}, tMin, tMax, &seg)) return 0;
     Polynomial p = RayPolynomial(r(seg.shift), r.d);
     double all[kMaxDegree + 1];
     int n = SolveSegment(*Solver(), p, seg, tMin, all, kMaxDegree + 1, TTolerance(r));
+    // The largest polishing step: far beyond the polynomial's error, far below the features.
+    const double reach = 1e-5 * (seg.hi - seg.lo);
+    for (int i = 0; i < n; ++i) {
+        double step = reach;
+        if (i > 0) step = std::min(step, 0.5 * (all[i] - all[i - 1]));
+        if (i + 1 < n) step = std::min(step, 0.5 * (all[i + 1] - all[i]));
+        all[i] = Polish(r, all[i], step);
+    }
     int m = 0;
     for (int i = 0; i < n && m < maxCount; ++i) {
+        if (!(all[i] > tMin && all[i] < tMax)) continue;
         Point3 q = r(all[i]);
         // Roots outside the pseudo-powers' domain (s > 1, past a pole) are not the surface.
         if (d_.kind == RatioquadricDesc::Kind::Ellipsoid) {
@@ -102,6 +148,14 @@ int Ratioquadric::ObjAllIntersections(const Ray &r, double tMin, double tMax, do
 }
 
 bool Ratioquadric::ObjInside(const Point3 &p) const { return box_.Inside(p) && F(p) < 0; }
+
+// A residual bound: |F| at the point, plus F's rounding there (the width of its interval
+// evaluation), over |∇F|.
+double Ratioquadric::ObjError(const Point3 &p) const {
+    const Interval v = RegionF<Interval>(d_, pe_, pn_, Interval(p.x), Interval(p.y), Interval(p.z));
+    const double evalErr = v.IsEmpty() ? 0 : v.Width();
+    return ResidualError(std::abs(F(p)), evalErr, Length(ObjGradient(p)), p);
+}
 
 Normal3 Ratioquadric::ObjGradient(const Point3 &p) const {
     if (d_.kind == RatioquadricDesc::Kind::Ellipsoid) {

@@ -34,8 +34,11 @@ class Ratioquadric : public ObjectShape {
                             int maxCount) const override;
     bool ObjInside(const Point3 &p) const override;
     Normal3 ObjGradient(const Point3 &p) const override;
+    double ObjError(const Point3 &p) const override;
 
   private:
+    // Newton steps on F along r from t, at most maxStep in all (see Roots()).
+    double Polish(const Ray &r, double t, double maxStep) const;
     int Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount) const;
     RatioquadricDesc d_;
     double pe_, pn_;

@@ -9,12 +9,14 @@
 #include <random>
 
 #include "core/expr/expr.h"
+#include "core/scene/build.h"
 #include "core/scene/superquadric_build.h"
 #include "core/shapes/isosurface.h"
 #include "core/shapes/ratioquadric.h"
 #include "core/shapes/superellipsoid.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/superquadric_export.h"
+#include "importers/native/native_importer.h"
 #include "tests/shapes/shape_test_util.h"
 
 namespace zs {
@@ -252,6 +254,71 @@ TEST(RatioquadricTest, HitsAreSignChangesAndMatchTheIsosurface) {
                 }
                 EXPECT_GT(hits, 10);
             }
+}
+
+// Exponents near 4 make the pseudo-powers' denominators nearly cancel, and the degree-12 ray
+// polynomial loses the root's digits (its root lay 1.7e-7 from F's zero on the fuzz finding
+// tests/fuzz/regressions/fuzz_shapes/ratioquadric-toroid-exponent-4). Every hit is polished on F:
+// it brackets a sign change of F in long double within 1e-12 of t, and the error bound covers the
+// distance to F's zero.
+TEST(RatioquadricTest, ToroidExponentsNearFourHitFsZero) {
+    const unsigned seed = 29;
+    std::mt19937 rng(seed);
+    int hits = 0;
+    for (double e : {3.5, 3.9, 3.992827496757458, 4.0})
+        for (double n : {3.9, 4.0}) {
+            RatioquadricDesc d;
+            d.kind = RatioquadricDesc::Kind::Toroid;
+            d.e = e;
+            d.n = n;
+            Ratioquadric s(Transform(), &kMat, Solver(), d);
+            for (int i = 0; i < 200; ++i) {
+                Point3 o = test::RandomUnit(rng) * 6.0;
+                Point3 target = test::RandomIn(rng, Bounds3({-1, -0.25, -1}, {1, 0.25, 1}));
+                Ray r(o, target - o);
+                auto h = s.Intersect(r, 1e-9, kInf);
+                if (!h) continue;
+                ++hits;
+                auto at = [&](long double t) {
+                    return RatioFExact(d, o.x + t * r.d.x, o.y + t * r.d.y, o.z + t * r.d.z);
+                };
+                const long double dt = 1e-12L * h->t;
+                EXPECT_TRUE((at(h->t - dt) > 0) != (at(h->t + dt) > 0) || at(h->t) == 0)
+                    << "seed " << seed << " e " << e << " n " << n << " trial " << i;
+                // The error bound holds F's zero: bisection on F in long double.
+                long double a = h->t - 1e-6L, b = h->t + 1e-6L;
+                if ((at(a) > 0) == (at(b) > 0)) continue;
+                for (int k = 0; k < 80; ++k) {
+                    long double m = 0.5L * (a + b);
+                    ((at(m) > 0) == (at(a) > 0) ? a : b) = m;
+                }
+                const double len = Length(r.d);
+                const double pError = s.Surface(r, h->t).pError;
+                EXPECT_LE(double(std::fabs(a - h->t)) * len, pError + 1e-15)
+                    << "seed " << seed << " e " << e << " n " << n << " trial " << i;
+            }
+        }
+    EXPECT_GT(hits, 300);
+}
+
+// The finding itself, through the scene model as fuzz_shapes builds it.
+TEST(RatioquadricTest, FuzzFindingExponentFour) {
+    SceneDesc scene = ParseNativeScene(
+        "zeroset: 1\nobjects:\n  - ratioquadric: { shape: toroid, e: 3.992827496757458, n: 4 }\n"
+        "    transform: [ { scale: [3, 3, 0.63733577477683678] }, { rotate: [180, "
+        "-45.173723964293885, 13.411764705882348] }, { translate: [0.066666666666666652, "
+        "0.066666666666666652, 0.065903715571831833] } ]\n",
+        "finding.yaml");
+    BuiltObjects built = BuildObjects(scene, "auto");
+    const Shape &shape = *built.shapes.at(0);
+    Ray r(Point3(5.9782101167315176, 0.38681620508125469, 2.7412222476539245),
+          Vec3(-0.83208972304875262, -0.011764705882352899, -0.26097505149919886));
+    auto h = shape.Intersect(r, 1e-9, kInf);
+    ASSERT_TRUE(h.has_value());
+    // The polynomial's root was 5.5734418946360362; F's zero is at 5.57344172551445.
+    EXPECT_NEAR(h->t, 5.5734417255144519, 1e-13);
+    const double eps = 1e-12;
+    EXPECT_NE(shape.Inside(r(h->t - eps)), shape.Inside(r(h->t + eps)));
 }
 
 TEST(IsosurfaceTest, ThinSlabIsFound) {
