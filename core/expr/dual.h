@@ -18,17 +18,22 @@ struct Dual {
 
 namespace num {
 
-// Three-valued comparison a < 0: 1 surely, 0 surely not, -1 unknown (an interval straddling 0).
+// Three-valued comparison a < 0: 1 surely, 0 surely not, -1 unknown (an interval straddling 0,
+// or negative where defined but undefined elsewhere: NaN < 0 is false).
 inline int Negative(double a) { return a < 0 ? 1 : 0; }
 inline int Negative(const Interval &a) {
-    if (a.IsEmpty()) return -1;
-    if (a.hi < 0) return 1;
+    if (a.IsEmpty()) return 0;
+    if (a.hi < 0) return a.partial ? -1 : 1;
     if (a.lo >= 0) return 0;
     return -1;
 }
 
+// Either value, where a branch may be taken (select, ?:): an undefined branch makes the result
+// undefined where it is taken.
 inline double Join(double a, double) { return a; }
-inline Interval Join(const Interval &a, const Interval &b) { return Hull(a, b); }
+inline Interval Join(const Interval &a, const Interval &b) {
+    return Hull(a, b).Partial(a.IsEmpty() || b.IsEmpty());
+}
 
 inline double Abs(double a) { return std::abs(a); }
 inline double Sqrt(double a) { return std::sqrt(a); }
@@ -45,8 +50,14 @@ inline double PowInt(double a, int n) {
 inline double PowReal(double a, double c) { return std::pow(a, c); }
 inline double PowVar(double a, double b) { return std::pow(a, b); }
 inline bool IsZero(double a) { return a == 0; }
-inline double Min(double a, double b) { return std::fmin(a, b); }
-inline double Max(double a, double b) { return std::fmax(a, b); }
+// POV-Ray's max and min, NaN included (measured, docs/expressions.md): max(a, NaN) = a but
+// max(NaN, a) = NaN; min(NaN, a) = a but min(a, NaN) = NaN.
+inline double Max(double a, double b) { return a < b ? b : a; }
+inline double Min(double a, double b) { return a < b ? a : b; }
+// POV-Ray's int(): a 32-bit truncation; outside its range and at NaN it gives -2^31.
+inline double PovInt(double a) {
+    return a > -2147483649.0 && a < 2147483648.0 ? std::trunc(a) : -2147483648.0;
+}
 inline double Sign(double a) { return a > 0 ? 1.0 : a < 0 ? -1.0 : 0.0; }
 
 // Extended precision, for checking hits.
@@ -62,8 +73,8 @@ inline long double PowInt(long double a, int n) { return std::pow(a, n); }
 inline long double PowReal(long double a, double c) { return std::pow(a, (long double)c); }
 inline long double PowVar(long double a, long double b) { return std::pow(a, b); }
 inline bool IsZero(long double a) { return a == 0; }
-inline long double Min(long double a, long double b) { return std::fmin(a, b); }
-inline long double Max(long double a, long double b) { return std::fmax(a, b); }
+inline long double Max(long double a, long double b) { return a < b ? b : a; }
+inline long double Min(long double a, long double b) { return a < b ? a : b; }
 
 inline double Tan(double a) { return std::tan(a); }
 inline double Asin(double a) { return std::asin(a); }
@@ -239,6 +250,8 @@ inline Dual<Interval> PowReal(const Dual<Interval> &a, double c) {
                                         : UpN(lo * ql, 2)};
     return {v, Interval(c) * d * a.d};
 }
+// POV-Ray's min(a, b) = a < b ? a : b and max(a, b) = a < b ? b : a. Negative(a − b) is 0 where
+// a − b is NaN, which picks b for min and a for max: the undefined operand's rule above.
 template <class T>
 Dual<T> Min(const Dual<T> &a, const Dual<T> &b) {
     int n = Negative(a.v - b.v);
@@ -335,6 +348,11 @@ Dual<T> Ceil(const Dual<T> &a) {
 template <class T>
 Dual<T> Trunc(const Dual<T> &a) {
     T v = Trunc(a.v);
+    return {v, StepSlope(v)};
+}
+template <class T>
+Dual<T> PovInt(const Dual<T> &a) {
+    T v = PovInt(a.v);
     return {v, StepSlope(v)};
 }
 template <class T>

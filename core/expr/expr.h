@@ -273,8 +273,8 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
             case ExprNode::Op::Ceil:
                 st[sp - 1] = Ceil(st[sp - 1]);
                 break;
-            case ExprNode::Op::Trunc:
-                st[sp - 1] = Trunc(st[sp - 1]);
+            case ExprNode::Op::Trunc:  // int(): POV-Ray's 32-bit truncation
+                st[sp - 1] = PovInt(st[sp - 1]);
                 break;
             case ExprNode::Op::Not:
                 st[sp - 1] = Not(st[sp - 1]);
@@ -295,13 +295,15 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
                 --sp;
                 st[sp - 1] = LessEqual(st[sp - 1], st[sp]);
                 break;
+            // POV-Ray's a > b is !(a <= b) and a >= b is !(a < b): true when an operand is NaN
+            // (measured: docs/expressions.md).
             case ExprNode::Op::Gt:
                 --sp;
-                st[sp - 1] = Less(st[sp], st[sp - 1]);
+                st[sp - 1] = Not(LessEqual(st[sp - 1], st[sp]));
                 break;
             case ExprNode::Op::Ge:
                 --sp;
-                st[sp - 1] = LessEqual(st[sp], st[sp - 1]);
+                st[sp - 1] = Not(Less(st[sp - 1], st[sp]));
                 break;
             case ExprNode::Op::Eq:
                 --sp;

@@ -124,16 +124,20 @@ int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, doubl
         DI Y{Interval(o.y) + s * Interval(d.y), Interval(d.y)};
         DI Z{Interval(o.z) + s * Interval(d.z), Interval(d.z)};
         DI e = f_->Eval<DI>(X, Y, Z);
+        // Where F is undefined (NaN) the point is outside, as Inside() has it: a piece that is
+        // all outside where defined holds no crossing, but one that is all inside where defined
+        // and undefined elsewhere may (the edge of the defined part), and is not monotone.
         Interval v = e.v - Interval(threshold_);
-        if (v.IsEmpty() || v.lo > 0 || v.hi < 0) continue;
+        if (v.IsEmpty() || v.lo > 0 || (v.hi < 0 && !v.partial)) continue;
         bool inA = p.ga < 0, inB = p.gb < 0;
-        bool monotone = !e.d.IsEmpty() && (e.d.lo > 0 || e.d.hi < 0);
+        bool monotone = !v.partial && !e.d.IsEmpty() && !e.d.partial && (e.d.lo > 0 || e.d.hi < 0);
         // A piece within the accuracy is not split further: a crossing there is refined, a
         // touch without a sign change is given up (POV-Ray's isosurface `accuracy` does the same).
         if (monotone || p.depth >= maxDepth_ || p.b - p.a <= std::max(minWidth, tol)) {
             // Undecided at the depth limit (not at the requested accuracy): a crossing pair
             // closer than the piece, or a touch, may be missed here.
-            if (!monotone && p.b - p.a > tol) *limited = true;
+            // The edge of F's domain (a jump to undefined) is located here on purpose.
+            if (!monotone && p.b - p.a > tol && !(v.partial && inA != inB)) *limited = true;
             if (inA != inB) ss[n++] = Refine(o, d, p.a, p.b, inA, tol);
             continue;
         }
@@ -210,10 +214,31 @@ Normal3 IsoSurface::ObjGradient(const Point3 &p) const {
             if (n[i] != 0) return n;
         }
     }
+    // At the edge of F's domain (F undefined on one side, which Inside() counts as outside) the
+    // surface is that edge, whose normal F's gradient does not give: it points from where F is
+    // defined towards where it is not, estimated from the 26 neighbours of p at distance h. Only
+    // looked for where F's enclosure over a small box around p says it may be undefined.
+    const double h = 1e-7 * std::max(1.0, MaxComponent(size));
+    {
+        const Interval near = f_->Eval<Interval>(Interval(p.x - h, p.x + h),
+                                                 Interval(p.y - h, p.y + h),
+                                                 Interval(p.z - h, p.z + h));
+        if (near.IsEmpty() || near.partial) {
+            Vec3 edge(0, 0, 0);
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dz = -1; dz <= 1; ++dz) {
+                        Vec3 d(dx, dy, dz);
+                        if (d == Vec3(0, 0, 0)) continue;
+                        if (std::isnan(Value(p + Normalize(d) * h))) edge += Normalize(d);
+                    }
+            // Undefined on every side, or on opposite sides alike: no edge direction.
+            if (Length(edge) > 1e-9) return edge;
+        }
+    }
     Vec3 g = f_->Gradient(p);
     if (IsFinite(g) && !(g == Vec3(0, 0, 0))) return g;
     // At a kink or a singular point of the derivative (0·∞): central differences instead.
-    double h = 1e-7 * std::max(1.0, MaxComponent(size));
     for (int i = 0; i < 3; ++i) {
         Point3 hi = p, lo = p;
         hi[i] += h;

@@ -811,8 +811,8 @@ class Translator {
         if (f == "div") return Call1("int", a[0] / a[1]);
         if (f == "select") {
             if (a.size() == 3) return Select(a[0], a[1], a[2]);
-            // select(a, b, c, d) = a < 0 ? b : (a = 0 ? c : d); -a < 0 exactly when a > 0.
-            return Select(a[0], a[1], Select(-a[0], a[3], a[2]));
+            // select(a, b, c, d) = a < 0 ? b : (a = 0 ? c : d): d where a is NaN, as in POV-Ray.
+            return Select(a[0], a[1], Cond(Equal(a[0], 0.0), a[2], a[3]));
         }
         if (a.size() == 1) return Call1(b.name, a[0]);
         return Call2(b.name, a[0], a[1]);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace zs {
@@ -600,6 +601,99 @@ TEST(ExprFuzzRegression, ComparisonsOfUndefinedAreFalseAsAtAPoint) {
     Interval v = P("sqrt(-1 - x*x) < 1").Eval<Interval>(Interval(0, 1), Interval(0), Interval(0));
     EXPECT_EQ(v.lo, 0);
     EXPECT_EQ(v.hi, 0);
+}
+
+// POV-Ray 3.7's own answers at points where an operand is undefined, measured with #debug in
+// POV-Ray (docs/expressions.md; PovFunctionTest.UndefinedValuesMatchPovRay checks them live):
+// the point evaluator gives the same, NaN for NaN.
+TEST(ExprTest, UndefinedOperandsFollowPovRay) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    struct Case {
+        const char *text;
+        double x, want;
+    };
+    // y = -1 throughout: sqrt(y) is undefined.
+    const Case cases[] = {
+        {"max(x, sqrt(y))", 2, 2},         {"max(x, sqrt(y))", -2, -2},
+        {"max(sqrt(y), x)", 2, nan},        {"min(x, sqrt(y))", 2, nan},
+        {"min(sqrt(y), x)", 2, 2},          {"max(x, sqrt(y), 3)", 2, 3},
+        {"max(x, sqrt(y), 3)", 5, 5},       {"min(x, sqrt(y), 5)", 2, 5},
+        {"min(sqrt(y), x, 5)", 2, 2},       {"max(sqrt(y), x, 1)", 2, nan},
+        {"sqrt(y) < 1", 2, 0},              {"sqrt(y) <= 1", 2, 0},
+        {"sqrt(y) > 1", 2, 1},              {"sqrt(y) >= 1", 2, 1},
+        {"sqrt(y) = sqrt(y)", 2, 0},        {"sqrt(y) != 1", 2, 1},
+        {"sqrt(y) & 1", 2, 1},              {"0 & sqrt(y)", 2, 0},
+        {"sqrt(y) | 0", 2, 1},              {"select(sqrt(y), 1, 2)", 2, 2},
+        {"pow(sqrt(y), 0)", 2, 1},          {"pow(1, sqrt(y))", 2, 1},
+        {"int(sqrt(y))", 2, -2147483648.0}, {"int(3e9 + x)", 2, -2147483648.0},
+        {"int(-3e9 + x)", 2, -2147483648.0}, {"int(-2.7 + 0*x)", 2, -2},
+        {"abs(sqrt(y))", 2, nan},           {"log(y)", 2, nan},
+    };
+    for (const Case &c : cases) {
+        const double got = P(c.text)({c.x, -1, 0});
+        if (std::isnan(c.want))
+            EXPECT_TRUE(std::isnan(got)) << c.text << " at x = " << c.x << ": " << got;
+        else
+            EXPECT_EQ(got, c.want) << c.text << " at x = " << c.x;
+    }
+}
+
+// The fuzz finding (tests/fuzz/regressions/fuzz_expression/max-of-undefined): where sqrt's
+// argument is negative on part of the box, max(a, sqrt(...)) is a there, and the interval must
+// hold it. It did not (value -3.29 outside [0.022, 2.85]); the partial mark makes Max widen.
+TEST(ExprFuzzRegression, MaxOfPartlyUndefinedEnclosesTheOtherOperand) {
+    ExprProgram f = P("max(abs(x) + abs(y) + abs(z) - 5.2, 2.85 - sqrt(x+x + y*y + z*z))");
+    const Interval X(-2, 1), Y(-0.5, 0.5), Z(-0.25, 0.25);
+    Interval v = f.Eval<Interval>(X, Y, Z);
+    EXPECT_FALSE(v.partial) << "max(a, NaN) = a is defined";
+    for (double x : {-2.0, -1.0, 0.0, 1.0})
+        for (double y : {-0.5, 0.5})
+            for (double z : {-0.25, 0.25}) {
+                const double p = f({x, y, z});
+                ASSERT_FALSE(std::isnan(p));
+                EXPECT_TRUE(v.Contains(p)) << p << " at " << x << " not in [" << v.lo << ", " << v.hi << "]";
+            }
+    // The other way round the result is undefined where sqrt is, and the interval says so.
+    Interval w = P("max(2.85 - sqrt(x+x + y*y + z*z), abs(x) - 5.2)").Eval<Interval>(X, Y, Z);
+    EXPECT_TRUE(w.partial);
+}
+
+// Every operation's enclosure with partly undefined operands, at random boxes: each defined point
+// value lies in the interval, and an undefined one only where the interval is marked partial.
+TEST(ExprTest, PartlyUndefinedBoxesEncloseEveryOperation) {
+    const char *forms[] = {
+        "max(x, sqrt(y))",     "max(sqrt(y), x)",      "min(x, sqrt(y))",       "min(sqrt(y), x)",
+        "sqrt(y) < x",         "x <= sqrt(y)",          "sqrt(y) > x",           "x >= sqrt(y)",
+        "sqrt(y) = x",         "sqrt(y) != x",          "sqrt(y) & x",           "x | sqrt(y)",
+        "select(sqrt(y), x, 2)", "select(x, sqrt(y), 2)", "sqrt(y) ? x : 2",     "!sqrt(y)",
+        "pow(sqrt(y), x)",     "pow(x, sqrt(y))",       "int(sqrt(y)) + x",      "floor(log(y)) - x",
+        "acos(x) + y",         "asin(y*x)",            "atanh(x) * y",           "acosh(y) - x",
+        "mod(x, y)",           "x / y",                 "(x - x) / (y - y)",      "exp(1000*x) * y",
+        "log10(y) + x",        "max(acos(x), y) + min(y, sqrt(x))",
+    };
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (const char *text : forms) {
+        ExprProgram f = P(text);
+        for (int trial = 0; trial < 300; ++trial) {
+            double a = u(rng), b = u(rng), c = u(rng), d = u(rng);
+            Interval X(std::min(a, b), std::max(a, b)), Y(std::min(c, d), std::max(c, d));
+            Interval v = f.Eval<Interval>(X, Y, Interval(0));
+            for (int k = 0; k < 16; ++k) {
+                // Inside the box exactly (lo + width may round past hi).
+                const double x = std::min(X.hi, X.lo + (X.hi - X.lo) * (k % 4) / 3.0);
+                const double y = std::min(Y.hi, Y.lo + (Y.hi - Y.lo) * (k / 4) / 3.0);
+                const double p = f({x, y, 0});
+                if (std::isnan(p))
+                    EXPECT_TRUE(v.IsEmpty() || v.partial)
+                        << text << " NaN at (" << x << ", " << y << "), seed 31 trial " << trial;
+                else
+                    EXPECT_TRUE(v.Contains(p)) << text << " = " << p << " at (" << x << ", " << y
+                                               << ") not in [" << v.lo << ", " << v.hi
+                                               << "], seed 31 trial " << trial;
+            }
+        }
+    }
 }
 
 TEST(ExprFuzzRegression, PovTextNestsNoDeeperThanTheExpression) {

@@ -1,7 +1,8 @@
 // libFuzzer target: the isosurface expression parser and its evaluators.
 // Input: the expression on the first line; the bytes after it choose a box.
 // Properties: parsing either succeeds or reports an offset inside the text; the interval value over
-// the box encloses the point values at its corners and centre (the interval tracer's soundness);
+// the box encloses the point values at its corners and centre, and is marked partial where one of
+// them is undefined (the interval tracer's soundness);
 // the expression written in POV-Ray syntax (ToPov, as `zeroset export` writes it) and read back
 // by the SDL importer has the same values.
 #include <cmath>
@@ -79,19 +80,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
              0, 0, 0);
     }
     const ExprProgram &g = *back;
-    // Interval operations drop the part of a box where an operation is undefined (sqrt, log and
-    // real powers of negatives); a comparison there sees only the defined part, while at an
-    // undefined point it compares NaN (false). Enclosure is checked for expressions without
-    // comparisons and logic, where an undefined point gives NaN in both evaluators.
-    const bool logic = text.find_first_of("<>=!&|?") != std::string::npos ||
-                       text.find("select") != std::string::npos;
+    // The interval value encloses every defined point value, and is marked partial (or empty)
+    // where a point value is undefined: with POV-Ray's semantics an undefined operand of max,
+    // min, a comparison, select or pow(x, 0) gives a number, so the interval must know where
+    // its operands may be undefined (core/math/interval.h), comparisons and logic included.
     for (int k = 0; k < 9; ++k) {
         double q[3];
         for (int a = 0; a < 3; ++a)
             q[a] = k == 8 ? 0.5 * (lo[a] + hi[a]) : ((k >> a) & 1 ? hi[a] : lo[a]);
         double v = f.Eval<double>(q[0], q[1], q[2]);
-        if (!logic && std::isfinite(v) && !(box.lo <= v && v <= box.hi))
+        if (!std::isnan(v) && !(box.lo <= v && v <= box.hi))
             Fail(text, "the interval value does not enclose a point value", v, box.lo, box.hi);
+        if (std::isnan(v) && !box.IsEmpty() && !box.partial)
+            Fail(text, "a point value is undefined but the interval is not marked partial", v,
+                 box.lo, box.hi);
         if (!SameValue(v, g.Eval<double>(q[0], q[1], q[2])))
             Fail(text, ("ToPov() read back evaluates differently: " + pov).c_str(), v,
                  g.Eval<double>(q[0], q[1], q[2]), 0);

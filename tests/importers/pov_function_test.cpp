@@ -503,3 +503,78 @@ TEST(PovFunctionTest, InternalsMatchPovRay) {
 
 }  // namespace
 }  // namespace zs::pov
+
+namespace zs::pov {
+namespace {
+
+// Undefined operands (sqrt of a negative) in POV-Ray's own function VM against the translated
+// native expression, point by point: POV-Ray's max(a, b) is a < b ? b : a, min(a, b) is
+// a < b ? a : b, a > b is !(a <= b), int() truncates to 32 bits; the native evaluator follows
+// (core/expr/dual.h, docs/expressions.md). Both NaN counts as the same answer.
+TEST(PovFunctionTest, UndefinedValuesMatchPovRay) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not on PATH";
+    Library lib;
+    const std::vector<std::string> bodies = {
+        "max(x, sqrt(y))",        "max(sqrt(y), x)",        "min(x, sqrt(y))",
+        "min(sqrt(y), x)",        "max(x, sqrt(y), 3)",     "min(x, sqrt(y), 5)",
+        "min(sqrt(y), x, 5)",     "(sqrt(y) < x)",          "(sqrt(y) <= x)",
+        "(sqrt(y) > x)",          "(sqrt(y) >= x)",         "(sqrt(y) = x)",
+        "(sqrt(y) != x)",         "(sqrt(y) & x)",          "(x | sqrt(y))",
+        "select(sqrt(y), x, 2)",  "select(sqrt(y), 1, 2, 3)", "select(x, 1, 2, 3)",
+        "pow(sqrt(y), 0)",        "pow(1, sqrt(y))",        "int(sqrt(y))",
+        "int(x * 2e9)",           "div(x * 1e10, 3)",       "mod(x, sqrt(y))",
+        "abs(sqrt(y)) + x",       "max(x, log(y))",         "min(acos(x), y)",
+    };
+    const std::vector<Point3> points = {{2, -1, 0}, {-2, -1, 0}, {0, -1, 0}, {2, 4, 0},
+                                        {-3, 9, 0}, {1.5, 0, 0}, {0.25, -0.5, 0}};
+    std::ostringstream pov;
+    pov.precision(17);
+    pov << "#version 3.7;\n";
+    for (size_t b = 0; b < bodies.size(); ++b) {
+        pov << "#declare F" << b << " = function { " << bodies[b] << " }\n";
+        for (size_t k = 0; k < points.size(); ++k)
+            pov << "#debug concat(\"S " << b << " " << k << " \", str(F" << b << "("
+                << points[k].x << ", " << points[k].y << ", " << points[k].z << "), 0, 15), \"\\n\")\n";
+    }
+    pov << "camera { location <0, 0, -1> look_at <0, 0, 0> }\n";
+    std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("zs_povnan_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "undefined.pov") << pov.str();
+    PovRunOptions opt;
+    opt.threads = 1;
+    PovRunResult r =
+        RunPovray((dir / "undefined.pov").string(), (dir / "out.png").string(), 1, 1, opt);
+    std::filesystem::remove_all(dir);
+    ASSERT_TRUE(r.Ok()) << r.message << "\n" << r.output.substr(0, 4000);
+    std::map<std::pair<int, int>, double> got;
+    std::istringstream lines(r.output);
+    std::string line;
+    while (std::getline(lines, line)) {
+        size_t at = line.find("S ");
+        if (at == std::string::npos) continue;
+        std::istringstream ls(line.substr(at + 2));
+        int b, k;
+        std::string v;
+        if (ls >> b >> k >> v) got[{b, k}] = std::strtod(v.c_str(), nullptr);  // "-nan" too
+    }
+    ASSERT_EQ(got.size(), bodies.size() * points.size()) << r.output.substr(0, 2000);
+    int undefined = 0;
+    for (size_t b = 0; b < bodies.size(); ++b) {
+        ExprProgram f = Prog(Translate(lib, bodies[b]));
+        for (size_t k = 0; k < points.size(); ++k) {
+            const double want = got[{int(b), int(k)}], have = f(points[k]);
+            undefined += std::isnan(want);
+            if (std::isnan(want)) {
+                EXPECT_TRUE(std::isnan(have)) << bodies[b] << " at point " << k << ": " << have;
+            } else {
+                EXPECT_NEAR(have, want, 1e-12 * (1 + std::abs(want)))
+                    << bodies[b] << " at point " << k;
+            }
+        }
+    }
+    EXPECT_GT(undefined, 10);
+}
+
+}  // namespace
+}  // namespace zs::pov
