@@ -24,7 +24,8 @@ struct Bytes {
     int Byte() { return p < end ? *p++ : 0; }
     // A number in [lo, hi] from two bytes.
     double In(double lo, double hi) {
-        int v = Byte() << 8 | Byte();
+        const int high = Byte();
+        const int v = high << 8 | Byte();
         return lo + (hi - lo) * (v / 65535.0);
     }
 };
@@ -41,8 +42,16 @@ std::string Vec(Bytes &b, double lo, double hi) {
 
 std::string ShapeYaml(Bytes &b, int family) {
     switch (family) {
-    case 0: return "sphere: { center: " + Vec(b, -1, 1) + ", radius: " + Num(b.In(0.01, 2)) + " }";
-    case 1: return "box: [" + Vec(b, -2, -0.01) + ", " + Vec(b, 0.01, 2) + "]";
+    // Every parameter is read into a local first: the bytes are consumed in the order written
+    // (operands of + and function arguments have no order of their own in C++).
+    case 0: {
+        const std::string c = Vec(b, -1, 1), r = Num(b.In(0.01, 2));
+        return "sphere: { center: " + c + ", radius: " + r + " }";
+    }
+    case 1: {
+        const std::string lo = Vec(b, -2, -0.01), hi = Vec(b, 0.01, 2);
+        return "box: [" + lo + ", " + hi + "]";
+    }
     case 2: {
         std::string s = "quadric: { coefficients: [";
         for (int i = 0; i < 10; ++i) s += (i ? ", " : "") + Num(b.In(-2, 2));
@@ -61,37 +70,45 @@ std::string ShapeYaml(Bytes &b, int family) {
         for (int i = 0; i < 13; ++i) s += std::string(i ? ", " : "") + kTerms[i] + ": " + Num(b.In(-2, 2));
         return s + " } }\n    bounded_by: { sphere: { radius: 2 } }";
     }
-    case 5:
-        return "superellipsoid: { e: " + Num(b.In(0.01, 4)) + ", n: " + Num(b.In(0.01, 4)) +
-               ", radii: " + Vec(b, 0.1, 2) + " }";
-    case 6:
-        return "supertorus: { major: 1, minor: " + Num(b.In(0.05, 0.9)) + ", e: " +
-               Num(b.In(0.05, 4)) + ", n: " + Num(b.In(0.05, 4)) + " }";
-    case 7:
-        return "ratioquadric: { shape: " + std::string(b.Byte() % 2 ? "toroid" : "ellipsoid") +
-               ", e: " + Num(b.In(0.05, 4)) + ", n: " + Num(b.In(0.05, 4)) + " }";
+    case 5: {
+        const std::string e = Num(b.In(0.01, 4)), n = Num(b.In(0.01, 4)), r = Vec(b, 0.1, 2);
+        return "superellipsoid: { e: " + e + ", n: " + n + ", radii: " + r + " }";
+    }
+    case 6: {
+        const std::string minor = Num(b.In(0.05, 0.9)), e = Num(b.In(0.05, 4)),
+                          n = Num(b.In(0.05, 4));
+        return "supertorus: { major: 1, minor: " + minor + ", e: " + e + ", n: " + n + " }";
+    }
+    case 7: {
+        const std::string shape = b.Byte() % 2 ? "toroid" : "ellipsoid";
+        const std::string e = Num(b.In(0.05, 4)), n = Num(b.In(0.05, 4));
+        return "ratioquadric: { shape: " + shape + ", e: " + e + ", n: " + n + " }";
+    }
     case 8: {
         static const char *kFunctions[] = {
             "x*x + y*y + z*z - r", "sqrt(x*x + z*z) - r + 0.3*sin(4*y)", "abs(x) + abs(y) + abs(z) - r",
             "x*y*z - r*0.1", "max(abs(x), abs(y)) - r", "pow(x*x + y*y + z*z, 2) - r*x*y"};
-        return "isosurface: { function: \"" + std::string(kFunctions[b.Byte() % 6]) +
-               "\", constants: { r: " + Num(b.In(0.05, 1.5)) +
+        const std::string f = kFunctions[b.Byte() % 6], r = Num(b.In(0.05, 1.5));
+        return "isosurface: { function: \"" + f + "\", constants: { r: " + r +
                " }, contained_by: [[-1.5, -1.5, -1.5], [1.5, 1.5, 1.5]] }";
     }
     case 9: {
         static const char *kKernels[] = {"pov", "blender", "wyvill", "murakami", "blinn", "nishimura"};
-        std::string s = "blob: { kernel: " + std::string(kKernels[b.Byte() % 6]) +
-                        ", threshold: " + Num(b.In(0.05, 1)) + ", components: [";
+        const std::string kernel = kKernels[b.Byte() % 6], threshold = Num(b.In(0.05, 1));
+        std::string s = "blob: { kernel: " + kernel + ", threshold: " + threshold + ", components: [";
         int n = 1 + b.Byte() % 4;
-        for (int i = 0; i < n; ++i)
-            s += std::string(i ? ", " : "") + "{ point: " + Vec(b, -1, 1) +
-                 ", radius: " + Num(b.In(0.1, 1.5)) + ", strength: " + Num(b.In(-1, 2)) + " }";
+        for (int i = 0; i < n; ++i) {
+            const std::string c = Vec(b, -1, 1), r = Num(b.In(0.1, 1.5)), st = Num(b.In(-1, 2));
+            s += std::string(i ? ", " : "") + "{ point: " + c + ", radius: " + r +
+                 ", strength: " + st + " }";
+        }
         return s + "] }";
     }
     default:
-        return "difference: [ { sphere: { radius: " + Num(b.In(0.5, 1.5)) + " } }, { box: [" +
-               Vec(b, -1, 0) + ", " + Vec(b, 0.01, 1.5) + "] }, { torus: { major: 1, minor: " +
-               Num(b.In(0.05, 0.5)) + " } } ]";
+        const std::string r = Num(b.In(0.5, 1.5)), lo = Vec(b, -1, 0), hi = Vec(b, 0.01, 1.5),
+                          minor = Num(b.In(0.05, 0.5));
+        return "difference: [ { sphere: { radius: " + r + " } }, { box: [" + lo + ", " + hi +
+               "] }, { torus: { major: 1, minor: " + minor + " } } ]";
     }
 }
 
@@ -109,9 +126,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (size > 512) return -1;
     Bytes b{data, data + size};
     int family = b.Byte() % 11;
-    std::string yaml = "zeroset: 1\nobjects:\n  - " + ShapeYaml(b, family) +
-                       "\n    transform: [ { scale: " + Vec(b, 0.2, 3) + " }, { rotate: " +
-                       Vec(b, -180, 180) + " }, { translate: " + Vec(b, -1, 1) + " } ]\n";
+    const std::string shapeYaml = ShapeYaml(b, family);
+    const std::string scale = Vec(b, 0.2, 3), rotate = Vec(b, -180, 180), move = Vec(b, -1, 1);
+    std::string yaml = "zeroset: 1\nobjects:\n  - " + shapeYaml + "\n    transform: [ { scale: " +
+                       scale + " }, { rotate: " + rotate + " }, { translate: " + move + " } ]\n";
     SceneDesc scene;
     try {
         scene = ParseNativeScene(yaml, "fuzz.yaml");
@@ -122,8 +140,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const Shape &shape = *built.shapes.at(0);
     for (int k = 0; k < 4 && b.p < b.end; ++k) {
         Ray r;
-        r.o = Point3(b.In(-6, 6), b.In(-6, 6), b.In(-6, 6));
-        r.d = Vec3(b.In(-1, 1), b.In(-1, 1), b.In(-1, 1));
+        const double ox = b.In(-6, 6), oy = b.In(-6, 6), oz = b.In(-6, 6);
+        const double dx = b.In(-1, 1), dy = b.In(-1, 1), dz = b.In(-1, 1);
+        r.o = Point3(ox, oy, oz);
+        r.d = Vec3(dx, dy, dz);
         if (Dot(r.d, r.d) < 1e-6) continue;
         const double tMax = b.Byte() % 2 ? INFINITY : b.In(0.1, 20);
         std::optional<ShapeHit> hit = shape.Intersect(r, 1e-9, tMax);

@@ -63,9 +63,11 @@ bool Decode(const uint8_t *data, size_t size, Input &in) {
         break;
     case 1: {  // magnitudes over 300 decades, signs
         in.tMin = -double(Byte(p, end));
-        in.tMax = std::ldexp(double(Byte(p, end) + 1), Byte(p, end) % 40 - 20);
+        const int m = Byte(p, end) + 1;
+        in.tMax = std::ldexp(double(m), Byte(p, end) % 40 - 20);
         for (int i = 0; i <= degree; ++i) {
-            int m = Byte(p, end) << 8 | Byte(p, end), e = Byte(p, end);
+            const int hi = Byte(p, end);
+            const int m = hi << 8 | Byte(p, end), e = Byte(p, end);
             in.c.push_back(std::ldexp((m & 0x7fff) / 32768.0 + (m & 0x7fff ? 0 : 0), e - 128) *
                            (m & 0x8000 ? -1 : 1));
         }
@@ -76,7 +78,8 @@ bool Decode(const uint8_t *data, size_t size, Input &in) {
         in.tMax = std::ldexp(1.0, Byte(p, end) % 24 - 4);
         in.c = {std::ldexp(1.0, Byte(p, end) % 64 - 32)};
         for (int i = 0; i < degree; ++i) {
-            int k = Byte(p, end) << 8 | Byte(p, end);
+            const int hi = Byte(p, end);
+            const int k = hi << 8 | Byte(p, end);
             double r = in.tMin + (in.tMax - in.tMin) * (k / 65535.0);
             if (k >> 15 && i > 0) r = in.tMin + (in.tMax - in.tMin) * ((k & 0xff) / 255.0);
             // multiply by (t - r)
