@@ -124,15 +124,16 @@ if(ZEROSET_BUILD_TESTS)
     find_package(GTest REQUIRED)
     add_executable(zeroset_tests)
     target_link_libraries(zeroset_tests PRIVATE zeroset_cli zeroset_importers zeroset_exporters
-                          zeroset_mesher zeroset_image PkgConfig::MPFR GTest::gtest
-                          GTest::gtest_main)
+                          zeroset_mesher zeroset_image PkgConfig::MPFR GTest::gtest)
     # The few tests that check written files with OpenImageIO itself, independently of the image
     # module, are a binary of their own: the other test processes never load OIIO unless they
     # read or write an image.
     add_executable(zeroset_image_tests)
     target_link_libraries(zeroset_image_tests PRIVATE zeroset_cli zeroset_importers
-                          OpenImageIO::OpenImageIO GTest::gtest GTest::gtest_main)
+                          OpenImageIO::OpenImageIO GTest::gtest)
     foreach(t zeroset_tests zeroset_image_tests)
+        # GoogleTest's main, then LeakSanitizer's check before the exit handlers (core/leak_check.h).
+        target_sources(${t} PRIVATE tests/test_main.cpp)
         target_compile_definitions(${t} PRIVATE
             ZEROSET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
             ZEROSET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -53,22 +53,23 @@ if ((${#missing[@]})); then
 fi
 
 # The sanitizer build: clang-16, AddressSanitizer + UndefinedBehaviorSanitizer on everything,
-# assertions on, and the libFuzzer targets of tests/fuzz. Its ctest runs the whole suite (the
-# command-line tests call this build's zeroset) and every fuzz target (a fixed number of runs, at
-# most ZEROSET_FUZZ_SECONDS each). LeakSanitizer is off for the suite: its tracer itself crashes
-# (signal 11) at the exit of one corpus test (objects/quartic/helix.pov, compare); the fuzz
-# targets run with it on.
+# assertions on, LeakSanitizer on, and the fuzz targets of tests/fuzz. Its ctest runs the whole
+# suite (the command-line tests call this build's zeroset) and every fuzz target the deterministic
+# way (tests/fuzz/run.sh: the same inputs on every run; their hash is printed and compared).
 sanitize() {
     local asan=${ZEROSET_ASAN_BUILD_DIR:-build-asan}
-    echo "== building in $asan (clang-16, ASan + UBSan, fuzz targets)"
+    echo "== building in $asan (clang-16, ASan + UBSan + LSan, fuzz targets)"
     mkdir -p "$asan"
     cmake -S . -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-16 \
-        -DZEROSET_FUZZ=ON -DZEROSET_BUILD_BENCH=OFF \
-        -DZEROSET_FUZZ_SECONDS="${ZEROSET_FUZZ_SECONDS:-120}" > "$asan/configure.log" 2>&1 ||
+        -DZEROSET_FUZZ=ON -DZEROSET_BUILD_BENCH=OFF > "$asan/configure.log" 2>&1 ||
         { cat "$asan/configure.log"; exit 1; }
     cmake --build "$asan" -j "$(nproc)"
-    ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 900
+    echo "== fuzz inputs run by the suite (the same on every run and machine):"
+    for f in "$asan"/fuzz-hashes/*.txt; do
+        case "$f" in *.dry.txt) ;; *) echo "   $(basename "$f" .txt): $(cat "$f")" ;; esac
+    done
 }
 
 if [ "$mode" = sanitize ]; then

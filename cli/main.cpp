@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "cli/commands.h"
+#include "core/leak_check.h"
 #include "core/render/interrupt.h"
 
 namespace {
@@ -110,5 +111,6 @@ int main(int argc, char **argv) {
     sigaddset(&interrupts, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &interrupts, nullptr);
     pthread_join(command, nullptr);
+    zs::CheckLeaksNow();
     return call.rc;
 }

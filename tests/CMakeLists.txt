@@ -16,6 +16,7 @@ add_subdirectory(hardcases)
 add_subdirectory(validate)
 add_subdirectory(blender)
 add_subdirectory(install)
+add_subdirectory(sanitize)
 
 # tests/bench/scale.py (the scale bench, issue 11) as a smoke test: every family at N = 1 and 10,
 # two small image sizes, the CSV's rows checked; no timing is asserted.
