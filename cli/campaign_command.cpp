@@ -80,8 +80,9 @@ int RunCampaign(const CampaignArgs &a) {
     }
     if (a.summary) {
         CampaignSummary s = WriteCampaignSummary(c);
-        std::printf("%d tasks: %d passed, %d failed, %d errors, %d missing\n%s\n%s\n", s.total,
-                    s.passed, s.failed, s.errors, s.missing, s.htmlPath.c_str(), s.csvPath.c_str());
+        std::printf("%d tasks: %d passed (%d on geometry only), %d failed, %d errors, %d missing\n%s\n%s\n",
+                    s.total, s.passed, s.geometryOnly, s.failed, s.errors, s.missing,
+                    s.htmlPath.c_str(), s.csvPath.c_str());
         return s.passed == s.total ? 0 : 1;
     }
     if (!a.fingerprint.empty() && a.fingerprint != CampaignFingerprint(c)) {

@@ -64,7 +64,7 @@ struct ExportArgs {
     SceneInput in;
     std::string output, mode = "beauty";
     int width = 0, height = 0;
-    double depthMax = 100;
+    double depthScale = 10;
     bool approximate = false;
 };
 
@@ -77,7 +77,7 @@ int RunExport(const ExportArgs &a) {
     else if (a.mode == "normal") o.mode = PovExportOptions::Mode::Normal;
     o.width = a.width > 0 ? a.width : scene.settings.width;
     o.height = a.height > 0 ? a.height : scene.settings.height;
-    o.depthMax = a.depthMax;
+    o.depthFog = DepthFog::Around(a.depthScale);
     o.approximate = a.approximate;
     std::string text = ExportPov(scene, o);  // throws SceneError: nothing is written
     return WriteTextOutput(a.output, text, a.in.path);
@@ -97,18 +97,11 @@ int RunCompare(const CompareArgs &a) {
         std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());
         return 2;
     }
-    if (IsPovScene(a.in.path)) {
-        o.originalPov = a.in.path;
-        o.includePaths = a.in.includePaths;
-        o.clock = a.in.clock;
-        o.approximations = report.approximations;
-        for (const std::string &s : report.skipped)
-            o.approximations.push_back(s + " left out (--skip-unsupported)");
-    }
-    CompareOutcome out = CompareWithPovray(scene, o);
-    if (out.exitCode == 2) {
+    if (IsPovScene(a.in.path)) UseOriginal(o, a.in.path, a.in.includePaths, a.in.clock, report);
+    CompareOutcome out = CompareWithPovray(scene, o);  // throws Interrupted after its report
+    if (out.verdict == CompareVerdict::kError) {
         std::fprintf(stderr, "zeroset: error: %s\n", out.message.c_str());
-        return 2;
+        return out.exitCode;
     }
     std::fputs(FormatCompareSummary(a.in.path.empty() ? "<builtin showcase>" : a.in.path, out).c_str(),
                stdout);
@@ -128,7 +121,9 @@ void AddExportCommand(CLI::App &app, std::function<int()> &run) {
         ->capture_default_str();
     cmd->add_option("--width", args->width, "Image width the camera's aspect ratio is set for");
     cmd->add_option("--height", args->height, "Image height the camera's aspect ratio is set for");
-    cmd->add_option("--depth-max", args->depthMax, "Depth mode: the distance encoded as white")
+    cmd->add_option("--depth-scale", args->depthScale,
+                    "Depth mode: a typical distance D; fogs at D/2.5, D and 2.5 D encode the depth "
+                    "in the three channels")
         ->capture_default_str();
     cmd->add_flag("--approximate", args->approximate,
                   "Export objects POV-Ray cannot express exactly, with a warning comment each");
@@ -142,7 +137,8 @@ void AddCompareCommand(CLI::App &app, std::function<int()> &run) {
     CLI::App *cmd = app.add_subcommand(
         "compare",
         "Render natively and with POV-Ray, compare beauty, mask, depth and normal images.\n"
-        "Exit status: 0 within thresholds, 1 not, 2 a renderer could not run");
+        "Exit status: 0 passed, 1 failed, 2 could not run or stopped at the time limit,\n"
+        "3 passed on geometry only (beauty not counted)");
     AddSceneInputOptions(cmd, args->in);
     cmd->add_option("--width", o.width, "Image width")->capture_default_str();
     cmd->add_option("--height", o.height, "Image height")->capture_default_str();
@@ -151,6 +147,9 @@ void AddCompareCommand(CLI::App &app, std::function<int()> &run) {
     cmd->add_option("--threads", o.threads, "Threads for both renderers (0: all cores)");
     cmd->add_option("--solver", o.solver, "Native solver for objects that name none");
     cmd->add_option("--povray", o.povray, "The POV-Ray executable")->capture_default_str();
+    cmd->add_option("--time-limit", o.timeLimit,
+                    "Stop after this many seconds (0: no limit), reporting the checks made")
+        ->capture_default_str();
     cmd->add_option("--mask-fraction", t.maskFraction, "Largest fraction of pixels whose coverage may differ")
         ->capture_default_str();
     cmd->add_option("--depth-tolerance", t.depthRelative, "Largest relative depth difference")

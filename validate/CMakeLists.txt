@@ -9,6 +9,7 @@ target_sources(zeroset_validate PRIVATE
     campaign.cpp
     campaign_report.cpp
     compare.cpp
+    pov_original.cpp
     retrace.cpp
     slurm.cpp
     svg_plot.cpp

@@ -180,7 +180,8 @@ std::string ResultJson(const CampaignTask &t, const TaskResult &r) {
     for (size_t i = 0; i < r.checks.size(); ++i) {
         const ImageCheck &c = r.checks[i];
         o << (i ? "," : "") << "\n    {\"name\": " << JsonString(c.name)
-          << ", \"pass\": " << (c.pass ? "true" : "false") << ", \"compared\": " << c.pixelsCompared
+          << ", \"pass\": " << (c.pass ? "true" : "false")
+          << ", \"counted\": " << (c.counted ? "true" : "false") << ", \"compared\": " << c.pixelsCompared
           << ", \"over\": " << c.pixelsOver << ", \"worst\": " << JsonNumber(c.worst)
           << ", \"povray_wrong\": " << c.arbitration.povrayWrong
           << ", \"zeroset_wrong\": " << c.arbitration.zerosetWrong
@@ -300,26 +301,25 @@ void RunCompareTask(const Campaign &c, const CampaignTask &t, TaskResult &r) {
     o.solver = t.solver;
     o.reportDir = TaskFolder(c, t);
     o.thresholds = c.thresholds;
-    if (IsPovScene(t.scene)) {
-        o.originalPov = t.scene;
-        o.includePaths = t.includePaths;
-        o.clock = t.frame >= 0 ? t.frame / t.fps : 0;
-        o.approximations = report.approximations;
-        for (const std::string &s : report.skipped)
-            o.approximations.push_back(s + " left out (skip_unsupported)");
-    }
+    if (IsPovScene(t.scene))
+        UseOriginal(o, t.scene, t.includePaths, t.frame >= 0 ? t.frame / t.fps : 0, report);
     if (std::string err = CheckImageSize(o.width, o.height, scene.limits); !err.empty())
         throw std::runtime_error(err);
     CompareOutcome out = CompareWithPovray(scene, o);
-    if (out.exitCode == 2) throw std::runtime_error(out.message);
-    r.status = out.exitCode == 0 ? "pass" : "fail";
+    if (out.verdict == CompareVerdict::kError || out.verdict == CompareVerdict::kIncomplete)
+        throw std::runtime_error(out.message);
+    r.status = out.verdict == CompareVerdict::kPassed               ? "pass"
+               : out.verdict == CompareVerdict::kPassedGeometryOnly ? "geometry-only"
+                                                                    : "fail";
     r.zerosetSeconds = out.nativeSeconds;
     r.povraySeconds = out.povTraceSeconds;
     r.checks = out.checks;
     r.image = fs::relative(fs::path(o.reportDir) / "zeroset.beauty.png", c.output).string();
     r.report = fs::relative(out.reportPath, c.output).string();
     for (const ImageCheck &k : out.checks)
-        if (!k.pass) r.message += (r.message.empty() ? "" : "; ") + k.name + " over its threshold";
+        if (!k.pass)
+            r.message += (r.message.empty() ? "" : "; ") + k.name + " over its threshold" +
+                         (k.counted ? "" : " (not counted)");
 }
 
 void RunBenchTask(const Campaign &c, const CampaignTask &t, TaskResult &r) {
@@ -576,6 +576,7 @@ TaskResult ReadTaskResult(const Campaign &c, const CampaignTask &t) {
             ImageCheck ch;
             ch.name = k["name"].as<std::string>();
             ch.pass = k["pass"].as<bool>();
+            ch.counted = !k["counted"] || k["counted"].as<bool>();
             ch.pixelsCompared = k["compared"].as<int>();
             ch.pixelsOver = k["over"].as<int>();
             ch.worst = ReadNumber(k["worst"], 0);
@@ -601,7 +602,7 @@ std::vector<int> PendingTasks(const Campaign &c, bool failedToo) {
     std::vector<int> pending;
     for (const CampaignTask &t : c.tasks) {
         TaskResult r = ReadTaskResult(c, t);
-        if (!r.present || (failedToo && r.status != "pass")) pending.push_back(t.index);
+        if (!r.present || (failedToo && !TaskPassed(r.status))) pending.push_back(t.index);
     }
     return pending;
 }
@@ -654,8 +655,10 @@ int RunCampaignLocally(const Campaign &c, bool rerunFailed, bool quiet) {
     for (int i : pending) RunCampaignTask(c, i, quiet);
     CampaignSummary s = WriteCampaignSummary(c);
     if (!quiet)
-        std::fprintf(stderr, "zeroset: %d passed, %d failed, %d errors, %d missing; %s, %s\n",
-                     s.passed, s.failed, s.errors, s.missing, s.htmlPath.c_str(),
+        std::fprintf(stderr,
+                     "zeroset: %d passed (%d on geometry only), %d failed, %d errors, %d missing; "
+                     "%s, %s\n",
+                     s.passed, s.geometryOnly, s.failed, s.errors, s.missing, s.htmlPath.c_str(),
                      s.csvPath.c_str());
     return s.passed == s.total ? 0 : 1;
 }

@@ -67,9 +67,16 @@ std::string TaskResultPath(const Campaign &c, const CampaignTask &t);  // result
 std::string TaskFolder(const Campaign &c, const CampaignTask &t);      // tasks/ID/
 
 // What one task produced, as its result file holds it.
+// "pass" or "geometry-only".
+inline bool TaskPassed(const std::string &status) {
+    return status == "pass" || status == "geometry-only";
+}
+
 struct TaskResult {
     bool present = false;   // a result file exists (otherwise the task is missing)
-    std::string status;     // "pass", "fail" (a compare over its thresholds), "error"
+    // "pass", "geometry-only" (a compare whose beauty was not counted), "fail" (a compare over its
+    // thresholds), "error"
+    std::string status;
     std::string message;    // why it failed or could not run
     std::string node;       // the host that ran it
     std::string slurmJob;   // "ARRAYJOB_TASK" under Slurm, else empty
@@ -94,6 +101,7 @@ std::vector<int> PendingTasks(const Campaign &c, bool failedToo = false);
 
 struct CampaignSummary {
     int total = 0, passed = 0, failed = 0, errors = 0, missing = 0;
+    int geometryOnly = 0;  // of the passed: compares whose beauty was not counted
     std::string csvPath, htmlPath;
 };
 // Writes summary.csv and report.html into the output folder from the result files.

@@ -282,7 +282,8 @@ CampaignSummary WriteCampaignSummary(const Campaign &c) {
             r.withinTolerance += k.arbitration.withinTolerance;
         }
         ++s.total;
-        if (r.status == "pass") ++s.passed;
+        if (TaskPassed(r.status)) ++s.passed;
+        if (r.status == "geometry-only") ++s.geometryOnly;
         else if (r.status == "fail") ++s.failed;
         else if (r.status == "missing") ++s.missing;
         else ++s.errors;

@@ -9,7 +9,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <chrono>
 #include <limits>
+#include <map>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "core/render/aov.h"
@@ -17,6 +21,7 @@
 #include "core/render/render.h"
 #include "exporters/pov/pov_exporter.h"
 #include "exporters/pov/pov_runner.h"
+#include "validate/pov_original.h"
 #include "validate/retrace.h"
 
 namespace zs {
@@ -62,6 +67,7 @@ void WriteReportImage(const fs::path &path, const Image &img, bool srgb, std::st
     if (!error->empty()) return;
     ImageWriteOptions o;
     o.srgb = srgb;
+    o.afterInterrupt = true;  // a stopped compare still writes what it has
     *error = WriteImage(path.string(), img, o);
 }
 
@@ -85,13 +91,17 @@ std::string MoveReport(const fs::path &from, const fs::path &to) {
     std::error_code ec;
     for (const fs::directory_entry &e : fs::directory_iterator(from, ec)) {
         const fs::path target = to / e.path().filename();
+        // A folder of an earlier report (original.<mode>/, the rewritten scene) is replaced: a
+        // rename cannot replace a folder that is not empty.
+        std::error_code ignored;
+        if (e.is_directory(ignored) && fs::is_directory(target, ignored)) fs::remove_all(target, ignored);
         fs::rename(e.path(), target, ec);
         if (ec) break;
         moved.push_back(target);
     }
     if (!ec) return "";
     std::error_code ignored;
-    for (const fs::path &m : moved) fs::remove(m, ignored);
+    for (const fs::path &m : moved) fs::remove_all(m, ignored);
     return "cannot move the report into '" + to.string() + "': " + ec.message();
 }
 
@@ -119,7 +129,10 @@ std::string Fmt(const char *fmt, double v) {
 // Keeps the kMaxDisputed most telling disputed pixels (ImageCheck::disputed's order).
 void KeepWorstDisputed(std::vector<DisputedPixel> &d) {
     auto rank = [](const DisputedPixel &p) {
-        return p.verdict == "zeroset wrong" ? 0 : p.verdict == "POV-Ray wrong" ? 1 : 2;
+        return p.verdict == "readings differ" ? 0
+               : p.verdict == "zeroset wrong" ? 1
+               : p.verdict == "POV-Ray wrong" ? 2
+                                              : 3;
     };
     auto before = [&](const DisputedPixel &a, const DisputedPixel &b) {
         if (rank(a) != rank(b)) return rank(a) < rank(b);
@@ -136,10 +149,6 @@ void KeepWorstDisputed(std::vector<DisputedPixel> &d) {
 void AddDisputed(std::vector<DisputedPixel> &d, DisputedPixel p) {
     d.push_back(std::move(p));
     if (d.size() >= 8 * size_t(kMaxDisputed)) KeepWorstDisputed(d);
-}
-
-const char *VerdictName(int zerosetWrong, int povrayWrong) {
-    return zerosetWrong ? "zeroset wrong" : povrayWrong ? "POV-Ray wrong" : "within tolerance";
 }
 
 }  // namespace
@@ -180,7 +189,35 @@ std::string DisputedPixelsHtml(const std::vector<ImageCheck> &checks) {
     return h.str();
 }
 
+void UseOriginal(CompareOptions &o, const std::string &povPath,
+                 const std::vector<std::string> &includePaths, double clock,
+                 const PovImportResult &imported) {
+    o.originalPov = povPath;
+    o.includePaths = includePaths;
+    o.clock = clock;
+    o.originalSource = std::make_shared<const PovSource>(imported.source);
+    o.approximations = imported.approximations;
+    o.skipped = imported.skipped;
+}
+
+int CompareExitCode(CompareVerdict v) {
+    switch (v) {
+        case CompareVerdict::kPassed: return 0;
+        case CompareVerdict::kFailed: return 1;
+        case CompareVerdict::kPassedGeometryOnly: return 3;
+        case CompareVerdict::kIncomplete:
+        case CompareVerdict::kError: return 2;
+    }
+    return 2;
+}
+
 namespace {
+
+const char *CheckStatus(const ImageCheck &c) {
+    if (!c.made) return "not made";
+    if (!c.counted) return c.pass ? "not counted (within)" : "not counted (over)";
+    return c.pass ? "ok" : "FAIL";
+}
 
 std::string HtmlReport(const std::string &title, const CompareOutcome &out,
                        const CompareOptions &opt) {
@@ -190,28 +227,39 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
       << "body{font-family:sans-serif;margin:2em;background:#fafafa;color:#222}"
       << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:4px 8px;"
       << "text-align:right}th{background:#eee}.pass{color:#070;font-weight:bold}"
-      << ".fail{color:#b00;font-weight:bold}figure{display:inline-block;margin:0 1em 1em 0}"
+      << ".fail{color:#b00;font-weight:bold}.uncounted{color:#a60;font-weight:bold}"
+      << "figure{display:inline-block;margin:0 1em 1em 0}"
       << "img{image-rendering:pixelated;width:" << std::max(opt.width, 320)
       << "px;border:1px solid #999}figcaption{font-size:90%}</style></head><body>";
     h << "<h1>zeroset vs POV-Ray 3.7: " << HtmlEscape(title) << "</h1>";
+    const bool good = out.verdict == CompareVerdict::kPassed;
+    const bool partial = out.verdict == CompareVerdict::kPassedGeometryOnly;
+    h << "<p class='" << (good ? "pass" : partial ? "uncounted" : "fail") << "'>"
+      << HtmlEscape(CompareVerdictLine(out)) << "</p>";
     h << "<p>" << opt.width << "&times;" << opt.height
-      << ", one ray per pixel centre in both renderers, " << out.threads << " thread(s).</p>";
+      << ", one ray per pixel centre in both renderers, " << out.threads << " thread(s). "
+      << "Geometry images from " << HtmlEscape(out.geometrySource) << ".</p>";
     h << "<h2>Summary</h2><table><tr><th>image</th><th>result</th><th>pixels compared</th>"
       << "<th>over threshold</th><th>worst</th><th>POV-Ray wrong</th><th>zeroset wrong</th>"
-      << "<th>within tolerance</th><th>OIIO mean</th><th>rms</th><th>PSNR</th><th>max</th>"
-      << "<th>max at</th><th>nwarn</th><th>nfail</th><th>what</th></tr>";
+      << "<th>within tolerance</th><th>readings differ</th><th>OIIO mean</th><th>rms</th>"
+      << "<th>PSNR</th><th>max</th><th>max at</th><th>nwarn</th><th>nfail</th><th>against</th>"
+      << "<th>what</th></tr>";
     for (const ImageCheck &c : out.checks) {
-        h << "<tr><td>" << c.name << "</td><td class='" << (c.pass ? "pass'>pass" : "fail'>FAIL")
+        const char *cls = !c.made || !c.counted ? "uncounted" : c.pass ? "pass" : "fail";
+        h << "<tr><td>" << c.name << "</td><td class='" << cls << "'>" << CheckStatus(c)
           << "</td><td>" << c.pixelsCompared << "</td><td>" << c.pixelsOver << "</td><td>"
           << Fmt("%.3g", c.worst) << "</td><td>" << c.arbitration.povrayWrong << "</td><td>"
           << c.arbitration.zerosetWrong << "</td><td>" << c.arbitration.withinTolerance
-          << "</td><td>" << Fmt("%.3g", c.stats.meanError) << "</td><td>"
+          << "</td><td>" << c.arbitration.readingDiffers << "</td><td>"
+          << Fmt("%.3g", c.stats.meanError) << "</td><td>"
           << Fmt("%.3g", c.stats.rmsError) << "</td><td>" << Fmt("%.1f", c.stats.psnr)
           << "</td><td>" << Fmt("%.3g", c.stats.maxError) << "</td><td>(" << c.stats.maxX << ", "
           << c.stats.maxY << ")</td><td>" << c.stats.nWarn << "</td><td>" << c.stats.nFail
+          << "</td><td style='text-align:left'>" << HtmlEscape(c.against)
           << "</td><td style='text-align:left'>" << HtmlEscape(c.detail) << "</td></tr>";
     }
     h << "</table>";
+    if (!out.message.empty()) h << "<p class='fail'>" << HtmlEscape(out.message) << "</p>";
     h << DisputedPixelsHtml(out.checks);
     h << "<h2>Time</h2><table><tr><th></th><th>trace (wall) s</th><th>CPU s</th></tr>"
       << "<tr><td>zeroset</td><td>" << Fmt("%.3f", out.nativeSeconds) << "</td><td>"
@@ -221,33 +269,26 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
       << Fmt("%.2f", out.nativeSeconds > 0 ? out.povTraceSeconds / out.nativeSeconds : 0)
       << "</td><td>"
       << Fmt("%.2f", out.nativeCpuSeconds > 0 ? out.povCpuSeconds / out.nativeCpuSeconds : 0)
-      << "</td></tr></table>";
-    auto fig = [&](const char *file, const char *caption) {
+      << "</td></tr><tr><td>the whole compare</td><td>" << Fmt("%.3f", out.wallSeconds)
+      << "</td><td></td></tr></table>";
+    auto fig = [&](const std::string &file, const char *caption) {
         h << "<figure><img src='" << file << "'><figcaption>" << caption << "</figcaption></figure>";
     };
-    std::vector<std::string> names = {"beauty", "mask", "depth", "normal"};
-    if (!opt.originalPov.empty()) names.push_back("roundtrip");
-    for (const std::string &nm : names) {
-        const char *name = nm.c_str();
-        h << "<h2>" << name << "</h2>";
-        if (nm == "roundtrip") {
-            h << "<p>POV-Ray's render of zeroset's re-export (left) and of the original .pov "
-                 "(right).</p>";
-        } else if (nm == "beauty" && !opt.originalPov.empty()) {
-            h << "<p>POV-Ray's image is its render of the original .pov file.</p>";
-        }
-        std::string z = std::string("zeroset.") + name + ".png",
-                    p = std::string("povray.") + name + ".png",
-                    d = std::string("diff.") + name + ".png";
-        bool rt = nm == "roundtrip";
-        fig(z.c_str(), rt ? "POV-Ray, zeroset's re-export" : "zeroset");
-        fig(p.c_str(), rt ? "POV-Ray, the original" : "POV-Ray");
-        fig(d.c_str(), "difference (black: none; white: at or over the threshold)");
+    for (const ImageCheck &c : out.checks) {
+        if (!c.made) continue;
+        h << "<h2>" << c.name << "</h2><p>" << HtmlEscape(c.against) << ".</p>";
+        const bool rt = c.name == "roundtrip";
+        fig("zeroset." + c.name + ".png", rt ? "POV-Ray, zeroset's re-export" : "zeroset");
+        fig("povray." + c.name + ".png", rt ? "POV-Ray, the original" : "POV-Ray");
+        fig("diff." + c.name + ".png", "difference (black: none; white: at or over the threshold)");
     }
-    if (!out.approximations.empty()) {
-        h << "<h2>Appearance the import approximated</h2><p>Geometry is exact; the beauty image "
-             "lacks these, so it is shown but not counted.</p><ul>";
+    if (!out.approximations.empty() || !out.skipped.empty()) {
+        h << "<h2>What the import approximated or left out</h2><p>Geometry is exact; the beauty "
+             "image lacks these, so it is shown but not counted.</p><ul>";
         for (const auto &a : out.approximations) h << "<li>" << HtmlEscape(a) << "</li>";
+        for (const auto &s : out.skipped)
+            h << "<li>" << HtmlEscape(s) << " left out (--skip-unsupported), also of POV-Ray's "
+                 "geometry images</li>";
         h << "</ul>";
     }
     if (!out.povWarnings.empty()) {
@@ -262,437 +303,698 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
     return h.str();
 }
 
-}  // namespace
+// The images of one POV-Ray run, or why there are none.
+struct PovImage {
+    Image image;
+    bool made = false;
+};
 
-CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &opt) {
-    CompareOutcome out;
-    const int w = opt.width, h = opt.height;
-    const CompareThresholds &th = opt.thresholds;
-
-    // Where the files go: a folder of our own, removed at the end. With --report it is inside the
-    // report folder and its files are moved there once all are written, so a failure, a full disk
-    // or an interrupt leaves no half-written report.
-    fs::path dir, reportDir;
-    std::error_code ec;
-    bool temporary = opt.reportDir.empty();
-    bool createdReportDir = false;
-    if (temporary) {
-        const char *tmpdir = std::getenv("TMPDIR");
-        const fs::path parent = tmpdir && *tmpdir ? tmpdir : "/tmp";
-        dir = MakeTemporaryFolder(parent, "zeroset-compare-");
-        if (dir.empty()) {
-            out.message = "cannot create a temporary folder in '" + parent.string() +
-                          "': " + std::strerror(errno);
-            return out;
-        }
-    } else {
-        reportDir = opt.reportDir;
-        createdReportDir = !fs::exists(reportDir, ec);
-        fs::create_directories(reportDir, ec);
-        if (ec) {
-            out.message =
-                "cannot create the report folder '" + reportDir.string() + "': " + ec.message();
-            return out;
-        }
-        dir = MakeTemporaryFolder(reportDir, ".zeroset-tmp-report-");
-        if (dir.empty()) {
-            out.message = "cannot write in the report folder '" + reportDir.string() +
-                          "': " + std::strerror(errno);
-            if (createdReportDir) fs::remove(reportDir, ec);
-            return out;
-        }
-    }
-    struct Cleanup {
-        fs::path d, created;  // created: the report folder, if made here and still empty
-        ~Cleanup() {
-            std::error_code ec;
-            fs::remove_all(d, ec);
-            if (!created.empty()) fs::remove(created, ec);  // only if empty
-        }
-    } cleanup{dir, createdReportDir ? reportDir : fs::path()};
-    // A file named in a message as the user asked for it, not by the staging folder's name.
-    auto shown = [&](std::string message) {
-        if (temporary) return message;
-        for (size_t at; (at = message.find(dir.string())) != std::string::npos;)
-            message.replace(at, dir.string().size(), reportDir.string());
-        return message;
-    };
-
-    // Native render, with geometry.
-    const std::string solver = opt.solver.empty() ? scene.settings.solver : opt.solver;
-    RenderScene native(scene, solver, w, h);
-    RenderOptions ro;
-    ro.width = w;
-    ro.height = h;
-    ro.antialias = 1;
-    ro.maxDepth = scene.settings.maxDepth;
-    ro.threads = opt.threads;
-    ro.geometry = true;
-    double cpu0 = CpuSeconds();
-    RenderResult nat = native.Render(ro);
-    out.nativeCpuSeconds = CpuSeconds() - cpu0;
-    out.nativeSeconds = nat.seconds;
-    out.threads = nat.threads;
-
-    // One depth scale for both. POV-Ray's depth is 16 bits of [0, depthMax], so a far horizon would
-    // make the steps coarse for everything near: the scale is 1.25 x the 90th percentile of the
-    // covered depths, and pixels beyond it (POV-Ray saturates them) are left out of the depth check.
-    std::vector<float> depths;
-    for (size_t i = 0; i < nat.mask.pixels.size(); ++i)
-        if (nat.mask.pixels[i] > 0) depths.push_back(nat.depth.pixels[i]);
-    double depthMax = 1;
-    if (!depths.empty()) {
-        auto p90 = depths.begin() + (depths.size() * 9) / 10;
-        std::nth_element(depths.begin(), p90, depths.end());
-        depthMax = std::max(1.0, 1.25 * *p90);
+// One compare, in named phases (Run). Every phase can stop at the time limit or an interrupt; the
+// report is then written with the checks made so far.
+class CompareRun {
+  public:
+    CompareRun(const SceneDesc &scene, const CompareOptions &opt)
+        : scene_(scene), opt_(opt), th_(opt.thresholds), w_(opt.width), h_(opt.height) {
+        start_ = std::chrono::steady_clock::now();
+        if (opt.timeLimit > 0)
+            deadline_ = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(opt.timeLimit));
+        out_.approximations = opt.approximations;
+        out_.skipped = opt.skipped;
     }
 
-    // POV-Ray renders of the exported scene, one per mode.
-    struct Mode {
-        const char *name;
-        PovExportOptions::Mode mode;
-        Image image;
-    };
-    Mode modes[4] = {{"beauty", PovExportOptions::Mode::Beauty, {}},
-                     {"mask", PovExportOptions::Mode::Mask, {}},
-                     {"depth", PovExportOptions::Mode::Depth, {}},
-                     {"normal", PovExportOptions::Mode::Normal, {}}};
-    out.povTraceSeconds = out.povCpuSeconds = 0;
-    for (Mode &m : modes) {
+    CompareOutcome Run() {
+        if (!PrepareFolder()) return Finish(CompareVerdict::kError);
+        try {
+            if (!RenderNative()) return Finish(CompareVerdict::kIncomplete);
+            ChooseDepthScale();
+            if (!RenderPovray()) return Finish(stopped_ ? CompareVerdict::kIncomplete
+                                                        : CompareVerdict::kError);
+            reference_ = std::make_unique<RenderScene>(WithSolver(scene_, ReferenceSolverName()),
+                                                       ReferenceSolverName(), w_, h_);
+            CheckCoverage();
+            CheckDepthAndNormal();
+            CheckBeauty();
+            CheckRoundTrip();
+        } catch (const Interrupted &e) {
+            out_.interruptSignal = e.Signal();
+            out_.message = e.what();
+            stopped_ = true;
+        }
+        return Finish(Decide());
+    }
+
+  private:
+    // ---- phases ----
+
+    // A folder of our own for the work files: with --report a hidden one inside the report folder,
+    // whose files move into it once all are written; else one in $TMPDIR, removed at the end.
+    bool PrepareFolder() {
+        std::error_code ec;
+        temporary_ = opt_.reportDir.empty();
+        if (temporary_) {
+            const char *tmpdir = std::getenv("TMPDIR");
+            const fs::path parent = tmpdir && *tmpdir ? tmpdir : "/tmp";
+            dir_ = MakeTemporaryFolder(parent, "zeroset-compare-");
+            if (dir_.empty()) {
+                out_.message = "cannot create a temporary folder in '" + parent.string() +
+                               "': " + std::strerror(errno);
+                return false;
+            }
+        } else {
+            reportDir_ = opt_.reportDir;
+            createdReportDir_ = !fs::exists(reportDir_, ec);
+            fs::create_directories(reportDir_, ec);
+            if (ec) {
+                out_.message = "cannot create the report folder '" + reportDir_.string() +
+                               "': " + ec.message();
+                return false;
+            }
+            dir_ = MakeTemporaryFolder(reportDir_, ".zeroset-tmp-report-");
+            if (dir_.empty()) {
+                out_.message = "cannot write in the report folder '" + reportDir_.string() +
+                               "': " + std::strerror(errno);
+                if (createdReportDir_) fs::remove(reportDir_, ec);
+                return false;
+            }
+        }
+        return true;
+    }
+
+    bool RenderNative() {
+        const std::string solver = opt_.solver.empty() ? scene_.settings.solver : opt_.solver;
+        native_ = std::make_unique<RenderScene>(scene_, solver, w_, h_);
+        ro_.width = w_;
+        ro_.height = h_;
+        ro_.antialias = 1;
+        ro_.maxDepth = scene_.settings.maxDepth;
+        ro_.threads = opt_.threads;
+        ro_.geometry = true;
+        RenderOptions ro = ro_;
+        ro.deadline = deadline_;
+        const double cpu0 = CpuSeconds();
+        nat_ = native_->Render(ro);
+        out_.nativeCpuSeconds = CpuSeconds() - cpu0;
+        out_.nativeSeconds = nat_.seconds;
+        out_.threads = nat_.threads;
+        if (nat_.stoppedAtDeadline) return Stop("zeroset rendered");
+        return true;
+    }
+
+    // The depth fogs around the median covered depth (core/render/aov.h: within 1e-4 of the depth
+    // from 0.07 to 8 times it), and the scale of the depth images in the report.
+    void ChooseDepthScale() {
+        std::vector<float> depths;
+        for (size_t i = 0; i < nat_.mask.pixels.size(); ++i)
+            if (nat_.mask.pixels[i] > 0) depths.push_back(nat_.depth.pixels[i]);
+        double median = 1, p90 = 1;
+        if (!depths.empty()) {
+            auto m = depths.begin() + long(depths.size() / 2);
+            std::nth_element(depths.begin(), m, depths.end());
+            median = std::max(1e-6, double(*m));
+            auto p = depths.begin() + long(depths.size() * 9 / 10);
+            std::nth_element(depths.begin(), p, depths.end());
+            p90 = *p;
+        }
+        fog_ = DepthFog::Around(median);
+        displayDepth_ = std::max(1e-6, 1.25 * p90);
+    }
+
+    // POV-Ray's images: beauty, mask, depth, normal, and for a .pov the re-export's beauty.
+    bool RenderPovray() {
+        using Mode = PovExportOptions::Mode;
+        const bool fromPov = !opt_.originalPov.empty();
+        std::string why;
+        useOriginalGeometry_ = fromPov && opt_.originalSource && opt_.originalSource->problem.empty();
+        if (fromPov && !useOriginalGeometry_)
+            why = opt_.originalSource ? opt_.originalSource->problem : "the source was not kept";
+        out_.geometrySource =
+            !fromPov ? "POV-Ray's render of zeroset's export of the scene"
+            : useOriginalGeometry_
+                ? "POV-Ray's render of the original .pov with its textures replaced by the "
+                  "geometry encodings (POV-Ray evaluates every object, macro, CSG and flag)"
+                : "POV-Ray's render of zeroset's re-export (the original could not be written "
+                  "back: " + why + ")";
+        pov_["beauty"] = fromPov ? RenderOriginal("beauty", Mode::Beauty)
+                                 : RenderExport("beauty", Mode::Beauty);
+        if (!pov_["beauty"].made) return false;
+        const std::pair<const char *, Mode> geometry[3] = {
+            {"mask", Mode::Mask}, {"depth", Mode::Depth}, {"normal", Mode::Normal}};
+        for (const auto &[name, mode] : geometry) {
+            PovImage &img = pov_[name];
+            img = useOriginalGeometry_ ? RenderOriginal(name, mode) : RenderExport(name, mode);
+            if (!img.made) return false;
+            // The witness: POV-Ray's render of zeroset's reading of the same scene.
+            if (useOriginalGeometry_) {
+                PovImage &w = pov_[std::string(name) + "-export"];
+                w = RenderExport(std::string(name) + "-export", mode);
+                if (!w.made) return false;
+            }
+        }
+        if (fromPov) {
+            pov_["roundtrip"] = RenderExport("roundtrip", Mode::Beauty);
+            if (!pov_["roundtrip"].made) return false;
+        }
+        return true;
+    }
+
+    void CheckCoverage() {
+        ImageCheck c = NewCheck("mask");
+        c.pixelsCompared = w_ * h_;
+        const Image povMask = TakeChannels(pov_["mask"].image, 1);
+        const Image *witness = Witness("mask");
+        povMask_ = Image(w_, h_, 1);
+        for (int y = 0; y < h_; ++y) {
+            if (!Continue("arbitrating the coverage")) return Unfinished(c);
+            for (int x = 0; x < w_; ++x) {
+                const int i = y * w_ + x;
+                const bool n = nat_.mask.pixels[i] > 0.5f, p = povMask.pixels[i] > 0.5f;
+                povMask_.pixels[i] = p ? 1.f : 0.f;
+                if (n == p) continue;
+                ++c.pixelsOver;
+                Verdict v = Retrace(*reference_, x, y);
+                // POV-Ray covers this pixel in its render of the re-export as zeroset does, not
+                // as in its render of the original: the readings differ here.
+                const bool readings = witness && (witness->At(x, y)[0] > 0.5f) != p;
+                const bool within = v.onSilhouette, povWrong = !within && !readings && v.hit == n;
+                const char *verdict = Classify(c.arbitration, within, readings, povWrong);
+                AddDisputed(c.disputed, {x, y, verdict, n ? double(nat_.depth.pixels[i]) : kNaN,
+                                         p ? PovDepth(i) : kNaN, v.hit ? v.depth : kNaN, 1.0});
+            }
+        }
+        KeepWorstDisputed(c.disputed);
+        c.stats = CompareImages(nat_.mask, povMask_, 0.5f, 0.5f);
+        c.worst = double(c.pixelsOver) / (w_ * h_);
+        // Pixels where the reference shows POV-Ray wrong (holes of an underestimated
+        // max_gradient, a lost root) are its error, not zeroset's.
+        const int unexplained = c.pixelsOver - c.arbitration.povrayWrong;
+        c.pass = double(unexplained) / (w_ * h_) <= th_.maskFraction &&
+                 c.arbitration.zerosetWrong == 0 && c.arbitration.readingDiffers == 0;
+        c.detail = "coverage differs on at most " + Fmt("%g", th_.maskFraction * 100) +
+                   "% of pixels besides those where the reference shows POV-Ray wrong, on none "
+                   "where it sides with POV-Ray" +
+                   (witness ? ", and on none where POV-Ray's renders of the original and of the "
+                              "re-export differ"
+                            : "");
+        Keep(c, nat_.mask, povMask_, DifferenceHeatMap(nat_.mask, povMask_, 1));
+    }
+
+    void CheckDepthAndNormal() {
+        ImageCheck depth = NewCheck("depth"), normal = NewCheck("normal");
+        const Image &povNormal = pov_["normal"].image;
+        const Image *depthWitness = Witness("depth"), *normalWitness = Witness("normal");
+        Image natDepth(w_, h_, 1), povDepth(w_, h_, 1), natNormal = EncodeNormalImage(nat_.normal, nat_.mask);
+        Image povNormalShown(w_, h_, 3);
+        int saturated = 0;
+        for (int i = 0; i < w_ * h_; ++i) {
+            if (i % w_ == 0 && !Continue("arbitrating the depth and normal images")) {
+                Unfinished(depth);
+                return Unfinished(normal);
+            }
+            const bool n = nat_.mask.pixels[i] > 0.5f, p = povMask_.pixels[i] > 0;
+            if (n) natDepth.pixels[i] = EncodeDepth(nat_.depth.pixels[i], displayDepth_);
+            double step = 0;
+            const double dp = p ? DecodeFogDepth(pov_["depth"].image.At(i % w_, i / w_), fog_, &step) : kNaN;
+            if (p) {
+                povDepth.pixels[i] = std::isfinite(dp) ? EncodeDepth(dp, displayDepth_) : 1.f;
+                for (int k = 0; k < 3; ++k) povNormalShown.pixels[i * 3 + k] = povNormal.pixels[i * 3 + k];
+            }
+            if (!n || !p) continue;
+            const int x = i % w_, y = i / w_;
+            const double dn = nat_.depth.pixels[i];
+            const bool depthKnown = std::isfinite(dp) && std::isfinite(step);
+            if (!depthKnown) ++saturated;
+            if (depthKnown) ++depth.pixelsCompared;
+            ++normal.pixelsCompared;
+            const double rel = std::abs(dn - dp) / std::max(dn, 1e-12);
+            if (depthKnown) depth.worst = std::max(depth.worst, rel);
+            const Vec3 nn{nat_.normal.pixels[i * 3], nat_.normal.pixels[i * 3 + 1],
+                          nat_.normal.pixels[i * 3 + 2]};
+            const Vec3 np = DecodeNormal(&povNormal.pixels[i * 3]);
+            const double angle = AngleDegrees(nn, np);
+            normal.worst = std::max(normal.worst, angle);
+            // POV-Ray's depth is quantised: one step and a half of its 16 bits is noise.
+            const double depthTolerance = std::max(th_.depthRelative * dn, 1.5 * step);
+            const bool depthOver = depthKnown && std::abs(dn - dp) > depthTolerance;
+            const bool normalOver = angle > th_.normalDegrees;
+            if (!depthOver && !normalOver) continue;
+            const Verdict v = Retrace(*reference_, x, y);
+            if (depthOver) {
+                ++depth.pixelsOver;
+                const double en = std::abs(dn - v.depth), ep = std::abs(dp - v.depth);
+                bool readings = false;
+                if (depthWitness) {
+                    // POV-Ray's depth of the re-export against its depth of the original.
+                    double we;
+                    const double de = DecodeFogDepth(depthWitness->At(x, y), fog_, &we);
+                    readings = !(std::abs(de - dp) <= std::max(th_.depthRelative * dp, 1.5 * (step + we)));
+                }
+                const bool within = v.onSilhouette || !v.hit ||
+                                    (!readings && en <= depthTolerance && ep <= depthTolerance);
+                const char *verdict = Classify(
+                    depth.arbitration, within, readings,
+                    !readings && en <= depthTolerance && ep > depthTolerance);
+                AddDisputed(depth.disputed, {x, y, verdict, dn, dp, v.hit ? v.depth : kNaN, rel});
+            }
+            if (normalOver) {
+                ++normal.pixelsOver;
+                const double an = AngleDegrees(nn, v.normal), ap = AngleDegrees(np, v.normal);
+                const bool readings =
+                    normalWitness &&
+                    AngleDegrees(DecodeNormal(&normalWitness->pixels[i * 3]), np) > th_.normalDegrees;
+                const bool within = v.onSilhouette || !v.hit ||
+                                    (!readings && an <= th_.normalDegrees && ap <= th_.normalDegrees);
+                const char *verdict = Classify(
+                    normal.arbitration, within, readings,
+                    !readings && an <= th_.normalDegrees && ap > th_.normalDegrees);
+                AddDisputed(normal.disputed, {x, y, verdict, dn, dp, v.hit ? v.depth : kNaN, angle});
+            }
+        }
+        KeepWorstDisputed(depth.disputed);
+        KeepWorstDisputed(normal.disputed);
+        depth.stats = CompareImages(natDepth, povDepth, 1e-3f, 5e-4f);
+        normal.stats = CompareImages(natNormal, povNormalShown, 1e-3f, 5e-4f);
+        depth.pass = depth.arbitration.zerosetWrong == 0 && depth.arbitration.readingDiffers == 0 &&
+                     depth.pixelsOver == depth.arbitration.povrayWrong + depth.arbitration.withinTolerance;
+        depth.detail = "depth along the ray within " + Fmt("%g", th_.depthRelative) +
+                       " relative (or 1.5 steps of POV-Ray's 16-bit fog encoding, fogs at " +
+                       Fmt("%.4g", fog_.distance[0]) + ", " + Fmt("%.4g", fog_.distance[1]) + ", " +
+                       Fmt("%.4g", fog_.distance[2]) +
+                       ") where both cover, except where the reference shows POV-Ray wrong or a "
+                       "silhouette" +
+                       (saturated ? "; " + std::to_string(saturated) + " pixels beyond the fogs' reach not compared" : "");
+        normal.pass = normal.arbitration.zerosetWrong == 0 && normal.arbitration.readingDiffers == 0;
+        normal.detail = "normals within " + Fmt("%g", th_.normalDegrees) +
+                        " degrees where both cover, except where the reference shows POV-Ray wrong or a silhouette";
+        Keep(depth, natDepth, povDepth, DifferenceHeatMap(natDepth, povDepth, float(th_.depthRelative)));
+        Keep(normal, natNormal, povNormalShown,
+             DifferenceHeatMap(natNormal, povNormalShown, float(Radians(th_.normalDegrees) / kPi)));
+    }
+
+    // Beauty, compared as a person sees it: both sRGB-encoded. From a .pov, POV-Ray's image is its
+    // render of the original file.
+    void CheckBeauty() {
+        const Image natB = SrgbEncoded(nat_.beauty), povB = SrgbEncoded(TakeChannels(pov_["beauty"].image, 3));
+        const bool approximated = !opt_.approximations.empty() || !opt_.skipped.empty();
+        ImageCheck c = BeautyCheck("beauty", natB, povB, !approximated);
+        if (c.made) Keep(c, natB, povB, DifferenceHeatMap(natB, povB, float(th_.beautyPixel)));
+    }
+
+    // The import and export round trip, without zeroset's renderer: POV-Ray's render of the
+    // original against its render of the re-export.
+    void CheckRoundTrip() {
+        if (opt_.originalPov.empty()) return;
+        const Image exportB = SrgbEncoded(TakeChannels(pov_["roundtrip"].image, 3));
+        const Image originalB = SrgbEncoded(TakeChannels(pov_["beauty"].image, 3));
+        const bool approximated = !opt_.approximations.empty() || !opt_.skipped.empty();
+        ImageCheck c = BeautyCheck("roundtrip", exportB, originalB, !approximated);
+        c.against = "POV-Ray's render of the original .pov against its render of zeroset's re-export";
+        if (c.made) Keep(c, exportB, originalB, DifferenceHeatMap(originalB, exportB, float(th_.beautyPixel)));
+    }
+
+    CompareVerdict Decide() {
+        bool failed = false, uncounted = false, missing = stopped_;
+        for (const ImageCheck &c : out_.checks) {
+            if (!c.made) missing = true;
+            else if (!c.counted) uncounted = true;
+            else if (!c.pass) failed = true;
+        }
+        if (failed) return CompareVerdict::kFailed;
+        if (missing) return CompareVerdict::kIncomplete;
+        return uncounted ? CompareVerdict::kPassedGeometryOnly : CompareVerdict::kPassed;
+    }
+
+    // Writes the report (with --report; also when stopped, with the checks made, but not after
+    // an error, which leaves the report folder as it was) and fills in the outcome.
+    CompareOutcome Finish(CompareVerdict verdict) {
+        out_.verdict = verdict;
+        out_.exitCode = CompareExitCode(verdict);
+        out_.wallSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        // The report's order: beauty first, then the geometry, then the round trip.
+        static const char *kOrder[] = {"beauty", "mask", "depth", "normal", "roundtrip"};
+        auto rank = [](const ImageCheck &c) {
+            return int(std::find(std::begin(kOrder), std::end(kOrder), c.name) - std::begin(kOrder));
+        };
+        std::stable_sort(out_.checks.begin(), out_.checks.end(),
+                         [&](const ImageCheck &a, const ImageCheck &b) { return rank(a) < rank(b); });
+        if (!temporary_ && !dir_.empty() && verdict != CompareVerdict::kError) {
+            std::string err;
+            for (const auto &[file, img, srgb] : reportImages_)
+                WriteReportImage(dir_ / file, img, srgb, &err);
+            if (err.empty())
+                err = WriteTextFile(dir_ / "report.html", HtmlReport(scene_.path, out_, opt_));
+            if (err.empty()) err = MoveReport(dir_, reportDir_);
+            if (!err.empty()) {
+                out_.verdict = CompareVerdict::kError;
+                out_.exitCode = 2;
+                out_.message = "the report was not written: " + Shown(err);
+            } else {
+                out_.reportPath = (reportDir_ / "report.html").string();
+                createdReportDir_ = false;  // it has a report now: kept
+            }
+        }
+        Cleanup();
+        return out_;
+    }
+
+    // ---- POV-Ray runs ----
+
+    PovRunOptions RunOptions() const {
+        PovRunOptions po;
+        po.linear16 = true;
+        po.threads = nat_.threads;
+        po.executable = opt_.povray;
+        po.timeoutSeconds = RemainingSeconds();
+        return po;
+    }
+
+    // POV-Ray on zeroset's export of the scene (`name` names the files).
+    PovImage RenderExport(const std::string &name, PovExportOptions::Mode mode) {
         PovExportOptions eo;
-        eo.mode = m.mode;
-        eo.width = w;
-        eo.height = h;
-        eo.depthMax = depthMax;
+        eo.mode = mode;
+        eo.width = w_;
+        eo.height = h_;
+        eo.depthFog = fog_;
         std::string pov;
         try {
-            pov = ExportPov(scene, eo);
+            pov = ExportPov(scene_, eo);
         } catch (const SceneError &e) {
-            out.message = std::string("the scene cannot be exported to POV-Ray: ") + e.what();
-            return out;
+            out_.message = std::string("the scene cannot be exported to POV-Ray: ") + e.what();
+            return {};
         }
-        fs::path povFile = dir / (std::string("scene.") + m.name + ".pov");
+        const fs::path povFile = dir_ / ("scene." + name + ".pov");
         if (std::string err = WriteTextFile(povFile, pov); !err.empty()) {
-            out.message = shown(err);
-            return out;
+            out_.message = Shown(err);
+            return {};
         }
-        fs::path png = dir / (std::string("povray.") + m.name + ".raw.png");
-        PovRunOptions po;
-        po.linear16 = true;
-        po.threads = nat.threads;
-        po.executable = opt.povray;
-        PovRunResult r = RunPovray(povFile.string(), png.string(), w, h, po);
+        return RunAndRead(povFile.string(), name, RunOptions(), mode == PovExportOptions::Mode::Beauty && opt_.originalPov.empty());
+    }
+
+    // POV-Ray on the original .pov: as it is for the beauty image, else written back with the
+    // geometry encoding (validate/pov_original.h), in a folder of its own (POV-Ray finds the
+    // rewritten includes there first).
+    PovImage RenderOriginal(const std::string &name, PovExportOptions::Mode mode) {
+        PovRunOptions po = RunOptions();
+        po.includePaths = opt_.includePaths;
+        if (opt_.clock != 0) po.extraArgs.push_back("+K" + Fmt("%.17g", opt_.clock));
+        std::string scene = opt_.originalPov;
+        const fs::path work = dir_ / ("original." + name);
+        std::error_code ec;
+        fs::create_directories(work, ec);
+        po.workDir = work.string();
+        if (mode != PovExportOptions::Mode::Beauty) {
+            std::string err;
+            scene = WriteOriginalForGeometry(*opt_.originalSource, mode, fog_, work, &err);
+            if (scene.empty()) {
+                out_.message = "the original cannot be written back for the " + name +
+                               " image: " + Shown(err);
+                return {};
+            }
+            // The original's folder, for the includes and images that were not rewritten.
+            po.includePaths.insert(po.includePaths.begin(),
+                                   fs::absolute(opt_.originalPov, ec).parent_path().string());
+        }
+        return RunAndRead(scene, name, po, mode == PovExportOptions::Mode::Beauty);
+    }
+
+    PovImage RunAndRead(const std::string &povFile, const std::string &name,
+                        const PovRunOptions &po, bool timesTheTrace) {
+        const fs::path png = dir_ / ("povray." + name + ".raw.png");
+        if (!Continue("starting POV-Ray")) return {};
+        PovRunResult r = RunPovray(povFile, png.string(), w_, h_, po);
+        if (r.status == PovRunResult::Status::TimedOut) {
+            Stop("POV-Ray rendered the " + name + " image");
+            return {};
+        }
         if (!r.Ok()) {
-            out.message = "POV-Ray could not render the " + std::string(m.name) +
-                          " image: " + r.message;
-            return out;
+            out_.message = "POV-Ray could not render the " + name + " image: " + r.message;
+            return {};
         }
-        for (const auto &warning : r.warnings) out.povWarnings.push_back(warning);
-        if (m.mode == PovExportOptions::Mode::Beauty) {
-            out.povTraceSeconds = r.traceSeconds;
-            out.povCpuSeconds = r.traceCpuSeconds;
-            out.povWallSeconds = r.wallSeconds;
+        for (const auto &warning : r.warnings) out_.povWarnings.push_back(name + ": " + warning);
+        if (timesTheTrace) {
+            out_.povTraceSeconds = r.traceSeconds;
+            out_.povCpuSeconds = r.traceCpuSeconds;
+            out_.povWallSeconds = r.wallSeconds;
         }
+        PovImage img;
         std::string err;
-        if (!ReadImage(png.string(), &m.image, &err)) {
-            out.message = "cannot read POV-Ray's image: " + err;
-            return out;
+        if (!ReadImage(png.string(), &img.image, &err)) {
+            out_.message = "cannot read POV-Ray's " + name + " image: " + err;
+            return {};
         }
-        if (std::string bad = WrongSize(m.image, w, h); !bad.empty()) {
-            out.message = "POV-Ray's " + std::string(m.name) + " image " + bad;
-            return out;
+        if (std::string bad = WrongSize(img.image, w_, h_); !bad.empty()) {
+            out_.message = "POV-Ray's " + name + " image " + bad;
+            return {};
         }
+        img.made = true;
+        return img;
     }
-    // The original .pov, rendered by POV-Ray as its author would: the beauty reference.
-    Image povOriginal;
-    if (!opt.originalPov.empty()) {
-        PovRunOptions po;
-        po.linear16 = true;
-        po.threads = nat.threads;
-        po.executable = opt.povray;
-        po.workDir = dir.string();
-        po.includePaths = opt.includePaths;
-        if (opt.clock != 0) po.extraArgs.push_back("+K" + Fmt("%.17g", opt.clock));
-        fs::path png = dir / "povray.original.raw.png";
-        PovRunResult r = RunPovray(opt.originalPov, png.string(), w, h, po);
-        if (!r.Ok()) {
-            out.message = "POV-Ray could not render the original scene: " + r.message;
-            return out;
-        }
-        for (const auto &warning : r.warnings) out.povWarnings.push_back("original: " + warning);
-        out.povTraceSeconds = r.traceSeconds;
-        out.povCpuSeconds = r.traceCpuSeconds;
-        out.povWallSeconds = r.wallSeconds;
-        std::string err;
-        Image img;
-        if (!ReadImage(png.string(), &img, &err)) {
-            out.message = "cannot read POV-Ray's image of the original: " + err;
-            return out;
-        }
-        if (std::string bad = WrongSize(img, w, h); !bad.empty()) {
-            out.message = "POV-Ray's image of the original " + bad;
-            return out;
-        }
-        povOriginal = TakeChannels(img, 3);
+
+    // ---- helpers ----
+
+    ImageCheck NewCheck(const std::string &name) {
+        ImageCheck c;
+        c.name = name;
+        c.against = useOriginalGeometry_ || opt_.originalPov.empty()
+                        ? (opt_.originalPov.empty() ? "POV-Ray's render of zeroset's export"
+                                                    : "POV-Ray's render of the original .pov")
+                        : "POV-Ray's render of zeroset's re-export";
+        if (name == "beauty" && !opt_.originalPov.empty())
+            c.against = "POV-Ray's render of the original .pov";
+        return c;
     }
-    out.approximations = opt.approximations;
-    const bool fromOriginal = !opt.originalPov.empty();
-    const Image povBeauty = TakeChannels(modes[0].image, 3);
-    const Image povMask = TakeChannels(modes[1].image, 1);
-    const Image povDepth = TakeChannels(modes[2].image, 1);
-    const Image povNormal = TakeChannels(modes[3].image, 3);
 
-    // The reference scene, for arbitration.
-    const std::string refSolver = ReferenceSolverName();
-    RenderScene reference(WithSolver(scene, refSolver), refSolver, w, h);
-    const int pixels = w * h;
-
-    // Coverage.
-    ImageCheck mask{"mask", {}, pixels, 0, 0, {}, false, "", {}};
-    Image natMask = nat.mask;
-    Image povMaskBinary(w, h, 1);
-    std::vector<char> bothCover(pixels, 0);
-    for (int y = 0; y < h; ++y) {
-        ThrowIfInterrupted("arbitrating the coverage");
-        for (int x = 0; x < w; ++x) {
-            int i = y * w + x;
-            bool n = nat.mask.pixels[i] > 0.5f, p = povMask.pixels[i] > 0.5f;
-            povMaskBinary.pixels[i] = p ? 1.f : 0.f;
-            bothCover[i] = n && p;
-            if (n == p) continue;
-            ++mask.pixelsOver;
-            Verdict v = Retrace(reference, x, y);
-            const bool within = v.onSilhouette, povWrong = !within && v.hit == n;
-            if (within) ++mask.arbitration.withinTolerance;
-            else if (povWrong) ++mask.arbitration.povrayWrong;
-            else ++mask.arbitration.zerosetWrong;
-            AddDisputed(mask.disputed, {x, y, VerdictName(!within && !povWrong, povWrong),
-                                        n ? double(nat.depth.pixels[i]) : kNaN,
-                                        p ? double(povDepth.pixels[i]) * depthMax : kNaN,
-                                        v.hit ? v.depth : kNaN, 1.0});
-        }
-    }
-    KeepWorstDisputed(mask.disputed);
-    mask.stats = CompareImages(natMask, povMaskBinary, 0.5f, 0.5f);
-    mask.worst = double(mask.pixelsOver) / pixels;
-    mask.pass = mask.worst <= th.maskFraction && mask.arbitration.zerosetWrong == 0;
-    mask.detail = "coverage differs on at most " + Fmt("%g", th.maskFraction * 100) +
-                  "% of pixels, none where the reference sides with POV-Ray";
-
-    // Depth and normal on pixels both cover.
-    ImageCheck depth{"depth", {}, 0, 0, 0, {}, false, "", {}};
-    ImageCheck normal{"normal", {}, 0, 0, 0, {}, false, "", {}};
-    Image natDepthEnc = EncodeDepthImage(nat.depth, nat.mask, depthMax);
-    Image natNormalEnc = EncodeNormalImage(nat.normal, nat.mask);
-    Image povDepthMasked(w, h, 1), povNormalMasked(w, h, 3);
-    int depthOutOfRange = 0;
-    for (int i = 0; i < pixels; ++i) {
-        if (i % w == 0) ThrowIfInterrupted("arbitrating the depth and normal images");
-        if (nat.mask.pixels[i] > 0.5f || povMaskBinary.pixels[i] > 0) {
-            povDepthMasked.pixels[i] = povMaskBinary.pixels[i] > 0 ? povDepth.pixels[i] : 0;
-            for (int c = 0; c < 3; ++c)
-                povNormalMasked.pixels[i * 3 + c] =
-                    povMaskBinary.pixels[i] > 0 ? povNormal.pixels[i * 3 + c] : 0;
-        }
-        if (!bothCover[i]) continue;
-        int x = i % w, y = i / w;
-        const bool depthInRange = nat.depth.pixels[i] < depthMax && povDepth.pixels[i] < 1.f;
-        if (!depthInRange) ++depthOutOfRange;
-        if (depthInRange) ++depth.pixelsCompared;
-        ++normal.pixelsCompared;
-        double dn = nat.depth.pixels[i], dp = povDepth.pixels[i] * depthMax;
-        double rel = std::abs(dn - dp) / std::max(dn, 1e-12);
-        if (depthInRange) depth.worst = std::max(depth.worst, rel);
-        Vec3 nn{nat.normal.pixels[i * 3], nat.normal.pixels[i * 3 + 1], nat.normal.pixels[i * 3 + 2]};
-        Vec3 np = DecodeNormal(&povNormal.pixels[i * 3]);
-        double angle = AngleDegrees(nn, np);
-        normal.worst = std::max(normal.worst, angle);
-        // POV-Ray's depth is quantised to 16 bits of depthMax: a step of that size is noise.
-        double depthTolerance = std::max(th.depthRelative * dn, depthMax / 65535);
-        bool depthOver = depthInRange && std::abs(dn - dp) > depthTolerance;
-        bool normalOver = angle > th.normalDegrees;
-        if (!depthOver && !normalOver) continue;
-        Verdict v = Retrace(reference, x, y);
-        if (depthOver) {
-            ++depth.pixelsOver;
-            double en = std::abs(dn - v.depth), ep = std::abs(dp - v.depth);
-            int zw = 0, pw = 0;
-            if (v.onSilhouette || !v.hit) ++depth.arbitration.withinTolerance;
-            else if (en <= depthTolerance && ep > depthTolerance) pw = ++depth.arbitration.povrayWrong;
-            else if (en > depthTolerance) zw = ++depth.arbitration.zerosetWrong;
-            else ++depth.arbitration.withinTolerance;
-            AddDisputed(depth.disputed,
-                        {x, y, VerdictName(zw, pw), dn, dp, v.hit ? v.depth : kNaN, rel});
-        }
-        if (normalOver) {
-            ++normal.pixelsOver;
-            double an = AngleDegrees(nn, v.normal), ap = AngleDegrees(np, v.normal);
-            int zw = 0, pw = 0;
-            if (v.onSilhouette || !v.hit) ++normal.arbitration.withinTolerance;
-            else if (an <= th.normalDegrees && ap > th.normalDegrees) pw = ++normal.arbitration.povrayWrong;
-            else if (an > th.normalDegrees) zw = ++normal.arbitration.zerosetWrong;
-            else ++normal.arbitration.withinTolerance;
-            AddDisputed(normal.disputed,
-                        {x, y, VerdictName(zw, pw), dn, dp, v.hit ? v.depth : kNaN, angle});
-        }
-    }
-    KeepWorstDisputed(depth.disputed);
-    KeepWorstDisputed(normal.disputed);
-    depth.stats = CompareImages(natDepthEnc, povDepthMasked, 1e-3f, 5e-4f);
-    normal.stats = CompareImages(natNormalEnc, povNormalMasked, 1e-3f, 5e-4f);
-    depth.pass = depth.arbitration.zerosetWrong == 0 &&
-                 depth.pixelsOver == depth.arbitration.povrayWrong + depth.arbitration.withinTolerance;
-    depth.detail = "depth difference at most " + Fmt("%g", th.depthRelative) +
-                   " relative (or one 16-bit step of " + Fmt("%.4g", depthMax) +
-                   ") where both cover, except where the reference shows POV-Ray wrong or a silhouette; " +
-                   std::to_string(depthOutOfRange) + " pixels beyond " + Fmt("%.4g", depthMax) +
-                   " not compared";
-    normal.pass = normal.arbitration.zerosetWrong == 0;
-    normal.detail = "normals within " + Fmt("%g", th.normalDegrees) +
-                    " degrees where both cover, except where the reference shows POV-Ray wrong or a silhouette";
-
-    // Beauty, compared as a person sees it: both sRGB-encoded. From a .pov, the reference is
-    // POV-Ray's render of the original file.
-    const Image &povBeautyRef = fromOriginal ? povOriginal : povBeauty;
-    Image natB = SrgbEncoded(nat.beauty), povB = SrgbEncoded(povBeautyRef);
-    auto beautyCheck = [&](const char *name, const Image &a, const Image &b, bool arbitrate) {
-        ImageCheck c{name, {}, pixels, 0, 0, {}, false, "", {}};
-        c.stats = CompareImages(a, b, float(th.beautyPixel), float(th.beautyPixel) / 2);
+    ImageCheck BeautyCheck(const char *name, const Image &a, const Image &b, bool counted) {
+        ImageCheck c = NewCheck(name);
+        c.pixelsCompared = w_ * h_;
+        c.counted = counted;
+        c.stats = CompareImages(a, b, float(th_.beautyPixel), float(th_.beautyPixel) / 2);
         c.pixelsOver = int(c.stats.nFail);
         c.worst = c.stats.maxError;
-        // Arbitrate the failing pixels: shade them again with the reference solver (this
-        // settles shadow rays, which the geometry images do not see). `a` is the image under
-        // test, `b` POV-Ray's. Pixels where the reference shows POV-Ray wrong are left out of
-        // the pass test, as in the depth and normal checks.
-        double errorSum = 0;  // mean channel error over the pixels not shown POV-Ray's fault
-        for (int y = 0; y < h; ++y) {
-            ThrowIfInterrupted("arbitrating the beauty image");
-            for (int x = 0; x < w; ++x) {
+        // The failing pixels are shaded again with the reference solver (this settles shadow
+        // rays, which the geometry images do not see); pixels where it shows POV-Ray wrong are
+        // left out of the pass test, as in the depth and normal checks. Re-shading settles solver
+        // disputes, not a material the import could not model: uncounted checks are not
+        // arbitrated.
+        double errorSum = 0;
+        for (int y = 0; y < h_; ++y) {
+            if (!Continue(std::string("arbitrating the ") + name + " image")) {
+                Unfinished(c);
+                return c;
+            }
+            for (int x = 0; x < w_; ++x) {
                 const float *pa = a.At(x, y), *pb = b.At(x, y);
-                float d = std::max({std::abs(pa[0] - pb[0]), std::abs(pa[1] - pb[1]),
-                                    std::abs(pa[2] - pb[2])});
-                double meanHere = (std::abs(pa[0] - pb[0]) + std::abs(pa[1] - pb[1]) +
-                                   std::abs(pa[2] - pb[2])) / 3;
-                if (d <= th.beautyPixel || !arbitrate) {
+                const float d = std::max({std::abs(pa[0] - pb[0]), std::abs(pa[1] - pb[1]),
+                                          std::abs(pa[2] - pb[2])});
+                const double meanHere = (std::abs(pa[0] - pb[0]) + std::abs(pa[1] - pb[1]) +
+                                         std::abs(pa[2] - pb[2])) / 3;
+                if (d <= th_.beautyPixel || !counted) {
                     errorSum += meanHere;
                     continue;
                 }
-                RGB ref = reference.RenderPixel(x, y, ro);
-                float r[3] = {SrgbEncode(float(ref.r)), SrgbEncode(float(ref.g)),
-                              SrgbEncode(float(ref.b))};
+                const RGB ref = reference_->RenderPixel(x, y, ro_);
+                const float r[3] = {SrgbEncode(float(ref.r)), SrgbEncode(float(ref.g)),
+                                    SrgbEncode(float(ref.b))};
                 float en = 0, ep = 0;
                 for (int k = 0; k < 3; ++k) {
                     en = std::max(en, std::abs(pa[k] - r[k]));
                     ep = std::max(ep, std::abs(pb[k] - r[k]));
                 }
-                if (en <= th.beautyPixel && ep > th.beautyPixel) {
+                if (en <= th_.beautyPixel && ep > th_.beautyPixel) {
                     ++c.arbitration.povrayWrong;
                     continue;
                 }
                 errorSum += meanHere;
-                if (en > th.beautyPixel && ep <= th.beautyPixel) ++c.arbitration.zerosetWrong;
+                if (en > th_.beautyPixel && ep <= th_.beautyPixel) ++c.arbitration.zerosetWrong;
                 else ++c.arbitration.withinTolerance;
             }
         }
-        const int counted = pixels - c.arbitration.povrayWrong;
-        const double mean = counted > 0 ? errorSum / counted : 0;
-        c.pass = !c.stats.error && mean <= th.beautyMean &&
-                 double(c.stats.nFail - c.arbitration.povrayWrong) / pixels <= th.beautyFraction;
-        c.detail = "sRGB mean error at most " + Fmt("%g", th.beautyMean) + ", at most " +
-                   Fmt("%g", th.beautyFraction * 100) + "% of pixels over " +
-                   Fmt("%g", th.beautyPixel) +
-                   ", leaving out pixels where the reference shows POV-Ray wrong";
-        if (!opt.approximations.empty()) {
-            c.detail = "not counted: the import approximated the appearance at " +
-                       std::to_string(opt.approximations.size()) +
-                       " place(s), listed below; the geometry images decide (" +
-                       (c.pass ? "would pass: " : "would fail: ") + c.detail + ")";
-            c.pass = true;
-        }
+        const int countedPixels = w_ * h_ - c.arbitration.povrayWrong;
+        const double mean = countedPixels > 0 ? errorSum / countedPixels : 0;
+        c.pass = !c.stats.error && mean <= th_.beautyMean &&
+                 double(c.stats.nFail - c.arbitration.povrayWrong) / (w_ * h_) <= th_.beautyFraction;
+        c.detail = "sRGB mean error at most " + Fmt("%g", th_.beautyMean) + ", at most " +
+                   Fmt("%g", th_.beautyFraction * 100) + "% of pixels over " +
+                   Fmt("%g", th_.beautyPixel) +
+                   (counted ? ", leaving out pixels where the reference shows POV-Ray wrong"
+                            : "; not counted: the import approximated the appearance at " +
+                                  std::to_string(opt_.approximations.size()) + " place(s) and left out " +
+                                  std::to_string(opt_.skipped.size()) + " object(s), listed below");
         return c;
+    }
+
+    // POV-Ray's render of zeroset's re-export in a geometry mode, for a .pov whose geometry images
+    // come from the original; else null.
+    const Image *Witness(const std::string &name) {
+        auto it = pov_.find(name + "-export");
+        return it != pov_.end() && it->second.made ? &it->second.image : nullptr;
+    }
+
+    // Counts one disputed pixel in `a`: on a silhouette (within tolerance), where the readings
+    // differ, where the reference shows POV-Ray wrong, else zeroset wrong. Returns the verdict.
+    static const char *Classify(Arbitration &a, bool within, bool readingsDiffer, bool povWrong) {
+        if (within) {
+            ++a.withinTolerance;
+            return "within tolerance";
+        }
+        if (readingsDiffer) {
+            ++a.readingDiffers;
+            return "readings differ";
+        }
+        if (povWrong) {
+            ++a.povrayWrong;
+            return "POV-Ray wrong";
+        }
+        ++a.zerosetWrong;
+        return "zeroset wrong";
+    }
+
+    // POV-Ray's depth at pixel i (for the disputed-pixel tables), NaN if unknown.
+    double PovDepth(int i) {
+        double step;
+        const double d = DecodeFogDepth(pov_["depth"].image.At(i % w_, i / w_), fog_, &step);
+        return std::isfinite(d) ? d : kNaN;
+    }
+
+    void Keep(ImageCheck &c, const Image &ours, const Image &theirs, const Image &diff) {
+        const bool srgb = c.name == "beauty" || c.name == "roundtrip";
+        reportImages_.push_back({"zeroset." + c.name + ".png", ours, srgb});
+        reportImages_.push_back({"povray." + c.name + ".png", theirs, srgb});
+        reportImages_.push_back({"diff." + c.name + ".png", diff, false});
+        out_.checks.push_back(std::move(c));
+    }
+
+    void Unfinished(ImageCheck &c) {
+        c.made = false;
+        c.pass = false;
+        c.detail = "not made: " + out_.message;
+        out_.checks.push_back(c);
+    }
+
+    // False, with the outcome marked as stopped, once the time limit has passed; throws
+    // Interrupted on SIGINT/SIGTERM (Run catches it and writes the report).
+    bool Continue(const std::string &doing) {
+        ThrowIfInterrupted(doing);
+        if (stopped_) return false;
+        if (deadline_ && std::chrono::steady_clock::now() > *deadline_) return Stop(doing);
+        return true;
+    }
+
+    bool Stop(const std::string &doing) {
+        stopped_ = true;
+        if (out_.message.empty())
+            out_.message = "stopped at the time limit of " + Fmt("%g", opt_.timeLimit) +
+                           " s while " + doing;
+        return false;
+    }
+
+    double RemainingSeconds() const {
+        if (!deadline_) return 0;
+        return std::max(0.001, std::chrono::duration<double>(*deadline_ - std::chrono::steady_clock::now()).count());
+    }
+
+    // A file named in a message as the user asked for it, not by the staging folder's name.
+    std::string Shown(std::string message) const {
+        if (temporary_) return message;
+        for (size_t at; (at = message.find(dir_.string())) != std::string::npos;)
+            message.replace(at, dir_.string().size(), reportDir_.string());
+        return message;
+    }
+
+    void Cleanup() {
+        std::error_code ec;
+        if (!dir_.empty()) fs::remove_all(dir_, ec);
+        if (createdReportDir_) fs::remove(reportDir_, ec);  // only if empty
+        dir_.clear();
+    }
+
+    const SceneDesc &scene_;
+    const CompareOptions &opt_;
+    const CompareThresholds &th_;
+    const int w_, h_;
+    std::chrono::steady_clock::time_point start_;
+    std::optional<std::chrono::steady_clock::time_point> deadline_;
+    fs::path dir_, reportDir_;
+    bool temporary_ = true, createdReportDir_ = false, stopped_ = false;
+    bool useOriginalGeometry_ = false;
+    std::unique_ptr<RenderScene> native_, reference_;
+    RenderOptions ro_;
+    RenderResult nat_;
+    DepthFog fog_;
+    double displayDepth_ = 1;
+    std::map<std::string, PovImage> pov_;
+    Image povMask_;
+    struct ReportImage {
+        std::string file;
+        Image image;
+        bool srgb;
     };
-    // Re-shading with the reference settles solver disputes, not a material the import could
-    // not model, so approximated scenes are not arbitrated.
-    ImageCheck beauty = beautyCheck("beauty", natB, povB, opt.approximations.empty());
-    if (fromOriginal) beauty.detail = "against POV-Ray's render of the original .pov; " + beauty.detail;
-    Image povExportB = SrgbEncoded(povBeauty);
-    ImageCheck roundTrip;
-    if (fromOriginal) {
-        // The re-export under test, the original as POV-Ray's answer: "POV-Ray wrong" here means
-        // POV-Ray's render of the original is the one the reference contradicts.
-        roundTrip = beautyCheck("roundtrip", povExportB, povB, opt.approximations.empty());
-        roundTrip.detail = "POV-Ray's render of the original against its render of zeroset's "
-                           "re-export; " + roundTrip.detail;
-    }
+    std::vector<ReportImage> reportImages_;
+    CompareOutcome out_;
+};
 
-    out.checks = {beauty, mask, depth, normal};
-    if (fromOriginal) out.checks.push_back(roundTrip);
-    bool pass = true;
-    for (const ImageCheck &c : out.checks) pass &= c.pass;
-    out.exitCode = pass ? 0 : 1;
+}  // namespace
 
-    if (!temporary) {
-        std::string err;
-        WriteReportImage(dir / "zeroset.beauty.png", nat.beauty, true, &err);
-        WriteReportImage(dir / "povray.beauty.png", povBeautyRef, true, &err);
-        if (fromOriginal) {
-            WriteReportImage(dir / "zeroset.roundtrip.png", povBeauty, true, &err);
-            WriteReportImage(dir / "povray.roundtrip.png", povOriginal, true, &err);
-            WriteReportImage(dir / "diff.roundtrip.png",
-                             DifferenceHeatMap(povB, povExportB, float(th.beautyPixel)), false,
-                             &err);
-        }
-        WriteReportImage(dir / "diff.beauty.png",
-                         DifferenceHeatMap(natB, povB, float(th.beautyPixel)), false, &err);
-        WriteReportImage(dir / "zeroset.mask.png", natMask, false, &err);
-        WriteReportImage(dir / "povray.mask.png", povMaskBinary, false, &err);
-        WriteReportImage(dir / "diff.mask.png", DifferenceHeatMap(natMask, povMaskBinary, 1), false,
-                         &err);
-        WriteReportImage(dir / "zeroset.depth.png", natDepthEnc, false, &err);
-        WriteReportImage(dir / "povray.depth.png", povDepthMasked, false, &err);
-        WriteReportImage(dir / "diff.depth.png",
-                         DifferenceHeatMap(natDepthEnc, povDepthMasked, float(th.depthRelative)),
-                         false, &err);
-        WriteReportImage(dir / "zeroset.normal.png", natNormalEnc, false, &err);
-        WriteReportImage(dir / "povray.normal.png", povNormalMasked, false, &err);
-        WriteReportImage(dir / "diff.normal.png",
-                         DifferenceHeatMap(natNormalEnc, povNormalMasked,
-                                           float(Radians(th.normalDegrees) / kPi)), false, &err);
-        if (err.empty()) err = WriteTextFile(dir / "report.html", HtmlReport(scene.path, out, opt));
-        ThrowIfInterrupted("writing the report");
-        if (err.empty()) err = MoveReport(dir, reportDir);
-        if (!err.empty()) {
-            out.exitCode = 2;
-            out.message = "the report was not written: " + shown(err);
-            return out;
-        }
-        out.reportPath = (reportDir / "report.html").string();
-        cleanup.created.clear();
-    }
+CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &opt) {
+    CompareRun run(scene, opt);
+    CompareOutcome out = run.Run();
+    if (out.interruptSignal)
+        throw Interrupted(out.interruptSignal,
+                          out.message + (out.reportPath.empty() ? "" : "; the report so far: " + out.reportPath));
     return out;
+}
+
+std::string CompareVerdictLine(const CompareOutcome &out) {
+    auto overOf = [&](const char *name) {
+        for (const ImageCheck &c : out.checks)
+            if (c.name == name && c.made) return std::to_string(c.pixelsOver);
+        return std::string("?");
+    };
+    switch (out.verdict) {
+        case CompareVerdict::kPassed:
+            return "PASS";
+        case CompareVerdict::kPassedGeometryOnly:
+            return "PASS on geometry only (beauty not counted: " + overOf("beauty") +
+                   " pixels over; " + std::to_string(out.approximations.size()) +
+                   " appearance approximation(s), " + std::to_string(out.skipped.size()) +
+                   " object(s) left out)";
+        case CompareVerdict::kFailed: {
+            std::string failed;
+            for (const ImageCheck &c : out.checks)
+                if (c.made && c.counted && !c.pass) failed += (failed.empty() ? "" : ", ") + c.name;
+            return "FAIL (" + failed + ")";
+        }
+        case CompareVerdict::kIncomplete:
+            return "INCOMPLETE (" + out.message + ")";
+        case CompareVerdict::kError:
+            return "ERROR (" + out.message + ")";
+    }
+    return "";
 }
 
 std::string FormatCompareSummary(const std::string &sceneName, const CompareOutcome &out) {
     std::ostringstream s;
-    s << "compare " << sceneName << ": " << (out.exitCode == 0 ? "PASS" : "FAIL") << "\n";
+    s << "compare " << sceneName << ": " << CompareVerdictLine(out) << "\n";
+    s << "  geometry from " << out.geometrySource << "\n";
     char line[256];
-    std::snprintf(line, sizeof line, "  %-7s %-5s %9s %9s %10s %8s %8s %8s\n", "image", "", "compared",
-                  "over", "worst", "pov-bad", "zs-bad", "in-tol");
+    std::snprintf(line, sizeof line, "  %-9s %-20s %9s %9s %10s %8s %8s %8s %8s\n", "image", "",
+                  "compared", "over", "worst", "pov-bad", "zs-bad", "in-tol", "reading");
     s << line;
     for (const ImageCheck &c : out.checks) {
-        std::snprintf(line, sizeof line, "  %-7s %-5s %9d %9d %10.3g %8d %8d %8d\n", c.name.c_str(),
-                      c.pass ? "ok" : "FAIL", c.pixelsCompared, c.pixelsOver, c.worst,
+        std::snprintf(line, sizeof line, "  %-9s %-20s %9d %9d %10.3g %8d %8d %8d %8d\n",
+                      c.name.c_str(), CheckStatus(c), c.pixelsCompared, c.pixelsOver, c.worst,
                       c.arbitration.povrayWrong, c.arbitration.zerosetWrong,
-                      c.arbitration.withinTolerance);
+                      c.arbitration.withinTolerance, c.arbitration.readingDiffers);
         s << line;
     }
     std::snprintf(line, sizeof line,
                   "  time: zeroset %.3f s (CPU %.3f s), POV-Ray trace %.3f s (CPU %.3f s), "
-                  "POV-Ray/zeroset %.2fx wall, %.2fx CPU, %d thread(s)\n",
+                  "POV-Ray/zeroset %.2fx wall, %.2fx CPU, %d thread(s); the whole compare %.1f s\n",
                   out.nativeSeconds, out.nativeCpuSeconds, out.povTraceSeconds, out.povCpuSeconds,
                   out.nativeSeconds > 0 ? out.povTraceSeconds / out.nativeSeconds : 0,
                   out.nativeCpuSeconds > 0 ? out.povCpuSeconds / out.nativeCpuSeconds : 0,
-                  out.threads);
+                  out.threads, out.wallSeconds);
     s << line;
     if (!out.reportPath.empty()) s << "  report: " << out.reportPath << "\n";
     return s.str();

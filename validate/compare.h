@@ -1,14 +1,19 @@
 // zeroset compare: the same scene rendered natively and by POV-Ray 3.7, compared image by image
 // (beauty, coverage mask, depth, normal) with OpenImageIO, and every disagreement on coverage,
 // depth or normal arbitrated by re-tracing the pixel with the high-precision reference solver.
+// What each check compared against, and whether it counted, is part of the answer (DESIGN.md §12):
+// the geometry images of a .pov scene are POV-Ray's renders of the ORIGINAL file with its textures
+// replaced (validate/pov_original.h), so the import is checked, not only the renderer.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/render/image_compare.h"
 #include "core/render/image_io.h"
 #include "core/scene/scene.h"
+#include "importers/pov/pov_importer.h"
 
 namespace zs {
 
@@ -28,40 +33,59 @@ struct CompareOptions {
     std::string reportDir;          // empty: a temporary folder, removed afterwards
     std::string povray = "povray";
     CompareThresholds thresholds;
-    // A scene imported from POV-Ray SDL: POV-Ray also renders the ORIGINAL file, whose image is
-    // the beauty reference, and that image is compared with POV-Ray's render of the re-export
-    // (the import/export round trip, checked without zeroset's renderer).
+    // The whole compare stops after this many seconds (0: no limit): POV-Ray is stopped, the checks
+    // not made are reported as such, and the verdict is "incomplete".
+    double timeLimit = 300;
+    // A scene imported from POV-Ray SDL (UseOriginal): POV-Ray renders the ORIGINAL file for the
+    // beauty image and, with its textures replaced, for the geometry images; a roundtrip check
+    // compares its render of the original with its render of zeroset's re-export.
     std::string originalPov;
     std::vector<std::string> includePaths;  // the original's -L folders
     double clock = 0;
-    // Appearance the import approximated ("file:line:col: what"). When there is any, the beauty
-    // and round-trip checks are reported but not counted: the geometry checks decide.
+    std::shared_ptr<const PovSource> originalSource;  // the original's source, as read
+    // Appearance the import approximated ("file:line:col: what"), and objects it left out
+    // (--skip-unsupported). With any, beauty and roundtrip are reported but not counted: the
+    // geometry checks decide, and the verdict says so.
     std::vector<std::string> approximations;
+    std::vector<std::string> skipped;
 };
 
-// Who was right where the two renderers disagree, by the reference re-trace.
+// Fills the .pov fields of `options` from the file read as `imported`.
+void UseOriginal(CompareOptions &options, const std::string &povPath,
+                 const std::vector<std::string> &includePaths, double clock,
+                 const PovImportResult &imported);
+
+// Who was right where the two renderers disagree, by the reference re-trace. For a .pov, POV-Ray
+// also renders zeroset's re-export: a pixel where its renders of the original and of the
+// re-export disagree is one where the two readings of the scene differ (the import, or the export,
+// got it wrong), which the reference re-trace of zeroset's reading cannot settle: it counts as
+// `readingDiffers`, and fails the check.
 struct Arbitration {
-    int povrayWrong = 0, zerosetWrong = 0, withinTolerance = 0;
-    int Total() const { return povrayWrong + zerosetWrong + withinTolerance; }
+    int povrayWrong = 0, zerosetWrong = 0, withinTolerance = 0, readingDiffers = 0;
+    int Total() const { return povrayWrong + zerosetWrong + withinTolerance + readingDiffers; }
 };
 
-// One disputed pixel with the arbitration's evidence: each renderer's hit distance (from the
-// camera location; NaN: no hit) and the reference re-trace's.
+// One disputed pixel with the arbitration's evidence: each renderer's hit distance (along the
+// camera ray; NaN: no hit) and the reference re-trace's.
 struct DisputedPixel {
     int x = 0, y = 0;
-    std::string verdict;  // "POV-Ray wrong", "zeroset wrong", "within tolerance"
+    // "POV-Ray wrong", "zeroset wrong", "within tolerance", "readings differ"
+    std::string verdict;
     double zerosetDepth = 0, povrayDepth = 0, referenceDepth = 0;
     double difference = 0;  // in the check's unit: 1 (coverage), relative depth, degrees
 };
 
 struct ImageCheck {
-    std::string name;     // "beauty", "mask", "depth", "normal"
+    std::string name;     // "beauty", "mask", "depth", "normal", "roundtrip"
     CompareStats stats;   // OIIO's numbers on the stored images
     int pixelsCompared = 0, pixelsOver = 0;  // pixels considered / over the threshold
     double worst = 0;     // largest difference in the check's own unit (relative depth, degrees, ...)
     Arbitration arbitration;
-    bool pass = false;
-    std::string detail;   // one line: what was checked against what
+    bool pass = false;    // within its thresholds (also for a check that is not counted)
+    bool counted = true;  // false: shown, but not part of the verdict (approximated appearance)
+    bool made = true;     // false: not made (the time limit, an interrupt)
+    std::string against;  // what zeroset's image was compared with
+    std::string detail;   // one line: what was checked and how
     // The mask, depth and normal checks' worst disputed pixels (at most kMaxDisputed): those the
     // reference shows zeroset wrong first, then POV-Ray wrong, then within tolerance; the
     // largest difference first within each.
@@ -69,18 +93,35 @@ struct ImageCheck {
 };
 inline constexpr int kMaxDisputed = 12;
 
+enum class CompareVerdict {
+    kPassed,              // every check counted and passed
+    kPassedGeometryOnly,  // the counted (geometry) checks passed; beauty was not counted
+    kFailed,              // a counted check failed
+    kIncomplete,          // stopped (time limit, interrupt) before every check was made
+    kError,               // a renderer could not run, or a file could not be written
+};
+
 struct CompareOutcome {
-    int exitCode = 2;     // 0 within thresholds, 1 not, 2 a renderer could not run
-    std::string message;  // why it could not run
+    CompareVerdict verdict = CompareVerdict::kError;
+    // 0 passed, 1 failed, 2 could not run or incomplete, 3 passed on geometry only.
+    int exitCode = 2;
+    std::string message;  // why it could not run or finish
     std::vector<ImageCheck> checks;
     double nativeSeconds = 0, nativeCpuSeconds = 0;
     double povTraceSeconds = -1, povCpuSeconds = -1, povWallSeconds = 0;
+    double wallSeconds = 0;  // the whole compare
     int threads = 1;
     std::vector<std::string> povWarnings;
     std::string reportPath;  // the HTML report, if written
-    std::vector<std::string> approximations;  // as given in the options
+    std::vector<std::string> approximations, skipped;  // as given in the options
+    std::string geometrySource;  // what POV-Ray rendered for the geometry images, for people
+    int interruptSignal = 0;     // the signal that stopped it (rethrown by the caller), or 0
 };
 
+// The verdict's exit status.
+int CompareExitCode(CompareVerdict verdict);
+
+// Throws Interrupted after writing the report (with what was done) when SIGINT/SIGTERM arrive.
 CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &options);
 
 // Text for HTML, also inside quoted attributes.
@@ -89,6 +130,10 @@ std::string HtmlEscape(const std::string &text);
 // The disputed pixels of `checks` as HTML tables (a section of the compare report; also used by
 // the campaign report).
 std::string DisputedPixelsHtml(const std::vector<ImageCheck> &checks);
+
+// The verdict line ("PASS", "PASS on geometry only (beauty not counted: N pixels over)", "FAIL
+// (mask, depth)", "INCOMPLETE (...)").
+std::string CompareVerdictLine(const CompareOutcome &outcome);
 
 // The summary table printed by the command.
 std::string FormatCompareSummary(const std::string &sceneName, const CompareOutcome &outcome);

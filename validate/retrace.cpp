@@ -26,7 +26,7 @@ Verdict Retrace(const RenderScene &ref, int x, int y) {
     Ray r = cam.GenerateRay(x + 0.5, y + 0.5);
     if (auto si = ref.FirstHit(r)) {
         v.hit = true;
-        v.depth = Distance(si->p, cam.Location());
+        v.depth = Distance(si->p, r.o);
         v.cameraDepth = PlanarDepth(cam, r, si->p);
         v.normal = FaceForward(si->n, -r.d);
     }
@@ -37,7 +37,7 @@ Verdict Retrace(const RenderScene &ref, int x, int y) {
         if (si.has_value() != v.hit) v.onSilhouette = true;
         // A jump in depth within a thousandth of a pixel is an occluding edge.
         if (si && v.hit &&
-            std::abs(Distance(si->p, cam.Location()) - v.depth) > 1e-3 * v.depth)
+            std::abs(Distance(si->p, r.o) - v.depth) > 1e-3 * v.depth)
             v.onSilhouette = true;
     }
     if (ThreadStats().referenceGaveUp != gaveUpBefore) v.referenceGaveUp = v.onSilhouette = true;

@@ -18,7 +18,7 @@ std::string ReferenceSolverName();
 struct Verdict {
     bool hit = false;
     bool onSilhouette = false;
-    double depth = 0;        // distance from the camera location to the hit
+    double depth = 0;        // distance along the centre ray from its origin (RenderResult::depth)
     double cameraDepth = 0;  // planar depth, as RenderResult::cameraDepth
     Vec3 normal;             // facing the camera
     // The certified reference gave up (a resource cap) on one of the five rays: the pixel is

@@ -28,6 +28,9 @@ struct ImageWriteOptions {
     // Text metadata stored with the pixels (key, value): a tEXt chunk in PNG, a string attribute in
     // EXR; TIFF and JPEG drop it. Render writes its window here ("zeroset:window", stitch.h).
     std::vector<std::pair<std::string, std::string>> text;
+    // Write even after an interrupt (PNG only): the report of work that was stopped, which the
+    // interrupt asks for rather than forbids.
+    bool afterInterrupt = false;
 };
 
 // Writes by extension (.png, .exr, .tif/.tiff, .jpg), to a temporary name renamed when complete, so

@@ -95,9 +95,10 @@ std::string TemporaryImagePath(const std::string &path) {
         .string();
 }
 
-std::string CommitTemporaryImage(const std::string &tmp, const std::string &path) {
+std::string CommitTemporaryImage(const std::string &tmp, const std::string &path,
+                                 bool afterInterrupt) {
     std::error_code ec;
-    if (int s = InterruptSignal()) {
+    if (int s = InterruptSignal(); s && !afterInterrupt) {
         fs::remove(tmp, ec);
         throw Interrupted(s, "interrupted by " + SignalName(s) + " while writing '" + path + "'");
     }
@@ -113,7 +114,8 @@ std::string CommitTemporaryImage(const std::string &tmp, const std::string &path
 // Encodes samples as PNG stores them (8-bit, or 16-bit big-endian) into `path`, atomically.
 static std::string WritePngSamples(const std::string &path, int width, int height, int c, int bits,
                             bool srgb, const std::vector<std::uint8_t> &bytes,
-                            const std::vector<std::pair<std::string, std::string>> &texts) {
+                            const std::vector<std::pair<std::string, std::string>> &texts,
+                            bool afterInterrupt = false) {
     const std::string tmp = TemporaryImagePath(path);
     std::FILE *file = std::fopen(tmp.c_str(), "wb");
     if (!file) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
@@ -144,7 +146,7 @@ static std::string WritePngSamples(const std::string &path, int width, int heigh
         fs::remove(tmp, ec);
         return "writing '" + path + "' failed: " + err;
     }
-    return CommitTemporaryImage(tmp, path);
+    return CommitTemporaryImage(tmp, path, afterInterrupt);
 }
 
 std::string WritePng(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
@@ -180,7 +182,7 @@ std::string WritePng(const std::string &path, const Image &image, const ImageWri
     }
 
     return WritePngSamples(path, image.width, image.height, c, wide ? 16 : 8, opts.srgb, bytes,
-                           opts.text);
+                           opts.text, opts.afterInterrupt);
 }
 
 }  // namespace zs

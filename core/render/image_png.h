@@ -17,7 +17,9 @@ std::string TemporaryImagePath(const std::string &path);
 // The last step of every atomic image write: renames the complete temporary file `tmp` to `path`.
 // On failure `tmp` is removed and the error returned; after an interrupt (core/render/interrupt.h)
 // `tmp` is removed and Interrupted thrown, so an interrupted command leaves no new file.
-std::string CommitTemporaryImage(const std::string &tmp, const std::string &path);
+// afterInterrupt: rename it anyway (ImageWriteOptions::afterInterrupt).
+std::string CommitTemporaryImage(const std::string &tmp, const std::string &path,
+                                 bool afterInterrupt = false);
 
 // Writes an 8- or 16-bit PNG of a 1-4 channel image (grey, grey+alpha, RGB, RGBA; a 4-channel
 // image is premultiplied and stored straight), sRGB-encoded with an sRGB chunk or linear with

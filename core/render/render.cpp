@@ -234,7 +234,11 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
         Stats before = stats;  // this thread may have rendered before; report only this render
         TraceContext ctx{stats, std::max(1, opt.maxDepth)};
         // An interrupt (SIGINT, SIGTERM) stops the workers between tiles; the caller unwinds.
-        for (int tile; !InterruptSignal() && (tile = nextTile.fetch_add(1)) < tileCount;) {
+        auto pastDeadline = [&] {
+            return opt.deadline && std::chrono::steady_clock::now() > *opt.deadline;
+        };
+        for (int tile; !InterruptSignal() && !pastDeadline() &&
+                       (tile = nextTile.fetch_add(1)) < tileCount;) {
             // (x, y): the pixel in the output image; (px, py): the same pixel in the full image.
             int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
             for (int y = y0; y < std::min(y0 + kTileSize, h); ++y)
@@ -256,7 +260,8 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                             sum += Shade(ray, *si, 1, ctx);
                             covered += 1;
                             if (opt.geometry) {
-                                depthSum += Distance(si->p, camera_.Location());
+                                // Along the ray from its origin: POV-Ray's depth (its fog's).
+                                depthSum += Distance(si->p, ray.o);
                                 cameraDepthSum += Dot(si->p - ray.o, forward);
                                 normalSum += FaceForward(si->n, -ray.d);
                             }
@@ -294,6 +299,7 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
         for (auto &t : pool) t.join();
     }
     ThrowIfInterrupted("rendering");
+    result.stoppedAtDeadline = nextTile.load() < tileCount;
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (uint64_t n = result.stats.isoLimitRays; n > 0) {

@@ -3,6 +3,7 @@
 // Every pixel depends only on its own samples, so the image is identical for any thread count.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,13 +45,18 @@ struct RenderOptions {
     // Render only this window (inside the full image, non-empty); the result has the window's size
     // and its pixels equal the full render's. Check it with ValidateCrop first.
     std::optional<PixelWindow> crop;
+    // Stop between tiles once this time is past (RenderResult::stoppedAtDeadline); the tiles not
+    // rendered are black.
+    std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 // An empty string if `crop` is a non-empty window inside a width x height image, else why not.
 std::string ValidateCrop(const PixelWindow &crop, int width, int height);
 
 // Geometry outputs, averaged over the samples that hit (0 where nothing is hit):
-// depth: distance from the camera location to the hit; cameraDepth: planar depth, the distance
+// depth: distance along the camera ray from its origin to the hit (the camera location for a
+// perspective camera, the ray's point on the image plane for an orthographic one: POV-Ray's ray
+// depth, which its fog measures); cameraDepth: planar depth, the distance
 // along the camera's unit forward axis from the location (perspective) or from the image plane
 // (orthographic, i.e. along the ray); normal: unit normal facing the camera; mask: covered fraction.
 struct RenderResult {
@@ -61,6 +67,7 @@ struct RenderResult {
     int threads = 1;
     // "warning: ..." lines about the render (a limit that was reached), for the caller to print.
     std::vector<std::string> warnings;
+    bool stoppedAtDeadline = false;  // RenderOptions::deadline came before the last tile
 };
 
 // A scene ready to trace: shapes, materials, lights and camera.

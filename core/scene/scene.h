@@ -165,6 +165,11 @@ struct ObjectDesc {
     bool inverse = false;               // POV-Ray's `inverse`: swap inside and outside
     std::string solver;                 // empty: the run's solver
     double accuracy = -1;               // scene units; < 0: the CSG parent's, else the run's
+    // POV-Ray's `sturm` as a .pov set it on a poly, torus or blob (false: POV-Ray's closed-form
+    // solver). zeroset's solvers are exact either way; a POV-Ray export writes it back, so that
+    // POV-Ray renders the re-export as it renders the original (compare's witness). Unset (a
+    // native scene): the export picks Sturm for cubics, quartics and blobs.
+    std::optional<bool> povSturm;
     FileLoc loc;
 };
 

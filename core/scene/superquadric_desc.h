@@ -2,7 +2,9 @@
 // plain data; the functions they stand for are in core/shapes/superquadric_fn.h.
 #pragma once
 
+#include <array>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 
@@ -51,6 +53,20 @@ struct IsosurfaceDesc {
     std::string form = "isosurface";  // "isosurface", "supertorus", "batman"
     // form-specific parameters, for exports that have a better primitive
     std::map<std::string, double> params;
+    // POV-Ray's own search parameters, from a .pov (or the native `povray:` key): zeroset's
+    // interval tracer needs none of them, but a POV-Ray export writes these, as they were, instead
+    // of a proven max_gradient and a fine accuracy, so that POV-Ray renders the re-export as it
+    // renders the original (a proven bound of 570,022 where the original said 1,000 made POV-Ray
+    // take minutes). Absent values are POV-Ray's defaults.
+    struct PovSearch {
+        bool given = false;  // read from POV-Ray: the export writes exactly these
+        std::optional<double> maxGradient, accuracy;
+        std::optional<int> maxTrace;
+        bool allIntersections = false;
+        std::optional<std::array<double, 3>> evaluate;
+        bool operator==(const PovSearch &) const = default;
+    };
+    PovSearch povray;
 };
 
 }  // namespace zs

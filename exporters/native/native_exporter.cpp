@@ -499,6 +499,7 @@ class Writer {
         if (o.inverse) n.Add("inverse", Scalar("true"));
         if (!o.solver.empty()) n.Add("solver", Str(o.solver));
         if (o.accuracy >= 0) n.Add("accuracy", Num(o.accuracy));
+        if (o.povSturm) n.Add("povray_sturm", Scalar(*o.povSturm ? "true" : "false"));
         where_ = outer;
         return n;
     }
@@ -704,7 +705,7 @@ class Writer {
                a.boxMax == b.boxMax && a.threshold == b.threshold && a.form == b.form &&
                a.params == b.params && a.sphereContainer == b.sphereContainer &&
                a.sphereCenter == b.sphereCenter && a.sphereRadius == b.sphereRadius &&
-               a.open == b.open;
+               a.open == b.open && a.povray == b.povray;
     }
 
     ShapeOut ShapeOf(const IsosurfaceDesc &d) const {
@@ -751,6 +752,16 @@ class Writer {
         }
         if (d.threshold != 0) n.Add("threshold", Num(d.threshold));
         if (d.open) n.Add("open", Scalar("true"));
+        if (d.povray.given) {
+            const IsosurfaceDesc::PovSearch &s = d.povray;
+            Node p = MapNode();
+            if (s.maxGradient) p.Add("max_gradient", Num(*s.maxGradient));
+            if (s.accuracy) p.Add("accuracy", Num(*s.accuracy));
+            if (s.maxTrace) p.Add("max_trace", Num(*s.maxTrace));
+            if (s.allIntersections) p.Add("all_intersections", Scalar("true"));
+            if (s.evaluate) p.Add("evaluate", Vec(Vec3((*s.evaluate)[0], (*s.evaluate)[1], (*s.evaluate)[2])));
+            n.Add("povray", std::move(p));
+        }
         std::vector<std::string> notes;
         if (d.form != "isosurface")
             notes = Note("a " + OneLine(d.form) + ", written as a general isosurface");

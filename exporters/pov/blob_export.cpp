@@ -447,7 +447,7 @@ double BlobMaxGradient(const BlobDesc &blob) {
 }
 
 std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, double scale,
-                          bool exposed, int id) {
+                          bool exposed, int id, bool sturm) {
     BlobWriter w(indent, id);
     if (blob.components.empty()) throw SceneError(loc, "blob has an empty skeleton");
     if (!blob.generated.empty()) w.Line(0, "// " + blob.generated);
@@ -478,7 +478,7 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
             }
         }
         // Sturm sequences: POV-Ray's closed-form quartic speckles at grazing angles.
-        w.Line(1, "sturm");
+        if (sturm) w.Line(1, "sturm");
         return w.Text();
     }
     for (const BlobComponentDesc &c : blob.components)

@@ -15,8 +15,9 @@ namespace zs {
 // each line indented by `indent` levels; the caller writes the modifiers and the closing brace.
 // `scale` bounds the object's transform stretch (for the isosurface accuracy); `exposed` says
 // the interior may show (CSG, clipping: all_intersections). `id` keeps declared names unique.
+// `sturm`: POV-Ray's Sturm solver for a blob written as a POV-Ray blob (ObjectDesc::povSturm).
 std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, double scale,
-                          bool exposed, int id);
+                          bool exposed, int id, bool sturm = true);
 std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int indent,
                               double scale, bool exposed, int id);
 

@@ -204,61 +204,20 @@ class PovWriter {
         Line(1, "adc_bailout 0");
         out_ << "}\n\n";
 
-        // Objects without a texture get the default one after all their transforms
-        // (Post_Process), so in geometry modes the encoding pigments are in world space.
-        const char *geomFinish =
-            "finish { ambient 0 diffuse 0 specular 0 phong 0 reflection 0 emission 1 }";
-        switch (opt_.mode) {
-            case Mode::Beauty:
-                out_ << "background { " << RgbText(scene_.background) << " }\n";
-                out_ << "// The native default material.\n";
-                out_ << "#default { " << TextureText(Material{}) << " }\n";
-                break;
-            case Mode::Mask:
-                out_ << "// Mask: 1 where an object covers the pixel centre, 0 elsewhere.\n";
-                out_ << "background { rgb 0 }\n";
-                out_ << "#default { texture { pigment { rgb 1 } " << geomFinish << " } }\n";
-                break;
-            case Mode::Depth: {
-                const Point3 c = scene_.camera.location;
-                out_ << "// Depth: grey = min(distance to the camera location / "
-                     << Num(opt_.depthMax) << ", 1); background 1.\n";
-                out_ << "background { rgb 1 }\n";
-                out_ << "#default {\n";
-                Line(1, "texture {");
-                Line(2, "pigment {");
-                Line(3, "function { min(sqrt((x - " + Num(c.x) + ")*(x - " + Num(c.x) +
-                            ") + (y - " + Num(c.y) + ")*(y - " + Num(c.y) + ") + (z - " + Num(c.z) +
-                            ")*(z - " + Num(c.z) + ")) / " + Num(opt_.depthMax) + ", 1) }");
-                Line(3, "color_map { [0 rgb 0] [1 rgb 1] }");
-                Line(2, "}");
-                Line(2, geomFinish);
-                Line(1, "}");
-                out_ << "}\n";
-                break;
-            }
-            case Mode::Normal:
-                out_ << "// Normal: channel v encodes n = sin((2v - 1) pi / 2), the normal facing "
-                        "the ray;\n"
-                     << "// background 0. `average` divides by the total weight, hence rgb 3.\n";
-                out_ << "background { rgb 0 }\n";
-                out_ << "#default {\n";
-                Line(1, "texture {");
-                Line(2, "pigment {");
-                Line(3, "average");
-                Line(3, "pigment_map {");
-                Line(4, "[1 slope { x } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]");
-                Line(4, "[1 slope { y } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]");
-                Line(4, "[1 slope { z } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]");
-                Line(3, "}");
-                Line(2, "}");
-                Line(2, geomFinish);
-                Line(1, "}");
-                out_ << "}\n";
-                break;
+        if (opt_.mode == Mode::Beauty) {
+            out_ << "background { " << RgbText(scene_.background) << " }\n";
+            out_ << "// The native default material.\n";
+            out_ << "#default { " << TextureText(Material{}) << " }\n";
+            return;
         }
-        if (opt_.mode == Mode::Depth && !(opt_.depthMax > 0 && std::isfinite(opt_.depthMax)))
-            throw SceneError(scene_.camera.loc, "depthMax must be positive and finite");
+        for (double d : opt_.depthFog.distance)
+            if (opt_.mode == Mode::Depth && !(d > 0 && std::isfinite(d)))
+                throw SceneError(scene_.camera.loc, "the depth fog distances must be positive and finite");
+        // Objects without a texture get the default one (after all their transforms).
+        const PovGeometrySdl g = PovGeometryEncoding(opt_.mode, opt_.depthFog);
+        out_ << "// Geometry image (" << kModeNames[int(opt_.mode)]
+             << "): every object's texture encodes a geometry value.\n"
+             << g.prologue << "\n" << g.epilogue;
     }
 
     void Camera(const CameraDesc &cam) {
@@ -488,6 +447,7 @@ class PovWriter {
         if (!spindle || (t.sheets == TorusDesc::Sheets::Both && !ctx.exposed)) {
             Line(in, "torus {");
             Line(in + 1, Num(R) + ", " + Num(r) + (spindle ? "  // spindle: both sheets" : ""));
+            if (obj.povSturm.value_or(false)) Line(in + 1, "sturm");  // as the original had it
             return;
         }
         // An isosurface of a 1-Lipschitz function: the distance to the nearest (outer sheet) or
@@ -572,9 +532,9 @@ class PovWriter {
             if (n <= 4) Line(in + 2, row + " // x^" + std::to_string(i));
         }
         Line(in + 1, ">");
-        // Sturm sequences are more robust than POV-Ray's closed-form cubic/quartic solver;
-        // degree 5 and up always use them.
-        if (n == 3 || n == 4) Line(in + 1, "sturm");
+        // Sturm sequences are more robust than POV-Ray's closed-form cubic/quartic solver
+        // (degree 5 and up always use them); a scene read from POV-Ray keeps its own choice.
+        if (obj.povSturm ? *obj.povSturm : (n == 3 || n == 4)) Line(in + 1, "sturm");
     }
 
     // The superquadric family: exporters/pov/superquadric_export.cpp.
@@ -591,7 +551,8 @@ class PovWriter {
         for (const auto &[in, text] : lines) Line(indent + in, text);
     }
     void Shape(const BlobDesc &b, const ObjectDesc &obj, const Context &ctx) {
-        out_ << ExportBlobPov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++);
+        out_ << ExportBlobPov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++,
+                              obj.povSturm.value_or(true));
     }
     void Shape(const BlobTreeDesc &b, const ObjectDesc &obj, const Context &ctx) {
         out_ << ExportBlobTreePov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++);
@@ -649,6 +610,45 @@ int PovPolyIndex(int degree, int i, int j, int k) {
 
 std::string ExportPov(const SceneDesc &scene, const PovExportOptions &options) {
     return PovWriter(scene, options).Write();
+}
+
+PovGeometrySdl PovGeometryEncoding(PovExportOptions::Mode mode, const DepthFog &fog) {
+    using Mode = PovExportOptions::Mode;
+    PovGeometrySdl g;
+    // Emission only: no light, shadow, ambient_light or reflection reaches the image.
+    const std::string emit = "ambient 0 diffuse 0 specular 0 phong 0 reflection 0 emission 1";
+    const std::string dark = "ambient 0 diffuse 0 specular 0 phong 0 reflection 0 emission 0";
+    switch (mode) {
+        case Mode::Beauty:
+            return g;
+        case Mode::Mask:
+            g.pigment = "rgb 1";
+            g.finish = emit;
+            break;
+        case Mode::Depth:
+            g.pigment = "rgb 0";
+            g.finish = dark;
+            break;
+        case Mode::Normal:
+            // `average` divides by the total weight, hence rgb 3 per channel.
+            g.pigment =
+                "average pigment_map { [1 slope { x } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }] "
+                "[1 slope { y } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }] "
+                "[1 slope { z } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }] }";
+            g.finish = emit;
+            break;
+    }
+    g.texture = "pigment { " + g.pigment + " } finish { " + g.finish + " }";
+    g.prologue = "#default { texture { " + g.texture + " } }";
+    g.epilogue = "background { rgb 0 }\n";
+    if (mode == Mode::Depth) {
+        g.epilogue += "// Depth: channel j = 1 - exp(-d / D_j), d along the camera ray (three fogs).\n";
+        static const char *kColors[] = {"<1, 0, 0>", "<0, 1, 0>", "<0, 0, 1>"};
+        for (int j = 0; j < 3; ++j)
+            g.epilogue += "fog { fog_type 1 distance " + Num(fog.distance[j]) + " color rgb " +
+                          kColors[j] + " }\n";
+    }
+    return g;
 }
 
 }  // namespace zs

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -37,15 +38,16 @@ std::string Fmt(double v) {
 }
 
 // Reads both pipes to their ends without letting either fill up and block povray. Returns false,
-// the pipes closed, as soon as an interrupt is requested: polled every 50 ms, since the signal may
-// be delivered to another thread and never interrupt this poll.
-bool Drain(int outFd, int errFd, std::string *out, std::string *err) {
+// the pipes closed, as soon as an interrupt is requested or the deadline (if any) passes: polled
+// every 50 ms, since the signal may be delivered to another thread and never interrupt this poll.
+bool Drain(int outFd, int errFd, std::string *out, std::string *err,
+           std::optional<std::chrono::steady_clock::time_point> deadline) {
     pollfd fds[2] = {{outFd, POLLIN, 0}, {errFd, POLLIN, 0}};
     std::string *dst[2] = {out, err};
     int open = 2;
     char buf[65536];
     while (open > 0) {
-        if (InterruptSignal()) {
+        if (InterruptSignal() || (deadline && std::chrono::steady_clock::now() > *deadline)) {
             for (pollfd &f : fds)
                 if (f.fd >= 0) close(f.fd);
             return false;
@@ -342,8 +344,12 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
         return result;
     }
     std::string so, se;
-    const bool drained = Drain(outPipe[0], errPipe[0], &so, &se);
-    if (!drained) StopChild(pid, InterruptSignal());
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    if (options.timeoutSeconds > 0)
+        deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(options.timeoutSeconds));
+    const bool drained = Drain(outPipe[0], errPipe[0], &so, &se, deadline);
+    if (!drained) StopChild(pid, InterruptSignal() ? InterruptSignal() : SIGTERM);
     const int status = drained ? Reap(pid) : 0;
     // Interrupted (here, or povray and zeroset both by a terminal's Ctrl-C): nothing is kept.
     if (int s = InterruptSignal()) {
@@ -355,6 +361,13 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.output = so + se;
     ParsePovrayOutput(result.output, &result);
+    if (!drained) {
+        fs::remove(tmp, ec);
+        result.status = PovRunResult::Status::TimedOut;
+        result.message = "povray was stopped after " + Fmt(options.timeoutSeconds) +
+                         " s (the time limit) before it finished the image";
+        return result;
+    }
 
     if (WIFEXITED(status)) result.exitCode = WEXITSTATUS(status);
     if (!WIFEXITED(status)) {

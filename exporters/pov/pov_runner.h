@@ -25,6 +25,8 @@ struct PovRunOptions {
     // scene's folder and `includePaths` are then given to POV-Ray as library paths.
     std::string workDir;
     std::vector<std::string> includePaths;
+    // Stop povray (SIGTERM, then SIGKILL a second later) after this many seconds; 0: no limit.
+    double timeoutSeconds = 0;
 };
 
 struct PovRunResult {
@@ -32,6 +34,7 @@ struct PovRunResult {
         Ok,        // exit 0 and the image was written
         NotFound,  // no povray executable: install it (`apt-get install povray`)
         Failed,    // povray ran and failed (parse error, bad option, crash): see output
+        TimedOut,  // stopped at options.timeoutSeconds
     };
     Status status = Status::Failed;
     int exitCode = -1;    // povray's exit code; -1 if it did not exit normally

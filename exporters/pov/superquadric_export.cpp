@@ -39,10 +39,38 @@ double CellBound(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi, int refin
     return best;
 }
 
+// An isosurface read from POV-Ray keeps its own search parameters (IsosurfaceDesc::PovSearch):
+// POV-Ray then renders the re-export as it renders the original, in the same time and with the
+// same holes where its max_gradient is too low; `zeroset compare` arbitrates those.
+void PovSearchLines(const IsosurfaceDesc::PovSearch &s, PovLines &out) {
+    if (s.accuracy) out.push_back({1, "accuracy " + Num(*s.accuracy)});
+    if (s.maxGradient) out.push_back({1, "max_gradient " + Num(*s.maxGradient) + "  // the original's"});
+    if (s.evaluate)
+        out.push_back({1, "evaluate " + Num((*s.evaluate)[0]) + ", " + Num((*s.evaluate)[1]) + ", " +
+                              Num((*s.evaluate)[2])});
+    if (s.maxTrace) out.push_back({1, "max_trace " + std::to_string(*s.maxTrace)});
+    if (s.allIntersections) out.push_back({1, "all_intersections"});
+}
+
 PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 &lo, const Vec3 &hi,
                   double threshold, const PovShapeContext &ctx, const std::string &note,
                   double lipschitz = kInf, const IsosurfaceDesc *iso = nullptr) {
     PovLines out;
+    out.push_back({0, "isosurface {" + (note.empty() ? "" : "  // " + note)});
+    out.push_back({1, "function { " + function + " }"});
+    // A sphere container: the gradient bound below is over its bounding box [lo, hi], which holds
+    // the sphere, so it is safe for the sphere too.
+    if (iso && iso->sphereContainer)
+        out.push_back({1, "contained_by { sphere { " + VecText(iso->sphereCenter) + ", " +
+                              Num(iso->sphereRadius) + " } }"});
+    else
+        out.push_back({1, "contained_by { box { " + VecText(lo) + ", " + VecText(hi) + " } }"});
+    if (iso && iso->open) out.push_back({1, "open"});
+    if (threshold != 0) out.push_back({1, "threshold " + Num(threshold)});
+    if (iso && iso->povray.given) {
+        PovSearchLines(iso->povray, out);
+        return out;
+    }
     double unbounded = 0, finite = 0;
     double g = GradientBoundOverBox(f, lo, hi, 24, 3, &unbounded, &finite);
     std::string gradNote;
@@ -59,17 +87,6 @@ PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 
         gradNote = "  // interval bound of |grad F| over the container (safe)";
     }
     g = std::max(g * 1.01, 1e-3);
-    out.push_back({0, "isosurface {" + (note.empty() ? "" : "  // " + note)});
-    out.push_back({1, "function { " + function + " }"});
-    // A sphere container: the gradient bound above is over its bounding box [lo, hi], which holds
-    // the sphere, so it is safe for the sphere too.
-    if (iso && iso->sphereContainer)
-        out.push_back({1, "contained_by { sphere { " + VecText(iso->sphereCenter) + ", " +
-                              Num(iso->sphereRadius) + " } }"});
-    else
-        out.push_back({1, "contained_by { box { " + VecText(lo) + ", " + VecText(hi) + " } }"});
-    if (iso && iso->open) out.push_back({1, "open"});
-    if (threshold != 0) out.push_back({1, "threshold " + Num(threshold)});
     double size = std::max(hi.x - lo.x, std::max(hi.y - lo.y, hi.z - lo.z));
     out.push_back({1, "accuracy " + Num(1e-6 * size * ctx.scale)});
     out.push_back({1, "max_gradient " + Num(g) + gradNote});

@@ -36,7 +36,8 @@ const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",     
                          "superellipsoid", "supertorus", "ratioquadric", "isosurface", "batman",
                          "blob", "blob_tree", "mesh"};
 const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
-                          "clipped_by", "inverse",  "solver",    "bound_mode", "accuracy"};
+                          "clipped_by", "inverse",  "solver",    "bound_mode", "accuracy",
+                          "povray_sturm"};
 
 std::string Join(Keys keys) {
     std::string s;
@@ -503,6 +504,7 @@ class Reader {
         if (const YAML::Node v = n["inverse"]; v.IsDefined()) o.inverse = Bool(v);
         if (const YAML::Node v = n["solver"]; v.IsDefined()) o.solver = Solver(v);
         if (const YAML::Node v = n["accuracy"]; v.IsDefined()) o.accuracy = Accuracy(v);
+        if (const YAML::Node v = n["povray_sturm"]; v.IsDefined()) o.povSturm = Bool(v);
         return o;
     }
 

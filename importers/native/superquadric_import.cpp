@@ -97,7 +97,7 @@ struct Reader {
 
     IsosurfaceDesc Isosurface(const YAML::Node &n) const {
         h.checkKeys(n, "'isosurface'",
-                    {"function", "constants", "contained_by", "threshold", "open"});
+                    {"function", "constants", "contained_by", "threshold", "open", "povray"});
         IsosurfaceDesc d;
         const YAML::Node fn = n["function"];
         if (!fn.IsDefined()) Fail(n, "'isosurface' needs a 'function' (an expression in x, y, z)");
@@ -142,17 +142,51 @@ struct Reader {
                 Fail(b, "'contained_by' box is flat");
         }
         if (const YAML::Node v = n["threshold"]; v.IsDefined()) d.threshold = h.number(v);
-        if (const YAML::Node v = n["open"]; v.IsDefined()) {
-            std::string s = v.IsScalar() ? v.Scalar() : "";
-            if (s != "true" && s != "false") Fail(v, "'open' is true or false");
-            d.open = s == "true";
-        }
+        if (const YAML::Node v = n["open"]; v.IsDefined()) d.open = Bool(v, "'open'");
+        if (const YAML::Node p = n["povray"]; p.IsDefined()) d.povray = PovSearch(p);
         d.expression = h.string(fn);
         auto parsed = ParseExpression(d.expression, d.constants);
         if (const auto *err = std::get_if<ExprError>(&parsed))
             throw SceneError(h.offsetLoc(fn, err->offset), err->message);
         d.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(std::move(parsed)));
         return d;
+    }
+
+    bool Bool(const YAML::Node &v, const char *what) const {
+        const std::string s = v.IsScalar() ? v.Scalar() : "";
+        if (s != "true" && s != "false") Fail(v, std::string(what) + " is true or false");
+        return s == "true";
+    }
+
+    // POV-Ray's own search parameters of an isosurface read from a .pov (IsosurfaceDesc::
+    // PovSearch), written back to POV-Ray as they are.
+    IsosurfaceDesc::PovSearch PovSearch(const YAML::Node &p) const {
+        if (!p.IsMap())
+            Fail(p, "'povray' is a map of POV-Ray's isosurface search parameters (max_gradient, "
+                    "accuracy, max_trace, all_intersections, evaluate)");
+        h.checkKeys(p, "'povray'",
+                    {"max_gradient", "accuracy", "max_trace", "all_intersections", "evaluate"});
+        IsosurfaceDesc::PovSearch s;
+        s.given = true;
+        auto positive = [&](const YAML::Node &v, const char *what) {
+            const double x = h.number(v);
+            if (!(x > 0)) Fail(v, std::string(what) + " must be > 0");
+            return x;
+        };
+        if (const YAML::Node v = p["max_gradient"]; v.IsDefined()) s.maxGradient = positive(v, "'max_gradient'");
+        if (const YAML::Node v = p["accuracy"]; v.IsDefined()) s.accuracy = positive(v, "'accuracy'");
+        if (const YAML::Node v = p["max_trace"]; v.IsDefined()) {
+            const double x = h.number(v);
+            if (!(x >= 1 && x <= 1e6 && x == std::floor(x))) Fail(v, "'max_trace' is a whole number from 1 to 1000000");
+            s.maxTrace = int(x);
+        }
+        if (const YAML::Node v = p["all_intersections"]; v.IsDefined())
+            s.allIntersections = Bool(v, "'all_intersections'");
+        if (const YAML::Node v = p["evaluate"]; v.IsDefined()) {
+            const Vec3 e = h.vector(v);
+            s.evaluate = std::array<double, 3>{e.x, e.y, e.z};
+        }
+        return s;
     }
 
     IsosurfaceDesc Batman(const YAML::Node &n) const {

@@ -38,6 +38,38 @@ struct PovImportOptions {
     std::function<void(const std::string &)> debugOut;
 };
 
+// The scene's own source with the places that give it its appearance, so that it can be written
+// back with only those replaced: POV-Ray then renders the original's geometry itself, every
+// object, macro, CSG operation and flag included (validate/compare's geometry images, DESIGN.md
+// §12). Recorded while the scene is read: only what POV-Ray would execute is recorded.
+struct PovSourceEdit {
+    enum class Kind {
+        Texture,          // texture { } of an object, a mesh triangle, a blob component, #default
+        Pigment,          // pigment { } likewise
+        Finish,           // finish { }
+        Normal,           // normal { } (a bump pattern)
+        Interior,         // interior { }
+        Material,         // material { }
+        InteriorTexture,  // interior_texture { }
+        Remove,           // a statement or an item that only changes the picture: background,
+                          // fog, sky_sphere, rainbow, atmospheric media, radiosity, photons, a
+                          // camera's focal blur and normal
+    };
+    Kind kind = Kind::Texture;
+    size_t begin = 0, end = 0;  // bytes [begin, end) of the file's text
+};
+struct PovSourceFile {
+    std::string path;                  // as read
+    std::string includeName;           // as #include named it; empty for the scene file
+    std::string text;
+    std::vector<PovSourceEdit> edits;  // ascending, not overlapping
+};
+struct PovSource {
+    std::vector<PovSourceFile> files;  // the scene file first, then each include with an edit
+    // Why the source cannot be written back ("file:line:col: ..."), or empty.
+    std::string problem;
+};
+
 struct PovImportResult {
     SceneDesc scene;
     std::vector<std::string> warnings;  // "file:line:col: warning: ..."
@@ -46,6 +78,8 @@ struct PovImportResult {
     std::vector<std::string> approximations;
     // Objects left out with --skip-unsupported ("file:line:col: mesh2").
     std::vector<std::string> skipped;
+    // The source and its appearance, for rendering the original's geometry in POV-Ray.
+    PovSource source;
 };
 
 // Reads a .pov file. Throws SceneError (file:line:col: error: ..., with the include/macro chain)

@@ -21,6 +21,7 @@ class Lexer {
             if (failed_) return false;
             char c = s_[i_];
             int line = line_, col = Column();
+            tokenStart_ = i_;
             if (IsIdentStart(c)) {
                 size_t b = i_;
                 while (i_ < s_.size() && IsIdentChar(s_[i_])) ++i_;
@@ -55,6 +56,7 @@ class Lexer {
             }
         }
         if (failed_) return false;
+        tokenStart_ = i_;
         Push(TokKind::End, "", 0, line_, Column());
         return true;
     }
@@ -85,6 +87,8 @@ class Lexer {
         t.file = file_;
         t.line = line;
         t.column = col;
+        t.begin = tokenStart_;
+        t.end = i_;
         out_.push_back(std::move(t));
     }
 
@@ -188,7 +192,7 @@ class Lexer {
     int file_;
     std::vector<Token> &out_;
     LexError &error_;
-    size_t i_ = 0, lineStart_ = 0;
+    size_t i_ = 0, lineStart_ = 0, tokenStart_ = 0;
     int line_ = 1;
     bool failed_ = false;
 };

@@ -27,6 +27,7 @@ struct Token {
     double number = 0;
     int file = -1;  // index into the parser's file table
     int line = 0, column = 0;
+    size_t begin = 0, end = 0;  // the bytes [begin, end) of the file's text it was read from
 
     bool Is(TokKind k, std::string_view t) const { return kind == k && text == t; }
     bool IsPunct(std::string_view t) const { return Is(TokKind::Punct, t); }

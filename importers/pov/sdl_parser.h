@@ -177,6 +177,12 @@ class Parser {
     void NoteTexture(const Texture &tex, const FileLoc &where);
     void Finish();
 
+    // ---- the original's appearance (PovSource) ----
+    // Records that the source from `start` (a block's keyword) to the last token taken is to be
+    // replaced as `kind`. A block must end at its '}', in the file it starts in; anything else
+    // makes the source unwritable (PovSource::problem), never a wrong edit.
+    void RecordEdit(const Token &start, PovSourceEdit::Kind kind, bool block = true);
+
     const PovImportOptions &opt_;
     PovImportResult &result_;
     SceneDesc &scene_;
@@ -209,10 +215,24 @@ class Parser {
     };
     struct File {
         std::string path;
+        std::string includeName;  // as the first #include of it named it
+        std::string text;
         std::vector<Token> tokens;
+        std::vector<PovSourceEdit> edits;
     };
+    // The tokens Next() returned, newest last (Unget takes the newest back): the end of a block
+    // just read, for RecordEdit.
+    struct Taken {
+        int file = -1;
+        size_t end = 0;
+        bool closeBrace = false;
+    };
+    std::vector<Taken> taken_;
+    std::string sourceProblem_;
+    void BuildSource();
 
     const Token &RawNext();  // without directives or macros
+    Token NextToken();       // Next() without the record of what was taken
     bool HandleDirective(const Token &t);
     void SkipToBranchEnd(const Token &from, bool stopAtElse, std::string *found);
     void IncludeFile(const Token &at, const std::string &name);

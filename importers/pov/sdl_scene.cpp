@@ -436,8 +436,12 @@ void Parser::ParseDefault(const Token &t) {
         if (k.kind == TokKind::End) Fail(t, "#default not closed by '}'");
         if (k.IsWord("texture") || k.IsWord("pigment") || k.IsWord("finish")) {
             defaultTexture_ = ParseTextureBlock(k, defaultTexture_);
+            RecordEdit(k, k.IsWord("texture")   ? PovSourceEdit::Kind::Texture
+                          : k.IsWord("pigment") ? PovSourceEdit::Kind::Pigment
+                                                : PovSourceEdit::Kind::Finish);
         } else if (k.IsWord("normal")) {
             SceneBuilder{*this}.SkipBlock(k);
+            RecordEdit(k, PovSourceEdit::Kind::Normal);
         } else {
             Fail(k, "unexpected '" + k.text + "' in #default (expected texture, pigment, finish)");
         }
@@ -569,9 +573,11 @@ CameraVal Parser::ParseCamera(const Token &kw) {
             if (w == "focal_point") ParseVector();
             else ParseFloat();
             if (w == "blur_samples" && AcceptPunct(",")) ParseFloat();
+            RecordEdit(t, PovSourceEdit::Kind::Remove, false);
         } else if (w == "normal") {
             Warn(t, "camera normal { } (ray perturbation) is not modelled");
             SceneBuilder{*this}.SkipBlock(t);
+            RecordEdit(t, PovSourceEdit::Kind::Remove);
         } else if (!ParseTransformModifier(t, cam.transforms)) {
             Fail(t, "unexpected '" + w + "' in camera (expected location, look_at, angle, right, "
                     "up, direction, sky, perspective, orthographic or a transform)");
@@ -721,6 +727,8 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         Warn(start, kind + " is not modelled by zeroset: left out (--skip-unsupported)");
         result_.skipped.push_back(Loc(start).ToString() + ": " + kind);
         SceneBuilder{*this}.SkipBlock(start);
+        // Left out of the original's geometry images too (compare says so).
+        RecordEdit(start, PovSourceEdit::Kind::Remove);
         return nullptr;
     }
     ExpectPunct("{", "after " + kind);
@@ -746,9 +754,9 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     std::function<bool(const Token &)> extra = [](const Token &) { return false; };
     // `sturm` picks POV-Ray's solver; zeroset's are exact either way, so it is read and kept
     // out of the way.
-    const std::function<bool(const Token &)> acceptSturm = [this](const Token &t) {
+    const std::function<bool(const Token &)> acceptSturm = [this, &d](const Token &t) {
         if (!t.IsWord("sturm")) return false;
-        ParseBool();
+        d.povSturm = ParseBool();
         return true;
     };
     std::vector<std::shared_ptr<ObjectVal>> children;
@@ -813,10 +821,21 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                                 "shadows and no attenuation)");
                     result_.approximations.push_back(Loc(t).ToString() + ": light " + w);
                 }
-                if (w == "point_at") ParseVector();
-                else if (w == "looks_like" || w == "projected_through") SceneBuilder{*this}.SkipBlock(t);
-                else if (w != "jitter" && w != "circular" && w != "orient" && w != "shadowless")
+                if (w == "point_at") {
+                    ParseVector();
+                } else if (w == "looks_like") {
+                    // Read (so that the original's geometry images replace its textures), but
+                    // not drawn here.
+                    ExpectPunct("{", "after looks_like");
+                    Token inner = Next();
+                    if (IsObjectStart(inner)) ParseObject(inner);
+                    else Fail(inner, "expected an object in looks_like");
+                    ExpectPunct("}", "closing looks_like");
+                } else if (w == "projected_through") {
+                    SceneBuilder{*this}.SkipBlock(t);
+                } else if (w != "jitter" && w != "circular" && w != "orient" && w != "shadowless") {
                     ParseBool();
+                }
                 return true;
             }
             return false;
@@ -893,6 +912,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                     if (m.kind == TokKind::End) Fail(t, t.text + " not closed");
                     if (m.IsWord("texture")) {
                         ParseTextureBlock(m, std::nullopt);
+                        RecordEdit(m, PovSourceEdit::Kind::Texture);
                         Warn(m, "a texture per mesh triangle is not modelled; the mesh's own is used");
                         continue;
                     }
@@ -942,6 +962,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                     Token k = Next();
                     if (!k.IsWord("texture")) Fail(k, "expected texture { } in texture_list");
                     ParseTextureBlock(k, std::nullopt);
+                    RecordEdit(k, PovSourceEdit::Kind::Texture);
                 });
                 Warn(t, "mesh2 texture_list: a texture per face is not modelled; the mesh's own is used");
             } else if (w == "face_indices" || w == "normal_indices" || w == "uv_indices") {
@@ -1103,7 +1124,11 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 bd.threshold = ParseFloat("the threshold");
                 return true;
             }
-            if (w == "sturm" || w == "hierarchy") {
+            if (w == "sturm") {
+                d.povSturm = ParseBool();
+                return true;
+            }
+            if (w == "hierarchy") {
                 ParseBool();
                 return true;
             }
@@ -1143,6 +1168,10 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                         if (m.IsWord("texture") || m.IsWord("pigment") || m.IsWord("finish") ||
                             m.IsWord("normal")) {
                             Texture ignored = ParseTextureBlock(m, std::nullopt);
+                            RecordEdit(m, m.IsWord("texture")   ? PovSourceEdit::Kind::Texture
+                                          : m.IsWord("pigment") ? PovSourceEdit::Kind::Pigment
+                                          : m.IsWord("finish")  ? PovSourceEdit::Kind::Finish
+                                                                : PovSourceEdit::Kind::Normal);
                             Warn(m, "a texture per blob component is not modelled; the blob's own texture is used");
                             continue;
                         }
@@ -1238,15 +1267,32 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 iso.threshold = ParseFloat();
                 return true;
             }
-            if (w == "accuracy" || w == "max_gradient" || w == "max_trace") {
-                ParseFloat();  // zeroset's interval tracer needs neither
+            // POV-Ray's search parameters: zeroset's interval tracer needs none, but they are
+            // kept for the POV-Ray export (IsosurfaceDesc::PovSearch).
+            if (w == "accuracy") {
+                iso.povray.accuracy = ParseFloat();
                 return true;
             }
-            if (w == "all_intersections") return true;
+            if (w == "max_gradient") {
+                iso.povray.maxGradient = ParseFloat();
+                return true;
+            }
+            if (w == "max_trace") {
+                iso.povray.maxTrace = int(ParseFloat());
+                return true;
+            }
+            if (w == "all_intersections") {
+                iso.povray.allIntersections = true;
+                return true;
+            }
             if (w == "evaluate") {
-                ParseFloat(); AcceptPunct(",");
-                ParseFloat(); AcceptPunct(",");
-                ParseFloat();
+                std::array<double, 3> e;
+                e[0] = ParseFloat();
+                AcceptPunct(",");
+                e[1] = ParseFloat();
+                AcceptPunct(",");
+                e[2] = ParseFloat();
+                iso.povray.evaluate = e;
                 return true;
             }
             if (w == "open") {
@@ -1309,10 +1355,15 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 sb.Note(*o->texture, t, "layered textures (the top layer is used)");
             o->texture = ParseTextureBlock(t, base);
             if (w == "texture") o->hadTextureBlock = true;
+            RecordEdit(t, w == "texture"    ? PovSourceEdit::Kind::Texture
+                          : w == "pigment"  ? PovSourceEdit::Kind::Pigment
+                          : w == "finish"   ? PovSourceEdit::Kind::Finish
+                                            : PovSourceEdit::Kind::Material);
         } else if (w == "normal") {
             Texture tex = o->texture ? *o->texture : DefaultTexture();
             sb.Note(tex, t, "normal { } (bump pattern)");
             sb.SkipBlock(t);
+            RecordEdit(t, PovSourceEdit::Kind::Normal);
             o->texture = tex;
         } else if (w == "interior" || w == "photons" || w == "radiosity" ||
                    w == "interior_texture") {
@@ -1322,6 +1373,8 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                 o->texture = tex;
             }
             sb.SkipBlock(t);
+            if (w == "interior") RecordEdit(t, PovSourceEdit::Kind::Interior);
+            if (w == "interior_texture") RecordEdit(t, PovSourceEdit::Kind::InteriorTexture);
         } else if (w == "inverse") {
             d.inverse = !d.inverse;
         } else if (w == "hollow" || w == "no_shadow" || w == "no_image" || w == "no_reflection" ||
@@ -1507,6 +1560,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             // A function zeroset cannot express is unsupported geometry, like a lathe.
             Warn(at, err->message + ": the isosurface is left out (--skip-unsupported)");
             result_.skipped.push_back(Loc(start).ToString() + ": isosurface (" + err->message + ")");
+            RecordEdit(start, PovSourceEdit::Kind::Remove);  // and from the original's geometry
             return nullptr;
         }
         iso.expression = std::get<std::string>(text);
@@ -1519,6 +1573,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                                     : iso.expression));
         iso.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(prog));
         iso.open = open;
+        iso.povray.given = true;  // from POV-Ray: its defaults where nothing was written
     } else if (std::holds_alternative<CsgDesc>(d.shape) && kind != "object") {
         CsgDesc &csg = std::get<CsgDesc>(d.shape);
         for (size_t ci = 0; ci < children.size(); ++ci) {
@@ -1554,6 +1609,11 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         if (csg.children.empty() && o->lights.empty())
             Warn(start, kind + " with no objects");
     }
+    // POV-Ray's default for the shapes it may solve either way: its closed-form solver.
+    if (!d.povSturm && (std::holds_alternative<PolyDesc>(d.shape) ||
+                        std::holds_alternative<TorusDesc>(d.shape) ||
+                        std::holds_alternative<BlobDesc>(d.shape)))
+        d.povSturm = false;
     o->povKind = kindForBounds;
     return o;
 }
@@ -1581,6 +1641,7 @@ void Parser::ParseTopLevel(const Token &t) {
         Num c = ParseColor();
         scene_.background = {c.c[0], c.c[1], c.c[2]};
         ExpectPunct("}", "closing background");
+        RecordEdit(t, PovSourceEdit::Kind::Remove);
         return;
     }
     if (w == "global_settings") {
@@ -1597,6 +1658,7 @@ void Parser::ParseTopLevel(const Token &t) {
                 scene_.settings.maxDepth = std::clamp(int(ParseFloat()), 1, kMaxTraceDepth);
             } else if (g == "assumed_gamma") {
                 double gamma = ParseFloat();
+                RecordEdit(k, PovSourceEdit::Kind::Remove, false);
                 if (std::fabs(gamma - 1) > 1e-9)
                     Warn(k, "assumed_gamma " + FormatNumber(gamma) +
                                 ": zeroset works in linear colour (assumed_gamma 1); colours may look different");
@@ -1610,8 +1672,12 @@ void Parser::ParseTopLevel(const Token &t) {
             } else if (g == "radiosity" || g == "photons") {
                 Warn(k, g + " is not modelled (zeroset renders POV-Ray's classic lighting)");
                 Token n = Peek();
-                if (n.IsPunct("{")) SceneBuilder{*this}.SkipBlock(k);
-                else ParseBool();
+                if (n.IsPunct("{")) {
+                    SceneBuilder{*this}.SkipBlock(k);
+                    RecordEdit(k, PovSourceEdit::Kind::Remove);
+                } else {
+                    ParseBool();
+                }
             } else {
                 Fail(k, "unexpected '" + g + "' in global_settings");
             }
@@ -1622,6 +1688,7 @@ void Parser::ParseTopLevel(const Token &t) {
         Warn(t, w + " is not modelled; the beauty image lacks it");
         result_.approximations.push_back(Loc(t).ToString() + ": " + w);
         SceneBuilder{*this}.SkipBlock(t);
+        RecordEdit(t, PovSourceEdit::Kind::Remove);
         return;
     }
     Fail(t, "unexpected '" + w + "' at the top level (expected an object, camera, light_source, "
@@ -1685,6 +1752,7 @@ void Parser::Finish() {
     }
     scene_.limits = opt_.limits;
     Validate(scene_);
+    BuildSource();
 }
 
 }  // namespace zs::pov

@@ -2,6 +2,7 @@
 // vectors. #while and #for jump back by index; macro bodies are re-read with their parameters
 // bound in a new scope; #if branches not taken are skipped by directive nesting without being
 // evaluated. POV-Ray's scoping is dynamic: a macro sees its callers' locals.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -53,6 +54,7 @@ Parser::Parser(const PovImportOptions &opt, PovImportResult &result)
 int Parser::AddFile(const std::string &path, std::string_view text) {
     File f;
     f.path = path;
+    f.text = std::string(text);
     int index = int(files_.size());
     LexError err;
     if (!Tokenize(text, index, f.tokens, err)) {
@@ -200,7 +202,10 @@ void Parser::IncludeFile(const Token &at, const std::string &name) {
     int index = -1;
     for (size_t i = 0; i < files_.size(); ++i)
         if (files_[i].path == path) index = int(i);
-    if (index < 0) index = AddFile(path, text);
+    if (index < 0) {
+        index = AddFile(path, text);
+        files_[index].includeName = name;
+    }
     Frame fr;
     fr.file = index;
     fr.end = files_[index].tokens.size() - 1;
@@ -270,6 +275,15 @@ const Token &Parser::RawNext() {
 }
 
 Token Parser::Next() {
+    Token t = NextToken();
+    // The tokens returned, for RecordEdit: a short history is enough (Unget undoes a read-ahead
+    // of a few tokens at most).
+    if (taken_.size() >= 256) taken_.erase(taken_.begin(), taken_.begin() + 128);
+    taken_.push_back({t.file, t.end, t.IsPunct("}")});
+    return t;
+}
+
+Token Parser::NextToken() {
     while (true) {
         if (!pushback_.empty()) {
             Token t = std::move(pushback_.back());
@@ -310,11 +324,63 @@ Token Parser::Next() {
 
 Token Parser::Peek() {
     Token t = Next();
-    pushback_.push_back(t);
+    Unget(t);
     return t;
 }
 
-void Parser::Unget(Token t) { pushback_.push_back(std::move(t)); }
+void Parser::Unget(Token t) {
+    if (!taken_.empty()) taken_.pop_back();
+    pushback_.push_back(std::move(t));
+}
+
+void Parser::RecordEdit(const Token &start, PovSourceEdit::Kind kind, bool block) {
+    if (!sourceProblem_.empty()) return;
+    const Taken last = taken_.empty() ? Taken{} : taken_.back();
+    if (start.file < 0 || last.file != start.file || last.end <= start.begin ||
+        (block && !last.closeBrace)) {
+        sourceProblem_ = Loc(start).ToString() + ": the '" + start.text +
+                         "' here does not end in the file it starts in (a macro or an include "
+                         "splits it), so the scene cannot be written back with it replaced";
+        return;
+    }
+    files_[size_t(start.file)].edits.push_back({kind, start.begin, last.end});
+}
+
+void Parser::BuildSource() {
+    PovSource &src = result_.source;
+    src = PovSource{};
+    src.problem = sourceProblem_;
+    for (size_t i = 0; i < files_.size(); ++i) {
+        File &f = files_[i];
+        std::sort(f.edits.begin(), f.edits.end(), [](const PovSourceEdit &a, const PovSourceEdit &b) {
+            return a.begin != b.begin ? a.begin < b.begin : a.end > b.end;
+        });
+        // The same place read twice (a macro called twice, an object declared once and used
+        // twice) is one edit; two different edits of one place, or overlapping ones, are a
+        // problem.
+        std::vector<PovSourceEdit> kept;
+        for (const PovSourceEdit &e : f.edits) {
+            if (!kept.empty() && kept.back().begin == e.begin && kept.back().end == e.end &&
+                kept.back().kind == e.kind)
+                continue;
+            if (!kept.empty() && e.begin < kept.back().end && src.problem.empty())
+                src.problem = f.path + ": two replacements of one place of the source (bytes " +
+                              std::to_string(e.begin) + "..." + std::to_string(e.end) + ")";
+            kept.push_back(e);
+        }
+        if (i > 0 && kept.empty()) continue;
+        if (i > 0 && src.problem.empty()) {
+            const fs::path name(f.includeName);
+            bool escapes = name.is_absolute();
+            for (const auto &part : name) escapes = escapes || part == "..";
+            if (escapes)
+                src.problem = f.path + ": an include named '" + f.includeName +
+                              "' (absolute, or with '..') has to be replaced, and a replacement "
+                              "cannot take its place";
+        }
+        src.files.push_back({f.path, f.includeName, f.text, std::move(kept)});
+    }
+}
 
 const Token *Parser::RawPeek() const {
     if (!pushback_.empty()) return &pushback_.back();

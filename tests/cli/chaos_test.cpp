@@ -267,7 +267,8 @@ TEST(ChaosPovray, ImageOfTheWrongSize) {
     EXPECT_TRUE(Contents(r.dir / "tmp").empty()) << Join(Contents(r.dir / "tmp"));
 }
 
-// SIGINT while POV-Ray renders: povray is stopped, its partial image and the report are removed.
+// SIGINT while POV-Ray renders: povray is stopped and its partial image removed; the report says
+// what was done (nothing compared yet) and that the compare was stopped.
 TEST(ChaosPovray, InterruptedWhilePovrayRenders) {
     const fs::path dir = TempDir("interrupt-pov-bin");
     const fs::path started = dir / "started";
@@ -289,7 +290,12 @@ TEST(ChaosPovray, InterruptedWhilePovrayRenders) {
     Exit e = z.Wait();
     EXPECT_EQ(e.code, 130) << e.log;
     EXPECT_TRUE(Contains(e.log, "zeroset: interrupted by SIGINT while POV-Ray rendered")) << e.log;
-    EXPECT_FALSE(fs::exists(run / "report")) << Join(Contents(run / "report"));
+    ASSERT_TRUE(fs::exists(run / "report" / "report.html")) << Join(Contents(run / "report"));
+    const std::string html = ReadFile(run / "report" / "report.html");
+    EXPECT_TRUE(Contains(html, "INCOMPLETE (interrupted by SIGINT while POV-Ray rendered")) << html;
+    for (const std::string &f : Contents(run / "report"))
+        EXPECT_FALSE(Contains(f, ".raw.png")) << "POV-Ray's partial image was kept: " << f;
+    EXPECT_TRUE(Contains(e.log, "the report so far: ")) << e.log;
     EXPECT_TRUE(Contents(run / "tmp").empty()) << Join(Contents(run / "tmp"));
     // The stand-in was stopped and reaped, not left running.
     EXPECT_NE(kill(povrayPid, 0), 0) << "povray (pid " << povrayPid << ") still runs";

@@ -123,10 +123,7 @@ TEST_P(PovCorpus, ImportsAndCompares) {
         po.skipUnsupported = true;
         imp = LoadPovScene(path, po);
         imported = "yes, without " + std::to_string(imp.skipped.size()) + " object(s)";
-        for (const std::string &s : imp.skipped) {
-            reason += (reason.empty() ? "left out: " : "; ") + s;
-            imp.approximations.push_back(s + " left out (--skip-unsupported)");
-        }
+        for (const std::string &s : imp.skipped) reason += (reason.empty() ? "left out: " : "; ") + s;
         size_t at;
         while ((at = reason.find(std::string(kExamples) + "/")) != std::string::npos)
             reason.erase(at, std::string(kExamples).size() + 1);
@@ -142,21 +139,25 @@ TEST_P(PovCorpus, ImportsAndCompares) {
         CompareOptions opt;
         opt.width = width;
         opt.height = height;
-        opt.originalPov = path;
-        opt.approximations = imp.approximations;
+        UseOriginal(opt, path, {}, 0, imp);
         opt.reportDir = std::string(ZEROSET_BINARY_DIR) + "/test-output/corpus/" + TestName(e.path);
         CompareOutcome out = CompareWithPovray(imp.scene, opt);
         std::printf("%s", FormatCompareSummary(e.path, out).c_str());
-        if (out.exitCode == 2) {
+        // The geometry of the ORIGINAL: no scene may fall back to the re-export silently.
+        EXPECT_NE(out.geometrySource.find("original"), std::string::npos)
+            << e.path << ": " << out.geometrySource;
+        const bool passed = out.verdict == CompareVerdict::kPassed ||
+                            out.verdict == CompareVerdict::kPassedGeometryOnly;
+        if (out.verdict == CompareVerdict::kError || out.verdict == CompareVerdict::kIncomplete) {
             reason = out.message;
         } else {
             rendered = "yes";
-            result = out.exitCode == 0 ? "pass" : "FAIL";
+            result = passed ? "pass" : "FAIL";
             int wrong = 0;
             std::string failed;
             for (const ImageCheck &c : out.checks) {
                 wrong += c.arbitration.povrayWrong;
-                if (!c.pass) failed += (failed.empty() ? "" : ", ") + c.name;
+                if (c.counted && !c.pass) failed += (failed.empty() ? "" : ", ") + c.name;
             }
             povWrong = std::to_string(wrong);
             if (out.nativeSeconds > 0 && out.povTraceSeconds >= 0) {
@@ -165,14 +166,18 @@ TEST_P(PovCorpus, ImportsAndCompares) {
                 ratio = buf;
             }
             if (!failed.empty()) reason = "fails: " + failed;
-            else if (!imp.approximations.empty() && reason.empty())
+            else if (out.verdict == CompareVerdict::kPassedGeometryOnly && reason.empty())
                 reason = "beauty not counted: " + std::to_string(imp.approximations.size()) +
                          " appearance approximation(s)";
         }
         if (e.status == "pass" || e.status == "skip") {
-            EXPECT_EQ(out.exitCode, 0) << e.path << ": " << out.message;
+            EXPECT_TRUE(passed) << e.path << ": " << CompareVerdictLine(out);
+            // Beauty counts exactly when nothing was approximated or left out.
+            EXPECT_EQ(out.verdict == CompareVerdict::kPassed,
+                      imp.approximations.empty() && imp.skipped.empty())
+                << e.path << ": " << CompareVerdictLine(out);
             for (const ImageCheck &c : out.checks)
-                EXPECT_TRUE(c.pass) << e.path << " " << c.name << ": " << c.detail;
+                if (c.counted) EXPECT_TRUE(c.pass) << e.path << " " << c.name << ": " << c.detail;
         }
     } else if (isImported) {
         reason = "povray is not installed";

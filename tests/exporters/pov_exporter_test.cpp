@@ -254,15 +254,16 @@ TEST(PovExporterModes, GeometryModesEmitAndDropLightsAndTextures) {
     for (Mode mode : {Mode::Mask, Mode::Depth, Mode::Normal}) {
         PovExportOptions opt;
         opt.mode = mode;
-        opt.depthMax = 20;
+        opt.depthFog = DepthFog::Around(20);
         const std::string text = ExportPov(s, opt);
         EXPECT_EQ(text.find("light_source"), std::string::npos);
         EXPECT_EQ(text.find("0.1, 0.2, 0.3"), std::string::npos) << "material leaked";
-        EXPECT_NE(text.find("emission 1"), std::string::npos);
+        EXPECT_NE(text.find(mode == Mode::Depth ? "emission 0" : "emission 1"), std::string::npos);
         EXPECT_NE(text.find("diffuse 0 "), std::string::npos);
         if (mode == Mode::Depth) {
-            EXPECT_NE(text.find("(z - -5)"), std::string::npos) << text;
-            EXPECT_NE(text.find("/ 20, 1)"), std::string::npos) << text;
+            EXPECT_NE(text.find("fog { fog_type 1 distance 8 color rgb <1, 0, 0> }"), std::string::npos) << text;
+            EXPECT_NE(text.find("fog { fog_type 1 distance 20 color rgb <0, 1, 0> }"), std::string::npos) << text;
+            EXPECT_NE(text.find("fog { fog_type 1 distance 50 color rgb <0, 0, 1> }"), std::string::npos) << text;
         }
         if (mode == Mode::Normal) {
             EXPECT_NE(text.find("slope { x }"), std::string::npos);

@@ -280,35 +280,39 @@ TEST(PovRender, CameraOrthographicPlain) {
     ExpectMaskMatchesSphere(s, {0.5, 0, 0}, 1, 40, 30, "cam_ortho");
 }
 
-TEST(PovRender, DepthEncodesDistanceToCamera) {
+// Depth as three fogs (core/render/aov.h): decoded, every pixel's distance along the ray within
+// one and a half 16-bit steps of the exact sphere hit, on a translated sphere and a textured,
+// rotated one (fog does not care where a texture sits).
+TEST(PovRender, DepthFogEncodesDistanceAlongTheRay) {
     REQUIRE_POVRAY();
-    // A translated sphere: the encoding must be in world space, after the transform.
     SceneDesc s = SphereScene({0, 0, 0}, 1);
     s.objects[0].transform.ops = {
         TransformOp{TransformOp::Kind::Translate, {0.3, -0.2, 0.5}, {}, {}}};
     const Point3 c{0.3, -0.2, 0.5};
     PovExportOptions opt;
     opt.mode = PovExportOptions::Mode::Depth;
-    opt.depthMax = 10;
+    opt.depthFog = DepthFog::Around(5);
     const int w = 48, h = 48;
     Rendered out = Render(s, opt, w, h, "depth");
     ASSERT_TRUE(out.run.Ok()) << out.run.message << "\n" << out.run.output;
     EXPECT_TRUE(out.run.warnings.empty()) << Warnings(out.run);
     const PovCamera cam = SetupPovCamera(s.camera, w, h);
-    double maxErr = 0;
+    double worstInSteps = 0, worstRelative = 0;
     int n = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             bool grazing;
             auto t = HitSphere(PixelRay(cam, x, y, w, h), c, 1, &grazing);
-            const float *p = out.image.At(x, y);
-            if (grazing) continue;
-            const double want = t ? std::min(*t / opt.depthMax, 1.0) : 1.0;  // miss: 1
-            for (int ch = 0; ch < 3; ++ch) maxErr = std::max(maxErr, std::abs(p[ch] - want));
-            n += t.has_value();
+            if (grazing || !t) continue;
+            double step;
+            const double d = DecodeFogDepth(out.image.At(x, y), opt.depthFog, &step);
+            worstInSteps = std::max(worstInSteps, std::abs(d - *t) / step);
+            worstRelative = std::max(worstRelative, std::abs(d - *t) / *t);
+            ++n;
         }
     EXPECT_GT(n, 100);
-    EXPECT_LT(maxErr, 2e-4) << "16-bit quantisation is 7.6e-6";
+    EXPECT_LT(worstInSteps, 1.5);
+    EXPECT_LT(worstRelative, 1e-4);
 }
 
 TEST(PovRender, NormalEncodesSlopeFacingTheRay) {
@@ -523,7 +527,7 @@ TEST(PovRender, SpindleIsosurfacesMatchTheTorusPrimitive) {
     prim.transform.ops = iso.transform.ops = {sc, rot};
     PovExportOptions opt;
     opt.mode = PovExportOptions::Mode::Depth;
-    opt.depthMax = 10;
+    opt.depthFog = DepthFog::Around(5);
     s.objects = {prim};
     Rendered a = Render(s, opt, 40, 30, "spindle_prim");
     s.objects = {iso};
@@ -535,15 +539,18 @@ TEST(PovRender, SpindleIsosurfacesMatchTheTorusPrimitive) {
     for (size_t i = 0; i < a.image.pixels.size(); i += 3) {
         const bool ha = a.image.pixels[i] < 1, hb = b.image.pixels[i] < 1;
         covered += ha;
-        if (ha != hb)
+        if (ha != hb) {
             ++maskDiff;
-        else if (ha)
-            maxDepthErr =
-                std::max(maxDepthErr, double(std::abs(a.image.pixels[i] - b.image.pixels[i])));
+        } else if (ha) {
+            double sa, sb;
+            const double da = DecodeFogDepth(&a.image.pixels[i], opt.depthFog, &sa);
+            const double db = DecodeFogDepth(&b.image.pixels[i], opt.depthFog, &sb);
+            maxDepthErr = std::max(maxDepthErr, std::abs(da - db));
+        }
     }
     EXPECT_GT(covered, 100);
     EXPECT_LE(maskDiff, 2);
-    EXPECT_LT(maxDepthErr * opt.depthMax, 1e-3) << "world units";
+    EXPECT_LT(maxDepthErr, 1e-3) << "world units";
 
     // The lemon alone is smaller, and inside the outer sheet's silhouette.
     s.objects = {Obj(TorusDesc{0.6, 1, TorusDesc::Sheets::Inner})};

@@ -237,7 +237,9 @@ TEST(Campaign, PovRaySampleScenesAreComparedFromTheOriginal) {
     ASSERT_EQ(c.tasks.size(), 1u);
     EXPECT_EQ(c.tasks[0].id, "compare-wtorus-48x36-default");
     TaskResult r = RunCampaignTask(c, 0, true);
-    EXPECT_EQ(r.status, "pass") << r.message;
+    // wtorus.pov's textures are patterns the import draws in their average colour: the beauty
+    // image is not counted, and the task says so.
+    EXPECT_EQ(r.status, "geometry-only") << r.message;
     // A .pov is also rendered by POV-Ray from the original: the round-trip check is there.
     ASSERT_EQ(r.checks.size(), 5u);
     EXPECT_EQ(r.checks[4].name, "roundtrip");
