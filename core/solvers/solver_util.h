@@ -56,8 +56,36 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
     int n = int(coef.size()) - 1;
     if (n < 0 || n > kMaxDegree || !(tMin <= tMax)) return false;
     double T = std::max(std::abs(tMin), std::abs(tMax));
-    const bool infinite = !std::isfinite(T);
-    if (tExp == 0 && !infinite && T != 0 && !(T >= 0x1p-32 && T <= 0x1p32))
+    if (!std::isfinite(T)) {
+        // An infinite interval is first clipped to Cauchy's bound of the whole polynomial, then
+        // prepared as the finite interval it is: whether a leading coefficient is negligible
+        // depends on how far t goes. (Judged at |t| = 1 instead, the tiny leading coefficient of
+        // a polynomial whose roots lie near 1e15 was dropped, and every root with it:
+        // tests/solvers/differential_test.cpp.)
+        while (n >= 0 && coef[size_t(n)] == 0) --n;
+        if (n <= 0) return false;
+        // Fujiwara's bound, |t| <= 2 max(|c_{n-1}/c_n|, |c_{n-2}/c_n|^(1/2), ...,
+        // |c_0/(2 c_n)|^(1/n)), taken in log2 so that nothing overflows: within a small factor of
+        // the largest root (Cauchy's 1 + max |c_i/c_n| was 2^180 for roots near 2^20, and the
+        // coefficients of the polynomial scaled to it no longer fit in a double).
+        double top = -std::numeric_limits<double>::infinity();
+        const double lead = std::log2(std::abs(coef[size_t(n)]));
+        for (int i = 0; i <= n; ++i) {
+            if (!std::isfinite(coef[size_t(i)])) return false;
+            if (i == n || coef[size_t(i)] == 0) continue;
+            const double e = (std::log2(std::abs(coef[size_t(i)])) - lead - (i == 0 ? 1 : 0)) / (n - i);
+            top = std::max(top, e);
+        }
+        if (top == -std::numeric_limits<double>::infinity()) top = -1074;  // c_n t^n: a root at 0
+        // 1 + 2^top, plus a margin for the logarithms' rounding (a relative 1e-9 is far above it).
+        const double B = top > 1022 ? std::numeric_limits<double>::max()
+                                    : std::ldexp(2.0, int(std::ceil(top + 1e-9)));
+        tMin = std::max(tMin, -B);
+        tMax = std::min(tMax, B);
+        if (!(tMin <= tMax)) return false;
+        return Prepare(coef.first(size_t(n) + 1), tMin, tMax, out, tExp);
+    }
+    if (tExp == 0 && T != 0 && !(T >= 0x1p-32 && T <= 0x1p32))
         tExp = std::ilogb(T) + 1;
     // Out of range: a nonzero coefficient that scaling would push below the normal doubles while
     // its term matters on the interval (it spans more than 2^1021 against the largest).
@@ -72,21 +100,25 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
             if (a != 0) minAbs = std::min(minAbs, a);
         }
         if (maxAbs == 0) return false;
-        // 2^-e, exact; its product with a coefficient is exact too (barring underflow).
-        const double scale = std::ldexp(1.0, -(std::ilogb(maxAbs) + 1));
-        if (!(minAbs * scale >= std::numeric_limits<double>::min())) {
+        // A scaling by 2^shift, exact (barring underflow). As one ldexp per coefficient, not a
+        // product by 2^shift: for subnormal coefficients the shift passes 1023, and 2^shift
+        // overflowed to infinity (every root of a polynomial with coefficients near 1e-313 was
+        // lost: tests/solvers/differential_test.cpp).
+        const int shift = -(std::ilogb(maxAbs) + 1);
+        if (!(std::ldexp(minAbs, shift) >= std::numeric_limits<double>::min())) {
             // A coefficient underflows: harmless where its term is negligible on the interval (a
             // ray's tiny d.y squared), out of range where it matters (c0 at an interval [0, 0]).
-            const int eT = infinite ? 0 : T > 0 ? std::ilogb(T) : -(1 << 20);
+            const int eT = T > 0 ? std::ilogb(T) : -(1 << 20);
             int topTerm = std::numeric_limits<int>::min();
             for (int i = 0; i <= n; ++i)
                 if (coef[i] != 0) topTerm = std::max(topTerm, std::ilogb(coef[i]) + i * eT);
             for (int i = 0; i <= n; ++i)
-                if (coef[i] != 0 && std::abs(coef[i]) * scale < std::numeric_limits<double>::min() &&
+                if (coef[i] != 0 &&
+                    std::ldexp(std::abs(coef[i]), shift) < std::numeric_limits<double>::min() &&
                     std::ilogb(coef[i]) + i * eT > topTerm - 60)
                     return false;
         }
-        for (int i = 0; i <= n; ++i) out.c[i] = coef[i] * scale;
+        for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], shift);
     } else {
         // The coefficients of p(2^tExp u), scaled by the largest exponent among c_i 2^(i tExp):
         // one ldexp each, exact.
@@ -109,7 +141,7 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
         tMax = std::ldexp(tMax, -tExp);
         T = std::max(std::abs(tMin), std::abs(tMax));
     }
-    T = infinite ? 1 : std::max(T, 1e-300);
+    T = std::max(T, 1e-300);
     while (n > 0) {
         if (out.c[n] != 0) {
             // Cheap exit: a leading coefficient within 2^-40 of the largest one always counts.
@@ -126,13 +158,6 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
     out.n = n;
     if (n == 0) return false;  // a non-zero constant has no roots
     if (!ClipToRootBound(out, tMin, tMax)) return false;
-    if (infinite) {
-        // Clipped to a root bound far from 1: the variable is scaled on the clipped interval.
-        const double clipped = std::max(std::abs(tMin), std::abs(tMax));
-        if (tExp == 0 && !(clipped <= 0x1p32)) return Prepare(coef, tMin, tMax, out);
-        out.tMin = std::ldexp(tMin, tExp);
-        out.tMax = std::ldexp(tMax, tExp);
-    }
     return true;
 }
 
