@@ -17,6 +17,12 @@ option(ZEROSET_BUILD_BENCH "Build the benchmark binary" ON)
 
 option(ZEROSET_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ZEROSET_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ZEROSET_SANITIZE)" OFF)
+# Deliberate errors switched on by ZEROSET_MUTANT at run time (core/mutation.h), for the mutation
+# tests of `zeroset compare` (tests/mutation). The sanitizer build of .ci/setup.sh has them.
+option(ZEROSET_MUTATIONS "Compile the mutants of core/mutation.h in" OFF)
+if(ZEROSET_MUTATIONS)
+    add_compile_definitions(ZEROSET_MUTATIONS)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ZEROSET_NATIVE)

@@ -3,7 +3,8 @@
 # in Release, then either renders the showcase or runs the whole test suite.
 #   bash .ci/setup.sh showcase   # -> showcase.png
 #   bash .ci/setup.sh test       # ctest, all tests; then the same suite built with clang-16 under
-#                                # ASan + UBSan (build-asan), with every fuzz target for a minute
+#                                # ASan + UBSan + LSan (build-asan): every fuzz target's fixed,
+#                                # seeded run and the mutation tests of compare
 #   bash .ci/setup.sh sanitize   # only the sanitizer build, its suite and the fuzz targets
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -54,14 +55,17 @@ fi
 
 # The sanitizer build: clang-16, AddressSanitizer + UndefinedBehaviorSanitizer on everything,
 # assertions on, LeakSanitizer on, and the fuzz targets of tests/fuzz. Its ctest runs the whole
-# suite (the command-line tests call this build's zeroset) and every fuzz target the deterministic
-# way (tests/fuzz/run.sh: the same inputs on every run; their hash is printed and compared).
+# suite (the command-line tests call this build's zeroset), every fuzz target the deterministic
+# way (tests/fuzz/run.sh: the same inputs on every run; their hash is printed and compared), and,
+# with the mutants compiled in (core/mutation.h; off unless ZEROSET_MUTANT is set), the mutation
+# tests of compare (tests/mutation).
 sanitize() {
     local asan=${ZEROSET_ASAN_BUILD_DIR:-build-asan}
     echo "== building in $asan (clang-16, ASan + UBSan + LSan, fuzz targets)"
     mkdir -p "$asan"
     cmake -S . -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-16 \
-        -DZEROSET_FUZZ=ON -DZEROSET_BUILD_BENCH=OFF > "$asan/configure.log" 2>&1 ||
+        -DZEROSET_FUZZ=ON -DZEROSET_MUTATIONS=ON -DZEROSET_BUILD_BENCH=OFF \
+        > "$asan/configure.log" 2>&1 ||
         { cat "$asan/configure.log"; exit 1; }
     cmake --build "$asan" -j "$(nproc)"
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -152,7 +152,7 @@ void AddCompareCommand(CLI::App &app, std::function<int()> &run) {
         ->capture_default_str();
     cmd->add_option("--mask-fraction", t.maskFraction, "Largest fraction of pixels whose coverage may differ")
         ->capture_default_str();
-    cmd->add_option("--depth-tolerance", t.depthRelative, "Largest relative depth difference")
+    cmd->add_option("--depth-tolerance", t.depthRelative, "Largest relative depth difference (or 1.5 steps of POV-Ray's 16-bit depth encoding where that is more)")
         ->capture_default_str();
     cmd->add_option("--normal-tolerance", t.normalDegrees, "Largest normal difference, degrees")
         ->capture_default_str();

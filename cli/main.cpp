@@ -4,9 +4,11 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/commands.h"
 #include "core/leak_check.h"
+#include "core/mutation.h"
 #include "core/render/interrupt.h"
 
 namespace {
@@ -90,6 +92,11 @@ int Main(int argc, char **argv) {
 // that the limits decide and not the stack. Interrupts are delivered to that thread (the main one
 // blocks them), so that its blocking waits see EINTR.
 int main(int argc, char **argv) {
+    // A mutant asked for and not built (or misspelt) must not run the correct code unnoticed.
+    if (const std::string bad = zs::mutation::CheckEnvironment(); !bad.empty()) {
+        std::fprintf(stderr, "zeroset: error: %s\n", bad.c_str());
+        return 2;
+    }
     struct Call {
         int argc;
         char **argv;

@@ -1,3 +1,4 @@
+target_sources(zeroset_core PRIVATE mutation.cpp)
 add_subdirectory(math)
 add_subdirectory(poly)
 add_subdirectory(expr)

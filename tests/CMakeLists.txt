@@ -41,3 +41,25 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_BINARY_DIR}/test-output/slurm-zeroset)
     set_tests_properties(slurm_zeroset_cluster PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 600)
 endif()
+
+# The mutation tests of the validation (tests/mutation/README.md): zeroset built with deliberate
+# errors (core/mutation.h), one switched on per compare, each of which compare must fail and name.
+# Only in a build with the mutants (the sanitizer build of .ci/setup.sh); 77: povray is missing.
+if(ZEROSET_MUTATIONS AND Python3_Interpreter_FOUND)
+    add_test(NAME compare_catches_mutants
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation/mutants.py
+                     $<TARGET_FILE:zeroset> ${PROJECT_BINARY_DIR}/test-output/mutation)
+    set_tests_properties(compare_catches_mutants PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)
+endif()
+# ZEROSET_MUTANT is checked before anything runs: in a build without mutants any value stops the
+# program (a mutation test must not pass by running the correct code), and in one with them an
+# unknown name does.
+if(ZEROSET_MUTATIONS)
+    add_test(NAME mutant_name_checked COMMAND zeroset render --help)
+    set_tests_properties(mutant_name_checked PROPERTIES ENVIRONMENT ZEROSET_MUTANT=no-such-mutant
+                         PASS_REGULAR_EXPRESSION "unknown mutant 'no-such-mutant' \\(expected one of: hit-distance")
+else()
+    add_test(NAME mutant_needs_mutation_build COMMAND zeroset render --help)
+    set_tests_properties(mutant_needs_mutation_build PROPERTIES ENVIRONMENT ZEROSET_MUTANT=hit-distance
+                         PASS_REGULAR_EXPRESSION "this build has no mutants")
+endif()

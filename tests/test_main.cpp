@@ -2,9 +2,18 @@
 // (core/leak_check.h).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "core/leak_check.h"
 
 int main(int argc, char **argv) {
+    // The mutants (core/mutation.h) are for `zeroset compare` runs of tests/mutation only: with
+    // one switched on, these tests would test the deliberate error.
+    if (const char *m = std::getenv("ZEROSET_MUTANT"); m && *m) {
+        std::fprintf(stderr, "ZEROSET_MUTANT=%s is set: unset it to run the unit tests\n", m);
+        return 2;
+    }
     testing::InitGoogleTest(&argc, argv);
     const int rc = RUN_ALL_TESTS();
     zs::CheckLeaksNow();

@@ -186,11 +186,14 @@ std::string ResultJson(const CampaignTask &t, const TaskResult &r) {
           << ", \"povray_wrong\": " << c.arbitration.povrayWrong
           << ", \"zeroset_wrong\": " << c.arbitration.zerosetWrong
           << ", \"within_tolerance\": " << c.arbitration.withinTolerance
+          << ", \"readings_differ\": " << c.arbitration.readingDiffers
+          << ", \"inside_overruled\": " << c.arbitration.insideOverruled
           << ", \"detail\": " << JsonString(c.detail) << ", \"disputed\": [";
         for (size_t k = 0; k < c.disputed.size(); ++k) {
             const DisputedPixel &d = c.disputed[k];
             o << (k ? ", " : "") << "{\"x\": " << d.x << ", \"y\": " << d.y
               << ", \"verdict\": " << JsonString(d.verdict)
+              << ", \"evidence\": " << JsonString(d.evidence)
               << ", \"zeroset_t\": " << JsonNumber(d.zerosetDepth)
               << ", \"povray_t\": " << JsonNumber(d.povrayDepth)
               << ", \"reference_t\": " << JsonNumber(d.referenceDepth)
@@ -583,10 +586,14 @@ TaskResult ReadTaskResult(const Campaign &c, const CampaignTask &t) {
             ch.arbitration.povrayWrong = k["povray_wrong"].as<int>();
             ch.arbitration.zerosetWrong = k["zeroset_wrong"].as<int>();
             ch.arbitration.withinTolerance = k["within_tolerance"].as<int>();
+            // Absent from results written before they were recorded.
+            ch.arbitration.readingDiffers = k["readings_differ"].as<int>(0);
+            ch.arbitration.insideOverruled = k["inside_overruled"].as<int>(0);
             ch.detail = k["detail"].as<std::string>();
             for (const YAML::Node &d : k["disputed"])
                 ch.disputed.push_back({d["x"].as<int>(), d["y"].as<int>(),
-                                       d["verdict"].as<std::string>(), ReadNumber(d["zeroset_t"], 0),
+                                       d["verdict"].as<std::string>(),
+                                       d["evidence"].as<std::string>(""), ReadNumber(d["zeroset_t"], 0),
                                        ReadNumber(d["povray_t"], 0), ReadNumber(d["reference_t"], 0),
                                        ReadNumber(d["difference"], 0)});
             r.checks.push_back(std::move(ch));

@@ -178,12 +178,13 @@ std::string DisputedPixelsHtml(const std::vector<ImageCheck> &checks) {
                  "decided them: each renderer's and the reference re-trace's.</p>";
         any = true;
         h << "<table><tr><th>check</th><th>x</th><th>y</th><th>verdict</th><th>zeroset t</th>"
-             "<th>POV-Ray t</th><th>reference t</th><th>difference</th></tr>";
+             "<th>POV-Ray t</th><th>reference t</th><th>difference</th><th>evidence</th></tr>";
         for (const DisputedPixel &d : c.disputed)
             h << "<tr><td>" << c.name << "</td><td>" << d.x << "</td><td>" << d.y << "</td><td>"
               << d.verdict << "</td><td>" << distance(d.zerosetDepth) << "</td><td>"
               << distance(d.povrayDepth) << "</td><td>" << distance(d.referenceDepth)
-              << "</td><td>" << Fmt("%.3g", d.difference) << "</td></tr>";
+              << "</td><td>" << Fmt("%.3g", d.difference) << "</td><td style='text-align:left'>"
+              << HtmlEscape(d.evidence.empty() ? "reference re-trace" : d.evidence) << "</td></tr>";
         h << "</table>";
     }
     return h.str();
@@ -316,6 +317,7 @@ class CompareRun {
     CompareRun(const SceneDesc &scene, const CompareOptions &opt)
         : scene_(scene), opt_(opt), th_(opt.thresholds), w_(opt.width), h_(opt.height) {
         start_ = std::chrono::steady_clock::now();
+        if (w_ > 0 && h_ > 0) geometryWrong_.assign(size_t(w_) * size_t(h_), 0);
         if (opt.timeLimit > 0)
             deadline_ = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                      std::chrono::duration<double>(opt.timeLimit));
@@ -477,9 +479,16 @@ class CompareRun {
                 // as in its render of the original: the readings differ here.
                 const bool readings = witness && (witness->At(x, y)[0] > 0.5f) != p;
                 const bool within = v.onSilhouette, povWrong = !within && !readings && v.hit == n;
-                const char *verdict = Classify(c.arbitration, within, readings, povWrong);
-                AddDisputed(c.disputed, {x, y, verdict, n ? double(nat_.depth.pixels[i]) : kNaN,
-                                         p ? PovDepth(i) : kNaN, v.hit ? v.depth : kNaN, 1.0});
+                const double dp = p ? PovDepth(i) : kNaN;
+                const char *overruled =
+                    povWrong ? InsideOverrules(v, x, y, th_.depthRelative * v.depth, dp,
+                                               PovDepthWindow(i, dp))
+                             : nullptr;
+                const char *verdict =
+                    Classify(c.arbitration, x, y, within, readings, povWrong, overruled);
+                AddDisputed(c.disputed, {x, y, verdict, overruled ? overruled : "",
+                                         n ? double(nat_.depth.pixels[i]) : kNaN, dp,
+                                         v.hit ? v.depth : kNaN, 1.0});
             }
         }
         KeepWorstDisputed(c.disputed);
@@ -551,10 +560,15 @@ class CompareRun {
                 }
                 const bool within = v.onSilhouette || !v.hit ||
                                     (!readings && en <= depthTolerance && ep <= depthTolerance);
-                const char *verdict = Classify(
-                    depth.arbitration, within, readings,
-                    !readings && en <= depthTolerance && ep > depthTolerance);
-                AddDisputed(depth.disputed, {x, y, verdict, dn, dp, v.hit ? v.depth : kNaN, rel});
+                const bool povWrong = !readings && en <= depthTolerance && ep > depthTolerance;
+                const char *overruled =
+                    povWrong && !within
+                        ? InsideOverrules(v, x, y, depthTolerance / 2, dp, depthTolerance)
+                        : nullptr;
+                const char *verdict =
+                    Classify(depth.arbitration, x, y, within, readings, povWrong, overruled);
+                AddDisputed(depth.disputed, {x, y, verdict, overruled ? overruled : "", dn, dp,
+                                             v.hit ? v.depth : kNaN, rel});
             }
             if (normalOver) {
                 ++normal.pixelsOver;
@@ -564,10 +578,24 @@ class CompareRun {
                     AngleDegrees(DecodeNormal(&normalWitness->pixels[i * 3]), np) > th_.normalDegrees;
                 const bool within = v.onSilhouette || !v.hit ||
                                     (!readings && an <= th_.normalDegrees && ap <= th_.normalDegrees);
-                const char *verdict = Classify(
-                    normal.arbitration, within, readings,
-                    !readings && an <= th_.normalDegrees && ap > th_.normalDegrees);
-                AddDisputed(normal.disputed, {x, y, verdict, dn, dp, v.hit ? v.depth : kNaN, angle});
+                const bool povWrong =
+                    !readings && an <= th_.normalDegrees && ap > th_.normalDegrees;
+                const char *overruled = nullptr;
+                if (povWrong && !within) {
+                    overruled = InsideOverrules(v, x, y, depthTolerance / 2,
+                                                depthKnown ? dp : kNaN, depthTolerance);
+                    // The normal from crossings of neighbouring rays (retrace.h), where they
+                    // give one: zeroset's must agree with it too.
+                    const auto byInside =
+                        NormalFromInside(*reference_, x, y, v, th_.normalDegrees / 4);
+                    if (!overruled && byInside && AngleDegrees(nn, *byInside) > th_.normalDegrees)
+                        overruled = "Inside(): the normal from neighbouring rays' crossings is "
+                                    "not zeroset's";
+                }
+                const char *verdict =
+                    Classify(normal.arbitration, x, y, within, readings, povWrong, overruled);
+                AddDisputed(normal.disputed, {x, y, verdict, overruled ? overruled : "", dn, dp,
+                                              v.hit ? v.depth : kNaN, angle});
             }
         }
         KeepWorstDisputed(depth.disputed);
@@ -801,12 +829,17 @@ class CompareRun {
                     en = std::max(en, std::abs(pa[k] - r[k]));
                     ep = std::max(ep, std::abs(pb[k] - r[k]));
                 }
-                if (en <= th_.beautyPixel && ep > th_.beautyPixel) {
+                // Not where a geometry check found zeroset wrong: the reference re-shades
+                // zeroset's reading with zeroset's shapes, which agree with zeroset's errors.
+                const bool geometryWrong =
+                    name == "beauty" && geometryWrong_[size_t(y) * w_ + x] != 0;
+                if (en <= th_.beautyPixel && ep > th_.beautyPixel && !geometryWrong) {
                     ++c.arbitration.povrayWrong;
                     continue;
                 }
                 errorSum += meanHere;
-                if (en > th_.beautyPixel && ep <= th_.beautyPixel) ++c.arbitration.zerosetWrong;
+                if ((en > th_.beautyPixel && ep <= th_.beautyPixel) || geometryWrong)
+                    ++c.arbitration.zerosetWrong;
                 else ++c.arbitration.withinTolerance;
             }
         }
@@ -833,21 +866,52 @@ class CompareRun {
 
     // Counts one disputed pixel in `a`: on a silhouette (within tolerance), where the readings
     // differ, where the reference shows POV-Ray wrong, else zeroset wrong. Returns the verdict.
-    static const char *Classify(Arbitration &a, bool within, bool readingsDiffer, bool povWrong) {
+    const char *Classify(Arbitration &a, int x, int y, bool within, bool readingsDiffer,
+                         bool povWrong, const char *overruled) {
         if (within) {
             ++a.withinTolerance;
             return "within tolerance";
         }
         if (readingsDiffer) {
+            geometryWrong_[size_t(y) * w_ + x] = 1;
             ++a.readingDiffers;
             return "readings differ";
         }
-        if (povWrong) {
+        if (povWrong && !overruled) {
             ++a.povrayWrong;
             return "POV-Ray wrong";
         }
+        if (overruled) ++a.insideOverruled;
+        geometryWrong_[size_t(y) * w_ + x] = 1;
         ++a.zerosetWrong;
         return "zeroset wrong";
+    }
+
+    // Before the reference's answer blames POV-Ray, Inside() must agree (Arbitration): the
+    // reference's hit lies within `halfWidth` of a surface, and POV-Ray's hit at `povDepth` (NaN:
+    // none or unknown), if nearer than the reference's by more than `povHalfWidth`, does not.
+    // Returns why it overrules the reference, or null.
+    const char *InsideOverrules(const Verdict &v, int x, int y, double halfWidth, double povDepth,
+                                double povHalfWidth) const {
+        // Where POV-Ray's depth is unknown (beyond its fogs) the tolerance is infinite: the
+        // reference is held to the relative one.
+        if (!(halfWidth < kInf)) halfWidth = th_.depthRelative * v.depth;
+        if (v.hit && !CrossingNear(*reference_, x, y, v.depth, halfWidth))
+            return "Inside(): the hit zeroset and the reference agree on is not on a surface";
+        if (std::isfinite(povDepth) && povHalfWidth > 0 && povHalfWidth < kInf &&
+            (!v.hit || povDepth < v.depth - povHalfWidth) &&
+            CrossingNear(*reference_, x, y, povDepth, povHalfWidth))
+            return "Inside(): POV-Ray's nearer hit is on a surface";
+        return nullptr;
+    }
+
+    // How far POV-Ray's decoded depth at pixel i may be from the surface it hit: its fog
+    // quantisation and the depth tolerance.
+    double PovDepthWindow(int i, double povDepth) {
+        if (!std::isfinite(povDepth)) return 0;
+        double step;
+        DecodeFogDepth(pov_["depth"].image.At(i % w_, i / w_), fog_, &step);
+        return std::isfinite(step) ? std::max(th_.depthRelative * povDepth, 1.5 * step) : 0;
     }
 
     // POV-Ray's depth at pixel i (for the disputed-pixel tables), NaN if unknown.
@@ -919,6 +983,9 @@ class CompareRun {
     bool temporary_ = true, createdReportDir_ = false, stopped_ = false;
     bool useOriginalGeometry_ = false;
     std::unique_ptr<RenderScene> native_, reference_;
+    // Pixels a geometry check counted as zeroset wrong or as readings that differ: the beauty
+    // check does not excuse them as POV-Ray's error.
+    std::vector<char> geometryWrong_;
     RenderOptions ro_;
     RenderResult nat_;
     DepthFog fog_;

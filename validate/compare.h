@@ -19,7 +19,9 @@ namespace zs {
 
 struct CompareThresholds {
     double maskFraction = 0.0005;   // at most 0.05% of pixels may differ in coverage...
-    double depthRelative = 1e-3;    // ...depth may differ by this much, relative, where both cover
+    // ...depth may differ by this much, relative, where both cover, or by 1.5 steps of POV-Ray's
+    // 16-bit depth encoding where that is more (about 6e-5 relative at best: docs/compare.md)
+    double depthRelative = 1e-5;
     double normalDegrees = 0.1;     // ...and normals by this angle
     double beautyMean = 0.004;      // beauty (sRGB-encoded): mean error
     double beautyPixel = 0.02;      //   a pixel fails above this difference...
@@ -60,8 +62,15 @@ void UseOriginal(CompareOptions &options, const std::string &povPath,
 // re-export disagree is one where the two readings of the scene differ (the import, or the export,
 // got it wrong), which the reference re-trace of zeroset's reading cannot settle: it counts as
 // `readingDiffers`, and fails the check.
+//
+// The reference re-trace shares the scene's shapes with zeroset's renderer, so before it blames
+// POV-Ray, a check that uses only the objects' Inside() must agree (validate/retrace.h): the
+// reference's hit lies on a surface, POV-Ray's nearer hit does not, and the normal found from
+// crossings of neighbouring rays is zeroset's. Where it does not, the pixel counts as zeroset
+// wrong and `insideOverruled` says how many of those it decided.
 struct Arbitration {
     int povrayWrong = 0, zerosetWrong = 0, withinTolerance = 0, readingDiffers = 0;
+    int insideOverruled = 0;  // of zerosetWrong
     int Total() const { return povrayWrong + zerosetWrong + withinTolerance + readingDiffers; }
 };
 
@@ -71,6 +80,7 @@ struct DisputedPixel {
     int x = 0, y = 0;
     // "POV-Ray wrong", "zeroset wrong", "within tolerance", "readings differ"
     std::string verdict;
+    std::string evidence;  // why, where the Inside() check overruled the reference (else empty)
     double zerosetDepth = 0, povrayDepth = 0, referenceDepth = 0;
     double difference = 0;  // in the check's unit: 1 (coverage), relative depth, degrees
 };

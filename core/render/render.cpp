@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/mutation.h"
 #include "core/render/interrupt.h"
 #include "core/shapes/csg.h"
 
@@ -103,9 +104,16 @@ RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, i
       lights_(scene.lights),
       background_(scene.background),
       ambientLight_(scene.ambientLight) {
-    std::vector<const Shape *> shapes;
-    for (const auto &s : objects_.shapes) AddSplittingUnions(s.get(), shapes);
-    aggregate_ = Aggregate(std::move(shapes));
+    for (const auto &s : objects_.shapes) AddSplittingUnions(s.get(), elements_);
+    aggregate_ = Aggregate(elements_);
+}
+
+bool RenderScene::SurfaceBetween(const Point3 &a, const Point3 &b) const {
+    // Per element, not for the scene as a whole: from inside one object of a split union, the
+    // surface of another one is still a crossing.
+    for (const Shape *s : elements_)
+        if (s->Inside(a) != s->Inside(b)) return true;
+    return false;
 }
 
 std::optional<SurfaceInteraction> RenderScene::FirstHit(const Ray &r) const {
@@ -249,8 +257,11 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                     Vec3 normalSum;
                     for (int sy = 0; sy < n; ++sy)
                         for (int sx = 0; sx < n; ++sx) {
-                            Ray ray =
-                                camera_.GenerateRay(px + (sx + 0.5) / n, py + (sy + 0.5) / n);
+                            double shift = 0;
+                            if (ZS_MUTANT("pixel-column") && px == opt.width / 2)
+                                shift = ZS_MUTANT_AMOUNT();
+                            Ray ray = camera_.GenerateRay(px + (sx + 0.5) / n + shift,
+                                                          py + (sy + 0.5) / n);
                             ++stats.cameraRays;
                             std::optional<SurfaceInteraction> si = Trace(ray, stats);
                             if (!si) {

@@ -84,6 +84,11 @@ class RenderScene {
     // One camera ray's first hit (for tests and arbitration); nullopt for a miss.
     std::optional<SurfaceInteraction> FirstHit(const Ray &r) const;
     const Camera &GetCamera() const { return camera_; }
+    // Does some object's surface cross the segment from a to b? Decided by the objects' Inside()
+    // alone (point evaluations of F, no root finding): true iff one of them is inside at one end
+    // and not at the other, i.e. its surface crosses the segment an odd number of times. It
+    // checks a hit independently of the intersection code (arbitration, validate/retrace.h).
+    bool SurfaceBetween(const Point3 &a, const Point3 &b) const;
 
   private:
     struct TraceContext {
@@ -105,6 +110,7 @@ class RenderScene {
               TraceContext &ctx) const;
 
     BuiltObjects objects_;
+    std::vector<const Shape *> elements_;  // the aggregate's shapes: top-level unions split
     Aggregate aggregate_;
     Camera camera_;
     std::vector<LightDesc> lights_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/math/transform.h"
+#include "core/mutation.h"
 #include "core/poly/polynomial.h"
 #include "core/shapes/ray_condition.h"
 #include "core/solvers/root_solver.h"
@@ -638,6 +639,8 @@ int Blob::ExactRoots(const Ray &r, const std::vector<BlobPiece> &pieces, double 
                 q2 += wd * wd;
             }
             int kd = kern.PolyInR2(c);
+            if (ZS_MUTANT("blob-component") && p.prim == 0)
+                for (int j = 0; j <= kd; ++j) c[j] *= 1 - ZS_MUTANT_AMOUNT();
             // Σ c_j q(u)^j with q = q0 + q1 u + q2 u², powers built in place (degree <= 6).
             const double q[3] = {q0, q1, q2};
             double qp[7] = {1, 0, 0, 0, 0, 0, 0};
@@ -693,6 +696,7 @@ int Blob::LipschitzRoots(const Ray &r, const std::vector<BlobPiece> &pieces, dou
         for (const BlobPiece &pc : pieces) {
             if (!(t >= pc.t0 && t < pc.t1)) continue;
             double v = prims_[size_t(pc.prim)].K().Value(pc.f.R2(p));
+            if (ZS_MUTANT("blob-component") && pc.prim == 0) v *= 1 - ZS_MUTANT_AMOUNT();
             sum += v;
             mx = std::max(mx, v);
             mn = std::min(mn, v);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/math/stats.h"
+#include "core/mutation.h"
 
 namespace zs {
 
@@ -31,7 +32,14 @@ Bounds3 ObjectShape::Bounds() const { return renderFromObject_.ApplyBounds(ObjBo
 std::optional<ShapeHit> ObjectShape::Intersect(const Ray &r, double tMin, double tMax) const {
     Ray ro = renderFromObject_.ApplyInverseRay(r);
     std::optional<double> t = ObjIntersect(ro, tMin, tMax);
+    if (ZS_MUTANT("grazing-root")) {
+        double ts[2];
+        if (ObjAllIntersections(ro, tMin, tMax, ts, 2) == 2 &&
+            ts[1] - ts[0] < ZS_MUTANT_AMOUNT() * ts[0])
+            t = ts[1];
+    }
     if (!t) return std::nullopt;
+    if (ZS_MUTANT("hit-distance")) *t *= 1 + ZS_MUTANT_AMOUNT();
     if (std::isnan(*t)) {
         ++ThreadStats().nanMisses;
         return std::nullopt;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/mutation.h"
+
 namespace zs {
 
 Bounds3 Sphere::ObjBounds() const {
@@ -42,7 +44,16 @@ bool Sphere::ObjInside(const Point3 &p) const {
     return LengthSquared(p - center_) < radius_ * radius_;
 }
 
-Normal3 Sphere::ObjGradient(const Point3 &p) const { return (p - center_) * 2.0; }
+Normal3 Sphere::ObjGradient(const Point3 &p) const {
+    Normal3 g = (p - center_) * 2.0;
+    if (ZS_MUTANT("normal-flip")) g = -g;
+    if (ZS_MUTANT("normal-tilt")) {
+        // Turned about the object's z axis: 180 degrees mirrors x and y.
+        const double a = Radians(ZS_MUTANT_AMOUNT()), c = std::cos(a), s = std::sin(a);
+        g = Normal3{c * g.x - s * g.y, s * g.x + c * g.y, g.z};
+    }
+    return g;
+}
 
 double Sphere::ObjError(const Point3 &p) const {
     double d = Length(p - center_);

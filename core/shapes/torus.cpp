@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/mutation.h"
 #include "core/shapes/ray_condition.h"
 #include "core/solvers/root_solver.h"
 
@@ -103,6 +104,12 @@ int Torus::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCoun
 }
 
 std::optional<double> Torus::ObjIntersect(const Ray &r, double tMin, double tMax) const {
+    if (ZS_MUTANT("torus-sheet")) {
+        double ts[4];
+        const int n = Roots(r, tMin, tMax, ts, 4);
+        if (n == 0) return std::nullopt;
+        return n == 4 ? ts[2] : ts[0];
+    }
     if (sheets_ == Sheets::Both) {
         // Every root counts: let the solver stop at the first.
         RaySegment seg;

@@ -256,6 +256,7 @@ class Parser {
     Texture defaultTexture_;
     std::vector<std::string> libraryPaths_;
     bool sawCamera_ = false;
+    bool droppedTranslate_ = false;  // the import-drop-transform mutant (core/mutation.h)
     std::vector<uint32_t> randStreams_;  // seed() streams, read by rand()
     friend struct SceneBuilder;
 };

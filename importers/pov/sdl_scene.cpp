@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/expr/expr.h"
+#include "core/mutation.h"
 #include "core/render/camera.h"
 #include "importers/pov/sdl_parser.h"
 
@@ -462,6 +463,11 @@ bool Parser::ParseTransformModifier(const Token &t, std::vector<TransformOp> &op
         Num n = ParseNum("a vector");
         op.v = n.V3();
         if (n.n == 1) op.v = {n.c[0], n.c[0], n.c[0]};
+        if (ZS_MUTANT("import-drop-transform") && op.kind == TransformOp::Kind::Translate &&
+            !droppedTranslate_) {
+            droppedTranslate_ = true;
+            return true;
+        }
         if (op.kind == TransformOp::Kind::Scale) {
             for (int i = 0; i < 3; ++i) {
                 if (op.v[i] == 0) {
@@ -1307,6 +1313,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                  : kind == "merge" ? CsgDesc::Op::Merge
                  : kind == "intersection" ? CsgDesc::Op::Intersection
                                           : CsgDesc::Op::Difference;
+        if (ZS_MUTANT("import-csg-op") && kind != "merge") csg.op = CsgDesc::Op::Union;
         d.shape = csg;
         extra = [&](const Token &t) {
             if (t.IsWord("split_union") || t.IsWord("cutaway_textures")) {
@@ -1376,7 +1383,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             if (w == "interior") RecordEdit(t, PovSourceEdit::Kind::Interior);
             if (w == "interior_texture") RecordEdit(t, PovSourceEdit::Kind::InteriorTexture);
         } else if (w == "inverse") {
-            d.inverse = !d.inverse;
+            if (!ZS_MUTANT("import-inverse")) d.inverse = !d.inverse;
         } else if (w == "hollow" || w == "no_shadow" || w == "no_image" || w == "no_reflection" ||
                    w == "double_illuminate" || w == "no_radiosity") {
             bool on = ParseBool();
@@ -1742,6 +1749,16 @@ void Parser::Finish() {
     for (const std::string &a : result_.approximations)
         if (seen.insert(a).second) uniq.push_back(a);
     result_.approximations = std::move(uniq);
+    if (ZS_MUTANT("import-drop-object") && !scene_.objects.empty()) scene_.objects.pop_back();
+    if (ZS_MUTANT("import-add-object")) {
+        // A sphere at the point the camera looks at, a twentieth of the way to it across.
+        const CameraDesc &c = scene_.camera;
+        const Point3 at = c.lookAt.value_or(c.location + c.direction);
+        ObjectDesc extra;
+        extra.shape = SphereDesc{at, 0.05 * Distance(at, c.location)};
+        extra.material = defaultTexture_.m;
+        scene_.objects.push_back(std::move(extra));
+    }
     if (scene_.objects.empty()) {
         Token at;
         at.file = 0;
