@@ -87,50 +87,40 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
     }
     if (tExp == 0 && T != 0 && !(T >= 0x1p-32 && T <= 0x1p32))
         tExp = std::ilogb(T) + 1;
-    // Out of range: a nonzero coefficient that scaling would push below the normal doubles while
-    // its term matters on the interval (it spans more than 2^1021 against the largest).
-    // No single power-of-two scale represents such a polynomial there (roots at 1e24 among terms
-    // of 1e-37 ... 1e255); it gets no roots rather than wrong ones.
     if (tExp == 0) {
-        double maxAbs = 0, minAbs = std::numeric_limits<double>::infinity();
+        // Scaled by the largest TERM on the interval, 2^topTerm >= |c_i| T^i, not by the largest
+        // coefficient: the polynomial's magnitude where it is solved. Then a coefficient that the
+        // scaling pushes below the normal doubles has a term under 2^-1021 of the largest
+        // everywhere on the interval, which is below what a double evaluation there resolves
+        // (the RootSolver contract: values under 2^-1070 of the largest term count as zero).
+        // Scaled by the largest coefficient instead, a polynomial like 2^65 t^4 - 1e-312 on
+        // [1e-310, 5e-4] lost its constant (2^-1102 after the scaling) and reported a root at
+        // the interval's end, where p is 1e-312 and the largest term 2.7e6 (the fuzz campaign of
+        // issue 21). Each coefficient moves by at most 2^(i |log2 T|) <= 2^512: no overflow.
+        // One ldexp per coefficient, not a product by 2^shift: for subnormal coefficients the
+        // shift passes 1023, and 2^shift overflowed to infinity.
+        // T = 0, the interval [0, 0]: p there is c0, exactly.
+        if (T == 0 && coef[0] != 0) return false;
+        const int eT = T > 0 ? std::ilogb(T) : 0;  // T = 0 and c0 = 0: the largest coefficient
+        int topTerm = std::numeric_limits<int>::min();
         for (int i = 0; i <= n; ++i) {
             if (!std::isfinite(coef[i])) return false;
-            const double a = std::abs(coef[i]);
-            maxAbs = std::max(maxAbs, a);
-            if (a != 0) minAbs = std::min(minAbs, a);
+            if (coef[i] != 0) topTerm = std::max(topTerm, std::ilogb(coef[i]) + i * eT);
         }
-        if (maxAbs == 0) return false;
-        // A scaling by 2^shift, exact (barring underflow). As one ldexp per coefficient, not a
-        // product by 2^shift: for subnormal coefficients the shift passes 1023, and 2^shift
-        // overflowed to infinity (every root of a polynomial with coefficients near 1e-313 was
-        // lost: tests/solvers/differential_test.cpp).
-        const int shift = -(std::ilogb(maxAbs) + 1);
-        if (!(std::ldexp(minAbs, shift) >= std::numeric_limits<double>::min())) {
-            // A coefficient underflows: harmless where its term is negligible on the interval (a
-            // ray's tiny d.y squared), out of range where it matters (c0 at an interval [0, 0]).
-            const int eT = T > 0 ? std::ilogb(T) : -(1 << 20);
-            int topTerm = std::numeric_limits<int>::min();
-            for (int i = 0; i <= n; ++i)
-                if (coef[i] != 0) topTerm = std::max(topTerm, std::ilogb(coef[i]) + i * eT);
-            for (int i = 0; i <= n; ++i)
-                if (coef[i] != 0 &&
-                    std::ldexp(std::abs(coef[i]), shift) < std::numeric_limits<double>::min() &&
-                    std::ilogb(coef[i]) + i * eT > topTerm - 60)
-                    return false;
-        }
-        for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], shift);
+        if (topTerm == std::numeric_limits<int>::min()) return false;
+        for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], -(topTerm + 1));
     } else {
         // The coefficients of p(2^tExp u), scaled by the largest exponent among c_i 2^(i tExp):
         // one ldexp each, exact.
-        int top = std::numeric_limits<int>::min(), bottom = std::numeric_limits<int>::max();
+        int top = std::numeric_limits<int>::min();
         for (int i = 0; i <= n; ++i) {
             if (!std::isfinite(coef[i])) return false;
-            if (coef[i] == 0) continue;
-            top = std::max(top, std::ilogb(coef[i]) + i * tExp);
-            bottom = std::min(bottom, std::ilogb(coef[i]) + i * tExp);
+            if (coef[i] != 0) top = std::max(top, std::ilogb(coef[i]) + i * tExp);
         }
         if (top == std::numeric_limits<int>::min()) return false;
-        if (bottom - top - 1 < std::numeric_limits<double>::min_exponent - 1) return false;
+        // As above: a coefficient that this pushes below the normal doubles has a term under
+        // 2^-1021 of the largest on the interval (|u| <= 1), under what a double resolves. (It
+        // was a refusal: no roots at all, for terms that cannot matter.)
         for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], i * tExp - top - 1);
     }
     out.tExp = tExp;
@@ -144,7 +134,8 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
     T = std::max(T, 1e-300);
     while (n > 0) {
         if (out.c[n] != 0) {
-            // Cheap exit: a leading coefficient within 2^-40 of the largest one always counts.
+            // Cheap exit (T <= 1, terms scaled to at most 1): a leading coefficient over 2^-41
+            // is kept (keeping a negligible one costs only work).
             if (std::abs(out.c[n]) > 0x1p-41 && T <= 1) break;
             // |c_n| T^n against eps * sum_{i<n} |c_i| T^i, both by Horner on |c_i|.
             double low = 0;

@@ -32,6 +32,10 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 dict=()
 [ -f "$here/dict/$target.dict" ] && dict=(-dict="$here/dict/$target.dict")
 seed=$(od -An -N4 -tu4 /dev/urandom | tr -d ' ')
+# The commit the campaign tests: the checkout's at its start ("+" when the tree has changes).
+commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
+git -C "$root" diff --quiet HEAD -- core importers exporters validate cli tests/fuzz/*.cpp 2>/dev/null ||
+    commit="$commit+"
 echo "== $target: $seconds s from seed $seed (log: $work/log.txt)"
 set +e
 (cd "$work" && "$exe" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
@@ -60,7 +64,6 @@ mkdir -p "$keep"
 before=$(find "$keep" -type f | wc -l)
 "$exe" -merge=1 "${dict[@]}" "$keep" "$work/corpus" > "$work/merge.txt" 2>&1 || true
 after=$(find "$keep" -type f | wc -l)
-commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
 mkdir -p "$root/docs/fuzz"
 csv=$root/docs/fuzz/campaigns.csv
 [ -f "$csv" ] || echo "date,commit,target,seconds,executions,coverage_edges,features,corpus,findings" > "$csv"

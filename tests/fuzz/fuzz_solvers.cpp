@@ -8,8 +8,7 @@
 // evaluation bound there, or a sign change within a hair of it); an end point only where p vanishes
 // within that bound; non-finite input gives no roots; FirstRoot() is the first of Roots();
 // iterations bounded. "Within the bound" includes values below the subnormal range at the
-// polynomial's own scale (gUnderflow), which no double evaluation resolves. Coefficients that span
-// more than that on the interval get no roots (solver_util.h, Prepare), which passes.
+// polynomial's own scale (gUnderflow), which no double evaluation resolves.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -120,23 +119,43 @@ Quad Eval(const std::vector<double> &c, double t, Quad *doubleBound) {
 }
 
 // Is r a root of p: |p(r)| within the double evaluation bound, or |p| within it or a sign change
-// on a grid of [r - delta, r + delta] (a pair of close roots, or one a little outside the interval,
-// within the tolerance).
+// among points of [r - delta, r + delta] (a pair of close roots, or one a little outside the
+// interval, within the tolerance). The points: a uniform grid, and, for features far smaller than
+// the grid (coefficients over hundreds of decades put roots at 1e-59 next to others at 1e-8),
+// 0 and +-2^e for every exponent down to the subnormals, and r +- delta 2^-k. A sign outside the
+// bound is proven (the quad evaluation's own error is far below it).
 bool Confirmed(const Input &in, double r, double delta) {
     Quad bound, p = Eval(in.c, r, &bound);
     if (QAbs(p) <= bound) return true;
+    const double lo = r - delta, hi = r + delta;
+    std::vector<double> t;
     constexpr int kSteps = 64;
-    Quad prev = 0;
-    for (int i = 0; i <= kSteps; ++i) {
-        double t = r - delta + 2 * delta * i / kSteps;
-        Quad q = Eval(in.c, t, &bound);
-        if (QAbs(q) <= bound || (i > 0 && ((prev < 0) != (q < 0)))) return true;
-        prev = q;
+    for (int i = 0; i <= kSteps; ++i) t.push_back(lo + 2 * delta * i / kSteps);
+    for (int k = 1; k <= 64; ++k) {
+        t.push_back(r - std::ldexp(delta, -k));
+        t.push_back(r + std::ldexp(delta, -k));
     }
-    // Features far smaller than the grid (coefficients over hundreds of decades): ask the
-    // reference for a root within delta.
-    double near[40];
-    return FindRootSolver("reference")->Roots(in.c, r - delta, r + delta, std::span<double>(near, 40)) > 0;
+    if (lo <= 0 && 0 <= hi) {
+        t.push_back(0);
+        for (int e = -1074; e <= std::ilogb(std::max(-lo, hi)) + 1; ++e)
+            for (double x : {-std::ldexp(1.0, e), std::ldexp(1.0, e)})
+                if (lo <= x && x <= hi) t.push_back(x);
+    }
+    std::sort(t.begin(), t.end());
+    int prev = 0;
+    for (double x : t) {
+        const Quad q = Eval(in.c, x, &bound);
+        if (QAbs(q) <= bound) return true;
+        const int s = q < 0 ? -1 : 1;
+        if (prev != 0 && s != prev) return true;
+        prev = s;
+    }
+    // Last: the certified reference, when it decides (a root within delta). It gives up on
+    // coefficients whose exact Sturm sequence outgrows its caps; undecided is not "no root".
+    std::vector<double> near(40);
+    const uint64_t gaveUp = ThreadStats().referenceGaveUp;
+    if (FindRootSolver("reference")->Roots(in.c, lo, hi, std::span<double>(near)) > 0) return true;
+    return ThreadStats().referenceGaveUp != gaveUp;
 }
 
 }  // namespace
