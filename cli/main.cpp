@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "core/leak_check.h"
 #include "core/mutation.h"
+#include "core/render/image_module.h"
 #include "core/render/interrupt.h"
 
 namespace {
@@ -118,6 +119,7 @@ int main(int argc, char **argv) {
     sigaddset(&interrupts, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &interrupts, nullptr);
     pthread_join(command, nullptr);
+    zs::WaitForImageModulePreload();
     zs::CheckLeaksNow();
-    return call.rc;
+    return zs::EndAfterLeakCheck(call.rc);
 }

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/leak_check.h"
+#include "core/render/image_module.h"
 
 int main(int argc, char **argv) {
     // The mutants (core/mutation.h) are for `zeroset compare` runs of tests/mutation only: with
@@ -16,6 +17,7 @@ int main(int argc, char **argv) {
     }
     testing::InitGoogleTest(&argc, argv);
     const int rc = RUN_ALL_TESTS();
+    zs::WaitForImageModulePreload();
     zs::CheckLeaksNow();
-    return rc;
+    return zs::EndAfterLeakCheck(rc);
 }

@@ -99,6 +99,12 @@ void PreloadImageModule() {
     std::call_once(preloadOnce, [] { preload = std::async(std::launch::async, [] { Module(); }); });
 }
 
+void WaitForImageModulePreload() {
+    // A launch::async future's wait() joins its thread. PreloadImageModule runs on the thread
+    // that renders, before the work; this runs after it, on the same or a joined thread.
+    if (preload.valid()) preload.wait();
+}
+
 std::string WriteImage(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
     std::string ext = Lower(fs::path(path).extension().string());
     bool isFloat = ext == ".exr";

@@ -45,6 +45,10 @@ bool ImageWriteNeedsModule(const std::string &path);
 // Starts loading the module on a background thread, so that a render overlaps the ~0.4 s the
 // dynamic loader spends on OpenImageIO. Errors surface at the first ImageModule() call.
 void PreloadImageModule();
+// Waits for a preload started by PreloadImageModule (joins its thread); a no-op otherwise. Called
+// before the leak check at the end of main (core/leak_check.h), so that no thread of ours is still
+// running OpenImageIO's initialisers while LeakSanitizer stops the world.
+void WaitForImageModulePreload();
 
 }  // namespace zs
 
