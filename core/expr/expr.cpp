@@ -104,6 +104,14 @@ class Parser {
             c.offset = at;
             return Add(c);
         }
+        // Chains of negations and nots are shortened, exactly: -(-x) is x, and !!!x is !x (a
+        // not is 0 or 1, and !!v is v for those). The tree, and so the POV-Ray text ToPov()
+        // writes for it, then nests no deeper than two of them (a hundred nested `!` came back
+        // from ToPov() nested too deeply for the SDL reader: fuzz_expression).
+        const std::vector<ExprNode> &t = *nodes_;
+        if (op == Op::Neg && t[size_t(a)].op == Op::Neg) return t[size_t(a)].a;
+        if (op == Op::Not && t[size_t(a)].op == Op::Not && t[size_t(t[size_t(a)].a)].op == Op::Not)
+            return t[size_t(a)].a;
         ExprNode n;
         n.op = op;
         n.a = a;
@@ -114,11 +122,25 @@ class Parser {
 
     std::optional<double> Folded(Op op, int a, int b) const {
         auto constant = [&](int i) { return i >= 0 && (*nodes_)[size_t(i)].op == Op::Const; };
-        if (!constant(a) || (op != Op::Neg && !constant(b))) return std::nullopt;
-        const double u = (*nodes_)[size_t(a)].value, v = op == Op::Neg ? 0 : (*nodes_)[size_t(b)].value;
+        // Every operation Binary() makes, so that a constant is a constant wherever it comes
+        // from: the SDL reader folds constant POV-Ray text by evaluating it, and a `!1` left
+        // unfolded here made z^(3^!!1) a real power (std::pow) where the read-back z^3 was an
+        // integer one, 9e-16 apart (fuzz_expression). The logic is the evaluator's own.
+        const bool unary = op == Op::Neg || op == Op::Not;
+        if (!constant(a) || (!unary && !constant(b))) return std::nullopt;
+        const double u = (*nodes_)[size_t(a)].value, v = unary ? 0 : (*nodes_)[size_t(b)].value;
         double r;
         switch (op) {
         case Op::Neg: r = -u; break;
+        case Op::Not: r = num::Not(u); break;
+        case Op::Lt: r = num::Less(u, v); break;
+        case Op::Le: r = num::LessEqual(u, v); break;
+        case Op::Gt: r = num::Not(num::LessEqual(u, v)); break;
+        case Op::Ge: r = num::Not(num::Less(u, v)); break;
+        case Op::Eq: r = num::Equal(u, v); break;
+        case Op::Ne: r = num::Not(num::Equal(u, v)); break;
+        case Op::And: r = num::And(u, v); break;
+        case Op::Or: r = num::Or(u, v); break;
         case Op::Add: r = u + v; break;
         case Op::Sub: r = u - v; break;
         case Op::Mul: r = u * v; break;

@@ -173,6 +173,18 @@ inline Interval PowInt(const Interval &a, int n) {
 inline Interval PowReal(const Interval &a, double c) {
     if (c == 0) return {1, 1};
     if (a.IsEmpty()) return a;
+    // C's pow(x, ±inf) depends on |x| only (0 or inf, 1 at |x| = 1), for negative x too: an
+    // infinite exponent is neither odd nor a real power of a negative base (x^log(0) was taken
+    // for an odd power and its sign flipped: fuzz_expression).
+    if (std::isinf(c) && a.lo < 0) return PowReal(Abs(a), c).Partial(a.partial);
+    // And pow(-inf, c) is defined for every c: inf for c > 0, 0 for c < 0 (signed for odd
+    // integers, below). A box reaching -inf holds that value; its finite negatives are undefined
+    // for a real power (log10(0)^0.2 is inf: fuzz_expression).
+    if (a.lo == -INFINITY && c != std::floor(c)) {
+        const double atInf = c > 0 ? INFINITY : 0.0;
+        const Interval rest = a.hi >= 0 ? PowReal(Interval(0, a.hi), c) : Interval::Empty();
+        return Hull(rest, Interval(atInf, atInf)).Partial(a.partial || a.hi > -INFINITY);
+    }
     // An integer exponent too large for PowInt (|c| > 2^30) is still an integer: C's pow is
     // defined for negative bases there, even or odd (found by fuzzing: x^21111111111).
     if (c == std::floor(c) && a.lo < 0) {
@@ -232,6 +244,14 @@ inline Interval PowVar(const Interval &a, const Interval &b) {
         r = Interval::Entire().Partial(true);  // defined at the integers of b only
     } else {
         r = Exp(b * Log(a));
+        if (a.lo == -INFINITY) {
+            // pow(-inf, y) is inf for y > 0, 0 for y < 0 and 1 at 0 (C's pow; odd integers, the
+            // signed exceptions, are not in b here): held apart from the undefined finite
+            // negatives (log(0^z)^(x^y) was empty: fuzz_expression).
+            const Interval atInf = b.lo > 0 ? Interval(INFINITY, INFINITY)
+                                   : b.hi < 0 ? Interval(0.0) : Interval(0, INFINITY);
+            r = Hull(r, atInf).Partial(r.partial || a.partial || b.partial || a.hi > -INFINITY);
+        }
     }
     if (oneFromUndefinedBase || oneFromUndefinedExponent) r = Hull(r, Interval(1.0));
     return r;
@@ -391,13 +411,16 @@ inline Interval Acosh(const Interval &a) {
                                              std::max(a.lo, 1.0), a.hi);
     return {std::max(0.0, r.lo), r.hi, a.partial || a.lo < 1};
 }
+// atanh is defined on the closed [-1, 1]: atanh(±1) = ±inf, as at a point (a comparison's 1 or
+// -1 fed to atanh gave a point value of inf and an empty interval: fuzz_expression).
 inline Interval Atanh(const Interval &a) {
-    if (a.IsEmpty() || a.hi <= -1 || a.lo >= 1) return Interval::Empty();
+    if (a.IsEmpty() || a.hi < -1 || a.lo > 1) return Interval::Empty();
     constexpr double kInfD = std::numeric_limits<double>::infinity();
     double lo = a.lo <= -1 ? -kInfD : std::atanh(a.lo);
     double hi = a.hi >= 1 ? kInfD : std::atanh(a.hi);
-    return {lo - (std::abs(lo) * 1e-15 + 1e-300), hi + (std::abs(hi) * 1e-15 + 1e-300),
-            a.partial || a.lo < -1 || a.hi > 1};
+    if (!std::isinf(lo)) lo -= std::abs(lo) * 1e-15 + 1e-300;
+    if (!std::isinf(hi)) hi += std::abs(hi) * 1e-15 + 1e-300;
+    return {lo, hi, a.partial || a.lo < -1 || a.hi > 1};
 }
 // floor, ceil and truncation are exact on doubles and non-decreasing: the enclosure holds every
 // integer the box reaches, so a jump inside shows as a wide result.

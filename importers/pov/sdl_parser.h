@@ -132,7 +132,7 @@ class Parser {
         Nest(Parser &parser, const Token &at) : p(parser) {
             if (++p.nesting_ > p.opt_.maxNesting)
                 p.Fail(at, "nested deeper than " + std::to_string(p.opt_.maxNesting) +
-                               " levels (parentheses, vectors, objects or blocks; " +
+                               " levels (parentheses, vectors, objects, blocks or directives; " +
                                LimitNote("sdl_nesting", p.opt_.maxNesting) + ")");
         }
         ~Nest() { --p.nesting_; }

@@ -306,6 +306,10 @@ Token Parser::NextToken() {
                         LimitNote("sdl_tokens", opt_.maxTokens) + ")");
         if (t.kind == TokKind::Directive) {
             Token d = t;
+            // A directive met while reading another's arguments runs inside it: `#debug
+            // concat(" ", #end ...)` in a #while loops back into the #debug, a recursion one
+            // level deeper per turn (a stack overflow: fuzz_scene_pov). It counts as nesting.
+            Nest guard(*this, d);
             HandleDirective(d);
             continue;
         }

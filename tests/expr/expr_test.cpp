@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -708,6 +709,76 @@ TEST(ExprFuzzRegression, PovTextNestsNoDeeperThanTheExpression) {
     ExprProgram g = P("x - (y - z) + x / (y * z) - - -x");
     ExprProgram h = P(g.ToPov());
     EXPECT_DOUBLE_EQ(h({0.3, 0.7, 1.9}), g({0.3, 0.7, 1.9}));
+}
+
+// The campaign of 2026-12-24 (tests/fuzz/regressions/fuzz_expression/campaign-*).
+TEST(ExprFuzzRegression, AtanhOfOneIsInfiniteAsAtAPoint) {
+    // A comparison's 1 fed to atanh: inf at the point, "undefined everywhere" as an interval.
+    EXPECT_EQ(P("atanh(x < 2)")({0, 0, 0}), INFINITY);
+    Interval one = Atanh(Interval(1)), minusOne = Atanh(Interval(-1));
+    EXPECT_EQ(one.lo, INFINITY);
+    EXPECT_EQ(minusOne.hi, -INFINITY);
+    EXPECT_FALSE(one.partial);
+    Interval up = Atanh(Interval(0.5, 1));
+    EXPECT_LE(up.lo, std::atanh(0.5));
+    EXPECT_EQ(up.hi, INFINITY);
+    EXPECT_FALSE(up.partial);
+    EXPECT_TRUE(Atanh(Interval(0.5, 1.5)).partial);
+    Interval v = P("x - z^41 + atanh(1) + 1 + z - z^y")
+                     .Eval<Interval>(Interval(-1, 1), Interval(0.5, 2), Interval(0.25, 0.5));
+    EXPECT_EQ(v.hi, INFINITY);
+}
+
+TEST(ExprFuzzRegression, InfiniteExponentsDependOnTheMagnitudeOnly) {
+    // C's pow(x, -inf) is +inf for |x| < 1, negative x too; -inf was taken for an odd power.
+    EXPECT_EQ(std::pow(-0.5, -INFINITY), INFINITY);
+    Interval p = PowReal(Interval(-0.5, -0.25), -INFINITY);
+    EXPECT_GE(p.lo, 0);
+    EXPECT_EQ(p.hi, INFINITY);
+    Interval q = PowReal(Interval(-0.5, 0.25), INFINITY);
+    EXPECT_LE(q.lo, 0);
+    EXPECT_GE(q.hi, 0);
+    // And pow(-inf, 0.2) is +inf (C's pow), not a real power of a negative number.
+    Interval m = PowReal(Interval(-INFINITY), 0.2);
+    EXPECT_EQ(m.lo, INFINITY);
+    EXPECT_FALSE(m.partial);
+    EXPECT_TRUE(PowReal(Interval(-INFINITY, -1), 0.2).partial);
+    EXPECT_EQ(P("x^(log10(y > 2)^0.2)")({0.5, 0, 0}), 0);
+    Interval w = P("x^(log10(y > 2)^0.2)").Eval<Interval>(Interval(0.25, 0.5), Interval(0, 1), Interval(0));
+    EXPECT_LE(w.lo, 0);
+    EXPECT_GE(w.hi, 0);
+    // A varying real exponent of a base reaching -inf: log(0^z)^(x^y) was empty.
+    Interval vv = PowVar(Interval(-INFINITY, -708), Interval(0.93, 0.94));
+    EXPECT_EQ(vv.hi, INFINITY);
+    EXPECT_TRUE(vv.partial);
+    ExprProgram f = P("x^log(y > 2) + 0.2");  // log(0) = -inf
+    EXPECT_EQ(f({-0.5, 0, 0}), INFINITY);
+    Interval v = f.Eval<Interval>(Interval(-0.5, -0.25), Interval(0, 1), Interval(0));
+    EXPECT_EQ(v.hi, INFINITY);
+}
+
+TEST(ExprFuzzRegression, ChainsOfNotsAndNegationsAreShortenedExactly) {
+    // A hundred nested ! came back from ToPov() nested too deeply for the SDL reader.
+    ExprProgram f = P(std::string(113, '!') + "z + !1"), g = P(std::string(112, '!') + "z");
+    EXPECT_LE(std::count(f.ToPov().begin(), f.ToPov().end(), '('), 3) << f.ToPov();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (double z : {0.0, 1.0, -2.5, nan}) {
+        EXPECT_EQ(f({0, 0, z}), z == 0 ? 1 : 0) << z;
+        EXPECT_EQ(g({0, 0, z}), z == 0 ? 0 : 1) << z;
+        EXPECT_EQ(P(f.ToPov())({0, 0, z}), f({0, 0, z})) << z;
+    }
+    ExprProgram n = P(std::string(2 * 90, '-') + "x");  // - - ... -x, 180 of them
+    EXPECT_EQ(n.ToPov(), "x");
+    EXPECT_EQ(P("- - -x").ToPov(), "-x");
+}
+
+TEST(ExprFuzzRegression, ConstantLogicFoldsLikeTheSdlReadersConstants) {
+    // z^(3^!!1) was a real power (std::pow) where the SDL reader's folded z^3 is an integer one.
+    ExprProgram f = P("z^(3^!!1) - z^3"), g = P("z^(3^(1 < 2)) - z^3 + z^(2^(1 & 1)) - z*z");
+    for (double z : {0.7, -1.3, 3.1}) {
+        EXPECT_EQ(f({0, 0, z}), 0) << z;
+        EXPECT_EQ(g({0, 0, z}), 0) << z;
+    }
 }
 
 }  // namespace

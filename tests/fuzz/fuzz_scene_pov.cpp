@@ -17,6 +17,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     opt.maxLoopIterations = 10'000;
     opt.maxMacroDepth = 50;
     opt.maxIncludeDepth = 8;
+    // The CLI parses on a 512 MB stack (cli/main.cpp); this runs on the fuzzer's 8 MB main thread,
+    // where 1000 levels of directives nested in directives take 8-16 MB under ASan.
+    opt.maxNesting = 200;
     opt.skipUnsupported = (size % 2) == 1;
     opt.debugOut = [](const std::string &) {};
     try {

@@ -403,6 +403,22 @@ TEST(PovSdl, MaxTokens) {
         "#declare I = 0;\n#while (I < 1000) #declare I = I + 1; #end\nsphere { 0, 1 }\n", opt));
 }
 
+// A directive met inside another's arguments runs inside it: an #end in a #debug's concat() loops
+// back into the #debug, one recursion level deeper per turn of the #while. It overflowed the
+// stack (fuzz_scene_pov, 2026-12-24); it now counts against the nesting limit and is a located
+// error. (tests/fuzz/regressions/fuzz_scene_pov/end-inside-debug-arguments)
+TEST(PovSdl, DirectivesInsideDirectiveArgumentsAreNesting) {
+    PovImportOptions opt;
+    opt.maxNesting = 100;
+    const std::string e = ErrorOf(
+        "#declare I = 0;\n#while (I < 10)\n  #debug concat(\" \", #end \"x\")\n"
+        "  #declare I = I + 1;\n#end\n",
+        opt);
+    EXPECT_HAS(e, "test.pov:");
+    EXPECT_HAS(e, "nested deeper than 100 levels");
+    EXPECT_HAS(e, "directives");
+}
+
 // ---- expressions -----------------------------------------------------------------------------
 
 TEST(PovSdl, ExpressionsMatchPovray) {
