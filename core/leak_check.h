@@ -13,6 +13,8 @@
 // teardown is the window where the tracer crashed.
 #pragma once
 
+#include <dlfcn.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -40,6 +42,25 @@ inline std::set<std::string> Threads() {
 // Runs the check (when the sanitizer is linked in) and returns; EndAfterLeakCheck ends the process.
 inline void CheckLeaksNow() {
     if (!__lsan_do_leak_check) return;
+    // NOT checked: a process that loaded OpenImageIO (the image module). LSan's tracer then
+    // reads a dynamic TLS block that LSan recorded wrongly (LSAN_OPTIONS=verbosity=1 shows
+    // "DTLS 16 at 0x45b6-0x8000056b8" for the main thread) and dies with SIGSEGV, with every
+    // other thread stopped or gone: reproducible on advanced/pawns.pov's compare (LLVM 16,
+    // glibc 2.36). use_tls=0 would avoid it but reports thread_local buffers as leaks. Such a
+    // process skips the check, and its leaks go unseen: README, "Sanitizers and fuzzing".
+    if (void *oiio = dlopen("libOpenImageIO.so.2.4", RTLD_NOW | RTLD_NOLOAD)) {
+        dlclose(oiio);
+        return;
+    }
+    // log4cplus's pool of four threads, if the image module brought it in: stopped and joined
+    // first, as its own exit handler would. With them idle but alive, LSan's tracer still
+    // crashed now and then (SIGSEGV at a small address, 3 of 73 corpus compares on a loaded
+    // machine, 2026-12-24). RTLD_NOLOAD: only if already loaded (by the module, RTLD_LOCAL).
+    if (void *lib = dlopen("liblog4cplus-2.0.so.3", RTLD_NOW | RTLD_NOLOAD)) {
+        if (void *f = dlsym(lib, "_ZN9log4cplus18shutdownThreadPoolEv"))
+            reinterpret_cast<void (*)()>(f)();  // log4cplus::shutdownThreadPool()
+        dlclose(lib);
+    }
     std::set<std::string> last = detail::Threads();
     for (int stable = 0, tries = 0; stable < 5 && tries < 200; ++tries) {  // at most 2 s
         std::this_thread::sleep_for(std::chrono::milliseconds(10));

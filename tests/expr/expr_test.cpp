@@ -760,7 +760,8 @@ TEST(ExprFuzzRegression, InfiniteExponentsDependOnTheMagnitudeOnly) {
 TEST(ExprFuzzRegression, ChainsOfNotsAndNegationsAreShortenedExactly) {
     // A hundred nested ! came back from ToPov() nested too deeply for the SDL reader.
     ExprProgram f = P(std::string(113, '!') + "z + !1"), g = P(std::string(112, '!') + "z");
-    EXPECT_LE(std::count(f.ToPov().begin(), f.ToPov().end(), '('), 3) << f.ToPov();
+    const std::string pov = f.ToPov();
+    EXPECT_LE(std::count(pov.begin(), pov.end(), '('), 3) << pov;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (double z : {0.0, 1.0, -2.5, nan}) {
         EXPECT_EQ(f({0, 0, z}), z == 0 ? 1 : 0) << z;
