@@ -446,8 +446,12 @@ void ExprProgram::Compile() {
             case Op::And:
             case Op::Or:
                 self(self, n.a);
-                self(self, n.b);
-                push({n.op, 0, 0}, -1);
+                if (IsConst(nodes_, n.b)) {  // an immediate operand
+                    push({n.op, 1, nodes_[size_t(n.b)].value}, 0);
+                } else {
+                    self(self, n.b);
+                    push({n.op, 0, 0}, -1);
+                }
                 return;
             case Op::Pow:
                 self(self, n.a);
@@ -517,15 +521,23 @@ std::string ExprProgram::ToPov() const {
     // (found by fuzzing the export round trip). The text is appended to one string by a
     // recursion with small frames (no string temporaries: under ASan those made each level
     // kilobytes deep, and a tree at the height limit overflowed the stack).
+    // The precedences are POV-Ray's and the native grammar's alike: | below &, & below the
+    // comparisons, comparisons below + and -; each level is left-associative, so a chain of
+    // comparisons is written flat (with a parenthesis per comparison, a hundred of them came back
+    // nested too deeply for the SDL reader: fuzz_expression).
+    constexpr int kLowest = -2;
     auto precedence = [&](int i) {
         switch (nodes_[size_t(i)].op) {
+            case Op::Or: return -2;
+            case Op::And: return -1;
+            case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne: return 0;
             case Op::Add: case Op::Sub: return 1;
             case Op::Mul: case Op::Div: return 2;
             case Op::Neg: return 3;
             default: return 4;  // atoms, calls and the parenthesised forms below
         }
     };
-    // Every other operation as a pattern: %a, %b, %c are its operands. POV-Ray's function language
+    // Every other operation as a pattern: %a, %b, %c (or %A) are its operands. POV-Ray's function language
     // has no ?: and no ! (3.7 rejects both): c ? a : b is select((c = 0) - 0.5, a, b), which
     // takes a where c is nonzero or undefined (NaN is true, as in C; select(-abs(c), a, b) took b
     // there: fuzz_expression), and !a is (a = 0).
@@ -541,8 +553,8 @@ std::string ExprProgram::ToPov() const {
             case Op::Min: return "min(%a, %b)";
             case Op::Max: return "max(%a, %b)";
             case Op::Select: return "select(%a, %b, %c)";
-            case Op::Cond: return "select((%a = 0) - 0.5, %b, %c)";
-            case Op::Not: return "(%a = 0)";
+            case Op::Cond: return "select((%A = 0) - 0.5, %b, %c)";
+            case Op::Not: return "(%A = 0)";
             case Op::Tan: return "tan(%a)";
             case Op::Asin: return "asin(%a)";
             case Op::Acos: return "acos(%a)";
@@ -559,15 +571,23 @@ std::string ExprProgram::ToPov() const {
             case Op::Trunc: return "int(%a)";
             case Op::Atan2: return "atan2(%a, %b)";
             case Op::Mod: return "mod(%a, %b)";
-            case Op::Lt: return "(%a < %b)";
-            case Op::Le: return "(%a <= %b)";
-            case Op::Gt: return "(%a > %b)";
-            case Op::Ge: return "(%a >= %b)";
-            case Op::Eq: return "(%a = %b)";
-            case Op::Ne: return "(%a != %b)";
-            case Op::And: return "(%a & %b)";
-            case Op::Or: return "(%a | %b)";
             default: return "0";
+        }
+    };
+    auto infix = [](Op op) -> const char * {
+        switch (op) {
+            case Op::Add: return " + ";
+            case Op::Sub: return " - ";
+            case Op::Mul: return "*";
+            case Op::Div: return "/";
+            case Op::Lt: return " < ";
+            case Op::Le: return " <= ";
+            case Op::Gt: return " > ";
+            case Op::Ge: return " >= ";
+            case Op::Eq: return " = ";
+            case Op::Ne: return " != ";
+            case Op::And: return " & ";
+            default: return " | ";
         }
     };
     std::string out;
@@ -584,10 +604,12 @@ std::string ExprProgram::ToPov() const {
             case Op::X: out += 'x'; break;
             case Op::Y: out += 'y'; break;
             case Op::Z: out += 'z'; break;
-            case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: {
+            case Op::Add: case Op::Sub: case Op::Mul: case Op::Div:
+            case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+            case Op::And: case Op::Or: {
                 const int p = precedence(i);
                 self(self, n.a, p);
-                out += n.op == Op::Add ? " + " : n.op == Op::Sub ? " - " : n.op == Op::Mul ? "*" : "/";
+                out += infix(n.op);
                 self(self, n.b, p + 1);
                 break;
             }
@@ -598,8 +620,10 @@ std::string ExprProgram::ToPov() const {
                 break;
             default:
                 for (const char *c = pattern(n.op); *c; ++c) {
-                    if (c[0] == '%' && (c[1] == 'a' || c[1] == 'b' || c[1] == 'c')) {
-                        self(self, c[1] == 'a' ? n.a : c[1] == 'b' ? n.b : n.c, 0);
+                    if (c[0] == '%' && (c[1] == 'a' || c[1] == 'A' || c[1] == 'b' || c[1] == 'c')) {
+                        // %A is the left operand of a comparison, %a, %b, %c a call's arguments.
+                        self(self, c[1] == 'b' ? n.b : c[1] == 'c' ? n.c : n.a,
+                             c[1] == 'A' ? 0 : kLowest);
                         ++c;
                     } else {
                         out += *c;
@@ -608,7 +632,7 @@ std::string ExprProgram::ToPov() const {
         }
         if (paren) out += ')';
     };
-    emit(emit, root_, 0);
+    emit(emit, root_, kLowest);
     return out;
 }
 

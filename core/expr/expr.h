@@ -123,7 +123,10 @@ class ExprProgram {
         std::string_view, const std::map<std::string, double> &);
     struct Instr {
         ExprNode::Op op;
-        int n = 0;  // PowInt exponent; or 1 when the power's exponent is a real constant
+        // Pow: 2 for an integer constant exponent, 1 for a real one (in value), 0 for a variable
+        // one. Other binary operations: 1 when the right operand is the constant in value, which
+        // then takes no stack slot (so !a and its POV-Ray form (a = 0) need the same stack).
+        int n = 0;
         double value = 0;
     };
     void Compile();
@@ -156,6 +159,7 @@ template <class T>
 T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
     using namespace num;
     T st[kMaxStack];
+    T b;  // a binary operation's right operand: in.value when in.n is 1, else popped
     int sp = 0;
     for (const Instr &in : code_) {
         switch (in.op) {
@@ -172,20 +176,20 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
                 st[sp++] = z;
                 break;
             case ExprNode::Op::Add:
-                --sp;
-                st[sp - 1] = st[sp - 1] + st[sp];
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = st[sp - 1] + b;
                 break;
             case ExprNode::Op::Sub:
-                --sp;
-                st[sp - 1] = st[sp - 1] - st[sp];
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = st[sp - 1] - b;
                 break;
             case ExprNode::Op::Mul:
-                --sp;
-                st[sp - 1] = st[sp - 1] * st[sp];
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = st[sp - 1] * b;
                 break;
             case ExprNode::Op::Div:
-                --sp;
-                st[sp - 1] = st[sp - 1] / st[sp];
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = st[sp - 1] / b;
                 break;
             case ExprNode::Op::Neg:
                 st[sp - 1] = -st[sp - 1];
@@ -219,12 +223,12 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
                 st[sp - 1] = Cos(st[sp - 1]);
                 break;
             case ExprNode::Op::Min:
-                --sp;
-                st[sp - 1] = Min(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Min(st[sp - 1], b);
                 break;
             case ExprNode::Op::Max:
-                --sp;
-                st[sp - 1] = Max(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Max(st[sp - 1], b);
                 break;
             case ExprNode::Op::Select:
                 sp -= 2;
@@ -280,46 +284,46 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
                 st[sp - 1] = Not(st[sp - 1]);
                 break;
             case ExprNode::Op::Atan2:
-                --sp;
-                st[sp - 1] = Atan2(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Atan2(st[sp - 1], b);
                 break;
             case ExprNode::Op::Mod:
-                --sp;
-                st[sp - 1] = Mod(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Mod(st[sp - 1], b);
                 break;
             case ExprNode::Op::Lt:
-                --sp;
-                st[sp - 1] = Less(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Less(st[sp - 1], b);
                 break;
             case ExprNode::Op::Le:
-                --sp;
-                st[sp - 1] = LessEqual(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = LessEqual(st[sp - 1], b);
                 break;
             // POV-Ray's a > b is !(a <= b) and a >= b is !(a < b): true when an operand is NaN
             // (measured: docs/expressions.md).
             case ExprNode::Op::Gt:
-                --sp;
-                st[sp - 1] = Not(LessEqual(st[sp - 1], st[sp]));
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Not(LessEqual(st[sp - 1], b));
                 break;
             case ExprNode::Op::Ge:
-                --sp;
-                st[sp - 1] = Not(Less(st[sp - 1], st[sp]));
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Not(Less(st[sp - 1], b));
                 break;
             case ExprNode::Op::Eq:
-                --sp;
-                st[sp - 1] = Equal(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Equal(st[sp - 1], b);
                 break;
             case ExprNode::Op::Ne:
-                --sp;
-                st[sp - 1] = Not(Equal(st[sp - 1], st[sp]));
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Not(Equal(st[sp - 1], b));
                 break;
             case ExprNode::Op::And:
-                --sp;
-                st[sp - 1] = And(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = And(st[sp - 1], b);
                 break;
             case ExprNode::Op::Or:
-                --sp;
-                st[sp - 1] = Or(st[sp - 1], st[sp]);
+                b = in.n == 1 ? expr_detail::Ops<T>::C(in.value) : st[--sp];
+                st[sp - 1] = Or(st[sp - 1], b);
                 break;
         }
     }

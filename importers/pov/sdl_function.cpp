@@ -1,7 +1,7 @@
 // POV-Ray function bodies to native expression text. The body is parsed with POV-Ray 3.7's
 // precedences (source/backend/vm/fncode.cpp, parser/parser_functions.cpp: | below &, & below the
-// comparisons, comparisons below + -, then * /, unary - +); the result is fully parenthesised, so
-// the native grammar's own precedences never matter. Internal functions of functions.inc expand
+// comparisons, comparisons below + -, then * /, unary - +), which are the native grammar's too;
+// the result is parenthesised where precedence needs it, so chains stay flat. Internal functions of functions.inc expand
 // into the formulas of POV-Ray 3.7's source/backend/vm/fnintern.cpp, rewritten here (the
 // references name the function; nothing is copied).
 #include "importers/pov/sdl_function.h"
@@ -23,8 +23,9 @@ constexpr double kPi = 3.14159265358979323846;
 // ---- expression text with constant folding --------------------------------------------------
 
 // A piece of native expression text with its value when it is a constant, and the precedence of
-// its outermost operator: 1 for + and -, 2 for * and /, 3 for unary minus, 4 for what can be
-// embedded anywhere (an atom, a call or a parenthesised group). Operands are parenthesised only
+// its outermost operator: -2 for |, -1 for &, 0 for the comparisons, 1 for + and -, 2 for * and /,
+// 3 for unary minus, 4 for what can be embedded anywhere (an atom, a call or a parenthesised
+// group). Operands are parenthesised only
 // where precedence or the order of evaluation needs it, so that a long POV-Ray sum does not come
 // out nested as deep as it is long (the native parser bounds nesting; found by fuzzing).
 struct Ex {
@@ -101,8 +102,8 @@ Ex Mod(const Ex &a, const Ex &b) { return Call2("mod", a, b); }
 // a² as a power, so the interval evaluator knows it is not negative.
 Ex Sq(const Ex &a) { return Fold("(" + a.t + ")^2", {&a}); }
 Ex Cube(const Ex &a) { return Fold("(" + a.t + ")^3", {&a}); }
-Ex Less(const Ex &a, const Ex &b) { return Fold("(" + a.t + " < " + b.t + ")", {&a, &b}); }
-Ex Equal(const Ex &a, const Ex &b) { return Fold("(" + a.t + " = " + b.t + ")", {&a, &b}); }
+Ex Less(const Ex &a, const Ex &b) { return Fold("(" + Wrap(a, 0) + " < " + Wrap(b, 1) + ")", {&a, &b}); }
+Ex Equal(const Ex &a, const Ex &b) { return Fold("(" + Wrap(a, 0) + " = " + Wrap(b, 1) + ")", {&a, &b}); }
 // c ? a : b with c true when nonzero; decided now when c is a constant.
 Ex Cond(const Ex &c, const Ex &a, const Ex &b) {
     if (c.c) return *c.c != 0 ? a : b;
@@ -674,7 +675,7 @@ class Translator {
         Ex l = AndExpr();
         while (EatPunct("|")) {
             Ex r = AndExpr();
-            l = Fold("(" + l.t + " | " + r.t + ")", {&l, &r});
+            l = Arith(Wrap(l, -2) + " | " + Wrap(r, -1), -2, {&l, &r});
         }
         return l;
     }
@@ -682,7 +683,7 @@ class Translator {
         Ex l = CmpExpr();
         while (EatPunct("&")) {
             Ex r = CmpExpr();
-            l = Fold("(" + l.t + " & " + r.t + ")", {&l, &r});
+            l = Arith(Wrap(l, -1) + " & " + Wrap(r, 0), -1, {&l, &r});
         }
         return l;
     }
@@ -696,7 +697,7 @@ class Translator {
             if (!op) return l;
             Next();
             Ex r = Sum();
-            l = Fold("(" + l.t + " " + op + " " + r.t + ")", {&l, &r});
+            l = Arith(Wrap(l, 0) + " " + op + " " + Wrap(r, 1), 0, {&l, &r});
         }
     }
     Ex Sum() {

@@ -782,5 +782,59 @@ TEST(ExprFuzzRegression, ConstantLogicFoldsLikeTheSdlReadersConstants) {
     }
 }
 
+// The campaign of 2026-12-24 on 687aa83 (tests/fuzz/regressions/fuzz_expression/tower-*, chain-*).
+TEST(ExprFuzzRegression, ConstantRightOperandsTakeNoStackSlot) {
+    // !a is written (a = 0) in POV-Ray text; the 0 took a slot, so a tower of powers that fit the
+    // stack natively came back one slot over. Every binary operation takes a constant right
+    // operand from the instruction, so both forms need the same stack.
+    std::string tower = "x";
+    for (int i = 2; i < ExprProgram::kMaxStack; ++i) tower += "^y";  // 47 operands, and z
+    ExprProgram f = P(tower + "^!z"), g = P(tower + "^(z = 0)");
+    EXPECT_TRUE(std::holds_alternative<ExprError>(ParseExpression(tower + "^y^!z")));
+    EXPECT_TRUE(std::holds_alternative<ExprProgram>(ParseExpression(f.ToPov()))) << f.ToPov();
+    for (double z : {0.0, 2.0})
+        EXPECT_EQ(f({1.5, 1.01, z}), g({1.5, 1.01, z})) << z;
+    // And an immediate operand means what a pushed one means, at a point, on a box and with a
+    // derivative, for every binary operation.
+    for (const char *op : {"+", "-", "*", "/", "<", "<=", ">", ">=", "=", "!=", "&", "|"}) {
+        ExprProgram imm = P(std::string("x ") + op + " 0.75"), pushed = P(std::string("x ") + op + " (y + 0.75)");
+        for (double x : {-1.0, 0.0, 0.75, 2.0}) {
+            EXPECT_EQ(imm({x, 0, 0}), pushed({x, 0, 0})) << op << " " << x;
+            Interval a = imm.Eval<Interval>(Interval(x, x + 1), Interval(0), Interval(0));
+            Interval b = pushed.Eval<Interval>(Interval(x, x + 1), Interval(0), Interval(0));
+            // Inside the pushed one's enclosure (y + 0.75 is rounded outwards), and an enclosure.
+            EXPECT_LE(b.lo, a.lo) << op << " " << x;
+            EXPECT_GE(b.hi, a.hi) << op << " " << x;
+            for (double v : {imm({x, 0, 0}), imm({x + 1, 0, 0}), imm({x + 0.5, 0, 0})})
+                EXPECT_TRUE(a.lo <= v && v <= a.hi) << op << " " << x << ": " << v;
+            EXPECT_EQ(imm.Gradient({x, 0, 0}).x, pushed.Gradient({x, 0, 0}).x) << op << " " << x;
+        }
+    }
+    for (const char *fn : {"min", "max", "atan2", "mod"}) {
+        ExprProgram imm = P(std::string(fn) + "(x, 0.75)"), pushed = P(std::string(fn) + "(x, y + 0.75)");
+        for (double x : {-1.0, 0.5, 2.0}) EXPECT_EQ(imm({x, 0, 0}), pushed({x, 0, 0})) << fn << " " << x;
+    }
+}
+
+TEST(ExprFuzzRegression, ChainsOfComparisonsAndLogicAreWrittenFlat) {
+    // A hundred comparisons a = b = c ... were written with a parenthesis each, nested too
+    // deeply for the reader. Comparisons, & and | have precedences, as + and * do.
+    std::string text = "x";
+    for (int i = 0; i < 150; ++i) text += std::string(i % 3 ? " = " : " < ") + std::to_string(i % 4);
+    ExprProgram f = P(text + " & y | z > 1 & x");
+    const std::string pov = f.ToPov();
+    EXPECT_EQ(pov.find('('), std::string::npos) << pov.substr(0, 120);
+    for (double x : {0.0, 1.0, 2.0})
+        EXPECT_EQ(P(pov)({x, 1, 2}), f({x, 1, 2})) << x;
+    // Precedence and the order of evaluation survive: (a < b) = c, a < (b = c), -(a < b), (a | b) & c.
+    for (const char *t : {"(x < y) = z", "x < (y = z)", "-(x < y) + (x | y) & z", "x & (y | z)",
+                          "(x + y < z) * 2", "x - (y > z)", "!(x < y) | !x", "!(x & z) + ((x | z) ? 3 : 4)"}) {
+        ExprProgram g = P(t), h = P(g.ToPov());
+        for (double x : {0.0, 1.0})
+            for (double z : {0.0, 1.0})
+                EXPECT_EQ(h({x, 0.5, z}), g({x, 0.5, z})) << t << " -> " << g.ToPov();
+    }
+}
+
 }  // namespace
 }  // namespace zs

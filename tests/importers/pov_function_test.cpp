@@ -207,6 +207,22 @@ TEST(PovFunctionTest, OperatorsAndPrecedence) {
     EXPECT_EQ(Eval(lib, "u + 10*v", {1, 2, 3}), 21);  // u, v are x, y
 }
 
+TEST(PovFunctionTest, ChainsOfComparisonsAndLogicStayFlat) {
+    // With a parenthesis per comparison, a chain of a hundred was nested too deeply for the native
+    // parser (fuzz_expression, through zeroset export's text). The levels keep their precedence.
+    Library lib;
+    std::string body = "x";
+    for (int i = 0; i < 150; ++i) body += std::string(i % 2 ? " = " : " < ") + std::to_string(i % 3);
+    const std::string t = Translate(lib, body + " & y | z");
+    EXPECT_EQ(t.find('('), std::string::npos) << t.substr(0, 120);
+    EXPECT_EQ(Prog(t)({0, 1, 0}), Prog(body + " & y | z")({0, 1, 0}));
+    EXPECT_EQ(Eval(lib, "x < y = z", {1, 2, 1}), 1);    // (x < y) = z
+    EXPECT_EQ(Eval(lib, "x < (y = z)", {1, 2, 1}), 0);  // 1 < 0
+    EXPECT_EQ(Eval(lib, "(x | y) & z", {1, 0, 0}), 0);
+    EXPECT_EQ(Eval(lib, "x | y & z", {1, 0, 0}), 1);
+    EXPECT_EQ(Eval(lib, "-(x < y) + 2*(x = y)", {1, 2, 0}), -1);
+}
+
 TEST(PovFunctionTest, Builtins) {
     Library lib;
     EXPECT_DOUBLE_EQ(Eval(lib, "log(1000)"), 3);  // POV-Ray's log is base 10
