@@ -546,7 +546,10 @@ class CompareRun {
             const double depthTolerance = std::max(th_.depthRelative * dn, 1.5 * step);
             const bool depthOver = depthKnown && std::abs(dn - dp) > depthTolerance;
             const bool normalOver = angle > th_.normalDegrees;
-            if (!depthOver && !normalOver) continue;
+            // Both renderers' normal images face the camera, so they cannot show a normal that
+            // points into its object; zeroset's outward normal is checked against Inside().
+            const bool reversed = NormalPointsInside(x, y);
+            if (!depthOver && !normalOver && !reversed) continue;
             const Verdict v = Retrace(*reference_, x, y);
             if (depthOver) {
                 ++depth.pixelsOver;
@@ -570,7 +573,13 @@ class CompareRun {
                 AddDisputed(depth.disputed, {x, y, verdict, overruled ? overruled : "", dn, dp,
                                              v.hit ? v.depth : kNaN, rel});
             }
-            if (normalOver) {
+            if (reversed) {
+                ++normal.pixelsOver;
+                const char *why = "Inside(): zeroset's outward normal points into its primitive";
+                Classify(normal.arbitration, x, y, false, false, false, why);
+                AddDisputed(normal.disputed, {x, y, "zeroset wrong", why, dn, dp,
+                                              v.hit ? v.depth : kNaN, 180});
+            } else if (normalOver) {
                 ++normal.pixelsOver;
                 const double an = AngleDegrees(nn, v.normal), ap = AngleDegrees(np, v.normal);
                 const bool readings =
@@ -613,7 +622,8 @@ class CompareRun {
                        (saturated ? "; " + std::to_string(saturated) + " pixels beyond the fogs' reach not compared" : "");
         normal.pass = normal.arbitration.zerosetWrong == 0 && normal.arbitration.readingDiffers == 0;
         normal.detail = "normals within " + Fmt("%g", th_.normalDegrees) +
-                        " degrees where both cover, except where the reference shows POV-Ray wrong or a silhouette";
+                        " degrees where both cover, except where the reference shows POV-Ray wrong or a "
+                        "silhouette; zeroset's outward normals point out of their objects (Inside())";
         Keep(depth, natDepth, povDepth, DifferenceHeatMap(natDepth, povDepth, float(th_.depthRelative)));
         Keep(normal, natNormal, povNormalShown,
              DifferenceHeatMap(natNormal, povNormalShown, float(Radians(th_.normalDegrees) / kPi)));
@@ -862,6 +872,12 @@ class CompareRun {
     const Image *Witness(const std::string &name) {
         auto it = pov_.find(name + "-export");
         return it != pov_.end() && it->second.made ? &it->second.image : nullptr;
+    }
+
+    // Does zeroset's outward normal at pixel (x, y)'s hit point into the primitive it belongs to?
+    // By Inside() alone (RenderScene::NormalOrientation): never for an undecided pixel.
+    bool NormalPointsInside(int x, int y) const {
+        return native_->NormalOrientation(native_->GetCamera().GenerateRay(x + 0.5, y + 0.5)) < 0;
     }
 
     // Counts one disputed pixel in `a`: on a silhouette (within tolerance), where the readings

@@ -116,6 +116,24 @@ bool RenderScene::SurfaceBetween(const Point3 &a, const Point3 &b) const {
     return false;
 }
 
+int RenderScene::NormalOrientation(const Ray &r) const {
+    const std::optional<ShapeHit> hit = aggregate_.Intersect(r, 0, kInf);
+    if (!hit || !hit->leaf->NormalFollowsInside()) return 0;
+    const SurfaceInteraction si = hit->leaf->Surface(r, hit->t);
+    if (!IsFinite(si.p) || !IsFinite(si.n) || !(Length(si.n) > 0)) return 0;
+    const Vec3 n = Normalize(si.n);
+    // +1: inside at p - h n and outside at p + h n; -1 the other way; 0 if the primitive's surface
+    // does not cross the segment (a wall thinner than h, no inside at all).
+    auto side = [&](double h) {
+        const bool below = hit->leaf->Inside(si.p - h * n), above = hit->leaf->Inside(si.p + h * n);
+        return below == above ? 0 : below ? 1 : -1;
+    };
+    const double far = std::max(1e-5 * Distance(si.p, r.o), 16 * si.pError);
+    const double near = std::max(far / 8, 2 * si.pError);
+    const int a = side(far), b = side(near);
+    return a == b ? a : 0;
+}
+
 std::optional<SurfaceInteraction> RenderScene::FirstHit(const Ray &r) const {
     return Trace(r, ThreadStats());
 }

@@ -89,6 +89,14 @@ class RenderScene {
     // and not at the other, i.e. its surface crosses the segment an odd number of times. It
     // checks a hit independently of the intersection code (arbitration, validate/retrace.h).
     bool SurfaceBetween(const Point3 &a, const Point3 &b) const;
+    // Which way ray r's first hit's outward normal n points, by the primitive's own Inside()
+    // alone (CSG reports the primitive it hit, whose normal is its own): +1 out of it (inside at
+    // p - h n, outside at p + h n), -1 into it, 0 for a miss or undecided. h is a
+    // hundred-thousandth of the distance and an eighth of that (each above the hit's error
+    // bound), and both must agree: a wall or a gap thinner than h, a primitive with no inside,
+    // or a mesh (Shape::NormalFollowsInside), leaves it undecided. It checks the normals' sign, which images that face normals
+    // to the viewer cannot show (compare's normal check).
+    int NormalOrientation(const Ray &r) const;
 
   private:
     struct TraceContext {

@@ -33,6 +33,8 @@ class Mesh : public Shape {
     bool Occluded(const Ray &r, double tMin, double tMax) const override;
     void AllIntersections(const Ray &r, double tMin, double tMax, HitList &out) const override;
     bool Inside(const Point3 &p) const override;
+    // The winding decides the face normal, and a file may wind some triangles the other way.
+    bool NormalFollowsInside() const override { return false; }
     SurfaceInteraction Surface(const Ray &r, double t) const override;
 
     int TriangleCount() const { return static_cast<int>(tris_.size()); }

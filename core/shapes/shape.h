@@ -68,6 +68,9 @@ class Shape {
     virtual bool Inside(const Point3 &p) const = 0;
     // Surface data at r(t), for a hit this leaf reported.
     virtual SurfaceInteraction Surface(const Ray &r, double t) const = 0;
+    // Is the normal Surface() reports outward by construction, the direction out of Inside()
+    // (the gradient of F)? False for a mesh, whose face normals follow its file's winding.
+    virtual bool NormalFollowsInside() const { return true; }
 };
 
 // A primitive defined in its own object space. Subclasses implement the Obj* methods; this class

@@ -27,6 +27,9 @@ CASES = [
     ("hit-distance:-1e-4", "spheres.yaml", {"depth"}),
     ("blob-component:1", "blob.yaml", {"mask"}),
     ("normal-tilt:180", "spheres.yaml", {"normal"}),
+    # Invisible in every image (both renderers shade and draw normals facing the viewer); caught
+    # by checking zeroset's outward normal against Inside() (validate/compare.cpp).
+    ("normal-flip", "spheres.yaml", {"normal"}),
     ("torus-sheet", "torus.yaml", {"depth", "normal"}),
     ("pixel-column:1", "spheres.yaml", {"depth"}),
     ("grazing-root:0.05", "spheres.yaml", {"depth"}),
@@ -38,11 +41,6 @@ CASES = [
     # Not a mutant: zeroset's import does not model no_image yet, and draws the object.
     ("", "no_image.pov", {"mask"}),
 ]
-
-# Mutants that change nothing either renderer shows: both shade with the normal turned to face
-# the viewer (POV-Ray does; zeroset's Shade and normal image do), so reversing an outward normal
-# is invisible in every image. compare must pass; the README table says why.
-INVISIBLE = [("normal-flip", "spheres.yaml")]
 
 # Each scene without a mutant passes (exit 0, or 3 for a .pov whose beauty is not counted):
 # every failure above is the mutant's.
@@ -120,13 +118,6 @@ def run_cases(zeroset, workdir):
               f"{r.verdict}; expected {', '.join(sorted(checks))} to fail", flush=True)
         if not ok:
             failures.append(f"{mutant} on {scene}: exit {r.rc}, {r.verdict}\n{r.out}")
-    for mutant, scene in INVISIBLE:
-        r = compare(zeroset, workdir, mutant, scene)
-        ok = r.rc == 0
-        print(f"{'ok ' if ok else 'BAD'} {mutant} on {scene} (invisible): exit {r.rc}, "
-              f"{r.verdict}", flush=True)
-        if not ok:
-            failures.append(f"{mutant} on {scene} should change no image: {r.verdict}\n{r.out}")
     return failures
 
 
@@ -174,10 +165,6 @@ def sweep(zeroset, workdir, md):
         state = "caught" if r.rc == 1 else "NOT caught"
         lines.append(f"| {mutant} | {scene} | {state} (no amount) | "
                      f"{', '.join(sorted(r.failed)) or '-'} | {where or '-'} | - |")
-    for mutant, scene in INVISIBLE:
-        r = compare(zeroset, workdir, mutant, scene)
-        lines.append(f"| {mutant} | {scene} | invisible: compare {'passes' if r.rc == 0 else r.verdict} "
-                     "(both renderers shade with the normal facing the viewer) | - | - | - |")
     with open(md, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"wrote {md}")

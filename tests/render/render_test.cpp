@@ -152,5 +152,40 @@ TEST(Render, CropMustBeANonEmptyWindowInsideTheImage) {
     EXPECT_NE(ValidateCrop({10, 20, 30, 5}, 64, 48).find("empty"), std::string::npos);
 }
 
+// The sign of each hit's outward normal by its primitive's Inside() (compare's normal check): out
+// of the torus, the plane and the difference's parts, the cut surface included (its primitive is
+// the box, whose normal is its own); undecided for a miss and for a mesh, whose normals follow
+// its winding.
+TEST(Render, NormalOrientationByInside) {
+    SceneDesc scene = ParseNativeScene(R"(zeroset: 1
+camera: { location: [0, 1, -6], look_at: [0, 0, 0], angle: 50 }
+objects:
+  - difference:
+      - sphere: { radius: 1 }
+      - box: { corner1: [-2, -2, -2], corner2: [2, 2, -0.3] }
+    transform: [ { translate: [-1.3, 0, 0] } ]
+  - torus: { major: 0.7, minor: 0.25 }
+    transform: [ { rotate: [-60, 0, 0] }, { translate: [1.3, 0, 0] } ]
+  - plane: { normal: [0, 1, 0], distance: -1.2 }
+  - mesh:  # wound inwards: the face normals point in
+      vertices: [[-0.4, 1.0, -0.3], [0.4, 1.0, -0.3], [0, 1.6, -0.3], [0, 1.2, 0.3]]
+      triangles: [[0, 1, 2], [0, 3, 1], [1, 3, 2], [2, 3, 0]]
+)", "orientation.yaml");
+    RenderScene rs(scene, "auto", 64, 48);
+    const Camera &cam = rs.GetCamera();
+    int out = 0, undecided = 0, into = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const Ray r = cam.GenerateRay(x + 0.5, y + 0.5);
+            const int o = rs.NormalOrientation(r);
+            if (!rs.FirstHit(r)) EXPECT_EQ(o, 0) << x << "," << y;
+            (o > 0 ? out : o < 0 ? into : undecided) += 1;
+        }
+    EXPECT_EQ(into, 0);
+    EXPECT_GT(out, 64 * 48 / 3);
+    // The mesh and the sky are undecided.
+    EXPECT_GT(undecided, 0);
+}
+
 }  // namespace
 }  // namespace zs
