@@ -7,9 +7,10 @@
 // NOT checked: a process that loaded OpenImageIO (the image module). LSan's tracer then reads a
 // dynamic TLS block that LSan recorded wrongly (LSAN_OPTIONS=verbosity=1 shows "DTLS 16 at
 // 0x45b6-0x8000056b8" for the main thread) and dies with SIGSEGV, also with log4cplus's threads
-// shut down and the thread set stable: reproducible on advanced/pawns.pov's compare (LLVM 16,
+// shut down and the thread set stable: it was reproducible on advanced/pawns.pov's compare (LLVM 16,
 // glibc 2.36). use_tls=0 would avoid it but reports thread_local buffers as leaks. Such a process
-// skips the check, and its leaks go unseen (README, "Sanitizers and fuzzing").
+// skips the check, and its leaks go unseen (README, "Sanitizers and fuzzing"). compare is not one:
+// it reads PNGs and compares images without the module (image_png.h, image_compare.h).
 #pragma once
 
 #include <dlfcn.h>

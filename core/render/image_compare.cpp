@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
-#include "core/render/image_module.h"
 
 namespace zs {
 
@@ -13,7 +13,50 @@ CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, 
         s.error = true;
         return s;
     }
-    return ImageModule().compareImages(a, b, failThreshold, warnThreshold);
+    // OIIO's ImageBufAlgo::compare's numbers, computed here so that compare never loads the
+    // image module (image_module.h): per sample the absolute difference in float, summed in
+    // double for the mean and the RMS; the PSNR against the largest sample, at least 1; a pixel
+    // warns or fails once, on its first channel over the threshold. Non-finite samples of the
+    // same kind (both NaN, the same infinity) are equal; any other pair with one differs by
+    // infinity. The module's compare is the reference the tests check this against
+    // (tests/render/image_png_test.cpp).
+    double total = 0, totalSquares = 0;
+    float peak = 1;  // the PSNR's peak: the largest sample of either image, at least 1 (measured)
+    const int nc = a.channels;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const float *pa = a.At(x, y), *pb = b.At(x, y);
+            bool warned = false, failed = false;
+            for (int c = 0; c < nc; ++c) {
+                const float u = pa[c], v = pb[c];
+                peak = std::max({peak, u, v});
+                double d;  // in float, as OpenImageIO computes it (measured: the mean matches)
+                if (std::isfinite(u) && std::isfinite(v)) d = std::abs(u - v);
+                else if ((std::isnan(u) && std::isnan(v)) || u == v) continue;
+                else d = std::numeric_limits<double>::infinity();
+                total += d;
+                totalSquares += d * d;
+                if (d > s.maxError) {
+                    s.maxError = d;
+                    s.maxX = x;
+                    s.maxY = y;
+                    s.maxC = c;
+                }
+                if (!warned && d > warnThreshold) {
+                    ++s.nWarn;
+                    warned = true;
+                }
+                if (!failed && d > failThreshold) {
+                    ++s.nFail;
+                    failed = true;
+                }
+            }
+        }
+    const double n = double(a.width) * a.height * nc;
+    s.meanError = n > 0 ? total / n : 0;
+    s.rmsError = n > 0 ? std::sqrt(totalSquares / n) : 0;
+    s.psnr = s.rmsError > 0 ? 20 * std::log10(peak / s.rmsError) : std::numeric_limits<double>::infinity();
+    return s;
 }
 
 Image DifferenceHeatMap(const Image &a, const Image &b, float saturate) {

@@ -1,5 +1,6 @@
-// Image comparison through OpenImageIO's ImageBufAlgo::compare, plus the heat map the compare report
-// shows. The comparison runs in the image module (image_module.h).
+// Image comparison with OpenImageIO's ImageBufAlgo::compare's numbers, computed in the program (not
+// in the image module, image_module.h, so that compare does not load OpenImageIO), plus the heat
+// map the compare report shows.
 #pragma once
 
 #include <cstddef>
@@ -9,7 +10,7 @@
 
 namespace zs {
 
-// OIIO's CompareResults, copied out.
+// OIIO's CompareResults' numbers.
 struct CompareStats {
     double meanError = 0, rmsError = 0, psnr = 0, maxError = 0;
     int maxX = 0, maxY = 0, maxC = 0;

@@ -140,6 +140,12 @@ std::string WriteLayeredExr(const std::string &path, const std::vector<ExrChanne
 }
 
 bool ReadImage(const std::string &path, Image *image, std::string *error, bool linearize) {
+    // A plain PNG (POV-Ray's images, in compare) is read here, without loading the module.
+    if (!linearize) {
+        bool handled = false;
+        const bool ok = ReadPlainPng(path, image, error, &handled);
+        if (handled) return ok;
+    }
     return ImageModule().readImage(path, image, error, linearize);
 }
 

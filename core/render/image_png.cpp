@@ -205,4 +205,93 @@ std::string WriteStoredPng(const std::string &path, const StoredImage &image) {
                            image.colorSpace == "sRGB", bytes, image.text);
 }
 
+namespace {
+
+// libpng's read state for ReadPlainPng, in two phases that each catch libpng's longjmp; only
+// trivially destructible objects live in them, and the caller destroys the structs.
+struct PngReader {
+    PngErrorState state;
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    png_uint_32 width = 0, height = 0;
+    int bits = 0, colorType = 0;
+};
+
+bool ReadPngHeader(std::FILE *file, PngReader *r) {
+    r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &r->state, OnPngError, OnPngWarning);
+    if (!r->png) return false;
+    r->info = png_create_info_struct(r->png);
+    if (!r->info) return false;
+    if (setjmp(r->state.jump)) return false;
+    // A pixel count libpng refuses before allocating anything for a hostile header.
+    png_set_user_limits(r->png, 1u << 16, 1u << 16);
+    png_init_io(r->png, file);
+    png_read_info(r->png, r->info);
+    int interlace = 0;
+    png_get_IHDR(r->png, r->info, &r->width, &r->height, &r->bits, &r->colorType, &interlace,
+                 nullptr, nullptr);
+    return true;
+}
+
+bool ReadPngRows(PngReader *r, std::uint8_t *samples, png_bytep *rows) {
+    if (setjmp(r->state.jump)) return false;
+    if (r->bits == 16) png_set_swap(r->png);  // little-endian in memory
+    const size_t rowBytes = png_get_rowbytes(r->png, r->info);
+    for (png_uint_32 y = 0; y < r->height; ++y) rows[y] = samples + y * rowBytes;
+    png_read_image(r->png, rows);
+    png_read_end(r->png, nullptr);
+    return true;
+}
+
+}  // namespace
+
+bool ReadPlainPng(const std::string &path, Image *image, std::string *error, bool *handled) {
+    *handled = false;
+    std::FILE *file = std::fopen(path.c_str(), "rb");
+    if (!file) return false;  // the module says why, in its words
+    unsigned char signature[8] = {};
+    const bool isPng = std::fread(signature, 1, 8, file) == 8 && png_sig_cmp(signature, 0, 8) == 0;
+    std::rewind(file);
+    if (!isPng) {
+        std::fclose(file);
+        return false;
+    }
+    PngReader r;
+    r.state.message[0] = 0;
+    bool ok = ReadPngHeader(file, &r);
+    const bool plain = ok && (r.bits == 8 || r.bits == 16) &&
+                       (r.colorType == PNG_COLOR_TYPE_GRAY || r.colorType == PNG_COLOR_TYPE_RGB) &&
+                       !png_get_valid(r.png, r.info, PNG_INFO_tRNS);
+    if (ok && plain) {
+        *handled = true;
+        const int channels = r.colorType == PNG_COLOR_TYPE_RGB ? 3 : 1;
+        const size_t count = size_t(r.width) * r.height * size_t(channels);
+        std::vector<std::uint8_t> samples(count * size_t(r.bits / 8));
+        std::vector<png_bytep> rows(r.height);
+        if (ReadPngRows(&r, samples.data(), rows.data())) {
+            // Times the reciprocal, as OpenImageIO converts (measured: a division differs in the
+            // last bit for half the values).
+            *image = Image(int(r.width), int(r.height), channels);
+            if (r.bits == 8) {
+                for (size_t i = 0; i < count; ++i) image->pixels[i] = samples[i] * (1 / 255.f);
+            } else {
+                for (size_t i = 0; i < count; ++i) {
+                    std::uint16_t v;
+                    std::memcpy(&v, &samples[2 * i], 2);
+                    image->pixels[i] = v * (1 / 65535.f);
+                }
+            }
+        } else {
+            *error = "cannot read '" + path + "': " + r.state.message;
+            ok = false;
+        }
+    } else if (!ok && r.png && r.info) {
+        // A damaged header: ours to report only if the module would fail too, so leave it.
+        ok = false;
+    }
+    png_destroy_read_struct(r.png ? &r.png : nullptr, r.info ? &r.info : nullptr, nullptr);
+    std::fclose(file);
+    return ok && plain;
+}
+
 }  // namespace zs

@@ -26,6 +26,13 @@ std::string CommitTemporaryImage(const std::string &tmp, const std::string &path
 // gAMA 1.0, atomically. Returns "" on success, else the error, leaving no file behind.
 std::string WritePng(const std::string &path, const Image &image, const ImageWriteOptions &opts);
 
+// Reads an 8- or 16-bit grey or RGB PNG (no alpha, no palette) as stored: each sample divided by
+// 255 or 65535, as the module's ReadImage reads it, so that reading POV-Ray's images (compare)
+// does not load OpenImageIO. *handled is false, and nothing is read, for a file that is not such
+// a PNG (the caller gives it to the module, whose rules for alpha and palettes are kept); else the
+// result is the read's: false with *error set on a damaged file.
+bool ReadPlainPng(const std::string &path, Image *image, std::string *error, bool *handled);
+
 // Samples as ReadStoredImage read them (8 or 16 bits) through the same encoder as WritePng, so
 // that a stitched image is byte for byte the file a whole render writes. sRGB when the stored
 // colour space is "sRGB", else linear (gAMA 1.0).

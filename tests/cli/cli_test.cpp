@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tests/cli/run_zeroset.h"
+#include "tests/povray_available.h"
 #include "tests/test_output.h"
 #include <sys/wait.h>
 
@@ -226,6 +227,30 @@ TEST(Cli, ExportWritesAPovFile) {
     std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("#version 3.7;"), std::string::npos);
     EXPECT_NE(text.find("torus"), std::string::npos);
+}
+
+// compare reads POV-Ray's PNGs and compares images in the program (image_png.h,
+// image_compare.h): it never loads the image module, so OpenImageIO's start-up is not paid and
+// the sanitizer build's leak check covers every compare (core/leak_check.h).
+TEST(Cli, CompareLoadsNoImageModule) {
+    if (!zs::testing_util::HavePovray()) GTEST_SKIP() << "povray is not installed (apt-get install povray)";
+    fs::path d = TempDir("compare-nomodule");
+    WriteFile(d / "s.yaml",
+              "zeroset: 1\ncamera: {location: [0, 0, -4], look_at: [0, 0, 0]}\n"
+              "lights: [{position: [5, 5, -5]}]\nobjects:\n  - sphere: {radius: 1}\n");
+    WriteFile(d / "s.pov",
+              "camera { location <0, 0, -4> look_at 0 }\nlight_source { <5, 5, -5> rgb 1 }\n"
+              "sphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } }\n");
+    ::setenv("ZEROSET_IMAGE_MODULE", (d / "libzeroset_oiio.so").c_str(), 1);
+    RunResult yaml = RunZeroset("compare " + (d / "s.yaml").string() +
+                                " --width 40 --height 30 --report " + (d / "yaml").string());
+    RunResult pov = RunZeroset("compare " + (d / "s.pov").string() +
+                               " --width 40 --height 30 --report " + (d / "pov").string());
+    ::unsetenv("ZEROSET_IMAGE_MODULE");
+    EXPECT_EQ(yaml.status, 0) << yaml.output;
+    EXPECT_EQ(pov.status, 0) << pov.output;
+    EXPECT_TRUE(fs::exists(d / "pov" / "report.html"));
+    EXPECT_EQ(pov.output.find("image module"), std::string::npos) << pov.output;
 }
 
 TEST(Cli, CompareWithoutPovrayExitsTwoWithInstallHint) {

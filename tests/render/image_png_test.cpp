@@ -6,7 +6,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
+#include <fstream>
 
+#include "core/render/image_compare.h"
 #include "core/render/image_io.h"
 #include "core/render/image_module.h"
 #include "tests/test_output.h"
@@ -92,6 +95,81 @@ TEST(ImagePng, FailureLeavesNoFile) {
     const std::string err = WriteImage(path.string(), Ramp(3), {});
     EXPECT_NE(err.find("cannot open '" + path.string() + "' for writing"), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(path));
+}
+
+// compare reads POV-Ray's images (8- or 16-bit grey or RGB) without loading OpenImageIO: the values
+// must be the module's, exactly; files with alpha or a palette are left to the module.
+TEST(ImagePng, PlainPngsReadAsTheModuleReadsThem) {
+    for (int channels : {1, 2, 3, 4})
+        for (int bits : {8, 16})
+            for (bool srgb : {true, false}) {
+                SCOPED_TRACE("channels " + std::to_string(channels) + ", " + std::to_string(bits) +
+                             " bit, " + (srgb ? "sRGB" : "linear"));
+                const std::string path = (Dir() / ("plain" + std::to_string(channels) + "-" +
+                                                   std::to_string(bits) + (srgb ? "s" : "l") + ".png"))
+                                             .string();
+                ImageWriteOptions o;
+                o.bits = bits;
+                o.srgb = srgb;
+                ASSERT_EQ(WriteImage(path, Ramp(channels), o), "");
+                Image ours, theirs;
+                std::string err;
+                bool handled = true;
+                const bool ok = ReadPlainPng(path, &ours, &err, &handled);
+                EXPECT_EQ(handled, channels == 1 || channels == 3);
+                if (!handled) continue;
+                ASSERT_TRUE(ok) << err;
+                ASSERT_TRUE(ImageModule().readImage(path, &theirs, &err, false)) << err;
+                ASSERT_EQ(ours.width, theirs.width);
+                ASSERT_EQ(ours.height, theirs.height);
+                ASSERT_EQ(ours.channels, theirs.channels);
+                for (size_t k = 0; k < ours.pixels.size(); ++k)
+                    ASSERT_EQ(ours.pixels[k], theirs.pixels[k]) << "sample " << k;
+            }
+    // Not a PNG, and a PNG cut short: the first is the module's to judge; the second fails with
+    // the file's name, and no image.
+    const std::string text = (Dir() / "not-a.png").string(), cut = (Dir() / "cut.png").string();
+    { std::ofstream(text) << "P3 1 1 255 0 0 0"; }
+    Image img;
+    std::string err;
+    bool handled = true;
+    EXPECT_FALSE(ReadPlainPng(text, &img, &err, &handled));
+    EXPECT_FALSE(handled);
+    const std::string whole = (Dir() / "plain3-8s.png").string();
+    const auto size = fs::file_size(whole);
+    fs::copy_file(whole, cut, fs::copy_options::overwrite_existing);
+    fs::resize_file(cut, size - 40);
+    EXPECT_FALSE(ReadImage(cut, &img, &err));
+    EXPECT_NE(err.find("cut.png"), std::string::npos) << err;
+}
+
+// compare's numbers (image_compare.cpp) are OpenImageIO's ImageBufAlgo::compare's (the module's).
+TEST(ImageCompare, NumbersAreOpenImageIOs) {
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<float> u(0, 1);
+    for (int channels : {1, 3, 4}) {
+        Image a(29, 17, channels), b(29, 17, channels);
+        for (size_t k = 0; k < a.pixels.size(); ++k) {
+            a.pixels[k] = u(rng);
+            // Mostly close, some far: every threshold has pixels on both sides.
+            b.pixels[k] = a.pixels[k] + (u(rng) < 0.8f ? 1e-3f : 0.3f) * (u(rng) - 0.5f);
+        }
+        for (float fail : {0.5f, 0.02f, 1e-4f}) {
+            const CompareStats ours = CompareImages(a, b, fail, fail / 2);
+            const CompareStats theirs = ImageModule().compareImages(a, b, fail, fail / 2);
+            SCOPED_TRACE("channels " + std::to_string(channels) + ", fail " + std::to_string(fail));
+            EXPECT_EQ(ours.nFail, theirs.nFail);
+            EXPECT_EQ(ours.nWarn, theirs.nWarn);
+            EXPECT_EQ(ours.maxError, theirs.maxError);
+            EXPECT_EQ(ours.maxX, theirs.maxX);
+            EXPECT_EQ(ours.maxY, theirs.maxY);
+            EXPECT_EQ(ours.maxC, theirs.maxC);
+            EXPECT_NEAR(ours.meanError, theirs.meanError, 1e-12 * theirs.meanError);
+            EXPECT_NEAR(ours.rmsError, theirs.rmsError, 1e-12 * theirs.rmsError);
+            EXPECT_NEAR(ours.psnr, theirs.psnr, 1e-9 * std::abs(theirs.psnr));
+        }
+    }
+    EXPECT_TRUE(CompareImages(Image(2, 2, 3), Image(2, 3, 3), 0.1f, 0.1f).error);
 }
 
 }  // namespace
