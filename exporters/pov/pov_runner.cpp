@@ -20,6 +20,7 @@
 #include <optional>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "core/render/interrupt.h"
 
@@ -112,6 +113,21 @@ std::string ErrorLine(const std::string &output) {
         return line;
     }
     return "";
+}
+
+// The last `n` non-blank lines of POV-Ray's output, trimmed and joined by " | ".
+std::string LastLines(const std::string &output, int n) {
+    std::vector<std::string> lines;
+    std::istringstream in(output);
+    for (std::string l; std::getline(in, l);) {
+        while (!l.empty() && (l.back() == ' ' || l.back() == '\r' || l.back() == '\t')) l.pop_back();
+        const size_t start = l.find_first_not_of(" \t");
+        if (start != std::string::npos) lines.push_back(l.substr(start));
+    }
+    std::string out;
+    for (size_t i = lines.size() > size_t(n) ? lines.size() - size_t(n) : 0; i < lines.size(); ++i)
+        out += (out.empty() ? "" : " | ") + lines[i];
+    return out;
 }
 
 // Why `path` is not a whole PNG, or "": it must start with the PNG signature and end with the
@@ -379,8 +395,11 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
                          (why.empty() ? "" : ": " + why);
     } else if (result.exitCode != 0) {
         const std::string why = ErrorLine(result.output);
+        // No error line: its last words, so that a failure nobody can reproduce still says
+        // something (one corpus test saw exit code 1 once, under load, with nothing kept).
+        const std::string said = why.empty() ? LastLines(result.output, 3) : why;
         result.message = "povray failed with exit code " + std::to_string(result.exitCode) +
-                         (why.empty() ? "" : ": " + why);
+                         (said.empty() ? " and printed nothing" : ": " + said);
     } else if (!fs::is_regular_file(tmp)) {
         result.message = "povray exited 0 but wrote no image (is the disk full?)";
     } else if (std::string problem = PngProblem(tmp); !problem.empty()) {

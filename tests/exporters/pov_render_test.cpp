@@ -690,6 +690,25 @@ TEST(PovRunner, ParseErrorIsAFailureAndLeavesNoImage) {
     EXPECT_FALSE(fs::exists(png));
 }
 
+// A POV-Ray that fails without an error line: the message keeps its last words.
+TEST(PovRunner, FailureWithoutAnErrorLineKeepsTheLastLines) {
+    const fs::path fake = WorkDir() / "fake-povray.sh";
+    std::ofstream(fake) << "#!/bin/sh\necho 'Persistence of Vision(tm) Ray Tracer'\n"
+                           "echo '  first words'\necho '  then it went sideways  '\nexit 1\n";
+    fs::permissions(fake, fs::perms::owner_all);
+    const fs::path pov = WorkDir() / "sideways.pov";
+    std::ofstream(pov) << "#version 3.7;\n";
+    PovRunOptions ro;
+    ro.executable = fake.string();
+    PovRunResult r = RunPovray(pov.string(), (WorkDir() / "sideways.png").string(), 8, 8, ro);
+    EXPECT_EQ(r.status, PovRunResult::Status::Failed);
+    EXPECT_NE(r.message.find("exit code 1: Persistence of Vision(tm) Ray Tracer | first words | "
+                             "then it went sideways"),
+              std::string::npos)
+        << r.message;
+    EXPECT_FALSE(fs::exists(WorkDir() / "sideways.png"));
+}
+
 TEST(PovRunner, ArgumentsAreNotInterpretedByAShell) {
     REQUIRE_POVRAY();
     // A file name with shell metacharacters renders like any other.
