@@ -285,10 +285,8 @@ bool ReadPlainPng(const std::string &path, Image *image, std::string *error, boo
             *error = "cannot read '" + path + "': " + r.state.message;
             ok = false;
         }
-    } else if (!ok && r.png && r.info) {
-        // A damaged header: ours to report only if the module would fail too, so leave it.
-        ok = false;
     }
+    // A damaged header, or a PNG of another kind: not handled, the module reads it or says why.
     png_destroy_read_struct(r.png ? &r.png : nullptr, r.info ? &r.info : nullptr, nullptr);
     std::fclose(file);
     return ok && plain;
