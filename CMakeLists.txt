@@ -46,6 +46,12 @@ if(ZEROSET_SANITIZE)
                         -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
 endif()
+# The sanitizer runtime's default options (core/sanitizer_options.cpp), in each executable.
+function(zeroset_sanitizer_options target)
+    if(ZEROSET_SANITIZE)
+        target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/sanitizer_options.cpp)
+    endif()
+endfunction()
 
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -114,6 +120,7 @@ target_link_libraries(zeroset_cli PUBLIC zeroset_importers zeroset_exporters zer
                       zeroset_image zeroset_validate CLI11::CLI11)
 add_executable(zeroset)
 target_link_libraries(zeroset PRIVATE zeroset_cli)
+zeroset_sanitizer_options(zeroset)
 add_dependencies(zeroset zeroset_oiio)
 add_subdirectory(cli)
 
@@ -140,6 +147,7 @@ if(ZEROSET_BUILD_TESTS)
     foreach(t zeroset_tests zeroset_image_tests)
         # GoogleTest's main, then LeakSanitizer's check before the exit handlers (core/leak_check.h).
         target_sources(${t} PRIVATE tests/test_main.cpp)
+        zeroset_sanitizer_options(${t})
         target_compile_definitions(${t} PRIVATE
             ZEROSET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
             ZEROSET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

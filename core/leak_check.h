@@ -4,16 +4,10 @@
 // Debian's OpenImageIO, stops its thread pool from a static destructor, which crashed LSan's
 // tracer at exit). A leak is reported and fails the process. A no-op without the sanitizer.
 //
-// NOT checked: a process that loaded OpenImageIO (the image module). LSan's tracer then reads a
-// dynamic TLS block that LSan recorded wrongly (LSAN_OPTIONS=verbosity=1 shows "DTLS 16 at
-// 0x45b6-0x8000056b8" for the main thread) and dies with SIGSEGV, also with log4cplus's threads
-// shut down and the thread set stable: it was reproducible on advanced/pawns.pov's compare (LLVM 16,
-// glibc 2.36). use_tls=0 would avoid it but reports thread_local buffers as leaks. Such a process
-// skips the check, and its leaks go unseen (README, "Sanitizers and fuzzing"). compare is not one:
-// it reads PNGs and compares images without the module (image_png.h, image_compare.h).
+// Every process is checked, those that loaded OpenImageIO (the image module) included: the crash
+// of LeakSanitizer's tracer in them was LLVM 16's misreading of a dynamic TLS block, which the
+// build's default options turn off (core/sanitizer_options.cpp; tests/sanitize/dtls_probe.cpp).
 #pragma once
-
-#include <dlfcn.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -25,11 +19,6 @@ namespace zs {
 // Runs the check (when the sanitizer is linked in) and returns; EndAfterLeakCheck ends the process.
 inline void CheckLeaksNow() {
     if (!__lsan_do_leak_check) return;
-    // RTLD_NOLOAD: a handle only if the library is already loaded (by the module, RTLD_LOCAL).
-    if (void *oiio = dlopen("libOpenImageIO.so.2.4", RTLD_NOW | RTLD_NOLOAD)) {
-        dlclose(oiio);
-        return;
-    }
     __lsan_do_leak_check();
 }
 

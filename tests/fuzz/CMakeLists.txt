@@ -10,8 +10,10 @@ foreach(target ${fuzz_targets})
     add_executable(${target} $<TARGET_OBJECTS:${target}_input>)
     target_link_libraries(${target} PRIVATE zeroset_importers zeroset_core)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    zeroset_sanitizer_options(${target})
     add_executable(${target}_replay driver.cpp $<TARGET_OBJECTS:${target}_input>)
     target_link_libraries(${target}_replay PRIVATE zeroset_importers zeroset_core)
+    zeroset_sanitizer_options(${target}_replay)
 endforeach()
 
 # Mutations per target in the suite: each under a minute under ASan on this 2-core machine.
