@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/scene/limits.h"
+
 namespace zs {
 
 namespace {
@@ -15,7 +17,8 @@ using Type = BlobComponentDesc::Type;
 
 class BlobReader {
   public:
-    explicit BlobReader(std::string file) : file_(std::move(file)) {}
+    BlobReader(std::string file, int64_t maxComponents)
+        : file_(std::move(file)), maxComponents_(maxComponents) {}
 
     BlobDesc Blob(const YAML::Node &n) {
         Map(n, "'blob'");
@@ -219,8 +222,13 @@ class BlobReader {
         Keys(n, "'generate'", {"count", "seed", "box", "radius", "strength"});
         const YAML::Node cnt = n["count"];
         if (!cnt.IsDefined()) Fail(n, "'generate' needs a 'count'");
-        int count = Integer(cnt);
-        if (count < 1 || count > 10000000) Fail(cnt, "generate count must be in 1..10000000");
+        const int count = Integer(cnt);
+        if (count < 1) Fail(cnt, "generate count must be at least 1");
+        // Checked before the work: Validate() would refuse the blob too, but only after this
+        // loop had made every component (time and memory in proportion to the count).
+        if (int64_t(count) + int64_t(b->components.size()) > maxComponents_)
+            Fail(cnt, "generate count " + std::to_string(count) + " makes more components than the " +
+                          LimitNote("blob_components", maxComponents_));
         uint64_t state = 1;
         if (const YAML::Node v = n["seed"]; v.IsDefined()) state = uint64_t(Integer(v));
         Vec3 lo{-1, -1, -1}, hi{1, 1, 1};
@@ -368,16 +376,17 @@ class BlobReader {
     }
 
     std::string file_;
+    int64_t maxComponents_;
 };
 
 }  // namespace
 
-BlobDesc ReadBlobShape(const YAML::Node &n, const std::string &file) {
-    return BlobReader(file).Blob(n);
+BlobDesc ReadBlobShape(const YAML::Node &n, const std::string &file, const Limits &limits) {
+    return BlobReader(file, limits.blobComponents).Blob(n);
 }
 
 BlobTreeDesc ReadBlobTreeShape(const YAML::Node &n, const std::string &file) {
-    return BlobReader(file).Tree(n);
+    return BlobReader(file, Limits{}.blobComponents).Tree(n);
 }
 
 }  // namespace zs

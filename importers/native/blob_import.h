@@ -6,11 +6,13 @@
 
 #include <string>
 
+#include "core/scene/limits.h"
 #include "core/scene/scene.h"
 
 namespace zs {
 
-BlobDesc ReadBlobShape(const YAML::Node &n, const std::string &file);
+// `limits.blobComponents` bounds a `generate` before it makes anything.
+BlobDesc ReadBlobShape(const YAML::Node &n, const std::string &file, const Limits &limits);
 BlobTreeDesc ReadBlobTreeShape(const YAML::Node &n, const std::string &file);
 
 }  // namespace zs

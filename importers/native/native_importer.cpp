@@ -521,7 +521,7 @@ class Reader {
             for (const YAML::Node &child : n) c.children.push_back(ReadObject(child));
             return c;
         }
-        if (kind == "blob") return ReadBlobShape(n, file_);
+        if (kind == "blob") return ReadBlobShape(n, file_, limits_);
         if (kind == "blob_tree") return ReadBlobTreeShape(n, file_);
         if (kind == "mesh") return ReadMesh(n);
         if (kind == "box" && n.IsSequence()) {

@@ -781,4 +781,32 @@ TEST(NativeImporter, MeshInlineAndFromAFile) {
 }
 
 }  // namespace
+// A blob's `generate` is held to the blob_components limit before it makes a component (a
+// fuzz campaign's timeout: a count of 745,883 took 25 s to generate before Validate() refused it,
+// regressions/fuzz_scene_native/generate-count-over-the-limit-*). The message is the generator's,
+// at the count, not Validate()'s after the work.
+TEST(NativeImporterErrors, GenerateIsHeldToTheLimitBeforeItsWork) {
+    const auto blob = [](const std::string &count) {
+        return WithObject("blob: { components: [ { point: [0, 0, 0], radius: 1, "
+                          "strength: 1 } ], generate: { count: " + count + ", seed: 3 } }");
+    };
+    // The default limit, 10,000,000: refused at once, where making them would take a gigabyte.
+    ExpectErrorAt(blob("10000000"), "10000000",
+                  "generate count 10000000 makes more components than the limit "
+                  "blob_components = 10000000");
+    ExpectErrorAt(blob("0"), "0, seed", "generate count must be at least 1");
+    // A limit of the caller's: the listed component counts.
+    Limits limits;
+    limits.blobComponents = 1000;
+    try {
+        ParseNativeScene(blob("1000"), "t.yaml", limits);
+        ADD_FAILURE() << "1,001 components were accepted under a limit of 1,000";
+    } catch (const SceneError &e) {
+        EXPECT_NE(e.Message().find("limit blob_components = 1000"), std::string::npos) << e.what();
+        EXPECT_EQ(e.Loc().line, 3);
+    }
+    const SceneDesc s = ParseNativeScene(blob("999"), "t.yaml", limits);
+    EXPECT_EQ(std::get<BlobDesc>(Only(s).shape).components.size(), 1000u);
+}
+
 }  // namespace zs
