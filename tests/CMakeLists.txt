@@ -40,6 +40,12 @@ if(Python3_Interpreter_FOUND)
                      $<TARGET_FILE:zeroset> ${PROJECT_SOURCE_DIR}/scenes
                      ${PROJECT_BINARY_DIR}/test-output/slurm-zeroset)
     set_tests_properties(slurm_zeroset_cluster PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 600)
+    # tests/docs/check_links.py: every relative Markdown link (files and #anchors) in README.md,
+    # docs/ and tests/ resolves; a broken one is printed as file:line.
+    add_test(NAME docs_links
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties(docs_links PROPERTIES TIMEOUT 60 LABELS docs)
 endif()
 
 # The mutation tests of the validation (tests/mutation/README.md): zeroset built with deliberate
