@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Wall time of one campaign run locally and on a one-node Slurm cluster at 1 and 2 tasks at once.
 
-    python3 tests/bench/slurm_campaign.py [--build build] [--work DIR] [--readme README.md]
+    python3 tests/bench/slurm_campaign.py [--build build] [--work DIR] [--doc [docs/commands.md]]
 
 The campaign compares every native scene in scenes/ but the slow 100k-metaball one with POV-Ray
 at 160x120 (one thread per task). It runs
@@ -9,8 +9,9 @@ at 160x120 (one thread per task). It runs
   2. on a throw-away one-node cluster (tests/slurm/cluster.py) with --slurm --max-parallel 1,
      then 2: from the submission to the end of the summary job.
 The scheduler's overhead per task is (Slurm at 1 at once - local) / tasks. Prints a Markdown
-table, writes it to docs/bench/slurm/campaign.md and, with --readme, between the slurm-campaign
-markers of the README. Needs Slurm (slurmctld, slurmd, slurm-client) and POV-Ray.
+table, writes it to docs/bench/slurm/campaign.md and, with --doc, between the slurm-campaign
+markers of docs/commands.md (or of the file given). Needs Slurm (slurmctld, slurmd, slurm-client)
+and POV-Ray.
 """
 
 import argparse
@@ -51,7 +52,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--work", default="/tmp/zeroset-slurm-bench")
-    ap.add_argument("--readme")
+    ap.add_argument("--doc", nargs="?", const=os.path.join(ROOT, "docs", "commands.md"),
+                    help="also put the table between the slurm-campaign markers of this Markdown "
+                         "file (default: docs/commands.md)")
     a = ap.parse_args()
     exe = os.path.abspath(os.path.join(a.build, "zeroset"))
     work = os.path.abspath(a.work)
@@ -88,14 +91,14 @@ def main():
     with open(os.path.join(out, "campaign.md"), "w") as f:
         f.write("# zeroset campaign: local against a one-node Slurm cluster\n\n"
                 "`python3 tests/bench/slurm_campaign.py`\n\n" + table)
-    if a.readme:
+    if a.doc:
         begin, end = "<!-- slurm-campaign:begin -->", "<!-- slurm-campaign:end -->"
-        text = open(a.readme).read()
+        text = open(a.doc).read()
         if begin not in text or end not in text:
-            sys.exit(f"{a.readme}: no {begin} ... {end} markers")
+            sys.exit(f"{a.doc}: no {begin} ... {end} markers")
         head, rest = text.split(begin, 1)
         _, tail = rest.split(end, 1)
-        with open(a.readme, "w") as f:
+        with open(a.doc, "w") as f:
             f.write(head + begin + "\n" + table + end + tail)
 
 
