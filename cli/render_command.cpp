@@ -42,7 +42,7 @@ void AddSceneInputOptions(CLI::App *cmd, SceneInput &in) {
                     "NAME=VALUE: change a bound on the work (image_side, image_pixels, objects, "
                     "csg_depth, expr_nodes, iso_depth, iso_pieces, mesh_triangles, "
                     "blob_components, sdl_tokens, sdl_loop, sdl_macro_depth, sdl_include_depth, "
-                    "sdl_nesting; README, Limits); may be repeated")
+                    "sdl_nesting; docs/limits.md); may be repeated")
         ->check(CLI::Validator(
             [](std::string &v) {
                 Limits scratch;

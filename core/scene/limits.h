@@ -1,6 +1,6 @@
 // Bounds on the work one scene may ask for, so that every import, render and export finishes or
 // stops with a message. One struct with documented defaults; the CLI changes any of them with
-// `--limit name=value` (README, "Limits"). Importers store the limits they were given in
+// `--limit name=value` (docs/limits.md). Importers store the limits they were given in
 // SceneDesc::limits; Validate() checks the scene against them and the renderer obeys them.
 #pragma once
 
@@ -31,7 +31,7 @@ struct Limits {
 // The upper bound of `isoDepth`: the subdivision stack is a fixed array of this size.
 inline constexpr int kMaxIsoDepth = 60;
 
-// One limit as the CLI and the README name it.
+// One limit as the CLI and docs/limits.md name it.
 struct LimitInfo {
     const char *name;
     int64_t Limits::*field;

@@ -1,4 +1,4 @@
-// Bounded work and file safety end to end (README, "Limits"): every limit refuses with a message
+// Bounded work and file safety end to end (docs/limits.md): every limit refuses with a message
 // naming it, a non-zero exit and no output file; -o never overwrites the input; #include stays in
 // its search path; paths with spaces and non-ASCII characters work.
 #include <gtest/gtest.h>
