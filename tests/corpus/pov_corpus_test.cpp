@@ -2,7 +2,7 @@
 // object, imported from the original file and cross-rendered against POV-Ray's render of that
 // same file (`zeroset compare scene.pov`). tests/corpus/expected.txt says, per scene, whether it
 // passes or which error it stops at today (the SDL still missing); a change either way fails
-// here until the list is updated, so the README's corpus table stays true.
+// here until the list is updated, so the corpus table of docs/pov-import.md stays true.
 // With ZEROSET_CORPUS_OUT=DIR each scene also writes DIR/<scene>.tsv, one row of that table
 // (tests/corpus/corpus_table.sh DIR assembles it), at ZEROSET_CORPUS_SIZE (default 160x120).
 #include <gtest/gtest.h>
