@@ -87,7 +87,7 @@ std::string FormatBlenderComparison(const std::string &label, const BlenderCompa
 // A JSON object (disputes included when `withDisputes`).
 std::string BlenderComparisonJson(const BlenderComparison &c, bool withDisputes);
 
-// The study over renderers and resolutions: the README's table and plot.
+// The study over renderers and resolutions: docs/blender.md's table and plot.
 struct PolygonisationRow {
     std::string renderer;  // "cycles", "workbench"
     long vertices = -1;    // of Blender's polygonisation; -1: unknown

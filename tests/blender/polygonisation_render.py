@@ -1,5 +1,5 @@
-"""Renders one metaball family three ways, for the polygonisation study (README, "Blender's
-polygonisation against the exact surface"): with zeroset through the add-on's ZEROSET engine (the
+"""Renders one metaball family three ways, for the polygonisation study (docs/blender.md,
+"Blender's polygonisation against the exact surface"): with zeroset through the add-on's ZEROSET engine (the
 exact surface), and with Cycles and Workbench on Blender's own polygonisation of it at each
 render_resolution. Run as
 
