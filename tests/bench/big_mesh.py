@@ -1,5 +1,5 @@
 """Writes a 1,000,000-triangle binary PLY (a rippled sphere) and a scene that renders it, for timing
-the whole `zeroset render` of a million-triangle file (README, "The scene format"):
+the whole `zeroset render` of a million-triangle file (docs/scene-format.md, "Triangle meshes"):
   python3 tests/bench/big_mesh.py /tmp/big && /usr/bin/time -v build/zeroset render \
       /tmp/big/big.yaml -o /tmp/big/big.png --width 640 --height 480"""
 
