@@ -11,11 +11,11 @@ race's trace time) and are listed as their own kinds.
 
   python3 tests/bench/profile.py [--zeroset build/zeroset] [--race docs/bench/race/race.csv]
                                  [--target 3] [--size 640x480] [--out docs/bench/profile]
-                                 [--readme README.md] [SCENE ...]
+                                 [--doc [docs/bench.md]] [SCENE ...]
 
 Needs `perf` (Debian: linux-perf) and a kernel that lets this user sample (perf_event_paranoid).
-Writes profile.md and profile.csv to --out; with --readme, replaces the table between the
-profile-table markers.
+Writes profile.md and profile.csv to --out; with --doc, also replaces the table between the
+profile-table markers of docs/bench.md (or of the file given).
 """
 import argparse
 import csv
@@ -122,7 +122,9 @@ def main():
     ap.add_argument("--target", type=float, default=3.0)
     ap.add_argument("--size", default="640x480")
     ap.add_argument("--out", type=Path, default=ROOT / "docs/bench/profile")
-    ap.add_argument("--readme", type=Path)
+    ap.add_argument("--doc", type=Path, nargs="?", const=ROOT / "docs/bench.md",
+                    help="also write the table between the profile-table markers of this file "
+                         "(default: docs/bench.md)")
     a = ap.parse_args()
     w, h = map(int, a.size.split("x"))
     ratios = race_ratios(a.race)
@@ -170,8 +172,8 @@ def main():
     table = "\n".join(lines) + "\n"
     (a.out / "profile.md").write_text(table)
     print(table)
-    if a.readme:
-        replace_between_markers(a.readme, "profile-table", table)
+    if a.doc:
+        replace_between_markers(a.doc, "profile-table", table)
 
 
 if __name__ == "__main__":

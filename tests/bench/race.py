@@ -7,13 +7,16 @@ alone (zeroset: "WxH in S s"; POV-Ray: "Trace Time ... (S seconds)"), so parsing
 left out of it on both sides; process time is the wall time of the whole command.
 
   python3 tests/bench/race.py [--zeroset build/zeroset] [--size 640x480] [--threads 1,2] [--from-csv]
-                              [--runs 3] [--out DIR] [--readme README.md] [SCENE ...]
+                              [--runs 3] [--out DIR] [--doc [docs/bench.md]] [--summary README.md]
+                              [SCENE ...]
 
 SCENE: native scenes (.yaml, exported to .pov for POV-Ray with `zeroset export`) or POV-Ray files
 (rendered from the original by both); default: every scene in scenes/ and every POV-Ray sample
 scene the importer reads (tests/corpus/expected.txt, "pass" and "skip"). Writes race.md and
-race.csv to --out; with --readme, replaces the table between the race-table markers. Run it on
-an otherwise idle machine.
+race.csv to --out; with --doc, also replaces the table between the race-table markers of
+docs/bench.md (or of the file given) and its totals per thread count (median, slowest, scenes at
+the target) between the race-summary markers of README.md (or of --summary). Run it on an otherwise
+idle machine.
 """
 import argparse
 import csv
@@ -92,15 +95,15 @@ def race_one(zs, scene, skip_unsupported, w, h, threads, runs, work):
     return med(zt), med(pt), med(zp), med(pp)
 
 
-def replace_between_markers(readme, name, table):
-    """Puts table between readme's <!-- NAME:begin --> and <!-- NAME:end --> lines."""
-    text = readme.read_text()
+def replace_between_markers(doc, name, table):
+    """Puts table between doc's <!-- NAME:begin --> and <!-- NAME:end --> lines."""
+    text = doc.read_text()
     begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
     if begin not in text or end not in text:
-        sys.exit(f"{readme}: no {begin} ... {end} markers")
+        sys.exit(f"{doc}: no {begin} ... {end} markers")
     pre, rest = text.split(begin, 1)
     post = rest.split(end, 1)[1]
-    readme.write_text(pre + begin + "\n" + table + end + post)
+    doc.write_text(pre + begin + "\n" + table + end + post)
 
 
 def fmt_ratio(a, b):
@@ -115,9 +118,14 @@ def main():
     ap.add_argument("--threads", default="1,2")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--out", type=Path, default=ROOT / "docs/bench/race")
-    ap.add_argument("--readme", type=Path)
+    ap.add_argument("--doc", type=Path, nargs="?", const=ROOT / "docs/bench.md",
+                    help="also write the table between the race-table markers of this file "
+                         "(default: docs/bench.md) and its totals into --summary")
+    ap.add_argument("--summary", type=Path, default=ROOT / "README.md",
+                    help="with --doc: the file whose race-summary markers get the totals")
     ap.add_argument("--from-csv", action="store_true",
-                    help="rebuild race.md (and --readme) from --out's race.csv without rendering")
+                    help="rebuild race.md (and --doc, --summary) from --out's race.csv without "
+                         "rendering")
     a = ap.parse_args()
     w, h = map(int, a.size.split("x"))
     threads = [int(t) for t in a.threads.split(",")]
@@ -159,13 +167,19 @@ def main():
         with open(a.out / "race.csv", "w", newline="") as f:
             csv.writer(f).writerows([header] + rows)
 
-    def summary(t, col):
+    def stats(t, col):
+        """(median, min, at the target, scenes) of one ratio column at t threads, or None."""
         ratios = [float(r[col]) for r in rows if r[1] == t and r[col] not in ("", "-")]
         if not ratios:
-            return "-"
+            return None
         met = sum(x >= (3 if col == 4 else 2) for x in ratios)
-        return (f"median {statistics.median(ratios):.2f}×, min {min(ratios):.2f}×, "
-                f"{met} of {len(ratios)} at the target")
+        return statistics.median(ratios), min(ratios), met, len(ratios)
+
+    def summary(t, col):
+        s = stats(t, col)
+        if not s:
+            return "-"
+        return f"median {s[0]:.2f}×, min {s[1]:.2f}×, {s[2]} of {s[3]} at the target"
 
     lines = [f"{len(scenes)} scenes at {w}×{h}, no antialiasing, median of {a.runs} runs "
              f"(`python3 tests/bench/race.py`, {time.perf_counter() - started:.0f} s). "
@@ -178,8 +192,22 @@ def main():
     table = "\n".join(lines) + "\n"
     (a.out / "race.md").write_text(table)
     print(table)
-    if a.readme:
-        replace_between_markers(a.readme, "race-table", table)
+    if a.doc:
+        replace_between_markers(a.doc, "race-table", table)
+        # The README's totals: POV-Ray's time over zeroset's, per thread count.
+        head = [f"POV-Ray's time ÷ zeroset's on {len(scenes)} scenes at {w}×{h}, no antialiasing, "
+                f"median of {a.runs} runs. Trace: each program's own trace time; process: the "
+                "whole command.", "",
+                "| threads | trace: median | trace: slowest | trace ≥ 3× | process: median "
+                "| process: slowest | process ≥ 2× |",
+                "|---|---|---|---|---|---|---|"]
+        for t in threads:
+            cells = [str(t)]
+            for col in (4, 7):
+                s = stats(t, col)
+                cells += [f"{s[0]:.2f}×", f"{s[1]:.2f}×", f"{s[2]} of {s[3]}"] if s else ["-"] * 3
+            head.append("| " + " | ".join(cells) + " |")
+        replace_between_markers(a.summary, "race-summary", "\n".join(head) + "\n")
 
 
 if __name__ == "__main__":

@@ -4,7 +4,7 @@ memory per object, for every family zeroset renders.
 
   python3 tests/bench/scale.py [--exe build/zeroset] [--out docs/bench/scale] [--quick]
                                [--families sphere,box,...] [--max-n N] [--timeout 60]
-                               [--lock /tmp/zeroset-build.lock]
+                               [--lock /tmp/zeroset-build.lock] [--from-csv] [--doc [docs/bench.md]]
 
 Scenes (native YAML, generated here, deterministic: one seeded random.Random per scene):
 N = 1, 10, ..., 100000 objects of one family on a jittered grid filling the cube [-1, 1]^3. The
@@ -32,8 +32,8 @@ skipped ("skipped") when the previous one timed out or when extrapolating the la
 times predicts more than the timeout. Small renders are repeated (best of up to 3 while they take
 under 2 s in all). Second sweep: image sizes 80x60 ... 1280x960 at one N (--sweep-n, 1000).
 
-Outputs in --out: scale.csv (every run), scale.md (all tables), readme.md (the README's tables,
-also printed), scale_trace.svg, scale_whole.svg, scale_rss.svg, scale_size.svg. With --lock FILE
+Outputs in --out: scale.csv (every run), scale.md (all tables), readme.md (the tables that
+docs/bench.md holds, also printed; with --doc they are written there too), scale_trace.svg, scale_whole.svg, scale_rss.svg, scale_size.svg. With --lock FILE
 the renders hold flock(FILE) (the same lock as flock(1)), released between renders every --hold
 seconds (60), so a long sweep shares the machine in short holds; scene generation is outside it. Python 3 standard library only.
 """
@@ -454,9 +454,9 @@ def main():
     ap.add_argument("--no-plots", action="store_true")
     ap.add_argument("--from-csv", action="store_true",
                     help="render nothing: rebuild the tables and plots from OUT/scale.csv")
-    ap.add_argument("--readme", default=None,
+    ap.add_argument("--doc", nargs="?", default=None, const="docs/bench.md",
                     help="replace the lines between '<!-- scale:begin -->' and '<!-- scale:end -->' "
-                         "in this file by the README tables")
+                         "in this file (default: docs/bench.md) by the tables of readme.md")
     ap.add_argument("--sweeps", default="n,size", help="which sweeps to run: n, size or both")
     ap.add_argument("--merge", action="store_true",
                     help="keep the rows of other families from an existing OUT/scale.csv")
@@ -580,12 +580,12 @@ def main():
         write_out()
     args.lock_obj.maybe_release(force=True)
     readme, mem, total = write_out()
-    if args.readme:
-        with open(args.readme) as fh:
+    if args.doc:
+        with open(args.doc) as fh:
             text = fh.read()
         a, b = "<!-- scale:begin -->\n", "<!-- scale:end -->"
         i, j = text.index(a) + len(a), text.index(b)
-        with open(args.readme, "w") as fh:
+        with open(args.doc, "w") as fh:
             fh.write(text[:i] + readme + text[j:])
 
     if not args.keep:
