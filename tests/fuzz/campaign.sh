@@ -11,7 +11,7 @@
 #    suite replays them), except for fuzz_scene_pov, whose inputs derive from POV-Ray's sample
 #    scenes (AGPL): its corpus stays in BUILD/fuzz-campaign/;
 #  - appends a line (date, commit, target, seconds, executions, coverage, corpus, findings) to
-#    docs/fuzz/campaigns.csv, from which tests/fuzz/campaign_table.py writes the README's table.
+#    docs/fuzz/campaigns.csv, from which tests/fuzz/campaign_table.py writes docs/fuzzing.md's table.
 set -euo pipefail
 target=$1 seconds=$2 build=${3:-build-asan}
 here=$(cd "$(dirname "$0")" && pwd)

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""The fuzz campaigns' table (README, docs/fuzzing.md) from docs/fuzz/campaigns.csv, which
+"""The fuzz campaigns' table of docs/fuzzing.md from docs/fuzz/campaigns.csv, which
 tests/fuzz/campaign.sh appends to: the latest campaign of each target that ran at least
 MIN_SECONDS (default 3600), and how many of its findings are still open in tests/fuzz/open/.
 
-    python3 tests/fuzz/campaign_table.py [--write FILE ...] [MIN_SECONDS]
+    python3 tests/fuzz/campaign_table.py [--write [FILE ...]] [MIN_SECONDS]
 
 With --write, the table replaces what lies between the campaign-table markers of each FILE
-(README.md, docs/fuzzing.md) instead of being printed.
+(default: docs/fuzzing.md) instead of being printed.
 """
 import csv
 import os
@@ -24,6 +24,7 @@ def main():
         args = args[1:]
         while args and not args[0].replace(".", "").isdigit():
             files.append(args.pop(0))
+        files = files or [os.path.join(ROOT, "docs", "fuzzing.md")]
     min_seconds = float(args[0]) if args else 3600
     lines = table(min_seconds)
     if not files:

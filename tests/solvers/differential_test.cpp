@@ -12,7 +12,7 @@
 // touch (a near-double root, or a complex pair closer to the axis than the evaluation noise) as
 // one root: an invented root where p is within its double evaluation bound of zero at an extremum
 // is counted apart, as a touch. auto, newton-bisection and reference lose and invent nothing; the
-// other solvers' counts are printed per family (the README's table: ZEROSET_DIFFERENTIAL_TABLE).
+// other solvers' counts are printed per family (docs/bench/differential.md: ZEROSET_DIFFERENTIAL_TABLE).
 #include <gtest/gtest.h>
 
 #include <algorithm>
