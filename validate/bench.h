@@ -19,7 +19,7 @@ struct PolyCase {
 
 struct PolySet {
     std::string name;         // short, used in tables and plots
-    std::string description;  // one line for the README
+    std::string description;  // one line for the sets list of solvers.md
     std::vector<PolyCase> cases;
 };
 

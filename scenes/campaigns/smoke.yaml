@@ -1,4 +1,4 @@
-# A small validation campaign (README, "campaign"): two scenes compared with POV-Ray, four frames
+# A small validation campaign (docs/commands.md, "campaign"): two scenes compared with POV-Ray, four frames
 # of an animation, and the render bench of one scene. Paths are relative to this file.
 #   zeroset campaign scenes/campaigns/smoke.yaml -o smoke.out            # here, one after another
 #   zeroset campaign scenes/campaigns/smoke.yaml -o smoke.out --slurm --max-parallel 2   # on Slurm

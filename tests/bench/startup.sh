@@ -1,7 +1,7 @@
 #!/bin/sh
 # Whole-process start-up of zeroset: wall time (best of N runs) and max resident memory of
 # `zeroset --help`, of small renders (PNG, EXR, the Blender EXR layout) and of an export, printed
-# as the README's Markdown table rows.
+# as the Markdown table rows of docs/bench.md ("Start-up").
 #   tests/bench/startup.sh [ZEROSET_EXE] [RUNS]      (default build/zeroset, 10 runs)
 # Run it on an idle machine (here: inside flock /tmp/zeroset-build.lock).
 set -eu

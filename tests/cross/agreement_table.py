@@ -86,7 +86,10 @@ def summary(rows):
         return sum(int(r[i]) for r in rows if r[i].isdigit())
     passed = sum(r[1].startswith("pass") for r in rows)
     arb = [sum(int(r[6].split("/")[k]) for r in rows) for k in range(3)]
-    return ("| scenes | pass | pixels over a check's threshold: beauty, mask, depth, normal "
+    return ("Every scene in `scenes/` compared with POV-Ray 3.7 at 160×120 (compare's default), "
+            "2 threads; every pixel over a check's threshold re-traced with the certified "
+            "`reference` solver, which says who is wrong.\n\n"
+            "| scenes | pass | pixels over a check's threshold: beauty, mask, depth, normal "
             "| of those, POV-Ray wrong / zeroset wrong / within tolerance |\n"
             "|---|---|---|---|\n"
             f"| {len(rows)} | {passed} | {', '.join(str(total(i)) for i in range(2, 6))} "
