@@ -110,7 +110,8 @@ void AddCampaignCommand(CLI::App &app, std::function<int()> &run) {
         "frames, sizes and solvers): each task writes one result file, tasks that have one are "
         "skipped, and summary.csv and report.html list them all. Locally one task after another, "
         "or on Slurm as a job array (--slurm).\nExit status: 0 every task passed, 1 not");
-    cmd->add_option("file", args->file, "The campaign file (.yaml; docs/commands.md, campaign)")->required();
+    cmd->add_option("file", args->file, "The campaign file (.yaml; docs/commands.md, campaign)")
+        ->required();
     cmd->add_option("-o,--output", args->output,
                     "The results folder (default: the file's 'output', else <file stem>.out beside "
                     "it)");
