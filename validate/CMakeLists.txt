@@ -1,6 +1,6 @@
-# The engines above the core (DESIGN.md §2): compare with POV-Ray (compare.cpp) and Blender,
-# arbitration by reference re-trace, the solver and render benches, plots. They read images, so
-# they link the image library.
+# The engines above the core: compare with POV-Ray (compare.cpp) and Blender, arbitration by
+# reference re-trace, the solver and render benches, plots. They read images, so they link the image
+# library.
 target_sources(zeroset_validate PRIVATE
     atomic_file.cpp
     bench_render.cpp

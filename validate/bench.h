@@ -1,7 +1,7 @@
-// `zeroset bench`: speed against error (DESIGN.md §8). The solver bench times every registered
-// solver on the same polynomial sets and scores its roots against the "reference" solver (exact
-// roots of the double coefficients, in __float128); the render bench times whole frames against a
-// reference render, beside POV-Ray on the exported scene.
+// `zeroset bench`: speed against error (docs/bench.md). The solver bench times every registered
+// solver on the same polynomial sets and scores its roots against the "reference" solver (the exact
+// real roots of the double coefficients, certified: core/solvers/certified_roots.h); the render
+// bench times whole frames against a reference render, beside POV-Ray on the exported scene.
 #pragma once
 
 #include <string>

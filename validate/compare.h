@@ -1,8 +1,8 @@
 // zeroset compare: the same scene rendered natively and by POV-Ray 3.7, compared image by image
 // (beauty, coverage mask, depth, normal) with OpenImageIO, and every disagreement on coverage,
-// depth or normal arbitrated by re-tracing the pixel with the high-precision reference solver.
-// What each check compared against, and whether it counted, is part of the answer (DESIGN.md §12):
-// the geometry images of a .pov scene are POV-Ray's renders of the ORIGINAL file with its textures
+// depth or normal arbitrated by re-tracing the pixel with the high-precision reference solver. What
+// each check compared against, and whether it counted, is part of the answer (docs/compare.md): the
+// geometry images of a .pov scene are POV-Ray's renders of the ORIGINAL file with its textures
 // replaced (validate/pov_original.h), so the import is checked, not only the renderer.
 #pragma once
 

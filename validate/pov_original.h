@@ -1,10 +1,10 @@
 // A user's original .pov written back for one of compare's geometry images, so that POV-Ray itself
-// evaluates the scene's objects, macros, CSG and flags (DESIGN.md §12): every appearance block the
-// SDL reader recorded (PovSource) is replaced by the mode's encoding (PovGeometryEncoding), the
-// statements that only change the picture are removed, the encoding's #default goes first and its
-// background, fogs and assumed_gamma last. Line numbers are kept (a replacement keeps the newlines
-// of what it replaces; the #default shares the first line), so POV-Ray's messages point at the
-// user's lines.
+// evaluates the scene's objects, macros, CSG and flags (docs/compare.md, "Three kinds of
+// evidence"): every appearance block the SDL reader recorded (PovSource) is replaced by the mode's
+// encoding (PovGeometryEncoding), the statements that only change the picture are removed, the
+// encoding's #default goes first and its background, fogs and assumed_gamma last. Line numbers are
+// kept (a replacement keeps the newlines of what it replaces; the #default shares the first line),
+// so POV-Ray's messages point at the user's lines.
 #pragma once
 
 #include <filesystem>

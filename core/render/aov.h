@@ -1,5 +1,5 @@
 // How geometry outputs are stored in 16-bit PNGs, shared with the POV-Ray exporter's geometry modes
-// so that both renderers' images can be compared channel by channel (REFERENCE.md §1):
+// so that both renderers' images can be compared channel by channel (docs/commands.md, `--aov`):
 //   depth:  v = min(distance / depthMax, 1)
 //   normal: v = (asin(n_i) / (pi/2) + 1) / 2 per channel, i.e. n_i = sin((2v - 1) pi/2)
 //   mask:   v = covered fraction

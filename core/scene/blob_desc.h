@@ -13,7 +13,7 @@ namespace zs {
 
 struct FileLoc;
 
-// Kernels f(r) with radius of influence R and strength s (REFERENCE.md §5):
+// Kernels f(r) with radius of influence R and strength s (docs/metaballs.md, "Kernels"):
 //   Pov       s(1 − r²/R²)²             (POV-Ray blob, Murakami & Ichihara 1987)
 //   Blender   s(1 − r²/R²)³             (Blender metaballs, Galin's "cubic")
 //   Wyvill    s(1 − 22/9ρ² + 17/9ρ⁴ − 4/9ρ⁶), ρ = r/R   (soft objects, 1986)

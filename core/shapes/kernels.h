@@ -1,4 +1,4 @@
-// Metaball kernels as functions of r² (REFERENCE.md §5; formulas in core/scene/blob_desc.h).
+// Metaball kernels as functions of r² (formulas in core/scene/blob_desc.h).
 // A Kernel carries the component's R and s and, for the infinite-support kernels, the cut-off
 // that makes them compactly supported with a stated error (see CutOff below).
 #pragma once
@@ -102,7 +102,9 @@ struct Kernel {
         }
     }
 
-    // Bound on |d Value / d r| over all r (REFERENCE.md §5, rounded up).
+    // Bound on |d Value / d r| over all r: |s|/R times the largest |dk/dρ| of the unit kernel
+    // (ρ = r/R), rounded up: 8/(3√3) at ρ = 1/√3 (Pov), 96/(25√5) at ρ = 1/√5 (Blender),
+    // 1.58343 at ρ ≈ 0.5035 (Wyvill), 2 at ρ = 1/3 (Nishimura), √(2/e) at ρ = 1/√2 (Gaussian).
     double MaxSlope() const {
         double a = std::abs(s);
         switch (kind) {

@@ -1,4 +1,8 @@
-// POV-Ray 3.7's classic finish and a plain pigment colour: the whole shading model (DESIGN.md §4).
+// POV-Ray 3.7's classic finish and a plain pigment colour: the whole shading model. Shaded by
+// RenderScene::Shade (core/render/render.cpp), formula for formula POV-Ray's (trace.cpp): colour ×
+// ambient light × ambient; per unshadowed light, the light's colour × (colour × diffuse ·
+// cos^brilliance + phong · cos_R^phong_size + specular · cos_H^(1/roughness)); plus reflection ×
+// the reflected ray's colour.
 // Defaults are POV-Ray's, except the colour, which POV-Ray leaves black.
 #pragma once
 

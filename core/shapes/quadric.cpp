@@ -71,9 +71,9 @@ Normal3 Quadric::ObjGradient(const Point3 &p) const {
 }
 
 // F(o + s d) = Q(d) s² + (∇F(o)·d) s + F(o), solved in the stable form q = -(b + sign(b)√disc)/2,
-// s₁ = q/a, s₂ = c/q (REFERENCE.md §1). a ≈ 0 (a ray along a cylinder's axis, a paraboloid's
-// axis) leaves s₁ huge or infinite and s₂ = -c/b correct, so no special linear branch is needed;
-// a = b = 0 has no crossing.
+// s₁ = q/a, s₂ = c/q: b and sign(b)√disc are added with equal signs, so neither root loses digits
+// to cancellation. a ≈ 0 (a ray along a cylinder's axis, a paraboloid's axis) leaves s₁ huge or
+// infinite and s₂ = -c/b correct, so no special linear branch is needed; a = b = 0 has no crossing.
 int Quadric::Crossings(const Ray &r, double tMin, double tMax, double t[2]) const {
     RaySegment seg;
     if (!ConditionRay(r, bounds_, center_, tMin, tMax, &seg)) return 0;

@@ -1,6 +1,7 @@
-// Ray conditioning and solver plumbing shared by the implicit shapes (DESIGN.md §3): the ray
-// polynomial is built from an origin moved next to the object, and the solver gets the tight
-// segment of the ray inside the object's bounds, never [0, 1e7].
+// Ray conditioning and solver plumbing shared by the implicit shapes: the ray polynomial is built
+// from an origin moved next to the object, and the solver gets the tight segment of the ray inside
+// the object's bounds, never [0, 1e7]. Both keep the coefficients and the roots of the order of the
+// object's size, so their rounding errors are relative to it, not to the camera's distance.
 #pragma once
 
 #include <optional>

@@ -2,9 +2,11 @@
 // native renderer (interval isosurface; the superellipsoid's direct intersector,
 // core/shapes/superellipsoid.h, falls back to it) and the POV-Ray exporter use the same text:
 //  - superellipsoid: POV-Ray's F = ((|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n))^(n/2) − 1 on
-//    x/a, y/b, z/c (REFERENCE.md §1, §6), kinks on the 9 symmetry planes;
-//  - supertorus: shapes.inc's Supertorus function, ring in the x–z plane (REFERENCE.md §6);
-//  - Batman: J. M. Register's region (REFERENCE.md §6) extruded to |z| <= h;
+//    x/a, y/b, z/c, kinks on the 9 symmetry planes;
+//  - supertorus: shapes.inc's Supertorus function, ring in the x–z plane:
+//    F = ‖(‖(x, z)‖_(2/e) − R, y)‖_(2/n) − r;
+//  - Batman: J. M. Register's Batman-curve region (its pieces: BatmanIsosurface in
+//    superquadric.cpp) extruded to |z| <= h;
 //  - ratioquadrics (Blanc & Schlick 1996): g_p(u) = u / (p + (1 − p)u), p = 1 / (2^ε − 1).
 #pragma once
 

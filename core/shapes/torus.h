@@ -5,9 +5,9 @@
 //           Outer = the outer sheet only (3.7.1's `difference`-free default look, f_torus),
 //           Inner = the lemon only, Both = the full quartic as POV-Ray 3.7.0 draws it.
 // F = (|p|² − R² − r²)² + 4R²(y² − r²) = f_out · f_in with f_out = (ρ−R)² + y² − r² and
-// f_in = (ρ+R)² + y² − r², ρ = √(x²+z²) (REFERENCE.md §1). Inside: f_out < 0 (Outer), f_in < 0
-// (Inner), F < 0 (Both: the apple minus the lemon). Ring (r < R) and horn (r = R) tori have f_in >=
-// 0, so every choice gives the same ring.
+// f_in = (ρ+R)² + y² − r², ρ = √(x²+z²). Inside: f_out < 0 (Outer), f_in < 0 (Inner), F < 0
+// (Both: the apple minus the lemon). Ring (r < R) and horn (r = R) tori have f_in >= 0, so every
+// choice gives the same ring.
 #pragma once
 
 #include "core/poly/polynomial.h"

@@ -1,11 +1,11 @@
 // "laguerre": Laguerre's method in complex arithmetic (Press et al., Numerical Recipes, 9.5,
-// "laguer" and "zroots"; REFERENCE.md section 3): forward deflation from the smallest root (start
-// at 0), fractional steps every few iterations to break limit cycles, an iteration cap, and every
-// root near the real axis polished on the undeflated polynomial (complex Laguerre, then real
-// Newton). Real vs complex is not decided by a threshold on the imaginary part alone: every root
-// near the real axis is a candidate that must be confirmed on the original polynomial (sign change,
-// or |p| within the Horner error bound at an extremum), which is what keeps near-double roots at
-// silhouettes from being lost or invented.
+// "laguer" and "zroots"): forward deflation from the smallest root (start at 0), fractional steps
+// every few iterations to break limit cycles, an iteration cap, and every root near the real axis
+// polished on the undeflated polynomial (complex Laguerre, then real Newton). Real vs complex is
+// not decided by a threshold on the imaginary part alone: every root near the real axis is a
+// candidate that must be confirmed on the original polynomial (sign change, or |p| within the
+// Horner error bound at an extremum), which is what keeps near-double roots at silhouettes from
+// being lost or invented.
 #include <algorithm>
 #include <cmath>
 #include <complex>

@@ -601,7 +601,7 @@ class Writer {
             return ShapeOut{q.form, std::move(n), {}};
         }
         if (q.form == "matrix") {
-            // REFERENCE.md §1: diagonal A, B, C, J; off-diagonals half of D..I.
+            // F = Xᵀ M X on X = (x, y, z, 1): diagonal A, B, C, J; off-diagonals half of D..I.
             const double m[4][4] = {{c[0], c[3] / 2, c[4] / 2, c[6] / 2},
                                     {c[3] / 2, c[1], c[5] / 2, c[7] / 2},
                                     {c[4] / 2, c[5] / 2, c[2], c[8] / 2},

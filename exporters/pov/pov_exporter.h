@@ -10,7 +10,8 @@ namespace zs {
 
 struct PovExportOptions {
     // Beauty: the scene's own materials. The others replace every texture with an emitted colour
-    // that encodes a geometry value (REFERENCE.md §1), for comparison with the native AOVs.
+    // that encodes a geometry value (docs/compare.md, "The encodings"), for comparison with the
+    // native AOVs.
     enum class Mode { Beauty, Depth, Normal, Mask };
     Mode mode = Mode::Beauty;
     int width = 320, height = 240;  // for the camera's default `right` (square pixels)

@@ -3,7 +3,8 @@
 // isosurface whose max_gradient is computed, not guessed: an interval enclosure of |∇F|
 // (core/expr/expr.h, forward-mode duals over intervals) taken over a grid of cells covering the
 // container, which bounds the true Lipschitz constant from above, so POV-Ray's bisection cannot
-// skip a crossing (REFERENCE.md §1: an underestimated max_gradient leaves holes).
+// skip a crossing: it discards a step where |F| exceeds max_gradient × the step's length, so an
+// underestimated max_gradient leaves holes.
 #pragma once
 
 #include <string>

@@ -650,7 +650,7 @@ class Reader {
         return q;
     }
 
-    // REFERENCE.md §1: the symmetric M on (x,y,z,1) has diagonal A, B, C, J and off-diagonals
+    // F = Xᵀ M X on X = (x, y, z, 1): the symmetric M has diagonal A, B, C, J and off-diagonals
     // D/2 (xy), E/2 (xz), F/2 (yz), G/2, H/2, I/2 (with the 1).
     std::array<double, 10> QuadricFromMatrix(const YAML::Node &n) const {
         if (!n.IsSequence() || n.size() != 4)

@@ -1,7 +1,7 @@
 // The POV-Ray 3.7 SDL importer: a .pov file (with its #includes) read into the scene model.
-// Layers (DESIGN.md §10): the lexer (sdl_lexer.h), the directive interpreter and expression
-// evaluator (sdl_stream.cpp, sdl_expr.cpp), and the scene builder (sdl_scene.cpp) that turns
-// object blocks into descs. Every message carries file:line:col and the chain of includes and
+// Layers (docs/pov-import.md, "Layers"): the lexer (sdl_lexer.h), the directive interpreter and
+// expression evaluator (sdl_stream.cpp, sdl_expr.cpp), and the scene builder (sdl_scene.cpp) that
+// turns object blocks into descs. Every message carries file:line:col and the chain of includes and
 // macro calls that led there.
 #pragma once
 
@@ -40,8 +40,9 @@ struct PovImportOptions {
 
 // The scene's own source with the places that give it its appearance, so that it can be written
 // back with only those replaced: POV-Ray then renders the original's geometry itself, every
-// object, macro, CSG operation and flag included (validate/compare's geometry images, DESIGN.md
-// §12). Recorded while the scene is read: only what POV-Ray would execute is recorded.
+// object, macro, CSG operation and flag included (validate/compare's geometry images,
+// docs/compare.md, "Three kinds of evidence"). Recorded while the scene is read: only what POV-Ray
+// would execute is recorded.
 struct PovSourceEdit {
     enum class Kind {
         Texture,          // texture { } of an object, a mesh triangle, a blob component, #default
