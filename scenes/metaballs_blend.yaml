@@ -1,6 +1,6 @@
 # The seed's figure: two points of POV-Ray's kernel blending as their distance varies (left to
 # right: far apart, touching, merged). Threshold 0.6, R 2, s 2: each alone is a sphere of radius
-# 1.345 (REFERENCE.md §1).
+# 1.345 = R √(1 − √(T/s)), where s(1 − r²/R²)² = T.
 zeroset: 1
 settings: { width: 480, height: 240 }
 camera: { location: [0, 4, -22], look_at: [0, 0, 0], angle: 45 }

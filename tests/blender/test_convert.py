@@ -1,6 +1,6 @@
 """Unit tests of the add-on's pure modules (convert.py, runner.py) with the system Python, no Blender.
 
-The metaball tests evaluate Blender's density function (REFERENCE.md §4, mball_tessellate: the point
+The metaball tests evaluate Blender's density function (Blender's mball_tessellate: the point
 in the element's frame basis^-1 * object * translate(co) * rotate(quat), clamped per type, then
 s (1 - r^2/R^2)^3) and the native component's field (docs/scene-format.md, "Metaballs") at random
 points: the conversion is right when the two agree.

@@ -54,7 +54,8 @@ std::vector<double> NumbersInVector(const std::string &text, size_t from) {
 }
 
 TEST(PovExporterPoly, IndexMatchesPovRayOrderForQuartic) {
-    // REFERENCE.md §1 (checked against Poly::Set_Coeff): x⁴, x³y, x³z, x³, x²y², ...
+    // POV-Ray's order, descending lexicographic in (i, j, k) (checked against POV-Ray's
+    // Poly::Set_Coeff): x⁴, x³y, x³z, x³, x²y², ...
     const int order[35][3] = {{4, 0, 0}, {3, 1, 0}, {3, 0, 1}, {3, 0, 0}, {2, 2, 0}, {2, 1, 1},
                               {2, 1, 0}, {2, 0, 2}, {2, 0, 1}, {2, 0, 0}, {1, 3, 0}, {1, 2, 1},
                               {1, 2, 0}, {1, 1, 2}, {1, 1, 1}, {1, 1, 0}, {1, 0, 3}, {1, 0, 2},

@@ -39,7 +39,8 @@ TEST(Poly3, MergesSortsAndDropsZeros) {
 }
 
 TEST(Poly3, PovQuarticOrder) {
-    // Every monomial of degree <= 4 in REFERENCE.md's order: x⁴, x³y, x³z, x³, x²y², ...
+    // Every monomial of degree <= 4 in POV-Ray's order (descending lexicographic in (i, j, k)):
+    // x⁴, x³y, x³z, x³, x²y², ...
     std::vector<Monomial> all;
     for (int i = 0; i <= 4; ++i)
         for (int j = 0; i + j <= 4; ++j)

@@ -49,7 +49,8 @@ BlobComponentDesc Point(Point3 c, double R, double s) {
 // ---- kernels
 
 TEST(BlobKernel, DocumentedIsolatedRadii) {
-    // REFERENCE.md: POV-Ray threshold 0.6, R 2, s 2 -> 1.345; Blender's defaults -> 1.1499.
+    // Alone, s(1 − r²/R²)^k = T at r = R √(1 − (T/s)^(1/k)): POV-Ray (k = 2), threshold 0.6, R 2,
+    // s 2 -> 1.345; Blender's defaults (k = 3, the same numbers) -> 1.1499.
     EXPECT_NEAR(MakeKernel(BlobKernel::Pov, 2, 2, 0.6, 1e-9).IsolatedRadius(0.6), 1.345, 5e-4);
     EXPECT_NEAR(MakeKernel(BlobKernel::Blender, 2, 2, 0.6, 1e-9).IsolatedRadius(0.6), 1.1499, 5e-4);
 }

@@ -31,7 +31,8 @@ std::string Num(double v) {
     return buf;
 }
 
-// Kummer quartic (REFERENCE.md §6) with k = 1.
+// Kummer quartic with k = 1, as in scenes/kummer.yaml: (x² + y² + z² − μ²k²)² − λ((z − k)² −
+// 2x²)((z + k)² − 2y²), λ = (3μ² − 1)/(3 − μ²).
 Poly3 Kummer(double mu) {
     double a = mu * mu, b = (3 * a - 1) / (3 - a);
     return MustParse("(x^2 + y^2 + z^2 - " + Num(a) + ")^2 - " + Num(b) +

@@ -441,7 +441,8 @@ TEST(IsosurfaceTest, SteepSurfaceHasNoHolesAgainstDenseReference) {
     EXPECT_EQ(extra, 0);
 }
 
-// The Batman region, written independently from REFERENCE.md §6.
+// The Batman region as plain nested conditionals, written independently of BatmanIsosurface's
+// expression text.
 double BatmanRegion(double x, double y) {
     double a = std::abs(x), c = (3 * std::sqrt(33.0) - 7) / 112, r10 = std::sqrt(10.0);
     double U = a < 0.5    ? 2.25
