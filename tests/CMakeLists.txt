@@ -18,8 +18,8 @@ add_subdirectory(blender)
 add_subdirectory(install)
 add_subdirectory(sanitize)
 
-# tests/bench/scale.py (the scale bench, issue 11) as a smoke test: every family at N = 1 and 10,
-# two small image sizes, the CSV's rows checked; no timing is asserted.
+# tests/bench/scale.py (the scale bench, docs/bench.md "Scale") as a smoke test: every family at
+# N = 1 and 10, two small image sizes, the CSV's rows checked; no timing is asserted.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
     add_test(NAME bench_scale_smoke
@@ -34,7 +34,7 @@ if(Python3_Interpreter_FOUND)
                      --workdir ${PROJECT_BINARY_DIR}/test-output/slurm-selftest)
     set_tests_properties(slurm_cluster_selftest PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 300)
     # zeroset itself on that cluster: frames, tiles and a campaign with a cancelled task, each
-    # byte-identical to the local run (issue 13).
+    # byte-identical to the local run.
     add_test(NAME slurm_zeroset_cluster
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/campaign_cluster_test.py
                      $<TARGET_FILE:zeroset> ${PROJECT_SOURCE_DIR}/scenes

@@ -1,5 +1,5 @@
-// Scene model of metaballs (issue 5): a potential field summed (or max/min-blended) over skeletal
-// components, its key-framed animation, and the BlobTree. Plain data; validated in blob_desc.cpp.
+// Scene model of metaballs: a potential field summed (or max/min-blended) over skeletal components,
+// its key-framed animation, and the BlobTree. Plain data; validated in blob_desc.cpp.
 // Syntax: docs/scene-format.md, "Metaballs". Render: core/shapes/blob.h.
 #pragma once
 

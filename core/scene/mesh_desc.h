@@ -1,5 +1,5 @@
-// Scene-model kind of triangle meshes (issue 10), held in ShapeDesc (scene.h). Plain data; the
-// render shape is core/shapes/mesh.h.
+// Scene-model kind of triangle meshes, held in ShapeDesc (scene.h). Plain data; the render shape
+// is core/shapes/mesh.h.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// Metaballs: a potential field over skeletal components (issue 5; kernels in kernels.h).
+// Metaballs: a potential field over skeletal components (kernels in kernels.h).
 //   kernel     pov | blender | wyvill | nishimura | gaussian | inverse_square   (default pov)
 //   blend      sum | max | min    (default sum)
 //   threshold  > 0, default 1 (POV-Ray's); the surface is field = threshold, inside above it

@@ -1,4 +1,4 @@
-// POV-Ray export of metaballs (issue 5). The POV-Ray kernel with a sum blend and point, segment
+// POV-Ray export of metaballs. The POV-Ray kernel with a sum blend and point, segment
 // or ellipsoid components becomes a `blob` (exact: the same field); everything else becomes an
 // `isosurface` of T − field with a max_gradient computed from the kernels' maximum slopes, so it
 // is a true Lipschitz bound (POV-Ray leaves holes where it is underestimated).

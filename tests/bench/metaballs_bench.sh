@@ -1,5 +1,5 @@
 #!/bin/sh
-# Metaball scaling bench (issue 5): N POV-Ray-kernel points at constant density in a cube whose
+# Metaball scaling bench: N POV-Ray-kernel points at constant density in a cube whose
 # side grows as N^(1/3), camera distance scaled with it, 640x480, one ray per pixel plus shadows.
 # Usage: tests/bench/metaballs_bench.sh [ZEROSET] [COUNTS...]   (default 10 1000 100000)
 # Prints: components, render seconds (as zeroset reports), total wall seconds (with loading,

@@ -1,6 +1,6 @@
 // Parse time of POV-Ray scenes with their standard includes (shapes.inc, colors.inc,
 // textures.inc: ~110 macros, ~120 functions and 77 textures), the whole import from file to
-// validated scene model. Target: under 50 ms for a sample scene (issue 9).
+// validated scene model. Target: under 50 ms for a sample scene.
 //   build/zeroset_parse_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 

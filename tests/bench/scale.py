@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Scale bench (issue 11, target 4): cost per pixel against object count and against image size,
+"""Scale bench (docs/bench.md, "Scale"): cost per pixel against object count and against image size,
 memory per object, for every family zeroset renders.
 
   python3 tests/bench/scale.py [--exe build/zeroset] [--out docs/bench/scale] [--quick]

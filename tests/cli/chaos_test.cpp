@@ -1,8 +1,8 @@
-// Chaos at the edges (issue 12, item 6): POV-Ray missing, killed, or writing a cut-off image; a
-// full disk under render and compare; SIGINT and SIGTERM during a render. Each must give a clear
-// message, a non-zero exit status and leave no partial output. The built `zeroset` runs as a child
-// process (fork + exec, no shell), so that signals and resource limits reach it as from a shell.
-// POV-Ray is played by small shell scripts, so these tests do not need it installed.
+// Chaos at the edges: POV-Ray missing, killed, or writing a cut-off image; a full disk under render
+// and compare; SIGINT and SIGTERM during a render. Each must give a clear message, a non-zero exit
+// status and leave no partial output. The built `zeroset` runs as a child process (fork + exec, no
+// shell), so that signals and resource limits reach it as from a shell. POV-Ray is played by small
+// shell scripts, so these tests do not need it installed.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/mount.h>

@@ -257,7 +257,8 @@ TEST(IntervalTest, PowersByMultiplicationEncloseTheExactPower) {
         }
 }
 
-// ---- the functions POV-Ray's function language has (issue: the SDL importer)
+// ---- the functions POV-Ray's function language has (the SDL importer translates function { }
+// bodies into them)
 
 TEST(ExprTest, NewFunctionsEvaluate) {
     struct Case {

@@ -48,9 +48,9 @@ int CheckIndependently(const std::vector<double> &c, double a, double b, const s
     return count;
 }
 
-// The regression case of issue 12: a torus seen from 1e4 units. The double polynomial has two
-// real roots in [9998, 10002] (90-digit arithmetic); p stays within its rounding noise between
-// them, which misled every double-precision confirmation.
+// Regression case: a torus seen from 1e4 units. The double polynomial has two real roots in
+// [9998, 10002] (90-digit arithmetic); p stays within its rounding noise between them, which
+// misleads any confirmation in plain double precision.
 const std::vector<double> kTorus1e4 = {0x1.1c37931e5653cp+53, -0x1.d1a949b1c4343p+41,
                                        0x1.1e1a2fd5dc70ep+29, -0x1.387fffeaa1c76p+15, 0x1p+0};
 constexpr double kTorusRoots[2] = {9998.927135331172, 10001.110489947318};

@@ -1,6 +1,6 @@
 // Prepare()'s power-of-two scaling (core/solvers/solver_util.h) at the ends of the double range:
-// the inputs of the fuzz campaign of issue 21 (tests/fuzz/regressions/fuzz_solvers/scaled-*),
-// reduced to what they show. Each root is confirmed by MPFR at 2000 bits: p changes sign between
+// the fuzz_solvers regression inputs (tests/fuzz/regressions/fuzz_solvers/scaled-*), reduced to
+// what they show. Each root is confirmed by MPFR at 2000 bits: p changes sign between
 // the doubles next to it.
 #include <gtest/gtest.h>
 

@@ -87,10 +87,10 @@ TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
     EXPECT_NE(summary.find("not counted (over)"), std::string::npos) << summary;
 }
 
-// The issue's own case: a torus with no_image, which the import ignores (zeroset draws it). The
-// re-export draws it too, so a check against the re-export passed with 0 pixels over; against
-// POV-Ray's reading of the original the mask fails, and the pixels are "readings differ", not
-// POV-Ray's fault.
+// Why the geometry images come from POV-Ray's reading of the original: a torus with no_image,
+// which the import ignores (zeroset draws it). The re-export draws it too, so a check against the
+// re-export would pass with 0 pixels over; against POV-Ray's reading of the original the mask
+// fails, and the pixels are "readings differ", not POV-Ray's fault.
 TEST(CompareVerdict, NoImageIgnoredByTheImportFailsTheMask) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     Dir d("noimage");
