@@ -41,8 +41,8 @@ inline double Exp(double a) { return std::exp(a); }
 inline double Log(double a) { return std::log(a); }
 inline double Sin(double a) { return std::sin(a); }
 inline double Cos(double a) { return std::cos(a); }
-// Small powers by repeated squaring (within n half-ulps), not libm's pow: an isosurface's
-// integer powers were a third of its evaluation time.
+// Small powers by repeated squaring (within n half-ulps), not libm's pow, whose calls would be a
+// large share of an isosurface's evaluation time (docs/bench.md, "Measurements cited by the code").
 inline double PowInt(double a, int n) {
     if (n >= 1 && n <= interval_detail::kMulPowMax) return interval_detail::MulPow(a, n);
     return std::pow(a, n);
@@ -224,10 +224,10 @@ inline Dual<double> PowReal(const Dual<double> &a, double c) {
     return {a.v * q, c * q * a.d};
 }
 // Over an interval the rule above calls pow four times: x^c and x^(c-1) at both ends of the box
-// (pow was half of the supertori scene's time). x^c = x · x^(c-1) at each end gives the value
-// from the derivative's two calls; the product adds one rounding to pow's, so it is widened
-// further outward. Integer exponents, negative or infinite ends and an end at 0 (0^(c-1)
-// is infinite for c < 1) take the general rule.
+// (pow's cost on an isosurface: docs/bench.md, "Measurements cited by the code").
+// x^c = x · x^(c-1) at each end gives the value from the derivative's two calls; the product adds
+// one rounding to pow's, so it is widened further outward. Integer exponents, negative or infinite
+// ends and an end at 0 (0^(c-1) is infinite for c < 1) take the general rule.
 inline Dual<Interval> PowReal(const Dual<Interval> &a, double c) {
     const Interval &x = a.v;
     const double lo = std::max(x.lo, 0.0), hi = x.hi;

@@ -123,10 +123,10 @@ inline Interval Sqr(const Interval &a) {
             a.partial};
 }
 namespace interval_detail {
-// Small integer powers by repeated squaring instead of libm's pow (four pow calls per power in
-// a Dual<Interval> evaluation were half of the supertori scene's time). A chain of
-// multiplications that makes v^n has a relative error below (n − 1) half-ulps, whatever the
-// chain; the result is widened by 2n steps of Down/Up's size instead of one.
+// Small integer powers by repeated squaring instead of libm's pow, which a Dual<Interval>
+// evaluation would call four times per power (docs/bench.md, "Measurements cited by the code"). A
+// chain of multiplications that makes v^n has a relative error below (n − 1) half-ulps, whatever
+// the chain; the result is widened by 2n steps of Down/Up's size instead of one.
 constexpr int kMulPowMax = 64;
 inline double MulPow(double v, int n) {
     double r = 1;

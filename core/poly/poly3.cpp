@@ -58,8 +58,9 @@ Vec3 Poly3::Gradient(const Point3 &p) const {
 
 // Nested Horner over the sorted terms: F = Σ_i X^i Σ_j Y^j Σ_k c X-free..., with X = ox + t dx
 // etc. Every step is a multiplication by a linear factor, so the cost is O(terms · degree). The
-// three accumulators are plain arrays grown as needed: a Polynomial temporary per group (zeroed
-// and copied whole, 33 doubles) cost 40% of a render of a quartic (perf, objects/quartic/torus.pov).
+// three accumulators are plain arrays grown as needed, not a Polynomial temporary per group, which
+// is zeroed and copied whole (33 doubles) and costs a large share of a quartic's render
+// (docs/bench.md, "Measurements cited by the code").
 Polynomial Poly3::AlongRay(const Point3 &o, const Vec3 &d) const {
     // Coefficients c[0..n] of a polynomial being built; n = 0 with c[0] = 0 is zero.
     struct Acc {

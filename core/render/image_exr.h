@@ -1,8 +1,8 @@
 // The lean output path for OpenEXR: the beauty and the Blender multilayer file that the Blender
 // add-on asks for on every frame, written with OpenEXR's core C library (which links only zlib and
-// loads in about a millisecond) instead of OpenImageIO's module (~0.45 s, image_module.h). Same
-// channel names, pixel types and compression (ZIP) as the module's writer, so readers see the
-// same file.
+// loads hundreds of times faster) instead of OpenImageIO's module (image_module.h; the load times:
+// docs/bench.md, "Start-up"). Same channel names, pixel types and compression (ZIP) as the module's
+// writer, so readers see the same file.
 #pragma once
 
 #include <string>

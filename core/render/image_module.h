@@ -1,8 +1,9 @@
 // The boundary between the program and its image module (libzeroset_oiio.so, the only code that
-// links OpenImageIO). Debian's OpenImageIO pulls ~260 shared libraries and ~0.4 s of dynamic
-// linking, so the executable does not link it: image_io.cpp dlopens the module on first use and
-// calls it through this table. Both sides are built together by the same compiler, so the table
-// passes C++ types; the version guards against a module left over from another build.
+// links OpenImageIO). Debian's OpenImageIO pulls in hundreds of shared libraries, whose dynamic
+// linking costs far more than a small render (docs/bench.md, "Start-up"), so the executable does
+// not link it: image_io.cpp dlopens the module on first use and calls it through this table. Both
+// sides are built together by the same compiler, so the table passes C++ types; the version guards
+// against a module left over from another build.
 #pragma once
 
 #include <string>
@@ -42,7 +43,7 @@ const ImageModuleApi &ImageModule();
 // Whether WriteImage(path, ...) goes through the module: PNG and EXR do not (image_png.h,
 // image_exr.h), so a render to them never loads OpenImageIO.
 bool ImageWriteNeedsModule(const std::string &path);
-// Starts loading the module on a background thread, so that a render overlaps the ~0.4 s the
+// Starts loading the module on a background thread, so that a render overlaps the time the
 // dynamic loader spends on OpenImageIO. Errors surface at the first ImageModule() call.
 void PreloadImageModule();
 // Waits for a preload started by PreloadImageModule (joins its thread); a no-op otherwise. Called

@@ -1,8 +1,8 @@
 // The lean output path: the formats every render writes (PNG here), encoded in the program itself
-// with libpng, which loads in about a millisecond, so that a render does not pay the ~0.45 s of
-// loading OpenImageIO (the image module, image_module.h) just to write its result. The pixel values
-// are those the module writes (same transfer function, straight alpha and rounding); the bytes are
-// libpng's own.
+// with libpng, which loads hundreds of times faster than OpenImageIO (docs/bench.md, "Start-up"),
+// so that a render does not pay for loading the image module (image_module.h) just to write its
+// result. The pixel values are those the module writes (same transfer function, straight alpha and
+// rounding); the bytes are libpng's own.
 #pragma once
 
 #include <string>

@@ -1,19 +1,18 @@
 // "auto": the default solver; dispatches on the (trimmed) degree to the fastest solver that is
-// accurate there, measured with `zeroset bench solvers` (docs/bench/solvers.md; 2-core machine
-// shared with other jobs, ns per solve, this thread's CPU time):
-//   Roots:     degree 2 well-separated roots straight from the coefficients (FastQuadratic below,
-//              16-17 ns against 75-96 ns through the general path); above, newton-bisection, as
-//              for FirstRoot, so that both decide every root alike (closed form is faster for all
-//              roots at degree 3-4: cubic, 3 roots in [0,1]: 250 vs 425; torus quartic: 377-462 vs
-//              403-472; quartic, 4 roots in [0,1]: 383 vs 919; degree 10 random coefficients:
-//              newton-bisection 3004 vs laguerre 5232).
-//   FirstRoot: degree 2 as above, else closed-form; above, newton-bisection, which produces the
-//              roots of each derivative lazily and stops at the first root (cubic 189 vs 259,
-//              torus quartic 239-277 vs 396-478, 4 roots in [0,1] 316 vs 388, degree 10 roots in
-//              [0,1] 1457 vs laguerre 3670; Chmutov rays 544 vs 938).
+// accurate there, as measured by `zeroset bench solvers` (docs/bench/solvers.md; the timings this
+// choice was made on: docs/bench.md, "Measurements cited by the code"):
+//   Roots:     degree 2 with well-separated roots straight from the coefficients (FastQuadratic
+//              below, several times faster than the general path), the rest of degree <= 2 by the
+//              closed form; above, newton-bisection, as for FirstRoot, so that both decide every
+//              root alike (the closed form is faster for all roots at degree 3-4, but decides
+//              near-double roots differently: kClosedFormMaxDegree). At degree 10 with random
+//              coefficients newton-bisection is also faster than Laguerre.
+//   FirstRoot: degree <= 2 as above; above, newton-bisection, which produces the roots of each
+//              derivative lazily and stops at the first root: faster than the closed form at
+//              degree 3-4 and than Laguerre at degree 10.
 // All are within 2 conditioning limits on every bench case except the ill-posed clusters. Laguerre
-// is faster for all roots when all are real and inside the interval (degree 10: 3661 vs 8782),
-// which ray polynomials rarely are. The tolerance knob (root_solver.h) goes to the solver picked.
+// is faster for all roots when all are real and inside the interval, which ray polynomials rarely
+// are. The tolerance knob (root_solver.h) goes to the solver picked.
 #include <algorithm>
 
 #include "core/solvers/solver_util.h"
@@ -21,11 +20,12 @@
 namespace zs::solver {
 namespace {
 
-// Degree 2 straight from the caller's coefficients, skipping Prepare and ConfirmRoots (75-96 ns
-// before, most of it there): the stable form is already within a few ulps when the two roots are
-// well apart. Returns -1 whenever the general path has something to decide: non-finite input or
-// magnitudes where products could over- or underflow, a leading coefficient near negligible, a
-// near-double root (a tangent ray: the noise band decides), or a root near an end (clamping).
+// Degree 2 straight from the caller's coefficients, skipping Prepare and ConfirmRoots (most of the
+// general path's time, docs/bench.md, "Solver targets"): the stable form is already within a few
+// ulps when the two roots are well apart. Returns -1 whenever the general path has something to
+// decide: non-finite input or magnitudes where products could over- or underflow, a leading
+// coefficient near negligible, a near-double root (a tangent ray: the noise band decides), or a
+// root near an end (clamping).
 // A clear negative discriminant has no real root at all: p at the vertex is far outside the noise.
 int FastQuadratic(std::span<const double> coef, double a, double b, double *r) {
     const double c0 = coef[0], c1 = coef[1], c2 = coef[2];
@@ -118,10 +118,10 @@ class AutoSolver final : public RootSolver {
     }
 
   private:
-    // Measured policy (see the file comment): closed form up to this degree, newton-bisection
-    // above, for Roots() and FirstRoot() alike: FirstRoot() must be the first of Roots(), and the two methods decide near-double
-    // roots (a tangent ray, a horn torus's centre) differently (fuzz_shapes found Intersect()
-    // skipping a point that AllIntersections() reported).
+    // Closed form up to this degree, newton-bisection above, for Roots() and FirstRoot() alike:
+    // FirstRoot() must be the first of Roots(), so that a shape's Intersect() never skips a point
+    // its AllIntersections() reports, and the two methods decide near-double roots (a tangent ray,
+    // a horn torus's centre) differently.
     static constexpr int kClosedFormMaxDegree = 2;
 };
 

@@ -54,14 +54,15 @@ struct Context {
     uint64_t iters = 0;
     double tolerance = 0;  // RootSolver's knob, for the caller's roots only
     // |p| above this is outside Higham's a-priori error bound anywhere on the interval: its sign
-    // needs no running bound (an EvalBound pass, measured 9% of a degree-10 first root).
+    // needs no running bound, which saves an EvalBound pass (its cost: docs/bench.md,
+    // "Measurements cited by the code").
     double noise = 0;
 };
 
 // Emits the roots of c (degree N) in [a, b], ascending, lazily: the roots of p' are produced one
 // by one (recursively, the same way) and each closes the next monotone piece of p, so the caller
-// can stop after the first root without isolating the rest (Yuksel 2022, section 4; the first
-// root of a degree-16 polynomial with 16 roots in [0, 1]: 3.9 us eager, 1.? us lazy).
+// can stop after the first root without isolating the rest (Yuksel 2022, section 4; measured:
+// docs/bench.md, "Measurements cited by the code").
 // Top: the caller's polynomial (full accuracy, touches count); otherwise a derivative whose roots
 // only split.
 template <int N, bool Top>

@@ -279,7 +279,7 @@ inline double SplitBracket(double a, double b) {
 // need no more). tolerance > 0 (RootSolver's knob) stops as soon as a step or half the bracket is
 // below it.
 // N >= 0 fixes the degree at compile time (n is then ignored): the unrolled Horner passes are
-// about a third faster at degree 4 (torus rays, measured in the local harness).
+// faster at degree 4 (torus rays; docs/bench.md, "Measurements cited by the code").
 // noise > 0: values with |p| <= noise (an a-priori bound on p's evaluation error) are evaluated
 // again by compensated Horner, whose sign is proven: within the noise the plain sign is a coin
 // toss, and a bracket steered by it lands anywhere in it (a torus seen from 1e4 units: roots 2.2

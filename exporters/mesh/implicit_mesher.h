@@ -38,8 +38,8 @@ struct MesherOptions {
     int object = -1;             // index into SceneDesc::objects; -1: all, concatenated
     std::optional<Bounds3> box;  // clips every object (required for unbounded ones)
     // Cap on CGAL's vertices over the whole run (surface and the few interior ones); reaching it
-    // is an error, so the run stays bounded in time and memory: measured about 3 KB and 0.15 ms
-    // per vertex, so the default is some 1.5 GB and a minute or two.
+    // is an error, so the run stays bounded in time and memory: the default is some 1.5 GB and a
+    // minute or two (the cost per vertex: docs/bench.md, "Measurements cited by the code").
     std::size_t maxVertices = 500'000;
 };
 

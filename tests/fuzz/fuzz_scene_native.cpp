@@ -15,9 +15,10 @@ using namespace zs;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (size > 64 * 1024) return -1;  // big inputs only slow the search down
     std::string_view text(reinterpret_cast<const char *>(data), size);
-    // Work in proportion to a number in the text (a blob's `generate: { count }`, 2.8 s per
-    // 100,000 components under ASan) is bounded as a user bounds it, with a limit: the importer
-    // refuses before it makes anything (a campaign's one timeout was a count of 745,883).
+    // Work in proportion to a number in the text (a blob's `generate: { count }`, slow under ASan:
+    // docs/bench.md, "Measurements cited by the code") is bounded as a user bounds it, with a
+    // limit: the importer refuses before it makes anything (regression:
+    // tests/fuzz/regressions/fuzz_scene_native/generate-count-over-the-limit-*).
     Limits limits;
     limits.blobComponents = 5000;
     SceneDesc scene;

@@ -781,10 +781,10 @@ TEST(NativeImporter, MeshInlineAndFromAFile) {
 }
 
 }  // namespace
-// A blob's `generate` is held to the blob_components limit before it makes a component (a
-// fuzz campaign's timeout: a count of 745,883 took 25 s to generate before Validate() refused it,
-// regressions/fuzz_scene_native/generate-count-over-the-limit-*). The message is the generator's,
-// at the count, not Validate()'s after the work.
+// A blob's `generate` is held to the blob_components limit before it makes a component, so a
+// count over the limit costs no time or memory in proportion to it (regression:
+// tests/fuzz/regressions/fuzz_scene_native/generate-count-over-the-limit-*). The message is the
+// generator's, at the count, not Validate()'s after the work.
 TEST(NativeImporterErrors, GenerateIsHeldToTheLimitBeforeItsWork) {
     const auto blob = [](const std::string &count) {
         return WithObject("blob: { components: [ { point: [0, 0, 0], radius: 1, "

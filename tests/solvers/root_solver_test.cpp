@@ -293,7 +293,8 @@ TEST_P(SolverTest, NonFiniteAndDegenerateInput) {
 // axis): every well-posed root (farther from its neighbours than 100 conditioning limits) found
 // within 8 limits, nothing reported where |p| is beyond 8 eps sum |c_i||t|^i. Sturm, POV-Ray's
 // baseline, may lose a root in a tight cluster (its floating-point remainder chain loses the
-// count): it is allowed 0.1% misses, measured 12 in 53,930 on a larger run.
+// count): it is allowed 0.1% misses, several times the rate measured on a larger run
+// (docs/bench.md, "Measurements cited by the code").
 TEST_P(SolverTest, ClusteredCubicsAndQuartics) {
     int total = 0, missed = 0, invented = 0;
     for (int i = 0; i < 3000; ++i) {
