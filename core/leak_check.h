@@ -1,11 +1,11 @@
 // LeakSanitizer's end-of-process check, run at the end of main() (after the caller has joined its
 // own background work: the image module's preload, image_module.h), not from LSan's exit handler;
 // the process then ends with _Exit, past the libraries' exit handlers (log4cplus, loaded with
-// Debian's OpenImageIO, stops its thread pool from a static destructor, which crashed LSan's
+// Debian's OpenImageIO, stops its thread pool from a static destructor, which crashes LSan's
 // tracer at exit). A leak is reported and fails the process. A no-op without the sanitizer.
 //
-// Every process is checked, those that loaded OpenImageIO (the image module) included: the crash
-// of LeakSanitizer's tracer in them was LLVM 16's misreading of a dynamic TLS block, which the
+// Every process is checked, those that loaded OpenImageIO (the image module) included: what
+// crashes LeakSanitizer's tracer in them is LLVM 16's misreading of a dynamic TLS block, which the
 // build's default options turn off (core/sanitizer_options.cpp; tests/sanitize/dtls_probe.cpp).
 #pragma once
 

@@ -10,10 +10,11 @@
 // the block's size and start. Since glibc 2.25 (Debian 12 has 2.36) the block comes from malloc
 // and has no such header; one that lands 16 bytes past a page boundary (under ASan, 1 in 256 of the
 // 48-byte chunks a small block takes) has ASan's own chunk header read as its range, and
-// LeakSanitizer's tracer dies with SIGSEGV scanning it ("DTLS 16 at 0x45b6-0x8000056b8"). That is
-// the crash that kept leak checking off in processes that load OpenImageIO (google/sanitizers#1322;
-// LLVM 17 looks the block up in the allocator instead). tests/sanitize/dtls_probe.cpp puts a block
-// at such an address on purpose: with the interceptor the check dies, without it the check runs.
+// LeakSanitizer's tracer dies with SIGSEGV scanning it ("DTLS 16 at 0x45b6-0x8000056b8"), so
+// without this option no process that loads OpenImageIO could be leak-checked
+// (google/sanitizers#1322; LLVM 17 looks the block up in the allocator instead).
+// tests/sanitize/dtls_probe.cpp puts a block at such an address on purpose: with the interceptor
+// the check dies, without it the check runs.
 // What is given up is nothing the check had: a block glibc takes from malloc is a heap chunk that
 // LeakSanitizer tracks anyway (reached from glibc's vector of a thread's blocks), and the
 // interceptor recorded no range for one that does not look like the old header either.

@@ -96,7 +96,8 @@ class Parser {
     int Binary(Op op, int a, int b, size_t at) {
         // Arithmetic on constants folds to a constant, so that exponents such as 2^3, -2 or 1/2
         // are known when compiling: x^(2^3) is then x^8, defined for negative x as C's and
-        // POV-Ray's pow is, in the point and the interval evaluators alike (found by fuzzing).
+        // POV-Ray's pow is, in the point and the interval evaluators alike
+        // (ExprFuzzRegression.ConstantExponentsFoldSoNegativeBasesAreDefined).
         if (std::optional<double> v = Folded(op, a, b)) {
             ExprNode c;
             c.op = Op::Const;
@@ -106,8 +107,9 @@ class Parser {
         }
         // Chains of negations and nots are shortened, exactly: -(-x) is x, and !!!x is !x (a
         // not is 0 or 1, and !!v is v for those). The tree, and so the POV-Ray text ToPov()
-        // writes for it, then nests no deeper than two of them (a hundred nested `!` came back
-        // from ToPov() nested too deeply for the SDL reader: fuzz_expression).
+        // writes for it, then nests no deeper than two of them, so any chain reads back within
+        // the SDL reader's nesting limit
+        // (ExprFuzzRegression.ChainsOfNotsAndNegationsAreShortenedExactly).
         const std::vector<ExprNode> &t = *nodes_;
         if (op == Op::Neg && t[size_t(a)].op == Op::Neg) return t[size_t(a)].a;
         if (op == Op::Not && t[size_t(a)].op == Op::Not && t[size_t(t[size_t(a)].a)].op == Op::Not)
@@ -123,9 +125,11 @@ class Parser {
     std::optional<double> Folded(Op op, int a, int b) const {
         auto constant = [&](int i) { return i >= 0 && (*nodes_)[size_t(i)].op == Op::Const; };
         // Every operation Binary() makes, so that a constant is a constant wherever it comes
-        // from: the SDL reader folds constant POV-Ray text by evaluating it, and a `!1` left
-        // unfolded here made z^(3^!!1) a real power (std::pow) where the read-back z^3 was an
-        // integer one, 9e-16 apart (fuzz_expression). The logic is the evaluator's own.
+        // from: the SDL reader folds constant POV-Ray text by evaluating it, so an expression and
+        // its POV-Ray text read back must fold the same constants, or one takes a real power
+        // (std::pow) where the other takes an integer one, and their values differ in the last
+        // bits (ExprFuzzRegression.ConstantLogicFoldsLikeTheSdlReadersConstants: z^(3^!!1)). The
+        // logic is the evaluator's own.
         const bool unary = op == Op::Neg || op == Op::Not;
         if (!constant(a) || (!unary && !constant(b))) return std::nullopt;
         const double u = (*nodes_)[size_t(a)].value, v = unary ? 0 : (*nodes_)[size_t(b)].value;
@@ -517,14 +521,15 @@ double ExprProgram::GradientBound(const Interval &x, const Interval &y, const In
 
 std::string ExprProgram::ToPov() const {
     // Parentheses only where precedence or the order of evaluation needs them, so that the text
-    // nests no deeper than the expression: a long sum must not come back "nested too deeply"
-    // (found by fuzzing the export round trip). The text is appended to one string by a
-    // recursion with small frames (no string temporaries: under ASan those made each level
-    // kilobytes deep, and a tree at the height limit overflowed the stack).
+    // nests no deeper than the expression and a long sum reads back within the SDL reader's
+    // nesting limit (ExprFuzzRegression.PovTextNestsNoDeeperThanTheExpression). The text is
+    // appended to one string by a recursion with small frames, so that a tree at the height limit
+    // fits the stack under ASan too (a string temporary per level makes each level kilobytes deep
+    // there).
     // The precedences are POV-Ray's and the native grammar's alike: | below &, & below the
     // comparisons, comparisons below + and -; each level is left-associative, so a chain of
-    // comparisons is written flat (with a parenthesis per comparison, a hundred of them came back
-    // nested too deeply for the SDL reader: fuzz_expression).
+    // comparisons is written flat: a parenthesis per comparison would nest a long chain deeper
+    // than the SDL reader allows (ExprFuzzRegression.ChainsOfComparisonsAndLogicAreWrittenFlat).
     constexpr int kLowest = -2;
     auto precedence = [&](int i) {
         switch (nodes_[size_t(i)].op) {
@@ -537,10 +542,12 @@ std::string ExprProgram::ToPov() const {
             default: return 4;  // atoms, calls and the parenthesised forms below
         }
     };
-    // Every other operation as a pattern: %a, %b, %c (or %A) are its operands. POV-Ray's function language
-    // has no ?: and no ! (3.7 rejects both): c ? a : b is select((c = 0) - 0.5, a, b), which
-    // takes a where c is nonzero or undefined (NaN is true, as in C; select(-abs(c), a, b) took b
-    // there: fuzz_expression), and !a is (a = 0).
+    // Every other operation as a pattern: %a, %b, %c (or %A) are its operands. POV-Ray's function
+    // language has no ?: and no ! (3.7 rejects both): c ? a : b is select((c = 0) - 0.5, a, b),
+    // which takes a where c is nonzero or undefined (NaN is true, as in C; select(-abs(c), a, b)
+    // would take b for a NaN c:
+    // ExprFuzzRegression.ConditionThatIsUndefinedTakesTheTrueBranchInPovRayText), and !a is
+    // (a = 0).
     auto pattern = [](Op op) -> const char * {
         switch (op) {
             case Op::Pow: return "pow(%a, %b)";

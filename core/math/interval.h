@@ -43,8 +43,8 @@ struct Interval {
 
 namespace interval_detail {
 // One step outward: more than half an ulp of the value, plus the smallest normal for underflow.
-// An overflow (±inf) bounds from the inside by ±DBL_MAX (inf - inf would be NaN; found by
-// fuzzing: 2^6561 as an interval was [NaN, inf]).
+// An overflow (±inf) bounds from the inside by ±DBL_MAX, so that no end becomes inf - inf = NaN
+// (2^6561: ExprFuzzRegression.OverflowStaysAnInterval).
 inline double Down(double v) {
     if (std::isinf(v)) return v > 0 ? std::numeric_limits<double>::max() : v;
     return v - (std::abs(v) * 2.3e-16 + std::numeric_limits<double>::min());
@@ -174,8 +174,8 @@ inline Interval PowReal(const Interval &a, double c) {
     if (c == 0) return {1, 1};
     if (a.IsEmpty()) return a;
     // C's pow(x, ±inf) depends on |x| only (0 or inf, 1 at |x| = 1), for negative x too: an
-    // infinite exponent is neither odd nor a real power of a negative base (x^log(0) was taken
-    // for an odd power and its sign flipped: fuzz_expression).
+    // infinite exponent is neither odd nor a real power of a negative base, so no sign is flipped
+    // (x^log(0): ExprFuzzRegression.InfiniteExponentsDependOnTheMagnitudeOnly).
     if (std::isinf(c) && a.lo < 0) return PowReal(Abs(a), c).Partial(a.partial);
     // And pow(-inf, c) is defined for every c: inf for c > 0, 0 for c < 0 (signed for odd
     // integers, below). A box reaching -inf holds that value; its finite negatives are undefined
@@ -186,7 +186,7 @@ inline Interval PowReal(const Interval &a, double c) {
         return Hull(rest, Interval(atInf, atInf)).Partial(a.partial || a.hi > -INFINITY);
     }
     // An integer exponent too large for PowInt (|c| > 2^30) is still an integer: C's pow is
-    // defined for negative bases there, even or odd (found by fuzzing: x^21111111111).
+    // defined for negative bases there, even or odd (x^21111111111).
     if (c == std::floor(c) && a.lo < 0) {
         const bool odd = std::fmod(c, 2.0) != 0;
         if (!odd) return PowReal(Abs(a), c);
@@ -247,7 +247,8 @@ inline Interval PowVar(const Interval &a, const Interval &b) {
         if (a.lo == -INFINITY) {
             // pow(-inf, y) is inf for y > 0, 0 for y < 0 and 1 at 0 (C's pow; odd integers, the
             // signed exceptions, are not in b here): held apart from the undefined finite
-            // negatives (log(0^z)^(x^y) was empty: fuzz_expression).
+            // negatives, so that a box reaching -inf is not empty (log(0^z)^(x^y),
+            // fuzz_expression).
             const Interval atInf = b.lo > 0 ? Interval(INFINITY, INFINITY)
                                    : b.hi < 0 ? Interval(0.0) : Interval(0, INFINITY);
             r = Hull(r, atInf).Partial(r.partial || a.partial || b.partial || a.hi > -INFINITY);
@@ -278,8 +279,9 @@ inline Interval Min(const Interval &a, const Interval &b) {
 inline Interval Cos(const Interval &a) {
     if (a.IsEmpty()) return a;
     constexpr double kTwoPi = 6.283185307179586;
-    // Far from 0 the multiples of π below are no longer told apart by a.lo / π (and k + 1 == k
-    // there: a loop over them never ended at 5.5e17, fuzz_expression).
+    // Far from 0 the multiples of π below are no longer told apart by a.lo / π, and k + 1 == k
+    // there, so a loop over them would not end: beyond 2^40 the enclosure is [-1, 1]
+    // (ExprFuzzRegression.CosineOfHugeArgumentsEnds).
     // cos(±inf) is NaN.
     const bool partial = a.partial || interval_detail::HasInfinity(a);
     if (!(a.Width() < kTwoPi) || !(std::abs(a.lo) < 0x1p40 && std::abs(a.hi) < 0x1p40))
@@ -411,8 +413,9 @@ inline Interval Acosh(const Interval &a) {
                                              std::max(a.lo, 1.0), a.hi);
     return {std::max(0.0, r.lo), r.hi, a.partial || a.lo < 1};
 }
-// atanh is defined on the closed [-1, 1]: atanh(±1) = ±inf, as at a point (a comparison's 1 or
-// -1 fed to atanh gave a point value of inf and an empty interval: fuzz_expression).
+// atanh is defined on the closed [-1, 1]: atanh(±1) = ±inf, as at a point, so a comparison's 1
+// or -1 fed to atanh gives ±inf in both evaluators
+// (ExprFuzzRegression.AtanhOfOneIsInfiniteAsAtAPoint).
 inline Interval Atanh(const Interval &a) {
     if (a.IsEmpty() || a.hi < -1 || a.lo > 1) return Interval::Empty();
     constexpr double kInfD = std::numeric_limits<double>::infinity();

@@ -56,8 +56,8 @@ struct IsosurfaceDesc {
     // POV-Ray's own search parameters, from a .pov (or the native `povray:` key): zeroset's
     // interval tracer needs none of them, but a POV-Ray export writes these, as they were, instead
     // of a proven max_gradient and a fine accuracy, so that POV-Ray renders the re-export as it
-    // renders the original (a proven bound of 570,022 where the original said 1,000 made POV-Ray
-    // take minutes). Absent values are POV-Ray's defaults.
+    // renders the original (a proven bound can be far above the original's, 570,022 against 1,000,
+    // and POV-Ray's search then takes minutes). Absent values are POV-Ray's defaults.
     struct PovSearch {
         bool given = false;  // read from POV-Ray: the export writes exactly these
         std::optional<double> maxGradient, accuracy;

@@ -88,7 +88,7 @@ Polynomial Ratioquadric::RayPolynomial(const Point3 &o, const Vec3 &d) const {
 
 // The root the polynomial gives is as accurate as its coefficients, which are built from products
 // of pseudo-power ratios: for exponents near 4 the pseudo-powers' denominators nearly cancel, and
-// a relative error of 1e-16 in the coefficients moved a root by 1.7e-7 (fuzz_shapes,
+// a relative error of 1e-16 in the coefficients can move a root by 1.7e-7 (tested by
 // tests/fuzz/regressions/fuzz_shapes/ratioquadric-toroid-exponent-4), where F itself, evaluated
 // directly, locates the surface to a few ulps. So each root is polished on F by Newton steps
 // along the ray, kept only while |F| decreases and within a small step of the polynomial's root

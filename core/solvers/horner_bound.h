@@ -13,9 +13,9 @@
 //   |q_0 − p(x)| <= γ_2n S + (λ/2)(1 + γ_2n) W.                                      (1)
 // The underflow term is multiplied by the powers of x that follow it: an η of 2^-1075 lost in
 // the product c_6 x at x = 1127 reaches p(x) as 2^-1075 · 1127^5 ≈ 5e-309, far above any
-// constant multiple of λ. (Bounding it by (4n + 4) λ, as this code did before, let the certified
-// solver take wrong signs near a root of a polynomial with subnormal coefficients and report a
-// root 7.9e-5 from the true one: tests/fuzz/regressions/fuzz_solvers/reference-subnormal-*.)
+// constant multiple of λ, so a bound of the form k·λ is not rigorous: near a root of a polynomial
+// with subnormal coefficients it lets the certified solver take wrong signs (tested by
+// tests/fuzz/regressions/fuzz_solvers/reference-subnormal-*).
 // S and W are computed by the same recurrence on |c_i|, |x| (and 1); all their terms are
 // non-negative, so the computed Ŝ >= (1 − u)^2n S − (λ/2)(1 + u)^2n W and Ŵ >= (1 − u)^2n W.
 // Substituting into (1): |q_0 − p(x)| <= (2n + 2) u Ŝ + 1.01 λ Ŵ for n <= 64. The bound returned is

@@ -69,8 +69,9 @@ template <int N, bool Top>
 bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
     if constexpr (N == 1) {
         double x = -c[0] / c[1];
-        // Rounding may put a root at an end just outside: by ulps of the root (an absolute
-        // floor of 4 ulps of 1 moved roots of -2e-86 to an end at 3e-203).
+        // Rounding may put a root at an end just outside: it is moved to the end only from within
+        // 4 ulps of the root itself, so a tiny root is not moved onto a distant end (an absolute
+        // floor of 4 ulps of 1 would move a root of -2e-86 to an end at 3e-203).
         double tol = 4 * kMachineEpsilon * std::abs(x);
         if (x < a && x >= a - tol) x = a;
         if (x > b && x <= b + tol) x = b;
@@ -95,7 +96,7 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
             // On the caller's polynomial a sign inside the plain evaluation noise is evaluated
             // again by compensated Horner (solver_util.h): only a value within that much tighter
             // bound is a root or a touch. A torus seen from 1e4 units has p within the plain
-            // noise on its whole segment: every split point was reported as a root.
+            // noise on its whole segment, so with plain signs every split point would be a root.
             int Sign(double x, double *v) const {
                 *v = Eval(c, N, x);
                 if constexpr (Top) {

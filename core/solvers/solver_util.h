@@ -23,9 +23,10 @@ namespace zs::solver {
 // and with negligible leading coefficients dropped. n < 0 means "no roots" (NaN/inf or identically
 // zero). On an interval far from |t| ~ 1 (beyond 2^+-32) the variable is scaled too, t = 2^tExp u,
 // so that |u| < 1: Horner's terms neither overflow (a degree-7 term at t = 1e57) nor vanish into
-// subnormals (coefficients of 1e260 on an interval of 1e-51), which made solvers take an
-// overflowed sign for a sign change and report interval ends. Ray polynomials never get there
-// (their parametrisation is conditioned, ray_condition.h), so their coefficients stay bit-identical.
+// subnormals (coefficients of 1e260 on an interval of 1e-51), either of which would make a solver
+// take an overflowed sign for a sign change and report an interval end. Ray polynomials never get
+// there (their parametrisation is conditioned, ray_condition.h), so their coefficients stay
+// bit-identical.
 struct Prepared {
     double c[kMaxDegree + 1];
     int n = -1;
@@ -60,14 +61,14 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
         // An infinite interval is first clipped to Cauchy's bound of the whole polynomial, then
         // prepared as the finite interval it is: whether a leading coefficient is negligible
         // depends on how far t goes. (Judged at |t| = 1 instead, the tiny leading coefficient of
-        // a polynomial whose roots lie near 1e15 was dropped, and every root with it:
-        // tests/solvers/differential_test.cpp.)
+        // a polynomial whose roots lie near 1e15 would be dropped, and every root with it: tested
+        // by tests/solvers/differential_test.cpp.)
         while (n >= 0 && coef[size_t(n)] == 0) --n;
         if (n <= 0) return false;
         // Fujiwara's bound, |t| <= 2 max(|c_{n-1}/c_n|, |c_{n-2}/c_n|^(1/2), ...,
         // |c_0/(2 c_n)|^(1/n)), taken in log2 so that nothing overflows: within a small factor of
-        // the largest root (Cauchy's 1 + max |c_i/c_n| was 2^180 for roots near 2^20, and the
-        // coefficients of the polynomial scaled to it no longer fit in a double).
+        // the largest root (Cauchy's 1 + max |c_i/c_n| can be 2^180 for roots near 2^20, too far
+        // for the coefficients of the polynomial scaled to it to fit in a double).
         double top = -std::numeric_limits<double>::infinity();
         const double lead = std::log2(std::abs(coef[size_t(n)]));
         for (int i = 0; i <= n; ++i) {
@@ -94,11 +95,12 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
         // everywhere on the interval, which is below what a double evaluation there resolves
         // (the RootSolver contract: values under 2^-1070 of the largest term count as zero).
         // Scaled by the largest coefficient instead, a polynomial like 2^65 t^4 - 1e-312 on
-        // [1e-310, 5e-4] lost its constant (2^-1102 after the scaling) and reported a root at
-        // the interval's end, where p is 1e-312 and the largest term 2.7e6 (the fuzz campaign of
-        // issue 21). Each coefficient moves by at most 2^(i |log2 T|) <= 2^512: no overflow.
+        // [1e-310, 5e-4] would lose its constant (2^-1102 after the scaling) and report a root at
+        // the interval's end, where p is 1e-312 and the largest term 2.7e6 (tested by
+        // tests/fuzz/regressions/fuzz_solvers/scaled-* and tests/solvers/scaling_test.cpp). Each
+        // coefficient moves by at most 2^(i |log2 T|) <= 2^512: no overflow.
         // One ldexp per coefficient, not a product by 2^shift: for subnormal coefficients the
-        // shift passes 1023, and 2^shift overflowed to infinity.
+        // shift passes 1023, where 2^shift overflows to infinity.
         // T = 0, the interval [0, 0]: p there is c0, exactly.
         if (T == 0 && coef[0] != 0) return false;
         const int eT = T > 0 ? std::ilogb(T) : 0;  // T = 0 and c0 = 0: the largest coefficient
@@ -119,8 +121,9 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
         }
         if (top == std::numeric_limits<int>::min()) return false;
         // As above: a coefficient that this pushes below the normal doubles has a term under
-        // 2^-1021 of the largest on the interval (|u| <= 1), under what a double resolves. (It
-        // was a refusal: no roots at all, for terms that cannot matter.)
+        // 2^-1021 of the largest on the interval (|u| <= 1), under what a double resolves, so it
+        // is scaled like the others rather than refused: terms that cannot matter must not cost
+        // the polynomial its roots.
         for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], i * tExp - top - 1);
     }
     out.tExp = tExp;
@@ -235,10 +238,10 @@ inline int NoisySign(const double *c, int n, double t, double *value = nullptr) 
 // May the interval end x be reported as a root? Only if p vanishes there within its evaluation
 // bound, counting the end's own rounding (a root within 4 ulps of x), AND crosses or touches zero
 // there: a proven sign change of the compensated value (CompensatedSign) across x +- 4 ulps, a
-// compensated value still within its bound, or an extremum at x (p' within its own noise). An
-// end where p is merely small against its plain noise is no root: a torus seen from 1e4 units has
-// p within the noise on its whole segment, and its ends were reported. Cheap when p(x) is clearly
-// away from zero (one Horner pass); only then the compensated evaluations.
+// compensated value still within its bound, or an extremum at x (p' within its own noise). An end
+// where p is merely small against its plain noise is no root: a torus seen from 1e4 units has p
+// within the plain noise on its whole segment, and its ends are not roots. Cheap when p(x) is
+// clearly away from zero (one Horner pass); only then the compensated evaluations.
 inline bool EndIsRoot(const double *c, int n, double x) {
     double p = c[n], S = std::abs(c[n]), ax = std::abs(x);
     for (int i = n - 1; i >= 0; --i) {
@@ -294,11 +297,12 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
     if (!(x > a && x < b)) x = 0.5 * (a + b);
     // The scale is the current iterate's (|x|), not the bracket's: a root near 0 in a wide bracket
     // (a ray's entry, coefficients spanning many decades) has its quadratic regime far below 1e-9
-    // of the bracket, and stopping there left errors of 1e-3 (tests/hardcases).
+    // of the bracket, where stopping would leave errors of 1e-3 (tested by tests/hardcases).
     // Split points (finalStep = false) need no more than the bracket's scale.
-    // The final step's floor is the smallest normal double, not a fraction of the bracket: 1e-18
-    // of [-202, 7e-4] stopped at -1.1e-19 for a root at -8.8e-22 (fuzz_solvers). A root at exactly
-    // 0 ends on p == 0.
+    // The final step's floor is the smallest normal double, not a fraction of the bracket, so that
+    // a tiny root in a wide bracket is refined to its own scale (1e-18 of [-202, 7e-4] would stop
+    // at -1.1e-19 for a root at -8.8e-22: a fuzz_solvers regression). A root at exactly 0 ends on
+    // p == 0.
     const double floorTol = finalStep ? std::numeric_limits<double>::min()
                                       : 1e-9 * std::max(b - a, std::abs(x) * 1e-3);
     bool aNeg = pa < 0;
@@ -350,9 +354,10 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
             // Fast convergence: after a step below the tolerance the error is far below it, if
             // Newton's step is short too (Halley's is short near a flat end far from the root).
             // Any point of a bracket below the tolerance will do, and its midpoint below twice.
-            // Newton's estimate is no bound outside the quadratic regime (fuzz_solvers: a
-            // root 0.05 away passed at tolerance 0.01): a sign change within the tolerance of x
-            // toward the bracket's opposite end proves it (one or two evaluations, once).
+            // Newton's estimate is no bound outside the quadratic regime (a root 0.05 away can
+            // pass it at tolerance 0.01: a fuzz_solvers regression): a sign change within the
+            // tolerance of x toward the bracket's opposite end proves it (one or two evaluations,
+            // once).
             if (newton && step <= tolerance && std::abs(p) <= tolerance * std::abs(dp)) {
                 // Signs inside the a-priori noise by the running bound, then compensated.
                 auto sign = [&](double t) {
@@ -432,15 +437,15 @@ inline double ExtremumRefine(const double *c, int n, double x, uint64_t &iters) 
 // small multiple of) the evaluation error bound, or p changes sign on a small bracket around it
 // (refined there by NewtonBisect). Two survivors are merged unless p leaves the noise band between
 // them. `cand` is modified (sorted). Returns the number written. Confirmation and merging need
-// full precision (polishing stopped at a tolerance let two estimates of one root stay apart and
-// lost or invented roots in the bench's sweep), so the tolerance knob acts before this: on the
-// solvers' own iterations.
+// full precision (two estimates of one root polished only to a tolerance can stay apart, and be
+// merged or split wrongly: the tolerance sweep of `zeroset bench solvers` checks the root counts),
+// so the tolerance knob acts before this: on the solvers' own iterations.
 inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMin, double tMax,
                         std::span<double> roots, uint64_t &iters, double tolerance = 0) {
     (void)tolerance;
     int kept = 0;
-    // Sturm passes up to 2n + 2 candidates (touches and isolated roots): fuzz_solvers found
-    // them written past a buffer of n + 2.
+    // Sturm passes up to 2n + 2 candidates (touches and isolated roots), so the buffer holds that
+    // many for the largest degree, not n + 2 (a fuzz_solvers regression).
     double tmp[2 * kMaxDegree + 2];
     nc = std::min(nc, int(std::size(tmp)));
     const double maxStep = 1e-2 * (tMax - tMin) + 1e-6 * std::max(std::abs(tMin), std::abs(tMax));
