@@ -337,7 +337,7 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
         double den = dp * dp - p * dd;
         double xn = den != 0 ? x - p * dp / den : x - p / dp;
         // Newton's steps shrink by only 1 - 1/m toward a root where p is flat like t^m (c0 +
-        // c9 t^9: 200 steps from -147 ended at -0.006 for a root at -7e-9): after 64 steps the
+        // c9 t^9: 200 steps from -147 reach only -0.006 for a root at -7e-9): after 64 steps the
         // rest is bisection by magnitude (SplitBracket), which takes any bracket of doubles to
         // an ulp of its root in about 64 more (a root at 6e-67 in [-1, 0.5] needs 220 halvings).
         const bool slow = it >= 64;

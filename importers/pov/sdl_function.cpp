@@ -25,9 +25,9 @@ constexpr double kPi = 3.14159265358979323846;
 // A piece of native expression text with its value when it is a constant, and the precedence of
 // its outermost operator: -2 for |, -1 for &, 0 for the comparisons, 1 for + and -, 2 for * and /,
 // 3 for unary minus, 4 for what can be embedded anywhere (an atom, a call or a parenthesised
-// group). Operands are parenthesised only
-// where precedence or the order of evaluation needs it, so that a long POV-Ray sum does not come
-// out nested as deep as it is long (the native parser bounds nesting; found by fuzzing).
+// group). Operands are parenthesised only where precedence or the order of evaluation needs it,
+// so that a long POV-Ray sum does not come out nested as deep as it is long, which the native
+// parser's nesting bound would refuse.
 struct Ex {
     std::string t;
     std::optional<double> c;

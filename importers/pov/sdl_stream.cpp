@@ -308,7 +308,8 @@ Token Parser::NextToken() {
             Token d = t;
             // A directive met while reading another's arguments runs inside it: `#debug
             // concat(" ", #end ...)` in a #while loops back into the #debug, a recursion one
-            // level deeper per turn (a stack overflow: fuzz_scene_pov). It counts as nesting.
+            // level deeper per turn. So it counts as nesting, and the nesting limit stops it
+            // before the stack runs out (PovSdl.DirectivesInsideDirectiveArgumentsAreNesting).
             Nest guard(*this, d);
             HandleDirective(d);
             continue;
