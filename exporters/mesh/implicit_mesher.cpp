@@ -80,9 +80,9 @@ std::string ObjectName(const ObjectDesc &obj, int index) {
 // Seeds: sample the oracle on a grid of `cellsLong` cells along the box's longest side and put a
 // point on the surface in every block of cells it crosses. Spread over the whole surface, not
 // only one part of it: refinement grows the mesh from facets that straddle the surface, and a
-// part no Delaunay edge crosses is never found — with a few points per connected component the
-// Barth sextic's inner sheets were missed next to its clipping sphere, and on a torus every
-// circumcentre lay outside the tube, so refinement could not start at all.
+// part no Delaunay edge crosses is never found — with only a few points per connected component
+// the Barth sextic's inner sheets would be missed next to its clipping sphere, and on a torus
+// every circumcentre could lie outside the tube, so that refinement never starts.
 std::vector<SeededDomain::Seed> FindSeeds(const SeededDomain &domain, const Oracle &inside,
                                           const Bounds3 &domainBox, int cellsLong,
                                           int blocksLong, size_t maxSeeds) {
