@@ -437,9 +437,9 @@ inline double ExtremumRefine(const double *c, int n, double x, uint64_t &iters) 
 // small multiple of) the evaluation error bound, or p changes sign on a small bracket around it
 // (refined there by NewtonBisect). Two survivors are merged unless p leaves the noise band between
 // them. `cand` is modified (sorted). Returns the number written. Confirmation and merging need
-// full precision (two estimates of one root polished only to a tolerance can stay apart, and be
-// merged or split wrongly: the tolerance sweep of `zeroset bench solvers` checks the root counts),
-// so the tolerance knob acts before this: on the solvers' own iterations.
+// full precision (estimates polished only to a tolerance can leave one root as two, or lose one:
+// the tolerance sweep of `zeroset bench solvers` checks the root counts), so the tolerance knob
+// acts before this: on the solvers' own iterations.
 inline int ConfirmRoots(const double *c, int n, double *cand, int nc, double tMin, double tMax,
                         std::span<double> roots, uint64_t &iters, double tolerance = 0) {
     (void)tolerance;

@@ -39,10 +39,11 @@ struct Sequence {
             int dr = dv - 1;
             for (int i = 0; i <= dr; ++i) remMax = std::max(remMax, std::abs(r[i]));
             // A remainder in the rounding noise makes the previous member the gcd (a multiple
-            // root). The cut is 1e-12 of the dividend: POV-Ray's looser 1e-10 cuts sequences short
-            // on far torus rays and loses roots, 1e-14 lets noise continue the chain and loses
-            // simple roots next to double ones, and 1e-11 to 1e-13 pass every test. Tangent rays
-            // whose double root rounding makes complex are found as touches instead.
+            // root). The cut is at 1e-12 of the dividend's largest coefficient: POV-Ray's looser
+            // 1e-10 cuts sequences short on far torus rays and loses roots, 1e-14 lets noise
+            // continue the chain and loses simple roots next to double ones, and 1e-11 to 1e-13
+            // pass every test. Tangent rays whose double root rounding makes complex are found as
+            // touches instead.
             if (remMax <= 1e-12 * scale) break;
             while (dr > 0 && std::abs(r[dr]) <= 1e-15 * remMax) --dr;
             // Normalise (positive scale keeps signs) to stop the members from under/overflowing.
