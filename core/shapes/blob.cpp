@@ -559,11 +559,16 @@ int Blob::Roots(const Ray &r, double tMin, double tMax, double *ts, int maxCount
     if (!(Dot(r.d, r.d) > 0)) return 0;
     Scratch &s = ThreadScratch();
     // Windows along the ray, a few supports long: a ray through a large blob gathers only the
-    // components near its first hit instead of all it passes.
-    double window = 4 * maxSupport_ / Length(r.d);
+    // components near its first hit instead of all it passes. At most about kMaxWindows of them,
+    // whatever the ray's scale: each window is at least span / kMaxWindows long, and a window too
+    // short to move t (a + window == a: a direction 1e94 long makes the support a tiny t-step)
+    // runs to the end. So the loop always ends, in at most 2 kMaxWindows + 1 steps.
+    constexpr double kMaxWindows = 256;
+    const double window = std::max(4 * maxSupport_ / Length(r.d), (t1 - t0) / kMaxWindows);
     int n = 0;
     for (double a = t0, b; a < t1 && n < maxCount; a = b) {
-        b = a + window < t1 ? a + window : t1;
+        b = a + window;
+        if (!(b > a && b < t1)) b = t1;
         s.pieces.clear();
         Pieces(r, a, b, s.pieces);
         if (s.pieces.empty()) continue;

@@ -187,6 +187,23 @@ TEST(BlobRay, RayThroughManySupportsFindsEveryCrossing) {
     }
 }
 
+// A ray whose direction is so long that a component's support is a t-step below an ulp of t
+// (a fuzz campaign's shadow ray from a hit 1e94 away: `a + window == a`, and the window loop never
+// advanced; regressions/fuzz_scene_native/window-below-an-ulp-*). Two balls 1000 apart make the
+// blob's t-span several ulps of 1 while one support is a thousandth of an ulp: Roots ends, and
+// whatever it finds lies within the span.
+TEST(BlobRay, WindowsShorterThanAnUlpStillAdvance) {
+    Blob b = MakeBlob(BlobKernel::Pov, 0.5, {Point({0, 0, 0}, 1, 1), Point({1000, 0, 0}, 1, 1)});
+    for (double X : {1e18, 1e30, 1e94}) {
+        const Ray r{{-X, 0, 0}, {X, 0, 0}};
+        HitList hits;
+        b.AllIntersections(r, 0, kInf, hits);
+        for (int i = 0; i < hits.Size(); ++i)
+            EXPECT_NEAR(hits[i].t, 1.0, 1e-14) << X;
+        EXPECT_NO_FATAL_FAILURE(b.Intersect(r, 0, kInf)) << X;
+    }
+}
+
 TEST(BlobRay, PiecesPartitionEachSupportAndMatchTheField) {
     // Every element kind: pieces of one component are disjoint, and on each piece the quadratic
     // r² equals the exact closest-feature distance.
