@@ -227,7 +227,8 @@ class BlobReader {
         // Checked before the work: Validate() would refuse the blob too, but only after this
         // loop had made every component (time and memory in proportion to the count).
         if (int64_t(count) + int64_t(b->components.size()) > maxComponents_)
-            Fail(cnt, "generate count " + std::to_string(count) + " makes more components than the " +
+            Fail(cnt, "generate count " + std::to_string(count) +
+                          " makes more components than the " +
                           LimitNote("blob_components", maxComponents_));
         uint64_t state = 1;
         if (const YAML::Node v = n["seed"]; v.IsDefined()) state = uint64_t(Integer(v));

@@ -175,8 +175,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
             Normal3 m = hit->leaf->Surface(r, t + s * 8 * eps).n;
             isolated = Dot(Vec3(m), Vec3(si.n)) > 0.9;
         }
-        for (int i = 0; i < all.Size() && isolated; ++i)
-            if (all[i].t != t && std::fabs(all[i].t - t) < 4 * eps) isolated = false;
+        // No other crossing close by, the hit itself counted once: a ray that touches a surface
+        // at a point without crossing it (the corner of a box cut out of a sphere) has its entry
+        // and exit there, at one t, and Inside() is the same on both sides.
+        int near = 0;
+        for (int i = 0; i < all.Size(); ++i) near += std::fabs(all[i].t - t) < 4 * eps;
+        if (near > 1) isolated = false;
         if (isolated && t - eps > 1e-9 && shape.Inside(r(t - eps)) == shape.Inside(r(t + eps)))
             Fail(yaml, r, "no inside/outside change across the hit at t = " + Num(t) +
                               " (+-" + Num(eps) + ")");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/shapes/box.h"
 #include "core/shapes/plane.h"
 #include "core/shapes/sphere.h"
@@ -77,6 +79,23 @@ TEST(Csg, InvertedSwapsInside) {
     ExpectTs(AllTs(holed, {{-5, 0, 0}, {1, 0, 0}}), {3, 4, 6, 7}, "box minus ball");
     EXPECT_TRUE(holed.Inside({1.5, 0, 0}));
     EXPECT_FALSE(holed.Inside({0.5, 0, 0}));
+}
+
+// A ray through the corner of a box cut out of a sphere touches the difference's surface there
+// without crossing it: the box's entry and exit are one t, both kept (the corner lies inside the
+// sphere), and Inside() is the same on both sides. An even count at one t is how a touch shows in
+// AllIntersections; fuzz_shapes excuses exactly that (regressions/fuzz_shapes/box-corner-touch-*).
+TEST(Csg, ARayThroughACutOutCornerTouchesWithoutCrossing) {
+    std::vector<std::unique_ptr<Shape>> k;
+    k.push_back(Ball({0, 0, 0}, 1.5));
+    k.push_back(std::make_unique<Box>(Transform(), &kMat, nullptr, Point3(0, 0, 0),
+                                      Point3(1.5, 1.5, 1.5)));
+    Csg diff(Csg::Op::Difference, std::move(k));
+    const Ray r{{-1, -1, 1}, {1, 1, -1}};  // meets the box at its corner (0, 0, 0) only
+    const std::vector<double> ts = AllTs(diff, r);
+    EXPECT_EQ(std::count(ts.begin(), ts.end(), 1.0), 2) << ts.size();
+    EXPECT_EQ(diff.Inside(r(1 - 1e-6)), diff.Inside(r(1 + 1e-6)));
+    EXPECT_TRUE(diff.Inside(r(1 - 1e-6)));
 }
 
 TEST(Csg, InfiniteChildrenUnderIntersectionAndClipping) {
