@@ -30,6 +30,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tests" / "docs"))
+from markers import replace_between_markers  # noqa: E402
 POV_SCENES = Path("/usr/share/povray-3.7/scenes").resolve()
 POV_INCLUDE = Path("/usr/share/povray-3.7/include")
 # Animated scenes render one frame here; they are listed like the others.
@@ -93,17 +95,6 @@ def race_one(zs, scene, skip_unsupported, w, h, threads, runs, work):
         pp.append(wall)
     med = statistics.median
     return med(zt), med(pt), med(zp), med(pp)
-
-
-def replace_between_markers(doc, name, table):
-    """Puts table between doc's <!-- NAME:begin --> and <!-- NAME:end --> lines."""
-    text = doc.read_text()
-    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
-    if begin not in text or end not in text:
-        sys.exit(f"{doc}: no {begin} ... {end} markers")
-    pre, rest = text.split(begin, 1)
-    post = rest.split(end, 1)[1]
-    doc.write_text(pre + begin + "\n" + table + end + post)
 
 
 def fmt_ratio(a, b):

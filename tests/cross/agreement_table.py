@@ -20,6 +20,8 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tests", "docs"))
+from markers import replace_between_markers  # noqa: E402
 ROW = re.compile(r"^\s+(beauty|mask|depth|normal)\s+(\S+)\s+(\d+)\s+(\d+)\s+(\S+)"
                  r"\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)")
 CPU = re.compile(r"POV-Ray/zeroset [0-9.]+x wall, ([0-9.]+)x CPU")
@@ -27,19 +29,6 @@ HEADER = ["| scene | result | beauty | mask | depth | normal | POV-Ray wrong / z
           "within tolerance | POV-Ray CPU ÷ zeroset CPU |",
           "|---|---|---|---|---|---|---|---|"]
 CHECKS = ("beauty", "mask", "depth", "normal")
-
-
-def replace_between_markers(path, name, text):
-    """Puts text between path's <!-- NAME:begin --> and <!-- NAME:end --> lines."""
-    with open(path) as f:
-        old = f.read()
-    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
-    if begin not in old or end not in old:
-        sys.exit(f"{path}: no {begin} ... {end} markers")
-    pre, rest = old.split(begin, 1)
-    post = rest.split(end, 1)[1]
-    with open(path, "w") as f:
-        f.write(pre + begin + "\n" + text + end + post)
 
 
 def between_markers(path, name):
