@@ -68,8 +68,29 @@ find_package(PNG REQUIRED)
 # (core/render/image_exr.h).
 find_package(OpenEXR CONFIG REQUIRED)
 
-# Each folder adds its own explicit source list with target_sources().
-add_library(zeroset_core STATIC)
+# The core in floors, one static library each, from the bottom up; each links only the floors
+# below it, and tests/docs/check_layers.py (ctest core_layers) fails on an #include that runs
+# upward. Each folder adds its own explicit source list with target_sources().
+#   zeroset_base     core/*.cpp: the mutants of the mutation tests
+#   zeroset_math     core/math: vectors, bounds, transforms, intervals, statistics
+#   zeroset_poly     core/poly: univariate and trivariate polynomials
+#   zeroset_expr     core/expr: the isosurface expression language
+#   zeroset_solvers  core/solvers: the root solvers and the certified reference
+#   zeroset_model    core/model: the scene as plain data, its validation, limits, animation
+#   zeroset_shapes   core/shapes: the Shape interface and the shapes
+#   zeroset_build    core/build: the model built into shapes
+#   zeroset_render   core/render: camera, BVH, shading, tiles, geometry outputs
+# zeroset_core is all of them, for what sits above the core.
+set(zeroset_floors base math poly expr solvers model shapes build render)
+set(below "")
+foreach(floor ${zeroset_floors})
+    add_library(zeroset_${floor} STATIC)
+    target_include_directories(zeroset_${floor} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(zeroset_${floor} PUBLIC ${below})
+    set(below zeroset_${floor})
+endforeach()
+add_library(zeroset_core INTERFACE)
+target_link_libraries(zeroset_core INTERFACE zeroset_render)
 # Image I/O. Only the image module links OpenImageIO: Debian's pulls ~260 shared libraries and
 # ~0.4 s of dynamic linking into every process that links it, so zeroset_image (what the program
 # calls) dlopens libzeroset_oiio.so on first use (core/render/image_module.h). The module sits
@@ -92,8 +113,8 @@ else()
     file(RELATIVE_PATH module_reldir /p/${CMAKE_INSTALL_BINDIR} /p/${ZEROSET_MODULE_INSTALL_DIR})
 endif()
 target_compile_definitions(zeroset_image PRIVATE ZEROSET_IMAGE_MODULE_RELDIR="${module_reldir}")
-target_include_directories(zeroset_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(zeroset_core PUBLIC Threads::Threads quadmath PkgConfig::GMP)
+target_link_libraries(zeroset_base PUBLIC Threads::Threads)
+target_link_libraries(zeroset_solvers PUBLIC quadmath PkgConfig::GMP)
 add_subdirectory(core)
 
 add_library(zeroset_importers STATIC)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/render/render_job.h"  // CheckOutputPath
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 #include "importers/pov/pov_importer.h"
 #include "validate/slurm.h"
 

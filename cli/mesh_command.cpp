@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
-#include "core/scene/animate.h"
+#include "core/model/animate.h"
 #include "exporters/mesh/implicit_mesher.h"
 #include "exporters/mesh/mesh_writer.h"
 #include "importers/scene_file.h"

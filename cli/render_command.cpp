@@ -18,7 +18,7 @@
 #include "core/render/render.h"
 #include "core/render/render_job.h"
 #include "core/render/stitch.h"
-#include "core/scene/animate.h"
+#include "core/model/animate.h"
 #include "core/solvers/root_solver.h"
 #include "importers/native/native_importer.h"
 #include "importers/scene_file.h"

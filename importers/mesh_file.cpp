@@ -8,7 +8,7 @@
 #include <cctype>
 #include <filesystem>
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

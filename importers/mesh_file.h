@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/scene/mesh_desc.h"
+#include "core/model/mesh_desc.h"
 
 namespace zs {
 

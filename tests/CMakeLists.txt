@@ -3,8 +3,9 @@ add_subdirectory(math)
 add_subdirectory(poly)
 add_subdirectory(expr)
 add_subdirectory(solvers)
+add_subdirectory(model)
 add_subdirectory(shapes)
-add_subdirectory(scene)
+add_subdirectory(build)
 add_subdirectory(render)
 add_subdirectory(importers)
 add_subdirectory(exporters)
@@ -46,6 +47,16 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py
                      ${PROJECT_SOURCE_DIR})
     set_tests_properties(docs_links PROPERTIES TIMEOUT 60 LABELS docs)
+    # tests/layers/check_layers.py: no #include runs upward through the floors of the tree
+    # (core/math ... core/render, then importers and exporters, validate, cli); and the check
+    # itself finds such includes in a made-up tree.
+    add_test(NAME core_layers
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
+                     ${PROJECT_SOURCE_DIR})
+    add_test(NAME core_layers_selftest
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
+                     --self-test)
+    set_tests_properties(core_layers core_layers_selftest PROPERTIES TIMEOUT 60 LABELS docs)
 endif()
 
 # The mutation tests of the validation (tests/mutation/README.md): zeroset built with deliberate

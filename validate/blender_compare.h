@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/render/blender_exr.h"
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

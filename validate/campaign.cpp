@@ -18,7 +18,7 @@
 
 #include "core/render/interrupt.h"
 #include "core/render/render_job.h"
-#include "core/scene/animate.h"
+#include "core/model/animate.h"
 #include "core/solvers/root_solver.h"
 #include "importers/native/yaml_document.h"
 #include "importers/scene_file.h"

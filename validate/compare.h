@@ -12,7 +12,7 @@
 
 #include "core/render/image_compare.h"
 #include "core/render/image_io.h"
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 #include "importers/pov/pov_importer.h"
 
 namespace zs {

@@ -1,1 +1,1 @@
-target_sources(zeroset_core PRIVATE expr.cpp)
+target_sources(zeroset_expr PRIVATE expr.cpp)

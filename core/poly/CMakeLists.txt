@@ -1,2 +1,2 @@
-target_sources(zeroset_core PRIVATE polynomial.cpp)
-target_sources(zeroset_core PRIVATE poly3.cpp)
+target_sources(zeroset_poly PRIVATE polynomial.cpp)
+target_sources(zeroset_poly PRIVATE poly3.cpp)

@@ -1,4 +1,4 @@
-target_sources(zeroset_core PRIVATE
+target_sources(zeroset_render PRIVATE
     aggregate.cpp
     aov.cpp
     camera.cpp

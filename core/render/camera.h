@@ -14,7 +14,7 @@
 #pragma once
 
 #include "core/math/vecmath.h"
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

@@ -13,8 +13,8 @@
 #include "core/render/aggregate.h"
 #include "core/render/camera.h"
 #include "core/render/image_io.h"
-#include "core/scene/build.h"
-#include "core/scene/scene.h"
+#include "core/build/build.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

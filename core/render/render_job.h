@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/render/render.h"
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

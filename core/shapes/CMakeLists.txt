@@ -1,4 +1,4 @@
-target_sources(zeroset_core PRIVATE
+target_sources(zeroset_shapes PRIVATE
     shape.cpp
     ray_condition.cpp
     sphere.cpp
@@ -11,7 +11,6 @@ target_sources(zeroset_core PRIVATE
     csg.cpp
     isosurface.cpp
     ratioquadric.cpp
-    superquadric.cpp
     superellipsoid.cpp
     blob.cpp
     mesh.cpp

@@ -29,7 +29,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/scene/blob_desc.h"
+#include "core/model/blob_desc.h"
 #include "core/shapes/kernels.h"
 #include "core/shapes/shape.h"
 

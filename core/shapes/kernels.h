@@ -1,4 +1,4 @@
-// Metaball kernels as functions of r² (formulas in core/scene/blob_desc.h).
+// Metaball kernels as functions of r² (formulas in core/model/blob_desc.h).
 // A Kernel carries the component's R and s and, for the infinite-support kernels, the cut-off
 // that makes them compactly supported with a stated error (see CutOff below).
 #pragma once
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/scene/blob_desc.h"
+#include "core/model/blob_desc.h"
 
 namespace zs {
 

@@ -18,7 +18,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/scene/mesh_desc.h"
+#include "core/model/mesh_desc.h"
 #include "core/shapes/shape.h"
 
 namespace zs {

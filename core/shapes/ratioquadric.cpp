@@ -5,7 +5,7 @@
 #include "core/math/interval.h"
 
 #include "core/shapes/ray_condition.h"
-#include "core/shapes/superquadric.h"
+#include "core/model/superquadric_expr.h"
 #include "core/solvers/root_solver.h"
 
 namespace zs {

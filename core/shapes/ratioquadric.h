@@ -12,7 +12,7 @@
 #pragma once
 
 #include "core/poly/polynomial.h"
-#include "core/scene/superquadric_desc.h"
+#include "core/model/superquadric_desc.h"
 #include "core/shapes/shape.h"
 
 namespace zs {

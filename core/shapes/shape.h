@@ -16,7 +16,7 @@
 
 #include "core/math/transform.h"
 #include "core/math/vecmath.h"
-#include "core/shapes/material.h"
+#include "core/model/material.h"
 
 namespace zs {
 

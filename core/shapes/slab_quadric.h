@@ -2,7 +2,7 @@
 // without them (`open`). Natively the same solid as intersection { quadric, plane, plane } (or the
 // quadric clipped_by the slab), which is what the importer writes, but as one leaf: one ray
 // transform instead of three, no CSG bookkeeping, and finite bounds, so the BVH holds it (the CSG
-// of infinite children is unbounded and tested on every ray). The build (core/scene/build.cpp)
+// of infinite children is unbounded and tested on every ray). The build (core/build/build.cpp)
 // makes one where it recognises that CSG and the quadric's cross-sections are ellipses centred on
 // the y axis, A x² + C z² + (B y² + H y + J) with A, C > 0, which is what bounds the piece.
 #pragma once

@@ -7,7 +7,7 @@
 
 #include "core/expr/expr.h"
 #include "core/shapes/ray_condition.h"
-#include "core/shapes/superquadric.h"
+#include "core/model/superquadric_expr.h"
 
 namespace zs {
 

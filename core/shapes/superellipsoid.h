@@ -1,12 +1,12 @@
 // POV-Ray's superellipsoid { <e, n> } with Barr's per-axis radii, intersected directly rather than
 // as a general interval isosurface.
 //
-// Parameters (core/scene/superquadric_desc.h): e > 0 (POV-Ray's first exponent, the x–y section),
+// Parameters (core/model/superquadric_desc.h): e > 0 (POV-Ray's first exponent, the x–y section),
 // n > 0 (the second, along the polar axis z), radii > 0 (POV-Ray: scale). Blender: none.
 //
 // In coordinates X = |x/a|, Y = |y/b|, Z = |z/c| the function is F = N − 1 with the nested
 // (quasi-)norm N = ‖(M, Z)‖_q, M = ‖(X, Y)‖_p, p = 2/e, q = 2/n: POV-Ray's F, written out in
-// core/scene/superquadric_desc.h. Along a ray:
+// core/model/superquadric_desc.h. Along a ray:
 //  - e, n ≤ 2 (p, q ≥ 1): N is a norm of the point, so N(o + s d) is convex in s;
 //  - e, n ≥ 2 (p, q ≤ 1): in each octant M and then N are concave (a p-mean with p ≤ 1 is concave
 //    on the positive orthant, and a concave nondecreasing function of concave ones is concave),
@@ -26,7 +26,7 @@
 
 #include <memory>
 
-#include "core/scene/superquadric_desc.h"
+#include "core/model/superquadric_desc.h"
 #include "core/shapes/isosurface.h"
 #include "core/shapes/shape.h"
 

@@ -11,7 +11,7 @@
 #pragma once
 
 #include "core/poly/polynomial.h"
-#include "core/scene/scene.h"
+#include "core/model/primitive_desc.h"
 #include "core/shapes/ray_condition.h"
 #include "core/shapes/shape.h"
 

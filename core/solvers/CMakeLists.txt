@@ -1,4 +1,4 @@
-target_sources(zeroset_core PRIVATE root_solver.cpp auto_solver.cpp closed_form.cpp laguerre.cpp
+target_sources(zeroset_solvers PRIVATE root_solver.cpp auto_solver.cpp closed_form.cpp laguerre.cpp
                sturm.cpp newton_bisection.cpp reference_solver.cpp certified_roots.cpp)
 # quadmath.h (libquadmath's header) is in g++'s own include folder, which clang does not search:
 # the sanitizer build (clang-16) finds it there, after every other folder. The files that include

@@ -17,7 +17,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "core/scene/build.h"
+#include "core/build/build.h"
 
 namespace zs {
 

@@ -1,5 +1,5 @@
 // Triangle meshes of a scene's surfaces: `zeroset mesh`. Each top-level object is built in world
-// space (core/scene/build.h) and polygonised by CGAL's Delaunay refinement (Mesh_3 with an
+// space (core/build/build.h) and polygonised by CGAL's Delaunay refinement (Mesh_3 with an
 // implicit domain; Boissonnat & Oudot 2005, "Provably good sampling and meshing of surfaces"),
 // whose only question about the object is its sign: Shape::Inside(p). So every kind meshes the
 // same way — implicit surfaces, CSG, blobs, isosurfaces, triangle meshes.
@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "core/math/vecmath.h"
-#include "core/scene/mesh_desc.h"
-#include "core/scene/scene.h"
+#include "core/model/mesh_desc.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

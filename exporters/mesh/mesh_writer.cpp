@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

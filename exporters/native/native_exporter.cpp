@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/poly/poly3.h"
-#include "core/shapes/superquadric.h"
+#include "core/model/superquadric_expr.h"
 
 namespace zs {
 namespace {

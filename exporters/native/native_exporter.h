@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

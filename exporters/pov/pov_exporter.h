@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/render/aov.h"
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

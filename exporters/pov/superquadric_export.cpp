@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "core/shapes/superquadric.h"
+#include "core/model/superquadric_expr.h"
 
 namespace zs {
 

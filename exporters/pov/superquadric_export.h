@@ -1,4 +1,4 @@
-// POV-Ray 3.7 SDL for the superquadric family (core/scene/superquadric_desc.h), used by
+// POV-Ray 3.7 SDL for the superquadric family (core/model/superquadric_desc.h), used by
 // pov_exporter.cpp. The superellipsoid is exact (POV-Ray's own primitive); everything else is an
 // isosurface whose max_gradient is computed, not guessed: an interval enclosure of |∇F|
 // (core/expr/expr.h, forward-mode duals over intervals) taken over a grid of cells covering the
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/expr/expr.h"
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/scene/limits.h"
+#include "core/model/limits.h"
 
 namespace zs {
 

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "core/scene/limits.h"
-#include "core/scene/scene.h"
+#include "core/model/limits.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "core/expr/expr.h"
-#include "core/shapes/superquadric.h"
+#include "core/model/superquadric_expr.h"
 
 namespace zs {
 

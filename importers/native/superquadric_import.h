@@ -9,7 +9,7 @@
 #include <initializer_list>
 #include <string>
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

@@ -10,7 +10,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "core/scene/build.h"
+#include "core/build/build.h"
 #include "core/shapes/blob.h"
 #include "exporters/mesh/mesh_writer.h"
 #include "importers/mesh_file.h"

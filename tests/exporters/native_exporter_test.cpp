@@ -15,8 +15,8 @@
 #include <sstream>
 
 #include "core/render/render.h"
-#include "core/scene/animate.h"
-#include "core/shapes/superquadric.h"
+#include "core/model/animate.h"
+#include "core/model/superquadric_expr.h"
 #include "importers/native/native_importer.h"
 #include "tests/scene_list.h"
 #include "tests/test_output.h"

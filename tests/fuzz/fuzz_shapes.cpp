@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/scene/build.h"
+#include "core/build/build.h"
 #include "importers/native/native_importer.h"
 
 using namespace zs;

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 namespace {

@@ -1,7 +1,7 @@
 // Loaded scenes build into shapes that mean what docs/scene-format.md says.
 #include <gtest/gtest.h>
 
-#include "core/scene/build.h"
+#include "core/build/build.h"
 #include "importers/native/native_importer.h"
 
 namespace zs {

@@ -1,6 +1,6 @@
 // importers/pov: object blocks, CSG, transforms, bounds and clips, camera, lights, settings and
 // textures as they land in the scene model. Geometry is checked by building the scene into shapes
-// (core/scene/build.h) and asking Inside() or shooting rays. Colour values from POV-Ray's include
+// (core/build/build.h) and asking Inside() or shooting rays. Colour values from POV-Ray's include
 // files and colour keywords were measured with POV-Ray 3.7.0.10 (#debug vstr(5, C, ...)).
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "core/render/camera.h"
-#include "core/scene/build.h"
+#include "core/build/build.h"
 #include "tests/importers/pov_test_util.h"
 
 namespace zs {

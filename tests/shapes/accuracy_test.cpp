@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/scene/build.h"
+#include "core/build/build.h"
 #include "core/shapes/csg.h"
 #include "importers/native/native_importer.h"
 

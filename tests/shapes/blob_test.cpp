@@ -11,7 +11,7 @@
 #include <random>
 
 #include "validate/compare.h"
-#include "core/scene/animate.h"
+#include "core/model/animate.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/blob_export.h"
 #include "exporters/pov/pov_exporter.h"

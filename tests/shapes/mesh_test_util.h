@@ -5,7 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "core/scene/mesh_desc.h"
+#include "core/model/mesh_desc.h"
 
 namespace zs::test {
 

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "core/scene/build.h"
-#include "core/scene/slab_match.h"
+#include "core/build/build.h"
+#include "core/build/slab_match.h"
 #include "core/shapes/csg.h"
 #include "core/shapes/plane.h"
 #include "tests/shapes/shape_test_util.h"

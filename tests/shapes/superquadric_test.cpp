@@ -1,7 +1,7 @@
 // Superellipsoid, supertorus, ratioquadrics, general isosurfaces and the Batman solid: functions
 // against their formulas, hits checked in extended precision, thin features, near-tangent rays,
 // exponent extremes, and coverage against a dense reference.
-#include "core/shapes/superquadric.h"
+#include "core/model/superquadric_expr.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <random>
 
 #include "core/expr/expr.h"
-#include "core/scene/build.h"
-#include "core/scene/superquadric_build.h"
+#include "core/build/build.h"
+#include "core/build/superquadric_build.h"
 #include "core/shapes/isosurface.h"
 #include "core/shapes/ratioquadric.h"
 #include "core/shapes/superellipsoid.h"

@@ -1,5 +1,5 @@
 // Scene-model kinds of the superquadric family, held in ShapeDesc (scene.h). Each is plain data;
-// the functions they stand for are in core/shapes/superquadric.h.
+// the functions they stand for are in core/model/superquadric_expr.h.
 #pragma once
 
 #include <array>

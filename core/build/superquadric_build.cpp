@@ -1,4 +1,4 @@
-#include "core/scene/superquadric_build.h"
+#include "core/build/superquadric_build.h"
 
 #include <vector>
 
@@ -9,7 +9,7 @@
 #include "core/shapes/poly_surface.h"
 #include "core/shapes/ratioquadric.h"
 #include "core/shapes/superellipsoid.h"
-#include "core/shapes/superquadric.h"
+#include "core/model/superquadric_expr.h"
 
 namespace zs {
 

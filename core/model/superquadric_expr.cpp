@@ -1,4 +1,4 @@
-#include "core/shapes/superquadric.h"
+#include "core/model/superquadric_expr.h"
 
 #include <cmath>
 

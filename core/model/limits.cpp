@@ -1,4 +1,4 @@
-#include "core/scene/limits.h"
+#include "core/model/limits.h"
 
 #include <cerrno>
 #include <cstdlib>

@@ -1,9 +1,9 @@
-// Builds the superquadric family's shapes (core/scene/superquadric_desc.h) for build.cpp.
+// Builds the superquadric family's shapes (core/model/superquadric_desc.h) for build.cpp.
 #pragma once
 
 #include <memory>
 
-#include "core/scene/superquadric_desc.h"
+#include "core/model/superquadric_desc.h"
 #include "core/shapes/shape.h"
 
 namespace zs {

@@ -1,9 +1,9 @@
-#include "core/scene/blob_desc.h"
+#include "core/model/blob_desc.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

@@ -1,4 +1,4 @@
-#include "core/scene/slab_match.h"
+#include "core/build/slab_match.h"
 
 #include <cmath>
 #include <utility>

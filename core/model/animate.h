@@ -2,7 +2,7 @@
 // seconds and equals POV-Ray's `clock` in exported scenes.
 #pragma once
 
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

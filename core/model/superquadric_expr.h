@@ -6,14 +6,14 @@
 //  - supertorus: shapes.inc's Supertorus function, ring in the x–z plane:
 //    F = ‖(‖(x, z)‖_(2/e) − R, y)‖_(2/n) − r;
 //  - Batman: J. M. Register's Batman-curve region (its pieces: BatmanIsosurface in
-//    superquadric.cpp) extruded to |z| <= h;
+//    superquadric_expr.cpp) extruded to |z| <= h;
 //  - ratioquadrics (Blanc & Schlick 1996): g_p(u) = u / (p + (1 − p)u), p = 1 / (2^ε − 1).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "core/scene/superquadric_desc.h"
+#include "core/model/superquadric_desc.h"
 
 namespace zs {
 

@@ -1,4 +1,4 @@
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 #include <algorithm>
 #include <cmath>

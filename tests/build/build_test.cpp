@@ -1,4 +1,4 @@
-#include "core/scene/build.h"
+#include "core/build/build.h"
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "core/math/transform.h"
-#include "core/scene/scene.h"
+#include "core/model/scene.h"
 
 namespace zs {
 

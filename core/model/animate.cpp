@@ -1,4 +1,4 @@
-#include "core/scene/animate.h"
+#include "core/model/animate.h"
 
 namespace zs {
 

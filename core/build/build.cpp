@@ -1,11 +1,11 @@
-#include "core/scene/build.h"
+#include "core/build/build.h"
 
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
-#include "core/scene/slab_match.h"
-#include "core/scene/superquadric_build.h"
+#include "core/build/slab_match.h"
+#include "core/build/superquadric_build.h"
 #include "core/shapes/blob.h"
 #include "core/shapes/box.h"
 #include "core/shapes/csg.h"

@@ -1,5 +1,5 @@
 // The scene model: plain, validated data with source locations. Importers produce it, the renderer
-// builds shapes from it (core/scene/build.h), exporters write it. One struct per object kind, held in
+// builds shapes from it (core/build/build.h), exporters write it. One struct per object kind, held in
 // ObjectDesc::shape, a std::variant: an exporter that forgets a kind fails to compile.
 #pragma once
 
@@ -14,12 +14,12 @@
 
 #include "core/math/transform.h"
 #include "core/math/vecmath.h"
-#include "core/poly/poly3.h"
-#include "core/scene/superquadric_desc.h"
-#include "core/scene/blob_desc.h"
-#include "core/scene/limits.h"
-#include "core/scene/mesh_desc.h"
-#include "core/shapes/material.h"
+#include "core/model/blob_desc.h"
+#include "core/model/limits.h"
+#include "core/model/material.h"
+#include "core/model/mesh_desc.h"
+#include "core/model/primitive_desc.h"
+#include "core/model/superquadric_desc.h"
 
 namespace zs {
 
@@ -93,44 +93,6 @@ struct TransformDesc {
 };
 
 // ---- object kinds ----------------------------------------------------------------------------------
-
-struct SphereDesc {
-    Point3 center{0, 0, 0};
-    double radius = 1;
-};
-
-// normal · p = distance; inside is normal · p < distance (POV-Ray's plane).
-struct PlaneDesc {
-    Vec3 normal{0, 1, 0};
-    double distance = 0;
-};
-
-struct BoxDesc {
-    Point3 corner1{-1, -1, -1}, corner2{1, 1, 1};
-};
-
-// A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0, POV-Ray's order; inside < 0.
-// `form` names where the coefficients came from ("quadric", "matrix", "cylinder", "cone", ...)
-// so exports can say so; the coefficients alone define the surface.
-struct QuadricDesc {
-    std::array<double, 10> coef{};
-    std::string form = "quadric";
-};
-
-// Around the y axis. Spindle tori (minor > major) have an outer sheet and an inner "lemon".
-struct TorusDesc {
-    enum class Sheets { Outer, Inner, Both };
-    double major = 1, minor = 0.25;
-    Sheets sheets = Sheets::Outer;  // only matters for spindle tori
-};
-
-// Σ c x^i y^j z^k = 0, inside < 0 (POV-Ray's poly/polynomial). Terms are merged (no duplicate
-// exponents) and none exceeds `degree`.
-struct PolyDesc {
-    int degree = 0;
-    std::vector<Monomial> terms;
-    std::string expression;  // the source text, when given as an expression (for comments)
-};
 
 struct ObjectDesc;
 

@@ -1,0 +1,1 @@
+target_sources(zeroset_tests PRIVATE build_test.cpp)
