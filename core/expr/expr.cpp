@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
+
+#include "core/math/format.h"
 
 namespace zs {
 
@@ -394,9 +395,9 @@ std::string ExprNumber(double v) {
     // POV-Ray, where "inf" and "nan" are unknown names (fuzz_expression).
     if (std::isnan(v)) return "((1e308*10) - (1e308*10))";
     if (std::isinf(v)) return v > 0 ? "(1e308*10)" : "(-1e308*10)";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    // A folded -0 keeps its sign: 1/(-0) is -inf.
+    if (v == 0 && std::signbit(v)) return "-0";
+    return FormatDouble(v);
 }
 
 std::variant<ExprProgram, ExprError> ParseExpression(

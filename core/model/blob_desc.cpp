@@ -1,19 +1,13 @@
 #include "core/model/blob_desc.h"
 
 #include <cmath>
-#include <sstream>
 
+#include "core/math/format.h"
 #include "core/model/scene.h"
 
 namespace zs {
 
 namespace {
-
-std::string Num(double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
-}
 
 FileLoc At(const FileLoc &obj, int line, int column) {
     if (line <= 0) return obj;
@@ -28,9 +22,10 @@ void CheckComponent(const BlobComponentDesc &c, BlobKernel kernel, const FileLoc
     if (!Finite(c.a) || !Finite(c.b) || !Finite(c.c) || !Finite(c.size) || !Finite(c.rotate))
         throw SceneError(loc, "blob component has a non-finite value");
     if (kernel != BlobKernel::InverseSquare && !(c.radius > 0 && std::isfinite(c.radius)))
-        throw SceneError(loc, "blob component radius must be > 0, got " + Num(c.radius));
+        throw SceneError(loc, "blob component radius must be > 0, got " + FormatDouble(c.radius));
     if (!(c.strength != 0) || !std::isfinite(c.strength))
-        throw SceneError(loc, "blob component strength must be non-zero, got " + Num(c.strength));
+        throw SceneError(
+            loc, "blob component strength must be non-zero, got " + FormatDouble(c.strength));
     if (c.type == T::Segment && c.a == c.b)
         throw SceneError(loc, "blob segment has equal ends (use a point)");
     if (c.type == T::Triangle) {
@@ -49,7 +44,7 @@ void CheckThreshold(double t, BlobKernel k, const FileLoc &loc) {
     (void)k;
     // Every kernel is zero far away: a threshold <= 0 would make all of space inside.
     if (!(t > 0) || !std::isfinite(t))
-        throw SceneError(loc, "blob threshold must be > 0, got " + Num(t));
+        throw SceneError(loc, "blob threshold must be > 0, got " + FormatDouble(t));
 }
 
 }  // namespace

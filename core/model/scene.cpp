@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "core/expr/expr.h"
+#include "core/math/format.h"
 #include "core/solvers/root_solver.h"
 
 namespace zs {
@@ -54,12 +54,6 @@ namespace {
     throw SceneError(loc, message);
 }
 
-std::string Num(double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
-}
-
 bool Finite(double v) { return std::isfinite(v); }
 bool Finite(const RGB &c) { return Finite(c.r) && Finite(c.g) && Finite(c.b); }
 
@@ -89,9 +83,9 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
     for (double v : {m.ambient, m.diffuse, m.brilliance, m.phong, m.phongSize, m.specular,
                      m.roughness, m.reflection})
         if (!Finite(v)) Fail(loc, "material value is not finite");
-    if (!(m.roughness > 0)) Fail(loc, "roughness must be > 0, got " + Num(m.roughness));
-    if (m.phongSize < 0) Fail(loc, "phong_size must be >= 0, got " + Num(m.phongSize));
-    if (m.brilliance < 0) Fail(loc, "brilliance must be >= 0, got " + Num(m.brilliance));
+    if (!(m.roughness > 0)) Fail(loc, "roughness must be > 0, got " + FormatDouble(m.roughness));
+    if (m.phongSize < 0) Fail(loc, "phong_size must be >= 0, got " + FormatDouble(m.phongSize));
+    if (m.brilliance < 0) Fail(loc, "brilliance must be >= 0, got " + FormatDouble(m.brilliance));
 }
 
 void CheckTransform(const TransformDesc &t, const FileLoc &objLoc) {
@@ -101,8 +95,9 @@ void CheckTransform(const TransformDesc &t, const FileLoc &objLoc) {
         switch (op.kind) {
             case TransformOp::Kind::Scale:
                 if (op.v.x == 0 || op.v.y == 0 || op.v.z == 0)
-                    Fail(loc, "singular transform: scale <" + Num(op.v.x) + ", " + Num(op.v.y) +
-                                  ", " + Num(op.v.z) + "> has a zero component");
+                    Fail(loc, "singular transform: scale <" + FormatDouble(op.v.x) + ", " +
+                                  FormatDouble(op.v.y) + ", " + FormatDouble(op.v.z) +
+                                  "> has a zero component");
                 break;
             case TransformOp::Kind::Matrix: {
                 for (double v : op.m)
@@ -113,7 +108,7 @@ void CheckTransform(const TransformDesc &t, const FileLoc &objLoc) {
                 double det = Dot(a, Cross(b, c));
                 double scale = Length(a) * Length(b) * Length(c);
                 if (!(std::abs(det) > 1e-12 * scale))
-                    Fail(loc, "singular transform: matrix has determinant " + Num(det));
+                    Fail(loc, "singular transform: matrix has determinant " + FormatDouble(det));
                 break;
             }
             default:
@@ -135,7 +130,7 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc, const Limits &limits) {
             if constexpr (std::is_same_v<T, SphereDesc>) {
                 if (!IsFinite(s.center)) Fail(loc, "sphere center is not finite");
                 if (!(s.radius > 0) || !Finite(s.radius))
-                    Fail(loc, "sphere radius must be > 0, got " + Num(s.radius));
+                    Fail(loc, "sphere radius must be > 0, got " + FormatDouble(s.radius));
             } else if constexpr (std::is_same_v<T, PlaneDesc>) {
                 if (!IsFinite(s.normal) || !Finite(s.distance))
                     Fail(loc, "plane has a non-finite value");
@@ -155,9 +150,9 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc, const Limits &limits) {
                 if (!any) Fail(loc, "quadric has all coefficients zero");
             } else if constexpr (std::is_same_v<T, TorusDesc>) {
                 if (!(s.major > 0) || !Finite(s.major))
-                    Fail(loc, "torus major radius must be > 0, got " + Num(s.major));
+                    Fail(loc, "torus major radius must be > 0, got " + FormatDouble(s.major));
                 if (!(s.minor > 0) || !Finite(s.minor))
-                    Fail(loc, "torus minor radius must be > 0, got " + Num(s.minor));
+                    Fail(loc, "torus minor radius must be > 0, got " + FormatDouble(s.minor));
                 if (s.sheets == TorusDesc::Sheets::Inner && !(s.minor > s.major))
                     Fail(loc, "torus sheets 'inner' needs a spindle torus (minor > major)");
             } else if constexpr (std::is_same_v<T, PolyDesc>) {
@@ -269,7 +264,7 @@ void CheckCamera(const CameraDesc &c, const FileLoc &loc) {
     if (!c.lookAt && c.right && Parallel(c.direction, *c.right))
         Fail(loc, "camera right is parallel to direction");
     if (c.angle && !(*c.angle > 0 && *c.angle < 180))
-        Fail(loc, "camera angle must be in (0, 180) degrees, got " + Num(*c.angle));
+        Fail(loc, "camera angle must be in (0, 180) degrees, got " + FormatDouble(*c.angle));
     if (c.lookAt) {
         if (!IsFinite(*c.lookAt)) Fail(loc, "camera look_at is not finite");
         Vec3 view = *c.lookAt - c.location;

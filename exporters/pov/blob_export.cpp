@@ -1,12 +1,12 @@
 #include "exporters/pov/blob_export.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <functional>
 #include <queue>
 #include <sstream>
 
+#include "core/math/format.h"
 #include "core/math/transform.h"
 #include "core/shapes/blob.h"
 #include "core/shapes/kernels.h"
@@ -17,13 +17,6 @@ namespace {
 
 using Type = BlobComponentDesc::Type;
 using Param = BlobTrackDesc::Param;
-
-std::string Num(double v) {
-    if (v == 0) return "0";
-    char buf[64];
-    auto res = std::to_chars(buf, buf + sizeof(buf), v);
-    return std::string(buf, res.ptr);
-}
 
 // A component's parameters as SDL text: literals, or the identifiers of animation tracks.
 struct CompText {
@@ -46,14 +39,14 @@ class BlobWriter {
         for (size_t i = 0; i < b.components.size(); ++i) {
             const BlobComponentDesc &c = b.components[i];
             for (int k = 0; k < 3; ++k) {
-                t[i].a[k] = Num(c.a[k]);
-                t[i].b[k] = Num(c.b[k]);
-                t[i].c[k] = Num(c.c[k]);
+                t[i].a[k] = FormatDouble(c.a[k]);
+                t[i].b[k] = FormatDouble(c.b[k]);
+                t[i].c[k] = FormatDouble(c.c[k]);
             }
-            t[i].radius = Num(c.radius);
-            t[i].strength = Num(c.strength);
+            t[i].radius = FormatDouble(c.radius);
+            t[i].strength = FormatDouble(c.strength);
         }
-        *threshold = Num(b.threshold);
+        *threshold = FormatDouble(b.threshold);
         for (size_t j = 0; j < b.tracks.size(); ++j) {
             const BlobTrackDesc &tr = b.tracks[j];
             std::string name = "ZsBlob" + std::to_string(id_) + "_T" + std::to_string(j);
@@ -61,17 +54,19 @@ class BlobWriter {
                        tr.param == Param::PositionC;
             auto val = [&](size_t k) {
                 const Vec3 &v = tr.values[k];
-                return vec ? "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">" : Num(v.x);
+                return vec ? "<" + FormatDouble(v.x) + ", " + FormatDouble(v.y) + ", " +
+                                 FormatDouble(v.z) + ">"
+                           : FormatDouble(v.x);
             };
             size_t n = tr.times.size();
             Line(0, "// track " + std::to_string(j) + ": keyed at clock = time in seconds, " +
                         (tr.interp == BlobTrackDesc::Interp::Smooth ? "smoothstep" : "linear") +
                         " between keys, held outside them");
             Line(0, "#declare " + name + " = " + val(n - 1) + ";");
-            Line(0, "#if (clock < " + Num(tr.times[0]) + ") #declare " + name + " = " + val(0) +
-                        "; #end");
+            Line(0, "#if (clock < " + FormatDouble(tr.times[0]) + ") #declare " + name + " = " +
+                        val(0) + "; #end");
             for (size_t k = 0; k + 1 < n; ++k) {
-                std::string t0 = Num(tr.times[k]), t1 = Num(tr.times[k + 1]);
+                std::string t0 = FormatDouble(tr.times[k]), t1 = FormatDouble(tr.times[k + 1]);
                 Line(0, "#if (clock >= " + t0 + " & clock < " + t1 + ")");
                 Line(1, "#local ZsU = (clock - " + t0 + ") / (" + t1 + " - " + t0 + ");");
                 if (tr.interp == BlobTrackDesc::Interp::Smooth)
@@ -112,7 +107,7 @@ class BlobWriter {
         for (int k = 0; k < 3; ++k) {
             if (n[k] == 0) continue;
             if (!s.empty()) s += " + ";
-            s += "(" + std::string(1, "xyz"[k]) + " - " + q[k] + ")*" + Num(n[k]);
+            s += "(" + std::string(1, "xyz"[k]) + " - " + q[k] + ")*" + FormatDouble(n[k]);
         }
         return s.empty() ? "0" : "(" + s + ")";
     }
@@ -165,7 +160,8 @@ class BlobWriter {
                     bool clamp = c.type == Type::Cube || j < 2;
                     std::string v = DotDiff(t.a, f[j]);
                     e += (j ? " + " : "") +
-                         (clamp ? Sq("max(abs(" + v + ") - " + Num(c.size[j]) + ", 0)") : Sq(v));
+                         (clamp ? Sq("max(abs(" + v + ") - " + FormatDouble(c.size[j]) + ", 0)")
+                                : Sq(v));
                 }
                 break;
             case Type::Segment:
@@ -471,9 +467,10 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
                 w.Line(1, "cylinder { " + BlobWriter::Vec(ct.a) + ", " + BlobWriter::Vec(ct.b) +
                               ", " + rs + " }");
             } else {
-                w.Line(1, "sphere { <0, 0, 0>, " + rs + " scale <" + Num(c.size.x) + ", " +
-                              Num(c.size.y) + ", " + Num(c.size.z) + "> rotate <" +
-                              Num(c.rotate.x) + ", " + Num(c.rotate.y) + ", " + Num(c.rotate.z) +
+                w.Line(1, "sphere { <0, 0, 0>, " + rs + " scale <" + FormatDouble(c.size.x) + ", " +
+                              FormatDouble(c.size.y) + ", " + FormatDouble(c.size.z) +
+                              "> rotate <" + FormatDouble(c.rotate.x) + ", " +
+                              FormatDouble(c.rotate.y) + ", " + FormatDouble(c.rotate.z) +
                               "> translate " + BlobWriter::Vec(ct.a) + " }");
             }
         }
@@ -493,8 +490,8 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
     for (size_t i = 0; i < blob.components.size(); ++i) {
         std::string term =
             BlobWriter::KernelText(blob.kernel, w.R2(blob.components[i], t[i]), t[i], threshold);
-        terms.push_back(clamp ? "min(" + Num(kClamp) + " * " + threshold + ", " + term + ")"
-                              : term);
+        terms.push_back(
+            clamp ? "min(" + FormatDouble(kClamp) + " * " + threshold + ", " + term + ")" : term);
     }
     std::string f;
     for (const std::string &term : terms) {
@@ -518,13 +515,16 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
     // Function and bound both divided by G/kGradient: POV-Ray's search compares |f| with
     // max_gradient·Δt, so it is unchanged, but its speed hint (printed whenever a bound exceeds the
     // gradient it happened to sample by 10% and 0.5) stays quiet: a safe bound always exceeds it.
-    w.Line(1, "function { (" + threshold + " - (" + f + ")) * " + Num(kGradient / G) + " }");
-    w.Line(1, "contained_by { box { <" + Num(box.pMin.x - m.x) + ", " + Num(box.pMin.y - m.y) +
-                  ", " + Num(box.pMin.z - m.z) + ">, <" + Num(box.pMax.x + m.x) + ", " +
-                  Num(box.pMax.y + m.y) + ", " + Num(box.pMax.z + m.z) + "> } }");
+    w.Line(1,
+           "function { (" + threshold + " - (" + f + ")) * " + FormatDouble(kGradient / G) + " }");
+    w.Line(1, "contained_by { box { <" + FormatDouble(box.pMin.x - m.x) + ", " +
+                  FormatDouble(box.pMin.y - m.y) + ", " + FormatDouble(box.pMin.z - m.z) + ">, <" +
+                  FormatDouble(box.pMax.x + m.x) + ", " + FormatDouble(box.pMax.y + m.y) + ", " +
+                  FormatDouble(box.pMax.z + m.z) + "> } }");
     w.Line(1, "threshold 0");
-    w.Line(1, "accuracy " + Num(accuracy));
-    w.Line(1, "max_gradient " + Num(kGradient) + "  // " + Num(G) + " before scaling");
+    w.Line(1, "accuracy " + FormatDouble(accuracy));
+    w.Line(1, "max_gradient " + FormatDouble(kGradient) + "  // " + FormatDouble(G) +
+                  " before scaling");
     if (exposed) w.Line(1, "all_intersections");
     return w.Text();
 }
@@ -532,7 +532,7 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
 std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int indent,
                               double scale, bool exposed, int id) {
     BlobWriter w(indent, id);
-    std::string T = Num(tree.threshold);
+    std::string T = FormatDouble(tree.threshold);
     Bounds3 box;
     double pos = 0;
     std::function<void(const BlobTreeNodeDesc &)> sumPos = [&](const BlobTreeNodeDesc &n) {
@@ -585,13 +585,15 @@ std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int 
                   " kernel; max_gradient: sums at blend nodes, maxima elsewhere");
     w.Line(0, "isosurface {");
     const double G = g * 1.01;
-    w.Line(1, "function { (" + T + " - " + f + ") * " + Num(kGradient / G) + " }");
-    w.Line(1, "contained_by { box { <" + Num(box.pMin.x - m.x) + ", " + Num(box.pMin.y - m.y) +
-                  ", " + Num(box.pMin.z - m.z) + ">, <" + Num(box.pMax.x + m.x) + ", " +
-                  Num(box.pMax.y + m.y) + ", " + Num(box.pMax.z + m.z) + "> } }");
+    w.Line(1, "function { (" + T + " - " + f + ") * " + FormatDouble(kGradient / G) + " }");
+    w.Line(1, "contained_by { box { <" + FormatDouble(box.pMin.x - m.x) + ", " +
+                  FormatDouble(box.pMin.y - m.y) + ", " + FormatDouble(box.pMin.z - m.z) + ">, <" +
+                  FormatDouble(box.pMax.x + m.x) + ", " + FormatDouble(box.pMax.y + m.y) + ", " +
+                  FormatDouble(box.pMax.z + m.z) + "> } }");
     w.Line(1, "threshold 0");
-    w.Line(1, "accuracy " + Num(1e-6 * MaxComponent(box.Diagonal()) * scale));
-    w.Line(1, "max_gradient " + Num(kGradient) + "  // " + Num(G) + " before scaling");
+    w.Line(1, "accuracy " + FormatDouble(1e-6 * MaxComponent(box.Diagonal()) * scale));
+    w.Line(1, "max_gradient " + FormatDouble(kGradient) + "  // " + FormatDouble(G) +
+                  " before scaling");
     if (exposed) w.Line(1, "all_intersections");
     return w.Text();
 }

@@ -2,32 +2,24 @@
 // (backend/parser/parse.cpp: Parse_Camera, Parse_Object_Mods, Post_Process, Link_To_Frame) and
 // its shapes (backend/shape/*.cpp); see pov_exporter.h for the mapping.
 #include "exporters/pov/pov_exporter.h"
-#include "exporters/pov/superquadric_export.h"
 
-#include "exporters/pov/blob_export.h"
-
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
+
+#include "core/math/format.h"
+#include "exporters/pov/blob_export.h"
+#include "exporters/pov/superquadric_export.h"
 
 namespace zs {
 
 namespace {
 
-// Shortest text that reads back as the same double (POV-Ray parses numbers with strtod).
-std::string Num(double v) {
-    if (v == 0) return "0";  // also turns -0 into 0
-    char buf[64];
-    auto res = std::to_chars(buf, buf + sizeof(buf), v);
-    return std::string(buf, res.ptr);
-}
-
 std::string VecText(const Vec3 &v) {
-    return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">";
+    return "<" + FormatDouble(v.x) + ", " + FormatDouble(v.y) + ", " + FormatDouble(v.z) + ">";
 }
 std::string RgbText(const RGB &c) {
-    return "rgb <" + Num(c.r) + ", " + Num(c.g) + ", " + Num(c.b) + ">";
+    return "rgb <" + FormatDouble(c.r) + ", " + FormatDouble(c.g) + ", " + FormatDouble(c.b) + ">";
 }
 
 bool Finite(const Vec3 &v) { return IsFinite(v); }
@@ -179,10 +171,11 @@ class PovWriter {
     }
 
     static std::string FinishText(const Material &m) {
-        return "finish { ambient " + Num(m.ambient) + " diffuse " + Num(m.diffuse) +
-               " brilliance " + Num(m.brilliance) + " phong " + Num(m.phong) + " phong_size " +
-               Num(m.phongSize) + " specular " + Num(m.specular) + " roughness " +
-               Num(m.roughness) + " reflection " + Num(m.reflection) + " }";
+        return "finish { ambient " + FormatDouble(m.ambient) + " diffuse " +
+               FormatDouble(m.diffuse) + " brilliance " + FormatDouble(m.brilliance) + " phong " +
+               FormatDouble(m.phong) + " phong_size " + FormatDouble(m.phongSize) + " specular " +
+               FormatDouble(m.specular) + " roughness " + FormatDouble(m.roughness) +
+               " reflection " + FormatDouble(m.reflection) + " }";
     }
     static std::string TextureText(const Material &m) {
         return "texture { pigment { " + RgbText(m.color) + " } " + FinishText(m) + " }";
@@ -233,7 +226,7 @@ class PovWriter {
             // Parse_Camera rejects these outright.
             if (*cam.angle < 0 || *cam.angle >= 180)
                 throw SceneError(loc, "camera angle must be in [0, 180) for POV-Ray (got " +
-                                          Num(*cam.angle) + ")");
+                                          FormatDouble(*cam.angle) + ")");
         }
         if (opt_.width <= 0 || opt_.height <= 0)
             throw SceneError(loc, "export image size must be positive");
@@ -259,14 +252,14 @@ class PovWriter {
         if (cam.right)
             Line(1, "right " + VecText(*cam.right));
         else if (orthoScale != 1)
-            Line(1, "right x*" + Num(orthoScale) + "*" + std::to_string(opt_.width) + "/" +
+            Line(1, "right x*" + FormatDouble(orthoScale) + "*" + std::to_string(opt_.width) + "/" +
                         std::to_string(opt_.height) + "  // square pixels, orthographic scale");
         else
             Line(1, "right x*" + std::to_string(opt_.width) + "/" + std::to_string(opt_.height) +
                         "  // square pixels");
         Line(1, "up " + VecText(cam.up * orthoScale));
         Line(1, "sky " + VecText(cam.sky));
-        if (cam.angle) Line(1, "angle " + Num(*cam.angle));
+        if (cam.angle) Line(1, "angle " + FormatDouble(*cam.angle));
         if (!cam.lookAt) {
             // look_at would make them perpendicular; without it POV-Ray only warns.
             const Vec3 r = cam.right.value_or(Vec3(double(opt_.width) / opt_.height, 0, 0));
@@ -326,7 +319,7 @@ class PovWriter {
                     std::string s = "matrix <";
                     for (int i = 0; i < 12; ++i) {
                         CheckFinite(op.m[i], op.loc, "matrix entry");
-                        s += Num(op.m[i]);
+                        s += FormatDouble(op.m[i]);
                         if (i < 11) s += (i % 3 == 2) ? ",  " : ", ";
                     }
                     Line(indent, s + ">");
@@ -399,7 +392,7 @@ class PovWriter {
         CheckFinite(s.center, obj.loc, "sphere centre");
         if (!(s.radius > 0)) throw SceneError(obj.loc, "sphere radius must be positive");
         Line(ctx.indent, "sphere {");
-        Line(ctx.indent + 1, VecText(s.center) + ", " + Num(s.radius));
+        Line(ctx.indent + 1, VecText(s.center) + ", " + FormatDouble(s.radius));
     }
 
     void Shape(const PlaneDesc &p, const ObjectDesc &obj, const Context &ctx) {
@@ -411,9 +404,9 @@ class PovWriter {
         // POV-Ray normalises the normal but keeps the distance; normal·p = distance means
         // n̂·p = distance/|n|.
         if (len == 1)
-            Line(ctx.indent + 1, VecText(p.normal) + ", " + Num(p.distance));
+            Line(ctx.indent + 1, VecText(p.normal) + ", " + FormatDouble(p.distance));
         else
-            Line(ctx.indent + 1, VecText(p.normal / len) + ", " + Num(p.distance / len));
+            Line(ctx.indent + 1, VecText(p.normal / len) + ", " + FormatDouble(p.distance / len));
     }
 
     void Shape(const BoxDesc &b, const ObjectDesc &obj, const Context &ctx) {
@@ -430,7 +423,7 @@ class PovWriter {
         Line(ctx.indent + 1, VecText({c[0], c[1], c[2]}) + ",  // x², y², z²");
         Line(ctx.indent + 1, VecText({c[3], c[4], c[5]}) + ",  // xy, xz, yz");
         Line(ctx.indent + 1, VecText({c[6], c[7], c[8]}) + ",  // x, y, z");
-        Line(ctx.indent + 1, Num(c[9]));
+        Line(ctx.indent + 1, FormatDouble(c[9]));
     }
 
     void Shape(const TorusDesc &t, const ObjectDesc &obj, const Context &ctx) {
@@ -446,7 +439,8 @@ class PovWriter {
         // can show (a plain visible object seen from outside), it is exact.
         if (!spindle || (t.sheets == TorusDesc::Sheets::Both && !ctx.exposed)) {
             Line(in, "torus {");
-            Line(in + 1, Num(R) + ", " + Num(r) + (spindle ? "  // spindle: both sheets" : ""));
+            Line(in + 1, FormatDouble(R) + ", " + FormatDouble(r) +
+                             (spindle ? "  // spindle: both sheets" : ""));
             if (obj.povSturm.value_or(false)) Line(in + 1, "sturm");  // as the original had it
             return;
         }
@@ -454,7 +448,7 @@ class PovWriter {
         // farthest (inner sheet) point of the core circle, minus r. A max of distances is
         // 1-Lipschitz too, so max_gradient 1 is a true bound everywhere, in object units
         // (POV-Ray measures the gradient along the object-space ray).
-        const std::string R_ = Num(R), r_ = Num(r);
+        const std::string R_ = FormatDouble(R), r_ = FormatDouble(r);
         const std::string rho = "sqrt(x*x + z*z)";
         const std::string dNear =
             "sqrt((" + rho + " - " + R_ + ")*(" + rho + " - " + R_ + ") + y*y)";
@@ -487,7 +481,7 @@ class PovWriter {
         Line(in, "isosurface {");
         Line(in + 1, "function { " + fn + " }");
         Line(in + 1, "contained_by { box { " + VecText(-half) + ", " + VecText(half) + " } }");
-        Line(in + 1, "accuracy " + Num(accuracy));
+        Line(in + 1, "accuracy " + FormatDouble(accuracy));
         Line(in + 1, "max_gradient 1.01  // the function is 1-Lipschitz; 1% for rounding");
         if (ctx.exposed || t.sheets == TorusDesc::Sheets::Both) Line(in + 1, "all_intersections");
     }
@@ -521,7 +515,7 @@ class PovWriter {
             std::string row;
             for (int j = n - i; j >= 0; --j) {
                 for (int k = n - i - j; k >= 0; --k, ++idx) {
-                    row += Num(coef[size_t(idx)]);
+                    row += FormatDouble(coef[size_t(idx)]);
                     if (idx + 1 < total) row += ", ";
                 }
                 if (n > 4) {
@@ -645,8 +639,8 @@ PovGeometrySdl PovGeometryEncoding(PovExportOptions::Mode mode, const DepthFog &
         g.epilogue += "// Depth: channel j = 1 - exp(-d / D_j), d along the camera ray (three fogs).\n";
         static const char *kColors[] = {"<1, 0, 0>", "<0, 1, 0>", "<0, 0, 1>"};
         for (int j = 0; j < 3; ++j)
-            g.epilogue += "fog { fog_type 1 distance " + Num(fog.distance[j]) + " color rgb " +
-                          kColors[j] + " }\n";
+            g.epilogue += "fog { fog_type 1 distance " + FormatDouble(fog.distance[j]) +
+                          " color rgb " + kColors[j] + " }\n";
     }
     return g;
 }

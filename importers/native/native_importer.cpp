@@ -19,11 +19,12 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/math/format.h"
 #include "core/solvers/root_solver.h"
-#include "importers/native/superquadric_import.h"
-#include "importers/native/blob_import.h"
-#include "importers/native/yaml_document.h"
 #include "importers/mesh_file.h"
+#include "importers/native/blob_import.h"
+#include "importers/native/superquadric_import.h"
+#include "importers/native/yaml_document.h"
 
 namespace zs {
 namespace {
@@ -50,12 +51,6 @@ std::string Join(Keys keys) {
 
 bool Contains(Keys keys, const std::string &k) {
     return std::any_of(keys.begin(), keys.end(), [&](const char *x) { return k == x; });
-}
-
-std::string Num(double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
 }
 
 // Reads one YAML document into a SceneDesc, checking every key and value where it is written.
@@ -272,8 +267,9 @@ class Reader {
             for (int k = 0; k < 3; ++k) {
                 if (idx[k] != std::floor(idx[k]) || idx[k] < 0 ||
                     idx[k] >= double(data->vertices.size()))
-                    Fail(t, "triangle vertex index " + Num(idx[k]) + " is not one of the " +
-                                std::to_string(data->vertices.size()) + " vertices");
+                    Fail(t, "triangle vertex index " + FormatDouble(idx[k]) +
+                                " is not one of the " + std::to_string(data->vertices.size()) +
+                                " vertices");
                 tri[k] = int(idx[k]);
             }
             data->triangles.push_back(tri);
@@ -309,13 +305,14 @@ class Reader {
     double Accuracy(const YAML::Node &n) const {
         double v = Number(n);
         if (!(v >= 0) || !std::isfinite(v))
-            Fail(n, "accuracy must be 0 (full precision) or a positive distance, got " + Num(v));
+            Fail(n, "accuracy must be 0 (full precision) or a positive distance, got " +
+                        FormatDouble(v));
         return v;
     }
 
     double Positive(const YAML::Node &n, const std::string &what) const {
         double v = Number(n);
-        if (!(v > 0)) Fail(n, what + " must be > 0, got " + Num(v));
+        if (!(v > 0)) Fail(n, what + " must be > 0, got " + FormatDouble(v));
         return v;
     }
 
@@ -369,7 +366,7 @@ class Reader {
         if (const YAML::Node v = n["angle"]; v.IsDefined()) {
             c.angle = Number(v);
             if (!(*c.angle > 0 && *c.angle < 180))
-                Fail(v, "camera angle must be in (0, 180) degrees, got " + Num(*c.angle));
+                Fail(v, "camera angle must be in (0, 180) degrees, got " + FormatDouble(*c.angle));
         }
         if (const YAML::Node v = n["look_at"]; v.IsDefined()) {
             c.lookAt = Vector(v);
@@ -433,11 +430,13 @@ class Reader {
         get("reflection", &m.reflection);
         if (const YAML::Node v = n["brilliance"]; v.IsDefined()) {
             m.brilliance = Number(v);
-            if (m.brilliance < 0) Fail(v, "brilliance must be >= 0, got " + Num(m.brilliance));
+            if (m.brilliance < 0)
+                Fail(v, "brilliance must be >= 0, got " + FormatDouble(m.brilliance));
         }
         if (const YAML::Node v = n["phong_size"]; v.IsDefined()) {
             m.phongSize = Number(v);
-            if (m.phongSize < 0) Fail(v, "phong_size must be >= 0, got " + Num(m.phongSize));
+            if (m.phongSize < 0)
+                Fail(v, "phong_size must be >= 0, got " + FormatDouble(m.phongSize));
         }
         if (const YAML::Node v = n["roughness"]; v.IsDefined())
             m.roughness = Positive(v, "roughness");
@@ -664,9 +663,10 @@ class Reader {
             for (int col = r + 1; col < 4; ++col)
                 if (m[r][col] != m[col][r])
                     Fail(n[r][col], "quadric matrix must be symmetric: [" + std::to_string(r) +
-                                        "][" + std::to_string(col) + "] = " + Num(m[r][col]) +
-                                        " but [" + std::to_string(col) + "][" + std::to_string(r) +
-                                        "] = " + Num(m[col][r]));
+                                        "][" + std::to_string(col) +
+                                        "] = " + FormatDouble(m[r][col]) + " but [" +
+                                        std::to_string(col) + "][" + std::to_string(r) +
+                                        "] = " + FormatDouble(m[col][r]));
         return {m[0][0],     m[1][1],     m[2][2],     2 * m[0][1], 2 * m[0][2],
                 2 * m[1][2], 2 * m[0][3], 2 * m[1][3], 2 * m[2][3], m[3][3]};
     }
@@ -856,7 +856,7 @@ class Reader {
                 Vec3 a{m[0], m[1], m[2]}, b{m[3], m[4], m[5]}, c{m[6], m[7], m[8]};
                 double det = Dot(a, Cross(b, c));
                 if (!(std::abs(det) > 1e-12 * Length(a) * Length(b) * Length(c)))
-                    Fail(v, "singular transform: matrix has determinant " + Num(det));
+                    Fail(v, "singular transform: matrix has determinant " + FormatDouble(det));
             } else {
                 Fail(kv.first,
                      "unknown transform '" + k + "' (expected: translate, rotate, scale, matrix)");

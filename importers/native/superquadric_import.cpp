@@ -1,20 +1,14 @@
 #include "importers/native/superquadric_import.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/expr/expr.h"
+#include "core/math/format.h"
 #include "core/model/superquadric_expr.h"
 
 namespace zs {
 
 namespace {
-
-std::string Num(double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
-}
 
 struct Reader {
     const SuperquadricReaderHooks &h;
@@ -25,14 +19,14 @@ struct Reader {
     double Positive(const YAML::Node &n, const char *what) const {
         double v = h.number(n);
         if (!(v > 0) || !std::isfinite(v))
-            Fail(n, std::string(what) + " must be > 0, got " + Num(v));
+            Fail(n, std::string(what) + " must be > 0, got " + FormatDouble(v));
         return v;
     }
     // Exponents: POV-Ray accepts any positive value; below 1e-3 the powers overflow doubles.
     double Exponent(const YAML::Node &n, const char *what) const {
         double v = h.number(n);
         if (!(v >= 1e-3 && v <= 100))
-            Fail(n, std::string(what) + " must be in [0.001, 100], got " + Num(v));
+            Fail(n, std::string(what) + " must be in [0.001, 100], got " + FormatDouble(v));
         return v;
     }
     Vec3 Radii(const YAML::Node &n) const {
@@ -59,7 +53,8 @@ struct Reader {
         if (const YAML::Node v = n["e"]; v.IsDefined()) e = Exponent(v, "e");
         if (const YAML::Node v = n["n"]; v.IsDefined()) en = Exponent(v, "n");
         if (!(r < R))
-            Fail(n, "supertorus needs minor < major (a ring), got " + Num(r) + " >= " + Num(R));
+            Fail(n, "supertorus needs minor < major (a ring), got " + FormatDouble(r) +
+                        " >= " + FormatDouble(R));
         IsosurfaceDesc d = SupertorusIsosurface(R, r, e, en);
         Compile(d, n);
         return d;
@@ -90,8 +85,8 @@ struct Reader {
                 (std::string(k) == "major" ? d.major : d.minor) = Positive(v, k);
             }
         if (toroid && !(d.minor < d.major))
-            Fail(n, "ratioquadric toroid needs minor < major, got " + Num(d.minor) +
-                        " >= " + Num(d.major));
+            Fail(n, "ratioquadric toroid needs minor < major, got " + FormatDouble(d.minor) +
+                        " >= " + FormatDouble(d.major));
         return d;
     }
 

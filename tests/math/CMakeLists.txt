@@ -1,1 +1,2 @@
 target_sources(zeroset_tests PRIVATE transform_test.cpp)
+target_sources(zeroset_tests PRIVATE format_test.cpp)
