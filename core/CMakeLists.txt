@@ -1,4 +1,4 @@
-target_sources(zeroset_base PRIVATE mutation.cpp)
+target_sources(zeroset_base PRIVATE format.cpp mutation.cpp)
 add_subdirectory(math)
 add_subdirectory(poly)
 add_subdirectory(expr)

@@ -1,4 +1,5 @@
-# One gtest binary; each folder adds its own files.
+# One gtest binary; each folder adds its own files (the files of core/ itself: here).
+target_sources(zeroset_tests PRIVATE format_test.cpp)
 add_subdirectory(math)
 add_subdirectory(poly)
 add_subdirectory(expr)

@@ -8,13 +8,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "validate/bench.h"
+#include "core/format.h"
 #include "core/render/image_io.h"
 #include "core/render/render.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/pov_exporter.h"
 #include "exporters/pov/pov_runner.h"
 #include "importers/native/native_importer.h"
+#include "validate/bench.h"
 
 namespace zs::bench {
 
@@ -46,12 +47,6 @@ void ScoreImage(const Image &img, const Image &ref, RenderRow *row) {
     row->rmsError = std::sqrt(sum / (3.0 * n));
     row->maxError = mx;
     row->badPixels = double(bad) / n;
-}
-
-std::string Num(const char *fmt, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, fmt, v);
-    return b;
 }
 
 void BenchScene(const std::string &path, const RenderBenchOptions &o,
@@ -107,7 +102,7 @@ void BenchScene(const std::string &path, const RenderBenchOptions &o,
     for (double a : o.accuracies) {
         Image img;
         RenderRow row = timed("auto", &img, false, a);
-        row.renderer = "auto@" + Num("%g", a);
+        row.renderer = "auto@" + StringPrintf("%g", a);
         ScoreImage(img, ref, &row);
         rows.push_back(row);
     }
@@ -178,12 +173,12 @@ std::string RenderTableMarkdown(const std::vector<RenderRow> &rows) {
     for (const RenderRow &r : rows) {
         o << "| " << r.scene << " | " << r.renderer << " | " << r.width << "x" << r.height << " | "
           << r.antialias << " | " << r.threads << " | "
-          << (r.seconds >= 0 ? Num("%.4f", r.seconds) : "–") << " | ";
+          << (r.seconds >= 0 ? StringPrintf("%.4f", r.seconds) : "–") << " | ";
         if (r.renderer == "reference" || r.seconds < 0)
             o << "– | – | – | ";
         else
-            o << Num("%.2e", r.rmsError) << " | " << Num("%.3g", r.maxError) << " | "
-              << Num("%.3g%%", 100 * r.badPixels) << " | ";
+            o << StringPrintf("%.2e", r.rmsError) << " | " << StringPrintf("%.3g", r.maxError)
+              << " | " << StringPrintf("%.3g%%", 100 * r.badPixels) << " | ";
         o << r.note << " |\n";
     }
     // zeroset's default against POV-Ray, where both ran.
@@ -199,9 +194,11 @@ std::string RenderTableMarkdown(const std::vector<RenderRow> &rows) {
                  "POV-Ray RMS |\n|---|---:|---:|---:|---:|---:|\n";
             header = true;
         }
-        o << "| " << p.scene << " | " << Num("%.4f", z->seconds) << " | " << Num("%.4f", p.seconds)
-          << " | " << Num("%.2f", p.seconds / z->seconds) << "× | " << Num("%.2e", z->rmsError)
-          << " | " << Num("%.2e", p.rmsError) << " |\n";
+        o << "| " << p.scene << " | " << StringPrintf("%.4f", z->seconds) << " | "
+          << StringPrintf("%.4f", p.seconds) << " | "
+          << StringPrintf("%.2f", p.seconds / z->seconds) << "× | "
+          << StringPrintf("%.2e", z->rmsError) << " | " << StringPrintf("%.2e", p.rmsError)
+          << " |\n";
     }
     return o.str();
 }
@@ -215,9 +212,9 @@ std::string RenderCsv(const std::vector<RenderRow> &rows) {
         std::replace(note.begin(), note.end(), ',', ';');
         std::replace(note.begin(), note.end(), '\n', ' ');
         o << r.scene << "," << r.renderer << "," << r.width << "," << r.height << "," << r.antialias
-          << "," << r.threads << "," << Num("%.5f", r.seconds) << "," << Num("%.4e", r.rmsError)
-          << "," << Num("%.4e", r.maxError) << "," << Num("%.4e", r.badPixels) << "," << note
-          << "\n";
+          << "," << r.threads << "," << StringPrintf("%.5f", r.seconds) << ","
+          << StringPrintf("%.4e", r.rmsError) << "," << StringPrintf("%.4e", r.maxError) << ","
+          << StringPrintf("%.4e", r.badPixels) << "," << note << "\n";
     }
     return o.str();
 }

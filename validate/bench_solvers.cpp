@@ -11,13 +11,14 @@
 #include <sstream>
 #include <thread>
 
-#include "validate/bench.h"
+#include "core/format.h"
 #include "core/math/transform.h"
 #include "core/render/render.h"
 #include "core/shapes/ray_condition.h"
 #include "core/shapes/torus.h"
 #include "core/solvers/root_solver.h"
 #include "importers/native/native_importer.h"
+#include "validate/bench.h"
 
 namespace zs::bench {
 
@@ -330,12 +331,6 @@ bool SweepPlotted(const std::string &set) {
     return set == "scene_chmutov" || set == "torus_near" || set == "roots01_d10";
 }
 
-std::string Num(const char *fmt, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, fmt, v);
-    return b;
-}
-
 }  // namespace
 
 bool ReadPolyFile(const std::string &path, PolySet *set, std::string *error) {
@@ -465,12 +460,12 @@ std::string SolverTableMarkdown(const std::vector<SolverRow> &rows,
     for (const SolverRow &r : rows) {
         if (r.tolerance != 0) continue;
         o << "| " << r.set << " | " << r.solver << " | " << r.polys << " | " << r.refRoots << " | "
-          << Num("%.0f", r.nsAll) << " | " << Num("%.0f", r.nsFirst) << " | " << r.countMismatch
-          << " | " << r.lost << " | " << r.extra << " | " << r.firstMismatch << " | "
-          << Num("%.2g", r.maxErr) << " | " << Num("%.2g", r.medErr) << " | "
-          << Num("%.2g", r.maxRel) << " | " << Num("%.3g", r.maxLim) << " | "
-          << Num("%.3g", r.medLim) << " | " << Num("%.2g", r.firstMaxRel) << " | "
-          << Num("%.3g", r.firstMaxLim) << " |\n";
+          << StringPrintf("%.0f", r.nsAll) << " | " << StringPrintf("%.0f", r.nsFirst) << " | "
+          << r.countMismatch << " | " << r.lost << " | " << r.extra << " | " << r.firstMismatch
+          << " | " << StringPrintf("%.2g", r.maxErr) << " | " << StringPrintf("%.2g", r.medErr)
+          << " | " << StringPrintf("%.2g", r.maxRel) << " | " << StringPrintf("%.3g", r.maxLim)
+          << " | " << StringPrintf("%.3g", r.medLim) << " | " << StringPrintf("%.2g", r.firstMaxRel)
+          << " | " << StringPrintf("%.3g", r.firstMaxLim) << " |\n";
     }
     o << "\nTolerance sweep (RootSolver's `tolerance`, the error in t a caller accepts): ns per "
          "solve and max absolute error against the reference, all roots and first root.\n\n";
@@ -478,10 +473,11 @@ std::string SolverTableMarkdown(const std::vector<SolverRow> &rows,
          "err |\n";
     o << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SolverRow &r : rows) {
-        o << "| " << r.set << " | " << r.solver << " | " << Num("%.0e", r.tolerance) << " | "
-          << Num("%.0f", r.nsAll) << " | " << Num("%.0f", r.nsFirst) << " | " << r.countMismatch
-          << " | " << r.firstMismatch << " | " << Num("%.2g", r.maxErr) << " | "
-          << Num("%.2g", r.firstMaxErr) << " |\n";
+        o << "| " << r.set << " | " << r.solver << " | " << StringPrintf("%.0e", r.tolerance)
+          << " | " << StringPrintf("%.0f", r.nsAll) << " | " << StringPrintf("%.0f", r.nsFirst)
+          << " | " << r.countMismatch << " | " << r.firstMismatch << " | "
+          << StringPrintf("%.2g", r.maxErr) << " | " << StringPrintf("%.2g", r.firstMaxErr)
+          << " |\n";
     }
     o << "\nSets:\n\n";
     for (const PolySet &s : sets)
@@ -495,14 +491,15 @@ std::string SolverCsv(const std::vector<SolverRow> &rows) {
          "first_mismatch,max_err,med_err,max_rel,med_rel,max_err_over_limit,med_err_over_limit,"
          "first_max_rel,first_max_over_limit,first_max_err\n";
     for (const SolverRow &r : rows)
-        o << r.set << "," << r.solver << "," << Num("%.0e", r.tolerance) << "," << r.polys << ","
-          << r.refRoots << ","
-          << Num("%.1f", r.nsAll) << "," << Num("%.1f", r.nsFirst) << "," << r.countMismatch << ","
-          << r.lost << "," << r.extra << "," << r.firstMismatch << "," << Num("%.3e", r.maxErr)
-          << "," << Num("%.3e", r.medErr) << "," << Num("%.3e", r.maxRel) << ","
-          << Num("%.3e", r.medRel) << "," << Num("%.3e", r.maxLim) << "," << Num("%.3e", r.medLim)
-          << "," << Num("%.3e", r.firstMaxRel) << "," << Num("%.3e", r.firstMaxLim) << ","
-          << Num("%.3e", r.firstMaxErr) << "\n";
+        o << r.set << "," << r.solver << "," << StringPrintf("%.0e", r.tolerance) << "," << r.polys
+          << "," << r.refRoots << "," << StringPrintf("%.1f", r.nsAll) << ","
+          << StringPrintf("%.1f", r.nsFirst) << "," << r.countMismatch << "," << r.lost << ","
+          << r.extra << "," << r.firstMismatch << "," << StringPrintf("%.3e", r.maxErr) << ","
+          << StringPrintf("%.3e", r.medErr) << "," << StringPrintf("%.3e", r.maxRel) << ","
+          << StringPrintf("%.3e", r.medRel) << "," << StringPrintf("%.3e", r.maxLim) << ","
+          << StringPrintf("%.3e", r.medLim) << "," << StringPrintf("%.3e", r.firstMaxRel) << ","
+          << StringPrintf("%.3e", r.firstMaxLim) << "," << StringPrintf("%.3e", r.firstMaxErr)
+          << "\n";
     return o.str();
 }
 
@@ -532,8 +529,9 @@ std::string SolverSvg(const std::vector<SolverRow> &rows) {
                 sweep.series.push_back({name, {}});
                 it = sweep.series.end() - 1;
             }
-            it->points.push_back({r.nsFirst, r.firstMaxErr,
-                                  r.tolerance == 0 ? std::string("0") : Num("%.0e", r.tolerance)});
+            it->points.push_back(
+                {r.nsFirst, r.firstMaxErr,
+                 r.tolerance == 0 ? std::string("0") : StringPrintf("%.0e", r.tolerance)});
         }
         if (r.tolerance != 0) continue;
         auto add = [&](PlotPanel &p, double y) {

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/format.h"
 #include "validate/retrace.h"
 #include "validate/svg_plot.h"
 
@@ -94,13 +95,6 @@ void ParallelFor(int n, int threads, F &&f) {
     for (int t = 1; t < threads; ++t) pool.emplace_back(work);
     work();
     for (auto &t : pool) t.join();
-}
-
-std::string Num(const char *fmt, double v) {
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
 }
 
 const char *SupportName(Support s) {
@@ -259,12 +253,13 @@ std::string FormatBlenderComparison(const std::string &label, const BlenderCompa
       << c.width * c.height << " pixels (" << c.exactOnly << " zeroset only, " << c.otherOnly
       << " Blender only); reference supports zeroset " << c.supportsExact << ", Blender "
       << c.supportsOther << ", undecided " << c.undecided << "; " << c.beyondTolerance
-      << " beyond the polygonisation error (max " << Num("%.3g", c.maxEdgeDistance)
-      << " px, max/tolerance " << Num("%.3g", c.maxEdgeRatio) << "); depth on "
-      << c.depthCompared << " px: mean " << Num("%.3g", c.depthMean / c.size) << ", max "
-      << Num("%.3g", c.depthMax / c.size) << " of the size " << Num("%.4g", c.size)
-      << "; surface distance mean " << Num("%.3g", c.surfaceMean / c.size) << ", max "
-      << Num("%.3g", c.surfaceMax / c.size) << "; " << c.depthOverTolerance
+      << " beyond the polygonisation error (max " << StringPrintf("%.3g", c.maxEdgeDistance)
+      << " px, max/tolerance " << StringPrintf("%.3g", c.maxEdgeRatio) << "); depth on "
+      << c.depthCompared << " px: mean " << StringPrintf("%.3g", c.depthMean / c.size) << ", max "
+      << StringPrintf("%.3g", c.depthMax / c.size) << " of the size "
+      << StringPrintf("%.4g", c.size) << "; surface distance mean "
+      << StringPrintf("%.3g", c.surfaceMean / c.size) << ", max "
+      << StringPrintf("%.3g", c.surfaceMax / c.size) << "; " << c.depthOverTolerance
       << " px over the cell size (reference: zeroset " << c.depthSupportsExact << ", Blender "
       << c.depthSupportsOther << ", undecided " << c.depthUndecided << ") -> "
       << (PolygonisationClaimHolds(c) ? "agree within the polygonisation error" : "CLAIM FAILS")
@@ -274,7 +269,9 @@ std::string FormatBlenderComparison(const std::string &label, const BlenderCompa
 
 std::string BlenderComparisonJson(const BlenderComparison &c, bool withDisputes) {
     std::ostringstream o;
-    auto num = [](double v) { return std::isfinite(v) ? Num("%.9g", v) : std::string("null"); };
+    auto num = [](double v) {
+        return std::isfinite(v) ? StringPrintf("%.9g", v) : std::string("null");
+    };
     o << "{\"width\": " << c.width << ", \"height\": " << c.height
       << ", \"cell_size\": " << num(c.cellSize) << ", \"reference_solver\": \""
       << c.referenceSolver << "\", \"error\": \"" << c.error << "\""
@@ -321,19 +318,20 @@ std::string PolygonisationMarkdown(const std::vector<PolygonisationRow> &rows) {
     for (const PolygonisationRow &r : rows) {
         const BlenderComparison &c = r.result;
         if (!c.error.empty()) {
-            o << "| " << r.renderer << " | " << Num("%g", c.cellSize) << " | error: " << c.error
-              << " |||||||||\n";
+            o << "| " << r.renderer << " | " << StringPrintf("%g", c.cellSize)
+              << " | error: " << c.error << " |||||||||\n";
             continue;
         }
         const double s = c.size > 0 ? c.size : 1;
-        o << "| " << r.renderer << " | " << Num("%g", c.cellSize) << " | "
+        o << "| " << r.renderer << " | " << StringPrintf("%g", c.cellSize) << " | "
           << (r.vertices >= 0 ? std::to_string(r.vertices) : "?") << " | " << c.disagree << " | "
-          << Num("%.2f", 100.0 * c.disagree / (c.width * c.height)) << " | " << c.exactOnly
+          << StringPrintf("%.2f", 100.0 * c.disagree / (c.width * c.height)) << " | " << c.exactOnly
           << " / " << c.otherOnly << " | " << c.supportsExact << " / " << c.supportsOther << " / "
-          << c.undecided << " | " << Num("%.2f", c.maxEdgeDistance) << " | "
-          << Num("%.2f", c.maxEdgeRatio) << " | " << Num("%.1e", c.depthMean / s) << " / "
-          << Num("%.1e", c.depthMax / s) << " | " << Num("%.1e", c.surfaceMean / s) << " / "
-          << Num("%.1e", c.surfaceMax / s) << " | " << c.depthSupportsExact << " / "
+          << c.undecided << " | " << StringPrintf("%.2f", c.maxEdgeDistance) << " | "
+          << StringPrintf("%.2f", c.maxEdgeRatio) << " | " << StringPrintf("%.1e", c.depthMean / s)
+          << " / " << StringPrintf("%.1e", c.depthMax / s) << " | "
+          << StringPrintf("%.1e", c.surfaceMean / s) << " / "
+          << StringPrintf("%.1e", c.surfaceMax / s) << " | " << c.depthSupportsExact << " / "
           << c.depthSupportsOther << " / " << c.depthUndecided << " |\n";
     }
     return o.str();
@@ -360,7 +358,7 @@ std::string PolygonisationSvg(const std::vector<PolygonisationRow> &rows) {
         // Workbench and Cycles render the same mesh: the second renderer's curves are dashed, so
         // both stay visible where they coincide.
         const bool dashed = !rows.empty() && r.renderer != rows[0].renderer;
-        const std::string label = Num("%g", c.cellSize);
+        const std::string label = StringPrintf("%g", c.cellSize);
         series(depth, r.renderer + " mean depth error", dashed)
             .points.push_back({c.cellSize, c.depthMean / c.size, label});
         series(depth, r.renderer + " max surface distance", dashed)

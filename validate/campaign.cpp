@@ -5,22 +5,23 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
-#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
+#include "core/format.h"
+#include "core/model/animate.h"
 #include "core/render/interrupt.h"
 #include "core/render/render_job.h"
-#include "core/model/animate.h"
 #include "core/solvers/root_solver.h"
-#include "importers/native/yaml_document.h"
+#include "importers/native/yaml_reader.h"
 #include "importers/scene_file.h"
 #include "validate/atomic_file.h"
 #include "validate/bench.h"
@@ -45,88 +46,6 @@ constexpr size_t kMaxTasks = 100000;
 
 // ---- reading the campaign file ---------------------------------------------------------------
 
-class CampaignReader {
-  public:
-    explicit CampaignReader(std::string file) : file_(std::move(file)) {}
-
-    [[noreturn]] void Fail(const YAML::Node &n, const std::string &message) const {
-        throw SceneError(YamlLoc(file_, n.Mark()), message);
-    }
-
-    std::string Scalar(const YAML::Node &n, const std::string &what) const {
-        if (!n.IsScalar()) Fail(n, "expected " + what + ", got " + Describe(n));
-        return n.Scalar();
-    }
-
-    long Integer(const YAML::Node &n, const std::string &what, long lo, long hi) const {
-        const std::string s = Scalar(n, what);
-        char *end = nullptr;
-        errno = 0;
-        long v = std::strtol(s.c_str(), &end, 10);
-        if (s.empty() || *end || errno == ERANGE || v < lo || v > hi)
-            Fail(n, "expected " + what + " (an integer from " + std::to_string(lo) + " to " +
-                        std::to_string(hi) + "), got '" + s + "'");
-        return v;
-    }
-
-    double Number(const YAML::Node &n, const std::string &what, double lo, double hi) const {
-        const std::string s = Scalar(n, what);
-        char *end = nullptr;
-        double v = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end || !std::isfinite(v) || v < lo || v > hi) {
-            char range[96];
-            std::snprintf(range, sizeof range, " (a number from %g to %g)", lo, hi);
-            Fail(n, "expected " + what + range + ", got '" + s + "'");
-        }
-        return v;
-    }
-
-    bool Bool(const YAML::Node &n, const std::string &what) const {
-        const std::string s = Scalar(n, what);
-        if (s == "true" || s == "yes" || s == "on") return true;
-        if (s == "false" || s == "no" || s == "off") return false;
-        Fail(n, "expected " + what + " (true or false), got '" + s + "'");
-    }
-
-    // A scalar or a list of scalars.
-    std::vector<YAML::Node> Items(const YAML::Node &n, const std::string &what) const {
-        std::vector<YAML::Node> items;
-        if (n.IsScalar()) items.push_back(n);
-        else if (n.IsSequence())
-            for (const YAML::Node &i : n) {
-                Scalar(i, what);
-                items.push_back(i);
-            }
-        else Fail(n, "expected " + what + " or a list of them, got " + Describe(n));
-        if (items.empty()) Fail(n, "expected at least one " + what);
-        return items;
-    }
-
-    void CheckKeys(const YAML::Node &map, const std::string &where,
-                   const std::vector<std::string> &keys) const {
-        for (const auto &kv : map) {
-            const std::string k = Scalar(kv.first, "a key");
-            if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
-                std::string list;
-                for (const std::string &x : keys) list += (list.empty() ? "" : ", ") + x;
-                Fail(kv.first, "unknown key '" + k + "' in " + where + " (expected one of: " +
-                                   list + ")");
-            }
-            if (kv.second.IsNull()) Fail(kv.first, "'" + k + "' has no value");
-        }
-    }
-
-    static std::string Describe(const YAML::Node &n) {
-        if (!n.IsDefined() || n.IsNull()) return "nothing";
-        if (n.IsScalar()) return "'" + n.Scalar() + "'";
-        if (n.IsSequence()) return "a list";
-        return "a map";
-    }
-
-  private:
-    std::string file_;
-};
-
 bool HasGlobChars(const std::string &s) { return s.find_first_of("*?[") != std::string::npos; }
 
 std::string FileSafe(std::string s) {
@@ -141,26 +60,7 @@ std::string SizeText(int w, int h) {
 
 // ---- the result file ---------------------------------------------------------------------------
 
-std::string JsonString(const std::string &s) {
-    std::string o = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\') o += '\\', o += char(c);
-        else if (c == '\n') o += "\\n";
-        else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            o += buf;
-        } else o += char(c);
-    }
-    return o + "\"";
-}
-
-std::string JsonNumber(double v) {
-    if (!std::isfinite(v)) return "null";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
+std::string JsonNumber(double v) { return std::isfinite(v) ? FormatDouble(v) : "null"; }
 
 std::string ResultJson(const CampaignTask &t, const TaskResult &r) {
     std::ostringstream o;
@@ -357,7 +257,7 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
     std::stringstream text;
     text << in.rdbuf();
     const YAML::Node root = LoadYamlDocument(text.str(), path, "a campaign file");
-    CampaignReader rd(path);
+    YamlReader rd(path);
     if (!root.IsDefined() || root.IsNull())
         throw SceneError({path, 0, 0}, "the campaign is empty (expected a list of 'tasks')");
     if (!root.IsMap()) rd.Fail(root, "expected a map at the top level, got " + rd.Describe(root));
@@ -365,9 +265,9 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
 
     const fs::path base = fs::path(c.file).parent_path();
     c.name = fs::path(path).stem().string();
-    if (root["campaign"]) c.name = rd.Scalar(root["campaign"], "a name");
+    if (root["campaign"]) c.name = rd.String(root["campaign"], "a name");
     fs::path out = fs::path(c.file).parent_path() / (fs::path(path).stem().string() + ".out");
-    if (root["output"]) out = base / rd.Scalar(root["output"], "a folder");
+    if (root["output"]) out = base / rd.String(root["output"], "a folder");
     if (!output.empty()) out = fs::absolute(output, ec);
     c.output = out.lexically_normal().string();
     while (c.output.size() > 1 && c.output.back() == '/') c.output.pop_back();
@@ -379,7 +279,7 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
                       "beauty_pixel", "beauty_fraction"});
         CompareThresholds &t = c.thresholds;
         auto set = [&](const char *key, double &v, double hi) {
-            if (th[key]) v = rd.Number(th[key], std::string("'") + key + "'", 0, hi);
+            if (th[key]) v = rd.NumberIn(th[key], std::string("'") + key + "'", 0, hi);
         };
         set("mask_fraction", t.maskFraction, 1);
         set("depth_tolerance", t.depthRelative, 1e6);
@@ -401,7 +301,7 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
                      {"kind", "scenes", "sizes", "solvers", "frames", "fps", "threads", "aa",
                       "include_paths", "skip_unsupported"});
         if (!g["kind"]) rd.Fail(g, "a task group needs 'kind' (render, compare or bench)");
-        const std::string kindText = rd.Scalar(g["kind"], "render, compare or bench");
+        const std::string kindText = rd.String(g["kind"], "render, compare or bench");
         TaskKind kind = TaskKind::Render;
         if (kindText == "compare") kind = TaskKind::Compare;
         else if (kindText == "bench") kind = TaskKind::Bench;
@@ -422,10 +322,10 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
 
         CampaignTask proto;
         proto.kind = kind;
-        if (g["threads"]) proto.threads = int(rd.Integer(g["threads"], "a thread count", 0, 1024));
-        if (g["aa"]) proto.antialias = int(rd.Integer(g["aa"], "samples per side", 1, 16));
-        if (g["fps"]) proto.fps = rd.Number(g["fps"], "frames per second", 1e-3, 1e6);
-        if (g["skip_unsupported"]) proto.skipUnsupported = rd.Bool(g["skip_unsupported"], "a flag");
+        if (g["threads"]) proto.threads = int(rd.IntIn(g["threads"], "'threads'", 0, 1024));
+        if (g["aa"]) proto.antialias = int(rd.IntIn(g["aa"], "'aa'", 1, 16));
+        if (g["fps"]) proto.fps = rd.NumberIn(g["fps"], "'fps'", 1e-3, 1e6);
+        if (g["skip_unsupported"]) proto.skipUnsupported = rd.Bool(g["skip_unsupported"]);
         if (g["include_paths"])
             for (const YAML::Node &p : rd.Items(g["include_paths"], "a folder"))
                 proto.includePaths.push_back((base / p.Scalar()).lexically_normal().string());
@@ -491,7 +391,7 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
         }
         std::vector<int> frames = {-1};
         if (g["frames"]) {
-            const std::string f = rd.Scalar(g["frames"], "frames A..B");
+            const std::string f = rd.String(g["frames"], "frames A..B");
             int a = 0, b = 0;
             char tail = 0;
             int n = std::sscanf(f.c_str(), "%d..%d%c", &a, &b, &tail);

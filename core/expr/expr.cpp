@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "core/math/format.h"
+#include "core/format.h"
 
 namespace zs {
 
@@ -395,9 +395,7 @@ std::string ExprNumber(double v) {
     // POV-Ray, where "inf" and "nan" are unknown names (fuzz_expression).
     if (std::isnan(v)) return "((1e308*10) - (1e308*10))";
     if (std::isinf(v)) return v > 0 ? "(1e308*10)" : "(-1e308*10)";
-    // A folded -0 keeps its sign: 1/(-0) is -inf.
-    if (v == 0 && std::signbit(v)) return "-0";
-    return FormatDouble(v);
+    return FormatDouble(v);  // a folded -0 keeps its sign: 1/(-0) is -inf
 }
 
 std::variant<ExprProgram, ExprError> ParseExpression(

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/math/format.h"
+#include "core/format.h"
 #include "core/model/scene.h"
 
 namespace zs {

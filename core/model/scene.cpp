@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/expr/expr.h"
-#include "core/math/format.h"
+#include "core/format.h"
 #include "core/solvers/root_solver.h"
 
 namespace zs {

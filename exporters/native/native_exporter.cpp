@@ -16,8 +16,9 @@
 #include <variant>
 #include <vector>
 
-#include "core/poly/poly3.h"
+#include "core/format.h"
 #include "core/model/superquadric_expr.h"
+#include "core/poly/poly3.h"
 
 namespace zs {
 namespace {
@@ -149,60 +150,15 @@ class Printer {
 
 // ---- the same tree as strict JSON --------------------------------------------------------------
 
-// The scalars of the tree are of four kinds, told apart by their first character: YAML
-// double-quoted strings (from Quote), numbers (from Num and Int: a digit or '-'), the booleans
+// The scalars of the tree are of four kinds, told apart by their first character: quoted
+// strings (from Quote, already JSON), numbers (from Num and Int: a digit or '-'), the booleans
 // `true`/`false`, and plain words (IsPlainWord, or the writer's own keywords: a letter or '_').
-std::string JsonQuote(const std::string &s) {
-    std::string out = "\"";
-    for (unsigned char ch : s) {
-        if (ch == '"' || ch == '\\') {
-            out += '\\';
-            out += char(ch);
-        } else if (ch == '\n') {
-            out += "\\n";
-        } else if (ch == '\t') {
-            out += "\\t";
-        } else if (ch == '\r') {
-            out += "\\r";
-        } else if (ch < 0x20 || ch == 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-            out += buf;
-        } else {
-            out += char(ch);
-        }
-    }
-    return out + "\"";
-}
-
-// The text of a string that Quote wrote.
-std::string UnquoteYaml(const std::string &q) {
-    std::string s;
-    for (size_t i = 1; i + 1 < q.size(); ++i) {
-        if (q[i] != '\\' || i + 2 >= q.size()) {
-            s += q[i];
-            continue;
-        }
-        const char e = q[++i];
-        if (e == 'n') s += '\n';
-        else if (e == 't') s += '\t';
-        else if (e == 'r') s += '\r';
-        else if (e == 'x' && i + 2 < q.size()) {
-            s += char(std::strtol(q.substr(i + 1, 2).c_str(), nullptr, 16));
-            i += 2;
-        } else {
-            s += e;  // \" and \\ (backslash)
-        }
-    }
-    return s;
-}
-
 std::string JsonScalar(const std::string &text) {
     if (text.empty()) return "\"\"";
-    if (text[0] == '"') return JsonQuote(UnquoteYaml(text));
+    if (text[0] == '"') return text;  // Quote wrote it as JSON
     if (text == "true" || text == "false") return text;
     if (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-') return text;
-    return JsonQuote(text);
+    return JsonString(text);
 }
 
 // A map or list on one line when it fits and is not a block, else one entry a line indented by
@@ -281,38 +237,9 @@ bool IsPlainWord(const std::string &s) {
     return true;
 }
 
-// A YAML double-quoted string: safe for any text (expressions hold '*', ':', '#', quotes).
-std::string Quote(const std::string &s) {
-    std::string out = "\"";
-    for (unsigned char ch : s) {
-        switch (ch) {
-            case '"':
-                out += "\\\"";
-                break;
-            case '\\':
-                out += "\\\\";
-                break;
-            case '\n':
-                out += "\\n";
-                break;
-            case '\t':
-                out += "\\t";
-                break;
-            case '\r':
-                out += "\\r";
-                break;
-            default:
-                if (ch < 0x20 || ch == 0x7f) {
-                    char buf[8];
-                    std::snprintf(buf, sizeof buf, "\\x%02X", ch);
-                    out += buf;
-                } else {
-                    out += char(ch);
-                }
-        }
-    }
-    return out + "\"";
-}
+// A YAML double-quoted string: safe for any text (expressions hold '*', ':', '#', quotes). It is
+// written as a JSON string, which YAML reads the same way, so the JSON printer keeps it as it is.
+std::string Quote(const std::string &s) { return JsonString(s); }
 
 std::string Text(const std::string &s) { return IsPlainWord(s) ? s : Quote(s); }
 
@@ -396,12 +323,7 @@ class Writer {
     Node Num(double v) const {
         if (!std::isfinite(v))
             throw SceneError(where_, "cannot write a non-finite number in a native scene");
-        char buf[40];
-        for (int precision = 15; precision <= 17; ++precision) {
-            std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-            if (std::strtod(buf, nullptr) == v) break;
-        }
-        return Scalar(buf);
+        return Scalar(FormatDouble(v));
     }
 
     Node Vec(const Vec3 &v) const {

@@ -6,10 +6,10 @@
 #include <queue>
 #include <sstream>
 
-#include "core/math/format.h"
 #include "core/math/transform.h"
 #include "core/shapes/blob.h"
 #include "core/shapes/kernels.h"
+#include "exporters/pov/pov_number.h"
 
 namespace zs {
 
@@ -39,14 +39,14 @@ class BlobWriter {
         for (size_t i = 0; i < b.components.size(); ++i) {
             const BlobComponentDesc &c = b.components[i];
             for (int k = 0; k < 3; ++k) {
-                t[i].a[k] = FormatDouble(c.a[k]);
-                t[i].b[k] = FormatDouble(c.b[k]);
-                t[i].c[k] = FormatDouble(c.c[k]);
+                t[i].a[k] = PovNumber(c.a[k]);
+                t[i].b[k] = PovNumber(c.b[k]);
+                t[i].c[k] = PovNumber(c.c[k]);
             }
-            t[i].radius = FormatDouble(c.radius);
-            t[i].strength = FormatDouble(c.strength);
+            t[i].radius = PovNumber(c.radius);
+            t[i].strength = PovNumber(c.strength);
         }
-        *threshold = FormatDouble(b.threshold);
+        *threshold = PovNumber(b.threshold);
         for (size_t j = 0; j < b.tracks.size(); ++j) {
             const BlobTrackDesc &tr = b.tracks[j];
             std::string name = "ZsBlob" + std::to_string(id_) + "_T" + std::to_string(j);
@@ -54,19 +54,19 @@ class BlobWriter {
                        tr.param == Param::PositionC;
             auto val = [&](size_t k) {
                 const Vec3 &v = tr.values[k];
-                return vec ? "<" + FormatDouble(v.x) + ", " + FormatDouble(v.y) + ", " +
-                                 FormatDouble(v.z) + ">"
-                           : FormatDouble(v.x);
+                return vec ? "<" + PovNumber(v.x) + ", " + PovNumber(v.y) + ", " + PovNumber(v.z) +
+                                 ">"
+                           : PovNumber(v.x);
             };
             size_t n = tr.times.size();
             Line(0, "// track " + std::to_string(j) + ": keyed at clock = time in seconds, " +
                         (tr.interp == BlobTrackDesc::Interp::Smooth ? "smoothstep" : "linear") +
                         " between keys, held outside them");
             Line(0, "#declare " + name + " = " + val(n - 1) + ";");
-            Line(0, "#if (clock < " + FormatDouble(tr.times[0]) + ") #declare " + name + " = " +
+            Line(0, "#if (clock < " + PovNumber(tr.times[0]) + ") #declare " + name + " = " +
                         val(0) + "; #end");
             for (size_t k = 0; k + 1 < n; ++k) {
-                std::string t0 = FormatDouble(tr.times[k]), t1 = FormatDouble(tr.times[k + 1]);
+                std::string t0 = PovNumber(tr.times[k]), t1 = PovNumber(tr.times[k + 1]);
                 Line(0, "#if (clock >= " + t0 + " & clock < " + t1 + ")");
                 Line(1, "#local ZsU = (clock - " + t0 + ") / (" + t1 + " - " + t0 + ");");
                 if (tr.interp == BlobTrackDesc::Interp::Smooth)
@@ -107,7 +107,7 @@ class BlobWriter {
         for (int k = 0; k < 3; ++k) {
             if (n[k] == 0) continue;
             if (!s.empty()) s += " + ";
-            s += "(" + std::string(1, "xyz"[k]) + " - " + q[k] + ")*" + FormatDouble(n[k]);
+            s += "(" + std::string(1, "xyz"[k]) + " - " + q[k] + ")*" + PovNumber(n[k]);
         }
         return s.empty() ? "0" : "(" + s + ")";
     }
@@ -160,7 +160,7 @@ class BlobWriter {
                     bool clamp = c.type == Type::Cube || j < 2;
                     std::string v = DotDiff(t.a, f[j]);
                     e += (j ? " + " : "") +
-                         (clamp ? Sq("max(abs(" + v + ") - " + FormatDouble(c.size[j]) + ", 0)")
+                         (clamp ? Sq("max(abs(" + v + ") - " + PovNumber(c.size[j]) + ", 0)")
                                 : Sq(v));
                 }
                 break;
@@ -467,11 +467,11 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
                 w.Line(1, "cylinder { " + BlobWriter::Vec(ct.a) + ", " + BlobWriter::Vec(ct.b) +
                               ", " + rs + " }");
             } else {
-                w.Line(1, "sphere { <0, 0, 0>, " + rs + " scale <" + FormatDouble(c.size.x) + ", " +
-                              FormatDouble(c.size.y) + ", " + FormatDouble(c.size.z) +
-                              "> rotate <" + FormatDouble(c.rotate.x) + ", " +
-                              FormatDouble(c.rotate.y) + ", " + FormatDouble(c.rotate.z) +
-                              "> translate " + BlobWriter::Vec(ct.a) + " }");
+                w.Line(1, "sphere { <0, 0, 0>, " + rs + " scale <" + PovNumber(c.size.x) + ", " +
+                              PovNumber(c.size.y) + ", " + PovNumber(c.size.z) + "> rotate <" +
+                              PovNumber(c.rotate.x) + ", " + PovNumber(c.rotate.y) + ", " +
+                              PovNumber(c.rotate.z) + "> translate " + BlobWriter::Vec(ct.a) +
+                              " }");
             }
         }
         // Sturm sequences: POV-Ray's closed-form quartic speckles at grazing angles.
@@ -490,8 +490,8 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
     for (size_t i = 0; i < blob.components.size(); ++i) {
         std::string term =
             BlobWriter::KernelText(blob.kernel, w.R2(blob.components[i], t[i]), t[i], threshold);
-        terms.push_back(
-            clamp ? "min(" + FormatDouble(kClamp) + " * " + threshold + ", " + term + ")" : term);
+        terms.push_back(clamp ? "min(" + PovNumber(kClamp) + " * " + threshold + ", " + term + ")"
+                              : term);
     }
     std::string f;
     for (const std::string &term : terms) {
@@ -515,16 +515,14 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
     // Function and bound both divided by G/kGradient: POV-Ray's search compares |f| with
     // max_gradient·Δt, so it is unchanged, but its speed hint (printed whenever a bound exceeds the
     // gradient it happened to sample by 10% and 0.5) stays quiet: a safe bound always exceeds it.
-    w.Line(1,
-           "function { (" + threshold + " - (" + f + ")) * " + FormatDouble(kGradient / G) + " }");
-    w.Line(1, "contained_by { box { <" + FormatDouble(box.pMin.x - m.x) + ", " +
-                  FormatDouble(box.pMin.y - m.y) + ", " + FormatDouble(box.pMin.z - m.z) + ">, <" +
-                  FormatDouble(box.pMax.x + m.x) + ", " + FormatDouble(box.pMax.y + m.y) + ", " +
-                  FormatDouble(box.pMax.z + m.z) + "> } }");
+    w.Line(1, "function { (" + threshold + " - (" + f + ")) * " + PovNumber(kGradient / G) + " }");
+    w.Line(1, "contained_by { box { <" + PovNumber(box.pMin.x - m.x) + ", " +
+                  PovNumber(box.pMin.y - m.y) + ", " + PovNumber(box.pMin.z - m.z) + ">, <" +
+                  PovNumber(box.pMax.x + m.x) + ", " + PovNumber(box.pMax.y + m.y) + ", " +
+                  PovNumber(box.pMax.z + m.z) + "> } }");
     w.Line(1, "threshold 0");
-    w.Line(1, "accuracy " + FormatDouble(accuracy));
-    w.Line(1, "max_gradient " + FormatDouble(kGradient) + "  // " + FormatDouble(G) +
-                  " before scaling");
+    w.Line(1, "accuracy " + PovNumber(accuracy));
+    w.Line(1, "max_gradient " + PovNumber(kGradient) + "  // " + PovNumber(G) + " before scaling");
     if (exposed) w.Line(1, "all_intersections");
     return w.Text();
 }
@@ -532,7 +530,7 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
 std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int indent,
                               double scale, bool exposed, int id) {
     BlobWriter w(indent, id);
-    std::string T = FormatDouble(tree.threshold);
+    std::string T = PovNumber(tree.threshold);
     Bounds3 box;
     double pos = 0;
     std::function<void(const BlobTreeNodeDesc &)> sumPos = [&](const BlobTreeNodeDesc &n) {
@@ -585,15 +583,14 @@ std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int 
                   " kernel; max_gradient: sums at blend nodes, maxima elsewhere");
     w.Line(0, "isosurface {");
     const double G = g * 1.01;
-    w.Line(1, "function { (" + T + " - " + f + ") * " + FormatDouble(kGradient / G) + " }");
-    w.Line(1, "contained_by { box { <" + FormatDouble(box.pMin.x - m.x) + ", " +
-                  FormatDouble(box.pMin.y - m.y) + ", " + FormatDouble(box.pMin.z - m.z) + ">, <" +
-                  FormatDouble(box.pMax.x + m.x) + ", " + FormatDouble(box.pMax.y + m.y) + ", " +
-                  FormatDouble(box.pMax.z + m.z) + "> } }");
+    w.Line(1, "function { (" + T + " - " + f + ") * " + PovNumber(kGradient / G) + " }");
+    w.Line(1, "contained_by { box { <" + PovNumber(box.pMin.x - m.x) + ", " +
+                  PovNumber(box.pMin.y - m.y) + ", " + PovNumber(box.pMin.z - m.z) + ">, <" +
+                  PovNumber(box.pMax.x + m.x) + ", " + PovNumber(box.pMax.y + m.y) + ", " +
+                  PovNumber(box.pMax.z + m.z) + "> } }");
     w.Line(1, "threshold 0");
-    w.Line(1, "accuracy " + FormatDouble(1e-6 * MaxComponent(box.Diagonal()) * scale));
-    w.Line(1, "max_gradient " + FormatDouble(kGradient) + "  // " + FormatDouble(G) +
-                  " before scaling");
+    w.Line(1, "accuracy " + PovNumber(1e-6 * MaxComponent(box.Diagonal()) * scale));
+    w.Line(1, "max_gradient " + PovNumber(kGradient) + "  // " + PovNumber(G) + " before scaling");
     if (exposed) w.Line(1, "all_intersections");
     return w.Text();
 }

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <type_traits>
 
-#include "core/math/format.h"
 #include "exporters/pov/blob_export.h"
+#include "exporters/pov/pov_number.h"
 #include "exporters/pov/superquadric_export.h"
 
 namespace zs {
@@ -16,10 +16,10 @@ namespace zs {
 namespace {
 
 std::string VecText(const Vec3 &v) {
-    return "<" + FormatDouble(v.x) + ", " + FormatDouble(v.y) + ", " + FormatDouble(v.z) + ">";
+    return "<" + PovNumber(v.x) + ", " + PovNumber(v.y) + ", " + PovNumber(v.z) + ">";
 }
 std::string RgbText(const RGB &c) {
-    return "rgb <" + FormatDouble(c.r) + ", " + FormatDouble(c.g) + ", " + FormatDouble(c.b) + ">";
+    return "rgb <" + PovNumber(c.r) + ", " + PovNumber(c.g) + ", " + PovNumber(c.b) + ">";
 }
 
 bool Finite(const Vec3 &v) { return IsFinite(v); }
@@ -171,11 +171,11 @@ class PovWriter {
     }
 
     static std::string FinishText(const Material &m) {
-        return "finish { ambient " + FormatDouble(m.ambient) + " diffuse " +
-               FormatDouble(m.diffuse) + " brilliance " + FormatDouble(m.brilliance) + " phong " +
-               FormatDouble(m.phong) + " phong_size " + FormatDouble(m.phongSize) + " specular " +
-               FormatDouble(m.specular) + " roughness " + FormatDouble(m.roughness) +
-               " reflection " + FormatDouble(m.reflection) + " }";
+        return "finish { ambient " + PovNumber(m.ambient) + " diffuse " + PovNumber(m.diffuse) +
+               " brilliance " + PovNumber(m.brilliance) + " phong " + PovNumber(m.phong) +
+               " phong_size " + PovNumber(m.phongSize) + " specular " + PovNumber(m.specular) +
+               " roughness " + PovNumber(m.roughness) + " reflection " + PovNumber(m.reflection) +
+               " }";
     }
     static std::string TextureText(const Material &m) {
         return "texture { pigment { " + RgbText(m.color) + " } " + FinishText(m) + " }";
@@ -226,7 +226,7 @@ class PovWriter {
             // Parse_Camera rejects these outright.
             if (*cam.angle < 0 || *cam.angle >= 180)
                 throw SceneError(loc, "camera angle must be in [0, 180) for POV-Ray (got " +
-                                          FormatDouble(*cam.angle) + ")");
+                                          PovNumber(*cam.angle) + ")");
         }
         if (opt_.width <= 0 || opt_.height <= 0)
             throw SceneError(loc, "export image size must be positive");
@@ -252,14 +252,14 @@ class PovWriter {
         if (cam.right)
             Line(1, "right " + VecText(*cam.right));
         else if (orthoScale != 1)
-            Line(1, "right x*" + FormatDouble(orthoScale) + "*" + std::to_string(opt_.width) + "/" +
+            Line(1, "right x*" + PovNumber(orthoScale) + "*" + std::to_string(opt_.width) + "/" +
                         std::to_string(opt_.height) + "  // square pixels, orthographic scale");
         else
             Line(1, "right x*" + std::to_string(opt_.width) + "/" + std::to_string(opt_.height) +
                         "  // square pixels");
         Line(1, "up " + VecText(cam.up * orthoScale));
         Line(1, "sky " + VecText(cam.sky));
-        if (cam.angle) Line(1, "angle " + FormatDouble(*cam.angle));
+        if (cam.angle) Line(1, "angle " + PovNumber(*cam.angle));
         if (!cam.lookAt) {
             // look_at would make them perpendicular; without it POV-Ray only warns.
             const Vec3 r = cam.right.value_or(Vec3(double(opt_.width) / opt_.height, 0, 0));
@@ -319,7 +319,7 @@ class PovWriter {
                     std::string s = "matrix <";
                     for (int i = 0; i < 12; ++i) {
                         CheckFinite(op.m[i], op.loc, "matrix entry");
-                        s += FormatDouble(op.m[i]);
+                        s += PovNumber(op.m[i]);
                         if (i < 11) s += (i % 3 == 2) ? ",  " : ", ";
                     }
                     Line(indent, s + ">");
@@ -392,7 +392,7 @@ class PovWriter {
         CheckFinite(s.center, obj.loc, "sphere centre");
         if (!(s.radius > 0)) throw SceneError(obj.loc, "sphere radius must be positive");
         Line(ctx.indent, "sphere {");
-        Line(ctx.indent + 1, VecText(s.center) + ", " + FormatDouble(s.radius));
+        Line(ctx.indent + 1, VecText(s.center) + ", " + PovNumber(s.radius));
     }
 
     void Shape(const PlaneDesc &p, const ObjectDesc &obj, const Context &ctx) {
@@ -404,9 +404,9 @@ class PovWriter {
         // POV-Ray normalises the normal but keeps the distance; normal·p = distance means
         // n̂·p = distance/|n|.
         if (len == 1)
-            Line(ctx.indent + 1, VecText(p.normal) + ", " + FormatDouble(p.distance));
+            Line(ctx.indent + 1, VecText(p.normal) + ", " + PovNumber(p.distance));
         else
-            Line(ctx.indent + 1, VecText(p.normal / len) + ", " + FormatDouble(p.distance / len));
+            Line(ctx.indent + 1, VecText(p.normal / len) + ", " + PovNumber(p.distance / len));
     }
 
     void Shape(const BoxDesc &b, const ObjectDesc &obj, const Context &ctx) {
@@ -423,7 +423,7 @@ class PovWriter {
         Line(ctx.indent + 1, VecText({c[0], c[1], c[2]}) + ",  // x², y², z²");
         Line(ctx.indent + 1, VecText({c[3], c[4], c[5]}) + ",  // xy, xz, yz");
         Line(ctx.indent + 1, VecText({c[6], c[7], c[8]}) + ",  // x, y, z");
-        Line(ctx.indent + 1, FormatDouble(c[9]));
+        Line(ctx.indent + 1, PovNumber(c[9]));
     }
 
     void Shape(const TorusDesc &t, const ObjectDesc &obj, const Context &ctx) {
@@ -439,8 +439,8 @@ class PovWriter {
         // can show (a plain visible object seen from outside), it is exact.
         if (!spindle || (t.sheets == TorusDesc::Sheets::Both && !ctx.exposed)) {
             Line(in, "torus {");
-            Line(in + 1, FormatDouble(R) + ", " + FormatDouble(r) +
-                             (spindle ? "  // spindle: both sheets" : ""));
+            Line(in + 1,
+                 PovNumber(R) + ", " + PovNumber(r) + (spindle ? "  // spindle: both sheets" : ""));
             if (obj.povSturm.value_or(false)) Line(in + 1, "sturm");  // as the original had it
             return;
         }
@@ -448,7 +448,7 @@ class PovWriter {
         // farthest (inner sheet) point of the core circle, minus r. A max of distances is
         // 1-Lipschitz too, so max_gradient 1 is a true bound everywhere, in object units
         // (POV-Ray measures the gradient along the object-space ray).
-        const std::string R_ = FormatDouble(R), r_ = FormatDouble(r);
+        const std::string R_ = PovNumber(R), r_ = PovNumber(r);
         const std::string rho = "sqrt(x*x + z*z)";
         const std::string dNear =
             "sqrt((" + rho + " - " + R_ + ")*(" + rho + " - " + R_ + ") + y*y)";
@@ -481,7 +481,7 @@ class PovWriter {
         Line(in, "isosurface {");
         Line(in + 1, "function { " + fn + " }");
         Line(in + 1, "contained_by { box { " + VecText(-half) + ", " + VecText(half) + " } }");
-        Line(in + 1, "accuracy " + FormatDouble(accuracy));
+        Line(in + 1, "accuracy " + PovNumber(accuracy));
         Line(in + 1, "max_gradient 1.01  // the function is 1-Lipschitz; 1% for rounding");
         if (ctx.exposed || t.sheets == TorusDesc::Sheets::Both) Line(in + 1, "all_intersections");
     }
@@ -515,7 +515,7 @@ class PovWriter {
             std::string row;
             for (int j = n - i; j >= 0; --j) {
                 for (int k = n - i - j; k >= 0; --k, ++idx) {
-                    row += FormatDouble(coef[size_t(idx)]);
+                    row += PovNumber(coef[size_t(idx)]);
                     if (idx + 1 < total) row += ", ";
                 }
                 if (n > 4) {
@@ -639,7 +639,7 @@ PovGeometrySdl PovGeometryEncoding(PovExportOptions::Mode mode, const DepthFog &
         g.epilogue += "// Depth: channel j = 1 - exp(-d / D_j), d along the camera ray (three fogs).\n";
         static const char *kColors[] = {"<1, 0, 0>", "<0, 1, 0>", "<0, 0, 1>"};
         for (int j = 0; j < 3; ++j)
-            g.epilogue += "fog { fog_type 1 distance " + FormatDouble(fog.distance[j]) +
+            g.epilogue += "fog { fog_type 1 distance " + PovNumber(fog.distance[j]) +
                           " color rgb " + kColors[j] + " }\n";
     }
     return g;

@@ -2,15 +2,15 @@
 
 #include <cmath>
 
-#include "core/math/format.h"
 #include "core/model/superquadric_expr.h"
+#include "exporters/pov/pov_number.h"
 
 namespace zs {
 
 namespace {
 
 std::string VecText(const Vec3 &v) {
-    return "<" + FormatDouble(v.x) + ", " + FormatDouble(v.y) + ", " + FormatDouble(v.z) + ">";
+    return "<" + PovNumber(v.x) + ", " + PovNumber(v.y) + ", " + PovNumber(v.z) + ">";
 }
 
 // The largest finite enclosure over the cell's parts; the volume of parts whose enclosure stays
@@ -37,13 +37,12 @@ double CellBound(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi, int refin
 // POV-Ray then renders the re-export as it renders the original, in the same time and with the
 // same holes where its max_gradient is too low; `zeroset compare` arbitrates those.
 void PovSearchLines(const IsosurfaceDesc::PovSearch &s, PovLines &out) {
-    if (s.accuracy) out.push_back({1, "accuracy " + FormatDouble(*s.accuracy)});
+    if (s.accuracy) out.push_back({1, "accuracy " + PovNumber(*s.accuracy)});
     if (s.maxGradient)
-        out.push_back({1, "max_gradient " + FormatDouble(*s.maxGradient) + "  // the original's"});
+        out.push_back({1, "max_gradient " + PovNumber(*s.maxGradient) + "  // the original's"});
     if (s.evaluate)
-        out.push_back({1, "evaluate " + FormatDouble((*s.evaluate)[0]) + ", " +
-                              FormatDouble((*s.evaluate)[1]) + ", " +
-                              FormatDouble((*s.evaluate)[2])});
+        out.push_back({1, "evaluate " + PovNumber((*s.evaluate)[0]) + ", " +
+                              PovNumber((*s.evaluate)[1]) + ", " + PovNumber((*s.evaluate)[2])});
     if (s.maxTrace) out.push_back({1, "max_trace " + std::to_string(*s.maxTrace)});
     if (s.allIntersections) out.push_back({1, "all_intersections"});
 }
@@ -58,11 +57,11 @@ PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 
     // the sphere, so it is safe for the sphere too.
     if (iso && iso->sphereContainer)
         out.push_back({1, "contained_by { sphere { " + VecText(iso->sphereCenter) + ", " +
-                              FormatDouble(iso->sphereRadius) + " } }"});
+                              PovNumber(iso->sphereRadius) + " } }"});
     else
         out.push_back({1, "contained_by { box { " + VecText(lo) + ", " + VecText(hi) + " } }"});
     if (iso && iso->open) out.push_back({1, "open"});
-    if (threshold != 0) out.push_back({1, "threshold " + FormatDouble(threshold)});
+    if (threshold != 0) out.push_back({1, "threshold " + PovNumber(threshold)});
     if (iso && iso->povray.given) {
         PovSearchLines(iso->povray, out);
         return out;
@@ -77,15 +76,15 @@ PovLines IsoLines(const std::string &function, const ExprProgram &f, const Vec3 
         // The gradient is unbounded somewhere (a vertical tangent, a power below 1): no finite
         // max_gradient is safe there; the bound holds on the rest, and the comment says so.
         g = finite;
-        gradNote = "  // NOT safe in " + FormatDouble(unbounded * 100) +
+        gradNote = "  // NOT safe in " + PovNumber(unbounded * 100) +
                    "% of the box, where |grad F| is unbounded";
     } else {
         gradNote = "  // interval bound of |grad F| over the container (safe)";
     }
     g = std::max(g * 1.01, 1e-3);
     double size = std::max(hi.x - lo.x, std::max(hi.y - lo.y, hi.z - lo.z));
-    out.push_back({1, "accuracy " + FormatDouble(1e-6 * size * ctx.scale)});
-    out.push_back({1, "max_gradient " + FormatDouble(g) + gradNote});
+    out.push_back({1, "accuracy " + PovNumber(1e-6 * size * ctx.scale)});
+    out.push_back({1, "max_gradient " + PovNumber(g) + gradNote});
     if (ctx.exposed) out.push_back({1, "all_intersections"});
     return out;
 }
@@ -113,7 +112,7 @@ double GradientBoundOverBox(const ExprProgram &f, const Vec3 &lo, const Vec3 &hi
 PovLines PovSuperellipsoid(const SuperellipsoidDesc &d, const FileLoc &, const PovShapeContext &) {
     PovLines out;
     out.push_back({0, "superellipsoid {"});
-    out.push_back({1, "<" + FormatDouble(d.e) + ", " + FormatDouble(d.n) + ">"});
+    out.push_back({1, "<" + PovNumber(d.e) + ", " + PovNumber(d.n) + ">"});
     if (!(d.radii == Vec3(1, 1, 1))) out.push_back({1, "scale " + VecText(d.radii)});
     return out;
 }
@@ -145,7 +144,7 @@ PovLines PovIsosurface(const IsosurfaceDesc &d, const FileLoc &loc, const PovSha
                         "batman: the region with sign-equivalent pieces of bounded gradient");
     }
     std::string note = d.form;
-    for (const auto &[k, v] : d.params) note += " " + k + "=" + FormatDouble(v);
+    for (const auto &[k, v] : d.params) note += " " + k + "=" + PovNumber(v);
     auto lip = d.params.find("lipschitz");
     Vec3 lo = d.boxMin, hi = d.boxMax;
     if (d.sphereContainer) {

@@ -1,2 +1,2 @@
 target_sources(zeroset_importers PRIVATE native_importer.cpp superquadric_import.cpp blob_import.cpp
-    yaml_document.cpp)
+    yaml_reader.cpp)

@@ -15,19 +15,22 @@ namespace {
 
 using Type = BlobComponentDesc::Type;
 
-class BlobReader {
+// The scene's YamlReader (a copy, so that its notes of empty values carry on) and the kind's own
+// checks.
+class BlobReader : private YamlReader {
   public:
-    BlobReader(std::string file, int64_t maxComponents)
-        : file_(std::move(file)), maxComponents_(maxComponents) {}
+    BlobReader(const YamlReader &reader, int64_t maxComponents)
+        : YamlReader(reader), maxComponents_(maxComponents) {}
 
     BlobDesc Blob(const YAML::Node &n) {
-        Map(n, "'blob'");
-        Keys(n, "'blob'", {"kernel", "blend", "threshold", "components", "generate", "animate"});
+        ExpectMap(n, "'blob'");
+        CheckKeys(n, "'blob'",
+                  {"kernel", "blend", "threshold", "components", "generate", "animate"});
         BlobDesc b;
         if (const YAML::Node v = n["kernel"]; v.IsDefined()) b.kernel = KernelOf(v);
         b.threshold = DefaultThreshold(b.kernel);
         if (const YAML::Node v = n["blend"]; v.IsDefined()) {
-            std::string s = Str(v);
+            std::string s = String(v);
             if (s == "sum")
                 b.blend = BlobBlend::Sum;
             else if (s == "max")
@@ -54,8 +57,8 @@ class BlobReader {
     }
 
     BlobTreeDesc Tree(const YAML::Node &n) {
-        Map(n, "'blob_tree'");
-        Keys(n, "'blob_tree'", {"kernel", "threshold", "root"});
+        ExpectMap(n, "'blob_tree'");
+        CheckKeys(n, "'blob_tree'", {"kernel", "threshold", "root"});
         BlobTreeDesc t;
         if (const YAML::Node v = n["kernel"]; v.IsDefined()) t.kernel = KernelOf(v);
         t.threshold = DefaultThreshold(t.kernel);
@@ -71,71 +74,8 @@ class BlobReader {
     // POV-Ray's blob default is 1; Blender's metaball default 0.6 suits the other kernels.
     static double DefaultThreshold(BlobKernel k) { return k == BlobKernel::Pov ? 1 : 0.6; }
 
-    [[noreturn]] void Fail(const YAML::Node &n, const std::string &msg) const {
-        const YAML::Mark m = n.Mark();
-        FileLoc loc{file_, m.line < 0 ? 0 : m.line + 1, m.line < 0 ? 0 : m.column + 1};
-        throw SceneError(loc, msg);
-    }
-
-    void Map(const YAML::Node &n, const std::string &what) const {
-        if (!n.IsMap()) Fail(n, "expected a map for " + what);
-    }
-
-    void Keys(const YAML::Node &n, const std::string &where,
-              std::initializer_list<const char *> ok) const {
-        std::set<std::string> seen;
-        for (const auto &kv : n) {
-            if (!kv.first.IsScalar()) Fail(kv.first, "expected a key name");
-            std::string k = kv.first.Scalar();
-            bool known = false;
-            std::string list;
-            for (const char *o : ok) {
-                known = known || k == o;
-                list += (list.empty() ? "" : ", ") + std::string(o);
-            }
-            if (!known)
-                Fail(kv.first, "unknown key '" + k + "' in " + where + " (expected: " + list + ")");
-            if (!seen.insert(k).second) Fail(kv.first, "duplicate key '" + k + "' in " + where);
-        }
-    }
-
-    double Number(const YAML::Node &n) const {
-        if (n.IsScalar() && n.Tag() != "!") {
-            const std::string &s = n.Scalar();
-            if (!s.empty() && s.find_first_not_of("0123456789+-.eE") == std::string::npos) {
-                char *end = nullptr;
-                errno = 0;
-                double v = std::strtod(s.c_str(), &end);
-                if (end == s.c_str() + s.size() && std::isfinite(v) && errno != ERANGE) return v;
-            }
-        }
-        Fail(n, "expected a number");
-    }
-    double Positive(const YAML::Node &n, const std::string &what) const {
-        double v = Number(n);
-        if (!(v > 0)) {
-            std::ostringstream os;
-            os << what << " must be > 0, got " << v;
-            Fail(n, os.str());
-        }
-        return v;
-    }
-    std::string Str(const YAML::Node &n) const {
-        if (!n.IsScalar()) Fail(n, "expected a string");
-        return n.Scalar();
-    }
-    Vec3 Vector(const YAML::Node &n) const {
-        if (!n.IsSequence() || n.size() != 3) Fail(n, "expected 3 numbers [x, y, z]");
-        return {Number(n[0]), Number(n[1]), Number(n[2])};
-    }
-    int Integer(const YAML::Node &n) const {
-        double v = Number(n);
-        if (v != std::floor(v) || std::abs(v) > 1e9) Fail(n, "expected an integer");
-        return int(v);
-    }
-
     BlobKernel KernelOf(const YAML::Node &v) const {
-        std::string s = Str(v);
+        std::string s = String(v);
         for (BlobKernel k :
              {BlobKernel::Pov, BlobKernel::Blender, BlobKernel::Wyvill, BlobKernel::Nishimura,
               BlobKernel::Gaussian, BlobKernel::InverseSquare})
@@ -152,10 +92,10 @@ class BlobReader {
     // { point: [x,y,z] | segment: [a, b] | triangle: [a, b, c] | ellipsoid: c | plane: c | cube: c,
     //   radius, strength, size, rotate }
     BlobComponentDesc Component(const YAML::Node &n, BlobKernel kernel) const {
-        Map(n, "a blob component");
-        Keys(n, "a blob component",
-             {"point", "segment", "triangle", "ellipsoid", "plane", "cube", "radius", "strength",
-              "size", "rotate"});
+        ExpectMap(n, "a blob component");
+        CheckKeys(n, "a blob component",
+                  {"point", "segment", "triangle", "ellipsoid", "plane", "cube", "radius",
+                   "strength", "size", "rotate"});
         BlobComponentDesc c;
         c.line = n.Mark().line + 1;
         c.column = n.Mark().column + 1;
@@ -218,8 +158,8 @@ class BlobReader {
     // Deterministic points in a box (a 64-bit LCG, Knuth's MMIX constants), so a scene of 100,000
     // components is a few lines.
     void Generate(const YAML::Node &n, BlobDesc *b) const {
-        Map(n, "'generate'");
-        Keys(n, "'generate'", {"count", "seed", "box", "radius", "strength"});
+        ExpectMap(n, "'generate'");
+        CheckKeys(n, "'generate'", {"count", "seed", "box", "radius", "strength"});
         const YAML::Node cnt = n["count"];
         if (!cnt.IsDefined()) Fail(n, "'generate' needs a 'count'");
         const int count = Integer(cnt);
@@ -275,14 +215,14 @@ class BlobReader {
     // { component: i, param: position|b|c|radius|strength|threshold, interpolation: linear|smooth,
     //   keys: [[time, value], ...] }
     BlobTrackDesc Track(const YAML::Node &n, const BlobDesc &b) const {
-        Map(n, "an animation track");
-        Keys(n, "an animation track", {"component", "param", "interpolation", "keys"});
+        ExpectMap(n, "an animation track");
+        CheckKeys(n, "an animation track", {"component", "param", "interpolation", "keys"});
         BlobTrackDesc t;
         t.line = n.Mark().line + 1;
         t.column = n.Mark().column + 1;
         const YAML::Node pv = n["param"];
         if (!pv.IsDefined()) Fail(n, "an animation track needs 'param'");
-        std::string p = Str(pv);
+        std::string p = String(pv);
         using P = BlobTrackDesc::Param;
         if (p == "position")
             t.param = P::Position;
@@ -312,7 +252,7 @@ class BlobReader {
             Fail(n["component"], "the threshold belongs to the blob, not to a component");
         }
         if (const YAML::Node v = n["interpolation"]; v.IsDefined()) {
-            std::string s = Str(v);
+            std::string s = String(v);
             if (s == "linear")
                 t.interp = BlobTrackDesc::Interp::Linear;
             else if (s == "smooth")
@@ -343,7 +283,7 @@ class BlobReader {
     }
 
     BlobTreeNodeDesc Node(const YAML::Node &n, BlobKernel kernel) const {
-        Map(n, "a blob tree node");
+        ExpectMap(n, "a blob tree node");
         BlobTreeNodeDesc d;
         d.line = n.Mark().line + 1;
         d.column = n.Mark().column + 1;
@@ -376,18 +316,17 @@ class BlobReader {
         return d;
     }
 
-    std::string file_;
     int64_t maxComponents_;
 };
 
 }  // namespace
 
-BlobDesc ReadBlobShape(const YAML::Node &n, const std::string &file, const Limits &limits) {
-    return BlobReader(file, limits.blobComponents).Blob(n);
+BlobDesc ReadBlobShape(const YAML::Node &n, const YamlReader &reader, const Limits &limits) {
+    return BlobReader(reader, limits.blobComponents).Blob(n);
 }
 
-BlobTreeDesc ReadBlobTreeShape(const YAML::Node &n, const std::string &file) {
-    return BlobReader(file, Limits{}.blobComponents).Tree(n);
+BlobTreeDesc ReadBlobTreeShape(const YAML::Node &n, const YamlReader &reader) {
+    return BlobReader(reader, Limits{}.blobComponents).Tree(n);
 }
 
 }  // namespace zs

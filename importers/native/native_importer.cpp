@@ -19,17 +19,17 @@
 #include <sstream>
 #include <tuple>
 
-#include "core/math/format.h"
+#include "core/format.h"
 #include "core/solvers/root_solver.h"
 #include "importers/mesh_file.h"
 #include "importers/native/blob_import.h"
 #include "importers/native/superquadric_import.h"
-#include "importers/native/yaml_document.h"
+#include "importers/native/yaml_reader.h"
 
 namespace zs {
 namespace {
 
-using Keys = std::initializer_list<const char *>;
+using Keys = YamlReader::Keys;
 
 const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",      "cylinder",
                          "cone",   "paraboloid", "hyperboloid",  "hyperboloid2", "torus",
@@ -40,40 +40,31 @@ const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
                           "clipped_by", "inverse",  "solver",    "bound_mode", "accuracy",
                           "povray_sturm"};
 
-std::string Join(Keys keys) {
-    std::string s;
-    for (const char *k : keys) {
-        if (!s.empty()) s += ", ";
-        s += k;
-    }
-    return s;
-}
-
 bool Contains(Keys keys, const std::string &k) {
     return std::any_of(keys.begin(), keys.end(), [&](const char *x) { return k == x; });
 }
 
 // Reads one YAML document into a SceneDesc, checking every key and value where it is written.
 // Mitsuba's and pbrt's rule: a key that is not read is an error, so a typo never passes silently.
-class Reader {
+class Reader : private YamlReader {
   public:
     Reader(std::string_view text, std::string file, const Limits &limits)
-        : text_(text), file_(std::move(file)), limits_(limits) {}
+        : YamlReader(std::move(file), text), text_(text), limits_(limits) {}
 
     SceneDesc Read() {
         // yaml-cpp's depth bound: each CSG level is two YAML levels, an object map and its list
         // of children.
-        YAML::Node root = LoadYamlDocument(text_, file_, "a scene file", [](int depth) {
+        YAML::Node root = LoadYamlDocument(text_, File(), "a scene file", [](int depth) {
             return "about " + std::to_string(depth / 2) +
                    " CSG levels; a deeper scene must be written in .pov";
         });
         if (!root.IsDefined() || root.IsNull())
-            throw SceneError({file_, 0, 0},
+            throw SceneError({File(), 0, 0},
                              "the scene is empty (expected 'zeroset: 1' and a list of 'objects')");
         if (!root.IsMap()) Fail(root, "expected a map at the top level, got " + Describe(root));
 
         SceneDesc scene;
-        scene.path = file_;
+        scene.path = File();
         // The version first: a newer file's unknown keys are better explained by its version.
         const YAML::Node version = root["zeroset"];
         if (!version.IsDefined())
@@ -121,122 +112,6 @@ class Reader {
     }
 
   private:
-    // ---- locations and messages
-    // ------------------------------------------------------------------
-
-    FileLoc Loc(const YAML::Mark &m) const {
-        if (m.line < 0) return {file_, 0, 0};
-        return {file_, m.line + 1, m.column + 1};
-    }
-    FileLoc Loc(const YAML::Node &n) const { return Loc(n.Mark()); }
-
-    // An empty value's own mark is wherever the next token starts; its key is the better place.
-    [[noreturn]] void Fail(const YAML::Node &n, const std::string &message) const {
-        if (n.IsNull())
-            for (const auto &[key, value] : emptyValues_)
-                if (value.is(n)) throw SceneError(Loc(key), message);
-        throw SceneError(Loc(n), message);
-    }
-
-    void NoteEmpty(const YAML::Node &key, const YAML::Node &value) const {
-        if (value.IsNull()) emptyValues_.emplace_back(key, value);
-    }
-
-    static std::string Describe(const YAML::Node &n) {
-        if (!n.IsDefined() || n.IsNull()) return "nothing";
-        if (n.IsMap()) return "a map";
-        if (n.IsSequence()) return "a list of " + std::to_string(n.size());
-        return "'" + n.Scalar() + "'";
-    }
-
-    // Keys must be plain names, each once, and among `allowed`.
-    void CheckKeys(const YAML::Node &map, const std::string &where, Keys allowed) const {
-        std::set<std::string> seen;
-        for (const auto &kv : map) {
-            NoteEmpty(kv.first, kv.second);
-            std::string k = KeyName(kv.first);
-            if (!Contains(allowed, k))
-                Fail(kv.first,
-                     "unknown key '" + k + "' in " + where + " (expected: " + Join(allowed) + ")");
-            if (!seen.insert(k).second) Fail(kv.first, "duplicate key '" + k + "' in " + where);
-        }
-    }
-
-    std::string KeyName(const YAML::Node &key) const {
-        if (!key.IsScalar()) Fail(key, "expected a key name, got " + Describe(key));
-        return key.Scalar();
-    }
-
-    void ExpectMap(const YAML::Node &n, const std::string &what) const {
-        if (!n.IsMap()) Fail(n, "expected a map for " + what + ", got " + Describe(n));
-    }
-    void ExpectList(const YAML::Node &n, const std::string &what) const {
-        if (!n.IsSequence()) Fail(n, "expected a list for " + what + ", got " + Describe(n));
-    }
-
-    // ---- scalars
-    // -----------------------------------------------------------------------------------
-
-    // A quoted scalar ("1") is a string, never a number: yaml-cpp tags it "!", an untagged plain
-    // scalar "?". Explicit !!int and !!float tags are numbers too.
-    static bool IsPlain(const YAML::Node &n) {
-        if (!n.IsScalar()) return false;
-        const std::string &t = n.Tag();
-        return t == "?" || t == "tag:yaml.org,2002:int" || t == "tag:yaml.org,2002:float" ||
-               t == "tag:yaml.org,2002:bool";
-    }
-
-    // A plain decimal; strtod alone would also take hex, inf and nan, which a scene never means.
-    std::optional<double> Decimal(const YAML::Node &n) const {
-        if (!IsPlain(n)) return std::nullopt;
-        const std::string &s = n.Scalar();
-        if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos)
-            return std::nullopt;
-        char *end = nullptr;
-        errno = 0;
-        double v = std::strtod(s.c_str(), &end);
-        if (end != s.c_str() + s.size()) return std::nullopt;
-        if (!std::isfinite(v) || errno == ERANGE) Fail(n, "number '" + s + "' is out of range");
-        return v;
-    }
-
-    double Number(const YAML::Node &n) const {
-        if (auto v = Decimal(n)) return *v;
-        Fail(n, "expected a number, got " + Describe(n));
-    }
-
-    int Integer(const YAML::Node &n) const {
-        auto v = Decimal(n);
-        if (!v || *v != std::floor(*v)) Fail(n, "expected an integer, got " + Describe(n));
-        if (std::abs(*v) > 1e9) Fail(n, "integer " + n.Scalar() + " is out of range");
-        return static_cast<int>(*v);
-    }
-
-    bool Bool(const YAML::Node &n) const {
-        if (IsPlain(n)) {
-            const std::string &s = n.Scalar();
-            if (s == "true") return true;
-            if (s == "false") return false;
-        }
-        Fail(n, "expected true or false, got " + Describe(n));
-    }
-
-    std::string String(const YAML::Node &n) const {
-        if (!n.IsScalar()) Fail(n, "expected a string, got " + Describe(n));
-        return n.Scalar();
-    }
-
-    std::vector<double> Numbers(const YAML::Node &n, size_t count) const {
-        if (!n.IsSequence())
-            Fail(n, "expected a list of " + std::to_string(count) + " numbers, got " + Describe(n));
-        if (n.size() != count)
-            Fail(n,
-                 "expected " + std::to_string(count) + " numbers, got " + std::to_string(n.size()));
-        std::vector<double> v;
-        for (const YAML::Node &x : n) v.push_back(Number(x));
-        return v;
-    }
-
     // mesh: { file: path } (PLY, OBJ, STL, ... through Assimp; relative to this file's folder)
     // or { vertices: [[x, y, z], ...], triangles: [[i, j, k], ...], normals: [[x, y, z], ...] }.
     MeshDesc ReadMesh(const YAML::Node &n) const {
@@ -245,7 +120,7 @@ class Reader {
         if (const YAML::Node f = n["file"]; f.IsDefined()) {
             if (n.size() != 1) Fail(n, "'mesh' takes either 'file' or the inline arrays, not both");
             std::filesystem::path p(String(f));
-            if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+            if (p.is_relative()) p = std::filesystem::path(File()).parent_path() / p;
             try {
                 MeshDesc m = LoadMeshFile(p.string());
                 m.file = std::filesystem::absolute(p).lexically_normal().string();
@@ -286,41 +161,12 @@ class Reader {
         return m;
     }
 
-    Vec3 Vector(const YAML::Node &n) const {
-        std::vector<double> v = Numbers(n, 3);
-        return {v[0], v[1], v[2]};
-    }
-
-    // A single number is a grey, as POV-Ray's `rgb 1`.
-    RGB Color(const YAML::Node &n) const {
-        if (n.IsScalar()) {
-            double g = Number(n);
-            return {g, g, g};
-        }
-        std::vector<double> v = Numbers(n, 3);
-        return {v[0], v[1], v[2]};
-    }
-
     // A target error in scene units: 0 (full precision) or a positive finite distance.
     double Accuracy(const YAML::Node &n) const {
         double v = Number(n);
         if (!(v >= 0) || !std::isfinite(v))
             Fail(n, "accuracy must be 0 (full precision) or a positive distance, got " +
                         FormatDouble(v));
-        return v;
-    }
-
-    double Positive(const YAML::Node &n, const std::string &what) const {
-        double v = Number(n);
-        if (!(v > 0)) Fail(n, what + " must be > 0, got " + FormatDouble(v));
-        return v;
-    }
-
-    int IntIn(const YAML::Node &n, const std::string &what, int lo, int hi) const {
-        int v = Integer(n);
-        if (v < lo || v > hi)
-            Fail(n, what + " must be in " + std::to_string(lo) + ".." + std::to_string(hi) +
-                        ", got " + std::to_string(v));
         return v;
     }
 
@@ -463,11 +309,11 @@ class Reader {
                 shape.emplace(kv.first, kv.second);
             } else if (!Contains(kObjectKeys, k)) {
                 Fail(kv.first, "unknown key '" + k + "' in an object (expected a shape: " +
-                                   Join(kShapeKeys) + "; or: " + Join(kObjectKeys) + ")");
+                                   JoinKeys(kShapeKeys) + "; or: " + JoinKeys(kObjectKeys) + ")");
             }
             if (!seen.insert(k).second) Fail(kv.first, "duplicate key '" + k + "' in an object");
         }
-        if (!shape) Fail(n, "an object needs a shape (one of: " + Join(kShapeKeys) + ")");
+        if (!shape) Fail(n, "an object needs a shape (one of: " + JoinKeys(kShapeKeys) + ")");
         o.shape = ReadShape(shape->first.Scalar(), shape->second);
 
         if (const YAML::Node v = n["name"]; v.IsDefined()) o.name = String(v);
@@ -520,8 +366,8 @@ class Reader {
             for (const YAML::Node &child : n) c.children.push_back(ReadObject(child));
             return c;
         }
-        if (kind == "blob") return ReadBlobShape(n, file_, limits_);
-        if (kind == "blob_tree") return ReadBlobTreeShape(n, file_);
+        if (kind == "blob") return ReadBlobShape(n, *this, limits_);
+        if (kind == "blob_tree") return ReadBlobTreeShape(n, *this);
         if (kind == "mesh") return ReadMesh(n);
         if (kind == "box" && n.IsSequence()) {
             // Shorthand: box: [corner1, corner2].
@@ -578,19 +424,8 @@ class Reader {
             return t;
         }
         if (kind == "poly") return ReadPoly(n);
-        if (IsSuperquadricKind(kind)) return ReadSuperquadricShape(kind, n, SuperquadricHooks());
+        if (IsSuperquadricKind(kind)) return ReadSuperquadricShape(kind, n, *this);
         return ReadQuadric(kind, n);
-    }
-
-    SuperquadricReaderHooks SuperquadricHooks() const {
-        SuperquadricReaderHooks h;
-        h.number = [this](const YAML::Node &v) { return Number(v); };
-        h.vector = [this](const YAML::Node &v) { return Vector(v); };
-        h.string = [this](const YAML::Node &v) { return String(v); };
-        h.checkKeys = [this](const YAML::Node &m, const std::string &w, Keys k) { CheckKeys(m, w, k); };
-        h.loc = [this](const YAML::Node &v) { return Loc(v); };
-        h.offsetLoc = [this](const YAML::Node &v, size_t o) { return ScalarOffsetLoc(v, o); };
-        return h;
     }
 
     void CheckBox(const BoxDesc &b, const YAML::Node &n) const {
@@ -750,7 +585,7 @@ class Reader {
             p.expression = String(expr);
             auto parsed = ParsePolyExpression(p.expression);
             if (const auto *err = std::get_if<PolyParseError>(&parsed))
-                throw SceneError(ScalarOffsetLoc(expr, err->offset), err->message);
+                throw SceneError(OffsetLoc(expr, err->offset), err->message);
             const Poly3 &poly = std::get<Poly3>(parsed);
             p.terms = poly.Terms();
             maxDegree = poly.Degree();
@@ -769,51 +604,6 @@ class Reader {
             p.degree = maxDegree;
         }
         return p;
-    }
-
-    // Maps a byte offset inside a scalar's value to its place in the file. Exact for single-line
-    // plain and quoted scalars (without escapes) and for literal blocks ('|'); otherwise the
-    // scalar's own location.
-    FileLoc ScalarOffsetLoc(const YAML::Node &n, size_t offset) const {
-        const YAML::Mark m = n.Mark();
-        const std::string &value = n.Scalar();
-        FileLoc loc = Loc(n);
-        if (m.pos < 0 || static_cast<size_t>(m.pos) >= text_.size() || offset > value.size())
-            return loc;
-        std::string_view src = text_.substr(m.pos);
-        bool oneLine = value.find('\n') == std::string::npos;
-        if (oneLine && src.substr(0, value.size()) == value) {
-            loc.column += static_cast<int>(offset);
-            return loc;
-        }
-        if (oneLine && (src[0] == '"' || src[0] == '\'') && src.substr(1, value.size()) == value &&
-            src.size() > value.size() + 1 && src[value.size() + 1] == src[0]) {
-            loc.column += 1 + static_cast<int>(offset);
-            return loc;
-        }
-        if (src[0] == '|') {
-            // The k-th line of the value is the k-th line after the header, less the indentation.
-            size_t lineStart = offset == 0 ? 0 : value.rfind('\n', offset - 1);
-            lineStart = lineStart == std::string::npos || offset == 0 ? 0 : lineStart + 1;
-            int k = static_cast<int>(std::count(value.begin(), value.begin() + lineStart, '\n'));
-            size_t col = offset - lineStart;
-            size_t eol = src.find('\n');
-            if (eol == std::string_view::npos) return loc;
-            std::string_view rest = src.substr(eol + 1);
-            size_t indent = rest.find_first_not_of(' ');
-            for (int i = 0; i < k; ++i) {
-                size_t e = rest.find('\n');
-                if (e == std::string_view::npos) return loc;
-                rest = rest.substr(e + 1);
-            }
-            std::string_view valueLine =
-                std::string_view(value).substr(lineStart, value.find('\n', lineStart) - lineStart);
-            if (indent == std::string_view::npos || rest.size() < indent ||
-                rest.substr(indent, valueLine.size()) != valueLine)
-                return loc;
-            return {file_, m.line + 2 + k, static_cast<int>(indent + col) + 1};
-        }
-        return loc;
     }
 
     // ---- transforms
@@ -867,10 +657,8 @@ class Reader {
     }
 
     std::string_view text_;
-    std::string file_;
     Limits limits_;
     const std::map<std::string, Material> *materials_ = nullptr;
-    mutable std::vector<std::pair<YAML::Node, YAML::Node>> emptyValues_;  // (key, value)
 };
 
 }  // namespace

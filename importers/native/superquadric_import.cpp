@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/expr/expr.h"
-#include "core/math/format.h"
+#include "core/format.h"
 #include "core/model/superquadric_expr.h"
 
 namespace zs {
@@ -11,33 +11,26 @@ namespace zs {
 namespace {
 
 struct Reader {
-    const SuperquadricReaderHooks &h;
+    const YamlReader &h;
 
-    [[noreturn]] void Fail(const YAML::Node &n, const std::string &m) const {
-        throw SceneError(h.loc(n), m);
-    }
-    double Positive(const YAML::Node &n, const char *what) const {
-        double v = h.number(n);
-        if (!(v > 0) || !std::isfinite(v))
-            Fail(n, std::string(what) + " must be > 0, got " + FormatDouble(v));
-        return v;
-    }
+    [[noreturn]] void Fail(const YAML::Node &n, const std::string &m) const { h.Fail(n, m); }
+    double Positive(const YAML::Node &n, const char *what) const { return h.Positive(n, what); }
     // Exponents: POV-Ray accepts any positive value; below 1e-3 the powers overflow doubles.
     double Exponent(const YAML::Node &n, const char *what) const {
-        double v = h.number(n);
+        double v = h.Number(n);
         if (!(v >= 1e-3 && v <= 100))
             Fail(n, std::string(what) + " must be in [0.001, 100], got " + FormatDouble(v));
         return v;
     }
     Vec3 Radii(const YAML::Node &n) const {
-        Vec3 v = h.vector(n);
+        Vec3 v = h.Vector(n);
         if (!(v.x > 0 && v.y > 0 && v.z > 0) || !std::isfinite(v.x + v.y + v.z))
             Fail(n, "radii must be positive");
         return v;
     }
 
     SuperellipsoidDesc Superellipsoid(const YAML::Node &n) const {
-        h.checkKeys(n, "'superellipsoid'", {"e", "n", "radii"});
+        h.CheckKeys(n, "'superellipsoid'", {"e", "n", "radii"});
         SuperellipsoidDesc d;
         if (const YAML::Node v = n["e"]; v.IsDefined()) d.e = Exponent(v, "e");
         if (const YAML::Node v = n["n"]; v.IsDefined()) d.n = Exponent(v, "n");
@@ -46,7 +39,7 @@ struct Reader {
     }
 
     IsosurfaceDesc Supertorus(const YAML::Node &n) const {
-        h.checkKeys(n, "'supertorus'", {"major", "minor", "e", "n"});
+        h.CheckKeys(n, "'supertorus'", {"major", "minor", "e", "n"});
         double R = 1, r = 0.25, e = 1, en = 1;
         if (const YAML::Node v = n["major"]; v.IsDefined()) R = Positive(v, "major");
         if (const YAML::Node v = n["minor"]; v.IsDefined()) r = Positive(v, "minor");
@@ -61,10 +54,10 @@ struct Reader {
     }
 
     RatioquadricDesc Ratioquadric(const YAML::Node &n) const {
-        h.checkKeys(n, "'ratioquadric'", {"shape", "e", "n", "radii", "major", "minor"});
+        h.CheckKeys(n, "'ratioquadric'", {"shape", "e", "n", "radii", "major", "minor"});
         RatioquadricDesc d;
         if (const YAML::Node v = n["shape"]; v.IsDefined()) {
-            std::string s = h.string(v);
+            std::string s = h.String(v);
             if (s == "ellipsoid")
                 d.kind = RatioquadricDesc::Kind::Ellipsoid;
             else if (s == "toroid")
@@ -91,7 +84,7 @@ struct Reader {
     }
 
     IsosurfaceDesc Isosurface(const YAML::Node &n) const {
-        h.checkKeys(n, "'isosurface'",
+        h.CheckKeys(n, "'isosurface'",
                     {"function", "constants", "contained_by", "threshold", "open", "povray"});
         IsosurfaceDesc d;
         const YAML::Node fn = n["function"];
@@ -99,26 +92,26 @@ struct Reader {
         if (const YAML::Node c = n["constants"]; c.IsDefined()) {
             if (!c.IsMap()) Fail(c, "'constants' must be a map of names to numbers");
             for (const auto &kv : c) {
-                std::string name = h.string(kv.first);
+                std::string name = h.String(kv.first);
                 if (name == "x" || name == "y" || name == "z" || name == "pi")
                     Fail(kv.first, "constant '" + name + "' would hide a built-in name");
-                d.constants[name] = h.number(kv.second);
+                d.constants[name] = h.Number(kv.second);
             }
         }
         if (const YAML::Node b = n["contained_by"]; b.IsDefined()) {
             // [c1, c2] (a box), { box: [c1, c2] } or { sphere: { center: c, radius: r } }.
             if (b.IsMap()) {
-                h.checkKeys(b, "'contained_by'", {"box", "sphere"});
+                h.CheckKeys(b, "'contained_by'", {"box", "sphere"});
                 if (b.size() != 1) Fail(b, "'contained_by' is one box or one sphere");
                 if (const YAML::Node sp = b["sphere"]; sp.IsDefined()) {
                     if (!sp.IsMap()) Fail(sp, "'sphere' is { center: [x, y, z], radius: r }");
-                    h.checkKeys(sp, "'sphere'", {"center", "radius"});
+                    h.CheckKeys(sp, "'sphere'", {"center", "radius"});
                     d.sphereContainer = true;
                     if (const YAML::Node c = sp["center"]; c.IsDefined())
-                        d.sphereCenter = h.vector(c);
+                        d.sphereCenter = h.Vector(c);
                     const YAML::Node r = sp["radius"];
                     if (!r.IsDefined()) Fail(sp, "'sphere' needs a 'radius'");
-                    d.sphereRadius = h.number(r);
+                    d.sphereRadius = h.Number(r);
                     if (!(d.sphereRadius > 0)) Fail(r, "'radius' must be > 0");
                     Vec3 rv(d.sphereRadius, d.sphereRadius, d.sphereRadius);
                     d.boxMin = d.sphereCenter - rv;
@@ -130,19 +123,19 @@ struct Reader {
             const YAML::Node box = b.IsMap() ? b["box"] : b;
             if (!box.IsSequence() || box.size() != 2)
                 Fail(box, "'contained_by' is a box: [corner1, corner2]");
-            Vec3 c1 = h.vector(box[0]), c2 = h.vector(box[1]);
+            Vec3 c1 = h.Vector(box[0]), c2 = h.Vector(box[1]);
             d.boxMin = Min(c1, c2);
             d.boxMax = Max(c1, c2);
             if (!(d.boxMin.x < d.boxMax.x && d.boxMin.y < d.boxMax.y && d.boxMin.z < d.boxMax.z))
                 Fail(b, "'contained_by' box is flat");
         }
-        if (const YAML::Node v = n["threshold"]; v.IsDefined()) d.threshold = h.number(v);
+        if (const YAML::Node v = n["threshold"]; v.IsDefined()) d.threshold = h.Number(v);
         if (const YAML::Node v = n["open"]; v.IsDefined()) d.open = Bool(v, "'open'");
         if (const YAML::Node p = n["povray"]; p.IsDefined()) d.povray = PovSearch(p);
-        d.expression = h.string(fn);
+        d.expression = h.String(fn);
         auto parsed = ParseExpression(d.expression, d.constants);
         if (const auto *err = std::get_if<ExprError>(&parsed))
-            throw SceneError(h.offsetLoc(fn, err->offset), err->message);
+            throw SceneError(h.OffsetLoc(fn, err->offset), err->message);
         d.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(std::move(parsed)));
         return d;
     }
@@ -159,33 +152,33 @@ struct Reader {
         if (!p.IsMap())
             Fail(p, "'povray' is a map of POV-Ray's isosurface search parameters (max_gradient, "
                     "accuracy, max_trace, all_intersections, evaluate)");
-        h.checkKeys(p, "'povray'",
+        h.CheckKeys(p, "'povray'",
                     {"max_gradient", "accuracy", "max_trace", "all_intersections", "evaluate"});
         IsosurfaceDesc::PovSearch s;
         s.given = true;
         auto positive = [&](const YAML::Node &v, const char *what) {
-            const double x = h.number(v);
+            const double x = h.Number(v);
             if (!(x > 0)) Fail(v, std::string(what) + " must be > 0");
             return x;
         };
         if (const YAML::Node v = p["max_gradient"]; v.IsDefined()) s.maxGradient = positive(v, "'max_gradient'");
         if (const YAML::Node v = p["accuracy"]; v.IsDefined()) s.accuracy = positive(v, "'accuracy'");
         if (const YAML::Node v = p["max_trace"]; v.IsDefined()) {
-            const double x = h.number(v);
+            const double x = h.Number(v);
             if (!(x >= 1 && x <= 1e6 && x == std::floor(x))) Fail(v, "'max_trace' is a whole number from 1 to 1000000");
             s.maxTrace = int(x);
         }
         if (const YAML::Node v = p["all_intersections"]; v.IsDefined())
             s.allIntersections = Bool(v, "'all_intersections'");
         if (const YAML::Node v = p["evaluate"]; v.IsDefined()) {
-            const Vec3 e = h.vector(v);
+            const Vec3 e = h.Vector(v);
             s.evaluate = std::array<double, 3>{e.x, e.y, e.z};
         }
         return s;
     }
 
     IsosurfaceDesc Batman(const YAML::Node &n) const {
-        h.checkKeys(n, "'batman'", {"depth"});
+        h.CheckKeys(n, "'batman'", {"depth"});
         double depth = 1;
         if (const YAML::Node v = n["depth"]; v.IsDefined()) depth = Positive(v, "depth");
         IsosurfaceDesc d = BatmanIsosurface(depth / 2);
@@ -209,8 +202,8 @@ bool IsSuperquadricKind(const std::string &kind) {
 }
 
 ShapeDesc ReadSuperquadricShape(const std::string &kind, const YAML::Node &n,
-                                const SuperquadricReaderHooks &h) {
-    Reader r{h};
+                                const YamlReader &reader) {
+    Reader r{reader};
     if (kind == "superellipsoid") return r.Superellipsoid(n);
     if (kind == "supertorus") return r.Supertorus(n);
     if (kind == "ratioquadric") return r.Ratioquadric(n);

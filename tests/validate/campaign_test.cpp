@@ -112,7 +112,7 @@ TEST(Campaign, MalformedFilesAreLocatedErrors) {
         {"tasks:\n  - kind: compare\n    scenes: " + kScenes + "/tori.yaml\n    aa: 2\n",
          "c.yaml:4:9: error: 'aa' does not apply to a compare task"},
         {"tasks:\n  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    threads: -1\n",
-         "c.yaml:4:14: error: expected a thread count"},
+         "c.yaml:4:14: error: 'threads' must be in 0..1024, got -1"},
         {"thresholds: {mask: 1}\ntasks:\n  - kind: render\n    scenes: x\n",
          "c.yaml:1:14: error: unknown key 'mask' in 'thresholds'"},
         {"tasks:\n  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    frames: 0..200000\n",
@@ -122,7 +122,8 @@ TEST(Campaign, MalformedFilesAreLocatedErrors) {
                  std::string s;
                  for (int i = 1; i <= 400; ++i) s += (i > 1 ? "," : "") + std::to_string(i) + "x1";
                  return s;
-             }() + "]\n    frames: 0..299\n",
+             }() +
+             "]\n    frames: 0..299\n",
          "c.yaml:2:5: error: the campaign expands to more than 100000 tasks"},
     };
     for (const Case &c : cases) {
