@@ -117,6 +117,12 @@ target_link_libraries(zeroset_base PUBLIC Threads::Threads)
 target_link_libraries(zeroset_solvers PUBLIC quadmath PkgConfig::GMP)
 add_subdirectory(core)
 
+# The programs and files zeroset drives from outside the renderer: POV-Ray runs, Slurm job arrays,
+# files written whole. validate/ and the commands both reach them.
+add_library(zeroset_system STATIC)
+target_link_libraries(zeroset_system PUBLIC zeroset_core)
+add_subdirectory(system)
+
 add_library(zeroset_importers STATIC)
 target_link_libraries(zeroset_importers PUBLIC zeroset_core PRIVATE yaml-cpp)
 add_subdirectory(importers)
@@ -129,16 +135,19 @@ add_library(zeroset_mesher STATIC)
 target_link_libraries(zeroset_mesher PUBLIC zeroset_core)
 add_subdirectory(exporters)
 
+# The Blender add-on (Python: a render engine, export and import), zipped by the build.
+add_subdirectory(blender)
+
 # Engines above the core (validate/): compare with POV-Ray and Blender, arbitration, the benches,
 # campaigns, plots. The CLI, the tests and (through the CLI) the Blender add-on call them.
 add_library(zeroset_validate STATIC)
-target_link_libraries(zeroset_validate PUBLIC zeroset_core zeroset_image zeroset_importers
-                      zeroset_exporters yaml-cpp)
+target_link_libraries(zeroset_validate PUBLIC zeroset_core zeroset_image zeroset_system
+                      zeroset_importers zeroset_exporters yaml-cpp)
 add_subdirectory(validate)
 
 add_library(zeroset_cli STATIC)
 target_link_libraries(zeroset_cli PUBLIC zeroset_importers zeroset_exporters zeroset_mesher
-                      zeroset_image zeroset_validate CLI11::CLI11)
+                      zeroset_image zeroset_system zeroset_validate CLI11::CLI11)
 add_executable(zeroset)
 target_link_libraries(zeroset PRIVATE zeroset_cli)
 zeroset_sanitizer_options(zeroset)

@@ -53,7 +53,8 @@ int SubmitCampaign(const CampaignArgs &a, const Campaign &c) {
     int rc = ReportSubmission(sub, o, pending.size(), "the summary, after any");
     if (rc == 0 && !o.dryRun)
         std::printf("report: %s (written when job %s ends)\n",
-                    (std::filesystem::path(c.output) / "report.html").c_str(), sub.afterJob.c_str());
+                    (std::filesystem::path(c.output) / "report.html").c_str(),
+                    sub.afterJob.c_str());
     return rc;
 }
 
@@ -80,9 +81,10 @@ int RunCampaign(const CampaignArgs &a) {
     }
     if (a.summary) {
         CampaignSummary s = WriteCampaignSummary(c);
-        std::printf("%d tasks: %d passed (%d on geometry only), %d failed, %d errors, %d missing\n%s\n%s\n",
-                    s.total, s.passed, s.geometryOnly, s.failed, s.errors, s.missing,
-                    s.htmlPath.c_str(), s.csvPath.c_str());
+        std::printf(
+            "%d tasks: %d passed (%d on geometry only), %d failed, %d errors, %d missing\n%s\n%s\n",
+            s.total, s.passed, s.geometryOnly, s.failed, s.errors, s.missing, s.htmlPath.c_str(),
+            s.csvPath.c_str());
         return s.passed == s.total ? 0 : 1;
     }
     if (!a.fingerprint.empty() && a.fingerprint != CampaignFingerprint(c)) {

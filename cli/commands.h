@@ -1,4 +1,5 @@
-// The zeroset subcommands. Each Add* registers its options on the app; each returns the exit status.
+// The zeroset subcommands. Each Add* registers its options on the app; each returns the exit
+// status.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -10,7 +11,7 @@
 #include "core/render/render_job.h"  // CheckOutputPath
 #include "core/model/scene.h"
 #include "importers/pov/pov_importer.h"
-#include "validate/slurm.h"
+#include "system/slurm.h"
 
 namespace zs::cli {
 

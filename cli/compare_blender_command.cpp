@@ -34,7 +34,8 @@ int RunCompareBlender(const CompareBlenderArgs &a) {
     const size_t n = a.others.size();
     auto perImage = [&](const auto &v, const char *flag) {
         if (v.size() > 1 && v.size() != n) {
-            std::fprintf(stderr, "zeroset: error: give %s once, or once per --other (%zu)\n", flag, n);
+            std::fprintf(stderr, "zeroset: error: give %s once, or once per --other (%zu)\n", flag,
+                         n);
             return false;
         }
         return true;
@@ -105,7 +106,8 @@ void AddCompareBlenderCommand(CLI::App &app, std::function<int()> &run) {
         ->required();
     cmd->add_option("--resolution", a->resolutions,
                     "The metaball's render_resolution for each --other (or once for all)");
-    cmd->add_option("--label", a->labels, "The renderer's name for each --other (default: file stem)");
+    cmd->add_option("--label", a->labels,
+                    "The renderer's name for each --other (default: file stem)");
     cmd->add_option("--vertices", a->vertices, "Vertices of Blender's polygonisation, per --other");
     cmd->add_option("--json", a->json, "Write every number and every disputed pixel as JSON");
     cmd->add_option("--markdown", a->markdown, "Write the table (one row per --other)");

@@ -33,7 +33,8 @@ int WriteTextOutput(const std::string &output, const std::string &text, const st
         return 1;
     }
     // Write beside the target and rename, so a failure leaves no partial file.
-    std::filesystem::path tmp = target.parent_path() / (".zeroset-tmp-" + target.filename().string());
+    std::filesystem::path tmp =
+        target.parent_path() / (".zeroset-tmp-" + target.filename().string());
     {
         errno = 0;
         std::ofstream f(tmp);
@@ -103,8 +104,9 @@ int RunCompare(const CompareArgs &a) {
         std::fprintf(stderr, "zeroset: error: %s\n", out.message.c_str());
         return out.exitCode;
     }
-    std::fputs(FormatCompareSummary(a.in.path.empty() ? "<builtin showcase>" : a.in.path, out).c_str(),
-               stdout);
+    std::fputs(
+        FormatCompareSummary(a.in.path.empty() ? "<builtin showcase>" : a.in.path, out).c_str(),
+        stdout);
     return out.exitCode;
 }
 
@@ -150,9 +152,12 @@ void AddCompareCommand(CLI::App &app, std::function<int()> &run) {
     cmd->add_option("--time-limit", o.timeLimit,
                     "Stop after this many seconds (0: no limit), reporting the checks made")
         ->capture_default_str();
-    cmd->add_option("--mask-fraction", t.maskFraction, "Largest fraction of pixels whose coverage may differ")
+    cmd->add_option("--mask-fraction", t.maskFraction,
+                    "Largest fraction of pixels whose coverage may differ")
         ->capture_default_str();
-    cmd->add_option("--depth-tolerance", t.depthRelative, "Largest relative depth difference (or 1.5 steps of POV-Ray's 16-bit depth encoding where that is more)")
+    cmd->add_option("--depth-tolerance", t.depthRelative,
+                    "Largest relative depth difference (or 1.5 steps of POV-Ray's 16-bit depth "
+                    "encoding where that is more)")
         ->capture_default_str();
     cmd->add_option("--normal-tolerance", t.normalDegrees, "Largest normal difference, degrees")
         ->capture_default_str();
@@ -160,7 +165,8 @@ void AddCompareCommand(CLI::App &app, std::function<int()> &run) {
         ->capture_default_str();
     cmd->add_option("--beauty-pixel", t.beautyPixel, "A beauty pixel fails above this difference")
         ->capture_default_str();
-    cmd->add_option("--beauty-fraction", t.beautyFraction, "Largest fraction of failing beauty pixels")
+    cmd->add_option("--beauty-fraction", t.beautyFraction,
+                    "Largest fraction of failing beauty pixels")
         ->capture_default_str();
     cmd->callback([&run, args]() { run = [args]() { return RunCompare(*args); }; });
 }

@@ -45,10 +45,13 @@ int RunImport(const ImportArgs &a) {
 void AddImportCommand(CLI::App &app, std::function<int()> &run) {
     auto args = std::make_shared<ImportArgs>();
     CLI::App *cmd = app.add_subcommand(
-        "import", "Read a POV-Ray 3.7 scene (.pov), or a native one, and write the equivalent native "
+        "import",
+        "Read a POV-Ray 3.7 scene (.pov), or a native one, and write the equivalent native "
         "scene (YAML, or JSON for a .json output)");
     AddSceneInputOptions(cmd, args->in);
-    cmd->add_option("-o,--output", args->output, "Output .yaml file, or .json for strict JSON (default: YAML on standard output)");
+    cmd->add_option(
+        "-o,--output", args->output,
+        "Output .yaml file, or .json for strict JSON (default: YAML on standard output)");
     cmd->add_option("--width", args->width, "image_width while parsing (POV-Ray's +W)")
         ->capture_default_str();
     cmd->add_option("--height", args->height, "image_height while parsing (POV-Ray's +H)")

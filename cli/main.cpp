@@ -47,7 +47,8 @@ int LateInterrupt() {
 }
 
 int Main(int argc, char **argv) {
-    CLI::App app{"zeroset: an exact ray tracer for implicit surfaces, interoperating with POV-Ray 3.7"};
+    CLI::App app{
+        "zeroset: an exact ray tracer for implicit surfaces, interoperating with POV-Ray 3.7"};
     app.require_subcommand(1);
     std::function<int()> run;
     zs::cli::AddRenderCommand(app, run);

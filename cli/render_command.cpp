@@ -127,7 +127,8 @@ bool ParseFrames(const std::string &frames, int *first, int *last) {
 // "out.png", 3 -> "out.tile3.png"
 std::string TilePath(const std::string &out, const std::string &index) {
     std::filesystem::path p(out);
-    return (p.parent_path() / (p.stem().string() + ".tile" + index + p.extension().string())).string();
+    return (p.parent_path() / (p.stem().string() + ".tile" + index + p.extension().string()))
+        .string();
 }
 
 // --slurm: the frames (or the tiles of one frame) as an sbatch array, each task this same render
@@ -135,8 +136,9 @@ std::string TilePath(const std::string &out, const std::string &index) {
 // frame is there (afterany) or stitches the tiles (afterok).
 int SubmitRender(const RenderArgs &a) {
     if (!a.frames.empty() && a.tiles > 0) {
-        std::fprintf(stderr, "zeroset: error: give --frames or --tiles with --slurm, not both (tiled "
-                             "animations are not supported yet)\n");
+        std::fprintf(stderr,
+                     "zeroset: error: give --frames or --tiles with --slurm, not both (tiled "
+                     "animations are not supported yet)\n");
         return 1;
     }
     if (a.onlyFrame >= 0 || !a.tile.empty() || !a.region.empty() || !a.crop.empty()) {
@@ -161,7 +163,8 @@ int SubmitRender(const RenderArgs &a) {
     spec.scriptDir = (out.parent_path() / (out.stem().string() + ".slurm")).string();
     spec.workDir = std::filesystem::current_path(ec).string();
     spec.shared = {exe, out.parent_path().string()};
-    if (!a.in.path.empty()) spec.shared.push_back(std::filesystem::absolute(a.in.path, ec).string());
+    if (!a.in.path.empty())
+        spec.shared.push_back(std::filesystem::absolute(a.in.path, ec).string());
     std::string base = ShellQuote(exe) + " render";
     auto words = [](const std::vector<std::string> &v) { return " " + ShellWords(v); };
     SlurmOptions o = a.slurm.options;
@@ -200,7 +203,8 @@ int SubmitRender(const RenderArgs &a) {
             return 0;
         }
         for (int i = 0; i < a.tiles; ++i)
-            if (!a.missingOnly || !std::filesystem::exists(TilePath(out.string(), std::to_string(i)), ec))
+            if (!a.missingOnly ||
+                !std::filesystem::exists(TilePath(out.string(), std::to_string(i)), ec))
                 spec.indices.push_back(i);
         count = spec.indices.size();
         const std::string n = std::to_string(a.tiles);
@@ -268,8 +272,9 @@ int RunRender(RenderArgs a) {
     if (a.slurm.slurm) return SubmitRender(a);
     // One window option at most, checked before the scene is loaded.
     if (!a.region.empty() && !a.crop.empty()) {
-        std::fprintf(stderr, "zeroset: error: --crop is the old name of --region: give one of them, "
-                             "not both\n");
+        std::fprintf(stderr,
+                     "zeroset: error: --crop is the old name of --region: give one of them, "
+                     "not both\n");
         return 1;
     }
     if (a.region.empty()) a.region = a.crop;
@@ -353,7 +358,8 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     if (!a.region.empty()) {
         PixelWindow c;
         char tail = 0;
-        if (std::sscanf(a.region.c_str(), "%d,%d,%d,%d%c", &c.x0, &c.y0, &c.x1, &c.y1, &tail) != 4) {
+        if (std::sscanf(a.region.c_str(), "%d,%d,%d,%d%c", &c.x0, &c.y0, &c.x1, &c.y1, &tail) !=
+            4) {
             std::fprintf(stderr,
                          "zeroset: error: %s expects X0,Y0,X1,Y1 (four integers), got '%s'\n",
                          regionFlag, a.region.c_str());
@@ -400,8 +406,9 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     job.window = crop;
     job.threads = a.threads;
     job.progress = a.progress == "lines" ? ProgressStyle::Lines
-                   : a.progress == "bar" || (a.progress == "auto" && !a.quiet) ? ProgressStyle::Bar
-                                                                               : ProgressStyle::None;
+                   : a.progress == "bar" || (a.progress == "auto" && !a.quiet)
+                       ? ProgressStyle::Bar
+                       : ProgressStyle::None;
     job.inputPath = a.in.path;
     // Every file this render writes is checked before the work starts.
     if (std::string err = CheckRenderJob(job); !err.empty()) {
@@ -426,7 +433,8 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
 
 void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
     auto args = std::make_shared<RenderArgs>();
-    CLI::App *cmd = app.add_subcommand("render", "Render a scene (the built-in showcase without one)");
+    CLI::App *cmd =
+        app.add_subcommand("render", "Render a scene (the built-in showcase without one)");
     AddSceneInputOptions(cmd, args->in);
     cmd->add_option("-o,--output", args->output,
                     "Output image: .png (8-bit sRGB), .tif, .exr (linear half float)")
@@ -447,10 +455,11 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
                     "top, X1 and Y1 exclusive); the output has the window's size, and a .png/.exr "
                     "records the window for stitch");
     cmd->add_option("--crop", args->crop, "The old name of --region");
-    cmd->add_option("--tile", args->tile,
-                    "Render only tile I of N (0-based): N bands of whole rows of the full image, "
-                    "the first height % N one row taller; written like a --region, for stitch (which "
-                    "assembles the beauty images only, not the --aov outputs yet)");
+    cmd->add_option(
+        "--tile", args->tile,
+        "Render only tile I of N (0-based): N bands of whole rows of the full image, "
+        "the first height % N one row taller; written like a --region, for stitch (which "
+        "assembles the beauty images only, not the --aov outputs yet)");
     cmd->add_option("--progress", args->progress,
                     "auto: a bar on a terminal unless --quiet; bar; lines: 'progress DONE TOTAL' "
                     "(tiles) on stderr, one flushed line per tile, even with --quiet; none")

@@ -47,9 +47,10 @@ std::vector<std::string> ArgumentsWithout(const std::string &subcommand,
 }
 
 void AddSlurmOptions(CLI::App *cmd, SlurmArgs &s) {
-    cmd->add_flag("--slurm", s.slurm,
-                  "Submit to Slurm instead of running here: an sbatch job array (one array task per "
-                  "task) and a step after it; prints the job ids and a command to watch them");
+    cmd->add_flag(
+        "--slurm", s.slurm,
+        "Submit to Slurm instead of running here: an sbatch job array (one array task per "
+        "task) and a step after it; prints the job ids and a command to watch them");
     cmd->add_option("--partition", s.options.partition, "--slurm: the partition (sbatch -p)");
     cmd->add_option("--time", s.options.timeLimit,
                     "--slurm: the time limit of each array task (sbatch --time, e.g. 10:00)");
@@ -83,16 +84,19 @@ int ReportSubmission(const SlurmSubmission &sub, const SlurmOptions &o, size_t t
     if (o.dryRun) {
         std::printf("wrote %s%s%s and %s (not submitted: run it to submit %zu array task%s)\n",
                     sub.arrayScript.c_str(), sub.afterScript.empty() ? "" : ", ",
-                    sub.afterScript.c_str(), sub.submitScript.c_str(), tasks, tasks == 1 ? "" : "s");
+                    sub.afterScript.c_str(), sub.submitScript.c_str(), tasks,
+                    tasks == 1 ? "" : "s");
         return 0;
     }
     std::string jobs;
     for (const std::string &j : sub.arrayJobs) jobs += (jobs.empty() ? "" : " ") + j;
     std::printf("submitted array job%s %s (%zu task%s%s)", sub.arrayJobs.size() > 1 ? "s" : "",
                 jobs.c_str(), tasks, tasks == 1 ? "" : "s",
-                o.maxParallel > 0 ? (", at most " + std::to_string(o.maxParallel) + " at once").c_str()
-                                  : "");
-    if (!sub.afterJob.empty()) std::printf(" and job %s (%s)", sub.afterJob.c_str(), afterWhat.c_str());
+                o.maxParallel > 0
+                    ? (", at most " + std::to_string(o.maxParallel) + " at once").c_str()
+                    : "");
+    if (!sub.afterJob.empty())
+        std::printf(" and job %s (%s)", sub.afterJob.c_str(), afterWhat.c_str());
     std::printf("\nwatch: %s\nscripts and logs: %s\n", sub.watch.c_str(),
                 std::filesystem::path(sub.arrayScript).parent_path().c_str());
     return 0;

@@ -58,6 +58,14 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
                      --self-test)
     set_tests_properties(core_layers core_layers_selftest PROPERTIES TIMEOUT 60 LABELS docs)
+    # tests/style/check_columns.py: no C++ line over the 100 columns of .clang-format.
+    add_test(NAME style_columns
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_columns.py
+                     ${PROJECT_SOURCE_DIR})
+    add_test(NAME style_columns_selftest
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_columns.py
+                     --self-test)
+    set_tests_properties(style_columns style_columns_selftest PROPERTIES TIMEOUT 60 LABELS docs)
 endif()
 
 # The mutation tests of the validation (tests/mutation/README.md): zeroset built with deliberate

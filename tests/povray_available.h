@@ -1,4 +1,5 @@
-// Whether a `povray` executable is on PATH: tests that run POV-Ray skip (with the reason) without it.
+// Whether a `povray` executable is on PATH: tests that run POV-Ray skip (with the reason) without
+// it.
 #pragma once
 
 #include <unistd.h>
@@ -18,7 +19,8 @@ inline bool HavePovray() {
         while (start <= p.size()) {
             size_t end = p.find(':', start);
             if (end == std::string::npos) end = p.size();
-            std::filesystem::path cand = std::filesystem::path(p.substr(start, end - start)) / "povray";
+            std::filesystem::path cand =
+                std::filesystem::path(p.substr(start, end - start)) / "povray";
             if (access(cand.c_str(), X_OK) == 0) return true;
             start = end + 1;
         }

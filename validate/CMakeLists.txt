@@ -2,7 +2,6 @@
 # reference re-trace, the solver and render benches, plots. They read images, so they link the image
 # library.
 target_sources(zeroset_validate PRIVATE
-    atomic_file.cpp
     bench_render.cpp
     bench_solvers.cpp
     blender_compare.cpp
@@ -11,6 +10,5 @@ target_sources(zeroset_validate PRIVATE
     compare.cpp
     pov_original.cpp
     retrace.cpp
-    slurm.cpp
     svg_plot.cpp
 )

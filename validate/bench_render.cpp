@@ -13,7 +13,7 @@
 #include "core/render/render.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/pov_exporter.h"
-#include "exporters/pov/pov_runner.h"
+#include "system/povray_runner.h"
 #include "importers/native/native_importer.h"
 #include "validate/bench.h"
 

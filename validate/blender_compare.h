@@ -1,12 +1,12 @@
-// zeroset's exact render of a scene against Blender's render of its polygonised metaballs (Cycles or
-// Workbench on the mesh Blender tessellates at render_resolution), both as Blender multilayer EXRs
-// with one sample through each pixel centre. Coverage (alpha > 0.5) is compared pixel by pixel;
-// every pixel whose coverage differs is re-traced with the reference solver, which says who is
-// right, and located against the exact silhouette: a polygonisation with cells of size c moves the
-// silhouette by up to about c, i.e. c / (pixel footprint at that depth) pixels, so a disagreement
-// farther than that from the exact silhouette is not explained by the polygonisation. On pixels both
-// cover, the planar depths are compared; where Blender's surface is farther than c from zeroset's,
-// the reference says whether the exact surface is where zeroset put it.
+// zeroset's exact render of a scene against Blender's render of its polygonised metaballs (Cycles
+// or Workbench on the mesh Blender tessellates at render_resolution), both as Blender multilayer
+// EXRs with one sample through each pixel centre. Coverage (alpha > 0.5) is compared pixel by
+// pixel; every pixel whose coverage differs is re-traced with the reference solver, which says who
+// is right, and located against the exact silhouette: a polygonisation with cells of size c moves
+// the silhouette by up to about c, i.e. c / (pixel footprint at that depth) pixels, so a
+// disagreement farther than that from the exact silhouette is not explained by the polygonisation.
+// On pixels both cover, the planar depths are compared; where Blender's surface is farther than c
+// from zeroset's, the reference says whether the exact surface is where zeroset put it.
 #pragma once
 
 #include <string>

@@ -23,7 +23,7 @@
 #include "core/solvers/root_solver.h"
 #include "importers/native/yaml_reader.h"
 #include "importers/scene_file.h"
-#include "validate/atomic_file.h"
+#include "system/atomic_file.h"
 #include "validate/bench.h"
 
 namespace zs {
@@ -50,7 +50,8 @@ bool HasGlobChars(const std::string &s) { return s.find_first_of("*?[") != std::
 
 std::string FileSafe(std::string s) {
     for (char &c : s)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.' && c != '_') c = '_';
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.' && c != '_')
+            c = '_';
     return s;
 }
 
@@ -81,8 +82,9 @@ std::string ResultJson(const CampaignTask &t, const TaskResult &r) {
         const ImageCheck &c = r.checks[i];
         o << (i ? "," : "") << "\n    {\"name\": " << JsonString(c.name)
           << ", \"pass\": " << (c.pass ? "true" : "false")
-          << ", \"counted\": " << (c.counted ? "true" : "false") << ", \"compared\": " << c.pixelsCompared
-          << ", \"over\": " << c.pixelsOver << ", \"worst\": " << JsonNumber(c.worst)
+          << ", \"counted\": " << (c.counted ? "true" : "false")
+          << ", \"compared\": " << c.pixelsCompared << ", \"over\": " << c.pixelsOver
+          << ", \"worst\": " << JsonNumber(c.worst)
           << ", \"povray_wrong\": " << c.arbitration.povrayWrong
           << ", \"zeroset_wrong\": " << c.arbitration.zerosetWrong
           << ", \"within_tolerance\": " << c.arbitration.withinTolerance
@@ -121,7 +123,8 @@ std::string HostName() {
 }
 
 std::string SlurmJobName() {
-    const char *array = std::getenv("SLURM_ARRAY_JOB_ID"), *task = std::getenv("SLURM_ARRAY_TASK_ID");
+    const char *array = std::getenv("SLURM_ARRAY_JOB_ID"),
+               *task = std::getenv("SLURM_ARRAY_TASK_ID");
     if (array && task) return std::string(array) + "_" + task;
     const char *job = std::getenv("SLURM_JOB_ID");
     return job ? job : "";
@@ -142,7 +145,8 @@ double ReadNumber(const YAML::Node &n, double unreadable) {
 
 // A .pov scene is parsed at the image size (image_width, image_height): the task's, else
 // `defaultW` x `defaultH`, the size the task renders at.
-SceneDesc LoadTaskScene(const CampaignTask &t, PovImportResult *report, int defaultW, int defaultH) {
+SceneDesc LoadTaskScene(const CampaignTask &t, PovImportResult *report, int defaultW,
+                        int defaultH) {
     PovImportOptions po;
     po.width = t.width > 0 ? t.width : defaultW;
     po.height = t.width > 0 ? t.height : defaultH;
@@ -248,6 +252,204 @@ void RunBenchTask(const Campaign &c, const CampaignTask &t, TaskResult &r) {
 
 // ---- LoadCampaign ------------------------------------------------------------------------------
 
+namespace {
+
+using SceneList = std::vector<std::pair<std::string, std::string>>;  // (absolute, as named)
+
+void ReadThresholds(const YamlReader &rd, const YAML::Node &th, CompareThresholds *thresholds) {
+    if (!th.IsMap()) rd.Fail(th, "expected a map of thresholds, got " + rd.Describe(th));
+    rd.CheckKeys(th, "'thresholds'",
+                 {"mask_fraction", "depth_tolerance", "normal_tolerance", "beauty_mean",
+                  "beauty_pixel", "beauty_fraction"});
+    CompareThresholds &t = *thresholds;
+    auto set = [&](const char *key, double &v, double hi) {
+        if (th[key]) v = rd.NumberIn(th[key], std::string("'") + key + "'", 0, hi);
+    };
+    set("mask_fraction", t.maskFraction, 1);
+    set("depth_tolerance", t.depthRelative, 1e6);
+    set("normal_tolerance", t.normalDegrees, 180);
+    set("beauty_mean", t.beautyMean, 1);
+    set("beauty_pixel", t.beautyPixel, 1);
+    set("beauty_fraction", t.beautyFraction, 1);
+}
+
+// A group's kind, and the keys that do not apply to it.
+TaskKind ReadKind(const YamlReader &rd, const YAML::Node &g) {
+    if (!g["kind"]) rd.Fail(g, "a task group needs 'kind' (render, compare or bench)");
+    const std::string kindText = rd.String(g["kind"], "render, compare or bench");
+    TaskKind kind = TaskKind::Render;
+    if (kindText == "compare") kind = TaskKind::Compare;
+    else if (kindText == "bench") kind = TaskKind::Bench;
+    else if (kindText != "render")
+        rd.Fail(g["kind"], "unknown kind '" + kindText + "' (expected render, compare or bench)");
+    auto notFor = [&](const char *key, const char *why) {
+        if (g[key])
+            rd.Fail(g[key], std::string("'") + key + "' does not apply to a " + kindText +
+                                " task (" + why + ")");
+    };
+    if (kind == TaskKind::Bench) {
+        notFor("solvers", "the bench times every solver");
+        notFor("frames", "the bench renders a still");
+        notFor("include_paths", "the bench reads native scenes");
+        notFor("skip_unsupported", "the bench reads native scenes");
+    }
+    if (kind != TaskKind::Render) notFor("aa", "it compares one ray per pixel");
+
+    return kind;
+}
+
+// Scenes: paths or globs relative to the campaign file, each glob sorted.
+SceneList ReadScenes(const YamlReader &rd, const YAML::Node &g, const fs::path &base,
+                     TaskKind kind) {
+    std::error_code ec;
+    if (!g["scenes"]) rd.Fail(g, "a task group needs 'scenes' (paths or globs)");
+    SceneList scenes;
+    for (const YAML::Node &s : rd.Items(g["scenes"], "a scene path or glob")) {
+        const std::string pattern = s.Scalar();
+        const fs::path full = (base / pattern).lexically_normal();
+        std::vector<std::string> matches;
+        if (HasGlobChars(pattern)) {
+            glob_t gl{};
+            if (glob(full.c_str(), 0, nullptr, &gl) == 0)
+                for (size_t i = 0; i < gl.gl_pathc; ++i) matches.push_back(gl.gl_pathv[i]);
+            globfree(&gl);
+            if (matches.empty())
+                rd.Fail(s, "the glob '" + pattern + "' matches no file (relative to '" +
+                               base.string() + "')");
+        } else {
+            if (!fs::is_regular_file(full, ec))
+                rd.Fail(s, "scene '" + pattern + "' not found (relative to '" + base.string() +
+                               "')");
+            matches.push_back(full.string());
+        }
+        for (const std::string &m : matches) {
+            const std::string ext = fs::path(m).extension().string();
+            const bool pov = IsPovScene(m);
+            if (!pov && ext != ".yaml" && ext != ".yml" && ext != ".json")
+                rd.Fail(s, "'" + m + "' is not a scene (expected .yaml, .yml, .json or .pov)");
+            if (pov && kind == TaskKind::Bench)
+                rd.Fail(s, "the bench reads native scenes (.yaml, .json); '" + m +
+                               "' is POV-Ray SDL");
+            // Named as the file wrote it: a relative pattern's matches relative to the file.
+            scenes.emplace_back(m, fs::path(pattern).is_absolute()
+                                       ? m
+                                       : fs::path(m).lexically_relative(base).string());
+        }
+    }
+    return scenes;
+}
+
+std::vector<std::pair<int, int>> ReadSizes(const YamlReader &rd, const YAML::Node &g) {
+    std::vector<std::pair<int, int>> sizes = {{0, 0}};
+    if (g["sizes"]) {
+        sizes.clear();
+        for (const YAML::Node &s : rd.Items(g["sizes"], "a size WxH")) {
+            int w = 0, h = 0;
+            char tail = 0;
+            if (std::sscanf(s.Scalar().c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 ||
+                h < 1 || w > 65536 || h > 65536)
+                rd.Fail(s, "expected a size WxH (1 to 65536 each), got '" + s.Scalar() + "'");
+            sizes.emplace_back(w, h);
+        }
+    }
+    return sizes;
+}
+
+std::vector<std::string> ReadSolvers(const YamlReader &rd, const YAML::Node &g) {
+    std::vector<std::string> solvers = {""};
+    if (g["solvers"]) {
+        solvers.clear();
+        for (const YAML::Node &s : rd.Items(g["solvers"], "a solver name")) {
+            if (!FindRootSolver(s.Scalar())) {
+                std::string names;
+                for (auto n : RootSolverNames()) names += " " + std::string(n);
+                rd.Fail(s, "unknown solver '" + s.Scalar() + "' (expected one of:" + names + ")");
+            }
+            solvers.push_back(s.Scalar());
+        }
+    }
+    return solvers;
+}
+
+// `frames: A..B` or one frame; -1: a still. Sets the prototype's first and last frame.
+std::vector<int> ReadFrames(const YamlReader &rd, const YAML::Node &g, CampaignTask *proto) {
+    std::vector<int> frames = {-1};
+    if (g["frames"]) {
+        const std::string f = rd.String(g["frames"], "frames A..B");
+        int a = 0, b = 0;
+        char tail = 0;
+        int n = std::sscanf(f.c_str(), "%d..%d%c", &a, &b, &tail);
+        if (n == 1 && f.find("..") == std::string::npos) b = a, n = 2;
+        if (n != 2 || a < 0 || b < a || b - a >= int(kMaxTasks))
+            rd.Fail(g["frames"], "expected frames A..B with 0 <= A <= B (or one frame), got '" +
+                                     f + "'");
+        frames.clear();
+        for (int k = a; k <= b; ++k) frames.push_back(k);
+        proto->firstFrame = a;
+        proto->lastFrame = b;
+    }
+    return frames;
+}
+
+// One task group: its settings and the cross product of its scenes, sizes, solvers and frames,
+// appended to c.tasks with ids unique in `ids`.
+void ReadTaskGroup(const YamlReader &rd, const YAML::Node &g, const fs::path &base, Campaign *c,
+                   std::set<std::string> *ids) {
+    if (!g.IsMap())
+        rd.Fail(g, "expected a task group (a map with kind and scenes), got " + rd.Describe(g));
+    rd.CheckKeys(g, "a task group",
+                 {"kind", "scenes", "sizes", "solvers", "frames", "fps", "threads", "aa",
+                  "include_paths", "skip_unsupported"});
+    const TaskKind kind = ReadKind(rd, g);
+    CampaignTask proto;
+    proto.kind = kind;
+    if (g["threads"]) proto.threads = int(rd.IntIn(g["threads"], "'threads'", 0, 1024));
+    if (g["aa"]) proto.antialias = int(rd.IntIn(g["aa"], "'aa'", 1, 16));
+    if (g["fps"]) proto.fps = rd.NumberIn(g["fps"], "'fps'", 1e-3, 1e6);
+    if (g["skip_unsupported"]) proto.skipUnsupported = rd.Bool(g["skip_unsupported"]);
+    if (g["include_paths"])
+        for (const YAML::Node &p : rd.Items(g["include_paths"], "a folder"))
+            proto.includePaths.push_back((base / p.Scalar()).lexically_normal().string());
+
+    const SceneList scenes = ReadScenes(rd, g, base, kind);
+    const std::vector<std::pair<int, int>> sizes = ReadSizes(rd, g);
+    const std::vector<std::string> solvers = ReadSolvers(rd, g);
+    const std::vector<int> frames = ReadFrames(rd, g, &proto);
+    const size_t count = scenes.size() * sizes.size() * solvers.size() * frames.size();
+    if (count > kMaxTasks || c->tasks.size() + count > kMaxTasks)
+        rd.Fail(g, "the campaign expands to more than " + std::to_string(kMaxTasks) + " tasks");
+    for (const auto &[scene, named] : scenes)
+        for (const auto &[w, h] : sizes)
+            for (const std::string &solver : solvers)
+                for (int frame : frames) {
+                    CampaignTask t = proto;
+                    t.index = int(c->tasks.size());
+                    t.scene = scene;
+                    t.sceneName = named;
+                    t.width = w;
+                    t.height = h;
+                    t.solver = solver;
+                    t.frame = frame;
+                    std::string id = std::string(TaskKindName(kind)) + "-" +
+                                     fs::path(scene).stem().string() + "-" + SizeText(w, h) +
+                                     "-" + (solver.empty() ? "default" : solver);
+                    if (frame >= 0) {
+                        char num[16];
+                        std::snprintf(num, sizeof num, "-f%04d", frame);
+                        id += num;
+                    }
+                    id = FileSafe(id);
+                    // Two scenes of one name in different folders: the later ones numbered.
+                    std::string unique = id;
+                    for (int k = 2; ids->count(unique); ++k) unique = id + "-" + std::to_string(k);
+                    ids->insert(unique);
+                    t.id = unique;
+                    c->tasks.push_back(std::move(t));
+                }
+}
+
+}  // namespace
+
 Campaign LoadCampaign(const std::string &path, const std::string &output) {
     Campaign c;
     std::error_code ec;
@@ -272,170 +474,14 @@ Campaign LoadCampaign(const std::string &path, const std::string &output) {
     c.output = out.lexically_normal().string();
     while (c.output.size() > 1 && c.output.back() == '/') c.output.pop_back();
 
-    if (const YAML::Node th = root["thresholds"]) {
-        if (!th.IsMap()) rd.Fail(th, "expected a map of thresholds, got " + rd.Describe(th));
-        rd.CheckKeys(th, "'thresholds'",
-                     {"mask_fraction", "depth_tolerance", "normal_tolerance", "beauty_mean",
-                      "beauty_pixel", "beauty_fraction"});
-        CompareThresholds &t = c.thresholds;
-        auto set = [&](const char *key, double &v, double hi) {
-            if (th[key]) v = rd.NumberIn(th[key], std::string("'") + key + "'", 0, hi);
-        };
-        set("mask_fraction", t.maskFraction, 1);
-        set("depth_tolerance", t.depthRelative, 1e6);
-        set("normal_tolerance", t.normalDegrees, 180);
-        set("beauty_mean", t.beautyMean, 1);
-        set("beauty_pixel", t.beautyPixel, 1);
-        set("beauty_fraction", t.beautyFraction, 1);
-    }
+    if (const YAML::Node th = root["thresholds"]) ReadThresholds(rd, th, &c.thresholds);
 
     const YAML::Node tasks = root["tasks"];
     if (!tasks) rd.Fail(root, "expected a list of 'tasks' at the top level");
     if (!tasks.IsSequence() || tasks.size() == 0)
         rd.Fail(tasks, "expected a list of 'tasks' (each a map with kind and scenes)");
     std::set<std::string> ids;
-    for (const YAML::Node &g : tasks) {
-        if (!g.IsMap()) rd.Fail(g, "expected a task group (a map with kind and scenes), got " +
-                                       rd.Describe(g));
-        rd.CheckKeys(g, "a task group",
-                     {"kind", "scenes", "sizes", "solvers", "frames", "fps", "threads", "aa",
-                      "include_paths", "skip_unsupported"});
-        if (!g["kind"]) rd.Fail(g, "a task group needs 'kind' (render, compare or bench)");
-        const std::string kindText = rd.String(g["kind"], "render, compare or bench");
-        TaskKind kind = TaskKind::Render;
-        if (kindText == "compare") kind = TaskKind::Compare;
-        else if (kindText == "bench") kind = TaskKind::Bench;
-        else if (kindText != "render")
-            rd.Fail(g["kind"], "unknown kind '" + kindText + "' (expected render, compare or bench)");
-        auto notFor = [&](const char *key, const char *why) {
-            if (g[key])
-                rd.Fail(g[key], std::string("'") + key + "' does not apply to a " + kindText +
-                                    " task (" + why + ")");
-        };
-        if (kind == TaskKind::Bench) {
-            notFor("solvers", "the bench times every solver");
-            notFor("frames", "the bench renders a still");
-            notFor("include_paths", "the bench reads native scenes");
-            notFor("skip_unsupported", "the bench reads native scenes");
-        }
-        if (kind != TaskKind::Render) notFor("aa", "it compares one ray per pixel");
-
-        CampaignTask proto;
-        proto.kind = kind;
-        if (g["threads"]) proto.threads = int(rd.IntIn(g["threads"], "'threads'", 0, 1024));
-        if (g["aa"]) proto.antialias = int(rd.IntIn(g["aa"], "'aa'", 1, 16));
-        if (g["fps"]) proto.fps = rd.NumberIn(g["fps"], "'fps'", 1e-3, 1e6);
-        if (g["skip_unsupported"]) proto.skipUnsupported = rd.Bool(g["skip_unsupported"]);
-        if (g["include_paths"])
-            for (const YAML::Node &p : rd.Items(g["include_paths"], "a folder"))
-                proto.includePaths.push_back((base / p.Scalar()).lexically_normal().string());
-
-        // Scenes: paths or globs relative to the campaign file, each glob sorted.
-        if (!g["scenes"]) rd.Fail(g, "a task group needs 'scenes' (paths or globs)");
-        std::vector<std::pair<std::string, std::string>> scenes;  // (absolute, as named)
-        for (const YAML::Node &s : rd.Items(g["scenes"], "a scene path or glob")) {
-            const std::string pattern = s.Scalar();
-            const fs::path full = (base / pattern).lexically_normal();
-            std::vector<std::string> matches;
-            if (HasGlobChars(pattern)) {
-                glob_t gl{};
-                if (glob(full.c_str(), 0, nullptr, &gl) == 0)
-                    for (size_t i = 0; i < gl.gl_pathc; ++i) matches.push_back(gl.gl_pathv[i]);
-                globfree(&gl);
-                if (matches.empty())
-                    rd.Fail(s, "the glob '" + pattern + "' matches no file (relative to '" +
-                                   base.string() + "')");
-            } else {
-                if (!fs::is_regular_file(full, ec))
-                    rd.Fail(s, "scene '" + pattern + "' not found (relative to '" + base.string() +
-                                   "')");
-                matches.push_back(full.string());
-            }
-            for (const std::string &m : matches) {
-                const std::string ext = fs::path(m).extension().string();
-                const bool pov = IsPovScene(m);
-                if (!pov && ext != ".yaml" && ext != ".yml" && ext != ".json")
-                    rd.Fail(s, "'" + m + "' is not a scene (expected .yaml, .yml, .json or .pov)");
-                if (pov && kind == TaskKind::Bench)
-                    rd.Fail(s, "the bench reads native scenes (.yaml, .json); '" + m +
-                                   "' is POV-Ray SDL");
-                // Named as the file wrote it: a relative pattern's matches relative to the file.
-                scenes.emplace_back(m, fs::path(pattern).is_absolute()
-                                           ? m
-                                           : fs::path(m).lexically_relative(base).string());
-            }
-        }
-        std::vector<std::pair<int, int>> sizes = {{0, 0}};
-        if (g["sizes"]) {
-            sizes.clear();
-            for (const YAML::Node &s : rd.Items(g["sizes"], "a size WxH")) {
-                int w = 0, h = 0;
-                char tail = 0;
-                if (std::sscanf(s.Scalar().c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 ||
-                    h < 1 || w > 65536 || h > 65536)
-                    rd.Fail(s, "expected a size WxH (1 to 65536 each), got '" + s.Scalar() + "'");
-                sizes.emplace_back(w, h);
-            }
-        }
-        std::vector<std::string> solvers = {""};
-        if (g["solvers"]) {
-            solvers.clear();
-            for (const YAML::Node &s : rd.Items(g["solvers"], "a solver name")) {
-                if (!FindRootSolver(s.Scalar())) {
-                    std::string names;
-                    for (auto n : RootSolverNames()) names += " " + std::string(n);
-                    rd.Fail(s, "unknown solver '" + s.Scalar() + "' (expected one of:" + names + ")");
-                }
-                solvers.push_back(s.Scalar());
-            }
-        }
-        std::vector<int> frames = {-1};
-        if (g["frames"]) {
-            const std::string f = rd.String(g["frames"], "frames A..B");
-            int a = 0, b = 0;
-            char tail = 0;
-            int n = std::sscanf(f.c_str(), "%d..%d%c", &a, &b, &tail);
-            if (n == 1 && f.find("..") == std::string::npos) b = a, n = 2;
-            if (n != 2 || a < 0 || b < a || b - a >= int(kMaxTasks))
-                rd.Fail(g["frames"], "expected frames A..B with 0 <= A <= B (or one frame), got '" +
-                                         f + "'");
-            frames.clear();
-            for (int k = a; k <= b; ++k) frames.push_back(k);
-            proto.firstFrame = a;
-            proto.lastFrame = b;
-        }
-        const size_t count = scenes.size() * sizes.size() * solvers.size() * frames.size();
-        if (count > kMaxTasks || c.tasks.size() + count > kMaxTasks)
-            rd.Fail(g, "the campaign expands to more than " + std::to_string(kMaxTasks) + " tasks");
-        for (const auto &[scene, named] : scenes)
-            for (const auto &[w, h] : sizes)
-                for (const std::string &solver : solvers)
-                    for (int frame : frames) {
-                        CampaignTask t = proto;
-                        t.index = int(c.tasks.size());
-                        t.scene = scene;
-                        t.sceneName = named;
-                        t.width = w;
-                        t.height = h;
-                        t.solver = solver;
-                        t.frame = frame;
-                        std::string id = std::string(TaskKindName(kind)) + "-" +
-                                         fs::path(scene).stem().string() + "-" + SizeText(w, h) +
-                                         "-" + (solver.empty() ? "default" : solver);
-                        if (frame >= 0) {
-                            char num[16];
-                            std::snprintf(num, sizeof num, "-f%04d", frame);
-                            id += num;
-                        }
-                        id = FileSafe(id);
-                        // Two scenes of one name in different folders: the later ones numbered.
-                        std::string unique = id;
-                        for (int k = 2; ids.count(unique); ++k) unique = id + "-" + std::to_string(k);
-                        ids.insert(unique);
-                        t.id = unique;
-                        c.tasks.push_back(std::move(t));
-                    }
-    }
+    for (const YAML::Node &g : tasks) ReadTaskGroup(rd, g, base, &c, &ids);
     return c;
 }
 
@@ -491,11 +537,11 @@ TaskResult ReadTaskResult(const Campaign &c, const CampaignTask &t) {
             ch.arbitration.insideOverruled = k["inside_overruled"].as<int>(0);
             ch.detail = k["detail"].as<std::string>();
             for (const YAML::Node &d : k["disputed"])
-                ch.disputed.push_back({d["x"].as<int>(), d["y"].as<int>(),
-                                       d["verdict"].as<std::string>(),
-                                       d["evidence"].as<std::string>(""), ReadNumber(d["zeroset_t"], 0),
-                                       ReadNumber(d["povray_t"], 0), ReadNumber(d["reference_t"], 0),
-                                       ReadNumber(d["difference"], 0)});
+                ch.disputed.push_back(
+                    {d["x"].as<int>(), d["y"].as<int>(), d["verdict"].as<std::string>(),
+                     d["evidence"].as<std::string>(""), ReadNumber(d["zeroset_t"], 0),
+                     ReadNumber(d["povray_t"], 0), ReadNumber(d["reference_t"], 0),
+                     ReadNumber(d["difference"], 0)});
             r.checks.push_back(std::move(ch));
         }
         r.present = true;
@@ -516,7 +562,8 @@ std::vector<int> PendingTasks(const Campaign &c, bool failedToo) {
 
 TaskResult RunCampaignTask(const Campaign &c, int index, bool quiet) {
     if (index < 0 || size_t(index) >= c.tasks.size())
-        throw std::runtime_error("task " + std::to_string(index) + " does not exist (the campaign has " +
+        throw std::runtime_error("task " + std::to_string(index) +
+                                 " does not exist (the campaign has " +
                                  std::to_string(c.tasks.size()) + " tasks, 0 to " +
                                  std::to_string(int(c.tasks.size()) - 1) + ")");
     const CampaignTask &t = c.tasks[index];

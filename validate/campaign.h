@@ -1,11 +1,12 @@
 // Validation campaigns: a YAML file names scenes (or globs), frames, sizes and solvers, and which
 // of render / compare / bench to run on them; it expands into a fixed list of tasks. Each task
 // writes one result file, so a campaign resumes where it stopped and a Slurm job array (one
-// array task per campaign task, validate/slurm.h) runs the same tasks as a local run. The
+// array task per campaign task, system/slurm.h) runs the same tasks as a local run. The
 // summary (CSV and an HTML report) is made from the result files alone.
 //
 //   campaign: corpus                # a name (default: the file's stem)
-//   output: corpus.out              # the results folder, relative to this file (default: <stem>.out)
+//   output: corpus.out              # the results folder, relative to this file
+//                                   # (default: <stem>.out)
 //   tasks:
 //     - kind: compare               # render | compare | bench
 //       scenes: [scenes/tori.yaml, "scenes/metaballs_*.yaml"]   # relative to this file

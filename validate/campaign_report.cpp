@@ -11,7 +11,7 @@
 #include <map>
 #include <sstream>
 
-#include "validate/atomic_file.h"
+#include "system/atomic_file.h"
 #include "validate/campaign.h"
 
 namespace zs {
@@ -29,7 +29,8 @@ std::string Fmt(const char *fmt, double v) {
 std::string Csv(const std::string &s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
     std::string o = "\"";
-    for (char c : s) o += c == '"' ? std::string("\"\"") : c == '\n' ? std::string(" ") : std::string(1, c);
+    for (char c : s)
+        o += c == '"' ? std::string("\"\"") : c == '\n' ? std::string(" ") : std::string(1, c);
     return o + "\"";
 }
 
@@ -82,8 +83,9 @@ std::string MarkedImage(const std::string &src, const std::string &caption, int 
                         const std::vector<std::pair<int, int>> &marks) {
     std::ostringstream o;
     const double r = std::max(2.0, std::max(w, h) / 60.0);
-    o << "<figure><div class='marked'><img src='" << HtmlEscape(src) << "' alt='" << HtmlEscape(caption)
-      << "'><svg viewBox='0 0 " << w << " " << h << "' preserveAspectRatio='none'>";
+    o << "<figure><div class='marked'><img src='" << HtmlEscape(src) << "' alt='"
+      << HtmlEscape(caption) << "'><svg viewBox='0 0 " << w << " " << h
+      << "' preserveAspectRatio='none'>";
     for (size_t i = 0; i < marks.size(); ++i) {
         const double x = marks[i].first + 0.5, y = marks[i].second + 0.5;
         o << "<circle cx='" << x << "' cy='" << y << "' r='" << r << "'/><text x='" << x + r
@@ -112,8 +114,8 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
       << ".marked svg{position:absolute;left:0;top:0;width:100%;height:100%}"
       << ".marked circle{fill:none;stroke:#f0f;stroke-width:2;vector-effect:non-scaling-stroke}"
       << ".marked text{fill:#f0f;font-weight:bold}</style></head><body>";
-    h << "<h1>zeroset campaign: " << HtmlEscape(c.name) << "</h1><p>" << HtmlEscape(c.file) << " &rarr; "
-      << HtmlEscape(c.output) << "</p>";
+    h << "<h1>zeroset campaign: " << HtmlEscape(c.name) << "</h1><p>" << HtmlEscape(c.file)
+      << " &rarr; " << HtmlEscape(c.output) << "</p>";
 
     // Totals: tasks by status, time, nodes.
     double taskSeconds = 0, first = -1, last = -1;
@@ -161,15 +163,16 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
               << HtmlEscape(x.image) << "' alt=''></a>";
         }
         h << "</td><td class='l'>";
-        if (!x.report.empty()) h << "<a href='" << HtmlEscape(x.report) << "'>" << HtmlEscape(t.id) << "</a>";
+        if (!x.report.empty())
+            h << "<a href='" << HtmlEscape(x.report) << "'>" << HtmlEscape(t.id) << "</a>";
         else h << HtmlEscape(t.id);
         const bool compare = t.kind == TaskKind::Compare && x.present && x.status != "error";
         h << "</td><td class='l'>" << TaskKindName(t.kind) << "</td><td class='l'>"
-          << HtmlEscape(t.sceneName) << "</td>" << num(t.frame, t.frame >= 0 ? std::to_string(t.frame) : "")
+          << HtmlEscape(t.sceneName) << "</td>"
+          << num(t.frame, t.frame >= 0 ? std::to_string(t.frame) : "")
           << num(double(t.width) * t.height, SizeOf(t)) << "<td class='l'>"
           << HtmlEscape(t.solver.empty() ? "scene's" : t.solver) << "</td><td class='l " << r.status
-          << "'>" << r.status << "</td>"
-          << num(r.over, compare ? std::to_string(r.over) : "")
+          << "'>" << r.status << "</td>" << num(r.over, compare ? std::to_string(r.over) : "")
           << num(r.zerosetWrong, compare ? std::to_string(r.zerosetWrong) : "")
           << num(r.povrayWrong, compare ? std::to_string(r.povrayWrong) : "")
           << num(r.withinTolerance, compare ? std::to_string(r.withinTolerance) : "")
@@ -206,9 +209,11 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
             }
         table << "</table>";
         const std::string dir = "tasks/" + t.id + "/";
-        h << "<h3 id='" << HtmlEscape(t.id) << "'>" << HtmlEscape(t.id) << "</h3><p>" << HtmlEscape(r.result.message)
-          << (r.result.report.empty() ? "" : " &mdash; <a href='" + HtmlEscape(r.result.report) +
-                                                 "'>the compare report</a>")
+        h << "<h3 id='" << HtmlEscape(t.id) << "'>" << HtmlEscape(t.id) << "</h3><p>"
+          << HtmlEscape(r.result.message)
+          << (r.result.report.empty()
+                  ? ""
+                  : " &mdash; <a href='" + HtmlEscape(r.result.report) + "'>the compare report</a>")
           << "</p>";
         h << MarkedImage(dir + "zeroset.beauty.png", "zeroset", w, ht, marks)
           << MarkedImage(dir + "povray.beauty.png", "POV-Ray", w, ht, marks)

@@ -20,7 +20,7 @@
 #include "core/render/interrupt.h"
 #include "core/render/render.h"
 #include "exporters/pov/pov_exporter.h"
-#include "exporters/pov/pov_runner.h"
+#include "system/povray_runner.h"
 #include "validate/pov_original.h"
 #include "validate/retrace.h"
 
@@ -94,7 +94,8 @@ std::string MoveReport(const fs::path &from, const fs::path &to) {
         // A folder of an earlier report (original.<mode>/, the rewritten scene) is replaced: a
         // rename cannot replace a folder that is not empty.
         std::error_code ignored;
-        if (e.is_directory(ignored) && fs::is_directory(target, ignored)) fs::remove_all(target, ignored);
+        if (e.is_directory(ignored) && fs::is_directory(target, ignored))
+            fs::remove_all(target, ignored);
         fs::rename(e.path(), target, ec);
         if (ec) break;
         moved.push_back(target);
@@ -273,7 +274,8 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
       << "</td></tr><tr><td>the whole compare</td><td>" << Fmt("%.3f", out.wallSeconds)
       << "</td><td></td></tr></table>";
     auto fig = [&](const std::string &file, const char *caption) {
-        h << "<figure><img src='" << file << "'><figcaption>" << caption << "</figcaption></figure>";
+        h << "<figure><img src='" << file << "'><figcaption>" << caption
+          << "</figcaption></figure>";
     };
     for (const ImageCheck &c : out.checks) {
         if (!c.made) continue;
@@ -427,7 +429,8 @@ class CompareRun {
         using Mode = PovExportOptions::Mode;
         const bool fromPov = !opt_.originalPov.empty();
         std::string why;
-        useOriginalGeometry_ = fromPov && opt_.originalSource && opt_.originalSource->problem.empty();
+        useOriginalGeometry_ =
+            fromPov && opt_.originalSource && opt_.originalSource->problem.empty();
         if (fromPov && !useOriginalGeometry_)
             why = opt_.originalSource ? opt_.originalSource->problem : "the source was not kept";
         out_.geometrySource =
@@ -512,7 +515,8 @@ class CompareRun {
         ImageCheck depth = NewCheck("depth"), normal = NewCheck("normal");
         const Image &povNormal = pov_["normal"].image;
         const Image *depthWitness = Witness("depth"), *normalWitness = Witness("normal");
-        Image natDepth(w_, h_, 1), povDepth(w_, h_, 1), natNormal = EncodeNormalImage(nat_.normal, nat_.mask);
+        Image natDepth(w_, h_, 1), povDepth(w_, h_, 1),
+            natNormal = EncodeNormalImage(nat_.normal, nat_.mask);
         Image povNormalShown(w_, h_, 3);
         int saturated = 0;
         for (int i = 0; i < w_ * h_; ++i) {
@@ -523,10 +527,12 @@ class CompareRun {
             const bool n = nat_.mask.pixels[i] > 0.5f, p = povMask_.pixels[i] > 0;
             if (n) natDepth.pixels[i] = EncodeDepth(nat_.depth.pixels[i], displayDepth_);
             double step = 0;
-            const double dp = p ? DecodeFogDepth(pov_["depth"].image.At(i % w_, i / w_), fog_, &step) : kNaN;
+            const double dp =
+                p ? DecodeFogDepth(pov_["depth"].image.At(i % w_, i / w_), fog_, &step) : kNaN;
             if (p) {
                 povDepth.pixels[i] = std::isfinite(dp) ? EncodeDepth(dp, displayDepth_) : 1.f;
-                for (int k = 0; k < 3; ++k) povNormalShown.pixels[i * 3 + k] = povNormal.pixels[i * 3 + k];
+                for (int k = 0; k < 3; ++k)
+                    povNormalShown.pixels[i * 3 + k] = povNormal.pixels[i * 3 + k];
             }
             if (!n || !p) continue;
             const int x = i % w_, y = i / w_;
@@ -559,7 +565,8 @@ class CompareRun {
                     // POV-Ray's depth of the re-export against its depth of the original.
                     double we;
                     const double de = DecodeFogDepth(depthWitness->At(x, y), fog_, &we);
-                    readings = !(std::abs(de - dp) <= std::max(th_.depthRelative * dp, 1.5 * (step + we)));
+                    readings =
+                        !(std::abs(de - dp) <= std::max(th_.depthRelative * dp, 1.5 * (step + we)));
                 }
                 const bool within = v.onSilhouette || !v.hit ||
                                     (!readings && en <= depthTolerance && ep <= depthTolerance);
@@ -583,10 +590,11 @@ class CompareRun {
                 ++normal.pixelsOver;
                 const double an = AngleDegrees(nn, v.normal), ap = AngleDegrees(np, v.normal);
                 const bool readings =
-                    normalWitness &&
-                    AngleDegrees(DecodeNormal(&normalWitness->pixels[i * 3]), np) > th_.normalDegrees;
-                const bool within = v.onSilhouette || !v.hit ||
-                                    (!readings && an <= th_.normalDegrees && ap <= th_.normalDegrees);
+                    normalWitness && AngleDegrees(DecodeNormal(&normalWitness->pixels[i * 3]), np) >
+                                         th_.normalDegrees;
+                const bool within =
+                    v.onSilhouette || !v.hit ||
+                    (!readings && an <= th_.normalDegrees && ap <= th_.normalDegrees);
                 const bool povWrong =
                     !readings && an <= th_.normalDegrees && ap > th_.normalDegrees;
                 const char *overruled = nullptr;
@@ -611,20 +619,26 @@ class CompareRun {
         KeepWorstDisputed(normal.disputed);
         depth.stats = CompareImages(natDepth, povDepth, 1e-3f, 5e-4f);
         normal.stats = CompareImages(natNormal, povNormalShown, 1e-3f, 5e-4f);
-        depth.pass = depth.arbitration.zerosetWrong == 0 && depth.arbitration.readingDiffers == 0 &&
-                     depth.pixelsOver == depth.arbitration.povrayWrong + depth.arbitration.withinTolerance;
+        depth.pass =
+            depth.arbitration.zerosetWrong == 0 && depth.arbitration.readingDiffers == 0 &&
+            depth.pixelsOver == depth.arbitration.povrayWrong + depth.arbitration.withinTolerance;
         depth.detail = "depth along the ray within " + Fmt("%g", th_.depthRelative) +
                        " relative (or 1.5 steps of POV-Ray's 16-bit fog encoding, fogs at " +
                        Fmt("%.4g", fog_.distance[0]) + ", " + Fmt("%.4g", fog_.distance[1]) + ", " +
                        Fmt("%.4g", fog_.distance[2]) +
                        ") where both cover, except where the reference shows POV-Ray wrong or a "
                        "silhouette" +
-                       (saturated ? "; " + std::to_string(saturated) + " pixels beyond the fogs' reach not compared" : "");
-        normal.pass = normal.arbitration.zerosetWrong == 0 && normal.arbitration.readingDiffers == 0;
-        normal.detail = "normals within " + Fmt("%g", th_.normalDegrees) +
-                        " degrees where both cover, except where the reference shows POV-Ray wrong or a "
-                        "silhouette; zeroset's outward normals point out of their objects (Inside())";
-        Keep(depth, natDepth, povDepth, DifferenceHeatMap(natDepth, povDepth, float(th_.depthRelative)));
+                       (saturated ? "; " + std::to_string(saturated) +
+                                        " pixels beyond the fogs' reach not compared"
+                                  : "");
+        normal.pass =
+            normal.arbitration.zerosetWrong == 0 && normal.arbitration.readingDiffers == 0;
+        normal.detail =
+            "normals within " + Fmt("%g", th_.normalDegrees) +
+            " degrees where both cover, except where the reference shows POV-Ray wrong or a "
+            "silhouette; zeroset's outward normals point out of their objects (Inside())";
+        Keep(depth, natDepth, povDepth,
+             DifferenceHeatMap(natDepth, povDepth, float(th_.depthRelative)));
         Keep(normal, natNormal, povNormalShown,
              DifferenceHeatMap(natNormal, povNormalShown, float(Radians(th_.normalDegrees) / kPi)));
     }
@@ -632,7 +646,8 @@ class CompareRun {
     // Beauty, compared as a person sees it: both sRGB-encoded. From a .pov, POV-Ray's image is its
     // render of the original file.
     void CheckBeauty() {
-        const Image natB = SrgbEncoded(nat_.beauty), povB = SrgbEncoded(TakeChannels(pov_["beauty"].image, 3));
+        const Image natB = SrgbEncoded(nat_.beauty),
+                    povB = SrgbEncoded(TakeChannels(pov_["beauty"].image, 3));
         const bool approximated = !opt_.approximations.empty() || !opt_.skipped.empty();
         ImageCheck c = BeautyCheck("beauty", natB, povB, !approximated);
         if (c.made) Keep(c, natB, povB, DifferenceHeatMap(natB, povB, float(th_.beautyPixel)));
@@ -646,8 +661,11 @@ class CompareRun {
         const Image originalB = SrgbEncoded(TakeChannels(pov_["beauty"].image, 3));
         const bool approximated = !opt_.approximations.empty() || !opt_.skipped.empty();
         ImageCheck c = BeautyCheck("roundtrip", exportB, originalB, !approximated);
-        c.against = "POV-Ray's render of the original .pov against its render of zeroset's re-export";
-        if (c.made) Keep(c, exportB, originalB, DifferenceHeatMap(originalB, exportB, float(th_.beautyPixel)));
+        c.against =
+            "POV-Ray's render of the original .pov against its render of zeroset's re-export";
+        if (c.made)
+            Keep(c, exportB, originalB,
+                 DifferenceHeatMap(originalB, exportB, float(th_.beautyPixel)));
     }
 
     CompareVerdict Decide() {
@@ -672,10 +690,12 @@ class CompareRun {
         // The report's order: beauty first, then the geometry, then the round trip.
         static const char *kOrder[] = {"beauty", "mask", "depth", "normal", "roundtrip"};
         auto rank = [](const ImageCheck &c) {
-            return int(std::find(std::begin(kOrder), std::end(kOrder), c.name) - std::begin(kOrder));
+            return int(std::find(std::begin(kOrder), std::end(kOrder), c.name) -
+                       std::begin(kOrder));
         };
-        std::stable_sort(out_.checks.begin(), out_.checks.end(),
-                         [&](const ImageCheck &a, const ImageCheck &b) { return rank(a) < rank(b); });
+        std::stable_sort(
+            out_.checks.begin(), out_.checks.end(),
+            [&](const ImageCheck &a, const ImageCheck &b) { return rank(a) < rank(b); });
         if (!temporary_ && !dir_.empty() && verdict != CompareVerdict::kError) {
             std::string err;
             for (const auto &[file, img, srgb] : reportImages_)
@@ -726,7 +746,8 @@ class CompareRun {
             out_.message = Shown(err);
             return {};
         }
-        return RunAndRead(povFile.string(), name, RunOptions(), mode == PovExportOptions::Mode::Beauty && opt_.originalPov.empty());
+        return RunAndRead(povFile.string(), name, RunOptions(),
+                          mode == PovExportOptions::Mode::Beauty && opt_.originalPov.empty());
     }
 
     // POV-Ray on the original .pov: as it is for the beauty image, else written back with the
@@ -842,7 +863,7 @@ class CompareRun {
                 // Not where a geometry check found zeroset wrong: the reference re-shades
                 // zeroset's reading with zeroset's shapes, which agree with zeroset's errors.
                 const bool geometryWrong =
-                    name == "beauty" && geometryWrong_[size_t(y) * w_ + x] != 0;
+                    std::string_view(name) == "beauty" && geometryWrong_[size_t(y) * w_ + x] != 0;
                 if (en <= th_.beautyPixel && ep > th_.beautyPixel && !geometryWrong) {
                     ++c.arbitration.povrayWrong;
                     continue;
@@ -855,15 +876,16 @@ class CompareRun {
         }
         const int countedPixels = w_ * h_ - c.arbitration.povrayWrong;
         const double mean = countedPixels > 0 ? errorSum / countedPixels : 0;
-        c.pass = !c.stats.error && mean <= th_.beautyMean &&
-                 double(c.stats.nFail - c.arbitration.povrayWrong) / (w_ * h_) <= th_.beautyFraction;
-        c.detail = "sRGB mean error at most " + Fmt("%g", th_.beautyMean) + ", at most " +
-                   Fmt("%g", th_.beautyFraction * 100) + "% of pixels over " +
-                   Fmt("%g", th_.beautyPixel) +
-                   (counted ? ", leaving out pixels where the reference shows POV-Ray wrong"
-                            : "; not counted: the import approximated the appearance at " +
-                                  std::to_string(opt_.approximations.size()) + " place(s) and left out " +
-                                  std::to_string(opt_.skipped.size()) + " object(s), listed below");
+        c.pass =
+            !c.stats.error && mean <= th_.beautyMean &&
+            double(c.stats.nFail - c.arbitration.povrayWrong) / (w_ * h_) <= th_.beautyFraction;
+        c.detail =
+            "sRGB mean error at most " + Fmt("%g", th_.beautyMean) + ", at most " +
+            Fmt("%g", th_.beautyFraction * 100) + "% of pixels over " + Fmt("%g", th_.beautyPixel) +
+            (counted ? ", leaving out pixels where the reference shows POV-Ray wrong"
+                     : "; not counted: the import approximated the appearance at " +
+                           std::to_string(opt_.approximations.size()) + " place(s) and left out " +
+                           std::to_string(opt_.skipped.size()) + " object(s), listed below");
         return c;
     }
 
@@ -971,7 +993,9 @@ class CompareRun {
 
     double RemainingSeconds() const {
         if (!deadline_) return 0;
-        return std::max(0.001, std::chrono::duration<double>(*deadline_ - std::chrono::steady_clock::now()).count());
+        return std::max(
+            0.001,
+            std::chrono::duration<double>(*deadline_ - std::chrono::steady_clock::now()).count());
     }
 
     // A file named in a message as the user asked for it, not by the staging folder's name.
@@ -1023,8 +1047,9 @@ CompareOutcome CompareWithPovray(const SceneDesc &scene, const CompareOptions &o
     CompareRun run(scene, opt);
     CompareOutcome out = run.Run();
     if (out.interruptSignal)
-        throw Interrupted(out.interruptSignal,
-                          out.message + (out.reportPath.empty() ? "" : "; the report so far: " + out.reportPath));
+        throw Interrupted(
+            out.interruptSignal,
+            out.message + (out.reportPath.empty() ? "" : "; the report so far: " + out.reportPath));
     return out;
 }
 

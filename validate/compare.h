@@ -89,7 +89,7 @@ struct ImageCheck {
     std::string name;     // "beauty", "mask", "depth", "normal", "roundtrip"
     CompareStats stats;   // OIIO's numbers on the stored images
     int pixelsCompared = 0, pixelsOver = 0;  // pixels considered / over the threshold
-    double worst = 0;     // largest difference in the check's own unit (relative depth, degrees, ...)
+    double worst = 0;  // largest difference in the check's own unit (relative depth, degrees, ...)
     Arbitration arbitration;
     bool pass = false;    // within its thresholds (also for a check that is not counted)
     bool counted = true;  // false: shown, but not part of the verdict (approximated appearance)

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "validate/atomic_file.h"
+#include "system/atomic_file.h"
 
 namespace zs {
 
@@ -36,7 +36,9 @@ std::string RewriteSourceFile(const PovSourceFile &file, const PovGeometrySdl &g
         out.append(file.text, at, e.begin - at);
         out += Replacement(e.kind, g);
         // The replaced text's newlines, so that every later line keeps its number.
-        out.append(size_t(std::count(file.text.begin() + long(e.begin), file.text.begin() + long(e.end), '\n')), '\n');
+        out.append(size_t(std::count(file.text.begin() + long(e.begin),
+                                     file.text.begin() + long(e.end), '\n')),
+                   '\n');
         at = e.end;
     }
     out.append(file.text, at, std::string::npos);

@@ -74,13 +74,15 @@ inline Interval operator+(const Interval &a, const Interval &b) {
     using namespace interval_detail;
     if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
     // inf + (−inf) is NaN.
-    const bool nan = (a.hi == INFINITY && b.lo == -INFINITY) || (a.lo == -INFINITY && b.hi == INFINITY);
+    const bool nan =
+        (a.hi == INFINITY && b.lo == -INFINITY) || (a.lo == -INFINITY && b.hi == INFINITY);
     return Out(a.lo + b.lo, a.hi + b.hi).Partial(a.partial || b.partial || nan);
 }
 inline Interval operator-(const Interval &a, const Interval &b) {
     using namespace interval_detail;
     if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
-    const bool nan = (a.hi == INFINITY && b.hi == INFINITY) || (a.lo == -INFINITY && b.lo == -INFINITY);
+    const bool nan =
+        (a.hi == INFINITY && b.hi == INFINITY) || (a.lo == -INFINITY && b.lo == -INFINITY);
     return Out(a.lo - b.hi, a.hi - b.lo).Partial(a.partial || b.partial || nan);
 }
 inline Interval operator*(const Interval &a, const Interval &b) {
@@ -228,8 +230,10 @@ inline Interval Log(const Interval &a) {
 inline Interval PowVar(const Interval &a, const Interval &b) {
     // C's pow(x, 0) and pow(1, y) are 1 even for an undefined (NaN) x or y: pow(x, .4)^y is 1 at
     // x < 0, y = 0 (fuzz_expression).
-    const bool oneFromUndefinedBase = (a.IsEmpty() || a.partial) && !b.IsEmpty() && b.lo <= 0 && b.hi >= 0;
-    const bool oneFromUndefinedExponent = (b.IsEmpty() || b.partial) && !a.IsEmpty() && a.lo <= 1 && a.hi >= 1;
+    const bool oneFromUndefinedBase =
+        (a.IsEmpty() || a.partial) && !b.IsEmpty() && b.lo <= 0 && b.hi >= 0;
+    const bool oneFromUndefinedExponent =
+        (b.IsEmpty() || b.partial) && !a.IsEmpty() && a.lo <= 1 && a.hi >= 1;
     Interval r;
     if (a.IsEmpty() || b.IsEmpty()) {
         // Undefined wherever the 1 of pow(x, 0) or pow(1, y) does not apply.
@@ -316,8 +320,9 @@ constexpr double kHalfPi = 1.5707963267948966;
 template <class F>
 Interval Increasing(F f, double lo, double hi) {
     double a = f(lo), b = f(hi);
-    return {std::isinf(a) ? Down(a) : a - (std::abs(a) * 1e-15 + std::numeric_limits<double>::min()),
-            std::isinf(b) ? Up(b) : b + (std::abs(b) * 1e-15 + std::numeric_limits<double>::min())};
+    return {
+        std::isinf(a) ? Down(a) : a - (std::abs(a) * 1e-15 + std::numeric_limits<double>::min()),
+        std::isinf(b) ? Up(b) : b + (std::abs(b) * 1e-15 + std::numeric_limits<double>::min())};
 }
 inline Interval Clip(const Interval &a, double lo, double hi) {
     return {std::max(a.lo, lo), std::min(a.hi, hi)};
@@ -339,7 +344,8 @@ inline Interval Asin(const Interval &a) {
     if (a.IsEmpty() || a.hi < -1 || a.lo > 1) return Interval::Empty();
     Interval c = interval_detail::Clip(a, -1, 1);
     Interval r = interval_detail::Increasing([](double v) { return std::asin(v); }, c.lo, c.hi);
-    return interval_detail::Clip(r, -interval_detail::kHalfPi - 1e-15, interval_detail::kHalfPi + 1e-15)
+    return interval_detail::Clip(r, -interval_detail::kHalfPi - 1e-15,
+                                 interval_detail::kHalfPi + 1e-15)
         .Partial(a.partial || a.lo < -1 || a.hi > 1);
 }
 inline Interval Acos(const Interval &a) {
@@ -352,7 +358,8 @@ inline Interval Acos(const Interval &a) {
 inline Interval Atan(const Interval &a) {
     if (a.IsEmpty()) return a;
     Interval r = interval_detail::Increasing([](double v) { return std::atan(v); }, a.lo, a.hi);
-    return interval_detail::Clip(r, -interval_detail::kHalfPi - 1e-15, interval_detail::kHalfPi + 1e-15)
+    return interval_detail::Clip(r, -interval_detail::kHalfPi - 1e-15,
+                                 interval_detail::kHalfPi + 1e-15)
         .Partial(a.partial);
 }
 // True when atan2 is discontinuous or undefined somewhere on the box: the box touches the origin

@@ -19,13 +19,14 @@ const std::vector<LimitInfo> &LimitTable() {
         {"iso_pieces", &Limits::isoPieces, 1, int64_t(1) << 30,
          "interval pieces examined per ray segment through an isosurface"},
         {"mesh_triangles", &Limits::meshTriangles, 1, int64_t(1) << 32, "triangles of one mesh"},
-        {"blob_components", &Limits::blobComponents, 1, int64_t(1) << 32,
-         "components of one blob"},
+        {"blob_components", &Limits::blobComponents, 1, int64_t(1) << 32, "components of one blob"},
         {"sdl_tokens", &Limits::sdlTokens, 1, int64_t(1) << 40,
          ".pov: tokens read, loops and macros included"},
         {"sdl_loop", &Limits::sdlLoop, 1, int64_t(1) << 31, ".pov: iterations of one #while/#for"},
-        {"sdl_macro_depth", &Limits::sdlMacroDepth, 1, 10'000, ".pov: macro calls inside one another"},
-        {"sdl_include_depth", &Limits::sdlIncludeDepth, 1, 1000, ".pov: #include inside one another"},
+        {"sdl_macro_depth", &Limits::sdlMacroDepth, 1, 10'000,
+         ".pov: macro calls inside one another"},
+        {"sdl_include_depth", &Limits::sdlIncludeDepth, 1, 1000,
+         ".pov: #include inside one another"},
         {"sdl_nesting", &Limits::sdlNesting, 1, 100'000,
          ".pov: parentheses, vectors, objects and blocks inside one another"},
     };
@@ -36,7 +37,8 @@ std::string SetLimit(Limits &limits, const std::string &assignment) {
     size_t eq = assignment.find('=');
     std::string name = assignment.substr(0, eq);
     std::string known;
-    for (const LimitInfo &l : LimitTable()) known += std::string(known.empty() ? "" : ", ") + l.name;
+    for (const LimitInfo &l : LimitTable())
+        known += std::string(known.empty() ? "" : ", ") + l.name;
     if (eq == std::string::npos)
         return "expected NAME=VALUE, got '" + assignment + "' (names: " + known + ")";
     for (const LimitInfo &l : LimitTable()) {
@@ -55,8 +57,8 @@ std::string SetLimit(Limits &limits, const std::string &assignment) {
 }
 
 std::string LimitNote(const char *name, int64_t value) {
-    return std::string("limit ") + name + " = " + std::to_string(value) + "; raise it with --limit " +
-           name + "=N";
+    return std::string("limit ") + name + " = " + std::to_string(value) +
+           "; raise it with --limit " + name + "=N";
 }
 
 std::string CheckImageSize(int64_t width, int64_t height, const Limits &limits) {

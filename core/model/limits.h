@@ -25,7 +25,7 @@ struct Limits {
     int64_t sdlLoop = 1'000'000;         // iterations of one #while / #for
     int64_t sdlMacroDepth = 200;         // macro calls inside one another
     int64_t sdlIncludeDepth = 64;        // #include inside one another
-    int64_t sdlNesting = 1000;           // parentheses, vectors, objects and blocks inside one another
+    int64_t sdlNesting = 1000;  // parentheses, vectors, objects and blocks inside one another
 };
 
 // The upper bound of `isoDepth`: the subdivision stack is a fixed array of this size.

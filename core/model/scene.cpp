@@ -121,9 +121,11 @@ void CheckTransform(const TransformDesc &t, const FileLoc &objLoc) {
         Fail(t.ops.empty() ? objLoc : t.ops.front().loc, "singular transform (not invertible)");
 }
 
-void CheckObject(const ObjectDesc &o, const FileLoc &parentLoc, const Limits &limits);
+bool Positive(double v) { return v > 0 && std::isfinite(v); }
 
-void CheckShape(const ObjectDesc &o, const FileLoc &loc, const Limits &limits) {
+}  // namespace
+
+void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &limits) {
     std::visit(
         [&](const auto &s) {
             using T = std::decay_t<decltype(s)>;
@@ -171,11 +173,28 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc, const Limits &limits) {
                 if (!any) Fail(loc, "poly has no non-zero term");
             } else if constexpr (std::is_same_v<T, CsgDesc>) {
                 if (s.children.empty()) Fail(loc, "CSG needs at least one child object");
-                for (const ObjectDesc &c : s.children) CheckObject(c, loc, limits);
+            } else if constexpr (std::is_same_v<T, SuperellipsoidDesc>) {
+                if (!Positive(s.e) || !Positive(s.n))
+                    Fail(loc, "superellipsoid exponents must be > 0, got e = " +
+                                  FormatDouble(s.e) + ", n = " + FormatDouble(s.n));
+                if (!Positive(s.radii.x) || !Positive(s.radii.y) || !Positive(s.radii.z))
+                    Fail(loc, "superellipsoid radii must be > 0");
+            } else if constexpr (std::is_same_v<T, RatioquadricDesc>) {
+                if (!Positive(s.e) || !Positive(s.n))
+                    Fail(loc, "ratioquadric exponents must be > 0, got e = " + FormatDouble(s.e) +
+                                  ", n = " + FormatDouble(s.n));
+                if (s.kind == RatioquadricDesc::Kind::Ellipsoid &&
+                    (!Positive(s.radii.x) || !Positive(s.radii.y) || !Positive(s.radii.z)))
+                    Fail(loc, "ratioquadric radii must be > 0");
+                if (s.kind == RatioquadricDesc::Kind::Toroid &&
+                    !(Positive(s.minor) && Positive(s.major) && s.minor < s.major))
+                    Fail(loc, "ratioquadric toroid needs 0 < minor < major, got minor " +
+                                  FormatDouble(s.minor) + ", major " + FormatDouble(s.major));
             } else if constexpr (std::is_same_v<T, IsosurfaceDesc>) {
                 if (s.program && int64_t(s.program->Nodes().size()) > limits.exprNodes)
                     Fail(loc, "the isosurface function has " +
-                                  std::to_string(s.program->Nodes().size()) + " nodes, more than the " +
+                                  std::to_string(s.program->Nodes().size()) +
+                                  " nodes, more than the " +
                                   LimitNote("expr_nodes", limits.exprNodes));
             } else if constexpr (std::is_same_v<T, BlobDesc>) {
                 if (int64_t(s.components.size()) > limits.blobComponents)
@@ -199,7 +218,8 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc, const Limits &limits) {
                                   " normals for " + std::to_string(m.vertices.size()) +
                                   " vertices (expected none or one per vertex)");
                 for (const Normal3 &n : m.normals)
-                    if (!IsFinite(n) || !(Length(n) > 0)) Fail(loc, "mesh normal is zero or not finite");
+                    if (!IsFinite(n) || !(Length(n) > 0))
+                        Fail(loc, "mesh normal is zero or not finite");
                 const long long nv = (long long)m.vertices.size();
                 for (size_t i = 0; i < m.triangles.size(); ++i)
                     for (int k : m.triangles[i])
@@ -208,12 +228,16 @@ void CheckShape(const ObjectDesc &o, const FileLoc &loc, const Limits &limits) {
                                           std::to_string(k) + " of " + std::to_string(nv));
             }
         },
-        o.shape);
+        shape);
 }
+
+namespace {
 
 void CheckObject(const ObjectDesc &o, const FileLoc &parentLoc, const Limits &limits) {
     const FileLoc &loc = o.loc.line > 0 ? o.loc : parentLoc;
-    CheckShape(o, loc, limits);
+    ValidateShape(o.shape, loc, limits);
+    if (const auto *csg = std::get_if<CsgDesc>(&o.shape))
+        for (const ObjectDesc &c : csg->children) CheckObject(c, loc, limits);
     CheckTransform(o.transform, loc);
     if (o.material) CheckMaterial(*o.material, loc);
     if (!o.solver.empty()) CheckSolver(o.solver, loc);

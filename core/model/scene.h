@@ -1,6 +1,6 @@
 // The scene model: plain, validated data with source locations. Importers produce it, the renderer
-// builds shapes from it (core/build/build.h), exporters write it. One struct per object kind, held in
-// ObjectDesc::shape, a std::variant: an exporter that forgets a kind fails to compile.
+// builds shapes from it (core/build/build.h), exporters write it. One struct per object kind, held
+// in ObjectDesc::shape, a std::variant: an exporter that forgets a kind fails to compile.
 #pragma once
 
 #include <array>
@@ -42,10 +42,11 @@ class SceneError : public std::runtime_error {
     std::string message_;
 };
 
-// ---- camera, lights, settings --------------------------------------------------------------------
+// ---- camera, lights, settings -------------------------------------------------------------------
 
 // POV-Ray's camera. Applied in this order, as POV-Ray applies a camera written in this order:
-// direction/right/up, then angle (rescales direction), then look_at (turns the frame, keeping sky up).
+// direction/right/up, then angle (rescales direction), then look_at (turns the frame, keeping sky
+// up).
 struct CameraDesc {
     enum class Type { Perspective, Orthographic };
     Type type = Type::Perspective;
@@ -75,7 +76,7 @@ struct RenderSettings {
     double accuracy = 0;
 };
 
-// ---- transforms ------------------------------------------------------------------------------------
+// ---- transforms ---------------------------------------------------------------------------------
 
 struct TransformOp {
     enum class Kind { Translate, Rotate, Scale, Matrix };
@@ -92,7 +93,7 @@ struct TransformDesc {
     bool Empty() const { return ops.empty(); }
 };
 
-// ---- object kinds ----------------------------------------------------------------------------------
+// ---- object kinds -------------------------------------------------------------------------------
 
 struct ObjectDesc;
 
@@ -135,7 +136,7 @@ struct ObjectDesc {
     FileLoc loc;
 };
 
-// ---- the scene ---------------------------------------------------------------------------------------
+// ---- the scene ----------------------------------------------------------------------------------
 
 struct SceneDesc {
     int version = 1;
@@ -157,6 +158,11 @@ struct SceneDesc {
 // count, CSG depth, mesh, blob and expression sizes). Throws SceneError at the offending place.
 // Safe on any depth: the depth is measured without recursion before anything recurses.
 void Validate(const SceneDesc &scene);
+
+// The checks of one object kind, the only ones (Validate calls them on every object): importers
+// call them where they finish reading a kind, so that a message carries the kind's own place.
+// A CSG's children are not visited here.
+void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &limits);
 
 // How many objects deep o is (1: no children, bounded_by or clipped_by), without recursion.
 int64_t ObjectDepth(const ObjectDesc &o);

@@ -1,5 +1,6 @@
 // Univariate polynomials with coefficients in increasing degree: coef[i] multiplies t^i.
-// Storage is inline (no allocation per ray); kMaxDegree bounds every polynomial the renderer builds.
+// Storage is inline (no allocation per ray); kMaxDegree bounds every polynomial the renderer
+// builds.
 #pragma once
 
 #include <array>
@@ -31,7 +32,8 @@ class Polynomial {
     double operator()(double t) const;
     // Value and first derivative in one pass.
     void EvalWithDerivative(double t, double *p, double *dp) const;
-    // Running error bound of Horner's rule (Higham, Accuracy and Stability, 5.1): |p(t) - fl(p(t))|.
+    // Running error bound of Horner's rule (Higham, Accuracy and Stability, 5.1): |p(t) -
+    // fl(p(t))|.
     double EvalErrorBound(double t) const;
 
     Polynomial Derivative() const;

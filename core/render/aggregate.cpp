@@ -119,9 +119,10 @@ int Aggregate::Build(std::vector<BuildItem> &items, int first, int count, int de
     if (mid <= first || mid >= first + count) {
         // All centroids in one bin (or too deep): split at the median along the axis.
         mid = first + count / 2;
-        std::nth_element(begin, items.begin() + mid, end, [&](const BuildItem &a, const BuildItem &b) {
-            return a.centroid[axis] < b.centroid[axis];
-        });
+        std::nth_element(begin, items.begin() + mid, end,
+                         [&](const BuildItem &a, const BuildItem &b) {
+                             return a.centroid[axis] < b.centroid[axis];
+                         });
     }
     nodes_[index].axis = axis;
     Build(items, first, mid - first, depth + 1);

@@ -28,8 +28,8 @@ inline float EncodeNormalChannel(double n) {
 // perspective camera, the ray's point on the image plane for an orthographic one). Fog depends on
 // the ray's depth only, whatever textures and transforms the scene has, so the same encoding works
 // for an exported scene and for a user's original .pov with its textures replaced. Read back from a
-// 16-bit image, a channel resolves d to a step of D_j exp(d / D_j) / 65535: e·2^-16 ≈ 4.2e-5 of d at
-// d = D_j, and below 1e-4 of d from 0.07 D to 8 D for D_j = D / 2.5, D, 2.5 D.
+// 16-bit image, a channel resolves d to a step of D_j exp(d / D_j) / 65535: e·2^-16 ≈ 4.2e-5 of d
+// at d = D_j, and below 1e-4 of d from 0.07 D to 8 D for D_j = D / 2.5, D, 2.5 D.
 struct DepthFog {
     double distance[3] = {0.4, 1, 2.5};
     // The three fogs for depths around d.

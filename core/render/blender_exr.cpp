@@ -58,7 +58,8 @@ std::string ReadBlenderExr(const std::string &path, BlenderPasses *passes,
     if (layer.empty()) {
         const std::string alpha = ".Combined.A";
         for (const std::string &n : names)
-            if (n.size() > alpha.size() && n.compare(n.size() - alpha.size(), alpha.size(), alpha) == 0) {
+            if (n.size() > alpha.size() &&
+                n.compare(n.size() - alpha.size(), alpha.size(), alpha) == 0) {
                 layer = n.substr(0, n.size() - alpha.size());
                 break;
             }

@@ -7,10 +7,10 @@
 //  4. orthographic with neither up nor right given, or with an angle: right and up are scaled by
 //     |look_at - location| / |direction| (look_at defaults to <0,0,1>) so the image area matches
 //     the perspective camera's.
-// A pixel (x, y), with x to the right and y down from the top-left, and a sub-pixel offset (u, v) in
-// [0,1)² has the screen coordinates x0 = (x + u)/W - 0.5, y0 = 0.5 - (y + v)/H; the ray is
-// location + t (direction + x0 right + y0 up) (perspective) or starts at location + x0 right + y0 up
-// with the direction `direction` (orthographic).
+// A pixel (x, y), with x to the right and y down from the top-left, and a sub-pixel offset (u, v)
+// in [0,1)² has the screen coordinates x0 = (x + u)/W - 0.5, y0 = 0.5 - (y + v)/H; the ray is
+// location + t (direction + x0 right + y0 up) (perspective) or starts at location + x0 right + y0
+// up with the direction `direction` (orthographic).
 #pragma once
 
 #include "core/math/vecmath.h"

@@ -7,7 +7,8 @@
 
 namespace zs {
 
-CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, float warnThreshold) {
+CompareStats CompareImages(const Image &a, const Image &b, float failThreshold,
+                           float warnThreshold) {
     CompareStats s;
     if (a.width != b.width || a.height != b.height || a.channels != b.channels) {
         s.error = true;
@@ -55,7 +56,8 @@ CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, 
     const double n = double(a.width) * a.height * nc;
     s.meanError = n > 0 ? total / n : 0;
     s.rmsError = n > 0 ? std::sqrt(totalSquares / n) : 0;
-    s.psnr = s.rmsError > 0 ? 20 * std::log10(peak / s.rmsError) : std::numeric_limits<double>::infinity();
+    s.psnr = s.rmsError > 0 ? 20 * std::log10(peak / s.rmsError)
+                            : std::numeric_limits<double>::infinity();
     return s;
 }
 
@@ -65,7 +67,8 @@ Image DifferenceHeatMap(const Image &a, const Image &b, float saturate) {
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) {
             float d = 0;
-            for (int c = 0; c < channels; ++c) d = std::max(d, std::abs(a.At(x, y)[c] - b.At(x, y)[c]));
+            for (int c = 0; c < channels; ++c)
+                d = std::max(d, std::abs(a.At(x, y)[c] - b.At(x, y)[c]));
             float v = std::clamp(d / saturate, 0.f, 1.f);
             float *p = out.At(x, y);
             p[0] = std::clamp(3 * v, 0.f, 1.f);
@@ -79,7 +82,8 @@ Image TakeChannels(const Image &img, int channels) {
     Image out(img.width, img.height, channels);
     for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
         for (int c = 0; c < channels; ++c)
-            out.pixels[i * channels + c] = img.pixels[i * img.channels + std::min(c, img.channels - 1)];
+            out.pixels[i * channels + c] =
+                img.pixels[i * img.channels + std::min(c, img.channels - 1)];
     return out;
 }
 

@@ -18,7 +18,8 @@ struct CompareStats {
     bool error = false;  // the images could not be compared (sizes or channel counts differ)
 };
 
-CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, float warnThreshold);
+CompareStats CompareImages(const Image &a, const Image &b, float failThreshold,
+                           float warnThreshold);
 
 // |a - b| per pixel, the largest channel difference mapped through a black-red-yellow-white ramp
 // that saturates at `saturate`.

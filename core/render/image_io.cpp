@@ -1,6 +1,6 @@
 // The program's image I/O: argument checks here; PNG and EXR written here (image_png.cpp,
-// image_exr.cpp), everything else
-// in the image module (image_oiio.cpp), loaded with dlopen on first use. See image_module.h for why.
+// image_exr.cpp), everything else in the image module (image_oiio.cpp), loaded with dlopen on
+// first use. See image_module.h for why.
 #include "core/render/image_io.h"
 
 #include <dlfcn.h>

@@ -36,8 +36,9 @@ struct ImageWriteOptions {
 // Writes by extension (.png, .exr, .tif/.tiff, .jpg), to a temporary name renamed when complete, so
 // a failure leaves no partial file. Returns an empty string on success, else the error.
 // A 4-channel image is premultiplied RGBA (the renderer's transparent film). EXR stores it as is,
-// premultiplied as EXR expects; PNG and TIFF get straight (unassociated) alpha, the colour divided by
-// alpha in linear light before the sRGB encoding, as PNG requires; JPEG, having no alpha, refuses it.
+// premultiplied as EXR expects; PNG and TIFF get straight (unassociated) alpha, the colour divided
+// by alpha in linear light before the sRGB encoding, as PNG requires; JPEG, having no alpha,
+// refuses it.
 std::string WriteImage(const std::string &path, const Image &image, const ImageWriteOptions &opts);
 
 // One channel of a layered EXR: its full name ("ViewLayer.Combined.R") and the image channel that

@@ -23,10 +23,11 @@ struct ImageModuleApi {
                               const ImageWriteOptions &opts);
     // WriteLayeredExr once the channels have been checked. The program writes layered EXRs itself
     // now (image_exr.h); kept as OIIO's reference writer, which the tests compare against.
-    std::string (*writeLayeredExr)(const std::string &path, const std::vector<ExrChannel> &channels);
+    std::string (*writeLayeredExr)(const std::string &path,
+                                   const std::vector<ExrChannel> &channels);
     bool (*readImage)(const std::string &path, Image *image, std::string *error, bool linearize);
-    bool (*readImageChannels)(const std::string &path, Image *image, std::vector<std::string> *names,
-                              std::string *error);
+    bool (*readImageChannels)(const std::string &path, Image *image,
+                              std::vector<std::string> *names, std::string *error);
     bool (*readStoredImage)(const std::string &path, StoredImage *image, std::string *error);
     // WriteStoredImage once the interrupt flag has been looked at (image_io.cpp).
     std::string (*writeStoredImage)(const std::string &path, const StoredImage &image);

@@ -1,5 +1,5 @@
-// The image module (libzeroset_oiio.so): every call into OpenImageIO, loaded by image_io.cpp on first
-// use so that commands which write no image never load OIIO. See image_module.h.
+// The image module (libzeroset_oiio.so): every call into OpenImageIO, loaded by image_io.cpp on
+// first use so that commands which write no image never load OIIO. See image_module.h.
 #include "core/render/image_module.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -71,8 +71,9 @@ std::string WriteImage(const std::string &path, const Image &image, const ImageW
     const bool isFloat = Lower(fs::path(path).extension().string()) == ".exr";
     const bool alpha = image.channels == 4;
 
-    OIIO::TypeDesc type = isFloat ? OIIO::TypeDesc::HALF
-                                  : (opts.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+    OIIO::TypeDesc type = isFloat
+                              ? OIIO::TypeDesc::HALF
+                              : (opts.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
     OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
     std::vector<float> data = image.pixels;
     if (!isFloat) {
@@ -171,7 +172,8 @@ bool ReadStoredImage(const std::string &path, StoredImage *image, std::string *e
     bool mixed = false;
     for (OIIO::TypeDesc t : spec.channelformats) mixed |= t != spec.format;
     if (!type || mixed) {
-        *error = "'" + path + "' stores " + (mixed ? "channels of different types" : spec.format.c_str()) +
+        *error = "'" + path + "' stores " +
+                 (mixed ? "channels of different types" : spec.format.c_str()) +
                  " samples (expected uint8, uint16, half or float in every channel)";
         return false;
     }
@@ -227,7 +229,8 @@ OIIO::ImageBuf Wrap(const Image &img) {
     return buf;
 }
 
-CompareStats CompareImages(const Image &a, const Image &b, float failThreshold, float warnThreshold) {
+CompareStats CompareImages(const Image &a, const Image &b, float failThreshold,
+                           float warnThreshold) {
     OIIO::ImageBuf A = Wrap(a), B = Wrap(b);
     OIIO::ImageBufAlgo::CompareResults r =
         OIIO::ImageBufAlgo::compare(A, B, failThreshold, warnThreshold);

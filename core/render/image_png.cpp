@@ -54,7 +54,8 @@ void OnPngWarning(png_structp, png_const_charp) {}
 bool EncodePng(std::FILE *file, int width, int height, int channels, int bits, bool srgb,
                const std::uint8_t *rows, const png_text *text, int textCount,
                PngErrorState *state) {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state, OnPngError, OnPngWarning);
+    png_structp png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, state, OnPngError, OnPngWarning);
     if (!png) {
         std::snprintf(state->message, sizeof state->message, "out of memory");
         return false;
@@ -201,8 +202,9 @@ std::string WriteStoredPng(const std::string &path, const StoredImage &image) {
             bytes[i] = std::uint8_t(v >> 8);
             bytes[i + 1] = std::uint8_t(v & 0xff);
         }
-    return WritePngSamples(path, image.width, image.height, c, image.sampleType == "uint16" ? 16 : 8,
-                           image.colorSpace == "sRGB", bytes, image.text);
+    return WritePngSamples(path, image.width, image.height, c,
+                           image.sampleType == "uint16" ? 16 : 8, image.colorSpace == "sRGB", bytes,
+                           image.text);
 }
 
 namespace {

@@ -22,7 +22,8 @@ namespace zs {
 enum class ProgressStyle {
     None,
     Bar,    // a bar redrawn in place, only when stderr is a terminal
-    Lines,  // "progress DONE TOTAL" (tiles), one flushed line per finished tile, for a parent process
+    Lines,  // "progress DONE TOTAL" (tiles), one flushed line per finished tile, for a parent
+            // process
 };
 
 // A window of the full image in pixels: x0 <= x < x1, y0 <= y < y1, y down from the top.
@@ -56,9 +57,9 @@ std::string ValidateCrop(const PixelWindow &crop, int width, int height);
 // Geometry outputs, averaged over the samples that hit (0 where nothing is hit):
 // depth: distance along the camera ray from its origin to the hit (the camera location for a
 // perspective camera, the ray's point on the image plane for an orthographic one: POV-Ray's ray
-// depth, which its fog measures); cameraDepth: planar depth, the distance
-// along the camera's unit forward axis from the location (perspective) or from the image plane
-// (orthographic, i.e. along the ray); normal: unit normal facing the camera; mask: covered fraction.
+// depth, which its fog measures); cameraDepth: planar depth, the distance along the camera's
+// unit forward axis from the location (perspective) or from the image plane (orthographic, i.e.
+// along the ray); normal: unit normal facing the camera; mask: covered fraction.
 struct RenderResult {
     Image beauty;             // linear RGB, or premultiplied RGBA with options.transparent
     Image depth, cameraDepth, normal, mask;
@@ -94,8 +95,8 @@ class RenderScene {
     // p - h n, outside at p + h n), -1 into it, 0 for a miss or undecided. h is a
     // hundred-thousandth of the distance and an eighth of that (each above the hit's error
     // bound), and both must agree: a wall or a gap thinner than h, a primitive with no inside,
-    // or a mesh (Shape::NormalFollowsInside), leaves it undecided. It checks the normals' sign, which images that face normals
-    // to the viewer cannot show (compare's normal check).
+    // or a mesh (Shape::NormalFollowsInside), leaves it undecided. It checks the normals' sign,
+    // which images that face normals to the viewer cannot show (compare's normal check).
     int NormalOrientation(const Ray &r) const;
 
   private:

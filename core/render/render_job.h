@@ -12,7 +12,8 @@ namespace zs {
 
 struct RenderJob {
     std::string output = "zeroset.png";  // .png/.tif (sRGB), .exr (linear); AOVs sit beside it
-    bool depth = false, normal = false, mask = false;  // OUT.depth.EXT, OUT.normal.EXT, OUT.mask.EXT
+    bool depth = false, normal = false,
+         mask = false;         // OUT.depth.EXT, OUT.normal.EXT, OUT.mask.EXT
     int bits = 8;              // PNG/TIFF bits per channel
     double depthMax = 100;     // the distance a depth PNG maps to white
     bool transparent = false;  // alpha = covered fraction; the background contributes nothing

@@ -40,7 +40,8 @@ std::string WindowText(const PixelWindow &w) {
 
 // "3", "3-7": a range of rows.
 std::string RowRange(int first, int last) {
-    return first == last ? std::to_string(first) : std::to_string(first) + "-" + std::to_string(last);
+    return first == last ? std::to_string(first)
+                         : std::to_string(first) + "-" + std::to_string(last);
 }
 
 struct Tile {
@@ -60,7 +61,8 @@ std::string MissingPixels(const std::vector<Tile> &tiles, int w, int h) {
         if (y < h) {
             spans.clear();
             for (const Tile &t : tiles)
-                if (t.window.y0 <= y && y < t.window.y1) spans.emplace_back(t.window.x0, t.window.x1);
+                if (t.window.y0 <= y && y < t.window.y1)
+                    spans.emplace_back(t.window.x0, t.window.x1);
             std::sort(spans.begin(), spans.end());
             int x = 0;  // the first pixel of the row not yet seen covered
             for (auto [x0, x1] : spans) {
@@ -137,14 +139,16 @@ std::string StitchTiles(const std::vector<std::string> &paths, const std::string
         Tile &t = tiles[i];
         t.path = paths[i];
         std::string err;
-        if (!ReadStoredImage(t.path, &t.image, &err)) return "cannot read the tile '" + t.path + "': " + err;
+        if (!ReadStoredImage(t.path, &t.image, &err))
+            return "cannot read the tile '" + t.path + "': " + err;
         std::string text;
         for (const auto &[key, value] : t.image.text)
             if (key == kWindowKey) text = value;
         int w = 0, h = 0;
         if (text.empty())
             return "'" + t.path + "' has no " + kWindowKey +
-                   " metadata (render --region and --tile record it in the .png and .exr files they write)";
+                   " metadata (render --region and --tile record it in the .png and .exr files "
+                   "they write)";
         if (!ParseWindow(text, &t.window, &w, &h))
             return "'" + t.path + "': malformed " + kWindowKey + " '" + text +
                    "' (expected X0,Y0,X1,Y1,W,H)";

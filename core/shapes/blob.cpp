@@ -241,8 +241,7 @@ void AppendPieces(const BlobPrimitive &p, int index, const Ray &r, const RayReci
     }
 }
 
-// ---- BVH
-// -----------------------------------------------------------------------------------------
+// ---- BVH ----------------------------------------------------------------------------------------
 
 void BlobBvh::Build(const std::vector<Bounds3> &boxes) {
     nodes_.clear();
@@ -320,8 +319,7 @@ void BlobBvh::Query(const Point3 &p, F &&visit) const {
     }
 }
 
-// ---- Bernstein and Lipschitz helpers
-// --------------------------------------------------------------
+// ---- Bernstein and Lipschitz helpers ------------------------------------------------------------
 
 bool BernsteinSameSign(const double *coef, int degree, double len) {
     // Scale to x ∈ [0, 1] (u = len·x), then b_k = Σ_{i≤k} C(k,i)/C(n,i) a_i.
@@ -420,8 +418,7 @@ int LipschitzSearch(G &&g, B &&bound, double lo, double hi, double *ts, int maxC
     return n;
 }
 
-// ---- Blob
-// ------------------------------------------------------------------------------------------
+// ---- Blob ---------------------------------------------------------------------------------------
 
 namespace {
 
@@ -740,8 +737,7 @@ int Blob::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *ts
     return Roots(r, tMin, tMax, ts, maxCount);
 }
 
-// ---- BlobTree
-// ---------------------------------------------------------------------------------------
+// ---- BlobTree -----------------------------------------------------------------------------------
 
 BlobTree::BlobTree(const Transform &renderFromObject, const Material *material,
                    const RootSolver *solver, const BlobTreeDesc &desc)

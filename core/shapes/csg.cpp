@@ -134,8 +134,7 @@ SurfaceInteraction Csg::Surface(const Ray &r, double t) const {
     return children_.front()->Surface(r, t);
 }
 
-// ---- clipped_by / bounded_by
-// ---------------------------------------------------------------------
+// ---- clipped_by / bounded_by --------------------------------------------------------------------
 
 Clipped::Clipped(std::unique_ptr<Shape> child, std::unique_ptr<Shape> clip)
     : child_(std::move(child)), clip_(std::move(clip)) {}

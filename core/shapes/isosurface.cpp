@@ -71,8 +71,8 @@ double IsoSurface::Refine(const Point3 &o, const Vec3 &d, double a, double b, bo
     // of every evaluation, so the worst case is bisection. tol > 0: done once the bracket is
     // narrower than 2 tol (its midpoint is within tol of the root).
     double x = 0.5 * (a + b);
-    for (int i = 0; i < 80 && b - a > std::max(1e-15 * (std::abs(a) + std::abs(b)) + 1e-300, 2 * tol);
-         ++i) {
+    for (int i = 0;
+         i < 80 && b - a > std::max(1e-15 * (std::abs(a) + std::abs(b)) + 1e-300, 2 * tol); ++i) {
         using D = Dual<double>;
         D X{o.x + x * d.x, d.x}, Y{o.y + x * d.y, d.y}, Z{o.z + x * d.z, d.z};
         D g = f_->Eval<D>(X, Y, Z);

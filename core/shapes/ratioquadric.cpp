@@ -60,7 +60,9 @@ Ratioquadric::Ratioquadric(const Transform &renderFromObject, const Material *ma
       pn_(RatioP(d.n)),
       box_(RatioquadricBox(d)) {}
 
-double Ratioquadric::F(const Point3 &p) const { return RegionF<double>(d_, pe_, pn_, p.x, p.y, p.z); }
+double Ratioquadric::F(const Point3 &p) const {
+    return RegionF<double>(d_, pe_, pn_, p.x, p.y, p.z);
+}
 
 Polynomial Ratioquadric::RayPolynomial(const Point3 &o, const Vec3 &d) const {
     const Polynomial one = Polynomial::Constant(1);

@@ -79,11 +79,13 @@ SurfaceInteraction ObjectShape::Surface(const Ray &r, double t) const {
     } else {
         n = n / len;
     }
-    // Map the object-space error bound to render space through the largest stretch of the transform.
+    // Map the object-space error bound to render space through the largest stretch of the
+    // transform.
     const Matrix4 &m = renderFromObject_.GetMatrix();
     double stretch = 0;
     for (int i = 0; i < 3; ++i)
-        stretch = std::max(stretch, std::abs(m.m[i][0]) + std::abs(m.m[i][1]) + std::abs(m.m[i][2]));
+        stretch =
+            std::max(stretch, std::abs(m.m[i][0]) + std::abs(m.m[i][1]) + std::abs(m.m[i][2]));
     Point3 p = r(t);
     // p = o + t d carries the rounding of the origin's coordinates, which dominates for a far
     // camera (|o| = 1000 against |p| = 1): include it, as pbrt's ray-point error does.

@@ -3,7 +3,8 @@
 //
 // Conventions for every shape:
 //  - t is measured along the ray as given (its direction need not be unit length).
-//  - Inside() is the implicit function's sign convention: F(p) < 0 (or the CSG combination) is inside.
+//  - Inside() is the implicit function's sign convention: F(p) < 0 (or the CSG combination) is
+//    inside.
 //  - Intersect() returns only t and the leaf that was hit; the normal and the error bound are
 //    computed afterwards by leaf->Surface(), for the one hit that is kept.
 //  - Nothing throws; a NaN is reported as a miss and counted in ThreadStats().nanMisses.

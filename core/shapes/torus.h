@@ -1,5 +1,5 @@
 // Torus around the y axis. POV-Ray: `torus { major, minor }` (3.7.1 adds the spindle keywords).
-//   major   double  default 1, >= 0: distance from the y axis to the tube's centre circle
+//   major   double  default 1, > 0: distance from the y axis to the tube's centre circle
 //   minor   double  default 0.25, > 0: tube radius
 //   sheets  TorusDesc::Sheets  default Outer; only matters for a spindle torus (minor > major):
 //           Outer = the outer sheet only (3.7.1's `difference`-free default look, f_torus),

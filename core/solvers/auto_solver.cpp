@@ -57,64 +57,36 @@ int FastQuadratic(std::span<const double> coef, double a, double b, double *r) {
     return k;
 }
 
-class AutoSolver final : public RootSolver {
+class AutoSolver final : public PreparedSolver {
   public:
     std::string_view Name() const override { return "auto"; }
 
-    int Roots(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
-              double tolerance) const override {
-        uint64_t iters = 0;
-        int k = -1;
-        if (coef.size() == 3) {
-            double r[2];
-            k = FastQuadratic(coef, tMin, tMax, r);
-            if (k > 0) {
-                k = std::min(k, int(roots.size()));
-                std::copy(r, r + k, roots.begin());
-            }
-        }
-        if (k < 0) {
-            k = 0;
-            Prepared P;
-            if (Prepare(coef, tMin, tMax, P)) {
-                const double tol = ScaledTolerance(P, tolerance);
-                if (P.n <= kClosedFormMaxDegree) {
-                    k = ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters, tol);
-                } else {
-                    double tmp[kMaxDegree + 1];
-                    k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, int(roots.size()), false,
-                                             iters, tol);
-                    std::copy(tmp, tmp + k, roots.begin());
-                }
-                k = Unscale(P, roots.data(), k);
-            }
-        }
-        CountCall(*this, iters);
+  protected:
+    int Direct(std::span<const double> coef, double tMin, double tMax,
+               std::span<double> roots) const override {
+        if (coef.size() != 3) return -1;
+        double r[2];
+        int k = FastQuadratic(coef, tMin, tMax, r);
+        if (k <= 0) return k;
+        k = std::min(k, int(roots.size()));
+        std::copy(r, r + k, roots.begin());
         return k;
     }
 
-    std::optional<double> FirstRoot(std::span<const double> coef, double tMin, double tMax,
-                                    double tolerance) const override {
-        uint64_t iters = 0;
-        std::optional<double> r;
-        int k = -1;
+    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
+              bool firstOnly, double tolerance, uint64_t &iters) const override {
         double tmp[kMaxDegree + 1];
-        if (coef.size() == 3) k = FastQuadratic(coef, tMin, tMax, tmp);
-        if (k < 0) {
-            k = 0;
-            Prepared P;
-            if (Prepare(coef, tMin, tMax, P)) {
-                const double tol = ScaledTolerance(P, tolerance);
-                if (P.n <= kClosedFormMaxDegree)
-                    k = ClosedFormSolve(P.c, P.n, tMin, tMax, {tmp, size_t(P.n)}, iters, tol);
-                else
-                    k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, 1, true, iters, tol);
-                k = Unscale(P, tmp, k);
-            }
+        int k;
+        if (P.n <= kClosedFormMaxDegree) {
+            if (!firstOnly) return ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters, tolerance);
+            k = ClosedFormSolve(P.c, P.n, tMin, tMax, {tmp, size_t(P.n)}, iters, tolerance);
+        } else {
+            k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, firstOnly ? 1 : int(roots.size()),
+                                     firstOnly, iters, tolerance);
         }
-        if (k > 0) r = tmp[0];
-        CountCall(*this, iters);
-        return r;
+        k = std::min(k, int(roots.size()));
+        std::copy(tmp, tmp + k, roots.begin());
+        return k;
     }
 
   private:

@@ -13,8 +13,9 @@
 //    doubles, exact in __float128, and a root exactly there goes to the even neighbour.
 //  - Speed: a sign is first evaluated in double, then in __float128, each with a rigorous a-priori
 //    Horner bound that holds at every magnitude, underflow included (horner_bound.h, with its
-//    proof); only a sign within the bound is evaluated exactly (integers, x = m 2^e). Once a range of cells holds one root and its left
-//    end has a proven non-zero sign, only q's sign is needed (bisection), not the Sturm sequence.
+//    proof); only a sign within the bound is evaluated exactly (integers, x = m 2^e). Once a range
+//    of cells holds one root and its left end has a proven non-zero sign, only q's sign is needed
+//    (bisection), not the Sturm sequence.
 //  - Caps: the degree (kMaxDegree) and the size of the exact numbers (kMaxBits per coefficient of
 //    the Sturm sequence, kMaxExactEvals exact evaluations): past them the solve gives up.
 #include "core/solvers/certified_roots.h"
@@ -209,7 +210,8 @@ Quad ToQuad(mpz_srcptr z, long shift, bool *exact, bool *underflow) {
     }
     long e = drop - shift;
     if (bits - shift < -16000) *underflow = true;
-    Quad v = Quad(uint64_t(mpz_getlimbn(a.get(), 1))) * Quad(0x1p64) + Quad(uint64_t(mpz_getlimbn(a.get(), 0)));
+    Quad v = Quad(uint64_t(mpz_getlimbn(a.get(), 1))) * Quad(0x1p64) +
+             Quad(uint64_t(mpz_getlimbn(a.get(), 0)));
     v = ldexpq(v, int(e));
     return mpz_sgn(z) < 0 ? -v : v;
 }

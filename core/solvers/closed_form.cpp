@@ -4,8 +4,8 @@
 // the depressed quartic with the largest root of the resolvent cubic. Every candidate is polished
 // by Newton on the ORIGINAL polynomial and confirmed there (solver_util.h, ConfirmRoots); real
 // parts of complex pairs are candidates too, so a tangent ray's double root is kept when p touches
-// zero there. Degree > 4 delegates to newton-bisection, and so does a cubic or quartic whose leading
-// term is negligible on the interval (below 1e-6 of the others: a root far outside it).
+// zero there. Degree > 4 delegates to newton-bisection, and so does a cubic or quartic whose
+// leading term is negligible on the interval (below 1e-6 of the others: a root far outside it).
 #include <algorithm>
 #include <cmath>
 

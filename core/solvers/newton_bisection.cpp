@@ -41,8 +41,8 @@ int Quadratic(const double *c, double a, double b, double *roots, bool touches) 
 
 // Where the roots found at one level go, one at a time in ascending order: a derivative's roots to
 // the level above (split points), the caller's roots to the output. Returning true stops the whole
-// recursion. A plain function pointer and context, so that each degree is instantiated twice (top or
-// derivative) rather than once per chain of callers.
+// recursion. A plain function pointer and context, so that each degree is instantiated twice (top
+// or derivative) rather than once per chain of callers.
 struct Sink {
     bool (*fn)(void *self, double x);
     void *self;

@@ -1,20 +1,21 @@
 // Real roots of univariate polynomials on an interval. coef[i] multiplies t^i.
 //
-// Every solver sits behind RootSolver, is registered by name, and is picked once per object at scene
-// build time (never per ray). Contract shared by all implementations:
-//  - Roots() writes the distinct real roots in [tMin, tMax] in ascending order and returns their count
-//    (at most roots.size(); a double root is reported once). A root is real only if it is confirmed on
-//    the original polynomial: a sign change across it, or |p| within the evaluation error bound
-//    at a local extremum (a tangent ray touches the surface; it must neither vanish nor be invented).
-//    tMin or tMax is reported only if p vanishes there within its evaluation bound (a root within a
-//    few ulps) AND crosses or touches zero there (solver_util.h, EndIsRoot): an end where p is
-//    merely small against its rounding noise is no root.
+// Every solver sits behind RootSolver, is registered by name, and is picked once per object at
+// scene build time (never per ray). Contract shared by all implementations:
+//  - Roots() writes the distinct real roots in [tMin, tMax] in ascending order and returns
+//    their count (at most roots.size(); a double root is reported once). A root is real only if
+//    it is confirmed on the original polynomial: a sign change across it, or |p| within the
+//    evaluation error bound at a local extremum (a tangent ray touches the surface; it must
+//    neither vanish nor be invented). tMin or tMax is reported only if p vanishes there within
+//    its evaluation bound (a root within a few ulps) AND crosses or touches zero there
+//    (solver_util.h, EndIsRoot): an end where p is merely small against its rounding noise is no
+//    root.
 //  - "reference" is the truth (certified_roots.h): the exact real roots of the double coefficients
 //    taken as exact rationals, each rounded once to the nearest double (a root that rounds to an
 //    end counts), proven by exact arithmetic. It reports no touches: where a tangent ray's exact
 //    polynomial has a complex pair it reports nothing, where it has two close roots both. The other
-//    solvers may report such a near-double root as one touch, within their evaluation bound. When it
-//    gives up (a resource cap) it reports nothing and counts ThreadStats().referenceGaveUp.
+//    solvers may report such a near-double root as one touch, within their evaluation bound. When
+//    it gives up (a resource cap) it reports nothing and counts ThreadStats().referenceGaveUp.
 //  - FirstRoot() returns the smallest such root; solvers override it to stop early.
 //  - Leading coefficients that are zero (or negligible against the others) lower the degree.
 //  - Nothing throws; NaN or infinite coefficients give no roots.

@@ -74,7 +74,8 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
         for (int i = 0; i <= n; ++i) {
             if (!std::isfinite(coef[size_t(i)])) return false;
             if (i == n || coef[size_t(i)] == 0) continue;
-            const double e = (std::log2(std::abs(coef[size_t(i)])) - lead - (i == 0 ? 1 : 0)) / (n - i);
+            const double e =
+                (std::log2(std::abs(coef[size_t(i)])) - lead - (i == 0 ? 1 : 0)) / (n - i);
             top = std::max(top, e);
         }
         if (top == -std::numeric_limits<double>::infinity()) top = -1074;  // c_n t^n: a root at 0
@@ -535,8 +536,8 @@ inline void CountCall(const RootSolver &s, uint64_t iters) {
     }
 }
 
-// A solver whose work is one Solve() on the prepared polynomial: Roots() and FirstRoot() are its two
-// modes, and the preparation, the root-bound clipping and the statistics are done here once.
+// A solver whose work is one Solve() on the prepared polynomial: Roots() and FirstRoot() are its
+// two modes, and the preparation, the root-bound clipping and the statistics are done here once.
 class PreparedSolver : public RootSolver {
   public:
     int Roots(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
@@ -555,16 +556,27 @@ class PreparedSolver : public RootSolver {
     // when firstOnly); adds its iterations to iters.
     virtual int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
                       bool firstOnly, double tolerance, uint64_t &iters) const = 0;
+    // Roots written straight from the caller's coefficients, before any preparation, for the
+    // inputs a solver can answer that way (ascending, at most roots.size()): their count, or -1
+    // for the general path, which is the default.
+    virtual int Direct(std::span<const double> /*coef*/, double /*tMin*/, double /*tMax*/,
+                       std::span<double> /*roots*/) const {
+        return -1;
+    }
 
   private:
     int Run(std::span<const double> coef, double tMin, double tMax, std::span<double> roots,
             bool firstOnly, double tolerance) const {
         uint64_t iters = 0;
-        Prepared P;
-        int k = 0;
-        if (Prepare(coef, tMin, tMax, P))
-            k = Unscale(P, roots.data(),
-                        Solve(P, tMin, tMax, roots, firstOnly, ScaledTolerance(P, tolerance), iters));
+        int k = Direct(coef, tMin, tMax, roots);
+        if (k < 0) {
+            k = 0;
+            Prepared P;
+            if (Prepare(coef, tMin, tMax, P))
+                k = Unscale(
+                    P, roots.data(),
+                    Solve(P, tMin, tMax, roots, firstOnly, ScaledTolerance(P, tolerance), iters));
+        }
         CountCall(*this, iters);
         return k;
     }

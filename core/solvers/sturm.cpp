@@ -142,7 +142,8 @@ class SturmSolver final : public PreparedSolver {
             if (count == 1 && pa != 0 && pb != 0 && (pa < 0) != (pb < 0)) {
                 cand[nc++] = RegulaFalsi(c, n, it.a, it.b, pa, pb, iters, tolerance);
                 // The first candidate may lie in the margin: stop at the first confirmed one.
-                if (firstOnly && FirstConfirmed(c, n, cand, nTouch, nc, tMin, tMax, roots, iters, tolerance))
+                if (firstOnly &&
+                    FirstConfirmed(c, n, cand, nTouch, nc, tMin, tMax, roots, iters, tolerance))
                     return 1;
                 continue;
             }

@@ -215,8 +215,8 @@ ObjectMesh MeshOne(const Shape &shape, const ObjectDesc &obj, int index,
 
     const int seedCells = std::clamp(options.resolution, 8, 64);
     const int seedBlocks = std::clamp(options.resolution / 4, 4, 16);
-    domain.seeds =
-        FindSeeds(domain, inside, box, seedCells, seedBlocks, std::max<size_t>(vertexBudget / 2, 4));
+    domain.seeds = FindSeeds(domain, inside, box, seedCells, seedBlocks,
+                             std::max<size_t>(vertexBudget / 2, 4));
     if (domain.seeds.size() < 4) {
         // Fewer than four points cannot start a 3D Delaunay triangulation.
         std::string msg = what + ": no surface found (Inside never changes on a grid of " +
@@ -276,7 +276,8 @@ ObjectMesh MeshOne(const Shape &shape, const ObjectDesc &obj, int index,
     }
     if (out.triangles.empty()) {
         std::string msg = what + ": CGAL found no surface facets";
-        if (!lastCgalWarning.empty()) msg += " (" + lastCgalWarning.substr(0, lastCgalWarning.find('\n')) + ")";
+        if (!lastCgalWarning.empty())
+            msg += " (" + lastCgalWarning.substr(0, lastCgalWarning.find('\n')) + ")";
         if (required) throw SceneError(obj.loc, msg);
         warnings.push_back(obj.loc.ToString() + ": warning: " + msg + "; left out");
         return {};

@@ -21,9 +21,12 @@ void WriteMeshFile(const MeshData &mesh, const std::string &path) {
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     // Binary where the format has it (smaller, faster to read, no rounding to decimal); OBJ
     // without its .mtl so that one file is written, and renamed, as a whole.
-    const char *format = ext == ".ply" ? "plyb" : ext == ".obj" ? "objnomtl" : ext == ".stl" ? "stlb"
-                                                                                          : nullptr;
-    if (!format) throw SceneError(loc, "cannot write a mesh as '" + ext + "': use .ply, .obj or .stl");
+    const char *format = ext == ".ply"   ? "plyb"
+                         : ext == ".obj" ? "objnomtl"
+                         : ext == ".stl" ? "stlb"
+                                         : nullptr;
+    if (!format)
+        throw SceneError(loc, "cannot write a mesh as '" + ext + "': use .ply, .obj or .stl");
 
     // One mesh, one node, one default material: the least Assimp's exporters accept. The scene
     // owns and frees everything it points to.

@@ -681,7 +681,8 @@ class Writer {
             if (s.accuracy) p.Add("accuracy", Num(*s.accuracy));
             if (s.maxTrace) p.Add("max_trace", Num(*s.maxTrace));
             if (s.allIntersections) p.Add("all_intersections", Scalar("true"));
-            if (s.evaluate) p.Add("evaluate", Vec(Vec3((*s.evaluate)[0], (*s.evaluate)[1], (*s.evaluate)[2])));
+            if (s.evaluate)
+                p.Add("evaluate", Vec(Vec3((*s.evaluate)[0], (*s.evaluate)[1], (*s.evaluate)[2])));
             n.Add("povray", std::move(p));
         }
         std::vector<std::string> notes;

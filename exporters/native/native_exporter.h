@@ -19,10 +19,11 @@ struct NativeWriteOptions {
     bool json = false;
 };
 
-// The scene as native YAML (or JSON) text that ParseNativeScene reads back to the same scene: every number
-// is the shortest decimal that parses to the same double, and writing the re-read scene gives the
-// same text again (with comments: the same text apart from comment lines, whose locations then
-// point into the written file). Throws SceneError for a value the format cannot hold (NaN, inf).
+// The scene as native YAML (or JSON) text that ParseNativeScene reads back to the same scene: every
+// number is the shortest decimal that parses to the same double, and writing the re-read scene
+// gives the same text again (with comments: the same text apart from comment lines, whose locations
+// then point into the written file). Throws SceneError for a value the format cannot hold (NaN,
+// inf).
 std::string WriteNativeScene(const SceneDesc &scene, const NativeWriteOptions &opt = {});
 
 }  // namespace zs

@@ -205,7 +205,8 @@ class PovWriter {
         }
         for (double d : opt_.depthFog.distance)
             if (opt_.mode == Mode::Depth && !(d > 0 && std::isfinite(d)))
-                throw SceneError(scene_.camera.loc, "the depth fog distances must be positive and finite");
+                throw SceneError(scene_.camera.loc,
+                                 "the depth fog distances must be positive and finite");
         // Objects without a texture get the default one (after all their transforms).
         const PovGeometrySdl g = PovGeometryEncoding(opt_.mode, opt_.depthFog);
         out_ << "// Geometry image (" << kModeNames[int(opt_.mode)]
@@ -636,7 +637,8 @@ PovGeometrySdl PovGeometryEncoding(PovExportOptions::Mode mode, const DepthFog &
     g.prologue = "#default { texture { " + g.texture + " } }";
     g.epilogue = "background { rgb 0 }\n";
     if (mode == Mode::Depth) {
-        g.epilogue += "// Depth: channel j = 1 - exp(-d / D_j), d along the camera ray (three fogs).\n";
+        g.epilogue +=
+            "// Depth: channel j = 1 - exp(-d / D_j), d along the camera ray (three fogs).\n";
         static const char *kColors[] = {"<1, 0, 0>", "<0, 1, 0>", "<0, 0, 1>"};
         for (int j = 0; j < 3; ++j)
             g.epilogue += "fog { fog_type 1 distance " + PovNumber(fog.distance[j]) +

@@ -170,8 +170,7 @@ class Reader : private YamlReader {
         return v;
     }
 
-    // ---- camera, lights, settings, materials
-    // -----------------------------------------------------
+    // ---- camera, lights, settings, materials ----------------------------------------------------
 
     CameraDesc ReadCamera(const YAML::Node &n) const {
         ExpectMap(n, "'camera'");
@@ -233,7 +232,8 @@ class Reader : private YamlReader {
 
     RenderSettings ReadSettings(const YAML::Node &n) const {
         ExpectMap(n, "'settings'");
-        CheckKeys(n, "'settings'", {"width", "height", "antialias", "max_depth", "solver", "accuracy"});
+        CheckKeys(n, "'settings'",
+                  {"width", "height", "antialias", "max_depth", "solver", "accuracy"});
         RenderSettings s;
         if (const YAML::Node v = n["width"]; v.IsDefined())
             s.width = IntIn(v, "width", 1, int(std::min<int64_t>(limits_.imageSide, 1 << 30)));
@@ -289,8 +289,7 @@ class Reader : private YamlReader {
         return m;
     }
 
-    // ---- objects
-    // -------------------------------------------------------------------------------------
+    // ---- objects --------------------------------------------------------------------------------
 
     ObjectDesc ReadObject(const YAML::Node &n) const {
         ExpectMap(n, "an object");
@@ -315,6 +314,9 @@ class Reader : private YamlReader {
         }
         if (!shape) Fail(n, "an object needs a shape (one of: " + JoinKeys(kShapeKeys) + ")");
         o.shape = ReadShape(shape->first.Scalar(), shape->second);
+        // The model's checks of the kind (a kind's reader calls them earlier where a value has
+        // a finer place: a box's corners, a torus's sheets).
+        ValidateShape(o.shape, o.loc, limits_);
 
         if (const YAML::Node v = n["name"]; v.IsDefined()) o.name = String(v);
         if (const YAML::Node v = n["material"]; v.IsDefined()) {
@@ -374,7 +376,7 @@ class Reader : private YamlReader {
             if (n.size() != 2)
                 Fail(n, "expected 2 corners for 'box', got " + std::to_string(n.size()));
             BoxDesc b{Vector(n[0]), Vector(n[1])};
-            CheckBox(b, n);
+            ValidateShape(b, Loc(n), limits_);
             return b;
         }
         ExpectMap(n, what);
@@ -400,7 +402,7 @@ class Reader : private YamlReader {
             BoxDesc b;
             if (const YAML::Node v = n["corner1"]; v.IsDefined()) b.corner1 = Vector(v);
             if (const YAML::Node v = n["corner2"]; v.IsDefined()) b.corner2 = Vector(v);
-            CheckBox(b, n);
+            ValidateShape(b, Loc(n), limits_);
             return b;
         }
         if (kind == "torus") {
@@ -418,19 +420,13 @@ class Reader : private YamlReader {
                     t.sheets = TorusDesc::Sheets::Both;
                 else
                     Fail(v, "unknown torus sheets '" + s + "' (expected: outer, inner, both)");
-                if (t.sheets == TorusDesc::Sheets::Inner && !(t.minor > t.major))
-                    Fail(v, "torus sheets 'inner' needs a spindle torus (minor > major)");
+                ValidateShape(t, Loc(v), limits_);  // 'inner' needs a spindle torus
             }
             return t;
         }
         if (kind == "poly") return ReadPoly(n);
         if (IsSuperquadricKind(kind)) return ReadSuperquadricShape(kind, n, *this);
         return ReadQuadric(kind, n);
-    }
-
-    void CheckBox(const BoxDesc &b, const YAML::Node &n) const {
-        if (b.corner1.x == b.corner2.x || b.corner1.y == b.corner2.y || b.corner1.z == b.corner2.z)
-            Fail(n, "box is flat: corner1 and corner2 share a coordinate");
     }
 
     // Coefficients A..J in POV-Ray's order (QuadricDesc).
@@ -506,8 +502,7 @@ class Reader : private YamlReader {
                 2 * m[1][2], 2 * m[0][3], 2 * m[1][3], 2 * m[2][3], m[3][3]};
     }
 
-    // ---- polynomials
-    // ----------------------------------------------------------------------------------
+    // ---- polynomials ----------------------------------------------------------------------------
 
     // "x4y2z" -> (4, 2, 1); "1" -> (0, 0, 0); '^' may separate a variable from its power.
     static bool ParseMonomialKey(const std::string &s, int *pw) {
@@ -606,8 +601,7 @@ class Reader : private YamlReader {
         return p;
     }
 
-    // ---- transforms
-    // -------------------------------------------------------------------------------------
+    // ---- transforms -----------------------------------------------------------------------------
 
     TransformDesc ReadTransform(const YAML::Node &n) const {
         ExpectList(n, "'transform' (items like {translate: [x, y, z]}, in the order they apply)");

@@ -161,11 +161,14 @@ struct Reader {
             if (!(x > 0)) Fail(v, std::string(what) + " must be > 0");
             return x;
         };
-        if (const YAML::Node v = p["max_gradient"]; v.IsDefined()) s.maxGradient = positive(v, "'max_gradient'");
-        if (const YAML::Node v = p["accuracy"]; v.IsDefined()) s.accuracy = positive(v, "'accuracy'");
+        if (const YAML::Node v = p["max_gradient"]; v.IsDefined())
+            s.maxGradient = positive(v, "'max_gradient'");
+        if (const YAML::Node v = p["accuracy"]; v.IsDefined())
+            s.accuracy = positive(v, "'accuracy'");
         if (const YAML::Node v = p["max_trace"]; v.IsDefined()) {
             const double x = h.Number(v);
-            if (!(x >= 1 && x <= 1e6 && x == std::floor(x))) Fail(v, "'max_trace' is a whole number from 1 to 1000000");
+            if (!(x >= 1 && x <= 1e6 && x == std::floor(x)))
+                Fail(v, "'max_trace' is a whole number from 1 to 1000000");
             s.maxTrace = int(x);
         }
         if (const YAML::Node v = p["all_intersections"]; v.IsDefined())

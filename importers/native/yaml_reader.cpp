@@ -85,8 +85,7 @@ YAML::Node LoadYamlDocument(std::string_view text, const std::string &file, cons
     return docs.empty() ? YAML::Node() : docs[0];
 }
 
-// ---- YamlReader
-// ----------------------------------------------------------------------------------
+// ---- YamlReader ---------------------------------------------------------------------------------
 
 namespace {
 

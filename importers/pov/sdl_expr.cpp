@@ -85,7 +85,8 @@ class ExprParser {
     static bool Truth(double v) { return std::fabs(v) > 1e-10; }
 
     Num AsNum(const Value &v, const Token &at) {
-        if (v.Kind() != VKind::Num) p_.Fail(at, std::string("expected a number, got ") + v.KindName());
+        if (v.Kind() != VKind::Num)
+            p_.Fail(at, std::string("expected a number, got ") + v.KindName());
         return std::get<Num>(v.d);
     }
     double Float(const Value &v, const Token &at) { return AsNum(v, at).c[0]; }
@@ -149,12 +150,14 @@ class ExprParser {
         return Combine(AsNum(x, t), AsNum(y, t), t.text[0]);
     }
     Value Add() {
-        return LeftAssoc(&ExprParser::Mul, "+", "-",
-                         [this](const Value &x, const Value &y, const Token &t) { return Arith(x, y, t); });
+        return LeftAssoc(
+            &ExprParser::Mul, "+", "-",
+            [this](const Value &x, const Value &y, const Token &t) { return Arith(x, y, t); });
     }
     Value Mul() {
-        return LeftAssoc(&ExprParser::Unary, "*", "/",
-                         [this](const Value &x, const Value &y, const Token &t) { return Arith(x, y, t); });
+        return LeftAssoc(
+            &ExprParser::Unary, "*", "/",
+            [this](const Value &x, const Value &y, const Token &t) { return Arith(x, y, t); });
     }
     Value Unary() {
         Token t = p_.Peek();
@@ -208,8 +211,9 @@ class ExprParser {
             case TokKind::Identifier:
                 return Word(t);
             default:
-                p_.Fail(t, t.kind == TokKind::End ? "expected an expression, got the end of the file"
-                                                  : "expected an expression, got '" + t.text + "'");
+                p_.Fail(t, t.kind == TokKind::End
+                               ? "expected an expression, got the end of the file"
+                               : "expected an expression, got '" + t.text + "'");
         }
     }
 
@@ -252,7 +256,8 @@ class ExprParser {
         return args;
     }
     std::string Str(const Value &v, const Token &at) {
-        if (v.Kind() != VKind::String) p_.Fail(at, std::string("expected a string, got ") + v.KindName());
+        if (v.Kind() != VKind::String)
+            p_.Fail(at, std::string("expected a string, got ") + v.KindName());
         return std::get<std::string>(v.d);
     }
 
@@ -263,7 +268,8 @@ class ExprParser {
         int width = std::min(std::abs(len), 200);
         if (prec < 0) prec = 6;  // measured: str(1.23456, 0, -1) is "1.234560"
         {
-            std::snprintf(buf, sizeof(buf), len < 0 ? "%0*.*f" : "%*.*f", width, std::min(prec, 60), f);
+            std::snprintf(buf, sizeof(buf), len < 0 ? "%0*.*f" : "%*.*f", width, std::min(prec, 60),
+                          f);
         }
         return buf;
     }
@@ -296,7 +302,8 @@ class ExprParser {
         const PovImportOptions &o = p_.opt_;
         const bool animated = o.finalFrame > o.initialFrame;
         if (w == "clock_delta")
-            return num(animated ? (o.finalClock - o.initialClock) / (o.finalFrame - o.initialFrame) : 0);
+            return num(animated ? (o.finalClock - o.initialClock) / (o.finalFrame - o.initialFrame)
+                                : 0);
         if (w == "clock_on") return num(animated ? 1 : 0);
         if (w == "initial_clock") return num(o.initialClock);
         if (w == "final_clock") return num(o.finalClock);
@@ -330,7 +337,9 @@ class ExprParser {
             Token at = p_.Peek();
             double i = Float(Ternary(), at);
             p_.ExpectPunct("]", "closing the array index");
-            if (k >= a.dims.size()) p_.Fail(at, t.text + " has only " + std::to_string(a.dims.size()) + " dimension(s)");
+            if (k >= a.dims.size())
+                p_.Fail(at,
+                        t.text + " has only " + std::to_string(a.dims.size()) + " dimension(s)");
             int ii = int(std::floor(i + 1e-9));
             if (ii < 0 || ii >= a.dims[k])
                 p_.Fail(at, "array index " + FormatNumber(i) + " out of range [0, " +
@@ -380,7 +389,8 @@ class ExprParser {
             return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
         };
         auto text = TranslateFunction(call, lookup);
-        if (auto *err = std::get_if<FunctionError>(&text)) p_.Fail(err->where.file >= 0 ? err->where : t, err->message);
+        if (auto *err = std::get_if<FunctionError>(&text))
+            p_.Fail(err->where.file >= 0 ? err->where : t, err->message);
         auto prog = ParseExpression(std::get<std::string>(text));
         if (auto *err = std::get_if<ExprError>(&prog)) p_.Fail(t, "function call: " + err->message);
         return Value{Num::Float(std::get<ExprProgram>(prog)(Point3{0, 0, 0}))};
@@ -391,11 +401,13 @@ class ExprParser {
         auto num = [](double v) { return Value{Num::Float(v)}; };
         using F1 = double (*)(double);
         static const std::pair<const char *, F1> kUnary[] = {
-            {"abs", std::fabs},   {"acos", std::acos},   {"acosh", std::acosh}, {"asin", std::asin},
-            {"asinh", std::asinh}, {"atan", std::atan},  {"atanh", std::atanh}, {"ceil", std::ceil},
-            {"cos", std::cos},    {"cosh", std::cosh},   {"exp", std::exp},     {"floor", std::floor},
-            {"ln", std::log},     {"log", std::log10},   {"sin", std::sin},     {"sinh", std::sinh},
-            {"sqrt", std::sqrt},  {"tan", std::tan},     {"tanh", std::tanh}};
+            {"abs", std::fabs},    {"acos", std::acos},   {"acosh", std::acosh},
+            {"asin", std::asin},   {"asinh", std::asinh}, {"atan", std::atan},
+            {"atanh", std::atanh}, {"ceil", std::ceil},   {"cos", std::cos},
+            {"cosh", std::cosh},   {"exp", std::exp},     {"floor", std::floor},
+            {"ln", std::log},      {"log", std::log10},   {"sin", std::sin},
+            {"sinh", std::sinh},   {"sqrt", std::sqrt},   {"tan", std::tan},
+            {"tanh", std::tanh}};
         for (auto &[name, f] : kUnary) {
             if (w == name) {
                 auto a = Args(t, 1, 1);
@@ -485,7 +497,8 @@ class ExprParser {
             p_.ExpectPunct(",", "in dimension_size");
             int k = int(p_.ParseFloat("a dimension"));
             p_.ExpectPunct(")", "closing dimension_size(");
-            if (k < 1 || k > int(a.dims.size())) p_.Fail(name, "dimension " + std::to_string(k) + " out of range");
+            if (k < 1 || k > int(a.dims.size()))
+                p_.Fail(name, "dimension " + std::to_string(k) + " out of range");
             return num(a.dims[k - 1]);
         }
         // strings
@@ -514,7 +527,9 @@ class ExprParser {
         if (w == "strlen") return num(double(Str(Args(t, 1, 1)[0], t).size()));
         if (w == "strupr" || w == "strlwr") {
             std::string s = Str(Args(t, 1, 1)[0], t);
-            for (char &c : s) c = char(w == "strupr" ? std::toupper((unsigned char)c) : std::tolower((unsigned char)c));
+            for (char &c : s)
+                c = char(w == "strupr" ? std::toupper((unsigned char)c)
+                                       : std::tolower((unsigned char)c));
             return Value{s};
         }
         if (w == "substr") {
@@ -522,8 +537,9 @@ class ExprParser {
             std::string s = Str(a[0], t);
             int pos = int(Float(a[1], t)), len = int(Float(a[2], t));
             if (pos < 1 || len < 0 || size_t(pos - 1 + len) > s.size())
-                p_.Fail(t, "substr: position " + std::to_string(pos) + " and length " + std::to_string(len) +
-                               " are outside the string (length " + std::to_string(s.size()) + ")");
+                p_.Fail(t, "substr: position " + std::to_string(pos) + " and length " +
+                               std::to_string(len) + " are outside the string (length " +
+                               std::to_string(s.size()) + ")");
             return Value{s.substr(pos - 1, len)};
         }
         if (w == "strcmp") {
@@ -551,7 +567,8 @@ class ExprParser {
             // congruence, state * 1812433253 + 12345, scaled by 1 / (2^32 - 1).
             int i = int(Float(Args(t, 1, 1)[0], t));
             if (i < 0 || i >= int(p_.randStreams_.size()))
-                p_.Fail(t, "rand(" + std::to_string(i) + "): no such random stream (make one with seed())");
+                p_.Fail(t, "rand(" + std::to_string(i) +
+                               "): no such random stream (make one with seed())");
             uint32_t &state = p_.randStreams_[i];
             state = state * 1812433253u + 12345u;
             return num(double(state) / double(0xFFFFFFFFu));
@@ -724,7 +741,10 @@ std::shared_ptr<FunctionDef> Parser::ParseFunctionBody(std::vector<std::string> 
                 Num n = std::get<Num>(v->d);
                 double value = n.c[0];
                 if (n.n > 1 || n.color) {
-                    if (!Peek().IsPunct(".")) Fail(t, t.text + " is a vector; a function needs a float (use ." "x/.y/.z)");
+                    if (!Peek().IsPunct("."))
+                        Fail(t, t.text +
+                                    " is a vector; a function needs a float (use ."
+                                    "x/.y/.z)");
                     Next();
                     Token m = ExpectIdentifier("a component name");
                     int idx = MemberIndex(m.text);
@@ -735,7 +755,9 @@ std::shared_ptr<FunctionDef> Parser::ParseFunctionBody(std::vector<std::string> 
                 t.number = value;
                 t.text = FormatNumber(value);
             } else if (t.text == "clock" || t.text == "image_width" || t.text == "image_height") {
-                double value = t.text == "clock" ? opt_.clock : t.text == "image_width" ? opt_.width : opt_.height;
+                double value = t.text == "clock"         ? opt_.clock
+                               : t.text == "image_width" ? opt_.width
+                                                         : opt_.height;
                 t.kind = TokKind::Number;
                 t.number = value;
                 t.text = FormatNumber(value);
@@ -817,7 +839,8 @@ Value Parser::ParseRValue() {
                 std::vector<std::string> notes = tex.approximations;
                 tex = ParseTextureBlock(layer, std::nullopt);
                 notes.insert(notes.end(), tex.approximations.begin(), tex.approximations.end());
-                notes.push_back(Loc(layer).ToString() + ": layered textures (the top layer is used)");
+                notes.push_back(Loc(layer).ToString() +
+                                ": layered textures (the top layer is used)");
                 tex.approximations = notes;
             }
             v.d = tex;

@@ -1,9 +1,9 @@
 // POV-Ray function bodies to native expression text. The body is parsed with POV-Ray 3.7's
 // precedences (source/backend/vm/fncode.cpp, parser/parser_functions.cpp: | below &, & below the
 // comparisons, comparisons below + -, then * /, unary - +), which are the native grammar's too;
-// the result is parenthesised where precedence needs it, so chains stay flat. Internal functions of functions.inc expand
-// into the formulas of POV-Ray 3.7's source/backend/vm/fnintern.cpp, rewritten here (the
-// references name the function; nothing is copied).
+// the result is parenthesised where precedence needs it, so chains stay flat. Internal functions of
+// functions.inc expand into the formulas of POV-Ray 3.7's source/backend/vm/fnintern.cpp, rewritten
+// here (the references name the function; nothing is copied).
 #include "importers/pov/sdl_function.h"
 
 #include <cmath>
@@ -84,7 +84,9 @@ Ex operator/(const Ex &a, const Ex &b) {
     if (b.c && *b.c == 1) return a;
     return Arith(Wrap(a, 2) + "/" + Wrap(b, 3), 2, {&a, &b});
 }
-Ex operator-(const Ex &a) { return Arith("-" + std::string(a.prec == 3 ? " " : "") + Wrap(a, 3), 3, {&a}); }
+Ex operator-(const Ex &a) {
+    return Arith("-" + std::string(a.prec == 3 ? " " : "") + Wrap(a, 3), 3, {&a});
+}
 Ex Call1(const char *f, const Ex &a) { return Fold(std::string(f) + "(" + a.t + ")", {&a}); }
 Ex Call2(const char *f, const Ex &a, const Ex &b) {
     return Fold(std::string(f) + "(" + a.t + ", " + b.t + ")", {&a, &b});
@@ -102,8 +104,12 @@ Ex Mod(const Ex &a, const Ex &b) { return Call2("mod", a, b); }
 // a² as a power, so the interval evaluator knows it is not negative.
 Ex Sq(const Ex &a) { return Fold("(" + a.t + ")^2", {&a}); }
 Ex Cube(const Ex &a) { return Fold("(" + a.t + ")^3", {&a}); }
-Ex Less(const Ex &a, const Ex &b) { return Fold("(" + Wrap(a, 0) + " < " + Wrap(b, 1) + ")", {&a, &b}); }
-Ex Equal(const Ex &a, const Ex &b) { return Fold("(" + Wrap(a, 0) + " = " + Wrap(b, 1) + ")", {&a, &b}); }
+Ex Less(const Ex &a, const Ex &b) {
+    return Fold("(" + Wrap(a, 0) + " < " + Wrap(b, 1) + ")", {&a, &b});
+}
+Ex Equal(const Ex &a, const Ex &b) {
+    return Fold("(" + Wrap(a, 0) + " = " + Wrap(b, 1) + ")", {&a, &b});
+}
 // c ? a : b with c true when nonzero; decided now when c is a constant.
 Ex Cond(const Ex &c, const Ex &a, const Ex &b) {
     if (c.c) return *c.c != 0 ? a : b;
@@ -615,8 +621,8 @@ class Translator {
         // Inlining can double the text at every level (f2 calls f1 twice, f1 calls f0 twice):
         // each call's translation is bounded, so the work stops within twice the bound.
         if (r.t.size() > maxText_)
-            Fail(site, "inlining '" + (fn.name.empty() ? site.text : fn.name) + "' gives " + std::to_string(r.t.size()) +
-                           " characters of expression, more than " +
+            Fail(site, "inlining '" + (fn.name.empty() ? site.text : fn.name) + "' gives " +
+                           std::to_string(r.t.size()) + " characters of expression, more than " +
                            std::to_string(maxText_) +
                            " (functions that call others several times grow exponentially; "
                            "the bound is 64 characters per node of the limit expr_nodes)");

@@ -27,7 +27,8 @@ class Lexer {
                 while (i_ < s_.size() && IsIdentChar(s_[i_])) ++i_;
                 Push(TokKind::Identifier, std::string(s_.substr(b, i_ - b)), 0, line, col);
             } else if (std::isdigit((unsigned char)c) ||
-                       (c == '.' && i_ + 1 < s_.size() && std::isdigit((unsigned char)s_[i_ + 1]))) {
+                       (c == '.' && i_ + 1 < s_.size() &&
+                        std::isdigit((unsigned char)s_[i_ + 1]))) {
                 if (!Number(line, col)) return false;
             } else if (c == '"') {
                 if (!String(line, col)) return false;

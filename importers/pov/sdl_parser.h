@@ -189,6 +189,36 @@ class Parser {
 
   private:
     friend class ExprParser;
+    // Reading one object (sdl_scene.cpp): ParseObject reads the kind's head (ReadKindHead: one
+    // Read* per kind, right after the '{'), the modifiers every kind shares, then the kind's
+    // finish (FinishKind: the Finish* beside each Read* that needs one).
+    struct ObjectRead;
+    bool ReadObjectRef(ObjectRead &read);
+    void ReadLightSource(ObjectRead &read);
+    void ReadSphere(ObjectRead &read);
+    void ReadBox(ObjectRead &read);
+    void ReadPlane(ObjectRead &read);
+    void ReadCylinderOrCone(ObjectRead &read);
+    void FinishCylinderOrCone(ObjectRead &read);
+    void ReadMesh(ObjectRead &read);
+    void FinishMesh(ObjectRead &read);
+    void ReadMesh2(ObjectRead &read);
+    void FinishMesh2(ObjectRead &read);
+    void ReadDisc(ObjectRead &read);
+    void FinishDisc(ObjectRead &read);
+    void ReadTorus(ObjectRead &read);
+    void ReadQuadric(ObjectRead &read);
+    void ReadPoly(ObjectRead &read);
+    void ReadPolynomial(ObjectRead &read);
+    void ReadSuperellipsoid(ObjectRead &read);
+    void ReadBlob(ObjectRead &read);
+    void ReadIsosurface(ObjectRead &read);
+    bool FinishIsosurface(ObjectRead &read);
+    void ReadCsg(ObjectRead &read);
+    void FinishCsg(ObjectRead &read);
+    bool ReadKindHead(ObjectRead &read);
+    bool FinishKind(ObjectRead &read);
+    void ReadModifiers(ObjectRead &read);
     struct Cond {
         enum class Kind { If, Else, While, For, Switch, Case };
         explicit Cond(Kind k) : kind(k) {}
@@ -234,6 +264,17 @@ class Parser {
     const Token &RawNext();  // without directives or macros
     Token NextToken();       // Next() without the record of what was taken
     bool HandleDirective(const Token &t);
+    // One function per directive family; `d` is the directive's name as written.
+    double DirectiveCondition(const std::string &d);  // "( condition )" after #d
+    void DirectiveIf(const Token &t, const std::string &d);
+    void DirectiveIfdef(const Token &t, const std::string &d);
+    void DirectiveElse(const Token &t, const std::string &d);
+    void DirectiveWhile(const Token &t, const std::string &d);
+    void DirectiveFor(const Token &t);
+    void DirectiveSwitch(const Token &t, const std::string &d);
+    void DirectiveCase(const Token &t, const std::string &d);
+    void DirectiveBreak(const Token &t);
+    void DirectiveMacro(const Token &t);
     void SkipToBranchEnd(const Token &from, bool stopAtElse, std::string *found);
     void IncludeFile(const Token &at, const std::string &name);
     void CallMacro(const Token &nameTok, const MacroDef &m);

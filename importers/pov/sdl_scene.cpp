@@ -212,13 +212,15 @@ struct SceneBuilder {
             }
             if (t.kind != TokKind::Identifier) continue;
             const std::string &w = t.text;
-            if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 || w.rfind("srgb", 0) == 0) {
+            if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 ||
+                w.rfind("srgb", 0) == 0) {
                 p.Unget(t);
                 colors.push_back(p.ParseColor());
             } else if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
                 p.Unget(t);
                 Value v = p.ParseRValue();
-                if (v.Kind() == VKind::ColorMap) maps.push_back(MapAverage(std::get<ColorMap>(v.d)));
+                if (v.Kind() == VKind::ColorMap)
+                    maps.push_back(MapAverage(std::get<ColorMap>(v.d)));
             } else if (w == "pigment") {
                 Texture sub = p.DefaultTexture();
                 p.ExpectPunct("{", "after pigment");
@@ -230,8 +232,10 @@ struct SceneBuilder {
                 c.c[3] = sub.filter, c.c[4] = sub.transmit;
                 colors.push_back(c);
             } else if (Value *v = p.Lookup(w)) {
-                if (v->Kind() == VKind::ColorMap) maps.push_back(MapAverage(std::get<ColorMap>(v->d)));
-                else if (v->Kind() == VKind::Num && std::get<Num>(v->d).color) colors.push_back(std::get<Num>(v->d));
+                if (v->Kind() == VKind::ColorMap)
+                    maps.push_back(MapAverage(std::get<ColorMap>(v->d)));
+                else if (v->Kind() == VKind::Num && std::get<Num>(v->d).color)
+                    colors.push_back(std::get<Num>(v->d));
                 else if (v->Kind() == VKind::Texture) {
                     const Texture &s = std::get<Texture>(v->d);
                     Num c;
@@ -310,7 +314,9 @@ struct SceneBuilder {
                         if (x.IsPunct("}") && depth-- == 0) break;
                         extra = true;
                     }
-                    if (extra) Note(tex, t, "reflection { } options (variable reflection, fresnel, metallic)");
+                    if (extra)
+                        Note(tex, t,
+                             "reflection { } options (variable reflection, fresnel, metallic)");
                 } else {
                     m.reflection = value();
                 }
@@ -355,7 +361,8 @@ struct SceneBuilder {
                 first.text == "tiles") {
                 // texture { checker texture {A} texture {B} } and texture maps: the first
                 // texture stands in.
-                Note(tex, first, "patterned texture '" + first.text + "' (its first texture is used)");
+                Note(tex, first,
+                     "patterned texture '" + first.text + "' (its first texture is used)");
                 bool got = false;
                 int depth = 0;
                 while (true) {
@@ -500,7 +507,8 @@ bool Parser::ParseTransformModifier(const Token &t, std::vector<TransformOp> &op
         } else {
             Next();
             Value *v = Lookup(n.text);
-            if (!v || v->Kind() != VKind::Transform) Fail(n, "expected a transform identifier or '{' after transform");
+            if (!v || v->Kind() != VKind::Transform)
+                Fail(n, "expected a transform identifier or '{' after transform");
             block = std::get<std::vector<TransformOp>>(v->d);
         }
         ops.insert(ops.end(), block.begin(), block.end());
@@ -567,11 +575,13 @@ CameraVal Parser::ParseCamera(const Token &kw) {
         else if (w == "sky") c.sky = ParseVector();
         else if (w == "angle") {
             AcceptWord("horizontal");
-            if (AcceptWord("vertical")) Fail(t, "angle vertical is POV-Ray 3.8; 3.7 has only the horizontal angle");
+            if (AcceptWord("vertical"))
+                Fail(t, "angle vertical is POV-Ray 3.8; 3.7 has only the horizontal angle");
             c.angle = ParseFloat("an angle");
         } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
                    w == "panoramic" || w == "cylinder" || w == "spherical" || w == "mesh_camera") {
-            Fail(t, "the " + w + " camera is not modelled (zeroset has perspective and orthographic)");
+            Fail(t,
+                 "the " + w + " camera is not modelled (zeroset has perspective and orthographic)");
         } else if (w == "focal_point" || w == "aperture" || w == "blur_samples" ||
                    w == "confidence" || w == "variance") {
             Warn(t, "focal blur (" + w + ") is not modelled; the image is in focus");
@@ -723,31 +733,37 @@ class MeshBuilder {
 
 }  // namespace
 
-std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
-    Nest guard(*this, start);
-    const std::string &kind = start.text;
-    if (kUnsupportedObjects.count(kind)) {
-        if (!opt_.skipUnsupported)
-            Fail(start, kind + " is not modelled by zeroset (implicit surfaces, quadrics and CSG "
-                              "only); --skip-unsupported leaves it out and renders the rest");
-        Warn(start, kind + " is not modelled by zeroset: left out (--skip-unsupported)");
-        result_.skipped.push_back(Loc(start).ToString() + ": " + kind);
-        SceneBuilder{*this}.SkipBlock(start);
-        // Left out of the original's geometry images too (compare says so).
-        RecordEdit(start, PovSourceEdit::Kind::Remove);
-        return nullptr;
+// ---- one reader per object kind -----------------------------------------------------------
+
+// An object being read: what every kind shares, and each kind's own state from its head (read
+// right after the '{') to its finish (after the modifiers).
+struct Parser::ObjectRead {
+    ObjectRead(Parser &p, const Token &start)
+        : start(start), kind(start.text), o(std::make_shared<ObjectVal>()), sb{p},
+          kindForBounds(kind), isoFnTok(start) {
+        o->desc.loc = p.Loc(start);
+        // `sturm` picks POV-Ray's solver; zeroset's are exact either way, so it is read and kept
+        // out of the way.
+        acceptSturm = [&p, this](const Token &t) {
+            if (!t.IsWord("sturm")) return false;
+            o->desc.povSturm = p.ParseBool();
+            return true;
+        };
     }
-    ExpectPunct("{", "after " + kind);
-    auto o = std::make_shared<ObjectVal>();
-    ObjectDesc &d = o->desc;
-    d.loc = Loc(start);
-    SceneBuilder sb{*this};
-    bool open = false;
-    std::string kindForBounds = kind;
-    double r1 = 0, r2 = 0;   // cylinder and cone
+    const Token &start;
+    const std::string &kind;
+    std::shared_ptr<ObjectVal> o;
+    SceneBuilder sb;
+    std::string kindForBounds;
+    // The kind's keywords allowed among the modifiers.
+    std::function<bool(const Token &)> extra = [](const Token &) { return false; };
+    std::function<bool(const Token &)> acceptSturm;
+    bool open = false;  // cylinder, cone, isosurface
+    double r1 = 0, r2 = 0;  // cylinder and cone
     Vec3 base, cap;
     std::shared_ptr<FunctionDef> isoFn;  // isosurface
-    Token isoFnTok = start;
+    Token isoFnTok;
+    std::vector<std::shared_ptr<ObjectVal>> children;  // CSG
     std::vector<size_t> childOps;  // CSG: transforms given before each child
     std::shared_ptr<ObjectDesc> discClip;  // disc: its radius (and hole) as a clip
     std::shared_ptr<MeshBuilder> meshBuilder;  // mesh, mesh2, triangle, smooth_triangle
@@ -755,587 +771,965 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
         std::vector<Vec3> vertices, normals;
         std::vector<std::pair<Vec3, Token>> faces, normalFaces, uvFaces;
     } mesh2;
+};
 
-    // Shape-specific keywords allowed among the modifiers.
-    std::function<bool(const Token &)> extra = [](const Token &) { return false; };
-    // `sturm` picks POV-Ray's solver; zeroset's are exact either way, so it is read and kept
-    // out of the way.
-    const std::function<bool(const Token &)> acceptSturm = [this, &d](const Token &t) {
-        if (!t.IsWord("sturm")) return false;
-        d.povSturm = ParseBool();
+// object { Name modifiers }: a copy of a declared object (or of an object written in place).
+bool Parser::ReadObjectRef(ObjectRead &read) {
+    const Token &start = read.start;
+    std::shared_ptr<ObjectVal> &o = read.o;
+    auto &extra = read.extra;
+    const auto &acceptSturm = read.acceptSturm;
+    std::string &kindForBounds = read.kindForBounds;
+    extra = acceptSturm;  // passed on to the polynomial inside
+    Token id = Next();
+    std::shared_ptr<ObjectVal> src;
+    if (id.kind == TokKind::Identifier && IsObjectStart(id)) {
+        src = ParseObject(id);
+        if (!src) {
+            // An unsupported object, skipped: skip this wrapper too.
+            int depth = 0;
+            while (true) {
+                Token x = Next();
+                if (x.kind == TokKind::End) Fail(start, "object not closed");
+                if (x.IsPunct("{")) ++depth;
+                if (x.IsPunct("}") && depth-- == 0) return false;
+            }
+        }
+    } else {
+        Unget(id);
+        Token at = Peek();
+        Value v = ParseExpr();
+        if (v.Kind() != VKind::Object)
+            Fail(at, std::string("expected an object identifier in object { }, got ") +
+                         v.KindName());
+        src = std::get<std::shared_ptr<ObjectVal>>(v.d);
+        if (!src) return false;
+    }
+    *o = *src;
+    if (!o->isLight) o->desc.loc = Loc(start);
+    kindForBounds = src->povKind;
+    return true;
+}
+
+// light_source { position, colour ... }: a point light; the other light kinds are drawn as one.
+void Parser::ReadLightSource(ObjectRead &read) {
+    const Token &start = read.start;
+    std::shared_ptr<ObjectVal> &o = read.o;
+    auto &extra = read.extra;
+    o->isLight = true;
+    o->light.position = ParseVector("the light's position");
+    o->light.loc = Loc(start);
+    AcceptPunct(",");
+    Num c = ParseColor();
+    o->light.color = {c.c[0], c.c[1], c.c[2]};
+    extra = [this, o](const Token &t) {
+        const std::string &w = t.text;
+        if (w == "spotlight" || w == "cylinder" || w == "parallel" || w == "area_light") {
+            Warn(
+                t,
+                w + " light drawn as a point light at its position (zeroset has point lights)");
+            result_.approximations.push_back(Loc(t).ToString() + ": " + w +
+                                             " light drawn as a point light");
+            if (w == "area_light") {
+                ParseVector(); AcceptPunct(",");
+                ParseVector(); AcceptPunct(",");
+                ParseFloat(); AcceptPunct(",");
+                ParseFloat();
+            }
+            return true;
+        }
+        if (w == "point_at" || w == "radius" || w == "falloff" || w == "tightness" ||
+            w == "fade_distance" || w == "fade_power" || w == "adaptive" || w == "jitter" ||
+            w == "circular" || w == "orient" || w == "area_illumination" ||
+            w == "media_interaction" || w == "media_attenuation" || w == "shadowless" ||
+            w == "projected_through" || w == "looks_like") {
+            if (w == "fade_distance" || w == "fade_power" || w == "shadowless" ||
+                w == "looks_like" || w == "projected_through") {
+                Warn(t, w + " is not modelled (zeroset's lights are point lights with hard "
+                            "shadows and no attenuation)");
+                result_.approximations.push_back(Loc(t).ToString() + ": light " + w);
+            }
+            if (w == "point_at") {
+                ParseVector();
+            } else if (w == "looks_like") {
+                // Read (so that the original's geometry images replace its textures), but
+                // not drawn here.
+                ExpectPunct("{", "after looks_like");
+                Token inner = Next();
+                if (IsObjectStart(inner)) ParseObject(inner);
+                else Fail(inner, "expected an object in looks_like");
+                ExpectPunct("}", "closing looks_like");
+            } else if (w == "projected_through") {
+                SceneBuilder{*this}.SkipBlock(t);
+            } else if (w != "jitter" && w != "circular" && w != "orient" && w != "shadowless") {
+                ParseBool();
+            }
+            return true;
+        }
+        return false;
+    };
+}
+
+void Parser::ReadSphere(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    SphereDesc s;
+    s.center = Point3(ParseVector("the centre"));
+    AcceptPunct(",");
+    s.radius = ParseFloat("the radius");
+    d.shape = s;
+}
+
+void Parser::ReadBox(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    BoxDesc b;
+    Vec3 a = ParseVector("a corner");
+    AcceptPunct(",");
+    Vec3 c = ParseVector("a corner");
+    b.corner1 = Point3(Min(a, c));
+    b.corner2 = Point3(Max(a, c));
+    d.shape = b;
+}
+
+void Parser::ReadPlane(ObjectRead &read) {
+    const Token &start = read.start;
+    ObjectDesc &d = read.o->desc;
+    PlaneDesc pl;
+    pl.normal = ParseVector("the normal");
+    AcceptPunct(",");
+    pl.distance = ParseFloat("the distance");
+    if (Length(pl.normal) < 1e-10) Fail(start, "plane with a zero normal");
+    d.shape = pl;
+}
+
+// cylinder { base, cap, radius [open] } and cone { base, r1, cap, r2 [open] }: read to the end,
+// then built as a capped quadric in the axis frame (FinishCylinderOrCone).
+void Parser::ReadCylinderOrCone(ObjectRead &read) {
+    const Token &start = read.start;
+    const std::string &kind = read.kind;
+    auto &extra = read.extra;
+    bool &open = read.open;
+    double &r1 = read.r1;
+    double &r2 = read.r2;
+    Vec3 &base = read.base;
+    Vec3 &cap = read.cap;
+    base = ParseVector("the base point");
+    AcceptPunct(",");
+    if (kind == "cone") {
+        r1 = ParseFloat("the base radius");
+        AcceptPunct(",");
+    }
+    cap = ParseVector("the cap point");
+    AcceptPunct(",");
+    r2 = ParseFloat("the radius");
+    if (kind == "cylinder") r1 = r2;
+    if (Length(cap - base) < 1e-10) Fail(start, kind + " with base and cap at the same point");
+    // Parsed to the end first: `open` may come among the modifiers.
+    extra = [&open](const Token &t) {
+        if (t.IsWord("open")) {
+            open = true;
+            return true;
+        }
+        return false;
+    };
+}
+
+void Parser::FinishCylinderOrCone(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    bool &open = read.open;
+    double &r1 = read.r1;
+    double &r2 = read.r2;
+    Vec3 &base = read.base;
+    Vec3 &cap = read.cap;
+    std::vector<TransformOp> &ops = read.o->desc.transform.ops;
+    std::array<double, 10> coef{};
+    std::string form;
+    if (r1 == r2) {
+        coef = {1, 0, 1, 0, 0, 0, 0, 0, 0, -r1 * r1};  // x² + z² - r²
+        form = "cylinder";
+    } else {
+        double k = r2 - r1;  // x² + z² - (r1 + k y)²
+        coef = {1, -k * k, 1, 0, 0, 0, 0, -2 * r1 * k, 0, -r1 * r1};
+        form = "cone";
+    }
+    TransformOp frame = AxisFrame(base, cap);
+    ObjectDesc shape = CappedQuadric(coef, form, open, frame);
+    // The object's own transforms apply after the frame; bounds and clips were written in
+    // the space before the frame, so they undo it.
+    shape.transform.ops.insert(shape.transform.ops.end(), ops.begin(), ops.end());
+    std::vector<TransformOp> undoFrame = InverseOps({frame});
+    auto rebase = [&](const std::shared_ptr<const ObjectDesc> &b) {
+        ObjectDesc c = *b;
+        c.transform.ops.insert(c.transform.ops.end(), undoFrame.begin(), undoFrame.end());
+        return c;
+    };
+    if (d.clippedBy) {
+        if (shape.clippedBy) {  // an open one's own slab and the user's clip
+            CsgDesc both;
+            both.op = CsgDesc::Op::Intersection;
+            both.children.push_back(*shape.clippedBy);
+            both.children.push_back(rebase(d.clippedBy));
+            ObjectDesc cb;
+            cb.shape = both;
+            shape.clippedBy = std::make_shared<ObjectDesc>(cb);
+        } else {
+            shape.clippedBy = std::make_shared<ObjectDesc>(rebase(d.clippedBy));
+        }
+    }
+    if (d.boundedBy) {
+        shape.boundedBy = std::make_shared<ObjectDesc>(rebase(d.boundedBy));
+        shape.boundMode = d.boundMode;
+    }
+    shape.inverse = d.inverse;
+    shape.loc = d.loc;
+    d = shape;
+}
+
+// triangle, smooth_triangle, and mesh { triangle { } ... }: a mesh of triangles.
+void Parser::ReadMesh(ObjectRead &read) {
+    const Token &start = read.start;
+    const std::string &kind = read.kind;
+    auto &extra = read.extra;
+    std::shared_ptr<MeshBuilder> &meshBuilder = read.meshBuilder;
+    // A triangle is a mesh of one; mesh { triangle {..} smooth_triangle {..} ... }.
+    auto builder = std::make_shared<MeshBuilder>();
+    auto triangle = [this, builder](const Token &t) {
+        bool smooth = t.IsWord("smooth_triangle");
+        Vec3 p[3], n[3];
+        for (int k = 0; k < 3; ++k) {
+            if (k) AcceptPunct(",");
+            p[k] = ParseVector("a vertex");
+            if (smooth) {
+                AcceptPunct(",");
+                n[k] = ParseVector("a normal");
+                if (!(Length(n[k]) > 0)) Fail(t, "smooth_triangle with a zero normal");
+                n[k] = Normalize(n[k]);
+            }
+        }
+        builder->Add(p, smooth ? n : nullptr);
+    };
+    if (kind != "mesh") triangle(start);  // its vertices follow the '{'
+
+    meshBuilder = builder;
+    extra = [this, builder, triangle, kind](const Token &t) {
+        if (kind == "mesh" && (t.IsWord("triangle") || t.IsWord("smooth_triangle"))) {
+            ExpectPunct("{", "after " + t.text);
+            triangle(t);
+            while (true) {  // a texture per triangle: read, the mesh's own texture is used
+                Token m = Next();
+                if (m.IsPunct("}")) break;
+                if (m.kind == TokKind::End) Fail(t, t.text + " not closed");
+                if (m.IsWord("texture")) {
+                    ParseTextureBlock(m, std::nullopt);
+                    RecordEdit(m, PovSourceEdit::Kind::Texture);
+                    Warn(m,
+                         "a texture per mesh triangle is not modelled; the mesh's own is used");
+                    continue;
+                }
+                Fail(m, "unexpected '" + m.text + "' in " + t.text);
+            }
+            return true;
+        }
+        if (t.IsWord("inside_vector")) {
+            Vec3 v = ParseVector("the inside vector");
+            if (!(std::fabs(v.x) < 1e-12 && std::fabs(v.y) < 1e-12 && v.z > 0))
+                Warn(t, "inside_vector other than +z: zeroset's mesh inside test counts "
+                        "crossings along +z");
+            return true;
+        }
+        if (t.IsWord("hierarchy") || t.IsWord("smooth")) {
+            ParseBool();
+            return true;
+        }
+        return false;
+    };
+}
+
+// The triangles gathered, degenerate ones left out, as the object's mesh.
+void Parser::FinishMesh(ObjectRead &read) {
+    const Token &start = read.start;
+    const std::string &kind = read.kind;
+    ObjectDesc &d = read.o->desc;
+    std::shared_ptr<MeshBuilder> &meshBuilder = read.meshBuilder;
+    if (meshBuilder->Degenerate() > 0)
+        Warn(start, std::to_string(meshBuilder->Degenerate()) +
+                        " degenerate triangle(s) left out (as POV-Ray does)");
+    MeshDesc m;
+    m.data = meshBuilder->Finish();
+    if (m.data->triangles.empty()) Fail(start, kind + " has no (non-degenerate) triangles");
+    d.shape = m;
+}
+
+// mesh2 { vertex_vectors normal_vectors face_indices normal_indices ... }.
+void Parser::ReadMesh2(ObjectRead &read) {
+    auto &extra = read.extra;
+    std::shared_ptr<MeshBuilder> &meshBuilder = read.meshBuilder;
+    auto &mesh2 = read.mesh2;
+    meshBuilder = std::make_shared<MeshBuilder>();
+    extra = [this, &mesh2](const Token &t) {
+        const std::string &w = t.text;
+        auto list = [&](const char *what, auto read) {
+            ExpectPunct("{", "after " + w);
+            Token at = Peek();
+            double n = ParseFloat("the count");
+            if (n < 0 || n > double(kMaxMeshTriangles) * 3)
+                Fail(at, w + " count " + FormatNumber(n) + " out of range");
+            for (long long i = 0; i < (long long)n; ++i) {
+                AcceptPunct(",");
+                read();
+            }
+            AcceptPunct(",");
+            ExpectPunct("}", "closing " + w + " (more entries than its count?)");
+            (void)what;
+        };
+        if (w == "vertex_vectors") {
+            list("vertices", [&] { mesh2.vertices.push_back(ParseVector("a vertex")); });
+        } else if (w == "normal_vectors") {
+            list("normals", [&] { mesh2.normals.push_back(ParseVector("a normal")); });
+        } else if (w == "uv_vectors") {
+            list("uv", [&] { ParseNum("a uv vector"); });
+        } else if (w == "texture_list") {
+            list("textures", [&] {
+                Token k = Next();
+                if (!k.IsWord("texture")) Fail(k, "expected texture { } in texture_list");
+                ParseTextureBlock(k, std::nullopt);
+                RecordEdit(k, PovSourceEdit::Kind::Texture);
+            });
+            Warn(t,
+                 "mesh2 texture_list: a texture per face is not modelled; the mesh's own is "
+                 "used");
+        } else if (w == "face_indices" || w == "normal_indices" || w == "uv_indices") {
+            auto &dst = w == "face_indices"     ? mesh2.faces
+                        : w == "normal_indices" ? mesh2.normalFaces
+                                                : mesh2.uvFaces;
+            list("faces", [&] {
+                Token at = Peek();
+                Vec3 f = ParseVector("<a, b, c>");
+                dst.push_back({f, at});
+                // Texture indices may follow a face: 1 or 3 numbers.
+                if (w == "face_indices")
+                    for (int k = 0; k < 3; ++k) {
+                        const Token *n = RawPeek();
+                        if (n && n->IsPunct(",")) {
+                            Next();
+                            if (Peek().kind != TokKind::Number) break;
+                            ParseFloat("a texture index");
+                        } else if (n && n->kind == TokKind::Number) {
+                            ParseFloat("a texture index");
+                        } else {
+                            break;
+                        }
+                    }
+            });
+        } else if (w == "inside_vector") {
+            Vec3 v = ParseVector("the inside vector");
+            if (!(std::fabs(v.x) < 1e-12 && std::fabs(v.y) < 1e-12 && v.z > 0))
+                Warn(t, "inside_vector other than +z: zeroset's mesh inside test counts "
+                        "crossings along +z");
+        } else {
+            return false;
+        }
         return true;
     };
-    std::vector<std::shared_ptr<ObjectVal>> children;
+}
 
-    if (kind == "object") {
-        extra = acceptSturm;  // passed on to the polynomial inside
-        Token id = Next();
-        std::shared_ptr<ObjectVal> src;
-        if (id.kind == TokKind::Identifier && IsObjectStart(id)) {
-            src = ParseObject(id);
-            if (!src) {
-                // An unsupported object, skipped: skip this wrapper too.
-                int depth = 0;
-                while (true) {
-                    Token x = Next();
-                    if (x.kind == TokKind::End) Fail(start, "object not closed");
-                    if (x.IsPunct("{")) ++depth;
-                    if (x.IsPunct("}") && depth-- == 0) return nullptr;
-                }
+// mesh2's faces through its index lists, then the mesh.
+void Parser::FinishMesh2(ObjectRead &read) {
+    const Token &start = read.start;
+    std::shared_ptr<MeshBuilder> &meshBuilder = read.meshBuilder;
+    auto &mesh2 = read.mesh2;
+    // Faces index the vertices and, through normal_indices (or the face indices when there
+    // are as many normals as vertices), the normals.
+    const bool smooth = !mesh2.normals.empty();
+    if (smooth && mesh2.normalFaces.empty() && mesh2.normals.size() != mesh2.vertices.size())
+        Fail(start, "mesh2 has " + std::to_string(mesh2.normals.size()) + " normals for " +
+                        std::to_string(mesh2.vertices.size()) +
+                        " vertices and no normal_indices");
+    if (!mesh2.normalFaces.empty() && mesh2.normalFaces.size() != mesh2.faces.size())
+        Fail(start, "mesh2 normal_indices has " + std::to_string(mesh2.normalFaces.size()) +
+                        " entries for " + std::to_string(mesh2.faces.size()) + " faces");
+    auto index = [&](double v, size_t count, const Token &at, const char *what) {
+        if (v != std::floor(v) || v < 0 || v >= double(count))
+            Fail(at, std::string(what) + " index " + FormatNumber(v) + " is not one of the " +
+                         std::to_string(count) + " entries");
+        return size_t(v);
+    };
+    for (size_t f = 0; f < mesh2.faces.size(); ++f) {
+        const auto &[fv, at] = mesh2.faces[f];
+        Vec3 p[3], n[3];
+        for (int k = 0; k < 3; ++k) {
+            p[k] = mesh2.vertices[index(fv[k], mesh2.vertices.size(), at, "vertex")];
+            if (smooth) {
+                const Vec3 ni = mesh2.normalFaces.empty() ? fv : mesh2.normalFaces[f].first;
+                const Token &nat = mesh2.normalFaces.empty() ? at : mesh2.normalFaces[f].second;
+                n[k] = mesh2.normals[index(ni[k], mesh2.normals.size(), nat, "normal")];
+                if (!(Length(n[k]) > 0)) Fail(nat, "mesh2 normal of zero length");
+                n[k] = Normalize(n[k]);
             }
-        } else {
-            Unget(id);
-            Token at = Peek();
-            Value v = ParseExpr();
-            if (v.Kind() != VKind::Object)
-                Fail(at, std::string("expected an object identifier in object { }, got ") + v.KindName());
-            src = std::get<std::shared_ptr<ObjectVal>>(v.d);
-            if (!src) return nullptr;
         }
-        *o = *src;
-        if (!o->isLight) o->desc.loc = Loc(start);
-        kindForBounds = src->povKind;
-    } else if (kind == "light_source") {
-        o->isLight = true;
-        o->light.position = ParseVector("the light's position");
-        o->light.loc = Loc(start);
+        meshBuilder->Add(p, smooth ? n : nullptr);
+    }
+}
+
+// disc { centre, normal, radius [, hole radius] }.
+void Parser::ReadDisc(ObjectRead &read) {
+    const Token &start = read.start;
+    ObjectDesc &d = read.o->desc;
+    std::shared_ptr<ObjectDesc> &discClip = read.discClip;
+    // disc { centre, normal, radius [, hole radius] }: the plane through the centre,
+    // clipped by the cylinder of the radius around the normal (and outside the hole's).
+    Vec3 c = ParseVector("the centre");
+    AcceptPunct(",");
+    Vec3 n = ParseVector("the normal");
+    AcceptPunct(",");
+    double r = ParseFloat("the radius");
+    double hole = 0;
+    if (AcceptPunct(",")) hole = ParseFloat("the hole radius");
+    if (Length(n) < 1e-10) Fail(start, "disc with a zero normal");
+    if (!(r > 0)) Fail(start, "disc radius must be positive");
+    n = Normalize(n);
+    d.shape = PlaneDesc{n, Dot(n, c)};
+    TransformOp frame = AxisFrame(c, c + n);
+    auto cylinder = [&](double radius, bool inverse) {
+        ObjectDesc q;
+        QuadricDesc qd;
+        qd.coef = {1, 0, 1, 0, 0, 0, 0, 0, 0, -radius * radius};
+        qd.form = "cylinder";
+        q.shape = qd;
+        q.inverse = inverse;
+        q.transform.ops.push_back(frame);
+        return q;
+    };
+    ObjectDesc clip = cylinder(r, false);
+    if (hole > 0) {
+        CsgDesc ring;
+        ring.op = CsgDesc::Op::Intersection;
+        ring.children = {clip, cylinder(hole, true)};
+        clip = ObjectDesc{};
+        clip.shape = ring;
+    }
+    clip.loc = d.loc;
+    discClip = std::make_shared<ObjectDesc>(clip);
+}
+
+// The disc's own clip sits in its object space, beside any clip the scene gives.
+void Parser::FinishDisc(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    std::shared_ptr<ObjectDesc> &discClip = read.discClip;
+    // The disc's own clip sits in its object space, beside any clip the scene gives.
+    if (d.clippedBy) {
+        CsgDesc both;
+        both.op = CsgDesc::Op::Intersection;
+        both.children = {*discClip, *d.clippedBy};
+        ObjectDesc cb;
+        cb.shape = both;
+        d.clippedBy = std::make_shared<ObjectDesc>(cb);
+    } else {
+        d.clippedBy = discClip;
+    }
+}
+
+void Parser::ReadTorus(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    auto &extra = read.extra;
+    const auto &acceptSturm = read.acceptSturm;
+    TorusDesc td;
+    td.major = ParseFloat("the major radius");
+    AcceptPunct(",");
+    td.minor = ParseFloat("the minor radius");
+    td.sheets = TorusDesc::Sheets::Both;  // POV-Ray 3.7.0 draws both sheets of a spindle
+    d.shape = td;
+    extra = acceptSturm;
+}
+
+void Parser::ReadQuadric(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    QuadricDesc q;
+    Vec3 a = ParseVector("<A, B, C>");
+    AcceptPunct(",");
+    Vec3 b = ParseVector("<D, E, F>");
+    AcceptPunct(",");
+    Vec3 c = ParseVector("<G, H, I>");
+    AcceptPunct(",");
+    double j = ParseFloat("J");
+    q.coef = {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, j};
+    d.shape = q;
+}
+
+// cubic, quartic and poly { order, <coefficients> }.
+void Parser::ReadPoly(ObjectRead &read) {
+    const Token &start = read.start;
+    const std::string &kind = read.kind;
+    ObjectDesc &d = read.o->desc;
+    auto &extra = read.extra;
+    const auto &acceptSturm = read.acceptSturm;
+    int order = kind == "cubic" ? 3 : kind == "quartic" ? 4 : 0;
+    if (order == 0) {
+        Token at = Peek();
+        order = int(ParseFloat("the order"));
+        if (order < 2 || order > 35)
+            Fail(at, "poly order must be 2 to 35, got " + std::to_string(order));
         AcceptPunct(",");
-        Num c = ParseColor();
-        o->light.color = {c.c[0], c.c[1], c.c[2]};
-        extra = [this, o](const Token &t) {
-            const std::string &w = t.text;
-            if (w == "spotlight" || w == "cylinder" || w == "parallel" || w == "area_light") {
-                Warn(t, w + " light drawn as a point light at its position (zeroset has point lights)");
-                result_.approximations.push_back(Loc(t).ToString() + ": " + w +
-                                                 " light drawn as a point light");
-                if (w == "area_light") {
-                    ParseVector(); AcceptPunct(",");
-                    ParseVector(); AcceptPunct(",");
-                    ParseFloat(); AcceptPunct(",");
-                    ParseFloat();
-                }
-                return true;
-            }
-            if (w == "point_at" || w == "radius" || w == "falloff" || w == "tightness" ||
-                w == "fade_distance" || w == "fade_power" || w == "adaptive" || w == "jitter" ||
-                w == "circular" || w == "orient" || w == "area_illumination" ||
-                w == "media_interaction" || w == "media_attenuation" || w == "shadowless" ||
-                w == "projected_through" || w == "looks_like") {
-                if (w == "fade_distance" || w == "fade_power" || w == "shadowless" ||
-                    w == "looks_like" || w == "projected_through") {
-                    Warn(t, w + " is not modelled (zeroset's lights are point lights with hard "
-                                "shadows and no attenuation)");
-                    result_.approximations.push_back(Loc(t).ToString() + ": light " + w);
-                }
-                if (w == "point_at") {
-                    ParseVector();
-                } else if (w == "looks_like") {
-                    // Read (so that the original's geometry images replace its textures), but
-                    // not drawn here.
-                    ExpectPunct("{", "after looks_like");
-                    Token inner = Next();
-                    if (IsObjectStart(inner)) ParseObject(inner);
-                    else Fail(inner, "expected an object in looks_like");
-                    ExpectPunct("}", "closing looks_like");
-                } else if (w == "projected_through") {
-                    SceneBuilder{*this}.SkipBlock(t);
-                } else if (w != "jitter" && w != "circular" && w != "orient" && w != "shadowless") {
-                    ParseBool();
-                }
-                return true;
-            }
-            return false;
-        };
-    } else if (kind == "sphere") {
-        SphereDesc s;
-        s.center = Point3(ParseVector("the centre"));
-        AcceptPunct(",");
-        s.radius = ParseFloat("the radius");
-        d.shape = s;
-    } else if (kind == "box") {
-        BoxDesc b;
-        Vec3 a = ParseVector("a corner");
-        AcceptPunct(",");
-        Vec3 c = ParseVector("a corner");
-        b.corner1 = Point3(Min(a, c));
-        b.corner2 = Point3(Max(a, c));
-        d.shape = b;
-    } else if (kind == "plane") {
-        PlaneDesc pl;
-        pl.normal = ParseVector("the normal");
-        AcceptPunct(",");
-        pl.distance = ParseFloat("the distance");
-        if (Length(pl.normal) < 1e-10) Fail(start, "plane with a zero normal");
-        d.shape = pl;
-    } else if (kind == "cylinder" || kind == "cone") {
-        base = ParseVector("the base point");
-        AcceptPunct(",");
-        if (kind == "cone") {
-            r1 = ParseFloat("the base radius");
-            AcceptPunct(",");
+    }
+    if (order > kMaxPolyDegree)
+        Fail(start, "poly of order " + std::to_string(order) +
+                        ": zeroset solves degrees up to " + std::to_string(kMaxPolyDegree));
+    // Coefficients in POV-Ray's order: descending lexicographic (i, j, k), i+j+k <= order.
+    std::vector<std::array<int, 3>> exps;
+    for (int i = order; i >= 0; --i)
+        for (int j = order - i; j >= 0; --j)
+            for (int k = order - i - j; k >= 0; --k) exps.push_back({i, j, k});
+    ExpectPunct("<", "opening the coefficient list");
+    PolyDesc pd;
+    pd.degree = order;
+    for (size_t n = 0; n < exps.size(); ++n) {
+        if (n) AcceptPunct(",");  // POV-Ray's commas are optional
+        Token at = Peek();
+        double c = ParseListFloat("a coefficient");
+        if (c != 0) pd.terms.push_back({exps[n][0], exps[n][1], exps[n][2], c});
+    }
+    ExpectPunct(
+        ">", "closing the coefficient list (" + std::to_string(exps.size()) + " coefficients)");
+    d.shape = pd;
+    extra = acceptSturm;
+}
+
+// polynomial { order, xyz(i, j, k): c, ... }.
+void Parser::ReadPolynomial(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    auto &extra = read.extra;
+    const auto &acceptSturm = read.acceptSturm;
+    Token at = Peek();
+    int order = int(ParseFloat("the order"));
+    if (order < 1 || order > kMaxPolyDegree)
+        Fail(at, "polynomial order " + std::to_string(order) + " outside 1 to " +
+                     std::to_string(kMaxPolyDegree));
+    PolyDesc pd;
+    pd.degree = order;
+    std::map<std::array<int, 3>, double> terms;
+    while (AcceptPunct(",")) {
+        Token x = ExpectIdentifier("xyz(i, j, k)");
+        if (x.text != "xyz") Fail(x, "expected xyz(i, j, k): c, got '" + x.text + "'");
+        ExpectPunct("(", "after xyz");
+        int i = int(ParseFloat()); AcceptPunct(",");
+        int j = int(ParseFloat()); AcceptPunct(",");
+        int k = int(ParseFloat());
+        ExpectPunct(")", "closing xyz(");
+        ExpectPunct(":", "after xyz(i, j, k)");
+        double c = ParseFloat("a coefficient");
+        if (i < 0 || j < 0 || k < 0 || i + j + k > order)
+            Fail(x, "xyz(" + std::to_string(i) + ", " + std::to_string(j) + ", " +
+                        std::to_string(k) + ") exceeds the order " + std::to_string(order));
+        terms[{i, j, k}] = c;  // POV-Ray: a repeated term replaces the earlier one
+    }
+    for (auto &[e, c] : terms)
+        if (c != 0) pd.terms.push_back({e[0], e[1], e[2], c});
+    d.shape = pd;
+    extra = acceptSturm;
+}
+
+void Parser::ReadSuperellipsoid(ObjectRead &read) {
+    const Token &start = read.start;
+    ObjectDesc &d = read.o->desc;
+    SuperellipsoidDesc s;
+    Num en = ParseNum("<e, n>");
+    s.e = en.At(0);
+    s.n = en.At(1);
+    if (s.e <= 0 || s.n <= 0) Fail(start, "superellipsoid exponents must be positive");
+    d.shape = s;
+}
+
+// blob { threshold, sphere { } cylinder { } component ... }.
+void Parser::ReadBlob(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    auto &extra = read.extra;
+    BlobDesc b;
+    b.kernel = BlobKernel::Pov;
+    b.threshold = 1;
+    d.shape = b;
+    extra = [this, &d](const Token &t) {
+        BlobDesc &bd = std::get<BlobDesc>(d.shape);
+        const std::string &w = t.text;
+        if (w == "threshold") {
+            bd.threshold = ParseFloat("the threshold");
+            return true;
         }
-        cap = ParseVector("the cap point");
-        AcceptPunct(",");
-        r2 = ParseFloat("the radius");
-        if (kind == "cylinder") r1 = r2;
-        if (Length(cap - base) < 1e-10) Fail(start, kind + " with base and cap at the same point");
-        // Parsed to the end first: `open` may come among the modifiers.
-        extra = [&open](const Token &t) {
-            if (t.IsWord("open")) {
-                open = true;
-                return true;
-            }
-            return false;
-        };
-    } else if (kind == "triangle" || kind == "smooth_triangle" || kind == "mesh") {
-        // A triangle is a mesh of one; mesh { triangle {..} smooth_triangle {..} ... }.
-        auto builder = std::make_shared<MeshBuilder>();
-        auto triangle = [this, builder](const Token &t) {
-            bool smooth = t.IsWord("smooth_triangle");
-            Vec3 p[3], n[3];
-            for (int k = 0; k < 3; ++k) {
-                if (k) AcceptPunct(",");
-                p[k] = ParseVector("a vertex");
-                if (smooth) {
+        if (w == "sturm") {
+            d.povSturm = ParseBool();
+            return true;
+        }
+        if (w == "hierarchy") {
+            ParseBool();
+            return true;
+        }
+        if (w == "sphere" || w == "cylinder" || w == "component") {
+            BlobComponentDesc c;
+            c.line = t.line;
+            c.column = t.column;
+            bool block = w != "component";
+            if (block) ExpectPunct("{", "after " + w);
+            if (w == "component") {
+                c.strength = ParseFloat("the strength");
+                AcceptPunct(",");
+                c.radius = ParseFloat("the radius");
+                AcceptPunct(",");
+                c.a = Point3(ParseVector("the centre"));
+            } else {
+                c.type = w == "sphere" ? BlobComponentDesc::Type::Point
+                                       : BlobComponentDesc::Type::Segment;
+                c.a = Point3(ParseVector("the centre"));
+                AcceptPunct(",");
+                if (w == "cylinder") {
+                    c.b = Point3(ParseVector("the end point"));
                     AcceptPunct(",");
-                    n[k] = ParseVector("a normal");
-                    if (!(Length(n[k]) > 0)) Fail(t, "smooth_triangle with a zero normal");
-                    n[k] = Normalize(n[k]);
                 }
+                c.radius = ParseFloat("the radius");
+                AcceptPunct(",");
+                AcceptWord("strength");
+                c.strength = ParseFloat("the strength");
             }
-            builder->Add(p, smooth ? n : nullptr);
-        };
-        if (kind != "mesh") triangle(start);  // its vertices follow the '{'
-
-        meshBuilder = builder;
-        extra = [this, builder, triangle, kind](const Token &t) {
-            if (kind == "mesh" && (t.IsWord("triangle") || t.IsWord("smooth_triangle"))) {
-                ExpectPunct("{", "after " + t.text);
-                triangle(t);
-                while (true) {  // a texture per triangle: read, the mesh's own texture is used
+            std::vector<TransformOp> ops;
+            if (block) {
+                while (true) {
                     Token m = Next();
                     if (m.IsPunct("}")) break;
-                    if (m.kind == TokKind::End) Fail(t, t.text + " not closed");
-                    if (m.IsWord("texture")) {
-                        ParseTextureBlock(m, std::nullopt);
-                        RecordEdit(m, PovSourceEdit::Kind::Texture);
-                        Warn(m, "a texture per mesh triangle is not modelled; the mesh's own is used");
+                    if (m.kind == TokKind::End) Fail(t, w + " not closed");
+                    if (ParseTransformModifier(m, ops)) continue;
+                    if (m.IsWord("texture") || m.IsWord("pigment") || m.IsWord("finish") ||
+                        m.IsWord("normal")) {
+                        Texture ignored = ParseTextureBlock(m, std::nullopt);
+                        RecordEdit(m, m.IsWord("texture")   ? PovSourceEdit::Kind::Texture
+                                      : m.IsWord("pigment") ? PovSourceEdit::Kind::Pigment
+                                      : m.IsWord("finish")  ? PovSourceEdit::Kind::Finish
+                                                            : PovSourceEdit::Kind::Normal);
+                        Warn(m,
+                             "a texture per blob component is not modelled; the blob's own "
+                             "texture is used");
                         continue;
                     }
-                    Fail(m, "unexpected '" + m.text + "' in " + t.text);
+                    Fail(m, "unexpected '" + m.text + "' in a blob component");
                 }
-                return true;
             }
-            if (t.IsWord("inside_vector")) {
-                Vec3 v = ParseVector("the inside vector");
-                if (!(std::fabs(v.x) < 1e-12 && std::fabs(v.y) < 1e-12 && v.z > 0))
-                    Warn(t, "inside_vector other than +z: zeroset's mesh inside test counts "
-                            "crossings along +z");
-                return true;
-            }
-            if (t.IsWord("hierarchy") || t.IsWord("smooth")) {
-                ParseBool();
-                return true;
-            }
-            return false;
-        };
-    } else if (kind == "mesh2") {
-        meshBuilder = std::make_shared<MeshBuilder>();
-        extra = [this, &mesh2](const Token &t) {
-            const std::string &w = t.text;
-            auto list = [&](const char *what, auto read) {
-                ExpectPunct("{", "after " + w);
-                Token at = Peek();
-                double n = ParseFloat("the count");
-                if (n < 0 || n > double(kMaxMeshTriangles) * 3)
-                    Fail(at, w + " count " + FormatNumber(n) + " out of range");
-                for (long long i = 0; i < (long long)n; ++i) {
-                    AcceptPunct(",");
-                    read();
-                }
-                AcceptPunct(",");
-                ExpectPunct("}", "closing " + w + " (more entries than its count?)");
-                (void)what;
-            };
-            if (w == "vertex_vectors") {
-                list("vertices", [&] { mesh2.vertices.push_back(ParseVector("a vertex")); });
-            } else if (w == "normal_vectors") {
-                list("normals", [&] { mesh2.normals.push_back(ParseVector("a normal")); });
-            } else if (w == "uv_vectors") {
-                list("uv", [&] { ParseNum("a uv vector"); });
-            } else if (w == "texture_list") {
-                list("textures", [&] {
-                    Token k = Next();
-                    if (!k.IsWord("texture")) Fail(k, "expected texture { } in texture_list");
-                    ParseTextureBlock(k, std::nullopt);
-                    RecordEdit(k, PovSourceEdit::Kind::Texture);
-                });
-                Warn(t, "mesh2 texture_list: a texture per face is not modelled; the mesh's own is used");
-            } else if (w == "face_indices" || w == "normal_indices" || w == "uv_indices") {
-                auto &dst = w == "face_indices" ? mesh2.faces : w == "normal_indices" ? mesh2.normalFaces : mesh2.uvFaces;
-                list("faces", [&] {
-                    Token at = Peek();
-                    Vec3 f = ParseVector("<a, b, c>");
-                    dst.push_back({f, at});
-                    // Texture indices may follow a face: 1 or 3 numbers.
-                    if (w == "face_indices")
-                        for (int k = 0; k < 3; ++k) {
-                            const Token *n = RawPeek();
-                            if (n && n->IsPunct(",")) {
-                                Next();
-                                if (Peek().kind != TokKind::Number) break;
-                                ParseFloat("a texture index");
-                            } else if (n && n->kind == TokKind::Number) {
-                                ParseFloat("a texture index");
-                            } else {
-                                break;
-                            }
+            if (!ops.empty()) {
+                // Component transforms: similarities move the component; a non-uniform
+                // scale (before any rotation) makes an ellipsoid component.
+                TransformDesc td;
+                td.ops = ops;
+                Transform tr = td.Compose();
+                bool similarity = true, scaleFirst = true, seenOther = false;
+                Vec3 size{1, 1, 1};
+                for (const TransformOp &op : ops) {
+                    if (op.kind == TransformOp::Kind::Matrix) similarity = scaleFirst = false;
+                    if (op.kind == TransformOp::Kind::Scale) {
+                        bool uniform = op.v.x == op.v.y && op.v.y == op.v.z;
+                        if (!uniform) {
+                            similarity = false;
+                            if (seenOther) scaleFirst = false;
                         }
-                });
-            } else if (w == "inside_vector") {
-                Vec3 v = ParseVector("the inside vector");
-                if (!(std::fabs(v.x) < 1e-12 && std::fabs(v.y) < 1e-12 && v.z > 0))
-                    Warn(t, "inside_vector other than +z: zeroset's mesh inside test counts "
-                            "crossings along +z");
-            } else {
-                return false;
-            }
-            return true;
-        };
-    } else if (kind == "disc") {
-        // disc { centre, normal, radius [, hole radius] }: the plane through the centre,
-        // clipped by the cylinder of the radius around the normal (and outside the hole's).
-        Vec3 c = ParseVector("the centre");
-        AcceptPunct(",");
-        Vec3 n = ParseVector("the normal");
-        AcceptPunct(",");
-        double r = ParseFloat("the radius");
-        double hole = 0;
-        if (AcceptPunct(",")) hole = ParseFloat("the hole radius");
-        if (Length(n) < 1e-10) Fail(start, "disc with a zero normal");
-        if (!(r > 0)) Fail(start, "disc radius must be positive");
-        n = Normalize(n);
-        d.shape = PlaneDesc{n, Dot(n, c)};
-        TransformOp frame = AxisFrame(c, c + n);
-        auto cylinder = [&](double radius, bool inverse) {
-            ObjectDesc q;
-            QuadricDesc qd;
-            qd.coef = {1, 0, 1, 0, 0, 0, 0, 0, 0, -radius * radius};
-            qd.form = "cylinder";
-            q.shape = qd;
-            q.inverse = inverse;
-            q.transform.ops.push_back(frame);
-            return q;
-        };
-        ObjectDesc clip = cylinder(r, false);
-        if (hole > 0) {
-            CsgDesc ring;
-            ring.op = CsgDesc::Op::Intersection;
-            ring.children = {clip, cylinder(hole, true)};
-            clip = ObjectDesc{};
-            clip.shape = ring;
-        }
-        clip.loc = d.loc;
-        discClip = std::make_shared<ObjectDesc>(clip);
-    } else if (kind == "torus") {
-        TorusDesc td;
-        td.major = ParseFloat("the major radius");
-        AcceptPunct(",");
-        td.minor = ParseFloat("the minor radius");
-        td.sheets = TorusDesc::Sheets::Both;  // POV-Ray 3.7.0 draws both sheets of a spindle
-        d.shape = td;
-        extra = acceptSturm;
-    } else if (kind == "quadric") {
-        QuadricDesc q;
-        Vec3 a = ParseVector("<A, B, C>");
-        AcceptPunct(",");
-        Vec3 b = ParseVector("<D, E, F>");
-        AcceptPunct(",");
-        Vec3 c = ParseVector("<G, H, I>");
-        AcceptPunct(",");
-        double j = ParseFloat("J");
-        q.coef = {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, j};
-        d.shape = q;
-    } else if (kind == "cubic" || kind == "quartic" || kind == "poly") {
-        int order = kind == "cubic" ? 3 : kind == "quartic" ? 4 : 0;
-        if (order == 0) {
-            Token at = Peek();
-            order = int(ParseFloat("the order"));
-            if (order < 2 || order > 35) Fail(at, "poly order must be 2 to 35, got " + std::to_string(order));
-            AcceptPunct(",");
-        }
-        if (order > kMaxPolyDegree)
-            Fail(start, "poly of order " + std::to_string(order) + ": zeroset solves degrees up to " +
-                            std::to_string(kMaxPolyDegree));
-        // Coefficients in POV-Ray's order: descending lexicographic (i, j, k), i+j+k <= order.
-        std::vector<std::array<int, 3>> exps;
-        for (int i = order; i >= 0; --i)
-            for (int j = order - i; j >= 0; --j)
-                for (int k = order - i - j; k >= 0; --k) exps.push_back({i, j, k});
-        ExpectPunct("<", "opening the coefficient list");
-        PolyDesc pd;
-        pd.degree = order;
-        for (size_t n = 0; n < exps.size(); ++n) {
-            if (n) AcceptPunct(",");  // POV-Ray's commas are optional
-            Token at = Peek();
-            double c = ParseListFloat("a coefficient");
-            if (c != 0) pd.terms.push_back({exps[n][0], exps[n][1], exps[n][2], c});
-        }
-        ExpectPunct(">", "closing the coefficient list (" + std::to_string(exps.size()) + " coefficients)");
-        d.shape = pd;
-        extra = acceptSturm;
-    } else if (kind == "polynomial") {
-        Token at = Peek();
-        int order = int(ParseFloat("the order"));
-        if (order < 1 || order > kMaxPolyDegree)
-            Fail(at, "polynomial order " + std::to_string(order) + " outside 1 to " + std::to_string(kMaxPolyDegree));
-        PolyDesc pd;
-        pd.degree = order;
-        std::map<std::array<int, 3>, double> terms;
-        while (AcceptPunct(",")) {
-            Token x = ExpectIdentifier("xyz(i, j, k)");
-            if (x.text != "xyz") Fail(x, "expected xyz(i, j, k): c, got '" + x.text + "'");
-            ExpectPunct("(", "after xyz");
-            int i = int(ParseFloat()); AcceptPunct(",");
-            int j = int(ParseFloat()); AcceptPunct(",");
-            int k = int(ParseFloat());
-            ExpectPunct(")", "closing xyz(");
-            ExpectPunct(":", "after xyz(i, j, k)");
-            double c = ParseFloat("a coefficient");
-            if (i < 0 || j < 0 || k < 0 || i + j + k > order)
-                Fail(x, "xyz(" + std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) +
-                            ") exceeds the order " + std::to_string(order));
-            terms[{i, j, k}] = c;  // POV-Ray: a repeated term replaces the earlier one
-        }
-        for (auto &[e, c] : terms)
-            if (c != 0) pd.terms.push_back({e[0], e[1], e[2], c});
-        d.shape = pd;
-        extra = acceptSturm;
-    } else if (kind == "superellipsoid") {
-        SuperellipsoidDesc s;
-        Num en = ParseNum("<e, n>");
-        s.e = en.At(0);
-        s.n = en.At(1);
-        if (s.e <= 0 || s.n <= 0) Fail(start, "superellipsoid exponents must be positive");
-        d.shape = s;
-    } else if (kind == "blob") {
-        BlobDesc b;
-        b.kernel = BlobKernel::Pov;
-        b.threshold = 1;
-        d.shape = b;
-        extra = [this, &d](const Token &t) {
-            BlobDesc &bd = std::get<BlobDesc>(d.shape);
-            const std::string &w = t.text;
-            if (w == "threshold") {
-                bd.threshold = ParseFloat("the threshold");
-                return true;
-            }
-            if (w == "sturm") {
-                d.povSturm = ParseBool();
-                return true;
-            }
-            if (w == "hierarchy") {
-                ParseBool();
-                return true;
-            }
-            if (w == "sphere" || w == "cylinder" || w == "component") {
-                BlobComponentDesc c;
-                c.line = t.line;
-                c.column = t.column;
-                bool block = w != "component";
-                if (block) ExpectPunct("{", "after " + w);
-                if (w == "component") {
-                    c.strength = ParseFloat("the strength");
-                    AcceptPunct(",");
-                    c.radius = ParseFloat("the radius");
-                    AcceptPunct(",");
-                    c.a = Point3(ParseVector("the centre"));
-                } else {
-                    c.type = w == "sphere" ? BlobComponentDesc::Type::Point
-                                           : BlobComponentDesc::Type::Segment;
-                    c.a = Point3(ParseVector("the centre"));
-                    AcceptPunct(",");
-                    if (w == "cylinder") {
-                        c.b = Point3(ParseVector("the end point"));
-                        AcceptPunct(",");
-                    }
-                    c.radius = ParseFloat("the radius");
-                    AcceptPunct(",");
-                    AcceptWord("strength");
-                    c.strength = ParseFloat("the strength");
-                }
-                std::vector<TransformOp> ops;
-                if (block) {
-                    while (true) {
-                        Token m = Next();
-                        if (m.IsPunct("}")) break;
-                        if (m.kind == TokKind::End) Fail(t, w + " not closed");
-                        if (ParseTransformModifier(m, ops)) continue;
-                        if (m.IsWord("texture") || m.IsWord("pigment") || m.IsWord("finish") ||
-                            m.IsWord("normal")) {
-                            Texture ignored = ParseTextureBlock(m, std::nullopt);
-                            RecordEdit(m, m.IsWord("texture")   ? PovSourceEdit::Kind::Texture
-                                          : m.IsWord("pigment") ? PovSourceEdit::Kind::Pigment
-                                          : m.IsWord("finish")  ? PovSourceEdit::Kind::Finish
-                                                                : PovSourceEdit::Kind::Normal);
-                            Warn(m, "a texture per blob component is not modelled; the blob's own texture is used");
-                            continue;
-                        }
-                        Fail(m, "unexpected '" + m.text + "' in a blob component");
-                    }
-                }
-                if (!ops.empty()) {
-                    // Component transforms: similarities move the component; a non-uniform
-                    // scale (before any rotation) makes an ellipsoid component.
-                    TransformDesc td;
-                    td.ops = ops;
-                    Transform tr = td.Compose();
-                    bool similarity = true, scaleFirst = true, seenOther = false;
-                    Vec3 size{1, 1, 1};
-                    for (const TransformOp &op : ops) {
-                        if (op.kind == TransformOp::Kind::Matrix) similarity = scaleFirst = false;
-                        if (op.kind == TransformOp::Kind::Scale) {
-                            bool uniform = op.v.x == op.v.y && op.v.y == op.v.z;
-                            if (!uniform) {
-                                similarity = false;
-                                if (seenOther) scaleFirst = false;
-                            }
-                            size = {size.x * op.v.x, size.y * op.v.y, size.z * op.v.z};
-                        } else {
-                            seenOther = true;
-                        }
-                    }
-                    if (similarity) {
-                        double s = std::fabs(size.x);
-                        c.a = tr.ApplyPoint(c.a);
-                        c.b = tr.ApplyPoint(c.b);
-                        c.radius *= s;
-                    } else if (scaleFirst && c.type == BlobComponentDesc::Type::Point) {
-                        Fail(t, "a non-uniformly scaled blob component (ellipsoid) is not supported yet");
+                        size = {size.x * op.v.x, size.y * op.v.y, size.z * op.v.z};
                     } else {
-                        Fail(t, "this blob component's transform (a shear) is not supported");
+                        seenOther = true;
                     }
                 }
-                bd.components.push_back(c);
-                return true;
-            }
-            return false;
-        };
-    } else if (kind == "isosurface") {
-        d.shape = IsosurfaceDesc{};
-        extra = [&](const Token &t) {
-            IsosurfaceDesc &iso = std::get<IsosurfaceDesc>(d.shape);
-            std::shared_ptr<FunctionDef> &fn = isoFn;
-            const std::string &w = t.text;
-            if (w == "function") {
-                isoFnTok = t;
-                Token n = Peek();
-                if (n.kind == TokKind::Identifier) {
-                    Next();
-                    Value *v = Lookup(n.text);
-                    if (!v || v->Kind() != VKind::Function) Fail(n, "expected a function after function");
-                    fn = std::get<std::shared_ptr<FunctionDef>>(v->d);
+                if (similarity) {
+                    double s = std::fabs(size.x);
+                    c.a = tr.ApplyPoint(c.a);
+                    c.b = tr.ApplyPoint(c.b);
+                    c.radius *= s;
+                } else if (scaleFirst && c.type == BlobComponentDesc::Type::Point) {
+                    Fail(t,
+                         "a non-uniformly scaled blob component (ellipsoid) is not supported "
+                         "yet");
                 } else {
-                    fn = ParseFunctionBody({}, t);
+                    Fail(t, "this blob component's transform (a shear) is not supported");
                 }
-                return true;
             }
-            if (w == "contained_by") {
-                ExpectPunct("{", "after contained_by");
-                Token s = Next();
-                if (s.IsWord("box")) {
-                    ExpectPunct("{", "after box");
-                    Vec3 a = ParseVector(), b;
-                    AcceptPunct(",");
-                    b = ParseVector();
-                    ExpectPunct("}", "closing the box");
-                    iso.boxMin = Min(a, b);
-                    iso.boxMax = Max(a, b);
-                } else if (s.IsWord("sphere")) {
-                    ExpectPunct("{", "after sphere");
-                    Vec3 c = ParseVector();
-                    AcceptPunct(",");
-                    double r = ParseFloat();
-                    ExpectPunct("}", "closing the sphere");
-                    iso.boxMin = c - Vec3{r, r, r};
-                    iso.boxMax = c + Vec3{r, r, r};
-                    iso.sphereContainer = true;
-                    iso.sphereCenter = c;
-                    iso.sphereRadius = r;
-                    if (!(r > 0)) Fail(s, "contained_by sphere with radius " + FormatNumber(r));
-                } else {
-                    Fail(s, "contained_by takes a box or a sphere, got '" + s.text + "'");
-                }
-                ExpectPunct("}", "closing contained_by");
-                return true;
-            }
-            if (w == "threshold") {
-                iso.threshold = ParseFloat();
-                return true;
-            }
-            // POV-Ray's search parameters: zeroset's interval tracer needs none, but they are
-            // kept for the POV-Ray export (IsosurfaceDesc::PovSearch).
-            if (w == "accuracy") {
-                iso.povray.accuracy = ParseFloat();
-                return true;
-            }
-            if (w == "max_gradient") {
-                iso.povray.maxGradient = ParseFloat();
-                return true;
-            }
-            if (w == "max_trace") {
-                iso.povray.maxTrace = int(ParseFloat());
-                return true;
-            }
-            if (w == "all_intersections") {
-                iso.povray.allIntersections = true;
-                return true;
-            }
-            if (w == "evaluate") {
-                std::array<double, 3> e;
-                e[0] = ParseFloat();
-                AcceptPunct(",");
-                e[1] = ParseFloat();
-                AcceptPunct(",");
-                e[2] = ParseFloat();
-                iso.povray.evaluate = e;
-                return true;
-            }
-            if (w == "open") {
-                open = true;
-                return true;
-            }
-            return false;
-        };
-    } else {  // union, merge, intersection, difference
-        CsgDesc csg;
-        csg.op = kind == "union" ? CsgDesc::Op::Union
-                 : kind == "merge" ? CsgDesc::Op::Merge
-                 : kind == "intersection" ? CsgDesc::Op::Intersection
-                                          : CsgDesc::Op::Difference;
-        if (ZS_MUTANT("import-csg-op") && kind != "merge") csg.op = CsgDesc::Op::Union;
-        d.shape = csg;
-        extra = [&](const Token &t) {
-            if (t.IsWord("split_union") || t.IsWord("cutaway_textures")) {
-                if (t.IsWord("split_union")) ParseBool();
-                return true;
-            }
-            if (!IsObjectStart(t)) return false;
-            size_t before = d.transform.ops.size();
-            auto child = ParseObject(t);
-            // Checked here, not only by Validate: a #while that wraps a declared object again
-            // and again nests without nesting the text.
-            if (child && ObjectDepth(child->desc) >= opt_.limits.csgDepth)
-                Fail(t, CsgDepthMessage(opt_.limits));
-            if (child) {
-                children.push_back(child);
-                childOps.push_back(before);
+            bd.components.push_back(c);
+            return true;
+        }
+        return false;
+    };
+}
+
+// isosurface { function { } contained_by { } threshold ... }: the function is translated
+// after the modifiers (FinishIsosurface).
+void Parser::ReadIsosurface(ObjectRead &read) {
+    ObjectDesc &d = read.o->desc;
+    auto &extra = read.extra;
+    bool &open = read.open;
+    std::shared_ptr<FunctionDef> &isoFn = read.isoFn;
+    Token &isoFnTok = read.isoFnTok;
+    d.shape = IsosurfaceDesc{};
+    extra = [&](const Token &t) {
+        IsosurfaceDesc &iso = std::get<IsosurfaceDesc>(d.shape);
+        std::shared_ptr<FunctionDef> &fn = isoFn;
+        const std::string &w = t.text;
+        if (w == "function") {
+            isoFnTok = t;
+            Token n = Peek();
+            if (n.kind == TokKind::Identifier) {
+                Next();
+                Value *v = Lookup(n.text);
+                if (!v || v->Kind() != VKind::Function)
+                    Fail(n, "expected a function after function");
+                fn = std::get<std::shared_ptr<FunctionDef>>(v->d);
+            } else {
+                fn = ParseFunctionBody({}, t);
             }
             return true;
-        };
-    }
+        }
+        if (w == "contained_by") {
+            ExpectPunct("{", "after contained_by");
+            Token s = Next();
+            if (s.IsWord("box")) {
+                ExpectPunct("{", "after box");
+                Vec3 a = ParseVector(), b;
+                AcceptPunct(",");
+                b = ParseVector();
+                ExpectPunct("}", "closing the box");
+                iso.boxMin = Min(a, b);
+                iso.boxMax = Max(a, b);
+            } else if (s.IsWord("sphere")) {
+                ExpectPunct("{", "after sphere");
+                Vec3 c = ParseVector();
+                AcceptPunct(",");
+                double r = ParseFloat();
+                ExpectPunct("}", "closing the sphere");
+                iso.boxMin = c - Vec3{r, r, r};
+                iso.boxMax = c + Vec3{r, r, r};
+                iso.sphereContainer = true;
+                iso.sphereCenter = c;
+                iso.sphereRadius = r;
+                if (!(r > 0)) Fail(s, "contained_by sphere with radius " + FormatNumber(r));
+            } else {
+                Fail(s, "contained_by takes a box or a sphere, got '" + s.text + "'");
+            }
+            ExpectPunct("}", "closing contained_by");
+            return true;
+        }
+        if (w == "threshold") {
+            iso.threshold = ParseFloat();
+            return true;
+        }
+        // POV-Ray's search parameters: zeroset's interval tracer needs none, but they are
+        // kept for the POV-Ray export (IsosurfaceDesc::PovSearch).
+        if (w == "accuracy") {
+            iso.povray.accuracy = ParseFloat();
+            return true;
+        }
+        if (w == "max_gradient") {
+            iso.povray.maxGradient = ParseFloat();
+            return true;
+        }
+        if (w == "max_trace") {
+            iso.povray.maxTrace = int(ParseFloat());
+            return true;
+        }
+        if (w == "all_intersections") {
+            iso.povray.allIntersections = true;
+            return true;
+        }
+        if (w == "evaluate") {
+            std::array<double, 3> e;
+            e[0] = ParseFloat();
+            AcceptPunct(",");
+            e[1] = ParseFloat();
+            AcceptPunct(",");
+            e[2] = ParseFloat();
+            iso.povray.evaluate = e;
+            return true;
+        }
+        if (w == "open") {
+            open = true;
+            return true;
+        }
+        return false;
+    };
+}
 
-    // ---- modifiers ----
+// The function translated and parsed; false: left out (--skip-unsupported).
+bool Parser::FinishIsosurface(ObjectRead &read) {
+    const Token &start = read.start;
+    ObjectDesc &d = read.o->desc;
+    bool &open = read.open;
+    std::shared_ptr<FunctionDef> &isoFn = read.isoFn;
+    Token &isoFnTok = read.isoFnTok;
+    IsosurfaceDesc &iso = std::get<IsosurfaceDesc>(d.shape);
+    if (!isoFn) Fail(start, "isosurface without a function { }");
+    auto lookup = [this](std::string_view name) -> const FunctionDef * {
+        Value *v = Lookup(std::string(name));
+        if (!v || v->Kind() != VKind::Function) return nullptr;
+        return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
+    };
+    auto text = TranslateFunction(
+        *isoFn, lookup, size_t(std::min<int64_t>(opt_.limits.exprNodes, 1'000'000)) * 64);
+    if (auto *err = std::get_if<FunctionError>(&text)) {
+        const Token &at = err->where.file >= 0 ? err->where : isoFnTok;
+        if (!opt_.skipUnsupported)
+            Fail(at, err->message + "; --skip-unsupported leaves this isosurface out");
+        // A function zeroset cannot express is unsupported geometry, like a lathe.
+        Warn(at, err->message + ": the isosurface is left out (--skip-unsupported)");
+        result_.skipped.push_back(Loc(start).ToString() + ": isosurface (" + err->message +
+                                  ")");
+        RecordEdit(start, PovSourceEdit::Kind::Remove);  // and from the original's geometry
+        return false;
+    }
+    iso.expression = std::get<std::string>(text);
+    auto prog = ParseExpression(iso.expression);
+    if (auto *err = std::get_if<ExprError>(&prog))
+        Fail(isoFnTok, "the function's translation does not parse (" + err->message + "): " +
+                           (iso.expression.size() > 300
+                                ? iso.expression.substr(0, 300) + " ... (" +
+                                      std::to_string(iso.expression.size()) + " characters)"
+                                : iso.expression));
+    iso.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(prog));
+    iso.open = open;
+    iso.povray.given = true;  // from POV-Ray: its defaults where nothing was written
+    return true;
+}
+
+// union, merge, intersection, difference: the children among the modifiers, finished by FinishCsg.
+void Parser::ReadCsg(ObjectRead &read) {
+    const std::string &kind = read.kind;
+    ObjectDesc &d = read.o->desc;
+    auto &extra = read.extra;
+    auto &children = read.children;
+    std::vector<size_t> &childOps = read.childOps;
+    CsgDesc csg;
+    csg.op = kind == "union" ? CsgDesc::Op::Union
+             : kind == "merge" ? CsgDesc::Op::Merge
+             : kind == "intersection" ? CsgDesc::Op::Intersection
+                                      : CsgDesc::Op::Difference;
+    if (ZS_MUTANT("import-csg-op") && kind != "merge") csg.op = CsgDesc::Op::Union;
+    d.shape = csg;
+    extra = [&](const Token &t) {
+        if (t.IsWord("split_union") || t.IsWord("cutaway_textures")) {
+            if (t.IsWord("split_union")) ParseBool();
+            return true;
+        }
+        if (!IsObjectStart(t)) return false;
+        size_t before = d.transform.ops.size();
+        auto child = ParseObject(t);
+        // Checked here, not only by Validate: a #while that wraps a declared object again
+        // and again nests without nesting the text.
+        if (child && ObjectDepth(child->desc) >= opt_.limits.csgDepth)
+            Fail(t, CsgDepthMessage(opt_.limits));
+        if (child) {
+            children.push_back(child);
+            childOps.push_back(before);
+        }
+        return true;
+    };
+}
+
+// The children, with the lights among them, in the CSG's space.
+void Parser::FinishCsg(ObjectRead &read) {
+    const Token &start = read.start;
+    const std::string &kind = read.kind;
+    std::shared_ptr<ObjectVal> &o = read.o;
+    ObjectDesc &d = read.o->desc;
+    auto &children = read.children;
+    std::vector<size_t> &childOps = read.childOps;
+    std::vector<TransformOp> &ops = read.o->desc.transform.ops;
+    CsgDesc &csg = std::get<CsgDesc>(d.shape);
+    for (size_t ci = 0; ci < children.size(); ++ci) {
+        auto &c = children[ci];
+        if (c->isLight) {
+            LightDesc l = c->light;
+            TransformDesc td;
+            td.ops = ops;
+            l.position = td.Compose().ApplyPoint(l.position);
+            o->lights.push_back(l);
+            continue;
+        }
+        for (LightDesc l : c->lights) {
+            TransformDesc td;
+            td.ops = ops;
+            l.position = td.Compose().ApplyPoint(l.position);
+            o->lights.push_back(l);
+        }
+        ObjectDesc cd = c->desc;
+        // POV-Ray transforms a CSG's children as its transforms are read, so a child written
+        // after some of them undoes those (natively the CSG's transform applies to all).
+        if (childOps[ci] > 0) {
+            std::vector<TransformOp> undo =
+                InverseOps({ops.begin(), ops.begin() + long(childOps[ci])});
+            cd.transform.ops.insert(cd.transform.ops.end(), undo.begin(), undo.end());
+        }
+        if (c->texture) {
+            cd.material = c->texture->m;
+            NoteTexture(*c->texture, cd.loc);
+        }
+        csg.children.push_back(std::move(cd));
+    }
+    if (csg.children.empty() && o->lights.empty())
+        Warn(start, kind + " with no objects");
+}
+
+// The head of the object's kind; false: the object is left out.
+bool Parser::ReadKindHead(ObjectRead &read) {
+    const std::string &kind = read.kind;
+    if (kind == "object") {
+        return ReadObjectRef(read);
+    } else if (kind == "light_source") {
+        ReadLightSource(read);
+    } else if (kind == "sphere") {
+        ReadSphere(read);
+    } else if (kind == "box") {
+        ReadBox(read);
+    } else if (kind == "plane") {
+        ReadPlane(read);
+    } else if (kind == "cylinder" || kind == "cone") {
+        ReadCylinderOrCone(read);
+    } else if (kind == "triangle" || kind == "smooth_triangle" || kind == "mesh") {
+        ReadMesh(read);
+    } else if (kind == "mesh2") {
+        ReadMesh2(read);
+    } else if (kind == "disc") {
+        ReadDisc(read);
+    } else if (kind == "torus") {
+        ReadTorus(read);
+    } else if (kind == "quadric") {
+        ReadQuadric(read);
+    } else if (kind == "cubic" || kind == "quartic" || kind == "poly") {
+        ReadPoly(read);
+    } else if (kind == "polynomial") {
+        ReadPolynomial(read);
+    } else if (kind == "superellipsoid") {
+        ReadSuperellipsoid(read);
+    } else if (kind == "blob") {
+        ReadBlob(read);
+    } else if (kind == "isosurface") {
+        ReadIsosurface(read);
+    } else {  // union, merge, intersection, difference
+        ReadCsg(read);
+    }
+    return true;
+}
+
+// The finish of the object's kind; false: the object is left out.
+bool Parser::FinishKind(ObjectRead &read) {
+    const std::string &kind = read.kind;
+    if (kind == "mesh2") FinishMesh2(read);
+    if (kind == "triangle" || kind == "smooth_triangle" || kind == "mesh" || kind == "mesh2")
+        FinishMesh(read);
+    if (kind == "disc") FinishDisc(read);
+    if (kind == "cylinder" || kind == "cone") FinishCylinderOrCone(read);
+    if (kind == "isosurface") return FinishIsosurface(read);
+    if (kind == "union" || kind == "merge" || kind == "intersection" || kind == "difference")
+        FinishCsg(read);
+    return true;
+}
+
+// The modifiers every kind shares (transforms, textures, flags, bounds and clips), up to the
+// object's '}', with the kind's own keywords among them (read.extra).
+void Parser::ReadModifiers(ObjectRead &read) {
+    const Token &start = read.start;
+    const std::string &kind = read.kind;
+    std::shared_ptr<ObjectVal> &o = read.o;
+    ObjectDesc &d = read.o->desc;
+    SceneBuilder &sb = read.sb;
+    auto &extra = read.extra;
+
     std::vector<TransformOp> &ops = d.transform.ops;
     while (true) {
         Token t = Next();
@@ -1408,7 +1802,8 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                     useBounds = true;
                     continue;
                 }
-                if (!IsObjectStart(c)) Fail(c, "expected an object in " + w + ", got '" + c.text + "'");
+                if (!IsObjectStart(c))
+                    Fail(c, "expected an object in " + w + ", got '" + c.text + "'");
                 auto child = ParseObject(c);
                 if (!child) continue;
                 ObjectDesc cd = child->desc;
@@ -1418,8 +1813,10 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             std::shared_ptr<const ObjectDesc> obj;
             if (useBounds) {
                 obj = w == "clipped_by" ? d.boundedBy : d.clippedBy;
-                if (!obj) Fail(t, w + " { " + (w == "clipped_by" ? "bounded_by" : "clipped_by") + " } before any " +
-                                      (w == "clipped_by" ? "bounded_by" : "clipped_by"));
+                if (!obj)
+                    Fail(t, w + " { " + (w == "clipped_by" ? "bounded_by" : "clipped_by") +
+                                " } before any " +
+                                (w == "clipped_by" ? "bounded_by" : "clipped_by"));
             } else {
                 if (parts.empty()) Fail(t, w + " needs an object");
                 ObjectDesc bound;
@@ -1451,171 +1848,30 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
             Fail(t, "unexpected '" + w + "' in " + kind + " (expected an object modifier or '}')");
         }
     }
+}
 
-    // ---- finish the shape ----
-    if (kind == "mesh2") {
-        // Faces index the vertices and, through normal_indices (or the face indices when there
-        // are as many normals as vertices), the normals.
-        const bool smooth = !mesh2.normals.empty();
-        if (smooth && mesh2.normalFaces.empty() && mesh2.normals.size() != mesh2.vertices.size())
-            Fail(start, "mesh2 has " + std::to_string(mesh2.normals.size()) + " normals for " +
-                            std::to_string(mesh2.vertices.size()) +
-                            " vertices and no normal_indices");
-        if (!mesh2.normalFaces.empty() && mesh2.normalFaces.size() != mesh2.faces.size())
-            Fail(start, "mesh2 normal_indices has " + std::to_string(mesh2.normalFaces.size()) +
-                            " entries for " + std::to_string(mesh2.faces.size()) + " faces");
-        auto index = [&](double v, size_t count, const Token &at, const char *what) {
-            if (v != std::floor(v) || v < 0 || v >= double(count))
-                Fail(at, std::string(what) + " index " + FormatNumber(v) + " is not one of the " +
-                             std::to_string(count) + " entries");
-            return size_t(v);
-        };
-        for (size_t f = 0; f < mesh2.faces.size(); ++f) {
-            const auto &[fv, at] = mesh2.faces[f];
-            Vec3 p[3], n[3];
-            for (int k = 0; k < 3; ++k) {
-                p[k] = mesh2.vertices[index(fv[k], mesh2.vertices.size(), at, "vertex")];
-                if (smooth) {
-                    const Vec3 ni = mesh2.normalFaces.empty() ? fv : mesh2.normalFaces[f].first;
-                    const Token &nat = mesh2.normalFaces.empty() ? at : mesh2.normalFaces[f].second;
-                    n[k] = mesh2.normals[index(ni[k], mesh2.normals.size(), nat, "normal")];
-                    if (!(Length(n[k]) > 0)) Fail(nat, "mesh2 normal of zero length");
-                    n[k] = Normalize(n[k]);
-                }
-            }
-            meshBuilder->Add(p, smooth ? n : nullptr);
-        }
+std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
+    Nest guard(*this, start);
+    const std::string &kind = start.text;
+    if (kUnsupportedObjects.count(kind)) {
+        if (!opt_.skipUnsupported)
+            Fail(start, kind + " is not modelled by zeroset (implicit surfaces, quadrics and CSG "
+                              "only); --skip-unsupported leaves it out and renders the rest");
+        Warn(start, kind + " is not modelled by zeroset: left out (--skip-unsupported)");
+        result_.skipped.push_back(Loc(start).ToString() + ": " + kind);
+        SceneBuilder{*this}.SkipBlock(start);
+        // Left out of the original's geometry images too (compare says so).
+        RecordEdit(start, PovSourceEdit::Kind::Remove);
+        return nullptr;
     }
-    if (meshBuilder) {
-        if (meshBuilder->Degenerate() > 0)
-            Warn(start, std::to_string(meshBuilder->Degenerate()) +
-                            " degenerate triangle(s) left out (as POV-Ray does)");
-        MeshDesc m;
-        m.data = meshBuilder->Finish();
-        if (m.data->triangles.empty()) Fail(start, kind + " has no (non-degenerate) triangles");
-        d.shape = m;
-    }
-    if (kind == "disc") {
-        // The disc's own clip sits in its object space, beside any clip the scene gives.
-        if (d.clippedBy) {
-            CsgDesc both;
-            both.op = CsgDesc::Op::Intersection;
-            both.children = {*discClip, *d.clippedBy};
-            ObjectDesc cb;
-            cb.shape = both;
-            d.clippedBy = std::make_shared<ObjectDesc>(cb);
-        } else {
-            d.clippedBy = discClip;
-        }
-    }
-    if (kind == "cylinder" || kind == "cone") {
-        std::array<double, 10> coef{};
-        std::string form;
-        if (r1 == r2) {
-            coef = {1, 0, 1, 0, 0, 0, 0, 0, 0, -r1 * r1};  // x² + z² - r²
-            form = "cylinder";
-        } else {
-            double k = r2 - r1;  // x² + z² - (r1 + k y)²
-            coef = {1, -k * k, 1, 0, 0, 0, 0, -2 * r1 * k, 0, -r1 * r1};
-            form = "cone";
-        }
-        TransformOp frame = AxisFrame(base, cap);
-        ObjectDesc shape = CappedQuadric(coef, form, open, frame);
-        // The object's own transforms apply after the frame; bounds and clips were written in
-        // the space before the frame, so they undo it.
-        shape.transform.ops.insert(shape.transform.ops.end(), ops.begin(), ops.end());
-        std::vector<TransformOp> undoFrame = InverseOps({frame});
-        auto rebase = [&](const std::shared_ptr<const ObjectDesc> &b) {
-            ObjectDesc c = *b;
-            c.transform.ops.insert(c.transform.ops.end(), undoFrame.begin(), undoFrame.end());
-            return c;
-        };
-        if (d.clippedBy) {
-            if (shape.clippedBy) {  // an open one's own slab and the user's clip
-                CsgDesc both;
-                both.op = CsgDesc::Op::Intersection;
-                both.children.push_back(*shape.clippedBy);
-                both.children.push_back(rebase(d.clippedBy));
-                ObjectDesc cb;
-                cb.shape = both;
-                shape.clippedBy = std::make_shared<ObjectDesc>(cb);
-            } else {
-                shape.clippedBy = std::make_shared<ObjectDesc>(rebase(d.clippedBy));
-            }
-        }
-        if (d.boundedBy) {
-            shape.boundedBy = std::make_shared<ObjectDesc>(rebase(d.boundedBy));
-            shape.boundMode = d.boundMode;
-        }
-        shape.inverse = d.inverse;
-        shape.loc = d.loc;
-        d = shape;
-    } else if (kind == "isosurface") {
-        IsosurfaceDesc &iso = std::get<IsosurfaceDesc>(d.shape);
-        if (!isoFn) Fail(start, "isosurface without a function { }");
-        auto lookup = [this](std::string_view name) -> const FunctionDef * {
-            Value *v = Lookup(std::string(name));
-            if (!v || v->Kind() != VKind::Function) return nullptr;
-            return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
-        };
-        auto text = TranslateFunction(
-            *isoFn, lookup, size_t(std::min<int64_t>(opt_.limits.exprNodes, 1'000'000)) * 64);
-        if (auto *err = std::get_if<FunctionError>(&text)) {
-            const Token &at = err->where.file >= 0 ? err->where : isoFnTok;
-            if (!opt_.skipUnsupported)
-                Fail(at, err->message + "; --skip-unsupported leaves this isosurface out");
-            // A function zeroset cannot express is unsupported geometry, like a lathe.
-            Warn(at, err->message + ": the isosurface is left out (--skip-unsupported)");
-            result_.skipped.push_back(Loc(start).ToString() + ": isosurface (" + err->message + ")");
-            RecordEdit(start, PovSourceEdit::Kind::Remove);  // and from the original's geometry
-            return nullptr;
-        }
-        iso.expression = std::get<std::string>(text);
-        auto prog = ParseExpression(iso.expression);
-        if (auto *err = std::get_if<ExprError>(&prog))
-            Fail(isoFnTok, "the function's translation does not parse (" + err->message + "): " +
-                               (iso.expression.size() > 300
-                                    ? iso.expression.substr(0, 300) + " ... (" +
-                                          std::to_string(iso.expression.size()) + " characters)"
-                                    : iso.expression));
-        iso.program = std::make_shared<const ExprProgram>(std::get<ExprProgram>(prog));
-        iso.open = open;
-        iso.povray.given = true;  // from POV-Ray: its defaults where nothing was written
-    } else if (std::holds_alternative<CsgDesc>(d.shape) && kind != "object") {
-        CsgDesc &csg = std::get<CsgDesc>(d.shape);
-        for (size_t ci = 0; ci < children.size(); ++ci) {
-            auto &c = children[ci];
-            if (c->isLight) {
-                LightDesc l = c->light;
-                TransformDesc td;
-                td.ops = ops;
-                l.position = td.Compose().ApplyPoint(l.position);
-                o->lights.push_back(l);
-                continue;
-            }
-            for (LightDesc l : c->lights) {
-                TransformDesc td;
-                td.ops = ops;
-                l.position = td.Compose().ApplyPoint(l.position);
-                o->lights.push_back(l);
-            }
-            ObjectDesc cd = c->desc;
-            // POV-Ray transforms a CSG's children as its transforms are read, so a child written
-            // after some of them undoes those (natively the CSG's transform applies to all).
-            if (childOps[ci] > 0) {
-                std::vector<TransformOp> undo =
-                    InverseOps({ops.begin(), ops.begin() + long(childOps[ci])});
-                cd.transform.ops.insert(cd.transform.ops.end(), undo.begin(), undo.end());
-            }
-            if (c->texture) {
-                cd.material = c->texture->m;
-                NoteTexture(*c->texture, cd.loc);
-            }
-            csg.children.push_back(std::move(cd));
-        }
-        if (csg.children.empty() && o->lights.empty())
-            Warn(start, kind + " with no objects");
-    }
+    ExpectPunct("{", "after " + kind);
+    ObjectRead read(*this, start);
+    if (!ReadKindHead(read)) return nullptr;
+    ReadModifiers(read);
+    if (!FinishKind(read)) return nullptr;
+    std::shared_ptr<ObjectVal> &o = read.o;
+    ObjectDesc &d = read.o->desc;
+    std::string &kindForBounds = read.kindForBounds;
     // POV-Ray's default for the shapes it may solve either way: its closed-form solver.
     if (!d.povSturm && (std::holds_alternative<PolyDesc>(d.shape) ||
                         std::holds_alternative<TorusDesc>(d.shape) ||
@@ -1668,7 +1924,8 @@ void Parser::ParseTopLevel(const Token &t) {
                 RecordEdit(k, PovSourceEdit::Kind::Remove, false);
                 if (std::fabs(gamma - 1) > 1e-9)
                     Warn(k, "assumed_gamma " + FormatNumber(gamma) +
-                                ": zeroset works in linear colour (assumed_gamma 1); colours may look different");
+                                ": zeroset works in linear colour (assumed_gamma 1); colours may "
+                                "look different");
             } else if (g == "adc_bailout" || g == "number_of_waves" || g == "noise_generator" ||
                        g == "max_intersections" || g == "irid_wavelength" || g == "hf_gray_16" ||
                        g == "charset" || g == "mm_per_unit" || g == "subsurface") {
@@ -1763,7 +2020,8 @@ void Parser::Finish() {
         Token at;
         at.file = 0;
         Fail(at, "the scene has no object zeroset can render" +
-                     std::string(result_.skipped.empty() ? "" : " (the unsupported ones were left out)") +
+                     std::string(
+                         result_.skipped.empty() ? "" : " (the unsupported ones were left out)") +
                      "; POV-Ray would draw only the background (an animation's frame_number or "
                      "clock may select the objects: --frame, --clock)");
     }

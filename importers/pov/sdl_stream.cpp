@@ -112,7 +112,8 @@ std::vector<std::string> PovLibraryPaths() {
     using pov::ReadWholeFile;
     std::vector<std::string> paths;
     std::vector<std::string> inis;
-    if (const char *home = std::getenv("HOME")) inis.push_back(std::string(home) + "/.povray/3.7/povray.ini");
+    if (const char *home = std::getenv("HOME"))
+        inis.push_back(std::string(home) + "/.povray/3.7/povray.ini");
     inis.push_back("/etc/povray/3.7/povray.ini");
     for (const std::string &ini : inis) {
         std::string text;
@@ -169,7 +170,8 @@ std::string Parser::ResolveInclude(const Token &at, const std::string &name) {
     if (n.is_absolute()) {
         for (const std::string &d : dirs)
             if (inside(n, d) && fs::is_regular_file(n, ec)) return n.string();
-        Fail(at, "cannot include '" + name + "': absolute paths outside the include search path are refused");
+        Fail(at, "cannot include '" + name +
+                     "': absolute paths outside the include search path are refused");
     }
     bool escaped = false;
     for (const std::string &d : dirs) {
@@ -184,7 +186,8 @@ std::string Parser::ResolveInclude(const Token &at, const std::string &name) {
                  "'..' or a symbolic link leaving the scene's folder, -L folders and POV-Ray's "
                  "library paths is refused)");
     std::string searched;
-    for (const std::string &d : dirs) searched += (searched.empty() ? "" : ", ") + (d.empty() ? "." : d);
+    for (const std::string &d : dirs)
+        searched += (searched.empty() ? "" : ", ") + (d.empty() ? "." : d);
     Fail(at, "cannot find include file '" + name + "' (searched " + searched + ")");
 }
 
@@ -244,7 +247,8 @@ std::string Parser::Chain() const {
     const size_t n = frames_.size() - 1, keep = 6;
     for (size_t i = frames_.size(); i-- > 1;) {
         size_t fromTop = frames_.size() - 1 - i;
-        if (n > 2 * keep && fromTop == keep) s += "\n  ... " + std::to_string(n - 2 * keep) + " more";
+        if (n > 2 * keep && fromTop == keep)
+            s += "\n  ... " + std::to_string(n - 2 * keep) + " more";
         if (n > 2 * keep && fromTop >= keep && fromTop < n - keep) continue;
         const Frame &f = frames_[i];
         std::string where = Loc(f.caller).ToString();
@@ -357,9 +361,10 @@ void Parser::BuildSource() {
     src.problem = sourceProblem_;
     for (size_t i = 0; i < files_.size(); ++i) {
         File &f = files_[i];
-        std::sort(f.edits.begin(), f.edits.end(), [](const PovSourceEdit &a, const PovSourceEdit &b) {
-            return a.begin != b.begin ? a.begin < b.begin : a.end > b.end;
-        });
+        std::sort(f.edits.begin(), f.edits.end(),
+                  [](const PovSourceEdit &a, const PovSourceEdit &b) {
+                      return a.begin != b.begin ? a.begin < b.begin : a.end > b.end;
+                  });
         // The same place read twice (a macro called twice, an object declared once and used
         // twice) is one edit; two different edits of one place, or overlapping ones, are a
         // problem.
@@ -520,15 +525,242 @@ namespace {
 bool Truth(double v) { return std::fabs(v) > 1e-10; }  // POV-Ray's "true" test on floats
 }  // namespace
 
-bool Parser::HandleDirective(const Token &t) {
+double Parser::DirectiveCondition(const std::string &d) {
+    ExpectPunct("(", "after #" + d);
+    double v = ParseCondition("a condition");
+    ExpectPunct(")", "closing the condition of #" + d);
+    return v;
+}
+
+// #if (and its #elseif and #else): skips to the first branch whose condition holds.
+void Parser::DirectiveIf(const Token &t, const std::string &d) {
+    double v = DirectiveCondition(d);
+    Cond c(Cond::Kind::If);
+    c.where = t;
+    while (!Truth(v)) {
+        std::string found;
+        SkipToBranchEnd(t, true, &found);
+        if (found == "end") return;
+        if (found == "else") {
+            c.kind = Cond::Kind::Else;
+            break;
+        }
+        if (found == "elseif") {
+            v = DirectiveCondition(d);
+            continue;
+        }
+        Fail(t, "#" + found + " inside #if");
+    }
+    frames_.back().conds.push_back(c);
+}
+
+// #ifdef and #ifndef, of a name or an array element.
+void Parser::DirectiveIfdef(const Token &t, const std::string &d) {
+    ExpectPunct("(", "after #" + d);
+    Token name = RawNext();  // not expanded: the name of a macro is tested, not called
+    if (name.kind != TokKind::Identifier) Fail(name, "expected an identifier in #" + d);
+    bool defined = Lookup(name.text) != nullptr;
+    if (defined && AcceptPunct("[")) {  // an array element
+        Value *v = Lookup(name.text);
+        std::vector<int> idx;
+        do {
+            idx.push_back(int(ParseCondition("an array index")));
+            ExpectPunct("]", "closing the index");
+        } while (AcceptPunct("["));
+        defined = false;
+        if (v->Kind() == VKind::Array) {
+            const Array &a = *std::get<std::shared_ptr<Array>>(v->d);
+            if (idx.size() == a.dims.size()) {
+                size_t flat = 0;
+                bool ok = true;
+                for (size_t i = 0; i < idx.size(); ++i) {
+                    ok = ok && idx[i] >= 0 && idx[i] < a.dims[i];
+                    flat = flat * a.dims[i] + idx[i];
+                }
+                defined = ok && a.items[flat].has_value();
+            }
+        }
+    }
+    ExpectPunct(")", "closing #" + d);
+    bool take = d == "ifdef" ? defined : !defined;
+    Cond c(Cond::Kind::If);
+    c.where = t;
+    if (!take) {
+        std::string found;
+        SkipToBranchEnd(t, true, &found);
+        while (found == "elseif") {
+            if (Truth(DirectiveCondition(d))) break;
+            SkipToBranchEnd(t, true, &found);
+        }
+        if (found == "end") return;
+        if (found == "else") c.kind = Cond::Kind::Else;
+    }
+    frames_.back().conds.push_back(c);
+}
+
+// #else or #elseif reached while reading a taken branch: the rest of the #if is skipped.
+void Parser::DirectiveElse(const Token &t, const std::string &d) {
     Frame &f = frames_.back();
+    if (f.conds.empty()) Fail(t, "#" + d + " without #if");
+    Cond &c = f.conds.back();
+    if (c.kind == Cond::Kind::If) {
+        // The taken branch ends here: skip the rest of the #if.
+        std::string found;
+        while (true) {
+            SkipToBranchEnd(t, false, &found);
+            if (found == "end") break;
+        }
+        frames_.back().conds.pop_back();
+    } else if (c.kind == Cond::Kind::Switch && d == "else") {
+        // Falling through from a matched #case into #else.
+    } else {
+        Fail(t, "#" + d + " here is not part of an #if");
+    }
+}
+
+void Parser::DirectiveWhile(const Token &t, const std::string &d) {
+    Frame &f = frames_.back();
+    Cond c(Cond::Kind::While);
+    c.where = t;
+    c.condPos = f.pos;
+    if (Truth(DirectiveCondition(d))) {
+        frames_.back().conds.push_back(c);
+    } else {
+        std::string found;
+        SkipToBranchEnd(t, false, &found);
+    }
+}
+
+void Parser::DirectiveFor(const Token &t) {
+    ExpectPunct("(", "after #for");
+    Token var = Next();
+    if (var.kind != TokKind::Identifier) Fail(var, "expected the loop variable of #for");
+    ExpectPunct(",", "after the loop variable");
+    double start = ParseCondition("the start value");
+    ExpectPunct(",", "after the start value");
+    double end = ParseCondition("the end value");
+    double step = 1;
+    if (AcceptPunct(",")) step = ParseCondition("the step");
+    ExpectPunct(")", "closing #for");
+    if (step == 0) Fail(t, "#for with a step of 0 never ends");
+    Cond c(Cond::Kind::For);
+    c.where = t;
+    c.forVar = var.text;
+    c.forEnd = end;
+    c.forStep = step;
+    c.condPos = frames_.back().pos;
+    Declare(var.text, Value{Num::Float(start)}, Lookup(var.text) == nullptr, var);
+    if (step > 0 ? start <= end + kPovEpsilon : start >= end - kPovEpsilon) {
+        frames_.back().conds.push_back(c);
+    } else {
+        std::string found;
+        SkipToBranchEnd(t, false, &found);
+    }
+}
+
+// #switch: finds the first #case or #range that matches (or #else).
+void Parser::DirectiveSwitch(const Token &t, const std::string &d) {
+    double v = DirectiveCondition(d);
+    Cond c(Cond::Kind::Switch);
+    c.where = t;
+    c.switchValue = v;
+    frames_.back().conds.push_back(c);
+    // Find the first clause that matches.
+    while (true) {
+        std::string found;
+        SkipToBranchEnd(t, true, &found);
+        if (found == "end") {
+            frames_.back().conds.pop_back();
+            break;
+        }
+        if (found == "else") {
+            frames_.back().conds.back().matched = true;
+            break;
+        }
+        bool match = false;
+        if (found == "case") {
+            match = std::fabs(DirectiveCondition(d) - v) < kPovEpsilon;
+        } else if (found == "range") {
+            ExpectPunct("(", "after #range");
+            double lo = ParseCondition("the low end");
+            ExpectPunct(",", "between the ends of #range");
+            double hi = ParseCondition("the high end");
+            ExpectPunct(")", "closing #range");
+            match = v >= lo && v <= hi;
+        } else {
+            Fail(t, "#elseif inside #switch");
+        }
+        if (match) {
+            frames_.back().conds.back().matched = true;
+            break;
+        }
+    }
+}
+
+// #case or #range reached while reading a matched clause: POV-Ray falls through.
+void Parser::DirectiveCase(const Token &t, const std::string &d) {
+    Frame &f = frames_.back();
+    // Reached while reading a matched clause: POV-Ray falls through.
+    if (f.conds.empty() || f.conds.back().kind != Cond::Kind::Switch)
+        Fail(t, "#" + d + " outside #switch");
+    if (d == "case") {
+        DirectiveCondition(d);
+    } else {
+        ExpectPunct("(", "after #range");
+        ParseCondition("the low end");
+        ExpectPunct(",", "between the ends of #range");
+        ParseCondition("the high end");
+        ExpectPunct(")", "closing #range");
+    }
+}
+
+// #break: leaves the innermost #switch, #while or #for.
+void Parser::DirectiveBreak(const Token &t) {
+    Frame &f = frames_.back();
+    // Leaves the innermost #switch, #while or #for.
+    int k = int(f.conds.size()) - 1;
+    while (k >= 0 && f.conds[k].kind != Cond::Kind::Switch &&
+           f.conds[k].kind != Cond::Kind::While && f.conds[k].kind != Cond::Kind::For)
+        --k;
+    if (k < 0) Fail(t, "#break outside #switch, #while or #for");
+    int above = int(f.conds.size()) - 1 - k;
+    for (int i = 0; i <= above; ++i) {
+        std::string found;
+        SkipToBranchEnd(t, false, &found);
+    }
+    frames_.back().conds.erase(frames_.back().conds.begin() + k, frames_.back().conds.end());
+}
+
+// #macro: records the body and skips it; macros are global, as POV-Ray keeps them.
+void Parser::DirectiveMacro(const Token &t) {
+    Token name = RawNext();
+    if (name.kind != TokKind::Identifier) Fail(name, "expected the macro's name");
+    auto m = std::make_shared<MacroDef>();
+    m->name = name.text;
+    m->where = name;
+    if (!RawNext().IsPunct("(")) Fail(name, "expected '(' after the macro's name");
+    while (true) {
+        Token p = RawNext();
+        if (p.IsPunct(")")) break;
+        if (p.kind != TokKind::Identifier) Fail(p, "expected a parameter name");
+        m->params.push_back(p.text);
+        Token sep = RawNext();
+        if (sep.IsPunct(")")) break;
+        if (!sep.IsPunct(",")) Fail(sep, "expected ',' or ')' in the parameter list");
+    }
+    m->file = frames_.back().file;
+    m->begin = frames_.back().pos;
+    std::string found;
+    SkipToBranchEnd(t, false, &found);
+    m->end = frames_.back().pos - 1;  // the #end itself is not part of the body
+    // Macros are global, as POV-Ray keeps them.
+    Value v;
+    v.d = m;
+    scopes_.front()[m->name] = std::move(v);
+}
+
+bool Parser::HandleDirective(const Token &t) {
     const std::string &d = t.text;
-    auto condition = [&]() {
-        ExpectPunct("(", "after #" + d);
-        double v = ParseCondition("a condition");
-        ExpectPunct(")", "closing the condition of #" + d);
-        return v;
-    };
     if (d == "include") {
         std::string name = ParseString("the include file's name");
         IncludeFile(t, name);
@@ -540,205 +772,25 @@ bool Parser::HandleDirective(const Token &t) {
         for (size_t i = scopes_.size(); i-- > 0;)
             if (scopes_[i].erase(name.text)) break;
     } else if (d == "if") {
-        double v = condition();
-        Cond c(Cond::Kind::If);
-        c.where = t;
-        while (!Truth(v)) {
-            std::string found;
-            SkipToBranchEnd(t, true, &found);
-            if (found == "end") return true;
-            if (found == "else") {
-                c.kind = Cond::Kind::Else;
-                break;
-            }
-            if (found == "elseif") {
-                v = condition();
-                continue;
-            }
-            Fail(t, "#" + found + " inside #if");
-        }
-        frames_.back().conds.push_back(c);
+        DirectiveIf(t, d);
     } else if (d == "ifdef" || d == "ifndef") {
-        ExpectPunct("(", "after #" + d);
-        Token name = RawNext();  // not expanded: the name of a macro is tested, not called
-        if (name.kind != TokKind::Identifier) Fail(name, "expected an identifier in #" + d);
-        bool defined = Lookup(name.text) != nullptr;
-        if (defined && AcceptPunct("[")) {  // an array element
-            Value *v = Lookup(name.text);
-            std::vector<int> idx;
-            do {
-                idx.push_back(int(ParseCondition("an array index")));
-                ExpectPunct("]", "closing the index");
-            } while (AcceptPunct("["));
-            defined = false;
-            if (v->Kind() == VKind::Array) {
-                const Array &a = *std::get<std::shared_ptr<Array>>(v->d);
-                if (idx.size() == a.dims.size()) {
-                    size_t flat = 0;
-                    bool ok = true;
-                    for (size_t i = 0; i < idx.size(); ++i) {
-                        ok = ok && idx[i] >= 0 && idx[i] < a.dims[i];
-                        flat = flat * a.dims[i] + idx[i];
-                    }
-                    defined = ok && a.items[flat].has_value();
-                }
-            }
-        }
-        ExpectPunct(")", "closing #" + d);
-        bool take = d == "ifdef" ? defined : !defined;
-        Cond c(Cond::Kind::If);
-        c.where = t;
-        if (!take) {
-            std::string found;
-            SkipToBranchEnd(t, true, &found);
-            while (found == "elseif") {
-                if (Truth(condition())) break;
-                SkipToBranchEnd(t, true, &found);
-            }
-            if (found == "end") return true;
-            if (found == "else") c.kind = Cond::Kind::Else;
-        }
-        frames_.back().conds.push_back(c);
+        DirectiveIfdef(t, d);
     } else if (d == "else" || d == "elseif") {
-        if (f.conds.empty()) Fail(t, "#" + d + " without #if");
-        Cond &c = f.conds.back();
-        if (c.kind == Cond::Kind::If) {
-            // The taken branch ends here: skip the rest of the #if.
-            std::string found;
-            while (true) {
-                SkipToBranchEnd(t, false, &found);
-                if (found == "end") break;
-            }
-            frames_.back().conds.pop_back();
-        } else if (c.kind == Cond::Kind::Switch && d == "else") {
-            // Falling through from a matched #case into #else.
-        } else {
-            Fail(t, "#" + d + " here is not part of an #if");
-        }
+        DirectiveElse(t, d);
     } else if (d == "while") {
-        Cond c(Cond::Kind::While);
-        c.where = t;
-        c.condPos = f.pos;
-        if (Truth(condition())) {
-            frames_.back().conds.push_back(c);
-        } else {
-            std::string found;
-            SkipToBranchEnd(t, false, &found);
-        }
+        DirectiveWhile(t, d);
     } else if (d == "for") {
-        ExpectPunct("(", "after #for");
-        Token var = Next();
-        if (var.kind != TokKind::Identifier) Fail(var, "expected the loop variable of #for");
-        ExpectPunct(",", "after the loop variable");
-        double start = ParseCondition("the start value");
-        ExpectPunct(",", "after the start value");
-        double end = ParseCondition("the end value");
-        double step = 1;
-        if (AcceptPunct(",")) step = ParseCondition("the step");
-        ExpectPunct(")", "closing #for");
-        if (step == 0) Fail(t, "#for with a step of 0 never ends");
-        Cond c(Cond::Kind::For);
-        c.where = t;
-        c.forVar = var.text;
-        c.forEnd = end;
-        c.forStep = step;
-        c.condPos = frames_.back().pos;
-        Declare(var.text, Value{Num::Float(start)}, Lookup(var.text) == nullptr, var);
-        if (step > 0 ? start <= end + kPovEpsilon : start >= end - kPovEpsilon) {
-            frames_.back().conds.push_back(c);
-        } else {
-            std::string found;
-            SkipToBranchEnd(t, false, &found);
-        }
+        DirectiveFor(t);
     } else if (d == "switch") {
-        double v = condition();
-        Cond c(Cond::Kind::Switch);
-        c.where = t;
-        c.switchValue = v;
-        frames_.back().conds.push_back(c);
-        // Find the first clause that matches.
-        while (true) {
-            std::string found;
-            SkipToBranchEnd(t, true, &found);
-            if (found == "end") {
-                frames_.back().conds.pop_back();
-                break;
-            }
-            if (found == "else") {
-                frames_.back().conds.back().matched = true;
-                break;
-            }
-            bool match = false;
-            if (found == "case") {
-                match = std::fabs(condition() - v) < kPovEpsilon;
-            } else if (found == "range") {
-                ExpectPunct("(", "after #range");
-                double lo = ParseCondition("the low end");
-                ExpectPunct(",", "between the ends of #range");
-                double hi = ParseCondition("the high end");
-                ExpectPunct(")", "closing #range");
-                match = v >= lo && v <= hi;
-            } else {
-                Fail(t, "#elseif inside #switch");
-            }
-            if (match) {
-                frames_.back().conds.back().matched = true;
-                break;
-            }
-        }
+        DirectiveSwitch(t, d);
     } else if (d == "case" || d == "range") {
-        // Reached while reading a matched clause: POV-Ray falls through.
-        if (f.conds.empty() || f.conds.back().kind != Cond::Kind::Switch)
-            Fail(t, "#" + d + " outside #switch");
-        if (d == "case") {
-            condition();
-        } else {
-            ExpectPunct("(", "after #range");
-            ParseCondition("the low end");
-            ExpectPunct(",", "between the ends of #range");
-            ParseCondition("the high end");
-            ExpectPunct(")", "closing #range");
-        }
+        DirectiveCase(t, d);
     } else if (d == "break") {
-        // Leaves the innermost #switch, #while or #for.
-        int k = int(f.conds.size()) - 1;
-        while (k >= 0 && f.conds[k].kind != Cond::Kind::Switch &&
-               f.conds[k].kind != Cond::Kind::While && f.conds[k].kind != Cond::Kind::For)
-            --k;
-        if (k < 0) Fail(t, "#break outside #switch, #while or #for");
-        int above = int(f.conds.size()) - 1 - k;
-        for (int i = 0; i <= above; ++i) {
-            std::string found;
-            SkipToBranchEnd(t, false, &found);
-        }
-        frames_.back().conds.erase(frames_.back().conds.begin() + k, frames_.back().conds.end());
+        DirectiveBreak(t);
     } else if (d == "end") {
         EndDirective(t);
     } else if (d == "macro") {
-        Token name = RawNext();
-        if (name.kind != TokKind::Identifier) Fail(name, "expected the macro's name");
-        auto m = std::make_shared<MacroDef>();
-        m->name = name.text;
-        m->where = name;
-        if (!RawNext().IsPunct("(")) Fail(name, "expected '(' after the macro's name");
-        while (true) {
-            Token p = RawNext();
-            if (p.IsPunct(")")) break;
-            if (p.kind != TokKind::Identifier) Fail(p, "expected a parameter name");
-            m->params.push_back(p.text);
-            Token sep = RawNext();
-            if (sep.IsPunct(")")) break;
-            if (!sep.IsPunct(",")) Fail(sep, "expected ',' or ')' in the parameter list");
-        }
-        m->file = frames_.back().file;
-        m->begin = frames_.back().pos;
-        std::string found;
-        SkipToBranchEnd(t, false, &found);
-        m->end = frames_.back().pos - 1;  // the #end itself is not part of the body
-        // Macros are global, as POV-Ray keeps them.
-        Value v;
-        v.d = m;
-        scopes_.front()[m->name] = std::move(v);
+        DirectiveMacro(t);
     } else if (d == "version") {
         ParseFloat("a version number");
         AcceptPunct(";");
@@ -797,7 +849,8 @@ void Parser::EndDirective(const Token &t) {
                                   " times (a runaway loop?; " +
                                   LimitNote("sdl_loop", opt_.maxLoopIterations) + ")");
             Value *v = Lookup(c.forVar);
-            if (!v || v->Kind() != VKind::Num) Fail(c.where, "the #for variable " + c.forVar + " was changed to a non-float");
+            if (!v || v->Kind() != VKind::Num)
+                Fail(c.where, "the #for variable " + c.forVar + " was changed to a non-float");
             double next = std::get<Num>(v->d).c[0] + c.forStep;
             std::get<Num>(v->d).c[0] = next;
             if (c.forStep > 0 ? next <= c.forEnd + kPovEpsilon : next >= c.forEnd - kPovEpsilon)
@@ -870,7 +923,8 @@ void Parser::ParseDeclare(const Token &t, bool local) {
         if (n.IsWord("once")) n = RawNext();
         if (n.kind != TokKind::String) Fail(n, "expected the deprecation message");
         name = RawNext();
-        if (name.kind != TokKind::Identifier) Fail(name, "expected an identifier after the message");
+        if (name.kind != TokKind::Identifier)
+            Fail(name, "expected an identifier after the message");
     }
     std::vector<int> index;
     Token eq = RawNext();

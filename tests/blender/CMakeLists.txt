@@ -6,7 +6,7 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} -m unittest -v test_convert.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     set_tests_properties(blender_convert_unit PROPERTIES
-        ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/exporters/blender/zeroset_blender")
+        ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/blender/zeroset_blender")
     add_test(NAME blender_addon
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/addon_test.py
                      ${ZEROSET_ADDON_ZIP} $<TARGET_FILE:zeroset> ${CMAKE_BINARY_DIR}/blender-addon-test)

@@ -49,9 +49,9 @@ while i < len(argv):
         raise SystemExit(f"unknown argument {argv[i]}")
 os.makedirs(out_dir, exist_ok=True)
 
-# The add-on, from this source tree (REFERENCE §4, loading recipe (a)).
+# The add-on, from this source tree: its folder on sys.path, then addon_utils.enable.
 here = os.path.dirname(os.path.abspath(__file__))
-addon_parent = os.path.join(here, "..", "..", "exporters", "blender")
+addon_parent = os.path.join(here, "..", "..", "blender")
 sys.path.append(os.path.abspath(addon_parent))
 import addon_utils  # noqa: E402
 

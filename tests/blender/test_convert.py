@@ -5,7 +5,7 @@ in the element's frame basis^-1 * object * translate(co) * rotate(quat), clamped
 s (1 - r^2/R^2)^3) and the native component's field (docs/scene-format.md, "Metaballs") at random
 points: the conversion is right when the two agree.
 
-Run: PYTHONPATH=exporters/blender/zeroset_blender python3 -m unittest tests/blender/test_convert.py
+Run: PYTHONPATH=blender/zeroset_blender python3 -m unittest tests/blender/test_convert.py
 """
 
 import math

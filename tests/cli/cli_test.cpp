@@ -40,8 +40,9 @@ TEST(Cli, RendersASceneToPng) {
     WriteFile(d / "s.yaml",
               "zeroset: 1\ncamera: {location: [0, 0, -4], look_at: [0, 0, 0]}\n"
               "lights: [{position: [5, 5, -5]}]\nobjects:\n  - sphere: {radius: 1}\n");
-    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
-                      " --width 32 --height 24 --aov depth,normal,mask -q");
+    RunResult r =
+        RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
+                   " --width 32 --height 24 --aov depth,normal,mask -q");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "out.png"));
     EXPECT_TRUE(fs::exists(d / "out.depth.png"));
@@ -53,7 +54,8 @@ TEST(Cli, BadSceneExitsOneWithLocationAndNoImage) {
     fs::path d = TempDir("bad");
     WriteFile(d / "bad.yaml",
               "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n  - sphere: {radius: -2}\n");
-    RunResult r = RunZeroset("render " + (d / "bad.yaml").string() + " -o " + (d / "out.png").string());
+    RunResult r =
+        RunZeroset("render " + (d / "bad.yaml").string() + " -o " + (d / "out.png").string());
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("bad.yaml:4:"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("error:"), std::string::npos) << r.output;
@@ -62,7 +64,8 @@ TEST(Cli, BadSceneExitsOneWithLocationAndNoImage) {
 
 TEST(Cli, MissingSceneFileExitsOne) {
     fs::path d = TempDir("missing");
-    RunResult r = RunZeroset("render " + (d / "nope.yaml").string() + " -o " + (d / "out.png").string());
+    RunResult r =
+        RunZeroset("render " + (d / "nope.yaml").string() + " -o " + (d / "out.png").string());
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("nope.yaml"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.png"));
@@ -101,8 +104,9 @@ TEST(Cli, MissingImageModuleIsAClearErrorAndNoImage) {
     EXPECT_EQ(exr.status, 0) << exr.output;
     EXPECT_TRUE(fs::exists(d / "out.exr"));
     EXPECT_EQ(r.status, 1) << r.output;
-    EXPECT_NE(r.output.find("zeroset: error: cannot load the image module " + module.string() + ": "),
-              std::string::npos)
+    EXPECT_NE(
+        r.output.find("zeroset: error: cannot load the image module " + module.string() + ": "),
+        std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find("No such file"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.tif"));
@@ -111,8 +115,8 @@ TEST(Cli, MissingImageModuleIsAClearErrorAndNoImage) {
 TEST(Cli, UnknownSolverIsRefused) {
     fs::path d = TempDir("solver");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
-    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
-                      " --solver bogus -q");
+    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
+                             (d / "out.png").string() + " --solver bogus -q");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("bogus"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.png"));
@@ -188,7 +192,8 @@ TEST(Cli, CropWritesTheWindowAndRefusesBadOnes) {
 TEST(Cli, TransparentFilmNeedsAnAlphaChannel) {
     fs::path d = TempDir("transparent");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
-    std::string base = "render " + (d / "s.yaml").string() + " --width 16 --height 12 -q --transparent ";
+    std::string base =
+        "render " + (d / "s.yaml").string() + " --width 16 --height 12 -q --transparent ";
     for (const char *ok : {"out.png", "out.tif", "out.exr"}) {
         RunResult r = RunZeroset(base + "-o " + (d / ok).string());
         EXPECT_EQ(r.status, 0) << ok << ": " << r.output;
@@ -233,7 +238,8 @@ TEST(Cli, ExportWritesAPovFile) {
 // image_compare.h): it never loads the image module, so OpenImageIO's start-up is not paid and
 // the sanitizer build's leak check covers every compare (core/leak_check.h).
 TEST(Cli, CompareLoadsNoImageModule) {
-    if (!zs::testing_util::HavePovray()) GTEST_SKIP() << "povray is not installed (apt-get install povray)";
+    if (!zs::testing_util::HavePovray())
+        GTEST_SKIP() << "povray is not installed (apt-get install povray)";
     fs::path d = TempDir("compare-nomodule");
     WriteFile(d / "s.yaml",
               "zeroset: 1\ncamera: {location: [0, 0, -4], look_at: [0, 0, 0]}\n"

@@ -247,7 +247,8 @@ TEST(CliLimits, OutputNeverOverwritesTheInput) {
     fs::create_hard_link(d / "s.yaml", d / "hard.yaml");
     fs::create_directories(d / "sub");
     for (std::string cmd : {"render", "export", "import"})
-        for (fs::path out : {d / "s.yaml", d / "sub/../s.yaml", d / "./link.yaml", d / "hard.yaml"}) {
+        for (fs::path out :
+             {d / "s.yaml", d / "sub/../s.yaml", d / "./link.yaml", d / "hard.yaml"}) {
             RunResult r = RunZeroset(cmd + " " + Q(d / "s.yaml") + " -o " + Q(out) +
                               (cmd == "export" ? "" : " -q"));
             EXPECT_EQ(r.status, 1) << cmd << " " << out << ": " << r.output;
@@ -293,8 +294,8 @@ TEST(CliLimits, IncludeStaysInItsSearchPath) {
     };
     EXPECT_EQ(scene("inside.inc").status, 0);
     fs::remove(d / "out.png");
-    for (std::string bad : {std::string("../outside.inc"), std::string("link.inc"), (d / "outside.inc").string(),
-                            std::string("/etc/passwd")}) {
+    for (std::string bad : {std::string("../outside.inc"), std::string("link.inc"),
+                            (d / "outside.inc").string(), std::string("/etc/passwd")}) {
         RunResult r = scene(bad);
         EXPECT_EQ(r.status, 1) << bad << ": " << r.output;
         EXPECT_TRUE(Has(r, "s.pov:3:1: error: cannot include")) << r.output;
@@ -355,8 +356,9 @@ TEST(CliLimits, CompareReportStaysInItsFolder) {
     fs::path d = Dir("compare") / "sp ace ü";
     fs::create_directories(d);
     Write(d / "scène.yaml", std::string(kYamlHead) + "  - sphere: {radius: 1}\n");
-    RunResult r = RunZeroset("compare " + Q(d / "scène.yaml") + " --width 24 --height 16 --report " +
-                      Q(d / "rapport ü") + " --threads 1");
+    RunResult r =
+        RunZeroset("compare " + Q(d / "scène.yaml") + " --width 24 --height 16 --report " +
+                   Q(d / "rapport ü") + " --threads 1");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "rapport ü/report.html"));
     // Nothing beside the scene and the report folder.

@@ -115,7 +115,8 @@ class StitchFormats : public testing::TestWithParam<Format> {};
 TEST_P(StitchFormats, TilesStitchToTheWholeRender) {
     const Format f = GetParam();
     fs::path d = TempDir(std::string("tiles-") + f.name);
-    fs::path whole = d / (std::string("whole") + f.ext), stitched = d / (std::string("out") + f.ext);
+    fs::path whole = d / (std::string("whole") + f.ext),
+             stitched = d / (std::string("out") + f.ext);
     MustRender(whole, f.args);
     std::vector<fs::path> tiles;
     for (int i = f.tiles - 1; i >= 0; --i) {  // any order
@@ -132,7 +133,8 @@ TEST_P(StitchFormats, TilesStitchToTheWholeRender) {
 TEST_P(StitchFormats, RegionsStitchToTheWholeRender) {
     const Format f = GetParam();
     fs::path d = TempDir(std::string("regions-") + f.name);
-    fs::path whole = d / (std::string("whole") + f.ext), stitched = d / (std::string("out") + f.ext);
+    fs::path whole = d / (std::string("whole") + f.ext),
+             stitched = d / (std::string("out") + f.ext);
     fs::path left = d / (std::string("left") + f.ext), right = d / (std::string("right") + f.ext);
     MustRender(whole, f.args);
     // Side by side, one through the old name.
@@ -193,9 +195,10 @@ TEST(Tile, BadTilesAreRefused) {
         // --tile=VALUE: a value that starts with '-' is the option's, not an option of its own.
         RunResult r = RunZeroset(Render(d / "out.png", std::string("--tile='") + bad + "'"));
         EXPECT_NE(r.status, 0) << bad << ": " << r.output;
-        EXPECT_NE(r.output.find("zeroset: error: --tile expects I/N with 0 <= I < N <= height, got '" +
-                                std::string(bad) + "'"),
-                  std::string::npos)
+        EXPECT_NE(
+            r.output.find("zeroset: error: --tile expects I/N with 0 <= I < N <= height, got '" +
+                          std::string(bad) + "'"),
+            std::string::npos)
             << bad << ": " << r.output;
         EXPECT_FALSE(fs::exists(d / "out.png")) << bad;
     }

@@ -85,7 +85,8 @@ std::set<std::string> CorpusByRule() {
 
 TEST(PovCorpus, ExpectedListMatchesTheRule) {
     std::set<std::string> rule = CorpusByRule();
-    if (rule.empty()) GTEST_SKIP() << "povray-examples is not installed (apt-get install povray-examples)";
+    if (rule.empty())
+        GTEST_SKIP() << "povray-examples is not installed (apt-get install povray-examples)";
     std::set<std::string> listed;
     for (const Expected &e : ReadExpected()) listed.insert(e.path);
     for (const std::string &p : rule)
@@ -101,7 +102,8 @@ TEST_P(PovCorpus, ImportsAndCompares) {
     const std::string path = std::string(kExamples) + "/" + e.path;
     if (!fs::exists(path)) GTEST_SKIP() << "povray-examples is not installed";
     int width = 160, height = 120;
-    if (const char *size = std::getenv("ZEROSET_CORPUS_SIZE")) std::sscanf(size, "%dx%d", &width, &height);
+    if (const char *size = std::getenv("ZEROSET_CORPUS_SIZE"))
+        std::sscanf(size, "%dx%d", &width, &height);
     PovImportOptions po;
     po.width = width;
     po.height = height;
@@ -123,7 +125,8 @@ TEST_P(PovCorpus, ImportsAndCompares) {
         po.skipUnsupported = true;
         imp = LoadPovScene(path, po);
         imported = "yes, without " + std::to_string(imp.skipped.size()) + " object(s)";
-        for (const std::string &s : imp.skipped) reason += (reason.empty() ? "left out: " : "; ") + s;
+        for (const std::string &s : imp.skipped)
+            reason += (reason.empty() ? "left out: " : "; ") + s;
         size_t at;
         while ((at = reason.find(std::string(kExamples) + "/")) != std::string::npos)
             reason.erase(at, std::string(kExamples).size() + 1);

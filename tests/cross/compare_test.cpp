@@ -45,9 +45,9 @@ TEST_P(CrossRender, AgreesWithPovray) {
     std::printf("%s", FormatCompareSummary(name, out).c_str());
     ASSERT_NE(out.exitCode, 2) << out.message;
     for (const ImageCheck &c : out.checks)
-        EXPECT_TRUE(c.pass) << name << " " << c.name << ": " << c.detail << " (over: " << c.pixelsOver
-                            << ", worst " << c.worst << ", zeroset wrong "
-                            << c.arbitration.zerosetWrong << ")";
+        EXPECT_TRUE(c.pass) << name << " " << c.name << ": " << c.detail
+                            << " (over: " << c.pixelsOver << ", worst " << c.worst
+                            << ", zeroset wrong " << c.arbitration.zerosetWrong << ")";
     for (const std::string &w : out.povWarnings)
         if (!IsConservativeGradientNote(w)) ADD_FAILURE() << "POV-Ray warning: " << w;
 }

@@ -162,7 +162,8 @@ TEST(ImplicitMesher, UnboundedObjectNeedsABox) {
     MeshResult res = MeshObjects(s, o);
     EXPECT_EQ(CheckClosedOriented(res.mesh), 2);
     for (const Point3 &p : res.mesh.vertices) {
-        ASSERT_TRUE(Bounds3({-1 - 1e-8, -1 - 1e-8, -1 - 1e-8}, {1 + 1e-8, 1e-8, 1 + 1e-8}).Inside(p))
+        ASSERT_TRUE(
+            Bounds3({-1 - 1e-8, -1 - 1e-8, -1 - 1e-8}, {1 + 1e-8, 1e-8, 1 + 1e-8}).Inside(p))
             << p.x << " " << p.y << " " << p.z;
     }
     // A box the object does not meet.

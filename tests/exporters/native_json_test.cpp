@@ -1,6 +1,6 @@
-// The native writer's JSON mode: every scene under scenes/ written as JSON reads back (yaml-cpp reads
-// JSON) to the scene its YAML gives, renders the same pixels, and is strict JSON to Python's json
-// module; odd strings survive.
+// The native writer's JSON mode: every scene under scenes/ written as JSON reads back (yaml-cpp
+// reads JSON) to the scene its YAML gives, renders the same pixels, and is strict JSON to Python's
+// json module; odd strings survive.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -61,7 +61,8 @@ Image RenderSmall(const SceneDesc &scene) {
 std::optional<std::string> PythonLoads(const std::vector<fs::path> &files) {
     if (std::system("python3 -c 'pass' >/dev/null 2>&1") != 0) return std::nullopt;
     std::string cmd =
-        "python3 -c 'import json,sys\nfor f in sys.argv[1:]: json.load(open(f, encoding=\"utf-8\"))'";
+        "python3 -c 'import json,sys\nfor f in sys.argv[1:]: json.load(open(f, "
+        "encoding=\"utf-8\"))'";
     for (const fs::path &f : files) cmd += " '" + f.string() + "'";
     cmd += " 2>&1";
     std::string out;
@@ -95,7 +96,8 @@ TEST_P(NativeJsonScenes, ReadsBackToTheSameScene) {
     EXPECT_EQ(*py, "") << file;
 }
 
-INSTANTIATE_TEST_SUITE_P(NativeJson, NativeJsonScenes, testing::ValuesIn(testing_util::SceneNames()),
+INSTANTIATE_TEST_SUITE_P(NativeJson, NativeJsonScenes,
+                         testing::ValuesIn(testing_util::SceneNames()),
                          [](const auto &info) { return info.param; });
 
 TEST(NativeJson, StringsNumbersAndShape) {

@@ -262,9 +262,15 @@ TEST(PovExporterModes, GeometryModesEmitAndDropLightsAndTextures) {
         EXPECT_NE(text.find(mode == Mode::Depth ? "emission 0" : "emission 1"), std::string::npos);
         EXPECT_NE(text.find("diffuse 0 "), std::string::npos);
         if (mode == Mode::Depth) {
-            EXPECT_NE(text.find("fog { fog_type 1 distance 8 color rgb <1, 0, 0> }"), std::string::npos) << text;
-            EXPECT_NE(text.find("fog { fog_type 1 distance 20 color rgb <0, 1, 0> }"), std::string::npos) << text;
-            EXPECT_NE(text.find("fog { fog_type 1 distance 50 color rgb <0, 0, 1> }"), std::string::npos) << text;
+            EXPECT_NE(text.find("fog { fog_type 1 distance 8 color rgb <1, 0, 0> }"),
+                      std::string::npos)
+                << text;
+            EXPECT_NE(text.find("fog { fog_type 1 distance 20 color rgb <0, 1, 0> }"),
+                      std::string::npos)
+                << text;
+            EXPECT_NE(text.find("fog { fog_type 1 distance 50 color rgb <0, 0, 1> }"),
+                      std::string::npos)
+                << text;
         }
         if (mode == Mode::Normal) {
             EXPECT_NE(text.find("slope { x }"), std::string::npos);

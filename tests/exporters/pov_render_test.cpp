@@ -16,7 +16,7 @@
 
 #include "core/render/image_io.h"
 #include "exporters/pov/pov_exporter.h"
-#include "exporters/pov/pov_runner.h"
+#include "system/povray_runner.h"
 
 namespace zs {
 namespace {

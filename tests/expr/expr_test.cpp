@@ -243,7 +243,8 @@ TEST(IntervalTest, PowersByMultiplicationEncloseTheExactPower) {
     }
     // Ends so small that x^(c-1) overflows while x^c does not: still an enclosure.
     for (double tiny : {1e-320, 5e-324, 1e-300}) {
-        Dual<Interval> d = num::PowReal(Dual<Interval>{Interval(tiny, 2 * tiny), Interval(1)}, 0.001);
+        Dual<Interval> d =
+            num::PowReal(Dual<Interval>{Interval(tiny, 2 * tiny), Interval(1)}, 0.001);
         EXPECT_LE((long double)d.v.lo, std::pow((long double)tiny, 0.001L));
         EXPECT_GE((long double)d.v.hi, std::pow(2 * (long double)tiny, 0.001L));
         Dual<double> p = num::PowReal(Dual<double>{tiny, 1}, 0.001);
@@ -653,7 +654,8 @@ TEST(ExprFuzzRegression, MaxOfPartlyUndefinedEnclosesTheOtherOperand) {
             for (double z : {-0.25, 0.25}) {
                 const double p = f({x, y, z});
                 ASSERT_FALSE(std::isnan(p));
-                EXPECT_TRUE(v.Contains(p)) << p << " at " << x << " not in [" << v.lo << ", " << v.hi << "]";
+                EXPECT_TRUE(v.Contains(p))
+                    << p << " at " << x << " not in [" << v.lo << ", " << v.hi << "]";
             }
     // The other way round the result is undefined where sqrt is, and the interval says so.
     Interval w = P("max(2.85 - sqrt(x+x + y*y + z*z), abs(x) - 5.2)").Eval<Interval>(X, Y, Z);
@@ -664,14 +666,36 @@ TEST(ExprFuzzRegression, MaxOfPartlyUndefinedEnclosesTheOtherOperand) {
 // value lies in the interval, and an undefined one only where the interval is marked partial.
 TEST(ExprTest, PartlyUndefinedBoxesEncloseEveryOperation) {
     const char *forms[] = {
-        "max(x, sqrt(y))",     "max(sqrt(y), x)",      "min(x, sqrt(y))",       "min(sqrt(y), x)",
-        "sqrt(y) < x",         "x <= sqrt(y)",          "sqrt(y) > x",           "x >= sqrt(y)",
-        "sqrt(y) = x",         "sqrt(y) != x",          "sqrt(y) & x",           "x | sqrt(y)",
-        "select(sqrt(y), x, 2)", "select(x, sqrt(y), 2)", "sqrt(y) ? x : 2",     "!sqrt(y)",
-        "pow(sqrt(y), x)",     "pow(x, sqrt(y))",       "int(sqrt(y)) + x",      "floor(log(y)) - x",
-        "acos(x) + y",         "asin(y*x)",            "atanh(x) * y",           "acosh(y) - x",
-        "mod(x, y)",           "x / y",                 "(x - x) / (y - y)",      "exp(1000*x) * y",
-        "log10(y) + x",        "max(acos(x), y) + min(y, sqrt(x))",
+        "max(x, sqrt(y))",
+        "max(sqrt(y), x)",
+        "min(x, sqrt(y))",
+        "min(sqrt(y), x)",
+        "sqrt(y) < x",
+        "x <= sqrt(y)",
+        "sqrt(y) > x",
+        "x >= sqrt(y)",
+        "sqrt(y) = x",
+        "sqrt(y) != x",
+        "sqrt(y) & x",
+        "x | sqrt(y)",
+        "select(sqrt(y), x, 2)",
+        "select(x, sqrt(y), 2)",
+        "sqrt(y) ? x : 2",
+        "!sqrt(y)",
+        "pow(sqrt(y), x)",
+        "pow(x, sqrt(y))",
+        "int(sqrt(y)) + x",
+        "floor(log(y)) - x",
+        "acos(x) + y",
+        "asin(y*x)",
+        "atanh(x) * y",
+        "acosh(y) - x",
+        "mod(x, y)",
+        "x / y",
+        "(x - x) / (y - y)",
+        "exp(1000*x) * y",
+        "log10(y) + x",
+        "max(acos(x), y) + min(y, sqrt(x))",
     };
     std::mt19937 rng(31);
     std::uniform_real_distribution<double> u(-2, 2);
@@ -745,7 +769,8 @@ TEST(ExprFuzzRegression, InfiniteExponentsDependOnTheMagnitudeOnly) {
     EXPECT_FALSE(m.partial);
     EXPECT_TRUE(PowReal(Interval(-INFINITY, -1), 0.2).partial);
     EXPECT_EQ(P("x^(log10(y > 2)^0.2)")({0.5, 0, 0}), 0);
-    Interval w = P("x^(log10(y > 2)^0.2)").Eval<Interval>(Interval(0.25, 0.5), Interval(0, 1), Interval(0));
+    Interval w =
+        P("x^(log10(y > 2)^0.2)").Eval<Interval>(Interval(0.25, 0.5), Interval(0, 1), Interval(0));
     EXPECT_LE(w.lo, 0);
     EXPECT_GE(w.hi, 0);
     // A varying real exponent of a base reaching -inf: log(0^z)^(x^y) was empty.
@@ -798,7 +823,8 @@ TEST(ExprFuzzRegression, ConstantRightOperandsTakeNoStackSlot) {
     // And an immediate operand means what a pushed one means, at a point, on a box and with a
     // derivative, for every binary operation.
     for (const char *op : {"+", "-", "*", "/", "<", "<=", ">", ">=", "=", "!=", "&", "|"}) {
-        ExprProgram imm = P(std::string("x ") + op + " 0.75"), pushed = P(std::string("x ") + op + " (y + 0.75)");
+        ExprProgram imm = P(std::string("x ") + op + " 0.75"),
+                    pushed = P(std::string("x ") + op + " (y + 0.75)");
         for (double x : {-1.0, 0.0, 0.75, 2.0}) {
             EXPECT_EQ(imm({x, 0, 0}), pushed({x, 0, 0})) << op << " " << x;
             Interval a = imm.Eval<Interval>(Interval(x, x + 1), Interval(0), Interval(0));
@@ -812,8 +838,10 @@ TEST(ExprFuzzRegression, ConstantRightOperandsTakeNoStackSlot) {
         }
     }
     for (const char *fn : {"min", "max", "atan2", "mod"}) {
-        ExprProgram imm = P(std::string(fn) + "(x, 0.75)"), pushed = P(std::string(fn) + "(x, y + 0.75)");
-        for (double x : {-1.0, 0.5, 2.0}) EXPECT_EQ(imm({x, 0, 0}), pushed({x, 0, 0})) << fn << " " << x;
+        ExprProgram imm = P(std::string(fn) + "(x, 0.75)"),
+                    pushed = P(std::string(fn) + "(x, y + 0.75)");
+        for (double x : {-1.0, 0.5, 2.0})
+            EXPECT_EQ(imm({x, 0, 0}), pushed({x, 0, 0})) << fn << " " << x;
     }
 }
 
@@ -821,15 +849,18 @@ TEST(ExprFuzzRegression, ChainsOfComparisonsAndLogicAreWrittenFlat) {
     // A hundred comparisons a = b = c ... were written with a parenthesis each, nested too
     // deeply for the reader. Comparisons, & and | have precedences, as + and * do.
     std::string text = "x";
-    for (int i = 0; i < 150; ++i) text += std::string(i % 3 ? " = " : " < ") + std::to_string(i % 4);
+    for (int i = 0; i < 150; ++i)
+        text += std::string(i % 3 ? " = " : " < ") + std::to_string(i % 4);
     ExprProgram f = P(text + " & y | z > 1 & x");
     const std::string pov = f.ToPov();
     EXPECT_EQ(pov.find('('), std::string::npos) << pov.substr(0, 120);
     for (double x : {0.0, 1.0, 2.0})
         EXPECT_EQ(P(pov)({x, 1, 2}), f({x, 1, 2})) << x;
-    // Precedence and the order of evaluation survive: (a < b) = c, a < (b = c), -(a < b), (a | b) & c.
-    for (const char *t : {"(x < y) = z", "x < (y = z)", "-(x < y) + (x | y) & z", "x & (y | z)",
-                          "(x + y < z) * 2", "x - (y > z)", "!(x < y) | !x", "!(x & z) + ((x | z) ? 3 : 4)"}) {
+    // Precedence and the order of evaluation survive: (a < b) = c, a < (b = c), -(a < b), (a | b) &
+    // c.
+    for (const char *t :
+         {"(x < y) = z", "x < (y = z)", "-(x < y) + (x | y) & z", "x & (y | z)", "(x + y < z) * 2",
+          "x - (y > z)", "!(x < y) | !x", "!(x & z) + ((x | z) ? 3 : 4)"}) {
         ExprProgram g = P(t), h = P(g.ToPov());
         for (double x : {0.0, 1.0})
             for (double z : {0.0, 1.0})

@@ -249,7 +249,8 @@ void Mutate(Bytes &b, const std::vector<Bytes> &pool, const std::vector<Bytes> &
         case 6: {  // crossover: a piece of another pool input, inserted or written over
             const Bytes &o = pool[rng.Below(pool.size())];
             if (o.empty()) break;
-            size_t from = rng.Below(o.size()), k = 1 + rng.Below(std::min<size_t>(64, o.size() - from));
+            size_t from = rng.Below(o.size()),
+                   k = 1 + rng.Below(std::min<size_t>(64, o.size() - from));
             size_t at = rng.Below(n + 1);
             if (rng.Below(2) || at + k > n) {
                 b.insert(b.begin() + long(at), o.begin() + long(from), o.begin() + long(from + k));
@@ -350,7 +351,8 @@ int main(int argc, char **argv) {
         }
     }
     if (pool.empty()) pool.emplace_back();
-    const std::vector<Bytes> dict = dictPath.empty() ? std::vector<Bytes>{} : ReadDictionary(dictPath);
+    const std::vector<Bytes> dict =
+        dictPath.empty() ? std::vector<Bytes>{} : ReadDictionary(dictPath);
 
     if (!gArtifacts.empty()) {
         std::error_code ec;

@@ -69,15 +69,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     try {
         PovImportOptions opt;
         opt.debugOut = [](const std::string &) {};
-        PovImportResult r = ParsePovScene(
-            "isosurface { function { " + pov + " } contained_by { box { -1, 1 } } }", "fuzz.pov", opt);
+        PovImportResult r =
+            ParsePovScene("isosurface { function { " + pov + " } contained_by { box { -1, 1 } } }",
+                          "fuzz.pov", opt);
         if (r.scene.objects.size() != 1) Fail(text, "the SDL importer read no isosurface", 0, 0, 0);
         const auto *iso = std::get_if<IsosurfaceDesc>(&r.scene.objects[0].shape);
         if (!iso) return 0;  // imported as another exact shape (a polynomial): not compared here
         back = iso->program;
     } catch (const SceneError &e) {
-        Fail(text, ("ToPov() is not read back by the SDL importer: " + pov + ": " + e.what()).c_str(),
-             0, 0, 0);
+        Fail(text,
+             ("ToPov() is not read back by the SDL importer: " + pov + ": " + e.what()).c_str(), 0,
+             0, 0);
     }
     const ExprProgram &g = *back;
     // The interval value encloses every defined point value, and is marked partial (or empty)

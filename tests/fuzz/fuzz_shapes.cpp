@@ -67,7 +67,8 @@ std::string ShapeYaml(Bytes &b, int family) {
         static const char *kTerms[] = {"x4", "y4", "z4", "x2y2", "x2z2", "y2z2", "x2", "y2",
                                        "z2", "xyz", "x3", "y", "1"};
         std::string s = "poly: { degree: 4, terms: { ";
-        for (int i = 0; i < 13; ++i) s += std::string(i ? ", " : "") + kTerms[i] + ": " + Num(b.In(-2, 2));
+        for (int i = 0; i < 13; ++i)
+            s += std::string(i ? ", " : "") + kTerms[i] + ": " + Num(b.In(-2, 2));
         return s + " } }\n    bounded_by: { sphere: { radius: 2 } }";
     }
     case 5: {
@@ -86,16 +87,19 @@ std::string ShapeYaml(Bytes &b, int family) {
     }
     case 8: {
         static const char *kFunctions[] = {
-            "x*x + y*y + z*z - r", "sqrt(x*x + z*z) - r + 0.3*sin(4*y)", "abs(x) + abs(y) + abs(z) - r",
-            "x*y*z - r*0.1", "max(abs(x), abs(y)) - r", "pow(x*x + y*y + z*z, 2) - r*x*y"};
+            "x*x + y*y + z*z - r",          "sqrt(x*x + z*z) - r + 0.3*sin(4*y)",
+            "abs(x) + abs(y) + abs(z) - r", "x*y*z - r*0.1",
+            "max(abs(x), abs(y)) - r",      "pow(x*x + y*y + z*z, 2) - r*x*y"};
         const std::string f = kFunctions[b.Byte() % 6], r = Num(b.In(0.05, 1.5));
         return "isosurface: { function: \"" + f + "\", constants: { r: " + r +
                " }, contained_by: [[-1.5, -1.5, -1.5], [1.5, 1.5, 1.5]] }";
     }
     case 9: {
-        static const char *kKernels[] = {"pov", "blender", "wyvill", "murakami", "blinn", "nishimura"};
+        static const char *kKernels[] = {"pov",      "blender", "wyvill",
+                                         "murakami", "blinn",   "nishimura"};
         const std::string kernel = kKernels[b.Byte() % 6], threshold = Num(b.In(0.05, 1));
-        std::string s = "blob: { kernel: " + kernel + ", threshold: " + threshold + ", components: [";
+        std::string s =
+            "blob: { kernel: " + kernel + ", threshold: " + threshold + ", components: [";
         int n = 1 + b.Byte() % 4;
         for (int i = 0; i < n; ++i) {
             const std::string c = Vec(b, -1, 1), r = Num(b.In(0.1, 1.5)), st = Num(b.In(-1, 2));
@@ -118,7 +122,9 @@ std::string ShapeYaml(Bytes &b, int family) {
     std::abort();
 }
 
-bool Finite(const Point3 &p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+bool Finite(const Point3 &p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 
 }  // namespace
 
@@ -154,11 +160,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
             Fail(yaml, r, "Occluded() disagrees with Intersect()");
         if (!hit) continue;
         const double t = hit->t;
-        if (!std::isfinite(t) || !(t > 1e-9 && t < tMax)) Fail(yaml, r, "hit t out of range: " + Num(t));
+        if (!std::isfinite(t) || !(t > 1e-9 && t < tMax))
+            Fail(yaml, r, "hit t out of range: " + Num(t));
         if (all.Size() == 0) Fail(yaml, r, "Intersect() hits, AllIntersections() has none");
         const double scale = std::max({1.0, std::fabs(t), 10.0});
         if (all.Size() < HitList::kCapacity && std::fabs(all[0].t - t) > 1e-7 * scale)
-            Fail(yaml, r, "Intersect() " + Num(t) + " is not the nearest of all hits " + Num(all[0].t));
+            Fail(yaml, r,
+                 "Intersect() " + Num(t) + " is not the nearest of all hits " + Num(all[0].t));
         SurfaceInteraction si = hit->leaf->Surface(r, t);
         if (!Finite(si.p) || !std::isfinite(si.n.x) || !std::isfinite(si.pError))
             Fail(yaml, r, "non-finite surface data");

@@ -30,7 +30,8 @@ class SceneImages : public testing::TestWithParam<std::string> {};
 TEST_P(SceneImages, MatchesReference) {
     const std::string name = GetParam();
     const fs::path scenePath = fs::path(ZEROSET_SOURCE_DIR) / "scenes" / (name + ".yaml");
-    const fs::path refPath = fs::path(ZEROSET_SOURCE_DIR) / "tests/images/reference" / (name + ".png");
+    const fs::path refPath =
+        fs::path(ZEROSET_SOURCE_DIR) / "tests/images/reference" / (name + ".png");
     const fs::path outDir = TestOutputDir("images");
     const fs::path outPath = outDir / (name + ".png");
 

@@ -77,8 +77,7 @@ double EvalQuadric(const std::array<double, 10> &c, const Point3 &p) {
            c[4] * p.x * p.z + c[5] * p.y * p.z + c[6] * p.x + c[7] * p.y + c[8] * p.z + c[9];
 }
 
-// ---- round trip
-// ----------------------------------------------------------------------------------
+// ---- round trip ---------------------------------------------------------------------------------
 
 const char *kFullScene = R"(zeroset: 1
 camera:
@@ -401,8 +400,7 @@ TEST(NativeImporter, QuadricErrors) {
                   "unknown key 'slop' in 'cone' (expected: slope)");
 }
 
-// ---- polynomials
-// ----------------------------------------------------------------------------------
+// ---- polynomials --------------------------------------------------------------------------------
 
 TEST(NativeImporter, PolyTermsAndDefaults) {
     SceneDesc s = Parse(WithObject("poly: {terms: {yx2: 2, z^3: 1, xyz: -1, y: 0}}"));
@@ -457,8 +455,7 @@ TEST(NativeImporter, PolyExpressionErrorPlaces) {
     ExpectErrorAt(WithObject("poly: {expression: [x]}"), "[x]", "expected a string, got a list");
 }
 
-// ---- errors, one kind at a time
-// ---------------------------------------------------------------------
+// ---- errors, one kind at a time -----------------------------------------------------------------
 
 TEST(NativeImporterErrors, UnknownKeys) {
     std::string t = "zeroset: 1\ncamra: {}\nobjects: [{sphere: {}}]\n";

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "core/expr/expr.h"
-#include "exporters/pov/pov_runner.h"
+#include "system/povray_runner.h"
 #include "importers/pov/sdl_function.h"
 
 namespace zs::pov {
@@ -212,7 +212,8 @@ TEST(PovFunctionTest, ChainsOfComparisonsAndLogicStayFlat) {
     // parser (fuzz_expression, through zeroset export's text). The levels keep their precedence.
     Library lib;
     std::string body = "x";
-    for (int i = 0; i < 150; ++i) body += std::string(i % 2 ? " = " : " < ") + std::to_string(i % 3);
+    for (int i = 0; i < 150; ++i)
+        body += std::string(i % 2 ? " = " : " < ") + std::to_string(i % 3);
     const std::string t = Translate(lib, body + " & y | z");
     EXPECT_EQ(t.find('('), std::string::npos) << t.substr(0, 120);
     EXPECT_EQ(Prog(t)({0, 1, 0}), Prog(body + " & y | z")({0, 1, 0}));
@@ -549,8 +550,8 @@ TEST(PovFunctionTest, UndefinedValuesMatchPovRay) {
     for (size_t b = 0; b < bodies.size(); ++b) {
         pov << "#declare F" << b << " = function { " << bodies[b] << " }\n";
         for (size_t k = 0; k < points.size(); ++k)
-            pov << "#debug concat(\"S " << b << " " << k << " \", str(F" << b << "("
-                << points[k].x << ", " << points[k].y << ", " << points[k].z << "), 0, 15), \"\\n\")\n";
+            pov << "#debug concat(\"S " << b << " " << k << " \", str(F" << b << "(" << points[k].x
+                << ", " << points[k].y << ", " << points[k].z << "), 0, 15), \"\\n\")\n";
     }
     pov << "camera { location <0, 0, -1> look_at <0, 0, 0> }\n";
     std::filesystem::path dir =

@@ -11,7 +11,7 @@
 #include "exporters/native/native_exporter.h"
 #include "exporters/pov/pov_exporter.h"
 #include "importers/native/native_importer.h"
-#include "exporters/pov/pov_runner.h"
+#include "system/povray_runner.h"
 #include "tests/importers/pov_test_util.h"
 
 namespace zs {

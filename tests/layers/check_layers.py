@@ -11,6 +11,7 @@ linking only the floors below it, so a call that runs upward also fails to link)
 
     core          the files directly in core/ (the mutants of the mutation tests)
     core/math, core/poly, core/expr, core/solvers, core/model, core/shapes, core/build, core/render
+    system                 (running POV-Ray and Slurm, files written whole)
     importers, exporters   (side by side: neither includes the other)
     validate
     cli
@@ -22,9 +23,10 @@ import sys
 # Each floor's folders; a floor may include its own folders and those of every floor before it.
 FLOORS = [
     ["core"], ["core/math"], ["core/poly"], ["core/expr"], ["core/solvers"], ["core/model"],
-    ["core/shapes"], ["core/build"], ["core/render"],
+    ["core/shapes"], ["core/build"], ["core/render"], ["system"],
     ["importers", "exporters"], ["validate"], ["cli"],
 ]
+TOPS = ("core", "system", "importers", "exporters", "validate", "cli")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
 
@@ -35,7 +37,7 @@ def folder_of(path):
         if len(parts) == 2:
             return "core"
         return "core/" + parts[1]
-    return parts[0] if parts[0] in ("importers", "exporters", "validate", "cli") else None
+    return parts[0] if parts[0] in TOPS[1:] else None
 
 
 def floor_index(folder):
@@ -47,7 +49,7 @@ def floor_index(folder):
 
 def check(root):
     problems = []
-    for top in ("core", "importers", "exporters", "validate", "cli"):
+    for top in TOPS:
         for path in sorted((root / top).rglob("*")):
             if path.suffix not in (".h", ".cpp") or not path.is_file():
                 continue
@@ -122,8 +124,7 @@ def main():
     problems = check(root)
     for p in problems:
         print(p)
-    files = sum(1 for top in ("core", "importers", "exporters", "validate", "cli")
-                for p in (root / top).rglob("*") if p.suffix in (".h", ".cpp"))
+    files = sum(1 for top in TOPS for p in (root / top).rglob("*") if p.suffix in (".h", ".cpp"))
     print(f"{len(problems)} includes against the floors in {files} files")
     return 1 if problems else 0
 

@@ -132,7 +132,8 @@ TEST(SceneLimits, IsosurfaceSubdivisionLimitIsCounted) {
     plateau.Crossings(ray, 0, 100, ts, 8);
     EXPECT_EQ((ThreadStats() - before).isoLimitRays, 1u);
     // A sphere is decided long before.
-    IsoSurface sphere(Transform(), nullptr, &GetRootSolver("auto"), parse("x*x+y*y+z*z-0.5"), box, 0);
+    IsoSurface sphere(Transform(), nullptr, &GetRootSolver("auto"), parse("x*x+y*y+z*z-0.5"), box,
+                      0);
     before = ThreadStats();
     EXPECT_EQ(sphere.Crossings(ray, 0, 100, ts, 8), 2);
     EXPECT_EQ((ThreadStats() - before).isoLimitRays, 0u);

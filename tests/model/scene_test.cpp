@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace zs {
@@ -144,6 +145,47 @@ TEST(SceneValidate, RejectsBadShapesAtTheObject) {
     s.objects[0].shape = CsgDesc{};
     ValidateError(s, &msg);
     EXPECT_NE(msg.find("at least one child"), std::string::npos) << msg;
+}
+
+// Every kind has its checks in the model, the superquadric family's included.
+TEST(SceneValidate, ChecksTheSuperquadricKinds) {
+    std::string msg;
+    SceneDesc s = OneSphere();
+    s.objects[0].shape = SuperellipsoidDesc{0, 1, {1, 1, 1}};
+    FileLoc loc = ValidateError(s, &msg);
+    EXPECT_EQ(loc.line, 4);
+    EXPECT_NE(msg.find("superellipsoid exponents must be > 0"), std::string::npos) << msg;
+    s.objects[0].shape = SuperellipsoidDesc{1, 1, {1, -1, 1}};
+    ValidateError(s, &msg);
+    EXPECT_NE(msg.find("superellipsoid radii"), std::string::npos) << msg;
+    s.objects[0].shape = SuperellipsoidDesc{0.5, 2, {1, 2, 3}};
+    EXPECT_NO_THROW(Validate(s));
+
+    RatioquadricDesc r;
+    r.kind = RatioquadricDesc::Kind::Toroid;
+    r.major = 0.5;
+    r.minor = 0.5;
+    s.objects[0].shape = r;
+    ValidateError(s, &msg);
+    EXPECT_NE(msg.find("0 < minor < major"), std::string::npos) << msg;
+    r.minor = 0.25;
+    s.objects[0].shape = r;
+    EXPECT_NO_THROW(Validate(s));
+    r.n = NAN;
+    s.objects[0].shape = r;
+    ValidateError(s, &msg);
+    EXPECT_NE(msg.find("ratioquadric exponents"), std::string::npos) << msg;
+}
+
+// ValidateShape is what importers call where a kind ends: the place is the caller's.
+TEST(SceneValidate, ValidateShapeReportsAtTheGivenPlace) {
+    try {
+        ValidateShape(BoxDesc{{0, 0, 0}, {1, 1, 0}}, {"s.yaml", 7, 9}, Limits{});
+        ADD_FAILURE() << "a flat box passed";
+    } catch (const SceneError &e) {
+        EXPECT_EQ(e.Loc().ToString(), "s.yaml:7:9");
+        EXPECT_NE(e.Message().find("box is flat"), std::string::npos) << e.Message();
+    }
 }
 
 TEST(SceneValidate, RejectsSingularTransformAtTheOp) {

@@ -18,7 +18,8 @@ struct Spheres {
     std::vector<std::unique_ptr<Shape>> owned;
     std::vector<const Shape *> shapes;
     void Add(const Point3 &c, double r) {
-        owned.push_back(std::make_unique<Sphere>(Transform(), nullptr, &GetRootSolver("auto"), c, r));
+        owned.push_back(
+            std::make_unique<Sphere>(Transform(), nullptr, &GetRootSolver("auto"), c, r));
         shapes.push_back(owned.back().get());
     }
 };

@@ -1,4 +1,5 @@
-// The camera against POV-Ray 3.7's formulas (parse.cpp Parse_Camera, tracepixel.cpp CreateCameraRay).
+// The camera against POV-Ray 3.7's formulas (parse.cpp Parse_Camera, tracepixel.cpp
+// CreateCameraRay).
 #include "core/render/camera.h"
 
 #include <gtest/gtest.h>

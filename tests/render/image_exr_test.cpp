@@ -58,7 +58,8 @@ TEST(ImageExr, BeautyReadsBackAsHalf) {
         Image ref;
         ASSERT_TRUE(ReadImage(oiioPath, &ref, &err)) << err;
         ASSERT_EQ(ref.pixels.size(), back.pixels.size());
-        for (size_t i = 0; i < ref.pixels.size(); ++i) ASSERT_EQ(back.pixels[i], ref.pixels[i]) << i;
+        for (size_t i = 0; i < ref.pixels.size(); ++i)
+            ASSERT_EQ(back.pixels[i], ref.pixels[i]) << i;
         EXPECT_FALSE(fs::exists(TemporaryImagePath(path)));
     }
 }
@@ -94,7 +95,8 @@ TEST(ImageExr, LayeredChannelsReadBackExactly) {
 TEST(ImageExr, FailureLeavesNoFile) {
     const fs::path path = Dir() / "no-such-folder" / "x.exr";
     const std::string err = WriteImage(path.string(), Values(3), {});
-    EXPECT_NE(err.find("cannot open '" + path.string() + "' for writing"), std::string::npos) << err;
+    EXPECT_NE(err.find("cannot open '" + path.string() + "' for writing"), std::string::npos)
+        << err;
     EXPECT_FALSE(fs::exists(path));
 }
 

@@ -14,7 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-float Srgb(float v) { return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f; }
+float Srgb(float v) {
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
+}
 
 // Pixels as stored in the file, alpha left unassociated.
 std::vector<float> ReadRaw(const std::string &path, int *channels) {

@@ -19,7 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-float Srgb(float v) { return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f; }
+float Srgb(float v) {
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
+}
 
 fs::path Dir() { return TestOutputDir("image_png"); }
 
@@ -93,7 +95,8 @@ TEST(ImagePng, ReadsBackWithThePixelsWritten) {
 TEST(ImagePng, FailureLeavesNoFile) {
     const fs::path path = Dir() / "no-such-folder" / "x.png";
     const std::string err = WriteImage(path.string(), Ramp(3), {});
-    EXPECT_NE(err.find("cannot open '" + path.string() + "' for writing"), std::string::npos) << err;
+    EXPECT_NE(err.find("cannot open '" + path.string() + "' for writing"), std::string::npos)
+        << err;
     EXPECT_FALSE(fs::exists(path));
 }
 
@@ -105,9 +108,10 @@ TEST(ImagePng, PlainPngsReadAsTheModuleReadsThem) {
             for (bool srgb : {true, false}) {
                 SCOPED_TRACE("channels " + std::to_string(channels) + ", " + std::to_string(bits) +
                              " bit, " + (srgb ? "sRGB" : "linear"));
-                const std::string path = (Dir() / ("plain" + std::to_string(channels) + "-" +
-                                                   std::to_string(bits) + (srgb ? "s" : "l") + ".png"))
-                                             .string();
+                const std::string path =
+                    (Dir() / ("plain" + std::to_string(channels) + "-" + std::to_string(bits) +
+                              (srgb ? "s" : "l") + ".png"))
+                        .string();
                 ImageWriteOptions o;
                 o.bits = bits;
                 o.srgb = srgb;

@@ -1,4 +1,5 @@
-// The renderer: deterministic for any thread count, pixel-exact single-pixel path, shading formulas.
+// The renderer: deterministic for any thread count, pixel-exact single-pixel path, shading
+// formulas.
 #include "core/render/render.h"
 
 #include <gtest/gtest.h>
@@ -128,9 +129,11 @@ TEST(Render, CropEqualsTheFullRendersPixels) {
         RenderResult part = rs.Render(o);
         ASSERT_EQ(part.beauty.width, win.Width());
         ASSERT_EQ(part.beauty.height, win.Height());
-        for (const auto &[a, b] : {std::pair{&part.beauty, &full.beauty}, {&part.depth, &full.depth},
+        for (const auto &[a, b] : {std::pair{&part.beauty, &full.beauty},
+                                   {&part.depth, &full.depth},
                                    {&part.cameraDepth, &full.cameraDepth},
-                                   {&part.normal, &full.normal}, {&part.mask, &full.mask}})
+                                   {&part.normal, &full.normal},
+                                   {&part.mask, &full.mask}})
             for (int y = 0; y < win.Height(); ++y)
                 for (int x = 0; x < win.Width(); ++x)
                     for (int c = 0; c < a->channels; ++c)

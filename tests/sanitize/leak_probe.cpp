@@ -29,7 +29,8 @@ int main() {
     std::string error;
     zs::ReadImage("/nonexistent/leak_probe.png", &image, &error);  // loads the module
     int threads = 0;
-    for (const auto &t : std::filesystem::directory_iterator("/proc/self/task")) threads += !t.path().empty();
+    for (const auto &t : std::filesystem::directory_iterator("/proc/self/task"))
+        threads += !t.path().empty();
     std::printf("leak_probe: %d threads alive\n", threads);
     Leak();
     ScrubStack();

@@ -54,7 +54,8 @@ ObjectDesc ImporterCone(double r1, double r2, bool open, const std::vector<Trans
 std::unique_ptr<Shape> GeneralCone(double r1, double r2, bool open, const Transform &t) {
     double k = r2 - r1;
     auto quadric = std::make_unique<Quadric>(
-        t, &kMat, nullptr, std::array<double, 10>{1, -k * k, 1, 0, 0, 0, 0, -2 * r1 * k, 0, -r1 * r1});
+        t, &kMat, nullptr,
+        std::array<double, 10>{1, -k * k, 1, 0, 0, 0, 0, -2 * r1 * k, 0, -r1 * r1});
     std::vector<std::unique_ptr<Shape>> planes;
     planes.push_back(std::make_unique<Plane>(t, &kMat, nullptr, Vec3(0, 1, 0), 1));
     planes.push_back(std::make_unique<Plane>(t, &kMat, nullptr, Vec3(0, -1, 0), 0));
@@ -186,7 +187,8 @@ TEST(SlabQuadric, BoundsHoldTheSolid) {
     // The cone's widest cross-section is at an end; a concave profile's (B > 0) at its vertex.
     EXPECT_EQ(SlabQuadric::PieceBounds({1, -0.49, 1, 0, 0, 0, 0, -1.4, 0, -1}, 0, 1)->pMax.x,
               SlabQuadric::PieceBounds({1, -0.49, 1, 0, 0, 0, 0, -1.4, 0, -1}, 0, 1)->pMax.z);
-    std::optional<Bounds3> cone = SlabQuadric::PieceBounds({1, -0.49, 1, 0, 0, 0, 0, -1.4, 0, -1}, 0, 1);
+    std::optional<Bounds3> cone =
+        SlabQuadric::PieceBounds({1, -0.49, 1, 0, 0, 0, 0, -1.4, 0, -1}, 0, 1);
     EXPECT_NEAR(cone->pMax.x, 1.7, 1e-8);  // r(y) = 1 + 0.7 y
     // A sphere x² + y² + z² < 1 cut to 0 < y < 1 is widest at y = 0 ...
     EXPECT_NEAR(SlabQuadric::PieceBounds({1, 1, 1, 0, 0, 0, 0, 0, 0, -1}, 0, 1)->pMax.x, 1, 1e-8);

@@ -642,9 +642,9 @@ TEST(IsosurfaceTest, JumpInsideAMonotonePieceIsNotSkipped) {
     }
 }
 
-// The direct intersector (convex, concave and mixed exponents) against the interval isosurface on the
-// same function: every crossing of random rays, from outside and from inside, in order, with the
-// same count (CSG needs them all), including rays near the silhouette.
+// The direct intersector (convex, concave and mixed exponents) against the interval isosurface on
+// the same function: every crossing of random rays, from outside and from inside, in order, with
+// the same count (CSG needs them all), including rays near the silhouette.
 TEST(SuperellipsoidTest, DirectIntersectorMatchesIntervalSearch) {
     const unsigned seed = 77;
     std::mt19937 rng(seed);

@@ -38,7 +38,8 @@ int CheckIndependently(const std::vector<double> &c, double a, double b, const s
     MpPoly p = ToMp(c);
     std::vector<MpPoly> seq = MpSturm(p);
     int count = Variations(seq, CellLow(a)) - Variations(seq, CellHigh(b));
-    EXPECT_EQ(int(got.size()), count) << where << " got" << test::Coefs(got) << "\ncoef" << test::Coefs(c);
+    EXPECT_EQ(int(got.size()), count)
+        << where << " got" << test::Coefs(got) << "\ncoef" << test::Coefs(c);
     for (size_t i = 0; i < got.size(); ++i) {
         int lo = SignAt(p, CellLow(got[i])), hi = SignAt(p, CellHigh(got[i]));
         EXPECT_TRUE(lo * hi < 0 || SignAt(p, Mp(got[i])) == 0)
@@ -212,8 +213,8 @@ TEST(CertifiedRoots, RandomPolynomialsCheckedWithMpfr) {
             }
             for (int i = 0; i <= degree; ++i) c[i] = double(q[i]);
         }
-        total += CheckIndependently(c, -2, 2,
-                                    "seed " + std::to_string(seed) + " trial " + std::to_string(trial));
+        total += CheckIndependently(
+            c, -2, 2, "seed " + std::to_string(seed) + " trial " + std::to_string(trial));
     }
     EXPECT_GT(total, 600);
 }
@@ -262,7 +263,8 @@ TEST(CertifiedRoots, ExactRootsAtEveryMagnitude) {
                 ASSERT_EQ(Certified(c, -INFINITY, INFINITY), expected)
                     << "k " << k << " m " << m << test::Coefs(c);
                 ++cases;
-                for (double ci : c) subnormalCases += ci != 0 && std::fpclassify(ci) == FP_SUBNORMAL;
+                for (double ci : c)
+                    subnormalCases += ci != 0 && std::fpclassify(ci) == FP_SUBNORMAL;
             }
         }
     }

@@ -12,7 +12,8 @@
 // touch (a near-double root, or a complex pair closer to the axis than the evaluation noise) as
 // one root: an invented root where p is within its double evaluation bound of zero at an extremum
 // is counted apart, as a touch. auto, newton-bisection and reference lose and invent nothing; the
-// other solvers' counts are printed per family (docs/bench/differential.md: ZEROSET_DIFFERENTIAL_TABLE).
+// other solvers' counts are printed per family (docs/bench/differential.md:
+// ZEROSET_DIFFERENTIAL_TABLE).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -215,7 +216,8 @@ void Match(const Case &cs, const std::vector<double> &ref, const std::vector<dou
         for (size_t k : {i - 1, i + 1}) {
             if (k >= ref.size()) continue;  // i - 1 wraps at 0
             const size_t a = std::min(i, k), b = std::max(i, k);
-            if (WithinEvaluationNoise(cs.c, 0.5 * (ref[a] + ref[b])) && spanned(a, b)) merged = true;
+            if (WithinEvaluationNoise(cs.c, 0.5 * (ref[a] + ref[b])) && spanned(a, b))
+                merged = true;
         }
         if (merged) {
             ++t.merged;
@@ -268,7 +270,8 @@ TEST(SolverDifferential, EverySolverAgainstTheReferenceAtEveryMagnitude) {
             for (int fam = 0; fam < 5; ++fam) {
                 // Coefficient scales from near the subnormal range to near the top: the largest
                 // coefficient is about 2^(coefExp + degree·max(rootExp, 0)).
-                const int top = degree * std::max(rootExp, 0), bottom = degree * std::min(rootExp, 0);
+                const int top = degree * std::max(rootExp, 0),
+                          bottom = degree * std::min(rootExp, 0);
                 const int coefExps[] = {-1040 - bottom, 0, 1000 - top};
                 for (int coefExp : coefExps) {
                     std::ostringstream where;
@@ -316,10 +319,12 @@ TEST(SolverDifferential, EverySolverAgainstTheReferenceAtEveryMagnitude) {
         }
         md << "\n";
     }
-    std::printf("%d polynomials (seed %llu)\n%s", cases, (unsigned long long)seed, md.str().c_str());
+    std::printf("%d polynomials (seed %llu)\n%s", cases, (unsigned long long)seed,
+                md.str().c_str());
     for (const auto &[key, t] : tally)
         if (!t.firstLost.empty() && std::getenv("ZEROSET_DIFFERENTIAL_VERBOSE"))
-            std::printf("%s %s: %s\n", key.first.c_str(), kFamilyNames[key.second], t.firstLost.c_str());
+            std::printf("%s %s: %s\n", key.first.c_str(), kFamilyNames[key.second],
+                        t.firstLost.c_str());
     if (const char *path = std::getenv("ZEROSET_DIFFERENTIAL_TABLE"))
         std::ofstream(path)
             << "# Every solver against the certified reference\n\n"

@@ -108,7 +108,8 @@ void CheckEveryMagnitude(int emin, int emax, F u, F lambda, uint64_t seed, int t
         HornerBound<F> h = HornerWithBound<F>(c.data(), n, x, u, lambda);
         if (!h.valid) continue;
         std::string why;
-        ASSERT_TRUE(Encloses(c, x, h, &why)) << "seed " << seed << " trial " << trial << ": " << why;
+        ASSERT_TRUE(Encloses(c, x, h, &why))
+            << "seed " << seed << " trial " << trial << ": " << why;
         ++checked;
     }
     EXPECT_GT(checked, trials / 2);

@@ -142,7 +142,8 @@ TEST_P(SolverTest, ToleranceBoundsTheError) {
                 ASSERT_EQ(n, nReal) << where << "\n coef " << Describe(c);
                 for (int i = 0; i < n; ++i) {
                     double r = test::ReferenceRoot(c, f.real[i]);
-                    EXPECT_LE(std::abs(roots[i] - r), tol + kErrorFactor * test::ConditionLimit(c, r))
+                    EXPECT_LE(std::abs(roots[i] - r),
+                              tol + kErrorFactor * test::ConditionLimit(c, r))
                         << where << " root " << i;
                 }
                 std::optional<double> first = Solver().FirstRoot(c, -0.05, 1.05, tol);

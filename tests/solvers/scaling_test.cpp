@@ -16,7 +16,8 @@
 namespace zs {
 namespace {
 
-// The solvers that lose and invent nothing (tests/README.md, "Solvers against the certified reference").
+// The solvers that lose and invent nothing (tests/README.md, "Solvers against the certified
+// reference").
 const char *const kExact[] = {"auto", "newton-bisection", "reference"};
 
 std::vector<double> Roots(std::string_view solver, const std::vector<double> &c, double a,

@@ -1,5 +1,5 @@
 // Campaign files (validate/campaign.h): expansion, located errors, one result per task, resuming,
-// the summary; and the Slurm script writer's pieces (validate/slurm.h). The real cluster runs in
+// the summary; and the Slurm script writer's pieces (system/slurm.h). The real cluster runs in
 // tests/slurm/campaign_cluster_test.py.
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "tests/povray_available.h"
 #include "tests/test_output.h"
 #include "validate/campaign.h"
-#include "validate/slurm.h"
+#include "system/slurm.h"
 
 namespace zs {
 namespace {
@@ -50,12 +50,15 @@ TEST(Campaign, ExpandsTheCrossProductInFileOrder) {
                            "campaign: ex\n"
                            "tasks:\n"
                            "  - kind: render\n"
-                           "    scenes: [" + kScenes + "/tori.yaml, '" + kScenes + "/quadr*.yaml']\n"
-                           "    sizes: [8x6, 10x4]\n"
-                           "    solvers: [auto, sturm]\n"
-                           "    frames: 2..3\n"
-                           "  - kind: compare\n"
-                           "    scenes: " + kScenes + "/kummer.yaml\n");
+                           "    scenes: [" +
+                               kScenes + "/tori.yaml, '" + kScenes +
+                               "/quadr*.yaml']\n"
+                               "    sizes: [8x6, 10x4]\n"
+                               "    solvers: [auto, sturm]\n"
+                               "    frames: 2..3\n"
+                               "  - kind: compare\n"
+                               "    scenes: " +
+                               kScenes + "/kummer.yaml\n");
     Campaign c = LoadCampaign(f.string());
     EXPECT_EQ(c.name, "ex");
     EXPECT_EQ(c.output, (dir / "c.out").string());
@@ -160,7 +163,8 @@ TEST(Campaign, RenderTasksWriteOneResultEachAndResume) {
     EXPECT_EQ(s.passed, 1);
     EXPECT_EQ(s.missing, 2);
     std::string csv = ReadFile(s.csvPath);
-    EXPECT_NE(csv.find("0,render-metaballs_animation-24x18-default-f0000,render,"), std::string::npos);
+    EXPECT_NE(csv.find("0,render-metaballs_animation-24x18-default-f0000,render,"),
+              std::string::npos);
     EXPECT_NE(csv.find(",missing,"), std::string::npos);
 
     // The rest, locally: the task that has a result is not run again.
@@ -180,7 +184,8 @@ TEST(Campaign, RenderTasksWriteOneResultEachAndResume) {
 TEST(Campaign, AnErrorIsAResultAndRerunFailedRunsItAgain) {
     fs::path dir = FreshTestOutputDir("campaign", "error");
     fs::path scene = WriteFile(dir / "s.yaml", ReadFile(kScenes + "/tori.yaml"));
-    fs::path f = WriteFile(dir / "c.yaml", "tasks:\n  - kind: render\n    scenes: s.yaml\n    sizes: [16x12]\n");
+    fs::path f = WriteFile(dir / "c.yaml",
+                           "tasks:\n  - kind: render\n    scenes: s.yaml\n    sizes: [16x12]\n");
     Campaign c = LoadCampaign(f.string());
     WriteFile(scene, "zeroset: 1\nobjects: [{sphere: {radius: -1}}]\n");  // broken after loading
     TaskResult r = RunCampaignTask(c, 0, true);
@@ -248,14 +253,16 @@ TEST(Campaign, PovRaySampleScenesAreComparedFromTheOriginal) {
 
 TEST(Campaign, AnArrayTaskRefusesAnEditedCampaign) {
     fs::path dir = FreshTestOutputDir("campaign", "fingerprint");
-    const std::string group = "  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    sizes: [8x6]\n";
+    const std::string group =
+        "  - kind: render\n    scenes: " + kScenes + "/tori.yaml\n    sizes: [8x6]\n";
     fs::path f = WriteFile(dir / "c.yaml", "tasks:\n" + group);
     const std::string before = CampaignFingerprint(LoadCampaign(f.string()));
     EXPECT_EQ(before, CampaignFingerprint(LoadCampaign(f.string())));
     WriteFile(f, "tasks:\n" + group + "    solvers: [sturm]\n");
     const std::string after = CampaignFingerprint(LoadCampaign(f.string()));
     EXPECT_NE(before, after);
-    test::RunResult r = test::RunZeroset("campaign " + f.string() + " --task 0 --fingerprint " + before);
+    test::RunResult r =
+        test::RunZeroset("campaign " + f.string() + " --task 0 --fingerprint " + before);
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.output.find("expands to other tasks than when it was submitted"), std::string::npos)
         << r.output;
@@ -348,16 +355,17 @@ TEST(Slurm, RenderDryRunSplitsFramesAndTiles) {
         }
     };
     haveFrames({3, 5});
-    r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +
-                         (dir / "a.png").string() +
-                         " --width 16 --height 12 --frames 3..6 --slurm --dry-run -q --missing-only");
+    r = test::RunZeroset(
+        "render " + kScenes + "/metaballs_animation.yaml -o " + (dir / "a.png").string() +
+        " --width 16 --height 12 --frames 3..6 --slurm --dry-run -q --missing-only");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(ReadFile(dir / "a.slurm" / "submit.sh").find("--array=1,3 "), std::string::npos)
         << ReadFile(dir / "a.slurm" / "submit.sh");
     EXPECT_EQ(ReadFile(dir / "a.slurm" / "array.sbatch").find("--missing-only"), std::string::npos);
     haveFrames({4, 6});
     r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +
-                         (dir / "a.png").string() + " --frames 3..6 --slurm --dry-run --missing-only");
+                         (dir / "a.png").string() +
+                         " --frames 3..6 --slurm --dry-run --missing-only");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("nothing to submit"), std::string::npos) << r.output;
     r = test::RunZeroset("render " + kScenes + "/metaballs_animation.yaml -o " +

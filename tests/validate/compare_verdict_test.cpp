@@ -21,7 +21,8 @@ using testing_util::HavePovray;
 struct Dir {
     fs::path path;
     explicit Dir(const std::string &name)
-        : path(fs::temp_directory_path() / ("zs_verdict_" + name + "_" + std::to_string(getpid()))) {
+        : path(fs::temp_directory_path() /
+               ("zs_verdict_" + name + "_" + std::to_string(getpid()))) {
         fs::remove_all(path);
         fs::create_directories(path);
     }
@@ -50,8 +51,8 @@ CompareOutcome ComparePov(const std::string &pov, CompareOptions opt = {}) {
 TEST(CompareVerdict, PassesWhenEverythingIsCounted) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     Dir d("pass");
-    CompareOutcome out = ComparePov(d.Write("s.pov", std::string(kCamera) +
-                                                          "sphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } }\n"));
+    CompareOutcome out = ComparePov(
+        d.Write("s.pov", std::string(kCamera) + "sphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } }\n"));
     EXPECT_EQ(out.verdict, CompareVerdict::kPassed) << CompareVerdictLine(out);
     EXPECT_EQ(out.exitCode, 0);
     EXPECT_EQ(CompareVerdictLine(out), "PASS");
@@ -78,7 +79,8 @@ TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
             EXPECT_FALSE(c.pass) << "the checkers differ from their average everywhere";
             beautyOver = c.pixelsOver;
         }
-        if (c.name == "mask" || c.name == "depth" || c.name == "normal") EXPECT_TRUE(c.counted && c.pass) << c.name;
+        if (c.name == "mask" || c.name == "depth" || c.name == "normal")
+            EXPECT_TRUE(c.counted && c.pass) << c.name;
     }
     EXPECT_GT(beautyOver, 1000);
     EXPECT_NE(line.find(std::to_string(beautyOver) + " pixels over"), std::string::npos) << line;
@@ -94,9 +96,10 @@ TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
 TEST(CompareVerdict, NoImageIgnoredByTheImportFailsTheMask) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     Dir d("noimage");
-    CompareOutcome out = ComparePov(d.Write(
-        "s.pov", std::string(kCamera) + "sphere { <-1.5, 0, 0>, 0.8 }\n"
-                                        "torus { 0.8, 0.3 rotate 90*x translate <1.5, 0, 0> no_image }\n"));
+    CompareOutcome out = ComparePov(
+        d.Write("s.pov", std::string(kCamera) +
+                             "sphere { <-1.5, 0, 0>, 0.8 }\n"
+                             "torus { 0.8, 0.3 rotate 90*x translate <1.5, 0, 0> no_image }\n"));
     EXPECT_EQ(out.verdict, CompareVerdict::kFailed) << CompareVerdictLine(out);
     EXPECT_EQ(out.exitCode, 1);
     bool maskFailed = false;
@@ -123,7 +126,8 @@ TEST(CompareVerdict, TimeLimitStopsAndReports) {
     opt.reportDir = (d.path / "report").string();
     const auto t0 = std::chrono::steady_clock::now();
     CompareOutcome out = ComparePov(scene, opt);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(out.verdict, CompareVerdict::kIncomplete) << CompareVerdictLine(out);
     EXPECT_EQ(out.exitCode, 2);
     EXPECT_LT(seconds, 10) << "the limit was 1.5 s";

@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "core/render/image_io.h"
-#include "exporters/pov/pov_runner.h"
+#include "system/povray_runner.h"
 #include "tests/importers/pov_test_util.h"
 
 namespace zs {
@@ -39,11 +39,14 @@ TEST(PovOriginal, ObjectTexturesAreReplacedDeclarationsKept) {
     const std::string text =
         "#declare T = texture { pigment { checker rgb 1 rgb 0 } finish { phong 1 } }\n"
         "sphere { 0, 1 texture { T } translate x }\n"
-        "box { -1, 1\n  pigment { rgb <1, 0, 0> }\n  finish { ambient 0.3 }\n  normal { bumps 0.5 }\n}\n";
+        "box { -1, 1\n  pigment { rgb <1, 0, 0> }\n  finish { ambient 0.3 }\n  normal { bumps 0.5 "
+        "}\n}\n";
     const std::string out = Rewritten(text);
     // The declaration is untouched (a value; every use of it is replaced).
-    EXPECT_NE(out.find("#declare T = texture { pigment { checker rgb 1 rgb 0 } finish { phong 1 } }"),
-              std::string::npos) << out;
+    EXPECT_NE(
+        out.find("#declare T = texture { pigment { checker rgb 1 rgb 0 } finish { phong 1 } }"),
+        std::string::npos)
+        << out;
     EXPECT_EQ(out.find("texture { T }"), std::string::npos) << out;
     EXPECT_EQ(out.find("rgb <1, 0, 0>"), std::string::npos) << out;
     EXPECT_EQ(out.find("bumps 0.5"), std::string::npos) << out;
@@ -51,7 +54,8 @@ TEST(PovOriginal, ObjectTexturesAreReplacedDeclarationsKept) {
     EXPECT_EQ(Count(out, "normal { bumps 0 }"), 1u) << out;
     // Every line keeps its number: the #default shares the first line.
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'),
-              std::count(text.begin(), text.end(), '\n') + std::count(kMask.epilogue.begin(), kMask.epilogue.end(), '\n') + 1);
+              std::count(text.begin(), text.end(), '\n') +
+                  std::count(kMask.epilogue.begin(), kMask.epilogue.end(), '\n') + 1);
     EXPECT_EQ(out.rfind("global_settings { assumed_gamma 1.0 } #default", 0), 0u) << out;
 }
 
@@ -94,7 +98,8 @@ TEST(PovOriginal, ABlockSplitAcrossAMacroIsAProblem) {
 }
 
 TEST(PovOriginal, IncludesWithTexturesAreWrittenUnderTheirNames) {
-    const fs::path dir = fs::temp_directory_path() / ("zs_pov_original_" + std::to_string(getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("zs_pov_original_" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir / "parts");
     std::ofstream(dir / "parts" / "ball.inc") << "sphere { 0, 1 pigment { rgb <0, 1, 0> } }\n";
@@ -112,7 +117,8 @@ TEST(PovOriginal, IncludesWithTexturesAreWrittenUnderTheirNames) {
     ASSERT_EQ(err, "");
     EXPECT_EQ(scene, (out / "scene.pov").string());
     ASSERT_TRUE(fs::exists(out / "parts" / "ball.inc"));
-    EXPECT_FALSE(fs::exists(out / "plain.inc")) << "an include without edits is read from its place";
+    EXPECT_FALSE(fs::exists(out / "plain.inc"))
+        << "an include without edits is read from its place";
     std::ifstream in(out / "parts" / "ball.inc");
     std::string ball((std::istreambuf_iterator<char>(in)), {});
     EXPECT_EQ(ball.find("<0, 1, 0>"), std::string::npos) << ball;
@@ -124,12 +130,15 @@ TEST(PovOriginal, IncludesWithTexturesAreWrittenUnderTheirNames) {
 // translation, which the encoding does not mind), and the no_image box is not in it.
 TEST(PovOriginal, PovRayDrawsTheOriginalsGeometry) {
     if (!povtest::HavePovray()) GTEST_SKIP() << "povray not on PATH";
-    const fs::path dir = fs::temp_directory_path() / ("zs_pov_original_r_" + std::to_string(getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("zs_pov_original_r_" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::ofstream(dir / "scene.pov")
-        << "#version 3.7;\ncamera { orthographic location <0, 0, -10> look_at 0 right 8*x up 6*y }\n"
-           "sphere { 0, 1 texture { pigment { checker rgb 0 rgb 0 } finish { ambient 0 diffuse 0 } } "
+        << "#version 3.7;\ncamera { orthographic location <0, 0, -10> look_at 0 right 8*x up 6*y "
+           "}\n"
+           "sphere { 0, 1 texture { pigment { checker rgb 0 rgb 0 } finish { ambient 0 diffuse 0 } "
+           "} "
            "translate <1, 0.5, 0> }\n"
            "box { <-3, -2, -1>, <-2, -1, 1> pigment { rgb 1 } no_image }\n";
     PovImportResult r = LoadPovScene((dir / "scene.pov").string());

@@ -1,4 +1,4 @@
-#include "validate/slurm.h"
+#include "system/slurm.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -15,7 +15,7 @@
 #include <sstream>
 #include <unordered_set>
 
-#include "validate/atomic_file.h"
+#include "system/atomic_file.h"
 
 extern char **environ;
 
@@ -65,8 +65,9 @@ std::string CheckShared(const SlurmJobSpec &spec, const SlurmOptions &o) {
     if (nodes.status == 0 && others.empty() && !nodes.output.empty()) return "";
     std::string list;
     for (const std::string &l : local) list += (list.empty() ? "" : ", ") + l;
-    std::string where = others.empty() ? std::string("the cluster's nodes")
-                                       : "node " + others.front() + (others.size() > 1 ? " and others" : "");
+    std::string where = others.empty()
+                            ? std::string("the cluster's nodes")
+                            : "node " + others.front() + (others.size() > 1 ? " and others" : "");
     return list + " is on a file system only this machine sees, but " + where +
            " must read and write it: put the executable, the inputs and the outputs on a "
            "shared file system (NFS, Lustre, ...) mounted at the same path on every node";
@@ -313,8 +314,8 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &given, const SlurmOptions &o) 
 
     std::string jobs;
     for (const Chunk &ch : chunks) {
-        CommandOutput a =
-            RunCommand(arrayArgs(ch, chained && !sub.arrayJobs.empty() ? sub.arrayJobs.back() : ""));
+        CommandOutput a = RunCommand(
+            arrayArgs(ch, chained && !sub.arrayJobs.empty() ? sub.arrayJobs.back() : ""));
         if (a.status == 127) {
             sub.error = "sbatch was not found on PATH: zeroset submits through Slurm's own "
                         "commands, so run it on a Slurm submit host (or use --dry-run to write the "

@@ -1,4 +1,4 @@
-#include "validate/atomic_file.h"
+#include "system/atomic_file.h"
 
 #include <unistd.h>
 

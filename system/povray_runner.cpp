@@ -1,6 +1,6 @@
 // Runs povray with posix_spawnp (no shell) and parses its statistics. Option meanings from
 // POV-Ray 3.7's documentation and backend/render/tracetask.cpp (antialiasing).
-#include "exporters/pov/pov_runner.h"
+#include "system/povray_runner.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -120,7 +120,8 @@ std::string LastLines(const std::string &output, int n) {
     std::vector<std::string> lines;
     std::istringstream in(output);
     for (std::string l; std::getline(in, l);) {
-        while (!l.empty() && (l.back() == ' ' || l.back() == '\r' || l.back() == '\t')) l.pop_back();
+        while (!l.empty() && (l.back() == ' ' || l.back() == '\r' || l.back() == '\t'))
+            l.pop_back();
         const size_t start = l.find_first_not_of(" \t");
         if (start != std::string::npos) lines.push_back(l.substr(start));
     }
@@ -232,77 +233,54 @@ void ParsePovrayOutput(const std::string &text, PovRunResult *result) {
     }
 }
 
-PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, int width, int height,
-                       const PovRunOptions &options) {
-    PovRunResult result;
-    if (width <= 0 || height <= 0) {
-        result.message = "image size must be positive";
-        return result;
-    }
+namespace {
+
+// The scene as POV-Ray is given it. Its own option parser splits on spaces and treats ';' as a
+// comment, so a scene whose name has such characters is copied to a plain name beside it
+// (#include paths relative to it still work).
+struct PovInput {
+    fs::path file;    // what povray reads: the scene, or its copy
+    std::string arg;  // +I's argument
+    std::vector<std::string> libraries;  // Library_Path folders
+    std::string error;
+};
+
+PovInput PrepareInput(const fs::path &pov, const fs::path &dir, const std::string &tag,
+                      const PovRunOptions &options) {
+    PovInput in{pov, pov.filename().string(), {}, {}};
     std::error_code ec;
-    const fs::path pov = fs::absolute(povFile, ec);
-    if (ec || !fs::is_regular_file(pov)) {
-        result.message = "no such scene file: " + povFile;
-        return result;
-    }
-    const fs::path out = fs::absolute(outPng, ec);
-    const fs::path dir = options.workDir.empty() ? pov.parent_path() : fs::absolute(options.workDir, ec);
-    const std::string tag = ".zs" + std::to_string(getpid()) + "_" + std::to_string(++counter);
-    // A temporary name beside the scene: povray may only write there (or /tmp).
-    const fs::path tmp = dir / (tag + ".png");
-    // POV-Ray's own option parser splits on spaces and treats ';' as a comment, so a scene
-    // whose name has such characters is copied to a plain name beside it (#include paths
-    // relative to it still work).
-    fs::path input = pov;
-    std::string inputArg = pov.filename().string();
-    std::vector<std::string> libraries;
+    auto copyToPlainName = [&] {
+        in.file = dir / (tag + ".pov");
+        in.arg = tag + ".pov";
+        fs::copy_file(pov, in.file, fs::copy_options::overwrite_existing, ec);
+        if (ec) in.error = "cannot copy the scene to a plain name: " + ec.message();
+    };
     if (!options.workDir.empty()) {
         // Run elsewhere: the scene by its full path, its folder searched for includes.
-        libraries.push_back(pov.parent_path().string());
-        for (const std::string &l : options.includePaths) libraries.push_back(fs::absolute(l, ec).string());
+        in.libraries.push_back(pov.parent_path().string());
+        for (const std::string &l : options.includePaths)
+            in.libraries.push_back(fs::absolute(l, ec).string());
         bool safe = true;
         for (const auto &part : pov) safe = safe && (part == "/" || SafeName(part.string()));
-        inputArg = pov.string();
-        if (!safe) {
-            input = dir / (tag + ".pov");
-            inputArg = input.filename().string();
-            fs::copy_file(pov, input, fs::copy_options::overwrite_existing, ec);
-            if (ec) {
-                result.message = "cannot copy the scene to a plain name: " + ec.message();
-                return result;
-            }
-        }
+        in.arg = pov.string();
+        if (!safe) copyToPlainName();
     } else if (!SafeName(pov.filename().string())) {
-        inputArg = tag + ".pov";
-        input = dir / (tag + ".pov");
-        fs::copy_file(pov, input, fs::copy_options::overwrite_existing, ec);
-        if (ec) {
-            result.message = "cannot copy the scene to a plain name: " + ec.message();
-            return result;
-        }
+        copyToPlainName();
     }
-    // Whatever happens: the scene's copy, and the render state POV-Ray keeps beside its image
-    // for +C (left behind when it fails, as on a full disk).
-    struct Cleanup {
-        fs::path copy, state;
-        ~Cleanup() {
-            std::error_code e;
-            if (!copy.empty()) fs::remove(copy, e);
-            fs::remove(state, e);
-        }
-    } cleanup{input == pov ? fs::path() : input, dir / (tag + ".pov-state")};
+    return in;
+}
 
-    std::vector<std::string> &args = result.args;
-    args = {options.executable,
-            "-D",
-            "-V" /* replaced below */,
-            "+I" + inputArg,
-            "+O" + tmp.filename().string(),
-            "+W" + std::to_string(width),
-            "+H" + std::to_string(height),
-            "-P",
-            "-X"};
-    args[2] = options.verbose ? "+V" : "-V";
+std::vector<std::string> PovrayArgs(const PovRunOptions &options, const PovInput &in,
+                                    const fs::path &tmp, int width, int height) {
+    std::vector<std::string> args = {options.executable,
+                                     "-D",
+                                     options.verbose ? "+V" : "-V",
+                                     "+I" + in.arg,
+                                     "+O" + tmp.filename().string(),
+                                     "+W" + std::to_string(width),
+                                     "+H" + std::to_string(height),
+                                     "-P",
+                                     "-X"};
     if (options.antialias > 1) {
         for (const char *a : {"+A0.0", "+AM1", "-J"}) args.push_back(a);
         args.push_back("+R" + std::to_string(options.antialias));
@@ -318,8 +296,80 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
     args.push_back("Display_Gamma=" + Fmt(options.displayGamma));
     if (options.threads > 0) args.push_back("+WT" + std::to_string(options.threads));
     // Library_Path="..." (quoted) keeps folders with spaces in one path.
-    for (const std::string &l : libraries) args.push_back("Library_Path=\"" + l + "\"");
+    for (const std::string &l : in.libraries) args.push_back("Library_Path=\"" + l + "\"");
     for (const std::string &a : options.extraArgs) args.push_back(a);
+    return args;
+}
+
+// What povray's exit says, once it has run to the end: Ok with the image moved to `out`, or why
+// not in result->message.
+void JudgeExit(int status, const fs::path &tmp, const fs::path &out, PovRunResult *result) {
+    if (WIFEXITED(status)) result->exitCode = WEXITSTATUS(status);
+    if (!WIFEXITED(status)) {
+        const int sig = WTERMSIG(status);
+        // On a full disk POV-Ray 3.7 aborts: "terminate called ... what(): Cannot access data".
+        const std::string why = ErrorLine(result->output);
+        result->message = "povray was killed by signal " + std::to_string(sig) + " (" +
+                         strsignal(sig) + ") before it finished the image" +
+                         (why.empty() ? "" : ": " + why);
+    } else if (result->exitCode != 0) {
+        const std::string why = ErrorLine(result->output);
+        // No error line: its last words, so that a failure nobody can reproduce still says
+        // something (one corpus test saw exit code 1 once, under load, with nothing kept).
+        const std::string said = why.empty() ? LastLines(result->output, 3) : why;
+        result->message = "povray failed with exit code " + std::to_string(result->exitCode) +
+                         (said.empty() ? " and printed nothing" : ": " + said);
+    } else if (!fs::is_regular_file(tmp)) {
+        result->message = "povray exited 0 but wrote no image (is the disk full?)";
+    } else if (std::string problem = PngProblem(tmp); !problem.empty()) {
+        result->message = "povray exited 0 but " + problem + " (is the disk full?)";
+    } else if (std::string err = MoveImage(tmp, out); !err.empty()) {
+        result->message = err;
+    } else {
+        result->status = PovRunResult::Status::Ok;
+    }
+}
+
+}  // namespace
+
+PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, int width, int height,
+                       const PovRunOptions &options) {
+    PovRunResult result;
+    if (width <= 0 || height <= 0) {
+        result.message = "image size must be positive";
+        return result;
+    }
+    std::error_code ec;
+    const fs::path pov = fs::absolute(povFile, ec);
+    if (ec || !fs::is_regular_file(pov)) {
+        result.message = "no such scene file: " + povFile;
+        return result;
+    }
+    const fs::path out = fs::absolute(outPng, ec);
+    const fs::path dir =
+        options.workDir.empty() ? pov.parent_path() : fs::absolute(options.workDir, ec);
+    const std::string tag = ".zs" + std::to_string(getpid()) + "_" + std::to_string(++counter);
+    // A temporary name beside the scene: povray may only write there (or /tmp).
+    const fs::path tmp = dir / (tag + ".png");
+    const PovInput in = PrepareInput(pov, dir, tag, options);
+    if (!in.error.empty()) {
+        result.message = in.error;
+        return result;
+    }
+    const fs::path input = in.file;
+    // Whatever happens: the scene's copy, and the render state POV-Ray keeps beside its image
+    // for +C (left behind when it fails, as on a full disk).
+    struct Cleanup {
+        fs::path copy, state;
+        ~Cleanup() {
+            std::error_code e;
+            if (!copy.empty()) fs::remove(copy, e);
+            fs::remove(state, e);
+        }
+    } cleanup{input == pov ? fs::path() : input, dir / (tag + ".pov-state")};
+
+    std::vector<std::string> &args = result.args;
+    args = PovrayArgs(options, in, tmp, width, height);
 
     std::vector<char *> argv;
     for (std::string &a : args) argv.push_back(a.data());
@@ -352,7 +402,8 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
         if (rc == ENOENT || rc == EACCES) {
             result.status = PovRunResult::Status::NotFound;
             result.message = "cannot run '" + options.executable + "' (" + std::strerror(rc) +
-                             "): POV-Ray 3.7 is needed; install it with `apt-get install povray` or give its path "
+                             "): POV-Ray 3.7 is needed; install it with `apt-get install povray` "
+                             "or give its path "
                              "with --povray";
         } else {
             result.message = "cannot start '" + options.executable + "': " + std::strerror(rc);
@@ -385,30 +436,7 @@ PovRunResult RunPovray(const std::string &povFile, const std::string &outPng, in
         return result;
     }
 
-    if (WIFEXITED(status)) result.exitCode = WEXITSTATUS(status);
-    if (!WIFEXITED(status)) {
-        const int sig = WTERMSIG(status);
-        // On a full disk POV-Ray 3.7 aborts: "terminate called ... what(): Cannot access data".
-        const std::string why = ErrorLine(result.output);
-        result.message = "povray was killed by signal " + std::to_string(sig) + " (" +
-                         strsignal(sig) + ") before it finished the image" +
-                         (why.empty() ? "" : ": " + why);
-    } else if (result.exitCode != 0) {
-        const std::string why = ErrorLine(result.output);
-        // No error line: its last words, so that a failure nobody can reproduce still says
-        // something (one corpus test saw exit code 1 once, under load, with nothing kept).
-        const std::string said = why.empty() ? LastLines(result.output, 3) : why;
-        result.message = "povray failed with exit code " + std::to_string(result.exitCode) +
-                         (said.empty() ? " and printed nothing" : ": " + said);
-    } else if (!fs::is_regular_file(tmp)) {
-        result.message = "povray exited 0 but wrote no image (is the disk full?)";
-    } else if (std::string problem = PngProblem(tmp); !problem.empty()) {
-        result.message = "povray exited 0 but " + problem + " (is the disk full?)";
-    } else if (std::string err = MoveImage(tmp, out); !err.empty()) {
-        result.message = err;
-    } else {
-        result.status = PovRunResult::Status::Ok;
-    }
+    JudgeExit(status, tmp, out, &result);
     fs::remove(tmp, ec);
     return result;
 }
