@@ -1,2 +1,2 @@
-target_sources(zeroset_importers PRIVATE sdl_lexer.cpp sdl_stream.cpp sdl_expr.cpp sdl_scene.cpp
-               sdl_function.cpp)
+target_sources(zeroset_importers PRIVATE sdl_lexer.cpp sdl_stream.cpp sdl_expr.cpp sdl_texture.cpp
+               sdl_object.cpp sdl_parser.cpp sdl_function.cpp)

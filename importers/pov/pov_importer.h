@@ -1,8 +1,8 @@
 // The POV-Ray 3.7 SDL importer: a .pov file (with its #includes) read into the scene model.
-// Layers (docs/pov-import.md, "Layers"): the lexer (sdl_lexer.h), the directive interpreter and
-// expression evaluator (sdl_stream.cpp, sdl_expr.cpp), and the scene builder (sdl_scene.cpp) that
-// turns object blocks into descs. Every message carries file:line:col and the chain of includes and
-// macro calls that led there.
+// Floors (docs/pov-import.md, "Layers"): the lexer (sdl_lexer.h), the token stream with its
+// directives (sdl_stream.h), expressions (sdl_expr.h), textures (sdl_texture.h), objects
+// (sdl_object.h) and the scene (sdl_parser.h), each calling only down. Every message carries
+// file:line:col and the chain of includes and macro calls that led there.
 #pragma once
 
 #include <functional>

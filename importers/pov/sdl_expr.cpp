@@ -7,26 +7,10 @@
 #include <filesystem>
 
 #include "core/expr/expr.h"
-#include "importers/pov/sdl_parser.h"
+#include "core/format.h"
+#include "importers/pov/sdl_expr.h"
 
 namespace zs::pov {
-
-std::string FormatNumber(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof(buf), "%.15g", v);
-    return buf;
-}
-
-bool IsReservedWord(std::string_view w) {
-    static const char *kWords[] = {"x", "y", "z", "t", "u", "v", "pi", "clock", "image_width",
-                                   "image_height", "true", "false", "yes", "no", "on", "off",
-                                   "rgb", "rgbf", "rgbt", "rgbft", "color", "colour", "sphere",
-                                   "box", "plane", "union", "object", "texture", "pigment",
-                                   "finish", "camera", "light_source", "function", "array"};
-    for (const char *k : kWords)
-        if (w == k) return true;
-    return false;
-}
 
 namespace {
 
@@ -58,10 +42,10 @@ Vec3 RotateXYZ(Vec3 p, Vec3 deg) {
 
 }  // namespace
 
-// The expression parser proper; a friend of Parser for its token stream.
+// The expression parser proper; a friend of ExprReader for its token stream.
 class ExprParser {
   public:
-    explicit ExprParser(Parser &p) : p_(p) {}
+    explicit ExprParser(ExprReader &p) : p_(p) {}
 
     // What POV-Ray's Parse_Float and Parse_Vector read (Parse_Rel_Factor): sums of products,
     // no comparison, logic or ?: outside parentheses. So `box { <a> <b> }` is two vectors.
@@ -161,7 +145,7 @@ class ExprParser {
     }
     Value Unary() {
         Token t = p_.Peek();
-        Parser::Nest guard(p_, t);  // `- - - - x` recurses too
+        TokenStream::Nest guard(p_, t);  // `- - - - x` recurses too
         if (t.IsPunct("-") || t.IsPunct("+") || t.IsPunct("!")) {
             p_.Next();
             Value v = Unary();
@@ -194,7 +178,7 @@ class ExprParser {
     // ---- primaries ----
     Value Primary() {
         Token t = p_.Next();
-        Parser::Nest guard(p_, t);
+        TokenStream::Nest guard(p_, t);
         switch (t.kind) {
             case TokKind::Number:
                 return Value{Num::Float(t.number)};
@@ -241,7 +225,7 @@ class ExprParser {
         std::vector<Value> args;
         if (!p_.AcceptPunct(")")) {
             while (true) {
-                args.push_back(p_.ParseRValue());
+                args.push_back(p_.ReadDeclaredValue());
                 if (p_.AcceptPunct(")")) break;
                 p_.ExpectPunct(",", "between the arguments of " + fn.text);
             }
@@ -342,7 +326,7 @@ class ExprParser {
                         t.text + " has only " + std::to_string(a.dims.size()) + " dimension(s)");
             int ii = int(std::floor(i + 1e-9));
             if (ii < 0 || ii >= a.dims[k])
-                p_.Fail(at, "array index " + FormatNumber(i) + " out of range [0, " +
+                p_.Fail(at, "array index " + FormatDouble(i) + " out of range [0, " +
                                 std::to_string(a.dims[k] - 1) + "] for " + t.text);
             flat = flat * a.dims[k] + ii;
             ++k;
@@ -377,7 +361,7 @@ class ExprParser {
             Token n = t;
             n.kind = TokKind::Number;
             n.number = Float(args[i], t);
-            n.text = FormatNumber(n.number);
+            n.text = FormatDouble(n.number);
             call.body.push_back(n);
         }
         tok.kind = TokKind::Punct;
@@ -579,16 +563,16 @@ class ExprParser {
         p_.Fail(t, "unknown identifier '" + w + "'");
     }
 
-    Parser &p_;
+    ExprReader &p_;
 };
 
-// ---- Parser entry points ----------------------------------------------------------------------
+// ---- ExprReader entry points --------------------------------------------------------------------
 
 // Everywhere outside parentheses POV-Ray reads the additive level (Parse_Rel_Factor):
 // #declare values, macro arguments, array initialisers, object parameters.
-Value Parser::ParseExpr() { return ExprParser(*this).Additive(); }
+Value ExprReader::ParseExpr() { return ExprParser(*this).Additive(); }
 
-Num Parser::ParseNum(std::string_view what) {
+Num ExprReader::ParseNum(std::string_view what) {
     Token at = Peek();
     Value v = ExprParser(*this).Additive();
     if (v.Kind() != VKind::Num)
@@ -596,20 +580,20 @@ Num Parser::ParseNum(std::string_view what) {
     return std::get<Num>(v.d);
 }
 
-double Parser::ParseFloat(std::string_view what) { return ParseNum(what).c[0]; }
+double ExprReader::ParseFloat(std::string_view what) { return ParseNum(what).c[0]; }
 
-double Parser::ParseCondition(std::string_view what) {
+double ExprReader::ParseCondition(std::string_view what) {
     Token at = Peek();
     Value v = ExprParser(*this).Ternary();
     if (v.Kind() != VKind::Num) Fail(at, "expected " + std::string(what) + ", got " + v.KindName());
     return std::get<Num>(v.d).c[0];
 }
 
-double Parser::ParseListFloat(std::string_view what) { return ParseFloat(what); }
+double ExprReader::ParseListFloat(std::string_view what) { return ParseFloat(what); }
 
-Vec3 Parser::ParseVector(std::string_view what) { return ParseNum(what).V3(); }
+Vec3 ExprReader::ParseVector(std::string_view what) { return ParseNum(what).V3(); }
 
-std::string Parser::ParseString(std::string_view what) {
+std::string ExprReader::ParseString(std::string_view what) {
     // A string primary only: no look-ahead for operators, so `#include "x.inc"` does not run
     // the directive that follows it before the include.
     Token at = Peek();
@@ -619,17 +603,17 @@ std::string Parser::ParseString(std::string_view what) {
     return std::get<std::string>(v.d);
 }
 
-bool IsStringStart(Parser &p, const Token &t) {
+bool ExprReader::IsStringStart(const Token &t) {
     if (t.kind == TokKind::String) return true;
     if (t.kind != TokKind::Identifier) return false;
     static const char *kFns[] = {"concat", "str", "chr", "substr", "strupr", "strlwr", "vstr"};
     for (const char *f : kFns)
         if (t.text == f) return true;
-    Value *v = p.Lookup(t.text);
+    Value *v = Lookup(t.text);
     return v && v->Kind() == VKind::String;
 }
 
-bool Parser::ParseBool() {
+bool ExprReader::ParseBool() {
     // `flag`, `flag on`, `flag false`, `flag 0`: an expression follows only if it starts like one.
     Token t = Peek();
     if (t.kind == TokKind::Number || t.IsPunct("(") || t.IsPunct("!") || t.IsWord("on") ||
@@ -643,7 +627,7 @@ bool Parser::ParseBool() {
     return true;
 }
 
-Num Parser::ParseColor() {
+Num ExprReader::ParseColor() {
     Token t = Next();
     Num c;
     c.n = 5;
@@ -714,7 +698,8 @@ Num Parser::ParseColor() {
     return c;
 }
 
-std::shared_ptr<FunctionDef> Parser::ParseFunctionBody(std::vector<std::string> params, Token at) {
+std::shared_ptr<FunctionDef> ExprReader::ParseFunctionBody(std::vector<std::string> params,
+                                                           Token at) {
     auto fn = std::make_shared<FunctionDef>();
     fn->params = params.empty() ? std::vector<std::string>{"x", "y", "z"} : std::move(params);
     ExpectPunct("{", "opening the function body");
@@ -736,7 +721,7 @@ std::shared_ptr<FunctionDef> Parser::ParseFunctionBody(std::vector<std::string> 
                 Num n = ParseNum("an array element");
                 t.kind = TokKind::Number;
                 t.number = n.c[0];
-                t.text = FormatNumber(n.c[0]);
+                t.text = FormatDouble(n.c[0]);
             } else if (v && v->Kind() == VKind::Num) {
                 Num n = std::get<Num>(v->d);
                 double value = n.c[0];
@@ -753,211 +738,19 @@ std::shared_ptr<FunctionDef> Parser::ParseFunctionBody(std::vector<std::string> 
                 }
                 t.kind = TokKind::Number;
                 t.number = value;
-                t.text = FormatNumber(value);
+                t.text = FormatDouble(value);
             } else if (t.text == "clock" || t.text == "image_width" || t.text == "image_height") {
                 double value = t.text == "clock"         ? opt_.clock
                                : t.text == "image_width" ? opt_.width
                                                          : opt_.height;
                 t.kind = TokKind::Number;
                 t.number = value;
-                t.text = FormatNumber(value);
+                t.text = FormatDouble(value);
             }
         }
         fn->body.push_back(std::move(t));
     }
     return fn;
-}
-
-Value Parser::ParseArrayDecl(const Token &kw) {
-    auto a = std::make_shared<Array>();
-    // Look ahead without running directives: `#declare A = array[3]` is often followed by
-    // `#declare A[0] = ...`, which must not run before A exists.
-    auto rawNextIs = [&](std::string_view p) {
-        const Token *n = RawPeek();
-        return n && n->IsPunct(p);
-    };
-    while (rawNextIs("[")) {
-        Next();
-        double n = ParseFloat("an array size");
-        ExpectPunct("]", "closing the array size");
-        if (n < 1 || n > 1e7) Fail(kw, "array size " + FormatNumber(n) + " out of range [1, 1e7]");
-        a->dims.push_back(int(n));
-    }
-    if (a->dims.empty()) Fail(kw, "expected '[' and a size after array");
-    size_t total = 1;
-    for (int d : a->dims) {
-        total *= size_t(d);
-        if (total > 10'000'000) Fail(kw, "array larger than 10 million elements");
-    }
-    a->items.resize(total);
-    if (rawNextIs("{")) {
-        // Nested initialisers, one brace level per dimension.
-        size_t flat = 0;
-        std::function<void(size_t)> level = [&](size_t k) {
-            ExpectPunct("{", "opening an array initialiser");
-            for (int i = 0; i < a->dims[k]; ++i) {
-                if (k + 1 < a->dims.size()) {
-                    level(k + 1);
-                } else {
-                    a->items[flat++] = ParseRValue();
-                }
-                if (i + 1 < a->dims[k]) AcceptPunct(",");  // optional, as in POV-Ray
-            }
-            AcceptPunct(",");
-            ExpectPunct("}", "closing the array initialiser (too many elements?)");
-        };
-        level(0);
-    }
-    Value v;
-    v.d = a;
-    return v;
-}
-
-Value Parser::ParseRValue() {
-    Token t = Peek();
-    if (IsStringStart(*this, t)) return Value{ParseString("a string")};
-    if (t.kind == TokKind::Identifier) {
-        const std::string &w = t.text;
-        if (IsObjectStart(t)) {
-            Next();
-            Value v;
-            v.d = ParseObject(t);
-            return v;
-        }
-        if (w == "texture" || w == "pigment" || w == "finish" || w == "material") {
-            Next();
-            Value v;
-            v.part = w == "pigment" ? Value::TexPart::Pigment
-                     : w == "finish" ? Value::TexPart::Finish
-                                     : Value::TexPart::Texture;
-            Texture tex = ParseTextureBlock(t, std::nullopt);
-            // `texture {..} texture {..}`: layers, the last on top.
-            while (w == "texture") {
-                const Token *n = RawPeek();
-                if (!n || !n->IsWord("texture")) break;
-                Token layer = Next();
-                std::vector<std::string> notes = tex.approximations;
-                tex = ParseTextureBlock(layer, std::nullopt);
-                notes.insert(notes.end(), tex.approximations.begin(), tex.approximations.end());
-                notes.push_back(Loc(layer).ToString() +
-                                ": layered textures (the top layer is used)");
-                tex.approximations = notes;
-            }
-            v.d = tex;
-            return v;
-        }
-        if (w == "camera") {
-            Next();
-            Value v;
-            v.d = ParseCamera(t);
-            return v;
-        }
-        if (w == "transform") {
-            Next();
-            Value v;
-            v.d = ParseTransformBlock(t);
-            return v;
-        }
-        if (w == "array") {
-            Next();
-            return ParseArrayDecl(t);
-        }
-        if (w == "function") {
-            Next();
-            std::vector<std::string> params;
-            if (AcceptPunct("(")) {
-                while (true) {
-                    Token p = ExpectIdentifier("a parameter name");
-                    params.push_back(p.text);
-                    if (AcceptPunct(")")) break;
-                    ExpectPunct(",", "between parameters");
-                }
-            }
-            Value v;
-            v.d = ParseFunctionBody(params, t);
-            return v;
-        }
-        if (w == "color_map" || w == "colour_map" || w == "normal" || w == "interior" ||
-            w == "media" || w == "fog" || w == "rainbow" || w == "sky_sphere" ||
-            w == "density" || w == "pigment_map" || w == "normal_map" || w == "slope_map" ||
-            w == "texture_map" || w == "density_map" || w == "interior_texture" ||
-            w == "spline" || w == "photons" || w == "radiosity") {
-            Next();
-            ExpectPunct("{", "after " + w);
-            Value v;
-            if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
-                // [value colour] entries; pigment maps contribute their pigments' colours.
-                ColorMap map;
-                while (!AcceptPunct("}")) {
-                    Token e = Next();
-                    if (!e.IsPunct("[")) {
-                        if (e.kind == TokKind::Identifier) {
-                            Value *id = Lookup(e.text);
-                            if (id && id->Kind() == VKind::ColorMap) {
-                                map = std::get<ColorMap>(id->d);
-                                continue;
-                            }
-                        }
-                        Fail(e, "expected '[' in " + w);
-                    }
-                    double at = ParseListFloat("a map value");
-                    AcceptPunct(",");
-                    if (w == "pigment_map") {
-                        Texture tex = ParsePigmentBody(e, "]");
-                        Num c = Num::Vec(tex.m.color.r, tex.m.color.g, tex.m.color.b);
-                        c.n = 5;
-                        c.color = true;
-                        c.c[3] = tex.filter;
-                        c.c[4] = tex.transmit;
-                        map.entries.push_back({at, c});
-                        continue;
-                    }
-                    // Old maps give two values and two colours: [a, b color c color d].
-                    if (Peek().kind == TokKind::Number) {
-                        double at2 = ParseListFloat("a map value");
-                        Num c1 = ParseColor();
-                        AcceptPunct(",");
-                        Num c2 = ParseColor();
-                        ExpectPunct("]", "closing the map entry");
-                        map.entries.push_back({at, c1});
-                        map.entries.push_back({at2, c2});
-                        continue;
-                    }
-                    Num c = ParseColor();
-                    ExpectPunct("]", "closing the map entry");
-                    map.entries.push_back({at, c});
-                }
-                v.d = map;
-                return v;
-            }
-            int depth = 0;
-            while (true) {
-                Token b = Next();
-                if (b.kind == TokKind::End) Fail(t, w + " block not closed");
-                if (b.IsPunct("{")) ++depth;
-                if (b.IsPunct("}") && depth-- == 0) break;
-            }
-            v.d = Opaque{w};
-            return v;
-        }
-        if (Value *id = Lookup(w)) {
-            VKind k = id->Kind();
-            if (k != VKind::Num && k != VKind::String && k != VKind::Array &&
-                k != VKind::Function) {
-                Next();
-                return *id;
-            }
-            if (k == VKind::Array) {
-                // The array itself, read without looking further (POV-Ray copies it).
-                Next();
-                if (const Token *n = RawPeek(); !n || !n->IsPunct("[")) return *id;
-                Unget(t);
-            }
-            // Array elements (of any kind) go through the expression parser, so that A[i] * 2
-            // works and an element holding an object comes back as one.
-        }
-    }
-    return ParseExpr();
 }
 
 }  // namespace zs::pov

@@ -204,4 +204,15 @@ bool Tokenize(std::string_view text, int file, std::vector<Token> &out, LexError
     return Lexer(text, file, out, error).Run();
 }
 
+bool IsReservedWord(std::string_view w) {
+    static const char *kWords[] = {"x", "y", "z", "t", "u", "v", "pi", "clock", "image_width",
+                                   "image_height", "true", "false", "yes", "no", "on", "off",
+                                   "rgb", "rgbf", "rgbt", "rgbft", "color", "colour", "sphere",
+                                   "box", "plane", "union", "object", "texture", "pigment",
+                                   "finish", "camera", "light_source", "function", "array"};
+    for (const char *k : kWords)
+        if (w == k) return true;
+    return false;
+}
+
 }  // namespace zs::pov

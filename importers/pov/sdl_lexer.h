@@ -45,4 +45,7 @@ struct LexError {
 // or a malformed number. The vector ends with one End token.
 bool Tokenize(std::string_view text, int file, std::vector<Token> &out, LexError &error);
 
+// The words a #declare may not take: keywords an expression or a block reads as themselves.
+bool IsReservedWord(std::string_view w);
+
 }  // namespace zs::pov

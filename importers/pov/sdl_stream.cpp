@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "importers/pov/sdl_parser.h"
+#include "importers/pov/sdl_stream.h"
 
 namespace zs::pov {
 
@@ -42,16 +42,15 @@ const char *Value::KindName() const {
     return "a value";
 }
 
-Parser::Parser(const PovImportOptions &opt, PovImportResult &result)
+TokenStream::TokenStream(const PovImportOptions &opt, PovImportResult &result)
     : opt_(opt), result_(result), scene_(result.scene) {
     scopes_.emplace_back();  // the global scope
-    defaultTexture_.m.color = {0, 0, 0};  // POV-Ray's default pigment is black
     libraryPaths_ = PovLibraryPaths();
 }
 
 // ---- files -------------------------------------------------------------------------------------
 
-int Parser::AddFile(const std::string &path, std::string_view text) {
+int TokenStream::AddFile(const std::string &path, std::string_view text) {
     File f;
     f.path = path;
     f.text = std::string(text);
@@ -69,22 +68,6 @@ int Parser::AddFile(const std::string &path, std::string_view text) {
     return index;
 }
 
-void Parser::ParseText(std::string_view text, const std::string &name) {
-    int index = AddFile(name, text);
-    Frame fr;
-    fr.file = index;
-    fr.end = files_[index].tokens.size() - 1;  // stop before End
-    frames_.push_back(std::move(fr));
-    scene_.path = name;
-    while (true) {
-        Token t = Next();
-        if (t.kind == TokKind::End) break;
-        ParseTopLevel(t);
-    }
-    Finish();
-}
-
-namespace {
 bool ReadWholeFile(const std::string &path, std::string &out) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) return false;
@@ -95,14 +78,14 @@ bool ReadWholeFile(const std::string &path, std::string &out) {
     out = ss.str();
     return true;
 }
-}  // namespace
 
-void Parser::ParseFile(const std::string &path) {
-    std::string text;
-    if (!ReadWholeFile(path, text)) {
-        throw SceneError(FileLoc{path, 0, 0}, "cannot read the scene file");
-    }
-    ParseText(text, path);
+void TokenStream::OpenText(std::string_view text, const std::string &name) {
+    int index = AddFile(name, text);
+    Frame fr;
+    fr.file = index;
+    fr.end = files_[index].tokens.size() - 1;  // stop before End
+    frames_.push_back(std::move(fr));
+    scene_.path = name;
 }
 
 }  // namespace zs::pov
@@ -143,7 +126,7 @@ std::vector<std::string> PovLibraryPaths() {
 
 namespace zs::pov {
 
-std::string Parser::ResolveInclude(const Token &at, const std::string &name) {
+std::string TokenStream::ResolveInclude(const Token &at, const std::string &name) {
     // POV-Ray: the scene's folder (and the current include's), then the library paths.
     std::vector<std::string> dirs;
     fs::path scenePath(files_.front().path);
@@ -191,7 +174,7 @@ std::string Parser::ResolveInclude(const Token &at, const std::string &name) {
     Fail(at, "cannot find include file '" + name + "' (searched " + searched + ")");
 }
 
-void Parser::IncludeFile(const Token &at, const std::string &name) {
+void TokenStream::IncludeFile(const Token &at, const std::string &name) {
     int depth = 0;
     for (const Frame &f : frames_) depth += f.isInclude;
     if (depth >= opt_.maxIncludeDepth)
@@ -219,7 +202,7 @@ void Parser::IncludeFile(const Token &at, const std::string &name) {
     scopes_.emplace_back();  // #local in an include file is local to it
 }
 
-void Parser::PopFrame() {
+void TokenStream::PopFrame() {
     Frame &f = frames_.back();
     if (!f.conds.empty()) {
         const Cond &c = f.conds.back();
@@ -233,7 +216,7 @@ void Parser::PopFrame() {
 
 // ---- messages ----------------------------------------------------------------------------------
 
-FileLoc Parser::Loc(const Token &t) const {
+FileLoc TokenStream::Loc(const Token &t) const {
     FileLoc loc;
     if (t.file >= 0 && t.file < int(files_.size())) loc.file = files_[t.file].path;
     loc.line = t.line;
@@ -241,7 +224,7 @@ FileLoc Parser::Loc(const Token &t) const {
     return loc;
 }
 
-std::string Parser::Chain() const {
+std::string TokenStream::Chain() const {
     std::string s;
     // Deep recursion: the innermost and outermost calls, the middle counted.
     const size_t n = frames_.size() - 1, keep = 6;
@@ -258,17 +241,17 @@ std::string Parser::Chain() const {
     return s;
 }
 
-void Parser::Fail(const Token &at, const std::string &message) const {
+void TokenStream::Fail(const Token &at, const std::string &message) const {
     throw SceneError(Loc(at), message + Chain());
 }
 
-void Parser::Warn(const Token &at, const std::string &message) {
+void TokenStream::Warn(const Token &at, const std::string &message) {
     result_.warnings.push_back(Loc(at).ToString() + ": warning: " + message);
 }
 
 // ---- the token stream --------------------------------------------------------------------------
 
-const Token &Parser::RawNext() {
+const Token &TokenStream::RawNext() {
     Frame &f = frames_.back();
     if (f.pos >= f.end) {
         const Token &last = files_[f.file].tokens[f.end];
@@ -278,7 +261,7 @@ const Token &Parser::RawNext() {
     return files_[f.file].tokens[f.pos++];
 }
 
-Token Parser::Next() {
+Token TokenStream::Next() {
     Token t = NextToken();
     // The tokens returned, for RecordEdit: a short history is enough (Unget undoes a read-ahead
     // of a few tokens at most).
@@ -287,7 +270,7 @@ Token Parser::Next() {
     return t;
 }
 
-Token Parser::NextToken() {
+Token TokenStream::NextToken() {
     while (true) {
         if (!pushback_.empty()) {
             Token t = std::move(pushback_.back());
@@ -331,18 +314,18 @@ Token Parser::NextToken() {
     }
 }
 
-Token Parser::Peek() {
+Token TokenStream::Peek() {
     Token t = Next();
     Unget(t);
     return t;
 }
 
-void Parser::Unget(Token t) {
+void TokenStream::Unget(Token t) {
     if (!taken_.empty()) taken_.pop_back();
     pushback_.push_back(std::move(t));
 }
 
-void Parser::RecordEdit(const Token &start, PovSourceEdit::Kind kind, bool block) {
+void TokenStream::RecordEdit(const Token &start, PovSourceEdit::Kind kind, bool block) {
     if (!sourceProblem_.empty()) return;
     const Taken last = taken_.empty() ? Taken{} : taken_.back();
     if (start.file < 0 || last.file != start.file || last.end <= start.begin ||
@@ -355,7 +338,7 @@ void Parser::RecordEdit(const Token &start, PovSourceEdit::Kind kind, bool block
     files_[size_t(start.file)].edits.push_back({kind, start.begin, last.end});
 }
 
-void Parser::BuildSource() {
+void TokenStream::BuildSource() {
     PovSource &src = result_.source;
     src = PovSource{};
     src.problem = sourceProblem_;
@@ -392,21 +375,21 @@ void Parser::BuildSource() {
     }
 }
 
-const Token *Parser::RawPeek() const {
+const Token *TokenStream::RawPeek() const {
     if (!pushback_.empty()) return &pushback_.back();
     const Frame &f = frames_.back();
     if (f.pos >= f.end) return nullptr;
     return &files_[f.file].tokens[f.pos];
 }
 
-bool Parser::AcceptPunct(std::string_view p) {
+bool TokenStream::AcceptPunct(std::string_view p) {
     Token t = Next();
     if (t.IsPunct(p)) return true;
     Unget(std::move(t));
     return false;
 }
 
-bool Parser::AcceptWord(std::string_view w) {
+bool TokenStream::AcceptWord(std::string_view w) {
     Token t = Next();
     if (t.IsWord(w)) return true;
     Unget(std::move(t));
@@ -424,13 +407,24 @@ std::string Describe(const Token &t) {
 }
 }  // namespace
 
-void Parser::ExpectPunct(std::string_view p, std::string_view what) {
+void TokenStream::ExpectPunct(std::string_view p, std::string_view what) {
     Token t = Next();
     if (!t.IsPunct(p))
         Fail(t, "expected '" + std::string(p) + "' " + std::string(what) + ", got " + Describe(t));
 }
 
-Token Parser::ExpectIdentifier(std::string_view what) {
+void TokenStream::SkipBlock(const Token &kw) {
+    ExpectPunct("{", "after " + kw.text);
+    int depth = 0;
+    while (true) {
+        Token x = Next();
+        if (x.kind == TokKind::End) Fail(kw, kw.text + " block not closed");
+        if (x.IsPunct("{")) ++depth;
+        if (x.IsPunct("}") && depth-- == 0) return;
+    }
+}
+
+Token TokenStream::ExpectIdentifier(std::string_view what) {
     Token t = Next();
     if (t.kind != TokKind::Identifier)
         Fail(t, "expected " + std::string(what) + ", got " + Describe(t));
@@ -439,7 +433,7 @@ Token Parser::ExpectIdentifier(std::string_view what) {
 
 // ---- symbols -----------------------------------------------------------------------------------
 
-Value *Parser::Lookup(const std::string &name) {
+Value *TokenStream::Lookup(const std::string &name) {
     for (size_t i = scopes_.size(); i-- > 0;) {
         auto it = scopes_[i].find(name);
         if (it != scopes_[i].end()) return &it->second;
@@ -447,7 +441,7 @@ Value *Parser::Lookup(const std::string &name) {
     return nullptr;
 }
 
-void Parser::Declare(const std::string &name, Value v, bool local, const Token &at) {
+void TokenStream::Declare(const std::string &name, Value v, bool local, const Token &at) {
     if (IsReservedWord(name)) Fail(at, "'" + name + "' is a reserved word and cannot be declared");
     if (local) {
         scopes_.back()[name] = v;
@@ -468,7 +462,7 @@ void Parser::Declare(const std::string &name, Value v, bool local, const Token &
 
 // An assignment to a by-reference macro parameter also assigns what the caller passed (and, if
 // that is a parameter passed by reference in turn, its caller's identifier).
-void Parser::WriteThrough(size_t scope, std::string name, const Value &v) {
+void TokenStream::WriteThrough(size_t scope, std::string name, const Value &v) {
     for (size_t hops = 0; hops < frames_.size(); ++hops) {
         const Frame *owner = nullptr;
         for (const Frame &f : frames_)
@@ -495,7 +489,7 @@ bool OpensBlock(const std::string &d) {
 
 // Skips raw tokens to the #end closing the current block (or, with stopAtElse, to an #else or
 // #elseif of this block, or a #case/#range/#else of a #switch). Returns the directive found.
-void Parser::SkipToBranchEnd(const Token &from, bool stopAtElse, std::string *found) {
+void TokenStream::SkipToBranchEnd(const Token &from, bool stopAtElse, std::string *found) {
     int depth = 0;
     Frame &f = frames_.back();
     while (true) {
@@ -525,15 +519,15 @@ namespace {
 bool Truth(double v) { return std::fabs(v) > 1e-10; }  // POV-Ray's "true" test on floats
 }  // namespace
 
-double Parser::DirectiveCondition(const std::string &d) {
+double TokenStream::DirectiveCondition(const std::string &d) {
     ExpectPunct("(", "after #" + d);
-    double v = ParseCondition("a condition");
+    double v = ReadCondition("a condition");
     ExpectPunct(")", "closing the condition of #" + d);
     return v;
 }
 
 // #if (and its #elseif and #else): skips to the first branch whose condition holds.
-void Parser::DirectiveIf(const Token &t, const std::string &d) {
+void TokenStream::DirectiveIf(const Token &t, const std::string &d) {
     double v = DirectiveCondition(d);
     Cond c(Cond::Kind::If);
     c.where = t;
@@ -555,7 +549,7 @@ void Parser::DirectiveIf(const Token &t, const std::string &d) {
 }
 
 // #ifdef and #ifndef, of a name or an array element.
-void Parser::DirectiveIfdef(const Token &t, const std::string &d) {
+void TokenStream::DirectiveIfdef(const Token &t, const std::string &d) {
     ExpectPunct("(", "after #" + d);
     Token name = RawNext();  // not expanded: the name of a macro is tested, not called
     if (name.kind != TokKind::Identifier) Fail(name, "expected an identifier in #" + d);
@@ -564,7 +558,7 @@ void Parser::DirectiveIfdef(const Token &t, const std::string &d) {
         Value *v = Lookup(name.text);
         std::vector<int> idx;
         do {
-            idx.push_back(int(ParseCondition("an array index")));
+            idx.push_back(int(ReadCondition("an array index")));
             ExpectPunct("]", "closing the index");
         } while (AcceptPunct("["));
         defined = false;
@@ -599,7 +593,7 @@ void Parser::DirectiveIfdef(const Token &t, const std::string &d) {
 }
 
 // #else or #elseif reached while reading a taken branch: the rest of the #if is skipped.
-void Parser::DirectiveElse(const Token &t, const std::string &d) {
+void TokenStream::DirectiveElse(const Token &t, const std::string &d) {
     Frame &f = frames_.back();
     if (f.conds.empty()) Fail(t, "#" + d + " without #if");
     Cond &c = f.conds.back();
@@ -618,7 +612,7 @@ void Parser::DirectiveElse(const Token &t, const std::string &d) {
     }
 }
 
-void Parser::DirectiveWhile(const Token &t, const std::string &d) {
+void TokenStream::DirectiveWhile(const Token &t, const std::string &d) {
     Frame &f = frames_.back();
     Cond c(Cond::Kind::While);
     c.where = t;
@@ -631,16 +625,16 @@ void Parser::DirectiveWhile(const Token &t, const std::string &d) {
     }
 }
 
-void Parser::DirectiveFor(const Token &t) {
+void TokenStream::DirectiveFor(const Token &t) {
     ExpectPunct("(", "after #for");
     Token var = Next();
     if (var.kind != TokKind::Identifier) Fail(var, "expected the loop variable of #for");
     ExpectPunct(",", "after the loop variable");
-    double start = ParseCondition("the start value");
+    double start = ReadCondition("the start value");
     ExpectPunct(",", "after the start value");
-    double end = ParseCondition("the end value");
+    double end = ReadCondition("the end value");
     double step = 1;
-    if (AcceptPunct(",")) step = ParseCondition("the step");
+    if (AcceptPunct(",")) step = ReadCondition("the step");
     ExpectPunct(")", "closing #for");
     if (step == 0) Fail(t, "#for with a step of 0 never ends");
     Cond c(Cond::Kind::For);
@@ -659,7 +653,7 @@ void Parser::DirectiveFor(const Token &t) {
 }
 
 // #switch: finds the first #case or #range that matches (or #else).
-void Parser::DirectiveSwitch(const Token &t, const std::string &d) {
+void TokenStream::DirectiveSwitch(const Token &t, const std::string &d) {
     double v = DirectiveCondition(d);
     Cond c(Cond::Kind::Switch);
     c.where = t;
@@ -682,9 +676,9 @@ void Parser::DirectiveSwitch(const Token &t, const std::string &d) {
             match = std::fabs(DirectiveCondition(d) - v) < kPovEpsilon;
         } else if (found == "range") {
             ExpectPunct("(", "after #range");
-            double lo = ParseCondition("the low end");
+            double lo = ReadCondition("the low end");
             ExpectPunct(",", "between the ends of #range");
-            double hi = ParseCondition("the high end");
+            double hi = ReadCondition("the high end");
             ExpectPunct(")", "closing #range");
             match = v >= lo && v <= hi;
         } else {
@@ -698,7 +692,7 @@ void Parser::DirectiveSwitch(const Token &t, const std::string &d) {
 }
 
 // #case or #range reached while reading a matched clause: POV-Ray falls through.
-void Parser::DirectiveCase(const Token &t, const std::string &d) {
+void TokenStream::DirectiveCase(const Token &t, const std::string &d) {
     Frame &f = frames_.back();
     // Reached while reading a matched clause: POV-Ray falls through.
     if (f.conds.empty() || f.conds.back().kind != Cond::Kind::Switch)
@@ -707,15 +701,15 @@ void Parser::DirectiveCase(const Token &t, const std::string &d) {
         DirectiveCondition(d);
     } else {
         ExpectPunct("(", "after #range");
-        ParseCondition("the low end");
+        ReadCondition("the low end");
         ExpectPunct(",", "between the ends of #range");
-        ParseCondition("the high end");
+        ReadCondition("the high end");
         ExpectPunct(")", "closing #range");
     }
 }
 
 // #break: leaves the innermost #switch, #while or #for.
-void Parser::DirectiveBreak(const Token &t) {
+void TokenStream::DirectiveBreak(const Token &t) {
     Frame &f = frames_.back();
     // Leaves the innermost #switch, #while or #for.
     int k = int(f.conds.size()) - 1;
@@ -732,7 +726,7 @@ void Parser::DirectiveBreak(const Token &t) {
 }
 
 // #macro: records the body and skips it; macros are global, as POV-Ray keeps them.
-void Parser::DirectiveMacro(const Token &t) {
+void TokenStream::DirectiveMacro(const Token &t) {
     Token name = RawNext();
     if (name.kind != TokKind::Identifier) Fail(name, "expected the macro's name");
     auto m = std::make_shared<MacroDef>();
@@ -759,10 +753,10 @@ void Parser::DirectiveMacro(const Token &t) {
     scopes_.front()[m->name] = std::move(v);
 }
 
-bool Parser::HandleDirective(const Token &t) {
+bool TokenStream::HandleDirective(const Token &t) {
     const std::string &d = t.text;
     if (d == "include") {
-        std::string name = ParseString("the include file's name");
+        std::string name = ReadString("the include file's name");
         IncludeFile(t, name);
     } else if (d == "declare" || d == "local") {
         ParseDeclare(t, d == "local");
@@ -792,18 +786,18 @@ bool Parser::HandleDirective(const Token &t) {
     } else if (d == "macro") {
         DirectiveMacro(t);
     } else if (d == "version") {
-        ParseFloat("a version number");
+        ReadFloat("a version number");
         AcceptPunct(";");
     } else if (d == "debug" || d == "warning" || d == "render" || d == "statistics") {
-        std::string s = ParseString("a message");
+        std::string s = ReadString("a message");
         if (d == "warning") Warn(t, s);
         if (opt_.debugOut) opt_.debugOut(s);
         else std::fputs(s.c_str(), stderr);
     } else if (d == "error") {
-        std::string s = ParseString("a message");
+        std::string s = ReadString("a message");
         Fail(t, "#error: " + s);
     } else if (d == "default") {
-        ParseDefault(t);
+        ReadDefault(t);
     } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write" || d == "append") {
         Fail(t, "#" + d + ": file input and output are refused (POV-Ray's I/O restrictions; "
                           "zeroset reads only the scene and its includes)");
@@ -813,7 +807,7 @@ bool Parser::HandleDirective(const Token &t) {
     return true;
 }
 
-void Parser::EndDirective(const Token &t) {
+void TokenStream::EndDirective(const Token &t) {
     Frame &f = frames_.back();
     if (f.conds.empty()) Fail(t, "#end without #if, #while, #for, #switch or #macro");
     Cond &c = f.conds.back();
@@ -833,7 +827,7 @@ void Parser::EndDirective(const Token &t) {
             f.conds.pop_back();
             f.pos = keep.condPos;
             ExpectPunct("(", "after #while");
-            double v = ParseCondition("a condition");
+            double v = ReadCondition("a condition");
             ExpectPunct(")", "closing the condition of #while");
             if (Truth(v)) {
                 frames_.back().conds.push_back(keep);
@@ -861,7 +855,7 @@ void Parser::EndDirective(const Token &t) {
     }
 }
 
-void Parser::CallMacro(const Token &nameTok, const MacroDef &m) {
+void TokenStream::CallMacro(const Token &nameTok, const MacroDef &m) {
     if (macroDepth_ >= opt_.maxMacroDepth)
         Fail(nameTok, "macro calls nested deeper than " + std::to_string(opt_.maxMacroDepth) +
                           " (runaway recursion in " + m.name + "?; " +
@@ -885,7 +879,7 @@ void Parser::CallMacro(const Token &nameTok, const MacroDef &m) {
                             break;
                         }
             }
-            Value v = ParseRValue();
+            Value v = ReadDeclaredValue();
             if (count < m.params.size()) args[m.params[count]] = std::move(v);
             ++count;
             if (AcceptPunct(")")) break;
@@ -913,7 +907,7 @@ void Parser::CallMacro(const Token &nameTok, const MacroDef &m) {
     ++macroDepth_;
 }
 
-void Parser::ParseDeclare(const Token &t, bool local) {
+void TokenStream::ParseDeclare(const Token &t, bool local) {
     Token name = RawNext();
     if (name.kind != TokKind::Identifier)
         Fail(name, "expected an identifier after #" + t.text + ", got '" + name.text + "'");
@@ -929,12 +923,12 @@ void Parser::ParseDeclare(const Token &t, bool local) {
     std::vector<int> index;
     Token eq = RawNext();
     while (eq.IsPunct("[")) {
-        index.push_back(int(std::floor(ParseCondition("an array index"))));
+        index.push_back(int(std::floor(ReadCondition("an array index"))));
         ExpectPunct("]", "closing the array index");
         eq = Next();
     }
     if (!eq.IsPunct("=")) Fail(eq, "expected '=' after #" + t.text + " " + name.text);
-    Value v = ParseRValue();
+    Value v = ReadDeclaredValue();
     // The optional ';': looked for without running directives, so that a following #declare is
     // not executed before this one (POV-Ray's Ok_To_Declare = false around it).
     if (const Token *n = RawPeek(); n && n->IsPunct(";")) Next();

@@ -15,6 +15,10 @@ linking only the floors below it, so a call that runs upward also fails to link)
     importers, exporters   (side by side: neither includes the other)
     validate
     cli
+
+Inside a folder, the files can have floors of their own (INNER): the POV-Ray reader's classes
+each derive from the one below (TokenStream, ExprReader, TextureReader, ObjectReader, Parser),
+and a file may include only the files of its own floor or below.
 """
 import pathlib
 import re
@@ -26,6 +30,11 @@ FLOORS = [
     ["core/shapes"], ["core/build"], ["core/render"], ["system"],
     ["importers", "exporters"], ["validate"], ["cli"],
 ]
+# Floors inside a folder, from the bottom: file names without their extension.
+INNER = {
+    "importers/pov": ["pov_importer", "sdl_lexer", "sdl_function", "sdl_value", "sdl_stream",
+                      "sdl_expr", "sdl_texture", "sdl_object", "sdl_parser"],
+}
 TOPS = ("core", "system", "importers", "exporters", "validate", "cli")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
@@ -47,6 +56,22 @@ def floor_index(folder):
     return None
 
 
+def check_inner(rel, n, target):
+    """The include of `target` at line n of `rel`, against the floors inside rel's folder."""
+    folder, _, name = rel.rpartition("/")
+    floors = INNER.get(folder)
+    tfolder, _, tname = target.rpartition("/")
+    if floors is None or tfolder != folder:
+        return []
+    mine, theirs = name.rsplit(".", 1)[0], tname.rsplit(".", 1)[0]
+    if mine not in floors or theirs not in floors:
+        return [f"{rel}:{n}: {mine if mine not in floors else theirs} is in no floor of {folder} "
+                f"(INNER in tests/layers/check_layers.py)"]
+    if floors.index(theirs) > floors.index(mine):
+        return [f"{rel}:{n}: includes {target}, a floor above {name} in {folder}"]
+    return []
+
+
 def check(root):
     problems = []
     for top in TOPS:
@@ -63,6 +88,7 @@ def check(root):
                 m = INCLUDE.match(line)
                 if not m or not (root / m.group(1)).is_file():
                     continue  # a system header, or one found beside the file
+                problems += check_inner(rel, n, m.group(1))
                 there = folder_of(m.group(1))
                 theirs = floor_index(there)
                 if theirs is None:
@@ -93,6 +119,9 @@ def self_test():
             "importers/scene_file.h": '#include "core/build/build.h"\n',
             "importers/pov/reader.cpp": '#include "exporters/pov/writer.h"\n',  # sideways
             "exporters/pov/writer.h": '#include "core/model/scene.h"\n',
+            "importers/pov/sdl_expr.h": '#include "importers/pov/sdl_stream.h"\n',
+            "importers/pov/sdl_stream.h": '#include "importers/pov/sdl_object.h"\n',  # upward
+            "importers/pov/sdl_object.h": "",
             "validate/compare.cpp": '#include "importers/scene_file.h"\n#include "cli/x.h"\n',
             "cli/x.h": '#include "validate/compare.h"\n',  # a file that does not exist
         }
@@ -101,7 +130,7 @@ def self_test():
             (root / name).write_text(text)
         got = [p.split(": ")[0] for p in check(root)]
         want = ["core/render/render.cpp:1", "core/shapes/blob.h:1", "importers/pov/reader.cpp:1",
-                "validate/compare.cpp:2"]
+                "importers/pov/sdl_stream.h:1", "validate/compare.cpp:2"]
         if sorted(got) != sorted(want):
             print(f"self-test: expected problems at {want}, got {check(root)}")
             return 1
@@ -109,6 +138,10 @@ def self_test():
         (root / "core/scene/x.h").write_text("")
         if not any("in no floor" in p for p in check(root)):
             print("self-test: a folder outside the floors was not reported")
+            return 1
+        (root / "importers/pov/sdl_extra.cpp").write_text('#include "importers/pov/sdl_expr.h"\n')
+        if not any("sdl_extra is in no floor" in p for p in check(root)):
+            print("self-test: a file outside a folder's inner floors was not reported")
             return 1
     print("self-test: the check reports upward, sideways and unknown-folder includes")
     return 0

@@ -1,14 +1,14 @@
-// The scene builder: object blocks, textures, the camera, lights and global settings turned into
-// the scene model. Geometry is exact or an error; appearance the native model cannot express is
-// approximated with one note per place (the pigment's average colour stands in).
+// Objects, light sources and the camera: see sdl_object.h. Geometry is exact or an error.
+#include "importers/pov/sdl_object.h"
+
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "core/expr/expr.h"
+#include "core/format.h"
 #include "core/mutation.h"
-#include "core/render/camera.h"
-#include "importers/pov/sdl_parser.h"
 
 namespace zs::pov {
 
@@ -22,531 +22,17 @@ const std::set<std::string> kObjects = {
 const std::set<std::string> kUnsupportedObjects = {
     "text", "lathe", "sor", "prism", "height_field", "julia_fractal", "parametric",
     "sphere_sweep", "bicubic_patch", "polygon", "ovus", "lemon", "fractal"};
-const std::set<std::string> kPatterns = {
-    "agate", "aoi", "average", "boxed", "brick", "bozo", "bumps", "cells", "checker",
-    "crackle", "cubic", "cylindrical", "density_file", "dents", "facets", "function",
-    "gradient", "granite", "hexagon", "image_map", "image_pattern", "julia", "leopard",
-    "magnet", "mandel", "marble", "object", "onion", "pavement", "pigment_pattern", "planar",
-    "quilted", "radial", "ripples", "slope", "spherical", "spiral1", "spiral2", "spotted",
-    "square", "tiling", "triangular", "waves", "wood", "wrinkles", "uv_mapping", "projection"};
-
-TransformOp MakeOp(TransformOp::Kind k, Vec3 v) {
-    TransformOp op;
-    op.kind = k;
-    op.v = v;
-    return op;
-}
-
-TransformOp MatrixOp(const Transform &t) {
-    TransformOp op;
-    op.kind = TransformOp::Kind::Matrix;
-    const Matrix4 &m = t.GetMatrix();
-    for (int col = 0; col < 3; ++col)
-        for (int row = 0; row < 3; ++row) op.m[col * 3 + row] = m.m[row][col];
-    op.m[9] = m.m[0][3];
-    op.m[10] = m.m[1][3];
-    op.m[11] = m.m[2][3];
-    return op;
-}
-
-// The ops that undo `ops`: POV-Ray's `transform { ... inverse }` and the space a later
-// clipped_by/bounded_by object is written in.
-std::vector<TransformOp> InverseOps(const std::vector<TransformOp> &ops) {
-    std::vector<TransformOp> inv;
-    for (size_t i = ops.size(); i-- > 0;) {
-        const TransformOp &op = ops[i];
-        switch (op.kind) {
-            case TransformOp::Kind::Translate:
-                inv.push_back(MakeOp(op.kind, -op.v));
-                break;
-            case TransformOp::Kind::Scale:
-                inv.push_back(MakeOp(op.kind, {1 / op.v.x, 1 / op.v.y, 1 / op.v.z}));
-                break;
-            case TransformOp::Kind::Rotate:
-                // rotate <a,b,c> is x, then y, then z: undo z, then y, then x.
-                inv.push_back(MakeOp(op.kind, {0, 0, -op.v.z}));
-                inv.push_back(MakeOp(op.kind, {0, -op.v.y, 0}));
-                inv.push_back(MakeOp(op.kind, {-op.v.x, 0, 0}));
-                break;
-            case TransformOp::Kind::Matrix:
-                inv.push_back(MatrixOp(Transform::FromPovMatrix(op.m.data()).Inverse()));
-                break;
-        }
-    }
-    return inv;
-}
-
-// Average of a piecewise-linear colour map over [0, 1] (constant beyond its ends).
-Num MapAverage(const ColorMap &map) {
-    Num avg;
-    avg.n = 5;
-    avg.color = true;
-    if (map.entries.empty()) {
-        for (int i = 0; i < 3; ++i) avg.c[i] = 0.5;
-        return avg;
-    }
-    auto e = map.entries;
-    std::stable_sort(e.begin(), e.end(), [](auto &a, auto &b) { return a.first < b.first; });
-    double prev = 0;
-    Num last = e.front().second;
-    for (size_t i = 0; i <= e.size(); ++i) {
-        double at = i < e.size() ? std::clamp(e[i].first, 0.0, 1.0) : 1.0;
-        const Num &c = i < e.size() ? e[i].second : e.back().second;
-        double w = at - prev;
-        for (int k = 0; k < 5; ++k) avg.c[k] += w * 0.5 * (last.c[k] + c.c[k]);
-        prev = at;
-        last = c;
-    }
-    return avg;
-}
 
 }  // namespace
 
-// Object, texture and scene parsing, as members of Parser.
-
-bool Parser::IsObjectStart(const Token &t) {
+bool ObjectReader::IsObjectStart(const Token &t) {
     return t.kind == TokKind::Identifier &&
            (kObjects.count(t.text) || kUnsupportedObjects.count(t.text));
 }
 
-// ---- textures ----------------------------------------------------------------------------------
-
-namespace {
-void SetColor(Texture &tex, const Num &c) {
-    tex.m.color = {c.c[0], c.c[1], c.c[2]};
-    tex.filter = c.c[3];
-    tex.transmit = c.c[4];
-}
-}  // namespace
-
-struct SceneBuilder {
-    Parser &p;
-
-    // `texture { T ... }`, `material { M ... }`: a leading identifier of a texture is copied.
-    bool CopyTextureIdentifier(Texture &tex) {
-        Token first = p.Peek();
-        if (first.kind != TokKind::Identifier) return false;
-        Value *v = p.Lookup(first.text);
-        if (!v || v->Kind() != VKind::Texture) return false;
-        p.Next();
-        tex = std::get<Texture>(v->d);
-        return true;
-    }
-
-    void Note(Texture &tex, const Token &at, const std::string &what) {
-        tex.approximations.push_back(p.Loc(at).ToString() + ": " + what);
-    }
-
-    // pigment { ... } contents up to `close` ("}" or "]"), which is consumed: an optional
-    // pigment identifier, a colour or a pattern, then modifiers.
-    void PigmentContents(Texture &tex, const Token &kw, const char *close) {
-        Token t = p.Peek();
-        bool copied = false;
-        if (t.kind == TokKind::Identifier) {
-            Value *v = p.Lookup(t.text);
-            if (kPatterns.count(t.text) || (v && v->Kind() == VKind::ColorMap)) {
-                Pattern(tex, close);
-                return;
-            }
-            if (v && v->Kind() == VKind::Texture) {
-                p.Next();
-                const Texture &src = std::get<Texture>(v->d);
-                tex.m.color = src.m.color;
-                tex.filter = src.filter;
-                tex.transmit = src.transmit;
-                for (auto &a : src.approximations) tex.approximations.push_back(a);
-                copied = true;
-            }
-        }
-        if (!copied && !p.Peek().IsPunct(close) && !IsPigmentModifier(p.Peek()))
-            SetColor(tex, p.ParseColor());
-        // Modifiers (transforms, turbulence, quick_color ...) leave a solid colour as it is;
-        // a colour map given to a patterned pigment identifier replaces its colours.
-        int depth = 0;
-        while (true) {
-            Token m = p.Next();
-            if (m.kind == TokKind::End) p.Fail(kw, "pigment not closed");
-            if (depth == 0 && m.IsPunct(close)) return;
-            if (m.IsPunct("{")) ++depth;
-            if (m.IsPunct("}")) --depth;
-            if (depth != 0 || m.kind != TokKind::Identifier) continue;
-            if (kPatterns.count(m.text)) {
-                p.Unget(m);
-                Pattern(tex, close);
-                return;
-            }
-            if (m.IsWord("color_map") || m.IsWord("colour_map") || m.IsWord("pigment_map")) {
-                p.Unget(m);
-                Value v = p.ParseRValue();
-                if (v.Kind() == VKind::ColorMap) {
-                    SetColor(tex, MapAverage(std::get<ColorMap>(v.d)));
-                    Note(tex, m, "pattern pigment drawn in the average colour of its map");
-                }
-            }
-        }
-    }
-    bool IsPigmentModifier(const Token &t) {
-        static const std::set<std::string> k = {"translate", "rotate", "scale", "matrix",
-                                                "transform", "quick_color", "quick_colour",
-                                                "turbulence", "warp"};
-        return t.kind == TokKind::Identifier && k.count(t.text);
-    }
-
-    // A pattern pigment: every colour it names, averaged (colour maps by their integral).
-    void Pattern(Texture &tex, const char *close) {
-        Token kw = p.Next();
-        std::vector<Num> colors;
-        std::vector<Num> maps;
-        int depth = 0;
-        while (true) {
-            Token t = p.Next();
-            if (t.kind == TokKind::End) p.Fail(kw, "pigment not closed");
-            if (depth == 0 && t.IsPunct(close)) break;
-            if (t.IsPunct("{")) {
-                ++depth;
-                continue;
-            }
-            if (t.IsPunct("}")) {
-                --depth;
-                continue;
-            }
-            if (t.kind != TokKind::Identifier) continue;
-            const std::string &w = t.text;
-            if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 ||
-                w.rfind("srgb", 0) == 0) {
-                p.Unget(t);
-                colors.push_back(p.ParseColor());
-            } else if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
-                p.Unget(t);
-                Value v = p.ParseRValue();
-                if (v.Kind() == VKind::ColorMap)
-                    maps.push_back(MapAverage(std::get<ColorMap>(v.d)));
-            } else if (w == "pigment") {
-                Texture sub = p.DefaultTexture();
-                p.ExpectPunct("{", "after pigment");
-                PigmentContents(sub, t, "}");
-                Num c;
-                c.n = 5;
-                c.color = true;
-                c.c[0] = sub.m.color.r, c.c[1] = sub.m.color.g, c.c[2] = sub.m.color.b;
-                c.c[3] = sub.filter, c.c[4] = sub.transmit;
-                colors.push_back(c);
-            } else if (Value *v = p.Lookup(w)) {
-                if (v->Kind() == VKind::ColorMap)
-                    maps.push_back(MapAverage(std::get<ColorMap>(v->d)));
-                else if (v->Kind() == VKind::Num && std::get<Num>(v->d).color)
-                    colors.push_back(std::get<Num>(v->d));
-                else if (v->Kind() == VKind::Texture) {
-                    const Texture &s = std::get<Texture>(v->d);
-                    Num c;
-                    c.n = 5;
-                    c.color = true;
-                    c.c[0] = s.m.color.r, c.c[1] = s.m.color.g, c.c[2] = s.m.color.b;
-                    colors.push_back(c);
-                }
-            }
-        }
-        Num avg;
-        avg.n = 5;
-        std::vector<Num> &src = maps.empty() ? colors : maps;
-        if (src.empty()) {
-            for (int i = 0; i < 3; ++i) avg.c[i] = 0.5;  // POV-Ray's default map is grey
-        } else {
-            for (const Num &c : src)
-                for (int i = 0; i < 5; ++i) avg.c[i] += c.c[i] / double(src.size());
-        }
-        SetColor(tex, avg);
-        Note(tex, kw, "pattern pigment '" + kw.text + "' drawn in its average colour");
-    }
-
-    void FinishContents(Texture &tex, const Token &kw) {
-        Material &m = tex.m;
-        Token first = p.Peek();
-        if (first.kind == TokKind::Identifier) {
-            Value *v = p.Lookup(first.text);
-            if (v && v->Kind() == VKind::Texture) {
-                p.Next();
-                const Texture &src = std::get<Texture>(v->d);
-                RGB keep = m.color;
-                m = src.m;
-                m.color = keep;
-            }
-        }
-        while (true) {
-            Token t = p.Next();
-            if (t.IsPunct("}")) return;
-            if (t.kind == TokKind::End) p.Fail(kw, "finish not closed");
-            const std::string &w = t.text;
-            auto value = [&]() {
-                p.AcceptWord("albedo");
-                Num n = p.ParseNum("a finish value");
-                if (n.n > 1 || n.color) {
-                    if (n.c[0] != n.c[1] || n.c[1] != n.c[2])
-                        Note(tex, t, w + " as a colour (its mean is used)");
-                    return (n.c[0] + n.c[1] + n.c[2]) / 3;
-                }
-                return n.c[0];
-            };
-            if (w == "ambient") m.ambient = value();
-            else if (w == "diffuse") {
-                m.diffuse = value();
-                if (p.AcceptPunct(",")) {
-                    double back = p.ParseFloat("the backside diffuse");
-                    if (back != 0) Note(tex, t, "backside diffuse");
-                }
-            } else if (w == "brilliance") m.brilliance = value();
-            else if (w == "phong") m.phong = value();
-            else if (w == "phong_size") m.phongSize = value();
-            else if (w == "specular") m.specular = value();
-            else if (w == "roughness") m.roughness = value();
-            else if (w == "reflection") {
-                if (p.AcceptPunct("{")) {
-                    Num n = p.ParseNum("a reflection value");
-                    double r = (n.c[0] + n.At(1) + n.At(2)) / (n.n > 1 || n.color ? 3 : 1);
-                    if (n.n == 1) r = n.c[0];
-                    m.reflection = r;
-                    bool extra = false;
-                    int depth = 0;
-                    while (true) {
-                        Token x = p.Next();
-                        if (x.kind == TokKind::End) p.Fail(t, "reflection not closed");
-                        if (x.IsPunct("{")) ++depth;
-                        if (x.IsPunct("}") && depth-- == 0) break;
-                        extra = true;
-                    }
-                    if (extra)
-                        Note(tex, t,
-                             "reflection { } options (variable reflection, fresnel, metallic)");
-                } else {
-                    m.reflection = value();
-                }
-            } else if (w == "emission") {
-                if (value() != 0) Note(tex, t, "emission");
-            } else if (w == "metallic" || w == "crand" || w == "conserve_energy" ||
-                       w == "fresnel") {
-                if (w != "conserve_energy") Note(tex, t, w);
-                p.ParseBool();  // an optional amount
-            } else if (w == "irid" || w == "subsurface") {
-                Note(tex, t, w);
-                p.ExpectPunct("{", "after " + w);
-                int depth = 0;
-                while (true) {
-                    Token x = p.Next();
-                    if (x.kind == TokKind::End) p.Fail(t, w + " not closed");
-                    if (x.IsPunct("{")) ++depth;
-                    if (x.IsPunct("}") && depth-- == 0) break;
-                }
-            } else {
-                p.Fail(t, "unexpected '" + w + "' in finish (expected ambient, diffuse, "
-                          "brilliance, phong, phong_size, specular, roughness, reflection, ...)");
-            }
-        }
-    }
-
-    void SkipBlock(const Token &kw) {
-        p.ExpectPunct("{", "after " + kw.text);
-        int depth = 0;
-        while (true) {
-            Token x = p.Next();
-            if (x.kind == TokKind::End) p.Fail(kw, kw.text + " block not closed");
-            if (x.IsPunct("{")) ++depth;
-            if (x.IsPunct("}") && depth-- == 0) return;
-        }
-    }
-
-    void TextureContents(Texture &tex, const Token &kw) {
-        Token first = p.Peek();
-        if (!CopyTextureIdentifier(tex) && first.kind == TokKind::Identifier) {
-            if (kPatterns.count(first.text) || first.text == "material_map" ||
-                first.text == "tiles") {
-                // texture { checker texture {A} texture {B} } and texture maps: the first
-                // texture stands in.
-                Note(tex, first,
-                     "patterned texture '" + first.text + "' (its first texture is used)");
-                bool got = false;
-                int depth = 0;
-                while (true) {
-                    Token x = p.Next();
-                    if (x.kind == TokKind::End) p.Fail(kw, "texture not closed");
-                    if (x.IsWord("texture") && !got) {
-                        tex = ParseBlock(x, tex);
-                        got = true;
-                        continue;
-                    }
-                    if (x.IsPunct("{")) ++depth;
-                    if (x.IsPunct("}") && depth-- == 0) return;
-                }
-            }
-        }
-        while (true) {
-            Token t = p.Next();
-            if (t.IsPunct("}")) return;
-            if (t.kind == TokKind::End) p.Fail(kw, "texture not closed");
-            if (t.IsWord("pigment")) {
-                p.ExpectPunct("{", "after pigment");
-                PigmentContents(tex, t, "}");
-            } else if (t.IsWord("finish")) {
-                p.ExpectPunct("{", "after finish");
-                FinishContents(tex, t);
-            } else if (t.IsWord("normal")) {
-                Note(tex, t, "normal { } (bump pattern)");
-                SkipBlock(t);
-            } else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
-                // A texture's transform moves its pattern only.
-            } else {
-                p.Fail(t, "unexpected '" + t.text + "' in texture (expected pigment, finish, "
-                          "normal or a transform)");
-            }
-        }
-    }
-
-    Texture ParseBlock(const Token &kw, std::optional<Texture> base) {
-        Texture tex = base ? *base : p.DefaultTexture();
-        p.ExpectPunct("{", "after " + kw.text);
-        if (kw.IsWord("pigment")) {
-            PigmentContents(tex, kw, "}");
-        } else if (kw.IsWord("finish")) {
-            FinishContents(tex, kw);
-        } else if (kw.IsWord("texture")) {
-            TextureContents(tex, kw);
-        } else if (kw.IsWord("material")) {
-            CopyTextureIdentifier(tex);
-            while (true) {
-                Token t = p.Next();
-                if (t.IsPunct("}")) break;
-                if (t.kind == TokKind::End) p.Fail(kw, "material not closed");
-                if (t.IsWord("texture")) tex = ParseBlock(t, tex);
-                else if (t.IsWord("interior")) SkipBlock(t);
-                else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
-                } else p.Fail(t, "unexpected '" + t.text + "' in material");
-            }
-        }
-        return tex;
-    }
-};
-
-Texture Parser::ParsePigmentBody(const Token &at, const char *close) {
-    Texture tex = defaultTexture_;
-    SceneBuilder{*this}.PigmentContents(tex, at, close);
-    return tex;
-}
-
-Texture Parser::ParseTextureBlock(const Token &kw, std::optional<Texture> base) {
-    Nest guard(*this, kw);
-    return SceneBuilder{*this}.ParseBlock(kw, std::move(base));
-}
-
-void Parser::ParseDefault(const Token &t) {
-    ExpectPunct("{", "after #default");
-    while (true) {
-        Token k = Next();
-        if (k.IsPunct("}")) break;
-        if (k.kind == TokKind::End) Fail(t, "#default not closed by '}'");
-        if (k.IsWord("texture") || k.IsWord("pigment") || k.IsWord("finish")) {
-            defaultTexture_ = ParseTextureBlock(k, defaultTexture_);
-            RecordEdit(k, k.IsWord("texture")   ? PovSourceEdit::Kind::Texture
-                          : k.IsWord("pigment") ? PovSourceEdit::Kind::Pigment
-                                                : PovSourceEdit::Kind::Finish);
-        } else if (k.IsWord("normal")) {
-            SceneBuilder{*this}.SkipBlock(k);
-            RecordEdit(k, PovSourceEdit::Kind::Normal);
-        } else {
-            Fail(k, "unexpected '" + k.text + "' in #default (expected texture, pigment, finish)");
-        }
-    }
-}
-
-// ---- transforms --------------------------------------------------------------------------------
-
-bool Parser::ParseTransformModifier(const Token &t, std::vector<TransformOp> &ops) {
-    if (t.kind != TokKind::Identifier) return false;
-    const std::string &w = t.text;
-    if (w == "translate" || w == "rotate" || w == "scale") {
-        TransformOp op;
-        op.loc = Loc(t);
-        op.kind = w == "translate" ? TransformOp::Kind::Translate
-                  : w == "rotate"  ? TransformOp::Kind::Rotate
-                                   : TransformOp::Kind::Scale;
-        Num n = ParseNum("a vector");
-        op.v = n.V3();
-        if (n.n == 1) op.v = {n.c[0], n.c[0], n.c[0]};
-        if (ZS_MUTANT("import-drop-transform") && op.kind == TransformOp::Kind::Translate &&
-            !droppedTranslate_) {
-            droppedTranslate_ = true;
-            return true;
-        }
-        if (op.kind == TransformOp::Kind::Scale) {
-            for (int i = 0; i < 3; ++i) {
-                if (op.v[i] == 0) {
-                    Warn(t, "scale by 0 replaced by 1 (as POV-Ray does)");
-                    op.v[i] = 1;
-                }
-            }
-        }
-        ops.push_back(op);
-        return true;
-    }
-    if (w == "matrix") {
-        ExpectPunct("<", "after matrix");
-        TransformOp op;
-        op.loc = Loc(t);
-        op.kind = TransformOp::Kind::Matrix;
-        for (int i = 0; i < 12; ++i) {
-            if (i) AcceptPunct(",");
-            op.m[i] = ParseListFloat("a matrix value");
-        }
-        ExpectPunct(">", "closing the matrix");
-        ops.push_back(op);
-        return true;
-    }
-    if (w == "transform") {
-        Token n = Peek();
-        std::vector<TransformOp> block;
-        if (n.IsPunct("{")) {
-            block = ParseTransformBlock(t);
-        } else {
-            Next();
-            Value *v = Lookup(n.text);
-            if (!v || v->Kind() != VKind::Transform)
-                Fail(n, "expected a transform identifier or '{' after transform");
-            block = std::get<std::vector<TransformOp>>(v->d);
-        }
-        ops.insert(ops.end(), block.begin(), block.end());
-        return true;
-    }
-    return false;
-}
-
-std::vector<TransformOp> Parser::ParseTransformBlock(const Token &kw) {
-    ExpectPunct("{", "after transform");
-    std::vector<TransformOp> ops;
-    bool inverse = false;
-    while (true) {
-        Token t = Next();
-        if (t.IsPunct("}")) break;
-        if (t.kind == TokKind::End) Fail(kw, "transform not closed");
-        if (t.IsWord("inverse")) {
-            inverse = true;
-            continue;
-        }
-        if (t.kind == TokKind::Identifier) {
-            Value *v = Lookup(t.text);
-            if (v && v->Kind() == VKind::Transform) {
-                auto &o = std::get<std::vector<TransformOp>>(v->d);
-                ops.insert(ops.end(), o.begin(), o.end());
-                continue;
-            }
-        }
-        if (!ParseTransformModifier(t, ops))
-            Fail(t, "unexpected '" + t.text + "' in transform (expected translate, rotate, scale, "
-                    "matrix, transform or inverse)");
-    }
-    return inverse ? InverseOps(ops) : ops;
-}
-
 // ---- camera and lights -------------------------------------------------------------------------
 
-CameraVal Parser::ParseCamera(const Token &kw) {
+CameraVal ObjectReader::ParseCamera(const Token &kw) {
     ExpectPunct("{", "after camera");
     CameraVal cam;
     cam.desc.right = Vec3{1.33, 0, 0};  // POV-Ray's default, not the native square-pixel one
@@ -592,7 +78,7 @@ CameraVal Parser::ParseCamera(const Token &kw) {
             RecordEdit(t, PovSourceEdit::Kind::Remove, false);
         } else if (w == "normal") {
             Warn(t, "camera normal { } (ray perturbation) is not modelled");
-            SceneBuilder{*this}.SkipBlock(t);
+            SkipBlock(t);
             RecordEdit(t, PovSourceEdit::Kind::Remove);
         } else if (!ParseTransformModifier(t, cam.transforms)) {
             Fail(t, "unexpected '" + w + "' in camera (expected location, look_at, angle, right, "
@@ -601,25 +87,6 @@ CameraVal Parser::ParseCamera(const Token &kw) {
     }
     return cam;
 }
-
-namespace {
-// Cameras with transforms: POV-Ray transforms the finished frame, so build it and move it.
-CameraDesc ResolveCamera(const CameraVal &cam, int width, int height) {
-    if (cam.transforms.empty()) return cam.desc;
-    TransformDesc td;
-    td.ops = cam.transforms;
-    Transform t = td.Compose();
-    Camera built(cam.desc, width, height);
-    CameraDesc out;
-    out.type = cam.desc.type;
-    out.loc = cam.desc.loc;
-    out.location = t.ApplyPoint(built.Location());
-    out.direction = t.ApplyVector(built.Direction());
-    out.right = t.ApplyVector(built.Right());
-    out.up = t.ApplyVector(built.Up());
-    return out;
-}
-}  // namespace
 
 // ---- objects -----------------------------------------------------------------------------------
 
@@ -737,9 +204,9 @@ class MeshBuilder {
 
 // An object being read: what every kind shares, and each kind's own state from its head (read
 // right after the '{') to its finish (after the modifiers).
-struct Parser::ObjectRead {
-    ObjectRead(Parser &p, const Token &start)
-        : start(start), kind(start.text), o(std::make_shared<ObjectVal>()), sb{p},
+struct ObjectReader::ObjectRead {
+    ObjectRead(ObjectReader &p, const Token &start)
+        : start(start), kind(start.text), o(std::make_shared<ObjectVal>()),
           kindForBounds(kind), isoFnTok(start) {
         o->desc.loc = p.Loc(start);
         // `sturm` picks POV-Ray's solver; zeroset's are exact either way, so it is read and kept
@@ -753,7 +220,6 @@ struct Parser::ObjectRead {
     const Token &start;
     const std::string &kind;
     std::shared_ptr<ObjectVal> o;
-    SceneBuilder sb;
     std::string kindForBounds;
     // The kind's keywords allowed among the modifiers.
     std::function<bool(const Token &)> extra = [](const Token &) { return false; };
@@ -774,7 +240,7 @@ struct Parser::ObjectRead {
 };
 
 // object { Name modifiers }: a copy of a declared object (or of an object written in place).
-bool Parser::ReadObjectRef(ObjectRead &read) {
+bool ObjectReader::ReadObjectRef(ObjectRead &read) {
     const Token &start = read.start;
     std::shared_ptr<ObjectVal> &o = read.o;
     auto &extra = read.extra;
@@ -812,7 +278,7 @@ bool Parser::ReadObjectRef(ObjectRead &read) {
 }
 
 // light_source { position, colour ... }: a point light; the other light kinds are drawn as one.
-void Parser::ReadLightSource(ObjectRead &read) {
+void ObjectReader::ReadLightSource(ObjectRead &read) {
     const Token &start = read.start;
     std::shared_ptr<ObjectVal> &o = read.o;
     auto &extra = read.extra;
@@ -860,7 +326,7 @@ void Parser::ReadLightSource(ObjectRead &read) {
                 else Fail(inner, "expected an object in looks_like");
                 ExpectPunct("}", "closing looks_like");
             } else if (w == "projected_through") {
-                SceneBuilder{*this}.SkipBlock(t);
+                SkipBlock(t);
             } else if (w != "jitter" && w != "circular" && w != "orient" && w != "shadowless") {
                 ParseBool();
             }
@@ -870,7 +336,7 @@ void Parser::ReadLightSource(ObjectRead &read) {
     };
 }
 
-void Parser::ReadSphere(ObjectRead &read) {
+void ObjectReader::ReadSphere(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     SphereDesc s;
     s.center = Point3(ParseVector("the centre"));
@@ -879,7 +345,7 @@ void Parser::ReadSphere(ObjectRead &read) {
     d.shape = s;
 }
 
-void Parser::ReadBox(ObjectRead &read) {
+void ObjectReader::ReadBox(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     BoxDesc b;
     Vec3 a = ParseVector("a corner");
@@ -890,7 +356,7 @@ void Parser::ReadBox(ObjectRead &read) {
     d.shape = b;
 }
 
-void Parser::ReadPlane(ObjectRead &read) {
+void ObjectReader::ReadPlane(ObjectRead &read) {
     const Token &start = read.start;
     ObjectDesc &d = read.o->desc;
     PlaneDesc pl;
@@ -903,7 +369,7 @@ void Parser::ReadPlane(ObjectRead &read) {
 
 // cylinder { base, cap, radius [open] } and cone { base, r1, cap, r2 [open] }: read to the end,
 // then built as a capped quadric in the axis frame (FinishCylinderOrCone).
-void Parser::ReadCylinderOrCone(ObjectRead &read) {
+void ObjectReader::ReadCylinderOrCone(ObjectRead &read) {
     const Token &start = read.start;
     const std::string &kind = read.kind;
     auto &extra = read.extra;
@@ -933,7 +399,7 @@ void Parser::ReadCylinderOrCone(ObjectRead &read) {
     };
 }
 
-void Parser::FinishCylinderOrCone(ObjectRead &read) {
+void ObjectReader::FinishCylinderOrCone(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     bool &open = read.open;
     double &r1 = read.r1;
@@ -985,7 +451,7 @@ void Parser::FinishCylinderOrCone(ObjectRead &read) {
 }
 
 // triangle, smooth_triangle, and mesh { triangle { } ... }: a mesh of triangles.
-void Parser::ReadMesh(ObjectRead &read) {
+void ObjectReader::ReadMesh(ObjectRead &read) {
     const Token &start = read.start;
     const std::string &kind = read.kind;
     auto &extra = read.extra;
@@ -1045,7 +511,7 @@ void Parser::ReadMesh(ObjectRead &read) {
 }
 
 // The triangles gathered, degenerate ones left out, as the object's mesh.
-void Parser::FinishMesh(ObjectRead &read) {
+void ObjectReader::FinishMesh(ObjectRead &read) {
     const Token &start = read.start;
     const std::string &kind = read.kind;
     ObjectDesc &d = read.o->desc;
@@ -1060,7 +526,7 @@ void Parser::FinishMesh(ObjectRead &read) {
 }
 
 // mesh2 { vertex_vectors normal_vectors face_indices normal_indices ... }.
-void Parser::ReadMesh2(ObjectRead &read) {
+void ObjectReader::ReadMesh2(ObjectRead &read) {
     auto &extra = read.extra;
     std::shared_ptr<MeshBuilder> &meshBuilder = read.meshBuilder;
     auto &mesh2 = read.mesh2;
@@ -1072,7 +538,7 @@ void Parser::ReadMesh2(ObjectRead &read) {
             Token at = Peek();
             double n = ParseFloat("the count");
             if (n < 0 || n > double(kMaxMeshTriangles) * 3)
-                Fail(at, w + " count " + FormatNumber(n) + " out of range");
+                Fail(at, w + " count " + FormatDouble(n) + " out of range");
             for (long long i = 0; i < (long long)n; ++i) {
                 AcceptPunct(",");
                 read();
@@ -1133,7 +599,7 @@ void Parser::ReadMesh2(ObjectRead &read) {
 }
 
 // mesh2's faces through its index lists, then the mesh.
-void Parser::FinishMesh2(ObjectRead &read) {
+void ObjectReader::FinishMesh2(ObjectRead &read) {
     const Token &start = read.start;
     std::shared_ptr<MeshBuilder> &meshBuilder = read.meshBuilder;
     auto &mesh2 = read.mesh2;
@@ -1149,7 +615,7 @@ void Parser::FinishMesh2(ObjectRead &read) {
                         " entries for " + std::to_string(mesh2.faces.size()) + " faces");
     auto index = [&](double v, size_t count, const Token &at, const char *what) {
         if (v != std::floor(v) || v < 0 || v >= double(count))
-            Fail(at, std::string(what) + " index " + FormatNumber(v) + " is not one of the " +
+            Fail(at, std::string(what) + " index " + FormatDouble(v) + " is not one of the " +
                          std::to_string(count) + " entries");
         return size_t(v);
     };
@@ -1171,7 +637,7 @@ void Parser::FinishMesh2(ObjectRead &read) {
 }
 
 // disc { centre, normal, radius [, hole radius] }.
-void Parser::ReadDisc(ObjectRead &read) {
+void ObjectReader::ReadDisc(ObjectRead &read) {
     const Token &start = read.start;
     ObjectDesc &d = read.o->desc;
     std::shared_ptr<ObjectDesc> &discClip = read.discClip;
@@ -1212,7 +678,7 @@ void Parser::ReadDisc(ObjectRead &read) {
 }
 
 // The disc's own clip sits in its object space, beside any clip the scene gives.
-void Parser::FinishDisc(ObjectRead &read) {
+void ObjectReader::FinishDisc(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     std::shared_ptr<ObjectDesc> &discClip = read.discClip;
     // The disc's own clip sits in its object space, beside any clip the scene gives.
@@ -1228,7 +694,7 @@ void Parser::FinishDisc(ObjectRead &read) {
     }
 }
 
-void Parser::ReadTorus(ObjectRead &read) {
+void ObjectReader::ReadTorus(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     auto &extra = read.extra;
     const auto &acceptSturm = read.acceptSturm;
@@ -1241,7 +707,7 @@ void Parser::ReadTorus(ObjectRead &read) {
     extra = acceptSturm;
 }
 
-void Parser::ReadQuadric(ObjectRead &read) {
+void ObjectReader::ReadQuadric(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     QuadricDesc q;
     Vec3 a = ParseVector("<A, B, C>");
@@ -1256,7 +722,7 @@ void Parser::ReadQuadric(ObjectRead &read) {
 }
 
 // cubic, quartic and poly { order, <coefficients> }.
-void Parser::ReadPoly(ObjectRead &read) {
+void ObjectReader::ReadPoly(ObjectRead &read) {
     const Token &start = read.start;
     const std::string &kind = read.kind;
     ObjectDesc &d = read.o->desc;
@@ -1294,7 +760,7 @@ void Parser::ReadPoly(ObjectRead &read) {
 }
 
 // polynomial { order, xyz(i, j, k): c, ... }.
-void Parser::ReadPolynomial(ObjectRead &read) {
+void ObjectReader::ReadPolynomial(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     auto &extra = read.extra;
     const auto &acceptSturm = read.acceptSturm;
@@ -1327,7 +793,7 @@ void Parser::ReadPolynomial(ObjectRead &read) {
     extra = acceptSturm;
 }
 
-void Parser::ReadSuperellipsoid(ObjectRead &read) {
+void ObjectReader::ReadSuperellipsoid(ObjectRead &read) {
     const Token &start = read.start;
     ObjectDesc &d = read.o->desc;
     SuperellipsoidDesc s;
@@ -1339,7 +805,7 @@ void Parser::ReadSuperellipsoid(ObjectRead &read) {
 }
 
 // blob { threshold, sphere { } cylinder { } component ... }.
-void Parser::ReadBlob(ObjectRead &read) {
+void ObjectReader::ReadBlob(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     auto &extra = read.extra;
     BlobDesc b;
@@ -1452,7 +918,7 @@ void Parser::ReadBlob(ObjectRead &read) {
 
 // isosurface { function { } contained_by { } threshold ... }: the function is translated
 // after the modifiers (FinishIsosurface).
-void Parser::ReadIsosurface(ObjectRead &read) {
+void ObjectReader::ReadIsosurface(ObjectRead &read) {
     ObjectDesc &d = read.o->desc;
     auto &extra = read.extra;
     bool &open = read.open;
@@ -1499,7 +965,7 @@ void Parser::ReadIsosurface(ObjectRead &read) {
                 iso.sphereContainer = true;
                 iso.sphereCenter = c;
                 iso.sphereRadius = r;
-                if (!(r > 0)) Fail(s, "contained_by sphere with radius " + FormatNumber(r));
+                if (!(r > 0)) Fail(s, "contained_by sphere with radius " + FormatDouble(r));
             } else {
                 Fail(s, "contained_by takes a box or a sphere, got '" + s.text + "'");
             }
@@ -1547,7 +1013,7 @@ void Parser::ReadIsosurface(ObjectRead &read) {
 }
 
 // The function translated and parsed; false: left out (--skip-unsupported).
-bool Parser::FinishIsosurface(ObjectRead &read) {
+bool ObjectReader::FinishIsosurface(ObjectRead &read) {
     const Token &start = read.start;
     ObjectDesc &d = read.o->desc;
     bool &open = read.open;
@@ -1588,7 +1054,7 @@ bool Parser::FinishIsosurface(ObjectRead &read) {
 }
 
 // union, merge, intersection, difference: the children among the modifiers, finished by FinishCsg.
-void Parser::ReadCsg(ObjectRead &read) {
+void ObjectReader::ReadCsg(ObjectRead &read) {
     const std::string &kind = read.kind;
     ObjectDesc &d = read.o->desc;
     auto &extra = read.extra;
@@ -1622,7 +1088,7 @@ void Parser::ReadCsg(ObjectRead &read) {
 }
 
 // The children, with the lights among them, in the CSG's space.
-void Parser::FinishCsg(ObjectRead &read) {
+void ObjectReader::FinishCsg(ObjectRead &read) {
     const Token &start = read.start;
     const std::string &kind = read.kind;
     std::shared_ptr<ObjectVal> &o = read.o;
@@ -1666,7 +1132,7 @@ void Parser::FinishCsg(ObjectRead &read) {
 }
 
 // The head of the object's kind; false: the object is left out.
-bool Parser::ReadKindHead(ObjectRead &read) {
+bool ObjectReader::ReadKindHead(ObjectRead &read) {
     const std::string &kind = read.kind;
     if (kind == "object") {
         return ReadObjectRef(read);
@@ -1707,7 +1173,7 @@ bool Parser::ReadKindHead(ObjectRead &read) {
 }
 
 // The finish of the object's kind; false: the object is left out.
-bool Parser::FinishKind(ObjectRead &read) {
+bool ObjectReader::FinishKind(ObjectRead &read) {
     const std::string &kind = read.kind;
     if (kind == "mesh2") FinishMesh2(read);
     if (kind == "triangle" || kind == "smooth_triangle" || kind == "mesh" || kind == "mesh2")
@@ -1722,12 +1188,11 @@ bool Parser::FinishKind(ObjectRead &read) {
 
 // The modifiers every kind shares (transforms, textures, flags, bounds and clips), up to the
 // object's '}', with the kind's own keywords among them (read.extra).
-void Parser::ReadModifiers(ObjectRead &read) {
+void ObjectReader::ReadModifiers(ObjectRead &read) {
     const Token &start = read.start;
     const std::string &kind = read.kind;
     std::shared_ptr<ObjectVal> &o = read.o;
     ObjectDesc &d = read.o->desc;
-    SceneBuilder &sb = read.sb;
     auto &extra = read.extra;
 
     std::vector<TransformOp> &ops = d.transform.ops;
@@ -1753,7 +1218,7 @@ void Parser::ReadModifiers(ObjectRead &read) {
             std::optional<Texture> base = o->texture;
             if (w == "texture" || w == "material") base.reset();
             if (w == "texture" && o->texture && o->hadTextureBlock)
-                sb.Note(*o->texture, t, "layered textures (the top layer is used)");
+                NoteApproximation(*o->texture, t, "layered textures (the top layer is used)");
             o->texture = ParseTextureBlock(t, base);
             if (w == "texture") o->hadTextureBlock = true;
             RecordEdit(t, w == "texture"    ? PovSourceEdit::Kind::Texture
@@ -1762,18 +1227,18 @@ void Parser::ReadModifiers(ObjectRead &read) {
                                             : PovSourceEdit::Kind::Material);
         } else if (w == "normal") {
             Texture tex = o->texture ? *o->texture : DefaultTexture();
-            sb.Note(tex, t, "normal { } (bump pattern)");
-            sb.SkipBlock(t);
+            NoteApproximation(tex, t, "normal { } (bump pattern)");
+            SkipBlock(t);
             RecordEdit(t, PovSourceEdit::Kind::Normal);
             o->texture = tex;
         } else if (w == "interior" || w == "photons" || w == "radiosity" ||
                    w == "interior_texture") {
             if (w == "interior_texture") {
                 Texture tex = o->texture ? *o->texture : DefaultTexture();
-                sb.Note(tex, t, "interior_texture");
+                NoteApproximation(tex, t, "interior_texture");
                 o->texture = tex;
             }
-            sb.SkipBlock(t);
+            SkipBlock(t);
             if (w == "interior") RecordEdit(t, PovSourceEdit::Kind::Interior);
             if (w == "interior_texture") RecordEdit(t, PovSourceEdit::Kind::InteriorTexture);
         } else if (w == "inverse") {
@@ -1783,7 +1248,7 @@ void Parser::ReadModifiers(ObjectRead &read) {
             bool on = ParseBool();
             if (on && (w == "no_shadow" || w == "no_image" || w == "no_reflection")) {
                 Texture tex = o->texture ? *o->texture : DefaultTexture();
-                sb.Note(tex, t, w + " (the object is drawn and casts shadows natively)");
+                NoteApproximation(tex, t, w + " (the object is drawn and casts shadows natively)");
                 o->texture = tex;
             }
         } else if (w == "bounded_by" || w == "clipped_by") {
@@ -1850,7 +1315,7 @@ void Parser::ReadModifiers(ObjectRead &read) {
     }
 }
 
-std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
+std::shared_ptr<ObjectVal> ObjectReader::ParseObject(const Token &start) {
     Nest guard(*this, start);
     const std::string &kind = start.text;
     if (kUnsupportedObjects.count(kind)) {
@@ -1859,7 +1324,7 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
                               "only); --skip-unsupported leaves it out and renders the rest");
         Warn(start, kind + " is not modelled by zeroset: left out (--skip-unsupported)");
         result_.skipped.push_back(Loc(start).ToString() + ": " + kind);
-        SceneBuilder{*this}.SkipBlock(start);
+        SkipBlock(start);
         // Left out of the original's geometry images too (compare says so).
         RecordEdit(start, PovSourceEdit::Kind::Remove);
         return nullptr;
@@ -1881,172 +1346,4 @@ std::shared_ptr<ObjectVal> Parser::ParseObject(const Token &start) {
     return o;
 }
 
-// ---- the top level -----------------------------------------------------------------------------
-
-void Parser::ParseTopLevel(const Token &t) {
-    if (t.kind != TokKind::Identifier)
-        Fail(t, "expected an object, camera, light_source or directive, got '" + t.text + "'");
-    const std::string &w = t.text;
-    if (IsObjectStart(t)) {
-        auto o = ParseObject(t);
-        if (!o) return;
-        AddObject(*o, t);
-        return;
-    }
-    if (w == "camera") {
-        CameraVal cam = ParseCamera(t);
-        scene_.camera = ResolveCamera(cam, opt_.width, opt_.height);
-        sawCamera_ = true;
-        return;
-    }
-    if (w == "background") {
-        ExpectPunct("{", "after background");
-        Num c = ParseColor();
-        scene_.background = {c.c[0], c.c[1], c.c[2]};
-        ExpectPunct("}", "closing background");
-        RecordEdit(t, PovSourceEdit::Kind::Remove);
-        return;
-    }
-    if (w == "global_settings") {
-        ExpectPunct("{", "after global_settings");
-        while (true) {
-            Token k = Next();
-            if (k.IsPunct("}")) break;
-            if (k.kind == TokKind::End) Fail(t, "global_settings not closed");
-            const std::string &g = k.text;
-            if (g == "ambient_light") {
-                Num c = ParseColor();
-                scene_.ambientLight = {c.c[0], c.c[1], c.c[2]};
-            } else if (g == "max_trace_level") {
-                scene_.settings.maxDepth = std::clamp(int(ParseFloat()), 1, kMaxTraceDepth);
-            } else if (g == "assumed_gamma") {
-                double gamma = ParseFloat();
-                RecordEdit(k, PovSourceEdit::Kind::Remove, false);
-                if (std::fabs(gamma - 1) > 1e-9)
-                    Warn(k, "assumed_gamma " + FormatNumber(gamma) +
-                                ": zeroset works in linear colour (assumed_gamma 1); colours may "
-                                "look different");
-            } else if (g == "adc_bailout" || g == "number_of_waves" || g == "noise_generator" ||
-                       g == "max_intersections" || g == "irid_wavelength" || g == "hf_gray_16" ||
-                       g == "charset" || g == "mm_per_unit" || g == "subsurface") {
-                if (g == "charset") ExpectIdentifier("a charset");
-                else if (g == "irid_wavelength") ParseColor();
-                else if (g == "subsurface") SceneBuilder{*this}.SkipBlock(k);
-                else ParseBool();
-            } else if (g == "radiosity" || g == "photons") {
-                Warn(k, g + " is not modelled (zeroset renders POV-Ray's classic lighting)");
-                Token n = Peek();
-                if (n.IsPunct("{")) {
-                    SceneBuilder{*this}.SkipBlock(k);
-                    RecordEdit(k, PovSourceEdit::Kind::Remove);
-                } else {
-                    ParseBool();
-                }
-            } else {
-                Fail(k, "unexpected '" + g + "' in global_settings");
-            }
-        }
-        return;
-    }
-    if (w == "sky_sphere" || w == "fog" || w == "atmosphere" || w == "rainbow" || w == "media") {
-        Warn(t, w + " is not modelled; the beauty image lacks it");
-        result_.approximations.push_back(Loc(t).ToString() + ": " + w);
-        SceneBuilder{*this}.SkipBlock(t);
-        RecordEdit(t, PovSourceEdit::Kind::Remove);
-        return;
-    }
-    Fail(t, "unexpected '" + w + "' at the top level (expected an object, camera, light_source, "
-            "background, global_settings or a directive)");
-}
-
 }  // namespace zs::pov
-
-namespace zs::pov {
-
-void Parser::NoteTexture(const Texture &tex, const FileLoc &where) {
-    for (const std::string &a : tex.approximations) result_.approximations.push_back(a);
-    if (tex.filter > 0 || tex.transmit > 0)
-        result_.approximations.push_back(where.ToString() +
-                                         ": filter/transmit (transparency) drawn opaque");
-}
-
-void Parser::AddObject(const ObjectVal &o, const Token &at) {
-    for (const LightDesc &l : o.lights) scene_.lights.push_back(l);
-    if (o.isLight) {
-        scene_.lights.push_back(o.light);
-        return;
-    }
-    ObjectDesc d = o.desc;
-    Texture tex = o.texture ? *o.texture : defaultTexture_;
-    d.material = tex.m;
-    NoteTexture(tex, d.loc);
-    // POV-Ray removes a manual bound at the top level except on polys, quadrics and CSG
-    // ("Unnecessary bounding object removed", parse.cpp Link_To_Frame): do the same.
-    static const std::set<std::string> kKeeps = {"union", "merge", "intersection", "difference",
-                                                 "poly", "cubic", "quartic", "polynomial",
-                                                 "quadric"};
-    bool keepsBound = kKeeps.count(o.povKind) > 0;
-    if (d.boundedBy && !keepsBound) {
-        Warn(at, "unnecessary bounding object removed (as POV-Ray removes it)");
-        d.boundedBy.reset();
-    }
-    scene_.objects.push_back(std::move(d));
-}
-
-void Parser::Finish() {
-    scene_.settings.width = opt_.width;
-    scene_.settings.height = opt_.height;
-    if (!sawCamera_) {
-        scene_.camera = CameraDesc{};
-        scene_.camera.right = Vec3{1.33, 0, 0};
-    }
-    // One note per place, in order.
-    std::vector<std::string> uniq;
-    std::set<std::string> seen;
-    for (const std::string &a : result_.approximations)
-        if (seen.insert(a).second) uniq.push_back(a);
-    result_.approximations = std::move(uniq);
-    if (ZS_MUTANT("import-drop-object") && !scene_.objects.empty()) scene_.objects.pop_back();
-    if (ZS_MUTANT("import-add-object")) {
-        // A sphere at the point the camera looks at, a twentieth of the way to it across.
-        const CameraDesc &c = scene_.camera;
-        const Point3 at = c.lookAt.value_or(c.location + c.direction);
-        ObjectDesc extra;
-        extra.shape = SphereDesc{at, 0.05 * Distance(at, c.location)};
-        extra.material = defaultTexture_.m;
-        scene_.objects.push_back(std::move(extra));
-    }
-    if (scene_.objects.empty()) {
-        Token at;
-        at.file = 0;
-        Fail(at, "the scene has no object zeroset can render" +
-                     std::string(
-                         result_.skipped.empty() ? "" : " (the unsupported ones were left out)") +
-                     "; POV-Ray would draw only the background (an animation's frame_number or "
-                     "clock may select the objects: --frame, --clock)");
-    }
-    scene_.limits = opt_.limits;
-    Validate(scene_);
-    BuildSource();
-}
-
-}  // namespace zs::pov
-
-namespace zs {
-
-PovImportResult ParsePovScene(std::string_view text, const std::string &name,
-                              const PovImportOptions &opt) {
-    PovImportResult result;
-    pov::Parser parser(opt, result);
-    parser.ParseText(text, name);
-    return result;
-}
-
-PovImportResult LoadPovScene(const std::string &path, const PovImportOptions &opt) {
-    PovImportResult result;
-    pov::Parser parser(opt, result);
-    parser.ParseFile(path);
-    return result;
-}
-
-}  // namespace zs

@@ -1,0 +1,363 @@
+// The top level and the scene: see sdl_parser.h.
+#include "importers/pov/sdl_parser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/format.h"
+#include "core/mutation.h"
+#include "core/render/camera.h"
+
+namespace zs::pov {
+
+namespace {
+// Cameras with transforms: POV-Ray transforms the finished frame, so build it and move it.
+CameraDesc ResolveCamera(const CameraVal &cam, int width, int height) {
+    if (cam.transforms.empty()) return cam.desc;
+    TransformDesc td;
+    td.ops = cam.transforms;
+    Transform t = td.Compose();
+    Camera built(cam.desc, width, height);
+    CameraDesc out;
+    out.type = cam.desc.type;
+    out.loc = cam.desc.loc;
+    out.location = t.ApplyPoint(built.Location());
+    out.direction = t.ApplyVector(built.Direction());
+    out.right = t.ApplyVector(built.Right());
+    out.up = t.ApplyVector(built.Up());
+    return out;
+}
+}  // namespace
+
+void Parser::ParseFile(const std::string &path) {
+    std::string text;
+    if (!ReadWholeFile(path, text)) {
+        throw SceneError(FileLoc{path, 0, 0}, "cannot read the scene file");
+    }
+    ParseText(text, path);
+}
+
+void Parser::ParseText(std::string_view text, const std::string &name) {
+    OpenText(text, name);
+    while (true) {
+        Token t = Next();
+        if (t.kind == TokKind::End) break;
+        ParseTopLevel(t);
+    }
+    Finish();
+}
+
+// ---- declared values ---------------------------------------------------------------------------
+
+Value Parser::ParseArrayDecl(const Token &kw) {
+    auto a = std::make_shared<Array>();
+    // Look ahead without running directives: `#declare A = array[3]` is often followed by
+    // `#declare A[0] = ...`, which must not run before A exists.
+    auto rawNextIs = [&](std::string_view p) {
+        const Token *n = RawPeek();
+        return n && n->IsPunct(p);
+    };
+    while (rawNextIs("[")) {
+        Next();
+        double n = ParseFloat("an array size");
+        ExpectPunct("]", "closing the array size");
+        if (n < 1 || n > 1e7) Fail(kw, "array size " + FormatDouble(n) + " out of range [1, 1e7]");
+        a->dims.push_back(int(n));
+    }
+    if (a->dims.empty()) Fail(kw, "expected '[' and a size after array");
+    size_t total = 1;
+    for (int d : a->dims) {
+        total *= size_t(d);
+        if (total > 10'000'000) Fail(kw, "array larger than 10 million elements");
+    }
+    a->items.resize(total);
+    if (rawNextIs("{")) {
+        // Nested initialisers, one brace level per dimension.
+        size_t flat = 0;
+        std::function<void(size_t)> level = [&](size_t k) {
+            ExpectPunct("{", "opening an array initialiser");
+            for (int i = 0; i < a->dims[k]; ++i) {
+                if (k + 1 < a->dims.size()) {
+                    level(k + 1);
+                } else {
+                    a->items[flat++] = ParseRValue();
+                }
+                if (i + 1 < a->dims[k]) AcceptPunct(",");  // optional, as in POV-Ray
+            }
+            AcceptPunct(",");
+            ExpectPunct("}", "closing the array initialiser (too many elements?)");
+        };
+        level(0);
+    }
+    Value v;
+    v.d = a;
+    return v;
+}
+
+Value Parser::ParseRValue() {
+    Token t = Peek();
+    if (IsStringStart(t)) return Value{ParseString("a string")};
+    if (t.kind == TokKind::Identifier) {
+        const std::string &w = t.text;
+        if (IsObjectStart(t)) {
+            Next();
+            Value v;
+            v.d = ParseObject(t);
+            return v;
+        }
+        if (w == "texture" || w == "pigment" || w == "finish" || w == "material") {
+            Next();
+            Value v;
+            v.part = w == "pigment" ? Value::TexPart::Pigment
+                     : w == "finish" ? Value::TexPart::Finish
+                                     : Value::TexPart::Texture;
+            Texture tex = ParseTextureBlock(t, std::nullopt);
+            // `texture {..} texture {..}`: layers, the last on top.
+            while (w == "texture") {
+                const Token *n = RawPeek();
+                if (!n || !n->IsWord("texture")) break;
+                Token layer = Next();
+                std::vector<std::string> notes = tex.approximations;
+                tex = ParseTextureBlock(layer, std::nullopt);
+                notes.insert(notes.end(), tex.approximations.begin(), tex.approximations.end());
+                notes.push_back(Loc(layer).ToString() +
+                                ": layered textures (the top layer is used)");
+                tex.approximations = notes;
+            }
+            v.d = tex;
+            return v;
+        }
+        if (w == "camera") {
+            Next();
+            Value v;
+            v.d = ParseCamera(t);
+            return v;
+        }
+        if (w == "transform") {
+            Next();
+            Value v;
+            v.d = ParseTransformBlock(t);
+            return v;
+        }
+        if (w == "array") {
+            Next();
+            return ParseArrayDecl(t);
+        }
+        if (w == "function") {
+            Next();
+            std::vector<std::string> params;
+            if (AcceptPunct("(")) {
+                while (true) {
+                    Token p = ExpectIdentifier("a parameter name");
+                    params.push_back(p.text);
+                    if (AcceptPunct(")")) break;
+                    ExpectPunct(",", "between parameters");
+                }
+            }
+            Value v;
+            v.d = ParseFunctionBody(params, t);
+            return v;
+        }
+        if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
+            Next();
+            Value v;
+            v.d = ParseColorMap(t);
+            return v;
+        }
+        if (w == "normal" || w == "interior" ||
+            w == "media" || w == "fog" || w == "rainbow" || w == "sky_sphere" ||
+            w == "density" || w == "normal_map" || w == "slope_map" ||
+            w == "texture_map" || w == "density_map" || w == "interior_texture" ||
+            w == "spline" || w == "photons" || w == "radiosity") {
+            Next();
+            ExpectPunct("{", "after " + w);
+            Value v;
+            int depth = 0;
+            while (true) {
+                Token b = Next();
+                if (b.kind == TokKind::End) Fail(t, w + " block not closed");
+                if (b.IsPunct("{")) ++depth;
+                if (b.IsPunct("}") && depth-- == 0) break;
+            }
+            v.d = Opaque{w};
+            return v;
+        }
+        if (Value *id = Lookup(w)) {
+            VKind k = id->Kind();
+            if (k != VKind::Num && k != VKind::String && k != VKind::Array &&
+                k != VKind::Function) {
+                Next();
+                return *id;
+            }
+            if (k == VKind::Array) {
+                // The array itself, read without looking further (POV-Ray copies it).
+                Next();
+                if (const Token *n = RawPeek(); !n || !n->IsPunct("[")) return *id;
+                Unget(t);
+            }
+            // Array elements (of any kind) go through the expression parser, so that A[i] * 2
+            // works and an element holding an object comes back as one.
+        }
+    }
+    return ParseExpr();
+}
+
+// ---- the top level -----------------------------------------------------------------------------
+
+void Parser::ParseTopLevel(const Token &t) {
+    if (t.kind != TokKind::Identifier)
+        Fail(t, "expected an object, camera, light_source or directive, got '" + t.text + "'");
+    const std::string &w = t.text;
+    if (IsObjectStart(t)) {
+        auto o = ParseObject(t);
+        if (!o) return;
+        AddObject(*o, t);
+        return;
+    }
+    if (w == "camera") {
+        CameraVal cam = ParseCamera(t);
+        scene_.camera = ResolveCamera(cam, opt_.width, opt_.height);
+        sawCamera_ = true;
+        return;
+    }
+    if (w == "background") {
+        ExpectPunct("{", "after background");
+        Num c = ParseColor();
+        scene_.background = {c.c[0], c.c[1], c.c[2]};
+        ExpectPunct("}", "closing background");
+        RecordEdit(t, PovSourceEdit::Kind::Remove);
+        return;
+    }
+    if (w == "global_settings") {
+        ExpectPunct("{", "after global_settings");
+        while (true) {
+            Token k = Next();
+            if (k.IsPunct("}")) break;
+            if (k.kind == TokKind::End) Fail(t, "global_settings not closed");
+            const std::string &g = k.text;
+            if (g == "ambient_light") {
+                Num c = ParseColor();
+                scene_.ambientLight = {c.c[0], c.c[1], c.c[2]};
+            } else if (g == "max_trace_level") {
+                scene_.settings.maxDepth = std::clamp(int(ParseFloat()), 1, kMaxTraceDepth);
+            } else if (g == "assumed_gamma") {
+                double gamma = ParseFloat();
+                RecordEdit(k, PovSourceEdit::Kind::Remove, false);
+                if (std::fabs(gamma - 1) > 1e-9)
+                    Warn(k, "assumed_gamma " + FormatDouble(gamma) +
+                                ": zeroset works in linear colour (assumed_gamma 1); colours may "
+                                "look different");
+            } else if (g == "adc_bailout" || g == "number_of_waves" || g == "noise_generator" ||
+                       g == "max_intersections" || g == "irid_wavelength" || g == "hf_gray_16" ||
+                       g == "charset" || g == "mm_per_unit" || g == "subsurface") {
+                if (g == "charset") ExpectIdentifier("a charset");
+                else if (g == "irid_wavelength") ParseColor();
+                else if (g == "subsurface") SkipBlock(k);
+                else ParseBool();
+            } else if (g == "radiosity" || g == "photons") {
+                Warn(k, g + " is not modelled (zeroset renders POV-Ray's classic lighting)");
+                Token n = Peek();
+                if (n.IsPunct("{")) {
+                    SkipBlock(k);
+                    RecordEdit(k, PovSourceEdit::Kind::Remove);
+                } else {
+                    ParseBool();
+                }
+            } else {
+                Fail(k, "unexpected '" + g + "' in global_settings");
+            }
+        }
+        return;
+    }
+    if (w == "sky_sphere" || w == "fog" || w == "atmosphere" || w == "rainbow" || w == "media") {
+        Warn(t, w + " is not modelled; the beauty image lacks it");
+        result_.approximations.push_back(Loc(t).ToString() + ": " + w);
+        SkipBlock(t);
+        RecordEdit(t, PovSourceEdit::Kind::Remove);
+        return;
+    }
+    Fail(t, "unexpected '" + w + "' at the top level (expected an object, camera, light_source, "
+            "background, global_settings or a directive)");
+}
+
+void Parser::AddObject(const ObjectVal &o, const Token &at) {
+    for (const LightDesc &l : o.lights) scene_.lights.push_back(l);
+    if (o.isLight) {
+        scene_.lights.push_back(o.light);
+        return;
+    }
+    ObjectDesc d = o.desc;
+    Texture tex = o.texture ? *o.texture : DefaultTexture();
+    d.material = tex.m;
+    NoteTexture(tex, d.loc);
+    // POV-Ray removes a manual bound at the top level except on polys, quadrics and CSG
+    // ("Unnecessary bounding object removed", parse.cpp Link_To_Frame): do the same.
+    static const std::set<std::string> kKeeps = {"union", "merge", "intersection", "difference",
+                                                 "poly", "cubic", "quartic", "polynomial",
+                                                 "quadric"};
+    bool keepsBound = kKeeps.count(o.povKind) > 0;
+    if (d.boundedBy && !keepsBound) {
+        Warn(at, "unnecessary bounding object removed (as POV-Ray removes it)");
+        d.boundedBy.reset();
+    }
+    scene_.objects.push_back(std::move(d));
+}
+
+void Parser::Finish() {
+    scene_.settings.width = opt_.width;
+    scene_.settings.height = opt_.height;
+    if (!sawCamera_) {
+        scene_.camera = CameraDesc{};
+        scene_.camera.right = Vec3{1.33, 0, 0};
+    }
+    // One note per place, in order.
+    std::vector<std::string> uniq;
+    std::set<std::string> seen;
+    for (const std::string &a : result_.approximations)
+        if (seen.insert(a).second) uniq.push_back(a);
+    result_.approximations = std::move(uniq);
+    if (ZS_MUTANT("import-drop-object") && !scene_.objects.empty()) scene_.objects.pop_back();
+    if (ZS_MUTANT("import-add-object")) {
+        // A sphere at the point the camera looks at, a twentieth of the way to it across.
+        const CameraDesc &c = scene_.camera;
+        const Point3 at = c.lookAt.value_or(c.location + c.direction);
+        ObjectDesc extra;
+        extra.shape = SphereDesc{at, 0.05 * Distance(at, c.location)};
+        extra.material = DefaultTexture().m;
+        scene_.objects.push_back(std::move(extra));
+    }
+    if (scene_.objects.empty()) {
+        Token at;
+        at.file = 0;
+        Fail(at, "the scene has no object zeroset can render" +
+                     std::string(
+                         result_.skipped.empty() ? "" : " (the unsupported ones were left out)") +
+                     "; POV-Ray would draw only the background (an animation's frame_number or "
+                     "clock may select the objects: --frame, --clock)");
+    }
+    scene_.limits = opt_.limits;
+    Validate(scene_);
+    BuildSource();
+}
+
+}  // namespace zs::pov
+
+namespace zs {
+
+PovImportResult ParsePovScene(std::string_view text, const std::string &name,
+                              const PovImportOptions &opt) {
+    PovImportResult result;
+    pov::Parser parser(opt, result);
+    parser.ParseText(text, name);
+    return result;
+}
+
+PovImportResult LoadPovScene(const std::string &path, const PovImportOptions &opt) {
+    PovImportResult result;
+    pov::Parser parser(opt, result);
+    parser.ParseFile(path);
+    return result;
+}
+
+}  // namespace zs

@@ -1,0 +1,51 @@
+// The SDL reader's third floor: textures (pigment, finish, normal, texture, material, their maps
+// and #default) and transforms. A texture is read into the native Material plus a note for each
+// part it approximates; the notes are kept with the texture and reach the result only when an
+// object uses it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "importers/pov/sdl_expr.h"
+
+namespace zs::pov {
+
+// The ops that undo `ops`: POV-Ray's `transform { ... inverse }` and the space a later
+// clipped_by/bounded_by object is written in.
+std::vector<TransformOp> InverseOps(const std::vector<TransformOp> &ops);
+
+class TextureReader : public ExprReader {
+  public:
+    TextureReader(const PovImportOptions &opt, PovImportResult &result);
+
+    // texture, pigment, finish or material { ... } after its keyword `kw`, over `base` (the
+    // default texture when there is none).
+    Texture ParseTextureBlock(const Token &kw, std::optional<Texture> base);
+    // A pigment's contents without braces, up to `close` (consumed): pigment_map entries.
+    Texture ParsePigmentBody(const Token &at, const char *close);
+    // color_map, colour_map or pigment_map { ... } after its keyword `kw`; a pigment map's
+    // entries hold their pigments' colours.
+    ColorMap ParseColorMap(const Token &kw);
+    Texture DefaultTexture() const { return defaultTexture_; }
+    std::vector<TransformOp> ParseTransformBlock(const Token &kw);
+    // Reads a transform modifier (translate, rotate, scale, matrix, transform) starting at `t`
+    // into `ops`; false, reading nothing, if `t` starts none.
+    bool ParseTransformModifier(const Token &t, std::vector<TransformOp> &ops);
+    // Records in the result what a texture an object uses approximates (and transparency,
+    // which is drawn opaque), at `where`.
+    void NoteTexture(const Texture &tex, const FileLoc &where);
+    // Notes on `tex` that `what`, written at `at`, is approximated.
+    void NoteApproximation(Texture &tex, const Token &at, const std::string &what) const;
+
+  protected:
+    void ReadDefault(const Token &t) final;  // #default { texture, pigment, finish, normal }
+
+  private:
+    friend struct TextureBuilder;
+    Texture defaultTexture_;
+    bool droppedTranslate_ = false;  // the import-drop-transform mutant (core/mutation.h)
+};
+
+}  // namespace zs::pov
