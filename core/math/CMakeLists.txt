@@ -1,1 +1,1 @@
-target_sources(zeroset_math PRIVATE stats.cpp transform.cpp)
+target_sources(zeroset_math PRIVATE bvh.cpp stats.cpp transform.cpp)

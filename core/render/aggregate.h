@@ -1,6 +1,6 @@
-// A bounding volume hierarchy over a scene's top-level shapes: binned surface-area-heuristic build
-// (pbrt-v4's BVHAggregate in spirit), nodes in depth-first order (the first child follows its
-// parent), nearer child first, and the ray's reciprocal direction computed once per traversal.
+// A bounding volume hierarchy over a scene's top-level shapes (core/math/bvh.h: binned
+// surface-area heuristic, nodes in depth-first order), traversed nearer child first, with the
+// ray's reciprocal direction computed once per traversal (pbrt-v4's BVHAggregate in spirit).
 // Shapes with infinite bounds (planes, unbounded quadrics) are tested on every ray, outside the
 // tree.
 #pragma once
@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/math/bvh.h"
 #include "core/shapes/shape.h"
 
 namespace zs {
@@ -28,23 +29,10 @@ class Aggregate {
     int Depth() const { return depth_; }
 
   private:
-    struct Node {
-        Bounds3 bounds;
-        int first = 0, count = 0;  // leaf: shapes_[first, first + count)
-        int secondChild = -1;      // interior: the first child follows this node
-        int axis = 0;
-    };
-    struct BuildItem {
-        Bounds3 bounds;
-        Point3 centroid;
-        const Shape *shape;
-    };
-    int Build(std::vector<BuildItem> &items, int first, int count, int depth);
-
     std::vector<const Shape *> shapes_;  // finite bounds, in tree order
     std::vector<Bounds3> shapeBounds_;   // their render-space bounds, tested before the shape
     std::vector<const Shape *> unbounded_;
-    std::vector<Node> nodes_;
+    std::vector<BvhNode> nodes_;
     int depth_ = 0;
 };
 

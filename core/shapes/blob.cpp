@@ -244,77 +244,44 @@ void AppendPieces(const BlobPrimitive &p, int index, const Ray &r, const RayReci
 // ---- BVH ----------------------------------------------------------------------------------------
 
 void BlobBvh::Build(const std::vector<Bounds3> &boxes) {
-    nodes_.clear();
-    order_.resize(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i) order_[i] = int(i);
-    if (!boxes.empty()) {
-        nodes_.reserve(2 * boxes.size());
-        BuildRec(boxes, 0, int(boxes.size()));
-    }
-}
-
-int BlobBvh::BuildRec(const std::vector<Bounds3> &boxes, int first, int count) {
-    int id = int(nodes_.size());
-    nodes_.push_back({});
-    Bounds3 b, cb;
-    for (int i = first; i < first + count; ++i) {
-        b = Union(b, boxes[size_t(order_[size_t(i)])]);
-        cb = Union(cb, boxes[size_t(order_[size_t(i)])].Centroid());
-    }
-    nodes_[size_t(id)].b = b;
-    if (count <= 4) {
-        nodes_[size_t(id)].first = first;
-        nodes_[size_t(id)].count = count;
-        return id;
-    }
-    Vec3 ext = cb.Diagonal();
-    int axis = ext.x > ext.y ? (ext.x > ext.z ? 0 : 2) : (ext.y > ext.z ? 1 : 2);
-    int mid = first + count / 2;
-    std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + first + count,
-                     [&](int x, int y) {
-                         return boxes[size_t(x)].Centroid()[axis] <
-                                boxes[size_t(y)].Centroid()[axis];
-                     });
-    int l = BuildRec(boxes, first, mid - first);
-    int r = BuildRec(boxes, mid, first + count - mid);
-    nodes_[size_t(id)].left = l;
-    nodes_[size_t(id)].right = r;
-    return id;
+    bvh_ = BuildBvh(boxes, {/*maxLeaf=*/4, /*bins=*/0, /*allAxes=*/false, /*sahDepth=*/0});
 }
 
 template <typename F>
 void BlobBvh::Traverse(const RayReciprocal &r, double t0, double t1, F &&visit) const {
-    if (nodes_.empty()) return;
-    int stack[128];
+    if (bvh_.nodes.empty()) return;
+    int stack[kBvhStackSize];
     int sp = 0;
     stack[sp++] = 0;
     while (sp > 0) {
-        const Node &n = nodes_[size_t(stack[--sp])];
+        const int index = stack[--sp];
+        const BvhNode &n = bvh_.nodes[size_t(index)];
         double a = t0, b = t1;
-        if (!n.b.IntersectP(r, &a, &b)) continue;
-        if (n.left < 0) {
-            for (int i = n.first; i < n.first + n.count; ++i) visit(order_[size_t(i)]);
-        } else if (sp + 2 <= 128) {
-            stack[sp++] = n.right;
-            stack[sp++] = n.left;
+        if (!n.bounds.IntersectP(r, &a, &b)) continue;
+        if (n.count > 0) {
+            for (int i = n.first; i < n.first + n.count; ++i) visit(bvh_.order[size_t(i)]);
+        } else {
+            stack[sp++] = n.secondChild;  // the depth bound of bvh.h keeps sp < kBvhStackSize
+            stack[sp++] = index + 1;
         }
     }
 }
 
 template <typename F>
 void BlobBvh::Query(const Point3 &p, F &&visit) const {
-    if (nodes_.empty()) return;
-    int stack[128];
+    if (bvh_.nodes.empty()) return;
+    int stack[kBvhStackSize];
     int sp = 0;
     stack[sp++] = 0;
     while (sp > 0) {
-        const Node &n = nodes_[size_t(stack[--sp])];
-        if (!n.b.Inside(p)) continue;
-        if (n.left < 0) {
-            for (int i = n.first; i < n.first + n.count; ++i) visit(order_[size_t(i)]);
-        } else if (sp + 2 <= 128) {
-            stack[sp++] = n.right;
-            stack[sp++] = n.left;
+        const int index = stack[--sp];
+        const BvhNode &n = bvh_.nodes[size_t(index)];
+        if (!n.bounds.Inside(p)) continue;
+        if (n.count > 0) {
+            for (int i = n.first; i < n.first + n.count; ++i) visit(bvh_.order[size_t(i)]);
+        } else {
+            stack[sp++] = n.secondChild;
+            stack[sp++] = index + 1;
         }
     }
 }

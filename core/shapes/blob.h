@@ -29,6 +29,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/math/bvh.h"
 #include "core/model/blob_desc.h"
 #include "core/shapes/kernels.h"
 #include "core/shapes/shape.h"
@@ -95,27 +96,20 @@ struct BlobPiece {
     BlobFeature f;
 };
 
-// Flat BVH over boxes (median split on the longest axis).
+// The components' supports in a hierarchy (core/math/bvh.h, median splits: the supports are
+// alike in size), visited in a fixed order: the field sums them in that order.
 class BlobBvh {
   public:
     void Build(const std::vector<Bounds3> &boxes);
     // Calls visit(i) for every box the ray meets in [t0, t1].
     template <typename F>
     void Traverse(const RayReciprocal &r, double t0, double t1, F &&visit) const;
+    // Calls visit(i) for every box that holds p.
     template <typename F>
     void Query(const Point3 &p, F &&visit) const;
-    const Bounds3 &RootBounds() const { return nodes_.empty() ? empty_ : nodes_[0].b; }
 
   private:
-    struct Node {
-        Bounds3 b;
-        int left = -1, right = -1;  // children, or -1 for a leaf
-        int first = 0, count = 0;   // leaf: range in order_
-    };
-    int BuildRec(const std::vector<Bounds3> &boxes, int first, int count);
-    std::vector<Node> nodes_;
-    std::vector<int> order_;
-    Bounds3 empty_;
+    Bvh bvh_;
 };
 
 // The field's evaluation interface shared by Blob and BlobTree for the Lipschitz tracer.

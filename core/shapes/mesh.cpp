@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/bvh.h"
 #include "core/math/stats.h"
 
 // Compiled with -ffp-contract=off (CMakeLists.txt): the watertight test relies on the edge
@@ -12,10 +13,7 @@ namespace zs {
 
 namespace {
 
-constexpr int kBins = 12;
-constexpr int kMaxLeaf = 4;
-constexpr int kMaxSahDepth = 64;  // deeper: median splits, so depth <= 64 + 32
-constexpr int kStackSize = 128;
+constexpr BvhOptions kBvhOptions{/*maxLeaf=*/4, /*bins=*/12, /*allAxes=*/true, /*sahDepth=*/64};
 
 float RoundDown(double x) {
     float f = static_cast<float>(x);
@@ -26,121 +24,7 @@ float RoundUp(double x) {
     return static_cast<double>(f) < x ? std::nextafter(f, INFINITY) : f;
 }
 
-double HalfArea(const Bounds3 &b) {
-    if (b.IsEmpty()) return 0;
-    Vec3 d = b.Diagonal();
-    return d.x * d.y + d.y * d.z + d.z * d.x;
-}
-
 int MaxAxis(const Vec3 &d) { return d.x >= d.y && d.x >= d.z ? 0 : (d.y >= d.z ? 1 : 2); }
-
-struct BuildPrim {
-    Bounds3 b;
-    Point3 c;
-    uint32_t index;
-};
-
-// Binned SAH (Wald, "On fast construction of SAH-based bounding volume hierarchies", IEEE RT
-// 2007): bins of the centroids on each axis, the split minimising area x count on both sides.
-class Builder {
-  public:
-    Builder(std::vector<BuildPrim> &prims, std::vector<Mesh::Node> &nodes)
-        : prims_(prims), nodes_(nodes) {}
-
-    uint32_t Build(int begin, int end, int depth) {
-        uint32_t idx = static_cast<uint32_t>(nodes_.size());
-        nodes_.emplace_back();
-        Bounds3 b, cb;
-        for (int i = begin; i < end; ++i) {
-            b = Union(b, prims_[i].b);
-            cb = Union(cb, prims_[i].c);
-        }
-        Mesh::Node &node = nodes_[idx];
-        for (int a = 0; a < 3; ++a) {
-            node.lo[a] = RoundDown(b.pMin[a]);
-            node.hi[a] = RoundUp(b.pMax[a]);
-        }
-        int n = end - begin;
-        if (n <= kMaxLeaf) {
-            node.offset = static_cast<uint32_t>(begin);
-            node.count = static_cast<uint16_t>(n);
-            node.axis = 0;
-            return idx;
-        }
-        int axis = -1, mid = -1;
-        if (depth < kMaxSahDepth) mid = SahSplit(begin, end, cb, &axis);
-        if (mid <= begin || mid >= end) {
-            // Object median on the widest centroid axis (coincident centroids: any halving).
-            axis = MaxAxis(cb.Diagonal());
-            mid = begin + n / 2;
-            std::nth_element(
-                prims_.begin() + begin, prims_.begin() + mid, prims_.begin() + end,
-                [axis](const BuildPrim &p, const BuildPrim &q) { return p.c[axis] < q.c[axis]; });
-        }
-        Build(begin, mid, depth + 1);
-        uint32_t second = Build(mid, end, depth + 1);
-        nodes_[idx].offset = second;
-        nodes_[idx].count = 0;
-        nodes_[idx].axis = static_cast<uint8_t>(axis);
-        return idx;
-    }
-
-  private:
-    // Partitions [begin, end) at the best binned SAH split; returns the middle, or -1.
-    int SahSplit(int begin, int end, const Bounds3 &cb, int *axisOut) {
-        double bestCost = kInf;
-        int bestAxis = -1, bestSplit = -1;
-        for (int a = 0; a < 3; ++a) {
-            double lo = cb.pMin[a], ext = cb.pMax[a] - cb.pMin[a];
-            if (!(ext > 0)) continue;
-            double scale = kBins / ext;
-            int count[kBins] = {};
-            Bounds3 box[kBins];
-            for (int i = begin; i < end; ++i) {
-                int k = std::min(kBins - 1, static_cast<int>((prims_[i].c[a] - lo) * scale));
-                ++count[k];
-                box[k] = Union(box[k], prims_[i].b);
-            }
-            // Cost of the right side of each split s (bins s+1..), then sweep from the left.
-            double rightCost[kBins];
-            int rightCount[kBins];
-            Bounds3 acc;
-            int accN = 0;
-            for (int s = kBins - 1; s > 0; --s) {
-                acc = Union(acc, box[s]);
-                accN += count[s];
-                rightCost[s - 1] = accN * HalfArea(acc);
-                rightCount[s - 1] = accN;
-            }
-            acc = Bounds3();
-            accN = 0;
-            for (int s = 0; s < kBins - 1; ++s) {
-                acc = Union(acc, box[s]);
-                accN += count[s];
-                if (accN == 0 || rightCount[s] == 0) continue;
-                double cost = accN * HalfArea(acc) + rightCost[s];
-                if (cost < bestCost) {
-                    bestCost = cost;
-                    bestAxis = a;
-                    bestSplit = s;
-                }
-            }
-        }
-        if (bestAxis < 0) return -1;
-        double lo = cb.pMin[bestAxis];
-        double scale = kBins / (cb.pMax[bestAxis] - lo);
-        auto it =
-            std::partition(prims_.begin() + begin, prims_.begin() + end, [&](const BuildPrim &p) {
-                int k = std::min(kBins - 1, static_cast<int>((p.c[bestAxis] - lo) * scale));
-                return k <= bestSplit;
-            });
-        *axisOut = bestAxis;
-        return static_cast<int>(it - prims_.begin());
-    }
-
-    std::vector<BuildPrim> &prims_;
-    std::vector<Mesh::Node> &nodes_;
-};
 
 bool BoxHit(const Mesh::Node &n, const Point3 &o, const Vec3 &inv, double tMin, double tMax) {
     for (int a = 0; a < 3; ++a) {
@@ -255,9 +139,9 @@ Mesh::Mesh(const Transform &renderFromObject, const Material *material,
 
     // Triangles with an index out of range or a non-finite vertex are dropped.
     std::vector<Tri> tris;
-    std::vector<BuildPrim> prims;
+    std::vector<Bounds3> boxes;
     tris.reserve(data->triangles.size());
-    prims.reserve(data->triangles.size());
+    boxes.reserve(data->triangles.size());
     for (const std::array<int, 3> &t : data->triangles) {
         bool ok = true;
         for (int i : t) ok = ok && i >= 0 && i < nv && IsFinite(p_[i]);
@@ -265,16 +149,27 @@ Mesh::Mesh(const Transform &renderFromObject, const Material *material,
         Tri tri{{static_cast<uint32_t>(t[0]), static_cast<uint32_t>(t[1]),
                  static_cast<uint32_t>(t[2])}};
         if (mirror) std::swap(tri.v[1], tri.v[2]);
-        Bounds3 b = Union(Bounds3(p_[tri.v[0]], p_[tri.v[1]]), p_[tri.v[2]]);
-        prims.push_back({b, b.Centroid(), static_cast<uint32_t>(tris.size())});
+        boxes.push_back(Union(Bounds3(p_[tri.v[0]], p_[tri.v[1]]), p_[tri.v[2]]));
         tris.push_back(tri);
     }
-    if (prims.empty()) return;
-    nodes_.reserve(prims.size() / 2 + 1);
-    Builder(prims, nodes_).Build(0, static_cast<int>(prims.size()), 0);
-    nodes_.shrink_to_fit();
-    tris_.reserve(prims.size());
-    for (const BuildPrim &bp : prims) tris_.push_back(tris[bp.index]);
+    if (boxes.empty()) return;
+    // The shared builder's nodes, stored as 32-byte nodes with float boxes rounded outwards.
+    const Bvh bvh = BuildBvh(boxes, kBvhOptions);
+    nodes_.reserve(bvh.nodes.size());
+    for (const BvhNode &b : bvh.nodes) {
+        Node n{};
+        for (int a = 0; a < 3; ++a) {
+            n.lo[a] = RoundDown(b.bounds.pMin[a]);
+            n.hi[a] = RoundUp(b.bounds.pMax[a]);
+        }
+        const bool leaf = b.count > 0;
+        n.offset = static_cast<uint32_t>(leaf ? b.first : b.secondChild);
+        n.count = static_cast<uint16_t>(b.count);
+        n.axis = static_cast<uint8_t>(leaf ? 0 : b.axis);
+        nodes_.push_back(n);
+    }
+    tris_.reserve(bvh.order.size());
+    for (int i : bvh.order) tris_.push_back(tris[size_t(i)]);
 }
 
 size_t Mesh::MemoryBytes() const {
@@ -299,7 +194,7 @@ void Mesh::Traverse(const Ray &r, double tMin, double tMax, F &&f) const {
     RayTest test(r);
     Vec3 inv(1 / r.d.x, 1 / r.d.y, 1 / r.d.z);
     const bool neg[3] = {inv.x < 0, inv.y < 0, inv.z < 0};
-    uint32_t stack[kStackSize];
+    uint32_t stack[kBvhStackSize];
     int sp = 0;
     uint32_t cur = 0;
     for (;;) {

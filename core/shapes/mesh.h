@@ -4,11 +4,12 @@
 //   transform           applied once at build time: the mesh is stored in render space, so rays are
 //                       not transformed; a mirroring transform swaps the winding so the face normal
 //                       stays outward
-// Method: a flattened BVH over the triangles, built with binned SAH (12 bins on each axis, leaves
-// of at most 4 triangles, 32-byte nodes with outward-rounded float boxes), traversed near child
-// first; the watertight ray-triangle test of Woop, Benthin & Wald (JCGT 2013) with exact signs of
-// the edge functions and a fixed tie rule (symbolic perturbation of the ray's crossing point), so
-// a ray through a shared edge or vertex crosses exactly one of the triangles around it.
+// Method: a flattened BVH over the triangles (core/math/bvh.h: binned SAH, 12 bins on each axis,
+// leaves of at most 4 triangles), stored as 32-byte nodes with outward-rounded float boxes, and
+// traversed near child first; the watertight ray-triangle test of Woop, Benthin & Wald (JCGT
+// 2013) with exact signs of the edge functions and a fixed tie rule (symbolic perturbation of the
+// ray's crossing point), so a ray through a shared edge or vertex crosses exactly one of the
+// triangles around it.
 // Inside(p): odd number of crossings along +z from p (POV-Ray's rule for meshes in CSG, with its
 // default inside_vector <0,0,1>); meaningful for closed meshes only; a point on the surface may go
 // either way.

@@ -1,1 +1,1 @@
-target_sources(zeroset_tests PRIVATE transform_test.cpp)
+target_sources(zeroset_tests PRIVATE bvh_test.cpp transform_test.cpp)
