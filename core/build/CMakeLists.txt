@@ -1,1 +1,1 @@
-target_sources(zeroset_build PRIVATE build.cpp slab_match.cpp superquadric_build.cpp)
+target_sources(zeroset_build PRIVATE build.cpp superquadric_build.cpp)

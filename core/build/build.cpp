@@ -4,7 +4,6 @@
 #include <cmath>
 #include <type_traits>
 
-#include "core/build/slab_match.h"
 #include "core/build/superquadric_build.h"
 #include "core/shapes/blob.h"
 #include "core/shapes/box.h"
@@ -89,16 +88,10 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         if (const auto *b = std::get_if<BoxDesc>(&obj.boundedBy->shape))
             polyBox = Bounds3(b->corner1, b->corner2);
 
-    // POV-Ray's cylinder and cone as one leaf (core/shapes/slab_quadric.h) instead of a CSG.
-    const std::optional<SlabMatch> slab = MatchSlabQuadric(obj);
     std::unique_ptr<Shape> shape = std::visit(
         [&](const auto &d) -> std::unique_ptr<Shape> {
             using T = std::decay_t<decltype(d)>;
             const Transform &t = renderFromObject;
-            if (slab)
-                return std::make_unique<SlabQuadric>(t * slab->objectFromLeaf, material, solver,
-                                                     slab->coef, slab->ylo, slab->yhi, slab->open,
-                                                     slab->leafBounds);
             if constexpr (std::is_same_v<T, SphereDesc>) {
                 return std::make_unique<Sphere>(t, material, solver, d.center, d.radius);
             } else if constexpr (std::is_same_v<T, PlaneDesc>) {
@@ -106,7 +99,14 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
             } else if constexpr (std::is_same_v<T, BoxDesc>) {
                 return std::make_unique<Box>(t, material, solver, d.corner1, d.corner2);
             } else if constexpr (std::is_same_v<T, QuadricDesc>) {
-                return std::make_unique<Quadric>(t, material, solver, d.coef);
+                if (!d.slab) return std::make_unique<Quadric>(t, material, solver, d.coef);
+                // One leaf (POV-Ray's cylinder and cone): bounded where the cross-sections are
+                // ellipses around y, else by the slab alone.
+                const QuadricSlab &sl = *d.slab;
+                const Bounds3 b = SlabQuadric::PieceBounds(d.coef, sl.ylo, sl.yhi)
+                                      .value_or(SlabQuadric::SlabBounds(sl.ylo, sl.yhi));
+                return std::make_unique<SlabQuadric>(t, material, solver, d.coef, sl.ylo, sl.yhi,
+                                                     sl.open, b);
             } else if constexpr (std::is_same_v<T, TorusDesc>) {
                 return std::make_unique<Torus>(t, material, solver, d.major, d.minor, d.sheets);
             } else if constexpr (std::is_same_v<T, PolyDesc>) {
@@ -140,7 +140,7 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         if (auto *leaf = dynamic_cast<ObjectShape *>(shape.get()))
             leaf->SetAccuracy(accuracy / std::max(Stretch(renderFromObject), 1e-300));
 
-    if (obj.clippedBy && !(slab && slab->open))  // an open slab quadric is its own clip
+    if (obj.clippedBy)
         shape = std::make_unique<Clipped>(
             std::move(shape),
             BuildObject(*obj.clippedBy, renderFromObject, material, solverName, storage));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,18 @@ struct BoxDesc {
 // A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0, POV-Ray's order; inside < 0.
 // `form` names where the coefficients came from ("quadric", "matrix", "cylinder", "cone", ...)
 // so exports can say so; the coefficients alone define the surface.
+// A quadric cut to the slab ylo < y < yhi of its own space: closed by the caps y = ylo and
+// y = yhi where they are inside the quadric, or open. POV-Ray's cylinder and cone are read into
+// one, in the frame that maps their axis onto y from 0 to 1.
+struct QuadricSlab {
+    double ylo = 0, yhi = 1;
+    bool open = false;
+};
+
 struct QuadricDesc {
     std::array<double, 10> coef{};
     std::string form = "quadric";
+    std::optional<QuadricSlab> slab;  // none: the whole surface
 };
 
 // Around the y axis. Spindle tori (minor > major) have an outer sheet and an inner "lemon".

@@ -150,6 +150,11 @@ void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &lim
                     any = any || c != 0;
                 }
                 if (!any) Fail(loc, "quadric has all coefficients zero");
+                if (s.slab && !(Finite(s.slab->ylo) && Finite(s.slab->yhi) &&
+                                s.slab->ylo < s.slab->yhi))
+                    Fail(loc, "quadric slab must be finite with ylo < yhi, got [" +
+                                  FormatDouble(s.slab->ylo) + ", " + FormatDouble(s.slab->yhi) +
+                                  "]");
             } else if constexpr (std::is_same_v<T, TorusDesc>) {
                 if (!(s.major > 0) || !Finite(s.major))
                     Fail(loc, "torus major radius must be > 0, got " + FormatDouble(s.major));

@@ -27,6 +27,11 @@ std::optional<Bounds3> SlabQuadric::PieceBounds(const std::array<double, 10> &co
     return Bounds3(Point3(-ex, ylo - pad, -ez), Point3(ex, yhi + pad, ez));
 }
 
+Bounds3 SlabQuadric::SlabBounds(double ylo, double yhi) {
+    double pad = 1e-9 * std::max({1.0, std::abs(ylo), std::abs(yhi)});
+    return Bounds3(Point3(-kInf, ylo - pad, -kInf), Point3(kInf, yhi + pad, kInf));
+}
+
 SlabQuadric::SlabQuadric(const Transform &renderFromObject, const Material *material,
                          const RootSolver *solver, const std::array<double, 10> &coef, double ylo,
                          double yhi, bool open, const Bounds3 &pieceBounds)

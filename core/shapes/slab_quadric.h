@@ -1,10 +1,9 @@
 // A quadric cut to a slab ylo < y < yhi, with the slab's two caps (POV-Ray's cylinder and cone) or
-// without them (`open`). Natively the same solid as intersection { quadric, plane, plane } (or the
-// quadric clipped_by the slab), which is what the importer writes, but as one leaf: one ray
-// transform instead of three, no CSG bookkeeping, and finite bounds, so the BVH holds it (the CSG
-// of infinite children is unbounded and tested on every ray). The build (core/build/build.cpp)
-// makes one where it recognises that CSG and the quadric's cross-sections are ellipses centred on
-// the y axis, A x² + C z² + (B y² + H y + J) with A, C > 0, which is what bounds the piece.
+// without them (`open`): the model's QuadricDesc with a slab. The same solid as intersection
+// { quadric, plane, plane } (or the quadric clipped_by the slab), but as one leaf: one ray
+// transform instead of three, no CSG bookkeeping, and finite bounds where the quadric's
+// cross-sections are ellipses centred on the y axis, A x² + C z² + (B y² + H y + J) with A, C > 0
+// (a cylinder's and a cone's), so the BVH holds it; other quadrics are bounded by the slab.
 #pragma once
 
 #include <optional>
@@ -15,9 +14,11 @@ namespace zs {
 
 class SlabQuadric : public Quadric {
   public:
-    // nullopt when the quadric is not of the supported form (the caller keeps the CSG).
+    // The cut piece's bounds; nullopt when its cross-sections are not ellipses around y.
     static std::optional<Bounds3> PieceBounds(const std::array<double, 10> &coef, double ylo,
                                               double yhi);
+    // The slab itself, infinite across y, a little wider than [ylo, yhi].
+    static Bounds3 SlabBounds(double ylo, double yhi);
 
     SlabQuadric(const Transform &renderFromObject, const Material *material,
                 const RootSolver *solver, const std::array<double, 10> &coef, double ylo,

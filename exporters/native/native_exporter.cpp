@@ -474,6 +474,18 @@ class Writer {
     }
 
     ShapeOut ShapeOf(const QuadricDesc &q) const {
+        ShapeOut out = QuadricSurface(q);
+        if (q.slab) {
+            Node y = SeqNode();
+            y.Push(Num(q.slab->ylo)).Push(Num(q.slab->yhi));
+            out.value.Add("slab", std::move(y));
+            if (q.slab->open) out.value.Add("open", Scalar("true"));
+        }
+        return out;
+    }
+
+    // The surface, named where its form reads back exactly, else by its coefficients.
+    ShapeOut QuadricSurface(const QuadricDesc &q) const {
         if (std::optional<ShapeOut> named = NamedQuadric(q)) return *std::move(named);
         Node co = SeqNode();
         for (double c : q.coef) co.Push(Num(c));

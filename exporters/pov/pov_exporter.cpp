@@ -84,6 +84,43 @@ const char *KindName(const ShapeDesc &shape) {
 }
 
 // An upper bound on how much an op can stretch lengths (for isosurface accuracy).
+// POV-Ray has no cut quadric: a quadric with a slab is written as the solid it is,
+// intersection { quadric, plane, plane } (closed), or the quadric clipped by the slab (open).
+ObjectDesc WithoutSlab(const ObjectDesc &obj, const QuadricDesc &q) {
+    auto plane = [](Vec3 normal, double distance) {
+        ObjectDesc p;
+        p.shape = PlaneDesc{normal, distance + 0.0};  // + 0.0: no -0 from -ylo
+        return p;
+    };
+    ObjectDesc surface;
+    surface.shape = QuadricDesc{q.coef, q.form, std::nullopt};
+    CsgDesc slab;
+    slab.op = CsgDesc::Op::Intersection;
+    slab.children.push_back(plane({0, 1, 0}, q.slab->yhi));    // y < yhi
+    slab.children.push_back(plane({0, -1, 0}, -q.slab->ylo));  // y > ylo
+    ObjectDesc out = obj;
+    if (q.slab->open) {
+        out.shape = surface.shape;
+        ObjectDesc clip;
+        clip.shape = slab;
+        if (obj.clippedBy) {
+            CsgDesc both;
+            both.op = CsgDesc::Op::Intersection;
+            both.children.push_back(clip);
+            both.children.push_back(*obj.clippedBy);
+            clip.shape = both;
+        }
+        out.clippedBy = std::make_shared<ObjectDesc>(clip);
+    } else {
+        CsgDesc solid;
+        solid.op = CsgDesc::Op::Intersection;
+        solid.children.push_back(surface);
+        for (ObjectDesc &c : slab.children) solid.children.push_back(std::move(c));
+        out.shape = solid;
+    }
+    return out;
+}
+
 double Stretch(const TransformOp &op) {
     switch (op.kind) {
         case TransformOp::Kind::Translate:
@@ -331,6 +368,8 @@ class PovWriter {
     }
 
     void Object(const ObjectDesc &obj, const Context &ctxIn, bool topLevel) {
+        if (const auto *q = std::get_if<QuadricDesc>(&obj.shape); q && q->slab)
+            return Object(WithoutSlab(obj, *q), ctxIn, topLevel);
         Context ctx = ctxIn;
         for (const TransformOp &op : obj.transform.ops) ctx.scale *= Stretch(op);
         const int in = ctx.indent;

@@ -440,7 +440,7 @@ class Reader : private YamlReader {
             return v.IsDefined() ? Positive(v, key) : def;
         };
         if (kind == "quadric") {
-            CheckKeys(n, what, {"coefficients", "matrix"});
+            CheckKeys(n, what, {"coefficients", "matrix", "slab", "open"});
             const YAML::Node co = n["coefficients"], ma = n["matrix"];
             if (co.IsDefined() == ma.IsDefined())
                 Fail(n,
@@ -455,29 +455,47 @@ class Reader : private YamlReader {
             }
         } else if (kind == "cylinder") {
             // x² + z² - r²: the infinite cylinder around y.
-            CheckKeys(n, what, {"radius"});
+            CheckKeys(n, what, {"radius", "slab", "open"});
             double r = param("radius", 1);
             c = {1, 0, 1, 0, 0, 0, 0, 0, 0, -r * r};
         } else if (kind == "cone") {
             // x² + z² - (s y)²: the double cone around y, radius s·|y|.
-            CheckKeys(n, what, {"slope"});
+            CheckKeys(n, what, {"slope", "slab", "open"});
             double s = param("slope", 1);
             c = {1, -s * s, 1, 0, 0, 0, 0, 0, 0, 0};
         } else if (kind == "paraboloid") {
             // x² + z² - a y: opens towards +y.
-            CheckKeys(n, what, {"a"});
+            CheckKeys(n, what, {"a", "slab", "open"});
             double a = param("a", 1);
             c = {1, 0, 1, 0, 0, 0, 0, -a, 0, 0};
         } else {
             // hyperboloid:  x² + z² - (a/b)² y² - a²  (one sheet, waist radius a at y = 0);
             // hyperboloid2: x² + z² - (a/b)² y² + a²  (two sheets, vertices at y = ±b).
             // Both approach the cone of radius (a/b)|y|.
-            CheckKeys(n, what, {"a", "b"});
+            CheckKeys(n, what, {"a", "b", "slab", "open"});
             double a = param("a", 1), b = param("b", 1);
             double j = kind == "hyperboloid" ? -a * a : a * a;
             c = {1, -(a / b) * (a / b), 1, 0, 0, 0, 0, 0, 0, j};
         }
+        q.slab = ReadSlab(n, what);
         return q;
+    }
+
+    // slab: [ylo, yhi] cuts any quadric kind to ylo < y < yhi, closed by its caps unless
+    // `open: true` (POV-Ray's cylinder and cone are such a cut, in their axis frame).
+    std::optional<QuadricSlab> ReadSlab(const YAML::Node &n, const std::string &what) const {
+        const YAML::Node slab = n["slab"], open = n["open"];
+        if (!slab.IsDefined()) {
+            if (open.IsDefined()) Fail(open, what + ": 'open' needs a 'slab'");
+            return std::nullopt;
+        }
+        std::vector<double> y = Numbers(slab, 2);
+        if (!(y[0] < y[1]))
+            Fail(slab, what + " slab must have ylo < yhi, got [" + FormatDouble(y[0]) + ", " +
+                           FormatDouble(y[1]) + "]");
+        QuadricSlab out{y[0], y[1], false};
+        if (open.IsDefined()) out.open = Bool(open);
+        return out;
     }
 
     // F = Xᵀ M X on X = (x, y, z, 1): the symmetric M has diagonal A, B, C, J and off-diagonals

@@ -106,42 +106,6 @@ TransformOp AxisFrame(const Vec3 &base, const Vec3 &cap) {
     return op;
 }
 
-ObjectDesc PlaneObj(Vec3 n, double d) {
-    ObjectDesc o;
-    o.shape = PlaneDesc{n, d};
-    return o;
-}
-
-// A POV-Ray cylinder or cone: the quadric around y between y = 0 and y = 1 (capped by two
-// planes unless open), in the frame of base -> cap.
-ObjectDesc CappedQuadric(const std::array<double, 10> &coef, const std::string &form, bool open,
-                         const TransformOp &frame) {
-    ObjectDesc q;
-    QuadricDesc qd;
-    qd.coef = coef;
-    qd.form = form;
-    q.shape = qd;
-    CsgDesc slab;
-    slab.op = CsgDesc::Op::Intersection;
-    slab.children.push_back(PlaneObj({0, 1, 0}, 1));   // y < 1
-    slab.children.push_back(PlaneObj({0, -1, 0}, 0));  // y > 0
-    ObjectDesc out;
-    if (open) {
-        ObjectDesc clip;
-        clip.shape = slab;
-        q.clippedBy = std::make_shared<ObjectDesc>(clip);
-        out = q;
-    } else {
-        CsgDesc inter;
-        inter.op = CsgDesc::Op::Intersection;
-        inter.children.push_back(q);
-        for (auto &c : slab.children) inter.children.push_back(c);
-        out.shape = inter;
-    }
-    out.transform.ops.push_back(frame);
-    return out;
-}
-
 }  // namespace
 
 namespace {
@@ -418,7 +382,9 @@ void ObjectReader::FinishCylinderOrCone(ObjectRead &read) {
         form = "cone";
     }
     TransformOp frame = AxisFrame(base, cap);
-    ObjectDesc shape = CappedQuadric(coef, form, open, frame);
+    ObjectDesc shape;
+    shape.shape = QuadricDesc{coef, form, QuadricSlab{0, 1, open}};
+    shape.transform.ops.push_back(frame);
     // The object's own transforms apply after the frame; bounds and clips were written in
     // the space before the frame, so they undo it.
     shape.transform.ops.insert(shape.transform.ops.end(), ops.begin(), ops.end());
@@ -428,19 +394,7 @@ void ObjectReader::FinishCylinderOrCone(ObjectRead &read) {
         c.transform.ops.insert(c.transform.ops.end(), undoFrame.begin(), undoFrame.end());
         return c;
     };
-    if (d.clippedBy) {
-        if (shape.clippedBy) {  // an open one's own slab and the user's clip
-            CsgDesc both;
-            both.op = CsgDesc::Op::Intersection;
-            both.children.push_back(*shape.clippedBy);
-            both.children.push_back(rebase(d.clippedBy));
-            ObjectDesc cb;
-            cb.shape = both;
-            shape.clippedBy = std::make_shared<ObjectDesc>(cb);
-        } else {
-            shape.clippedBy = std::make_shared<ObjectDesc>(rebase(d.clippedBy));
-        }
-    }
+    if (d.clippedBy) shape.clippedBy = std::make_shared<ObjectDesc>(rebase(d.clippedBy));
     if (d.boundedBy) {
         shape.boundedBy = std::make_shared<ObjectDesc>(rebase(d.boundedBy));
         shape.boundMode = d.boundMode;

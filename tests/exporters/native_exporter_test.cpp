@@ -229,6 +229,30 @@ TEST(NativeExport, QuadricForms) {
     EXPECT_EQ(std::get<QuadricDesc>(back.objects[6].shape).form, "quadric");
 }
 
+TEST(NativeExport, QuadricSlabsRoundTrip) {
+    // What the POV-Ray importer makes of cylinder and cone: a quadric cut to a slab.
+    ObjectDesc closed, open;
+    closed.shape = QuadricDesc{{1, 0, 1, 0, 0, 0, 0, 0, 0, -0.25}, "cylinder", QuadricSlab{0, 1}};
+    open.shape = QuadricDesc{{1, -0.49, 1, 0, 0, 0, 0, -1.4, 0, -1}, "cone",
+                             QuadricSlab{-0.5, 2, true}};
+    SceneDesc s = OneObject(closed);
+    s.objects.push_back(open);
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    EXPECT_NE(text.find("cylinder: {radius: 0.5, slab: [0, 1]}"), std::string::npos) << text;
+    EXPECT_NE(text.find("slab: [-0.5, 2], open: true"), std::string::npos) << text;
+    ASSERT_EQ(back.objects.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        const auto &a = std::get<QuadricDesc>(s.objects[i].shape);
+        const auto &b = std::get<QuadricDesc>(back.objects[i].shape);
+        EXPECT_EQ(b.coef, a.coef) << i;
+        ASSERT_TRUE(b.slab) << i;
+        EXPECT_EQ(b.slab->ylo, a.slab->ylo);
+        EXPECT_EQ(b.slab->yhi, a.slab->yhi);
+        EXPECT_EQ(b.slab->open, a.slab->open);
+    }
+}
+
 TEST(NativeExport, PolyExpressionOrTerms) {
     const std::string expr = "x^4 + 2*x^2*y^2 - 1.5*z + y*z/3 - 1";
     auto parsed = ParsePolyExpression(expr);

@@ -146,6 +146,38 @@ TEST(PovExporterQuadric, CoefficientsInPovRayOrder) {
     EXPECT_NE(text.find("(written as cylinder)"), std::string::npos);
 }
 
+TEST(PovExporterQuadric, ASlabIsWrittenAsTheSolidItIs) {
+    // POV-Ray has no cut quadric: closed, the intersection with the two planes; open, the
+    // quadric clipped by them.
+    SceneDesc s = BasicScene();
+    QuadricDesc q;
+    q.coef = {1, 0, 1, 0, 0, 0, 0, 0, 0, -0.25};
+    q.form = "cylinder";
+    q.slab = QuadricSlab{0, 2, false};
+    s.objects.push_back(Obj(q, "can", 3));
+    std::string text = ExportPov(s, {});
+    size_t inter = text.find("intersection {");
+    ASSERT_NE(inter, std::string::npos) << text;
+    size_t quad = text.find("quadric {", inter);
+    ASSERT_NE(quad, std::string::npos) << text;
+    size_t top = text.find("plane {", quad);
+    ASSERT_NE(top, std::string::npos) << text;
+    EXPECT_EQ(NumbersInVector(text, top), (std::vector<double>{0, 1, 0})) << text;
+    size_t bottom = text.find("plane {", top + 1);
+    ASSERT_NE(bottom, std::string::npos) << text;
+    EXPECT_EQ(NumbersInVector(text, bottom), (std::vector<double>{0, -1, 0})) << text;
+    EXPECT_EQ(text.find("clipped_by"), std::string::npos) << text;
+
+    s = BasicScene();
+    q.slab->open = true;
+    s.objects.push_back(Obj(q, "tube", 3));
+    text = ExportPov(s, {});
+    const size_t clip = text.find("clipped_by {");
+    ASSERT_NE(clip, std::string::npos) << text;
+    EXPECT_LT(text.find("quadric {"), clip) << text;
+    EXPECT_GT(text.find("intersection {"), clip) << text;
+}
+
 TEST(PovExporterTransforms, WrittenInOrderAfterShapeParameters) {
     SceneDesc s = BasicScene();
     ObjectDesc o = Obj(SphereDesc{{1, 2, 3}, 0.5});

@@ -397,7 +397,30 @@ TEST(NativeImporter, QuadricErrors) {
     ExpectErrorAt(t, "quadric", "all coefficients zero");
     ExpectErrorAt(WithObject("cylinder: {radius: 0}"), "0}", "radius must be > 0, got 0");
     ExpectErrorAt(WithObject("cone: {slop: 1}"), "slop",
-                  "unknown key 'slop' in 'cone' (expected: slope)");
+                  "unknown key 'slop' in 'cone' (expected: slope, slab, open)");
+    ExpectErrorAt(WithObject("cylinder: {radius: 1, open: true}"), "true",
+                  "'open' needs a 'slab'");
+    ExpectErrorAt(WithObject("cylinder: {radius: 1, slab: [1, 0]}"), "[1, 0]",
+                  "slab must have ylo < yhi, got [1, 0]");
+    ExpectErrorAt(WithObject("cylinder: {radius: 1, slab: [0]}"), "[0]",
+                  "expected 2 numbers, got 1");
+}
+
+TEST(NativeImporter, QuadricsCutToASlab) {
+    SceneDesc s = Parse(WithObject("cylinder: {radius: 0.5, slab: [0, 2]}"));
+    const auto &closed = std::get<QuadricDesc>(s.objects[0].shape);
+    ASSERT_TRUE(closed.slab);
+    EXPECT_EQ(closed.slab->ylo, 0);
+    EXPECT_EQ(closed.slab->yhi, 2);
+    EXPECT_FALSE(closed.slab->open);
+    s = Parse(WithObject("quadric: {coefficients: [1, 0, 1, 0, 0, 0, 0, 0, 0, -1], "
+                         "slab: [-1, 0.5], open: true}"));
+    const auto &open = std::get<QuadricDesc>(s.objects[0].shape);
+    ASSERT_TRUE(open.slab);
+    EXPECT_EQ(open.slab->ylo, -1);
+    EXPECT_TRUE(open.slab->open);
+    s = Parse(WithObject("cylinder: {radius: 0.5}"));
+    EXPECT_FALSE(std::get<QuadricDesc>(s.objects[0].shape).slab);
 }
 
 // ---- polynomials --------------------------------------------------------------------------------

@@ -94,6 +94,24 @@ cylinder { <0, 0, 0>, <0, 2, 0>, 0.5 open }
     EXPECT_NEAR(Hit(s[0], {0, 2.5, 0}, {0.25, -1, 0}), 0.5, 1e-9);  // capped: the cap first
 }
 
+TEST(PovImport, CylinderAndConeAreQuadricsCutToASlab) {
+    // Read as what they are, in the frame of base -> cap: no CSG to recognise later.
+    PovImportResult r =
+        Import("cylinder { <0, 0, 0>, <0, 2, 0>, 0.5 }\ncone { 0, 1, <0, 2, 0>, 0.5 open }\n");
+    ASSERT_EQ(r.scene.objects.size(), 2u);
+    const auto &cyl = ShapeAs<QuadricDesc>(r.scene.objects[0]);
+    ASSERT_TRUE(cyl.slab);
+    EXPECT_EQ(cyl.slab->ylo, 0);
+    EXPECT_EQ(cyl.slab->yhi, 1);
+    EXPECT_FALSE(cyl.slab->open);
+    EXPECT_EQ(cyl.form, "cylinder");
+    const auto &cone = ShapeAs<QuadricDesc>(r.scene.objects[1]);
+    ASSERT_TRUE(cone.slab);
+    EXPECT_TRUE(cone.slab->open);
+    EXPECT_EQ(cone.form, "cone");
+    EXPECT_FALSE(r.scene.objects[1].clippedBy);
+}
+
 TEST(PovImport, ConeCappedAndOpen) {
     // Radius 1 at y = 0 to 0.5 at y = 2: 0.75 at y = 1; the double cone's apex (y = 4) is cut off.
     Built s(R"(
