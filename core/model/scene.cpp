@@ -125,43 +125,48 @@ bool Positive(double v) { return v > 0 && std::isfinite(v); }
 
 }  // namespace
 
-void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &limits) {
+void ValidateShape(const ShapeDesc &shape, const FieldPlace &at, const Limits &limits) {
+    const FileLoc loc = at("");
     std::visit(
         [&](const auto &s) {
             using T = std::decay_t<decltype(s)>;
             if constexpr (std::is_same_v<T, SphereDesc>) {
-                if (!IsFinite(s.center)) Fail(loc, "sphere center is not finite");
+                if (!IsFinite(s.center)) Fail(at("center"), "sphere center is not finite");
                 if (!(s.radius > 0) || !Finite(s.radius))
-                    Fail(loc, "sphere radius must be > 0, got " + FormatDouble(s.radius));
+                    Fail(at("radius"), "sphere radius must be > 0, got " + FormatDouble(s.radius));
             } else if constexpr (std::is_same_v<T, PlaneDesc>) {
                 if (!IsFinite(s.normal) || !Finite(s.distance))
                     Fail(loc, "plane has a non-finite value");
-                if (!(Length(s.normal) > 0)) Fail(loc, "plane normal must not be zero");
+                if (!(Length(s.normal) > 0)) Fail(at("normal"), "plane normal must not be zero");
             } else if constexpr (std::is_same_v<T, BoxDesc>) {
                 if (!IsFinite(s.corner1) || !IsFinite(s.corner2))
-                    Fail(loc, "box corner is not finite");
+                    Fail(at(IsFinite(s.corner1) ? "corner2" : "corner1"),
+                         "box corner is not finite");
                 if (s.corner1.x == s.corner2.x || s.corner1.y == s.corner2.y ||
                     s.corner1.z == s.corner2.z)
-                    Fail(loc, "box is flat: corner1 and corner2 share a coordinate");
+                    Fail(at("corners"), "box is flat: corner1 and corner2 share a coordinate");
             } else if constexpr (std::is_same_v<T, QuadricDesc>) {
                 bool any = false;
                 for (double c : s.coef) {
-                    if (!Finite(c)) Fail(loc, "quadric coefficient is not finite");
+                    if (!Finite(c)) Fail(at("coefficients"), "quadric coefficient is not finite");
                     any = any || c != 0;
                 }
                 if (!any) Fail(loc, "quadric has all coefficients zero");
-                if (s.slab && !(Finite(s.slab->ylo) && Finite(s.slab->yhi) &&
-                                s.slab->ylo < s.slab->yhi))
-                    Fail(loc, "quadric slab must be finite with ylo < yhi, got [" +
-                                  FormatDouble(s.slab->ylo) + ", " + FormatDouble(s.slab->yhi) +
-                                  "]");
+                if (s.slab &&
+                    !(Finite(s.slab->ylo) && Finite(s.slab->yhi) && s.slab->ylo < s.slab->yhi))
+                    Fail(at("slab"), "quadric slab must be finite with ylo < yhi, got [" +
+                                         FormatDouble(s.slab->ylo) + ", " +
+                                         FormatDouble(s.slab->yhi) + "]");
             } else if constexpr (std::is_same_v<T, TorusDesc>) {
                 if (!(s.major > 0) || !Finite(s.major))
-                    Fail(loc, "torus major radius must be > 0, got " + FormatDouble(s.major));
+                    Fail(at("major"),
+                         "torus major radius must be > 0, got " + FormatDouble(s.major));
                 if (!(s.minor > 0) || !Finite(s.minor))
-                    Fail(loc, "torus minor radius must be > 0, got " + FormatDouble(s.minor));
+                    Fail(at("minor"),
+                         "torus minor radius must be > 0, got " + FormatDouble(s.minor));
                 if (s.sheets == TorusDesc::Sheets::Inner && !(s.minor > s.major))
-                    Fail(loc, "torus sheets 'inner' needs a spindle torus (minor > major)");
+                    Fail(at("sheets"),
+                         "torus sheets 'inner' needs a spindle torus (minor > major)");
             } else if constexpr (std::is_same_v<T, PolyDesc>) {
                 if (s.degree < 1 || s.degree > kMaxPolyDegree)
                     Fail(loc, "poly degree must be in 1.." + std::to_string(kMaxPolyDegree) +
@@ -180,8 +185,8 @@ void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &lim
                 if (s.children.empty()) Fail(loc, "CSG needs at least one child object");
             } else if constexpr (std::is_same_v<T, SuperellipsoidDesc>) {
                 if (!Positive(s.e) || !Positive(s.n))
-                    Fail(loc, "superellipsoid exponents must be > 0, got e = " +
-                                  FormatDouble(s.e) + ", n = " + FormatDouble(s.n));
+                    Fail(loc, "superellipsoid exponents must be > 0, got e = " + FormatDouble(s.e) +
+                                  ", n = " + FormatDouble(s.n));
                 if (!Positive(s.radii.x) || !Positive(s.radii.y) || !Positive(s.radii.z))
                     Fail(loc, "superellipsoid radii must be > 0");
             } else if constexpr (std::is_same_v<T, RatioquadricDesc>) {
@@ -219,8 +224,8 @@ void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &lim
                 for (const Point3 &v : m.vertices)
                     if (!IsFinite(v)) Fail(loc, "mesh vertex is not finite");
                 if (!m.normals.empty() && m.normals.size() != m.vertices.size())
-                    Fail(loc, "mesh has " + std::to_string(m.normals.size()) +
-                                  " normals for " + std::to_string(m.vertices.size()) +
+                    Fail(loc, "mesh has " + std::to_string(m.normals.size()) + " normals for " +
+                                  std::to_string(m.vertices.size()) +
                                   " vertices (expected none or one per vertex)");
                 for (const Normal3 &n : m.normals)
                     if (!IsFinite(n) || !(Length(n) > 0))
@@ -234,6 +239,11 @@ void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &lim
             }
         },
         shape);
+}
+
+void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &limits) {
+    ValidateShape(
+        shape, [&loc](std::string_view) { return loc; }, limits);
 }
 
 namespace {

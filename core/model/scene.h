@@ -4,11 +4,13 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -55,7 +57,7 @@ struct CameraDesc {
     std::optional<Vec3> right;  // default <width/height, 0, 0>: square pixels (POV-Ray: 1.33)
     Vec3 up{0, 1, 0};
     Vec3 sky{0, 1, 0};
-    std::optional<double> angle;     // horizontal field of view, degrees
+    std::optional<double> angle;  // horizontal field of view, degrees
     std::optional<Point3> lookAt;
     FileLoc loc;
 };
@@ -68,8 +70,8 @@ struct LightDesc {
 
 struct RenderSettings {
     int width = 320, height = 240;
-    int antialias = 1;        // samples per pixel side (1 = one ray through each pixel centre)
-    int maxDepth = 5;         // reflection depth (POV-Ray's max_trace_level)
+    int antialias = 1;  // samples per pixel side (1 = one ray through each pixel centre)
+    int maxDepth = 5;   // reflection depth (POV-Ray's max_trace_level)
     std::string solver = "auto";
     // Target error of every hit distance, in scene units (like POV-Ray's isosurface `accuracy`,
     // but for every method: solvers stop once the root is that close); 0: full double precision.
@@ -81,8 +83,8 @@ struct RenderSettings {
 struct TransformOp {
     enum class Kind { Translate, Rotate, Scale, Matrix };
     Kind kind = Kind::Translate;
-    Vec3 v{0, 0, 0};              // translate / rotate (degrees) / scale
-    std::array<double, 12> m{};   // Matrix: POV-Ray's `matrix <...>` order
+    Vec3 v{0, 0, 0};             // translate / rotate (degrees) / scale
+    std::array<double, 12> m{};  // Matrix: POV-Ray's `matrix <...>` order
     FileLoc loc;
 };
 
@@ -103,16 +105,15 @@ struct CsgDesc {
     std::vector<ObjectDesc> children;  // difference: the first minus all the others
 };
 
-using ShapeDesc =
-    std::variant<SphereDesc, PlaneDesc, BoxDesc, QuadricDesc, TorusDesc, PolyDesc, CsgDesc,
-                 SuperellipsoidDesc, RatioquadricDesc, IsosurfaceDesc, BlobDesc, BlobTreeDesc,
-                 MeshDesc>;
+using ShapeDesc = std::variant<SphereDesc, PlaneDesc, BoxDesc, QuadricDesc, TorusDesc, PolyDesc,
+                               CsgDesc, SuperellipsoidDesc, RatioquadricDesc, IsosurfaceDesc,
+                               BlobDesc, BlobTreeDesc, MeshDesc>;
 
 struct ObjectDesc {
     ShapeDesc shape;
-    std::string name;                   // optional, for messages and comments
-    std::string materialName;           // empty: inline, inherited or default
-    std::optional<Material> material;   // resolved: the object's own (named or inline), if any
+    std::string name;                  // optional, for messages and comments
+    std::string materialName;          // empty: inline, inherited or default
+    std::optional<Material> material;  // resolved: the object's own (named or inline), if any
     TransformDesc transform;
     // Both restrict the object to the inside of another object. bounded_by also gives the solver
     // its interval; natively the two mean the same (POV-Ray's bounded_by alone may let parts of an
@@ -125,9 +126,9 @@ struct ObjectDesc {
     // as bounded_by alone.
     enum class BoundMode { Clip, Ray };
     BoundMode boundMode = BoundMode::Clip;
-    bool inverse = false;               // POV-Ray's `inverse`: swap inside and outside
-    std::string solver;                 // empty: the run's solver
-    double accuracy = -1;               // scene units; < 0: the CSG parent's, else the run's
+    bool inverse = false;  // POV-Ray's `inverse`: swap inside and outside
+    std::string solver;    // empty: the run's solver
+    double accuracy = -1;  // scene units; < 0: the CSG parent's, else the run's
     // POV-Ray's `sturm` as a .pov set it on a poly, torus or blob (false: POV-Ray's closed-form
     // solver). zeroset's solvers are exact either way; a POV-Ray export writes it back, so that
     // POV-Ray renders the re-export as it renders the original (compare's witness). Unset (a
@@ -159,9 +160,15 @@ struct SceneDesc {
 // Safe on any depth: the depth is measured without recursion before anything recurses.
 void Validate(const SceneDesc &scene);
 
+// Where a field of a shape was written ("radius", "corner1", "sheets", ...; "" for the shape as
+// a whole): how an importer lets the model's checks report at the field's own place.
+using FieldPlace = std::function<FileLoc(std::string_view field)>;
+
 // The checks of one object kind, the only ones (Validate calls them on every object): importers
-// call them where they finish reading a kind, so that a message carries the kind's own place.
-// A CSG's children are not visited here.
+// call them where they finish reading a kind, so that a message carries the place of the field
+// it is about. A CSG's children are not visited here.
+void ValidateShape(const ShapeDesc &shape, const FieldPlace &at, const Limits &limits);
+// The same, every message at `loc`.
 void ValidateShape(const ShapeDesc &shape, const FileLoc &loc, const Limits &limits);
 
 // How many objects deep o is (1: no children, bounded_by or clipped_by), without recursion.

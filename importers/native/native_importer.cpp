@@ -31,14 +31,13 @@ namespace {
 
 using Keys = YamlReader::Keys;
 
-const Keys kShapeKeys = {"sphere", "plane",      "box",          "quadric",      "cylinder",
-                         "cone",   "paraboloid", "hyperboloid",  "hyperboloid2", "torus",
-                         "poly",   "union",      "intersection", "difference",   "merge",
-                         "superellipsoid", "supertorus", "ratioquadric", "isosurface", "batman",
-                         "blob", "blob_tree", "mesh"};
-const Keys kObjectKeys = {"name",       "material", "transform", "bounded_by",
-                          "clipped_by", "inverse",  "solver",    "bound_mode", "accuracy",
-                          "povray_sturm"};
+const Keys kShapeKeys = {"sphere",         "plane",      "box",          "quadric",      "cylinder",
+                         "cone",           "paraboloid", "hyperboloid",  "hyperboloid2", "torus",
+                         "poly",           "union",      "intersection", "difference",   "merge",
+                         "superellipsoid", "supertorus", "ratioquadric", "isosurface",   "batman",
+                         "blob",           "blob_tree",  "mesh"};
+const Keys kObjectKeys = {"name",    "material", "transform",  "bounded_by", "clipped_by",
+                          "inverse", "solver",   "bound_mode", "accuracy",   "povray_sturm"};
 
 bool Contains(Keys keys, const std::string &k) {
     return std::any_of(keys.begin(), keys.end(), [&](const char *x) { return k == x; });
@@ -314,9 +313,8 @@ class Reader : private YamlReader {
         }
         if (!shape) Fail(n, "an object needs a shape (one of: " + JoinKeys(kShapeKeys) + ")");
         o.shape = ReadShape(shape->first.Scalar(), shape->second);
-        // The model's checks of the kind (a kind's reader calls them earlier where a value has
-        // a finer place: a box's corners, a torus's sheets).
-        ValidateShape(o.shape, o.loc, limits_);
+        // The model's checks of the kind, each message at the field it is about.
+        ValidateShape(o.shape, FieldPlaces(shape->second, o.loc), limits_);
 
         if (const YAML::Node v = n["name"]; v.IsDefined()) o.name = String(v);
         if (const YAML::Node v = n["material"]; v.IsDefined()) {
@@ -343,8 +341,9 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["bound_mode"]; v.IsDefined()) {
             std::string m = v.IsScalar() ? v.Scalar() : "";
             if (m != "clip" && m != "ray")
-                Fail(v, "'bound_mode' is clip (bounded_by restricts the object, the default) or "
-                        "ray (POV-Ray's rule: the bound only selects the rays that test it)");
+                Fail(v,
+                     "'bound_mode' is clip (bounded_by restricts the object, the default) or "
+                     "ray (POV-Ray's rule: the bound only selects the rays that test it)");
             if (!o.boundedBy) Fail(v, "'bound_mode' needs a 'bounded_by'");
             o.boundMode = m == "ray" ? ObjectDesc::BoundMode::Ray : ObjectDesc::BoundMode::Clip;
         }
@@ -353,6 +352,19 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["accuracy"]; v.IsDefined()) o.accuracy = Accuracy(v);
         if (const YAML::Node v = n["povray_sturm"]; v.IsDefined()) o.povSturm = Bool(v);
         return o;
+    }
+
+    // Where each field of the shape node `n` was written, for the model's checks: the field's
+    // value if it is there, else the node itself; the shape as a whole ("") at `whole`.
+    FieldPlace FieldPlaces(const YAML::Node &n, const FileLoc &whole) const {
+        return [this, n, whole](std::string_view field) {
+            if (field.empty()) return whole;
+            if (n.IsMap())
+                if (const YAML::Node v = n[std::string(field)]; v.IsDefined()) return Loc(v);
+            if (n.IsSequence() && n.size() == 2 && (field == "corner1" || field == "corner2"))
+                return Loc(n[field == "corner1" ? 0 : 1]);  // box: [corner1, corner2]
+            return Loc(n);
+        };
     }
 
     ShapeDesc ReadShape(const std::string &kind, const YAML::Node &n) const {
@@ -375,25 +387,20 @@ class Reader : private YamlReader {
             // Shorthand: box: [corner1, corner2].
             if (n.size() != 2)
                 Fail(n, "expected 2 corners for 'box', got " + std::to_string(n.size()));
-            BoxDesc b{Vector(n[0]), Vector(n[1])};
-            ValidateShape(b, Loc(n), limits_);
-            return b;
+            return BoxDesc{Vector(n[0]), Vector(n[1])};
         }
         ExpectMap(n, what);
         if (kind == "sphere") {
             CheckKeys(n, what, {"center", "radius"});
             SphereDesc s;
             if (const YAML::Node v = n["center"]; v.IsDefined()) s.center = Vector(v);
-            if (const YAML::Node v = n["radius"]; v.IsDefined()) s.radius = Positive(v, "radius");
+            if (const YAML::Node v = n["radius"]; v.IsDefined()) s.radius = Number(v);
             return s;
         }
         if (kind == "plane") {
             CheckKeys(n, what, {"normal", "distance"});
             PlaneDesc p;
-            if (const YAML::Node v = n["normal"]; v.IsDefined()) {
-                p.normal = Vector(v);
-                if (!(Length(p.normal) > 0)) Fail(v, "plane normal must not be zero");
-            }
+            if (const YAML::Node v = n["normal"]; v.IsDefined()) p.normal = Vector(v);
             if (const YAML::Node v = n["distance"]; v.IsDefined()) p.distance = Number(v);
             return p;
         }
@@ -402,14 +409,13 @@ class Reader : private YamlReader {
             BoxDesc b;
             if (const YAML::Node v = n["corner1"]; v.IsDefined()) b.corner1 = Vector(v);
             if (const YAML::Node v = n["corner2"]; v.IsDefined()) b.corner2 = Vector(v);
-            ValidateShape(b, Loc(n), limits_);
             return b;
         }
         if (kind == "torus") {
             CheckKeys(n, what, {"major", "minor", "sheets"});
             TorusDesc t;
-            if (const YAML::Node v = n["major"]; v.IsDefined()) t.major = Positive(v, "major");
-            if (const YAML::Node v = n["minor"]; v.IsDefined()) t.minor = Positive(v, "minor");
+            if (const YAML::Node v = n["major"]; v.IsDefined()) t.major = Number(v);
+            if (const YAML::Node v = n["minor"]; v.IsDefined()) t.minor = Number(v);
             if (const YAML::Node v = n["sheets"]; v.IsDefined()) {
                 std::string s = String(v);
                 if (s == "outer")
@@ -420,7 +426,6 @@ class Reader : private YamlReader {
                     t.sheets = TorusDesc::Sheets::Both;
                 else
                     Fail(v, "unknown torus sheets '" + s + "' (expected: outer, inner, both)");
-                ValidateShape(t, Loc(v), limits_);  // 'inner' needs a spindle torus
             }
             return t;
         }

@@ -398,8 +398,7 @@ TEST(NativeImporter, QuadricErrors) {
     ExpectErrorAt(WithObject("cylinder: {radius: 0}"), "0}", "radius must be > 0, got 0");
     ExpectErrorAt(WithObject("cone: {slop: 1}"), "slop",
                   "unknown key 'slop' in 'cone' (expected: slope, slab, open)");
-    ExpectErrorAt(WithObject("cylinder: {radius: 1, open: true}"), "true",
-                  "'open' needs a 'slab'");
+    ExpectErrorAt(WithObject("cylinder: {radius: 1, open: true}"), "true", "'open' needs a 'slab'");
     ExpectErrorAt(WithObject("cylinder: {radius: 1, slab: [1, 0]}"), "[1, 0]",
                   "slab must have ylo < yhi, got [1, 0]");
     ExpectErrorAt(WithObject("cylinder: {radius: 1, slab: [0]}"), "[0]",
@@ -413,7 +412,8 @@ TEST(NativeImporter, QuadricsCutToASlab) {
     EXPECT_EQ(closed.slab->ylo, 0);
     EXPECT_EQ(closed.slab->yhi, 2);
     EXPECT_FALSE(closed.slab->open);
-    s = Parse(WithObject("quadric: {coefficients: [1, 0, 1, 0, 0, 0, 0, 0, 0, -1], "
+    s =
+        Parse(WithObject("quadric: {coefficients: [1, 0, 1, 0, 0, 0, 0, 0, 0, -1], "
                          "slab: [-1, 0.5], open: true}"));
     const auto &open = std::get<QuadricDesc>(s.objects[0].shape);
     ASSERT_TRUE(open.slab);
@@ -553,8 +553,9 @@ TEST(NativeImporterErrors, WrongVectorLengths) {
 TEST(NativeImporterErrors, OutOfRangeValues) {
     ExpectErrorAt(WithObject("sphere: {radius: 0}"), "0}", "radius must be > 0, got 0");
     ExpectErrorAt(WithObject("sphere: {radius: -1.5}"), "-1.5", "radius must be > 0, got -1.5");
-    ExpectErrorAt(WithObject("torus: {major: 1, minor: 0}"), "0}", "minor must be > 0, got 0");
-    ExpectErrorAt(WithObject("torus: {major: -1}"), "-1", "major must be > 0");
+    ExpectErrorAt(WithObject("torus: {major: 1, minor: 0}"), "0}",
+                  "torus minor radius must be > 0, got 0");
+    ExpectErrorAt(WithObject("torus: {major: -1}"), "-1", "torus major radius must be > 0");
     ExpectErrorAt(WithObject("torus: {major: 1, minor: 0.5, sheets: inner}"), "inner",
                   "needs a spindle torus");
     ExpectErrorAt(WithObject("plane: {normal: [0, 0, 0]}"), "[0, 0, 0]", "normal must not be zero");
@@ -807,8 +808,10 @@ TEST(NativeImporter, MeshInlineAndFromAFile) {
 // generator's, at the count, not Validate()'s after the work.
 TEST(NativeImporterErrors, GenerateIsHeldToTheLimitBeforeItsWork) {
     const auto blob = [](const std::string &count) {
-        return WithObject("blob: { components: [ { point: [0, 0, 0], radius: 1, "
-                          "strength: 1 } ], generate: { count: " + count + ", seed: 3 } }");
+        return WithObject(
+            "blob: { components: [ { point: [0, 0, 0], radius: 1, "
+            "strength: 1 } ], generate: { count: " +
+            count + ", seed: 3 } }");
     };
     // The default limit, 10,000,000: refused at once, where making them would take a gigabyte.
     ExpectErrorAt(blob("10000000"), "10000000",
