@@ -33,9 +33,12 @@ bool IsNodeLocal(const std::string &path, std::string *type) {
     while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();  // an output not yet made
     if (p.empty() || statfs(p.c_str(), &s) != 0) return false;
     constexpr long kTmpfs = 0x01021994, kRamfs = 0x858458f6;
-    if (long(s.f_type) == kTmpfs) *type = "tmpfs";
-    else if (long(s.f_type) == kRamfs) *type = "ramfs";
-    else return false;
+    if (long(s.f_type) == kTmpfs)
+        *type = "tmpfs";
+    else if (long(s.f_type) == kRamfs)
+        *type = "ramfs";
+    else
+        return false;
     return true;
 }
 
@@ -199,6 +202,167 @@ CommandOutput RunCommand(const std::vector<std::string> &args) {
     return r;
 }
 
+namespace {
+
+// One submission in its phases: the job scripts, the submission written as a script (what a dry
+// run leaves for the user), then the sbatch calls. Each phase leaves its error in sub.error.
+class Submitter {
+  public:
+    Submitter(const SlurmJobSpec &spec, const SlurmOptions &o, SlurmSubmission &sub)
+        : spec_(spec),
+          o_(o),
+          sub_(sub),
+          dir_(spec.scriptDir),
+          jobName_("zeroset-" + spec.name),
+          dependency_(spec.afterOk ? "afterok" : "afterany") {
+        // Array indices must stay below the cluster's MaxArraySize (1001 unless its
+        // administrator set another): larger task numbers go in further arrays of offsets from
+        // a base, which each array task adds back ($TASK in the script), one array per block of
+        // MaxArraySize tasks.
+        const int maxArray = MaxArraySize();
+        for (int i : spec.indices) {
+            const int base = i / maxArray * maxArray;
+            if (chunks_.empty() || chunks_.back().base != base) chunks_.push_back({base, {}});
+            chunks_.back().offsets.push_back(i - base);
+        }
+    }
+
+    bool WriteJobScripts() {
+        std::error_code ec;
+        fs::create_directories(dir_ / "logs", ec);
+        if (ec) {
+            sub_.error = "cannot create '" + (dir_ / "logs").string() + "': " + ec.message();
+            return false;
+        }
+        sub_.arrayScript = (dir_ / "array.sbatch").string();
+        std::string array =
+            Header(jobName_, dir_ / "logs" / "task-%A_%a.out", spec_, o_, true) +
+            "# One array task per task; the array's indices are given to sbatch. The\n"
+            "# task is the index plus the array's base (arrays past MaxArraySize).\n"
+            "set -u\nTASK=$(( ${ZEROSET_TASK_BASE:-0} + SLURM_ARRAY_TASK_ID ))\n" +
+            SharedCheck(spec_) + "exec " + spec_.taskCommand + "\n";
+        if (!Write(sub_.arrayScript, array)) return false;
+        if (spec_.afterCommand.empty()) return true;
+        sub_.afterScript = (dir_ / (spec_.afterName + ".sbatch")).string();
+        std::string after =
+            Header(jobName_ + "-" + spec_.afterName, dir_ / "logs" / (spec_.afterName + "-%j.out"),
+                   spec_, o_, false) +
+            "# Runs after the array (" + dependency_ + ").\nset -u\n" + SharedCheck(spec_) +
+            "exec " + spec_.afterCommand + "\n";
+        return Write(sub_.afterScript, after);
+    }
+
+    bool WriteSubmitScript() {
+        sub_.submitScript = (dir_ / "submit.sh").string();
+        std::string submit = "#!/bin/bash\n# Submits the array" +
+                             std::string(chunks_.size() > 1 ? "s" : "") +
+                             ", then the step after it.\nset -euo pipefail\n";
+        std::string jobsVar;
+        for (size_t k = 0; k < chunks_.size(); ++k) {
+            std::string cmd = ShellWords(ArrayArgs(chunks_[k], Chained() && k > 0 ? "PREV" : ""));
+            if (size_t at = cmd.find("afterany:PREV"); at != std::string::npos)
+                cmd.replace(at, 13, "afterany:${array" + std::to_string(k - 1) + "%%;*}");
+            submit += "array" + std::to_string(k) + "=$(" + cmd + ")\n";
+            jobsVar += (k ? ":" : "") + std::string("${array") + std::to_string(k) + "%%;*}";
+        }
+        if (!spec_.afterCommand.empty()) {
+            std::string after = ShellWords(AfterArgs("JOBS"));
+            after.replace(after.find(":JOBS"), 5, ":" + jobsVar);
+            submit += "after=$(" + after + ")\necho \"array jobs " + jobsVar + ", " +
+                      spec_.afterName + " job ${after%%;*}\"\n";
+        } else {
+            submit += "echo \"array jobs " + jobsVar + "\"\n";
+        }
+        return Write(sub_.submitScript, submit);
+    }
+
+    void Submit() {
+        std::string jobs;
+        for (const Chunk &ch : chunks_) {
+            CommandOutput a = RunCommand(
+                ArrayArgs(ch, Chained() && !sub_.arrayJobs.empty() ? sub_.arrayJobs.back() : ""));
+            if (a.status == 127) {
+                sub_.error =
+                    "sbatch was not found on PATH: zeroset submits through Slurm's own "
+                    "commands, so run it on a Slurm submit host (or use --dry-run to write the "
+                    "scripts only)";
+                return;
+            }
+            const std::string id = a.status == 0 ? ParsableJobId(a.output) : "";
+            if (id.empty()) {
+                sub_.error =
+                    (sub_.arrayJobs.empty() ? std::string()
+                                            : "array jobs " + jobs + " were submitted, but ") +
+                    "sbatch refused the array (exit " + std::to_string(a.status) + "): " + a.output;
+                return;
+            }
+            sub_.arrayJobs.push_back(id);
+            jobs += (jobs.empty() ? "" : ",") + id;
+        }
+        sub_.watch = "squeue -j " + jobs;
+        if (spec_.afterCommand.empty()) return;
+        std::string deps;
+        for (const std::string &j : sub_.arrayJobs) deps += (deps.empty() ? "" : ":") + j;
+        CommandOutput b = RunCommand(AfterArgs(deps));
+        sub_.afterJob = b.status == 0 ? ParsableJobId(b.output) : "";
+        if (sub_.afterJob.empty()) {
+            sub_.error = "the array is job " + jobs + ", but sbatch refused the " +
+                         spec_.afterName + " step (exit " + std::to_string(b.status) +
+                         "): " + b.output;
+            return;
+        }
+        sub_.watch += "," + sub_.afterJob;
+    }
+
+  private:
+    struct Chunk {
+        int base;
+        std::vector<int> offsets;
+    };
+
+    bool Write(const std::string &path, const std::string &text) {
+        sub_.error = WriteFileAtomically(path, text, true);
+        return sub_.error.empty();
+    }
+
+    // With a throttle, each array waits for the one before it (afterany), so that at most N
+    // tasks run at once over all of them.
+    bool Chained() const { return o_.maxParallel > 0; }
+
+    std::vector<std::string> ArrayArgs(const Chunk &ch, const std::string &previous) const {
+        std::vector<std::string> a = {"sbatch", "--parsable",
+                                      "--array=" + SlurmArraySpec(ch.offsets, o_.maxParallel)};
+        if (ch.base > 0) {
+            a.push_back("--export=ALL,ZEROSET_TASK_BASE=" + std::to_string(ch.base));
+            a.push_back("--output=" + (dir_ / "logs").string() + "/task-%A_" +
+                        std::to_string(ch.base) + "+%a.out");
+        }
+        if (!previous.empty()) a.push_back("--dependency=afterany:" + previous);
+        a.insert(a.end(), o_.sbatchArgs.begin(), o_.sbatchArgs.end());
+        a.push_back(sub_.arrayScript);
+        return a;
+    }
+
+    std::vector<std::string> AfterArgs(const std::string &jobs) const {
+        std::vector<std::string> a = {"sbatch", "--parsable",
+                                      "--dependency=" + dependency_ + ":" + jobs};
+        // afterok: a failed task can never satisfy it; without this the step would stay pending.
+        if (spec_.afterOk) a.push_back("--kill-on-invalid-dep=yes");
+        a.insert(a.end(), o_.sbatchArgs.begin(), o_.sbatchArgs.end());
+        a.push_back(sub_.afterScript);
+        return a;
+    }
+
+    const SlurmJobSpec &spec_;
+    const SlurmOptions &o_;
+    SlurmSubmission &sub_;
+    const fs::path dir_;
+    const std::string jobName_, dependency_;
+    std::vector<Chunk> chunks_;
+};
+
+}  // namespace
+
 SlurmSubmission SubmitToSlurm(const SlurmJobSpec &given, const SlurmOptions &o) {
     // Each shared path once (a campaign names its scenes once per task), in the order given.
     SlurmJobSpec spec = given;
@@ -215,137 +379,9 @@ SlurmSubmission SubmitToSlurm(const SlurmJobSpec &given, const SlurmOptions &o) 
         sub.error = err;
         return sub;
     }
-    const fs::path dir = spec.scriptDir;
-    std::error_code ec;
-    fs::create_directories(dir / "logs", ec);
-    if (ec) {
-        sub.error = "cannot create '" + (dir / "logs").string() + "': " + ec.message();
-        return sub;
-    }
-    const std::string jobName = "zeroset-" + spec.name;
-    sub.arrayScript = (dir / "array.sbatch").string();
-    std::string array = Header(jobName, dir / "logs" / "task-%A_%a.out", spec, o, true) +
-                        "# One array task per task; the array's indices are given to sbatch. The\n"
-                        "# task is the index plus the array's base (arrays past MaxArraySize).\n"
-                        "set -u\nTASK=$(( ${ZEROSET_TASK_BASE:-0} + SLURM_ARRAY_TASK_ID ))\n" +
-                        SharedCheck(spec) + "exec " + spec.taskCommand + "\n";
-    if (std::string err = WriteFileAtomically(sub.arrayScript, array, true); !err.empty()) {
-        sub.error = err;
-        return sub;
-    }
-    const std::string dependency = spec.afterOk ? "afterok" : "afterany";
-    if (!spec.afterCommand.empty()) {
-        sub.afterScript = (dir / (spec.afterName + ".sbatch")).string();
-        std::string after = Header(jobName + "-" + spec.afterName,
-                                   dir / "logs" / (spec.afterName + "-%j.out"), spec, o, false) +
-                            "# Runs after the array (" + dependency + ").\nset -u\n" +
-                            SharedCheck(spec) + "exec " + spec.afterCommand + "\n";
-        if (std::string err = WriteFileAtomically(sub.afterScript, after, true); !err.empty()) {
-            sub.error = err;
-            return sub;
-        }
-    }
-    // Array indices must stay below the cluster's MaxArraySize (1001 unless its administrator set
-    // another): larger task numbers go in further arrays of offsets from a base, which each
-    // array task adds back ($TASK in the script), one array per block of MaxArraySize tasks.
-    const int maxArray = MaxArraySize();
-    struct Chunk {
-        int base;
-        std::vector<int> offsets;
-    };
-    std::vector<Chunk> chunks;
-    for (int i : spec.indices) {
-        const int base = i / maxArray * maxArray;
-        if (chunks.empty() || chunks.back().base != base) chunks.push_back({base, {}});
-        chunks.back().offsets.push_back(i - base);
-    }
-    // With a throttle, each array waits for the one before it (afterany), so that at most N tasks
-    // run at once over all of them.
-    auto arrayArgs = [&](const Chunk &ch, const std::string &previous) {
-        std::vector<std::string> a = {"sbatch", "--parsable",
-                                      "--array=" + SlurmArraySpec(ch.offsets, o.maxParallel)};
-        if (ch.base > 0) {
-            a.push_back("--export=ALL,ZEROSET_TASK_BASE=" + std::to_string(ch.base));
-            a.push_back("--output=" + (dir / "logs").string() + "/task-%A_" +
-                        std::to_string(ch.base) + "+%a.out");
-        }
-        if (!previous.empty()) a.push_back("--dependency=afterany:" + previous);
-        a.insert(a.end(), o.sbatchArgs.begin(), o.sbatchArgs.end());
-        a.push_back(sub.arrayScript);
-        return a;
-    };
-    auto afterArgs = [&](const std::string &jobs) {
-        std::vector<std::string> a = {"sbatch", "--parsable",
-                                      "--dependency=" + dependency + ":" + jobs};
-        // afterok: a failed task can never satisfy it; without this the step would stay pending.
-        if (spec.afterOk) a.push_back("--kill-on-invalid-dep=yes");
-        a.insert(a.end(), o.sbatchArgs.begin(), o.sbatchArgs.end());
-        a.push_back(sub.afterScript);
-        return a;
-    };
-    const bool chained = o.maxParallel > 0;
-
-    // The submission itself, as a script too: what a dry run leaves for the user.
-    sub.submitScript = (dir / "submit.sh").string();
-    std::string submit = "#!/bin/bash\n# Submits the array" +
-                         std::string(chunks.size() > 1 ? "s" : "") +
-                         ", then the step after it.\nset -euo pipefail\n";
-    std::string jobsVar;
-    for (size_t k = 0; k < chunks.size(); ++k) {
-        std::string cmd = ShellWords(arrayArgs(chunks[k], chained && k > 0 ? "PREV" : ""));
-        if (size_t at = cmd.find("afterany:PREV"); at != std::string::npos)
-            cmd.replace(at, 13, "afterany:${array" + std::to_string(k - 1) + "%%;*}");
-        submit += "array" + std::to_string(k) + "=$(" + cmd + ")\n";
-        jobsVar += (k ? ":" : "") + std::string("${array") + std::to_string(k) + "%%;*}";
-    }
-    if (!spec.afterCommand.empty()) {
-        std::string after = ShellWords(afterArgs("JOBS"));
-        after.replace(after.find(":JOBS"), 5, ":" + jobsVar);
-        submit += "after=$(" + after + ")\necho \"array jobs " + jobsVar + ", " + spec.afterName +
-                  " job ${after%%;*}\"\n";
-    } else {
-        submit += "echo \"array jobs " + jobsVar + "\"\n";
-    }
-    if (std::string err = WriteFileAtomically(sub.submitScript, submit, true); !err.empty()) {
-        sub.error = err;
-        return sub;
-    }
-    if (o.dryRun) return sub;
-
-    std::string jobs;
-    for (const Chunk &ch : chunks) {
-        CommandOutput a = RunCommand(
-            arrayArgs(ch, chained && !sub.arrayJobs.empty() ? sub.arrayJobs.back() : ""));
-        if (a.status == 127) {
-            sub.error = "sbatch was not found on PATH: zeroset submits through Slurm's own "
-                        "commands, so run it on a Slurm submit host (or use --dry-run to write the "
-                        "scripts only)";
-            return sub;
-        }
-        const std::string id = a.status == 0 ? ParsableJobId(a.output) : "";
-        if (id.empty()) {
-            sub.error = (sub.arrayJobs.empty() ? std::string()
-                                               : "array jobs " + jobs + " were submitted, but ") +
-                        "sbatch refused the array (exit " + std::to_string(a.status) + "): " +
-                        a.output;
-            return sub;
-        }
-        sub.arrayJobs.push_back(id);
-        jobs += (jobs.empty() ? "" : ",") + id;
-    }
-    sub.watch = "squeue -j " + jobs;
-    if (!spec.afterCommand.empty()) {
-        std::string deps;
-        for (const std::string &j : sub.arrayJobs) deps += (deps.empty() ? "" : ":") + j;
-        CommandOutput b = RunCommand(afterArgs(deps));
-        sub.afterJob = b.status == 0 ? ParsableJobId(b.output) : "";
-        if (sub.afterJob.empty()) {
-            sub.error = "the array is job " + jobs + ", but sbatch refused the " + spec.afterName +
-                        " step (exit " + std::to_string(b.status) + "): " + b.output;
-            return sub;
-        }
-        sub.watch += "," + sub.afterJob;
-    }
+    Submitter submitter(spec, o, sub);
+    if (!submitter.WriteJobScripts() || !submitter.WriteSubmitScript() || o.dryRun) return sub;
+    submitter.Submit();
     return sub;
 }
 

@@ -179,9 +179,9 @@ std::vector<Bytes> ReadDictionary(const std::string &path) {
     return out;
 }
 
-const char *const kNumbers[] = {"0",    "-1",     "1",      "2",     "0.5",   "-0",   "1e308",
-                                "1e-320", "4.9e-324", "65536", "1e7",  "-1e9",  "3.99", "nan",
-                                "inf",  "1e-9",   "360",    "0.0001", "255", "16"};
+const char *const kNumbers[] = {"0",      "-1",       "1",     "2",      "0.5",  "-0",   "1e308",
+                                "1e-320", "4.9e-324", "65536", "1e7",    "-1e9", "3.99", "nan",
+                                "inf",    "1e-9",     "360",   "0.0001", "255",  "16"};
 
 const uint64_t kInterestingWords[] = {
     0,
@@ -210,83 +210,85 @@ void Mutate(Bytes &b, const std::vector<Bytes> &pool, const std::vector<Bytes> &
     for (int s = 0; s < steps; ++s) {
         const size_t n = b.size();
         switch (rng.Below(11)) {
-        case 0:  // flip a bit
-            if (n) b[rng.Below(n)] ^= uint8_t(1u << rng.Below(8));
-            break;
-        case 1:  // a random byte
-            if (n) b[rng.Below(n)] = uint8_t(rng.Next());
-            break;
-        case 2: {  // an interesting value, 1, 2 or 8 bytes wide, either byte order
-            if (!n) break;
-            uint64_t w = kInterestingWords[rng.Below(std::size(kInterestingWords))];
-            static const size_t kWidths[] = {1, 2, 8};
-            size_t width = kWidths[rng.Below(3)], at = rng.Below(n);
-            bool big = rng.Below(2);
-            for (size_t i = 0; i < width && at + i < n; ++i)
-                b[at + i] = uint8_t(w >> (8 * (big ? width - 1 - i : i)));
-            break;
-        }
-        case 3: {  // insert random bytes
-            size_t k = 1 + rng.Below(8), at = rng.Below(n + 1);
-            Bytes ins(k);
-            for (uint8_t &c : ins) c = uint8_t(rng.Next());
-            b.insert(b.begin() + long(at), ins.begin(), ins.end());
-            break;
-        }
-        case 4: {  // erase a range
-            if (!n) break;
-            size_t at = rng.Below(n), k = 1 + rng.Below(std::min<size_t>(16, n - at));
-            b.erase(b.begin() + long(at), b.begin() + long(at + k));
-            break;
-        }
-        case 5: {  // duplicate a range
-            if (!n) break;
-            size_t at = rng.Below(n), k = 1 + rng.Below(std::min<size_t>(32, n - at));
-            Bytes chunk(b.begin() + long(at), b.begin() + long(at + k));
-            b.insert(b.begin() + long(rng.Below(n + 1)), chunk.begin(), chunk.end());
-            break;
-        }
-        case 6: {  // crossover: a piece of another pool input, inserted or written over
-            const Bytes &o = pool[rng.Below(pool.size())];
-            if (o.empty()) break;
-            size_t from = rng.Below(o.size()),
-                   k = 1 + rng.Below(std::min<size_t>(64, o.size() - from));
-            size_t at = rng.Below(n + 1);
-            if (rng.Below(2) || at + k > n) {
-                b.insert(b.begin() + long(at), o.begin() + long(from), o.begin() + long(from + k));
-            } else {
-                std::copy(o.begin() + long(from), o.begin() + long(from + k), b.begin() + long(at));
+            case 0:  // flip a bit
+                if (n) b[rng.Below(n)] ^= uint8_t(1u << rng.Below(8));
+                break;
+            case 1:  // a random byte
+                if (n) b[rng.Below(n)] = uint8_t(rng.Next());
+                break;
+            case 2: {  // an interesting value, 1, 2 or 8 bytes wide, either byte order
+                if (!n) break;
+                uint64_t w = kInterestingWords[rng.Below(std::size(kInterestingWords))];
+                static const size_t kWidths[] = {1, 2, 8};
+                size_t width = kWidths[rng.Below(3)], at = rng.Below(n);
+                bool big = rng.Below(2);
+                for (size_t i = 0; i < width && at + i < n; ++i)
+                    b[at + i] = uint8_t(w >> (8 * (big ? width - 1 - i : i)));
+                break;
             }
-            break;
-        }
-        case 7:
-        case 8: {  // a dictionary token, inserted or written over
-            if (dict.empty()) break;
-            const Bytes &t = dict[rng.Below(dict.size())];
-            size_t at = rng.Below(n + 1);
-            if (rng.Below(2) || at + t.size() > n)
-                b.insert(b.begin() + long(at), t.begin(), t.end());
-            else
-                std::copy(t.begin(), t.end(), b.begin() + long(at));
-            break;
-        }
-        case 9: {  // a number written in text replaced by an interesting one
-            if (!n) break;
-            size_t at = rng.Below(n), i = at;
-            while (i < n && !(b[i] >= '0' && b[i] <= '9')) ++i;
-            if (i == n) break;
-            size_t j = i;
-            while (j < n && ((b[j] >= '0' && b[j] <= '9') || b[j] == '.' || b[j] == 'e')) ++j;
-            std::string_view num = kNumbers[rng.Below(std::size(kNumbers))];
-            b.erase(b.begin() + long(i), b.begin() + long(j));
-            b.insert(b.begin() + long(i), num.begin(), num.end());
-            break;
-        }
-        default: {  // swap two bytes
-            if (n < 2) break;
-            std::swap(b[rng.Below(n)], b[rng.Below(n)]);
-            break;
-        }
+            case 3: {  // insert random bytes
+                size_t k = 1 + rng.Below(8), at = rng.Below(n + 1);
+                Bytes ins(k);
+                for (uint8_t &c : ins) c = uint8_t(rng.Next());
+                b.insert(b.begin() + long(at), ins.begin(), ins.end());
+                break;
+            }
+            case 4: {  // erase a range
+                if (!n) break;
+                size_t at = rng.Below(n), k = 1 + rng.Below(std::min<size_t>(16, n - at));
+                b.erase(b.begin() + long(at), b.begin() + long(at + k));
+                break;
+            }
+            case 5: {  // duplicate a range
+                if (!n) break;
+                size_t at = rng.Below(n), k = 1 + rng.Below(std::min<size_t>(32, n - at));
+                Bytes chunk(b.begin() + long(at), b.begin() + long(at + k));
+                b.insert(b.begin() + long(rng.Below(n + 1)), chunk.begin(), chunk.end());
+                break;
+            }
+            case 6: {  // crossover: a piece of another pool input, inserted or written over
+                const Bytes &o = pool[rng.Below(pool.size())];
+                if (o.empty()) break;
+                size_t from = rng.Below(o.size()),
+                       k = 1 + rng.Below(std::min<size_t>(64, o.size() - from));
+                size_t at = rng.Below(n + 1);
+                if (rng.Below(2) || at + k > n) {
+                    b.insert(b.begin() + long(at), o.begin() + long(from),
+                             o.begin() + long(from + k));
+                } else {
+                    std::copy(o.begin() + long(from), o.begin() + long(from + k),
+                              b.begin() + long(at));
+                }
+                break;
+            }
+            case 7:
+            case 8: {  // a dictionary token, inserted or written over
+                if (dict.empty()) break;
+                const Bytes &t = dict[rng.Below(dict.size())];
+                size_t at = rng.Below(n + 1);
+                if (rng.Below(2) || at + t.size() > n)
+                    b.insert(b.begin() + long(at), t.begin(), t.end());
+                else
+                    std::copy(t.begin(), t.end(), b.begin() + long(at));
+                break;
+            }
+            case 9: {  // a number written in text replaced by an interesting one
+                if (!n) break;
+                size_t at = rng.Below(n), i = at;
+                while (i < n && !(b[i] >= '0' && b[i] <= '9')) ++i;
+                if (i == n) break;
+                size_t j = i;
+                while (j < n && ((b[j] >= '0' && b[j] <= '9') || b[j] == '.' || b[j] == 'e')) ++j;
+                std::string_view num = kNumbers[rng.Below(std::size(kNumbers))];
+                b.erase(b.begin() + long(i), b.begin() + long(j));
+                b.insert(b.begin() + long(i), num.begin(), num.end());
+                break;
+            }
+            default: {  // swap two bytes
+                if (n < 2) break;
+                std::swap(b[rng.Below(n)], b[rng.Below(n)]);
+                break;
+            }
         }
         if (b.size() > maxLen) b.resize(maxLen);
     }
@@ -301,9 +303,7 @@ void Mutate(Bytes &b, const std::vector<Bytes> &pool, const std::vector<Bytes> &
     std::exit(2);
 }
 
-}  // namespace
-
-int main(int argc, char **argv) {
+struct Options {
     long long runs = 0;
     uint64_t seed = 1;
     size_t maxLen = 4096;
@@ -311,30 +311,45 @@ int main(int argc, char **argv) {
     bool dryRun = false;
     std::string dictPath, hashOut;
     std::vector<std::string> dirs;
+};
+
+Options ParseArgs(int argc, char **argv) {
+    Options o;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto value = [&]() -> std::string {
             if (i + 1 >= argc) Usage(("missing value after " + a).c_str());
             return argv[++i];
         };
-        if (a == "--runs") runs = std::stoll(value());
-        else if (a == "--seed") seed = std::stoull(value());
-        else if (a == "--max-len") maxLen = std::stoul(value());
-        else if (a == "--dict") dictPath = value();
-        else if (a == "--artifacts") gArtifacts = value();
-        else if (a == "--hash-out") hashOut = value();
-        else if (a == "--timeout") timeout = std::stoi(value());
-        else if (a == "--dry-run") dryRun = true;
-        else if (a.rfind("--", 0) == 0) Usage(("unknown option " + a).c_str());
-        else dirs.push_back(a);
+        if (a == "--runs")
+            o.runs = std::stoll(value());
+        else if (a == "--seed")
+            o.seed = std::stoull(value());
+        else if (a == "--max-len")
+            o.maxLen = std::stoul(value());
+        else if (a == "--dict")
+            o.dictPath = value();
+        else if (a == "--artifacts")
+            gArtifacts = value();
+        else if (a == "--hash-out")
+            o.hashOut = value();
+        else if (a == "--timeout")
+            o.timeout = std::stoi(value());
+        else if (a == "--dry-run")
+            o.dryRun = true;
+        else if (a.rfind("--", 0) == 0)
+            Usage(("unknown option " + a).c_str());
+        else
+            o.dirs.push_back(a);
     }
-    if (dirs.empty()) Usage("no input folder");
-    if (LLVMFuzzerInitialize) LLVMFuzzerInitialize(&argc, &argv);
+    if (o.dirs.empty()) Usage("no input folder");
+    return o;
+}
 
-    // The pool: every regular file of each folder (recursively), in byte order of the path
-    // relative to the folder; the folders in the order given.
+// The pool: every regular file of each folder (recursively), in byte order of the path
+// relative to the folder; the folders in the order given. `names` gets each one's path.
+std::vector<Bytes> LoadPool(const std::vector<std::string> &dirs, std::vector<std::string> &names) {
     std::vector<Bytes> pool;
-    std::vector<std::string> names;
     for (const std::string &d : dirs) {
         std::error_code ec;
         if (!fs::is_directory(d, ec)) continue;  // a target may have no regressions yet
@@ -350,9 +365,19 @@ int main(int argc, char **argv) {
             names.push_back(d + "/" + r);
         }
     }
+    return pool;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    const Options opt = ParseArgs(argc, argv);
+    if (LLVMFuzzerInitialize) LLVMFuzzerInitialize(&argc, &argv);
+    std::vector<std::string> names;
+    std::vector<Bytes> pool = LoadPool(opt.dirs, names);
     if (pool.empty()) pool.emplace_back();
     const std::vector<Bytes> dict =
-        dictPath.empty() ? std::vector<Bytes>{} : ReadDictionary(dictPath);
+        opt.dictPath.empty() ? std::vector<Bytes>{} : ReadDictionary(opt.dictPath);
 
     if (!gArtifacts.empty()) {
         std::error_code ec;
@@ -371,14 +396,14 @@ int main(int argc, char **argv) {
     // Leaks are checked every kLeakBatch inputs; the batch is then replayed one by one with a
     // check after each, so that the report names the input that leaked.
     constexpr int kLeakBatch = 512;
-    const bool leakChecks = !dryRun && __lsan_do_recoverable_leak_check != nullptr &&
+    const bool leakChecks = !opt.dryRun && __lsan_do_recoverable_leak_check != nullptr &&
                             std::getenv("ZEROSET_FUZZ_NO_LEAK_BATCHES") == nullptr;
     std::vector<std::pair<Bytes, std::string>> batch;
     auto runOne = [&](const Bytes &in, const std::string &origin) {
         gCurrent = &in;
         gOrigin = origin;
         gKind = "crash";
-        alarm(unsigned(timeout));
+        alarm(unsigned(opt.timeout));
         LLVMFuzzerTestOneInput(in.data(), in.size());
         alarm(0);
         gCurrent = nullptr;
@@ -389,8 +414,10 @@ int main(int argc, char **argv) {
             batch.clear();
             return;
         }
-        std::fprintf(stderr, "== fuzz driver: a leak in the last %zu inputs; replaying them one "
-                             "by one\n", batch.size());
+        std::fprintf(stderr,
+                     "== fuzz driver: a leak in the last %zu inputs; replaying them one "
+                     "by one\n",
+                     batch.size());
         for (auto &[in, origin] : batch) {
             runOne(in, origin);
             if (__lsan_do_recoverable_leak_check() != 0) {
@@ -408,7 +435,7 @@ int main(int argc, char **argv) {
     auto execute = [&](const Bytes &in, std::string origin) {
         all.AddInput(in);
         ++executed;
-        if (dryRun) return;
+        if (opt.dryRun) return;
         runOne(in, origin);
         if (leakChecks) {
             batch.emplace_back(in, std::move(origin));
@@ -417,11 +444,11 @@ int main(int argc, char **argv) {
     };
     for (size_t i = 0; i < pool.size(); ++i)
         execute(pool[i], i < names.size() ? "file " + names[i] : "the empty input");
-    Rng rng{seed};
-    for (long long k = 0; k < runs; ++k) {
+    Rng rng{opt.seed};
+    for (long long k = 0; k < opt.runs; ++k) {
         const size_t base = rng.Below(pool.size());
         Bytes in = pool[base];
-        Mutate(in, pool, dict, rng, maxLen);
+        Mutate(in, pool, dict, rng, opt.maxLen);
         execute(in, "mutation " + std::to_string(k) + " of " +
                         (base < names.size() ? names[base] : std::string("the empty input")));
     }
@@ -429,15 +456,15 @@ int main(int argc, char **argv) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string line = "inputs " + std::to_string(executed) + " (" +
-                             std::to_string(pool.size()) + " files, " + std::to_string(runs) +
-                             " mutations, seed " + std::to_string(seed) + ") hash " +
+                             std::to_string(pool.size()) + " files, " + std::to_string(opt.runs) +
+                             " mutations, seed " + std::to_string(opt.seed) + ") hash " +
                              Hex(all.h);
-    std::printf("%s%s, %.1f s\n", dryRun ? "dry run: " : "", line.c_str(), seconds);
-    if (!hashOut.empty()) {
-        std::ofstream f(hashOut);
+    std::printf("%s%s, %.1f s\n", opt.dryRun ? "dry run: " : "", line.c_str(), seconds);
+    if (!opt.hashOut.empty()) {
+        std::ofstream f(opt.hashOut);
         f << line << "\n";
         if (!f) {
-            std::fprintf(stderr, "fuzz driver: cannot write '%s'\n", hashOut.c_str());
+            std::fprintf(stderr, "fuzz driver: cannot write '%s'\n", opt.hashOut.c_str());
             return 2;
         }
     }
