@@ -23,7 +23,7 @@ packages=(
     libassimp-dev libcgal-dev
     povray povray-includes povray-examples
     blender libegl1 libegl-mesa0 python3
-    clang-16 libclang-rt-16-dev libfuzzer-16-dev llvm-16
+    clang-16 libclang-rt-16-dev libfuzzer-16-dev llvm-16 clang-format-16
     slurmctld slurmd slurm-client
 )
 missing=()

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <memory>
 
-#include "validate/bench.h"
 #include "cli/commands.h"
+#include "validate/bench.h"
 
 namespace zs::cli {
 

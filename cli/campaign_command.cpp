@@ -35,10 +35,9 @@ int SubmitCampaign(const CampaignArgs &a, const Campaign &c) {
     spec.scriptDir = (std::filesystem::path(c.output) / "slurm").string();
     spec.workDir = std::filesystem::current_path(ec).string();
     spec.indices = pending;
-    const std::string common = ShellQuote(exe) + " campaign " + ShellQuote(c.file) + " -o " +
-                               ShellQuote(c.output);
-    spec.taskCommand = common + " --task \"$TASK\" --fingerprint " +
-                       CampaignFingerprint(c);
+    const std::string common =
+        ShellQuote(exe) + " campaign " + ShellQuote(c.file) + " -o " + ShellQuote(c.output);
+    spec.taskCommand = common + " --task \"$TASK\" --fingerprint " + CampaignFingerprint(c);
     spec.afterCommand = common + " --summary";
     spec.afterOk = false;  // the summary reports the tasks that failed or never ran
     spec.shared = {exe, c.file, c.output};
@@ -63,11 +62,12 @@ int RunCampaign(const CampaignArgs &a) {
         std::fprintf(stderr, "zeroset: error: %s goes with --slurm\n", flag.c_str());
         return 1;
     }
-    const int modes = (a.list ? 1 : 0) + (a.summary ? 1 : 0) + (a.task >= 0 ? 1 : 0) +
-                      (a.slurm.slurm ? 1 : 0);
+    const int modes =
+        (a.list ? 1 : 0) + (a.summary ? 1 : 0) + (a.task >= 0 ? 1 : 0) + (a.slurm.slurm ? 1 : 0);
     if (modes > 1) {
-        std::fprintf(stderr, "zeroset: error: give at most one of --list, --task, --summary and "
-                             "--slurm\n");
+        std::fprintf(stderr,
+                     "zeroset: error: give at most one of --list, --task, --summary and "
+                     "--slurm\n");
         return 1;
     }
     const Campaign c = LoadCampaign(a.file, a.output);  // throws SceneError, located

@@ -3,13 +3,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "core/render/render_job.h"  // CheckOutputPath
 #include "core/model/scene.h"
+#include "core/render/render_job.h"  // CheckOutputPath
 #include "importers/pov/pov_importer.h"
 #include "system/slurm.h"
 
@@ -48,7 +47,7 @@ int ReportSubmission(const SlurmSubmission &sub, const SlurmOptions &options, si
 
 // The scene a command reads, and the options that matter for a POV-Ray scene.
 struct SceneInput {
-    std::string path;  // empty: the built-in showcase
+    std::string path;                       // empty: the built-in showcase
     std::vector<std::string> includePaths;  // -L: searched for #include after the scene's folder
     bool skipUnsupported = false;           // .pov: leave out objects zeroset does not model
     double clock = 0;                       // .pov: POV-Ray's clock (+K)
@@ -69,8 +68,8 @@ struct FrameRange {
     double fps = 24;
 };
 SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, double clock,
-                              bool quiet = false, PovImportResult *report = nullptr,
-                              int frame = 0, const FrameRange *frames = nullptr);
+                              bool quiet = false, PovImportResult *report = nullptr, int frame = 0,
+                              const FrameRange *frames = nullptr);
 // Writes text to `output` ("" or "-": standard output) through a temporary file renamed when
 // complete; refuses to overwrite `input` or a folder. Returns the exit status.
 int WriteTextOutput(const std::string &output, const std::string &text, const std::string &input);

@@ -75,9 +75,9 @@ int RunCompareBlender(const CompareBlenderArgs &a) {
         std::fputs(FormatBlenderComparison(row.renderer + " " + a.others[i], row.result).c_str(),
                    stdout);
         json += (i ? ",\n" : "") + std::string("{\"renderer\": \"") + row.renderer +
-                "\", \"image\": \"" + a.others[i] + "\", \"vertices\": " +
-                std::to_string(row.vertices) + ", \"result\": " +
-                BlenderComparisonJson(row.result, true) + "}";
+                "\", \"image\": \"" + a.others[i] +
+                "\", \"vertices\": " + std::to_string(row.vertices) +
+                ", \"result\": " + BlenderComparisonJson(row.result, true) + "}";
         rows.push_back(std::move(row));
     }
     json += "\n]\n";

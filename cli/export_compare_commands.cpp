@@ -7,10 +7,10 @@
 #include <fstream>
 
 #include "cli/commands.h"
-#include "validate/compare.h"
 #include "core/render/interrupt.h"
 #include "exporters/pov/pov_exporter.h"
 #include "importers/scene_file.h"
+#include "validate/compare.h"
 
 namespace zs::cli {
 
@@ -72,10 +72,14 @@ struct ExportArgs {
 int RunExport(const ExportArgs &a) {
     SceneDesc scene = LoadSceneOrShowcase(a.in, a.width, a.height, a.in.clock);
     PovExportOptions o;
-    if (a.mode == "beauty") o.mode = PovExportOptions::Mode::Beauty;
-    else if (a.mode == "mask") o.mode = PovExportOptions::Mode::Mask;
-    else if (a.mode == "depth") o.mode = PovExportOptions::Mode::Depth;
-    else if (a.mode == "normal") o.mode = PovExportOptions::Mode::Normal;
+    if (a.mode == "beauty")
+        o.mode = PovExportOptions::Mode::Beauty;
+    else if (a.mode == "mask")
+        o.mode = PovExportOptions::Mode::Mask;
+    else if (a.mode == "depth")
+        o.mode = PovExportOptions::Mode::Depth;
+    else if (a.mode == "normal")
+        o.mode = PovExportOptions::Mode::Normal;
     o.width = a.width > 0 ? a.width : scene.settings.width;
     o.height = a.height > 0 ? a.height : scene.settings.height;
     o.depthFog = DepthFog::Around(a.depthScale);
@@ -91,8 +95,8 @@ struct CompareArgs {
 
 int RunCompare(const CompareArgs &a) {
     PovImportResult report;
-    SceneDesc scene = LoadSceneOrShowcase(a.in, a.options.width, a.options.height, a.in.clock,
-                                          false, &report);
+    SceneDesc scene =
+        LoadSceneOrShowcase(a.in, a.options.width, a.options.height, a.in.clock, false, &report);
     CompareOptions o = a.options;
     if (std::string err = CheckImageSize(o.width, o.height, scene.limits); !err.empty()) {
         std::fprintf(stderr, "zeroset: error: %s\n", err.c_str());

@@ -33,8 +33,9 @@ int RunImport(const ImportArgs &a) {
     std::string text = WriteNativeScene(scene, wo);
     int rc = WriteTextOutput(a.output, text, a.in.path);
     if (rc == 0 && !a.quiet && !a.output.empty() && a.output != "-")
-        std::fprintf(stderr, "zeroset: wrote %s: %zu objects, %zu lights, %zu warnings, %zu "
-                             "appearance approximations\n",
+        std::fprintf(stderr,
+                     "zeroset: wrote %s: %zu objects, %zu lights, %zu warnings, %zu "
+                     "appearance approximations\n",
                      a.output.c_str(), scene.objects.size(), scene.lights.size(),
                      report.warnings.size(), report.approximations.size());
     return rc;

@@ -41,8 +41,10 @@ int RunMesh(const MeshArgs &a) {
     if (!a.box.empty()) {
         Bounds3 box;
         if (!ParseBox(a.box, &box)) {
-            std::fprintf(stderr, "zeroset: error: --box expects xmin,ymin,zmin,xmax,ymax,zmax, "
-                                 "got '%s'\n", a.box.c_str());
+            std::fprintf(stderr,
+                         "zeroset: error: --box expects xmin,ymin,zmin,xmax,ymax,zmax, "
+                         "got '%s'\n",
+                         a.box.c_str());
             return 1;
         }
         o.box = box;
@@ -78,8 +80,9 @@ int RunMesh(const MeshArgs &a) {
 void AddMeshCommand(CLI::App &app, std::function<int()> &run) {
     auto args = std::make_shared<MeshArgs>();
     CLI::App *cmd = app.add_subcommand(
-        "mesh", "Polygonise the scene's objects into a closed triangle mesh (CGAL Delaunay "
-                "refinement; vertices on the surface)");
+        "mesh",
+        "Polygonise the scene's objects into a closed triangle mesh (CGAL Delaunay "
+        "refinement; vertices on the surface)");
     AddSceneInputOptions(cmd, args->in);
     cmd->add_option("-o,--output", args->output,
                     "Mesh file: .ply (binary little-endian), .obj or .stl (binary)")

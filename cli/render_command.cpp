@@ -15,10 +15,10 @@
 #include <string_view>
 
 #include "cli/commands.h"
+#include "core/model/animate.h"
 #include "core/render/render.h"
 #include "core/render/render_job.h"
 #include "core/render/stitch.h"
-#include "core/model/animate.h"
 #include "core/solvers/root_solver.h"
 #include "importers/native/native_importer.h"
 #include "importers/scene_file.h"
@@ -60,13 +60,11 @@ void AddSceneInputOptions(CLI::App *cmd, SceneInput &in) {
                   "warning each, instead of failing");
     cmd->add_option("--clock", in.clock, ".pov: the value of clock (POV-Ray's +K)")
         ->capture_default_str();
-    cmd->add_option("--frame", in.frame, ".pov: the value of frame_number")
-        ->capture_default_str();
+    cmd->add_option("--frame", in.frame, ".pov: the value of frame_number")->capture_default_str();
 }
 
-SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, double clock,
-                              bool quiet, PovImportResult *report, int frame,
-                              const FrameRange *frames) {
+SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, double clock, bool quiet,
+                              PovImportResult *report, int frame, const FrameRange *frames) {
     if (in.path.empty()) return ParseNativeScene(kShowcaseYaml, "<builtin showcase>", in.Bounds());
     PovImportOptions po;
     po.width = width > 0 ? width : po.width;
@@ -101,14 +99,14 @@ struct RenderArgs {
     double depthMax = 0;
     double accuracy = -1;  // < 0: the scene's
     bool quiet = false, transparent = false;
-    std::string region, crop;           // "X0,Y0,X1,Y1"; --crop is --region's old name
-    std::string tile;                   // "I/N"
-    std::string progress = "auto";      // auto: the bar on a terminal unless --quiet
+    std::string region, crop;       // "X0,Y0,X1,Y1"; --crop is --region's old name
+    std::string tile;               // "I/N"
+    std::string progress = "auto";  // auto: the bar on a terminal unless --quiet
     std::string exrLayout = "plain", viewLayer = "ViewLayer";
     std::string frames;  // "A..B": render frames A to B at time frame / fps
     double fps = 24;
-    int onlyFrame = -1;  // with frames: only this one (what a Slurm array task renders)
-    int tiles = 0;       // --slurm: split the frame into this many tiles, stitched after
+    int onlyFrame = -1;        // with frames: only this one (what a Slurm array task renders)
+    int tiles = 0;             // --slurm: split the frame into this many tiles, stitched after
     bool missingOnly = false;  // --slurm: only the frames or tiles whose file does not exist
     SlurmArgs slurm;
 };
@@ -142,13 +140,15 @@ int SubmitRender(const RenderArgs &a) {
         return 1;
     }
     if (a.onlyFrame >= 0 || !a.tile.empty() || !a.region.empty() || !a.crop.empty()) {
-        std::fprintf(stderr, "zeroset: error: --slurm splits the work itself: leave out "
-                             "--only-frame, --tile, --region and --crop\n");
+        std::fprintf(stderr,
+                     "zeroset: error: --slurm splits the work itself: leave out "
+                     "--only-frame, --tile, --region and --crop\n");
         return 1;
     }
     if (a.tiles > 0 && (!a.aovs.empty() || a.exrLayout == "blender")) {
-        std::fprintf(stderr, "zeroset: error: --tiles: stitch assembles the beauty image only, so "
-                             "--aov and --exr-layout blender cannot be tiled yet\n");
+        std::fprintf(stderr,
+                     "zeroset: error: --tiles: stitch assembles the beauty image only, so "
+                     "--aov and --exr-layout blender cannot be tiled yet\n");
         return 1;
     }
     if (std::string err = CheckOutputPath(a.output, a.in.path); !err.empty()) {
@@ -183,15 +183,16 @@ int SubmitRender(const RenderArgs &a) {
             return 0;
         }
         spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles"})) +
-                           " --only-frame \"$((" + std::to_string(first) +
-                           " + TASK))\"";
+                           " --only-frame \"$((" + std::to_string(first) + " + TASK))\"";
         // The step after: every frame's file is there, or it says which are not.
         std::string files;
         for (int f = first; f <= last; ++f) files += " " + ShellQuote(FramePath(out.string(), f));
         spec.afterName = "check";
-        spec.afterCommand = "bash -c 'missing=0; for f in \"$@\"; do [ -s \"$f\" ] || { echo "
-                            "\"zeroset: frame missing: $f\" >&2; missing=1; }; done; exit "
-                            "$missing' check" + files;
+        spec.afterCommand =
+            "bash -c 'missing=0; for f in \"$@\"; do [ -s \"$f\" ] || { echo "
+            "\"zeroset: frame missing: $f\" >&2; missing=1; }; done; exit "
+            "$missing' check" +
+            files;
         afterWhat = "checks every frame, after any";
     } else if (a.tiles > 0) {
         if (a.tiles > 100000) {
@@ -212,9 +213,8 @@ int SubmitRender(const RenderArgs &a) {
         const std::string pattern = TilePath(out.string(), marker);
         const size_t at = pattern.find(marker);
         spec.taskCommand = base + words(ArgumentsWithout("render", {"--tiles", "-o", "--output"})) +
-                           " --tile \"$TASK\"/" + n + " -o " +
-                           ShellQuote(pattern.substr(0, at)) + "\"$TASK\"" +
-                           ShellQuote(pattern.substr(at + marker.size()));
+                           " --tile \"$TASK\"/" + n + " -o " + ShellQuote(pattern.substr(0, at)) +
+                           "\"$TASK\"" + ShellQuote(pattern.substr(at + marker.size()));
         std::string tiles;
         for (int i = 0; i < a.tiles; ++i)
             tiles += " " + ShellQuote(TilePath(out.string(), std::to_string(i)));
@@ -261,8 +261,9 @@ int RunRender(RenderArgs a) {
         return 1;
     }
     if (a.tiles > 0 && !a.slurm.slurm) {
-        std::fprintf(stderr, "zeroset: error: --tiles goes with --slurm (here, render --tile I/N "
-                             "renders one tile)\n");
+        std::fprintf(stderr,
+                     "zeroset: error: --tiles goes with --slurm (here, render --tile I/N "
+                     "renders one tile)\n");
         return 1;
     }
     if (a.onlyFrame >= 0 && a.frames.empty()) {
@@ -279,21 +280,21 @@ int RunRender(RenderArgs a) {
     }
     if (a.region.empty()) a.region = a.crop;
     if (!a.tile.empty() && !a.region.empty()) {
-        std::fprintf(stderr, "zeroset: error: --tile cannot be combined with --region or --crop (a "
-                             "tile is a window of its own)\n");
+        std::fprintf(stderr,
+                     "zeroset: error: --tile cannot be combined with --region or --crop (a "
+                     "tile is a window of its own)\n");
         return 1;
     }
     // A .pov scene is parsed at the output size (image_width, image_height) and, per frame,
     // at its clock, as POV-Ray parses it again for every frame.
     const bool pov = IsPovScene(a.in.path);
     auto load = [&](double clock, int frame, const FrameRange *frames) {
-        return LoadSceneOrShowcase(a.in, a.width > 0 ? a.width : 320,
-                                   a.height > 0 ? a.height : 240, clock, a.quiet, nullptr, frame,
-                                   frames);
+        return LoadSceneOrShowcase(a.in, a.width > 0 ? a.width : 320, a.height > 0 ? a.height : 240,
+                                   clock, a.quiet, nullptr, frame, frames);
     };
     if (a.frames.empty())
-        return RunRenderOne(a, pov ? load(a.in.clock, 0, nullptr)
-                                   : SceneAtTime(load(0, 0, nullptr), 0));
+        return RunRenderOne(
+            a, pov ? load(a.in.clock, 0, nullptr) : SceneAtTime(load(0, 0, nullptr), 0));
     SceneDesc scene = pov ? SceneDesc{} : load(0, 0, nullptr);
     int first = 0, last = 0;
     if (!ParseFrames(a.frames, &first, &last)) return 1;
@@ -340,9 +341,12 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     bool wantDepth = false, wantNormal = false, wantMask = false;
     std::stringstream aovList(a.aovs);
     for (std::string item; std::getline(aovList, item, ',');) {
-        if (item == "depth") wantDepth = true;
-        else if (item == "normal") wantNormal = true;
-        else if (item == "mask") wantMask = true;
+        if (item == "depth")
+            wantDepth = true;
+        else if (item == "normal")
+            wantNormal = true;
+        else if (item == "mask")
+            wantMask = true;
         else if (!item.empty()) {
             std::fprintf(stderr,
                          "zeroset: error: unknown output '%s' (expected depth, normal or mask)\n",

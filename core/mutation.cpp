@@ -49,8 +49,8 @@ const Active &Parse() {
                 return a;
             }
             if (text.empty() || *end || !std::isfinite(v)) {
-                a.error = "ZEROSET_MUTANT: expected a number after '" + name + ":' (got '" +
-                          text + "')";
+                a.error =
+                    "ZEROSET_MUTANT: expected a number after '" + name + ":' (got '" + text + "')";
                 return a;
             }
             a.amount = v;
@@ -66,16 +66,20 @@ const Active &Parse() {
 const std::vector<Mutant> &AllMutants() {
     static const std::vector<Mutant> all = {
         {"hit-distance", 1e-4, "every first hit's distance along the ray times (1 + AMOUNT)"},
-        {"blob-component", 1, "the first blob component's field times (1 - AMOUNT) in the "
-                              "intersection (1: dropped); Inside() keeps it"},
-        {"normal-tilt", 180, "spheres' normals turned by AMOUNT degrees about the object's z axis "
-                             "(180: their x and y reversed)"},
+        {"blob-component", 1,
+         "the first blob component's field times (1 - AMOUNT) in the "
+         "intersection (1: dropped); Inside() keeps it"},
+        {"normal-tilt", 180,
+         "spheres' normals turned by AMOUNT degrees about the object's z axis "
+         "(180: their x and y reversed)"},
         {"normal-flip", kNone, "spheres' normals reversed (outward becomes inward)"},
-        {"torus-sheet", kNone, "where a ray crosses a torus's tube twice, the near crossing pair "
-                               "is lost"},
+        {"torus-sheet", kNone,
+         "where a ray crosses a torus's tube twice, the near crossing pair "
+         "is lost"},
         {"pixel-column", 1, "the middle column of the image traced AMOUNT pixels to the right"},
-        {"grazing-root", 0.05, "where a ray's first two crossings of an object lie within AMOUNT "
-                               "(relative) of each other, the second is taken"},
+        {"grazing-root", 0.05,
+         "where a ray's first two crossings of an object lie within AMOUNT "
+         "(relative) of each other, the second is taken"},
         {"import-drop-object", kNone, "the .pov import leaves out the scene's last object"},
         {"import-add-object", kNone, "the .pov import adds a sphere at the camera's look_at"},
         {"import-drop-transform", kNone, "the .pov import ignores an object's first translate"},

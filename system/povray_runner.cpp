@@ -239,8 +239,8 @@ namespace {
 // comment, so a scene whose name has such characters is copied to a plain name beside it
 // (#include paths relative to it still work).
 struct PovInput {
-    fs::path file;    // what povray reads: the scene, or its copy
-    std::string arg;  // +I's argument
+    fs::path file;                       // what povray reads: the scene, or its copy
+    std::string arg;                     // +I's argument
     std::vector<std::string> libraries;  // Library_Path folders
     std::string error;
 };
@@ -310,15 +310,15 @@ void JudgeExit(int status, const fs::path &tmp, const fs::path &out, PovRunResul
         // On a full disk POV-Ray 3.7 aborts: "terminate called ... what(): Cannot access data".
         const std::string why = ErrorLine(result->output);
         result->message = "povray was killed by signal " + std::to_string(sig) + " (" +
-                         strsignal(sig) + ") before it finished the image" +
-                         (why.empty() ? "" : ": " + why);
+                          strsignal(sig) + ") before it finished the image" +
+                          (why.empty() ? "" : ": " + why);
     } else if (result->exitCode != 0) {
         const std::string why = ErrorLine(result->output);
         // No error line: its last words, so that a failure nobody can reproduce still says
         // something (one corpus test saw exit code 1 once, under load, with nothing kept).
         const std::string said = why.empty() ? LastLines(result->output, 3) : why;
         result->message = "povray failed with exit code " + std::to_string(result->exitCode) +
-                         (said.empty() ? " and printed nothing" : ": " + said);
+                          (said.empty() ? " and printed nothing" : ": " + said);
     } else if (!fs::is_regular_file(tmp)) {
         result->message = "povray exited 0 but wrote no image (is the disk full?)";
     } else if (std::string problem = PngProblem(tmp); !problem.empty()) {

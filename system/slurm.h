@@ -20,9 +20,9 @@ struct SlurmOptions {
 };
 
 struct SlurmJobSpec {
-    std::string name;       // the job name ("zeroset-" is prepended)
-    std::string scriptDir;  // the scripts and the logs (logs/) go here; absolute
-    std::string workDir;    // the tasks' working folder (--chdir); absolute
+    std::string name;          // the job name ("zeroset-" is prepended)
+    std::string scriptDir;     // the scripts and the logs (logs/) go here; absolute
+    std::string workDir;       // the tasks' working folder (--chdir); absolute
     std::vector<int> indices;  // array task ids, ascending
     // One array task: a shell command that reads $TASK, the task's number (one of `indices`).
     std::string taskCommand;

@@ -66,6 +66,15 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_columns.py
                      --self-test)
     set_tests_properties(style_columns style_columns_selftest PROPERTIES TIMEOUT 60 LABELS docs)
+    # tests/style/check_format.py: every C++ file as clang-format-16 writes it (.clang-format).
+    add_test(NAME style_format
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.py
+                     ${PROJECT_SOURCE_DIR})
+    add_test(NAME style_format_selftest
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.py
+                     --self-test)
+    set_tests_properties(style_format style_format_selftest
+                         PROPERTIES TIMEOUT 120 LABELS docs SKIP_RETURN_CODE 77)
 endif()
 
 # The mutation tests of the validation (tests/mutation/README.md): zeroset built with deliberate

@@ -13,8 +13,8 @@
 #include "core/render/render.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/pov_exporter.h"
-#include "system/povray_runner.h"
 #include "importers/native/native_importer.h"
+#include "system/povray_runner.h"
 #include "validate/bench.h"
 
 namespace zs::bench {

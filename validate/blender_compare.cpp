@@ -104,8 +104,7 @@ const char *SupportName(Support s) {
 }  // namespace
 
 BlenderComparison CompareWithBlender(const SceneDesc &scene, const BlenderPasses &exact,
-                                     const BlenderPasses &other,
-                                     const BlenderCompareOptions &opt) {
+                                     const BlenderPasses &other, const BlenderCompareOptions &opt) {
     BlenderComparison c;
     const int w = exact.combined.width, h = exact.combined.height;
     c.width = w;
@@ -150,7 +149,7 @@ BlenderComparison CompareWithBlender(const SceneDesc &scene, const BlenderPasses
         d.y = y;
         d.exactHit = Covered(exact, x, y);
         Verdict v = Retrace(ref, x, y);
-        d.reference = v.onSilhouette ? Support::Undecided
+        d.reference = v.onSilhouette        ? Support::Undecided
                       : v.hit == d.exactHit ? Support::Exact
                                             : Support::Other;
         d.edgeDistance = EdgeDistance(ref, exact, x, y, v.hit, opt.searchRadius);
@@ -168,8 +167,8 @@ BlenderComparison CompareWithBlender(const SceneDesc &scene, const BlenderPasses
                                            : c.undecided);
         if (!(d.edgeDistance <= d.tolerance)) ++c.beyondTolerance;
         c.maxEdgeDistance = std::max(c.maxEdgeDistance, d.edgeDistance);
-        c.maxEdgeRatio = std::max(c.maxEdgeRatio,
-                                  d.tolerance > 0 ? d.edgeDistance / d.tolerance : kNoEdge);
+        c.maxEdgeRatio =
+            std::max(c.maxEdgeRatio, d.tolerance > 0 ? d.edgeDistance / d.tolerance : kNoEdge);
         if (std::isfinite(d.edgeDistance)) edgeSum += d.edgeDistance, ++finite;
         tolSum += d.tolerance;
     }
@@ -227,11 +226,14 @@ BlenderComparison CompareWithBlender(const SceneDesc &scene, const BlenderPasses
         const int x = overTolerance[i] % w, y = overTolerance[i] / w;
         Verdict v = Retrace(ref, x, y);
         const double de = exact.depth.At(x, y)[0], dob = other.depth.At(x, y)[0];
-        if (!v.hit || v.onSilhouette) depthVerdicts[i] = Support::Undecided;
-        else if (std::abs(v.cameraDepth - de) <= 1e-5 * de) depthVerdicts[i] = Support::Exact;
+        if (!v.hit || v.onSilhouette)
+            depthVerdicts[i] = Support::Undecided;
+        else if (std::abs(v.cameraDepth - de) <= 1e-5 * de)
+            depthVerdicts[i] = Support::Exact;
         else if (std::abs(v.cameraDepth - dob) <= std::max(opt.cellSize, 0.0))
             depthVerdicts[i] = Support::Other;
-        else depthVerdicts[i] = Support::Undecided;
+        else
+            depthVerdicts[i] = Support::Undecided;
     });
     c.depthOverTolerance = int(overTolerance.size());
     for (Support s : depthVerdicts)
@@ -273,8 +275,8 @@ std::string BlenderComparisonJson(const BlenderComparison &c, bool withDisputes)
         return std::isfinite(v) ? StringPrintf("%.9g", v) : std::string("null");
     };
     o << "{\"width\": " << c.width << ", \"height\": " << c.height
-      << ", \"cell_size\": " << num(c.cellSize) << ", \"reference_solver\": \""
-      << c.referenceSolver << "\", \"error\": \"" << c.error << "\""
+      << ", \"cell_size\": " << num(c.cellSize) << ", \"reference_solver\": \"" << c.referenceSolver
+      << "\", \"error\": \"" << c.error << "\""
       << ", \"exact_covered\": " << c.exactCovered << ", \"other_covered\": " << c.otherCovered
       << ", \"size\": " << num(c.size) << ",\n \"coverage\": {\"disagree\": " << c.disagree
       << ", \"exact_only\": " << c.exactOnly << ", \"other_only\": " << c.otherOnly
@@ -283,15 +285,15 @@ std::string BlenderComparisonJson(const BlenderComparison &c, bool withDisputes)
       << ", \"mean_edge_distance_px\": " << num(c.meanEdgeDistance)
       << ", \"max_edge_distance_px\": " << num(c.maxEdgeDistance)
       << ", \"max_edge_over_tolerance\": " << num(c.maxEdgeRatio)
-      << ", \"mean_tolerance_px\": " << num(c.meanTolerance) << "},\n \"depth\": {\"compared\": "
-      << c.depthCompared << ", \"mean\": " << num(c.depthMean) << ", \"max\": " << num(c.depthMax)
-      << ", \"max_at\": [" << c.depthMaxX << ", " << c.depthMaxY << "]"
+      << ", \"mean_tolerance_px\": " << num(c.meanTolerance)
+      << "},\n \"depth\": {\"compared\": " << c.depthCompared << ", \"mean\": " << num(c.depthMean)
+      << ", \"max\": " << num(c.depthMax) << ", \"max_at\": [" << c.depthMaxX << ", " << c.depthMaxY
+      << "]"
       << ", \"surface_mean\": " << num(c.surfaceMean) << ", \"surface_max\": " << num(c.surfaceMax)
       << ", \"over_tolerance\": " << c.depthOverTolerance
       << ", \"supports_exact\": " << c.depthSupportsExact
-      << ", \"supports_other\": " << c.depthSupportsOther
-      << ", \"undecided\": " << c.depthUndecided << "},\n \"claim_holds\": "
-      << (PolygonisationClaimHolds(c) ? "true" : "false");
+      << ", \"supports_other\": " << c.depthSupportsOther << ", \"undecided\": " << c.depthUndecided
+      << "},\n \"claim_holds\": " << (PolygonisationClaimHolds(c) ? "true" : "false");
     if (withDisputes) {
         o << ",\n \"disputes\": [";
         for (size_t i = 0; i < c.disputes.size(); ++i) {
@@ -340,10 +342,16 @@ std::string PolygonisationMarkdown(const std::vector<PolygonisationRow> &rows) {
 std::string PolygonisationSvg(const std::vector<PolygonisationRow> &rows) {
     PlotPanel depth{"where both cover: error / metaball size",
                     "render_resolution (polygonisation cell size)",
-                    "error relative to the metaball's size", 1e-6, {}, true};
+                    "error relative to the metaball's size",
+                    1e-6,
+                    {},
+                    true};
     PlotPanel coverage{"silhouette: pixels covered differently",
                        "render_resolution (polygonisation cell size)",
-                       "% of the image", 1e-3, {}, true};
+                       "% of the image",
+                       1e-3,
+                       {},
+                       true};
     auto series = [](PlotPanel &p, const std::string &name, bool dashed) -> PlotSeries & {
         for (PlotSeries &s : p.series)
             if (s.name == name) return s;

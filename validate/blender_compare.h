@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/render/blender_exr.h"
 #include "core/model/scene.h"
+#include "core/render/blender_exr.h"
 
 namespace zs {
 
@@ -30,13 +30,13 @@ enum class Support { Exact, Other, Undecided };
 
 struct CoverageDispute {
     int x = 0, y = 0;
-    bool exactHit = false;    // zeroset's coverage here; the other renderer has the opposite
+    bool exactHit = false;  // zeroset's coverage here; the other renderer has the opposite
     Support reference = Support::Undecided;  // Undecided: the centre is within 1e-3 px of an edge
     // Pixels from the centre to the exact silhouette: the nearest crossing found by bisection with
     // the reference solver towards the nearest pixels zeroset covers differently, an upper bound
     // on the true distance; infinity when no such pixel is within searchRadius.
     double edgeDistance = 0;
-    double tolerance = 0;     // the polygonisation error here in pixels (cellSize / footprint)
+    double tolerance = 0;  // the polygonisation error here in pixels (cellSize / footprint)
 };
 
 struct BlenderComparison {
@@ -50,10 +50,10 @@ struct BlenderComparison {
     // Coverage, at pixel centres.
     int disagree = 0, exactOnly = 0, otherOnly = 0;
     int supportsExact = 0, supportsOther = 0, undecided = 0;
-    int beyondTolerance = 0;            // edgeDistance > tolerance
+    int beyondTolerance = 0;                           // edgeDistance > tolerance
     double meanEdgeDistance = 0, maxEdgeDistance = 0;  // pixels, over the disputes
-    double maxEdgeRatio = 0;            // max edgeDistance / tolerance
-    double meanTolerance = 0;           // pixels, over the disputes
+    double maxEdgeRatio = 0;                           // max edgeDistance / tolerance
+    double meanTolerance = 0;                          // pixels, over the disputes
     std::vector<CoverageDispute> disputes;
 
     // Depth on pixels both cover: |planar depth difference|, and an upper bound on the distance

@@ -32,9 +32,12 @@ namespace fs = std::filesystem;
 
 const char *TaskKindName(TaskKind kind) {
     switch (kind) {
-    case TaskKind::Render: return "render";
-    case TaskKind::Compare: return "compare";
-    case TaskKind::Bench: return "bench";
+        case TaskKind::Render:
+            return "render";
+        case TaskKind::Compare:
+            return "compare";
+        case TaskKind::Bench:
+            return "bench";
     }
     return "?";
 }
@@ -278,8 +281,10 @@ TaskKind ReadKind(const YamlReader &rd, const YAML::Node &g) {
     if (!g["kind"]) rd.Fail(g, "a task group needs 'kind' (render, compare or bench)");
     const std::string kindText = rd.String(g["kind"], "render, compare or bench");
     TaskKind kind = TaskKind::Render;
-    if (kindText == "compare") kind = TaskKind::Compare;
-    else if (kindText == "bench") kind = TaskKind::Bench;
+    if (kindText == "compare")
+        kind = TaskKind::Compare;
+    else if (kindText == "bench")
+        kind = TaskKind::Bench;
     else if (kindText != "render")
         rd.Fail(g["kind"], "unknown kind '" + kindText + "' (expected render, compare or bench)");
     auto notFor = [&](const char *key, const char *why) {
@@ -318,8 +323,8 @@ SceneList ReadScenes(const YamlReader &rd, const YAML::Node &g, const fs::path &
                                base.string() + "')");
         } else {
             if (!fs::is_regular_file(full, ec))
-                rd.Fail(s, "scene '" + pattern + "' not found (relative to '" + base.string() +
-                               "')");
+                rd.Fail(s,
+                        "scene '" + pattern + "' not found (relative to '" + base.string() + "')");
             matches.push_back(full.string());
         }
         for (const std::string &m : matches) {
@@ -328,8 +333,8 @@ SceneList ReadScenes(const YamlReader &rd, const YAML::Node &g, const fs::path &
             if (!pov && ext != ".yaml" && ext != ".yml" && ext != ".json")
                 rd.Fail(s, "'" + m + "' is not a scene (expected .yaml, .yml, .json or .pov)");
             if (pov && kind == TaskKind::Bench)
-                rd.Fail(s, "the bench reads native scenes (.yaml, .json); '" + m +
-                               "' is POV-Ray SDL");
+                rd.Fail(s,
+                        "the bench reads native scenes (.yaml, .json); '" + m + "' is POV-Ray SDL");
             // Named as the file wrote it: a relative pattern's matches relative to the file.
             scenes.emplace_back(m, fs::path(pattern).is_absolute()
                                        ? m
@@ -346,8 +351,8 @@ std::vector<std::pair<int, int>> ReadSizes(const YamlReader &rd, const YAML::Nod
         for (const YAML::Node &s : rd.Items(g["sizes"], "a size WxH")) {
             int w = 0, h = 0;
             char tail = 0;
-            if (std::sscanf(s.Scalar().c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 ||
-                h < 1 || w > 65536 || h > 65536)
+            if (std::sscanf(s.Scalar().c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1 ||
+                w > 65536 || h > 65536)
                 rd.Fail(s, "expected a size WxH (1 to 65536 each), got '" + s.Scalar() + "'");
             sizes.emplace_back(w, h);
         }
@@ -381,8 +386,8 @@ std::vector<int> ReadFrames(const YamlReader &rd, const YAML::Node &g, CampaignT
         int n = std::sscanf(f.c_str(), "%d..%d%c", &a, &b, &tail);
         if (n == 1 && f.find("..") == std::string::npos) b = a, n = 2;
         if (n != 2 || a < 0 || b < a || b - a >= int(kMaxTasks))
-            rd.Fail(g["frames"], "expected frames A..B with 0 <= A <= B (or one frame), got '" +
-                                     f + "'");
+            rd.Fail(g["frames"],
+                    "expected frames A..B with 0 <= A <= B (or one frame), got '" + f + "'");
         frames.clear();
         for (int k = a; k <= b; ++k) frames.push_back(k);
         proto->firstFrame = a;
@@ -431,8 +436,8 @@ void ReadTaskGroup(const YamlReader &rd, const YAML::Node &g, const fs::path &ba
                     t.solver = solver;
                     t.frame = frame;
                     std::string id = std::string(TaskKindName(kind)) + "-" +
-                                     fs::path(scene).stem().string() + "-" + SizeText(w, h) +
-                                     "-" + (solver.empty() ? "default" : solver);
+                                     fs::path(scene).stem().string() + "-" + SizeText(w, h) + "-" +
+                                     (solver.empty() ? "default" : solver);
                     if (frame >= 0) {
                         char num[16];
                         std::snprintf(num, sizeof num, "-f%04d", frame);
@@ -580,12 +585,18 @@ TaskResult RunCampaignTask(const Campaign &c, int index, bool quiet) {
     if (ec) throw std::runtime_error("cannot create '" + TaskFolder(c, t) + "': " + ec.message());
     try {
         switch (t.kind) {
-        case TaskKind::Render: RunRenderTask(c, t, r); break;
-        case TaskKind::Compare: RunCompareTask(c, t, r); break;
-        case TaskKind::Bench: RunBenchTask(c, t, r); break;
+            case TaskKind::Render:
+                RunRenderTask(c, t, r);
+                break;
+            case TaskKind::Compare:
+                RunCompareTask(c, t, r);
+                break;
+            case TaskKind::Bench:
+                RunBenchTask(c, t, r);
+                break;
         }
     } catch (const Interrupted &) {
-        throw;  // no result: the task counts as missing and runs again
+        throw;                           // no result: the task counts as missing and runs again
     } catch (const std::exception &e) {  // SceneError too: its what() is "file:line:col: ..."
         r.status = "error";
         r.message = e.what();

@@ -31,8 +31,8 @@ enum class TaskKind { Render, Compare, Bench };
 const char *TaskKindName(TaskKind kind);
 
 struct CampaignTask {
-    int index = 0;          // its place in the campaign: the Slurm array index
-    std::string id;         // unique, file-name safe: "compare-tori-160x120-auto-f0003"
+    int index = 0;   // its place in the campaign: the Slurm array index
+    std::string id;  // unique, file-name safe: "compare-tori-160x120-auto-f0003"
     TaskKind kind = TaskKind::Render;
     std::string scene;      // absolute path
     std::string sceneName;  // as the campaign file wrote it (or the glob's match, relative)
@@ -47,7 +47,7 @@ struct CampaignTask {
 };
 
 struct Campaign {
-    std::string file;    // the campaign file, absolute
+    std::string file;  // the campaign file, absolute
     std::string name;
     std::string output;  // the results folder, absolute
     std::vector<CampaignTask> tasks;
@@ -74,20 +74,20 @@ inline bool TaskPassed(const std::string &status) {
 }
 
 struct TaskResult {
-    bool present = false;   // a result file exists (otherwise the task is missing)
+    bool present = false;  // a result file exists (otherwise the task is missing)
     // "pass", "geometry-only" (a compare whose beauty was not counted), "fail" (a compare over its
     // thresholds), "error"
     std::string status;
-    std::string message;    // why it failed or could not run
-    std::string node;       // the host that ran it
-    std::string slurmJob;   // "ARRAYJOB_TASK" under Slurm, else empty
-    std::string started;    // UTC, ISO 8601
-    double seconds = 0;     // wall time of the whole task
+    std::string message;                             // why it failed or could not run
+    std::string node;                                // the host that ran it
+    std::string slurmJob;                            // "ARRAYJOB_TASK" under Slurm, else empty
+    std::string started;                             // UTC, ISO 8601
+    double seconds = 0;                              // wall time of the whole task
     double zerosetSeconds = -1, povraySeconds = -1;  // trace times (compare, bench)
-    std::string image;      // the zeroset image, relative to the output folder
-    std::string report;     // compare: its HTML report, relative to the output folder
+    std::string image;               // the zeroset image, relative to the output folder
+    std::string report;              // compare: its HTML report, relative to the output folder
     std::vector<ImageCheck> checks;  // compare
-    std::string detail;     // bench: the table rows; render: the statistics line
+    std::string detail;              // bench: the table rows; render: the statistics line
 };
 
 // Runs task `index` (skipped, returning its existing result, unless `rerun`), writes its result

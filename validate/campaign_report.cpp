@@ -71,8 +71,8 @@ std::string CsvText(const std::vector<Row> &rows) {
           << r.status << "," << r.over << "," << r.zerosetWrong << "," << r.povrayWrong << ","
           << r.withinTolerance << "," << Seconds(r.result.zerosetSeconds) << ","
           << Seconds(r.result.povraySeconds) << "," << (r.Ratio() > 0 ? Fmt("%.3f", r.Ratio()) : "")
-          << "," << Csv(r.result.node) << "," << Csv(r.result.slurmJob) << ","
-          << r.result.started << "," << (r.result.present ? Seconds(r.result.seconds) : "") << ","
+          << "," << Csv(r.result.node) << "," << Csv(r.result.slurmJob) << "," << r.result.started
+          << "," << (r.result.present ? Seconds(r.result.seconds) : "") << ","
           << Csv(r.result.message) << "\n";
     }
     return o.str();
@@ -165,7 +165,8 @@ std::string HtmlText(const Campaign &c, const std::vector<Row> &rows, const Camp
         h << "</td><td class='l'>";
         if (!x.report.empty())
             h << "<a href='" << HtmlEscape(x.report) << "'>" << HtmlEscape(t.id) << "</a>";
-        else h << HtmlEscape(t.id);
+        else
+            h << HtmlEscape(t.id);
         const bool compare = t.kind == TaskKind::Compare && x.present && x.status != "error";
         h << "</td><td class='l'>" << TaskKindName(t.kind) << "</td><td class='l'>"
           << HtmlEscape(t.sceneName) << "</td>"
@@ -277,8 +278,10 @@ CampaignSummary WriteCampaignSummary(const Campaign &c) {
     CampaignSummary s;
     for (const CampaignTask &t : c.tasks) {
         Row r{&t, ReadTaskResult(c, t), "missing"};
-        if (r.result.present) r.status = r.result.status;
-        else r.result.message = MissingTaskNote(c, t);
+        if (r.result.present)
+            r.status = r.result.status;
+        else
+            r.result.message = MissingTaskNote(c, t);
         for (const ImageCheck &k : r.result.checks) {
             if (k.name != "mask" && k.name != "depth" && k.name != "normal") continue;
             r.over += k.pixelsOver;
@@ -288,10 +291,14 @@ CampaignSummary WriteCampaignSummary(const Campaign &c) {
         }
         ++s.total;
         if (TaskPassed(r.status)) ++s.passed;
-        if (r.status == "geometry-only") ++s.geometryOnly;
-        else if (r.status == "fail") ++s.failed;
-        else if (r.status == "missing") ++s.missing;
-        else ++s.errors;
+        if (r.status == "geometry-only")
+            ++s.geometryOnly;
+        else if (r.status == "fail")
+            ++s.failed;
+        else if (r.status == "missing")
+            ++s.missing;
+        else
+            ++s.errors;
         rows.push_back(std::move(r));
     }
     std::error_code ec;

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <chrono>
 #include <limits>
 #include <map>
 #include <memory>
@@ -126,7 +126,6 @@ std::string Fmt(const char *fmt, double v) {
     return buf;
 }
 
-
 // Keeps the kMaxDisputed most telling disputed pixels (ImageCheck::disputed's order).
 void KeepWorstDisputed(std::vector<DisputedPixel> &d) {
     auto rank = [](const DisputedPixel &p) {
@@ -157,12 +156,18 @@ void AddDisputed(std::vector<DisputedPixel> &d, DisputedPixel p) {
 std::string HtmlEscape(const std::string &s) {
     std::string o;
     for (char c : s) {
-        if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '&') o += "&amp;";
-        else if (c == '\'') o += "&#39;";
-        else if (c == '"') o += "&quot;";
-        else o += c;
+        if (c == '<')
+            o += "&lt;";
+        else if (c == '>')
+            o += "&gt;";
+        else if (c == '&')
+            o += "&amp;";
+        else if (c == '\'')
+            o += "&#39;";
+        else if (c == '"')
+            o += "&quot;";
+        else
+            o += c;
     }
     return o;
 }
@@ -183,8 +188,8 @@ std::string DisputedPixelsHtml(const std::vector<ImageCheck> &checks) {
         for (const DisputedPixel &d : c.disputed)
             h << "<tr><td>" << c.name << "</td><td>" << d.x << "</td><td>" << d.y << "</td><td>"
               << d.verdict << "</td><td>" << distance(d.zerosetDepth) << "</td><td>"
-              << distance(d.povrayDepth) << "</td><td>" << distance(d.referenceDepth)
-              << "</td><td>" << Fmt("%.3g", d.difference) << "</td><td style='text-align:left'>"
+              << distance(d.povrayDepth) << "</td><td>" << distance(d.referenceDepth) << "</td><td>"
+              << Fmt("%.3g", d.difference) << "</td><td style='text-align:left'>"
               << HtmlEscape(d.evidence.empty() ? "reference re-trace" : d.evidence) << "</td></tr>";
         h << "</table>";
     }
@@ -204,11 +209,15 @@ void UseOriginal(CompareOptions &o, const std::string &povPath,
 
 int CompareExitCode(CompareVerdict v) {
     switch (v) {
-        case CompareVerdict::kPassed: return 0;
-        case CompareVerdict::kFailed: return 1;
-        case CompareVerdict::kPassedGeometryOnly: return 3;
+        case CompareVerdict::kPassed:
+            return 0;
+        case CompareVerdict::kFailed:
+            return 1;
+        case CompareVerdict::kPassedGeometryOnly:
+            return 3;
         case CompareVerdict::kIncomplete:
-        case CompareVerdict::kError: return 2;
+        case CompareVerdict::kError:
+            return 2;
     }
     return 2;
 }
@@ -236,8 +245,11 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
     h << "<h1>zeroset vs POV-Ray 3.7: " << HtmlEscape(title) << "</h1>";
     const bool good = out.verdict == CompareVerdict::kPassed;
     const bool partial = out.verdict == CompareVerdict::kPassedGeometryOnly;
-    h << "<p class='" << (good ? "pass" : partial ? "uncounted" : "fail") << "'>"
-      << HtmlEscape(CompareVerdictLine(out)) << "</p>";
+    h << "<p class='"
+      << (good      ? "pass"
+          : partial ? "uncounted"
+                    : "fail")
+      << "'>" << HtmlEscape(CompareVerdictLine(out)) << "</p>";
     h << "<p>" << opt.width << "&times;" << opt.height
       << ", one ray per pixel centre in both renderers, " << out.threads << " thread(s). "
       << "Geometry images from " << HtmlEscape(out.geometrySource) << ".</p>";
@@ -253,10 +265,10 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
           << Fmt("%.3g", c.worst) << "</td><td>" << c.arbitration.povrayWrong << "</td><td>"
           << c.arbitration.zerosetWrong << "</td><td>" << c.arbitration.withinTolerance
           << "</td><td>" << c.arbitration.readingDiffers << "</td><td>"
-          << Fmt("%.3g", c.stats.meanError) << "</td><td>"
-          << Fmt("%.3g", c.stats.rmsError) << "</td><td>" << Fmt("%.1f", c.stats.psnr)
-          << "</td><td>" << Fmt("%.3g", c.stats.maxError) << "</td><td>(" << c.stats.maxX << ", "
-          << c.stats.maxY << ")</td><td>" << c.stats.nWarn << "</td><td>" << c.stats.nFail
+          << Fmt("%.3g", c.stats.meanError) << "</td><td>" << Fmt("%.3g", c.stats.rmsError)
+          << "</td><td>" << Fmt("%.1f", c.stats.psnr) << "</td><td>"
+          << Fmt("%.3g", c.stats.maxError) << "</td><td>(" << c.stats.maxX << ", " << c.stats.maxY
+          << ")</td><td>" << c.stats.nWarn << "</td><td>" << c.stats.nFail
           << "</td><td style='text-align:left'>" << HtmlEscape(c.against)
           << "</td><td style='text-align:left'>" << HtmlEscape(c.detail) << "</td></tr>";
     }
@@ -290,7 +302,8 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
              "image lacks these, so it is shown but not counted.</p><ul>";
         for (const auto &a : out.approximations) h << "<li>" << HtmlEscape(a) << "</li>";
         for (const auto &s : out.skipped)
-            h << "<li>" << HtmlEscape(s) << " left out (--skip-unsupported), also of POV-Ray's "
+            h << "<li>" << HtmlEscape(s)
+              << " left out (--skip-unsupported), also of POV-Ray's "
                  "geometry images</li>";
         h << "</ul>";
     }
@@ -332,8 +345,8 @@ class CompareRun {
         try {
             if (!RenderNative()) return Finish(CompareVerdict::kIncomplete);
             ChooseDepthScale();
-            if (!RenderPovray()) return Finish(stopped_ ? CompareVerdict::kIncomplete
-                                                        : CompareVerdict::kError);
+            if (!RenderPovray())
+                return Finish(stopped_ ? CompareVerdict::kIncomplete : CompareVerdict::kError);
             reference_ = std::make_unique<RenderScene>(WithSolver(scene_, ReferenceSolverName()),
                                                        ReferenceSolverName(), w_, h_);
             CheckCoverage();
@@ -439,9 +452,10 @@ class CompareRun {
                 ? "POV-Ray's render of the original .pov with its textures replaced by the "
                   "geometry encodings (POV-Ray evaluates every object, macro, CSG and flag)"
                 : "POV-Ray's render of zeroset's re-export (the original could not be written "
-                  "back: " + why + ")";
-        pov_["beauty"] = fromPov ? RenderOriginal("beauty", Mode::Beauty)
-                                 : RenderExport("beauty", Mode::Beauty);
+                  "back: " +
+                      why + ")";
+        pov_["beauty"] =
+            fromPov ? RenderOriginal("beauty", Mode::Beauty) : RenderExport("beauty", Mode::Beauty);
         if (!pov_["beauty"].made) return false;
         const std::pair<const char *, Mode> geometry[3] = {
             {"mask", Mode::Mask}, {"depth", Mode::Depth}, {"normal", Mode::Normal}};
@@ -483,10 +497,10 @@ class CompareRun {
                 const bool readings = witness && (witness->At(x, y)[0] > 0.5f) != p;
                 const bool within = v.onSilhouette, povWrong = !within && !readings && v.hit == n;
                 const double dp = p ? PovDepth(i) : kNaN;
-                const char *overruled =
-                    povWrong ? InsideOverrules(v, x, y, th_.depthRelative * v.depth, dp,
-                                               PovDepthWindow(i, dp))
-                             : nullptr;
+                const char *overruled = povWrong
+                                            ? InsideOverrules(v, x, y, th_.depthRelative * v.depth,
+                                                              dp, PovDepthWindow(i, dp))
+                                            : nullptr;
                 const char *verdict =
                     Classify(c.arbitration, x, y, within, readings, povWrong, overruled);
                 AddDisputed(c.disputed, {x, y, verdict, overruled ? overruled : "",
@@ -584,8 +598,8 @@ class CompareRun {
                 ++normal.pixelsOver;
                 const char *why = "Inside(): zeroset's outward normal points into its primitive";
                 Classify(normal.arbitration, x, y, false, false, false, why);
-                AddDisputed(normal.disputed, {x, y, "zeroset wrong", why, dn, dp,
-                                              v.hit ? v.depth : kNaN, 180});
+                AddDisputed(normal.disputed,
+                            {x, y, "zeroset wrong", why, dn, dp, v.hit ? v.depth : kNaN, 180});
             } else if (normalOver) {
                 ++normal.pixelsOver;
                 const double an = AngleDegrees(nn, v.normal), ap = AngleDegrees(np, v.normal);
@@ -599,15 +613,16 @@ class CompareRun {
                     !readings && an <= th_.normalDegrees && ap > th_.normalDegrees;
                 const char *overruled = nullptr;
                 if (povWrong && !within) {
-                    overruled = InsideOverrules(v, x, y, depthTolerance / 2,
-                                                depthKnown ? dp : kNaN, depthTolerance);
+                    overruled = InsideOverrules(v, x, y, depthTolerance / 2, depthKnown ? dp : kNaN,
+                                                depthTolerance);
                     // The normal from crossings of neighbouring rays (retrace.h), where they
                     // give one: zeroset's must agree with it too.
                     const auto byInside =
                         NormalFromInside(*reference_, x, y, v, th_.normalDegrees / 4);
                     if (!overruled && byInside && AngleDegrees(nn, *byInside) > th_.normalDegrees)
-                        overruled = "Inside(): the normal from neighbouring rays' crossings is "
-                                    "not zeroset's";
+                        overruled =
+                            "Inside(): the normal from neighbouring rays' crossings is "
+                            "not zeroset's";
                 }
                 const char *verdict =
                     Classify(normal.arbitration, x, y, within, readings, povWrong, overruled);
@@ -671,9 +686,12 @@ class CompareRun {
     CompareVerdict Decide() {
         bool failed = false, uncounted = false, missing = stopped_;
         for (const ImageCheck &c : out_.checks) {
-            if (!c.made) missing = true;
-            else if (!c.counted) uncounted = true;
-            else if (!c.pass) failed = true;
+            if (!c.made)
+                missing = true;
+            else if (!c.counted)
+                uncounted = true;
+            else if (!c.pass)
+                failed = true;
         }
         if (failed) return CompareVerdict::kFailed;
         if (missing) return CompareVerdict::kIncomplete;
@@ -766,8 +784,8 @@ class CompareRun {
             std::string err;
             scene = WriteOriginalForGeometry(*opt_.originalSource, mode, fog_, work, &err);
             if (scene.empty()) {
-                out_.message = "the original cannot be written back for the " + name +
-                               " image: " + Shown(err);
+                out_.message =
+                    "the original cannot be written back for the " + name + " image: " + Shown(err);
                 return {};
             }
             // The original's folder, for the includes and images that were not rewritten.
@@ -844,10 +862,11 @@ class CompareRun {
             }
             for (int x = 0; x < w_; ++x) {
                 const float *pa = a.At(x, y), *pb = b.At(x, y);
-                const float d = std::max({std::abs(pa[0] - pb[0]), std::abs(pa[1] - pb[1]),
-                                          std::abs(pa[2] - pb[2])});
-                const double meanHere = (std::abs(pa[0] - pb[0]) + std::abs(pa[1] - pb[1]) +
-                                         std::abs(pa[2] - pb[2])) / 3;
+                const float d = std::max(
+                    {std::abs(pa[0] - pb[0]), std::abs(pa[1] - pb[1]), std::abs(pa[2] - pb[2])});
+                const double meanHere =
+                    (std::abs(pa[0] - pb[0]) + std::abs(pa[1] - pb[1]) + std::abs(pa[2] - pb[2])) /
+                    3;
                 if (d <= th_.beautyPixel || !counted) {
                     errorSum += meanHere;
                     continue;
@@ -871,7 +890,8 @@ class CompareRun {
                 errorSum += meanHere;
                 if ((en > th_.beautyPixel && ep <= th_.beautyPixel) || geometryWrong)
                     ++c.arbitration.zerosetWrong;
-                else ++c.arbitration.withinTolerance;
+                else
+                    ++c.arbitration.withinTolerance;
             }
         }
         const int countedPixels = w_ * h_ - c.arbitration.povrayWrong;
@@ -986,8 +1006,8 @@ class CompareRun {
     bool Stop(const std::string &doing) {
         stopped_ = true;
         if (out_.message.empty())
-            out_.message = "stopped at the time limit of " + Fmt("%g", opt_.timeLimit) +
-                           " s while " + doing;
+            out_.message =
+                "stopped at the time limit of " + Fmt("%g", opt_.timeLimit) + " s while " + doing;
         return false;
     }
 

@@ -10,15 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "core/model/scene.h"
 #include "core/render/image_compare.h"
 #include "core/render/image_io.h"
-#include "core/model/scene.h"
 #include "importers/pov/pov_importer.h"
 
 namespace zs {
 
 struct CompareThresholds {
-    double maskFraction = 0.0005;   // at most 0.05% of pixels may differ in coverage...
+    double maskFraction = 0.0005;  // at most 0.05% of pixels may differ in coverage...
     // ...depth may differ by this much, relative, where both cover, or by 1.5 steps of POV-Ray's
     // 16-bit depth encoding where that is more (about 6e-5 relative at best: docs/compare.md)
     double depthRelative = 1e-5;
@@ -30,9 +30,9 @@ struct CompareThresholds {
 
 struct CompareOptions {
     int width = 160, height = 120;
-    int threads = 0;                // both renderers; 0: all cores
-    std::string solver;             // native solver for objects naming none (default: the scene's)
-    std::string reportDir;          // empty: a temporary folder, removed afterwards
+    int threads = 0;        // both renderers; 0: all cores
+    std::string solver;     // native solver for objects naming none (default: the scene's)
+    std::string reportDir;  // empty: a temporary folder, removed afterwards
     std::string povray = "povray";
     CompareThresholds thresholds;
     // The whole compare stops after this many seconds (0: no limit): POV-Ray is stopped, the checks
@@ -86,8 +86,8 @@ struct DisputedPixel {
 };
 
 struct ImageCheck {
-    std::string name;     // "beauty", "mask", "depth", "normal", "roundtrip"
-    CompareStats stats;   // OIIO's numbers on the stored images
+    std::string name;                        // "beauty", "mask", "depth", "normal", "roundtrip"
+    CompareStats stats;                      // OIIO's numbers on the stored images
     int pixelsCompared = 0, pixelsOver = 0;  // pixels considered / over the threshold
     double worst = 0;  // largest difference in the check's own unit (relative depth, degrees, ...)
     Arbitration arbitration;
@@ -122,7 +122,7 @@ struct CompareOutcome {
     double wallSeconds = 0;  // the whole compare
     int threads = 1;
     std::vector<std::string> povWarnings;
-    std::string reportPath;  // the HTML report, if written
+    std::string reportPath;                            // the HTML report, if written
     std::vector<std::string> approximations, skipped;  // as given in the options
     std::string geometrySource;  // what POV-Ray rendered for the geometry images, for people
     int interruptSignal = 0;     // the signal that stopped it (rethrown by the caller), or 0

@@ -11,14 +11,22 @@ namespace {
 std::string Replacement(PovSourceEdit::Kind kind, const PovGeometrySdl &g) {
     using Kind = PovSourceEdit::Kind;
     switch (kind) {
-        case Kind::Texture: return "texture { " + g.texture + " }";
-        case Kind::Pigment: return "pigment { " + g.pigment + " }";
-        case Kind::Finish: return "finish { " + g.finish + " }";
-        case Kind::Normal: return "normal { bumps 0 }";
-        case Kind::Interior: return "interior { }";
-        case Kind::Material: return "material { texture { " + g.texture + " } }";
-        case Kind::InteriorTexture: return "interior_texture { " + g.texture + " }";
-        case Kind::Remove: return "";
+        case Kind::Texture:
+            return "texture { " + g.texture + " }";
+        case Kind::Pigment:
+            return "pigment { " + g.pigment + " }";
+        case Kind::Finish:
+            return "finish { " + g.finish + " }";
+        case Kind::Normal:
+            return "normal { bumps 0 }";
+        case Kind::Interior:
+            return "interior { }";
+        case Kind::Material:
+            return "material { texture { " + g.texture + " } }";
+        case Kind::InteriorTexture:
+            return "interior_texture { " + g.texture + " }";
+        case Kind::Remove:
+            return "";
     }
     return "";
 }

@@ -38,8 +38,7 @@ Verdict Retrace(const RenderScene &ref, int x, int y) {
         auto si = ref.FirstHit(cam.GenerateRay(x + 0.5 + o[0], y + 0.5 + o[1]));
         if (si.has_value() != v.hit) v.onSilhouette = true;
         // A jump in depth within a thousandth of a pixel is an occluding edge.
-        if (si && v.hit &&
-            std::abs(Distance(si->p, r.o) - v.depth) > 1e-3 * v.depth)
+        if (si && v.hit && std::abs(Distance(si->p, r.o) - v.depth) > 1e-3 * v.depth)
             v.onSilhouette = true;
     }
     if (ThreadStats().referenceGaveUp != gaveUpBefore) v.referenceGaveUp = v.onSilhouette = true;
@@ -62,8 +61,10 @@ std::optional<Point3> BisectCrossing(const RenderScene &scene, Point3 a, Point3 
     for (int i = 0; i < 64; ++i) {
         const Point3 m = a + 0.5 * (b - a);
         if (m == a || m == b) break;
-        if (scene.SurfaceBetween(a, m)) b = m;
-        else a = m;
+        if (scene.SurfaceBetween(a, m))
+            b = m;
+        else
+            a = m;
     }
     return a + 0.5 * (b - a);
 }

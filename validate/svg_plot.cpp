@@ -6,7 +6,6 @@
 
 namespace zs {
 
-
 std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
     const double pw = 560, ph = 420, ml = 80, mr = 20, mt = 40, mb = 60;
     const double W = pw * panels.size();
@@ -80,8 +79,8 @@ std::string LogLogSvg(const std::vector<PlotPanel> &panels) {
                 if (!(q.x > 0)) continue;
                 o << "<circle cx=\"" << X(q.x) << "\" cy=\"" << Y(q.y) << "\" r=\""
                   << (s.dashed ? "5\" fill=\"none\" stroke=\"" : "3.5\" fill=\"") << colour
-                  << "\" fill-opacity=\"0.8\"><title>" << s.name << " " << q.label << ": "
-                  << q.x << ", " << q.y << "</title></circle>\n";
+                  << "\" fill-opacity=\"0.8\"><title>" << s.name << " " << q.label << ": " << q.x
+                  << ", " << q.y << "</title></circle>\n";
                 o << "<text x=\"" << X(q.x) + 5 << "\" y=\"" << Y(q.y) - 3
                   << "\" font-size=\"7\" fill=\"" << colour << "\">" << q.label << "</text>\n";
             }

@@ -21,7 +21,7 @@ struct PlotPanel {
     std::string title, xLabel, yLabel;
     double yFloor = 1e-17;  // values below (zero errors) are drawn on the floor
     std::vector<PlotSeries> series;
-    bool connect = false;   // join each series' points in order (a curve, not a scatter)
+    bool connect = false;  // join each series' points in order (a curve, not a scatter)
 };
 std::string LogLogSvg(const std::vector<PlotPanel> &panels);
 

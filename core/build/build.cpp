@@ -118,9 +118,9 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
             } else if constexpr (std::is_same_v<T, IsosurfaceDesc>) {
                 std::unique_ptr<Shape> iso = BuildIsosurface(d, t, material, solver);
                 if (auto *general = dynamic_cast<IsoSurface *>(iso.get()))
-                    general->SetSubdivisionLimits(int(storage.limits.isoDepth),
-                                                  int(std::min<int64_t>(storage.limits.isoPieces,
-                                                                        1 << 30)));
+                    general->SetSubdivisionLimits(
+                        int(storage.limits.isoDepth),
+                        int(std::min<int64_t>(storage.limits.isoPieces, 1 << 30)));
                 return iso;
             } else if constexpr (std::is_same_v<T, BlobDesc>) {
                 return std::make_unique<Blob>(t, material, solver, BlobAtTime(d, 0));

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/model/scene.h"
 #include "core/model/material.h"
+#include "core/model/scene.h"
 #include "core/shapes/shape.h"
 
 namespace zs {

@@ -3,13 +3,13 @@
 #include <vector>
 
 #include "core/expr/expr.h"
+#include "core/model/superquadric_expr.h"
 #include "core/shapes/box.h"
 #include "core/shapes/csg.h"
 #include "core/shapes/isosurface.h"
 #include "core/shapes/poly_surface.h"
 #include "core/shapes/ratioquadric.h"
 #include "core/shapes/superellipsoid.h"
-#include "core/model/superquadric_expr.h"
 
 namespace zs {
 

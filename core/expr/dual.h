@@ -246,8 +246,8 @@ inline Dual<Interval> PowReal(const Dual<Interval> &a, double c) {
     if (c > 0)
         v = {lo == 0 ? 0.0 : DownN(lo * ql, 2), UpN(hi * qh, 2)};
     else
-        v = {DownN(hi * qh, 2), lo == 0 ? std::numeric_limits<double>::infinity()
-                                        : UpN(lo * ql, 2)};
+        v = {DownN(hi * qh, 2),
+             lo == 0 ? std::numeric_limits<double>::infinity() : UpN(lo * ql, 2)};
     return {v, Interval(c) * d * a.d};
 }
 // POV-Ray's min(a, b) = a < b ? a : b and max(a, b) = a < b ? b : a. Negative(a − b) is 0 where

@@ -136,22 +136,53 @@ class Parser {
         const double u = (*nodes_)[size_t(a)].value, v = unary ? 0 : (*nodes_)[size_t(b)].value;
         double r;
         switch (op) {
-        case Op::Neg: r = -u; break;
-        case Op::Not: r = num::Not(u); break;
-        case Op::Lt: r = num::Less(u, v); break;
-        case Op::Le: r = num::LessEqual(u, v); break;
-        case Op::Gt: r = num::Not(num::LessEqual(u, v)); break;
-        case Op::Ge: r = num::Not(num::Less(u, v)); break;
-        case Op::Eq: r = num::Equal(u, v); break;
-        case Op::Ne: r = num::Not(num::Equal(u, v)); break;
-        case Op::And: r = num::And(u, v); break;
-        case Op::Or: r = num::Or(u, v); break;
-        case Op::Add: r = u + v; break;
-        case Op::Sub: r = u - v; break;
-        case Op::Mul: r = u * v; break;
-        case Op::Div: r = u / v; break;
-        case Op::Pow: r = std::pow(u, v); break;
-        default: return std::nullopt;
+            case Op::Neg:
+                r = -u;
+                break;
+            case Op::Not:
+                r = num::Not(u);
+                break;
+            case Op::Lt:
+                r = num::Less(u, v);
+                break;
+            case Op::Le:
+                r = num::LessEqual(u, v);
+                break;
+            case Op::Gt:
+                r = num::Not(num::LessEqual(u, v));
+                break;
+            case Op::Ge:
+                r = num::Not(num::Less(u, v));
+                break;
+            case Op::Eq:
+                r = num::Equal(u, v);
+                break;
+            case Op::Ne:
+                r = num::Not(num::Equal(u, v));
+                break;
+            case Op::And:
+                r = num::And(u, v);
+                break;
+            case Op::Or:
+                r = num::Or(u, v);
+                break;
+            case Op::Add:
+                r = u + v;
+                break;
+            case Op::Sub:
+                r = u - v;
+                break;
+            case Op::Mul:
+                r = u * v;
+                break;
+            case Op::Div:
+                r = u / v;
+                break;
+            case Op::Pow:
+                r = std::pow(u, v);
+                break;
+            default:
+                return std::nullopt;
         }
         if (!std::isfinite(r)) return std::nullopt;  // kept as written: 1/0 stays visible
         return r;
@@ -532,13 +563,27 @@ std::string ExprProgram::ToPov() const {
     constexpr int kLowest = -2;
     auto precedence = [&](int i) {
         switch (nodes_[size_t(i)].op) {
-            case Op::Or: return -2;
-            case Op::And: return -1;
-            case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne: return 0;
-            case Op::Add: case Op::Sub: return 1;
-            case Op::Mul: case Op::Div: return 2;
-            case Op::Neg: return 3;
-            default: return 4;  // atoms, calls and the parenthesised forms below
+            case Op::Or:
+                return -2;
+            case Op::And:
+                return -1;
+            case Op::Lt:
+            case Op::Le:
+            case Op::Gt:
+            case Op::Ge:
+            case Op::Eq:
+            case Op::Ne:
+                return 0;
+            case Op::Add:
+            case Op::Sub:
+                return 1;
+            case Op::Mul:
+            case Op::Div:
+                return 2;
+            case Op::Neg:
+                return 3;
+            default:
+                return 4;  // atoms, calls and the parenthesised forms below
         }
     };
     // Every other operation as a pattern: %a, %b, %c (or %A) are its operands. POV-Ray's function
@@ -549,51 +594,92 @@ std::string ExprProgram::ToPov() const {
     // (a = 0).
     auto pattern = [](Op op) -> const char * {
         switch (op) {
-            case Op::Pow: return "pow(%a, %b)";
-            case Op::Sqrt: return "sqrt(%a)";
-            case Op::Abs: return "abs(%a)";
-            case Op::Exp: return "exp(%a)";
-            case Op::Log: return "ln(%a)";
-            case Op::Sin: return "sin(%a)";
-            case Op::Cos: return "cos(%a)";
-            case Op::Min: return "min(%a, %b)";
-            case Op::Max: return "max(%a, %b)";
-            case Op::Select: return "select(%a, %b, %c)";
-            case Op::Cond: return "select((%A = 0) - 0.5, %b, %c)";
-            case Op::Not: return "(%A = 0)";
-            case Op::Tan: return "tan(%a)";
-            case Op::Asin: return "asin(%a)";
-            case Op::Acos: return "acos(%a)";
-            case Op::Atan: return "atan(%a)";
-            case Op::Sinh: return "sinh(%a)";
-            case Op::Cosh: return "cosh(%a)";
-            case Op::Tanh: return "tanh(%a)";
-            case Op::Asinh: return "asinh(%a)";
-            case Op::Acosh: return "acosh(%a)";
-            case Op::Atanh: return "atanh(%a)";
-            case Op::Log10: return "log(%a)";
-            case Op::Floor: return "floor(%a)";
-            case Op::Ceil: return "ceil(%a)";
-            case Op::Trunc: return "int(%a)";
-            case Op::Atan2: return "atan2(%a, %b)";
-            case Op::Mod: return "mod(%a, %b)";
-            default: return "0";
+            case Op::Pow:
+                return "pow(%a, %b)";
+            case Op::Sqrt:
+                return "sqrt(%a)";
+            case Op::Abs:
+                return "abs(%a)";
+            case Op::Exp:
+                return "exp(%a)";
+            case Op::Log:
+                return "ln(%a)";
+            case Op::Sin:
+                return "sin(%a)";
+            case Op::Cos:
+                return "cos(%a)";
+            case Op::Min:
+                return "min(%a, %b)";
+            case Op::Max:
+                return "max(%a, %b)";
+            case Op::Select:
+                return "select(%a, %b, %c)";
+            case Op::Cond:
+                return "select((%A = 0) - 0.5, %b, %c)";
+            case Op::Not:
+                return "(%A = 0)";
+            case Op::Tan:
+                return "tan(%a)";
+            case Op::Asin:
+                return "asin(%a)";
+            case Op::Acos:
+                return "acos(%a)";
+            case Op::Atan:
+                return "atan(%a)";
+            case Op::Sinh:
+                return "sinh(%a)";
+            case Op::Cosh:
+                return "cosh(%a)";
+            case Op::Tanh:
+                return "tanh(%a)";
+            case Op::Asinh:
+                return "asinh(%a)";
+            case Op::Acosh:
+                return "acosh(%a)";
+            case Op::Atanh:
+                return "atanh(%a)";
+            case Op::Log10:
+                return "log(%a)";
+            case Op::Floor:
+                return "floor(%a)";
+            case Op::Ceil:
+                return "ceil(%a)";
+            case Op::Trunc:
+                return "int(%a)";
+            case Op::Atan2:
+                return "atan2(%a, %b)";
+            case Op::Mod:
+                return "mod(%a, %b)";
+            default:
+                return "0";
         }
     };
     auto infix = [](Op op) -> const char * {
         switch (op) {
-            case Op::Add: return " + ";
-            case Op::Sub: return " - ";
-            case Op::Mul: return "*";
-            case Op::Div: return "/";
-            case Op::Lt: return " < ";
-            case Op::Le: return " <= ";
-            case Op::Gt: return " > ";
-            case Op::Ge: return " >= ";
-            case Op::Eq: return " = ";
-            case Op::Ne: return " != ";
-            case Op::And: return " & ";
-            default: return " | ";
+            case Op::Add:
+                return " + ";
+            case Op::Sub:
+                return " - ";
+            case Op::Mul:
+                return "*";
+            case Op::Div:
+                return "/";
+            case Op::Lt:
+                return " < ";
+            case Op::Le:
+                return " <= ";
+            case Op::Gt:
+                return " > ";
+            case Op::Ge:
+                return " >= ";
+            case Op::Eq:
+                return " = ";
+            case Op::Ne:
+                return " != ";
+            case Op::And:
+                return " & ";
+            default:
+                return " | ";
         }
     };
     std::string out;
@@ -607,12 +693,27 @@ std::string ExprProgram::ToPov() const {
                 out += ExprNumber(n.value);
                 if (n.value < 0) out += ')';
                 break;
-            case Op::X: out += 'x'; break;
-            case Op::Y: out += 'y'; break;
-            case Op::Z: out += 'z'; break;
-            case Op::Add: case Op::Sub: case Op::Mul: case Op::Div:
-            case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
-            case Op::And: case Op::Or: {
+            case Op::X:
+                out += 'x';
+                break;
+            case Op::Y:
+                out += 'y';
+                break;
+            case Op::Z:
+                out += 'z';
+                break;
+            case Op::Add:
+            case Op::Sub:
+            case Op::Mul:
+            case Op::Div:
+            case Op::Lt:
+            case Op::Le:
+            case Op::Gt:
+            case Op::Ge:
+            case Op::Eq:
+            case Op::Ne:
+            case Op::And:
+            case Op::Or: {
                 const int p = precedence(i);
                 self(self, n.a, p);
                 out += infix(n.op);
@@ -628,7 +729,10 @@ std::string ExprProgram::ToPov() const {
                 for (const char *c = pattern(n.op); *c; ++c) {
                     if (c[0] == '%' && (c[1] == 'a' || c[1] == 'A' || c[1] == 'b' || c[1] == 'c')) {
                         // %A is the left operand of a comparison, %a, %b, %c a call's arguments.
-                        self(self, c[1] == 'b' ? n.b : c[1] == 'c' ? n.c : n.a,
+                        self(self,
+                             c[1] == 'b'   ? n.b
+                             : c[1] == 'c' ? n.c
+                                           : n.a,
                              c[1] == 'A' ? 0 : kLowest);
                         ++c;
                     } else {

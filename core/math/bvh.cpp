@@ -14,9 +14,7 @@ double HalfArea(const Bounds3 &b) {
     return d.x * d.y + d.y * d.z + d.z * d.x;
 }
 
-int WidestAxis(const Vec3 &e) {
-    return e.x > e.y ? (e.x > e.z ? 0 : 2) : (e.y > e.z ? 1 : 2);
-}
+int WidestAxis(const Vec3 &e) { return e.x > e.y ? (e.x > e.z ? 0 : 2) : (e.y > e.z ? 1 : 2); }
 
 struct Item {
     Bounds3 bounds;
@@ -112,11 +110,10 @@ class Builder {
         if (bestAxis < 0) return -1;
         const double lo = centroids.pMin[bestAxis];
         const double scale = bins / (centroids.pMax[bestAxis] - lo);  // as when binned above
-        auto mid = std::partition(items_.begin() + first, items_.begin() + first + count,
-                                  [&](const Item &it) {
-                                      return std::min(bins - 1, int((it.centroid[bestAxis] - lo) *
-                                                                    scale)) <= bestSplit;
-                                  });
+        auto mid = std::partition(
+            items_.begin() + first, items_.begin() + first + count, [&](const Item &it) {
+                return std::min(bins - 1, int((it.centroid[bestAxis] - lo) * scale)) <= bestSplit;
+            });
         *axisOut = bestAxis;
         return int(mid - items_.begin());
     }

@@ -162,8 +162,8 @@ inline Interval PowInt(const Interval &a, int n) {
             return {DownN(lo, n), UpN(hi, n), a.partial};
         }
         Interval m = Abs(a);
-        return {m.lo == 0 ? 0.0 : std::max(0.0, DownN(MulPow(m.lo, n), n)),
-                UpN(MulPow(m.hi, n), n), a.partial};
+        return {m.lo == 0 ? 0.0 : std::max(0.0, DownN(MulPow(m.lo, n), n)), UpN(MulPow(m.hi, n), n),
+                a.partial};
     }
     auto p = [n](double v) { return std::pow(v, n); };
     if (n % 2 == 1) return Out(p(a.lo), p(a.hi)).Partial(a.partial);
@@ -253,8 +253,9 @@ inline Interval PowVar(const Interval &a, const Interval &b) {
             // signed exceptions, are not in b here): held apart from the undefined finite
             // negatives, so that a box reaching -inf is not empty (log(0^z)^(x^y),
             // fuzz_expression).
-            const Interval atInf = b.lo > 0 ? Interval(INFINITY, INFINITY)
-                                   : b.hi < 0 ? Interval(0.0) : Interval(0, INFINITY);
+            const Interval atInf = b.lo > 0   ? Interval(INFINITY, INFINITY)
+                                   : b.hi < 0 ? Interval(0.0)
+                                              : Interval(0, INFINITY);
             r = Hull(r, atInf).Partial(r.partial || a.partial || b.partial || a.hi > -INFINITY);
         }
     }
@@ -462,8 +463,8 @@ inline Interval PovInt(const Interval &a) {
 inline Interval Mod(const Interval &a, const Interval &b) {
     if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
     // fmod(x, 0) and fmod(±inf, y) are NaN.
-    const bool partial = a.partial || b.partial || interval_detail::HasZero(b) ||
-                         interval_detail::HasInfinity(a);
+    const bool partial =
+        a.partial || b.partial || interval_detail::HasZero(b) || interval_detail::HasInfinity(a);
     Interval q = Trunc(a / b);
     if (q.lo == q.hi && std::isfinite(q.lo)) return (a - b * Interval(q.lo)).Partial(partial);
     double m = b.Mag();

@@ -65,15 +65,23 @@ Transform::Transform(const Matrix4 &m) : m_(m) {
 
 Transform Transform::Translate(const Vec3 &d) {
     Matrix4 m, mi;
-    m.m[0][3] = d.x; m.m[1][3] = d.y; m.m[2][3] = d.z;
-    mi.m[0][3] = -d.x; mi.m[1][3] = -d.y; mi.m[2][3] = -d.z;
+    m.m[0][3] = d.x;
+    m.m[1][3] = d.y;
+    m.m[2][3] = d.z;
+    mi.m[0][3] = -d.x;
+    mi.m[1][3] = -d.y;
+    mi.m[2][3] = -d.z;
     return Transform(m, mi);
 }
 
 Transform Transform::Scale(const Vec3 &s) {
     Matrix4 m, mi;
-    m.m[0][0] = s.x; m.m[1][1] = s.y; m.m[2][2] = s.z;
-    mi.m[0][0] = 1 / s.x; mi.m[1][1] = 1 / s.y; mi.m[2][2] = 1 / s.z;
+    m.m[0][0] = s.x;
+    m.m[1][1] = s.y;
+    m.m[2][2] = s.z;
+    mi.m[0][0] = 1 / s.x;
+    mi.m[1][1] = 1 / s.y;
+    mi.m[2][2] = 1 / s.z;
     return Transform(m, mi);
 }
 
@@ -81,10 +89,26 @@ Transform Transform::Scale(const Vec3 &s) {
 static void SinCosDegrees(double deg, double *s, double *c) {
     double r = std::fmod(deg, 360.0);
     if (r < 0) r += 360.0;
-    if (r == 0) { *s = 0; *c = 1; return; }
-    if (r == 90) { *s = 1; *c = 0; return; }
-    if (r == 180) { *s = 0; *c = -1; return; }
-    if (r == 270) { *s = -1; *c = 0; return; }
+    if (r == 0) {
+        *s = 0;
+        *c = 1;
+        return;
+    }
+    if (r == 90) {
+        *s = 1;
+        *c = 0;
+        return;
+    }
+    if (r == 180) {
+        *s = 0;
+        *c = -1;
+        return;
+    }
+    if (r == 270) {
+        *s = -1;
+        *c = 0;
+        return;
+    }
     *s = std::sin(Radians(deg));
     *c = std::cos(Radians(deg));
 }
@@ -95,8 +119,10 @@ Transform Transform::RotateX(double degrees) {
     double s, c;
     SinCosDegrees(degrees, &s, &c);
     Matrix4 m;
-    m.m[1][1] = c; m.m[1][2] = -s;
-    m.m[2][1] = s; m.m[2][2] = c;
+    m.m[1][1] = c;
+    m.m[1][2] = -s;
+    m.m[2][1] = s;
+    m.m[2][2] = c;
     return Transform(m, m.Transposed());
 }
 
@@ -104,8 +130,10 @@ Transform Transform::RotateY(double degrees) {
     double s, c;
     SinCosDegrees(degrees, &s, &c);
     Matrix4 m;
-    m.m[0][0] = c; m.m[0][2] = s;
-    m.m[2][0] = -s; m.m[2][2] = c;
+    m.m[0][0] = c;
+    m.m[0][2] = s;
+    m.m[2][0] = -s;
+    m.m[2][2] = c;
     return Transform(m, m.Transposed());
 }
 
@@ -113,8 +141,10 @@ Transform Transform::RotateZ(double degrees) {
     double s, c;
     SinCosDegrees(degrees, &s, &c);
     Matrix4 m;
-    m.m[0][0] = c; m.m[0][1] = -s;
-    m.m[1][0] = s; m.m[1][1] = c;
+    m.m[0][0] = c;
+    m.m[0][1] = -s;
+    m.m[1][0] = s;
+    m.m[1][1] = c;
     return Transform(m, m.Transposed());
 }
 
@@ -127,7 +157,9 @@ Transform Transform::FromPovMatrix(const double v[12]) {
     Matrix4 m;
     for (int col = 0; col < 3; ++col)
         for (int row = 0; row < 3; ++row) m.m[row][col] = v[col * 3 + row];
-    m.m[0][3] = v[9]; m.m[1][3] = v[10]; m.m[2][3] = v[11];
+    m.m[0][3] = v[9];
+    m.m[1][3] = v[10];
+    m.m[2][3] = v[11];
     return Transform(m);
 }
 

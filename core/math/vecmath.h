@@ -53,9 +53,24 @@ struct Vec3 {
     Vec3 operator-() const { return {-x, -y, -z}; }
     Vec3 operator*(double s) const { return {x * s, y * s, z * s}; }
     Vec3 operator/(double s) const { return {x / s, y / s, z / s}; }
-    Vec3 &operator+=(const Vec3 &v) { x += v.x; y += v.y; z += v.z; return *this; }
-    Vec3 &operator-=(const Vec3 &v) { x -= v.x; y -= v.y; z -= v.z; return *this; }
-    Vec3 &operator*=(double s) { x *= s; y *= s; z *= s; return *this; }
+    Vec3 &operator+=(const Vec3 &v) {
+        x += v.x;
+        y += v.y;
+        z += v.z;
+        return *this;
+    }
+    Vec3 &operator-=(const Vec3 &v) {
+        x -= v.x;
+        y -= v.y;
+        z -= v.z;
+        return *this;
+    }
+    Vec3 &operator*=(double s) {
+        x *= s;
+        y *= s;
+        z *= s;
+        return *this;
+    }
     bool operator==(const Vec3 &v) const = default;
 };
 
@@ -131,7 +146,7 @@ struct Bounds3 {
             double tNear = (pMin[i] - r.o[i]) * r.inv[i];
             double tFar = (pMax[i] - r.o[i]) * r.inv[i];
             if (tNear > tFar) std::swap(tNear, tFar);
-            tFar *= 1 + 2 * Gamma(3);  // conservative, as in pbrt
+            tFar *= 1 + 2 * Gamma(3);            // conservative, as in pbrt
             if (!(tNear <= hi && lo <= tFar)) {  // also rejects NaN from 0 * inf
                 if (std::isnan(tNear) || std::isnan(tFar)) {
                     // Ray parallel to the slab and exactly on its plane: inside iff within.

@@ -19,13 +19,13 @@ struct Limits {
     int64_t isoDepth = 34;               // interval halvings of one ray segment (at most 60)
     int64_t isoPieces = 2000;            // interval pieces per ray segment, then sign tests only
     int64_t meshTriangles = 50'000'000;  // triangles of one mesh (~2.4 GB with its BVH)
-    int64_t blobComponents = 10'000'000; // components of one blob
+    int64_t blobComponents = 10'000'000;  // components of one blob
     // The POV-Ray SDL importer (PovImportOptions takes them from here).
-    int64_t sdlTokens = 50'000'000;      // tokens read, loops and macros included (~5 s)
-    int64_t sdlLoop = 1'000'000;         // iterations of one #while / #for
-    int64_t sdlMacroDepth = 200;         // macro calls inside one another
-    int64_t sdlIncludeDepth = 64;        // #include inside one another
-    int64_t sdlNesting = 1000;  // parentheses, vectors, objects and blocks inside one another
+    int64_t sdlTokens = 50'000'000;  // tokens read, loops and macros included (~5 s)
+    int64_t sdlLoop = 1'000'000;     // iterations of one #while / #for
+    int64_t sdlMacroDepth = 200;     // macro calls inside one another
+    int64_t sdlIncludeDepth = 64;    // #include inside one another
+    int64_t sdlNesting = 1000;       // parentheses, vectors, objects and blocks inside one another
 };
 
 // The upper bound of `isoDepth`: the subdivision stack is a fixed array of this size.

@@ -13,20 +13,25 @@ struct RGB {
     RGB operator+(const RGB &o) const { return {r + o.r, g + o.g, b + o.b}; }
     RGB operator*(const RGB &o) const { return {r * o.r, g * o.g, b * o.b}; }
     RGB operator*(double s) const { return {r * s, g * s, b * s}; }
-    RGB &operator+=(const RGB &o) { r += o.r; g += o.g; b += o.b; return *this; }
+    RGB &operator+=(const RGB &o) {
+        r += o.r;
+        g += o.g;
+        b += o.b;
+        return *this;
+    }
     bool operator==(const RGB &o) const = default;
 };
 
 struct Material {
-    RGB color{1, 1, 1};      // pigment { rgb <...> }
-    double ambient = 0.1;    // finish { ambient }
-    double diffuse = 0.6;    // finish { diffuse }
-    double brilliance = 1;   // finish { brilliance }
-    double phong = 0;        // finish { phong }
-    double phongSize = 40;   // finish { phong_size }
-    double specular = 0;     // finish { specular }
-    double roughness = 0.05; // finish { roughness }
-    double reflection = 0;   // finish { reflection }
+    RGB color{1, 1, 1};       // pigment { rgb <...> }
+    double ambient = 0.1;     // finish { ambient }
+    double diffuse = 0.6;     // finish { diffuse }
+    double brilliance = 1;    // finish { brilliance }
+    double phong = 0;         // finish { phong }
+    double phongSize = 40;    // finish { phong_size }
+    double specular = 0;      // finish { specular }
+    double roughness = 0.05;  // finish { roughness }
+    double reflection = 0;    // finish { reflection }
     bool operator==(const Material &o) const = default;
 };
 

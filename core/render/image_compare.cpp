@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace zs {
 
 CompareStats CompareImages(const Image &a, const Image &b, float failThreshold,
@@ -32,9 +31,12 @@ CompareStats CompareImages(const Image &a, const Image &b, float failThreshold,
                 const float u = pa[c], v = pb[c];
                 peak = std::max({peak, u, v});
                 double d;  // in float, as OpenImageIO computes it (measured: the mean matches)
-                if (std::isfinite(u) && std::isfinite(v)) d = std::abs(u - v);
-                else if ((std::isnan(u) && std::isnan(v)) || u == v) continue;
-                else d = std::numeric_limits<double>::infinity();
+                if (std::isfinite(u) && std::isfinite(v))
+                    d = std::abs(u - v);
+                else if ((std::isnan(u) && std::isnan(v)) || u == v)
+                    continue;
+                else
+                    d = std::numeric_limits<double>::infinity();
                 total += d;
                 totalSquares += d * d;
                 if (d > s.maxError) {

@@ -55,8 +55,8 @@ std::string Encode(const std::string &tmp, int width, int height, const std::vec
     // Blender's view layer names make channel names of any length; EXR 2 allows 255.
     if (longNames && (rc = exr_set_longname_support(ctx, 1)) != EXR_ERR_SUCCESS) return failed(rc);
     if ((rc = exr_add_part(ctx, "", EXR_STORAGE_SCANLINE, &part)) != EXR_ERR_SUCCESS ||
-        (rc = exr_initialize_required_attr_simple(ctx, part, width, height,
-                                                  EXR_COMPRESSION_ZIP)) != EXR_ERR_SUCCESS)
+        (rc = exr_initialize_required_attr_simple(ctx, part, width, height, EXR_COMPRESSION_ZIP)) !=
+            EXR_ERR_SUCCESS)
         return failed(rc);
     for (const Plane &p : planes)
         if ((rc = exr_add_channel(ctx, part, p.name.c_str(),
@@ -136,8 +136,9 @@ void Store(std::vector<std::uint8_t> &bytes, size_t i, T v) {
 
 std::string WriteExr(const std::string &path, const Image &image, const TextAttrs &text) {
     const int c = image.channels;
-    if (c < 1 || c > 4) return "writing '" + path + "' failed: " + std::to_string(c) +
-                               " channels (expected 1 to 4)";
+    if (c < 1 || c > 4)
+        return "writing '" + path + "' failed: " + std::to_string(c) +
+               " channels (expected 1 to 4)";
     // OIIO's default names for 1-4 channels.
     static const char *const kNames[4] = {"R", "G", "B", "A"};
     const size_t n = size_t(image.width) * image.height;

@@ -23,8 +23,8 @@ struct Image {
 };
 
 struct ImageWriteOptions {
-    bool srgb = true;   // PNG/TIFF 8-bit: encode sRGB; ignored for EXR (always linear)
-    int bits = 8;       // 8 or 16 for PNG/TIFF; EXR is half float
+    bool srgb = true;  // PNG/TIFF 8-bit: encode sRGB; ignored for EXR (always linear)
+    int bits = 8;      // 8 or 16 for PNG/TIFF; EXR is half float
     // Text metadata stored with the pixels (key, value): a tEXt chunk in PNG, a string attribute in
     // EXR; TIFF and JPEG drop it. Render writes its window here ("zeroset:window", stitch.h).
     std::vector<std::pair<std::string, std::string>> text;

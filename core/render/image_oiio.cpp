@@ -1,7 +1,5 @@
 // The image module (libzeroset_oiio.so): every call into OpenImageIO, loaded by image_io.cpp on
 // first use so that commands which write no image never load OIIO. See image_module.h.
-#include "core/render/image_module.h"
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -13,6 +11,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+
+#include "core/render/image_module.h"
 
 // Its own namespace, so these definitions hide the program's forwarders of the same names.
 namespace zs::oiio {
@@ -249,9 +249,8 @@ CompareStats CompareImages(const Image &a, const Image &b, float failThreshold,
     return s;
 }
 
-const ImageModuleApi kApi{kImageModuleVersion, WriteImage,       WriteLayeredExr,
-                          ReadImage,           ReadImageChannels, ReadStoredImage,
-                          WriteStoredImage,    CompareImages};
+const ImageModuleApi kApi{kImageModuleVersion, WriteImage,      WriteLayeredExr,  ReadImage,
+                          ReadImageChannels,   ReadStoredImage, WriteStoredImage, CompareImages};
 
 }  // namespace
 

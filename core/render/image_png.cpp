@@ -4,8 +4,8 @@
 #include <png.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <csetjmp>
 #include <cstdint>
 #include <cstdio>
@@ -114,9 +114,9 @@ std::string CommitTemporaryImage(const std::string &tmp, const std::string &path
 
 // Encodes samples as PNG stores them (8-bit, or 16-bit big-endian) into `path`, atomically.
 static std::string WritePngSamples(const std::string &path, int width, int height, int c, int bits,
-                            bool srgb, const std::vector<std::uint8_t> &bytes,
-                            const std::vector<std::pair<std::string, std::string>> &texts,
-                            bool afterInterrupt = false) {
+                                   bool srgb, const std::vector<std::uint8_t> &bytes,
+                                   const std::vector<std::pair<std::string, std::string>> &texts,
+                                   bool afterInterrupt = false) {
     const std::string tmp = TemporaryImagePath(path);
     std::FILE *file = std::fopen(tmp.c_str(), "wb");
     if (!file) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
@@ -130,8 +130,8 @@ static std::string WritePngSamples(const std::string &path, int width, int heigh
     }
     PngErrorState state{};
     errno = 0;
-    bool ok = EncodePng(file, width, height, c, bits, srgb, bytes.data(),
-                        text.data(), int(text.size()), &state);
+    bool ok = EncodePng(file, width, height, c, bits, srgb, bytes.data(), text.data(),
+                        int(text.size()), &state);
     std::string err = ok ? "" : state.message;
     // A full disk shows only here: the last buffered bytes are written by fflush/fclose.
     if (ok && (std::fflush(file) != 0 || std::ferror(file))) {
@@ -152,8 +152,8 @@ static std::string WritePngSamples(const std::string &path, int width, int heigh
 
 std::string WritePng(const std::string &path, const Image &image, const ImageWriteOptions &opts) {
     const int c = image.channels;
-    if (c < 1 || c > 4) return "writing '" + path + "' failed: PNG holds 1 to 4 channels, not " +
-                               std::to_string(c);
+    if (c < 1 || c > 4)
+        return "writing '" + path + "' failed: PNG holds 1 to 4 channels, not " + std::to_string(c);
     const bool alpha = c == 4;
     const bool wide = opts.bits == 16;
     const float scale = wide ? 65535.f : 255.f;

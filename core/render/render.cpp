@@ -164,8 +164,7 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth,
         if (cached) *cached = nullptr;  // a lit point: the next one is likely lit too
         if (aggregate_.Occluded(shadow, 0, 1, cached)) continue;
 
-        double intensity =
-            m.diffuse * (m.brilliance != 1 ? std::pow(cosL, m.brilliance) : cosL);
+        double intensity = m.diffuse * (m.brilliance != 1 ? std::pow(cosL, m.brilliance) : cosL);
         RGB lit = m.color * light.color * intensity;
         if (m.phong > 0) {
             Vec3 reflected = eye - n * (2 * Dot(eye, n));
@@ -263,8 +262,8 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
         auto pastDeadline = [&] {
             return opt.deadline && std::chrono::steady_clock::now() > *opt.deadline;
         };
-        for (int tile; !InterruptSignal() && !pastDeadline() &&
-                       (tile = nextTile.fetch_add(1)) < tileCount;) {
+        for (int tile;
+             !InterruptSignal() && !pastDeadline() && (tile = nextTile.fetch_add(1)) < tileCount;) {
             // (x, y): the pixel in the output image; (px, py): the same pixel in the full image.
             int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
             for (int y = y0; y < std::min(y0 + kTileSize, h); ++y)

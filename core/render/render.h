@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "core/build/build.h"
 #include "core/math/stats.h"
+#include "core/model/scene.h"
 #include "core/render/aggregate.h"
 #include "core/render/camera.h"
 #include "core/render/image_io.h"
-#include "core/build/build.h"
-#include "core/model/scene.h"
 
 namespace zs {
 
@@ -35,11 +35,11 @@ struct PixelWindow {
 
 struct RenderOptions {
     int width = 320, height = 240;  // the full image, as the camera sees it
-    int antialias = 1;        // n: an n x n grid of samples per pixel
-    int maxDepth = 5;         // reflection depth limit (POV-Ray's max_trace_level)
-    int threads = 0;          // 0: all cores
+    int antialias = 1;              // n: an n x n grid of samples per pixel
+    int maxDepth = 5;               // reflection depth limit (POV-Ray's max_trace_level)
+    int threads = 0;                // 0: all cores
     ProgressStyle progress = ProgressStyle::None;
-    bool geometry = false;    // also fill depth, cameraDepth, normal and mask
+    bool geometry = false;  // also fill depth, cameraDepth, normal and mask
     // The background contributes RGB 0 and alpha 0: the beauty image is premultiplied RGBA with
     // alpha = covered fraction (a transparent film).
     bool transparent = false;
@@ -61,7 +61,7 @@ std::string ValidateCrop(const PixelWindow &crop, int width, int height);
 // unit forward axis from the location (perspective) or from the image plane (orthographic, i.e.
 // along the ray); normal: unit normal facing the camera; mask: covered fraction.
 struct RenderResult {
-    Image beauty;             // linear RGB, or premultiplied RGBA with options.transparent
+    Image beauty;  // linear RGB, or premultiplied RGBA with options.transparent
     Image depth, cameraDepth, normal, mask;
     Stats stats;
     double seconds = 0;
@@ -110,13 +110,12 @@ class RenderScene {
         const Shape *lastOccluder[kCachedDepths][kCachedLights] = {};
         const Shape **LastOccluder(int depth, int light) {
             return depth <= kCachedDepths && light < kCachedLights ? &lastOccluder[depth - 1][light]
-                                                                  : nullptr;
+                                                                   : nullptr;
         }
     };
     std::optional<SurfaceInteraction> Trace(const Ray &r, Stats &stats) const;
     RGB Li(const Ray &r, int depth, TraceContext &ctx) const;
-    RGB Shade(const Ray &r, const SurfaceInteraction &si, int depth,
-              TraceContext &ctx) const;
+    RGB Shade(const Ray &r, const SurfaceInteraction &si, int depth, TraceContext &ctx) const;
 
     BuiltObjects objects_;
     std::vector<const Shape *> elements_;  // the aggregate's shapes: top-level unions split

@@ -123,8 +123,8 @@ std::string RenderToFiles(const SceneDesc &scene, const RenderJob &job, RenderRe
     };
     std::string err;
     if (job.depth && err.empty())
-        err = write("depth", exr ? result.depth
-                                 : EncodeDepthImage(result.depth, result.mask, job.depthMax));
+        err = write("depth",
+                    exr ? result.depth : EncodeDepthImage(result.depth, result.mask, job.depthMax));
     if (job.normal && err.empty())
         err = write("normal", exr ? result.normal : EncodeNormalImage(result.normal, result.mask));
     if (job.mask && err.empty()) err = write("mask", result.mask);

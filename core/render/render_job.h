@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "core/render/render.h"
 #include "core/model/scene.h"
+#include "core/render/render.h"
 
 namespace zs {
 

@@ -3,16 +3,15 @@
 // the bits of a whole render, whatever the transfer function, bit depth or alpha.
 #include "core/render/stitch.h"
 
-#include "core/render/image_exr.h"
-#include "core/render/image_png.h"
-
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
+#include "core/render/image_exr.h"
 #include "core/render/image_io.h"
+#include "core/render/image_png.h"
 
 namespace zs {
 
@@ -90,8 +89,8 @@ std::string MissingPixels(const std::vector<Tile> &tiles, int w, int h) {
     for (size_t i = 0; i < ranges.size() && i < 8; ++i) rows += (i ? ", " : "") + ranges[i];
     if (ranges.size() > 8) rows += ", ...";
     return "the tiles do not cover the " + std::to_string(w) + "x" + std::to_string(h) +
-           " image: " + std::to_string(missing) + " pixel" + (missing == 1 ? "" : "s") +
-           " in row" + (rows.find_first_of(",-") == std::string::npos ? " " : "s ") + rows +
+           " image: " + std::to_string(missing) + " pixel" + (missing == 1 ? "" : "s") + " in row" +
+           (rows.find_first_of(",-") == std::string::npos ? " " : "s ") + rows +
            " belong to no tile (the first at x=" + std::to_string(firstX) +
            ", y=" + std::to_string(firstY) + ")";
 }
@@ -205,9 +204,9 @@ std::string StitchTiles(const std::vector<std::string> &paths, const std::string
     for (const Tile &t : tiles) {
         const size_t rowBytes = size_t(t.window.Width()) * pixelBytes;
         for (int y = 0; y < t.window.Height(); ++y)
-            std::memcpy(full.bytes.data() +
-                            (size_t(t.window.y0 + y) * fullW + t.window.x0) * pixelBytes,
-                        t.image.bytes.data() + size_t(y) * rowBytes, rowBytes);
+            std::memcpy(
+                full.bytes.data() + (size_t(t.window.y0 + y) * fullW + t.window.x0) * pixelBytes,
+                t.image.bytes.data() + size_t(y) * rowBytes, rowBytes);
     }
     // PNG and EXR through the program's own writers, which a whole render uses: the same bytes.
     if (full.format == "png") return WriteStoredPng(out, full);

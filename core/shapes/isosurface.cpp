@@ -100,8 +100,8 @@ void IsoSurface::SetSubdivisionLimits(int maxDepth, int maxPieces) {
     maxPieces_ = std::max(maxPieces, 1);
 }
 
-int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss,
-                       int maxCount, double tol, bool *limited) const {
+int IsoSurface::Search(const Point3 &o, const Vec3 &d, double a, double b, double *ss, int maxCount,
+                       double tol, bool *limited) const {
     auto g = [&](double s) { return (*f_)(o + d * s) - threshold_; };
     // Depth-first: at most one pending sibling per level.
     Piece stack[kMaxDepthCap + 2];
@@ -177,8 +177,7 @@ int IsoSurface::Crossings(const Ray &r, double tMin, double tMax, double *ts, in
         double a = cuts[i] - lo, b = cuts[i + 1] - lo;
         if (!(b > a)) continue;
         double ss[HitList::kCapacity];
-        int m = Search(o, r.d, a, b, ss, std::min(maxCount - n, HitList::kCapacity), tol,
-                       &limited);
+        int m = Search(o, r.d, a, b, ss, std::min(maxCount - n, HitList::kCapacity), tol, &limited);
         for (int k = 0; k < m; ++k) {
             double t = lo + ss[k];
             if (t > tMin && t < tMax && (n == 0 || t > ts[n - 1])) ts[n++] = t;
@@ -220,9 +219,8 @@ Normal3 IsoSurface::ObjGradient(const Point3 &p) const {
     // looked for where F's enclosure over a small box around p says it may be undefined.
     const double h = 1e-7 * std::max(1.0, MaxComponent(size));
     {
-        const Interval near = f_->Eval<Interval>(Interval(p.x - h, p.x + h),
-                                                 Interval(p.y - h, p.y + h),
-                                                 Interval(p.z - h, p.z + h));
+        const Interval near = f_->Eval<Interval>(
+            Interval(p.x - h, p.x + h), Interval(p.y - h, p.y + h), Interval(p.z - h, p.z + h));
         if (near.IsEmpty() || near.partial) {
             Vec3 edge(0, 0, 0);
             for (int dx = -1; dx <= 1; ++dx)

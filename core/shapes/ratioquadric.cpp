@@ -3,9 +3,8 @@
 #include <cmath>
 
 #include "core/math/interval.h"
-
-#include "core/shapes/ray_condition.h"
 #include "core/model/superquadric_expr.h"
+#include "core/shapes/ray_condition.h"
 #include "core/solvers/root_solver.h"
 
 namespace zs {

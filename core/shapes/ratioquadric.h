@@ -11,8 +11,8 @@
 //    clearing denominators (S: 4/4, W: 2/2) has degree 2·(4 + 2) = 12.
 #pragma once
 
-#include "core/poly/polynomial.h"
 #include "core/model/superquadric_desc.h"
+#include "core/poly/polynomial.h"
 #include "core/shapes/shape.h"
 
 namespace zs {

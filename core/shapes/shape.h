@@ -10,8 +10,8 @@
 //  - Nothing throws; a NaN is reported as a miss and counted in ThreadStats().nanMisses.
 #pragma once
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -30,9 +30,9 @@ struct ShapeHit {
 };
 
 struct SurfaceInteraction {
-    Point3 p;          // render space
-    Normal3 n;         // unit outward normal (direction of the gradient of F), not face-forwarded
-    double pError;     // bound on the distance from p to the true surface, render space
+    Point3 p;       // render space
+    Normal3 n;      // unit outward normal (direction of the gradient of F), not face-forwarded
+    double pError;  // bound on the distance from p to the true surface, render space
     const Material *material;
 };
 

@@ -71,9 +71,7 @@ int SlabQuadric::ObjAllIntersections(const Ray &r, double tMin, double tMax, dou
     return n;
 }
 
-bool SlabQuadric::ObjInside(const Point3 &p) const {
-    return p.y > ylo_ && p.y < yhi_ && F(p) < 0;
-}
+bool SlabQuadric::ObjInside(const Point3 &p) const { return p.y > ylo_ && p.y < yhi_ && F(p) < 0; }
 
 int SlabQuadric::Piece(const Point3 &p) const {
     if (open_) return 0;

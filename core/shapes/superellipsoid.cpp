@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "core/expr/expr.h"
-#include "core/shapes/ray_condition.h"
 #include "core/model/superquadric_expr.h"
+#include "core/shapes/ray_condition.h"
 
 namespace zs {
 
@@ -125,9 +125,9 @@ double Superellipsoid::F(const Point3 &p) const {
     return v - 1;
 }
 
-Superellipsoid::March Superellipsoid::MarchFrom(const Line &l, double from, double to,
-                                                 double kappa, double tol, double *root,
-                                                 const double *start) const {
+Superellipsoid::March Superellipsoid::MarchFrom(const Line &l, double from, double to, double kappa,
+                                                double tol, double *root,
+                                                const double *start) const {
     // kappa·f > 0 at `from`; kappa = +1 on a convex piece, −1 on a concave one. The tangent at x
     // bounds f beyond it: kappa·f(t) ≥ kappa·(f(x) + f'(x)(t − x)), so no root lies before the
     // tangent's zero, and none at all if the tangent does not head for 0 or leaves the piece.
@@ -388,8 +388,8 @@ Normal3 Superellipsoid::ObjGradient(const Point3 &p) const {
 double Superellipsoid::ObjError(const Point3 &p) const {
     // Eight correctly rounded-ish exp2/log2 and a few products: a few dozen ulps of N.
     double f = F(p);
-    return ResidualError(std::abs(f), 64 * DBL_EPSILON * (1 + std::abs(f)),
-                         Length(ObjGradient(p)), p);
+    return ResidualError(std::abs(f), 64 * DBL_EPSILON * (1 + std::abs(f)), Length(ObjGradient(p)),
+                         p);
 }
 
 }  // namespace zs

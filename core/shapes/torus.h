@@ -10,8 +10,8 @@
 // choice gives the same ring.
 #pragma once
 
-#include "core/poly/polynomial.h"
 #include "core/model/primitive_desc.h"
+#include "core/poly/polynomial.h"
 #include "core/shapes/ray_condition.h"
 #include "core/shapes/shape.h"
 

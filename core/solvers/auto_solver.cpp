@@ -73,8 +73,8 @@ class AutoSolver final : public PreparedSolver {
         return k;
     }
 
-    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
-              bool firstOnly, double tolerance, uint64_t &iters) const override {
+    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots, bool firstOnly,
+              double tolerance, uint64_t &iters) const override {
         double tmp[kMaxDegree + 1];
         int k;
         if (P.n <= kClosedFormMaxDegree) {

@@ -122,9 +122,9 @@ class ClosedFormSolver final : public RootSolver {
         Prepared P;
         int k = 0;
         if (Prepare(coef, tMin, tMax, P))
-            k = Unscale(P, roots.data(),
-                        ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters,
-                                        ScaledTolerance(P, tolerance)));
+            k = Unscale(
+                P, roots.data(),
+                ClosedFormSolve(P.c, P.n, tMin, tMax, roots, iters, ScaledTolerance(P, tolerance)));
         CountCall(*this, iters);
         return k;
     }

@@ -32,8 +32,8 @@ namespace zs {
 
 template <typename F>
 struct HornerBound {
-    F value = 0;    // Horner's computed p(x)
-    F bound = 0;    // |value − p(x)| <= bound (when `valid`)
+    F value = 0;         // Horner's computed p(x)
+    F bound = 0;         // |value − p(x)| <= bound (when `valid`)
     bool valid = false;  // false on overflow or NaN: nothing is proven
 
     // 1 or −1 if the sign of p(x) is proven, 0 if p(x) = 0 is proven (value and bound both 0),
@@ -61,7 +61,7 @@ HornerBound<F> HornerWithBound(const F *c, int n, F x, F u, F lambda, int extra 
     }
     HornerBound<F> r;
     r.value = p;
-    if (n == 0) w = 0;  // a constant: no product, no rounding
+    if (n == 0) w = 0;                             // a constant: no product, no rounding
     if (!(s - s == 0) || !(w - w == 0)) return r;  // overflow or NaN
     r.bound = F(2 * n + 4 + extra) * u * s + F(4 * n + 8) * lambda * w;
     r.valid = r.bound - r.bound == 0;

@@ -21,8 +21,8 @@ namespace {
 int Quadratic(const double *c, double a, double b, double *roots, bool touches) {
     // A derivative's roots only split: the plain discriminant will do there (DifferenceOfProducts
     // is two std::fma calls, a libm call each without -mfma).
-    double disc = touches ? DifferenceOfProducts(c[1], c[1], 4 * c[2], c[0])
-                          : c[1] * c[1] - 4 * c[2] * c[0];
+    double disc =
+        touches ? DifferenceOfProducts(c[1], c[1], 4 * c[2], c[0]) : c[1] * c[1] - 4 * c[2] * c[0];
     double vertex = -c[1] / (2 * c[2]);
     int k = 0;
     if (!touches) {
@@ -138,9 +138,9 @@ bool ForEachRoot(const double *c, double a, double b, Sink emit, Context &ctx) {
                 } else if (s == 0) {
                     stop = emit(x);
                 } else if (sPrev != 0 && s != sPrev) {
-                    stop = emit(NewtonBisect<N>(c, N, xPrev, x, pPrev, p, ctx->iters, Top,
-                                                Top ? ctx->tolerance : 0.0,
-                                                Top ? ctx->noise : 0.0));
+                    stop =
+                        emit(NewtonBisect<N>(c, N, xPrev, x, pPrev, p, ctx->iters, Top,
+                                             Top ? ctx->tolerance : 0.0, Top ? ctx->noise : 0.0));
                 }
                 xPrev = x;
                 pPrev = p;
@@ -216,11 +216,11 @@ class NewtonBisectionSolver final : public PreparedSolver {
     std::string_view Name() const override { return "newton-bisection"; }
 
   private:
-    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
-              bool firstOnly, double tolerance, uint64_t &iters) const override {
+    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots, bool firstOnly,
+              double tolerance, uint64_t &iters) const override {
         double tmp[kMaxDegree + 1];
-        int k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, int(roots.size()), firstOnly,
-                                     iters, tolerance);
+        int k = NewtonBisectionSolve(P.c, P.n, tMin, tMax, tmp, int(roots.size()), firstOnly, iters,
+                                     tolerance);
         std::copy(tmp, tmp + k, roots.begin());
         return k;
     }

@@ -9,8 +9,8 @@
 
 namespace zs {
 
-std::optional<double> RootSolver::FirstRoot(std::span<const double> coef, double tMin,
-                                            double tMax, double tolerance) const {
+std::optional<double> RootSolver::FirstRoot(std::span<const double> coef, double tMin, double tMax,
+                                            double tolerance) const {
     double roots[kMaxDegree + 1];
     if (Roots(coef, tMin, tMax, roots, tolerance) == 0) return std::nullopt;
     return roots[0];

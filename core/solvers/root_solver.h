@@ -43,8 +43,8 @@ class RootSolver {
 
     virtual int Roots(std::span<const double> coef, double tMin, double tMax,
                       std::span<double> roots, double tolerance = kFullPrecision) const = 0;
-    virtual std::optional<double> FirstRoot(std::span<const double> coef, double tMin,
-                                            double tMax, double tolerance = kFullPrecision) const;
+    virtual std::optional<double> FirstRoot(std::span<const double> coef, double tMin, double tMax,
+                                            double tolerance = kFullPrecision) const;
 
     // The default tolerance: full double precision.
     static constexpr double kFullPrecision = 0;

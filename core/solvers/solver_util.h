@@ -30,7 +30,7 @@ namespace zs::solver {
 struct Prepared {
     double c[kMaxDegree + 1];
     int n = -1;
-    int tExp = 0;             // t = 2^tExp u; the solvers work in u
+    int tExp = 0;               // t = 2^tExp u; the solvers work in u
     double tMin = 0, tMax = 0;  // the caller's interval in t: Unscale keeps roots inside it
 };
 
@@ -87,8 +87,7 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
         if (!(tMin <= tMax)) return false;
         return Prepare(coef.first(size_t(n) + 1), tMin, tMax, out, tExp);
     }
-    if (tExp == 0 && T != 0 && !(T >= 0x1p-32 && T <= 0x1p32))
-        tExp = std::ilogb(T) + 1;
+    if (tExp == 0 && T != 0 && !(T >= 0x1p-32 && T <= 0x1p32)) tExp = std::ilogb(T) + 1;
     if (tExp == 0) {
         // Scaled by the largest TERM on the interval, 2^topTerm >= |c_i| T^i, not by the largest
         // coefficient: the polynomial's magnitude where it is solved. Then a coefficient that the
@@ -304,8 +303,8 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
     // a tiny root in a wide bracket is refined to its own scale (1e-18 of [-202, 7e-4] would stop
     // at -1.1e-19 for a root at -8.8e-22: a fuzz_solvers regression). A root at exactly 0 ends on
     // p == 0.
-    const double floorTol = finalStep ? std::numeric_limits<double>::min()
-                                      : 1e-9 * std::max(b - a, std::abs(x) * 1e-3);
+    const double floorTol =
+        finalStep ? std::numeric_limits<double>::min() : 1e-9 * std::max(b - a, std::abs(x) * 1e-3);
     bool aNeg = pa < 0;
     bool last = false;
     // Bisection halves a bracket per step: a wide bracket around a root near 0 (1e4 down to 1e-4,
@@ -391,8 +390,8 @@ inline double NewtonBisect(const double *c, int n, double a, double b, double pa
 // Newton's method from x, keeping a step only while |p| does not grow (a guard against the jumps
 // that happen near extrema). Returns the polished point. Steps longer than maxStep are refused too:
 // near a double root Newton jumps to a neighbouring root. Stops after a step below `tolerance`.
-inline double Polish(const double *c, int n, double x, int maxIter, double maxStep,
-                     uint64_t &iters, double tolerance = 0) {
+inline double Polish(const double *c, int n, double x, int maxIter, double maxStep, uint64_t &iters,
+                     double tolerance = 0) {
     double p, dp;
     EvalD(c, n, x, &p, &dp);
     for (int it = 0; it < maxIter && p != 0 && dp != 0; ++it) {

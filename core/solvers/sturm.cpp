@@ -77,8 +77,8 @@ double RegulaFalsi(const double *c, int n, double a, double b, double fa, double
         ++iters;
         x = (a * fb - b * fa) / (fb - fa);
         if (!(x > a && x < b)) x = 0.5 * (a + b);
-        if (b - a <= std::max(2 * kMachineEpsilon * std::max(std::abs(a), std::abs(b)),
-                              2 * tolerance))
+        if (b - a <=
+            std::max(2 * kMachineEpsilon * std::max(std::abs(a), std::abs(b)), 2 * tolerance))
             break;
         double fx = Eval(c, n, x);
         if (fx == 0) break;
@@ -102,8 +102,8 @@ class SturmSolver final : public PreparedSolver {
     std::string_view Name() const override { return "sturm"; }
 
   private:
-    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots,
-              bool firstOnly, double tolerance, uint64_t &iters) const override {
+    int Solve(const Prepared &P, double tMin, double tMax, std::span<double> roots, bool firstOnly,
+              double tolerance, uint64_t &iters) const override {
         const double *c = P.c;
         int n = P.n;
         Sequence seq;

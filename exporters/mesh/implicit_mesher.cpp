@@ -84,8 +84,8 @@ std::string ObjectName(const ObjectDesc &obj, int index) {
 // the Barth sextic's inner sheets would be missed next to its clipping sphere, and on a torus
 // every circumcentre could lie outside the tube, so that refinement never starts.
 std::vector<SeededDomain::Seed> FindSeeds(const SeededDomain &domain, const Oracle &inside,
-                                          const Bounds3 &domainBox, int cellsLong,
-                                          int blocksLong, size_t maxSeeds) {
+                                          const Bounds3 &domainBox, int cellsLong, int blocksLong,
+                                          size_t maxSeeds) {
     // Half a cell beyond the domain box, so that where --box cuts the object the cut faces are
     // seen too (a slab cut from a plane would otherwise only get seeds on the plane, all in one
     // plane, from which no 3D triangulation starts).
@@ -184,8 +184,9 @@ ObjectMesh MeshOne(const Shape &shape, const ObjectDesc &obj, int index,
     if (bounds.IsEmpty())
         throw SceneError(obj.loc, what + (options.box ? " lies outside --box" : " is empty"));
     if (!bounds.IsFinite())
-        throw SceneError(obj.loc, what + " is unbounded: give --box xmin,ymin,zmin,xmax,ymax,zmax "
-                                         "to mesh the part of it inside that box");
+        throw SceneError(obj.loc, what +
+                                      " is unbounded: give --box xmin,ymin,zmin,xmax,ymax,zmax "
+                                      "to mesh the part of it inside that box");
     // A margin keeps the domain box off a surface that touches its bounds (a sphere touches its
     // box), so the box never cuts what it should only enclose; --box still clips exactly.
     const double diag0 = Length(bounds.Diagonal());
@@ -290,10 +291,9 @@ ObjectMesh MeshOne(const Shape &shape, const ObjectDesc &obj, int index,
         const Point3 &a = out.vertices[t[0]], &b = out.vertices[t[1]], &c = out.vertices[t[2]];
         Vec3 n = Cross(b - a, c - a);
         if (!(Length(n) > 0)) continue;
-        out.maxCentroidDistance =
-            std::max(out.maxCentroidDistance, DistanceToSurface(inside, (a + b + c) / 3,
-                                                                Normalize(n), facetSize,
-                                                                out.vertexTolerance));
+        out.maxCentroidDistance = std::max(out.maxCentroidDistance,
+                                           DistanceToSurface(inside, (a + b + c) / 3, Normalize(n),
+                                                             facetSize, out.vertexTolerance));
     }
     return out;
 }
@@ -302,10 +302,9 @@ ObjectMesh MeshOne(const Shape &shape, const ObjectDesc &obj, int index,
 
 MeshResult MeshObjects(const SceneDesc &scene, const MesherOptions &options) {
     if (options.resolution < kMinMeshResolution || options.resolution > kMaxMeshResolution)
-        throw std::invalid_argument("--resolution must be in " +
-                                    std::to_string(kMinMeshResolution) + ".." +
-                                    std::to_string(kMaxMeshResolution) + ", got " +
-                                    std::to_string(options.resolution));
+        throw std::invalid_argument(
+            "--resolution must be in " + std::to_string(kMinMeshResolution) + ".." +
+            std::to_string(kMaxMeshResolution) + ", got " + std::to_string(options.resolution));
     const int count = int(scene.objects.size());
     if (options.object < -1 || options.object >= count)
         throw std::invalid_argument("--object " + std::to_string(options.object) +
@@ -322,10 +321,9 @@ MeshResult MeshObjects(const SceneDesc &scene, const MesherOptions &options) {
     for (int i = 0; i < count; ++i) {
         if (options.object >= 0 && i != options.object) continue;
         if (used + 4 > options.maxVertices)
-            throw SceneError(scene.objects[i].loc,
-                             ObjectName(scene.objects[i], i) +
-                                 ": no vertices left of --max-vertices " +
-                                 std::to_string(options.maxVertices));
+            throw SceneError(scene.objects[i].loc, ObjectName(scene.objects[i], i) +
+                                                       ": no vertices left of --max-vertices " +
+                                                       std::to_string(options.maxVertices));
         ObjectMesh m = MeshOne(*built.shapes[i], scene.objects[i], i, options,
                                options.maxVertices - used, options.object >= 0, result.warnings);
         if (m.triangles.empty()) continue;

@@ -45,8 +45,8 @@ struct MesherOptions {
 
 struct MeshStats {
     std::size_t vertices = 0, triangles = 0;
-    int objects = 0;       // objects meshed
-    double seconds = 0;    // wall time of the meshing (build included)
+    int objects = 0;     // objects meshed
+    double seconds = 0;  // wall time of the meshing (build included)
     // Every vertex lies within this distance of a point where Inside changes (bisection bound);
     // the largest over the objects.
     double vertexTolerance = 0;

@@ -248,7 +248,8 @@ class PovWriter {
         const PovGeometrySdl g = PovGeometryEncoding(opt_.mode, opt_.depthFog);
         out_ << "// Geometry image (" << kModeNames[int(opt_.mode)]
              << "): every object's texture encodes a geometry value.\n"
-             << g.prologue << "\n" << g.epilogue;
+             << g.prologue << "\n"
+             << g.epilogue;
     }
 
     void Camera(const CameraDesc &cam) {

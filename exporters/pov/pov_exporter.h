@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "core/render/aov.h"
 #include "core/model/scene.h"
+#include "core/render/aov.h"
 
 namespace zs {
 
@@ -38,11 +38,11 @@ std::string ExportPov(const SceneDesc &scene, const PovExportOptions &options);
 // scene replaced by these). Every piece is independent of where the texture sits and of its
 // transforms: a constant, the slope pattern (world-space normals) or black under fog.
 struct PovGeometrySdl {
-    std::string texture;    // the body of texture { } (a pigment and a finish)
-    std::string pigment;    // the body of pigment { }
-    std::string finish;     // the body of finish { }
-    std::string prologue;   // first in the scene, one line: #default { texture { ... } }
-    std::string epilogue;   // last: background, the depth fogs
+    std::string texture;   // the body of texture { } (a pigment and a finish)
+    std::string pigment;   // the body of pigment { }
+    std::string finish;    // the body of finish { }
+    std::string prologue;  // first in the scene, one line: #default { texture { ... } }
+    std::string epilogue;  // last: background, the depth fogs
 };
 PovGeometrySdl PovGeometryEncoding(PovExportOptions::Mode mode, const DepthFog &fog);
 

@@ -150,8 +150,9 @@ struct Reader {
     // PovSearch), written back to POV-Ray as they are.
     IsosurfaceDesc::PovSearch PovSearch(const YAML::Node &p) const {
         if (!p.IsMap())
-            Fail(p, "'povray' is a map of POV-Ray's isosurface search parameters (max_gradient, "
-                    "accuracy, max_trace, all_intersections, evaluate)");
+            Fail(p,
+                 "'povray' is a map of POV-Ray's isosurface search parameters (max_gradient, "
+                 "accuracy, max_trace, all_intersections, evaluate)");
         h.CheckKeys(p, "'povray'",
                     {"max_gradient", "accuracy", "max_trace", "all_intersections", "evaluate"});
         IsosurfaceDesc::PovSearch s;

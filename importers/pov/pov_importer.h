@@ -60,8 +60,8 @@ struct PovSourceEdit {
     size_t begin = 0, end = 0;  // bytes [begin, end) of the file's text
 };
 struct PovSourceFile {
-    std::string path;                  // as read
-    std::string includeName;           // as #include named it; empty for the scene file
+    std::string path;         // as read
+    std::string includeName;  // as #include named it; empty for the scene file
     std::string text;
     std::vector<PovSourceEdit> edits;  // ascending, not overlapping
 };

@@ -1,6 +1,8 @@
 // POV-Ray expressions evaluated at parse time: floats, vectors and colours (one 5-component
 // type with POV-Ray's promotion of floats), strings, arrays, and the built-in functions scenes
 // use. Precedence, lowest first: ?: | & (relational) (+ -) (* /) (unary - + !) (.member).
+#include "importers/pov/sdl_expr.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -8,7 +10,6 @@
 
 #include "core/expr/expr.h"
 #include "core/format.h"
-#include "importers/pov/sdl_expr.h"
 
 namespace zs::pov {
 
@@ -77,16 +78,16 @@ class ExprParser {
 
     // POV-Ray's logic works on floats (true: |v| > 1e-10) and gives 1 or 0.
     Value Or() {
-        return LeftAssoc(&ExprParser::And, "|", "|", [this](const Value &x, const Value &y,
-                                                           const Token &t) {
-            return Num::Float(Truth(Float(x, t)) || Truth(Float(y, t)) ? 1 : 0);
-        });
+        return LeftAssoc(&ExprParser::And, "|", "|",
+                         [this](const Value &x, const Value &y, const Token &t) {
+                             return Num::Float(Truth(Float(x, t)) || Truth(Float(y, t)) ? 1 : 0);
+                         });
     }
     Value And() {
-        return LeftAssoc(&ExprParser::Rel, "&", "&", [this](const Value &x, const Value &y,
-                                                           const Token &t) {
-            return Num::Float(Truth(Float(x, t)) && Truth(Float(y, t)) ? 1 : 0);
-        });
+        return LeftAssoc(&ExprParser::Rel, "&", "&",
+                         [this](const Value &x, const Value &y, const Token &t) {
+                             return Num::Float(Truth(Float(x, t)) && Truth(Float(y, t)) ? 1 : 0);
+                         });
     }
     Value Rel() {
         Value a = Add();
@@ -100,10 +101,12 @@ class ExprParser {
             double x = Float(a, t), y = Float(b, t);
             // POV-Ray's tolerance (EPSILON 1e-10) for =, !=, <= and >=; < and > are exact.
             constexpr double eps = 1e-10;
-            bool r = t.text == "<" ? x < y : t.text == "<=" ? x <= y + eps
-                     : t.text == "=" ? std::fabs(x - y) < eps
-                     : t.text == "!=" ? std::fabs(x - y) > eps : t.text == ">" ? x > y
-                                                                : x >= y - eps;
+            bool r = t.text == "<"    ? x < y
+                     : t.text == "<=" ? x <= y + eps
+                     : t.text == "="  ? std::fabs(x - y) < eps
+                     : t.text == "!=" ? std::fabs(x - y) > eps
+                     : t.text == ">"  ? x > y
+                                      : x >= y - eps;
             a = Value{Num::Float(r ? 1 : 0)};
         }
     }
@@ -231,9 +234,9 @@ class ExprParser {
             }
         }
         if (args.size() < minCount || args.size() > maxCount) {
-            std::string want = minCount == maxCount ? std::to_string(minCount)
-                                                    : std::to_string(minCount) + " to " +
-                                                          std::to_string(maxCount);
+            std::string want = minCount == maxCount
+                                   ? std::to_string(minCount)
+                                   : std::to_string(minCount) + " to " + std::to_string(maxCount);
             p_.Fail(fn, fn.text + " expects " + want + " argument(s), got " +
                             std::to_string(args.size()));
         }
@@ -557,8 +560,8 @@ class ExprParser {
             state = state * 1812433253u + 12345u;
             return num(double(state) / double(0xFFFFFFFFu));
         }
-        if (w == "vturbulence" || w == "trace" || w == "inside" ||
-            w == "min_extent" || w == "max_extent" || w == "eval_pigment")
+        if (w == "vturbulence" || w == "trace" || w == "inside" || w == "min_extent" ||
+            w == "max_extent" || w == "eval_pigment")
             p_.Fail(t, w + "() is not supported by zeroset's SDL importer yet");
         p_.Fail(t, "unknown identifier '" + w + "'");
     }
@@ -575,8 +578,7 @@ Value ExprReader::ParseExpr() { return ExprParser(*this).Additive(); }
 Num ExprReader::ParseNum(std::string_view what) {
     Token at = Peek();
     Value v = ExprParser(*this).Additive();
-    if (v.Kind() != VKind::Num)
-        Fail(at, "expected " + std::string(what) + ", got " + v.KindName());
+    if (v.Kind() != VKind::Num) Fail(at, "expected " + std::string(what) + ", got " + v.KindName());
     return std::get<Num>(v.d);
 }
 
@@ -658,14 +660,22 @@ Num ExprReader::ParseColor() {
     };
     bool keyword = t.IsWord("color") || t.IsWord("colour");
     if (keyword) t = Next();
-    if (t.IsWord("rgb")) c = fromExpr(3, false, false, false);
-    else if (t.IsWord("rgbf")) c = fromExpr(4, false, true, false);
-    else if (t.IsWord("rgbt")) c = fromExpr(4, false, false, true);
-    else if (t.IsWord("rgbft")) c = fromExpr(5, false, true, true);
-    else if (t.IsWord("srgb")) c = fromExpr(3, true, false, false);
-    else if (t.IsWord("srgbf")) c = fromExpr(4, true, true, false);
-    else if (t.IsWord("srgbt")) c = fromExpr(4, true, false, true);
-    else if (t.IsWord("srgbft")) c = fromExpr(5, true, true, true);
+    if (t.IsWord("rgb"))
+        c = fromExpr(3, false, false, false);
+    else if (t.IsWord("rgbf"))
+        c = fromExpr(4, false, true, false);
+    else if (t.IsWord("rgbt"))
+        c = fromExpr(4, false, false, true);
+    else if (t.IsWord("rgbft"))
+        c = fromExpr(5, false, true, true);
+    else if (t.IsWord("srgb"))
+        c = fromExpr(3, true, false, false);
+    else if (t.IsWord("srgbf"))
+        c = fromExpr(4, true, true, false);
+    else if (t.IsWord("srgbt"))
+        c = fromExpr(4, true, false, true);
+    else if (t.IsWord("srgbft"))
+        c = fromExpr(5, true, true, true);
     else if (t.IsWord("red") || t.IsWord("green") || t.IsWord("blue") || t.IsWord("filter") ||
              t.IsWord("transmit") || t.IsWord("gray") || t.IsWord("grey")) {
         Unget(t);  // the component keywords below
@@ -681,8 +691,12 @@ Num ExprReader::ParseColor() {
     // Old-style component keywords may follow: color red 1 green 0.5 filter 0.2 ...
     while (true) {
         Token k = Peek();
-        int idx = k.IsWord("red") ? 0 : k.IsWord("green") ? 1 : k.IsWord("blue") ? 2
-                  : k.IsWord("filter") ? 3 : k.IsWord("transmit") ? 4 : -1;
+        int idx = k.IsWord("red")        ? 0
+                  : k.IsWord("green")    ? 1
+                  : k.IsWord("blue")     ? 2
+                  : k.IsWord("filter")   ? 3
+                  : k.IsWord("transmit") ? 4
+                                         : -1;
         if (k.IsWord("gray") || k.IsWord("grey")) {
             Next();
             double g = ParseFloat("a grey level");

@@ -45,8 +45,8 @@ class Lexer {
                 std::string p(1, c);
                 for (const char *two : kTwo)
                     if (i_ + 1 < s_.size() && s_[i_] == two[0] && s_[i_ + 1] == two[1]) p = two;
-                if (p.size() == 1 && std::string_view("{}()[]<>,;.:?+-*/=!&|").find(c) ==
-                                         std::string_view::npos) {
+                if (p.size() == 1 &&
+                    std::string_view("{}()[]<>,;.:?+-*/=!&|").find(c) == std::string_view::npos) {
                     std::string shown = std::isprint((unsigned char)c)
                                             ? "'" + p + "'"
                                             : "byte 0x" + Hex((unsigned char)c);
@@ -167,18 +167,43 @@ class Lexer {
                 char e = s_[i_ + 1];
                 i_ += 2;
                 switch (e) {
-                    case 'n': v += '\n'; break;
-                    case 't': v += '\t'; break;
-                    case 'r': v += '\r'; break;
-                    case 'a': v += '\a'; break;
-                    case 'b': v += '\b'; break;
-                    case 'f': v += '\f'; break;
-                    case 'v': v += '\v'; break;
-                    case '0': v += '\0'; break;
-                    case '\\': v += '\\'; break;
-                    case '\'': v += '\''; break;
-                    case '"': v += '"'; break;
-                    default: v += '\\'; v += e; break;  // POV-Ray keeps unknown escapes
+                    case 'n':
+                        v += '\n';
+                        break;
+                    case 't':
+                        v += '\t';
+                        break;
+                    case 'r':
+                        v += '\r';
+                        break;
+                    case 'a':
+                        v += '\a';
+                        break;
+                    case 'b':
+                        v += '\b';
+                        break;
+                    case 'f':
+                        v += '\f';
+                        break;
+                    case 'v':
+                        v += '\v';
+                        break;
+                    case '0':
+                        v += '\0';
+                        break;
+                    case '\\':
+                        v += '\\';
+                        break;
+                    case '\'':
+                        v += '\'';
+                        break;
+                    case '"':
+                        v += '"';
+                        break;
+                    default:
+                        v += '\\';
+                        v += e;
+                        break;  // POV-Ray keeps unknown escapes
                 }
                 continue;
             }
@@ -205,11 +230,23 @@ bool Tokenize(std::string_view text, int file, std::vector<Token> &out, LexError
 }
 
 bool IsReservedWord(std::string_view w) {
-    static const char *kWords[] = {"x", "y", "z", "t", "u", "v", "pi", "clock", "image_width",
-                                   "image_height", "true", "false", "yes", "no", "on", "off",
-                                   "rgb", "rgbf", "rgbt", "rgbft", "color", "colour", "sphere",
-                                   "box", "plane", "union", "object", "texture", "pigment",
-                                   "finish", "camera", "light_source", "function", "array"};
+    static const char *kWords[] = {"x",           "y",
+                                   "z",           "t",
+                                   "u",           "v",
+                                   "pi",          "clock",
+                                   "image_width", "image_height",
+                                   "true",        "false",
+                                   "yes",         "no",
+                                   "on",          "off",
+                                   "rgb",         "rgbf",
+                                   "rgbt",        "rgbft",
+                                   "color",       "colour",
+                                   "sphere",      "box",
+                                   "plane",       "union",
+                                   "object",      "texture",
+                                   "pigment",     "finish",
+                                   "camera",      "light_source",
+                                   "function",    "array"};
     for (const char *k : kWords)
         if (w == k) return true;
     return false;

@@ -15,10 +15,10 @@ namespace zs::pov {
 enum class TokKind {
     Identifier,  // keywords too: the parser decides what a word means
     Number,
-    String,      // text holds the decoded value
-    Punct,       // { } ( ) [ ] < > , ; . : ? + - * / = ! & | <= >= !=
-    Directive,   // #name; text holds the name without '#'
-    End          // end of the token vector
+    String,     // text holds the decoded value
+    Punct,      // { } ( ) [ ] < > , ; . : ? + - * / = ! & | <= >= !=
+    Directive,  // #name; text holds the name without '#'
+    End         // end of the token vector
 };
 
 struct Token {

@@ -15,13 +15,14 @@ namespace zs::pov {
 namespace {
 
 const std::set<std::string> kObjects = {
-    "sphere", "box", "plane", "cylinder", "cone", "disc", "torus", "quadric", "cubic", "quartic",
-    "poly", "polynomial", "blob", "superellipsoid", "isosurface", "union", "merge",
-    "intersection", "difference", "object", "light_source", "mesh", "mesh2", "triangle",
-    "smooth_triangle"};
+    "sphere",     "box",   "plane",    "cylinder",       "cone",       "disc",   "torus",
+    "quadric",    "cubic", "quartic",  "poly",           "polynomial", "blob",   "superellipsoid",
+    "isosurface", "union", "merge",    "intersection",   "difference", "object", "light_source",
+    "mesh",       "mesh2", "triangle", "smooth_triangle"};
 const std::set<std::string> kUnsupportedObjects = {
-    "text", "lathe", "sor", "prism", "height_field", "julia_fractal", "parametric",
-    "sphere_sweep", "bicubic_patch", "polygon", "ovus", "lemon", "fractal"};
+    "text",          "lathe",      "sor",          "prism",         "height_field",
+    "julia_fractal", "parametric", "sphere_sweep", "bicubic_patch", "polygon",
+    "ovus",          "lemon",      "fractal"};
 
 }  // namespace
 
@@ -51,14 +52,22 @@ CameraVal ObjectReader::ParseCamera(const Token &kw) {
         if (t.kind == TokKind::End) Fail(kw, "camera not closed");
         const std::string &w = t.text;
         CameraDesc &c = cam.desc;
-        if (w == "perspective") c.type = CameraDesc::Type::Perspective;
-        else if (w == "orthographic") c.type = CameraDesc::Type::Orthographic;
-        else if (w == "location") c.location = ParseVector();
-        else if (w == "look_at") c.lookAt = ParseVector();
-        else if (w == "direction") c.direction = ParseVector();
-        else if (w == "right") c.right = ParseVector();
-        else if (w == "up") c.up = ParseVector();
-        else if (w == "sky") c.sky = ParseVector();
+        if (w == "perspective")
+            c.type = CameraDesc::Type::Perspective;
+        else if (w == "orthographic")
+            c.type = CameraDesc::Type::Orthographic;
+        else if (w == "location")
+            c.location = ParseVector();
+        else if (w == "look_at")
+            c.lookAt = ParseVector();
+        else if (w == "direction")
+            c.direction = ParseVector();
+        else if (w == "right")
+            c.right = ParseVector();
+        else if (w == "up")
+            c.up = ParseVector();
+        else if (w == "sky")
+            c.sky = ParseVector();
         else if (w == "angle") {
             AcceptWord("horizontal");
             if (AcceptWord("vertical"))
@@ -72,8 +81,10 @@ CameraVal ObjectReader::ParseCamera(const Token &kw) {
                    w == "confidence" || w == "variance") {
             Warn(t, "focal blur (" + w + ") is not modelled; the image is in focus");
             result_.approximations.push_back(Loc(t).ToString() + ": focal blur");
-            if (w == "focal_point") ParseVector();
-            else ParseFloat();
+            if (w == "focal_point")
+                ParseVector();
+            else
+                ParseFloat();
             if (w == "blur_samples" && AcceptPunct(",")) ParseFloat();
             RecordEdit(t, PovSourceEdit::Kind::Remove, false);
         } else if (w == "normal") {
@@ -81,8 +92,9 @@ CameraVal ObjectReader::ParseCamera(const Token &kw) {
             SkipBlock(t);
             RecordEdit(t, PovSourceEdit::Kind::Remove);
         } else if (!ParseTransformModifier(t, cam.transforms)) {
-            Fail(t, "unexpected '" + w + "' in camera (expected location, look_at, angle, right, "
-                    "up, direction, sky, perspective, orthographic or a transform)");
+            Fail(t, "unexpected '" + w +
+                        "' in camera (expected location, look_at, angle, right, "
+                        "up, direction, sky, perspective, orthographic or a transform)");
         }
     }
     return cam;
@@ -170,8 +182,11 @@ class MeshBuilder {
 // right after the '{') to its finish (after the modifiers).
 struct ObjectReader::ObjectRead {
     ObjectRead(ObjectReader &p, const Token &start)
-        : start(start), kind(start.text), o(std::make_shared<ObjectVal>()),
-          kindForBounds(kind), isoFnTok(start) {
+        : start(start),
+          kind(start.text),
+          o(std::make_shared<ObjectVal>()),
+          kindForBounds(kind),
+          isoFnTok(start) {
         o->desc.loc = p.Loc(start);
         // `sturm` picks POV-Ray's solver; zeroset's are exact either way, so it is read and kept
         // out of the way.
@@ -188,15 +203,15 @@ struct ObjectReader::ObjectRead {
     // The kind's keywords allowed among the modifiers.
     std::function<bool(const Token &)> extra = [](const Token &) { return false; };
     std::function<bool(const Token &)> acceptSturm;
-    bool open = false;  // cylinder, cone, isosurface
+    bool open = false;      // cylinder, cone, isosurface
     double r1 = 0, r2 = 0;  // cylinder and cone
     Vec3 base, cap;
     std::shared_ptr<FunctionDef> isoFn;  // isosurface
     Token isoFnTok;
     std::vector<std::shared_ptr<ObjectVal>> children;  // CSG
-    std::vector<size_t> childOps;  // CSG: transforms given before each child
-    std::shared_ptr<ObjectDesc> discClip;  // disc: its radius (and hole) as a clip
-    std::shared_ptr<MeshBuilder> meshBuilder;  // mesh, mesh2, triangle, smooth_triangle
+    std::vector<size_t> childOps;                      // CSG: transforms given before each child
+    std::shared_ptr<ObjectDesc> discClip;              // disc: its radius (and hole) as a clip
+    std::shared_ptr<MeshBuilder> meshBuilder;          // mesh, mesh2, triangle, smooth_triangle
     struct Mesh2 {
         std::vector<Vec3> vertices, normals;
         std::vector<std::pair<Vec3, Token>> faces, normalFaces, uvFaces;
@@ -230,8 +245,8 @@ bool ObjectReader::ReadObjectRef(ObjectRead &read) {
         Token at = Peek();
         Value v = ParseExpr();
         if (v.Kind() != VKind::Object)
-            Fail(at, std::string("expected an object identifier in object { }, got ") +
-                         v.KindName());
+            Fail(at,
+                 std::string("expected an object identifier in object { }, got ") + v.KindName());
         src = std::get<std::shared_ptr<ObjectVal>>(v.d);
         if (!src) return false;
     }
@@ -255,15 +270,16 @@ void ObjectReader::ReadLightSource(ObjectRead &read) {
     extra = [this, o](const Token &t) {
         const std::string &w = t.text;
         if (w == "spotlight" || w == "cylinder" || w == "parallel" || w == "area_light") {
-            Warn(
-                t,
-                w + " light drawn as a point light at its position (zeroset has point lights)");
+            Warn(t, w + " light drawn as a point light at its position (zeroset has point lights)");
             result_.approximations.push_back(Loc(t).ToString() + ": " + w +
                                              " light drawn as a point light");
             if (w == "area_light") {
-                ParseVector(); AcceptPunct(",");
-                ParseVector(); AcceptPunct(",");
-                ParseFloat(); AcceptPunct(",");
+                ParseVector();
+                AcceptPunct(",");
+                ParseVector();
+                AcceptPunct(",");
+                ParseFloat();
+                AcceptPunct(",");
                 ParseFloat();
             }
             return true;
@@ -286,8 +302,10 @@ void ObjectReader::ReadLightSource(ObjectRead &read) {
                 // not drawn here.
                 ExpectPunct("{", "after looks_like");
                 Token inner = Next();
-                if (IsObjectStart(inner)) ParseObject(inner);
-                else Fail(inner, "expected an object in looks_like");
+                if (IsObjectStart(inner))
+                    ParseObject(inner);
+                else
+                    Fail(inner, "expected an object in looks_like");
                 ExpectPunct("}", "closing looks_like");
             } else if (w == "projected_through") {
                 SkipBlock(t);
@@ -441,8 +459,7 @@ void ObjectReader::ReadMesh(ObjectRead &read) {
                 if (m.IsWord("texture")) {
                     ParseTextureBlock(m, std::nullopt);
                     RecordEdit(m, PovSourceEdit::Kind::Texture);
-                    Warn(m,
-                         "a texture per mesh triangle is not modelled; the mesh's own is used");
+                    Warn(m, "a texture per mesh triangle is not modelled; the mesh's own is used");
                     continue;
                 }
                 Fail(m, "unexpected '" + m.text + "' in " + t.text);
@@ -452,8 +469,9 @@ void ObjectReader::ReadMesh(ObjectRead &read) {
         if (t.IsWord("inside_vector")) {
             Vec3 v = ParseVector("the inside vector");
             if (!(std::fabs(v.x) < 1e-12 && std::fabs(v.y) < 1e-12 && v.z > 0))
-                Warn(t, "inside_vector other than +z: zeroset's mesh inside test counts "
-                        "crossings along +z");
+                Warn(t,
+                     "inside_vector other than +z: zeroset's mesh inside test counts "
+                     "crossings along +z");
             return true;
         }
         if (t.IsWord("hierarchy") || t.IsWord("smooth")) {
@@ -543,8 +561,9 @@ void ObjectReader::ReadMesh2(ObjectRead &read) {
         } else if (w == "inside_vector") {
             Vec3 v = ParseVector("the inside vector");
             if (!(std::fabs(v.x) < 1e-12 && std::fabs(v.y) < 1e-12 && v.z > 0))
-                Warn(t, "inside_vector other than +z: zeroset's mesh inside test counts "
-                        "crossings along +z");
+                Warn(t,
+                     "inside_vector other than +z: zeroset's mesh inside test counts "
+                     "crossings along +z");
         } else {
             return false;
         }
@@ -562,8 +581,7 @@ void ObjectReader::FinishMesh2(ObjectRead &read) {
     const bool smooth = !mesh2.normals.empty();
     if (smooth && mesh2.normalFaces.empty() && mesh2.normals.size() != mesh2.vertices.size())
         Fail(start, "mesh2 has " + std::to_string(mesh2.normals.size()) + " normals for " +
-                        std::to_string(mesh2.vertices.size()) +
-                        " vertices and no normal_indices");
+                        std::to_string(mesh2.vertices.size()) + " vertices and no normal_indices");
     if (!mesh2.normalFaces.empty() && mesh2.normalFaces.size() != mesh2.faces.size())
         Fail(start, "mesh2 normal_indices has " + std::to_string(mesh2.normalFaces.size()) +
                         " entries for " + std::to_string(mesh2.faces.size()) + " faces");
@@ -691,8 +709,8 @@ void ObjectReader::ReadPoly(ObjectRead &read) {
         AcceptPunct(",");
     }
     if (order > kMaxPolyDegree)
-        Fail(start, "poly of order " + std::to_string(order) +
-                        ": zeroset solves degrees up to " + std::to_string(kMaxPolyDegree));
+        Fail(start, "poly of order " + std::to_string(order) + ": zeroset solves degrees up to " +
+                        std::to_string(kMaxPolyDegree));
     // Coefficients in POV-Ray's order: descending lexicographic (i, j, k), i+j+k <= order.
     std::vector<std::array<int, 3>> exps;
     for (int i = order; i >= 0; --i)
@@ -707,8 +725,8 @@ void ObjectReader::ReadPoly(ObjectRead &read) {
         double c = ParseListFloat("a coefficient");
         if (c != 0) pd.terms.push_back({exps[n][0], exps[n][1], exps[n][2], c});
     }
-    ExpectPunct(
-        ">", "closing the coefficient list (" + std::to_string(exps.size()) + " coefficients)");
+    ExpectPunct(">",
+                "closing the coefficient list (" + std::to_string(exps.size()) + " coefficients)");
     d.shape = pd;
     extra = acceptSturm;
 }
@@ -730,8 +748,10 @@ void ObjectReader::ReadPolynomial(ObjectRead &read) {
         Token x = ExpectIdentifier("xyz(i, j, k)");
         if (x.text != "xyz") Fail(x, "expected xyz(i, j, k): c, got '" + x.text + "'");
         ExpectPunct("(", "after xyz");
-        int i = int(ParseFloat()); AcceptPunct(",");
-        int j = int(ParseFloat()); AcceptPunct(",");
+        int i = int(ParseFloat());
+        AcceptPunct(",");
+        int j = int(ParseFloat());
+        AcceptPunct(",");
         int k = int(ParseFloat());
         ExpectPunct(")", "closing xyz(");
         ExpectPunct(":", "after xyz(i, j, k)");
@@ -980,16 +1000,15 @@ bool ObjectReader::FinishIsosurface(ObjectRead &read) {
         if (!v || v->Kind() != VKind::Function) return nullptr;
         return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
     };
-    auto text = TranslateFunction(
-        *isoFn, lookup, size_t(std::min<int64_t>(opt_.limits.exprNodes, 1'000'000)) * 64);
+    auto text = TranslateFunction(*isoFn, lookup,
+                                  size_t(std::min<int64_t>(opt_.limits.exprNodes, 1'000'000)) * 64);
     if (auto *err = std::get_if<FunctionError>(&text)) {
         const Token &at = err->where.file >= 0 ? err->where : isoFnTok;
         if (!opt_.skipUnsupported)
             Fail(at, err->message + "; --skip-unsupported leaves this isosurface out");
         // A function zeroset cannot express is unsupported geometry, like a lathe.
         Warn(at, err->message + ": the isosurface is left out (--skip-unsupported)");
-        result_.skipped.push_back(Loc(start).ToString() + ": isosurface (" + err->message +
-                                  ")");
+        result_.skipped.push_back(Loc(start).ToString() + ": isosurface (" + err->message + ")");
         RecordEdit(start, PovSourceEdit::Kind::Remove);  // and from the original's geometry
         return false;
     }
@@ -1015,8 +1034,8 @@ void ObjectReader::ReadCsg(ObjectRead &read) {
     auto &children = read.children;
     std::vector<size_t> &childOps = read.childOps;
     CsgDesc csg;
-    csg.op = kind == "union" ? CsgDesc::Op::Union
-             : kind == "merge" ? CsgDesc::Op::Merge
+    csg.op = kind == "union"          ? CsgDesc::Op::Union
+             : kind == "merge"        ? CsgDesc::Op::Merge
              : kind == "intersection" ? CsgDesc::Op::Intersection
                                       : CsgDesc::Op::Difference;
     if (ZS_MUTANT("import-csg-op") && kind != "merge") csg.op = CsgDesc::Op::Union;
@@ -1081,8 +1100,7 @@ void ObjectReader::FinishCsg(ObjectRead &read) {
         }
         csg.children.push_back(std::move(cd));
     }
-    if (csg.children.empty() && o->lights.empty())
-        Warn(start, kind + " with no objects");
+    if (csg.children.empty() && o->lights.empty()) Warn(start, kind + " with no objects");
 }
 
 // The head of the object's kind; false: the object is left out.
@@ -1175,10 +1193,10 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
                 NoteApproximation(*o->texture, t, "layered textures (the top layer is used)");
             o->texture = ParseTextureBlock(t, base);
             if (w == "texture") o->hadTextureBlock = true;
-            RecordEdit(t, w == "texture"    ? PovSourceEdit::Kind::Texture
-                          : w == "pigment"  ? PovSourceEdit::Kind::Pigment
-                          : w == "finish"   ? PovSourceEdit::Kind::Finish
-                                            : PovSourceEdit::Kind::Material);
+            RecordEdit(t, w == "texture"   ? PovSourceEdit::Kind::Texture
+                          : w == "pigment" ? PovSourceEdit::Kind::Pigment
+                          : w == "finish"  ? PovSourceEdit::Kind::Finish
+                                           : PovSourceEdit::Kind::Material);
         } else if (w == "normal") {
             Texture tex = o->texture ? *o->texture : DefaultTexture();
             NoteApproximation(tex, t, "normal { } (bump pattern)");
@@ -1274,8 +1292,9 @@ std::shared_ptr<ObjectVal> ObjectReader::ParseObject(const Token &start) {
     const std::string &kind = start.text;
     if (kUnsupportedObjects.count(kind)) {
         if (!opt_.skipUnsupported)
-            Fail(start, kind + " is not modelled by zeroset (implicit surfaces, quadrics and CSG "
-                              "only); --skip-unsupported leaves it out and renders the rest");
+            Fail(start, kind +
+                            " is not modelled by zeroset (implicit surfaces, quadrics and CSG "
+                            "only); --skip-unsupported leaves it out and renders the rest");
         Warn(start, kind + " is not modelled by zeroset: left out (--skip-unsupported)");
         result_.skipped.push_back(Loc(start).ToString() + ": " + kind);
         SkipBlock(start);
@@ -1292,9 +1311,9 @@ std::shared_ptr<ObjectVal> ObjectReader::ParseObject(const Token &start) {
     ObjectDesc &d = read.o->desc;
     std::string &kindForBounds = read.kindForBounds;
     // POV-Ray's default for the shapes it may solve either way: its closed-form solver.
-    if (!d.povSturm && (std::holds_alternative<PolyDesc>(d.shape) ||
-                        std::holds_alternative<TorusDesc>(d.shape) ||
-                        std::holds_alternative<BlobDesc>(d.shape)))
+    if (!d.povSturm &&
+        (std::holds_alternative<PolyDesc>(d.shape) || std::holds_alternative<TorusDesc>(d.shape) ||
+         std::holds_alternative<BlobDesc>(d.shape)))
         d.povSturm = false;
     o->povKind = kindForBounds;
     return o;

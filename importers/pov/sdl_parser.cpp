@@ -109,7 +109,7 @@ Value Parser::ParseRValue() {
         if (w == "texture" || w == "pigment" || w == "finish" || w == "material") {
             Next();
             Value v;
-            v.part = w == "pigment" ? Value::TexPart::Pigment
+            v.part = w == "pigment"  ? Value::TexPart::Pigment
                      : w == "finish" ? Value::TexPart::Finish
                                      : Value::TexPart::Texture;
             Texture tex = ParseTextureBlock(t, std::nullopt);
@@ -165,11 +165,10 @@ Value Parser::ParseRValue() {
             v.d = ParseColorMap(t);
             return v;
         }
-        if (w == "normal" || w == "interior" ||
-            w == "media" || w == "fog" || w == "rainbow" || w == "sky_sphere" ||
-            w == "density" || w == "normal_map" || w == "slope_map" ||
-            w == "texture_map" || w == "density_map" || w == "interior_texture" ||
-            w == "spline" || w == "photons" || w == "radiosity") {
+        if (w == "normal" || w == "interior" || w == "media" || w == "fog" || w == "rainbow" ||
+            w == "sky_sphere" || w == "density" || w == "normal_map" || w == "slope_map" ||
+            w == "texture_map" || w == "density_map" || w == "interior_texture" || w == "spline" ||
+            w == "photons" || w == "radiosity") {
             Next();
             ExpectPunct("{", "after " + w);
             Value v;
@@ -251,10 +250,14 @@ void Parser::ParseTopLevel(const Token &t) {
             } else if (g == "adc_bailout" || g == "number_of_waves" || g == "noise_generator" ||
                        g == "max_intersections" || g == "irid_wavelength" || g == "hf_gray_16" ||
                        g == "charset" || g == "mm_per_unit" || g == "subsurface") {
-                if (g == "charset") ExpectIdentifier("a charset");
-                else if (g == "irid_wavelength") ParseColor();
-                else if (g == "subsurface") SkipBlock(k);
-                else ParseBool();
+                if (g == "charset")
+                    ExpectIdentifier("a charset");
+                else if (g == "irid_wavelength")
+                    ParseColor();
+                else if (g == "subsurface")
+                    SkipBlock(k);
+                else
+                    ParseBool();
             } else if (g == "radiosity" || g == "photons") {
                 Warn(k, g + " is not modelled (zeroset renders POV-Ray's classic lighting)");
                 Token n = Peek();
@@ -277,8 +280,9 @@ void Parser::ParseTopLevel(const Token &t) {
         RecordEdit(t, PovSourceEdit::Kind::Remove);
         return;
     }
-    Fail(t, "unexpected '" + w + "' at the top level (expected an object, camera, light_source, "
-            "background, global_settings or a directive)");
+    Fail(t, "unexpected '" + w +
+                "' at the top level (expected an object, camera, light_source, "
+                "background, global_settings or a directive)");
 }
 
 void Parser::AddObject(const ObjectVal &o, const Token &at) {
@@ -293,9 +297,9 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
     NoteTexture(tex, d.loc);
     // POV-Ray removes a manual bound at the top level except on polys, quadrics and CSG
     // ("Unnecessary bounding object removed", parse.cpp Link_To_Frame): do the same.
-    static const std::set<std::string> kKeeps = {"union", "merge", "intersection", "difference",
-                                                 "poly", "cubic", "quartic", "polynomial",
-                                                 "quadric"};
+    static const std::set<std::string> kKeeps = {"union",      "merge",      "intersection",
+                                                 "difference", "poly",       "cubic",
+                                                 "quartic",    "polynomial", "quadric"};
     bool keepsBound = kKeeps.count(o.povKind) > 0;
     if (d.boundedBy && !keepsBound) {
         Warn(at, "unnecessary bounding object removed (as POV-Ray removes it)");

@@ -2,6 +2,8 @@
 // vectors. #while and #for jump back by index; macro bodies are re-read with their parameters
 // bound in a new scope; #if branches not taken are skipped by directive nesting without being
 // evaluated. POV-Ray's scoping is dynamic: a macro sees its callers' locals.
+#include "importers/pov/sdl_stream.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,8 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include "importers/pov/sdl_stream.h"
 
 namespace zs::pov {
 
@@ -20,24 +20,34 @@ constexpr double kPovEpsilon = 1e-10;
 
 const char *Value::KindName() const {
     switch (Kind()) {
-        case VKind::None: return "nothing";
+        case VKind::None:
+            return "nothing";
         case VKind::Num: {
             const Num &n = std::get<Num>(d);
             return n.color ? "a colour" : n.n == 1 ? "a float" : "a vector";
         }
-        case VKind::String: return "a string";
-        case VKind::Array: return "an array";
-        case VKind::Object: return "an object";
+        case VKind::String:
+            return "a string";
+        case VKind::Array:
+            return "an array";
+        case VKind::Object:
+            return "an object";
         case VKind::Texture:
             return part == TexPart::Pigment  ? "a pigment"
                    : part == TexPart::Finish ? "a finish"
                                              : "a texture";
-        case VKind::Camera: return "a camera";
-        case VKind::Function: return "a function";
-        case VKind::Transform: return "a transform";
-        case VKind::ColorMap: return "a colour map";
-        case VKind::Opaque: return "a block";
-        case VKind::Macro: return "a macro";
+        case VKind::Camera:
+            return "a camera";
+        case VKind::Function:
+            return "a function";
+        case VKind::Transform:
+            return "a transform";
+        case VKind::ColorMap:
+            return "a colour map";
+        case VKind::Opaque:
+            return "a block";
+        case VKind::Macro:
+            return "a macro";
     }
     return "a value";
 }
@@ -165,9 +175,10 @@ std::string TokenStream::ResolveInclude(const Token &at, const std::string &name
         escaped = true;
     }
     if (escaped)
-        Fail(at, "cannot include '" + name + "': it resolves outside the include search path ("
-                 "'..' or a symbolic link leaving the scene's folder, -L folders and POV-Ray's "
-                 "library paths is refused)");
+        Fail(at, "cannot include '" + name +
+                     "': it resolves outside the include search path ("
+                     "'..' or a symbolic link leaving the scene's folder, -L folders and POV-Ray's "
+                     "library paths is refused)");
     std::string searched;
     for (const std::string &d : dirs)
         searched += (searched.empty() ? "" : ", ") + (d.empty() ? "." : d);
@@ -235,8 +246,10 @@ std::string TokenStream::Chain() const {
         if (n > 2 * keep && fromTop >= keep && fromTop < n - keep) continue;
         const Frame &f = frames_[i];
         std::string where = Loc(f.caller).ToString();
-        if (f.isMacro) s += "\n  in macro " + f.macroName + " called at " + where;
-        else if (f.isInclude) s += "\n  included from " + where;
+        if (f.isMacro)
+            s += "\n  in macro " + f.macroName + " called at " + where;
+        else if (f.isInclude)
+            s += "\n  included from " + where;
     }
     return s;
 }
@@ -399,10 +412,14 @@ bool TokenStream::AcceptWord(std::string_view w) {
 namespace {
 std::string Describe(const Token &t) {
     switch (t.kind) {
-        case TokKind::End: return "the end of the file";
-        case TokKind::String: return "string \"" + t.text + "\"";
-        case TokKind::Directive: return "#" + t.text;
-        default: return "'" + t.text + "'";
+        case TokKind::End:
+            return "the end of the file";
+        case TokKind::String:
+            return "string \"" + t.text + "\"";
+        case TokKind::Directive:
+            return "#" + t.text;
+        default:
+            return "'" + t.text + "'";
     }
 }
 }  // namespace
@@ -791,16 +808,19 @@ bool TokenStream::HandleDirective(const Token &t) {
     } else if (d == "debug" || d == "warning" || d == "render" || d == "statistics") {
         std::string s = ReadString("a message");
         if (d == "warning") Warn(t, s);
-        if (opt_.debugOut) opt_.debugOut(s);
-        else std::fputs(s.c_str(), stderr);
+        if (opt_.debugOut)
+            opt_.debugOut(s);
+        else
+            std::fputs(s.c_str(), stderr);
     } else if (d == "error") {
         std::string s = ReadString("a message");
         Fail(t, "#error: " + s);
     } else if (d == "default") {
         ReadDefault(t);
     } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write" || d == "append") {
-        Fail(t, "#" + d + ": file input and output are refused (POV-Ray's I/O restrictions; "
-                          "zeroset reads only the scene and its includes)");
+        Fail(t, "#" + d +
+                    ": file input and output are refused (POV-Ray's I/O restrictions; "
+                    "zeroset reads only the scene and its includes)");
     } else {
         Fail(t, "unknown directive #" + d);
     }
@@ -849,7 +869,8 @@ void TokenStream::EndDirective(const Token &t) {
             std::get<Num>(v->d).c[0] = next;
             if (c.forStep > 0 ? next <= c.forEnd + kPovEpsilon : next >= c.forEnd - kPovEpsilon)
                 f.pos = c.condPos;
-            else f.conds.pop_back();
+            else
+                f.conds.pop_back();
             break;
         }
     }

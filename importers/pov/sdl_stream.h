@@ -83,7 +83,7 @@ class TokenStream {
     virtual double ReadCondition(std::string_view what) = 0;  // a whole expression
     virtual double ReadFloat(std::string_view what) = 0;
     virtual std::string ReadString(std::string_view what) = 0;
-    virtual Value ReadDeclaredValue() = 0;  // what #declare and macro arguments accept
+    virtual Value ReadDeclaredValue() = 0;         // what #declare and macro arguments accept
     virtual void ReadDefault(const Token &t) = 0;  // #default { ... }, after the keyword
 
   private:

@@ -13,12 +13,14 @@ namespace zs::pov {
 namespace {
 
 const std::set<std::string> kPatterns = {
-    "agate", "aoi", "average", "boxed", "brick", "bozo", "bumps", "cells", "checker",
-    "crackle", "cubic", "cylindrical", "density_file", "dents", "facets", "function",
-    "gradient", "granite", "hexagon", "image_map", "image_pattern", "julia", "leopard",
-    "magnet", "mandel", "marble", "object", "onion", "pavement", "pigment_pattern", "planar",
-    "quilted", "radial", "ripples", "slope", "spherical", "spiral1", "spiral2", "spotted",
-    "square", "tiling", "triangular", "waves", "wood", "wrinkles", "uv_mapping", "projection"};
+    "agate",        "aoi",       "average",       "boxed",      "brick",     "bozo",
+    "bumps",        "cells",     "checker",       "crackle",    "cubic",     "cylindrical",
+    "density_file", "dents",     "facets",        "function",   "gradient",  "granite",
+    "hexagon",      "image_map", "image_pattern", "julia",      "leopard",   "magnet",
+    "mandel",       "marble",    "object",        "onion",      "pavement",  "pigment_pattern",
+    "planar",       "quilted",   "radial",        "ripples",    "slope",     "spherical",
+    "spiral1",      "spiral2",   "spotted",       "square",     "tiling",    "triangular",
+    "waves",        "wood",      "wrinkles",      "uv_mapping", "projection"};
 
 TransformOp MakeOp(TransformOp::Kind k, Vec3 v) {
     TransformOp op;
@@ -124,7 +126,6 @@ struct TextureBuilder {
         return true;
     }
 
-
     // pigment { ... } contents up to `close` ("}" or "]"), which is consumed: an optional
     // pigment identifier, a colour or a pattern, then modifiers.
     void PigmentContents(Texture &tex, const Token &kw, const char *close) {
@@ -171,9 +172,9 @@ struct TextureBuilder {
         }
     }
     bool IsPigmentModifier(const Token &t) {
-        static const std::set<std::string> k = {"translate", "rotate", "scale", "matrix",
-                                                "transform", "quick_color", "quick_colour",
-                                                "turbulence", "warp"};
+        static const std::set<std::string> k = {"translate",    "rotate",     "scale",
+                                                "matrix",       "transform",  "quick_color",
+                                                "quick_colour", "turbulence", "warp"};
         return t.kind == TokKind::Identifier && k.count(t.text);
     }
 
@@ -270,18 +271,24 @@ struct TextureBuilder {
                 }
                 return n.c[0];
             };
-            if (w == "ambient") m.ambient = value();
+            if (w == "ambient")
+                m.ambient = value();
             else if (w == "diffuse") {
                 m.diffuse = value();
                 if (p.AcceptPunct(",")) {
                     double back = p.ParseFloat("the backside diffuse");
                     if (back != 0) p.NoteApproximation(tex, t, "backside diffuse");
                 }
-            } else if (w == "brilliance") m.brilliance = value();
-            else if (w == "phong") m.phong = value();
-            else if (w == "phong_size") m.phongSize = value();
-            else if (w == "specular") m.specular = value();
-            else if (w == "roughness") m.roughness = value();
+            } else if (w == "brilliance")
+                m.brilliance = value();
+            else if (w == "phong")
+                m.phong = value();
+            else if (w == "phong_size")
+                m.phongSize = value();
+            else if (w == "specular")
+                m.specular = value();
+            else if (w == "roughness")
+                m.roughness = value();
             else if (w == "reflection") {
                 if (p.AcceptPunct("{")) {
                     Num n = p.ParseNum("a reflection value");
@@ -298,8 +305,9 @@ struct TextureBuilder {
                         extra = true;
                     }
                     if (extra)
-                        p.NoteApproximation(tex, t,
-                             "reflection { } options (variable reflection, fresnel, metallic)");
+                        p.NoteApproximation(
+                            tex, t,
+                            "reflection { } options (variable reflection, fresnel, metallic)");
                 } else {
                     m.reflection = value();
                 }
@@ -320,12 +328,13 @@ struct TextureBuilder {
                     if (x.IsPunct("}") && depth-- == 0) break;
                 }
             } else {
-                p.Fail(t, "unexpected '" + w + "' in finish (expected ambient, diffuse, "
-                          "brilliance, phong, phong_size, specular, roughness, reflection, ...)");
+                p.Fail(t,
+                       "unexpected '" + w +
+                           "' in finish (expected ambient, diffuse, "
+                           "brilliance, phong, phong_size, specular, roughness, reflection, ...)");
             }
         }
     }
-
 
     void TextureContents(Texture &tex, const Token &kw) {
         Token first = p.Peek();
@@ -334,8 +343,9 @@ struct TextureBuilder {
                 first.text == "tiles") {
                 // texture { checker texture {A} texture {B} } and texture maps: the first
                 // texture stands in.
-                p.NoteApproximation(tex, first,
-                     "patterned texture '" + first.text + "' (its first texture is used)");
+                p.NoteApproximation(
+                    tex, first,
+                    "patterned texture '" + first.text + "' (its first texture is used)");
                 bool got = false;
                 int depth = 0;
                 while (true) {
@@ -367,8 +377,9 @@ struct TextureBuilder {
             } else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
                 // A texture's transform moves its pattern only.
             } else {
-                p.Fail(t, "unexpected '" + t.text + "' in texture (expected pigment, finish, "
-                          "normal or a transform)");
+                p.Fail(t, "unexpected '" + t.text +
+                              "' in texture (expected pigment, finish, "
+                              "normal or a transform)");
             }
         }
     }
@@ -388,10 +399,13 @@ struct TextureBuilder {
                 Token t = p.Next();
                 if (t.IsPunct("}")) break;
                 if (t.kind == TokKind::End) p.Fail(kw, "material not closed");
-                if (t.IsWord("texture")) tex = ParseBlock(t, tex);
-                else if (t.IsWord("interior")) p.SkipBlock(t);
+                if (t.IsWord("texture"))
+                    tex = ParseBlock(t, tex);
+                else if (t.IsWord("interior"))
+                    p.SkipBlock(t);
                 else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
-                } else p.Fail(t, "unexpected '" + t.text + "' in material");
+                } else
+                    p.Fail(t, "unexpected '" + t.text + "' in material");
             }
         }
         return tex;
@@ -564,8 +578,9 @@ std::vector<TransformOp> TextureReader::ParseTransformBlock(const Token &kw) {
             }
         }
         if (!ParseTransformModifier(t, ops))
-            Fail(t, "unexpected '" + t.text + "' in transform (expected translate, rotate, scale, "
-                    "matrix, transform or inverse)");
+            Fail(t, "unexpected '" + t.text +
+                        "' in transform (expected translate, rotate, scale, "
+                        "matrix, transform or inverse)");
     }
     return inverse ? InverseOps(ops) : ops;
 }

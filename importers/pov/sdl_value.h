@@ -19,7 +19,7 @@ namespace zs::pov {
 // Floats, vectors (2 to 5 components) and colours share POV-Ray's 5-component representation:
 // a float used where a vector is expected is promoted to every component.
 struct Num {
-    int n = 1;  // 1 = float, 2..5 = vector
+    int n = 1;           // 1 = float, 2..5 = vector
     bool color = false;  // r g b filter transmit
     double c[5] = {0, 0, 0, 0, 0};
     static Num Float(double v) {
@@ -56,7 +56,7 @@ struct CameraVal {
 struct MacroDef {
     std::string name;
     std::vector<std::string> params;
-    int file = -1;             // the token vector it lives in
+    int file = -1;              // the token vector it lives in
     size_t begin = 0, end = 0;  // body tokens [begin, end), end at its #end
     Token where;
 };
@@ -75,8 +75,20 @@ using ValueData =
                  std::shared_ptr<ObjectVal>, Texture, CameraVal, std::shared_ptr<FunctionDef>,
                  std::vector<TransformOp>, ColorMap, Opaque, std::shared_ptr<MacroDef>>;
 
-enum class VKind { None, Num, String, Array, Object, Texture, Camera, Function, Transform,
-                   ColorMap, Opaque, Macro };
+enum class VKind {
+    None,
+    Num,
+    String,
+    Array,
+    Object,
+    Texture,
+    Camera,
+    Function,
+    Transform,
+    ColorMap,
+    Opaque,
+    Macro
+};
 
 struct Value {
     ValueData d;

@@ -22,6 +22,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
 #include "tests/test_output.h"
 
 extern char **environ;

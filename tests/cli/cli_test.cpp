@@ -1,5 +1,6 @@
 // The zeroset executable end to end: exit codes, messages, and no partial output on failure.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -13,7 +14,6 @@
 #include "tests/cli/run_zeroset.h"
 #include "tests/povray_available.h"
 #include "tests/test_output.h"
-#include <sys/wait.h>
 
 namespace {
 
@@ -75,7 +75,7 @@ TEST(Cli, UnwritableOutputExitsOneWithoutLeftovers) {
     fs::path d = TempDir("unwritable");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
     RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
-                      (d / "no-such-dir" / "out.png").string() + " --width 8 --height 8 -q");
+                             (d / "no-such-dir" / "out.png").string() + " --width 8 --height 8 -q");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_FALSE(fs::exists(d / "no-such-dir"));
 }
@@ -93,9 +93,9 @@ TEST(Cli, MissingImageModuleIsAClearErrorAndNoImage) {
     // by the module.
     RunResult png = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
                                (d / "out.png").string() + " --width 8 --height 8 -q");
-    RunResult exr = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
-                               (d / "out.exr").string() + " --width 8 --height 8 -q" +
-                               " --exr-layout blender");
+    RunResult exr =
+        RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.exr").string() +
+                   " --width 8 --height 8 -q" + " --exr-layout blender");
     r = RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.tif").string() +
                    " --width 8 --height 8 -q");
     ::unsetenv("ZEROSET_IMAGE_MODULE");
@@ -155,9 +155,9 @@ TEST(Cli, BlenderExrLayout) {
 TEST(Cli, ProgressLines) {
     fs::path d = TempDir("progress");
     WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n");
-    RunResult r = RunZeroset("render " + (d / "s.yaml").string() + " -o " +
-                             (d / "out.png").string() +
-                             " --width 40 --height 20 --threads 3 -q --progress lines");
+    RunResult r =
+        RunZeroset("render " + (d / "s.yaml").string() + " -o " + (d / "out.png").string() +
+                   " --width 40 --height 20 --threads 3 -q --progress lines");
     ASSERT_EQ(r.status, 0) << r.output;
     std::istringstream lines(r.output);
     int count = 0, last = -1;
@@ -211,8 +211,8 @@ TEST(Cli, ImportWritesJsonForAJsonOutput) {
               "camera { location <0, 0, -5> look_at <0, 0, 0> }\n"
               "light_source { <5, 5, -5> color rgb 1 }\n"
               "sphere { <0, 0, 0>, 1 pigment { rgb <1, 0.5, 0.25> } }\n");
-    RunResult r = RunZeroset("import " + (d / "s.pov").string() + " -o " + (d / "s.json").string() +
-                             " -q");
+    RunResult r =
+        RunZeroset("import " + (d / "s.pov").string() + " -o " + (d / "s.json").string() + " -q");
     ASSERT_EQ(r.status, 0) << r.output;
     std::ifstream f(d / "s.json");
     std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -275,8 +275,9 @@ namespace {
 // zeroset mesh: what the Blender add-on runs for each object (`--object N -o tmp.ply`).
 TEST(Cli, MeshWritesAPlyOfTheChosenObject) {
     fs::path d = TempDir("mesh");
-    WriteFile(d / "s.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n"
-                            "  - torus: {major: 1, minor: 0.25}\n");
+    WriteFile(d / "s.yaml",
+              "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n"
+              "  - torus: {major: 1, minor: 0.25}\n");
     RunResult r = RunZeroset("mesh " + (d / "s.yaml").string() + " --object 1 --resolution 16 -o " +
                              (d / "t.ply").string());
     EXPECT_EQ(r.status, 0) << r.output;

@@ -13,7 +13,6 @@
 #include <string>
 
 #include "tests/cli/run_zeroset.h"
-
 #include "tests/povray_available.h"
 #include "tests/test_output.h"
 
@@ -52,7 +51,7 @@ std::string Repeat(const std::string &s, int n) {
 // Renders `scene` (in d) to d/out.png with extra options; the image is small.
 RunResult Render(const fs::path &d, const std::string &scene, const std::string &extra = "") {
     return RunZeroset("render " + Q(d / scene) + " -o " + Q(d / "out.png") +
-               " --width 24 --height 16 -q " + extra);
+                      " --width 24 --height 16 -q " + extra);
 }
 
 // The refusal every limit shares: exit 1, the message and the limit's name, no image.
@@ -105,10 +104,10 @@ TEST(CliLimits, DeclaredObjectsWrappedInALoopHitTheCsgDepth) {
 
 TEST(CliLimits, CsgDepthCanBeChanged) {
     fs::path d = Dir("csg_depth");
-    Write(d / "s.pov", std::string(kPovHead) + Repeat("union{", 30) + "sphere{0,1}" +
-                           Repeat("}", 30) + "\n");
-    ExpectRefused(Render(d, "s.pov", "--limit csg_depth=20"), d, "s.pov:3:",
-                  "limit csg_depth = 20");
+    Write(d / "s.pov",
+          std::string(kPovHead) + Repeat("union{", 30) + "sphere{0,1}" + Repeat("}", 30) + "\n");
+    ExpectRefused(Render(d, "s.pov", "--limit csg_depth=20"), d,
+                  "s.pov:3:", "limit csg_depth = 20");
     RunResult r = Render(d, "s.pov");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "out.png"));
@@ -118,10 +117,10 @@ TEST(CliLimits, ImageSize) {
     fs::path d = Dir("image");
     Write(d / "s.yaml", std::string(kYamlHead) + "  - sphere: {radius: 1}\n");
     RunResult r = RunZeroset("render " + Q(d / "s.yaml") + " -o " + Q(d / "out.png") +
-                      " --width 20000 --height 10 -q");
+                             " --width 20000 --height 10 -q");
     ExpectRefused(r, d, "20000x10", "image_side = 16384");
     r = RunZeroset("render " + Q(d / "s.yaml") + " -o " + Q(d / "out.png") +
-            " --width 10000 --height 10001 -q");
+                   " --width 10000 --height 10001 -q");
     ExpectRefused(r, d, "10000x10001", "image_pixels = 100000000");
     r = Render(d, "s.yaml", "--limit image_pixels=100");
     ExpectRefused(r, d, "24x16", "image_pixels = 100");
@@ -147,8 +146,8 @@ TEST(CliLimits, ExpressionSize) {
     for (int i = 0; i < 30; ++i) f += " + y*z";
     Write(d / "s.yaml", std::string(kYamlHead) + "  - isosurface: {function: \"" + f +
                             " - 1\", contained_by: [[-1,-1,-1],[1,1,1]]}\n");
-    ExpectRefused(Render(d, "s.yaml", "--limit expr_nodes=50"), d, "s.yaml:5:",
-                  "limit expr_nodes = 50");
+    ExpectRefused(Render(d, "s.yaml", "--limit expr_nodes=50"), d,
+                  "s.yaml:5:", "limit expr_nodes = 50");
     // A chain is as deep as it is long: 5000 terms exceed the tree height, no stack overflow.
     std::string chain = "x";
     for (int i = 0; i < 5000; ++i) chain += "+x";
@@ -174,8 +173,8 @@ TEST(CliLimits, SdlLoopsAndMacros) {
     Write(d / "loop.pov", std::string(kPovHead) +
                               "#declare I = 0;\n#while (I < 100)\n#declare I = I + 1;\n#end\n"
                               "sphere{0,1}\n");
-    ExpectRefused(Render(d, "loop.pov", "--limit sdl_loop=10"), d, "loop.pov:4:",
-                  "limit sdl_loop = 10");
+    ExpectRefused(Render(d, "loop.pov", "--limit sdl_loop=10"), d,
+                  "loop.pov:4:", "limit sdl_loop = 10");
     EXPECT_EQ(Render(d, "loop.pov").status, 0);
     fs::remove(d / "out.png");
     Write(d / "macro.pov", std::string(kPovHead) + "#macro M(N) M(N + 1) #end\nM(0)\n");
@@ -190,15 +189,15 @@ TEST(CliLimits, MeshAndBlobSizes) {
           std::string(kYamlHead) +
               "  - mesh:\n      vertices: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, 0, 1]]\n"
               "      triangles: [[0, 1, 2], [0, 2, 3], [1, 3, 2]]\n");
-    ExpectRefused(Render(d, "mesh.yaml", "--limit mesh_triangles=2"), d, "mesh.yaml:5:",
-                  "limit mesh_triangles = 2");
+    ExpectRefused(Render(d, "mesh.yaml", "--limit mesh_triangles=2"), d,
+                  "mesh.yaml:5:", "limit mesh_triangles = 2");
     Write(d / "blob.yaml", std::string(kYamlHead) +
                                "  - blob:\n      threshold: 0.5\n      components:\n"
                                "        - { point: [-0.5, 0, 0], radius: 1, strength: 1 }\n"
                                "        - { point: [0.5, 0, 0], radius: 1, strength: 1 }\n"
                                "        - { point: [0, 0.5, 0], radius: 1, strength: 1 }\n");
-    ExpectRefused(Render(d, "blob.yaml", "--limit blob_components=2"), d, "blob.yaml:5:",
-                  "limit blob_components = 2");
+    ExpectRefused(Render(d, "blob.yaml", "--limit blob_components=2"), d,
+                  "blob.yaml:5:", "limit blob_components = 2");
 }
 
 TEST(CliLimits, BadLimitOptions) {
@@ -225,8 +224,9 @@ TEST(CliLimits, IsosurfaceSubdivisionLimitIsCountedAndWarned) {
     RunResult r = Render(d, "s.pov", "--limit iso_depth=12 --limit iso_pieces=50");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "out.png"));
-    EXPECT_TRUE(Has(r, "rays hit the isosurface subdivision limit (iso_depth = 12, "
-                       "iso_pieces = 50)"))
+    EXPECT_TRUE(Has(r,
+                    "rays hit the isosurface subdivision limit (iso_depth = 12, "
+                    "iso_pieces = 50)"))
         << r.output;
     // A plain sphere never reaches it.
     Write(d / "ok.pov", std::string(kPovHead) +
@@ -250,7 +250,7 @@ TEST(CliLimits, OutputNeverOverwritesTheInput) {
         for (fs::path out :
              {d / "s.yaml", d / "sub/../s.yaml", d / "./link.yaml", d / "hard.yaml"}) {
             RunResult r = RunZeroset(cmd + " " + Q(d / "s.yaml") + " -o " + Q(out) +
-                              (cmd == "export" ? "" : " -q"));
+                                     (cmd == "export" ? "" : " -q"));
             EXPECT_EQ(r.status, 1) << cmd << " " << out << ": " << r.output;
             EXPECT_TRUE(Has(r, "refusing to overwrite the input scene")) << r.output;
             EXPECT_EQ(Read(d / "s.yaml"), scene);
@@ -258,7 +258,7 @@ TEST(CliLimits, OutputNeverOverwritesTheInput) {
     // The render's depth output beside it counts too (a native scene may have any extension).
     Write(d / "o.depth.png", scene);
     RunResult r = RunZeroset("render " + Q(d / "o.depth.png") + " -o " + Q(d / "o.png") +
-                      " --aov depth --width 24 --height 16 -q");
+                             " --aov depth --width 24 --height 16 -q");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(Has(r, "refusing to overwrite the input scene")) << r.output;
     EXPECT_EQ(Read(d / "o.depth.png"), scene);
@@ -290,7 +290,7 @@ TEST(CliLimits, IncludeStaysInItsSearchPath) {
     auto scene = [&](const std::string &name) {
         Write(d / "scene/s.pov", std::string(kPovHead) + "#include \"" + name + "\"\n");
         return RunZeroset("render " + Q(d / "scene/s.pov") + " -o " + Q(d / "out.png") +
-                   " --width 24 --height 16 -q");
+                          " --width 24 --height 16 -q");
     };
     EXPECT_EQ(scene("inside.inc").status, 0);
     fs::remove(d / "out.png");
@@ -305,14 +305,14 @@ TEST(CliLimits, IncludeStaysInItsSearchPath) {
     // -L adds a folder to the search path.
     Write(d / "scene/s.pov", std::string(kPovHead) + "#include \"outside.inc\"\n");
     RunResult r = RunZeroset("render " + Q(d / "scene/s.pov") + " -L " + Q(d) + " -o " +
-                      Q(d / "out.png") + " --width 24 --height 16 -q");
+                             Q(d / "out.png") + " --width 24 --height 16 -q");
     EXPECT_EQ(r.status, 0) << r.output;
 }
 
 TEST(CliLimits, FileDirectivesAreRefused) {
     fs::path d = Dir("fileio");
-    for (std::string directive : {"#fopen F \"x.txt\" write", "#write (F, \"a\")",
-                                  "#read (F, V)", "#fclose F"}) {
+    for (std::string directive :
+         {"#fopen F \"x.txt\" write", "#write (F, \"a\")", "#read (F, V)", "#fclose F"}) {
         Write(d / "s.pov", std::string(kPovHead) + "sphere{0,1}\n" + directive + "\n");
         RunResult r = Render(d, "s.pov");
         ExpectRefused(r, d, "s.pov:4:1: error: #", "file input and output are refused");
@@ -327,12 +327,12 @@ TEST(CliLimits, PathsWithSpacesAndNonAscii) {
     Write(d / "inc ö.inc", "sphere{0,1}\n");
     Write(d / "scène 2.pov", std::string(kPovHead) + "#include \"inc ö.inc\"\n");
     RunResult r = RunZeroset("render " + Q(d / "scène 1.yaml") + " -o " + Q(d / "bild ü.png") +
-                      " --width 24 --height 16 -q --aov depth");
+                             " --width 24 --height 16 -q --aov depth");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "bild ü.png"));
     EXPECT_TRUE(fs::exists(d / "bild ü.depth.png"));
     r = RunZeroset("render " + Q(d / "scène 2.pov") + " -o " + Q(d / "bild 2.png") +
-            " --width 24 --height 16 -q");
+                   " --width 24 --height 16 -q");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(d / "bild 2.png"));
     r = RunZeroset("export " + Q(d / "scène 2.pov") + " -o " + Q(d / "export ü.pov"));
@@ -341,7 +341,7 @@ TEST(CliLimits, PathsWithSpacesAndNonAscii) {
     r = RunZeroset("import " + Q(d / "scène 2.pov") + " -o " + Q(d / "import ü.yaml") + " -q");
     EXPECT_EQ(r.status, 0) << r.output;
     r = RunZeroset("render " + Q(d / "import ü.yaml") + " -o " + Q(d / "bild 3.png") +
-            " --width 24 --height 16 -q");
+                   " --width 24 --height 16 -q");
     EXPECT_EQ(r.status, 0) << r.output;
     // A bad scene under such a name is located by its name.
     Write(d / "kaputt ü.yaml", "zeroset: 1\nobjects:\n  - sphere: {radius: -1}\n");

@@ -231,7 +231,7 @@ TEST(Tile, WindowOptionsAreExclusive) {
 // Each refusal names the problem and writes nothing. A folder per test, since ctest runs the
 // tests of one suite in parallel processes.
 class StitchErrors : public testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir = TempDir(std::string("stitch-errors-") +
                       testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -270,9 +270,9 @@ TEST_F(StitchErrors, MissingPixelsOfRows) {
 
 TEST_F(StitchErrors, OverlappingTiles) {
     MustRender(dir / "band.png", "--region 0,10,64,20");
-    ExpectRefused({Tile(0), Tile(1), Tile(2), dir / "band.png"},
-                  "(0,0,64,16) and '" + (dir / "band.png").string() +
-                      "' (0,10,64,20) overlap in 0,10,64,16");
+    ExpectRefused(
+        {Tile(0), Tile(1), Tile(2), dir / "band.png"},
+        "(0,0,64,16) and '" + (dir / "band.png").string() + "' (0,10,64,20) overlap in 0,10,64,16");
     ExpectRefused({Tile(0), Tile(0), Tile(1), Tile(2)}, "overlap in 0,0,64,16");
 }
 

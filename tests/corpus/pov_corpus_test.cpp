@@ -7,8 +7,6 @@
 // (tests/corpus/corpus_table.sh DIR assembles it), at ZEROSET_CORPUS_SIZE (default 160x120).
 #include <gtest/gtest.h>
 
-#include "tests/povray_available.h"
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,10 +15,11 @@
 #include <set>
 #include <sstream>
 
-#include "validate/compare.h"
 #include "exporters/native/native_exporter.h"
 #include "importers/native/native_importer.h"
 #include "importers/pov/pov_importer.h"
+#include "tests/povray_available.h"
+#include "validate/compare.h"
 
 namespace zs {
 namespace {
@@ -168,7 +167,8 @@ TEST_P(PovCorpus, ImportsAndCompares) {
                 std::snprintf(buf, sizeof buf, "%.2f", out.povTraceSeconds / out.nativeSeconds);
                 ratio = buf;
             }
-            if (!failed.empty()) reason = "fails: " + failed;
+            if (!failed.empty())
+                reason = "fails: " + failed;
             else if (out.verdict == CompareVerdict::kPassedGeometryOnly && reason.empty())
                 reason = "beauty not counted: " + std::to_string(imp.approximations.size()) +
                          " appearance approximation(s)";

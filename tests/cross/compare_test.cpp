@@ -1,15 +1,15 @@
 // Cross-rendering: every scene rendered by zeroset and by POV-Ray 3.7 at 160x120 must agree within
 // the documented thresholds (cli/compare.h), with every disagreement arbitrated in zeroset's favour
 // or on a silhouette. Skipped when povray is not installed.
-#include <gtest/gtest.h>
+#include "validate/compare.h"
 
-#include "tests/povray_available.h"
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "validate/compare.h"
 #include "importers/native/native_importer.h"
+#include "tests/povray_available.h"
 #include "tests/scene_list.h"
 
 namespace zs {

@@ -128,11 +128,11 @@ TEST(ImplicitMesher, BlobVerticesSitOnTheThreshold) {
 }
 
 TEST(ImplicitMesher, ObjectSelection) {
-    SceneDesc s = Scene("  - sphere: {radius: 1}\n"
-                        "  - sphere: {radius: 0.5}\n    transform: [{translate: [10, 0, 0]}]\n");
+    SceneDesc s = Scene(
+        "  - sphere: {radius: 1}\n"
+        "  - sphere: {radius: 0.5}\n    transform: [{translate: [10, 0, 0]}]\n");
     MeshResult second = MeshObjects(s, Options(16, 1));
-    for (const Point3 &p : second.mesh.vertices)
-        ASSERT_NEAR(Distance(p, {10, 0, 0}), 0.5, 1e-8);
+    for (const Point3 &p : second.mesh.vertices) ASSERT_NEAR(Distance(p, {10, 0, 0}), 0.5, 1e-8);
     MeshResult first = MeshObjects(s, Options(16, 0));
     for (const Point3 &p : first.mesh.vertices) ASSERT_NEAR(Length(p), 1, 1e-8);
     // All: each meshed on its own, concatenated in order.

@@ -14,9 +14,9 @@
 #include <limits>
 #include <sstream>
 
-#include "core/render/render.h"
 #include "core/model/animate.h"
 #include "core/model/superquadric_expr.h"
+#include "core/render/render.h"
 #include "importers/native/native_importer.h"
 #include "tests/scene_list.h"
 #include "tests/test_output.h"
@@ -233,8 +233,8 @@ TEST(NativeExport, QuadricSlabsRoundTrip) {
     // What the POV-Ray importer makes of cylinder and cone: a quadric cut to a slab.
     ObjectDesc closed, open;
     closed.shape = QuadricDesc{{1, 0, 1, 0, 0, 0, 0, 0, 0, -0.25}, "cylinder", QuadricSlab{0, 1}};
-    open.shape = QuadricDesc{{1, -0.49, 1, 0, 0, 0, 0, -1.4, 0, -1}, "cone",
-                             QuadricSlab{-0.5, 2, true}};
+    open.shape =
+        QuadricDesc{{1, -0.49, 1, 0, 0, 0, 0, -1.4, 0, -1}, "cone", QuadricSlab{-0.5, 2, true}};
     SceneDesc s = OneObject(closed);
     s.objects.push_back(open);
     std::string text;

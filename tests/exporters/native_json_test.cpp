@@ -2,6 +2,7 @@
 // reads JSON) to the scene its YAML gives, renders the same pixels, and is strict JSON to Python's
 // json module; odd strings survive.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "core/render/render.h"
 #include "exporters/native/native_exporter.h"

@@ -2,8 +2,6 @@
 // camera model (as read from POV-Ray 3.7's Parse_Camera and TracePixel::CreateCameraRay), the
 // geometry encodings, and that every object kind parses and renders without warnings.
 #include <gtest/gtest.h>
-
-#include "tests/povray_available.h"
 #include <unistd.h>
 
 #include <cmath>
@@ -17,6 +15,7 @@
 #include "core/render/image_io.h"
 #include "exporters/pov/pov_exporter.h"
 #include "system/povray_runner.h"
+#include "tests/povray_available.h"
 
 namespace zs {
 namespace {

@@ -617,20 +617,34 @@ TEST(ExprTest, UndefinedOperandsFollowPovRay) {
     };
     // y = -1 throughout: sqrt(y) is undefined.
     const Case cases[] = {
-        {"max(x, sqrt(y))", 2, 2},         {"max(x, sqrt(y))", -2, -2},
-        {"max(sqrt(y), x)", 2, nan},        {"min(x, sqrt(y))", 2, nan},
-        {"min(sqrt(y), x)", 2, 2},          {"max(x, sqrt(y), 3)", 2, 3},
-        {"max(x, sqrt(y), 3)", 5, 5},       {"min(x, sqrt(y), 5)", 2, 5},
-        {"min(sqrt(y), x, 5)", 2, 2},       {"max(sqrt(y), x, 1)", 2, nan},
-        {"sqrt(y) < 1", 2, 0},              {"sqrt(y) <= 1", 2, 0},
-        {"sqrt(y) > 1", 2, 1},              {"sqrt(y) >= 1", 2, 1},
-        {"sqrt(y) = sqrt(y)", 2, 0},        {"sqrt(y) != 1", 2, 1},
-        {"sqrt(y) & 1", 2, 1},              {"0 & sqrt(y)", 2, 0},
-        {"sqrt(y) | 0", 2, 1},              {"select(sqrt(y), 1, 2)", 2, 2},
-        {"pow(sqrt(y), 0)", 2, 1},          {"pow(1, sqrt(y))", 2, 1},
-        {"int(sqrt(y))", 2, -2147483648.0}, {"int(3e9 + x)", 2, -2147483648.0},
-        {"int(-3e9 + x)", 2, -2147483648.0}, {"int(-2.7 + 0*x)", 2, -2},
-        {"abs(sqrt(y))", 2, nan},           {"log(y)", 2, nan},
+        {"max(x, sqrt(y))", 2, 2},
+        {"max(x, sqrt(y))", -2, -2},
+        {"max(sqrt(y), x)", 2, nan},
+        {"min(x, sqrt(y))", 2, nan},
+        {"min(sqrt(y), x)", 2, 2},
+        {"max(x, sqrt(y), 3)", 2, 3},
+        {"max(x, sqrt(y), 3)", 5, 5},
+        {"min(x, sqrt(y), 5)", 2, 5},
+        {"min(sqrt(y), x, 5)", 2, 2},
+        {"max(sqrt(y), x, 1)", 2, nan},
+        {"sqrt(y) < 1", 2, 0},
+        {"sqrt(y) <= 1", 2, 0},
+        {"sqrt(y) > 1", 2, 1},
+        {"sqrt(y) >= 1", 2, 1},
+        {"sqrt(y) = sqrt(y)", 2, 0},
+        {"sqrt(y) != 1", 2, 1},
+        {"sqrt(y) & 1", 2, 1},
+        {"0 & sqrt(y)", 2, 0},
+        {"sqrt(y) | 0", 2, 1},
+        {"select(sqrt(y), 1, 2)", 2, 2},
+        {"pow(sqrt(y), 0)", 2, 1},
+        {"pow(1, sqrt(y))", 2, 1},
+        {"int(sqrt(y))", 2, -2147483648.0},
+        {"int(3e9 + x)", 2, -2147483648.0},
+        {"int(-3e9 + x)", 2, -2147483648.0},
+        {"int(-2.7 + 0*x)", 2, -2},
+        {"abs(sqrt(y))", 2, nan},
+        {"log(y)", 2, nan},
     };
     for (const Case &c : cases) {
         const double got = P(c.text)({c.x, -1, 0});
@@ -714,9 +728,9 @@ TEST(ExprTest, PartlyUndefinedBoxesEncloseEveryOperation) {
                     EXPECT_TRUE(v.IsEmpty() || v.partial)
                         << text << " NaN at (" << x << ", " << y << "), seed 31 trial " << trial;
                 else
-                    EXPECT_TRUE(v.Contains(p)) << text << " = " << p << " at (" << x << ", " << y
-                                               << ") not in [" << v.lo << ", " << v.hi
-                                               << "], seed 31 trial " << trial;
+                    EXPECT_TRUE(v.Contains(p))
+                        << text << " = " << p << " at (" << x << ", " << y << ") not in [" << v.lo
+                        << ", " << v.hi << "], seed 31 trial " << trial;
             }
         }
     }
@@ -818,8 +832,7 @@ TEST(ExprFuzzRegression, ConstantRightOperandsTakeNoStackSlot) {
     ExprProgram f = P(tower + "^!z"), g = P(tower + "^(z = 0)");
     EXPECT_TRUE(std::holds_alternative<ExprError>(ParseExpression(tower + "^y^!z")));
     EXPECT_TRUE(std::holds_alternative<ExprProgram>(ParseExpression(f.ToPov()))) << f.ToPov();
-    for (double z : {0.0, 2.0})
-        EXPECT_EQ(f({1.5, 1.01, z}), g({1.5, 1.01, z})) << z;
+    for (double z : {0.0, 2.0}) EXPECT_EQ(f({1.5, 1.01, z}), g({1.5, 1.01, z})) << z;
     // And an immediate operand means what a pushed one means, at a point, on a box and with a
     // derivative, for every binary operation.
     for (const char *op : {"+", "-", "*", "/", "<", "<=", ">", ">=", "=", "!=", "&", "|"}) {
@@ -854,8 +867,7 @@ TEST(ExprFuzzRegression, ChainsOfComparisonsAndLogicAreWrittenFlat) {
     ExprProgram f = P(text + " & y | z > 1 & x");
     const std::string pov = f.ToPov();
     EXPECT_EQ(pov.find('('), std::string::npos) << pov.substr(0, 120);
-    for (double x : {0.0, 1.0, 2.0})
-        EXPECT_EQ(P(pov)({x, 1, 2}), f({x, 1, 2})) << x;
+    for (double x : {0.0, 1.0, 2.0}) EXPECT_EQ(P(pov)({x, 1, 2}), f({x, 1, 2})) << x;
     // Precedence and the order of evaluation survive: (a < b) = c, a < (b = c), -(a < b), (a | b) &
     // c.
     for (const char *t :

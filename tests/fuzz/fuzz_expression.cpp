@@ -61,8 +61,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         lo[a] = std::min(u, v);
         hi[a] = std::max(u, v);
     }
-    Interval box = f.Eval<Interval>(Interval(lo[0], hi[0]), Interval(lo[1], hi[1]),
-                                    Interval(lo[2], hi[2]));
+    Interval box =
+        f.Eval<Interval>(Interval(lo[0], hi[0]), Interval(lo[1], hi[1]), Interval(lo[2], hi[2]));
     // The POV-Ray text (what `zeroset export` writes) read back by the SDL importer.
     const std::string pov = f.ToPov();
     std::shared_ptr<const ExprProgram> back;

@@ -42,77 +42,77 @@ std::string Vec(Bytes &b, double lo, double hi) {
 
 std::string ShapeYaml(Bytes &b, int family) {
     switch (family) {
-    // Every parameter is read into a local first: the bytes are consumed in the order written
-    // (operands of + and function arguments have no order of their own in C++).
-    case 0: {
-        const std::string c = Vec(b, -1, 1), r = Num(b.In(0.01, 2));
-        return "sphere: { center: " + c + ", radius: " + r + " }";
-    }
-    case 1: {
-        const std::string lo = Vec(b, -2, -0.01), hi = Vec(b, 0.01, 2);
-        return "box: [" + lo + ", " + hi + "]";
-    }
-    case 2: {
-        std::string s = "quadric: { coefficients: [";
-        for (int i = 0; i < 10; ++i) s += (i ? ", " : "") + Num(b.In(-2, 2));
-        return s + "] }\n    clipped_by: { box: [[-2, -2, -2], [2, 2, 2]] }";
-    }
-    case 3: {
-        double major = b.In(0.05, 2), minor = b.In(0.05, 2);
-        const char *sheets = minor > major && b.Byte() % 2 ? "inner" : "outer";
-        return "torus: { major: " + Num(major) + ", minor: " + Num(minor) + ", sheets: " + sheets +
-               " }";
-    }
-    case 4: {
-        static const char *kTerms[] = {"x4", "y4", "z4", "x2y2", "x2z2", "y2z2", "x2", "y2",
-                                       "z2", "xyz", "x3", "y", "1"};
-        std::string s = "poly: { degree: 4, terms: { ";
-        for (int i = 0; i < 13; ++i)
-            s += std::string(i ? ", " : "") + kTerms[i] + ": " + Num(b.In(-2, 2));
-        return s + " } }\n    bounded_by: { sphere: { radius: 2 } }";
-    }
-    case 5: {
-        const std::string e = Num(b.In(0.01, 4)), n = Num(b.In(0.01, 4)), r = Vec(b, 0.1, 2);
-        return "superellipsoid: { e: " + e + ", n: " + n + ", radii: " + r + " }";
-    }
-    case 6: {
-        const std::string minor = Num(b.In(0.05, 0.9)), e = Num(b.In(0.05, 4)),
-                          n = Num(b.In(0.05, 4));
-        return "supertorus: { major: 1, minor: " + minor + ", e: " + e + ", n: " + n + " }";
-    }
-    case 7: {
-        const std::string shape = b.Byte() % 2 ? "toroid" : "ellipsoid";
-        const std::string e = Num(b.In(0.05, 4)), n = Num(b.In(0.05, 4));
-        return "ratioquadric: { shape: " + shape + ", e: " + e + ", n: " + n + " }";
-    }
-    case 8: {
-        static const char *kFunctions[] = {
-            "x*x + y*y + z*z - r",          "sqrt(x*x + z*z) - r + 0.3*sin(4*y)",
-            "abs(x) + abs(y) + abs(z) - r", "x*y*z - r*0.1",
-            "max(abs(x), abs(y)) - r",      "pow(x*x + y*y + z*z, 2) - r*x*y"};
-        const std::string f = kFunctions[b.Byte() % 6], r = Num(b.In(0.05, 1.5));
-        return "isosurface: { function: \"" + f + "\", constants: { r: " + r +
-               " }, contained_by: [[-1.5, -1.5, -1.5], [1.5, 1.5, 1.5]] }";
-    }
-    case 9: {
-        static const char *kKernels[] = {"pov",      "blender", "wyvill",
-                                         "murakami", "blinn",   "nishimura"};
-        const std::string kernel = kKernels[b.Byte() % 6], threshold = Num(b.In(0.05, 1));
-        std::string s =
-            "blob: { kernel: " + kernel + ", threshold: " + threshold + ", components: [";
-        int n = 1 + b.Byte() % 4;
-        for (int i = 0; i < n; ++i) {
-            const std::string c = Vec(b, -1, 1), r = Num(b.In(0.1, 1.5)), st = Num(b.In(-1, 2));
-            s += std::string(i ? ", " : "") + "{ point: " + c + ", radius: " + r +
-                 ", strength: " + st + " }";
+        // Every parameter is read into a local first: the bytes are consumed in the order written
+        // (operands of + and function arguments have no order of their own in C++).
+        case 0: {
+            const std::string c = Vec(b, -1, 1), r = Num(b.In(0.01, 2));
+            return "sphere: { center: " + c + ", radius: " + r + " }";
         }
-        return s + "] }";
-    }
-    default:
-        const std::string r = Num(b.In(0.5, 1.5)), lo = Vec(b, -1, 0), hi = Vec(b, 0.01, 1.5),
-                          minor = Num(b.In(0.05, 0.5));
-        return "difference: [ { sphere: { radius: " + r + " } }, { box: [" + lo + ", " + hi +
-               "] }, { torus: { major: 1, minor: " + minor + " } } ]";
+        case 1: {
+            const std::string lo = Vec(b, -2, -0.01), hi = Vec(b, 0.01, 2);
+            return "box: [" + lo + ", " + hi + "]";
+        }
+        case 2: {
+            std::string s = "quadric: { coefficients: [";
+            for (int i = 0; i < 10; ++i) s += (i ? ", " : "") + Num(b.In(-2, 2));
+            return s + "] }\n    clipped_by: { box: [[-2, -2, -2], [2, 2, 2]] }";
+        }
+        case 3: {
+            double major = b.In(0.05, 2), minor = b.In(0.05, 2);
+            const char *sheets = minor > major && b.Byte() % 2 ? "inner" : "outer";
+            return "torus: { major: " + Num(major) + ", minor: " + Num(minor) +
+                   ", sheets: " + sheets + " }";
+        }
+        case 4: {
+            static const char *kTerms[] = {"x4", "y4", "z4",  "x2y2", "x2z2", "y2z2", "x2",
+                                           "y2", "z2", "xyz", "x3",   "y",    "1"};
+            std::string s = "poly: { degree: 4, terms: { ";
+            for (int i = 0; i < 13; ++i)
+                s += std::string(i ? ", " : "") + kTerms[i] + ": " + Num(b.In(-2, 2));
+            return s + " } }\n    bounded_by: { sphere: { radius: 2 } }";
+        }
+        case 5: {
+            const std::string e = Num(b.In(0.01, 4)), n = Num(b.In(0.01, 4)), r = Vec(b, 0.1, 2);
+            return "superellipsoid: { e: " + e + ", n: " + n + ", radii: " + r + " }";
+        }
+        case 6: {
+            const std::string minor = Num(b.In(0.05, 0.9)), e = Num(b.In(0.05, 4)),
+                              n = Num(b.In(0.05, 4));
+            return "supertorus: { major: 1, minor: " + minor + ", e: " + e + ", n: " + n + " }";
+        }
+        case 7: {
+            const std::string shape = b.Byte() % 2 ? "toroid" : "ellipsoid";
+            const std::string e = Num(b.In(0.05, 4)), n = Num(b.In(0.05, 4));
+            return "ratioquadric: { shape: " + shape + ", e: " + e + ", n: " + n + " }";
+        }
+        case 8: {
+            static const char *kFunctions[] = {
+                "x*x + y*y + z*z - r",          "sqrt(x*x + z*z) - r + 0.3*sin(4*y)",
+                "abs(x) + abs(y) + abs(z) - r", "x*y*z - r*0.1",
+                "max(abs(x), abs(y)) - r",      "pow(x*x + y*y + z*z, 2) - r*x*y"};
+            const std::string f = kFunctions[b.Byte() % 6], r = Num(b.In(0.05, 1.5));
+            return "isosurface: { function: \"" + f + "\", constants: { r: " + r +
+                   " }, contained_by: [[-1.5, -1.5, -1.5], [1.5, 1.5, 1.5]] }";
+        }
+        case 9: {
+            static const char *kKernels[] = {"pov",      "blender", "wyvill",
+                                             "murakami", "blinn",   "nishimura"};
+            const std::string kernel = kKernels[b.Byte() % 6], threshold = Num(b.In(0.05, 1));
+            std::string s =
+                "blob: { kernel: " + kernel + ", threshold: " + threshold + ", components: [";
+            int n = 1 + b.Byte() % 4;
+            for (int i = 0; i < n; ++i) {
+                const std::string c = Vec(b, -1, 1), r = Num(b.In(0.1, 1.5)), st = Num(b.In(-1, 2));
+                s += std::string(i ? ", " : "") + "{ point: " + c + ", radius: " + r +
+                     ", strength: " + st + " }";
+            }
+            return s + "] }";
+        }
+        default:
+            const std::string r = Num(b.In(0.5, 1.5)), lo = Vec(b, -1, 0), hi = Vec(b, 0.01, 1.5),
+                              minor = Num(b.In(0.05, 0.5));
+            return "difference: [ { sphere: { radius: " + r + " } }, { box: [" + lo + ", " + hi +
+                   "] }, { torus: { major: 1, minor: " + minor + " } } ]";
     }
 }
 
@@ -134,8 +134,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     int family = b.Byte() % 11;
     const std::string shapeYaml = ShapeYaml(b, family);
     const std::string scale = Vec(b, 0.2, 3), rotate = Vec(b, -180, 180), move = Vec(b, -1, 1);
-    std::string yaml = "zeroset: 1\nobjects:\n  - " + shapeYaml + "\n    transform: [ { scale: " +
-                       scale + " }, { rotate: " + rotate + " }, { translate: " + move + " } ]\n";
+    std::string yaml = "zeroset: 1\nobjects:\n  - " + shapeYaml +
+                       "\n    transform: [ { scale: " + scale + " }, { rotate: " + rotate +
+                       " }, { translate: " + move + " } ]\n";
     SceneDesc scene;
     try {
         scene = ParseNativeScene(yaml, "fuzz.yaml");
@@ -190,8 +191,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         for (int i = 0; i < all.Size(); ++i) near += std::fabs(all[i].t - t) < 4 * eps;
         if (near > 1) isolated = false;
         if (isolated && t - eps > 1e-9 && shape.Inside(r(t - eps)) == shape.Inside(r(t + eps)))
-            Fail(yaml, r, "no inside/outside change across the hit at t = " + Num(t) +
-                              " (+-" + Num(eps) + ")");
+            Fail(yaml, r,
+                 "no inside/outside change across the hit at t = " + Num(t) + " (+-" + Num(eps) +
+                     ")");
     }
     return 0;
 }

@@ -55,39 +55,40 @@ bool Decode(const uint8_t *data, size_t size, Input &in) {
     static const double kTol[] = {0, 0, 0, 0, 1e-12, 1e-9, 1e-6, 1e-2};
     in.tolerance = kTol[(mode >> 4) & 7];
     switch (mode & 3) {
-    case 0:  // raw bit patterns
-        in.tMin = Take(p, end);
-        in.tMax = Take(p, end);
-        for (int i = 0; i <= degree; ++i) in.c.push_back(Take(p, end));
-        break;
-    case 1: {  // magnitudes over 300 decades, signs
-        in.tMin = -double(Byte(p, end));
-        const int m = Byte(p, end) + 1;
-        in.tMax = std::ldexp(double(m), Byte(p, end) % 40 - 20);
-        for (int i = 0; i <= degree; ++i) {
-            const int hi = Byte(p, end);
-            const int m = hi << 8 | Byte(p, end), e = Byte(p, end);
-            in.c.push_back(std::ldexp((m & 0x7fff) / 32768.0 + (m & 0x7fff ? 0 : 0), e - 128) *
-                           (m & 0x8000 ? -1 : 1));
+        case 0:  // raw bit patterns
+            in.tMin = Take(p, end);
+            in.tMax = Take(p, end);
+            for (int i = 0; i <= degree; ++i) in.c.push_back(Take(p, end));
+            break;
+        case 1: {  // magnitudes over 300 decades, signs
+            in.tMin = -double(Byte(p, end));
+            const int m = Byte(p, end) + 1;
+            in.tMax = std::ldexp(double(m), Byte(p, end) % 40 - 20);
+            for (int i = 0; i <= degree; ++i) {
+                const int hi = Byte(p, end);
+                const int m = hi << 8 | Byte(p, end), e = Byte(p, end);
+                in.c.push_back(std::ldexp((m & 0x7fff) / 32768.0 + (m & 0x7fff ? 0 : 0), e - 128) *
+                               (m & 0x8000 ? -1 : 1));
+            }
+            break;
         }
-        break;
-    }
-    default: {  // prod (t - r_i) * lead, roots on a grid of the interval (repeats make clusters)
-        in.tMin = -1;
-        in.tMax = std::ldexp(1.0, Byte(p, end) % 24 - 4);
-        in.c = {std::ldexp(1.0, Byte(p, end) % 64 - 32)};
-        for (int i = 0; i < degree; ++i) {
-            const int hi = Byte(p, end);
-            const int k = hi << 8 | Byte(p, end);
-            double r = in.tMin + (in.tMax - in.tMin) * (k / 65535.0);
-            if (k >> 15 && i > 0) r = in.tMin + (in.tMax - in.tMin) * ((k & 0xff) / 255.0);
-            // multiply by (t - r)
-            in.c.push_back(0);
-            for (size_t j = in.c.size() - 1; j > 0; --j) in.c[j] = in.c[j - 1] - r * in.c[j];
-            in.c[0] = -r * in.c[0];
+        default: {  // prod (t - r_i) * lead, roots on a grid of the interval (repeats make
+                    // clusters)
+            in.tMin = -1;
+            in.tMax = std::ldexp(1.0, Byte(p, end) % 24 - 4);
+            in.c = {std::ldexp(1.0, Byte(p, end) % 64 - 32)};
+            for (int i = 0; i < degree; ++i) {
+                const int hi = Byte(p, end);
+                const int k = hi << 8 | Byte(p, end);
+                double r = in.tMin + (in.tMax - in.tMin) * (k / 65535.0);
+                if (k >> 15 && i > 0) r = in.tMin + (in.tMax - in.tMin) * ((k & 0xff) / 255.0);
+                // multiply by (t - r)
+                in.c.push_back(0);
+                for (size_t j = in.c.size() - 1; j > 0; --j) in.c[j] = in.c[j - 1] - r * in.c[j];
+                in.c[0] = -r * in.c[0];
+            }
+            break;
         }
-        break;
-    }
     }
     return true;
 }
@@ -218,8 +219,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         if (name == "sturm" || name == "laguerre") continue;
         std::optional<double> first = s.FirstRoot(in.c, in.tMin, in.tMax, in.tolerance);
         if (first.has_value() != (n > 0))
-            Fail(s, in, first ? "FirstRoot() finds a root that Roots() does not"
-                              : "FirstRoot() misses the first of Roots()");
+            Fail(s, in,
+                 first ? "FirstRoot() finds a root that Roots() does not"
+                       : "FirstRoot() misses the first of Roots()");
         if (first && std::fabs(*first - roots[0]) >
                          std::max({1e-6 * std::max(std::fabs(roots[0]), 1.0), 4 * in.tolerance}))
             Fail(s, in, "FirstRoot() is not the first of Roots()");

@@ -51,17 +51,18 @@ TEST_P(SceneImages, MatchesReference) {
         fs::copy_file(outPath, refPath, fs::copy_options::overwrite_existing);
         GTEST_SKIP() << "reference updated: " << refPath;
     }
-    ASSERT_TRUE(fs::exists(refPath)) << "no reference image " << refPath
-                                     << "; create it with ZEROSET_UPDATE_REFERENCES=1";
+    ASSERT_TRUE(fs::exists(refPath))
+        << "no reference image " << refPath << "; create it with ZEROSET_UPDATE_REFERENCES=1";
 
     OIIO::ImageBuf actual(outPath.string()), expected(refPath.string());
     OIIO::ImageBufAlgo::CompareResults cr =
         OIIO::ImageBufAlgo::compare(actual, expected, kFailThreshold, kWarnThreshold);
     const double failFraction = double(cr.nfail) / (kWidth * kHeight);
-    std::printf("%s: meanerror %g rms_error %g PSNR %g maxerror %g at (%d, %d, c%d) "
-                "nwarn %zu nfail %zu error %d\n",
-                name.c_str(), cr.meanerror, cr.rms_error, cr.PSNR, cr.maxerror, cr.maxx, cr.maxy,
-                cr.maxc, size_t(cr.nwarn), size_t(cr.nfail), int(cr.error));
+    std::printf(
+        "%s: meanerror %g rms_error %g PSNR %g maxerror %g at (%d, %d, c%d) "
+        "nwarn %zu nfail %zu error %d\n",
+        name.c_str(), cr.meanerror, cr.rms_error, cr.PSNR, cr.maxerror, cr.maxx, cr.maxy, cr.maxc,
+        size_t(cr.nwarn), size_t(cr.nfail), int(cr.error));
     ASSERT_EQ(actual.spec().width, expected.spec().width);
     ASSERT_EQ(actual.spec().height, expected.spec().height);
     ASSERT_EQ(actual.spec().nchannels, expected.spec().nchannels);

@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "core/expr/expr.h"
-#include "system/povray_runner.h"
 #include "importers/pov/sdl_function.h"
+#include "system/povray_runner.h"
 
 namespace zs::pov {
 namespace {
@@ -532,17 +532,35 @@ TEST(PovFunctionTest, UndefinedValuesMatchPovRay) {
     if (!HavePovray()) GTEST_SKIP() << "povray not on PATH";
     Library lib;
     const std::vector<std::string> bodies = {
-        "max(x, sqrt(y))",        "max(sqrt(y), x)",        "min(x, sqrt(y))",
-        "min(sqrt(y), x)",        "max(x, sqrt(y), 3)",     "min(x, sqrt(y), 5)",
-        "min(sqrt(y), x, 5)",     "(sqrt(y) < x)",          "(sqrt(y) <= x)",
-        "(sqrt(y) > x)",          "(sqrt(y) >= x)",         "(sqrt(y) = x)",
-        "(sqrt(y) != x)",         "(sqrt(y) & x)",          "(x | sqrt(y))",
-        "select(sqrt(y), x, 2)",  "select(sqrt(y), 1, 2, 3)", "select(x, 1, 2, 3)",
-        "pow(sqrt(y), 0)",        "pow(1, sqrt(y))",        "int(sqrt(y))",
-        "int(x * 2e9)",           "div(x * 1e10, 3)",       "mod(x, sqrt(y))",
-        "abs(sqrt(y)) + x",       "max(x, log(y))",         "min(acos(x), y)",
+        "max(x, sqrt(y))",
+        "max(sqrt(y), x)",
+        "min(x, sqrt(y))",
+        "min(sqrt(y), x)",
+        "max(x, sqrt(y), 3)",
+        "min(x, sqrt(y), 5)",
+        "min(sqrt(y), x, 5)",
+        "(sqrt(y) < x)",
+        "(sqrt(y) <= x)",
+        "(sqrt(y) > x)",
+        "(sqrt(y) >= x)",
+        "(sqrt(y) = x)",
+        "(sqrt(y) != x)",
+        "(sqrt(y) & x)",
+        "(x | sqrt(y))",
+        "select(sqrt(y), x, 2)",
+        "select(sqrt(y), 1, 2, 3)",
+        "select(x, 1, 2, 3)",
+        "pow(sqrt(y), 0)",
+        "pow(1, sqrt(y))",
+        "int(sqrt(y))",
+        "int(x * 2e9)",
+        "div(x * 1e10, 3)",
+        "mod(x, sqrt(y))",
+        "abs(sqrt(y)) + x",
+        "max(x, log(y))",
+        "min(acos(x), y)",
     };
-    const std::vector<Point3> points = {{2, -1, 0}, {-2, -1, 0}, {0, -1, 0}, {2, 4, 0},
+    const std::vector<Point3> points = {{2, -1, 0}, {-2, -1, 0}, {0, -1, 0},     {2, 4, 0},
                                         {-3, 9, 0}, {1.5, 0, 0}, {0.25, -0.5, 0}};
     std::ostringstream pov;
     pov.precision(17);

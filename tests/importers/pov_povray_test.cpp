@@ -186,8 +186,7 @@ int RoundTripMaxDiff(const std::string &name, const std::string &text) {
     PovExportOptions eo;
     eo.width = 64;
     eo.height = 48;
-    const std::string back =
-        dir.Write(name + "_export.pov", ExportPov(LoadNativeScene(yaml), eo));
+    const std::string back = dir.Write(name + "_export.pov", ExportPov(LoadNativeScene(yaml), eo));
     RenderedImage a = RenderPov(orig, (dir.path / (name + ".png")).string(), 64, 48);
     RenderedImage b = RenderPov(back, (dir.path / (name + "_export.png")).string(), 64, 48);
     if (!a.run.Ok() || !b.run.Ok()) {

@@ -9,8 +9,8 @@
 #include <set>
 #include <string>
 
-#include "core/render/camera.h"
 #include "core/build/build.h"
+#include "core/render/camera.h"
 #include "tests/importers/pov_test_util.h"
 
 namespace zs {

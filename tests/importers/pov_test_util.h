@@ -1,8 +1,6 @@
 // Helpers shared by the POV-Ray SDL importer tests (pov_*_test.cpp).
 #pragma once
 
-#include "tests/povray_available.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,6 +11,7 @@
 #include <variant>
 
 #include "importers/pov/pov_importer.h"
+#include "tests/povray_available.h"
 
 namespace zs::povtest {
 

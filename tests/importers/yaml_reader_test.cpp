@@ -43,7 +43,9 @@ TEST(YamlReader, KeysAreCheckedAndEmptyValuesReportedAtTheirKey) {
     const std::string text = "radius:\ncentre: [0, 0, 0]\n";
     const YAML::Node n = LoadYamlDocument(text, "t.yaml", "a test file");
     YamlReader rd("t.yaml", text);
-    EXPECT_EQ(Error([&] { rd.CheckKeys(n, "'sphere'", {"radius", "center"}); }),
+    EXPECT_EQ(Error([&] {
+                  rd.CheckKeys(n, "'sphere'", {"radius", "center"});
+              }),
               "2:1: unknown key 'centre' in 'sphere' (expected: radius, center)");
     // CheckKeys noted the empty value: its error is reported at its key, not at the next token.
     EXPECT_EQ(Error([&] { rd.Number(n["radius"]); }), "1:1: expected a number, got nothing");

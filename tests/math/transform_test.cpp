@@ -57,9 +57,11 @@ TEST(Bounds, SlabTestHandlesParallelRays) {
     EXPECT_TRUE(b.IntersectP({{0, 0, -5}, {0, 0, 1}}, &t0, &t1));
     EXPECT_NEAR(t0, 4, 1e-12);
     EXPECT_NEAR(t1, 6, 1e-12);
-    t0 = 0; t1 = kInf;
+    t0 = 0;
+    t1 = kInf;
     EXPECT_FALSE(b.IntersectP({{2, 0, -5}, {0, 0, 1}}, &t0, &t1));
-    t0 = 0; t1 = kInf;
+    t0 = 0;
+    t1 = kInf;
     // On the box's face plane, parallel to it: inside the closed box.
     EXPECT_TRUE(b.IntersectP({{1, 0, -5}, {0, 0, 1}}, &t0, &t1));
 }

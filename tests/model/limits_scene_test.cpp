@@ -5,13 +5,13 @@
 #include <memory>
 #include <string>
 
+#include "core/build/build.h"
 #include "core/expr/expr.h"
 #include "core/math/stats.h"
-#include "core/render/render.h"
 #include "core/model/animate.h"
-#include "core/build/build.h"
 #include "core/model/limits.h"
 #include "core/model/scene.h"
+#include "core/render/render.h"
 #include "core/shapes/isosurface.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/native/native_exporter.h"

@@ -62,8 +62,8 @@ TEST(Aggregate, NearestAndAnyHitAgreeWithBruteForce) {
 TEST(Aggregate, AxisParallelRaysAndUnboundedShapes) {
     Spheres s;
     for (int i = 0; i < 50; ++i) s.Add({double(i), 0, 0}, 0.4);
-    auto plane = std::make_unique<Plane>(Transform(), nullptr, &GetRootSolver("auto"),
-                                         Vec3(0, 1, 0), -1.0);
+    auto plane =
+        std::make_unique<Plane>(Transform(), nullptr, &GetRootSolver("auto"), Vec3(0, 1, 0), -1.0);
     std::vector<const Shape *> shapes = s.shapes;
     shapes.push_back(plane.get());
     Aggregate bvh(shapes);
@@ -86,7 +86,7 @@ TEST(Aggregate, AxisParallelRaysAndUnboundedShapes) {
 TEST(Aggregate, DepthStaysBoundedOnDegenerateInput) {
     Spheres same, line;
     for (int i = 0; i < 20000; ++i) {
-        same.Add({1, 2, 3}, 1 + 1e-4 * i);  // one centroid for all
+        same.Add({1, 2, 3}, 1 + 1e-4 * i);               // one centroid for all
         line.Add({std::ldexp(1.0, i % 60), 0, 0}, 0.5);  // centroids spread over 18 decades
     }
     Aggregate a(same.shapes), b(line.shapes);

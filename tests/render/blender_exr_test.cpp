@@ -142,10 +142,10 @@ TEST(BlenderExr, WritesBlenderChannelNames) {
     EXPECT_EQ(h, kSize);
     std::vector<std::string> names;
     for (const auto &[name, values] : ch) names.push_back(name);
-    std::vector<std::string> expected = {
-        "My Layer.001.Combined.A", "My Layer.001.Combined.B", "My Layer.001.Combined.G",
-        "My Layer.001.Combined.R", "My Layer.001.Depth.Z",    "My Layer.001.Normal.X",
-        "My Layer.001.Normal.Y",   "My Layer.001.Normal.Z"};
+    std::vector<std::string> expected = {"My Layer.001.Combined.A", "My Layer.001.Combined.B",
+                                         "My Layer.001.Combined.G", "My Layer.001.Combined.R",
+                                         "My Layer.001.Depth.Z",    "My Layer.001.Normal.X",
+                                         "My Layer.001.Normal.Y",   "My Layer.001.Normal.Z"};
     EXPECT_EQ(names, expected);
     const size_t centre = size_t(kC) * kSize + kC;
     EXPECT_NEAR(ch["My Layer.001.Depth.Z"][centre], 4.0, 1e-6);

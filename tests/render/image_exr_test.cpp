@@ -43,15 +43,16 @@ TEST(ImageExr, BeautyReadsBackAsHalf) {
         ASSERT_EQ(back.width, img.width);
         ASSERT_EQ(back.height, img.height);
         ASSERT_EQ(back.channels, channels);
-        const std::vector<std::string> want =
-            channels == 1 ? std::vector<std::string>{"Y"}
-            : channels == 3 ? std::vector<std::string>{"R", "G", "B"}
-                            : std::vector<std::string>{"R", "G", "B", "A"};
+        const std::vector<std::string> want = channels == 1 ? std::vector<std::string>{"Y"}
+                                              : channels == 3
+                                                  ? std::vector<std::string>{"R", "G", "B"}
+                                                  : std::vector<std::string>{"R", "G", "B", "A"};
         EXPECT_EQ(names, want);
         // Half float: 11 significant bits, and subnormal below 6.1e-5.
         for (size_t i = 0; i < img.pixels.size(); ++i)
             ASSERT_NEAR(back.pixels[i], img.pixels[i],
-                        std::max(std::abs(img.pixels[i]) / 2048, 3e-8f)) << i;
+                        std::max(std::abs(img.pixels[i]) / 2048, 3e-8f))
+                << i;
         // And against OpenImageIO's own EXR writer (the module's): every value the same.
         const std::string oiioPath = path.substr(0, path.size() - 4) + "-oiio.exr";
         ASSERT_EQ(ImageModule().writeImage(oiioPath, img, {}), "");
@@ -68,10 +69,11 @@ TEST(ImageExr, LayeredChannelsReadBackExactly) {
     const Image rgba = Values(4), z = Values(1);
     // Longer than EXR 1's 31 characters, as Blender view layers make them.
     const std::string layer = "A view layer with a long name.001.";
-    const std::vector<ExrChannel> channels = {
-        {layer + "Combined.R", &rgba, 0}, {layer + "Combined.G", &rgba, 1},
-        {layer + "Combined.B", &rgba, 2}, {layer + "Combined.A", &rgba, 3},
-        {layer + "Depth.Z", &z, 0}};
+    const std::vector<ExrChannel> channels = {{layer + "Combined.R", &rgba, 0},
+                                              {layer + "Combined.G", &rgba, 1},
+                                              {layer + "Combined.B", &rgba, 2},
+                                              {layer + "Combined.A", &rgba, 3},
+                                              {layer + "Depth.Z", &z, 0}};
     const std::string path = (Dir() / "layered.exr").string();
     ASSERT_EQ(WriteLayeredExr(path, channels), "");
     Image back;

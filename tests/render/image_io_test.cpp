@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+
 #include "tests/test_output.h"
 
 namespace zs {

@@ -6,8 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <fstream>
+#include <random>
 
 #include "core/render/image_compare.h"
 #include "core/render/image_io.h"
@@ -48,10 +48,10 @@ TEST(ImagePng, ReadsBackWithThePixelsWritten) {
                              " bit, " + (srgb ? "sRGB" : "linear"));
                 const Image img = Ramp(channels);
                 // A name per case: the module's reader caches files by name (OIIO's ImageCache).
-                const std::string path = (Dir() / ("ramp" + std::to_string(channels) + "-" +
-                                                   std::to_string(bits) + (srgb ? "s" : "l") +
-                                                   ".png"))
-                                             .string();
+                const std::string path =
+                    (Dir() / ("ramp" + std::to_string(channels) + "-" + std::to_string(bits) +
+                              (srgb ? "s" : "l") + ".png"))
+                        .string();
                 ImageWriteOptions o;
                 o.bits = bits;
                 o.srgb = srgb;

@@ -69,7 +69,8 @@ ambient_light: [1, 1, 0.5]
 objects:
   - sphere: { radius: 1 }
     material: { color: [1, 0.5, 0.25], ambient: 0.2, diffuse: 0.7, brilliance: 2 }
-)", "diffuse.yaml");
+)",
+                                       "diffuse.yaml");
     RenderScene rs(scene, "auto", 33, 33);
     RenderOptions o;
     o.width = o.height = 33;
@@ -138,8 +139,8 @@ TEST(Render, CropEqualsTheFullRendersPixels) {
                 for (int x = 0; x < win.Width(); ++x)
                     for (int c = 0; c < a->channels; ++c)
                         ASSERT_EQ(a->At(x, y)[c], b->At(win.x0 + x, win.y0 + y)[c])
-                            << win.x0 << "," << win.y0 << "," << win.x1 << "," << win.y1
-                            << " at " << x << "," << y << " channel " << c;
+                            << win.x0 << "," << win.y0 << "," << win.x1 << "," << win.y1 << " at "
+                            << x << "," << y << " channel " << c;
         EXPECT_EQ(part.stats.cameraRays, uint64_t(win.Width()) * win.Height() * 4);
     }
 }
@@ -173,7 +174,8 @@ objects:
   - mesh:  # wound inwards: the face normals point in
       vertices: [[-0.4, 1.0, -0.3], [0.4, 1.0, -0.3], [0, 1.6, -0.3], [0, 1.2, 0.3]]
       triangles: [[0, 1, 2], [0, 3, 1], [1, 3, 2], [2, 3, 0]]
-)", "orientation.yaml");
+)",
+                                       "orientation.yaml");
     RenderScene rs(scene, "auto", 64, 48);
     const Camera &cam = rs.GetCamera();
     int out = 0, undecided = 0, into = 0;

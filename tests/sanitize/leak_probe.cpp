@@ -19,7 +19,7 @@ namespace {
 }
 [[gnu::noinline]] void ScrubStack() {
     volatile char junk[4096];
-    for (char &c : const_cast<char (&)[4096]>(junk)) c = 0;
+    for (char &c : const_cast<char(&)[4096]>(junk)) c = 0;
 }
 
 }  // namespace

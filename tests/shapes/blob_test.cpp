@@ -10,12 +10,12 @@
 #include <filesystem>
 #include <random>
 
-#include "validate/compare.h"
 #include "core/model/animate.h"
 #include "core/solvers/root_solver.h"
 #include "exporters/pov/blob_export.h"
 #include "exporters/pov/pov_exporter.h"
 #include "importers/native/native_importer.h"
+#include "validate/compare.h"
 
 namespace zs {
 namespace {
@@ -198,8 +198,7 @@ TEST(BlobRay, WindowsShorterThanAnUlpStillAdvance) {
         const Ray r{{-X, 0, 0}, {X, 0, 0}};
         HitList hits;
         b.AllIntersections(r, 0, kInf, hits);
-        for (int i = 0; i < hits.Size(); ++i)
-            EXPECT_NEAR(hits[i].t, 1.0, 1e-14) << X;
+        for (int i = 0; i < hits.Size(); ++i) EXPECT_NEAR(hits[i].t, 1.0, 1e-14) << X;
         EXPECT_NO_FATAL_FAILURE(b.Intersect(r, 0, kInf)) << X;
     }
 }

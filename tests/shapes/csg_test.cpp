@@ -88,8 +88,8 @@ TEST(Csg, InvertedSwapsInside) {
 TEST(Csg, ARayThroughACutOutCornerTouchesWithoutCrossing) {
     std::vector<std::unique_ptr<Shape>> k;
     k.push_back(Ball({0, 0, 0}, 1.5));
-    k.push_back(std::make_unique<Box>(Transform(), &kMat, nullptr, Point3(0, 0, 0),
-                                      Point3(1.5, 1.5, 1.5)));
+    k.push_back(
+        std::make_unique<Box>(Transform(), &kMat, nullptr, Point3(0, 0, 0), Point3(1.5, 1.5, 1.5)));
     Csg diff(Csg::Op::Difference, std::move(k));
     const Ray r{{-1, -1, 1}, {1, 1, -1}};  // meets the box at its corner (0, 0, 0) only
     const std::vector<double> ts = AllTs(diff, r);

@@ -366,8 +366,7 @@ namespace {
 
 TEST(PolySurface, NanIsAMissNotACrash) {
     Poly3 p({{2, 0, 0, 1}, {0, 2, 0, 1}, {0, 0, 2, 1}, {0, 0, 0, std::nan("")}});
-    PolySurface s(Transform(), &kMat, &GetRootSolver("auto"), p,
-                  Bounds3({-2, -2, -2}, {2, 2, 2}));
+    PolySurface s(Transform(), &kMat, &GetRootSolver("auto"), p, Bounds3({-2, -2, -2}, {2, 2, 2}));
     EXPECT_FALSE(s.Intersect({{-5, 0, 0}, {1, 0, 0}}, 0, kInf).has_value());
     PolySurface ok(Transform(), &kMat, &GetRootSolver("auto"), MustParse("x^2 + y^2 + z^2 - 1"));
     EXPECT_FALSE(ok.Intersect({{-5, 0, 0}, {std::nan(""), 0, 0}}, 0, kInf).has_value());

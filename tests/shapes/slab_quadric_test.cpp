@@ -22,9 +22,8 @@ const Material kMat{};
 ObjectDesc ImporterCone(double r1, double r2, bool open, const std::vector<TransformOp> &frame) {
     double k = r2 - r1;
     ObjectDesc out;
-    out.shape = QuadricDesc{{1, -k * k, 1, 0, 0, 0, 0, -2 * r1 * k, 0, -r1 * r1},
-                            "cone",
-                            QuadricSlab{0, 1, open}};
+    out.shape = QuadricDesc{
+        {1, -k * k, 1, 0, 0, 0, 0, -2 * r1 * k, 0, -r1 * r1}, "cone", QuadricSlab{0, 1, open}};
     out.transform.ops = frame;
     return out;
 }

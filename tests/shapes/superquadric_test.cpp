@@ -1,16 +1,15 @@
 // Superellipsoid, supertorus, ratioquadrics, general isosurfaces and the Batman solid: functions
 // against their formulas, hits checked in extended precision, thin features, near-tangent rays,
 // exponent extremes, and coverage against a dense reference.
-#include "core/model/superquadric_expr.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "core/expr/expr.h"
 #include "core/build/build.h"
 #include "core/build/superquadric_build.h"
+#include "core/expr/expr.h"
+#include "core/model/superquadric_expr.h"
 #include "core/shapes/isosurface.h"
 #include "core/shapes/ratioquadric.h"
 #include "core/shapes/superellipsoid.h"
@@ -659,9 +658,9 @@ TEST(SuperellipsoidTest, DirectIntersectorMatchesIntervalSearch) {
             int differ = 0, rays = 0;
             for (int i = 0; i < 400; ++i) {
                 bool fromInside = i % 4 == 0;
-                Point3 o = fromInside ? test::RandomIn(rng, Bounds3({-0.2, -0.1, -0.15},
-                                                                    {0.2, 0.1, 0.15}))
-                                      : test::RandomUnit(rng) * 5.0;
+                Point3 o = fromInside
+                               ? test::RandomIn(rng, Bounds3({-0.2, -0.1, -0.15}, {0.2, 0.1, 0.15}))
+                               : test::RandomUnit(rng) * 5.0;
                 // Targets up to the box's corners: many rays pass near the silhouette.
                 Point3 target = test::RandomIn(rng, SuperellipsoidBox(d));
                 Ray r(o, target - o);

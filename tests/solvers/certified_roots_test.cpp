@@ -129,12 +129,12 @@ TEST(CertifiedRoots, ExactDyadicRootsWithMultiplicities) {
         int k;
     };
     const Case cases[] = {
-        {{4, 4, 2, 7}, 3},                // (t - 1/2)^2 (t - 1/4)(t - 7/8)
-        {{4, 4, 4, 1}, 3},                // triple root
-        {{3, 3, 3, 3, 5}, 3},             // quadruple root
+        {{4, 4, 2, 7}, 3},                   // (t - 1/2)^2 (t - 1/4)(t - 7/8)
+        {{4, 4, 4, 1}, 3},                   // triple root
+        {{3, 3, 3, 3, 5}, 3},                // quadruple root
         {{-5, -5, 1, 1, 1, 6, 6, 6, 6}, 3},  // multiplicities 2, 3, 4
-        {{1, 2, 3, 4, 5, 6, 7}, 3},       // seven simple roots
-        {{0, 0, 0, 9}, 4},                // a triple root at 0
+        {{1, 2, 3, 4, 5, 6, 7}, 3},          // seven simple roots
+        {{0, 0, 0, 9}, 4},                   // a triple root at 0
     };
     for (const Case &cs : cases) {
         std::vector<double> c = FromDyadicRoots(cs.num, cs.k);
@@ -277,8 +277,8 @@ TEST(CertifiedRoots, ExactRootsAtEveryMagnitude) {
 // root is -1127.0578638619252 (a sign change at 2000 bits across its rounding cell). The cause was
 // the Horner bound's underflow term (horner_bound.h).
 TEST(CertifiedRoots, SubnormalCoefficients) {
-    const std::vector<double> c = {0,      0x0.0001ep-1022, 0x0.0000001p-1022, 0x0.001p-1022,
-                                   0,      0,               0x0.00000000003p-1022};
+    const std::vector<double> c = {0, 0x0.0001ep-1022,      0x0.0000001p-1022, 0x0.001p-1022, 0,
+                                   0, 0x0.00000000003p-1022};
     const double a = -5134760262691840, b = 5.387939861461302e-304;
     EXPECT_EQ(Certified(c, a, b), (std::vector<double>{-1127.0578638619252, 0}));
     EXPECT_EQ(CheckIndependently(c, a, b, "subnormal coefficients"), 2);

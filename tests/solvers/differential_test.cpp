@@ -301,7 +301,7 @@ TEST(SolverDifferential, EverySolverAgainstTheReferenceAtEveryMagnitude) {
     EXPECT_EQ(gaveUp, 0);
     // The table: lost / invented (touches) per solver and family.
     std::ostringstream md;
-    md << "| solver | roots | " ;
+    md << "| solver | roots | ";
     for (const char *f : kFamilyNames) md << f << " | ";
     md << "\n|---|---|";
     for (size_t i = 0; i < std::size(kFamilyNames); ++i) md << "---|";

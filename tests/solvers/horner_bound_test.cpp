@@ -130,8 +130,8 @@ TEST(HornerBound, EnclosesTheExactValueAtEveryQuadMagnitude) {
 // carried through five more products by x, far above any constant multiple of 2^-1074 (which the
 // bound used to be), and the bound holds it.
 TEST(HornerBound, UnderflowCarriedByThePowersOfX) {
-    const std::vector<double> c = {0,      0x0.0001ep-1022, 0x0.0000001p-1022, 0x0.001p-1022,
-                                   0,      0,               0x0.00000000003p-1022};
+    const std::vector<double> c = {0, 0x0.0001ep-1022,      0x0.0000001p-1022, 0x0.001p-1022, 0,
+                                   0, 0x0.00000000003p-1022};
     int beyondConstantTerm = 0;
     for (double x = -1127.1; x < -1127.0; x += 1e-4) {
         HornerBound<double> h = HornerWithBound<double>(c.data(), 6, x, 0x1p-53, 0x1p-1074);

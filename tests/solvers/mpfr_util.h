@@ -108,5 +108,4 @@ inline Mp CellHigh(double x) {
     return m;
 }
 
-
 }  // namespace zs::test

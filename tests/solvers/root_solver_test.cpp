@@ -2,7 +2,6 @@
 // each simple root's error is compared with its conditioning limit on the double coefficients
 // (solver_test_util.h), times kErrorFactor.
 #include "core/solvers/root_solver.h"
-#include "core/solvers/certified_roots.h"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +13,7 @@
 
 #include "core/math/stats.h"
 #include "core/poly/polynomial.h"
+#include "core/solvers/certified_roots.h"
 #include "tests/solvers/solver_test_util.h"
 
 namespace zs {
@@ -243,8 +243,8 @@ TEST_P(SolverTest, DoubleRoots) {
             for (double r : roots) near += std::abs(r - d) <= kDoubleRootTol;
             for (double r : exact) exactNear += std::abs(r - d) <= kDoubleRootTol;
             Polynomial P{std::span<const double>(c)};
-            bool touch = GetParam() != "reference" && near == 1 &&
-                         std::abs(P(d)) <= P.EvalErrorBound(d);
+            bool touch =
+                GetParam() != "reference" && near == 1 && std::abs(P(d)) <= P.EvalErrorBound(d);
             EXPECT_TRUE(near == exactNear || touch) << where << " exact near d: " << exactNear;
             EXPECT_EQ(roots.size(), simple.size() + near) << where;
             for (double s : simple) {

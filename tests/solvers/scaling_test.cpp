@@ -63,12 +63,21 @@ TEST(PrepareScaling, ConstantThatMattersSurvivesTheScaling) {
 // fuzz_solvers 1246a883ed49, on which auto reported the end 1.2e-7 as a root. The exact polynomial
 // has none there (reference), and neither does any exact solver now.
 TEST(PrepareScaling, NoEndPointRootFromAFlushedConstant) {
-    const std::vector<double> c = {-0x1.03d87878727p-1015, 0, 0, 0x0.00000000002p-1022,
-                                   0x0.0000000013e8p-1022, -0x1.1f3f360007c31p-1019,
-                                   -0x1.a0c0c0c01018p-780, 0x1.0e9250000c0cp-511,
-                                   -0x1.0c0c0c0c0c0cp+13, -0x1.870c8c8c8c9c8p+141,
-                                   -0x1.842353534c8c8p+141, -0x1p+129, 0x0.00000c0e12027p-1022,
-                                   0x1.000d40060000cp-1017, 0x1.8p-816};
+    const std::vector<double> c = {-0x1.03d87878727p-1015,
+                                   0,
+                                   0,
+                                   0x0.00000000002p-1022,
+                                   0x0.0000000013e8p-1022,
+                                   -0x1.1f3f360007c31p-1019,
+                                   -0x1.a0c0c0c01018p-780,
+                                   0x1.0e9250000c0cp-511,
+                                   -0x1.0c0c0c0c0c0cp+13,
+                                   -0x1.870c8c8c8c9c8p+141,
+                                   -0x1.842353534c8c8p+141,
+                                   -0x1p+129,
+                                   0x0.00000c0e12027p-1022,
+                                   0x1.000d40060000cp-1017,
+                                   0x1.8p-816};
     const double a = -2.8908781281319557e-306, b = 1.2294207782956139e-07;
     std::vector<double> exact;
     ASSERT_EQ(CertifiedRoots(c, a, b, exact), CertifiedStatus::kOk);
@@ -93,13 +102,23 @@ TEST(PrepareScaling, NegligibleUnderflowingTermIsNoRefusal) {
 // and called auto's root wrong. It now checks sign changes down to the subnormals itself and
 // takes a reference that gave up as undecided.
 TEST(PrepareScaling, CoefficientsOverTwoThousandBinades) {
-    const std::vector<double> c = {
-        -0x1.0274f87878704p+330, 0x1.8011cfced9b69p-236, 0x1.100000000000bp+720,
-        0x1.1642102004a79p+535,  0x1.4242424242424p-445, 0x1.4242424242424p-445,
-        0x1.424242424p-445,      0x0.0c70000e1p-1022,    0x0.0312f42d3de14p-1022,
-        0x1.fff1a1a1a1a25p-1008, 0x1.a764d4d87fe2cp-606, 0x1.db83d00000009p-1003,
-        0x1.fbfff34p-1008,       0x0.000d400ffffffp-1022, -0x1.9ffff01p+1010,
-        0x0.0f17a2241c9p-1022,   -0x1p+273};
+    const std::vector<double> c = {-0x1.0274f87878704p+330,
+                                   0x1.8011cfced9b69p-236,
+                                   0x1.100000000000bp+720,
+                                   0x1.1642102004a79p+535,
+                                   0x1.4242424242424p-445,
+                                   0x1.4242424242424p-445,
+                                   0x1.424242424p-445,
+                                   0x0.0c70000e1p-1022,
+                                   0x0.0312f42d3de14p-1022,
+                                   0x1.fff1a1a1a1a25p-1008,
+                                   0x1.a764d4d87fe2cp-606,
+                                   0x1.db83d00000009p-1003,
+                                   0x1.fbfff34p-1008,
+                                   0x0.000d400ffffffp-1022,
+                                   -0x1.9ffff01p+1010,
+                                   0x0.0f17a2241c9p-1022,
+                                   -0x1p+273};
     const double a = 4.1114292566358643e-311, b = 4980890.0023193359;
     for (const char *s : {"auto", "newton-bisection"}) {
         const std::vector<double> r = Roots(s, c, a, b);

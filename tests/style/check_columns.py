@@ -7,8 +7,8 @@ characters, so a line of UTF-8 mathematics counts as it shows.
     tests/style/check_columns.py ROOT
     tests/style/check_columns.py --self-test
 
-`git clang-format` (clang-format reads .clang-format) rewraps what a change wrote; this check keeps
-the whole tree within the limit.
+check_format.py holds the whole layout to clang-format 16's; this check needs no tool and names
+the line.
 """
 import pathlib
 import sys

@@ -2,8 +2,9 @@
 // whose answer is known, then the real claim on Blender's own polygonisation (skipped without
 // Blender): every coverage disagreement lies within the polygonisation error of the exact
 // silhouette and the reference never sides with Blender.
-#include <gtest/gtest.h>
+#include "validate/blender_compare.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,7 +16,6 @@
 #include "core/render/blender_exr.h"
 #include "core/render/render.h"
 #include "importers/native/native_importer.h"
-#include "validate/blender_compare.h"
 #include "tests/test_output.h"
 
 namespace zs {
@@ -24,10 +24,11 @@ namespace {
 namespace fs = std::filesystem;
 
 SceneDesc Sphere(double radius) {
-    return ParseNativeScene("zeroset: 1\ncamera: {location: [0, 0.3, -5], look_at: [0, 0, 0], "
-                            "angle: 35}\nobjects:\n  - sphere: {radius: " +
-                                std::to_string(radius) + "}\n",
-                            "sphere.yaml");
+    return ParseNativeScene(
+        "zeroset: 1\ncamera: {location: [0, 0.3, -5], look_at: [0, 0, 0], "
+        "angle: 35}\nobjects:\n  - sphere: {radius: " +
+            std::to_string(radius) + "}\n",
+        "sphere.yaml");
 }
 
 BlenderPasses Render(const SceneDesc &scene, int w, int h) {
@@ -117,12 +118,11 @@ TEST(BlenderCompare, CyclesPolygonisationAgreesWithinItsError) {
     fs::create_directories(dir);
     const std::string log = (dir / "blender.log").string();
     // The add-on's engine runs the zeroset found on PATH: this build's.
-    const std::string cmd = "PATH='" + fs::absolute(exe).parent_path().string() + "':\"$PATH\" '" +
-                            blender + "' -b --factory-startup --python-exit-code 1 --python '" +
-                            ZEROSET_SOURCE_DIR "/tests/blender/polygonisation_render.py' -- '" +
-                            dir.string() +
-                            "' --size 160 120 --resolutions 0.1 --engines cycles,zeroset > '" +
-                            log + "' 2>&1";
+    const std::string cmd =
+        "PATH='" + fs::absolute(exe).parent_path().string() + "':\"$PATH\" '" + blender +
+        "' -b --factory-startup --python-exit-code 1 --python '" +
+        ZEROSET_SOURCE_DIR "/tests/blender/polygonisation_render.py' -- '" + dir.string() +
+        "' --size 160 120 --resolutions 0.1 --engines cycles,zeroset > '" + log + "' 2>&1";
     int st = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << cmd << "\nsee " << log;
 

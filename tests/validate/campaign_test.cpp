@@ -1,17 +1,18 @@
 // Campaign files (validate/campaign.h): expansion, located errors, one result per task, resuming,
 // the summary; and the Slurm script writer's pieces (system/slurm.h). The real cluster runs in
 // tests/slurm/campaign_cluster_test.py.
+#include "validate/campaign.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "system/slurm.h"
 #include "tests/cli/run_zeroset.h"
 #include "tests/povray_available.h"
 #include "tests/test_output.h"
-#include "validate/campaign.h"
-#include "system/slurm.h"
 
 namespace zs {
 namespace {
@@ -140,9 +141,11 @@ TEST(Campaign, RenderTasksWriteOneResultEachAndResume) {
     fs::path f = WriteFile(dir / "c.yaml",
                            "tasks:\n"
                            "  - kind: render\n"
-                           "    scenes: " + kScenes + "/metaballs_animation.yaml\n"
-                           "    sizes: [24x18]\n"
-                           "    frames: 0..2\n");
+                           "    scenes: " +
+                               kScenes +
+                               "/metaballs_animation.yaml\n"
+                               "    sizes: [24x18]\n"
+                               "    frames: 0..2\n");
     Campaign c = LoadCampaign(f.string());
     ASSERT_EQ(c.tasks.size(), 3u);
     EXPECT_EQ(PendingTasks(c).size(), 3u);
@@ -205,8 +208,8 @@ TEST(Campaign, CompareTaskRecordsTheChecksAndTimes) {
     // Thresholds so strict that the normals fail: the report must show the disputed pixels.
     fs::path f = WriteFile(dir / "c.yaml",
                            "thresholds: {normal_tolerance: 0}\n"
-                           "tasks:\n  - kind: compare\n    scenes: " + kScenes +
-                               "/tori.yaml\n    sizes: [48x36]\n");
+                           "tasks:\n  - kind: compare\n    scenes: " +
+                               kScenes + "/tori.yaml\n    sizes: [48x36]\n");
     Campaign c = LoadCampaign(f.string());
     TaskResult r = RunCampaignTask(c, 0, true);
     ASSERT_EQ(r.status, "fail") << r.message;

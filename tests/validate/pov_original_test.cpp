@@ -161,7 +161,7 @@ TEST(PovOriginal, PovRayDrawsTheOriginalsGeometry) {
             const double px = -4 + 8 * (x + 0.5) / w, py = 3 - 6 * (y + 0.5) / h;
             const double d2 = (px - 1) * (px - 1) + (py - 0.5) * (py - 0.5);
             if (std::abs(std::sqrt(d2) - 1) < 0.1) continue;  // the silhouette's pixels
-            const bool in = d2 < 1, got = img.At(x, y)[0] > 0.5f;
+            const bool in = d2<1, got = img.At(x, y)[0]> 0.5f;
             covered += got;
             wrong += in != got;
         }
