@@ -41,4 +41,30 @@ constexpr int kBvhStackSize = 128;
 // A hierarchy over `boxes` (non-empty and finite); item i is boxes[i].
 Bvh BuildBvh(const std::vector<Bounds3> &boxes, const BvhOptions &options);
 
+// Depth first over `nodes` (BuildBvh's layout) from the root: enter(node) says whether to go into
+// a node (its box meets the ray, holds the point, ...); leaf(node) handles a leaf and returns true
+// to stop; secondFirst(node) says whether an interior node's second child is visited first (the
+// nearer one along the ray, say).
+template <typename Enter, typename Leaf, typename SecondFirst>
+void TraverseBvh(const std::vector<BvhNode> &nodes, Enter &&enter, Leaf &&leaf,
+                 SecondFirst &&secondFirst) {
+    if (nodes.empty()) return;
+    int stack[kBvhStackSize], top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const int index = stack[--top];
+        const BvhNode &node = nodes[size_t(index)];
+        if (!enter(node)) continue;
+        if (node.count > 0) {
+            if (leaf(node)) return;
+        } else if (secondFirst(node)) {  // the depth bound above keeps top < kBvhStackSize
+            stack[top++] = index + 1;
+            stack[top++] = node.secondChild;
+        } else {
+            stack[top++] = node.secondChild;
+            stack[top++] = index + 1;
+        }
+    }
+}
+
 }  // namespace zs

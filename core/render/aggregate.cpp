@@ -1,7 +1,6 @@
 #include "core/render/aggregate.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 
 namespace zs {
@@ -56,13 +55,9 @@ std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double t
     if (nodes_.empty()) return best;
     const RayReciprocal rr(r);
     const bool dirNeg[3] = {r.d.x < 0, r.d.y < 0, r.d.z < 0};
-    int stack[kBvhStackSize], top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const int index = stack[--top];
-        const BvhNode &node = nodes_[index];
-        if (!HitBox(node.bounds, rr, tMin, tMax)) continue;
-        if (node.count > 0) {
+    TraverseBvh(
+        nodes_, [&](const BvhNode &node) { return HitBox(node.bounds, rr, tMin, tMax); },
+        [&](const BvhNode &node) {
             for (int i = node.first; i < node.first + node.count; ++i) {
                 if (node.count > 1 && !HitBox(shapeBounds_[i], rr, tMin, tMax)) continue;
                 if (auto h = shapes_[i]->Intersect(r, tMin, tMax)) {
@@ -70,18 +65,10 @@ std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double t
                     tMax = h->t;
                 }
             }
-        } else {
-            assert(top + 2 <= kBvhStackSize);
-            // Visit the nearer child first (pushed last).
-            if (dirNeg[node.axis]) {
-                stack[top++] = index + 1;
-                stack[top++] = node.secondChild;
-            } else {
-                stack[top++] = node.secondChild;
-                stack[top++] = index + 1;
-            }
-        }
-    }
+            return false;
+        },
+        // The nearer child first.
+        [&](const BvhNode &node) { return dirNeg[node.axis]; });
     return best;
 }
 
@@ -93,26 +80,21 @@ bool Aggregate::Occluded(const Ray &r, double tMin, double tMax, const Shape **o
     };
     for (const Shape *s : unbounded_)
         if (blocks(s)) return true;
-    if (nodes_.empty()) return false;
     const RayReciprocal rr(r);
-    int stack[kBvhStackSize], top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const int index = stack[--top];
-        const BvhNode &node = nodes_[index];
-        if (!HitBox(node.bounds, rr, tMin, tMax)) continue;
-        if (node.count > 0) {
+    bool blocked = false;
+    TraverseBvh(
+        nodes_, [&](const BvhNode &node) { return HitBox(node.bounds, rr, tMin, tMax); },
+        [&](const BvhNode &node) {
             for (int i = node.first; i < node.first + node.count; ++i) {
                 if (node.count > 1 && !HitBox(shapeBounds_[i], rr, tMin, tMax)) continue;
-                if (blocks(shapes_[i])) return true;
+                if (blocks(shapes_[i])) return blocked = true;
             }
-        } else {
-            assert(top + 2 <= kBvhStackSize);
-            stack[top++] = index + 1;
-            stack[top++] = node.secondChild;
-        }
-    }
-    return false;
+            return false;
+        },
+        // Any order finds a blocker; the second child first, as it always was, so the shadow
+        // cache remembers the same blockers.
+        [](const BvhNode &) { return true; });
+    return blocked;
 }
 
 }  // namespace zs

@@ -247,43 +247,31 @@ void BlobBvh::Build(const std::vector<Bounds3> &boxes) {
     bvh_ = BuildBvh(boxes, {/*maxLeaf=*/4, /*bins=*/0, /*allAxes=*/false, /*sahDepth=*/0});
 }
 
+// Both visit the first child first, so the field sums its components in one fixed order.
 template <typename F>
 void BlobBvh::Traverse(const RayReciprocal &r, double t0, double t1, F &&visit) const {
-    if (bvh_.nodes.empty()) return;
-    int stack[kBvhStackSize];
-    int sp = 0;
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const int index = stack[--sp];
-        const BvhNode &n = bvh_.nodes[size_t(index)];
-        double a = t0, b = t1;
-        if (!n.bounds.IntersectP(r, &a, &b)) continue;
-        if (n.count > 0) {
+    TraverseBvh(
+        bvh_.nodes,
+        [&](const BvhNode &n) {
+            double a = t0, b = t1;
+            return n.bounds.IntersectP(r, &a, &b);
+        },
+        [&](const BvhNode &n) {
             for (int i = n.first; i < n.first + n.count; ++i) visit(bvh_.order[size_t(i)]);
-        } else {
-            stack[sp++] = n.secondChild;  // the depth bound of bvh.h keeps sp < kBvhStackSize
-            stack[sp++] = index + 1;
-        }
-    }
+            return false;
+        },
+        [](const BvhNode &) { return false; });
 }
 
 template <typename F>
 void BlobBvh::Query(const Point3 &p, F &&visit) const {
-    if (bvh_.nodes.empty()) return;
-    int stack[kBvhStackSize];
-    int sp = 0;
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const int index = stack[--sp];
-        const BvhNode &n = bvh_.nodes[size_t(index)];
-        if (!n.bounds.Inside(p)) continue;
-        if (n.count > 0) {
+    TraverseBvh(
+        bvh_.nodes, [&](const BvhNode &n) { return n.bounds.Inside(p); },
+        [&](const BvhNode &n) {
             for (int i = n.first; i < n.first + n.count; ++i) visit(bvh_.order[size_t(i)]);
-        } else {
-            stack[sp++] = n.secondChild;
-            stack[sp++] = index + 1;
-        }
-    }
+            return false;
+        },
+        [](const BvhNode &) { return false; });
 }
 
 // ---- Bernstein and Lipschitz helpers ------------------------------------------------------------
