@@ -21,7 +21,7 @@ packages=(
     libgtest-dev libbenchmark-dev
     libmpfr-dev libgmp-dev
     libassimp-dev libcgal-dev
-    povray povray-includes povray-examples
+    povray povray-includes povray-examples fonts-dejavu-core
     blender libegl1 libegl-mesa0 python3
     clang-16 libclang-rt-16-dev libfuzzer-16-dev llvm-16 clang-format-16
     slurmctld slurmd slurm-client
