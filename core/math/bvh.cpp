@@ -42,13 +42,14 @@ class Builder {
             out_.nodes[index].count = count;
             return index;
         }
-        int axis = WidestAxis(centroids.Diagonal());
-        int mid = -1;
-        if (opt_.bins > 0 && depth < opt_.sahDepth) mid = SahSplit(first, count, centroids, &axis);
+        const int widest = WidestAxis(centroids.Diagonal());
+        int axis = widest, mid = -1;
+        if (opt_.bins > 0 && depth < opt_.sahDepth)
+            mid = SahSplit(first, count, centroids, widest, &axis);
         if (mid <= first || mid >= first + count) {
             // All centroids in one bin, too deep, or median splits asked: halve the count
             // along the widest centroid axis.
-            axis = WidestAxis(centroids.Diagonal());
+            axis = widest;
             mid = first + count / 2;
             std::nth_element(items_.begin() + first, items_.begin() + mid,
                              items_.begin() + first + count, [axis](const Item &a, const Item &b) {
@@ -65,14 +66,13 @@ class Builder {
   private:
     // Partitions [first, first + count) at the binned split of least cost (count × half area on
     // each side), over the axes the options allow; returns the middle, or -1 if there is none.
-    int SahSplit(int first, int count, const Bounds3 &centroids, int *axisOut) {
+    int SahSplit(int first, int count, const Bounds3 &centroids, int widest, int *axisOut) {
         const int bins = std::min(opt_.bins, kMaxBins);
         int binCount[kMaxBins], rightCount[kMaxBins];
         Bounds3 binBounds[kMaxBins];
         double rightCost[kMaxBins];
         double bestCost = kInf;
         int bestAxis = -1, bestSplit = -1;  // split after bin bestSplit
-        const int widest = WidestAxis(centroids.Diagonal());
         for (int a = 0; a < 3; ++a) {
             if (!opt_.allAxes && a != widest) continue;
             const double lo = centroids.pMin[a], extent = centroids.pMax[a] - lo;

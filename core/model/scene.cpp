@@ -152,9 +152,10 @@ void ValidateShape(const ShapeDesc &shape, const FieldPlace &at, const Limits &l
                     any = any || c != 0;
                 }
                 if (!any) Fail(loc, "quadric has all coefficients zero");
-                if (s.slab &&
-                    !(Finite(s.slab->ylo) && Finite(s.slab->yhi) && s.slab->ylo < s.slab->yhi))
-                    Fail(at("slab"), "quadric slab must be finite with ylo < yhi, got [" +
+                if (s.slab && !(Finite(s.slab->ylo) && Finite(s.slab->yhi)))
+                    Fail(at("slab"), "quadric slab is not finite");
+                if (s.slab && !(s.slab->ylo < s.slab->yhi))
+                    Fail(at("slab"), "quadric slab must have ylo < yhi, got [" +
                                          FormatDouble(s.slab->ylo) + ", " +
                                          FormatDouble(s.slab->yhi) + "]");
             } else if constexpr (std::is_same_v<T, TorusDesc>) {

@@ -23,8 +23,8 @@ std::optional<Bounds3> SlabQuadric::PieceBounds(const std::array<double, 10> &co
     if (!std::isfinite(gmax)) return std::nullopt;
     if (!(gmax > 0)) return Bounds3();  // empty: no cross-section has an inside
     double ex = std::sqrt(gmax / A) * (1 + 1e-9), ez = std::sqrt(gmax / C) * (1 + 1e-9);
-    double pad = 1e-9 * std::max({1.0, std::abs(ylo), std::abs(yhi)});
-    return Bounds3(Point3(-ex, ylo - pad, -ez), Point3(ex, yhi + pad, ez));
+    const Bounds3 slab = SlabBounds(ylo, yhi);
+    return Bounds3(Point3(-ex, slab.pMin.y, -ez), Point3(ex, slab.pMax.y, ez));
 }
 
 Bounds3 SlabQuadric::SlabBounds(double ylo, double yhi) {

@@ -494,10 +494,7 @@ class Reader : private YamlReader {
             if (open.IsDefined()) Fail(open, what + ": 'open' needs a 'slab'");
             return std::nullopt;
         }
-        std::vector<double> y = Numbers(slab, 2);
-        if (!(y[0] < y[1]))
-            Fail(slab, what + " slab must have ylo < yhi, got [" + FormatDouble(y[0]) + ", " +
-                           FormatDouble(y[1]) + "]");
+        std::vector<double> y = Numbers(slab, 2);  // the model checks ylo < yhi, at the slab
         QuadricSlab out{y[0], y[1], false};
         if (open.IsDefined()) out.open = Bool(open);
         return out;

@@ -90,7 +90,7 @@ def main():
         if not cells:
             print("no scene rendered", file=sys.stderr)
             return 1
-        while len(cells) % 2:
+        if len(cells) % 2:  # an even count fills the last row
             blank = tmp / "blank.png"
             oiio("--create", f"{3 * W + 2 * PAD}x{H + LABEL}", 3, "-o", blank)
             cells.append(blank)
