@@ -238,6 +238,8 @@ void PrintStats(const RenderResult &r, const std::string &solver) {
     std::fprintf(stderr, "  rays: %llu camera, %llu shadow, %llu reflection; %llu hits\n",
                  (unsigned long long)s.cameraRays, (unsigned long long)s.shadowRays,
                  (unsigned long long)s.reflectionRays, (unsigned long long)s.hits);
+    if (s.transmittedRays > 0)
+        std::fprintf(stderr, "  rays: %llu refracted\n", (unsigned long long)s.transmittedRays);
     std::vector<std::string_view> names = RootSolverNames();
     for (size_t i = 0; i < names.size() && i < size_t(kMaxSolvers); ++i) {
         if (s.solverCalls[i] == 0) continue;

@@ -71,7 +71,11 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
     const Material *material = parentMaterial;
     if (obj.material) {
         storage.materials.push_back(*obj.material);
-        material = &storage.materials.back();
+        Material &m = storage.materials.back();
+        // A pattern is fixed to the object that holds the material (and moves with it).
+        if (m.pigment)
+            m.patternFromRender = (renderFromObject * m.pigment->objectFromPattern).Inverse();
+        material = &m;
     }
     if (!material) {
         storage.materials.push_back(Material{});

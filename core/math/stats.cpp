@@ -6,6 +6,7 @@ void Stats::Merge(const Stats &o) {
     cameraRays += o.cameraRays;
     shadowRays += o.shadowRays;
     reflectionRays += o.reflectionRays;
+    transmittedRays += o.transmittedRays;
     hits += o.hits;
     nanMisses += o.nanMisses;
     isoLimitRays += o.isoLimitRays;
@@ -21,6 +22,7 @@ Stats Stats::operator-(const Stats &o) const {
     d.cameraRays -= o.cameraRays;
     d.shadowRays -= o.shadowRays;
     d.reflectionRays -= o.reflectionRays;
+    d.transmittedRays -= o.transmittedRays;
     d.hits -= o.hits;
     d.nanMisses -= o.nanMisses;
     d.isoLimitRays -= o.isoLimitRays;

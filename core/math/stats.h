@@ -10,7 +10,7 @@ namespace zs {
 inline constexpr int kMaxSolvers = 16;
 
 struct Stats {
-    uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
+    uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0, transmittedRays = 0;
     uint64_t hits = 0;
     uint64_t nanMisses = 0;  // a shape produced a NaN t or normal: counted, treated as a miss
     // Ray-isosurface tests whose interval subdivision stopped at Limits::isoDepth or isoPieces

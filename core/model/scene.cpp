@@ -86,6 +86,35 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
     if (!(m.roughness > 0)) Fail(loc, "roughness must be > 0, got " + FormatDouble(m.roughness));
     if (m.phongSize < 0) Fail(loc, "phong_size must be >= 0, got " + FormatDouble(m.phongSize));
     if (m.brilliance < 0) Fail(loc, "brilliance must be >= 0, got " + FormatDouble(m.brilliance));
+    for (double v : {m.filter, m.transmit, m.ior, m.fadeDistance, m.fadePower})
+        if (!Finite(v)) Fail(loc, "material value is not finite");
+    if (!Finite(m.fadeColor)) Fail(loc, "material fade_color is not finite");
+    if (!(m.ior > 0)) Fail(loc, "ior must be > 0, got " + FormatDouble(m.ior));
+    if (m.pigment) {
+        const PigmentDesc &p = *m.pigment;
+        auto finite = [](const ColorFT &c) {
+            return Finite(c.rgb) && std::isfinite(c.filter) && std::isfinite(c.transmit);
+        };
+        for (const ColorFT &c : p.colors)
+            if (!finite(c)) Fail(loc, "pigment colour is not finite");
+        for (const ColorMapEntry &e : p.colorMap)
+            if (!finite(e.color) || !std::isfinite(e.value))
+                Fail(loc, "pigment colour map is not finite");
+        if (p.pattern.Discrete() && p.colors.size() != size_t(p.pattern.Cells()))
+            Fail(loc, "pattern needs " + std::to_string(p.pattern.Cells()) + " colours");
+        if (!p.pattern.Discrete() && p.colorMap.empty()) Fail(loc, "pattern needs a colour map");
+        const Vec3 g = p.pattern.gradient, b = p.pattern.brickSize;
+        for (double v : {g.x, g.y, g.z, b.x, b.y, b.z, p.pattern.mortar, p.pattern.frequency,
+                         p.pattern.phase, p.pattern.exponent})
+            if (!std::isfinite(v)) Fail(loc, "pattern value is not finite");
+        if (!(b.x > 0 && b.y > 0 && b.z > 0)) Fail(loc, "brick_size must be > 0");
+        const Matrix4 &t = p.objectFromPattern.GetMatrix(),
+                      &ti = p.objectFromPattern.GetInverseMatrix();
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                if (!std::isfinite(t.m[i][j]) || !std::isfinite(ti.m[i][j]))
+                    Fail(loc, "pigment transform is singular or not finite");
+    }
 }
 
 void CheckTransform(const TransformDesc &t, const FileLoc &objLoc) {

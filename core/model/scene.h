@@ -71,7 +71,13 @@ struct LightDesc {
 struct RenderSettings {
     int width = 320, height = 240;
     int antialias = 1;  // samples per pixel side (1 = one ray through each pixel centre)
-    int maxDepth = 5;   // reflection depth (POV-Ray's max_trace_level)
+    int maxDepth = 5;   // rays on a path (POV-Ray's max_trace_level)
+    // A reflected or transmitted ray whose share of the pixel is below this is not traced
+    // (POV-Ray's adc_bailout; its default is 1/255, the native default 0 traces every ray).
+    double adcBailout = 0;
+    // POV-Ray before 3.7: a transparent surface's own light is scaled by 1 - filter × max(rgb) -
+    // transmit, not 1 - filter - transmit (set by the importer for scenes without #version 3.7).
+    bool legacyOpacity = false;
     std::string solver = "auto";
     // Target error of every hit distance, in scene units (like POV-Ray's isosurface `accuracy`,
     // but for every method: solvers stop once the root is that close); 0: full double precision.

@@ -3,6 +3,8 @@ target_sources(zeroset_render PRIVATE
     aov.cpp
     camera.cpp
     interrupt.cpp
+    noise.cpp
+    pattern.cpp
     render.cpp
 )
 target_sources(zeroset_image PRIVATE blender_exr.cpp image_io.cpp image_png.cpp image_exr.cpp

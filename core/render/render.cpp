@@ -10,6 +10,7 @@
 
 #include "core/mutation.h"
 #include "core/render/interrupt.h"
+#include "core/render/pattern.h"
 #include "core/shapes/csg.h"
 
 namespace zs {
@@ -25,6 +26,19 @@ constexpr double kPovEpsilon = 1e-10;
 Point3 OffsetOrigin(const SurfaceInteraction &si, const Vec3 &towards) {
     Normal3 n = FaceForward(si.n, towards);
     return si.p + n * (2 * si.pError);
+}
+
+// POV-Ray's fading of light travelling `depth` inside an interior: towards fade_color as
+// 1 / (1 + (depth / fade_distance)^fade_power), or exponentially for fade_power >= 1000.
+RGB Fade(const Material &m, double depth) {
+    const RGB one{1, 1, 1};
+    const double x = depth / m.fadeDistance;
+    if (m.fadePower >= 1000) {
+        const RGB k = (one - m.fadeColor) * (-x);
+        return {std::exp(k.r), std::exp(k.g), std::exp(k.b)};
+    }
+    const double att = 1 + std::pow(x, m.fadePower);
+    return m.fadeColor + (one - m.fadeColor) * (1 / att);
 }
 
 // Bar: redrawn when the percentage changes, only on a terminal. Lines: "progress DONE TOTAL" for
@@ -103,7 +117,10 @@ RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, i
       camera_(scene.camera, width, height),
       lights_(scene.lights),
       background_(scene.background),
-      ambientLight_(scene.ambientLight) {
+      ambientLight_(scene.ambientLight),
+      legacyOpacity_(scene.settings.legacyOpacity),
+      adcBailout_(scene.settings.adcBailout) {
+    for (const Material &m : objects_.materials) anyTransparent_ |= m.Transparent();
     for (const auto &s : objects_.shapes) AddSplittingUnions(s.get(), elements_);
     aggregate_ = Aggregate(elements_);
 }
@@ -138,14 +155,96 @@ std::optional<SurfaceInteraction> RenderScene::FirstHit(const Ray &r) const {
     return Trace(r, ThreadStats());
 }
 
-RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth,
+RGB RenderScene::LightReaching(const SurfaceInteraction &si, const Vec3 &toLight,
+                               const LightDesc &light, int li, const PathState &path,
+                               TraceContext &ctx) const {
+    ++ctx.stats.shadowRays;
+    Point3 o = OffsetOrigin(si, toLight);
+    const Shape **cached = ctx.LastOccluder(path.depth, li);
+    if (!anyTransparent_) {
+        const Ray shadow{o, light.position - o};
+        if (cached && *cached && (*cached)->Occluded(shadow, 0, 1)) return {};
+        if (cached) *cached = nullptr;  // a lit point: the next one is likely lit too
+        if (aggregate_.Occluded(shadow, 0, 1, cached)) return {};
+        return light.color;
+    }
+    // Through transparent objects: every surface the segment crosses filters the light by what
+    // its pigment transmits there (and by the fade of an interior the lit point's ray is in),
+    // until an opaque one stops it. No refraction, no caustics: POV-Ray's filtered shadows.
+    RGB filter = light.color;
+    for (int crossings = 0; crossings < 64; ++crossings) {
+        const Ray shadow{o, light.position - o};
+        const std::optional<ShapeHit> hit = aggregate_.Intersect(shadow, 0, 1);
+        if (!hit) return filter;
+        const SurfaceInteraction at = hit->leaf->Surface(shadow, hit->t);
+        if (!IsFinite(at.p) || !IsFinite(at.n)) return filter;
+        static const Material kDefault;
+        const Material &m = at.material ? *at.material : kDefault;
+        const RGB through = MaterialColor(m, at.p).Transmitted();
+        if (through.IsBlack()) return {};
+        filter *= through;
+        if (m.fadeDistance != 0 && m.fadePower > 0 && path.interiors.Contains(&m))
+            filter *= Fade(m, Distance(at.p, o));
+        if (filter.Max() < 1e-10) return {};
+        o = OffsetOrigin(at, shadow.d);
+    }
+    return {};
+}
+
+RGB RenderScene::Transmit(const Ray &r, const SurfaceInteraction &si, const Normal3 &n,
+                          double weight, const PathState &path, TraceContext &ctx,
+                          bool &tir) const {
+    const Material *m = si.material;
+    PathState next = path;
+    next.weight = weight;
+    // The ratio of iors across the surface, from the interiors the ray is in (POV-Ray's rule:
+    // nested objects count as outside their container, overlaps as the one entered last).
+    Interiors &in = next.interiors;
+    double ior;
+    if (in.n == 0) {
+        in.Push(m);
+        ior = 1 / m->ior;
+    } else if (in.Innermost() == m) {
+        in.Remove(m);
+        ior = m->ior / (in.n ? in.Innermost()->ior : 1.0);
+    } else if (in.Remove(m)) {
+        ior = 1;
+    } else {
+        ior = in.Innermost()->ior / m->ior;
+        in.Push(m);
+    }
+    const Vec3 d = Normalize(r.d);
+    if (std::abs(ior - 1) < kPovEpsilon) {
+        // The same medium on both sides: the ray goes on, not counted as a new ray on the path.
+        return Li({OffsetOrigin(si, d), d}, next, ctx);
+    }
+    // n faces the incoming ray; Heckbert's refraction.
+    const double cosI = -Dot(d, n);
+    const double k = 1 + ior * ior * (cosI * cosI - 1);
+    next.depth = path.depth + 1;
+    if (k < 0) {
+        tir = true;
+        next.interiors = path.interiors;
+        const Vec3 refl = d + n * (2 * cosI);
+        ++ctx.stats.reflectionRays;
+        return Li({OffsetOrigin(si, refl), refl}, next, ctx);
+    }
+    const Vec3 t = d * ior + n * (ior * cosI - std::sqrt(k));
+    ++ctx.stats.transmittedRays;
+    return Li({OffsetOrigin(si, t), t}, next, ctx);
+}
+
+RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
                        TraceContext &ctx) const {
-    Stats &stats = ctx.stats;
     static const Material kDefault;
     const Material &m = si.material ? *si.material : kDefault;
     Vec3 eye = Normalize(r.d);
     Normal3 n = FaceForward(si.n, -eye);  // POV-Ray shades with the normal facing the viewer
-    RGB c = m.color * ambientLight_ * m.ambient;
+    const ColorFT pigment = MaterialColor(m, si.p);
+    const RGB &color = pigment.rgb;
+    // A transparent surface's own light is scaled by its opacity; its highlights are not.
+    const double opacity = pigment.Opacity(legacyOpacity_);
+    RGB c = color * ambientLight_ * (m.ambient * opacity);
 
     for (size_t li = 0; li < lights_.size(); ++li) {
         const LightDesc &light = lights_[li];
@@ -156,21 +255,17 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth,
         double cosL = Dot(n, l);
         if (cosL < kPovEpsilon) continue;
         if (m.diffuse == 0 && m.phong == 0 && m.specular == 0) continue;
-        ++stats.shadowRays;
-        Point3 o = OffsetOrigin(si, l);
-        const Ray shadow{o, light.position - o};
-        const Shape **cached = ctx.LastOccluder(depth, int(li));
-        if (cached && *cached && (*cached)->Occluded(shadow, 0, 1)) continue;
-        if (cached) *cached = nullptr;  // a lit point: the next one is likely lit too
-        if (aggregate_.Occluded(shadow, 0, 1, cached)) continue;
+        const RGB lightColor = LightReaching(si, toLight, light, int(li), path, ctx);
+        if (lightColor.IsBlack()) continue;
 
-        double intensity = m.diffuse * (m.brilliance != 1 ? std::pow(cosL, m.brilliance) : cosL);
-        RGB lit = m.color * light.color * intensity;
+        double intensity =
+            m.diffuse * opacity * (m.brilliance != 1 ? std::pow(cosL, m.brilliance) : cosL);
+        RGB lit = color * lightColor * intensity;
         if (m.phong > 0) {
             Vec3 reflected = eye - n * (2 * Dot(eye, n));
             double cosR = Dot(reflected, l);
             if (cosR > 0 && (m.phongSize < 60 || cosR > 0.0008))
-                lit += light.color * (m.phong * std::pow(cosR, m.phongSize));
+                lit += lightColor * (m.phong * std::pow(cosR, m.phongSize));
         }
         if (m.specular > 0) {
             Vec3 halfway = (l - eye) * 0.5;
@@ -179,18 +274,42 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, int depth,
                 double cosH = Dot(halfway, n) / len;
                 // POV-Ray stores 1 / roughness as the exponent.
                 double exponent = m.roughness != 0 ? 1 / m.roughness : 0;
-                if (cosH > 0) lit += light.color * (m.specular * std::pow(cosH, exponent));
+                if (cosH > 0) lit += lightColor * (m.specular * std::pow(cosH, exponent));
             }
         }
         c += lit;
     }
 
-    // POV-Ray traces a reflected ray while fewer than max_trace_level rays are on the path;
-    // otherwise the reflection is black. (Its adc_bailout pruning is switched off in exports.)
-    if (m.reflection > 0 && depth < ctx.maxDepth) {
-        Vec3 d = eye - n * (2 * Dot(eye, n));
-        ++stats.reflectionRays;
-        c += Li({OffsetOrigin(si, d), d}, depth + 1, ctx) * m.reflection;
+    // POV-Ray traces a secondary ray while fewer than max_trace_level rays are on the path and
+    // its weight is above adc_bailout; otherwise it contributes black.
+    const bool deeper = path.depth < ctx.maxDepth;
+    // The transmitted ray, filtered by what the pigment lets through and faded by the distance
+    // the ray travelled inside this object.
+    const RGB filter = pigment.Transmitted();
+    const double trans = std::min(1.0, std::abs(filter.Grey()));
+    bool tir = false;
+    if (trans > adcBailout_ && deeper && !filter.IsBlack()) {
+        const double weight =
+            path.weight *
+            std::max(std::abs(filter.r), std::max(std::abs(filter.g), std::abs(filter.b)));
+        if (weight >= adcBailout_) {
+            RGB fade{1, 1, 1};
+            if (m.fadeDistance != 0 && path.interiors.Contains(&m))
+                fade = Fade(m, Distance(si.p, r.o));
+            const RGB through = Transmit(r, si, n, weight, path, ctx, tir);
+            c += tir ? fade * through : fade * through * filter;
+        }
+    }
+    if (m.reflection > 0 && deeper && !tir) {
+        const double weight = path.weight * m.reflection;
+        if (weight >= adcBailout_) {
+            Vec3 d = eye - n * (2 * Dot(eye, n));
+            ++ctx.stats.reflectionRays;
+            PathState next = path;
+            next.depth = path.depth + 1;
+            next.weight = weight;
+            c += Li({OffsetOrigin(si, d), d}, next, ctx) * m.reflection;
+        }
     }
     return c;
 }
@@ -207,10 +326,9 @@ std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats)
     return si;
 }
 
-// depth: how many rays are on the path, this one included (a camera ray has depth 1).
-RGB RenderScene::Li(const Ray &r, int depth, TraceContext &ctx) const {
+RGB RenderScene::Li(const Ray &r, const PathState &path, TraceContext &ctx) const {
     std::optional<SurfaceInteraction> si = Trace(r, ctx.stats);
-    return si ? Shade(r, *si, depth, ctx) : background_;
+    return si ? Shade(r, *si, path, ctx) : background_;
 }
 
 RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
@@ -221,7 +339,7 @@ RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
         for (int sx = 0; sx < n; ++sx) {
             Ray ray = camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n);
             std::optional<SurfaceInteraction> si = Trace(ray, ctx.stats);
-            sum += si ? Shade(ray, *si, 1, ctx) : background_;
+            sum += si ? Shade(ray, *si, PathState{}, ctx) : background_;
         }
     return sum * (1.0 / (n * n));
 }
@@ -285,7 +403,7 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                                 sum += background;
                                 continue;
                             }
-                            sum += Shade(ray, *si, 1, ctx);
+                            sum += Shade(ray, *si, PathState{}, ctx);
                             covered += 1;
                             if (opt.geometry) {
                                 // Along the ray from its origin: POV-Ray's depth (its fog's).

@@ -1,5 +1,6 @@
 // The renderer: POV-Ray 3.7's classic Whitted model (ambient, diffuse with brilliance, phong,
-// specular, reflection; point lights with hard shadows; trace.cpp), on tiles over a thread pool.
+// specular, reflection, filter/transmit with refraction and fading; point lights with shadows
+// filtered by transparent objects; trace.cpp), on tiles over a thread pool.
 // Every pixel depends only on its own samples, so the image is identical for any thread count.
 #pragma once
 
@@ -113,9 +114,53 @@ class RenderScene {
                                                                    : nullptr;
         }
     };
+    // The interiors a ray is inside, innermost last (POV-Ray's interior list): what a
+    // transmitted ray refracts by and fades in. Past kMax nested interiors the deeper ones are
+    // not recorded.
+    struct Interiors {
+        static constexpr int kMax = 16;
+        const Material *m[kMax] = {};
+        int n = 0;
+        bool Contains(const Material *x) const {
+            for (int i = 0; i < n; ++i)
+                if (m[i] == x) return true;
+            return false;
+        }
+        const Material *Innermost() const { return n ? m[n - 1] : nullptr; }
+        void Push(const Material *x) {
+            if (n < kMax) m[n++] = x;
+        }
+        bool Remove(const Material *x) {
+            for (int i = n; i-- > 0;)
+                if (m[i] == x) {
+                    for (int j = i; j + 1 < n; ++j) m[j] = m[j + 1];
+                    --n;
+                    return true;
+                }
+            return false;
+        }
+    };
+    // A ray's place on its path: how many rays are on it (this one included; a camera ray has
+    // depth 1), the weight of its contribution to the pixel (POV-Ray's adc_bailout prunes rays
+    // below it), and the interiors it travels in.
+    struct PathState {
+        int depth = 1;
+        double weight = 1;
+        Interiors interiors;
+    };
     std::optional<SurfaceInteraction> Trace(const Ray &r, Stats &stats) const;
-    RGB Li(const Ray &r, int depth, TraceContext &ctx) const;
-    RGB Shade(const Ray &r, const SurfaceInteraction &si, int depth, TraceContext &ctx) const;
+    RGB Li(const Ray &r, const PathState &path, TraceContext &ctx) const;
+    RGB Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
+              TraceContext &ctx) const;
+    // The light reaching p from light li along the segment to it (black where an opaque object
+    // blocks it; filtered by the transparent ones it crosses, as POV-Ray filters shadows).
+    RGB LightReaching(const SurfaceInteraction &si, const Vec3 &toLight, const LightDesc &light,
+                      int li, const PathState &path, TraceContext &ctx) const;
+    // The transmitted ray's colour at a transparent surface (POV-Ray's ComputeRefraction):
+    // straight on where the two sides' iors agree, refracted otherwise; tir is set on total
+    // internal reflection (the colour is then the reflected ray's).
+    RGB Transmit(const Ray &r, const SurfaceInteraction &si, const Normal3 &n, double weight,
+                 const PathState &path, TraceContext &ctx, bool &tir) const;
 
     BuiltObjects objects_;
     std::vector<const Shape *> elements_;  // the aggregate's shapes: top-level unions split
@@ -123,6 +168,9 @@ class RenderScene {
     Camera camera_;
     std::vector<LightDesc> lights_;
     RGB background_, ambientLight_;
+    bool anyTransparent_ = false;  // some material lets light through: shadows look for it
+    bool legacyOpacity_ = false;   // RenderSettings::legacyOpacity
+    double adcBailout_ = 0;        // RenderSettings::adcBailout
 };
 
 }  // namespace zs

@@ -362,6 +362,8 @@ class Writer {
         if (s.maxDepth != def.maxDepth) n.Add("max_depth", Int(s.maxDepth));
         if (s.solver != def.solver) n.Add("solver", Str(s.solver));
         if (s.accuracy != def.accuracy) n.Add("accuracy", Num(s.accuracy));
+        if (s.adcBailout != def.adcBailout) n.Add("adc_bailout", Num(s.adcBailout));
+        if (s.legacyOpacity) n.Add("legacy_opacity", Scalar("true"));
         return n;
     }
 
@@ -380,6 +382,67 @@ class Writer {
         add("specular", m.specular, def.specular);
         add("roughness", m.roughness, def.roughness);
         add("reflection", m.reflection, def.reflection);
+        add("filter", m.filter, def.filter);
+        add("transmit", m.transmit, def.transmit);
+        if (m.pigment) n.Add("pigment", Pigment(*m.pigment));
+        add("ior", m.ior, def.ior);
+        add("fade_distance", m.fadeDistance, def.fadeDistance);
+        add("fade_power", m.fadePower, def.fadePower);
+        if (!(m.fadeColor == def.fadeColor)) n.Add("fade_color", Rgb(m.fadeColor));
+        return n;
+    }
+
+    Node ColorFTNode(const ColorFT &c) const {
+        if (c.filter == 0 && c.transmit == 0) return Rgb(c.rgb);
+        Node n = SeqNode();
+        n.Push(Num(c.rgb.r)).Push(Num(c.rgb.g)).Push(Num(c.rgb.b));
+        n.Push(Num(c.filter)).Push(Num(c.transmit));
+        return n;
+    }
+
+    Node Pigment(const PigmentDesc &pig) const {
+        const PatternDesc &p = pig.pattern;
+        const PatternDesc def;
+        Node n = MapNode();
+        n.Add("pattern", Scalar(kPatternNames[int(p.kind)]));
+        using K = PatternDesc::Kind;
+        if (p.kind == K::Gradient) n.Add("gradient", Vec(p.gradient));
+        if (p.kind == K::Spiral1 || p.kind == K::Spiral2) n.Add("arms", Int(p.arms));
+        if (p.kind == K::Brick) n.Add("brick_size", Vec(p.brickSize)).Add("mortar", Num(p.mortar));
+        if (p.Discrete()) {
+            Node colors = SeqNode();
+            for (const ColorFT &c : pig.colors) colors.Push(ColorFTNode(c));
+            n.Add("colors", std::move(colors));
+        } else {
+            n.Add("wave", Scalar(kWaveNames[int(p.wave)]));
+            if (p.wave == PatternDesc::Wave::Poly) n.Add("exponent", Num(p.exponent));
+            if (p.frequency != def.frequency) n.Add("frequency", Num(p.frequency));
+            if (p.phase != def.phase) n.Add("phase", Num(p.phase));
+            Node map = SeqNode();
+            for (const ColorMapEntry &e : pig.colorMap) {
+                Node entry = SeqNode();
+                entry.Push(Num(e.value)).Push(ColorFTNode(e.color));
+                map.Push(std::move(entry));
+            }
+            n.Add("color_map", std::move(map));
+        }
+        if (!(p.turbulence == def.turbulence)) n.Add("turbulence", Vec(p.turbulence));
+        if (p.octaves != def.octaves) n.Add("octaves", Int(p.octaves));
+        if (p.omega != def.omega) n.Add("omega", Num(p.omega));
+        if (p.lambda != def.lambda) n.Add("lambda", Num(p.lambda));
+        if (p.agateTurbulence != def.agateTurbulence) n.Add("agate_turb", Num(p.agateTurbulence));
+        if (p.noiseGenerator != def.noiseGenerator) n.Add("noise_generator", Int(p.noiseGenerator));
+        if (!pig.objectFromPattern.IsIdentity()) {
+            // As POV-Ray's matrix: the images of x, y and z, then the translation.
+            const Matrix4 &m = pig.objectFromPattern.GetMatrix();
+            TransformDesc td;
+            TransformOp op;
+            op.kind = TransformOp::Kind::Matrix;
+            for (int col = 0; col < 4; ++col)
+                for (int row = 0; row < 3; ++row) op.m[size_t(col * 3 + row)] = m.m[row][col];
+            td.ops.push_back(op);
+            n.Add("transform", Transform(td));
+        }
         return n;
     }
 

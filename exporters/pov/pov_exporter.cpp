@@ -214,8 +214,68 @@ class PovWriter {
                " roughness " + PovNumber(m.roughness) + " reflection " + PovNumber(m.reflection) +
                " }";
     }
+    static std::string ColorFTText(const ColorFT &c) {
+        if (c.filter == 0 && c.transmit == 0) return RgbText(c.rgb);
+        return "rgbft <" + PovNumber(c.rgb.r) + ", " + PovNumber(c.rgb.g) + ", " +
+               PovNumber(c.rgb.b) + ", " + PovNumber(c.filter) + ", " + PovNumber(c.transmit) + ">";
+    }
+    static std::string MatrixText(const Transform &t) {
+        const Matrix4 &m = t.GetMatrix();
+        std::string s = "matrix <";
+        for (int col = 0; col < 4; ++col)
+            for (int row = 0; row < 3; ++row)
+                s += PovNumber(m.m[row][col]) + (col == 3 && row == 2 ? ">" : ", ");
+        return s;
+    }
+    static std::string PatternText(const PatternDesc &p) {
+        using K = PatternDesc::Kind;
+        std::string s = kPatternNames[int(p.kind)];
+        if (p.kind == K::Gradient) s += " " + VecText(p.gradient);
+        if (p.kind == K::Spiral1 || p.kind == K::Spiral2) s += " " + std::to_string(p.arms);
+        return s;
+    }
+    static std::string PigmentText(const Material &m) {
+        if (!m.pigment) return "pigment { " + ColorFTText(m.PlainColor()) + " }";
+        const PigmentDesc &pig = *m.pigment;
+        const PatternDesc &p = pig.pattern;
+        std::string s = "pigment { " + PatternText(p);
+        if (p.Discrete()) {
+            for (size_t i = 0; i < pig.colors.size(); ++i)
+                s += (i ? ", " : " ") + ColorFTText(pig.colors[i]);
+            if (p.kind == PatternDesc::Kind::Brick)
+                s += " brick_size " + VecText(p.brickSize) + " mortar " +
+                     PovNumber(p.mortar + 2e-10);
+        } else {
+            s += " color_map {";
+            for (const ColorMapEntry &e : pig.colorMap)
+                s += " [" + PovNumber(e.value) + " " + ColorFTText(e.color) + "]";
+            s += " }";
+            s += std::string(" ") + kWaveNames[int(p.wave)] + "_wave";
+            if (p.wave == PatternDesc::Wave::Poly) s += " " + PovNumber(p.exponent);
+            s += " frequency " + PovNumber(p.frequency) + " phase " + PovNumber(p.phase);
+        }
+        const PatternDesc def;
+        if (p.turbulence.x != 0 || p.turbulence.y != 0 || p.turbulence.z != 0 ||
+            p.kind == PatternDesc::Kind::Agate)
+            s += " turbulence " + VecText(p.turbulence) + " octaves " + std::to_string(p.octaves) +
+                 " omega " + PovNumber(p.omega) + " lambda " + PovNumber(p.lambda);
+        if (p.kind == PatternDesc::Kind::Agate) s += " agate_turb " + PovNumber(p.agateTurbulence);
+        if (p.noiseGenerator != def.noiseGenerator)
+            s += " noise_generator " + std::to_string(p.noiseGenerator);
+        if (!pig.objectFromPattern.IsIdentity()) s += " " + MatrixText(pig.objectFromPattern);
+        return s + " }";
+    }
     static std::string TextureText(const Material &m) {
-        return "texture { pigment { " + RgbText(m.color) + " } " + FinishText(m) + " }";
+        return "texture { " + PigmentText(m) + " " + FinishText(m) + " }";
+    }
+    static std::string InteriorText(const Material &m) {
+        const Material def;
+        if (m.ior == def.ior && m.fadeDistance == def.fadeDistance &&
+            m.fadePower == def.fadePower && m.fadeColor == def.fadeColor)
+            return "";
+        return "interior { ior " + PovNumber(m.ior) + " fade_distance " +
+               PovNumber(m.fadeDistance) + " fade_power " + PovNumber(m.fadePower) +
+               " fade_color " + RgbText(m.fadeColor) + " }";
     }
 
     void Header() {
@@ -224,14 +284,16 @@ class PovWriter {
         out_ << "// Exported by zeroset from "
              << CommentSafe(scene_.path.empty() ? "<memory>" : scene_.path) << " ("
              << kModeNames[int(opt_.mode)] << " image)\n";
-        out_ << "#version 3.7;\n\n";
+        // A scene imported from POV-Ray before 3.7 keeps its opacity rule (gamma is set below).
+        out_ << (scene_.settings.legacyOpacity ? "#version 3.62;\n\n" : "#version 3.7;\n\n");
         const RGB amb = scene_.ambientLight;
         out_ << "global_settings {\n";
         Line(1, "assumed_gamma 1.0");
         Line(1, "ambient_light " + RgbText(amb));
         Line(1, "max_trace_level " + std::to_string(std::max(1, scene_.settings.maxDepth)));
-        // POV-Ray stops tracing rays whose weight falls below 1/255; the native renderer does not.
-        Line(1, "adc_bailout 0");
+        // POV-Ray stops tracing rays whose weight falls below adc_bailout (its default 1/255);
+        // natively the default is 0, every ray.
+        Line(1, "adc_bailout " + PovNumber(scene_.settings.adcBailout));
         out_ << "}\n\n";
 
         if (opt_.mode == Mode::Beauty) {
@@ -420,12 +482,15 @@ class PovWriter {
             if (obj.boundedBy && !rayBound && (keepsBound || !topLevel))
                 Line(body, "bounded_by { clipped_by }");
         }
-        Transforms(obj.transform, body);
+        // The texture before the transforms: its pattern moves with the object (natively a
+        // pattern is fixed to the object's own space).
         if (ctx.textured && obj.material) {
             if (!obj.materialName.empty())
                 Line(body, "// material " + CommentSafe(obj.materialName));
             Line(body, TextureText(*obj.material));
+            if (const std::string in = InteriorText(*obj.material); !in.empty()) Line(body, in);
         }
+        Transforms(obj.transform, body);
         Line(in, "}");
     }
 

@@ -232,7 +232,8 @@ class Reader : private YamlReader {
     RenderSettings ReadSettings(const YAML::Node &n) const {
         ExpectMap(n, "'settings'");
         CheckKeys(n, "'settings'",
-                  {"width", "height", "antialias", "max_depth", "solver", "accuracy"});
+                  {"width", "height", "antialias", "max_depth", "solver", "accuracy", "adc_bailout",
+                   "legacy_opacity"});
         RenderSettings s;
         if (const YAML::Node v = n["width"]; v.IsDefined())
             s.width = IntIn(v, "width", 1, int(std::min<int64_t>(limits_.imageSide, 1 << 30)));
@@ -244,6 +245,9 @@ class Reader : private YamlReader {
             s.maxDepth = IntIn(v, "max_depth", 1, kMaxTraceDepth);
         if (const YAML::Node v = n["solver"]; v.IsDefined()) s.solver = Solver(v);
         if (const YAML::Node v = n["accuracy"]; v.IsDefined()) s.accuracy = Accuracy(v);
+        if (const YAML::Node v = n["adc_bailout"]; v.IsDefined())
+            s.adcBailout = NumberIn(v, "adc_bailout", 0, 1);
+        if (const YAML::Node v = n["legacy_opacity"]; v.IsDefined()) s.legacyOpacity = Bool(v);
         return s;
     }
 
@@ -261,10 +265,19 @@ class Reader : private YamlReader {
     Material ReadMaterial(const YAML::Node &n) const {
         ExpectMap(n, "a material");
         CheckKeys(n, "a material",
-                  {"color", "ambient", "diffuse", "brilliance", "phong", "phong_size", "specular",
-                   "roughness", "reflection"});
+                  {"color", "filter", "transmit", "pigment", "ambient", "diffuse", "brilliance",
+                   "phong", "phong_size", "specular", "roughness", "reflection", "ior",
+                   "fade_distance", "fade_power", "fade_color"});
         Material m;
         if (const YAML::Node v = n["color"]; v.IsDefined()) m.color = Color(v);
+        if (const YAML::Node v = n["filter"]; v.IsDefined()) m.filter = Number(v);
+        if (const YAML::Node v = n["transmit"]; v.IsDefined()) m.transmit = Number(v);
+        if (const YAML::Node v = n["pigment"]; v.IsDefined())
+            m.pigment = std::make_shared<const PigmentDesc>(ReadPigment(v));
+        if (const YAML::Node v = n["ior"]; v.IsDefined()) m.ior = Positive(v, "ior");
+        if (const YAML::Node v = n["fade_distance"]; v.IsDefined()) m.fadeDistance = Number(v);
+        if (const YAML::Node v = n["fade_power"]; v.IsDefined()) m.fadePower = Number(v);
+        if (const YAML::Node v = n["fade_color"]; v.IsDefined()) m.fadeColor = Color(v);
         auto get = [&](const char *key, double *out) {
             if (const YAML::Node v = n[key]; v.IsDefined()) *out = Number(v);
         };
@@ -286,6 +299,82 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["roughness"]; v.IsDefined())
             m.roughness = Positive(v, "roughness");
         return m;
+    }
+
+    // [r, g, b] or [r, g, b, filter, transmit]
+    ColorFT ColorFTOf(const YAML::Node &n) const {
+        if (n.IsSequence() && n.size() == 5) {
+            std::vector<double> v = Numbers(n, 5);
+            return {{v[0], v[1], v[2]}, v[3], v[4]};
+        }
+        return {Color(n), 0, 0};
+    }
+
+    PigmentDesc ReadPigment(const YAML::Node &n) const {
+        ExpectMap(n, "a pigment");
+        CheckKeys(n, "a pigment",
+                  {"pattern", "colors", "color_map", "gradient", "arms", "brick_size", "mortar",
+                   "wave", "exponent", "frequency", "phase", "turbulence", "octaves", "omega",
+                   "lambda", "agate_turb", "noise_generator", "transform"});
+        PigmentDesc pig;
+        const YAML::Node kind = n["pattern"];
+        if (!kind.IsDefined()) Fail(n, "a pigment needs a 'pattern' (checker, gradient, ...)");
+        const std::string name = String(kind, "a pattern name");
+        bool known = false;
+        std::string names;
+        for (size_t i = 0; i < std::size(kPatternNames); ++i) {
+            names += std::string(names.empty() ? "" : ", ") + kPatternNames[i];
+            if (name == kPatternNames[i]) pig.pattern.kind = PatternDesc::Kind(i), known = true;
+        }
+        if (!known) Fail(kind, "unknown pattern '" + name + "' (expected one of: " + names + ")");
+        PatternDesc &p = pig.pattern;
+        if (const YAML::Node v = n["gradient"]; v.IsDefined()) p.gradient = Vector(v);
+        if (const YAML::Node v = n["arms"]; v.IsDefined()) p.arms = IntIn(v, "arms", -1000, 1000);
+        if (const YAML::Node v = n["brick_size"]; v.IsDefined()) p.brickSize = Vector(v);
+        if (const YAML::Node v = n["mortar"]; v.IsDefined()) p.mortar = Number(v);
+        if (const YAML::Node v = n["frequency"]; v.IsDefined()) p.frequency = Number(v);
+        if (const YAML::Node v = n["phase"]; v.IsDefined()) p.phase = Number(v);
+        if (const YAML::Node v = n["exponent"]; v.IsDefined()) p.exponent = Number(v);
+        if (const YAML::Node v = n["turbulence"]; v.IsDefined()) p.turbulence = Vector(v);
+        if (const YAML::Node v = n["octaves"]; v.IsDefined())
+            p.octaves = IntIn(v, "octaves", 1, 10);
+        if (const YAML::Node v = n["omega"]; v.IsDefined()) p.omega = float(Number(v));
+        if (const YAML::Node v = n["lambda"]; v.IsDefined()) p.lambda = float(Number(v));
+        if (const YAML::Node v = n["agate_turb"]; v.IsDefined()) p.agateTurbulence = Number(v);
+        if (const YAML::Node v = n["noise_generator"]; v.IsDefined())
+            p.noiseGenerator = IntIn(v, "noise_generator", 1, 3);
+        if (const YAML::Node v = n["wave"]; v.IsDefined()) {
+            const std::string w = String(v, "a wave name");
+            bool found = false;
+            for (size_t i = 0; i < std::size(kWaveNames); ++i)
+                if (w == kWaveNames[i]) p.wave = PatternDesc::Wave(i), found = true;
+            if (!found)
+                Fail(v, "unknown wave '" + w +
+                            "' (expected ramp, sine, triangle, scallop, cubic or poly)");
+        }
+        if (const YAML::Node v = n["colors"]; v.IsDefined()) {
+            ExpectList(v, "'colors' (one colour per cell)");
+            for (const YAML::Node &c : v) pig.colors.push_back(ColorFTOf(c));
+        }
+        if (const YAML::Node v = n["color_map"]; v.IsDefined()) {
+            ExpectList(v, "'color_map' (items like [value, [r, g, b]])");
+            for (const YAML::Node &e : v) {
+                if (!e.IsSequence() || e.size() != 2)
+                    Fail(e, "expected a colour map entry [value, [r, g, b]], got " + Describe(e));
+                pig.colorMap.push_back({Number(e[0]), ColorFTOf(e[1])});
+                if (pig.colorMap.size() > 1 &&
+                    pig.colorMap.back().value < pig.colorMap[pig.colorMap.size() - 2].value)
+                    Fail(e, "colour map values must not decrease");
+            }
+        }
+        if (p.Discrete() && pig.colors.size() != size_t(p.Cells()))
+            Fail(n, "pattern '" + name + "' needs " + std::to_string(p.Cells()) + " colors, got " +
+                        std::to_string(pig.colors.size()));
+        if (!p.Discrete() && pig.colorMap.empty())
+            Fail(n, "pattern '" + name + "' needs a color_map");
+        if (const YAML::Node v = n["transform"]; v.IsDefined())
+            pig.objectFromPattern = ReadTransform(v).Compose();
+        return pig;
     }
 
     // ---- objects --------------------------------------------------------------------------------

@@ -1094,10 +1094,9 @@ void ObjectReader::FinishCsg(ObjectRead &read) {
                 InverseOps({ops.begin(), ops.begin() + long(childOps[ci])});
             cd.transform.ops.insert(cd.transform.ops.end(), undo.begin(), undo.end());
         }
-        if (c->texture) {
-            cd.material = c->texture->m;
-            NoteTexture(*c->texture, cd.loc);
-        }
+        // A child without an interior has its parent's (POV-Ray's rule).
+        if (c->texture)
+            cd.material = ObjectMaterial(*c->texture, c->interior ? c->interior : o->interior);
         csg.children.push_back(std::move(cd));
     }
     if (csg.children.empty() && o->lights.empty()) Warn(start, kind + " with no objects");
@@ -1191,7 +1190,19 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
             if (w == "texture" || w == "material") base.reset();
             if (w == "texture" && o->texture && o->hadTextureBlock)
                 NoteApproximation(*o->texture, t, "layered textures (the top layer is used)");
+            const std::shared_ptr<const PigmentDesc> before =
+                o->texture ? o->texture->m.pigment : nullptr;
             o->texture = ParseTextureBlock(t, base);
+            // A pattern read now is in the space the object has reached: natively it moves with
+            // the object's whole transform, so undo the transforms given before it.
+            if (o->texture->m.pigment && o->texture->m.pigment != before && !ops.empty()) {
+                auto pig = std::make_shared<PigmentDesc>(*o->texture->m.pigment);
+                TransformDesc undo;
+                undo.ops = InverseOps(ops);
+                pig->objectFromPattern = undo.Compose() * pig->objectFromPattern;
+                o->texture->m.pigment = pig;
+            }
+            if (o->texture->interior && !o->interior) o->interior = o->texture->interior;
             if (w == "texture") o->hadTextureBlock = true;
             RecordEdit(t, w == "texture"   ? PovSourceEdit::Kind::Texture
                           : w == "pigment" ? PovSourceEdit::Kind::Pigment
@@ -1203,8 +1214,10 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
             SkipBlock(t);
             RecordEdit(t, PovSourceEdit::Kind::Normal);
             o->texture = tex;
-        } else if (w == "interior" || w == "photons" || w == "radiosity" ||
-                   w == "interior_texture") {
+        } else if (w == "interior") {
+            o->interior = ParseInterior(t, o->interior);
+            RecordEdit(t, PovSourceEdit::Kind::Interior);
+        } else if (w == "photons" || w == "radiosity" || w == "interior_texture") {
             if (w == "interior_texture") {
                 Texture tex = o->texture ? *o->texture : DefaultTexture();
                 NoteApproximation(tex, t, "interior_texture");

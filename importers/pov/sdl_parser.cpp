@@ -39,6 +39,7 @@ void Parser::ParseFile(const std::string &path) {
 }
 
 void Parser::ParseText(std::string_view text, const std::string &name) {
+    scene_.settings.adcBailout = 1.0 / 255;  // POV-Ray's default
     OpenText(text, name);
     while (true) {
         Token t = Next();
@@ -165,10 +166,16 @@ Value Parser::ParseRValue() {
             v.d = ParseColorMap(t);
             return v;
         }
-        if (w == "normal" || w == "interior" || w == "media" || w == "fog" || w == "rainbow" ||
-            w == "sky_sphere" || w == "density" || w == "normal_map" || w == "slope_map" ||
-            w == "texture_map" || w == "density_map" || w == "interior_texture" || w == "spline" ||
-            w == "photons" || w == "radiosity") {
+        if (w == "interior") {
+            Next();
+            Value v;
+            v.d = ParseInterior(t, std::nullopt);
+            return v;
+        }
+        if (w == "normal" || w == "media" || w == "fog" || w == "rainbow" || w == "sky_sphere" ||
+            w == "density" || w == "normal_map" || w == "slope_map" || w == "texture_map" ||
+            w == "density_map" || w == "interior_texture" || w == "spline" || w == "photons" ||
+            w == "radiosity") {
             Next();
             ExpectPunct("{", "after " + w);
             Value v;
@@ -247,9 +254,13 @@ void Parser::ParseTopLevel(const Token &t) {
                     Warn(k, "assumed_gamma " + FormatDouble(gamma) +
                                 ": zeroset works in linear colour (assumed_gamma 1); colours may "
                                 "look different");
-            } else if (g == "adc_bailout" || g == "number_of_waves" || g == "noise_generator" ||
-                       g == "max_intersections" || g == "irid_wavelength" || g == "hf_gray_16" ||
-                       g == "charset" || g == "mm_per_unit" || g == "subsurface") {
+            } else if (g == "adc_bailout") {
+                scene_.settings.adcBailout = std::max(0.0, ParseFloat());
+            } else if (g == "noise_generator") {
+                noiseGenerator_ = std::clamp(int(ParseFloat()), 1, 3);
+            } else if (g == "number_of_waves" || g == "max_intersections" ||
+                       g == "irid_wavelength" || g == "hf_gray_16" || g == "charset" ||
+                       g == "mm_per_unit" || g == "subsurface") {
                 if (g == "charset")
                     ExpectIdentifier("a charset");
                 else if (g == "irid_wavelength")
@@ -293,8 +304,7 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
     }
     ObjectDesc d = o.desc;
     Texture tex = o.texture ? *o.texture : DefaultTexture();
-    d.material = tex.m;
-    NoteTexture(tex, d.loc);
+    d.material = ObjectMaterial(tex, o.interior);
     // POV-Ray removes a manual bound at the top level except on polys, quadrics and CSG
     // ("Unnecessary bounding object removed", parse.cpp Link_To_Frame): do the same.
     static const std::set<std::string> kKeeps = {"union",      "merge",      "intersection",
@@ -308,7 +318,25 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
     scene_.objects.push_back(std::move(d));
 }
 
+namespace {
+// Patterns that name no noise_generator take the scene's, known only once it is read.
+void ResolveNoise(ObjectDesc &o, int generator) {
+    if (o.material && o.material->pigment && o.material->pigment->pattern.noiseGenerator == 0) {
+        auto pig = std::make_shared<PigmentDesc>(*o.material->pigment);
+        pig->pattern.noiseGenerator = generator;
+        o.material->pigment = pig;
+    }
+    if (auto *csg = std::get_if<CsgDesc>(&o.shape))
+        for (ObjectDesc &c : csg->children) ResolveNoise(c, generator);
+}
+}  // namespace
+
 void Parser::Finish() {
+    // POV-Ray 3.7 keeps 3.6's opacity for older scenes (colour.h LegacyOpacity).
+    scene_.settings.legacyOpacity = languageVersion_ < 3.7 - 1e-9;
+    // Its default noise is the range-corrected one, the original before 3.5.
+    const int noise = noiseGenerator_ ? noiseGenerator_ : languageVersion_ < 3.5 - 1e-9 ? 1 : 2;
+    for (ObjectDesc &o : scene_.objects) ResolveNoise(o, noise);
     scene_.settings.width = opt_.width;
     scene_.settings.height = opt_.height;
     if (!sawCamera_) {

@@ -27,6 +27,7 @@ class Parser final : public ObjectReader {
     void Finish();
 
     bool sawCamera_ = false;
+    int noiseGenerator_ = 0;  // global_settings { noise_generator }; 0: POV-Ray's default
 };
 
 }  // namespace zs::pov

@@ -48,6 +48,8 @@ const char *Value::KindName() const {
             return "a block";
         case VKind::Macro:
             return "a macro";
+        case VKind::Interior:
+            return "an interior";
     }
     return "a value";
 }
@@ -803,7 +805,7 @@ bool TokenStream::HandleDirective(const Token &t) {
     } else if (d == "macro") {
         DirectiveMacro(t);
     } else if (d == "version") {
-        ReadFloat("a version number");
+        languageVersion_ = ReadFloat("a version number");
         AcceptPunct(";");
     } else if (d == "debug" || d == "warning" || d == "render" || d == "statistics") {
         std::string s = ReadString("a message");

@@ -72,6 +72,8 @@ class TokenStream {
     const PovImportOptions &opt_;
     PovImportResult &result_;
     SceneDesc &scene_;
+    // The last #version's number; POV-Ray 3.7 reads a scene without one as 3.62.
+    double languageVersion_ = 3.62;
 
   protected:
     // Opens the scene's text as the first file; Next() then reads it.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "core/format.h"
@@ -105,11 +106,114 @@ void TextureReader::NoteApproximation(Texture &tex, const Token &at,
 // ---- textures ----------------------------------------------------------------------------------
 
 namespace {
+
 void SetColor(Texture &tex, const Num &c) {
     tex.m.color = {c.c[0], c.c[1], c.c[2]};
-    tex.filter = c.c[3];
-    tex.transmit = c.c[4];
+    tex.m.filter = c.c[3];
+    tex.m.transmit = c.c[4];
+    tex.m.pigment.reset();
 }
+
+ColorFT ToColorFT(const Num &c) { return {{c.c[0], c.c[1], c.c[2]}, c.c[3], c.c[4]}; }
+
+Num ToNum(const ColorFT &c) {
+    Num n;
+    n.n = 5;
+    n.color = true;
+    n.c[0] = c.rgb.r, n.c[1] = c.rgb.g, n.c[2] = c.rgb.b, n.c[3] = c.filter, n.c[4] = c.transmit;
+    return n;
+}
+
+Num PlainNum(const Texture &t) { return ToNum(t.m.PlainColor()); }
+
+// The patterns zeroset models, with POV-Ray's default wave where it is not a ramp.
+struct PatternInfo {
+    PatternDesc::Kind kind;
+    PatternDesc::Wave wave = PatternDesc::Wave::Ramp;
+};
+const std::map<std::string, PatternInfo> &ModelledPatterns() {
+    using K = PatternDesc::Kind;
+    using W = PatternDesc::Wave;
+    static const std::map<std::string, PatternInfo> k = {{"checker", {K::Checker}},
+                                                         {"hexagon", {K::Hexagon}},
+                                                         {"brick", {K::Brick}},
+                                                         {"gradient", {K::Gradient}},
+                                                         {"radial", {K::Radial}},
+                                                         {"onion", {K::Onion}},
+                                                         {"spiral1", {K::Spiral1, W::Triangle}},
+                                                         {"spiral2", {K::Spiral2, W::Triangle}},
+                                                         {"boxed", {K::Boxed}},
+                                                         {"spherical", {K::Spherical}},
+                                                         {"cylindrical", {K::Cylindrical}},
+                                                         {"planar", {K::Planar}},
+                                                         {"wood", {K::Wood, W::Triangle}},
+                                                         {"marble", {K::Marble, W::Triangle}},
+                                                         {"leopard", {K::Leopard}},
+                                                         {"bozo", {K::Bozo}},
+                                                         {"spotted", {K::Bozo}},
+                                                         {"bumps", {K::Bozo}},
+                                                         {"granite", {K::Granite}},
+                                                         {"wrinkles", {K::Wrinkles}},
+                                                         {"dents", {K::Dents}},
+                                                         {"agate", {K::Agate}}};
+    return k;
+}
+
+// POV-Ray's default colours of a pattern given none (pattern.cpp's default blend maps).
+void DefaultColors(PigmentDesc &pig) {
+    using K = PatternDesc::Kind;
+    auto c = [](double r, double g, double b) { return ColorFT{{r, g, b}, 0, 0}; };
+    switch (pig.pattern.kind) {
+        case K::Checker:
+            pig.colors = {c(0, 0, 1), c(0, 1, 0)};
+            return;
+        case K::Hexagon:
+            pig.colors = {c(0, 0, 1), c(0, 1, 0), c(1, 0, 0)};
+            return;
+        case K::Brick:
+            pig.colors = {c(0.5, 0.5, 0.5), c(0.6, 0.15, 0.15)};
+            return;
+        case K::Radial:
+            pig.colorMap = {
+                {0, c(0, 1, 1)}, {0.333, c(1, 1, 0)}, {0.666, c(1, 0, 1)}, {1, c(0, 1, 1)}};
+            return;
+        case K::Marble:
+            pig.colorMap = {{0, c(0.9, 0.8, 0.8)}, {0.9, c(0.9, 0.08, 0.08)}, {0.9, c(0, 0, 0)}};
+            return;
+        case K::Wood:
+            pig.colorMap = {{0.6, c(0.666, 0.312, 0.2)}, {0.6, c(0.4, 0.1333, 0.066)}};
+            return;
+        case K::Bozo:
+            pig.colorMap = {{0.4, c(1, 1, 1)}, {0.4, c(0, 1, 0)}, {0.6, c(0, 1, 0)},
+                            {0.6, c(0, 0, 1)}, {0.8, c(0, 0, 1)}, {0.8, c(1, 0, 0)}};
+            return;
+        case K::Agate:
+            pig.colorMap = {{0, c(1, 1, 1)},         {0.5, c(0.95, 0.75, 0.5)},
+                            {0.5, c(0.9, 0.7, 0.5)}, {0.6, c(0.9, 0.7, 0.4)},
+                            {0.6, c(1, 0.7, 0.4)},   {1, c(0.6, 0.3, 0)}};
+            return;
+        default:
+            pig.colorMap = {{0, c(0, 0, 0)}, {1, c(1, 1, 1)}};
+    }
+}
+
+// The average of a pigment's colours: the stand-in colour (previews, exporters that cannot
+// write a pattern).
+ColorFT AverageColor(const PigmentDesc &pig) {
+    ColorMap map;
+    if (pig.pattern.Discrete()) {
+        ColorFT sum;
+        for (const ColorFT &c : pig.colors) {
+            sum.rgb += c.rgb * (1.0 / double(pig.colors.size()));
+            sum.filter += c.filter / double(pig.colors.size());
+            sum.transmit += c.transmit / double(pig.colors.size());
+        }
+        return sum;
+    }
+    for (const ColorMapEntry &e : pig.colorMap) map.entries.push_back({e.value, ToNum(e.color)});
+    return ToColorFT(MapAverage(map));
+}
+
 }  // namespace
 
 struct TextureBuilder {
@@ -126,11 +230,21 @@ struct TextureBuilder {
         return true;
     }
 
+    bool AtColor() {
+        Token t = p.Peek();
+        if (t.IsPunct("<")) return true;
+        if (t.kind != TokKind::Identifier) return t.kind == TokKind::Number;
+        const std::string &w = t.text;
+        if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 || w.rfind("srgb", 0) == 0)
+            return true;
+        Value *v = p.Lookup(w);
+        return v && v->Kind() == VKind::Num;
+    }
+
     // pigment { ... } contents up to `close` ("}" or "]"), which is consumed: an optional
     // pigment identifier, a colour or a pattern, then modifiers.
     void PigmentContents(Texture &tex, const Token &kw, const char *close) {
         Token t = p.Peek();
-        bool copied = false;
         if (t.kind == TokKind::Identifier) {
             Value *v = p.Lookup(t.text);
             if (kPatterns.count(t.text) || (v && v->Kind() == VKind::ColorMap)) {
@@ -141,35 +255,16 @@ struct TextureBuilder {
                 p.Next();
                 const Texture &src = std::get<Texture>(v->d);
                 tex.m.color = src.m.color;
-                tex.filter = src.filter;
-                tex.transmit = src.transmit;
+                tex.m.filter = src.m.filter;
+                tex.m.transmit = src.m.transmit;
+                tex.m.pigment = src.m.pigment;
                 for (auto &a : src.approximations) tex.approximations.push_back(a);
-                copied = true;
-            }
-        }
-        if (!copied && !p.Peek().IsPunct(close) && !IsPigmentModifier(p.Peek()))
-            SetColor(tex, p.ParseColor());
-        // Modifiers (transforms, turbulence, quick_color ...) leave a solid colour as it is;
-        // a colour map given to a patterned pigment identifier replaces its colours.
-        int depth = 0;
-        while (true) {
-            Token m = p.Next();
-            if (m.kind == TokKind::End) p.Fail(kw, "pigment not closed");
-            if (depth == 0 && m.IsPunct(close)) return;
-            if (m.IsPunct("{")) ++depth;
-            if (m.IsPunct("}")) --depth;
-            if (depth != 0 || m.kind != TokKind::Identifier) continue;
-            if (kPatterns.count(m.text)) {
-                p.Unget(m);
-                Pattern(tex, close);
+                Modifiers(tex, kw, close, nullptr);
                 return;
             }
-            if (m.IsWord("color_map") || m.IsWord("colour_map") || m.IsWord("pigment_map")) {
-                SetColor(tex, MapAverage(p.ParseColorMap(m)));
-                p.NoteApproximation(tex, m,
-                                    "pattern pigment drawn in the average colour of its map");
-            }
         }
+        if (!p.Peek().IsPunct(close) && !IsPigmentModifier(p.Peek())) SetColor(tex, p.ParseColor());
+        Modifiers(tex, kw, close, nullptr);
     }
     bool IsPigmentModifier(const Token &t) {
         static const std::set<std::string> k = {"translate",    "rotate",     "scale",
@@ -178,9 +273,188 @@ struct TextureBuilder {
         return t.kind == TokKind::Identifier && k.count(t.text);
     }
 
-    // A pattern pigment: every colour it names, averaged (colour maps by their integral).
+    // A pigment's modifiers up to `close`: transforms and colour maps change a pattern (pig,
+    // null for a copied or plain pigment, whose own pattern, if any, is copied first); the wave
+    // and turbulence keywords shape it.
+    void Modifiers(Texture &tex, const Token &kw, const char *close, PigmentDesc *pig) {
+        std::shared_ptr<PigmentDesc> own;
+        auto pattern = [&]() -> PigmentDesc * {
+            if (pig) return pig;
+            if (!tex.m.pigment) return nullptr;
+            if (!own) {
+                own = std::make_shared<PigmentDesc>(*tex.m.pigment);
+                tex.m.pigment = own;
+            }
+            return own.get();
+        };
+        std::vector<TransformOp> ops;
+        while (true) {
+            Token m = p.Next();
+            if (m.kind == TokKind::End) p.Fail(kw, "pigment not closed");
+            if (m.IsPunct(close)) break;
+            if (m.IsPunct("{")) {
+                p.Unget(m);
+                p.SkipBlock(m);
+                continue;
+            }
+            if (m.kind != TokKind::Identifier) continue;
+            const std::string &w = m.text;
+            if (kPatterns.count(w)) {
+                p.Unget(m);
+                Pattern(tex, close);
+                return;
+            }
+            if (p.ParseTransformModifier(m, ops)) continue;
+            PigmentDesc *pd = pattern();
+            if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
+                ColorMap map = p.ParseColorMap(m);
+                if (pd && !pd->pattern.Discrete()) {
+                    pd->colorMap.clear();
+                    for (auto &[v, c] : map.entries) pd->colorMap.push_back({v, ToColorFT(c)});
+                } else {
+                    SetColor(tex, MapAverage(map));
+                    p.NoteApproximation(tex, m,
+                                        "a colour map on a pattern zeroset does not model: drawn "
+                                        "in its average colour");
+                }
+            } else if (pd && (w == "frequency" || w == "phase" || w == "mortar" ||
+                              w == "brick_size" || w == "poly_wave")) {
+                if (w == "brick_size") {
+                    Num n = p.ParseNum("a brick size");
+                    pd->pattern.brickSize = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+                } else if (w == "poly_wave") {
+                    pd->pattern.wave = PatternDesc::Wave::Poly;
+                    if (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("("))
+                        pd->pattern.exponent = p.ParseFloat("a poly_wave exponent");
+                } else {
+                    const double v = p.ParseFloat(("a " + w).c_str());
+                    if (w == "frequency") pd->pattern.frequency = v;
+                    if (w == "phase") pd->pattern.phase = v;
+                    if (w == "mortar") pd->pattern.mortar = v - 2e-10;
+                }
+            } else if (pd && (w == "ramp_wave" || w == "sine_wave" || w == "triangle_wave" ||
+                              w == "scallop_wave" || w == "cubic_wave")) {
+                using W = PatternDesc::Wave;
+                pd->pattern.wave = w == "ramp_wave"       ? W::Ramp
+                                   : w == "sine_wave"     ? W::Sine
+                                   : w == "triangle_wave" ? W::Triangle
+                                   : w == "scallop_wave"  ? W::Scallop
+                                                          : W::Cubic;
+            } else if (pd && (w == "turbulence" || w == "octaves" || w == "omega" ||
+                              w == "lambda" || w == "agate_turb" || w == "noise_generator")) {
+                PatternDesc &pat = pd->pattern;
+                if (w == "turbulence") {
+                    Num n = p.ParseNum("a turbulence");
+                    pat.turbulence = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+                } else if (w == "octaves") {
+                    pat.octaves = std::clamp(int(p.ParseFloat("octaves")), 1, 10);
+                } else if (w == "omega") {
+                    pat.omega = float(p.ParseFloat("an omega"));
+                } else if (w == "lambda") {
+                    pat.lambda = float(p.ParseFloat("a lambda"));
+                } else if (w == "agate_turb") {
+                    pat.agateTurbulence = float(p.ParseFloat("an agate_turb"));
+                } else {
+                    pat.noiseGenerator = std::clamp(int(p.ParseFloat("a noise generator")), 1, 3);
+                }
+            } else if (w == "turbulence" || w == "warp" || w == "octaves" || w == "omega" ||
+                       w == "lambda") {
+                if (w == "warp") {
+                    p.SkipBlock(m);
+                } else {
+                    p.ParseNum(("a " + w).c_str());
+                }
+                if (pd) p.NoteApproximation(tex, m, w + " (the pattern is drawn without it)");
+            } else if (w == "quick_color" || w == "quick_colour") {
+                p.ParseColor();
+            }
+        }
+        if (!ops.empty()) {
+            if (PigmentDesc *pd = pattern()) {
+                TransformDesc td;
+                td.ops = ops;
+                pd->objectFromPattern = td.Compose() * pd->objectFromPattern;
+            }
+        }
+        if (PigmentDesc *pd = pig ? pig : own.get()) {
+            const ColorFT avg = AverageColor(*pd);
+            tex.m.color = avg.rgb;
+            tex.m.filter = avg.filter;
+            tex.m.transmit = avg.transmit;
+        }
+    }
+
+    // A colour or a pigment { } as an entry of a discrete pattern (checker A, B).
+    std::optional<ColorFT> ListEntry(Texture &tex) {
+        Token t = p.Peek();
+        if (t.IsWord("pigment")) {
+            p.Next();
+            Texture sub = p.DefaultTexture();
+            p.ExpectPunct("{", "after pigment");
+            PigmentContents(sub, t, "}");
+            if (sub.m.pigment)
+                p.NoteApproximation(
+                    tex, t, "a pattern inside a pattern's list: drawn in its average colour");
+            for (auto &a : sub.approximations) tex.approximations.push_back(a);
+            return sub.m.PlainColor();
+        }
+        if (t.kind == TokKind::Identifier) {
+            Value *v = p.Lookup(t.text);
+            if (v && v->Kind() == VKind::Texture) {
+                p.Next();
+                return std::get<Texture>(v->d).m.PlainColor();
+            }
+        }
+        if (!AtColor()) return std::nullopt;
+        return ToColorFT(p.ParseColor());
+    }
+
+    // A pattern pigment, from its keyword to `close`.
     void Pattern(Texture &tex, const char *close) {
         Token kw = p.Next();
+        auto info = ModelledPatterns().find(kw.text);
+        if (kw.kind == TokKind::Identifier && info == ModelledPatterns().end() &&
+            !(p.Lookup(kw.text) && p.Lookup(kw.text)->Kind() == VKind::ColorMap)) {
+            AveragedPattern(tex, kw, close);
+            return;
+        }
+        auto pig = std::make_shared<PigmentDesc>();
+        if (info == ModelledPatterns().end()) {
+            // A colour map identifier alone: POV-Ray reads it as a gradient-less map... keep
+            // the old reading, its average.
+            p.Unget(kw);
+            AveragedPattern(tex, kw, close);
+            return;
+        }
+        pig->pattern.kind = info->second.kind;
+        pig->pattern.wave = info->second.wave;
+        pig->pattern.noiseGenerator = 0;  // the scene's (global_settings), set when it ends
+        DefaultColors(*pig);
+        using K = PatternDesc::Kind;
+        if (pig->pattern.kind == K::Gradient) {
+            Num n = p.ParseNum("the gradient's direction");
+            const Vec3 g = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+            // POV-Ray uses the unit vector along the one written.
+            if (!(Length(g) > 0)) p.Fail(kw, "gradient needs a non-zero direction");
+            pig->pattern.gradient = Normalize(g);
+        } else if (pig->pattern.kind == K::Spiral1 || pig->pattern.kind == K::Spiral2) {
+            pig->pattern.arms = int(p.ParseFloat("the number of spiral arms"));
+        }
+        if (pig->pattern.Discrete()) {
+            for (int i = 0; i < pig->pattern.Cells(); ++i) {
+                if (i > 0) p.AcceptPunct(",");
+                std::optional<ColorFT> c = ListEntry(tex);
+                if (!c) break;
+                pig->colors[size_t(i)] = *c;
+            }
+        }
+        tex.m.pigment = pig;
+        Modifiers(tex, kw, close, pig.get());
+    }
+
+    // A pattern zeroset does not model: every colour it names, averaged (colour maps by their
+    // integral), with a note.
+    void AveragedPattern(Texture &tex, const Token &kw, const char *close) {
         std::vector<Num> colors;
         std::vector<Num> maps;
         int depth = 0;
@@ -208,25 +482,14 @@ struct TextureBuilder {
                 Texture sub = p.DefaultTexture();
                 p.ExpectPunct("{", "after pigment");
                 PigmentContents(sub, t, "}");
-                Num c;
-                c.n = 5;
-                c.color = true;
-                c.c[0] = sub.m.color.r, c.c[1] = sub.m.color.g, c.c[2] = sub.m.color.b;
-                c.c[3] = sub.filter, c.c[4] = sub.transmit;
-                colors.push_back(c);
+                colors.push_back(PlainNum(sub));
             } else if (Value *v = p.Lookup(w)) {
                 if (v->Kind() == VKind::ColorMap)
                     maps.push_back(MapAverage(std::get<ColorMap>(v->d)));
                 else if (v->Kind() == VKind::Num && std::get<Num>(v->d).color)
                     colors.push_back(std::get<Num>(v->d));
-                else if (v->Kind() == VKind::Texture) {
-                    const Texture &s = std::get<Texture>(v->d);
-                    Num c;
-                    c.n = 5;
-                    c.color = true;
-                    c.c[0] = s.m.color.r, c.c[1] = s.m.color.g, c.c[2] = s.m.color.b;
-                    colors.push_back(c);
-                }
+                else if (v->Kind() == VKind::Texture)
+                    colors.push_back(PlainNum(std::get<Texture>(v->d)));
             }
         }
         Num avg;
@@ -311,6 +574,14 @@ struct TextureBuilder {
                 } else {
                     m.reflection = value();
                 }
+            } else if (w == "ior") {
+                // POV-Ray 3.7 still reads the old syntax (with a warning): the interior's ior.
+                InteriorVal in = tex.interior.value_or(InteriorVal{});
+                in.ior = p.ParseFloat("an ior");
+                tex.interior = in;
+            } else if (w == "refraction") {
+                if (p.ParseFloat("a refraction amount") != 1)
+                    p.NoteApproximation(tex, t, "finish { refraction } other than 1");
             } else if (w == "emission") {
                 if (value() != 0) p.NoteApproximation(tex, t, "emission");
             } else if (w == "metallic" || w == "crand" || w == "conserve_energy" ||
@@ -376,12 +647,23 @@ struct TextureBuilder {
                 p.SkipBlock(t);
             } else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
                 // A texture's transform moves its pattern only.
+                MovePattern(tex, ops);
             } else {
                 p.Fail(t, "unexpected '" + t.text +
                               "' in texture (expected pigment, finish, "
                               "normal or a transform)");
             }
         }
+    }
+
+    // A transform written in a texture (or material) after its pigment moves the pattern.
+    static void MovePattern(Texture &tex, const std::vector<TransformOp> &ops) {
+        if (!tex.m.pigment || ops.empty()) return;
+        auto pig = std::make_shared<PigmentDesc>(*tex.m.pigment);
+        TransformDesc td;
+        td.ops = ops;
+        pig->objectFromPattern = td.Compose() * pig->objectFromPattern;
+        tex.m.pigment = pig;
     }
 
     Texture ParseBlock(const Token &kw, std::optional<Texture> base) {
@@ -402,8 +684,9 @@ struct TextureBuilder {
                 if (t.IsWord("texture"))
                     tex = ParseBlock(t, tex);
                 else if (t.IsWord("interior"))
-                    p.SkipBlock(t);
+                    tex.interior = p.ParseInterior(t, tex.interior);
                 else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
+                    MovePattern(tex, ops);
                 } else
                     p.Fail(t, "unexpected '" + t.text + "' in material");
             }
@@ -463,12 +746,10 @@ ColorMap TextureReader::ParseColorMap(const Token &kw) {
         AcceptPunct(",");
         if (kw.IsWord("pigment_map")) {
             Texture tex = ParsePigmentBody(e, "]");
-            Num c = Num::Vec(tex.m.color.r, tex.m.color.g, tex.m.color.b);
-            c.n = 5;
-            c.color = true;
-            c.c[3] = tex.filter;
-            c.c[4] = tex.transmit;
-            map.entries.push_back({at, c});
+            if (tex.m.pigment)
+                NoteApproximation(tex, e,
+                                  "a pattern in a pigment_map entry: drawn in its average colour");
+            map.entries.push_back({at, PlainNum(tex)});
             continue;
         }
         // Old maps give two values and two colours: [a, b color c color d].
@@ -489,11 +770,54 @@ ColorMap TextureReader::ParseColorMap(const Token &kw) {
     return map;
 }
 
-void TextureReader::NoteTexture(const Texture &tex, const FileLoc &where) {
+Material TextureReader::ObjectMaterial(const Texture &tex,
+                                       const std::optional<InteriorVal> &interior) {
     for (const std::string &a : tex.approximations) result_.approximations.push_back(a);
-    if (tex.filter > 0 || tex.transmit > 0)
-        result_.approximations.push_back(where.ToString() +
-                                         ": filter/transmit (transparency) drawn opaque");
+    Material m = tex.m;
+    const InteriorVal in = interior ? *interior : tex.interior.value_or(InteriorVal{});
+    m.ior = in.ior;
+    m.fadeDistance = in.fadeDistance;
+    m.fadePower = in.fadePower;
+    m.fadeColor = in.fadeColor;
+    return m;
+}
+
+InteriorVal TextureReader::ParseInterior(const Token &kw, std::optional<InteriorVal> base) {
+    InteriorVal in = base.value_or(InteriorVal{});
+    ExpectPunct("{", "after interior");
+    if (Token first = Peek(); first.kind == TokKind::Identifier) {
+        if (Value *v = Lookup(first.text); v && v->Kind() == VKind::Interior) {
+            Next();
+            in = std::get<InteriorVal>(v->d);
+        }
+    }
+    while (true) {
+        Token t = Next();
+        if (t.IsPunct("}")) return in;
+        if (t.kind == TokKind::End) Fail(kw, "interior not closed");
+        const std::string &w = t.text;
+        if (w == "ior") {
+            in.ior = ParseFloat("an ior");
+        } else if (w == "fade_distance") {
+            in.fadeDistance = ParseFloat("a fade_distance");
+        } else if (w == "fade_power") {
+            in.fadePower = ParseFloat("a fade_power");
+        } else if (w == "fade_color" || w == "fade_colour") {
+            Num c = ParseColor();
+            in.fadeColor = {c.c[0], c.c[1], c.c[2]};
+        } else if (w == "caustics" || w == "dispersion" || w == "dispersion_samples") {
+            if (ParseFloat(("a " + w).c_str()) != (w == "dispersion" ? 1 : 0) &&
+                w != "dispersion_samples")
+                Warn(t, "interior " + w + " is not modelled (drawn without it)");
+        } else if (w == "media") {
+            Warn(t, "media is not modelled (drawn without it)");
+            SkipBlock(t);
+        } else {
+            Fail(t, "unexpected '" + w +
+                        "' in interior (expected ior, fade_distance, fade_power, fade_color, "
+                        "caustics, dispersion or media)");
+        }
+    }
 }
 
 // ---- transforms --------------------------------------------------------------------------------

@@ -33,9 +33,12 @@ class TextureReader : public ExprReader {
     // Reads a transform modifier (translate, rotate, scale, matrix, transform) starting at `t`
     // into `ops`; false, reading nothing, if `t` starts none.
     bool ParseTransformModifier(const Token &t, std::vector<TransformOp> &ops);
-    // Records in the result what a texture an object uses approximates (and transparency,
-    // which is drawn opaque), at `where`.
-    void NoteTexture(const Texture &tex, const FileLoc &where);
+    // The material of an object with texture `tex` and interior `interior` (the texture's own,
+    // from material { } or finish { ior }, where the object has none); records in the result
+    // what the texture approximates.
+    Material ObjectMaterial(const Texture &tex, const std::optional<InteriorVal> &interior);
+    // interior { ... } after its keyword, over `base`.
+    InteriorVal ParseInterior(const Token &kw, std::optional<InteriorVal> base);
     // Notes on `tex` that `what`, written at `at`, is approximated.
     void NoteApproximation(Texture &tex, const Token &at, const std::string &what) const;
 

@@ -38,9 +38,16 @@ struct Num {
 };
 
 // Appearance: what the native Material holds, plus what the importer had to approximate.
+// interior { ior fade_distance fade_power fade_color }: kept apart from the texture, as POV-Ray
+// keeps it, and merged into the object's material when the object is finished.
+struct InteriorVal {
+    double ior = 1, fadeDistance = 0, fadePower = 0;
+    RGB fadeColor{0, 0, 0};
+};
+
 struct Texture {
-    Material m;
-    double filter = 0, transmit = 0;
+    Material m;  // the pigment's filter and transmit in m.filter, m.transmit
+    std::optional<InteriorVal> interior;      // material { interior { } }, finish { ior }
     std::vector<std::string> approximations;  // "pattern pigment 'granite' (average colour)"
 };
 
@@ -70,10 +77,10 @@ struct Opaque {  // a block the importer reads but does not model (normal, inter
     std::string kind;
 };
 
-using ValueData =
-    std::variant<std::monostate, Num, std::string, std::shared_ptr<Array>,
-                 std::shared_ptr<ObjectVal>, Texture, CameraVal, std::shared_ptr<FunctionDef>,
-                 std::vector<TransformOp>, ColorMap, Opaque, std::shared_ptr<MacroDef>>;
+using ValueData = std::variant<std::monostate, Num, std::string, std::shared_ptr<Array>,
+                               std::shared_ptr<ObjectVal>, Texture, CameraVal,
+                               std::shared_ptr<FunctionDef>, std::vector<TransformOp>, ColorMap,
+                               Opaque, std::shared_ptr<MacroDef>, InteriorVal>;
 
 enum class VKind {
     None,
@@ -87,7 +94,8 @@ enum class VKind {
     Transform,
     ColorMap,
     Opaque,
-    Macro
+    Macro,
+    Interior
 };
 
 struct Value {
@@ -111,9 +119,10 @@ struct ObjectVal {
     std::optional<Texture> texture;  // the object's own texture, if any
     bool isLight = false;
     LightDesc light;
-    std::vector<LightDesc> lights;  // light sources inside a CSG
-    bool hadTextureBlock = false;   // a second texture { } layers on top
-    std::string povKind;            // the SDL keyword it was written with (sphere, cylinder, ...)
+    std::vector<LightDesc> lights;        // light sources inside a CSG
+    bool hadTextureBlock = false;         // a second texture { } layers on top
+    std::optional<InteriorVal> interior;  // the object's interior { }, if any
+    std::string povKind;  // the SDL keyword it was written with (sphere, cylinder, ...)
 };
 
 }  // namespace zs::pov

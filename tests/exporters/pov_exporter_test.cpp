@@ -197,11 +197,12 @@ TEST(PovExporterTransforms, WrittenInOrderAfterShapeParameters) {
     size_t tex = text.find("texture {", shape);
     ASSERT_NE(shape, std::string::npos) << text;
     ASSERT_NE(m, std::string::npos) << text;
-    EXPECT_LT(shape, r);
+    // The texture before the transforms, so that a pattern moves with the object.
+    EXPECT_LT(shape, tex);
+    EXPECT_LT(tex, r);
     EXPECT_LT(r, sc);
     EXPECT_LT(sc, m);
     EXPECT_LT(m, t);
-    EXPECT_LT(t, tex);
 }
 
 TEST(PovExporterCamera, BlockOrderAndDefaultRight) {

@@ -524,17 +524,37 @@ TEST(PovImport, Colours) {
     ExpectColor(ColorOf("Red + Blue*0.5"), 1, 0, 0.5, "Red + Blue*0.5");
 }
 
-TEST(PovImport, FilterTransmitAreNoted) {
-    for (const char *p : {"rgbf <0.1, 0.2, 0.3, 0.4>", "rgbt <0.1, 0.2, 0.3, 0.4>",
-                          "rgbft <0.1, 0.2, 0.3, 0.4, 0.5>", "color rgb <1, 0, 0> filter 0.5"}) {
-        PovImportResult r = Import(std::string("sphere { 0, 1 pigment { ") + p + " } }\n");
-        ASSERT_TRUE(r.scene.objects.at(0).material) << p;
-        EXPECT_NEAR(r.scene.objects[0].material->color.r, p[3] == 'f' || p[3] == 't' ? 0.1 : 1,
-                    1e-12)
-            << p;
-        EXPECT_HAS(Joined(r.approximations), "test.pov:1:1: filter/transmit");
+TEST(PovImport, FilterTransmitAndInteriorAreRead) {
+    struct Case {
+        const char *pigment;
+        double r, filter, transmit;
+    };
+    for (const Case &c : {Case{"rgbf <0.1, 0.2, 0.3, 0.4>", 0.1, 0.4, 0},
+                          Case{"rgbt <0.1, 0.2, 0.3, 0.4>", 0.1, 0, 0.4},
+                          Case{"rgbft <0.1, 0.2, 0.3, 0.4, 0.5>", 0.1, 0.4, 0.5},
+                          Case{"color rgb <1, 0, 0> filter 0.5", 1, 0.5, 0}}) {
+        PovImportResult r = Import(std::string("sphere { 0, 1 pigment { ") + c.pigment +
+                                   " } interior { ior 1.5 fade_distance 2 fade_power 1001 "
+                                   "fade_color rgb <0.5, 0, 0> } }\n");
+        ASSERT_TRUE(r.scene.objects.at(0).material) << c.pigment;
+        const Material &m = *r.scene.objects[0].material;
+        EXPECT_NEAR(m.color.r, c.r, 1e-12) << c.pigment;
+        EXPECT_NEAR(m.filter, c.filter, 1e-12) << c.pigment;
+        EXPECT_NEAR(m.transmit, c.transmit, 1e-12) << c.pigment;
+        EXPECT_EQ(m.ior, 1.5);
+        EXPECT_EQ(m.fadeDistance, 2);
+        EXPECT_EQ(m.fadePower, 1001);
+        EXPECT_EQ(m.fadeColor.r, 0.5);
+        EXPECT_TRUE(r.approximations.empty()) << Joined(r.approximations);
     }
-    EXPECT_TRUE(Import("sphere { 0, 1 pigment { rgb 1 } }\n").approximations.empty());
+    // The old syntax, finish { ior }, and a CSG's interior reaching a child with its own texture.
+    PovImportResult old = Import(
+        "sphere { 0, 1 pigment { rgbf 1 } finish { refraction 1 ior 1.33 } }\n"
+        "union { sphere { 0, 1 pigment { rgbt 1 } } sphere { 1, 1 } interior { ior 2 } }\n");
+    EXPECT_EQ(old.scene.objects.at(0).material->ior, 1.33);
+    const auto &csg = std::get<CsgDesc>(old.scene.objects.at(1).shape);
+    EXPECT_EQ(csg.children.at(0).material->ior, 2);
+    EXPECT_EQ(old.scene.objects.at(1).material->ior, 2);
 }
 
 TEST(PovImport, FinishFieldsAndDefaultTexture) {
@@ -584,22 +604,29 @@ TEST(PovImport, TexturesIncIdentifiers) {
     EXPECT_EQ(r.scene.objects[1].material->phong, 0.7);
 }
 
-TEST(PovImport, PatternPigmentsAndNormalsAreApproximated) {
+TEST(PovImport, PatternPigmentsAreReadOrApproximated) {
     PovImportResult r = Import(R"(
 sphere { 0, 1 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> } }
 sphere { 0, 1
-  pigment { granite color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }
+  pigment { crackle color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }
 sphere { 0, 1 pigment { rgb 1 } normal { bumps 0.5 scale 0.1 } }
 )");
     ASSERT_EQ(r.scene.objects.size(), 3u);
-    ExpectColor(r.scene.objects[0].material->color, 0.5, 0, 0.5, "checker's average");
-    ExpectColor(r.scene.objects[1].material->color, 0.5, 0.25, 0, "granite map's average");
+    // The checker is modelled: its two colours, its average as the stand-in colour.
+    const Material &checker = *r.scene.objects[0].material;
+    ASSERT_TRUE(checker.pigment);
+    EXPECT_EQ(checker.pigment->pattern.kind, PatternDesc::Kind::Checker);
+    ASSERT_EQ(checker.pigment->colors.size(), 2u);
+    ExpectColor(checker.pigment->colors[0].rgb, 1, 0, 0, "checker's first colour");
+    ExpectColor(checker.pigment->colors[1].rgb, 0, 0, 1, "checker's second colour");
+    ExpectColor(checker.color, 0.5, 0, 0.5, "checker's average");
+    ExpectColor(r.scene.objects[1].material->color, 0.5, 0.25, 0, "crackle map's average");
+    EXPECT_FALSE(r.scene.objects[1].material->pigment);
     ExpectColor(r.scene.objects[2].material->color, 1, 1, 1, "plain colour under a normal");
     const std::string a = Joined(r.approximations);
-    EXPECT_HAS(a, "test.pov:2:25: pattern pigment 'checker'");
-    EXPECT_HAS(a, "test.pov:4:13: pattern pigment 'granite'");
+    EXPECT_HAS(a, "test.pov:4:13: pattern pigment 'crackle'");
     EXPECT_HAS(a, "test.pov:5:33: normal");
-    EXPECT_EQ(r.approximations.size(), 3u) << a;
+    EXPECT_EQ(r.approximations.size(), 2u) << a;
 }
 
 // ---- unsupported objects and errors ----------------------------------------------------------

@@ -236,7 +236,7 @@ TEST(Campaign, CompareTaskRecordsTheChecksAndTimes) {
 }
 
 TEST(Campaign, PovRaySampleScenesAreComparedFromTheOriginal) {
-    const std::string sample = "/usr/share/doc/povray/examples/objects/wtorus.pov";
+    const std::string sample = "/usr/share/doc/povray/examples/radiosity/rad_def_test_16.pov";
     if (!testing_util::HavePovray() || !fs::exists(sample))
         GTEST_SKIP() << "povray or its sample scenes are not installed";
     fs::path dir = FreshTestOutputDir("campaign", "pov");
@@ -244,10 +244,10 @@ TEST(Campaign, PovRaySampleScenesAreComparedFromTheOriginal) {
                                                "']\n    sizes: [48x36]\n");
     Campaign c = LoadCampaign(f.string());
     ASSERT_EQ(c.tasks.size(), 1u);
-    EXPECT_EQ(c.tasks[0].id, "compare-wtorus-48x36-default");
+    EXPECT_EQ(c.tasks[0].id, "compare-rad_def_test_16-48x36-default");
     TaskResult r = RunCampaignTask(c, 0, true);
-    // wtorus.pov's textures are patterns the import draws in their average colour: the beauty
-    // image is not counted, and the task says so.
+    // rad_def_test_16.pov is lit by radiosity, which the import leaves out: the beauty image is
+    // not counted, and the task says so.
     EXPECT_EQ(r.status, "geometry-only") << r.message;
     // A .pov is also rendered by POV-Ray from the original: the round-trip check is there.
     ASSERT_EQ(r.checks.size(), 5u);

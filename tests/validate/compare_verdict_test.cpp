@@ -60,14 +60,15 @@ TEST(CompareVerdict, PassesWhenEverythingIsCounted) {
     for (const ImageCheck &c : out.checks) EXPECT_TRUE(c.counted && c.pass) << c.name;
 }
 
-// A checkered floor: the import draws its average colour, so the beauty image cannot be counted;
-// the verdict and the exit status say so, with the pixel count.
+// A crackle floor: the import draws the cell pattern in its average colour, so the beauty image
+// cannot be counted; the verdict and the exit status say so, with the pixel count.
 TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     Dir d("geometry");
     CompareOutcome out = ComparePov(d.Write(
         "s.pov", std::string(kCamera) +
-                     "plane { y, -1 pigment { checker rgb 1 rgb <0, 0, 1> } }\nsphere { 0, 1 }\n"));
+                     "plane { y, -1 pigment { crackle color_map { [0 rgb 1] [1 rgb <0, 0, 1>] } "
+                     "scale 0.3 } }\nsphere { 0, 1 }\n"));
     EXPECT_EQ(out.verdict, CompareVerdict::kPassedGeometryOnly) << CompareVerdictLine(out);
     EXPECT_EQ(out.exitCode, 3);
     const std::string line = CompareVerdictLine(out);
@@ -76,7 +77,7 @@ TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
     for (const ImageCheck &c : out.checks) {
         if (c.name == "beauty") {
             EXPECT_FALSE(c.counted);
-            EXPECT_FALSE(c.pass) << "the checkers differ from their average everywhere";
+            EXPECT_FALSE(c.pass) << "the noise differs from its average almost everywhere";
             beautyOver = c.pixelsOver;
         }
         if (c.name == "mask" || c.name == "depth" || c.name == "normal")

@@ -1,0 +1,237 @@
+// POV-Ray's patterns: see pattern.h. Each formula is POV-Ray 3.7's as its documentation states it
+// and its renders show it; the constants (the 1e-10 nudges, the 1.00001 wrap, the hexagon grid's
+// 6 x 6 blocks) are the ones POV-Ray's images depend on.
+#include "core/render/pattern.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/render/noise.h"
+
+namespace zs {
+
+namespace {
+
+constexpr double kPovEpsilon = 1e-10;
+constexpr double kTwoPi = 6.283185307179586;
+
+// 0 at the origin, falling to 0 at distance 1 and beyond: POV-Ray's density clip for boxed,
+// spherical, cylindrical and planar (1 below 0, 0 above 1, else 1 - v).
+double ClipDensity(double v) { return v < 0 ? 1 : v > 1 ? 0 : 1 - v; }
+
+double Frac(double v) { return v - std::floor(v); }
+
+bool IsBlack(const Vec3 &v) { return v.x == 0 && v.y == 0 && v.z == 0; }
+
+// sin(2 pi v), antisymmetric in v (POV-Ray's cycloidal).
+double Cycloidal(double v) {
+    return v >= 0 ? std::sin(Frac(v) * kTwoPi) : -std::sin(Frac(-v) * kTwoPi);
+}
+
+// 0 → 1 → 0 over each unit interval.
+double TriangleWave(double v) {
+    const double offset = v >= 0 ? Frac(v) : v + 1 + std::floor(std::abs(v));
+    return offset >= 0.5 ? 2 * (1 - offset) : 2 * offset;
+}
+
+int Checker(const Point3 &p) {
+    const long sum = long(std::floor(p.x + kPovEpsilon)) + long(std::floor(p.y + kPovEpsilon)) +
+                     long(std::floor(p.z + kPovEpsilon));
+    return int(sum & 1);
+}
+
+// Hexagons in the x-z plane, three colours, tiled by a 6 x 6 grid of half-triangle blocks.
+int Hexagon(const Point3 &p) {
+    constexpr double kX = 0.5, kZ = 0.866025404;  // half a side, a triangle's height
+    const double x = std::abs(p.x);
+    const double z = p.z < 0 ? 5.196152424 - std::abs(p.z) : p.z;  // no mirror across x
+    double xs = x / kX, zs = z / kZ;
+    xs -= std::floor(xs / 6) * 6;
+    zs -= std::floor(zs / 6) * 6;
+    const int xm = int(std::floor(xs)) % 6, zm = int(std::floor(zs)) % 6;
+    // Blocks whose colour depends on (xm, zm) only; blocks 1 and 4 are split diagonally.
+    static const int kEdge[6] = {0, 1, 1, 2, 2, 0};    // xm 0, 5
+    static const int kMiddle[6] = {2, 2, 0, 0, 1, 1};  // xm 2, 3
+    if (xm == 0 || xm == 5) return kEdge[zm];
+    if (xm == 2 || xm == 3) return kMiddle[zm];
+    double xl = xs - xm;
+    const double zl = zs - zm;
+    if ((xm + zm) % 2 == 1) xl = 1 - xl;  // a negative slope, flipped
+    if (xl == 0) xl = 0.0001;
+    static const int kBelow[6] = {0, 2, 1, 0, 2, 1};  // zl / xl < 1
+    static const int kAbove[6] = {2, 1, 0, 2, 1, 0};
+    return zl / xl < 1 ? kBelow[zm] : kAbove[zm];
+}
+
+// The fractional part in [0, 1) of v / size, with POV-Ray's truncation toward zero.
+double BrickFrac(double v) {
+    double f = v - double(long(v));
+    return f < 0 ? f + 1 : f;
+}
+
+// 0 in the mortar, 1 in a brick: courses of height size.y, alternate courses offset by half a
+// brick in x and z.
+int Brick(const Point3 &p, const Vec3 &size, double mortar) {
+    const double fudge = kPovEpsilon + mortar;
+    const double x = p.x + fudge, y = p.y + fudge, z = p.z + fudge;
+    if (BrickFrac(y / size.y) <= mortar / size.y) return 0;
+    const double course = BrickFrac(y / size.y * 0.5);  // <= 0.5: an odd course
+    const bool odd = course <= 0.5;
+    if (BrickFrac(x / size.x + (odd ? 0 : 0.5)) <= mortar / size.x) return 0;
+    if (BrickFrac(z / size.z + (odd ? 0.5 : 0)) <= mortar / size.z) return 0;
+    return 1;
+}
+
+// The angle around the z axis in [0, 2 pi), zero along -y, as POV-Ray's spirals measure it.
+double SpiralAngle(double x, double y, double rad) {
+    if (rad == 0) return 0;
+    return x < 0 ? 1.5 * M_PI - std::asin(y / rad) : 0.5 * M_PI + std::asin(y / rad);
+}
+
+TurbulenceParams Turb(const PatternDesc &pat) { return {pat.octaves, pat.omega, pat.lambda}; }
+
+// Granite: six octaves of |1 - 2 noise| (clipped at 0.5) over 4 p.
+double Granite(const Point3 &p, int gen) {
+    double value = 0, freq = 1;
+    for (int i = 0; i < 6; ++i, freq *= 2) {
+        const double n = Noise(p * (4.0 * freq), gen);
+        const double t = gen == 1 ? std::abs(0.5 - n) : std::min(std::abs(1 - 2 * n), 0.5);
+        value += t / freq;
+    }
+    return value;
+}
+
+// Wrinkles: ten octaves of noise, halving in amplitude and doubling in frequency.
+double Wrinkles(const Point3 &p, int gen) {
+    auto octave = [&](const Point3 &q) {
+        return gen > 1 ? std::clamp(Noise(q, gen) * 2 - 0.5, 0.0, 1.0) : Noise(q, gen);
+    };
+    double value = octave(p), lambda = 2, omega = 0.5;
+    for (int i = 1; i < 10; ++i, lambda *= 2, omega *= 0.5) value += omega * octave(p * lambda);
+    return value / 2;
+}
+
+double RawValue(const PatternDesc &pat, const Point3 &p) {
+    using K = PatternDesc::Kind;
+    const int gen = pat.noiseGenerator;
+    switch (pat.kind) {
+        case K::Bozo:
+            return Noise(p, gen);
+        case K::Granite:
+            return Granite(p, gen);
+        case K::Wrinkles:
+            return Wrinkles(p, gen);
+        case K::Dents: {
+            const double n = Noise(p, gen);
+            return n * n * n;
+        }
+        case K::Agate: {
+            const double t = pat.agateTurbulence * Turbulence(p, Turb(pat), gen);
+            const double n = 0.5 * (Cycloidal(1.3 * t + 1.1 * p.z) + 1);
+            return n < 0 ? 0 : std::pow(std::min(1.0, n), 0.77);
+        }
+        case K::Gradient: {
+            const double v = Dot(p, pat.gradient);
+            return v > 1 ? std::fmod(v, 1.0) : v;
+        }
+        case K::Radial:
+            if (std::abs(p.x) < 0.001 && std::abs(p.z) < 0.001) return 0.25;
+            return 0.25 + (std::atan2(p.x, p.z) + M_PI) / kTwoPi;
+        case K::Onion:
+            return std::fmod(Length(p), 1.0);
+        case K::Spiral1:
+        case K::Spiral2: {
+            const double rad = std::sqrt(p.x * p.x + p.y * p.y);
+            const double turb =
+                pat.turbulence.x != 0 ? pat.turbulence.x * Turbulence(p, Turb(pat), gen) : 0.0;
+            const double arm = p.z + rad + pat.arms * SpiralAngle(p.x, p.y, rad) / kTwoPi + turb;
+            return pat.kind == K::Spiral1 ? arm : TriangleWave(rad) + TriangleWave(arm);
+        }
+        case K::Boxed:
+            return ClipDensity(std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z))));
+        case K::Spherical:
+            return ClipDensity(Length(p));
+        case K::Cylindrical:
+            return ClipDensity(std::sqrt(p.x * p.x + p.z * p.z));
+        case K::Planar:
+            return ClipDensity(std::abs(p.y));
+        case K::Wood: {
+            double x = p.x, y = p.y;
+            if (pat.turbulence.x != 0 || pat.turbulence.y != 0) {
+                const Vec3 t = DTurbulence(p, Turb(pat));
+                x += Cycloidal((p.x + t.x) * pat.turbulence.x);
+                y += Cycloidal((p.y + t.y) * pat.turbulence.y);
+            }
+            return std::sqrt(x * x + y * y);
+        }
+        case K::Marble:
+            return p.x +
+                   (pat.turbulence.x != 0 ? pat.turbulence.x * Turbulence(p, Turb(pat), gen) : 0.0);
+        case K::Leopard: {
+            const double s = (std::sin(p.x) + std::sin(p.y) + std::sin(p.z)) / 3;
+            return s * s;
+        }
+        case K::Checker:
+        case K::Hexagon:
+        case K::Brick:
+            break;
+    }
+    return 0;
+}
+
+}  // namespace
+
+double PatternValue(const PatternDesc &pat, const Point3 &p) {
+    using K = PatternDesc::Kind;
+    // Classic turbulence displaces the point first, except where the pattern uses it itself.
+    Point3 q = p;
+    if (pat.kind != K::Marble && pat.kind != K::Wood && !IsBlack(pat.turbulence)) {
+        const Vec3 t = DTurbulence(p, Turb(pat));
+        q = p + Vec3{t.x * pat.turbulence.x, t.y * pat.turbulence.y, t.z * pat.turbulence.z};
+    }
+    if (pat.kind == K::Checker) return Checker(q);
+    if (pat.kind == K::Hexagon) return Hexagon(q);
+    if (pat.kind == K::Brick) return Brick(q, pat.brickSize, pat.mortar);
+    double v = RawValue(pat, q);
+    // POV-Ray wraps at 1.00001, not 1, so that a value of exactly 1 keeps the map's last colour.
+    if (pat.frequency != 0) v = std::fmod(v * pat.frequency + pat.phase, 1.00001);
+    if (v < 0) v -= std::floor(v);
+    using W = PatternDesc::Wave;
+    switch (pat.wave) {
+        case W::Ramp:
+            return v;
+        case W::Sine:
+            return (1 + Cycloidal(v)) * 0.5;
+        case W::Triangle:
+            return TriangleWave(v);
+        case W::Scallop:
+            return std::abs(Cycloidal(v * 0.5));
+        case W::Cubic:
+            return v * v * (3 - 2 * v);
+        case W::Poly:
+            return std::pow(v, pat.exponent);
+    }
+    return v;
+}
+
+ColorFT ColorMapAt(const std::vector<ColorMapEntry> &map, double v) {
+    if (map.empty()) return {};
+    if (v >= map.back().value) return map.back().color;
+    size_t next = 0;
+    while (v > map[next].value) ++next;
+    if (next == 0 || v == map[next].value) return map[next].color;
+    const ColorMapEntry &a = map[next - 1], &b = map[next];
+    const double wa = (b.value - v) / (b.value - a.value);
+    return a.color.Lerp(b.color, 1 - wa);
+}
+
+ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
+    const double v = PatternValue(pig.pattern, p);
+    if (pig.pattern.Discrete()) {
+        const size_t i = size_t(v);
+        return i < pig.colors.size() ? pig.colors[i] : ColorFT{};
+    }
+    return ColorMapAt(pig.colorMap, v);
+}
+
+}  // namespace zs

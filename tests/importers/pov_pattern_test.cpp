@@ -1,0 +1,132 @@
+// Pattern pigments, end to end against a live POV-Ray 3.7: each pigment is imported by the SDL
+// reader and evaluated by core/render/pattern.h at random points; POV-Ray evaluates the same
+// pigment at the same points (`function { pigment { ... } }`, printed with #debug to 9
+// digits, a line shorter than the 80 columns POV-Ray wraps its messages at). Every channel, filter
+// and transmit included, must agree to POV-Ray's precision: it keeps colours in single precision
+// floats.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "core/render/pattern.h"
+#include "system/povray_runner.h"
+#include "tests/importers/pov_test_util.h"
+
+namespace zs::povtest {
+namespace {
+
+const std::vector<std::string> &Pigments() {
+    static const std::vector<std::string> k = {
+        "checker rgb <1, 0, 0>, rgbf <0, 0, 1, 0.5> scale 0.7",
+        "hexagon rgb 1, rgb 0.5, rgbt <0, 1, 0, 0.3> scale 0.3 rotate <10, 20, 30>",
+        "brick rgb 0.2, rgb <1, 0.5, 0> brick_size <1, 0.4, 0.7> mortar 0.1",
+        "brick color rgb 1 color rgb 0 scale 0.05",
+        "gradient y color_map { [0 rgb 0] [0.5 rgb <1, 0, 0>] [1 rgb 1] } frequency 2 phase 0.3",
+        "gradient <1, 1, 0> color_map { [0 rgb <0, 0, 1>] [1 rgbt <1, 1, 0, 0.5>] } sine_wave",
+        "radial frequency 6 color_map { [0 rgb 0] [0.3 rgb 1] [0.3 rgb <0, 1, 0>] [1 rgb 0] }",
+        "onion scallop_wave color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.2>] } scale 0.4",
+        "spiral1 3 color_map { [0 rgb 0] [1 rgb 1] } scale 0.5",
+        "spiral2 2 cubic_wave color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] }",
+        "boxed color_map { [0 rgb 0] [1 rgb 1] } scale 1.5",
+        "spherical triangle_wave color_map { [0 rgb 0] [1 rgb <0, 1, 1>] } scale 2",
+        "cylindrical poly_wave 2 color_map { [0 rgb 0] [1 rgb 1] } scale 1.7",
+        "planar color_map { [0 rgb 0] [1 rgb 1] } scale 0.8 translate 0.3*y",
+        "wood scale 0.3",
+        "marble color_map { [0 rgb 1] [0.5 rgb <0.5, 0, 0>] [1 rgb 0] } scale 0.4",
+        "leopard color_map { [0 rgb 0] [1 rgb 1] } scale 0.2",
+        "gradient x",
+        "checker",
+        // The noise patterns, POV-Ray's default generator (2) and the two others.
+        "bozo color_map { [0 rgb 0] [1 rgb <1, 0.8, 0.2>] } scale 0.3",
+        "spotted noise_generator 1 color_map { [0 rgb 0] [1 rgb 1] } scale 0.5",
+        "bozo noise_generator 3 color_map { [0 rgb 0] [1 rgb 1] } scale 0.4",
+        "granite color_map { [0 rgb 0] [1 rgb 1] } scale 2",
+        "wrinkles color_map { [0 rgb 0] [1 rgb 1] }",
+        "dents color_map { [0 rgb 0] [1 rgb 1] } scale 0.6",
+        "agate scale 0.8",
+        "agate agate_turb 0.5 octaves 3 omega 0.7 lambda 2.5",
+        // Turbulence: displacing the point (after the pattern's transforms), and inside marble,
+        // wood and the spirals.
+        "checker rgb 1, rgb 0 turbulence 0.4 scale 0.5",
+        "gradient y color_map { [0 rgb 0] [1 rgb 1] } turbulence <0.2, 0.5, 0.1> octaves 4",
+        "marble turbulence 0.8 color_map { [0 rgb 1] [1 rgb 0] } scale 0.7",
+        "wood turbulence 0.05 scale 0.2 rotate 30*x",
+        "spiral1 2 turbulence 0.3 omega 0.6 lambda 3 color_map { [0 rgb 0] [1 rgb 1] }",
+    };
+    return k;
+}
+
+TEST(PovPattern, PigmentsMatchPovRay) {
+    if (!zs::testing_util::HavePovray()) GTEST_SKIP() << "povray not on PATH";
+    const unsigned seed = 23;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-2, 2);
+    std::ostringstream pov;
+    pov.precision(17);
+    pov << "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n";
+    struct Sample {
+        int pigment;
+        Point3 p;
+    };
+    std::vector<Sample> samples;
+    std::vector<std::shared_ptr<const PigmentDesc>> imported;
+    for (size_t i = 0; i < Pigments().size(); ++i) {
+        const std::string &body = Pigments()[i];
+        PovImportResult r = Import("sphere { 0, 1 pigment { " + body + " } }\n");
+        ASSERT_TRUE(r.approximations.empty()) << body << ": " << r.approximations.front();
+        imported.push_back(r.scene.objects.at(0).material->pigment);
+        ASSERT_TRUE(imported.back()) << body;
+        pov << "#declare P" << i << " = function { pigment { " << body << " } }\n";
+        for (int k = 0; k < 12; ++k) {
+            const Point3 p(u(rng), u(rng), u(rng));
+            const int s = int(samples.size());
+            samples.push_back({int(i), p});
+            pov << "#declare C = P" << i << "(" << p.x << ", " << p.y << ", " << p.z << ");\n"
+                << "#debug concat(\"S " << s
+                << " \", vstr(3, <C.red, C.green, C.blue>, \" \", 0, 9), \" \", "
+                   "str(C.filter, 0, 9), \" \", str(C.transmit, 0, 9), \"\\n\")\n";
+        }
+    }
+    pov << "camera { location <0, 0, -1> look_at <0, 0, 0> }\n";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("zs_povpat_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "patterns.pov") << pov.str();
+    PovRunOptions opt;
+    opt.threads = 1;
+    PovRunResult run =
+        RunPovray((dir / "patterns.pov").string(), (dir / "out.png").string(), 1, 1, opt);
+    std::filesystem::remove_all(dir);
+    ASSERT_TRUE(run.Ok()) << run.message << "\n" << run.output.substr(0, 4000);
+    std::map<int, std::array<double, 5>> got;
+    std::istringstream lines(run.output);
+    std::string line;
+    while (std::getline(lines, line)) {
+        const size_t at = line.find("S ");
+        if (at == std::string::npos) continue;
+        std::istringstream ls(line.substr(at + 2));
+        int s;
+        std::array<double, 5> c{};
+        if (ls >> s >> c[0] >> c[1] >> c[2] >> c[3] >> c[4]) got[s] = c;
+    }
+    ASSERT_EQ(got.size(), samples.size()) << run.output.substr(0, 2000);
+    for (size_t s = 0; s < samples.size(); ++s) {
+        const Sample &sm = samples[s];
+        const ColorFT c =
+            PigmentColor(*imported[size_t(sm.pigment)],
+                         imported[size_t(sm.pigment)]->objectFromPattern.ApplyInversePoint(sm.p));
+        const std::array<double, 5> have = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit};
+        for (int k = 0; k < 5; ++k)
+            EXPECT_NEAR(have[size_t(k)], got[int(s)][size_t(k)], 1e-6)
+                << "seed " << seed << ": " << Pigments()[size_t(sm.pigment)] << " at <" << sm.p.x
+                << ", " << sm.p.y << ", " << sm.p.z << ">, channel " << k;
+    }
+}
+
+}  // namespace
+}  // namespace zs::povtest
