@@ -373,7 +373,15 @@ void Validate(const SceneDesc &scene) {
     CheckCamera(scene.camera, scene.camera.loc.line > 0 ? scene.camera.loc : fileLoc);
     for (const LightDesc &l : scene.lights) {
         const FileLoc &loc = l.loc.line > 0 ? l.loc : fileLoc;
-        if (!IsFinite(l.position) || !Finite(l.color)) Fail(loc, "light has a non-finite value");
+        if (!IsFinite(l.position) || !Finite(l.color) || !IsFinite(l.pointAt) ||
+            !IsFinite(l.axis1) || !IsFinite(l.axis2) || !Finite(l.radius) || !Finite(l.falloff) ||
+            !Finite(l.tightness) || !Finite(l.fadeDistance) || !Finite(l.fadePower))
+            Fail(loc, "light has a non-finite value");
+        if (l.size1 < 0 || l.size2 < 0 || l.size1 > 1024 || l.size2 > 1024)
+            Fail(loc, "area_light sizes must be within 1..1024");
+        if ((l.type != LightDesc::Type::Point || l.parallel) &&
+            !(Distance(l.pointAt, l.position) > 0))
+            Fail(loc, "point_at must differ from the light's position");
     }
     if (!Finite(scene.background)) Fail(fileLoc, "background is not finite");
     if (!Finite(scene.ambientLight)) Fail(fileLoc, "ambient_light is not finite");

@@ -62,10 +62,45 @@ struct CameraDesc {
     FileLoc loc;
 };
 
+// POV-Ray's light_source. A point light by default; a spotlight or cylinder lights a cone or a
+// cylinder around the axis from position to pointAt; an area light softens its shadows only
+// (its light comes from the position, its shadow rays go to a grid of points across axis1 x
+// axis2).
 struct LightDesc {
+    enum class Type { Point, Spot, Cylinder };
+    Type type = Type::Point;
     Point3 position{0, 0, 0};
     RGB color{1, 1, 1};
+    Point3 pointAt{0, 0, 1};
+    // Spotlight: degrees from the axis (full light within radius, none beyond falloff);
+    // cylinder: distances from the axis. tightness: the cosine's exponent.
+    double radius = 30, falloff = 45, tightness = 0;
+    bool parallel = false;    // rays parallel to position → pointAt
+    bool shadowless = false;  // no shadows, no highlights (POV-Ray's fill light)
+    // fade_power > 0 with fade_distance > 0: 2 / (1 + (d / fade_distance)^fade_power).
+    double fadeDistance = 0, fadePower = 0;
+    // area_light axis1, axis2, size1, size2 (size1 = 0: none).
+    Vec3 axis1{0, 0, 0}, axis2{0, 0, 0};
+    int size1 = 0, size2 = 0;
+    int adaptive = 100;  // POV-Ray's default: every grid point sampled
+    bool jitter = false, circular = false, orient = false;
     FileLoc loc;
+    static LightDesc PointLight(const Point3 &position, const RGB &color) {
+        LightDesc l;
+        l.position = position;
+        l.color = color;
+        return l;
+    }
+    bool IsArea() const { return size1 > 0 && size2 > 0 && (size1 > 1 || size2 > 1); }
+    // The light moved by t (its points as points, its area axes as vectors).
+    LightDesc Transformed(const Transform &t) const {
+        LightDesc l = *this;
+        l.position = t.ApplyPoint(position);
+        l.pointAt = t.ApplyPoint(pointAt);
+        l.axis1 = t.ApplyVector(axis1);
+        l.axis2 = t.ApplyVector(axis2);
+        return l;
+    }
 };
 
 struct RenderSettings {
@@ -133,6 +168,9 @@ struct ObjectDesc {
     enum class BoundMode { Clip, Ray };
     BoundMode boundMode = BoundMode::Clip;
     bool inverse = false;  // POV-Ray's `inverse`: swap inside and outside
+    // POV-Ray's object flags (a CSG's reach its children): not seen by camera rays (and the
+    // rays they refract into), by rays with a reflection on their path, or by shadow rays.
+    bool noImage = false, noReflection = false, noShadow = false;
     std::string solver;    // empty: the run's solver
     double accuracy = -1;  // scene units; < 0: the CSG parent's, else the run's
     // POV-Ray's `sturm` as a .pov set it on a poly, torus or blob (false: POV-Ray's closed-form

@@ -20,17 +20,22 @@ bool HitBox(const Bounds3 &b, const RayReciprocal &rr, double lo, double hi) {
 
 }  // namespace
 
-Aggregate::Aggregate(std::vector<const Shape *> shapes) {
+Aggregate::Aggregate(std::vector<const Shape *> shapes, std::vector<uint8_t> masks) {
     std::vector<const Shape *> bounded;
     std::vector<Bounds3> boxes;
-    for (const Shape *s : shapes) {
+    std::vector<uint8_t> boundedMasks;
+    for (size_t k = 0; k < shapes.size(); ++k) {
+        const Shape *s = shapes[k];
+        const uint8_t mask = k < masks.size() ? masks[k] : 0;
         Bounds3 b = s->Bounds();
         if (b.IsEmpty()) continue;
         if (!b.IsFinite()) {
             unbounded_.push_back(s);
+            unboundedMasks_.push_back(mask);
         } else {
             bounded.push_back(s);
             boxes.push_back(b);
+            boundedMasks.push_back(mask);
         }
     }
     if (boxes.empty()) return;
@@ -42,16 +47,20 @@ Aggregate::Aggregate(std::vector<const Shape *> shapes) {
     for (int i : bvh.order) {
         shapes_.push_back(bounded[size_t(i)]);
         shapeBounds_.push_back(boxes[size_t(i)]);
+        masks_.push_back(boundedMasks[size_t(i)]);
     }
 }
 
-std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double tMax) const {
+std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double tMax,
+                                             uint8_t skip) const {
     std::optional<ShapeHit> best;
-    for (const Shape *s : unbounded_)
-        if (auto h = s->Intersect(r, tMin, tMax)) {
+    for (size_t k = 0; k < unbounded_.size(); ++k) {
+        if (unboundedMasks_[k] & skip) continue;
+        if (auto h = unbounded_[k]->Intersect(r, tMin, tMax)) {
             best = h;
             tMax = h->t;
         }
+    }
     if (nodes_.empty()) return best;
     const RayReciprocal rr(r);
     const bool dirNeg[3] = {r.d.x < 0, r.d.y < 0, r.d.z < 0};
@@ -59,6 +68,7 @@ std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double t
         nodes_, [&](const BvhNode &node) { return HitBox(node.bounds, rr, tMin, tMax); },
         [&](const BvhNode &node) {
             for (int i = node.first; i < node.first + node.count; ++i) {
+                if (masks_[i] & skip) continue;
                 if (node.count > 1 && !HitBox(shapeBounds_[i], rr, tMin, tMax)) continue;
                 if (auto h = shapes_[i]->Intersect(r, tMin, tMax)) {
                     best = h;
@@ -72,20 +82,22 @@ std::optional<ShapeHit> Aggregate::Intersect(const Ray &r, double tMin, double t
     return best;
 }
 
-bool Aggregate::Occluded(const Ray &r, double tMin, double tMax, const Shape **occluder) const {
+bool Aggregate::Occluded(const Ray &r, double tMin, double tMax, const Shape **occluder,
+                         uint8_t skip) const {
     auto blocks = [&](const Shape *s) {
         if (!s->Occluded(r, tMin, tMax)) return false;
         if (occluder) *occluder = s;
         return true;
     };
-    for (const Shape *s : unbounded_)
-        if (blocks(s)) return true;
+    for (size_t k = 0; k < unbounded_.size(); ++k)
+        if (!(unboundedMasks_[k] & skip) && blocks(unbounded_[k])) return true;
     const RayReciprocal rr(r);
     bool blocked = false;
     TraverseBvh(
         nodes_, [&](const BvhNode &node) { return HitBox(node.bounds, rr, tMin, tMax); },
         [&](const BvhNode &node) {
             for (int i = node.first; i < node.first + node.count; ++i) {
+                if (masks_[i] & skip) continue;
                 if (node.count > 1 && !HitBox(shapeBounds_[i], rr, tMin, tMax)) continue;
                 if (blocks(shapes_[i])) return blocked = true;
             }

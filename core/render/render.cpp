@@ -41,6 +41,63 @@ RGB Fade(const Material &m, double depth) {
     return m.fadeColor + (one - m.fadeColor) * (1 / att);
 }
 
+// The way from a point to a light: the unit direction the light comes from, how far the shadow
+// ray goes, and the light's attenuation there (POV-Ray's ComputeOneWhiteLightRay and
+// Attenuate_Light: parallel and cylinder lights shine along their axis, spotlights and cylinders
+// fade towards their falloff, fade_distance/fade_power with distance).
+struct LightRay {
+    Vec3 direction;
+    double distance = 0, attenuation = 1;
+};
+
+double CubicStep(double low, double high, double x) {
+    if (x < low) return 0;
+    if (x >= high) return 1;
+    const double t = (x - low) / (high - low);
+    return (3 - 2 * t) * t * t;
+}
+
+LightRay TowardsLight(const LightDesc &light, const Point3 &p) {
+    using Type = LightDesc::Type;
+    LightRay r;
+    const Vec3 toCenter = light.position - p;
+    const Vec3 axis = Normalize(light.pointAt - light.position);  // where it shines
+    if (light.type == Type::Cylinder) {
+        const Vec3 back = light.position - light.pointAt;
+        r.direction = Normalize(back);
+        r.distance = Dot(toCenter, back) / Length(back);
+    } else {
+        r.distance = Length(toCenter);
+        if (!(r.distance > 0)) return r;
+        r.direction = toCenter / r.distance;
+        if (light.parallel) {
+            r.distance *= -Dot(axis, r.direction);
+            r.direction = -axis;
+        }
+    }
+    if (light.type == Type::Spot) {
+        const double cosTheta = -Dot(r.direction, axis);
+        if (!(cosTheta > 0)) return r.attenuation = 0, r;
+        r.attenuation = std::pow(cosTheta, light.tightness);
+        const double radius = std::cos(light.radius * M_PI / 180);
+        const double falloff = std::cos(light.falloff * M_PI / 180);
+        if (radius > 0 && cosTheta < radius) r.attenuation *= CubicStep(falloff, radius, cosTheta);
+    } else if (light.type == Type::Cylinder) {
+        const Vec3 v = p - light.position;
+        const double k = Dot(v, axis);
+        if (!(k > 0)) return r.attenuation = 0, r;
+        const double len = Length(v - axis * k);
+        if (!(len < light.falloff)) return r.attenuation = 0, r;
+        const double d = 1 - len / light.falloff;
+        r.attenuation = std::pow(d, light.tightness);
+        if (light.radius > 0 && len > light.radius)
+            r.attenuation *= CubicStep(0, 1 - light.radius / light.falloff, d);
+    }
+    if (r.attenuation > 0 && light.fadePower > 0 && std::abs(light.fadeDistance) > kPovEpsilon)
+        r.attenuation *= 2 / (1 + std::pow(r.distance / light.fadeDistance, light.fadePower));
+    return r;
+}
+
 // Bar: redrawn when the percentage changes, only on a terminal. Lines: "progress DONE TOTAL" for
 // every finished tile, counted under the lock so the numbers a parent reads never go backwards.
 class Progress {
@@ -82,12 +139,21 @@ class Progress {
 // BVH may hold the children of top-level unions instead of the union (POV-Ray splits unions into
 // its bounding tree the same way): a union of 24 tori is then 24 leaves, not one leaf that tests
 // every torus on every ray.
-void AddSplittingUnions(const Shape *s, std::vector<const Shape *> &out) {
-    if (const auto *csg = dynamic_cast<const Csg *>(s); csg && csg->GetOp() == Csg::Op::Union) {
-        for (const auto &c : csg->Children()) AddSplittingUnions(c.get(), out);
+// Each element keeps the flags of the object it was built from and of the unions around it.
+void AddSplittingUnions(const Shape *s, const ObjectDesc &obj, uint8_t inherited,
+                        std::vector<const Shape *> &out, std::vector<uint8_t> &masks) {
+    const uint8_t mask = inherited | (obj.noImage ? kNoImage : 0) |
+                         (obj.noReflection ? kNoReflection : 0) | (obj.noShadow ? kNoShadow : 0);
+    const auto *csg = dynamic_cast<const Csg *>(s);
+    const auto *desc = std::get_if<CsgDesc>(&obj.shape);
+    if (csg && csg->GetOp() == Csg::Op::Union && desc &&
+        desc->children.size() == csg->Children().size()) {
+        for (size_t i = 0; i < desc->children.size(); ++i)
+            AddSplittingUnions(csg->Children()[i].get(), desc->children[i], mask, out, masks);
         return;
     }
     out.push_back(s);
+    masks.push_back(mask);
 }
 
 }  // namespace
@@ -121,8 +187,9 @@ RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, i
       legacyOpacity_(scene.settings.legacyOpacity),
       adcBailout_(scene.settings.adcBailout) {
     for (const Material &m : objects_.materials) anyTransparent_ |= m.Transparent();
-    for (const auto &s : objects_.shapes) AddSplittingUnions(s.get(), elements_);
-    aggregate_ = Aggregate(elements_);
+    for (size_t i = 0; i < objects_.shapes.size(); ++i)
+        AddSplittingUnions(objects_.shapes[i].get(), scene.objects[i], 0, elements_, masks_);
+    aggregate_ = Aggregate(elements_, masks_);
 }
 
 bool RenderScene::SurfaceBetween(const Point3 &a, const Point3 &b) const {
@@ -152,43 +219,111 @@ int RenderScene::NormalOrientation(const Ray &r) const {
 }
 
 std::optional<SurfaceInteraction> RenderScene::FirstHit(const Ray &r) const {
-    return Trace(r, ThreadStats());
+    return Trace(r, ThreadStats(), kNoImage);
 }
 
-RGB RenderScene::LightReaching(const SurfaceInteraction &si, const Vec3 &toLight,
-                               const LightDesc &light, int li, const PathState &path,
-                               TraceContext &ctx) const {
+RGB RenderScene::Shadowed(const SurfaceInteraction &si, const Point3 &target, RGB color, int li,
+                          bool cache, const PathState &path, TraceContext &ctx) const {
     ++ctx.stats.shadowRays;
-    Point3 o = OffsetOrigin(si, toLight);
-    const Shape **cached = ctx.LastOccluder(path.depth, li);
+    Point3 o = OffsetOrigin(si, target - si.p);
+    const Shape **cached = cache ? ctx.LastOccluder(path.depth, li) : nullptr;
     if (!anyTransparent_) {
-        const Ray shadow{o, light.position - o};
+        const Ray shadow{o, target - o};
         if (cached && *cached && (*cached)->Occluded(shadow, 0, 1)) return {};
         if (cached) *cached = nullptr;  // a lit point: the next one is likely lit too
-        if (aggregate_.Occluded(shadow, 0, 1, cached)) return {};
-        return light.color;
+        if (aggregate_.Occluded(shadow, 0, 1, cached, kNoShadow)) return {};
+        return color;
     }
     // Through transparent objects: every surface the segment crosses filters the light by what
     // its pigment transmits there (and by the fade of an interior the lit point's ray is in),
     // until an opaque one stops it. No refraction, no caustics: POV-Ray's filtered shadows.
-    RGB filter = light.color;
     for (int crossings = 0; crossings < 64; ++crossings) {
-        const Ray shadow{o, light.position - o};
-        const std::optional<ShapeHit> hit = aggregate_.Intersect(shadow, 0, 1);
-        if (!hit) return filter;
+        const Ray shadow{o, target - o};
+        const std::optional<ShapeHit> hit = aggregate_.Intersect(shadow, 0, 1, kNoShadow);
+        if (!hit) return color;
         const SurfaceInteraction at = hit->leaf->Surface(shadow, hit->t);
-        if (!IsFinite(at.p) || !IsFinite(at.n)) return filter;
+        if (!IsFinite(at.p) || !IsFinite(at.n)) return color;
         static const Material kDefault;
         const Material &m = at.material ? *at.material : kDefault;
         const RGB through = MaterialColor(m, at.p).Transmitted();
         if (through.IsBlack()) return {};
-        filter *= through;
+        color *= through;
         if (m.fadeDistance != 0 && m.fadePower > 0 && path.interiors.Contains(&m))
-            filter *= Fade(m, Distance(at.p, o));
-        if (filter.Max() < 1e-10) return {};
+            color *= Fade(m, Distance(at.p, o));
+        if (color.Max() < 1e-10) return {};
         o = OffsetOrigin(at, shadow.d);
     }
     return {};
+}
+
+RGB RenderScene::AreaShadowed(const SurfaceInteraction &si, const LightDesc &light, RGB color,
+                              const PathState &path, TraceContext &ctx) const {
+    const int n1 = light.size1, n2 = light.size2;
+    Vec3 axis1 = light.axis1, axis2 = light.axis2;
+    if (light.orient) {
+        // Turned to face the point, square, with axis1's length.
+        const Vec3 d = Normalize(light.position - si.p);
+        const Vec3 up = std::abs(std::abs(d.z) - 1) < 0.01 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
+        const double len = Length(axis1);
+        axis1 = Normalize(Cross(d, up));
+        axis2 = Normalize(Cross(d, axis1)) * len;
+        axis1 = axis1 * len;
+    }
+    // The grid point's shadow, once each (corners are shared by neighbouring cells).
+    thread_local std::vector<RGB> grid;
+    thread_local std::vector<char> known;
+    grid.assign(size_t(n1 * n2), RGB{});
+    known.assign(size_t(n1 * n2), 0);
+    // Jitter: a deterministic offset per grid point and hit point (the same image on any
+    // thread count and every run; not POV-Ray's random sequence).
+    auto jitter = [&](int u, int v, int axis) {
+        uint64_t h = std::hash<double>{}(si.p.x) ^ (std::hash<double>{}(si.p.y) << 1) ^
+                     (std::hash<double>{}(si.p.z) << 2);
+        h ^= (uint64_t(u) * 0x9E3779B97F4A7C15ull) ^ (uint64_t(v) * 0xC2B2AE3D27D4EB4Full) ^
+             (uint64_t(axis) << 61);
+        h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
+        h = (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
+        return double(h >> 11) * 0x1.0p-53 - 0.5;
+    };
+    auto sample = [&](int u, int v) -> RGB {
+        const size_t k = size_t(u * n2 + v);
+        if (known[k]) return grid[k];
+        double ju = u, jv = v;
+        if (light.jitter) ju += jitter(u, v, 0), jv += jitter(u, v, 1);
+        Vec3 offset;
+        if (light.circular) {
+            ju = ju / (n1 - 1) - 0.5 + 0.001;
+            jv = jv / (n2 - 1) - 0.5 + 0.001;
+            const double scale =
+                std::max(std::abs(ju), std::abs(jv)) / std::sqrt(ju * ju + jv * jv);
+            offset = axis1 * (ju * scale) + axis2 * (jv * scale);
+        } else {
+            if (n1 > 1) offset += axis1 * (ju / (n1 - 1) - 0.5);
+            if (n2 > 1) offset += axis2 * (jv / (n2 - 1) - 0.5);
+        }
+        known[k] = 1;
+        return grid[k] = Shadowed(si, light.position + offset, color, 0, false, path, ctx);
+    };
+    auto distance = [](const RGB &a, const RGB &b) {
+        return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+    };
+    // POV-Ray's recursion over the cell [u1, u2] x [v1, v2], without a stack of its own: the
+    // depth is at most log2 of the grid size.
+    auto cell = [&](auto &self, int u1, int v1, int u2, int v2, int level) -> RGB {
+        const RGB c[4] = {sample(u1, v1), sample(u2, v1), sample(u1, v2), sample(u2, v2)};
+        if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+            (level < light.adaptive || distance(c[0], c[1]) > 0.1 || distance(c[1], c[3]) > 0.1 ||
+             distance(c[3], c[2]) > 0.1 || distance(c[2], c[0]) > 0.1)) {
+            const int ul = int(std::floor((u1 + u2) / 2.0)), uh = int(std::ceil((u1 + u2) / 2.0));
+            const int vl = int(std::floor((v1 + v2) / 2.0)), vh = int(std::ceil((v1 + v2) / 2.0));
+            const RGB s =
+                self(self, u1, v1, ul, vl, level + 1) + self(self, uh, v1, u2, vl, level + 1) +
+                self(self, u1, vh, ul, v2, level + 1) + self(self, uh, vh, u2, v2, level + 1);
+            return s * 0.25;
+        }
+        return (c[0] + c[1] + c[2] + c[3]) * 0.25;
+    };
+    return cell(cell, 0, 0, n1 - 1, n2 - 1, 0);
 }
 
 RGB RenderScene::Transmit(const Ray &r, const SurfaceInteraction &si, const Normal3 &n,
@@ -225,6 +360,7 @@ RGB RenderScene::Transmit(const Ray &r, const SurfaceInteraction &si, const Norm
     if (k < 0) {
         tir = true;
         next.interiors = path.interiors;
+        next.reflected = true;
         const Vec3 refl = d + n * (2 * cosI);
         ++ctx.stats.reflectionRays;
         return Li({OffsetOrigin(si, refl), refl}, next, ctx);
@@ -248,26 +384,31 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
 
     for (size_t li = 0; li < lights_.size(); ++li) {
         const LightDesc &light = lights_[li];
-        Vec3 toLight = light.position - si.p;
-        double dist = Length(toLight);
-        if (!(dist > 0)) continue;
-        Vec3 l = toLight / dist;
+        const LightRay ray = TowardsLight(light, si.p);
+        if (!(ray.distance > 0) || ray.attenuation < kPovEpsilon) continue;
+        const Vec3 &l = ray.direction;
         double cosL = Dot(n, l);
         if (cosL < kPovEpsilon) continue;
         if (m.diffuse == 0 && m.phong == 0 && m.specular == 0) continue;
-        const RGB lightColor = LightReaching(si, toLight, light, int(li), path, ctx);
+        RGB lightColor = light.color * ray.attenuation;
+        if (!light.shadowless) {
+            lightColor = light.IsArea() ? AreaShadowed(si, light, lightColor, path, ctx)
+                                        : Shadowed(si, si.p + l * ray.distance, lightColor, int(li),
+                                                   true, path, ctx);
+        }
         if (lightColor.IsBlack()) continue;
 
         double intensity =
             m.diffuse * opacity * (m.brilliance != 1 ? std::pow(cosL, m.brilliance) : cosL);
         RGB lit = color * lightColor * intensity;
-        if (m.phong > 0) {
+        // A shadowless light (POV-Ray's fill light) makes no highlights.
+        if (m.phong > 0 && !light.shadowless) {
             Vec3 reflected = eye - n * (2 * Dot(eye, n));
             double cosR = Dot(reflected, l);
             if (cosR > 0 && (m.phongSize < 60 || cosR > 0.0008))
                 lit += lightColor * (m.phong * std::pow(cosR, m.phongSize));
         }
-        if (m.specular > 0) {
+        if (m.specular > 0 && !light.shadowless) {
             Vec3 halfway = (l - eye) * 0.5;
             double len = Length(halfway);
             if (len > 0) {
@@ -308,14 +449,16 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
             PathState next = path;
             next.depth = path.depth + 1;
             next.weight = weight;
+            next.reflected = true;
             c += Li({OffsetOrigin(si, d), d}, next, ctx) * m.reflection;
         }
     }
     return c;
 }
 
-std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats) const {
-    std::optional<ShapeHit> hit = aggregate_.Intersect(r, 0, kInf);
+std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats,
+                                                     uint8_t skip) const {
+    std::optional<ShapeHit> hit = aggregate_.Intersect(r, 0, kInf, skip);
     if (!hit) return std::nullopt;
     SurfaceInteraction si = hit->leaf->Surface(r, hit->t);
     if (!IsFinite(si.p) || !IsFinite(si.n)) {
@@ -327,7 +470,7 @@ std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats)
 }
 
 RGB RenderScene::Li(const Ray &r, const PathState &path, TraceContext &ctx) const {
-    std::optional<SurfaceInteraction> si = Trace(r, ctx.stats);
+    std::optional<SurfaceInteraction> si = Trace(r, ctx.stats, path.Skip());
     return si ? Shade(r, *si, path, ctx) : background_;
 }
 
@@ -338,7 +481,7 @@ RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
     for (int sy = 0; sy < n; ++sy)
         for (int sx = 0; sx < n; ++sx) {
             Ray ray = camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n);
-            std::optional<SurfaceInteraction> si = Trace(ray, ctx.stats);
+            std::optional<SurfaceInteraction> si = Trace(ray, ctx.stats, kNoImage);
             sum += si ? Shade(ray, *si, PathState{}, ctx) : background_;
         }
     return sum * (1.0 / (n * n));
@@ -398,7 +541,7 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                             Ray ray = camera_.GenerateRay(px + (sx + 0.5) / n + shift,
                                                           py + (sy + 0.5) / n);
                             ++stats.cameraRays;
-                            std::optional<SurfaceInteraction> si = Trace(ray, stats);
+                            std::optional<SurfaceInteraction> si = Trace(ray, stats, kNoImage);
                             if (!si) {
                                 sum += background;
                                 continue;

@@ -147,15 +147,22 @@ class RenderScene {
         int depth = 1;
         double weight = 1;
         Interiors interiors;
+        bool reflected = false;  // a reflection on the path: no_reflection objects are skipped
+        uint8_t Skip() const { return reflected ? kNoReflection : kNoImage; }
     };
-    std::optional<SurfaceInteraction> Trace(const Ray &r, Stats &stats) const;
+    std::optional<SurfaceInteraction> Trace(const Ray &r, Stats &stats, uint8_t skip = 0) const;
     RGB Li(const Ray &r, const PathState &path, TraceContext &ctx) const;
     RGB Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
               TraceContext &ctx) const;
-    // The light reaching p from light li along the segment to it (black where an opaque object
-    // blocks it; filtered by the transparent ones it crosses, as POV-Ray filters shadows).
-    RGB LightReaching(const SurfaceInteraction &si, const Vec3 &toLight, const LightDesc &light,
-                      int li, const PathState &path, TraceContext &ctx) const;
+    // `color` as it reaches the hit from `target` along the segment between them: black where
+    // an opaque object blocks it, filtered by the transparent ones it crosses (POV-Ray's
+    // filtered shadows). cache: light li's shadow cache applies (point lights).
+    RGB Shadowed(const SurfaceInteraction &si, const Point3 &target, RGB color, int li, bool cache,
+                 const PathState &path, TraceContext &ctx) const;
+    // An area light's shadow: the average over its grid of points (POV-Ray's adaptive
+    // subdivision: corners first, a cell split while its corners differ or below `adaptive`).
+    RGB AreaShadowed(const SurfaceInteraction &si, const LightDesc &light, RGB color,
+                     const PathState &path, TraceContext &ctx) const;
     // The transmitted ray's colour at a transparent surface (POV-Ray's ComputeRefraction):
     // straight on where the two sides' iors agree, refracted otherwise; tir is set on total
     // internal reflection (the colour is then the reflected ray's).
@@ -164,6 +171,7 @@ class RenderScene {
 
     BuiltObjects objects_;
     std::vector<const Shape *> elements_;  // the aggregate's shapes: top-level unions split
+    std::vector<uint8_t> masks_;           // their RayMask (POV-Ray's object flags)
     Aggregate aggregate_;
     Camera camera_;
     std::vector<LightDesc> lights_;

@@ -283,11 +283,7 @@ class Writer {
         root.Add("zeroset", Int(1), header);  // the only version there is (Validate checks it)
         root.Add("camera", Camera(scene_.camera));
         Node lights = SeqNode(true);
-        for (const LightDesc &l : scene_.lights) {
-            Node n = MapNode();
-            n.Add("position", Vec(l.position)).Add("color", Rgb(l.color));
-            lights.Push(std::move(n));
-        }
+        for (const LightDesc &l : scene_.lights) lights.Push(Light(l));
         root.Add("lights", std::move(lights));
         root.Add("background", Rgb(scene_.background));
         root.Add("ambient_light", Rgb(scene_.ambientLight));
@@ -335,6 +331,36 @@ class Writer {
     Node Rgb(const RGB &c) const {
         Node n = SeqNode();
         n.Push(Num(c.r)).Push(Num(c.g)).Push(Num(c.b));
+        return n;
+    }
+
+    Node Light(const LightDesc &l) const {
+        const LightDesc def;
+        using Type = LightDesc::Type;
+        Node n = MapNode();
+        n.Add("position", Vec(l.position)).Add("color", Rgb(l.color));
+        if (l.type != Type::Point)
+            n.Add("type", Scalar(l.type == Type::Spot ? "spotlight" : "cylinder"))
+                .Add("radius", Num(l.radius))
+                .Add("falloff", Num(l.falloff))
+                .Add("tightness", Num(l.tightness));
+        if (l.parallel) n.Add("parallel", Scalar("true"));
+        if (l.type != Type::Point || l.parallel) n.Add("point_at", Vec(l.pointAt));
+        if (l.shadowless) n.Add("shadowless", Scalar("true"));
+        if (l.fadeDistance != def.fadeDistance) n.Add("fade_distance", Num(l.fadeDistance));
+        if (l.fadePower != def.fadePower) n.Add("fade_power", Num(l.fadePower));
+        if (l.size1 > 0 && l.size2 > 0) {
+            Node area = MapNode();
+            area.Add("axis1", Vec(l.axis1)).Add("axis2", Vec(l.axis2));
+            Node sizes = SeqNode();
+            sizes.Push(Int(l.size1)).Push(Int(l.size2));
+            area.Add("size", std::move(sizes));
+            if (l.adaptive != def.adaptive) area.Add("adaptive", Int(l.adaptive));
+            if (l.jitter) area.Add("jitter", Scalar("true"));
+            if (l.circular) area.Add("circular", Scalar("true"));
+            if (l.orient) area.Add("orient", Scalar("true"));
+            n.Add("area_light", std::move(area));
+        }
         return n;
     }
 
@@ -482,6 +508,9 @@ class Writer {
         if (o.boundedBy && o.boundMode == ObjectDesc::BoundMode::Ray)
             n.Add("bound_mode", Scalar("ray"));
         if (o.inverse) n.Add("inverse", Scalar("true"));
+        if (o.noImage) n.Add("no_image", Scalar("true"));
+        if (o.noReflection) n.Add("no_reflection", Scalar("true"));
+        if (o.noShadow) n.Add("no_shadow", Scalar("true"));
         if (!o.solver.empty()) n.Add("solver", Str(o.solver));
         if (o.accuracy >= 0) n.Add("accuracy", Num(o.accuracy));
         if (o.povSturm) n.Add("povray_sturm", Scalar(*o.povSturm ? "true" : "false"));

@@ -393,7 +393,27 @@ class PovWriter {
         for (const LightDesc &l : scene_.lights) {
             CheckFinite(l.position, l.loc, "light position");
             out_ << "// light from " << CommentSafe(LocText(l.loc)) << "\n";
-            out_ << "light_source { " << VecText(l.position) << " " << RgbText(l.color) << " }\n";
+            out_ << "light_source { " << VecText(l.position) << " " << RgbText(l.color);
+            using Type = LightDesc::Type;
+            if (l.type == Type::Spot) out_ << " spotlight";
+            if (l.type == Type::Cylinder) out_ << " cylinder";
+            if (l.type != Type::Point)
+                out_ << " radius " << PovNumber(l.radius) << " falloff " << PovNumber(l.falloff)
+                     << " tightness " << PovNumber(l.tightness);
+            if (l.parallel) out_ << " parallel";
+            if (l.type != Type::Point || l.parallel) out_ << " point_at " << VecText(l.pointAt);
+            if (l.shadowless) out_ << " shadowless";
+            if (l.fadePower != 0 || l.fadeDistance != 0)
+                out_ << " fade_distance " << PovNumber(l.fadeDistance) << " fade_power "
+                     << PovNumber(l.fadePower);
+            if (l.size1 > 0 && l.size2 > 0) {
+                out_ << " area_light " << VecText(l.axis1) << ", " << VecText(l.axis2) << ", "
+                     << l.size1 << ", " << l.size2 << " adaptive " << l.adaptive;
+                if (l.jitter) out_ << " jitter";
+                if (l.circular) out_ << " circular";
+                if (l.orient) out_ << " orient";
+            }
+            out_ << " }\n";
         }
     }
 
@@ -457,6 +477,9 @@ class PovWriter {
 
         const int body = in + 1;
         if (obj.inverse) Line(body, "inverse");
+        if (obj.noImage) Line(body, "no_image");
+        if (obj.noReflection) Line(body, "no_reflection");
+        if (obj.noShadow) Line(body, "no_shadow");
 
         // Restrictions are in the object's own space: written before its transforms.
         const bool rayBound = obj.boundedBy && obj.boundMode == ObjectDesc::BoundMode::Ray;

@@ -36,8 +36,9 @@ const Keys kShapeKeys = {"sphere",         "plane",      "box",          "quadri
                          "poly",           "union",      "intersection", "difference",   "merge",
                          "superellipsoid", "supertorus", "ratioquadric", "isosurface",   "batman",
                          "blob",           "blob_tree",  "mesh"};
-const Keys kObjectKeys = {"name",    "material", "transform",  "bounded_by", "clipped_by",
-                          "inverse", "solver",   "bound_mode", "accuracy",   "povray_sturm"};
+const Keys kObjectKeys = {"name",     "material",      "transform",  "bounded_by", "clipped_by",
+                          "inverse",  "solver",        "bound_mode", "accuracy",   "povray_sturm",
+                          "no_image", "no_reflection", "no_shadow"};
 
 bool Contains(Keys keys, const std::string &k) {
     return std::any_of(keys.begin(), keys.end(), [&](const char *x) { return k == x; });
@@ -221,11 +222,52 @@ class Reader : private YamlReader {
 
     LightDesc ReadLight(const YAML::Node &n) const {
         ExpectMap(n, "a light");
-        CheckKeys(n, "a light", {"position", "color"});
+        CheckKeys(n, "a light",
+                  {"position", "color", "type", "point_at", "radius", "falloff", "tightness",
+                   "parallel", "shadowless", "fade_distance", "fade_power", "area_light"});
         LightDesc l;
         l.loc = Loc(n);
         if (const YAML::Node v = n["position"]; v.IsDefined()) l.position = Vector(v);
         if (const YAML::Node v = n["color"]; v.IsDefined()) l.color = Color(v);
+        if (const YAML::Node v = n["type"]; v.IsDefined()) {
+            const std::string t = String(v, "a light type");
+            if (t == "spotlight") {
+                l.type = LightDesc::Type::Spot;
+            } else if (t == "cylinder") {
+                l.type = LightDesc::Type::Cylinder;
+                l.radius = 0.75, l.falloff = 1, l.parallel = true;
+            } else if (t != "point") {
+                Fail(v, "unknown light type '" + t + "' (expected point, spotlight or cylinder)");
+            }
+        }
+        auto num = [&](const char *key, double &out) {
+            if (const YAML::Node v = n[key]; v.IsDefined()) out = Number(v);
+        };
+        num("radius", l.radius);
+        num("falloff", l.falloff);
+        num("tightness", l.tightness);
+        num("fade_distance", l.fadeDistance);
+        num("fade_power", l.fadePower);
+        if (const YAML::Node v = n["point_at"]; v.IsDefined()) l.pointAt = Vector(v);
+        if (const YAML::Node v = n["parallel"]; v.IsDefined()) l.parallel = Bool(v);
+        if (const YAML::Node v = n["shadowless"]; v.IsDefined()) l.shadowless = Bool(v);
+        if (const YAML::Node a = n["area_light"]; a.IsDefined()) {
+            ExpectMap(a, "'area_light'");
+            CheckKeys(a, "'area_light'",
+                      {"axis1", "axis2", "size", "adaptive", "jitter", "circular", "orient"});
+            if (const YAML::Node v = a["axis1"]; v.IsDefined()) l.axis1 = Vector(v);
+            if (const YAML::Node v = a["axis2"]; v.IsDefined()) l.axis2 = Vector(v);
+            const YAML::Node size = a["size"];
+            if (!size.IsDefined() || !size.IsSequence() || size.size() != 2)
+                Fail(a, "'area_light' needs 'size: [n1, n2]'");
+            l.size1 = IntIn(size[0], "an area light size", 1, 1024);
+            l.size2 = IntIn(size[1], "an area light size", 1, 1024);
+            if (const YAML::Node v = a["adaptive"]; v.IsDefined())
+                l.adaptive = IntIn(v, "adaptive", 0, 100);
+            if (const YAML::Node v = a["jitter"]; v.IsDefined()) l.jitter = Bool(v);
+            if (const YAML::Node v = a["circular"]; v.IsDefined()) l.circular = Bool(v);
+            if (const YAML::Node v = a["orient"]; v.IsDefined()) l.orient = Bool(v);
+        }
         return l;
     }
 
@@ -437,6 +479,9 @@ class Reader : private YamlReader {
             o.boundMode = m == "ray" ? ObjectDesc::BoundMode::Ray : ObjectDesc::BoundMode::Clip;
         }
         if (const YAML::Node v = n["inverse"]; v.IsDefined()) o.inverse = Bool(v);
+        if (const YAML::Node v = n["no_image"]; v.IsDefined()) o.noImage = Bool(v);
+        if (const YAML::Node v = n["no_reflection"]; v.IsDefined()) o.noReflection = Bool(v);
+        if (const YAML::Node v = n["no_shadow"]; v.IsDefined()) o.noShadow = Bool(v);
         if (const YAML::Node v = n["solver"]; v.IsDefined()) o.solver = Solver(v);
         if (const YAML::Node v = n["accuracy"]; v.IsDefined()) o.accuracy = Accuracy(v);
         if (const YAML::Node v = n["povray_sturm"]; v.IsDefined()) o.povSturm = Bool(v);

@@ -256,7 +256,8 @@ bool ObjectReader::ReadObjectRef(ObjectRead &read) {
     return true;
 }
 
-// light_source { position, colour ... }: a point light; the other light kinds are drawn as one.
+// light_source { position, colour ... }: point, spotlight and cylinder lights, parallel,
+// shadowless, fading and area lights, as POV-Ray 3.7 reads them.
 void ObjectReader::ReadLightSource(ObjectRead &read) {
     const Token &start = read.start;
     std::shared_ptr<ObjectVal> &o = read.o;
@@ -267,54 +268,85 @@ void ObjectReader::ReadLightSource(ObjectRead &read) {
     AcceptPunct(",");
     Num c = ParseColor();
     o->light.color = {c.c[0], c.c[1], c.c[2]};
-    extra = [this, o](const Token &t) {
+    extra = [this, o, start](const Token &t) {
+        LightDesc &l = o->light;
+        using Type = LightDesc::Type;
         const std::string &w = t.text;
-        if (w == "spotlight" || w == "cylinder" || w == "parallel" || w == "area_light") {
-            Warn(t, w + " light drawn as a point light at its position (zeroset has point lights)");
-            result_.approximations.push_back(Loc(t).ToString() + ": " + w +
-                                             " light drawn as a point light");
-            if (w == "area_light") {
-                ParseVector();
-                AcceptPunct(",");
-                ParseVector();
-                AcceptPunct(",");
-                ParseFloat();
-                AcceptPunct(",");
-                ParseFloat();
+        if (w == "spotlight") {
+            l.type = Type::Spot;
+            l.radius = 30, l.falloff = 45, l.tightness = 0;
+        } else if (w == "cylinder") {
+            l.type = Type::Cylinder;
+            l.radius = 0.75, l.falloff = 1, l.tightness = 0;
+            l.parallel = true;
+        } else if (w == "parallel") {
+            l.parallel = true;
+        } else if (w == "shadowless") {
+            l.shadowless = true;
+        } else if (w == "point_at") {
+            l.pointAt = ParseVector("the point the light points at");
+        } else if (w == "radius" || w == "falloff" || w == "tightness") {
+            if (l.type == Type::Point) Fail(t, "'" + w + "' needs a spotlight or a cylinder light");
+            const double v = ParseFloat(("a " + w).c_str());
+            (w == "radius" ? l.radius : w == "falloff" ? l.falloff : l.tightness) = v;
+        } else if (w == "fade_distance") {
+            l.fadeDistance = ParseFloat("a fade_distance");
+        } else if (w == "fade_power") {
+            l.fadePower = ParseFloat("a fade_power");
+        } else if (w == "area_light") {
+            l.axis1 = ParseVector("the area light's first axis");
+            AcceptPunct(",");
+            l.axis2 = ParseVector("the area light's second axis");
+            AcceptPunct(",");
+            const Token at = Peek();
+            l.size1 = int(ParseFloat("the area light's first size"));
+            AcceptPunct(",");
+            l.size2 = int(ParseFloat("the area light's second size"));
+            if (l.size1 < 1 || l.size2 < 1 || l.size1 > 1024 || l.size2 > 1024)
+                Fail(at, "area light sizes must be within 1..1024");
+        } else if (w == "adaptive") {
+            o->light.adaptive = std::max(0, int(ParseFloat("an adaptive level")));
+        } else if (w == "jitter" || w == "circular" || w == "orient") {
+            (w == "jitter" ? l.jitter : w == "circular" ? l.circular : l.orient) = true;
+        } else if (w == "area_illumination" || w == "media_interaction" ||
+                   w == "media_attenuation") {
+            const bool on = ParseBool();
+            if (w == "area_illumination" && on) {
+                Warn(t, "area_illumination is not modelled (the light comes from the centre)");
+                result_.approximations.push_back(Loc(t).ToString() + ": light area_illumination");
             }
-            return true;
+        } else if (w == "looks_like") {
+            // The object is drawn at the light, without casting shadows.
+            ExpectPunct("{", "after looks_like");
+            Token inner = Next();
+            if (!IsObjectStart(inner)) Fail(inner, "expected an object in looks_like");
+            std::shared_ptr<ObjectVal> obj = ParseObject(inner);
+            ExpectPunct("}", "closing looks_like");
+            if (obj) {
+                // POV-Ray moves it to where the light is now; later transforms move both.
+                ObjectDesc od = obj->desc;
+                const Texture tex = obj->texture ? *obj->texture : DefaultTexture();
+                od.material = ObjectMaterial(tex, obj->interior);
+                TransformOp move;
+                move.kind = TransformOp::Kind::Translate;
+                move.v = l.position;
+                move.loc = Loc(t);
+                od.transform.ops.push_back(move);
+                od.noShadow = true;
+                o->looksLike.push_back(std::move(od));
+            }
+        } else if (w == "projected_through") {
+            Warn(t, "projected_through is not modelled (the light shines everywhere)");
+            result_.approximations.push_back(Loc(t).ToString() + ": light projected_through");
+            SkipBlock(t);
+        } else {
+            return false;
         }
-        if (w == "point_at" || w == "radius" || w == "falloff" || w == "tightness" ||
-            w == "fade_distance" || w == "fade_power" || w == "adaptive" || w == "jitter" ||
-            w == "circular" || w == "orient" || w == "area_illumination" ||
-            w == "media_interaction" || w == "media_attenuation" || w == "shadowless" ||
-            w == "projected_through" || w == "looks_like") {
-            if (w == "fade_distance" || w == "fade_power" || w == "shadowless" ||
-                w == "looks_like" || w == "projected_through") {
-                Warn(t, w + " is not modelled (zeroset's lights are point lights with hard "
-                            "shadows and no attenuation)");
-                result_.approximations.push_back(Loc(t).ToString() + ": light " + w);
-            }
-            if (w == "point_at") {
-                ParseVector();
-            } else if (w == "looks_like") {
-                // Read (so that the original's geometry images replace its textures), but
-                // not drawn here.
-                ExpectPunct("{", "after looks_like");
-                Token inner = Next();
-                if (IsObjectStart(inner))
-                    ParseObject(inner);
-                else
-                    Fail(inner, "expected an object in looks_like");
-                ExpectPunct("}", "closing looks_like");
-            } else if (w == "projected_through") {
-                SkipBlock(t);
-            } else if (w != "jitter" && w != "circular" && w != "orient" && w != "shadowless") {
-                ParseBool();
-            }
-            return true;
-        }
-        return false;
+        if (l.jitter && l.IsArea() && w == "jitter")
+            result_.approximations.push_back(
+                Loc(t).ToString() + ": area light jitter (zeroset's own deterministic sequence)");
+        (void)start;
+        return true;
     };
 }
 
@@ -1072,20 +1104,17 @@ void ObjectReader::FinishCsg(ObjectRead &read) {
     CsgDesc &csg = std::get<CsgDesc>(d.shape);
     for (size_t ci = 0; ci < children.size(); ++ci) {
         auto &c = children[ci];
+        TransformDesc td;
+        td.ops = ops;
+        for (ObjectDesc ll : c->looksLike) {
+            ll.transform.ops.insert(ll.transform.ops.end(), ops.begin(), ops.end());
+            o->looksLike.push_back(std::move(ll));
+        }
         if (c->isLight) {
-            LightDesc l = c->light;
-            TransformDesc td;
-            td.ops = ops;
-            l.position = td.Compose().ApplyPoint(l.position);
-            o->lights.push_back(l);
+            o->lights.push_back(c->light.Transformed(td.Compose()));
             continue;
         }
-        for (LightDesc l : c->lights) {
-            TransformDesc td;
-            td.ops = ops;
-            l.position = td.Compose().ApplyPoint(l.position);
-            o->lights.push_back(l);
-        }
+        for (const LightDesc &l : c->lights) o->lights.push_back(l.Transformed(td.Compose()));
         ObjectDesc cd = c->desc;
         // POV-Ray transforms a CSG's children as its transforms are read, so a child written
         // after some of them undoes those (natively the CSG's transform applies to all).
@@ -1094,6 +1123,8 @@ void ObjectReader::FinishCsg(ObjectRead &read) {
                 InverseOps({ops.begin(), ops.begin() + long(childOps[ci])});
             cd.transform.ops.insert(cd.transform.ops.end(), undo.begin(), undo.end());
         }
+        // Flags act through the scene's elements, a top-level object and the children of
+        // unions; inside another CSG they change nothing, in POV-Ray either (measured).
         // A child without an interior has its parent's (POV-Ray's rule).
         if (c->texture)
             cd.material = ObjectMaterial(*c->texture, c->interior ? c->interior : o->interior);
@@ -1178,8 +1209,10 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
                 TransformDesc td;
                 td.ops.assign(ops.begin() + before, ops.end());
                 Transform tr = td.Compose();
-                if (o->isLight) o->light.position = tr.ApplyPoint(o->light.position);
-                for (LightDesc &l : o->lights) l.position = tr.ApplyPoint(l.position);
+                if (o->isLight) o->light = o->light.Transformed(tr);
+                for (LightDesc &l : o->lights) l = l.Transformed(tr);
+                for (ObjectDesc &ll : o->looksLike)
+                    ll.transform.ops.insert(ll.transform.ops.end(), td.ops.begin(), td.ops.end());
                 if (o->isLight) ops.resize(before);
             }
             continue;
@@ -1230,12 +1263,10 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
             if (!ZS_MUTANT("import-inverse")) d.inverse = !d.inverse;
         } else if (w == "hollow" || w == "no_shadow" || w == "no_image" || w == "no_reflection" ||
                    w == "double_illuminate" || w == "no_radiosity") {
-            bool on = ParseBool();
-            if (on && (w == "no_shadow" || w == "no_image" || w == "no_reflection")) {
-                Texture tex = o->texture ? *o->texture : DefaultTexture();
-                NoteApproximation(tex, t, w + " (the object is drawn and casts shadows natively)");
-                o->texture = tex;
-            }
+            const bool on = ParseBool();
+            if (w == "no_shadow") d.noShadow = on;
+            if (w == "no_image") d.noImage = on;
+            if (w == "no_reflection") d.noReflection = on;
         } else if (w == "bounded_by" || w == "clipped_by") {
             ExpectPunct("{", "after " + w);
             std::vector<ObjectDesc> parts;

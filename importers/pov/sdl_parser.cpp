@@ -298,6 +298,7 @@ void Parser::ParseTopLevel(const Token &t) {
 
 void Parser::AddObject(const ObjectVal &o, const Token &at) {
     for (const LightDesc &l : o.lights) scene_.lights.push_back(l);
+    for (const ObjectDesc &l : o.looksLike) scene_.objects.push_back(l);
     if (o.isLight) {
         scene_.lights.push_back(o.light);
         return;

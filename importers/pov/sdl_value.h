@@ -119,7 +119,9 @@ struct ObjectVal {
     std::optional<Texture> texture;  // the object's own texture, if any
     bool isLight = false;
     LightDesc light;
-    std::vector<LightDesc> lights;        // light sources inside a CSG
+    std::vector<LightDesc> lights;  // light sources inside a CSG
+    // The looks_like objects of the light (or of the lights inside), placed as the lights are.
+    std::vector<ObjectDesc> looksLike;
     bool hadTextureBlock = false;         // a second texture { } layers on top
     std::optional<InteriorVal> interior;  // the object's interior { }, if any
     std::string povKind;  // the SDL keyword it was written with (sphere, cylinder, ...)

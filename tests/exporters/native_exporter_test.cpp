@@ -434,7 +434,7 @@ TEST(NativeExport, StringsAndNumbers) {
     s.settings.solver = "newton-bisection";
     s.camera.angle = 1.0 / 7;
     s.camera.lookAt = Point3{0, 0, 1};
-    s.lights.push_back({{1e-5, 123456789.125, -7}, {0.25, 0.5, 1}, {}});
+    s.lights.push_back(LightDesc::PointLight({1e-5, 123456789.125, -7}, {0.25, 0.5, 1}));
     std::string text;
     SceneDesc back = RoundTrip(s, &text);
     const ObjectDesc &bo = back.objects[0];

@@ -16,7 +16,7 @@ SceneDesc BasicScene() {
     s.path = "test.yaml";
     s.camera.location = {0, 0, -5};
     s.camera.lookAt = Point3{0, 0, 0};
-    s.lights.push_back({{10, 20, -20}, {1, 1, 1}, {}});
+    s.lights.push_back(LightDesc::PointLight({10, 20, -20}, {1, 1, 1}));
     return s;
 }
 

@@ -145,7 +145,7 @@ SceneDesc SphereScene(const Point3 &c, double r) {
     SceneDesc s;
     s.camera.location = {0, 0, -5};
     s.camera.lookAt = Point3{0, 0, 0};
-    s.lights.push_back({{5, 5, -5}, {1, 1, 1}, {}});
+    s.lights.push_back(LightDesc::PointLight({5, 5, -5}, {1, 1, 1}));
     s.objects.push_back(Obj(SphereDesc{c, r}, "ball"));
     return s;
 }
@@ -645,7 +645,7 @@ TEST(PovRender, EveryKindRendersWithoutWarningsInEveryMode) {
     s.camera.location = {0, 1, -8};
     s.camera.lookAt = Point3{0, 0, 0};
     s.camera.angle = 50;
-    s.lights.push_back({{5, 10, -10}, {1, 1, 1}, {}});
+    s.lights.push_back(LightDesc::PointLight({5, 10, -10}, {1, 1, 1}));
     s.background = {0.1, 0.1, 0.2};
     s.objects = EveryKind();
     using Mode = PovExportOptions::Mode;

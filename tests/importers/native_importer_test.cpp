@@ -497,7 +497,7 @@ TEST(NativeImporterErrors, UnknownKeys) {
     ExpectErrorAt("zeroset: 1\nmaterials: {m: {colour: 1}}\nobjects: [{sphere: {}}]\n", "colour",
                   "unknown key 'colour' in a material");
     ExpectErrorAt("zeroset: 1\nlights: [{pos: [0, 0, 0]}]\nobjects: [{sphere: {}}]\n", "pos",
-                  "unknown key 'pos' in a light (expected: position, color)");
+                  "unknown key 'pos' in a light (expected: position, color, type");
     ExpectErrorAt(WithObject("sphere: {}\n    transform: [{move: [1, 2, 3]}]"), "move",
                   "unknown transform 'move'");
     ExpectErrorAt(WithObject("sphere: {radius: 1, radius: 2}"), "radius: 2",

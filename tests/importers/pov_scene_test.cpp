@@ -488,9 +488,21 @@ global_settings { ambient_light rgb <0.5, 0.5, 1> max_trace_level 12 assumed_gam
     EXPECT_EQ(r.scene.background, (RGB{0.1, 0.2, 0.3}));
     EXPECT_EQ(r.scene.ambientLight, (RGB{0.5, 0.5, 1}));
     EXPECT_EQ(r.scene.settings.maxDepth, 12);
+    // The light kinds are read as POV-Ray reads them.
+    const LightDesc &spot = r.scene.lights[1];
+    EXPECT_EQ(spot.type, LightDesc::Type::Spot);
+    EXPECT_EQ(spot.radius, 10);
+    EXPECT_EQ(spot.falloff, 20);
+    EXPECT_EQ(spot.pointAt.y, 0);
+    const LightDesc &area = r.scene.lights[2];
+    EXPECT_TRUE(area.IsArea());
+    EXPECT_EQ(area.size1, 3);
+    EXPECT_EQ(area.axis1.x, 1);
+    EXPECT_EQ(area.axis2.z, 1);
+    EXPECT_EQ(area.adaptive, 1);
+    EXPECT_TRUE(area.jitter);
+    EXPECT_HAS(Joined(r.approximations), "test.pov:4:65: area light jitter");
     const std::string w = Joined(r.warnings);
-    EXPECT_HAS(w, "test.pov:3:30: warning: spotlight");
-    EXPECT_HAS(w, "test.pov:4:32: warning: area_light");
     EXPECT_HAS(w, "test.pov:7:");
     EXPECT_HAS(w, "assumed_gamma");
     PovImportResult g1 = Import("global_settings { assumed_gamma 1 }\nsphere { 0, 1 }\n");

@@ -1,7 +1,7 @@
 // What `zeroset compare` says, against a live POV-Ray (skipped without one): the three verdicts
-// and their exit statuses, geometry checked against POV-Ray's reading of the ORIGINAL .pov (an
-// import that ignores no_image fails), and a bounded run time with the report written when the
-// time limit stops it.
+// and their exit statuses, geometry checked against POV-Ray's reading of the ORIGINAL .pov, a
+// bounded run time with the report written when the time limit stops it, and appearance the
+// import models passing with the beauty image counted.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -90,30 +90,6 @@ TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
     EXPECT_NE(summary.find("not counted (over)"), std::string::npos) << summary;
 }
 
-// Why the geometry images come from POV-Ray's reading of the original: a torus with no_image,
-// which the import ignores (zeroset draws it). The re-export draws it too, so a check against the
-// re-export would pass with 0 pixels over; against POV-Ray's reading of the original the mask
-// fails, and the pixels are "readings differ", not POV-Ray's fault.
-TEST(CompareVerdict, NoImageIgnoredByTheImportFailsTheMask) {
-    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
-    Dir d("noimage");
-    CompareOutcome out = ComparePov(
-        d.Write("s.pov", std::string(kCamera) +
-                             "sphere { <-1.5, 0, 0>, 0.8 }\n"
-                             "torus { 0.8, 0.3 rotate 90*x translate <1.5, 0, 0> no_image }\n"));
-    EXPECT_EQ(out.verdict, CompareVerdict::kFailed) << CompareVerdictLine(out);
-    EXPECT_EQ(out.exitCode, 1);
-    bool maskFailed = false;
-    for (const ImageCheck &c : out.checks)
-        if (c.name == "mask") {
-            maskFailed = !c.pass;
-            EXPECT_GT(c.arbitration.readingDiffers, 100) << c.detail;
-            EXPECT_EQ(c.arbitration.povrayWrong, 0);
-        }
-    EXPECT_TRUE(maskFailed);
-    EXPECT_NE(CompareVerdictLine(out).find("mask"), std::string::npos) << CompareVerdictLine(out);
-}
-
 // A POV-Ray that never finishes: the compare stops at its time limit, says so, exits 2, and
 // still writes its report with the checks it did not make.
 TEST(CompareVerdict, TimeLimitStopsAndReports) {
@@ -138,6 +114,83 @@ TEST(CompareVerdict, TimeLimitStopsAndReports) {
     std::ifstream in(d.path / "report" / "report.html");
     const std::string html((std::istreambuf_iterator<char>(in)), {});
     EXPECT_NE(html.find("INCOMPLETE"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace zs
+
+namespace zs {
+namespace {
+
+// Appearance POV-Ray 3.7 draws and the import models, each scene passing with its beauty image
+// counted against a live POV-Ray (compare's beauty threshold, no approximation listed).
+void ExpectCountedPass(const char *name, const std::string &body) {
+    Dir d(name);
+    const std::string scene =
+        d.Write("s.pov",
+                "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n"
+                "camera { location <0, 3, -7> look_at <0, 0.5, 0> angle 50 }\n" +
+                    body);
+    CompareOutcome out = ComparePov(scene);
+    EXPECT_EQ(out.verdict, CompareVerdict::kPassed) << name << ": " << CompareVerdictLine(out);
+    for (const ImageCheck &c : out.checks)
+        if (c.name == "beauty")
+            EXPECT_TRUE(c.counted && c.pass) << name << ": " << c.pixelsOver << " pixels over";
+}
+
+TEST(CompareAppearance, GlassRefractionFadingAndFilteredShadows) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("glass", R"(
+light_source { <4, 8, -6> rgb 1 }
+plane { y, -1 pigment { checker rgb 1, rgb <0.2, 0.3, 0.8> } }
+sphere { <-1.2, 0.2, 0>, 1 pigment { rgbf <1, 1, 1, 0.9> } finish { phong 0.8 reflection 0.1 }
+         interior { ior 1.5 } }
+box { <0.5, -1, -0.6>, <2.2, 1, 0.6> pigment { rgbt <1, 0.4, 0.2, 0.7> }
+      interior { ior 1.2 fade_distance 1 fade_power 2 fade_color rgb <0.5, 0.1, 0> } }
+)");
+}
+
+TEST(CompareAppearance, SpotCylinderParallelFadingShadowlessAndAreaLights) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("lights", R"(
+light_source { <-3, 6, -3> rgb <1, 0.8, 0.6> spotlight point_at <-1, 0, 0> radius 12
+               falloff 25 tightness 5 }
+light_source { <3, 6, 0> rgb <0.4, 0.6, 1> cylinder point_at <2, 0, 0> radius 1 falloff 1.8 }
+light_source { <0, 10, -10> rgb 0.3 parallel point_at 0 }
+light_source { <0, 4, -6> rgb 0.3 shadowless }
+light_source { <2, 5, -5> rgb 0.6 fade_distance 4 fade_power 2
+               area_light <2, 0, 0>, <0, 0, 2>, 5, 5 adaptive 1 circular orient }
+plane { y, -1 pigment { rgb 1 } }
+sphere { <-1, 0, 0>, 1 pigment { rgb <1, 0.9, 0.8> } finish { phong 0.5 specular 0.3 } }
+box { <1.2, -1, -0.5>, <2.8, 0.5, 0.5> pigment { rgb <0.8, 1, 0.8> } }
+)");
+}
+
+TEST(CompareAppearance, ObjectFlagsAndLooksLike) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("flags", R"(
+light_source { <3, 6, -4> rgb 1 looks_like { sphere { 0, 0.3 pigment { rgb 1 }
+                                                     finish { ambient 1 } } } }
+plane { y, -1 pigment { rgb 0.8 } finish { reflection 0.4 } }
+sphere { <-1.8, 0, 0>, 0.8 pigment { rgb <1, 0, 0> } no_shadow }
+sphere { <0, 0, 0>, 0.8 pigment { rgb <0, 1, 0> } no_image }
+sphere { <1.8, 0, 0>, 0.8 pigment { rgb <0, 0, 1> } no_reflection }
+union { box { <-2.5, -1, 1.5>, <2.5, 1.5, 1.8> } pigment { rgb 0.9 } no_shadow }
+)");
+}
+
+TEST(CompareAppearance, PatternsWithTurbulence) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("patterns", R"(
+light_source { <3, 8, -6> rgb 1 }
+plane { y, -1 pigment { checker rgb 1, rgb 0.2 turbulence 0.3 scale 0.8 } }
+sphere { <-2, 0.2, 0>, 0.9 pigment { wood turbulence 0.1 scale 0.15 rotate 40*x } }
+sphere { <0, 0.2, 0>, 0.9 pigment { marble turbulence 0.9 color_map { [0 rgb 1]
+                                     [0.8 rgb <0.3, 0.3, 0.5>] [1 rgb 0] } scale 0.6 } }
+sphere { <2, 0.2, 0>, 0.9 pigment { granite scale 1.5 } }
+box { <-3, 1.4, 1>, <3, 2.4, 1.4> pigment { bozo color_map { [0 rgb <1, 0.5, 0>]
+                                            [1 rgb <0, 0.3, 1>] } scale 0.3 } }
+)");
 }
 
 }  // namespace
