@@ -660,9 +660,18 @@ class CompareRun {
 
     // Beauty, compared as a person sees it: both sRGB-encoded. From a .pov, POV-Ray's image is its
     // render of the original file.
+    // POV-Ray's 16-bit linear file holds a gamma-off scene's values unencoded: what it shows is
+    // those values, the sRGB encoding of their decoding.
+    Image PovShown(const Image &raw) const {
+        if (!scene_.settings.gammaOff) return SrgbEncoded(raw);
+        Image out = raw;
+        for (float &v : out.pixels) v = std::clamp(v, 0.f, 1.f);
+        return out;
+    }
+
     void CheckBeauty() {
         const Image natB = SrgbEncoded(nat_.beauty),
-                    povB = SrgbEncoded(TakeChannels(pov_["beauty"].image, 3));
+                    povB = PovShown(TakeChannels(pov_["beauty"].image, 3));
         const bool approximated = !opt_.approximations.empty() || !opt_.skipped.empty();
         ImageCheck c = BeautyCheck("beauty", natB, povB, !approximated);
         if (c.made) Keep(c, natB, povB, DifferenceHeatMap(natB, povB, float(th_.beautyPixel)));
@@ -672,8 +681,8 @@ class CompareRun {
     // original against its render of the re-export.
     void CheckRoundTrip() {
         if (opt_.originalPov.empty()) return;
-        const Image exportB = SrgbEncoded(TakeChannels(pov_["roundtrip"].image, 3));
-        const Image originalB = SrgbEncoded(TakeChannels(pov_["beauty"].image, 3));
+        const Image exportB = PovShown(TakeChannels(pov_["roundtrip"].image, 3));
+        const Image originalB = PovShown(TakeChannels(pov_["beauty"].image, 3));
         const bool approximated = !opt_.approximations.empty() || !opt_.skipped.empty();
         ImageCheck c = BeautyCheck("roundtrip", exportB, originalB, !approximated);
         c.against =

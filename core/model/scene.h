@@ -113,6 +113,13 @@ struct RenderSettings {
     // POV-Ray before 3.7: a transparent surface's own light is scaled by 1 - filter × max(rgb) -
     // transmit, not 1 - filter - transmit (set by the importer for scenes without #version 3.7).
     bool legacyOpacity = false;
+    // POV-Ray 3.7's gamma (its assumed_gamma): the renderer computes in this working gamma, and
+    // the linear image is its decoding, value^workingGamma (1: linear, the native default).
+    double workingGamma = 1;
+    // POV-Ray 3.7 switches gamma handling off for a scene before 3.7 without assumed_gamma: the
+    // file gets the computed values as they are, unencoded (the linear image is then their sRGB
+    // decoding, so that the sRGB writer puts them back).
+    bool gammaOff = false;
     std::string solver = "auto";
     // Target error of every hit distance, in scene units (like POV-Ray's isosurface `accuracy`,
     // but for every method: solvers stop once the root is that close); 0: full double precision.

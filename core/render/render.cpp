@@ -185,6 +185,8 @@ RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, i
       background_(scene.background),
       ambientLight_(scene.ambientLight),
       legacyOpacity_(scene.settings.legacyOpacity),
+      workingGamma_(scene.settings.workingGamma),
+      gammaOff_(scene.settings.gammaOff),
       adcBailout_(scene.settings.adcBailout) {
     for (const Material &m : objects_.materials) anyTransparent_ |= m.Transparent();
     for (size_t i = 0; i < objects_.shapes.size(); ++i)
@@ -469,6 +471,19 @@ std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats,
     return si;
 }
 
+RGB RenderScene::Displayed(const RGB &c) const {
+    if (gammaOff_) {
+        auto decode = [](double v) {
+            v = std::max(v, 0.0);
+            return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+        };
+        return {decode(c.r), decode(c.g), decode(c.b)};
+    }
+    if (workingGamma_ == 1) return c;
+    auto decode = [&](double v) { return std::pow(std::max(v, 0.0), workingGamma_); };
+    return {decode(c.r), decode(c.g), decode(c.b)};
+}
+
 RGB RenderScene::Li(const Ray &r, const PathState &path, TraceContext &ctx) const {
     std::optional<SurfaceInteraction> si = Trace(r, ctx.stats, path.Skip());
     return si ? Shade(r, *si, path, ctx) : background_;
@@ -484,7 +499,7 @@ RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
             std::optional<SurfaceInteraction> si = Trace(ray, ctx.stats, kNoImage);
             sum += si ? Shade(ray, *si, PathState{}, ctx) : background_;
         }
-    return sum * (1.0 / (n * n));
+    return Displayed(sum * (1.0 / (n * n)));
 }
 
 RenderResult RenderScene::Render(const RenderOptions &opt) const {
@@ -557,9 +572,10 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                         }
                     double inv = 1.0 / (n * n);
                     float *pix = result.beauty.At(x, y);
-                    pix[0] = float(sum.r * inv);
-                    pix[1] = float(sum.g * inv);
-                    pix[2] = float(sum.b * inv);
+                    const RGB shown = Displayed(sum * inv);
+                    pix[0] = float(shown.r);
+                    pix[1] = float(shown.g);
+                    pix[2] = float(shown.b);
                     if (opt.transparent) pix[3] = float(covered * inv);
                     if (opt.geometry) {
                         result.mask.At(x, y)[0] = float(covered * inv);

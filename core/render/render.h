@@ -178,7 +178,11 @@ class RenderScene {
     RGB background_, ambientLight_;
     bool anyTransparent_ = false;  // some material lets light through: shadows look for it
     bool legacyOpacity_ = false;   // RenderSettings::legacyOpacity
-    double adcBailout_ = 0;        // RenderSettings::adcBailout
+    double workingGamma_ = 1;      // RenderSettings::workingGamma
+    bool gammaOff_ = false;        // RenderSettings::gammaOff
+    // A computed colour as the linear beauty image holds it (RenderSettings' gamma rule).
+    RGB Displayed(const RGB &c) const;
+    double adcBailout_ = 0;  // RenderSettings::adcBailout
 };
 
 }  // namespace zs

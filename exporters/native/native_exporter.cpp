@@ -390,6 +390,8 @@ class Writer {
         if (s.accuracy != def.accuracy) n.Add("accuracy", Num(s.accuracy));
         if (s.adcBailout != def.adcBailout) n.Add("adc_bailout", Num(s.adcBailout));
         if (s.legacyOpacity) n.Add("legacy_opacity", Scalar("true"));
+        if (s.workingGamma != def.workingGamma) n.Add("working_gamma", Num(s.workingGamma));
+        if (s.gammaOff) n.Add("gamma_off", Scalar("true"));
         return n;
     }
 

@@ -284,11 +284,18 @@ class PovWriter {
         out_ << "// Exported by zeroset from "
              << CommentSafe(scene_.path.empty() ? "<memory>" : scene_.path) << " ("
              << kModeNames[int(opt_.mode)] << " image)\n";
-        // A scene imported from POV-Ray before 3.7 keeps its opacity rule (gamma is set below).
-        out_ << (scene_.settings.legacyOpacity ? "#version 3.62;\n\n" : "#version 3.7;\n\n");
+        // A beauty image keeps the scene's opacity and gamma rules (an older scene's, from
+        // before 3.7, with its gamma switched off where it named no assumed_gamma); geometry
+        // images are linear.
+        const bool beauty = opt_.mode == Mode::Beauty;
+        const RenderSettings &st = scene_.settings;
+        out_ << (beauty && st.legacyOpacity ? "#version 3.62;\n\n" : "#version 3.7;\n\n");
         const RGB amb = scene_.ambientLight;
         out_ << "global_settings {\n";
-        Line(1, "assumed_gamma 1.0");
+        if (!beauty)
+            Line(1, "assumed_gamma 1.0");
+        else if (!st.gammaOff)
+            Line(1, "assumed_gamma " + PovNumber(st.workingGamma));
         Line(1, "ambient_light " + RgbText(amb));
         Line(1, "max_trace_level " + std::to_string(std::max(1, scene_.settings.maxDepth)));
         // POV-Ray stops tracing rays whose weight falls below adc_bailout (its default 1/255);

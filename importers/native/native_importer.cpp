@@ -275,7 +275,7 @@ class Reader : private YamlReader {
         ExpectMap(n, "'settings'");
         CheckKeys(n, "'settings'",
                   {"width", "height", "antialias", "max_depth", "solver", "accuracy", "adc_bailout",
-                   "legacy_opacity"});
+                   "legacy_opacity", "working_gamma", "gamma_off"});
         RenderSettings s;
         if (const YAML::Node v = n["width"]; v.IsDefined())
             s.width = IntIn(v, "width", 1, int(std::min<int64_t>(limits_.imageSide, 1 << 30)));
@@ -290,6 +290,9 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["adc_bailout"]; v.IsDefined())
             s.adcBailout = NumberIn(v, "adc_bailout", 0, 1);
         if (const YAML::Node v = n["legacy_opacity"]; v.IsDefined()) s.legacyOpacity = Bool(v);
+        if (const YAML::Node v = n["working_gamma"]; v.IsDefined())
+            s.workingGamma = NumberIn(v, "working_gamma", 0.1, 10);
+        if (const YAML::Node v = n["gamma_off"]; v.IsDefined()) s.gammaOff = Bool(v);
         return s;
     }
 

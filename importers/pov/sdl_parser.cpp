@@ -39,6 +39,7 @@ void Parser::ParseFile(const std::string &path) {
 }
 
 void Parser::ParseText(std::string_view text, const std::string &name) {
+    sceneName_ = name;
     scene_.settings.adcBailout = 1.0 / 255;  // POV-Ray's default
     OpenText(text, name);
     while (true) {
@@ -248,12 +249,16 @@ void Parser::ParseTopLevel(const Token &t) {
             } else if (g == "max_trace_level") {
                 scene_.settings.maxDepth = std::clamp(int(ParseFloat()), 1, kMaxTraceDepth);
             } else if (g == "assumed_gamma") {
+                const Token at = Peek();
                 double gamma = ParseFloat();
                 RecordEdit(k, PovSourceEdit::Kind::Remove, false);
-                if (std::fabs(gamma - 1) > 1e-9)
-                    Warn(k, "assumed_gamma " + FormatDouble(gamma) +
-                                ": zeroset works in linear colour (assumed_gamma 1); colours may "
-                                "look different");
+                // POV-Ray keeps the first one.
+                if (!sawAssumedGamma_) {
+                    if (!(gamma > 0) || !std::isfinite(gamma))
+                        Fail(at, "assumed_gamma must be > 0, got " + FormatDouble(gamma));
+                    scene_.settings.workingGamma = gamma;
+                    sawAssumedGamma_ = true;
+                }
             } else if (g == "adc_bailout") {
                 scene_.settings.adcBailout = std::max(0.0, ParseFloat());
             } else if (g == "noise_generator") {
@@ -335,6 +340,14 @@ void ResolveNoise(ObjectDesc &o, int generator) {
 void Parser::Finish() {
     // POV-Ray 3.7 keeps 3.6's opacity for older scenes (colour.h LegacyOpacity).
     scene_.settings.legacyOpacity = languageVersion_ < 3.7 - 1e-9;
+    // And it writes an older scene without assumed_gamma as it was computed, unencoded.
+    scene_.settings.gammaOff = scene_.settings.legacyOpacity && !sawAssumedGamma_;
+    if (scene_.settings.gammaOff)
+        result_.warnings.push_back(
+            FileLoc{sceneName_, 1, 1}.ToString() +
+            ": warning: no #version 3.7 and no assumed_gamma: POV-Ray 3.7 switches gamma "
+            "correction off for this scene and writes its colours unencoded; zeroset does the "
+            "same");
     // Its default noise is the range-corrected one, the original before 3.5.
     const int noise = noiseGenerator_ ? noiseGenerator_ : languageVersion_ < 3.5 - 1e-9 ? 1 : 2;
     for (ObjectDesc &o : scene_.objects) ResolveNoise(o, noise);

@@ -27,7 +27,10 @@ class Parser final : public ObjectReader {
     void Finish();
 
     bool sawCamera_ = false;
-    int noiseGenerator_ = 0;  // global_settings { noise_generator }; 0: POV-Ray's default
+    int noiseGenerator_ = 0;
+    bool sawAssumedGamma_ = false;
+    std::string sceneName_;  // the file ParseText read  // global_settings { noise_generator }; 0:
+                             // POV-Ray's default
 };
 
 }  // namespace zs::pov

@@ -502,11 +502,15 @@ global_settings { ambient_light rgb <0.5, 0.5, 1> max_trace_level 12 assumed_gam
     EXPECT_EQ(area.adaptive, 1);
     EXPECT_TRUE(area.jitter);
     EXPECT_HAS(Joined(r.approximations), "test.pov:4:65: area light jitter");
-    const std::string w = Joined(r.warnings);
-    EXPECT_HAS(w, "test.pov:7:");
-    EXPECT_HAS(w, "assumed_gamma");
+    // assumed_gamma is the working gamma; without it a scene older than 3.7 has its gamma off.
+    EXPECT_EQ(r.scene.settings.workingGamma, 2.2);
+    EXPECT_FALSE(r.scene.settings.gammaOff);
     PovImportResult g1 = Import("global_settings { assumed_gamma 1 }\nsphere { 0, 1 }\n");
     EXPECT_TRUE(g1.warnings.empty()) << Joined(g1.warnings);
+    PovImportResult off = Import("sphere { 0, 1 }\n");
+    EXPECT_TRUE(off.scene.settings.gammaOff);
+    EXPECT_HAS(Joined(off.warnings), "test.pov:1:1: warning: no #version 3.7 and no assumed_gamma");
+    EXPECT_FALSE(Import("#version 3.7;\nsphere { 0, 1 }\n").scene.settings.gammaOff);
 }
 
 // ---- colours and textures --------------------------------------------------------------------

@@ -8,7 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/render/image_io.h"
+#include "core/render/render.h"
 #include "importers/pov/pov_importer.h"
+#include "system/povray_runner.h"
 #include "tests/povray_available.h"
 #include "validate/compare.h"
 
@@ -191,6 +194,53 @@ sphere { <2, 0.2, 0>, 0.9 pigment { granite scale 1.5 } }
 box { <-3, 1.4, 1>, <3, 2.4, 1.4> pigment { bozo color_map { [0 rgb <1, 0.5, 0>]
                                             [1 rgb <0, 0.3, 1>] } scale 0.3 } }
 )");
+}
+
+// POV-Ray 3.7's gamma rule, in the written files: an older scene without assumed_gamma is
+// written unencoded (background rgb 0.2 is 51, not 124), assumed_gamma 2.2 decodes the computed
+// colours before the sRGB encoding, and 3.7 (or an explicit assumed_gamma 1) is linear. zeroset's
+// PNG is POV-Ray's, pixel for pixel, within one step of 8 bits.
+TEST(CompareAppearance, WrittenFilesFollowPovRaysGammaRule) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    Dir d("gamma");
+    for (const char *header :
+         {"", "#version 3.5;", "#version 3.7; global_settings { assumed_gamma 2.2 }",
+          "#version 3.7;", "#version 3.6; global_settings { assumed_gamma 1 }"}) {
+        const std::string pov =
+            d.Write("g.pov", std::string(header) +
+                                 "\ncamera { location <0, 2, -6> look_at 0 }\n"
+                                 "light_source { <5, 10, -10> rgb 1 }\nbackground { rgb 0.2 }\n"
+                                 "sphere { 0, 1 pigment { rgb <0.8, 0.4, 0.2> } }\n");
+        PovRunOptions po;
+        po.threads = 1;
+        PovRunResult run = RunPovray(pov, (d.path / "pov.png").string(), 32, 24, po);
+        ASSERT_TRUE(run.Ok()) << run.message;
+        PovImportOptions io;
+        io.width = 32;
+        io.height = 24;
+        io.debugOut = [](const std::string &) {};
+        PovImportResult imp = LoadPovScene(pov, io);
+        RenderScene rs(imp.scene, "auto", 32, 24);
+        RenderOptions ro;
+        ro.width = 32;
+        ro.height = 24;
+        ro.threads = 1;
+        ASSERT_EQ(WriteImage((d.path / "zs.png").string(), rs.Render(ro).beauty, {}), "");
+        Image a, b;
+        std::string err;
+        ASSERT_TRUE(ReadImage((d.path / "pov.png").string(), &a, &err)) << err;
+        ASSERT_TRUE(ReadImage((d.path / "zs.png").string(), &b, &err)) << err;
+        ASSERT_EQ(a.pixels.size(), b.pixels.size());
+        double worst = 0;
+        for (size_t i = 0; i < a.pixels.size(); ++i)
+            worst = std::max(worst, double(std::abs(a.pixels[i] - b.pixels[i])));
+        EXPECT_LE(worst, 1.5 / 255) << "'" << header << "'";
+        const bool off = std::string(header).empty() || std::string(header) == "#version 3.5;";
+        EXPECT_EQ(imp.scene.settings.gammaOff, off) << "'" << header << "'";
+        // The background: rgb 0.2 written as it is (51), or sRGB-encoded (124) where linear.
+        if (off) EXPECT_NEAR(b.At(0, 0)[0] * 255, 51, 0.5) << "'" << header << "'";
+        if (std::string(header) == "#version 3.7;") EXPECT_NEAR(b.At(0, 0)[0] * 255, 124, 0.5);
+    }
 }
 
 }  // namespace
