@@ -384,6 +384,24 @@ void Validate(const SceneDesc &scene) {
             Fail(loc, "point_at must differ from the light's position");
     }
     if (!Finite(scene.background)) Fail(fileLoc, "background is not finite");
+    if (scene.skySphere) {
+        if (!Finite(scene.skySphere->emission)) Fail(fileLoc, "sky_sphere emission is not finite");
+        for (const SkyPigment &l : scene.skySphere->layers) {
+            Material m;
+            m.color = l.color.rgb;
+            m.filter = l.color.filter;
+            m.transmit = l.color.transmit;
+            m.pigment = l.pattern;
+            CheckMaterial(m, fileLoc);
+        }
+    }
+    for (const FogDesc &f : scene.fogs) {
+        const FileLoc &loc = f.loc.line > 0 ? f.loc : fileLoc;
+        if (!Finite(f.distance) || !Finite(f.color.rgb) || !Finite(f.color.filter) ||
+            !Finite(f.color.transmit) || !IsFinite(f.turbulence) || !Finite(f.turbDepth) ||
+            !Finite(f.offset) || !Finite(f.alt) || !IsFinite(f.up) || !(Length(f.up) > 0))
+            Fail(loc, "fog has a non-finite or degenerate value");
+    }
     if (!Finite(scene.ambientLight)) Fail(fileLoc, "ambient_light is not finite");
     for (const auto &[name, m] : scene.materials) CheckMaterial(m, fileLoc);
 

@@ -126,6 +126,42 @@ struct RenderSettings {
     double accuracy = 0;
 };
 
+// ---- background ---------------------------------------------------------------------------------
+
+// A pigment on its own (a sky sphere's layer): a colour, or a pattern whose objectFromPattern
+// maps pattern space to ray directions.
+struct SkyPigment {
+    ColorFT color;
+    std::shared_ptr<const PigmentDesc> pattern;
+    bool operator==(const SkyPigment &o) const {
+        return color == o.color &&
+               (pattern == o.pattern || (pattern && o.pattern && *pattern == *o.pattern));
+    }
+};
+
+// POV-Ray's sky_sphere: what a ray that hits nothing sees in its direction, the layers in the
+// order written (the last on top), over the background colour.
+struct SkySphereDesc {
+    std::vector<SkyPigment> layers;
+    RGB emission{1, 1, 1};
+    bool operator==(const SkySphereDesc &o) const = default;
+};
+
+// POV-Ray's fog: constant (type 1) or ground fog (type 2, densest below offset along up, thinning
+// over alt), with optional turbulence of its density.
+struct FogDesc {
+    int type = 1;
+    double distance = 0;  // the distance at which 1/e of the light gets through
+    ColorFT color;
+    Vec3 turbulence{0, 0, 0};  // 0: none
+    double turbDepth = 0.5;
+    int octaves = 6;
+    float omega = 0.5f, lambda = 2.0f;
+    double offset = 0, alt = 1;
+    Vec3 up{0, 1, 0};
+    FileLoc loc;
+};
+
 // ---- transforms ---------------------------------------------------------------------------------
 
 struct TransformOp {
@@ -196,6 +232,9 @@ struct SceneDesc {
     CameraDesc camera;
     std::vector<LightDesc> lights;
     RGB background{0, 0, 0};
+    std::optional<SkySphereDesc> skySphere;
+    std::vector<FogDesc> fogs;
+    int noiseGenerator = 2;     // for the fog's turbulence (global_settings { noise_generator })
     RGB ambientLight{1, 1, 1};  // POV-Ray's global_settings { ambient_light }
     std::map<std::string, Material> materials;
     std::vector<ObjectDesc> objects;

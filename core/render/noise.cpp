@@ -1,6 +1,7 @@
 // POV-Ray 3.7's noise: see noise.h.
 #include "core/render/noise.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -113,6 +114,7 @@ double SCurve(double t) { return t * t * (3.0 - 2.0 * t); }
 // The lattice cell of one coordinate: its index (wrapped to 12 bits) and the offset inside it.
 // POV-Ray rounds negative coordinates down with a 1e-10 slack.
 void Cell(double v, int &index, double &offset) {
+    v = std::clamp(v, -1e9, 1e9);  // the lattice repeats every 4096 cells; keep int in range
     const int whole = v >= 0 ? int(v) : int(v - (1 - 1e-10));
     index = (whole + 10000) & 0xFFF;
     offset = v - whole;

@@ -10,6 +10,7 @@
 
 #include "core/mutation.h"
 #include "core/render/interrupt.h"
+#include "core/render/noise.h"
 #include "core/render/pattern.h"
 #include "core/shapes/csg.h"
 
@@ -18,6 +19,8 @@ namespace zs {
 namespace {
 
 constexpr int kTileSize = 16;
+// How far a ray that hits nothing travels through fog (POV-Ray's BOUND_HUGE).
+constexpr double kMissDepth = 2e10;
 // POV-Ray skips lights at grazing incidence: cos < EPSILON (1e-10) contributes nothing.
 constexpr double kPovEpsilon = 1e-10;
 
@@ -187,6 +190,9 @@ RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, i
       legacyOpacity_(scene.settings.legacyOpacity),
       workingGamma_(scene.settings.workingGamma),
       gammaOff_(scene.settings.gammaOff),
+      sky_(scene.skySphere),
+      fogs_(scene.fogs),
+      noiseGenerator_(scene.noiseGenerator),
       adcBailout_(scene.settings.adcBailout) {
     for (const Material &m : objects_.materials) anyTransparent_ |= m.Transparent();
     for (size_t i = 0; i < objects_.shapes.size(); ++i)
@@ -484,9 +490,62 @@ RGB RenderScene::Displayed(const RGB &c) const {
     return {decode(c.r), decode(c.g), decode(c.b)};
 }
 
+RGB RenderScene::Sky(const Ray &r) const {
+    if (!sky_) return background_;
+    const Vec3 d = Normalize(r.d);
+    RGB color, filter{1, 1, 1};
+    for (size_t i = sky_->layers.size(); i-- > 0;) {
+        const SkyPigment &layer = sky_->layers[i];
+        const ColorFT c = layer.pattern
+                              ? PigmentColor(*layer.pattern,
+                                             layer.pattern->objectFromPattern.ApplyInversePoint(d))
+                              : layer.color;
+        color += c.rgb * filter * sky_->emission * c.Opacity(false);
+        filter *= c.Transmitted();
+    }
+    return color + background_ * filter;
+}
+
+RGB RenderScene::Fogged(const Ray &r, double depth, const RGB &color, const PathState &path) const {
+    if (fogs_.empty() || path.interiors.n > 0) return color;
+    const Vec3 d = Normalize(r.d);
+    const RGB one{1, 1, 1};
+    RGB through = one, added;
+    for (const FogDesc &f : fogs_) {
+        if (!(std::abs(f.distance) > kPovEpsilon)) continue;
+        double width = depth, density = 1;
+        Point3 mid = r.o + d * (depth / 2);
+        if (f.type == 2) {
+            // The density integrated along the ray: 1 / (1 + h^2) of the height h over alt.
+            const double start = (Dot(r.o, f.up) - f.offset) / f.alt;
+            const double end = (Dot(r.o + d * width, f.up) - f.offset) / f.alt;
+            if (start <= 0)
+                density = end <= 0 ? 1 : (std::atan(end) - start) / (end - start);
+            else if (end <= 0)
+                density = (std::atan(start) - end) / (start - end);
+            else
+                density = std::abs(start - end) > kPovEpsilon
+                              ? (std::atan(start) - std::atan(end)) / (start - end)
+                              : 1 / (start * start + 1);
+        }
+        if (f.turbulence.x != 0 || f.turbulence.y != 0 || f.turbulence.z != 0) {
+            const Point3 p{mid.x * f.turbulence.x, mid.y * f.turbulence.y, mid.z * f.turbulence.z};
+            const double k = std::exp(-width / f.distance);
+            width *= 1 - k * std::min(1.0, Turbulence(p, {f.octaves, f.omega, f.lambda},
+                                                      noiseGenerator_) *
+                                               f.turbDepth);
+        }
+        const double att = std::max(std::exp(-width * density / f.distance), f.color.transmit);
+        through *= (one * (1 - f.color.filter) + f.color.rgb * f.color.filter) * att;
+        added += f.color.rgb * (1 - att);
+    }
+    return added + through * color;
+}
+
 RGB RenderScene::Li(const Ray &r, const PathState &path, TraceContext &ctx) const {
     std::optional<SurfaceInteraction> si = Trace(r, ctx.stats, path.Skip());
-    return si ? Shade(r, *si, path, ctx) : background_;
+    if (!si) return Fogged(r, kMissDepth, Sky(r), path);
+    return Fogged(r, Distance(si->p, r.o), Shade(r, *si, path, ctx), path);
 }
 
 RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
@@ -497,7 +556,9 @@ RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
         for (int sx = 0; sx < n; ++sx) {
             Ray ray = camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n);
             std::optional<SurfaceInteraction> si = Trace(ray, ctx.stats, kNoImage);
-            sum += si ? Shade(ray, *si, PathState{}, ctx) : background_;
+            sum += si ? Fogged(ray, Distance(si->p, ray.o), Shade(ray, *si, PathState{}, ctx),
+                               PathState{})
+                      : Fogged(ray, kMissDepth, Sky(ray), PathState{});
         }
     return Displayed(sum * (1.0 / (n * n)));
 }
@@ -558,10 +619,13 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                             ++stats.cameraRays;
                             std::optional<SurfaceInteraction> si = Trace(ray, stats, kNoImage);
                             if (!si) {
-                                sum += background;
+                                sum += opt.transparent
+                                           ? background
+                                           : Fogged(ray, kMissDepth, Sky(ray), PathState{});
                                 continue;
                             }
-                            sum += Shade(ray, *si, PathState{}, ctx);
+                            sum += Fogged(ray, Distance(si->p, ray.o),
+                                          Shade(ray, *si, PathState{}, ctx), PathState{});
                             covered += 1;
                             if (opt.geometry) {
                                 // Along the ray from its origin: POV-Ray's depth (its fog's).

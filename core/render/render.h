@@ -182,6 +182,14 @@ class RenderScene {
     bool gammaOff_ = false;        // RenderSettings::gammaOff
     // A computed colour as the linear beauty image holds it (RenderSettings' gamma rule).
     RGB Displayed(const RGB &c) const;
+    // What a ray that hits nothing sees: the sky sphere's layers over the background.
+    RGB Sky(const Ray &r) const;
+    // `color` seen through the fogs over `depth` along r (POV-Ray's ComputeFog), for rays
+    // outside every interior.
+    RGB Fogged(const Ray &r, double depth, const RGB &color, const PathState &path) const;
+    std::optional<SkySphereDesc> sky_;
+    std::vector<FogDesc> fogs_;
+    int noiseGenerator_ = 2;
     double adcBailout_ = 0;  // RenderSettings::adcBailout
 };
 

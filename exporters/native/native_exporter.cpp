@@ -286,6 +286,35 @@ class Writer {
         for (const LightDesc &l : scene_.lights) lights.Push(Light(l));
         root.Add("lights", std::move(lights));
         root.Add("background", Rgb(scene_.background));
+        if (const auto &sky = scene_.skySphere) {
+            Node n = MapNode();
+            Node layers = SeqNode();
+            for (const SkyPigment &l : sky->layers)
+                layers.Push(l.pattern ? Pigment(*l.pattern) : ColorFTNode(l.color));
+            n.Add("pigments", std::move(layers));
+            if (!(sky->emission == RGB{1, 1, 1})) n.Add("emission", Rgb(sky->emission));
+            root.Add("sky_sphere", std::move(n));
+        }
+        if (!scene_.fogs.empty()) {
+            Node fogs = SeqNode(true);
+            const FogDesc def;
+            for (const FogDesc &f : scene_.fogs) {
+                Node n = MapNode();
+                n.Add("type", Scalar(f.type == 2 ? "ground" : "constant"));
+                n.Add("distance", Num(f.distance)).Add("color", ColorFTNode(f.color));
+                if (!(f.turbulence == def.turbulence))
+                    n.Add("turbulence", Vec(f.turbulence))
+                        .Add("turb_depth", Num(f.turbDepth))
+                        .Add("octaves", Int(f.octaves))
+                        .Add("omega", Num(f.omega))
+                        .Add("lambda", Num(f.lambda));
+                if (f.type == 2)
+                    n.Add("offset", Num(f.offset)).Add("alt", Num(f.alt)).Add("up", Vec(f.up));
+                fogs.Push(std::move(n));
+            }
+            root.Add("fog", std::move(fogs));
+        }
+        if (scene_.noiseGenerator != 2) root.Add("noise_generator", Int(scene_.noiseGenerator));
         root.Add("ambient_light", Rgb(scene_.ambientLight));
         if (Node s = Settings(scene_.settings); !s.entries.empty()) root.Add("settings", s);
         if (!scene_.materials.empty()) {

@@ -305,6 +305,32 @@ class PovWriter {
 
         if (opt_.mode == Mode::Beauty) {
             out_ << "background { " << RgbText(scene_.background) << " }\n";
+            if (const auto &sky = scene_.skySphere) {
+                out_ << "sky_sphere {";
+                for (const SkyPigment &l : sky->layers) {
+                    Material m;
+                    m.color = l.color.rgb;
+                    m.filter = l.color.filter;
+                    m.transmit = l.color.transmit;
+                    m.pigment = l.pattern;
+                    out_ << " " << PigmentText(m);
+                }
+                out_ << " emission " << RgbText(sky->emission) << " }\n";
+            }
+            for (const FogDesc &f : scene_.fogs) {
+                out_ << "fog { fog_type " << f.type << " distance " << PovNumber(f.distance)
+                     << " color " << ColorFTText(f.color);
+                if (f.turbulence.x != 0 || f.turbulence.y != 0 || f.turbulence.z != 0)
+                    out_ << " turbulence " << VecText(f.turbulence) << " turb_depth "
+                         << PovNumber(f.turbDepth) << " octaves " << f.octaves << " omega "
+                         << PovNumber(f.omega) << " lambda " << PovNumber(f.lambda);
+                if (f.type == 2)
+                    out_ << " fog_offset " << PovNumber(f.offset) << " fog_alt " << PovNumber(f.alt)
+                         << " up " << VecText(f.up);
+                out_ << " }\n";
+            }
+            if (scene_.noiseGenerator != 2 && !scene_.fogs.empty())
+                out_ << "global_settings { noise_generator " << scene_.noiseGenerator << " }\n";
             out_ << "// The native default material.\n";
             out_ << "#default { " << TextureText(Material{}) << " }\n";
             return;

@@ -73,9 +73,10 @@ class Reader : private YamlReader {
         if (scene.version != 1)
             Fail(version,
                  "unsupported format version " + std::to_string(scene.version) + " (expected 1)");
-        CheckKeys(root, "the scene",
-                  {"zeroset", "camera", "lights", "background", "ambient_light", "settings",
-                   "materials", "objects"});  // also notes empty values
+        CheckKeys(
+            root, "the scene",
+            {"zeroset", "camera", "lights", "background", "sky_sphere", "fog", "noise_generator",
+             "ambient_light", "settings", "materials", "objects"});  // also notes empty values
 
         if (const YAML::Node n = root["camera"]; n.IsDefined()) scene.camera = ReadCamera(n);
         if (const YAML::Node n = root["lights"]; n.IsDefined()) {
@@ -83,6 +84,13 @@ class Reader : private YamlReader {
             for (const YAML::Node &l : n) scene.lights.push_back(ReadLight(l));
         }
         if (const YAML::Node n = root["background"]; n.IsDefined()) scene.background = Color(n);
+        if (const YAML::Node n = root["sky_sphere"]; n.IsDefined()) scene.skySphere = ReadSky(n);
+        if (const YAML::Node n = root["fog"]; n.IsDefined()) {
+            ExpectList(n, "'fog' (a list of fogs)");
+            for (const YAML::Node &f : n) scene.fogs.push_back(ReadFog(f));
+        }
+        if (const YAML::Node n = root["noise_generator"]; n.IsDefined())
+            scene.noiseGenerator = IntIn(n, "noise_generator", 1, 3);
         if (const YAML::Node n = root["ambient_light"]; n.IsDefined())
             scene.ambientLight = Color(n);
         if (const YAML::Node n = root["settings"]; n.IsDefined()) scene.settings = ReadSettings(n);
@@ -344,6 +352,54 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["roughness"]; v.IsDefined())
             m.roughness = Positive(v, "roughness");
         return m;
+    }
+
+    SkySphereDesc ReadSky(const YAML::Node &n) const {
+        ExpectMap(n, "'sky_sphere'");
+        CheckKeys(n, "'sky_sphere'", {"pigments", "emission"});
+        SkySphereDesc sky;
+        if (const YAML::Node v = n["emission"]; v.IsDefined()) sky.emission = Color(v);
+        if (const YAML::Node v = n["pigments"]; v.IsDefined()) {
+            ExpectList(v, "'pigments' (colours or patterns, the last on top)");
+            for (const YAML::Node &p : v) {
+                SkyPigment l;
+                if (p.IsMap())
+                    l.pattern = std::make_shared<const PigmentDesc>(ReadPigment(p));
+                else
+                    l.color = ColorFTOf(p);
+                sky.layers.push_back(l);
+            }
+        }
+        return sky;
+    }
+
+    FogDesc ReadFog(const YAML::Node &n) const {
+        ExpectMap(n, "a fog");
+        CheckKeys(n, "a fog",
+                  {"type", "distance", "color", "turbulence", "turb_depth", "octaves", "omega",
+                   "lambda", "offset", "alt", "up"});
+        FogDesc f;
+        f.loc = Loc(n);
+        if (const YAML::Node v = n["type"]; v.IsDefined()) {
+            const std::string t = String(v, "a fog type");
+            if (t != "constant" && t != "ground")
+                Fail(v, "unknown fog type '" + t + "' (expected constant or ground)");
+            f.type = t == "ground" ? 2 : 1;
+        }
+        if (const YAML::Node v = n["distance"]; v.IsDefined()) f.distance = Positive(v, "distance");
+        if (const YAML::Node v = n["color"]; v.IsDefined()) f.color = ColorFTOf(v);
+        if (const YAML::Node v = n["turbulence"]; v.IsDefined()) f.turbulence = Vector(v);
+        if (const YAML::Node v = n["turb_depth"]; v.IsDefined()) f.turbDepth = Number(v);
+        if (const YAML::Node v = n["octaves"]; v.IsDefined())
+            f.octaves = IntIn(v, "octaves", 1, 10);
+        if (const YAML::Node v = n["omega"]; v.IsDefined()) f.omega = float(Number(v));
+        if (const YAML::Node v = n["lambda"]; v.IsDefined()) f.lambda = float(Number(v));
+        if (const YAML::Node v = n["offset"]; v.IsDefined()) f.offset = Number(v);
+        if (const YAML::Node v = n["alt"]; v.IsDefined()) f.alt = Number(v);
+        if (const YAML::Node v = n["up"]; v.IsDefined()) f.up = Vector(v);
+        if (!(Length(f.up) > 0)) Fail(n, "a fog's up must be a non-zero vector");
+        if (f.type == 2 && f.alt == 0) Fail(n, "a ground fog's alt must not be 0");
+        return f;
     }
 
     // [r, g, b] or [r, g, b, filter, transmit]

@@ -1267,6 +1267,11 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
             if (w == "no_shadow") d.noShadow = on;
             if (w == "no_image") d.noImage = on;
             if (w == "no_reflection") d.noReflection = on;
+            if (w == "double_illuminate" && on) {
+                Texture tex = o->texture ? *o->texture : DefaultTexture();
+                NoteApproximation(tex, t, "double_illuminate (lit from the front only)");
+                o->texture = tex;
+            }
         } else if (w == "bounded_by" || w == "clipped_by") {
             ExpectPunct("{", "after " + w);
             std::vector<ObjectDesc> parts;

@@ -289,7 +289,17 @@ void Parser::ParseTopLevel(const Token &t) {
         }
         return;
     }
-    if (w == "sky_sphere" || w == "fog" || w == "atmosphere" || w == "rainbow" || w == "media") {
+    if (w == "sky_sphere") {
+        ReadSkySphere(t);
+        RecordEdit(t, PovSourceEdit::Kind::Remove);
+        return;
+    }
+    if (w == "fog") {
+        ReadFog(t);
+        RecordEdit(t, PovSourceEdit::Kind::Remove);
+        return;
+    }
+    if (w == "atmosphere" || w == "rainbow" || w == "media") {
         Warn(t, w + " is not modelled; the beauty image lacks it");
         result_.approximations.push_back(Loc(t).ToString() + ": " + w);
         SkipBlock(t);
@@ -299,6 +309,97 @@ void Parser::ParseTopLevel(const Token &t) {
     Fail(t, "unexpected '" + w +
                 "' at the top level (expected an object, camera, light_source, "
                 "background, global_settings or a directive)");
+}
+
+// sky_sphere { pigment { } ... emission rgb transforms }: the pigments in the order written.
+void Parser::ReadSkySphere(const Token &kw) {
+    ExpectPunct("{", "after sky_sphere");
+    SkySphereDesc sky;
+    std::vector<TransformOp> ops;
+    while (true) {
+        Token t = Next();
+        if (t.IsPunct("}")) break;
+        if (t.kind == TokKind::End) Fail(kw, "sky_sphere not closed");
+        if (t.IsWord("pigment")) {
+            Texture tex = ParseTextureBlock(t, Texture{});
+            for (const std::string &a : tex.approximations) result_.approximations.push_back(a);
+            sky.layers.push_back({tex.m.PlainColor(), tex.m.pigment});
+        } else if (t.IsWord("emission")) {
+            const Num c = ParseColor();
+            sky.emission = {c.c[0], c.c[1], c.c[2]};
+        } else if (!ParseTransformModifier(t, ops)) {
+            Fail(t, "unexpected '" + t.text +
+                        "' in sky_sphere (expected pigment, emission or a transform)");
+        }
+    }
+    // Transforms turn the sphere: every layer's pattern space moves with them. A plain colour
+    // is the same in every direction.
+    if (!ops.empty()) {
+        TransformDesc td;
+        td.ops = ops;
+        for (SkyPigment &l : sky.layers)
+            if (l.pattern) {
+                auto p = std::make_shared<PigmentDesc>(*l.pattern);
+                p->objectFromPattern = td.Compose() * p->objectFromPattern;
+                l.pattern = p;
+            }
+    }
+    scene_.skySphere = std::move(sky);
+}
+
+// fog { fog_type distance color turbulence turb_depth octaves omega lambda fog_offset fog_alt
+// up transforms }.
+void Parser::ReadFog(const Token &kw) {
+    ExpectPunct("{", "after fog");
+    FogDesc f;
+    f.loc = Loc(kw);
+    std::vector<TransformOp> ops;
+    while (true) {
+        Token t = Next();
+        if (t.IsPunct("}")) break;
+        if (t.kind == TokKind::End) Fail(kw, "fog not closed");
+        const std::string &w = t.text;
+        if (w == "fog_type") {
+            f.type = int(ParseFloat("a fog type")) == 2 ? 2 : 1;
+        } else if (w == "distance") {
+            f.distance = ParseFloat("a fog distance");
+        } else if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 ||
+                   w.rfind("srgb", 0) == 0) {
+            Unget(t);
+            const Num c = ParseColor();
+            f.color = {{c.c[0], c.c[1], c.c[2]}, c.c[3], c.c[4]};
+        } else if (w == "turbulence") {
+            const Num n = ParseNum("a turbulence");
+            f.turbulence = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+        } else if (w == "turb_depth") {
+            f.turbDepth = ParseFloat("a turb_depth");
+        } else if (w == "octaves") {
+            f.octaves = std::clamp(int(ParseFloat("octaves")), 1, 10);
+        } else if (w == "omega") {
+            f.omega = float(ParseFloat("an omega"));
+        } else if (w == "lambda") {
+            f.lambda = float(ParseFloat("a lambda"));
+        } else if (w == "fog_offset") {
+            f.offset = ParseFloat("a fog_offset");
+        } else if (w == "fog_alt") {
+            f.alt = ParseFloat("a fog_alt");
+        } else if (w == "up") {
+            f.up = ParseVector("the fog's up");
+        } else if (!ParseTransformModifier(t, ops)) {
+            Fail(t, "unexpected '" + w +
+                        "' in fog (expected fog_type, distance, color, "
+                        "turbulence, fog_offset, fog_alt, up or a transform)");
+        }
+    }
+    if (!ops.empty()) {
+        TransformDesc td;
+        td.ops = ops;
+        f.up = td.Compose().ApplyVector(f.up);
+    }
+    if (!(Length(f.up) > 0)) Fail(kw, "fog up must be a non-zero vector");
+    f.up = Normalize(f.up);
+    if (f.type == 2 && !(f.alt != 0)) Fail(kw, "fog_alt must not be 0");
+    scene_.fogs.push_back(f);
 }
 
 void Parser::AddObject(const ObjectVal &o, const Token &at) {
@@ -351,6 +452,14 @@ void Parser::Finish() {
     // Its default noise is the range-corrected one, the original before 3.5.
     const int noise = noiseGenerator_ ? noiseGenerator_ : languageVersion_ < 3.5 - 1e-9 ? 1 : 2;
     for (ObjectDesc &o : scene_.objects) ResolveNoise(o, noise);
+    scene_.noiseGenerator = noise;
+    if (scene_.skySphere)
+        for (SkyPigment &l : scene_.skySphere->layers)
+            if (l.pattern && l.pattern->pattern.noiseGenerator == 0) {
+                auto p = std::make_shared<PigmentDesc>(*l.pattern);
+                p->pattern.noiseGenerator = noise;
+                l.pattern = p;
+            }
     scene_.settings.width = opt_.width;
     scene_.settings.height = opt_.height;
     if (!sawCamera_) {

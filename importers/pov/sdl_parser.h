@@ -24,6 +24,8 @@ class Parser final : public ObjectReader {
     Value ParseRValue();
     Value ParseArrayDecl(const Token &kw);
     void AddObject(const ObjectVal &o, const Token &at);
+    void ReadSkySphere(const Token &kw);
+    void ReadFog(const Token &kw);
     void Finish();
 
     bool sawCamera_ = false;

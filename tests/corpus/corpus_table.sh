@@ -16,16 +16,18 @@ trap 'rm -f "$table" "$totals"' EXIT
 cat "$rows"/*.tsv | sort | awk -F'\t' -v size="$size" -v totals="$totals" '
 {
     n++; if ($2 ~ /^yes/) imp++; if ($2 == "yes") full++; if ($3 == "yes") ren++; if ($4 == "pass") ok++;
-    line[n] = sprintf("| `%s` | %s | %s | %s | %s | %s | %s |", $1, $2, $3, $4, $5, $6, $7)
+    if ($4 == "pass" && $5 == "counted: pass") beauty++
+    line[n] = sprintf("| `%s` | %s | %s | %s | %s | %s | %s | %s |", $1, $2, $3, $4, $5, $6, $7, $8)
 }
 END {
-    printf "%d scenes; %d imported (%d in full, %d with --skip-unsupported leaving out what zeroset does not model), %d rendered, %d pass the geometry compare (at %s, 2 threads).\n\n", n, imp, full, imp - full, ren, ok, size
-    print "| scene | imported | rendered | geometry compare | POV-Ray wrong (px) | POV-Ray ÷ zeroset trace time | notes |"
-    print "|---|---|---|---|---|---|---|"
+    pct = ok ? int(100 * beauty / ok + 0.5) : 0
+    printf "%d scenes; %d imported (%d in full, %d with --skip-unsupported leaving out what zeroset does not model), %d rendered, %d pass the geometry compare, %d of them (%d%%) with the beauty image counted and passing (at %s, 2 threads).\n\n", n, imp, full, imp - full, ren, ok, beauty, pct, size
+    print "| scene | imported | rendered | geometry compare | beauty | POV-Ray wrong (px) | POV-Ray ÷ zeroset trace time | notes |"
+    print "|---|---|---|---|---|---|---|---|"
     for (i = 1; i <= n; i++) print line[i]
-    print "| sample scenes | imported: in full / leaving objects out | rendered | pass the geometry compare |" > totals
-    print "|---|---|---|---|" > totals
-    printf "| %d | %d: %d / %d | %d | %d |\n\n", n, imp, full, imp - full, ren, ok > totals
+    print "| sample scenes | imported: in full / leaving objects out | rendered | pass the geometry compare | beauty counted and passing |" > totals
+    print "|---|---|---|---|---|" > totals
+    printf "| %d | %d: %d / %d | %d | %d | %d (%d%%) |\n\n", n, imp, full, imp - full, ren, ok, beauty, pct > totals
     printf "At %s, 2 threads (`bash tests/corpus/corpus_table.sh`).\n", size > totals
 }' > "$table"
 # replace FILE NAME CONTENT: CONTENT goes between FILE's <!-- NAME:begin --> and <!-- NAME:end -->.

@@ -108,8 +108,9 @@ TEST_P(PovCorpus, ImportsAndCompares) {
     po.height = height;
     po.debugOut = [](const std::string &) {};
 
-    // One table row: scene, imported, rendered, compare, pov-wrong, ratio, reason.
-    std::string imported = "no", rendered = "no", result = "-", reason, povWrong = "-", ratio = "-";
+    // One table row: scene, imported, rendered, compare, beauty, pov-wrong, ratio, reason.
+    std::string imported = "no", rendered = "no", result = "-", beauty = "-", reason,
+                povWrong = "-", ratio = "-";
     PovImportResult imp;
     std::string error;
     try {
@@ -167,6 +168,9 @@ TEST_P(PovCorpus, ImportsAndCompares) {
                 std::snprintf(buf, sizeof buf, "%.2f", out.povTraceSeconds / out.nativeSeconds);
                 ratio = buf;
             }
+            beauty = out.verdict == CompareVerdict::kPassed       ? "counted: pass"
+                     : failed.find("beauty") != std::string::npos ? "counted: FAIL"
+                                                                  : "not counted";
             if (!failed.empty())
                 reason = "fails: " + failed;
             else if (out.verdict == CompareVerdict::kPassedGeometryOnly && reason.empty())
@@ -202,8 +206,8 @@ TEST_P(PovCorpus, ImportsAndCompares) {
     if (const char *dir = std::getenv("ZEROSET_CORPUS_OUT")) {
         fs::create_directories(dir);
         std::ofstream row(fs::path(dir) / (TestName(e.path) + ".tsv"));
-        row << e.path << '\t' << imported << '\t' << rendered << '\t' << result << '\t' << povWrong
-            << '\t' << ratio << '\t' << reason << '\n';
+        row << e.path << '\t' << imported << '\t' << rendered << '\t' << result << '\t' << beauty
+            << '\t' << povWrong << '\t' << ratio << '\t' << reason << '\n';
     }
 }
 

@@ -196,6 +196,20 @@ box { <-3, 1.4, 1>, <3, 2.4, 1.4> pigment { bozo color_map { [0 rgb <1, 0.5, 0>]
 )");
 }
 
+TEST(CompareAppearance, SkySphereAndFog) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("sky", R"(
+light_source { <3, 8, -6> rgb 1 }
+sky_sphere { pigment { gradient y color_map { [0 rgb <1, 0.9, 0.8>] [0.4 rgb <0.2, 0.4, 0.9>] } }
+             pigment { bozo color_map { [0.5 rgbt 1] [0.7 rgb 1] } scale 0.3 } rotate 20*y }
+plane { y, -1 pigment { checker rgb 1, rgb 0.3 } }
+sphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } finish { reflection 0.3 } }
+fog { distance 30 color rgbf <0.8, 0.8, 1, 0.3> }
+fog { fog_type 2 distance 8 color rgb 0.9 fog_offset -0.5 fog_alt 0.7 turbulence 0.6
+      turb_depth 0.4 }
+)");
+}
+
 // POV-Ray 3.7's gamma rule, in the written files: an older scene without assumed_gamma is
 // written unencoded (background rgb 0.2 is 51, not 124), assumed_gamma 2.2 decodes the computed
 // colours before the sRGB encoding, and 3.7 (or an explicit assumed_gamma 1) is linear. zeroset's
