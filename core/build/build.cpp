@@ -73,6 +73,8 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         storage.materials.push_back(*obj.material);
         Material &m = storage.materials.back();
         // A pattern is fixed to the object that holds the material (and moves with it).
+        if (m.normal)
+            m.normalFromRender = (renderFromObject * m.normal->objectFromPattern).Inverse();
         if (m.pigment)
             m.patternFromRender = (renderFromObject * m.pigment->objectFromPattern).Inverse();
         material = &m;

@@ -139,10 +139,30 @@ struct PigmentDesc {
     bool operator==(const PigmentDesc &o) const = default;
 };
 
+struct SlopeMapEntry {
+    double value = 0, height = 0, slope = 0;  // [value <height, slope>]
+    bool operator==(const SlopeMapEntry &o) const = default;
+};
+
+// normal { pattern bump_size ... }: the surface normal perturbed by a pattern. Bumps, dents and
+// wrinkles use their noise gradients (POV-Ray's normal-only forms); every other pattern its
+// slope, from samples `accuracy` apart, shaped by the slope map.
+struct NormalDesc {
+    enum class Form { Slope, Bumps, Dents, Wrinkles };
+    Form form = Form::Slope;
+    PatternDesc pattern;
+    double amount = 0.5;     // bump_size
+    double accuracy = 0.02;  // POV-Ray's accuracy (sample spacing)
+    std::vector<SlopeMapEntry> slopeMap;
+    Transform objectFromPattern;  // as PigmentDesc's
+    bool operator==(const NormalDesc &o) const = default;
+};
+
 struct Material {
     RGB color{1, 1, 1};  // pigment { rgb <...> }; with a pattern: its average, for previews
     double filter = 0, transmit = 0;             // pigment { rgbft <..., f, t> }
     std::shared_ptr<const PigmentDesc> pigment;  // a pattern pigment; null: the colour above
+    std::shared_ptr<const NormalDesc> normal;    // normal { }; null: the surface's own
     double ambient = 0.1;                        // finish { ambient }
     double diffuse = 0.6;                        // finish { diffuse }
     double brilliance = 1;                       // finish { brilliance }
@@ -157,7 +177,8 @@ struct Material {
     double fadeDistance = 0, fadePower = 0;
     RGB fadeColor{0, 0, 0};
     // Set by BuildObjects (core/build), not by importers: render space → pattern space.
-    Transform patternFromRender;
+    // (and of the normal's pattern)
+    Transform patternFromRender, normalFromRender;
 
     ColorFT PlainColor() const { return {color, filter, transmit}; }
     bool Transparent() const {
@@ -171,11 +192,14 @@ struct Material {
         auto samePigment = [&] {
             return pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment);
         };
+        auto sameNormal = [&] {
+            return normal == o.normal || (normal && o.normal && *normal == *o.normal);
+        };
         return color == o.color && filter == o.filter && transmit == o.transmit && samePigment() &&
-               ambient == o.ambient && diffuse == o.diffuse && brilliance == o.brilliance &&
-               phong == o.phong && phongSize == o.phongSize && specular == o.specular &&
-               roughness == o.roughness && reflection == o.reflection && ior == o.ior &&
-               fadeDistance == o.fadeDistance && fadePower == o.fadePower &&
+               sameNormal() && ambient == o.ambient && diffuse == o.diffuse &&
+               brilliance == o.brilliance && phong == o.phong && phongSize == o.phongSize &&
+               specular == o.specular && roughness == o.roughness && reflection == o.reflection &&
+               ior == o.ior && fadeDistance == o.fadeDistance && fadePower == o.fadePower &&
                fadeColor == o.fadeColor;
     }
 };

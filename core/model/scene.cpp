@@ -90,6 +90,14 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
         if (!Finite(v)) Fail(loc, "material value is not finite");
     if (!Finite(m.fadeColor)) Fail(loc, "material fade_color is not finite");
     if (!(m.ior > 0)) Fail(loc, "ior must be > 0, got " + FormatDouble(m.ior));
+    if (m.normal) {
+        const NormalDesc &n = *m.normal;
+        if (!std::isfinite(n.amount) || !(n.accuracy > 0) || !std::isfinite(n.accuracy))
+            Fail(loc, "normal bump_size must be finite and accuracy > 0");
+        for (const SlopeMapEntry &e : n.slopeMap)
+            if (!std::isfinite(e.value) || !std::isfinite(e.height) || !std::isfinite(e.slope))
+                Fail(loc, "normal slope map is not finite");
+    }
     if (m.pigment) {
         const PigmentDesc &p = *m.pigment;
         auto finite = [](const ColorFT &c) {

@@ -181,14 +181,20 @@ double RawValue(const PatternDesc &pat, const Point3 &p) {
 
 }  // namespace
 
-double PatternValue(const PatternDesc &pat, const Point3 &p) {
+Point3 WarpedPoint(const PatternDesc &pat, const Point3 &p) {
     using K = PatternDesc::Kind;
-    // Classic turbulence displaces the point first, except where the pattern uses it itself.
-    Point3 q = p;
-    if (pat.kind != K::Marble && pat.kind != K::Wood && !IsBlack(pat.turbulence)) {
-        const Vec3 t = DTurbulence(p, Turb(pat));
-        q = p + Vec3{t.x * pat.turbulence.x, t.y * pat.turbulence.y, t.z * pat.turbulence.z};
-    }
+    // Classic turbulence displaces the point, except where the pattern uses it itself.
+    if (pat.kind == K::Marble || pat.kind == K::Wood || IsBlack(pat.turbulence)) return p;
+    const Vec3 t = DTurbulence(p, Turb(pat));
+    return p + Vec3{t.x * pat.turbulence.x, t.y * pat.turbulence.y, t.z * pat.turbulence.z};
+}
+
+double PatternValue(const PatternDesc &pat, const Point3 &p) {
+    return PatternValueWarped(pat, WarpedPoint(pat, p));
+}
+
+double PatternValueWarped(const PatternDesc &pat, const Point3 &q) {
+    using K = PatternDesc::Kind;
     if (pat.kind == K::Checker) return Checker(q);
     if (pat.kind == K::Hexagon) return Hexagon(q);
     if (pat.kind == K::Brick) return Brick(q, pat.brickSize, pat.mortar);
@@ -232,6 +238,66 @@ ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
         return i < pig.colors.size() ? pig.colors[i] : ColorFT{};
     }
     return ColorMapAt(pig.colorMap, v);
+}
+
+namespace {
+// POV-Ray's four sample directions for a pattern's slope (a regular tetrahedron).
+constexpr Vec3 kPyramid[4] = {{0.942809041, -0.333333333, 0.0},
+                              {-0.471404521, -0.333333333, 0.816496581},
+                              {-0.471404521, -0.333333333, -0.816496581},
+                              {0.0, 1.0, 0.0}};
+
+double SlopeMapAt(const std::vector<SlopeMapEntry> &map, double v) {
+    if (map.empty()) return v;
+    if (v >= map.back().value) return map.back().height;
+    size_t next = 0;
+    while (v > map[next].value) ++next;
+    if (next == 0 || v == map[next].value) return map[next].height;
+    const SlopeMapEntry &a = map[next - 1], &b = map[next];
+    // Hermite between the two entries' heights and slopes.
+    const double t = (v - a.value) / (b.value - a.value), t2 = t * t, t3 = t2 * t;
+    return t3 * (a.slope + b.slope + 2 * (a.height - b.height)) -
+           t2 * (2 * a.slope + b.slope + 3 * (a.height - b.height)) + t * a.slope + a.height;
+}
+}  // namespace
+
+Vec3 PerturbedNormal(const NormalDesc &nd, const Transform &patternFromRender, const Point3 &p,
+                     const Vec3 &n) {
+    // Into pattern space (normals transform by the inverse transpose), perturbed, and back.
+    Vec3 np = Normalize(patternFromRender.ApplyNormal(n));
+    const Point3 q = WarpedPoint(nd.pattern, patternFromRender.ApplyPoint(p));
+    using F = NormalDesc::Form;
+    switch (nd.form) {
+        case F::Bumps:
+            np += DNoise(q) * nd.amount;
+            break;
+        case F::Dents: {
+            const double v = Noise(q, nd.pattern.noiseGenerator);
+            np += DNoise(q) * (v * v * v * nd.amount);
+            break;
+        }
+        case F::Wrinkles: {
+            Vec3 sum;
+            double scale = 1;
+            for (int i = 0; i < 10; ++i, scale *= 2) {
+                const Vec3 d = DNoise(q * scale);
+                sum += Vec3{std::abs(d.x / scale), std::abs(d.y / scale), std::abs(d.z / scale)};
+            }
+            np += sum * nd.amount;
+            break;
+        }
+        case F::Slope: {
+            // The pattern's slope from four samples around the point (POV-Ray's fudge factor
+            // -5 and its 0.02 reference accuracy).
+            const double amount = nd.amount * -5.0 * (0.02 / nd.accuracy);
+            for (const Vec3 &v : kPyramid)
+                np += v * (SlopeMapAt(nd.slopeMap,
+                                      PatternValueWarped(nd.pattern, q + v * nd.accuracy)) *
+                           amount);
+            break;
+        }
+    }
+    return Normalize(patternFromRender.Inverse().ApplyNormal(Normalize(np)));
 }
 
 }  // namespace zs

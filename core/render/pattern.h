@@ -11,6 +11,16 @@ namespace zs {
 // for a continuous one the raw value shaped by frequency, phase and wave into [0, 1].
 double PatternValue(const PatternDesc &pattern, const Point3 &p);
 
+// The same for a point already moved by the pattern's turbulence (WarpedPoint).
+double PatternValueWarped(const PatternDesc &pattern, const Point3 &warped);
+Point3 WarpedPoint(const PatternDesc &pattern, const Point3 &p);
+
+// The unit normal n at render-space point p, perturbed by a normal pattern (POV-Ray's
+// Perturb_Normal): bumps, dents and wrinkles add their noise gradients, every other pattern its
+// slope, sampled around p.
+Vec3 PerturbedNormal(const NormalDesc &normal, const Transform &patternFromRender, const Point3 &p,
+                     const Vec3 &n);
+
 // The pigment's colour at p (pattern space).
 ColorFT PigmentColor(const PigmentDesc &pigment, const Point3 &p);
 

@@ -383,7 +383,9 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
     static const Material kDefault;
     const Material &m = si.material ? *si.material : kDefault;
     Vec3 eye = Normalize(r.d);
-    Normal3 n = FaceForward(si.n, -eye);  // POV-Ray shades with the normal facing the viewer
+    const Normal3 raw = FaceForward(si.n, -eye);  // POV-Ray shades facing the viewer
+    // normal { }: the shading normal, perturbed in the pattern's space.
+    const Normal3 n = m.normal ? PerturbedNormal(*m.normal, m.normalFromRender, si.p, raw) : raw;
     const ColorFT pigment = MaterialColor(m, si.p);
     const RGB &color = pigment.rgb;
     // A transparent surface's own light is scaled by its opacity; its highlights are not.
@@ -453,6 +455,12 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
         const double weight = path.weight * m.reflection;
         if (weight >= adcBailout_) {
             Vec3 d = eye - n * (2 * Dot(eye, n));
+            // A perturbed normal may reflect the ray into the surface: POV-Ray reflects it by
+            // the raw normal instead, or once more by it.
+            if (m.normal && Dot(d, raw) < 0) {
+                d = Dot(d, n) < 0 ? eye - raw * (2 * Dot(eye, raw)) : d - raw * (2 * Dot(d, raw));
+                d = Normalize(d);
+            }
             ++ctx.stats.reflectionRays;
             PathState next = path;
             next.depth = path.depth + 1;

@@ -442,6 +442,7 @@ class Writer {
         add("filter", m.filter, def.filter);
         add("transmit", m.transmit, def.transmit);
         if (m.pigment) n.Add("pigment", Pigment(*m.pigment));
+        if (m.normal) n.Add("normal", Normal(*m.normal));
         add("ior", m.ior, def.ior);
         add("fade_distance", m.fadeDistance, def.fadeDistance);
         add("fade_power", m.fadePower, def.fadePower);
@@ -457,7 +458,34 @@ class Writer {
         return n;
     }
 
-    Node Pigment(const PigmentDesc &pig) const {
+    Node Normal(const NormalDesc &nd) const {
+        using F = NormalDesc::Form;
+        PigmentDesc pig;
+        pig.pattern = nd.pattern;
+        pig.objectFromPattern = nd.objectFromPattern;
+        Node n = PatternNode(pig, false);
+        if (nd.form != F::Slope)
+            n.Add("form", Scalar(nd.form == F::Bumps   ? "bumps"
+                                 : nd.form == F::Dents ? "dents"
+                                                       : "wrinkles"));
+        n.Add("bump_size", Num(nd.amount));
+        if (nd.accuracy != NormalDesc{}.accuracy) n.Add("accuracy", Num(nd.accuracy));
+        if (!nd.slopeMap.empty()) {
+            Node map = SeqNode();
+            for (const SlopeMapEntry &e : nd.slopeMap) {
+                Node entry = SeqNode();
+                entry.Push(Num(e.value)).Push(Num(e.height)).Push(Num(e.slope));
+                map.Push(std::move(entry));
+            }
+            n.Add("slope_map", std::move(map));
+        }
+        return n;
+    }
+
+    Node Pigment(const PigmentDesc &pig) const { return PatternNode(pig, true); }
+
+    // A pattern and, for a pigment (colored), its colours.
+    Node PatternNode(const PigmentDesc &pig, bool colored) const {
         const PatternDesc &p = pig.pattern;
         const PatternDesc def;
         Node n = MapNode();
@@ -469,7 +497,7 @@ class Writer {
         if (p.Discrete()) {
             Node colors = SeqNode();
             for (const ColorFT &c : pig.colors) colors.Push(ColorFTNode(c));
-            n.Add("colors", std::move(colors));
+            if (colored) n.Add("colors", std::move(colors));
         } else {
             n.Add("wave", Scalar(kWaveNames[int(p.wave)]));
             if (p.wave == PatternDesc::Wave::Poly) n.Add("exponent", Num(p.exponent));
@@ -481,7 +509,7 @@ class Writer {
                 entry.Push(Num(e.value)).Push(ColorFTNode(e.color));
                 map.Push(std::move(entry));
             }
-            n.Add("color_map", std::move(map));
+            if (colored) n.Add("color_map", std::move(map));
         }
         if (!(p.turbulence == def.turbulence)) n.Add("turbulence", Vec(p.turbulence));
         if (p.octaves != def.octaves) n.Add("octaves", Int(p.octaves));

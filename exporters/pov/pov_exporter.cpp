@@ -250,6 +250,15 @@ class PovWriter {
             for (const ColorMapEntry &e : pig.colorMap)
                 s += " [" + PovNumber(e.value) + " " + ColorFTText(e.color) + "]";
             s += " }";
+        }
+        s += PatternModifiers(p);
+        if (!pig.objectFromPattern.IsIdentity()) s += " " + MatrixText(pig.objectFromPattern);
+        return s + " }";
+    }
+    // The wave, turbulence and noise of a pattern, as SDL modifiers.
+    static std::string PatternModifiers(const PatternDesc &p) {
+        std::string s;
+        if (!p.Discrete()) {
             s += std::string(" ") + kWaveNames[int(p.wave)] + "_wave";
             if (p.wave == PatternDesc::Wave::Poly) s += " " + PovNumber(p.exponent);
             s += " frequency " + PovNumber(p.frequency) + " phase " + PovNumber(p.phase);
@@ -262,11 +271,34 @@ class PovWriter {
         if (p.kind == PatternDesc::Kind::Agate) s += " agate_turb " + PovNumber(p.agateTurbulence);
         if (p.noiseGenerator != def.noiseGenerator)
             s += " noise_generator " + std::to_string(p.noiseGenerator);
-        if (!pig.objectFromPattern.IsIdentity()) s += " " + MatrixText(pig.objectFromPattern);
+        return s;
+    }
+    static std::string NormalText(const NormalDesc &n) {
+        using F = NormalDesc::Form;
+        std::string s = "normal { ";
+        s += n.form == F::Bumps      ? std::string("bumps")
+             : n.form == F::Dents    ? std::string("dents")
+             : n.form == F::Wrinkles ? std::string("wrinkles")
+                                     : PatternText(n.pattern);
+        s += ", " + PovNumber(n.amount);
+        if (n.form == F::Slope)
+            s += PatternModifiers(n.pattern);
+        else if (n.pattern.noiseGenerator != PatternDesc{}.noiseGenerator)
+            s += " noise_generator " + std::to_string(n.pattern.noiseGenerator);
+        s += " accuracy " + PovNumber(n.accuracy);
+        if (!n.slopeMap.empty()) {
+            s += " slope_map {";
+            for (const SlopeMapEntry &e : n.slopeMap)
+                s += " [" + PovNumber(e.value) + " <" + PovNumber(e.height) + ", " +
+                     PovNumber(e.slope) + ">]";
+            s += " }";
+        }
+        if (!n.objectFromPattern.IsIdentity()) s += " " + MatrixText(n.objectFromPattern);
         return s + " }";
     }
     static std::string TextureText(const Material &m) {
-        return "texture { " + PigmentText(m) + " " + FinishText(m) + " }";
+        return "texture { " + PigmentText(m) + (m.normal ? " " + NormalText(*m.normal) : "") + " " +
+               FinishText(m) + " }";
     }
     static std::string InteriorText(const Material &m) {
         const Material def;

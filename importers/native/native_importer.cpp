@@ -318,15 +318,17 @@ class Reader : private YamlReader {
     Material ReadMaterial(const YAML::Node &n) const {
         ExpectMap(n, "a material");
         CheckKeys(n, "a material",
-                  {"color", "filter", "transmit", "pigment", "ambient", "diffuse", "brilliance",
-                   "phong", "phong_size", "specular", "roughness", "reflection", "ior",
-                   "fade_distance", "fade_power", "fade_color"});
+                  {"color", "filter", "transmit", "pigment", "normal", "ambient", "diffuse",
+                   "brilliance", "phong", "phong_size", "specular", "roughness", "reflection",
+                   "ior", "fade_distance", "fade_power", "fade_color"});
         Material m;
         if (const YAML::Node v = n["color"]; v.IsDefined()) m.color = Color(v);
         if (const YAML::Node v = n["filter"]; v.IsDefined()) m.filter = Number(v);
         if (const YAML::Node v = n["transmit"]; v.IsDefined()) m.transmit = Number(v);
         if (const YAML::Node v = n["pigment"]; v.IsDefined())
             m.pigment = std::make_shared<const PigmentDesc>(ReadPigment(v));
+        if (const YAML::Node v = n["normal"]; v.IsDefined())
+            m.normal = std::make_shared<const NormalDesc>(ReadNormal(v));
         if (const YAML::Node v = n["ior"]; v.IsDefined()) m.ior = Positive(v, "ior");
         if (const YAML::Node v = n["fade_distance"]; v.IsDefined()) m.fadeDistance = Number(v);
         if (const YAML::Node v = n["fade_power"]; v.IsDefined()) m.fadePower = Number(v);
@@ -411,12 +413,49 @@ class Reader : private YamlReader {
         return {Color(n), 0, 0};
     }
 
-    PigmentDesc ReadPigment(const YAML::Node &n) const {
-        ExpectMap(n, "a pigment");
-        CheckKeys(n, "a pigment",
-                  {"pattern", "colors", "color_map", "gradient", "arms", "brick_size", "mortar",
+    NormalDesc ReadNormal(const YAML::Node &n) const {
+        ExpectMap(n, "a normal");
+        CheckKeys(n, "a normal",
+                  {"pattern", "form", "bump_size", "accuracy", "slope_map", "gradient", "arms",
                    "wave", "exponent", "frequency", "phase", "turbulence", "octaves", "omega",
-                   "lambda", "agate_turb", "noise_generator", "transform"});
+                   "lambda", "noise_generator", "transform"});
+        NormalDesc nd;
+        const PigmentDesc pig = ReadPigment(n, false);
+        nd.pattern = pig.pattern;
+        nd.objectFromPattern = pig.objectFromPattern;
+        if (const YAML::Node v = n["form"]; v.IsDefined()) {
+            const std::string f = String(v, "a normal form");
+            using F = NormalDesc::Form;
+            if (f == "bumps")
+                nd.form = F::Bumps;
+            else if (f == "dents")
+                nd.form = F::Dents;
+            else if (f == "wrinkles")
+                nd.form = F::Wrinkles;
+            else
+                Fail(v, "unknown normal form '" + f + "' (expected bumps, dents or wrinkles)");
+        }
+        if (const YAML::Node v = n["bump_size"]; v.IsDefined()) nd.amount = Number(v);
+        if (const YAML::Node v = n["accuracy"]; v.IsDefined())
+            nd.accuracy = Positive(v, "accuracy");
+        if (const YAML::Node v = n["slope_map"]; v.IsDefined()) {
+            ExpectList(v, "'slope_map' (items like [value, height, slope])");
+            for (const YAML::Node &e : v) {
+                const std::vector<double> x = Numbers(e, 3);
+                nd.slopeMap.push_back({x[0], x[1], x[2]});
+            }
+        }
+        if (nd.pattern.Discrete()) Fail(n, "a normal's pattern cannot be a discrete one");
+        return nd;
+    }
+
+    PigmentDesc ReadPigment(const YAML::Node &n, bool colored = true) const {
+        if (colored) ExpectMap(n, "a pigment");
+        if (colored)
+            CheckKeys(n, "a pigment",
+                      {"pattern", "colors", "color_map", "gradient", "arms", "brick_size", "mortar",
+                       "wave", "exponent", "frequency", "phase", "turbulence", "octaves", "omega",
+                       "lambda", "agate_turb", "noise_generator", "transform"});
         PigmentDesc pig;
         const YAML::Node kind = n["pattern"];
         if (!kind.IsDefined()) Fail(n, "a pigment needs a 'pattern' (checker, gradient, ...)");
@@ -467,6 +506,11 @@ class Reader : private YamlReader {
                     pig.colorMap.back().value < pig.colorMap[pig.colorMap.size() - 2].value)
                     Fail(e, "colour map values must not decrease");
             }
+        }
+        if (!colored) {
+            if (const YAML::Node v = n["transform"]; v.IsDefined())
+                pig.objectFromPattern = ReadTransform(v).Compose();
+            return pig;
         }
         if (p.Discrete() && pig.colors.size() != size_t(p.Cells()))
             Fail(n, "pattern '" + name + "' needs " + std::to_string(p.Cells()) + " colors, got " +

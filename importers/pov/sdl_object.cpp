@@ -1225,6 +1225,8 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
                 NoteApproximation(*o->texture, t, "layered textures (the top layer is used)");
             const std::shared_ptr<const PigmentDesc> before =
                 o->texture ? o->texture->m.pigment : nullptr;
+            const std::shared_ptr<const NormalDesc> normalBefore =
+                o->texture ? o->texture->m.normal : nullptr;
             o->texture = ParseTextureBlock(t, base);
             // A pattern read now is in the space the object has reached: natively it moves with
             // the object's whole transform, so undo the transforms given before it.
@@ -1235,6 +1237,13 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
                 pig->objectFromPattern = undo.Compose() * pig->objectFromPattern;
                 o->texture->m.pigment = pig;
             }
+            if (o->texture->m.normal && o->texture->m.normal != normalBefore && !ops.empty()) {
+                auto nd = std::make_shared<NormalDesc>(*o->texture->m.normal);
+                TransformDesc undo;
+                undo.ops = InverseOps(ops);
+                nd->objectFromPattern = undo.Compose() * nd->objectFromPattern;
+                o->texture->m.normal = nd;
+            }
             if (o->texture->interior && !o->interior) o->interior = o->texture->interior;
             if (w == "texture") o->hadTextureBlock = true;
             RecordEdit(t, w == "texture"   ? PovSourceEdit::Kind::Texture
@@ -1242,11 +1251,17 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
                           : w == "finish"  ? PovSourceEdit::Kind::Finish
                                            : PovSourceEdit::Kind::Material);
         } else if (w == "normal") {
-            Texture tex = o->texture ? *o->texture : DefaultTexture();
-            NoteApproximation(tex, t, "normal { } (bump pattern)");
-            SkipBlock(t);
+            const std::shared_ptr<const NormalDesc> before =
+                o->texture ? o->texture->m.normal : nullptr;
+            o->texture = ParseTextureBlock(t, o->texture ? *o->texture : DefaultTexture());
+            if (o->texture->m.normal && o->texture->m.normal != before && !ops.empty()) {
+                auto nd = std::make_shared<NormalDesc>(*o->texture->m.normal);
+                TransformDesc undo;
+                undo.ops = InverseOps(ops);
+                nd->objectFromPattern = undo.Compose() * nd->objectFromPattern;
+                o->texture->m.normal = nd;
+            }
             RecordEdit(t, PovSourceEdit::Kind::Normal);
-            o->texture = tex;
         } else if (w == "interior") {
             o->interior = ParseInterior(t, o->interior);
             RecordEdit(t, PovSourceEdit::Kind::Interior);

@@ -173,10 +173,16 @@ Value Parser::ParseRValue() {
             v.d = ParseInterior(t, std::nullopt);
             return v;
         }
-        if (w == "normal" || w == "media" || w == "fog" || w == "rainbow" || w == "sky_sphere" ||
-            w == "density" || w == "normal_map" || w == "slope_map" || w == "texture_map" ||
-            w == "density_map" || w == "interior_texture" || w == "spline" || w == "photons" ||
-            w == "radiosity") {
+        if (w == "normal") {
+            Next();
+            Value v;
+            v.part = Value::TexPart::Normal;
+            v.d = ParseTextureBlock(t, Texture{});
+            return v;
+        }
+        if (w == "media" || w == "fog" || w == "rainbow" || w == "sky_sphere" || w == "density" ||
+            w == "normal_map" || w == "slope_map" || w == "texture_map" || w == "density_map" ||
+            w == "interior_texture" || w == "spline" || w == "photons" || w == "radiosity") {
             Next();
             ExpectPunct("{", "after " + w);
             Value v;
@@ -432,6 +438,11 @@ void ResolveNoise(ObjectDesc &o, int generator) {
         auto pig = std::make_shared<PigmentDesc>(*o.material->pigment);
         pig->pattern.noiseGenerator = generator;
         o.material->pigment = pig;
+    }
+    if (o.material && o.material->normal && o.material->normal->pattern.noiseGenerator == 0) {
+        auto nd = std::make_shared<NormalDesc>(*o.material->normal);
+        nd->pattern.noiseGenerator = generator;
+        o.material->normal = nd;
     }
     if (auto *csg = std::get_if<CsgDesc>(&o.shape))
         for (ObjectDesc &c : csg->children) ResolveNoise(c, generator);

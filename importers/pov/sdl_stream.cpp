@@ -35,6 +35,7 @@ const char *Value::KindName() const {
         case VKind::Texture:
             return part == TexPart::Pigment  ? "a pigment"
                    : part == TexPart::Finish ? "a finish"
+                   : part == TexPart::Normal ? "a normal"
                                              : "a texture";
         case VKind::Camera:
             return "a camera";
@@ -434,6 +435,10 @@ void TokenStream::ExpectPunct(std::string_view p, std::string_view what) {
 
 void TokenStream::SkipBlock(const Token &kw) {
     ExpectPunct("{", "after " + kw.text);
+    SkipBlockBody(kw);
+}
+
+void TokenStream::SkipBlockBody(const Token &kw) {
     int depth = 0;
     while (true) {
         Token x = Next();

@@ -56,6 +56,7 @@ class TokenStream {
     };
     // Reads a balanced { ... } block after its keyword `kw` without looking inside.
     void SkipBlock(const Token &kw);
+    void SkipBlockBody(const Token &kw);  // the same, its '{' already read
     void Warn(const Token &at, const std::string &message);
     FileLoc Loc(const Token &t) const;
 

@@ -409,6 +409,140 @@ struct TextureBuilder {
         return ToColorFT(p.ParseColor());
     }
 
+    // normal { [identifier] [pattern [amount]] modifiers }: the body after its '{'.
+    void NormalContents(Texture &tex, const Token &kw) {
+        Token first = p.Peek();
+        std::shared_ptr<NormalDesc> nd;
+        if (first.kind == TokKind::Identifier) {
+            if (Value *v = p.Lookup(first.text); v && v->Kind() == VKind::Texture) {
+                p.Next();
+                const Texture &src = std::get<Texture>(v->d);
+                if (src.m.normal) nd = std::make_shared<NormalDesc>(*src.m.normal);
+                for (auto &a : src.approximations) tex.approximations.push_back(a);
+                first = p.Peek();
+            }
+        }
+        using F = NormalDesc::Form;
+        static const std::map<std::string, F> kForms = {
+            {"bumps", F::Bumps}, {"dents", F::Dents}, {"wrinkles", F::Wrinkles}};
+        if (first.kind == TokKind::Identifier &&
+            (kForms.count(first.text) || ModelledPatterns().count(first.text))) {
+            p.Next();
+            nd = std::make_shared<NormalDesc>();
+            auto form = kForms.find(first.text);
+            if (form != kForms.end()) {
+                nd->form = form->second;
+                nd->pattern.kind = PatternDesc::Kind::Bozo;
+            } else {
+                const PatternInfo &info = ModelledPatterns().at(first.text);
+                nd->pattern.kind = info.kind;
+                nd->pattern.wave = info.wave;
+            }
+            nd->pattern.noiseGenerator = 0;  // the scene's
+            using K = PatternDesc::Kind;
+            if (nd->pattern.Discrete()) {
+                // checker, hexagon and brick normals take a normal per cell.
+                p.NoteApproximation(tex, first, "normal pattern '" + first.text + "' (no bumps)");
+                p.Unget(first);
+                p.SkipBlockBody(kw);
+                return;
+            }
+            if (nd->pattern.kind == K::Gradient) {
+                const Num n = p.ParseNum("the gradient's direction");
+                const Vec3 g = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+                if (!(Length(g) > 0)) p.Fail(first, "gradient needs a non-zero direction");
+                nd->pattern.gradient = Normalize(g);
+            } else if (nd->pattern.kind == K::Spiral1 || nd->pattern.kind == K::Spiral2) {
+                nd->pattern.arms = int(p.ParseFloat("the number of spiral arms"));
+            }
+            p.AcceptPunct(",");
+            if (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("(") || p.Peek().IsPunct("-"))
+                nd->amount = p.ParseFloat("a bump size");
+        } else if (first.kind == TokKind::Identifier && kPatterns.count(first.text)) {
+            p.NoteApproximation(tex, first, "normal pattern '" + first.text + "' (no bumps)");
+            p.SkipBlockBody(kw);
+            return;
+        }
+        std::vector<TransformOp> ops;
+        while (true) {
+            Token m = p.Next();
+            if (m.kind == TokKind::End) p.Fail(kw, "normal not closed");
+            if (m.IsPunct("}")) break;
+            if (m.IsPunct("{")) {
+                p.SkipBlockBody(m);
+                continue;
+            }
+            if (m.kind != TokKind::Identifier) continue;
+            const std::string &w = m.text;
+            if (p.ParseTransformModifier(m, ops)) continue;
+            if (!nd) continue;
+            PatternDesc &pat = nd->pattern;
+            if (w == "bump_size") {
+                nd->amount = p.ParseFloat("a bump size");
+            } else if (w == "accuracy") {
+                nd->accuracy = p.ParseFloat("an accuracy");
+                if (!(nd->accuracy > 0)) p.Fail(m, "a normal's accuracy must be > 0");
+            } else if (w == "slope_map") {
+                nd->slopeMap = ParseSlopeMap(m);
+            } else if (w == "frequency" || w == "phase") {
+                (w == "frequency" ? pat.frequency : pat.phase) = p.ParseFloat(("a " + w).c_str());
+            } else if (w == "ramp_wave" || w == "sine_wave" || w == "triangle_wave" ||
+                       w == "scallop_wave" || w == "cubic_wave" || w == "poly_wave") {
+                using W = PatternDesc::Wave;
+                pat.wave = w == "ramp_wave"       ? W::Ramp
+                           : w == "sine_wave"     ? W::Sine
+                           : w == "triangle_wave" ? W::Triangle
+                           : w == "scallop_wave"  ? W::Scallop
+                           : w == "cubic_wave"    ? W::Cubic
+                                                  : W::Poly;
+                if (pat.wave == W::Poly &&
+                    (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("(")))
+                    pat.exponent = p.ParseFloat("a poly_wave exponent");
+            } else if (w == "turbulence") {
+                const Num n = p.ParseNum("a turbulence");
+                pat.turbulence = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+            } else if (w == "octaves") {
+                pat.octaves = std::clamp(int(p.ParseFloat("octaves")), 1, 10);
+            } else if (w == "omega" || w == "lambda") {
+                (w == "omega" ? pat.omega : pat.lambda) = float(p.ParseFloat(("a " + w).c_str()));
+            } else if (w == "noise_generator") {
+                pat.noiseGenerator = std::clamp(int(p.ParseFloat("a noise generator")), 1, 3);
+            } else if (w == "no_bump_scale") {
+                p.ParseBool();
+                p.NoteApproximation(tex, m, "no_bump_scale");
+            } else {
+                p.NoteApproximation(tex, m, "normal " + w + " (not modelled)");
+                if (p.Peek().IsPunct("{")) p.SkipBlock(m);
+            }
+        }
+        if (nd && !ops.empty()) {
+            TransformDesc td;
+            td.ops = ops;
+            nd->objectFromPattern = td.Compose() * nd->objectFromPattern;
+        }
+        if (nd) tex.m.normal = nd;
+    }
+
+    // slope_map { [value <height, slope>] ... }
+    std::vector<SlopeMapEntry> ParseSlopeMap(const Token &kw) {
+        p.ExpectPunct("{", "after slope_map");
+        std::vector<SlopeMapEntry> map;
+        while (!p.AcceptPunct("}")) {
+            const Token e = p.Next();
+            if (!e.IsPunct("[")) p.Fail(e, "expected '[' in slope_map");
+            SlopeMapEntry entry;
+            entry.value = p.ParseListFloat("a slope map value");
+            p.AcceptPunct(",");
+            const Num hs = p.ParseNum("<height, slope>");
+            entry.height = hs.At(0);
+            entry.slope = hs.n > 1 ? hs.At(1) : 0;
+            p.ExpectPunct("]", "closing the slope map entry");
+            map.push_back(entry);
+        }
+        (void)kw;
+        return map;
+    }
+
     // A pattern pigment, from its keyword to `close`.
     void Pattern(Texture &tex, const char *close) {
         Token kw = p.Next();
@@ -643,8 +777,8 @@ struct TextureBuilder {
                 p.ExpectPunct("{", "after finish");
                 FinishContents(tex, t);
             } else if (t.IsWord("normal")) {
-                p.NoteApproximation(tex, t, "normal { } (bump pattern)");
-                p.SkipBlock(t);
+                p.ExpectPunct("{", "after normal");
+                NormalContents(tex, t);
             } else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
                 // A texture's transform moves its pattern only.
                 MovePattern(tex, ops);
@@ -658,12 +792,20 @@ struct TextureBuilder {
 
     // A transform written in a texture (or material) after its pigment moves the pattern.
     static void MovePattern(Texture &tex, const std::vector<TransformOp> &ops) {
-        if (!tex.m.pigment || ops.empty()) return;
-        auto pig = std::make_shared<PigmentDesc>(*tex.m.pigment);
+        if (ops.empty()) return;
         TransformDesc td;
         td.ops = ops;
-        pig->objectFromPattern = td.Compose() * pig->objectFromPattern;
-        tex.m.pigment = pig;
+        const Transform t = td.Compose();
+        if (tex.m.pigment) {
+            auto pig = std::make_shared<PigmentDesc>(*tex.m.pigment);
+            pig->objectFromPattern = t * pig->objectFromPattern;
+            tex.m.pigment = pig;
+        }
+        if (tex.m.normal) {
+            auto nd = std::make_shared<NormalDesc>(*tex.m.normal);
+            nd->objectFromPattern = t * nd->objectFromPattern;
+            tex.m.normal = nd;
+        }
     }
 
     Texture ParseBlock(const Token &kw, std::optional<Texture> base) {
@@ -671,6 +813,8 @@ struct TextureBuilder {
         p.ExpectPunct("{", "after " + kw.text);
         if (kw.IsWord("pigment")) {
             PigmentContents(tex, kw, "}");
+        } else if (kw.IsWord("normal")) {
+            NormalContents(tex, kw);
         } else if (kw.IsWord("finish")) {
             FinishContents(tex, kw);
         } else if (kw.IsWord("texture")) {
@@ -718,7 +862,7 @@ void TextureReader::ReadDefault(const Token &t) {
                           : k.IsWord("pigment") ? PovSourceEdit::Kind::Pigment
                                                 : PovSourceEdit::Kind::Finish);
         } else if (k.IsWord("normal")) {
-            SkipBlock(k);
+            defaultTexture_ = ParseTextureBlock(k, defaultTexture_);
             RecordEdit(k, PovSourceEdit::Kind::Normal);
         } else {
             Fail(k, "unexpected '" + k.text + "' in #default (expected texture, pigment, finish)");

@@ -102,7 +102,7 @@ struct Value {
     ValueData d;
     // Texture values also say which part they came from, so `pigment { P }` can take a
     // pigment identifier and `finish { F }` a finish identifier.
-    enum class TexPart { Texture, Pigment, Finish };
+    enum class TexPart { Texture, Pigment, Finish, Normal };
     TexPart part = TexPart::Texture;
     VKind Kind() const { return VKind(d.index()); }
     const char *KindName() const;

@@ -625,9 +625,10 @@ TEST(PovImport, PatternPigmentsAreReadOrApproximated) {
 sphere { 0, 1 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> } }
 sphere { 0, 1
   pigment { crackle color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }
-sphere { 0, 1 pigment { rgb 1 } normal { bumps 0.5 scale 0.1 } }
+sphere { 0, 1 pigment { rgb 1 } normal { bumps 0.4 scale 0.1 } }
+sphere { 0, 1 normal { crackle 0.5 } }
 )");
-    ASSERT_EQ(r.scene.objects.size(), 3u);
+    ASSERT_EQ(r.scene.objects.size(), 4u);
     // The checker is modelled: its two colours, its average as the stand-in colour.
     const Material &checker = *r.scene.objects[0].material;
     ASSERT_TRUE(checker.pigment);
@@ -639,9 +640,16 @@ sphere { 0, 1 pigment { rgb 1 } normal { bumps 0.5 scale 0.1 } }
     ExpectColor(r.scene.objects[1].material->color, 0.5, 0.25, 0, "crackle map's average");
     EXPECT_FALSE(r.scene.objects[1].material->pigment);
     ExpectColor(r.scene.objects[2].material->color, 1, 1, 1, "plain colour under a normal");
+    // bumps is modelled (its amount and scale); a crackle normal is not, and is listed.
+    const auto &bumps = r.scene.objects[2].material->normal;
+    ASSERT_TRUE(bumps);
+    EXPECT_EQ(bumps->form, NormalDesc::Form::Bumps);
+    EXPECT_EQ(bumps->amount, 0.4);
+    EXPECT_NEAR(bumps->objectFromPattern.ApplyPoint({1, 0, 0}).x, 0.1, 1e-15);
+    EXPECT_FALSE(r.scene.objects[3].material->normal);
     const std::string a = Joined(r.approximations);
     EXPECT_HAS(a, "test.pov:4:13: pattern pigment 'crackle'");
-    EXPECT_HAS(a, "test.pov:5:33: normal");
+    EXPECT_HAS(a, "test.pov:6:24: normal pattern 'crackle'");
     EXPECT_EQ(r.approximations.size(), 2u) << a;
 }
 

@@ -210,6 +210,23 @@ fog { fog_type 2 distance 8 color rgb 0.9 fog_offset -0.5 fog_alt 0.7 turbulence
 )");
 }
 
+TEST(CompareAppearance, NormalPatterns) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("normals", R"(
+light_source { <3, 8, -6> rgb 1 }
+light_source { <-6, 3, -3> rgb 0.4 }
+plane { y, -1 pigment { rgb 0.8 } normal { bumps 0.6 scale 0.2 } finish { reflection 0.2 } }
+sphere { <-2, 0.2, 0>, 0.9 pigment { rgb <1, 0.6, 0.3> } normal { dents 2 scale 0.3 }
+         finish { phong 0.8 } }
+sphere { <0, 0.2, 0>, 0.9 pigment { rgb 0.9 } normal { wrinkles 0.7 scale 0.4 }
+         finish { specular 0.6 } }
+sphere { <2, 0.2, 0>, 0.9 pigment { rgb <0.4, 0.6, 1> } normal { radial 0.8 frequency 12
+         sine_wave rotate 90*x } finish { phong 0.6 } }
+box { <-3, 1.4, 1>, <3, 2.4, 1.4> pigment { rgb 0.7 }
+      normal { gradient x, 1 slope_map { [0 <0, 1>] [0.5 <1, 0>] [1 <0, -1>] } scale 0.5 } }
+)");
+}
+
 // POV-Ray 3.7's gamma rule, in the written files: an older scene without assumed_gamma is
 // written unencoded (background rgb 0.2 is 51, not 124), assumed_gamma 2.2 decodes the computed
 // colours before the sRGB encoding, and 3.7 (or an explicit assumed_gamma 1) is linear. zeroset's
