@@ -1188,6 +1188,46 @@ bool ObjectReader::FinishKind(ObjectRead &read) {
     return true;
 }
 
+// texture, pigment, finish, material or normal { } on an object, after its keyword `t`: over the
+// object's texture (a texture or material block starts afresh).
+void ObjectReader::ReadObjectTexture(ObjectRead &read, const Token &t) {
+    std::shared_ptr<ObjectVal> &o = read.o;
+    const std::vector<TransformOp> &ops = read.o->desc.transform.ops;
+    const std::string &w = t.text;
+    std::optional<Texture> base = o->texture;
+    if (w == "texture" || w == "material") base.reset();
+    if (w == "normal" && !base) base = DefaultTexture();
+    if (w == "texture" && o->texture && o->hadTextureBlock)
+        NoteApproximation(*o->texture, t, "layered textures (the top layer is used)");
+    const Texture old = o->texture.value_or(Texture{});
+    o->texture = ParseTextureBlock(t, base);
+    // A pattern read now is in the space the object has reached: natively it moves with the
+    // object's whole transform, so undo the transforms given before it.
+    if (!ops.empty()) {
+        TransformDesc td;
+        td.ops = InverseOps(ops);
+        const Transform undo = td.Compose();
+        Material &m = o->texture->m;
+        if (m.pigment && m.pigment != old.m.pigment) {
+            auto pig = std::make_shared<PigmentDesc>(*m.pigment);
+            pig->objectFromPattern = undo * pig->objectFromPattern;
+            m.pigment = pig;
+        }
+        if (m.normal && m.normal != old.m.normal) {
+            auto nd = std::make_shared<NormalDesc>(*m.normal);
+            nd->objectFromPattern = undo * nd->objectFromPattern;
+            m.normal = nd;
+        }
+    }
+    if (o->texture->interior && !o->interior) o->interior = o->texture->interior;
+    if (w == "texture") o->hadTextureBlock = true;
+    RecordEdit(t, w == "texture"   ? PovSourceEdit::Kind::Texture
+                  : w == "pigment" ? PovSourceEdit::Kind::Pigment
+                  : w == "finish"  ? PovSourceEdit::Kind::Finish
+                  : w == "normal"  ? PovSourceEdit::Kind::Normal
+                                   : PovSourceEdit::Kind::Material);
+}
+
 // The modifiers every kind shares (transforms, textures, flags, bounds and clips), up to the
 // object's '}', with the kind's own keywords among them (read.extra).
 void ObjectReader::ReadModifiers(ObjectRead &read) {
@@ -1218,50 +1258,8 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
             continue;
         }
         const std::string &w = t.text;
-        if (w == "texture" || w == "pigment" || w == "finish" || w == "material") {
-            std::optional<Texture> base = o->texture;
-            if (w == "texture" || w == "material") base.reset();
-            if (w == "texture" && o->texture && o->hadTextureBlock)
-                NoteApproximation(*o->texture, t, "layered textures (the top layer is used)");
-            const std::shared_ptr<const PigmentDesc> before =
-                o->texture ? o->texture->m.pigment : nullptr;
-            const std::shared_ptr<const NormalDesc> normalBefore =
-                o->texture ? o->texture->m.normal : nullptr;
-            o->texture = ParseTextureBlock(t, base);
-            // A pattern read now is in the space the object has reached: natively it moves with
-            // the object's whole transform, so undo the transforms given before it.
-            if (o->texture->m.pigment && o->texture->m.pigment != before && !ops.empty()) {
-                auto pig = std::make_shared<PigmentDesc>(*o->texture->m.pigment);
-                TransformDesc undo;
-                undo.ops = InverseOps(ops);
-                pig->objectFromPattern = undo.Compose() * pig->objectFromPattern;
-                o->texture->m.pigment = pig;
-            }
-            if (o->texture->m.normal && o->texture->m.normal != normalBefore && !ops.empty()) {
-                auto nd = std::make_shared<NormalDesc>(*o->texture->m.normal);
-                TransformDesc undo;
-                undo.ops = InverseOps(ops);
-                nd->objectFromPattern = undo.Compose() * nd->objectFromPattern;
-                o->texture->m.normal = nd;
-            }
-            if (o->texture->interior && !o->interior) o->interior = o->texture->interior;
-            if (w == "texture") o->hadTextureBlock = true;
-            RecordEdit(t, w == "texture"   ? PovSourceEdit::Kind::Texture
-                          : w == "pigment" ? PovSourceEdit::Kind::Pigment
-                          : w == "finish"  ? PovSourceEdit::Kind::Finish
-                                           : PovSourceEdit::Kind::Material);
-        } else if (w == "normal") {
-            const std::shared_ptr<const NormalDesc> before =
-                o->texture ? o->texture->m.normal : nullptr;
-            o->texture = ParseTextureBlock(t, o->texture ? *o->texture : DefaultTexture());
-            if (o->texture->m.normal && o->texture->m.normal != before && !ops.empty()) {
-                auto nd = std::make_shared<NormalDesc>(*o->texture->m.normal);
-                TransformDesc undo;
-                undo.ops = InverseOps(ops);
-                nd->objectFromPattern = undo.Compose() * nd->objectFromPattern;
-                o->texture->m.normal = nd;
-            }
-            RecordEdit(t, PovSourceEdit::Kind::Normal);
+        if (w == "texture" || w == "pigment" || w == "finish" || w == "material" || w == "normal") {
+            ReadObjectTexture(read, t);
         } else if (w == "interior") {
             o->interior = ParseInterior(t, o->interior);
             RecordEdit(t, PovSourceEdit::Kind::Interior);

@@ -49,6 +49,7 @@ class ObjectReader : public TextureReader {
     bool ReadKindHead(ObjectRead &read);
     bool FinishKind(ObjectRead &read);
     void ReadModifiers(ObjectRead &read);
+    void ReadObjectTexture(ObjectRead &read, const Token &t);
 };
 
 }  // namespace zs::pov
