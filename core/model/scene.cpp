@@ -97,6 +97,16 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
         for (const SlopeMapEntry &e : n.slopeMap)
             if (!std::isfinite(e.value) || !std::isfinite(e.height) || !std::isfinite(e.slope))
                 Fail(loc, "normal slope map is not finite");
+        const Matrix4 &t = n.objectFromPattern.GetMatrix(),
+                      &ti = n.objectFromPattern.GetInverseMatrix();
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                if (!std::isfinite(t.m[i][j]) || !std::isfinite(ti.m[i][j]))
+                    Fail(loc, "normal transform is singular or not finite");
+        const Vec3 g = n.pattern.gradient;
+        for (double v : {g.x, g.y, g.z, n.pattern.frequency, n.pattern.phase, n.pattern.exponent,
+                         n.pattern.turbulence.x, n.pattern.turbulence.y, n.pattern.turbulence.z})
+            if (!std::isfinite(v)) Fail(loc, "normal pattern value is not finite");
     }
     if (m.pigment) {
         const PigmentDesc &p = *m.pigment;
@@ -112,6 +122,10 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
             Fail(loc, "pattern needs " + std::to_string(p.pattern.Cells()) + " colours");
         if (!p.pattern.Discrete() && p.colorMap.empty()) Fail(loc, "pattern needs a colour map");
         const Vec3 g = p.pattern.gradient, b = p.pattern.brickSize;
+        for (double v :
+             {p.pattern.turbulence.x, p.pattern.turbulence.y, p.pattern.turbulence.z,
+              double(p.pattern.omega), double(p.pattern.lambda), p.pattern.agateTurbulence})
+            if (!std::isfinite(v)) Fail(loc, "pattern turbulence is not finite");
         for (double v : {g.x, g.y, g.z, b.x, b.y, b.z, p.pattern.mortar, p.pattern.frequency,
                          p.pattern.phase, p.pattern.exponent})
             if (!std::isfinite(v)) Fail(loc, "pattern value is not finite");

@@ -114,7 +114,8 @@ double SCurve(double t) { return t * t * (3.0 - 2.0 * t); }
 // The lattice cell of one coordinate: its index (wrapped to 12 bits) and the offset inside it.
 // POV-Ray rounds negative coordinates down with a 1e-10 slack.
 void Cell(double v, int &index, double &offset) {
-    v = std::clamp(v, -1e9, 1e9);  // the lattice repeats every 4096 cells; keep int in range
+    // The lattice repeats every 4096 cells; keep the conversion to int in range (NaN too).
+    v = std::isnan(v) ? 0 : std::clamp(v, -1e9, 1e9);
     const int whole = v >= 0 ? int(v) : int(v - (1 - 1e-10));
     index = (whole + 10000) & 0xFFF;
     offset = v - whole;
@@ -150,7 +151,7 @@ double PerlinNoise(const Point3 &p) {
     int b0[3], b1[3];
     double r0[3], r1[3];
     for (int i = 0; i < 3; ++i) {
-        const double v = p[i] + 10000000.023157213;
+        const double v = (std::isnan(p[i]) ? 0 : std::clamp(p[i], -1e9, 1e9)) + 10000000.023157213;
         const int whole = int(std::floor(v));
         b0[i] = whole & (Tables::kGradients - 1);
         b1[i] = (b0[i] + 1) & (Tables::kGradients - 1);

@@ -35,9 +35,10 @@ double TriangleWave(double v) {
 }
 
 int Checker(const Point3 &p) {
-    const long sum = long(std::floor(p.x + kPovEpsilon)) + long(std::floor(p.y + kPovEpsilon)) +
-                     long(std::floor(p.z + kPovEpsilon));
-    return int(sum & 1);
+    // In doubles: the parity of the sum of the three cells (no integer overflow far out).
+    const double sum = std::floor(p.x + kPovEpsilon) + std::floor(p.y + kPovEpsilon) +
+                       std::floor(p.z + kPovEpsilon);
+    return std::fmod(sum, 2.0) != 0 ? 1 : 0;
 }
 
 // Hexagons in the x-z plane, three colours, tiled by a 6 x 6 grid of half-triangle blocks.
@@ -65,7 +66,7 @@ int Hexagon(const Point3 &p) {
 
 // The fractional part in [0, 1) of v / size, with POV-Ray's truncation toward zero.
 double BrickFrac(double v) {
-    double f = v - double(long(v));
+    double f = v - std::trunc(v);
     return f < 0 ? f + 1 : f;
 }
 
@@ -181,8 +182,18 @@ double RawValue(const PatternDesc &pat, const Point3 &p) {
 
 }  // namespace
 
-Point3 WarpedPoint(const PatternDesc &pat, const Point3 &p) {
+namespace {
+// Far points are held at 1e9 (POV-Ray holds them at 1e17): the patterns' cell arithmetic stays
+// in range, and NaN becomes 0.
+Point3 Held(const Point3 &p) {
+    auto hold = [](double v) { return std::isnan(v) ? 0.0 : std::clamp(v, -1e9, 1e9); };
+    return {hold(p.x), hold(p.y), hold(p.z)};
+}
+}  // namespace
+
+Point3 WarpedPoint(const PatternDesc &pat, const Point3 &pIn) {
     using K = PatternDesc::Kind;
+    const Point3 p = Held(pIn);
     // Classic turbulence displaces the point, except where the pattern uses it itself.
     if (pat.kind == K::Marble || pat.kind == K::Wood || IsBlack(pat.turbulence)) return p;
     const Vec3 t = DTurbulence(p, Turb(pat));
@@ -193,8 +204,9 @@ double PatternValue(const PatternDesc &pat, const Point3 &p) {
     return PatternValueWarped(pat, WarpedPoint(pat, p));
 }
 
-double PatternValueWarped(const PatternDesc &pat, const Point3 &q) {
+double PatternValueWarped(const PatternDesc &pat, const Point3 &qIn) {
     using K = PatternDesc::Kind;
+    const Point3 q = Held(qIn);
     if (pat.kind == K::Checker) return Checker(q);
     if (pat.kind == K::Hexagon) return Hexagon(q);
     if (pat.kind == K::Brick) return Brick(q, pat.brickSize, pat.mortar);

@@ -64,6 +64,12 @@ LightRay TowardsLight(const LightDesc &light, const Point3 &p) {
     using Type = LightDesc::Type;
     LightRay r;
     const Vec3 toCenter = light.position - p;
+    if (light.type == Type::Point && !light.parallel && light.fadePower == 0) {
+        // The common case, on every hit: no axis, no attenuation.
+        r.distance = Length(toCenter);
+        if (r.distance > 0) r.direction = toCenter / r.distance;
+        return r;
+    }
     const Vec3 axis = Normalize(light.pointAt - light.position);  // where it shines
     if (light.type == Type::Cylinder) {
         const Vec3 back = light.position - light.pointAt;
@@ -552,8 +558,9 @@ RGB RenderScene::Fogged(const Ray &r, double depth, const RGB &color, const Path
 
 RGB RenderScene::Li(const Ray &r, const PathState &path, TraceContext &ctx) const {
     std::optional<SurfaceInteraction> si = Trace(r, ctx.stats, path.Skip());
-    if (!si) return Fogged(r, kMissDepth, Sky(r), path);
-    return Fogged(r, Distance(si->p, r.o), Shade(r, *si, path, ctx), path);
+    if (!si) return fogs_.empty() ? Sky(r) : Fogged(r, kMissDepth, Sky(r), path);
+    const RGB c = Shade(r, *si, path, ctx);
+    return fogs_.empty() ? c : Fogged(r, Distance(si->p, r.o), c, path);
 }
 
 RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
@@ -595,6 +602,7 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
     // image plane along the forward axis, it is the hit's offset from the origin along that axis.
     const Vec3 forward = Normalize(camera_.Direction());
 
+    const PathState camera;  // a camera ray's place on its path
     std::atomic<int> nextTile{0};
     std::mutex statsMutex;
     Progress progress(opt.progress, tileCount);
@@ -627,13 +635,14 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                             ++stats.cameraRays;
                             std::optional<SurfaceInteraction> si = Trace(ray, stats, kNoImage);
                             if (!si) {
-                                sum += opt.transparent
-                                           ? background
-                                           : Fogged(ray, kMissDepth, Sky(ray), PathState{});
+                                sum += opt.transparent ? background
+                                       : fogs_.empty() ? Sky(ray)
+                                                       : Fogged(ray, kMissDepth, Sky(ray), camera);
                                 continue;
                             }
-                            sum += Fogged(ray, Distance(si->p, ray.o),
-                                          Shade(ray, *si, PathState{}, ctx), PathState{});
+                            const RGB c = Shade(ray, *si, camera, ctx);
+                            sum +=
+                                fogs_.empty() ? c : Fogged(ray, Distance(si->p, ray.o), c, camera);
                             covered += 1;
                             if (opt.geometry) {
                                 // Along the ray from its origin: POV-Ray's depth (its fog's).
