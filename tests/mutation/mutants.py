@@ -38,13 +38,13 @@ CASES = [
     ("import-drop-transform", "import.pov", {"mask"}),
     ("import-csg-op", "import.pov", {"mask"}),
     ("import-inverse", "import.pov", {"mask"}),
-    # Not a mutant: zeroset's import does not model no_image yet, and draws the object.
-    ("", "no_image.pov", {"mask"}),
 ]
 
 # Each scene without a mutant passes (exit 0, or 3 for a .pov whose beauty is not counted):
 # every failure above is the mutant's.
-CONTROLS = ["spheres.yaml", "blob.yaml", "torus.yaml", "import.pov"]
+# no_image.pov: an object POV-Ray hides from camera rays, which the import models (it used to be
+# drawn, and compare caught that as a mask failure).
+CONTROLS = ["spheres.yaml", "blob.yaml", "torus.yaml", "import.pov", "no_image.pov"]
 
 # The sweeps: each mutant at amounts from large to small, stopping after the first one compare
 # does not catch. (mutant, scene, amounts, unit)
