@@ -78,6 +78,20 @@ void CheckSolver(const std::string &name, const FileLoc &loc) {
         Fail(loc, "unknown solver '" + name + "' (expected one of: " + SolverList() + ")");
 }
 
+// What a pigment's and a normal's patterns share: finite values and an invertible transform.
+void CheckPattern(const PatternDesc &p, const Transform &objectFromPattern, const FileLoc &loc,
+                  const std::string &what) {
+    const Vec3 g = p.gradient, t = p.turbulence;
+    for (double v : {g.x, g.y, g.z, p.frequency, p.phase, p.exponent, t.x, t.y, t.z,
+                     double(p.omega), double(p.lambda), p.agateTurbulence})
+        if (!std::isfinite(v)) Fail(loc, what + " pattern value is not finite");
+    const Matrix4 &m = objectFromPattern.GetMatrix(), &mi = objectFromPattern.GetInverseMatrix();
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            if (!std::isfinite(m.m[i][j]) || !std::isfinite(mi.m[i][j]))
+                Fail(loc, what + " transform is singular or not finite");
+}
+
 void CheckMaterial(const Material &m, const FileLoc &loc) {
     if (!Finite(m.color)) Fail(loc, "material color is not finite");
     for (double v : {m.ambient, m.diffuse, m.brilliance, m.phong, m.phongSize, m.specular,
@@ -97,16 +111,7 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
         for (const SlopeMapEntry &e : n.slopeMap)
             if (!std::isfinite(e.value) || !std::isfinite(e.height) || !std::isfinite(e.slope))
                 Fail(loc, "normal slope map is not finite");
-        const Matrix4 &t = n.objectFromPattern.GetMatrix(),
-                      &ti = n.objectFromPattern.GetInverseMatrix();
-        for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 4; ++j)
-                if (!std::isfinite(t.m[i][j]) || !std::isfinite(ti.m[i][j]))
-                    Fail(loc, "normal transform is singular or not finite");
-        const Vec3 g = n.pattern.gradient;
-        for (double v : {g.x, g.y, g.z, n.pattern.frequency, n.pattern.phase, n.pattern.exponent,
-                         n.pattern.turbulence.x, n.pattern.turbulence.y, n.pattern.turbulence.z})
-            if (!std::isfinite(v)) Fail(loc, "normal pattern value is not finite");
+        CheckPattern(n.pattern, n.objectFromPattern, loc, "normal");
     }
     if (m.pigment) {
         const PigmentDesc &p = *m.pigment;
@@ -121,21 +126,11 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
         if (p.pattern.Discrete() && p.colors.size() != size_t(p.pattern.Cells()))
             Fail(loc, "pattern needs " + std::to_string(p.pattern.Cells()) + " colours");
         if (!p.pattern.Discrete() && p.colorMap.empty()) Fail(loc, "pattern needs a colour map");
-        const Vec3 g = p.pattern.gradient, b = p.pattern.brickSize;
-        for (double v :
-             {p.pattern.turbulence.x, p.pattern.turbulence.y, p.pattern.turbulence.z,
-              double(p.pattern.omega), double(p.pattern.lambda), p.pattern.agateTurbulence})
-            if (!std::isfinite(v)) Fail(loc, "pattern turbulence is not finite");
-        for (double v : {g.x, g.y, g.z, b.x, b.y, b.z, p.pattern.mortar, p.pattern.frequency,
-                         p.pattern.phase, p.pattern.exponent})
-            if (!std::isfinite(v)) Fail(loc, "pattern value is not finite");
+        CheckPattern(p.pattern, p.objectFromPattern, loc, "pigment");
+        const Vec3 b = p.pattern.brickSize;
+        for (double v : {b.x, b.y, b.z, p.pattern.mortar})
+            if (!std::isfinite(v)) Fail(loc, "pigment pattern value is not finite");
         if (!(b.x > 0 && b.y > 0 && b.z > 0)) Fail(loc, "brick_size must be > 0");
-        const Matrix4 &t = p.objectFromPattern.GetMatrix(),
-                      &ti = p.objectFromPattern.GetInverseMatrix();
-        for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 4; ++j)
-                if (!std::isfinite(t.m[i][j]) || !std::isfinite(ti.m[i][j]))
-                    Fail(loc, "pigment transform is singular or not finite");
     }
 }
 
