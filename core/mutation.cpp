@@ -80,6 +80,8 @@ const std::vector<Mutant> &AllMutants() {
         {"grazing-root", 0.05,
          "where a ray's first two crossings of an object lie within AMOUNT "
          "(relative) of each other, the second is taken"},
+        {"highlight", 0.2, "every phong and specular highlight times (1 + AMOUNT)"},
+        {"layer-order", kNone, "a layered texture's layers composited bottom first"},
         {"import-drop-object", kNone, "the .pov import leaves out the scene's last object"},
         {"import-add-object", kNone, "the .pov import adds a sphere at the camera's look_at"},
         {"import-drop-transform", kNone, "the .pov import ignores an object's first translate"},

@@ -73,10 +73,16 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         storage.materials.push_back(*obj.material);
         Material &m = storage.materials.back();
         // A pattern is fixed to the object that holds the material (and moves with it).
-        if (m.normal)
-            m.normalFromRender = (renderFromObject * m.normal->objectFromPattern).Inverse();
-        if (m.pigment)
-            m.patternFromRender = (renderFromObject * m.pigment->objectFromPattern).Inverse();
+        auto place = [&](Material &layer) {
+            if (layer.normal)
+                layer.normalFromRender =
+                    (renderFromObject * layer.normal->objectFromPattern).Inverse();
+            if (layer.pigment)
+                layer.patternFromRender =
+                    (renderFromObject * layer.pigment->objectFromPattern).Inverse();
+        };
+        place(m);
+        for (Material &layer : m.under) place(layer);
         material = &m;
     }
     if (!material) {

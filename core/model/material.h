@@ -1,10 +1,13 @@
 // POV-Ray 3.7's classic texture: a pigment (a colour, or a pattern of colours, each with filter and
-// transmit), the classic finish, and the interior a transparent object refracts and fades with.
-// Shaded by RenderScene::Shade (core/render/render.cpp), formula for formula POV-Ray's (trace.cpp):
-// colour × ambient light × ambient × opacity; per light reaching the point, the light's colour ×
-// (colour × diffuse × opacity · cos^brilliance + phong · cos_R^phong_size + specular ·
-// cos_H^(1/roughness)); plus reflection × the reflected ray's colour; plus the transmitted ray's
-// colour × (colour × filter + transmit), refracted by the interior's ior and faded with distance.
+// transmit), an optional normal pattern, the classic finish, layers under it, and the interior a
+// transparent object refracts and fades with. Shaded by RenderScene::Shade
+// (core/render/render.cpp), formula for formula POV-Ray's (trace.cpp ComputeLightedTexture): per
+// layer, top first, colour × (ambient light × ambient + emission) × opacity; per light reaching
+// the point, the light's colour × (colour × diffuse × opacity · cos^brilliance + phong ·
+// cos_R^phong_size + specular · cos_H^(1/roughness)), highlights tinted by metallic, the whole
+// tinted by irid; all of it × what the layers above let through; plus each layer's reflectivity
+// × its reflected ray's colour; plus the transmitted ray's colour × the product of the layers'
+// (colour × filter + transmit), refracted by the interior's ior and faded with distance.
 // Patterns are evaluated by core/render/pattern.h. Defaults are POV-Ray's, except the colour,
 // which POV-Ray leaves black.
 #pragma once
@@ -158,35 +161,66 @@ struct NormalDesc {
     bool operator==(const NormalDesc &o) const = default;
 };
 
+// The most layers one texture may have (the renderer keeps each layer's state on the stack).
+inline constexpr size_t kMaxTextureLayers = 32;
+
+// One texture layer's or a plain texture's finish values, and the layers under it.
 struct Material {
     RGB color{1, 1, 1};  // pigment { rgb <...> }; with a pattern: its average, for previews
     double filter = 0, transmit = 0;             // pigment { rgbft <..., f, t> }
     std::shared_ptr<const PigmentDesc> pigment;  // a pattern pigment; null: the colour above
     std::shared_ptr<const NormalDesc> normal;    // normal { }; null: the surface's own
-    double ambient = 0.1;                        // finish { ambient }
+    RGB ambient{0.1, 0.1, 0.1};                  // finish { ambient }
+    RGB emission;                                // finish { emission } (POV-Ray 3.7)
     double diffuse = 0.6;                        // finish { diffuse }
+    double diffuseBack = 0;                      // finish { diffuse front, back }
     double brilliance = 1;                       // finish { brilliance }
     double phong = 0;                            // finish { phong }
     double phongSize = 40;                       // finish { phong_size }
     double specular = 0;                         // finish { specular }
     double roughness = 0.05;                     // finish { roughness }
-    double reflection = 0;                       // finish { reflection }
+    double metallic = 0;                         // finish { metallic }: highlights take the colour
+    double crand = 0;                            // finish { crand }: graininess
+    // finish { irid { amount thickness t turbulence u } }: thin-film interference.
+    double irid = 0, iridThickness = 0, iridTurbulence = 0;
+    // finish { reflection { min, max fresnel falloff exponent metallic } }: the reflectivity
+    // facing the ray (min) and at grazing incidence (max), blended by (1 - cos)^falloff or by
+    // Fresnel's formula for the interior's ior; the reflected colour is raised to 1/exponent.
+    // reflection x (one value) sets both.
+    RGB reflectionMin, reflectionMax;
+    bool fresnel = false;
+    double reflectionFalloff = 1, reflectionExponent = 1, reflectionMetallic = 0;
+    bool conserveEnergy = false;  // finish { conserve_energy }: reflection takes from transmission
     // interior { ior fade_distance fade_power fade_color }: the object's inside, for the rays it
-    // transmits. fade_distance 0: no fading.
+    // transmits. fade_distance 0: no fading. (Only the top layer's is used.)
     double ior = 1;
     double fadeDistance = 0, fadePower = 0;
     RGB fadeColor{0, 0, 0};
+    // interior { caustics c }: POV-Ray's fake caustics, light passing through the surface in
+    // a shadow brightened by 1 + |cos|^(45 c) at each crossing (0: none).
+    double caustics = 0;
+    // texture { } texture { } on one object: the layers under this one, top first (POV-Ray puts
+    // a later texture on top of an earlier one); each layer has its own pigment, normal and
+    // finish, and shows where the layers above it let light through.
+    std::vector<Material> under;
     // Set by BuildObjects (core/build), not by importers: render space → pattern space.
     // (and of the normal's pattern)
     Transform patternFromRender, normalFromRender;
 
     ColorFT PlainColor() const { return {color, filter, transmit}; }
+    bool Reflects() const { return !reflectionMin.IsBlack() || !reflectionMax.IsBlack(); }
     bool Transparent() const {
-        if (!pigment) return filter != 0 || transmit != 0;
         auto clear = [](const ColorFT &c) { return c.filter != 0 || c.transmit != 0; };
-        return std::any_of(pigment->colors.begin(), pigment->colors.end(), clear) ||
-               std::any_of(pigment->colorMap.begin(), pigment->colorMap.end(),
-                           [&](const ColorMapEntry &e) { return clear(e.color); });
+        bool top;
+        if (!pigment)
+            top = filter != 0 || transmit != 0;
+        else
+            top = std::any_of(pigment->colors.begin(), pigment->colors.end(), clear) ||
+                  std::any_of(pigment->colorMap.begin(), pigment->colorMap.end(),
+                              [&](const ColorMapEntry &e) { return clear(e.color); });
+        // A layered texture is see-through only where every layer is.
+        return top && std::all_of(under.begin(), under.end(),
+                                  [](const Material &m) { return m.Transparent(); });
     }
     bool operator==(const Material &o) const {
         auto samePigment = [&] {
@@ -196,11 +230,18 @@ struct Material {
             return normal == o.normal || (normal && o.normal && *normal == *o.normal);
         };
         return color == o.color && filter == o.filter && transmit == o.transmit && samePigment() &&
-               sameNormal() && ambient == o.ambient && diffuse == o.diffuse &&
-               brilliance == o.brilliance && phong == o.phong && phongSize == o.phongSize &&
-               specular == o.specular && roughness == o.roughness && reflection == o.reflection &&
+               sameNormal() && ambient == o.ambient && emission == o.emission &&
+               diffuse == o.diffuse && diffuseBack == o.diffuseBack && brilliance == o.brilliance &&
+               phong == o.phong && phongSize == o.phongSize && specular == o.specular &&
+               roughness == o.roughness && metallic == o.metallic && crand == o.crand &&
+               irid == o.irid && iridThickness == o.iridThickness &&
+               iridTurbulence == o.iridTurbulence && reflectionMin == o.reflectionMin &&
+               reflectionMax == o.reflectionMax && fresnel == o.fresnel &&
+               reflectionFalloff == o.reflectionFalloff &&
+               reflectionExponent == o.reflectionExponent &&
+               reflectionMetallic == o.reflectionMetallic && conserveEnergy == o.conserveEnergy &&
                ior == o.ior && fadeDistance == o.fadeDistance && fadePower == o.fadePower &&
-               fadeColor == o.fadeColor;
+               fadeColor == o.fadeColor && caustics == o.caustics && under == o.under;
     }
 };
 

@@ -94,13 +94,20 @@ void CheckPattern(const PatternDesc &p, const Transform &objectFromPattern, cons
 
 void CheckMaterial(const Material &m, const FileLoc &loc) {
     if (!Finite(m.color)) Fail(loc, "material color is not finite");
-    for (double v : {m.ambient, m.diffuse, m.brilliance, m.phong, m.phongSize, m.specular,
-                     m.roughness, m.reflection})
+    for (const RGB &c : {m.ambient, m.emission, m.reflectionMin, m.reflectionMax})
+        if (!Finite(c)) Fail(loc, "material colour value is not finite");
+    for (double v : {m.diffuse, m.diffuseBack, m.brilliance, m.phong, m.phongSize, m.specular,
+                     m.roughness, m.metallic, m.crand, m.irid, m.iridThickness, m.iridTurbulence,
+                     m.reflectionFalloff, m.reflectionExponent, m.reflectionMetallic})
         if (!Finite(v)) Fail(loc, "material value is not finite");
+    if (m.reflectionExponent == 0) Fail(loc, "reflection exponent must not be 0");
+    if (m.under.size() + 1 > kMaxTextureLayers)
+        Fail(loc, "more than " + std::to_string(kMaxTextureLayers) + " texture layers");
+    for (const Material &layer : m.under) CheckMaterial(layer, loc);
     if (!(m.roughness > 0)) Fail(loc, "roughness must be > 0, got " + FormatDouble(m.roughness));
     if (m.phongSize < 0) Fail(loc, "phong_size must be >= 0, got " + FormatDouble(m.phongSize));
     if (m.brilliance < 0) Fail(loc, "brilliance must be >= 0, got " + FormatDouble(m.brilliance));
-    for (double v : {m.filter, m.transmit, m.ior, m.fadeDistance, m.fadePower})
+    for (double v : {m.filter, m.transmit, m.ior, m.fadeDistance, m.fadePower, m.caustics})
         if (!Finite(v)) Fail(loc, "material value is not finite");
     if (!Finite(m.fadeColor)) Fail(loc, "material fade_color is not finite");
     if (!(m.ior > 0)) Fail(loc, "ior must be > 0, got " + FormatDouble(m.ior));

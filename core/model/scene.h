@@ -120,6 +120,9 @@ struct RenderSettings {
     // file gets the computed values as they are, unencoded (the linear image is then their sRGB
     // decoding, so that the sRGB writer puts them back).
     bool gammaOff = false;
+    // global_settings { irid_wavelength }: the wavelengths (in POV-Ray's units) irid's film
+    // interference is computed for, red, green and blue.
+    RGB iridWavelength{0.70, 0.52, 0.48};
     std::string solver = "auto";
     // Target error of every hit distance, in scene units (like POV-Ray's isosurface `accuracy`,
     // but for every method: solvers stop once the root is that close); 0: full double precision.

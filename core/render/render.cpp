@@ -2,11 +2,16 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <new>
 #include <thread>
+#include <type_traits>
 
 #include "core/mutation.h"
 #include "core/render/interrupt.h"
@@ -52,6 +57,56 @@ struct LightRay {
     Vec3 direction;
     double distance = 0, attenuation = 1;
 };
+
+// POV-Ray's ComputeReflectivity: the reflection's colour at cos(incidence) cosI, blended from
+// min (facing) to max (grazing) by (1 - cosI)^falloff or by Fresnel's formula (unpolarised) for
+// the ior ratio; scales the reflected ray's weight.
+RGB Reflectivity(const Material &m, double cosI, double ior, double &weight) {
+    const RGB &lo = m.reflectionMin, &hi = m.reflectionMax;
+    if (!m.fresnel && lo == hi) {  // reflection x: the same at every angle
+        weight *= hi.Max();
+        return hi;
+    }
+    if (!m.fresnel) {
+        weight *= std::max(hi.Max(), lo.Max());
+        const double f = std::abs(m.reflectionFalloff - 1) > kPovEpsilon
+                             ? std::pow(1 - cosI, m.reflectionFalloff)
+                             : 1 - cosI;
+        if (std::abs(f) < kPovEpsilon) return lo;
+        if (std::abs(f - 1) < kPovEpsilon) return hi;
+        return hi * f + lo * (1 - f);
+    }
+    RGB r = hi;
+    if (const double sq = ior * ior + cosI * cosI - 1; sq > 0) {
+        const double g = std::sqrt(sq);
+        auto sqr = [](double v) { return v * v; };
+        double f = 0.5 * sqr(g - cosI) / sqr(g + cosI);
+        f *= 1 + sqr(cosI * (g + cosI) - 1) / sqr(cosI * (g - cosI) + 1);
+        f = std::clamp(f, 0.0, 1.0);
+        r = hi * f + lo * (1 - f);
+    }
+    weight *= r.Max();
+    return r;
+}
+
+// metallic: highlights (and metallic reflections) tinted by the surface colour, less so towards
+// grazing incidence (POV-Ray's empirical Fresnel curve of the angle whose cosine is cosA).
+RGB MetallicTint(double metallic, double cosA, const RGB &color) {
+    const double x = std::abs(std::acos(std::clamp(cosA, -1.0, 1.0))) / (kPi / 2);
+    const double f = std::clamp(0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903, 0.0, 1.0);
+    const double k = metallic * (1 - f);
+    return {1 + k * (color.r - 1), 1 + k * (color.g - 1), 1 + k * (color.b - 1)};
+}
+
+// crand's grain: a number in [0, 1) fixed by the point and the light (the same image on any
+// thread count and every run; POV-Ray draws from a random sequence instead).
+double Grain(const Point3 &p, size_t light) {
+    uint64_t h = std::hash<double>{}(p.x) ^ (std::hash<double>{}(p.y) << 1) ^
+                 (std::hash<double>{}(p.z) << 2) ^ (uint64_t(light) * 0x9E3779B97F4A7C15ull);
+    h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
+    h = (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
+    return double((h ^ (h >> 33)) >> 11) * 0x1.0p-53;
+}
 
 double CubicStep(double low, double high, double x) {
     if (x < low) return 0;
@@ -199,6 +254,7 @@ RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, i
       sky_(scene.skySphere),
       fogs_(scene.fogs),
       noiseGenerator_(scene.noiseGenerator),
+      iridWavelength_(scene.settings.iridWavelength),
       adcBailout_(scene.settings.adcBailout) {
     for (const Material &m : objects_.materials) anyTransparent_ |= m.Transparent();
     for (size_t i = 0; i < objects_.shapes.size(); ++i)
@@ -212,6 +268,12 @@ bool RenderScene::SurfaceBetween(const Point3 &a, const Point3 &b) const {
     for (const Shape *s : elements_)
         if (s->Inside(a) != s->Inside(b)) return true;
     return false;
+}
+
+int RenderScene::SurfacesBetween(const Point3 &a, const Point3 &b) const {
+    int n = 0;
+    for (const Shape *s : elements_) n += s->Inside(a) != s->Inside(b);
+    return n;
 }
 
 int RenderScene::NormalOrientation(const Ray &r) const {
@@ -249,8 +311,11 @@ RGB RenderScene::Shadowed(const SurfaceInteraction &si, const Point3 &target, RG
         return color;
     }
     // Through transparent objects: every surface the segment crosses filters the light by what
-    // its pigment transmits there (and by the fade of an interior the lit point's ray is in),
-    // until an opaque one stops it. No refraction, no caustics: POV-Ray's filtered shadows.
+    // its pigment transmits there (and by the fade of the interior it leaves: the shadow ray
+    // starts in the interiors of the ray that found the point, and enters and leaves objects at
+    // their surfaces), until an opaque one stops it. No refraction: POV-Ray's filtered shadows,
+    // with its fake caustics.
+    Interiors inside = path.interiors;
     for (int crossings = 0; crossings < 64; ++crossings) {
         const Ray shadow{o, target - o};
         const std::optional<ShapeHit> hit = aggregate_.Intersect(shadow, 0, 1, kNoShadow);
@@ -259,11 +324,26 @@ RGB RenderScene::Shadowed(const SurfaceInteraction &si, const Point3 &target, RG
         if (!IsFinite(at.p) || !IsFinite(at.n)) return color;
         static const Material kDefault;
         const Material &m = at.material ? *at.material : kDefault;
-        const RGB through = MaterialColor(m, at.p).Transmitted();
+        RGB through = MaterialColor(m, at.p).Transmitted();
+        for (const Material &layer : m.under)
+            if (!through.IsBlack()) through *= MaterialColor(layer, at.p).Transmitted();
         if (through.IsBlack()) return {};
+        if (m.caustics != 0) {
+            // POV-Ray's fake caustics: each layer brightens the light by 1 + |cos|^(45 c).
+            const Vec3 d = Normalize(shadow.d);
+            for (size_t i = 0; i <= m.under.size(); ++i) {
+                const Material &layer = i == 0 ? m : m.under[i - 1];
+                const Normal3 n = layer.normal ? PerturbedNormal(*layer.normal,
+                                                                 layer.normalFromRender, at.p, at.n)
+                                               : at.n;
+                through = through * (1 + std::pow(std::abs(Dot(n, d)), 45 * m.caustics));
+            }
+        }
         color *= through;
-        if (m.fadeDistance != 0 && m.fadePower > 0 && path.interiors.Contains(&m))
+        if (m.fadeDistance != 0 && m.fadePower > 0 && inside.Contains(&m))
             color *= Fade(m, Distance(at.p, o));
+        // The shadow ray enters or leaves the object here (POV-Ray's ComputeShadowMedia).
+        if (!inside.Remove(&m)) inside.Push(&m);
         if (color.Max() < 1e-10) return {};
         o = OffsetOrigin(at, shadow.d);
     }
@@ -377,35 +457,102 @@ RGB RenderScene::Transmit(const Ray &r, const SurfaceInteraction &si, const Norm
         next.reflected = true;
         const Vec3 refl = d + n * (2 * cosI);
         ++ctx.stats.reflectionRays;
-        return Li({OffsetOrigin(si, refl), refl}, next, ctx);
+        const RGB seen = Li({OffsetOrigin(si, refl), refl}, next, ctx);
+        // A reflection, irid's film tints it (POV-Ray's ComputeReflection).
+        return m->irid > 0 ? seen * Iridescence(*m, Normalize(refl), d, n, si.p) : seen;
     }
     const Vec3 t = d * ior + n * (ior * cosI - std::sqrt(k));
     ++ctx.stats.transmittedRays;
     return Li({OffsetOrigin(si, t), t}, next, ctx);
 }
 
+RGB RenderScene::Iridescence(const Material &m, const Vec3 &l, const Vec3 &eye, const Normal3 &n,
+                             const Point3 &p) const {
+    double thickness = m.iridThickness;
+    if (m.iridTurbulence != 0) {
+        // POV-Ray's fixed turbulence for the film: 5 octaves, omega 0.5, lambda 2.
+        const double t = Turbulence(p, {5, 0.5f, 2.0f}, noiseGenerator_);
+        thickness *= 1 + (2 * t - 1) * m.iridTurbulence;
+    }
+    const double phase = 2 * kPi * thickness * (std::abs(Dot(n, l)) + std::abs(Dot(n, eye)));
+    const RGB &w = iridWavelength_;
+    return {1 + m.irid * std::cos(phase / w.r), 1 + m.irid * std::cos(phase / w.g),
+            1 + m.irid * std::cos(phase / w.b)};
+}
+
 RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
                        TraceContext &ctx) const {
     static const Material kDefault;
-    const Material &m = si.material ? *si.material : kDefault;
-    Vec3 eye = Normalize(r.d);
+    const Material &top = si.material ? *si.material : kDefault;
+    const Vec3 eye = Normalize(r.d);
     const Normal3 raw = FaceForward(si.n, -eye);  // POV-Ray shades facing the viewer
-    // normal { }: the shading normal, perturbed in the pattern's space.
-    const Normal3 n = m.normal ? PerturbedNormal(*m.normal, m.normalFromRender, si.p, raw) : raw;
-    const ColorFT pigment = MaterialColor(m, si.p);
-    const RGB &color = pigment.rgb;
-    // A transparent surface's own light is scaled by its opacity; its highlights are not.
-    const double opacity = pigment.Opacity(legacyOpacity_);
-    RGB c = color * ambientLight_ * (m.ambient * opacity);
+
+    // The texture's layers, top first (POV-Ray's ComputeLightedTexture): each shows where the
+    // ones above it let light through (`filter` on arrival), with its own normal, pigment and
+    // finish. The layers below stop counting once too little light gets to them.
+    struct Layer {
+        const Material *m;
+        Normal3 n;
+        ColorFT pigment;
+        double opacity;    // the share of the layer's own light
+        RGB filter;        // what the layers above let through
+        RGB reflectivity;  // of this layer's reflection, and its ray's weight
+        double reflectionWeight;
+        bool lit;  // has a diffuse, phong or specular term
+    };
+    static_assert(std::is_trivially_destructible_v<Layer>);
+    // Room for a few layers on the stack, constructed as they are reached (most textures have
+    // one; Shade recurses, so its frame stays small), on the heap for more.
+    constexpr size_t kInlineLayers = 4;
+    alignas(Layer) unsigned char storage[sizeof(Layer) * kInlineLayers];
+    std::unique_ptr<Layer[]> more;
+    Layer *layers = reinterpret_cast<Layer *>(storage);
+    if (top.under.size() >= kInlineLayers) {
+        more.reset(new Layer[top.under.size() + 1]);
+        layers = more.get();
+    }
+    size_t count = 0;
+    RGB filter{1, 1, 1};
+    double trans = 1;
+    RGB c;
+    for (size_t i = 0; i <= top.under.size() && trans > adcBailout_; ++i) {
+        const size_t k = ZS_MUTANT("layer-order") ? top.under.size() - i : i;
+        const Material &m = k == 0 ? top : top.under[k - 1];
+        // normal { }: the shading normal, perturbed in the pattern's space.
+        const Normal3 ln =
+            m.normal ? PerturbedNormal(*m.normal, m.normalFromRender, si.p, raw) : raw;
+        const ColorFT pigment = MaterialColor(m, si.p);
+        const bool lit = m.diffuse != 0 || m.diffuseBack != 0 || m.phong != 0 || m.specular != 0;
+        Layer &s = *new (&layers[count++]) Layer{
+            &m, ln, pigment, pigment.Opacity(legacyOpacity_), filter, RGB{}, path.weight * trans,
+            lit};
+        if (m.Reflects()) {
+            const double cosI = -Dot(eye, s.n);
+            s.reflectivity =
+                Reflectivity(m, cosI, path.interiors.RelativeIor(top), s.reflectionWeight);
+            if (m.reflectionMetallic != 0)
+                s.reflectivity *= MetallicTint(m.reflectionMetallic, cosI, s.pigment.rgb);
+        }
+        // A transparent surface's own light is scaled by its opacity; its highlights are not.
+        c += s.pigment.rgb * (ambientLight_ * m.ambient + m.emission) * (s.opacity) * filter;
+        filter *= s.pigment.Transmitted();
+        if (m.conserveEnergy)
+            filter *= {std::min(1.0, 1 - s.reflectivity.r), std::min(1.0, 1 - s.reflectivity.g),
+                       std::min(1.0, 1 - s.reflectivity.b)};
+        trans = std::min(1.0, std::abs(filter.Grey()));
+    }
+    const Normal3 &n = layers[0].n;
 
     for (size_t li = 0; li < lights_.size(); ++li) {
         const LightDesc &light = lights_[li];
         const LightRay ray = TowardsLight(light, si.p);
         if (!(ray.distance > 0) || ray.attenuation < kPovEpsilon) continue;
         const Vec3 &l = ray.direction;
-        double cosL = Dot(n, l);
-        if (cosL < kPovEpsilon) continue;
-        if (m.diffuse == 0 && m.phong == 0 && m.specular == 0) continue;
+        // Lit from its side of the layer, or from behind by a backside diffuse.
+        auto facing = [&](const Layer &s) {
+            return s.lit && (Dot(s.n, l) >= kPovEpsilon || s.m->diffuseBack != 0);
+        };
+        if (std::none_of(layers, layers + count, facing)) continue;
         RGB lightColor = light.color * ray.attenuation;
         if (!light.shadowless) {
             lightColor = light.IsArea() ? AreaShadowed(si, light, lightColor, path, ctx)
@@ -413,37 +560,53 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
                                                    true, path, ctx);
         }
         if (lightColor.IsBlack()) continue;
-
-        double intensity =
-            m.diffuse * opacity * (m.brilliance != 1 ? std::pow(cosL, m.brilliance) : cosL);
-        RGB lit = color * lightColor * intensity;
-        // A shadowless light (POV-Ray's fill light) makes no highlights.
-        if (m.phong > 0 && !light.shadowless) {
-            Vec3 reflected = eye - n * (2 * Dot(eye, n));
-            double cosR = Dot(reflected, l);
-            if (cosR > 0 && (m.phongSize < 60 || cosR > 0.0008))
-                lit += lightColor * (m.phong * std::pow(cosR, m.phongSize));
-        }
-        if (m.specular > 0 && !light.shadowless) {
-            Vec3 halfway = (l - eye) * 0.5;
-            double len = Length(halfway);
-            if (len > 0) {
-                double cosH = Dot(halfway, n) / len;
-                // POV-Ray stores 1 / roughness as the exponent.
-                double exponent = m.roughness != 0 ? 1 / m.roughness : 0;
-                if (cosH > 0) lit += lightColor * (m.specular * std::pow(cosH, exponent));
+        for (size_t i = 0; i < count; ++i) {
+            const Layer &s = layers[i];
+            if (!facing(s)) continue;
+            const Material &m = *s.m;
+            const double cosL = Dot(s.n, l);
+            const bool back = cosL < kPovEpsilon;
+            RGB lit;
+            if (const double diffuse = back ? m.diffuseBack : m.diffuse; diffuse > 0) {
+                const double a = std::abs(cosL);
+                double intensity =
+                    (m.brilliance != 1 ? std::pow(a, m.brilliance) : a) * diffuse * s.opacity;
+                if (m.crand > 0) intensity -= Grain(si.p, li) * m.crand;
+                lit = s.pigment.rgb * lightColor * intensity;
             }
+            // A shadowless light (POV-Ray's fill light) makes no highlights, nor does light
+            // from behind.
+            if (!light.shadowless && !back) {
+                RGB highlight = m.metallic > 0
+                                    ? lightColor * MetallicTint(m.metallic, cosL, s.pigment.rgb)
+                                    : lightColor;
+                if (ZS_MUTANT("highlight")) highlight = highlight * (1 + ZS_MUTANT_AMOUNT());
+                if (m.phong > 0) {
+                    const Vec3 reflected = eye - s.n * (2 * Dot(eye, s.n));
+                    const double cosR = Dot(reflected, l);
+                    if (cosR > 0 && (m.phongSize < 60 || cosR > 0.0008))
+                        lit += highlight * (m.phong * std::pow(cosR, m.phongSize));
+                }
+                if (m.specular > 0) {
+                    const Vec3 halfway = (l - eye) * 0.5;
+                    if (const double len = Length(halfway); len > 0) {
+                        const double cosH = Dot(halfway, s.n) / len;
+                        // POV-Ray stores 1 / roughness as the exponent.
+                        const double exponent = m.roughness != 0 ? 1 / m.roughness : 0;
+                        if (cosH > 0) lit += highlight * (m.specular * std::pow(cosH, exponent));
+                    }
+                }
+            }
+            if (m.irid > 0) lit *= Iridescence(m, l, eye, s.n, si.p);
+            c += lit * s.filter;
         }
-        c += lit;
     }
 
     // POV-Ray traces a secondary ray while fewer than max_trace_level rays are on the path and
     // its weight is above adc_bailout; otherwise it contributes black.
     const bool deeper = path.depth < ctx.maxDepth;
-    // The transmitted ray, filtered by what the pigment lets through and faded by the distance
+    // The transmitted ray, filtered by what the layers let through and faded by the distance
     // the ray travelled inside this object.
-    const RGB filter = pigment.Transmitted();
-    const double trans = std::min(1.0, std::abs(filter.Grey()));
     bool tir = false;
     if (trans > adcBailout_ && deeper && !filter.IsBlack()) {
         const double weight =
@@ -451,29 +614,41 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
             std::max(std::abs(filter.r), std::max(std::abs(filter.g), std::abs(filter.b)));
         if (weight >= adcBailout_) {
             RGB fade{1, 1, 1};
-            if (m.fadeDistance != 0 && path.interiors.Contains(&m))
-                fade = Fade(m, Distance(si.p, r.o));
+            if (top.fadeDistance != 0 && path.interiors.Contains(&top))
+                fade = Fade(top, Distance(si.p, r.o));
             const RGB through = Transmit(r, si, n, weight, path, ctx, tir);
             c += tir ? fade * through : fade * through * filter;
         }
     }
-    if (m.reflection > 0 && deeper && !tir) {
-        const double weight = path.weight * m.reflection;
-        if (weight >= adcBailout_) {
-            Vec3 d = eye - n * (2 * Dot(eye, n));
-            // A perturbed normal may reflect the ray into the surface: POV-Ray reflects it by
-            // the raw normal instead, or once more by it.
-            if (m.normal && Dot(d, raw) < 0) {
-                d = Dot(d, n) < 0 ? eye - raw * (2 * Dot(eye, raw)) : d - raw * (2 * Dot(d, raw));
-                d = Normalize(d);
-            }
-            ++ctx.stats.reflectionRays;
-            PathState next = path;
-            next.depth = path.depth + 1;
-            next.weight = weight;
-            next.reflected = true;
-            c += Li({OffsetOrigin(si, d), d}, next, ctx) * m.reflection;
+    // Each layer's reflection; after a total internal reflection (which is the top normal's
+    // reflection already) only those of layers with normals of their own.
+    for (size_t i = 0; i < count && deeper; ++i) {
+        const Layer &s = layers[i];
+        if (s.reflectivity.IsBlack() || s.reflectionWeight < adcBailout_) continue;
+        if (tir && std::abs(s.n.x - n.x) <= kPovEpsilon && std::abs(s.n.y - n.y) <= kPovEpsilon &&
+            std::abs(s.n.z - n.z) <= kPovEpsilon)
+            continue;
+        Vec3 d = eye - s.n * (2 * Dot(eye, s.n));
+        // A perturbed normal may reflect the ray into the surface: POV-Ray reflects it by the
+        // raw normal instead, or once more by it.
+        if (Dot(d, raw) < 0) {
+            d = Dot(d, s.n) < 0 ? eye - raw * (2 * Dot(eye, raw)) : d - raw * (2 * Dot(d, raw));
+            d = Normalize(d);
         }
+        ++ctx.stats.reflectionRays;
+        PathState next = path;
+        next.depth = path.depth + 1;
+        next.weight = s.reflectionWeight;
+        next.reflected = true;
+        RGB seen = Li({OffsetOrigin(si, d), d}, next, ctx);
+        const Material &m = *s.m;
+        if (m.irid > 0) seen *= Iridescence(m, d, eye, s.n, si.p);
+        if (m.reflectionExponent != 1) {
+            const double e = 1 / m.reflectionExponent;
+            auto raise = [e](double v) { return v > 0 ? std::pow(v, e) : 0.0; };
+            seen = {raise(seen.r), raise(seen.g), raise(seen.b)};
+        }
+        c += s.reflectivity * seen;
     }
     return c;
 }

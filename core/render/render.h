@@ -91,6 +91,10 @@ class RenderScene {
     // and not at the other, i.e. its surface crosses the segment an odd number of times. It
     // checks a hit independently of the intersection code (arbitration, validate/retrace.h).
     bool SurfaceBetween(const Point3 &a, const Point3 &b) const;
+    // How many of the scene's top-level objects (unions split) have a surface crossing the
+    // segment, by Inside() alone as above: two or more at a hit are coincident surfaces, where
+    // which object a renderer shows is a matter of rounding (arbitration of beauty images).
+    int SurfacesBetween(const Point3 &a, const Point3 &b) const;
     // Which way ray r's first hit's outward normal n points, by the primitive's own Inside()
     // alone (CSG reports the primitive it hit, whose normal is its own): +1 out of it (inside at
     // p - h n, outside at p + h n), -1 into it, 0 for a miss or undecided. h is a
@@ -129,6 +133,13 @@ class RenderScene {
         const Material *Innermost() const { return n ? m[n - 1] : nullptr; }
         void Push(const Material *x) {
             if (n < kMax) m[n++] = x;
+        }
+        // POV-Ray's ComputeRelativeIOR: the ior ratio across m's surface that Fresnel
+        // reflection sees.
+        double RelativeIor(const Material &x) const {
+            if (n == 0) return x.ior;
+            if (Contains(&x)) return n == 1 ? 1 / x.ior : Innermost()->ior / x.ior;
+            return x.ior / Innermost()->ior;
         }
         bool Remove(const Material *x) {
             for (int i = n; i-- > 0;)
@@ -169,6 +180,11 @@ class RenderScene {
     RGB Transmit(const Ray &r, const SurfaceInteraction &si, const Normal3 &n, double weight,
                  const PathState &path, TraceContext &ctx, bool &tir) const;
 
+    // finish { irid }: the thin film's tint of light arriving along l, seen along eye (POV-Ray's
+    // ComputeIridColour, with the scene's irid_wavelength).
+    RGB Iridescence(const Material &m, const Vec3 &l, const Vec3 &eye, const Normal3 &n,
+                    const Point3 &p) const;
+
     BuiltObjects objects_;
     std::vector<const Shape *> elements_;  // the aggregate's shapes: top-level unions split
     std::vector<uint8_t> masks_;           // their RayMask (POV-Ray's object flags)
@@ -190,6 +206,7 @@ class RenderScene {
     std::optional<SkySphereDesc> sky_;
     std::vector<FogDesc> fogs_;
     int noiseGenerator_ = 2;
+    RGB iridWavelength_;     // RenderSettings::iridWavelength
     double adcBailout_ = 0;  // RenderSettings::adcBailout
 };
 

@@ -421,32 +421,71 @@ class Writer {
         if (s.legacyOpacity) n.Add("legacy_opacity", Scalar("true"));
         if (s.workingGamma != def.workingGamma) n.Add("working_gamma", Num(s.workingGamma));
         if (s.gammaOff) n.Add("gamma_off", Scalar("true"));
+        if (!(s.iridWavelength == def.iridWavelength))
+            n.Add("irid_wavelength", Rgb(s.iridWavelength));
         return n;
     }
 
-    Node MaterialMap(const Material &m) const {
+    Node MaterialMap(const Material &m, bool layer = false) const {
         const Material def;
         Node n = MapNode();
         n.Add("color", Rgb(m.color));
         auto add = [&](const char *key, double v, double d) {
             if (v != d || std::signbit(v) != std::signbit(d)) n.Add(key, Num(v));
         };
-        add("ambient", m.ambient, def.ambient);
+        // A colour value: one number where it is a grey.
+        auto colour = [&](const RGB &c) { return c.r == c.g && c.g == c.b ? Num(c.r) : Rgb(c); };
+        if (!(m.ambient == def.ambient)) n.Add("ambient", colour(m.ambient));
+        if (!(m.emission == def.emission)) n.Add("emission", colour(m.emission));
         add("diffuse", m.diffuse, def.diffuse);
+        add("diffuse_back", m.diffuseBack, def.diffuseBack);
         add("brilliance", m.brilliance, def.brilliance);
         add("phong", m.phong, def.phong);
         add("phong_size", m.phongSize, def.phongSize);
         add("specular", m.specular, def.specular);
         add("roughness", m.roughness, def.roughness);
-        add("reflection", m.reflection, def.reflection);
+        add("metallic", m.metallic, def.metallic);
+        add("crand", m.crand, def.crand);
+        if (m.conserveEnergy) n.Add("conserve_energy", Scalar("true"));
+        if (m.irid != def.irid || m.iridThickness != def.iridThickness ||
+            m.iridTurbulence != def.iridTurbulence) {
+            Node irid = MapNode();
+            irid.Add("amount", Num(m.irid));
+            irid.Add("thickness", Num(m.iridThickness));
+            irid.Add("turbulence", Num(m.iridTurbulence));
+            n.Add("irid", irid);
+        }
+        const bool plainReflection = !m.fresnel && m.reflectionFalloff == 1 &&
+                                     m.reflectionExponent == 1 && m.reflectionMetallic == 0 &&
+                                     m.reflectionMin == m.reflectionMax;
+        if (plainReflection && m.Reflects()) {
+            n.Add("reflection", colour(m.reflectionMax));
+        } else if (!plainReflection) {
+            Node r = MapNode();
+            r.Add("min", colour(m.reflectionMin));
+            r.Add("max", colour(m.reflectionMax));
+            if (m.fresnel) r.Add("fresnel", Scalar("true"));
+            if (m.reflectionFalloff != 1) r.Add("falloff", Num(m.reflectionFalloff));
+            if (m.reflectionExponent != 1) r.Add("exponent", Num(m.reflectionExponent));
+            if (m.reflectionMetallic != 0) r.Add("metallic", Num(m.reflectionMetallic));
+            n.Add("reflection", r);
+        }
         add("filter", m.filter, def.filter);
         add("transmit", m.transmit, def.transmit);
         if (m.pigment) n.Add("pigment", Pigment(*m.pigment));
         if (m.normal) n.Add("normal", Normal(*m.normal));
-        add("ior", m.ior, def.ior);
-        add("fade_distance", m.fadeDistance, def.fadeDistance);
-        add("fade_power", m.fadePower, def.fadePower);
-        if (!(m.fadeColor == def.fadeColor)) n.Add("fade_color", Rgb(m.fadeColor));
+        if (!layer) {
+            add("ior", m.ior, def.ior);
+            add("fade_distance", m.fadeDistance, def.fadeDistance);
+            add("fade_power", m.fadePower, def.fadePower);
+            if (!(m.fadeColor == def.fadeColor)) n.Add("fade_color", Rgb(m.fadeColor));
+            add("caustics", m.caustics, def.caustics);
+        }
+        if (!m.under.empty()) {
+            Node layers = SeqNode();
+            for (const Material &u : m.under) layers.Push(MaterialMap(u, true));
+            n.Add("layers", layers);
+        }
         return n;
     }
 

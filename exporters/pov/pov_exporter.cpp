@@ -207,12 +207,38 @@ class PovWriter {
         if (!Finite(v)) throw SceneError(loc, std::string("non-finite ") + what);
     }
 
+    // A finish colour: one number where it is a grey.
+    static std::string FinishColour(const RGB &c) {
+        return c.r == c.g && c.g == c.b ? PovNumber(c.r) : RgbText(c);
+    }
     static std::string FinishText(const Material &m) {
-        return "finish { ambient " + PovNumber(m.ambient) + " diffuse " + PovNumber(m.diffuse) +
-               " brilliance " + PovNumber(m.brilliance) + " phong " + PovNumber(m.phong) +
-               " phong_size " + PovNumber(m.phongSize) + " specular " + PovNumber(m.specular) +
-               " roughness " + PovNumber(m.roughness) + " reflection " + PovNumber(m.reflection) +
-               " }";
+        std::string s = "finish { ambient " + FinishColour(m.ambient);
+        if (!m.emission.IsBlack()) s += " emission " + FinishColour(m.emission);
+        s += " diffuse " + PovNumber(m.diffuse);
+        if (m.diffuseBack != 0) s += ", " + PovNumber(m.diffuseBack);
+        s += " brilliance " + PovNumber(m.brilliance) + " phong " + PovNumber(m.phong) +
+             " phong_size " + PovNumber(m.phongSize) + " specular " + PovNumber(m.specular) +
+             " roughness " + PovNumber(m.roughness);
+        if (m.metallic != 0) s += " metallic " + PovNumber(m.metallic);
+        if (m.crand != 0) s += " crand " + PovNumber(m.crand);
+        if (m.irid != 0)
+            s += " irid { " + PovNumber(m.irid) + " thickness " + PovNumber(m.iridThickness) +
+                 " turbulence " + PovNumber(m.iridTurbulence) + " }";
+        if (!m.fresnel && m.reflectionFalloff == 1 && m.reflectionExponent == 1 &&
+            m.reflectionMetallic == 0 && m.reflectionMin == m.reflectionMax) {
+            s += " reflection " + FinishColour(m.reflectionMax);
+        } else {
+            // Both colours, so that fresnel keeps the first.
+            s += " reflection { " + FinishColour(m.reflectionMin) + ", " +
+                 FinishColour(m.reflectionMax);
+            if (m.fresnel) s += " fresnel on";
+            if (m.reflectionFalloff != 1) s += " falloff " + PovNumber(m.reflectionFalloff);
+            if (m.reflectionExponent != 1) s += " exponent " + PovNumber(m.reflectionExponent);
+            if (m.reflectionMetallic != 0) s += " metallic " + PovNumber(m.reflectionMetallic);
+            s += " }";
+        }
+        if (m.conserveEnergy) s += " conserve_energy";
+        return s + " }";
     }
     static std::string ColorFTText(const ColorFT &c) {
         if (c.filter == 0 && c.transmit == 0) return RgbText(c.rgb);
@@ -296,18 +322,26 @@ class PovWriter {
         if (!n.objectFromPattern.IsIdentity()) s += " " + MatrixText(n.objectFromPattern);
         return s + " }";
     }
-    static std::string TextureText(const Material &m) {
+    static std::string LayerText(const Material &m) {
         return "texture { " + PigmentText(m) + (m.normal ? " " + NormalText(*m.normal) : "") + " " +
                FinishText(m) + " }";
+    }
+    // A layered texture: POV-Ray puts each texture on top of the ones before it.
+    static std::string TextureText(const Material &m) {
+        std::string s;
+        for (size_t i = m.under.size(); i-- > 0;) s += LayerText(m.under[i]) + " ";
+        return s + LayerText(m);
     }
     static std::string InteriorText(const Material &m) {
         const Material def;
         if (m.ior == def.ior && m.fadeDistance == def.fadeDistance &&
-            m.fadePower == def.fadePower && m.fadeColor == def.fadeColor)
+            m.fadePower == def.fadePower && m.fadeColor == def.fadeColor &&
+            m.caustics == def.caustics)
             return "";
         return "interior { ior " + PovNumber(m.ior) + " fade_distance " +
                PovNumber(m.fadeDistance) + " fade_power " + PovNumber(m.fadePower) +
-               " fade_color " + RgbText(m.fadeColor) + " }";
+               " fade_color " + RgbText(m.fadeColor) +
+               (m.caustics != 0 ? " caustics " + PovNumber(m.caustics) : "") + " }";
     }
 
     void Header() {
@@ -333,6 +367,8 @@ class PovWriter {
         // POV-Ray stops tracing rays whose weight falls below adc_bailout (its default 1/255);
         // natively the default is 0, every ray.
         Line(1, "adc_bailout " + PovNumber(scene_.settings.adcBailout));
+        if (!(st.iridWavelength == RenderSettings{}.iridWavelength))
+            Line(1, "irid_wavelength " + RgbText(st.iridWavelength));
         out_ << "}\n\n";
 
         if (opt_.mode == Mode::Beauty) {
@@ -364,7 +400,7 @@ class PovWriter {
             if (scene_.noiseGenerator != 2 && !scene_.fogs.empty())
                 out_ << "global_settings { noise_generator " << scene_.noiseGenerator << " }\n";
             out_ << "// The native default material.\n";
-            out_ << "#default { " << TextureText(Material{}) << " }\n";
+            out_ << "#default { " << LayerText(Material{}) << " }\n";
             return;
         }
         for (double d : opt_.depthFog.distance)

@@ -283,7 +283,7 @@ class Reader : private YamlReader {
         ExpectMap(n, "'settings'");
         CheckKeys(n, "'settings'",
                   {"width", "height", "antialias", "max_depth", "solver", "accuracy", "adc_bailout",
-                   "legacy_opacity", "working_gamma", "gamma_off"});
+                   "legacy_opacity", "working_gamma", "gamma_off", "irid_wavelength"});
         RenderSettings s;
         if (const YAML::Node v = n["width"]; v.IsDefined())
             s.width = IntIn(v, "width", 1, int(std::min<int64_t>(limits_.imageSide, 1 << 30)));
@@ -301,6 +301,11 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["working_gamma"]; v.IsDefined())
             s.workingGamma = NumberIn(v, "working_gamma", 0.1, 10);
         if (const YAML::Node v = n["gamma_off"]; v.IsDefined()) s.gammaOff = Bool(v);
+        if (const YAML::Node v = n["irid_wavelength"]; v.IsDefined()) {
+            s.iridWavelength = Color(v);
+            if (!(s.iridWavelength.r > 0 && s.iridWavelength.g > 0 && s.iridWavelength.b > 0))
+                Fail(v, "irid_wavelength must be > 0");
+        }
         return s;
     }
 
@@ -315,12 +320,14 @@ class Reader : private YamlReader {
         return s;
     }
 
-    Material ReadMaterial(const YAML::Node &n) const {
+    Material ReadMaterial(const YAML::Node &n, int depth = 0) const {
         ExpectMap(n, "a material");
         CheckKeys(n, "a material",
-                  {"color", "filter", "transmit", "pigment", "normal", "ambient", "diffuse",
-                   "brilliance", "phong", "phong_size", "specular", "roughness", "reflection",
-                   "ior", "fade_distance", "fade_power", "fade_color"});
+                  {"color",         "filter",     "transmit",   "pigment",         "normal",
+                   "ambient",       "emission",   "diffuse",    "diffuse_back",    "brilliance",
+                   "phong",         "phong_size", "specular",   "roughness",       "metallic",
+                   "crand",         "irid",       "reflection", "conserve_energy", "ior",
+                   "fade_distance", "fade_power", "fade_color", "caustics",        "layers"});
         Material m;
         if (const YAML::Node v = n["color"]; v.IsDefined()) m.color = Color(v);
         if (const YAML::Node v = n["filter"]; v.IsDefined()) m.filter = Number(v);
@@ -333,14 +340,27 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["fade_distance"]; v.IsDefined()) m.fadeDistance = Number(v);
         if (const YAML::Node v = n["fade_power"]; v.IsDefined()) m.fadePower = Number(v);
         if (const YAML::Node v = n["fade_color"]; v.IsDefined()) m.fadeColor = Color(v);
+        if (const YAML::Node v = n["caustics"]; v.IsDefined()) m.caustics = Number(v);
         auto get = [&](const char *key, double *out) {
             if (const YAML::Node v = n[key]; v.IsDefined()) *out = Number(v);
         };
-        get("ambient", &m.ambient);
+        if (const YAML::Node v = n["ambient"]; v.IsDefined()) m.ambient = Color(v);
+        if (const YAML::Node v = n["emission"]; v.IsDefined()) m.emission = Color(v);
         get("diffuse", &m.diffuse);
+        get("diffuse_back", &m.diffuseBack);
         get("phong", &m.phong);
         get("specular", &m.specular);
-        get("reflection", &m.reflection);
+        get("metallic", &m.metallic);
+        get("crand", &m.crand);
+        if (const YAML::Node v = n["conserve_energy"]; v.IsDefined()) m.conserveEnergy = Bool(v);
+        if (const YAML::Node v = n["irid"]; v.IsDefined()) {
+            ExpectMap(v, "'irid'");
+            CheckKeys(v, "'irid'", {"amount", "thickness", "turbulence"});
+            if (const YAML::Node a = v["amount"]; a.IsDefined()) m.irid = Number(a);
+            if (const YAML::Node a = v["thickness"]; a.IsDefined()) m.iridThickness = Number(a);
+            if (const YAML::Node a = v["turbulence"]; a.IsDefined()) m.iridTurbulence = Number(a);
+        }
+        if (const YAML::Node v = n["reflection"]; v.IsDefined()) ReadReflection(v, m);
         if (const YAML::Node v = n["brilliance"]; v.IsDefined()) {
             m.brilliance = Number(v);
             if (m.brilliance < 0)
@@ -353,7 +373,35 @@ class Reader : private YamlReader {
         }
         if (const YAML::Node v = n["roughness"]; v.IsDefined())
             m.roughness = Positive(v, "roughness");
+        if (const YAML::Node v = n["layers"]; v.IsDefined()) {
+            // The layers under this one, top first; they are plain layers themselves.
+            if (depth > 0) Fail(v, "a layer cannot have layers of its own");
+            if (!v.IsSequence()) Fail(v, "expected a list of materials for 'layers'");
+            if (v.size() + 1 > kMaxTextureLayers)
+                Fail(v, "more than " + std::to_string(kMaxTextureLayers) + " texture layers");
+            for (const YAML::Node &layer : v) m.under.push_back(ReadMaterial(layer, depth + 1));
+        }
         return m;
+    }
+
+    // reflection: one value or colour (facing and grazing alike), or
+    // {min, max, fresnel, falloff, exponent, metallic} as POV-Ray's reflection { }.
+    void ReadReflection(const YAML::Node &v, Material &m) const {
+        if (!v.IsMap()) {
+            m.reflectionMin = m.reflectionMax = Color(v);
+            return;
+        }
+        CheckKeys(v, "'reflection'", {"min", "max", "fresnel", "falloff", "exponent", "metallic"});
+        if (const YAML::Node a = v["min"]; a.IsDefined()) m.reflectionMin = Color(a);
+        m.reflectionMax = m.reflectionMin;
+        if (const YAML::Node a = v["max"]; a.IsDefined()) m.reflectionMax = Color(a);
+        if (const YAML::Node a = v["fresnel"]; a.IsDefined()) m.fresnel = Bool(a);
+        if (const YAML::Node a = v["falloff"]; a.IsDefined()) m.reflectionFalloff = Number(a);
+        if (const YAML::Node a = v["exponent"]; a.IsDefined()) {
+            m.reflectionExponent = Number(a);
+            if (m.reflectionExponent == 0) Fail(a, "reflection exponent must not be 0");
+        }
+        if (const YAML::Node a = v["metallic"]; a.IsDefined()) m.reflectionMetallic = Number(a);
     }
 
     SkySphereDesc ReadSky(const YAML::Node &n) const {

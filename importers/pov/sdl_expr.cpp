@@ -615,18 +615,26 @@ bool ExprReader::IsStringStart(const Token &t) {
     return v && v->Kind() == VKind::String;
 }
 
-bool ExprReader::ParseBool() {
+bool ExprReader::FloatFollows() {
     // `flag`, `flag on`, `flag false`, `flag 0`: an expression follows only if it starts like one.
     Token t = Peek();
-    if (t.kind == TokKind::Number || t.IsPunct("(") || t.IsPunct("!") || t.IsWord("on") ||
-        t.IsWord("off") || t.IsWord("true") || t.IsWord("false") || t.IsWord("yes") ||
-        t.IsWord("no"))
-        return std::fabs(ParseFloat("a boolean")) > 1e-10;
+    if (t.kind == TokKind::Number || t.IsPunct("(") || t.IsPunct("!") || t.IsPunct("-") ||
+        t.IsPunct("+") || t.IsWord("on") || t.IsWord("off") || t.IsWord("true") ||
+        t.IsWord("false") || t.IsWord("yes") || t.IsWord("no"))
+        return true;
     if (t.kind == TokKind::Identifier) {
         Value *v = Lookup(t.text);
-        if (v && v->Kind() == VKind::Num) return std::fabs(ParseFloat("a boolean")) > 1e-10;
+        return v && v->Kind() == VKind::Num && std::get<Num>(v->d).n == 1;
     }
-    return true;
+    return false;
+}
+
+bool ExprReader::ParseBool() {
+    return FloatFollows() ? std::fabs(ParseFloat("a boolean")) > 1e-10 : true;
+}
+
+double ExprReader::ParseOptionalFloat(double absent, const char *what) {
+    return FloatFollows() ? ParseFloat(what) : absent;
 }
 
 Num ExprReader::ParseColor() {

@@ -27,10 +27,13 @@ class ExprReader : public TokenStream {
     Vec3 ParseVector(std::string_view what = "a vector");
     Num ParseColor();  // after `color`, `rgb`..., or an expression
     std::string ParseString(std::string_view what = "a string");
-    bool ParseBool();
+    bool FloatFollows();  // the next tokens start a float expression
+    bool ParseBool();     // optional boolean after a flag keyword
+    // A float if one follows (`metallic`, `metallic 0.5`), else `absent`.
+    double ParseOptionalFloat(double absent, const char *what);
     // Whether a string expression starts at `t`: a literal, a string function or a string
     // identifier.
-    bool IsStringStart(const Token &t);  // optional boolean after a flag keyword
+    bool IsStringStart(const Token &t);
     std::shared_ptr<FunctionDef> ParseFunctionBody(std::vector<std::string> params, Token at);
 
   protected:

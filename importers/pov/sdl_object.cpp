@@ -1197,28 +1197,40 @@ void ObjectReader::ReadObjectTexture(ObjectRead &read, const Token &t) {
     std::optional<Texture> base = o->texture;
     if (w == "texture" || w == "material") base.reset();
     if (w == "normal" && !base) base = DefaultTexture();
-    if (w == "texture" && o->texture && o->hadTextureBlock)
-        NoteApproximation(*o->texture, t, "layered textures (the top layer is used)");
+    // A second texture { } is a layer over the ones before it.
+    const bool layer = w == "texture" && o->texture && o->hadTextureBlock;
     const Texture old = o->texture.value_or(Texture{});
     o->texture = ParseTextureBlock(t, base);
     // A pattern read now is in the space the object has reached: natively it moves with the
-    // object's whole transform, so undo the transforms given before it.
+    // object's whole transform, so undo the transforms given before it (for the patterns that
+    // are new here, not those kept from before).
     if (!ops.empty()) {
         TransformDesc td;
         td.ops = InverseOps(ops);
         const Transform undo = td.Compose();
-        Material &m = o->texture->m;
-        if (m.pigment && m.pigment != old.m.pigment) {
-            auto pig = std::make_shared<PigmentDesc>(*m.pigment);
-            pig->objectFromPattern = undo * pig->objectFromPattern;
-            m.pigment = pig;
-        }
-        if (m.normal && m.normal != old.m.normal) {
-            auto nd = std::make_shared<NormalDesc>(*m.normal);
-            nd->objectFromPattern = undo * nd->objectFromPattern;
-            m.normal = nd;
-        }
+        auto kept = [&](const auto &ptr, auto member) {
+            if (!base) return false;  // a texture or material block is read afresh
+            if (old.m.*member == ptr) return true;
+            for (const Material &u : old.m.under)
+                if (u.*member == ptr) return true;
+            return false;
+        };
+        auto place = [&](Material &m) {
+            if (m.pigment && !kept(m.pigment, &Material::pigment)) {
+                auto pig = std::make_shared<PigmentDesc>(*m.pigment);
+                pig->objectFromPattern = undo * pig->objectFromPattern;
+                m.pigment = pig;
+            }
+            if (m.normal && !kept(m.normal, &Material::normal)) {
+                auto nd = std::make_shared<NormalDesc>(*m.normal);
+                nd->objectFromPattern = undo * nd->objectFromPattern;
+                m.normal = nd;
+            }
+        };
+        place(o->texture->m);
+        for (Material &u : o->texture->m.under) place(u);
     }
+    if (layer) o->texture = LayerOver(std::move(*o->texture), old, t);
     if (o->texture->interior && !o->interior) o->interior = o->texture->interior;
     if (w == "texture") o->hadTextureBlock = true;
     RecordEdit(t, w == "texture"   ? PovSourceEdit::Kind::Texture

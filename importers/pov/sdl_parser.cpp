@@ -120,12 +120,7 @@ Value Parser::ParseRValue() {
                 const Token *n = RawPeek();
                 if (!n || !n->IsWord("texture")) break;
                 Token layer = Next();
-                std::vector<std::string> notes = tex.approximations;
-                tex = ParseTextureBlock(layer, std::nullopt);
-                notes.insert(notes.end(), tex.approximations.begin(), tex.approximations.end());
-                notes.push_back(Loc(layer).ToString() +
-                                ": layered textures (the top layer is used)");
-                tex.approximations = notes;
+                tex = LayerOver(ParseTextureBlock(layer, std::nullopt), tex, layer);
             }
             v.d = tex;
             return v;
@@ -269,13 +264,15 @@ void Parser::ParseTopLevel(const Token &t) {
                 scene_.settings.adcBailout = std::max(0.0, ParseFloat());
             } else if (g == "noise_generator") {
                 noiseGenerator_ = std::clamp(int(ParseFloat()), 1, 3);
-            } else if (g == "number_of_waves" || g == "max_intersections" ||
-                       g == "irid_wavelength" || g == "hf_gray_16" || g == "charset" ||
-                       g == "mm_per_unit" || g == "subsurface") {
+            } else if (g == "irid_wavelength") {
+                const Num c = ParseColor();
+                if (!(c.c[0] > 0 && c.c[1] > 0 && c.c[2] > 0))
+                    Fail(k, "irid_wavelength must be > 0 in each of red, green and blue");
+                scene_.settings.iridWavelength = {c.c[0], c.c[1], c.c[2]};
+            } else if (g == "number_of_waves" || g == "max_intersections" || g == "hf_gray_16" ||
+                       g == "charset" || g == "mm_per_unit" || g == "subsurface") {
                 if (g == "charset")
                     ExpectIdentifier("a charset");
-                else if (g == "irid_wavelength")
-                    ParseColor();
                 else if (g == "subsurface")
                     SkipBlock(k);
                 else
@@ -284,6 +281,10 @@ void Parser::ParseTopLevel(const Token &t) {
                 Warn(k, g + " is not modelled (zeroset renders POV-Ray's classic lighting)");
                 Token n = Peek();
                 if (n.IsPunct("{")) {
+                    // Global illumination changes the whole picture.
+                    result_.approximations.push_back(
+                        Loc(k).ToString() + ": " + g +
+                        " (POV-Ray's global illumination; zeroset lights classically)");
                     SkipBlock(k);
                     RecordEdit(k, PovSourceEdit::Kind::Remove);
                 } else {
@@ -417,6 +418,26 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
     }
     ObjectDesc d = o.desc;
     Texture tex = o.texture ? *o.texture : DefaultTexture();
+    if (!o.texture && !d.transform.Empty()) {
+        // POV-Ray gives an untextured object the default texture once the object is complete
+        // (Post_Process), after its transforms: the default's patterns stay where they are in
+        // the scene, and natively the material moves with the object, so undo its transform.
+        const Transform objectFromScene = d.transform.Compose().Inverse();
+        auto keep = [&](Material &m) {
+            if (m.pigment) {
+                auto pig = std::make_shared<PigmentDesc>(*m.pigment);
+                pig->objectFromPattern = objectFromScene * pig->objectFromPattern;
+                m.pigment = pig;
+            }
+            if (m.normal) {
+                auto nd = std::make_shared<NormalDesc>(*m.normal);
+                nd->objectFromPattern = objectFromScene * nd->objectFromPattern;
+                m.normal = nd;
+            }
+        };
+        keep(tex.m);
+        for (Material &layer : tex.m.under) keep(layer);
+    }
     d.material = ObjectMaterial(tex, o.interior);
     // POV-Ray removes a manual bound at the top level except on polys, quadrics and CSG
     // ("Unnecessary bounding object removed", parse.cpp Link_To_Frame): do the same.
@@ -433,17 +454,22 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
 
 namespace {
 // Patterns that name no noise_generator take the scene's, known only once it is read.
-void ResolveNoise(ObjectDesc &o, int generator) {
-    if (o.material && o.material->pigment && o.material->pigment->pattern.noiseGenerator == 0) {
-        auto pig = std::make_shared<PigmentDesc>(*o.material->pigment);
+void ResolveNoise(Material &m, int generator) {
+    if (m.pigment && m.pigment->pattern.noiseGenerator == 0) {
+        auto pig = std::make_shared<PigmentDesc>(*m.pigment);
         pig->pattern.noiseGenerator = generator;
-        o.material->pigment = pig;
+        m.pigment = pig;
     }
-    if (o.material && o.material->normal && o.material->normal->pattern.noiseGenerator == 0) {
-        auto nd = std::make_shared<NormalDesc>(*o.material->normal);
+    if (m.normal && m.normal->pattern.noiseGenerator == 0) {
+        auto nd = std::make_shared<NormalDesc>(*m.normal);
         nd->pattern.noiseGenerator = generator;
-        o.material->normal = nd;
+        m.normal = nd;
     }
+    for (Material &layer : m.under) ResolveNoise(layer, generator);
+}
+
+void ResolveNoise(ObjectDesc &o, int generator) {
+    if (o.material) ResolveNoise(*o.material, generator);
     if (auto *csg = std::get_if<CsgDesc>(&o.shape))
         for (ObjectDesc &c : csg->children) ResolveNoise(c, generator);
 }

@@ -653,60 +653,64 @@ struct TextureBuilder {
                 m.color = keep;
             }
         }
+        // `albedo` rescales diffuse, phong and specular at the finish's end (POV-Ray's rule).
+        bool diffuseAlbedo = false, phongAlbedo = false, specularAlbedo = false;
+        auto colour = [&]() {
+            Num n = p.ParseNum("a finish colour");
+            return RGB{n.At(0), n.At(1), n.At(2)};
+        };
         while (true) {
             Token t = p.Next();
-            if (t.IsPunct("}")) return;
+            if (t.IsPunct("}")) break;
             if (t.kind == TokKind::End) p.Fail(kw, "finish not closed");
             const std::string &w = t.text;
-            auto value = [&]() {
-                p.AcceptWord("albedo");
-                Num n = p.ParseNum("a finish value");
-                if (n.n > 1 || n.color) {
-                    if (n.c[0] != n.c[1] || n.c[1] != n.c[2])
-                        p.NoteApproximation(tex, t, w + " as a colour (its mean is used)");
-                    return (n.c[0] + n.c[1] + n.c[2]) / 3;
-                }
-                return n.c[0];
+            auto value = [&](bool *albedo = nullptr) {
+                if (p.AcceptWord("albedo") && albedo) *albedo = true;
+                return p.ParseFloat(("a " + w + " value").c_str());
             };
             if (w == "ambient")
-                m.ambient = value();
+                m.ambient = colour();
+            else if (w == "emission")
+                m.emission = colour();
             else if (w == "diffuse") {
-                m.diffuse = value();
-                if (p.AcceptPunct(",")) {
-                    double back = p.ParseFloat("the backside diffuse");
-                    if (back != 0) p.NoteApproximation(tex, t, "backside diffuse");
-                }
+                m.diffuse = value(&diffuseAlbedo);
+                m.diffuseBack = p.AcceptPunct(",") ? p.ParseFloat("the backside diffuse") : 0;
             } else if (w == "brilliance")
                 m.brilliance = value();
             else if (w == "phong")
-                m.phong = value();
+                m.phong = value(&phongAlbedo);
             else if (w == "phong_size")
                 m.phongSize = value();
             else if (w == "specular")
-                m.specular = value();
+                m.specular = value(&specularAlbedo);
             else if (w == "roughness")
                 m.roughness = value();
-            else if (w == "reflection") {
-                if (p.AcceptPunct("{")) {
-                    Num n = p.ParseNum("a reflection value");
-                    double r = (n.c[0] + n.At(1) + n.At(2)) / (n.n > 1 || n.color ? 3 : 1);
-                    if (n.n == 1) r = n.c[0];
-                    m.reflection = r;
-                    bool extra = false;
-                    int depth = 0;
-                    while (true) {
-                        Token x = p.Next();
-                        if (x.kind == TokKind::End) p.Fail(t, "reflection not closed");
-                        if (x.IsPunct("{")) ++depth;
-                        if (x.IsPunct("}") && depth-- == 0) break;
-                        extra = true;
-                    }
-                    if (extra)
-                        p.NoteApproximation(
-                            tex, t,
-                            "reflection { } options (variable reflection, fresnel, metallic)");
-                } else {
-                    m.reflection = value();
+            else if (w == "metallic")
+                m.metallic = p.ParseOptionalFloat(1, "a metallic amount");
+            else if (w == "crand") {
+                m.crand = value();
+                if (m.crand != 0)
+                    p.NoteApproximation(tex, t,
+                                        "crand (zeroset's own grain, not POV-Ray's random "
+                                        "sequence)");
+            } else if (w == "conserve_energy")
+                m.conserveEnergy = p.ParseBool();
+            else if (w == "reflection")
+                Reflection(tex, t);
+            else if (w == "reflection_exponent")
+                m.reflectionExponent = ReflectionExponent(t);
+            else if (w == "irid") {
+                p.ExpectPunct("{", "after irid");
+                m.irid = p.ParseFloat("an irid amount");
+                while (!p.AcceptPunct("}")) {
+                    Token x = p.Next();
+                    if (x.IsWord("thickness"))
+                        m.iridThickness = p.ParseFloat("an irid thickness");
+                    else if (x.IsWord("turbulence"))
+                        m.iridTurbulence = p.ParseVector("an irid turbulence").x;
+                    else
+                        p.Fail(x, "unexpected '" + x.text +
+                                      "' in irid (expected thickness, turbulence or '}')");
                 }
             } else if (w == "ior") {
                 // POV-Ray 3.7 still reads the old syntax (with a warning): the interior's ior.
@@ -716,27 +720,83 @@ struct TextureBuilder {
             } else if (w == "refraction") {
                 if (p.ParseFloat("a refraction amount") != 1)
                     p.NoteApproximation(tex, t, "finish { refraction } other than 1");
-            } else if (w == "emission") {
-                if (value() != 0) p.NoteApproximation(tex, t, "emission");
-            } else if (w == "metallic" || w == "crand" || w == "conserve_energy" ||
-                       w == "fresnel") {
-                if (w != "conserve_energy") p.NoteApproximation(tex, t, w);
-                p.ParseBool();  // an optional amount
-            } else if (w == "irid" || w == "subsurface") {
+            } else if (w == "caustics") {
+                // POV-Ray 3.7 still reads the old syntax: the interior's caustics, which it
+                // takes from here without the interior's factor of 45.
+                InteriorVal in = tex.interior.value_or(InteriorVal{});
+                in.caustics = p.ParseFloat("a caustics amount") / 45;
+                tex.interior = in;
+            } else if (w == "subsurface") {
                 p.NoteApproximation(tex, t, w);
-                p.ExpectPunct("{", "after " + w);
-                int depth = 0;
-                while (true) {
-                    Token x = p.Next();
-                    if (x.kind == TokKind::End) p.Fail(t, w + " not closed");
-                    if (x.IsPunct("{")) ++depth;
-                    if (x.IsPunct("}") && depth-- == 0) break;
-                }
+                p.SkipBlock(t);
             } else {
                 p.Fail(t,
                        "unexpected '" + w +
-                           "' in finish (expected ambient, diffuse, "
-                           "brilliance, phong, phong_size, specular, roughness, reflection, ...)");
+                           "' in finish (expected ambient, emission, diffuse, brilliance, phong, "
+                           "phong_size, specular, roughness, metallic, reflection, irid, crand, "
+                           "conserve_energy, ...)");
+            }
+        }
+        // POV-Ray's albedo: a value of 1 reflects all the light that arrives.
+        if (diffuseAlbedo) {
+            m.diffuse *= (m.brilliance + 1) / 2;
+            m.diffuseBack *= (m.brilliance + 1) / 2;
+        }
+        if (phongAlbedo) m.phong *= (m.phongSize + 1) / 2;
+        if (specularAlbedo) {
+            const double e = m.roughness != 0 ? 1 / m.roughness : 0;
+            m.specular *= (e + 2) / (4 * (2 - std::pow(2.0, -e / 2)));
+        }
+    }
+
+    // POV-Ray raises the reflected colour to 1 / exponent.
+    double ReflectionExponent(const Token &at) {
+        const double e = p.ParseFloat("a reflection exponent");
+        if (e == 0 || !std::isfinite(e))
+            p.Fail(at, "reflection exponent must be a non-zero number");
+        return e;
+    }
+
+    // reflection x | reflection { min [, max] [fresnel] [falloff f] [exponent e] [metallic m] }.
+    void Reflection(Texture &tex, const Token &kw) {
+        Material &m = tex.m;
+        auto colour = [&]() {
+            Num n = p.ParseNum("a reflection colour");
+            return RGB{n.At(0), n.At(1), n.At(2)};
+        };
+        if (!p.AcceptPunct("{")) {
+            m.reflectionMin = m.reflectionMax = colour();
+            m.reflectionFalloff = 1;
+            m.fresnel = false;
+            return;
+        }
+        m.reflectionMin = colour();
+        p.AcceptPunct(",");
+        bool second = false;
+        if (p.FloatFollows() || p.Peek().IsPunct("<") || p.Peek().IsWord("rgb") ||
+            p.Peek().IsWord("color") || p.Peek().IsWord("colour")) {
+            m.reflectionMax = colour();
+            second = true;
+        } else {
+            m.reflectionMax = m.reflectionMin;
+        }
+        while (!p.AcceptPunct("}")) {
+            Token x = p.Next();
+            if (x.kind == TokKind::End) p.Fail(kw, "reflection not closed");
+            if (x.IsWord("fresnel")) {
+                m.fresnel = p.ParseBool();
+                // With one colour, fresnel blends from none to it.
+                if (!second && m.fresnel) m.reflectionMin = {};
+            } else if (x.IsWord("falloff")) {
+                m.reflectionFalloff = p.ParseFloat("a reflection falloff");
+            } else if (x.IsWord("exponent")) {
+                m.reflectionExponent = ReflectionExponent(x);
+            } else if (x.IsWord("metallic")) {
+                m.reflectionMetallic = p.ParseOptionalFloat(1, "a metallic amount");
+            } else {
+                p.Fail(x, "unexpected '" + x.text +
+                              "' in reflection (expected fresnel, falloff, exponent, metallic "
+                              "or '}')");
             }
         }
     }
@@ -790,22 +850,27 @@ struct TextureBuilder {
         }
     }
 
-    // A transform written in a texture (or material) after its pigment moves the pattern.
+    // A transform written in a texture (or material) after its pigment moves the pattern, in
+    // every layer (POV-Ray's Transform_Textures).
     static void MovePattern(Texture &tex, const std::vector<TransformOp> &ops) {
         if (ops.empty()) return;
         TransformDesc td;
         td.ops = ops;
         const Transform t = td.Compose();
-        if (tex.m.pigment) {
-            auto pig = std::make_shared<PigmentDesc>(*tex.m.pigment);
-            pig->objectFromPattern = t * pig->objectFromPattern;
-            tex.m.pigment = pig;
-        }
-        if (tex.m.normal) {
-            auto nd = std::make_shared<NormalDesc>(*tex.m.normal);
-            nd->objectFromPattern = t * nd->objectFromPattern;
-            tex.m.normal = nd;
-        }
+        auto move = [&](Material &m) {
+            if (m.pigment) {
+                auto pig = std::make_shared<PigmentDesc>(*m.pigment);
+                pig->objectFromPattern = t * pig->objectFromPattern;
+                m.pigment = pig;
+            }
+            if (m.normal) {
+                auto nd = std::make_shared<NormalDesc>(*m.normal);
+                nd->objectFromPattern = t * nd->objectFromPattern;
+                m.normal = nd;
+            }
+        };
+        move(tex.m);
+        for (Material &layer : tex.m.under) move(layer);
     }
 
     Texture ParseBlock(const Token &kw, std::optional<Texture> base) {
@@ -820,14 +885,19 @@ struct TextureBuilder {
         } else if (kw.IsWord("texture")) {
             TextureContents(tex, kw);
         } else if (kw.IsWord("material")) {
-            CopyTextureIdentifier(tex);
+            bool layered = CopyTextureIdentifier(tex);
             while (true) {
                 Token t = p.Next();
                 if (t.IsPunct("}")) break;
                 if (t.kind == TokKind::End) p.Fail(kw, "material not closed");
-                if (t.IsWord("texture"))
-                    tex = ParseBlock(t, tex);
-                else if (t.IsWord("interior"))
+                if (t.IsWord("texture")) {
+                    // A second texture in a material is a layer over the first.
+                    if (layered)
+                        tex = p.LayerOver(ParseBlock(t, std::nullopt), tex, t);
+                    else
+                        tex = ParseBlock(t, tex);
+                    layered = true;
+                } else if (t.IsWord("interior"))
                     tex.interior = p.ParseInterior(t, tex.interior);
                 else if (std::vector<TransformOp> ops; p.ParseTransformModifier(t, ops)) {
                     MovePattern(tex, ops);
@@ -843,6 +913,21 @@ Texture TextureReader::ParsePigmentBody(const Token &at, const char *close) {
     Texture tex = defaultTexture_;
     TextureBuilder{*this}.PigmentContents(tex, at, close);
     return tex;
+}
+
+Texture TextureReader::LayerOver(Texture top, const Texture &below, const Token &at) {
+    Material lower = below.m;
+    std::vector<Material> rest = std::move(lower.under);
+    lower.under.clear();
+    top.m.under.push_back(std::move(lower));
+    for (Material &m : rest) top.m.under.push_back(std::move(m));
+    if (top.m.under.size() + 1 > kMaxTextureLayers)
+        Fail(at, "more than " + std::to_string(kMaxTextureLayers) + " texture layers");
+    std::vector<std::string> notes = below.approximations;
+    notes.insert(notes.end(), top.approximations.begin(), top.approximations.end());
+    top.approximations = std::move(notes);
+    if (!top.interior) top.interior = below.interior;
+    return top;
 }
 
 Texture TextureReader::ParseTextureBlock(const Token &kw, std::optional<Texture> base) {
@@ -923,6 +1008,7 @@ Material TextureReader::ObjectMaterial(const Texture &tex,
     m.fadeDistance = in.fadeDistance;
     m.fadePower = in.fadePower;
     m.fadeColor = in.fadeColor;
+    m.caustics = in.caustics;
     return m;
 }
 
@@ -949,10 +1035,14 @@ InteriorVal TextureReader::ParseInterior(const Token &kw, std::optional<Interior
         } else if (w == "fade_color" || w == "fade_colour") {
             Num c = ParseColor();
             in.fadeColor = {c.c[0], c.c[1], c.c[2]};
-        } else if (w == "caustics" || w == "dispersion" || w == "dispersion_samples") {
+        } else if (w == "caustics") {
+            in.caustics = ParseFloat("a caustics amount");
+        } else if (w == "dispersion" || w == "dispersion_samples") {
             if (ParseFloat(("a " + w).c_str()) != (w == "dispersion" ? 1 : 0) &&
-                w != "dispersion_samples")
+                w != "dispersion_samples") {
                 Warn(t, "interior " + w + " is not modelled (drawn without it)");
+                result_.approximations.push_back(Loc(t).ToString() + ": interior dispersion");
+            }
         } else if (w == "media") {
             Warn(t, "media is not modelled (drawn without it)");
             SkipBlock(t);

@@ -23,6 +23,9 @@ class TextureReader : public ExprReader {
     // texture, pigment, finish or material { ... } after its keyword `kw`, over `base` (the
     // default texture when there is none).
     Texture ParseTextureBlock(const Token &kw, std::optional<Texture> base);
+    // `texture { } texture { }`: `top` laid over `below` (its layers over below's), as POV-Ray
+    // layers a later texture over an earlier one; `at` locates the too-many-layers error.
+    Texture LayerOver(Texture top, const Texture &below, const Token &at);
     // A pigment's contents without braces, up to `close` (consumed): pigment_map entries.
     Texture ParsePigmentBody(const Token &at, const char *close);
     // color_map, colour_map or pigment_map { ... } after its keyword `kw`; a pigment map's

@@ -41,7 +41,7 @@ struct Num {
 // interior { ior fade_distance fade_power fade_color }: kept apart from the texture, as POV-Ray
 // keeps it, and merged into the object's material when the object is finished.
 struct InteriorVal {
-    double ior = 1, fadeDistance = 0, fadePower = 0;
+    double ior = 1, fadeDistance = 0, fadePower = 0, caustics = 0;
     RGB fadeColor{0, 0, 0};
 };
 

@@ -408,12 +408,49 @@ TEST(NativeExport, SuperquadricForms) {
     EXPECT_EQ(std::get<TorusDesc>(back.objects[6].shape).sheets, TorusDesc::Sheets::Inner);
 }
 
+// Every finish value, the interior's caustics and a texture's layers read back as written.
+TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
+    SceneDesc s;
+    Material m;
+    m.ambient = {0.1, 0.2, 0.3};
+    m.emission = {0.05, 0.05, 0.05};
+    m.diffuseBack = 0.25;
+    m.metallic = 0.5;
+    m.crand = 0.1;
+    m.irid = 0.3;
+    m.iridThickness = 0.4;
+    m.iridTurbulence = 0.2;
+    m.reflectionMax = {0.8, 0.7, 0.6};
+    m.fresnel = true;
+    m.reflectionFalloff = 2;
+    m.reflectionExponent = 0.5;
+    m.reflectionMetallic = 1;
+    m.conserveEnergy = true;
+    m.caustics = 0.7;
+    Material below;
+    below.color = {1, 0, 0};
+    below.reflectionMin = below.reflectionMax = {0.3, 0.3, 0.3};
+    m.under = {below, Material{}};
+    s.materials["m"] = m;
+    s.settings.iridWavelength = {0.6, 0.5, 0.4};
+    ObjectDesc o = Sphere(1, {0, 0, 0});
+    o.material = m;
+    s.objects = {o};
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    ASSERT_TRUE(back.objects[0].material);
+    EXPECT_EQ(*back.objects[0].material, m) << text;
+    EXPECT_EQ(back.materials.at("m"), m);
+    EXPECT_EQ(back.settings.iridWavelength, s.settings.iridWavelength);
+    EXPECT_NE(text.find("layers:"), std::string::npos) << text;
+}
+
 TEST(NativeExport, StringsAndNumbers) {
     SceneDesc s;
     Material m;
     m.color = {0.1, 1.0 / 3, 2.0 / 3};
     m.phong = 1e-300;
-    m.reflection = -0.0;
+    m.diffuseBack = -0.0;
     s.materials["true"] = m;      // a word YAML would read as a boolean
     s.materials["a: b # c"] = m;  // a key that needs quotes
     ObjectDesc o = Sphere(std::nextafter(1.0, 2.0), {1e22, -0.0, 1e-300});
@@ -442,7 +479,7 @@ TEST(NativeExport, StringsAndNumbers) {
     EXPECT_EQ(bo.materialName, "true");
     ASSERT_TRUE(bo.material);
     EXPECT_EQ(*bo.material, m);
-    EXPECT_TRUE(std::signbit(bo.material->reflection));
+    EXPECT_TRUE(std::signbit(bo.material->diffuseBack));
     const auto &sp = std::get<SphereDesc>(bo.shape);
     EXPECT_EQ(sp.radius, std::nextafter(1.0, 2.0));
     EXPECT_EQ(sp.center, (Point3{1e22, -0.0, 1e-300}));

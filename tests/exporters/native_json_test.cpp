@@ -104,7 +104,7 @@ TEST(NativeJson, StringsNumbersAndShape) {
     SceneDesc s;
     Material m;
     m.color = {0.1, 1.0 / 3, 2.0 / 3};
-    m.reflection = -0.0;
+    m.diffuseBack = -0.0;
     s.materials["true"] = m;
     s.materials["a: b # c"] = m;
     ObjectDesc o;

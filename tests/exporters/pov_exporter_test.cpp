@@ -256,14 +256,14 @@ TEST(PovExporterMaterial, FinishWritesEveryField) {
     ObjectDesc o = Obj(BoxDesc{});
     Material m;
     m.color = {0.25, 0.5, 0.75};
-    m.ambient = 0.2;
+    m.ambient = {0.2, 0.2, 0.2};
     m.diffuse = 0.7;
     m.brilliance = 2;
     m.phong = 0.3;
     m.phongSize = 60;
     m.specular = 0.4;
     m.roughness = 0.01;
-    m.reflection = 0.15;
+    m.reflectionMin = m.reflectionMax = {0.15, 0.15, 0.15};
     o.material = m;
     s.objects.push_back(o);
     s.ambientLight = {0.5, 0.5, 0.5};
@@ -276,6 +276,47 @@ TEST(PovExporterMaterial, FinishWritesEveryField) {
     EXPECT_NE(text.find("ambient_light rgb <0.5, 0.5, 0.5>"), std::string::npos);
     EXPECT_NE(text.find("#version 3.7;"), std::string::npos);
     EXPECT_NE(text.find("light_source { <10, 20, -20> rgb <1, 1, 1> }"), std::string::npos);
+}
+
+TEST(PovExporterMaterial, FullFinishAndLayers) {
+    SceneDesc s = BasicScene();
+    ObjectDesc o = Obj(BoxDesc{});
+    Material m;
+    m.color = {0.5, 0.5, 0.5};
+    m.ambient = {0.1, 0.2, 0.3};
+    m.emission = {0.05, 0.05, 0.05};
+    m.diffuseBack = 0.25;
+    m.metallic = 0.5;
+    m.crand = 0.1;
+    m.irid = 0.3;
+    m.iridThickness = 0.4;
+    m.iridTurbulence = 0.2;
+    m.reflectionMax = {0.8, 0.8, 0.8};
+    m.fresnel = true;
+    m.reflectionFalloff = 2;
+    m.reflectionExponent = 0.5;
+    m.reflectionMetallic = 1;
+    m.conserveEnergy = true;
+    Material below;
+    below.color = {1, 0, 0};
+    m.under.push_back(below);
+    o.material = m;
+    s.objects.push_back(o);
+    const std::string text = ExportPov(s, {});
+    EXPECT_NE(text.find("finish { ambient rgb <0.1, 0.2, 0.3> emission 0.05 diffuse 0.6, 0.25 "),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("roughness 0.05 metallic 0.5 crand 0.1 irid { 0.3 thickness 0.4 "
+                        "turbulence 0.2 } reflection { 0, 0.8 fresnel on falloff 2 exponent 0.5 "
+                        "metallic 1 } conserve_energy }"),
+              std::string::npos)
+        << text;
+    // POV-Ray lays each texture over the ones before it: the lower layer comes first.
+    const size_t red = text.find("texture { pigment { rgb <1, 0, 0> }");
+    const size_t grey = text.find("texture { pigment { rgb <0.5, 0.5, 0.5> }");
+    ASSERT_NE(red, std::string::npos) << text;
+    ASSERT_NE(grey, std::string::npos) << text;
+    EXPECT_LT(red, grey);
 }
 
 TEST(PovExporterModes, GeometryModesEmitAndDropLightsAndTextures) {

@@ -582,7 +582,7 @@ std::vector<ObjectDesc> EveryKind() {
     gold.color = {0.9, 0.6, 0.1};
     gold.phong = 0.8;
     gold.phongSize = 60;
-    gold.reflection = 0.1;
+    gold.reflectionMin = gold.reflectionMax = {0.1, 0.1, 0.1};
     v.push_back(at(Obj(SphereDesc{{0, 0, 0}, 0.5}, "sphere"), {-2, 1, 0}));
     v.back().material = gold;
     v.push_back(Obj(PlaneDesc{{0, 2, 0}, -3}, "floor"));

@@ -161,14 +161,15 @@ TEST(NativeImporter, RoundTripsEveryKey) {
     ASSERT_EQ(s.materials.count("gold"), 1u);
     const Material &gold = s.materials.at("gold");
     EXPECT_EQ(gold.color, (RGB{0.9, 0.6, 0.1}));
-    EXPECT_EQ(gold.ambient, 0.2);
+    EXPECT_EQ(gold.ambient, (RGB{0.2, 0.2, 0.2}));
     EXPECT_EQ(gold.diffuse, 0.7);
     EXPECT_EQ(gold.brilliance, 2);
     EXPECT_EQ(gold.phong, 0.8);
     EXPECT_EQ(gold.phongSize, 60);
     EXPECT_EQ(gold.specular, 0.3);
     EXPECT_EQ(gold.roughness, 0.01);
-    EXPECT_EQ(gold.reflection, 0.25);
+    EXPECT_EQ(gold.reflectionMax, (RGB{0.25, 0.25, 0.25}));
+    EXPECT_EQ(gold.reflectionMin, gold.reflectionMax);
 
     ASSERT_EQ(s.objects.size(), 10u);
     const ObjectDesc &ball = s.objects[0];
@@ -830,6 +831,15 @@ TEST(NativeImporterErrors, GenerateIsHeldToTheLimitBeforeItsWork) {
     }
     const SceneDesc s = ParseNativeScene(blob("999"), "t.yaml", limits);
     EXPECT_EQ(std::get<BlobDesc>(Only(s).shape).components.size(), 1000u);
+}
+
+TEST(NativeImporter, FinishAndLayerErrors) {
+    const std::string head = "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n    material: ";
+    ExpectErrorAt(head + "{layers: [{layers: [{}]}]}\n", "[{}]", "cannot have layers");
+    ExpectErrorAt(head + "{layers: {color: 1}}\n", "{color: 1}", "list of materials");
+    ExpectErrorAt(head + "{reflection: {max: 1, exponent: 0}}\n", "0}", "must not be 0");
+    ExpectErrorAt(head + "{reflection: {fresnell: true}}\n", "fresnell", "fresnell");
+    ExpectErrorAt(head + "{irid: {amount: 1, thick: 2}}\n", "thick", "thick");
 }
 
 }  // namespace zs

@@ -585,19 +585,21 @@ sphere { 0, 1 finish { reflection { 0.4 } } }
     ASSERT_TRUE(r.scene.objects[0].material);
     const Material &d = *r.scene.objects[0].material;
     EXPECT_EQ(d.color, (RGB{0, 0, 0}));  // POV-Ray's default pigment is black
-    EXPECT_EQ(d.ambient, 0.1);
+    EXPECT_EQ(d.ambient, (RGB{0.1, 0.1, 0.1}));
     EXPECT_EQ(d.diffuse, 0.6);
     const Material &m = *r.scene.objects[1].material;
     EXPECT_EQ(m.color, (RGB{0.2, 0.4, 0.6}));
-    EXPECT_EQ(m.ambient, 0.2);
+    EXPECT_EQ(m.ambient, (RGB{0.2, 0.2, 0.2}));
     EXPECT_EQ(m.diffuse, 0.8);
     EXPECT_EQ(m.brilliance, 3);
     EXPECT_EQ(m.phong, 0.5);
     EXPECT_EQ(m.phongSize, 60);
     EXPECT_EQ(m.specular, 0.3);
     EXPECT_EQ(m.roughness, 0.02);
-    EXPECT_EQ(m.reflection, 0.25);
-    EXPECT_EQ(r.scene.objects[2].material->reflection, 0.4);
+    EXPECT_EQ(m.reflectionMin, (RGB{0.25, 0.25, 0.25}));
+    EXPECT_EQ(m.reflectionMax, m.reflectionMin);
+    EXPECT_EQ(r.scene.objects[2].material->reflectionMin, (RGB{0.4, 0.4, 0.4}));
+    EXPECT_EQ(r.scene.objects[2].material->reflectionMax, (RGB{0.4, 0.4, 0.4}));
     EXPECT_EQ(r.scene.objects[2].material->color, (RGB{0, 0, 0}));
 }
 
@@ -613,7 +615,7 @@ TEST(PovImport, TexturesIncIdentifiers) {
     EXPECT_EQ(m.color, (RGB{0.2, 0.2, 0.2}));
     EXPECT_EQ(m.diffuse, 0.7);
     EXPECT_EQ(m.brilliance, 6);
-    EXPECT_EQ(m.reflection, 0.6);
+    EXPECT_EQ(m.reflectionMax, (RGB{0.6, 0.6, 0.6}));
     EXPECT_EQ(m.phong, 0.8);
     EXPECT_EQ(m.phongSize, 120);
     EXPECT_EQ(r.scene.objects[1].material->color, (RGB{0, 0, 1}));
@@ -786,4 +788,80 @@ isosurface { function { x*x + y*y + z*z - 1 + f_noise3d(x, y, z) } }
 }
 
 }  // namespace
+
+TEST(PovImport, FullFinishAsPovRayReadsIt) {
+    PovImportResult r = Import(R"(
+sphere { 0, 1 finish { ambient rgb <0.1, 0.2, 0.3> emission 0.5 diffuse albedo 0.8, 0.2
+                       brilliance 3 phong albedo 0.5 phong_size 9 specular albedo 1 roughness 0.5
+                       metallic
+                       reflection { 0.1, <0.5, 0.6, 0.7> falloff 2 exponent 4 metallic 0.5 }
+                       irid { 0.3 thickness 0.4 turbulence <0.2, 0, 0> } conserve_energy } }
+sphere { 0, 1 finish { reflection { 0.6 fresnel } metallic 0.25 reflection_exponent 2 } }
+sphere { 0, 1 finish { caustics 0.9 } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 3u);
+    const Material &m = *r.scene.objects[0].material;
+    EXPECT_EQ(m.ambient, (RGB{0.1, 0.2, 0.3}));
+    EXPECT_EQ(m.emission, (RGB{0.5, 0.5, 0.5}));
+    // albedo: diffuse and its backside value × (brilliance + 1) / 2, phong × (phong_size + 1) / 2,
+    // specular × (e + 2) / (4 (2 - 2^(-e/2))) for e = 1 / roughness.
+    EXPECT_DOUBLE_EQ(m.diffuse, 0.8 * 2);
+    EXPECT_DOUBLE_EQ(m.diffuseBack, 0.2 * 2);
+    EXPECT_DOUBLE_EQ(m.phong, 0.5 * 5);
+    EXPECT_DOUBLE_EQ(m.specular, 4.0 / (4 * (2 - std::pow(2.0, -1.0))));
+    EXPECT_EQ(m.metallic, 1);
+    EXPECT_EQ(m.reflectionMin, (RGB{0.1, 0.1, 0.1}));
+    EXPECT_EQ(m.reflectionMax, (RGB{0.5, 0.6, 0.7}));
+    EXPECT_EQ(m.reflectionFalloff, 2);
+    EXPECT_EQ(m.reflectionExponent, 4);
+    EXPECT_EQ(m.reflectionMetallic, 0.5);
+    EXPECT_FALSE(m.fresnel);
+    EXPECT_EQ(m.irid, 0.3);
+    EXPECT_EQ(m.iridThickness, 0.4);
+    EXPECT_EQ(m.iridTurbulence, 0.2);
+    EXPECT_TRUE(m.conserveEnergy);
+    // With one colour, fresnel blends from none to it.
+    const Material &f = *r.scene.objects[1].material;
+    EXPECT_TRUE(f.fresnel);
+    EXPECT_EQ(f.reflectionMin, (RGB{0, 0, 0}));
+    EXPECT_EQ(f.reflectionMax, (RGB{0.6, 0.6, 0.6}));
+    EXPECT_EQ(f.metallic, 0.25);
+    EXPECT_EQ(f.reflectionExponent, 2);
+    // The old finish { caustics } is the interior's without its factor of 45.
+    EXPECT_DOUBLE_EQ(r.scene.objects[2].material->caustics, 0.9 / 45);
+    EXPECT_TRUE(r.approximations.empty());
+    EXPECT_NE(ErrorOf("sphere { 0, 1 finish { reflection { 1 exponent 0 } } }")
+                  .find("test.pov:1:39: error: reflection exponent must be a non-zero number"),
+              std::string::npos);
+}
+
+TEST(PovImport, LayeredTexturesTopFirst) {
+    PovImportResult r = Import(R"(
+#declare T = texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgbt <0, 1, 0, 0.5> } }
+sphere { 0, 1 texture { T finish { phong 1 } scale 2 } }
+sphere { 0, 1 texture { pigment { rgb 1 } } texture { T } }
+sphere { 0, 1 material { texture { pigment { rgb 0.5 } }
+                         texture { pigment { rgbf <0, 0, 1, 1> } } } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 3u);
+    // A later texture lies on top: T's green layer first, then its red one.
+    const Material &a = *r.scene.objects[0].material;
+    EXPECT_EQ(a.color, (RGB{0, 1, 0}));
+    EXPECT_EQ(a.transmit, 0.5);
+    EXPECT_EQ(a.phong, 1);  // the finish changes the top layer
+    ASSERT_EQ(a.under.size(), 1u);
+    EXPECT_EQ(a.under[0].color, (RGB{1, 0, 0}));
+    EXPECT_EQ(a.under[0].phong, 0);
+    const Material &b = *r.scene.objects[1].material;
+    ASSERT_EQ(b.under.size(), 2u);
+    EXPECT_EQ(b.color, (RGB{0, 1, 0}));
+    EXPECT_EQ(b.under[0].color, (RGB{1, 0, 0}));
+    EXPECT_EQ(b.under[1].color, (RGB{1, 1, 1}));
+    const Material &c = *r.scene.objects[2].material;
+    ASSERT_EQ(c.under.size(), 1u);
+    EXPECT_EQ(c.color, (RGB{0, 0, 1}));
+    EXPECT_EQ(c.under[0].color, (RGB{0.5, 0.5, 0.5}));
+    EXPECT_TRUE(r.approximations.empty());
+}
+
 }  // namespace zs

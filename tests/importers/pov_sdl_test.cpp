@@ -263,9 +263,9 @@ sphere { 0, 1 pigment { rgb 1 } finish { ambient 0.5 } }
     ASSERT_EQ(r.scene.objects.size(), 3u);
     ASSERT_TRUE(r.scene.objects[0].material && r.scene.objects[1].material &&
                 r.scene.objects[2].material);
-    EXPECT_DOUBLE_EQ(r.scene.objects[0].material->ambient, 0.1);
-    EXPECT_DOUBLE_EQ(r.scene.objects[1].material->ambient, 0.3);
-    EXPECT_DOUBLE_EQ(r.scene.objects[2].material->ambient, 0.5);
+    EXPECT_DOUBLE_EQ(r.scene.objects[0].material->ambient.g, 0.1);
+    EXPECT_DOUBLE_EQ(r.scene.objects[1].material->ambient.g, 0.3);
+    EXPECT_DOUBLE_EQ(r.scene.objects[2].material->ambient.g, 0.5);
 }
 
 // ---- arrays ----------------------------------------------------------------------------------
