@@ -93,6 +93,7 @@ std::string ResultJson(const CampaignTask &t, const TaskResult &r) {
           << ", \"within_tolerance\": " << c.arbitration.withinTolerance
           << ", \"readings_differ\": " << c.arbitration.readingDiffers
           << ", \"inside_overruled\": " << c.arbitration.insideOverruled
+          << ", \"unsettled\": " << c.arbitration.unsettled
           << ", \"detail\": " << JsonString(c.detail) << ", \"disputed\": [";
         for (size_t k = 0; k < c.disputed.size(); ++k) {
             const DisputedPixel &d = c.disputed[k];
@@ -540,6 +541,7 @@ TaskResult ReadTaskResult(const Campaign &c, const CampaignTask &t) {
             // Absent from results written before they were recorded.
             ch.arbitration.readingDiffers = k["readings_differ"].as<int>(0);
             ch.arbitration.insideOverruled = k["inside_overruled"].as<int>(0);
+            ch.arbitration.unsettled = k["unsettled"].as<int>(0);
             ch.detail = k["detail"].as<std::string>();
             for (const YAML::Node &d : k["disputed"])
                 ch.disputed.push_back(

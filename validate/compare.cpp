@@ -255,7 +255,8 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
       << "Geometry images from " << HtmlEscape(out.geometrySource) << ".</p>";
     h << "<h2>Summary</h2><table><tr><th>image</th><th>result</th><th>pixels compared</th>"
       << "<th>over threshold</th><th>worst</th><th>POV-Ray wrong</th><th>zeroset wrong</th>"
-      << "<th>within tolerance</th><th>readings differ</th><th>OIIO mean</th><th>rms</th>"
+      << "<th>within tolerance</th><th>readings differ</th><th>unsettled</th><th>OIIO mean</th>"
+      << "<th>rms</th>"
       << "<th>PSNR</th><th>max</th><th>max at</th><th>nwarn</th><th>nfail</th><th>against</th>"
       << "<th>what</th></tr>";
     for (const ImageCheck &c : out.checks) {
@@ -264,11 +265,11 @@ std::string HtmlReport(const std::string &title, const CompareOutcome &out,
           << "</td><td>" << c.pixelsCompared << "</td><td>" << c.pixelsOver << "</td><td>"
           << Fmt("%.3g", c.worst) << "</td><td>" << c.arbitration.povrayWrong << "</td><td>"
           << c.arbitration.zerosetWrong << "</td><td>" << c.arbitration.withinTolerance
-          << "</td><td>" << c.arbitration.readingDiffers << "</td><td>"
-          << Fmt("%.3g", c.stats.meanError) << "</td><td>" << Fmt("%.3g", c.stats.rmsError)
-          << "</td><td>" << Fmt("%.1f", c.stats.psnr) << "</td><td>"
-          << Fmt("%.3g", c.stats.maxError) << "</td><td>(" << c.stats.maxX << ", " << c.stats.maxY
-          << ")</td><td>" << c.stats.nWarn << "</td><td>" << c.stats.nFail
+          << "</td><td>" << c.arbitration.readingDiffers << "</td><td>" << c.arbitration.unsettled
+          << "</td><td>" << Fmt("%.3g", c.stats.meanError) << "</td><td>"
+          << Fmt("%.3g", c.stats.rmsError) << "</td><td>" << Fmt("%.1f", c.stats.psnr)
+          << "</td><td>" << Fmt("%.3g", c.stats.maxError) << "</td><td>(" << c.stats.maxX << ", "
+          << c.stats.maxY << ")</td><td>" << c.stats.nWarn << "</td><td>" << c.stats.nFail
           << "</td><td style='text-align:left'>" << HtmlEscape(c.against)
           << "</td><td style='text-align:left'>" << HtmlEscape(c.detail) << "</td></tr>";
     }
@@ -332,7 +333,10 @@ class CompareRun {
     CompareRun(const SceneDesc &scene, const CompareOptions &opt)
         : scene_(scene), opt_(opt), th_(opt.thresholds), w_(opt.width), h_(opt.height) {
         start_ = std::chrono::steady_clock::now();
-        if (w_ > 0 && h_ > 0) geometryWrong_.assign(size_t(w_) * size_t(h_), 0);
+        if (w_ > 0 && h_ > 0) {
+            geometryWrong_.assign(size_t(w_) * size_t(h_), 0);
+            povGeometryWrong_.assign(size_t(w_) * size_t(h_), 0);
+        }
         if (opt.timeLimit > 0)
             deadline_ = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                      std::chrono::duration<double>(opt.timeLimit));
@@ -858,11 +862,14 @@ class CompareRun {
         c.stats = CompareImages(a, b, float(th_.beautyPixel), float(th_.beautyPixel) / 2);
         c.pixelsOver = int(c.stats.nFail);
         c.worst = c.stats.maxError;
-        // The failing pixels are shaded again with the reference solver (this settles shadow
-        // rays, which the geometry images do not see); pixels where it shows POV-Ray wrong are
-        // left out of the pass test, as in the depth and normal checks. Re-shading settles solver
-        // disputes, not a material the import could not model: uncounted checks are not
-        // arbitrated.
+        // The failing pixels are shaded again with the reference solver. The reference shades
+        // with zeroset's own model, so its agreeing with zeroset shows only that zeroset's
+        // solvers did not change the pixel, not that POV-Ray's picture is wrong: a pixel is left
+        // out of the pass test as POV-Ray's error only where a geometry check showed POV-Ray's
+        // hit wrong there too (a hole, a lost root); where the reference agrees with zeroset
+        // and nothing shows POV-Ray wrong, the pixel is unsettled and counts. The round trip
+        // (POV-Ray against POV-Ray) and uncounted checks are not arbitrated.
+        const bool arbitrate = counted && std::string_view(name) == "beauty";
         double errorSum = 0;
         for (int y = 0; y < h_; ++y) {
             if (!Continue(std::string("arbitrating the ") + name + " image")) {
@@ -876,7 +883,7 @@ class CompareRun {
                 const double meanHere =
                     (std::abs(pa[0] - pb[0]) + std::abs(pa[1] - pb[1]) + std::abs(pa[2] - pb[2])) /
                     3;
-                if (d <= th_.beautyPixel || !counted) {
+                if (d <= th_.beautyPixel || !arbitrate) {
                     errorSum += meanHere;
                     continue;
                 }
@@ -890,31 +897,43 @@ class CompareRun {
                 }
                 // Not where a geometry check found zeroset wrong: the reference re-shades
                 // zeroset's reading with zeroset's shapes, which agree with zeroset's errors.
-                const bool geometryWrong =
-                    std::string_view(name) == "beauty" && geometryWrong_[size_t(y) * w_ + x] != 0;
-                if (en <= th_.beautyPixel && ep > th_.beautyPixel && !geometryWrong) {
+                const size_t i = size_t(y) * w_ + x;
+                const bool geometryWrong = geometryWrong_[i] != 0;
+                if (en <= th_.beautyPixel && ep > th_.beautyPixel && !geometryWrong &&
+                    povGeometryWrong_[i]) {
                     ++c.arbitration.povrayWrong;
+                    continue;
+                }
+                if (!geometryWrong && CoincidentSurfaces(x, y)) {
+                    // Two objects' surfaces meet at the pixel's hit: which one a renderer shows
+                    // is rounding, and either is right.
+                    ++c.arbitration.withinTolerance;
                     continue;
                 }
                 errorSum += meanHere;
                 if ((en > th_.beautyPixel && ep <= th_.beautyPixel) || geometryWrong)
                     ++c.arbitration.zerosetWrong;
                 else
-                    ++c.arbitration.withinTolerance;
+                    ++c.arbitration.unsettled;
             }
         }
-        const int countedPixels = w_ * h_ - c.arbitration.povrayWrong;
+        const int excused =
+            c.arbitration.povrayWrong + (arbitrate ? c.arbitration.withinTolerance : 0);
+        const int countedPixels = w_ * h_ - excused;
         const double mean = countedPixels > 0 ? errorSum / countedPixels : 0;
-        c.pass =
-            !c.stats.error && mean <= th_.beautyMean &&
-            double(c.stats.nFail - c.arbitration.povrayWrong) / (w_ * h_) <= th_.beautyFraction;
+        c.pass = !c.stats.error && mean <= th_.beautyMean &&
+                 double(c.stats.nFail - excused) / (w_ * h_) <= th_.beautyFraction;
         c.detail =
             "sRGB mean error at most " + Fmt("%g", th_.beautyMean) + ", at most " +
             Fmt("%g", th_.beautyFraction * 100) + "% of pixels over " + Fmt("%g", th_.beautyPixel) +
-            (counted ? ", leaving out pixels where the reference shows POV-Ray wrong"
-                     : "; not counted: the import approximated the appearance at " +
-                           std::to_string(opt_.approximations.size()) + " place(s) and left out " +
-                           std::to_string(opt_.skipped.size()) + " object(s), listed below");
+            (counted && arbitrate
+                 ? ", leaving out pixels where a geometry check shows POV-Ray's hit wrong and "
+                   "pixels on coincident surfaces (two objects' surfaces at the hit)"
+             : counted
+                 ? ""
+                 : "; not counted: the import approximated the appearance at " +
+                       std::to_string(opt_.approximations.size()) + " place(s) and left out " +
+                       std::to_string(opt_.skipped.size()) + " object(s), listed below");
         return c;
     }
 
@@ -923,6 +942,17 @@ class CompareRun {
     const Image *Witness(const std::string &name) {
         auto it = pov_.find(name + "-export");
         return it != pov_.end() && it->second.made ? &it->second.image : nullptr;
+    }
+
+    // Do two objects' surfaces cross the pixel's camera ray within the depth tolerance of its hit
+    // (by Inside() alone)?
+    bool CoincidentSurfaces(int x, int y) const {
+        const Ray r = native_->GetCamera().GenerateRay(x + 0.5, y + 0.5);
+        const std::optional<SurfaceInteraction> hit = native_->FirstHit(r);
+        if (!hit) return false;
+        const Vec3 d = hit->p - r.o;
+        const double e = std::max(th_.depthRelative, 1e-9);
+        return native_->SurfacesBetween(r.o + d * (1 - e), r.o + d * (1 + e)) >= 2;
     }
 
     // Does zeroset's outward normal at pixel (x, y)'s hit point into the primitive it belongs to?
@@ -945,6 +975,7 @@ class CompareRun {
             return "readings differ";
         }
         if (povWrong && !overruled) {
+            povGeometryWrong_[size_t(y) * w_ + x] = 1;
             ++a.povrayWrong;
             return "POV-Ray wrong";
         }
@@ -1055,6 +1086,9 @@ class CompareRun {
     // Pixels a geometry check counted as zeroset wrong or as readings that differ: the beauty
     // check does not excuse them as POV-Ray's error.
     std::vector<char> geometryWrong_;
+    // Pixels a geometry check showed POV-Ray wrong at (confirmed by Inside()): the only beauty
+    // disagreements the arbitration may lay at POV-Ray's door.
+    std::vector<char> povGeometryWrong_;
     RenderOptions ro_;
     RenderResult nat_;
     DepthFog fog_;
@@ -1115,14 +1149,16 @@ std::string FormatCompareSummary(const std::string &sceneName, const CompareOutc
     s << "compare " << sceneName << ": " << CompareVerdictLine(out) << "\n";
     s << "  geometry from " << out.geometrySource << "\n";
     char line[256];
-    std::snprintf(line, sizeof line, "  %-9s %-20s %9s %9s %10s %8s %8s %8s %8s\n", "image", "",
-                  "compared", "over", "worst", "pov-bad", "zs-bad", "in-tol", "reading");
+    std::snprintf(line, sizeof line, "  %-9s %-20s %9s %9s %10s %8s %8s %8s %8s %9s\n", "image", "",
+                  "compared", "over", "worst", "pov-bad", "zs-bad", "in-tol", "reading",
+                  "unsettled");
     s << line;
     for (const ImageCheck &c : out.checks) {
-        std::snprintf(line, sizeof line, "  %-9s %-20s %9d %9d %10.3g %8d %8d %8d %8d\n",
+        std::snprintf(line, sizeof line, "  %-9s %-20s %9d %9d %10.3g %8d %8d %8d %8d %9d\n",
                       c.name.c_str(), CheckStatus(c), c.pixelsCompared, c.pixelsOver, c.worst,
                       c.arbitration.povrayWrong, c.arbitration.zerosetWrong,
-                      c.arbitration.withinTolerance, c.arbitration.readingDiffers);
+                      c.arbitration.withinTolerance, c.arbitration.readingDiffers,
+                      c.arbitration.unsettled);
         s << line;
     }
     std::snprintf(line, sizeof line,

@@ -71,7 +71,12 @@ void UseOriginal(CompareOptions &options, const std::string &povPath,
 struct Arbitration {
     int povrayWrong = 0, zerosetWrong = 0, withinTolerance = 0, readingDiffers = 0;
     int insideOverruled = 0;  // of zerosetWrong
-    int Total() const { return povrayWrong + zerosetWrong + withinTolerance + readingDiffers; }
+    // Beauty: the reference agrees with zeroset, but no geometry check shows POV-Ray wrong there
+    // (the reference shades with zeroset's model, so it cannot settle a shading difference).
+    int unsettled = 0;
+    int Total() const {
+        return povrayWrong + zerosetWrong + withinTolerance + readingDiffers + unsettled;
+    }
 };
 
 // One disputed pixel with the arbitration's evidence: each renderer's hit distance (along the

@@ -33,6 +33,10 @@ CASES = [
     ("torus-sheet", "torus.yaml", {"depth", "normal"}),
     ("pixel-column:1", "spheres.yaml", {"depth"}),
     ("grazing-root:0.05", "spheres.yaml", {"depth"}),
+    # Shading errors: the reference re-shades with zeroset's own model and agrees with them, so
+    # compare must not take its word that POV-Ray is wrong (docs/compare.md, "Arbitration").
+    ("highlight:0.2", "layers.pov", {"beauty"}),
+    ("layer-order", "layers.pov", {"beauty"}),
     ("import-drop-object", "import.pov", {"mask"}),
     ("import-add-object", "import.pov", {"depth"}),  # in front of the difference
     ("import-drop-transform", "import.pov", {"mask"}),
@@ -44,7 +48,7 @@ CASES = [
 # every failure above is the mutant's.
 # no_image.pov: an object POV-Ray hides from camera rays, which the import models (it used to be
 # drawn, and compare caught that as a mask failure).
-CONTROLS = ["spheres.yaml", "blob.yaml", "torus.yaml", "import.pov", "no_image.pov"]
+CONTROLS = ["spheres.yaml", "blob.yaml", "torus.yaml", "import.pov", "no_image.pov", "layers.pov"]
 
 # The sweeps: each mutant at amounts from large to small, stopping after the first one compare
 # does not catch. (mutant, scene, amounts, unit)

@@ -153,6 +153,51 @@ box { <0.5, -1, -0.6>, <2.2, 1, 0.6> pigment { rgbt <1, 0.4, 0.2, 0.7> }
 )");
 }
 
+// The whole classic finish and layered textures: metallic highlights and reflections, fresnel,
+// falloff and exponent, conserve_energy, albedo, backside diffuse, emission, irid with its
+// turbulence and wavelengths; a declared two-layer texture in a material, and one written on the
+// object (a clear wood layer over blue).
+TEST(CompareAppearance, FullFinishAndLayeredTextures) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("finish", R"(
+global_settings { irid_wavelength <0.6, 0.5, 0.4> }
+light_source { <-5, 8, -6> rgb 1 }
+light_source { <5, 3, 6> rgb <0.5, 0.6, 0.7> }
+plane { y, -1 pigment { checker rgb 1, rgb 0.2 }
+        finish { reflection { 0.2, 1 falloff 3 } conserve_energy } }
+#declare M = material {
+  texture { pigment { rgbf <0.9, 0.9, 1, 0.8> }
+            finish { specular albedo 0.6 roughness 0.01 reflection { 0, 1 fresnel }
+                     conserve_energy } }
+  texture { pigment { gradient y color_map { [0 rgbt 1] [0.6 rgbt 1] [0.6 rgb <0.3, 0.1, 0>]
+                                             [1 rgb <0.3, 0.1, 0>] } scale 0.3 }
+            finish { phong albedo 0.5 metallic 0.7 } }
+  interior { ior 1.5 } }
+sphere { <-1.8, 0, 0>, 0.9 material { M } }
+sphere { <0.2, 0, 0.5>, 0.9 pigment { rgb <0.9, 0.6, 0.3> }
+         finish { ambient rgb <0.2, 0.05, 0> emission 0.05 diffuse 0.5, 0.4 phong 0.6 metallic
+                  specular 0.4 reflection { 0.05, 0.5 exponent 0.5 metallic 0.8 }
+                  irid { 0.3 thickness 0.4 turbulence 0.2 } } }
+box { <1.4, -1, -1>, <2.4, 0.8, 0> texture { pigment { rgb <0.2, 0.3, 0.9> } }
+      texture { pigment { wood color_map { [0 rgbf <1, 1, 1, 0.5>] [1 rgbt <1, 0.5, 0, 0.5>] } }
+                finish { brilliance 2 diffuse albedo 0.7 } } rotate y*20 }
+)");
+}
+
+// Shadows through transparent objects fade inside them and take POV-Ray's fake caustics; an
+// untextured object's default texture stays where it is in the scene while the object moves.
+TEST(CompareAppearance, ShadowFadingCausticsAndTheDefaultTexture) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("shadows", R"(
+light_source { <2, 10, -3> rgb 1 }
+#default { texture { pigment { gradient x color_map { [0 rgb 0.3] [1 rgb 1] } scale 0.4 } } }
+plane { y, -1 }
+sphere { 0, 1 pigment { rgbf <1, 1, 1, 1> } finish { ambient 0 diffuse 0 specular 1 }
+         interior { ior 1.45 fade_distance 2 fade_power 3 caustics 1 } translate -1.2*x }
+box { -0.6, 0.6 rotate 30*y translate <1.6, -0.4, 0> }
+)");
+}
+
 TEST(CompareAppearance, SpotCylinderParallelFadingShadowlessAndAreaLights) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     ExpectCountedPass("lights", R"(
