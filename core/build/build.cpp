@@ -69,9 +69,13 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
     Transform renderFromObject =
         obj.transform.Empty() ? renderFromParent : renderFromParent * obj.transform.Compose();
     const Material *material = parentMaterial;
+    // double_illuminate reaches the whole tree below the object that sets it.
+    const bool twoSided =
+        obj.doubleIlluminate || (parentMaterial && parentMaterial->doubleIlluminate);
     if (obj.material) {
         storage.materials.push_back(*obj.material);
         Material &m = storage.materials.back();
+        m.doubleIlluminate = twoSided;
         // A pattern is fixed to the object that holds the material (and moves with it).
         auto place = [&](Material &layer) {
             if (layer.normal)
@@ -83,10 +87,16 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         };
         place(m);
         for (Material &layer : m.under) place(layer);
+        if (m.inside) {
+            auto inside = std::make_shared<Material>(*m.inside);
+            place(*inside);
+            m.inside = inside;
+        }
         material = &m;
     }
-    if (!material) {
-        storage.materials.push_back(Material{});
+    if (!material || (twoSided && !material->doubleIlluminate)) {
+        storage.materials.push_back(material ? *material : Material{});
+        storage.materials.back().doubleIlluminate = twoSided;
         material = &storage.materials.back();
     }
     std::string_view solverName = obj.solver.empty() ? parentSolver : std::string_view(obj.solver);

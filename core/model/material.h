@@ -203,9 +203,13 @@ struct Material {
     // a later texture on top of an earlier one); each layer has its own pigment, normal and
     // finish, and shows where the layers above it let light through.
     std::vector<Material> under;
-    // Set by BuildObjects (core/build), not by importers: render space → pattern space.
-    // (and of the normal's pattern)
+    // interior_texture { }: the texture the back of the surface shows (where its outward normal
+    // faces away from the ray); one layer, no interior of its own (the object's is used).
+    std::shared_ptr<const Material> inside;
+    // Set by BuildObjects (core/build), not by importers: render space → pattern space (and of
+    // the normal's pattern), and the object's double_illuminate (ObjectDesc).
     Transform patternFromRender, normalFromRender;
+    bool doubleIlluminate = false;
 
     ColorFT PlainColor() const { return {color, filter, transmit}; }
     bool Reflects() const { return !reflectionMin.IsBlack() || !reflectionMax.IsBlack(); }
@@ -219,8 +223,9 @@ struct Material {
                   std::any_of(pigment->colorMap.begin(), pigment->colorMap.end(),
                               [&](const ColorMapEntry &e) { return clear(e.color); });
         // A layered texture is see-through only where every layer is.
-        return top && std::all_of(under.begin(), under.end(),
-                                  [](const Material &m) { return m.Transparent(); });
+        return (top && std::all_of(under.begin(), under.end(),
+                                   [](const Material &m) { return m.Transparent(); })) ||
+               (inside && inside->Transparent());
     }
     bool operator==(const Material &o) const {
         auto samePigment = [&] {
@@ -229,8 +234,11 @@ struct Material {
         auto sameNormal = [&] {
             return normal == o.normal || (normal && o.normal && *normal == *o.normal);
         };
-        return color == o.color && filter == o.filter && transmit == o.transmit && samePigment() &&
-               sameNormal() && ambient == o.ambient && emission == o.emission &&
+        auto sameInside = [&] {
+            return inside == o.inside || (inside && o.inside && *inside == *o.inside);
+        };
+        return sameInside() && color == o.color && filter == o.filter && transmit == o.transmit &&
+               samePigment() && sameNormal() && ambient == o.ambient && emission == o.emission &&
                diffuse == o.diffuse && diffuseBack == o.diffuseBack && brilliance == o.brilliance &&
                phong == o.phong && phongSize == o.phongSize && specular == o.specular &&
                roughness == o.roughness && metallic == o.metallic && crand == o.crand &&

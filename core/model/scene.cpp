@@ -104,6 +104,11 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
     if (m.under.size() + 1 > kMaxTextureLayers)
         Fail(loc, "more than " + std::to_string(kMaxTextureLayers) + " texture layers");
     for (const Material &layer : m.under) CheckMaterial(layer, loc);
+    if (m.inside) {
+        if (!m.inside->under.empty() || m.inside->inside)
+            Fail(loc, "an interior_texture has one layer and no interior_texture of its own");
+        CheckMaterial(*m.inside, loc);
+    }
     if (!(m.roughness > 0)) Fail(loc, "roughness must be > 0, got " + FormatDouble(m.roughness));
     if (m.phongSize < 0) Fail(loc, "phong_size must be >= 0, got " + FormatDouble(m.phongSize));
     if (m.brilliance < 0) Fail(loc, "brilliance must be >= 0, got " + FormatDouble(m.brilliance));

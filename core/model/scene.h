@@ -217,6 +217,9 @@ struct ObjectDesc {
     // POV-Ray's object flags (a CSG's reach its children): not seen by camera rays (and the
     // rays they refract into), by rays with a reflection on their path, or by shadow rays.
     bool noImage = false, noReflection = false, noShadow = false;
+    // POV-Ray's double_illuminate (on a CSG, its whole tree): lit on both sides, light from
+    // behind the surface as from in front.
+    bool doubleIlluminate = false;
     std::string solver;    // empty: the run's solver
     double accuracy = -1;  // scene units; < 0: the CSG parent's, else the run's
     // POV-Ray's `sturm` as a .pov set it on a poly, torus or blob (false: POV-Ray's closed-form

@@ -324,15 +324,17 @@ RGB RenderScene::Shadowed(const SurfaceInteraction &si, const Point3 &target, RG
         if (!IsFinite(at.p) || !IsFinite(at.n)) return color;
         static const Material kDefault;
         const Material &m = at.material ? *at.material : kDefault;
-        RGB through = MaterialColor(m, at.p).Transmitted();
-        for (const Material &layer : m.under)
+        // The interior_texture where the shadow ray leaves through the surface.
+        const Material &tex = m.inside && Dot(at.n, shadow.d) > 0 ? *m.inside : m;
+        RGB through = MaterialColor(tex, at.p).Transmitted();
+        for (const Material &layer : tex.under)
             if (!through.IsBlack()) through *= MaterialColor(layer, at.p).Transmitted();
         if (through.IsBlack()) return {};
         if (m.caustics != 0) {
             // POV-Ray's fake caustics: each layer brightens the light by 1 + |cos|^(45 c).
             const Vec3 d = Normalize(shadow.d);
-            for (size_t i = 0; i <= m.under.size(); ++i) {
-                const Material &layer = i == 0 ? m : m.under[i - 1];
+            for (size_t i = 0; i <= tex.under.size(); ++i) {
+                const Material &layer = i == 0 ? tex : tex.under[i - 1];
                 const Normal3 n = layer.normal ? PerturbedNormal(*layer.normal,
                                                                  layer.normalFromRender, at.p, at.n)
                                                : at.n;
@@ -483,8 +485,11 @@ RGB RenderScene::Iridescence(const Material &m, const Vec3 &l, const Vec3 &eye, 
 RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
                        TraceContext &ctx) const {
     static const Material kDefault;
-    const Material &top = si.material ? *si.material : kDefault;
+    // The object's material: its interior (ior, fading) and flags; the texture shaded is its
+    // interior_texture where the ray meets the back of the surface.
+    const Material &object = si.material ? *si.material : kDefault;
     const Vec3 eye = Normalize(r.d);
+    const Material &top = object.inside && Dot(si.n, eye) > 0 ? *object.inside : object;
     const Normal3 raw = FaceForward(si.n, -eye);  // POV-Ray shades facing the viewer
 
     // The texture's layers, top first (POV-Ray's ComputeLightedTexture): each shows where the
@@ -529,7 +534,7 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
         if (m.Reflects()) {
             const double cosI = -Dot(eye, s.n);
             s.reflectivity =
-                Reflectivity(m, cosI, path.interiors.RelativeIor(top), s.reflectionWeight);
+                Reflectivity(m, cosI, path.interiors.RelativeIor(object), s.reflectionWeight);
             if (m.reflectionMetallic != 0)
                 s.reflectivity *= MetallicTint(m.reflectionMetallic, cosI, s.pigment.rgb);
         }
@@ -550,7 +555,8 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
         const Vec3 &l = ray.direction;
         // Lit from its side of the layer, or from behind by a backside diffuse.
         auto facing = [&](const Layer &s) {
-            return s.lit && (Dot(s.n, l) >= kPovEpsilon || s.m->diffuseBack != 0);
+            return s.lit &&
+                   (Dot(s.n, l) >= kPovEpsilon || s.m->diffuseBack != 0 || object.doubleIlluminate);
         };
         if (std::none_of(layers, layers + count, facing)) continue;
         RGB lightColor = light.color * ray.attenuation;
@@ -565,7 +571,9 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
             if (!facing(s)) continue;
             const Material &m = *s.m;
             const double cosL = Dot(s.n, l);
-            const bool back = cosL < kPovEpsilon;
+            // Light from behind: a backside diffuse's, or (double_illuminate) lit as from the
+            // front, by |cos| (POV-Ray's ComputeOneDiffuseLight).
+            const bool back = cosL < kPovEpsilon && !object.doubleIlluminate;
             RGB lit;
             if (const double diffuse = back ? m.diffuseBack : m.diffuse; diffuse > 0) {
                 const double a = std::abs(cosL);
@@ -614,8 +622,8 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
             std::max(std::abs(filter.r), std::max(std::abs(filter.g), std::abs(filter.b)));
         if (weight >= adcBailout_) {
             RGB fade{1, 1, 1};
-            if (top.fadeDistance != 0 && path.interiors.Contains(&top))
-                fade = Fade(top, Distance(si.p, r.o));
+            if (object.fadeDistance != 0 && path.interiors.Contains(&object))
+                fade = Fade(object, Distance(si.p, r.o));
             const RGB through = Transmit(r, si, n, weight, path, ctx, tir);
             c += tir ? fade * through : fade * through * filter;
         }

@@ -481,6 +481,7 @@ class Writer {
             if (!(m.fadeColor == def.fadeColor)) n.Add("fade_color", Rgb(m.fadeColor));
             add("caustics", m.caustics, def.caustics);
         }
+        if (m.inside) n.Add("interior_texture", MaterialMap(*m.inside, true));
         if (!m.under.empty()) {
             Node layers = SeqNode();
             for (const Material &u : m.under) layers.Push(MaterialMap(u, true));
@@ -609,6 +610,7 @@ class Writer {
         if (o.noImage) n.Add("no_image", Scalar("true"));
         if (o.noReflection) n.Add("no_reflection", Scalar("true"));
         if (o.noShadow) n.Add("no_shadow", Scalar("true"));
+        if (o.doubleIlluminate) n.Add("double_illuminate", Scalar("true"));
         if (!o.solver.empty()) n.Add("solver", Str(o.solver));
         if (o.accuracy >= 0) n.Add("accuracy", Num(o.accuracy));
         if (o.povSturm) n.Add("povray_sturm", Scalar(*o.povSturm ? "true" : "false"));

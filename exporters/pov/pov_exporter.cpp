@@ -4,6 +4,7 @@
 #include "exporters/pov/pov_exporter.h"
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <type_traits>
 
@@ -581,6 +582,7 @@ class PovWriter {
         if (obj.noImage) Line(body, "no_image");
         if (obj.noReflection) Line(body, "no_reflection");
         if (obj.noShadow) Line(body, "no_shadow");
+        if (obj.doubleIlluminate) Line(body, "double_illuminate");
 
         // Restrictions are in the object's own space: written before its transforms.
         const bool rayBound = obj.boundedBy && obj.boundMode == ObjectDesc::BoundMode::Ray;
@@ -612,6 +614,8 @@ class PovWriter {
             if (!obj.materialName.empty())
                 Line(body, "// material " + CommentSafe(obj.materialName));
             Line(body, TextureText(*obj.material));
+            if (const auto &back = obj.material->inside)  // a texture's contents
+                Line(body, "interior_texture" + LayerText(*back).substr(std::strlen("texture")));
             if (const std::string in = InteriorText(*obj.material); !in.empty()) Line(body, in);
         }
         Transforms(obj.transform, body);

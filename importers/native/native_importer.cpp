@@ -36,9 +36,10 @@ const Keys kShapeKeys = {"sphere",         "plane",      "box",          "quadri
                          "poly",           "union",      "intersection", "difference",   "merge",
                          "superellipsoid", "supertorus", "ratioquadric", "isosurface",   "batman",
                          "blob",           "blob_tree",  "mesh"};
-const Keys kObjectKeys = {"name",     "material",      "transform",  "bounded_by", "clipped_by",
-                          "inverse",  "solver",        "bound_mode", "accuracy",   "povray_sturm",
-                          "no_image", "no_reflection", "no_shadow"};
+const Keys kObjectKeys = {"name",       "material",         "transform", "bounded_by",
+                          "clipped_by", "inverse",          "solver",    "bound_mode",
+                          "accuracy",   "povray_sturm",     "no_image",  "no_reflection",
+                          "no_shadow",  "double_illuminate"};
 
 bool Contains(Keys keys, const std::string &k) {
     return std::any_of(keys.begin(), keys.end(), [&](const char *x) { return k == x; });
@@ -323,11 +324,12 @@ class Reader : private YamlReader {
     Material ReadMaterial(const YAML::Node &n, int depth = 0) const {
         ExpectMap(n, "a material");
         CheckKeys(n, "a material",
-                  {"color",         "filter",     "transmit",   "pigment",         "normal",
-                   "ambient",       "emission",   "diffuse",    "diffuse_back",    "brilliance",
-                   "phong",         "phong_size", "specular",   "roughness",       "metallic",
-                   "crand",         "irid",       "reflection", "conserve_energy", "ior",
-                   "fade_distance", "fade_power", "fade_color", "caustics",        "layers"});
+                  {"color",           "filter",     "transmit",   "pigment",         "normal",
+                   "ambient",         "emission",   "diffuse",    "diffuse_back",    "brilliance",
+                   "phong",           "phong_size", "specular",   "roughness",       "metallic",
+                   "crand",           "irid",       "reflection", "conserve_energy", "ior",
+                   "fade_distance",   "fade_power", "fade_color", "caustics",        "layers",
+                   "interior_texture"});
         Material m;
         if (const YAML::Node v = n["color"]; v.IsDefined()) m.color = Color(v);
         if (const YAML::Node v = n["filter"]; v.IsDefined()) m.filter = Number(v);
@@ -380,6 +382,11 @@ class Reader : private YamlReader {
             if (v.size() + 1 > kMaxTextureLayers)
                 Fail(v, "more than " + std::to_string(kMaxTextureLayers) + " texture layers");
             for (const YAML::Node &layer : v) m.under.push_back(ReadMaterial(layer, depth + 1));
+        }
+        if (const YAML::Node v = n["interior_texture"]; v.IsDefined()) {
+            // The back of the surface: one plain layer.
+            if (depth > 0) Fail(v, "a layer or an interior_texture has no interior_texture");
+            m.inside = std::make_shared<const Material>(ReadMaterial(v, depth + 1));
         }
         return m;
     }
@@ -633,6 +640,8 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["no_image"]; v.IsDefined()) o.noImage = Bool(v);
         if (const YAML::Node v = n["no_reflection"]; v.IsDefined()) o.noReflection = Bool(v);
         if (const YAML::Node v = n["no_shadow"]; v.IsDefined()) o.noShadow = Bool(v);
+        if (const YAML::Node v = n["double_illuminate"]; v.IsDefined())
+            o.doubleIlluminate = Bool(v);
         if (const YAML::Node v = n["solver"]; v.IsDefined()) o.solver = Solver(v);
         if (const YAML::Node v = n["accuracy"]; v.IsDefined()) o.accuracy = Accuracy(v);
         if (const YAML::Node v = n["povray_sturm"]; v.IsDefined()) o.povSturm = Bool(v);

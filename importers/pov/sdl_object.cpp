@@ -1128,6 +1128,17 @@ void ObjectReader::FinishCsg(ObjectRead &read) {
         // A child without an interior has its parent's (POV-Ray's rule).
         if (c->texture)
             cd.material = ObjectMaterial(*c->texture, c->interior ? c->interior : o->interior);
+        // A child with a texture of its own takes its parent's interior_texture if it has none
+        // (POV-Ray's Post_Process).
+        const std::optional<Texture> &back =
+            c->interiorTexture ? c->interiorTexture : o->interiorTexture;
+        if (cd.material && back)
+            cd.material->inside =
+                std::make_shared<const Material>(ObjectMaterial(*back, std::nullopt));
+        else if (!cd.material && c->interiorTexture)
+            result_.approximations.push_back(
+                c->desc.loc.ToString() +
+                ": interior_texture on a child without a texture of its own (left out)");
         csg.children.push_back(std::move(cd));
     }
     if (csg.children.empty() && o->lights.empty()) Warn(start, kind + " with no objects");
@@ -1275,15 +1286,22 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
         } else if (w == "interior") {
             o->interior = ParseInterior(t, o->interior);
             RecordEdit(t, PovSourceEdit::Kind::Interior);
-        } else if (w == "photons" || w == "radiosity" || w == "interior_texture") {
-            if (w == "interior_texture") {
-                Texture tex = o->texture ? *o->texture : DefaultTexture();
-                NoteApproximation(tex, t, "interior_texture");
-                o->texture = tex;
+        } else if (w == "interior_texture") {
+            // A texture's contents; its patterns, like a texture's, in the space the object has
+            // reached.
+            Token kw = t;
+            kw.text = "texture";
+            Texture back = ParseTextureBlock(kw, std::nullopt);
+            if (!d.transform.ops.empty()) {
+                TransformDesc td;
+                td.ops = InverseOps(d.transform.ops);
+                TransformPatterns(back, td.Compose());
             }
+            if (!back.m.under.empty()) Fail(t, "an interior_texture has a single layer");
+            o->interiorTexture = std::move(back);
+            RecordEdit(t, PovSourceEdit::Kind::InteriorTexture);
+        } else if (w == "photons" || w == "radiosity") {
             SkipBlock(t);
-            if (w == "interior") RecordEdit(t, PovSourceEdit::Kind::Interior);
-            if (w == "interior_texture") RecordEdit(t, PovSourceEdit::Kind::InteriorTexture);
         } else if (w == "inverse") {
             if (!ZS_MUTANT("import-inverse")) d.inverse = !d.inverse;
         } else if (w == "hollow" || w == "no_shadow" || w == "no_image" || w == "no_reflection" ||
@@ -1292,11 +1310,7 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
             if (w == "no_shadow") d.noShadow = on;
             if (w == "no_image") d.noImage = on;
             if (w == "no_reflection") d.noReflection = on;
-            if (w == "double_illuminate" && on) {
-                Texture tex = o->texture ? *o->texture : DefaultTexture();
-                NoteApproximation(tex, t, "double_illuminate (lit from the front only)");
-                o->texture = tex;
-            }
+            if (w == "double_illuminate") d.doubleIlluminate = on;
         } else if (w == "bounded_by" || w == "clipped_by") {
             ExpectPunct("{", "after " + w);
             std::vector<ObjectDesc> parts;

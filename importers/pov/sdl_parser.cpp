@@ -422,23 +422,12 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
         // POV-Ray gives an untextured object the default texture once the object is complete
         // (Post_Process), after its transforms: the default's patterns stay where they are in
         // the scene, and natively the material moves with the object, so undo its transform.
-        const Transform objectFromScene = d.transform.Compose().Inverse();
-        auto keep = [&](Material &m) {
-            if (m.pigment) {
-                auto pig = std::make_shared<PigmentDesc>(*m.pigment);
-                pig->objectFromPattern = objectFromScene * pig->objectFromPattern;
-                m.pigment = pig;
-            }
-            if (m.normal) {
-                auto nd = std::make_shared<NormalDesc>(*m.normal);
-                nd->objectFromPattern = objectFromScene * nd->objectFromPattern;
-                m.normal = nd;
-            }
-        };
-        keep(tex.m);
-        for (Material &layer : tex.m.under) keep(layer);
+        TransformPatterns(tex, d.transform.Compose().Inverse());
     }
     d.material = ObjectMaterial(tex, o.interior);
+    if (o.interiorTexture)
+        d.material->inside =
+            std::make_shared<const Material>(ObjectMaterial(*o.interiorTexture, std::nullopt));
     // POV-Ray removes a manual bound at the top level except on polys, quadrics and CSG
     // ("Unnecessary bounding object removed", parse.cpp Link_To_Frame): do the same.
     static const std::set<std::string> kKeeps = {"union",      "merge",      "intersection",

@@ -856,21 +856,7 @@ struct TextureBuilder {
         if (ops.empty()) return;
         TransformDesc td;
         td.ops = ops;
-        const Transform t = td.Compose();
-        auto move = [&](Material &m) {
-            if (m.pigment) {
-                auto pig = std::make_shared<PigmentDesc>(*m.pigment);
-                pig->objectFromPattern = t * pig->objectFromPattern;
-                m.pigment = pig;
-            }
-            if (m.normal) {
-                auto nd = std::make_shared<NormalDesc>(*m.normal);
-                nd->objectFromPattern = t * nd->objectFromPattern;
-                m.normal = nd;
-            }
-        };
-        move(tex.m);
-        for (Material &layer : tex.m.under) move(layer);
+        TextureReader::TransformPatterns(tex, td.Compose());
     }
 
     Texture ParseBlock(const Token &kw, std::optional<Texture> base) {
@@ -913,6 +899,23 @@ Texture TextureReader::ParsePigmentBody(const Token &at, const char *close) {
     Texture tex = defaultTexture_;
     TextureBuilder{*this}.PigmentContents(tex, at, close);
     return tex;
+}
+
+void TextureReader::TransformPatterns(Texture &tex, const Transform &t) {
+    auto move = [&](Material &m) {
+        if (m.pigment) {
+            auto pig = std::make_shared<PigmentDesc>(*m.pigment);
+            pig->objectFromPattern = t * pig->objectFromPattern;
+            m.pigment = pig;
+        }
+        if (m.normal) {
+            auto nd = std::make_shared<NormalDesc>(*m.normal);
+            nd->objectFromPattern = t * nd->objectFromPattern;
+            m.normal = nd;
+        }
+    };
+    move(tex.m);
+    for (Material &layer : tex.m.under) move(layer);
 }
 
 Texture TextureReader::LayerOver(Texture top, const Texture &below, const Token &at) {

@@ -116,7 +116,8 @@ struct Array {
 // An object under construction: the desc plus what POV-Ray keeps beside it.
 struct ObjectVal {
     ObjectDesc desc;
-    std::optional<Texture> texture;  // the object's own texture, if any
+    std::optional<Texture> texture;          // the object's own texture, if any
+    std::optional<Texture> interiorTexture;  // interior_texture { }, if any
     bool isLight = false;
     LightDesc light;
     std::vector<LightDesc> lights;  // light sources inside a CSG

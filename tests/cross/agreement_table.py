@@ -23,10 +23,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(ROOT, "tests", "docs"))
 from markers import replace_between_markers  # noqa: E402
 ROW = re.compile(r"^\s+(beauty|mask|depth|normal)\s+(\S+)\s+(\d+)\s+(\d+)\s+(\S+)"
-                 r"\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)")
+                 r"\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)(?:\s+(\d+))?")
 CPU = re.compile(r"POV-Ray/zeroset [0-9.]+x wall, ([0-9.]+)x CPU")
 HEADER = ["| scene | result | beauty | mask | depth | normal | POV-Ray wrong / zeroset wrong / "
-          "within tolerance | POV-Ray CPU ÷ zeroset CPU |",
+          "within tolerance / unsettled | POV-Ray CPU ÷ zeroset CPU |",
           "|---|---|---|---|---|---|---|---|"]
 CHECKS = ("beauty", "mask", "depth", "normal")
 
@@ -41,7 +41,8 @@ def between_markers(path, name):
 
 
 def run_compares(zeroset):
-    """One row per scene: [name, result, beauty, mask, depth, normal, "pov / zs / tol", cpu]."""
+    """One row per scene: [name, result, beauty, mask, depth, normal, "pov / zs / tol / unsettled",
+    cpu]."""
     rows, failed = [], 0
     for path in sorted(glob.glob(os.path.join(ROOT, "scenes", "*.yaml"))):
         name = os.path.splitext(os.path.basename(path))[0]
@@ -52,10 +53,11 @@ def run_compares(zeroset):
         pov = sum(int(m.group(6)) for m in found.values())
         zs = sum(int(m.group(7)) for m in found.values())
         tol = sum(int(m.group(8)) for m in found.values())
+        unsettled = sum(int(m.group(10) or 0) for m in found.values())
         cpu = CPU.search(p.stdout)
         result = {0: "pass", 1: "FAIL", 3: "pass (geometry)"}.get(p.returncode, "error")
         failed += p.returncode not in (0, 3)
-        rows.append([name, result] + over + [f"{pov} / {zs} / {tol}", cpu.group(1) if cpu else "-"])
+        rows.append([name, result] + over + [f"{pov} / {zs} / {tol} / {unsettled}", cpu.group(1) if cpu else "-"])
         print("| " + " | ".join(rows[-1]) + " |", file=sys.stderr, flush=True)
     return rows, failed
 
@@ -74,15 +76,19 @@ def summary(rows):
     def total(i):
         return sum(int(r[i]) for r in rows if r[i].isdigit())
     passed = sum(r[1].startswith("pass") for r in rows)
-    arb = [sum(int(r[6].split("/")[k]) for r in rows) for k in range(3)]
+    def part(r, k):  # rows written before the unsettled count have three parts
+        parts = r[6].split("/")
+        return int(parts[k]) if k < len(parts) else 0
+    arb = [sum(part(r, k) for r in rows) for k in range(4)]
     return ("Every scene in `scenes/` compared with POV-Ray 3.7 at 160×120 (compare's default), "
             "2 threads; every pixel over a check's threshold re-traced with the certified "
-            "`reference` solver, which says who is wrong.\n\n"
+            "`reference` solver, which says who is wrong (in the beauty image only where a "
+            "geometry check confirms POV-Ray's error; the rest is unsettled and counts).\n\n"
             "| scenes | pass | pixels over a check's threshold: beauty, mask, depth, normal "
-            "| of those, POV-Ray wrong / zeroset wrong / within tolerance |\n"
+            "| of those, POV-Ray wrong / zeroset wrong / within tolerance / unsettled |\n"
             "|---|---|---|---|\n"
             f"| {len(rows)} | {passed} | {', '.join(str(total(i)) for i in range(2, 6))} "
-            f"| {arb[0]} / {arb[1]} / {arb[2]} |\n")
+            f"| {arb[0]} / {arb[1]} / {arb[2]} / {arb[3]} |\n")
 
 
 def main():

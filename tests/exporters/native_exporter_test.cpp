@@ -431,6 +431,10 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
     below.color = {1, 0, 0};
     below.reflectionMin = below.reflectionMax = {0.3, 0.3, 0.3};
     m.under = {below, Material{}};
+    Material backside;
+    backside.color = {0, 0, 1};
+    backside.phong = 0.5;
+    m.inside = std::make_shared<const Material>(backside);
     s.materials["m"] = m;
     s.settings.iridWavelength = {0.6, 0.5, 0.4};
     ObjectDesc o = Sphere(1, {0, 0, 0});

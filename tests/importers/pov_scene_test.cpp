@@ -835,6 +835,28 @@ sphere { 0, 1 finish { caustics 0.9 } }
               std::string::npos);
 }
 
+TEST(PovImport, InteriorTexture) {
+    PovImportResult r = Import(R"(
+sphere { 0, 1 pigment { rgb 1 } interior_texture { pigment { rgb <0, 0, 1> } finish { phong 1 } } }
+union { sphere { 0, 1 pigment { rgb <1, 0, 0> } } sphere { 1, 1 }
+        interior_texture { pigment { rgb <0, 1, 0> } } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 2u);
+    const Material &a = *r.scene.objects[0].material;
+    ASSERT_TRUE(a.inside);
+    EXPECT_EQ(a.inside->color, (RGB{0, 0, 1}));
+    EXPECT_EQ(a.inside->phong, 1);
+    // The textured child takes its parent's interior_texture; the other shares the parent's.
+    const ObjectDesc &u = r.scene.objects[1];
+    ASSERT_TRUE(u.material && u.material->inside);
+    EXPECT_EQ(u.material->inside->color, (RGB{0, 1, 0}));
+    const auto &kids = std::get<CsgDesc>(u.shape).children;
+    ASSERT_TRUE(kids[0].material && kids[0].material->inside);
+    EXPECT_EQ(kids[0].material->inside->color, (RGB{0, 1, 0}));
+    EXPECT_FALSE(kids[1].material);
+    EXPECT_TRUE(r.approximations.empty());
+}
+
 TEST(PovImport, LayeredTexturesTopFirst) {
     PovImportResult r = Import(R"(
 #declare T = texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgbt <0, 1, 0, 0.5> } }

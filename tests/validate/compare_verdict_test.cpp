@@ -198,6 +198,37 @@ box { -0.6, 0.6 rotate 30*y translate <1.6, -0.4, 0> }
 )");
 }
 
+// double_illuminate: a surface lit from behind as from in front, on one object and on a union's
+// whole tree (a child with a texture of its own included).
+TEST(CompareAppearance, DoubleIlluminate) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("double", R"(
+light_source { <0, 4, 8> rgb 1 }
+light_source { <-6, 5, -6> rgb 0.3 }
+plane { y, -1 pigment { rgb 0.6 } }
+box { <-3, -1, 0>, <-1, 2, 0.01> pigment { rgb <1, 0.8, 0.6> } finish { phong 0.5 }
+      double_illuminate }
+union { disc { <1.5, 0.5, 0>, z, 1.2 pigment { rgb <0.6, 0.8, 1> } }
+        sphere { <1.5, 0.5, -0.5>, 0.3 }
+        pigment { rgb <0.9, 0.9, 0.5> } double_illuminate }
+)");
+}
+
+// interior_texture: the back of a cut-open sphere (and of a union's child with a texture of its
+// own, which takes its parent's) shows it, also in shadows through a clear interior texture.
+TEST(CompareAppearance, InteriorTexture) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("inside", R"(
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -1 pigment { checker rgb 1, rgb 0.5 } }
+sphere { <-1.3, 0, 0>, 1 pigment { rgb <1, 0.3, 0.2> }
+         interior_texture { pigment { rgb <0.2, 0.4, 1> } finish { phong 0.6 } }
+         clipped_by { plane { -z, 0.3 } } rotate y*-30 }
+union { sphere { <1.3, 0, 0>, 1 pigment { rgb <0.9, 0.9, 0.3> } clipped_by { plane { -y, -0.2 } } }
+        pigment { rgb 0.8 } interior_texture { pigment { rgbf <0.3, 1, 0.3, 0.6> } } }
+)");
+}
+
 TEST(CompareAppearance, SpotCylinderParallelFadingShadowlessAndAreaLights) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     ExpectCountedPass("lights", R"(
