@@ -482,6 +482,73 @@ RGB RenderScene::Iridescence(const Material &m, const Vec3 &l, const Vec3 &eye, 
             1 + m.irid * std::cos(phase / w.b)};
 }
 
+RGB RenderScene::LayerLight(const ShadeLayer &s, const LightDesc &light, const RGB &lightColor,
+                            const Vec3 &l, const Vec3 &eye, const Point3 &p, size_t li,
+                            bool twoSided) const {
+    const Material &m = *s.m;
+    const double cosL = Dot(s.n, l);
+    // Light from behind: a backside diffuse's, or (double_illuminate) lit as from the
+    // front, by |cos| (POV-Ray's ComputeOneDiffuseLight).
+    const bool back = cosL < kPovEpsilon && !twoSided;
+    RGB lit;
+    if (const double diffuse = back ? m.diffuseBack : m.diffuse; diffuse > 0) {
+        const double a = std::abs(cosL);
+        double intensity =
+            (m.brilliance != 1 ? std::pow(a, m.brilliance) : a) * diffuse * s.opacity;
+        if (m.crand > 0) intensity -= Grain(p, li) * m.crand;
+        lit = s.pigment.rgb * lightColor * intensity;
+    }
+    // A shadowless light (POV-Ray's fill light) makes no highlights, nor does light
+    // from behind.
+    if (!light.shadowless && !back) {
+        RGB highlight = m.metallic > 0 ? lightColor * MetallicTint(m.metallic, cosL, s.pigment.rgb)
+                                       : lightColor;
+        if (ZS_MUTANT("highlight")) highlight = highlight * (1 + ZS_MUTANT_AMOUNT());
+        if (m.phong > 0) {
+            const Vec3 reflected = eye - s.n * (2 * Dot(eye, s.n));
+            const double cosR = Dot(reflected, l);
+            if (cosR > 0 && (m.phongSize < 60 || cosR > 0.0008))
+                lit += highlight * (m.phong * std::pow(cosR, m.phongSize));
+        }
+        if (m.specular > 0) {
+            const Vec3 halfway = (l - eye) * 0.5;
+            if (const double len = Length(halfway); len > 0) {
+                const double cosH = Dot(halfway, s.n) / len;
+                // POV-Ray stores 1 / roughness as the exponent.
+                const double exponent = m.roughness != 0 ? 1 / m.roughness : 0;
+                if (cosH > 0) lit += highlight * (m.specular * std::pow(cosH, exponent));
+            }
+        }
+    }
+    if (m.irid > 0) lit *= Iridescence(m, l, eye, s.n, p);
+    return lit;
+}
+
+RGB RenderScene::Reflected(const ShadeLayer &s, const SurfaceInteraction &si, const Vec3 &eye,
+                           const Normal3 &raw, const PathState &path, TraceContext &ctx) const {
+    Vec3 d = eye - s.n * (2 * Dot(eye, s.n));
+    // A perturbed normal may reflect the ray into the surface: POV-Ray reflects it by the
+    // raw normal instead, or once more by it.
+    if (Dot(d, raw) < 0) {
+        d = Dot(d, s.n) < 0 ? eye - raw * (2 * Dot(eye, raw)) : d - raw * (2 * Dot(d, raw));
+        d = Normalize(d);
+    }
+    ++ctx.stats.reflectionRays;
+    PathState next = path;
+    next.depth = path.depth + 1;
+    next.weight = s.reflectionWeight;
+    next.reflected = true;
+    RGB seen = Li({OffsetOrigin(si, d), d}, next, ctx);
+    const Material &m = *s.m;
+    if (m.irid > 0) seen *= Iridescence(m, d, eye, s.n, si.p);
+    if (m.reflectionExponent != 1) {
+        const double e = 1 / m.reflectionExponent;
+        auto raise = [e](double v) { return v > 0 ? std::pow(v, e) : 0.0; };
+        seen = {raise(seen.r), raise(seen.g), raise(seen.b)};
+    }
+    return seen;
+}
+
 RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
                        TraceContext &ctx) const {
     static const Material kDefault;
@@ -493,18 +560,9 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
     const Normal3 raw = FaceForward(si.n, -eye);  // POV-Ray shades facing the viewer
 
     // The texture's layers, top first (POV-Ray's ComputeLightedTexture): each shows where the
-    // ones above it let light through (`filter` on arrival), with its own normal, pigment and
-    // finish. The layers below stop counting once too little light gets to them.
-    struct Layer {
-        const Material *m;
-        Normal3 n;
-        ColorFT pigment;
-        double opacity;    // the share of the layer's own light
-        RGB filter;        // what the layers above let through
-        RGB reflectivity;  // of this layer's reflection, and its ray's weight
-        double reflectionWeight;
-        bool lit;  // has a diffuse, phong or specular term
-    };
+    // ones above it let light through, with its own normal, pigment and finish. The layers below
+    // stop counting once too little light gets to them.
+    using Layer = ShadeLayer;
     static_assert(std::is_trivially_destructible_v<Layer>);
     // Room for a few layers on the stack, constructed as they are reached (most textures have
     // one; Shade recurses, so its frame stays small), on the heap for more.
@@ -569,44 +627,8 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
         for (size_t i = 0; i < count; ++i) {
             const Layer &s = layers[i];
             if (!facing(s)) continue;
-            const Material &m = *s.m;
-            const double cosL = Dot(s.n, l);
-            // Light from behind: a backside diffuse's, or (double_illuminate) lit as from the
-            // front, by |cos| (POV-Ray's ComputeOneDiffuseLight).
-            const bool back = cosL < kPovEpsilon && !object.doubleIlluminate;
-            RGB lit;
-            if (const double diffuse = back ? m.diffuseBack : m.diffuse; diffuse > 0) {
-                const double a = std::abs(cosL);
-                double intensity =
-                    (m.brilliance != 1 ? std::pow(a, m.brilliance) : a) * diffuse * s.opacity;
-                if (m.crand > 0) intensity -= Grain(si.p, li) * m.crand;
-                lit = s.pigment.rgb * lightColor * intensity;
-            }
-            // A shadowless light (POV-Ray's fill light) makes no highlights, nor does light
-            // from behind.
-            if (!light.shadowless && !back) {
-                RGB highlight = m.metallic > 0
-                                    ? lightColor * MetallicTint(m.metallic, cosL, s.pigment.rgb)
-                                    : lightColor;
-                if (ZS_MUTANT("highlight")) highlight = highlight * (1 + ZS_MUTANT_AMOUNT());
-                if (m.phong > 0) {
-                    const Vec3 reflected = eye - s.n * (2 * Dot(eye, s.n));
-                    const double cosR = Dot(reflected, l);
-                    if (cosR > 0 && (m.phongSize < 60 || cosR > 0.0008))
-                        lit += highlight * (m.phong * std::pow(cosR, m.phongSize));
-                }
-                if (m.specular > 0) {
-                    const Vec3 halfway = (l - eye) * 0.5;
-                    if (const double len = Length(halfway); len > 0) {
-                        const double cosH = Dot(halfway, s.n) / len;
-                        // POV-Ray stores 1 / roughness as the exponent.
-                        const double exponent = m.roughness != 0 ? 1 / m.roughness : 0;
-                        if (cosH > 0) lit += highlight * (m.specular * std::pow(cosH, exponent));
-                    }
-                }
-            }
-            if (m.irid > 0) lit *= Iridescence(m, l, eye, s.n, si.p);
-            c += lit * s.filter;
+            c += LayerLight(s, light, lightColor, l, eye, si.p, li, object.doubleIlluminate) *
+                 s.filter;
         }
     }
 
@@ -636,27 +658,7 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
         if (tir && std::abs(s.n.x - n.x) <= kPovEpsilon && std::abs(s.n.y - n.y) <= kPovEpsilon &&
             std::abs(s.n.z - n.z) <= kPovEpsilon)
             continue;
-        Vec3 d = eye - s.n * (2 * Dot(eye, s.n));
-        // A perturbed normal may reflect the ray into the surface: POV-Ray reflects it by the
-        // raw normal instead, or once more by it.
-        if (Dot(d, raw) < 0) {
-            d = Dot(d, s.n) < 0 ? eye - raw * (2 * Dot(eye, raw)) : d - raw * (2 * Dot(d, raw));
-            d = Normalize(d);
-        }
-        ++ctx.stats.reflectionRays;
-        PathState next = path;
-        next.depth = path.depth + 1;
-        next.weight = s.reflectionWeight;
-        next.reflected = true;
-        RGB seen = Li({OffsetOrigin(si, d), d}, next, ctx);
-        const Material &m = *s.m;
-        if (m.irid > 0) seen *= Iridescence(m, d, eye, s.n, si.p);
-        if (m.reflectionExponent != 1) {
-            const double e = 1 / m.reflectionExponent;
-            auto raise = [e](double v) { return v > 0 ? std::pow(v, e) : 0.0; };
-            seen = {raise(seen.r), raise(seen.g), raise(seen.b)};
-        }
-        c += s.reflectivity * seen;
+        c += s.reflectivity * Reflected(s, si, eye, raw, path, ctx);
     }
     return c;
 }

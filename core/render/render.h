@@ -165,6 +165,26 @@ class RenderScene {
     RGB Li(const Ray &r, const PathState &path, TraceContext &ctx) const;
     RGB Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
               TraceContext &ctx) const;
+    // One texture layer at a hit, as Shade lights it.
+    struct ShadeLayer {
+        const Material *m;
+        Normal3 n;  // the layer's shading normal (its normal { } perturbs it)
+        ColorFT pigment;
+        double opacity;    // the share of the layer's own light
+        RGB filter;        // what the layers above let through
+        RGB reflectivity;  // of this layer's reflection, and its ray's weight
+        double reflectionWeight;
+        bool lit;  // has a diffuse, phong or specular term
+    };
+    // Light `l` brings to layer s (unfiltered): diffuse (a backside diffuse's from behind, or
+    // by |cos| when twoSided), phong and specular highlights tinted by metallic, the whole
+    // tinted by irid (POV-Ray's ComputeOneDiffuseLight).
+    RGB LayerLight(const ShadeLayer &s, const LightDesc &light, const RGB &lightColor,
+                   const Vec3 &l, const Vec3 &eye, const Point3 &p, size_t li, bool twoSided) const;
+    // Layer s's reflected ray's colour, tinted by irid and raised to 1/exponent (POV-Ray's
+    // ComputeReflection).
+    RGB Reflected(const ShadeLayer &s, const SurfaceInteraction &si, const Vec3 &eye,
+                  const Normal3 &raw, const PathState &path, TraceContext &ctx) const;
     // `color` as it reaches the hit from `target` along the segment between them: black where
     // an opaque object blocks it, filtered by the transparent ones it crosses (POV-Ray's
     // filtered shadows). cache: light li's shadow cache applies (point lights).
