@@ -60,7 +60,7 @@ struct LightRay {
 
 // POV-Ray's ComputeReflectivity: the reflection's colour at cos(incidence) cosI, blended from
 // min (facing) to max (grazing) by (1 - cosI)^falloff or by Fresnel's formula (unpolarised) for
-// the ior ratio; scales the reflected ray's weight.
+// the ior ratio (used only with fresnel); scales the reflected ray's weight.
 RGB Reflectivity(const Material &m, double cosI, double ior, double &weight) {
     const RGB &lo = m.reflectionMin, &hi = m.reflectionMax;
     if (!m.fresnel && lo == hi) {  // reflection x: the same at every angle
@@ -100,11 +100,19 @@ RGB MetallicTint(double metallic, double cosA, const RGB &color) {
 
 // crand's grain: a number in [0, 1) fixed by the point and the light (the same image on any
 // thread count and every run; POV-Ray draws from a random sequence instead).
-double Grain(const Point3 &p, size_t light) {
-    uint64_t h = std::hash<double>{}(p.x) ^ (std::hash<double>{}(p.y) << 1) ^
-                 (std::hash<double>{}(p.z) << 2) ^ (uint64_t(light) * 0x9E3779B97F4A7C15ull);
+// The deterministic "random" numbers (area-light jitter, crand): bits fixed by a point, and
+// MurmurHash3's finaliser rounds to spread a salt over them.
+uint64_t PointBits(const Point3 &p) {
+    return std::hash<double>{}(p.x) ^ (std::hash<double>{}(p.y) << 1) ^
+           (std::hash<double>{}(p.z) << 2);
+}
+uint64_t Mix(uint64_t h) {
     h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
-    h = (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
+    return (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
+}
+
+double Grain(const Point3 &p, size_t light) {
+    const uint64_t h = Mix(PointBits(p) ^ (uint64_t(light) * 0x9E3779B97F4A7C15ull));
     return double((h ^ (h >> 33)) >> 11) * 0x1.0p-53;
 }
 
@@ -373,12 +381,8 @@ RGB RenderScene::AreaShadowed(const SurfaceInteraction &si, const LightDesc &lig
     // Jitter: a deterministic offset per grid point and hit point (the same image on any
     // thread count and every run; not POV-Ray's random sequence).
     auto jitter = [&](int u, int v, int axis) {
-        uint64_t h = std::hash<double>{}(si.p.x) ^ (std::hash<double>{}(si.p.y) << 1) ^
-                     (std::hash<double>{}(si.p.z) << 2);
-        h ^= (uint64_t(u) * 0x9E3779B97F4A7C15ull) ^ (uint64_t(v) * 0xC2B2AE3D27D4EB4Full) ^
-             (uint64_t(axis) << 61);
-        h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
-        h = (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
+        const uint64_t h = Mix(PointBits(si.p) ^ (uint64_t(u) * 0x9E3779B97F4A7C15ull) ^
+                               (uint64_t(v) * 0xC2B2AE3D27D4EB4Full) ^ (uint64_t(axis) << 61));
         return double(h >> 11) * 0x1.0p-53 - 0.5;
     };
     auto sample = [&](int u, int v) -> RGB {
@@ -591,8 +595,8 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
             lit};
         if (m.Reflects()) {
             const double cosI = -Dot(eye, s.n);
-            s.reflectivity =
-                Reflectivity(m, cosI, path.interiors.RelativeIor(object), s.reflectionWeight);
+            s.reflectivity = Reflectivity(
+                m, cosI, m.fresnel ? path.interiors.RelativeIor(object) : 1, s.reflectionWeight);
             if (m.reflectionMetallic != 0)
                 s.reflectivity *= MetallicTint(m.reflectionMetallic, cosI, s.pigment.rgb);
         }
