@@ -45,6 +45,20 @@ std::vector<std::string> ArgumentsWithout(const std::string &subcommand,
 int ReportSubmission(const SlurmSubmission &sub, const SlurmOptions &options, size_t tasks,
                      const std::string &afterWhat);
 
+// POV-Ray's antialiasing options (render, compare): --aa-threshold (+A), --aa-method (+AM),
+// --aa-depth (+R), --aa-jitter (+J), --aa-gamma (Antialias_Gamma). Any of them turns it on.
+struct PovAntialiasArgs {
+    double threshold = -1, jitter = -1, gamma = -1;  // < 0: not given
+    int method = 0, depth = 0;                       // 0: not given
+    bool Given() const {
+        return threshold >= 0 || jitter >= 0 || gamma >= 0 || method != 0 || depth != 0;
+    }
+    // Sets `aa` from the options given (POV-Ray's defaults for the rest: method 1, threshold
+    // 0.3, depth 3, gamma 2.5; no jitter unless asked, see docs/commands.md).
+    void ApplyTo(AdaptiveAntialias &aa) const;
+};
+void AddPovAntialiasOptions(CLI::App *cmd, PovAntialiasArgs &aa);
+
 // The scene a command reads, and the options that matter for a POV-Ray scene.
 struct SceneInput {
     std::string path;                       // empty: the built-in showcase

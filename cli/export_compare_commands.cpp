@@ -91,6 +91,7 @@ int RunExport(const ExportArgs &a) {
 struct CompareArgs {
     SceneInput in;
     CompareOptions options;
+    PovAntialiasArgs povAa;
 };
 
 int RunCompare(const CompareArgs &a) {
@@ -103,6 +104,16 @@ int RunCompare(const CompareArgs &a) {
         return 2;
     }
     if (IsPovScene(a.in.path)) UseOriginal(o, a.in.path, a.in.includePaths, a.in.clock, report);
+    // The scene's antialiasing unless the command line sets it; never jittered (POV-Ray's
+    // jitter is its own random table).
+    o.adaptive = scene.settings.adaptive;
+    a.povAa.ApplyTo(o.adaptive);
+    if (o.adaptive.jitter > 0) {
+        std::fprintf(stderr,
+                     "zeroset: note: compare antialiases without jitter (-J): "
+                     "POV-Ray's jitter sequence is not zeroset's\n");
+        o.adaptive.jitter = 0;
+    }
     CompareOutcome out = CompareWithPovray(scene, o);  // throws Interrupted after its report
     if (out.verdict == CompareVerdict::kError) {
         std::fprintf(stderr, "zeroset: error: %s\n", out.message.c_str());
@@ -151,6 +162,7 @@ void AddCompareCommand(CLI::App &app, std::function<int()> &run) {
     cmd->add_option("--report", o.reportDir,
                     "Folder for the HTML report and its images (default: none, only the summary)");
     cmd->add_option("--threads", o.threads, "Threads for both renderers (0: all cores)");
+    AddPovAntialiasOptions(cmd, args->povAa);
     cmd->add_option("--solver", o.solver, "Native solver for objects that name none");
     cmd->add_option("--povray", o.povray, "The POV-Ray executable")->capture_default_str();
     cmd->add_option("--time-limit", o.timeLimit,

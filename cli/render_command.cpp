@@ -90,12 +90,48 @@ SceneDesc LoadSceneOrShowcase(const SceneInput &in, int width, int height, doubl
     return std::move(loaded.scene);
 }
 
+void PovAntialiasArgs::ApplyTo(AdaptiveAntialias &aa) const {
+    if (!Given()) return;
+    aa.method = method != 0 ? method : std::max(aa.method, 1);
+    if (threshold >= 0) aa.threshold = threshold;
+    if (depth != 0) aa.depth = depth;
+    if (jitter >= 0) aa.jitter = jitter;
+    if (gamma >= 0) aa.gamma = gamma;
+}
+
+void AddPovAntialiasOptions(CLI::App *cmd, PovAntialiasArgs &aa) {
+    const char *group = "POV-Ray antialiasing";
+    cmd->add_option("--aa-threshold", aa.threshold,
+                    "POV-Ray's +A: supersample where neighbours' colours differ by this "
+                    "(summed over r, g, b; default 0.3)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->group(group);
+    cmd->add_option("--aa-method", aa.method,
+                    "POV-Ray's +AM: 1 non-adaptive (a grid per pixel), 2 adaptive (subdivision)")
+        ->check(CLI::Range(1, 2))
+        ->group(group);
+    cmd->add_option("--aa-depth", aa.depth,
+                    "POV-Ray's +R: method 1's grid side, method 2's levels (1..9, default 3)")
+        ->check(CLI::Range(1, 9))
+        ->group(group);
+    cmd->add_option("--aa-jitter", aa.jitter,
+                    "POV-Ray's +J: jitter amount 0..1 (zeroset's own deterministic offsets; "
+                    "default 0, POV-Ray's -J)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->group(group);
+    cmd->add_option("--aa-gamma", aa.gamma,
+                    "POV-Ray's Antialias_Gamma: colours compared as value^(1/gamma) (default 2.5)")
+        ->check(CLI::Range(0.01, 10.0))
+        ->group(group);
+}
+
 namespace {
 
 struct RenderArgs {
     SceneInput in;
     std::string output = "zeroset.png", solver, aovs;
     int width = 0, height = 0, aa = 0, threads = 0, maxDepth = 0, bits = 8;
+    PovAntialiasArgs povAa;
     double depthMax = 0;
     double accuracy = -1;  // < 0: the scene's
     bool quiet = false, transparent = false;
@@ -324,6 +360,14 @@ int RunRenderOne(const RenderArgs &a, SceneDesc scene) {
     if (a.width > 0) set.width = a.width;
     if (a.height > 0) set.height = a.height;
     if (a.aa > 0) set.antialias = a.aa;
+    if (a.aa > 0 && a.povAa.Given()) {
+        std::fprintf(stderr,
+                     "zeroset: error: --aa (a grid) and POV-Ray's antialiasing "
+                     "(--aa-threshold, --aa-method, ...) exclude each other\n");
+        return 1;
+    }
+    if (a.aa > 0) set.adaptive.method = 0;
+    a.povAa.ApplyTo(set.adaptive);
     if (a.maxDepth > 0) set.maxDepth = a.maxDepth;
     if (!a.solver.empty()) {
         if (!FindRootSolver(a.solver)) {
@@ -475,6 +519,7 @@ void AddRenderCommand(CLI::App &app, std::function<int()> &run) {
     cmd->add_option("--height", args->height, "Image height (default: the scene's, else 240)");
     cmd->add_option("--aa", args->aa, "Supersampling: N x N samples per pixel")
         ->check(CLI::Range(1, 16));
+    AddPovAntialiasOptions(cmd, args->povAa);
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")
         ->check(CLI::Range(0, 1024));
     cmd->add_option("--solver", args->solver,

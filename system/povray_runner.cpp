@@ -199,6 +199,7 @@ void ParsePovrayOutput(const std::string &text, PovRunResult *result) {
         }
     }
     static const std::regex kThreads(R"(using ([0-9]+) thread\(s\) with ([0-9.]+) CPU-seconds)");
+    static const std::regex kPixelStats(R"(^Pixels:\s+([0-9]+)\s+Samples:\s+([0-9]+))");
     auto startsWith = [](const std::string &s, const char *p) { return s.rfind(p, 0) == 0; };
     for (size_t i = 0; i < lines.size(); ++i) {
         const std::string &l = lines[i];
@@ -215,6 +216,12 @@ void ParsePovrayOutput(const std::string &text, PovRunResult *result) {
                 w += " " + lines[++i];
             }
             result->warnings.push_back(w);
+            continue;
+        }
+        // "Pixels:  81760   Samples:  111132   Smpls/Pxl: 1.36"
+        if (std::smatch m; std::regex_search(l, m, kPixelStats)) {
+            result->pixelsTraced = std::stoll(m[1]);
+            result->samplesAdded = std::stoll(m[2]);
             continue;
         }
         const bool parse = l.find("Parse Time:") != std::string::npos;
@@ -281,7 +288,13 @@ std::vector<std::string> PovrayArgs(const PovRunOptions &options, const PovInput
                                      "+H" + std::to_string(height),
                                      "-P",
                                      "-X"};
-    if (options.antialias > 1) {
+    if (const AdaptiveAntialias &aa = options.adaptive; aa.On()) {
+        args.push_back("+A" + Fmt(aa.threshold));
+        args.push_back("+AM" + std::to_string(aa.method));
+        args.push_back("+R" + std::to_string(aa.depth));
+        args.push_back(aa.jitter > 0 ? "+J" + Fmt(aa.jitter) : "-J");
+        args.push_back("Antialias_Gamma=" + Fmt(aa.gamma));
+    } else if (options.antialias > 1) {
         for (const char *a : {"+A0.0", "+AM1", "-J"}) args.push_back(a);
         args.push_back("+R" + std::to_string(options.antialias));
     } else {

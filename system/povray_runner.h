@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/model/scene.h"
+
 namespace zs {
 
 struct PovRunOptions {
@@ -12,6 +14,9 @@ struct PovRunOptions {
     // which with threshold 0 supersamples EVERY pixel: the centre ray plus an n x n grid of
     // sub-pixel centres, all weighted 1/(n² + 1) (TraceTask::SupersampleOnePixel).
     int antialias = 1;
+    // POV-Ray's own antialiasing (+A<threshold> +AM<method> +R<depth>, +J<jitter> or -J,
+    // Antialias_Gamma), used instead of `antialias` when on.
+    AdaptiveAntialias adaptive;
     // Geometry images: 16-bit PNG with linear values (+FN16 File_Gamma=1.0). Otherwise 8-bit
     // PNG, sRGB-encoded (POV-Ray's default for PNG).
     bool linear16 = false;
@@ -48,6 +53,9 @@ struct PovRunResult {
     double traceSeconds = -1;     // wall time of the trace phase
     double traceCpuSeconds = -1;  // CPU seconds of the trace phase, all threads
     int traceThreads = 0;
+    // Its render statistics: pixels traced (the image's, and with antialiasing the rows and
+    // columns traced beside each block) and the samples added by antialiasing; -1 if not printed.
+    long long pixelsTraced = -1, samplesAdded = -1;
     double wallSeconds = 0;  // the whole process, measured here
 
     bool Ok() const { return status == Status::Ok; }

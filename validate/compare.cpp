@@ -408,6 +408,8 @@ class CompareRun {
         ro_.width = w_;
         ro_.height = h_;
         ro_.antialias = 1;
+        ro_.adaptive = opt_.adaptive;
+        ro_.adaptive.jitter = 0;
         ro_.maxDepth = scene_.settings.maxDepth;
         ro_.threads = opt_.threads;
         ro_.geometry = true;
@@ -749,8 +751,10 @@ class CompareRun {
 
     // ---- POV-Ray runs ----
 
-    PovRunOptions RunOptions() const {
+    // The beauty images are antialiased as zeroset's is; the geometry images never.
+    PovRunOptions RunOptions(PovExportOptions::Mode mode) const {
         PovRunOptions po;
+        if (mode == PovExportOptions::Mode::Beauty) po.adaptive = ro_.adaptive;
         po.linear16 = true;
         po.threads = nat_.threads;
         po.executable = opt_.povray;
@@ -777,7 +781,7 @@ class CompareRun {
             out_.message = Shown(err);
             return {};
         }
-        return RunAndRead(povFile.string(), name, RunOptions(),
+        return RunAndRead(povFile.string(), name, RunOptions(mode),
                           mode == PovExportOptions::Mode::Beauty && opt_.originalPov.empty());
     }
 
@@ -785,7 +789,7 @@ class CompareRun {
     // geometry encoding (validate/pov_original.h), in a folder of its own (POV-Ray finds the
     // rewritten includes there first).
     PovImage RenderOriginal(const std::string &name, PovExportOptions::Mode mode) {
-        PovRunOptions po = RunOptions();
+        PovRunOptions po = RunOptions(mode);
         po.includePaths = opt_.includePaths;
         if (opt_.clock != 0) po.extraArgs.push_back("+K" + Fmt("%.17g", opt_.clock));
         std::string scene = opt_.originalPov;
@@ -887,7 +891,9 @@ class CompareRun {
                     errorSum += meanHere;
                     continue;
                 }
-                const RGB ref = reference_->RenderPixel(x, y, ro_);
+                const size_t i = size_t(y) * w_ + x;
+                const RGB ref = reference_->RenderPixel(
+                    x, y, ro_, !nat_.supersampled.empty() && nat_.supersampled[i]);
                 const float r[3] = {SrgbEncode(float(ref.r)), SrgbEncode(float(ref.g)),
                                     SrgbEncode(float(ref.b))};
                 float en = 0, ep = 0;
@@ -897,7 +903,6 @@ class CompareRun {
                 }
                 // Not where a geometry check found zeroset wrong: the reference re-shades
                 // zeroset's reading with zeroset's shapes, which agree with zeroset's errors.
-                const size_t i = size_t(y) * w_ + x;
                 const bool geometryWrong = geometryWrong_[i] != 0;
                 if (en <= th_.beautyPixel && ep > th_.beautyPixel && !geometryWrong &&
                     povGeometryWrong_[i]) {

@@ -35,6 +35,9 @@ struct CompareOptions {
     std::string reportDir;  // empty: a temporary folder, removed afterwards
     std::string povray = "povray";
     CompareThresholds thresholds;
+    // POV-Ray's antialiasing for both beauty images (the geometry images keep one ray per
+    // pixel); without jitter, whose sequence zeroset does not reproduce.
+    AdaptiveAntialias adaptive;
     // The whole compare stops after this many seconds (0: no limit): POV-Ray is stopped, the checks
     // not made are reported as such, and the verdict is "incomplete".
     double timeLimit = 300;

@@ -78,6 +78,15 @@ void CheckSolver(const std::string &name, const FileLoc &loc) {
         Fail(loc, "unknown solver '" + name + "' (expected one of: " + SolverList() + ")");
 }
 
+void CheckAdaptiveAntialias(const AdaptiveAntialias &a, const FileLoc &loc) {
+    if (a.method < 0 || a.method > 2)
+        Fail(loc, "antialias method must be 0 (off), 1 or 2 (POV-Ray's +AM)");
+    if (!(a.threshold >= 0 && a.threshold <= 1)) Fail(loc, "antialias threshold must be in 0..1");
+    if (a.depth < 1 || a.depth > 9) Fail(loc, "antialias depth must be in 1..9 (POV-Ray's +R)");
+    if (!(a.jitter >= 0 && a.jitter <= 1)) Fail(loc, "antialias jitter must be in 0..1");
+    if (!(a.gamma > 0 && a.gamma <= 10)) Fail(loc, "antialias gamma must be in (0, 10]");
+}
+
 // What a pigment's and a normal's patterns share: finite values and an invertible transform.
 void CheckPattern(const PatternDesc &p, const Transform &objectFromPattern, const FileLoc &loc,
                   const std::string &what) {
@@ -445,6 +454,7 @@ void Validate(const SceneDesc &scene) {
         Fail(fileLoc, "height must be in 1.." + std::to_string(kSide));
     if (s.antialias < 1 || s.antialias > kMaxAntialias)
         Fail(fileLoc, "antialias must be in 1.." + std::to_string(kMaxAntialias));
+    CheckAdaptiveAntialias(s.adaptive, fileLoc);
     if (s.maxDepth < 1 || s.maxDepth > kMaxTraceDepth)
         Fail(fileLoc, "max_depth must be in 1.." + std::to_string(kMaxTraceDepth));
     CheckSolver(s.solver, fileLoc);

@@ -103,10 +103,22 @@ struct LightDesc {
     }
 };
 
+// POV-Ray 3.7's adaptive antialiasing, as its options +A<threshold> +AM<method> +R<depth>
+// +J<jitter> and Antialias_Gamma set it (core/render/antialias.h has the methods).
+struct AdaptiveAntialias {
+    int method = 0;          // 0: off; 1: POV-Ray's +AM1 (non-adaptive); 2: +AM2 (adaptive)
+    double threshold = 0.3;  // +A: neighbours this far apart (summed |difference|) supersample
+    int depth = 3;           // +R: method 1's grid side, method 2's subdivision levels (1..9)
+    double jitter = 0;       // +J: jitter amount in [0, 1] (0: -J)
+    double gamma = 2.5;      // Antialias_Gamma: colours are compared as value^(1/gamma)
+    bool On() const { return method != 0; }
+};
+
 struct RenderSettings {
     int width = 320, height = 240;
-    int antialias = 1;  // samples per pixel side (1 = one ray through each pixel centre)
-    int maxDepth = 5;   // rays on a path (POV-Ray's max_trace_level)
+    int antialias = 1;           // samples per pixel side (1 = one ray through each pixel centre)
+    AdaptiveAntialias adaptive;  // when on, used instead of the antialias grid
+    int maxDepth = 5;            // rays on a path (POV-Ray's max_trace_level)
     // A reflected or transmitted ray whose share of the pixel is below this is not traced
     // (POV-Ray's adc_bailout; its default is 1/255, the native default 0 traces every ray).
     double adcBailout = 0;

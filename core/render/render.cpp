@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "core/mutation.h"
+#include "core/render/antialias.h"
 #include "core/render/interrupt.h"
 #include "core/render/noise.h"
 #include "core/render/pattern.h"
@@ -752,19 +753,112 @@ RGB RenderScene::Li(const Ray &r, const PathState &path, TraceContext &ctx) cons
     return fogs_.empty() ? c : Fogged(r, Distance(si->p, r.o), c, path);
 }
 
-RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt) const {
+RGB RenderScene::CameraSample(const Ray &ray, bool transparent, TraceContext &ctx,
+                              std::optional<SurfaceInteraction> &si) const {
+    static const PathState camera;  // a camera ray's place on its path
+    ++ctx.stats.cameraRays;
+    si = Trace(ray, ctx.stats, kNoImage);
+    if (!si)
+        return transparent     ? RGB()
+               : fogs_.empty() ? Sky(ray)
+                               : Fogged(ray, kMissDepth, Sky(ray), camera);
+    const RGB c = Shade(ray, *si, camera, ctx);
+    return fogs_.empty() ? c : Fogged(ray, Distance(si->p, ray.o), c, camera);
+}
+
+RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt, bool supersampled) const {
     TraceContext ctx{ThreadStats(), std::max(1, opt.maxDepth)};
+    if (opt.adaptive.On()) {
+        PovAntialiasing aa(opt.adaptive, workingGamma_, gammaOff_);
+        auto sample = [&](double fx, double fy) {
+            std::optional<SurfaceInteraction> si;
+            const RGB c =
+                CameraSample(camera_.GenerateRay(fx + 0.5, fy + 0.5), opt.transparent, ctx, si);
+            return AaSample{c, !si && opt.transparent ? 1.0 : 0.0};
+        };
+        const AaSample s = opt.adaptive.method == 1 ? aa.Method1Pixel(x, y, supersampled, sample)
+                                                    : aa.Method2Pixel(x, y, sample);
+        return Displayed(s.c);
+    }
     const int n = std::max(1, opt.antialias);
     RGB sum;
     for (int sy = 0; sy < n; ++sy)
         for (int sx = 0; sx < n; ++sx) {
-            Ray ray = camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n);
-            std::optional<SurfaceInteraction> si = Trace(ray, ctx.stats, kNoImage);
-            sum += si ? Fogged(ray, Distance(si->p, ray.o), Shade(ray, *si, PathState{}, ctx),
-                               PathState{})
-                      : Fogged(ray, kMissDepth, Sky(ray), PathState{});
+            std::optional<SurfaceInteraction> si;
+            sum += CameraSample(camera_.GenerateRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n), false,
+                                ctx, si);
         }
     return Displayed(sum * (1.0 / (n * n)));
+}
+
+void RenderScene::RenderAdaptiveBlock(int block, const RenderOptions &opt, const PixelWindow &win,
+                                      TraceContext &ctx, PovAntialiasing &aa,
+                                      RenderResult &result) const {
+    // The blocks of the full image that overlap the window, row by row: a pixel's value is the
+    // full render's (method 1's decisions depend on the pixels before it in its block's row).
+    constexpr int kB = PovAntialiasing::kBlockSize;
+    const int firstX = win.x0 / kB, blocksX = (win.x1 - 1) / kB - firstX + 1;
+    const int x0 = (firstX + block % blocksX) * kB, y0 = (win.y0 / kB + block / blocksX) * kB;
+    const int x1 = std::min(x0 + kB, opt.width), y1 = std::min(y0 + kB, opt.height);
+    const Vec3 forward = Normalize(camera_.Direction());
+    auto inWindow = [&](int x, int y) {
+        return x >= win.x0 && x < win.x1 && y >= win.y0 && y < win.y1;
+    };
+    auto ray = [&](double fx, double fy) {
+        double shift = 0;
+        if (ZS_MUTANT("pixel-column") && std::floor(fx + 0.5) == opt.width / 2)
+            shift = ZS_MUTANT_AMOUNT();
+        return camera_.GenerateRay(fx + 0.5 + shift, fy + 0.5);
+    };
+    auto sample = [&](double fx, double fy) {
+        std::optional<SurfaceInteraction> si;
+        const RGB c = CameraSample(ray(fx, fy), opt.transparent, ctx, si);
+        return AaSample{c, !si && opt.transparent ? 1.0 : 0.0};
+    };
+    // The geometry outputs: the pixel's centre ray.
+    auto geometry = [&](int x, int y, const Ray &r, const std::optional<SurfaceInteraction> &si) {
+        const int ox = x - win.x0, oy = y - win.y0;
+        result.mask.At(ox, oy)[0] = si ? 1.f : 0.f;
+        if (!si) return;
+        result.depth.At(ox, oy)[0] = float(Distance(si->p, r.o));
+        result.cameraDepth.At(ox, oy)[0] = float(Dot(si->p - r.o, forward));
+        const Vec3 nn = FaceForward(si->n, -r.d);
+        float *np = result.normal.At(ox, oy);
+        np[0] = float(nn.x);
+        np[1] = float(nn.y);
+        np[2] = float(nn.z);
+    };
+    if (opt.adaptive.method == 1) {
+        auto centre = [&](int x, int y) {
+            std::optional<SurfaceInteraction> si;
+            const Ray r = ray(x, y);
+            const RGB c = CameraSample(r, opt.transparent, ctx, si);
+            if (opt.geometry && inWindow(x, y)) geometry(x, y, r, si);
+            return AaSample{c, !si && opt.transparent ? 1.0 : 0.0};
+        };
+        aa.Method1(x0, y0, x1, y1, centre, sample);
+    } else {
+        aa.Method2(x0, y0, x1, y1, sample);
+        if (opt.geometry)
+            for (int y = std::max(y0, win.y0); y < std::min(y1, win.y1); ++y)
+                for (int x = std::max(x0, win.x0); x < std::min(x1, win.x1); ++x) {
+                    const Ray r = ray(x, y);
+                    geometry(x, y, r, Trace(r, ctx.stats, kNoImage));
+                }
+    }
+    for (int y = std::max(y0, win.y0); y < std::min(y1, win.y1); ++y)
+        for (int x = std::max(x0, win.x0); x < std::min(x1, win.x1); ++x) {
+            const AaSample &s = aa.Result(x, y);
+            const RGB shown = Displayed(s.c);
+            const int ox = x - win.x0, oy = y - win.y0;
+            float *pix = result.beauty.At(ox, oy);
+            pix[0] = float(shown.r);
+            pix[1] = float(shown.g);
+            pix[2] = float(shown.b);
+            if (opt.transparent) pix[3] = float(1 - s.transmit);
+            if (opt.adaptive.method == 1)
+                result.supersampled[size_t(oy) * win.Width() + ox] = aa.Supersampled(x, y);
+        }
 }
 
 RenderResult RenderScene::Render(const RenderOptions &opt) const {
@@ -780,18 +874,24 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
         result.normal = Image(w, h, 3);
         result.mask = Image(w, h, 1);
     }
-    const int tilesX = (w + kTileSize - 1) / kTileSize, tilesY = (h + kTileSize - 1) / kTileSize;
+    const bool adaptive = opt.adaptive.On();
+    if (adaptive && opt.adaptive.method == 1) result.supersampled.assign(size_t(w) * h, 0);
+    // Tiles of the window; with POV-Ray's antialiasing, the blocks of the full image that overlap
+    // it (RenderAdaptiveBlock).
+    constexpr int kB = PovAntialiasing::kBlockSize;
+    const int tilesX =
+        adaptive ? (win.x1 - 1) / kB - win.x0 / kB + 1 : (w + kTileSize - 1) / kTileSize;
+    const int tilesY =
+        adaptive ? (win.y1 - 1) / kB - win.y0 / kB + 1 : (h + kTileSize - 1) / kTileSize;
     const int tileCount = tilesX * tilesY;
     int threads = opt.threads > 0 ? opt.threads : int(std::thread::hardware_concurrency());
     threads = std::max(1, std::min(threads, tileCount));
     result.threads = threads;
     const int n = std::max(1, opt.antialias);
-    const RGB background = opt.transparent ? RGB() : background_;
     // Planar depth: for a perspective ray from the location, and for an orthographic ray from the
     // image plane along the forward axis, it is the hit's offset from the origin along that axis.
     const Vec3 forward = Normalize(camera_.Direction());
 
-    const PathState camera;  // a camera ray's place on its path
     std::atomic<int> nextTile{0};
     std::mutex statsMutex;
     Progress progress(opt.progress, tileCount);
@@ -800,12 +900,19 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
         Stats &stats = ThreadStats();
         Stats before = stats;  // this thread may have rendered before; report only this render
         TraceContext ctx{stats, std::max(1, opt.maxDepth)};
+        std::optional<PovAntialiasing> aa;
+        if (adaptive) aa.emplace(opt.adaptive, workingGamma_, gammaOff_);
         // An interrupt (SIGINT, SIGTERM) stops the workers between tiles; the caller unwinds.
         auto pastDeadline = [&] {
             return opt.deadline && std::chrono::steady_clock::now() > *opt.deadline;
         };
         for (int tile;
              !InterruptSignal() && !pastDeadline() && (tile = nextTile.fetch_add(1)) < tileCount;) {
+            if (adaptive) {
+                RenderAdaptiveBlock(tile, opt, win, ctx, *aa, result);
+                progress.TileDone();
+                continue;
+            }
             // (x, y): the pixel in the output image; (px, py): the same pixel in the full image.
             int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
             for (int y = y0; y < std::min(y0 + kTileSize, h); ++y)
@@ -821,17 +928,9 @@ RenderResult RenderScene::Render(const RenderOptions &opt) const {
                                 shift = ZS_MUTANT_AMOUNT();
                             Ray ray = camera_.GenerateRay(px + (sx + 0.5) / n + shift,
                                                           py + (sy + 0.5) / n);
-                            ++stats.cameraRays;
-                            std::optional<SurfaceInteraction> si = Trace(ray, stats, kNoImage);
-                            if (!si) {
-                                sum += opt.transparent ? background
-                                       : fogs_.empty() ? Sky(ray)
-                                                       : Fogged(ray, kMissDepth, Sky(ray), camera);
-                                continue;
-                            }
-                            const RGB c = Shade(ray, *si, camera, ctx);
-                            sum +=
-                                fogs_.empty() ? c : Fogged(ray, Distance(si->p, ray.o), c, camera);
+                            std::optional<SurfaceInteraction> si;
+                            sum += CameraSample(ray, opt.transparent, ctx, si);
+                            if (!si) continue;
                             covered += 1;
                             if (opt.geometry) {
                                 // Along the ray from its origin: POV-Ray's depth (its fog's).

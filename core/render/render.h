@@ -19,6 +19,8 @@
 
 namespace zs {
 
+class PovAntialiasing;  // core/render/antialias.h
+
 // How a render reports progress on stderr.
 enum class ProgressStyle {
     None,
@@ -37,8 +39,11 @@ struct PixelWindow {
 struct RenderOptions {
     int width = 320, height = 240;  // the full image, as the camera sees it
     int antialias = 1;              // n: an n x n grid of samples per pixel
-    int maxDepth = 5;               // reflection depth limit (POV-Ray's max_trace_level)
-    int threads = 0;                // 0: all cores
+    // POV-Ray's antialiasing (core/render/antialias.h); when on, instead of the grid. The
+    // geometry outputs then come from each pixel's centre ray.
+    AdaptiveAntialias adaptive;
+    int maxDepth = 5;  // reflection depth limit (POV-Ray's max_trace_level)
+    int threads = 0;   // 0: all cores
     ProgressStyle progress = ProgressStyle::None;
     bool geometry = false;  // also fill depth, cameraDepth, normal and mask
     // The background contributes RGB 0 and alpha 0: the beauty image is premultiplied RGBA with
@@ -70,6 +75,8 @@ struct RenderResult {
     // "warning: ..." lines about the render (a limit that was reached), for the caller to print.
     std::vector<std::string> warnings;
     bool stoppedAtDeadline = false;  // RenderOptions::deadline came before the last tile
+    // With POV-Ray's antialiasing method 1: 1 for each pixel (row by row) that was supersampled.
+    std::vector<uint8_t> supersampled;
 };
 
 // A scene ready to trace: shapes, materials, lights and camera.
@@ -80,8 +87,10 @@ class RenderScene {
 
     RenderResult Render(const RenderOptions &options) const;
 
-    // The beauty value of one pixel, exactly as Render() computes it (for arbitration).
-    RGB RenderPixel(int x, int y, const RenderOptions &options) const;
+    // The beauty value of one pixel, exactly as Render() computes it (for arbitration). With
+    // POV-Ray's antialiasing method 1 a pixel depends on its neighbours, so the caller says
+    // whether Render() supersampled it (RenderResult::supersampled).
+    RGB RenderPixel(int x, int y, const RenderOptions &options, bool supersampled = false) const;
 
     // One camera ray's first hit (for tests and arbitration); nullopt for a miss.
     std::optional<SurfaceInteraction> FirstHit(const Ray &r) const;
@@ -162,6 +171,13 @@ class RenderScene {
         uint8_t Skip() const { return reflected ? kNoReflection : kNoImage; }
     };
     std::optional<SurfaceInteraction> Trace(const Ray &r, Stats &stats, uint8_t skip = 0) const;
+    // A camera ray's colour as computed (before Displayed), with the fogs and the sky; si gets
+    // its hit (nullopt for a miss). transparent: a miss is the transparent film's black.
+    RGB CameraSample(const Ray &ray, bool transparent, TraceContext &ctx,
+                     std::optional<SurfaceInteraction> &si) const;
+    // Render() with POV-Ray's antialiasing, for the blocks overlapping window `win`.
+    void RenderAdaptiveBlock(int block, const RenderOptions &opt, const PixelWindow &win,
+                             TraceContext &ctx, PovAntialiasing &aa, RenderResult &result) const;
     RGB Li(const Ray &r, const PathState &path, TraceContext &ctx) const;
     RGB Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
               TraceContext &ctx) const;

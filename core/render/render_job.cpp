@@ -75,6 +75,7 @@ std::string RenderToFiles(const SceneDesc &scene, const RenderJob &job, RenderRe
     opt.width = set.width;
     opt.height = set.height;
     opt.antialias = set.antialias;
+    opt.adaptive = set.adaptive;
     opt.maxDepth = set.maxDepth;
     opt.threads = job.threads;
     opt.progress = job.progress;

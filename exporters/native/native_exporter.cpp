@@ -414,6 +414,15 @@ class Writer {
         if (s.width != def.width) n.Add("width", Int(s.width));
         if (s.height != def.height) n.Add("height", Int(s.height));
         if (s.antialias != def.antialias) n.Add("antialias", Int(s.antialias));
+        if (const AdaptiveAntialias &aa = s.adaptive, d = def.adaptive; aa.On()) {
+            Node a = MapNode();
+            a.Add("method", Int(aa.method));
+            if (aa.threshold != d.threshold) a.Add("threshold", Num(aa.threshold));
+            if (aa.depth != d.depth) a.Add("depth", Int(aa.depth));
+            if (aa.jitter != d.jitter) a.Add("jitter", Num(aa.jitter));
+            if (aa.gamma != d.gamma) a.Add("gamma", Num(aa.gamma));
+            n.Add("povray_antialias", a);
+        }
         if (s.maxDepth != def.maxDepth) n.Add("max_depth", Int(s.maxDepth));
         if (s.solver != def.solver) n.Add("solver", Str(s.solver));
         if (s.accuracy != def.accuracy) n.Add("accuracy", Num(s.accuracy));

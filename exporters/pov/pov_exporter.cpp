@@ -356,6 +356,12 @@ class PovWriter {
         // images are linear.
         const bool beauty = opt_.mode == Mode::Beauty;
         const RenderSettings &st = scene_.settings;
+        // Antialiasing is a command-line option in POV-Ray, not part of the scene.
+        if (const AdaptiveAntialias &aa = st.adaptive; beauty && aa.On())
+            out_ << "// Render with POV-Ray's antialiasing as the scene asks: +A"
+                 << PovNumber(aa.threshold) << " +AM" << aa.method << " +R" << aa.depth
+                 << (aa.jitter > 0 ? " +J" + PovNumber(aa.jitter) : std::string(" -J"))
+                 << " Antialias_Gamma=" << PovNumber(aa.gamma) << "\n";
         out_ << (beauty && st.legacyOpacity ? "#version 3.62;\n\n" : "#version 3.7;\n\n");
         const RGB amb = scene_.ambientLight;
         out_ << "global_settings {\n";

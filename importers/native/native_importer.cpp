@@ -282,9 +282,10 @@ class Reader : private YamlReader {
 
     RenderSettings ReadSettings(const YAML::Node &n) const {
         ExpectMap(n, "'settings'");
-        CheckKeys(n, "'settings'",
-                  {"width", "height", "antialias", "max_depth", "solver", "accuracy", "adc_bailout",
-                   "legacy_opacity", "working_gamma", "gamma_off", "irid_wavelength"});
+        CheckKeys(
+            n, "'settings'",
+            {"width", "height", "antialias", "povray_antialias", "max_depth", "solver", "accuracy",
+             "adc_bailout", "legacy_opacity", "working_gamma", "gamma_off", "irid_wavelength"});
         RenderSettings s;
         if (const YAML::Node v = n["width"]; v.IsDefined())
             s.width = IntIn(v, "width", 1, int(std::min<int64_t>(limits_.imageSide, 1 << 30)));
@@ -292,6 +293,23 @@ class Reader : private YamlReader {
             s.height = IntIn(v, "height", 1, int(std::min<int64_t>(limits_.imageSide, 1 << 30)));
         if (const YAML::Node v = n["antialias"]; v.IsDefined())
             s.antialias = IntIn(v, "antialias", 1, kMaxAntialias);
+        if (const YAML::Node a = n["povray_antialias"]; a.IsDefined()) {
+            if (n["antialias"].IsDefined())
+                Fail(a, "'povray_antialias' and 'antialias' (a grid) exclude each other");
+            ExpectMap(a, "'povray_antialias'");
+            CheckKeys(a, "'povray_antialias'", {"method", "threshold", "depth", "jitter", "gamma"});
+            AdaptiveAntialias &aa = s.adaptive;
+            aa.method = 1;
+            if (const YAML::Node v = a["method"]; v.IsDefined())
+                aa.method = IntIn(v, "method", 1, 2);
+            if (const YAML::Node v = a["threshold"]; v.IsDefined())
+                aa.threshold = NumberIn(v, "threshold", 0, 1);
+            if (const YAML::Node v = a["depth"]; v.IsDefined()) aa.depth = IntIn(v, "depth", 1, 9);
+            if (const YAML::Node v = a["jitter"]; v.IsDefined())
+                aa.jitter = NumberIn(v, "jitter", 0, 1);
+            if (const YAML::Node v = a["gamma"]; v.IsDefined())
+                aa.gamma = NumberIn(v, "gamma", 0.01, 10);
+        }
         if (const YAML::Node v = n["max_depth"]; v.IsDefined())
             s.maxDepth = IntIn(v, "max_depth", 1, kMaxTraceDepth);
         if (const YAML::Node v = n["solver"]; v.IsDefined()) s.solver = Solver(v);

@@ -50,6 +50,31 @@ TEST(Cli, RendersASceneToPng) {
     EXPECT_TRUE(fs::exists(d / "out.mask.png"));
 }
 
+// POV-Ray's antialiasing from the command line: it supersamples (more camera rays than pixels),
+// and the grid option and it exclude each other, with no image written.
+TEST(Cli, PovRayAntialiasingOptions) {
+    fs::path d = TempDir("povaa");
+    WriteFile(d / "s.yaml",
+              "zeroset: 1\ncamera: {location: [0, 0, -4], look_at: [0, 0, 0]}\n"
+              "lights: [{position: [5, 5, -5]}]\nobjects:\n  - sphere: {radius: 1}\n");
+    const std::string scene = (d / "s.yaml").string(), out = (d / "out.png").string();
+    RunResult r = RunZeroset("render " + scene + " -o " + out +
+                             " --width 32 --height 24 --aa-method 2 --aa-depth 2 --threads 1");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+    const size_t at = r.output.find("rays: ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    EXPECT_GT(std::stoi(r.output.substr(at + 6)), 33 * 25) << r.output;  // corners and more
+    fs::remove(out);
+    r = RunZeroset("render " + scene + " -o " + out + " --aa 2 --aa-threshold 0.3 -q");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("exclude each other"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    r = RunZeroset("render " + scene + " -o " + out + " --aa-threshold 1.5 -q");
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, BadSceneExitsOneWithLocationAndNoImage) {
     fs::path d = TempDir("bad");
     WriteFile(d / "bad.yaml",

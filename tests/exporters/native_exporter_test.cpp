@@ -437,6 +437,7 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
     m.inside = std::make_shared<const Material>(backside);
     s.materials["m"] = m;
     s.settings.iridWavelength = {0.6, 0.5, 0.4};
+    s.settings.adaptive = {2, 0.125, 4, 0.5, 2.2};
     ObjectDesc o = Sphere(1, {0, 0, 0});
     o.material = m;
     s.objects = {o};
@@ -446,6 +447,12 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
     EXPECT_EQ(*back.objects[0].material, m) << text;
     EXPECT_EQ(back.materials.at("m"), m);
     EXPECT_EQ(back.settings.iridWavelength, s.settings.iridWavelength);
+    const AdaptiveAntialias &aa = back.settings.adaptive;
+    EXPECT_EQ(aa.method, 2);
+    EXPECT_EQ(aa.threshold, 0.125);
+    EXPECT_EQ(aa.depth, 4);
+    EXPECT_EQ(aa.jitter, 0.5);
+    EXPECT_EQ(aa.gamma, 2.2);
     EXPECT_NE(text.find("layers:"), std::string::npos) << text;
 }
 

@@ -440,5 +440,20 @@ TEST(PovExporterNumbers, RoundTripExactly) {
     EXPECT_EQ(std::stod(text.substr(rpos)), r);
 }
 
+// Antialiasing is a POV-Ray option, not SDL: the export says in a comment which options render
+// it as the scene asks, and a geometry image, never antialiased, does not.
+TEST(PovExporterSettings, AntialiasingIsNamedInAComment) {
+    SceneDesc s = BasicScene();
+    s.settings.adaptive = {2, 0.1, 4, 0, 2.5};
+    const std::string pov = ExportPov(s, {});
+    EXPECT_NE(pov.find("// Render with POV-Ray's antialiasing as the scene asks: +A0.1 +AM2 +R4 "
+                       "-J Antialias_Gamma=2.5\n"),
+              std::string::npos)
+        << pov;
+    PovExportOptions mask;
+    mask.mode = PovExportOptions::Mode::Mask;
+    EXPECT_EQ(ExportPov(s, mask).find("antialiasing"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace zs

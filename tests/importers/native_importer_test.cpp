@@ -842,4 +842,26 @@ TEST(NativeImporter, FinishAndLayerErrors) {
     ExpectErrorAt(head + "{irid: {amount: 1, thick: 2}}\n", "thick", "thick");
 }
 
+// settings: povray_antialias, POV-Ray's antialiasing options; its defaults are POV-Ray's.
+TEST(NativeImporter, PovrayAntialias) {
+    const std::string tail = "objects: [{sphere: {}}]\n";
+    SceneDesc s = ParseNativeScene(
+        "zeroset: 1\nsettings: {povray_antialias: {method: 2, depth: 4}}\n" + tail, "aa.yaml");
+    EXPECT_EQ(s.settings.adaptive.method, 2);
+    EXPECT_EQ(s.settings.adaptive.depth, 4);
+    EXPECT_EQ(s.settings.adaptive.threshold, 0.3);
+    EXPECT_EQ(s.settings.adaptive.gamma, 2.5);
+    EXPECT_EQ(s.settings.adaptive.jitter, 0);
+    s = ParseNativeScene("zeroset: 1\nsettings: {povray_antialias: {threshold: 0.1}}\n" + tail,
+                         "aa.yaml");
+    EXPECT_EQ(s.settings.adaptive.method, 1);
+    EXPECT_EQ(s.settings.adaptive.threshold, 0.1);
+    ExpectErrorAt("zeroset: 1\nsettings: {povray_antialias: {method: 3}}\n" + tail, "3}", "method");
+    ExpectErrorAt("zeroset: 1\nsettings: {povray_antialias: {depth: 10}}\n" + tail, "10}", "depth");
+    ExpectErrorAt("zeroset: 1\nsettings: {povray_antialias: {treshold: 0.3}}\n" + tail, "treshold",
+                  "unknown key 'treshold'");
+    ExpectErrorAt("zeroset: 1\nsettings: {antialias: 2, povray_antialias: {}}\n" + tail, "{}}",
+                  "exclude each other");
+}
+
 }  // namespace zs

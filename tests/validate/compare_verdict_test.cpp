@@ -141,6 +141,61 @@ void ExpectCountedPass(const char *name, const std::string &body) {
             EXPECT_TRUE(c.counted && c.pass) << name << ": " << c.pixelsOver << " pixels over";
 }
 
+// POV-Ray's antialiasing, methods 1 and 2 at several depths and thresholds: zeroset traces as
+// many camera rays as POV-Ray reports (pixels plus samples: the two make the same decisions),
+// and compare passes with both beauty images antialiased and counted.
+TEST(CompareAppearance, PovRayAntialiasing) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    Dir d("antialias");
+    const std::string scene = d.Write("s.pov", std::string(kCamera) + R"(
+plane { y, -1 pigment { checker rgb 1, rgb <0.2, 0.3, 0.8> } finish { reflection 0.2 } }
+sphere { <-1, 0, 0>, 1 pigment { rgbf <1, 0.9, 0.8, 0.8> } interior { ior 1.4 } }
+torus { 0.8, 0.25 rotate x*-60 translate <1.4, 0, 0.5> pigment { rgb <1, 0.5, 0.2> }
+        finish { phong 0.8 } }
+)");
+    struct Case {
+        int method, depth;
+        double threshold;
+    };
+    for (const Case k : {Case{1, 3, 0.3}, Case{1, 2, 0.1}, Case{2, 3, 0.3}, Case{2, 2, 0.05}}) {
+        SCOPED_TRACE("method " + std::to_string(k.method) + " depth " + std::to_string(k.depth) +
+                     " threshold " + std::to_string(k.threshold));
+        CompareOptions opt;
+        opt.adaptive.method = k.method;
+        opt.adaptive.depth = k.depth;
+        opt.adaptive.threshold = k.threshold;
+        PovImportOptions io;
+        io.width = opt.width;
+        io.height = opt.height;
+        io.debugOut = [](const std::string &) {};
+        const PovImportResult imp = LoadPovScene(scene, io);
+        RenderScene rs(imp.scene, "auto", opt.width, opt.height);
+        RenderOptions ro;
+        ro.width = opt.width;
+        ro.height = opt.height;
+        ro.threads = 1;
+        ro.adaptive = opt.adaptive;
+        const RenderResult zs = rs.Render(ro);
+        PovRunOptions po;
+        po.threads = 1;
+        po.adaptive = opt.adaptive;
+        const PovRunResult pov =
+            RunPovray(scene, (d.path / "pov.png").string(), opt.width, opt.height, po);
+        ASSERT_TRUE(pov.Ok()) << pov.message;
+        ASSERT_GT(pov.samplesAdded, 0);
+        // Equal but for a handful of corner comparisons within rounding of the threshold (the
+        // two renderers' colours agree to about 1e-4): at most 0.1%.
+        const double povRays = double(pov.pixelsTraced + pov.samplesAdded);
+        EXPECT_NEAR(double(zs.stats.cameraRays), povRays, 1e-3 * povRays);
+
+        if (k.depth != 3) continue;  // compare itself once per method (five POV-Ray runs)
+        CompareOutcome out = ComparePov(scene, opt);
+        EXPECT_EQ(out.verdict, CompareVerdict::kPassed) << CompareVerdictLine(out);
+        for (const ImageCheck &c : out.checks)
+            if (c.name == "beauty") EXPECT_TRUE(c.counted && c.pass) << c.pixelsOver;
+    }
+}
+
 TEST(CompareAppearance, GlassRefractionFadingAndFilteredShadows) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     ExpectCountedPass("glass", R"(
