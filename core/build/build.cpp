@@ -76,22 +76,27 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         storage.materials.push_back(*obj.material);
         Material &m = storage.materials.back();
         m.doubleIlluminate = twoSided;
-        // A pattern is fixed to the object that holds the material (and moves with it).
-        auto place = [&](Material &layer) {
-            if (layer.normal)
-                layer.normalFromRender =
-                    (renderFromObject * layer.normal->objectFromPattern).Inverse();
-            if (layer.pigment)
-                layer.patternFromRender =
-                    (renderFromObject * layer.pigment->objectFromPattern).Inverse();
+        // A pattern is fixed to the object that holds the material (and moves with it); so are
+        // a patterned texture's pattern and its textures' patterns, its layers' and its back's.
+        auto place = [&](Material &t, auto &&self) -> void {
+            if (t.normal)
+                t.normalFromRender = (renderFromObject * t.normal->objectFromPattern).Inverse();
+            if (t.pigment)
+                t.patternFromRender = (renderFromObject * t.pigment->objectFromPattern).Inverse();
+            for (Material &layer : t.under) self(layer, self);
+            if (t.textureMap) {
+                auto map = std::make_shared<TextureMapDesc>(*t.textureMap);
+                t.patternFromRender = (renderFromObject * map->objectFromPattern).Inverse();
+                for (Material &inner : map->textures) self(inner, self);
+                t.textureMap = map;
+            }
+            if (t.inside) {
+                auto inside = std::make_shared<Material>(*t.inside);
+                self(*inside, self);
+                t.inside = inside;
+            }
         };
-        place(m);
-        for (Material &layer : m.under) place(layer);
-        if (m.inside) {
-            auto inside = std::make_shared<Material>(*m.inside);
-            place(*inside);
-            m.inside = inside;
-        }
+        place(m, place);
         material = &m;
     }
     if (!material || (twoSided && !material->doubleIlluminate)) {

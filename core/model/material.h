@@ -161,6 +161,8 @@ struct NormalDesc {
     bool operator==(const NormalDesc &o) const = default;
 };
 
+struct TextureMapDesc;
+
 // The most layers one texture may have (the renderer keeps each layer's state on the stack).
 inline constexpr size_t kMaxTextureLayers = 32;
 
@@ -206,6 +208,10 @@ struct Material {
     // interior_texture { }: the texture the back of the surface shows (where its outward normal
     // faces away from the ray); one layer, no interior of its own (the object's is used).
     std::shared_ptr<const Material> inside;
+    // A patterned texture (texture_map, texture { checker texture {} texture {} }, tiles,
+    // average): the textures a pattern blends, each shaded on its own; this material's own
+    // pigment, normal, finish and layers are then unused (its interior is the object's).
+    std::shared_ptr<const TextureMapDesc> textureMap;
     // Set by BuildObjects (core/build), not by importers: render space → pattern space (and of
     // the normal's pattern), and the object's double_illuminate (ObjectDesc).
     Transform patternFromRender, normalFromRender;
@@ -213,44 +219,90 @@ struct Material {
 
     ColorFT PlainColor() const { return {color, filter, transmit}; }
     bool Reflects() const { return !reflectionMin.IsBlack() || !reflectionMax.IsBlack(); }
-    bool Transparent() const {
-        auto clear = [](const ColorFT &c) { return c.filter != 0 || c.transmit != 0; };
-        bool top;
-        if (!pigment)
-            top = filter != 0 || transmit != 0;
-        else
-            top = std::any_of(pigment->colors.begin(), pigment->colors.end(), clear) ||
-                  std::any_of(pigment->colorMap.begin(), pigment->colorMap.end(),
-                              [&](const ColorMapEntry &e) { return clear(e.color); });
-        // A layered texture is see-through only where every layer is.
-        return (top && std::all_of(under.begin(), under.end(),
-                                   [](const Material &m) { return m.Transparent(); })) ||
-               (inside && inside->Transparent());
-    }
-    bool operator==(const Material &o) const {
-        auto samePigment = [&] {
-            return pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment);
-        };
-        auto sameNormal = [&] {
-            return normal == o.normal || (normal && o.normal && *normal == *o.normal);
-        };
-        auto sameInside = [&] {
-            return inside == o.inside || (inside && o.inside && *inside == *o.inside);
-        };
-        return sameInside() && color == o.color && filter == o.filter && transmit == o.transmit &&
-               samePigment() && sameNormal() && ambient == o.ambient && emission == o.emission &&
-               diffuse == o.diffuse && diffuseBack == o.diffuseBack && brilliance == o.brilliance &&
-               phong == o.phong && phongSize == o.phongSize && specular == o.specular &&
-               roughness == o.roughness && metallic == o.metallic && crand == o.crand &&
-               irid == o.irid && iridThickness == o.iridThickness &&
-               iridTurbulence == o.iridTurbulence && reflectionMin == o.reflectionMin &&
-               reflectionMax == o.reflectionMax && fresnel == o.fresnel &&
-               reflectionFalloff == o.reflectionFalloff &&
-               reflectionExponent == o.reflectionExponent &&
-               reflectionMetallic == o.reflectionMetallic && conserveEnergy == o.conserveEnergy &&
-               ior == o.ior && fadeDistance == o.fadeDistance && fadePower == o.fadePower &&
-               fadeColor == o.fadeColor && caustics == o.caustics && under == o.under;
-    }
+    inline bool Transparent() const;
+    inline bool operator==(const Material &o) const;
 };
+
+// A patterned texture: the pattern's value at a point picks the textures (a discrete pattern's
+// cell picks one; a continuous pattern's value falls between two entries of the map, whose
+// shaded colours are blended linearly; average: every texture, weighted by its value). The
+// textures' own patterns sit in this pattern's space, evaluated at the point the pattern's
+// turbulence moved (POV-Ray's ComputeOneTextureColour).
+struct TextureMapDesc {
+    PatternDesc pattern;
+    Transform objectFromPattern;  // as PigmentDesc's
+    bool average = false;
+    std::vector<double> values;      // continuous and average: one per texture, not decreasing
+    std::vector<Material> textures;  // discrete: one per cell
+    bool operator==(const TextureMapDesc &o) const = default;
+};
+
+// Moves every pattern of m by t (objectFromPattern becomes t × objectFromPattern): its
+// pigment's and normal's, its layers', and a patterned texture's with its textures' (whose
+// patterns sit in its pattern's space).
+inline void MovePatterns(Material &m, const Transform &t) {
+    if (m.pigment) {
+        auto pig = std::make_shared<PigmentDesc>(*m.pigment);
+        pig->objectFromPattern = t * pig->objectFromPattern;
+        m.pigment = pig;
+    }
+    if (m.normal) {
+        auto nd = std::make_shared<NormalDesc>(*m.normal);
+        nd->objectFromPattern = t * nd->objectFromPattern;
+        m.normal = nd;
+    }
+    for (Material &layer : m.under) MovePatterns(layer, t);
+    if (m.textureMap) {
+        auto map = std::make_shared<TextureMapDesc>(*m.textureMap);
+        map->objectFromPattern = t * map->objectFromPattern;
+        for (Material &inner : map->textures) MovePatterns(inner, t);
+        m.textureMap = map;
+    }
+}
+
+bool Material::Transparent() const {
+    if (textureMap)
+        return std::any_of(textureMap->textures.begin(), textureMap->textures.end(),
+                           [](const Material &m) { return m.Transparent(); }) ||
+               (inside && inside->Transparent());
+    auto clear = [](const ColorFT &c) { return c.filter != 0 || c.transmit != 0; };
+    bool top;
+    if (!pigment)
+        top = filter != 0 || transmit != 0;
+    else
+        top = std::any_of(pigment->colors.begin(), pigment->colors.end(), clear) ||
+              std::any_of(pigment->colorMap.begin(), pigment->colorMap.end(),
+                          [&](const ColorMapEntry &e) { return clear(e.color); });
+    // A layered texture is see-through only where every layer is.
+    return (top && std::all_of(under.begin(), under.end(),
+                               [](const Material &m) { return m.Transparent(); })) ||
+           (inside && inside->Transparent());
+}
+
+bool Material::operator==(const Material &o) const {
+    auto samePigment = [&] {
+        return pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment);
+    };
+    auto sameNormal = [&] {
+        return normal == o.normal || (normal && o.normal && *normal == *o.normal);
+    };
+    auto sameInside = [&] {
+        return inside == o.inside || (inside && o.inside && *inside == *o.inside);
+    };
+    return sameInside() && color == o.color && filter == o.filter && transmit == o.transmit &&
+           samePigment() && sameNormal() && ambient == o.ambient && emission == o.emission &&
+           diffuse == o.diffuse && diffuseBack == o.diffuseBack && brilliance == o.brilliance &&
+           phong == o.phong && phongSize == o.phongSize && specular == o.specular &&
+           roughness == o.roughness && metallic == o.metallic && crand == o.crand &&
+           irid == o.irid && iridThickness == o.iridThickness &&
+           iridTurbulence == o.iridTurbulence && reflectionMin == o.reflectionMin &&
+           reflectionMax == o.reflectionMax && fresnel == o.fresnel &&
+           reflectionFalloff == o.reflectionFalloff && reflectionExponent == o.reflectionExponent &&
+           reflectionMetallic == o.reflectionMetallic && conserveEnergy == o.conserveEnergy &&
+           ior == o.ior && fadeDistance == o.fadeDistance && fadePower == o.fadePower &&
+           fadeColor == o.fadeColor && caustics == o.caustics && under == o.under &&
+           (textureMap == o.textureMap ||
+            (textureMap && o.textureMap && *textureMap == *o.textureMap));
+}
 
 }  // namespace zs

@@ -117,6 +117,43 @@ double Grain(const Point3 &p, size_t light) {
     return double((h ^ (h >> 33)) >> 11) * 0x1.0p-53;
 }
 
+// A texture's shaded value (or shadow filter), f(plain texture, point), through its patterned
+// textures: a discrete pattern's cell picks one, a continuous pattern's value blends the two
+// entries of the map around it linearly, `average` weighs every texture by its value (POV-Ray's
+// ComputeOneTextureColour). The textures under a pattern are evaluated at the point its
+// turbulence moved (`at` is in render space throughout).
+template <class F>
+RGB Textured(const Material &t, const Point3 &at, F &&f) {
+    if (!t.textureMap) return f(t, at);
+    const TextureMapDesc &map = *t.textureMap;
+    const size_t n = map.textures.size();
+    if (n == 0) return {};
+    const Point3 warped = WarpedPoint(map.pattern, t.patternFromRender.ApplyPoint(at));
+    const Point3 next = t.patternFromRender.ApplyInversePoint(warped);
+    if (map.average) {
+        RGB sum;
+        double total = 0;
+        for (size_t i = 0; i < n; ++i) {
+            sum += Textured(map.textures[i], next, f) * map.values[i];
+            total += map.values[i];
+        }
+        return total != 0 ? sum * (1 / total) : RGB{};
+    }
+    const double v = PatternValueWarped(map.pattern, warped);
+    if (map.pattern.Discrete()) {
+        const size_t cell = size_t(std::clamp(int(v), 0, int(n) - 1));
+        return Textured(map.textures[cell], next, f);
+    }
+    // POV-Ray's Search_Blend_Map: below the first entry the first, from the last the last.
+    size_t cur = 0;
+    while (cur < n && !(v < map.values[cur])) ++cur;
+    if (cur == 0) return Textured(map.textures[0], next, f);
+    if (cur == n) return Textured(map.textures[n - 1], next, f);
+    const double w = (v - map.values[cur - 1]) / (map.values[cur] - map.values[cur - 1]);
+    return Textured(map.textures[cur], next, f) * w +
+           Textured(map.textures[cur - 1], next, f) * (1 - w);
+}
+
 double CubicStep(double low, double high, double x) {
     if (x < low) return 0;
     if (x >= high) return 1;
@@ -335,21 +372,27 @@ RGB RenderScene::Shadowed(const SurfaceInteraction &si, const Point3 &target, RG
         const Material &m = at.material ? *at.material : kDefault;
         // The interior_texture where the shadow ray leaves through the surface.
         const Material &tex = m.inside && Dot(at.n, shadow.d) > 0 ? *m.inside : m;
-        RGB through = MaterialColor(tex, at.p).Transmitted();
-        for (const Material &layer : tex.under)
-            if (!through.IsBlack()) through *= MaterialColor(layer, at.p).Transmitted();
-        if (through.IsBlack()) return {};
-        if (m.caustics != 0) {
-            // POV-Ray's fake caustics: each layer brightens the light by 1 + |cos|^(45 c).
-            const Vec3 d = Normalize(shadow.d);
-            for (size_t i = 0; i <= tex.under.size(); ++i) {
-                const Material &layer = i == 0 ? tex : tex.under[i - 1];
-                const Normal3 n = layer.normal ? PerturbedNormal(*layer.normal,
-                                                                 layer.normalFromRender, at.p, at.n)
-                                               : at.n;
-                through = through * (1 + std::pow(std::abs(Dot(n, d)), 45 * m.caustics));
+        // What a plain texture lets through at q (POV-Ray's ComputeShadowTexture).
+        auto filter = [&](const Material &t, const Point3 &q) {
+            RGB through = MaterialColor(t, q).Transmitted();
+            for (const Material &layer : t.under)
+                if (!through.IsBlack()) through *= MaterialColor(layer, q).Transmitted();
+            if (m.caustics != 0 && !through.IsBlack()) {
+                // POV-Ray's fake caustics: each layer brightens the light by 1 + |cos|^(45 c).
+                const Vec3 d = Normalize(shadow.d);
+                for (size_t i = 0; i <= t.under.size(); ++i) {
+                    const Material &layer = i == 0 ? t : t.under[i - 1];
+                    const Normal3 n =
+                        layer.normal
+                            ? PerturbedNormal(*layer.normal, layer.normalFromRender, q, at.n)
+                            : at.n;
+                    through = through * (1 + std::pow(std::abs(Dot(n, d)), 45 * m.caustics));
+                }
             }
-        }
+            return through;
+        };
+        const RGB through = Textured(tex, at.p, filter);
+        if (through.IsBlack()) return {};
         color *= through;
         if (m.fadeDistance != 0 && m.fadePower > 0 && inside.Contains(&m))
             color *= Fade(m, Distance(at.p, o));
@@ -560,8 +603,16 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
     // The object's material: its interior (ior, fading) and flags; the texture shaded is its
     // interior_texture where the ray meets the back of the surface.
     const Material &object = si.material ? *si.material : kDefault;
+    const Material &top = object.inside && Dot(si.n, r.d) > 0 ? *object.inside : object;
+    return Textured(top, si.p, [&](const Material &t, const Point3 &at) {
+        return ShadeTexture(r, si, object, t, at, path, ctx);
+    });
+}
+
+RGB RenderScene::ShadeTexture(const Ray &r, const SurfaceInteraction &si, const Material &object,
+                              const Material &top, const Point3 &at, const PathState &path,
+                              TraceContext &ctx) const {
     const Vec3 eye = Normalize(r.d);
-    const Material &top = object.inside && Dot(si.n, eye) > 0 ? *object.inside : object;
     const Normal3 raw = FaceForward(si.n, -eye);  // POV-Ray shades facing the viewer
 
     // The texture's layers, top first (POV-Ray's ComputeLightedTexture): each shows where the
@@ -587,9 +638,8 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
         const size_t k = ZS_MUTANT("layer-order") ? top.under.size() - i : i;
         const Material &m = k == 0 ? top : top.under[k - 1];
         // normal { }: the shading normal, perturbed in the pattern's space.
-        const Normal3 ln =
-            m.normal ? PerturbedNormal(*m.normal, m.normalFromRender, si.p, raw) : raw;
-        const ColorFT pigment = MaterialColor(m, si.p);
+        const Normal3 ln = m.normal ? PerturbedNormal(*m.normal, m.normalFromRender, at, raw) : raw;
+        const ColorFT pigment = MaterialColor(m, at);
         const bool lit = m.diffuse != 0 || m.diffuseBack != 0 || m.phong != 0 || m.specular != 0;
         Layer &s = *new (&layers[count++]) Layer{
             &m, ln, pigment, pigment.Opacity(legacyOpacity_), filter, RGB{}, path.weight * trans,

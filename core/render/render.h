@@ -181,6 +181,12 @@ class RenderScene {
     RGB Li(const Ray &r, const PathState &path, TraceContext &ctx) const;
     RGB Shade(const Ray &r, const SurfaceInteraction &si, const PathState &path,
               TraceContext &ctx) const;
+    // Shade's work for one plain texture `top` of `object` (a patterned texture's leaf), its
+    // patterns evaluated at render-space point `at` (the hit, or where a patterned texture's
+    // turbulence moved it; lighting stays at the hit).
+    RGB ShadeTexture(const Ray &r, const SurfaceInteraction &si, const Material &object,
+                     const Material &top, const Point3 &at, const PathState &path,
+                     TraceContext &ctx) const;
     // One texture layer at a hit, as Shade lights it.
     struct ShadeLayer {
         const Material *m;

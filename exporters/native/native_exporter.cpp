@@ -438,7 +438,7 @@ class Writer {
     Node MaterialMap(const Material &m, bool layer = false) const {
         const Material def;
         Node n = MapNode();
-        n.Add("color", Rgb(m.color));
+        if (!m.textureMap) n.Add("color", Rgb(m.color));
         auto add = [&](const char *key, double v, double d) {
             if (v != d || std::signbit(v) != std::signbit(d)) n.Add(key, Num(v));
         };
@@ -483,6 +483,7 @@ class Writer {
         add("transmit", m.transmit, def.transmit);
         if (m.pigment) n.Add("pigment", Pigment(*m.pigment));
         if (m.normal) n.Add("normal", Normal(*m.normal));
+        if (m.textureMap) n.Add("texture_map", TextureMap(*m.textureMap));
         if (!layer) {
             add("ior", m.ior, def.ior);
             add("fade_distance", m.fadeDistance, def.fadeDistance);
@@ -496,6 +497,45 @@ class Writer {
             for (const Material &u : m.under) layers.Push(MaterialMap(u, true));
             n.Add("layers", layers);
         }
+        return n;
+    }
+
+    // A transform as one POV-Ray matrix: the images of x, y and z, then the translation.
+    Node MatrixTransform(const zs::Transform &t) const {
+        const Matrix4 &m = t.GetMatrix();
+        TransformDesc td;
+        TransformOp op;
+        op.kind = TransformOp::Kind::Matrix;
+        for (int col = 0; col < 4; ++col)
+            for (int row = 0; row < 3; ++row) op.m[size_t(col * 3 + row)] = m.m[row][col];
+        td.ops.push_back(op);
+        return Transform(td);
+    }
+
+    Node TextureMap(const TextureMapDesc &map) const {
+        PigmentDesc pig;
+        pig.pattern = map.pattern;
+        pig.objectFromPattern = map.objectFromPattern;
+        Node n = MapNode();
+        if (map.average) {
+            n.Add("pattern", Scalar("average"));
+            if (!map.objectFromPattern.IsIdentity())
+                n.Add("transform", MatrixTransform(map.objectFromPattern));
+        } else {
+            n = PatternNode(pig, false);
+        }
+        Node list = SeqNode();
+        const bool discrete = !map.average && map.pattern.Discrete();
+        for (size_t i = 0; i < map.textures.size(); ++i) {
+            if (discrete) {
+                list.Push(MaterialMap(map.textures[i], true));
+                continue;
+            }
+            Node entry = SeqNode();
+            entry.Push(Num(map.values[i])).Push(MaterialMap(map.textures[i], true));
+            list.Push(std::move(entry));
+        }
+        n.Add("textures", std::move(list));
         return n;
     }
 
@@ -566,17 +606,8 @@ class Writer {
         if (p.lambda != def.lambda) n.Add("lambda", Num(p.lambda));
         if (p.agateTurbulence != def.agateTurbulence) n.Add("agate_turb", Num(p.agateTurbulence));
         if (p.noiseGenerator != def.noiseGenerator) n.Add("noise_generator", Int(p.noiseGenerator));
-        if (!pig.objectFromPattern.IsIdentity()) {
-            // As POV-Ray's matrix: the images of x, y and z, then the translation.
-            const Matrix4 &m = pig.objectFromPattern.GetMatrix();
-            TransformDesc td;
-            TransformOp op;
-            op.kind = TransformOp::Kind::Matrix;
-            for (int col = 0; col < 4; ++col)
-                for (int row = 0; row < 3; ++row) op.m[size_t(col * 3 + row)] = m.m[row][col];
-            td.ops.push_back(op);
-            n.Add("transform", Transform(td));
-        }
+        if (!pig.objectFromPattern.IsIdentity())
+            n.Add("transform", MatrixTransform(pig.objectFromPattern));
         return n;
     }
 

@@ -323,9 +323,45 @@ class PovWriter {
         if (!n.objectFromPattern.IsIdentity()) s += " " + MatrixText(n.objectFromPattern);
         return s + " }";
     }
-    static std::string LayerText(const Material &m) {
-        return "texture { " + PigmentText(m) + (m.normal ? " " + NormalText(*m.normal) : "") + " " +
-               FinishText(m) + " }";
+    static std::string LayerText(const Material &m) { return "texture { " + LayerBody(m) + " }"; }
+    // What goes inside texture { }: a plain texture's pigment, normal and finish, or a
+    // patterned texture.
+    static std::string LayerBody(const Material &m) {
+        if (m.textureMap) return PatternedBody(*m.textureMap);
+        return PigmentText(m) + (m.normal ? " " + NormalText(*m.normal) : "") + " " + FinishText(m);
+    }
+    // A patterned texture: its textures are written in its pattern's space (natively their
+    // patterns include its transform). A texture in it with layers keeps its top one.
+    static std::string PatternedBody(const TextureMapDesc &map) {
+        const Transform outerInverse = map.objectFromPattern.Inverse();
+        auto inner = [&](const Material &t) {
+            Material own = t;
+            MovePatterns(own, outerInverse);
+            return (own.under.empty() ? "" : "/* warning: its layers left out */ ") +
+                   LayerBody(own);
+        };
+        const PatternDesc &p = map.pattern;
+        std::string s;
+        if (map.average) {
+            s = "average texture_map {";
+            for (size_t i = 0; i < map.textures.size(); ++i)
+                s += " [" + PovNumber(map.values[i]) + " " + inner(map.textures[i]) + "]";
+            s += " }";
+        } else if (p.Discrete()) {
+            s = PatternText(p);
+            for (const Material &t : map.textures) s += " texture { " + inner(t) + " }";
+            if (p.kind == PatternDesc::Kind::Brick)
+                s += " brick_size " + VecText(p.brickSize) + " mortar " +
+                     PovNumber(p.mortar + 2e-10);
+        } else {
+            s = PatternText(p) + " texture_map {";
+            for (size_t i = 0; i < map.textures.size(); ++i)
+                s += " [" + PovNumber(map.values[i]) + " " + inner(map.textures[i]) + "]";
+            s += " }";
+        }
+        if (!map.average) s += PatternModifiers(p);
+        if (!map.objectFromPattern.IsIdentity()) s += " " + MatrixText(map.objectFromPattern);
+        return s;
     }
     // A layered texture: POV-Ray puts each texture on top of the ones before it.
     static std::string TextureText(const Material &m) {

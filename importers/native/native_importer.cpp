@@ -342,13 +342,22 @@ class Reader : private YamlReader {
     Material ReadMaterial(const YAML::Node &n, int depth = 0) const {
         ExpectMap(n, "a material");
         CheckKeys(n, "a material",
-                  {"color",           "filter",     "transmit",   "pigment",         "normal",
-                   "ambient",         "emission",   "diffuse",    "diffuse_back",    "brilliance",
-                   "phong",           "phong_size", "specular",   "roughness",       "metallic",
-                   "crand",           "irid",       "reflection", "conserve_energy", "ior",
-                   "fade_distance",   "fade_power", "fade_color", "caustics",        "layers",
-                   "interior_texture"});
+                  {"color",         "filter",           "transmit",        "pigment",
+                   "normal",        "ambient",          "emission",        "diffuse",
+                   "diffuse_back",  "brilliance",       "phong",           "phong_size",
+                   "specular",      "roughness",        "metallic",        "crand",
+                   "irid",          "reflection",       "conserve_energy", "ior",
+                   "fade_distance", "fade_power",       "fade_color",      "caustics",
+                   "layers",        "interior_texture", "texture_map"});
         Material m;
+        if (const YAML::Node v = n["texture_map"]; v.IsDefined()) {
+            for (const char *k : {"color", "pigment", "normal", "layers"})
+                if (n[k].IsDefined())
+                    Fail(n[k], std::string("a material with a texture_map has no '") + k +
+                                   "' of its own (its textures do)");
+            m.textureMap = std::make_shared<const TextureMapDesc>(ReadTextureMap(v, depth));
+            m.color = m.textureMap->textures[0].color;
+        }
         if (const YAML::Node v = n["color"]; v.IsDefined()) m.color = Color(v);
         if (const YAML::Node v = n["filter"]; v.IsDefined()) m.filter = Number(v);
         if (const YAML::Node v = n["transmit"]; v.IsDefined()) m.transmit = Number(v);
@@ -407,6 +416,59 @@ class Reader : private YamlReader {
             m.inside = std::make_shared<const Material>(ReadMaterial(v, depth + 1));
         }
         return m;
+    }
+
+    // texture_map: a pattern (a pigment's keys, or `pattern: average`) and its `textures`: one
+    // material per cell for a discrete pattern, else [value, material] items (values not
+    // decreasing; for average, the weights). The textures' own patterns are in the object's
+    // space, as every pattern is (unlike POV-Ray's, which sit in the map's pattern space), but
+    // are evaluated where the map's turbulence moved the point.
+    TextureMapDesc ReadTextureMap(const YAML::Node &n, int depth) const {
+        ExpectMap(n, "'texture_map'");
+        CheckKeys(n, "'texture_map'",
+                  {"pattern", "textures", "gradient", "arms", "brick_size", "mortar", "wave",
+                   "exponent", "frequency", "phase", "turbulence", "octaves", "omega", "lambda",
+                   "agate_turb", "noise_generator", "transform"});
+        if (++mapDepth_ > kMaxTextureMapDepth) {
+            --mapDepth_;
+            Fail(n, "texture maps nested deeper than " + std::to_string(kMaxTextureMapDepth));
+        }
+        TextureMapDesc map;
+        const YAML::Node kind = n["pattern"];
+        map.average = kind.IsDefined() && kind.IsScalar() && kind.Scalar() == "average";
+        if (map.average) {
+            if (const YAML::Node v = n["transform"]; v.IsDefined())
+                map.objectFromPattern = ReadTransform(v).Compose();
+            map.pattern.kind = PatternDesc::Kind::Gradient;
+        } else {
+            const PigmentDesc pig = ReadPigment(n, false);
+            map.pattern = pig.pattern;
+            map.objectFromPattern = pig.objectFromPattern;
+        }
+        const YAML::Node list = n["textures"];
+        if (!list.IsDefined()) Fail(n, "a texture_map needs 'textures'");
+        ExpectList(list, "'textures'");
+        const bool discrete = !map.average && map.pattern.Discrete();
+        for (const YAML::Node &e : list) {
+            if (discrete) {
+                map.textures.push_back(ReadMaterial(e, depth));
+                continue;
+            }
+            if (!e.IsSequence() || e.size() != 2)
+                Fail(e, "expected a texture_map entry [value, material], got " + Describe(e));
+            const double v = Number(e[0]);
+            if (!map.values.empty() && v < map.values.back())
+                Fail(e, "texture_map values must not decrease");
+            map.values.push_back(v);
+            map.textures.push_back(ReadMaterial(e[1], depth));
+        }
+        if (discrete && map.textures.size() != size_t(map.pattern.Cells()))
+            Fail(list, "pattern '" + std::string(kPatternNames[int(map.pattern.kind)]) +
+                           "' needs " + std::to_string(map.pattern.Cells()) + " textures, got " +
+                           std::to_string(map.textures.size()));
+        if (map.textures.empty()) Fail(list, "a texture_map needs at least one texture");
+        --mapDepth_;
+        return map;
     }
 
     // reflection: one value or colour (facing and grazing alike), or
@@ -985,6 +1047,8 @@ class Reader : private YamlReader {
     std::string_view text_;
     Limits limits_;
     const std::map<std::string, Material> *materials_ = nullptr;
+    static constexpr int kMaxTextureMapDepth = 16;
+    mutable int mapDepth_ = 0;  // texture maps being read, one inside the other
 };
 
 }  // namespace

@@ -455,6 +455,17 @@ void ResolveNoise(Material &m, int generator) {
         m.normal = nd;
     }
     for (Material &layer : m.under) ResolveNoise(layer, generator);
+    if (m.textureMap) {
+        auto map = std::make_shared<TextureMapDesc>(*m.textureMap);
+        if (map->pattern.noiseGenerator == 0) map->pattern.noiseGenerator = generator;
+        for (Material &t : map->textures) ResolveNoise(t, generator);
+        m.textureMap = map;
+    }
+    if (m.inside) {
+        auto inside = std::make_shared<Material>(*m.inside);
+        ResolveNoise(*inside, generator);
+        m.inside = inside;
+    }
 }
 
 void ResolveNoise(ObjectDesc &o, int generator) {

@@ -273,6 +273,49 @@ struct TextureBuilder {
         return t.kind == TokKind::Identifier && k.count(t.text);
     }
 
+    // A pattern's own modifiers (brick_size, mortar, the waves, frequency, phase, turbulence
+    // with octaves, omega, lambda, agate_turb, noise_generator): true if `m` is one, read.
+    bool PatternModifier(PatternDesc &pat, const Token &m) {
+        const std::string &w = m.text;
+        if (w == "brick_size") {
+            Num n = p.ParseNum("a brick size");
+            pat.brickSize = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+        } else if (w == "poly_wave") {
+            pat.wave = PatternDesc::Wave::Poly;
+            if (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("("))
+                pat.exponent = p.ParseFloat("a poly_wave exponent");
+        } else if (w == "frequency" || w == "phase" || w == "mortar") {
+            const double v = p.ParseFloat(("a " + w).c_str());
+            if (w == "frequency") pat.frequency = v;
+            if (w == "phase") pat.phase = v;
+            if (w == "mortar") pat.mortar = v - 2e-10;
+        } else if (w == "ramp_wave" || w == "sine_wave" || w == "triangle_wave" ||
+                   w == "scallop_wave" || w == "cubic_wave") {
+            using W = PatternDesc::Wave;
+            pat.wave = w == "ramp_wave"       ? W::Ramp
+                       : w == "sine_wave"     ? W::Sine
+                       : w == "triangle_wave" ? W::Triangle
+                       : w == "scallop_wave"  ? W::Scallop
+                                              : W::Cubic;
+        } else if (w == "turbulence") {
+            Num n = p.ParseNum("a turbulence");
+            pat.turbulence = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+        } else if (w == "octaves") {
+            pat.octaves = std::clamp(int(p.ParseFloat("octaves")), 1, 10);
+        } else if (w == "omega") {
+            pat.omega = float(p.ParseFloat("an omega"));
+        } else if (w == "lambda") {
+            pat.lambda = float(p.ParseFloat("a lambda"));
+        } else if (w == "agate_turb") {
+            pat.agateTurbulence = float(p.ParseFloat("an agate_turb"));
+        } else if (w == "noise_generator") {
+            pat.noiseGenerator = std::clamp(int(p.ParseFloat("a noise generator")), 1, 3);
+        } else {
+            return false;
+        }
+        return true;
+    }
+
     // A pigment's modifiers up to `close`: transforms and colour maps change a pattern (pig,
     // null for a copied or plain pigment, whose own pattern, if any, is copied first); the wave
     // and turbulence keywords shape it.
@@ -317,46 +360,7 @@ struct TextureBuilder {
                                         "a colour map on a pattern zeroset does not model: drawn "
                                         "in its average colour");
                 }
-            } else if (pd && (w == "frequency" || w == "phase" || w == "mortar" ||
-                              w == "brick_size" || w == "poly_wave")) {
-                if (w == "brick_size") {
-                    Num n = p.ParseNum("a brick size");
-                    pd->pattern.brickSize = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
-                } else if (w == "poly_wave") {
-                    pd->pattern.wave = PatternDesc::Wave::Poly;
-                    if (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("("))
-                        pd->pattern.exponent = p.ParseFloat("a poly_wave exponent");
-                } else {
-                    const double v = p.ParseFloat(("a " + w).c_str());
-                    if (w == "frequency") pd->pattern.frequency = v;
-                    if (w == "phase") pd->pattern.phase = v;
-                    if (w == "mortar") pd->pattern.mortar = v - 2e-10;
-                }
-            } else if (pd && (w == "ramp_wave" || w == "sine_wave" || w == "triangle_wave" ||
-                              w == "scallop_wave" || w == "cubic_wave")) {
-                using W = PatternDesc::Wave;
-                pd->pattern.wave = w == "ramp_wave"       ? W::Ramp
-                                   : w == "sine_wave"     ? W::Sine
-                                   : w == "triangle_wave" ? W::Triangle
-                                   : w == "scallop_wave"  ? W::Scallop
-                                                          : W::Cubic;
-            } else if (pd && (w == "turbulence" || w == "octaves" || w == "omega" ||
-                              w == "lambda" || w == "agate_turb" || w == "noise_generator")) {
-                PatternDesc &pat = pd->pattern;
-                if (w == "turbulence") {
-                    Num n = p.ParseNum("a turbulence");
-                    pat.turbulence = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
-                } else if (w == "octaves") {
-                    pat.octaves = std::clamp(int(p.ParseFloat("octaves")), 1, 10);
-                } else if (w == "omega") {
-                    pat.omega = float(p.ParseFloat("an omega"));
-                } else if (w == "lambda") {
-                    pat.lambda = float(p.ParseFloat("a lambda"));
-                } else if (w == "agate_turb") {
-                    pat.agateTurbulence = float(p.ParseFloat("an agate_turb"));
-                } else {
-                    pat.noiseGenerator = std::clamp(int(p.ParseFloat("a noise generator")), 1, 3);
-                }
+            } else if (pd && PatternModifier(pd->pattern, m)) {
             } else if (w == "turbulence" || w == "warp" || w == "octaves" || w == "omega" ||
                        w == "lambda") {
                 if (w == "warp") {
@@ -801,12 +805,15 @@ struct TextureBuilder {
         }
     }
 
-    void TextureContents(Texture &tex, const Token &kw) {
+    // texture { ... } contents up to `close` ("}", or "]" for a texture_map entry), which is
+    // consumed: an optional texture identifier, then pigment, normal, finish and transforms; or
+    // a patterned texture.
+    void TextureContents(Texture &tex, const Token &kw, const char *close = "}") {
         Token first = p.Peek();
         if (!CopyTextureIdentifier(tex) && first.kind == TokKind::Identifier) {
-            if (kPatterns.count(first.text) || first.text == "material_map" ||
-                first.text == "tiles") {
-                // texture { checker texture {A} texture {B} } and texture maps: the first
+            if (PatternedTexture(tex, kw, close)) return;
+            if (kPatterns.count(first.text) || first.text == "material_map") {
+                // Patterns zeroset does not model, and image maps of textures: the first
                 // texture stands in.
                 p.NoteApproximation(
                     tex, first,
@@ -828,7 +835,7 @@ struct TextureBuilder {
         }
         while (true) {
             Token t = p.Next();
-            if (t.IsPunct("}")) return;
+            if (t.IsPunct(close)) return;
             if (t.kind == TokKind::End) p.Fail(kw, "texture not closed");
             if (t.IsWord("pigment")) {
                 p.ExpectPunct("{", "after pigment");
@@ -848,6 +855,125 @@ struct TextureBuilder {
                               "normal or a transform)");
             }
         }
+    }
+
+    // A patterned texture, its contents up to `close`: `pattern texture_map { [v body] ... }`,
+    // a discrete pattern's list (`checker texture { } texture { }`), `tiles { texture { }
+    // tile2 texture { } }` or `average texture_map { [weight body] ... }`, then the pattern's
+    // modifiers and transforms. false, reading nothing, for a pattern zeroset does not model.
+    bool PatternedTexture(Texture &tex, const Token &kw, const char *close) {
+        const Token first = p.Peek();
+        const bool tiles = first.IsWord("tiles"), average = first.IsWord("average");
+        auto info = ModelledPatterns().find(first.text);
+        if (!tiles && !average && info == ModelledPatterns().end()) return false;
+        p.Next();
+        TextureReader::Nest guard(p, first);  // texture maps nest
+        auto map = std::make_shared<TextureMapDesc>();
+        PatternDesc &pat = map->pattern;
+        pat.noiseGenerator = 0;  // the scene's, set when it ends
+        map->average = average;
+        using K = PatternDesc::Kind;
+        if (tiles) {
+            pat.kind = K::Checker;
+        } else if (average) {
+            pat.kind = K::Gradient;  // not evaluated: average weighs every texture
+        } else {
+            pat.kind = info->second.kind;
+            pat.wave = info->second.wave;
+            if (pat.kind == K::Gradient) {
+                const Num n = p.ParseNum("the gradient's direction");
+                const Vec3 g = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+                if (!(Length(g) > 0)) p.Fail(first, "gradient needs a non-zero direction");
+                pat.gradient = Normalize(g);
+            } else if (pat.kind == K::Spiral1 || pat.kind == K::Spiral2) {
+                pat.arms = int(p.ParseFloat("the number of spiral arms"));
+            }
+        }
+        auto keep = [&](Texture &&t) {
+            for (auto &a : t.approximations) tex.approximations.push_back(a);
+            map->textures.push_back(std::move(t.m));
+        };
+        if (tiles) {
+            // tiles { texture {} ... tile2 texture {} ... }: each side may be layered.
+            p.ExpectPunct("{", "after tiles");
+            for (int side = 0; side < 2; ++side) {
+                std::optional<Texture> t;
+                while (true) {
+                    const Token x = p.Next();
+                    if (x.kind == TokKind::End) p.Fail(first, "tiles not closed");
+                    if (x.IsWord("texture")) {
+                        Texture next = ParseBlock(x, std::nullopt);
+                        t = t ? p.LayerOver(std::move(next), *t, x) : std::move(next);
+                        continue;
+                    }
+                    if (side == 0 && x.IsWord("tile2")) break;
+                    if (side == 1 && x.IsPunct("}")) break;
+                    p.Fail(x, "unexpected '" + x.text + "' in tiles (expected texture" +
+                                  (side == 0 ? ", tile2" : " or '}'") + ")");
+                }
+                if (!t) p.Fail(first, "tiles needs a texture on each side of tile2");
+                keep(std::move(*t));
+            }
+            // The first texture is the checker's second cell (POV-Ray's Parse_Tiles).
+            std::swap(map->textures[0], map->textures[1]);
+        } else if (pat.Discrete()) {
+            for (int i = 0; i < pat.Cells(); ++i) {
+                if (i > 0) p.AcceptPunct(",");
+                const Token x = p.Peek();
+                if (!x.IsWord("texture")) break;
+                p.Next();
+                keep(ParseBlock(x, std::nullopt));
+            }
+        }
+        std::vector<TransformOp> ops;
+        while (true) {
+            const Token m = p.Next();
+            if (m.kind == TokKind::End) p.Fail(kw, "texture not closed");
+            if (m.IsPunct(close)) break;
+            if (m.IsWord("texture_map") && !pat.Discrete()) {
+                p.ExpectPunct("{", "after texture_map");
+                map->values.clear();
+                map->textures.clear();
+                while (!p.AcceptPunct("}")) {
+                    const Token b = p.Next();
+                    if (!b.IsPunct("["))
+                        p.Fail(b, "expected '[' or '}' in texture_map, got '" + b.text + "'");
+                    const double v = p.ParseFloat("a texture_map value");
+                    if (!map->values.empty() && v < map->values.back())
+                        p.Fail(b, "texture_map values must not decrease");
+                    p.AcceptPunct(",");
+                    Texture t = p.DefaultTexture();
+                    TextureContents(t, b, "]");
+                    map->values.push_back(v);
+                    keep(std::move(t));
+                }
+            } else if (m.IsWord("warp")) {
+                p.SkipBlock(m);
+                p.NoteApproximation(tex, m, "warp (the pattern is drawn without it)");
+            } else if (p.ParseTransformModifier(m, ops)) {
+            } else if (!PatternModifier(pat, m)) {
+                p.Fail(m, "unexpected '" + m.text + "' in a patterned texture (expected " +
+                              (pat.Discrete() ? "" : "texture_map, ") +
+                              "a pattern modifier or a transform)");
+            }
+        }
+        const size_t want = pat.Discrete() ? size_t(pat.Cells()) : 0;
+        if (want && map->textures.size() != want)
+            p.Fail(first, std::string(tiles ? "tiles" : first.text) + " needs " +
+                              std::to_string(want) + " textures, got " +
+                              std::to_string(map->textures.size()));
+        if (!want && map->textures.empty())
+            p.Fail(first, "patterned texture '" + first.text + "' needs a texture_map");
+        TransformDesc td;
+        td.ops = ops;
+        map->objectFromPattern = td.Compose();
+        // The textures' patterns live in this pattern's space.
+        for (Material &t : map->textures) MovePatterns(t, map->objectFromPattern);
+        Material m;
+        m.color = map->textures[0].color;  // for previews
+        m.textureMap = map;
+        tex.m = std::move(m);
+        return true;
     }
 
     // A transform written in a texture (or material) after its pigment moves the pattern, in
@@ -901,25 +1027,19 @@ Texture TextureReader::ParsePigmentBody(const Token &at, const char *close) {
     return tex;
 }
 
-void TextureReader::TransformPatterns(Texture &tex, const Transform &t) {
-    auto move = [&](Material &m) {
-        if (m.pigment) {
-            auto pig = std::make_shared<PigmentDesc>(*m.pigment);
-            pig->objectFromPattern = t * pig->objectFromPattern;
-            m.pigment = pig;
-        }
-        if (m.normal) {
-            auto nd = std::make_shared<NormalDesc>(*m.normal);
-            nd->objectFromPattern = t * nd->objectFromPattern;
-            m.normal = nd;
-        }
-    };
-    move(tex.m);
-    for (Material &layer : tex.m.under) move(layer);
-}
+void TextureReader::TransformPatterns(Texture &tex, const Transform &t) { MovePatterns(tex.m, t); }
 
 Texture TextureReader::LayerOver(Texture top, const Texture &below, const Token &at) {
     Material lower = below.m;
+    // A patterned texture in a layered one: its first texture stands in.
+    for (Material *m : {&top.m, &lower})
+        while (m->textureMap) {
+            NoteApproximation(top, at,
+                              "a patterned texture in a layered texture (its first texture is "
+                              "used)");
+            Material first = m->textureMap->textures.at(0);
+            *m = std::move(first);
+        }
     std::vector<Material> rest = std::move(lower.under);
     lower.under.clear();
     top.m.under.push_back(std::move(lower));

@@ -26,7 +26,7 @@ class TextureReader : public ExprReader {
     // `texture { } texture { }`: `top` laid over `below` (its layers over below's), as POV-Ray
     // layers a later texture over an earlier one; `at` locates the too-many-layers error.
     Texture LayerOver(Texture top, const Texture &below, const Token &at);
-    // Moves every layer's patterns by t (objectFromPattern becomes t × objectFromPattern).
+    // Moves every pattern of the texture by t (core/model/material.h MovePatterns).
     static void TransformPatterns(Texture &tex, const Transform &t);
     // A pigment's contents without braces, up to `close` (consumed): pigment_map entries.
     Texture ParsePigmentBody(const Token &at, const char *close);

@@ -438,6 +438,41 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
     s.materials["m"] = m;
     s.settings.iridWavelength = {0.6, 0.5, 0.4};
     s.settings.adaptive = {2, 0.125, 4, 0.5, 2.2};
+    {
+        // Patterned textures: a gradient map whose second texture is a checker of two.
+        auto inner = std::make_shared<TextureMapDesc>();
+        inner->pattern.kind = PatternDesc::Kind::Checker;
+        Material a, b;
+        a.color = {1, 0, 0};
+        b.color = {0, 0, 1};
+        b.phong = 0.5;
+        inner->textures = {a, b};
+        inner->objectFromPattern = Transform::Scale({2, 2, 2});
+        auto map = std::make_shared<TextureMapDesc>();
+        map->pattern.kind = PatternDesc::Kind::Gradient;
+        map->pattern.gradient = {0, 1, 0};
+        map->pattern.turbulence = {0.2, 0.2, 0.2};
+        map->values = {0.25, 0.75};
+        Material c;
+        c.textureMap = inner;
+        c.color = a.color;
+        map->textures = {a, c};
+        Material patterned;
+        patterned.textureMap = map;
+        patterned.color = a.color;
+        patterned.ior = 1.5;
+        ObjectDesc o = Sphere();
+        o.material = patterned;
+        s.objects.push_back(o);
+        auto avg = std::make_shared<TextureMapDesc>(*map);
+        avg->average = true;
+        avg->pattern = {};
+        avg->pattern.kind = PatternDesc::Kind::Gradient;
+        avg->values = {1, 3};
+        patterned.textureMap = avg;
+        o.material = patterned;
+        s.objects.push_back(o);
+    }
     ObjectDesc o = Sphere(1, {0, 0, 0});
     o.material = m;
     s.objects = {o};
@@ -447,6 +482,11 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
     EXPECT_EQ(*back.objects[0].material, m) << text;
     EXPECT_EQ(back.materials.at("m"), m);
     EXPECT_EQ(back.settings.iridWavelength, s.settings.iridWavelength);
+    ASSERT_EQ(back.objects.size(), s.objects.size());
+    for (size_t i = s.objects.size() - 2; i < s.objects.size(); ++i) {
+        ASSERT_TRUE(back.objects[i].material && back.objects[i].material->textureMap) << i;
+        EXPECT_EQ(*back.objects[i].material, *s.objects[i].material) << i;
+    }
     const AdaptiveAntialias &aa = back.settings.adaptive;
     EXPECT_EQ(aa.method, 2);
     EXPECT_EQ(aa.threshold, 0.125);

@@ -840,6 +840,13 @@ TEST(NativeImporter, FinishAndLayerErrors) {
     ExpectErrorAt(head + "{reflection: {max: 1, exponent: 0}}\n", "0}", "must not be 0");
     ExpectErrorAt(head + "{reflection: {fresnell: true}}\n", "fresnell", "fresnell");
     ExpectErrorAt(head + "{irid: {amount: 1, thick: 2}}\n", "thick", "thick");
+    ExpectErrorAt(head + "{texture_map: {pattern: checker, textures: [{}]}}\n", "[{}]",
+                  "needs 2 textures, got 1");
+    ExpectErrorAt(head + "{texture_map: {pattern: bozo, textures: [[0.5, {}], [0.2, {}]]}}\n",
+                  "[0.2", "must not decrease");
+    ExpectErrorAt(head + "{color: 1, texture_map: {pattern: checker, textures: [{}, {}]}}\n", "1,",
+                  "no 'color' of its own");
+    ExpectErrorAt(head + "{texture_map: {pattern: bozo}}\n", "{pattern: bozo}", "needs 'textures'");
 }
 
 // settings: povray_antialias, POV-Ray's antialiasing options; its defaults are POV-Ray's.

@@ -857,6 +857,69 @@ union { sphere { 0, 1 pigment { rgb <1, 0, 0> } } sphere { 1, 1 }
     EXPECT_TRUE(r.approximations.empty());
 }
 
+// Patterned textures: a discrete pattern's list, tiles (whose first texture is the checker's
+// second cell), a texture_map with its values and an average; the textures' patterns sit in the
+// map's pattern space (their transforms composed with its).
+TEST(PovImport, PatternedTextures) {
+    PovImportResult r = Import(R"(
+#declare A = texture { pigment { rgb <1, 0, 0> } }
+sphere { 0, 1 texture { checker texture { A } texture { pigment { rgb <0, 0, 1> } } scale 2 } }
+sphere { 0, 1 texture { tiles { texture { A } tile2 texture { pigment { rgb 1 } } } } }
+sphere { 0, 1 texture { gradient y texture_map { [0.2 A] [0.8 pigment { bozo scale 0.5 }] }
+                        scale 3 } translate x }
+sphere { 0, 1 texture { average texture_map { [1 A] [3 pigment { rgb 0 }] } } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 4u);
+    EXPECT_TRUE(r.approximations.empty());
+    auto map = [&](size_t i) -> const TextureMapDesc & {
+        const Material &m = *r.scene.objects[i].material;
+        EXPECT_TRUE(m.textureMap);
+        return *m.textureMap;
+    };
+    const TextureMapDesc &checker = map(0);
+    EXPECT_EQ(checker.pattern.kind, PatternDesc::Kind::Checker);
+    ASSERT_EQ(checker.textures.size(), 2u);
+    EXPECT_EQ(checker.textures[0].color, (RGB{1, 0, 0}));
+    EXPECT_EQ(checker.textures[1].color, (RGB{0, 0, 1}));
+    EXPECT_EQ(checker.objectFromPattern.ApplyPoint({1, 1, 1}), (Point3{2, 2, 2}));
+    const TextureMapDesc &tiles = map(1);
+    EXPECT_EQ(tiles.textures[0].color, (RGB{1, 1, 1}));  // tile2
+    EXPECT_EQ(tiles.textures[1].color, (RGB{1, 0, 0}));
+    const TextureMapDesc &grad = map(2);
+    EXPECT_EQ(grad.pattern.kind, PatternDesc::Kind::Gradient);
+    EXPECT_EQ(grad.values, (std::vector<double>{0.2, 0.8}));
+    // The object's translate moves the object, whose space the patterns are fixed in.
+    EXPECT_EQ(grad.objectFromPattern.ApplyPoint({1, 1, 1}), (Point3{3, 3, 3}));
+    ASSERT_TRUE(grad.textures[1].pigment);
+    // bozo's scale 0.5, then the map's scale 3.
+    const Point3 q = grad.textures[1].pigment->objectFromPattern.ApplyPoint({1, 1, 1});
+    EXPECT_NEAR(q.x, 1.5, 1e-12);
+    EXPECT_NEAR(q.y, 1.5, 1e-12);
+    const TextureMapDesc &avg = map(3);
+    EXPECT_TRUE(avg.average);
+    EXPECT_EQ(avg.values, (std::vector<double>{1, 3}));
+}
+
+TEST(PovImport, PatternedTextureErrors) {
+    EXPECT_NE(ErrorOf("sphere { 0, 1 texture { checker texture { pigment { rgb 1 } } } }")
+                  .find("test.pov:1:25: error: checker needs 2 textures, got 1"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 texture { gradient x texture_map { [0.5 pigment { rgb 1 }]\n"
+                      "[0.2 pigment { rgb 0 }] } } }")
+                  .find("test.pov:2:1: error: texture_map values must not decrease"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 texture { gradient x } }")
+                  .find("test.pov:1:25: error: patterned texture 'gradient' needs a texture_map"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 texture { tiles { texture { } tile3 } } }")
+                  .find("test.pov:1:45: error: unexpected 'tile3' in tiles"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] } "
+                      "finish { phong 1 } } }")
+                  .find("error: unexpected 'finish' in a patterned texture"),
+              std::string::npos);
+}
+
 TEST(PovImport, LayeredTexturesTopFirst) {
     PovImportResult r = Import(R"(
 #declare T = texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgbt <0, 1, 0, 0.5> } }

@@ -196,6 +196,33 @@ torus { 0.8, 0.25 rotate x*-60 translate <1.4, 0, 0.5> pigment { rgb <1, 0.5, 0.
     }
 }
 
+// Patterned textures: a checkered floor of two textures (one reflecting), a turbulent
+// texture_map of finish, bumps and glass, tiles with a bozo tile, and an average; each texture
+// shaded on its own and blended, in shadows too.
+TEST(CompareAppearance, PatternedTextures) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("texmap", R"(
+light_source { <3, 6, -6> rgb 1 }
+#declare Red = texture { pigment { rgb <1, 0.2, 0.1> } finish { phong 0.8 } }
+#declare Glass = texture { pigment { rgbf <0.8, 0.9, 1, 0.8> } finish { reflection 0.1 } }
+plane { y, -1 texture { checker texture { pigment { rgb 1 } }
+                        texture { pigment { rgb <0.2, 0.3, 0.8> } finish { reflection 0.3 } }
+                        scale 1.5 } }
+sphere { <-1.6, 0, 0>, 1
+  texture { gradient y turbulence 0.3
+    texture_map { [0.2 Red] [0.5 pigment { rgb <0.1, 0.8, 0.2> } normal { bumps 0.5 scale 0.1 }]
+                  [0.8 Glass] }
+    scale 0.6 } interior { ior 1.3 } }
+box { <0.2, -1, -0.7>, <1.6, 0.4, 0.7>
+  texture { tiles { texture { pigment { rgb <1, 0.8, 0.2> } }
+                    tile2 texture { pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } scale 0.1 } } }
+            scale 0.35 } }
+sphere { <2.6, 0.3, 0>, 0.8
+  texture { average texture_map { [1 pigment { rgb <1, 0, 0> } finish { phong 1 }]
+                                  [2 pigment { rgb <0, 0, 1> }] } } }
+)");
+}
+
 TEST(CompareAppearance, GlassRefractionFadingAndFilteredShadows) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     ExpectCountedPass("glass", R"(
