@@ -123,10 +123,16 @@ inline constexpr const char *kPatternNames[] = {
 inline constexpr const char *kWaveNames[] = {"ramp",    "sine",  "triangle",
                                              "scallop", "cubic", "poly"};
 
+struct PigmentDesc;
+
+// A colour map's (or pigment map's) entry: at `value`, the colour, or a pigment of its own
+// (pigment_map), evaluated in the enclosing pattern's space at the point its turbulence moved;
+// `color` is then that pigment's average, for previews.
 struct ColorMapEntry {
     double value = 0;
     ColorFT color;
-    bool operator==(const ColorMapEntry &o) const = default;
+    std::shared_ptr<const PigmentDesc> pigment;
+    inline bool operator==(const ColorMapEntry &o) const;
 };
 
 // A pattern pigment: discrete patterns take one colour per cell (colors), continuous ones a
@@ -135,12 +141,45 @@ struct ColorMapEntry {
 struct PigmentDesc {
     PatternDesc pattern;
     std::vector<ColorFT> colors;
+    // A discrete pattern's cells that hold a pigment of their own (checker pigment { } ...):
+    // empty, or one per cell, null where the cell is its colour.
+    std::vector<std::shared_ptr<const PigmentDesc>> cellPigments;
     std::vector<ColorMapEntry> colorMap;
     // Pattern space → the space of the object the material is attached to (POV-Ray: the
     // pigment's own transforms, then the object's transforms written after the texture).
     Transform objectFromPattern;
-    bool operator==(const PigmentDesc &o) const = default;
+    bool operator==(const PigmentDesc &o) const {
+        if (cellPigments.size() != o.cellPigments.size()) return false;
+        for (size_t i = 0; i < cellPigments.size(); ++i)
+            if (!(cellPigments[i] == o.cellPigments[i] ||
+                  (cellPigments[i] && o.cellPigments[i] && *cellPigments[i] == *o.cellPigments[i])))
+                return false;
+        return pattern == o.pattern && colors == o.colors && colorMap == o.colorMap &&
+               objectFromPattern == o.objectFromPattern;
+    }
+    // Some cell or map entry is a pigment of its own.
+    bool Nested() const {
+        return std::any_of(cellPigments.begin(), cellPigments.end(),
+                           [](const auto &p) { return p != nullptr; }) ||
+               std::any_of(colorMap.begin(), colorMap.end(),
+                           [](const ColorMapEntry &e) { return e.pigment != nullptr; });
+    }
+    // Some colour it can show lets light through.
+    bool Clear() const {
+        auto clear = [](const ColorFT &c) { return c.filter != 0 || c.transmit != 0; };
+        return std::any_of(colors.begin(), colors.end(), clear) ||
+               std::any_of(cellPigments.begin(), cellPigments.end(),
+                           [](const auto &p) { return p && p->Clear(); }) ||
+               std::any_of(colorMap.begin(), colorMap.end(), [&](const ColorMapEntry &e) {
+                   return e.pigment ? e.pigment->Clear() : clear(e.color);
+               });
+    }
 };
+
+bool ColorMapEntry::operator==(const ColorMapEntry &o) const {
+    return value == o.value && color == o.color &&
+           (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment));
+}
 
 struct SlopeMapEntry {
     double value = 0, height = 0, slope = 0;  // [value <height, slope>]
@@ -265,14 +304,7 @@ bool Material::Transparent() const {
         return std::any_of(textureMap->textures.begin(), textureMap->textures.end(),
                            [](const Material &m) { return m.Transparent(); }) ||
                (inside && inside->Transparent());
-    auto clear = [](const ColorFT &c) { return c.filter != 0 || c.transmit != 0; };
-    bool top;
-    if (!pigment)
-        top = filter != 0 || transmit != 0;
-    else
-        top = std::any_of(pigment->colors.begin(), pigment->colors.end(), clear) ||
-              std::any_of(pigment->colorMap.begin(), pigment->colorMap.end(),
-                          [&](const ColorMapEntry &e) { return clear(e.color); });
+    const bool top = pigment ? pigment->Clear() : filter != 0 || transmit != 0;
     // A layered texture is see-through only where every layer is.
     return (top && std::all_of(under.begin(), under.end(),
                                [](const Material &m) { return m.Transparent(); })) ||

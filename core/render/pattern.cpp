@@ -244,12 +244,36 @@ ColorFT ColorMapAt(const std::vector<ColorMapEntry> &map, double v) {
 }
 
 ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
-    const double v = PatternValue(pig.pattern, p);
+    if (!pig.Nested()) {
+        const double v = PatternValue(pig.pattern, p);
+        if (pig.pattern.Discrete()) {
+            const size_t i = size_t(v);
+            return i < pig.colors.size() ? pig.colors[i] : ColorFT{};
+        }
+        return ColorMapAt(pig.colorMap, v);
+    }
+    // Pigments in cells or map entries: evaluated in this pattern's space at the point its
+    // turbulence moved (POV-Ray's Compute_Pigment on a pigment map).
+    const Point3 q = WarpedPoint(pig.pattern, p);
+    const double v = PatternValueWarped(pig.pattern, q);
+    auto inner = [&](const PigmentDesc &sub) {
+        return PigmentColor(sub, sub.objectFromPattern.ApplyInversePoint(q));
+    };
     if (pig.pattern.Discrete()) {
         const size_t i = size_t(v);
+        if (i < pig.cellPigments.size() && pig.cellPigments[i]) return inner(*pig.cellPigments[i]);
         return i < pig.colors.size() ? pig.colors[i] : ColorFT{};
     }
-    return ColorMapAt(pig.colorMap, v);
+    const std::vector<ColorMapEntry> &map = pig.colorMap;
+    if (map.empty()) return {};
+    auto at = [&](const ColorMapEntry &e) { return e.pigment ? inner(*e.pigment) : e.color; };
+    if (v >= map.back().value) return at(map.back());
+    size_t next = 0;
+    while (v > map[next].value) ++next;
+    if (next == 0 || v == map[next].value) return at(map[next]);
+    const ColorMapEntry &a = map[next - 1], &b = map[next];
+    const double wa = (b.value - v) / (b.value - a.value);
+    return at(a).Lerp(at(b), 1 - wa);
 }
 
 namespace {

@@ -585,7 +585,10 @@ class Writer {
         if (p.kind == K::Brick) n.Add("brick_size", Vec(p.brickSize)).Add("mortar", Num(p.mortar));
         if (p.Discrete()) {
             Node colors = SeqNode();
-            for (const ColorFT &c : pig.colors) colors.Push(ColorFTNode(c));
+            for (size_t i = 0; i < pig.colors.size(); ++i)
+                colors.Push(i < pig.cellPigments.size() && pig.cellPigments[i]
+                                ? Pigment(*pig.cellPigments[i])
+                                : ColorFTNode(pig.colors[i]));
             if (colored) n.Add("colors", std::move(colors));
         } else {
             n.Add("wave", Scalar(kWaveNames[int(p.wave)]));
@@ -595,7 +598,8 @@ class Writer {
             Node map = SeqNode();
             for (const ColorMapEntry &e : pig.colorMap) {
                 Node entry = SeqNode();
-                entry.Push(Num(e.value)).Push(ColorFTNode(e.color));
+                entry.Push(Num(e.value))
+                    .Push(e.pigment ? Pigment(*e.pigment) : ColorFTNode(e.color));
                 map.Push(std::move(entry));
             }
             if (colored) n.Add("color_map", std::move(map));

@@ -263,15 +263,34 @@ class PovWriter {
     }
     static std::string PigmentText(const Material &m) {
         if (!m.pigment) return "pigment { " + ColorFTText(m.PlainColor()) + " }";
-        const PigmentDesc &pig = *m.pigment;
+        return PigmentText(*m.pigment);
+    }
+    static std::string PigmentText(const PigmentDesc &pig) {
+        return "pigment { " + PigmentBody(pig) + " }";
+    }
+    static std::string PigmentBody(const PigmentDesc &pig) {
         const PatternDesc &p = pig.pattern;
-        std::string s = "pigment { " + PatternText(p);
+        std::string s = PatternText(p);
+        // A cell or entry with a pigment of its own: pigment { } in the list, a pigment_map.
         if (p.Discrete()) {
-            for (size_t i = 0; i < pig.colors.size(); ++i)
-                s += (i ? ", " : " ") + ColorFTText(pig.colors[i]);
+            // A list is all colours or all pigments.
+            const bool pigments = pig.Nested();
+            for (size_t i = 0; i < pig.colors.size(); ++i) {
+                const bool own = i < pig.cellPigments.size() && pig.cellPigments[i];
+                s += (i ? ", " : " ") + (own ? PigmentText(*pig.cellPigments[i])
+                                         : pigments
+                                             ? "pigment { " + ColorFTText(pig.colors[i]) + " }"
+                                             : ColorFTText(pig.colors[i]));
+            }
             if (p.kind == PatternDesc::Kind::Brick)
                 s += " brick_size " + VecText(p.brickSize) + " mortar " +
                      PovNumber(p.mortar + 2e-10);
+        } else if (pig.Nested()) {
+            s += " pigment_map {";
+            for (const ColorMapEntry &e : pig.colorMap)
+                s += " [" + PovNumber(e.value) + " " +
+                     (e.pigment ? PigmentBody(*e.pigment) : ColorFTText(e.color)) + "]";
+            s += " }";
         } else {
             s += " color_map {";
             for (const ColorMapEntry &e : pig.colorMap)
@@ -280,7 +299,7 @@ class PovWriter {
         }
         s += PatternModifiers(p);
         if (!pig.objectFromPattern.IsIdentity()) s += " " + MatrixText(pig.objectFromPattern);
-        return s + " }";
+        return s;
     }
     // The wave, turbulence and noise of a pattern, as SDL modifiers.
     static std::string PatternModifiers(const PatternDesc &p) {

@@ -627,16 +627,34 @@ class Reader : private YamlReader {
                 Fail(v, "unknown wave '" + w +
                             "' (expected ramp, sine, triangle, scallop, cubic or poly)");
         }
+        // A cell or map entry is a colour, or a pigment of its own (a map, in this pattern's
+        // space), nested at most kMaxPigmentDepth deep.
+        auto nested = [&](const YAML::Node &c) -> std::shared_ptr<const PigmentDesc> {
+            if (!c.IsMap()) return nullptr;
+            if (++pigmentDepth_ > kMaxPigmentDepth)
+                Fail(c, "pigments nested deeper than " + std::to_string(kMaxPigmentDepth));
+            auto sub = std::make_shared<const PigmentDesc>(ReadPigment(c));
+            --pigmentDepth_;
+            return sub;
+        };
         if (const YAML::Node v = n["colors"]; v.IsDefined()) {
-            ExpectList(v, "'colors' (one colour per cell)");
-            for (const YAML::Node &c : v) pig.colors.push_back(ColorFTOf(c));
+            ExpectList(v, "'colors' (one colour or pigment per cell)");
+            for (const YAML::Node &c : v) {
+                auto sub = nested(c);
+                pig.colors.push_back(sub ? ColorFT{} : ColorFTOf(c));
+                if (sub) {
+                    pig.cellPigments.resize(v.size());
+                    pig.cellPigments[pig.colors.size() - 1] = sub;
+                }
+            }
         }
         if (const YAML::Node v = n["color_map"]; v.IsDefined()) {
-            ExpectList(v, "'color_map' (items like [value, [r, g, b]])");
+            ExpectList(v, "'color_map' (items like [value, [r, g, b]] or [value, {pigment}])");
             for (const YAML::Node &e : v) {
                 if (!e.IsSequence() || e.size() != 2)
                     Fail(e, "expected a colour map entry [value, [r, g, b]], got " + Describe(e));
-                pig.colorMap.push_back({Number(e[0]), ColorFTOf(e[1])});
+                auto sub = nested(e[1]);
+                pig.colorMap.push_back({Number(e[0]), sub ? ColorFT{} : ColorFTOf(e[1]), sub});
                 if (pig.colorMap.size() > 1 &&
                     pig.colorMap.back().value < pig.colorMap[pig.colorMap.size() - 2].value)
                     Fail(e, "colour map values must not decrease");
@@ -1047,8 +1065,9 @@ class Reader : private YamlReader {
     std::string_view text_;
     Limits limits_;
     const std::map<std::string, Material> *materials_ = nullptr;
-    static constexpr int kMaxTextureMapDepth = 16;
-    mutable int mapDepth_ = 0;  // texture maps being read, one inside the other
+    static constexpr int kMaxTextureMapDepth = 16, kMaxPigmentDepth = 16;
+    mutable int mapDepth_ = 0;      // texture maps being read, one inside the other
+    mutable int pigmentDepth_ = 0;  // the same for pigments in pigments
 };
 
 }  // namespace

@@ -443,12 +443,17 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
 
 namespace {
 // Patterns that name no noise_generator take the scene's, known only once it is read.
+void ResolveNoise(std::shared_ptr<const PigmentDesc> &pig, int generator) {
+    if (!pig) return;
+    auto p = std::make_shared<PigmentDesc>(*pig);
+    if (p->pattern.noiseGenerator == 0) p->pattern.noiseGenerator = generator;
+    for (auto &cell : p->cellPigments) ResolveNoise(cell, generator);
+    for (ColorMapEntry &e : p->colorMap) ResolveNoise(e.pigment, generator);
+    pig = p;
+}
+
 void ResolveNoise(Material &m, int generator) {
-    if (m.pigment && m.pigment->pattern.noiseGenerator == 0) {
-        auto pig = std::make_shared<PigmentDesc>(*m.pigment);
-        pig->pattern.noiseGenerator = generator;
-        m.pigment = pig;
-    }
+    ResolveNoise(m.pigment, generator);
     if (m.normal && m.normal->pattern.noiseGenerator == 0) {
         auto nd = std::make_shared<NormalDesc>(*m.normal);
         nd->pattern.noiseGenerator = generator;
@@ -491,12 +496,7 @@ void Parser::Finish() {
     for (ObjectDesc &o : scene_.objects) ResolveNoise(o, noise);
     scene_.noiseGenerator = noise;
     if (scene_.skySphere)
-        for (SkyPigment &l : scene_.skySphere->layers)
-            if (l.pattern && l.pattern->pattern.noiseGenerator == 0) {
-                auto p = std::make_shared<PigmentDesc>(*l.pattern);
-                p->pattern.noiseGenerator = noise;
-                l.pattern = p;
-            }
+        for (SkyPigment &l : scene_.skySphere->layers) ResolveNoise(l.pattern, noise);
     scene_.settings.width = opt_.width;
     scene_.settings.height = opt_.height;
     if (!sawCamera_) {

@@ -351,9 +351,13 @@ struct TextureBuilder {
             PigmentDesc *pd = pattern();
             if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
                 ColorMap map = p.ParseColorMap(m);
+                for (auto &a : map.approximations) tex.approximations.push_back(a);
                 if (pd && !pd->pattern.Discrete()) {
                     pd->colorMap.clear();
-                    for (auto &[v, c] : map.entries) pd->colorMap.push_back({v, ToColorFT(c)});
+                    for (size_t i = 0; i < map.entries.size(); ++i)
+                        pd->colorMap.push_back(
+                            {map.entries[i].first, ToColorFT(map.entries[i].second),
+                             i < map.pigments.size() ? map.pigments[i] : nullptr});
                 } else {
                     SetColor(tex, MapAverage(map));
                     p.NoteApproximation(tex, m,
@@ -388,29 +392,34 @@ struct TextureBuilder {
         }
     }
 
-    // A colour or a pigment { } as an entry of a discrete pattern (checker A, B).
-    std::optional<ColorFT> ListEntry(Texture &tex) {
+    // A colour or a pigment { } as an entry of a discrete pattern (checker A, B): its colour
+    // (a pattern's average) and, for a pattern, the pigment.
+    struct Cell {
+        ColorFT color;
+        std::shared_ptr<const PigmentDesc> pigment;
+    };
+    std::optional<Cell> ListEntry(Texture &tex) {
         Token t = p.Peek();
         if (t.IsWord("pigment")) {
             p.Next();
+            TextureReader::Nest guard(p, t);  // pigments nest
             Texture sub = p.DefaultTexture();
             p.ExpectPunct("{", "after pigment");
             PigmentContents(sub, t, "}");
-            if (sub.m.pigment)
-                p.NoteApproximation(
-                    tex, t, "a pattern inside a pattern's list: drawn in its average colour");
             for (auto &a : sub.approximations) tex.approximations.push_back(a);
-            return sub.m.PlainColor();
+            return Cell{sub.m.PlainColor(), sub.m.pigment};
         }
         if (t.kind == TokKind::Identifier) {
             Value *v = p.Lookup(t.text);
             if (v && v->Kind() == VKind::Texture) {
                 p.Next();
-                return std::get<Texture>(v->d).m.PlainColor();
+                const Texture &src = std::get<Texture>(v->d);
+                for (auto &a : src.approximations) tex.approximations.push_back(a);
+                return Cell{src.m.PlainColor(), src.m.pigment};
             }
         }
         if (!AtColor()) return std::nullopt;
-        return ToColorFT(p.ParseColor());
+        return Cell{ToColorFT(p.ParseColor()), nullptr};
     }
 
     // normal { [identifier] [pattern [amount]] modifiers }: the body after its '{'.
@@ -581,9 +590,13 @@ struct TextureBuilder {
         if (pig->pattern.Discrete()) {
             for (int i = 0; i < pig->pattern.Cells(); ++i) {
                 if (i > 0) p.AcceptPunct(",");
-                std::optional<ColorFT> c = ListEntry(tex);
+                std::optional<Cell> c = ListEntry(tex);
                 if (!c) break;
-                pig->colors[size_t(i)] = *c;
+                pig->colors[size_t(i)] = c->color;
+                if (c->pigment) {
+                    pig->cellPigments.resize(size_t(pig->pattern.Cells()));
+                    pig->cellPigments[size_t(i)] = c->pigment;
+                }
             }
         }
         tex.m.pigment = pig;
@@ -1097,11 +1110,12 @@ ColorMap TextureReader::ParseColorMap(const Token &kw) {
         double at = ParseListFloat("a map value");
         AcceptPunct(",");
         if (kw.IsWord("pigment_map")) {
+            Nest guard(*this, e);  // pigments nest
             Texture tex = ParsePigmentBody(e, "]");
-            if (tex.m.pigment)
-                NoteApproximation(tex, e,
-                                  "a pattern in a pigment_map entry: drawn in its average colour");
+            map.pigments.resize(map.entries.size());
             map.entries.push_back({at, PlainNum(tex)});
+            map.pigments.push_back(tex.m.pigment);
+            for (auto &a : tex.approximations) map.approximations.push_back(a);
             continue;
         }
         // Old maps give two values and two colours: [a, b color c color d].

@@ -68,9 +68,13 @@ struct MacroDef {
     Token where;
 };
 
-// A colour map: entries (value, colour); a pigment map's entries hold pigments' colours.
+// A colour map: entries (value, colour); a pigment map's entries hold pigments' colours (their
+// averages) and, where an entry is a pattern, the pigment itself (parallel to entries; null for
+// a colour), with the notes on what that pigment approximates.
 struct ColorMap {
     std::vector<std::pair<double, Num>> entries;
+    std::vector<std::shared_ptr<const PigmentDesc>> pigments;
+    std::vector<std::string> approximations;
 };
 
 struct Opaque {  // a block the importer reads but does not model (normal, interior, media, ...)

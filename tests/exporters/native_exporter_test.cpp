@@ -457,6 +457,19 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
         c.textureMap = inner;
         c.color = a.color;
         map->textures = {a, c};
+        // A pigment with a pigment in a cell and one in a map entry.
+        auto sub = std::make_shared<PigmentDesc>();
+        sub->pattern.kind = PatternDesc::Kind::Bozo;
+        sub->colorMap = {{0, {{1, 0, 0}}, nullptr}, {1, {{0, 1, 0}}, nullptr}};
+        sub->objectFromPattern = Transform::Scale({0.5, 0.5, 0.5});
+        auto outer = std::make_shared<PigmentDesc>();
+        outer->pattern.kind = PatternDesc::Kind::Checker;
+        outer->colors = {ColorFT{}, ColorFT{{0, 0, 1}}};
+        outer->cellPigments = {sub, nullptr};
+        auto mapped = std::make_shared<PigmentDesc>(*sub);
+        mapped->colorMap = {{0, {{1, 1, 1}}, nullptr}, {0.5, ColorFT{}, outer}};
+        a.pigment = mapped;
+        map->textures[0] = a;
         Material patterned;
         patterned.textureMap = map;
         patterned.color = a.color;

@@ -900,6 +900,33 @@ sphere { 0, 1 texture { average texture_map { [1 A] [3 pigment { rgb 0 }] } } }
     EXPECT_EQ(avg.values, (std::vector<double>{1, 3}));
 }
 
+// A pattern in a pattern's list or in a pigment_map is a pigment of its own, its transforms
+// relative to the outer pattern; the entry's colour is its average (for previews).
+TEST(PovImport, NestedPigments) {
+    PovImportResult r = Import(R"(
+sphere { 0, 1 pigment { checker pigment { gradient x scale 2 }, rgb 1 } }
+sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 0] [1 checker rgb 1, rgb 0] } scale 3 } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 2u);
+    EXPECT_TRUE(r.approximations.empty());
+    const PigmentDesc &a = *r.scene.objects[0].material->pigment;
+    ASSERT_EQ(a.cellPigments.size(), 2u);
+    ASSERT_TRUE(a.cellPigments[0]);
+    EXPECT_FALSE(a.cellPigments[1]);
+    EXPECT_EQ(a.cellPigments[0]->pattern.kind, PatternDesc::Kind::Gradient);
+    EXPECT_EQ(a.cellPigments[0]->objectFromPattern.ApplyPoint({1, 0, 0}), (Point3{2, 0, 0}));
+    EXPECT_EQ(a.colors[1].rgb, (RGB{1, 1, 1}));
+    const PigmentDesc &b = *r.scene.objects[1].material->pigment;
+    ASSERT_EQ(b.colorMap.size(), 2u);
+    EXPECT_FALSE(b.colorMap[0].pigment);
+    ASSERT_TRUE(b.colorMap[1].pigment);
+    EXPECT_EQ(b.colorMap[1].pigment->pattern.kind, PatternDesc::Kind::Checker);
+    EXPECT_EQ(b.colorMap[1].color.rgb, (RGB{0.5, 0.5, 0.5}));
+    // The outer scale is the outer pattern's; the inner checker has none of its own.
+    EXPECT_TRUE(b.colorMap[1].pigment->objectFromPattern.IsIdentity());
+    EXPECT_EQ(b.objectFromPattern.ApplyPoint({1, 1, 1}), (Point3{3, 3, 3}));
+}
+
 TEST(PovImport, PatternedTextureErrors) {
     EXPECT_NE(ErrorOf("sphere { 0, 1 texture { checker texture { pigment { rgb 1 } } } }")
                   .find("test.pov:1:25: error: checker needs 2 textures, got 1"),

@@ -223,6 +223,28 @@ sphere { <2.6, 0.3, 0>, 0.8
 )");
 }
 
+// Pigments in pigments: a checker whose cells are patterns, and a turbulent pigment_map of a
+// checker, wood and a transparent colour (each evaluated where the outer turbulence moved the
+// point, in the outer pattern's space).
+TEST(CompareAppearance, NestedPigments) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("nested", R"(
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -1 pigment { checker pigment { gradient x color_map { [0 rgb 1] [1 rgb <1, 0, 0>] } }
+                                pigment { hexagon rgb 0.2, rgb 0.4, rgb <0.3, 0.6, 0.9> scale 0.2 }
+                        scale 1.5 } }
+sphere { <-1, 0, 0>, 1
+  pigment { bozo turbulence 0.4 scale 0.7
+            pigment_map { [0.3 checker rgb <1, 1, 0>, rgb <0, 0.5, 0> scale 0.2]
+                          [0.6 wood color_map { [0 rgb <0.6, 0.3, 0.1>] [1 rgb <0.9, 0.7, 0.4>] }
+                               scale 0.1]
+                          [0.9 rgbf <0.5, 0.8, 1, 0.7>] } }
+  finish { phong 0.6 } }
+sphere { <1.4, 0, 0>, 1 pigment { brick pigment { granite scale 0.3 },
+                                        pigment { rgb <0.8, 0.3, 0.2> } scale 0.15 } }
+)");
+}
+
 TEST(CompareAppearance, GlassRefractionFadingAndFilteredShadows) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     ExpectCountedPass("glass", R"(
