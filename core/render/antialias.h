@@ -13,6 +13,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/math/hash.h"
 #include "core/model/material.h"
 #include "core/model/scene.h"
 
@@ -174,17 +175,12 @@ class PovAntialiasing {
     AaSample &At(int x, int y) { return colors_[Index(x, y)]; }
 
     // A deterministic offset in [-0.5, 0.5)^2 for the sample at (x, y): bits of the position
-    // mixed by MurmurHash3's finaliser (the same on every run and thread count).
+    // mixed (core/math/hash.h; the same on every run and thread count).
     static void Jitter(double x, double y, double &rx, double &ry) {
         uint64_t bx, by;
         std::memcpy(&bx, &x, 8);
         std::memcpy(&by, &y, 8);
-        auto mix = [](uint64_t h) {
-            h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
-            h = (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
-            return h ^ (h >> 33);
-        };
-        const uint64_t h = mix(bx ^ mix(by + 0x9E3779B97F4A7C15ull));
+        const uint64_t h = MixBits(bx ^ MixBits(by + 0x9E3779B97F4A7C15ull));
         rx = double(h >> 40) * 0x1.0p-24 - 0.5;
         ry = double((h >> 16) & 0xffffff) * 0x1.0p-24 - 0.5;
     }

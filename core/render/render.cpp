@@ -13,6 +13,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "core/math/hash.h"
 #include "core/mutation.h"
 #include "core/render/antialias.h"
 #include "core/render/interrupt.h"
@@ -107,14 +108,10 @@ uint64_t PointBits(const Point3 &p) {
     return std::hash<double>{}(p.x) ^ (std::hash<double>{}(p.y) << 1) ^
            (std::hash<double>{}(p.z) << 2);
 }
-uint64_t Mix(uint64_t h) {
-    h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
-    return (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
-}
 
 double Grain(const Point3 &p, size_t light) {
-    const uint64_t h = Mix(PointBits(p) ^ (uint64_t(light) * 0x9E3779B97F4A7C15ull));
-    return double((h ^ (h >> 33)) >> 11) * 0x1.0p-53;
+    const uint64_t h = MixBits(PointBits(p) ^ (uint64_t(light) * 0x9E3779B97F4A7C15ull));
+    return double(h >> 11) * 0x1.0p-53;
 }
 
 // A texture's shaded value (or shadow filter), f(plain texture, point), through its patterned
@@ -425,8 +422,9 @@ RGB RenderScene::AreaShadowed(const SurfaceInteraction &si, const LightDesc &lig
     // Jitter: a deterministic offset per grid point and hit point (the same image on any
     // thread count and every run; not POV-Ray's random sequence).
     auto jitter = [&](int u, int v, int axis) {
-        const uint64_t h = Mix(PointBits(si.p) ^ (uint64_t(u) * 0x9E3779B97F4A7C15ull) ^
-                               (uint64_t(v) * 0xC2B2AE3D27D4EB4Full) ^ (uint64_t(axis) << 61));
+        const uint64_t h =
+            MixRounds(PointBits(si.p) ^ (uint64_t(u) * 0x9E3779B97F4A7C15ull) ^
+                      (uint64_t(v) * 0xC2B2AE3D27D4EB4Full) ^ (uint64_t(axis) << 61));
         return double(h >> 11) * 0x1.0p-53 - 0.5;
     };
     auto sample = [&](int u, int v) -> RGB {
