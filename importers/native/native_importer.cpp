@@ -457,7 +457,7 @@ class Reader : private YamlReader {
             if (!e.IsSequence() || e.size() != 2)
                 Fail(e, "expected a texture_map entry [value, material], got " + Describe(e));
             const double v = Number(e[0]);
-            if (!map.values.empty() && v < map.values.back())
+            if (!map.average && !map.values.empty() && v < map.values.back())
                 Fail(e, "texture_map values must not decrease");
             map.values.push_back(v);
             map.textures.push_back(ReadMaterial(e[1], depth));

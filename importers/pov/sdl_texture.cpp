@@ -951,8 +951,10 @@ struct TextureBuilder {
                     const Token b = p.Next();
                     if (!b.IsPunct("["))
                         p.Fail(b, "expected '[' or '}' in texture_map, got '" + b.text + "'");
-                    const double v = p.ParseFloat("a texture_map value");
-                    if (!map->values.empty() && v < map->values.back())
+                    // An average's weights may be left out (1) and come in any order.
+                    const double v =
+                        average && !p.FloatFollows() ? 1 : p.ParseFloat("a texture_map value");
+                    if (!average && !map->values.empty() && v < map->values.back())
                         p.Fail(b, "texture_map values must not decrease");
                     p.AcceptPunct(",");
                     Texture t = p.DefaultTexture();

@@ -858,8 +858,8 @@ union { sphere { 0, 1 pigment { rgb <1, 0, 0> } } sphere { 1, 1 }
 }
 
 // Patterned textures: a discrete pattern's list, tiles (whose first texture is the checker's
-// second cell), a texture_map with its values and an average; the textures' patterns sit in the
-// map's pattern space (their transforms composed with its).
+// second cell), a texture_map with its values and an average (a weight left out is 1); the
+// textures' patterns sit in the map's pattern space (their transforms composed with its).
 TEST(PovImport, PatternedTextures) {
     PovImportResult r = Import(R"(
 #declare A = texture { pigment { rgb <1, 0, 0> } }
@@ -867,7 +867,7 @@ sphere { 0, 1 texture { checker texture { A } texture { pigment { rgb <0, 0, 1> 
 sphere { 0, 1 texture { tiles { texture { A } tile2 texture { pigment { rgb 1 } } } } }
 sphere { 0, 1 texture { gradient y texture_map { [0.2 A] [0.8 pigment { bozo scale 0.5 }] }
                         scale 3 } translate x }
-sphere { 0, 1 texture { average texture_map { [1 A] [3 pigment { rgb 0 }] } } }
+sphere { 0, 1 texture { average texture_map { [A] [3 pigment { rgb 0 }] } } }
 )");
     ASSERT_EQ(r.scene.objects.size(), 4u);
     EXPECT_TRUE(r.approximations.empty());
