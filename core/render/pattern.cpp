@@ -243,11 +243,16 @@ ColorFT ColorMapAt(const std::vector<ColorMapEntry> &map, double v) {
     return a.color.Lerp(b.color, 1 - wa);
 }
 
+namespace {
+// A discrete pattern's value as a cell index; past the cells (or NaN) for anything else.
+size_t CellIndex(double v) { return v >= 0 && v < 16 ? size_t(v) : 16; }
+}  // namespace
+
 ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
     if (!pig.Nested()) {
         const double v = PatternValue(pig.pattern, p);
         if (pig.pattern.Discrete()) {
-            const size_t i = size_t(v);
+            const size_t i = CellIndex(v);
             return i < pig.colors.size() ? pig.colors[i] : ColorFT{};
         }
         return ColorMapAt(pig.colorMap, v);
@@ -260,7 +265,7 @@ ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
         return PigmentColor(sub, sub.objectFromPattern.ApplyInversePoint(q));
     };
     if (pig.pattern.Discrete()) {
-        const size_t i = size_t(v);
+        const size_t i = CellIndex(v);
         if (i < pig.cellPigments.size() && pig.cellPigments[i]) return inner(*pig.cellPigments[i]);
         return i < pig.colors.size() ? pig.colors[i] : ColorFT{};
     }

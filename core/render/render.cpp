@@ -138,7 +138,8 @@ RGB Textured(const Material &t, const Point3 &at, F &&f) {
     }
     const double v = PatternValueWarped(map.pattern, warped);
     if (map.pattern.Discrete()) {
-        const size_t cell = size_t(std::clamp(int(v), 0, int(n) - 1));
+        // The cell index, kept inside the list (a NaN picks the first).
+        const size_t cell = v >= 1 ? std::min(size_t(std::min(v, double(n))), n - 1) : 0;
         return Textured(map.textures[cell], next, f);
     }
     // POV-Ray's Search_Blend_Map: below the first entry the first, from the last the last.
