@@ -249,16 +249,8 @@ size_t CellIndex(double v) { return v >= 0 && v < 16 ? size_t(v) : 16; }
 }  // namespace
 
 ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
-    if (!pig.Nested()) {
-        const double v = PatternValue(pig.pattern, p);
-        if (pig.pattern.Discrete()) {
-            const size_t i = CellIndex(v);
-            return i < pig.colors.size() ? pig.colors[i] : ColorFT{};
-        }
-        return ColorMapAt(pig.colorMap, v);
-    }
-    // Pigments in cells or map entries: evaluated in this pattern's space at the point its
-    // turbulence moved (POV-Ray's Compute_Pigment on a pigment map).
+    // A cell or map entry is a colour, or a pigment of its own evaluated in this pattern's space
+    // at the point its turbulence moved (POV-Ray's Compute_Pigment on a pigment map).
     const Point3 q = WarpedPoint(pig.pattern, p);
     const double v = PatternValueWarped(pig.pattern, q);
     auto inner = [&](const PigmentDesc &sub) {
