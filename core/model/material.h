@@ -67,6 +67,11 @@ struct ColorFT {
     }
 };
 
+struct PigmentDesc;
+
+// The most wave sources ripples and waves may sum (global_settings { number_of_waves }).
+inline constexpr int kMaxPatternWaves = 1000;
+
 // A POV-Ray pattern: a function of the point in pattern space with values in [0, 1] (continuous
 // patterns, shaped by the wave, frequency and phase, then looked up in a colour map) or a cell
 // index (discrete patterns: checker 0-1, hexagon 0-2, brick 0 mortar / 1 brick).
@@ -91,7 +96,12 @@ struct PatternDesc {
         Granite,
         Wrinkles,
         Dents,
-        Agate  // noise (core/render/noise.h)
+        Agate,  // noise (core/render/noise.h)
+        Cells,
+        Crackle,  // cells of a lattice of random points (Voronoi)
+        Ripples,
+        Waves,          // sums of waves from random sources
+        PigmentPattern  // the greyscale of a pigment
     };
     enum class Wave { Ramp, Sine, Triangle, Scallop, Cubic, Poly };
     Kind kind = Kind::Checker;
@@ -108,7 +118,16 @@ struct PatternDesc {
     float omega = 0.5f, lambda = 2.0f;  // single precision, as POV-Ray keeps them
     double agateTurbulence = 1;         // agate_turb
     int noiseGenerator = 2;             // noise_generator 1, 2 (POV-Ray's default) or 3
-    bool operator==(const PatternDesc &o) const = default;
+    // crackle: the distances to the nearest three points weighted by form, in the metric's
+    // norm, plus offset; solid: the noise at the nearest point (one value per cell).
+    Vec3 crackleForm{-1, 1, 0};
+    double crackleMetric = 2, crackleOffset = 0;
+    bool crackleSolid = false;
+    int waves = 10;  // ripples, waves: global_settings { number_of_waves }
+    // pigment_pattern: the pigment whose greyscale is the value (its transforms relative to
+    // this pattern's space).
+    std::shared_ptr<const PigmentDesc> pigment;
+    inline bool operator==(const PatternDesc &o) const;
     bool Discrete() const {
         return kind == Kind::Checker || kind == Kind::Hexagon || kind == Kind::Brick;
     }
@@ -117,13 +136,12 @@ struct PatternDesc {
 
 // The SDL and native names of the kinds and waves, indexed by the enums.
 inline constexpr const char *kPatternNames[] = {
-    "checker", "hexagon", "brick",     "gradient",    "radial", "onion", "spiral1",
-    "spiral2", "boxed",   "spherical", "cylindrical", "planar", "wood",  "marble",
-    "leopard", "bozo",    "granite",   "wrinkles",    "dents",  "agate"};
+    "checker", "hexagon", "brick",     "gradient",       "radial", "onion", "spiral1",
+    "spiral2", "boxed",   "spherical", "cylindrical",    "planar", "wood",  "marble",
+    "leopard", "bozo",    "granite",   "wrinkles",       "dents",  "agate", "cells",
+    "crackle", "ripples", "waves",     "pigment_pattern"};
 inline constexpr const char *kWaveNames[] = {"ramp",    "sine",  "triangle",
                                              "scallop", "cubic", "poly"};
-
-struct PigmentDesc;
 
 // A colour map's (or pigment map's) entry: at `value`, the colour, or a pigment of its own
 // (pigment_map), evaluated in the enclosing pattern's space at the point its turbulence moved;
@@ -176,6 +194,17 @@ struct PigmentDesc {
     }
 };
 
+bool PatternDesc::operator==(const PatternDesc &o) const {
+    return kind == o.kind && gradient == o.gradient && arms == o.arms && brickSize == o.brickSize &&
+           mortar == o.mortar && wave == o.wave && frequency == o.frequency && phase == o.phase &&
+           exponent == o.exponent && turbulence == o.turbulence && octaves == o.octaves &&
+           omega == o.omega && lambda == o.lambda && agateTurbulence == o.agateTurbulence &&
+           noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
+           crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
+           crackleSolid == o.crackleSolid && waves == o.waves &&
+           (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment));
+}
+
 bool ColorMapEntry::operator==(const ColorMapEntry &o) const {
     return value == o.value && color == o.color &&
            (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment));
@@ -187,8 +216,9 @@ struct SlopeMapEntry {
 };
 
 // normal { pattern bump_size ... }: the surface normal perturbed by a pattern. Bumps, dents and
-// wrinkles use their noise gradients (POV-Ray's normal-only forms); every other pattern its
-// slope, from samples `accuracy` apart, shaped by the slope map.
+// wrinkles use their noise gradients (POV-Ray's normal-only forms), ripples and waves the
+// directions to their sources (as POV-Ray always does for them); every other pattern its slope,
+// from samples `accuracy` apart, shaped by the slope map.
 struct NormalDesc {
     enum class Form { Slope, Bumps, Dents, Wrinkles };
     Form form = Form::Slope;
@@ -297,6 +327,36 @@ inline void MovePatterns(Material &m, const Transform &t) {
         for (Material &inner : map->textures) MovePatterns(inner, t);
         m.textureMap = map;
     }
+}
+
+// Calls f on every pattern of a pigment: its own, its cells' and map entries' pigments', and
+// pigment_pattern's pigment.
+template <class F>
+void ForEachPattern(const PigmentDesc &pig, F &&f) {
+    f(pig.pattern);
+    if (pig.pattern.pigment) ForEachPattern(*pig.pattern.pigment, f);
+    for (const auto &cell : pig.cellPigments)
+        if (cell) ForEachPattern(*cell, f);
+    for (const ColorMapEntry &e : pig.colorMap)
+        if (e.pigment) ForEachPattern(*e.pigment, f);
+}
+
+// The same for every pattern of a material: its pigment's, normal's, layers', patterned
+// texture's and interior texture's.
+template <class F>
+void ForEachPattern(const Material &m, F &&f) {
+    if (m.pigment) ForEachPattern(*m.pigment, f);
+    if (m.normal) {
+        f(m.normal->pattern);
+        if (m.normal->pattern.pigment) ForEachPattern(*m.normal->pattern.pigment, f);
+    }
+    for (const Material &layer : m.under) ForEachPattern(layer, f);
+    if (m.textureMap) {
+        f(m.textureMap->pattern);
+        if (m.textureMap->pattern.pigment) ForEachPattern(*m.textureMap->pattern.pigment, f);
+        for (const Material &t : m.textureMap->textures) ForEachPattern(t, f);
+    }
+    if (m.inside) ForEachPattern(*m.inside, f);
 }
 
 bool Material::Transparent() const {

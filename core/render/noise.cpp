@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <random>
+#include <vector>
 
 namespace zs {
 
@@ -179,6 +181,21 @@ double PerlinNoise(const Point3 &p) {
 }
 
 }  // namespace
+
+int Hash3(int a, int b, int c) {
+    const auto &h = T().hash;
+    return h[size_t(h[size_t(h[size_t(a & 0xFFF)] ^ (b & 0xFFF))] ^ (c & 0xFFF))];
+}
+
+double PatternRandom(size_t index) {
+    static const std::vector<double> table = [] {
+        std::mt19937 twister;  // the default seed, 5489
+        std::vector<double> t(32768);
+        for (double &v : t) v = double(twister()) / 4294967296.0;
+        return t;
+    }();
+    return table[index % table.size()];
+}
 
 double Noise(const Point3 &p, int generator) {
     if (generator == 3) return std::clamp(0.5 * (1.59 * PerlinNoise(p) + 0.985), 0.0, 1.0);

@@ -15,6 +15,15 @@ namespace zs {
 // 3 Perlin's improved noise.
 inline constexpr int kDefaultNoiseGenerator = 2;
 
+// POV-Ray's lattice hash of three integers (its Hash3d, over the noise's permutation): in
+// [0, 4096).
+int Hash3(int a, int b, int c);
+
+// POV-Ray's table of 32768 pattern random numbers in [0, 1) (the first outputs of the 32-bit
+// Mersenne twister with its default seed, divided by 2^32), indexed modulo its size; cells and
+// crackle read it at hashes of their lattice cells.
+double PatternRandom(size_t index);
+
 // Noise at p, in [0, 1].
 double Noise(const Point3 &p, int generator = kDefaultNoiseGenerator);
 // The vector-valued noise (POV-Ray's DNoise), each component in about [-1, 1].

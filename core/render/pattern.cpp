@@ -4,7 +4,10 @@
 #include "core/render/pattern.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "core/render/noise.h"
 
@@ -112,6 +115,131 @@ double Wrinkles(const Point3 &p, int gen) {
     return value / 2;
 }
 
+// Cells: one random value per unit cube.
+double Cells(const Point3 &p) {
+    auto cell = [](double v) { return int(std::floor(v + kPovEpsilon)); };
+    return std::min(PatternRandom(size_t(Hash3(cell(p.x), cell(p.y), cell(p.z)))), 1.0);
+}
+
+// Crackle's random points: one per unit cube, at a hash of the cube, and the 81 cubes a point
+// of the centre cube can have its nearest three in (offsets up to 2, at most one of them 2).
+struct CrackleCells {
+    int x = 0, y = 0, z = 0;
+    bool valid = false;
+    Point3 points[81];
+};
+
+const std::array<std::array<int, 3>, 81> &CrackleOffsets() {
+    static const std::array<std::array<int, 3>, 81> k = [] {
+        std::array<std::array<int, 3>, 81> t{};
+        size_t n = 0;
+        for (int a = -2; a <= 2; ++a)
+            for (int b = -2; b <= 2; ++b)
+                for (int c = -2; c <= 2; ++c)
+                    if ((std::abs(a) == 2) + (std::abs(b) == 2) + (std::abs(c) == 2) <= 1)
+                        t[n++] = {a, b, c};
+        return t;
+    }();
+    return k;
+}
+
+double Crackle(const PatternDesc &pat, const Point3 &p) {
+    const int cx = int(std::floor(p.x - kPovEpsilon)), cy = int(std::floor(p.y - kPovEpsilon)),
+              cz = int(std::floor(p.z - kPovEpsilon));
+    // Neighbouring evaluations usually share the cube: its points are kept per thread.
+    thread_local CrackleCells cache;
+    if (!cache.valid || cache.x != cx || cache.y != cy || cache.z != cz) {
+        const auto &offsets = CrackleOffsets();
+        for (size_t i = 0; i < 81; ++i) {
+            const int x = cx + offsets[i][0], y = cy + offsets[i][1], z = cz + offsets[i][2];
+            const size_t seed = size_t(Hash3(x, y, z));
+            cache.points[i] = {x + PatternRandom(seed), y + PatternRandom(seed + 1),
+                               z + PatternRandom(seed + 2)};
+        }
+        cache.x = cx, cache.y = cy, cache.z = cz, cache.valid = true;
+    }
+    const double metric = pat.crackleMetric;
+    auto distance = [&](const Point3 &q) {
+        const Vec3 d = q - p;
+        if (metric == 2) return d.x * d.x + d.y * d.y + d.z * d.z;
+        if (metric == 1) return std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+        return std::pow(std::abs(d.x), metric) + std::pow(std::abs(d.y), metric) +
+               std::pow(std::abs(d.z), metric);
+    };
+    // The three smallest distances (in the metric's power), and the nearest point, in POV-Ray's
+    // order of comparisons (ties keep the earlier point).
+    double d1 = distance(cache.points[0]), d2 = distance(cache.points[1]),
+           d3 = distance(cache.points[2]);
+    size_t nearest = 0;
+    if (d2 < d1) std::swap(d1, d2), nearest = 1;
+    if (d3 < d1) std::swap(d1, d3), nearest = 2;
+    if (d3 < d2) std::swap(d2, d3);
+    for (size_t i = 3; i < 81; ++i) {
+        const double d = distance(cache.points[i]);
+        if (d < d1) {
+            d3 = d2, d2 = d1, d1 = d, nearest = i;
+        } else if (d < d2) {
+            d3 = d2, d2 = d;
+        } else if (d < d3) {
+            d3 = d;
+        }
+    }
+    if (pat.crackleOffset != 0) {
+        const double o = metric == 2   ? pat.crackleOffset * pat.crackleOffset
+                         : metric == 1 ? pat.crackleOffset
+                                       : std::pow(pat.crackleOffset, metric);
+        d1 += o, d2 += o, d3 += o;
+    }
+    double v;
+    const Vec3 &form = pat.crackleForm;
+    if (pat.crackleSolid)
+        v = Noise(cache.points[nearest], pat.noiseGenerator);
+    else if (metric == 2)
+        v = form.x * std::sqrt(d1) + form.y * std::sqrt(d2) + form.z * std::sqrt(d3);
+    else if (metric == 1)
+        v = form.x * d1 + form.y * d2 + form.z * d3;
+    else
+        v = form.x * std::pow(d1, 1 / metric) + form.y * std::pow(d2, 1 / metric) +
+            form.z * std::pow(d3, 1 / metric);
+    return std::clamp(v, 0.0, 1.0);
+}
+
+// Ripples' and waves' sources: the unit DNoise at <i, 0, 0> for source i, and waves' relative
+// frequencies drawn by POV-Ray's generator from its fixed seed.
+struct WaveSource {
+    Vec3 at;
+    double frequency;
+};
+const std::vector<WaveSource> &WaveSources() {
+    static const std::vector<WaveSource> k = [] {
+        std::vector<WaveSource> t;
+        uint32_t x = uint32_t(-560851967);
+        for (int i = 0; i < kMaxPatternWaves; ++i) {
+            x = x * 1812433253u + 12345u;
+            t.push_back({Normalize(DNoise({double(i), 0, 0})),
+                         double((x >> 16) & 0x7FFF) * 0.000030518509476 + 0.01});
+        }
+        return t;
+    }();
+    return k;
+}
+
+// Ripples (equal frequencies) and waves (each source's own, its amplitude 1 / frequency); the
+// pattern's frequency and phase act here and again on the value, as in POV-Ray.
+double Waves(const PatternDesc &pat, const Point3 &p, bool ripples) {
+    const int n = std::clamp(pat.waves, 1, kMaxPatternWaves);
+    const std::vector<WaveSource> &sources = WaveSources();
+    double sum = 0;
+    for (int i = 0; i < n; ++i) {
+        const WaveSource &w = sources[size_t(i)];
+        double length = Length(p - w.at);
+        if (length == 0) length = 1;
+        const double f = ripples ? 1 : w.frequency;
+        sum += Cycloidal(length * pat.frequency * f + pat.phase) / f;
+    }
+    return ripples ? 0.5 * (1 + sum / n) : 0.2 * (2.5 + sum / n);
+}
+
 double RawValue(const PatternDesc &pat, const Point3 &p) {
     using K = PatternDesc::Kind;
     const int gen = pat.noiseGenerator;
@@ -172,6 +300,17 @@ double RawValue(const PatternDesc &pat, const Point3 &p) {
             const double s = (std::sin(p.x) + std::sin(p.y) + std::sin(p.z)) / 3;
             return s * s;
         }
+        case K::Cells:
+            return Cells(p);
+        case K::Crackle:
+            return Crackle(pat, p);
+        case K::Ripples:
+        case K::Waves:
+            return Waves(pat, p, pat.kind == K::Ripples);
+        case K::PigmentPattern:
+            if (!pat.pigment) return 0;
+            return PigmentColor(*pat.pigment, pat.pigment->objectFromPattern.ApplyInversePoint(p))
+                .rgb.Grey();
         case K::Checker:
         case K::Hexagon:
         case K::Brick:
@@ -320,6 +459,25 @@ Vec3 PerturbedNormal(const NormalDesc &nd, const Transform &patternFromRender, c
             break;
         }
         case F::Slope: {
+            using K = PatternDesc::Kind;
+            if (nd.pattern.kind == K::Ripples || nd.pattern.kind == K::Waves) {
+                // Each source pushes the normal along the direction from it, by its wave.
+                const PatternDesc &pat = nd.pattern;
+                const bool ripples = pat.kind == K::Ripples;
+                const int n = std::clamp(pat.waves, 1, kMaxPatternWaves);
+                const std::vector<WaveSource> &sources = WaveSources();
+                for (int i = 0; i < n; ++i) {
+                    const WaveSource &w = sources[size_t(i)];
+                    const Vec3 d = q - w.at;
+                    double length = Length(d);
+                    if (length == 0) length = 1;
+                    const double f = ripples ? 1 : w.frequency;
+                    const double s =
+                        Cycloidal(length * pat.frequency * f + pat.phase) * nd.amount / f;
+                    np += d * (s / (length * n));
+                }
+                break;
+            }
             // The pattern's slope from four samples around the point (POV-Ray's fudge factor
             // -5 and its 0.02 reference accuracy).
             const double amount = nd.amount * -5.0 * (0.02 / nd.accuracy);

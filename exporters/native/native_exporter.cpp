@@ -610,6 +610,15 @@ class Writer {
         if (p.lambda != def.lambda) n.Add("lambda", Num(p.lambda));
         if (p.agateTurbulence != def.agateTurbulence) n.Add("agate_turb", Num(p.agateTurbulence));
         if (p.noiseGenerator != def.noiseGenerator) n.Add("noise_generator", Int(p.noiseGenerator));
+        if (p.kind == K::Crackle) {
+            if (!(p.crackleForm == def.crackleForm)) n.Add("crackle_form", Vec(p.crackleForm));
+            if (p.crackleMetric != def.crackleMetric) n.Add("metric", Num(p.crackleMetric));
+            if (p.crackleOffset != def.crackleOffset) n.Add("offset", Num(p.crackleOffset));
+            if (p.crackleSolid) n.Add("solid", Scalar("true"));
+        }
+        if ((p.kind == K::Ripples || p.kind == K::Waves) && p.waves != def.waves)
+            n.Add("number_of_waves", Int(p.waves));
+        if (p.kind == K::PigmentPattern && p.pigment) n.Add("pigment", Pigment(*p.pigment));
         if (!pig.objectFromPattern.IsIdentity())
             n.Add("transform", MatrixTransform(pig.objectFromPattern));
         return n;

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
@@ -259,6 +261,7 @@ class PovWriter {
         std::string s = kPatternNames[int(p.kind)];
         if (p.kind == K::Gradient) s += " " + VecText(p.gradient);
         if (p.kind == K::Spiral1 || p.kind == K::Spiral2) s += " " + std::to_string(p.arms);
+        if (p.kind == K::PigmentPattern && p.pigment) s += " { " + PigmentBody(*p.pigment) + " }";
         return s;
     }
     static std::string PigmentText(const Material &m) {
@@ -315,6 +318,11 @@ class PovWriter {
             s += " turbulence " + VecText(p.turbulence) + " octaves " + std::to_string(p.octaves) +
                  " omega " + PovNumber(p.omega) + " lambda " + PovNumber(p.lambda);
         if (p.kind == PatternDesc::Kind::Agate) s += " agate_turb " + PovNumber(p.agateTurbulence);
+        if (p.kind == PatternDesc::Kind::Crackle) {
+            s += " form " + VecText(p.crackleForm) + " metric " + PovNumber(p.crackleMetric);
+            if (p.crackleOffset != 0) s += " offset " + PovNumber(p.crackleOffset);
+            if (p.crackleSolid) s += " solid";
+        }
         if (p.noiseGenerator != def.noiseGenerator)
             s += " noise_generator " + std::to_string(p.noiseGenerator);
         return s;
@@ -400,6 +408,37 @@ class PovWriter {
                (m.caustics != 0 ? " caustics " + PovNumber(m.caustics) : "") + " }";
     }
 
+    // The count of wave sources the scene's ripples and waves sum: one for the whole scene in
+    // POV-Ray (global_settings { number_of_waves }).
+    int NumberOfWaves() const {
+        std::optional<int> waves;
+        auto look = [&](const PatternDesc &p, const FileLoc &loc) {
+            using K = PatternDesc::Kind;
+            if (p.kind != K::Ripples && p.kind != K::Waves) return;
+            if (waves && *waves != p.waves)
+                throw SceneError(loc,
+                                 "cannot export to POV-Ray 3.7 exactly: its ripples and waves "
+                                 "share one number_of_waves, and this scene's patterns use " +
+                                     std::to_string(*waves) + " and " + std::to_string(p.waves));
+            waves = p.waves;
+        };
+        std::function<void(const ObjectDesc &)> object = [&](const ObjectDesc &o) {
+            if (o.material)
+                ForEachPattern(*o.material, [&](const PatternDesc &p) { look(p, o.loc); });
+            if (const auto *csg = std::get_if<CsgDesc>(&o.shape))
+                for (const ObjectDesc &c : csg->children) object(c);
+        };
+        for (const ObjectDesc &o : scene_.objects) object(o);
+        for (const auto &[name, m] : scene_.materials)
+            ForEachPattern(m, [&](const PatternDesc &p) { look(p, scene_.camera.loc); });
+        if (scene_.skySphere)
+            for (const SkyPigment &l : scene_.skySphere->layers)
+                if (l.pattern)
+                    ForEachPattern(*l.pattern,
+                                   [&](const PatternDesc &p) { look(p, scene_.camera.loc); });
+        return waves.value_or(PatternDesc{}.waves);
+    }
+
     void Header() {
         using Mode = PovExportOptions::Mode;
         static const char *kModeNames[] = {"beauty", "depth", "normal", "mask"};
@@ -431,6 +470,8 @@ class PovWriter {
         Line(1, "adc_bailout " + PovNumber(scene_.settings.adcBailout));
         if (!(st.iridWavelength == RenderSettings{}.iridWavelength))
             Line(1, "irid_wavelength " + RgbText(st.iridWavelength));
+        if (const int waves = NumberOfWaves(); waves != PatternDesc{}.waves)
+            Line(1, "number_of_waves " + std::to_string(waves));
         out_ << "}\n\n";
 
         if (opt_.mode == Mode::Beauty) {

@@ -425,10 +425,7 @@ class Reader : private YamlReader {
     // are evaluated where the map's turbulence moved the point.
     TextureMapDesc ReadTextureMap(const YAML::Node &n, int depth) const {
         ExpectMap(n, "'texture_map'");
-        CheckKeys(n, "'texture_map'",
-                  {"pattern", "textures", "gradient", "arms", "brick_size", "mortar", "wave",
-                   "exponent", "frequency", "phase", "turbulence", "octaves", "omega", "lambda",
-                   "agate_turb", "noise_generator", "transform"});
+        CheckKeys(n, "'texture_map'", PatternKeys({"textures"}));
         if (++mapDepth_ > kMaxTextureMapDepth) {
             --mapDepth_;
             Fail(n, "texture maps nested deeper than " + std::to_string(kMaxTextureMapDepth));
@@ -550,10 +547,7 @@ class Reader : private YamlReader {
 
     NormalDesc ReadNormal(const YAML::Node &n) const {
         ExpectMap(n, "a normal");
-        CheckKeys(n, "a normal",
-                  {"pattern", "form", "bump_size", "accuracy", "slope_map", "gradient", "arms",
-                   "wave", "exponent", "frequency", "phase", "turbulence", "octaves", "omega",
-                   "lambda", "noise_generator", "transform"});
+        CheckKeys(n, "a normal", PatternKeys({"form", "bump_size", "accuracy", "slope_map"}));
         NormalDesc nd;
         const PigmentDesc pig = ReadPigment(n, false);
         nd.pattern = pig.pattern;
@@ -584,13 +578,21 @@ class Reader : private YamlReader {
         return nd;
     }
 
+    // A pattern's keys (pigments, normals, texture maps), and `extra`.
+    static std::vector<const char *> PatternKeys(std::vector<const char *> extra) {
+        for (const char *k :
+             {"pattern",      "gradient", "arms",      "brick_size", "mortar",
+              "wave",         "exponent", "frequency", "phase",      "turbulence",
+              "octaves",      "omega",    "lambda",    "agate_turb", "noise_generator",
+              "crackle_form", "metric",   "offset",    "solid",      "number_of_waves",
+              "pigment",      "transform"})
+            extra.push_back(k);
+        return extra;
+    }
+
     PigmentDesc ReadPigment(const YAML::Node &n, bool colored = true) const {
         if (colored) ExpectMap(n, "a pigment");
-        if (colored)
-            CheckKeys(n, "a pigment",
-                      {"pattern", "colors", "color_map", "gradient", "arms", "brick_size", "mortar",
-                       "wave", "exponent", "frequency", "phase", "turbulence", "octaves", "omega",
-                       "lambda", "agate_turb", "noise_generator", "transform"});
+        if (colored) CheckKeys(n, "a pigment", PatternKeys({"colors", "color_map"}));
         PigmentDesc pig;
         const YAML::Node kind = n["pattern"];
         if (!kind.IsDefined()) Fail(n, "a pigment needs a 'pattern' (checker, gradient, ...)");
@@ -618,6 +620,29 @@ class Reader : private YamlReader {
         if (const YAML::Node v = n["agate_turb"]; v.IsDefined()) p.agateTurbulence = Number(v);
         if (const YAML::Node v = n["noise_generator"]; v.IsDefined())
             p.noiseGenerator = IntIn(v, "noise_generator", 1, 3);
+        using K = PatternDesc::Kind;
+        auto only = [&](const char *key, bool allowed, const char *pattern) {
+            const YAML::Node v = n[key];
+            if (v.IsDefined() && !allowed)
+                Fail(v, std::string("'") + key + "' belongs to the " + pattern + " pattern");
+            return v;
+        };
+        const bool crackle = p.kind == K::Crackle;
+        if (const YAML::Node v = only("crackle_form", crackle, "crackle"); v.IsDefined())
+            p.crackleForm = Vector(v);
+        if (const YAML::Node v = only("metric", crackle, "crackle"); v.IsDefined())
+            p.crackleMetric = Positive(v, "metric");
+        if (const YAML::Node v = only("offset", crackle, "crackle"); v.IsDefined())
+            p.crackleOffset = Number(v);
+        if (const YAML::Node v = only("solid", crackle, "crackle"); v.IsDefined())
+            p.crackleSolid = Bool(v);
+        if (const YAML::Node v = only("number_of_waves", p.kind == K::Ripples || p.kind == K::Waves,
+                                      "ripples or waves");
+            v.IsDefined())
+            p.waves = IntIn(v, "number_of_waves", 1, kMaxPatternWaves);
+        const YAML::Node inner = only("pigment", p.kind == K::PigmentPattern, "pigment_pattern");
+        if (p.kind == K::PigmentPattern && !inner.IsDefined())
+            Fail(n, "pattern 'pigment_pattern' needs a 'pigment' (a pattern map)");
         if (const YAML::Node v = n["wave"]; v.IsDefined()) {
             const std::string w = String(v, "a wave name");
             bool found = false;
@@ -637,6 +662,11 @@ class Reader : private YamlReader {
             --pigmentDepth_;
             return sub;
         };
+        // pigment_pattern's pigment: a pattern map in this pattern's space.
+        if (inner.IsDefined()) {
+            ExpectMap(inner, "pigment_pattern's 'pigment' (a pattern map)");
+            p.pigment = nested(inner);
+        }
         if (const YAML::Node v = n["colors"]; v.IsDefined()) {
             ExpectList(v, "'colors' (one colour or pigment per cell)");
             for (const YAML::Node &c : v) {

@@ -107,7 +107,9 @@ void YamlReader::Fail(const YAML::Node &n, const std::string &message) const {
     throw SceneError(Loc(n), message);
 }
 
-std::string YamlReader::JoinKeys(Keys keys) {
+std::string YamlReader::JoinKeys(Keys keys) { return JoinKeys(std::vector<const char *>(keys)); }
+
+std::string YamlReader::JoinKeys(const std::vector<const char *> &keys) {
     std::string s;
     for (const char *k : keys) s += (s.empty() ? "" : ", ") + std::string(k);
     return s;
@@ -167,6 +169,11 @@ FileLoc YamlReader::OffsetLoc(const YAML::Node &n, size_t offset) const {
 }
 
 void YamlReader::CheckKeys(const YAML::Node &map, const std::string &where, Keys allowed) const {
+    CheckKeys(map, where, std::vector<const char *>(allowed));
+}
+
+void YamlReader::CheckKeys(const YAML::Node &map, const std::string &where,
+                           const std::vector<const char *> &allowed) const {
     std::set<std::string> seen;
     for (const auto &kv : map) {
         NoteEmpty(kv.first, kv.second);

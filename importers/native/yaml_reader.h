@@ -52,12 +52,15 @@ class YamlReader {
     // "nothing", "a map", "a list of 3", or the scalar in quotes.
     static std::string Describe(const YAML::Node &n);
     static std::string JoinKeys(Keys keys);  // "a, b, c"
+    static std::string JoinKeys(const std::vector<const char *> &keys);
     // Remembers that `value` (if empty) is reported at `key`; CheckKeys does it for each entry.
     void NoteEmpty(const YAML::Node &key, const YAML::Node &value) const;
 
     // ---- maps and lists
     // Keys must be plain names, each once, and among `allowed`; `where` names the map in messages.
     void CheckKeys(const YAML::Node &map, const std::string &where, Keys allowed) const;
+    void CheckKeys(const YAML::Node &map, const std::string &where,
+                   const std::vector<const char *> &allowed) const;
     std::string KeyName(const YAML::Node &key) const;
     void ExpectMap(const YAML::Node &n, const std::string &what) const;
     void ExpectList(const YAML::Node &n, const std::string &what) const;

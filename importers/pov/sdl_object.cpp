@@ -444,6 +444,11 @@ void ObjectReader::FinishCylinderOrCone(ObjectRead &read) {
         c.transform.ops.insert(c.transform.ops.end(), undoFrame.begin(), undoFrame.end());
         return c;
     };
+    // So do the patterns of its textures, read in that space too.
+    TransformDesc undo;
+    undo.ops = undoFrame;
+    if (read.o->texture) TransformPatterns(*read.o->texture, undo.Compose());
+    if (read.o->interiorTexture) TransformPatterns(*read.o->interiorTexture, undo.Compose());
     if (d.clippedBy) shape.clippedBy = std::make_shared<ObjectDesc>(rebase(d.clippedBy));
     if (d.boundedBy) {
         shape.boundedBy = std::make_shared<ObjectDesc>(rebase(d.boundedBy));

@@ -269,8 +269,16 @@ void Parser::ParseTopLevel(const Token &t) {
                 if (!(c.c[0] > 0 && c.c[1] > 0 && c.c[2] > 0))
                     Fail(k, "irid_wavelength must be > 0 in each of red, green and blue");
                 scene_.settings.iridWavelength = {c.c[0], c.c[1], c.c[2]};
-            } else if (g == "number_of_waves" || g == "max_intersections" || g == "hf_gray_16" ||
-                       g == "charset" || g == "mm_per_unit" || g == "subsurface") {
+            } else if (g == "number_of_waves") {
+                // POV-Ray takes any count from 1; zeroset sums at most kMaxPatternWaves.
+                const Token at = Peek();
+                const double n = ParseFloat();
+                if (!(n < kMaxPatternWaves + 1))
+                    Fail(at, "number_of_waves above " + std::to_string(kMaxPatternWaves) +
+                                 " is not supported (got " + FormatDouble(n) + ")");
+                numberOfWaves_ = n < 1 ? 1 : int(n);
+            } else if (g == "max_intersections" || g == "hf_gray_16" || g == "charset" ||
+                       g == "mm_per_unit" || g == "subsurface") {
                 if (g == "charset")
                     ExpectIdentifier("a charset");
                 else if (g == "subsurface")
@@ -442,41 +450,54 @@ void Parser::AddObject(const ObjectVal &o, const Token &at) {
 }
 
 namespace {
-// Patterns that name no noise_generator take the scene's, known only once it is read.
-void ResolveNoise(std::shared_ptr<const PigmentDesc> &pig, int generator) {
+// Patterns that name no noise_generator take the scene's, and ripples and waves its
+// number_of_waves, known only once it is read.
+struct SceneNoise {
+    int generator = 2, waves = 10;
+};
+
+void ResolveNoise(std::shared_ptr<const PigmentDesc> &pig, const SceneNoise &scene);
+
+void ResolveNoise(PatternDesc &pat, const SceneNoise &scene) {
+    if (pat.noiseGenerator == 0) pat.noiseGenerator = scene.generator;
+    if (pat.waves == 0) pat.waves = scene.waves;
+    ResolveNoise(pat.pigment, scene);
+}
+
+void ResolveNoise(std::shared_ptr<const PigmentDesc> &pig, const SceneNoise &scene) {
     if (!pig) return;
     auto p = std::make_shared<PigmentDesc>(*pig);
-    if (p->pattern.noiseGenerator == 0) p->pattern.noiseGenerator = generator;
-    for (auto &cell : p->cellPigments) ResolveNoise(cell, generator);
-    for (ColorMapEntry &e : p->colorMap) ResolveNoise(e.pigment, generator);
+    ResolveNoise(p->pattern, scene);
+    for (auto &cell : p->cellPigments) ResolveNoise(cell, scene);
+    for (ColorMapEntry &e : p->colorMap) ResolveNoise(e.pigment, scene);
     pig = p;
 }
 
-void ResolveNoise(Material &m, int generator) {
-    ResolveNoise(m.pigment, generator);
-    if (m.normal && m.normal->pattern.noiseGenerator == 0) {
+void ResolveNoise(Material &m, const SceneNoise &scene) {
+    ResolveNoise(m.pigment, scene);
+    if (m.normal) {
         auto nd = std::make_shared<NormalDesc>(*m.normal);
-        nd->pattern.noiseGenerator = generator;
+        ResolveNoise(nd->pattern, scene);
         m.normal = nd;
     }
-    for (Material &layer : m.under) ResolveNoise(layer, generator);
+    for (Material &layer : m.under) ResolveNoise(layer, scene);
     if (m.textureMap) {
         auto map = std::make_shared<TextureMapDesc>(*m.textureMap);
-        if (map->pattern.noiseGenerator == 0) map->pattern.noiseGenerator = generator;
-        for (Material &t : map->textures) ResolveNoise(t, generator);
+        ResolveNoise(map->pattern, scene);
+        for (Material &t : map->textures) ResolveNoise(t, scene);
         m.textureMap = map;
     }
     if (m.inside) {
         auto inside = std::make_shared<Material>(*m.inside);
-        ResolveNoise(*inside, generator);
+        ResolveNoise(*inside, scene);
         m.inside = inside;
     }
 }
 
-void ResolveNoise(ObjectDesc &o, int generator) {
-    if (o.material) ResolveNoise(*o.material, generator);
+void ResolveNoise(ObjectDesc &o, const SceneNoise &scene) {
+    if (o.material) ResolveNoise(*o.material, scene);
     if (auto *csg = std::get_if<CsgDesc>(&o.shape))
-        for (ObjectDesc &c : csg->children) ResolveNoise(c, generator);
+        for (ObjectDesc &c : csg->children) ResolveNoise(c, scene);
 }
 }  // namespace
 
@@ -493,10 +514,11 @@ void Parser::Finish() {
             "same");
     // Its default noise is the range-corrected one, the original before 3.5.
     const int noise = noiseGenerator_ ? noiseGenerator_ : languageVersion_ < 3.5 - 1e-9 ? 1 : 2;
-    for (ObjectDesc &o : scene_.objects) ResolveNoise(o, noise);
+    const SceneNoise sceneNoise{noise, numberOfWaves_};
+    for (ObjectDesc &o : scene_.objects) ResolveNoise(o, sceneNoise);
     scene_.noiseGenerator = noise;
     if (scene_.skySphere)
-        for (SkyPigment &l : scene_.skySphere->layers) ResolveNoise(l.pattern, noise);
+        for (SkyPigment &l : scene_.skySphere->layers) ResolveNoise(l.pattern, sceneNoise);
     scene_.settings.width = opt_.width;
     scene_.settings.height = opt_.height;
     if (!sawCamera_) {

@@ -155,7 +155,12 @@ const std::map<std::string, PatternInfo> &ModelledPatterns() {
                                                          {"granite", {K::Granite}},
                                                          {"wrinkles", {K::Wrinkles}},
                                                          {"dents", {K::Dents}},
-                                                         {"agate", {K::Agate}}};
+                                                         {"agate", {K::Agate}},
+                                                         {"cells", {K::Cells}},
+                                                         {"crackle", {K::Crackle}},
+                                                         {"ripples", {K::Ripples}},
+                                                         {"waves", {K::Waves}},
+                                                         {"pigment_pattern", {K::PigmentPattern}}};
     return k;
 }
 
@@ -310,10 +315,54 @@ struct TextureBuilder {
             pat.agateTurbulence = float(p.ParseFloat("an agate_turb"));
         } else if (w == "noise_generator") {
             pat.noiseGenerator = std::clamp(int(p.ParseFloat("a noise generator")), 1, 3);
+        } else if (pat.kind == PatternDesc::Kind::Crackle && w == "form") {
+            pat.crackleForm = p.ParseVector("a crackle form");
+        } else if (pat.kind == PatternDesc::Kind::Crackle && w == "metric") {
+            pat.crackleMetric = p.ParseFloat("a crackle metric");
+            if (!(pat.crackleMetric > 0) || !std::isfinite(pat.crackleMetric))
+                p.Fail(m, "crackle's metric must be > 0");
+        } else if (pat.kind == PatternDesc::Kind::Crackle && w == "offset") {
+            pat.crackleOffset = p.ParseFloat("a crackle offset");
+        } else if (pat.kind == PatternDesc::Kind::Crackle && w == "solid") {
+            pat.crackleSolid = true;
         } else {
             return false;
         }
         return true;
+    }
+
+    // What a pattern's keyword takes before its modifiers: gradient's direction, a spiral's
+    // arms, pigment_pattern's pigment (whose notes go to `tex`). Ripples and waves take the
+    // scene's number_of_waves.
+    void PatternArguments(PatternDesc &pat, const Token &kw, Texture &tex) {
+        using K = PatternDesc::Kind;
+        if (pat.kind == K::Gradient) {
+            const Num n = p.ParseNum("the gradient's direction");
+            const Vec3 g = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+            // POV-Ray uses the unit vector along the one written.
+            if (!(Length(g) > 0)) p.Fail(kw, "gradient needs a non-zero direction");
+            pat.gradient = Normalize(g);
+        } else if (pat.kind == K::Spiral1 || pat.kind == K::Spiral2) {
+            pat.arms = int(p.ParseFloat("the number of spiral arms"));
+        } else if (pat.kind == K::Ripples || pat.kind == K::Waves) {
+            pat.waves = 0;  // the scene's, set when it ends
+        } else if (pat.kind == K::PigmentPattern) {
+            TextureReader::Nest guard(p, kw);  // pigments nest
+            Texture sub = p.DefaultTexture();
+            p.ExpectPunct("{", "after pigment_pattern");
+            PigmentContents(sub, kw, "}");
+            for (auto &a : sub.approximations) tex.approximations.push_back(a);
+            if (sub.m.pigment) {
+                pat.pigment = sub.m.pigment;
+            } else {
+                // A plain colour: a pattern of one value.
+                auto one = std::make_shared<PigmentDesc>();
+                one->pattern.kind = K::Gradient;
+                one->pattern.frequency = 0;
+                one->colorMap = {{0, sub.m.PlainColor(), nullptr}};
+                pat.pigment = one;
+            }
+        }
     }
 
     // A pigment's modifiers up to `close`: transforms and colour maps change a pattern (pig,
@@ -452,7 +501,6 @@ struct TextureBuilder {
                 nd->pattern.wave = info.wave;
             }
             nd->pattern.noiseGenerator = 0;  // the scene's
-            using K = PatternDesc::Kind;
             if (nd->pattern.Discrete()) {
                 // checker, hexagon and brick normals take a normal per cell.
                 p.NoteApproximation(tex, first, "normal pattern '" + first.text + "' (no bumps)");
@@ -460,14 +508,7 @@ struct TextureBuilder {
                 p.SkipBlockBody(kw);
                 return;
             }
-            if (nd->pattern.kind == K::Gradient) {
-                const Num n = p.ParseNum("the gradient's direction");
-                const Vec3 g = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
-                if (!(Length(g) > 0)) p.Fail(first, "gradient needs a non-zero direction");
-                nd->pattern.gradient = Normalize(g);
-            } else if (nd->pattern.kind == K::Spiral1 || nd->pattern.kind == K::Spiral2) {
-                nd->pattern.arms = int(p.ParseFloat("the number of spiral arms"));
-            }
+            PatternArguments(nd->pattern, first, tex);
             p.AcceptPunct(",");
             if (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("(") || p.Peek().IsPunct("-"))
                 nd->amount = p.ParseFloat("a bump size");
@@ -497,29 +538,7 @@ struct TextureBuilder {
                 if (!(nd->accuracy > 0)) p.Fail(m, "a normal's accuracy must be > 0");
             } else if (w == "slope_map") {
                 nd->slopeMap = ParseSlopeMap(m);
-            } else if (w == "frequency" || w == "phase") {
-                (w == "frequency" ? pat.frequency : pat.phase) = p.ParseFloat(("a " + w).c_str());
-            } else if (w == "ramp_wave" || w == "sine_wave" || w == "triangle_wave" ||
-                       w == "scallop_wave" || w == "cubic_wave" || w == "poly_wave") {
-                using W = PatternDesc::Wave;
-                pat.wave = w == "ramp_wave"       ? W::Ramp
-                           : w == "sine_wave"     ? W::Sine
-                           : w == "triangle_wave" ? W::Triangle
-                           : w == "scallop_wave"  ? W::Scallop
-                           : w == "cubic_wave"    ? W::Cubic
-                                                  : W::Poly;
-                if (pat.wave == W::Poly &&
-                    (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("(")))
-                    pat.exponent = p.ParseFloat("a poly_wave exponent");
-            } else if (w == "turbulence") {
-                const Num n = p.ParseNum("a turbulence");
-                pat.turbulence = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
-            } else if (w == "octaves") {
-                pat.octaves = std::clamp(int(p.ParseFloat("octaves")), 1, 10);
-            } else if (w == "omega" || w == "lambda") {
-                (w == "omega" ? pat.omega : pat.lambda) = float(p.ParseFloat(("a " + w).c_str()));
-            } else if (w == "noise_generator") {
-                pat.noiseGenerator = std::clamp(int(p.ParseFloat("a noise generator")), 1, 3);
+            } else if (w != "mortar" && w != "brick_size" && PatternModifier(pat, m)) {
             } else if (w == "no_bump_scale") {
                 p.ParseBool();
                 p.NoteApproximation(tex, m, "no_bump_scale");
@@ -577,16 +596,7 @@ struct TextureBuilder {
         pig->pattern.wave = info->second.wave;
         pig->pattern.noiseGenerator = 0;  // the scene's (global_settings), set when it ends
         DefaultColors(*pig);
-        using K = PatternDesc::Kind;
-        if (pig->pattern.kind == K::Gradient) {
-            Num n = p.ParseNum("the gradient's direction");
-            const Vec3 g = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
-            // POV-Ray uses the unit vector along the one written.
-            if (!(Length(g) > 0)) p.Fail(kw, "gradient needs a non-zero direction");
-            pig->pattern.gradient = Normalize(g);
-        } else if (pig->pattern.kind == K::Spiral1 || pig->pattern.kind == K::Spiral2) {
-            pig->pattern.arms = int(p.ParseFloat("the number of spiral arms"));
-        }
+        PatternArguments(pig->pattern, kw, tex);
         if (pig->pattern.Discrete()) {
             for (int i = 0; i < pig->pattern.Cells(); ++i) {
                 if (i > 0) p.AcceptPunct(",");
@@ -893,14 +903,7 @@ struct TextureBuilder {
         } else {
             pat.kind = info->second.kind;
             pat.wave = info->second.wave;
-            if (pat.kind == K::Gradient) {
-                const Num n = p.ParseNum("the gradient's direction");
-                const Vec3 g = n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
-                if (!(Length(g) > 0)) p.Fail(first, "gradient needs a non-zero direction");
-                pat.gradient = Normalize(g);
-            } else if (pat.kind == K::Spiral1 || pat.kind == K::Spiral2) {
-                pat.arms = int(p.ParseFloat("the number of spiral arms"));
-            }
+            PatternArguments(pat, first, tex);
         }
         auto keep = [&](Texture &&t) {
             for (auto &a : t.approximations) tex.approximations.push_back(a);

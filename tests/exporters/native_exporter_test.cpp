@@ -488,7 +488,8 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
     }
     ObjectDesc o = Sphere(1, {0, 0, 0});
     o.material = m;
-    s.objects = {o};
+    s.objects.insert(s.objects.begin(), o);
+    ASSERT_EQ(s.objects.size(), 3u);
     std::string text;
     SceneDesc back = RoundTrip(s, &text);
     ASSERT_TRUE(back.objects[0].material);
@@ -507,6 +508,53 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
     EXPECT_EQ(aa.jitter, 0.5);
     EXPECT_EQ(aa.gamma, 2.2);
     EXPECT_NE(text.find("layers:"), std::string::npos) << text;
+}
+
+// Cells, crackle with its modifiers, ripples and waves with their count, and pigment_pattern
+// (a pigment inside the pattern, as a pigment and as a normal) write and read back the same.
+TEST(NativeExport, CellularWaveAndPigmentPatternsRoundTrip) {
+    SceneDesc s;
+    auto pigment = [](PatternDesc::Kind kind) {
+        auto p = std::make_shared<PigmentDesc>();
+        p->pattern.kind = kind;
+        p->colorMap = {{0, {{1, 0, 0}}, nullptr}, {1, {{0, 0, 1}}, nullptr}};
+        return p;
+    };
+    using K = PatternDesc::Kind;
+    auto crackle = pigment(K::Crackle);
+    crackle->pattern.crackleForm = {1, -0.5, 0.25};
+    crackle->pattern.crackleMetric = 3;
+    crackle->pattern.crackleOffset = 0.1;
+    crackle->pattern.crackleSolid = true;
+    auto waves = pigment(K::Waves);
+    waves->pattern.waves = 4;
+    auto inner = pigment(K::Cells);
+    inner->objectFromPattern = Transform::Scale({0.5, 0.5, 0.5});
+    auto outer = pigment(K::PigmentPattern);
+    outer->pattern.pigment = inner;
+    outer->pattern.turbulence = {0.1, 0.1, 0.1};
+    auto normal = std::make_shared<NormalDesc>();
+    normal->pattern = outer->pattern;
+    auto ripples = std::make_shared<NormalDesc>();
+    ripples->pattern.kind = K::Ripples;
+    ripples->pattern.waves = 7;
+    for (const auto &[pig, nd] : {std::pair{crackle, normal}, std::pair{waves, ripples},
+                                  std::pair{outer, std::shared_ptr<NormalDesc>()}}) {
+        Material m;
+        m.pigment = pig;
+        m.normal = nd;
+        ObjectDesc o = Sphere();
+        o.material = m;
+        s.objects.push_back(o);
+    }
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    ASSERT_EQ(back.objects.size(), s.objects.size());
+    for (size_t i = 0; i < s.objects.size(); ++i) {
+        ASSERT_TRUE(back.objects[i].material) << i;
+        EXPECT_EQ(*back.objects[i].material, *s.objects[i].material) << i << "\n" << text;
+    }
+    EXPECT_NE(text.find("number_of_waves: 7"), std::string::npos) << text;
 }
 
 TEST(NativeExport, StringsAndNumbers) {

@@ -847,6 +847,15 @@ TEST(NativeImporter, FinishAndLayerErrors) {
     ExpectErrorAt(head + "{color: 1, texture_map: {pattern: checker, textures: [{}, {}]}}\n", "1,",
                   "no 'color' of its own");
     ExpectErrorAt(head + "{texture_map: {pattern: bozo}}\n", "{pattern: bozo}", "needs 'textures'");
+    ExpectErrorAt(head + "{pigment: {pattern: bozo, metric: 2}}\n", "2}",
+                  "'metric' belongs to the crackle pattern");
+    ExpectErrorAt(head + "{pigment: {pattern: crackle, metric: 0}}\n", "0}", "metric");
+    ExpectErrorAt(head + "{pigment: {pattern: waves, number_of_waves: 0}}\n", "0}",
+                  "number_of_waves");
+    ExpectErrorAt(head + "{pigment: {pattern: pigment_pattern}}\n", "{pattern: pigment_pattern}",
+                  "needs a 'pigment'");
+    ExpectErrorAt(head + "{pigment: {pattern: pigment_pattern, pigment: 7}}\n", "7}",
+                  "expected a map");
 }
 
 // settings: povray_antialias, POV-Ray's antialiasing options; its defaults are POV-Ray's.

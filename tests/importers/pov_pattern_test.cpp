@@ -57,6 +57,22 @@ const std::vector<std::string> &Pigments() {
         "marble turbulence 0.8 color_map { [0 rgb 1] [1 rgb 0] } scale 0.7",
         "wood turbulence 0.05 scale 0.2 rotate 30*x",
         "spiral1 2 turbulence 0.3 omega 0.6 lambda 3 color_map { [0 rgb 0] [1 rgb 1] }",
+        // Cells and crackle (POV-Ray's pattern random table at lattice hashes), ripples and
+        // waves (sources from its noise), pigment_pattern (a pigment's greyscale).
+        // woods.inc's grains: vector turbulence, octaves, lambda inside wood.
+        "wood turbulence 0.04 octaves 3 scale <0.05, .05, 1> color_map { [0 rgb 0] [1 rgb 1] }",
+        "wood turbulence <0.1, 0.5, 1> octaves 5 lambda 3.25 scale <0.15, .5, 1> "
+        "rotate <5, 10, 5> translate -x*2 color_map { [0 rgb 0] [1 rgb 1] }",
+        "cells color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } scale 0.3",
+        "crackle color_map { [0 rgb 0] [1 rgb 1] } scale 0.6",
+        "crackle form <1, -0.5, 0.2> metric 1 offset 0.1 color_map { [0 rgb 0] [1 rgb 1] }",
+        "crackle metric 3 scale 0.5 turbulence 0.2",
+        "crackle solid color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } scale 0.4",
+        "ripples color_map { [0 rgb 0] [1 rgb 1] } frequency 3 phase 0.2",
+        "waves color_map { [0 rgb 0] [1 rgb <0, 1, 1>] } scale 0.5",
+        "pigment_pattern { checker rgb 1, rgb 0.2 scale 0.5 } color_map { [0 rgb <1, 0, 0>] "
+        "[1 rgb <0, 1, 0>] }",
+        "pigment_pattern { bozo color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } scale 0.4",
     };
     return k;
 }

@@ -626,9 +626,9 @@ TEST(PovImport, PatternPigmentsAreReadOrApproximated) {
     PovImportResult r = Import(R"(
 sphere { 0, 1 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> } }
 sphere { 0, 1
-  pigment { crackle color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }
+  pigment { quilted color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }
 sphere { 0, 1 pigment { rgb 1 } normal { bumps 0.4 scale 0.1 } }
-sphere { 0, 1 normal { crackle 0.5 } }
+sphere { 0, 1 normal { facets 0.5 } }
 )");
     ASSERT_EQ(r.scene.objects.size(), 4u);
     // The checker is modelled: its two colours, its average as the stand-in colour.
@@ -639,10 +639,10 @@ sphere { 0, 1 normal { crackle 0.5 } }
     ExpectColor(checker.pigment->colors[0].rgb, 1, 0, 0, "checker's first colour");
     ExpectColor(checker.pigment->colors[1].rgb, 0, 0, 1, "checker's second colour");
     ExpectColor(checker.color, 0.5, 0, 0.5, "checker's average");
-    ExpectColor(r.scene.objects[1].material->color, 0.5, 0.25, 0, "crackle map's average");
+    ExpectColor(r.scene.objects[1].material->color, 0.5, 0.25, 0, "quilted map's average");
     EXPECT_FALSE(r.scene.objects[1].material->pigment);
     ExpectColor(r.scene.objects[2].material->color, 1, 1, 1, "plain colour under a normal");
-    // bumps is modelled (its amount and scale); a crackle normal is not, and is listed.
+    // bumps is modelled (its amount and scale); a facets normal is not, and is listed.
     const auto &bumps = r.scene.objects[2].material->normal;
     ASSERT_TRUE(bumps);
     EXPECT_EQ(bumps->form, NormalDesc::Form::Bumps);
@@ -650,8 +650,8 @@ sphere { 0, 1 normal { crackle 0.5 } }
     EXPECT_NEAR(bumps->objectFromPattern.ApplyPoint({1, 0, 0}).x, 0.1, 1e-15);
     EXPECT_FALSE(r.scene.objects[3].material->normal);
     const std::string a = Joined(r.approximations);
-    EXPECT_HAS(a, "test.pov:4:13: pattern pigment 'crackle'");
-    EXPECT_HAS(a, "test.pov:6:24: normal pattern 'crackle'");
+    EXPECT_HAS(a, "test.pov:4:13: pattern pigment 'quilted'");
+    EXPECT_HAS(a, "test.pov:6:24: normal pattern 'facets'");
     EXPECT_EQ(r.approximations.size(), 2u) << a;
 }
 
@@ -925,6 +925,50 @@ sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 0] [1 checker rgb 1, rgb 0] } 
     // The outer scale is the outer pattern's; the inner checker has none of its own.
     EXPECT_TRUE(b.colorMap[1].pigment->objectFromPattern.IsIdentity());
     EXPECT_EQ(b.objectFromPattern.ApplyPoint({1, 1, 1}), (Point3{3, 3, 3}));
+}
+
+// Crackle's modifiers, the scene's number_of_waves for ripples and waves (also as normals),
+// pigment_pattern's pigment in the pattern's space, and patterns on a cylinder staying where
+// they are in the scene (the cylinder is built in its axis frame).
+TEST(PovImport, CellularWaveAndPigmentPatterns) {
+    PovImportResult r = Import(R"(
+sphere { 0, 1 pigment { crackle form <1, 0, 0> metric 1 offset 0.2 solid } }
+sphere { 0, 1 pigment { waves } normal { ripples 0.3 } }
+sphere { 0, 1 pigment { pigment_pattern { cells scale 2 } scale 3 } }
+cylinder { <-1, 0, 0>, <1, 0, 0>, 0.5 pigment { gradient y scale 0.5 } }
+global_settings { number_of_waves 4 }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 4u);
+    EXPECT_TRUE(r.approximations.empty()) << r.approximations.front();
+    const PatternDesc &c = r.scene.objects[0].material->pigment->pattern;
+    EXPECT_EQ(c.kind, PatternDesc::Kind::Crackle);
+    EXPECT_EQ(c.crackleForm, (Vec3{1, 0, 0}));
+    EXPECT_EQ(c.crackleMetric, 1);
+    EXPECT_EQ(c.crackleOffset, 0.2);
+    EXPECT_TRUE(c.crackleSolid);
+    EXPECT_EQ(r.scene.objects[1].material->pigment->pattern.waves, 4);
+    ASSERT_TRUE(r.scene.objects[1].material->normal);
+    EXPECT_EQ(r.scene.objects[1].material->normal->pattern.kind, PatternDesc::Kind::Ripples);
+    EXPECT_EQ(r.scene.objects[1].material->normal->pattern.waves, 4);
+    const PigmentDesc &pp = *r.scene.objects[2].material->pigment;
+    ASSERT_TRUE(pp.pattern.pigment);
+    EXPECT_EQ(pp.pattern.pigment->pattern.kind, PatternDesc::Kind::Cells);
+    EXPECT_EQ(pp.pattern.pigment->objectFromPattern.ApplyPoint({1, 1, 1}), (Point3{2, 2, 2}));
+    EXPECT_EQ(pp.objectFromPattern.ApplyPoint({1, 1, 1}), (Point3{3, 3, 3}));
+    // The cylinder's gradient: pattern space through the object's transform is the scene's.
+    const ObjectDesc &cyl = r.scene.objects[3];
+    const Transform sceneFromPattern =
+        cyl.transform.Compose() * cyl.material->pigment->objectFromPattern;
+    const Point3 q = sceneFromPattern.ApplyPoint({0.3, 0.7, -0.2});
+    EXPECT_NEAR(q.x, 0.15, 1e-12);
+    EXPECT_NEAR(q.y, 0.35, 1e-12);
+    EXPECT_NEAR(q.z, -0.1, 1e-12);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { crackle metric 0 } }")
+                  .find("test.pov:1:33: error: crackle's metric must be > 0"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("global_settings { number_of_waves 5000 }")
+                  .find("test.pov:1:35: error: number_of_waves above 1000 is not supported"),
+              std::string::npos);
 }
 
 TEST(PovImport, PatternedTextureErrors) {

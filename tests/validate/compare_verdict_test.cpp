@@ -63,14 +63,14 @@ TEST(CompareVerdict, PassesWhenEverythingIsCounted) {
     for (const ImageCheck &c : out.checks) EXPECT_TRUE(c.counted && c.pass) << c.name;
 }
 
-// A crackle floor: the import draws the cell pattern in its average colour, so the beauty image
+// A quilted floor: the import draws the pattern in its average colour, so the beauty image
 // cannot be counted; the verdict and the exit status say so, with the pixel count.
 TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     Dir d("geometry");
     CompareOutcome out = ComparePov(d.Write(
         "s.pov", std::string(kCamera) +
-                     "plane { y, -1 pigment { crackle color_map { [0 rgb 1] [1 rgb <0, 0, 1>] } "
+                     "plane { y, -1 pigment { quilted color_map { [0 rgb 1] [1 rgb <0, 0, 1>] } "
                      "scale 0.3 } }\nsphere { 0, 1 }\n"));
     EXPECT_EQ(out.verdict, CompareVerdict::kPassedGeometryOnly) << CompareVerdictLine(out);
     EXPECT_EQ(out.exitCode, 3);
@@ -80,7 +80,7 @@ TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
     for (const ImageCheck &c : out.checks) {
         if (c.name == "beauty") {
             EXPECT_FALSE(c.counted);
-            EXPECT_FALSE(c.pass) << "the noise differs from its average almost everywhere";
+            EXPECT_FALSE(c.pass) << "the pattern differs from its average almost everywhere";
             beautyOver = c.pixelsOver;
         }
         if (c.name == "mask" || c.name == "depth" || c.name == "normal")
@@ -242,6 +242,32 @@ sphere { <-1, 0, 0>, 1
   finish { phong 0.6 } }
 sphere { <1.4, 0, 0>, 1 pigment { brick pigment { granite scale 0.3 },
                                         pigment { rgb <0.8, 0.3, 0.2> } scale 0.15 } }
+)");
+}
+
+// Cells, crackle (its form, metric and solid), ripples and waves (as pigments, and as normals
+// with their own form), pigment_pattern as a pigment and a normal, and patterns on a cylinder
+// and a cone (built in their axis frame, the patterns staying in the scene's space).
+TEST(CompareAppearance, CellularWaveAndPigmentPatterns) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("cellular", R"(
+global_settings { number_of_waves 6 }
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -1 pigment { crackle solid color_map { [0 rgb <0.9, 0.8, 0.6>] [1 rgb 0.3] } }
+        normal { ripples 0.4 frequency 3 } }
+sphere { <-1.8, 0, 0>, 0.9 pigment { crackle form <1, 0.5, 0> metric 1.5
+                                     color_map { [0 rgb 0] [0.3 rgb <1, 0.6, 0.2>] [1 rgb 1] }
+                                     scale 0.3 } }
+sphere { <0, 0, 0>, 0.9 pigment { cells color_map { [0 rgb <0, 0, 1>] [1 rgb 1] } scale 0.25 }
+         normal { waves 0.6 scale 0.2 } finish { phong 0.6 } }
+sphere { <1.8, 0, 0>, 0.9
+  pigment { pigment_pattern { checker rgb 1, rgb 0 scale 0.3 } turbulence 0.3
+            color_map { [0 rgb <0.2, 0.5, 0.2>] [1 rgb <0.9, 0.9, 0.5>] } }
+  normal { pigment_pattern { bozo scale 0.2 } 0.8 } }
+cylinder { <-2.5, -1, 1.5>, <2.5, -0.2, 2>, 0.5
+  pigment { wood turbulence 0.05 color_map { [0 rgb <0.6, 0.3, 0.1>] [1 rgb <0.9, 0.7, 0.4>] }
+            scale 0.2 } }
+cone { <0, 0.9, 0.5>, 0.6, <0.6, 1.8, 0.8>, 0.1 pigment { waves scale 0.1 } }
 )");
 }
 
