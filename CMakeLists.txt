@@ -124,7 +124,7 @@ target_link_libraries(zeroset_system PUBLIC zeroset_core)
 add_subdirectory(system)
 
 add_library(zeroset_importers STATIC)
-target_link_libraries(zeroset_importers PUBLIC zeroset_core PRIVATE yaml-cpp)
+target_link_libraries(zeroset_importers PUBLIC zeroset_core PRIVATE zeroset_image yaml-cpp)
 add_subdirectory(importers)
 
 add_library(zeroset_exporters STATIC)

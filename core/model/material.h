@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/math/transform.h"
@@ -69,6 +70,50 @@ struct ColorFT {
 
 struct PigmentDesc;
 
+// An image's pixels as an image_map reads them: rgb decoded into the scene's working space (as
+// POV-Ray decodes the file's gamma), filter 0 and transmit 1 - alpha; five floats a pixel, rows
+// from the top.
+struct ImagePixels {
+    int width = 0, height = 0;
+    std::vector<float> rgbft;
+};
+
+// pigment { image_map { "file" map_type once interpolate filter all transmit all ... } }: the
+// image wrapped around the pattern space as POV-Ray's map types do (0 planar: the unit square
+// of x-y, repeated; 1 spherical and 2 cylindrical: around the y axis; 5 torus: around the
+// torus of major radius 1 in x-z), looked up without interpolation or with POV-Ray's bilinear
+// (2), bicubic (3) or normalized-distance (4) one. Outside a `once` image the pigment is clear
+// (transmit 1).
+struct ImageMapDesc {
+    std::string file;  // as the scene names it
+    std::string path;  // the file read
+    int mapType = 0;
+    int interpolate = 0;
+    bool once = false;
+    double filterAll = 0, transmitAll = 0;
+    // The file's decoding gamma as the scene gives it (image_map's gamma): 0 the file's own (or
+    // the scene's rule), -1 sRGB, else a power law.
+    double gamma = 0;
+    double repeatU = 1, repeatV = 1, offsetU = 0, offsetV = 0;
+    std::shared_ptr<const ImagePixels> pixels;  // read at import
+    // The same file read the same way (whatever name the scene gave it).
+    bool operator==(const ImageMapDesc &o) const {
+        return path == o.path && mapType == o.mapType && interpolate == o.interpolate &&
+               once == o.once && filterAll == o.filterAll && transmitAll == o.transmitAll &&
+               gamma == o.gamma && repeatU == o.repeatU && repeatV == o.repeatV &&
+               offsetU == o.offsetU && offsetV == o.offsetV;
+    }
+};
+
+// Some pixel of the image map lets light through, or the pigment is clear outside it.
+inline bool ImageClear(const ImageMapDesc &im) {
+    if (im.once || im.filterAll != 0 || im.transmitAll != 0 || !im.pixels) return true;
+    const std::vector<float> &p = im.pixels->rgbft;
+    for (size_t i = 0; i + 4 < p.size(); i += 5)
+        if (p[i + 3] != 0 || p[i + 4] != 0) return true;
+    return false;
+}
+
 // The most wave sources ripples and waves may sum (global_settings { number_of_waves }).
 inline constexpr int kMaxPatternWaves = 1000;
 
@@ -100,8 +145,9 @@ struct PatternDesc {
         Cells,
         Crackle,  // cells of a lattice of random points (Voronoi)
         Ripples,
-        Waves,          // sums of waves from random sources
-        PigmentPattern  // the greyscale of a pigment
+        Waves,           // sums of waves from random sources
+        PigmentPattern,  // the greyscale of a pigment
+        ImageMap         // a pigment only: an image's colours (ImageMapDesc)
     };
     enum class Wave { Ramp, Sine, Triangle, Scallop, Cubic, Poly };
     Kind kind = Kind::Checker;
@@ -127,6 +173,7 @@ struct PatternDesc {
     // pigment_pattern: the pigment whose greyscale is the value (its transforms relative to
     // this pattern's space).
     std::shared_ptr<const PigmentDesc> pigment;
+    std::shared_ptr<const ImageMapDesc> image;  // image_map
     inline bool operator==(const PatternDesc &o) const;
     bool Discrete() const {
         return kind == Kind::Checker || kind == Kind::Hexagon || kind == Kind::Brick;
@@ -136,10 +183,10 @@ struct PatternDesc {
 
 // The SDL and native names of the kinds and waves, indexed by the enums.
 inline constexpr const char *kPatternNames[] = {
-    "checker", "hexagon", "brick",     "gradient",       "radial", "onion", "spiral1",
-    "spiral2", "boxed",   "spherical", "cylindrical",    "planar", "wood",  "marble",
-    "leopard", "bozo",    "granite",   "wrinkles",       "dents",  "agate", "cells",
-    "crackle", "ripples", "waves",     "pigment_pattern"};
+    "checker", "hexagon", "brick",     "gradient",        "radial",   "onion", "spiral1",
+    "spiral2", "boxed",   "spherical", "cylindrical",     "planar",   "wood",  "marble",
+    "leopard", "bozo",    "granite",   "wrinkles",        "dents",    "agate", "cells",
+    "crackle", "ripples", "waves",     "pigment_pattern", "image_map"};
 inline constexpr const char *kWaveNames[] = {"ramp",    "sine",  "triangle",
                                              "scallop", "cubic", "poly"};
 
@@ -185,6 +232,7 @@ struct PigmentDesc {
     // Some colour it can show lets light through.
     bool Clear() const {
         auto clear = [](const ColorFT &c) { return c.filter != 0 || c.transmit != 0; };
+        if (pattern.image) return ImageClear(*pattern.image);
         return std::any_of(colors.begin(), colors.end(), clear) ||
                std::any_of(cellPigments.begin(), cellPigments.end(),
                            [](const auto &p) { return p && p->Clear(); }) ||
@@ -202,7 +250,8 @@ bool PatternDesc::operator==(const PatternDesc &o) const {
            noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
            crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
            crackleSolid == o.crackleSolid && waves == o.waves &&
-           (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment));
+           (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment)) &&
+           (image == o.image || (image && o.image && *image == *o.image));
 }
 
 bool ColorMapEntry::operator==(const ColorMapEntry &o) const {

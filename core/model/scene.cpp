@@ -146,7 +146,18 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
                 Fail(loc, "pigment colour map is not finite");
         if (p.pattern.Discrete() && p.colors.size() != size_t(p.pattern.Cells()))
             Fail(loc, "pattern needs " + std::to_string(p.pattern.Cells()) + " colours");
-        if (!p.pattern.Discrete() && p.colorMap.empty()) Fail(loc, "pattern needs a colour map");
+        using K = PatternDesc::Kind;
+        if (p.pattern.kind == K::ImageMap) {
+            const auto &im = p.pattern.image;
+            if (!im || !im->pixels || im->pixels->width <= 0 || im->pixels->height <= 0 ||
+                im->pixels->rgbft.size() !=
+                    size_t(im->pixels->width) * size_t(im->pixels->height) * 5)
+                Fail(loc, "image_map has no image read");
+        } else if (!p.pattern.Discrete() && p.colorMap.empty()) {
+            Fail(loc, "pattern needs a colour map");
+        }
+        if (p.pattern.kind == K::PigmentPattern && !p.pattern.pigment)
+            Fail(loc, "pigment_pattern needs a pigment");
         CheckPattern(p.pattern, p.objectFromPattern, loc, "pigment");
         const Vec3 b = p.pattern.brickSize;
         for (double v : {b.x, b.y, b.z, p.pattern.mortar})

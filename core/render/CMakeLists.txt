@@ -8,5 +8,5 @@ target_sources(zeroset_render PRIVATE
     render.cpp
 )
 target_sources(zeroset_image PRIVATE blender_exr.cpp image_io.cpp image_png.cpp image_exr.cpp
-    image_compare.cpp render_job.cpp stitch.cpp)
+    image_compare.cpp image_map_read.cpp render_job.cpp stitch.cpp)
 target_sources(zeroset_oiio PRIVATE image_oiio.cpp)

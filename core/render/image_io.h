@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/model/material.h"
+
 namespace zs {
 
 // Linear float pixels, row-major from the top-left, `channels` interleaved.
@@ -69,6 +71,7 @@ struct StoredImage {
     int sampleBytes = 0;     // 1, 2, 2 or 4
     std::vector<std::string> channelNames;
     std::string colorSpace;  // the file's oiio:ColorSpace, written back with the samples
+    float gamma = 0;  // the file's oiio:Gamma (a PNG's gAMA chunk, as 1 / its value); 0: none
     // The file's string metadata (PNG tEXt chunks, EXR string attributes) named "zeroset:...".
     std::vector<std::pair<std::string, std::string>> text;
     std::vector<std::uint8_t> bytes;  // width * height * channels samples, row-major
@@ -79,5 +82,23 @@ bool ReadStoredImage(const std::string &path, StoredImage *image, std::string *e
 // Writes samples as read by ReadStoredImage to `path` in the format its extension names, the bits
 // unchanged, atomically like WriteImage (image module). "" on success, else the error.
 std::string WriteStoredImage(const std::string &path, const StoredImage &image);
+
+// How an image_map's file is decoded into the scene's working space (POV-Ray 3.7's rules,
+// its parstxtr.cpp and png.cpp): integer samples through the file's gamma (the scene's
+// image_map gamma where it names one, else a PNG's gAMA chunk, else `defaultGamma`: sRGB for a
+// 3.7 scene, the assumed_gamma of an older one), then re-encoded by the working gamma; float
+// samples are linear. A scene whose gamma handling is off takes the values as stored.
+struct ImageDecoding {
+    bool gammaCorrect = true;
+    double workingGamma = 1;
+    bool overrideGamma = false;
+    double fileGamma = -1;     // with overrideGamma: < 0 sRGB, else the power law's exponent
+    double defaultGamma = -1;  // the same, for a file that names none
+    int64_t maxPixels = 100'000'000;  // larger images are refused (a PNG before its pixels)
+};
+// Reads `path` (any format the image module reads) as an image_map's pixels. False with *error
+// set on failure.
+bool ReadImagePixels(const std::string &path, const ImageDecoding &how, ImagePixels *out,
+                     std::string *error);
 
 }  // namespace zs

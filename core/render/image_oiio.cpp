@@ -186,6 +186,7 @@ bool ReadStoredImage(const std::string &path, StoredImage *image, std::string *e
     img.sampleBytes = int(type->type.size());
     img.channelNames = spec.channelnames;
     img.colorSpace = spec.get_string_attribute("oiio:ColorSpace");
+    img.gamma = spec.get_float_attribute("oiio:Gamma", 0.0f);
     for (const OIIO::ParamValue &p : spec.extra_attribs)
         if (p.type() == OIIO::TypeDesc::STRING && OIIO::Strutil::starts_with(p.name(), "zeroset:"))
             img.text.emplace_back(p.name().string(), p.get_string());

@@ -311,6 +311,8 @@ double RawValue(const PatternDesc &pat, const Point3 &p) {
             if (!pat.pigment) return 0;
             return PigmentColor(*pat.pigment, pat.pigment->objectFromPattern.ApplyInversePoint(p))
                 .rgb.Grey();
+        case K::ImageMap:
+            return pat.image ? ImageMapColor(*pat.image, p).rgb.Grey() : 0;
         case K::Checker:
         case K::Hexagon:
         case K::Brick:
@@ -387,10 +389,161 @@ namespace {
 size_t CellIndex(double v) { return v >= 0 && v < 16 ? size_t(v) : 16; }
 }  // namespace
 
+namespace {
+// [0, n): fmod, moved up by n below 0 (and held below n where rounding lands on it).
+double Wrap(double v, double n) {
+    double w = std::fmod(v, n);
+    if (w < 0) w += n;
+    return w < n ? w : 0;
+}
+
+// The angle around the y axis from +x toward +z, as a fraction of a turn in [0, 1).
+double TurnAroundY(double x, double z, double len) {
+    double theta;
+    if (z == 0)
+        theta = x > 0 ? 0 : M_PI;
+    else {
+        theta = std::acos(std::clamp(x / len, -1.0, 1.0));
+        if (z < 0) theta = kTwoPi - theta;
+    }
+    return theta / kTwoPi;
+}
+
+// The point's place in the image in pixels (u right, v down from the top), as POV-Ray's map
+// types put it; false where a `once` image does not reach or the mapping is undefined.
+bool ImagePlace(const ImageMapDesc &im, const ImagePixels &px, const Point3 &p, double &u,
+                double &v) {
+    const double width = float(px.width) * im.repeatU, height = float(px.height) * im.repeatV;
+    u = v = 0;
+    double x = p.x, y = p.y, z = p.z;
+    switch (im.mapType) {
+        case 1: {  // spherical
+            const double len = std::sqrt(x * x + y * y + z * z);
+            if (len == 0) return false;
+            x /= len, y /= len, z /= len;
+            const double phi = 0.5 + std::asin(std::clamp(y, -1.0, 1.0)) / M_PI;
+            const double flat = std::sqrt(x * x + z * z);
+            u = (flat == 0 ? 0 : TurnAroundY(x, z, flat)) * width;
+            v = phi * height;
+            break;
+        }
+        case 2: {  // cylindrical
+            if (im.once && (y < 0 || y > 1)) return false;
+            v = std::fmod(y * height, height);
+            const double len = std::sqrt(x * x + y * y + z * z);
+            if (len == 0) return false;
+            x /= len, z /= len;
+            const double flat = std::sqrt(x * x + z * z);
+            if (flat == 0) return false;
+            u = TurnAroundY(x, z, flat) * width;
+            break;
+        }
+        case 5: {  // torus of major radius 1
+            const double len = std::sqrt(x * x + z * z);
+            if (len == 0) return false;
+            const double theta = -TurnAroundY(x, z, len);
+            const double r = len - 1, tube = std::sqrt(r * r + y * y);
+            double phi = tube == 0 ? 0 : std::acos(std::clamp(-r / tube, -1.0, 1.0));
+            if (y > 0) phi = kTwoPi - phi;
+            u = -theta * width;
+            v = phi / kTwoPi * height;
+            break;
+        }
+        default:  // planar: x across, y up
+            if (im.once && (x < 0 || x > 1)) return false;
+            u = std::fmod(x * width, width);
+            if (im.once && (y < 0 || y > 1)) return false;
+            v = std::fmod(y * height, height);
+            break;
+    }
+    u += im.offsetU * -px.width + kPovEpsilon;
+    v += im.offsetV * -px.height + kPovEpsilon;
+    if (!std::isfinite(u) || !std::isfinite(v)) return false;
+    if (im.once && (u >= px.width || v >= px.height || u < 0 || v < 0)) return false;
+    u = Wrap(u, px.width);
+    v = Wrap(-v, px.height);  // image rows run down
+    return true;
+}
+
+// The pixel at (x, y), held at the edge of a `once` image, wrapped otherwise, with the map's
+// filter all and transmit all added (POV-Ray's no_interpolation).
+void ImagePixel(const ImageMapDesc &im, const ImagePixels &px, double x, double y, double out[5]) {
+    int ix, iy;
+    if (im.once) {
+        ix = x < 0 ? 0 : x >= px.width ? px.width - 1 : int(x);
+        iy = y < 0 ? 0 : y >= px.height ? px.height - 1 : int(y);
+    } else {
+        ix = std::min(int(Wrap(x, px.width)), px.width - 1);
+        iy = std::min(int(Wrap(y, px.height)), px.height - 1);
+    }
+    const float *c = &px.rgbft[(size_t(iy) * size_t(px.width) + size_t(ix)) * 5];
+    out[0] = c[0], out[1] = c[1], out[2] = c[2];
+    out[3] = float(c[3] + im.filterAll);
+    out[4] = float(c[4] + im.transmitAll);
+}
+
+ColorFT ToColorFT(const double c[5]) {
+    return {{float(c[0]), float(c[1]), float(c[2])}, float(c[3]), float(c[4])};
+}
+}  // namespace
+
+ColorFT ImageMapColor(const ImageMapDesc &im, const Point3 &p) {
+    if (!im.pixels || im.pixels->width <= 0 || im.pixels->height <= 0) return {{1, 1, 1}, 0, 1};
+    const ImagePixels &px = *im.pixels;
+    double x, y;
+    if (!ImagePlace(im, px, Held(p), x, y)) return {{1, 1, 1}, 0, 1};
+    double sum[5] = {0, 0, 0, 0, 0}, c[5];
+    if (im.interpolate == 0) {
+        ImagePixel(im, px, x, y, c);
+        return ToColorFT(c);
+    }
+    x += 0.5, y += 0.5;
+    const int ix = int(x), iy = int(y);
+    const double fx = x - ix, fy = y - iy;
+    if (im.interpolate == 3) {
+        // Bicubic: 4 x 4 pixels, Catmull-Rom weights.
+        auto weights = [](double t, double w[4]) {
+            const double q = 1 - t;
+            w[0] = -0.5 * t * q * q;
+            w[1] = 0.5 * q * (q * (3 * t + 1) + 1);
+            w[2] = 0.5 * t * (t * (3 * q + 1) + 1);
+            w[3] = -0.5 * q * t * t;
+        };
+        double wx[4], wy[4];
+        weights(fx, wx);
+        weights(fy, wy);
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                ImagePixel(im, px, double(ix + i - 2), double(iy + j - 2), c);
+                for (int k = 0; k < 5; ++k) sum[k] += c[k] * (wx[i] * wy[j]);
+            }
+        return ToColorFT(sum);
+    }
+    // The four pixels around the point: bilinear (2) or by normalized distance (4).
+    double w[4];
+    if (im.interpolate == 4) {
+        const double d[4] = {1 / ((1 - fx) * (1 - fx) + (1 - fy) * (1 - fy)),
+                             1 / (fx * fx + (1 - fy) * (1 - fy)),
+                             1 / ((1 - fx) * (1 - fx) + fy * fy), 1 / (fx * fx + fy * fy)};
+        const double total = d[0] + d[1] + d[2] + d[3];
+        for (int i = 0; i < 4; ++i) w[i] = d[i] / total;
+    } else {
+        w[0] = fx * fy, w[1] = (1 - fx) * fy, w[2] = fx * (1 - fy), w[3] = (1 - fx) * (1 - fy);
+    }
+    const int corner[4][2] = {{ix, iy}, {ix - 1, iy}, {ix, iy - 1}, {ix - 1, iy - 1}};
+    for (int i = 0; i < 4; ++i) {
+        ImagePixel(im, px, corner[i][0], corner[i][1], c);
+        for (int k = 0; k < 5; ++k) sum[k] += c[k] * w[i];
+    }
+    return ToColorFT(sum);
+}
+
 ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
     // A cell or map entry is a colour, or a pigment of its own evaluated in this pattern's space
     // at the point its turbulence moved (POV-Ray's Compute_Pigment on a pigment map).
     const Point3 q = WarpedPoint(pig.pattern, p);
+    if (pig.pattern.kind == PatternDesc::Kind::ImageMap)
+        return pig.pattern.image ? ImageMapColor(*pig.pattern.image, q) : ColorFT{};
     const double v = PatternValueWarped(pig.pattern, q);
     auto inner = [&](const PigmentDesc &sub) {
         return PigmentColor(sub, sub.objectFromPattern.ApplyInversePoint(q));

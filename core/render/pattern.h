@@ -21,6 +21,9 @@ Point3 WarpedPoint(const PatternDesc &pattern, const Point3 &p);
 Vec3 PerturbedNormal(const NormalDesc &normal, const Transform &patternFromRender, const Point3 &p,
                      const Vec3 &n);
 
+// An image map's colour at p (pattern space): clear white where it does not reach.
+ColorFT ImageMapColor(const ImageMapDesc &image, const Point3 &p);
+
 // The pigment's colour at p (pattern space).
 ColorFT PigmentColor(const PigmentDesc &pigment, const Point3 &p);
 

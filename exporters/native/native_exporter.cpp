@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -590,7 +591,7 @@ class Writer {
                                 ? Pigment(*pig.cellPigments[i])
                                 : ColorFTNode(pig.colors[i]));
             if (colored) n.Add("colors", std::move(colors));
-        } else {
+        } else if (p.kind != K::ImageMap) {
             n.Add("wave", Scalar(kWaveNames[int(p.wave)]));
             if (p.wave == PatternDesc::Wave::Poly) n.Add("exponent", Num(p.exponent));
             if (p.frequency != def.frequency) n.Add("frequency", Num(p.frequency));
@@ -619,6 +620,30 @@ class Writer {
         if ((p.kind == K::Ripples || p.kind == K::Waves) && p.waves != def.waves)
             n.Add("number_of_waves", Int(p.waves));
         if (p.kind == K::PigmentPattern && p.pigment) n.Add("pigment", Pigment(*p.pigment));
+        if (p.kind == K::ImageMap && p.image) {
+            // The file read, by its full path (the written scene may be elsewhere).
+            const ImageMapDesc &im = *p.image;
+            const ImageMapDesc none;
+            std::error_code ec;
+            const std::filesystem::path full = std::filesystem::absolute(im.path, ec);
+            n.Add("file", Str(ec ? im.path : full.string()));
+            if (im.mapType != none.mapType) n.Add("map_type", Int(im.mapType));
+            if (im.once) n.Add("once", Scalar("true"));
+            if (im.interpolate != none.interpolate) n.Add("interpolate", Int(im.interpolate));
+            if (im.filterAll != 0) n.Add("filter_all", Num(im.filterAll));
+            if (im.transmitAll != 0) n.Add("transmit_all", Num(im.transmitAll));
+            if (im.gamma != 0) n.Add("gamma", im.gamma < 0 ? Scalar("srgb") : Num(im.gamma));
+            if (im.repeatU != 1 || im.repeatV != 1) {
+                Node r = SeqNode();
+                r.Push(Num(im.repeatU)).Push(Num(im.repeatV));
+                n.Add("repeat", std::move(r));
+            }
+            if (im.offsetU != 0 || im.offsetV != 0) {
+                Node o = SeqNode();
+                o.Push(Num(im.offsetU)).Push(Num(im.offsetV));
+                n.Add("image_offset", std::move(o));
+            }
+        }
         if (!pig.objectFromPattern.IsIdentity())
             n.Add("transform", MatrixTransform(pig.objectFromPattern));
         return n;

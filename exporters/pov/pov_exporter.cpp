@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <sstream>
@@ -17,6 +18,25 @@
 namespace zs {
 
 namespace {
+
+// A string literal as POV-Ray's SDL reads it: quotes and backslashes escaped, other control
+// characters as POV-Ray's escapes.
+std::string PovString(const std::string &text) {
+    std::string s = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\')
+            s += std::string("\\") + c;
+        else if (c == '\n')
+            s += "\\n";
+        else if (c == '\t')
+            s += "\\t";
+        else if (c == '\r')
+            s += "\\r";
+        else
+            s += c;
+    }
+    return s + "\"";
+}
 
 std::string VecText(const Vec3 &v) {
     return "<" + PovNumber(v.x) + ", " + PovNumber(v.y) + ", " + PovNumber(v.z) + ">";
@@ -262,7 +282,27 @@ class PovWriter {
         if (p.kind == K::Gradient) s += " " + VecText(p.gradient);
         if (p.kind == K::Spiral1 || p.kind == K::Spiral2) s += " " + std::to_string(p.arms);
         if (p.kind == K::PigmentPattern && p.pigment) s += " { " + PigmentBody(*p.pigment) + " }";
+        if (p.kind == K::ImageMap && p.image) s += " " + ImageMapText(*p.image);
         return s;
+    }
+    // The image map's block: the file read (by its full path), its gamma where the scene named
+    // one, and its mapping.
+    static std::string ImageMapText(const ImageMapDesc &im) {
+        std::error_code ec;
+        const std::string path = std::filesystem::absolute(im.path, ec).string();
+        std::string s = "{ " + PovString(ec ? im.path : path);
+        if (im.gamma < 0) s += " gamma srgb";
+        if (im.gamma > 0) s += " gamma " + PovNumber(im.gamma);
+        s += " map_type " + std::to_string(im.mapType);
+        if (im.once) s += " once";
+        if (im.interpolate) s += " interpolate " + std::to_string(im.interpolate);
+        if (im.filterAll != 0) s += " filter all " + PovNumber(im.filterAll);
+        if (im.transmitAll != 0) s += " transmit all " + PovNumber(im.transmitAll);
+        if (im.repeatU != 1 || im.repeatV != 1)
+            s += " repeat <" + PovNumber(im.repeatU) + ", " + PovNumber(im.repeatV) + ">";
+        if (im.offsetU != 0 || im.offsetV != 0)
+            s += " offset <" + PovNumber(im.offsetU) + ", " + PovNumber(im.offsetV) + ">";
+        return s + " }";
     }
     static std::string PigmentText(const Material &m) {
         if (!m.pigment) return "pigment { " + ColorFTText(m.PlainColor()) + " }";
@@ -288,6 +328,7 @@ class PovWriter {
             if (p.kind == PatternDesc::Kind::Brick)
                 s += " brick_size " + VecText(p.brickSize) + " mortar " +
                      PovNumber(p.mortar + 2e-10);
+        } else if (p.kind == PatternDesc::Kind::ImageMap) {
         } else if (pig.Nested()) {
             s += " pigment_map {";
             for (const ColorMapEntry &e : pig.colorMap)
@@ -307,7 +348,7 @@ class PovWriter {
     // The wave, turbulence and noise of a pattern, as SDL modifiers.
     static std::string PatternModifiers(const PatternDesc &p) {
         std::string s;
-        if (!p.Discrete()) {
+        if (!p.Discrete() && p.kind != PatternDesc::Kind::ImageMap) {
             s += std::string(" ") + kWaveNames[int(p.wave)] + "_wave";
             if (p.wave == PatternDesc::Wave::Poly) s += " " + PovNumber(p.exponent);
             s += " frequency " + PovNumber(p.frequency) + " phase " + PovNumber(p.phase);

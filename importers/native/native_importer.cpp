@@ -20,6 +20,7 @@
 #include <tuple>
 
 #include "core/format.h"
+#include "core/render/image_io.h"
 #include "core/solvers/root_solver.h"
 #include "importers/mesh_file.h"
 #include "importers/native/blob_import.h"
@@ -79,6 +80,9 @@ class Reader : private YamlReader {
             {"zeroset", "camera", "lights", "background", "sky_sphere", "fog", "noise_generator",
              "ambient_light", "settings", "materials", "objects"});  // also notes empty values
 
+        // The settings first: image maps are decoded by their gamma rules.
+        if (const YAML::Node n = root["settings"]; n.IsDefined()) scene.settings = ReadSettings(n);
+        settings_ = scene.settings;
         if (const YAML::Node n = root["camera"]; n.IsDefined()) scene.camera = ReadCamera(n);
         if (const YAML::Node n = root["lights"]; n.IsDefined()) {
             ExpectList(n, "'lights'");
@@ -94,7 +98,6 @@ class Reader : private YamlReader {
             scene.noiseGenerator = IntIn(n, "noise_generator", 1, 3);
         if (const YAML::Node n = root["ambient_light"]; n.IsDefined())
             scene.ambientLight = Color(n);
-        if (const YAML::Node n = root["settings"]; n.IsDefined()) scene.settings = ReadSettings(n);
         // Materials before objects, whatever their order in the file.
         if (const YAML::Node n = root["materials"]; n.IsDefined()) {
             ExpectMap(n, "'materials'");
@@ -581,13 +584,70 @@ class Reader : private YamlReader {
     // A pattern's keys (pigments, normals, texture maps), and `extra`.
     static std::vector<const char *> PatternKeys(std::vector<const char *> extra) {
         for (const char *k :
-             {"pattern",      "gradient", "arms",      "brick_size", "mortar",
-              "wave",         "exponent", "frequency", "phase",      "turbulence",
-              "octaves",      "omega",    "lambda",    "agate_turb", "noise_generator",
-              "crackle_form", "metric",   "offset",    "solid",      "number_of_waves",
-              "pigment",      "transform"})
+             {"pattern",      "gradient",     "arms",      "brick_size", "mortar",
+              "wave",         "exponent",     "frequency", "phase",      "turbulence",
+              "octaves",      "omega",        "lambda",    "agate_turb", "noise_generator",
+              "crackle_form", "metric",       "offset",    "solid",      "number_of_waves",
+              "pigment",      "file",         "map_type",  "once",       "interpolate",
+              "filter_all",   "transmit_all", "gamma",     "repeat",     "image_offset",
+              "transform"})
             extra.push_back(k);
         return extra;
+    }
+
+    // An image_map's keys; the file is read now (relative to the scene's folder), decoded by
+    // the scene's gamma rules as the SDL reader decodes it.
+    std::shared_ptr<const ImageMapDesc> ReadImageMap(const YAML::Node &n,
+                                                     const YAML::Node &file) const {
+        auto im = std::make_shared<ImageMapDesc>();
+        im->file = String(file, "an image file name");
+        namespace fs = std::filesystem;
+        fs::path path(im->file);
+        if (path.is_relative()) path = fs::path(File()).parent_path() / path;
+        im->path = path.string();
+        if (const YAML::Node v = n["map_type"]; v.IsDefined()) {
+            im->mapType = Integer(v);
+            if (im->mapType != 0 && im->mapType != 1 && im->mapType != 2 && im->mapType != 5)
+                Fail(v,
+                     "map_type must be 0 (planar), 1 (spherical), 2 (cylindrical) or 5 "
+                     "(torus), got " +
+                         std::to_string(im->mapType));
+        }
+        if (const YAML::Node v = n["interpolate"]; v.IsDefined()) {
+            im->interpolate = Integer(v);
+            if (im->interpolate != 0 && im->interpolate != 2 && im->interpolate != 3 &&
+                im->interpolate != 4)
+                Fail(v,
+                     "interpolate must be 0 (none), 2 (bilinear), 3 (bicubic) or 4 "
+                     "(normalized distance), got " +
+                         std::to_string(im->interpolate));
+        }
+        if (const YAML::Node v = n["once"]; v.IsDefined()) im->once = Bool(v);
+        if (const YAML::Node v = n["filter_all"]; v.IsDefined()) im->filterAll = Number(v);
+        if (const YAML::Node v = n["transmit_all"]; v.IsDefined()) im->transmitAll = Number(v);
+        if (const YAML::Node v = n["gamma"]; v.IsDefined())
+            im->gamma = v.IsScalar() && v.Scalar() == "srgb" ? -1 : Positive(v, "gamma");
+        if (const YAML::Node v = n["repeat"]; v.IsDefined()) {
+            const std::vector<double> r = Numbers(v, 2);
+            if (!(r[0] > 0) || !(r[1] > 0)) Fail(v, "repeat must be > 0");
+            im->repeatU = r[0], im->repeatV = r[1];
+        }
+        if (const YAML::Node v = n["image_offset"]; v.IsDefined()) {
+            const std::vector<double> o = Numbers(v, 2);
+            im->offsetU = o[0], im->offsetV = o[1];
+        }
+        ImageDecoding how;
+        how.maxPixels = limits_.imagePixels;
+        how.gammaCorrect = !settings_.gammaOff;
+        how.workingGamma = settings_.workingGamma;
+        if (settings_.legacyOpacity) how.defaultGamma = settings_.workingGamma;
+        if (im->gamma != 0) how.overrideGamma = true, how.fileGamma = im->gamma;
+        auto pixels = std::make_shared<ImagePixels>();
+        std::string error;
+        if (!ReadImagePixels(im->path, how, pixels.get(), &error))
+            Fail(file, "cannot read image '" + im->file + "': " + error);
+        im->pixels = pixels;
+        return im;
     }
 
     PigmentDesc ReadPigment(const YAML::Node &n, bool colored = true) const {
@@ -641,6 +701,14 @@ class Reader : private YamlReader {
             v.IsDefined())
             p.waves = IntIn(v, "number_of_waves", 1, kMaxPatternWaves);
         const YAML::Node inner = only("pigment", p.kind == K::PigmentPattern, "pigment_pattern");
+        const bool image = p.kind == K::ImageMap;
+        for (const char *key : {"map_type", "once", "interpolate", "filter_all", "transmit_all",
+                                "gamma", "repeat", "image_offset"})
+            only(key, image, "image_map");
+        if (const YAML::Node v = only("file", image, "image_map"); image) {
+            if (!v.IsDefined()) Fail(n, "pattern 'image_map' needs a 'file'");
+            p.image = ReadImageMap(n, v);
+        }
         if (p.kind == K::PigmentPattern && !inner.IsDefined())
             Fail(n, "pattern 'pigment_pattern' needs a 'pigment' (a pattern map)");
         if (const YAML::Node v = n["wave"]; v.IsDefined()) {
@@ -698,8 +766,10 @@ class Reader : private YamlReader {
         if (p.Discrete() && pig.colors.size() != size_t(p.Cells()))
             Fail(n, "pattern '" + name + "' needs " + std::to_string(p.Cells()) + " colors, got " +
                         std::to_string(pig.colors.size()));
-        if (!p.Discrete() && pig.colorMap.empty())
+        if (!p.Discrete() && p.kind != K::ImageMap && pig.colorMap.empty())
             Fail(n, "pattern '" + name + "' needs a color_map");
+        if (p.kind == K::ImageMap && n["color_map"].IsDefined())
+            Fail(n["color_map"], "an image_map takes its colours from its file, not a color_map");
         if (const YAML::Node v = n["transform"]; v.IsDefined())
             pig.objectFromPattern = ReadTransform(v).Compose();
         return pig;
@@ -1094,6 +1164,7 @@ class Reader : private YamlReader {
 
     std::string_view text_;
     Limits limits_;
+    RenderSettings settings_;  // the scene's, read first
     const std::map<std::string, Material> *materials_ = nullptr;
     static constexpr int kMaxTextureMapDepth = 16, kMaxPigmentDepth = 16;
     mutable int mapDepth_ = 0;      // texture maps being read, one inside the other

@@ -259,6 +259,7 @@ void Parser::ParseTopLevel(const Token &t) {
                         Fail(at, "assumed_gamma must be > 0, got " + FormatDouble(gamma));
                     scene_.settings.workingGamma = gamma;
                     sawAssumedGamma_ = true;
+                    assumedGamma_ = gamma;
                 }
             } else if (g == "adc_bailout") {
                 scene_.settings.adcBailout = std::max(0.0, ParseFloat());

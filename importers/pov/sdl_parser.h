@@ -31,9 +31,8 @@ class Parser final : public ObjectReader {
     bool sawCamera_ = false;
     int noiseGenerator_ = 0;
     int numberOfWaves_ = 10;  // global_settings { number_of_waves }
-    bool sawAssumedGamma_ = false;
-    std::string sceneName_;  // the file ParseText read  // global_settings { noise_generator }; 0:
-                             // POV-Ray's default
+    std::string sceneName_;   // the file ParseText read  // global_settings { noise_generator }; 0:
+                              // POV-Ray's default
 };
 
 }  // namespace zs::pov

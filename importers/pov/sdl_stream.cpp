@@ -139,7 +139,8 @@ std::vector<std::string> PovLibraryPaths() {
 
 namespace zs::pov {
 
-std::string TokenStream::ResolveInclude(const Token &at, const std::string &name) {
+std::string TokenStream::ResolveFile(const Token &at, const std::string &name,
+                                     const std::string &what) {
     // POV-Ray: the scene's folder (and the current include's), then the library paths.
     std::vector<std::string> dirs;
     fs::path scenePath(files_.front().path);
@@ -166,7 +167,7 @@ std::string TokenStream::ResolveInclude(const Token &at, const std::string &name
     if (n.is_absolute()) {
         for (const std::string &d : dirs)
             if (inside(n, d) && fs::is_regular_file(n, ec)) return n.string();
-        Fail(at, "cannot include '" + name +
+        Fail(at, "cannot read " + what + " '" + name +
                      "': absolute paths outside the include search path are refused");
     }
     bool escaped = false;
@@ -178,14 +179,14 @@ std::string TokenStream::ResolveInclude(const Token &at, const std::string &name
         escaped = true;
     }
     if (escaped)
-        Fail(at, "cannot include '" + name +
+        Fail(at, "cannot read " + what + " '" + name +
                      "': it resolves outside the include search path ("
                      "'..' or a symbolic link leaving the scene's folder, -L folders and POV-Ray's "
                      "library paths is refused)");
     std::string searched;
     for (const std::string &d : dirs)
         searched += (searched.empty() ? "" : ", ") + (d.empty() ? "." : d);
-    Fail(at, "cannot find include file '" + name + "' (searched " + searched + ")");
+    Fail(at, "cannot find " + what + " '" + name + "' (searched " + searched + ")");
 }
 
 void TokenStream::IncludeFile(const Token &at, const std::string &name) {
@@ -195,7 +196,7 @@ void TokenStream::IncludeFile(const Token &at, const std::string &name) {
         Fail(at, "#include nested deeper than " + std::to_string(opt_.maxIncludeDepth) +
                      " files (an include cycle?; " +
                      LimitNote("sdl_include_depth", opt_.maxIncludeDepth) + ")");
-    std::string path = ResolveInclude(at, name);
+    std::string path = ResolveFile(at, name, "include file");
     std::string text;
     if (!ReadWholeFile(path, text)) Fail(at, "cannot read include file '" + path + "'");
     // Each include is tokenized once and re-used (shapes.inc is included by many files).

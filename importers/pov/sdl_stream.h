@@ -77,6 +77,10 @@ class TokenStream {
     double languageVersion_ = 3.62;
 
   protected:
+    // The file `name` (an #include, or an image a texture reads) in POV-Ray's search path: the
+    // scene's folder, the including file's, -L folders, POV-Ray's library paths; `what` names
+    // it in errors ("include file", "image file").
+    std::string ResolveFile(const Token &at, const std::string &name, const std::string &what);
     // Opens the scene's text as the first file; Next() then reads it.
     void OpenText(std::string_view text, const std::string &name);
     // Writes the original's source with the recorded edits into the result (PovSource).
@@ -147,7 +151,6 @@ class TokenStream {
     void IncludeFile(const Token &at, const std::string &name);
     void CallMacro(const Token &nameTok, const MacroDef &m);
     void EndDirective(const Token &t);
-    std::string ResolveInclude(const Token &at, const std::string &name);
     void PopFrame();
     void WriteThrough(size_t scope, std::string name, const Value &v);
     void ParseDeclare(const Token &t, bool local);

@@ -8,6 +8,7 @@
 
 #include "core/format.h"
 #include "core/mutation.h"
+#include "core/render/image_io.h"
 
 namespace zs::pov {
 
@@ -160,7 +161,8 @@ const std::map<std::string, PatternInfo> &ModelledPatterns() {
                                                          {"crackle", {K::Crackle}},
                                                          {"ripples", {K::Ripples}},
                                                          {"waves", {K::Waves}},
-                                                         {"pigment_pattern", {K::PigmentPattern}}};
+                                                         {"pigment_pattern", {K::PigmentPattern}},
+                                                         {"image_map", {K::ImageMap}}};
     return k;
 }
 
@@ -206,6 +208,13 @@ void DefaultColors(PigmentDesc &pig) {
 // write a pattern).
 ColorFT AverageColor(const PigmentDesc &pig) {
     ColorMap map;
+    if (const auto &im = pig.pattern.image; im && im->pixels && !im->pixels->rgbft.empty()) {
+        double sum[5] = {0, 0, 0, 0, 0};
+        const std::vector<float> &px = im->pixels->rgbft;
+        for (size_t i = 0; i < px.size(); ++i) sum[i % 5] += px[i];
+        const double n = double(px.size() / 5);
+        return {{sum[0] / n, sum[1] / n, sum[2] / n}, sum[3] / n, sum[4] / n};
+    }
     if (pig.pattern.Discrete()) {
         ColorFT sum;
         for (const ColorFT &c : pig.colors) {
@@ -346,6 +355,8 @@ struct TextureBuilder {
             pat.arms = int(p.ParseFloat("the number of spiral arms"));
         } else if (pat.kind == K::Ripples || pat.kind == K::Waves) {
             pat.waves = 0;  // the scene's, set when it ends
+        } else if (pat.kind == K::ImageMap) {
+            pat.image = ImageMap(kw, tex);
         } else if (pat.kind == K::PigmentPattern) {
             TextureReader::Nest guard(p, kw);  // pigments nest
             Texture sub = p.DefaultTexture();
@@ -575,6 +586,103 @@ struct TextureBuilder {
         return map;
     }
 
+    // image_map { [type] "file" [gamma g] [premultiplied b] modifiers }, after the keyword.
+    std::shared_ptr<const ImageMapDesc> ImageMap(const Token &kw, Texture &tex) {
+        p.ExpectPunct("{", "after image_map");
+        static const std::set<std::string> kTypes = {"gif",  "tga",  "iff", "ppm", "pgm", "png",
+                                                     "jpeg", "tiff", "sys", "exr", "hdr", "bmp"};
+        if (Token t = p.Peek(); t.kind == TokKind::Identifier && kTypes.count(t.text)) p.Next();
+        const Token at = p.Peek();
+        auto im = std::make_shared<ImageMapDesc>();
+        im->file = p.ParseString("an image file name");
+        // The file's gamma and premultiplication come right after its name.
+        ImageDecoding how;
+        how.maxPixels = p.opt_.limits.imagePixels;
+        if (p.languageVersion_ >= 3.7 - 1e-9) {
+            how.workingGamma = p.assumedGamma_;
+        } else if (p.sawAssumedGamma_) {
+            how.workingGamma = how.defaultGamma = p.assumedGamma_;
+        } else {
+            how.gammaCorrect = false;  // POV-Ray's gamma handling is off for this scene
+        }
+        while (true) {
+            const Token m = p.Peek();
+            if (m.IsWord("gamma")) {
+                p.Next();
+                how.gammaCorrect = how.overrideGamma = true;
+                if (p.AcceptWord("srgb")) {
+                    im->gamma = -1;
+                } else {
+                    im->gamma = p.ParseFloat("an image gamma");
+                    if (!(im->gamma > 0) || !std::isfinite(im->gamma))
+                        p.Fail(m, "image gamma must be > 0");
+                }
+                how.fileGamma = im->gamma;
+            } else if (m.IsWord("premultiplied")) {
+                p.Next();
+                if (p.ParseBool())
+                    p.NoteApproximation(tex, m, "premultiplied image (read as straight alpha)");
+            } else {
+                break;
+            }
+        }
+        im->path = p.ResolveFile(at, im->file, "image file");
+        auto pixels = std::make_shared<ImagePixels>();
+        std::string error;
+        if (!ReadImagePixels(im->path, how, pixels.get(), &error))
+            p.Fail(at, "cannot read image '" + im->file + "': " + error);
+        im->pixels = pixels;
+        while (!p.AcceptPunct("}")) {
+            const Token m = p.Next();
+            if (m.kind == TokKind::End) p.Fail(kw, "image_map not closed");
+            const std::string &w = m.text;
+            if (w == "once") {
+                im->once = true;
+            } else if (w == "map_type") {
+                const int t = int(p.ParseFloat("a map type"));
+                if (t != 0 && t != 1 && t != 2 && t != 5)
+                    p.Fail(m, "map_type " + std::to_string(t) +
+                                  " is not one of POV-Ray's (0 planar, 1 spherical, 2 cylindrical, "
+                                  "5 torus)");
+                im->mapType = t;
+            } else if (w == "interpolate") {
+                const int t = int(p.ParseFloat("an interpolation"));
+                if (t != 2 && t != 3 && t != 4)
+                    p.Fail(m, "interpolate " + std::to_string(t) +
+                                  " is not one of POV-Ray's (2 bilinear, 3 bicubic, 4 normalized "
+                                  "distance)");
+                im->interpolate = t;
+            } else if (w == "filter" || w == "transmit") {
+                if (p.AcceptWord("all")) {
+                    (w == "filter" ? im->filterAll : im->transmitAll) =
+                        p.ParseFloat(("a " + w + " amount").c_str());
+                } else {
+                    p.ParseFloat("a palette index");
+                    p.AcceptPunct(",");
+                    p.ParseFloat(("a " + w + " amount").c_str());
+                    p.NoteApproximation(tex, m,
+                                        w + " of one palette entry (zeroset reads the image's "
+                                            "colours, not its palette)");
+                }
+            } else if (w == "repeat" || w == "offset") {
+                const Num uv = p.ParseNum(("an image " + w).c_str());
+                const double u = uv.At(0), v = uv.n > 1 ? uv.At(1) : uv.At(0);
+                if (w == "repeat") {
+                    if (!(u > 0) || !(v > 0)) p.Fail(m, "image repeat must be > 0");
+                    im->repeatU = u, im->repeatV = v;
+                } else {
+                    im->offsetU = u, im->offsetV = v;
+                }
+            } else if (w == "use_color" || w == "use_colour" || w == "use_index") {
+            } else {
+                p.Fail(m, "unexpected '" + w +
+                              "' in image_map (expected map_type, once, interpolate, filter, "
+                              "transmit, repeat, offset or '}')");
+            }
+        }
+        return im;
+    }
+
     // A pattern pigment, from its keyword to `close`.
     void Pattern(Texture &tex, const char *close) {
         Token kw = p.Next();
@@ -592,10 +700,19 @@ struct TextureBuilder {
             AveragedPattern(tex, kw, close);
             return;
         }
+        if (info->second.kind == PatternDesc::Kind::ImageMap) {
+            // An image made of a function (image_map { function w, h { } }) is not read.
+            Token brace = p.Next(), next = p.Peek();
+            p.Unget(brace);
+            if (next.IsWord("function")) {
+                AveragedPattern(tex, kw, close);
+                return;
+            }
+        }
         pig->pattern.kind = info->second.kind;
         pig->pattern.wave = info->second.wave;
         pig->pattern.noiseGenerator = 0;  // the scene's (global_settings), set when it ends
-        DefaultColors(*pig);
+        if (pig->pattern.kind != PatternDesc::Kind::ImageMap) DefaultColors(*pig);
         PatternArguments(pig->pattern, kw, tex);
         if (pig->pattern.Discrete()) {
             for (int i = 0; i < pig->pattern.Cells(); ++i) {

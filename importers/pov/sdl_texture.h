@@ -49,6 +49,10 @@ class TextureReader : public ExprReader {
 
   protected:
     void ReadDefault(const Token &t) final;  // #default { texture, pigment, finish, normal }
+    // global_settings { assumed_gamma } as read so far: image maps are decoded into the
+    // working space in force where they are read, as POV-Ray decodes them.
+    bool sawAssumedGamma_ = false;
+    double assumedGamma_ = 1;
 
   private:
     friend struct TextureBuilder;

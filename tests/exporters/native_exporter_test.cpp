@@ -5,6 +5,7 @@
 #include "exporters/native/native_exporter.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,8 @@
 
 #include "core/model/animate.h"
 #include "core/model/superquadric_expr.h"
+#include "core/render/image_io.h"
+#include "core/render/image_png.h"
 #include "core/render/render.h"
 #include "importers/native/native_importer.h"
 #include "tests/scene_list.h"
@@ -510,8 +513,9 @@ TEST(NativeExport, FinishInteriorAndLayersRoundTrip) {
     EXPECT_NE(text.find("layers:"), std::string::npos) << text;
 }
 
-// Cells, crackle with its modifiers, ripples and waves with their count, and pigment_pattern
-// (a pigment inside the pattern, as a pigment and as a normal) write and read back the same.
+// Cells, crackle with its modifiers, ripples and waves with their count, pigment_pattern (a
+// pigment inside the pattern, as a pigment and as a normal) and an image map write and read back
+// the same.
 TEST(NativeExport, CellularWaveAndPigmentPatternsRoundTrip) {
     SceneDesc s;
     auto pigment = [](PatternDesc::Kind kind) {
@@ -547,14 +551,35 @@ TEST(NativeExport, CellularWaveAndPigmentPatternsRoundTrip) {
         o.material = m;
         s.objects.push_back(o);
     }
+    // An image map, read from a file beside nothing in particular (the written scene names it
+    // by its full path).
+    const std::filesystem::path png = std::filesystem::temp_directory_path() /
+                                      ("zs_export_im_" + std::to_string(getpid()) + ".png");
+    StoredImage pixels;
+    pixels.width = 2, pixels.height = 2, pixels.channels = 3;
+    pixels.sampleType = "uint8", pixels.sampleBytes = 1;
+    pixels.bytes = {10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120};
+    ASSERT_EQ(WriteStoredPng(png.string(), pixels), "");
+    SceneDesc withImage = ParseNativeScene(
+        "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n    material: {pigment: {pattern: "
+        "image_map, file: '" +
+            png.string() +
+            "', map_type: 5, interpolate: 4, gamma: srgb, "
+            "repeat: [1, 2], image_offset: [0.25, 0]}}\n",
+        "im.yaml");
+    s.objects.push_back(withImage.objects.at(0));
     std::string text;
     SceneDesc back = RoundTrip(s, &text);
+    std::filesystem::remove(png);
     ASSERT_EQ(back.objects.size(), s.objects.size());
     for (size_t i = 0; i < s.objects.size(); ++i) {
         ASSERT_TRUE(back.objects[i].material) << i;
         EXPECT_EQ(*back.objects[i].material, *s.objects[i].material) << i << "\n" << text;
     }
     EXPECT_NE(text.find("number_of_waves: 7"), std::string::npos) << text;
+    const ImagePixels &a = *s.objects.back().material->pigment->pattern.image->pixels;
+    const ImagePixels &b = *back.objects.back().material->pigment->pattern.image->pixels;
+    EXPECT_EQ(a.rgbft, b.rgbft);
 }
 
 TEST(NativeExport, StringsAndNumbers) {

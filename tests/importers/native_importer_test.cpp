@@ -9,6 +9,8 @@
 #include <random>
 #include <sstream>
 
+#include "core/render/image_io.h"
+#include "core/render/image_png.h"
 #include "core/solvers/root_solver.h"
 
 namespace zs {
@@ -856,6 +858,66 @@ TEST(NativeImporter, FinishAndLayerErrors) {
                   "needs a 'pigment'");
     ExpectErrorAt(head + "{pigment: {pattern: pigment_pattern, pigment: 7}}\n", "7}",
                   "expected a map");
+}
+
+// image_map: the file relative to the scene's folder, read and decoded (sRGB by default, a
+// power law where the scene names a gamma), its keys read; errors at their place.
+TEST(NativeImporter, ImageMaps) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("zs_native_im_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    StoredImage grey;
+    grey.width = 2, grey.height = 1, grey.channels = 2;
+    grey.sampleType = "uint8", grey.sampleBytes = 1;
+    grey.bytes = {0, 255, 188, 64};
+    grey.colorSpace = "sRGB";  // an sRGB chunk
+    ASSERT_EQ(WriteStoredPng((dir / "g.png").string(), grey), "");
+    const std::string scene = (dir / "s.yaml").string();
+    auto material = [&](const std::string &pigment) {
+        return ParseNativeScene(
+            "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n    material: "
+            "{pigment: " +
+                pigment + "}\n",
+            scene);
+    };
+    SceneDesc s = material(
+        "{pattern: image_map, file: g.png, map_type: 2, once: true, "
+        "interpolate: 3, filter_all: 0.1, transmit_all: 0.2, repeat: [2, 1], "
+        "image_offset: [0.5, 0], transform: [{scale: 2}]}");
+    const ImageMapDesc &im = *s.objects.at(0).material->pigment->pattern.image;
+    EXPECT_EQ(im.path, (dir / "g.png").string());
+    EXPECT_EQ(im.mapType, 2);
+    EXPECT_TRUE(im.once);
+    EXPECT_EQ(im.interpolate, 3);
+    EXPECT_EQ(im.transmitAll, 0.2);
+    EXPECT_EQ(im.repeatU, 2);
+    EXPECT_EQ(im.offsetU, 0.5);
+    ASSERT_TRUE(im.pixels);
+    EXPECT_NEAR(im.pixels->rgbft[5], std::pow((188 / 255.0 + 0.055) / 1.055, 2.4), 1e-7);
+    EXPECT_NEAR(im.pixels->rgbft[9], 1 - 64 / 255.0, 1e-7);  // transmit: 1 - alpha
+    SceneDesc g = material("{pattern: image_map, file: g.png, gamma: 2}");
+    EXPECT_NEAR(g.objects.at(0).material->pigment->pattern.image->pixels->rgbft[5],
+                std::pow(188 / 255.0, 2), 1e-7);
+    auto error = [&](const std::string &pigment) {
+        try {
+            material(pigment);
+        } catch (const SceneError &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(error("{pattern: image_map}").find("needs a 'file'"), std::string::npos);
+    EXPECT_NE(error("{pattern: image_map, file: none.png}").find("cannot read image 'none.png'"),
+              std::string::npos);
+    EXPECT_NE(error("{pattern: image_map, file: g.png, map_type: 4}").find("map_type must be"),
+              std::string::npos);
+    EXPECT_NE(error("{pattern: bozo, once: true, color_map: [[0, 1]]}")
+                  .find("'once' belongs to the image_map pattern"),
+              std::string::npos);
+    EXPECT_NE(
+        error("{pattern: image_map, file: g.png, color_map: [[0, 1]]}").find("not a color_map"),
+        std::string::npos);
+    std::filesystem::remove_all(dir);
 }
 
 // settings: povray_antialias, POV-Ray's antialiasing options; its defaults are POV-Ray's.

@@ -13,6 +13,8 @@
 #include <random>
 #include <sstream>
 
+#include "core/render/image_io.h"
+#include "core/render/image_png.h"
 #include "core/render/pattern.h"
 #include "system/povray_runner.h"
 #include "tests/importers/pov_test_util.h"
@@ -77,8 +79,11 @@ const std::vector<std::string> &Pigments() {
     return k;
 }
 
-TEST(PovPattern, PigmentsMatchPovRay) {
-    if (!zs::testing_util::HavePovray()) GTEST_SKIP() << "povray not on PATH";
+// Each pigment body imported (with `opt`) and evaluated at 12 random points, and by POV-Ray
+// 3.7 from a scene written in `dir` (so that the files the pigments name are found beside it):
+// every channel within 1e-6.
+void ExpectPigmentsMatchPovRay(const std::vector<std::string> &bodies,
+                               const std::filesystem::path &dir, PovImportOptions opt = {}) {
     const unsigned seed = 23;
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-2, 2);
@@ -91,9 +96,13 @@ TEST(PovPattern, PigmentsMatchPovRay) {
     };
     std::vector<Sample> samples;
     std::vector<std::shared_ptr<const PigmentDesc>> imported;
-    for (size_t i = 0; i < Pigments().size(); ++i) {
-        const std::string &body = Pigments()[i];
-        PovImportResult r = Import("sphere { 0, 1 pigment { " + body + " } }\n");
+    for (size_t i = 0; i < bodies.size(); ++i) {
+        const std::string &body = bodies[i];
+        PovImportResult r = Import(
+            "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n"
+            "sphere { 0, 1 pigment { " +
+                body + " } }\n",
+            opt);
         ASSERT_TRUE(r.approximations.empty()) << body << ": " << r.approximations.front();
         imported.push_back(r.scene.objects.at(0).material->pigment);
         ASSERT_TRUE(imported.back()) << body;
@@ -109,18 +118,14 @@ TEST(PovPattern, PigmentsMatchPovRay) {
         }
     }
     pov << "camera { location <0, 0, -1> look_at <0, 0, 0> }\n";
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / ("zs_povpat_" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir);
     std::ofstream(dir / "patterns.pov") << pov.str();
-    PovRunOptions opt;
-    opt.threads = 1;
-    PovRunResult run =
-        RunPovray((dir / "patterns.pov").string(), (dir / "out.png").string(), 1, 1, opt);
-    std::filesystem::remove_all(dir);
-    ASSERT_TRUE(run.Ok()) << run.message << "\n" << run.output.substr(0, 4000);
+    PovRunOptions run;
+    run.threads = 1;
+    PovRunResult out =
+        RunPovray((dir / "patterns.pov").string(), (dir / "out.png").string(), 1, 1, run);
+    ASSERT_TRUE(out.Ok()) << out.message << "\n" << out.output.substr(0, 4000);
     std::map<int, std::array<double, 5>> got;
-    std::istringstream lines(run.output);
+    std::istringstream lines(out.output);
     std::string line;
     while (std::getline(lines, line)) {
         const size_t at = line.find("S ");
@@ -130,18 +135,68 @@ TEST(PovPattern, PigmentsMatchPovRay) {
         std::array<double, 5> c{};
         if (ls >> s >> c[0] >> c[1] >> c[2] >> c[3] >> c[4]) got[s] = c;
     }
-    ASSERT_EQ(got.size(), samples.size()) << run.output.substr(0, 2000);
+    ASSERT_EQ(got.size(), samples.size()) << out.output.substr(0, 2000);
     for (size_t s = 0; s < samples.size(); ++s) {
         const Sample &sm = samples[s];
-        const ColorFT c =
-            PigmentColor(*imported[size_t(sm.pigment)],
-                         imported[size_t(sm.pigment)]->objectFromPattern.ApplyInversePoint(sm.p));
+        const PigmentDesc &pig = *imported[size_t(sm.pigment)];
+        const ColorFT c = PigmentColor(pig, pig.objectFromPattern.ApplyInversePoint(sm.p));
         const std::array<double, 5> have = {c.rgb.r, c.rgb.g, c.rgb.b, c.filter, c.transmit};
         for (int k = 0; k < 5; ++k)
             EXPECT_NEAR(have[size_t(k)], got[int(s)][size_t(k)], 1e-6)
-                << "seed " << seed << ": " << Pigments()[size_t(sm.pigment)] << " at <" << sm.p.x
+                << "seed " << seed << ": " << bodies[size_t(sm.pigment)] << " at <" << sm.p.x
                 << ", " << sm.p.y << ", " << sm.p.z << ">, channel " << k;
     }
+}
+
+// A fresh folder for a test's files, removed at the end.
+struct TempDir {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("zs_povpat_" + std::to_string(getpid()));
+    TempDir() { std::filesystem::create_directories(path); }
+    ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+TEST(PovPattern, PigmentsMatchPovRay) {
+    if (!zs::testing_util::HavePovray()) GTEST_SKIP() << "povray not on PATH";
+    TempDir dir;
+    ExpectPigmentsMatchPovRay(Pigments(), dir.path);
+}
+
+// Image maps: zeroset's own 8-bit RGBA and 16-bit grey PNGs (stored samples chosen at random),
+// through every map type, interpolation, once, filter and transmit all, repeat and offset, the
+// file's gamma named or not, under a pigment's transforms and turbulence.
+TEST(PovPattern, ImageMapsMatchPovRay) {
+    if (!zs::testing_util::HavePovray()) GTEST_SKIP() << "povray not on PATH";
+    TempDir dir;
+    std::mt19937 rng(5);
+    // sRGB (an sRGB chunk) or linear (a gAMA chunk of 1): POV-Ray decodes by either.
+    auto image = [&](const char *name, int w, int h, int channels, bool sixteen, bool srgb) {
+        StoredImage s;
+        if (srgb) s.colorSpace = "sRGB";
+        s.width = w, s.height = h, s.channels = channels;
+        s.sampleType = sixteen ? "uint16" : "uint8";
+        s.sampleBytes = sixteen ? 2 : 1;
+        s.bytes.resize(size_t(w * h * channels * s.sampleBytes));
+        for (auto &b : s.bytes) b = std::uint8_t(rng() & 0xFF);
+        ASSERT_EQ(WriteStoredPng((dir.path / name).string(), s), "");
+    };
+    image("rgba.png", 6, 4, 4, false, true);
+    image("grey16.png", 5, 3, 1, true, false);
+    image("rgb.png", 4, 4, 3, false, true);
+    PovImportOptions opt;
+    opt.includePaths = {dir.path.string()};
+    ExpectPigmentsMatchPovRay(
+        {
+            "image_map { png \"rgba.png\" }",
+            "image_map { png \"rgba.png\" interpolate 2 } scale 0.7",
+            "image_map { \"rgba.png\" map_type 1 interpolate 4 }",
+            "image_map { png \"rgb.png\" map_type 2 once interpolate 3 } scale <1, 2, 1>",
+            "image_map { png \"rgba.png\" map_type 5 filter all 0.3 transmit all 0.2 }",
+            "image_map { png \"grey16.png\" gamma 2.2 repeat <2, 3> offset <0.25, 0.5> }",
+            "image_map { png \"grey16.png\" once interpolate 2 } translate <-0.3, -0.2, 0>",
+            "image_map { png \"rgb.png\" gamma srgb interpolate 2 } turbulence 0.2 rotate 30*z",
+        },
+        dir.path, opt);
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 
 #include "core/build/build.h"
 #include "core/render/camera.h"
+#include "core/render/image_io.h"
+#include "core/render/image_png.h"
 #include "tests/importers/pov_test_util.h"
 
 namespace zs {
@@ -968,6 +970,73 @@ global_settings { number_of_waves 4 }
               std::string::npos);
     EXPECT_NE(ErrorOf("global_settings { number_of_waves 5000 }")
                   .find("test.pov:1:35: error: number_of_waves above 1000 is not supported"),
+              std::string::npos);
+}
+
+// image_map: the file found beside the scene (or in -L folders and POV-Ray's library), read
+// and decoded (an 8-bit grey PNG: sRGB for a 3.7 scene, as stored where gamma handling is off),
+// its modifiers read; a missing file and bad values are errors at their place; an image made of
+// a function is drawn in its average and listed.
+TEST(PovImport, ImageMaps) {
+    povtest::TempDir dir("imagemap");
+    StoredImage grey;
+    grey.width = 2, grey.height = 1, grey.channels = 1;
+    grey.sampleType = "uint8", grey.sampleBytes = 1;
+    grey.bytes = {0, 188};
+    grey.colorSpace = "sRGB";  // an sRGB chunk
+    ASSERT_EQ(WriteStoredPng((dir.path / "g.png").string(), grey), "");
+    PovImportOptions opt;
+    opt.includePaths = {dir.path.string()};
+    const std::string body =
+        "sphere { 0, 1 pigment { image_map { png \"g.png\" map_type 1 once interpolate 2 "
+        "filter all 0.25 transmit all 0.5 repeat <2, 3> offset <0.1, 0.2> } } }\n";
+    PovImportResult r = Import("#version 3.7;\n" + body, opt);
+    const PatternDesc &p = r.scene.objects.at(0).material->pigment->pattern;
+    ASSERT_EQ(p.kind, PatternDesc::Kind::ImageMap);
+    ASSERT_TRUE(p.image && p.image->pixels);
+    const ImageMapDesc &im = *p.image;
+    EXPECT_EQ(im.file, "g.png");
+    EXPECT_EQ(im.mapType, 1);
+    EXPECT_TRUE(im.once);
+    EXPECT_EQ(im.interpolate, 2);
+    EXPECT_EQ(im.filterAll, 0.25);
+    EXPECT_EQ(im.transmitAll, 0.5);
+    EXPECT_EQ(im.repeatU, 2);
+    EXPECT_EQ(im.offsetV, 0.2);
+    ASSERT_EQ(im.pixels->width, 2);
+    EXPECT_NEAR(im.pixels->rgbft[5], std::pow((188 / 255.0 + 0.055) / 1.055, 2.4), 1e-7);
+    // A scene older than 3.7 without assumed_gamma: the values as stored.
+    PovImportResult old = Import(body, opt);
+    EXPECT_NEAR(old.scene.objects.at(0).material->pigment->pattern.image->pixels->rgbft[5],
+                188 / 255.0, 1e-7);
+    // gamma 2.2 named: a power law.
+    PovImportResult named = Import(
+        "#version 3.7;\nsphere { 0, 1 pigment { image_map { png \"g.png\" gamma 2.2 } } }", opt);
+    EXPECT_NEAR(named.scene.objects.at(0).material->pigment->pattern.image->pixels->rgbft[5],
+                std::pow(188 / 255.0, 2.2), 1e-7);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { image_map { png \"missing.png\" } } }", opt)
+                  .find("test.pov:1:41: error: cannot find image file 'missing.png'"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { image_map { png \"g.png\" map_type 3 } } }", opt)
+                  .find("test.pov:1:49: error: map_type 3 is not one of POV-Ray's"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { image_map { png \"g.png\" interpolate 1 } } }", opt)
+                  .find("test.pov:1:49: error: interpolate 1 is not one of POV-Ray's"),
+              std::string::npos);
+    PovImportOptions small = opt;
+    small.limits.imagePixels = 1;  // the 2 x 1 image is refused before its pixels are read
+    EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { image_map { png \"g.png\" } } }", small)
+                  .find("cannot read image 'g.png': 2 x 1 pixels, more than the image_pixels "
+                        "limit (1)"),
+              std::string::npos);
+    dir.Write("bad.png", "not a png");
+    EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { image_map { png \"bad.png\" } } }", opt)
+                  .find("test.pov:1:41: error: cannot read image 'bad.png'"),
+              std::string::npos);
+    PovImportResult fn =
+        Import("sphere { 0, 1 pigment { image_map { function 8, 8 { x } } } }", opt);
+    ASSERT_EQ(fn.approximations.size(), 1u);
+    EXPECT_NE(fn.approximations[0].find("pattern pigment 'image_map' drawn in its average"),
               std::string::npos);
 }
 

@@ -7,8 +7,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "core/render/image_io.h"
+#include "core/render/image_png.h"
 #include "core/render/render.h"
 #include "importers/pov/pov_importer.h"
 #include "system/povray_runner.h"
@@ -127,8 +129,10 @@ namespace {
 
 // Appearance POV-Ray 3.7 draws and the import models, each scene passing with its beauty image
 // counted against a live POV-Ray (compare's beauty threshold, no approximation listed).
-void ExpectCountedPass(const char *name, const std::string &body) {
+void ExpectCountedPass(const char *name, const std::string &body,
+                       const std::function<void(const Dir &)> &files = {}) {
     Dir d(name);
+    if (files) files(d);
     const std::string scene =
         d.Write("s.pov",
                 "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n"
@@ -269,6 +273,37 @@ cylinder { <-2.5, -1, 1.5>, <2.5, -0.2, 2>, 0.5
             scale 0.2 } }
 cone { <0, 0.9, 0.5>, 0.6, <0.6, 1.8, 0.8>, 0.1 pigment { waves scale 0.1 } }
 )");
+}
+
+// Image maps: POV-Ray's own test.png (a palette image from its library path) around a cylinder
+// and a torus, and an RGBA image of zeroset's with transparent pixels on a plane (the floor
+// seen through it), interpolated three ways.
+TEST(CompareAppearance, ImageMaps) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    auto rgba = [](const Dir &d) {
+        StoredImage s;
+        s.width = 8, s.height = 6, s.channels = 4;
+        s.sampleType = "uint8";
+        s.sampleBytes = 1;
+        for (int y = 0; y < s.height; ++y)
+            for (int x = 0; x < s.width; ++x)
+                for (int c = 0; c < 4; ++c)
+                    s.bytes.push_back(std::uint8_t(c == 3 ? ((x + y) % 3 ? 255 : 40)
+                                                          : (37 * x + 53 * y + 91 * c) % 256));
+        ASSERT_EQ(WriteStoredPng((d.path / "rgba.png").string(), s), "");
+    };
+    ExpectCountedPass("imagemap", R"(
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -1 pigment { checker rgb 1, rgb <0.2, 0.3, 0.8> } }
+cylinder { <-1.6, -1, 0>, <-1.6, 1, 0>, 0.8
+  pigment { image_map { png "test.png" map_type 2 interpolate 2 } scale <1, 2, 1> translate -y } }
+torus { 0.7, 0.3 rotate x*-70 translate <0.2, 0.2, 0>
+  pigment { image_map { png "test.png" map_type 5 interpolate 4 } } }
+box { <1, -0.9, -0.1>, <2.8, 1.1, 0.1>
+  pigment { image_map { png "rgba.png" interpolate 3 } scale <1.8, 2.2, 1> translate <1, -1, 0> } }
+sphere { <0.8, 1.4, 1.5>, 0.6 pigment { image_map { png "rgba.png" map_type 1 once } } }
+)",
+                      rgba);
 }
 
 TEST(CompareAppearance, GlassRefractionFadingAndFilteredShadows) {
