@@ -114,6 +114,39 @@ inline bool ImageClear(const ImageMapDesc &im) {
     return false;
 }
 
+// A warp { } of POV-Ray's, or a transform written between warps: one step of the point's way
+// from the object's space to the pattern's (POV-Ray's Warp_EPoint).
+struct WarpDesc {
+    enum class Kind { Transform, Turbulence, Repeat, BlackHole };
+    Kind kind = Kind::Transform;
+    // Transform: the space after the step in the space before it (the point moves by the
+    // inverse), as PigmentDesc::objectFromPattern.
+    Transform transform;
+    // warp { turbulence <v> octaves omega lambda }: the point displaced by DTurbulence x v.
+    Vec3 turbulence{0, 0, 0};
+    int octaves = 6;
+    float omega = 0.5f, lambda = 2.0f;
+    // warp { repeat <axis x width> offset <v> flip <f> }: the slab [0, width) along the axis
+    // repeated, each copy moved by offset, every other one mirrored along the flipped axes
+    // (flip: 1 or -1 per axis).
+    int axis = 0;
+    double width = 1;
+    Vec3 offset{0, 0, 0}, flip{1, 1, 1};
+    // warp { black_hole <center>, radius falloff strength inverse repeat <r> turbulence <u> }:
+    // points within the radius pulled toward the centre (pushed away: inverse) by
+    // ((radius - d) / radius)^falloff x strength (at most all the way), repeated over a grid of
+    // cells of size `repeat` (its zero components: not repeated), each cell's centre moved by up
+    // to `uncertainty` (POV-Ray's random table at the cell's hash).
+    Point3 center{0, 0, 0};
+    double radius = 1, falloff = 2, strength = 1;
+    bool inverse = false;
+    bool repeats = false, uncertain = false;
+    Vec3 repeat{0, 0, 0}, uncertainty{0, 0, 0};
+    bool operator==(const WarpDesc &o) const = default;
+};
+// The most warps one pattern may have (natively; the SDL reader bounds them by its tokens).
+inline constexpr size_t kMaxWarps = 64;
+
 // The most wave sources ripples and waves may sum (global_settings { number_of_waves }).
 inline constexpr int kMaxPatternWaves = 1000;
 
@@ -174,6 +207,10 @@ struct PatternDesc {
     // this pattern's space).
     std::shared_ptr<const PigmentDesc> pigment;
     std::shared_ptr<const ImageMapDesc> image;  // image_map
+    // warp { }s and the transforms between them, in the order they move the point after
+    // objectFromPattern's inverse (the reverse of the order the SDL writes them), before the
+    // classic turbulence above, which POV-Ray always applies last.
+    std::vector<WarpDesc> warps;
     inline bool operator==(const PatternDesc &o) const;
     bool Discrete() const {
         return kind == Kind::Checker || kind == Kind::Hexagon || kind == Kind::Brick;
@@ -249,7 +286,7 @@ bool PatternDesc::operator==(const PatternDesc &o) const {
            omega == o.omega && lambda == o.lambda && agateTurbulence == o.agateTurbulence &&
            noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
            crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
-           crackleSolid == o.crackleSolid && waves == o.waves &&
+           crackleSolid == o.crackleSolid && waves == o.waves && warps == o.warps &&
            (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment)) &&
            (image == o.image || (image && o.image && *image == *o.image));
 }

@@ -92,8 +92,8 @@ struct ImageDecoding {
     bool gammaCorrect = true;
     double workingGamma = 1;
     bool overrideGamma = false;
-    double fileGamma = -1;     // with overrideGamma: < 0 sRGB, else the power law's exponent
-    double defaultGamma = -1;  // the same, for a file that names none
+    double fileGamma = -1;            // with overrideGamma: < 0 sRGB, else the power law's exponent
+    double defaultGamma = -1;         // the same, for a file that names none
     int64_t maxPixels = 100'000'000;  // larger images are refused (a PNG before its pixels)
 };
 // Reads `path` (any format the image module reads) as an image_map's pixels. False with *error

@@ -332,9 +332,58 @@ Point3 Held(const Point3 &p) {
 }
 }  // namespace
 
+namespace {
+// One warp's step (POV-Ray's Warp_EPoint, case by case).
+Point3 Warp(const WarpDesc &w, const Point3 &p) {
+    using K = WarpDesc::Kind;
+    switch (w.kind) {
+        case K::Transform:
+            return w.transform.ApplyInversePoint(p);
+        case K::Turbulence: {
+            const Vec3 t = DTurbulence(p, {w.octaves, w.omega, w.lambda});
+            return p + Vec3{t.x * w.turbulence.x, t.y * w.turbulence.y, t.z * w.turbulence.z};
+        }
+        case K::Repeat: {
+            Point3 r = p;
+            // The block number in single precision, as POV-Ray keeps it.
+            const float block = float(std::floor(p[w.axis] / w.width));
+            r[w.axis] = p[w.axis] - double(block) * w.width;
+            if (std::isfinite(block) && std::abs(block) < 1e18f && (int64_t(block) & 1)) {
+                r = Point3{r.x * w.flip.x, r.y * w.flip.y, r.z * w.flip.z};
+                if (w.flip[w.axis] < 0) r[w.axis] = w.width + r[w.axis];
+            }
+            return r + w.offset * double(block);
+        }
+        case K::BlackHole: {
+            Point3 c = w.center;
+            if (w.repeats) {
+                int cell[3] = {0, 0, 0};
+                for (int k = 0; k < 3; ++k)
+                    if (w.repeat[k] >= kPovEpsilon)
+                        cell[k] = int(std::clamp(std::floor(p[k] / w.repeat[k]), -1e9, 1e9));
+                if (w.uncertain) {
+                    const size_t seed = size_t(Hash3(cell[0], cell[1], cell[2]));
+                    for (int k = 0; k < 3; ++k)
+                        c[k] += PatternRandom(seed + size_t(k)) * w.uncertainty[k];
+                }
+                for (int k = 0; k < 3; ++k) c[k] += w.repeat[k] * cell[k];
+            }
+            Vec3 d = p - c;
+            const double length = Length(d);
+            if (length >= w.radius) return p;
+            const double strength =
+                std::min(1.0, std::pow((w.radius - length) / w.radius, w.falloff) * w.strength);
+            return p + d * (w.inverse ? -strength : strength);
+        }
+    }
+    return p;
+}
+}  // namespace
+
 Point3 WarpedPoint(const PatternDesc &pat, const Point3 &pIn) {
     using K = PatternDesc::Kind;
-    const Point3 p = Held(pIn);
+    Point3 p = Held(pIn);
+    for (const WarpDesc &w : pat.warps) p = Held(Warp(w, p));
     // Classic turbulence displaces the point, except where the pattern uses it itself.
     if (pat.kind == K::Marble || pat.kind == K::Wood || IsBlack(pat.turbulence)) return p;
     const Vec3 t = DTurbulence(p, Turb(pat));
@@ -588,8 +637,12 @@ double SlopeMapAt(const std::vector<SlopeMapEntry> &map, double v) {
 
 Vec3 PerturbedNormal(const NormalDesc &nd, const Transform &patternFromRender, const Point3 &p,
                      const Vec3 &n) {
-    // Into pattern space (normals transform by the inverse transpose), perturbed, and back.
-    Vec3 np = Normalize(patternFromRender.ApplyNormal(n));
+    // Into pattern space (normals transform by the inverse transpose), through the transforms
+    // among the warps (POV-Ray's Warp_Normal), perturbed, and back.
+    Transform toPattern = patternFromRender;
+    for (const WarpDesc &w : nd.pattern.warps)
+        if (w.kind == WarpDesc::Kind::Transform) toPattern = w.transform.Inverse() * toPattern;
+    Vec3 np = Normalize(toPattern.ApplyNormal(n));
     const Point3 q = WarpedPoint(nd.pattern, patternFromRender.ApplyPoint(p));
     using F = NormalDesc::Form;
     switch (nd.form) {
@@ -641,7 +694,7 @@ Vec3 PerturbedNormal(const NormalDesc &nd, const Transform &patternFromRender, c
             break;
         }
     }
-    return Normalize(patternFromRender.Inverse().ApplyNormal(Normalize(np)));
+    return Normalize(toPattern.Inverse().ApplyNormal(Normalize(np)));
 }
 
 }  // namespace zs

@@ -574,6 +574,48 @@ class Writer {
 
     Node Pigment(const PigmentDesc &pig) const { return PatternNode(pig, true); }
 
+    // A pattern's warps, in the order the point meets them.
+    Node Warps(const std::vector<WarpDesc> &warps) const {
+        Node list = SeqNode();
+        using K = WarpDesc::Kind;
+        const WarpDesc def;
+        for (const WarpDesc &w : warps) {
+            Node n = MapNode(false);
+            switch (w.kind) {
+                case K::Transform:
+                    n.Add("transform", MatrixTransform(w.transform));
+                    break;
+                case K::Turbulence:
+                    n.Add("turbulence", Vec(w.turbulence));
+                    if (w.octaves != def.octaves) n.Add("octaves", Int(w.octaves));
+                    if (w.omega != def.omega) n.Add("omega", Num(w.omega));
+                    if (w.lambda != def.lambda) n.Add("lambda", Num(w.lambda));
+                    break;
+                case K::Repeat: {
+                    Vec3 v{0, 0, 0};
+                    v[w.axis] = w.width;
+                    n.Add("repeat", Vec(v));
+                    if (!(w.offset == def.offset)) n.Add("offset", Vec(w.offset));
+                    if (!(w.flip == def.flip))
+                        n.Add("flip", Vec({w.flip.x < 0 ? 1.0 : 0.0, w.flip.y < 0 ? 1.0 : 0.0,
+                                           w.flip.z < 0 ? 1.0 : 0.0}));
+                    break;
+                }
+                case K::BlackHole:
+                    n.Add("black_hole", Vec(Vec3(w.center)));
+                    n.Add("radius", Num(w.radius));
+                    if (w.falloff != def.falloff) n.Add("falloff", Num(w.falloff));
+                    if (w.strength != def.strength) n.Add("strength", Num(w.strength));
+                    if (w.inverse) n.Add("inverse", Scalar("true"));
+                    if (w.repeats) n.Add("repeat", Vec(w.repeat));
+                    if (w.uncertain) n.Add("turbulence", Vec(w.uncertainty));
+                    break;
+            }
+            list.Push(std::move(n));
+        }
+        return list;
+    }
+
     // A pattern and, for a pigment (colored), its colours.
     Node PatternNode(const PigmentDesc &pig, bool colored) const {
         const PatternDesc &p = pig.pattern;
@@ -620,6 +662,7 @@ class Writer {
         if ((p.kind == K::Ripples || p.kind == K::Waves) && p.waves != def.waves)
             n.Add("number_of_waves", Int(p.waves));
         if (p.kind == K::PigmentPattern && p.pigment) n.Add("pigment", Pigment(*p.pigment));
+        if (!p.warps.empty()) n.Add("warps", Warps(p.warps));
         if (p.kind == K::ImageMap && p.image) {
             // The file read, by its full path (the written scene may be elsewhere).
             const ImageMapDesc &im = *p.image;

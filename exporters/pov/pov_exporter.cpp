@@ -341,11 +341,49 @@ class PovWriter {
                 s += " [" + PovNumber(e.value) + " " + ColorFTText(e.color) + "]";
             s += " }";
         }
-        s += PatternModifiers(p);
+        s += PatternModifiers(p) + WarpsText(p);
         if (!pig.objectFromPattern.IsIdentity()) s += " " + MatrixText(pig.objectFromPattern);
         return s;
     }
     // The wave, turbulence and noise of a pattern, as SDL modifiers.
+    // The warps, in the order SDL writes them (the reverse of the order they move the point):
+    // each warp, and each transform after one, goes to the head of POV-Ray's chain.
+    static std::string WarpsText(const PatternDesc &p) {
+        std::string s;
+        using K = WarpDesc::Kind;
+        for (auto it = p.warps.rbegin(); it != p.warps.rend(); ++it) {
+            const WarpDesc &w = *it;
+            switch (w.kind) {
+                case K::Transform:
+                    s += " " + MatrixText(w.transform);
+                    break;
+                case K::Turbulence:
+                    s += " warp { turbulence " + VecText(w.turbulence) + " octaves " +
+                         std::to_string(w.octaves) + " omega " + PovNumber(w.omega) + " lambda " +
+                         PovNumber(w.lambda) + " }";
+                    break;
+                case K::Repeat: {
+                    Vec3 axis{0, 0, 0};
+                    axis[w.axis] = w.width;
+                    s += " warp { repeat " + VecText(axis) + " offset " + VecText(w.offset) +
+                         " flip <" + std::string(w.flip.x < 0 ? "1" : "0") + ", " +
+                         (w.flip.y < 0 ? "1" : "0") + ", " + (w.flip.z < 0 ? "1" : "0") + "> }";
+                    break;
+                }
+                case K::BlackHole:
+                    // The centre and repeat as POV-Ray's check left them (a second check
+                    // changes nothing).
+                    s += " warp { black_hole " + VecText(Vec3(w.center)) + ", " +
+                         PovNumber(w.radius) + " falloff " + PovNumber(w.falloff) + " strength " +
+                         PovNumber(w.strength) + (w.inverse ? " inverse" : "");
+                    if (w.uncertain) s += " turbulence " + VecText(w.uncertainty);
+                    if (w.repeats) s += " repeat " + VecText(w.repeat);
+                    s += " }";
+                    break;
+            }
+        }
+        return s;
+    }
     static std::string PatternModifiers(const PatternDesc &p) {
         std::string s;
         if (!p.Discrete() && p.kind != PatternDesc::Kind::ImageMap) {
@@ -388,6 +426,7 @@ class PovWriter {
                      PovNumber(e.slope) + ">]";
             s += " }";
         }
+        s += WarpsText(n.pattern);
         if (!n.objectFromPattern.IsIdentity()) s += " " + MatrixText(n.objectFromPattern);
         return s + " }";
     }
@@ -428,6 +467,7 @@ class PovWriter {
             s += " }";
         }
         if (!map.average) s += PatternModifiers(p);
+        s += WarpsText(p);
         if (!map.objectFromPattern.IsIdentity()) s += " " + MatrixText(map.objectFromPattern);
         return s;
     }

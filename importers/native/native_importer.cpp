@@ -590,9 +590,72 @@ class Reader : private YamlReader {
               "crackle_form", "metric",       "offset",    "solid",      "number_of_waves",
               "pigment",      "file",         "map_type",  "once",       "interpolate",
               "filter_all",   "transmit_all", "gamma",     "repeat",     "image_offset",
-              "transform"})
+              "warps",        "transform"})
             extra.push_back(k);
         return extra;
+    }
+
+    // warps: a list, in the order the point meets them after `transform` (a map with
+    // black_hole is one, whatever other keys it has): {transform: [...]},
+    // {turbulence: v, octaves, omega, lambda}, {repeat: v, offset, flip}, {black_hole: centre,
+    // radius, falloff, strength, inverse, repeat, turbulence}.
+    std::vector<WarpDesc> ReadWarps(const YAML::Node &list) const {
+        ExpectList(list, "'warps'");
+        if (list.size() > kMaxWarps)
+            Fail(list, "more than " + std::to_string(kMaxWarps) + " warps on one pattern");
+        std::vector<WarpDesc> warps;
+        using K = WarpDesc::Kind;
+        for (const YAML::Node &n : list) {
+            ExpectMap(n, "a warp");
+            WarpDesc w;
+            if (n["transform"].IsDefined()) {
+                CheckKeys(n, "a transform warp", {"transform"});
+                w.transform = ReadTransform(n["transform"]).Compose();
+            } else if (const YAML::Node b = n["black_hole"]; b.IsDefined()) {
+                CheckKeys(n, "a black_hole warp",
+                          {"black_hole", "radius", "falloff", "strength", "inverse", "repeat",
+                           "turbulence"});
+                w.kind = K::BlackHole;
+                w.center = Point3(Vector(b));
+                if (const YAML::Node v = n["radius"]; v.IsDefined())
+                    w.radius = Positive(v, "radius");
+                if (const YAML::Node v = n["falloff"]; v.IsDefined()) w.falloff = Number(v);
+                if (const YAML::Node v = n["strength"]; v.IsDefined()) w.strength = Number(v);
+                if (const YAML::Node v = n["inverse"]; v.IsDefined()) w.inverse = Bool(v);
+                if (const YAML::Node v = n["repeat"]; v.IsDefined())
+                    w.repeat = Vector(v), w.repeats = true;
+                if (const YAML::Node v = n["turbulence"]; v.IsDefined())
+                    w.uncertainty = Vector(v), w.uncertain = true;
+            } else if (const YAML::Node t = n["turbulence"]; t.IsDefined()) {
+                CheckKeys(n, "a turbulence warp", {"turbulence", "octaves", "omega", "lambda"});
+                w.kind = K::Turbulence;
+                w.turbulence = Vector(t);
+                if (const YAML::Node v = n["octaves"]; v.IsDefined())
+                    w.octaves = IntIn(v, "octaves", 1, 10);
+                if (const YAML::Node v = n["omega"]; v.IsDefined()) w.omega = float(Number(v));
+                if (const YAML::Node v = n["lambda"]; v.IsDefined()) w.lambda = float(Number(v));
+            } else if (const YAML::Node r = n["repeat"]; r.IsDefined()) {
+                CheckKeys(n, "a repeat warp", {"repeat", "offset", "flip"});
+                w.kind = K::Repeat;
+                const Vec3 v = Vector(r);
+                int axes = 0;
+                for (int k = 0; k < 3; ++k)
+                    if (v[k] != 0) w.axis = k, ++axes;
+                if (axes != 1)
+                    Fail(r, "a repeat warp's vector must lie along one axis, got " + Describe(r));
+                w.width = v[w.axis];
+                if (const YAML::Node o = n["offset"]; o.IsDefined()) w.offset = Vector(o);
+                if (const YAML::Node f = n["flip"]; f.IsDefined()) {
+                    const Vec3 flip = Vector(f);
+                    for (int k = 0; k < 3; ++k) w.flip[k] = flip[k] != 0 ? -1 : 1;
+                }
+            } else {
+                Fail(n, "a warp is one of transform, turbulence, repeat or black_hole, got " +
+                            Describe(n));
+            }
+            warps.push_back(w);
+        }
+        return warps;
     }
 
     // An image_map's keys; the file is read now (relative to the scene's folder), decoded by
@@ -711,6 +774,7 @@ class Reader : private YamlReader {
         }
         if (p.kind == K::PigmentPattern && !inner.IsDefined())
             Fail(n, "pattern 'pigment_pattern' needs a 'pigment' (a pattern map)");
+        if (const YAML::Node v = n["warps"]; v.IsDefined()) p.warps = ReadWarps(v);
         if (const YAML::Node v = n["wave"]; v.IsDefined()) {
             const std::string w = String(v, "a wave name");
             bool found = false;

@@ -141,6 +141,7 @@ namespace zs::pov {
 
 std::string TokenStream::ResolveFile(const Token &at, const std::string &name,
                                      const std::string &what) {
+    const std::string refused = what == "include file" ? "cannot include" : "cannot read " + what;
     // POV-Ray: the scene's folder (and the current include's), then the library paths.
     std::vector<std::string> dirs;
     fs::path scenePath(files_.front().path);
@@ -167,7 +168,7 @@ std::string TokenStream::ResolveFile(const Token &at, const std::string &name,
     if (n.is_absolute()) {
         for (const std::string &d : dirs)
             if (inside(n, d) && fs::is_regular_file(n, ec)) return n.string();
-        Fail(at, "cannot read " + what + " '" + name +
+        Fail(at, refused + " '" + name +
                      "': absolute paths outside the include search path are refused");
     }
     bool escaped = false;
@@ -179,7 +180,7 @@ std::string TokenStream::ResolveFile(const Token &at, const std::string &name,
         escaped = true;
     }
     if (escaped)
-        Fail(at, "cannot read " + what + " '" + name +
+        Fail(at, refused + " '" + name +
                      "': it resolves outside the include search path ("
                      "'..' or a symbolic link leaving the scene's folder, -L folders and POV-Ray's "
                      "library paths is refused)");

@@ -340,6 +340,132 @@ struct TextureBuilder {
         return true;
     }
 
+    // A vector written as a vector or as one number for all three.
+    Vec3 ParseVectorOrFloat(const char *what) {
+        const Num n = p.ParseNum(what);
+        return n.n == 1 ? Vec3{n.c[0], n.c[0], n.c[0]} : n.V3();
+    }
+
+    // warp { ... } after its keyword: turbulence, repeat and black_hole; the mapping warps
+    // (cylindrical, spherical, toroidal, planar, cubic) are noted on `tex` and left out.
+    std::optional<WarpDesc> ParseWarp(const Token &kw, Texture &tex) {
+        p.ExpectPunct("{", "after warp");
+        const Token kind = p.Next();
+        WarpDesc w;
+        using K = WarpDesc::Kind;
+        if (kind.IsWord("turbulence")) {
+            w.kind = K::Turbulence;
+            w.turbulence = ParseVectorOrFloat("a turbulence");
+            while (true) {
+                if (p.AcceptWord("octaves"))
+                    w.octaves = std::clamp(int(p.ParseFloat("octaves")), 1, 10);
+                else if (p.AcceptWord("omega"))
+                    w.omega = float(p.ParseFloat("an omega"));
+                else if (p.AcceptWord("lambda"))
+                    w.lambda = float(p.ParseFloat("a lambda"));
+                else
+                    break;
+            }
+        } else if (kind.IsWord("repeat")) {
+            w.kind = K::Repeat;
+            const Vec3 v = p.ParseVector("a repeat direction");
+            int axes = 0;
+            for (int k = 0; k < 3; ++k)
+                if (v[k] != 0) w.axis = k, ++axes;
+            if (axes == 0) p.Fail(kind, "warp repeat needs an axis (a vector along x, y or z)");
+            if (axes > 1) p.Fail(kind, "warp repeat can only repeat along one axis");
+            w.width = v[w.axis];
+            if (!std::isfinite(w.width)) p.Fail(kind, "warp repeat width must be finite");
+            while (true) {
+                if (p.AcceptWord("offset")) {
+                    w.offset = p.ParseVector("a repeat offset");
+                } else if (p.AcceptWord("flip")) {
+                    const Vec3 f = p.ParseVector("a repeat flip");
+                    for (int k = 0; k < 3; ++k) w.flip[k] = f[k] != 0 ? -1 : 1;
+                } else {
+                    break;
+                }
+            }
+        } else if (kind.IsWord("black_hole")) {
+            w.kind = K::BlackHole;
+            w.center = Point3(p.ParseVector("a black hole's centre"));
+            p.AcceptPunct(",");
+            w.radius = p.ParseFloat("a black hole's radius");
+            if (!(w.radius > 0) || !std::isfinite(w.radius))
+                p.Fail(kind, "a black hole's radius must be > 0");
+            // POV-Ray's Check_BH_Parameters, applied where it applies them: a repeated hole
+            // keeps inside its cell.
+            auto check = [&] {
+                if (!w.repeats) return;
+                for (int k = 0; k < 3; ++k) {
+                    if (!(w.repeat[k] > 0)) continue;
+                    if (w.center[k] < w.radius) w.center[k] = w.radius;
+                    w.repeat[k] = std::max(w.repeat[k], w.center[k] + w.radius + w.uncertainty[k]);
+                }
+            };
+            while (true) {
+                if (p.AcceptWord("strength")) {
+                    w.strength = p.ParseFloat("a black hole's strength");
+                } else if (p.AcceptWord("falloff")) {
+                    w.falloff = p.ParseFloat("a black hole's falloff");
+                } else if (p.AcceptWord("inverse")) {
+                    w.inverse = true;
+                } else if (const Token t = p.Peek(); t.IsWord("type")) {
+                    p.Next();
+                    if (p.ParseFloat("a black hole's type") != 0)
+                        p.NoteApproximation(tex, t, "black_hole type other than 0 (no effect)");
+                } else if (p.AcceptWord("repeat")) {
+                    w.repeat = p.ParseVector("a black hole's repeat");
+                    w.repeats = true;
+                    check();
+                } else if (p.AcceptWord("turbulence")) {
+                    w.uncertainty = p.ParseVector("a black hole's turbulence");
+                    w.uncertain = true;
+                    check();
+                } else {
+                    break;
+                }
+            }
+        } else if (kind.IsWord("cylindrical") || kind.IsWord("spherical") ||
+                   kind.IsWord("toroidal") || kind.IsWord("planar") || kind.IsWord("cubic")) {
+            p.NoteApproximation(tex, kind,
+                                "warp " + kind.text + " (the pattern is drawn without it)");
+            p.Unget(kind);
+            p.SkipBlockBody(kw);
+            return std::nullopt;
+        } else {
+            p.Fail(kind, "unexpected '" + kind.text +
+                             "' in warp (expected turbulence, repeat, black_hole, cylindrical, "
+                             "spherical, toroidal, planar or cubic)");
+        }
+        p.ExpectPunct("}", "closing the warp");
+        return w;
+    }
+
+    // warp { ... } in a pattern whose transforms since its last warp are `ops` (over
+    // objectFromPattern): POV-Ray puts each warp, and each transform after a warp, at the head of
+    // the pattern's chain, so the point meets them in the reverse of their written order.
+    void AddWarp(const Token &kw, PatternDesc &pat, Transform &objectFromPattern,
+                 std::vector<TransformOp> &ops, Texture &tex) {
+        if (!ops.empty()) {
+            TransformDesc td;
+            td.ops = ops;
+            objectFromPattern = td.Compose() * objectFromPattern;
+            ops.clear();
+        }
+        const std::optional<WarpDesc> w = ParseWarp(kw, tex);
+        if (!w) return;
+        std::vector<WarpDesc> chain = {*w};
+        if (!objectFromPattern.IsIdentity()) {
+            WarpDesc t;
+            t.transform = objectFromPattern;
+            chain.push_back(t);
+        }
+        chain.insert(chain.end(), pat.warps.begin(), pat.warps.end());
+        pat.warps = std::move(chain);
+        objectFromPattern = Transform();
+    }
+
     // What a pattern's keyword takes before its modifiers: gradient's direction, a spiral's
     // arms, pigment_pattern's pigment (whose notes go to `tex`). Ripples and waves take the
     // scene's number_of_waves.
@@ -425,14 +551,15 @@ struct TextureBuilder {
                                         "in its average colour");
                 }
             } else if (pd && PatternModifier(pd->pattern, m)) {
+            } else if (pd && w == "warp") {
+                AddWarp(m, pd->pattern, pd->objectFromPattern, ops, tex);
             } else if (w == "turbulence" || w == "warp" || w == "octaves" || w == "omega" ||
                        w == "lambda") {
-                if (w == "warp") {
+                // A plain colour's turbulence and warps change nothing.
+                if (w == "warp")
                     p.SkipBlock(m);
-                } else {
+                else
                     p.ParseNum(("a " + w).c_str());
-                }
-                if (pd) p.NoteApproximation(tex, m, w + " (the pattern is drawn without it)");
             } else if (w == "quick_color" || w == "quick_colour") {
                 p.ParseColor();
             }
@@ -550,6 +677,8 @@ struct TextureBuilder {
             } else if (w == "slope_map") {
                 nd->slopeMap = ParseSlopeMap(m);
             } else if (w != "mortar" && w != "brick_size" && PatternModifier(pat, m)) {
+            } else if (w == "warp") {
+                AddWarp(m, pat, nd->objectFromPattern, ops, tex);
             } else if (w == "no_bump_scale") {
                 p.ParseBool();
                 p.NoteApproximation(tex, m, "no_bump_scale");
@@ -1083,8 +1212,7 @@ struct TextureBuilder {
                     keep(std::move(t));
                 }
             } else if (m.IsWord("warp")) {
-                p.SkipBlock(m);
-                p.NoteApproximation(tex, m, "warp (the pattern is drawn without it)");
+                AddWarp(m, pat, map->objectFromPattern, ops, tex);
             } else if (p.ParseTransformModifier(m, ops)) {
             } else if (!PatternModifier(pat, m)) {
                 p.Fail(m, "unexpected '" + m.text + "' in a patterned texture (expected " +
@@ -1101,7 +1229,7 @@ struct TextureBuilder {
             p.Fail(first, "patterned texture '" + first.text + "' needs a texture_map");
         TransformDesc td;
         td.ops = ops;
-        map->objectFromPattern = td.Compose();
+        map->objectFromPattern = td.Compose() * map->objectFromPattern;
         // The textures' patterns live in this pattern's space.
         for (Material &t : map->textures) MovePatterns(t, map->objectFromPattern);
         Material m;

@@ -537,6 +537,21 @@ TEST(NativeExport, CellularWaveAndPigmentPatternsRoundTrip) {
     auto outer = pigment(K::PigmentPattern);
     outer->pattern.pigment = inner;
     outer->pattern.turbulence = {0.1, 0.1, 0.1};
+    // Every kind of warp, a transform among them.
+    {
+        WarpDesc turb, transform, repeat, hole;
+        turb.kind = WarpDesc::Kind::Turbulence;
+        turb.turbulence = {0.3, 0.2, 0.1};
+        turb.octaves = 3;
+        transform.transform = Transform::Scale({2, 1, 1});
+        repeat.kind = WarpDesc::Kind::Repeat;
+        repeat.axis = 1, repeat.width = 0.5, repeat.offset = {0.1, 0, 0}, repeat.flip = {-1, 1, 1};
+        hole.kind = WarpDesc::Kind::BlackHole;
+        hole.center = {1, 1, 1}, hole.radius = 0.5, hole.strength = 2, hole.inverse = true;
+        hole.repeats = true, hole.repeat = {3, 3, 0}, hole.uncertain = true;
+        hole.uncertainty = {0.2, 0.2, 0};
+        crackle->pattern.warps = {turb, transform, repeat, hole};
+    }
     auto normal = std::make_shared<NormalDesc>();
     normal->pattern = outer->pattern;
     auto ripples = std::make_shared<NormalDesc>();

@@ -75,6 +75,20 @@ const std::vector<std::string> &Pigments() {
         "pigment_pattern { checker rgb 1, rgb 0.2 scale 0.5 } color_map { [0 rgb <1, 0, 0>] "
         "[1 rgb <0, 1, 0>] }",
         "pigment_pattern { bozo color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } scale 0.4",
+        // Warps, among transforms in either order (each goes to the head of POV-Ray's chain),
+        // with classic turbulence always last.
+        "bozo warp { turbulence 0.5 } scale 0.5 color_map { [0 rgb 0] [1 rgb 1] }",
+        "gradient x color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } scale 0.3 "
+        "warp { turbulence <0.3, 0.1, 0> octaves 3 omega 0.6 lambda 2.5 } rotate 30*z "
+        "turbulence 0.2",
+        "checker rgb 1, rgb 0 scale 0.3 warp { repeat x*0.7 offset <0, 0.3, 0.1> flip <0, 1, 0> }"
+        " translate 0.1",
+        "spherical color_map { [0 rgb 0] [1 rgb 1] } warp { black_hole <0.2, 0.1, 0>, 1.5 "
+        "falloff 3 strength 1.5 } scale 1.2",
+        "onion color_map { [0 rgb 0] [1 rgb 1] } warp { black_hole <0.3, 0.3, 0.3>, 0.4 "
+        "repeat <1, 1, 1> turbulence <0.2, 0.2, 0.2> inverse }",
+        "marble warp { turbulence 0.3 } turbulence 0.5 color_map { [0 rgb 0] [1 rgb 1] }",
+        "agate warp { repeat y*0.8 flip x } rotate 20*x warp { turbulence 0.1 } scale 0.9",
     };
     return k;
 }

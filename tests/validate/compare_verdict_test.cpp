@@ -306,6 +306,28 @@ sphere { <0.8, 1.4, 1.5>, 0.6 pigment { image_map { png "rgba.png" map_type 1 on
                       rgba);
 }
 
+// Warps among transforms: turbulence, repeat with flip and offset, black holes repeated with
+// turbulence, on a pigment, a normal and a texture map.
+TEST(CompareAppearance, Warps) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("warps", R"(
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -1 pigment { checker rgb 1, rgb <0.2, 0.3, 0.8> scale 0.5
+                        warp { repeat x*1.5 offset z*0.25 flip z } warp { turbulence 0.3 } } }
+sphere { <-1.6, 0, 0>, 0.9 pigment { gradient y color_map { [0 rgb 0] [1 rgb <1, 0.6, 0.1>] }
+                                     scale 0.4 warp { turbulence <0.5, 0.2, 0.2> octaves 3 }
+                                     rotate 40*z } }
+sphere { <0.2, 0, 0>, 0.9 pigment { rgb <0.9, 0.8, 0.7> }
+         normal { bumps 0.6 scale 0.2 warp { black_hole <0.5, 0.5, 0.5>, 0.45 repeat <1, 1, 1>
+                                              turbulence <0.3, 0.3, 0.3> strength 2 } } }
+box { <1.3, -1, -0.7>, <2.7, 0.9, 0.7>
+  texture { onion warp { black_hole 0, 0.8 falloff 3 inverse } scale 0.5
+            texture_map { [0.3 pigment { rgb <1, 0, 0> }]
+                          [0.7 pigment { rgb 1 } finish { phong 1 }] }
+            translate <2, 0, 0> } }
+)");
+}
+
 TEST(CompareAppearance, GlassRefractionFadingAndFilteredShadows) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     ExpectCountedPass("glass", R"(
