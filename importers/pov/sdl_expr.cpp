@@ -643,6 +643,7 @@ Num ExprReader::ParseColor() {
     c.n = 5;
     c.color = true;
     auto fromExpr = [&](int comps, bool srgb, bool hasF, bool hasT) {
+        const Token at = Peek();
         Num v = ParseNum("a colour");
         Num r;
         r.n = 5;
@@ -661,13 +662,19 @@ Num ExprReader::ParseColor() {
         if (v.color && comps == 3) {
             r.c[3] = v.c[3];
             r.c[4] = v.c[4];
+        } else if (comps == 3 && !v.color && v.n > 3) {
+            // rgb <r, g, b, f [, t]>: POV-Ray takes the extra numbers as filter and transmit.
+            Warn(at, "a vector of " + std::to_string(v.n) +
+                         " after rgb: its 4th and 5th numbers are filter and transmit (as "
+                         "POV-Ray reads them)");
+            r.c[3] = v.At(3);
+            r.c[4] = v.n > 4 ? v.At(4) : 0;
         }
         if (srgb)
             for (int i = 0; i < 3; ++i) r.c[i] = SrgbToLinear(r.c[i]);
         return r;
     };
-    bool keyword = t.IsWord("color") || t.IsWord("colour");
-    if (keyword) t = Next();
+    if (t.IsWord("color") || t.IsWord("colour")) t = Next();
     if (t.IsWord("rgb"))
         c = fromExpr(3, false, false, false);
     else if (t.IsWord("rgbf"))
@@ -711,7 +718,8 @@ Num ExprReader::ParseColor() {
             c.c[0] = c.c[1] = c.c[2] = g;
             continue;
         }
-        if (idx < 0 || !keyword) break;
+        // POV-Ray reads them after any colour, with or without the colour keyword.
+        if (idx < 0) break;
         Next();
         c.c[idx] = ParseFloat("a colour component");
     }

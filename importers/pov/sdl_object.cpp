@@ -378,6 +378,8 @@ void ObjectReader::ReadPlane(ObjectRead &read) {
     AcceptPunct(",");
     pl.distance = ParseFloat("the distance");
     if (Length(pl.normal) < 1e-10) Fail(start, "plane with a zero normal");
+    // POV-Ray makes the normal a unit vector and keeps the distance as written.
+    pl.normal = Normalize(pl.normal);
     d.shape = pl;
 }
 

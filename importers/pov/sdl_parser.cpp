@@ -175,8 +175,16 @@ Value Parser::ParseRValue() {
             v.d = ParseTextureBlock(t, Texture{});
             return v;
         }
-        if (w == "media" || w == "fog" || w == "rainbow" || w == "sky_sphere" || w == "density" ||
-            w == "normal_map" || w == "slope_map" || w == "texture_map" || w == "density_map" ||
+        if (w == "sky_sphere") {
+            Next();
+            Opaque sky{w};
+            sky.sky = std::make_shared<const SkySphereDesc>(ParseSkySphere(t, sky.approximations));
+            Value v;
+            v.d = std::move(sky);
+            return v;
+        }
+        if (w == "media" || w == "fog" || w == "rainbow" || w == "density" || w == "normal_map" ||
+            w == "slope_map" || w == "texture_map" || w == "density_map" ||
             w == "interior_texture" || w == "spline" || w == "photons" || w == "radiosity") {
             Next();
             ExpectPunct("{", "after " + w);
@@ -329,8 +337,25 @@ void Parser::ParseTopLevel(const Token &t) {
 
 // sky_sphere { pigment { } ... emission rgb transforms }: the pigments in the order written.
 void Parser::ReadSkySphere(const Token &kw) {
+    std::vector<std::string> approximations;
+    scene_.skySphere = ParseSkySphere(kw, approximations);
+    for (const std::string &a : approximations) result_.approximations.push_back(a);
+}
+
+SkySphereDesc Parser::ParseSkySphere(const Token &kw, std::vector<std::string> &approximations) {
     ExpectPunct("{", "after sky_sphere");
     SkySphereDesc sky;
+    // A declared sky_sphere first, then what this one adds to it.
+    if (const Token first = Peek(); first.kind == TokKind::Identifier) {
+        if (const Value *v = Lookup(first.text); v && v->Kind() == VKind::Opaque) {
+            const Opaque &o = std::get<Opaque>(v->d);
+            if (o.sky) {
+                Next();
+                sky = *o.sky;
+                approximations = o.approximations;
+            }
+        }
+    }
     std::vector<TransformOp> ops;
     while (true) {
         Token t = Next();
@@ -338,7 +363,7 @@ void Parser::ReadSkySphere(const Token &kw) {
         if (t.kind == TokKind::End) Fail(kw, "sky_sphere not closed");
         if (t.IsWord("pigment")) {
             Texture tex = ParseTextureBlock(t, Texture{});
-            for (const std::string &a : tex.approximations) result_.approximations.push_back(a);
+            for (const std::string &a : tex.approximations) approximations.push_back(a);
             sky.layers.push_back({tex.m.PlainColor(), tex.m.pigment});
         } else if (t.IsWord("emission")) {
             const Num c = ParseColor();
@@ -360,7 +385,7 @@ void Parser::ReadSkySphere(const Token &kw) {
                 l.pattern = p;
             }
     }
-    scene_.skySphere = std::move(sky);
+    return sky;
 }
 
 // fog { fog_type distance color turbulence turb_depth octaves omega lambda fog_offset fog_alt

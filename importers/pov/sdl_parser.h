@@ -25,6 +25,8 @@ class Parser final : public ObjectReader {
     Value ParseArrayDecl(const Token &kw);
     void AddObject(const ObjectVal &o, const Token &at);
     void ReadSkySphere(const Token &kw);
+    // sky_sphere { ... } after its keyword; what its pigments approximate into `approximations`.
+    SkySphereDesc ParseSkySphere(const Token &kw, std::vector<std::string> &approximations);
     void ReadFog(const Token &kw);
     void Finish();
 

@@ -562,6 +562,13 @@ struct TextureBuilder {
                     p.ParseNum(("a " + w).c_str());
             } else if (w == "quick_color" || w == "quick_colour") {
                 p.ParseColor();
+            } else if (!pd && (w == "red" || w == "green" || w == "blue" || w == "filter" ||
+                               w == "transmit" || w == "color" || w == "colour" ||
+                               w.rfind("rgb", 0) == 0 || w.rfind("srgb", 0) == 0)) {
+                // A colour after a copied plain pigment replaces its colour (POV-Ray starts the
+                // new one from black: pigment { P transmit 0.5 }).
+                p.Unget(m);
+                SetColor(tex, p.ParseColor());
             }
         }
         if (!ops.empty()) {
@@ -913,17 +920,43 @@ struct TextureBuilder {
                             "pattern pigment '" + kw.text + "' drawn in its average colour");
     }
 
+    // The finish { } values of `src` into `dst`.
+    static void CopyFinish(Material &dst, const Material &src) {
+        dst.ambient = src.ambient;
+        dst.emission = src.emission;
+        dst.diffuse = src.diffuse;
+        dst.diffuseBack = src.diffuseBack;
+        dst.brilliance = src.brilliance;
+        dst.phong = src.phong;
+        dst.phongSize = src.phongSize;
+        dst.specular = src.specular;
+        dst.roughness = src.roughness;
+        dst.metallic = src.metallic;
+        dst.crand = src.crand;
+        dst.irid = src.irid;
+        dst.iridThickness = src.iridThickness;
+        dst.iridTurbulence = src.iridTurbulence;
+        dst.reflectionMin = src.reflectionMin;
+        dst.reflectionMax = src.reflectionMax;
+        dst.fresnel = src.fresnel;
+        dst.reflectionFalloff = src.reflectionFalloff;
+        dst.reflectionExponent = src.reflectionExponent;
+        dst.reflectionMetallic = src.reflectionMetallic;
+        dst.conserveEnergy = src.conserveEnergy;
+    }
+
     void FinishContents(Texture &tex, const Token &kw) {
         Material &m = tex.m;
         Token first = p.Peek();
         if (first.kind == TokKind::Identifier) {
             Value *v = p.Lookup(first.text);
             if (v && v->Kind() == VKind::Texture) {
+                // A finish identifier: its finish values only (the pigment, normal and layers
+                // stay the texture's own).
                 p.Next();
                 const Texture &src = std::get<Texture>(v->d);
-                RGB keep = m.color;
-                m = src.m;
-                m.color = keep;
+                CopyFinish(m, src.m);
+                if (src.interior) tex.interior = src.interior;  // an old finish's ior
             }
         }
         // `albedo` rescales diffuse, phong and specular at the finish's end (POV-Ray's rule).
@@ -1396,6 +1429,14 @@ Material TextureReader::ObjectMaterial(const Texture &tex,
     m.fadePower = in.fadePower;
     m.fadeColor = in.fadeColor;
     m.caustics = in.caustics;
+    for (const std::string &a : in.approximations) {
+        const auto &list = result_.approximations;
+        if (std::find(list.begin(), list.end(), a) != list.end()) continue;
+        result_.approximations.push_back(a);
+        const size_t colon = a.rfind(": ");
+        result_.warnings.push_back(a.substr(0, colon) + ": warning: " + a.substr(colon + 2) +
+                                   " is not modelled (drawn without it)");
+    }
     return m;
 }
 
@@ -1426,10 +1467,8 @@ InteriorVal TextureReader::ParseInterior(const Token &kw, std::optional<Interior
             in.caustics = ParseFloat("a caustics amount");
         } else if (w == "dispersion" || w == "dispersion_samples") {
             if (ParseFloat(("a " + w).c_str()) != (w == "dispersion" ? 1 : 0) &&
-                w != "dispersion_samples") {
-                Warn(t, "interior " + w + " is not modelled (drawn without it)");
-                result_.approximations.push_back(Loc(t).ToString() + ": interior dispersion");
-            }
+                w != "dispersion_samples")
+                in.approximations.push_back(Loc(t).ToString() + ": interior dispersion");
         } else if (w == "media") {
             Warn(t, "media is not modelled (drawn without it)");
             SkipBlock(t);

@@ -43,6 +43,9 @@ struct Num {
 struct InteriorVal {
     double ior = 1, fadeDistance = 0, fadePower = 0, caustics = 0;
     RGB fadeColor{0, 0, 0};
+    // What it asks for that zeroset draws without ("file:line:col: interior dispersion"):
+    // listed when an object uses it, not where it is declared (glass.inc declares many).
+    std::vector<std::string> approximations;
 };
 
 struct Texture {
@@ -79,6 +82,9 @@ struct ColorMap {
 
 struct Opaque {  // a block the importer reads but does not model (normal, interior, media, ...)
     std::string kind;
+    // A declared sky_sphere, read (and what it approximates, listed where it is used).
+    std::shared_ptr<const SkySphereDesc> sky;
+    std::vector<std::string> approximations;
 };
 
 using ValueData = std::variant<std::monostate, Num, std::string, std::shared_ptr<Array>,

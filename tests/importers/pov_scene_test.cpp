@@ -69,8 +69,9 @@ plane { <0, 0, 2>, 1.5 }
     EXPECT_EQ(b.corner2.x, 1);
     EXPECT_EQ(b.corner2.y, 2);
     EXPECT_EQ(b.corner2.z, 3);
+    // POV-Ray makes the normal a unit vector and keeps the distance: the plane z = 1.5.
     const auto &p = ShapeAs<PlaneDesc>(r.scene.objects[2]);
-    EXPECT_EQ(p.normal.z, 2);
+    EXPECT_EQ(p.normal.z, 1);
     EXPECT_EQ(p.distance, 1.5);
 }
 
@@ -1038,6 +1039,57 @@ TEST(PovImport, ImageMaps) {
     ASSERT_EQ(fn.approximations.size(), 1u);
     EXPECT_NE(fn.approximations[0].find("pattern pigment 'image_map' drawn in its average"),
               std::string::npos);
+}
+
+// Colours as POV-Ray 3.7 reads them (each value measured with its function { pigment { } }):
+// component keywords after any colour, an rgb vector's 4th and 5th numbers as filter and
+// transmit, a pigment identifier followed by a colour replacing its colour from black; a
+// declared finish changing the finish only; a plane's normal made a unit vector with the
+// distance kept; an interior's dispersion listed only where an object uses it; a declared
+// sky_sphere.
+TEST(PovImport, ColoursFinishesPlanesAndSkiesAsPovRayReadsThem) {
+    PovImportResult r = Import(R"(
+#version 3.7;
+#declare Steel = rgb <0.1373, 0.4196, 0.5569>;
+#declare C1 = color Steel filter 0.6;
+#declare Q = pigment { rgb <1, 0, 0> }
+#declare F = finish { specular 1 }
+#declare Unused = interior { ior 1.5 dispersion 1.02 }
+#declare Used = interior { ior 1.3 dispersion 1.1 }
+#declare Sky = sky_sphere { pigment { rgb <0.2, 0.3, 0.9> } }
+sphere { 0, 1 pigment { Steel filter 0.6 } }
+sphere { 0, 1 pigment { rgb <0.1, 0.2, 0.3, 1> } }
+sphere { 0, 1 pigment { rgb <0.1, 0.2, 0.3, 0.4, 0.5> } }
+sphere { 0, 1 pigment { C1 red 0.9 } }
+sphere { 0, 1 pigment { Q transmit 0.68 filter 0.1 } }
+sphere { 0, 1 pigment { rgbf <0.9, 0.1, 0.2, 0.8> } finish { F } }
+plane { <0, 2, 0>, 1 }
+sphere { 0, 1 interior { Used } }
+sky_sphere { Sky }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 8u);
+    auto color = [&](size_t i) { return r.scene.objects[i].material->PlainColor(); };
+    EXPECT_NEAR(color(0).filter, 0.6, 1e-12);
+    EXPECT_NEAR(color(0).rgb.b, 0.5569, 1e-12);
+    EXPECT_EQ(color(1).filter, 1);
+    EXPECT_EQ(color(2).filter, 0.4);
+    EXPECT_EQ(color(2).transmit, 0.5);
+    EXPECT_EQ(color(3).rgb.r, 0.9);
+    EXPECT_NEAR(color(3).filter, 0.6, 1e-12);
+    EXPECT_EQ(color(4).rgb, (RGB{0, 0, 0}));
+    EXPECT_EQ(color(4).filter, 0.1);
+    EXPECT_EQ(color(4).transmit, 0.68);
+    EXPECT_EQ(color(5).filter, 0.8);
+    EXPECT_EQ(r.scene.objects[5].material->specular, 1);
+    const auto &plane = std::get<PlaneDesc>(r.scene.objects[6].shape);
+    EXPECT_EQ(plane.normal, (Vec3{0, 1, 0}));
+    EXPECT_EQ(plane.distance, 1);
+    ASSERT_EQ(r.approximations.size(), 1u);
+    EXPECT_NE(r.approximations[0].find("test.pov:8:36: interior dispersion"), std::string::npos)
+        << r.approximations[0];
+    ASSERT_TRUE(r.scene.skySphere);
+    ASSERT_EQ(r.scene.skySphere->layers.size(), 1u);
+    EXPECT_EQ(r.scene.skySphere->layers[0].color.rgb, (RGB{0.2, 0.3, 0.9}));
 }
 
 TEST(PovImport, PatternedTextureErrors) {
