@@ -177,7 +177,8 @@ Value Parser::ParseRValue() {
         }
         if (w == "sky_sphere") {
             Next();
-            Opaque sky{w};
+            Opaque sky;
+            sky.kind = w;
             sky.sky = std::make_shared<const SkySphereDesc>(ParseSkySphere(t, sky.approximations));
             Value v;
             v.d = std::move(sky);
@@ -196,7 +197,7 @@ Value Parser::ParseRValue() {
                 if (b.IsPunct("{")) ++depth;
                 if (b.IsPunct("}") && depth-- == 0) break;
             }
-            v.d = Opaque{w};
+            v.d = Opaque{w, nullptr, {}};
             return v;
         }
         if (Value *id = Lookup(w)) {

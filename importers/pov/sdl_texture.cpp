@@ -170,6 +170,7 @@ const std::map<std::string, PatternInfo> &ModelledPatterns() {
 void DefaultColors(PigmentDesc &pig) {
     using K = PatternDesc::Kind;
     auto c = [](double r, double g, double b) { return ColorFT{{r, g, b}, 0, 0}; };
+    auto e = [](double at, ColorFT color) { return ColorMapEntry{at, color, nullptr}; };
     switch (pig.pattern.kind) {
         case K::Checker:
             pig.colors = {c(0, 0, 1), c(0, 1, 0)};
@@ -181,26 +182,26 @@ void DefaultColors(PigmentDesc &pig) {
             pig.colors = {c(0.5, 0.5, 0.5), c(0.6, 0.15, 0.15)};
             return;
         case K::Radial:
-            pig.colorMap = {
-                {0, c(0, 1, 1)}, {0.333, c(1, 1, 0)}, {0.666, c(1, 0, 1)}, {1, c(0, 1, 1)}};
+            pig.colorMap = {e(0, c(0, 1, 1)), e(0.333, c(1, 1, 0)), e(0.666, c(1, 0, 1)),
+                            e(1, c(0, 1, 1))};
             return;
         case K::Marble:
-            pig.colorMap = {{0, c(0.9, 0.8, 0.8)}, {0.9, c(0.9, 0.08, 0.08)}, {0.9, c(0, 0, 0)}};
+            pig.colorMap = {e(0, c(0.9, 0.8, 0.8)), e(0.9, c(0.9, 0.08, 0.08)), e(0.9, c(0, 0, 0))};
             return;
         case K::Wood:
-            pig.colorMap = {{0.6, c(0.666, 0.312, 0.2)}, {0.6, c(0.4, 0.1333, 0.066)}};
+            pig.colorMap = {e(0.6, c(0.666, 0.312, 0.2)), e(0.6, c(0.4, 0.1333, 0.066))};
             return;
         case K::Bozo:
-            pig.colorMap = {{0.4, c(1, 1, 1)}, {0.4, c(0, 1, 0)}, {0.6, c(0, 1, 0)},
-                            {0.6, c(0, 0, 1)}, {0.8, c(0, 0, 1)}, {0.8, c(1, 0, 0)}};
+            pig.colorMap = {e(0.4, c(1, 1, 1)), e(0.4, c(0, 1, 0)), e(0.6, c(0, 1, 0)),
+                            e(0.6, c(0, 0, 1)), e(0.8, c(0, 0, 1)), e(0.8, c(1, 0, 0))};
             return;
         case K::Agate:
-            pig.colorMap = {{0, c(1, 1, 1)},         {0.5, c(0.95, 0.75, 0.5)},
-                            {0.5, c(0.9, 0.7, 0.5)}, {0.6, c(0.9, 0.7, 0.4)},
-                            {0.6, c(1, 0.7, 0.4)},   {1, c(0.6, 0.3, 0)}};
+            pig.colorMap = {e(0, c(1, 1, 1)),         e(0.5, c(0.95, 0.75, 0.5)),
+                            e(0.5, c(0.9, 0.7, 0.5)), e(0.6, c(0.9, 0.7, 0.4)),
+                            e(0.6, c(1, 0.7, 0.4)),   e(1, c(0.6, 0.3, 0))};
             return;
         default:
-            pig.colorMap = {{0, c(0, 0, 0)}, {1, c(1, 1, 1)}};
+            pig.colorMap = {e(0, c(0, 0, 0)), e(1, c(1, 1, 1))};
     }
 }
 
@@ -763,11 +764,20 @@ struct TextureBuilder {
             }
         }
         im->path = p.ResolveFile(at, im->file, "image file");
-        auto pixels = std::make_shared<ImagePixels>();
-        std::string error;
-        if (!ReadImagePixels(im->path, how, pixels.get(), &error))
-            p.Fail(at, "cannot read image '" + im->file + "': " + error);
-        im->pixels = pixels;
+        // Each file is read once per way of decoding it (a loop may name it a thousand times).
+        const std::string key = im->path + "|" + std::to_string(how.gammaCorrect) + "|" +
+                                FormatDouble(how.workingGamma) + "|" +
+                                std::to_string(how.overrideGamma) + "|" +
+                                FormatDouble(how.fileGamma) + "|" + FormatDouble(how.defaultGamma);
+        std::shared_ptr<const ImagePixels> &cached = p.images_[key];
+        if (!cached) {
+            auto pixels = std::make_shared<ImagePixels>();
+            std::string error;
+            if (!ReadImagePixels(im->path, how, pixels.get(), &error))
+                p.Fail(at, "cannot read image '" + im->file + "': " + error);
+            cached = pixels;
+        }
+        im->pixels = cached;
         while (!p.AcceptPunct("}")) {
             const Token m = p.Next();
             if (m.kind == TokKind::End) p.Fail(kw, "image_map not closed");

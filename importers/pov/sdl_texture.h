@@ -4,6 +4,7 @@
 // object uses it.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,8 @@ class TextureReader : public ExprReader {
   private:
     friend struct TextureBuilder;
     Texture defaultTexture_;
+    // image_map files read so far, by path and decoding.
+    std::map<std::string, std::shared_ptr<const ImagePixels>> images_;
     bool droppedTranslate_ = false;  // the import-drop-transform mutant (core/mutation.h)
 };
 
