@@ -1006,6 +1006,10 @@ TEST(PovImport, ImageMaps) {
     EXPECT_EQ(im.offsetV, 0.2);
     ASSERT_EQ(im.pixels->width, 2);
     EXPECT_NEAR(im.pixels->rgbft[5], std::pow((188 / 255.0 + 0.055) / 1.055, 2.4), 1e-7);
+    // A file named twice is read once.
+    PovImportResult twice = Import("#version 3.7;\n" + body + body, opt);
+    EXPECT_EQ(twice.scene.objects.at(0).material->pigment->pattern.image->pixels,
+              twice.scene.objects.at(1).material->pigment->pattern.image->pixels);
     // A scene older than 3.7 without assumed_gamma: the values as stored.
     PovImportResult old = Import(body, opt);
     EXPECT_NEAR(old.scene.objects.at(0).material->pigment->pattern.image->pixels->rgbft[5],
