@@ -331,6 +331,12 @@ void Parser::ParseTopLevel(const Token &t) {
         RecordEdit(t, PovSourceEdit::Kind::Remove);
         return;
     }
+    // A declared object's name alone is that object (POV-Ray 3.7 reads it as object { Name }).
+    if (const Value *v = Lookup(w); v && v->Kind() == VKind::Object) {
+        const auto o = std::get<std::shared_ptr<ObjectVal>>(v->d);
+        AddObject(*o, t);
+        return;
+    }
     Fail(t, "unexpected '" + w +
                 "' at the top level (expected an object, camera, light_source, "
                 "background, global_settings or a directive)");

@@ -1096,6 +1096,15 @@ sky_sphere { Sky }
     EXPECT_EQ(r.scene.skySphere->layers[0].color.rgb, (RGB{0.2, 0.3, 0.9}));
 }
 
+// A declared object's name alone at the top level is the object, as POV-Ray 3.7 reads it.
+TEST(PovImport, BareObjectIdentifierIsTheObject) {
+    PovImportResult r = Import(
+        "#declare S = sphere { <1, 0, 0>, 0.5 pigment { rgb <1, 0, 0> } }\nS\nobject { S }\n");
+    ASSERT_EQ(r.scene.objects.size(), 2u);
+    EXPECT_EQ(ShapeAs<SphereDesc>(r.scene.objects[0]).radius, 0.5);
+    EXPECT_EQ(*r.scene.objects[0].material, *r.scene.objects[1].material);
+}
+
 TEST(PovImport, PatternedTextureErrors) {
     EXPECT_NE(ErrorOf("sphere { 0, 1 texture { checker texture { pigment { rgb 1 } } } }")
                   .find("test.pov:1:25: error: checker needs 2 textures, got 1"),
