@@ -16,6 +16,7 @@
 #include <optional>
 #include <sstream>
 
+#include "core/math/srgb.h"
 #include "core/render/aov.h"
 #include "core/render/interrupt.h"
 #include "core/render/render.h"
@@ -38,14 +39,9 @@ double CpuSeconds() {
     return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
-float SrgbEncode(float v) {
-    v = std::clamp(v, 0.f, 1.f);
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
-}
-
 Image SrgbEncoded(const Image &img) {
     Image out = img;
-    for (float &v : out.pixels) v = SrgbEncode(v);
+    for (float &v : out.pixels) v = LinearToSrgb(v);
     return out;
 }
 
@@ -894,8 +890,8 @@ class CompareRun {
                 const size_t i = size_t(y) * w_ + x;
                 const RGB ref = reference_->RenderPixel(
                     x, y, ro_, !nat_.supersampled.empty() && nat_.supersampled[i]);
-                const float r[3] = {SrgbEncode(float(ref.r)), SrgbEncode(float(ref.g)),
-                                    SrgbEncode(float(ref.b))};
+                const float r[3] = {LinearToSrgb(float(ref.r)), LinearToSrgb(float(ref.g)),
+                                    LinearToSrgb(float(ref.b))};
                 float en = 0, ep = 0;
                 for (int k = 0; k < 3; ++k) {
                     en = std::max(en, std::abs(pa[k] - r[k]));

@@ -5,15 +5,12 @@
 #include <exception>
 #include <fstream>
 
+#include "core/math/srgb.h"
 #include "core/render/image_io.h"
 
 namespace zs {
 
 namespace {
-
-double SrgbDecode(double v) {
-    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-}
 
 // A stored sample as a value in [0, 1] (integers) or as is (floats).
 double Sample(const StoredImage &s, size_t i) {
@@ -91,7 +88,7 @@ bool ReadImagePixels(const std::string &path, const ImageDecoding &how, ImagePix
         fileGamma = s.gamma;
     auto decode = [&](double v) {
         if (!how.gammaCorrect) return v;
-        double linear = !integer ? v : fileGamma < 0 ? SrgbDecode(v) : std::pow(v, fileGamma);
+        double linear = !integer ? v : fileGamma < 0 ? SrgbToLinear(v) : std::pow(v, fileGamma);
         return how.workingGamma == 1 ? linear : std::pow(linear, 1 / how.workingGamma);
     };
     ImagePixels px;

@@ -12,16 +12,12 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/math/srgb.h"
 #include "core/render/image_module.h"
 
 // Its own namespace, so these definitions hide the program's forwarders of the same names.
 namespace zs::oiio {
 namespace {
-
-float LinearToSrgb(float v) {
-    v = std::clamp(v, 0.f, 1.f);
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
-}
 
 std::string Lower(std::string s) {
     for (char &c : s) c = char(std::tolower(static_cast<unsigned char>(c)));

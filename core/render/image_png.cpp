@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/math/srgb.h"
 #include "core/render/interrupt.h"
 
 namespace zs {
@@ -20,13 +21,6 @@ namespace zs {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The same float arithmetic as the module's writer (image_oiio.cpp), so that the two write the
-// same pixel values.
-float LinearToSrgb(float v) {
-    v = std::clamp(v, 0.f, 1.f);
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
-}
 
 // libpng reports errors by calling this and never returning; the message is kept for the caller.
 struct PngErrorState {

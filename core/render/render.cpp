@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "core/math/hash.h"
+#include "core/math/srgb.h"
 #include "core/mutation.h"
 #include "core/render/antialias.h"
 #include "core/render/interrupt.h"
@@ -732,10 +733,7 @@ std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats,
 
 RGB RenderScene::Displayed(const RGB &c) const {
     if (gammaOff_) {
-        auto decode = [](double v) {
-            v = std::max(v, 0.0);
-            return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-        };
+        auto decode = [](double v) { return SrgbToLinear(std::max(v, 0.0)); };
         return {decode(c.r), decode(c.g), decode(c.b)};
     }
     if (workingGamma_ == 1) return c;

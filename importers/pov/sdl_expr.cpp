@@ -10,16 +10,13 @@
 
 #include "core/expr/expr.h"
 #include "core/format.h"
+#include "core/math/srgb.h"
 
 namespace zs::pov {
 
 namespace {
 
 constexpr double kPi = 3.1415926535897932384626;
-
-double SrgbToLinear(double c) {
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
 
 // The component a member name selects (.x .y .z .t .u .v .red .green .blue .filter .transmit),
 // or -1.
