@@ -37,8 +37,9 @@ struct Failure {
 
 class Parser {
   public:
-    Parser(std::string_view text, const std::map<std::string, double> &constants)
-        : s_(text), constants_(constants) {}
+    Parser(std::string_view text, const std::map<std::string, double> &constants,
+           const std::vector<std::string> &functions)
+        : s_(text), constants_(constants), functions_(functions) {}
 
     int ParseAll(std::vector<ExprNode> *nodes) {
         nodes_ = nodes;
@@ -335,6 +336,19 @@ class Parser {
                    (std::isalnum(static_cast<unsigned char>(s_[e])) || s_[e] == '_'))
                 ++e;
             std::string name(s_.substr(pos_, e - pos_));
+            // A caller's function may be a member, name.member.
+            if (e < s_.size() && s_[e] == '.') {
+                size_t m = e + 1;
+                while (m < s_.size() &&
+                       (std::isalnum(static_cast<unsigned char>(s_[m])) || s_[m] == '_'))
+                    ++m;
+                const std::string member(s_.substr(pos_, m - pos_));
+                if (m > e + 1 &&
+                    std::find(functions_.begin(), functions_.end(), member) != functions_.end()) {
+                    name = member;
+                    e = m;
+                }
+            }
             pos_ = e;
             Skip();
             if (pos_ < s_.size() && s_[pos_] == '(') {
@@ -371,6 +385,11 @@ class Parser {
         const FunctionInfo *fn = nullptr;
         for (const FunctionInfo &f : kFunctions)
             if (name == f.name) fn = &f;
+        const auto caller = std::find(functions_.begin(), functions_.end(), name);
+        if (caller != functions_.end()) {
+            static constexpr FunctionInfo kCallerFunction{"", Op::Call, 3, 3};
+            fn = &kCallerFunction;
+        }
         if (!fn) {
             std::string known;
             for (const FunctionInfo &f : kFunctions)
@@ -403,6 +422,7 @@ class Parser {
         ExprNode node;
         node.op = fn->op;
         node.offset = at;
+        if (fn->op == Op::Call) node.value = double(caller - functions_.begin());
         node.a = args[0];
         if (n > 1) node.b = args[1];
         if (n > 2) node.c = args[2];
@@ -411,6 +431,7 @@ class Parser {
 
     std::string_view s_;
     const std::map<std::string, double> &constants_;
+    const std::vector<std::string> &functions_;
     std::vector<ExprNode> *nodes_ = nullptr;
     std::vector<int> heights_;  // of each node's subtree
     size_t pos_ = 0;
@@ -429,12 +450,14 @@ std::string ExprNumber(double v) {
     return FormatDouble(v);  // a folded -0 keeps its sign: 1/(-0) is -inf
 }
 
-std::variant<ExprProgram, ExprError> ParseExpression(
-    std::string_view text, const std::map<std::string, double> &constants) {
+std::variant<ExprProgram, ExprError> ParseExpression(std::string_view text,
+                                                     const std::map<std::string, double> &constants,
+                                                     const std::vector<std::string> &functions) {
     ExprProgram p;
     p.text_ = std::string(text);
+    p.functions_ = functions;
     try {
-        Parser parser(text, constants);
+        Parser parser(text, constants, functions);
         p.root_ = parser.ParseAll(&p.nodes_);
         p.Compile();
     } catch (const Failure &f) {
@@ -500,10 +523,11 @@ void ExprProgram::Compile() {
                 return;
             case Op::Select:
             case Op::Cond:
+            case Op::Call:
                 self(self, n.a);
                 self(self, n.b);
                 self(self, n.c);
-                push({n.op, 0, 0}, -2);
+                push({n.op, 0, n.value}, -2);
                 return;
             default:
                 self(self, n.a);
@@ -515,6 +539,11 @@ void ExprProgram::Compile() {
     if (maxDepth > kMaxStack)
         throw Failure{{0, "expression needs " + std::to_string(maxDepth) +
                               " stack slots, above the limit " + std::to_string(kMaxStack)}};
+}
+
+bool ExprProgram::CallsFunctions() const {
+    return std::any_of(nodes_.begin(), nodes_.end(),
+                       [](const ExprNode &n) { return n.op == Op::Call; });
 }
 
 Vec3 ExprProgram::Gradient(const Point3 &p) const {
@@ -549,7 +578,7 @@ double ExprProgram::GradientBound(const Interval &x, const Interval &y, const In
     return std::sqrt(s);
 }
 
-std::string ExprProgram::ToPov() const {
+std::string ExprProgram::ToPov(const std::vector<std::string> *functionNames) const {
     // Parentheses only where precedence or the order of evaluation needs them, so that the text
     // nests no deeper than the expression and a long sum reads back within the SDL reader's
     // nesting limit (ExprFuzzRegression.PovTextNestsNoDeeperThanTheExpression). The text is
@@ -725,6 +754,22 @@ std::string ExprProgram::ToPov() const {
                 if (precedence(n.a) == 3) out += ' ';
                 self(self, n.a, 3);
                 break;
+            case Op::Call: {  // name(a, b, c), a member after the arguments: P(a, b, c).red
+                const std::string &name = functionNames && size_t(n.value) < functionNames->size()
+                                              ? (*functionNames)[size_t(n.value)]
+                                              : functions_[size_t(n.value)];
+                const size_t dot = name.find('.');
+                out += name.substr(0, dot);
+                out += '(';
+                self(self, n.a, kLowest);
+                out += ", ";
+                self(self, n.b, kLowest);
+                out += ", ";
+                self(self, n.c, kLowest);
+                out += ')';
+                if (dot != std::string::npos) out += name.substr(dot);
+                break;
+            }
             default:
                 for (const char *c = pattern(n.op); *c; ++c) {
                     if (c[0] == '%' && (c[1] == 'a' || c[1] == 'A' || c[1] == 'b' || c[1] == 'c')) {

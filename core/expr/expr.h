@@ -10,19 +10,23 @@
 //   unary   := ('-' | '+' | '!') unary | power
 //   power   := primary ('^' unary)?
 //   primary := number | name | name '(' expr (',' expr)* ')' | '(' expr ')'
-// Names: x, y, z, pi and caller-given constants. Functions: pow(a,b), sqrt, abs, exp, log
-// (natural; ln is the same), log10, sin, cos, tan, asin, acos, atan, atan2(y,x), sinh, cosh, tanh,
-// asinh, acosh, atanh, floor, ceil, int (truncation), mod(a,b) = a − b·int(a/b) (C's fmod, sign
-// of a), min(a,b,...), max(a,b,...), select(a,b,c) = a < 0 ? b : c (POV-Ray's). Comparisons and
-// the logical operators give 1 or 0; a value is true when nonzero.
-// The parsed program evaluates on doubles, intervals (an enclosure of F over a box) and duals
-// (a directional derivative), all from one templated stack machine that allocates nothing.
+// Names: x, y, z, pi and caller-given constants; calls name(a, b, c) of caller-given functions of
+// three arguments, which only the point evaluator computes (ExprCalls; a name may hold one '.',
+// for a member: `P.red(x, y, z)`, written `P(x, y, z).red` in POV-Ray's syntax).
+// Functions: pow(a,b), sqrt, abs, exp, log (natural; ln is the same), log10, sin, cos, tan, asin,
+// acos, atan, atan2(y,x), sinh, cosh, tanh, asinh, acosh, atanh, floor, ceil, int (truncation),
+// mod(a,b) = a − b·int(a/b) (C's fmod, sign of a), min(a,b,...), max(a,b,...), select(a,b,c) = a <
+// 0 ? b : c (POV-Ray's). Comparisons and the logical operators give 1 or 0; a value is true when
+// nonzero. The parsed program evaluates on doubles, intervals (an enclosure of F over a box) and
+// duals (a directional derivative), all from one templated stack machine that allocates nothing.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -78,12 +82,22 @@ struct ExprNode {
         And,
         Or,
         Not,
-        Cond  // a ? b : c
+        Cond,  // a ? b : c
+        Call   // a caller-given function (index `value`) at (a, b, c)
     };
     Op op = Op::Const;
     double value = 0;  // Const
     int a = -1, b = -1, c = -1;
     size_t offset = 0;  // where it starts in the text
+};
+
+// The caller-given functions a program calls, by their index in the names it was parsed with.
+// Only the point evaluator calls them; over intervals a call is the whole real line, so that a
+// program that calls one is never taken for a bounded function.
+class ExprCalls {
+  public:
+    virtual ~ExprCalls() = default;
+    virtual double Call(int function, double x, double y, double z) const = 0;
 };
 
 // A syntax or semantic error: `offset` is the 0-based byte offset in the text.
@@ -106,21 +120,24 @@ class ExprProgram {
 
     // F at a point, over a box (x, y, z intervals), or with a directional derivative.
     template <class T>
-    T Eval(const T &x, const T &y, const T &z) const;
+    T Eval(const T &x, const T &y, const T &z, const ExprCalls *calls = nullptr) const;
 
     double operator()(const Point3 &p) const { return Eval<double>(p.x, p.y, p.z); }
     Vec3 Gradient(const Point3 &p) const;
     // An enclosure of |∇F| over the box (may be +inf where the gradient is unbounded).
     double GradientBound(const Interval &x, const Interval &y, const Interval &z) const;
 
-    // The expression written in POV-Ray's function syntax (pow for ^, no user constants).
-    std::string ToPov() const;
+    // The expression written in POV-Ray's function syntax (pow for ^, no user constants); the
+    // functions it calls by the names given (in call-index order), or by their own.
+    std::string ToPov(const std::vector<std::string> *functionNames = nullptr) const;
     // The polynomial it is, if it is one (+, -, *, / by a constant, integer powers >= 0).
     std::optional<Poly3> ToPoly() const;
+    // Some node calls a caller-given function.
+    bool CallsFunctions() const;
 
   private:
     friend std::variant<ExprProgram, ExprError> ParseExpression(
-        std::string_view, const std::map<std::string, double> &);
+        std::string_view, const std::map<std::string, double> &, const std::vector<std::string> &);
     struct Instr {
         ExprNode::Op op;
         // Pow: 2 for an integer constant exponent, 1 for a real one (in value), 0 for a variable
@@ -134,10 +151,13 @@ class ExprProgram {
     int root_ = -1;
     std::vector<Instr> code_;
     std::string text_;
+    std::vector<std::string> functions_;  // the names of the functions Call nodes index
 };
 
+// `functions` names the three-argument functions the text may call (ExprCalls, by index).
 std::variant<ExprProgram, ExprError> ParseExpression(
-    std::string_view text, const std::map<std::string, double> &constants = {});
+    std::string_view text, const std::map<std::string, double> &constants = {},
+    const std::vector<std::string> &functions = {});
 
 // Exact decimal text of a double for generated expressions.
 std::string ExprNumber(double v);
@@ -149,14 +169,25 @@ template <class T>
 struct Ops {
     static T C(double v) { return T(v); }
 };
+template <>
+struct Ops<Interval> {
+    static Interval C(double v) { return Interval(v); }
+    static Interval Unknown() { return Interval::Entire(); }
+};
+template <>
+struct Ops<double> {
+    static double C(double v) { return v; }
+    static double Unknown() { return std::numeric_limits<double>::quiet_NaN(); }
+};
 template <class T>
 struct Ops<Dual<T>> {
     static Dual<T> C(double v) { return {T(v), T(0.0)}; }
+    static Dual<T> Unknown() { return {Ops<T>::Unknown(), Ops<T>::Unknown()}; }
 };
 }  // namespace expr_detail
 
 template <class T>
-T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
+T ExprProgram::Eval(const T &x, const T &y, const T &z, const ExprCalls *calls) const {
     using namespace num;
     T st[kMaxStack];
     T b;  // a binary operation's right operand: in.value when in.n is 1, else popped
@@ -237,6 +268,15 @@ T ExprProgram::Eval(const T &x, const T &y, const T &z) const {
             case ExprNode::Op::Cond:
                 sp -= 2;
                 st[sp - 1] = Cond(st[sp - 1], st[sp], st[sp + 1]);
+                break;
+            case ExprNode::Op::Call:
+                sp -= 2;
+                if constexpr (std::is_same_v<T, double>) {
+                    st[sp - 1] = calls ? calls->Call(int(in.value), st[sp - 1], st[sp], st[sp + 1])
+                                       : expr_detail::Ops<T>::Unknown();
+                } else {
+                    st[sp - 1] = expr_detail::Ops<T>::Unknown();
+                }
                 break;
             case ExprNode::Op::Tan:
                 st[sp - 1] = Tan(st[sp - 1]);

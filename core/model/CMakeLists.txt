@@ -1,1 +1,1 @@
-target_sources(zeroset_model PRIVATE scene.cpp limits.cpp blob_desc.cpp animate.cpp superquadric_expr.cpp)
+target_sources(zeroset_model PRIVATE material.cpp scene.cpp limits.cpp blob_desc.cpp animate.cpp superquadric_expr.cpp)

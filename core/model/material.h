@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,39 @@ struct ColorFT {
 };
 
 struct PigmentDesc;
+class ExprProgram;
+
+// pigment { function { body } }: the value of an expression in x, y and z (the native language,
+// core/expr/expr.h) at the point; POV-Ray takes a value above 1 modulo 1. The expression may call
+// pattern functions (`function { pattern { P } }`: P's value) and pigment functions
+// (`function { pigment { P } }`: one of P's colour components) by name, at the point its three
+// arguments give; P's own transforms (objectFromPattern) apply there.
+struct FunctionPatternDesc {
+    struct Called {
+        std::string name;      // as the expression calls it
+        bool pigment = false;  // a pigment function (else a pattern function)
+        std::shared_ptr<const PigmentDesc> source;
+        inline bool operator==(const Called &o) const;
+    };
+    std::string expression;
+    std::vector<Called> functions;
+    std::shared_ptr<const ExprProgram> program;  // compiled from expression (never null in a scene)
+    bool operator==(const FunctionPatternDesc &o) const {
+        return expression == o.expression && functions == o.functions;
+    }
+};
+
+// The colour components a pigment function gives, in the order of the names below, and their
+// names as the native expression writes them (F.red(x, y, z)); gray is POV-Ray's greyscale.
+inline constexpr const char *kPigmentFunctionMembers[] = {"red",    "green",    "blue",
+                                                          "filter", "transmit", "gray"};
+inline constexpr int kPigmentFunctionMemberCount = 6;
+
+// The names the expression may call, in call-index order: F for a pattern function, F.red ...
+// F.gray for a pigment function (kPigmentFunctionMembers).
+std::vector<std::string> FunctionPatternNames(const FunctionPatternDesc &f);
+// Parses the expression with those names into f.program; the error's text if it does not parse.
+std::optional<std::string> CompileFunctionPattern(FunctionPatternDesc &f);
 
 // An image's pixels as an image_map reads them: rgb decoded into the scene's working space (as
 // POV-Ray decodes the file's gamma), filter 0 and transmit 1 - alpha; five floats a pixel, rows
@@ -180,7 +214,9 @@ struct PatternDesc {
         Ripples,
         Waves,           // sums of waves from random sources
         PigmentPattern,  // the greyscale of a pigment
-        ImageMap         // a pigment only: an image's colours (ImageMapDesc)
+        ImageMap,        // a pigment only: an image's colours (ImageMapDesc)
+        Function,        // an expression's value (FunctionPatternDesc)
+        Average          // a pigment only: its pigment map's pigments, weighted by their values
     };
     enum class Wave { Ramp, Sine, Triangle, Scallop, Cubic, Poly };
     Kind kind = Kind::Checker;
@@ -206,7 +242,8 @@ struct PatternDesc {
     // pigment_pattern: the pigment whose greyscale is the value (its transforms relative to
     // this pattern's space).
     std::shared_ptr<const PigmentDesc> pigment;
-    std::shared_ptr<const ImageMapDesc> image;  // image_map
+    std::shared_ptr<const ImageMapDesc> image;            // image_map
+    std::shared_ptr<const FunctionPatternDesc> function;  // function
     // warp { }s and the transforms between them, in the order they move the point after
     // objectFromPattern's inverse (the reverse of the order the SDL writes them), before the
     // classic turbulence above, which POV-Ray always applies last.
@@ -220,10 +257,10 @@ struct PatternDesc {
 
 // The SDL and native names of the kinds and waves, indexed by the enums.
 inline constexpr const char *kPatternNames[] = {
-    "checker", "hexagon", "brick",     "gradient",        "radial",   "onion", "spiral1",
-    "spiral2", "boxed",   "spherical", "cylindrical",     "planar",   "wood",  "marble",
-    "leopard", "bozo",    "granite",   "wrinkles",        "dents",    "agate", "cells",
-    "crackle", "ripples", "waves",     "pigment_pattern", "image_map"};
+    "checker", "hexagon", "brick",     "gradient",        "radial",    "onion",    "spiral1",
+    "spiral2", "boxed",   "spherical", "cylindrical",     "planar",    "wood",     "marble",
+    "leopard", "bozo",    "granite",   "wrinkles",        "dents",     "agate",    "cells",
+    "crackle", "ripples", "waves",     "pigment_pattern", "image_map", "function", "average"};
 inline constexpr const char *kWaveNames[] = {"ramp",    "sine",  "triangle",
                                              "scallop", "cubic", "poly"};
 
@@ -288,7 +325,13 @@ bool PatternDesc::operator==(const PatternDesc &o) const {
            crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
            crackleSolid == o.crackleSolid && waves == o.waves && warps == o.warps &&
            (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment)) &&
-           (image == o.image || (image && o.image && *image == *o.image));
+           (image == o.image || (image && o.image && *image == *o.image)) &&
+           (function == o.function || (function && o.function && *function == *o.function));
+}
+
+bool FunctionPatternDesc::Called::operator==(const Called &o) const {
+    return name == o.name && pigment == o.pigment &&
+           (source == o.source || (source && o.source && *source == *o.source));
 }
 
 bool ColorMapEntry::operator==(const ColorMapEntry &o) const {
@@ -415,16 +458,28 @@ inline void MovePatterns(Material &m, const Transform &t) {
     }
 }
 
-// Calls f on every pattern of a pigment: its own, its cells' and map entries' pigments', and
-// pigment_pattern's pigment.
+// Calls f on a pattern and on every pattern it holds: pigment_pattern's pigment's, and those of
+// the pigments and patterns a function pattern calls.
+template <class F>
+void ForEachPattern(const PatternDesc &pat, F &&f);
+
+// The same for every pattern of a pigment: its own, and its cells' and map entries' pigments'.
 template <class F>
 void ForEachPattern(const PigmentDesc &pig, F &&f) {
-    f(pig.pattern);
-    if (pig.pattern.pigment) ForEachPattern(*pig.pattern.pigment, f);
+    ForEachPattern(pig.pattern, f);
     for (const auto &cell : pig.cellPigments)
         if (cell) ForEachPattern(*cell, f);
     for (const ColorMapEntry &e : pig.colorMap)
         if (e.pigment) ForEachPattern(*e.pigment, f);
+}
+
+template <class F>
+void ForEachPattern(const PatternDesc &pat, F &&f) {
+    f(pat);
+    if (pat.pigment) ForEachPattern(*pat.pigment, f);
+    if (pat.function)
+        for (const FunctionPatternDesc::Called &c : pat.function->functions)
+            if (c.source) ForEachPattern(*c.source, f);
 }
 
 // The same for every pattern of a material: its pigment's, normal's, layers', patterned
@@ -432,14 +487,10 @@ void ForEachPattern(const PigmentDesc &pig, F &&f) {
 template <class F>
 void ForEachPattern(const Material &m, F &&f) {
     if (m.pigment) ForEachPattern(*m.pigment, f);
-    if (m.normal) {
-        f(m.normal->pattern);
-        if (m.normal->pattern.pigment) ForEachPattern(*m.normal->pattern.pigment, f);
-    }
+    if (m.normal) ForEachPattern(m.normal->pattern, f);
     for (const Material &layer : m.under) ForEachPattern(layer, f);
     if (m.textureMap) {
-        f(m.textureMap->pattern);
-        if (m.textureMap->pattern.pigment) ForEachPattern(*m.textureMap->pattern.pigment, f);
+        ForEachPattern(m.textureMap->pattern, f);
         for (const Material &t : m.textureMap->textures) ForEachPattern(t, f);
     }
     if (m.inside) ForEachPattern(*m.inside, f);

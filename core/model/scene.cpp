@@ -99,6 +99,14 @@ void CheckPattern(const PatternDesc &p, const Transform &objectFromPattern, cons
         for (int j = 0; j < 4; ++j)
             if (!std::isfinite(m.m[i][j]) || !std::isfinite(mi.m[i][j]))
                 Fail(loc, what + " transform is singular or not finite");
+    if (p.kind == PatternDesc::Kind::Function) {
+        if (!p.function || !p.function->program)
+            Fail(loc, what + " function pattern has no compiled expression");
+        for (const FunctionPatternDesc::Called &c : p.function->functions)
+            if (!c.source) Fail(loc, what + " function pattern calls '" + c.name + "', not given");
+    }
+    if (p.kind == PatternDesc::Kind::Average && what != "pigment")
+        Fail(loc, "the average pattern is a pigment's only");
 }
 
 void CheckMaterial(const Material &m, const FileLoc &loc) {

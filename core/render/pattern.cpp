@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/expr/expr.h"
 #include "core/render/noise.h"
 
 namespace zs {
@@ -240,6 +241,51 @@ double Waves(const PatternDesc &pat, const Point3 &p, bool ripples) {
     return ripples ? 0.5 * (1 + sum / n) : 0.2 * (2.5 + sum / n);
 }
 
+double Shaped(const PatternDesc &pat, double v);
+
+// A function pattern's calls: pattern functions give their pattern's value, pigment functions
+// one of their colour's components (the order of FunctionPatternNames).
+class FunctionCalls final : public ExprCalls {
+  public:
+    explicit FunctionCalls(const FunctionPatternDesc &f) : f_(f) {}
+    double Call(int index, double x, double y, double z) const override {
+        for (const FunctionPatternDesc::Called &c : f_.functions) {
+            const int count = c.pigment ? kPigmentFunctionMemberCount : 1;
+            if (index >= count) {
+                index -= count;
+                continue;
+            }
+            if (!c.source) return 0;
+            const Point3 q = c.source->objectFromPattern.ApplyInversePoint({x, y, z});
+            if (!c.pigment) {  // POV-Ray's f_pattern: the warped point's shaped value
+                const PatternDesc &pat = c.source->pattern;
+                const Point3 w = WarpedPoint(pat, q);
+                return pat.Discrete() ? Shaped(pat, PatternValueWarped(pat, w))
+                                      : PatternValueWarped(pat, w);
+            }
+            const ColorFT col = PigmentColor(*c.source, q);
+            switch (index) {
+                case 0:
+                    return col.rgb.r;
+                case 1:
+                    return col.rgb.g;
+                case 2:
+                    return col.rgb.b;
+                case 3:
+                    return col.filter;
+                case 4:
+                    return col.transmit;
+                default:
+                    return col.rgb.Grey();
+            }
+        }
+        return 0;
+    }
+
+  private:
+    const FunctionPatternDesc &f_;
+};
+
 double RawValue(const PatternDesc &pat, const Point3 &p) {
     using K = PatternDesc::Kind;
     const int gen = pat.noiseGenerator;
@@ -313,9 +359,15 @@ double RawValue(const PatternDesc &pat, const Point3 &p) {
                 .rgb.Grey();
         case K::ImageMap:
             return pat.image ? ImageMapColor(*pat.image, p).rgb.Grey() : 0;
+        case K::Function: {
+            if (!pat.function) return 0;
+            const double v = FunctionPatternValue(*pat.function, p);
+            return v > 1 ? std::fmod(v, 1.0) : v;
+        }
         case K::Checker:
         case K::Hexagon:
         case K::Brick:
+        case K::Average:  // a pigment of pigments (PigmentColor), no value of its own
             break;
     }
     return 0;
@@ -390,6 +442,12 @@ Point3 WarpedPoint(const PatternDesc &pat, const Point3 &pIn) {
     return p + Vec3{t.x * pat.turbulence.x, t.y * pat.turbulence.y, t.z * pat.turbulence.z};
 }
 
+double FunctionPatternValue(const FunctionPatternDesc &f, const Point3 &p) {
+    if (!f.program) return 0;
+    const FunctionCalls calls(f);
+    return f.program->Eval(p.x, p.y, p.z, &calls);
+}
+
 double PatternValue(const PatternDesc &pat, const Point3 &p) {
     return PatternValueWarped(pat, WarpedPoint(pat, p));
 }
@@ -400,7 +458,12 @@ double PatternValueWarped(const PatternDesc &pat, const Point3 &qIn) {
     if (pat.kind == K::Checker) return Checker(q);
     if (pat.kind == K::Hexagon) return Hexagon(q);
     if (pat.kind == K::Brick) return Brick(q, pat.brickSize, pat.mortar);
-    double v = RawValue(pat, q);
+    return Shaped(pat, RawValue(pat, q));
+}
+
+namespace {
+// A raw value shaped by frequency, phase and the wave (POV-Ray's Evaluate_TPat).
+double Shaped(const PatternDesc &pat, double v) {
     // POV-Ray wraps at 1.00001, not 1, so that a value of exactly 1 keeps the map's last colour.
     if (pat.frequency != 0) v = std::fmod(v * pat.frequency + pat.phase, 1.00001);
     if (v < 0) v -= std::floor(v);
@@ -421,6 +484,7 @@ double PatternValueWarped(const PatternDesc &pat, const Point3 &qIn) {
     }
     return v;
 }
+}  // namespace
 
 ColorFT ColorMapAt(const std::vector<ColorMapEntry> &map, double v) {
     if (map.empty()) return {};
@@ -593,10 +657,23 @@ ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
     const Point3 q = WarpedPoint(pig.pattern, p);
     if (pig.pattern.kind == PatternDesc::Kind::ImageMap)
         return pig.pattern.image ? ImageMapColor(*pig.pattern.image, q) : ColorFT{};
-    const double v = PatternValueWarped(pig.pattern, q);
     auto inner = [&](const PigmentDesc &sub) {
         return PigmentColor(sub, sub.objectFromPattern.ApplyInversePoint(q));
     };
+    if (pig.pattern.kind == PatternDesc::Kind::Average) {  // POV-Ray's Do_Average_Pigments
+        ColorFT sum{{0, 0, 0}, 0, 0};
+        double total = 0;
+        for (const ColorMapEntry &e : pig.colorMap) {
+            const ColorFT c = e.pigment ? inner(*e.pigment) : e.color;
+            sum.rgb += c.rgb * e.value;
+            sum.filter += c.filter * e.value;
+            sum.transmit += c.transmit * e.value;
+            total += e.value;
+        }
+        if (total == 0) return sum;
+        return {sum.rgb * (1 / total), sum.filter / total, sum.transmit / total};
+    }
+    const double v = PatternValueWarped(pig.pattern, q);
     if (pig.pattern.Discrete()) {
         const size_t i = CellIndex(v);
         if (i < pig.cellPigments.size() && pig.cellPigments[i]) return inner(*pig.cellPigments[i]);

@@ -24,6 +24,9 @@ Vec3 PerturbedNormal(const NormalDesc &normal, const Transform &patternFromRende
 // An image map's colour at p (pattern space): clear white where it does not reach.
 ColorFT ImageMapColor(const ImageMapDesc &image, const Point3 &p);
 
+// A function pattern's expression at p, its calls evaluated (before POV-Ray's modulo 1).
+double FunctionPatternValue(const FunctionPatternDesc &f, const Point3 &p);
+
 // The pigment's colour at p (pattern space).
 ColorFT PigmentColor(const PigmentDesc &pigment, const Point3 &p);
 

@@ -662,6 +662,20 @@ class Writer {
         if ((p.kind == K::Ripples || p.kind == K::Waves) && p.waves != def.waves)
             n.Add("number_of_waves", Int(p.waves));
         if (p.kind == K::PigmentPattern && p.pigment) n.Add("pigment", Pigment(*p.pigment));
+        if (p.kind == K::Function && p.function) {
+            n.Add("function", Str(p.function->expression));
+            if (!p.function->functions.empty()) {
+                Node list = SeqNode();
+                for (const FunctionPatternDesc::Called &c : p.function->functions) {
+                    if (!c.source) continue;
+                    Node f = MapNode();
+                    f.Add("name", Str(c.name));
+                    f.Add(c.pigment ? "pigment" : "pattern", PatternNode(*c.source, c.pigment));
+                    list.Push(std::move(f));
+                }
+                n.Add("functions", std::move(list));
+            }
+        }
         if (!p.warps.empty()) n.Add("warps", Warps(p.warps));
         if (p.kind == K::ImageMap && p.image) {
             // The file read, by its full path (the written scene may be elsewhere).

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "core/expr/expr.h"
 #include "exporters/pov/blob_export.h"
 #include "exporters/pov/pov_number.h"
 #include "exporters/pov/superquadric_export.h"
@@ -276,14 +277,71 @@ class PovWriter {
                 s += PovNumber(m.m[row][col]) + (col == 3 && row == 2 ? ">" : ", ");
         return s;
     }
-    static std::string PatternText(const PatternDesc &p) {
+    std::string PatternText(const PatternDesc &p) const {
         using K = PatternDesc::Kind;
         std::string s = kPatternNames[int(p.kind)];
         if (p.kind == K::Gradient) s += " " + VecText(p.gradient);
         if (p.kind == K::Spiral1 || p.kind == K::Spiral2) s += " " + std::to_string(p.arms);
         if (p.kind == K::PigmentPattern && p.pigment) s += " { " + PigmentBody(*p.pigment) + " }";
         if (p.kind == K::ImageMap && p.image) s += " " + ImageMapText(*p.image);
+        if (p.kind == K::Function) {
+            auto names = p.function ? functionNames_.find(p.function.get()) : functionNames_.end();
+            if (names == functionNames_.end() || !p.function->program)
+                throw SceneError({}, "internal: a function pattern the export did not declare");
+            s += " { " + p.function->program->ToPov(&names->second) + " }";
+        }
         return s;
+    }
+    // The pattern and pigment functions of every function pattern in the scene, declared before
+    // the objects as POV-Ray needs them (the functions a declaration's pigment calls before it),
+    // each by a name of its own (zs_fn<N>), recorded in functionNames_ for PatternText.
+    void DeclareFunctions() {
+        auto visit = [&](const PatternDesc &p) {
+            if (p.function) DeclareFunctions(*p.function);
+        };
+        std::function<void(const ObjectDesc &)> object = [&](const ObjectDesc &o) {
+            if (o.material) ForEachPattern(*o.material, visit);
+            if (const auto *csg = std::get_if<CsgDesc>(&o.shape))
+                for (const ObjectDesc &c : csg->children) object(c);
+        };
+        for (const ObjectDesc &o : scene_.objects) object(o);
+        for (const auto &[name, m] : scene_.materials) ForEachPattern(m, visit);
+        if (scene_.skySphere)
+            for (const SkyPigment &l : scene_.skySphere->layers)
+                if (l.pattern) ForEachPattern(*l.pattern, visit);
+    }
+    void DeclareFunctions(const FunctionPatternDesc &f) {
+        if (functionNames_.count(&f)) return;
+        std::vector<std::string> names;
+        for (const FunctionPatternDesc::Called &c : f.functions) {
+            if (!c.source)
+                throw SceneError({}, "function pattern: '" + c.name + "' has no pigment");
+            ForEachPattern(*c.source, [&](const PatternDesc &p) {
+                if (p.function) DeclareFunctions(*p.function);
+            });
+            // One declaration per function, however many patterns call it.
+            std::string &name = declaredSources_[{c.source.get(), c.pigment}];
+            const PigmentDesc &src = *c.source;
+            if (name.empty()) {
+                name = "zs_fn" + std::to_string(declaredFunctions_++);
+                if (c.pigment) {
+                    out_ << "#declare " << name << " = function { " << PigmentText(src) << " }\n";
+                } else {
+                    std::string body = PatternText(src.pattern) + PatternModifiers(src.pattern) +
+                                       WarpsText(src.pattern);
+                    if (!src.objectFromPattern.IsIdentity())
+                        body += " " + MatrixText(src.objectFromPattern);
+                    out_ << "#declare " << name << " = function { pattern { " << body << " } }\n";
+                }
+            }
+            if (c.pigment) {
+                for (const char *member : kPigmentFunctionMembers)
+                    names.push_back(name + "." + member);
+            } else {
+                names.push_back(name);
+            }
+        }
+        functionNames_[&f] = std::move(names);
     }
     // The image map's block: the file read (by its full path), its gamma where the scene named
     // one, and its mapping.
@@ -304,14 +362,14 @@ class PovWriter {
             s += " offset <" + PovNumber(im.offsetU) + ", " + PovNumber(im.offsetV) + ">";
         return s + " }";
     }
-    static std::string PigmentText(const Material &m) {
+    std::string PigmentText(const Material &m) const {
         if (!m.pigment) return "pigment { " + ColorFTText(m.PlainColor()) + " }";
         return PigmentText(*m.pigment);
     }
-    static std::string PigmentText(const PigmentDesc &pig) {
+    std::string PigmentText(const PigmentDesc &pig) const {
         return "pigment { " + PigmentBody(pig) + " }";
     }
-    static std::string PigmentBody(const PigmentDesc &pig) {
+    std::string PigmentBody(const PigmentDesc &pig) const {
         const PatternDesc &p = pig.pattern;
         std::string s = PatternText(p);
         // A cell or entry with a pigment of its own: pigment { } in the list, a pigment_map.
@@ -329,7 +387,8 @@ class PovWriter {
                 s += " brick_size " + VecText(p.brickSize) + " mortar " +
                      PovNumber(p.mortar + 2e-10);
         } else if (p.kind == PatternDesc::Kind::ImageMap) {
-        } else if (pig.Nested()) {
+        } else if (pig.Nested() || p.kind == PatternDesc::Kind::Average) {
+            // An average takes a pigment map only (an entry's colour is a pigment's body).
             s += " pigment_map {";
             for (const ColorMapEntry &e : pig.colorMap)
                 s += " [" + PovNumber(e.value) + " " +
@@ -386,7 +445,8 @@ class PovWriter {
     }
     static std::string PatternModifiers(const PatternDesc &p) {
         std::string s;
-        if (!p.Discrete() && p.kind != PatternDesc::Kind::ImageMap) {
+        if (!p.Discrete() && p.kind != PatternDesc::Kind::ImageMap &&
+            p.kind != PatternDesc::Kind::Average) {
             s += std::string(" ") + kWaveNames[int(p.wave)] + "_wave";
             if (p.wave == PatternDesc::Wave::Poly) s += " " + PovNumber(p.exponent);
             s += " frequency " + PovNumber(p.frequency) + " phase " + PovNumber(p.phase);
@@ -406,7 +466,7 @@ class PovWriter {
             s += " noise_generator " + std::to_string(p.noiseGenerator);
         return s;
     }
-    static std::string NormalText(const NormalDesc &n) {
+    std::string NormalText(const NormalDesc &n) const {
         using F = NormalDesc::Form;
         std::string s = "normal { ";
         s += n.form == F::Bumps      ? std::string("bumps")
@@ -430,16 +490,16 @@ class PovWriter {
         if (!n.objectFromPattern.IsIdentity()) s += " " + MatrixText(n.objectFromPattern);
         return s + " }";
     }
-    static std::string LayerText(const Material &m) { return "texture { " + LayerBody(m) + " }"; }
+    std::string LayerText(const Material &m) const { return "texture { " + LayerBody(m) + " }"; }
     // What goes inside texture { }: a plain texture's pigment, normal and finish, or a
     // patterned texture.
-    static std::string LayerBody(const Material &m) {
+    std::string LayerBody(const Material &m) const {
         if (m.textureMap) return PatternedBody(*m.textureMap);
         return PigmentText(m) + (m.normal ? " " + NormalText(*m.normal) : "") + " " + FinishText(m);
     }
     // A patterned texture: its textures are written in its pattern's space (natively their
     // patterns include its transform). A texture in it with layers keeps its top one.
-    static std::string PatternedBody(const TextureMapDesc &map) {
+    std::string PatternedBody(const TextureMapDesc &map) const {
         const Transform outerInverse = map.objectFromPattern.Inverse();
         auto inner = [&](const Material &t) {
             Material own = t;
@@ -472,7 +532,7 @@ class PovWriter {
         return s;
     }
     // A layered texture: POV-Ray puts each texture on top of the ones before it.
-    static std::string TextureText(const Material &m) {
+    std::string TextureText(const Material &m) const {
         std::string s;
         for (size_t i = m.under.size(); i-- > 0;) s += LayerText(m.under[i]) + " ";
         return s + LayerText(m);
@@ -554,6 +614,8 @@ class PovWriter {
         if (const int waves = NumberOfWaves(); waves != PatternDesc{}.waves)
             Line(1, "number_of_waves " + std::to_string(waves));
         out_ << "}\n\n";
+        DeclareFunctions();
+        if (declaredFunctions_ > 0) out_ << "\n";
 
         if (opt_.mode == Mode::Beauty) {
             out_ << "background { " << RgbText(scene_.background) << " }\n";
@@ -1004,6 +1066,10 @@ class PovWriter {
     const SceneDesc &scene_;
     const PovExportOptions &opt_;
     std::ostringstream out_;
+    // The POV-Ray names of each function pattern's calls (DeclareFunctions).
+    std::map<const FunctionPatternDesc *, std::vector<std::string>> functionNames_;
+    int declaredFunctions_ = 0;
+    std::map<std::pair<const PigmentDesc *, bool>, std::string> declaredSources_;
     int blobIds_ = 0;  // unique names for blob declarations
 };
 

@@ -590,7 +590,7 @@ class Reader : private YamlReader {
               "crackle_form", "metric",       "offset",    "solid",      "number_of_waves",
               "pigment",      "file",         "map_type",  "once",       "interpolate",
               "filter_all",   "transmit_all", "gamma",     "repeat",     "image_offset",
-              "warps",        "transform"})
+              "warps",        "transform",    "function",  "functions"})
             extra.push_back(k);
         return extra;
     }
@@ -794,6 +794,56 @@ class Reader : private YamlReader {
             --pigmentDepth_;
             return sub;
         };
+        // function: an expression, and the pattern and pigment functions it calls by name.
+        const YAML::Node fnText = only("function", p.kind == K::Function, "function");
+        const YAML::Node fnList = only("functions", p.kind == K::Function, "function");
+        if (p.kind == K::Function) {
+            if (!fnText.IsDefined())
+                Fail(n, "pattern 'function' needs a 'function' (an expression in x, y, z)");
+            auto f = std::make_shared<FunctionPatternDesc>();
+            f->expression = String(fnText, "an expression");
+            if (fnList.IsDefined()) {
+                ExpectList(fnList, "'functions' (items {name, pattern} or {name, pigment})");
+                for (const YAML::Node &e : fnList) {
+                    ExpectMap(e, "a called function ({name, pattern} or {name, pigment})");
+                    CheckKeys(e, "a called function", {"name", "pattern", "pigment"});
+                    FunctionPatternDesc::Called c;
+                    const YAML::Node name = e["name"];
+                    if (!name.IsDefined()) Fail(e, "a called function needs a 'name'");
+                    c.name = String(name, "a function name");
+                    const bool word =
+                        !c.name.empty() &&
+                        (std::isalpha(static_cast<unsigned char>(c.name[0])) || c.name[0] == '_') &&
+                        std::all_of(c.name.begin(), c.name.end(), [](char ch) {
+                            return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+                        });
+                    if (!word)
+                        Fail(name,
+                             "a function name is letters, digits and '_', got '" + c.name + "'");
+                    for (const FunctionPatternDesc::Called &o : f->functions)
+                        if (o.name == c.name)
+                            Fail(name, "duplicate function name '" + c.name + "'");
+                    const YAML::Node pat = e["pattern"], pigm = e["pigment"];
+                    if (pat.IsDefined() == pigm.IsDefined())
+                        Fail(e,
+                             "a called function has one of 'pattern' (its value) or 'pigment' "
+                             "(its colour)");
+                    c.pigment = pigm.IsDefined();
+                    const YAML::Node body = c.pigment ? pigm : pat;
+                    ExpectMap(body, c.pigment ? "a pigment" : "a pattern");
+                    if (!c.pigment) CheckKeys(body, "a function's pattern", PatternKeys({}));
+                    if (++pigmentDepth_ > kMaxPigmentDepth)
+                        Fail(body,
+                             "pigments nested deeper than " + std::to_string(kMaxPigmentDepth));
+                    c.source = std::make_shared<const PigmentDesc>(ReadPigment(body, c.pigment));
+                    --pigmentDepth_;
+                    f->functions.push_back(std::move(c));
+                }
+            }
+            if (std::optional<std::string> err = CompileFunctionPattern(*f))
+                Fail(fnText, "function: " + *err);
+            p.function = f;
+        }
         // pigment_pattern's pigment: a pattern map in this pattern's space.
         if (inner.IsDefined()) {
             ExpectMap(inner, "pigment_pattern's 'pigment' (a pattern map)");
@@ -817,7 +867,8 @@ class Reader : private YamlReader {
                     Fail(e, "expected a colour map entry [value, [r, g, b]], got " + Describe(e));
                 auto sub = nested(e[1]);
                 pig.colorMap.push_back({Number(e[0]), sub ? ColorFT{} : ColorFTOf(e[1]), sub});
-                if (pig.colorMap.size() > 1 &&
+                // An average's values are weights, in any order.
+                if (p.kind != K::Average && pig.colorMap.size() > 1 &&
                     pig.colorMap.back().value < pig.colorMap[pig.colorMap.size() - 2].value)
                     Fail(e, "colour map values must not decrease");
             }

@@ -11,6 +11,7 @@
 #include "core/expr/expr.h"
 #include "core/format.h"
 #include "core/math/srgb.h"
+#include "core/render/pattern.h"
 
 namespace zs::pov {
 
@@ -306,7 +307,11 @@ class ExprParser {
         // user identifiers
         if (Value *v = p_.Lookup(w)) {
             if (v->Kind() == VKind::Array) return ArrayElement(t, *v);
-            if (v->Kind() == VKind::Function) return CallFunction(t, *v);
+            if (v->Kind() == VKind::Function) {
+                // A function's name alone is the function (a macro's argument, a #declare).
+                if (!p_.Peek().IsPunct("(")) return *v;
+                return CallFunction(t, *v);
+            }
             return *v;
         }
         return Builtin(t);
@@ -342,8 +347,28 @@ class ExprParser {
 
     // A declared function called in a parse-time expression: inlined by the translator with the
     // argument values, then evaluated.
-    Value CallFunction(const Token &t, const Value &) {
+    Value CallFunction(const Token &t, const Value &fv) {
         std::vector<Value> args = Args(t, 0, 64);
+        // A pigment function's colour, whose members the expression may then take (.red, .x):
+        // functions.inc's eval_pigment.
+        if (const auto &fd = std::get<std::shared_ptr<FunctionDef>>(fv.d);
+            fd && fd->pigmentFunction && fd->pigment) {
+            if (args.size() != 3)
+                p_.Fail(t, "pigment function '" + t.text + "' takes 3 arguments, got " +
+                               std::to_string(args.size()));
+            PatternDesc holder;  // its noise as the scene has set it so far
+            holder.pigment = fd->pigment;
+            p_.ResolveSceneNoise(holder);
+            const PigmentDesc &pig = *holder.pigment;
+            const Point3 at(Float(args[0], t), Float(args[1], t), Float(args[2], t));
+            const ColorFT c = PigmentColor(pig, pig.objectFromPattern.ApplyInversePoint(at));
+            Num n;
+            n.n = 5;
+            n.color = true;
+            n.c[0] = c.rgb.r, n.c[1] = c.rgb.g, n.c[2] = c.rgb.b, n.c[3] = c.filter;
+            n.c[4] = c.transmit;
+            return Value{n};
+        }
         FunctionDef call;
         call.name = "(call)";
         call.params = {"x", "y", "z"};
@@ -372,12 +397,16 @@ class ExprParser {
             if (!v || v->Kind() != VKind::Function) return nullptr;
             return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
         };
-        auto text = TranslateFunction(call, lookup);
-        if (auto *err = std::get_if<FunctionError>(&text))
+        // Pattern and pigment functions are evaluated as the renderer evaluates them, with the
+        // scene's noise as set so far.
+        auto desc = TranslateFunctionPattern(call, lookup, size_t(8) << 20, nullptr);
+        if (auto *err = std::get_if<FunctionError>(&desc))
             p_.Fail(err->where.file >= 0 ? err->where : t, err->message);
-        auto prog = ParseExpression(std::get<std::string>(text));
-        if (auto *err = std::get_if<ExprError>(&prog)) p_.Fail(t, "function call: " + err->message);
-        return Value{Num::Float(std::get<ExprProgram>(prog)(Point3{0, 0, 0}))};
+        PatternDesc pat;
+        pat.kind = PatternDesc::Kind::Function;
+        pat.function = std::get<std::shared_ptr<FunctionPatternDesc>>(desc);
+        p_.ResolveSceneNoise(pat);
+        return Value{Num::Float(FunctionPatternValue(*pat.function, Point3{0, 0, 0}))};
     }
 
     Value Builtin(const Token &t) {
@@ -730,6 +759,13 @@ std::shared_ptr<FunctionDef> ExprReader::ParseFunctionBody(std::vector<std::stri
     auto fn = std::make_shared<FunctionDef>();
     fn->params = params.empty() ? std::vector<std::string>{"x", "y", "z"} : std::move(params);
     ExpectPunct("{", "opening the function body");
+    if (Peek().IsWord("pattern") || Peek().IsWord("pigment")) {
+        const Token kw = Next();
+        fn->pigmentFunction = kw.text == "pigment";
+        ReadFunctionPigment(kw, *fn);
+        ExpectPunct("}", ("closing the " + kw.text + " function").c_str());
+        return fn;
+    }
     int depth = 0;
     while (true) {
         Token t = Next();
@@ -743,6 +779,8 @@ std::shared_ptr<FunctionDef> ExprReader::ParseFunctionBody(std::vector<std::stri
             std::find(fn->params.begin(), fn->params.end(), t.text) == fn->params.end()) {
             // Declared floats and vector components are values when the function is declared.
             Value *v = Lookup(t.text);
+            if (v && v->Kind() == VKind::Function)
+                fn->captured[t.text] = std::get<std::shared_ptr<FunctionDef>>(v->d);
             if (v && v->Kind() == VKind::Array && Peek().IsPunct("[")) {
                 Unget(t);
                 Num n = ParseNum("an array element");

@@ -37,6 +37,12 @@ class ExprReader : public TokenStream {
     std::shared_ptr<FunctionDef> ParseFunctionBody(std::vector<std::string> params, Token at);
 
   protected:
+    // fn's pigment for `function { pattern { } }` or `function { pigment { } }`, from the brace
+    // after kw to its close (the texture reader's), and what it approximates.
+    virtual void ReadFunctionPigment(const Token &kw, FunctionDef &fn) = 0;
+    // The scene's noise generator and number_of_waves as set so far, into the patterns that
+    // leave them to the scene (a pattern function evaluated while the scene is read).
+    virtual void ResolveSceneNoise(PatternDesc &) {}
     double ReadCondition(std::string_view what) final { return ParseCondition(what); }
     double ReadFloat(std::string_view what) final { return ParseFloat(what); }
     std::string ReadString(std::string_view what) final { return ParseString(what); }

@@ -602,7 +602,8 @@ const BuiltinInfo kBuiltins[] = {
 
 class Translator {
   public:
-    Translator(const FunctionLookup &lookup, size_t maxText) : lookup_(lookup), maxText_(maxText) {}
+    Translator(const FunctionLookup &lookup, size_t maxText, const PatternFunctionCalls &calls)
+        : lookup_(lookup), maxText_(maxText), calls_(calls) {}
 
     // fn's body with its parameters bound to args.
     Ex Body(const FunctionDef &fn, const std::vector<Ex> &args, const Token &site, int depth) {
@@ -770,7 +771,13 @@ class Translator {
         const BuiltinInfo *builtin = nullptr;
         for (const BuiltinInfo &b : kBuiltins)
             if (name.text == b.name) builtin = &b;
-        const FunctionDef *user = builtin ? nullptr : lookup_ ? lookup_(name.text) : nullptr;
+        const FunctionDef *user = nullptr;
+        if (!builtin) {
+            auto cap = scope_->fn->captured.find(name.text);
+            user = cap != scope_->fn->captured.end() ? cap->second.get()
+                   : lookup_                         ? lookup_(name.text)
+                                                     : nullptr;
+        }
         if (!builtin && !user)
             Fail(name, "unknown name '" + name.text +
                            "' (not a parameter, pi, a built-in or a "
@@ -787,6 +794,7 @@ class Translator {
                                Describe(At()));
             }
         }
+        if (user && (user->pigment || user->pigmentFunction)) return PatternCall(*user, name, args);
         if (At().IsPunct(".")) Fail(At(), "vector function members ('.x') are not supported");
         if (builtin) return Builtin(*builtin, name, args);
         return UserCall(*user, name, args);
@@ -833,6 +841,49 @@ class Translator {
         return std::nullopt;
     }
 
+    // A pattern function's value or a pigment function's component (`.x`, `.red`, `.gray`, ...
+    // as POV-Ray's compile_member names them): a call the native expression leaves to the
+    // pattern evaluator.
+    Ex PatternCall(const FunctionDef &fn, const Token &name, const std::vector<Ex> &args) {
+        if (!calls_)
+            Fail(name, "'" + name.text + "' is a " + (fn.pigmentFunction ? "pigment" : "pattern") +
+                           " function: zeroset models those in pigments, not in isosurfaces "
+                           "(noise/pattern functions are not modelled)");
+        CheckCount(name, args.size(), 3, 3);
+        std::string member;
+        if (fn.pigmentFunction) {
+            if (!EatPunct("."))
+                Fail(name, "'" + name.text +
+                               "' is a pigment function: it needs a member (.red, .green, .blue, "
+                               ".filter, .transmit, .gray or .x, .y, .z, .t)");
+            const Token &m = Next();
+            static const std::map<std::string, std::string, std::less<>> kMembers = {
+                {"x", "red"},
+                {"u", "red"},
+                {"red", "red"},
+                {"y", "green"},
+                {"v", "green"},
+                {"green", "green"},
+                {"z", "blue"},
+                {"blue", "blue"},
+                {"t", "filter"},
+                {"filter", "filter"},
+                {"transmit", "transmit"},
+                {"gray", "gray"},
+                {"grey", "gray"}};
+            auto it = kMembers.find(m.text);
+            if (m.kind != TokKind::Identifier || it == kMembers.end())
+                Fail(m, "unknown member ." + m.text + " of pigment function '" + name.text +
+                            "' (expected .red, .green, .blue, .filter, .transmit, .gray or "
+                            ".x, .y, .z, .t)");
+            member = "." + it->second;
+        } else if (At().IsPunct(".")) {
+            Fail(At(), "'" + name.text + "' is a pattern function: its value has no members");
+        }
+        const std::string called = calls_(fn, name.text) + member;
+        return Ex::Text(called + "(" + args[0].t + ", " + args[1].t + ", " + args[2].t + ")");
+    }
+
     Ex UserCall(const FunctionDef &fn, const Token &name, const std::vector<Ex> &args) {
         if (std::optional<int> n = InternalNumber(fn)) {
             if (*n < 0 || *n >= kInternalCount)
@@ -852,27 +903,33 @@ class Translator {
             return *r;
         }
         CheckCount(name, args.size(), fn.params.size(), fn.params.size());
-        Translator inner(lookup_, maxText_);
+        Translator inner(lookup_, maxText_, calls_);
         return inner.Body(fn, args, name, scope_->depth + 1);
     }
 
     const FunctionLookup &lookup_;
     size_t maxText_;
+    const PatternFunctionCalls &calls_;
     Scope *scope_ = nullptr;
 };
 
 }  // namespace
 
-std::variant<std::string, FunctionError> TranslateFunction(const FunctionDef &fn,
-                                                           const FunctionLookup &lookup,
-                                                           size_t maxText) {
+std::variant<std::string, FunctionError> TranslateFunction(
+    const FunctionDef &fn, const FunctionLookup &lookup, size_t maxText,
+    const PatternFunctionCalls &patternCalls) {
     try {
-        Translator t(lookup, maxText);
+        Translator t(lookup, maxText, patternCalls);
         Token site = fn.body.empty() ? Token{} : fn.body.front();
         if (fn.params.size() > 3)
             Translator::Fail(site, "an isosurface function has 3 parameters (x, y, z); '" +
                                        fn.name + "' declares " + std::to_string(fn.params.size()));
         std::vector<Ex> xyz = {Ex::Text("x"), Ex::Text("y"), Ex::Text("z")};
+        if (fn.pigment)
+            Translator::Fail(site, std::string("a ") +
+                                       (fn.pigmentFunction ? "pigment" : "pattern") +
+                                       " function: zeroset models those in pigments, not in "
+                                       "isosurfaces (noise/pattern functions are not modelled)");
         if (fn.body.size() >= 1 && fn.body[0].IsWord("internal")) {
             Translator::Fail(
                 site, "'" + fn.name + "' is an internal function: call it with its parameters");
@@ -883,6 +940,34 @@ std::variant<std::string, FunctionError> TranslateFunction(const FunctionDef &fn
     } catch (const Failure &f) {
         return f.e;
     }
+}
+
+std::variant<std::shared_ptr<FunctionPatternDesc>, FunctionError> TranslateFunctionPattern(
+    const FunctionDef &fn, const FunctionLookup &lookup, size_t maxText,
+    std::vector<std::string> *approximations) {
+    auto desc = std::make_shared<FunctionPatternDesc>();
+    auto calls = [&](const FunctionDef &f, const std::string &name) -> std::string {
+        for (const FunctionPatternDesc::Called &c : desc->functions)
+            if (c.source == f.pigment && c.pigment == f.pigmentFunction) return c.name;
+        auto taken = [&](const std::string &n) {
+            return std::any_of(desc->functions.begin(), desc->functions.end(),
+                               [&](const FunctionPatternDesc::Called &c) { return c.name == n; });
+        };
+        std::string unique = name;
+        for (int i = 2; taken(unique); ++i) unique = name + "_" + std::to_string(i);
+        desc->functions.push_back({unique, f.pigmentFunction, f.pigment});
+        if (approximations)
+            approximations->insert(approximations->end(), f.approximations.begin(),
+                                   f.approximations.end());
+        return unique;
+    };
+    auto text = TranslateFunction(fn, lookup, maxText, calls);
+    if (auto *err = std::get_if<FunctionError>(&text)) return *err;
+    desc->expression = std::get<std::string>(text);
+    if (std::optional<std::string> err = CompileFunctionPattern(*desc))
+        return FunctionError{fn.body.empty() ? Token{} : fn.body.front(),
+                             "function pattern: " + *err};
+    return desc;
 }
 
 }  // namespace zs::pov

@@ -495,6 +495,11 @@ void ResolveNoise(PatternDesc &pat, const SceneNoise &scene) {
     if (pat.noiseGenerator == 0) pat.noiseGenerator = scene.generator;
     if (pat.waves == 0) pat.waves = scene.waves;
     ResolveNoise(pat.pigment, scene);
+    if (pat.function) {
+        auto f = std::make_shared<FunctionPatternDesc>(*pat.function);
+        for (FunctionPatternDesc::Called &c : f->functions) ResolveNoise(c.source, scene);
+        pat.function = f;
+    }
 }
 
 void ResolveNoise(std::shared_ptr<const PigmentDesc> &pig, const SceneNoise &scene) {
@@ -533,6 +538,11 @@ void ResolveNoise(ObjectDesc &o, const SceneNoise &scene) {
         for (ObjectDesc &c : csg->children) ResolveNoise(c, scene);
 }
 }  // namespace
+
+void Parser::ResolveSceneNoise(PatternDesc &pat) {
+    const int noise = noiseGenerator_ ? noiseGenerator_ : languageVersion_ < 3.5 - 1e-9 ? 1 : 2;
+    ResolveNoise(pat, SceneNoise{noise, numberOfWaves_});
+}
 
 void Parser::Finish() {
     // POV-Ray 3.7 keeps 3.6's opacity for older scenes (colour.h LegacyOpacity).

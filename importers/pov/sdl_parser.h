@@ -18,6 +18,7 @@ class Parser final : public ObjectReader {
 
   protected:
     Value ReadDeclaredValue() final { return ParseRValue(); }
+    void ResolveSceneNoise(PatternDesc &pat) final;
 
   private:
     void ParseTopLevel(const Token &t);

@@ -162,7 +162,9 @@ const std::map<std::string, PatternInfo> &ModelledPatterns() {
                                                          {"ripples", {K::Ripples}},
                                                          {"waves", {K::Waves}},
                                                          {"pigment_pattern", {K::PigmentPattern}},
-                                                         {"image_map", {K::ImageMap}}};
+                                                         {"image_map", {K::ImageMap}},
+                                                         {"function", {K::Function}},
+                                                         {"average", {K::Average}}};
     return k;
 }
 
@@ -224,6 +226,17 @@ ColorFT AverageColor(const PigmentDesc &pig) {
             sum.transmit += c.transmit / double(pig.colors.size());
         }
         return sum;
+    }
+    if (pig.pattern.kind == PatternDesc::Kind::Average) {
+        ColorFT sum{{0, 0, 0}, 0, 0};
+        double total = 0;
+        for (const ColorMapEntry &e : pig.colorMap) {
+            sum = {sum.rgb + e.color.rgb * e.value, sum.filter + e.color.filter * e.value,
+                   sum.transmit + e.color.transmit * e.value};
+            total += e.value;
+        }
+        if (total == 0) return sum;
+        return {sum.rgb * (1 / total), sum.filter / total, sum.transmit / total};
     }
     for (const ColorMapEntry &e : pig.colorMap) map.entries.push_back({e.value, ToNum(e.color)});
     return ToColorFT(MapAverage(map));
@@ -484,6 +497,8 @@ struct TextureBuilder {
             pat.waves = 0;  // the scene's, set when it ends
         } else if (pat.kind == K::ImageMap) {
             pat.image = ImageMap(kw, tex);
+        } else if (pat.kind == K::Function) {
+            pat.function = FunctionPattern(kw, tex);
         } else if (pat.kind == K::PigmentPattern) {
             TextureReader::Nest guard(p, kw);  // pigments nest
             Texture sub = p.DefaultTexture();
@@ -501,6 +516,26 @@ struct TextureBuilder {
                 pat.pigment = one;
             }
         }
+    }
+
+    // `function { body }` after its keyword: the body translated into the native language, with
+    // the pattern and pigment functions it calls (their notes go to `tex`).
+    std::shared_ptr<const FunctionPatternDesc> FunctionPattern(const Token &kw, Texture &tex) {
+        std::shared_ptr<FunctionDef> body = p.ParseFunctionBody({}, kw);
+        if (body->pigment)
+            p.Fail(kw,
+                   "a pattern or pigment function written as a pattern itself: write the "
+                   "pattern, or call the function in the body (function { F(x, y, z) })");
+        auto lookup = [this](std::string_view name) -> const FunctionDef * {
+            Value *v = p.Lookup(std::string(name));
+            if (!v || v->Kind() != VKind::Function) return nullptr;
+            return std::get<std::shared_ptr<FunctionDef>>(v->d).get();
+        };
+        const size_t maxText = size_t(std::min<int64_t>(p.opt_.limits.exprNodes, 1'000'000)) * 64;
+        auto desc = TranslateFunctionPattern(*body, lookup, maxText, &tex.approximations);
+        if (auto *err = std::get_if<FunctionError>(&desc))
+            p.Fail(err->where.file >= 0 ? err->where : kw, err->message);
+        return std::get<std::shared_ptr<FunctionPatternDesc>>(desc);
     }
 
     // A pigment's modifiers up to `close`: transforms and colour maps change a pattern (pig,
@@ -537,7 +572,10 @@ struct TextureBuilder {
             if (p.ParseTransformModifier(m, ops)) continue;
             PigmentDesc *pd = pattern();
             if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
-                ColorMap map = p.ParseColorMap(m);
+                const bool average = pd && pd->pattern.kind == PatternDesc::Kind::Average;
+                if (average && w != "pigment_map")
+                    p.Fail(m, "an average pigment takes a pigment_map, not a " + w);
+                ColorMap map = p.ParseColorMap(m, average);
                 for (auto &a : map.approximations) tex.approximations.push_back(a);
                 if (pd && !pd->pattern.Discrete()) {
                     pd->colorMap.clear();
@@ -647,8 +685,9 @@ struct TextureBuilder {
                 nd->pattern.wave = info.wave;
             }
             nd->pattern.noiseGenerator = 0;  // the scene's
-            if (nd->pattern.Discrete()) {
-                // checker, hexagon and brick normals take a normal per cell.
+            if (nd->pattern.Discrete() || nd->pattern.kind == PatternDesc::Kind::Average ||
+                nd->pattern.kind == PatternDesc::Kind::ImageMap) {
+                // checker, hexagon and brick normals take a normal per cell; average a map.
                 p.NoteApproximation(tex, first, "normal pattern '" + first.text + "' (no bumps)");
                 p.Unget(first);
                 p.SkipBlockBody(kw);
@@ -858,7 +897,9 @@ struct TextureBuilder {
         pig->pattern.kind = info->second.kind;
         pig->pattern.wave = info->second.wave;
         pig->pattern.noiseGenerator = 0;  // the scene's (global_settings), set when it ends
-        if (pig->pattern.kind != PatternDesc::Kind::ImageMap) DefaultColors(*pig);
+        if (pig->pattern.kind != PatternDesc::Kind::ImageMap &&
+            pig->pattern.kind != PatternDesc::Kind::Average)
+            DefaultColors(*pig);
         PatternArguments(pig->pattern, kw, tex);
         if (pig->pattern.Discrete()) {
             for (int i = 0; i < pig->pattern.Cells(); ++i) {
@@ -874,6 +915,8 @@ struct TextureBuilder {
         }
         tex.m.pigment = pig;
         Modifiers(tex, kw, close, pig.get());
+        if (pig->pattern.kind == PatternDesc::Kind::Average && pig->colorMap.empty())
+            p.Fail(kw, "an average pigment needs a pigment_map (POV-Ray: average must have map)");
     }
 
     // A pattern zeroset does not model: every colour it names, averaged (colour maps by their
@@ -1364,6 +1407,24 @@ Texture TextureReader::ParseTextureBlock(const Token &kw, std::optional<Texture>
     return TextureBuilder{*this}.ParseBlock(kw, std::move(base));
 }
 
+void TextureReader::ReadFunctionPigment(const Token &kw, FunctionDef &fn) {
+    Nest guard(*this, kw);  // pigments nest
+    Texture sub = defaultTexture_;
+    ExpectPunct("{", "after " + kw.text);
+    TextureBuilder{*this}.PigmentContents(sub, kw, "}");
+    fn.approximations = sub.approximations;
+    if (sub.m.pigment) {
+        fn.pigment = sub.m.pigment;
+        return;
+    }
+    // A plain colour: a pigment of one colour, whose pattern has one value.
+    auto one = std::make_shared<PigmentDesc>();
+    one->pattern.kind = PatternDesc::Kind::Gradient;
+    one->pattern.gradient = {0, 0, 0};
+    one->colorMap = {{0, sub.m.PlainColor(), nullptr}};
+    fn.pigment = one;
+}
+
 void TextureReader::ReadDefault(const Token &t) {
     ExpectPunct("{", "after #default");
     while (true) {
@@ -1385,7 +1446,7 @@ void TextureReader::ReadDefault(const Token &t) {
 }
 
 // [value colour] entries; pigment maps contribute their pigments' colours.
-ColorMap TextureReader::ParseColorMap(const Token &kw) {
+ColorMap TextureReader::ParseColorMap(const Token &kw, bool average) {
     ExpectPunct("{", "after " + kw.text);
     ColorMap map;
     while (!AcceptPunct("}")) {
@@ -1400,7 +1461,8 @@ ColorMap TextureReader::ParseColorMap(const Token &kw) {
             }
             Fail(e, "expected '[' in " + kw.text);
         }
-        double at = ParseListFloat("a map value");
+        // An average's weights may be left out (1), as POV-Ray's Allow_Float reads them.
+        double at = average && !FloatFollows() ? 1 : ParseListFloat("a map value");
         AcceptPunct(",");
         if (kw.IsWord("pigment_map")) {
             Nest guard(*this, e);  // pigments nest

@@ -33,7 +33,8 @@ class TextureReader : public ExprReader {
     Texture ParsePigmentBody(const Token &at, const char *close);
     // color_map, colour_map or pigment_map { ... } after its keyword `kw`; a pigment map's
     // entries hold their pigments' colours.
-    ColorMap ParseColorMap(const Token &kw);
+    // An average pigment's map (`average`) may leave its weights out (1).
+    ColorMap ParseColorMap(const Token &kw, bool average = false);
     Texture DefaultTexture() const { return defaultTexture_; }
     std::vector<TransformOp> ParseTransformBlock(const Token &kw);
     // Reads a transform modifier (translate, rotate, scale, matrix, transform) starting at `t`
@@ -50,6 +51,7 @@ class TextureReader : public ExprReader {
 
   protected:
     void ReadDefault(const Token &t) final;  // #default { texture, pigment, finish, normal }
+    void ReadFunctionPigment(const Token &kw, FunctionDef &fn) final;
     // global_settings { assumed_gamma } as read so far: image maps are decoded into the
     // working space in force where they are read, as POV-Ray decodes them.
     bool sawAssumedGamma_ = false;

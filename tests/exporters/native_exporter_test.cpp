@@ -597,6 +597,79 @@ TEST(NativeExport, CellularWaveAndPigmentPatternsRoundTrip) {
     EXPECT_EQ(a.rgbft, b.rgbft);
 }
 
+// Function patterns (their expression and the pattern and pigment functions it calls) and
+// average pigments (weights in any order) read back as they were, and render the same.
+TEST(NativeExport, FunctionAndAveragePigmentsRoundTrip) {
+    const std::string yaml = R"yaml(zeroset: 1
+camera: {location: [0, 0, -4], look_at: [0, 0, 0]}
+lights: [{position: [3, 4, -5]}]
+objects:
+  - sphere: {radius: 1}
+    material:
+      pigment:
+        pattern: function
+        function: "0.5*wood(x, y, z) + P.gray(2*x, y, z) - P.transmit(x, y, z)"
+        functions:
+          - name: wood
+            pattern: {pattern: wood, turbulence: [0.1, 0.1, 0.1], transform: [{scale: 0.3}]}
+          - name: P
+            pigment:
+              pattern: checker
+              colors: [[1, 0, 0], {pattern: bozo, color_map: [[0, [0, 0, 1]], [1, [1, 1, 1]]]}]
+        color_map: [[0, [0, 0, 0]], [1, [1, 0.5, 0]]]
+  - sphere: {radius: 0.5, center: [1.5, 0, 0]}
+    material:
+      pigment:
+        pattern: average
+        color_map:
+          - [2, [1, 0, 0]]
+          - - 0.5
+            - {pattern: gradient, gradient: [0, 1, 0], color_map: [[0, [0, 0, 0]], [1, [0, 1, 0]]]}
+)yaml";
+    SceneDesc s = ParseNativeScene(yaml, "fn.yaml");
+    const PigmentDesc &fn = *s.objects.at(0).material->pigment;
+    ASSERT_TRUE(fn.pattern.function);
+    ASSERT_EQ(fn.pattern.function->functions.size(), 2u);
+    EXPECT_FALSE(fn.pattern.function->functions[0].pigment);
+    EXPECT_TRUE(fn.pattern.function->functions[1].pigment);
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    ASSERT_EQ(back.objects.size(), s.objects.size());
+    for (size_t i = 0; i < s.objects.size(); ++i) {
+        ASSERT_TRUE(back.objects[i].material) << i;
+        EXPECT_EQ(*back.objects[i].material, *s.objects[i].material) << i << "\n" << text;
+    }
+    // The pixels too: the expression is compiled again from its text.
+    const Image image = RenderSmall(s);
+    EXPECT_TRUE(std::any_of(image.pixels.begin(), image.pixels.end(),
+                            [&](float v) { return v != image.pixels[0]; }));
+    ExpectSameImage(image, RenderSmall(back), "function and average pigments");
+    // Bad input is refused where it is.
+    for (const auto &[bad, message] : std::vector<std::pair<std::string, std::string>>{
+             {"function: \"F(x, y, z)\"", "unknown function 'F'"},
+             {"function: \"P.red(x, y, z)\"\n        functions: [{name: P, pattern: {pattern: "
+              "bozo}}]",
+              "unknown name"},
+             {"function: \"x\"\n        functions: [{name: 'a b', pattern: {pattern: bozo}}]",
+              "letters, digits"},
+             {"function: \"x\"\n        functions: [{name: F, pattern: {pattern: bozo}, "
+              "pigment: {pattern: bozo}}]",
+              "one of 'pattern'"},
+         }) {
+        const std::string doc =
+            "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n    material:\n"
+            "      pigment:\n        pattern: function\n        " +
+            bad + "\n        color_map: [[0, [0, 0, 0]], [1, [1, 1, 1]]]\n";
+        try {
+            ParseNativeScene(doc, "bad.yaml");
+            ADD_FAILURE() << doc;
+        } catch (const std::exception &e) {
+            EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("bad.yaml:"), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST(NativeExport, StringsAndNumbers) {
     SceneDesc s;
     Material m;

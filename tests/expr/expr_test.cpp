@@ -23,6 +23,38 @@ ExprError E(const std::string &s) {
     return {};
 }
 
+// Functions the caller evaluates: called by name (a member after a dot), computed by the
+// point evaluator only; over a box a call is the whole real line, so no enclosure is wrong.
+TEST(ExprTest, CallsCallerFunctions) {
+    struct Calls final : ExprCalls {
+        double Call(int f, double x, double y, double z) const override {
+            return f == 0 ? x + 2 * y + 3 * z : 10 * x - y;
+        }
+    } calls;
+    auto r = ParseExpression("F(x, y, z) * 2 + G.red(z, 1, x) - sin(y)", {}, {"F", "G.red"});
+    ASSERT_TRUE(std::holds_alternative<ExprProgram>(r)) << std::get<ExprError>(r).message;
+    const ExprProgram &f = std::get<ExprProgram>(r);
+    EXPECT_TRUE(f.CallsFunctions());
+    EXPECT_FALSE(P("x + 1").CallsFunctions());
+    const double x = 0.3, y = -0.7, z = 1.1;
+    EXPECT_DOUBLE_EQ(f.Eval(x, y, z, &calls), (x + 2 * y + 3 * z) * 2 + (10 * z - 1) - std::sin(y));
+    EXPECT_TRUE(std::isnan(f.Eval(x, y, z)));  // no evaluator given
+    const Interval box = f.Eval(Interval(0, 1), Interval(0, 1), Interval(0, 1), &calls);
+    EXPECT_TRUE(std::isinf(box.lo) && std::isinf(box.hi));
+    EXPECT_FALSE(f.ToPoly());
+    // POV-Ray's syntax: the member after the arguments, under the names the caller gives.
+    EXPECT_EQ(f.ToPov(), "F(x, y, z)*2 + G(z, 1, x).red - sin(y)");
+    const std::vector<std::string> names = {"zs_fn0", "zs_fn1.red"};
+    EXPECT_EQ(f.ToPov(&names), "zs_fn0(x, y, z)*2 + zs_fn1(z, 1, x).red - sin(y)");
+    // Three arguments, and only the names given.
+    auto two = ParseExpression("F(x, y)", {}, {"F"});
+    ASSERT_TRUE(std::holds_alternative<ExprError>(two));
+    EXPECT_NE(std::get<ExprError>(two).message.find("takes 3 arguments"), std::string::npos);
+    auto member = ParseExpression("G.green(x, y, z)", {}, {"G.red"});
+    ASSERT_TRUE(std::holds_alternative<ExprError>(member));
+    EXPECT_EQ(E("F(x, y, z)").message.find("unknown function 'F'"), 0u);
+}
+
 TEST(ExprTest, EvaluatesLikeTheFormula) {
     ExprProgram f =
         P("2*x^3 - pow(abs(y), 0.5) + select(z, sin(x), cos(y)) + min(x, y, z) + "

@@ -95,15 +95,16 @@ const std::vector<std::string> &Pigments() {
 
 // Each pigment body imported (with `opt`) and evaluated at 12 random points, and by POV-Ray
 // 3.7 from a scene written in `dir` (so that the files the pigments name are found beside it):
-// every channel within 1e-6.
+// every channel within 1e-6. `prelude` (declarations the bodies use) opens both scenes.
 void ExpectPigmentsMatchPovRay(const std::vector<std::string> &bodies,
-                               const std::filesystem::path &dir, PovImportOptions opt = {}) {
+                               const std::filesystem::path &dir, PovImportOptions opt = {},
+                               const std::string &prelude = "") {
     const unsigned seed = 23;
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-2, 2);
     std::ostringstream pov;
     pov.precision(17);
-    pov << "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n";
+    pov << "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n" << prelude;
     struct Sample {
         int pigment;
         Point3 p;
@@ -112,11 +113,9 @@ void ExpectPigmentsMatchPovRay(const std::vector<std::string> &bodies,
     std::vector<std::shared_ptr<const PigmentDesc>> imported;
     for (size_t i = 0; i < bodies.size(); ++i) {
         const std::string &body = bodies[i];
-        PovImportResult r = Import(
-            "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n"
-            "sphere { 0, 1 pigment { " +
-                body + " } }\n",
-            opt);
+        PovImportResult r = Import("#version 3.7;\nglobal_settings { assumed_gamma 1 }\n" +
+                                       prelude + "sphere { 0, 1 pigment { " + body + " } }\n",
+                                   opt);
         ASSERT_TRUE(r.approximations.empty()) << body << ": " << r.approximations.front();
         imported.push_back(r.scene.objects.at(0).material->pigment);
         ASSERT_TRUE(imported.back()) << body;
@@ -174,6 +173,46 @@ TEST(PovPattern, PigmentsMatchPovRay) {
     if (!zs::testing_util::HavePovray()) GTEST_SKIP() << "povray not on PATH";
     TempDir dir;
     ExpectPigmentsMatchPovRay(Pigments(), dir.path);
+}
+
+// Function patterns: expressions in x, y, z (wrapped above 1, negative values taken modulo 1
+// by the wave), calling pattern functions (their values, waves and transforms included) and
+// pigment functions by every member POV-Ray names; functions.inc's eval_pigment, which calls a
+// pigment function while the scene is read; and average pigments, weighted or not.
+TEST(PovPattern, FunctionAndAveragePigmentsMatchPovRay) {
+    if (!zs::testing_util::HavePovray()) GTEST_SKIP() << "povray not on PATH";
+    TempDir dir;
+    const std::string prelude =
+        "#include \"functions.inc\"\n"
+        "#declare Wood = function { pattern { wood turbulence 0.05 scale 0.3 } }\n"
+        "#declare Gran = function { pattern { granite scale 2 } }\n"
+        "#declare Check = function { pattern { checker scale 0.4 } }\n"
+        "#declare Waved = function { pattern { gradient x sine_wave frequency 2 } }\n"
+        "#declare Pig = function { pigment { bozo color_map { [0 rgbft <1, 0, 0, 0.2, 0.1>] "
+        "[1 rgbft <0, 0.5, 1, 0, 0.4>] } scale 0.5 } }\n"
+        "#declare Plain = function { pigment { rgb <0.2, 0.4, 0.6> } }\n"
+        "#declare Near = eval_pigment(pigment { bozo scale 0.3 }, <0.1, 0.2, 0.3>);\n"
+        "#declare NearRed = Near.red;\n"
+        "#declare Twice = function(a, b, c) { Wood(a, b, c) * 2 + Gran(c, b, a) }\n";
+    ExpectPigmentsMatchPovRay(
+        {
+            "function { x * y + z } color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] }",
+            "function { 0.5 * Wood(x, y, z) + 0.5 * Gran(3 * x, y, z) } "
+            "color_map { [0 rgb 1] [0.7 rgb <0.9, 0.8, 0.3>] [1 rgb <1, 0.6, 0.3>] }",
+            "function { Check(x, y, z) * 0.5 + Waved(x, y, z) * 0.5 } scale 0.7",
+            "function { Pig(x, y, z).red + Pig(x, y, z).gray } color_map { [0 rgb 0] [1 rgb 1] }",
+            "function { Pig(x, y, z).x * Pig(y, z, x).y + Pig(x, x, z).z } rotate 20*y",
+            "function { Pig(x, y, z).filter + Pig(x, y, z).transmit + Pig(x, y, z).t } "
+            "color_map { [0 rgb <0, 0, 1>] [1 rgb <1, 1, 0>] }",
+            "function { Plain(x, y, z).green + NearRed } color_map { [0 rgb 0] [1 rgb 1] }",
+            "function { Twice(x, y, z) } frequency 3 color_map { [0 rgb 0] [1 rgb 1] }",
+            "function { -x * 0.7 } color_map { [0 rgb 0] [1 rgb <0, 1, 0>] } turbulence 0.2",
+            "average pigment_map { [1 checker rgb 1, rgb 0] [2 rgbf <1, 0, 0, 0.5>] "
+            "[0.5 bozo scale 0.3] }",
+            "average pigment_map { [function { abs(x) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]"
+            " [gradient y color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }] } scale 0.8",
+        },
+        dir.path, {}, prelude);
 }
 
 // Image maps: zeroset's own 8-bit RGBA and 16-bit grey PNGs (stored samples chosen at random),

@@ -1045,6 +1045,61 @@ TEST(PovImport, ImageMaps) {
               std::string::npos);
 }
 
+// Function patterns: the body translated with the pattern and pigment functions it calls, each
+// once (two #local functions of one name from two macro calls stay two); a function a macro's
+// function names is the one it meant there (math.inc's fn_Gradient); a function's name alone is
+// a value; pattern functions in an isosurface, a pigment function without a member and an
+// average without a map are errors at their place. (Values: PovPattern tests.)
+TEST(PovImport, FunctionPatterns) {
+    PovImportResult r = Import(R"(
+#version 3.7;
+#declare W = function { pattern { wood scale 0.5 } }
+#declare P = function { pigment { checker rgb 1, rgb 0 } }
+#macro Local(S) #local L = function { pattern { bozo scale S } } function { L(x, y, z) } #end
+#declare F1 = Local(1)
+#declare F2 = Local(2)
+#macro Doubled(Fn) function { Fn(x, y, z) * 2 } #end
+#declare D = Doubled(W)
+#declare Same = W;
+sphere { 0, 1 pigment { function { W(x, y, z) + W(y, x, z) + P(x, y, z).gray + P(x, y, z).x } } }
+sphere { 0, 1 pigment { function { F1(x, y, z) + F2(x, y, z) + D(x, y, z) + Same(x, y, z) } } }
+)");
+    ASSERT_TRUE(r.approximations.empty()) << r.approximations.front();
+    const PatternDesc &a = r.scene.objects.at(0).material->pigment->pattern;
+    ASSERT_EQ(a.kind, PatternDesc::Kind::Function);
+    ASSERT_TRUE(a.function);
+    ASSERT_EQ(a.function->functions.size(), 2u);
+    EXPECT_EQ(a.function->functions[0].name, "W");
+    EXPECT_FALSE(a.function->functions[0].pigment);
+    EXPECT_EQ(a.function->functions[1].name, "P");
+    EXPECT_TRUE(a.function->functions[1].pigment);
+    EXPECT_EQ(a.function->expression, "W(x, y, z) + W(y, x, z) + P.gray(x, y, z) + P.red(x, y, z)");
+    const FunctionPatternDesc &b = *r.scene.objects.at(1).material->pigment->pattern.function;
+    // L, L again (another function), W by the name the macro called it (Same is W too).
+    ASSERT_EQ(b.functions.size(), 3u);
+    EXPECT_EQ(b.functions[0].name, "L");
+    EXPECT_EQ(b.functions[1].name, "L_2");
+    EXPECT_EQ(b.functions[2].name, "Fn");
+    EXPECT_EQ(*b.functions[2].source, *a.function->functions[0].source);
+    EXPECT_NE(b.functions[0].source, b.functions[1].source);
+    EXPECT_NE(ErrorOf("#declare W = function { pattern { bozo } }\n"
+                      "isosurface { function { W(x, y, z) - 0.5 } }")
+                  .find("test.pov:2:25: error: 'W' is a pattern function: zeroset models those in "
+                        "pigments"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("#declare P = function { pigment { bozo } }\n"
+                      "sphere { 0, 1 pigment { function { P(x, y, z) } } }")
+                  .find("test.pov:2:36: error: 'P' is a pigment function: it needs a member"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("#declare P = function { pigment { bozo } }\n"
+                      "sphere { 0, 1 pigment { function { P(x, y, z).q } } }")
+                  .find("unknown member .q of pigment function 'P'"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { average } }")
+                  .find("test.pov:1:25: error: an average pigment needs a pigment_map"),
+              std::string::npos);
+}
+
 // Colours as POV-Ray 3.7 reads them (each value measured with its function { pigment { } }):
 // component keywords after any colour, an rgb vector's 4th and 5th numbers as filter and
 // transmit, a pigment identifier followed by a colour replacing its colour from black; a

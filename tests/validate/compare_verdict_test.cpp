@@ -328,6 +328,27 @@ box { <1.3, -1, -0.7>, <2.7, 0.9, 0.7>
 )");
 }
 
+// Function patterns over pattern and pigment functions (declared before the objects in the
+// re-export), a normal made of one, and an average pigment, as a user's woods and gamma
+// corrections write them.
+TEST(CompareAppearance, FunctionAndAveragePigments) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("functions", R"(
+light_source { <3, 6, -6> rgb 1 }
+#declare Wood = function { pattern { wood turbulence 0.02 scale 0.1 } }
+#declare Gran = function { pattern { granite scale 4 } }
+#declare Pig = function { pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> scale 0.4 } }
+plane { y, -1 pigment { function { 0.5 * Wood(x, y, z) + 0.5 * Gran(10 * x, y, z) }
+                        color_map { [0 rgb 1] [0.7 rgb <0.9, 0.8, 0.3>] [1 rgb <1, 0.6, 0.3>] } } }
+sphere { <-1.2, 0, 0>, 0.9 pigment { function { Pig(x, y, z).red * 0.5 + Pig(2 * x, y, z).gray }
+                                     color_map { [0 rgb 0] [1 rgb <0.2, 1, 0.3>] } } }
+sphere { <1.2, 0, 0>, 0.9
+  pigment { average pigment_map { [1 rgb <1, 0.5, 0>] [function { abs(y) } scale 0.5
+                                                       color_map { [0 rgb 0] [1 rgb 1] }] } }
+  normal { function { Gran(x, y, z) } 0.4 } }
+)");
+}
+
 TEST(CompareAppearance, GlassRefractionFadingAndFilteredShadows) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     ExpectCountedPass("glass", R"(
