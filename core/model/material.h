@@ -348,6 +348,16 @@ struct SlopeMapEntry {
 // wrinkles use their noise gradients (POV-Ray's normal-only forms), ripples and waves the
 // directions to their sources (as POV-Ray always does for them); every other pattern its slope,
 // from samples `accuracy` apart, shaped by the slope map.
+struct NormalDesc;
+
+// A normal map's entry: at `value` (a weight, in an average), the normal perturbed by `normal`
+// (null: as it comes), in the enclosing normal's pattern space at the point its warps moved.
+struct NormalMapEntry {
+    double value = 0;
+    std::shared_ptr<const NormalDesc> normal;
+    inline bool operator==(const NormalMapEntry &o) const;
+};
+
 struct NormalDesc {
     enum class Form { Slope, Bumps, Dents, Wrinkles };
     Form form = Form::Slope;
@@ -355,9 +365,18 @@ struct NormalDesc {
     double amount = 0.5;     // bump_size
     double accuracy = 0.02;  // POV-Ray's accuracy (sample spacing)
     std::vector<SlopeMapEntry> slopeMap;
+    // normal_map { [v N] ... } on a continuous pattern, a normal per cell (checker normal { },
+    // normal { }: one entry per cell, valued by its index), or `average normal_map { [w N] ... }`
+    // (pattern Average): the pattern's value picks the entries and blends their normals (POV-Ray's
+    // Perturb_Normal); the average weighs them all. Empty: the pattern's own bumps or slope.
+    std::vector<NormalMapEntry> normalMap;
     Transform objectFromPattern;  // as PigmentDesc's
     bool operator==(const NormalDesc &o) const = default;
 };
+
+bool NormalMapEntry::operator==(const NormalMapEntry &o) const {
+    return value == o.value && (normal == o.normal || (normal && o.normal && *normal == *o.normal));
+}
 
 struct TextureMapDesc;
 
@@ -482,12 +501,20 @@ void ForEachPattern(const PatternDesc &pat, F &&f) {
             if (c.source) ForEachPattern(*c.source, f);
 }
 
+// The same for a normal's pattern and its map entries' normals.
+template <class F>
+void ForEachPattern(const NormalDesc &nd, F &&f) {
+    ForEachPattern(nd.pattern, f);
+    for (const NormalMapEntry &e : nd.normalMap)
+        if (e.normal) ForEachPattern(*e.normal, f);
+}
+
 // The same for every pattern of a material: its pigment's, normal's, layers', patterned
 // texture's and interior texture's.
 template <class F>
 void ForEachPattern(const Material &m, F &&f) {
     if (m.pigment) ForEachPattern(*m.pigment, f);
-    if (m.normal) ForEachPattern(m.normal->pattern, f);
+    if (m.normal) ForEachPattern(*m.normal, f);
     for (const Material &layer : m.under) ForEachPattern(layer, f);
     if (m.textureMap) {
         ForEachPattern(m.textureMap->pattern, f);

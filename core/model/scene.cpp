@@ -105,8 +105,28 @@ void CheckPattern(const PatternDesc &p, const Transform &objectFromPattern, cons
         for (const FunctionPatternDesc::Called &c : p.function->functions)
             if (!c.source) Fail(loc, what + " function pattern calls '" + c.name + "', not given");
     }
-    if (p.kind == PatternDesc::Kind::Average && what != "pigment")
-        Fail(loc, "the average pattern is a pigment's only");
+    if (p.kind == PatternDesc::Kind::Average && what != "pigment" && what != "normal")
+        Fail(loc, "the average pattern is a pigment's or a normal's only");
+}
+
+void CheckNormal(const NormalDesc &n, const FileLoc &loc, int depth) {
+    if (depth > 16) Fail(loc, "normals nested deeper than 16 (normal maps)");
+    if (!std::isfinite(n.amount) || !(n.accuracy > 0) || !std::isfinite(n.accuracy))
+        Fail(loc, "normal bump_size must be finite and accuracy > 0");
+    for (const SlopeMapEntry &e : n.slopeMap)
+        if (!std::isfinite(e.value) || !std::isfinite(e.height) || !std::isfinite(e.slope))
+            Fail(loc, "normal slope map is not finite");
+    CheckPattern(n.pattern, n.objectFromPattern, loc, "normal");
+    if (n.pattern.kind == PatternDesc::Kind::Average && n.normalMap.empty())
+        Fail(loc, "an average normal needs a normal map");
+    for (size_t i = 0; i < n.normalMap.size(); ++i) {
+        const NormalMapEntry &e = n.normalMap[i];
+        if (!std::isfinite(e.value)) Fail(loc, "normal map value is not finite");
+        if (n.pattern.kind != PatternDesc::Kind::Average && i > 0 &&
+            e.value < n.normalMap[i - 1].value)
+            Fail(loc, "normal map values must not decrease");
+        if (e.normal) CheckNormal(*e.normal, loc, depth + 1);
+    }
 }
 
 void CheckMaterial(const Material &m, const FileLoc &loc) {
@@ -133,15 +153,7 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
         if (!Finite(v)) Fail(loc, "material value is not finite");
     if (!Finite(m.fadeColor)) Fail(loc, "material fade_color is not finite");
     if (!(m.ior > 0)) Fail(loc, "ior must be > 0, got " + FormatDouble(m.ior));
-    if (m.normal) {
-        const NormalDesc &n = *m.normal;
-        if (!std::isfinite(n.amount) || !(n.accuracy > 0) || !std::isfinite(n.accuracy))
-            Fail(loc, "normal bump_size must be finite and accuracy > 0");
-        for (const SlopeMapEntry &e : n.slopeMap)
-            if (!std::isfinite(e.value) || !std::isfinite(e.height) || !std::isfinite(e.slope))
-                Fail(loc, "normal slope map is not finite");
-        CheckPattern(n.pattern, n.objectFromPattern, loc, "normal");
-    }
+    if (m.normal) CheckNormal(*m.normal, loc, 0);
     if (m.pigment) {
         const PigmentDesc &p = *m.pigment;
         auto finite = [](const ColorFT &c) {

@@ -241,7 +241,7 @@ double Waves(const PatternDesc &pat, const Point3 &p, bool ripples) {
     return ripples ? 0.5 * (1 + sum / n) : 0.2 * (2.5 + sum / n);
 }
 
-double Shaped(const PatternDesc &pat, double v);
+double Shaped(const PatternDesc &pat, double v);  // defined below
 
 // A function pattern's calls: pattern functions give their pattern's value, pigment functions
 // one of their colour's components (the order of FunctionPatternNames).
@@ -257,12 +257,9 @@ class FunctionCalls final : public ExprCalls {
             }
             if (!c.source) return 0;
             const Point3 q = c.source->objectFromPattern.ApplyInversePoint({x, y, z});
-            if (!c.pigment) {  // POV-Ray's f_pattern: the warped point's shaped value
-                const PatternDesc &pat = c.source->pattern;
-                const Point3 w = WarpedPoint(pat, q);
-                return pat.Discrete() ? Shaped(pat, PatternValueWarped(pat, w))
-                                      : PatternValueWarped(pat, w);
-            }
+            // POV-Ray's f_pattern: the warped point's shaped value (a discrete pattern's cell
+            // index as it is: POV-Ray gives those patterns no frequency).
+            if (!c.pigment) return PatternValue(c.source->pattern, q);
             const ColorFT col = PigmentColor(*c.source, q);
             switch (index) {
                 case 0:
@@ -712,66 +709,117 @@ double SlopeMapAt(const std::vector<SlopeMapEntry> &map, double v) {
 }
 }  // namespace
 
-Vec3 PerturbedNormal(const NormalDesc &nd, const Transform &patternFromRender, const Point3 &p,
-                     const Vec3 &n) {
-    // Into pattern space (normals transform by the inverse transpose), through the transforms
-    // among the warps (POV-Ray's Warp_Normal), perturbed, and back.
-    Transform toPattern = patternFromRender;
+namespace {
+Vec3 Perturbed(const NormalDesc &nd, const Point3 &p, const Vec3 &n);
+
+// A map entry's normal: the entry's normal in its own space (relative to the enclosing
+// pattern's), perturbed there at the enclosing warped point q, and back.
+Vec3 EntryNormal(const NormalMapEntry &e, const Point3 &q, const Vec3 &n) {
+    if (!e.normal) return n;
+    const Transform &t = e.normal->objectFromPattern;
+    const Vec3 inner =
+        Perturbed(*e.normal, t.ApplyInversePoint(q), Normalize(t.Inverse().ApplyNormal(n)));
+    return Normalize(t.ApplyNormal(inner));
+}
+
+// nd's perturbation of the unit normal n at p, both in nd's pattern space (before its warps);
+// the result a unit normal in the same space (POV-Ray's Perturb_Normal).
+Vec3 Perturbed(const NormalDesc &nd, const Point3 &p, const Vec3 &n) {
+    // Through the transforms among the warps (POV-Ray's Warp_Normal), perturbed, and back.
+    Transform toWarped;
     for (const WarpDesc &w : nd.pattern.warps)
-        if (w.kind == WarpDesc::Kind::Transform) toPattern = w.transform.Inverse() * toPattern;
-    Vec3 np = Normalize(toPattern.ApplyNormal(n));
-    const Point3 q = WarpedPoint(nd.pattern, patternFromRender.ApplyPoint(p));
+        if (w.kind == WarpDesc::Kind::Transform) toWarped = w.transform.Inverse() * toWarped;
+    Vec3 np = Normalize(toWarped.ApplyNormal(n));
+    const Point3 q = WarpedPoint(nd.pattern, p);
     using F = NormalDesc::Form;
-    switch (nd.form) {
-        case F::Bumps:
-            np += DNoise(q) * nd.amount;
-            break;
-        case F::Dents: {
-            const double v = Noise(q, nd.pattern.noiseGenerator);
-            np += DNoise(q) * (v * v * v * nd.amount);
-            break;
+    using K = PatternDesc::Kind;
+    if (nd.pattern.kind == K::Average) {  // POV-Ray's Do_Average_Normals
+        Vec3 sum{0, 0, 0};
+        double total = 0;
+        for (const NormalMapEntry &e : nd.normalMap) {
+            sum += EntryNormal(e, q, np) * e.value;
+            total += e.value;
         }
-        case F::Wrinkles: {
-            Vec3 sum;
-            double scale = 1;
-            for (int i = 0; i < 10; ++i, scale *= 2) {
-                const Vec3 d = DNoise(q * scale);
-                sum += Vec3{std::abs(d.x / scale), std::abs(d.y / scale), std::abs(d.z / scale)};
+        if (total != 0) np = sum * (1 / total);
+    } else if (!nd.normalMap.empty()) {
+        // The entries either side of the pattern's value, blended linearly by it.
+        const std::vector<NormalMapEntry> &map = nd.normalMap;
+        const double v = PatternValueWarped(nd.pattern, q);
+        if (v >= map.back().value) {
+            np = EntryNormal(map.back(), q, np);
+        } else {
+            size_t next = 0;
+            while (v > map[next].value) ++next;
+            if (next == 0 || v == map[next].value) {
+                np = EntryNormal(map[next], q, np);
+            } else {
+                const NormalMapEntry &a = map[next - 1], &b = map[next];
+                const double wb = (v - a.value) / (b.value - a.value);
+                np = EntryNormal(a, q, np) * (1 - wb) + EntryNormal(b, q, np) * wb;
             }
-            np += sum * nd.amount;
-            break;
         }
-        case F::Slope: {
-            using K = PatternDesc::Kind;
-            if (nd.pattern.kind == K::Ripples || nd.pattern.kind == K::Waves) {
-                // Each source pushes the normal along the direction from it, by its wave.
-                const PatternDesc &pat = nd.pattern;
-                const bool ripples = pat.kind == K::Ripples;
-                const int n = std::clamp(pat.waves, 1, kMaxPatternWaves);
-                const std::vector<WaveSource> &sources = WaveSources();
-                for (int i = 0; i < n; ++i) {
-                    const WaveSource &w = sources[size_t(i)];
-                    const Vec3 d = q - w.at;
-                    double length = Length(d);
-                    if (length == 0) length = 1;
-                    const double f = ripples ? 1 : w.frequency;
-                    const double s =
-                        Cycloidal(length * pat.frequency * f + pat.phase) * nd.amount / f;
-                    np += d * (s / (length * n));
-                }
+    } else {
+        switch (nd.form) {
+            case F::Bumps:
+                np += DNoise(q) * nd.amount;
+                break;
+            case F::Dents: {
+                const double v = Noise(q, nd.pattern.noiseGenerator);
+                np += DNoise(q) * (v * v * v * nd.amount);
                 break;
             }
-            // The pattern's slope from four samples around the point (POV-Ray's fudge factor
-            // -5 and its 0.02 reference accuracy).
-            const double amount = nd.amount * -5.0 * (0.02 / nd.accuracy);
-            for (const Vec3 &v : kPyramid)
-                np += v * (SlopeMapAt(nd.slopeMap,
-                                      PatternValueWarped(nd.pattern, q + v * nd.accuracy)) *
-                           amount);
-            break;
+            case F::Wrinkles: {
+                Vec3 sum;
+                double scale = 1;
+                for (int i = 0; i < 10; ++i, scale *= 2) {
+                    const Vec3 d = DNoise(q * scale);
+                    sum +=
+                        Vec3{std::abs(d.x / scale), std::abs(d.y / scale), std::abs(d.z / scale)};
+                }
+                np += sum * nd.amount;
+                break;
+            }
+            case F::Slope: {
+                if (nd.pattern.kind == K::Ripples || nd.pattern.kind == K::Waves) {
+                    // Each source pushes the normal along the direction from it, by its wave.
+                    const PatternDesc &pat = nd.pattern;
+                    const bool ripples = pat.kind == K::Ripples;
+                    const int n = std::clamp(pat.waves, 1, kMaxPatternWaves);
+                    const std::vector<WaveSource> &sources = WaveSources();
+                    for (int i = 0; i < n; ++i) {
+                        const WaveSource &w = sources[size_t(i)];
+                        const Vec3 d = q - w.at;
+                        double length = Length(d);
+                        if (length == 0) length = 1;
+                        const double f = ripples ? 1 : w.frequency;
+                        const double s =
+                            Cycloidal(length * pat.frequency * f + pat.phase) * nd.amount / f;
+                        np += d * (s / (length * n));
+                    }
+                    break;
+                }
+                // The pattern's slope from four samples around the point (POV-Ray's fudge
+                // factor -5 and its 0.02 reference accuracy); a discrete pattern's cell index
+                // steps at the cells' edges.
+                const double amount = nd.amount * -5.0 * (0.02 / nd.accuracy);
+                for (const Vec3 &v : kPyramid)
+                    np += v * (SlopeMapAt(nd.slopeMap,
+                                          PatternValueWarped(nd.pattern, q + v * nd.accuracy)) *
+                               amount);
+                break;
+            }
         }
     }
-    return Normalize(toPattern.Inverse().ApplyNormal(Normalize(np)));
+    return Normalize(toWarped.Inverse().ApplyNormal(Normalize(np)));
+}
+}  // namespace
+
+Vec3 PerturbedNormal(const NormalDesc &nd, const Transform &patternFromRender, const Point3 &p,
+                     const Vec3 &n) {
+    // Into pattern space (normals transform by the inverse transpose), perturbed, and back.
+    const Vec3 inPattern = Normalize(patternFromRender.ApplyNormal(n));
+    const Vec3 r = Perturbed(nd, patternFromRender.ApplyPoint(p), inPattern);
+    return Normalize(patternFromRender.Inverse().ApplyNormal(r));
 }
 
 }  // namespace zs

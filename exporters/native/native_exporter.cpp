@@ -569,6 +569,15 @@ class Writer {
             }
             n.Add("slope_map", std::move(map));
         }
+        if (!nd.normalMap.empty()) {
+            Node map = SeqNode();
+            for (const NormalMapEntry &e : nd.normalMap) {
+                Node entry = SeqNode();
+                entry.Push(Num(e.value)).Push(e.normal ? Normal(*e.normal) : Scalar("null"));
+                map.Push(std::move(entry));
+            }
+            n.Add("normal_map", std::move(map));
+        }
         return n;
     }
 

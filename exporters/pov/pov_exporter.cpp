@@ -466,14 +466,30 @@ class PovWriter {
             s += " noise_generator " + std::to_string(p.noiseGenerator);
         return s;
     }
-    std::string NormalText(const NormalDesc &n) const {
+    std::string NormalText(const NormalDesc &n) const { return "normal { " + NormalBody(n) + " }"; }
+    std::string NormalBody(const NormalDesc &n) const {
         using F = NormalDesc::Form;
-        std::string s = "normal { ";
+        std::string s;
         s += n.form == F::Bumps      ? std::string("bumps")
              : n.form == F::Dents    ? std::string("dents")
              : n.form == F::Wrinkles ? std::string("wrinkles")
                                      : PatternText(n.pattern);
+        // A discrete pattern's normals follow it, one a cell; a normal map is a modifier.
+        // An entry that perturbs nothing is bumps of size 0 (POV-Ray wants a pattern).
+        const bool cells = n.pattern.Discrete() && !n.normalMap.empty();
+        auto entry = [&](const NormalMapEntry &e) {
+            return e.normal ? NormalBody(*e.normal) : std::string("bumps 0");
+        };
+        if (cells)
+            for (size_t i = 0; i < n.normalMap.size(); ++i)
+                s += (i ? ", normal { " : " normal { ") + entry(n.normalMap[i]) + " }";
         s += ", " + PovNumber(n.amount);
+        if (!cells && !n.normalMap.empty()) {
+            s += " normal_map {";
+            for (const NormalMapEntry &e : n.normalMap)
+                s += " [" + PovNumber(e.value) + " " + entry(e) + "]";
+            s += " }";
+        }
         if (n.form == F::Slope)
             s += PatternModifiers(n.pattern);
         else if (n.pattern.noiseGenerator != PatternDesc{}.noiseGenerator)
@@ -488,7 +504,7 @@ class PovWriter {
         }
         s += WarpsText(n.pattern);
         if (!n.objectFromPattern.IsIdentity()) s += " " + MatrixText(n.objectFromPattern);
-        return s + " }";
+        return s;
     }
     std::string LayerText(const Material &m) const { return "texture { " + LayerBody(m) + " }"; }
     // What goes inside texture { }: a plain texture's pigment, normal and finish, or a

@@ -550,7 +550,8 @@ class Reader : private YamlReader {
 
     NormalDesc ReadNormal(const YAML::Node &n) const {
         ExpectMap(n, "a normal");
-        CheckKeys(n, "a normal", PatternKeys({"form", "bump_size", "accuracy", "slope_map"}));
+        CheckKeys(n, "a normal",
+                  PatternKeys({"form", "bump_size", "accuracy", "slope_map", "normal_map"}));
         NormalDesc nd;
         const PigmentDesc pig = ReadPigment(n, false);
         nd.pattern = pig.pattern;
@@ -577,7 +578,30 @@ class Reader : private YamlReader {
                 nd.slopeMap.push_back({x[0], x[1], x[2]});
             }
         }
-        if (nd.pattern.Discrete()) Fail(n, "a normal's pattern cannot be a discrete one");
+        // normal_map: [value, normal] items (null: the normal as it comes); for a discrete
+        // pattern one a cell, valued by its index; for average the weights.
+        if (const YAML::Node v = n["normal_map"]; v.IsDefined()) {
+            ExpectList(v, "'normal_map' (items like [value, {normal}] or [value, null])");
+            for (const YAML::Node &e : v) {
+                if (!e.IsSequence() || e.size() != 2)
+                    Fail(e, "expected a normal map entry [value, {normal}], got " + Describe(e));
+                NormalMapEntry entry;
+                entry.value = Number(e[0]);
+                if (!e[1].IsNull()) {
+                    if (++pigmentDepth_ > kMaxPigmentDepth)
+                        Fail(e[1],
+                             "normals nested deeper than " + std::to_string(kMaxPigmentDepth));
+                    entry.normal = std::make_shared<const NormalDesc>(ReadNormal(e[1]));
+                    --pigmentDepth_;
+                }
+                if (nd.pattern.kind != PatternDesc::Kind::Average && !nd.normalMap.empty() &&
+                    entry.value < nd.normalMap.back().value)
+                    Fail(e, "normal map values must not decrease");
+                nd.normalMap.push_back(std::move(entry));
+            }
+        }
+        if (nd.pattern.kind == PatternDesc::Kind::Average && nd.normalMap.empty())
+            Fail(n, "an average normal needs a 'normal_map'");
         return nd;
     }
 

@@ -511,13 +511,17 @@ void ResolveNoise(std::shared_ptr<const PigmentDesc> &pig, const SceneNoise &sce
     pig = p;
 }
 
+void ResolveNoise(std::shared_ptr<const NormalDesc> &normal, const SceneNoise &scene) {
+    if (!normal) return;
+    auto nd = std::make_shared<NormalDesc>(*normal);
+    ResolveNoise(nd->pattern, scene);
+    for (NormalMapEntry &e : nd->normalMap) ResolveNoise(e.normal, scene);
+    normal = nd;
+}
+
 void ResolveNoise(Material &m, const SceneNoise &scene) {
     ResolveNoise(m.pigment, scene);
-    if (m.normal) {
-        auto nd = std::make_shared<NormalDesc>(*m.normal);
-        ResolveNoise(nd->pattern, scene);
-        m.normal = nd;
-    }
+    ResolveNoise(m.normal, scene);
     for (Material &layer : m.under) ResolveNoise(layer, scene);
     if (m.textureMap) {
         auto map = std::make_shared<TextureMapDesc>(*m.textureMap);

@@ -655,8 +655,52 @@ struct TextureBuilder {
         return Cell{ToColorFT(p.ParseColor()), nullptr};
     }
 
-    // normal { [identifier] [pattern [amount]] modifiers }: the body after its '{'.
-    void NormalContents(Texture &tex, const Token &kw) {
+    // Skips to `close` at this nesting ('}' of a block whose '{' is read, ']' of a map entry).
+    void SkipTo(const Token &kw, const char *close) {
+        if (std::string_view(close) == "}") {
+            p.SkipBlockBody(kw);
+            return;
+        }
+        for (int depth = 0;;) {
+            const Token t = p.Next();
+            if (t.kind == TokKind::End) p.Fail(kw, std::string("not closed by '") + close + "'");
+            if (depth == 0 && t.IsPunct(close)) return;
+            if (t.IsPunct("{")) ++depth;
+            if (t.IsPunct("}")) --depth;
+        }
+    }
+
+    // A normal of a map or a cell: `body` up to `close` (a map entry's ']', a cell's '}'), from
+    // the default texture's normal; null where it perturbs nothing.
+    std::shared_ptr<const NormalDesc> InnerNormal(Texture &tex, const Token &at,
+                                                  const char *close) {
+        TextureReader::Nest guard(p, at);  // normals nest
+        Texture sub = p.DefaultTexture();
+        NormalContents(sub, at, close);
+        for (auto &a : sub.approximations) tex.approximations.push_back(a);
+        return sub.m.normal;
+    }
+
+    // normal_map { [value N] ... } after its keyword (an average's weights may be left out: 1).
+    std::vector<NormalMapEntry> ParseNormalMap(Texture &tex, const Token &kw, bool average) {
+        p.ExpectPunct("{", "after normal_map");
+        std::vector<NormalMapEntry> map;
+        while (!p.AcceptPunct("}")) {
+            const Token e = p.Next();
+            if (!e.IsPunct("[")) p.Fail(e, "expected '[' in normal_map");
+            NormalMapEntry entry;
+            entry.value = average && !p.FloatFollows() ? 1 : p.ParseListFloat("a map value");
+            p.AcceptPunct(",");
+            entry.normal = InnerNormal(tex, e, "]");
+            map.push_back(std::move(entry));
+        }
+        if (map.empty()) p.Fail(kw, "a normal_map needs at least one entry");
+        return map;
+    }
+
+    // normal { [identifier] [pattern [amount]] modifiers } up to `close` (consumed): a block's
+    // body after its '{', or a normal map entry's after its value.
+    void NormalContents(Texture &tex, const Token &kw, const char *close = "}") {
         Token first = p.Peek();
         std::shared_ptr<NormalDesc> nd;
         if (first.kind == TokKind::Identifier) {
@@ -669,44 +713,49 @@ struct TextureBuilder {
             }
         }
         using F = NormalDesc::Form;
+        using K = PatternDesc::Kind;
         static const std::map<std::string, F> kForms = {
             {"bumps", F::Bumps}, {"dents", F::Dents}, {"wrinkles", F::Wrinkles}};
         if (first.kind == TokKind::Identifier &&
-            (kForms.count(first.text) || ModelledPatterns().count(first.text))) {
+            (kForms.count(first.text) || ModelledPatterns().count(first.text)) &&
+            !first.IsWord("image_map")) {
             p.Next();
             nd = std::make_shared<NormalDesc>();
             auto form = kForms.find(first.text);
             if (form != kForms.end()) {
                 nd->form = form->second;
-                nd->pattern.kind = PatternDesc::Kind::Bozo;
+                nd->pattern.kind = K::Bozo;
             } else {
                 const PatternInfo &info = ModelledPatterns().at(first.text);
                 nd->pattern.kind = info.kind;
                 nd->pattern.wave = info.wave;
             }
             nd->pattern.noiseGenerator = 0;  // the scene's
-            if (nd->pattern.Discrete() || nd->pattern.kind == PatternDesc::Kind::Average ||
-                nd->pattern.kind == PatternDesc::Kind::ImageMap) {
-                // checker, hexagon and brick normals take a normal per cell; average a map.
-                p.NoteApproximation(tex, first, "normal pattern '" + first.text + "' (no bumps)");
-                p.Unget(first);
-                p.SkipBlockBody(kw);
-                return;
-            }
             PatternArguments(nd->pattern, first, tex);
+            // checker, hexagon and brick take a normal per cell (or, without, step at the
+            // cells' edges).
+            if (nd->pattern.Discrete() && p.Peek().IsWord("normal")) {
+                for (int i = 0; i < nd->pattern.Cells(); ++i) {
+                    if (i > 0) p.AcceptPunct(",");
+                    if (!p.Peek().IsWord("normal")) break;
+                    const Token cell = p.Next();
+                    p.ExpectPunct("{", "after normal");
+                    nd->normalMap.push_back({double(i), InnerNormal(tex, cell, "}")});
+                }
+            }
             p.AcceptPunct(",");
             if (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("(") || p.Peek().IsPunct("-"))
                 nd->amount = p.ParseFloat("a bump size");
         } else if (first.kind == TokKind::Identifier && kPatterns.count(first.text)) {
             p.NoteApproximation(tex, first, "normal pattern '" + first.text + "' (no bumps)");
-            p.SkipBlockBody(kw);
+            SkipTo(kw, close);
             return;
         }
         std::vector<TransformOp> ops;
         while (true) {
             Token m = p.Next();
             if (m.kind == TokKind::End) p.Fail(kw, "normal not closed");
-            if (m.IsPunct("}")) break;
+            if (m.IsPunct(close)) break;
             if (m.IsPunct("{")) {
                 p.SkipBlockBody(m);
                 continue;
@@ -723,6 +772,11 @@ struct TextureBuilder {
                 if (!(nd->accuracy > 0)) p.Fail(m, "a normal's accuracy must be > 0");
             } else if (w == "slope_map") {
                 nd->slopeMap = ParseSlopeMap(m);
+            } else if (w == "normal_map") {
+                if (pat.Discrete())
+                    p.Fail(m, "a normal_map on " + std::string(kPatternNames[int(pat.kind)]) +
+                                  " (POV-Ray: its normals are listed after it, normal { }, ...)");
+                nd->normalMap = ParseNormalMap(tex, m, pat.kind == PatternDesc::Kind::Average);
             } else if (w != "mortar" && w != "brick_size" && PatternModifier(pat, m)) {
             } else if (w == "warp") {
                 AddWarp(m, pat, nd->objectFromPattern, ops, tex);
@@ -739,6 +793,8 @@ struct TextureBuilder {
             td.ops = ops;
             nd->objectFromPattern = td.Compose() * nd->objectFromPattern;
         }
+        if (nd && nd->pattern.kind == PatternDesc::Kind::Average && nd->normalMap.empty())
+            p.Fail(kw, "an average normal needs a normal_map (POV-Ray: average must have map)");
         if (nd) tex.m.normal = nd;
     }
 

@@ -597,8 +597,9 @@ TEST(NativeExport, CellularWaveAndPigmentPatternsRoundTrip) {
     EXPECT_EQ(a.rgbft, b.rgbft);
 }
 
-// Function patterns (their expression and the pattern and pigment functions it calls) and
-// average pigments (weights in any order) read back as they were, and render the same.
+// Function patterns (their expression and the pattern and pigment functions it calls), average
+// pigments (weights in any order) and normal maps (per cell, nested, averaged) read back as they
+// were, and render the same.
 TEST(NativeExport, FunctionAndAveragePigmentsRoundTrip) {
     const std::string yaml = R"yaml(zeroset: 1
 camera: {location: [0, 0, -4], look_at: [0, 0, 0]}
@@ -617,6 +618,23 @@ objects:
               pattern: checker
               colors: [[1, 0, 0], {pattern: bozo, color_map: [[0, [0, 0, 1]], [1, [1, 1, 1]]]}]
         color_map: [[0, [0, 0, 0]], [1, [1, 0.5, 0]]]
+  - sphere: {radius: 0.5, center: [-1.5, 0, 0]}
+    material:
+      color: [0.8, 0.8, 0.8]
+      normal:
+        pattern: checker
+        normal_map:
+          - [0, {pattern: bozo, form: bumps, bump_size: 0.6, transform: [{scale: 0.1}]}]
+          - [1, null]
+  - sphere: {radius: 0.5, center: [0, 1.5, 0]}
+    material:
+      color: [0.8, 0.8, 0.8]
+      normal:
+        pattern: average
+        normal_map:
+          - [2, {pattern: ripples, bump_size: 1}]
+          - [1, {pattern: gradient, gradient: [1, 0, 0], bump_size: 0.5,
+                 normal_map: [[0, null], [1, {pattern: bozo, form: dents}]]}]
   - sphere: {radius: 0.5, center: [1.5, 0, 0]}
     material:
       pigment:

@@ -1100,6 +1100,44 @@ sphere { 0, 1 pigment { function { F1(x, y, z) + F2(x, y, z) + D(x, y, z) + Same
               std::string::npos);
 }
 
+// Normal maps: entries with their values and normals (in the outer pattern's space), a normal
+// per cell of a discrete pattern, an average's weights (1 where left out); a normal_map on a
+// discrete pattern and an average without one are errors at their place. (Images:
+// CompareAppearance.NormalMapsCellsAndAverages.)
+TEST(PovImport, NormalMaps) {
+    PovImportResult r = Import(R"(
+#version 3.7;
+sphere { 0, 1 normal { gradient y normal_map { [0.2 bumps 0.5 scale 0.1] [0.8 dents 1] } } }
+sphere { 0, 1 normal { checker normal { bumps 0.3 }, normal { ripples 0.4 translate x } } }
+sphere { 0, 1 normal { average normal_map { [2 bumps 1] [waves 0.5] } } }
+)");
+    ASSERT_TRUE(r.approximations.empty()) << r.approximations.front();
+    const NormalDesc &map = *r.scene.objects.at(0).material->normal;
+    ASSERT_EQ(map.normalMap.size(), 2u);
+    EXPECT_EQ(map.normalMap[0].value, 0.2);
+    ASSERT_TRUE(map.normalMap[0].normal);
+    EXPECT_EQ(map.normalMap[0].normal->form, NormalDesc::Form::Bumps);
+    EXPECT_EQ(map.normalMap[0].normal->objectFromPattern.ApplyPoint({1, 1, 1}),
+              (Point3{0.1, 0.1, 0.1}));
+    EXPECT_EQ(map.normalMap[1].normal->form, NormalDesc::Form::Dents);
+    const NormalDesc &cells = *r.scene.objects.at(1).material->normal;
+    EXPECT_EQ(cells.pattern.kind, PatternDesc::Kind::Checker);
+    ASSERT_EQ(cells.normalMap.size(), 2u);
+    EXPECT_EQ(cells.normalMap[1].value, 1);
+    EXPECT_EQ(cells.normalMap[1].normal->pattern.kind, PatternDesc::Kind::Ripples);
+    const NormalDesc &avg = *r.scene.objects.at(2).material->normal;
+    EXPECT_EQ(avg.pattern.kind, PatternDesc::Kind::Average);
+    ASSERT_EQ(avg.normalMap.size(), 2u);
+    EXPECT_EQ(avg.normalMap[0].value, 2);
+    EXPECT_EQ(avg.normalMap[1].value, 1);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 normal { checker normal_map { [0 bumps 1] } } }")
+                  .find("test.pov:1:32: error: a normal_map on checker"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 normal { average } }")
+                  .find("test.pov:1:15: error: an average normal needs a normal_map"),
+              std::string::npos);
+}
+
 // Colours as POV-Ray 3.7 reads them (each value measured with its function { pigment { } }):
 // component keywords after any colour, an rgb vector's 4th and 5th numbers as filter and
 // transmit, a pigment identifier followed by a colour replacing its colour from black; a

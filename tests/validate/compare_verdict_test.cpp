@@ -349,6 +349,26 @@ sphere { <1.2, 0, 0>, 0.9
 )");
 }
 
+// Normal maps: a normal per checker cell, a normal_map over a continuous pattern (entries
+// blended by its value), an average of normals, and a hexagon's edges (a discrete pattern's
+// slope), with transforms at every level (var_refl.pov's water is one).
+TEST(CompareAppearance, NormalMapsCellsAndAverages) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("normalmaps", R"(
+light_source { <5, 10, -5> rgb 1 }
+plane { y, -1 pigment { rgb 0.8 }
+  normal { checker normal { bumps 0.6 scale 0.1 }, normal { gradient x 0.8 scale 0.3 }
+           scale 1.5 } }
+sphere { <-1.5, 0, 0>, 1 pigment { rgb <1, 0.8, 0.6> }
+  normal { gradient y normal_map { [0.3 bumps 0.8 scale 0.1] [0.7 dents 1 scale 0.2]
+                                   [0.9 bumps 0] } scale 0.8 } }
+sphere { <1.2, 0, 0>, 1 pigment { rgb <0.6, 0.8, 1> }
+  normal { average normal_map { [1 ripples 1 scale 0.3] [2 wrinkles 0.8 scale 0.3]
+                                [waves 0.5] } rotate 20*z } }
+box { <-0.5, -1, -2.5>, <0.5, 0.2, -1.5> pigment { rgb 1 } normal { hexagon 0.7 scale 0.2 } }
+)");
+}
+
 TEST(CompareAppearance, GlassRefractionFadingAndFilteredShadows) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     ExpectCountedPass("glass", R"(
