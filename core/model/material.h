@@ -129,13 +129,16 @@ struct ImageMapDesc {
     // the scene's rule), -1 sRGB, else a power law.
     double gamma = 0;
     double repeatU = 1, repeatV = 1, offsetU = 0, offsetV = 0;
+    // normal { bump_map { } }: the image's heights, its values as stored unless `gamma` names
+    // the file's (POV-Ray does not gamma-correct bump maps), mapped as an image map.
+    bool bump = false;
     std::shared_ptr<const ImagePixels> pixels;  // read at import
     // The same file read the same way (whatever name the scene gave it).
     bool operator==(const ImageMapDesc &o) const {
         return path == o.path && mapType == o.mapType && interpolate == o.interpolate &&
                once == o.once && filterAll == o.filterAll && transmitAll == o.transmitAll &&
                gamma == o.gamma && repeatU == o.repeatU && repeatV == o.repeatV &&
-               offsetU == o.offsetU && offsetV == o.offsetV;
+               offsetU == o.offsetU && offsetV == o.offsetV && bump == o.bump;
     }
 };
 
@@ -365,6 +368,8 @@ struct NormalDesc {
     double amount = 0.5;     // bump_size
     double accuracy = 0.02;  // POV-Ray's accuracy (sample spacing)
     std::vector<SlopeMapEntry> slopeMap;
+    // pattern image_map: POV-Ray's bump_map, the image's greyscale × bump_size as a height
+    // field over its pixels, whose slope turns the normal.
     // normal_map { [v N] ... } on a continuous pattern, a normal per cell (checker normal { },
     // normal { }: one entry per cell, valued by its index), or `average normal_map { [w N] ... }`
     // (pattern Average): the pattern's value picks the entries and blends their normals (POV-Ray's

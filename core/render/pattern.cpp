@@ -595,13 +595,10 @@ void ImagePixel(const ImageMapDesc &im, const ImagePixels &px, double x, double 
 ColorFT ToColorFT(const double c[5]) {
     return {{float(c[0]), float(c[1]), float(c[2])}, float(c[3]), float(c[4])};
 }
-}  // namespace
 
-ColorFT ImageMapColor(const ImageMapDesc &im, const Point3 &p) {
-    if (!im.pixels || im.pixels->width <= 0 || im.pixels->height <= 0) return {{1, 1, 1}, 0, 1};
-    const ImagePixels &px = *im.pixels;
-    double x, y;
-    if (!ImagePlace(im, px, Held(p), x, y)) return {{1, 1, 1}, 0, 1};
+// The image's colour at pixel coordinates (x, y) as ImagePlace gives them, interpolated as the
+// map says (POV-Ray's image_colour_at).
+ColorFT ImageColorAt(const ImageMapDesc &im, const ImagePixels &px, double x, double y) {
     double sum[5] = {0, 0, 0, 0, 0}, c[5];
     if (im.interpolate == 0) {
         ImagePixel(im, px, x, y, c);
@@ -646,6 +643,51 @@ ColorFT ImageMapColor(const ImageMapDesc &im, const Point3 &p) {
         for (int k = 0; k < 5; ++k) sum[k] += c[k] * w[i];
     }
     return ToColorFT(sum);
+}
+
+// POV-Ray's bump_map: the heights (greyscale × amount) at the point's pixel and at the pixels
+// one left and one right of the row below make a triangle, whose normal, taken in a frame
+// around n (n up, the second axis across n and y), is the new normal. Unchanged outside a
+// `once` image.
+Vec3 BumpMapNormal(const ImageMapDesc &im, double amount, const Point3 &p, const Vec3 &n) {
+    if (!im.pixels || im.pixels->width <= 0 || im.pixels->height <= 0) return n;
+    const ImagePixels &px = *im.pixels;
+    double x, y;
+    if (!ImagePlace(im, px, Held(p), x, y)) return n;
+    auto wrap = [](double &v, int size) {
+        if (v < 0)
+            v += size;
+        else if (v >= size)
+            v -= size;
+    };
+    const double h1 = amount * ImageColorAt(im, px, x, y).rgb.Grey();
+    x -= 1, y += 1;
+    wrap(x, px.width), wrap(y, px.height);
+    const double h2 = amount * ImageColorAt(im, px, x, y).rgb.Grey();
+    x += 2;
+    wrap(x, px.width);
+    const double h3 = amount * ImageColorAt(im, px, x, y).rgb.Grey();
+    const Vec3 p1{0, h1, 0}, p2{-1, h2, 1}, p3{1, h3, 1};
+    const Vec3 bump = Normalize(Cross(p3 - p2, p1 - p2));
+    Vec3 up = n, across = Cross(up, Vec3{0, 1, 0});
+    double length = Length(across);
+    if (length < kPovEpsilon) {
+        up = {0, std::abs(n.y - 1) < kPovEpsilon ? 1.0 : -1.0, 0};
+        across = {1, 0, 0};
+        length = 1;
+    }
+    across = across * (1 / length);
+    const Vec3 third = Normalize(Cross(across, up));
+    return across * bump.x + up * bump.y - third * bump.z;
+}
+}  // namespace
+
+ColorFT ImageMapColor(const ImageMapDesc &im, const Point3 &p) {
+    if (!im.pixels || im.pixels->width <= 0 || im.pixels->height <= 0) return {{1, 1, 1}, 0, 1};
+    const ImagePixels &px = *im.pixels;
+    double x, y;
+    if (!ImagePlace(im, px, Held(p), x, y)) return {{1, 1, 1}, 0, 1};
+    return ImageColorAt(im, px, x, y);
 }
 
 ColorFT PigmentColor(const PigmentDesc &pig, const Point3 &p) {
@@ -741,6 +783,8 @@ Vec3 Perturbed(const NormalDesc &nd, const Point3 &p, const Vec3 &n) {
             total += e.value;
         }
         if (total != 0) np = sum * (1 / total);
+    } else if (nd.pattern.kind == K::ImageMap) {
+        if (nd.pattern.image) np = BumpMapNormal(*nd.pattern.image, nd.amount, q, np);
     } else if (!nd.normalMap.empty()) {
         // The entries either side of the pattern's value, blended linearly by it.
         const std::vector<NormalMapEntry> &map = nd.normalMap;

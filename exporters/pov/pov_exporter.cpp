@@ -470,9 +470,11 @@ class PovWriter {
     std::string NormalBody(const NormalDesc &n) const {
         using F = NormalDesc::Form;
         std::string s;
+        const bool bump = n.pattern.kind == PatternDesc::Kind::ImageMap && n.pattern.image;
         s += n.form == F::Bumps      ? std::string("bumps")
              : n.form == F::Dents    ? std::string("dents")
              : n.form == F::Wrinkles ? std::string("wrinkles")
+             : bump                  ? "bump_map " + ImageMapText(*n.pattern.image)
                                      : PatternText(n.pattern);
         // A discrete pattern's normals follow it, one a cell; a normal map is a modifier.
         // An entry that perturbs nothing is bumps of size 0 (POV-Ray wants a pattern).

@@ -553,7 +553,11 @@ class Reader : private YamlReader {
         CheckKeys(n, "a normal",
                   PatternKeys({"form", "bump_size", "accuracy", "slope_map", "normal_map"}));
         NormalDesc nd;
+        // An image_map normal is POV-Ray's bump_map.
+        readingBumpMap_ = n["pattern"].IsDefined() && n["pattern"].IsScalar() &&
+                          n["pattern"].Scalar() == "image_map";
         const PigmentDesc pig = ReadPigment(n, false);
+        readingBumpMap_ = false;
         nd.pattern = pig.pattern;
         nd.objectFromPattern = pig.objectFromPattern;
         if (const YAML::Node v = n["form"]; v.IsDefined()) {
@@ -728,6 +732,11 @@ class Reader : private YamlReader {
         how.gammaCorrect = !settings_.gammaOff;
         how.workingGamma = settings_.workingGamma;
         if (settings_.legacyOpacity) how.defaultGamma = settings_.workingGamma;
+        if (readingBumpMap_) {  // a normal's image: heights as stored, or linear from its gamma
+            im->bump = true;
+            how.gammaCorrect = im->gamma != 0;
+            how.workingGamma = how.defaultGamma = 1;
+        }
         if (im->gamma != 0) how.overrideGamma = true, how.fileGamma = im->gamma;
         auto pixels = std::make_shared<ImagePixels>();
         std::string error;
@@ -1306,8 +1315,9 @@ class Reader : private YamlReader {
     RenderSettings settings_;  // the scene's, read first
     const std::map<std::string, Material> *materials_ = nullptr;
     static constexpr int kMaxTextureMapDepth = 16, kMaxPigmentDepth = 16;
-    mutable int mapDepth_ = 0;      // texture maps being read, one inside the other
-    mutable int pigmentDepth_ = 0;  // the same for pigments in pigments
+    mutable int mapDepth_ = 0;             // texture maps being read, one inside the other
+    mutable bool readingBumpMap_ = false;  // ReadImageMap is reading a normal's image
+    mutable int pigmentDepth_ = 0;         // the same for pigments in pigments
 };
 
 }  // namespace

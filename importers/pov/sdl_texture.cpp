@@ -716,9 +716,18 @@ struct TextureBuilder {
         using K = PatternDesc::Kind;
         static const std::map<std::string, F> kForms = {
             {"bumps", F::Bumps}, {"dents", F::Dents}, {"wrinkles", F::Wrinkles}};
-        if (first.kind == TokKind::Identifier &&
-            (kForms.count(first.text) || ModelledPatterns().count(first.text)) &&
-            !first.IsWord("image_map")) {
+        if (first.IsWord("bump_map")) {
+            p.Next();
+            nd = std::make_shared<NormalDesc>();
+            nd->pattern.kind = K::ImageMap;
+            nd->pattern.noiseGenerator = 0;
+            nd->pattern.image = ImageMap(first, tex, &nd->amount);
+            p.AcceptPunct(",");
+            if (p.Peek().kind == TokKind::Number || p.Peek().IsPunct("(") || p.Peek().IsPunct("-"))
+                nd->amount = p.ParseFloat("a bump size");
+        } else if (first.kind == TokKind::Identifier &&
+                   (kForms.count(first.text) || ModelledPatterns().count(first.text)) &&
+                   !first.IsWord("image_map")) {
             p.Next();
             nd = std::make_shared<NormalDesc>();
             auto form = kForms.find(first.text);
@@ -819,8 +828,12 @@ struct TextureBuilder {
     }
 
     // image_map { [type] "file" [gamma g] [premultiplied b] modifiers }, after the keyword.
-    std::shared_ptr<const ImageMapDesc> ImageMap(const Token &kw, Texture &tex) {
-        p.ExpectPunct("{", "after image_map");
+    // image_map { } after its keyword; with bumpSize, a normal's bump_map { }: not gamma
+    // corrected unless it names the file's gamma (POV-Ray's Parse_Bump_Map), and its
+    // bump_size into *bumpSize.
+    std::shared_ptr<const ImageMapDesc> ImageMap(const Token &kw, Texture &tex,
+                                                 double *bumpSize = nullptr) {
+        p.ExpectPunct("{", ("after " + kw.text).c_str());
         static const std::set<std::string> kTypes = {"gif",  "tga",  "iff", "ppm", "pgm", "png",
                                                      "jpeg", "tiff", "sys", "exr", "hdr", "bmp"};
         if (Token t = p.Peek(); t.kind == TokKind::Identifier && kTypes.count(t.text)) p.Next();
@@ -836,6 +849,11 @@ struct TextureBuilder {
             how.workingGamma = how.defaultGamma = p.assumedGamma_;
         } else {
             how.gammaCorrect = false;  // POV-Ray's gamma handling is off for this scene
+        }
+        if (bumpSize) {  // heights as stored, or from the gamma named to linear
+            im->bump = true;
+            how.gammaCorrect = false;
+            how.workingGamma = how.defaultGamma = 1;
         }
         while (true) {
             const Token m = p.Peek();
@@ -893,7 +911,7 @@ struct TextureBuilder {
                                   " is not one of POV-Ray's (2 bilinear, 3 bicubic, 4 normalized "
                                   "distance)");
                 im->interpolate = t;
-            } else if (w == "filter" || w == "transmit") {
+            } else if (!bumpSize && (w == "filter" || w == "transmit")) {
                 if (p.AcceptWord("all")) {
                     (w == "filter" ? im->filterAll : im->transmitAll) =
                         p.ParseFloat(("a " + w + " amount").c_str());
@@ -914,11 +932,18 @@ struct TextureBuilder {
                 } else {
                     im->offsetU = u, im->offsetV = v;
                 }
+            } else if (bumpSize && w == "bump_size") {
+                *bumpSize = p.ParseFloat("a bump size");
+            } else if (bumpSize && w == "use_index") {
+                p.NoteApproximation(tex, m,
+                                    "bump_map use_index (zeroset reads the image's colours, not "
+                                    "its palette indices)");
             } else if (w == "use_color" || w == "use_colour" || w == "use_index") {
             } else {
-                p.Fail(m, "unexpected '" + w +
-                              "' in image_map (expected map_type, once, interpolate, filter, "
-                              "transmit, repeat, offset or '}')");
+                p.Fail(m, "unexpected '" + w + "' in " + kw.text +
+                              " (expected map_type, once, interpolate, " +
+                              (bumpSize ? "bump_size, use_color, use_index" : "filter, transmit") +
+                              ", repeat, offset or '}')");
             }
         }
         return im;

@@ -688,6 +688,32 @@ objects:
     }
 }
 
+// A normal's image map is POV-Ray's bump map: its values as stored (this sRGB-tagged file is not
+// decoded), and it reads back the same.
+TEST(NativeExport, BumpMapRoundTrip) {
+    const std::filesystem::path png = std::filesystem::temp_directory_path() /
+                                      ("zs_export_bump_" + std::to_string(getpid()) + ".png");
+    StoredImage pixels;
+    pixels.colorSpace = "sRGB";
+    pixels.width = 2, pixels.height = 1, pixels.channels = 1;
+    pixels.sampleType = "uint8", pixels.sampleBytes = 1;
+    pixels.bytes = {10, 188};
+    ASSERT_EQ(WriteStoredPng(png.string(), pixels), "");
+    SceneDesc s = ParseNativeScene(
+        "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n    material: {normal: {pattern: "
+        "image_map, file: '" +
+            png.string() + "', map_type: 1, interpolate: 2, bump_size: 2}}\n",
+        "bump.yaml");
+    const NormalDesc &nd = *s.objects.at(0).material->normal;
+    ASSERT_TRUE(nd.pattern.image && nd.pattern.image->bump);
+    EXPECT_NEAR(nd.pattern.image->pixels->rgbft[5], 188 / 255.0, 1e-7);
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    std::filesystem::remove(png);
+    ASSERT_TRUE(back.objects.at(0).material);
+    EXPECT_EQ(*back.objects.at(0).material, *s.objects.at(0).material) << text;
+}
+
 TEST(NativeExport, StringsAndNumbers) {
     SceneDesc s;
     Material m;

@@ -1038,6 +1038,22 @@ TEST(PovImport, ImageMaps) {
     EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { image_map { png \"bad.png\" } } }", opt)
                   .find("test.pov:1:41: error: cannot read image 'bad.png'"),
               std::string::npos);
+    // A bump map: the values as stored (no gamma decoding), its bump_size; a named gamma
+    // decodes to linear.
+    PovImportResult bump = Import(
+        "#version 3.7;\nsphere { 0, 1 normal { bump_map { png \"g.png\" bump_size 3 } } }", opt);
+    const NormalDesc &bn = *bump.scene.objects.at(0).material->normal;
+    ASSERT_TRUE(bn.pattern.image && bn.pattern.image->bump);
+    EXPECT_EQ(bn.amount, 3);
+    EXPECT_NEAR(bn.pattern.image->pixels->rgbft[5], 188 / 255.0, 1e-7);
+    PovImportResult bump22 = Import(
+        "#version 3.7;\nsphere { 0, 1 normal { bump_map { png \"g.png\" gamma 2.2 } 2 } }", opt);
+    const NormalDesc &bn22 = *bump22.scene.objects.at(0).material->normal;
+    EXPECT_EQ(bn22.amount, 2);
+    EXPECT_NEAR(bn22.pattern.image->pixels->rgbft[5], std::pow(188 / 255.0, 2.2), 1e-7);
+    EXPECT_NE(ErrorOf("sphere { 0, 1 normal { bump_map { png \"g.png\" filter all 1 } } }", opt)
+                  .find("unexpected 'filter' in bump_map"),
+              std::string::npos);
     PovImportResult fn =
         Import("sphere { 0, 1 pigment { image_map { function 8, 8 { x } } } }", opt);
     ASSERT_EQ(fn.approximations.size(), 1u);

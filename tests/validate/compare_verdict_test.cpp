@@ -306,6 +306,33 @@ sphere { <0.8, 1.4, 1.5>, 0.6 pigment { image_map { png "rgba.png" map_type 1 on
                       rgba);
 }
 
+// Bump maps: heights from an image's greyscale as stored (POV-Ray's palette test.png read by its
+// colours, and an sRGB-tagged one whose values are not decoded), through the map types,
+// interpolations, once, a named gamma and bump_size inside and after the block.
+TEST(CompareAppearance, BumpMaps) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    auto rgb = [](const Dir &d) {
+        StoredImage s;
+        s.colorSpace = "sRGB";
+        s.width = 12, s.height = 9, s.channels = 3;
+        s.sampleType = "uint8";
+        s.sampleBytes = 1;
+        for (int i = 0; i < s.width * s.height * 3; ++i)
+            s.bytes.push_back(std::uint8_t((i * 97 + (i / 7) * 31) % 256));
+        ASSERT_EQ(WriteStoredPng((d.path / "bump.png").string(), s), "");
+    };
+    ExpectCountedPass("bumpmap", R"(
+light_source { <5, 10, -5> rgb 1 }
+plane { y, -1 pigment { rgb 0.8 }
+  normal { bump_map { png "bump.png" bump_size 2 } rotate 90*x scale 2 } }
+sphere { <-1.5, 0, 0>, 1 pigment { rgb <1, 0.8, 0.6> }
+  normal { bump_map { png "test.png" map_type 1 interpolate 2 } 1.5 } }
+box { <0, -1, -1>, <2, 1, 1> pigment { rgb <0.6, 0.8, 1> }
+  normal { bump_map { png "bump.png" gamma 2.2 once interpolate 4 bump_size 3 } scale 0.7 } }
+)",
+                      rgb);
+}
+
 // Warps among transforms: turbulence, repeat with flip and offset, black holes repeated with
 // turbulence, on a pigment, a normal and a texture map.
 TEST(CompareAppearance, Warps) {
