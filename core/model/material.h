@@ -13,6 +13,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -110,6 +111,7 @@ std::optional<std::string> CompileFunctionPattern(FunctionPatternDesc &f);
 struct ImagePixels {
     int width = 0, height = 0;
     std::vector<float> rgbft;
+    std::vector<std::uint8_t> indices;  // a palette image's, one a pixel (else empty)
 };
 
 // pigment { image_map { "file" map_type once interpolate filter all transmit all ... } }: the
@@ -129,8 +131,9 @@ struct ImageMapDesc {
     // the scene's rule), -1 sRGB, else a power law.
     double gamma = 0;
     double repeatU = 1, repeatV = 1, offsetU = 0, offsetV = 0;
-    // normal { bump_map { } }: the image's heights, its values as stored unless `gamma` names
-    // the file's (POV-Ray does not gamma-correct bump maps), mapped as an image map.
+    // normal { bump_map { } } and texture { material_map { } }: the image's heights or texture
+    // numbers, its values as stored unless `gamma` names the file's (POV-Ray does not
+    // gamma-correct them), mapped as an image map.
     bool bump = false;
     std::shared_ptr<const ImagePixels> pixels;  // read at import
     // The same file read the same way (whatever name the scene gave it).
@@ -450,6 +453,9 @@ struct Material {
 // shaded colours are blended linearly; average: every texture, weighted by its value). The
 // textures' own patterns sit in this pattern's space, evaluated at the point the pattern's
 // turbulence moved (POV-Ray's ComputeOneTextureColour).
+// pattern image_map: POV-Ray's material_map, the texture of the image's palette index at the
+// point (its red × 255 for an image without a palette; 0 outside a `once` image), modulo the
+// count where it is above it, held at the last where it equals it.
 struct TextureMapDesc {
     PatternDesc pattern;
     Transform objectFromPattern;  // as PigmentDesc's

@@ -154,6 +154,25 @@ void CheckMaterial(const Material &m, const FileLoc &loc) {
     if (!Finite(m.fadeColor)) Fail(loc, "material fade_color is not finite");
     if (!(m.ior > 0)) Fail(loc, "ior must be > 0, got " + FormatDouble(m.ior));
     if (m.normal) CheckNormal(*m.normal, loc, 0);
+    if (m.textureMap) {
+        const TextureMapDesc &map = *m.textureMap;
+        using K = PatternDesc::Kind;
+        const size_t n = map.textures.size();
+        if (n == 0) Fail(loc, "a texture map has no textures");
+        if (map.pattern.kind == K::ImageMap) {
+            if (!map.pattern.image || !map.pattern.image->pixels)
+                Fail(loc, "a material map has no image read");
+        } else if (!map.average && map.pattern.Discrete()) {
+            if (n != size_t(map.pattern.Cells()))
+                Fail(loc, "a discrete texture map needs one texture per cell");
+        } else if (map.values.size() != n) {
+            Fail(loc, "a texture map needs one value per texture");
+        }
+        for (double v : map.values)
+            if (!std::isfinite(v)) Fail(loc, "texture map value is not finite");
+        CheckPattern(map.pattern, map.objectFromPattern, loc, "texture map");
+        for (const Material &t : map.textures) CheckMaterial(t, loc);
+    }
     if (m.pigment) {
         const PigmentDesc &p = *m.pigment;
         auto finite = [](const ColorFT &c) {

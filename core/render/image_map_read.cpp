@@ -7,6 +7,7 @@
 
 #include "core/math/srgb.h"
 #include "core/render/image_io.h"
+#include "core/render/image_png.h"
 
 namespace zs {
 
@@ -108,6 +109,8 @@ bool ReadImagePixels(const std::string &path, const ImageDecoding &how, ImagePix
         o[3] = 0;
         o[4] = alpha ? float(1 - Sample(s, at + size_t(c == 2 ? 1 : 3))) : 0.f;
     }
+    // A palette PNG's indices too (a material map picks its textures by them).
+    if (pngWidth > 0) ReadPngPaletteIndices(path, px.width, px.height, &px.indices);
     *out = std::move(px);
     return true;
 }

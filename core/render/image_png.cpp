@@ -288,4 +288,35 @@ bool ReadPlainPng(const std::string &path, Image *image, std::string *error, boo
     return ok && plain;
 }
 
+bool ReadPngPaletteIndices(const std::string &path, int width, int height,
+                           std::vector<std::uint8_t> *indices) {
+    indices->clear();
+    std::FILE *file = std::fopen(path.c_str(), "rb");
+    if (!file) return false;
+    unsigned char signature[8] = {};
+    const bool isPng = std::fread(signature, 1, 8, file) == 8 && png_sig_cmp(signature, 0, 8) == 0;
+    std::rewind(file);
+    bool ok = false;
+    PngReader r;
+    r.state.message[0] = 0;
+    if (isPng && ReadPngHeader(file, &r) && r.colorType == PNG_COLOR_TYPE_PALETTE &&
+        int(r.width) == width && int(r.height) == height) {
+        std::vector<std::uint8_t> samples;
+        std::vector<png_bytep> rows(r.height);
+        if (!setjmp(r.state.jump)) {
+            if (r.bits < 8) png_set_packing(r.png);  // one index a byte
+            png_read_update_info(r.png, r.info);
+            samples.resize(png_get_rowbytes(r.png, r.info) * r.height);
+            if (ReadPngRows(&r, samples.data(), rows.data())) {
+                indices->assign(samples.begin(), samples.end());
+                ok = indices->size() == size_t(width) * size_t(height);
+                if (!ok) indices->clear();
+            }
+        }
+    }
+    png_destroy_read_struct(r.png ? &r.png : nullptr, r.info ? &r.info : nullptr, nullptr);
+    std::fclose(file);
+    return ok;
+}
+
 }  // namespace zs

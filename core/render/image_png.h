@@ -38,4 +38,9 @@ bool ReadPlainPng(const std::string &path, Image *image, std::string *error, boo
 // colour space is "sRGB", else linear (gAMA 1.0).
 std::string WriteStoredPng(const std::string &path, const StoredImage &image);
 
+// A palette PNG's pixel indices, one byte a pixel, rows from the top; false (and none) for any
+// other file or one whose size is not width x height.
+bool ReadPngPaletteIndices(const std::string &path, int width, int height,
+                           std::vector<std::uint8_t> *indices);
+
 }  // namespace zs

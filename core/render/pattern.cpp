@@ -682,6 +682,25 @@ Vec3 BumpMapNormal(const ImageMapDesc &im, double amount, const Point3 &p, const
 }
 }  // namespace
 
+int ImageMaterialNumber(const ImageMapDesc &im, const Point3 &p) {
+    if (!im.pixels || im.pixels->width <= 0 || im.pixels->height <= 0) return 0;
+    const ImagePixels &px = *im.pixels;
+    double x, y;
+    if (!ImagePlace(im, px, Held(p), x, y)) return 0;
+    if (px.indices.size() == size_t(px.width) * size_t(px.height)) {
+        int ix, iy;  // the pixel, as ImagePixel picks it
+        if (im.once) {
+            ix = x < 0 ? 0 : x >= px.width ? px.width - 1 : int(x);
+            iy = y < 0 ? 0 : y >= px.height ? px.height - 1 : int(y);
+        } else {
+            ix = std::min(int(Wrap(x, px.width)), px.width - 1);
+            iy = std::min(int(Wrap(y, px.height)), px.height - 1);
+        }
+        return px.indices[size_t(iy) * size_t(px.width) + size_t(ix)];
+    }
+    return int(ImageColorAt(im, px, x, y).rgb.r * 255.0);
+}
+
 ColorFT ImageMapColor(const ImageMapDesc &im, const Point3 &p) {
     if (!im.pixels || im.pixels->width <= 0 || im.pixels->height <= 0) return {{1, 1, 1}, 0, 1};
     const ImagePixels &px = *im.pixels;

@@ -24,6 +24,10 @@ Vec3 PerturbedNormal(const NormalDesc &normal, const Transform &patternFromRende
 // An image map's colour at p (pattern space): clear white where it does not reach.
 ColorFT ImageMapColor(const ImageMapDesc &image, const Point3 &p);
 
+// A material map's texture number at p (pattern space): the image's palette index there (its
+// red x 255 without a palette), 0 outside a `once` image (POV-Ray's material_map).
+int ImageMaterialNumber(const ImageMapDesc &image, const Point3 &p);
+
 // A function pattern's expression at p, its calls evaluated (before POV-Ray's modulo 1).
 double FunctionPatternValue(const FunctionPatternDesc &f, const Point3 &p);
 

@@ -137,6 +137,12 @@ RGB Textured(const Material &t, const Point3 &at, F &&f) {
         }
         return total != 0 ? sum * (1 / total) : RGB{};
     }
+    if (map.pattern.kind == PatternDesc::Kind::ImageMap) {  // a material map
+        if (!map.pattern.image) return Textured(map.textures[0], next, f);
+        size_t number = size_t(std::max(0, ImageMaterialNumber(*map.pattern.image, warped)));
+        if (number > n) number %= n;  // POV-Ray's rule: above the count, modulo it
+        return Textured(map.textures[std::min(number, n - 1)], next, f);
+    }
     const double v = PatternValueWarped(map.pattern, warped);
     if (map.pattern.Discrete()) {
         // The cell index, kept inside the list (a NaN picks the first).

@@ -526,7 +526,9 @@ class Writer {
             n = PatternNode(pig, false);
         }
         Node list = SeqNode();
-        const bool discrete = !map.average && map.pattern.Discrete();
+        // A material map (image_map) lists its textures as a discrete pattern does.
+        const bool discrete = !map.average && (map.pattern.Discrete() ||
+                                               map.pattern.kind == PatternDesc::Kind::ImageMap);
         for (size_t i = 0; i < map.textures.size(); ++i) {
             if (discrete) {
                 list.Push(MaterialMap(map.textures[i], true));

@@ -532,6 +532,13 @@ class PovWriter {
             for (size_t i = 0; i < map.textures.size(); ++i)
                 s += " [" + PovNumber(map.values[i]) + " " + inner(map.textures[i]) + "]";
             s += " }";
+        } else if (p.kind == PatternDesc::Kind::ImageMap && p.image) {
+            // material_map { file ... texture { } ... }: the textures inside the image's block.
+            std::string image = ImageMapText(*p.image);
+            image.pop_back();  // its '}'
+            s = "material_map " + image;
+            for (const Material &t : map.textures) s += "texture { " + inner(t) + " } ";
+            s += "}";
         } else if (p.Discrete()) {
             s = PatternText(p);
             for (const Material &t : map.textures) s += " texture { " + inner(t) + " }";
@@ -544,7 +551,7 @@ class PovWriter {
                 s += " [" + PovNumber(map.values[i]) + " " + inner(map.textures[i]) + "]";
             s += " }";
         }
-        if (!map.average) s += PatternModifiers(p);
+        if (!map.average && p.kind != PatternDesc::Kind::ImageMap) s += PatternModifiers(p);
         s += WarpsText(p);
         if (!map.objectFromPattern.IsIdentity()) s += " " + MatrixText(map.objectFromPattern);
         return s;

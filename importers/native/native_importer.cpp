@@ -441,14 +441,18 @@ class Reader : private YamlReader {
                 map.objectFromPattern = ReadTransform(v).Compose();
             map.pattern.kind = PatternDesc::Kind::Gradient;
         } else {
+            // An image_map texture map is POV-Ray's material_map (its image read as stored).
+            readingBumpMap_ = kind.IsDefined() && kind.IsScalar() && kind.Scalar() == "image_map";
             const PigmentDesc pig = ReadPigment(n, false);
+            readingBumpMap_ = false;
             map.pattern = pig.pattern;
             map.objectFromPattern = pig.objectFromPattern;
         }
         const YAML::Node list = n["textures"];
         if (!list.IsDefined()) Fail(n, "a texture_map needs 'textures'");
         ExpectList(list, "'textures'");
-        const bool discrete = !map.average && map.pattern.Discrete();
+        const bool material = map.pattern.kind == PatternDesc::Kind::ImageMap;
+        const bool discrete = !map.average && (map.pattern.Discrete() || material);
         for (const YAML::Node &e : list) {
             if (discrete) {
                 map.textures.push_back(ReadMaterial(e, depth));
@@ -462,7 +466,7 @@ class Reader : private YamlReader {
             map.values.push_back(v);
             map.textures.push_back(ReadMaterial(e[1], depth));
         }
-        if (discrete && map.textures.size() != size_t(map.pattern.Cells()))
+        if (discrete && !material && map.textures.size() != size_t(map.pattern.Cells()))
             Fail(list, "pattern '" + std::string(kPatternNames[int(map.pattern.kind)]) +
                            "' needs " + std::to_string(map.pattern.Cells()) + " textures, got " +
                            std::to_string(map.textures.size()));
@@ -1315,9 +1319,10 @@ class Reader : private YamlReader {
     RenderSettings settings_;  // the scene's, read first
     const std::map<std::string, Material> *materials_ = nullptr;
     static constexpr int kMaxTextureMapDepth = 16, kMaxPigmentDepth = 16;
-    mutable int mapDepth_ = 0;             // texture maps being read, one inside the other
-    mutable bool readingBumpMap_ = false;  // ReadImageMap is reading a normal's image
-    mutable int pigmentDepth_ = 0;         // the same for pigments in pigments
+    mutable int mapDepth_ = 0;  // texture maps being read, one inside the other
+    // ReadImageMap is reading a bump map's or material map's image (values as stored).
+    mutable bool readingBumpMap_ = false;
+    mutable int pigmentDepth_ = 0;  // the same for pigments in pigments
 };
 
 }  // namespace

@@ -831,8 +831,11 @@ struct TextureBuilder {
     // image_map { } after its keyword; with bumpSize, a normal's bump_map { }: not gamma
     // corrected unless it names the file's gamma (POV-Ray's Parse_Bump_Map), and its
     // bump_size into *bumpSize.
+    // With materials, a texture's material_map { }: decoded as a bump map is, and its textures
+    // into *materials.
     std::shared_ptr<const ImageMapDesc> ImageMap(const Token &kw, Texture &tex,
-                                                 double *bumpSize = nullptr) {
+                                                 double *bumpSize = nullptr,
+                                                 std::vector<Texture> *materials = nullptr) {
         p.ExpectPunct("{", ("after " + kw.text).c_str());
         static const std::set<std::string> kTypes = {"gif",  "tga",  "iff", "ppm", "pgm", "png",
                                                      "jpeg", "tiff", "sys", "exr", "hdr", "bmp"};
@@ -850,7 +853,7 @@ struct TextureBuilder {
         } else {
             how.gammaCorrect = false;  // POV-Ray's gamma handling is off for this scene
         }
-        if (bumpSize) {  // heights as stored, or from the gamma named to linear
+        if (bumpSize || materials) {  // as stored, or from the gamma named to linear
             im->bump = true;
             how.gammaCorrect = false;
             how.workingGamma = how.defaultGamma = 1;
@@ -911,7 +914,7 @@ struct TextureBuilder {
                                   " is not one of POV-Ray's (2 bilinear, 3 bicubic, 4 normalized "
                                   "distance)");
                 im->interpolate = t;
-            } else if (!bumpSize && (w == "filter" || w == "transmit")) {
+            } else if (!bumpSize && !materials && (w == "filter" || w == "transmit")) {
                 if (p.AcceptWord("all")) {
                     (w == "filter" ? im->filterAll : im->transmitAll) =
                         p.ParseFloat(("a " + w + " amount").c_str());
@@ -932,6 +935,8 @@ struct TextureBuilder {
                 } else {
                     im->offsetU = u, im->offsetV = v;
                 }
+            } else if (materials && w == "texture") {
+                materials->push_back(ParseBlock(m, std::nullopt));
             } else if (bumpSize && w == "bump_size") {
                 *bumpSize = p.ParseFloat("a bump size");
             } else if (bumpSize && w == "use_index") {
@@ -942,7 +947,9 @@ struct TextureBuilder {
             } else {
                 p.Fail(m, "unexpected '" + w + "' in " + kw.text +
                               " (expected map_type, once, interpolate, " +
-                              (bumpSize ? "bump_size, use_color, use_index" : "filter, transmit") +
+                              (bumpSize    ? "bump_size, use_color, use_index"
+                               : materials ? "texture"
+                                           : "filter, transmit") +
                               ", repeat, offset or '}')");
             }
         }
@@ -1248,7 +1255,7 @@ struct TextureBuilder {
         Token first = p.Peek();
         if (!CopyTextureIdentifier(tex) && first.kind == TokKind::Identifier) {
             if (PatternedTexture(tex, kw, close)) return;
-            if (kPatterns.count(first.text) || first.text == "material_map") {
+            if (kPatterns.count(first.text)) {
                 // Patterns zeroset does not model, and image maps of textures: the first
                 // texture stands in.
                 p.NoteApproximation(
@@ -1300,8 +1307,11 @@ struct TextureBuilder {
     bool PatternedTexture(Texture &tex, const Token &kw, const char *close) {
         const Token first = p.Peek();
         const bool tiles = first.IsWord("tiles"), average = first.IsWord("average");
+        const bool material = first.IsWord("material_map");
         auto info = ModelledPatterns().find(first.text);
-        if (!tiles && !average && info == ModelledPatterns().end()) return false;
+        if (!tiles && !average && !material &&
+            (info == ModelledPatterns().end() || first.IsWord("image_map")))
+            return false;
         p.Next();
         TextureReader::Nest guard(p, first);  // texture maps nest
         auto map = std::make_shared<TextureMapDesc>();
@@ -1309,8 +1319,12 @@ struct TextureBuilder {
         pat.noiseGenerator = 0;  // the scene's, set when it ends
         map->average = average;
         using K = PatternDesc::Kind;
+        std::vector<Texture> materials;
         if (tiles) {
             pat.kind = K::Checker;
+        } else if (material) {  // material_map { file ... texture { } ... }
+            pat.kind = K::ImageMap;
+            pat.image = ImageMap(first, tex, nullptr, &materials);
         } else if (average) {
             pat.kind = K::Gradient;  // not evaluated: average weighs every texture
         } else {
@@ -1322,6 +1336,7 @@ struct TextureBuilder {
             for (auto &a : t.approximations) tex.approximations.push_back(a);
             map->textures.push_back(std::move(t.m));
         };
+        for (Texture &t : materials) keep(std::move(t));
         if (tiles) {
             // tiles { texture {} ... tile2 texture {} ... }: each side may be layered.
             p.ExpectPunct("{", "after tiles");
@@ -1359,7 +1374,7 @@ struct TextureBuilder {
             const Token m = p.Next();
             if (m.kind == TokKind::End) p.Fail(kw, "texture not closed");
             if (m.IsPunct(close)) break;
-            if (m.IsWord("texture_map") && !pat.Discrete()) {
+            if (m.IsWord("texture_map") && !pat.Discrete() && !material) {
                 p.ExpectPunct("{", "after texture_map");
                 map->values.clear();
                 map->textures.clear();
@@ -1392,6 +1407,8 @@ struct TextureBuilder {
             p.Fail(first, std::string(tiles ? "tiles" : first.text) + " needs " +
                               std::to_string(want) + " textures, got " +
                               std::to_string(map->textures.size()));
+        if (material && map->textures.empty())
+            p.Fail(first, "material_map needs at least one texture");
         if (!want && map->textures.empty())
             p.Fail(first, "patterned texture '" + first.text + "' needs a texture_map");
         TransformDesc td;

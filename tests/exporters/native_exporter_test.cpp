@@ -688,9 +688,9 @@ objects:
     }
 }
 
-// A normal's image map is POV-Ray's bump map: its values as stored (this sRGB-tagged file is not
-// decoded), and it reads back the same.
-TEST(NativeExport, BumpMapRoundTrip) {
+// A normal's image map is POV-Ray's bump map, a texture map's its material map: the values as
+// stored (this sRGB-tagged file is not decoded), and they read back the same.
+TEST(NativeExport, BumpAndMaterialMapsRoundTrip) {
     const std::filesystem::path png = std::filesystem::temp_directory_path() /
                                       ("zs_export_bump_" + std::to_string(getpid()) + ".png");
     StoredImage pixels;
@@ -707,11 +707,25 @@ TEST(NativeExport, BumpMapRoundTrip) {
     const NormalDesc &nd = *s.objects.at(0).material->normal;
     ASSERT_TRUE(nd.pattern.image && nd.pattern.image->bump);
     EXPECT_NEAR(nd.pattern.image->pixels->rgbft[5], 188 / 255.0, 1e-7);
+    // A texture map over an image is a material map: its textures listed, its image as stored.
+    SceneDesc mm = ParseNativeScene(
+        "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n    material: {texture_map: {pattern: "
+        "image_map, file: '" +
+            png.string() + "', textures: [{color: [1, 0, 0]}, {color: [0, 0, 1]}]}}\n",
+        "mm.yaml");
+    const TextureMapDesc &map = *mm.objects.at(0).material->textureMap;
+    ASSERT_EQ(map.textures.size(), 2u);
+    ASSERT_TRUE(map.pattern.image && map.pattern.image->bump);
+    EXPECT_NEAR(map.pattern.image->pixels->rgbft[5], 188 / 255.0, 1e-7);
+    s.objects.push_back(mm.objects.at(0));
     std::string text;
     SceneDesc back = RoundTrip(s, &text);
     std::filesystem::remove(png);
-    ASSERT_TRUE(back.objects.at(0).material);
-    EXPECT_EQ(*back.objects.at(0).material, *s.objects.at(0).material) << text;
+    ASSERT_EQ(back.objects.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        ASSERT_TRUE(back.objects.at(i).material);
+        EXPECT_EQ(*back.objects.at(i).material, *s.objects.at(i).material) << text;
+    }
 }
 
 TEST(NativeExport, StringsAndNumbers) {

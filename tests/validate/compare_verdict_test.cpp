@@ -333,6 +333,38 @@ box { <0, -1, -1>, <2, 1, 1> pigment { rgb <0.6, 0.8, 1> }
                       rgb);
 }
 
+// Material maps: POV-Ray's palette povmap.png picks textures by its palette indices, an RGB
+// image by red x 255 (modulo the count above it), once and the map types, textures with
+// patterns and normals of their own (matmap.pov's own scene is one).
+TEST(CompareAppearance, MaterialMaps) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    auto rgb = [](const Dir &d) {
+        StoredImage s;
+        s.width = 6, s.height = 4, s.channels = 3;
+        s.sampleType = "uint8";
+        s.sampleBytes = 1;
+        for (int i = 0; i < s.width * s.height; ++i)
+            for (int c = 0; c < 3; ++c) s.bytes.push_back(std::uint8_t(c == 0 ? i % 5 : 200));
+        ASSERT_EQ(WriteStoredPng((d.path / "indices.png").string(), s), "");
+    };
+    ExpectCountedPass("materialmap", R"(
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -1 pigment { rgb 0.7 } }
+sphere { <-1.3, 0, 0>, 1
+  texture { material_map { png "povmap.png" map_type 1
+                           texture { pigment { rgb <0.3, 0.1, 1> } normal { ripples 0.8 } }
+                           texture { pigment { rgb 1 } finish { reflection 0.5 } }
+                           texture { pigment { checker rgb 1, rgb 0 scale 0.1 } } } } }
+box { <0.2, -1, -0.1>, <2.6, 1, 0.1>
+  texture { material_map { png "indices.png" once
+                           texture { pigment { rgb <1, 0, 0> } }
+                           texture { pigment { rgb <0, 1, 0> } }
+                           texture { pigment { gradient y color_map { [0 rgb 0] [1 rgb 1] } } } }
+            scale <2.4, 2, 1> translate <0.2, -1, 0> } }
+)",
+                      rgb);
+}
+
 // Warps among transforms: turbulence, repeat with flip and offset, black holes repeated with
 // turbulence, on a pigment, a normal and a texture map.
 TEST(CompareAppearance, Warps) {
