@@ -490,6 +490,17 @@ void Validate(const SceneDesc &scene) {
             !Finite(f.offset) || !Finite(f.alt) || !IsFinite(f.up) || !(Length(f.up) > 0))
             Fail(loc, "fog has a non-finite or degenerate value");
     }
+    for (const RainbowDesc &rb : scene.rainbows) {
+        const FileLoc &loc = rb.loc.line > 0 ? rb.loc : fileLoc;
+        bool ok = Finite(rb.angle) && Finite(rb.width) && Finite(rb.distance) &&
+                  Finite(rb.jitter) && IsFinite(rb.direction) && IsFinite(rb.up) &&
+                  Length(rb.direction) > 0 && Length(rb.up) > 0 && rb.arcAngle >= rb.falloffAngle;
+        ok = ok && std::abs(1 - std::abs(Dot(Normalize(rb.up), Normalize(rb.direction)))) >= 1e-10;
+        for (const ColorMapEntry &e : rb.colorMap)
+            ok = ok && Finite(e.value) && Finite(e.color.rgb) && Finite(e.color.filter) &&
+                 Finite(e.color.transmit);
+        if (!ok) Fail(loc, "rainbow has a non-finite or degenerate value");
+    }
     if (!Finite(scene.ambientLight)) Fail(fileLoc, "ambient_light is not finite");
     for (const auto &[name, m] : scene.materials) CheckMaterial(m, fileLoc);
 

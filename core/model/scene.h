@@ -177,6 +177,23 @@ struct FogDesc {
     FileLoc loc;
 };
 
+// rainbow { }: a colour map over the angle between a ray and the antisolar `direction`, laid over
+// what the ray sees and faded by its depth (POV-Ray's ComputeRainbow; several rainbows average).
+// Angles in degrees as the SDL writes them: the map spans [angle - width/2, angle + width/2];
+// arc_angle bounds the arc around `up` and it fades out from falloff_angle; where the scene
+// gives neither, both are POV-Ray's default half-angle of 180 radians (which bounds nothing, and
+// from which a falloff_angle given alone fades), kept as kRainbowNoArc degrees.
+inline constexpr double kRainbowNoArc = 180 * 360 / 3.14159265358979323846;
+struct RainbowDesc {
+    double angle = 0, width = 0;
+    double distance = 1e7;  // POV-Ray's MAX_DISTANCE: depth over which the scene shows through
+    double jitter = 0;      // zeroset's deterministic offsets
+    Vec3 direction{0, 0, 1}, up{0, 1, 0};
+    double arcAngle = kRainbowNoArc, falloffAngle = kRainbowNoArc;
+    std::vector<ColorMapEntry> colorMap;
+    FileLoc loc;
+};
+
 // ---- transforms ---------------------------------------------------------------------------------
 
 struct TransformOp {
@@ -252,6 +269,7 @@ struct SceneDesc {
     RGB background{0, 0, 0};
     std::optional<SkySphereDesc> skySphere;
     std::vector<FogDesc> fogs;
+    std::vector<RainbowDesc> rainbows;
     int noiseGenerator = 2;     // for the fog's turbulence (global_settings { noise_generator })
     RGB ambientLight{1, 1, 1};  // POV-Ray's global_settings { ambient_light }
     std::map<std::string, Material> materials;

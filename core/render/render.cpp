@@ -308,6 +308,21 @@ RenderScene::RenderScene(const SceneDesc &scene, const std::string &runSolver, i
       iridWavelength_(scene.settings.iridWavelength),
       adcBailout_(scene.settings.adcBailout) {
     for (const Material &m : objects_.materials) anyTransparent_ |= m.Transparent();
+    for (const RainbowDesc &d : scene.rainbows) {  // POV-Ray's Parse_Rainbow's frame
+        Rainbow rb;
+        rb.desc = d;
+        rb.antisolar = Normalize(d.direction);
+        const Vec3 up = Normalize(d.up);
+        rb.right = Normalize(Cross(up, rb.antisolar));
+        rb.up = Normalize(Cross(rb.antisolar, rb.right));
+        rb.start = (d.angle - 0.5 * d.width) * (M_PI / 180);
+        rb.width = d.width * (M_PI / 180);
+        rb.arc = d.arcAngle * (M_PI / 360);
+        rb.falloff = d.falloffAngle * (M_PI / 360);
+        rb.falloffWidth = rb.arc - rb.falloff;
+        rainbows_.push_back(rb);
+    }
+    atmosphere_ = !fogs_.empty() || !rainbows_.empty();
     for (size_t i = 0; i < objects_.shapes.size(); ++i)
         AddSplittingUnions(objects_.shapes[i].get(), scene.objects[i], 0, elements_, masks_);
     aggregate_ = Aggregate(elements_, masks_);
@@ -799,11 +814,47 @@ RGB RenderScene::Fogged(const Ray &r, double depth, const RGB &color, const Path
     return added + through * color;
 }
 
+RGB RenderScene::Rainbowed(const Ray &r, double depth, const RGB &color,
+                           const PathState &path) const {
+    if (rainbows_.empty() || path.interiors.n > 0) return color;
+    const Vec3 d = Normalize(r.d);
+    RGB sum;
+    int n = 0;
+    for (size_t i = 0; i < rainbows_.size(); ++i) {
+        const Rainbow &rb = rainbows_[i];
+        if (rb.desc.colorMap.empty() || rb.desc.distance == 0 || rb.width == 0) continue;
+        // The angle around the antisolar direction from up, within the arc.
+        double x = Dot(d, rb.right), y = Dot(d, rb.up);
+        const double l = x * x + y * y;
+        if (l > 0) y /= std::sqrt(l);
+        const double angle = std::abs(std::acos(y));
+        if (!(angle <= rb.arc)) continue;
+        const double toward = Dot(d, rb.antisolar);
+        if (!(toward >= 0)) continue;
+        double index = (std::acos(toward) - rb.start) / rb.width;
+        if (rb.desc.jitter > 0) index += (2 * Grain(r.o + d, i) - 1) * rb.desc.jitter;
+        if (!(index >= 0 && index <= 1 - kPovEpsilon)) continue;
+        const ColorFT cr = ColorMapAt(rb.desc.colorMap, index);
+        double fade = 0;
+        if (rb.falloffWidth > 0 && angle > rb.falloff) {
+            fade = (angle - rb.falloff) / rb.falloffWidth;
+            fade = (3 - 2 * fade) * fade * fade;
+        }
+        // What shows of the scene: by depth, at least the colour's transmit (and the fade).
+        double k = std::exp(-depth / rb.desc.distance);
+        k = std::max(k, fade * (1 - cr.transmit) + cr.transmit);
+        const double ki = 1 - k, f = cr.filter * ki;
+        sum += color * ((RGB{1, 1, 1} * (1 - f) + cr.rgb * f) * k) + cr.rgb * ki;
+        ++n;
+    }
+    return n > 0 ? sum * (1.0 / n) : color;
+}
+
 RGB RenderScene::Li(const Ray &r, const PathState &path, TraceContext &ctx) const {
     std::optional<SurfaceInteraction> si = Trace(r, ctx.stats, path.Skip());
-    if (!si) return fogs_.empty() ? Sky(r) : Fogged(r, kMissDepth, Sky(r), path);
+    if (!si) return atmosphere_ ? Atmosphere(r, kMissDepth, Sky(r), path) : Sky(r);
     const RGB c = Shade(r, *si, path, ctx);
-    return fogs_.empty() ? c : Fogged(r, Distance(si->p, r.o), c, path);
+    return atmosphere_ ? Atmosphere(r, Distance(si->p, r.o), c, path) : c;
 }
 
 RGB RenderScene::CameraSample(const Ray &ray, bool transparent, TraceContext &ctx,
@@ -812,11 +863,11 @@ RGB RenderScene::CameraSample(const Ray &ray, bool transparent, TraceContext &ct
     ++ctx.stats.cameraRays;
     si = Trace(ray, ctx.stats, kNoImage);
     if (!si)
-        return transparent     ? RGB()
-               : fogs_.empty() ? Sky(ray)
-                               : Fogged(ray, kMissDepth, Sky(ray), camera);
+        return transparent   ? RGB()
+               : atmosphere_ ? Atmosphere(ray, kMissDepth, Sky(ray), camera)
+                             : Sky(ray);
     const RGB c = Shade(ray, *si, camera, ctx);
-    return fogs_.empty() ? c : Fogged(ray, Distance(si->p, ray.o), c, camera);
+    return atmosphere_ ? Atmosphere(ray, Distance(si->p, ray.o), c, camera) : c;
 }
 
 RGB RenderScene::RenderPixel(int x, int y, const RenderOptions &opt, bool supersampled) const {

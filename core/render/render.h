@@ -245,6 +245,20 @@ class RenderScene {
     // `color` seen through the fogs over `depth` along r (POV-Ray's ComputeFog), for rays
     // outside every interior.
     RGB Fogged(const Ray &r, double depth, const RGB &color, const PathState &path) const;
+    // The same through the rainbows (POV-Ray's ComputeRainbow), then the fogs.
+    RGB Rainbowed(const Ray &r, double depth, const RGB &color, const PathState &path) const;
+    RGB Atmosphere(const Ray &r, double depth, const RGB &color, const PathState &path) const {
+        return Fogged(r, depth, Rainbowed(r, depth, color, path), path);
+    }
+    // A rainbow with its frame: the antisolar direction, up across it and right, the angles in
+    // radians (its map's start, width, arc and falloff half-angles).
+    struct Rainbow {
+        RainbowDesc desc;
+        Vec3 antisolar, up, right;
+        double start = 0, width = 0, arc = 0, falloff = 0, falloffWidth = 0;
+    };
+    std::vector<Rainbow> rainbows_;
+    bool atmosphere_ = false;  // fogs or rainbows
     std::optional<SkySphereDesc> sky_;
     std::vector<FogDesc> fogs_;
     int noiseGenerator_ = 2;

@@ -315,6 +315,29 @@ class Writer {
             }
             root.Add("fog", std::move(fogs));
         }
+        if (!scene_.rainbows.empty()) {
+            Node list = SeqNode(true);
+            const RainbowDesc def;
+            for (const RainbowDesc &rb : scene_.rainbows) {
+                Node n = MapNode();
+                n.Add("angle", Num(rb.angle)).Add("width", Num(rb.width));
+                if (rb.distance != def.distance) n.Add("distance", Num(rb.distance));
+                n.Add("direction", Vec(rb.direction));
+                if (!(rb.up == def.up)) n.Add("up", Vec(rb.up));
+                if (rb.jitter != 0) n.Add("jitter", Num(rb.jitter));
+                if (rb.arcAngle != kRainbowNoArc) n.Add("arc_angle", Num(rb.arcAngle));
+                if (rb.falloffAngle != rb.arcAngle) n.Add("falloff_angle", Num(rb.falloffAngle));
+                Node map = SeqNode();
+                for (const ColorMapEntry &e : rb.colorMap) {
+                    Node entry = SeqNode();
+                    entry.Push(Num(e.value)).Push(ColorFTNode(e.color));
+                    map.Push(std::move(entry));
+                }
+                n.Add("color_map", std::move(map));
+                list.Push(std::move(n));
+            }
+            root.Add("rainbow", std::move(list));
+        }
         if (scene_.noiseGenerator != 2) root.Add("noise_generator", Int(scene_.noiseGenerator));
         root.Add("ambient_light", Rgb(scene_.ambientLight));
         if (Node s = Settings(scene_.settings); !s.entries.empty()) root.Add("settings", s);

@@ -668,6 +668,20 @@ class PovWriter {
                          << " up " << VecText(f.up);
                 out_ << " }\n";
             }
+            for (const RainbowDesc &rb : scene_.rainbows) {
+                out_ << "rainbow { angle " << PovNumber(rb.angle) << " width "
+                     << PovNumber(rb.width) << " distance " << PovNumber(rb.distance)
+                     << " direction " << VecText(rb.direction) << " up " << VecText(rb.up);
+                if (rb.jitter != 0) out_ << " jitter " << PovNumber(rb.jitter);
+                // The defaults are POV-Ray's unconverted 180: written only where given.
+                if (rb.arcAngle != kRainbowNoArc) out_ << " arc_angle " << PovNumber(rb.arcAngle);
+                if (rb.falloffAngle != kRainbowNoArc)
+                    out_ << " falloff_angle " << PovNumber(rb.falloffAngle);
+                out_ << " color_map {";
+                for (const ColorMapEntry &e : rb.colorMap)
+                    out_ << " [" << PovNumber(e.value) << " " << ColorFTText(e.color) << "]";
+                out_ << " } }\n";
+            }
             if (scene_.noiseGenerator != 2 && !scene_.fogs.empty())
                 out_ << "global_settings { noise_generator " << scene_.noiseGenerator << " }\n";
             out_ << "// The native default material.\n";

@@ -75,10 +75,10 @@ class Reader : private YamlReader {
         if (scene.version != 1)
             Fail(version,
                  "unsupported format version " + std::to_string(scene.version) + " (expected 1)");
-        CheckKeys(
-            root, "the scene",
-            {"zeroset", "camera", "lights", "background", "sky_sphere", "fog", "noise_generator",
-             "ambient_light", "settings", "materials", "objects"});  // also notes empty values
+        CheckKeys(root, "the scene",
+                  {"zeroset", "camera", "lights", "background", "sky_sphere", "fog", "rainbow",
+                   "noise_generator", "ambient_light", "settings", "materials",
+                   "objects"});  // also notes empty values
 
         // The settings first: image maps are decoded by their gamma rules.
         if (const YAML::Node n = root["settings"]; n.IsDefined()) scene.settings = ReadSettings(n);
@@ -93,6 +93,10 @@ class Reader : private YamlReader {
         if (const YAML::Node n = root["fog"]; n.IsDefined()) {
             ExpectList(n, "'fog' (a list of fogs)");
             for (const YAML::Node &f : n) scene.fogs.push_back(ReadFog(f));
+        }
+        if (const YAML::Node n = root["rainbow"]; n.IsDefined()) {
+            ExpectList(n, "'rainbow' (a list of rainbows)");
+            for (const YAML::Node &r : n) scene.rainbows.push_back(ReadRainbow(r));
         }
         if (const YAML::Node n = root["noise_generator"]; n.IsDefined())
             scene.noiseGenerator = IntIn(n, "noise_generator", 1, 3);
@@ -512,6 +516,50 @@ class Reader : private YamlReader {
             }
         }
         return sky;
+    }
+
+    // A rainbow: angle and width (degrees), distance, direction, up, jitter, arc_angle and
+    // falloff_angle (degrees, 0..360), color_map; checked as POV-Ray checks its rainbows.
+    RainbowDesc ReadRainbow(const YAML::Node &n) const {
+        ExpectMap(n, "a rainbow");
+        CheckKeys(n, "a rainbow",
+                  {"angle", "width", "distance", "direction", "up", "jitter", "arc_angle",
+                   "falloff_angle", "color_map"});
+        RainbowDesc rb;
+        rb.loc = Loc(n);
+        if (const YAML::Node v = n["angle"]; v.IsDefined()) rb.angle = Number(v);
+        if (const YAML::Node v = n["width"]; v.IsDefined()) rb.width = Number(v);
+        if (const YAML::Node v = n["distance"]; v.IsDefined()) rb.distance = Number(v);
+        if (const YAML::Node v = n["jitter"]; v.IsDefined()) rb.jitter = Number(v);
+        if (const YAML::Node v = n["direction"]; v.IsDefined()) rb.direction = Vector(v);
+        if (const YAML::Node v = n["up"]; v.IsDefined()) rb.up = Vector(v);
+        auto angle = [&](const YAML::Node &v) {
+            const double a = Number(v);
+            if (!(a >= 0 && a <= 360)) Fail(v, "a rainbow angle is 0 to 360 degrees");
+            return a;
+        };
+        const YAML::Node arc = n["arc_angle"], falloff = n["falloff_angle"];
+        if (arc.IsDefined()) rb.arcAngle = rb.falloffAngle = angle(arc);
+        if (falloff.IsDefined()) rb.falloffAngle = angle(falloff);
+        if (rb.arcAngle < rb.falloffAngle)
+            Fail(n, "a rainbow's arc_angle is smaller than its falloff_angle");
+        if (!(Length(rb.direction) > 0) || !(Length(rb.up) > 0))
+            Fail(n, "a rainbow's direction and up must be non-zero vectors");
+        if (std::abs(1 - std::abs(Dot(Normalize(rb.up), Normalize(rb.direction)))) < 1e-10)
+            Fail(n, "a rainbow's up and direction are co-linear");
+        const YAML::Node map = n["color_map"];
+        if (!map.IsDefined()) Fail(n, "a rainbow needs a 'color_map'");
+        ExpectList(map, "'color_map' (items like [value, [r, g, b, filter, transmit]])");
+        for (const YAML::Node &e : map) {
+            if (!e.IsSequence() || e.size() != 2)
+                Fail(e, "expected a colour map entry [value, colour], got " + Describe(e));
+            rb.colorMap.push_back({Number(e[0]), ColorFTOf(e[1]), nullptr});
+            if (rb.colorMap.size() > 1 &&
+                rb.colorMap.back().value < rb.colorMap[rb.colorMap.size() - 2].value)
+                Fail(e, "colour map values must not decrease");
+        }
+        if (rb.colorMap.empty()) Fail(map, "a rainbow's color_map needs an entry");
+        return rb;
     }
 
     FogDesc ReadFog(const YAML::Node &n) const {

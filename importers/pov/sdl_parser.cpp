@@ -324,7 +324,12 @@ void Parser::ParseTopLevel(const Token &t) {
         RecordEdit(t, PovSourceEdit::Kind::Remove);
         return;
     }
-    if (w == "atmosphere" || w == "rainbow" || w == "media") {
+    if (w == "rainbow") {
+        ReadRainbow(t);
+        RecordEdit(t, PovSourceEdit::Kind::Remove);
+        return;
+    }
+    if (w == "atmosphere" || w == "media") {
         Warn(t, w + " is not modelled; the beauty image lacks it");
         result_.approximations.push_back(Loc(t).ToString() + ": " + w);
         SkipBlock(t);
@@ -397,6 +402,70 @@ SkySphereDesc Parser::ParseSkySphere(const Token &kw, std::vector<std::string> &
 
 // fog { fog_type distance color turbulence turb_depth octaves omega lambda fog_offset fog_alt
 // up transforms }.
+// rainbow { angle width distance direction jitter up arc_angle falloff_angle color_map }, checked
+// as POV-Ray's Parse_Rainbow checks it.
+void Parser::ReadRainbow(const Token &kw) {
+    ExpectPunct("{", "after rainbow");
+    RainbowDesc rb;
+    rb.loc = Loc(kw);
+    rb.direction = {0, 0, 0};
+    bool falloffGiven = false, arcGiven = false, mapGiven = false;
+    while (true) {
+        Token t = Next();
+        if (t.IsPunct("}")) break;
+        if (t.kind == TokKind::End) Fail(kw, "rainbow not closed");
+        const std::string &w = t.text;
+        auto angle = [&](const char *what) {
+            const double a = ParseFloat(what);
+            if (!(a >= 0 && a <= 360))
+                Fail(t, std::string("illegal ") + what + " in rainbow (0 to 360 degrees)");
+            return a;
+        };
+        if (w == "angle") {
+            rb.angle = ParseFloat("a rainbow angle");
+        } else if (w == "width") {
+            rb.width = ParseFloat("a rainbow width");
+        } else if (w == "distance") {
+            rb.distance = ParseFloat("a rainbow distance");
+        } else if (w == "jitter") {
+            rb.jitter = ParseFloat("a rainbow jitter");
+            if (rb.jitter > 0)
+                result_.approximations.push_back(Loc(t).ToString() +
+                                                 ": rainbow jitter (zeroset's own sequence)");
+        } else if (w == "direction") {
+            rb.direction = ParseVector("the rainbow's direction");
+        } else if (w == "up") {
+            rb.up = ParseVector("the rainbow's up");
+        } else if (w == "falloff_angle") {
+            rb.falloffAngle = angle("falloff angle");
+            falloffGiven = true;
+        } else if (w == "arc_angle") {
+            rb.arcAngle = angle("arc angle");
+            arcGiven = true;
+        } else if (w == "color_map" || w == "colour_map") {
+            const ColorMap map = ParseColorMap(t);
+            for (auto &a : map.approximations) result_.approximations.push_back(a);
+            rb.colorMap.clear();
+            for (const auto &[value, c] : map.entries)
+                rb.colorMap.push_back({value, {{c.c[0], c.c[1], c.c[2]}, c.c[3], c.c[4]}, nullptr});
+            mapGiven = true;
+        } else {
+            Fail(t, "unexpected '" + w +
+                        "' in rainbow (expected angle, width, distance, direction, jitter, up, "
+                        "arc_angle, falloff_angle or color_map)");
+        }
+    }
+    if (arcGiven && !falloffGiven) rb.falloffAngle = rb.arcAngle;
+    if (rb.arcAngle < rb.falloffAngle)
+        Fail(kw, "arc angle is smaller than falloff angle in rainbow");
+    if (!(Dot(rb.direction, rb.direction) >= 1e-10)) Fail(kw, "rainbow's direction is zero");
+    if (!(Dot(rb.up, rb.up) >= 1e-10)) Fail(kw, "rainbow's up vector is zero");
+    if (std::abs(1 - std::abs(Dot(Normalize(rb.up), Normalize(rb.direction)))) < 1e-10)
+        Fail(kw, "rainbow's up and direction vectors are co-linear");
+    if (!mapGiven) return;  // POV-Ray draws a rainbow without a colour map as nothing
+    scene_.rainbows.push_back(rb);
+}
+
 void Parser::ReadFog(const Token &kw) {
     ExpectPunct("{", "after fog");
     FogDesc f;

@@ -29,6 +29,7 @@ class Parser final : public ObjectReader {
     // sky_sphere { ... } after its keyword; what its pigments approximate into `approximations`.
     SkySphereDesc ParseSkySphere(const Token &kw, std::vector<std::string> &approximations);
     void ReadFog(const Token &kw);
+    void ReadRainbow(const Token &kw);
     void Finish();
 
     bool sawCamera_ = false;

@@ -598,12 +598,19 @@ TEST(NativeExport, CellularWaveAndPigmentPatternsRoundTrip) {
 }
 
 // Function patterns (their expression and the pattern and pigment functions it calls), average
-// pigments (weights in any order) and normal maps (per cell, nested, averaged) read back as they
-// were, and render the same.
+// pigments (weights in any order), normal maps (per cell, nested, averaged) and a rainbow read
+// back as they were, and render the same.
 TEST(NativeExport, FunctionAndAveragePigmentsRoundTrip) {
     const std::string yaml = R"yaml(zeroset: 1
 camera: {location: [0, 0, -4], look_at: [0, 0, 0]}
 lights: [{position: [3, 4, -5]}]
+rainbow:
+  - angle: 10
+    width: 8
+    direction: [0, 0.1, 1]
+    arc_angle: 150
+    falloff_angle: 90
+    color_map: [[0, [1, 0, 0, 0.5, 0.2]], [1, [0, 0, 1, 0.5, 0.2]]]
 objects:
   - sphere: {radius: 1}
     material:
@@ -657,6 +664,10 @@ objects:
         ASSERT_TRUE(back.objects[i].material) << i;
         EXPECT_EQ(*back.objects[i].material, *s.objects[i].material) << i << "\n" << text;
     }
+    ASSERT_EQ(back.rainbows.size(), 1u);
+    EXPECT_EQ(back.rainbows[0].arcAngle, 150);
+    EXPECT_EQ(back.rainbows[0].falloffAngle, 90);
+    EXPECT_EQ(back.rainbows[0].colorMap, s.rainbows[0].colorMap);
     // The pixels too: the expression is compiled again from its text.
     const Image image = RenderSmall(s);
     EXPECT_TRUE(std::any_of(image.pixels.begin(), image.pixels.end(),

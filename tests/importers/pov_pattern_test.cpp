@@ -187,6 +187,7 @@ TEST(PovPattern, FunctionAndAveragePigmentsMatchPovRay) {
         "#declare Wood = function { pattern { wood turbulence 0.05 scale 0.3 } }\n"
         "#declare Gran = function { pattern { granite scale 2 } }\n"
         "#declare Check = function { pattern { checker scale 0.4 } }\n"
+        "#declare Hex = function { pattern { hexagon scale 0.3 } }\n"
         "#declare Waved = function { pattern { gradient x sine_wave frequency 2 } }\n"
         "#declare Pig = function { pigment { bozo color_map { [0 rgbft <1, 0, 0, 0.2, 0.1>] "
         "[1 rgbft <0, 0.5, 1, 0, 0.4>] } scale 0.5 } }\n"
@@ -200,6 +201,7 @@ TEST(PovPattern, FunctionAndAveragePigmentsMatchPovRay) {
             "function { 0.5 * Wood(x, y, z) + 0.5 * Gran(3 * x, y, z) } "
             "color_map { [0 rgb 1] [0.7 rgb <0.9, 0.8, 0.3>] [1 rgb <1, 0.6, 0.3>] }",
             "function { Check(x, y, z) * 0.5 + Waved(x, y, z) * 0.5 } scale 0.7",
+            "function { Hex(x, y, z) * 0.4 } color_map { [0 rgb 0] [1 rgb <1, 0, 1>] }",
             "function { Pig(x, y, z).red + Pig(x, y, z).gray } color_map { [0 rgb 0] [1 rgb 1] }",
             "function { Pig(x, y, z).x * Pig(y, z, x).y + Pig(x, x, z).z } rotate 20*y",
             "function { Pig(x, y, z).filter + Pig(x, y, z).transmit + Pig(x, y, z).t } "

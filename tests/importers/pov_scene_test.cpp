@@ -1154,6 +1154,31 @@ sphere { 0, 1 normal { average normal_map { [2 bumps 1] [waves 0.5] } } }
               std::string::npos);
 }
 
+// Rainbows: read with POV-Ray's rules (a falloff angle from the arc angle when only that is
+// given; a jitter listed), and its checks as errors at the rainbow.
+TEST(PovImport, Rainbows) {
+    PovImportResult r = Import(
+        "#version 3.7;\nrainbow { angle 42 width 5 direction z "
+        "arc_angle 100 jitter 0.1 color_map { [0 rgbt 1] [1 rgbt 0.5] } }" +
+        std::string(povtest::kOneObject));
+    ASSERT_EQ(r.scene.rainbows.size(), 1u);
+    const RainbowDesc &rb = r.scene.rainbows[0];
+    EXPECT_EQ(rb.angle, 42);
+    EXPECT_EQ(rb.arcAngle, 100);
+    EXPECT_EQ(rb.falloffAngle, 100);
+    EXPECT_EQ(rb.colorMap.size(), 2u);
+    ASSERT_EQ(r.approximations.size(), 1u);
+    EXPECT_NE(r.approximations[0].find("rainbow jitter"), std::string::npos);
+    EXPECT_NE(ErrorOf("rainbow { direction y up y color_map { [0 rgb 1] } }")
+                  .find("test.pov:1:1: error: rainbow's up and direction vectors are co-linear"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("rainbow { direction z arc_angle 30 falloff_angle 60 }")
+                  .find("arc angle is smaller than falloff angle"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf("rainbow { direction z arc_angle 400 }").find("illegal arc angle"),
+              std::string::npos);
+}
+
 // Colours as POV-Ray 3.7 reads them (each value measured with its function { pigment { } }):
 // component keywords after any colour, an rgb vector's 4th and 5th numbers as filter and
 // transmit, a pigment identifier followed by a colour replacing its colour from black; a

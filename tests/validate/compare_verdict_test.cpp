@@ -365,6 +365,23 @@ box { <0.2, -1, -0.1>, <2.6, 1, 0.1>
                       rgb);
 }
 
+// Rainbows: POV-Ray's rainbow1.pov bow (filtered colours over the sky and, through its depth,
+// the scene), and a second one limited to an arc that fades out, the two averaged.
+TEST(CompareAppearance, Rainbows) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("rainbow", R"(
+background { rgb <0.5, 0.7, 1> }
+light_source { <30, 60, -60> rgb 1 }
+plane { y, -1 pigment { checker rgb <0, 0.6, 0>, rgb <0.9, 0.9, 0> scale 2 } }
+sphere { <0, 0.5, 3>, 1.5 pigment { rgb <0.8, 0, 0> } finish { phong 0.6 } }
+rainbow { angle 20 width 8 distance 30 direction <-0.1, -0.3, 1>
+  color_map { [0 rgbf <1, 0.5, 1, 1>] [0.2 rgbf <0.2, 0.2, 1, 0.8>] [0.5 rgbf <0.2, 1, 0.2, 0.8>]
+              [0.8 rgbf <1, 1, 0.2, 0.8>] [1 rgbf <1, 0.2, 0.2, 1>] } }
+rainbow { angle 30 width 6 direction <0.1, -0.2, 1> up <0.2, 1, 0> arc_angle 120 falloff_angle 60
+  color_map { [0 rgbt <1, 1, 1, 0.9>] [0.5 rgbt <1, 0, 1, 0.3>] [1 rgbt <1, 1, 1, 0.9>] } }
+)");
+}
+
 // Warps among transforms: turbulence, repeat with flip and offset, black holes repeated with
 // turbulence, on a pigment, a normal and a texture map.
 TEST(CompareAppearance, Warps) {
