@@ -533,8 +533,17 @@ struct TextureBuilder {
         };
         const size_t maxText = size_t(std::min<int64_t>(p.opt_.limits.exprNodes, 1'000'000)) * 64;
         auto desc = TranslateFunctionPattern(*body, lookup, maxText, &tex.approximations);
-        if (auto *err = std::get_if<FunctionError>(&desc))
-            p.Fail(err->where.file >= 0 ? err->where : kw, err->message);
+        if (auto *err = std::get_if<FunctionError>(&desc)) {
+            // A body zeroset cannot evaluate (a noise function of functions.inc, say): the
+            // pattern is its map's middle, listed, as other patterns it does not model are.
+            p.NoteApproximation(
+                tex, err->where.file >= 0 ? err->where : kw,
+                "function pattern drawn at its map's middle value (" + err->message + ")");
+            auto middle = std::make_shared<FunctionPatternDesc>();
+            middle->expression = "0.5";
+            CompileFunctionPattern(*middle);
+            return middle;
+        }
         return std::get<std::shared_ptr<FunctionPatternDesc>>(desc);
     }
 

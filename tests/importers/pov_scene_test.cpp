@@ -1064,8 +1064,8 @@ TEST(PovImport, ImageMaps) {
 // Function patterns: the body translated with the pattern and pigment functions it calls, each
 // once (two #local functions of one name from two macro calls stay two); a function a macro's
 // function names is the one it meant there (math.inc's fn_Gradient); a function's name alone is
-// a value; pattern functions in an isosurface, a pigment function without a member and an
-// average without a map are errors at their place. (Values: PovPattern tests.)
+// a value; pattern functions in an isosurface and an average without a map are errors at their
+// place; a body zeroset cannot evaluate is listed. (Values: PovPattern tests.)
 TEST(PovImport, FunctionPatterns) {
     PovImportResult r = Import(R"(
 #version 3.7;
@@ -1103,13 +1103,24 @@ sphere { 0, 1 pigment { function { F1(x, y, z) + F2(x, y, z) + D(x, y, z) + Same
                   .find("test.pov:2:25: error: 'W' is a pattern function: zeroset models those in "
                         "pigments"),
               std::string::npos);
-    EXPECT_NE(ErrorOf("#declare P = function { pigment { bozo } }\n"
-                      "sphere { 0, 1 pigment { function { P(x, y, z) } } }")
-                  .find("test.pov:2:36: error: 'P' is a pigment function: it needs a member"),
+    // A body zeroset cannot evaluate is drawn at its map's middle and listed, with why.
+    auto listed = [](const std::string &text) {
+        PovImportResult bad = Import(text);
+        return bad.approximations.empty() ? std::string() : bad.approximations[0];
+    };
+    EXPECT_NE(listed("#declare P = function { pigment { bozo } }\n"
+                     "sphere { 0, 1 pigment { function { P(x, y, z) } } }")
+                  .find("test.pov:2:36: function pattern drawn at its map's middle value ('P' is "
+                        "a pigment function: it needs a member"),
               std::string::npos);
-    EXPECT_NE(ErrorOf("#declare P = function { pigment { bozo } }\n"
-                      "sphere { 0, 1 pigment { function { P(x, y, z).q } } }")
+    EXPECT_NE(listed("#declare P = function { pigment { bozo } }\n"
+                     "sphere { 0, 1 pigment { function { P(x, y, z).q } } }")
                   .find("unknown member .q of pigment function 'P'"),
+              std::string::npos);
+    EXPECT_NE(listed("#include \"functions.inc\"\n"
+                     "sphere { 0, 1 pigment { function { f_ridged_mf(x, y, z, 0.1, 3, 8, 0.7, "
+                     "0.8, 2) } } }")
+                  .find("f_ridged_mf: noise/pattern functions are not modelled"),
               std::string::npos);
     EXPECT_NE(ErrorOf("sphere { 0, 1 pigment { average } }")
                   .find("test.pov:1:25: error: an average pigment needs a pigment_map"),
