@@ -575,9 +575,8 @@ bool ImagePlace(const ImageMapDesc &im, const ImagePixels &px, const Point3 &p, 
     return true;
 }
 
-// The pixel at (x, y), held at the edge of a `once` image, wrapped otherwise, with the map's
-// filter all and transmit all added (POV-Ray's no_interpolation).
-void ImagePixel(const ImageMapDesc &im, const ImagePixels &px, double x, double y, double out[5]) {
+// The index of the pixel at (x, y), held at the edge of a `once` image, wrapped otherwise.
+size_t PixelIndex(const ImageMapDesc &im, const ImagePixels &px, double x, double y) {
     int ix, iy;
     if (im.once) {
         ix = x < 0 ? 0 : x >= px.width ? px.width - 1 : int(x);
@@ -586,7 +585,13 @@ void ImagePixel(const ImageMapDesc &im, const ImagePixels &px, double x, double 
         ix = std::min(int(Wrap(x, px.width)), px.width - 1);
         iy = std::min(int(Wrap(y, px.height)), px.height - 1);
     }
-    const float *c = &px.rgbft[(size_t(iy) * size_t(px.width) + size_t(ix)) * 5];
+    return size_t(iy) * size_t(px.width) + size_t(ix);
+}
+
+// That pixel's colour, with the map's filter all and transmit all added (POV-Ray's
+// no_interpolation).
+void ImagePixel(const ImageMapDesc &im, const ImagePixels &px, double x, double y, double out[5]) {
+    const float *c = &px.rgbft[PixelIndex(im, px, x, y) * 5];
     out[0] = c[0], out[1] = c[1], out[2] = c[2];
     out[3] = float(c[3] + im.filterAll);
     out[4] = float(c[4] + im.transmitAll);
@@ -687,17 +692,8 @@ int ImageMaterialNumber(const ImageMapDesc &im, const Point3 &p) {
     const ImagePixels &px = *im.pixels;
     double x, y;
     if (!ImagePlace(im, px, Held(p), x, y)) return 0;
-    if (px.indices.size() == size_t(px.width) * size_t(px.height)) {
-        int ix, iy;  // the pixel, as ImagePixel picks it
-        if (im.once) {
-            ix = x < 0 ? 0 : x >= px.width ? px.width - 1 : int(x);
-            iy = y < 0 ? 0 : y >= px.height ? px.height - 1 : int(y);
-        } else {
-            ix = std::min(int(Wrap(x, px.width)), px.width - 1);
-            iy = std::min(int(Wrap(y, px.height)), px.height - 1);
-        }
-        return px.indices[size_t(iy) * size_t(px.width) + size_t(ix)];
-    }
+    if (px.indices.size() == size_t(px.width) * size_t(px.height))
+        return px.indices[PixelIndex(im, px, x, y)];
     return int(ImageColorAt(im, px, x, y).rgb.r * 255.0);
 }
 
