@@ -371,51 +371,159 @@ def camera(cam, width, height):
 # ---- lights, materials, world ---------------------------------------------------------------
 
 SUN_DISTANCE = 1.0e6
-WATTS_FOR_WHITE = 1000.0  # Blender's default point light: 1000 W -> colour 1
+POINT_FADE_MIN = 1.0e-3  # a point light of radius 0: 1 / (d^2 + this^2) for 1 / d^2
+SOFT_SAMPLES = 9  # an area light's grid, n x n, sampled adaptively (corners first)
+
+
+def _soft(axis1, axis2, circular):
+    """A native area light over axis1 x axis2 (full widths), adaptive. Not jittered: 81 levels
+    show no bands, and without jitter POV-Ray draws the same penumbra (the export compares)."""
+    return {"axis1": clean(axis1), "axis2": clean(axis2), "size": [SOFT_SAMPLES, SOFT_SAMPLES],
+            "adaptive": 1, "jitter": False, "circular": bool(circular), "orient": False}
 
 
 def light(lt):
-    """A Blender light ({'name', 'type', 'matrix', 'color', 'energy', 'shadow_soft_size'}) as the
-    nearest native light (a point light with hard shadows, no falloff): colour = colour * watts
-    / 1000 for point, spot and area lights, colour * strength for a sun, placed SUN_DISTANCE away
-    against its direction. Returns (light, warning)."""
+    """A Blender light ({'name', 'type', 'matrix', 'color', 'energy', 'shadow_soft_size',
+    'angle', 'spot_size', 'spot_blend', 'shape', 'size', 'size_y', 'spread', 'use_shadow'}) as
+    the native light that sheds what Cycles' light sheds on a diffuse surface (docs/blender.md,
+    "Lights"). The native diffuse term is albedo x colour x cos, Cycles' is albedo / pi x
+    irradiance, so every colour below is the irradiance / pi it stands for. Returns
+    (light, warning or None)."""
     m = lt["matrix"]
-    pos = translation(m)
     kind = lt["type"]
-    color = list(lt.get("color", (1.0, 1.0, 1.0)))
-    energy = float(lt.get("energy", 1000.0 if kind != "SUN" else 1.0))
-    lost = ["inverse-square falloff"]
+    pos = translation(m)
+    x_axis = [m[0][0], m[1][0], m[2][0]]
+    y_axis = [m[0][1], m[1][1], m[2][1]]
+    aim = _unit([-m[0][2], -m[1][2], -m[2][2]])  # Blender's lights shine along their -Z
+    color = [float(c) for c in lt.get("color", (1.0, 1.0, 1.0))]
+    energy = float(lt.get("energy", 10.0))
+    lost = []
+    native = {"position": clean(to_native_point(pos))}
     if kind == "SUN":
-        z = _unit([m[0][2], m[1][2], m[2][2]])
-        pos = [pos[i] + z[i] * SUN_DISTANCE for i in range(3)]
-        scale = energy
-        lost = ["the sun's angle (soft shadows)"] if lt.get("angle", 0) > 0 else []
-        lost.append(f"parallel rays: a point light {SUN_DISTANCE:g} away")
-    else:
-        scale = energy / WATTS_FOR_WHITE
+        # Irradiance = strength on a surface facing the sun; parallel rays, and the sun's angular
+        # diameter as a disc of that angle at SUN_DISTANCE.
+        far = [pos[i] - aim[i] * SUN_DISTANCE for i in range(3)]
+        native = {"position": clean(to_native_point(far)), "parallel": True,
+                  "point_at": clean(to_native_point(pos))}
+        scale = energy / math.pi
+        angle = float(lt.get("angle", 0.0))
+        if angle > 0:
+            width = 2 * SUN_DISTANCE * math.tan(min(angle, 3.0) / 2)
+            native["area_light"] = _soft(to_native_vector([c * width for c in _unit(x_axis)]),
+                                         to_native_vector([c * width for c in _unit(y_axis)]),
+                                         True)
+    elif kind in ("POINT", "SPOT"):
+        # A sphere of radius r and power P lights a point at distance d with irradiance
+        # P / (4 pi (d^2 + r^2)) (Cycles samples it as a disc facing the point): POV-Ray's fade
+        # 2 / (1 + (d / r)^2) with fade_power 2, times P / (8 pi^2 r^2).
+        r = float(lt.get("shadow_soft_size", 0.0))
+        fade = max(r, POINT_FADE_MIN)
+        scale = energy / (8 * math.pi * math.pi * fade * fade)
+        native.update({"fade_distance": clean(fade), "fade_power": 2})
+        if r > 0:
+            # The disc faces each lit point; POV-Ray's `orient` turns a circular grid so.
+            native["area_light"] = {**_soft(to_native_vector([2 * r, 0, 0]),
+                                            to_native_vector([0, 2 * r, 0]), True),
+                                    "orient": True}
         if kind == "SPOT":
-            lost.append("the spot cone and blend (zeroset has point lights)")
-        if kind == "AREA":
-            lost.append("the area (a point light at its centre; hard shadows)")
-        elif lt.get("shadow_soft_size", 0) > 0:
-            lost.append("the soft-shadow radius")
-    native = {"position": clean(to_native_point(pos)), "color": clean([c * scale for c in color])}
-    warning = f"light '{lt['name']}' ({kind.lower()}): approximated; lost: " + ", ".join(lost)
-    return native, warning
+            # Cycles: cos(theta) x smoothstep over the outer (1 - cos(half)) x blend of the cone's
+            # cosine; POV-Ray's spotlight: cos^tightness x the same cubic between falloff and
+            # radius.
+            half = min(float(lt.get("spot_size", math.radians(45))), math.pi) / 2
+            blend = min(max(float(lt.get("spot_blend", 0.15)), 0.0), 1.0)
+            inner = math.cos(half) + (1 - math.cos(half)) * blend
+            native.update({"type": "spotlight", "point_at": clean(to_native_point(
+                [pos[i] + aim[i] for i in range(3)])), "radius": clean(math.degrees(
+                    math.acos(min(inner, 1.0)))), "falloff": clean(math.degrees(half)),
+                "tightness": 1})
+    elif kind == "AREA":
+        # Cycles' area light has radiance P / (4 A) (measured: docs/blender.md), one-sided and
+        # Lambertian; from afar it gives irradiance P cos(emitter) cos(surface) / (4 d^2). POV-Ray:
+        # a spotlight of tightness 1 over the hemisphere (the emitter's cosine), inverse-square
+        # from the centre, held finite within half the radius of a disc of the same area
+        # (R / 2: fade_power 2), with the shape as the area light's grid.
+        shape = lt.get("shape", "SQUARE")
+        sx = float(lt.get("size", 0.25))
+        sy = float(lt.get("size_y", sx)) if shape in ("RECTANGLE", "ELLIPSE") else sx
+        axis1 = [c * sx for c in x_axis]
+        axis2 = [c * sy for c in y_axis]
+        cross = [axis1[1] * axis2[2] - axis1[2] * axis2[1], axis1[2] * axis2[0] -
+                 axis1[0] * axis2[2], axis1[0] * axis2[1] - axis1[1] * axis2[0]]
+        area = math.sqrt(sum(c * c for c in cross))
+        circular = shape in ("DISK", "ELLIPSE")
+        if circular:
+            area *= math.pi / 4
+        fade = max(math.sqrt(area / math.pi) / 2, POINT_FADE_MIN)
+        scale = energy / (8 * math.pi * fade * fade)
+        native.update({"type": "spotlight", "point_at": clean(to_native_point(
+            [pos[i] + aim[i] for i in range(3)])), "radius": 90, "falloff": 90, "tightness": 1,
+            "fade_distance": clean(fade), "fade_power": 2})
+        if area > 0:
+            native["area_light"] = _soft(to_native_vector(axis1), to_native_vector(axis2),
+                                         circular)
+        if float(lt.get("spread", math.pi)) < math.pi - 1e-6:
+            lost.append("the spread (light leaves over the whole hemisphere)")
+    else:
+        raise ValueError(f"light '{lt['name']}': unknown light type {kind}")
+    native["color"] = clean([c * scale for c in color])
+    if not lt.get("use_shadow", True):
+        native["shadowless"] = True
+        lost.append("highlights (a light that casts no shadow has none in zeroset)")
+    if not lost:
+        return native, None
+    return native, f"light '{lt['name']}' ({kind.lower()}): approximated; lost: " + ", ".join(lost)
+
+
+def _clamp01(v):
+    return min(max(float(v), 0.0), 1.0)
 
 
 def material(mat):
-    """A Principled BSDF ({'base_color', 'metallic', 'roughness'}) as the native classic finish,
-    by the rule in docs/blender.md: colour = base colour, ambient 1 (scaled by the world colour,
-    which is the scene's ambient_light), diffuse = 1 - metallic, specular = 1 - roughness with
-    POV-Ray roughness = max(roughness^2 / 4, 0.0005), reflection = metallic * (1 - roughness)."""
-    base = list(mat.get("base_color", (0.8, 0.8, 0.8)))[:3]
-    metallic = min(max(float(mat.get("metallic", 0.0)), 0.0), 1.0)
-    rough = min(max(float(mat.get("roughness", 0.5)), 0.0), 1.0)
-    native = {"color": clean(base), "ambient": clean(1.0 - metallic), "diffuse": clean(1.0 - metallic),
-              "specular": clean(1.0 - rough), "roughness": clean(max(rough * rough / 4, 0.0005))}
-    if metallic * (1 - rough) > 0:
-        native["reflection"] = clean(metallic * (1 - rough))
+    """A Principled BSDF ({'base_color', 'metallic', 'specular', 'roughness', 'transmission',
+    'ior', 'emission', 'emission_strength', 'alpha'}) as the native classic finish, by the rules
+    in docs/blender.md ("Materials"). Returns the native material."""
+    base = [_clamp01(c) for c in list(mat.get("base_color", (0.8, 0.8, 0.8)))[:3]]
+    metal = _clamp01(mat.get("metallic", 0.0))
+    spec = max(float(mat.get("specular", 0.5)), 0.0)
+    rough = _clamp01(mat.get("roughness", 0.5))
+    trans = _clamp01(mat.get("transmission", 0.0)) * (1 - metal)
+    alpha = _clamp01(mat.get("alpha", 1.0))
+    diffuse = (1 - metal) * (1 - trans)
+    # POV-Ray's highlight k (N.H)^(1/r) reflects about 8 k r of the light (the lobe's integral),
+    # so k = albedo / (8 r) keeps the highlight's energy: Fresnel's F0 = 0.08 x specular for a
+    # dielectric, the base colour for a metal (`metallic`: the highlight takes it).
+    r = max(rough * rough / 4, 0.0005)
+    albedo = 0.08 * spec * (1 - metal) + metal
+    native = {"color": clean(base), "ambient": clean(diffuse), "diffuse": clean(diffuse),
+              "roughness": clean(r)}
+    if albedo > 0:
+        native["specular"] = clean(albedo / (8 * r))
+    if metal > 0:
+        native["metallic"] = clean(metal)
+        # A metal mirrors its surroundings tinted by its colour (sharp: the blur is lost).
+        native["reflection"] = {"min": clean(metal), "max": clean(metal), "metallic": 1}
+    elif spec > 0 or trans > 0:
+        # A dielectric reflects by Fresnel's law at its index: the IOR input when it transmits,
+        # else the index whose F0 is 0.08 x specular.
+        f0 = min(0.08 * spec, 0.99)
+        root = math.sqrt(f0)
+        ior = float(mat.get("ior", 1.45)) if trans > 0 else (1 + root) / (1 - root)
+        if ior > 1:
+            native["reflection"] = {"min": 0, "max": 1, "fresnel": True}
+            native["ior"] = clean(ior)
+    if trans > 0:
+        native["filter"] = clean(trans)  # the glass tints what it lets through by its colour
+    if alpha < 1:
+        native["transmit"] = clean(1 - alpha)
+    emission = [max(float(c), 0.0) * max(float(mat.get("emission_strength", 1.0)), 0.0)
+                for c in list(mat.get("emission", (0.0, 0.0, 0.0)))[:3]]
+    if any(e > 0 for e in emission):
+        # POV-Ray's emission is scaled by the pigment: emission = Cycles' radiance / base colour
+        # (a black channel that emits gets a trace of colour to carry it).
+        colour = [max(base[i], 1e-4) if emission[i] > 0 else base[i] for i in range(3)]
+        native["color"] = clean(colour)
+        native["emission"] = clean([emission[i] / colour[i] if emission[i] > 0 else 0.0
+                                    for i in range(3)])
     return native
 
 

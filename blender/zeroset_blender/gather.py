@@ -36,9 +36,15 @@ def principled(mat):
                 nodes = [linked]
         if nodes:
             n = nodes[0]
+            value = lambda name, default: (n.inputs[name].default_value
+                                           if name in n.inputs else default)
             rec = {"base_color": tuple(n.inputs["Base Color"].default_value)[:3],
-                   "metallic": n.inputs["Metallic"].default_value,
-                   "roughness": n.inputs["Roughness"].default_value}
+                   "metallic": value("Metallic", 0.0), "specular": value("Specular", 0.5),
+                   "roughness": value("Roughness", 0.5),
+                   "transmission": value("Transmission", 0.0), "ior": value("IOR", 1.45),
+                   "emission": tuple(value("Emission", (0, 0, 0, 1)))[:3],
+                   "emission_strength": value("Emission Strength", 1.0),
+                   "alpha": value("Alpha", 1.0)}
     return rec
 
 
@@ -160,8 +166,15 @@ def gather(depsgraph, workdir, width, height):
             rec = {"name": ob.name, "type": lt.type, "matrix": matrix_list(inst.matrix_world),
                    "color": tuple(lt.color), "energy": lt.energy,
                    "shadow_soft_size": getattr(lt, "shadow_soft_size", 0.0)}
+            cycles = getattr(lt, "cycles", None)  # Cycles' Cast Shadow, else EEVEE's Shadow
+            rec["use_shadow"] = bool(cycles.cast_shadow if cycles is not None else lt.use_shadow)
             if lt.type == "SUN":
                 rec["angle"] = lt.angle
+            elif lt.type == "SPOT":
+                rec.update(spot_size=lt.spot_size, spot_blend=lt.spot_blend)
+            elif lt.type == "AREA":
+                rec.update(shape=lt.shape, size=lt.size, size_y=lt.size_y,
+                           spread=getattr(lt, "spread", 3.141592653589793))
             data["lights"].append(rec)
         elif kind in _UNSUPPORTED:
             warn(ob, f"{_UNSUPPORTED[kind]} objects are not modelled by zeroset; left out")

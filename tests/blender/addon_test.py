@@ -103,6 +103,22 @@ print("ADDON-OK")
                                capture_output=True, text=True).stdout
         self.assertIn("Stats Max: 1.0", stats)
 
+    def test_lights_shed_what_cycles_lights_shed(self):
+        # Each light type on Blender's default material (tests/blender/light_match.py): the mean
+        # colour over covered pixels is within 5% of Cycles' (direct light only) in every channel.
+        out = os.path.join(WORK, "lights")
+        p = blender("--factory-startup", "--addons", "zeroset_blender", "--python-exit-code", "1",
+                    "--python", os.path.join(HERE, "light_match.py"), "--", out, "64")
+        line = next(ln for ln in p.stdout.splitlines() if ln.startswith("RESULT "))
+        results = json.loads(line[len("RESULT "):])
+        self.assertEqual(len(results), 9)
+        for name, row in results.items():
+            for k in range(3):
+                ratio = row["zeroset"][k] / row["cycles"][k]
+                self.assertLess(abs(ratio - 1), 0.05, f"{name}: {row}")
+            # The same pixels are covered (the floor and the sphere fill the frame but its top).
+            self.assertLess(abs(row["zeroset_pixels"] - row["cycles_pixels"]), 0.02 * 19200, name)
+
     def test_border_render_is_a_window_of_the_full_render(self):
         full = os.path.join(WORK, "full.exr")
         python_expr(self.blend, f"""

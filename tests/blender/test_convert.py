@@ -247,24 +247,110 @@ class ImportTest(unittest.TestCase):
             self.assertEqual(bf, [(2, 1, 0)])
 
 
+def native_falloff(light, d):
+    """What a native light's colour is scaled by at distance d (POV-Ray's fade)."""
+    fd, fp = light.get("fade_distance", 0), light.get("fade_power", 0)
+    return 2 / (1 + (d / fd) ** fp) if fd and fp else 1.0
+
+
 class LightMaterialTest(unittest.TestCase):
-    def test_default_point_light_is_white_with_a_warning(self):
-        m = cv.affine([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]], [1, 2, 3])
-        native, warning = cv.light({"name": "L", "type": "POINT", "matrix": m, "energy": 1000})
-        self.assertEqual(native, {"position": [1.0, 3.0, 2.0], "color": [1.0, 1.0, 1.0]})
-        self.assertIn("falloff", warning)
+    # Each native light must shed, as albedo x colour x cos, what Cycles' light sheds on a diffuse
+    # surface, albedo / pi x irradiance (the end-to-end check against Cycles is in addon_test.py).
+    IDENTITY = [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]]
 
-    def test_sun_is_far_against_its_direction(self):
-        m = cv.affine([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]], [0, 0, 0])
-        native, _ = cv.light({"name": "S", "type": "SUN", "matrix": m, "energy": 3})
-        self.assertEqual(native["position"], [0.0, cv.SUN_DISTANCE, 0.0])  # Blender +z = native +y
-        self.assertEqual(native["color"], [3.0, 3.0, 3.0])
+    def test_point_light_is_inverse_square_as_a_sphere(self):
+        m = cv.affine(self.IDENTITY, [1, 2, 3])
+        for r in (0.0, 0.25, 1.0):
+            native, warning = cv.light({"name": "L", "type": "POINT", "matrix": m,
+                                        "energy": 1000, "shadow_soft_size": r})
+            self.assertIsNone(warning)
+            self.assertEqual(native["position"], [1.0, 3.0, 2.0])  # Blender +z = native +y
+            for d in (0.5, 1.0, 3.0, 40.0):
+                shed = native["color"][0] * native_falloff(native, d)
+                irradiance = 1000 / (4 * math.pi * (d * d + max(r, cv.POINT_FADE_MIN) ** 2))
+                self.assertAlmostEqual(shed / (irradiance / math.pi), 1.0, places=6)
+            self.assertEqual("area_light" in native, r > 0)
+            if r > 0:
+                a = native["area_light"]
+                self.assertTrue(a["circular"] and a["orient"])
+                self.assertAlmostEqual(math.hypot(*a["axis1"]), 2 * r, places=6)
 
-    def test_principled_rule(self):
-        m = cv.material({"base_color": (0.5, 0.25, 1.0), "metallic": 1.0, "roughness": 0.2})
+    def test_spot_cone_and_blend(self):
+        # Pointing down (-z): Blender's default orientation.
+        m = cv.affine(self.IDENTITY, [0, 0, 5])
+        native, _ = cv.light({"name": "S", "type": "SPOT", "matrix": m, "energy": 500,
+                              "shadow_soft_size": 0, "spot_size": math.radians(60),
+                              "spot_blend": 0.4})
+        self.assertEqual(native["type"], "spotlight")
+        self.assertEqual(native["tightness"], 1)  # Cycles' spot keeps the cosine
+        self.assertAlmostEqual(native["falloff"], 30.0, places=4)
+        half = math.radians(30)
+        self.assertAlmostEqual(math.cos(math.radians(native["radius"])),
+                               math.cos(half) + (1 - math.cos(half)) * 0.4, places=6)
+        self.assertEqual(native["point_at"], [0.0, 4.0, 0.0])
+
+    def test_sun_is_parallel_with_its_angle(self):
+        m = cv.affine(self.IDENTITY, [0, 0, 0])
+        native, warning = cv.light({"name": "S", "type": "SUN", "matrix": m, "energy": 3,
+                                    "angle": math.radians(10)})
+        self.assertIsNone(warning)
+        self.assertTrue(native["parallel"])
+        self.assertEqual(native["position"], [0.0, cv.SUN_DISTANCE, 0.0])
+        self.assertEqual(native["point_at"], [0.0, 0.0, 0.0])
+        self.assertAlmostEqual(native["color"][0], 3 / math.pi, places=6)
+        width = math.hypot(*native["area_light"]["axis1"])
+        self.assertAlmostEqual(width / (2 * cv.SUN_DISTANCE), math.tan(math.radians(5)), places=6)
+        self.assertNotIn("area_light", cv.light({"name": "S", "type": "SUN", "matrix": m,
+                                                 "energy": 3, "angle": 0})[0])
+
+    def test_area_light_shapes(self):
+        m = cv.affine([[2.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]], [0, 0, 4])  # scaled 2 along x
+        for shape, circular, area in (("SQUARE", False, 2.0 * 1.0), ("RECTANGLE", False, 2.0 * 3),
+                                      ("DISK", True, math.pi / 4 * 2.0), ("ELLIPSE", True,
+                                                                        math.pi / 4 * 2.0 * 3)):
+            native, warning = cv.light({"name": "A", "type": "AREA", "matrix": m, "energy": 300,
+                                        "shape": shape, "size": 1.0, "size_y": 3.0})
+            self.assertIsNone(warning)
+            a = native["area_light"]
+            self.assertEqual(a["circular"], circular, shape)
+            self.assertEqual(a["axis1"], [2.0, 0.0, 0.0])
+            self.assertEqual(a["axis2"], [0.0, 0.0, 3.0 if shape in ("RECTANGLE", "ELLIPSE")
+                                          else 1.0])
+            self.assertEqual((native["type"], native["radius"], native["falloff"],
+                              native["tightness"]), ("spotlight", 90, 90, 1))
+            # From afar, on its axis: Cycles' P / (4 d^2) irradiance.
+            d = 1e3
+            shed = native["color"][0] * native_falloff(native, d)
+            self.assertAlmostEqual(shed / (300 / (4 * d * d) / math.pi), 1.0, places=5)
+            self.assertAlmostEqual(native["fade_distance"], math.sqrt(area / math.pi) / 2,
+                                   places=6)
+        _, warning = cv.light({"name": "A", "type": "AREA", "matrix": m, "energy": 300,
+                               "spread": 1.0})
+        self.assertIn("spread", warning)
+
+    def test_principled_metal(self):
+        m = cv.material({"base_color": (1.0, 0.77, 0.34), "metallic": 1.0, "roughness": 0.2})
         self.assertEqual(m["diffuse"], 0.0)
-        self.assertAlmostEqual(m["reflection"], 0.8)
+        self.assertEqual(m["metallic"], 1.0)
+        self.assertEqual(m["reflection"], {"min": 1.0, "max": 1.0, "metallic": 1})  # tinted: gold
         self.assertAlmostEqual(m["roughness"], 0.01)
+        self.assertAlmostEqual(m["specular"] * 8 * m["roughness"], 1.0, places=5)
+
+    def test_principled_dielectric_glass_alpha_emission(self):
+        m = cv.material({"base_color": (0.8, 0.8, 0.8)})  # Blender's default Principled BSDF
+        self.assertAlmostEqual(m["specular"] * 8 * m["roughness"], 0.04, places=6)
+        self.assertEqual(m["reflection"], {"min": 0, "max": 1, "fresnel": True})
+        self.assertAlmostEqual(((m["ior"] - 1) / (m["ior"] + 1)) ** 2, 0.04, places=6)
+        self.assertNotIn("filter", m)
+        glass = cv.material({"base_color": (0.9, 1.0, 0.9), "transmission": 1.0, "ior": 1.5,
+                             "roughness": 0.0})
+        self.assertEqual((glass["filter"], glass["ior"], glass["diffuse"]), (1.0, 1.5, 0.0))
+        self.assertAlmostEqual(cv.material({"alpha": 0.25})["transmit"], 0.75)
+        lamp = cv.material({"base_color": (0.5, 0.0, 1.0), "emission": (1.0, 0.5, 0.0),
+                            "emission_strength": 4.0})
+        radiance = [lamp["color"][i] * lamp["emission"][i] for i in range(3)]
+        for got, want in zip(radiance, (4.0, 2.0, 0.0)):
+            self.assertAlmostEqual(got, want, places=5)
 
 
 class RunnerTest(unittest.TestCase):
