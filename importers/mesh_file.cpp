@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <filesystem>
@@ -32,9 +33,11 @@ MeshDesc LoadMeshFile(const std::string &path) {
         throw SceneError(loc, std::string("cannot read mesh: ") + importer.GetErrorString());
 
     auto data = std::make_shared<MeshData>();
-    bool allNormals = scene->mNumMeshes > 0;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    bool allNormals = scene->mNumMeshes > 0, allUvs = scene->mNumMeshes > 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         allNormals = allNormals && scene->mMeshes[m]->mNormals != nullptr;
+        allUvs = allUvs && scene->mMeshes[m]->mTextureCoords[0] != nullptr;
+    }
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh *mesh = scene->mMeshes[m];
         const int base = static_cast<int>(data->vertices.size());
@@ -53,6 +56,15 @@ MeshDesc LoadMeshFile(const std::string &path) {
             data->triangles.push_back({base + static_cast<int>(face.mIndices[0]),
                                        base + static_cast<int>(face.mIndices[1]),
                                        base + static_cast<int>(face.mIndices[2])});
+            if (allUvs) {
+                // The first set of texture coordinates (a PLY's s, t or u, v), per corner.
+                std::array<float, 6> uv;
+                for (int k = 0; k < 3; ++k) {
+                    const aiVector3D &c = mesh->mTextureCoords[0][face.mIndices[k]];
+                    uv[2 * k] = c.x, uv[2 * k + 1] = c.y;
+                }
+                data->uvs.push_back(uv);
+            }
         }
     }
     if (data->triangles.empty())

@@ -504,12 +504,14 @@ def material(mat):
         native["reflection"] = {"min": clean(metal), "max": clean(metal), "metallic": 1}
     elif spec > 0 or trans > 0:
         # A dielectric reflects by Fresnel's law at its index: the IOR input when it transmits,
-        # else the index whose F0 is 0.08 x specular.
+        # else the index whose F0 is 0.08 x specular. Cycles blurs a rough surface's reflection
+        # until it is hardly seen; the sharp mirror here is faded by (1 - roughness)^2 so a rough
+        # surface does not look polished.
         f0 = min(0.08 * spec, 0.99)
         root = math.sqrt(f0)
         ior = float(mat.get("ior", 1.45)) if trans > 0 else (1 + root) / (1 - root)
         if ior > 1:
-            native["reflection"] = {"min": 0, "max": 1, "fresnel": True}
+            native["reflection"] = {"min": 0, "max": clean((1 - rough) ** 2), "fresnel": True}
             native["ior"] = clean(ior)
     if trans > 0:
         native["filter"] = clean(trans)  # the glass tints what it lets through by its colour
@@ -517,6 +519,13 @@ def material(mat):
         native["transmit"] = clean(1 - alpha)
     emission = [max(float(c), 0.0) * max(float(mat.get("emission_strength", 1.0)), 0.0)
                 for c in list(mat.get("emission", (0.0, 0.0, 0.0)))[:3]]
+    texture = mat.get("base_texture")
+    if texture:
+        # An Image Texture on Base Color, at the mesh's UV map: POV-Ray's uv_mapping image_map
+        # (both put v = 0 at the image's bottom row). `color` stays the input's value (previews).
+        native["pigment"] = {"pattern": "image_map", "file": texture["file"],
+                             "interpolate": int(texture.get("interpolate", 2)),
+                             "gamma": 1 if texture.get("linear") else "srgb", "uv_mapping": True}
     if any(e > 0 for e in emission):
         # POV-Ray's emission is scaled by the pigment: emission = Cycles' radiance / base colour
         # (a black channel that emits gets a trace of colour to carry it).
@@ -547,8 +556,19 @@ def scene(data):
     doc["background"] = world
     doc["ambient_light"] = world
     materials = {DEFAULT_NAME: material(DEFAULT_MATERIAL)}
-    for name, principled in data.get("materials", {}).items():
+    gathered = data.get("materials", {})
+    for name, principled in gathered.items():
         materials[name] = material(principled)
+
+    def untextured(name):
+        """The material for an object without UVs: an image-textured one without its image."""
+        if not name or "base_texture" not in gathered.get(name, {}):
+            return name
+        plain = name + " (no UV map)"
+        if plain not in materials:
+            materials[plain] = material({k: v for k, v in gathered[name].items()
+                                         if k != "base_texture"})
+        return plain
     doc["materials"] = materials
     lights = []
     for lt in data.get("lights", []):
@@ -562,12 +582,15 @@ def scene(data):
         obj, w = blob_from_family(basis, members)
         warnings.extend(w)
         if obj:
+            if "material" in obj:
+                obj["material"] = untextured(obj["material"])
             obj.setdefault("material", DEFAULT_NAME)
             objects.append(obj)
     for mesh in data.get("meshes", []):
         obj = {"name": mesh["name"], "mesh": {"file": mesh["file"]},
                "transform": [{"matrix": clean(object_matrix(mesh["matrix"]))}],
-               "material": mesh.get("material") or DEFAULT_NAME}
+               "material": (mesh.get("material") if mesh.get("uv") else
+                            untextured(mesh.get("material"))) or DEFAULT_NAME}
         objects.append(obj)
     if not objects:
         raise ValueError("nothing to render: the scene has no metaball or mesh zeroset can draw")

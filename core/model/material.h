@@ -222,7 +222,8 @@ struct PatternDesc {
         PigmentPattern,  // the greyscale of a pigment
         ImageMap,        // a pigment only: an image's colours (ImageMapDesc)
         Function,        // an expression's value (FunctionPatternDesc)
-        Average          // a pigment only: its pigment map's pigments, weighted by their values
+        Average,         // a pigment only: its pigment map's pigments, weighted by their values
+        Quilted          // a cubic of the distance from each unit cube's centre (control0, 1)
     };
     enum class Wave { Ramp, Sine, Triangle, Scallop, Cubic, Poly };
     Kind kind = Kind::Checker;
@@ -245,6 +246,8 @@ struct PatternDesc {
     double crackleMetric = 2, crackleOffset = 0;
     bool crackleSolid = false;
     int waves = 10;  // ripples, waves: global_settings { number_of_waves }
+    // quilted: the Bezier control values of the cubic in the distance from the cell's centre.
+    double control0 = 1, control1 = 1;
     // pigment_pattern: the pigment whose greyscale is the value (its transforms relative to
     // this pattern's space).
     std::shared_ptr<const PigmentDesc> pigment;
@@ -266,7 +269,8 @@ inline constexpr const char *kPatternNames[] = {
     "checker", "hexagon", "brick",     "gradient",        "radial",    "onion",    "spiral1",
     "spiral2", "boxed",   "spherical", "cylindrical",     "planar",    "wood",     "marble",
     "leopard", "bozo",    "granite",   "wrinkles",        "dents",     "agate",    "cells",
-    "crackle", "ripples", "waves",     "pigment_pattern", "image_map", "function", "average"};
+    "crackle", "ripples", "waves",     "pigment_pattern", "image_map", "function", "average",
+    "quilted"};
 inline constexpr const char *kWaveNames[] = {"ramp",    "sine",  "triangle",
                                              "scallop", "cubic", "poly"};
 
@@ -293,6 +297,9 @@ struct PigmentDesc {
     // Pattern space → the space of the object the material is attached to (POV-Ray: the
     // pigment's own transforms, then the object's transforms written after the texture).
     Transform objectFromPattern;
+    // uv_mapping: the pattern is evaluated at (u, v, 0), the surface's texture coordinates,
+    // through objectFromPattern's inverse (shapes without coordinates: at the point, as without).
+    bool uvMapping = false;
     bool operator==(const PigmentDesc &o) const {
         if (cellPigments.size() != o.cellPigments.size()) return false;
         for (size_t i = 0; i < cellPigments.size(); ++i)
@@ -300,7 +307,7 @@ struct PigmentDesc {
                   (cellPigments[i] && o.cellPigments[i] && *cellPigments[i] == *o.cellPigments[i])))
                 return false;
         return pattern == o.pattern && colors == o.colors && colorMap == o.colorMap &&
-               objectFromPattern == o.objectFromPattern;
+               objectFromPattern == o.objectFromPattern && uvMapping == o.uvMapping;
     }
     // Some cell or map entry is a pigment of its own.
     bool Nested() const {
@@ -329,7 +336,8 @@ bool PatternDesc::operator==(const PatternDesc &o) const {
            omega == o.omega && lambda == o.lambda && agateTurbulence == o.agateTurbulence &&
            noiseGenerator == o.noiseGenerator && crackleForm == o.crackleForm &&
            crackleMetric == o.crackleMetric && crackleOffset == o.crackleOffset &&
-           crackleSolid == o.crackleSolid && waves == o.waves && warps == o.warps &&
+           crackleSolid == o.crackleSolid && waves == o.waves && control0 == o.control0 &&
+           control1 == o.control1 && warps == o.warps &&
            (pigment == o.pigment || (pigment && o.pigment && *pigment == *o.pigment)) &&
            (image == o.image || (image && o.image && *image == *o.image)) &&
            (function == o.function || (function && o.function && *function == *o.function));
@@ -467,9 +475,10 @@ struct TextureMapDesc {
 
 // Moves every pattern of m by t (objectFromPattern becomes t × objectFromPattern): its
 // pigment's and normal's, its layers', and a patterned texture's with its textures' (whose
-// patterns sit in its pattern's space).
+// patterns sit in its pattern's space). A uv_mapping pigment stays: it lives in the surface's
+// texture coordinates, which no transform of the object moves.
 inline void MovePatterns(Material &m, const Transform &t) {
-    if (m.pigment) {
+    if (m.pigment && !m.pigment->uvMapping) {
         auto pig = std::make_shared<PigmentDesc>(*m.pigment);
         pig->objectFromPattern = t * pig->objectFromPattern;
         m.pigment = pig;

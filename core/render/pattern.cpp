@@ -283,6 +283,19 @@ class FunctionCalls final : public ExprCalls {
     const FunctionPatternDesc &f_;
 };
 
+// Quilted: the offset from the unit cell's centre, scaled by POV-Ray's cubic in its length
+// (Bezier values 0, control0, control1, 1, times 1 / sqrt(3/4)); the pigment's value is the
+// mean of its components' magnitudes, the normal is pushed along it.
+Vec3 QuiltedOffset(const PatternDesc &pat, const Point3 &p) {
+    const Vec3 v{p.x - std::floor(p.x) - 0.5, p.y - std::floor(p.y) - 0.5,
+                 p.z - std::floor(p.z) - 0.5};
+    const double t = Length(v), s = 1 - t;
+    constexpr double kInvSqrt34 = 1.154700538;  // POV-Ray's rounded 1 / sqrt(3/4)
+    const double cubic =
+        (t * t * t + 3 * t * s * s * pat.control0 + 3 * t * t * s * pat.control1) * kInvSqrt34;
+    return v * cubic;
+}
+
 double RawValue(const PatternDesc &pat, const Point3 &p) {
     using K = PatternDesc::Kind;
     const int gen = pat.noiseGenerator;
@@ -360,6 +373,10 @@ double RawValue(const PatternDesc &pat, const Point3 &p) {
             if (!pat.function) return 0;
             const double v = FunctionPatternValue(*pat.function, p);
             return v > 1 ? std::fmod(v, 1.0) : v;
+        }
+        case K::Quilted: {
+            const Vec3 v = QuiltedOffset(pat, p);
+            return (std::abs(v.x) + std::abs(v.y) + std::abs(v.z)) / 3;
         }
         case K::Checker:
         case K::Hexagon:
@@ -839,6 +856,10 @@ Vec3 Perturbed(const NormalDesc &nd, const Point3 &p, const Vec3 &n) {
                 break;
             }
             case F::Slope: {
+                if (nd.pattern.kind == K::Quilted) {  // POV-Ray's own quilted normal
+                    np += QuiltedOffset(nd.pattern, q) * nd.amount;
+                    break;
+                }
                 if (nd.pattern.kind == K::Ripples || nd.pattern.kind == K::Waves) {
                     // Each source pushes the normal along the direction from it, by its wave.
                     const PatternDesc &pat = nd.pattern;

@@ -159,6 +159,15 @@ RGB Textured(const Material &t, const Point3 &at, F &&f) {
            Textured(map.textures[cur - 1], next, f) * (1 - w);
 }
 
+// A material's pigment at the shaded point `at` of the surface si: with uv_mapping, at the
+// surface's texture coordinates (u, v, 0) where it has them.
+ColorFT SurfaceColor(const Material &m, const Point3 &at, const SurfaceInteraction &si) {
+    if (m.pigment && m.pigment->uvMapping && si.hasUv)
+        return PigmentColor(*m.pigment,
+                            m.pigment->objectFromPattern.ApplyInversePoint(Point3(si.u, si.v, 0)));
+    return MaterialColor(m, at);
+}
+
 double CubicStep(double low, double high, double x) {
     if (x < low) return 0;
     if (x >= high) return 1;
@@ -394,9 +403,9 @@ RGB RenderScene::Shadowed(const SurfaceInteraction &si, const Point3 &target, RG
         const Material &tex = m.inside && Dot(at.n, shadow.d) > 0 ? *m.inside : m;
         // What a plain texture lets through at q (POV-Ray's ComputeShadowTexture).
         auto filter = [&](const Material &t, const Point3 &q) {
-            RGB through = MaterialColor(t, q).Transmitted();
+            RGB through = SurfaceColor(t, q, at).Transmitted();
             for (const Material &layer : t.under)
-                if (!through.IsBlack()) through *= MaterialColor(layer, q).Transmitted();
+                if (!through.IsBlack()) through *= SurfaceColor(layer, q, at).Transmitted();
             if (m.caustics != 0 && !through.IsBlack()) {
                 // POV-Ray's fake caustics: each layer brightens the light by 1 + |cos|^(45 c).
                 const Vec3 d = Normalize(shadow.d);
@@ -660,7 +669,7 @@ RGB RenderScene::ShadeTexture(const Ray &r, const SurfaceInteraction &si, const 
         const Material &m = k == 0 ? top : top.under[k - 1];
         // normal { }: the shading normal, perturbed in the pattern's space.
         const Normal3 ln = m.normal ? PerturbedNormal(*m.normal, m.normalFromRender, at, raw) : raw;
-        const ColorFT pigment = MaterialColor(m, at);
+        const ColorFT pigment = SurfaceColor(m, at, si);
         const bool lit = m.diffuse != 0 || m.diffuseBack != 0 || m.phong != 0 || m.specular != 0;
         Layer &s = *new (&layers[count++]) Layer{
             &m, ln, pigment, pigment.Opacity(legacyOpacity_), filter, RGB{}, path.weight * trans,

@@ -136,21 +136,27 @@ Mesh::Mesh(const Transform &renderFromObject, const Material *material,
                   m.m[0][1] * (m.m[1][0] * m.m[2][2] - m.m[1][2] * m.m[2][0]) +
                   m.m[0][2] * (m.m[1][0] * m.m[2][1] - m.m[1][1] * m.m[2][0]);
     bool mirror = det3 < 0;
+    mirrored_ = mirror;
 
     // Triangles with an index out of range or a non-finite vertex are dropped.
     std::vector<Tri> tris;
     std::vector<Bounds3> boxes;
     tris.reserve(data->triangles.size());
     boxes.reserve(data->triangles.size());
-    for (const std::array<int, 3> &t : data->triangles) {
+    const bool uvs = !data->uvs.empty() && data->uvs.size() == data->triangles.size();
+    std::vector<uint32_t> source;  // each kept triangle's index in data (its uvs)
+    for (size_t k = 0; k < data->triangles.size(); ++k) {
+        const std::array<int, 3> &t = data->triangles[k];
         bool ok = true;
         for (int i : t) ok = ok && i >= 0 && i < nv && IsFinite(p_[i]);
         if (!ok) continue;
         Tri tri{{static_cast<uint32_t>(t[0]), static_cast<uint32_t>(t[1]),
                  static_cast<uint32_t>(t[2])}};
+        // Swapped corners keep their texture coordinates (Surface swaps them back).
         if (mirror) std::swap(tri.v[1], tri.v[2]);
         boxes.push_back(Union(Bounds3(p_[tri.v[0]], p_[tri.v[1]]), p_[tri.v[2]]));
         tris.push_back(tri);
+        if (uvs) source.push_back(static_cast<uint32_t>(k));
     }
     if (boxes.empty()) return;
     // The shared builder's nodes, stored as 32-byte nodes with float boxes rounded outwards.
@@ -170,11 +176,15 @@ Mesh::Mesh(const Transform &renderFromObject, const Material *material,
     }
     tris_.reserve(bvh.order.size());
     for (int i : bvh.order) tris_.push_back(tris[size_t(i)]);
+    if (uvs) {
+        uvs_.reserve(bvh.order.size());
+        for (int i : bvh.order) uvs_.push_back(data->uvs[source[size_t(i)]]);
+    }
 }
 
 size_t Mesh::MemoryBytes() const {
     return p_.size() * sizeof(Point3) + n_.size() * sizeof(Normal3) + tris_.size() * sizeof(Tri) +
-           nodes_.size() * sizeof(Node);
+           nodes_.size() * sizeof(Node) + uvs_.size() * sizeof(uvs_[0]);
 }
 
 Bounds3 Mesh::Bounds() const {
@@ -318,7 +328,16 @@ SurfaceInteraction Mesh::Surface(const Ray &r, double t) const {
             if (ls > 0 && std::isfinite(ls)) n = Dot(ns, n) < 0 ? -ns / ls : ns / ls;
         }
     }
-    return {p, n, pError, material_};
+    SurfaceInteraction si{p, n, pError, material_};
+    if (!uvs_.empty()) {
+        // The corners as the file gave them: a mirrored mesh swapped the second and third.
+        const std::array<float, 6> &uv = uvs_[size_t(k)];
+        const double w1 = mirrored_ ? bary[2] : bary[1], w2 = mirrored_ ? bary[1] : bary[2];
+        si.hasUv = true;
+        si.u = uv[0] * bary[0] + uv[2] * w1 + uv[4] * w2;
+        si.v = uv[1] * bary[0] + uv[3] * w1 + uv[5] * w2;
+    }
+    return si;
 }
 
 }  // namespace zs

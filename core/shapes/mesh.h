@@ -1,6 +1,7 @@
 // Triangle mesh. POV-Ray: `mesh { triangle {...} smooth_triangle {...} }`, `mesh2 { ... }`.
 //   data      MeshData  vertices, triangles (face normal (b - a) x (c - a) points outwards), and
-//                       optionally one normal per vertex (smooth shading)
+//                       optionally one normal per vertex (smooth shading) and texture coordinates
+//                       per corner (interpolated at the hit: SurfaceInteraction::u, v)
 //   transform           applied once at build time: the mesh is stored in render space, so rays are
 //                       not transformed; a mirroring transform swaps the winding so the face normal
 //                       stays outward
@@ -68,9 +69,11 @@ class Mesh : public Shape {
     int FindTriangle(const Ray &r, double t) const;
 
     const Material *material_;
+    bool mirrored_ = false;   // the transform mirrors: every triangle's winding was swapped
     std::vector<Point3> p_;   // render space
     std::vector<Normal3> n_;  // render space, unit, or empty
     std::vector<Tri> tris_;   // in BVH leaf order
+    std::vector<std::array<float, 6>> uvs_;  // MeshData::uvs in tris_'s order, or empty
     std::vector<Node> nodes_;
 };
 

@@ -34,6 +34,9 @@ struct SurfaceInteraction {
     Normal3 n;      // unit outward normal (direction of the gradient of F), not face-forwarded
     double pError;  // bound on the distance from p to the true surface, render space
     const Material *material;
+    // Texture coordinates (POV-Ray's uv_mapping), for shapes that have them: meshes with uvs.
+    bool hasUv = false;
+    double u = 0, v = 0;
 };
 
 // Fixed-capacity list of crossings; no allocation per ray. Past capacity the farthest are dropped.

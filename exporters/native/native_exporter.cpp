@@ -693,6 +693,10 @@ class Writer {
             if (p.crackleOffset != def.crackleOffset) n.Add("offset", Num(p.crackleOffset));
             if (p.crackleSolid) n.Add("solid", Scalar("true"));
         }
+        if (p.kind == K::Quilted) {
+            if (p.control0 != def.control0) n.Add("control0", Num(p.control0));
+            if (p.control1 != def.control1) n.Add("control1", Num(p.control1));
+        }
         if ((p.kind == K::Ripples || p.kind == K::Waves) && p.waves != def.waves)
             n.Add("number_of_waves", Int(p.waves));
         if (p.kind == K::PigmentPattern && p.pigment) n.Add("pigment", Pigment(*p.pigment));
@@ -737,6 +741,7 @@ class Writer {
         }
         if (!pig.objectFromPattern.IsIdentity())
             n.Add("transform", MatrixTransform(pig.objectFromPattern));
+        if (pig.uvMapping) n.Add("uv_mapping", Scalar("true"));
         return n;
     }
 
@@ -1196,6 +1201,15 @@ class Writer {
             Node ns = SeqNode();
             for (const Normal3 &v : d.normals) ns.Push(Vec(v));
             n.Add("normals", std::move(ns));
+        }
+        if (!d.uvs.empty()) {
+            Node us = SeqNode();
+            for (const auto &uv : d.uvs) {
+                Node item = SeqNode();
+                for (float c : uv) item.Push(Num(c));
+                us.Push(std::move(item));
+            }
+            n.Add("uvs", std::move(us));
         }
         return {"mesh", std::move(n), {}};
     }

@@ -371,7 +371,7 @@ class PovWriter {
     }
     std::string PigmentBody(const PigmentDesc &pig) const {
         const PatternDesc &p = pig.pattern;
-        std::string s = PatternText(p);
+        std::string s = (pig.uvMapping ? "uv_mapping " : "") + PatternText(p);
         // A cell or entry with a pigment of its own: pigment { } in the list, a pigment_map.
         if (p.Discrete()) {
             // A list is all colours or all pigments.
@@ -462,6 +462,8 @@ class PovWriter {
             if (p.crackleOffset != 0) s += " offset " + PovNumber(p.crackleOffset);
             if (p.crackleSolid) s += " solid";
         }
+        if (p.kind == PatternDesc::Kind::Quilted)
+            s += " control0 " + PovNumber(p.control0) + " control1 " + PovNumber(p.control1);
         if (p.noiseGenerator != def.noiseGenerator)
             s += " noise_generator " + std::to_string(p.noiseGenerator);
         return s;
@@ -1083,11 +1085,28 @@ class PovWriter {
             for (const Normal3 &n : d.normals) Line(in + 2, ", " + VecText(n));
             Line(in + 1, "}");
         }
+        // Texture coordinates per corner: three uv vectors a triangle, indexed in turn.
+        const bool uvs = d.uvs.size() == d.triangles.size() && !d.uvs.empty();
+        if (uvs) {
+            Line(in + 1, "uv_vectors { " + std::to_string(3 * d.uvs.size()));
+            for (const auto &uv : d.uvs)
+                for (int k = 0; k < 3; ++k)
+                    Line(in + 2,
+                         ", <" + PovNumber(uv[2 * k]) + ", " + PovNumber(uv[2 * k + 1]) + ">");
+            Line(in + 1, "}");
+        }
         Line(in + 1, "face_indices { " + std::to_string(d.triangles.size()));
         for (const auto &t : d.triangles)
             Line(in + 2, ", <" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " +
                              std::to_string(t[2]) + ">");
         Line(in + 1, "}");
+        if (uvs) {
+            Line(in + 1, "uv_indices { " + std::to_string(d.uvs.size()));
+            for (size_t k = 0; k < d.uvs.size(); ++k)
+                Line(in + 2, ", <" + std::to_string(3 * k) + ", " + std::to_string(3 * k + 1) +
+                                 ", " + std::to_string(3 * k + 2) + ">");
+            Line(in + 1, "}");
+        }
         Line(in + 1, "inside_vector <0, 0, 1>");
     }
 

@@ -129,10 +129,11 @@ class Reader : private YamlReader {
 
   private:
     // mesh: { file: path } (PLY, OBJ, STL, ... through Assimp; relative to this file's folder)
-    // or { vertices: [[x, y, z], ...], triangles: [[i, j, k], ...], normals: [[x, y, z], ...] }.
+    // or { vertices: [[x, y, z], ...], triangles: [[i, j, k], ...], normals: [[x, y, z], ...],
+    // uvs: [[u0, v0, u1, v1, u2, v2], ...] } (texture coordinates, one item per triangle).
     MeshDesc ReadMesh(const YAML::Node &n) const {
         ExpectMap(n, "'mesh'");
-        CheckKeys(n, "'mesh'", {"file", "vertices", "triangles", "normals"});
+        CheckKeys(n, "'mesh'", {"file", "vertices", "triangles", "normals", "uvs"});
         if (const YAML::Node f = n["file"]; f.IsDefined()) {
             if (n.size() != 1) Fail(n, "'mesh' takes either 'file' or the inline arrays, not both");
             std::filesystem::path p(String(f));
@@ -171,6 +172,22 @@ class Reader : private YamlReader {
                 Fail(ns, "'normals' needs one normal per vertex (" + std::to_string(vs.size()) +
                              "), got " + std::to_string(ns.size()));
             for (const YAML::Node &v : ns) data->normals.push_back(Vector(v));
+        }
+        if (const YAML::Node us = n["uvs"]; us.IsDefined()) {
+            ExpectList(us, "'uvs' (one [u0, v0, u1, v1, u2, v2] a triangle)");
+            if (us.size() != ts.size())
+                Fail(us, "'uvs' needs one item per triangle (" + std::to_string(ts.size()) +
+                             "), got " + std::to_string(us.size()));
+            for (const YAML::Node &u : us) {
+                const std::vector<double> x = Numbers(u, 6);
+                std::array<float, 6> uv;
+                for (int k = 0; k < 6; ++k) {
+                    if (!std::isfinite(x[k]) || std::fabs(x[k]) > 1e30)
+                        Fail(u, "texture coordinate " + FormatDouble(x[k]) + " is not finite");
+                    uv[k] = float(x[k]);
+                }
+                data->uvs.push_back(uv);
+            }
         }
         MeshDesc m;
         m.data = data;
@@ -670,7 +687,8 @@ class Reader : private YamlReader {
               "crackle_form", "metric",       "offset",    "solid",      "number_of_waves",
               "pigment",      "file",         "map_type",  "once",       "interpolate",
               "filter_all",   "transmit_all", "gamma",     "repeat",     "image_offset",
-              "warps",        "transform",    "function",  "functions"})
+              "warps",        "transform",    "function",  "functions",  "control0",
+              "control1"})
             extra.push_back(k);
         return extra;
     }
@@ -800,7 +818,7 @@ class Reader : private YamlReader {
 
     PigmentDesc ReadPigment(const YAML::Node &n, bool colored = true) const {
         if (colored) ExpectMap(n, "a pigment");
-        if (colored) CheckKeys(n, "a pigment", PatternKeys({"colors", "color_map"}));
+        if (colored) CheckKeys(n, "a pigment", PatternKeys({"colors", "color_map", "uv_mapping"}));
         PigmentDesc pig;
         const YAML::Node kind = n["pattern"];
         if (!kind.IsDefined()) Fail(n, "a pigment needs a 'pattern' (checker, gradient, ...)");
@@ -812,6 +830,13 @@ class Reader : private YamlReader {
             if (name == kPatternNames[i]) pig.pattern.kind = PatternDesc::Kind(i), known = true;
         }
         if (!known) Fail(kind, "unknown pattern '" + name + "' (expected one of: " + names + ")");
+        if (const YAML::Node v = n["uv_mapping"]; colored && v.IsDefined()) {
+            if (pigmentDepth_ > 0)
+                Fail(v,
+                     "uv_mapping belongs on a material's pigment (a nested pigment is in its "
+                     "outer pigment's space)");
+            pig.uvMapping = Bool(v);
+        }
         PatternDesc &p = pig.pattern;
         if (const YAML::Node v = n["gradient"]; v.IsDefined()) p.gradient = Vector(v);
         if (const YAML::Node v = n["arms"]; v.IsDefined()) p.arms = IntIn(v, "arms", -1000, 1000);
@@ -848,6 +873,9 @@ class Reader : private YamlReader {
                                       "ripples or waves");
             v.IsDefined())
             p.waves = IntIn(v, "number_of_waves", 1, kMaxPatternWaves);
+        for (const char *key : {"control0", "control1"})
+            if (const YAML::Node v = only(key, p.kind == K::Quilted, "quilted"); v.IsDefined())
+                (key[7] == '0' ? p.control0 : p.control1) = Number(v);
         const YAML::Node inner = only("pigment", p.kind == K::PigmentPattern, "pigment_pattern");
         const bool image = p.kind == K::ImageMap;
         for (const char *key : {"map_type", "once", "interpolate", "filter_all", "transmit_all",

@@ -125,7 +125,8 @@ namespace {
 // Collects triangles into shared, de-duplicated vertices (with their normals when smooth).
 class MeshBuilder {
   public:
-    void Add(const Vec3 (&p)[3], const Vec3 *n) {
+    // uv: the corners' texture coordinates (u0 v0 u1 v1 u2 v2), or null.
+    void Add(const Vec3 (&p)[3], const Vec3 *n, const std::array<float, 6> *uv = nullptr) {
         // POV-Ray drops degenerate triangles (with a warning); so does the importer.
         if (!(Length(Cross(p[1] - p[0], p[2] - p[0])) > 0)) {
             ++degenerate_;
@@ -134,10 +135,15 @@ class MeshBuilder {
         std::array<int, 3> tri;
         for (int k = 0; k < 3; ++k) tri[k] = Vertex(p[k], n ? n[k] : Vec3{0, 0, 0}, n != nullptr);
         tris_.push_back(tri);
+        if (uv) {
+            uvs_.resize(tris_.size() - 1);  // triangles without coordinates get (0, 0)
+            uvs_.push_back(*uv);
+        }
     }
     int Degenerate() const { return degenerate_; }
     std::shared_ptr<MeshData> Finish() {
         auto d = std::make_shared<MeshData>();
+        if (!uvs_.empty()) uvs_.resize(tris_.size()), d->uvs = std::move(uvs_);
         d->triangles = std::move(tris_);
         bool smooth = false;
         for (const Corner &c : corners_) smooth = smooth || c.smooth;
@@ -171,6 +177,7 @@ class MeshBuilder {
     std::map<std::array<double, 7>, int> index_;
     std::vector<Corner> corners_;
     std::vector<std::array<int, 3>> tris_;
+    std::vector<std::array<float, 6>> uvs_;  // empty, or up to one per triangle
     int degenerate_ = 0;
 };
 
@@ -212,8 +219,10 @@ struct ObjectReader::ObjectRead {
     std::vector<size_t> childOps;                      // CSG: transforms given before each child
     std::shared_ptr<ObjectDesc> discClip;              // disc: its radius (and hole) as a clip
     std::shared_ptr<MeshBuilder> meshBuilder;          // mesh, mesh2, triangle, smooth_triangle
+    bool uvMapping = false;                            // the object's uv_mapping
     struct Mesh2 {
         std::vector<Vec3> vertices, normals;
+        std::vector<std::array<double, 2>> uvs;
         std::vector<std::pair<Vec3, Token>> faces, normalFaces, uvFaces;
     } mesh2;
 };
@@ -469,20 +478,27 @@ void ObjectReader::ReadMesh(ObjectRead &read) {
     std::shared_ptr<MeshBuilder> &meshBuilder = read.meshBuilder;
     // A triangle is a mesh of one; mesh { triangle {..} smooth_triangle {..} ... }.
     auto builder = std::make_shared<MeshBuilder>();
-    auto triangle = [this, builder](const Token &t) {
+    // The corners (and normals); a mesh's triangle may give uv_vectors after them.
+    auto triangle = [this, builder](const Token &t, const std::array<float, 6> *uv = nullptr,
+                                    bool add = true) {
         bool smooth = t.IsWord("smooth_triangle");
-        Vec3 p[3], n[3];
+        struct Corners {
+            Vec3 p[3], n[3];
+            bool smooth;
+        } c;
+        c.smooth = smooth;
         for (int k = 0; k < 3; ++k) {
             if (k) AcceptPunct(",");
-            p[k] = ParseVector("a vertex");
+            c.p[k] = ParseVector("a vertex");
             if (smooth) {
                 AcceptPunct(",");
-                n[k] = ParseVector("a normal");
-                if (!(Length(n[k]) > 0)) Fail(t, "smooth_triangle with a zero normal");
-                n[k] = Normalize(n[k]);
+                c.n[k] = ParseVector("a normal");
+                if (!(Length(c.n[k]) > 0)) Fail(t, "smooth_triangle with a zero normal");
+                c.n[k] = Normalize(c.n[k]);
             }
         }
-        builder->Add(p, smooth ? n : nullptr);
+        if (add) builder->Add(c.p, smooth ? c.n : nullptr, uv);
+        return std::make_shared<Corners>(c);
     };
     if (kind != "mesh") triangle(start);  // its vertices follow the '{'
 
@@ -490,11 +506,21 @@ void ObjectReader::ReadMesh(ObjectRead &read) {
     extra = [this, builder, triangle, kind](const Token &t) {
         if (kind == "mesh" && (t.IsWord("triangle") || t.IsWord("smooth_triangle"))) {
             ExpectPunct("{", "after " + t.text);
-            triangle(t);
+            const auto corners = triangle(t, nullptr, false);
+            std::optional<std::array<float, 6>> uv;
             while (true) {  // a texture per triangle: read, the mesh's own texture is used
                 Token m = Next();
                 if (m.IsPunct("}")) break;
                 if (m.kind == TokKind::End) Fail(t, t.text + " not closed");
+                if (m.IsWord("uv_vectors")) {  // the corners' texture coordinates
+                    uv.emplace();
+                    for (int k = 0; k < 3; ++k) {
+                        if (k) AcceptPunct(",");
+                        const Num v = ParseNum("a uv vector");
+                        (*uv)[2 * k] = float(v.At(0)), (*uv)[2 * k + 1] = float(v.At(1));
+                    }
+                    continue;
+                }
                 if (m.IsWord("texture")) {
                     ParseTextureBlock(m, std::nullopt);
                     RecordEdit(m, PovSourceEdit::Kind::Texture);
@@ -503,6 +529,7 @@ void ObjectReader::ReadMesh(ObjectRead &read) {
                 }
                 Fail(m, "unexpected '" + m.text + "' in " + t.text);
             }
+            builder->Add(corners->p, corners->smooth ? corners->n : nullptr, uv ? &*uv : nullptr);
             return true;
         }
         if (t.IsWord("inside_vector")) {
@@ -563,7 +590,10 @@ void ObjectReader::ReadMesh2(ObjectRead &read) {
         } else if (w == "normal_vectors") {
             list("normals", [&] { mesh2.normals.push_back(ParseVector("a normal")); });
         } else if (w == "uv_vectors") {
-            list("uv", [&] { ParseNum("a uv vector"); });
+            list("uv", [&] {
+                const Num v = ParseNum("a uv vector");
+                mesh2.uvs.push_back({v.At(0), v.At(1)});
+            });
         } else if (w == "texture_list") {
             list("textures", [&] {
                 Token k = Next();
@@ -624,6 +654,12 @@ void ObjectReader::FinishMesh2(ObjectRead &read) {
     if (!mesh2.normalFaces.empty() && mesh2.normalFaces.size() != mesh2.faces.size())
         Fail(start, "mesh2 normal_indices has " + std::to_string(mesh2.normalFaces.size()) +
                         " entries for " + std::to_string(mesh2.faces.size()) + " faces");
+    // Texture coordinates: through uv_indices, or the face indices (POV-Ray's rule when there
+    // are no uv_indices).
+    if (!mesh2.uvFaces.empty() && mesh2.uvFaces.size() != mesh2.faces.size())
+        Fail(start, "mesh2 uv_indices has " + std::to_string(mesh2.uvFaces.size()) +
+                        " entries for " + std::to_string(mesh2.faces.size()) + " faces");
+    const bool uv = !mesh2.uvs.empty();
     auto index = [&](double v, size_t count, const Token &at, const char *what) {
         if (v != std::floor(v) || v < 0 || v >= double(count))
             Fail(at, std::string(what) + " index " + FormatDouble(v) + " is not one of the " +
@@ -643,7 +679,16 @@ void ObjectReader::FinishMesh2(ObjectRead &read) {
                 n[k] = Normalize(n[k]);
             }
         }
-        meshBuilder->Add(p, smooth ? n : nullptr);
+        std::array<float, 6> corners{};
+        if (uv) {
+            const Vec3 ui = mesh2.uvFaces.empty() ? fv : mesh2.uvFaces[f].first;
+            const Token &uat = mesh2.uvFaces.empty() ? at : mesh2.uvFaces[f].second;
+            for (int k = 0; k < 3; ++k) {
+                const auto &c = mesh2.uvs[index(ui[k], mesh2.uvs.size(), uat, "uv")];
+                corners[2 * k] = float(c[0]), corners[2 * k + 1] = float(c[1]);
+            }
+        }
+        meshBuilder->Add(p, smooth ? n : nullptr, uv ? &corners : nullptr);
     }
 }
 
@@ -1219,6 +1264,7 @@ void ObjectReader::ReadObjectTexture(ObjectRead &read, const Token &t) {
     const bool layer = w == "texture" && o->texture && o->hadTextureBlock;
     const Texture old = o->texture.value_or(Texture{});
     o->texture = ParseTextureBlock(t, base);
+    if (read.uvMapping) UvMapPigments(*o->texture);  // the object's uv_mapping
     // A pattern read now is in the space the object has reached: natively it moves with the
     // object's whole transform, so undo the transforms given before it (for the patterns that
     // are new here, not those kept from before).
@@ -1234,7 +1280,8 @@ void ObjectReader::ReadObjectTexture(ObjectRead &read, const Token &t) {
             return false;
         };
         auto place = [&](Material &m) {
-            if (m.pigment && !kept(m.pigment, &Material::pigment)) {
+            // A uv_mapping pigment is in texture coordinates, which no transform moves.
+            if (m.pigment && !m.pigment->uvMapping && !kept(m.pigment, &Material::pigment)) {
                 auto pig = std::make_shared<PigmentDesc>(*m.pigment);
                 pig->objectFromPattern = undo * pig->objectFromPattern;
                 m.pigment = pig;
@@ -1243,6 +1290,13 @@ void ObjectReader::ReadObjectTexture(ObjectRead &read, const Token &t) {
                 auto nd = std::make_shared<NormalDesc>(*m.normal);
                 nd->objectFromPattern = undo * nd->objectFromPattern;
                 m.normal = nd;
+            }
+            // A patterned texture (tiles, texture_map, ...) and its textures' patterns too.
+            if (m.textureMap && !kept(m.textureMap, &Material::textureMap)) {
+                Material map;
+                map.textureMap = m.textureMap;
+                MovePatterns(map, undo);
+                m.textureMap = map.textureMap;
             }
         };
         place(o->texture->m);
@@ -1309,6 +1363,10 @@ void ObjectReader::ReadModifiers(ObjectRead &read) {
             RecordEdit(t, PovSourceEdit::Kind::InteriorTexture);
         } else if (w == "photons" || w == "radiosity") {
             SkipBlock(t);
+        } else if (w == "uv_mapping") {
+            // Every texture given after it is evaluated at the texture coordinates.
+            if (o->texture) Fail(t, "uv_mapping must be specified before texture (POV-Ray's rule)");
+            read.uvMapping = true;
         } else if (w == "inverse") {
             if (!ZS_MUTANT("import-inverse")) d.inverse = !d.inverse;
         } else if (w == "hollow" || w == "no_shadow" || w == "no_image" || w == "no_reflection" ||
@@ -1404,6 +1462,16 @@ std::shared_ptr<ObjectVal> ObjectReader::ParseObject(const Token &start) {
     if (!FinishKind(read)) return nullptr;
     std::shared_ptr<ObjectVal> &o = read.o;
     ObjectDesc &d = read.o->desc;
+    // uv_mapping needs the surface's texture coordinates: zeroset has those on meshes with
+    // uv_vectors only (POV-Ray also on spheres, boxes, tori, lathes, ...).
+    if (o->texture && o->texture->m.pigment && o->texture->m.pigment->uvMapping) {
+        const MeshDesc *mesh = std::get_if<MeshDesc>(&d.shape);
+        if (!mesh || mesh->data->uvs.empty())
+            result_.approximations.push_back(
+                Loc(start).ToString() + ": uv_mapping on a " + read.kind +
+                " without texture coordinates (zeroset has them on meshes with uv_vectors; "
+                "the pattern is evaluated at the point)");
+    }
     std::string &kindForBounds = read.kindForBounds;
     // POV-Ray's default for the shapes it may solve either way: its closed-form solver.
     if (!d.povSturm &&

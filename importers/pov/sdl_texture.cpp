@@ -164,7 +164,8 @@ const std::map<std::string, PatternInfo> &ModelledPatterns() {
                                                          {"pigment_pattern", {K::PigmentPattern}},
                                                          {"image_map", {K::ImageMap}},
                                                          {"function", {K::Function}},
-                                                         {"average", {K::Average}}};
+                                                         {"average", {K::Average}},
+                                                         {"quilted", {K::Quilted}}};
     return k;
 }
 
@@ -338,6 +339,10 @@ struct TextureBuilder {
             pat.agateTurbulence = float(p.ParseFloat("an agate_turb"));
         } else if (w == "noise_generator") {
             pat.noiseGenerator = std::clamp(int(p.ParseFloat("a noise generator")), 1, 3);
+        } else if (w == "control0" || w == "control1") {
+            if (pat.kind != PatternDesc::Kind::Quilted)
+                p.Fail(m, w + " is not with this pattern (POV-Ray: quilted only)");
+            (w == "control0" ? pat.control0 : pat.control1) = p.ParseFloat(("a " + w).c_str());
         } else if (pat.kind == PatternDesc::Kind::Crackle && w == "form") {
             pat.crackleForm = p.ParseVector("a crackle form");
         } else if (pat.kind == PatternDesc::Kind::Crackle && w == "metric") {
@@ -573,6 +578,10 @@ struct TextureBuilder {
             }
             if (m.kind != TokKind::Identifier) continue;
             const std::string &w = m.text;
+            if (w == "uv_mapping") {  // pigment { P uv_mapping }
+                UvMapped(tex);
+                continue;
+            }
             if (kPatterns.count(w)) {
                 p.Unget(m);
                 Pattern(tex, close);
@@ -968,6 +977,11 @@ struct TextureBuilder {
     // A pattern pigment, from its keyword to `close`.
     void Pattern(Texture &tex, const char *close) {
         Token kw = p.Next();
+        if (kw.IsWord("uv_mapping")) {  // pigment { uv_mapping P ... }
+            Pattern(tex, close);
+            UvMapped(tex);
+            return;
+        }
         auto info = ModelledPatterns().find(kw.text);
         if (kw.kind == TokKind::Identifier && info == ModelledPatterns().end() &&
             !(p.Lookup(kw.text) && p.Lookup(kw.text)->Kind() == VKind::ColorMap)) {
@@ -1014,6 +1028,15 @@ struct TextureBuilder {
         Modifiers(tex, kw, close, pig.get());
         if (pig->pattern.kind == PatternDesc::Kind::Average && pig->colorMap.empty())
             p.Fail(kw, "an average pigment needs a pigment_map (POV-Ray: average must have map)");
+    }
+
+    // uv_mapping: the pigment's pattern at the surface's texture coordinates (u, v, 0). A plain
+    // colour has none to move.
+    static void UvMapped(Texture &tex) {
+        if (!tex.m.pigment) return;
+        auto own = std::make_shared<PigmentDesc>(*tex.m.pigment);
+        own->uvMapping = true;
+        tex.m.pigment = own;
     }
 
     // A pattern zeroset does not model: every colour it names, averaged (colour maps by their
@@ -1264,7 +1287,7 @@ struct TextureBuilder {
         Token first = p.Peek();
         if (!CopyTextureIdentifier(tex) && first.kind == TokKind::Identifier) {
             if (PatternedTexture(tex, kw, close)) return;
-            if (kPatterns.count(first.text)) {
+            if (kPatterns.count(first.text) && !first.IsWord("uv_mapping")) {
                 // Patterns zeroset does not model, and image maps of textures: the first
                 // texture stands in.
                 p.NoteApproximation(
@@ -1285,11 +1308,17 @@ struct TextureBuilder {
                 }
             }
         }
+        bool uv = false;  // texture { uv_mapping ... }: its pigment at the texture coordinates
         while (true) {
             Token t = p.Next();
-            if (t.IsPunct(close)) return;
+            if (t.IsPunct(close)) {
+                if (uv) TextureReader::UvMapPigments(tex);
+                return;
+            }
             if (t.kind == TokKind::End) p.Fail(kw, "texture not closed");
-            if (t.IsWord("pigment")) {
+            if (t.IsWord("uv_mapping")) {
+                uv = true;
+            } else if (t.IsWord("pigment")) {
                 p.ExpectPunct("{", "after pigment");
                 PigmentContents(tex, t, "}");
             } else if (t.IsWord("finish")) {
@@ -1484,6 +1513,17 @@ Texture TextureReader::ParsePigmentBody(const Token &at, const char *close) {
 }
 
 void TextureReader::TransformPatterns(Texture &tex, const Transform &t) { MovePatterns(tex.m, t); }
+
+void TextureReader::UvMapPigments(Texture &tex) {
+    auto mark = [](Material &m) {
+        if (!m.pigment || m.pigment->uvMapping) return;
+        auto own = std::make_shared<PigmentDesc>(*m.pigment);
+        own->uvMapping = true;
+        m.pigment = own;
+    };
+    mark(tex.m);
+    for (Material &layer : tex.m.under) mark(layer);
+}
 
 Texture TextureReader::LayerOver(Texture top, const Texture &below, const Token &at) {
     Material lower = below.m;

@@ -29,6 +29,8 @@ class TextureReader : public ExprReader {
     Texture LayerOver(Texture top, const Texture &below, const Token &at);
     // Moves every pattern of the texture by t (core/model/material.h MovePatterns).
     static void TransformPatterns(Texture &tex, const Transform &t);
+    // uv_mapping on a texture or an object: every layer's pigment at the texture coordinates.
+    static void UvMapPigments(Texture &tex);
     // A pigment's contents without braces, up to `close` (consumed): pigment_map entries.
     Texture ParsePigmentBody(const Token &at, const char *close);
     // color_map, colour_map or pigment_map { ... } after its keyword `kw`; a pigment map's

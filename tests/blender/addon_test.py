@@ -119,6 +119,19 @@ print("ADDON-OK")
             # The same pixels are covered (the floor and the sphere fill the frame but its top).
             self.assertLess(abs(row["zeroset_pixels"] - row["cycles_pixels"]), 0.02 * 19200, name)
 
+    def test_image_texture_follows_the_uv_map(self):
+        # An Image Texture on Base Color (tests/blender/texture_match.py): per pixel within 8% of
+        # Cycles' on average in every channel; the same scene with the image upside down is off
+        # by more than 100% in green and blue, so the measure sees a wrong mapping.
+        out = os.path.join(WORK, "texture")
+        p = blender("--factory-startup", "--addons", "zeroset_blender", "--python-exit-code", "1",
+                    "--python", os.path.join(HERE, "texture_match.py"), "--", out)
+        line = next(ln for ln in p.stdout.splitlines() if ln.startswith("RESULT "))
+        result = json.loads(line[len("RESULT "):])
+        self.assertGreater(result["pixels"], 15000)
+        for k, d in enumerate(result["relative_difference"]):
+            self.assertLess(d, 0.08, f"channel {k}: {result}")
+
     def test_border_render_is_a_window_of_the_full_render(self):
         full = os.path.join(WORK, "full.exr")
         python_expr(self.blend, f"""

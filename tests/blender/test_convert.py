@@ -339,18 +339,42 @@ class LightMaterialTest(unittest.TestCase):
     def test_principled_dielectric_glass_alpha_emission(self):
         m = cv.material({"base_color": (0.8, 0.8, 0.8)})  # Blender's default Principled BSDF
         self.assertAlmostEqual(m["specular"] * 8 * m["roughness"], 0.04, places=6)
-        self.assertEqual(m["reflection"], {"min": 0, "max": 1, "fresnel": True})
+        self.assertEqual(m["reflection"], {"min": 0, "max": 0.25, "fresnel": True})  # rough 0.5
         self.assertAlmostEqual(((m["ior"] - 1) / (m["ior"] + 1)) ** 2, 0.04, places=6)
         self.assertNotIn("filter", m)
         glass = cv.material({"base_color": (0.9, 1.0, 0.9), "transmission": 1.0, "ior": 1.5,
                              "roughness": 0.0})
         self.assertEqual((glass["filter"], glass["ior"], glass["diffuse"]), (1.0, 1.5, 0.0))
         self.assertAlmostEqual(cv.material({"alpha": 0.25})["transmit"], 0.75)
+        textured = cv.material({"base_texture": {"file": "/x/grid.png", "interpolate": 0,
+                                                 "linear": False}})
+        self.assertEqual(textured["pigment"], {"pattern": "image_map", "file": "/x/grid.png",
+                                               "interpolate": 0, "gamma": "srgb",
+                                               "uv_mapping": True})
         lamp = cv.material({"base_color": (0.5, 0.0, 1.0), "emission": (1.0, 0.5, 0.0),
                             "emission_strength": 4.0})
         radiance = [lamp["color"][i] * lamp["emission"][i] for i in range(3)]
         for got, want in zip(radiance, (4.0, 2.0, 0.0)):
             self.assertAlmostEqual(got, want, places=5)
+
+
+class TextureTest(unittest.TestCase):
+    def test_objects_without_uvs_get_the_material_without_its_image(self):
+        ident = [[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]]
+        cam = {"type": "PERSP", "matrix": ident, "lens": 50}
+        data = {"width": 4, "height": 3, "camera": cam, "lights": [],
+                "materials": {"T": {"base_color": (0.2, 0.3, 0.4),
+                                    "base_texture": {"file": "/x/g.png"}}},
+                "meshes": [{"name": "a", "file": "a.ply", "matrix": ident, "material": "T",
+                            "uv": True},
+                           {"name": "b", "file": "b.ply", "matrix": ident, "material": "T",
+                            "uv": False}]}
+        doc, _ = cv.scene(data)
+        a, b = doc["objects"]
+        self.assertEqual(a["material"], "T")
+        self.assertIn("pigment", doc["materials"]["T"])
+        self.assertNotIn("pigment", doc["materials"][b["material"]])
+        self.assertEqual(doc["materials"][b["material"]]["color"], [0.2, 0.3, 0.4])
 
 
 class RunnerTest(unittest.TestCase):

@@ -739,6 +739,43 @@ TEST(NativeExport, BumpAndMaterialMapsRoundTrip) {
     }
 }
 
+// A mesh's texture coordinates and a uv_mapping pigment come back as they went.
+TEST(NativeExport, MeshTextureCoordinatesRoundTrip) {
+    SceneDesc s = ParseNativeScene(R"(zeroset: 1
+objects:
+  - mesh: {vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles: [[0, 1, 2]],
+           uvs: [[0.25, 0.5, 2, 0, -1, 3.125]]}
+    material: {pigment: {pattern: checker, colors: [[1, 1, 1], [0, 0, 0]], uv_mapping: true,
+                         transform: [{scale: 0.5}]}}
+)",
+                                   "uv.yaml");
+    const MeshData &d = *std::get<MeshDesc>(s.objects.at(0).shape).data;
+    ASSERT_EQ(d.uvs.size(), 1u);
+    EXPECT_EQ(d.uvs[0], (std::array<float, 6>{0.25f, 0.5f, 2, 0, -1, 3.125f}));
+    ASSERT_TRUE(s.objects.at(0).material->pigment->uvMapping);
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    EXPECT_EQ(std::get<MeshDesc>(back.objects.at(0).shape).data->uvs, d.uvs) << text;
+    EXPECT_EQ(*back.objects.at(0).material, *s.objects.at(0).material) << text;
+    // One item per triangle, six numbers each; uv_mapping only on a material's own pigment.
+    EXPECT_THROW(ParseNativeScene("zeroset: 1\nobjects:\n  - mesh: {vertices: [[0, 0, 0], [1, 0, "
+                                  "0], [0, 1, 0]], triangles: [[0, 1, 2]], uvs: []}\n",
+                                  "bad.yaml"),
+                 SceneError);
+    try {
+        ParseNativeScene(
+            "zeroset: 1\nobjects:\n  - sphere: {radius: 1}\n    material: {pigment: "
+            "{pattern: checker, colors: [{pattern: bozo, uv_mapping: true, "
+            "color_map: [[0, [1, 1, 1]]]}, [0, 0, 0]]}}\n",
+            "nested.yaml");
+        ADD_FAILURE() << "a nested uv_mapping was accepted";
+    } catch (const SceneError &e) {
+        EXPECT_NE(std::string(e.what()).find("uv_mapping belongs on a material's pigment"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(NativeExport, StringsAndNumbers) {
     SceneDesc s;
     Material m;

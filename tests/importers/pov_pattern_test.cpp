@@ -89,6 +89,10 @@ const std::vector<std::string> &Pigments() {
         "repeat <1, 1, 1> turbulence <0.2, 0.2, 0.2> inverse }",
         "marble warp { turbulence 0.3 } turbulence 0.5 color_map { [0 rgb 0] [1 rgb 1] }",
         "agate warp { repeat y*0.8 flip x } rotate 20*x warp { turbulence 0.1 } scale 0.9",
+        // quilted: its defaults and its controls, a colour map, a scale.
+        "quilted color_map { [0 rgb 0] [0.5 rgb <1, 0.5, 0>] } scale 0.4",
+        "quilted control0 0.2 control1 -0.6 color_map { [0 rgb <0, 0, 1>] [0.6 rgb 1] } "
+        "rotate 30*y",
     };
     return k;
 }

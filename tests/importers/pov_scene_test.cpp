@@ -629,7 +629,7 @@ TEST(PovImport, PatternPigmentsAreReadOrApproximated) {
     PovImportResult r = Import(R"(
 sphere { 0, 1 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> } }
 sphere { 0, 1
-  pigment { quilted color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }
+  pigment { pavement color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }
 sphere { 0, 1 pigment { rgb 1 } normal { bumps 0.4 scale 0.1 } }
 sphere { 0, 1 normal { facets 0.5 } }
 )");
@@ -642,7 +642,7 @@ sphere { 0, 1 normal { facets 0.5 } }
     ExpectColor(checker.pigment->colors[0].rgb, 1, 0, 0, "checker's first colour");
     ExpectColor(checker.pigment->colors[1].rgb, 0, 0, 1, "checker's second colour");
     ExpectColor(checker.color, 0.5, 0, 0.5, "checker's average");
-    ExpectColor(r.scene.objects[1].material->color, 0.5, 0.25, 0, "quilted map's average");
+    ExpectColor(r.scene.objects[1].material->color, 0.5, 0.25, 0, "pavement map's average");
     EXPECT_FALSE(r.scene.objects[1].material->pigment);
     ExpectColor(r.scene.objects[2].material->color, 1, 1, 1, "plain colour under a normal");
     // bumps is modelled (its amount and scale); a facets normal is not, and is listed.
@@ -653,7 +653,7 @@ sphere { 0, 1 normal { facets 0.5 } }
     EXPECT_NEAR(bumps->objectFromPattern.ApplyPoint({1, 0, 0}).x, 0.1, 1e-15);
     EXPECT_FALSE(r.scene.objects[3].material->normal);
     const std::string a = Joined(r.approximations);
-    EXPECT_HAS(a, "test.pov:4:13: pattern pigment 'quilted'");
+    EXPECT_HAS(a, "test.pov:4:13: pattern pigment 'pavement'");
     EXPECT_HAS(a, "test.pov:6:24: normal pattern 'facets'");
     EXPECT_EQ(r.approximations.size(), 2u) << a;
 }
@@ -728,6 +728,73 @@ mesh2 {
         EXPECT_NEAR(Length(n), 1, 1e-15);
     }
     EXPECT_HAS(Joined(r.warnings), "texture_list");
+}
+
+// uv_vectors: through uv_indices or the face indices, and a mesh triangle's own; uv_mapping
+// before or after the pattern, which the object's transforms do not move; uv_mapping on a
+// shape without coordinates is listed.
+TEST(PovImport, MeshTextureCoordinatesAndUvMapping) {
+    PovImportResult r = Import(R"(
+mesh2 {
+  vertex_vectors { 4, <0,0,0>, <1,0,0>, <1,1,0>, <0,1,0> }
+  uv_vectors { 3, <0.5,0>, <1,0.25>, <0,1> }
+  face_indices { 2, <0,1,2>, <0,2,3> }
+  uv_indices { 2, <2,1,0>, <0,0,1> }
+  pigment { uv_mapping checker rgb 1, rgb 0 scale 0.25 }
+  translate <4, 0, 0>
+}
+mesh2 {
+  vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }
+  uv_vectors { 3, <0,0>, <1,0>, <0,1> }
+  face_indices { 1, <2,1,0> }
+  pigment { checker rgb 1, rgb 0 uv_mapping }
+}
+mesh {
+  triangle { <0,0,0>, <1,0,0>, <0,1,0> uv_vectors <0.1,0.2>, <0.3,0.4>, <0.5,0.6> }
+  triangle { <0,0,1>, <1,0,1>, <0,1,1> }
+}
+sphere { 0, 1 pigment { uv_mapping checker rgb 1, rgb 0 } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 4u);
+    const MeshData &a = *ShapeAs<MeshDesc>(r.scene.objects[0]).data;
+    ASSERT_EQ(a.uvs.size(), 2u);
+    EXPECT_EQ(a.uvs[0], (std::array<float, 6>{0, 1, 1, 0.25f, 0.5f, 0}));
+    EXPECT_EQ(a.uvs[1], (std::array<float, 6>{0.5f, 0, 0.5f, 0, 1, 0.25f}));
+    const Material &ma = *r.scene.objects[0].material;
+    ASSERT_TRUE(ma.pigment && ma.pigment->uvMapping);
+    // The pigment's own scale, not the object's translate.
+    EXPECT_TRUE(ma.pigment->objectFromPattern == Transform::Scale({0.25, 0.25, 0.25}));
+    const MeshData &b = *ShapeAs<MeshDesc>(r.scene.objects[1]).data;
+    EXPECT_EQ(b.uvs.at(0), (std::array<float, 6>{0, 1, 1, 0, 0, 0}));
+    EXPECT_TRUE(r.scene.objects[1].material->pigment->uvMapping);
+    const MeshData &c = *ShapeAs<MeshDesc>(r.scene.objects[2]).data;
+    ASSERT_EQ(c.uvs.size(), 2u);  // the second triangle has none: (0, 0)
+    EXPECT_EQ(c.uvs[0], (std::array<float, 6>{0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f}));
+    EXPECT_EQ(c.uvs[1], (std::array<float, 6>{}));
+    EXPECT_HAS(Joined(r.approximations), "test.pov:20:1: uv_mapping on a sphere");
+    EXPECT_EQ(Joined(r.approximations).find("uv_mapping on a mesh"), std::string::npos);
+    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
+                       "  uv_vectors { 1, <0,0> } face_indices { 1, <0,1,2> } }\n"),
+               "test.pov:2:45: error: uv index 1 is not one of the 1 entries");
+    EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
+                       "  uv_vectors { 1, <0,0> } face_indices { 1, <0,1,2> }\n"
+                       "  uv_indices { 2, <0,0,0>, <0,0,0> } }\n"),
+               "uv_indices has 2 entries for 1 faces");
+    // uv_mapping on the object (before its texture, POV-Ray's rule) and on a texture.
+    PovImportResult o = Import(R"(
+#declare T = mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }
+                     uv_vectors { 3, <0,0>, <1,0>, <0,1> } face_indices { 1, <0,1,2> } }
+object { T uv_mapping texture { pigment { checker rgb 1, rgb 0 } } translate x }
+object { T texture { uv_mapping pigment { checker rgb 1, rgb 0 } } rotate 30*z }
+)");
+    ASSERT_EQ(o.scene.objects.size(), 2u);
+    for (const ObjectDesc &obj : o.scene.objects) {
+        ASSERT_TRUE(obj.material && obj.material->pigment);
+        EXPECT_TRUE(obj.material->pigment->uvMapping);
+        EXPECT_TRUE(obj.material->pigment->objectFromPattern.IsIdentity());
+    }
+    EXPECT_HAS(ErrorOf("sphere { 0, 1 pigment { rgb 1 } uv_mapping }\n"),
+               "test.pov:1:33: error: uv_mapping must be specified before texture");
 }
 
 TEST(PovImport, MeshErrorsAreLocated) {
@@ -901,6 +968,18 @@ sphere { 0, 1 texture { average texture_map { [A] [3 pigment { rgb 0 }] } } }
     const TextureMapDesc &avg = map(3);
     EXPECT_TRUE(avg.average);
     EXPECT_EQ(avg.values, (std::vector<double>{1, 3}));
+    // A patterned texture written after the object's transforms is not moved by them
+    // (wineglass.pov's chess board), nor are its textures' patterns.
+    PovImportResult after = Import(R"(
+box { 0, 1 scale 10 texture { tiles { texture { pigment { bozo scale 0.5 } } tile2
+                                      texture { pigment { rgb 1 } } } scale 2 } }
+)");
+    const TextureMapDesc &moved = *after.scene.objects.at(0).material->textureMap;
+    const Point3 m = moved.objectFromPattern.ApplyPoint({1, 1, 1});
+    EXPECT_NEAR(m.x, 0.2, 1e-12);  // scale 2 in the scene = 0.2 in the object's space
+    EXPECT_NEAR(m.z, 0.2, 1e-12);
+    const Point3 b = moved.textures.at(1).pigment->objectFromPattern.ApplyPoint({1, 1, 1});
+    EXPECT_NEAR(b.x, 0.1, 1e-12);  // bozo's 0.5, then the map's 2, in the object's space
 }
 
 // A pattern in a pattern's list or in a pigment_map is a pigment of its own, its transforms

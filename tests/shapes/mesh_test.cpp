@@ -141,6 +141,43 @@ TEST(Mesh, WatertightThroughEdgesAndVertices) {
     EXPECT_EQ(misses, 0) << "seed " << seed;
 }
 
+// Texture coordinates are the corners' blended by the hit's barycentrics, whatever the transform
+// (a mirror swaps the winding, not the coordinates); a mesh without them reports none.
+TEST(Mesh, TextureCoordinatesInterpolate) {
+    auto tri = std::make_shared<MeshData>();
+    tri->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    tri->triangles = {{0, 1, 2}};
+    tri->uvs = {{0.25f, 0.5f, 2.0f, 0.0f, -1.0f, 3.0f}};
+    const unsigned seed = 21;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0, 1);
+    using T = Transform;
+    for (const Transform &t :
+         {T(), T::Scale({-1, 1, 1}), T::Translate({1, 2, 3}) * T::Scale({2, 1, -3}),
+          T::RotateY(30) * T::Scale({1, -1, 1})}) {
+        Mesh mesh(t, &kMat, tri);
+        for (int i = 0; i < 50; ++i) {
+            double b1 = unit(rng), b2 = unit(rng);
+            if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
+            const Point3 local(b1, b2, 0);
+            const Point3 at = t.ApplyPoint(local);
+            const Vec3 n = Normalize(t.ApplyNormal(Normal3(0, 0, 1)));
+            const Ray r{at + n * 3.0, -n};
+            std::optional<ShapeHit> h = mesh.Intersect(r, 0, kInf);
+            ASSERT_TRUE(h) << "seed " << seed;
+            const SurfaceInteraction si = mesh.Surface(r, h->t);
+            ASSERT_TRUE(si.hasUv);
+            const double b0 = 1 - b1 - b2;
+            EXPECT_NEAR(si.u, 0.25 * b0 + 2.0 * b1 - 1.0 * b2, 1e-9) << "seed " << seed;
+            EXPECT_NEAR(si.v, 0.5 * b0 + 0.0 * b1 + 3.0 * b2, 1e-9) << "seed " << seed;
+        }
+    }
+    tri->uvs.clear();
+    Mesh bare(Transform(), &kMat, tri);
+    const Ray r{{0.2, 0.2, -1}, {0, 0, 1}};
+    EXPECT_FALSE(bare.Surface(r, bare.Intersect(r, 0, kInf)->t).hasUv);
+}
+
 TEST(Mesh, SmoothNormalsInterpolate) {
     auto tri = std::make_shared<MeshData>();
     tri->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};

@@ -333,6 +333,52 @@ box { <0, -1, -1>, <2, 1, 1> pigment { rgb <0.6, 0.8, 1> }
                       rgb);
 }
 
+// uv_mapping: image maps and a checker at a mesh's texture coordinates (mesh2 uv_vectors with and
+// without uv_indices, a mesh triangle's own), a mirrored and a moved copy whose transforms leave
+// the coordinates alone, the pigment's own scale and rotation in uv space.
+TEST(CompareAppearance, UvMapping) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("uvmapping", R"(
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -1 pigment { rgb 0.7 } }
+#declare M = mesh2 {
+  vertex_vectors { 4, <0,0,0>, <1.5,0,0>, <1.5,1.5,0.4>, <0,1.5,0> }
+  uv_vectors { 3, <0,0>, <1.5,0.2>, <0.3,1> }
+  face_indices { 2, <0,1,2>, <0,2,3> }
+  uv_indices { 2, <0,1,2>, <0,2,1> }
+  texture { pigment { uv_mapping image_map { png "test.png" interpolate 2 } scale 0.5 rotate 10*z }
+            finish { ambient 0.2 diffuse 0.8 } }
+}
+object { M scale <-1, 1, 1> translate <-0.2, -0.5, 0> }
+object { M rotate 20*y translate <0.3, -0.8, 0.2> }
+mesh2 {
+  vertex_vectors { 3, <-2,1.2,1>, <2,1.2,1>, <0,2.8,1> }
+  uv_vectors { 3, <0,0>, <4,0>, <2,3> }
+  face_indices { 1, <0,1,2> }
+  pigment { uv_mapping checker rgb <1, 0.5, 0.2>, rgb <0.1, 0.2, 0.6> }
+}
+mesh {
+  triangle { <-2.5,-1,-1>, <-0.5,-1,-1>, <-1.5,0.5,-1> uv_vectors <0,0>, <1,0>, <0.5,1> }
+  pigment { uv_mapping image_map { png "test.png" } }
+}
+)");
+}
+
+// quilted, as a pigment and as a normal (POV-Ray's own quilted normal, wineglass.pov's floor).
+// The floor is off the cells' faces: on one (y = 0 in its space) the normal's sign follows the
+// rounding of the hit point, different in each program.
+TEST(CompareAppearance, Quilted) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("quilted", R"(
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -0.9 pigment { rgb <0.3, 0.4, 0.9> }
+  normal { quilted 0.45 control0 1 control1 1 scale <0.45, 1, 0.45> } finish { phong 0.6 } }
+sphere { <-1.2, 0, 0>, 1 pigment { quilted color_map { [0 rgb 1] [0.5 rgb <1, 0.3, 0>] }
+  scale 0.3 } normal { quilted 0.8 control0 0.3 control1 -0.5 scale 0.25 } }
+box { <0.2, -1, -1>, <2.2, 1, 1> pigment { quilted control0 0.5 control1 0.9 scale 0.5 } }
+)");
+}
+
 // Material maps: POV-Ray's palette povmap.png picks textures by its palette indices, an RGB
 // image by red x 255 (modulo the count above it), once and the map types, textures with
 // patterns and normals of their own (matmap.pov's own scene is one).
