@@ -1527,15 +1527,15 @@ void TextureReader::UvMapPigments(Texture &tex) {
 
 Texture TextureReader::LayerOver(Texture top, const Texture &below, const Token &at) {
     Material lower = below.m;
-    // A patterned texture in a layered one: its first texture stands in.
-    for (Material *m : {&top.m, &lower})
-        while (m->textureMap) {
-            NoteApproximation(top, at,
-                              "a patterned texture in a layered texture (its first texture is "
-                              "used)");
-            Material first = m->textureMap->textures.at(0);
-            *m = std::move(first);
-        }
+    // POV-Ray's Link_Textures refuses a patterned texture in a layered one, either way.
+    if (lower.textureMap)
+        Fail(at,
+             "cannot layer over a patterned texture (POV-Ray: \"Cannot layer over a "
+             "patterned texture\")");
+    if (top.m.textureMap)
+        Fail(at,
+             "cannot layer a patterned texture over another texture (POV-Ray: \"Cannot "
+             "layer a patterned texture over another\")");
     std::vector<Material> rest = std::move(lower.under);
     lower.under.clear();
     top.m.under.push_back(std::move(lower));

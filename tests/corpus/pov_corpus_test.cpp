@@ -151,17 +151,19 @@ TEST_P(PovCorpus, ImportsAndCompares) {
             << e.path << ": " << out.geometrySource;
         const bool passed = out.verdict == CompareVerdict::kPassed ||
                             out.verdict == CompareVerdict::kPassedGeometryOnly;
+        std::string failed;  // the counted checks that fail
         if (out.verdict == CompareVerdict::kError || out.verdict == CompareVerdict::kIncomplete) {
             reason = out.message;
         } else {
             rendered = "yes";
-            result = passed ? "pass" : "FAIL";
+
             int wrong = 0;
-            std::string failed;
             for (const ImageCheck &c : out.checks) {
                 wrong += c.arbitration.povrayWrong;
                 if (c.counted && !c.pass) failed += (failed.empty() ? "" : ", ") + c.name;
             }
+            // The geometry compare: every counted check but the beauty image.
+            result = passed || failed == "beauty" ? "pass" : "FAIL";
             povWrong = std::to_string(wrong);
             if (out.nativeSeconds > 0 && out.povTraceSeconds >= 0) {
                 char buf[32];
@@ -172,7 +174,7 @@ TEST_P(PovCorpus, ImportsAndCompares) {
                      : failed.find("beauty") != std::string::npos ? "counted: FAIL"
                                                                   : "not counted";
             if (!failed.empty())
-                reason = "fails: " + failed;
+                reason = "fails: " + failed + (e.status == "beauty" ? " (" + e.note + ")" : "");
             else if (out.verdict == CompareVerdict::kPassedGeometryOnly && reason.empty())
                 reason = "beauty not counted: " + std::to_string(imp.approximations.size()) +
                          " appearance approximation(s)";
@@ -185,6 +187,12 @@ TEST_P(PovCorpus, ImportsAndCompares) {
                 << e.path << ": " << CompareVerdictLine(out);
             for (const ImageCheck &c : out.checks)
                 if (c.counted) EXPECT_TRUE(c.pass) << e.path << " " << c.name << ": " << c.detail;
+        } else if (e.status == "beauty") {
+            // Imported in full, the beauty counted and failing for the reason the note gives,
+            // every other check passing.
+            EXPECT_TRUE(imp.approximations.empty() && imp.skipped.empty()) << e.path;
+            EXPECT_EQ(failed, "beauty")
+                << e.path << " (update tests/corpus/expected.txt): " << CompareVerdictLine(out);
         }
     } else if (isImported) {
         reason = "povray is not installed";

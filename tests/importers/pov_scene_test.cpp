@@ -1347,6 +1347,14 @@ TEST(PovImport, PatternedTextureErrors) {
                       "finish { phong 1 } } }")
                   .find("error: unexpected 'finish' in a patterned texture"),
               std::string::npos);
+    // A patterned texture in a layered one is POV-Ray's parse error too, either way round.
+    const std::string checker =
+        "texture { checker texture { pigment { rgb 1 } } "
+        "texture { pigment { rgb 0 } } }";
+    EXPECT_HAS(ErrorOf("sphere { 0, 1 " + checker + "\n  texture { pigment { rgbt 0.5 } } }"),
+               "test.pov:2:3: error: cannot layer over a patterned texture");
+    EXPECT_HAS(ErrorOf("sphere { 0, 1 texture { pigment { rgbt 0.5 } }\n  " + checker + " }"),
+               "test.pov:2:3: error: cannot layer a patterned texture over another");
 }
 
 TEST(PovImport, LayeredTexturesTopFirst) {
