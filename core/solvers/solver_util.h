@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -15,6 +16,21 @@
 #include "core/solvers/root_solver.h"
 
 namespace zs::solver {
+
+// std::ilogb and std::ldexp without the library calls on the common path (Prepare runs on every
+// ray): the exponent read from the bits of a normal double, and a product by an exact power of
+// two built from bits. A product by 2^k is correctly rounded as ldexp is (both round once, to
+// nearest), so the results are ldexp's bit for bit; extreme exponents and non-normal inputs take
+// the library functions.
+inline int FastIlogb(double x) {
+    const uint64_t bits = std::bit_cast<uint64_t>(x);
+    const int e = int((bits >> 52) & 0x7ff);
+    return e != 0 && e != 0x7ff ? e - 1023 : std::ilogb(x);
+}
+inline double FastLdexp(double x, int k) {
+    if (k >= -1022 && k <= 1023) return x * std::bit_cast<double>(uint64_t(k + 1023) << 52);
+    return std::ldexp(x, k);
+}
 
 // MulAdd (core/math/vecmath.h): a fused multiply-add where the target has FMA, else a * b + c,
 // which rounds twice as Higham's bound below assumes.
@@ -103,35 +119,35 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
         // shift passes 1023, where 2^shift overflows to infinity.
         // T = 0, the interval [0, 0]: p there is c0, exactly.
         if (T == 0 && coef[0] != 0) return false;
-        const int eT = T > 0 ? std::ilogb(T) : 0;  // T = 0 and c0 = 0: the largest coefficient
+        const int eT = T > 0 ? FastIlogb(T) : 0;  // T = 0 and c0 = 0: the largest coefficient
         int topTerm = std::numeric_limits<int>::min();
         for (int i = 0; i <= n; ++i) {
             if (!std::isfinite(coef[i])) return false;
-            if (coef[i] != 0) topTerm = std::max(topTerm, std::ilogb(coef[i]) + i * eT);
+            if (coef[i] != 0) topTerm = std::max(topTerm, FastIlogb(coef[i]) + i * eT);
         }
         if (topTerm == std::numeric_limits<int>::min()) return false;
-        for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], -(topTerm + 1));
+        for (int i = 0; i <= n; ++i) out.c[i] = FastLdexp(coef[i], -(topTerm + 1));
     } else {
         // The coefficients of p(2^tExp u), scaled by the largest exponent among c_i 2^(i tExp):
         // one ldexp each, exact.
         int top = std::numeric_limits<int>::min();
         for (int i = 0; i <= n; ++i) {
             if (!std::isfinite(coef[i])) return false;
-            if (coef[i] != 0) top = std::max(top, std::ilogb(coef[i]) + i * tExp);
+            if (coef[i] != 0) top = std::max(top, FastIlogb(coef[i]) + i * tExp);
         }
         if (top == std::numeric_limits<int>::min()) return false;
         // As above: a coefficient that this pushes below the normal doubles has a term under
         // 2^-1021 of the largest on the interval (|u| <= 1), under what a double resolves, so it
         // is scaled like the others rather than refused: terms that cannot matter must not cost
         // the polynomial its roots.
-        for (int i = 0; i <= n; ++i) out.c[i] = std::ldexp(coef[i], i * tExp - top - 1);
+        for (int i = 0; i <= n; ++i) out.c[i] = FastLdexp(coef[i], i * tExp - top - 1);
     }
     out.tExp = tExp;
     out.tMin = tMin;
     out.tMax = tMax;
     if (tExp != 0) {
-        tMin = std::ldexp(tMin, -tExp);
-        tMax = std::ldexp(tMax, -tExp);
+        tMin = FastLdexp(tMin, -tExp);
+        tMax = FastLdexp(tMax, -tExp);
         T = std::max(std::abs(tMin), std::abs(tMax));
     }
     T = std::max(T, 1e-300);
@@ -157,7 +173,7 @@ inline bool Prepare(std::span<const double> coef, double &tMin, double &tMax, Pr
 
 // RootSolver's tolerance (absolute, in t) in the solvers' variable u.
 inline double ScaledTolerance(const Prepared &P, double tolerance) {
-    return P.tExp == 0 ? tolerance : std::ldexp(tolerance, -P.tExp);
+    return P.tExp == 0 ? tolerance : FastLdexp(tolerance, -P.tExp);
 }
 
 // The k roots a solver found in u, back in t: exact (a power of two) unless a root underflows;
@@ -166,7 +182,7 @@ inline int Unscale(const Prepared &P, double *roots, int k) {
     if (P.tExp == 0) return k;
     int out = 0;
     for (int i = 0; i < k; ++i) {
-        double t = std::clamp(std::ldexp(roots[i], P.tExp), P.tMin, P.tMax);
+        double t = std::clamp(FastLdexp(roots[i], P.tExp), P.tMin, P.tMax);
         if (out == 0 || t > roots[out - 1]) roots[out++] = t;
     }
     return out;

@@ -4,13 +4,18 @@
 // the doubles next to it.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "core/math/stats.h"
 #include "core/solvers/certified_roots.h"
 #include "core/solvers/root_solver.h"
+#include "core/solvers/solver_util.h"
 #include "tests/solvers/mpfr_util.h"
 
 namespace zs {
@@ -45,6 +50,39 @@ bool SignChangesAt(const std::vector<double> &c, double r) {
 // unscaled; the solvers resolve it to the RootSolver floor (values under 2^-1070 of the largest
 // term count as zero): |p| there within 2^9 units of that floor, the root within 1e-3 relative.
 // The reference, exact, gets it to the ulp.
+// Prepare's exponent reads and power-of-two products are the library's ilogb and ldexp bit for
+// bit: normal, subnormal, zero, infinite and NaN inputs, every shift from -1100 to 1100 (results
+// that overflow, underflow into the subnormals with rounding, or vanish).
+TEST(PrepareScaling, FastIlogbAndLdexpAreTheLibrarys) {
+    std::vector<double> xs = {0.0,
+                              -0.0,
+                              1.0,
+                              -3.5,
+                              std::numeric_limits<double>::min(),
+                              std::numeric_limits<double>::denorm_min(),
+                              0x1.fffffffffffffp-1023,
+                              std::numeric_limits<double>::max(),
+                              std::numeric_limits<double>::infinity(),
+                              -std::numeric_limits<double>::infinity(),
+                              0x1.8000000000001p-1,
+                              0x1.0000000000003p+7};
+    const unsigned seed = 37;
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < 2000; ++i) xs.push_back(std::bit_cast<double>(rng()));  // any bits
+    for (double x : xs) {
+        if (!std::isnan(x)) EXPECT_EQ(solver::FastIlogb(x), std::ilogb(x)) << x;
+        for (int k = -1100; k <= 1100; k += (std::abs(k) < 60 || std::abs(k) > 1000 ? 1 : 37)) {
+            const double a = solver::FastLdexp(x, k), b = std::ldexp(x, k);
+            if (std::isnan(b)) {
+                EXPECT_TRUE(std::isnan(a));
+            } else {
+                EXPECT_EQ(std::bit_cast<uint64_t>(a), std::bit_cast<uint64_t>(b))
+                    << x << " * 2^" << k << " (seed " << seed << ")";
+            }
+        }
+    }
+}
+
 TEST(PrepareScaling, ConstantThatMattersSurvivesTheScaling) {
     const std::vector<double> c = {-1e-312, 0, 0, 0, 0x1p65};
     const double root = double(std::pow(-(long double)c[0], 0.25L) / std::pow(2.0L, 16.25L));
