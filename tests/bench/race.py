@@ -12,8 +12,8 @@ left out of it on both sides; process time is the wall time of the whole command
 
 SCENE: native scenes (.yaml, exported to .pov for POV-Ray with `zeroset export`) or POV-Ray files
 (rendered from the original by both); default: every scene in scenes/ and every POV-Ray sample
-scene the importer reads (tests/corpus/expected.txt, "pass" and "skip"). Writes race.md and
-race.csv to --out; with --doc, also replaces the table between the race-table markers of
+scene the importer reads (tests/corpus/expected.txt, "pass", "beauty" and "skip"). Writes race.md
+and race.csv to --out; with --doc, also replaces the table between the race-table markers of
 docs/bench.md (or of the file given) and its totals per thread count (median, slowest, scenes at
 the target) between the race-summary markers of README.md (or of --summary). Run it on an otherwise
 idle machine.
@@ -45,7 +45,7 @@ def corpus_scenes():
         if line.startswith("#") or not line.strip():
             continue
         path, status = line.split("\t")[:2]
-        if status in ("pass", "skip"):
+        if status in ("pass", "beauty", "skip"):
             out.append((POV_SCENES / path, status == "skip"))
     return out
 

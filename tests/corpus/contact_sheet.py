@@ -31,7 +31,7 @@ def scenes():
         if line.startswith("#") or not line.strip():
             continue
         path, status = line.split("\t")[:2]
-        if status in ("pass", "skip"):
+        if status in ("pass", "beauty", "skip"):
             yield path, status == "skip"
 
 
