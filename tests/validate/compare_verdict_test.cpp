@@ -65,14 +65,14 @@ TEST(CompareVerdict, PassesWhenEverythingIsCounted) {
     for (const ImageCheck &c : out.checks) EXPECT_TRUE(c.counted && c.pass) << c.name;
 }
 
-// A quilted floor: the import draws the pattern in its average colour, so the beauty image
+// A pavement floor: the import draws the pattern in its average colour, so the beauty image
 // cannot be counted; the verdict and the exit status say so, with the pixel count.
 TEST(CompareVerdict, BeautyNotCountedIsPassOnGeometryOnly) {
     if (!HavePovray()) GTEST_SKIP() << "povray not installed";
     Dir d("geometry");
     CompareOutcome out = ComparePov(d.Write(
         "s.pov", std::string(kCamera) +
-                     "plane { y, -1 pigment { quilted color_map { [0 rgb 1] [1 rgb <0, 0, 1>] } "
+                     "plane { y, -1 pigment { pavement color_map { [0 rgb 1] [1 rgb <0, 0, 1>] } "
                      "scale 0.3 } }\nsphere { 0, 1 }\n"));
     EXPECT_EQ(out.verdict, CompareVerdict::kPassedGeometryOnly) << CompareVerdictLine(out);
     EXPECT_EQ(out.exitCode, 3);
