@@ -10,9 +10,11 @@ import math
 import os
 import sys
 
-import addon_utils
 import bpy
 import mathutils
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cycles_match  # noqa: E402
 
 argv = sys.argv[sys.argv.index("--") + 1:]
 OUT = argv[0]
@@ -38,9 +40,7 @@ CASES = [
 
 def build(case):
     name, kind, loc, energy, colour, settings = case
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    addon_utils.enable("zeroset_blender")  # factory settings disable the add-ons
-    scene = bpy.context.scene
+    scene = cycles_match.empty_scene()
     mat = bpy.data.materials.new("Default")
     mat.use_nodes = True  # the Principled BSDF at Blender's defaults
     bpy.ops.mesh.primitive_plane_add(size=30)
@@ -62,27 +62,14 @@ def build(case):
     scene.collection.objects.link(light)
     light.location = loc
     light.rotation_euler = (-mathutils.Vector(loc)).to_track_quat("-Z", "Y").to_euler()
-    world = bpy.data.worlds.new("World")
-    world.use_nodes = True
-    world.node_tree.nodes["Background"].inputs["Color"].default_value = (0, 0, 0, 1)
-    scene.world = world
-    scene.render.resolution_x, scene.render.resolution_y = 160, 120
-    scene.render.resolution_percentage = 100
-    scene.view_settings.view_transform = "Standard"
-    scene.render.dither_intensity = 0
-    scene.render.film_transparent = True
-    scene.render.image_settings.file_format = "OPEN_EXR"
-    scene.cycles.samples = SAMPLES
-    scene.cycles.max_bounces = 0  # direct light: zeroset has no global illumination
-    scene.cycles.use_denoising = False
+    cycles_match.set_world(scene, (0, 0, 0))
+    cycles_match.direct_light_settings(scene, 160, 120, SAMPLES)
     return scene
 
 
 def covered_mean(path):
     """Mean linear RGB over pixels with alpha 1 (both renderers' coverage), and their count."""
-    image = bpy.data.images.load(path)
-    p = image.pixels[:]
-    bpy.data.images.remove(image)
+    p = cycles_match.pixels(path)
     total, n = [0.0, 0.0, 0.0], 0
     for i in range(0, len(p), 4):
         if p[i + 3] > 0.999:

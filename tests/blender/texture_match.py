@@ -11,17 +11,17 @@ import math
 import os
 import sys
 
-import addon_utils
 import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cycles_match  # noqa: E402
 
 argv = sys.argv[sys.argv.index("--") + 1:]
 OUT = argv[0]
 FLIPPED = "flipped" in argv[1:]
 os.makedirs(OUT, exist_ok=True)
 
-bpy.ops.wm.read_factory_settings(use_empty=True)
-addon_utils.enable("zeroset_blender")
-scene = bpy.context.scene
+scene = cycles_match.empty_scene()
 
 # An 8 x 4 image that is different in every cell: red grows to the right, green upwards, one
 # blue corner at the bottom left.
@@ -66,27 +66,8 @@ sun = bpy.data.objects.new("Sun", bpy.data.lights.new("Sun", "SUN"))
 scene.collection.objects.link(sun)
 sun.data.energy = 3
 sun.rotation_euler = (math.radians(30), math.radians(20), 0)
-world = bpy.data.worlds.new("World")
-world.use_nodes = True
-world.node_tree.nodes["Background"].inputs["Color"].default_value = (0.05, 0.05, 0.05, 1)
-scene.world = world
-scene.render.resolution_x, scene.render.resolution_y = 200, 150
-scene.render.resolution_percentage = 100
-scene.view_settings.view_transform = "Standard"
-scene.render.dither_intensity = 0
-scene.render.film_transparent = True
-scene.render.image_settings.file_format = "OPEN_EXR"
-scene.cycles.samples = 64
-scene.cycles.max_bounces = 0
-scene.cycles.use_denoising = False
-
-
-def pixels(path):
-    image = bpy.data.images.load(path)
-    p = image.pixels[:]
-    bpy.data.images.remove(image)
-    return p
-
+cycles_match.set_world(scene, (0.05, 0.05, 0.05))
+cycles_match.direct_light_settings(scene, 200, 150, 64)
 
 renders = {}
 for engine in ("CYCLES", "ZEROSET"):
@@ -96,7 +77,7 @@ for engine in ("CYCLES", "ZEROSET"):
     scene.render.engine = engine
     scene.render.filepath = os.path.join(OUT, engine.lower() + ".exr")
     bpy.ops.render.render(write_still=True)
-    renders[engine] = pixels(scene.render.filepath)
+    renders[engine] = cycles_match.pixels(scene.render.filepath)
 c, z = renders["CYCLES"], renders["ZEROSET"]
 diff = [0.0] * 3
 mean = [0.0] * 3
