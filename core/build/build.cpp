@@ -72,30 +72,30 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
     // double_illuminate reaches the whole tree below the object that sets it.
     const bool twoSided =
         obj.doubleIlluminate || (parentMaterial && parentMaterial->doubleIlluminate);
+    // A pattern is fixed to the object that holds the material (and moves with it); so are
+    // a patterned texture's pattern and its textures' patterns, its layers' and its back's.
+    auto place = [&](Material &t, auto &&self) -> void {
+        if (t.normal)
+            t.normalFromRender = (renderFromObject * t.normal->objectFromPattern).Inverse();
+        if (t.pigment)
+            t.patternFromRender = (renderFromObject * t.pigment->objectFromPattern).Inverse();
+        for (Material &layer : t.under) self(layer, self);
+        if (t.textureMap) {
+            auto map = std::make_shared<TextureMapDesc>(*t.textureMap);
+            t.patternFromRender = (renderFromObject * map->objectFromPattern).Inverse();
+            for (Material &inner : map->textures) self(inner, self);
+            t.textureMap = map;
+        }
+        if (t.inside) {
+            auto inside = std::make_shared<Material>(*t.inside);
+            self(*inside, self);
+            t.inside = inside;
+        }
+    };
     if (obj.material) {
         storage.materials.push_back(*obj.material);
         Material &m = storage.materials.back();
         m.doubleIlluminate = twoSided;
-        // A pattern is fixed to the object that holds the material (and moves with it); so are
-        // a patterned texture's pattern and its textures' patterns, its layers' and its back's.
-        auto place = [&](Material &t, auto &&self) -> void {
-            if (t.normal)
-                t.normalFromRender = (renderFromObject * t.normal->objectFromPattern).Inverse();
-            if (t.pigment)
-                t.patternFromRender = (renderFromObject * t.pigment->objectFromPattern).Inverse();
-            for (Material &layer : t.under) self(layer, self);
-            if (t.textureMap) {
-                auto map = std::make_shared<TextureMapDesc>(*t.textureMap);
-                t.patternFromRender = (renderFromObject * map->objectFromPattern).Inverse();
-                for (Material &inner : map->textures) self(inner, self);
-                t.textureMap = map;
-            }
-            if (t.inside) {
-                auto inside = std::make_shared<Material>(*t.inside);
-                self(*inside, self);
-                t.inside = inside;
-            }
-        };
         place(m, place);
         material = &m;
     }
@@ -103,6 +103,29 @@ std::unique_ptr<Shape> BuildObject(const ObjectDesc &obj, const Transform &rende
         storage.materials.push_back(material ? *material : Material{});
         storage.materials.back().doubleIlluminate = twoSided;
         material = &storage.materials.back();
+    }
+    // A blob whose components have textures of their own: its surface blends them
+    // (BlobTextures); a component without one has the blob's.
+    if (const auto *blob = std::get_if<BlobDesc>(&obj.shape);
+        blob && std::any_of(blob->components.begin(), blob->components.end(),
+                            [](const BlobComponentDesc &c) { return c.material != nullptr; })) {
+        std::vector<const Material *> textures;
+        for (const BlobComponentDesc &c : blob->components) {
+            if (!c.material) {
+                textures.push_back(material);
+                continue;
+            }
+            storage.materials.push_back(*c.material);
+            Material &t = storage.materials.back();
+            t.doubleIlluminate = twoSided;
+            place(t, place);
+            textures.push_back(&t);
+        }
+        storage.materials.push_back(*material);
+        Material &m = storage.materials.back();
+        m.blend = std::make_shared<BlobTextures>(renderFromObject, BlobAtTime(*blob, 0),
+                                                 std::move(textures));
+        material = &m;
     }
     std::string_view solverName = obj.solver.empty() ? parentSolver : std::string_view(obj.solver);
     const RootSolver *solver = ResolveSolver(solverName);

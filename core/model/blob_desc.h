@@ -11,6 +11,8 @@
 
 namespace zs {
 
+struct Material;
+
 struct FileLoc;
 
 // Kernels f(r) with radius of influence R and strength s (docs/metaballs.md, "Kernels"):
@@ -38,6 +40,10 @@ struct BlobComponentDesc {
     Vec3 rotate{0, 0, 0};  // degrees, POV-Ray order (x, then y, then z)
     double radius = 2, strength = 2;
     int line = 0, column = 0;  // where it was written (the file is the object's)
+    // A texture of its own (POV-Ray's texture in a blob component), in the blob's object space;
+    // null: the blob's. Where components have them, the surface blends the textures of the
+    // components around it by |their field| there (BlobTextures, core/shapes/blob.h).
+    std::shared_ptr<const Material> material;
 };
 
 // One animated parameter: values at times (seconds == POV-Ray clock), interpolated linearly or

@@ -399,6 +399,24 @@ struct TextureMapDesc;
 // The most layers one texture may have (the renderer keeps each layer's state on the stack).
 inline constexpr size_t kMaxTextureLayers = 32;
 
+struct Material;
+
+// A texture and its share of a surface point.
+struct WeightedTexture {
+    double weight;
+    const Material *texture;
+};
+
+// Textures that share a surface by weights varying over it: a blob whose components have
+// textures of their own (POV-Ray's Blob::Determine_Textures). Set by BuildObjects.
+class TextureBlend {
+  public:
+    virtual ~TextureBlend() = default;
+    // The textures at render-space point p, with weights summing to 1 (appended to out; none
+    // appended: the object's own texture).
+    virtual void At(const Point3 &p, std::vector<WeightedTexture> &out) const = 0;
+};
+
 // One texture layer's or a plain texture's finish values, and the layers under it.
 struct Material {
     RGB color{1, 1, 1};  // pigment { rgb <...> }; with a pattern: its average, for previews
@@ -449,6 +467,9 @@ struct Material {
     // the normal's pattern), and the object's double_illuminate (ObjectDesc).
     Transform patternFromRender, normalFromRender;
     bool doubleIlluminate = false;
+    // Set by BuildObjects on an object whose surface blends textures (see TextureBlend); the
+    // material itself is then only the object's interior and flags.
+    std::shared_ptr<const TextureBlend> blend;
 
     ColorFT PlainColor() const { return {color, filter, transmit}; }
     bool Reflects() const { return !reflectionMin.IsBlack() || !reflectionMax.IsBlack(); }
@@ -578,7 +599,8 @@ bool Material::operator==(const Material &o) const {
            ior == o.ior && fadeDistance == o.fadeDistance && fadePower == o.fadePower &&
            fadeColor == o.fadeColor && caustics == o.caustics && under == o.under &&
            (textureMap == o.textureMap ||
-            (textureMap && o.textureMap && *textureMap == *o.textureMap));
+            (textureMap && o.textureMap && *textureMap == *o.textureMap)) &&
+           blend == o.blend;
 }
 
 }  // namespace zs

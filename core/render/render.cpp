@@ -420,7 +420,12 @@ RGB RenderScene::Shadowed(const SurfaceInteraction &si, const Point3 &target, RG
             }
             return through;
         };
-        const RGB through = Textured(tex, at.p, filter);
+        RGB through;
+        std::vector<WeightedTexture> blended;
+        if (m.blend) m.blend->At(at.p, blended);
+        for (const WeightedTexture &w : blended)
+            if (w.weight >= adcBailout_) through += Textured(*w.texture, at.p, filter) * w.weight;
+        if (blended.empty()) through = Textured(tex, at.p, filter);
         if (through.IsBlack()) return {};
         color *= through;
         if (m.fadeDistance != 0 && m.fadePower > 0 && inside.Contains(&m))
@@ -633,10 +638,23 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
     // The object's material: its interior (ior, fading) and flags; the texture shaded is its
     // interior_texture where the ray meets the back of the surface.
     const Material &object = si.material ? *si.material : kDefault;
-    const Material &top = object.inside && Dot(si.n, r.d) > 0 ? *object.inside : object;
-    return Textured(top, si.p, [&](const Material &t, const Point3 &at) {
+    auto shade = [&](const Material &t, const Point3 &at) {
         return ShadeTexture(r, si, object, t, at, path, ctx);
-    });
+    };
+    if (object.blend) {
+        // Textures blended over the surface (a blob's components'), each shaded whole; those
+        // of weight below adc_bailout are skipped (POV-Ray's ComputeTextureColour).
+        std::vector<WeightedTexture> textures;
+        object.blend->At(si.p, textures);
+        if (!textures.empty()) {
+            RGB c;
+            for (const WeightedTexture &w : textures)
+                if (w.weight >= adcBailout_) c += Textured(*w.texture, si.p, shade) * w.weight;
+            return c;
+        }
+    }
+    const Material &top = object.inside && Dot(si.n, r.d) > 0 ? *object.inside : object;
+    return Textured(top, si.p, shade);
 }
 
 RGB RenderScene::ShadeTexture(const Ray &r, const SurfaceInteraction &si, const Material &object,

@@ -454,6 +454,36 @@ Blob::Blob(const Transform &renderFromObject, const Material *material, const Ro
 
 Bounds3 Blob::ObjBounds() const { return surfBounds_; }
 
+BlobTextures::BlobTextures(const Transform &renderFromObject, const BlobDesc &desc,
+                           std::vector<const Material *> textures)
+    : renderFromObject_(renderFromObject), textures_(std::move(textures)) {
+    const double budget = ErrBudget(desc);
+    std::vector<Bounds3> boxes;
+    for (const BlobComponentDesc &c : desc.components) {
+        prims_.emplace_back(c,
+                            MakeKernel(desc.kernel, c.radius, c.strength, desc.threshold, budget));
+        boxes.push_back(prims_.back().SupportBounds());
+    }
+    bvh_.Build(boxes);
+}
+
+void BlobTextures::At(const Point3 &pRender, std::vector<WeightedTexture> &out) const {
+    const Point3 p = renderFromObject_.ApplyInversePoint(pRender);
+    const size_t first = out.size();
+    double sum = 0;
+    bvh_.Query(p, [&](int i) {
+        if (const double w = std::abs(prims_[size_t(i)].Value(p)); w > 0) {
+            out.push_back({w, textures_[size_t(i)]});
+            sum += w;
+        }
+    });
+    if (!(sum > 0) || !std::isfinite(sum)) {
+        out.resize(first);
+        return;
+    }
+    for (size_t i = first; i < out.size(); ++i) out[i].weight /= sum;
+}
+
 double Blob::Field(const Point3 &p) const {
     double sum = 0, mx = 0, mn = kInf;
     int count = 0;

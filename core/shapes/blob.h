@@ -112,6 +112,23 @@ class BlobBvh {
     Bvh bvh_;
 };
 
+// POV-Ray's textures per component (Blob::Determine_Textures): at a point, each component whose
+// field there is not zero weighs |that field|, with its own texture or, without one, the blob's;
+// the weights are normalised to sum to 1. The components are the blob's at build time.
+class BlobTextures final : public TextureBlend {
+  public:
+    // textures[i]: component i's (the blob's own where it has none), as BuildObjects placed them.
+    BlobTextures(const Transform &renderFromObject, const BlobDesc &desc,
+                 std::vector<const Material *> textures);
+    void At(const Point3 &p, std::vector<WeightedTexture> &out) const override;
+
+  private:
+    Transform renderFromObject_;
+    std::vector<BlobPrimitive> prims_;
+    std::vector<const Material *> textures_;
+    BlobBvh bvh_;
+};
+
 // The field's evaluation interface shared by Blob and BlobTree for the Lipschitz tracer.
 class Blob : public ObjectShape {
   public:

@@ -1111,6 +1111,7 @@ class Writer {
             }
             if (!(c.rotate == Vec3{0, 0, 0})) n.Add("rotate", Vec(c.rotate));
         }
+        if (c.material) n.Add("material", MaterialMap(*c.material));
         return n;
     }
 

@@ -443,7 +443,8 @@ double BlobMaxGradient(const BlobDesc &blob) {
 }
 
 std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, double scale,
-                          bool exposed, int id, bool sturm) {
+                          bool exposed, int id, bool sturm,
+                          const std::function<std::string(const Material &)> &textureText) {
     BlobWriter w(indent, id);
     if (blob.components.empty()) throw SceneError(loc, "blob has an empty skeleton");
     if (!blob.generated.empty()) w.Line(0, "// " + blob.generated);
@@ -461,16 +462,19 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
             const BlobComponentDesc &c = blob.components[i];
             const CompText &ct = t[i];
             std::string rs = ct.radius + ", strength " + ct.strength;
+            // Its texture after its transforms: natively it is in the blob's space already.
+            const std::string own =
+                c.material && textureText ? " " + textureText(*c.material) : std::string();
             if (c.type == Type::Point) {
-                w.Line(1, "sphere { " + BlobWriter::Vec(ct.a) + ", " + rs + " }");
+                w.Line(1, "sphere { " + BlobWriter::Vec(ct.a) + ", " + rs + own + " }");
             } else if (c.type == Type::Segment) {
                 w.Line(1, "cylinder { " + BlobWriter::Vec(ct.a) + ", " + BlobWriter::Vec(ct.b) +
-                              ", " + rs + " }");
+                              ", " + rs + own + " }");
             } else {
                 w.Line(1, "sphere { <0, 0, 0>, " + rs + " scale <" + PovNumber(c.size.x) + ", " +
                               PovNumber(c.size.y) + ", " + PovNumber(c.size.z) + "> rotate <" +
                               PovNumber(c.rotate.x) + ", " + PovNumber(c.rotate.y) + ", " +
-                              PovNumber(c.rotate.z) + "> translate " + BlobWriter::Vec(ct.a) +
+                              PovNumber(c.rotate.z) + "> translate " + BlobWriter::Vec(ct.a) + own +
                               " }");
             }
         }
@@ -485,6 +489,9 @@ std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, 
                     tr.param != Param::Strength && tr.param != Param::Radius)
                     throw SceneError(
                         loc, "cannot export an animated triangle skeleton as an isosurface");
+    if (std::any_of(blob.components.begin(), blob.components.end(),
+                    [](const BlobComponentDesc &c) { return c.material != nullptr; }))
+        w.Line(0, "// warning: the components' own textures are left out (an isosurface has one)");
     std::vector<std::string> terms;
     const bool clamp = ClampTerms(blob);
     for (size_t i = 0; i < blob.components.size(); ++i) {

@@ -5,6 +5,7 @@
 // Animated blobs write their tracks as SDL over `clock` (= the native time in seconds).
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "core/model/scene.h"
@@ -16,8 +17,11 @@ namespace zs {
 // `scale` bounds the object's transform stretch (for the isosurface accuracy); `exposed` says
 // the interior may show (CSG, clipping: all_intersections). `id` keeps declared names unique.
 // `sturm`: POV-Ray's Sturm solver for a blob written as a POV-Ray blob (ObjectDesc::povSturm).
+// `textureText` writes a component's own material (its texture statements, in the blob's space);
+// an isosurface cannot hold them, and says so in a comment.
 std::string ExportBlobPov(const BlobDesc &blob, const FileLoc &loc, int indent, double scale,
-                          bool exposed, int id, bool sturm = true);
+                          bool exposed, int id, bool sturm = true,
+                          const std::function<std::string(const Material &)> &textureText = {});
 std::string ExportBlobTreePov(const BlobTreeDesc &tree, const FileLoc &loc, int indent,
                               double scale, bool exposed, int id);
 

@@ -1066,7 +1066,12 @@ class PovWriter {
     }
     void Shape(const BlobDesc &b, const ObjectDesc &obj, const Context &ctx) {
         out_ << ExportBlobPov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++,
-                              obj.povSturm.value_or(true));
+                              obj.povSturm.value_or(true),
+                              // A geometry image's encoding is the object's texture alone.
+                              opt_.mode == PovExportOptions::Mode::Beauty
+                                  ? std::function<std::string(const Material &)>(
+                                        [&](const Material &m) { return TextureText(m); })
+                                  : nullptr);
     }
     void Shape(const BlobTreeDesc &b, const ObjectDesc &obj, const Context &ctx) {
         out_ << ExportBlobTreePov(b, obj.loc, ctx.indent, ctx.scale, ctx.exposed, blobIds_++);

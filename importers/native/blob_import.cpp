@@ -95,7 +95,7 @@ class BlobReader : private YamlReader {
         ExpectMap(n, "a blob component");
         CheckKeys(n, "a blob component",
                   {"point", "segment", "triangle", "ellipsoid", "plane", "cube", "radius",
-                   "strength", "size", "rotate"});
+                   "strength", "size", "rotate", "material"});
         BlobComponentDesc c;
         c.line = n.Mark().line + 1;
         c.column = n.Mark().column + 1;

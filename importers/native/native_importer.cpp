@@ -1005,6 +1005,21 @@ class Reader : private YamlReader {
 
     // ---- objects --------------------------------------------------------------------------------
 
+    // A material by name (one of the scene's `materials`) or inline.
+    Material MaterialRef(const YAML::Node &v) const {
+        if (v.IsMap()) return ReadMaterial(v);
+        const std::string name = String(v);
+        auto it = materials_->find(name);
+        if (it == materials_->end()) {
+            std::string known;
+            for (const auto &[defined, m] : *materials_)
+                known += (known.empty() ? "" : ", ") + defined;
+            Fail(v, "unknown material '" + name +
+                        "' (defined: " + (known.empty() ? "none" : known) + ")");
+        }
+        return it->second;
+    }
+
     ObjectDesc ReadObject(const YAML::Node &n) const {
         ExpectMap(n, "an object");
         ObjectDesc o;
@@ -1033,20 +1048,8 @@ class Reader : private YamlReader {
 
         if (const YAML::Node v = n["name"]; v.IsDefined()) o.name = String(v);
         if (const YAML::Node v = n["material"]; v.IsDefined()) {
-            if (v.IsMap()) {
-                o.material = ReadMaterial(v);
-            } else {
-                o.materialName = String(v);
-                auto it = materials_->find(o.materialName);
-                if (it == materials_->end()) {
-                    std::string known;
-                    for (const auto &[name, m] : *materials_)
-                        known += (known.empty() ? "" : ", ") + name;
-                    Fail(v, "unknown material '" + o.materialName +
-                                "' (defined: " + (known.empty() ? "none" : known) + ")");
-                }
-                o.material = it->second;
-            }
+            if (!v.IsMap()) o.materialName = String(v);
+            o.material = MaterialRef(v);
         }
         if (const YAML::Node v = n["transform"]; v.IsDefined()) o.transform = ReadTransform(v);
         if (const YAML::Node v = n["bounded_by"]; v.IsDefined())
@@ -1100,7 +1103,16 @@ class Reader : private YamlReader {
             for (const YAML::Node &child : n) c.children.push_back(ReadObject(child));
             return c;
         }
-        if (kind == "blob") return ReadBlobShape(n, *this, limits_);
+        if (kind == "blob") {
+            BlobDesc b = ReadBlobShape(n, *this, limits_);
+            // The components' own materials, read here where the scene's materials are known
+            // (the listed components come before the generated ones).
+            if (const YAML::Node list = n["components"]; list.IsDefined() && list.IsSequence())
+                for (size_t i = 0; i < list.size() && i < b.components.size(); ++i)
+                    if (const YAML::Node v = list[i]["material"]; v.IsDefined())
+                        b.components[i].material = std::make_shared<const Material>(MaterialRef(v));
+            return b;
+        }
         if (kind == "blob_tree") return ReadBlobTreeShape(n, *this);
         if (kind == "mesh") return ReadMesh(n);
         if (kind == "box" && n.IsSequence()) {

@@ -912,6 +912,12 @@ void ObjectReader::ReadBlob(ObjectRead &read) {
                 c.strength = ParseFloat("the strength");
             }
             std::vector<TransformOp> ops;
+            // The component's own texture, as POV-Ray builds it: pigment, finish and normal
+            // over the default texture or the one before, a second texture layered over the
+            // first; the component's transforms after it move its patterns.
+            std::optional<Texture> texture;
+            bool hadTextureBlock = false;
+            size_t opsBeforeTexture = 0;
             if (block) {
                 while (true) {
                     Token m = Next();
@@ -920,18 +926,40 @@ void ObjectReader::ReadBlob(ObjectRead &read) {
                     if (ParseTransformModifier(m, ops)) continue;
                     if (m.IsWord("texture") || m.IsWord("pigment") || m.IsWord("finish") ||
                         m.IsWord("normal")) {
-                        Texture ignored = ParseTextureBlock(m, std::nullopt);
-                        RecordEdit(m, m.IsWord("texture")   ? PovSourceEdit::Kind::Texture
-                                      : m.IsWord("pigment") ? PovSourceEdit::Kind::Pigment
-                                      : m.IsWord("finish")  ? PovSourceEdit::Kind::Finish
-                                                            : PovSourceEdit::Kind::Normal);
-                        Warn(m,
-                             "a texture per blob component is not modelled; the blob's own "
-                             "texture is used");
+                        if (texture && ops.size() > opsBeforeTexture) {
+                            TransformDesc moved;
+                            moved.ops.assign(ops.begin() + std::ptrdiff_t(opsBeforeTexture),
+                                             ops.end());
+                            TransformPatterns(*texture, moved.Compose());
+                        }
+                        opsBeforeTexture = ops.size();
+                        const bool fresh = m.IsWord("texture");
+                        std::optional<Texture> base = texture;
+                        if (fresh) base.reset();
+                        if (!base) base = DefaultTexture();
+                        Texture read = ParseTextureBlock(m, base);
+                        // Removed from the geometry images' source: POV-Ray blends the
+                        // components' textures by weight, skipping small weights without
+                        // renormalising, which would blend the encodings too; the blob's own
+                        // encoding covers the whole surface then.
+                        RecordEdit(m, PovSourceEdit::Kind::Remove);
+                        if (fresh && hadTextureBlock)
+                            read = LayerOver(std::move(read), *texture, m);
+                        hadTextureBlock |= fresh;
+                        texture = std::move(read);
                         continue;
                     }
                     Fail(m, "unexpected '" + m.text + "' in a blob component");
                 }
+            }
+            if (texture) {
+                if (ops.size() > opsBeforeTexture) {
+                    TransformDesc moved;
+                    moved.ops.assign(ops.begin() + std::ptrdiff_t(opsBeforeTexture), ops.end());
+                    TransformPatterns(*texture, moved.Compose());
+                }
+                c.material =
+                    std::make_shared<const Material>(ObjectMaterial(*texture, std::nullopt));
             }
             if (!ops.empty()) {
                 // Component transforms: similarities move the component; a non-uniform

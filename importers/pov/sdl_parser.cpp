@@ -607,6 +607,13 @@ void ResolveNoise(Material &m, const SceneNoise &scene) {
 
 void ResolveNoise(ObjectDesc &o, const SceneNoise &scene) {
     if (o.material) ResolveNoise(*o.material, scene);
+    if (auto *blob = std::get_if<BlobDesc>(&o.shape))
+        for (BlobComponentDesc &c : blob->components)
+            if (c.material) {
+                auto m = std::make_shared<Material>(*c.material);
+                ResolveNoise(*m, scene);
+                c.material = m;
+            }
     if (auto *csg = std::get_if<CsgDesc>(&o.shape))
         for (ObjectDesc &c : csg->children) ResolveNoise(c, scene);
 }

@@ -776,6 +776,44 @@ objects:
     }
 }
 
+// A blob component's own material, inline or by name, comes back on that component.
+TEST(NativeExport, BlobComponentMaterialsRoundTrip) {
+    SceneDesc s = ParseNativeScene(R"(zeroset: 1
+materials:
+  blue: {color: [0, 0, 1], phong: 0.5}
+objects:
+  - blob:
+      threshold: 0.5
+      components:
+        - {point: [-0.6, 0, 0], radius: 1, strength: 1,
+           material: {pigment: {pattern: checker, colors: [[1, 0, 0], [1, 1, 1]],
+                                transform: [{scale: 0.25}]}}}
+        - {point: [0.6, 0, 0], radius: 1, strength: 1, material: blue}
+        - {point: [0, 1, 0], radius: 1, strength: 1}
+    material: {color: [0, 1, 0]}
+)",
+                                   "blobtex.yaml");
+    const BlobDesc &b = std::get<BlobDesc>(s.objects.at(0).shape);
+    ASSERT_EQ(b.components.size(), 3u);
+    ASSERT_TRUE(b.components[0].material && b.components[0].material->pigment);
+    ASSERT_TRUE(b.components[1].material);
+    EXPECT_EQ(b.components[1].material->phong, 0.5);
+    EXPECT_FALSE(b.components[2].material);
+    std::string text;
+    SceneDesc back = RoundTrip(s, &text);
+    const BlobDesc &bb = std::get<BlobDesc>(back.objects.at(0).shape);
+    ASSERT_EQ(bb.components.size(), 3u);
+    for (size_t i = 0; i < 2; ++i) {
+        ASSERT_TRUE(bb.components[i].material) << i << text;
+        EXPECT_EQ(*bb.components[i].material, *b.components[i].material) << i << text;
+    }
+    EXPECT_FALSE(bb.components[2].material) << text;
+    EXPECT_THROW(ParseNativeScene("zeroset: 1\nobjects:\n  - blob: {components: [{point: [0, 0, "
+                                  "0], material: nosuch}]}\n",
+                                  "bad.yaml"),
+                 SceneError);
+}
+
 TEST(NativeExport, StringsAndNumbers) {
     SceneDesc s;
     Material m;

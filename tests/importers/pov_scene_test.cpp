@@ -982,6 +982,46 @@ box { 0, 1 scale 10 texture { tiles { texture { pigment { bozo scale 0.5 } } til
     EXPECT_NEAR(b.x, 0.1, 1e-12);  // bozo's 0.5, then the map's 2, in the object's space
 }
 
+// A blob component's texture (POV-Ray's Element_Texture): pigment, finish and normal build on
+// the default texture or the one before; the component's transforms after it move its patterns,
+// those before it do not; a component without one has none (the blob's is used).
+TEST(PovImport, BlobComponentTextures) {
+    PovImportResult r = Import(R"(
+blob { threshold 0.5
+  sphere { <-1, 0, 0>, 1, 1 pigment { checker rgb 1, rgb 0 } translate x }
+  sphere { <1, 0, 0>, 1, 1 translate y pigment { checker rgb <0, 0, 1>, rgb 1 }
+           finish { phong 1 } }
+  cylinder { <0, 2, 0>, <1, 2, 0>, 1, 1 }
+  pigment { rgb <1, 0, 0> } }
+)");
+    ASSERT_EQ(r.scene.objects.size(), 1u);
+    EXPECT_TRUE(r.approximations.empty()) << Joined(r.approximations);
+    EXPECT_EQ(Joined(r.warnings).find("blob"), std::string::npos) << Joined(r.warnings);
+    const BlobDesc &b = std::get<BlobDesc>(r.scene.objects[0].shape);
+    ASSERT_EQ(b.components.size(), 3u);
+    const Material *first = b.components[0].material.get();
+    ASSERT_TRUE(first && first->pigment);
+    EXPECT_EQ(first->pigment->objectFromPattern.ApplyPoint({0, 0, 0}), (Point3{1, 0, 0}));
+    EXPECT_EQ(b.components[0].a, (Point3{0, 0, 0}));  // the sphere moved too
+    const Material *second = b.components[1].material.get();
+    ASSERT_TRUE(second && second->pigment);
+    EXPECT_EQ(second->pigment->objectFromPattern.ApplyPoint({0, 0, 0}), (Point3{0, 0, 0}));
+    EXPECT_EQ(second->phong, 1);
+    EXPECT_EQ(second->diffuse, 0.6);  // the default texture's, under the finish
+    EXPECT_FALSE(b.components[2].material);
+    EXPECT_EQ(r.scene.objects[0].material->color, (RGB{1, 0, 0}));
+    // A second texture block is a layer over the first.
+    PovImportResult layered = Import(R"(
+blob { sphere { 0, 1, 2 texture { pigment { rgb 1 } }
+                texture { pigment { rgbt <0, 0, 1, 0.5> } } } }
+)");
+    const Material &m =
+        *std::get<BlobDesc>(layered.scene.objects.at(0).shape).components.at(0).material;
+    EXPECT_EQ(m.color, (RGB{0, 0, 1}));
+    ASSERT_EQ(m.under.size(), 1u);
+    EXPECT_EQ(m.under[0].color, (RGB{1, 1, 1}));
+}
+
 // A pattern in a pattern's list or in a pigment_map is a pigment of its own, its transforms
 // relative to the outer pattern; the entry's colour is its average (for previews).
 TEST(PovImport, NestedPigments) {

@@ -81,6 +81,42 @@ objects:
     EXPECT_NEAR(c.b, 0.25 * (0.2 * 0.5 + 0.7 * 1), 1e-12);
 }
 
+// A blob whose components have materials: the surface blends them by |field| (POV-Ray's
+// per-component textures). Between two equal components it is half of each.
+TEST(Render, BlobComponentTexturesBlendByField) {
+    SceneDesc scene = ParseNativeScene(R"(zeroset: 1
+camera: { location: [0, 0, -5], look_at: [0, 0, 0] }
+lights: []
+ambient_light: [1, 1, 1]
+objects:
+  - blob:
+      threshold: 0.5
+      components:
+        - {point: [-0.6, 0, 0], radius: 1, strength: 1,
+           material: {color: [1, 0, 0], ambient: 1, diffuse: 0}}
+        - {point: [0.6, 0, 0], radius: 1, strength: 1,
+           material: {color: [0, 0, 1], ambient: 1, diffuse: 0}}
+    material: {color: [0, 1, 0]}
+)",
+                                       "blobtex.yaml");
+    RenderScene rs(scene, "auto", 65, 33);
+    RenderOptions o;
+    o.width = 65;
+    o.height = 33;
+    const RGB mid = rs.RenderPixel(32, 16, o);
+    EXPECT_NEAR(mid.r, 0.5, 1e-6);
+    EXPECT_NEAR(mid.g, 0, 1e-12);
+    EXPECT_NEAR(mid.b, 0.5, 1e-6);
+    // Farther out on the left, beyond the right component's radius: red alone.
+    const RenderResult full = rs.Render(o);
+    int left = -1;
+    for (int x = 0; x < 65 && left < 0; ++x)
+        if (full.beauty.At(x, 16)[0] > 0.99f) left = x;
+    ASSERT_GE(left, 0);
+    EXPECT_NEAR(full.beauty.At(left, 16)[2], 0, 1e-6);
+    EXPECT_GT(full.beauty.At(left + 8, 16)[2], 0.01f);  // towards the middle, blue joins
+}
+
 TEST(Render, GeometryOutputs) {
     RenderResult r = RenderWith(2, 1);
     int covered = 0;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -47,6 +48,42 @@ BlobComponentDesc Point(Point3 c, double R, double s) {
 }
 
 // ---- kernels
+
+// BlobTextures (POV-Ray's Determine_Textures): each component whose field is not zero at the
+// point weighs |its field|, normalised; without a texture of its own it has the blob's.
+TEST(BlobTextures, WeightsAreTheNormalisedAbsoluteFields) {
+    BlobDesc d;
+    d.threshold = 0.5;
+    BlobComponentDesc a, b;
+    a.a = {0, 0, 0};
+    a.radius = 1;
+    a.strength = 1;
+    b.a = {0.5, 0, 0};
+    b.radius = 1;
+    b.strength = -0.5;
+    d.components = {a, b};
+    const Material own, blobs;
+    const Transform shift = Transform::Translate({10, 0, 0});
+    BlobTextures t(shift, d, {&own, &blobs});
+    std::vector<WeightedTexture> w;
+    t.At({10.25, 0, 0}, w);  // both at r² = 1/16: fields 0.8789... and −0.4394...
+    ASSERT_EQ(w.size(), 2u);
+    std::sort(w.begin(), w.end(), [](const WeightedTexture &x, const WeightedTexture &y) {
+        return x.weight > y.weight;
+    });
+    EXPECT_EQ(w[0].texture, &own);
+    EXPECT_NEAR(w[0].weight, 2.0 / 3, 1e-15);
+    EXPECT_EQ(w[1].texture, &blobs);
+    EXPECT_NEAR(w[1].weight, 1.0 / 3, 1e-15);
+    w.clear();
+    t.At({10.9, 0.9, 0}, w);  // beyond a's radius, inside b's: b alone
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0].texture, &blobs);
+    EXPECT_EQ(w[0].weight, 1);
+    w.clear();
+    t.At({0, 0, 0}, w);  // in render space, far from both
+    EXPECT_TRUE(w.empty());
+}
 
 TEST(BlobKernel, DocumentedIsolatedRadii) {
     // Alone, s(1 − r²/R²)^k = T at r = R √(1 − (T/s)^(1/k)): POV-Ray (k = 2), threshold 0.6, R 2,

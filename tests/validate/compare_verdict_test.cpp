@@ -564,6 +564,22 @@ union { disc { <1.5, 0.5, 0>, z, 1.2 pigment { rgb <0.6, 0.8, 1> } }
 )");
 }
 
+// A blob's components with textures of their own (a pattern, a finish, a carving component's,
+// one without: the blob's): the surface blends them by |field|, in the light and in shadows.
+TEST(CompareAppearance, BlobComponentTextures) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("blobtex", R"(
+light_source { <2, 6, -6> rgb 1 }
+plane { y, -1 pigment { rgb 0.6 } }
+blob { threshold 0.6
+  sphere { <-0.8, 0, 0>, 1.2, 1 pigment { rgb <1, 0.2, 0.1> } finish { phong 0.6 } }
+  sphere { <0.8, 0, 0>, 1.2, 1 pigment { checker rgb <0.2, 0.4, 1>, rgb 1 scale 0.3 } }
+  cylinder { <0, 0.3, 0>, <0, 1.4, 0>, 0.7, 1 translate z*0.2 }
+  sphere { <0, -0.2, -0.6>, 0.6, -0.8 pigment { rgbf <0.9, 0.9, 0.2, 0.5> } }
+  pigment { rgb <0.3, 0.9, 0.3> } rotate y*20 }
+)");
+}
+
 // interior_texture: the back of a cut-open sphere (and of a union's child with a texture of its
 // own, which takes its parent's) shows it, also in shadows through a clear interior texture.
 TEST(CompareAppearance, InteriorTexture) {
