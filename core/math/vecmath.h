@@ -45,8 +45,9 @@ struct Vec3 {
     constexpr Vec3() = default;
     constexpr Vec3(double x, double y, double z) : x(x), y(y), z(z) {}
 
-    double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
-    double &operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
+    // Component i (0, 1, 2): a load at an offset from a table of the members, no branches.
+    inline double operator[](int i) const;
+    inline double &operator[](int i);
 
     Vec3 operator+(const Vec3 &v) const { return {x + v.x, y + v.y, z + v.z}; }
     Vec3 operator-(const Vec3 &v) const { return {x - v.x, y - v.y, z - v.z}; }
@@ -73,6 +74,10 @@ struct Vec3 {
     }
     bool operator==(const Vec3 &v) const = default;
 };
+
+inline constexpr double Vec3::*kVec3Axes[3] = {&Vec3::x, &Vec3::y, &Vec3::z};
+double Vec3::operator[](int i) const { return this->*kVec3Axes[i]; }
+double &Vec3::operator[](int i) { return this->*kVec3Axes[i]; }
 
 using Point3 = Vec3;
 using Normal3 = Vec3;
@@ -142,22 +147,25 @@ struct Bounds3 {
     // boxes against one ray): the same products, so the same answers, without three divisions.
     bool IntersectP(const RayReciprocal &r, double *t0, double *t1) const {
         double lo = *t0, hi = *t1;
-        for (int i = 0; i < 3; ++i) {
-            double tNear = (pMin[i] - r.o[i]) * r.inv[i];
-            double tFar = (pMax[i] - r.o[i]) * r.inv[i];
+        // One slab (the axes written out: the compiler keeps everything in registers); false:
+        // the ray misses the box.
+        auto slab = [&](double mn, double mx, double o, double inv) {
+            double tNear = (mn - o) * inv;
+            double tFar = (mx - o) * inv;
             if (tNear > tFar) std::swap(tNear, tFar);
             tFar *= 1 + 2 * Gamma(3);            // conservative, as in pbrt
             if (!(tNear <= hi && lo <= tFar)) {  // also rejects NaN from 0 * inf
-                if (std::isnan(tNear) || std::isnan(tFar)) {
-                    // Ray parallel to the slab and exactly on its plane: inside iff within.
-                    if (r.o[i] < pMin[i] || r.o[i] > pMax[i]) return false;
-                    continue;
-                }
-                return false;
+                // NaN: the ray is parallel to the slab and exactly on its plane: inside iff
+                // within.
+                return (std::isnan(tNear) || std::isnan(tFar)) && !(o < mn || o > mx);
             }
             lo = std::max(lo, tNear);
             hi = std::min(hi, tFar);
-        }
+            return true;
+        };
+        if (!slab(pMin.x, pMax.x, r.o.x, r.inv.x) || !slab(pMin.y, pMax.y, r.o.y, r.inv.y) ||
+            !slab(pMin.z, pMax.z, r.o.z, r.inv.z))
+            return false;
         *t0 = lo;
         *t1 = hi;
         return true;

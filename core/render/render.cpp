@@ -654,7 +654,40 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
         }
     }
     const Material &top = object.inside && Dot(si.n, r.d) > 0 ? *object.inside : object;
+    if (!top.textureMap) return ShadeTexture(r, si, object, top, si.p, path, ctx);
     return Textured(top, si.p, shade);
+}
+
+RGB RenderScene::Lit(RGB c, const ShadeLayer *layers, size_t count, const SurfaceInteraction &si,
+                     const Material &object, const Vec3 &eye, const PathState &path,
+                     TraceContext &ctx) const {
+    using Layer = ShadeLayer;
+    for (size_t li = 0; li < lights_.size(); ++li) {
+        const LightDesc &light = lights_[li];
+        const LightRay ray = TowardsLight(light, si.p);
+        if (!(ray.distance > 0) || ray.attenuation < kPovEpsilon) continue;
+        const Vec3 &l = ray.direction;
+        // Lit from its side of the layer, or from behind by a backside diffuse.
+        auto facing = [&](const Layer &s) {
+            return s.lit &&
+                   (Dot(s.n, l) >= kPovEpsilon || s.m->diffuseBack != 0 || object.doubleIlluminate);
+        };
+        if (std::none_of(layers, layers + count, facing)) continue;
+        RGB lightColor = light.color * ray.attenuation;
+        if (!light.shadowless) {
+            lightColor = light.IsArea() ? AreaShadowed(si, light, lightColor, path, ctx)
+                                        : Shadowed(si, si.p + l * ray.distance, lightColor, int(li),
+                                                   true, path, ctx);
+        }
+        if (lightColor.IsBlack()) continue;
+        for (size_t i = 0; i < count; ++i) {
+            const Layer &s = layers[i];
+            if (!facing(s)) continue;
+            c += LayerLight(s, light, lightColor, l, eye, si.p, li, object.doubleIlluminate) *
+                 s.filter;
+        }
+    }
+    return c;
 }
 
 RGB RenderScene::ShadeTexture(const Ray &r, const SurfaceInteraction &si, const Material &object,
@@ -662,6 +695,19 @@ RGB RenderScene::ShadeTexture(const Ray &r, const SurfaceInteraction &si, const 
                               TraceContext &ctx) const {
     const Vec3 eye = Normalize(r.d);
     const Normal3 raw = FaceForward(si.n, -eye);  // POV-Ray shades facing the viewer
+    // Most surfaces: one opaque layer with the surface's own normal and no reflection. Its own
+    // light and the lights' are all there is (what the general path below gives it, without
+    // the bookkeeping of layers, transmission and reflections).
+    if (top.under.empty() && !top.normal && !top.Reflects()) {
+        const ColorFT pigment = SurfaceColor(top, at, si);
+        if (pigment.filter == 0 && pigment.transmit == 0) {
+            const bool lit =
+                top.diffuse != 0 || top.diffuseBack != 0 || top.phong != 0 || top.specular != 0;
+            const ShadeLayer layer{&top, raw, pigment, 1, RGB{1, 1, 1}, RGB{}, path.weight, lit};
+            const RGB own = pigment.rgb * (ambientLight_ * top.ambient + top.emission);
+            return lit ? Lit(own, &layer, 1, si, object, eye, path, ctx) : own;
+        }
+    }
 
     // The texture's layers, top first (POV-Ray's ComputeLightedTexture): each shows where the
     // ones above it let light through, with its own normal, pigment and finish. The layers below
@@ -708,32 +754,7 @@ RGB RenderScene::ShadeTexture(const Ray &r, const SurfaceInteraction &si, const 
         trans = std::min(1.0, std::abs(filter.Grey()));
     }
     const Normal3 &n = layers[0].n;
-
-    for (size_t li = 0; li < lights_.size(); ++li) {
-        const LightDesc &light = lights_[li];
-        const LightRay ray = TowardsLight(light, si.p);
-        if (!(ray.distance > 0) || ray.attenuation < kPovEpsilon) continue;
-        const Vec3 &l = ray.direction;
-        // Lit from its side of the layer, or from behind by a backside diffuse.
-        auto facing = [&](const Layer &s) {
-            return s.lit &&
-                   (Dot(s.n, l) >= kPovEpsilon || s.m->diffuseBack != 0 || object.doubleIlluminate);
-        };
-        if (std::none_of(layers, layers + count, facing)) continue;
-        RGB lightColor = light.color * ray.attenuation;
-        if (!light.shadowless) {
-            lightColor = light.IsArea() ? AreaShadowed(si, light, lightColor, path, ctx)
-                                        : Shadowed(si, si.p + l * ray.distance, lightColor, int(li),
-                                                   true, path, ctx);
-        }
-        if (lightColor.IsBlack()) continue;
-        for (size_t i = 0; i < count; ++i) {
-            const Layer &s = layers[i];
-            if (!facing(s)) continue;
-            c += LayerLight(s, light, lightColor, l, eye, si.p, li, object.doubleIlluminate) *
-                 s.filter;
-        }
-    }
+    c = Lit(c, layers, count, si, object, eye, path, ctx);
 
     // POV-Ray traces a secondary ray while fewer than max_trace_level rays are on the path and
     // its weight is above adc_bailout; otherwise it contributes black.
@@ -779,12 +800,11 @@ std::optional<SurfaceInteraction> RenderScene::Trace(const Ray &r, Stats &stats,
     return si;
 }
 
-RGB RenderScene::Displayed(const RGB &c) const {
+RGB RenderScene::DisplayedDecoded(const RGB &c) const {
     if (gammaOff_) {
         auto decode = [](double v) { return SrgbToLinear(std::max(v, 0.0)); };
         return {decode(c.r), decode(c.g), decode(c.b)};
     }
-    if (workingGamma_ == 1) return c;
     auto decode = [&](double v) { return std::pow(std::max(v, 0.0), workingGamma_); };
     return {decode(c.r), decode(c.g), decode(c.b)};
 }

@@ -198,6 +198,10 @@ class RenderScene {
         double reflectionWeight;
         bool lit;  // has a diffuse, phong or specular term
     };
+    // c plus what the scene's lights bring to the layers (each filtered by those above it) at si.
+    RGB Lit(RGB c, const ShadeLayer *layers, size_t count, const SurfaceInteraction &si,
+            const Material &object, const Vec3 &eye, const PathState &path,
+            TraceContext &ctx) const;
     // Light `l` brings to layer s (unfiltered): diffuse (a backside diffuse's from behind, or
     // by |cos| when twoSided), phong and specular highlights tinted by metallic, the whole
     // tinted by irid (POV-Ray's ComputeOneDiffuseLight).
@@ -239,7 +243,10 @@ class RenderScene {
     double workingGamma_ = 1;      // RenderSettings::workingGamma
     bool gammaOff_ = false;        // RenderSettings::gammaOff
     // A computed colour as the linear beauty image holds it (RenderSettings' gamma rule).
-    RGB Displayed(const RGB &c) const;
+    RGB Displayed(const RGB &c) const {
+        return gammaOff_ || workingGamma_ != 1 ? DisplayedDecoded(c) : c;
+    }
+    RGB DisplayedDecoded(const RGB &c) const;  // Displayed where a gamma applies
     // What a ray that hits nothing sees: the sky sphere's layers over the background.
     RGB Sky(const Ray &r) const;
     // `color` seen through the fogs over `depth` along r (POV-Ray's ComputeFog), for rays

@@ -68,13 +68,14 @@ thread_local LastHit tLastHit;
 class Mesh::RayTest {
   public:
     explicit RayTest(const Ray &r) : o_(r.o) {
-        Vec3 ad = Abs(r.d);
-        kz_ = MaxAxis(ad);
-        kx_ = (kz_ + 1) % 3;
-        ky_ = (kx_ + 1) % 3;
-        double dz = r.d[kz_];
-        sx_ = r.d[kx_] / dz;
-        sy_ = r.d[ky_] / dz;
+        // The axes as members (a load at an offset per vertex coordinate).
+        const int z = MaxAxis(Abs(r.d));
+        kz_ = kVec3Axes[z];
+        kx_ = kVec3Axes[(z + 1) % 3];
+        ky_ = kVec3Axes[(z + 2) % 3];
+        const double dz = r.d.*kz_;
+        sx_ = r.d.*kx_ / dz;
+        sy_ = r.d.*ky_ / dz;
         sz_ = 1 / dz;
     }
 
@@ -82,9 +83,9 @@ class Mesh::RayTest {
     bool Hit(const Point3 &a, const Point3 &b, const Point3 &c, double tMin, double tMax, double *t,
              double *bary = nullptr) const {
         Vec3 A = a - o_, B = b - o_, C = c - o_;
-        double ax = A[kx_] - sx_ * A[kz_], ay = A[ky_] - sy_ * A[kz_];
-        double bx = B[kx_] - sx_ * B[kz_], by = B[ky_] - sy_ * B[kz_];
-        double cx = C[kx_] - sx_ * C[kz_], cy = C[ky_] - sy_ * C[kz_];
+        double ax = A.*kx_ - sx_ * A.*kz_, ay = A.*ky_ - sy_ * A.*kz_;
+        double bx = B.*kx_ - sx_ * B.*kz_, by = B.*ky_ - sy_ * B.*kz_;
+        double cx = C.*kx_ - sx_ * C.*kz_, cy = C.*ky_ - sy_ * C.*kz_;
         // Rounded products keep the sign or give zero; a zero gets the exact sign.
         double u = cx * by - cy * bx;
         double v = ax * cy - ay * cx;
@@ -98,7 +99,7 @@ class Mesh::RayTest {
         if (!EdgeInside(u, cx - bx, cy - by, pos) || !EdgeInside(v, ax - cx, ay - cy, pos) ||
             !EdgeInside(w, bx - ax, by - ay, pos))
             return false;
-        double tHit = (u * (sz_ * A[kz_]) + v * (sz_ * B[kz_]) + w * (sz_ * C[kz_])) / det;
+        double tHit = (u * (sz_ * A.*kz_) + v * (sz_ * B.*kz_) + w * (sz_ * C.*kz_)) / det;
         if (!(tHit > tMin && tHit < tMax)) return false;
         *t = tHit;
         if (bary) {
@@ -111,7 +112,7 @@ class Mesh::RayTest {
 
   private:
     Point3 o_;
-    int kx_, ky_, kz_;
+    double Vec3::*kx_, Vec3::*ky_, Vec3::*kz_;
     double sx_, sy_, sz_;
 };
 
