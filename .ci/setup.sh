@@ -68,8 +68,12 @@ sanitize() {
         > "$asan/configure.log" 2>&1 ||
         { cat "$asan/configure.log"; exit 1; }
     cmake --build "$asan" -j "$(nproc)"
+    # Left out here (the Release suite runs them): the tests whose time is spent in the host
+    # programs they drive, Blender's Cycles renders and Slurm's daemons, which are not built with
+    # the sanitizers; the zeroset code they reach is the rest of this suite's and the fuzzers'.
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 900
+        ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 900 \
+        -E '^(blender_addon|slurm_cluster_selftest|slurm_zeroset_cluster)$'
     echo "== fuzz inputs run by the suite (the same on every run and machine):"
     for f in "$asan"/fuzz-hashes/*.txt; do
         case "$f" in *.dry.txt) ;; *) echo "   $(basename "$f" .txt): $(cat "$f")" ;; esac
