@@ -473,6 +473,8 @@ struct Material {
 
     ColorFT PlainColor() const { return {color, filter, transmit}; }
     bool Reflects() const { return !reflectionMin.IsBlack() || !reflectionMax.IsBlack(); }
+    // Some layer's pigment is evaluated at the surface's texture coordinates (uv_mapping).
+    inline bool MapsUv() const;
     inline bool Transparent() const;
     inline bool operator==(const Material &o) const;
 };
@@ -574,6 +576,11 @@ bool Material::Transparent() const {
     return (top && std::all_of(under.begin(), under.end(),
                                [](const Material &m) { return m.Transparent(); })) ||
            (inside && inside->Transparent());
+}
+
+bool Material::MapsUv() const {
+    auto maps = [](const Material &m) { return m.pigment && m.pigment->uvMapping; };
+    return maps(*this) || (!under.empty() && std::any_of(under.begin(), under.end(), maps));
 }
 
 bool Material::operator==(const Material &o) const {

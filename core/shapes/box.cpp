@@ -47,6 +47,26 @@ void Box::NearestFace(const Point3 &p, int *axis, int *side, double *dist) const
     }
 }
 
+void Box::ObjUv(const Point3 &p, const Point3 &, double *u, double *v) const {
+    int axis = 0, side = 1;
+    double dist;
+    NearestFace(p, &axis, &side, &dist);
+    const Vec3 size = box_.pMax - box_.pMin;
+    const Vec3 q{(p.x - box_.pMin.x) / size.x, (p.y - box_.pMin.y) / size.y,
+                 (p.z - box_.pMin.z) / size.z};
+    // (u, v) on each face, POV-Ray's layout.
+    if (axis == 0) {
+        *u = side < 0 ? q.z / 4 : 3.0 / 4 - q.z / 4;
+        *v = 1.0 / 3 + q.y / 3;
+    } else if (axis == 1) {
+        *u = 1.0 / 4 + q.x / 4;
+        *v = side < 0 ? q.z / 3 : 1 - q.z / 3;
+    } else {
+        *u = side < 0 ? 1 - q.x / 4 : 1.0 / 4 + q.x / 4;
+        *v = 1.0 / 3 + q.y / 3;
+    }
+}
+
 Normal3 Box::ObjGradient(const Point3 &p) const {
     int axis = 0, side = 1;
     double dist;

@@ -20,6 +20,9 @@ class Box : public ObjectShape {
                             int maxCount) const override;
     bool ObjInside(const Point3 &p) const override;
     Normal3 ObjGradient(const Point3 &p) const override;
+    // POV-Ray's cube map: the face's coordinates, normalised to the box, in a 4 × 3 cross (the
+    // faces unmirrored seen from outside).
+    void ObjUv(const Point3 &pObj, const Point3 &pRender, double *u, double *v) const override;
     double ObjError(const Point3 &p) const override;
 
   private:

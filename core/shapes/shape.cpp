@@ -91,7 +91,14 @@ SurfaceInteraction ObjectShape::Surface(const Ray &r, double t) const {
     // camera (|o| = 1000 against |p| = 1): include it, as pbrt's ray-point error does.
     double err = ObjError(pObj) * stretch + Gamma(8) * MaxComponent(Abs(p)) +
                  Gamma(4) * (MaxComponent(Abs(r.o)) + std::abs(t) * MaxComponent(Abs(r.d)));
-    return {p, n, err, material_};
+    SurfaceInteraction si{p, n, err, material_};
+    // Texture coordinates where the material maps its pigment by them (only then: the mapping's
+    // trigonometry is not free).
+    if (material_ && material_->MapsUv()) {
+        si.hasUv = true;
+        ObjUv(pObj, p, &si.u, &si.v);
+    }
+    return si;
 }
 
 std::optional<double> ObjectShape::ObjIntersect(const Ray &r, double tMin, double tMax) const {

@@ -115,6 +115,14 @@ class ObjectShape : public Shape {
     virtual bool ObjInside(const Point3 &p) const = 0;
     // Gradient of F at p (need not be unit length; zero where F is singular).
     virtual Normal3 ObjGradient(const Point3 &p) const = 0;
+    // POV-Ray's texture coordinates (its UVCoord, for uv_mapping) at p on the surface, object
+    // space: the shapes with a mapping of their own (sphere, torus, box) override it. The default
+    // is POV-Ray's for the others: the render-space point's x and y (Surface passes it).
+    virtual void ObjUv(const Point3 &pObj, const Point3 &pRender, double *u, double *v) const {
+        (void)pObj;
+        *u = pRender.x;
+        *v = pRender.y;
+    }
     // Bound on the object-space distance from the computed p to the surface. Default: a few ulps of
     // the coordinates' magnitude, scaled by the ray's length.
     virtual double ObjError(const Point3 &p) const;

@@ -1,5 +1,6 @@
 #include "core/shapes/sphere.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/mutation.h"
@@ -42,6 +43,22 @@ int Sphere::ObjAllIntersections(const Ray &r, double tMin, double tMax, double *
 
 bool Sphere::ObjInside(const Point3 &p) const {
     return LengthSquared(p - center_) < radius_ * radius_;
+}
+
+void Sphere::ObjUv(const Point3 &pObj, const Point3 &, double *u, double *v) const {
+    Vec3 d = pObj - center_;
+    const double len = Length(d);
+    *u = *v = 0;
+    if (!(len > 0)) return;
+    d = d / len;
+    *v = 0.5 + std::asin(std::clamp(d.y, -1.0, 1.0)) / kPi;
+    // At the poles any longitude does: 0, as POV-Ray's 1e-10 there.
+    if (const double xz = d.x * d.x + d.z * d.z; xz > 1e-10) {
+        double theta =
+            d.z == 0 ? (d.x > 0 ? 0 : kPi) : std::acos(std::clamp(d.x / std::sqrt(xz), -1.0, 1.0));
+        if (d.z < 0) theta = 2 * kPi - theta;
+        *u = theta / (2 * kPi);
+    }
 }
 
 Normal3 Sphere::ObjGradient(const Point3 &p) const {

@@ -21,6 +21,8 @@ class Sphere : public ObjectShape {
                             int maxCount) const override;
     bool ObjInside(const Point3 &p) const override;
     Normal3 ObjGradient(const Point3 &p) const override;
+    // POV-Ray's: u the longitude from +x towards +z over 2π, v = 1/2 + latitude/π.
+    void ObjUv(const Point3 &pObj, const Point3 &pRender, double *u, double *v) const override;
     double ObjError(const Point3 &p) const override;
 
   private:

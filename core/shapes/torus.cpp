@@ -61,6 +61,11 @@ bool Torus::ObjInside(const Point3 &p) const {
     return FFull(p) < 0;
 }
 
+void Torus::ObjUv(const Point3 &p, const Point3 &, double *u, double *v) const {
+    *u = 1 - (std::atan2(p.z, p.x) + kPi) / (2 * kPi);
+    *v = (std::atan2(p.y, std::sqrt(p.x * p.x + p.z * p.z) - major_) + kPi) / (2 * kPi);
+}
+
 Normal3 Torus::ObjGradient(const Point3 &p) const {
     // ∇F = 4(|p|² − R² − r²) p + 8R² y ŷ. On the lemon ∇F = f_out ∇f_in with f_out < 0, so it
     // points into the lemon: right for Both (the lemon is a hole there), reversed for Inner.

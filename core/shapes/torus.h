@@ -33,6 +33,9 @@ class Torus : public ObjectShape {
                             int maxCount) const override;
     bool ObjInside(const Point3 &p) const override;
     Normal3 ObjGradient(const Point3 &p) const override;
+    // POV-Ray's: u the angle around y (1 − (atan2(z, x) + π)/2π), v the angle around the tube
+    // ((atan2(y, ρ − R) + π)/2π, ρ the distance from the y axis).
+    void ObjUv(const Point3 &pObj, const Point3 &pRender, double *u, double *v) const override;
     double ObjError(const Point3 &p) const override;
 
   private:

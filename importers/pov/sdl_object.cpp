@@ -1490,15 +1490,15 @@ std::shared_ptr<ObjectVal> ObjectReader::ParseObject(const Token &start) {
     if (!FinishKind(read)) return nullptr;
     std::shared_ptr<ObjectVal> &o = read.o;
     ObjectDesc &d = read.o->desc;
-    // uv_mapping needs the surface's texture coordinates: zeroset has those on meshes with
-    // uv_vectors only (POV-Ray also on spheres, boxes, tori, lathes, ...).
+    // uv_mapping takes POV-Ray's texture coordinates: a sphere's, torus's and box's own maps, a
+    // mesh's uv_vectors, and for the other shapes the point's x and y (POV-Ray's default). A
+    // mesh without uv_vectors (all at POV-Ray's one default coordinate) is drawn at the point.
     if (o->texture && o->texture->m.pigment && o->texture->m.pigment->uvMapping) {
         const MeshDesc *mesh = std::get_if<MeshDesc>(&d.shape);
-        if (!mesh || mesh->data->uvs.empty())
+        if (mesh && mesh->data->uvs.empty())
             result_.approximations.push_back(
                 Loc(start).ToString() + ": uv_mapping on a " + read.kind +
-                " without texture coordinates (zeroset has them on meshes with uv_vectors; "
-                "the pattern is evaluated at the point)");
+                " without uv_vectors (the pattern is evaluated at the point)");
     }
     std::string &kindForBounds = read.kindForBounds;
     // POV-Ray's default for the shapes it may solve either way: its closed-form solver.

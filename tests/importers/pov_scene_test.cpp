@@ -771,8 +771,13 @@ sphere { 0, 1 pigment { uv_mapping checker rgb 1, rgb 0 } }
     ASSERT_EQ(c.uvs.size(), 2u);  // the second triangle has none: (0, 0)
     EXPECT_EQ(c.uvs[0], (std::array<float, 6>{0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f}));
     EXPECT_EQ(c.uvs[1], (std::array<float, 6>{}));
-    EXPECT_HAS(Joined(r.approximations), "test.pov:20:1: uv_mapping on a sphere");
-    EXPECT_EQ(Joined(r.approximations).find("uv_mapping on a mesh"), std::string::npos);
+    // A sphere has POV-Ray's own coordinates (TextureCoordinates.*); a mesh without uv_vectors
+    // is listed.
+    EXPECT_TRUE(r.approximations.empty()) << Joined(r.approximations);
+    EXPECT_HAS(
+        Joined(
+            Import("mesh { triangle { 0, x, y } pigment { uv_mapping checker } }").approximations),
+        "test.pov:1:1: uv_mapping on a mesh without uv_vectors");
     EXPECT_HAS(ErrorOf("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
                        "  uv_vectors { 1, <0,0> } face_indices { 1, <0,1,2> } }\n"),
                "test.pov:2:45: error: uv index 1 is not one of the 1 entries");

@@ -67,6 +67,49 @@ TEST(Sphere, RandomRaysAndFarCamera) {
     EXPECT_EQ(test::InsideParityMismatches(s, b, 2000, seed, &tested), 0) << "seed " << seed;
 }
 
+// uv_mapping's coordinates, POV-Ray's UVCoord: set only where the material maps a pigment by
+// them; the sphere's longitude and latitude, the box's cube cross, the plane's x and y.
+TEST(TextureCoordinates, PovRayMapsOfSphereBoxAndTheDefault) {
+    Material uv;
+    auto pig = std::make_shared<PigmentDesc>();
+    pig->uvMapping = true;
+    uv.pigment = pig;
+    const Transform shift = Transform::Translate({0, 0, 10});
+    Sphere sphere(shift, &uv, Auto(), {1, 0, 0}, 2);
+    auto at = [&](const Shape &s, const Point3 &from, const Vec3 &d) {
+        const Ray r{from, d};
+        const std::optional<ShapeHit> h = s.Intersect(r, 0, kInf);
+        EXPECT_TRUE(h);
+        return h ? s.Surface(r, h->t) : SurfaceInteraction{};
+    };
+    // The sphere's +x point (object space (3, 0, 0)): u 0, v 1/2; its +z point: u 1/4; top: v 1.
+    SurfaceInteraction si = at(sphere, {10, 0, 10}, {-1, 0, 0});
+    ASSERT_TRUE(si.hasUv);
+    EXPECT_NEAR(si.u, 0, 1e-12);
+    EXPECT_NEAR(si.v, 0.5, 1e-12);
+    si = at(sphere, {1, 0, 20}, {0, 0, -1});
+    EXPECT_NEAR(si.u, 0.25, 1e-12);
+    si = at(sphere, {1, 0, 0}, {0, 0, 1});  // -z: u 3/4
+    EXPECT_NEAR(si.u, 0.75, 1e-12);
+    si = at(sphere, {1.5, 10, 10}, {0, -1, 0});
+    EXPECT_NEAR(si.v, 0.5 + std::asin(std::sqrt(4 - 0.25) / 2) / kPi, 1e-12);
+    // The box's -z face at its centre: (1/4 + 1/8, 1/3 + 1/6); its +x face: u = 3/4 − z/4.
+    Box box(Transform(), &uv, Auto(), {0, 0, 0}, {2, 2, 2});
+    si = at(box, {1, 1, -5}, {0, 0, 1});
+    EXPECT_NEAR(si.u, 1 - 0.5 / 4, 1e-12);
+    EXPECT_NEAR(si.v, 1.0 / 3 + 0.5 / 3, 1e-12);
+    si = at(box, {5, 1, 0.5}, {-1, 0, 0});
+    EXPECT_NEAR(si.u, 0.75 - 0.25 / 4, 1e-12);
+    // A plane: the hit's x and y in render space.
+    Plane plane(Transform::Translate({0, 3, 0}), &uv, Auto(), {0, 1, 0}, 0);
+    si = at(plane, {2, 5, 7}, {0, -1, 0});
+    EXPECT_NEAR(si.u, 2, 1e-12);
+    EXPECT_NEAR(si.v, 3, 1e-12);
+    // Without a uv pigment, none are computed.
+    Sphere plain(shift, &kMat, Auto(), {1, 0, 0}, 2);
+    EXPECT_FALSE(at(plain, {10, 0, 10}, {-1, 0, 0}).hasUv);
+}
+
 TEST(Plane, HitsInsideAndInfiniteBounds) {
     Plane pl(Transform(), &kMat, Auto(), {0, 2, 0}, 2);  // y = 1
     auto h = pl.Intersect({{0, 5, 0}, {0, -1, 0}}, 0, kInf);

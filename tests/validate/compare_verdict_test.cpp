@@ -364,6 +364,22 @@ mesh {
 )");
 }
 
+// uv_mapping on the shapes POV-Ray maps itself (sphere, torus, box, the last by the object's
+// uv_mapping) and on a plane, which takes the hit's x and y (POV-Ray's default).
+TEST(CompareAppearance, UvMappingOnSpheresToriBoxesAndPlanes) {
+    if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+    ExpectCountedPass("uvshapes", R"(
+light_source { <3, 6, -6> rgb 1 }
+plane { y, -1 pigment { uv_mapping checker rgb 0.9, rgb 0.4 scale 0.5 } }
+sphere { <-1.8, 0.2, 0>, 0.9 pigment { uv_mapping checker rgb <1, 0.3, 0.2>, rgb <0.2, 0.4, 1>
+         scale <0.125, 0.25, 1> } rotate y*30 }
+torus { 0.7, 0.3 rotate x*-60 translate <0.4, 0.3, 0>
+        pigment { uv_mapping checker rgb 1, rgb <0.2, 0.7, 0.2> scale <0.0625, 0.125, 1> } }
+box { <1.4, -1, -0.6>, <2.6, 0.4, 0.6> uv_mapping
+      pigment { gradient x color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } rotate y*-25 }
+)");
+}
+
 // quilted, as a pigment and as a normal (POV-Ray's own quilted normal, wineglass.pov's floor).
 // The floor is off the cells' faces: on one (y = 0 in its space) the normal's sign follows the
 // rounding of the hit point, different in each program.
