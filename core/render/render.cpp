@@ -34,7 +34,7 @@ constexpr double kPovEpsilon = 1e-10;
 
 // Where secondary rays start: the hit moved off the surface, to the side `towards` points to, by
 // its error bound (pbrt's OffsetRayOrigin idea, with the shape's own bound).
-Point3 OffsetOrigin(const SurfaceInteraction &si, const Vec3 &towards) {
+inline Point3 OffsetOrigin(const SurfaceInteraction &si, const Vec3 &towards) {
     Normal3 n = FaceForward(si.n, towards);
     return si.p + n * (2 * si.pError);
 }
@@ -161,7 +161,7 @@ RGB Textured(const Material &t, const Point3 &at, F &&f) {
 
 // A material's pigment at the shaded point `at` of the surface si: with uv_mapping, at the
 // surface's texture coordinates (u, v, 0) where it has them.
-ColorFT SurfaceColor(const Material &m, const Point3 &at, const SurfaceInteraction &si) {
+inline ColorFT SurfaceColor(const Material &m, const Point3 &at, const SurfaceInteraction &si) {
     if (m.pigment && m.pigment->uvMapping && si.hasUv)
         return PigmentColor(*m.pigment,
                             m.pigment->objectFromPattern.ApplyInversePoint(Point3(si.u, si.v, 0)));
@@ -175,16 +175,11 @@ double CubicStep(double low, double high, double x) {
     return (3 - 2 * t) * t * t;
 }
 
-LightRay TowardsLight(const LightDesc &light, const Point3 &p) {
+// TowardsLight for lights with an axis or an attenuation.
+LightRay TowardsShapedLight(const LightDesc &light, const Point3 &p) {
     using Type = LightDesc::Type;
     LightRay r;
     const Vec3 toCenter = light.position - p;
-    if (light.type == Type::Point && !light.parallel && light.fadePower == 0) {
-        // The common case, on every hit: no axis, no attenuation.
-        r.distance = Length(toCenter);
-        if (r.distance > 0) r.direction = toCenter / r.distance;
-        return r;
-    }
     const Vec3 axis = Normalize(light.pointAt - light.position);  // where it shines
     if (light.type == Type::Cylinder) {
         const Vec3 back = light.position - light.pointAt;
@@ -219,6 +214,17 @@ LightRay TowardsLight(const LightDesc &light, const Point3 &p) {
     }
     if (r.attenuation > 0 && light.fadePower > 0 && std::abs(light.fadeDistance) > kPovEpsilon)
         r.attenuation *= 2 / (1 + std::pow(r.distance / light.fadeDistance, light.fadePower));
+    return r;
+}
+
+inline LightRay TowardsLight(const LightDesc &light, const Point3 &p) {
+    if (light.type != LightDesc::Type::Point || light.parallel || light.fadePower != 0)
+        return TowardsShapedLight(light, p);
+    // The common case, on every hit: no axis, no attenuation.
+    LightRay r;
+    const Vec3 toCenter = light.position - p;
+    r.distance = Length(toCenter);
+    if (r.distance > 0) r.direction = toCenter / r.distance;
     return r;
 }
 
@@ -376,15 +382,18 @@ std::optional<SurfaceInteraction> RenderScene::FirstHit(const Ray &r) const {
 RGB RenderScene::Shadowed(const SurfaceInteraction &si, const Point3 &target, RGB color, int li,
                           bool cache, const PathState &path, TraceContext &ctx) const {
     ++ctx.stats.shadowRays;
-    Point3 o = OffsetOrigin(si, target - si.p);
+    const Point3 o = OffsetOrigin(si, target - si.p);
+    if (anyTransparent_) return ShadowedThrough(o, target, color, path);
     const Shape **cached = cache ? ctx.LastOccluder(path.depth, li) : nullptr;
-    if (!anyTransparent_) {
-        const Ray shadow{o, target - o};
-        if (cached && *cached && (*cached)->Occluded(shadow, 0, 1)) return {};
-        if (cached) *cached = nullptr;  // a lit point: the next one is likely lit too
-        if (aggregate_.Occluded(shadow, 0, 1, cached, kNoShadow)) return {};
-        return color;
-    }
+    const Ray shadow{o, target - o};
+    if (cached && *cached && (*cached)->Occluded(shadow, 0, 1)) return {};
+    if (cached) *cached = nullptr;  // a lit point: the next one is likely lit too
+    if (aggregate_.Occluded(shadow, 0, 1, cached, kNoShadow)) return {};
+    return color;
+}
+
+RGB RenderScene::ShadowedThrough(Point3 o, const Point3 &target, RGB color,
+                                 const PathState &path) const {
     // Through transparent objects: every surface the segment crosses filters the light by what
     // its pigment transmits there (and by the fade of the interior it leaves: the shadow ray
     // starts in the interiors of the ray that found the point, and enters and leaves objects at
@@ -654,14 +663,21 @@ RGB RenderScene::Shade(const Ray &r, const SurfaceInteraction &si, const PathSta
         }
     }
     const Material &top = object.inside && Dot(si.n, r.d) > 0 ? *object.inside : object;
-    if (!top.textureMap) return ShadeTexture(r, si, object, top, si.p, path, ctx);
+    if (!top.textureMap) {
+        // Most surfaces: one layer with the surface's own normal and no reflection.
+        if (top.under.empty() && !top.normal && !top.Reflects())
+            return ShadePlain(r, si, object, top, path, ctx);
+        return ShadeTexture(r, si, object, top, si.p, path, ctx);
+    }
     return Textured(top, si.p, shade);
 }
 
+template <bool kOneLayer>
 RGB RenderScene::Lit(RGB c, const ShadeLayer *layers, size_t count, const SurfaceInteraction &si,
                      const Material &object, const Vec3 &eye, const PathState &path,
                      TraceContext &ctx) const {
     using Layer = ShadeLayer;
+    if constexpr (kOneLayer) count = 1;
     for (size_t li = 0; li < lights_.size(); ++li) {
         const LightDesc &light = lights_[li];
         const LightRay ray = TowardsLight(light, si.p);
@@ -690,25 +706,25 @@ RGB RenderScene::Lit(RGB c, const ShadeLayer *layers, size_t count, const Surfac
     return c;
 }
 
+RGB RenderScene::ShadePlain(const Ray &r, const SurfaceInteraction &si, const Material &object,
+                            const Material &top, const PathState &path, TraceContext &ctx) const {
+    const ColorFT pigment = SurfaceColor(top, si.p, si);
+    if (pigment.filter != 0 || pigment.transmit != 0)
+        return ShadeTexture(r, si, object, top, si.p, path, ctx);
+    const Vec3 eye = Normalize(r.d);
+    const Normal3 raw = FaceForward(si.n, -eye);  // POV-Ray shades facing the viewer
+    const bool lit =
+        top.diffuse != 0 || top.diffuseBack != 0 || top.phong != 0 || top.specular != 0;
+    const ShadeLayer layer{&top, raw, pigment, 1, RGB{1, 1, 1}, RGB{}, path.weight, lit};
+    const RGB own = pigment.rgb * (ambientLight_ * top.ambient + top.emission);
+    return lit ? Lit<true>(own, &layer, 1, si, object, eye, path, ctx) : own;
+}
+
 RGB RenderScene::ShadeTexture(const Ray &r, const SurfaceInteraction &si, const Material &object,
                               const Material &top, const Point3 &at, const PathState &path,
                               TraceContext &ctx) const {
     const Vec3 eye = Normalize(r.d);
     const Normal3 raw = FaceForward(si.n, -eye);  // POV-Ray shades facing the viewer
-    // Most surfaces: one opaque layer with the surface's own normal and no reflection. Its own
-    // light and the lights' are all there is (what the general path below gives it, without
-    // the bookkeeping of layers, transmission and reflections).
-    if (top.under.empty() && !top.normal && !top.Reflects()) {
-        const ColorFT pigment = SurfaceColor(top, at, si);
-        if (pigment.filter == 0 && pigment.transmit == 0) {
-            const bool lit =
-                top.diffuse != 0 || top.diffuseBack != 0 || top.phong != 0 || top.specular != 0;
-            const ShadeLayer layer{&top, raw, pigment, 1, RGB{1, 1, 1}, RGB{}, path.weight, lit};
-            const RGB own = pigment.rgb * (ambientLight_ * top.ambient + top.emission);
-            return lit ? Lit(own, &layer, 1, si, object, eye, path, ctx) : own;
-        }
-    }
-
     // The texture's layers, top first (POV-Ray's ComputeLightedTexture): each shows where the
     // ones above it let light through, with its own normal, pigment and finish. The layers below
     // stop counting once too little light gets to them.
@@ -754,7 +770,7 @@ RGB RenderScene::ShadeTexture(const Ray &r, const SurfaceInteraction &si, const 
         trans = std::min(1.0, std::abs(filter.Grey()));
     }
     const Normal3 &n = layers[0].n;
-    c = Lit(c, layers, count, si, object, eye, path, ctx);
+    c = Lit<false>(c, layers, count, si, object, eye, path, ctx);
 
     // POV-Ray traces a secondary ray while fewer than max_trace_level rays are on the path and
     // its weight is above adc_bailout; otherwise it contributes black.

@@ -187,6 +187,11 @@ class RenderScene {
     RGB ShadeTexture(const Ray &r, const SurfaceInteraction &si, const Material &object,
                      const Material &top, const Point3 &at, const PathState &path,
                      TraceContext &ctx) const;
+    // ShadeTexture for a plain texture (one layer, the surface's own normal, no reflection)
+    // where its pigment is opaque: its own light and the lights', as ShadeTexture gives them,
+    // without the bookkeeping of layers, transmission and reflections.
+    RGB ShadePlain(const Ray &r, const SurfaceInteraction &si, const Material &object,
+                   const Material &top, const PathState &path, TraceContext &ctx) const;
     // One texture layer at a hit, as Shade lights it.
     struct ShadeLayer {
         const Material *m;
@@ -199,6 +204,8 @@ class RenderScene {
         bool lit;  // has a diffuse, phong or specular term
     };
     // c plus what the scene's lights bring to the layers (each filtered by those above it) at si.
+    // kOneLayer: count is 1 (the shading of a plain texture, compiled apart).
+    template <bool kOneLayer>
     RGB Lit(RGB c, const ShadeLayer *layers, size_t count, const SurfaceInteraction &si,
             const Material &object, const Vec3 &eye, const PathState &path,
             TraceContext &ctx) const;
@@ -216,6 +223,8 @@ class RenderScene {
     // filtered shadows). cache: light li's shadow cache applies (point lights).
     RGB Shadowed(const SurfaceInteraction &si, const Point3 &target, RGB color, int li, bool cache,
                  const PathState &path, TraceContext &ctx) const;
+    // Shadowed where some material lets light through: every surface the segment from o crosses.
+    RGB ShadowedThrough(Point3 o, const Point3 &target, RGB color, const PathState &path) const;
     // An area light's shadow: the average over its grid of points (POV-Ray's adaptive
     // subdivision: corners first, a cell split while its corners differ or below `adaptive`).
     RGB AreaShadowed(const SurfaceInteraction &si, const LightDesc &light, RGB color,
