@@ -27,21 +27,25 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME bench_scale_smoke
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/scale_smoke.py
                      $<TARGET_FILE:zeroset> ${PROJECT_BINARY_DIR}/test-output/bench-scale)
-    set_tests_properties(bench_scale_smoke PROPERTIES TIMEOUT 600)
+    # COST (seconds, as measured): ctest starts the longest tests first, also on a fresh clone
+    # that has no timings of its own yet, so that none of them is left running alone at the end.
+    set_tests_properties(bench_scale_smoke PROPERTIES TIMEOUT 600 COST 35)
     # tests/slurm/cluster.py (a one-node Slurm cluster, the fixture of the Slurm tests) checked by
     # itself: job arrays, a dependency, a cancelled task; prints the per-task scheduler overhead.
     # Its daemons use the fixed ports 6817 and 6818: one such test at a time (RESOURCE_LOCK).
     add_test(NAME slurm_cluster_selftest
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/selftest.py
                      --workdir ${PROJECT_BINARY_DIR}/test-output/slurm-selftest)
-    set_tests_properties(slurm_cluster_selftest PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 300)
+    set_tests_properties(slurm_cluster_selftest PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 300
+                         COST 45)
     # zeroset itself on that cluster: frames, tiles and a campaign with a cancelled task, each
     # byte-identical to the local run.
     add_test(NAME slurm_zeroset_cluster
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/campaign_cluster_test.py
                      $<TARGET_FILE:zeroset> ${PROJECT_SOURCE_DIR}/scenes
                      ${PROJECT_BINARY_DIR}/test-output/slurm-zeroset)
-    set_tests_properties(slurm_zeroset_cluster PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 600)
+    set_tests_properties(slurm_zeroset_cluster PROPERTIES RESOURCE_LOCK slurm_ports TIMEOUT 600
+                         COST 40)
     # tests/docs/check_links.py: every relative Markdown link (files and #anchors) in README.md,
     # docs/ and tests/ resolves; a broken one is printed as file:line.
     add_test(NAME docs_links
@@ -84,7 +88,8 @@ if(ZEROSET_MUTATIONS AND Python3_Interpreter_FOUND)
     add_test(NAME compare_catches_mutants
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation/mutants.py
                      $<TARGET_FILE:zeroset> ${PROJECT_BINARY_DIR}/test-output/mutation)
-    set_tests_properties(compare_catches_mutants PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)
+    set_tests_properties(compare_catches_mutants PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77
+                         COST 100)
 endif()
 # ZEROSET_MUTANT is checked before anything runs: in a build without mutants any value stops the
 # program (a mutation test must not pass by running the correct code), and in one with them an

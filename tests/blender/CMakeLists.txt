@@ -10,5 +10,6 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME blender_addon
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/addon_test.py
                      ${ZEROSET_ADDON_ZIP} $<TARGET_FILE:zeroset> ${CMAKE_BINARY_DIR}/blender-addon-test)
-    set_tests_properties(blender_addon PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+    # COST: started first (tests/CMakeLists.txt, bench_scale_smoke).
+    set_tests_properties(blender_addon PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 75)
 endif()
