@@ -417,6 +417,18 @@ double ErrBudget(const BlobDesc &d) {
     return 1e-4 * std::abs(d.threshold) / double(std::max<size_t>(1, d.components.size()));
 }
 
+// The blob's components prepared for rendering (appended to prims), and their supports in bvh.
+void PrepareComponents(const BlobDesc &desc, std::vector<BlobPrimitive> &prims, BlobBvh &bvh) {
+    const double budget = ErrBudget(desc);
+    std::vector<Bounds3> boxes;
+    for (const BlobComponentDesc &c : desc.components) {
+        prims.emplace_back(c,
+                           MakeKernel(desc.kernel, c.radius, c.strength, desc.threshold, budget));
+        boxes.push_back(prims.back().SupportBounds());
+    }
+    bvh.Build(boxes);
+}
+
 }  // namespace
 
 Blob::Blob(const Transform &renderFromObject, const Material *material, const RootSolver *solver,
@@ -425,14 +437,7 @@ Blob::Blob(const Transform &renderFromObject, const Material *material, const Ro
       blend_(desc.blend),
       threshold_(desc.threshold),
       exact_(desc.blend == BlobBlend::Sum && KernelIsPolynomialInR2(desc.kernel)) {
-    double budget = ErrBudget(desc);
-    std::vector<Bounds3> boxes;
-    for (const BlobComponentDesc &c : desc.components) {
-        prims_.emplace_back(c,
-                            MakeKernel(desc.kernel, c.radius, c.strength, desc.threshold, budget));
-        boxes.push_back(prims_.back().SupportBounds());
-    }
-    bvh_.Build(boxes);
+    PrepareComponents(desc, prims_, bvh_);
     // The surface lies where some positive component is active: negative ones do not grow it.
     // For the infinite kernels, beyond the radius where each positive component adds at most
     // T/(2·Σs⁺) the sum stays below T: the surface lies within those radii.
@@ -457,14 +462,7 @@ Bounds3 Blob::ObjBounds() const { return surfBounds_; }
 BlobTextures::BlobTextures(const Transform &renderFromObject, const BlobDesc &desc,
                            std::vector<const Material *> textures)
     : renderFromObject_(renderFromObject), textures_(std::move(textures)) {
-    const double budget = ErrBudget(desc);
-    std::vector<Bounds3> boxes;
-    for (const BlobComponentDesc &c : desc.components) {
-        prims_.emplace_back(c,
-                            MakeKernel(desc.kernel, c.radius, c.strength, desc.threshold, budget));
-        boxes.push_back(prims_.back().SupportBounds());
-    }
-    bvh_.Build(boxes);
+    PrepareComponents(desc, prims_, bvh_);
 }
 
 void BlobTextures::At(const Point3 &pRender, std::vector<WeightedTexture> &out) const {
